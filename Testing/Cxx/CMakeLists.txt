@@ -1,0 +1,28 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
+# SPDX-License-Identifier: BSD-3-Clause
+
+# One driver for all C++ tests (CMake's test-sourcelist): Test<Name>.cxx defines
+# int Test<Name>(int, char*[]). Globbed so that tests written side by side never collide here.
+file(GLOB hexshell_cxx_tests CONFIGURE_DEPENDS RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}" "Test*.cxx")
+list(SORT hexshell_cxx_tests)
+create_test_sourcelist(hexshell_test_sources HexShellCxxTests.cxx ${hexshell_cxx_tests})
+add_executable(HexShellCxxTests ${hexshell_test_sources} HexShellTestUtilities.cxx)
+target_include_directories(HexShellCxxTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_definitions(HexShellCxxTests PRIVATE
+  "HEXSHELL_DEFAULT_MODELS_DIR=\"${HEXSHELL_MODELS_DIR}\""
+  "HEXSHELL_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Data\""
+  "HEXSHELL_TEST_OUTPUT_DIR=\"${CMAKE_CURRENT_BINARY_DIR}\"")
+target_link_libraries(HexShellCxxTests PRIVATE HexShell::Filters Eigen3::Eigen HexShell::TetGen
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::CommonSystem
+  VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersGeometry VTK::FiltersModeling
+  VTK::FiltersSources VTK::FiltersVerdict VTK::FiltersFlowPaths VTK::FiltersExtraction
+  VTK::IOCore VTK::IOXML VTK::IOLegacy VTK::IOGeometry VTK::IOExodus)
+vtk_module_autoinit(TARGETS HexShellCxxTests MODULES HexShell::Filters VTK::IOExodus VTK::IOXML)
+
+# Tests that need ../shared/models return 125 when the folder is absent: CTest shows them as
+# skipped, and their output says why.
+foreach (test_file IN LISTS hexshell_cxx_tests)
+  get_filename_component(test_name "${test_file}" NAME_WE)
+  add_test(NAME "Cxx.${test_name}" COMMAND HexShellCxxTests "${test_name}")
+  set_tests_properties("Cxx.${test_name}" PROPERTIES SKIP_RETURN_CODE 125 TIMEOUT 300)
+endforeach ()

@@ -1,0 +1,82 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
+// SPDX-License-Identifier: BSD-3-Clause
+#include "HexShellTestUtilities.h"
+
+#include "vtkHexShellSurfaceReader.h"
+#include "vtkNew.h"
+#include "vtkPolyData.h"
+#include "vtksys/SystemTools.hxx"
+
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+
+namespace hexshell_test
+{
+std::string modelsDir()
+{
+  const char* env = std::getenv("HEXSHELL_MODELS_DIR");
+  return env && *env ? std::string(env) : std::string(HEXSHELL_DEFAULT_MODELS_DIR);
+}
+
+std::string modelPath(const std::string& name)
+{
+  const std::string path = modelsDir() + "/" + name;
+  if (!vtksys::SystemTools::FileExists(path, true))
+  {
+    std::cout << "SKIPPED: shared model " << path
+              << " is absent (set HEXSHELL_MODELS_DIR to the shared models folder)\n";
+    return std::string();
+  }
+  return path;
+}
+
+vtkSmartPointer<vtkPolyData> readSurface(const std::string& path)
+{
+  vtkNew<vtkHexShellSurfaceReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  if (reader->GetOutput()->GetNumberOfCells() == 0)
+  {
+    std::cout << "FAIL: could not read " << path << "\n";
+    return nullptr;
+  }
+  vtkSmartPointer<vtkPolyData> out = vtkSmartPointer<vtkPolyData>::New();
+  out->ShallowCopy(reader->GetOutput());
+  return out;
+}
+
+std::string outputDir()
+{
+  return HEXSHELL_TEST_OUTPUT_DIR;
+}
+
+bool checkRange(const std::string& what, double v, double lo, double hi)
+{
+  if (!(v >= lo && v <= hi))
+  {
+    std::cout << "FAIL: " << what << " = " << v << ", expected in [" << lo << ", " << hi << "]\n";
+    return false;
+  }
+  return true;
+}
+
+bool checkNear(const std::string& what, double v, double expected, double tol)
+{
+  if (!(std::fabs(v - expected) <= tol))
+  {
+    std::cout << "FAIL: " << what << " = " << v << ", expected " << expected << " +- " << tol << "\n";
+    return false;
+  }
+  return true;
+}
+
+bool check(const std::string& what, bool cond)
+{
+  if (!cond)
+  {
+    std::cout << "FAIL: " << what << "\n";
+  }
+  return cond;
+}
+}

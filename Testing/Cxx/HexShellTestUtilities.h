@@ -1,0 +1,43 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * Small helpers for the C++ tests: where the shared models are, reading one, and checks that
+ * print the values they compare when they fail.
+ */
+#ifndef HexShellTestUtilities_h
+#define HexShellTestUtilities_h
+
+#include "vtkSmartPointer.h"
+
+#include <string>
+
+class vtkPolyData;
+
+namespace hexshell_test
+{
+/// Exit code that CTest reports as "skipped" (SKIP_RETURN_CODE).
+constexpr int SKIPPED = 125;
+
+/// $HEXSHELL_MODELS_DIR, else the folder configured at build time (../shared/models).
+std::string modelsDir();
+
+/// Full path of a shared model, or "" (with a line saying the test skips) if it is absent.
+std::string modelPath(const std::string& name);
+
+/// Read a surface with vtkHexShellSurfaceReader; nullptr (and a message) on failure.
+vtkSmartPointer<vtkPolyData> readSurface(const std::string& path);
+
+/// Where tests may write files.
+std::string outputDir();
+
+/// Print "FAIL: what (value v, expected lo..hi)" and return false when v is outside [lo, hi].
+bool checkRange(const std::string& what, double v, double lo, double hi);
+
+/// Print and return false when |v - expected| > tol.
+bool checkNear(const std::string& what, double v, double expected, double tol);
+
+/// Print and return false when !cond.
+bool check(const std::string& what, bool cond);
+}
+
+#endif
