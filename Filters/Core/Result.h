@@ -10,6 +10,7 @@
 #define hexshell_Result_h
 
 #include <string>
+#include <utility>
 
 namespace hexshell
 {
