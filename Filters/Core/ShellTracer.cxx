@@ -1,0 +1,1102 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
+// SPDX-License-Identifier: BSD-3-Clause
+#include "ShellTracer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace hexshell
+{
+namespace
+{
+// Barycentric tolerances. Inside a walk a point may sit a rounding error outside its tet;
+// a start point may come from a locator that accepts points a little outside.
+constexpr double kInsideTol = 1e-10;
+constexpr double kStartTol = 1e-6;
+constexpr double kExitTol = 1e-12;
+constexpr int kMaxWalk = 4096;
+constexpr int kMaxZeroMoves = 16;
+
+inline double dot3(const double a[3], const double b[3])
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+inline void cross3(const double a[3], const double b[3], double c[3])
+{
+  c[0] = a[1] * b[2] - a[2] * b[1];
+  c[1] = a[2] * b[0] - a[0] * b[2];
+  c[2] = a[0] * b[1] - a[1] * b[0];
+}
+inline double dist3(const double a[3], const double b[3])
+{
+  const double d[3] = { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
+  return std::sqrt(dot3(d, d));
+}
+}
+
+// The affine map x -> barycentric coordinates of one tet, computed when the walk enters it.
+struct Frame
+{
+  std::int64_t tet = -1;
+  std::int64_t v[4];
+  double x[4][3];
+  double grad[4][3]; // gradients of the four barycentric coordinates
+  double meanEdge = 0;
+
+  void bary(const double p[3], double l[4]) const
+  {
+    const double d[3] = { p[0] - x[3][0], p[1] - x[3][1], p[2] - x[3][2] };
+    l[0] = dot3(grad[0], d);
+    l[1] = dot3(grad[1], d);
+    l[2] = dot3(grad[2], d);
+    l[3] = 1.0 - l[0] - l[1] - l[2];
+  }
+  int localIndex(std::int64_t id) const
+  {
+    for (int i = 0; i < 4; ++i)
+    {
+      if (v[i] == id)
+      {
+        return i;
+      }
+    }
+    return -1;
+  }
+};
+
+struct ShellTracer::Impl
+{
+  const ShellTracer& T;
+
+  void setFrame(Frame& F, std::int64_t t) const
+  {
+    F.tet = t;
+    for (int i = 0; i < 4; ++i)
+    {
+      F.v[i] = T.tets_[4 * t + i];
+      const double* p = &T.points_[3 * F.v[i]];
+      F.x[i][0] = p[0];
+      F.x[i][1] = p[1];
+      F.x[i][2] = p[2];
+    }
+    double c[3][3];
+    for (int i = 0; i < 3; ++i)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        c[i][k] = F.x[i][k] - F.x[3][k];
+      }
+    }
+    cross3(c[1], c[2], F.grad[0]);
+    cross3(c[2], c[0], F.grad[1]);
+    cross3(c[0], c[1], F.grad[2]);
+    const double det = dot3(c[0], F.grad[0]);
+    const double inv = 1.0 / det; // build() rejects degenerate tets
+    for (int i = 0; i < 3; ++i)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        F.grad[i][k] *= inv;
+      }
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      F.grad[3][k] = -(F.grad[0][k] + F.grad[1][k] + F.grad[2][k]);
+    }
+    double sum = 0;
+    for (int i = 0; i < 4; ++i)
+    {
+      for (int j = i + 1; j < 4; ++j)
+      {
+        sum += dist3(F.x[i], F.x[j]);
+      }
+    }
+    F.meanEdge = sum / 6.0;
+  }
+
+  double fieldAt(const Frame& F, const double l[4]) const
+  {
+    return l[0] * T.field_[F.v[0]] + l[1] * T.field_[F.v[1]] + l[2] * T.field_[F.v[2]] +
+      l[3] * T.field_[F.v[3]];
+  }
+
+  void interpGradient(const Frame& F, const double l[4], double g[3]) const
+  {
+    g[0] = g[1] = g[2] = 0;
+    for (int i = 0; i < 4; ++i)
+    {
+      const double* gv = &T.vertexGradient_[3 * F.v[i]];
+      g[0] += l[i] * gv[0];
+      g[1] += l[i] * gv[1];
+      g[2] += l[i] * gv[2];
+    }
+  }
+
+  // Normalized interpolated gradient at the located point; false if it vanishes.
+  bool direction(const Frame& F, const double l[4], double d[3]) const
+  {
+    interpGradient(F, l, d);
+    const double n = std::sqrt(dot3(d, d));
+    if (!(n * F.meanEdge > 1e-12))
+    {
+      return false;
+    }
+    d[0] /= n;
+    d[1] /= n;
+    d[2] /= n;
+    return true;
+  }
+
+  // Point with the given barycentrics after forcing coordinate `zero` to 0 and clamping
+  // negatives: it lies on the tet (on face `zero` when zero >= 0) to rounding error.
+  void clampedPoint(const Frame& F, double l[4], int zero, double p[3]) const
+  {
+    if (zero >= 0)
+    {
+      l[zero] = 0;
+    }
+    double s = 0;
+    for (int i = 0; i < 4; ++i)
+    {
+      l[i] = std::max(l[i], 0.0);
+      s += l[i];
+    }
+    if (s <= 0)
+    {
+      l[0] = l[1] = l[2] = l[3] = 0.25;
+      s = 1;
+    }
+    p[0] = p[1] = p[2] = 0;
+    for (int i = 0; i < 4; ++i)
+    {
+      l[i] /= s;
+      p[0] += l[i] * F.x[i][0];
+      p[1] += l[i] * F.x[i][1];
+      p[2] += l[i] * F.x[i][2];
+    }
+  }
+
+  // Local index, in tet n, of the vertex not on face i of tet F.
+  int entryFaceIn(const Frame& F, int i, std::int64_t n) const
+  {
+    const std::int64_t* nv = &T.tets_[4 * n];
+    for (int j = 0; j < 4; ++j)
+    {
+      bool onFace = false;
+      for (int k = 0; k < 4; ++k)
+      {
+        if (k != i && F.v[k] == nv[j])
+        {
+          onFace = true;
+        }
+      }
+      if (!onFace)
+      {
+        return j;
+      }
+    }
+    return -1;
+  }
+
+  // Visibility walk from F's tet towards p. On return F is the tet reached and l the
+  // barycentrics of p in it (unclamped); true when p is inside it within tol.
+  bool locateWalk(const double p[3], Frame& F, double l[4], double tol) const
+  {
+    std::int64_t previous = -1;
+    for (int it = 0; it < kMaxWalk; ++it)
+    {
+      F.bary(p, l);
+      int worst = -1;
+      double worstValue = -tol;
+      for (int i = 0; i < 4; ++i)
+      {
+        if (l[i] < worstValue)
+        {
+          worstValue = l[i];
+          worst = i;
+        }
+      }
+      if (worst < 0)
+      {
+        return true;
+      }
+      std::int64_t n = T.neighbors_[4 * F.tet + worst];
+      if (n < 0 || n == previous)
+      {
+        // The most violated face is on the boundary: try another violated face that leads
+        // somewhere new (concave boundary); otherwise p is outside.
+        n = -1;
+        double best = -tol;
+        for (int i = 0; i < 4; ++i)
+        {
+          const std::int64_t c = T.neighbors_[4 * F.tet + i];
+          if (l[i] < best && c >= 0 && c != previous)
+          {
+            best = l[i];
+            n = c;
+          }
+        }
+        if (n < 0)
+        {
+          return false;
+        }
+      }
+      previous = F.tet;
+      setFrame(F, n);
+    }
+    return false;
+  }
+
+  // How well direction d points into tet t from its vertex v: the smallest rate of increase
+  // of the other three barycentrics, scaled to the tet size (>= 0: d is in the tet's cone).
+  double coneScore(std::int64_t t, std::int64_t v, const double d[3]) const
+  {
+    Frame F;
+    setFrame(F, t);
+    const int j = F.localIndex(v);
+    const double n = std::sqrt(dot3(d, d));
+    if (j < 0 || !(n > 0))
+    {
+      return -std::numeric_limits<double>::infinity();
+    }
+    double score = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < 4; ++i)
+    {
+      if (i != j)
+      {
+        score = std::min(score, dot3(F.grad[i], d) * F.meanEdge / n);
+      }
+    }
+    return score;
+  }
+
+  // The incident tet of vertex v into which d points best (per tet: its own gradient when
+  // perTetGradient is set).
+  std::int64_t bestIncidentTet(std::int64_t v, const double* d, bool perTetGradient) const
+  {
+    std::int64_t best = -1;
+    double bestScore = -std::numeric_limits<double>::infinity();
+    for (std::int64_t k = T.vertexTetOffsets_[v]; k < T.vertexTetOffsets_[v + 1]; ++k)
+    {
+      const std::int64_t t = T.vertexTets_[k];
+      const double* dir = perTetGradient ? &T.cellGradient_[3 * t] : d;
+      const double s = dir ? coneScore(t, v, dir) : 0.0;
+      if (best < 0 || s > bestScore)
+      {
+        best = t;
+        bestScore = s;
+      }
+    }
+    if (perTetGradient && bestScore < 0 && d)
+    {
+      return bestIncidentTet(v, d, false);
+    }
+    return best;
+  }
+
+  // Start tet for the hint, before walking to the point.
+  std::int64_t hintTet(const double p[3], const StartHint& hint, const double* direction, bool perTet) const
+  {
+    const std::int64_t nt = T.numberOfTets();
+    const std::int64_t np = T.numberOfPoints();
+    switch (hint.kind)
+    {
+      case StartHint::Kind::Tet:
+        return (hint.ids[0] >= 0 && hint.ids[0] < nt) ? hint.ids[0] : -1;
+      case StartHint::Kind::Vertex:
+      {
+        const std::int64_t v = hint.ids[0];
+        if (v < 0 || v >= np || T.vertexTetOffsets_[v] == T.vertexTetOffsets_[v + 1])
+        {
+          return -1;
+        }
+        const double* x = &T.points_[3 * v];
+        const double off[3] = { p[0] - x[0], p[1] - x[1], p[2] - x[2] };
+        Frame F;
+        setFrame(F, T.vertexTets_[T.vertexTetOffsets_[v]]);
+        if (std::sqrt(dot3(off, off)) > 1e-9 * F.meanEdge)
+        {
+          return bestIncidentTet(v, off, false);
+        }
+        return bestIncidentTet(v, direction ? direction : &T.vertexGradient_[3 * v], perTet);
+      }
+      case StartHint::Kind::Triangle:
+      {
+        const std::int64_t a = hint.ids[0], b = hint.ids[1], c = hint.ids[2];
+        if (a < 0 || a >= np || b < 0 || b >= np || c < 0 || c >= np)
+        {
+          return -1;
+        }
+        std::int64_t found = -1;
+        for (std::int64_t k = T.vertexTetOffsets_[a]; k < T.vertexTetOffsets_[a + 1]; ++k)
+        {
+          const std::int64_t t = T.vertexTets_[k];
+          const std::int64_t* tv = &T.tets_[4 * t];
+          int hits = 0, other = -1;
+          for (int i = 0; i < 4; ++i)
+          {
+            if (tv[i] == a || tv[i] == b || tv[i] == c)
+            {
+              ++hits;
+            }
+            else
+            {
+              other = i;
+            }
+          }
+          if (hits == 3)
+          {
+            found = t;
+            if (T.neighbors_[4 * t + other] < 0)
+            {
+              break; // prefer the tet on which the triangle is a boundary face
+            }
+          }
+        }
+        return found;
+      }
+      default:
+        return -1;
+    }
+  }
+
+  // Walk the straight segment p0 -> q from F's tet. Returns 0 when q is reached (F = its tet),
+  // 1 when the segment leaves the mesh (exit point, f and face set), 2 when the walk failed.
+  // Crossing points with interior faces are passed to vis.crossing().
+  template <class V>
+  int segmentWalk(const double p0[3], const double q[3], Frame& F, int entry, V& vis, double exitPoint[3],
+    double& exitField, int& exitFace) const
+  {
+    double p[3] = { p0[0], p0[1], p0[2] };
+    for (int it = 0; it < kMaxWalk; ++it)
+    {
+      double lp[4], lq[4];
+      F.bary(p, lp);
+      F.bary(q, lq);
+      int best = -1;
+      double sBest = std::numeric_limits<double>::infinity();
+      for (int i = 0; i < 4; ++i)
+      {
+        if (i == entry || !(lq[i] < -kExitTol))
+        {
+          continue;
+        }
+        const double a = std::max(lp[i], 0.0);
+        const double s = a / (a - lq[i]);
+        const bool tie = std::abs(s - sBest) <= 1e-14;
+        if (s < sBest - 1e-14 ||
+          (tie && best >= 0 && T.neighbors_[4 * F.tet + best] < 0 && T.neighbors_[4 * F.tet + i] >= 0))
+        {
+          sBest = s;
+          best = i;
+        }
+      }
+      if (best < 0)
+      {
+        return 0;
+      }
+      double mu[4];
+      for (int i = 0; i < 4; ++i)
+      {
+        mu[i] = lp[i] + sBest * (lq[i] - lp[i]);
+      }
+      double c[3];
+      clampedPoint(F, mu, best, c);
+      const double fc = fieldAt(F, mu);
+      const std::int64_t n = T.neighbors_[4 * F.tet + best];
+      if (n < 0)
+      {
+        exitPoint[0] = c[0];
+        exitPoint[1] = c[1];
+        exitPoint[2] = c[2];
+        exitField = fc;
+        exitFace = best;
+        return 1;
+      }
+      vis.crossing(c, fc);
+      entry = entryFaceIn(F, best, n);
+      setFrame(F, n);
+      p[0] = c[0];
+      p[1] = c[1];
+      p[2] = c[2];
+    }
+    return 2;
+  }
+
+  struct Outcome
+  {
+    Termination reason = Termination::None;
+    int steps = 0;
+    std::int64_t endTet = -1;
+    int endFace = -1;
+  };
+
+  // Evaluate the normalized interpolated gradient at x, walking from F (a copy is used).
+  bool stageDirection(const double x[3], const Frame& from, double d[3]) const
+  {
+    Frame G = from;
+    double l[4];
+    locateWalk(x, G, l, kInsideTol); // outside: the last tet's linear extrapolation
+    return direction(G, l, d);
+  }
+
+  // The tracing loop, shared by trace() and levelPoints(). vis.start/step/crossing receive the
+  // path's points; step() returning false stops the trace (reason None).
+  template <class V>
+  Outcome run(const double start[3], const StartHint& hint, const TraceParams& prm, V& vis) const
+  {
+    Outcome out;
+    const bool constant = prm.integrator == TracerIntegrator::ConstantPerTet;
+    const std::int64_t t0 = hintTet(start, hint, nullptr, constant);
+    if (t0 < 0)
+    {
+      vis.start(start, std::numeric_limits<double>::quiet_NaN());
+      out.reason = Termination::LeftMesh;
+      return out;
+    }
+    Frame F;
+    setFrame(F, t0);
+    double l[4];
+    const bool inside = locateWalk(start, F, l, kStartTol);
+    out.endTet = F.tet;
+    if (!inside)
+    {
+      vis.start(start, std::numeric_limits<double>::quiet_NaN());
+      out.reason = Termination::LeftMesh;
+      return out;
+    }
+    // A start point outside its tet by more than rounding (a locator's tolerance) is moved
+    // onto the tet; otherwise it is kept bit for bit (level 0 gives the seed itself).
+    double p[3] = { start[0], start[1], start[2] };
+    if (*std::min_element(l, l + 4) < -kInsideTol)
+    {
+      clampedPoint(F, l, -1, p);
+    }
+    double fp = fieldAt(F, l);
+    if (!vis.start(p, fp))
+    {
+      return out;
+    }
+    const int maxSteps = std::max(prm.maximumNumberOfSteps, 0);
+    const double stepFraction = prm.stepLength;
+    auto finishAt = [&](const double c[3], double fc, int face) {
+      out.endTet = F.tet;
+      out.endFace = face;
+      out.reason = static_cast<Termination>(T.faceKind(F.tet, face));
+      vis.step(c, fc);
+    };
+
+    // One step along the interpolated gradient (Euler or RK4) from p in F. Returns false when
+    // the curve ended (out.reason set).
+    auto smoothStep = [&](bool rk4) -> bool {
+      F.bary(p, l);
+      const double h = stepFraction * F.meanEdge;
+      double k1[3];
+      if (!direction(F, l, k1))
+      {
+        out.reason = Termination::Stagnated;
+        return false;
+      }
+      double q[3];
+      if (!rk4)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          q[k] = p[k] + h * k1[k];
+        }
+      }
+      else
+      {
+        double k2[3], k3[3], k4[3], x[3];
+        for (int k = 0; k < 3; ++k)
+        {
+          x[k] = p[k] + 0.5 * h * k1[k];
+        }
+        bool ok = stageDirection(x, F, k2);
+        for (int k = 0; k < 3; ++k)
+        {
+          x[k] = p[k] + 0.5 * h * k2[k];
+        }
+        ok = ok && stageDirection(x, F, k3);
+        for (int k = 0; k < 3; ++k)
+        {
+          x[k] = p[k] + h * k3[k];
+        }
+        ok = ok && stageDirection(x, F, k4);
+        if (!ok)
+        {
+          out.reason = Termination::Stagnated;
+          return false;
+        }
+        for (int k = 0; k < 3; ++k)
+        {
+          q[k] = p[k] + h / 6.0 * (k1[k] + 2.0 * k2[k] + 2.0 * k3[k] + k4[k]);
+        }
+      }
+      double c[3], fc;
+      int face = -1;
+      const int r = segmentWalk(p, q, F, -1, vis, c, fc, face);
+      if (r == 1)
+      {
+        finishAt(c, fc, face);
+        return false;
+      }
+      if (r == 2 && !locateWalk(q, F, l, kInsideTol))
+      {
+        out.reason = Termination::LeftMesh;
+        out.endTet = F.tet;
+        return false;
+      }
+      F.bary(q, l);
+      const double moved = dist3(p, q);
+      p[0] = q[0];
+      p[1] = q[1];
+      p[2] = q[2];
+      fp = fieldAt(F, l);
+      if (!(moved > 1e-12 * F.meanEdge))
+      {
+        out.reason = Termination::Stagnated;
+        return false;
+      }
+      return true;
+    };
+
+    int entry = -1;
+    int zeroMoves = 0;
+    for (out.steps = 0; out.steps < maxSteps; ++out.steps)
+    {
+      if (!constant)
+      {
+        if (!smoothStep(prm.integrator == TracerIntegrator::RK4))
+        {
+          out.endTet = F.tet;
+          return out;
+        }
+        out.endTet = F.tet;
+        if (!vis.step(p, fp))
+        {
+          return out;
+        }
+        continue;
+      }
+
+      // Constant gradient per tet: follow it exactly to the exit face.
+      const double* g = &T.cellGradient_[3 * F.tet];
+      const double gn = std::sqrt(dot3(g, g));
+      if (!(gn * F.meanEdge > 1e-12))
+      {
+        out.reason = Termination::Stagnated;
+        return out;
+      }
+      F.bary(p, l);
+      double dl[4];
+      for (int i = 0; i < 4; ++i)
+      {
+        l[i] = std::max(l[i], 0.0);
+        dl[i] = dot3(F.grad[i], g);
+      }
+      bool stuck = entry >= 0 && dl[entry] * F.meanEdge / gn < -1e-9;
+      int best = -1;
+      double sBest = std::numeric_limits<double>::infinity();
+      if (!stuck)
+      {
+        for (int i = 0; i < 4; ++i)
+        {
+          if (i != entry && dl[i] * F.meanEdge / gn < -1e-14)
+          {
+            const double s = l[i] / -dl[i];
+            if (s < sBest)
+            {
+              sBest = s;
+              best = i;
+            }
+          }
+        }
+        stuck = best < 0;
+      }
+      if (stuck || zeroMoves > kMaxZeroMoves)
+      {
+        // No transversal continuation of the piecewise-constant field here: bridge with
+        // one Euler step of the interpolated gradient.
+        entry = -1;
+        zeroMoves = 0;
+        if (!smoothStep(false))
+        {
+          out.endTet = F.tet;
+          return out;
+        }
+        out.endTet = F.tet;
+        if (!vis.step(p, fp))
+        {
+          return out;
+        }
+        continue;
+      }
+      double mu[4];
+      for (int i = 0; i < 4; ++i)
+      {
+        mu[i] = l[i] + sBest * dl[i];
+      }
+      double c[3];
+      clampedPoint(F, mu, best, c);
+      const double fc = fieldAt(F, mu);
+      const std::int64_t n = T.neighbors_[4 * F.tet + best];
+      if (n < 0)
+      {
+        finishAt(c, fc, best);
+        return out;
+      }
+      const bool moved = dist3(p, c) > 1e-12 * F.meanEdge;
+      zeroMoves = moved ? 0 : zeroMoves + 1;
+      entry = entryFaceIn(F, best, n);
+      setFrame(F, n);
+      p[0] = c[0];
+      p[1] = c[1];
+      p[2] = c[2];
+      fp = fc;
+      out.endTet = F.tet;
+      if (moved && !vis.step(p, fp))
+      {
+        return out;
+      }
+    }
+    out.reason = Termination::StepLimit;
+    return out;
+  }
+};
+
+namespace
+{
+struct CurveVisitor
+{
+  TracedCurve& c;
+  void add(const double x[3], double f)
+  {
+    c.points.push_back(x[0]);
+    c.points.push_back(x[1]);
+    c.points.push_back(x[2]);
+    c.field.push_back(f);
+  }
+  bool start(const double x[3], double f)
+  {
+    add(x, f);
+    return true;
+  }
+  bool step(const double x[3], double f)
+  {
+    add(x, f);
+    return true;
+  }
+  void crossing(const double*, double) {}
+};
+
+struct LevelVisitor
+{
+  const double* levels;
+  int k;
+  double* out;
+  LevelStatus* status;
+  int next = 0;
+  double prev[3] = { 0, 0, 0 };
+  double prevF = 0;
+  double last[3] = { 0, 0, 0 };
+  double lastF = 0;
+
+  void put(int i, const double x[3], LevelStatus s)
+  {
+    out[3 * i] = x[0];
+    out[3 * i + 1] = x[1];
+    out[3 * i + 2] = x[2];
+    status[i] = s;
+  }
+  bool start(const double x[3], double f)
+  {
+    std::copy(x, x + 3, prev);
+    std::copy(x, x + 3, last);
+    prevF = lastF = f;
+    if (std::isnan(f))
+    {
+      return false;
+    }
+    while (next < k && levels[next] <= f + 1e-12)
+    {
+      put(next, x, levels[next] < f - 1e-9 ? LevelStatus::BelowStart : LevelStatus::Ok);
+      ++next;
+    }
+    return next < k;
+  }
+  void crossing(const double x[3], double f)
+  {
+    while (next < k && levels[next] <= f)
+    {
+      const double t = levels[next];
+      double w = f > prevF ? (t - prevF) / (f - prevF) : 1.0;
+      w = std::min(1.0, std::max(0.0, w));
+      const double y[3] = { prev[0] + w * (x[0] - prev[0]), prev[1] + w * (x[1] - prev[1]),
+        prev[2] + w * (x[2] - prev[2]) };
+      put(next, y, LevelStatus::Ok);
+      ++next;
+    }
+    // f is monotone along the curve up to rounding; the running maximum keeps the
+    // bracketing consistent if it is not.
+    if (f >= prevF)
+    {
+      std::copy(x, x + 3, prev);
+      prevF = f;
+    }
+    std::copy(x, x + 3, last);
+    lastF = f;
+  }
+  bool step(const double x[3], double f)
+  {
+    crossing(x, f);
+    return next < k;
+  }
+  void finish(Termination reason)
+  {
+    for (; next < k; ++next)
+    {
+      const bool ok = reason == Termination::ReachedM1 && levels[next] <= std::max(lastF, 1.0) + 1e-9;
+      put(next, last, ok ? LevelStatus::Ok : LevelStatus::NotReached);
+    }
+  }
+};
+}
+
+Result ShellTracer::build(const TracerMesh& m)
+{
+  Result r;
+  built_ = false;
+  if (!m.points || !m.tets || !m.field || !m.vertexGradient || m.numberOfPoints <= 0 || m.numberOfTets <= 0)
+  {
+    r.fail(Status::InvalidInput,
+      "the tracer needs points, tets, the field f and its vertex gradient (got an empty or missing array); "
+      "give a tetrahedral mesh with HarmonicField and HarmonicGradient");
+    return r;
+  }
+  const std::int64_t n = m.numberOfPoints, nt = m.numberOfTets;
+  points_.assign(m.points, m.points + 3 * n);
+  tets_.assign(m.tets, m.tets + 4 * nt);
+  field_.assign(m.field, m.field + n);
+  vertexGradient_.assign(m.vertexGradient, m.vertexGradient + 3 * n);
+  for (std::int64_t i = 0; i < 4 * nt; ++i)
+  {
+    if (tets_[i] < 0 || tets_[i] >= n)
+    {
+      std::ostringstream s;
+      s << "tet " << i / 4 << " refers to point " << tets_[i] << " outside [0, " << n
+        << "); give a valid tetrahedral mesh";
+      r.fail(Status::InvalidInput, s.str());
+      return r;
+    }
+  }
+  for (std::int64_t i = 0; i < n; ++i)
+  {
+    if (!std::isfinite(field_[i]) || !std::isfinite(vertexGradient_[3 * i]) ||
+      !std::isfinite(vertexGradient_[3 * i + 1]) || !std::isfinite(vertexGradient_[3 * i + 2]))
+    {
+      std::ostringstream s;
+      s << "f or its gradient is not finite at point " << i << "; recompute the harmonic field";
+      r.fail(Status::InvalidInput, s.str());
+      return r;
+    }
+  }
+
+  // Degenerate tets would make the barycentric walk divide by zero.
+  Impl impl{ *this };
+  std::int64_t degenerate = 0;
+  cellGradient_.assign(3 * nt, 0.0);
+  for (std::int64_t t = 0; t < nt; ++t)
+  {
+    Frame F;
+    F.tet = t;
+    double c[3][3];
+    const std::int64_t* v = &tets_[4 * t];
+    for (int i = 0; i < 3; ++i)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        c[i][k] = points_[3 * v[i] + k] - points_[3 * v[3] + k];
+      }
+    }
+    double cx[3];
+    cross3(c[1], c[2], cx);
+    const double det = dot3(c[0], cx);
+    const double scale = std::max({ dot3(c[0], c[0]), dot3(c[1], c[1]), dot3(c[2], c[2]) });
+    if (!(std::abs(det) > 1e-14 * scale * std::sqrt(scale)))
+    {
+      ++degenerate;
+      continue;
+    }
+    if (m.cellGradient)
+    {
+      std::copy(m.cellGradient + 3 * t, m.cellGradient + 3 * t + 3, &cellGradient_[3 * t]);
+    }
+    else
+    {
+      impl.setFrame(F, t);
+      for (int i = 0; i < 4; ++i)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          cellGradient_[3 * t + k] += field_[v[i]] * F.grad[i][k];
+        }
+      }
+    }
+  }
+  if (degenerate)
+  {
+    std::ostringstream s;
+    s << degenerate << " of the " << nt << " tets have (nearly) zero volume; remesh (ShellTetMesh) so that every "
+      << "tet has positive volume";
+    r.fail(Status::InvalidInput, s.str());
+    return r;
+  }
+
+  boundary_.assign(n, -1);
+  for (std::int64_t i = 0; i < n; ++i)
+  {
+    if (m.boundary)
+    {
+      boundary_[i] = static_cast<signed char>(m.boundary[i] == 0 ? 0 : (m.boundary[i] == 1 ? 1 : -1));
+    }
+    else
+    {
+      boundary_[i] = static_cast<signed char>(field_[i] <= 1e-9 ? 0 : (field_[i] >= 1.0 - 1e-9 ? 1 : -1));
+    }
+  }
+
+  // Vertex -> tet incidence (CSR).
+  vertexTetOffsets_.assign(n + 1, 0);
+  for (std::int64_t i = 0; i < 4 * nt; ++i)
+  {
+    ++vertexTetOffsets_[tets_[i] + 1];
+  }
+  for (std::int64_t i = 0; i < n; ++i)
+  {
+    vertexTetOffsets_[i + 1] += vertexTetOffsets_[i];
+  }
+  vertexTets_.assign(4 * nt, -1);
+  {
+    std::vector<std::int64_t> fill(vertexTetOffsets_.begin(), vertexTetOffsets_.end() - 1);
+    for (std::int64_t t = 0; t < nt; ++t)
+    {
+      for (int i = 0; i < 4; ++i)
+      {
+        vertexTets_[fill[tets_[4 * t + i]]++] = t;
+      }
+    }
+  }
+
+  // Face adjacency: the tet across face i of t is the other tet incident to all three face
+  // vertices; scan the incidence list of the face's least-shared vertex.
+  neighbors_.assign(4 * nt, -2);
+  std::int64_t nonManifold = 0;
+  for (std::int64_t t = 0; t < nt; ++t)
+  {
+    const std::int64_t* v = &tets_[4 * t];
+    for (int i = 0; i < 4; ++i)
+    {
+      if (neighbors_[4 * t + i] != -2)
+      {
+        continue;
+      }
+      std::int64_t f[3];
+      for (int j = 0, k = 0; j < 4; ++j)
+      {
+        if (j != i)
+        {
+          f[k++] = v[j];
+        }
+      }
+      std::int64_t a = f[0];
+      for (int k = 1; k < 3; ++k)
+      {
+        if (vertexTetOffsets_[f[k] + 1] - vertexTetOffsets_[f[k]] <
+          vertexTetOffsets_[a + 1] - vertexTetOffsets_[a])
+        {
+          a = f[k];
+        }
+      }
+      std::int64_t found = -1;
+      int foundFace = -1, matches = 0;
+      for (std::int64_t k = vertexTetOffsets_[a]; k < vertexTetOffsets_[a + 1]; ++k)
+      {
+        const std::int64_t u = vertexTets_[k];
+        if (u == t)
+        {
+          continue;
+        }
+        const std::int64_t* uv = &tets_[4 * u];
+        int hits = 0, other = -1;
+        for (int j = 0; j < 4; ++j)
+        {
+          if (uv[j] == f[0] || uv[j] == f[1] || uv[j] == f[2])
+          {
+            ++hits;
+          }
+          else
+          {
+            other = j;
+          }
+        }
+        if (hits == 3)
+        {
+          ++matches;
+          found = u;
+          foundFace = other;
+        }
+      }
+      if (matches > 1)
+      {
+        ++nonManifold;
+      }
+      neighbors_[4 * t + i] = found;
+      if (found >= 0)
+      {
+        neighbors_[4 * found + foundFace] = t;
+      }
+    }
+  }
+  if (nonManifold)
+  {
+    std::ostringstream s;
+    s << nonManifold << " triangles are shared by more than two tets; give a conforming tetrahedral mesh";
+    r.fail(Status::InvalidInput, s.str());
+    return r;
+  }
+  std::fill(boundaryFaceCounts_, boundaryFaceCounts_ + 4, 0);
+  for (std::int64_t t = 0; t < nt; ++t)
+  {
+    for (int i = 0; i < 4; ++i)
+    {
+      ++boundaryFaceCounts_[faceKind(t, i)];
+    }
+  }
+  boundaryFaceCounts_[0] = 0;
+  built_ = true;
+  return r;
+}
+
+int ShellTracer::faceKind(std::int64_t t, int i) const
+{
+  if (neighbors_[4 * t + i] >= 0)
+  {
+    return 0;
+  }
+  int ones = 0, zeros = 0;
+  for (int j = 0; j < 4; ++j)
+  {
+    if (j != i)
+    {
+      const signed char b = boundary_[tets_[4 * t + j]];
+      ones += b == 1;
+      zeros += b == 0;
+    }
+  }
+  return ones == 3 ? 1 : (zeros == 3 ? 2 : 3);
+}
+
+void ShellTracer::faceVertices(std::int64_t t, int i, std::int64_t ids[3]) const
+{
+  for (int j = 0, k = 0; j < 4; ++j)
+  {
+    if (j != i)
+    {
+      ids[k++] = tets_[4 * t + j];
+    }
+  }
+}
+
+TetLocation ShellTracer::locate(const double p[3], const StartHint& hint, const double* direction) const
+{
+  TetLocation loc;
+  if (!built_)
+  {
+    return loc;
+  }
+  Impl impl{ *this };
+  const std::int64_t t0 = impl.hintTet(p, hint, direction, false);
+  if (t0 < 0)
+  {
+    return loc;
+  }
+  Frame F;
+  impl.setFrame(F, t0);
+  loc.inside = impl.locateWalk(p, F, loc.bary, kStartTol);
+  loc.tet = F.tet;
+  return loc;
+}
+
+TracedCurve ShellTracer::trace(const double start[3], const StartHint& hint, const TraceParams& params) const
+{
+  TracedCurve c;
+  if (!built_)
+  {
+    c.fail(Status::InvalidInput, "ShellTracer::trace called before a successful build()");
+    return c;
+  }
+  if (!(params.stepLength > 0))
+  {
+    c.fail(Status::InvalidInput, "the step length must be > 0 (a fraction of the local mean edge length)");
+    return c;
+  }
+  Impl impl{ *this };
+  CurveVisitor vis{ c };
+  const Impl::Outcome o = impl.run(start, hint, params, vis);
+  c.reason = o.reason;
+  c.numberOfSteps = o.steps;
+  c.endTet = o.endTet;
+  c.endFace = o.endFace;
+  return c;
+}
+
+Termination ShellTracer::levelPoints(const double start[3], const StartHint& hint, const double* levels, int k,
+  double* out, LevelStatus* status, const TraceParams& params) const
+{
+  if (!built_ || k < 0 || (k > 0 && (!levels || !out || !status)) || !(params.stepLength > 0))
+  {
+    return Termination::None;
+  }
+  for (int i = 1; i < k; ++i)
+  {
+    if (levels[i] < levels[i - 1])
+    {
+      return Termination::None;
+    }
+  }
+  Impl impl{ *this };
+  LevelVisitor vis{ levels, k, out, status };
+  const Impl::Outcome o = impl.run(start, hint, params, vis);
+  vis.finish(o.reason);
+  return o.reason;
+}
+
+LevelPointsResult ShellTracer::levelPoints(const double start[3], const StartHint& hint,
+  const std::vector<double>& levels, const TraceParams& params) const
+{
+  LevelPointsResult r;
+  const int k = static_cast<int>(levels.size());
+  if (!built_)
+  {
+    r.fail(Status::InvalidInput, "ShellTracer::levelPoints called before a successful build()");
+    return r;
+  }
+  if (!std::is_sorted(levels.begin(), levels.end()))
+  {
+    r.fail(Status::InvalidInput, "levelPoints needs the levels sorted in ascending order");
+    return r;
+  }
+  if (!(params.stepLength > 0))
+  {
+    r.fail(Status::InvalidInput, "the step length must be > 0 (a fraction of the local mean edge length)");
+    return r;
+  }
+  r.points.assign(3 * static_cast<std::size_t>(k), 0.0);
+  r.levelStatus.assign(k, LevelStatus::NotReached);
+  r.reason = levelPoints(start, hint, levels.data(), k, r.points.data(), r.levelStatus.data(), params);
+  return r;
+}
+}
