@@ -1,0 +1,86 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkPolycubeQuadMesher
+ * @brief   regular quad mesh of a surface from its polycube map (the lattice on P0, mapped to M0)
+ *
+ * vtkPolycubeQuadMesher builds the all-quad mesh of a closed surface M0 that the hex sweep
+ * extrudes: the squares of the lattice s Z^3 on the axis-aligned faces of the polycube P0,
+ * their corners mapped back to M0 through the inverse of the polycube map h: M0 -> P0.
+ * Every vertex is regular (four quads) except at the polycube's corners.
+ *
+ * Input (port 0): vtkPolyData of triangles, M0 as vtkPolycubeMap gives it (or
+ * vtkHexShellShapeSource with GeneratePolycubeMap on), closed and manifold, with
+ * - point data `PolycubeCoordinates` (3 doubles): the point's position on P0;
+ * - cell data `ChartLabel` (int, 0..5 = +X, -X, +Y, -Y, +Z, -Z);
+ * - field data `PolycubeLatticeSpacing` (double u > 0: chart planes, polycube edges and
+ *   corners lie on u Z^3) and `PolycubeValid` (int, must be 1).
+ *
+ * Output: vtkPolyData of VTK_QUAD cells on M0, oriented like M0 (outward when M0 is), with
+ * - point data `PolycubeCoordinates` (3 doubles): the vertex's lattice point on P0 (the
+ *   vertex is exactly h^-1 of it);
+ * - cell data `ChartLabel` (int, 0..5 as above): the label of the chart the quad lies in;
+ * - field data `LatticeSpacing` (double s = u / k, k = max(1, round(u / target))),
+ *   `LatticeSubdivisions` (int k), `NumberOfCorners` (int: vertices where three or more
+ *   charts meet), `IrregularVertices` (int: vertices of valence other than 4, all of them at
+ *   corners).
+ *
+ * Algorithm (Core/PolycubeQuadMesh.h): charts are the edge-connected components of one
+ * label; each chart's triangles are rasterised on the s-lattice in the chart's plane (2-D
+ * point location with barycentric coordinates); a lattice point is identified by its chart
+ * and lattice indices, and the copies on a chart boundary are glued along the P0 edges that
+ * the two charts share (so two sheets of P0 through one lattice point are never merged); a
+ * lattice square whose centre lies in a chart is a quad; each vertex is the same barycentric
+ * combination of the M0 corners of its P0 triangle. The quad surface is checked (closed,
+ * manifold, oriented, M0's Euler characteristic) before it is returned. Every vertex is
+ * exactly h^-1 of its lattice point (no smoothing: on the cube-sphere the mean quad scaled
+ * Jacobian is already 0.96). The method is that of Han, Xia and He 2011, section 4.
+ *
+ * The point location (rasterisation of the charts' triangles) is threaded with vtkSMPTools.
+ *
+ * @warning Refuses (error, empty output) an input without the arrays above, with
+ * PolycubeValid != 1, with cells other than triangles, that is not closed and manifold, whose
+ * charts are not planar or not on the lattice, or with a flipped triangle on P0; and fails if
+ * the lattice quads would not form a closed manifold of M0's Euler characteristic (P0 touching
+ * itself).
+ *
+ * @sa vtkPolycubeMap vtkShellHexSweep vtkHexShellShapeSource
+ */
+#ifndef vtkPolycubeQuadMesher_h
+#define vtkPolycubeQuadMesher_h
+
+#include "HexShellFiltersModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class HEXSHELLFILTERS_EXPORT vtkPolycubeQuadMesher : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkPolycubeQuadMesher* New();
+  vtkTypeMacro(vtkPolycubeQuadMesher, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * Wanted quad edge length on P0, in model units, >= 0. The lattice spacing is u / k with
+   * k = max(1, round(u / TargetEdgeLength)). 0 = automatic: the target is sqrt(area(P0) / N),
+   * N the number of points of M0, so that the quad mesh has about as many vertices as M0.
+   * Default: 0.
+   */
+  vtkSetClampMacro(TargetEdgeLength, double, 0.0, 1e300);
+  vtkGetMacro(TargetEdgeLength, double);
+  ///@}
+
+protected:
+  vtkPolycubeQuadMesher() = default;
+  ~vtkPolycubeQuadMesher() override = default;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double TargetEdgeLength = 0.0;
+
+private:
+  vtkPolycubeQuadMesher(const vtkPolycubeQuadMesher&) = delete;
+  void operator=(const vtkPolycubeQuadMesher&) = delete;
+};
+
+#endif

@@ -1,0 +1,48 @@
+<!-- SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers -->
+<!-- SPDX-License-Identifier: BSD-3-Clause -->
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="PolycubeQuadMesh" class="vtkPolycubeQuadMesher" label="Polycube Quad Mesh">
+      <Documentation short_help="Regular quad mesh of a surface from its polycube map.">
+        Builds the all-quad mesh of a closed surface M0 that the hex sweep extrudes: the
+        squares of the lattice of spacing s on the axis-aligned faces of the polycube P0,
+        their corners mapped back to M0 through the inverse of the polycube map (the same
+        barycentric combination of M0's triangle corners). Every vertex has four quads except
+        at the polycube's corners. Lattice points are identified through P0's chart
+        adjacency, never by coordinates alone. Output: VTK_QUAD cells on M0, oriented like M0,
+        with point data PolycubeCoordinates (the lattice point on P0), cell data ChartLabel
+        (0..5 = +X, -X, +Y, -Y, +Z, -Z) and field data LatticeSpacing (s = u / k),
+        LatticeSubdivisions (k), NumberOfCorners and IrregularVertices. The input is refused
+        if PolycubeValid is not 1, if an array is missing, if it has cells other than
+        triangles, or if a chart is not planar or not on the lattice.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>
+          A closed triangle surface with its polycube map, as Polycube Map gives it (or Hex
+          Shell Shape Source with Generate Polycube Map on): point data PolycubeCoordinates (3
+          doubles), cell data ChartLabel (int 0..5), field data PolycubeLatticeSpacing
+          (double u) and PolycubeValid (int, must be 1).
+        </Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="TargetEdgeLength" label="Target Edge Length" command="SetTargetEdgeLength" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>
+          Wanted quad edge length on the polycube, in model units. The lattice spacing is
+          u / k with k = max(1, round(u / Target Edge Length)). 0 = automatic: the target is
+          sqrt(area of P0 / number of points of M0), so that the quad mesh has about as many
+          vertices as the input.
+        </Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="Hex Shell"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

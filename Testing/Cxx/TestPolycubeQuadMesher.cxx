@@ -1,0 +1,209 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkPolycubeQuadMesher on the exact polycube maps of vtkHexShellShapeSource (cube-sphere, box
+// torus, warped double box torus): every criterion of issue 4 (only quads; closed, manifold,
+// one component, M0's Euler characteristic; vertices on M0; no folded quad, mean scaled
+// Jacobian >= 0.9; irregular vertices only at corners), the exact quad counts of the lattice
+// (6 (2k)^2 on the cube-sphere, 4x when the target halves), and the refusals of bad input.
+#include "HexShellTestUtilities.h"
+#include "QuadMeshChecks.h"
+#include "vtkHexShellShapeSource.h"
+#include "vtkPolycubeQuadMesher.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <regex>
+#include <sstream>
+#include <string>
+
+using namespace hexshell_test;
+
+namespace
+{
+struct ErrorCatcher
+{
+  std::string last;
+  vtkNew<vtkCallbackCommand> cb;
+  explicit ErrorCatcher(vtkObject* o)
+  {
+    cb->SetClientData(this);
+    cb->SetCallback([](vtkObject*, unsigned long, void* cd, void* data) {
+      static_cast<ErrorCatcher*>(cd)->last = static_cast<const char*>(data);
+    });
+    o->AddObserver(vtkCommand::ErrorEvent, cb);
+  }
+};
+
+vtkSmartPointer<vtkPolyData> shape(int which, double radius, int res, double warp)
+{
+  vtkNew<vtkHexShellShapeSource> src;
+  src->SetShape(which);
+  src->SetRadius(radius);
+  src->SetResolution(res);
+  src->SetWarp(warp);
+  src->GeneratePolycubeMapOn();
+  src->Update();
+  return src->GetOutput();
+}
+
+vtkSmartPointer<vtkPolyData> mesh(vtkPolyData* m0, double target)
+{
+  vtkNew<vtkPolycubeQuadMesher> qm;
+  qm->SetInputData(m0);
+  qm->SetTargetEdgeLength(target);
+  qm->Update();
+  return qm->GetOutput();
+}
+
+bool checkShape(const std::string& name, vtkPolyData* m0, double target, int euler,
+  long expectedQuads)
+{
+  vtkSmartPointer<vtkPolyData> q = mesh(m0, target);
+  const quadmesh_check::Numbers n = quadmesh_check::measure(q, m0);
+  quadmesh_check::print(name, n);
+  bool ok = quadmesh_check::passes(name, n, euler);
+  if (expectedQuads > 0)
+  {
+    ok &= checkNear(name + " quad count", n.quads, expectedQuads, 0);
+  }
+  ok &= check(name + " has PolycubeCoordinates",
+    q->GetPointData()->GetArray("PolycubeCoordinates") != nullptr);
+  ok &= check(name + " has LatticeSpacing", q->GetFieldData()->GetArray("LatticeSpacing") != nullptr);
+  return ok;
+}
+
+bool refuses(const std::string& name, vtkPolyData* m0, const std::string& expectedWord)
+{
+  vtkNew<vtkPolycubeQuadMesher> qm;
+  ErrorCatcher err(qm);
+  qm->SetInputData(m0);
+  qm->Update();
+  const bool ok = qm->GetOutput()->GetNumberOfCells() == 0 &&
+    err.last.find(expectedWord) != std::string::npos;
+  if (!ok)
+  {
+    std::cout << "FAIL: " << name << " not refused as expected (error: '" << err.last
+              << "', output cells " << qm->GetOutput()->GetNumberOfCells() << ")\n";
+  }
+  return ok;
+}
+}
+
+int TestPolycubeQuadMesher(int, char*[])
+{
+  bool ok = true;
+  const double r = 1.3;
+
+  // Cube-sphere, u = R: each cube face [-R, R]^2 carries (2k)^2 quads.
+  vtkSmartPointer<vtkPolyData> sphere = shape(0, r, 8, 0);
+  ok &= checkShape("cube-sphere k=4", sphere, r / 4, 2, 6 * 8 * 8);
+  ok &= checkShape("cube-sphere k=8", sphere, r / 8, 2, 6 * 16 * 16);
+  ok &= checkShape("cube-sphere k=3 (off the input grid)", sphere, r / 3, 2, 6 * 6 * 6);
+  ok &= checkShape("cube-sphere automatic", sphere, 0, 2, 6 * 8 * 8);
+
+  // Box torus: 8 cubes of edge a, u = a/2; 32 unit faces of the cube ring, each (2k)^2 quads.
+  const double a = 0.8;
+  vtkSmartPointer<vtkPolyData> box = shape(2, a, 4, 0);
+  ok &= checkShape("box torus k=1", box, a / 2, 0, 32 * 4);
+  ok &= checkShape("box torus k=3", box, a / 6, 0, 32 * 36);
+  vtkSmartPointer<vtkPolyData> wbox = shape(2, a, 6, 0.05);
+  ok &= checkShape("warped box torus k=2", wbox, a / 4, 0, 32 * 16);
+
+  // Double box torus (13 cubes, genus 2: 2*13 + 2*(5+3) + 2*4 = 50 unit faces), warped.
+  vtkSmartPointer<vtkPolyData> dbox = shape(3, a, 4, 0.08);
+  ok &= checkShape("warped double box torus k=2", dbox, a / 4, -2, 50 * 16);
+
+  // Refusals.
+  {
+    vtkNew<vtkPolyData> bad;
+    bad->DeepCopy(sphere);
+    bad->GetFieldData()->RemoveArray("PolycubeValid");
+    vtkNew<vtkIntArray> v;
+    v->SetName("PolycubeValid");
+    v->InsertNextValue(0);
+    bad->GetFieldData()->AddArray(v);
+    ok &= refuses("PolycubeValid = 0", bad, "not valid");
+  }
+  {
+    vtkNew<vtkPolyData> bad;
+    bad->DeepCopy(sphere);
+    bad->GetPointData()->RemoveArray("PolycubeCoordinates");
+    ok &= refuses("no PolycubeCoordinates", bad, "PolycubeCoordinates");
+  }
+  {
+    vtkNew<vtkPolyData> bad;
+    bad->DeepCopy(sphere);
+    bad->GetCellData()->RemoveArray("ChartLabel");
+    ok &= refuses("no ChartLabel", bad, "ChartLabel");
+  }
+  {
+    vtkNew<vtkPolyData> bad;
+    bad->DeepCopy(sphere);
+    bad->GetFieldData()->RemoveArray("PolycubeLatticeSpacing");
+    ok &= refuses("no PolycubeLatticeSpacing", bad, "PolycubeLatticeSpacing");
+  }
+  {
+    // Move one P0 vertex off its chart's plane (a point inside the +X face, x = R).
+    vtkNew<vtkPolyData> bad;
+    bad->DeepCopy(sphere);
+    vtkDataArray* pc = bad->GetPointData()->GetArray("PolycubeCoordinates");
+    vtkIdType moved = -1;
+    for (vtkIdType i = 0; i < pc->GetNumberOfTuples() && moved < 0; ++i)
+    {
+      double p[3];
+      pc->GetTuple(i, p);
+      if (std::fabs(p[0] - r) < 1e-12 && std::fabs(p[1]) < 0.5 * r && std::fabs(p[2]) < 0.5 * r)
+      {
+        p[0] += 0.01 * r;
+        pc->SetTuple(i, p);
+        moved = i;
+      }
+    }
+    ok &= check("found a +X face point to move", moved >= 0);
+    ok &= refuses("non-planar chart", bad, "not planar");
+  }
+  {
+    // A quad among the triangles.
+    vtkNew<vtkPolyData> bad;
+    bad->DeepCopy(box);
+    vtkNew<vtkCellArray> polys;
+    polys->DeepCopy(bad->GetPolys());
+    const vtkIdType q[4] = { 0, 1, 2, 3 };
+    polys->InsertNextCell(4, q);
+    bad->SetPolys(polys);
+    bad->GetCellData()->GetArray("ChartLabel")->InsertNextTuple1(0);
+    ok &= refuses("non-triangle cell", bad, "triangle");
+  }
+
+  // The XML default equals the C++ in-class default.
+  {
+    std::string root = HEXSHELL_DATA_DIR; // <source>/Data, which need not exist
+    root = root.substr(0, root.find_last_of('/'));
+    std::ifstream xml(root + "/Plugin/XML/PolycubeQuadMesh.xml");
+    std::stringstream text;
+    text << xml.rdbuf();
+    std::smatch m;
+    const std::string t = text.str();
+    const bool found = std::regex_search(t, m,
+      std::regex("name=\"TargetEdgeLength\"[^>]*default_values=\"([^\"]*)\""));
+    vtkNew<vtkPolycubeQuadMesher> qm;
+    ok &= check("XML declares TargetEdgeLength", found);
+    if (found)
+    {
+      ok &= checkNear("XML default TargetEdgeLength", std::stod(m[1]), qm->GetTargetEdgeLength(), 0);
+    }
+  }
+  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
+}
