@@ -1,0 +1,414 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkShellHexSweep.h"
+
+#include "HexShellHexQuality.h"
+#include "HexSweep.h"
+#include "ShellTracer.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkCellData.h"
+#include "vtkCellType.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkGenericCell.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+#include "vtkStaticCellLocator.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+vtkStandardNewMacro(vtkShellHexSweep);
+
+vtkShellHexSweep::vtkShellHexSweep()
+{
+  this->SetNumberOfInputPorts(2);
+}
+
+int vtkShellHexSweep::FillInputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), port == 0 ? "vtkUnstructuredGrid" : "vtkPolyData");
+  return 1;
+}
+
+namespace
+{
+vtkDataArray* pointArray(vtkDataSet* ds, const char* name, int components)
+{
+  vtkDataArray* a = ds->GetPointData()->GetArray(name);
+  return a && a->GetNumberOfComponents() == components && a->GetNumberOfTuples() == ds->GetNumberOfPoints() ? a
+                                                                                                            : nullptr;
+}
+}
+
+int vtkShellHexSweep::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkUnstructuredGrid* tets = vtkUnstructuredGrid::GetData(inputVector[0], 0);
+  vtkPolyData* quadMesh = vtkPolyData::GetData(inputVector[1], 0);
+  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
+
+  // Phase 1: validate the inputs.
+  const hexshell::LevelsResult levels = hexshell::sweepLevels(this->NumberOfLayers,
+    static_cast<hexshell::LayerSpacing>(this->LayerSpacing), this->FirstLayerThickness, this->GrowthRatio);
+  if (!levels.ok())
+  {
+    vtkErrorMacro(<< levels.message);
+    return 0;
+  }
+  const int L = this->NumberOfLayers;
+  if (!tets || tets->GetNumberOfCells() == 0)
+  {
+    vtkErrorMacro("Input 0 (the tet mesh) is empty or missing: connect ShellHarmonicField's output.");
+    return 0;
+  }
+  if (!quadMesh || quadMesh->GetNumberOfPolys() == 0)
+  {
+    vtkErrorMacro("Input 1 (the quad mesh of M0) is empty or missing: connect PolycubeQuadMesh's output.");
+    return 0;
+  }
+  const vtkIdType nt = tets->GetNumberOfCells(), np = tets->GetNumberOfPoints();
+  for (vtkIdType c = 0; c < nt; ++c)
+  {
+    if (tets->GetCellType(c) != VTK_TETRA)
+    {
+      vtkErrorMacro("Input 0 has a cell of VTK type " << tets->GetCellType(c) << " (cell " << c
+                                                      << "): a tet mesh (VTK_TETRA only) is expected, "
+                                                         "as ShellTetMesh gives it.");
+      return 0;
+    }
+  }
+  vtkDataArray* field = pointArray(tets, "HarmonicField", 1);
+  vtkDataArray* vgrad = pointArray(tets, "HarmonicGradient", 3);
+  if (!field || !vgrad)
+  {
+    vtkErrorMacro("Input 0 lacks point data " << (field ? "" : "'HarmonicField' (1 component) ")
+                                              << (vgrad ? "" : "'HarmonicGradient' (3 components) ")
+                                              << ": run ShellHarmonicField on the tet mesh first.");
+    return 0;
+  }
+  vtkDataArray* cgrad = tets->GetCellData()->GetArray("HarmonicGradient");
+  if (cgrad && (cgrad->GetNumberOfComponents() != 3 || cgrad->GetNumberOfTuples() != nt))
+  {
+    cgrad = nullptr;
+  }
+  vtkDataArray* boundary = pointArray(tets, "ShellBoundary", 1);
+
+  // Phase 2: the tracer (Core/ShellTracer.h) over flat copies of the tet mesh.
+  std::vector<double> xyz(3 * static_cast<std::size_t>(np)), f(np), vg(3 * static_cast<std::size_t>(np));
+  std::vector<double> cg(cgrad ? 3 * static_cast<std::size_t>(nt) : 0);
+  std::vector<int> sb(boundary ? np : 0);
+  for (vtkIdType i = 0; i < np; ++i)
+  {
+    tets->GetPoint(i, &xyz[3 * i]);
+    f[i] = field->GetTuple1(i);
+    vgrad->GetTuple(i, &vg[3 * i]);
+    if (boundary)
+    {
+      sb[i] = static_cast<int>(boundary->GetTuple1(i));
+    }
+  }
+  std::vector<std::int64_t> conn(4 * static_cast<std::size_t>(nt));
+  {
+    vtkNew<vtkIdList> ids;
+    for (vtkIdType c = 0; c < nt; ++c)
+    {
+      tets->GetCellPoints(c, ids);
+      for (int k = 0; k < 4; ++k)
+      {
+        conn[4 * c + k] = ids->GetId(k);
+      }
+      if (cgrad)
+      {
+        cgrad->GetTuple(c, &cg[3 * c]);
+      }
+    }
+  }
+  hexshell::TracerMesh tm;
+  tm.points = xyz.data();
+  tm.numberOfPoints = np;
+  tm.tets = conn.data();
+  tm.numberOfTets = nt;
+  tm.field = f.data();
+  tm.vertexGradient = vg.data();
+  tm.cellGradient = cgrad ? cg.data() : nullptr;
+  tm.boundary = boundary ? sb.data() : nullptr;
+  hexshell::ShellTracer tracer;
+  const hexshell::Result built = tracer.build(tm);
+  if (!built.ok())
+  {
+    vtkErrorMacro("The tracer could not use the tet mesh: " << built.message);
+    return 0;
+  }
+  this->UpdateProgress(0.1);
+
+  // Phase 3: M0 = the tet mesh's boundary faces on M0; locate the quad vertices on it.
+  vtkNew<vtkPolyData> m0;
+  vtkNew<vtkCellArray> m0Tris;
+  std::vector<std::int64_t> m0Ids; // 3 per triangle: tet-mesh point ids
+  for (vtkIdType t = 0; t < nt; ++t)
+  {
+    for (int i = 0; i < 4; ++i)
+    {
+      if (tracer.faceKind(t, i) == 2)
+      {
+        std::int64_t v[3];
+        tracer.faceVertices(t, i, v);
+        const vtkIdType tri[3] = { v[0], v[1], v[2] };
+        m0Tris->InsertNextCell(3, tri);
+        m0Ids.insert(m0Ids.end(), v, v + 3);
+      }
+    }
+  }
+  if (m0Tris->GetNumberOfCells() == 0)
+  {
+    vtkErrorMacro("The tet mesh has no boundary face on M0 (ShellBoundary 0 / HarmonicField 0): "
+                  "give the output of ShellHarmonicField on a ShellTetMesh.");
+    return 0;
+  }
+  m0->SetPoints(tets->GetPoints());
+  m0->SetPolys(m0Tris);
+  vtkNew<vtkStaticCellLocator> locator;
+  locator->SetDataSet(m0);
+  locator->BuildLocator();
+
+  // Quads, over the quad-mesh points they use (unused points are dropped).
+  std::vector<vtkIdType> quadPoints;
+  std::vector<vtkIdType> compact(quadMesh->GetNumberOfPoints(), -1);
+  std::vector<std::int64_t> quads;
+  {
+    auto it = vtk::TakeSmartPointer(quadMesh->GetPolys()->NewIterator());
+    vtkIdType index = 0;
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++index)
+    {
+      vtkIdType n;
+      const vtkIdType* ids;
+      it->GetCurrentCell(n, ids);
+      if (n != 4)
+      {
+        vtkErrorMacro("Input 1 has a polygon of " << n << " points (polygon " << index
+                                                  << "): give an all-quad mesh of M0 (PolycubeQuadMesh).");
+        return 0;
+      }
+      for (int k = 0; k < 4; ++k)
+      {
+        if (compact[ids[k]] < 0)
+        {
+          compact[ids[k]] = static_cast<vtkIdType>(quadPoints.size());
+          quadPoints.push_back(ids[k]);
+        }
+        quads.push_back(compact[ids[k]]);
+      }
+    }
+  }
+  if (quadMesh->GetNumberOfVerts() || quadMesh->GetNumberOfLines() || quadMesh->GetNumberOfStrips())
+  {
+    vtkWarningMacro("Input 1 has vertex, line or strip cells besides its quads: they are ignored.");
+  }
+  const vtkIdType nv = static_cast<vtkIdType>(quadPoints.size());
+  const std::int64_t nq = static_cast<std::int64_t>(quads.size() / 4);
+  double bounds[6];
+  tets->GetBounds(bounds);
+  const double diag = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
+    (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) + (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
+  const double maxDistance = this->MaximumDistance * diag;
+  std::vector<double> start(3 * static_cast<std::size_t>(nv));
+  std::vector<vtkIdType> startTri(nv);
+  {
+    vtkNew<vtkGenericCell> cell;
+    vtkIdType farCount = 0, farExample = -1;
+    double farthest = 0;
+    for (vtkIdType v = 0; v < nv; ++v)
+    {
+      double x[3];
+      quadMesh->GetPoint(quadPoints[v], x);
+      vtkIdType cellId = -1;
+      int subId;
+      double d2 = 0;
+      if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
+      {
+        vtkErrorMacro("Quad-mesh point " << quadPoints[v] << " has a non-finite coordinate.");
+        return 0;
+      }
+      locator->FindClosestPoint(x, &start[3 * v], cell, cellId, subId, d2);
+      startTri[v] = cellId;
+      if (cellId < 0 || std::sqrt(d2) > maxDistance)
+      {
+        ++farCount;
+        if (std::sqrt(d2) > farthest)
+        {
+          farthest = std::sqrt(d2);
+          farExample = quadPoints[v];
+        }
+      }
+    }
+    if (farCount)
+    {
+      vtkErrorMacro(<< farCount << " of " << nv << " quad-mesh vertices lie farther than MaximumDistance ("
+                    << maxDistance << " = " << this->MaximumDistance
+                    << " x diagonal) from M0 (worst: point " << farExample << " at " << farthest
+                    << "): the quad mesh is not a mesh of this shell's M0. Mesh M0 itself (PolycubeQuadMesh "
+                       "on the same surface), or raise MaximumDistance if the offset is intended.");
+      return 0;
+    }
+  }
+  this->UpdateProgress(0.2);
+
+  // Phase 4: the level points of every quad vertex's integral curve, in parallel.
+  hexshell::TraceParams params;
+  params.integrator = static_cast<hexshell::TracerIntegrator>(this->Integrator);
+  params.stepLength = this->StepLength;
+  params.maximumNumberOfSteps = this->MaximumNumberOfSteps;
+  const int nlev = L + 1;
+  std::vector<double> levelXyz(3 * static_cast<std::size_t>(nv) * nlev);
+  std::vector<hexshell::LevelStatus> status(static_cast<std::size_t>(nv) * nlev);
+  std::vector<signed char> reason(nv, 0);
+  vtkSMPTools::For(0, nv, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType v = begin; v < end; ++v)
+    {
+      const std::int64_t* tri = &m0Ids[3 * startTri[v]];
+      const hexshell::Termination t = tracer.levelPoints(&start[3 * v], hexshell::StartHint::triangle(tri[0], tri[1], tri[2]),
+        levels.levels.data(), nlev, &levelXyz[3 * static_cast<std::size_t>(v) * nlev],
+        &status[static_cast<std::size_t>(v) * nlev], params);
+      reason[v] = static_cast<signed char>(t);
+    }
+  });
+  this->UpdateProgress(0.8);
+  {
+    vtkIdType failed = 0, example = -1;
+    int counts[6] = { 0, 0, 0, 0, 0, 0 };
+    for (vtkIdType v = 0; v < nv; ++v)
+    {
+      bool ok = true;
+      for (int k = 1; k < nlev; ++k)
+      {
+        ok = ok && status[static_cast<std::size_t>(v) * nlev + k] == hexshell::LevelStatus::Ok;
+      }
+      if (!ok)
+      {
+        ++failed;
+        example = example < 0 ? quadPoints[v] : example;
+        ++counts[std::min(5, std::max(0, int(reason[v])))];
+      }
+    }
+    if (failed)
+    {
+      vtkErrorMacro(<< failed << " of " << nv << " quad-vertex curves did not reach every level up to M1 (e.g. "
+                    << "quad-mesh point " << example << "; curves that left the mesh elsewhere: " << counts[3]
+                    << ", reached M0: " << counts[2] << ", step limit: " << counts[4] << ", stagnated: "
+                    << counts[5] << ", not traced: " << counts[0]
+                    << "). Refine the tet mesh, lower StepLength or raise MaximumNumberOfSteps, and check that "
+                       "the harmonic field has no interior extremum.");
+      return 0;
+    }
+  }
+
+  // Phase 5: hexes. Orient by the quads' normals against the sweep direction (level 0 -> 1).
+  auto levelPoint = [&](std::int64_t v, int k) { return &levelXyz[3 * (static_cast<std::size_t>(v) * nlev + k)]; };
+  double orientation = 0;
+  for (std::int64_t q = 0; q < nq; ++q)
+  {
+    double n[3] = { 0, 0, 0 }, d[3] = { 0, 0, 0 };
+    for (int i = 0; i < 4; ++i)
+    {
+      const double* a = levelPoint(quads[4 * q + i], 0);
+      const double* b = levelPoint(quads[4 * q + (i + 1) % 4], 0);
+      n[0] += (a[1] - b[1]) * (a[2] + b[2]); // Newell's normal
+      n[1] += (a[2] - b[2]) * (a[0] + b[0]);
+      n[2] += (a[0] - b[0]) * (a[1] + b[1]);
+      const double* top = levelPoint(quads[4 * q + i], 1);
+      for (int c = 0; c < 3; ++c)
+      {
+        d[c] += top[c] - a[c];
+      }
+    }
+    orientation += n[0] * d[0] + n[1] * d[1] + n[2] * d[2];
+  }
+  const bool reverse = orientation < 0;
+  const std::vector<std::int64_t> hexes = hexshell::layeredHexes(quads, nv, L, reverse);
+  const vtkIdType nh = static_cast<vtkIdType>(hexes.size() / 8);
+
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(nv * nlev);
+  vtkNew<vtkDoubleArray> levelField;
+  levelField->SetName("HarmonicField");
+  levelField->SetNumberOfTuples(nv * nlev);
+  for (int k = 0; k < nlev; ++k)
+  {
+    for (vtkIdType v = 0; v < nv; ++v)
+    {
+      points->SetPoint(v + k * nv, levelPoint(v, k));
+      levelField->SetValue(v + k * nv, levels.levels[k]);
+    }
+  }
+  vtkNew<vtkIdTypeArray> connectivity;
+  connectivity->SetNumberOfTuples(static_cast<vtkIdType>(hexes.size()));
+  std::copy(hexes.begin(), hexes.end(), connectivity->GetPointer(0));
+  vtkNew<vtkIdTypeArray> offsets;
+  offsets->SetNumberOfTuples(nh + 1);
+  for (vtkIdType h = 0; h <= nh; ++h)
+  {
+    offsets->SetValue(h, 8 * h);
+  }
+  vtkNew<vtkCellArray> cells;
+  cells->SetData(offsets, connectivity);
+  vtkNew<vtkUnsignedCharArray> types;
+  types->SetNumberOfTuples(nh);
+  types->FillValue(VTK_HEXAHEDRON);
+  vtkNew<vtkIntArray> layer, quadId;
+  layer->SetName("Layer");
+  quadId->SetName("QuadId");
+  layer->SetNumberOfTuples(nh);
+  quadId->SetNumberOfTuples(nh);
+  for (vtkIdType h = 0; h < nh; ++h)
+  {
+    layer->SetValue(h, static_cast<int>(h / nq));
+    quadId->SetValue(h, static_cast<int>(h % nq));
+  }
+  output->SetPoints(points);
+  output->SetCells(types, cells);
+  output->GetPointData()->AddArray(levelField);
+  output->GetCellData()->AddArray(layer);
+  output->GetCellData()->AddArray(quadId);
+  this->UpdateProgress(0.9);
+
+  // Phase 6: the quality summary.
+  const hexshell::HexQualitySummary q = hexshell::hexQuality(output);
+  hexshell::addHexQualityFieldData(output->GetFieldData(), q);
+  if (q.inverted)
+  {
+    vtkWarningMacro(<< q.inverted << " of " << nh << " hexes are inverted (scaled Jacobian <= 0, min "
+                    << q.scaledJacobian[0]
+                    << "): the quad mesh folds or the curves were traced too coarsely (lower StepLength).");
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkShellHexSweep::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "NumberOfLayers: " << this->NumberOfLayers << "\n";
+  os << indent << "LayerSpacing: " << this->LayerSpacing << "\n";
+  os << indent << "FirstLayerThickness: " << this->FirstLayerThickness << "\n";
+  os << indent << "GrowthRatio: " << this->GrowthRatio << "\n";
+  os << indent << "MaximumDistance: " << this->MaximumDistance << "\n";
+  os << indent << "Integrator: " << this->Integrator << "\n";
+  os << indent << "StepLength: " << this->StepLength << "\n";
+  os << indent << "MaximumNumberOfSteps: " << this->MaximumNumberOfSteps << "\n";
+}

@@ -1,0 +1,166 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkShellHexSweep
+ * @brief   sweeps a quad mesh of M0 along the integral curves of the harmonic field into layered hexes
+ *
+ * vtkShellHexSweep builds the layered all-hex mesh of a shell (Han, Xia & He 2011, section
+ * 3.4): every vertex p of a quad mesh of M0 is followed along the integral curve of grad f of
+ * the shell's harmonic field f, and the hex vertex (p, k) is the point of that curve where
+ * f = t_k, for levels 0 = t_0 < t_1 < ... < t_L = 1. Quad q then gives one hex per layer k
+ * between its vertices at levels t_k and t_(k+1). As f has no critical point inside the shell
+ * and its integral curves never meet, the hexes neither fold nor overlap as long as the quad
+ * mesh does not and the curves are traced accurately; every layer has exactly the quad mesh's
+ * tessellation.
+ *
+ * Inputs:
+ * - port 0: the shell's tetrahedral mesh (vtkUnstructuredGrid of VTK_TETRA, as
+ *   vtkShellHarmonicField gives it) with point data `HarmonicField` (double, 1 component, 0 on
+ *   M0, 1 on M1), point data `HarmonicGradient` (3 components) and, optionally, cell data
+ *   `HarmonicGradient` (the exact per-tet gradient; computed from f when absent) and point
+ *   data `ShellBoundary` (int 0 M0, 1 M1, -1 interior; without it, M0 and M1 are where f is 0
+ *   and 1).
+ * - port 1: a quad mesh of M0 (vtkPolyData of quads, e.g. vtkPolycubeQuadMesher's output or
+ *   any quad mesh a user brings). Its vertices are located on M0 (the boundary faces of the
+ *   tet mesh whose vertices are on M0) with a cell locator and projected onto it; a vertex
+ *   farther than `MaximumDistance` from M0 is an error.
+ *
+ * Output: a vtkUnstructuredGrid of VTK_HEXAHEDRON only, (L + 1) x (quad-mesh vertices) points
+ * (point p + k * Nq is quad vertex p at level k), L x (quads) hexes, layer by layer:
+ * - cell data `Layer` (int, 0 on M0 .. L-1 on M1) and `QuadId` (int, the quad it was swept
+ *   from);
+ * - point data `HarmonicField` (double, t_k);
+ * - field data `ScaledJacobianMin/Mean/Max`, `ConditionMin/Mean/Max`, `OddyMin/Mean/Max`
+ *   (doubles) and `InvertedHexes` (vtkIdType): vtkMeshQuality's measures of the hexes.
+ * Hex nodes 0-3 lie on the lower level (toward M0), 4-7 on the upper one; the quads' order is
+ * kept or reversed so that the hexes have positive volume (the quads' right-hand normal is
+ * compared with the sweep direction: for an outward shell the sweep runs out of the solid,
+ * for an inward one into it).
+ *
+ * @warning Every curve must reach M1: a vertex whose curve leaves the mesh elsewhere, stalls
+ * or exceeds the step limit is an error naming how many did (refine the tet mesh or lower
+ * StepLength). Quads must be quads (VTK_QUAD or 4-point polygons).
+ *
+ * The tracing of the quad vertices runs in parallel with vtkSMPTools (Core/ShellTracer.h).
+ *
+ * @sa vtkShellHarmonicField vtkShellStreamTracer vtkPolycubeQuadMesher vtkHexShellMesher
+ */
+#ifndef vtkShellHexSweep_h
+#define vtkShellHexSweep_h
+
+#include "HexShellFiltersModule.h" // for export macro
+#include "vtkUnstructuredGridAlgorithm.h"
+
+class HEXSHELLFILTERS_EXPORT vtkShellHexSweep : public vtkUnstructuredGridAlgorithm
+{
+public:
+  static vtkShellHexSweep* New();
+  vtkTypeMacro(vtkShellHexSweep, vtkUnstructuredGridAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum class Spacing : int
+  {
+    Uniform = 0,
+    Graded = 1
+  };
+
+  /// Set the quad mesh of M0 (input port 1).
+  void SetQuadMeshConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+  void SetQuadMeshData(vtkDataObject* data) { this->SetInputData(1, data); }
+
+  ///@{
+  /**
+   * Number of hex layers L, >= 1 (0 or negative: an error "zero layers"). Default: 3.
+   */
+  vtkSetMacro(NumberOfLayers, int);
+  vtkGetMacro(NumberOfLayers, int);
+  ///@}
+
+  ///@{
+  /**
+   * How the levels t_k of f are spaced: 0 Uniform (t_k = k / L), 1 Graded (the first L-1
+   * layers have f-thickness FirstLayerThickness * GrowthRatio^k, the last layer the rest).
+   * Default: 0 (Uniform).
+   */
+  vtkSetClampMacro(LayerSpacing, int, 0, 1);
+  vtkGetMacro(LayerSpacing, int);
+  void SetLayerSpacing(Spacing s) { this->SetLayerSpacing(static_cast<int>(s)); }
+  void SetLayerSpacingToUniform() { this->SetLayerSpacing(Spacing::Uniform); }
+  void SetLayerSpacingToGraded() { this->SetLayerSpacing(Spacing::Graded); }
+  ///@}
+
+  ///@{
+  /**
+   * Graded spacing: f-thickness of the layer on M0, a fraction of f's range, in (0, 1).
+   * Default: 0.1.
+   */
+  vtkSetClampMacro(FirstLayerThickness, double, 1e-6, 0.999999);
+  vtkGetMacro(FirstLayerThickness, double);
+  ///@}
+
+  ///@{
+  /**
+   * Graded spacing: ratio of consecutive layers' f-thickness, in [0.01, 100]. Default: 1.2.
+   */
+  vtkSetClampMacro(GrowthRatio, double, 0.01, 100.0);
+  vtkGetMacro(GrowthRatio, double);
+  ///@}
+
+  ///@{
+  /**
+   * Largest distance of a quad-mesh vertex from M0, as a fraction of the tet mesh's
+   * bounding-box diagonal, in [0, 1]. Farther vertices are an error (the quad mesh is not a
+   * mesh of this M0). Default: 1e-3.
+   */
+  vtkSetClampMacro(MaximumDistance, double, 0.0, 1.0);
+  vtkGetMacro(MaximumDistance, double);
+  ///@}
+
+  ///@{
+  /**
+   * Integrator of the curves: 0 constant gradient per tet, 1 Euler and 2 RK4 on the
+   * barycentric-interpolated vertex gradients (vtkShellStreamTracer's codes). Default: 2.
+   */
+  vtkSetClampMacro(Integrator, int, 0, 2);
+  vtkGetMacro(Integrator, int);
+  ///@}
+
+  ///@{
+  /**
+   * Step length of Euler / RK4 as a fraction of the current tet's mean edge length, in
+   * [1e-3, 1]. Default: 0.2.
+   */
+  vtkSetClampMacro(StepLength, double, 1e-3, 1.0);
+  vtkGetMacro(StepLength, double);
+  ///@}
+
+  ///@{
+  /**
+   * Steps after which a curve is abandoned (an error), in [1, 1e7]. Default: 2000.
+   */
+  vtkSetClampMacro(MaximumNumberOfSteps, int, 1, 10000000);
+  vtkGetMacro(MaximumNumberOfSteps, int);
+  ///@}
+
+protected:
+  vtkShellHexSweep();
+  ~vtkShellHexSweep() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int NumberOfLayers = 3;
+  int LayerSpacing = 0;
+  double FirstLayerThickness = 0.1;
+  double GrowthRatio = 1.2;
+  double MaximumDistance = 1e-3;
+  int Integrator = 2;
+  double StepLength = 0.2;
+  int MaximumNumberOfSteps = 2000;
+
+private:
+  vtkShellHexSweep(const vtkShellHexSweep&) = delete;
+  void operator=(const vtkShellHexSweep&) = delete;
+};
+
+#endif

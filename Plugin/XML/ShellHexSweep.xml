@@ -1,0 +1,98 @@
+<!-- SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers -->
+<!-- SPDX-License-Identifier: BSD-3-Clause -->
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="ShellHexSweep" class="vtkShellHexSweep" label="Shell Hex Sweep">
+      <Documentation short_help="Sweep a quad mesh of M0 along the harmonic field's integral curves into layered hexes.">
+        Builds the layered all-hex mesh of a shell (Han, Xia and He 2011): every vertex of a
+        quad mesh of M0 is followed along the integral curve of grad f, and the hex vertices are
+        the points of that curve where f = t_k, 0 = t_0 &lt; ... &lt; t_L = 1. Every layer has
+        exactly the quad mesh's tessellation. Output: VTK_HEXAHEDRON only, cell data Layer
+        (0 on M0 .. L-1) and QuadId, point data HarmonicField (t_k), field data
+        ScaledJacobianMin/Mean/Max, ConditionMin/Mean/Max, OddyMin/Mean/Max and InvertedHexes
+        (vtkMeshQuality).
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection" port_index="0">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkUnstructuredGrid"/>
+        </DataTypeDomain>
+        
+        <Documentation>The shell's tet mesh with point data HarmonicField and HarmonicGradient (the output of Shell Harmonic Field); ShellBoundary and the cell gradient are used when present.</Documentation>
+      </InputProperty>
+      <InputProperty name="QuadMesh" label="Quad Mesh" command="SetInputConnection" port_index="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>An all-quad mesh of M0 (the output of Polycube Quad Mesh, or any quad mesh of the same surface). Its vertices are projected onto M0; one farther than Maximum Distance is an error.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="NumberOfLayers" label="Number Of Layers" command="SetNumberOfLayers" number_of_elements="1" default_values="3">
+        <IntRangeDomain name="range" min="1" max="1000"/>
+        <Documentation>Number of hex layers L (at least 1).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="LayerSpacing" label="Layer Spacing" command="SetLayerSpacing" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Uniform"/>
+          <Entry value="1" text="Graded"/>
+        </EnumerationDomain>
+        <Documentation>Uniform: t_k = k / L. Graded: the first L-1 layers have f-thickness First Layer Thickness x Growth Ratio^k, the last layer the rest.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="FirstLayerThickness" label="First Layer Thickness" command="SetFirstLayerThickness" number_of_elements="1" default_values="0.1">
+        <DoubleRangeDomain name="range" min="1e-6" max="0.999999"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="LayerSpacing" value="1"/>
+        </Hints>
+        <Documentation>Graded spacing: f-thickness of the layer on M0, a fraction of f's range.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="GrowthRatio" label="Growth Ratio" command="SetGrowthRatio" number_of_elements="1" default_values="1.2">
+        <DoubleRangeDomain name="range" min="0.01" max="100"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="LayerSpacing" value="1"/>
+        </Hints>
+        <Documentation>Graded spacing: ratio of consecutive layers' f-thickness.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumDistance" label="Maximum Distance" command="SetMaximumDistance" number_of_elements="1" default_values="1e-3" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Largest distance of a quad-mesh vertex from M0, as a fraction of the tet mesh's bounding-box diagonal.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Integrator" label="Integrator" command="SetIntegrator" number_of_elements="1" default_values="2" panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="ConstantPerTet"/>
+          <Entry value="1" text="Euler"/>
+          <Entry value="2" text="RK4"/>
+        </EnumerationDomain>
+        <Documentation>Integrator of the curves: constant gradient per tet, or Euler / RK4 on the interpolated vertex gradients.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="StepLength" label="Step Length" command="SetStepLength" number_of_elements="1" default_values="0.2" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1e-3" max="1"/>
+        <Documentation>Euler / RK4 step as a fraction of the current tet's mean edge length.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="MaximumNumberOfSteps" label="Maximum Number Of Steps" command="SetMaximumNumberOfSteps" number_of_elements="1" default_values="2000" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="10000000"/>
+        <Documentation>Steps after which a curve is abandoned (an error).</Documentation>
+      </IntVectorProperty>
+      <PropertyGroup label="Layers">
+        <Property name="NumberOfLayers"/>
+        <Property name="LayerSpacing"/>
+        <Property name="FirstLayerThickness"/>
+        <Property name="GrowthRatio"/>
+      </PropertyGroup>
+      <PropertyGroup label="Tracing">
+        <Property name="MaximumDistance"/>
+        <Property name="Integrator"/>
+        <Property name="StepLength"/>
+        <Property name="MaximumNumberOfSteps"/>
+      </PropertyGroup>
+      <Hints>
+        <ShowInMenu category="Hex Shell"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

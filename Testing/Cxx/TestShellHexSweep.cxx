@@ -1,0 +1,415 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkShellHexSweep on the shell between two concentric cube-spheres (radius 1 and 0.5), the
+// analytic harmonic field f = (1/r - 1/r0) / (1/r1 - 1/r0) and the cube-sphere's own quads:
+// in both directions (M0 outside, sweeping in; M0 inside, sweeping out), every hex is
+// positive, the curves are radial, level k lies at the radius where f = t_k, each layer has
+// one hex per quad, the mesh is conforming with two closed genus-0 quad boundaries, and the
+// hexes fill the tet mesh's volume within 2%. Graded layers follow FirstLayerThickness /
+// GrowthRatio; zero layers and a quad mesh off M0 are errors with an empty output.
+#include "HexShellTestUtilities.h"
+#include "HexSweep.h"
+#include "vtkHexShellShapeSource.h"
+#include "vtkShellHexSweep.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIntArray.h"
+#include "vtkMeshQuality.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <tetgen.h>
+
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <set>
+#include <vector>
+
+using namespace hexshell_test;
+
+namespace
+{
+struct ErrorCounter : public vtkCommand
+{
+  static ErrorCounter* New() { return new ErrorCounter; }
+  void Execute(vtkObject*, unsigned long, void* data) override
+  {
+    ++this->Count;
+    this->Last = data ? static_cast<const char*>(data) : "";
+  }
+  int Count = 0;
+  std::string Last;
+};
+
+vtkSmartPointer<vtkPolyData> sphere(double r, int res)
+{
+  vtkNew<vtkHexShellShapeSource> s;
+  s->SetShapeToCubeSphere();
+  s->SetRadius(r);
+  s->SetResolution(res);
+  s->Update();
+  return s->GetOutput();
+}
+
+// The cube-sphere's triangles come in pairs (2i, 2i+1) that split one grid quad: merge them.
+vtkSmartPointer<vtkPolyData> quadsOf(vtkPolyData* tri)
+{
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->SetPoints(tri->GetPoints());
+  vtkNew<vtkCellArray> quads;
+  for (vtkIdType c = 0; c + 1 < tri->GetNumberOfCells(); c += 2)
+  {
+    const vtkIdType *a, *b;
+    vtkIdType na, nb;
+    tri->GetCellPoints(c, na, a);
+    tri->GetCellPoints(c + 1, nb, b);
+    // Find the edge u->v of a that b runs v->u; insert b's third vertex between u and v.
+    for (int i = 0; i < 3; ++i)
+    {
+      const vtkIdType u = a[i], v = a[(i + 1) % 3];
+      for (int j = 0; j < 3; ++j)
+      {
+        if (b[j] == v && b[(j + 1) % 3] == u)
+        {
+          const vtkIdType q[4] = { u, b[(j + 2) % 3], v, a[(i + 2) % 3] };
+          quads->InsertNextCell(4, q);
+        }
+      }
+    }
+  }
+  out->SetPolys(quads);
+  return out;
+}
+
+struct Shell
+{
+  vtkSmartPointer<vtkUnstructuredGrid> tets;
+  double volume = 0;
+};
+
+// Tet mesh (TetGen, boundary preserved) of the shell between the spheres r0 (M0) and r1 (M1),
+// with the analytic harmonic field of the two spheres.
+Shell makeShell(vtkPolyData* s0, vtkPolyData* s1, double r0, double r1)
+{
+  tetgenio in, out;
+  in.firstnumber = 0;
+  const vtkIdType n0 = s0->GetNumberOfPoints(), n1 = s1->GetNumberOfPoints();
+  in.numberofpoints = static_cast<int>(n0 + n1);
+  in.pointlist = new REAL[3 * in.numberofpoints];
+  for (vtkIdType i = 0; i < n0 + n1; ++i)
+  {
+    double p[3];
+    (i < n0 ? s0 : s1)->GetPoint(i < n0 ? i : i - n0, p);
+    std::copy(p, p + 3, in.pointlist + 3 * i);
+  }
+  const vtkIdType f0 = s0->GetNumberOfCells(), f1 = s1->GetNumberOfCells();
+  in.numberoffacets = static_cast<int>(f0 + f1);
+  in.facetlist = new tetgenio::facet[in.numberoffacets];
+  for (vtkIdType c = 0; c < f0 + f1; ++c)
+  {
+    tetgenio::facet& f = in.facetlist[c];
+    tetgenio::init(&f);
+    f.numberofpolygons = 1;
+    f.polygonlist = new tetgenio::polygon[1];
+    tetgenio::init(&f.polygonlist[0]);
+    f.polygonlist[0].numberofvertices = 3;
+    f.polygonlist[0].vertexlist = new int[3];
+    const vtkIdType* ids;
+    vtkIdType n;
+    (c < f0 ? s0 : s1)->GetCellPoints(c < f0 ? c : c - f0, n, ids);
+    for (int k = 0; k < 3; ++k)
+    {
+      f.polygonlist[0].vertexlist[k] = static_cast<int>(ids[k] + (c < f0 ? 0 : n0));
+    }
+  }
+  in.numberofholes = 1;
+  in.holelist = new REAL[3]{ 0, 0, 0 };
+  char sw[] = "pYQq1.4a0.002";
+  tetrahedralize(sw, &in, &out);
+
+  Shell shell;
+  shell.tets = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  vtkNew<vtkPoints> pts;
+  pts->SetDataTypeToDouble();
+  vtkNew<vtkDoubleArray> f, g;
+  f->SetName("HarmonicField");
+  g->SetName("HarmonicGradient");
+  g->SetNumberOfComponents(3);
+  vtkNew<vtkIntArray> sb;
+  sb->SetName("ShellBoundary");
+  // f = (1/r - 1/r0) / (1/r1 - 1/r0), clamped to [0, 1] where the polyhedral boundary cuts
+  // inside the spheres.
+  const double scale = 1.0 / (1.0 / r1 - 1.0 / r0);
+  for (int i = 0; i < out.numberofpoints; ++i)
+  {
+    const double* p = out.pointlist + 3 * i;
+    pts->InsertNextPoint(p);
+    const double r = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+    const int b = i < n0 ? 0 : (i < n0 + n1 ? 1 : -1);
+    sb->InsertNextValue(b);
+    double v = b == 0 ? 0.0 : (b == 1 ? 1.0 : (1.0 / r - 1.0 / r0) * scale);
+    f->InsertNextValue(std::min(1.0, std::max(0.0, v)));
+    const double c = -scale / (r * r * r);
+    g->InsertNextTuple3(c * p[0], c * p[1], c * p[2]);
+  }
+  shell.tets->SetPoints(pts);
+  for (int t = 0; t < out.numberoftetrahedra; ++t)
+  {
+    vtkIdType ids[4];
+    for (int k = 0; k < 4; ++k)
+    {
+      ids[k] = out.tetrahedronlist[4 * t + k];
+    }
+    shell.tets->InsertNextCell(VTK_TETRA, 4, ids);
+  }
+  shell.tets->GetPointData()->AddArray(f);
+  shell.tets->GetPointData()->AddArray(g);
+  shell.tets->GetPointData()->AddArray(sb);
+  vtkNew<vtkMeshQuality> mq;
+  mq->SetInputData(shell.tets);
+  mq->SetTetQualityMeasureToVolume();
+  mq->Update();
+  vtkDataArray* vol = mq->GetOutput()->GetCellData()->GetArray("Quality");
+  for (vtkIdType c = 0; c < vol->GetNumberOfTuples(); ++c)
+  {
+    shell.volume += vol->GetTuple1(c);
+  }
+  return shell;
+}
+
+double hexVolume(vtkUnstructuredGrid* hex, double& minVolume)
+{
+  vtkNew<vtkUnstructuredGrid> copy;
+  copy->CopyStructure(hex);
+  vtkNew<vtkMeshQuality> mq;
+  mq->SetInputData(copy);
+  mq->SetHexQualityMeasureToVolume();
+  mq->Update();
+  vtkDataArray* vol = mq->GetOutput()->GetCellData()->GetArray("Quality");
+  double sum = 0;
+  minVolume = 1e300;
+  for (vtkIdType c = 0; c < vol->GetNumberOfTuples(); ++c)
+  {
+    sum += vol->GetTuple1(c);
+    minVolume = std::min(minVolume, vol->GetTuple1(c));
+  }
+  return sum;
+}
+
+// Euler characteristic of a set of quads (4 ids each).
+long eulerCharacteristic(const std::vector<std::int64_t>& quads)
+{
+  std::set<std::int64_t> v(quads.begin(), quads.end());
+  std::set<std::pair<std::int64_t, std::int64_t>> e;
+  for (std::size_t q = 0; q < quads.size() / 4; ++q)
+    for (int i = 0; i < 4; ++i)
+    {
+      std::int64_t a = quads[4 * q + i], b = quads[4 * q + (i + 1) % 4];
+      e.insert({ std::min(a, b), std::max(a, b) });
+    }
+  return long(v.size()) - long(e.size()) + long(quads.size() / 4);
+}
+
+double field(vtkUnstructuredGrid* ug, const char* name)
+{
+  vtkDataArray* a = ug->GetFieldData()->GetArray(name);
+  return a ? a->GetTuple1(0) : std::nan("");
+}
+
+bool checkSweep(const std::string& name, vtkPolyData* s0, vtkPolyData* s1, double r0, double r1, int L)
+{
+  bool ok = true;
+  Shell shell = makeShell(s0, s1, r0, r1);
+  vtkSmartPointer<vtkPolyData> quads = quadsOf(s0);
+  const vtkIdType nq = quads->GetNumberOfCells();
+  ok &= checkNear(name + ": quads of M0", double(nq), double(s0->GetNumberOfCells() / 2), 0);
+  vtkNew<vtkShellHexSweep> sweep;
+  sweep->SetInputData(0, shell.tets);
+  sweep->SetQuadMeshData(quads);
+  sweep->SetNumberOfLayers(L);
+  sweep->Update();
+  vtkUnstructuredGrid* hex = sweep->GetOutput();
+  ok &= checkNear(name + ": hexes", double(hex->GetNumberOfCells()), double(nq * L), 0);
+  ok &= checkNear(name + ": points", double(hex->GetNumberOfPoints()), double(s0->GetNumberOfPoints() * (L + 1)), 0);
+  if (!ok)
+  {
+    return false;
+  }
+  bool onlyHex = true;
+  for (vtkIdType c = 0; c < hex->GetNumberOfCells(); ++c)
+  {
+    onlyHex = onlyHex && hex->GetCellType(c) == VTK_HEXAHEDRON;
+  }
+  ok &= check(name + ": only VTK_HEXAHEDRON", onlyHex);
+  ok &= checkNear(name + ": InvertedHexes", field(hex, "InvertedHexes"), 0, 0);
+  ok &= checkRange(name + ": ScaledJacobianMin", field(hex, "ScaledJacobianMin"), 0.5, 1.0);
+  ok &= checkRange(name + ": ScaledJacobianMean", field(hex, "ScaledJacobianMean"), 0.9, 1.0);
+  ok &= checkRange(name + ": ConditionMax", field(hex, "ConditionMax"), 1.0, 3.0);
+  ok &= check(name + ": OddyMean present", std::isfinite(field(hex, "OddyMean")));
+  double minVol;
+  const double vol = hexVolume(hex, minVol);
+  ok &= checkRange(name + ": smallest hex volume", minVol, 1e-12, 1e300);
+  ok &= checkRange(name + ": hex volume / tet volume", vol / shell.volume, 0.98, 1.02);
+
+  // Layers and quads.
+  vtkDataArray* layer = hex->GetCellData()->GetArray("Layer");
+  vtkDataArray* quadId = hex->GetCellData()->GetArray("QuadId");
+  ok &= check(name + ": Layer and QuadId arrays", layer && quadId);
+  if (layer && quadId)
+  {
+    std::vector<long> perLayer(L, 0);
+    bool quadOk = true;
+    for (vtkIdType c = 0; c < hex->GetNumberOfCells(); ++c)
+    {
+      const int l = static_cast<int>(layer->GetTuple1(c));
+      if (l >= 0 && l < L)
+        ++perLayer[l];
+      quadOk = quadOk && quadId->GetTuple1(c) == double(c % nq);
+    }
+    for (int l = 0; l < L; ++l)
+      ok &= checkNear(name + ": hexes in layer " + std::to_string(l), double(perLayer[l]), double(nq), 0);
+    ok &= check(name + ": QuadId", quadOk);
+  }
+
+  // Radial curves, level radii where f = t_k (exact sphere field: 1/r = 1/r0 + t (1/r1 - 1/r0)).
+  double worstAngle = 0, worstRadius = 0;
+  vtkDataArray* hf = hex->GetPointData()->GetArray("HarmonicField");
+  ok &= check(name + ": HarmonicField point data", hf != nullptr);
+  const vtkIdType nv = s0->GetNumberOfPoints();
+  for (vtkIdType v = 0; v < nv && hf; ++v)
+  {
+    double p0[3];
+    hex->GetPoint(v, p0);
+    const double n0 = std::sqrt(p0[0] * p0[0] + p0[1] * p0[1] + p0[2] * p0[2]);
+    for (int k = 1; k <= L; ++k)
+    {
+      double p[3];
+      hex->GetPoint(v + k * nv, p);
+      const double n = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+      const double dot = (p[0] * p0[0] + p[1] * p0[1] + p[2] * p0[2]) / (n * n0);
+      worstAngle = std::max(worstAngle, std::acos(std::min(1.0, dot)));
+      const double t = hf->GetTuple1(v + k * nv);
+      const double r = 1.0 / (1.0 / r0 + t * (1.0 / r1 - 1.0 / r0));
+      worstRadius = std::max(worstRadius, std::fabs(n - r) / std::fabs(r1 - r0));
+    }
+  }
+  std::cout << name << ": worst angle to the radial line " << worstAngle << " rad, worst level radius error "
+            << worstRadius << " x thickness, hex/tet volume " << vol / shell.volume << ", scaled Jacobian "
+            << field(hex, "ScaledJacobianMin") << " / " << field(hex, "ScaledJacobianMean") << "\n";
+  ok &= checkRange(name + ": curves radial (rad)", worstAngle, 0, 0.02);
+  // The level points are exact for the P1 interpolant of f; its error against 1/r on this mesh is a
+  // few percent of the thickness.
+  ok &= checkRange(name + ": level radii (fraction of thickness)", worstRadius, 0, 0.08);
+
+  // Conforming, with two closed genus-0 quad boundaries of nq quads each.
+  std::vector<std::int64_t> conn;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < hex->GetNumberOfCells(); ++c)
+  {
+    hex->GetCellPoints(c, ids);
+    for (int k = 0; k < 8; ++k)
+      conn.push_back(ids->GetId(k));
+  }
+  const hexshell::HexFaceReport faces = hexshell::hexFaces(conn);
+  ok &= checkNear(name + ": non-conforming faces", double(faces.nonConformingFaces), 0, 0);
+  ok &= checkNear(name + ": boundary quads", double(faces.boundaryFaces), double(2 * nq), 0);
+  std::vector<std::int64_t> bottom, top;
+  for (std::size_t q = 0; q < faces.boundaryQuads.size() / 4; ++q)
+  {
+    auto& side = faces.boundaryQuads[4 * q] < nv ? bottom : top;
+    side.insert(side.end(), faces.boundaryQuads.begin() + 4 * q, faces.boundaryQuads.begin() + 4 * q + 4);
+  }
+  ok &= checkNear(name + ": M0 boundary quads", double(bottom.size() / 4), double(nq), 0);
+  ok &= checkNear(name + ": M0 boundary Euler characteristic", double(eulerCharacteristic(bottom)), 2, 0);
+  ok &= checkNear(name + ": M1 boundary Euler characteristic", double(eulerCharacteristic(top)), 2, 0);
+  return ok;
+}
+}
+
+int TestShellHexSweep(int, char*[])
+{
+  bool ok = true;
+  const int res = 6;
+  auto outer = sphere(1.0, res);
+  auto inner = sphere(0.5, res);
+  ok &= checkSweep("inward shell (M0 r=1, M1 r=0.5)", outer, inner, 1.0, 0.5, 3);
+  ok &= checkSweep("outward shell (M0 r=0.5, M1 r=1)", inner, outer, 0.5, 1.0, 2);
+
+  // Levels: uniform and graded.
+  auto lv = hexshell::sweepLevels(4, hexshell::LayerSpacing::Graded, 0.1, 2.0);
+  ok &= check("graded levels", lv.ok() && lv.levels.size() == 5);
+  if (lv.ok())
+  {
+    ok &= checkNear("graded t1", lv.levels[1], 0.1, 1e-15);
+    ok &= checkNear("graded t2", lv.levels[2], 0.3, 1e-15);
+    ok &= checkNear("graded t3", lv.levels[3], 0.7, 1e-15);
+    ok &= checkNear("graded t4", lv.levels[4], 1.0, 0);
+  }
+  ok &= check("graded levels that overfill fail", !hexshell::sweepLevels(4, hexshell::LayerSpacing::Graded, 0.3, 2.0).ok());
+
+  Shell shell = makeShell(outer, inner, 1.0, 0.5);
+  auto quads = quadsOf(outer);
+  {
+    vtkNew<vtkShellHexSweep> graded;
+    graded->SetInputData(0, shell.tets);
+    graded->SetQuadMeshData(quads);
+    graded->SetNumberOfLayers(3);
+    graded->SetLayerSpacingToGraded();
+    graded->SetFirstLayerThickness(0.2);
+    graded->SetGrowthRatio(1.5);
+    graded->Update();
+    vtkDataArray* hf = graded->GetOutput()->GetPointData()->GetArray("HarmonicField");
+    const vtkIdType nv = outer->GetNumberOfPoints();
+    ok &= check("graded sweep output", hf && graded->GetOutput()->GetNumberOfCells() == 3 * quads->GetNumberOfCells());
+    if (hf)
+    {
+      ok &= checkNear("graded sweep t1", hf->GetTuple1(nv), 0.2, 1e-15);
+      ok &= checkNear("graded sweep t2", hf->GetTuple1(2 * nv), 0.5, 1e-15);
+      ok &= checkNear("InvertedHexes (graded)", field(graded->GetOutput(), "InvertedHexes"), 0, 0);
+    }
+  }
+
+  // Errors: zero layers; a quad mesh that is not on M0 (scaled by 1.1).
+  std::cout << "(errors expected next)" << std::endl;
+  {
+    vtkNew<ErrorCounter> errors;
+    vtkNew<vtkShellHexSweep> bad;
+    bad->AddObserver(vtkCommand::ErrorEvent, errors);
+    bad->SetInputData(0, shell.tets);
+    bad->SetQuadMeshData(quads);
+    bad->SetNumberOfLayers(0);
+    bad->Update();
+    ok &= check("zero layers: empty output", bad->GetOutput()->GetNumberOfCells() == 0);
+    ok &= check("zero layers: error names it (" + errors.GetPointer()->Last + ")",
+      errors->Count > 0 && errors->Last.find("zero layers") != std::string::npos);
+
+    vtkNew<vtkPolyData> off;
+    vtkNew<vtkPoints> pts;
+    pts->SetDataTypeToDouble();
+    for (vtkIdType i = 0; i < quads->GetNumberOfPoints(); ++i)
+    {
+      double p[3];
+      quads->GetPoint(i, p);
+      pts->InsertNextPoint(1.1 * p[0], 1.1 * p[1], 1.1 * p[2]);
+    }
+    off->SetPoints(pts);
+    off->SetPolys(quads->GetPolys());
+    errors->Count = 0;
+    bad->SetNumberOfLayers(3);
+    bad->SetQuadMeshData(off);
+    bad->Update();
+    ok &= check("quads off M0: empty output", bad->GetOutput()->GetNumberOfCells() == 0);
+    ok &= check("quads off M0: error names MaximumDistance (" + errors->Last + ")",
+      errors->Count > 0 && errors->Last.find("MaximumDistance") != std::string::npos);
+  }
+  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
+}
