@@ -1,0 +1,72 @@
+<!-- SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers -->
+<!-- SPDX-License-Identifier: BSD-3-Clause -->
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="ShellTetMesh" class="vtkShellTetMesher" label="Shell Tet Mesh">
+      <Documentation short_help="Fills the shell between two nested surfaces with tetrahedra (TetGen)."
+          long_help="Tetrahedral mesh of the shell between M0 and M1 (step 2 of Han, Xia and He 2011).">
+        Builds the tetrahedral mesh of a shell, the region between the two boundaries M0 and
+        M1 of the output of Offset Shell, with TetGen. Only the shell is meshed: the cavity
+        inside the inner surface and the outside of the outer one are removed, for any genus
+        and for thin or non-convex shells. The output holds tetrahedra only, each of positive
+        volume; with Preserve Boundary on, point i of the output is point i of the input and
+        the boundary triangles are exactly the input triangles. Point data ShellBoundary
+        (0 on M0, 1 on M1, -1 inside); field data MinimumDihedralAngle (degrees),
+        MaximumRadiusEdgeRatio, TargetEdgeLength, EstimatedThickness, SteinerPointsAdded.
+        No tet has its four vertices on one boundary (such a tet would stop the integral
+        curves of the harmonic field): Steiner points split them.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="cell" number_of_components="1"/>
+        <Documentation>
+          Triangles of both shell boundaries with the integer cell array ShellBoundary
+          (0 = M0, 1 = M1), e.g. the output of Offset Shell. The surfaces must be closed,
+          disjoint and nested, and every point must be used by a triangle.
+        </Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="TargetEdgeLength" label="Target Edge Length"
+          command="SetTargetEdgeLength" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>
+          Target tet edge length in model units: the largest tet volume allowed is that of a
+          regular tet with this edge. 0 = automatic: a third of the shell thickness (its 10th
+          percentile), so that every integral curve crosses at least about three tets.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="RadiusEdgeRatio" label="Radius Edge Ratio"
+          command="SetRadiusEdgeRatio" number_of_elements="1" default_values="1.5"
+          panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1.05" max="100"/>
+        <Documentation>
+          Largest radius-edge ratio (circumradius / shortest edge) of a tet, TetGen's -q
+          bound. Smaller values give better-shaped tets and more of them.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="PreserveBoundary" label="Preserve Boundary"
+          command="SetPreserveBoundary" number_of_elements="1" default_values="1"
+          panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Keep the input triangles exactly (TetGen -Y): no Steiner point on M0 or M1, so the
+          boundary of the tet mesh is the input triangulation and later steps can map the
+          points of M0 into the mesh. Off lets TetGen split boundary triangles.
+        </Documentation>
+      </IntVectorProperty>
+      <PropertyGroup label="Mesh Quality">
+        <Property name="TargetEdgeLength"/>
+        <Property name="RadiusEdgeRatio"/>
+        <Property name="PreserveBoundary"/>
+      </PropertyGroup>
+      <Hints>
+        <ShowInMenu category="Hex Shell"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

@@ -1,0 +1,128 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkShellTetMesher on hand-made shells: concentric spheres (M0 outside, then M0 inside), a cube
+// in a cube, a torus in a torus (genus 1, non-convex), a thin sphere shell, and with
+// PreserveBoundary off. Every mesh: tets of positive volume whose total equals
+// vol(outer) - vol(inner) of the polyhedral surfaces to 1e-6 relative, no tet with four
+// vertices on one boundary, input ids and boundary triangles kept. The automatic edge length
+// must let every radial segment of the sphere shell cross at least three tets.
+#include "HexShellTestUtilities.h"
+#include "ShellTestInputs.h"
+#include "vtkShellTetMesher.h"
+
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdList.h"
+#include "vtkMath.h"
+#include "vtkMinimalStandardRandomSequence.h"
+#include "vtkStaticCellLocator.h"
+
+#include <iostream>
+
+using namespace hexshell_test;
+
+namespace
+{
+double fieldValue(vtkUnstructuredGrid* g, const char* name)
+{
+  vtkDataArray* a = g->GetFieldData()->GetArray(name);
+  return a ? a->GetTuple1(0) : std::nan("");
+}
+
+bool meshAndCheck(const std::string& name, vtkPolyData* m0, vtkPolyData* m1, double target,
+  bool preserve, vtkSmartPointer<vtkUnstructuredGrid>* keep = nullptr, double ratio = 1.5)
+{
+  auto shell = shell_test::makeShell(m0, m1);
+  vtkNew<vtkShellTetMesher> mesher;
+  mesher->SetInputData(shell);
+  mesher->SetTargetEdgeLength(target);
+  mesher->SetPreserveBoundary(preserve);
+  mesher->SetRadiusEdgeRatio(ratio);
+  mesher->Update();
+  vtkUnstructuredGrid* mesh = mesher->GetOutput();
+  const double expected =
+    std::fabs(shell_test::enclosedVolume(m0) - shell_test::enclosedVolume(m1));
+  bool ok = shell_test::checkShellMesh(name, shell, mesh, expected, preserve);
+  const double minDihedral = fieldValue(mesh, "MinimumDihedralAngle");
+  const double maxRatio = fieldValue(mesh, "MaximumRadiusEdgeRatio");
+  std::cout << "  min dihedral " << minDihedral << " deg, max radius-edge " << maxRatio
+            << ", edge " << fieldValue(mesh, "TargetEdgeLength") << ", thickness "
+            << fieldValue(mesh, "EstimatedThickness") << ", Steiner points "
+            << fieldValue(mesh, "SteinerPointsAdded") << "\n";
+  ok &= checkRange(name + " MinimumDihedralAngle", minDihedral, 1e-6, 70.53);
+  ok &= checkRange(name + " MaximumRadiusEdgeRatio", maxRatio, 0.6123, 1e6);
+  if (keep)
+  {
+    *keep = mesh;
+  }
+  return ok;
+}
+
+/// Radial segments from the inner sphere to the outer one cross at least three tets.
+bool checkCrossings(vtkUnstructuredGrid* mesh, double rIn, double rOut)
+{
+  vtkNew<vtkStaticCellLocator> loc;
+  loc->SetDataSet(mesh);
+  loc->BuildLocator();
+  vtkNew<vtkMinimalStandardRandomSequence> rnd;
+  rnd->SetSeed(7);
+  int fewest = 1 << 30;
+  for (int k = 0; k < 200; ++k)
+  {
+    double d[3];
+    for (int c = 0; c < 3; ++c)
+    {
+      d[c] = rnd->GetRangeValue(-1, 1);
+      rnd->Next();
+    }
+    vtkMath::Normalize(d);
+    // Stay clear of the polyhedral boundaries (inscribed in the spheres).
+    const double a = rIn * 1.02, b = rOut * 0.98;
+    double p0[3] = { a * d[0], a * d[1], a * d[2] };
+    double p1[3] = { b * d[0], b * d[1], b * d[2] };
+    vtkNew<vtkIdList> cells;
+    loc->FindCellsAlongLine(p0, p1, 0.0, cells);
+    fewest = std::min(fewest, static_cast<int>(cells->GetNumberOfIds()));
+  }
+  std::cout << "  fewest tets along a radial segment: " << fewest << "\n";
+  return checkRange("tets crossed by every radial segment", fewest, 3, 1e9);
+}
+}
+
+int TestShellTetMesher(int, char*[])
+{
+  bool ok = true;
+  auto outer = shell_test::sphere(1.0, 24);
+  auto inner = shell_test::sphere(0.5, 16);
+
+  vtkSmartPointer<vtkUnstructuredGrid> auto1;
+  ok &= meshAndCheck("spheres, M0 outer", outer, inner, 0.0, true, &auto1);
+  ok &= checkNear("estimated thickness", fieldValue(auto1, "EstimatedThickness"), 0.5, 0.03);
+  ok &= checkCrossings(auto1, 0.5, 1.0);
+  ok &= meshAndCheck("spheres, M0 inner", inner, outer, 0.0, true);
+  ok &= meshAndCheck("spheres, boundary not preserved", outer, inner, 0.15, false);
+
+  ok &= meshAndCheck("cube in cube", shell_test::cube(2.0), shell_test::cube(1.0), 0.0, true);
+  ok &= meshAndCheck("cube in cube, M0 inner", shell_test::cube(1.0), shell_test::cube(2.0), 0.0,
+    true);
+
+  // Genus 1, non-convex; the inner torus has the same ring.
+  ok &= meshAndCheck("torus in torus", shell_test::torus(1.0, 0.4, 24),
+    shell_test::torus(1.0, 0.2, 16), 0.0, true);
+
+  // A thin shell (thickness 0.04, triangles about 0.1 across).
+  ok &= meshAndCheck("thin sphere shell", shell_test::sphere(1.0, 48), shell_test::sphere(0.96, 40),
+    0.05, true);
+
+  // A small sphere inside one place of a torus tube, no volume bound, a loose quality bound:
+  // far from the sphere the constrained Delaunay tets have four vertices on the torus, which
+  // Steiner points must split.
+  vtkSmartPointer<vtkUnstructuredGrid> coarse;
+  const double off[3] = { 1.0, 0.0, 0.0 };
+  ok &= meshAndCheck("small sphere in a torus tube, loose quality", shell_test::torus(1.0, 0.3, 12),
+    shell_test::sphere(0.1, 6, off), 100.0, true, &coarse, 100.0);
+  ok &= checkRange("sphere in torus: Steiner points added",
+    fieldValue(coarse, "SteinerPointsAdded"), 1, 1e6);
+
+  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
+}
