@@ -1,0 +1,137 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * The polycube map h: M0 -> P0 of a closed triangle surface, in plain C++ (no VTK).
+ *
+ * Labels: 0..5 = +X, -X, +Y, -Y, +Z, -Z (axis = label / 2, sign = + for even labels).
+ * A chart is a connected set of triangles (across edges) with one label; a corner is a vertex
+ * where three or more charts meet.
+ *
+ * The method (ours; the ingredients follow Gregson et al. 2011 and Livesu et al. 2013):
+ *  1. deformation (optional): a few iterations of a Poisson solve that rotates each
+ *     triangle toward its nearest axis direction (one factorisation, three solves per step);
+ *  2. labeling: the nearest axis of the deformed normal, then iterated conditional modes on
+ *     area * (1 - n.a) + compactness * edge length (never opposite labels side by side), then
+ *     repairs: opposite labels, small charts, corners with more than three charts;
+ *  3. validation of the labeling: each chart of genus 0, every boundary loop with >= 4
+ *     corners, corners of exactly three charts, no pinched chart, no opposite labels meeting;
+ *  4. positions: per axis, one unknown per chart plane and per free vertex coordinate, a
+ *     positive-weight least squares toward the (deformed) edge vectors; chart planes are then
+ *     quantized to the lattice u Z while every polycube edge keeps its direction and a
+ *     length >= u, and the free coordinates are solved again; where triangles flip, the chart
+ *     boundaries are re-placed by arc length and each chart's interior by a Tutte embedding;
+ *  5. check: every triangle on its chart's plane and of positive area seen along its label's
+ *     outward axis.
+ */
+#ifndef hexshell_Polycube_h
+#define hexshell_Polycube_h
+
+#include "Result.h"
+#include "SurfaceCheck.h" // for Triangle
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace hexshell
+{
+inline int labelAxis(int label) { return label / 2; }
+inline double labelSign(int label) { return (label % 2) ? -1.0 : 1.0; }
+inline bool labelsOpposite(int a, int b) { return a != b && a / 2 == b / 2; }
+/// "+X", "-X", ... "-Z" (or "?" for an invalid code).
+const char* labelName(int label);
+
+/// Adjacency of a closed, manifold, consistently oriented triangle surface.
+struct PolycubeMesh
+{
+  std::int64_t numberOfPoints = 0;
+  std::vector<double> xyz;                 ///< 3 per point
+  std::vector<Triangle> tris;
+  std::vector<std::array<std::int64_t, 3>> adjacent; ///< triangle across edge (v[i], v[i+1])
+  std::vector<std::vector<std::int64_t>> fans;       ///< per vertex: its triangles, in order
+  std::vector<double> area;                          ///< per triangle
+  double totalArea = 0.0;
+  double diagonal = 0.0;                             ///< of the bounding box
+  double meanEdge = 0.0;
+
+  /// Build the adjacency; fails (InvalidInput) on an open or non-manifold surface.
+  Result build(const std::vector<double>& xyz, const std::vector<Triangle>& tris);
+};
+
+/// One invalid chart (or corner) and why.
+struct ChartIssue
+{
+  int chart = -1;       ///< chart id (-1 when the issue belongs to a vertex)
+  int label = -1;       ///< the chart's label (-1 when not a chart issue)
+  std::int64_t vertex = -1; ///< a vertex where the problem is (or -1)
+  std::string reason;
+};
+
+/// Charts, corners and the validity of a labeling.
+struct ChartStructure
+{
+  std::vector<int> chartOfTriangle;
+  std::vector<int> chartLabel;          ///< per chart
+  std::vector<double> chartArea;        ///< per chart
+  std::vector<std::int64_t> corners;    ///< vertices of >= 3 charts
+  std::vector<std::vector<int>> chartsOfVertex; ///< distinct charts around each vertex
+  std::vector<ChartIssue> issues;       ///< empty when the labeling is valid
+  int numberOfCharts() const { return static_cast<int>(chartLabel.size()); }
+};
+
+/// Split a labeling into charts and check it (step 3).
+ChartStructure analyzeCharts(const PolycubeMesh& mesh, const std::vector<int>& labels);
+
+struct PolycubeParams
+{
+  double compactness = 1.0;          ///< weight of the boundary length in the labeling (>= 0)
+  double minimumChartArea = 0.002;   ///< charts below this fraction of the area are merged
+  int deformationIterations = 6;     ///< Poisson steps toward the axes before labeling (0 = off)
+  double latticeSpacing = 0.0;       ///< u in model units; 0 = automatic (diagonal / 40)
+  int maximumRepairIterations = 30;  ///< rounds of the labeling repairs
+};
+
+/// Everything the filter needs.
+struct PolycubeResult : Result
+{
+  std::vector<int> labels;               ///< per triangle
+  std::vector<double> deformed;          ///< 3 per point: the surface after step 1
+  std::vector<double> coordinates;       ///< 3 per point: the position on P0
+  ChartStructure charts;
+  double latticeSpacing = 0.0;
+  bool valid = false;                    ///< P0 is a valid polycube and h a bijection
+  std::int64_t flippedTriangles = 0;
+  std::int64_t offPlaneTriangles = 0;
+  double angleDistortionMean = 0, angleDistortionMax = 0;
+  double areaDistortionMean = 0, areaDistortionMax = 0;
+  std::vector<ChartIssue> issues;        ///< labeling and embedding problems (empty if valid)
+  std::string summary() const;           ///< issues as text, a line each (first 20)
+};
+
+using ProgressFunction = std::function<void(double, const char*)>;
+
+/// Automatic labeling (steps 1-2) of a built mesh.
+std::vector<int> computeLabeling(const PolycubeMesh& mesh, const PolycubeParams& params,
+  std::vector<double>& deformed, const ProgressFunction& progress = nullptr);
+
+/// Steps 3-5 for a given labeling; `target` (3 per point) is the geometry the positions follow
+/// (the deformed surface, or the input).
+PolycubeResult computeEmbedding(const PolycubeMesh& mesh, const std::vector<int>& labels,
+  const std::vector<double>& target, const PolycubeParams& params,
+  const ProgressFunction& progress = nullptr);
+
+/// The whole map: labeling (unless `userLabels` is given, used as is), embedding, checks.
+PolycubeResult computePolycube(const std::vector<double>& xyz, const std::vector<Triangle>& tris,
+  const PolycubeParams& params, const std::vector<int>* userLabels = nullptr,
+  const ProgressFunction& progress = nullptr);
+
+/// Check P0 (`coords`) against the labeling: counts of triangles off their chart plane (by
+/// more than 1e-9 of the size of P0) and of flipped or degenerate triangles.
+void checkPolycube(const PolycubeMesh& mesh, const std::vector<int>& labels,
+  const std::vector<double>& coords, std::int64_t& offPlane, std::int64_t& flipped,
+  std::vector<std::int64_t>* flippedList = nullptr);
+}
+
+#endif

@@ -1,0 +1,382 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
+// SPDX-License-Identifier: BSD-3-Clause
+// Adjacency of the surface, the chart structure of a labeling and its validation (steps 3 of
+// Polycube.h).
+#include "Polycube.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+
+namespace hexshell
+{
+const char* labelName(int label)
+{
+  static const char* names[6] = { "+X", "-X", "+Y", "-Y", "+Z", "-Z" };
+  return (label >= 0 && label < 6) ? names[label] : "?";
+}
+
+Result PolycubeMesh::build(const std::vector<double>& pts, const std::vector<Triangle>& triangles)
+{
+  Result r;
+  this->xyz = pts;
+  this->tris = triangles;
+  this->numberOfPoints = static_cast<std::int64_t>(pts.size() / 3);
+  const std::int64_t nt = static_cast<std::int64_t>(triangles.size());
+  if (nt < 4 || this->numberOfPoints < 4)
+  {
+    r.fail(Status::InvalidInput, "the surface has fewer than 4 triangles or points");
+    return r;
+  }
+  struct HalfEdge
+  {
+    std::int64_t a, b, t;
+    int i;
+  };
+  std::vector<HalfEdge> he;
+  he.reserve(3 * nt);
+  for (std::int64_t t = 0; t < nt; ++t)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      const std::int64_t a = triangles[t][i], b = triangles[t][(i + 1) % 3];
+      if (a < 0 || b < 0 || a >= this->numberOfPoints || b >= this->numberOfPoints || a == b)
+      {
+        r.fail(Status::InvalidInput, "a triangle has a bad or repeated point index");
+        return r;
+      }
+      he.push_back({ std::min(a, b), std::max(a, b), t, i });
+    }
+  }
+  std::sort(he.begin(), he.end(), [](const HalfEdge& x, const HalfEdge& y) {
+    return x.a != y.a ? x.a < y.a : x.b < y.b;
+  });
+  this->adjacent.assign(nt, { { -1, -1, -1 } });
+  double edgeSum = 0.0;
+  std::size_t nEdges = 0;
+  for (std::size_t k = 0; k < he.size();)
+  {
+    std::size_t m = k + 1;
+    while (m < he.size() && he[m].a == he[k].a && he[m].b == he[k].b)
+    {
+      ++m;
+    }
+    if (m - k != 2)
+    {
+      r.fail(Status::InvalidInput,
+        m - k == 1 ? "the surface is open (an edge with one triangle): close it first"
+                   : "the surface is not manifold (an edge with three or more triangles)");
+      return r;
+    }
+    this->adjacent[he[k].t][he[k].i] = he[k + 1].t;
+    this->adjacent[he[k + 1].t][he[k + 1].i] = he[k].t;
+    double l2 = 0;
+    for (int c = 0; c < 3; ++c)
+    {
+      const double d = pts[3 * he[k].a + c] - pts[3 * he[k].b + c];
+      l2 += d * d;
+    }
+    edgeSum += std::sqrt(l2);
+    ++nEdges;
+    k = m;
+  }
+  this->meanEdge = edgeSum / static_cast<double>(std::max<std::size_t>(nEdges, 1));
+
+  // Ordered fans: the triangle after t around v is the one across t's edge (v_prev, v).
+  std::vector<std::vector<std::int64_t>> unordered(this->numberOfPoints);
+  for (std::int64_t t = 0; t < nt; ++t)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      unordered[triangles[t][i]].push_back(t);
+    }
+  }
+  this->fans.assign(this->numberOfPoints, {});
+  for (std::int64_t v = 0; v < this->numberOfPoints; ++v)
+  {
+    if (unordered[v].empty())
+    {
+      continue;
+    }
+    auto& fan = this->fans[v];
+    const std::int64_t t0 = unordered[v][0];
+    std::int64_t cur = t0;
+    do
+    {
+      fan.push_back(cur);
+      int k = 0;
+      while (triangles[cur][k] != v)
+      {
+        ++k;
+      }
+      cur = this->adjacent[cur][(k + 2) % 3];
+    } while (cur != t0 && fan.size() <= unordered[v].size());
+    if (fan.size() != unordered[v].size())
+    {
+      r.fail(Status::InvalidInput,
+        "the surface has a pinched vertex (more than one fan of triangles) or is not consistently "
+        "oriented: repair it first");
+      return r;
+    }
+  }
+
+  this->area.assign(nt, 0.0);
+  this->totalArea = 0.0;
+  for (std::int64_t t = 0; t < nt; ++t)
+  {
+    const double* p0 = &pts[3 * triangles[t][0]];
+    const double* p1 = &pts[3 * triangles[t][1]];
+    const double* p2 = &pts[3 * triangles[t][2]];
+    const double e1[3] = { p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2] };
+    const double e2[3] = { p2[0] - p0[0], p2[1] - p0[1], p2[2] - p0[2] };
+    const double c[3] = { e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+      e1[0] * e2[1] - e1[1] * e2[0] };
+    this->area[t] = 0.5 * std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+    this->totalArea += this->area[t];
+  }
+  double lo[3] = { 1e300, 1e300, 1e300 }, hi[3] = { -1e300, -1e300, -1e300 };
+  for (std::int64_t v = 0; v < this->numberOfPoints; ++v)
+  {
+    if (this->fans[v].empty())
+    {
+      continue;
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+      lo[c] = std::min(lo[c], pts[3 * v + c]);
+      hi[c] = std::max(hi[c], pts[3 * v + c]);
+    }
+  }
+  this->diagonal = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+    (hi[2] - lo[2]) * (hi[2] - lo[2]));
+  return r;
+}
+
+ChartStructure analyzeCharts(const PolycubeMesh& mesh, const std::vector<int>& labels)
+{
+  ChartStructure cs;
+  const std::int64_t nt = static_cast<std::int64_t>(mesh.tris.size());
+  const std::int64_t nv = mesh.numberOfPoints;
+  cs.chartOfTriangle.assign(nt, -1);
+  std::vector<std::int64_t> stack;
+  for (std::int64_t s = 0; s < nt; ++s)
+  {
+    if (cs.chartOfTriangle[s] >= 0)
+    {
+      continue;
+    }
+    const int id = static_cast<int>(cs.chartLabel.size());
+    cs.chartLabel.push_back(labels[s]);
+    cs.chartArea.push_back(0.0);
+    cs.chartOfTriangle[s] = id;
+    stack.assign(1, s);
+    while (!stack.empty())
+    {
+      const std::int64_t t = stack.back();
+      stack.pop_back();
+      cs.chartArea[id] += mesh.area[t];
+      for (int i = 0; i < 3; ++i)
+      {
+        const std::int64_t n = mesh.adjacent[t][i];
+        if (cs.chartOfTriangle[n] < 0 && labels[n] == labels[t])
+        {
+          cs.chartOfTriangle[n] = id;
+          stack.push_back(n);
+        }
+      }
+    }
+  }
+  const int nc = cs.numberOfCharts();
+
+  // Vertices: distinct charts, runs of the fan, corners.
+  cs.chartsOfVertex.assign(nv, {});
+  std::vector<int> vertexCount(nc, 0);
+  for (std::int64_t v = 0; v < nv; ++v)
+  {
+    const auto& fan = mesh.fans[v];
+    if (fan.empty())
+    {
+      continue;
+    }
+    auto& cv = cs.chartsOfVertex[v];
+    int runs = 0;
+    for (std::size_t k = 0; k < fan.size(); ++k)
+    {
+      const int c = cs.chartOfTriangle[fan[k]];
+      if (std::find(cv.begin(), cv.end(), c) == cv.end())
+      {
+        cv.push_back(c);
+      }
+      if (c != cs.chartOfTriangle[fan[(k + 1) % fan.size()]])
+      {
+        ++runs;
+      }
+    }
+    for (int c : cv)
+    {
+      ++vertexCount[c];
+    }
+    const int distinct = static_cast<int>(cv.size());
+    if (distinct >= 3)
+    {
+      cs.corners.push_back(v);
+    }
+    std::ostringstream why;
+    if (runs >= 2 && distinct < runs)
+    {
+      why << "a chart touches itself at a vertex (pinched chart: " << runs << " fan runs but "
+          << distinct << " charts)";
+    }
+    else if (distinct > 3)
+    {
+      why << "corner where " << distinct << " charts meet (a polycube corner needs exactly 3)";
+    }
+    else
+    {
+      for (std::size_t a = 0; a < cv.size(); ++a)
+      {
+        for (std::size_t b = a + 1; b < cv.size(); ++b)
+        {
+          if (labelsOpposite(cs.chartLabel[cv[a]], cs.chartLabel[cv[b]]))
+          {
+            why << "opposite labels " << labelName(cs.chartLabel[cv[a]]) << " (chart " << cv[a]
+                << ") and " << labelName(cs.chartLabel[cv[b]]) << " (chart " << cv[b]
+                << ") meet";
+          }
+        }
+      }
+    }
+    if (!why.str().empty())
+    {
+      ChartIssue is;
+      is.vertex = v;
+      is.chart = cv[0];
+      is.label = cs.chartLabel[cv[0]];
+      is.reason = why.str();
+      cs.issues.push_back(is);
+    }
+  }
+
+  // Charts: genus from the Euler characteristic, boundary loops and their corners.
+  std::vector<std::int64_t> boundaryEdges(nc, 0), faces(nc, 0);
+  struct Next
+  {
+    int c;
+    std::int64_t a, b;
+  };
+  std::vector<Next> next;
+  for (std::int64_t t = 0; t < nt; ++t)
+  {
+    const int c = cs.chartOfTriangle[t];
+    ++faces[c];
+    for (int i = 0; i < 3; ++i)
+    {
+      if (cs.chartOfTriangle[mesh.adjacent[t][i]] != c)
+      {
+        ++boundaryEdges[c];
+        next.push_back({ c, mesh.tris[t][i], mesh.tris[t][(i + 1) % 3] });
+      }
+    }
+  }
+  std::sort(next.begin(), next.end(),
+    [](const Next& x, const Next& y) { return x.c != y.c ? x.c < y.c : x.a < y.a; });
+  std::vector<char> used(next.size(), 0);
+  auto findNext = [&](int c, std::int64_t a) -> std::int64_t {
+    auto it = std::lower_bound(next.begin(), next.end(), Next{ c, a, 0 },
+      [](const Next& x, const Next& y) { return x.c != y.c ? x.c < y.c : x.a < y.a; });
+    while (it != next.end() && it->c == c && it->a == a)
+    {
+      if (!used[it - next.begin()])
+      {
+        return it - next.begin();
+      }
+      ++it;
+    }
+    return -1;
+  };
+  std::vector<int> loops(nc, 0);
+  std::vector<std::vector<int>> loopCorners(nc);
+  for (std::size_t k = 0; k < next.size(); ++k)
+  {
+    if (used[k])
+    {
+      continue;
+    }
+    const int c = next[k].c;
+    int corners = 0;
+    std::int64_t e = static_cast<std::int64_t>(k);
+    while (e >= 0)
+    {
+      used[e] = 1;
+      if (cs.chartsOfVertex[next[e].b].size() >= 3)
+      {
+        ++corners;
+      }
+      e = findNext(c, next[e].b);
+    }
+    ++loops[c];
+    loopCorners[c].push_back(corners);
+  }
+  for (int c = 0; c < nc; ++c)
+  {
+    const std::int64_t E = (3 * faces[c] + boundaryEdges[c]) / 2;
+    const std::int64_t chi = vertexCount[c] - E + faces[c];
+    const std::int64_t genus2 = 2 - chi - loops[c];
+    std::ostringstream why;
+    if (loops[c] == 0)
+    {
+      why << "one label covers the whole surface";
+    }
+    else if (genus2 != 0)
+    {
+      why << "the chart wraps around a handle (genus " << genus2 / 2.0 << ")";
+    }
+    else
+    {
+      for (int k : loopCorners[c])
+      {
+        if (k < 4)
+        {
+          why << "a boundary loop of the chart has " << k
+              << " corners (a polycube face needs at least 4)";
+          break;
+        }
+      }
+    }
+    if (!why.str().empty())
+    {
+      ChartIssue is;
+      is.chart = c;
+      is.label = cs.chartLabel[c];
+      is.reason = why.str();
+      cs.issues.push_back(is);
+    }
+  }
+  return cs;
+}
+
+std::string PolycubeResult::summary() const
+{
+  std::ostringstream s;
+  std::size_t k = 0;
+  for (const auto& is : this->issues)
+  {
+    if (k++ == 20)
+    {
+      s << "... and " << this->issues.size() - 20 << " more\n";
+      break;
+    }
+    if (is.chart >= 0)
+    {
+      s << "chart " << is.chart << " (" << labelName(is.label) << ")";
+    }
+    if (is.vertex >= 0)
+    {
+      s << (is.chart >= 0 ? ", " : "") << "vertex " << is.vertex;
+    }
+    s << ": " << is.reason << "\n";
+  }
+  return s.str();
+}
+}

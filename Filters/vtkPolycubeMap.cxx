@@ -1,0 +1,228 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkPolycubeMap.h"
+
+#include "HexShellSurfaceTools.h"
+#include "Polycube.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+
+#include <string>
+#include <vector>
+
+vtkStandardNewMacro(vtkPolycubeMap);
+
+vtkPolycubeMap::vtkPolycubeMap()
+{
+  this->SetNumberOfInputPorts(1);
+  this->SetNumberOfOutputPorts(2);
+}
+
+vtkPolycubeMap::~vtkPolycubeMap() = default;
+
+namespace
+{
+template <typename T>
+void addField(vtkFieldData* fd, const char* name, T value)
+{
+  if (std::is_integral<T>::value)
+  {
+    vtkNew<vtkIntArray> a;
+    a->SetName(name);
+    a->InsertNextValue(static_cast<int>(value));
+    fd->AddArray(a);
+  }
+  else
+  {
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(name);
+    a->InsertNextValue(static_cast<double>(value));
+    fd->AddArray(a);
+  }
+}
+}
+
+int vtkPolycubeMap::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  vtkPolyData* cube = vtkPolyData::GetData(outputVector, 1);
+  if (!input || !output || !cube)
+  {
+    vtkErrorMacro("No input surface or outputs: connect a vtkPolyData of triangles to port 0.");
+    return 0;
+  }
+
+  // Phase 0: validate and convert.
+  hexshell::SurfaceReport report;
+  std::string why;
+  if (!hexshell::checkClosedSurface(input, "The input surface", report, why))
+  {
+    vtkErrorMacro(<< why);
+    return 0;
+  }
+  std::vector<double> xyz;
+  std::vector<hexshell::Triangle> tris;
+  if (!hexshell::polyDataToTriangles(input, xyz, tris, why))
+  {
+    vtkErrorMacro(<< "The input surface is not a triangle surface: " << why);
+    return 0;
+  }
+  const bool reoriented = report.signedVolume < 0;
+  if (reoriented)
+  {
+    for (auto& t : tris)
+    {
+      std::swap(t[1], t[2]);
+    }
+  }
+  std::vector<int> userLabels;
+  bool haveUser = false;
+  vtkDataArray* given = input->GetCellData()->GetArray("ChartLabel");
+  if (this->UseInputLabels && given)
+  {
+    if (given->GetNumberOfComponents() != 1 ||
+      given->GetNumberOfTuples() != static_cast<vtkIdType>(tris.size()))
+    {
+      vtkErrorMacro(<< "The input cell array ChartLabel has " << given->GetNumberOfComponents()
+                    << " components and " << given->GetNumberOfTuples()
+                    << " tuples; expected 1 component per triangle (" << tris.size()
+                    << "). Remove it or turn UseInputLabels off.");
+      return 0;
+    }
+    userLabels.resize(tris.size());
+    for (std::size_t t = 0; t < tris.size(); ++t)
+    {
+      const double v = given->GetComponent(static_cast<vtkIdType>(t), 0);
+      if (v < 0 || v > 5 || v != static_cast<int>(v))
+      {
+        vtkErrorMacro(<< "The input ChartLabel of triangle " << t << " is " << v
+                      << "; labels are integers 0..5 (+X,-X,+Y,-Y,+Z,-Z).");
+        return 0;
+      }
+      userLabels[t] = static_cast<int>(v);
+    }
+    haveUser = true;
+  }
+
+  // Phases 1-5 in Core: deformation, labeling and repairs (unless given), charts, positions,
+  // quantization, untangling, checks.
+  hexshell::PolycubeParams params;
+  params.compactness = this->Compactness;
+  params.minimumChartArea = this->MinimumChartArea;
+  params.deformationIterations = this->NumberOfDeformationIterations;
+  params.latticeSpacing = this->LatticeSpacing;
+  params.maximumRepairIterations = this->MaximumNumberOfRepairIterations;
+  auto progress = [this](double p, const char* phase) {
+    this->SetProgressText(phase);
+    this->UpdateProgress(p);
+  };
+  this->UpdateProgress(0.0);
+  hexshell::PolycubeResult res =
+    hexshell::computePolycube(xyz, tris, params, haveUser ? &userLabels : nullptr, progress);
+  if (!res.ok())
+  {
+    vtkErrorMacro(<< "The polycube map failed: " << res.message);
+    return 0;
+  }
+  if (!res.valid)
+  {
+    vtkWarningMacro(<< "No valid polycube for this " << (haveUser ? "given" : "automatic")
+                    << " labeling (" << res.charts.numberOfCharts() << " charts, "
+                    << res.charts.corners.size() << " corners, " << res.flippedTriangles
+                    << " flipped triangles); PolycubeValid = 0. Invalid charts:\n"
+                    << res.summary()
+                    << "Try a higher Compactness or MinimumChartArea, more deformation "
+                       "iterations, or give a ChartLabel array.");
+  }
+
+  // Output 0: M0 with the arrays.
+  output->ShallowCopy(input);
+  if (reoriented)
+  {
+    vtkNew<vtkCellArray> polys;
+    for (const auto& t : tris)
+    {
+      const vtkIdType ids[3] = { t[0], t[1], t[2] };
+      polys->InsertNextCell(3, ids);
+    }
+    output->SetPolys(polys);
+  }
+  const vtkIdType np = input->GetNumberOfPoints();
+  vtkNew<vtkDoubleArray> coords;
+  coords->SetName("PolycubeCoordinates");
+  coords->SetNumberOfComponents(3);
+  coords->SetNumberOfTuples(np);
+  for (vtkIdType i = 0; i < np; ++i)
+  {
+    coords->SetTypedTuple(i, &res.coordinates[3 * i]);
+  }
+  output->GetPointData()->AddArray(coords);
+  vtkNew<vtkIntArray> labels;
+  labels->SetName("ChartLabel");
+  vtkNew<vtkIntArray> chartIds;
+  chartIds->SetName("ChartId");
+  labels->SetNumberOfTuples(static_cast<vtkIdType>(tris.size()));
+  chartIds->SetNumberOfTuples(static_cast<vtkIdType>(tris.size()));
+  for (std::size_t t = 0; t < tris.size(); ++t)
+  {
+    labels->SetValue(static_cast<vtkIdType>(t), res.labels[t]);
+    chartIds->SetValue(static_cast<vtkIdType>(t), res.charts.chartOfTriangle[t]);
+  }
+  output->GetCellData()->RemoveArray("ChartLabel");
+  output->GetCellData()->AddArray(labels);
+  output->GetCellData()->AddArray(chartIds);
+  vtkNew<vtkFieldData> fd;
+  fd->ShallowCopy(input->GetFieldData());
+  addField(fd, "PolycubeLatticeSpacing", res.latticeSpacing);
+  addField(fd, "PolycubeValid", res.valid ? 1 : 0);
+  addField(fd, "NumberOfCharts", res.charts.numberOfCharts());
+  addField(fd, "NumberOfCorners", static_cast<int>(res.charts.corners.size()));
+  addField(fd, "FlippedTriangles", static_cast<int>(res.flippedTriangles));
+  addField(fd, "AngleDistortionMean", res.angleDistortionMean);
+  addField(fd, "AngleDistortionMax", res.angleDistortionMax);
+  addField(fd, "AreaDistortionMean", res.areaDistortionMean);
+  addField(fd, "AreaDistortionMax", res.areaDistortionMax);
+  output->SetFieldData(fd);
+
+  // Output 1: P0.
+  vtkNew<vtkPoints> pts;
+  pts->SetDataTypeToDouble();
+  pts->SetNumberOfPoints(np);
+  for (vtkIdType i = 0; i < np; ++i)
+  {
+    pts->SetPoint(i, &res.coordinates[3 * i]);
+  }
+  cube->SetPoints(pts);
+  cube->SetPolys(output->GetPolys());
+  cube->GetCellData()->AddArray(labels);
+  cube->GetCellData()->AddArray(chartIds);
+  cube->SetFieldData(fd);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkPolycubeMap::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Compactness: " << this->Compactness << "\n";
+  os << indent << "MinimumChartArea: " << this->MinimumChartArea << "\n";
+  os << indent << "NumberOfDeformationIterations: " << this->NumberOfDeformationIterations << "\n";
+  os << indent << "LatticeSpacing: " << this->LatticeSpacing << "\n";
+  os << indent << "MaximumNumberOfRepairIterations: " << this->MaximumNumberOfRepairIterations
+     << "\n";
+  os << indent << "UseInputLabels: " << (this->UseInputLabels ? "On" : "Off") << "\n";
+}

@@ -1,0 +1,140 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkPolycubeMap
+ * @brief   computes a polycube map h: M0 -> P0 of a closed triangle surface
+ *
+ * vtkPolycubeMap labels every triangle of a closed surface M0 with one of the six axis
+ * directions, groups the triangles into charts (connected sets of one label), and computes
+ * the position of every vertex on a polycube P0: each chart lies in one axis-aligned plane, each
+ * plane sits on the lattice u Z, and no triangle of P0 flips, so that h is a bijection. The
+ * lattice squares on P0's faces, mapped back through h, are the quad mesh of M0
+ * (vtkPolycubeQuadMesher).
+ *
+ * Input (port 0): a vtkPolyData of triangles only, closed, manifold, consistently oriented, of
+ * any genus. An inward-facing surface (signed volume < 0) is reoriented. An optional cell array
+ * `ChartLabel` (int, one component, values 0..5) is the user's labeling and is used as given
+ * (when UseInputLabels is on); it is still validated.
+ *
+ * Output 0: M0 (the input's points and point data, its triangles oriented outward) with
+ * - point data `PolycubeCoordinates` (double, 3 components): the vertex's position on P0;
+ * - cell data `ChartLabel` (int): 0 = +X, 1 = -X, 2 = +Y, 3 = -Y, 4 = +Z, 5 = -Z;
+ * - cell data `ChartId` (int): the chart of the triangle, 0..NumberOfCharts-1;
+ * - field data `PolycubeLatticeSpacing` (double u > 0: every chart's constant coordinate is an
+ *   integer multiple of u), `PolycubeValid` (int: 1 if every chart is planar and axis-aligned,
+ *   no triangle of P0 is flipped or degenerate and the labeling is valid; 0 otherwise),
+ *   `NumberOfCharts`, `NumberOfCorners` (int), `FlippedTriangles` (int),
+ *   `AngleDistortionMean`, `AngleDistortionMax` (double: (s1/s2 + s2/s1)/2 of the Jacobian of h
+ *   per triangle, 1 = conformal; mean weighted by area), `AreaDistortionMean`,
+ *   `AreaDistortionMax` (double: (r + 1/r)/2 of the area ratio r after the global scale is
+ *   removed, 1 = area-preserving).
+ * Output 1: P0, M0's triangles at their PolycubeCoordinates, with cell data `ChartLabel` and
+ * `ChartId`.
+ *
+ * Algorithm (see Core/Polycube.h): a few Poisson steps deform the surface toward the axes
+ * (Gregson et al. 2011); each triangle takes the axis nearest its deformed normal, then
+ * iterated conditional modes trade fidelity to the normal against boundary length
+ * (Compactness), never putting opposite labels side by side (Livesu et al. 2013); repairs
+ * merge charts that are too small or that cannot be a polycube face and split corners of more
+ * than three charts. Positions: per axis, one unknown per chart plane and per free vertex
+ * coordinate, in a positive-weight least squares toward the deformed edge vectors; the planes
+ * are rounded to the lattice with every polycube edge kept >= u long and in its direction; the
+ * free coordinates are solved again; where triangles flip, the chart boundaries are placed by
+ * arc length and the chart interiors by least squares or a Tutte embedding.
+ *
+ * @warning Where no valid polycube results (for instance a labeling with a corner of four
+ * charts, a chart around a handle, or flipped triangles that the untangling cannot remove),
+ * the filter warns with the chart ids, labels and reasons, and still produces both outputs
+ * with PolycubeValid = 0, for inspection. Consumers must check PolycubeValid. Self-intersection
+ * of P0 (two distant parts of the polycube overlapping) is not checked.
+ * Input that is not a closed manifold triangle surface gives an error and empty outputs.
+ *
+ * @sa vtkPolycubeQuadMesher vtkShellHexSweep
+ */
+#ifndef vtkPolycubeMap_h
+#define vtkPolycubeMap_h
+
+#include "HexShellFiltersModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class HEXSHELLFILTERS_EXPORT vtkPolycubeMap : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkPolycubeMap* New();
+  vtkTypeMacro(vtkPolycubeMap, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * Weight of the chart boundary length against the fidelity to the normals, >= 0. Higher
+   * values give fewer charts and corners (a coarser polycube), lower values a polycube that
+   * follows the shape more closely. Default: 1.
+   */
+  vtkSetClampMacro(Compactness, double, 0.0, 100.0);
+  vtkGetMacro(Compactness, double);
+  ///@}
+
+  ///@{
+  /**
+   * Charts whose area is below this fraction of the surface area are merged into a
+   * neighbour, in [0, 0.5]. Default: 0.002.
+   */
+  vtkSetClampMacro(MinimumChartArea, double, 0.0, 0.5);
+  vtkGetMacro(MinimumChartArea, double);
+  ///@}
+
+  ///@{
+  /**
+   * Number of Poisson steps that deform the surface toward the axes before labeling, in
+   * [0, 100]; 0 labels the input's own normals. Default: 6.
+   */
+  vtkSetClampMacro(NumberOfDeformationIterations, int, 0, 100);
+  vtkGetMacro(NumberOfDeformationIterations, int);
+  ///@}
+
+  ///@{
+  /**
+   * Lattice spacing u of P0, in model units, >= 0; every chart plane is a multiple of u.
+   * 0 = automatic: the bounding-box diagonal / 40. Default: 0.
+   */
+  vtkSetClampMacro(LatticeSpacing, double, 0.0, 1e300);
+  vtkGetMacro(LatticeSpacing, double);
+  ///@}
+
+  ///@{
+  /**
+   * Maximum number of rounds of labeling repairs, in [0, 1000]. Default: 30.
+   */
+  vtkSetClampMacro(MaximumNumberOfRepairIterations, int, 0, 1000);
+  vtkGetMacro(MaximumNumberOfRepairIterations, int);
+  ///@}
+
+  ///@{
+  /**
+   * Use a `ChartLabel` cell array of the input as the labeling (instead of computing one).
+   * Default: on.
+   */
+  vtkSetMacro(UseInputLabels, bool);
+  vtkGetMacro(UseInputLabels, bool);
+  vtkBooleanMacro(UseInputLabels, bool);
+  ///@}
+
+protected:
+  vtkPolycubeMap();
+  ~vtkPolycubeMap() override;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double Compactness = 1.0;
+  double MinimumChartArea = 0.002;
+  int NumberOfDeformationIterations = 6;
+  double LatticeSpacing = 0.0;
+  int MaximumNumberOfRepairIterations = 30;
+  bool UseInputLabels = true;
+
+private:
+  vtkPolycubeMap(const vtkPolycubeMap&) = delete;
+  void operator=(const vtkPolycubeMap&) = delete;
+};
+
+#endif
