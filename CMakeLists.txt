@@ -93,6 +93,15 @@ endif ()
 
 add_subdirectory(Apps)
 
+option(HEXSHELL_BUILD_BENCHMARKS "Build the benchmarks in bench/ (run on demand, not by ctest)" ON)
+if (HEXSHELL_BUILD_BENCHMARKS AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt")
+  if (NOT DEFINED HEXSHELL_MODELS_DIR)
+    set(HEXSHELL_MODELS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/models" CACHE PATH
+      "Folder of the shared surface models")
+  endif ()
+  add_subdirectory(bench)
+endif ()
+
 # A CMake package so that a VTK application elsewhere can find_package(HexShell).
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/HexShellConfig.cmake.in

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numeric>
 #include <sstream>
 
@@ -192,6 +193,7 @@ ChartStructure analyzeCharts(const PolycubeMesh& mesh, const std::vector<int>& l
   // Vertices: distinct charts, runs of the fan, corners.
   cs.chartsOfVertex.assign(nv, {});
   std::vector<int> vertexCount(nc, 0);
+  std::map<std::pair<int, int>, std::pair<std::size_t, int>> oppositePairs;
   for (std::int64_t v = 0; v < nv; ++v)
   {
     const auto& fan = mesh.fans[v];
@@ -240,6 +242,15 @@ ChartStructure analyzeCharts(const PolycubeMesh& mesh, const std::vector<int>& l
         {
           if (labelsOpposite(cs.chartLabel[cv[a]], cs.chartLabel[cv[b]]))
           {
+            // One issue per pair of charts, counting the vertices.
+            const auto key = std::make_pair(std::min(cv[a], cv[b]), std::max(cv[a], cv[b]));
+            auto found = oppositePairs.find(key);
+            if (found != oppositePairs.end())
+            {
+              ++found->second.second;
+              continue;
+            }
+            oppositePairs[key] = std::make_pair(cs.issues.size(), 1);
             why << "opposite labels " << labelName(cs.chartLabel[cv[a]]) << " (chart " << cv[a]
                 << ") and " << labelName(cs.chartLabel[cv[b]]) << " (chart " << cv[b]
                 << ") meet";
@@ -255,6 +266,15 @@ ChartStructure analyzeCharts(const PolycubeMesh& mesh, const std::vector<int>& l
       is.label = cs.chartLabel[cv[0]];
       is.reason = why.str();
       cs.issues.push_back(is);
+    }
+  }
+
+  for (const auto& kv : oppositePairs)
+  {
+    if (kv.second.second > 1)
+    {
+      cs.issues[kv.second.first].reason +=
+        " (at " + std::to_string(kv.second.second) + " vertices)";
     }
   }
 

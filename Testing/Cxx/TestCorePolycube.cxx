@@ -1,0 +1,243 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
+// SPDX-License-Identifier: BSD-3-Clause
+// Core/Polycube without VTK: the chart structure of a cube's exact labeling (6 charts, 8
+// corners, valid), the issues of broken labelings (one label everywhere, a corner of four
+// charts, opposite labels side by side), and the whole map on a UV sphere and a round torus
+// built here: every triangle on a lattice plane of its axis, none flipped, valid.
+#include "HexShellTestUtilities.h"
+#include "Polycube.h"
+
+#include <cmath>
+#include <iostream>
+
+using namespace hexshell;
+using hexshell_test::check;
+using hexshell_test::checkNear;
+using hexshell_test::checkRange;
+
+namespace
+{
+/// A cube [0,n]^3 with an n x n grid per face, outward, and its exact labeling.
+void makeCube(int n, std::vector<double>& xyz, std::vector<Triangle>& tris, std::vector<int>& labels)
+{
+  xyz.clear();
+  tris.clear();
+  labels.clear();
+  std::vector<std::int64_t> index((n + 1) * (n + 1) * (n + 1), -1);
+  auto id = [&](int i, int j, int k) {
+    std::int64_t& r = index[(i * (n + 1) + j) * (n + 1) + k];
+    if (r < 0)
+    {
+      r = static_cast<std::int64_t>(xyz.size() / 3);
+      xyz.insert(xyz.end(), { double(i), double(j), double(k) });
+    }
+    return r;
+  };
+  for (int l = 0; l < 6; ++l)
+  {
+    const int a = l / 2, p = (a + 1) % 3, q = (a + 2) % 3;
+    const bool plus = (l % 2) == 0;
+    for (int s = 0; s < n; ++s)
+    {
+      for (int t = 0; t < n; ++t)
+      {
+        std::int64_t c[4];
+        const int st[4][2] = { { s, t }, { s + 1, t }, { s + 1, t + 1 }, { s, t + 1 } };
+        for (int m = 0; m < 4; ++m)
+        {
+          int ijk[3];
+          ijk[a] = plus ? n : 0;
+          ijk[p] = st[m][0];
+          ijk[q] = st[m][1];
+          c[m] = id(ijk[0], ijk[1], ijk[2]);
+        }
+        // (p, q, a) is right-handed: counter-clockwise in (p, q) faces +a.
+        if (plus)
+        {
+          tris.push_back({ c[0], c[1], c[2] });
+          tris.push_back({ c[0], c[2], c[3] });
+        }
+        else
+        {
+          tris.push_back({ c[0], c[2], c[1] });
+          tris.push_back({ c[0], c[3], c[2] });
+        }
+        labels.push_back(l);
+        labels.push_back(l);
+      }
+    }
+  }
+}
+
+void makeTorus(double R, double r, int nu, int nv, std::vector<double>& xyz, std::vector<Triangle>& tris)
+{
+  const double pi = 3.14159265358979323846;
+  for (int i = 0; i < nu; ++i)
+  {
+    for (int j = 0; j < nv; ++j)
+    {
+      const double u = 2 * pi * i / nu, v = 2 * pi * j / nv;
+      xyz.insert(xyz.end(),
+        { (R + r * std::cos(v)) * std::cos(u), (R + r * std::cos(v)) * std::sin(u), r * std::sin(v) });
+    }
+  }
+  for (int i = 0; i < nu; ++i)
+  {
+    for (int j = 0; j < nv; ++j)
+    {
+      const std::int64_t a = i * nv + j, b = ((i + 1) % nu) * nv + j, c = ((i + 1) % nu) * nv + (j + 1) % nv,
+                         d = i * nv + (j + 1) % nv;
+      tris.push_back({ a, b, c });
+      tris.push_back({ a, c, d });
+    }
+  }
+}
+
+void makeUVSphere(int nth, int nph, std::vector<double>& xyz, std::vector<Triangle>& tris)
+{
+  const double pi = 3.14159265358979323846;
+  xyz = { 0, 0, 1 };
+  for (int i = 1; i < nph; ++i)
+  {
+    for (int j = 0; j < nth; ++j)
+    {
+      const double ph = pi * i / nph, th = 2 * pi * j / nth;
+      xyz.insert(xyz.end(), { std::sin(ph) * std::cos(th), std::sin(ph) * std::sin(th), std::cos(ph) });
+    }
+  }
+  xyz.insert(xyz.end(), { 0, 0, -1 });
+  const std::int64_t south = static_cast<std::int64_t>(xyz.size() / 3 - 1);
+  auto ring = [&](int i, int j) { return static_cast<std::int64_t>(1 + (i - 1) * nth + (j % nth)); };
+  for (int j = 0; j < nth; ++j)
+  {
+    tris.push_back({ 0, ring(1, j), ring(1, j + 1) });
+    tris.push_back({ south, ring(nph - 1, j + 1), ring(nph - 1, j) });
+  }
+  for (int i = 1; i + 1 < nph; ++i)
+  {
+    for (int j = 0; j < nth; ++j)
+    {
+      tris.push_back({ ring(i, j), ring(i + 1, j), ring(i + 1, j + 1) });
+      tris.push_back({ ring(i, j), ring(i + 1, j + 1), ring(i, j + 1) });
+    }
+  }
+}
+
+bool checkMap(const std::string& what, const PolycubeResult& r, const std::vector<Triangle>& tris)
+{
+  bool ok = check(what + ": ok (" + r.message + ")", r.ok());
+  ok &= check(what + ": valid\n" + r.summary(), r.valid);
+  long long bad = 0;
+  for (std::size_t t = 0; t < tris.size(); ++t)
+  {
+    const int l = r.labels[t], a = labelAxis(l), p = (a + 1) % 3, q = (a + 2) % 3;
+    const double* x0 = &r.coordinates[3 * tris[t][0]];
+    const double* x1 = &r.coordinates[3 * tris[t][1]];
+    const double* x2 = &r.coordinates[3 * tris[t][2]];
+    const double m = x0[a] / r.latticeSpacing;
+    const double area = labelSign(l) * ((x1[p] - x0[p]) * (x2[q] - x0[q]) - (x1[q] - x0[q]) * (x2[p] - x0[p]));
+    if (x1[a] != x0[a] || x2[a] != x0[a] || std::abs(m - std::round(m)) > 1e-9 || !(area > 0))
+    {
+      ++bad;
+    }
+  }
+  ok &= checkNear(what + ": triangles off-plane, off-lattice or flipped", static_cast<double>(bad), 0, 0);
+  return ok;
+}
+}
+
+int TestCorePolycube(int, char*[])
+{
+  bool ok = true;
+  std::vector<double> xyz;
+  std::vector<Triangle> tris;
+  std::vector<int> labels;
+  makeCube(4, xyz, tris, labels);
+  PolycubeMesh mesh;
+  ok &= check("cube mesh builds", mesh.build(xyz, tris).ok());
+  ChartStructure cs = analyzeCharts(mesh, labels);
+  ok &= checkNear("cube: charts", cs.numberOfCharts(), 6, 0);
+  ok &= checkNear("cube: corners", static_cast<double>(cs.corners.size()), 8, 0);
+  ok &= checkNear("cube: issues", static_cast<double>(cs.issues.size()), 0, 0);
+
+  // The exact labeling used as given: the cube maps onto itself up to the lattice (u = 1).
+  PolycubeParams params;
+  params.latticeSpacing = 1.0;
+  PolycubeResult rc = computePolycube(xyz, tris, params, &labels);
+  ok &= checkMap("cube, given labels", rc, tris);
+  double maxMove = 0;
+  for (std::size_t i = 0; i < xyz.size(); ++i)
+  {
+    maxMove = std::max(maxMove, std::abs(rc.coordinates[i] - xyz[i]));
+  }
+  ok &= checkRange("cube maps onto itself", maxMove, 0, 1e-9);
+  ok &= checkRange("cube: angle distortion", rc.angleDistortionMax, 1, 1 + 1e-9);
+
+  // One label everywhere: reported.
+  std::vector<int> one(tris.size(), 0);
+  ok &= check("one label: reported", !analyzeCharts(mesh, one).issues.empty());
+  PolycubeResult r1 = computePolycube(xyz, tris, params, &one);
+  ok &= check("one label: not valid", r1.ok() && !r1.valid);
+  // Opposite labels side by side: the +Y face relabelled -X touches +X.
+  std::vector<int> opp = labels;
+  for (auto& l : opp)
+  {
+    l = l == 2 ? 1 : l;
+  }
+  ok &= check("opposite labels: reported", !analyzeCharts(mesh, opp).issues.empty());
+  // The +X face relabelled -X: a valid chart structure, but no polycube (its triangles flip).
+  std::vector<int> mirrored = labels;
+  for (auto& l : mirrored)
+  {
+    l = l == 0 ? 1 : l;
+  }
+  PolycubeResult rm = computePolycube(xyz, tris, params, &mirrored);
+  ok &= check("mirrored face: not valid", rm.ok() && !rm.valid && rm.flippedTriangles > 0);
+  // A corner of four charts: two opposite quarters of the +Z face relabelled +Y meet the
+  // other two quarters at the face centre.
+  std::vector<int> four = labels;
+  for (std::size_t t = 0; t < tris.size(); ++t)
+  {
+    if (labels[t] != 4)
+    {
+      continue;
+    }
+    double c[3] = { 0, 0, 0 };
+    for (int k = 0; k < 3; ++k)
+    {
+      for (int d = 0; d < 3; ++d)
+      {
+        c[d] += xyz[3 * tris[t][k] + d] / 3;
+      }
+    }
+    if ((c[0] < 2) != (c[1] < 2))
+    {
+      four[t] = 2; // +Y on two opposite quarters of +Z: four runs meet at the face centre
+    }
+  }
+  const ChartStructure cs4 = analyzeCharts(mesh, four);
+  bool foundCentre = false;
+  for (const auto& is : cs4.issues)
+  {
+    foundCentre |= is.vertex >= 0 && xyz[3 * is.vertex] == 2 && xyz[3 * is.vertex + 1] == 2;
+  }
+  ok &= check("corner of four charts: reported at the face centre", foundCentre);
+
+  // Automatic: a UV sphere and a round torus.
+  std::vector<double> sx;
+  std::vector<Triangle> st;
+  makeUVSphere(40, 24, sx, st);
+  PolycubeParams p2;
+  PolycubeResult rs = computePolycube(sx, st, p2);
+  ok &= checkMap("UV sphere", rs, st);
+  ok &= checkNear("UV sphere: charts", rs.charts.numberOfCharts(), 6, 0);
+  ok &= checkNear("UV sphere: corners", static_cast<double>(rs.charts.corners.size()), 8, 0);
+  std::vector<double> tx;
+  std::vector<Triangle> tt;
+  makeTorus(1.0, 0.4, 48, 24, tx, tt);
+  PolycubeResult rt = computePolycube(tx, tt, p2);
+  ok &= checkMap("round torus", rt, tt);
+  ok &= checkRange("round torus: charts", rt.charts.numberOfCharts(), 10, 14);
+  ok &= checkRange("round torus: corners", static_cast<double>(rt.charts.corners.size()), 16, 24);
+  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
+}

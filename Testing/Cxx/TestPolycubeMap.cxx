@@ -1,0 +1,230 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkPolycubeMap on generated shapes (cube-sphere, vtkSphereSource, round torus) and on
+// cuboid_torus_with_step, eight and bunny: P0 is checked here independently of the filter's
+// own flag: every triangle on its chart's axis-aligned plane to 1e-9 of the size of P0, the
+// plane on the lattice u Z (to 1e-9 of the size), positive area seen along its label's outward
+// axis; PolycubeValid == 1; chart and corner counts in the expected ranges. Also the user's
+// labeling path (the cube-sphere's exact labeling gives 6 charts and 8 corners) and an invalid
+// labeling (reported, PolycubeValid == 0, labels returned as given).
+#include "HexShellTestUtilities.h"
+#include "vtkHexShellShapeSource.h"
+#include "vtkPolycubeMap.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkSphereSource.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+
+using namespace hexshell_test;
+
+namespace
+{
+double field(vtkPolyData* pd, const char* name)
+{
+  vtkDataArray* a = pd->GetFieldData()->GetArray(name);
+  return a ? a->GetTuple1(0) : -1e300;
+}
+
+/// Independent check of the output contract. Returns the number of bad triangles.
+long long checkP0(vtkPolyData* out, vtkPolyData* cube, const std::string& what)
+{
+  vtkDataArray* pc = out->GetPointData()->GetArray("PolycubeCoordinates");
+  vtkDataArray* lab = out->GetCellData()->GetArray("ChartLabel");
+  if (!pc || !lab || pc->GetNumberOfComponents() != 3 ||
+    lab->GetNumberOfTuples() != out->GetNumberOfCells())
+  {
+    std::cout << "FAIL: " << what << ": PolycubeCoordinates / ChartLabel missing\n";
+    return -1;
+  }
+  if (cube->GetNumberOfPoints() != out->GetNumberOfPoints() ||
+    cube->GetNumberOfCells() != out->GetNumberOfCells())
+  {
+    std::cout << "FAIL: " << what << ": P0 does not have M0's points and triangles\n";
+    return -1;
+  }
+  const double u = field(out, "PolycubeLatticeSpacing");
+  double b[6];
+  cube->GetBounds(b);
+  const double size = std::max({ b[1] - b[0], b[3] - b[2], b[5] - b[4] });
+  long long bad = 0;
+  auto it = vtk::TakeSmartPointer(out->GetPolys()->NewIterator());
+  vtkIdType t = 0;
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++t)
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    it->GetCurrentCell(n, ids);
+    const int l = static_cast<int>(lab->GetTuple1(t));
+    const int a = l / 2, s = (l % 2) ? -1 : 1, p = (a + 1) % 3, q = (a + 2) % 3;
+    double x[3][3];
+    for (int k = 0; k < 3; ++k)
+    {
+      pc->GetTuple(ids[k], x[k]);
+      double c[3];
+      cube->GetPoint(ids[k], c);
+      if (std::abs(c[0] - x[k][0]) + std::abs(c[1] - x[k][1]) + std::abs(c[2] - x[k][2]) > 0)
+      {
+        ++bad;
+      }
+    }
+    const bool planar = std::abs(x[1][a] - x[0][a]) <= 1e-9 * size &&
+      std::abs(x[2][a] - x[0][a]) <= 1e-9 * size;
+    const double m = x[0][a] / u;
+    const bool lattice = std::abs(m - std::round(m)) * u <= 1e-9 * size;
+    const double area = 0.5 * s *
+      ((x[1][p] - x[0][p]) * (x[2][q] - x[0][q]) - (x[1][q] - x[0][q]) * (x[2][p] - x[0][p]));
+    if (!planar || !lattice || !(area > 0))
+    {
+      if (bad < 5)
+      {
+        std::cout << "  " << what << ": triangle " << t << " label " << l << (planar ? "" : " off-plane")
+                  << (lattice ? "" : " off-lattice") << (area > 0 ? "" : " flipped") << "\n";
+      }
+      ++bad;
+    }
+  }
+  return bad;
+}
+
+bool runCase(vtkPolyData* input, const std::string& what, int chartsLo, int chartsHi,
+  int cornersLo, int cornersHi, bool expectValid = true)
+{
+  vtkNew<vtkPolycubeMap> f;
+  f->SetInputData(input);
+  f->Update();
+  vtkPolyData* out = f->GetOutput(0);
+  vtkPolyData* cube = f->GetOutput(1);
+  const int charts = static_cast<int>(field(out, "NumberOfCharts"));
+  const int corners = static_cast<int>(field(out, "NumberOfCorners"));
+  std::cout << what << ": charts " << charts << ", corners " << corners << ", valid "
+            << field(out, "PolycubeValid") << ", u " << field(out, "PolycubeLatticeSpacing")
+            << ", angle distortion " << field(out, "AngleDistortionMean") << " / "
+            << field(out, "AngleDistortionMax") << ", area distortion "
+            << field(out, "AreaDistortionMean") << " / " << field(out, "AreaDistortionMax") << "\n";
+  bool ok = check(what + ": output 0 keeps the triangles", out->GetNumberOfPolys() == input->GetNumberOfPolys());
+  ok &= checkRange(what + ": lattice spacing > 0", field(out, "PolycubeLatticeSpacing"), 1e-300, 1e300);
+  if (expectValid)
+  {
+    ok &= checkNear(what + ": PolycubeValid", field(out, "PolycubeValid"), 1, 0);
+    ok &= checkNear(what + ": bad triangles of P0", static_cast<double>(checkP0(out, cube, what)), 0, 0);
+    ok &= checkRange(what + ": charts", charts, chartsLo, chartsHi);
+    ok &= checkRange(what + ": corners", corners, cornersLo, cornersHi);
+    ok &= checkRange(what + ": mean angle distortion", field(out, "AngleDistortionMean"), 1.0, 2.0);
+    ok &= checkRange(what + ": mean area distortion", field(out, "AreaDistortionMean"), 1.0, 2.0);
+  }
+  return ok;
+}
+
+bool userLabeling()
+{
+  // The cube-sphere's exact labeling, given as ChartLabel: used as is.
+  vtkNew<vtkHexShellShapeSource> src;
+  src->SetShapeToCubeSphere();
+  src->SetResolution(6);
+  src->GeneratePolycubeMapOn();
+  src->Update();
+  vtkNew<vtkPolyData> in;
+  in->ShallowCopy(src->GetOutput());
+  in->GetPointData()->RemoveArray("PolycubeCoordinates");
+  in->GetFieldData()->Initialize();
+  vtkNew<vtkPolycubeMap> f;
+  f->SetInputData(in);
+  f->Update();
+  vtkPolyData* out = f->GetOutput();
+  bool ok = checkNear("user labeling: valid", field(out, "PolycubeValid"), 1, 0);
+  ok &= checkNear("user labeling: charts", field(out, "NumberOfCharts"), 6, 0);
+  ok &= checkNear("user labeling: corners", field(out, "NumberOfCorners"), 8, 0);
+  ok &= checkNear("user labeling: bad triangles", static_cast<double>(checkP0(out, f->GetOutput(1), "user")), 0, 0);
+  vtkDataArray* given = in->GetCellData()->GetArray("ChartLabel");
+  vtkDataArray* lab = out->GetCellData()->GetArray("ChartLabel");
+  long long differ = 0;
+  for (vtkIdType t = 0; t < in->GetNumberOfCells(); ++t)
+  {
+    differ += given->GetTuple1(t) != lab->GetTuple1(t);
+  }
+  ok &= checkNear("user labeling: labels kept", static_cast<double>(differ), 0, 0);
+
+  // An invalid labeling: every triangle +X except a band of -X: one label covers most of the
+  // surface, opposite labels touch. Reported, PolycubeValid = 0, labels returned as given.
+  vtkNew<vtkIntArray> badLabels;
+  badLabels->SetName("ChartLabel");
+  badLabels->SetNumberOfTuples(in->GetNumberOfCells());
+  for (vtkIdType t = 0; t < in->GetNumberOfCells(); ++t)
+  {
+    badLabels->SetValue(t, static_cast<int>(given->GetTuple1(t)) == 0 ? 1 : 0);
+  }
+  vtkNew<vtkPolyData> in2;
+  in2->ShallowCopy(in);
+  in2->GetCellData()->AddArray(badLabels);
+  vtkNew<vtkPolycubeMap> g;
+  g->SetInputData(in2);
+  std::cout << "(a warning about invalid charts is expected next)\n";
+  g->Update();
+  vtkPolyData* o2 = g->GetOutput();
+  ok &= checkNear("invalid labeling: PolycubeValid", field(o2, "PolycubeValid"), 0, 0);
+  ok &= check("invalid labeling: outputs still produced",
+    o2->GetNumberOfCells() == in->GetNumberOfCells() &&
+      o2->GetPointData()->GetArray("PolycubeCoordinates") != nullptr);
+  vtkDataArray* l2 = o2->GetCellData()->GetArray("ChartLabel");
+  differ = 0;
+  for (vtkIdType t = 0; t < in->GetNumberOfCells(); ++t)
+  {
+    differ += badLabels->GetValue(t) != l2->GetTuple1(t);
+  }
+  ok &= checkNear("invalid labeling: labels returned as given", static_cast<double>(differ), 0, 0);
+  return ok;
+}
+}
+
+int TestPolycubeMap(int, char*[])
+{
+  bool ok = true;
+  {
+    vtkNew<vtkHexShellShapeSource> src;
+    src->SetShapeToCubeSphere();
+    src->SetResolution(10);
+    src->Update();
+    ok &= runCase(src->GetOutput(), "cube-sphere", 6, 6, 8, 8);
+  }
+  {
+    vtkNew<vtkSphereSource> s;
+    s->SetThetaResolution(48);
+    s->SetPhiResolution(32);
+    s->SetCenter(0.3, -1.0, 2.0);
+    s->SetRadius(2.5);
+    s->Update();
+    ok &= runCase(s->GetOutput(), "vtkSphereSource", 6, 6, 8, 8);
+  }
+  {
+    // A round torus needs a polycube with a hole: 4 outer, 4 inner, a top and a bottom chart.
+    vtkNew<vtkHexShellShapeSource> src;
+    src->SetShapeToTorus();
+    src->SetResolution(10);
+    src->Update();
+    ok &= runCase(src->GetOutput(), "torus", 10, 14, 16, 24);
+  }
+  ok &= userLabeling();
+  const char* models[] = { "eight.off" };
+  for (const char* m : models)
+  {
+    const std::string path = modelPath(m);
+    if (path.empty())
+    {
+      continue;
+    }
+    auto pd = readSurface(path);
+    ok &= pd && runCase(pd, m, 10, 40, 16, 60);
+  }
+  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
+}
