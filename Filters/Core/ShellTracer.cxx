@@ -460,6 +460,25 @@ struct ShellTracer::Impl
     setFrame(F, t0);
     double l[4];
     const bool inside = locateWalk(start, F, l, kStartTol);
+    if (inside && hint.kind != StartHint::Kind::Vertex)
+    {
+      // A start at a mesh vertex (a seed on M0's vertices given by a tet or triangle hint):
+      // start in the incident tet into which the field points, so that the first step
+      // does not leave through a boundary face at the vertex.
+      for (int i = 0; i < 4; ++i)
+      {
+        if (l[i] > 1.0 - 1e-9)
+        {
+          const std::int64_t t = bestIncidentTet(F.v[i], &T.vertexGradient_[3 * F.v[i]], constant);
+          if (t >= 0 && t != F.tet)
+          {
+            setFrame(F, t);
+            F.bary(start, l);
+          }
+          break;
+        }
+      }
+    }
     out.endTet = F.tet;
     if (!inside)
     {

@@ -192,6 +192,24 @@ int TestCoreShellTracer(int, char*[])
     ok &= checkRange("levelPoints |r - r_exact(level)|", worstR, 0, 5e-3);
   }
 
+  // Seeds at M0 vertices given by an arbitrary incident tet (as a locator would give them).
+  {
+    std::vector<std::int64_t> anyTet(s.numberOfPoints(), -1);
+    for (std::int64_t t = s.numberOfTets() - 1; t >= 0; --t)
+    {
+      for (int i = 0; i < 4; ++i)
+      {
+        anyTet[s.tets[4 * t + i]] = t;
+      }
+    }
+    int reached = 0;
+    for (std::int64_t v = 0; v < 200; ++v)
+    {
+      reached += tr.trace(&s.points[3 * v], StartHint::tet(anyTet[v])).reason == Termination::ReachedM1;
+    }
+    ok &= checkNear("vertex seeds with tet hints reaching M1", reached, 200, 0);
+  }
+
   // Seeds outside the mesh: in the hole, beyond M0, without a hint.
   {
     const double hole[3] = { 0.01, 0.02, 0.0 };
