@@ -12,18 +12,316 @@
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMath.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkGenericCell.h"
 #include "vtkSMPTools.h"
 
+#include <algorithm>
 #include <cmath>
+#include <tuple>
 #include <vector>
 
 vtkStandardNewMacro(vtkPolycubeQuadMesher);
+
+namespace
+{
+// Fold-free smoothing of the quad vertices on M0 (see the class documentation). Returns the
+// number of accepted moves.
+// Squared distance from p to triangle abc, and the closest point q (Ericson, Real-Time
+// Collision Detection, 5.1.5).
+double closestOnTriangle(const double p[3], const double a[3], const double b[3], const double c[3],
+  double q[3])
+{
+  double ab[3], ac[3], ap[3];
+  for (int d = 0; d < 3; ++d)
+  {
+    ab[d] = b[d] - a[d];
+    ac[d] = c[d] - a[d];
+    ap[d] = p[d] - a[d];
+  }
+  auto set = [&](double u, double v, double w) {
+    for (int d = 0; d < 3; ++d)
+    {
+      q[d] = u * a[d] + v * b[d] + w * c[d];
+    }
+    return vtkMath::Distance2BetweenPoints(p, q);
+  };
+  const double d1 = vtkMath::Dot(ab, ap), d2 = vtkMath::Dot(ac, ap);
+  if (d1 <= 0 && d2 <= 0)
+  {
+    return set(1, 0, 0);
+  }
+  double bp[3], cpv[3];
+  for (int d = 0; d < 3; ++d)
+  {
+    bp[d] = p[d] - b[d];
+    cpv[d] = p[d] - c[d];
+  }
+  const double d3 = vtkMath::Dot(ab, bp), d4 = vtkMath::Dot(ac, bp);
+  if (d3 >= 0 && d4 <= d3)
+  {
+    return set(0, 1, 0);
+  }
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0)
+  {
+    const double v = d1 / (d1 - d3);
+    return set(1 - v, v, 0);
+  }
+  const double d5 = vtkMath::Dot(ab, cpv), d6 = vtkMath::Dot(ac, cpv);
+  if (d6 >= 0 && d5 <= d6)
+  {
+    return set(0, 0, 1);
+  }
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0)
+  {
+    const double w = d2 / (d2 - d6);
+    return set(1 - w, 0, w);
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
+  {
+    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+    return set(0, 1 - w, w);
+  }
+  const double den = 1.0 / (va + vb + vc);
+  const double v = vb * den, w = vc * den;
+  return set(1 - v - w, v, w);
+}
+
+// Verdict's quad scaled Jacobian (what vtkMeshQuality reports), inlined for the smoothing's
+// inner loop: min over the corners of the corner normal's component along the quad's centre
+// normal, divided by the two edge lengths.
+double quadScaledJacobian(const double* p[4])
+{
+  double e[4][3], len[4];
+  for (int k = 0; k < 4; ++k)
+  {
+    for (int d = 0; d < 3; ++d)
+    {
+      e[k][d] = p[(k + 1) % 4][d] - p[k][d];
+    }
+    len[k] = vtkMath::Norm(e[k]);
+    if (len[k] <= 1e-300)
+    {
+      return 0.0;
+    }
+  }
+  double a0[3], a1[3], n[3];
+  for (int d = 0; d < 3; ++d)
+  {
+    a0[d] = e[0][d] - e[2][d];
+    a1[d] = e[1][d] - e[3][d];
+  }
+  vtkMath::Cross(a0, a1, n);
+  if (vtkMath::Normalize(n) <= 0)
+  {
+    return 0.0;
+  }
+  double m = 1e300;
+  for (int k = 0; k < 4; ++k)
+  {
+    double c[3];
+    vtkMath::Cross(e[(k + 3) % 4], e[k], c);
+    m = std::min(m, vtkMath::Dot(n, c) / (len[k] * len[(k + 3) % 4]));
+  }
+  return m;
+}
+
+std::int64_t smoothOnSurface(const std::vector<double>& xyz,
+  const std::vector<hexshell::Triangle>& tris, vtkPolyData* m0,
+  hexshell::PolycubeQuadResult& res, int sweeps, vtkPolycubeQuadMesher* self)
+{
+  const std::int64_t nv = static_cast<std::int64_t>(res.points.size() / 3);
+  const std::int64_t nq = static_cast<std::int64_t>(res.quads.size());
+  // Vertex -> quads (CSR).
+  std::vector<std::int64_t> qOff(nv + 1, 0), qAdj(4 * nq);
+  for (const auto& q : res.quads)
+  {
+    for (auto v : q)
+    {
+      ++qOff[v + 1];
+    }
+  }
+  for (std::int64_t v = 0; v < nv; ++v)
+  {
+    qOff[v + 1] += qOff[v];
+  }
+  {
+    std::vector<std::int64_t> fill(qOff.begin(), qOff.end() - 1);
+    for (std::int64_t q = 0; q < nq; ++q)
+    {
+      for (auto v : res.quads[q])
+      {
+        qAdj[fill[v]++] = q;
+      }
+    }
+  }
+  // Mesh edges with the charts of their two quads: an edge between two charts is on a
+  // polycube edge.
+  struct E
+  {
+    std::int64_t a, b, chart;
+  };
+  std::vector<E> edges;
+  edges.reserve(4 * nq);
+  for (std::int64_t q = 0; q < nq; ++q)
+  {
+    for (int k = 0; k < 4; ++k)
+    {
+      const std::int64_t a = res.quads[q][k], b = res.quads[q][(k + 1) % 4];
+      edges.push_back({ std::min(a, b), std::max(a, b), res.quadChart[q] });
+    }
+  }
+  std::sort(edges.begin(), edges.end(),
+    [](const E& x, const E& y) { return std::tie(x.a, x.b, x.chart) < std::tie(y.a, y.b, y.chart); });
+  std::vector<std::vector<std::int64_t>> all(nv), feature(nv);
+  for (std::size_t e = 0; e + 1 < edges.size(); e += 2)
+  {
+    const bool f = edges[e].chart != edges[e + 1].chart;
+    all[edges[e].a].push_back(edges[e].b);
+    all[edges[e].b].push_back(edges[e].a);
+    if (f)
+    {
+      feature[edges[e].a].push_back(edges[e].b);
+      feature[edges[e].b].push_back(edges[e].a);
+    }
+  }
+
+  // M0 point -> triangles (CSR), for the local closest-point walk.
+  const std::int64_t np = m0->GetNumberOfPoints();
+  const std::int64_t nt = static_cast<std::int64_t>(tris.size());
+  std::vector<std::int64_t> tOff(np + 1, 0), tAdj(3 * nt);
+  for (const auto& t : tris)
+  {
+    for (auto p : t)
+    {
+      ++tOff[p + 1];
+    }
+  }
+  for (std::int64_t p = 0; p < np; ++p)
+  {
+    tOff[p + 1] += tOff[p];
+  }
+  {
+    std::vector<std::int64_t> fill(tOff.begin(), tOff.end() - 1);
+    for (std::int64_t t = 0; t < nt; ++t)
+    {
+      for (auto p : tris[t])
+      {
+        tAdj[fill[p]++] = t;
+      }
+    }
+  }
+  // Closest point of M0 to c near triangle `start`: the best over the triangles that share a
+  // vertex with the current best, repeated while the best changes (a walk over M0).
+  auto project = [&](const double c[3], std::int64_t start, double cp[3]) {
+    std::int64_t best = start;
+    double bestD2 = closestOnTriangle(c, &xyz[3 * tris[start][0]], &xyz[3 * tris[start][1]],
+      &xyz[3 * tris[start][2]], cp);
+    for (int step = 0; step < 64; ++step)
+    {
+      const std::int64_t from = best;
+      for (auto p : tris[from])
+      {
+        for (std::int64_t i = tOff[p]; i < tOff[p + 1]; ++i)
+        {
+          const std::int64_t t = tAdj[i];
+          double q[3];
+          const double d2 = closestOnTriangle(
+            c, &xyz[3 * tris[t][0]], &xyz[3 * tris[t][1]], &xyz[3 * tris[t][2]], q);
+          if (d2 < bestD2)
+          {
+            bestD2 = d2;
+            best = t;
+            std::copy(q, q + 3, cp);
+          }
+        }
+      }
+      if (best == from)
+      {
+        break;
+      }
+    }
+    return best;
+  };
+  double* x = res.points.data();
+  auto sj = [&](std::int64_t q) {
+    const double* p[4];
+    for (int k = 0; k < 4; ++k)
+    {
+      p[k] = x + 3 * res.quads[q][k];
+    }
+    return quadScaledJacobian(p);
+  };
+  // Smallest and summed scaled Jacobian of the quads around v.
+  auto local = [&](std::int64_t v, double& sum) {
+    double m = 1e300;
+    sum = 0;
+    for (std::int64_t i = qOff[v]; i < qOff[v + 1]; ++i)
+    {
+      const double q = sj(qAdj[i]);
+      m = std::min(m, q);
+      sum += q;
+    }
+    return m;
+  };
+  std::int64_t accepted = 0;
+  for (int it = 0; it < sweeps; ++it)
+  {
+    for (std::int64_t v = 0; v < nv; ++v)
+    {
+      const std::vector<std::int64_t>* nb = nullptr;
+      if (feature[v].empty())
+      {
+        nb = &all[v];
+      }
+      else if (feature[v].size() == 2)
+      {
+        nb = &feature[v];
+      }
+      else
+      {
+        continue; // a polycube corner stays where h^-1 put it
+      }
+      double c[3] = { 0, 0, 0 };
+      for (auto w : *nb)
+      {
+        for (int d = 0; d < 3; ++d)
+        {
+          c[d] += x[3 * w + d] / static_cast<double>(nb->size());
+        }
+      }
+      double cp[3];
+      const std::int64_t cid = project(c, res.vertexTriangle[v], cp);
+      double sumBefore, sumAfter;
+      const double before = local(v, sumBefore);
+      const double old[3] = { x[3 * v], x[3 * v + 1], x[3 * v + 2] };
+      std::copy(cp, cp + 3, x + 3 * v);
+      const double after = local(v, sumAfter);
+      // Keep the move if it raises the local minimum, or keeps it and raises the local mean.
+      if (after < before || (after <= before + 1e-12 && sumAfter <= sumBefore))
+      {
+        std::copy(old, old + 3, x + 3 * v);
+      }
+      else
+      {
+        res.vertexTriangle[v] = cid;
+        ++accepted;
+      }
+    }
+    self->UpdateProgress(0.8 + 0.15 * (it + 1) / sweeps);
+  }
+  return accepted;
+}
+}
 
 int vtkPolycubeQuadMesher::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
@@ -138,7 +436,14 @@ int vtkPolycubeQuadMesher::RequestData(
   }
   this->UpdateProgress(0.8);
 
-  // Phase 4: the output polydata.
+  // Phase 4: optional fold-free smoothing on M0.
+  if (this->SmoothingIterations > 0)
+  {
+    this->SetProgressText("Smoothing the quad mesh on the surface");
+    smoothOnSurface(xyz, tris, input, res, this->SmoothingIterations, this);
+  }
+
+  // Phase 5: the output polydata.
   this->SetProgressText("Writing the quad mesh");
   const vtkIdType nOut = static_cast<vtkIdType>(res.points.size() / 3);
   vtkNew<vtkPoints> points;
@@ -192,4 +497,5 @@ void vtkPolycubeQuadMesher::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "TargetEdgeLength: " << this->TargetEdgeLength << "\n";
+  os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
 }

@@ -17,8 +17,8 @@
  *   corners lie on u Z^3) and `PolycubeValid` (int, must be 1).
  *
  * Output: vtkPolyData of VTK_QUAD cells on M0, oriented like M0 (outward when M0 is), with
- * - point data `PolycubeCoordinates` (3 doubles): the vertex's lattice point on P0 (the
- *   vertex is exactly h^-1 of it);
+ * - point data `PolycubeCoordinates` (3 doubles): the vertex's lattice point on P0 (without
+ *   smoothing the vertex is exactly h^-1 of it);
  * - cell data `ChartLabel` (int, 0..5 as above): the label of the chart the quad lies in;
  * - field data `LatticeSpacing` (double s = u / k, k = max(1, round(u / target))),
  *   `LatticeSubdivisions` (int k), `NumberOfCorners` (int: vertices where three or more
@@ -32,11 +32,20 @@
  * the two charts share (so two sheets of P0 through one lattice point are never merged); a
  * lattice square whose centre lies in a chart is a quad; each vertex is the same barycentric
  * combination of the M0 corners of its P0 triangle. The quad surface is checked (closed,
- * manifold, oriented, M0's Euler characteristic) before it is returned. Every vertex is
- * exactly h^-1 of its lattice point (no smoothing: on the cube-sphere the mean quad scaled
- * Jacobian is already 0.96). The method is that of Han, Xia and He 2011, section 4.
+ * manifold, oriented, M0's Euler characteristic) before it is returned. The method is that
+ * of Han, Xia and He 2011, section 4.
  *
- * The point location (rasterisation of the charts' triangles) is threaded with vtkSMPTools.
+ * Optional smoothing (SmoothingIterations > 0) then evens out the quads on M0, where h is
+ * uneven (automatic maps of curved surfaces squeeze the quads along polycube edges): each
+ * vertex moves to the centroid of its neighbours projected back onto M0 (closest point), a
+ * vertex on a polycube edge only toward its two neighbours along that edge, corners never,
+ * and a move is kept only if it raises the smallest scaled Jacobian of the quads around the
+ * vertex, or keeps it and raises their sum. So smoothing never folds a quad, never lowers the minimum, and keeps every vertex on
+ * M0; the vertices are then no longer exactly h^-1 of their lattice points (PolycubeCoordinates
+ * keeps the lattice point, the vertex's logical position).
+ *
+ * The point location (rasterisation of the charts' triangles) is threaded with vtkSMPTools;
+ * the smoothing is a sequential Gauss-Seidel sweep.
  *
  * @warning Refuses (error, empty output) an input without the arrays above, with
  * PolycubeValid != 1, with cells other than triangles, that is not closed and manifold, whose
@@ -70,6 +79,17 @@ public:
   vtkGetMacro(TargetEdgeLength, double);
   ///@}
 
+  ///@{
+  /**
+   * Sweeps of the fold-free smoothing of the quad vertices on M0, in [0, 100]. 0 = none:
+   * every vertex is exactly h^-1 of its lattice point. Default: 10 (measured on vtkPolycubeMap's
+   * maps: it raises the minimum quad scaled Jacobian of the torus from 0.11 to 0.32 and of
+   * eight.off from 0.20 to 0.62 for a few milliseconds per thousand vertices).
+   */
+  vtkSetClampMacro(SmoothingIterations, int, 0, 100);
+  vtkGetMacro(SmoothingIterations, int);
+  ///@}
+
 protected:
   vtkPolycubeQuadMesher() = default;
   ~vtkPolycubeQuadMesher() override = default;
@@ -77,6 +97,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   double TargetEdgeLength = 0.0;
+  int SmoothingIterations = 10;
 
 private:
   vtkPolycubeQuadMesher(const vtkPolycubeQuadMesher&) = delete;

@@ -12,7 +12,8 @@
         adjacency, never by coordinates alone. Output: VTK_QUAD cells on M0, oriented like M0,
         with point data PolycubeCoordinates (the lattice point on P0), cell data ChartLabel
         (0..5 = +X, -X, +Y, -Y, +Z, -Z) and field data LatticeSpacing (s = u / k),
-        LatticeSubdivisions (k), NumberOfCorners and IrregularVertices. The input is refused
+        LatticeSubdivisions (k), NumberOfCorners and IrregularVertices. Optional fold-free
+        smoothing on M0 (Smoothing Iterations) evens out the quads where the map is uneven. The input is refused
         if PolycubeValid is not 1, if an array is missing, if it has cells other than
         triangles, or if a chart is not planar or not on the lattice.
       </Documentation>
@@ -40,6 +41,17 @@
           vertices as the input.
         </Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="SmoothingIterations" label="Smoothing Iterations" command="SetSmoothingIterations" number_of_elements="1" default_values="10" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="100"/>
+        <Documentation>
+          Sweeps of the fold-free smoothing of the quad vertices on the surface: each vertex
+          moves toward the centroid of its neighbours, projected back onto M0 (vertices on
+          polycube edges only along the edge, corners never), and a move is kept only if it
+          raises the smallest scaled Jacobian of the quads around it (or keeps it and raises
+          their sum). 0 = none: every vertex is exactly the inverse polycube map of its lattice
+          point.
+        </Documentation>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Hex Shell"/>
       </Hints>

@@ -58,11 +58,12 @@ vtkSmartPointer<vtkPolyData> shape(int which, double radius, int res, double war
   return src->GetOutput();
 }
 
-vtkSmartPointer<vtkPolyData> mesh(vtkPolyData* m0, double target)
+vtkSmartPointer<vtkPolyData> mesh(vtkPolyData* m0, double target, int smoothing = 10)
 {
   vtkNew<vtkPolycubeQuadMesher> qm;
   qm->SetInputData(m0);
   qm->SetTargetEdgeLength(target);
+  qm->SetSmoothingIterations(smoothing);
   qm->Update();
   return qm->GetOutput();
 }
@@ -124,6 +125,36 @@ int TestPolycubeQuadMesher(int, char*[])
   // Double box torus (13 cubes, genus 2: 2*13 + 2*(5+3) + 2*4 = 50 unit faces), warped.
   vtkSmartPointer<vtkPolyData> dbox = shape(3, a, 4, 0.08);
   ok &= checkShape("warped double box torus k=2", dbox, a / 4, -2, 50 * 16);
+
+  // Smoothing never lowers the minimum quad scaled Jacobian and keeps the vertices on M0;
+  // without it every vertex is exactly h^-1 of its lattice point: on the cube-sphere the
+  // radial projection of the PolycubeCoordinates, at distance R from the centre.
+  {
+    const quadmesh_check::Numbers raw = quadmesh_check::measure(mesh(sphere, r / 6, 0), sphere);
+    const quadmesh_check::Numbers sm = quadmesh_check::measure(mesh(sphere, r / 6, 30), sphere);
+    quadmesh_check::print("cube-sphere k=6 no smoothing", raw);
+    quadmesh_check::print("cube-sphere k=6 30 sweeps", sm);
+    ok &= quadmesh_check::passes("cube-sphere k=6 no smoothing", raw, 2);
+    ok &= quadmesh_check::passes("cube-sphere k=6 30 sweeps", sm, 2);
+    ok &= checkRange("smoothing keeps the minimum", sm.sjMin - raw.sjMin, -1e-12, 1.0);
+    ok &= checkRange("smoothing does not lower the mean much", sm.sjMean - raw.sjMean, -0.005, 1.0);
+    vtkSmartPointer<vtkPolyData> q = mesh(sphere, r / 6, 0);
+    vtkDataArray* pc = q->GetPointData()->GetArray("PolycubeCoordinates");
+    double worst = 0;
+    for (vtkIdType i = 0; i < q->GetNumberOfPoints(); ++i)
+    {
+      double x[3], p[3];
+      q->GetPoint(i, x);
+      pc->GetTuple(i, p);
+      const double lp = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+      const double lx = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+      // The vertex lies on a chord of the sphere through the radial direction of p: its
+      // direction is p's to the accuracy of the M0 triangulation (flat triangles, n = 8).
+      const double cosang = (x[0] * p[0] + x[1] * p[1] + x[2] * p[2]) / (lx * lp);
+      worst = std::max(worst, 1.0 - cosang);
+    }
+    ok &= checkRange("without smoothing, vertex direction = lattice point direction", worst, 0, 1e-3);
+  }
 
   // Refusals.
   {
@@ -203,6 +234,13 @@ int TestPolycubeQuadMesher(int, char*[])
     if (found)
     {
       ok &= checkNear("XML default TargetEdgeLength", std::stod(m[1]), qm->GetTargetEdgeLength(), 0);
+    }
+    const bool foundS = std::regex_search(t, m,
+      std::regex("name=\"SmoothingIterations\"[^>]*default_values=\"([^\"]*)\""));
+    ok &= check("XML declares SmoothingIterations", foundS);
+    if (foundS)
+    {
+      ok &= checkNear("XML default SmoothingIterations", std::stod(m[1]), qm->GetSmoothingIterations(), 0);
     }
   }
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;

@@ -1,0 +1,146 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkPolycubeQuadMesher on the automatic polycube maps of vtkPolycubeMap: a generated sphere
+// and torus and the shared models cuboid_torus_with_step.stl, eight.off and bunny.obj. Where
+// vtkPolycubeMap reports PolycubeValid = 1, the quad mesh must meet every criterion of issue 4
+// (only quads; closed, manifold, one component, M0's Euler characteristic; vertices on M0
+// within 1e-6 of the diagonal; no folded quad, mean scaled Jacobian >= 0.9; irregular vertices
+// only at corners) and halving TargetEdgeLength must multiply the quad count by 4 (+-15%). A
+// map with PolycubeValid = 0 must be refused; that case is reported as skipped for the
+// criteria. The whole test is skipped where vtkPolycubeMap is not built yet.
+#include "HexShellTestUtilities.h"
+
+#if __has_include("vtkPolycubeMap.h")
+#include "QuadMeshChecks.h"
+#include "SurfaceCheck.h"
+#include "vtkHexShellShapeSource.h"
+#include "vtkPolycubeMap.h"
+#include "vtkPolycubeQuadMesher.h"
+
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkNew.h"
+#include "vtkPolyData.h"
+#include "vtkSphereSource.h"
+#include "vtkTriangleFilter.h"
+
+#include <iostream>
+#include <string>
+#include <vector>
+
+using namespace hexshell_test;
+
+namespace
+{
+int eulerOf(vtkPolyData* pd)
+{
+  std::vector<double> xyz(3 * pd->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
+  {
+    pd->GetPoint(i, &xyz[3 * i]);
+  }
+  std::vector<hexshell::Triangle> tris;
+  for (vtkIdType c = 0; c < pd->GetNumberOfCells(); ++c)
+  {
+    const vtkIdType* ids;
+    vtkIdType n;
+    pd->GetCellPoints(c, n, ids);
+    if (n == 3)
+    {
+      tris.push_back({ ids[0], ids[1], ids[2] });
+    }
+  }
+  return hexshell::analyzeSurface(xyz, tris).eulerCharacteristic;
+}
+
+// Returns false on a failed criterion; counts the models whose map was valid.
+bool checkModel(const std::string& name, vtkPolyData* surface, int& meshed)
+{
+  vtkNew<vtkPolycubeMap> map;
+  map->SetInputData(surface);
+  map->Update();
+  vtkPolyData* m0 = map->GetOutput(0);
+  vtkDataArray* valid = m0->GetFieldData()->GetArray("PolycubeValid");
+  if (!valid || valid->GetTuple1(0) != 1)
+  {
+    std::cout << "SKIPPED part: " << name << ": vtkPolycubeMap gave PolycubeValid = "
+              << (valid ? valid->GetTuple1(0) : -1) << "; checking only that it is refused\n";
+    vtkNew<vtkPolycubeQuadMesher> qm;
+    qm->SetInputData(m0);
+    qm->Update();
+    return check(name + ": an invalid map is refused", qm->GetOutput()->GetNumberOfCells() == 0);
+  }
+  ++meshed;
+  const int chi = eulerOf(m0);
+  vtkNew<vtkPolycubeQuadMesher> qm;
+  qm->SetInputData(m0);
+  qm->Update();
+  const quadmesh_check::Numbers n = quadmesh_check::measure(qm->GetOutput(), m0);
+  quadmesh_check::print(name + " (automatic)", n);
+  bool ok = quadmesh_check::passes(name, n, chi);
+  // Halving the target: about four times the quads (exactly 4 when both spacings divide u).
+  vtkDataArray* s = qm->GetOutput()->GetFieldData()->GetArray("LatticeSpacing");
+  if (check(name + ": LatticeSpacing", s != nullptr))
+  {
+    vtkNew<vtkPolycubeQuadMesher> fine;
+    fine->SetInputData(m0);
+    fine->SetTargetEdgeLength(0.5 * s->GetTuple1(0));
+    fine->Update();
+    const quadmesh_check::Numbers f = quadmesh_check::measure(fine->GetOutput(), m0);
+    quadmesh_check::print(name + " (target halved)", f);
+    ok &= quadmesh_check::passes(name + " halved", f, chi);
+    ok &= checkRange(name + ": quad count ratio at half the target", double(f.quads) / n.quads, 3.4, 4.6);
+  }
+  return ok;
+}
+}
+
+int TestPolycubeQuadMesherModels(int, char*[])
+{
+  bool ok = true;
+  int meshed = 0;
+  {
+    vtkNew<vtkSphereSource> sphere;
+    sphere->SetRadius(1.0);
+    sphere->SetThetaResolution(32);
+    sphere->SetPhiResolution(16);
+    vtkNew<vtkTriangleFilter> tri;
+    tri->SetInputConnection(sphere->GetOutputPort());
+    tri->Update();
+    ok &= checkModel("generated sphere", tri->GetOutput(), meshed);
+  }
+  {
+    vtkNew<vtkHexShellShapeSource> torus;
+    torus->SetShapeToTorus();
+    torus->SetRadius(2.0);
+    torus->SetMinorRadius(0.7);
+    torus->SetResolution(10);
+    torus->Update();
+    ok &= checkModel("generated torus", torus->GetOutput(), meshed);
+  }
+  for (const char* name : { "cuboid_torus_with_step.stl", "eight.off", "bunny.obj" })
+  {
+    const std::string path = modelPath(name);
+    if (path.empty())
+    {
+      continue;
+    }
+    vtkSmartPointer<vtkPolyData> pd = readSurface(path);
+    if (!check(std::string("read ") + name, pd != nullptr))
+    {
+      ok = false;
+      continue;
+    }
+    ok &= checkModel(name, pd, meshed);
+  }
+  std::cout << meshed << " of the surfaces had a valid polycube map and were quad-meshed\n";
+  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
+}
+#else
+#include <iostream>
+int TestPolycubeQuadMesherModels(int, char*[])
+{
+  std::cout << "SKIPPED: vtkPolycubeMap is not built in this tree yet\n";
+  return hexshell_test::SKIPPED;
+}
+#endif
