@@ -13,6 +13,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMath.h"
+#include "vtkIdTypeArray.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -458,6 +459,13 @@ int vtkPolycubeQuadMesher::RequestData(
     points->SetPoint(i, &res.points[3 * i]);
     outPc->SetTuple(i, &res.polycube[3 * i]);
   }
+  vtkNew<vtkIdTypeArray> outTri;
+  outTri->SetName("SurfaceCellId");
+  outTri->SetNumberOfTuples(nOut);
+  for (vtkIdType i = 0; i < nOut; ++i)
+  {
+    outTri->SetValue(i, static_cast<vtkIdType>(res.vertexTriangle[i]));
+  }
   vtkNew<vtkCellArray> quads;
   quads->AllocateExact(static_cast<vtkIdType>(res.quads.size()), 4 * res.quads.size());
   vtkNew<vtkIntArray> outLabel;
@@ -472,6 +480,7 @@ int vtkPolycubeQuadMesher::RequestData(
   output->SetPoints(points);
   output->SetPolys(quads);
   output->GetPointData()->AddArray(outPc);
+  output->GetPointData()->AddArray(outTri);
   output->GetCellData()->AddArray(outLabel);
   vtkNew<vtkDoubleArray> spacing;
   spacing->SetName("LatticeSpacing");

@@ -19,6 +19,8 @@
  * Output: vtkPolyData of VTK_QUAD cells on M0, oriented like M0 (outward when M0 is), with
  * - point data `PolycubeCoordinates` (3 doubles): the vertex's lattice point on P0 (without
  *   smoothing the vertex is exactly h^-1 of it);
+ * - point data `SurfaceCellId` (vtkIdType): the input triangle (cell id of M0) that holds the
+ *   vertex, a start hint for point location or tracing from M0 (vtkShellHexSweep);
  * - cell data `ChartLabel` (int, 0..5 as above): the label of the chart the quad lies in;
  * - field data `LatticeSpacing` (double s = u / k, k = max(1, round(u / target))),
  *   `LatticeSubdivisions` (int k), `NumberOfCorners` (int: vertices where three or more

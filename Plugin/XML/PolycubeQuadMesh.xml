@@ -10,7 +10,8 @@
         barycentric combination of M0's triangle corners). Every vertex has four quads except
         at the polycube's corners. Lattice points are identified through P0's chart
         adjacency, never by coordinates alone. Output: VTK_QUAD cells on M0, oriented like M0,
-        with point data PolycubeCoordinates (the lattice point on P0), cell data ChartLabel
+        with point data PolycubeCoordinates (the lattice point on P0) and SurfaceCellId (the
+        input triangle holding the vertex), cell data ChartLabel
         (0..5 = +X, -X, +Y, -Y, +Z, -Z) and field data LatticeSpacing (s = u / k),
         LatticeSubdivisions (k), NumberOfCorners and IrregularVertices. Optional fold-free
         smoothing on M0 (Smoothing Iterations) evens out the quads where the map is uneven. The input is refused

@@ -4,7 +4,8 @@
 // image of it, so that h^-1 is that affine map and every quad vertex must be exactly the
 // affine image of its lattice point; the lattice counts (6 (2k)^2 quads, 6 (2k)^2 + 2 vertices,
 // 8 corners of valence 3, the rest of valence 4); the same result with a chunked parallelFor;
-// and the refusals (opposite labels side by side, a chart plane off the lattice, a flipped
+// two sheets of P0 through the same lattice points (two cubes whose polycubes touch along an
+// edge, or share a whole face) stay two sheets; and the refusals (opposite labels side by side, a chart plane off the lattice, a flipped
 // triangle, a spacing that does not divide u).
 #include "PolycubeQuadMesh.h"
 
@@ -158,6 +159,41 @@ int TestCorePolycubeQuadMesh(int, char*[])
     }
   };
   ok &= checkLattice(c, 4, chunked, "k=4 chunked");
+
+  // Two disjoint cubes of M0 whose P0 cubes touch: along the edge x = y = 2 (second cube
+  // shifted by (2, 2, 0)), or over the whole face x = 2 (shifted by (2, 0, 0)). Coordinates
+  // alone would merge the lattice points there; the charts' adjacency keeps two sheets: two
+  // closed components, chi 4, 2 (6 (2k)^2 + 2) vertices.
+  for (int faceContact = 0; faceContact < 2; ++faceContact)
+  {
+    Cube two = c;
+    const std::int64_t n0 = static_cast<std::int64_t>(c.pc.size() / 3);
+    const double shift[3] = { 2.0, faceContact ? 0.0 : 2.0, 0.0 };
+    for (std::int64_t v = 0; v < n0; ++v)
+    {
+      for (int d = 0; d < 3; ++d)
+      {
+        two.pc.push_back(c.pc[3 * v + d] + shift[d]);
+        two.m0.push_back(c.m0[3 * v + d] + 10.0 * shift[d]); // apart on M0
+      }
+    }
+    for (std::size_t t = 0; t < c.tris.size(); ++t)
+    {
+      two.tris.push_back({ c.tris[t][0] + n0, c.tris[t][1] + n0, c.tris[t][2] + n0 });
+      two.labels.push_back(c.labels[t]);
+    }
+    const std::string name = faceContact ? "cubes sharing a P0 face" : "cubes touching along a P0 edge";
+    PolycubeQuadParams p;
+    p.latticeSpacing = 0.5;
+    const PolycubeQuadResult r = polycubeQuadMesh(two.m0, two.pc, two.tris, two.labels, 1.0, p);
+    ok &= expect(name + ": ok (" + r.message + ")", r.ok());
+    ok &= expect(name + ": 2 x 96 quads", r.quads.size() == 192);
+    ok &= expect(name + ": 2 x 98 vertices", r.points.size() / 3 == 196);
+    ok &= expect(name + ": 16 corners", r.numberOfCorners == 16);
+    const SurfaceReport rep = analyzeQuadSurface(r.points, r.quads);
+    ok &= expect(name + ": closed manifold, 2 components, chi 4",
+      rep.isValidClosedSurface() && rep.components == 2 && rep.eulerCharacteristic == 4);
+  }
 
   Cube opposite = c;
   opposite.labels[0] = 1; // +X triangle labelled -X next to its +X twin

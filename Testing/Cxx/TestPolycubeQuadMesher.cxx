@@ -21,6 +21,7 @@
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -82,6 +83,44 @@ bool checkShape(const std::string& name, vtkPolyData* m0, double target, int eul
   ok &= check(name + " has PolycubeCoordinates",
     q->GetPointData()->GetArray("PolycubeCoordinates") != nullptr);
   ok &= check(name + " has LatticeSpacing", q->GetFieldData()->GetArray("LatticeSpacing") != nullptr);
+  // SurfaceCellId: the vertex lies on that triangle of M0 (distance to its plane and inside
+  // its bounding box, to 1e-9 of the diagonal).
+  vtkDataArray* tri = q->GetPointData()->GetArray("SurfaceCellId");
+  if (check(name + " has SurfaceCellId", tri != nullptr))
+  {
+    double worst = 0;
+    const double diag = std::sqrt(m0->GetLength2());
+    for (vtkIdType i = 0; i < q->GetNumberOfPoints(); ++i)
+    {
+      const vtkIdType t = static_cast<vtkIdType>(tri->GetTuple1(i));
+      double x[3], a[3], b[3], c[3];
+      q->GetPoint(i, x);
+      const vtkIdType* ids;
+      vtkIdType np;
+      m0->GetCellPoints(t, np, ids);
+      m0->GetPoint(ids[0], a);
+      m0->GetPoint(ids[1], b);
+      m0->GetPoint(ids[2], c);
+      double e1[3], e2[3], n[3], d[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        e1[k] = b[k] - a[k];
+        e2[k] = c[k] - a[k];
+        d[k] = x[k] - a[k];
+      }
+      n[0] = e1[1] * e2[2] - e1[2] * e2[1];
+      n[1] = e1[2] * e2[0] - e1[0] * e2[2];
+      n[2] = e1[0] * e2[1] - e1[1] * e2[0];
+      const double ln = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+      worst = std::max(worst, std::fabs(n[0] * d[0] + n[1] * d[1] + n[2] * d[2]) / ln);
+      for (int k = 0; k < 3; ++k)
+      {
+        const double lo = std::min({ a[k], b[k], c[k] }), hi = std::max({ a[k], b[k], c[k] });
+        worst = std::max({ worst, lo - x[k], x[k] - hi });
+      }
+    }
+    ok &= checkRange(name + " vertex on its SurfaceCellId triangle", worst, 0, 1e-9 * diag);
+  }
   return ok;
 }
 
