@@ -27,3 +27,15 @@ vtk_module_include(HexShell::Filters PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Core>")
 vtk_module_link(HexShell::Filters PRIVATE Eigen3::Eigen HexShell::TetGen)
 vtk_module_definitions(HexShell::Filters PRIVATE TETLIBRARY)
+
+# CHOLMOD (SuiteSparse, Debian: libsuitesparse-dev) is optional: with it the harmonic field
+# offers the supernodal Cholesky solver (HarmonicSolver.h); without it that choice is an error.
+find_path(HEXSHELL_CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
+find_library(HEXSHELL_CHOLMOD_LIBRARY NAMES cholmod)
+find_library(HEXSHELL_SUITESPARSECONFIG_LIBRARY NAMES suitesparseconfig)
+if (HEXSHELL_CHOLMOD_INCLUDE_DIR AND HEXSHELL_CHOLMOD_LIBRARY AND HEXSHELL_SUITESPARSECONFIG_LIBRARY)
+  vtk_module_include(HexShell::Filters PRIVATE "${HEXSHELL_CHOLMOD_INCLUDE_DIR}")
+  vtk_module_link(HexShell::Filters PRIVATE
+    "${HEXSHELL_CHOLMOD_LIBRARY}" "${HEXSHELL_SUITESPARSECONFIG_LIBRARY}")
+  vtk_module_definitions(HexShell::Filters PRIVATE HEXSHELL_HAVE_CHOLMOD)
+endif ()

@@ -1,0 +1,883 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
+// SPDX-License-Identifier: BSD-3-Clause
+#include "HarmonicSolver.h"
+
+#include <Eigen/IterativeLinearSolvers>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+#ifdef HEXSHELL_HAVE_CHOLMOD
+#include <Eigen/CholmodSupport>
+#endif
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <sstream>
+#include <utility>
+
+namespace hexshell
+{
+namespace
+{
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point t0)
+{
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// The 6 edges of a tet as pairs of local vertex indices, and the edge index of each local pair.
+constexpr int EdgeA[6] = { 0, 0, 0, 1, 1, 2 };
+constexpr int EdgeB[6] = { 1, 2, 3, 2, 3, 3 };
+constexpr int EdgeOf[4][4] = { { -1, 0, 1, 2 }, { 0, -1, 3, 4 }, { 1, 3, -1, 5 }, { 2, 4, 5, -1 } };
+
+// Runs body over [0, n) through the callback, or serially without one.
+void forRange(const ParallelFor& pf, std::int64_t n, const RangeBody& body)
+{
+  if (n <= 0)
+  {
+    return;
+  }
+  if (pf)
+  {
+    pf(n, body);
+  }
+  else
+  {
+    body(0, n);
+  }
+}
+
+// Fixed blocks for reductions: partial sums are formed per block and added in block order, so
+// sums do not depend on how the threads split the range.
+struct Blocks
+{
+  std::int64_t n = 0, size = 1, count = 0;
+  explicit Blocks(std::int64_t n_)
+    : n(n_)
+  {
+    size = std::max<std::int64_t>(4096, (n + 255) / 256);
+    count = (n + size - 1) / size;
+  }
+  std::int64_t begin(std::int64_t b) const { return b * size; }
+  std::int64_t end(std::int64_t b) const { return std::min(n, (b + 1) * size); }
+};
+
+// Gradients of the 4 barycentric basis functions of a tet (g[i][0..2]) and its signed 6 *
+// volume. grad(phi_1..3) are the rows of J^-1 with J = [p1-p0, p2-p0, p3-p0]; phi_0's is minus
+// their sum, so the four add to zero exactly and a linear field has an exact gradient.
+double basisGradients(const double* pts, const std::int64_t* tet, double g[4][3])
+{
+  const double* p0 = pts + 3 * tet[0];
+  double e[3][3];
+  for (int k = 0; k < 3; ++k)
+  {
+    const double* pk = pts + 3 * tet[k + 1];
+    for (int c = 0; c < 3; ++c)
+    {
+      e[k][c] = pk[c] - p0[c];
+    }
+  }
+  // Rows of J^-1 are (e2 x e3, e3 x e1, e1 x e2) / det.
+  double c[3][3];
+  for (int k = 0; k < 3; ++k)
+  {
+    const double* a = e[(k + 1) % 3];
+    const double* b = e[(k + 2) % 3];
+    c[k][0] = a[1] * b[2] - a[2] * b[1];
+    c[k][1] = a[2] * b[0] - a[0] * b[2];
+    c[k][2] = a[0] * b[1] - a[1] * b[0];
+  }
+  const double det = e[0][0] * c[0][0] + e[0][1] * c[0][1] + e[0][2] * c[0][2];
+  const double inv = det != 0.0 ? 1.0 / det : 0.0;
+  for (int c2 = 0; c2 < 3; ++c2)
+  {
+    g[0][c2] = 0.0;
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    for (int c2 = 0; c2 < 3; ++c2)
+    {
+      g[k + 1][c2] = c[k][c2] * inv;
+      g[0][c2] -= g[k + 1][c2];
+    }
+  }
+  return det;
+}
+
+double maxEdgeLength(const double* pts, const std::int64_t* tet)
+{
+  double m = 0.0;
+  for (int e = 0; e < 6; ++e)
+  {
+    const double* a = pts + 3 * tet[EdgeA[e]];
+    const double* b = pts + 3 * tet[EdgeB[e]];
+    const double d2 =
+      (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]);
+    m = std::max(m, d2);
+  }
+  return std::sqrt(m);
+}
+
+// Compressed rows: start[i]..start[i+1] index into items.
+struct Csr
+{
+  std::vector<std::int64_t> start;
+  std::vector<std::int64_t> items;
+};
+
+// Shortest edge-path length from a set of sources (multi-source Dijkstra).
+std::vector<double> graphDistance(const double* pts, const Csr& nbr, const int* boundary,
+  int sourceCode, std::int64_t n)
+{
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> d(n, inf);
+  using Item = std::pair<double, std::int64_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
+  for (std::int64_t i = 0; i < n; ++i)
+  {
+    if (boundary[i] == sourceCode)
+    {
+      d[i] = 0.0;
+      heap.push({ 0.0, i });
+    }
+  }
+  while (!heap.empty())
+  {
+    const auto [di, i] = heap.top();
+    heap.pop();
+    if (di > d[i])
+    {
+      continue;
+    }
+    const double* pi = pts + 3 * i;
+    for (std::int64_t k = nbr.start[i]; k < nbr.start[i + 1]; ++k)
+    {
+      const std::int64_t j = nbr.items[k];
+      const double* pj = pts + 3 * j;
+      const double len = std::sqrt((pi[0] - pj[0]) * (pi[0] - pj[0]) +
+        (pi[1] - pj[1]) * (pi[1] - pj[1]) + (pi[2] - pj[2]) * (pi[2] - pj[2]));
+      if (di + len < d[j])
+      {
+        d[j] = di + len;
+        heap.push({ d[j], j });
+      }
+    }
+  }
+  return d;
+}
+
+using SpMat = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+using Vec = Eigen::VectorXd;
+
+// Jacobi-preconditioned conjugate gradient on a symmetric matrix stored in compressed form
+// (as A is symmetric its compressed columns are also its rows, so each row's product is
+// independent and the product threads without races). Three fused passes per iteration.
+struct CgOutcome
+{
+  int iterations = 0;
+  double residual = 0.0;
+  bool converged = false;
+};
+
+CgOutcome jacobiCg(const SpMat& A, const Vec& b, Vec& x, double tol, int maxIter,
+  const ParallelFor& pf)
+{
+  const std::int64_t n = A.rows();
+  const int* outer = A.outerIndexPtr();
+  const int* inner = A.innerIndexPtr();
+  const double* val = A.valuePtr();
+  Vec invDiag(n), r(n), p(n), q(n);
+  const Blocks blocks(n);
+  std::vector<double> part(2 * blocks.count);
+  auto reduce = [&](int k) {
+    double s = 0.0;
+    for (std::int64_t bl = 0; bl < blocks.count; ++bl)
+    {
+      s += part[2 * bl + k];
+    }
+    return s;
+  };
+
+  // r = b - A x, p = D^-1 r, partial sums of b.b and r.p.
+  forRange(pf, blocks.count, [&](std::int64_t b0, std::int64_t b1) {
+    for (std::int64_t bl = b0; bl < b1; ++bl)
+    {
+      double bb = 0.0, rz = 0.0;
+      for (std::int64_t i = blocks.begin(bl); i < blocks.end(bl); ++i)
+      {
+        double ax = 0.0, dii = 0.0;
+        for (int k = outer[i]; k < outer[i + 1]; ++k)
+        {
+          ax += val[k] * x[inner[k]];
+          if (inner[k] == i)
+          {
+            dii = val[k];
+          }
+        }
+        invDiag[i] = dii > 0.0 ? 1.0 / dii : 1.0;
+        r[i] = b[i] - ax;
+        p[i] = invDiag[i] * r[i];
+        bb += b[i] * b[i];
+        rz += r[i] * p[i];
+      }
+      part[2 * bl] = bb;
+      part[2 * bl + 1] = rz;
+    }
+  });
+  const double bNorm = std::sqrt(reduce(0));
+  double rz = reduce(1);
+  CgOutcome out;
+  if (bNorm == 0.0)
+  {
+    x.setZero();
+    out.converged = true;
+    return out;
+  }
+  const double threshold = tol * bNorm;
+  double rNorm = 0.0;
+  {
+    double s = 0.0;
+    for (std::int64_t i = 0; i < n; ++i)
+    {
+      s += r[i] * r[i];
+    }
+    rNorm = std::sqrt(s);
+  }
+  int it = 0;
+  while (rNorm > threshold && it < maxIter)
+  {
+    // q = A p, partial p.q
+    forRange(pf, blocks.count, [&](std::int64_t b0, std::int64_t b1) {
+      for (std::int64_t bl = b0; bl < b1; ++bl)
+      {
+        double pq = 0.0;
+        for (std::int64_t i = blocks.begin(bl); i < blocks.end(bl); ++i)
+        {
+          double s = 0.0;
+          for (int k = outer[i]; k < outer[i + 1]; ++k)
+          {
+            s += val[k] * p[inner[k]];
+          }
+          q[i] = s;
+          pq += p[i] * s;
+        }
+        part[2 * bl] = pq;
+      }
+    });
+    const double pq = reduce(0);
+    if (!(pq > 0.0))
+    {
+      break; // not positive definite along p (or breakdown): stop with the current iterate
+    }
+    const double alpha = rz / pq;
+    // x += alpha p, r -= alpha q, partial r.r and r.D^-1 r
+    forRange(pf, blocks.count, [&](std::int64_t b0, std::int64_t b1) {
+      for (std::int64_t bl = b0; bl < b1; ++bl)
+      {
+        double rr = 0.0, rzl = 0.0;
+        for (std::int64_t i = blocks.begin(bl); i < blocks.end(bl); ++i)
+        {
+          x[i] += alpha * p[i];
+          r[i] -= alpha * q[i];
+          rr += r[i] * r[i];
+          rzl += r[i] * r[i] * invDiag[i];
+        }
+        part[2 * bl] = rr;
+        part[2 * bl + 1] = rzl;
+      }
+    });
+    rNorm = std::sqrt(reduce(0));
+    const double rzNew = reduce(1);
+    const double beta = rzNew / rz;
+    rz = rzNew;
+    ++it;
+    if (rNorm <= threshold)
+    {
+      break;
+    }
+    forRange(pf, n, [&](std::int64_t i0, std::int64_t i1) {
+      for (std::int64_t i = i0; i < i1; ++i)
+      {
+        p[i] = invDiag[i] * r[i] + beta * p[i];
+      }
+    });
+  }
+  out.iterations = it;
+  out.converged = rNorm <= threshold;
+  return out;
+}
+
+// ||b - A x|| / ||b||, threaded and block-ordered.
+double relativeResidual(const SpMat& A, const Vec& b, const Vec& x, const ParallelFor& pf)
+{
+  const std::int64_t n = A.rows();
+  const int* outer = A.outerIndexPtr();
+  const int* inner = A.innerIndexPtr();
+  const double* val = A.valuePtr();
+  const Blocks blocks(n);
+  std::vector<double> part(2 * blocks.count, 0.0);
+  forRange(pf, blocks.count, [&](std::int64_t b0, std::int64_t b1) {
+    for (std::int64_t bl = b0; bl < b1; ++bl)
+    {
+      double rr = 0.0, bb = 0.0;
+      for (std::int64_t i = blocks.begin(bl); i < blocks.end(bl); ++i)
+      {
+        double s = 0.0;
+        for (int k = outer[i]; k < outer[i + 1]; ++k)
+        {
+          s += val[k] * x[inner[k]];
+        }
+        rr += (b[i] - s) * (b[i] - s);
+        bb += b[i] * b[i];
+      }
+      part[2 * bl] = rr;
+      part[2 * bl + 1] = bb;
+    }
+  });
+  double rr = 0.0, bb = 0.0;
+  for (std::int64_t bl = 0; bl < blocks.count; ++bl)
+  {
+    rr += part[2 * bl];
+    bb += part[2 * bl + 1];
+  }
+  return bb > 0.0 ? std::sqrt(rr / bb) : std::sqrt(rr);
+}
+}
+
+std::string harmonicSolverName(HarmonicSolverType type)
+{
+  switch (type)
+  {
+    case HarmonicSolverType::ConjugateGradient:
+      return "ConjugateGradient(Jacobi)";
+    case HarmonicSolverType::ConjugateGradientIncompleteCholesky:
+      return "Eigen::ConjugateGradient(IncompleteCholesky)";
+    case HarmonicSolverType::SimplicialLDLT:
+      return "Eigen::SimplicialLDLT";
+    case HarmonicSolverType::Cholmod:
+      return "CHOLMOD(SupernodalLLT)";
+  }
+  return "unknown";
+}
+
+bool harmonicSolverAvailable(HarmonicSolverType type)
+{
+#ifdef HEXSHELL_HAVE_CHOLMOD
+  (void)type;
+  return true;
+#else
+  return type != HarmonicSolverType::Cholmod;
+#endif
+}
+
+HarmonicResult solveHarmonicField(const double* points, std::int64_t numberOfPoints,
+  const std::int64_t* tets, std::int64_t numberOfTets, const int* boundary,
+  const HarmonicParams& params)
+{
+  HarmonicResult res;
+  const std::int64_t n = numberOfPoints, m = numberOfTets;
+  const ParallelFor& pf = params.parallelFor;
+  res.solverName = harmonicSolverName(params.solver);
+  auto t0 = Clock::now();
+
+  // Phase 1: validate.
+  if (n <= 0 || m <= 0 || !points || !tets || !boundary)
+  {
+    res.fail(Status::InvalidInput,
+      "the mesh is empty (" + std::to_string(n) + " points, " + std::to_string(m) +
+        " tets): give a tetrahedral mesh of the shell");
+    return res;
+  }
+  if (!harmonicSolverAvailable(params.solver))
+  {
+    res.fail(Status::InvalidInput,
+      res.solverName + " is not available in this build (SuiteSparse was not found): choose "
+                       "ConjugateGradient");
+    return res;
+  }
+  for (std::int64_t k = 0; k < 4 * m; ++k)
+  {
+    if (tets[k] < 0 || tets[k] >= n)
+    {
+      res.fail(Status::InvalidInput,
+        "tet " + std::to_string(k / 4) + " refers to point " + std::to_string(tets[k]) +
+          ", outside [0, " + std::to_string(n - 1) + "]");
+      return res;
+    }
+  }
+  std::int64_t nonFinite = 0, count0 = 0, count1 = 0;
+  for (std::int64_t i = 0; i < n; ++i)
+  {
+    if (!std::isfinite(points[3 * i]) || !std::isfinite(points[3 * i + 1]) ||
+      !std::isfinite(points[3 * i + 2]))
+    {
+      ++nonFinite;
+    }
+    count0 += boundary[i] == 0;
+    count1 += boundary[i] == 1;
+  }
+  if (nonFinite > 0)
+  {
+    res.fail(Status::InvalidInput,
+      std::to_string(nonFinite) +
+        " points have non-finite (NaN or infinite) coordinates: repair or remove them");
+    return res;
+  }
+
+  // Phase 2: point -> tet incidence (compressed rows), and which points are used.
+  Csr incid;
+  incid.start.assign(n + 1, 0);
+  for (std::int64_t k = 0; k < 4 * m; ++k)
+  {
+    ++incid.start[tets[k] + 1];
+  }
+  for (std::int64_t i = 0; i < n; ++i)
+  {
+    incid.start[i + 1] += incid.start[i];
+  }
+  incid.items.resize(4 * m);
+  {
+    std::vector<std::int64_t> fill(incid.start.begin(), incid.start.end() - 1);
+    for (std::int64_t k = 0; k < 4 * m; ++k)
+    {
+      incid.items[fill[tets[k]]++] = k; // tet k/4, local vertex k%4
+    }
+  }
+  std::int64_t used0 = 0, used1 = 0;
+  for (std::int64_t i = 0; i < n; ++i)
+  {
+    const bool used = incid.start[i + 1] > incid.start[i];
+    res.unusedPoints += !used;
+    used0 += used && boundary[i] == 0;
+    used1 += used && boundary[i] == 1;
+  }
+  if (used0 == 0 || used1 == 0)
+  {
+    std::ostringstream os;
+    os << "no point of a tet has ShellBoundary " << (used0 == 0 ? "0 (M0, where f = 0)" : "1 (M1, where f = 1)")
+       << "; " << used0 << " have 0 and " << used1
+       << " have 1: both boundary values are needed, mark the points of M0 with 0 and those of "
+          "M1 with 1";
+    res.fail(Status::InvalidInput, os.str());
+    return res;
+  }
+
+  // Phase 3: element matrices. w[6t + e] = |t| grad(phi_a) . grad(phi_b) for edge e = (a, b).
+  std::vector<double> w(6 * m), vol(m);
+  const Blocks tetBlocks(m);
+  std::vector<std::int64_t> degeneratePart(tetBlocks.count, 0);
+  forRange(pf, tetBlocks.count, [&](std::int64_t b0, std::int64_t b1) {
+    for (std::int64_t bl = b0; bl < b1; ++bl)
+    {
+      std::int64_t bad = 0;
+      for (std::int64_t t = tetBlocks.begin(bl); t < tetBlocks.end(bl); ++t)
+      {
+        double g[4][3];
+        const double det = basisGradients(points, tets + 4 * t, g);
+        const double h = maxEdgeLength(points, tets + 4 * t);
+        // A tet flatter than 1e-12 of its longest edge cubed has no meaningful gradients.
+        if (!(std::fabs(det) > 1e-12 * h * h * h))
+        {
+          ++bad;
+          vol[t] = 0.0;
+          std::fill(w.begin() + 6 * t, w.begin() + 6 * t + 6, 0.0);
+          continue;
+        }
+        const double v = std::fabs(det) / 6.0;
+        vol[t] = v;
+        for (int e = 0; e < 6; ++e)
+        {
+          const double* ga = g[EdgeA[e]];
+          const double* gb = g[EdgeB[e]];
+          w[6 * t + e] = v * (ga[0] * gb[0] + ga[1] * gb[1] + ga[2] * gb[2]);
+        }
+      }
+      degeneratePart[bl] = bad;
+    }
+  });
+  std::int64_t degenerate = 0;
+  for (auto d : degeneratePart)
+  {
+    degenerate += d;
+  }
+  if (degenerate > 0)
+  {
+    res.fail(Status::InvalidInput,
+      std::to_string(degenerate) + " of " + std::to_string(m) +
+        " tets are degenerate (zero volume): remesh the shell (ShellTetMesh gives none)");
+    return res;
+  }
+
+  // Phase 4: the full neighbour pattern of every point (sorted, without itself) with the summed
+  // off-diagonal stiffness of each edge. Built per point from its tets, so rows are
+  // independent: two passes (count, then fill).
+  Csr nbr;
+  nbr.start.assign(n + 1, 0);
+  std::vector<double> offDiag;
+  {
+    auto rowNeighbours = [&](std::int64_t i, std::vector<std::int64_t>& buf) {
+      buf.clear();
+      for (std::int64_t k = incid.start[i]; k < incid.start[i + 1]; ++k)
+      {
+        const std::int64_t t = incid.items[k] / 4;
+        const int a = static_cast<int>(incid.items[k] % 4);
+        for (int b = 0; b < 4; ++b)
+        {
+          if (b != a)
+          {
+            buf.push_back(tets[4 * t + b]);
+          }
+        }
+      }
+      std::sort(buf.begin(), buf.end());
+      buf.erase(std::unique(buf.begin(), buf.end()), buf.end());
+    };
+    forRange(pf, n, [&](std::int64_t i0, std::int64_t i1) {
+      std::vector<std::int64_t> buf;
+      for (std::int64_t i = i0; i < i1; ++i)
+      {
+        rowNeighbours(i, buf);
+        nbr.start[i + 1] = static_cast<std::int64_t>(buf.size());
+      }
+    });
+    for (std::int64_t i = 0; i < n; ++i)
+    {
+      nbr.start[i + 1] += nbr.start[i];
+    }
+    nbr.items.resize(nbr.start[n]);
+    offDiag.assign(nbr.start[n], 0.0);
+    forRange(pf, n, [&](std::int64_t i0, std::int64_t i1) {
+      std::vector<std::int64_t> buf;
+      for (std::int64_t i = i0; i < i1; ++i)
+      {
+        rowNeighbours(i, buf);
+        std::copy(buf.begin(), buf.end(), nbr.items.begin() + nbr.start[i]);
+        const auto rowBegin = nbr.items.begin() + nbr.start[i];
+        const auto rowEnd = nbr.items.begin() + nbr.start[i + 1];
+        for (std::int64_t k = incid.start[i]; k < incid.start[i + 1]; ++k)
+        {
+          const std::int64_t t = incid.items[k] / 4;
+          const int a = static_cast<int>(incid.items[k] % 4);
+          for (int b = 0; b < 4; ++b)
+          {
+            if (b != a)
+            {
+              const auto it = std::lower_bound(rowBegin, rowEnd, tets[4 * t + b]);
+              offDiag[it - nbr.items.begin()] += w[6 * t + EdgeOf[a][b]];
+            }
+          }
+        }
+      }
+    });
+  }
+
+  // Phase 5: unknowns (used points that are neither on M0 nor on M1) and the reduced system.
+  std::vector<std::int64_t> unknownOf(n, -1);
+  std::vector<std::int64_t> pointOf;
+  for (std::int64_t i = 0; i < n; ++i)
+  {
+    if (boundary[i] != 0 && boundary[i] != 1 && incid.start[i + 1] > incid.start[i])
+    {
+      unknownOf[i] = static_cast<std::int64_t>(pointOf.size());
+      pointOf.push_back(i);
+    }
+  }
+  const std::int64_t nu = static_cast<std::int64_t>(pointOf.size());
+  res.numberOfUnknowns = nu;
+
+  // Every free point must reach a boundary point through edges, or its block is singular.
+  {
+    std::vector<char> seen(n, 0);
+    std::vector<std::int64_t> stack;
+    for (std::int64_t i = 0; i < n; ++i)
+    {
+      if ((boundary[i] == 0 || boundary[i] == 1) && incid.start[i + 1] > incid.start[i])
+      {
+        seen[i] = 1;
+        stack.push_back(i);
+      }
+    }
+    while (!stack.empty())
+    {
+      const std::int64_t i = stack.back();
+      stack.pop_back();
+      for (std::int64_t k = nbr.start[i]; k < nbr.start[i + 1]; ++k)
+      {
+        const std::int64_t j = nbr.items[k];
+        if (!seen[j])
+        {
+          seen[j] = 1;
+          stack.push_back(j);
+        }
+      }
+    }
+    std::int64_t isolated = 0;
+    for (std::int64_t u = 0; u < nu; ++u)
+    {
+      isolated += !seen[pointOf[u]];
+    }
+    if (isolated > 0)
+    {
+      res.fail(Status::InvalidInput,
+        std::to_string(isolated) +
+          " interior points lie in parts of the mesh that touch neither M0 nor M1, so f is "
+          "undefined there: remove those parts or mark their boundary with ShellBoundary");
+      return res;
+    }
+  }
+
+  std::vector<int> outer(nu + 1, 0);
+  Vec rhs(nu);
+  forRange(pf, nu, [&](std::int64_t u0, std::int64_t u1) {
+    for (std::int64_t u = u0; u < u1; ++u)
+    {
+      const std::int64_t i = pointOf[u];
+      int c = 1; // the diagonal
+      for (std::int64_t k = nbr.start[i]; k < nbr.start[i + 1]; ++k)
+      {
+        c += unknownOf[nbr.items[k]] >= 0;
+      }
+      outer[u + 1] = c;
+    }
+  });
+  std::int64_t nnz = 0;
+  for (std::int64_t u = 0; u < nu; ++u)
+  {
+    nnz += outer[u + 1];
+    if (nnz > std::numeric_limits<int>::max())
+    {
+      res.fail(Status::InvalidInput, "the system has more than 2^31 nonzeros: split the mesh");
+      return res;
+    }
+    outer[u + 1] = static_cast<int>(nnz);
+  }
+  res.numberOfNonZeros = nnz;
+  SpMat A(nu, nu);
+  A.resizeNonZeros(nnz);
+  std::copy(outer.begin(), outer.end(), A.outerIndexPtr());
+  {
+    int* inner = A.innerIndexPtr();
+    double* val = A.valuePtr();
+    forRange(pf, nu, [&](std::int64_t u0, std::int64_t u1) {
+      for (std::int64_t u = u0; u < u1; ++u)
+      {
+        const std::int64_t i = pointOf[u];
+        int pos = outer[u];
+        double diag = 0.0, b = 0.0;
+        int diagPos = -1;
+        for (std::int64_t k = nbr.start[i]; k < nbr.start[i + 1]; ++k)
+        {
+          const std::int64_t j = nbr.items[k];
+          diag -= offDiag[k];
+          const std::int64_t v = unknownOf[j];
+          if (v >= 0)
+          {
+            if (diagPos < 0 && v > u)
+            {
+              diagPos = pos++;
+            }
+            inner[pos] = static_cast<int>(v);
+            val[pos] = offDiag[k];
+            ++pos;
+          }
+          else if (boundary[j] == 1)
+          {
+            b -= offDiag[k]; // moves K_ij * f_j (f_j = 1) to the right-hand side
+          }
+        }
+        if (diagPos < 0)
+        {
+          diagPos = pos++;
+        }
+        inner[diagPos] = static_cast<int>(u);
+        val[diagPos] = diag;
+        rhs[u] = b;
+      }
+    });
+  }
+  res.assemblySeconds = secondsSince(t0);
+
+  // Phase 6: solve.
+  t0 = Clock::now();
+  Vec x = Vec::Zero(nu);
+  const bool iterative = params.solver == HarmonicSolverType::ConjugateGradient ||
+    params.solver == HarmonicSolverType::ConjugateGradientIncompleteCholesky;
+  if (iterative && params.warmStart && nu > 0)
+  {
+    // f0 = d0 / (d0 + d1): exact for a slab, close to f in a thin shell.
+    std::vector<double> d[2];
+    forRange(pf, 2, [&](std::int64_t c0, std::int64_t c1) {
+      for (std::int64_t c = c0; c < c1; ++c)
+      {
+        d[c] = graphDistance(points, nbr, boundary, static_cast<int>(c), n);
+      }
+    });
+    for (std::int64_t u = 0; u < nu; ++u)
+    {
+      const std::int64_t i = pointOf[u];
+      const double s = d[0][i] + d[1][i];
+      x[u] = s > 0.0 && std::isfinite(s) ? d[0][i] / s : 0.5;
+    }
+  }
+  const int maxIter = params.maxIterations > 0
+    ? params.maxIterations
+    : static_cast<int>(std::min<std::int64_t>(std::max<std::int64_t>(nu, 1000), 1000000));
+  bool converged = true;
+  if (nu > 0)
+  {
+    switch (params.solver)
+    {
+      case HarmonicSolverType::ConjugateGradient:
+      {
+        const CgOutcome o = jacobiCg(A, rhs, x, params.tolerance, maxIter, pf);
+        res.iterations = o.iterations;
+        converged = o.converged;
+        break;
+      }
+      case HarmonicSolverType::ConjugateGradientIncompleteCholesky:
+      {
+        Eigen::ConjugateGradient<SpMat, Eigen::Lower | Eigen::Upper,
+          Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::AMDOrdering<int>>>
+          cg;
+        cg.setTolerance(params.tolerance);
+        cg.setMaxIterations(maxIter);
+        cg.compute(A);
+        if (cg.info() != Eigen::Success)
+        {
+          res.fail(Status::Failed, "the incomplete Cholesky factorization failed");
+          return res;
+        }
+        x = cg.solveWithGuess(rhs, x);
+        res.iterations = static_cast<int>(cg.iterations());
+        converged = cg.info() == Eigen::Success;
+        break;
+      }
+      case HarmonicSolverType::SimplicialLDLT:
+      {
+        Eigen::SimplicialLDLT<SpMat, Eigen::Lower> ldlt(A);
+        if (ldlt.info() != Eigen::Success)
+        {
+          res.fail(Status::Failed,
+            "the LDLT factorization failed (the matrix is not positive definite)");
+          return res;
+        }
+        x = ldlt.solve(rhs);
+        break;
+      }
+      case HarmonicSolverType::Cholmod:
+      {
+#ifdef HEXSHELL_HAVE_CHOLMOD
+        Eigen::CholmodSupernodalLLT<SpMat, Eigen::Lower> llt(A);
+        if (llt.info() != Eigen::Success)
+        {
+          res.fail(Status::Failed,
+            "the CHOLMOD factorization failed (the matrix is not positive definite)");
+          return res;
+        }
+        x = llt.solve(rhs);
+#endif
+        break;
+      }
+    }
+    res.residual = relativeResidual(A, rhs, x, pf);
+  }
+  res.solveSeconds = secondsSince(t0);
+
+  // Phase 7: the field, the gradients and the checks.
+  t0 = Clock::now();
+  res.field.assign(n, 0.0);
+  for (std::int64_t i = 0; i < n; ++i)
+  {
+    if (boundary[i] == 1 && incid.start[i + 1] > incid.start[i])
+    {
+      res.field[i] = 1.0;
+    }
+  }
+  for (std::int64_t u = 0; u < nu; ++u)
+  {
+    res.field[pointOf[u]] = x[u];
+  }
+  const std::vector<double>& f = res.field;
+  res.cellGradient.assign(3 * m, 0.0);
+  forRange(pf, m, [&](std::int64_t t0_, std::int64_t t1) {
+    for (std::int64_t t = t0_; t < t1; ++t)
+    {
+      double g[4][3];
+      basisGradients(points, tets + 4 * t, g);
+      // sum_i f_i grad(phi_i) = sum_{i>0} (f_i - f_0) grad(phi_i): exact for constants.
+      const double f0 = f[tets[4 * t]];
+      for (int c = 0; c < 3; ++c)
+      {
+        double s = 0.0;
+        for (int k = 1; k < 4; ++k)
+        {
+          s += (f[tets[4 * t + k]] - f0) * g[k][c];
+        }
+        res.cellGradient[3 * t + c] = s;
+      }
+    }
+  });
+  res.pointGradient.assign(3 * n, 0.0);
+  forRange(pf, n, [&](std::int64_t i0, std::int64_t i1) {
+    for (std::int64_t i = i0; i < i1; ++i)
+    {
+      double s[3] = { 0.0, 0.0, 0.0 }, vs = 0.0;
+      for (std::int64_t k = incid.start[i]; k < incid.start[i + 1]; ++k)
+      {
+        const std::int64_t t = incid.items[k] / 4;
+        for (int c = 0; c < 3; ++c)
+        {
+          s[c] += vol[t] * res.cellGradient[3 * t + c];
+        }
+        vs += vol[t];
+      }
+      if (vs > 0.0)
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          res.pointGradient[3 * i + c] = s[c] / vs;
+        }
+      }
+    }
+  });
+  const double eps = params.rangeEpsilon;
+  res.minimumValue = std::numeric_limits<double>::infinity();
+  res.maximumValue = -std::numeric_limits<double>::infinity();
+  for (std::int64_t i = 0; i < n; ++i)
+  {
+    if (incid.start[i + 1] == incid.start[i])
+    {
+      continue;
+    }
+    res.verticesOutsideRange += f[i] < -eps || f[i] > 1.0 + eps;
+    res.minimumValue = std::min(res.minimumValue, f[i]);
+    res.maximumValue = std::max(res.maximumValue, f[i]);
+  }
+  for (std::int64_t u = 0; u < nu; ++u)
+  {
+    const std::int64_t i = pointOf[u];
+    bool above = true, below = true;
+    for (std::int64_t k = nbr.start[i]; k < nbr.start[i + 1] && (above || below); ++k)
+    {
+      const double fj = f[nbr.items[k]];
+      above = above && f[i] > fj;
+      below = below && f[i] < fj;
+    }
+    res.interiorExtrema += above || below;
+  }
+  res.gradientSeconds = secondsSince(t0);
+
+  if (!converged)
+  {
+    std::ostringstream os;
+    os << res.solverName << " stopped after " << res.iterations
+       << " iterations at relative residual " << res.residual << " (tolerance "
+       << params.tolerance << "): raise the tolerance or the iteration limit";
+    res.fail(Status::NotConverged, os.str());
+  }
+  return res;
+}
+}

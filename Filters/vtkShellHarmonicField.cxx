@@ -1,0 +1,259 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkShellHarmonicField.h"
+
+#include "HarmonicSolver.h"
+
+#include "vtkCellData.h"
+#include "vtkCellType.h"
+#include "vtkCellTypes.h"
+#include "vtkDataArray.h"
+#include "vtkDataSet.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdList.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkSMPTools.h"
+#include "vtkStringArray.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <sstream>
+#include <vector>
+
+vtkStandardNewMacro(vtkShellHarmonicField);
+
+namespace
+{
+vtkSmartPointer<vtkDataArray> makeArray(
+  const char* name, int components, const std::vector<double>& values)
+{
+  auto a = vtkSmartPointer<vtkDoubleArray>::New();
+  a->SetName(name);
+  a->SetNumberOfComponents(components);
+  a->SetNumberOfTuples(static_cast<vtkIdType>(values.size() / components));
+  std::copy(values.begin(), values.end(), a->GetPointer(0));
+  return a;
+}
+
+void addInt(vtkFieldData* fd, const char* name, long long v)
+{
+  vtkNew<vtkIntArray> a;
+  a->SetName(name);
+  a->InsertNextValue(static_cast<int>(v));
+  fd->AddArray(a);
+}
+}
+
+int vtkShellHarmonicField::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
+  return 1;
+}
+
+int vtkShellHarmonicField::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // Phase 1: fetch and validate the input.
+  vtkDataSet* input = vtkDataSet::GetData(inputVector[0], 0);
+  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
+  if (!input || !output)
+  {
+    vtkErrorMacro("No input dataset: connect a tetrahedral mesh of the shell (ShellTetMesh).");
+    return 0;
+  }
+  const vtkIdType nPoints = input->GetNumberOfPoints();
+  const vtkIdType nCells = input->GetNumberOfCells();
+  if (nPoints == 0 || nCells == 0)
+  {
+    vtkErrorMacro("The input is empty (" << nPoints << " points, " << nCells
+                                         << " cells): connect a tetrahedral mesh of the shell "
+                                            "(ShellTetMesh).");
+    return 0;
+  }
+  std::map<int, vtkIdType> otherTypes;
+  for (vtkIdType c = 0; c < nCells; ++c)
+  {
+    const int type = input->GetCellType(c);
+    if (type != VTK_TETRA)
+    {
+      ++otherTypes[type];
+    }
+  }
+  if (!otherTypes.empty())
+  {
+    std::ostringstream os;
+    vtkIdType bad = 0;
+    for (const auto& kv : otherTypes)
+    {
+      os << (bad ? ", " : "") << kv.second << " " << vtkCellTypes::GetClassNameFromTypeId(kv.first);
+      bad += kv.second;
+    }
+    vtkErrorMacro("The input must contain only tetrahedra (VTK_TETRA), but " << bad << " of "
+                                                                               << nCells
+                                                                               << " cells are not: "
+                                                                               << os.str()
+                                                                               << ". Tetrahedralize it first "
+                                                                                  "(ShellTetMesh or Tetrahedralize).");
+    return 0;
+  }
+  vtkDataArray* boundaryArray = input->GetPointData()->GetArray("ShellBoundary");
+  if (!boundaryArray)
+  {
+    vtkErrorMacro("The input has no point array ShellBoundary (0 on M0, 1 on M1, -1 inside): "
+                  "use ShellTetMesh's output, or add that array to the points.");
+    return 0;
+  }
+  if (boundaryArray->GetNumberOfComponents() != 1 ||
+    boundaryArray->GetNumberOfTuples() != nPoints)
+  {
+    vtkErrorMacro("The point array ShellBoundary must have 1 component and one value per point, "
+                  "but has "
+      << boundaryArray->GetNumberOfComponents() << " components and "
+      << boundaryArray->GetNumberOfTuples() << " tuples for " << nPoints << " points.");
+    return 0;
+  }
+  this->UpdateProgress(0.05);
+
+  // Phase 2: convert to Core.
+  std::vector<double> xyz(3 * static_cast<std::size_t>(nPoints));
+  std::vector<int> boundary(nPoints);
+  vtkSMPTools::For(0, nPoints, [&](vtkIdType b, vtkIdType e) {
+    for (vtkIdType i = b; i < e; ++i)
+    {
+      input->GetPoint(i, &xyz[3 * i]);
+      const double v = boundaryArray->GetComponent(i, 0);
+      boundary[i] = std::isfinite(v) ? static_cast<int>(std::lround(v)) : -1;
+    }
+  });
+  std::vector<std::int64_t> tets(4 * static_cast<std::size_t>(nCells));
+  if (auto* ug = vtkUnstructuredGrid::SafeDownCast(input))
+  {
+    // vtkUnstructuredGrid::GetCellPoints(id, npts, pts, ids) is thread-safe with its own list.
+    vtkSMPTools::For(0, nCells, [&](vtkIdType b, vtkIdType e) {
+      vtkNew<vtkIdList> scratch;
+      for (vtkIdType c = b; c < e; ++c)
+      {
+        vtkIdType npts = 0;
+        const vtkIdType* pts = nullptr;
+        ug->GetCellPoints(c, npts, pts, scratch);
+        for (int k = 0; k < 4; ++k)
+        {
+          tets[4 * c + k] = pts[k];
+        }
+      }
+    });
+  }
+  else
+  {
+    vtkNew<vtkIdList> ids;
+    for (vtkIdType c = 0; c < nCells; ++c)
+    {
+      input->GetCellPoints(c, ids);
+      for (int k = 0; k < 4; ++k)
+      {
+        tets[4 * c + k] = ids->GetId(k);
+      }
+    }
+  }
+  this->UpdateProgress(0.1);
+
+  // Phase 3: assemble and solve (Core), threaded through vtkSMPTools.
+  hexshell::HarmonicParams params;
+  params.tolerance = this->Tolerance;
+  params.solver = static_cast<hexshell::HarmonicSolverType>(this->Solver);
+  params.warmStart = this->WarmStart;
+  params.parallelFor = [](std::int64_t n, const hexshell::RangeBody& body) {
+    vtkSMPTools::For(0, static_cast<vtkIdType>(n),
+      [&body](vtkIdType b, vtkIdType e) { body(static_cast<std::int64_t>(b), e); });
+  };
+  hexshell::HarmonicResult res =
+    hexshell::solveHarmonicField(xyz.data(), nPoints, tets.data(), nCells, boundary.data(), params);
+  if (res.status == hexshell::Status::InvalidInput || res.status == hexshell::Status::Failed)
+  {
+    vtkErrorMacro("Cannot compute the harmonic field: " << res.message << ".");
+    return 0;
+  }
+  if (res.status == hexshell::Status::NotConverged)
+  {
+    vtkWarningMacro("The harmonic field is not converged: " << res.message << ".");
+  }
+  if (res.unusedPoints > 0)
+  {
+    vtkWarningMacro(<< res.unusedPoints << " points are used by no tet: they get f = 0.");
+  }
+  vtkDebugMacro("harmonic field: " << res.numberOfUnknowns << " unknowns, assembly "
+                                   << res.assemblySeconds << " s, solve " << res.solveSeconds
+                                   << " s, " << res.iterations << " iterations");
+  this->UpdateProgress(0.9);
+
+  // Phase 4: the output is the input plus the new arrays.
+  if (auto* ug = vtkUnstructuredGrid::SafeDownCast(input))
+  {
+    output->ShallowCopy(ug);
+  }
+  else
+  {
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    points->SetNumberOfPoints(nPoints);
+    for (vtkIdType i = 0; i < nPoints; ++i)
+    {
+      points->SetPoint(i, &xyz[3 * i]);
+    }
+    output->SetPoints(points);
+    output->Allocate(nCells);
+    for (vtkIdType c = 0; c < nCells; ++c)
+    {
+      const vtkIdType ids[4] = { static_cast<vtkIdType>(tets[4 * c]),
+        static_cast<vtkIdType>(tets[4 * c + 1]), static_cast<vtkIdType>(tets[4 * c + 2]),
+        static_cast<vtkIdType>(tets[4 * c + 3]) };
+      output->InsertNextCell(VTK_TETRA, 4, ids);
+    }
+    output->GetPointData()->PassData(input->GetPointData());
+    output->GetCellData()->PassData(input->GetCellData());
+    output->GetFieldData()->PassData(input->GetFieldData());
+  }
+  output->GetPointData()->AddArray(makeArray("HarmonicField", 1, res.field));
+  output->GetPointData()->SetActiveScalars("HarmonicField");
+  output->GetPointData()->AddArray(makeArray("HarmonicGradient", 3, res.pointGradient));
+  output->GetPointData()->SetActiveVectors("HarmonicGradient");
+  output->GetCellData()->AddArray(makeArray("HarmonicGradient", 3, res.cellGradient));
+  output->GetCellData()->SetActiveVectors("HarmonicGradient");
+
+  // Field data is per output: copy the input's and add ours (replacing any earlier run's).
+  vtkNew<vtkFieldData> fd;
+  fd->ShallowCopy(input->GetFieldData());
+  vtkNew<vtkStringArray> name;
+  name->SetName("SolverName");
+  name->InsertNextValue(res.solverName);
+  fd->AddArray(name);
+  addInt(fd, "SolverIterations", res.iterations);
+  vtkNew<vtkDoubleArray> residual;
+  residual->SetName("SolverResidual");
+  residual->InsertNextValue(res.residual);
+  fd->AddArray(residual);
+  addInt(fd, "VerticesOutsideRange", res.verticesOutsideRange);
+  addInt(fd, "InteriorExtrema", res.interiorExtrema);
+  output->SetFieldData(fd);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkShellHarmonicField::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Tolerance: " << this->Tolerance << "\n";
+  os << indent << "Solver: " << this->Solver << " ("
+     << hexshell::harmonicSolverName(static_cast<hexshell::HarmonicSolverType>(this->Solver))
+     << ")\n";
+  os << indent << "WarmStart: " << (this->WarmStart ? "On" : "Off") << "\n";
+}

@@ -1,0 +1,123 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkShellHarmonicField
+ * @brief   harmonic field f of a shell: f = 0 on M0, f = 1 on M1, Laplace's equation inside
+ *
+ * vtkShellHarmonicField solves Laplace's equation on a tetrahedral mesh of a shell with the
+ * Dirichlet conditions f = 0 on the points marked as M0 and f = 1 on the points marked as M1
+ * (Han, Xia & He 2011, "Constructing hexahedral shell meshes via volumetric polycube maps",
+ * section 3.3). The field has no critical point inside the shell, so its integral curves run
+ * from M0 to M1 without meeting (vtkShellStreamTracer, vtkShellHexSweep).
+ *
+ * Input (port 0): any vtkDataSet whose cells are all VTK_TETRA (typically the output of
+ * vtkShellTetMesher) with the point array `ShellBoundary` (integer values, one component):
+ * 0 = M0 (f = 0), 1 = M1 (f = 1), any other value (ShellTetMesh uses -1) = interior. Both 0
+ * and 1 must occur. Points that no tet uses get f = 0 and a zero gradient.
+ *
+ * Output: a vtkUnstructuredGrid, the input mesh (shallow copy) plus
+ * - point data `HarmonicField` (double, 1 component): f; exactly 0 on M0 and 1 on M1;
+ * - point data `HarmonicGradient` (double, 3 components): the volume-weighted average of the
+ *   gradients of the tets around the point;
+ * - cell data `HarmonicGradient` (double, 3 components): the exact constant gradient of the
+ *   piecewise linear f in the tet;
+ * - field data `SolverName` (string), `SolverIterations` (int, 0 for a direct solver),
+ *   `SolverResidual` (double, ||b - A x|| / ||b|| of the reduced system, recomputed after the
+ *   solve), `VerticesOutsideRange` (int: points with f < -1e-9 or f > 1 + 1e-9; the maximum
+ *   principle says 0, but meshes with obtuse dihedral angles can break it slightly),
+ *   `InteriorExtrema` (int: interior points whose f is greater than, or smaller than, that of
+ *   every edge neighbour; each would be a critical point that breaks the sweep).
+ *
+ * Algorithm: the P1 finite-element stiffness matrix (the paper's cotangent weights: the entry
+ * of edge ij is the sum over its tets of |t| grad(phi_i) . grad(phi_j)) is assembled row by
+ * row, the Dirichlet values move to the right-hand side, and the symmetric positive definite
+ * system of the interior points is solved (see Solver). The numerics live in Core
+ * (HarmonicSolver.h).
+ *
+ * @warning Cells other than VTK_TETRA, a missing or multi-component `ShellBoundary`, a missing
+ * boundary value (no point with 0, or none with 1), NaN coordinates, degenerate tets and
+ * interior parts that touch no boundary are errors: the output is then empty. A solve that
+ * stops before Tolerance gives the output with a warning.
+ *
+ * The element matrices, the assembly, the conjugate gradient and the gradients are threaded
+ * with vtkSMPTools; the result does not depend on the number of threads.
+ *
+ * @sa vtkShellTetMesher vtkShellStreamTracer vtkShellHexSweep
+ */
+#ifndef vtkShellHarmonicField_h
+#define vtkShellHarmonicField_h
+
+#include "HexShellFiltersModule.h" // for export macro
+#include "vtkUnstructuredGridAlgorithm.h"
+
+class HEXSHELLFILTERS_EXPORT vtkShellHarmonicField : public vtkUnstructuredGridAlgorithm
+{
+public:
+  static vtkShellHarmonicField* New();
+  vtkTypeMacro(vtkShellHarmonicField, vtkUnstructuredGridAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// The linear solvers (values of Solver).
+  enum class SolverType : int
+  {
+    ConjugateGradient = 0, ///< Jacobi-preconditioned CG, threaded, warm-started (default)
+    ConjugateGradientIncompleteCholesky = 1, ///< Eigen's CG with incomplete Cholesky (serial)
+    SimplicialLDLT = 2, ///< Eigen's sparse LDLT (direct, serial)
+    Cholmod = 3         ///< CHOLMOD supernodal Cholesky (direct; only if built with SuiteSparse)
+  };
+
+  ///@{
+  /**
+   * Relative residual ||b - A x|| / ||b|| at which the iterative solvers stop, in
+   * [1e-16, 1]. Smaller values cost more iterations; the direct solvers ignore it.
+   * Default: 1e-8.
+   */
+  vtkSetClampMacro(Tolerance, double, 1e-16, 1.0);
+  vtkGetMacro(Tolerance, double);
+  ///@}
+
+  ///@{
+  /**
+   * The linear solver: 0 = ConjugateGradient (Jacobi-preconditioned, threaded; the fastest
+   * measured, see bench/bench_harmonic.cxx), 1 = ConjugateGradientIncompleteCholesky,
+   * 2 = SimplicialLDLT, 3 = Cholmod (an error where the build has no SuiteSparse).
+   * Default: 0.
+   */
+  vtkSetClampMacro(Solver, int, 0, 3);
+  vtkGetMacro(Solver, int);
+#ifndef __VTK_WRAP__
+  void SetSolver(SolverType s) { this->SetSolver(static_cast<int>(s)); }
+#endif
+  void SetSolverToConjugateGradient() { this->SetSolver(0); }
+  void SetSolverToConjugateGradientIncompleteCholesky() { this->SetSolver(1); }
+  void SetSolverToSimplicialLDLT() { this->SetSolver(2); }
+  void SetSolverToCholmod() { this->SetSolver(3); }
+  ///@}
+
+  ///@{
+  /**
+   * Start the iterative solvers from f0 = d0 / (d0 + d1), d0 and d1 the shortest edge-path
+   * lengths to M0 and M1, instead of from 0. Saves iterations on thin shells. Default: on.
+   */
+  vtkSetMacro(WarmStart, bool);
+  vtkGetMacro(WarmStart, bool);
+  vtkBooleanMacro(WarmStart, bool);
+  ///@}
+
+protected:
+  vtkShellHarmonicField() = default;
+  ~vtkShellHarmonicField() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double Tolerance = 1e-8;
+  int Solver = 0;
+  bool WarmStart = true;
+
+private:
+  vtkShellHarmonicField(const vtkShellHarmonicField&) = delete;
+  void operator=(const vtkShellHarmonicField&) = delete;
+};
+
+#endif

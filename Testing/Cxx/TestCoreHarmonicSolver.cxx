@@ -1,0 +1,254 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
+// SPDX-License-Identifier: BSD-3-Clause
+// Core harmonic solver (HarmonicSolver.h) without a VTK pipeline:
+// - a jittered slab with M0 at x = 0 and M1 at x = 1: the P1 solution is exactly f = x, so f
+//   matches x and every tet's gradient is (1, 0, 0) to 1e-10, for every solver;
+// - the paper's Fig. 5 shell (spheres of radii 1 and 0.5): the largest vertex error of f against
+//   (1/r - 1)/(1/0.5 - 1) under 1%, f in [0, 1], the constraints exact, no interior extremum,
+//   the residual under the tolerance, and all solvers agreeing;
+// - a threaded run (std::thread through ParallelFor) gives the serial run's field bit for bit;
+// - bad inputs fail with InvalidInput and a message naming the problem.
+#include "HarmonicSolver.h"
+#include "HexShellHarmonicTestMeshes.h"
+#include "HexShellTestUtilities.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <iterator>
+#include <thread>
+#include <vector>
+
+using namespace hexshell_test;
+
+namespace
+{
+hexshell::HarmonicResult solve(const TetMesh& mesh, hexshell::HarmonicParams p)
+{
+  return hexshell::solveHarmonicField(mesh.points.data(), mesh.numberOfPoints(), mesh.tets.data(),
+    mesh.numberOfTets(), mesh.boundary.data(), p);
+}
+
+// Two std::threads over halves: enough to show that the block-ordered sums do not depend on
+// the split.
+void twoThreads(std::int64_t n, const hexshell::RangeBody& body)
+{
+  const std::int64_t h = n / 2;
+  std::thread t([&] { body(0, h); });
+  body(h, n);
+  t.join();
+}
+
+const hexshell::HarmonicSolverType AllSolvers[] = {
+  hexshell::HarmonicSolverType::ConjugateGradient,
+  hexshell::HarmonicSolverType::ConjugateGradientIncompleteCholesky,
+  hexshell::HarmonicSolverType::SimplicialLDLT, hexshell::HarmonicSolverType::Cholmod
+};
+
+bool checkSlab()
+{
+  const TetMesh mesh = slab(8, 0.25);
+  bool ok = true;
+  for (auto type : AllSolvers)
+  {
+    if (!hexshell::harmonicSolverAvailable(type))
+    {
+      std::cout << "(solver " << hexshell::harmonicSolverName(type) << " not built: skipped)\n";
+      continue;
+    }
+    hexshell::HarmonicParams p;
+    p.solver = type;
+    p.tolerance = 1e-14;
+    const auto r = solve(mesh, p);
+    const std::string name = "slab " + r.solverName;
+    ok &= check(name + ": status Ok (" + r.message + ")", r.ok());
+    if (!r.ok())
+    {
+      continue;
+    }
+    double fErr = 0.0, gErr = 0.0, pgErr = 0.0;
+    for (std::int64_t i = 0; i < mesh.numberOfPoints(); ++i)
+    {
+      fErr = std::max(fErr, std::fabs(r.field[i] - mesh.points[3 * i]));
+      pgErr = std::max(pgErr, std::fabs(r.pointGradient[3 * i] - 1.0));
+      pgErr = std::max(pgErr, std::fabs(r.pointGradient[3 * i + 1]));
+      pgErr = std::max(pgErr, std::fabs(r.pointGradient[3 * i + 2]));
+    }
+    for (std::int64_t t = 0; t < mesh.numberOfTets(); ++t)
+    {
+      gErr = std::max(gErr, std::fabs(r.cellGradient[3 * t] - 1.0));
+      gErr = std::max(gErr, std::fabs(r.cellGradient[3 * t + 1]));
+      gErr = std::max(gErr, std::fabs(r.cellGradient[3 * t + 2]));
+    }
+    ok &= checkRange(name + ": max |f - x|", fErr, 0.0, 1e-11);
+    ok &= checkRange(name + ": max |tet gradient - (1,0,0)|", gErr, 0.0, 1e-10);
+    ok &= checkRange(name + ": max |vertex gradient - (1,0,0)|", pgErr, 0.0, 1e-10);
+    ok &= checkRange(name + ": residual", r.residual, 0.0, 1e-13);
+    ok &= checkNear(name + ": interior extrema", static_cast<double>(r.interiorExtrema), 0, 0);
+  }
+  return ok;
+}
+
+// The Fig. 5 shell at a given TetGen density, solved with the given solvers: the vertex error
+// against the analytic field under maxError and the invariants. Returns the mesh.
+bool checkSphere(int outerLevel, int innerLevel, double maxVolume, double maxError,
+  const std::vector<hexshell::HarmonicSolverType>& solvers, TetMesh& mesh)
+{
+  std::string why;
+  if (!check("TetGen sphere shell (" + why + ")",
+        sphereShell(outerLevel, innerLevel, 0.5, maxVolume, 1.4, mesh, why)))
+  {
+    return false;
+  }
+  std::cout << "sphere shell: " << mesh.numberOfPoints() << " points, " << mesh.numberOfTets()
+            << " tets\n";
+  bool ok = true;
+  std::vector<double> reference;
+  for (auto type : solvers)
+  {
+    if (!hexshell::harmonicSolverAvailable(type))
+    {
+      continue;
+    }
+    hexshell::HarmonicParams p;
+    p.solver = type;
+    const auto r = solve(mesh, p);
+    const std::string name =
+      "sphere (" + std::to_string(mesh.numberOfTets()) + " tets) " + r.solverName;
+    ok &= check(name + ": status Ok (" + r.message + ")", r.ok());
+    if (!r.ok())
+    {
+      continue;
+    }
+    double err = 0.0, constraint = 0.0;
+    for (std::int64_t i = 0; i < mesh.numberOfPoints(); ++i)
+    {
+      const double* x = &mesh.points[3 * i];
+      const double rad = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+      err = std::max(err, std::fabs(r.field[i] - sphereShellField(rad, 0.5)));
+      if (mesh.boundary[i] == 0 || mesh.boundary[i] == 1)
+      {
+        constraint = std::max(constraint, std::fabs(r.field[i] - mesh.boundary[i]));
+      }
+    }
+    std::cout << name << ": max error " << err << ", residual " << r.residual << ", "
+              << r.iterations << " iterations, range [" << r.minimumValue << ", "
+              << r.maximumValue << "], solve " << r.solveSeconds << " s\n";
+    ok &= checkRange(name + ": max vertex error vs analytic", err, 0.0, maxError);
+    ok &= checkNear(name + ": constraints reproduced exactly", constraint, 0.0, 0.0);
+    ok &= checkRange(name + ": min f", r.minimumValue, 0.0, 1.0);
+    ok &= checkRange(name + ": max f", r.maximumValue, 0.0, 1.0);
+    ok &= checkNear(name + ": vertices outside [0,1]",
+      static_cast<double>(r.verticesOutsideRange), 0, 0);
+    ok &= checkNear(name + ": interior extrema", static_cast<double>(r.interiorExtrema), 0, 0);
+    ok &= checkRange(name + ": residual", r.residual, 0.0, 1e-8);
+    if (reference.empty())
+    {
+      reference = r.field;
+    }
+    else
+    {
+      double d = 0.0;
+      for (std::size_t i = 0; i < reference.size(); ++i)
+      {
+        d = std::max(d, std::fabs(reference[i] - r.field[i]));
+      }
+      ok &= checkRange(name + ": agrees with the first solver", d, 0.0, 1e-6);
+    }
+  }
+  return ok;
+}
+
+bool checkSphere()
+{
+  // Coarse (19k tets): every solver, and the error is still 2.3%.
+  TetMesh mesh;
+  bool ok = checkSphere(3, 2, 3e-4, 0.025,
+    { std::begin(AllSolvers), std::end(AllSolvers) }, mesh);
+  // The criterion, under 1% (300k tets, measured 0.74%): the default solver only.
+  TetMesh fine;
+  ok &= checkSphere(4, 3, 2e-5, 0.01, { hexshell::HarmonicSolverType::ConjugateGradient }, fine);
+
+  // Threads change nothing: the same bits as the serial run.
+  hexshell::HarmonicParams serial, threaded;
+  threaded.parallelFor = twoThreads;
+  const auto a = solve(mesh, serial);
+  const auto b = solve(mesh, threaded);
+  ok &= check("threaded field == serial field (bitwise)", a.field == b.field);
+  ok &= check("threaded gradients == serial gradients (bitwise)",
+    a.cellGradient == b.cellGradient && a.pointGradient == b.pointGradient);
+  ok &= checkNear("threaded iterations", b.iterations, a.iterations, 0);
+
+  // The warm start must not change the answer, only the iteration count.
+  hexshell::HarmonicParams cold;
+  cold.warmStart = false;
+  const auto c = solve(mesh, cold);
+  double d = 0.0;
+  for (std::size_t i = 0; i < a.field.size(); ++i)
+  {
+    d = std::max(d, std::fabs(a.field[i] - c.field[i]));
+  }
+  std::cout << "CG iterations: warm start " << a.iterations << ", from zero " << c.iterations
+            << "\n";
+  ok &= checkRange("cold start agrees with warm start", d, 0.0, 1e-6);
+  return ok;
+}
+
+bool expectInvalid(const std::string& what, const TetMesh& mesh, const std::string& words)
+{
+  const auto r = solve(mesh, hexshell::HarmonicParams());
+  std::cout << what << ": " << r.message << "\n";
+  return check(what + ": InvalidInput", r.status == hexshell::Status::InvalidInput) &&
+    check(what + ": message mentions '" + words + "'", r.message.find(words) != std::string::npos);
+}
+
+bool checkBadInputs()
+{
+  bool ok = true;
+  const TetMesh good = slab(2, 0.0);
+  ok &= expectInvalid("empty mesh", TetMesh(), "empty");
+
+  TetMesh noM1 = good;
+  std::replace(noM1.boundary.begin(), noM1.boundary.end(), 1, -1);
+  ok &= expectInvalid("no M1", noM1, "ShellBoundary 1 (M1");
+
+  TetMesh noM0 = good;
+  std::replace(noM0.boundary.begin(), noM0.boundary.end(), 0, -1);
+  ok &= expectInvalid("no M0", noM0, "ShellBoundary 0 (M0");
+
+  TetMesh nan = good;
+  nan.points[3 * 13 + 1] = std::nan("");
+  ok &= expectInvalid("NaN point", nan, "non-finite");
+
+  TetMesh outOfRange = good;
+  outOfRange.tets[5] = 1000;
+  ok &= expectInvalid("id out of range", outOfRange, "outside");
+
+  TetMesh flat = good;
+  flat.tets[3] = flat.tets[2]; // a tet with a repeated vertex has no volume
+  ok &= expectInvalid("degenerate tet", flat, "degenerate");
+
+  // A second, separate tet that touches no boundary point.
+  TetMesh island = good;
+  const std::int64_t base = island.numberOfPoints();
+  for (double p : { 5.0, 0.0, 0.0, 6.0, 0.0, 0.0, 5.0, 1.0, 0.0, 5.0, 0.0, 1.0 })
+  {
+    island.points.push_back(p);
+  }
+  for (int k = 0; k < 4; ++k)
+  {
+    island.boundary.push_back(-1);
+    island.tets.push_back(base + k);
+  }
+  ok &= expectInvalid("island without boundary", island, "touch neither");
+  return ok;
+}
+}
+
+int TestCoreHarmonicSolver(int, char*[])
+{
+  bool ok = checkSlab();
+  ok &= checkSphere();
+  ok &= checkBadInputs();
+  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
+}
