@@ -24,6 +24,7 @@
 #include "vtkSMPTools.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <tuple>
 #include <vector>
@@ -274,53 +275,93 @@ std::int64_t smoothOnSurface(const std::vector<double>& xyz,
     }
     return m;
   };
-  std::int64_t accepted = 0;
-  for (int it = 0; it < sweeps; ++it)
+  // Colour the vertices so that no two of one colour share a quad: a colour's moves read and
+  // write disjoint data and run in parallel, and the result does not depend on the threads.
+  std::vector<int> colour(nv, -1);
+  std::vector<std::vector<std::int64_t>> groups;
   {
+    std::vector<char> used;
     for (std::int64_t v = 0; v < nv; ++v)
     {
-      const std::vector<std::int64_t>* nb = nullptr;
-      if (feature[v].empty())
+      used.assign(groups.size() + 1, 0);
+      for (std::int64_t i = qOff[v]; i < qOff[v + 1]; ++i)
       {
-        nb = &all[v];
-      }
-      else if (feature[v].size() == 2)
-      {
-        nb = &feature[v];
-      }
-      else
-      {
-        continue; // a polycube corner stays where h^-1 put it
-      }
-      double c[3] = { 0, 0, 0 };
-      for (auto w : *nb)
-      {
-        for (int d = 0; d < 3; ++d)
+        for (auto w : res.quads[qAdj[i]])
         {
-          c[d] += x[3 * w + d] / static_cast<double>(nb->size());
+          if (colour[w] >= 0)
+          {
+            used[colour[w]] = 1;
+          }
         }
       }
-      double cp[3];
-      const std::int64_t cid = project(c, res.vertexTriangle[v], cp);
-      double sumBefore, sumAfter;
-      const double before = local(v, sumBefore);
-      const double old[3] = { x[3 * v], x[3 * v + 1], x[3 * v + 2] };
-      std::copy(cp, cp + 3, x + 3 * v);
-      const double after = local(v, sumAfter);
-      // Keep the move if it raises the local minimum, or keeps it and raises the local mean.
-      if (after < before || (after <= before + 1e-12 && sumAfter <= sumBefore))
+      int c = 0;
+      while (used[c])
       {
-        std::copy(old, old + 3, x + 3 * v);
+        ++c;
       }
-      else
+      colour[v] = c;
+      if (c == static_cast<int>(groups.size()))
       {
-        res.vertexTriangle[v] = cid;
-        ++accepted;
+        groups.emplace_back();
       }
+      groups[c].push_back(v);
+    }
+  }
+  std::atomic<std::int64_t> accepted(0);
+  auto move = [&](std::int64_t v) {
+    const std::vector<std::int64_t>* nb = nullptr;
+    if (feature[v].empty())
+    {
+      nb = &all[v];
+    }
+    else if (feature[v].size() == 2)
+    {
+      nb = &feature[v];
+    }
+    else
+    {
+      return; // a polycube corner stays where h^-1 put it
+    }
+    double c[3] = { 0, 0, 0 };
+    for (auto w : *nb)
+    {
+      for (int d = 0; d < 3; ++d)
+      {
+        c[d] += x[3 * w + d] / static_cast<double>(nb->size());
+      }
+    }
+    double cp[3];
+    const std::int64_t cid = project(c, res.vertexTriangle[v], cp);
+    double sumBefore, sumAfter;
+    const double before = local(v, sumBefore);
+    const double old[3] = { x[3 * v], x[3 * v + 1], x[3 * v + 2] };
+    std::copy(cp, cp + 3, x + 3 * v);
+    const double after = local(v, sumAfter);
+    // Keep the move if it raises the local minimum, or keeps it and raises the local sum.
+    if (after < before || (after <= before + 1e-12 && sumAfter <= sumBefore))
+    {
+      std::copy(old, old + 3, x + 3 * v);
+    }
+    else
+    {
+      res.vertexTriangle[v] = cid;
+      ++accepted;
+    }
+  };
+  for (int it = 0; it < sweeps; ++it)
+  {
+    for (const auto& g : groups)
+    {
+      vtkSMPTools::For(0, static_cast<vtkIdType>(g.size()), [&](vtkIdType b, vtkIdType e) {
+        for (vtkIdType i = b; i < e; ++i)
+        {
+          move(g[i]);
+        }
+      });
     }
     self->UpdateProgress(0.8 + 0.15 * (it + 1) / sweeps);
   }
-  return accepted;
+  return accepted.load();
 }
 }
 
@@ -405,10 +446,11 @@ int vtkPolycubeQuadMesher::RequestData(
 
   // Phase 2: the lattice spacing. Automatic: about as many quad vertices as M0 has points
   // (a closed quad mesh has about as many vertices as quads, area(P0) / s^2).
+  const double area = hexshell::polycubeArea(pc, tris);
   double target = this->TargetEdgeLength;
   if (target <= 0)
   {
-    target = std::sqrt(hexshell::polycubeArea(pc, tris) / static_cast<double>(nPts));
+    target = std::sqrt(area / static_cast<double>(nPts));
   }
   const double kReal = std::round(u / target);
   if (!(kReal < 1e6))
@@ -419,6 +461,12 @@ int vtkPolycubeQuadMesher::RequestData(
   }
   const int k = std::max(1, static_cast<int>(kReal));
   const double s = u / k;
+  if (area / (s * s) > 5e7)
+  {
+    vtkErrorMacro("TargetEdgeLength " << target << " would give about " << area / (s * s)
+                                      << " quads (more than 5e7): give a larger TargetEdgeLength.");
+    return 0;
+  }
 
   // Phase 3: the lattice quads (Core), with the point location threaded.
   this->SetProgressText("Locating the lattice points on P0");

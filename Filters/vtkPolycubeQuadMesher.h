@@ -46,8 +46,9 @@
  * M0; the vertices are then no longer exactly h^-1 of their lattice points (PolycubeCoordinates
  * keeps the lattice point, the vertex's logical position).
  *
- * The point location (rasterisation of the charts' triangles) is threaded with vtkSMPTools;
- * the smoothing is a sequential Gauss-Seidel sweep.
+ * The point location (rasterisation of the charts' triangles) and the smoothing are threaded
+ * with vtkSMPTools; the smoothing moves the vertices colour by colour (no two vertices of one
+ * colour share a quad), so its result does not depend on the number of threads.
  *
  * @warning Refuses (error, empty output) an input without the arrays above, with
  * PolycubeValid != 1, with cells other than triangles, that is not closed and manifold, whose

@@ -20,6 +20,7 @@
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
 
 #include <algorithm>
 #include <cmath>
@@ -193,6 +194,26 @@ int TestPolycubeQuadMesher(int, char*[])
       worst = std::max(worst, 1.0 - cosang);
     }
     ok &= checkRange("without smoothing, vertex direction = lattice point direction", worst, 0, 1e-3);
+  }
+
+  // Thread-count independence: one thread and the default give the same points (the point
+  // location writes to precomputed slots and the smoothing moves a colour at a time).
+  {
+    vtkSmartPointer<vtkPolyData> many = mesh(dbox, a / 4, 10);
+    vtkSmartPointer<vtkPolyData> one;
+    vtkSMPTools::Config config;
+    config.MaxNumberOfThreads = 1;
+    vtkSMPTools::LocalScope(config, [&]() { one = mesh(dbox, a / 4, 10); });
+    double worst = many->GetNumberOfPoints() == one->GetNumberOfPoints() ? 0.0 : 1.0;
+    for (vtkIdType i = 0; worst == 0.0 && i < many->GetNumberOfPoints(); ++i)
+    {
+      double x[3], y[3];
+      many->GetPoint(i, x);
+      one->GetPoint(i, y);
+      worst = std::max({ worst, std::fabs(x[0] - y[0]), std::fabs(x[1] - y[1]), std::fabs(x[2] - y[2]) });
+    }
+    ok &= checkRange("same points with 1 thread and with " +
+        std::to_string(vtkSMPTools::GetEstimatedNumberOfThreads()) + " threads", worst, 0, 0);
   }
 
   // Refusals.
