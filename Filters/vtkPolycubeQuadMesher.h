@@ -86,8 +86,8 @@ public:
   /**
    * Sweeps of the fold-free smoothing of the quad vertices on M0, in [0, 100]. 0 = none:
    * every vertex is exactly h^-1 of its lattice point. Default: 10 (measured on vtkPolycubeMap's
-   * maps: it raises the minimum quad scaled Jacobian of the torus from 0.11 to 0.32 and of
-   * eight.off from 0.20 to 0.62 for a few milliseconds per thousand vertices).
+   * maps: it raises the minimum quad scaled Jacobian of the torus from 0.11 to 0.36 and of
+   * eight.off from 0.20 to 0.66 for a few milliseconds per thousand vertices).
    */
   vtkSetClampMacro(SmoothingIterations, int, 0, 100);
   vtkGetMacro(SmoothingIterations, int);
