@@ -126,6 +126,7 @@ int vtkPolycubeMap::RequestData(
   params.deformationIterations = this->NumberOfDeformationIterations;
   params.latticeSpacing = this->LatticeSpacing;
   params.maximumRepairIterations = this->MaximumNumberOfRepairIterations;
+  params.automaticRetries = this->NumberOfRetries;
   auto progress = [this](double p, const char* phase) {
     this->SetProgressText(phase);
     this->UpdateProgress(p);
@@ -224,5 +225,6 @@ void vtkPolycubeMap::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LatticeSpacing: " << this->LatticeSpacing << "\n";
   os << indent << "MaximumNumberOfRepairIterations: " << this->MaximumNumberOfRepairIterations
      << "\n";
+  os << indent << "NumberOfRetries: " << this->NumberOfRetries << "\n";
   os << indent << "UseInputLabels: " << (this->UseInputLabels ? "On" : "Off") << "\n";
 }

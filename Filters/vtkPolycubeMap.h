@@ -103,10 +103,21 @@ public:
 
   ///@{
   /**
-   * Maximum number of rounds of labeling repairs, in [0, 1000]. Default: 30.
+   * Maximum number of rounds of labeling repairs, in [0, 1000]. Default: 100.
    */
   vtkSetClampMacro(MaximumNumberOfRepairIterations, int, 0, 1000);
   vtkGetMacro(MaximumNumberOfRepairIterations, int);
+  ///@}
+
+  ///@{
+  /**
+   * Number of further automatic labelings, with other settings (stronger or weaker
+   * compactness, more deformation), tried when the first gives no valid polycube, in [0, 10];
+   * the first valid one (else the one with the fewest problems) is kept. Not used with a
+   * given labeling. Default: 3.
+   */
+  vtkSetClampMacro(NumberOfRetries, int, 0, 10);
+  vtkGetMacro(NumberOfRetries, int);
   ///@}
 
   ///@{
@@ -129,7 +140,8 @@ protected:
   double MinimumChartArea = 0.002;
   int NumberOfDeformationIterations = 6;
   double LatticeSpacing = 0.0;
-  int MaximumNumberOfRepairIterations = 30;
+  int MaximumNumberOfRepairIterations = 100;
+  int NumberOfRetries = 3;
   bool UseInputLabels = true;
 
 private:

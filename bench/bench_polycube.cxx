@@ -2,8 +2,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkPolycubeMap on generated shapes and the shared models: time, charts, corners, flipped
 // triangles, distortion, valid or not. The peer in the same run is the plain nearest-normal
-// labeling (NumberOfDeformationIterations = 0), the labeling most polycube methods start from.
-//   bench_polycube [model ...]      (default: all models of the issue)
+// labeling (NumberOfDeformationIterations = 0, no retries), the labeling most polycube methods
+// start from.
+//   bench_polycube [--compactness c] [--min-chart-area a] [model ...]
+//   (default: all models of the issue, default settings)
 #include "vtkHexShellShapeSource.h"
 #include "vtkHexShellSurfaceReader.h"
 #include "vtkPolycubeMap.h"
@@ -50,9 +52,22 @@ vtkSmartPointer<vtkPolyData> load(const std::string& name)
 int main(int argc, char* argv[])
 {
   std::vector<std::string> models;
+  double compactness = -1, minArea = -1;
   for (int i = 1; i < argc; ++i)
   {
-    models.emplace_back(argv[i]);
+    const std::string a = argv[i];
+    if (a == "--compactness" && i + 1 < argc)
+    {
+      compactness = std::atof(argv[++i]);
+    }
+    else if (a == "--min-chart-area" && i + 1 < argc)
+    {
+      minArea = std::atof(argv[++i]);
+    }
+    else
+    {
+      models.push_back(a);
+    }
   }
   if (models.empty())
   {
@@ -75,7 +90,22 @@ int main(int argc, char* argv[])
       vtkNew<vtkPolycubeMap> f;
       f->SetInputData(pd);
       f->SetNumberOfDeformationIterations(deform);
-      f->GlobalWarningDisplayOff();
+      if (deform == 0)
+      {
+        f->SetNumberOfRetries(0);
+      }
+      if (compactness >= 0)
+      {
+        f->SetCompactness(compactness);
+      }
+      if (minArea >= 0)
+      {
+        f->SetMinimumChartArea(minArea);
+      }
+      if (!std::getenv("HEXSHELL_POLYCUBE_DEBUG"))
+      {
+        f->GlobalWarningDisplayOff();
+      }
       vtkNew<vtkTimerLog> timer;
       timer->StartTimer();
       f->Update();

@@ -63,6 +63,14 @@ struct PolycubeMesh
 /// One invalid chart (or corner) and why.
 struct ChartIssue
 {
+  enum class Kind
+  {
+    Corner, ///< at a vertex: corner of more than three charts, pinch, opposite labels meeting
+    Chart,  ///< a chart that cannot be a polycube face (topology, corners of a loop)
+    Chord,  ///< inner edges of a chart between two points of one polycube edge
+    Embedding ///< found by the position solve: flipped triangles, collapsed edges
+  };
+  Kind kind = Kind::Chart;
   int chart = -1;       ///< chart id (-1 when the issue belongs to a vertex)
   int label = -1;       ///< the chart's label (-1 when not a chart issue)
   std::int64_t vertex = -1; ///< a vertex where the problem is (or -1)
@@ -90,7 +98,8 @@ struct PolycubeParams
   double minimumChartArea = 0.002;   ///< charts below this fraction of the area are merged
   int deformationIterations = 6;     ///< Poisson steps toward the axes before labeling (0 = off)
   double latticeSpacing = 0.0;       ///< u in model units; 0 = automatic (diagonal / 40)
-  int maximumRepairIterations = 30;  ///< rounds of the labeling repairs
+  int maximumRepairIterations = 100;///< rounds of the labeling repairs
+  int automaticRetries = 3;          ///< labelings with other settings tried when invalid
 };
 
 /// Everything the filter needs.

@@ -229,6 +229,261 @@ bool solveAxis(const PolycubeMesh& mesh, const std::vector<double>& target,
   return true;
 }
 
+/// Signed area (w.r.t. the label's outward axis) of triangle t on P0.
+double faceArea(const PolycubeMesh& mesh, const std::vector<int>& labels,
+  const std::vector<double>& x, std::int64_t t)
+{
+  const int l = labels[t], a = labelAxis(l), pu = (a + 1) % 3, pv = (a + 2) % 3;
+  const double* x0 = &x[3 * mesh.tris[t][0]];
+  const double* x1 = &x[3 * mesh.tris[t][1]];
+  const double* x2 = &x[3 * mesh.tris[t][2]];
+  return 0.5 * labelSign(l) *
+    ((x1[pu] - x0[pu]) * (x2[pv] - x0[pv]) - (x1[pv] - x0[pv]) * (x2[pu] - x0[pu]));
+}
+
+/// Moves vertex v to the centre of its kernel: the points of its plane (interior vertex: 2D)
+/// or of its polycube edge (boundary vertex: 1D) from which every triangle around it has
+/// positive area (at least `margin` times its opposite edge squared). Corners do not move.
+/// Returns false when the kernel is empty (v stays).
+bool moveIntoKernel(const PolycubeMesh& mesh, const ChartStructure& cs, const std::vector<int>& labels,
+  std::vector<double>& x, std::int64_t v, double margin)
+{
+  const auto& cv = cs.chartsOfVertex[v];
+  const auto& fan = mesh.fans[v];
+  if (cv.size() == 1)
+  {
+    const int l = cs.chartLabel[cv[0]], a = labelAxis(l), pu = (a + 1) % 3, pv = (a + 2) % 3;
+    const double s = labelSign(l);
+    // Half-planes g . p >= h, then Sutherland-Hodgman clipping of a box around the ring.
+    double lo[2] = { 1e300, 1e300 }, hi[2] = { -1e300, -1e300 };
+    std::vector<std::array<double, 3>> hp;
+    for (std::int64_t f : fan)
+    {
+      int k = 0;
+      while (mesh.tris[f][k] != v)
+      {
+        ++k;
+      }
+      const double* b = &x[3 * mesh.tris[f][(k + 1) % 3]];
+      const double* c = &x[3 * mesh.tris[f][(k + 2) % 3]];
+      const double bu = b[pu], bv = b[pv], cu = c[pu], cvv = c[pv];
+      const double len2 = (bu - cu) * (bu - cu) + (bv - cvv) * (bv - cvv);
+      hp.push_back({ s * (bv - cvv), s * (cu - bu), margin * len2 - s * (bu * cvv - bv * cu) });
+      lo[0] = std::min({ lo[0], bu, cu });
+      lo[1] = std::min({ lo[1], bv, cvv });
+      hi[0] = std::max({ hi[0], bu, cu });
+      hi[1] = std::max({ hi[1], bv, cvv });
+    }
+    std::vector<std::array<double, 2>> poly = { { lo[0], lo[1] }, { hi[0], lo[1] },
+      { hi[0], hi[1] }, { lo[0], hi[1] } };
+    std::vector<std::array<double, 2>> out;
+    for (const auto& h : hp)
+    {
+      out.clear();
+      const std::size_t n = poly.size();
+      for (std::size_t i = 0; i < n; ++i)
+      {
+        const auto& P = poly[i];
+        const auto& Q = poly[(i + 1) % n];
+        const double dp = h[0] * P[0] + h[1] * P[1] - h[2];
+        const double dq = h[0] * Q[0] + h[1] * Q[1] - h[2];
+        if (dp >= 0)
+        {
+          out.push_back(P);
+        }
+        if ((dp >= 0) != (dq >= 0))
+        {
+          const double r = dp / (dp - dq);
+          out.push_back({ P[0] + r * (Q[0] - P[0]), P[1] + r * (Q[1] - P[1]) });
+        }
+      }
+      poly.swap(out);
+      if (poly.size() < 3)
+      {
+        return false;
+      }
+    }
+    // Area centroid of the kernel.
+    double A = 0, cx = 0, cy = 0;
+    const std::size_t n = poly.size();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      const auto& P = poly[i];
+      const auto& Q = poly[(i + 1) % n];
+      const double cr = P[0] * Q[1] - Q[0] * P[1];
+      A += cr;
+      cx += (P[0] + Q[0]) * cr;
+      cy += (P[1] + Q[1]) * cr;
+    }
+    if (std::abs(A) < 1e-300)
+    {
+      return false;
+    }
+    x[3 * v + pu] = cx / (3 * A);
+    x[3 * v + pv] = cy / (3 * A);
+    return true;
+  }
+  if (cv.size() == 2)
+  {
+    const int a0 = labelAxis(cs.chartLabel[cv[0]]), a1 = labelAxis(cs.chartLabel[cv[1]]);
+    if (a0 == a1)
+    {
+      return false;
+    }
+    const int t = 3 - a0 - a1;
+    double lo = -1e300, hi = 1e300;
+    for (std::int64_t f : fan)
+    {
+      const int l = labels[f], a = labelAxis(l), pu = (a + 1) % 3, pv = (a + 2) % 3;
+      const double s = labelSign(l);
+      int k = 0;
+      while (mesh.tris[f][k] != v)
+      {
+        ++k;
+      }
+      const double* b = &x[3 * mesh.tris[f][(k + 1) % 3]];
+      const double* c = &x[3 * mesh.tris[f][(k + 2) % 3]];
+      const double bu = b[pu], bv = b[pv], cu = c[pu], cvv = c[pv];
+      const double len2 = (bu - cu) * (bu - cu) + (bv - cvv) * (bv - cvv);
+      double coef, cst;
+      if (t == pu)
+      {
+        coef = s * (bv - cvv);
+        cst = s * ((bu * cvv - bv * cu) + x[3 * v + pv] * (cu - bu));
+      }
+      else
+      {
+        coef = s * (cu - bu);
+        cst = s * ((bu * cvv - bv * cu) + x[3 * v + pu] * (bv - cvv));
+      }
+      const double need = margin * len2 - cst;
+      if (std::abs(coef) < 1e-300)
+      {
+        if (need > 0)
+        {
+          return false;
+        }
+        continue;
+      }
+      if (coef > 0)
+      {
+        lo = std::max(lo, need / coef);
+      }
+      else
+      {
+        hi = std::min(hi, need / coef);
+      }
+    }
+    if (!(lo < hi) || lo < -1e299 || hi > 1e299)
+    {
+      return false;
+    }
+    x[3 * v + t] = 0.5 * (lo + hi);
+    return true;
+  }
+  return false;
+}
+
+/// Local untangling: vertices of flipped triangles (and, when that stalls, a widening ring
+/// around them) move into their kernels, Gauss-Seidel, until no triangle is flipped. A move
+/// never flips a triangle, so the count of flipped triangles never rises.
+void untangle(const PolycubeMesh& mesh, const ChartStructure& cs, const std::vector<int>& labels,
+  std::vector<double>& x, int rounds)
+{
+  const std::int64_t nt = static_cast<std::int64_t>(mesh.tris.size());
+  const std::int64_t nv = mesh.numberOfPoints;
+  std::int64_t best = -1;
+  int ring = 0, stall = 0;
+  std::vector<int> mark(nv, -1);
+  for (int r = 0; r < rounds; ++r)
+  {
+    std::vector<std::int64_t> active;
+    std::int64_t flipped = 0;
+    for (std::int64_t t = 0; t < nt; ++t)
+    {
+      if (faceArea(mesh, labels, x, t) <= 0)
+      {
+        ++flipped;
+        for (int k = 0; k < 3; ++k)
+        {
+          const std::int64_t v = mesh.tris[t][k];
+          if (mark[v] != r)
+          {
+            mark[v] = r;
+            active.push_back(v);
+          }
+        }
+      }
+    }
+    if (flipped == 0)
+    {
+      return;
+    }
+    if (best < 0 || flipped < best)
+    {
+      best = flipped;
+      stall = 0;
+    }
+    else if (++stall >= 3)
+    {
+      ++ring;
+      stall = 0;
+      if (ring > 12)
+      {
+        return;
+      }
+    }
+    for (int g = 0; g < ring; ++g)
+    {
+      const std::size_t n = active.size();
+      for (std::size_t i = 0; i < n; ++i)
+      {
+        for (std::int64_t f : mesh.fans[active[i]])
+        {
+          for (int k = 0; k < 3; ++k)
+          {
+            const std::int64_t w = mesh.tris[f][k];
+            if (mark[w] != r)
+            {
+              mark[w] = r;
+              active.push_back(w);
+            }
+          }
+        }
+      }
+    }
+    for (std::int64_t v : active)
+    {
+      // A move is kept only if every triangle around v ends positive (a kernel that is
+      // nearly a segment gives an unreliable centre), so the flipped count never rises.
+      const double old[3] = { x[3 * v], x[3 * v + 1], x[3 * v + 2] };
+      bool ok = false;
+      for (double margin : { 1e-3, 1e-6 })
+      {
+        if (!moveIntoKernel(mesh, cs, labels, x, v, margin))
+        {
+          continue;
+        }
+        ok = true;
+        for (std::int64_t f : mesh.fans[v])
+        {
+          ok &= faceArea(mesh, labels, x, f) > 0;
+        }
+        if (ok)
+        {
+          break;
+        }
+      }
+      if (!ok)
+      {
+        x[3 * v] = old[0];
+        x[3 * v + 1] = old[1];
+        x[3 * v + 2] = old[2];
+      }
+    }
+  }
+}
+
 void distortion(const PolycubeMesh& mesh, const std::vector<double>& coords, double& angleMean,
   double& angleMax, double& areaMean, double& areaMax)
 {
@@ -462,6 +717,7 @@ PolycubeResult computeEmbedding(const PolycubeMesh& mesh, const std::vector<int>
     if (g0 == g1)
     {
       ChartIssue is;
+        is.kind = ChartIssue::Kind::Embedding;
       is.chart = s.chartA;
       is.label = la;
       is.vertex = s.from;
@@ -589,29 +845,71 @@ PolycubeResult computeEmbedding(const PolycubeMesh& mesh, const std::vector<int>
         alt[3 * s.chain[k] + t] = x0 + (x1 - x0) * acc[k] / L;
       }
     }
-    std::int64_t off2 = 0, flip2 = 0;
-    std::vector<std::int64_t> list2;
+    // Candidates: the first solve, then arc-length boundaries with least squares or Tutte
+    // interiors; each is untangled (Phase 4e) and the first with the fewest flips is kept.
+    std::vector<std::vector<double>> candidates;
+    candidates.push_back(res.coordinates);
     for (double tw : { 1.0, 0.0 })
     {
       std::vector<double> trial = alt;
-      if (!solveFree(trial, &held, tw))
+      if (solveFree(trial, &held, tw))
       {
-        continue;
+        candidates.push_back(std::move(trial));
       }
-      list2.clear();
-      checkPolycube(mesh, labels, trial, off2, flip2, &list2);
-      if (flip2 < res.flippedTriangles)
+    }
+    if (candidates.size() == 3)
+    {
+      // Per chart, the interior (least squares or Tutte) with fewer flips: both candidates
+      // share the boundary, so the charts combine freely.
+      std::vector<std::int64_t> l1, l2;
+      std::int64_t o = 0, f = 0;
+      checkPolycube(mesh, labels, candidates[1], o, f, &l1);
+      checkPolycube(mesh, labels, candidates[2], o, f, &l2);
+      std::vector<std::int64_t> c1(nc, 0), c2(nc, 0);
+      for (std::int64_t t : l1)
       {
-        res.coordinates = trial;
-        res.flippedTriangles = flip2;
-        res.offPlaneTriangles = off2;
-        flippedList = list2;
+        ++c1[cs.chartOfTriangle[t]];
+      }
+      for (std::int64_t t : l2)
+      {
+        ++c2[cs.chartOfTriangle[t]];
+      }
+      std::vector<double> mixed = candidates[1];
+      for (std::int64_t v = 0; v < nv; ++v)
+      {
+        if (cs.chartsOfVertex[v].size() == 1 && c2[cs.chartsOfVertex[v][0]] < c1[cs.chartsOfVertex[v][0]])
+        {
+          for (int d = 0; d < 3; ++d)
+          {
+            mixed[3 * v + d] = candidates[2][3 * v + d];
+          }
+        }
+      }
+      candidates.insert(candidates.begin(), std::move(mixed));
+    }
+    std::int64_t bestFlips = -1;
+    for (std::size_t k = 0; k < candidates.size(); ++k)
+    {
+      std::vector<double>& x = candidates[k];
+      std::int64_t off2 = 0, flip2 = 0;
+      checkPolycube(mesh, labels, x, off2, flip2, nullptr);
+      if (flip2 > 0)
+      {
+        untangle(mesh, cs, labels, x, 300);
+        checkPolycube(mesh, labels, x, off2, flip2, nullptr);
+      }
+      if (bestFlips < 0 || flip2 < bestFlips)
+      {
+        bestFlips = flip2;
+        res.coordinates = x;
       }
       if (flip2 == 0)
       {
         break;
       }
     }
+    flippedList.clear();
+    checkPolycube(mesh, labels, res.coordinates, res.offPlaneTriangles, res.flippedTriangles, &flippedList);
   }
   if (res.flippedTriangles > 0)
   {
@@ -626,6 +924,7 @@ PolycubeResult computeEmbedding(const PolycubeMesh& mesh, const std::vector<int>
       if (perChart[c])
       {
         ChartIssue is;
+        is.kind = ChartIssue::Kind::Embedding;
         is.chart = c;
         is.label = cs.chartLabel[c];
         std::ostringstream why;
@@ -638,6 +937,7 @@ PolycubeResult computeEmbedding(const PolycubeMesh& mesh, const std::vector<int>
   if (res.offPlaneTriangles > 0)
   {
     ChartIssue is;
+        is.kind = ChartIssue::Kind::Embedding;
     std::ostringstream why;
     why << res.offPlaneTriangles << " triangles are off their chart plane";
     is.reason = why.str();
@@ -688,7 +988,48 @@ PolycubeResult computePolycube(const std::vector<double>& xyz, const std::vector
   }
   else
   {
-    labels = computeLabeling(mesh, params, deformed, progress);
+    // Automatic labeling: the given settings first; where they give no valid polycube, a few
+    // variations (stronger compactness, more deformation) are tried, and the first valid
+    // result, else the one with the fewest problems, is kept.
+    std::vector<PolycubeParams> attempts(1, params);
+    for (int k = 1; k <= params.automaticRetries; ++k)
+    {
+      PolycubeParams q = params;
+      q.compactness = params.compactness * (k % 2 ? 3.0 : 0.5) * (1 + k / 2);
+      q.deformationIterations = params.deformationIterations + 4 * ((k + 1) / 2);
+      attempts.push_back(q);
+    }
+    PolycubeResult best;
+    bool have = false;
+    for (const PolycubeParams& q : attempts)
+    {
+      std::vector<double> d;
+      std::vector<int> l = computeLabeling(mesh, q, d, progress);
+      PolycubeResult r = computeEmbedding(mesh, l, d, q, progress);
+      if (!r.ok())
+      {
+        if (!have)
+        {
+          best = std::move(r);
+        }
+        continue;
+      }
+      const auto badness = [](const PolycubeResult& x) {
+        return static_cast<double>(x.flippedTriangles + x.offPlaneTriangles) +
+          1000.0 * static_cast<double>(x.charts.issues.size());
+      };
+      if (!have || !best.ok() || badness(r) < badness(best))
+      {
+        r.deformed = std::move(d);
+        best = std::move(r);
+        have = true;
+      }
+      if (best.valid)
+      {
+        break;
+      }
+    }
+    return best;
   }
   PolycubeResult r = computeEmbedding(mesh, labels, deformed, params, progress);
   r.deformed = std::move(deformed);

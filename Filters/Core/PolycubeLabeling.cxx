@@ -297,7 +297,7 @@ std::vector<int> computeLabeling(const PolycubeMesh& mesh, const PolycubeParams&
     std::vector<char> badChart(nc, 0);
     for (const auto& is : cs.issues)
     {
-      if (is.vertex < 0 && is.chart >= 0)
+      if (is.kind == ChartIssue::Kind::Chart)
       {
         badChart[is.chart] = 1;
       }
@@ -356,7 +356,7 @@ std::vector<int> computeLabeling(const PolycubeMesh& mesh, const PolycubeParams&
       // the fan (in area) with the label of the neighbouring run that costs least.
       for (const auto& is : cs.issues)
       {
-        if (is.vertex < 0)
+        if (is.kind != ChartIssue::Kind::Corner)
         {
           continue;
         }
@@ -414,13 +414,69 @@ std::vector<int> computeLabeling(const PolycubeMesh& mesh, const PolycubeParams&
         changed = true;
       }
     }
+    bool chordsOnly = false;
+    if (!changed)
+    {
+      // Chords: an edge inside chart C whose two ends both touch the same neighbour chart N
+      // lies on the line where the planes of C and N meet, so the part of C between it and
+      // the boundary collapses on P0. The triangle on that side (the one touching N along
+      // more edges) goes to N.
+      std::vector<char> dirty(nt, 0);
+      for (std::int64_t t = 0; t < nt; ++t)
+      {
+        const int c = cs.chartOfTriangle[t];
+        for (int i = 0; i < 3 && !dirty[t]; ++i)
+        {
+          const std::int64_t sn = mesh.adjacent[t][i];
+          if (cs.chartOfTriangle[sn] != c || dirty[sn])
+          {
+            continue;
+          }
+          const auto& ca = cs.chartsOfVertex[mesh.tris[t][i]];
+          const auto& cb = cs.chartsOfVertex[mesh.tris[t][(i + 1) % 3]];
+          int common = -1;
+          for (int x : ca)
+          {
+            if (x != c && std::find(cb.begin(), cb.end(), x) != cb.end())
+            {
+              common = x;
+              break;
+            }
+          }
+          if (common < 0)
+          {
+            continue;
+          }
+          auto touching = [&](std::int64_t tri) {
+            int k = 0;
+            for (int e = 0; e < 3; ++e)
+            {
+              k += cs.chartOfTriangle[mesh.adjacent[tri][e]] == common;
+            }
+            return k;
+          };
+          const std::int64_t victim = touching(sn) > touching(t) ? sn : t;
+          labels[victim] = cs.chartLabel[common];
+          dirty[victim] = 1;
+          for (int e = 0; e < 3; ++e)
+          {
+            dirty[mesh.adjacent[victim][e]] = 1;
+          }
+          changed = chordsOnly = true;
+        }
+      }
+    }
     if (!changed)
     {
       break;
     }
     // Settle the boundaries: ICM removes any opposite pair the merges created, but it must not
-    // undo the repairs wholesale, so only a few sweeps.
-    icm(3);
+    // undo the repairs wholesale, so only a few sweeps (none after chord repairs, which ICM
+    // would partly undo).
+    if (!chordsOnly)
+    {
+      icm(3);
+    }
   }
   return labels;
 }

@@ -261,6 +261,7 @@ ChartStructure analyzeCharts(const PolycubeMesh& mesh, const std::vector<int>& l
     if (!why.str().empty())
     {
       ChartIssue is;
+      is.kind = ChartIssue::Kind::Corner;
       is.vertex = v;
       is.chart = cv[0];
       is.label = cs.chartLabel[cv[0]];
@@ -275,6 +276,48 @@ ChartStructure analyzeCharts(const PolycubeMesh& mesh, const std::vector<int>& l
     {
       cs.issues[kv.second.first].reason +=
         " (at " + std::to_string(kv.second.second) + " vertices)";
+    }
+  }
+
+  // Chords: an edge inside a chart whose two ends both touch one neighbour chart lies on the
+  // line where the two planes meet, so the part of the chart it cuts off collapses on P0.
+  std::vector<int> chords(nc, 0);
+  std::vector<std::int64_t> chordVertex(nc, -1);
+  for (std::int64_t t = 0; t < nt; ++t)
+  {
+    const int c = cs.chartOfTriangle[t];
+    for (int i = 0; i < 3; ++i)
+    {
+      const std::int64_t sn = mesh.adjacent[t][i];
+      if (sn < t || cs.chartOfTriangle[sn] != c)
+      {
+        continue;
+      }
+      const auto& ca = cs.chartsOfVertex[mesh.tris[t][i]];
+      const auto& cb = cs.chartsOfVertex[mesh.tris[t][(i + 1) % 3]];
+      for (int x : ca)
+      {
+        if (x != c && std::find(cb.begin(), cb.end(), x) != cb.end())
+        {
+          ++chords[c];
+          chordVertex[c] = mesh.tris[t][i];
+          break;
+        }
+      }
+    }
+  }
+  for (int c = 0; c < nc; ++c)
+  {
+    if (chords[c])
+    {
+      ChartIssue is;
+      is.kind = ChartIssue::Kind::Chord;
+      is.chart = c;
+      is.label = cs.chartLabel[c];
+      is.vertex = chordVertex[c];
+      is.reason = std::to_string(chords[c]) +
+        " inner edges join two points of one polycube edge (the part they cut off collapses)";
+      cs.issues.push_back(is);
     }
   }
 

@@ -59,9 +59,17 @@
       <IntVectorProperty name="MaximumNumberOfRepairIterations"
           label="Maximum Number Of Repair Iterations"
           command="SetMaximumNumberOfRepairIterations" number_of_elements="1"
-          default_values="30" panel_visibility="advanced">
+          default_values="100" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="1000"/>
         <Documentation>Maximum number of rounds of labeling repairs.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NumberOfRetries" label="Number Of Retries"
+          command="SetNumberOfRetries" number_of_elements="1" default_values="3"
+          panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="10"/>
+        <Documentation>Further automatic labelings, with other settings (stronger or weaker
+        compactness, more deformation), tried when the first gives no valid polycube; the
+        first valid one, else the one with the fewest problems, is kept.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="UseInputLabels" label="Use Input Labels"
           command="SetUseInputLabels" number_of_elements="1" default_values="1"
@@ -75,6 +83,7 @@
         <Property name="MinimumChartArea"/>
         <Property name="NumberOfDeformationIterations"/>
         <Property name="MaximumNumberOfRepairIterations"/>
+        <Property name="NumberOfRetries"/>
         <Property name="UseInputLabels"/>
       </PropertyGroup>
       <PropertyGroup label="Lattice">
