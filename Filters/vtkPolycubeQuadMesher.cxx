@@ -139,7 +139,7 @@ double quadScaledJacobian(const double* p[4])
 
 std::int64_t smoothOnSurface(const std::vector<double>& xyz,
   const std::vector<hexshell::Triangle>& tris, vtkPolyData* m0,
-  hexshell::PolycubeQuadResult& res, int sweeps, vtkPolycubeQuadMesher* self)
+  hexshell::PolycubeQuadResult& res, int sweeps, bool fixCorners, vtkPolycubeQuadMesher* self)
 {
   const std::int64_t nv = static_cast<std::int64_t>(res.points.size() / 3);
   const std::int64_t nq = static_cast<std::int64_t>(res.quads.size());
@@ -318,6 +318,10 @@ std::int64_t smoothOnSurface(const std::vector<double>& xyz,
     {
       nb = &feature[v];
     }
+    else if (!fixCorners)
+    {
+      nb = &all[v]; // a polycube corner: toward all its neighbours
+    }
     else
     {
       return; // a polycube corner stays where h^-1 put it
@@ -489,7 +493,7 @@ int vtkPolycubeQuadMesher::RequestData(
   if (this->SmoothingIterations > 0)
   {
     this->SetProgressText("Smoothing the quad mesh on the surface");
-    smoothOnSurface(xyz, tris, input, res, this->SmoothingIterations, this);
+    smoothOnSurface(xyz, tris, input, res, this->SmoothingIterations, this->FixCorners, this);
   }
 
   // Phase 5: the output polydata.
@@ -555,4 +559,5 @@ void vtkPolycubeQuadMesher::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "TargetEdgeLength: " << this->TargetEdgeLength << "\n";
   os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
+  os << indent << "FixCorners: " << this->FixCorners << "\n";
 }

@@ -40,7 +40,8 @@
  * Optional smoothing (SmoothingIterations > 0) then evens out the quads on M0, where h is
  * uneven (automatic maps of curved surfaces squeeze the quads along polycube edges): each
  * vertex moves to the centroid of its neighbours projected back onto M0 (closest point), a
- * vertex on a polycube edge only toward its two neighbours along that edge, corners never,
+ * vertex on a polycube edge only toward its two neighbours along that edge, a polycube corner
+ * toward all its neighbours (unless FixCorners),
  * and a move is kept only if it raises the smallest scaled Jacobian of the quads around the
  * vertex, or keeps it and raises their sum. So smoothing never folds a quad, never lowers the minimum, and keeps every vertex on
  * M0; the vertices are then no longer exactly h^-1 of their lattice points (PolycubeCoordinates
@@ -86,11 +87,25 @@ public:
   /**
    * Sweeps of the fold-free smoothing of the quad vertices on M0, in [0, 100]. 0 = none:
    * every vertex is exactly h^-1 of its lattice point. Default: 10 (measured on vtkPolycubeMap's
-   * maps: it raises the minimum quad scaled Jacobian of the torus from 0.11 to 0.36 and of
-   * eight.off from 0.20 to 0.66 for a few milliseconds per thousand vertices).
+   * maps, corners free: it raises the minimum quad scaled Jacobian of the torus from 0.11 to
+   * 0.63 and of eight.off from 0.20 to 0.72 for a few milliseconds per thousand vertices).
    */
   vtkSetClampMacro(SmoothingIterations, int, 0, 100);
   vtkGetMacro(SmoothingIterations, int);
+  ///@}
+
+  ///@{
+  /**
+   * Keep the polycube-corner vertices where h^-1 puts them during smoothing. Off, they move
+   * like the others (under the same never-lower-the-minimum rule): where the map squeezes the
+   * angles at a polycube corner (automatic maps of curved surfaces), the corner quads are the
+   * worst ones and only moving the corner mends them (measured with 10 sweeps, minimum quad
+   * scaled Jacobian fixed / free: sphere at half the automatic spacing 0.15 / 0.71, torus
+   * 0.36 / 0.63, eight.off 0.66 / 0.72). Default: off.
+   */
+  vtkSetMacro(FixCorners, bool);
+  vtkGetMacro(FixCorners, bool);
+  vtkBooleanMacro(FixCorners, bool);
   ///@}
 
 protected:
@@ -101,6 +116,7 @@ protected:
 
   double TargetEdgeLength = 0.0;
   int SmoothingIterations = 10;
+  bool FixCorners = false;
 
 private:
   vtkPolycubeQuadMesher(const vtkPolycubeQuadMesher&) = delete;

@@ -47,10 +47,18 @@
         <Documentation>
           Sweeps of the fold-free smoothing of the quad vertices on the surface: each vertex
           moves toward the centroid of its neighbours, projected back onto M0 (vertices on
-          polycube edges only along the edge, corners never), and a move is kept only if it
+          polycube edges only along the edge; corners too unless Fix Corners), and a move is kept only if it
           raises the smallest scaled Jacobian of the quads around it (or keeps it and raises
           their sum). 0 = none: every vertex is exactly the inverse polycube map of its lattice
           point.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="FixCorners" label="Fix Corners" command="SetFixCorners" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Keep the polycube-corner vertices where the inverse map puts them during smoothing.
+          Off, they move like the others, under the same rule (never lower the smallest scaled
+          Jacobian around the vertex), which mends the squeezed corner quads of automatic maps.
         </Documentation>
       </IntVectorProperty>
       <Hints>

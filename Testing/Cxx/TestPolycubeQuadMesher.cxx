@@ -295,6 +295,13 @@ int TestPolycubeQuadMesher(int, char*[])
     {
       ok &= checkNear("XML default TargetEdgeLength", std::stod(m[1]), qm->GetTargetEdgeLength(), 0);
     }
+    const bool foundF = std::regex_search(t, m,
+      std::regex("name=\"FixCorners\"[^>]*default_values=\"([^\"]*)\""));
+    ok &= check("XML declares FixCorners", foundF);
+    if (foundF)
+    {
+      ok &= checkNear("XML default FixCorners", std::stod(m[1]), qm->GetFixCorners() ? 1 : 0, 0);
+    }
     const bool foundS = std::regex_search(t, m,
       std::regex("name=\"SmoothingIterations\"[^>]*default_values=\"([^\"]*)\""));
     ok &= check("XML declares SmoothingIterations", foundS);

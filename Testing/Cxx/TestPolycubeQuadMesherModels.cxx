@@ -90,6 +90,15 @@ bool checkModel(const std::string& name, vtkPolyData* surface, int& meshed)
     quadmesh_check::print(name + " (target halved)", f);
     ok &= quadmesh_check::passes(name + " halved", f, chi);
     ok &= checkRange(name + ": quad count ratio at half the target", double(f.quads) / n.quads, 3.4, 4.6);
+    // Moving the corners in the smoothing (the default) never does worse than fixing them.
+    vtkNew<vtkPolycubeQuadMesher> fixed;
+    fixed->SetInputData(m0);
+    fixed->SetTargetEdgeLength(0.5 * s->GetTuple1(0));
+    fixed->FixCornersOn();
+    fixed->Update();
+    const quadmesh_check::Numbers fx = quadmesh_check::measure(fixed->GetOutput(), m0);
+    quadmesh_check::print(name + " (target halved, corners fixed)", fx);
+    ok &= checkRange(name + ": min scaled Jacobian, corners free - fixed", f.sjMin - fx.sjMin, -1e-9, 1.0);
   }
   return ok;
 }

@@ -69,6 +69,7 @@ check_mesh("warped box torus k=2", box, 0.25, 32 * 16, 0, 0.5, 2)
 fresh = PolycubeQuadMesh(Input=sphere)
 T.check_near("default TargetEdgeLength", fresh.TargetEdgeLength, 0.0, 0)
 T.check_near("default SmoothingIterations", fresh.SmoothingIterations, 10, 0)
+T.check_near("default FixCorners", fresh.FixCorners, 0, 0)
 auto = fetch(fresh)
 T.check_near("automatic: quad vertices == M0 points", auto.GetNumberOfPoints(), 218, 0)
 
