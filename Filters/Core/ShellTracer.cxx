@@ -43,6 +43,8 @@ struct Frame
   std::int64_t v[4];
   double x[4][3];
   double grad[4][3]; // gradients of the four barycentric coordinates
+  double g[4][3];    // vertex gradients of f
+  double f[4];       // vertex values of f
   double meanEdge = 0;
 
   void bary(const double p[3], double l[4]) const
@@ -76,10 +78,14 @@ struct ShellTracer::Impl
     for (int i = 0; i < 4; ++i)
     {
       F.v[i] = T.tets_[4 * t + i];
-      const double* p = &T.points_[3 * F.v[i]];
+      const double* p = &T.vertexData_[8 * F.v[i]];
       F.x[i][0] = p[0];
       F.x[i][1] = p[1];
       F.x[i][2] = p[2];
+      F.g[i][0] = p[3];
+      F.g[i][1] = p[4];
+      F.g[i][2] = p[5];
+      F.f[i] = p[6];
     }
     double c[3][3];
     for (int i = 0; i < 3; ++i)
@@ -105,21 +111,12 @@ struct ShellTracer::Impl
     {
       F.grad[3][k] = -(F.grad[0][k] + F.grad[1][k] + F.grad[2][k]);
     }
-    double sum = 0;
-    for (int i = 0; i < 4; ++i)
-    {
-      for (int j = i + 1; j < 4; ++j)
-      {
-        sum += dist3(F.x[i], F.x[j]);
-      }
-    }
-    F.meanEdge = sum / 6.0;
+    F.meanEdge = T.tetMeanEdge_[t];
   }
 
   double fieldAt(const Frame& F, const double l[4]) const
   {
-    return l[0] * T.field_[F.v[0]] + l[1] * T.field_[F.v[1]] + l[2] * T.field_[F.v[2]] +
-      l[3] * T.field_[F.v[3]];
+    return l[0] * F.f[0] + l[1] * F.f[1] + l[2] * F.f[2] + l[3] * F.f[3];
   }
 
   void interpGradient(const Frame& F, const double l[4], double g[3]) const
@@ -127,7 +124,7 @@ struct ShellTracer::Impl
     g[0] = g[1] = g[2] = 0;
     for (int i = 0; i < 4; ++i)
     {
-      const double* gv = &T.vertexGradient_[3 * F.v[i]];
+      const double* gv = F.g[i];
       g[0] += l[i] * gv[0];
       g[1] += l[i] * gv[1];
       g[2] += l[i] * gv[2];
@@ -436,8 +433,13 @@ struct ShellTracer::Impl
   // Evaluate the normalized interpolated gradient at x, walking from F (a copy is used).
   bool stageDirection(const double x[3], const Frame& from, double d[3]) const
   {
-    Frame G = from;
     double l[4];
+    from.bary(x, l);
+    if (std::min({ l[0], l[1], l[2], l[3] }) >= -kInsideTol)
+    {
+      return direction(from, l, d); // the usual case: the stage point is in the step's tet
+    }
+    Frame G = from;
     locateWalk(x, G, l, kInsideTol); // outside: the last tet's linear extrapolation
     return direction(G, l, d);
   }
@@ -823,6 +825,27 @@ Result ShellTracer::build(const TracerMesh& m)
     }
   }
 
+  vertexData_.assign(8 * n, 0.0);
+  for (std::int64_t i = 0; i < n; ++i)
+  {
+    std::copy(&points_[3 * i], &points_[3 * i] + 3, &vertexData_[8 * i]);
+    std::copy(&vertexGradient_[3 * i], &vertexGradient_[3 * i] + 3, &vertexData_[8 * i + 3]);
+    vertexData_[8 * i + 6] = field_[i];
+  }
+  tetMeanEdge_.assign(nt, 0.0f);
+  for (std::int64_t t = 0; t < nt; ++t)
+  {
+    double sum = 0;
+    for (int i = 0; i < 4; ++i)
+    {
+      for (int j = i + 1; j < 4; ++j)
+      {
+        sum += dist3(&points_[3 * tets_[4 * t + i]], &points_[3 * tets_[4 * t + j]]);
+      }
+    }
+    tetMeanEdge_[t] = static_cast<float>(sum / 6.0);
+  }
+
   // Degenerate tets would make the barycentric walk divide by zero.
   Impl impl{ *this };
   std::int64_t degenerate = 0;
@@ -909,73 +932,81 @@ Result ShellTracer::build(const TracerMesh& m)
     }
   }
 
-  // Face adjacency: the tet across face i of t is the other tet incident to all three face
-  // vertices; scan the incidence list of the face's least-shared vertex.
-  neighbors_.assign(4 * nt, -2);
+  // Face adjacency: bucket every tet face by its smallest vertex id, sort each (small)
+  // bucket by the other two ids and pair equal neighbours. O(m) with small sorts.
+  neighbors_.assign(4 * nt, -1);
   std::int64_t nonManifold = 0;
-  for (std::int64_t t = 0; t < nt; ++t)
   {
-    const std::int64_t* v = &tets_[4 * t];
-    for (int i = 0; i < 4; ++i)
+    struct FaceEntry
     {
-      if (neighbors_[4 * t + i] != -2)
-      {
-        continue;
-      }
-      std::int64_t f[3];
+      std::int64_t b, c, tf; // the two larger vertex ids, 4 * tet + local face
+    };
+    std::vector<std::int64_t> bucketOffsets(n + 1, 0);
+    auto sortedFace = [&](std::int64_t t, int i, std::int64_t f[3]) {
       for (int j = 0, k = 0; j < 4; ++j)
       {
         if (j != i)
         {
-          f[k++] = v[j];
+          f[k++] = tets_[4 * t + j];
         }
       }
-      std::int64_t a = f[0];
-      for (int k = 1; k < 3; ++k)
+      if (f[0] > f[1])
+        std::swap(f[0], f[1]);
+      if (f[1] > f[2])
+        std::swap(f[1], f[2]);
+      if (f[0] > f[1])
+        std::swap(f[0], f[1]);
+    };
+    for (std::int64_t t = 0; t < nt; ++t)
+    {
+      for (int i = 0; i < 4; ++i)
       {
-        if (vertexTetOffsets_[f[k] + 1] - vertexTetOffsets_[f[k]] <
-          vertexTetOffsets_[a + 1] - vertexTetOffsets_[a])
+        std::int64_t f[3];
+        sortedFace(t, i, f);
+        ++bucketOffsets[f[0] + 1];
+      }
+    }
+    for (std::int64_t i = 0; i < n; ++i)
+    {
+      bucketOffsets[i + 1] += bucketOffsets[i];
+    }
+    std::vector<FaceEntry> faces(4 * nt);
+    {
+      std::vector<std::int64_t> fill(bucketOffsets.begin(), bucketOffsets.end() - 1);
+      for (std::int64_t t = 0; t < nt; ++t)
+      {
+        for (int i = 0; i < 4; ++i)
         {
-          a = f[k];
+          std::int64_t f[3];
+          sortedFace(t, i, f);
+          faces[fill[f[0]]++] = { f[1], f[2], 4 * t + i };
         }
       }
-      std::int64_t found = -1;
-      int foundFace = -1, matches = 0;
-      for (std::int64_t k = vertexTetOffsets_[a]; k < vertexTetOffsets_[a + 1]; ++k)
+    }
+    for (std::int64_t a = 0; a < n; ++a)
+    {
+      FaceEntry* first = faces.data() + bucketOffsets[a];
+      FaceEntry* last = faces.data() + bucketOffsets[a + 1];
+      std::sort(first, last, [](const FaceEntry& x, const FaceEntry& y) {
+        return x.b != y.b ? x.b < y.b : (x.c != y.c ? x.c < y.c : x.tf < y.tf);
+      });
+      for (FaceEntry* e = first; e < last;)
       {
-        const std::int64_t u = vertexTets_[k];
-        if (u == t)
+        FaceEntry* g = e + 1;
+        while (g < last && g->b == e->b && g->c == e->c)
         {
-          continue;
+          ++g;
         }
-        const std::int64_t* uv = &tets_[4 * u];
-        int hits = 0, other = -1;
-        for (int j = 0; j < 4; ++j)
+        if (g - e == 2)
         {
-          if (uv[j] == f[0] || uv[j] == f[1] || uv[j] == f[2])
-          {
-            ++hits;
-          }
-          else
-          {
-            other = j;
-          }
+          neighbors_[e->tf] = e[1].tf / 4;
+          neighbors_[e[1].tf] = e->tf / 4;
         }
-        if (hits == 3)
+        else if (g - e > 2)
         {
-          ++matches;
-          found = u;
-          foundFace = other;
+          ++nonManifold;
         }
-      }
-      if (matches > 1)
-      {
-        ++nonManifold;
-      }
-      neighbors_[4 * t + i] = found;
-      if (found >= 0)
-      {
-        neighbors_[4 * found + foundFace] = t;
+        e = g;
       }
     }
   }
@@ -1063,6 +1094,8 @@ TracedCurve ShellTracer::trace(const double start[3], const StartHint& hint, con
     return c;
   }
   Impl impl{ *this };
+  c.points.reserve(3 * 64);
+  c.field.reserve(64);
   CurveVisitor vis{ c };
   const Impl::Outcome o = impl.run(start, hint, params, vis);
   c.reason = o.reason;

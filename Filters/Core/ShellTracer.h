@@ -189,6 +189,9 @@ private:
   std::vector<double> vertexGradient_;
   std::vector<double> cellGradient_;
   std::vector<signed char> boundary_; ///< 0, 1, -1 per point
+  /// Per point x, y, z, gx, gy, gz, f, 0: what a step reads of a vertex, in one cache line.
+  std::vector<double> vertexData_;
+  std::vector<float> tetMeanEdge_; ///< mean edge length per tet
   std::vector<std::int64_t> vertexTetOffsets_;
   std::vector<std::int64_t> vertexTets_;
   std::int64_t boundaryFaceCounts_[4] = { 0, 0, 0, 0 };

@@ -252,10 +252,15 @@ int TestShellStreamTracer(int, char*[])
     }
     seeds->SetPoints(sp);
   }
+  // Debian's ParaView defaults to the Sequential back-end: use std::thread for this check.
+  const std::string previousBackend = vtkSMPTools::GetBackend();
+  vtkSMPTools::SetBackend("STDThread");
   vtkSmartPointer<vtkPolyData> outs[2];
   for (int threads = 1; threads <= 2; ++threads)
   {
     vtkSMPTools::Initialize(threads);
+    std::cout << "SMP back-end " << vtkSMPTools::GetBackend() << ", " << vtkSMPTools::GetEstimatedNumberOfThreads()
+              << " threads\n";
     vtkNew<vtkShellStreamTracer> tracer;
     tracer->SetInputData(grid);
     tracer->SetInputData(1, seeds);
@@ -264,6 +269,7 @@ int TestShellStreamTracer(int, char*[])
     outs[threads - 1]->DeepCopy(tracer->GetOutput());
   }
   vtkSMPTools::Initialize(0);
+  vtkSMPTools::SetBackend(previousBackend.c_str());
   ok &= check("identical output with 1 and 2 threads", sameOutput(outs[0], outs[1]));
   {
     vtkPolyData* out = outs[1];
