@@ -82,9 +82,10 @@ public:
   /**
    * Step length of Integrators 1 and 2, as a fraction of the mean edge length of the tet the
    * step starts in, in [1e-3, 10]. Unused by Integrator 0 (it steps from face to face).
-   * Default: 0.5. On the sphere-shell case RK4's angle error does not change between 0.1
-   * and 0.5 (it is set by the mesh's gradient, not by the step) while the cost falls with
-   * the step count; Euler wants smaller steps.
+   * Default: 0.5. On the sphere shell of bench_tracer (943k tets) the largest angle error is
+   * the same at 0.2, 0.5 and 1.0 (0.157 degrees with RK4, 0.149-0.153 with Euler): the
+   * discrete gradient field sets it, not the step. 0.5 takes 40% of the steps of 0.2 and
+   * keeps a margin below 1.0 for meshes whose gradient turns faster.
    */
   vtkSetClampMacro(StepLength, double, 1e-3, 10.0);
   vtkGetMacro(StepLength, double);

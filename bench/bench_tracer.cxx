@@ -8,7 +8,7 @@
 // vector, the same seeds and step in cell-length units). For each: wall time, curves that
 // reach M1, angle between a curve's end point and its seed's radial direction, distance of
 // the end point to the sphere r = 0.5.
-//   bench_tracer [seeds=20000] [outerLevel=6] [innerLevel=6] [maxTetVolume=2.5e-6]
+//   bench_tracer [seeds=20000] [outerLevel=6] [innerLevel=5] [maxTetVolume=8e-6]   (about 943k tets)
 #include "../Testing/Cxx/HexShellSphereShell.h"
 #include "ShellTracer.h"
 
@@ -93,8 +93,8 @@ int main(int argc, char* argv[])
 {
   const int nSeeds = argc > 1 ? std::atoi(argv[1]) : 20000;
   const int outerLevel = argc > 2 ? std::atoi(argv[2]) : 6;
-  const int innerLevel = argc > 3 ? std::atoi(argv[3]) : 6;
-  const double maxVolume = argc > 4 ? std::atof(argv[4]) : 2.5e-6;
+  const int innerLevel = argc > 3 ? std::atoi(argv[3]) : 5;
+  const double maxVolume = argc > 4 ? std::atof(argv[4]) : 8e-6;
 
   // Debian's ParaView builds VTK with the Sequential SMP back-end as default: ask for
   // std::thread unless the user chose one (VTK_SMP_BACKEND_IN_USE).

@@ -505,7 +505,7 @@ struct ShellTracer::Impl
     auto finishAt = [&](const double c[3], double fc, int face) {
       out.endTet = F.tet;
       out.endFace = face;
-      out.reason = static_cast<Termination>(T.faceKind(F.tet, face));
+      out.reason = static_cast<Termination>(T.kindOf(F.tet, face));
       vis.step(c, fc);
     };
 
@@ -798,16 +798,12 @@ Result ShellTracer::build(const TracerMesh& m)
     return r;
   }
   const std::int64_t n = m.numberOfPoints, nt = m.numberOfTets;
-  points_.assign(m.points, m.points + 3 * n);
-  tets_.assign(m.tets, m.tets + 4 * nt);
-  field_.assign(m.field, m.field + n);
-  vertexGradient_.assign(m.vertexGradient, m.vertexGradient + 3 * n);
   for (std::int64_t i = 0; i < 4 * nt; ++i)
   {
-    if (tets_[i] < 0 || tets_[i] >= n)
+    if (m.tets[i] < 0 || m.tets[i] >= n)
     {
       std::ostringstream s;
-      s << "tet " << i / 4 << " refers to point " << tets_[i] << " outside [0, " << n
+      s << "tet " << i / 4 << " refers to point " << m.tets[i] << " outside [0, " << n
         << "); give a valid tetrahedral mesh";
       r.fail(Status::InvalidInput, s.str());
       return r;
@@ -815,13 +811,109 @@ Result ShellTracer::build(const TracerMesh& m)
   }
   for (std::int64_t i = 0; i < n; ++i)
   {
-    if (!std::isfinite(field_[i]) || !std::isfinite(vertexGradient_[3 * i]) ||
-      !std::isfinite(vertexGradient_[3 * i + 1]) || !std::isfinite(vertexGradient_[3 * i + 2]))
+    if (!std::isfinite(m.field[i]) || !std::isfinite(m.vertexGradient[3 * i]) ||
+      !std::isfinite(m.vertexGradient[3 * i + 1]) || !std::isfinite(m.vertexGradient[3 * i + 2]) ||
+      !std::isfinite(m.points[3 * i]) || !std::isfinite(m.points[3 * i + 1]) || !std::isfinite(m.points[3 * i + 2]))
     {
       std::ostringstream s;
-      s << "f or its gradient is not finite at point " << i << "; recompute the harmonic field";
+      s << "a coordinate, f or its gradient is not finite at point " << i << "; recompute the harmonic field";
       r.fail(Status::InvalidInput, s.str());
       return r;
+    }
+  }
+
+  // Internally points and tets are renumbered along a Morton curve, so that the tets and
+  // vertices a curve visits one after another sit close in memory (a walk is bound by cache
+  // misses). The public API speaks the caller's ids; the maps convert at its boundary.
+  {
+    double lo[3] = { m.points[0], m.points[1], m.points[2] }, hi[3] = { lo[0], lo[1], lo[2] };
+    for (std::int64_t i = 0; i < n; ++i)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        lo[k] = std::min(lo[k], m.points[3 * i + k]);
+        hi[k] = std::max(hi[k], m.points[3 * i + k]);
+      }
+    }
+    const double span = std::max({ hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 1e-300 });
+    auto spread = [](std::uint64_t x) {
+      x &= 0x1fffff;
+      x = (x | x << 32) & 0x1f00000000ffffULL;
+      x = (x | x << 16) & 0x1f0000ff0000ffULL;
+      x = (x | x << 8) & 0x100f00f00f00f00fULL;
+      x = (x | x << 4) & 0x10c30c30c30c30c3ULL;
+      x = (x | x << 2) & 0x1249249249249249ULL;
+      return x;
+    };
+    auto morton = [&](const double* x) {
+      std::uint64_t key = 0;
+      for (int k = 0; k < 3; ++k)
+      {
+        const double u = (x[k] - lo[k]) / span * 2097151.0;
+        key |= spread(static_cast<std::uint64_t>(std::min(2097151.0, std::max(0.0, u)))) << k;
+      }
+      return key;
+    };
+    std::vector<std::uint64_t> keys(n);
+    for (std::int64_t i = 0; i < n; ++i)
+    {
+      keys[i] = morton(&m.points[3 * i]);
+    }
+    vertexToExternal_.resize(n);
+    for (std::int64_t i = 0; i < n; ++i)
+    {
+      vertexToExternal_[i] = i;
+    }
+    std::sort(vertexToExternal_.begin(), vertexToExternal_.end(),
+      [&](std::int64_t a, std::int64_t b) { return keys[a] != keys[b] ? keys[a] < keys[b] : a < b; });
+    vertexToInternal_.resize(n);
+    for (std::int64_t i = 0; i < n; ++i)
+    {
+      vertexToInternal_[vertexToExternal_[i]] = i;
+    }
+    keys.resize(nt);
+    for (std::int64_t t = 0; t < nt; ++t)
+    {
+      double c[3] = { 0, 0, 0 };
+      for (int j = 0; j < 4; ++j)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          c[k] += 0.25 * m.points[3 * m.tets[4 * t + j] + k];
+        }
+      }
+      keys[t] = morton(c);
+    }
+    tetToExternal_.resize(nt);
+    for (std::int64_t t = 0; t < nt; ++t)
+    {
+      tetToExternal_[t] = t;
+    }
+    std::sort(tetToExternal_.begin(), tetToExternal_.end(),
+      [&](std::int64_t a, std::int64_t b) { return keys[a] != keys[b] ? keys[a] < keys[b] : a < b; });
+    tetToInternal_.resize(nt);
+    for (std::int64_t t = 0; t < nt; ++t)
+    {
+      tetToInternal_[tetToExternal_[t]] = t;
+    }
+  }
+  points_.resize(3 * n);
+  field_.resize(n);
+  vertexGradient_.resize(3 * n);
+  for (std::int64_t i = 0; i < n; ++i)
+  {
+    const std::int64_t e = vertexToExternal_[i];
+    std::copy(m.points + 3 * e, m.points + 3 * e + 3, &points_[3 * i]);
+    std::copy(m.vertexGradient + 3 * e, m.vertexGradient + 3 * e + 3, &vertexGradient_[3 * i]);
+    field_[i] = m.field[e];
+  }
+  tets_.resize(4 * nt);
+  for (std::int64_t t = 0; t < nt; ++t)
+  {
+    const std::int64_t e = tetToExternal_[t];
+    for (int j = 0; j < 4; ++j)
+    {
+      tets_[4 * t + j] = vertexToInternal_[m.tets[4 * e + j]];
     }
   }
 
@@ -874,7 +966,8 @@ Result ShellTracer::build(const TracerMesh& m)
     }
     if (m.cellGradient)
     {
-      std::copy(m.cellGradient + 3 * t, m.cellGradient + 3 * t + 3, &cellGradient_[3 * t]);
+      const std::int64_t e = tetToExternal_[t];
+      std::copy(m.cellGradient + 3 * e, m.cellGradient + 3 * e + 3, &cellGradient_[3 * t]);
     }
     else
     {
@@ -902,7 +995,8 @@ Result ShellTracer::build(const TracerMesh& m)
   {
     if (m.boundary)
     {
-      boundary_[i] = static_cast<signed char>(m.boundary[i] == 0 ? 0 : (m.boundary[i] == 1 ? 1 : -1));
+      const int b = m.boundary[vertexToExternal_[i]];
+      boundary_[i] = static_cast<signed char>(b == 0 ? 0 : (b == 1 ? 1 : -1));
     }
     else
     {
@@ -1022,7 +1116,7 @@ Result ShellTracer::build(const TracerMesh& m)
   {
     for (int i = 0; i < 4; ++i)
     {
-      ++boundaryFaceCounts_[faceKind(t, i)];
+      ++boundaryFaceCounts_[kindOf(t, i)];
     }
   }
   boundaryFaceCounts_[0] = 0;
@@ -1030,7 +1124,7 @@ Result ShellTracer::build(const TracerMesh& m)
   return r;
 }
 
-int ShellTracer::faceKind(std::int64_t t, int i) const
+int ShellTracer::kindOf(std::int64_t t, int i) const
 {
   if (neighbors_[4 * t + i] >= 0)
   {
@@ -1049,15 +1143,65 @@ int ShellTracer::faceKind(std::int64_t t, int i) const
   return ones == 3 ? 1 : (zeros == 3 ? 2 : 3);
 }
 
+int ShellTracer::faceKind(std::int64_t t, int i) const
+{
+  return kindOf(tetToInternal_[t], i);
+}
+
+std::int64_t ShellTracer::neighbor(std::int64_t t, int i) const
+{
+  const std::int64_t n = neighbors_[4 * tetToInternal_[t] + i];
+  return n < 0 ? -1 : tetToExternal_[n];
+}
+
 void ShellTracer::faceVertices(std::int64_t t, int i, std::int64_t ids[3]) const
 {
+  const std::int64_t u = tetToInternal_[t];
   for (int j = 0, k = 0; j < 4; ++j)
   {
     if (j != i)
     {
-      ids[k++] = tets_[4 * t + j];
+      ids[k++] = vertexToExternal_[tets_[4 * u + j]];
     }
   }
+}
+
+StartHint ShellTracer::toInternal(const StartHint& hint) const
+{
+  StartHint h;
+  const std::int64_t np = numberOfPoints(), nt = numberOfTets();
+  switch (hint.kind)
+  {
+    case StartHint::Kind::Tet:
+      if (hint.ids[0] >= 0 && hint.ids[0] < nt)
+      {
+        h = StartHint::tet(tetToInternal_[hint.ids[0]]);
+      }
+      break;
+    case StartHint::Kind::Vertex:
+      if (hint.ids[0] >= 0 && hint.ids[0] < np)
+      {
+        h = StartHint::vertex(vertexToInternal_[hint.ids[0]]);
+      }
+      break;
+    case StartHint::Kind::Triangle:
+    {
+      bool valid = true;
+      for (int k = 0; k < 3; ++k)
+      {
+        valid = valid && hint.ids[k] >= 0 && hint.ids[k] < np;
+      }
+      if (valid)
+      {
+        h = StartHint::triangle(
+          vertexToInternal_[hint.ids[0]], vertexToInternal_[hint.ids[1]], vertexToInternal_[hint.ids[2]]);
+      }
+      break;
+    }
+    default:
+      break;
+  }
+  return h;
 }
 
 TetLocation ShellTracer::locate(const double p[3], const StartHint& hint, const double* direction) const
@@ -1068,7 +1212,7 @@ TetLocation ShellTracer::locate(const double p[3], const StartHint& hint, const 
     return loc;
   }
   Impl impl{ *this };
-  const std::int64_t t0 = impl.hintTet(p, hint, direction, false);
+  const std::int64_t t0 = impl.hintTet(p, toInternal(hint), direction, false);
   if (t0 < 0)
   {
     return loc;
@@ -1076,7 +1220,7 @@ TetLocation ShellTracer::locate(const double p[3], const StartHint& hint, const 
   Frame F;
   impl.setFrame(F, t0);
   loc.inside = impl.locateWalk(p, F, loc.bary, kStartTol);
-  loc.tet = F.tet;
+  loc.tet = tetToExternal_[F.tet];
   return loc;
 }
 
@@ -1097,10 +1241,10 @@ TracedCurve ShellTracer::trace(const double start[3], const StartHint& hint, con
   c.points.reserve(3 * 64);
   c.field.reserve(64);
   CurveVisitor vis{ c };
-  const Impl::Outcome o = impl.run(start, hint, params, vis);
+  const Impl::Outcome o = impl.run(start, toInternal(hint), params, vis);
   c.reason = o.reason;
   c.numberOfSteps = o.steps;
-  c.endTet = o.endTet;
+  c.endTet = o.endTet >= 0 ? tetToExternal_[o.endTet] : -1;
   c.endFace = o.endFace;
   return c;
 }
@@ -1121,7 +1265,7 @@ Termination ShellTracer::levelPoints(const double start[3], const StartHint& hin
   }
   Impl impl{ *this };
   LevelVisitor vis{ levels, k, out, status };
-  const Impl::Outcome o = impl.run(start, hint, params, vis);
+  const Impl::Outcome o = impl.run(start, toInternal(hint), params, vis);
   vis.finish(o.reason);
   return o.reason;
 }

@@ -5,9 +5,10 @@
  * C++ (no VTK): the core of vtkShellStreamTracer and of the hex sweep.
  *
  * Build once from flat arrays (points 3n doubles, tets 4m int64, f n doubles, the vertex
- * gradient 3n, the per-tet gradient 3m, ShellBoundary n ints); build() copies them, computes
- * the tet-face adjacency and the vertex -> tet incidence. After that every query is const and
- * thread-safe (call trace() / levelPoints() from any number of threads).
+ * gradient 3n, the per-tet gradient 3m, ShellBoundary n ints); build() copies them (renumbered
+ * internally along a Morton curve for memory locality; every id in the API is the caller's),
+ * computes the tet-face adjacency and the vertex -> tet incidence. After that every query is
+ * const and thread-safe (call trace() / levelPoints() from any number of threads).
  *
  * Point location walks across tet faces from the current tet; it never searches globally. A
  * query therefore needs a start hint: a tet that contains (or is near) the start point, a mesh
@@ -83,7 +84,8 @@ struct TraceParams
 {
   TracerIntegrator integrator = TracerIntegrator::RK4;
   /// Step length as a fraction of the mean edge length of the current tet (Euler and RK4).
-  double stepLength = 0.2;
+  /// Default 0.5, as vtkShellStreamTracer's StepLength (see there for the measurement).
+  double stepLength = 0.5;
   /// Steps (ConstantPerTet: tet crossings) after which a curve stops with StepLimit.
   int maximumNumberOfSteps = 2000;
 };
@@ -153,7 +155,7 @@ public:
   std::int64_t numberOfPoints() const { return static_cast<std::int64_t>(field_.size()); }
   std::int64_t numberOfTets() const { return static_cast<std::int64_t>(tets_.size() / 4); }
   /// Tet across local face i (opposite vertex i) of tet t, or -1 on the boundary.
-  std::int64_t neighbor(std::int64_t t, int i) const { return neighbors_[4 * t + i]; }
+  std::int64_t neighbor(std::int64_t t, int i) const;
   /// 1 = M1, 2 = M0, 3 = other boundary face, 0 = interior face (the Termination codes).
   int faceKind(std::int64_t t, int i) const;
   /// The three point ids of local face i of tet t (ordered as in the tet).
@@ -181,6 +183,9 @@ public:
   struct Impl; // the walker (private)
 
 private:
+  int kindOf(std::int64_t internalTet, int i) const;
+  StartHint toInternal(const StartHint& hint) const;
+
   bool built_ = false;
   std::vector<double> points_;
   std::vector<std::int64_t> tets_;
@@ -192,6 +197,8 @@ private:
   /// Per point x, y, z, gx, gy, gz, f, 0: what a step reads of a vertex, in one cache line.
   std::vector<double> vertexData_;
   std::vector<float> tetMeanEdge_; ///< mean edge length per tet
+  /// Internal (spatially sorted) <-> caller's ids of points and tets.
+  std::vector<std::int64_t> vertexToExternal_, vertexToInternal_, tetToExternal_, tetToInternal_;
   std::vector<std::int64_t> vertexTetOffsets_;
   std::vector<std::int64_t> vertexTets_;
   std::int64_t boundaryFaceCounts_[4] = { 0, 0, 0, 0 };
