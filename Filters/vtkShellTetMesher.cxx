@@ -37,72 +37,114 @@ vtkStandardNewMacro(vtkShellTetMesher);
 
 namespace
 {
-/// Distances from (a subsample of) the vertices of each surface to the other surface.
-double estimateThickness(const std::vector<double>& xyz, const std::vector<hexshell::Triangle>& tris,
-  const std::vector<int>& labels)
+/// Both surfaces over the input points, with a locator on each.
+struct ShellSurfaces
 {
   vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  const vtkIdType n = static_cast<vtkIdType>(xyz.size() / 3);
-  points->SetNumberOfPoints(n);
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    points->SetPoint(i, &xyz[3 * i]);
-  }
   vtkSmartPointer<vtkPolyData> surface[2];
+  vtkSmartPointer<vtkStaticCellLocator> locator[2];
   std::vector<vtkIdType> vertices[2];
-  std::vector<char> seen(static_cast<std::size_t>(n), 0);
-  for (int s = 0; s < 2; ++s)
+
+  ShellSurfaces(const std::vector<double>& xyz, const std::vector<hexshell::Triangle>& tris,
+    const std::vector<int>& labels)
   {
-    vtkNew<vtkCellArray> polys;
-    for (std::size_t t = 0; t < tris.size(); ++t)
+    this->points->SetDataTypeToDouble();
+    const vtkIdType n = static_cast<vtkIdType>(xyz.size() / 3);
+    this->points->SetNumberOfPoints(n);
+    for (vtkIdType i = 0; i < n; ++i)
     {
-      if (labels[t] != s)
+      this->points->SetPoint(i, &xyz[3 * i]);
+    }
+    std::vector<char> seen(static_cast<std::size_t>(n), 0);
+    for (int s = 0; s < 2; ++s)
+    {
+      vtkNew<vtkCellArray> polys;
+      for (std::size_t t = 0; t < tris.size(); ++t)
       {
-        continue;
-      }
-      const vtkIdType ids[3] = { tris[t][0], tris[t][1], tris[t][2] };
-      polys->InsertNextCell(3, ids);
-      for (auto p : ids)
-      {
-        if (!seen[p])
+        if (labels[t] != s)
         {
-          seen[p] = 1;
-          vertices[s].push_back(p);
+          continue;
+        }
+        const vtkIdType ids[3] = { tris[t][0], tris[t][1], tris[t][2] };
+        polys->InsertNextCell(3, ids);
+        for (auto p : ids)
+        {
+          if (!seen[p])
+          {
+            seen[p] = 1;
+            this->vertices[s].push_back(p);
+          }
+        }
+      }
+      this->surface[s] = vtkSmartPointer<vtkPolyData>::New();
+      this->surface[s]->SetPoints(this->points);
+      this->surface[s]->SetPolys(polys);
+      this->locator[s] = vtkSmartPointer<vtkStaticCellLocator>::New();
+      this->locator[s]->SetDataSet(this->surface[s]);
+      this->locator[s]->BuildLocator();
+    }
+  }
+
+  /// Closest point on surface s to x; returns the distance.
+  double closest(int s, const double x[3], double q[3], vtkGenericCell* cell) const
+  {
+    vtkIdType cellId;
+    int subId;
+    double d2;
+    this->locator[s]->FindClosestPoint(x, q, cell, cellId, subId, d2);
+    return std::sqrt(d2);
+  }
+
+  /// 10th percentile of the distances from (a few thousand) vertices of each surface to the
+  /// other surface.
+  double thickness() const
+  {
+    std::vector<double> distances;
+    vtkNew<vtkGenericCell> cell;
+    for (int s = 0; s < 2; ++s)
+    {
+      const std::size_t stride = std::max<std::size_t>(1, this->vertices[s].size() / 4000);
+      for (std::size_t k = 0; k < this->vertices[s].size(); k += stride)
+      {
+        double x[3], q[3];
+        this->points->GetPoint(this->vertices[s][k], x);
+        distances.push_back(this->closest(1 - s, x, q, cell));
+      }
+    }
+    if (distances.empty())
+    {
+      return 0.0;
+    }
+    const std::size_t k = distances.size() / 10;
+    std::nth_element(distances.begin(), distances.begin() + k, distances.end());
+    return distances[k];
+  }
+
+  /// Interior seeds: on the segment from every vertex of M0 to its closest point on M1, the
+  /// points at k/n, k = 1..n-1, n = max(3, round(length / h)): layers across the shell that
+  /// TetGen cannot make itself when it must keep boundary triangles larger than the thickness.
+  std::vector<double> seeds(double h) const
+  {
+    std::vector<double> out;
+    vtkNew<vtkGenericCell> cell;
+    for (vtkIdType v : this->vertices[0])
+    {
+      double x[3], q[3];
+      this->points->GetPoint(v, x);
+      const double d = this->closest(1, x, q, cell);
+      const int n = std::max(3, static_cast<int>(std::lround(d / h)));
+      for (int k = 1; k < n; ++k)
+      {
+        const double f = static_cast<double>(k) / n;
+        for (int c = 0; c < 3; ++c)
+        {
+          out.push_back(x[c] + f * (q[c] - x[c]));
         }
       }
     }
-    surface[s] = vtkSmartPointer<vtkPolyData>::New();
-    surface[s]->SetPoints(points);
-    surface[s]->SetPolys(polys);
+    return out;
   }
-  std::vector<double> distances;
-  for (int s = 0; s < 2; ++s)
-  {
-    vtkNew<vtkStaticCellLocator> locator;
-    locator->SetDataSet(surface[1 - s]);
-    locator->BuildLocator();
-    // A few thousand samples give the percentile to well under a percent.
-    const std::size_t stride = std::max<std::size_t>(1, vertices[s].size() / 4000);
-    vtkNew<vtkGenericCell> cell;
-    for (std::size_t k = 0; k < vertices[s].size(); k += stride)
-    {
-      double x[3], closest[3], d2;
-      points->GetPoint(vertices[s][k], x);
-      vtkIdType cellId;
-      int subId;
-      locator->FindClosestPoint(x, closest, cell, cellId, subId, d2);
-      distances.push_back(std::sqrt(d2));
-    }
-  }
-  if (distances.empty())
-  {
-    return 0.0;
-  }
-  const std::size_t k = distances.size() / 10;
-  std::nth_element(distances.begin(), distances.begin() + k, distances.end());
-  return distances[k];
-}
+};
 
 /// Minimum dihedral angle (degrees) and maximum radius-edge ratio over the tets, threaded.
 void tetQuality(const std::vector<double>& p, const std::vector<std::int64_t>& tets,
@@ -273,7 +315,8 @@ int vtkShellTetMesher::RequestData(vtkInformation* vtkNotUsed(request),
   this->UpdateProgress(0.02);
 
   // Phase 2: the edge length and the volume bound.
-  const double thickness = estimateThickness(xyz, tris, labels);
+  const ShellSurfaces surfaces(xyz, tris, labels);
+  const double thickness = surfaces.thickness();
   double h = this->TargetEdgeLength;
   if (h <= 0.0)
   {
@@ -291,6 +334,7 @@ int vtkShellTetMesher::RequestData(vtkInformation* vtkNotUsed(request),
   params.maxVolume = h * h * h / (6.0 * std::sqrt(2.0));
   params.radiusEdgeRatio = this->RadiusEdgeRatio;
   params.preserveBoundary = this->PreserveBoundary;
+  params.interiorPoints = surfaces.seeds(h);
   auto progress = [this](double f, const char* phase) {
     this->SetProgressText(phase);
     this->UpdateProgress(0.05 + 0.85 * f);

@@ -424,10 +424,19 @@ ShellTetMeshResult meshShell(const std::vector<double>& xyz, const std::vector<T
     quality += formatSwitch('a', params.maxVolume);
   }
   const std::string keep = params.preserveBoundary ? "Y" : "";
-  r.switches = "p" + keep + quality + "Q";
+  const bool seeded = params.interiorPoints.size() >= 3;
+  r.switches = "p" + keep + (seeded ? "i" : "") + quality + "Q";
   auto current = std::make_unique<tetgenio>();
   {
-    tetgenio in;
+    tetgenio in, seeds;
+    if (seeded)
+    {
+      seeds.firstnumber = 0;
+      seeds.numberofpoints = static_cast<int>(params.interiorPoints.size() / 3);
+      seeds.pointlist = new REAL[3 * static_cast<std::size_t>(seeds.numberofpoints)];
+      std::copy_n(params.interiorPoints.begin(), 3 * seeds.numberofpoints, seeds.pointlist);
+      r.seedPoints = seeds.numberofpoints;
+    }
     fillPLC(in, xyz, tris, labels);
     in.numberofholes = static_cast<int>(holes.size() / 3);
     if (in.numberofholes)
@@ -435,7 +444,7 @@ ShellTetMeshResult meshShell(const std::vector<double>& xyz, const std::vector<T
       in.holelist = new REAL[holes.size()];
       std::copy(holes.begin(), holes.end(), in.holelist);
     }
-    const std::string why = runTetGen(r.switches, &in, current.get(), nullptr);
+    const std::string why = runTetGen(r.switches, &in, current.get(), seeded ? &seeds : nullptr);
     if (!why.empty())
     {
       r.fail(Status::Failed, why);

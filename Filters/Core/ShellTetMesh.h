@@ -15,7 +15,7 @@
  *     other region is a cavity, and the centroid of its largest tet becomes a TetGen hole point
  *     (a point strictly inside the cavity, found without assuming convexity or genus).
  *  2. The quality mesh: TetGen -pq<ratio>a<volume> (and -Y to keep the boundary triangles),
- *     with the hole points.
+ *     with the hole points and the given interior points (-i).
  *  3. A tet whose four vertices lie on one boundary has a zero harmonic gradient and stops the
  *     integral curves that enter it. While such tets exist, their centroids are inserted into
  *     the mesh (TetGen -ri: refinement of the mesh with additional points; every tet created
@@ -48,6 +48,11 @@ struct ShellTetMeshParams
   bool preserveBoundary = true;
   /// Rounds of Steiner-point insertion for tets with four vertices on one boundary.
   int maxSteinerRounds = 8;
+  /// Points (3 per point) inserted inside the shell before the quality refinement (TetGen -i);
+  /// points outside the shell are ignored. With a boundary kept exactly (-Y), TetGen rejects
+  /// every refinement point that encroaches on a boundary triangle, so where the triangles are
+  /// larger than the thickness only such seeds put vertices across the shell.
+  std::vector<double> interiorPoints;
 };
 
 struct ShellTetMeshResult : Result
@@ -57,6 +62,7 @@ struct ShellTetMeshResult : Result
   std::vector<int> pointBoundary;   ///< per point: 0 on M0, 1 on M1, -1 interior
   std::int64_t initialSameBoundaryTets = 0; ///< after step 2
   std::int64_t insertedPoints = 0;  ///< Steiner points added in step 3
+  std::int64_t seedPoints = 0;      ///< interior points given to step 2
   int steinerRounds = 0;            ///< rounds of step 3 that were run
   int holes = 0;                    ///< cavities removed
   std::string switches;             ///< the TetGen switches of step 2

@@ -12,6 +12,7 @@
 
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
+#include "vtkGenericCell.h"
 #include "vtkIdList.h"
 #include "vtkMath.h"
 #include "vtkMinimalStandardRandomSequence.h"
@@ -58,6 +59,24 @@ bool meshAndCheck(const std::string& name, vtkPolyData* m0, vtkPolyData* m1, dou
   return ok;
 }
 
+/// Of the candidate cells (the locator's bins), those the segment a-b really crosses.
+int crossedTets(vtkUnstructuredGrid* mesh, vtkIdList* candidates, double a[3], double b[3])
+{
+  vtkNew<vtkGenericCell> cell;
+  int n = 0;
+  for (vtkIdType i = 0; i < candidates->GetNumberOfIds(); ++i)
+  {
+    mesh->GetCell(candidates->GetId(i), cell);
+    double t, x[3], pc[3];
+    int sub;
+    if (cell->IntersectWithLine(a, b, 0.0, t, x, pc, sub))
+    {
+      ++n;
+    }
+  }
+  return n;
+}
+
 /// Radial segments from the inner sphere to the outer one cross at least three tets.
 bool checkCrossings(vtkUnstructuredGrid* mesh, double rIn, double rOut)
 {
@@ -82,7 +101,7 @@ bool checkCrossings(vtkUnstructuredGrid* mesh, double rIn, double rOut)
     double p1[3] = { b * d[0], b * d[1], b * d[2] };
     vtkNew<vtkIdList> cells;
     loc->FindCellsAlongLine(p0, p1, 0.0, cells);
-    fewest = std::min(fewest, static_cast<int>(cells->GetNumberOfIds()));
+    fewest = std::min(fewest, crossedTets(mesh, cells, p0, p1));
   }
   std::cout << "  fewest tets along a radial segment: " << fewest << "\n";
   return checkRange("tets crossed by every radial segment", fewest, 3, 1e9);
