@@ -60,7 +60,7 @@ public:
   /// The linear solvers (values of Solver).
   enum class SolverType : int
   {
-    ConjugateGradient = 0, ///< Jacobi-preconditioned CG, threaded, warm-started (default)
+    ConjugateGradient = 0, ///< Jacobi-preconditioned CG, threaded (default)
     ConjugateGradientIncompleteCholesky = 1, ///< Eigen's CG with incomplete Cholesky (serial)
     SimplicialLDLT = 2, ///< Eigen's sparse LDLT (direct, serial)
     Cholmod = 3         ///< CHOLMOD supernodal Cholesky (direct; only if built with SuiteSparse)
@@ -96,8 +96,9 @@ public:
 
   ///@{
   /**
-   * Start the iterative solvers from f0 = d0 / (d0 + d1), d0 and d1 the shortest edge-path
-   * lengths to M0 and M1, instead of from 0. Saves iterations on thin shells. Default: on.
+   * Start the iterative solvers from f0 = d0 / (d0 + d1), d0 and d1 the edge counts of the
+   * shortest paths to M0 and M1, instead of from 0. It saves few iterations (3 of ~100 on the
+   * Fig. 5 shell, 3 of 24 on a thin shell) for about their cost. Default: off.
    */
   vtkSetMacro(WarmStart, bool);
   vtkGetMacro(WarmStart, bool);
@@ -113,7 +114,7 @@ protected:
 
   double Tolerance = 1e-8;
   int Solver = 0;
-  bool WarmStart = true;
+  bool WarmStart = false;
 
 private:
   vtkShellHarmonicField(const vtkShellHarmonicField&) = delete;

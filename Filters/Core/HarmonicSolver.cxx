@@ -14,7 +14,6 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <queue>
 #include <sstream>
 #include <utility>
 
@@ -128,41 +127,31 @@ struct Csr
   std::vector<std::int64_t> items;
 };
 
-// Shortest edge-path length from a set of sources (multi-source Dijkstra).
-std::vector<double> graphDistance(const double* pts, const Csr& nbr, const int* boundary,
-  int sourceCode, std::int64_t n)
+// Number of edges on the shortest path from a set of sources (multi-source breadth-first
+// search): one pass over the edges, about the cost of two matrix-vector products.
+std::vector<double> hopDistance(const Csr& nbr, const int* boundary, int sourceCode, std::int64_t n)
 {
-  const double inf = std::numeric_limits<double>::infinity();
-  std::vector<double> d(n, inf);
-  using Item = std::pair<double, std::int64_t>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
+  std::vector<double> d(n, std::numeric_limits<double>::infinity());
+  std::vector<std::int64_t> queue;
+  queue.reserve(n);
   for (std::int64_t i = 0; i < n; ++i)
   {
     if (boundary[i] == sourceCode)
     {
       d[i] = 0.0;
-      heap.push({ 0.0, i });
+      queue.push_back(i);
     }
   }
-  while (!heap.empty())
+  for (std::size_t q = 0; q < queue.size(); ++q)
   {
-    const auto [di, i] = heap.top();
-    heap.pop();
-    if (di > d[i])
-    {
-      continue;
-    }
-    const double* pi = pts + 3 * i;
+    const std::int64_t i = queue[q];
     for (std::int64_t k = nbr.start[i]; k < nbr.start[i + 1]; ++k)
     {
       const std::int64_t j = nbr.items[k];
-      const double* pj = pts + 3 * j;
-      const double len = std::sqrt((pi[0] - pj[0]) * (pi[0] - pj[0]) +
-        (pi[1] - pj[1]) * (pi[1] - pj[1]) + (pi[2] - pj[2]) * (pi[2] - pj[2]));
-      if (di + len < d[j])
+      if (d[j] == std::numeric_limits<double>::infinity())
       {
-        d[j] = di + len;
-        heap.push({ d[j], j });
+        d[j] = d[i] + 1.0;
+        queue.push_back(j);
       }
     }
   }
@@ -518,29 +507,71 @@ HarmonicResult solveHarmonicField(const double* points, std::int64_t numberOfPoi
   nbr.start.assign(n + 1, 0);
   std::vector<double> offDiag;
   {
-    auto rowNeighbours = [&](std::int64_t i, std::vector<std::int64_t>& buf) {
-      buf.clear();
+    // A row has about 15 distinct neighbours met about 5 times each: a linear search of the
+    // short list beats sorting the ~70 raw entries. Weights are summed in the fixed incidence
+    // order, so the sums do not depend on the threads.
+    auto gatherRow = [&](std::int64_t i, std::vector<std::int64_t>& cols, std::vector<double>& vals) {
+      cols.clear();
+      vals.clear();
       for (std::int64_t k = incid.start[i]; k < incid.start[i + 1]; ++k)
       {
         const std::int64_t t = incid.items[k] / 4;
         const int a = static_cast<int>(incid.items[k] % 4);
         for (int b = 0; b < 4; ++b)
         {
-          if (b != a)
+          if (b == a)
           {
-            buf.push_back(tets[4 * t + b]);
+            continue;
+          }
+          const std::int64_t j = tets[4 * t + b];
+          const double wij = w[6 * t + EdgeOf[a][b]];
+          std::size_t s = 0;
+          while (s < cols.size() && cols[s] != j)
+          {
+            ++s;
+          }
+          if (s == cols.size())
+          {
+            cols.push_back(j);
+            vals.push_back(wij);
+          }
+          else
+          {
+            vals[s] += wij;
           }
         }
       }
-      std::sort(buf.begin(), buf.end());
-      buf.erase(std::unique(buf.begin(), buf.end()), buf.end());
+      // insertion sort by column (short rows)
+      for (std::size_t s = 1; s < cols.size(); ++s)
+      {
+        const std::int64_t c = cols[s];
+        const double v = vals[s];
+        std::size_t r = s;
+        for (; r > 0 && cols[r - 1] > c; --r)
+        {
+          cols[r] = cols[r - 1];
+          vals[r] = vals[r - 1];
+        }
+        cols[r] = c;
+        vals[r] = v;
+      }
     };
+    // One gather per row into a scratch area of 3 * (incident tets) slots, an upper bound of
+    // the row's length, then one compaction: rows are gathered once (the gather's scattered
+    // reads of the tets are the cost of this phase).
+    std::vector<std::int64_t> scratchCols(3 * static_cast<std::size_t>(4 * m));
+    std::vector<double> scratchVals(3 * static_cast<std::size_t>(4 * m));
     forRange(pf, n, [&](std::int64_t i0, std::int64_t i1) {
-      std::vector<std::int64_t> buf;
+      std::vector<std::int64_t> cols;
+      std::vector<double> vals;
+      cols.reserve(64);
+      vals.reserve(64);
       for (std::int64_t i = i0; i < i1; ++i)
       {
-        rowNeighbours(i, buf);
-        nbr.start[i + 1] = static_cast<std::int64_t>(buf.size());
+        gatherRow(i, cols, vals);
+        nbr.start[i + 1] = static_cast<std::int64_t>(cols.size());
+        std::copy(cols.begin(), cols.end(), scratchCols.begin() + 3 * incid.start[i]);
+        std::copy(vals.begin(), vals.end(), scratchVals.begin() + 3 * incid.start[i]);
       }
     });
     for (std::int64_t i = 0; i < n; ++i)
@@ -548,28 +579,13 @@ HarmonicResult solveHarmonicField(const double* points, std::int64_t numberOfPoi
       nbr.start[i + 1] += nbr.start[i];
     }
     nbr.items.resize(nbr.start[n]);
-    offDiag.assign(nbr.start[n], 0.0);
+    offDiag.resize(nbr.start[n]);
     forRange(pf, n, [&](std::int64_t i0, std::int64_t i1) {
-      std::vector<std::int64_t> buf;
       for (std::int64_t i = i0; i < i1; ++i)
       {
-        rowNeighbours(i, buf);
-        std::copy(buf.begin(), buf.end(), nbr.items.begin() + nbr.start[i]);
-        const auto rowBegin = nbr.items.begin() + nbr.start[i];
-        const auto rowEnd = nbr.items.begin() + nbr.start[i + 1];
-        for (std::int64_t k = incid.start[i]; k < incid.start[i + 1]; ++k)
-        {
-          const std::int64_t t = incid.items[k] / 4;
-          const int a = static_cast<int>(incid.items[k] % 4);
-          for (int b = 0; b < 4; ++b)
-          {
-            if (b != a)
-            {
-              const auto it = std::lower_bound(rowBegin, rowEnd, tets[4 * t + b]);
-              offDiag[it - nbr.items.begin()] += w[6 * t + EdgeOf[a][b]];
-            }
-          }
-        }
+        const std::int64_t len = nbr.start[i + 1] - nbr.start[i];
+        std::copy_n(scratchCols.begin() + 3 * incid.start[i], len, nbr.items.begin() + nbr.start[i]);
+        std::copy_n(scratchVals.begin() + 3 * incid.start[i], len, offDiag.begin() + nbr.start[i]);
       }
     });
   }
@@ -712,7 +728,7 @@ HarmonicResult solveHarmonicField(const double* points, std::int64_t numberOfPoi
     forRange(pf, 2, [&](std::int64_t c0, std::int64_t c1) {
       for (std::int64_t c = c0; c < c1; ++c)
       {
-        d[c] = graphDistance(points, nbr, boundary, static_cast<int>(c), n);
+        d[c] = hopDistance(nbr, boundary, static_cast<int>(c), n);
       }
     });
     for (std::int64_t u = 0; u < nu; ++u)

@@ -39,8 +39,8 @@ using ParallelFor = std::function<void(std::int64_t n, const RangeBody& body)>;
 enum class HarmonicSolverType
 {
   /// Conjugate gradient with the Jacobi (diagonal) preconditioner, threaded through
-  /// ParallelFor, warm-started from a distance-based guess. The default: fastest measured
-  /// (bench/bench_harmonic.cxx) and it needs no factor memory.
+  /// ParallelFor. The default: the fastest measured (bench/bench_harmonic.cxx), and it needs
+  /// no factor memory.
   ConjugateGradient = 0,
   /// Eigen's ConjugateGradient with its IncompleteCholesky preconditioner (serial).
   ConjugateGradientIncompleteCholesky = 1,
@@ -61,11 +61,13 @@ struct HarmonicParams
   /// Relative residual ||b - A x|| / ||b|| at which the iterative solvers stop.
   double tolerance = 1e-8;
   HarmonicSolverType solver = HarmonicSolverType::ConjugateGradient;
-  /// Iteration limit of the iterative solvers; 0 = automatic (max(1000, 10 sqrt(n)) ... n).
+  /// Iteration limit of the iterative solvers; 0 = automatic (max(1000, unknowns), at most 1e6).
   int maxIterations = 0;
-  /// Start the iterative solvers from the distance-based guess f0 = d0 / (d0 + d1) (d0, d1:
-  /// shortest edge-path lengths to M0 and M1) instead of from zero.
-  bool warmStart = true;
+  /// Start the iterative solvers from the guess f0 = d0 / (d0 + d1) (d0, d1: edge counts of
+  /// the shortest paths to M0 and M1) instead of from zero. Off by default: it saved only 3 of
+  /// ~100 CG iterations on the Fig. 5 shell and 3 of 24 on a thin one, about what it costs
+  /// (bench/bench_harmonic.cxx).
+  bool warmStart = false;
   /// Values further than this outside [0, 1] count in HarmonicResult::verticesOutsideRange.
   double rangeEpsilon = 1e-9;
   /// The threading callback; empty = serial.

@@ -49,18 +49,18 @@
           <Entry value="3" text="CHOLMOD (direct)"/>
         </EnumerationDomain>
         <Documentation>
-          The linear solver. Conjugate Gradient with the Jacobi preconditioner, threaded and
-          warm-started, is the fastest measured and needs no factor memory; the incomplete
+          The linear solver. Conjugate Gradient with the Jacobi preconditioner, threaded, is the fastest measured and needs no factor memory; the incomplete
           Cholesky variant and the two direct solvers (Eigen's SimplicialLDLT, SuiteSparse's
           CHOLMOD where the build has it) are there for comparison.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="WarmStart" label="Warm Start" command="SetWarmStart"
-          number_of_elements="1" default_values="1" panel_visibility="advanced">
+          number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>
-          Start the iterative solvers from f0 = d0 / (d0 + d1), with d0 and d1 the shortest
-          edge-path lengths to M0 and M1, instead of from 0.
+          Start the iterative solvers from f0 = d0 / (d0 + d1), with d0 and d1 the edge counts
+          of the shortest paths to M0 and M1, instead of from 0. It saves few iterations for
+          about their cost, so it is off by default.
         </Documentation>
       </IntVectorProperty>
       <PropertyGroup label="Solver">

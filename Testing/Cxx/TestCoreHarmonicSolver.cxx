@@ -180,17 +180,17 @@ bool checkSphere()
   ok &= checkNear("threaded iterations", b.iterations, a.iterations, 0);
 
   // The warm start must not change the answer, only the iteration count.
-  hexshell::HarmonicParams cold;
-  cold.warmStart = false;
-  const auto c = solve(mesh, cold);
+  hexshell::HarmonicParams warm;
+  warm.warmStart = true;
+  const auto c = solve(mesh, warm);
   double d = 0.0;
   for (std::size_t i = 0; i < a.field.size(); ++i)
   {
     d = std::max(d, std::fabs(a.field[i] - c.field[i]));
   }
-  std::cout << "CG iterations: warm start " << a.iterations << ", from zero " << c.iterations
+  std::cout << "CG iterations: from zero " << a.iterations << ", warm start " << c.iterations
             << "\n";
-  ok &= checkRange("cold start agrees with warm start", d, 0.0, 1e-6);
+  ok &= checkRange("warm start agrees with the start from zero", d, 0.0, 1e-6);
   return ok;
 }
 

@@ -243,7 +243,8 @@ bool checkParameters()
   vtkNew<vtkShellHarmonicField> f;
   bool ok = checkNear("default Tolerance", f->GetTolerance(), 1e-8, 0);
   ok &= checkNear("default Solver", f->GetSolver(), 0, 0);
-  ok &= check("default WarmStart", f->GetWarmStart());
+  ok &= check("default WarmStart off", !f->GetWarmStart());
+  f->WarmStartOn();
   f->SetTolerance(10.0);
   ok &= checkNear("Tolerance clamped to 1", f->GetTolerance(), 1.0, 0);
   f->SetTolerance(0.0);
