@@ -40,7 +40,9 @@
  * stops before Tolerance gives the output with a warning.
  *
  * The element matrices, the assembly, the conjugate gradient and the gradients are threaded
- * with vtkSMPTools; the result does not depend on the number of threads.
+ * with vtkSMPTools; the result does not depend on the number of threads. ParaView 5.11's VTK
+ * starts with the Sequential backend: set VTK_SMP_BACKEND_IN_USE=STDThread (or call
+ * vtkSMPTools::SetBackend) to use the cores.
  *
  * @sa vtkShellTetMesher vtkShellStreamTracer vtkShellHexSweep
  */

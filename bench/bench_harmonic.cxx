@@ -10,10 +10,10 @@
 // analytic field f(r) = (1/r - 1)/(1/r1 - 1), so the table also gives the largest vertex error.
 //
 // usage: bench_harmonic [--case thick|thin|both] [--tets N] [--no-ldlt] [--ldlt-max-unknowns K]
-// SimplicialLDLT fills in heavily on 3D meshes (on the thick shell of 300k tets it already takes
-// over a minute, and the 1M-tet one would take far longer), so it runs only where the unknowns
+// The direct solvers (SimplicialLDLT, CHOLMOD) fill in heavily on 3D meshes (SimplicialLDLT
+// takes over a minute on the thick shell of 300k tets), so they run only where the unknowns
 // are at most K (default 150000: the 1M-tet thin shell, not the 1M-tet thick one; run
-// --case thick --tets 200000 for the peer there); --no-ldlt skips it.
+// --case thick --tets 200000 for the peers there); --no-ldlt skips them.
 // Wall-clock times: on a shared machine print the load average (at the top) beside them.
 #include "../Testing/Cxx/HexShellHarmonicTestMeshes.h"
 #include "HarmonicSolver.h"
@@ -89,7 +89,9 @@ void runCase(const char* name, double innerRadius, int outerLevel, int innerLeve
       std::printf("  (%s: not in this build)\n", c.label);
       continue;
     }
-    if (c.type == hexshell::HarmonicSolverType::SimplicialLDLT && !rows.empty() &&
+    const bool direct = c.type == hexshell::HarmonicSolverType::SimplicialLDLT ||
+      c.type == hexshell::HarmonicSolverType::Cholmod;
+    if (direct && !rows.empty() &&
       (!ldlt || rows.front().r.numberOfUnknowns > ldltMax))
     {
       std::printf("  (%s skipped: %lld unknowns > --ldlt-max-unknowns %lld or --no-ldlt)\n",
@@ -121,6 +123,8 @@ void runCase(const char* name, double innerRadius, int outerLevel, int innerLeve
       row.maxError =
         std::max(row.maxError, std::fabs(row.r.field[i] - sphereShellField(rad, innerRadius)));
     }
+    std::printf("  done: %-40s solve %.3f s\n", c.label, row.r.solveSeconds);
+    std::fflush(stdout);
     rows.push_back(row);
   }
   if (rows.empty())
