@@ -8,6 +8,7 @@
 // reason 3 on their own curves only; bad input gives an error and no output.
 #include "HexShellSphereShell.h"
 #include "HexShellTestUtilities.h"
+#include "vtkShellHarmonicField.h"
 #include "vtkShellStreamTracer.h"
 
 #include "vtkCellArray.h"
@@ -226,6 +227,44 @@ int TestShellStreamTracer(int, char*[])
   ok &= checkRange("max angle Euler (deg)", maxAngle[1], 0, 0.5);
   ok &= checkRange("max angle RK4 (deg)", maxAngle[2], 0, 0.5);
   ok &= check("RK4 angle < constant-per-tet angle", maxAngle[2] < maxAngle[0]);
+
+  // The same shell through ShellHarmonicField (the FE solution instead of the analytic f).
+  {
+    auto bare = toGrid(s, false);
+    vtkNew<vtkIntArray> b;
+    b->SetName("ShellBoundary");
+    b->SetNumberOfTuples(s.numberOfPoints());
+    for (vtkIdType i = 0; i < s.numberOfPoints(); ++i)
+    {
+      b->SetValue(i, s.boundary[i]);
+    }
+    bare->GetPointData()->AddArray(b);
+    vtkNew<vtkShellHarmonicField> harmonic;
+    harmonic->SetInputData(bare);
+    vtkNew<vtkShellStreamTracer> tracer;
+    tracer->SetInputConnection(harmonic->GetOutputPort());
+    tracer->Update();
+    vtkPolyData* out = tracer->GetOutput();
+    auto* reasons = vtkIntArray::SafeDownCast(out->GetCellData()->GetArray("ReasonForTermination"));
+    int reached = 0;
+    double worst = 0;
+    if (reasons)
+    {
+      const auto* offsets = out->GetLines()->GetOffsetsArray64();
+      for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+      {
+        reached += reasons->GetValue(c) == 1;
+        double seed[3], end[3];
+        out->GetPoint(offsets->GetValue(c), seed);
+        out->GetPoint(offsets->GetValue(c + 1) - 1, end);
+        worst = std::max(worst, radialAngleDegrees(seed, end));
+      }
+    }
+    std::cout << "ShellHarmonicField + RK4: " << reached << "/" << out->GetNumberOfCells() << " reached M1, max angle "
+              << worst << " deg\n";
+    ok &= checkNear("harmonic filter field: curves reaching M1", reached, nM0, 0);
+    ok &= checkRange("harmonic filter field: max angle RK4 (deg)", worst, 0, 0.5);
+  }
 
   // Thread-count independence, with a seed input that mixes good and outside seeds.
   vtkNew<vtkPolyData> seeds;
