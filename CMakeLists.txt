@@ -51,8 +51,11 @@ endif ()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
-# Installed binaries find libHexShellFilters next to them and the plugin finds it two levels up.
-set(CMAKE_INSTALL_RPATH "${CMAKE_INSTALL_FULL_LIBDIR}")
+# Installed binaries find libHexShellFilters through a relative RPATH, so the install works
+# under any prefix (cmake --install --prefix): bin/ -> ../lib, and the plugin in
+# lib/paraview-X.Y/plugins/HexShell/ -> three levels up.
+file(RELATIVE_PATH hexshell_bin_to_lib "/${CMAKE_INSTALL_BINDIR}" "/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_INSTALL_RPATH "$ORIGIN/${hexshell_bin_to_lib}" "$ORIGIN/../../..")
 set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
 
 # The Filters module: built once, here, and shared by plain VTK users and the plugin.
@@ -87,6 +90,7 @@ if (HEXSHELL_BUILD_PARAVIEW_PLUGIN)
     LIBRARY_SUBDIRECTORY "${HEXSHELL_PLUGIN_SUBDIR}"
     AUTOLOAD             ${hexshell_plugins}
     INSTALL_EXPORT       HexShellPlugins
+    HEADERS_DESTINATION  "${CMAKE_INSTALL_INCLUDEDIR}/HexShell"
     CMAKE_DESTINATION    "${CMAKE_INSTALL_LIBDIR}/cmake/HexShell"
     TARGET               HexShell_plugins)
 endif ()

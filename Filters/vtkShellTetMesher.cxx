@@ -123,7 +123,7 @@ struct ShellSurfaces
   /// Interior seeds: on the segment from every vertex of M0 to its closest point on M1, the
   /// points at k/n, k = 1..n-1, n = max(3, round(length / h)): layers across the shell that
   /// TetGen cannot make itself when it must keep boundary triangles larger than the thickness.
-  std::vector<double> seeds(double h) const
+  [[maybe_unused]] std::vector<double> seeds(double h) const
   {
     std::vector<double> out;
     vtkNew<vtkGenericCell> cell;
@@ -334,7 +334,9 @@ int vtkShellTetMesher::RequestData(vtkInformation* vtkNotUsed(request),
   params.maxVolume = h * h * h / (6.0 * std::sqrt(2.0));
   params.radiusEdgeRatio = this->RadiusEdgeRatio;
   params.preserveBoundary = this->PreserveBoundary;
-  params.interiorPoints = surfaces.seeds(h);
+  // Interior seeds (surfaces.seeds(h), TetGen -i) would put layers across thin shells whose
+  // kept boundary triangles are larger than the thickness, but TetGen 1.5.0 can crash locating
+  // them in a carved mesh (seen on a cube in a cube), so they stay off until that is solved.
   auto progress = [this](double f, const char* phase) {
     this->SetProgressText(phase);
     this->UpdateProgress(0.05 + 0.85 * f);

@@ -33,12 +33,7 @@
  * into regions bounded by the input triangles; the region bounded by both surfaces is the
  * shell, and a point inside each other region becomes a TetGen hole. The quality mesh follows
  * (TetGen -pq<RadiusEdgeRatio>a<volume>, -Y when PreserveBoundary is on), with the volume
- * bound of a regular tet of edge TargetEdgeLength, and with interior seeds (TetGen -i): on the
- * segment from each vertex of M0 to its closest point on M1, the points at k/n, k = 1..n-1,
- * n = max(3, round(length / TargetEdgeLength)). TetGen must reject every refinement point
- * that encroaches on a kept boundary triangle, so where the triangles are larger than the
- * thickness (the usual case for a thin offset shell) only these seeds put vertices across the
- * shell. The centroids of tets with four vertices on
+ * bound of a regular tet of edge TargetEdgeLength. The centroids of tets with four vertices on
  * one boundary are then inserted (TetGen -ri), round after round, until none is left.
  * TargetEdgeLength 0 picks a third of the shell thickness (its 10th percentile, measured as
  * the distance from the vertices of each surface to the other surface), so that every
@@ -48,9 +43,11 @@
  * `ShellBoundary` array, cells other than triangles, only one boundary present, labels other
  * than 0 and 1, unused points, a point on both surfaces, surfaces that are not nested, and
  * anything TetGen cannot mesh (a self-intersecting input, or M0 and M1 touching, is named as
- * such). With PreserveBoundary on and boundary triangles much larger than the thickness, tets
- * next to the boundary can be flat (minimum dihedral angle under a degree on the shared
- * models): TetGen may not split the kept triangles. TetGen itself is serial.
+ * such). With PreserveBoundary on, TetGen rejects every refinement point that encroaches on a
+ * kept boundary triangle: where the triangles are larger than the thickness (usual for a thin
+ * offset shell) the tets span the shell and can be flat (minimum dihedral angle under a degree
+ * on the shared models), and fewer than three tets may lie across it. PreserveBoundary off or
+ * a finer M0 helps. TetGen itself is serial.
  *
  * @sa vtkOffsetShell vtkShellHarmonicField
  */
