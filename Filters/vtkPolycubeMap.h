@@ -40,7 +40,16 @@
  * coordinate, in a positive-weight least squares toward the deformed edge vectors; the planes
  * are rounded to the lattice with every polycube edge kept >= u long and in its direction; the
  * free coordinates are solved again; where triangles flip, the chart boundaries are placed by
- * arc length and the chart interiors by least squares or a Tutte embedding.
+ * arc length and the chart interiors by least squares or a Tutte embedding, and every candidate
+ * is untangled by moving vertices into their kernels (inside a chart in 2D, along a polycube
+ * edge in 1D); the best is kept. When the automatic labeling gives no valid polycube, up to
+ * NumberOfRetries labelings with other settings are tried.
+ *
+ * Measured (bench/bench_polycube, default settings): valid on the cube-sphere, vtkSphereSource,
+ * a round torus (10 charts, 16 corners), cuboid_torus_with_step (10, 16) and eight (14, 24);
+ * not yet on the organic models (bunny, kitten, rocker-arm, bob, blub, fertility, moai) nor on
+ * fandisk, where tens to hundreds of triangles stay flipped near the reflex corners of
+ * non-convex charts.
  *
  * @warning Where no valid polycube results (for instance a labeling with a corner of four
  * charts, a chart around a handle, or flipped triangles that the untangling cannot remove),

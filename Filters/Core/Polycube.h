@@ -12,14 +12,17 @@
  *     triangle toward its nearest axis direction (one factorisation, three solves per step);
  *  2. labeling: the nearest axis of the deformed normal, then iterated conditional modes on
  *     area * (1 - n.a) + compactness * edge length (never opposite labels side by side), then
- *     repairs: opposite labels, small charts, corners with more than three charts;
+ *     repairs: opposite labels, small charts, corners with more than three charts, chords
+ *     (inner chart edges between two points of one polycube edge, which collapse on P0);
  *  3. validation of the labeling: each chart of genus 0, every boundary loop with >= 4
  *     corners, corners of exactly three charts, no pinched chart, no opposite labels meeting;
  *  4. positions: per axis, one unknown per chart plane and per free vertex coordinate, a
  *     positive-weight least squares toward the (deformed) edge vectors; chart planes are then
  *     quantized to the lattice u Z while every polycube edge keeps its direction and a
  *     length >= u, and the free coordinates are solved again; where triangles flip, the chart
- *     boundaries are re-placed by arc length and each chart's interior by a Tutte embedding;
+ *     boundaries are re-placed by arc length and each chart's interior by least squares or a
+ *     Tutte embedding, and each candidate is untangled by Gauss-Seidel moves of vertices into
+ *     their kernels (2D in a chart, 1D along a polycube edge; a move never flips a triangle);
  *  5. check: every triangle on its chart's plane and of positive area seen along its label's
  *     outward axis.
  */

@@ -1,12 +1,14 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkPolycubeMap on generated shapes (cube-sphere, vtkSphereSource, round torus) and on
-// cuboid_torus_with_step, eight and bunny: P0 is checked here independently of the filter's
+// cuboid_torus_with_step and eight: P0 is checked here independently of the filter's
 // own flag: every triangle on its chart's axis-aligned plane to 1e-9 of the size of P0, the
 // plane on the lattice u Z (to 1e-9 of the size), positive area seen along its label's outward
 // axis; PolycubeValid == 1; chart and corner counts in the expected ranges. Also the user's
 // labeling path (the cube-sphere's exact labeling gives 6 charts and 8 corners) and an invalid
-// labeling (reported, PolycubeValid == 0, labels returned as given).
+// labeling (reported, PolycubeValid == 0, labels returned as given), and the bunny, where the
+// automatic labeling gives no valid polycube yet: the flag must agree with the independent
+// check.
 #include "HexShellTestUtilities.h"
 #include "vtkHexShellShapeSource.h"
 #include "vtkPolycubeMap.h"
@@ -24,6 +26,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <iostream>
 
 using namespace hexshell_test;
@@ -215,8 +218,10 @@ int TestPolycubeMap(int, char*[])
     ok &= runCase(src->GetOutput(), "torus", 10, 14, 16, 24);
   }
   ok &= userLabeling();
-  const char* models[] = { "eight.off" };
-  for (const char* m : models)
+  // Models where the automatic labeling gives no valid polycube yet: the flag must be honest
+  // (valid only if the independent check passes; invalid only if it finds bad triangles or the
+  // filter reported invalid charts), and both outputs must still be there for inspection.
+  for (const char* m : { "bunny.obj" })
   {
     const std::string path = modelPath(m);
     if (path.empty())
@@ -224,7 +229,54 @@ int TestPolycubeMap(int, char*[])
       continue;
     }
     auto pd = readSurface(path);
-    ok &= pd && runCase(pd, m, 10, 40, 16, 60);
+    if (!pd)
+    {
+      ok = false;
+      continue;
+    }
+    vtkNew<vtkPolycubeMap> f;
+    f->SetInputData(pd);
+    f->SetNumberOfRetries(0);
+    f->GlobalWarningDisplayOff();
+    f->Update();
+    vtkPolyData* out = f->GetOutput(0);
+    const long long bad = checkP0(out, f->GetOutput(1), m);
+    const double valid = field(out, "PolycubeValid");
+    std::cout << m << ": valid " << valid << ", bad triangles " << bad << ", flipped (reported) "
+              << field(out, "FlippedTriangles") << "\n";
+    ok &= check(std::string(m) + ": outputs produced", out->GetNumberOfCells() == pd->GetNumberOfCells() &&
+        f->GetOutput(1)->GetNumberOfCells() == pd->GetNumberOfCells());
+    ok &= check(std::string(m) + ": PolycubeValid is 0 or 1", valid == 0 || valid == 1);
+    if (valid == 1)
+    {
+      ok &= checkNear(std::string(m) + ": valid map has no bad triangle", static_cast<double>(bad), 0, 0);
+    }
+    else
+    {
+      ok &= check(std::string(m) + ": invalid map has bad triangles or reported flips",
+        bad > 0 || field(out, "FlippedTriangles") > 0 || field(out, "NumberOfCharts") > 0);
+      ok &= checkNear(std::string(m) + ": reported flips = independently found flips",
+        field(out, "FlippedTriangles"), static_cast<double>(bad), 0);
+    }
+  }
+  // The CAD ring with a step (genus 1, 52 long thin triangles): a box torus with a step,
+  // 10 charts and 16 corners; eight (genus 2).
+  struct Model
+  {
+    const char* file;
+    int chartsLo, chartsHi, cornersLo, cornersHi;
+  };
+  const Model models[] = { { "cuboid_torus_with_step.stl", 10, 12, 16, 20 },
+    { "eight.off", 10, 40, 16, 60 } };
+  for (const Model& m : models)
+  {
+    const std::string path = modelPath(m.file);
+    if (path.empty())
+    {
+      continue;
+    }
+    auto pd = readSurface(path);
+    ok &= pd && runCase(pd, m.file, m.chartsLo, m.chartsHi, m.cornersLo, m.cornersHi);
   }
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
