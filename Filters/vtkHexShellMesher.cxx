@@ -1,0 +1,362 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkHexShellMesher.h"
+
+#include "HexShellSurfaceTools.h"
+#include "vtkOffsetShell.h"
+#include "vtkPolycubeMap.h"
+#include "vtkPolycubeQuadMesher.h"
+#include "vtkShellHarmonicField.h"
+#include "vtkShellHexSweep.h"
+#include "vtkShellTetMesher.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkExecutive.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <chrono>
+#include <cmath>
+#include <string>
+
+vtkStandardNewMacro(vtkHexShellMesher);
+
+struct vtkHexShellMesher::Internals
+{
+  vtkSmartPointer<vtkPolyData> Shell;
+  vtkSmartPointer<vtkUnstructuredGrid> Tets;
+  vtkSmartPointer<vtkPolyData> Quads;
+};
+
+namespace
+{
+// Runs one internal filter: forwards its progress into [lo, hi] of the outer filter and
+// collects its error (and warning) messages, so that they can be passed on with the step named.
+struct StepMonitor
+{
+  vtkAlgorithm* Outer = nullptr;
+  double Lo = 0, Hi = 1;
+  std::string Errors, Warnings;
+
+  static void OnProgress(vtkObject* caller, unsigned long, void* client, void*)
+  {
+    auto* self = static_cast<StepMonitor*>(client);
+    const double p = static_cast<vtkAlgorithm*>(caller)->GetProgress();
+    self->Outer->UpdateProgress(self->Lo + (self->Hi - self->Lo) * p);
+  }
+  static void OnMessage(vtkObject*, unsigned long event, void* client, void* call)
+  {
+    auto* self = static_cast<StepMonitor*>(client);
+    std::string msg = call ? static_cast<const char*>(call) : "";
+    // vtkErrorMacro's text starts with "ERROR: In <file>, line N\n<class> (<ptr>): ": keep the message.
+    const std::size_t p = msg.find("): ");
+    if (p != std::string::npos)
+    {
+      msg = msg.substr(p + 3);
+    }
+    while (!msg.empty() && (msg.back() == '\n' || msg.back() == ' '))
+    {
+      msg.pop_back();
+    }
+    std::string& into = event == vtkCommand::ErrorEvent ? self->Errors : self->Warnings;
+    into += (into.empty() ? "" : " | ") + msg;
+  }
+  void Attach(vtkAlgorithm* a)
+  {
+    vtkNew<vtkCallbackCommand> progress, message;
+    progress->SetCallback(&StepMonitor::OnProgress);
+    progress->SetClientData(this);
+    message->SetCallback(&StepMonitor::OnMessage);
+    message->SetClientData(this);
+    a->AddObserver(vtkCommand::ProgressEvent, progress);
+    a->AddObserver(vtkCommand::ErrorEvent, message);
+    a->AddObserver(vtkCommand::WarningEvent, message);
+    // The executive's "returned failure for request" adds nothing to the step's own message.
+    vtkNew<vtkCallbackCommand> swallow;
+    a->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, swallow);
+  }
+};
+
+void addDouble(vtkFieldData* fd, const char* name, double v)
+{
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name);
+  a->InsertNextValue(v);
+  fd->RemoveArray(name);
+  fd->AddArray(a);
+}
+
+void addId(vtkFieldData* fd, const char* name, vtkIdType v)
+{
+  vtkNew<vtkIdTypeArray> a;
+  a->SetName(name);
+  a->InsertNextValue(v);
+  fd->RemoveArray(name);
+  fd->AddArray(a);
+}
+}
+
+vtkHexShellMesher::vtkHexShellMesher()
+  : Internal(new Internals)
+{
+}
+
+vtkHexShellMesher::~vtkHexShellMesher()
+{
+  delete this->Internal;
+}
+
+vtkUnstructuredGrid* vtkHexShellMesher::GetTetMesh()
+{
+  return this->Internal->Tets;
+}
+
+vtkPolyData* vtkHexShellMesher::GetQuadMesh()
+{
+  return this->Internal->Quads;
+}
+
+vtkPolyData* vtkHexShellMesher::GetShellBoundaries()
+{
+  return this->Internal->Shell;
+}
+
+int vtkHexShellMesher::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  return 1;
+}
+
+int vtkHexShellMesher::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
+  this->Internal->Shell = nullptr;
+  this->Internal->Tets = nullptr;
+  this->Internal->Quads = nullptr;
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+
+  // Phase 0: validate (cheap checks first, so that a bad call fails before any meshing).
+  if (this->NumberOfLayers <= 0)
+  {
+    vtkErrorMacro("NumberOfLayers is " << this->NumberOfLayers
+                                       << " (zero layers): a hex shell needs at least one layer; set "
+                                          "NumberOfLayers >= 1.");
+    return 0;
+  }
+  if (!std::isfinite(this->Thickness))
+  {
+    vtkErrorMacro("Thickness is not a finite number: give the signed shell thickness in model units "
+                  "(> 0 outward, < 0 inward, 0 automatic).");
+    return 0;
+  }
+  hexshell::SurfaceReport report;
+  std::string why;
+  if (!hexshell::checkClosedSurface(input, "The input surface", report, why))
+  {
+    vtkErrorMacro(<< why);
+    return 0;
+  }
+  const double thickness = this->Thickness != 0 ? this->Thickness : 0.01 * report.diagonal;
+
+  vtkFieldData* times = vtkFieldData::New();
+  auto finishTimes = [&]() { times->Delete(); };
+  double last = 0;
+  auto elapsed = [&]() {
+    const double now = std::chrono::duration<double>(Clock::now() - t0).count();
+    const double dt = now - last;
+    last = now;
+    return dt;
+  };
+  StepMonitor monitor;
+  monitor.Outer = this;
+  auto failed = [&](int step, const char* name, vtkDataObject* out, const std::string& extra) {
+    const bool empty = !out || out->GetNumberOfElements(vtkDataObject::CELL) == 0;
+    if (!monitor.Errors.empty() || empty || !extra.empty())
+    {
+      std::string msg = monitor.Errors;
+      if (!extra.empty())
+      {
+        msg += (msg.empty() ? "" : " | ") + extra;
+      }
+      if (msg.empty())
+      {
+        msg = "empty output" + (monitor.Warnings.empty() ? std::string() : " (warnings: " + monitor.Warnings + ")");
+      }
+      vtkErrorMacro("Step " << step << " (" << name << ") failed: " << msg);
+      return true;
+    }
+    return false;
+  };
+  auto begin = [&](double lo, double hi, const char* label) {
+    monitor.Lo = lo;
+    monitor.Hi = hi;
+    monitor.Errors.clear();
+    monitor.Warnings.clear();
+    this->SetProgressText(label);
+    this->UpdateProgress(lo);
+  };
+
+  vtkNew<vtkPolyData> m0;
+  m0->ShallowCopy(input);
+  // Phase 1: the polycube map of M0 (first: it is cheap, and a surface without a valid
+  // polycube fails before any volume meshing).
+  begin(0.0, 0.1, "Polycube map");
+  vtkNew<vtkPolycubeMap> polycube;
+  monitor.Attach(polycube);
+  polycube->SetInputData(m0);
+  polycube->Update();
+  addDouble(times, "TimePolycubeMap", elapsed());
+  vtkDataArray* valid = polycube->GetOutput()->GetFieldData()->GetArray("PolycubeValid");
+  if (failed(1, "PolycubeMap", polycube->GetOutput(),
+        valid && valid->GetTuple1(0) == 1
+          ? ""
+          : "no valid polycube map of this surface (PolycubeValid = 0" +
+            (monitor.Warnings.empty() ? std::string(")") : "; " + monitor.Warnings + ")")))
+  {
+    finishTimes();
+    return 0;
+  }
+
+  // Phase 2: the quad mesh of M0.
+  begin(0.1, 0.15, "Quad mesh");
+  vtkNew<vtkPolycubeQuadMesher> quadMesher;
+  monitor.Attach(quadMesher);
+  vtkNew<vtkPolyData> mapped;
+  mapped->ShallowCopy(polycube->GetOutput(0));
+  quadMesher->SetInputData(mapped);
+  quadMesher->SetTargetEdgeLength(this->TargetEdgeLength);
+  quadMesher->Update();
+  addDouble(times, "TimePolycubeQuadMesh", elapsed());
+  if (failed(2, "PolycubeQuadMesh", quadMesher->GetOutput(), ""))
+  {
+    finishTimes();
+    return 0;
+  }
+
+  // Phase 3: the offset shell (M0 and M1).
+  begin(0.15, 0.35, "Offset shell");
+  vtkNew<vtkOffsetShell> offset;
+  monitor.Attach(offset);
+  offset->SetInputData(m0);
+  offset->SetThickness(thickness);
+  offset->Update();
+  addDouble(times, "TimeOffsetShell", elapsed());
+  if (failed(3, "OffsetShell", offset->GetOutput(), ""))
+  {
+    finishTimes();
+    return 0;
+  }
+
+  // Phase 4: the tet mesh of the shell, M0 kept exactly.
+  begin(0.35, 0.7, "Tet mesh");
+  vtkNew<vtkShellTetMesher> tetMesher;
+  monitor.Attach(tetMesher);
+  // Each step gets a shallow copy of the previous output, not a pipeline connection: a
+  // finished step never runs again when a later one updates.
+  vtkNew<vtkPolyData> shell;
+  shell->ShallowCopy(offset->GetOutput());
+  tetMesher->SetInputData(shell);
+  tetMesher->SetTargetEdgeLength(this->TetTargetEdgeLength);
+  tetMesher->PreserveBoundaryOn();
+  tetMesher->Update();
+  addDouble(times, "TimeShellTetMesh", elapsed());
+  if (failed(4, "ShellTetMesh", tetMesher->GetOutput(), ""))
+  {
+    finishTimes();
+    return 0;
+  }
+
+  // Phase 5: the harmonic field.
+  begin(0.7, 0.85, "Harmonic field");
+  vtkNew<vtkShellHarmonicField> harmonic;
+  monitor.Attach(harmonic);
+  vtkNew<vtkUnstructuredGrid> tets;
+  tets->ShallowCopy(tetMesher->GetOutput());
+  harmonic->SetInputData(tets);
+  harmonic->Update();
+  addDouble(times, "TimeShellHarmonicField", elapsed());
+  if (failed(5, "ShellHarmonicField", harmonic->GetOutput(), ""))
+  {
+    finishTimes();
+    return 0;
+  }
+
+  // Phase 6: the sweep.
+  begin(0.85, 1.0, "Hex sweep");
+  vtkNew<vtkShellHexSweep> sweep;
+  monitor.Attach(sweep);
+  vtkNew<vtkUnstructuredGrid> field;
+  field->ShallowCopy(harmonic->GetOutput());
+  vtkNew<vtkPolyData> quads;
+  quads->ShallowCopy(quadMesher->GetOutput());
+  sweep->SetInputData(0, field);
+  sweep->SetInputData(1, quads);
+  sweep->SetNumberOfLayers(this->NumberOfLayers);
+  sweep->Update();
+  addDouble(times, "TimeShellHexSweep", elapsed());
+  if (failed(6, "ShellHexSweep", sweep->GetOutput(), ""))
+  {
+    finishTimes();
+    return 0;
+  }
+  if (!monitor.Warnings.empty())
+  {
+    vtkWarningMacro("Step 6 (ShellHexSweep): " << monitor.Warnings);
+  }
+
+  output->ShallowCopy(sweep->GetOutput());
+  vtkNew<vtkFieldData> fd;
+  fd->DeepCopy(sweep->GetOutput()->GetFieldData());
+  for (int i = 0; i < times->GetNumberOfArrays(); ++i)
+  {
+    fd->AddArray(times->GetAbstractArray(i));
+  }
+  finishTimes();
+  addDouble(fd, "TimeTotal", std::chrono::duration<double>(Clock::now() - t0).count());
+  addDouble(fd, "Thickness", thickness);
+  vtkNew<vtkIntArray> layers;
+  layers->SetName("NumberOfLayers");
+  layers->InsertNextValue(this->NumberOfLayers);
+  fd->AddArray(layers);
+  vtkNew<vtkIntArray> genus;
+  genus->SetName("Genus");
+  genus->InsertNextValue(static_cast<int>(report.genus));
+  fd->AddArray(genus);
+  addId(fd, "NumberOfTetPoints", tetMesher->GetOutput()->GetNumberOfPoints());
+  addId(fd, "NumberOfTets", tetMesher->GetOutput()->GetNumberOfCells());
+  addId(fd, "HexesPerLayer", quadMesher->GetOutput()->GetNumberOfCells());
+  addId(fd, "NumberOfQuads", quadMesher->GetOutput()->GetNumberOfCells());
+  if (vtkDataArray* s = quadMesher->GetOutput()->GetFieldData()->GetArray("LatticeSpacing"))
+  {
+    addDouble(fd, "LatticeSpacing", s->GetTuple1(0));
+  }
+  output->SetFieldData(fd);
+  this->Internal->Shell = offset->GetOutput();
+  this->Internal->Tets = harmonic->GetOutput();
+  this->Internal->Quads = quadMesher->GetOutput();
+  this->SetProgressText(nullptr);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkHexShellMesher::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Thickness: " << this->Thickness << "\n";
+  os << indent << "NumberOfLayers: " << this->NumberOfLayers << "\n";
+  os << indent << "TargetEdgeLength: " << this->TargetEdgeLength << "\n";
+  os << indent << "TetTargetEdgeLength: " << this->TetTargetEdgeLength << "\n";
+}

@@ -1,0 +1,110 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkHexShellMesher
+ * @brief   the whole hex shell pipeline in one filter: closed surface in, layered all-hex shell out
+ *
+ * vtkHexShellMesher runs the HexShell pipeline (DESIGN.md) on a closed surface M0 and a
+ * signed thickness d, in this order (cheapest first, so that a surface without a valid
+ * polycube fails fast): 1 vtkPolycubeMap (M0's polycube) -> 2 vtkPolycubeQuadMesher (regular
+ * quad mesh of M0); 3 vtkOffsetShell (M1 at distance |d|, outward for d > 0, inward for
+ * d < 0) -> 4 vtkShellTetMesher (tet mesh of the shell, M0 kept exactly) ->
+ * 5 vtkShellHarmonicField (f = 0 on M0, 1 on M1); 6 vtkShellHexSweep (L layers of hexes
+ * along the integral curves of grad f). It follows Han, Xia and He 2011.
+ *
+ * Input: a vtkPolyData of triangles, closed, manifold, consistently oriented (inward-facing
+ * input is reoriented). Output: the output of vtkShellHexSweep (VTK_HEXAHEDRON only, cell
+ * data `Layer`, `QuadId`, point data `HarmonicField`, field data of the quality summary
+ * `ScaledJacobianMin/Mean/Max`, `ConditionMin/Mean/Max`, `OddyMin/Mean/Max`,
+ * `InvertedHexes`), plus field data:
+ * - `TimeOffsetShell`, `TimeShellTetMesh`, `TimeShellHarmonicField`, `TimePolycubeMap`,
+ *   `TimePolycubeQuadMesh`, `TimeShellHexSweep`, `TimeTotal` (double, seconds, wall clock);
+ * - `Thickness` (double, the signed d used, model units), `NumberOfLayers` (int),
+ *   `Genus` (int, M0's), `NumberOfTetPoints`, `NumberOfTets`, `HexesPerLayer` (vtkIdType),
+ *   `NumberOfQuads` (= HexesPerLayer), `LatticeSpacing` (double, the quad mesh's).
+ * Progress runs over the six steps (each step's own progress is forwarded); an error of any
+ * step is passed through with the step named ("Step 4 (ShellTetMesh) failed: ..."), and the
+ * output is then empty.
+ *
+ * @warning Thickness 0 means automatic (1% of the bounding-box diagonal, outward); a
+ * thickness too large for the model is rejected by vtkOffsetShell (its message suggests a
+ * safe value). Surfaces whose automatic polycube is not valid are rejected at step 1 or 2.
+ *
+ * @sa vtkOffsetShell vtkShellTetMesher vtkShellHarmonicField vtkPolycubeMap
+ * vtkPolycubeQuadMesher vtkShellHexSweep vtkHexShellMeshWriter
+ */
+#ifndef vtkHexShellMesher_h
+#define vtkHexShellMesher_h
+
+#include "HexShellFiltersModule.h" // for export macro
+#include "vtkUnstructuredGridAlgorithm.h"
+
+class vtkPolyData;
+
+class HEXSHELLFILTERS_EXPORT vtkHexShellMesher : public vtkUnstructuredGridAlgorithm
+{
+public:
+  static vtkHexShellMesher* New();
+  vtkTypeMacro(vtkHexShellMesher, vtkUnstructuredGridAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * Signed shell thickness d in model units: > 0 the shell grows outward from M0, < 0
+   * inward. 0 = automatic: 1% of M0's bounding-box diagonal, outward. Default: 0.
+   */
+  vtkSetMacro(Thickness, double);
+  vtkGetMacro(Thickness, double);
+  ///@}
+
+  ///@{
+  /**
+   * Number of hex layers L, >= 1 (0 or negative: an error "zero layers"). Default: 3.
+   */
+  vtkSetMacro(NumberOfLayers, int);
+  vtkGetMacro(NumberOfLayers, int);
+  ///@}
+
+  ///@{
+  /**
+   * Target quad edge length on M0 in model units (vtkPolycubeQuadMesher's), >= 0;
+   * 0 = automatic. Default: 0.
+   */
+  vtkSetClampMacro(TargetEdgeLength, double, 0.0, 1e300);
+  vtkGetMacro(TargetEdgeLength, double);
+  ///@}
+
+  ///@{
+  /**
+   * Target tet edge length in model units (vtkShellTetMesher's), >= 0; 0 = automatic.
+   * Default: 0.
+   */
+  vtkSetClampMacro(TetTargetEdgeLength, double, 0.0, 1e300);
+  vtkGetMacro(TetTargetEdgeLength, double);
+  ///@}
+
+  /// The intermediate results of the last run (nullptr before a run or after a failed step).
+  vtkUnstructuredGrid* GetTetMesh();
+  vtkPolyData* GetQuadMesh();
+  vtkPolyData* GetShellBoundaries();
+
+protected:
+  vtkHexShellMesher();
+  ~vtkHexShellMesher() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double Thickness = 0.0;
+  int NumberOfLayers = 3;
+  double TargetEdgeLength = 0.0;
+  double TetTargetEdgeLength = 0.0;
+
+private:
+  vtkHexShellMesher(const vtkHexShellMesher&) = delete;
+  void operator=(const vtkHexShellMesher&) = delete;
+  struct Internals;
+  Internals* Internal;
+};
+
+#endif

@@ -1,0 +1,45 @@
+<!-- SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers -->
+<!-- SPDX-License-Identifier: BSD-3-Clause -->
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="HexShellMesh" class="vtkHexShellMesher" label="Hex Shell Mesh">
+      <Documentation short_help="The whole hex shell pipeline in one step: closed surface in, layered all-hex shell out.">
+        Runs Offset Shell, Shell Tet Mesh, Shell Harmonic Field, Polycube Map, Polycube Quad
+        Mesh and Shell Hex Sweep on a closed triangle surface M0 (Han, Xia and He 2011).
+        Output: VTK_HEXAHEDRON only, cell data Layer and QuadId, point data HarmonicField,
+        field data of the quality summary (ScaledJacobian/Condition/Oddy Min/Mean/Max,
+        InvertedHexes), the time of each step (TimeOffsetShell ... TimeShellHexSweep,
+        TimeTotal, seconds) and Thickness, NumberOfLayers, Genus, NumberOfTetPoints,
+        NumberOfTets, HexesPerLayer. An error of any step is reported with the step named.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>A closed, manifold, consistently oriented triangle surface (inward-facing surfaces are reoriented).</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="Thickness" label="Thickness" command="SetThickness" number_of_elements="1" default_values="0.0">
+        <Documentation>Signed shell thickness in model units: positive grows outward, negative inward; 0 = 1% of the bounding-box diagonal, outward.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="NumberOfLayers" label="Number Of Layers" command="SetNumberOfLayers" number_of_elements="1" default_values="3">
+        <IntRangeDomain name="range" min="1" max="1000"/>
+        <Documentation>Number of hex layers (at least 1).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="TargetEdgeLength" label="Target Edge Length" command="SetTargetEdgeLength" number_of_elements="1" default_values="0.0">
+        <DoubleRangeDomain name="range" min="0" max="1e300"/>
+        <Documentation>Target quad edge length on M0 in model units (0 = automatic).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TetTargetEdgeLength" label="Tet Target Edge Length" command="SetTetTargetEdgeLength" number_of_elements="1" default_values="0.0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1e300"/>
+        <Documentation>Target tet edge length of the shell's tet mesh in model units (0 = automatic).</Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="Hex Shell"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>
