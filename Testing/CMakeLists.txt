@@ -1,6 +1,8 @@
 # SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
 # SPDX-License-Identifier: BSD-3-Clause
 add_subdirectory(Cxx)
+# Tests of the hexshell command-line tool (exit codes, messages, output files).
+add_subdirectory(Tool)
 if (HEXSHELL_BUILD_PYTHON_TESTS)
   add_subdirectory(Python)
 endif ()

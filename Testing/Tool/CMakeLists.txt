@@ -1,0 +1,41 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
+# SPDX-License-Identifier: BSD-3-Clause
+
+# Tests of the hexshell tool itself (Tool.*): exit codes, messages, output files. Each runs the
+# tool once through RunTool.cmake in its own folder. Tests on the shared bad models skip
+# (return 125 via a missing-file guard) where ../shared/models is absent.
+set(tool_dir "${CMAKE_CURRENT_BINARY_DIR}")
+function (hexshell_tool_test name expect output regex)
+  cmake_parse_arguments(arg "" "FILE_REGEX;MODEL" "ARGS" ${ARGN})
+  set(args ${arg_ARGS})
+  if (arg_MODEL)
+    if (NOT EXISTS "${HEXSHELL_MODELS_DIR}/${arg_MODEL}")
+      return ()
+    endif ()
+    list(PREPEND args "${HEXSHELL_MODELS_DIR}/${arg_MODEL}")
+  endif ()
+  string(REPLACE ";" "|" args "${args}")
+  add_test(NAME "Tool.${name}" COMMAND "${CMAKE_COMMAND}"
+    "-DTOOL=$<TARGET_FILE:hexshell>" "-DARGS=${args}" "-DWORKDIR=${tool_dir}/${name}"
+    "-DOUTPUT=${output}" "-DEXPECT=${expect}" "-DREGEX=${regex}" "-DFILE_REGEX=${arg_FILE_REGEX}"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/RunTool.cmake")
+  set_tests_properties("Tool.${name}" PROPERTIES TIMEOUT 300)
+endfunction ()
+
+# The main job: no arguments, the embedded default model, a default output file and the
+# Table 1 row.
+hexshell_tool_test(Default success hexshell_default.vtu "\\| default model.*\\| 1 \\|"
+  FILE_REGEX "UnstructuredGrid")
+hexshell_tool_test(DefaultInp success shell.inp "wrote shell.inp"
+  ARGS -o shell.inp --layers 2 FILE_REGEX "TYPE=C3D8")
+# Bad inputs: exit code != 0, a message that names the problem, no output file.
+hexshell_tool_test(ZeroLayers failure out.vtu "zero layers" ARGS --layers 0 -o out.vtu)
+hexshell_tool_test(NaNThickness failure out.vtu "not a finite number" ARGS --thickness nan -o out.vtu)
+hexshell_tool_test(TooThick failure out.vtu "[Tt]hickness.*(large|thick|safe)" ARGS --thickness 60% -o out.vtu)
+hexshell_tool_test(BadOutputFormat failure out.txt "unknown output format" ARGS -o out.txt)
+hexshell_tool_test(MissingInput failure out.vtu "could not read|not found|cannot|does not exist"
+  ARGS "${CMAKE_CURRENT_BINARY_DIR}/no-such-model.obj" -o out.vtu)
+hexshell_tool_test(OpenSurface failure out.vtu "boundary|closed|hole"
+  MODEL bad/stanford-bunny.obj ARGS -o out.vtu)
+hexshell_tool_test(PinchedSurface failure out.vtu "manifold|pinched"
+  MODEL bad/cow.obj ARGS -o out.vtu)
