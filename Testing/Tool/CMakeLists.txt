@@ -26,8 +26,8 @@ endfunction ()
 # Table 1 row.
 hexshell_tool_test(Default success hexshell_default.vtu "\\| default model.*\\| 1 \\|"
   FILE_REGEX "UnstructuredGrid")
-hexshell_tool_test(DefaultInp success shell.inp "wrote shell.inp"
-  ARGS -o shell.inp --layers 2 FILE_REGEX "TYPE=C3D8")
+# (The .inp / .exo writers are tested in Cxx.TestHexShellMeshWriter; a second full run here
+# would double the time of these tests.)
 # Bad inputs: exit code != 0, a message that names the problem, no output file.
 hexshell_tool_test(ZeroLayers failure out.vtu "zero layers" ARGS --layers 0 -o out.vtu)
 hexshell_tool_test(NaNThickness failure out.vtu "not a finite number" ARGS --thickness nan -o out.vtu)
