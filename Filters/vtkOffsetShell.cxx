@@ -40,6 +40,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <sstream>
 
@@ -945,6 +946,7 @@ int vtkOffsetShell::RequestData(
 
   Surface m1, fine;
   double h = 0.0;
+  std::function<bool()> retry;
   const bool given = second != nullptr;
   if (given)
   {
@@ -1023,49 +1025,71 @@ int vtkOffsetShell::RequestData(
     }
     meanEdge0 /= 3.0 * double(m0.tris.size());
 
-    // Phase 2: narrow-band signed distance and its iso-surface.
-    oracle0.searchRadius = 2 * ad + 4 * h;
-    if (!levelSet(oracle0, m0, d, grid, m1, why))
+    // Phases 2-4 as one step, run again on a finer grid if M1 comes out folded (below).
+    auto makeM1 = [&]() -> bool {
+      // Phase 2: narrow-band signed distance and its iso-surface.
+      oracle0.searchRadius = 2 * ad + 4 * h;
+      const Grid grid = makeGrid(m0, d, h);
+      if (!levelSet(oracle0, m0, d, grid, m1, why))
+      {
+        const double safe = safeThickness(oracle0, m0, rep0, d, std::min(this->MaximumNumberOfVoxels, 4e6));
+        vtkErrorMacro(<< "Thickness " << d << " is too large for this model: " << why
+                      << " (the solid is nowhere thicker than 2|d|); use a smaller |Thickness|"
+                      << (safe != 0.0 ? ", for example " + num(0.9 * safe) + " (the largest safe "
+                                        "thickness found is about " + num(safe) + ")"
+                                      : std::string())
+                      << ".");
+        return false;
+      }
+      this->UpdateProgress(0.5);
+    timer.mark("distance field + contour");
+
+      // Phase 3: Newton projection of every vertex onto the exact offset (threaded).
+      {
+        vtkSMPThreadLocalObject<vtkGenericCell> cells;
+        vtkSMPTools::For(0, static_cast<vtkIdType>(m1.xyz.size() / 3), [&](vtkIdType b, vtkIdType e) {
+          vtkGenericCell* cell = cells.Local();
+          for (vtkIdType i = b; i < e; ++i)
+          {
+            oracle0.project(&m1.xyz[3 * i], d, cell, ad + 1.5 * h);
+          }
+        });
+      }
+      this->UpdateProgress(0.7);
+    timer.mark("projection");
+
+      // Phase 4: collapse the slivers of marching cubes (edges much shorter than h), then
+      // coarsen M1 to edges of about |d| (the grid resolves the offset's shape; M1 does not need
+      // the grid's density). The coarse M1 is checked first and the fine one kept as fallback.
+      {
+        vtkNew<vtkGenericCell> cell;
+        hexshell::collapseShortEdges(m1.xyz, m1.tris, 0.2 * h,
+          [&](double p[3]) { oracle0.project(p, d, cell, ad + 0.5 * h); });
+        fine = m1;
+        hexshell::collapseShortEdges(m1.xyz, m1.tris, std::max(0.2 * h, std::min(0.8 * ad, meanEdge0)),
+          [&](double p[3]) { oracle0.project(p, d, cell, 1.5 * ad); });
+      }
+      this->UpdateProgress(0.8);
+      timer.mark("edge collapse");
+      return true;
+    };
+    if (!makeM1())
     {
-      const double safe = safeThickness(oracle0, m0, rep0, d, std::min(this->MaximumNumberOfVoxels, 4e6));
-      vtkErrorMacro(<< "Thickness " << d << " is too large for this model: " << why
-                    << " (the solid is nowhere thicker than 2|d|); use a smaller |Thickness|"
-                    << (safe != 0.0 ? ", for example " + num(0.9 * safe) + " (the largest safe "
-                                      "thickness found is about " + num(safe) + ")"
-                                    : std::string())
-                    << ".");
       return 0;
     }
-    this->UpdateProgress(0.5);
-  timer.mark("distance field + contour");
-
-    // Phase 3: Newton projection of every vertex onto the exact offset (threaded).
-    {
-      vtkSMPThreadLocalObject<vtkGenericCell> cells;
-      vtkSMPTools::For(0, static_cast<vtkIdType>(m1.xyz.size() / 3), [&](vtkIdType b, vtkIdType e) {
-        vtkGenericCell* cell = cells.Local();
-        for (vtkIdType i = b; i < e; ++i)
-        {
-          oracle0.project(&m1.xyz[3 * i], d, cell, ad + 1.5 * h);
-        }
-      });
-    }
-    this->UpdateProgress(0.7);
-  timer.mark("projection");
-
-    // Phase 4: collapse the slivers of marching cubes (edges much shorter than h), then
-    // coarsen M1 to edges of about |d| (the grid resolves the offset's shape; M1 does not need
-    // the grid's density). The coarse M1 is checked first and the fine one kept as fallback.
-    {
-      vtkNew<vtkGenericCell> cell;
-      hexshell::collapseShortEdges(m1.xyz, m1.tris, 0.2 * h,
-        [&](double p[3]) { oracle0.project(p, d, cell, ad + 0.5 * h); });
-      fine = m1;
-      hexshell::collapseShortEdges(m1.xyz, m1.tris, std::max(0.2 * h, std::min(0.8 * ad, meanEdge0)),
-        [&](double p[3]) { oracle0.project(p, d, cell, 1.5 * ad); });
-    }
-    this->UpdateProgress(0.8);
-    timer.mark("edge collapse");
+    retry = [&]() -> bool {
+      // A fold of M1 (where vertices from both sides of a crease of the offset were projected
+      // onto it) is a sampling artefact: a finer grid resolves the crease.
+      const double h2 = h / 1.5;
+      if (this->SampleSpacing > 0 || makeGrid(m0, d, h2).voxels() > this->MaximumNumberOfVoxels)
+      {
+        return false;
+      }
+      h = h2;
+      m1 = Surface();
+      fine = Surface();
+      return makeM1();
+    };
   }
 
   // Phase 5: checks of M1 (orientation, topology, disjointness, self-intersection).
@@ -1115,6 +1139,14 @@ int vtkOffsetShell::RequestData(
   };
   std::string msg;
   int status = verify(m1, msg);
+  if (status == 2 && !given && !fine.tris.empty())
+  {
+    std::string msgFine;
+    if (verify(fine, msgFine) != 0 && retry && retry())
+    {
+      status = verify(m1, msg);
+    }
+  }
   if (status != 0 && !given && !fine.tris.empty())
   {
     std::string msgFine;

@@ -13,5 +13,9 @@ foreach (bench_file IN LISTS hexshell_benchmarks)
     VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersGeometry VTK::FiltersModeling
     VTK::FiltersSources VTK::FiltersVerdict VTK::FiltersFlowPaths VTK::IOCore VTK::IOXML
     VTK::IOLegacy VTK::IOGeometry)
+  # vtkSampleFunction (the peer of bench_offset) lives in ImagingHybrid.
+  if (TARGET VTK::ImagingHybrid)
+    target_link_libraries(${bench_name} PRIVATE VTK::ImagingCore VTK::ImagingHybrid)
+  endif ()
   vtk_module_autoinit(TARGETS ${bench_name} MODULES HexShell::Filters VTK::IOXML)
 endforeach ()
