@@ -33,6 +33,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iomanip>
+#include "vtkSMPTools.h"
+
+#include <cstdlib>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -115,6 +118,12 @@ double field(vtkFieldData* fd, const char* name)
 
 int main(int argc, char* argv[])
 {
+  // Debian's ParaView-bundled VTK starts vtkSMPTools on its Sequential back-end; the tool uses
+  // every core unless the user chose a back-end with VTK_SMP_BACKEND_IN_USE.
+  if (!std::getenv("VTK_SMP_BACKEND_IN_USE"))
+  {
+    vtkSMPTools::SetBackend("STDThread");
+  }
   std::string input, output, thicknessArg = "1%";
   int layers = 3;
   double edgeLength = 0;

@@ -5,6 +5,8 @@ add_subdirectory(Cxx)
 add_subdirectory(Tool)
 if (HEXSHELL_BUILD_PYTHON_TESTS)
   add_subdirectory(Python)
+  # The plugin in ParaView's own menus (recorded events, Xvfb).
+  add_subdirectory(GUI)
 endif ()
 
 # Packaging: install into a temporary prefix, check the layout, then configure, build and run a
