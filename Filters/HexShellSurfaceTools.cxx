@@ -68,6 +68,14 @@ bool polyDataToTriangles(vtkPolyData* pd, std::vector<double>& xyz, std::vector<
 
 bool checkClosedSurface(vtkPolyData* pd, const std::string& what, SurfaceReport& report, std::string& why)
 {
+  std::vector<double> xyz;
+  std::vector<Triangle> tris;
+  return checkClosedSurface(pd, what, report, why, xyz, tris);
+}
+
+bool checkClosedSurface(vtkPolyData* pd, const std::string& what, SurfaceReport& report,
+  std::string& why, std::vector<double>& xyz, std::vector<Triangle>& tris)
+{
   if (!pd || pd->GetNumberOfPoints() == 0 || pd->GetNumberOfCells() == 0)
   {
     why = what + " is empty: give a closed triangle surface.";
@@ -81,8 +89,6 @@ bool checkClosedSurface(vtkPolyData* pd, const std::string& what, SurfaceReport&
     why = s.str();
     return false;
   }
-  std::vector<double> xyz;
-  std::vector<Triangle> tris;
   std::string conv;
   if (!polyDataToTriangles(pd, xyz, tris, conv))
   {

@@ -28,6 +28,11 @@ bool polyDataToTriangles(vtkPolyData* pd, std::vector<double>& xyz, std::vector<
 /// remedy, prefixed by `what` ("The input surface").
 bool checkClosedSurface(vtkPolyData* pd, const std::string& what, SurfaceReport& report, std::string& why);
 
+/// The same check, also handing back the converted points and triangles (filled whenever the
+/// surface is made of triangles), so that callers need not convert the surface a second time.
+bool checkClosedSurface(vtkPolyData* pd, const std::string& what, SurfaceReport& report,
+  std::string& why, std::vector<double>& xyz, std::vector<Triangle>& tris);
+
 /// Mean edge length of the cells of a dataset (over every cell edge; 0 for an empty set).
 double meanEdgeLength(vtkDataSet* ds);
 }

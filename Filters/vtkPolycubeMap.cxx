@@ -69,16 +69,11 @@ int vtkPolycubeMap::RequestData(
   // Phase 0: validate and convert.
   hexshell::SurfaceReport report;
   std::string why;
-  if (!hexshell::checkClosedSurface(input, "The input surface", report, why))
-  {
-    vtkErrorMacro(<< why);
-    return 0;
-  }
   std::vector<double> xyz;
   std::vector<hexshell::Triangle> tris;
-  if (!hexshell::polyDataToTriangles(input, xyz, tris, why))
+  if (!hexshell::checkClosedSurface(input, "The input surface", report, why, xyz, tris))
   {
-    vtkErrorMacro(<< "The input surface is not a triangle surface: " << why);
+    vtkErrorMacro(<< why);
     return 0;
   }
   const bool reoriented = report.signedVolume < 0;

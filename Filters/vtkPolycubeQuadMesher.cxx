@@ -422,16 +422,11 @@ int vtkPolycubeQuadMesher::RequestData(
   }
   hexshell::SurfaceReport report;
   std::string why;
-  if (!hexshell::checkClosedSurface(input, "The input surface", report, why))
-  {
-    vtkErrorMacro(<< why);
-    return 0;
-  }
   std::vector<double> xyz;
   std::vector<hexshell::Triangle> tris;
-  if (!hexshell::polyDataToTriangles(input, xyz, tris, why))
+  if (!hexshell::checkClosedSurface(input, "The input surface", report, why, xyz, tris))
   {
-    vtkErrorMacro("The input surface is not made of triangles only: " << why);
+    vtkErrorMacro(<< why);
     return 0;
   }
   const vtkIdType nPts = input->GetNumberOfPoints();
