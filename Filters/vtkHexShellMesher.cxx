@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkHexShellMesher.h"
 
+#include "HexShellMeshChecks.h"
 #include "HexShellSurfaceTools.h"
 #include "vtkOffsetShell.h"
 #include "vtkPolycubeMap.h"
@@ -25,6 +26,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkUnstructuredGrid.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <string>
@@ -230,7 +232,7 @@ int vtkHexShellMesher::RequestData(
     return 0;
   }
 
-  // Phase 2: the quad mesh of M0.
+  // Phase 2: the quad mesh of M0 (automatic size: the lattice may be refined in phase 6).
   begin(0.1, 0.15, "Quad mesh");
   vtkNew<vtkPolycubeQuadMesher> quadMesher;
   monitor.Attach(quadMesher);
@@ -239,7 +241,7 @@ int vtkHexShellMesher::RequestData(
   quadMesher->SetInputData(mapped);
   quadMesher->SetTargetEdgeLength(this->TargetEdgeLength);
   quadMesher->Update();
-  addDouble(times, "TimePolycubeQuadMesh", elapsed());
+  double timeQuads = elapsed();
   if (failed(2, "PolycubeQuadMesh", quadMesher->GetOutput(), ""))
   {
     finishTimes();
@@ -294,32 +296,87 @@ int vtkHexShellMesher::RequestData(
     return 0;
   }
 
-  // Phase 6: the sweep.
+  // Phase 6: the sweep. With the automatic quad size, the quads' bilinear faces are chords
+  // of the curved M0 and M1, and a lattice that suits M0's triangulation can be too coarse
+  // for a thin shell: the chords then cut off several percent of its volume (eight.off at
+  // +1%: -3.5%). The lattice is refined (s = u / k, k = 2, 3, ...; the chord error falls
+  // as 1/k^2) until the hexes keep the shell's (tet mesh) volume within MaximumVolumeError.
   begin(0.85, 1.0, "Hex sweep");
   vtkNew<vtkShellHexSweep> sweep;
   monitor.Attach(sweep);
   vtkNew<vtkUnstructuredGrid> field;
   field->ShallowCopy(harmonic->GetOutput());
-  vtkNew<vtkPolyData> quads;
-  quads->ShallowCopy(quadMesher->GetOutput());
   sweep->SetInputData(0, field);
-  sweep->SetInputData(1, quads);
   sweep->SetNumberOfLayers(this->NumberOfLayers);
-  sweep->Update();
-  addDouble(times, "TimeShellHexSweep", elapsed());
-  if (failed(6, "ShellHexSweep", sweep->GetOutput(), ""))
+  const double shellVolume = hexshell::meshVolume(field);
+  vtkDataArray* latticeArray = polycube->GetOutput()->GetFieldData()->GetArray("PolycubeLatticeSpacing");
+  const double u = latticeArray ? latticeArray->GetTuple1(0) : 0;
+  vtkSmartPointer<vtkPolyData> quads = vtkSmartPointer<vtkPolyData>::New();
+  vtkSmartPointer<vtkUnstructuredGrid> hexes;
+  double timeSweep = 0, volumeError = 0;
+  int refinement = 0;
+  std::string sweepWarnings;
+  for (int round = 0;; ++round)
   {
-    finishTimes();
-    return 0;
+    quads = vtkSmartPointer<vtkPolyData>::New();
+    quads->ShallowCopy(quadMesher->GetOutput());
+    sweep->SetInputData(1, quads);
+    sweep->Modified();
+    sweep->Update();
+    timeSweep += elapsed();
+    if (failed(6, "ShellHexSweep", sweep->GetOutput(), ""))
+    {
+      finishTimes();
+      return 0;
+    }
+    sweepWarnings = monitor.Warnings;
+    hexes = vtkSmartPointer<vtkUnstructuredGrid>::New();
+    hexes->ShallowCopy(sweep->GetOutput());
+    volumeError = shellVolume != 0 ? std::fabs(hexshell::meshVolume(hexes) - shellVolume) / std::fabs(shellVolume) : 0;
+    vtkDataArray* sArray = quadMesher->GetOutput()->GetFieldData()->GetArray("LatticeSpacing");
+    const double s = sArray ? sArray->GetTuple1(0) : 0;
+    const int k = s > 0 && u > 0 ? std::max(1, static_cast<int>(std::lround(u / s))) : 0;
+    refinement = k;
+    if (this->TargetEdgeLength != 0 || this->MaximumVolumeError <= 0 || volumeError <= this->MaximumVolumeError ||
+      k == 0 || round >= 3)
+    {
+      break;
+    }
+    // The next k from the 1/k^2 law (aiming at 70% of the tolerance), at least k + 1; at most
+    // 4x the quads of the previous round and 2e6 quads in all.
+    const vtkIdType nq = quads->GetNumberOfPolys();
+    int next = static_cast<int>(std::ceil(k * std::sqrt(volumeError / (0.7 * this->MaximumVolumeError))));
+    next = std::min(std::max(next, k + 1), 2 * k);
+    if (static_cast<double>(nq) * next * next / (static_cast<double>(k) * k) > 2e6)
+    {
+      break;
+    }
+    begin(0.85, 1.0, "Hex sweep (finer quads)");
+    quadMesher->SetTargetEdgeLength(u / next);
+    quadMesher->Update();
+    timeQuads += elapsed();
+    if (failed(2, "PolycubeQuadMesh", quadMesher->GetOutput(), ""))
+    {
+      finishTimes();
+      return 0;
+    }
   }
-  if (!monitor.Warnings.empty())
+  addDouble(times, "TimePolycubeQuadMesh", timeQuads);
+  addDouble(times, "TimeShellHexSweep", timeSweep);
+  if (!sweepWarnings.empty())
   {
-    vtkWarningMacro("Step 6 (ShellHexSweep): " << monitor.Warnings);
+    vtkWarningMacro("Step 6 (ShellHexSweep): " << sweepWarnings);
+  }
+  if (this->MaximumVolumeError > 0 && volumeError > this->MaximumVolumeError)
+  {
+    vtkWarningMacro("The hexes' volume differs from the shell's by " << 100 * volumeError << "% (more than "
+                    << "MaximumVolumeError " << 100 * this->MaximumVolumeError << "%)"
+                    << (this->TargetEdgeLength != 0 ? ": give a smaller TargetEdgeLength (or 0, automatic)." : "."));
   }
 
-  output->ShallowCopy(sweep->GetOutput());
+  output->ShallowCopy(hexes);
   vtkNew<vtkFieldData> fd;
-  fd->DeepCopy(sweep->GetOutput()->GetFieldData());
+  fd->DeepCopy(hexes->GetFieldData());
   for (int i = 0; i < times->GetNumberOfArrays(); ++i)
   {
     fd->AddArray(times->GetAbstractArray(i));
@@ -343,6 +400,11 @@ int vtkHexShellMesher::RequestData(
   {
     addDouble(fd, "LatticeSpacing", s->GetTuple1(0));
   }
+  vtkNew<vtkIntArray> refined;
+  refined->SetName("LatticeRefinement");
+  refined->InsertNextValue(refinement);
+  fd->AddArray(refined);
+  addDouble(fd, "VolumeError", volumeError);
   output->SetFieldData(fd);
   this->Internal->Shell = offset->GetOutput();
   this->Internal->Tets = harmonic->GetOutput();
@@ -359,4 +421,5 @@ void vtkHexShellMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfLayers: " << this->NumberOfLayers << "\n";
   os << indent << "TargetEdgeLength: " << this->TargetEdgeLength << "\n";
   os << indent << "TetTargetEdgeLength: " << this->TetTargetEdgeLength << "\n";
+  os << indent << "MaximumVolumeError: " << this->MaximumVolumeError << "\n";
 }

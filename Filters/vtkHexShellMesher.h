@@ -21,7 +21,11 @@
  *   `TimePolycubeQuadMesh`, `TimeShellHexSweep`, `TimeTotal` (double, seconds, wall clock);
  * - `Thickness` (double, the signed d used, model units), `NumberOfLayers` (int),
  *   `Genus` (int, M0's), `NumberOfTetPoints`, `NumberOfTets`, `HexesPerLayer` (vtkIdType),
- *   `NumberOfQuads` (= HexesPerLayer), `LatticeSpacing` (double, the quad mesh's).
+ *   `NumberOfQuads` (= HexesPerLayer), `LatticeSpacing` (double, the quad mesh's),
+ *   `LatticeRefinement` (int k: the quad lattice spacing is the polycube's u / k),
+ *   `VolumeError` (double, |hex volume - shell volume| / shell volume).
+ * With the automatic quad size, step 2 and 6 are repeated on a finer lattice while the hexes'
+ * volume is farther than MaximumVolumeError from the shell's (see there).
  * Progress runs over the six steps (each step's own progress is forwarded); an error of any
  * step is passed through with the step named ("Step 4 (ShellTetMesh) failed: ..."), and the
  * output is then empty.
@@ -83,6 +87,19 @@ public:
   vtkGetMacro(TetTargetEdgeLength, double);
   ///@}
 
+  ///@{
+  /**
+   * With the automatic quad size (TargetEdgeLength 0): the largest relative difference
+   * between the hexes' total volume and the shell's (its tet mesh's), in [0, 1]. The quads'
+   * bilinear faces are chords of the curved M0 and M1; when the automatic lattice is too
+   * coarse for the shell's thickness, it is refined (spacing u / k, k = 2, 3, ...; up to
+   * three refinements and 2e6 quads) until the volume is within this tolerance. 0 = never
+   * refine. Default: 0.02 (the project's target).
+   */
+  vtkSetClampMacro(MaximumVolumeError, double, 0.0, 1.0);
+  vtkGetMacro(MaximumVolumeError, double);
+  ///@}
+
   /// The intermediate results of the last run (nullptr before a run or after a failed step).
   vtkUnstructuredGrid* GetTetMesh();
   vtkPolyData* GetQuadMesh();
@@ -99,6 +116,7 @@ protected:
   int NumberOfLayers = 3;
   double TargetEdgeLength = 0.0;
   double TetTargetEdgeLength = 0.0;
+  double MaximumVolumeError = 0.02;
 
 private:
   vtkHexShellMesher(const vtkHexShellMesher&) = delete;

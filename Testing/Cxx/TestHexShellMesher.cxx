@@ -2,12 +2,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkHexShellMesher, the whole pipeline, judged as the project's targets say: |d| = 1% of the
 // bounding-box diagonal, L = 3, on a generated round torus (genus 1, both signs) and on the
-// shared eight.off (genus 2, d < 0): only hexes, none inverted, mean scaled Jacobian >= 0.9,
+// shared eight.off (genus 2, d > 0): only hexes, none inverted, mean scaled Jacobian >= 0.9,
 // every layer = #quads hexes, conforming, two closed quad boundaries of M0's genus, hex volume
-// = shell (tet) volume within 5% (the target is 2%: at the automatic quad size the quads'
-// chords of M0 and M1 cost about 3% of a 1% shell's volume, see the README); the per-step
-// times and the summary are in the field data; zero layers and a NaN thickness are errors
-// naming the problem.
+// = shell (tet) volume within 2% (the target; the mesher refines the automatic quad lattice
+// until it is within MaximumVolumeError = 2%, and reports VolumeError and the refinement:
+// eight.off at +1% needs it, 3.5% at the automatic lattice);
+// the per-step times and the summary are in the field data; zero layers and a NaN thickness
+// are errors naming the problem.
 #include "HexShellMeshChecks.h"
 #include "HexShellSurfaceTools.h"
 #include "HexShellTestUtilities.h"
@@ -54,22 +55,26 @@ bool judge(vtkPolyData* surface, const std::string& name, double sign)
   {
     return false;
   }
-  const hexshell::HexShellCheck c = hexshell::checkHexShell(hex, mesher->GetTetMesh(), rep.genus, 0.9, 0.05);
+  const hexshell::HexShellCheck c = hexshell::checkHexShell(hex, mesher->GetTetMesh(), rep.genus, 0.9, 0.02);
   vtkFieldData* fd = hex->GetFieldData();
   std::cout << what << ": " << hex->GetNumberOfCells() << " hexes (" << c.hexesPerLayer << " per layer), SJ "
             << c.quality.scaledJacobian[0] << " / " << c.quality.scaledJacobian[1] << ", inverted "
             << c.quality.inverted << ", genus M0/M1 " << c.genusM0 << "/" << c.genusM1 << ", volume "
-            << c.hexVolume << " vs " << c.shellVolume << ", time " << fd->GetArray("TimeTotal")->GetTuple1(0)
+            << c.hexVolume << " vs " << c.shellVolume << " (lattice u/"
+            << fd->GetArray("LatticeRefinement")->GetTuple1(0) << "), time " << fd->GetArray("TimeTotal")->GetTuple1(0)
             << " s\n";
   bool ok = check(what + ": " + c.failures, c.ok());
   ok &= checkNear(what + ": layers", c.numberOfLayers, 3, 0);
   ok &= checkRange(what + ": worst scaled Jacobian", c.quality.scaledJacobian[0], 1e-6, 1.0);
   for (const char* a : { "TimeOffsetShell", "TimeShellTetMesh", "TimeShellHarmonicField", "TimePolycubeMap",
          "TimePolycubeQuadMesh", "TimeShellHexSweep", "TimeTotal", "Genus", "NumberOfTets", "HexesPerLayer",
-         "ScaledJacobianMean", "InvertedHexes" })
+         "ScaledJacobianMean", "InvertedHexes", "LatticeRefinement", "VolumeError" })
   {
     ok &= check(what + ": field data " + a, fd->GetArray(a) != nullptr);
   }
+  ok &= checkRange(what + ": field VolumeError", fd->GetArray("VolumeError")->GetTuple1(0), 0, 0.02);
+  ok &= checkNear(what + ": field VolumeError = the check's", fd->GetArray("VolumeError")->GetTuple1(0),
+    std::fabs(c.hexVolume - c.shellVolume) / std::fabs(c.shellVolume), 1e-9);
   ok &= checkNear(what + ": field Genus", fd->GetArray("Genus")->GetTuple1(0), rep.genus, 0);
   ok &= checkNear(what + ": field HexesPerLayer", fd->GetArray("HexesPerLayer")->GetTuple1(0), double(c.hexesPerLayer), 0);
   return ok;
@@ -81,7 +86,7 @@ int TestHexShellMesher(int, char*[])
   bool ok = true;
   vtkNew<vtkHexShellShapeSource> torus;
   torus->SetShapeToTorus();
-  torus->SetResolution(6);
+  torus->SetResolution(8); // the hexshell tool's default model
   torus->Update();
   ok &= judge(torus->GetOutput(), "torus", +1);
   ok &= judge(torus->GetOutput(), "torus", -1);
@@ -109,6 +114,6 @@ int TestHexShellMesher(int, char*[])
   }
   auto surface = readSurface(eight);
   // One sign here (the torus has both) keeps the test fast; bench_pipeline runs both.
-  ok &= surface && judge(surface, "eight.off", -1);
+  ok &= surface && judge(surface, "eight.off", +1);
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
