@@ -171,6 +171,7 @@ int vtkShellHarmonicField::RequestData(
   params.tolerance = this->Tolerance;
   params.solver = static_cast<hexshell::HarmonicSolverType>(this->Solver);
   params.warmStart = this->WarmStart;
+  params.enforceMaximumPrinciple = this->EnforceMaximumPrinciple;
   params.parallelFor = [](std::int64_t n, const hexshell::RangeBody& body) {
     vtkSMPTools::For(0, static_cast<vtkIdType>(n),
       [&body](vtkIdType b, vtkIdType e) { body(static_cast<std::int64_t>(b), e); });
@@ -243,6 +244,7 @@ int vtkShellHarmonicField::RequestData(
   fd->AddArray(residual);
   addInt(fd, "VerticesOutsideRange", res.verticesOutsideRange);
   addInt(fd, "InteriorExtrema", res.interiorExtrema);
+  addInt(fd, "ClippedCouplings", res.clippedEdges);
   output->SetFieldData(fd);
   this->UpdateProgress(1.0);
   return 1;
@@ -256,4 +258,5 @@ void vtkShellHarmonicField::PrintSelf(ostream& os, vtkIndent indent)
      << hexshell::harmonicSolverName(static_cast<hexshell::HarmonicSolverType>(this->Solver))
      << ")\n";
   os << indent << "WarmStart: " << (this->WarmStart ? "On" : "Off") << "\n";
+  os << indent << "EnforceMaximumPrinciple: " << (this->EnforceMaximumPrinciple ? "On" : "Off") << "\n";
 }

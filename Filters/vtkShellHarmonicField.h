@@ -24,9 +24,12 @@
  * - field data `SolverName` (string), `SolverIterations` (int, 0 for a direct solver),
  *   `SolverResidual` (double, ||b - A x|| / ||b|| of the reduced system, recomputed after the
  *   solve), `VerticesOutsideRange` (int: points with f < -1e-9 or f > 1 + 1e-9; the maximum
- *   principle says 0, but meshes with obtuse dihedral angles can break it slightly),
+ *   principle says 0, but meshes with obtuse dihedral angles can break it unless
+ *   EnforceMaximumPrinciple is on),
  *   `InteriorExtrema` (int: interior points whose f is greater than, or smaller than, that of
- *   every edge neighbour; each would be a critical point that breaks the sweep).
+ *   every edge neighbour; each would be a critical point that breaks the sweep; both are 0
+ *   with EnforceMaximumPrinciple on), `ClippedCouplings` (int: positive stiffness couplings
+ *   dropped by EnforceMaximumPrinciple; 0 means the exact P1 solution).
  *
  * Algorithm: the P1 finite-element stiffness matrix (the paper's cotangent weights: the entry
  * of edge ij is the sum over its tets of |t| grad(phi_i) . grad(phi_j)) is assembled row by
@@ -107,6 +110,21 @@ public:
   vtkBooleanMacro(WarmStart, bool);
   ///@}
 
+  ///@{
+  /**
+   * Keep the discrete maximum principle: the P1 Laplacian is not an M-matrix across obtuse
+   * dihedral angles, and on thin shells meshed with one or two tets across its solution can
+   * leave [0, 1] by a few percent next to such edges or have interior extrema. When the
+   * solution has such vertices, the positive couplings around them are dropped and the system
+   * is solved again, until none is left (at worst every positive coupling is dropped, which
+   * makes the matrix an M-matrix). Meshes without such vertices get the exact P1 solution.
+   * Field data `ClippedCouplings` counts the dropped couplings. Default: on.
+   */
+  vtkSetMacro(EnforceMaximumPrinciple, bool);
+  vtkGetMacro(EnforceMaximumPrinciple, bool);
+  vtkBooleanMacro(EnforceMaximumPrinciple, bool);
+  ///@}
+
 protected:
   vtkShellHarmonicField() = default;
   ~vtkShellHarmonicField() override = default;
@@ -117,6 +135,7 @@ protected:
   double Tolerance = 1e-8;
   int Solver = 0;
   bool WarmStart = false;
+  bool EnforceMaximumPrinciple = true;
 
 private:
   vtkShellHarmonicField(const vtkShellHarmonicField&) = delete;

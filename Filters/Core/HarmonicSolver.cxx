@@ -674,7 +674,9 @@ HarmonicResult solveHarmonicField(const double* points, std::int64_t numberOfPoi
   SpMat A(nu, nu);
   A.resizeNonZeros(nnz);
   std::copy(outer.begin(), outer.end(), A.outerIndexPtr());
-  {
+  // Values of A and of the right-hand side from offDiag (rerun after a maximum-principle repair
+  // changed offDiag; the pattern stays).
+  auto fillMatrix = [&]() {
     int* inner = A.innerIndexPtr();
     double* val = A.valuePtr();
     forRange(pf, nu, [&](std::int64_t u0, std::int64_t u1) {
@@ -713,7 +715,8 @@ HarmonicResult solveHarmonicField(const double* points, std::int64_t numberOfPoi
         rhs[u] = b;
       }
     });
-  }
+  };
+  fillMatrix();
   res.assemblySeconds = secondsSince(t0);
 
   // Phase 6: solve.
@@ -742,14 +745,19 @@ HarmonicResult solveHarmonicField(const double* points, std::int64_t numberOfPoi
     ? params.maxIterations
     : static_cast<int>(std::min<std::int64_t>(std::max<std::int64_t>(nu, 1000), 1000000));
   bool converged = true;
-  if (nu > 0)
-  {
+  // Solves A x = rhs, starting the iterative solvers from x. False (res failed) on a
+  // factorization failure.
+  auto solve = [&]() -> bool {
+    if (nu == 0)
+    {
+      return true;
+    }
     switch (params.solver)
     {
       case HarmonicSolverType::ConjugateGradient:
       {
         const CgOutcome o = jacobiCg(A, rhs, x, params.tolerance, maxIter, pf);
-        res.iterations = o.iterations;
+        res.iterations += o.iterations;
         converged = o.converged;
         break;
       }
@@ -764,10 +772,10 @@ HarmonicResult solveHarmonicField(const double* points, std::int64_t numberOfPoi
         if (cg.info() != Eigen::Success)
         {
           res.fail(Status::Failed, "the incomplete Cholesky factorization failed");
-          return res;
+          return false;
         }
         x = cg.solveWithGuess(rhs, x);
-        res.iterations = static_cast<int>(cg.iterations());
+        res.iterations += static_cast<int>(cg.iterations());
         converged = cg.info() == Eigen::Success;
         break;
       }
@@ -778,7 +786,7 @@ HarmonicResult solveHarmonicField(const double* points, std::int64_t numberOfPoi
         {
           res.fail(Status::Failed,
             "the LDLT factorization failed (the matrix is not positive definite)");
-          return res;
+          return false;
         }
         x = ldlt.solve(rhs);
         break;
@@ -791,14 +799,156 @@ HarmonicResult solveHarmonicField(const double* points, std::int64_t numberOfPoi
         {
           res.fail(Status::Failed,
             "the CHOLMOD factorization failed (the matrix is not positive definite)");
-          return res;
+          return false;
         }
         x = llt.solve(rhs);
 #endif
         break;
       }
     }
+    return true;
+  };
+  if (!solve())
+  {
+    return res;
+  }
+
+  // The free points that break the discrete maximum principle: f outside [0, 1] or above /
+  // below every edge neighbour (x: the free values; boundary values are 0 and 1).
+  const double eps = params.rangeEpsilon;
+  // Below this, a value outside [0, 1] or a local extremum is the iterative solver's error
+  // (relative residual `tolerance`), not a failure of the maximum principle: it is clamped.
+  const double noise = iterative ? std::max(eps, 10.0 * params.tolerance) : eps;
+  auto valueOf = [&](std::int64_t j) {
+    const std::int64_t v = unknownOf[j];
+    return v >= 0 ? x[v] : (boundary[j] == 1 ? 1.0 : 0.0);
+  };
+  auto violates = [&](std::int64_t u) {
+    const std::int64_t i = pointOf[u];
+    const double fi = x[u];
+    if (fi < -noise || fi > 1.0 + noise)
+    {
+      return true;
+    }
+    bool above = true, below = true;
+    for (std::int64_t k = nbr.start[i]; k < nbr.start[i + 1] && (above || below); ++k)
+    {
+      const double fj = valueOf(nbr.items[k]);
+      above = above && fi > fj + noise;
+      below = below && fi < fj - noise;
+    }
+    return above || below;
+  };
+  // Sets the positive off-diagonal stiffness (obtuse dihedral angles) of row i and of its
+  // mirror entries to 0; returns how many edges it changed.
+  auto clipRow = [&](std::int64_t i) {
+    std::int64_t changed = 0;
+    for (std::int64_t k = nbr.start[i]; k < nbr.start[i + 1]; ++k)
+    {
+      if (offDiag[k] > 0.0)
+      {
+        offDiag[k] = 0.0;
+        const std::int64_t j = nbr.items[k];
+        const auto first = nbr.items.begin() + nbr.start[j], last = nbr.items.begin() + nbr.start[j + 1];
+        const auto it = std::lower_bound(first, last, i);
+        if (it != last && *it == i)
+        {
+          offDiag[it - nbr.items.begin()] = 0.0;
+        }
+        ++changed;
+      }
+    }
+    return changed;
+  };
+  // Maximum-principle repair: the P1 Laplacian is not an M-matrix where dihedral angles are
+  // obtuse, and thin shells meshed with one or two tets across give f a few percent below 0 or
+  // above 1 next to such edges (and interior extrema, i.e. critical points). Around each
+  // offending point (and its ring of neighbours) those positive couplings are dropped (the
+  // diagonal stays minus the row sum, so constants remain in the kernel), and the system is
+  // solved again from the last solution. Rows with no positive coupling are convex averages of
+  // their neighbours; when no local step is left (or after 6 rounds) every positive coupling is
+  // dropped: the matrix is then an M-matrix and f lies in [0, 1] with no interior extremum.
+  // Elsewhere the matrix stays the exact P1 one.
+  if (params.enforceMaximumPrinciple && nu > 0)
+  {
+    constexpr int kLocalRounds = 6;
+    std::vector<char> rowMark(n, 0);
+    for (int round = 0; round <= kLocalRounds; ++round)
+    {
+      std::vector<std::int64_t> bad;
+      for (std::int64_t u = 0; u < nu; ++u)
+      {
+        if (violates(u))
+        {
+          bad.push_back(pointOf[u]);
+        }
+      }
+      if (bad.empty())
+      {
+        break;
+      }
+      std::int64_t changed = 0;
+      if (round < kLocalRounds)
+      {
+        std::vector<std::int64_t> rows;
+        for (const std::int64_t i : bad)
+        {
+          if (!rowMark[i])
+          {
+            rowMark[i] = 1;
+            rows.push_back(i);
+          }
+          for (std::int64_t k = nbr.start[i]; k < nbr.start[i + 1]; ++k)
+          {
+            const std::int64_t j = nbr.items[k];
+            if (!rowMark[j])
+            {
+              rowMark[j] = 1;
+              rows.push_back(j);
+            }
+          }
+        }
+        for (const std::int64_t i : rows)
+        {
+          changed += clipRow(i);
+          rowMark[i] = 0;
+        }
+      }
+      if (changed == 0)
+      {
+        for (std::int64_t i = 0; i < n; ++i)
+        {
+          changed += clipRow(i);
+        }
+        round = kLocalRounds; // the last solve: the matrix is now an M-matrix
+      }
+      if (changed == 0)
+      {
+        break; // already an M-matrix: what is left is the solver's tolerance
+      }
+      res.clippedEdges += changed;
+      ++res.repairRounds;
+      fillMatrix();
+      if (!solve())
+      {
+        return res;
+      }
+    }
+  }
+  if (nu > 0)
+  {
     res.residual = relativeResidual(A, rhs, x, pf);
+  }
+  for (std::int64_t u = 0; u < nu; ++u)
+  {
+    if (x[u] < 0.0 && x[u] >= -noise)
+    {
+      x[u] = 0.0;
+    }
+    else if (x[u] > 1.0 && x[u] <= 1.0 + noise)
+    {
+      x[u] = 1.0;
+    }
   }
   res.solveSeconds = secondsSince(t0);
 
@@ -859,7 +1009,6 @@ HarmonicResult solveHarmonicField(const double* points, std::int64_t numberOfPoi
       }
     }
   });
-  const double eps = params.rangeEpsilon;
   res.minimumValue = std::numeric_limits<double>::infinity();
   res.maximumValue = -std::numeric_limits<double>::infinity();
   for (std::int64_t i = 0; i < n; ++i)
@@ -879,8 +1028,8 @@ HarmonicResult solveHarmonicField(const double* points, std::int64_t numberOfPoi
     for (std::int64_t k = nbr.start[i]; k < nbr.start[i + 1] && (above || below); ++k)
     {
       const double fj = f[nbr.items[k]];
-      above = above && f[i] > fj;
-      below = below && f[i] < fj;
+      above = above && f[i] > fj + eps;
+      below = below && f[i] < fj - eps;
     }
     res.interiorExtrema += above || below;
   }

@@ -13,6 +13,12 @@
  * that some tet uses) are unknowns; the system K_II f_I = -K_IB f_B is symmetric positive
  * definite when every free vertex is connected to a boundary vertex.
  *
+ * Maximum principle: P1 elements satisfy the discrete maximum principle only where the
+ * off-diagonal entries are <= 0 (no obtuse dihedral angle). Where the solution breaks it (f
+ * outside [0, 1] or an interior local extremum, seen on thin shells meshed with one or two tets
+ * across) HarmonicParams::enforceMaximumPrinciple drops the positive couplings around the
+ * offending vertices and solves again (see there); HarmonicResult::clippedEdges says how many.
+ *
  * Threads: the per-tet, per-vertex and vector loops run through the ParallelFor callback of
  * the parameters (the VTK filter passes one built on vtkSMPTools); without one they run
  * serially. Every reduction is split into fixed blocks and summed in block order, so the
@@ -70,6 +76,14 @@ struct HarmonicParams
   bool warmStart = false;
   /// Values further than this outside [0, 1] count in HarmonicResult::verticesOutsideRange.
   double rangeEpsilon = 1e-9;
+  /// Maximum-principle repair: where the solution has free vertices outside [0, 1] or interior
+  /// local extrema (the P1 Laplacian is not an M-matrix across obtuse dihedral angles), drop
+  /// the positive off-diagonal couplings around them and solve again, until none is left (at
+  /// worst all positive couplings go, which makes the matrix an M-matrix). Meshes without such
+  /// vertices are not affected. Default on. With the iterative solvers, values outside [0, 1]
+  /// by less than 10 * tolerance (the solver's error, not a failure of the principle) are
+  /// clamped to [0, 1] and do not count as violations (whether or not the repair is on).
+  bool enforceMaximumPrinciple = true;
   /// The threading callback; empty = serial.
   ParallelFor parallelFor;
 };
@@ -80,13 +94,16 @@ struct HarmonicResult : Result
   std::vector<double> cellGradient;  ///< 3 per tet: the exact constant gradient of f in it
   std::vector<double> pointGradient; ///< 3 per point: volume-weighted mean of its tets' ones
   std::string solverName;
-  int iterations = 0;        ///< solver iterations (0 for the direct solvers)
+  int iterations = 0;        ///< solver iterations, all solves (0 for the direct solvers)
   double residual = 0.0;     ///< ||b - A x|| / ||b|| of the reduced system, recomputed
   std::int64_t numberOfUnknowns = 0;
   std::int64_t numberOfNonZeros = 0; ///< of the reduced matrix
   std::int64_t unusedPoints = 0;     ///< points that no tet uses (left out of the solve)
   std::int64_t verticesOutsideRange = 0; ///< f < -eps or f > 1 + eps
-  std::int64_t interiorExtrema = 0;  ///< free vertices above or below all their neighbours
+  /// free vertices above or below all their neighbours (by more than rangeEpsilon)
+  std::int64_t interiorExtrema = 0;
+  std::int64_t clippedEdges = 0;     ///< positive couplings dropped by the repair (0: pure P1)
+  int repairRounds = 0;              ///< extra solves of the maximum-principle repair
   double minimumValue = 0.0, maximumValue = 0.0;
   double assemblySeconds = 0.0; ///< element matrices, pattern and reduced matrix
   double solveSeconds = 0.0;    ///< warm start, factorization or iterations

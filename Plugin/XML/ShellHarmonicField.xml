@@ -15,7 +15,7 @@
         adjacent tets' gradients), cell data HarmonicGradient (3 doubles, the exact per-tet
         gradient), and field data SolverName, SolverIterations, SolverResidual,
         VerticesOutsideRange (points with f outside [0, 1] by more than 1e-9) and
-        InteriorExtrema (interior points above or below all their neighbours). Cells other
+        InteriorExtrema (interior points above or below all their neighbours), ClippedCouplings (see Enforce Maximum Principle). Cells other
         than tetrahedra, a missing ShellBoundary array or a missing boundary value are errors.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
@@ -63,10 +63,23 @@
           about their cost, so it is off by default.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="EnforceMaximumPrinciple" label="Enforce Maximum Principle"
+          command="SetEnforceMaximumPrinciple" number_of_elements="1" default_values="1"
+          panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Keep f within [0, 1] with no interior extremum: across obtuse dihedral angles the P1
+          Laplacian can break the maximum principle (seen on thin shells with one or two tets
+          across). Where the solution does, the positive couplings around the offending
+          vertices are dropped and the system is solved again (field data ClippedCouplings
+          counts them); meshes without such vertices get the exact P1 solution.
+        </Documentation>
+      </IntVectorProperty>
       <PropertyGroup label="Solver">
         <Property name="Tolerance"/>
         <Property name="Solver"/>
         <Property name="WarmStart"/>
+        <Property name="EnforceMaximumPrinciple"/>
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="Hex Shell"/>
