@@ -33,7 +33,10 @@
  * vtkStaticCellLocator). Integrator 0 follows the per-tet constant gradient exactly from
  * entry to exit face (the traditional method, which zig-zags); 1 is Euler on the gradient
  * interpolated barycentrically from the vertex gradients (the paper's Algorithm 3); 2 is RK4
- * on the same field. Each step's segment is walked through the tets it crosses.
+ * on the same field. Each step's segment is walked through the tets it crosses. Next to
+ * creases of M0, where the vertex gradient can point out of the shell, the first step from a
+ * seed is turned into the shell and a step that runs into M0 slides along it (see
+ * Core/ShellTracer.h), so the curves from M0 reach M1.
  *
  * Threads: the seeds are traced in parallel with vtkSMPTools; each curve is written into its
  * own slot and the slots are concatenated in seed order, so the output is the same, bit for

@@ -18,6 +18,7 @@ constexpr double kStartTol = 1e-6;
 constexpr double kExitTol = 1e-12;
 constexpr int kMaxWalk = 4096;
 constexpr int kMaxZeroMoves = 16;
+constexpr int kMaxSlides = 8; // slides along M0 per curve before it ends with ReachedM0
 
 inline double dot3(const double a[3], const double b[3])
 {
@@ -269,6 +270,63 @@ struct ShellTracer::Impl
     return score;
   }
 
+  // True when d, from F's local vertex j (a vertex of M0), leaves the tet (a barycentric
+  // decreases) or runs along one of its M0 faces (a face through j on M0, on which f stays 0).
+  // Running along another face (a side of the shell, an interior face) is fine.
+  bool pointsOutOfM0(const Frame& F, int j, const double d[3]) const
+  {
+    const double n = std::sqrt(dot3(d, d));
+    if (!(n > 0))
+    {
+      return false;
+    }
+    for (int k = 0; k < 4; ++k)
+    {
+      if (k != j)
+      {
+        const double rate = dot3(F.grad[k], d) * F.meanEdge / n;
+        if (rate < -1e-9 || (rate < 1e-9 && T.kindOf(F.tet, k) == static_cast<int>(Termination::ReachedM0)))
+        {
+          return true;
+        }
+      }
+    }
+    return false;
+  }
+
+  // A unit direction strictly inside the cone of tet F at its local vertex j, close to d: the
+  // rates a_k = grad(lambda_k) . d of the other barycentrics are raised to at least a tenth
+  // of their largest (all set equal when none is positive), d' = sum a_k (x_k - x_j).
+  void projectIntoCone(const Frame& F, int j, const double d[3], double out[3]) const
+  {
+    double a[4] = { 0, 0, 0, 0 }, amax = 0;
+    for (int k = 0; k < 4; ++k)
+    {
+      if (k != j)
+      {
+        a[k] = dot3(F.grad[k], d);
+        amax = std::max(amax, a[k]);
+      }
+    }
+    out[0] = out[1] = out[2] = 0;
+    for (int k = 0; k < 4; ++k)
+    {
+      if (k != j)
+      {
+        const double ak = amax > 0 ? std::max(a[k], 0.1 * amax) : 1.0;
+        for (int c = 0; c < 3; ++c)
+        {
+          out[c] += ak * (F.x[k][c] - F.x[j][c]);
+        }
+      }
+    }
+    const double n = std::sqrt(dot3(out, out));
+    for (int c = 0; c < 3; ++c)
+    {
+      out[c] /= n;
+    }
+  }
+
   // The incident tet of vertex v into which d points best (per tet: its own gradient when
   // perTetGradient is set).
   std::int64_t bestIncidentTet(std::int64_t v, const double* d, bool perTetGradient) const
@@ -511,17 +569,28 @@ struct ShellTracer::Impl
 
     // One step along the interpolated gradient (Euler or RK4) from p in F. Returns false when
     // the curve ended (out.reason set).
+    // forced: a direction into the mesh that replaces the field's for one Euler step (set at a
+    // seed whose gradient points out of the shell, and after a step that ran into M0).
+    bool forcedSet = false;
+    double forced[3] = { 0, 0, 0 };
+    int slides = 0;
     auto smoothStep = [&](bool rk4) -> bool {
       F.bary(p, l);
       const double h = stepFraction * F.meanEdge;
       double k1[3];
-      if (!direction(F, l, k1))
+      const bool useForced = forcedSet;
+      forcedSet = false;
+      if (useForced)
+      {
+        std::copy(forced, forced + 3, k1);
+      }
+      else if (!direction(F, l, k1))
       {
         out.reason = Termination::Stagnated;
         return false;
       }
       double q[3];
-      if (!rk4)
+      if (!rk4 || useForced)
       {
         for (int k = 0; k < 3; ++k)
         {
@@ -559,6 +628,36 @@ struct ShellTracer::Impl
       double c[3], fc;
       int face = -1;
       const int r = segmentWalk(p, q, F, -1, vis, c, fc, face);
+      if (r == 1 && T.kindOf(F.tet, face) == static_cast<int>(Termination::ReachedM0) && slides < kMaxSlides)
+      {
+        // f rises along a gradient curve, so it cannot come back to M0 (f = 0); a discrete
+        // step can, next to a crease of M0 where the interpolated gradient points out of the
+        // shell. Slide instead: continue from the crossing point along the step's direction
+        // turned into the tet (its component along the face's inward normal made positive).
+        ++slides;
+        const double* nrm = F.grad[face]; // grad of the face's barycentric: points inward
+        double dir[3] = { q[0] - p[0], q[1] - p[1], q[2] - p[2] };
+        const double dn = std::sqrt(dot3(dir, dir)), nn = dot3(nrm, nrm);
+        if (dn > 0 && nn > 0)
+        {
+          const double a = (0.1 * dn * std::sqrt(nn) - dot3(nrm, dir)) / nn;
+          for (int k = 0; k < 3; ++k)
+          {
+            forced[k] = (dir[k] + a * nrm[k]);
+          }
+          const double fn = std::sqrt(dot3(forced, forced));
+          for (int k = 0; k < 3; ++k)
+          {
+            forced[k] /= fn;
+          }
+          forcedSet = true;
+          p[0] = c[0];
+          p[1] = c[1];
+          p[2] = c[2];
+          fp = fc;
+          return true;
+        }
+      }
       if (r == 1)
       {
         finishAt(c, fc, face);
@@ -584,10 +683,55 @@ struct ShellTracer::Impl
       return true;
     };
 
+    // A seed at a vertex of M0 whose gradient does not point into the start tet (at a crease
+    // of M0 the averaged vertex gradient can point out of the shell): the first step goes
+    // along the gradient projected into the start tet's cone at that vertex.
     int entry = -1;
     int zeroMoves = 0;
-    for (out.steps = 0; out.steps < maxSteps; ++out.steps)
+    out.steps = 0;
+    for (int i = 0; i < 4 && maxSteps > 0; ++i)
     {
+      if (l[i] > 1.0 - 1e-9 && T.boundary_[F.v[i]] == 0)
+      {
+        const double* gv = &T.vertexGradient_[3 * F.v[i]];
+        const double* g0 = constant ? &T.cellGradient_[3 * F.tet] : gv;
+        if (pointsOutOfM0(F, i, g0))
+        {
+          projectIntoCone(F, i, gv, forced);
+          forcedSet = true;
+          if (!smoothStep(false))
+          {
+            out.endTet = F.tet;
+            return out;
+          }
+          out.steps = 1;
+          out.endTet = F.tet;
+          if (!vis.step(p, fp))
+          {
+            return out;
+          }
+        }
+        break;
+      }
+    }
+    for (; out.steps < maxSteps; ++out.steps)
+    {
+      if (forcedSet)
+      {
+        // a slide along M0 (see smoothStep), whatever the integrator
+        entry = -1;
+        if (!smoothStep(false))
+        {
+          out.endTet = F.tet;
+          return out;
+        }
+        out.endTet = F.tet;
+        if (!vis.step(p, fp))
+        {
+          return out;
+        }
+        continue;
+      }
       if (!constant)
       {
         if (!smoothStep(prm.integrator == TracerIntegrator::RK4))

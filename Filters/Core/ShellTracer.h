@@ -28,6 +28,13 @@
  * at the crossing point on the boundary face (computed from the face's barycentric
  * coordinates, so it lies on the face to rounding error).
  *
+ * Seeds on M0 and creases: f rises along a gradient curve, so a curve from M0 never comes back
+ * to it; but at a crease of M0 the averaged vertex gradient can point out of the shell. A seed
+ * at an M0 vertex whose gradient does not point into the chosen start tet takes its first step
+ * along the gradient projected into that tet's cone at the vertex, and a step that runs into
+ * an M0 face slides: it goes on from the crossing point with the step's direction turned into
+ * the tet (at most 8 times per curve; after that the curve ends with reason 2).
+ *
  * Termination reasons (DESIGN.md): 1 reached M1, 2 reached M0, 3 left the mesh through a face
  * that is neither (or the start point is outside the mesh), 4 step limit, 5 stagnated (zero
  * gradient or no progress). A boundary face is M1 when its three vertices have ShellBoundary 1,

@@ -26,3 +26,11 @@ foreach (test_file IN LISTS hexshell_cxx_tests)
   add_test(NAME "Cxx.${test_name}" COMMAND HexShellCxxTests "${test_name}")
   set_tests_properties("Cxx.${test_name}" PROPERTIES SKIP_RETURN_CODE 125 TIMEOUT 300)
 endforeach ()
+# Tests named Test<Name>Slow.cxx are labelled "slow": they skip themselves unless
+# HEXSHELL_RUN_SLOW_TESTS=1 (set by .ci/run), like Build.PlainVTK.
+foreach (test_file IN LISTS hexshell_cxx_tests)
+  get_filename_component(test_name "${test_file}" NAME_WE)
+  if (test_name MATCHES "Slow$")
+    set_tests_properties("Cxx.${test_name}" PROPERTIES LABELS "slow")
+  endif ()
+endforeach ()

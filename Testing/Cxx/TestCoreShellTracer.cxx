@@ -6,7 +6,9 @@
 // it crosses (distance <= 1e-9 of the bounding-box diagonal); the largest angle between a
 // curve's end point and its seed's radial direction is under 0.5 degree with Integrator 1 and
 // 2, and smaller with 2 than with 0; levelPoints gives f = level to 1e-6 in increasing order;
-// seeds outside the mesh end with reason 3.
+// seeds outside the mesh end with reason 3. A slab whose vertex gradient at one M0 vertex
+// points out of the shell (as at a crease of M0): curves from that vertex and from points
+// next to it still reach M1 (no reason 2), with every integrator.
 #include "HexShellSphereShell.h"
 #include "HexShellTestUtilities.h"
 #include "ShellTracer.h"
@@ -32,6 +34,112 @@ double p1Field(const ShellTracer& tr, const SphereShell& s, const double p[3], s
     f += loc.bary[i] * s.field[s.tets[4 * loc.tet + i]];
   }
   return f;
+}
+
+// The slab [0,1]^3 in n^3 cubes of Kuhn's 6 tets; M0 at x = 0, M1 at x = 1, f = x.
+void kuhnSlab(int n, std::vector<double>& pts, std::vector<std::int64_t>& tets, std::vector<int>& boundary)
+{
+  const int np = n + 1;
+  auto id = [np](int i, int j, int k) { return static_cast<std::int64_t>((k * np + j) * np + i); };
+  for (int k = 0; k < np; ++k)
+  {
+    for (int j = 0; j < np; ++j)
+    {
+      for (int i = 0; i < np; ++i)
+      {
+        pts.insert(pts.end(), { double(i) / n, double(j) / n, double(k) / n });
+        boundary.push_back(i == 0 ? 0 : (i == n ? 1 : -1));
+      }
+    }
+  }
+  const int perms[6][3] = { { 0, 1, 2 }, { 0, 2, 1 }, { 1, 0, 2 }, { 1, 2, 0 }, { 2, 0, 1 }, { 2, 1, 0 } };
+  for (int k = 0; k < n; ++k)
+  {
+    for (int j = 0; j < n; ++j)
+    {
+      for (int i = 0; i < n; ++i)
+      {
+        for (const auto& pm : perms)
+        {
+          int c[3] = { i, j, k };
+          tets.push_back(id(c[0], c[1], c[2]));
+          for (int s = 0; s < 3; ++s)
+          {
+            ++c[pm[s]];
+            tets.push_back(id(c[0], c[1], c[2]));
+          }
+        }
+      }
+    }
+  }
+}
+
+// Curves from an M0 vertex whose vertex gradient points out of the slab, and from points of
+// M0 next to it, for the three integrators: all must reach M1.
+bool creaseSeeds()
+{
+  bool ok = true;
+  const int n = 4;
+  std::vector<double> pts;
+  std::vector<std::int64_t> tets;
+  std::vector<int> boundary;
+  kuhnSlab(n, pts, tets, boundary);
+  const std::int64_t np = static_cast<std::int64_t>(boundary.size());
+  std::vector<double> f(np), g(3 * np);
+  for (std::int64_t i = 0; i < np; ++i)
+  {
+    f[i] = pts[3 * i];
+    g[3 * i] = 1.0;
+    g[3 * i + 1] = g[3 * i + 2] = 0.0;
+  }
+  const std::int64_t v = (2 * (n + 1) + 2) * (n + 1); // (0, 0.5, 0.5)
+  g[3 * v] = -1.0; // points out of the shell through M0
+  g[3 * v + 1] = 0.3;
+  ShellTracer tr;
+  TracerMesh m{ pts.data(), np, tets.data(), static_cast<std::int64_t>(tets.size() / 4), f.data(), g.data(), nullptr,
+    boundary.data() };
+  if (!check("crease slab build", tr.build(m).ok()))
+  {
+    return false;
+  }
+  std::int64_t incident = -1;
+  for (std::int64_t t = 0; t < m.numberOfTets && incident < 0; ++t)
+  {
+    for (int i = 0; i < 4; ++i)
+    {
+      incident = tets[4 * t + i] == v ? t : incident;
+    }
+  }
+  const std::int64_t w = v + (n + 1); // (0, 0.75, 0.5), the next M0 vertex
+  for (int integrator = 0; integrator < 3; ++integrator)
+  {
+    TraceParams prm;
+    prm.integrator = static_cast<TracerIntegrator>(integrator);
+    const std::string tag = "crease seed, integrator " + std::to_string(integrator) + ": ";
+    const TracedCurve a = tr.trace(&pts[3 * v], StartHint::vertex(v), prm);
+    const TracedCurve b = tr.trace(&pts[3 * v], StartHint::tet(incident), prm);
+    // a point of M0 at 90% of the way to v, given by a triangle hint
+    double q[3];
+    for (int c = 0; c < 3; ++c)
+    {
+      q[c] = 0.9 * pts[3 * v + c] + 0.1 * pts[3 * w + c];
+    }
+    const TracedCurve c = tr.trace(q, StartHint::vertex(v), prm);
+    for (const TracedCurve* curve : { &a, &b, &c })
+    {
+      const double fEnd = curve->field.empty() ? -1 : curve->field.back();
+      ok &= check(tag + "reaches M1 (reason " + std::to_string(static_cast<int>(curve->reason)) + ")",
+        curve->reason == Termination::ReachedM1);
+      ok &= checkRange(tag + "f at the end", fEnd, 1 - 1e-12, 1 + 1e-12);
+      double fMin = 1;
+      for (std::size_t k = 1; k < curve->field.size(); ++k)
+      {
+        fMin = std::min(fMin, curve->field[k]);
+      }
+      ok &= checkRange(tag + "f after the start", fMin, 0, 1);
+    }
+  }
+  return ok;
 }
 }
 
@@ -236,6 +344,8 @@ int TestCoreShellTracer(int, char*[])
     TracedCurve d = tr.trace(&s.points[0], StartHint::vertex(0), few);
     ok &= check("step limit: reason 4, 4 points", d.reason == Termination::StepLimit && d.points.size() == 12);
   }
+
+  ok &= creaseSeeds();
 
   // Bad input.
   {
