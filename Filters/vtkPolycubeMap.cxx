@@ -122,6 +122,7 @@ int vtkPolycubeMap::RequestData(
   params.latticeSpacing = this->LatticeSpacing;
   params.maximumRepairIterations = this->MaximumNumberOfRepairIterations;
   params.automaticRetries = this->NumberOfRetries;
+  params.cubeFallback = this->CubeFallback;
   auto progress = [this](double p, const char* phase) {
     this->SetProgressText(phase);
     this->UpdateProgress(p);
@@ -221,5 +222,6 @@ void vtkPolycubeMap::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumNumberOfRepairIterations: " << this->MaximumNumberOfRepairIterations
      << "\n";
   os << indent << "NumberOfRetries: " << this->NumberOfRetries << "\n";
+  os << indent << "CubeFallback: " << (this->CubeFallback ? "On" : "Off") << "\n";
   os << indent << "UseInputLabels: " << (this->UseInputLabels ? "On" : "Off") << "\n";
 }

@@ -43,13 +43,21 @@
  * arc length and the chart interiors by least squares or a Tutte embedding, and every candidate
  * is untangled by moving vertices into their kernels (inside a chart in 2D, along a polycube
  * edge in 1D); the best is kept. When the automatic labeling gives no valid polycube, up to
- * NumberOfRetries labelings with other settings are tried.
+ * NumberOfRetries labelings with other settings are tried. If none is valid and the surface
+ * has genus 0, CubeFallback maps it onto one cube: the surface is flowed to a sphere by
+ * conformalized mean-curvature flow (Kazhdan et al. 2012), each triangle takes the cube face
+ * its direction points to, and each of the six rectangular charts is embedded inside its
+ * boundary by positive weights (Tutte), which cannot fold in a convex face. This follows the
+ * shape less closely (large area distortion in protrusions such as the bunny's ears) but is
+ * the polycube with the fewest corners (the trade-off of the paper's section 7).
  *
  * Measured (bench/bench_polycube, default settings): valid on the cube-sphere, vtkSphereSource,
- * a round torus (10 charts, 16 corners), cuboid_torus_with_step (10, 16) and eight (14, 24);
- * not yet on the organic models (bunny, kitten, rocker-arm, bob, blub, fertility, moai) nor on
- * fandisk, where tens to hundreds of triangles stay flipped near the reflex corners of
- * non-convex charts.
+ * a round torus (10 charts, 16 corners), cuboid_torus_with_step (10, 16) and eight (14, 24)
+ * with the shape-following labeling; bunny, blub, moai and fandisk through the cube fallback
+ * (6 charts, 8 corners). Not yet on the genus >= 1 organic models (kitten, rocker-arm, bob,
+ * fertility: flipped triangles near reflex corners of non-convex charts, or corners of four
+ * charts), nor on armadillo (the cube fallback leaves numerically degenerate triangles in the
+ * fingers) or the skull.
  *
  * @warning Where no valid polycube results (for instance a labeling with a corner of four
  * charts, a chart around a handle, or flipped triangles that the untangling cannot remove),
@@ -131,6 +139,17 @@ public:
 
   ///@{
   /**
+   * For a genus-0 surface whose automatic labelings give no valid polycube: map it onto a
+   * single cube (six charts, eight corners) from the surface flowed to a sphere. Not used with
+   * a given labeling or at genus >= 1. Default: on.
+   */
+  vtkSetMacro(CubeFallback, bool);
+  vtkGetMacro(CubeFallback, bool);
+  vtkBooleanMacro(CubeFallback, bool);
+  ///@}
+
+  ///@{
+  /**
    * Use a `ChartLabel` cell array of the input as the labeling (instead of computing one).
    * Default: on.
    */
@@ -151,6 +170,7 @@ protected:
   double LatticeSpacing = 0.0;
   int MaximumNumberOfRepairIterations = 100;
   int NumberOfRetries = 3;
+  bool CubeFallback = true;
   bool UseInputLabels = true;
 
 private:

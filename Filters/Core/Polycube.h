@@ -103,6 +103,7 @@ struct PolycubeParams
   double latticeSpacing = 0.0;       ///< u in model units; 0 = automatic (diagonal / 40)
   int maximumRepairIterations = 100;///< rounds of the labeling repairs
   int automaticRetries = 3;          ///< labelings with other settings tried when invalid
+  bool cubeFallback = true;          ///< genus 0: one cube when no labeling above is valid
 };
 
 /// Everything the filter needs.
@@ -127,6 +128,14 @@ using ProgressFunction = std::function<void(double, const char*)>;
 /// Automatic labeling (steps 1-2) of a built mesh.
 std::vector<int> computeLabeling(const PolycubeMesh& mesh, const PolycubeParams& params,
   std::vector<double>& deformed, const ProgressFunction& progress = nullptr);
+
+/// The single-cube labeling of a genus-0 surface: conformalized mean-curvature flow to a
+/// sphere, each triangle labelled by the cube face its direction points to, one chart per
+/// label, chords removed. `target` receives the sphere (model area, centred on the model),
+/// which the embedding follows; `roundness` (if given) the final spread (max-min)/max of the
+/// sphere's radii.
+std::vector<int> computeCubeLabeling(const PolycubeMesh& mesh, std::vector<double>& target,
+  double* roundness = nullptr, const ProgressFunction& progress = nullptr);
 
 /// Steps 3-5 for a given labeling; `target` (3 per point) is the geometry the positions follow
 /// (the deformed surface, or the input).

@@ -1029,6 +1029,20 @@ PolycubeResult computePolycube(const std::vector<double>& xyz, const std::vector
         break;
       }
     }
+    // A genus-0 surface always has a valid polycube: one cube. Where the labelings that follow
+    // the shape fail, the six faces of a cube are taken from the surface flowed to a sphere.
+    const std::int64_t euler = mesh.numberOfPoints - static_cast<std::int64_t>(tris.size()) / 2;
+    if (!best.valid && params.cubeFallback && euler == 2)
+    {
+      std::vector<double> d;
+      std::vector<int> l = computeCubeLabeling(mesh, d, nullptr, progress);
+      PolycubeResult r = computeEmbedding(mesh, l, d, params, progress);
+      if (r.ok() && (r.valid || !have || !best.ok()))
+      {
+        r.deformed = std::move(d);
+        best = std::move(r);
+      }
+    }
     return best;
   }
   PolycubeResult r = computeEmbedding(mesh, labels, deformed, params, progress);

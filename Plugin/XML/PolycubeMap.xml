@@ -71,6 +71,16 @@
         compactness, more deformation), tried when the first gives no valid polycube; the
         first valid one, else the one with the fewest problems, is kept.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="CubeFallback" label="Cube Fallback"
+          command="SetCubeFallback" number_of_elements="1" default_values="1"
+          panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>For a genus-0 surface whose automatic labelings give no valid polycube:
+        map it onto a single cube (six charts, eight corners), from the surface flowed to a
+        sphere by conformalized mean-curvature flow. Always valid, but it follows the shape less
+        closely (protrusions get few quads). Not used with a given labeling or at genus 1 or
+        more.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="UseInputLabels" label="Use Input Labels"
           command="SetUseInputLabels" number_of_elements="1" default_values="1"
           panel_visibility="advanced">
@@ -84,6 +94,7 @@
         <Property name="NumberOfDeformationIterations"/>
         <Property name="MaximumNumberOfRepairIterations"/>
         <Property name="NumberOfRetries"/>
+        <Property name="CubeFallback"/>
         <Property name="UseInputLabels"/>
       </PropertyGroup>
       <PropertyGroup label="Lattice">

@@ -239,5 +239,36 @@ int TestCorePolycube(int, char*[])
   ok &= checkMap("round torus", rt, tt);
   ok &= checkRange("round torus: charts", rt.charts.numberOfCharts(), 10, 14);
   ok &= checkRange("round torus: corners", static_cast<double>(rt.charts.corners.size()), 16, 24);
+  // The single-cube labeling of a genus-0 surface: a dumbbell (two lobes and a thin waist),
+  // turned 30 degrees about z so no lobe faces an axis. The flow (40 steps) must make it round
+  // (radii within 10%; measured 7.5%), and the labeling must be a cube: 6 charts, 8 corners, no issue, and a valid
+  // embedding.
+  {
+    std::vector<double> dx;
+    std::vector<Triangle> dt;
+    makeUVSphere(48, 32, dx, dt);
+    const double c = std::cos(0.5236), sn = std::sin(0.5236);
+    for (std::size_t v = 0; v < dx.size() / 3; ++v)
+    {
+      const double x = dx[3 * v], y = dx[3 * v + 1], z = dx[3 * v + 2];
+      const double k = 0.6 + 0.4 * x * x;
+      const double X = 2.0 * x, Y = k * y, Z = k * z;
+      dx[3 * v] = c * X - sn * Y;
+      dx[3 * v + 1] = sn * X + c * Y;
+      dx[3 * v + 2] = Z;
+    }
+    PolycubeMesh dm;
+    ok &= check("dumbbell mesh builds", dm.build(dx, dt).ok());
+    std::vector<double> sphere;
+    double roundness = 1;
+    const std::vector<int> cl = computeCubeLabeling(dm, sphere, &roundness);
+    ok &= checkRange("dumbbell: spread of the flowed sphere's radii", roundness, 0, 0.1);
+    const ChartStructure ccs = analyzeCharts(dm, cl);
+    ok &= checkNear("dumbbell cube labeling: charts", ccs.numberOfCharts(), 6, 0);
+    ok &= checkNear("dumbbell cube labeling: corners", static_cast<double>(ccs.corners.size()), 8, 0);
+    ok &= checkNear("dumbbell cube labeling: issues", static_cast<double>(ccs.issues.size()), 0, 0);
+    PolycubeParams pc;
+    ok &= checkMap("dumbbell, cube labeling", computeEmbedding(dm, cl, sphere, pc), dt);
+  }
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

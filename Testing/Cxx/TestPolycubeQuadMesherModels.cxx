@@ -1,7 +1,8 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkPolycubeQuadMesher on the automatic polycube maps of vtkPolycubeMap: a generated sphere
-// and torus and the shared models cuboid_torus_with_step.stl, eight.off and bunny.obj. Where
+// and torus and the shared models cuboid_torus_with_step.stl, eight.off, bunny.obj and
+// fandisk.obj (the last two through the single-cube fallback of vtkPolycubeMap). Where
 // vtkPolycubeMap reports PolycubeValid = 1, the quad mesh must meet every criterion of issue 4
 // (only quads; closed, manifold, one component, M0's Euler characteristic; vertices on M0
 // within 1e-6 of the diagonal; no folded quad, mean scaled Jacobian >= 0.9; irregular vertices
@@ -127,7 +128,7 @@ int TestPolycubeQuadMesherModels(int, char*[])
     torus->Update();
     ok &= checkModel("generated torus", torus->GetOutput(), meshed);
   }
-  for (const char* name : { "cuboid_torus_with_step.stl", "eight.off", "bunny.obj" })
+  for (const char* name : { "cuboid_torus_with_step.stl", "eight.off", "bunny.obj", "fandisk.obj" })
   {
     const std::string path = modelPath(name);
     if (path.empty())
