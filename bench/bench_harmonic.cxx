@@ -10,6 +10,7 @@
 // analytic field f(r) = (1/r - 1)/(1/r1 - 1), so the table also gives the largest vertex error.
 //
 // usage: bench_harmonic [--case thick|thin|both] [--tets N] [--no-ldlt] [--ldlt-max-unknowns K]
+//                       [--quick]   (--quick: the default solver only)
 // The direct solvers (SimplicialLDLT, CHOLMOD) fill in heavily on 3D meshes (SimplicialLDLT
 // takes over a minute on the thick shell of 300k tets), so they run only where the unknowns
 // are at most K (default 150000: the 1M-tet thin shell, not the 1M-tet thick one; run
@@ -47,7 +48,7 @@ void smpFor(std::int64_t n, const hexshell::RangeBody& body)
 }
 
 void runCase(const char* name, double innerRadius, int outerLevel, int innerLevel,
-  std::int64_t targetTets, bool ldlt, std::int64_t ldltMax)
+  std::int64_t targetTets, bool ldlt, std::int64_t ldltMax, bool quick)
 {
   const double pi = 3.14159265358979323846;
   const double volume = 4.0 / 3.0 * pi * (1.0 - innerRadius * innerRadius * innerRadius);
@@ -81,6 +82,10 @@ void runCase(const char* name, double innerRadius, int outerLevel, int innerLeve
     { "CHOLMOD supernodal LLT", hexshell::HarmonicSolverType::Cholmod, true, false },
     { "Eigen SimplicialLDLT (peer)", hexshell::HarmonicSolverType::SimplicialLDLT, true, false },
   };
+  if (quick)
+  {
+    configs.resize(1);
+  }
   std::vector<Row> rows;
   for (const auto& c : configs)
   {
@@ -177,6 +182,7 @@ int main(int argc, char* argv[])
   std::string which = "both";
   std::int64_t tets = 1000000;
   bool ldlt = true;
+  bool quick = false;
   std::int64_t ldltMax = 150000;
   for (int i = 1; i < argc; ++i)
   {
@@ -187,6 +193,10 @@ int main(int argc, char* argv[])
     else if (!std::strcmp(argv[i], "--tets") && i + 1 < argc)
     {
       tets = std::atoll(argv[++i]);
+    }
+    else if (!std::strcmp(argv[i], "--quick"))
+    {
+      quick = true;
     }
     else if (!std::strcmp(argv[i], "--no-ldlt"))
     {
@@ -199,7 +209,7 @@ int main(int argc, char* argv[])
     else
     {
       std::cerr << "usage: bench_harmonic [--case thick|thin|both] [--tets N] [--no-ldlt] "
-                   "[--ldlt-max-unknowns K]\n";
+                   "[--ldlt-max-unknowns K] [--quick]\n";
       return 2;
     }
   }
@@ -213,12 +223,12 @@ int main(int argc, char* argv[])
   if (which == "thick" || which == "both")
   {
     const double edge = 0.031 / scale;
-    runCase("thick (Fig. 5)", 0.5, level(edge, 1.0), level(edge, 0.5), tets, ldlt, ldltMax);
+    runCase("thick (Fig. 5)", 0.5, level(edge, 1.0), level(edge, 0.5), tets, ldlt, ldltMax, quick);
   }
   if (which == "thin" || which == "both")
   {
     const double edge = 0.017 / scale;
-    runCase("thin", 0.95, level(edge, 1.0), level(edge, 0.95), tets, ldlt, ldltMax);
+    runCase("thin", 0.95, level(edge, 1.0), level(edge, 0.95), tets, ldlt, ldltMax, quick);
   }
   return 0;
 }

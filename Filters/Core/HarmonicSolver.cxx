@@ -13,15 +13,82 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
 #include <limits>
+#include <new>
 #include <sstream>
 #include <utility>
+#include <vector>
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
 
 namespace hexshell
 {
 namespace
 {
 using Clock = std::chrono::steady_clock;
+
+// Large work arrays. First touch of fresh memory is a page fault per 4 KiB page, and in
+// virtual machines such faults are slow (measured on the project's 2-core VM: 100 MB zeroed
+// in 0.7 s with 4 KiB pages, 0.03 s with 2 MiB pages), which made the assembly of a 1M-tet
+// mesh bound by page faults. On Linux, blocks of 4 MiB and more are therefore 2 MiB-aligned
+// and marked MADV_HUGEPAGE (transparent huge pages in "madvise" mode); elsewhere, and for
+// smaller blocks, this is the plain allocator.
+constexpr std::size_t kHugePage = std::size_t(2) << 20;
+constexpr std::size_t kBigBlock = std::size_t(4) << 20;
+template <class T>
+struct BigAlloc
+{
+  using value_type = T;
+  BigAlloc() = default;
+  template <class U>
+  BigAlloc(const BigAlloc<U>&)
+  {
+  }
+  T* allocate(std::size_t count)
+  {
+    const std::size_t bytes = count * sizeof(T);
+#ifdef __linux__
+    if (bytes >= kBigBlock)
+    {
+      const std::size_t rounded = (bytes + kHugePage - 1) / kHugePage * kHugePage;
+      void* p = nullptr;
+      if (posix_memalign(&p, kHugePage, rounded) != 0)
+      {
+        throw std::bad_alloc();
+      }
+      madvise(p, rounded, MADV_HUGEPAGE);
+      return static_cast<T*>(p);
+    }
+#endif
+    return static_cast<T*>(::operator new(bytes));
+  }
+  void deallocate(T* p, std::size_t count)
+  {
+#ifdef __linux__
+    if (count * sizeof(T) >= kBigBlock)
+    {
+      std::free(p);
+      return;
+    }
+#endif
+    ::operator delete(p);
+  }
+};
+template <class T, class U>
+bool operator==(const BigAlloc<T>&, const BigAlloc<U>&)
+{
+  return true;
+}
+template <class T, class U>
+bool operator!=(const BigAlloc<T>&, const BigAlloc<U>&)
+{
+  return false;
+}
+template <class T>
+using BigVector = std::vector<T, BigAlloc<T>>;
 double secondsSince(Clock::time_point t0)
 {
   return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -123,8 +190,8 @@ double maxEdgeLength(const double* pts, const std::int64_t* tet)
 // Compressed rows: start[i]..start[i+1] index into items.
 struct Csr
 {
-  std::vector<std::int64_t> start;
-  std::vector<std::int64_t> items;
+  BigVector<std::int64_t> start;
+  BigVector<std::int64_t> items;
 };
 
 // Number of edges on the shortest path from a set of sources (multi-source breadth-first
@@ -159,6 +226,15 @@ std::vector<double> hopDistance(const Csr& nbr, const int* boundary, int sourceC
 }
 
 using SpMat = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+
+// The reduced matrix in compressed rows (symmetric, so also its compressed columns: Eigen's
+// solvers see it through a Map).
+struct CsrMatrix
+{
+  std::int64_t rows = 0;
+  BigVector<int> outer, inner;
+  BigVector<double> val;
+};
 using Vec = Eigen::VectorXd;
 
 // Jacobi-preconditioned conjugate gradient on a symmetric matrix stored in compressed form
@@ -171,13 +247,13 @@ struct CgOutcome
   bool converged = false;
 };
 
-CgOutcome jacobiCg(const SpMat& A, const Vec& b, Vec& x, double tol, int maxIter,
+CgOutcome jacobiCg(const CsrMatrix& A, const Vec& b, Vec& x, double tol, int maxIter,
   const ParallelFor& pf)
 {
-  const std::int64_t n = A.rows();
-  const int* outer = A.outerIndexPtr();
-  const int* inner = A.innerIndexPtr();
-  const double* val = A.valuePtr();
+  const std::int64_t n = A.rows;
+  const int* outer = A.outer.data();
+  const int* inner = A.inner.data();
+  const double* val = A.val.data();
   Vec invDiag(n), r(n), p(n), q(n);
   const Blocks blocks(n);
   std::vector<double> part(2 * blocks.count);
@@ -300,12 +376,12 @@ CgOutcome jacobiCg(const SpMat& A, const Vec& b, Vec& x, double tol, int maxIter
 }
 
 // ||b - A x|| / ||b||, threaded and block-ordered.
-double relativeResidual(const SpMat& A, const Vec& b, const Vec& x, const ParallelFor& pf)
+double relativeResidual(const CsrMatrix& A, const Vec& b, const Vec& x, const ParallelFor& pf)
 {
-  const std::int64_t n = A.rows();
-  const int* outer = A.outerIndexPtr();
-  const int* inner = A.innerIndexPtr();
-  const double* val = A.valuePtr();
+  const std::int64_t n = A.rows;
+  const int* outer = A.outer.data();
+  const int* inner = A.inner.data();
+  const double* val = A.val.data();
   const Blocks blocks(n);
   std::vector<double> part(2 * blocks.count, 0.0);
   forRange(pf, blocks.count, [&](std::int64_t b0, std::int64_t b1) {
@@ -362,9 +438,13 @@ bool harmonicSolverAvailable(HarmonicSolverType type)
 #endif
 }
 
-HarmonicResult solveHarmonicField(const double* points, std::int64_t numberOfPoints,
+namespace
+{
+// The solve on the mesh as given (solveHarmonicField calls it on a locality-ordered copy).
+HarmonicResult solveInOrder(const double* points, std::int64_t numberOfPoints,
   const std::int64_t* tets, std::int64_t numberOfTets, const int* boundary,
-  const HarmonicParams& params)
+  const HarmonicParams& params, const std::int64_t* pointOrder = nullptr,
+  const std::int64_t* tetOrder = nullptr)
 {
   HarmonicResult res;
   const std::int64_t n = numberOfPoints, m = numberOfTets;
@@ -455,7 +535,7 @@ HarmonicResult solveHarmonicField(const double* points, std::int64_t numberOfPoi
   }
 
   // Phase 3: element matrices. w[6t + e] = |t| grad(phi_a) . grad(phi_b) for edge e = (a, b).
-  std::vector<double> w(6 * m), vol(m);
+  BigVector<double> w(6 * m), vol(m);
   const Blocks tetBlocks(m);
   std::vector<std::int64_t> degeneratePart(tetBlocks.count, 0);
   forRange(pf, tetBlocks.count, [&](std::int64_t b0, std::int64_t b1) {
@@ -505,33 +585,34 @@ HarmonicResult solveHarmonicField(const double* points, std::int64_t numberOfPoi
   // independent: two passes (count, then fill).
   Csr nbr;
   nbr.start.assign(n + 1, 0);
-  std::vector<double> offDiag;
+  BigVector<double> offDiag;
   {
-    // A row has about 15 distinct neighbours met about 5 times each: a linear search of the
-    // short list beats sorting the ~70 raw entries. Weights are summed in the fixed incidence
-    // order, so the sums do not depend on the threads.
-    auto gatherRow = [&](std::int64_t i, std::vector<std::int64_t>& cols, std::vector<double>& vals) {
+    // A row has about 15 distinct neighbours met about 5 times each. slot[j] (one array per
+    // thread, all -1 between rows) is j's position in the row being gathered, so each entry is
+    // found in O(1). Weights are summed in the fixed incidence order, so the sums do not
+    // depend on the threads.
+    auto gatherRow = [&](std::int64_t i, std::vector<std::int64_t>& cols, std::vector<double>& vals,
+                       std::vector<int>& slot) {
       cols.clear();
       vals.clear();
       for (std::int64_t k = incid.start[i]; k < incid.start[i + 1]; ++k)
       {
-        const std::int64_t t = incid.items[k] / 4;
-        const int a = static_cast<int>(incid.items[k] % 4);
+        const std::int64_t t = incid.items[k] >> 2;
+        const int a = static_cast<int>(incid.items[k] & 3);
+        const std::int64_t* tv = tets + 4 * t;
+        const double* wt = w.data() + 6 * t;
         for (int b = 0; b < 4; ++b)
         {
           if (b == a)
           {
             continue;
           }
-          const std::int64_t j = tets[4 * t + b];
-          const double wij = w[6 * t + EdgeOf[a][b]];
-          std::size_t s = 0;
-          while (s < cols.size() && cols[s] != j)
+          const std::int64_t j = tv[b];
+          const double wij = wt[EdgeOf[a][b]];
+          int& s = slot[j];
+          if (s < 0)
           {
-            ++s;
-          }
-          if (s == cols.size())
-          {
+            s = static_cast<int>(cols.size());
             cols.push_back(j);
             vals.push_back(wij);
           }
@@ -540,6 +621,10 @@ HarmonicResult solveHarmonicField(const double* points, std::int64_t numberOfPoi
             vals[s] += wij;
           }
         }
+      }
+      for (const std::int64_t j : cols)
+      {
+        slot[j] = -1;
       }
       // insertion sort by column (short rows)
       for (std::size_t s = 1; s < cols.size(); ++s)
@@ -556,36 +641,62 @@ HarmonicResult solveHarmonicField(const double* points, std::int64_t numberOfPoi
         vals[r] = v;
       }
     };
-    // One gather per row into a scratch area of 3 * (incident tets) slots, an upper bound of
-    // the row's length, then one compaction: rows are gathered once (the gather's scattered
-    // reads of the tets are the cost of this phase).
-    std::vector<std::int64_t> scratchCols(3 * static_cast<std::size_t>(4 * m));
-    std::vector<double> scratchVals(3 * static_cast<std::size_t>(4 * m));
+    // Two passes over the rows, written straight into the compressed rows (no scratch copy):
+    // the row lengths, then the sorted rows with their summed weights.
+    std::vector<std::int64_t> rowLength(n);
+    forRange(pf, n, [&](std::int64_t i0, std::int64_t i1) {
+      static thread_local std::vector<int> slot;
+      if (slot.size() < static_cast<std::size_t>(n))
+      {
+        slot.assign(n, -1);
+      }
+      std::vector<std::int64_t> seen;
+      seen.reserve(64);
+      for (std::int64_t i = i0; i < i1; ++i)
+      {
+        seen.clear();
+        for (std::int64_t k = incid.start[i]; k < incid.start[i + 1]; ++k)
+        {
+          const std::int64_t* tv = tets + 4 * (incid.items[k] >> 2);
+          const int a = static_cast<int>(incid.items[k] & 3);
+          for (int b = 0; b < 4; ++b)
+          {
+            if (b != a && slot[tv[b]] < 0)
+            {
+              slot[tv[b]] = 0;
+              seen.push_back(tv[b]);
+            }
+          }
+        }
+        for (const std::int64_t j : seen)
+        {
+          slot[j] = -1;
+        }
+        rowLength[i] = static_cast<std::int64_t>(seen.size());
+      }
+    });
+    for (std::int64_t i = 0; i < n; ++i)
+    {
+      nbr.start[i + 1] = nbr.start[i] + rowLength[i];
+    }
+    std::vector<std::int64_t>().swap(rowLength);
+    nbr.items.resize(nbr.start[n]);
+    offDiag.resize(nbr.start[n]);
     forRange(pf, n, [&](std::int64_t i0, std::int64_t i1) {
       std::vector<std::int64_t> cols;
       std::vector<double> vals;
       cols.reserve(64);
       vals.reserve(64);
-      for (std::int64_t i = i0; i < i1; ++i)
+      static thread_local std::vector<int> slot;
+      if (slot.size() < static_cast<std::size_t>(n))
       {
-        gatherRow(i, cols, vals);
-        nbr.start[i + 1] = static_cast<std::int64_t>(cols.size());
-        std::copy(cols.begin(), cols.end(), scratchCols.begin() + 3 * incid.start[i]);
-        std::copy(vals.begin(), vals.end(), scratchVals.begin() + 3 * incid.start[i]);
+        slot.assign(n, -1);
       }
-    });
-    for (std::int64_t i = 0; i < n; ++i)
-    {
-      nbr.start[i + 1] += nbr.start[i];
-    }
-    nbr.items.resize(nbr.start[n]);
-    offDiag.resize(nbr.start[n]);
-    forRange(pf, n, [&](std::int64_t i0, std::int64_t i1) {
       for (std::int64_t i = i0; i < i1; ++i)
       {
-        const std::int64_t len = nbr.start[i + 1] - nbr.start[i];
-        std::copy_n(scratchCols.begin() + 3 * incid.start[i], len, nbr.items.begin() + nbr.start[i]);
-        std::copy_n(scratchVals.begin() + 3 * incid.start[i], len, offDiag.begin() + nbr.start[i]);
+        gatherRow(i, cols, vals, slot);
+        std::copy(cols.begin(), cols.end(), nbr.items.begin() + nbr.start[i]);
+        std::copy(vals.begin(), vals.end(), offDiag.begin() + nbr.start[i]);
       }
     });
   }
@@ -671,14 +782,16 @@ HarmonicResult solveHarmonicField(const double* points, std::int64_t numberOfPoi
     outer[u + 1] = static_cast<int>(nnz);
   }
   res.numberOfNonZeros = nnz;
-  SpMat A(nu, nu);
-  A.resizeNonZeros(nnz);
-  std::copy(outer.begin(), outer.end(), A.outerIndexPtr());
+  CsrMatrix A;
+  A.rows = nu;
+  A.outer.assign(outer.begin(), outer.end());
+  A.inner.resize(nnz);
+  A.val.resize(nnz);
   // Values of A and of the right-hand side from offDiag (rerun after a maximum-principle repair
   // changed offDiag; the pattern stays).
   auto fillMatrix = [&]() {
-    int* inner = A.innerIndexPtr();
-    double* val = A.valuePtr();
+    int* inner = A.inner.data();
+    double* val = A.val.data();
     forRange(pf, nu, [&](std::int64_t u0, std::int64_t u1) {
       for (std::int64_t u = u0; u < u1; ++u)
       {
@@ -768,7 +881,8 @@ HarmonicResult solveHarmonicField(const double* points, std::int64_t numberOfPoi
           cg;
         cg.setTolerance(params.tolerance);
         cg.setMaxIterations(maxIter);
-        cg.compute(A);
+        const SpMat As = Eigen::Map<const SpMat>(nu, nu, nnz, A.outer.data(), A.inner.data(), A.val.data());
+        cg.compute(As);
         if (cg.info() != Eigen::Success)
         {
           res.fail(Status::Failed, "the incomplete Cholesky factorization failed");
@@ -781,7 +895,8 @@ HarmonicResult solveHarmonicField(const double* points, std::int64_t numberOfPoi
       }
       case HarmonicSolverType::SimplicialLDLT:
       {
-        Eigen::SimplicialLDLT<SpMat, Eigen::Lower> ldlt(A);
+        const SpMat As = Eigen::Map<const SpMat>(nu, nu, nnz, A.outer.data(), A.inner.data(), A.val.data());
+        Eigen::SimplicialLDLT<SpMat, Eigen::Lower> ldlt(As);
         if (ldlt.info() != Eigen::Success)
         {
           res.fail(Status::Failed,
@@ -794,7 +909,8 @@ HarmonicResult solveHarmonicField(const double* points, std::int64_t numberOfPoi
       case HarmonicSolverType::Cholmod:
       {
 #ifdef HEXSHELL_HAVE_CHOLMOD
-        Eigen::CholmodSupernodalLLT<SpMat, Eigen::Lower> llt(A);
+        const SpMat As = Eigen::Map<const SpMat>(nu, nu, nnz, A.outer.data(), A.inner.data(), A.val.data());
+        Eigen::CholmodSupernodalLLT<SpMat, Eigen::Lower> llt(As);
         if (llt.info() != Eigen::Success)
         {
           res.fail(Status::Failed,
@@ -954,20 +1070,19 @@ HarmonicResult solveHarmonicField(const double* points, std::int64_t numberOfPoi
 
   // Phase 7: the field, the gradients and the checks.
   t0 = Clock::now();
-  res.field.assign(n, 0.0);
+  BigVector<double> fI(n, 0.0), cgI(3 * m, 0.0), pgI(3 * n, 0.0);
   for (std::int64_t i = 0; i < n; ++i)
   {
     if (boundary[i] == 1 && incid.start[i + 1] > incid.start[i])
     {
-      res.field[i] = 1.0;
+      fI[i] = 1.0;
     }
   }
   for (std::int64_t u = 0; u < nu; ++u)
   {
-    res.field[pointOf[u]] = x[u];
+    fI[pointOf[u]] = x[u];
   }
-  const std::vector<double>& f = res.field;
-  res.cellGradient.assign(3 * m, 0.0);
+  const BigVector<double>& f = fI;
   forRange(pf, m, [&](std::int64_t t0_, std::int64_t t1) {
     for (std::int64_t t = t0_; t < t1; ++t)
     {
@@ -982,11 +1097,10 @@ HarmonicResult solveHarmonicField(const double* points, std::int64_t numberOfPoi
         {
           s += (f[tets[4 * t + k]] - f0) * g[k][c];
         }
-        res.cellGradient[3 * t + c] = s;
+        cgI[3 * t + c] = s;
       }
     }
   });
-  res.pointGradient.assign(3 * n, 0.0);
   forRange(pf, n, [&](std::int64_t i0, std::int64_t i1) {
     for (std::int64_t i = i0; i < i1; ++i)
     {
@@ -996,7 +1110,7 @@ HarmonicResult solveHarmonicField(const double* points, std::int64_t numberOfPoi
         const std::int64_t t = incid.items[k] / 4;
         for (int c = 0; c < 3; ++c)
         {
-          s[c] += vol[t] * res.cellGradient[3 * t + c];
+          s[c] += vol[t] * cgI[3 * t + c];
         }
         vs += vol[t];
       }
@@ -1004,9 +1118,29 @@ HarmonicResult solveHarmonicField(const double* points, std::int64_t numberOfPoi
       {
         for (int c = 0; c < 3; ++c)
         {
-          res.pointGradient[3 * i + c] = s[c] / vs;
+          pgI[3 * i + c] = s[c] / vs;
         }
       }
+    }
+  });
+  // The results, in the caller's numbering (pointOrder[k] / tetOrder[t]: the caller's id of
+  // point k / tet t; nullptr: the same).
+  res.field.resize(n);
+  res.pointGradient.resize(3 * n);
+  res.cellGradient.resize(3 * m);
+  forRange(pf, n, [&](std::int64_t k0, std::int64_t k1) {
+    for (std::int64_t k = k0; k < k1; ++k)
+    {
+      const std::int64_t i = pointOrder ? pointOrder[k] : k;
+      res.field[i] = fI[k];
+      std::copy(&pgI[3 * k], &pgI[3 * k] + 3, &res.pointGradient[3 * i]);
+    }
+  });
+  forRange(pf, m, [&](std::int64_t t0_, std::int64_t t1) {
+    for (std::int64_t t = t0_; t < t1; ++t)
+    {
+      const std::int64_t e = tetOrder ? tetOrder[t] : t;
+      std::copy(&cgI[3 * t], &cgI[3 * t] + 3, &res.cellGradient[3 * e]);
     }
   });
   res.minimumValue = std::numeric_limits<double>::infinity();
@@ -1043,6 +1177,144 @@ HarmonicResult solveHarmonicField(const double* points, std::int64_t numberOfPoi
        << params.tolerance << "): raise the tolerance or the iteration limit";
     res.fail(Status::NotConverged, os.str());
   }
+  return res;
+}
+
+}
+
+HarmonicResult solveHarmonicField(const double* points, std::int64_t numberOfPoints,
+  const std::int64_t* tets, std::int64_t numberOfTets, const int* boundary,
+  const HarmonicParams& params)
+{
+  const std::int64_t n = numberOfPoints, m = numberOfTets;
+  const ParallelFor& pf = params.parallelFor;
+  if (n <= 0 || m <= 0 || !points || !tets || !boundary)
+  {
+    return solveInOrder(points, n, tets, m, boundary, params); // reports the problem
+  }
+  const auto t0 = Clock::now();
+  // Invalid ids or coordinates: the in-order solve reports them in the caller's numbering.
+  const Blocks tetBlocks(m), pointBlocks(n);
+  std::vector<char> badPart(tetBlocks.count + pointBlocks.count, 0);
+  forRange(pf, tetBlocks.count, [&](std::int64_t b0, std::int64_t b1) {
+    for (std::int64_t bl = b0; bl < b1; ++bl)
+    {
+      for (std::int64_t k = 4 * tetBlocks.begin(bl); k < 4 * tetBlocks.end(bl); ++k)
+      {
+        badPart[bl] |= tets[k] < 0 || tets[k] >= n;
+      }
+    }
+  });
+  forRange(pf, pointBlocks.count, [&](std::int64_t b0, std::int64_t b1) {
+    for (std::int64_t bl = b0; bl < b1; ++bl)
+    {
+      for (std::int64_t k = 3 * pointBlocks.begin(bl); k < 3 * pointBlocks.end(bl); ++k)
+      {
+        badPart[tetBlocks.count + bl] |= !std::isfinite(points[k]);
+      }
+    }
+  });
+  if (std::find(badPart.begin(), badPart.end(), 1) != badPart.end())
+  {
+    return solveInOrder(points, n, tets, m, boundary, params);
+  }
+
+  // Locality: the vertices renumbered along a Morton (Z-order) curve of their positions and
+  // the tets sorted by their smallest new vertex id, so that a row's tets, its neighbours and
+  // the vector entries a matrix row reads sit close in memory (meshers such as TetGen emit
+  // Steiner points and tets in refinement order, which is nearly random in space).
+  double lo[3] = { points[0], points[1], points[2] }, hi[3] = { lo[0], lo[1], lo[2] };
+  for (std::int64_t i = 0; i < n; ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      lo[c] = std::min(lo[c], points[3 * i + c]);
+      hi[c] = std::max(hi[c], points[3 * i + c]);
+    }
+  }
+  const double span = std::max({ hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 1e-300 });
+  auto spread = [](std::uint64_t x) {
+    x &= 0x1fffff;
+    x = (x | x << 32) & 0x1f00000000ffffULL;
+    x = (x | x << 16) & 0x1f0000ff0000ffULL;
+    x = (x | x << 8) & 0x100f00f00f00f00fULL;
+    x = (x | x << 4) & 0x10c30c30c30c30c3ULL;
+    x = (x | x << 2) & 0x1249249249249249ULL;
+    return x;
+  };
+  std::vector<std::pair<std::uint64_t, std::int64_t>> keyed(n);
+  forRange(pf, n, [&](std::int64_t i0, std::int64_t i1) {
+    for (std::int64_t i = i0; i < i1; ++i)
+    {
+      std::uint64_t key = 0;
+      for (int c = 0; c < 3; ++c)
+      {
+        const double u = (points[3 * i + c] - lo[c]) / span * 2097151.0;
+        key |= spread(static_cast<std::uint64_t>(std::min(2097151.0, std::max(0.0, u)))) << c;
+      }
+      keyed[i] = { key, i };
+    }
+  });
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<std::int64_t> newId(n);
+  std::vector<double> pts(3 * n);
+  std::vector<int> bnd(n);
+  forRange(pf, n, [&](std::int64_t k0, std::int64_t k1) {
+    for (std::int64_t k = k0; k < k1; ++k)
+    {
+      const std::int64_t i = keyed[k].second;
+      newId[i] = k;
+      std::copy(points + 3 * i, points + 3 * i + 3, &pts[3 * k]);
+      bnd[k] = boundary[i];
+    }
+  });
+  std::vector<std::int64_t> pointOrder(n);
+  for (std::int64_t k = 0; k < n; ++k)
+  {
+    pointOrder[k] = keyed[k].second;
+  }
+  std::vector<std::pair<std::uint64_t, std::int64_t>>().swap(keyed);
+  // Tets: counting sort by the smallest new vertex id (stable, O(m)).
+  BigVector<std::int64_t> minId(m);
+  forRange(pf, m, [&](std::int64_t t0_, std::int64_t t1) {
+    for (std::int64_t t = t0_; t < t1; ++t)
+    {
+      const std::int64_t* v = tets + 4 * t;
+      minId[t] = std::min(std::min(newId[v[0]], newId[v[1]]), std::min(newId[v[2]], newId[v[3]]));
+    }
+  });
+  std::vector<std::int64_t> bucket(n + 1, 0);
+  BigVector<std::int64_t> tetOrder(m);
+  for (std::int64_t t = 0; t < m; ++t)
+  {
+    ++bucket[minId[t] + 1];
+  }
+  for (std::int64_t i = 0; i < n; ++i)
+  {
+    bucket[i + 1] += bucket[i];
+  }
+  for (std::int64_t t = 0; t < m; ++t)
+  {
+    tetOrder[bucket[minId[t]]++] = t;
+  }
+  BigVector<std::int64_t>().swap(minId);
+  std::vector<std::int64_t>().swap(bucket);
+  BigVector<std::int64_t> tv(4 * m);
+  forRange(pf, m, [&](std::int64_t p0, std::int64_t p1) {
+    for (std::int64_t p = p0; p < p1; ++p)
+    {
+      const std::int64_t* v = tets + 4 * tetOrder[p];
+      for (int k = 0; k < 4; ++k)
+      {
+        tv[4 * p + k] = newId[v[k]];
+      }
+    }
+  });
+  const double reorderSeconds = secondsSince(t0);
+
+  HarmonicResult res =
+    solveInOrder(pts.data(), n, tv.data(), m, bnd.data(), params, pointOrder.data(), tetOrder.data());
+  res.assemblySeconds += reorderSeconds;
   return res;
 }
 }

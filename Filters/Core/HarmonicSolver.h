@@ -19,6 +19,14 @@
  * across) HarmonicParams::enforceMaximumPrinciple drops the positive couplings around the
  * offending vertices and solves again (see there); HarmonicResult::clippedEdges says how many.
  *
+ * Memory order: the solve runs on an internal copy whose vertices follow a Morton curve and
+ * whose tets are sorted by their smallest vertex, so that the rows, their tets and the vector
+ * entries a matrix row reads are close in memory (meshers emit Steiner points and tets in
+ * refinement order, nearly random in space); the matrix pattern is built row by row in two
+ * threaded passes straight into compressed rows, and large work arrays use transparent huge
+ * pages on Linux (first-touch page faults dominated the assembly on a VM). Every result is in
+ * the caller's numbering. Measured in bench/bench_harmonic.cxx.
+ *
  * Threads: the per-tet, per-vertex and vector loops run through the ParallelFor callback of
  * the parameters (the VTK filter passes one built on vtkSMPTools); without one they run
  * serially. Every reduction is split into fixed blocks and summed in block order, so the
