@@ -121,24 +121,34 @@ struct ShellSurfaces
   }
 
   /// Interior seeds: on the segment from every vertex of M0 to its closest point on M1, the
-  /// points at k/n, k = 1..n-1, n = max(3, round(length / h)): layers across the shell that
-  /// TetGen cannot make itself when it must keep boundary triangles larger than the thickness.
-  [[maybe_unused]] std::vector<double> seeds(double h) const
+  /// points at k/n, k = 1..n-1, n = max(3, round(length / h)), each moved by a deterministic
+  /// pseudo-random offset of at most 5% of the layer spacing per coordinate (exactly collinear
+  /// and cospherical seeds, e.g. along the diagonals of a cube in a cube, make TetGen 1.5.0
+  /// fail an assertion).
+  std::vector<double> seeds(double h) const
   {
     std::vector<double> out;
     vtkNew<vtkGenericCell> cell;
+    std::uint64_t state = 0x2545f4914f6cdd1dULL;
+    auto jitter = [&state]() {
+      state ^= state << 13;
+      state ^= state >> 7;
+      state ^= state << 17;
+      return static_cast<double>(state >> 11) * (2.0 / 9007199254740992.0) - 1.0; // [-1, 1)
+    };
     for (vtkIdType v : this->vertices[0])
     {
       double x[3], q[3];
       this->points->GetPoint(v, x);
       const double d = this->closest(1, x, q, cell);
-      const int n = std::max(3, static_cast<int>(std::lround(d / h)));
+      const int n = std::max(3, std::min(1000, static_cast<int>(std::lround(d / h))));
+      const double amplitude = 0.05 * d / n;
       for (int k = 1; k < n; ++k)
       {
         const double f = static_cast<double>(k) / n;
         for (int c = 0; c < 3; ++c)
         {
-          out.push_back(x[c] + f * (q[c] - x[c]));
+          out.push_back(x[c] + f * (q[c] - x[c]) + amplitude * jitter());
         }
       }
     }
@@ -334,9 +344,10 @@ int vtkShellTetMesher::RequestData(vtkInformation* vtkNotUsed(request),
   params.maxVolume = h * h * h / (6.0 * std::sqrt(2.0));
   params.radiusEdgeRatio = this->RadiusEdgeRatio;
   params.preserveBoundary = this->PreserveBoundary;
-  // Interior seeds (surfaces.seeds(h), TetGen -i) would put layers across thin shells whose
-  // kept boundary triangles are larger than the thickness, but TetGen 1.5.0 can crash locating
-  // them in a carved mesh (seen on a cube in a cube), so they stay off until that is solved.
+  if (this->InteriorSeeds)
+  {
+    params.interiorPoints = surfaces.seeds(h);
+  }
   auto progress = [this](double f, const char* phase) {
     this->SetProgressText(phase);
     this->UpdateProgress(0.05 + 0.85 * f);
@@ -348,10 +359,18 @@ int vtkShellTetMesher::RequestData(vtkInformation* vtkNotUsed(request),
     vtkErrorMacro("Tet meshing of the shell failed: " << r.message << ".");
     return 0;
   }
+  if (!r.seedFailure.empty())
+  {
+    vtkWarningMacro("TetGen failed with the interior seeds (" << r.seedFailure
+                                                               << "); the shell was meshed "
+                                                                  "without them, so fewer than "
+                                                                  "three tets may lie across it.");
+  }
   vtkDebugMacro("TetGen " << r.switches << ": " << r.tets.size() / 4 << " tets, " << r.holes
-                          << " cavities removed, " << r.initialSameBoundaryTets
+                          << " cavities removed, " << r.seedPoints << " seeds ("
+                          << r.seedPointsDropped << " outside), " << r.initialSameBoundaryTets
                           << " same-boundary tets split with " << r.insertedPoints
-                          << " points in " << r.steinerRounds << " rounds");
+                          << " points");
 
   // Phase 4: the output grid.
   const vtkIdType nPts = static_cast<vtkIdType>(r.points.size() / 3);
@@ -389,6 +408,10 @@ int vtkShellTetMesher::RequestData(vtkInformation* vtkNotUsed(request),
   addFieldValue(fd, "MaximumRadiusEdgeRatio", maxRadiusEdge);
   addFieldValue(fd, "TargetEdgeLength", h);
   addFieldValue(fd, "EstimatedThickness", thickness);
+  vtkNew<vtkIntArray> seedsUsed;
+  seedsUsed->SetName("InteriorSeedsUsed");
+  seedsUsed->InsertNextValue(static_cast<int>(r.seedPoints - r.seedPointsDropped));
+  fd->AddArray(seedsUsed);
   vtkNew<vtkIntArray> steiner;
   steiner->SetName("SteinerPointsAdded");
   steiner->InsertNextValue(static_cast<int>(r.insertedPoints));
@@ -404,4 +427,5 @@ void vtkShellTetMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TargetEdgeLength: " << this->TargetEdgeLength << "\n";
   os << indent << "RadiusEdgeRatio: " << this->RadiusEdgeRatio << "\n";
   os << indent << "PreserveBoundary: " << (this->PreserveBoundary ? "On" : "Off") << "\n";
+  os << indent << "InteriorSeeds: " << (this->InteriorSeeds ? "On" : "Off") << "\n";
 }

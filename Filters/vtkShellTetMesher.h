@@ -19,13 +19,15 @@
  * Output: vtkUnstructuredGrid of VTK_TETRA cells only, every one of positive volume.
  * - Points: with PreserveBoundary on, point i of the output is point i of the input for every
  *   input point (so the vertices of M0 keep their ids) and the boundary triangles of the mesh
- *   are exactly the input triangles; the Steiner points that TetGen adds follow.
+ *   are exactly the input triangles; the interior seeds kept, TetGen's Steiner points and the
+ *   face centroids of the same-boundary splits follow.
  * - Point data `ShellBoundary` (vtkIntArray, 1 component): 0 on M0, 1 on M1, -1 inside.
  * - Field data (vtkDoubleArray, 1 tuple each): `MinimumDihedralAngle` (degrees, over all tets),
  *   `MaximumRadiusEdgeRatio` (circumradius / shortest edge, over all tets),
  *   `TargetEdgeLength` (the edge length actually used, model units), `EstimatedThickness` (the
  *   thickness estimate behind the automatic edge length, model units); (vtkIntArray)
- *   `SteinerPointsAdded` (points inserted to split tets with four vertices on one boundary).
+ *   `InteriorSeedsUsed` (seed points kept in the mesh), `SteinerPointsAdded` (face centroids
+ *   inserted to split tets with four vertices on one boundary).
  * - No tet has its four vertices on one boundary: such a tet would have a zero harmonic
  *   gradient and stop every integral curve that enters it.
  *
@@ -33,21 +35,35 @@
  * into regions bounded by the input triangles; the region bounded by both surfaces is the
  * shell, and a point inside each other region becomes a TetGen hole. The quality mesh follows
  * (TetGen -pq<RadiusEdgeRatio>a<volume>, -Y when PreserveBoundary is on), with the volume
- * bound of a regular tet of edge TargetEdgeLength. The centroids of tets with four vertices on
- * one boundary are then inserted (TetGen -ri), round after round, until none is left.
- * TargetEdgeLength 0 picks a third of the shell thickness (its 10th percentile, measured as
- * the distance from the vertices of each surface to the other surface), so that every
- * integral curve from M0 to M1 crosses at least about three tets.
+ * bound of a regular tet of edge TargetEdgeLength. With PreserveBoundary on TetGen may not
+ * split a boundary triangle and rejects every refinement point that encroaches on one, so
+ * where the triangles are larger than the thickness (the usual case for a thin offset shell)
+ * it cannot refine near the boundary and tets span the shell. InteriorSeeds (default on)
+ * therefore adds layers of points across the shell to TetGen's input: on the segment from
+ * each vertex of M0 to its closest point on M1, the points at k/n, k = 1..n-1,
+ * n = max(3, round(length / TargetEdgeLength)), jittered by at most 5% of the layer spacing
+ * (exactly collinear seeds make TetGen 1.5.0 fail). Seeds that fall outside the shell are
+ * dropped. Finally, for each tet with four vertices on one boundary, an interior face whose
+ * other tet reaches off that boundary is split at its centroid (both tets become three), so
+ * the new point takes a value of f between the two boundaries. TargetEdgeLength 0 picks a third of the shell thickness (its 10th percentile,
+ * measured as the distance from the vertices of each surface to the other surface).
+ * Measured (bench/bench_tetgen, |d| = 1% of the diagonal, 500 integral curves per shell):
+ * the median curve crosses 5 to 9 tets and fewer than 0.3% of the curves cross fewer than 3
+ * (97% without the seeds) on the bunny, eight, rocker-arm and kitten.
+ *
+ * TetGen 1.5.0 aborts the whole process on some inputs (failed assertions); on POSIX systems
+ * it runs in a child process (see Core/ShellTetMesh.h), so such a failure is reported as an
+ * error (or, with the seeds, the shell is meshed again without them, with a warning) instead
+ * of ending ParaView.
  *
  * @warning Rejected with an error and an empty output: a missing or non-integer
  * `ShellBoundary` array, cells other than triangles, only one boundary present, labels other
  * than 0 and 1, unused points, a point on both surfaces, surfaces that are not nested, and
  * anything TetGen cannot mesh (a self-intersecting input, or M0 and M1 touching, is named as
- * such). With PreserveBoundary on, TetGen rejects every refinement point that encroaches on a
- * kept boundary triangle: where the triangles are larger than the thickness (usual for a thin
- * offset shell) the tets span the shell and can be flat (minimum dihedral angle under a degree
- * on the shared models), and fewer than three tets may lie across it. PreserveBoundary off or
- * a finer M0 helps. TetGen itself is serial.
+ * such). With PreserveBoundary on, tets next to big boundary triangles can be flat (minimum
+ * dihedral angle under a degree on the shared models), and the seeds only guarantee layers
+ * along the segments from M0's vertices: a few integral curves (0.2% on the bunny) still cross
+ * fewer than three tets. TetGen itself is serial.
  *
  * @sa vtkOffsetShell vtkShellHarmonicField
  */
@@ -94,6 +110,21 @@ public:
   vtkBooleanMacro(PreserveBoundary, bool);
   ///@}
 
+  ///@{
+  /**
+   * Seed layers of interior points across the shell before TetGen meshes it: on the segment
+   * from each vertex of M0 to its closest point on M1, the points at k/n (k = 1..n-1,
+   * n = max(3, round(length / TargetEdgeLength)), slightly jittered). With PreserveBoundary on,
+   * TetGen may not split a boundary triangle and rejects every point that encroaches on one,
+   * so where the triangles are larger than the thickness (the usual case for a thin offset
+   * shell) only these seeds put vertices inside, and the tets would otherwise span the shell.
+   * Off: TetGen's quality mesh alone. Default: on.
+   */
+  vtkSetMacro(InteriorSeeds, bool);
+  vtkGetMacro(InteriorSeeds, bool);
+  vtkBooleanMacro(InteriorSeeds, bool);
+  ///@}
+
 protected:
   vtkShellTetMesher();
   ~vtkShellTetMesher() override;
@@ -104,6 +135,7 @@ protected:
   double TargetEdgeLength = 0.0;
   double RadiusEdgeRatio = 1.5;
   bool PreserveBoundary = true;
+  bool InteriorSeeds = true;
 
 private:
   vtkShellTetMesher(const vtkShellTetMesher&) = delete;

@@ -1,39 +1,41 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
 // SPDX-License-Identifier: BSD-3-Clause
 // Benchmark of vtkShellTetMesher (TetGen) on the shells of the shared models (default: bunny
-// and skull) at |d| = 1% of the bounding-box diagonal, inward. M1 comes from vtkOffsetShell
-// when the module has it, else from moving each vertex along its normal by -d (a hand-made
-// shell of the same size). Per model: the mesher's time with its defaults, and in the same run
-// the peer, one plain TetGen call on the same input (-pY: the constrained Delaunay mesh alone,
-// the floor of any TetGen-based mesher: no quality, no cavity removal, no Steiner rounds), plus sizes, quality and the fewest / median tets crossed along the
-// segments from M0's vertices to the closest points of M1 (a proxy for the integral curves).
+// and skull) at |d| = P% of the bounding-box diagonal (default 1%, inward; --both-signs adds
+// outward), M1 from vtkOffsetShell. Per model and sign: the mesher's time with its defaults,
+// the tet and point counts, the interior seeds used (InteriorSeeds), the Steiner points,
+// the minimum dihedral angle, and the tets crossed from M0 to M1 (fewest / median / share of
+// curves under 3) along two kinds of path:
+//  - seg: the segment from an M0 vertex to its closest point on M1;
+//  - curve: the integral curve of the harmonic field (vtkShellHarmonicField, then
+//    vtkShellStreamTracer, RK4) from that vertex to M1, the path the hex sweep follows.
+// A path's count is the number of distinct tets that contain its points sampled every
+// thickness / 64 (the ends excluded), so a tet only grazed at an edge may be missed: the counts
+// are lower bounds. Up to --paths N (default 1000) evenly spread M0 vertices are used.
+// In the same run, the peer: one plain TetGen -pY call on the same input (the constrained
+// Delaunay mesh alone, the floor of any TetGen-based mesher). --compare adds a row with
+// InteriorSeeds off (TetGen's quality mesh alone, the mesher before the seeds). Times are wall
+// clock: TetGen runs in a child process, so the process CPU time leaves it out.
 //
-// usage: bench_tetgen [model ...]   (models from $HEXSHELL_MODELS_DIR or ../shared/models)
+// usage: bench_tetgen [--percent P] [--both-signs | --outward] [--compare] [--paths N] [model ...]
+//        (models from $HEXSHELL_MODELS_DIR or ../shared/models)
+#include "vtkHexShellSurfaceReader.h"
+#include "vtkOffsetShell.h"
+#include "vtkShellHarmonicField.h"
+#include "vtkShellStreamTracer.h"
 #include "vtkShellTetMesher.h"
 
-#if __has_include("vtkOffsetShell.h")
-#include "vtkOffsetShell.h"
-#define HEXSHELL_BENCH_HAVE_OFFSET 1
-#endif
-
-#include "vtkHexShellSurfaceReader.h"
-
-#include "vtkAppendPolyData.h"
+#include "vtkCellArray.h"
 #include "vtkCellData.h"
-#include "vtkCleanPolyData.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkGenericCell.h"
-#include "vtkIdList.h"
-#include "vtkIntArray.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkPolyDataNormals.h"
 #include "vtkStaticCellLocator.h"
-#include "vtkTriangleFilter.h"
 #include "vtkUnstructuredGrid.h"
 
 #ifndef TETLIBRARY
@@ -46,17 +48,12 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <ctime>
+#include <cstring>
 #include <string>
 #include <vector>
 
 namespace
 {
-double cpu()
-{
-  return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
-}
-
 double now()
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -72,76 +69,8 @@ std::string modelsDir()
 #endif
 }
 
-vtkSmartPointer<vtkPolyData> label(vtkPolyData* pd, int value)
-{
-  auto out = vtkSmartPointer<vtkPolyData>::New();
-  out->ShallowCopy(pd);
-  out->GetPointData()->Initialize();
-  out->GetCellData()->Initialize();
-  vtkNew<vtkIntArray> b;
-  b->SetName("ShellBoundary");
-  b->SetNumberOfTuples(out->GetNumberOfCells());
-  b->FillValue(value);
-  out->GetCellData()->AddArray(b);
-  return out;
-}
-
-/// M0 + M1 (vertex normals, consistently outward) moved by -d: a hand-made inward shell.
-vtkSmartPointer<vtkPolyData> normalOffsetShell(vtkPolyData* m0, double d, std::string& how)
-{
-  vtkNew<vtkPolyDataNormals> normals;
-  normals->SetInputData(m0);
-  normals->ComputePointNormalsOn();
-  normals->ComputeCellNormalsOff();
-  normals->SplittingOff();
-  normals->ConsistencyOn();
-  normals->AutoOrientNormalsOn();
-  normals->Update();
-  vtkPolyData* withNormals = normals->GetOutput();
-  vtkDataArray* n = withNormals->GetPointData()->GetNormals();
-  vtkNew<vtkPoints> pts;
-  pts->SetDataTypeToDouble();
-  pts->SetNumberOfPoints(withNormals->GetNumberOfPoints());
-  for (vtkIdType i = 0; i < withNormals->GetNumberOfPoints(); ++i)
-  {
-    double x[3], v[3];
-    withNormals->GetPoint(i, x);
-    n->GetTuple(i, v);
-    pts->SetPoint(i, x[0] - d * v[0], x[1] - d * v[1], x[2] - d * v[2]);
-  }
-  vtkNew<vtkPolyData> m1;
-  m1->SetPoints(pts);
-  m1->SetPolys(withNormals->GetPolys());
-  vtkNew<vtkAppendPolyData> app;
-  app->AddInputData(label(withNormals, 0));
-  app->AddInputData(label(m1, 1));
-  app->Update();
-  how = "normal offset";
-  auto out = vtkSmartPointer<vtkPolyData>::New();
-  out->ShallowCopy(app->GetOutput());
-  return out;
-}
-
-vtkSmartPointer<vtkPolyData> makeShell(vtkPolyData* m0, double d, std::string& how)
-{
-#ifdef HEXSHELL_BENCH_HAVE_OFFSET
-  vtkNew<vtkOffsetShell> offset;
-  offset->SetInputData(m0);
-  offset->SetThickness(-d);
-  offset->Update();
-  if (offset->GetOutput()->GetNumberOfCells() > 0)
-  {
-    how = "vtkOffsetShell";
-    auto out = vtkSmartPointer<vtkPolyData>::New();
-    out->ShallowCopy(offset->GetOutput());
-    return out;
-  }
-#endif
-  return normalOffsetShell(m0, d, how);
-}
-
-/// One plain TetGen -pY call on the labelled triangles (the peer).
-double plainTetGen(vtkPolyData* shell, double maxVolume, long long& tets)
+/// One plain TetGen -pY call on the labelled triangles (the peer); returns the wall time.
+double plainTetGen(vtkPolyData* shell, long long& tets)
 {
   tetgenio in, out;
   in.firstnumber = 0;
@@ -170,9 +99,7 @@ double plainTetGen(vtkPolyData* shell, double maxVolume, long long& tets)
       f.polygonlist[0].vertexlist[k] = static_cast<int>(ids[k]);
     }
   }
-  char sw[128];
-  (void)maxVolume;
-  std::snprintf(sw, sizeof(sw), "pYQ");
+  char sw[] = "pYQ";
   const double t0 = now();
   try
   {
@@ -188,26 +115,78 @@ double plainTetGen(vtkPolyData* shell, double maxVolume, long long& tets)
   return now() - t0;
 }
 
-/// Of the candidate cells (the locator's bins), those the segment a-b really crosses.
-int crossedTets(vtkUnstructuredGrid* mesh, vtkIdList* candidates, double a[3], double b[3])
+struct Stats
 {
-  vtkNew<vtkGenericCell> cell;
-  int n = 0;
-  for (vtkIdType i = 0; i < candidates->GetNumberOfIds(); ++i)
+  int fewest = 0;
+  int median = 0;
+  double under3 = 0.0; ///< share of paths crossing fewer than 3 tets, in percent
+  int paths = 0;
+};
+
+/// Distinct tets containing the points of the polyline sampled every `step` (ends excluded).
+int tetsAlong(const std::vector<double>& line, vtkStaticCellLocator* locator, double step,
+  vtkGenericCell* cell, std::vector<vtkIdType>& seen)
+{
+  seen.clear();
+  const std::size_t n = line.size() / 3;
+  double total = 0.0;
+  for (std::size_t i = 1; i < n; ++i)
   {
-    mesh->GetCell(candidates->GetId(i), cell);
-    double t, x[3], pc[3];
-    int sub;
-    if (cell->IntersectWithLine(a, b, 0.0, t, x, pc, sub))
+    total += std::sqrt(vtkMath::Distance2BetweenPoints(&line[3 * i - 3], &line[3 * i]));
+  }
+  if (n < 2 || total <= 0.0)
+  {
+    return 0;
+  }
+  const int samples = std::max(8, static_cast<int>(std::ceil(total / step)));
+  std::size_t seg = 1;
+  double segStart = 0.0;
+  double segLength = std::sqrt(vtkMath::Distance2BetweenPoints(&line[0], &line[3]));
+  for (int s = 0; s < samples; ++s)
+  {
+    const double at = (s + 0.5) * total / samples;
+    while (seg + 1 < n && at > segStart + segLength)
     {
-      ++n;
+      segStart += segLength;
+      ++seg;
+      segLength = std::sqrt(vtkMath::Distance2BetweenPoints(&line[3 * seg - 3], &line[3 * seg]));
+    }
+    const double f = segLength > 0 ? std::min(1.0, (at - segStart) / segLength) : 0.0;
+    double x[3], pc[3], w[4];
+    for (int c = 0; c < 3; ++c)
+    {
+      x[c] = line[3 * seg - 3 + c] + f * (line[3 * seg + c] - line[3 * seg - 3 + c]);
+    }
+    const vtkIdType id = locator->FindCell(x, 0.0, cell, pc, w);
+    if (id >= 0 && std::find(seen.begin(), seen.end(), id) == seen.end())
+    {
+      seen.push_back(id);
     }
   }
-  return n;
+  return static_cast<int>(seen.size());
 }
 
-/// Tets crossed along M0 vertex -> closest point of M1 (sampled): fewest and median.
-void crossings(vtkPolyData* shell, vtkUnstructuredGrid* mesh, int& fewest, int& median)
+Stats summarize(std::vector<int> counts)
+{
+  Stats s;
+  s.paths = static_cast<int>(counts.size());
+  if (counts.empty())
+  {
+    return s;
+  }
+  std::sort(counts.begin(), counts.end());
+  s.fewest = counts.front();
+  s.median = counts[counts.size() / 2];
+  s.under3 = 100.0 * static_cast<double>(std::count_if(counts.begin(), counts.end(),
+                       [](int c) { return c < 3; })) /
+    static_cast<double>(counts.size());
+  return s;
+}
+
+/// Tets crossed along the segments M0 vertex -> closest point of M1 and along the integral
+/// curves from the same vertices.
+void crossings(vtkPolyData* shell, vtkUnstructuredGrid* mesh, double thickness, int maxPaths,
+  Stats& seg, Stats& curve, double& tCurves)
 {
   vtkDataArray* b = shell->GetCellData()->GetArray("ShellBoundary");
   vtkNew<vtkPolyData> m1;
@@ -235,6 +214,14 @@ void crossings(vtkPolyData* shell, vtkUnstructuredGrid* mesh, int& fewest, int& 
       }
     }
   }
+  std::sort(m0Vertices.begin(), m0Vertices.end());
+  std::vector<vtkIdType> chosen;
+  const std::size_t stride =
+    std::max<std::size_t>(1, m0Vertices.size() / static_cast<std::size_t>(maxPaths));
+  for (std::size_t k = 0; k < m0Vertices.size(); k += stride)
+  {
+    chosen.push_back(m0Vertices[k]);
+  }
   m1->SetPoints(shell->GetPoints());
   m1->SetPolys(polys);
   vtkNew<vtkStaticCellLocator> surf, vol;
@@ -242,47 +229,126 @@ void crossings(vtkPolyData* shell, vtkUnstructuredGrid* mesh, int& fewest, int& 
   surf->BuildLocator();
   vol->SetDataSet(mesh);
   vol->BuildLocator();
-  std::vector<int> counts;
   vtkNew<vtkGenericCell> cell;
-  const std::size_t stride = std::max<std::size_t>(1, m0Vertices.size() / 2000);
-  for (std::size_t k = 0; k < m0Vertices.size(); k += stride)
+  std::vector<vtkIdType> scratch;
+  const double step = thickness / 64.0;
+
+  std::vector<int> counts;
+  for (vtkIdType v : chosen)
   {
     double p[3], q[3], d2;
     vtkIdType cid;
     int sub;
-    shell->GetPoint(m0Vertices[k], p);
+    shell->GetPoint(v, p);
     surf->FindClosestPoint(p, q, cell, cid, sub, d2);
-    // Shrink the segment a little so that it starts and ends inside the shell.
-    double a[3], e[3];
-    for (int c = 0; c < 3; ++c)
-    {
-      a[c] = p[c] + 0.01 * (q[c] - p[c]);
-      e[c] = p[c] + 0.99 * (q[c] - p[c]);
-    }
-    vtkNew<vtkIdList> cells;
-    vol->FindCellsAlongLine(a, e, 0.0, cells);
-    counts.push_back(crossedTets(mesh, cells, a, e));
+    const std::vector<double> line{ p[0], p[1], p[2], q[0], q[1], q[2] };
+    counts.push_back(tetsAlong(line, vol, step, cell, scratch));
   }
-  std::sort(counts.begin(), counts.end());
-  fewest = counts.empty() ? 0 : counts.front();
-  median = counts.empty() ? 0 : counts[counts.size() / 2];
+  seg = summarize(counts);
+
+  // Integral curves: harmonic field, then the tracer from the same vertices.
+  const double t0 = now();
+  vtkNew<vtkShellHarmonicField> harmonic;
+  harmonic->SetInputData(mesh);
+  harmonic->Update();
+  vtkNew<vtkPoints> seedPoints;
+  seedPoints->SetDataTypeToDouble();
+  for (vtkIdType v : chosen)
+  {
+    seedPoints->InsertNextPoint(mesh->GetPoint(v));
+  }
+  vtkNew<vtkPolyData> seeds;
+  seeds->SetPoints(seedPoints);
+  vtkNew<vtkShellStreamTracer> tracer;
+  tracer->SetInputConnection(0, harmonic->GetOutputPort());
+  tracer->SetInputData(1, seeds);
+  tracer->Update();
+  vtkPolyData* curves = tracer->GetOutput();
+  vtkDataArray* reason = curves->GetCellData()->GetArray("ReasonForTermination");
+  counts.clear();
+  int notReached = 0;
+  for (vtkIdType c = 0; c < curves->GetNumberOfCells(); ++c)
+  {
+    if (!reason || reason->GetTuple1(c) != 1)
+    {
+      ++notReached;
+      continue;
+    }
+    const vtkIdType* ids;
+    vtkIdType n;
+    curves->GetCellPoints(c, n, ids);
+    std::vector<double> line(3 * static_cast<std::size_t>(n));
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      curves->GetPoint(ids[i], &line[3 * i]);
+    }
+    counts.push_back(tetsAlong(line, vol, step, cell, scratch));
+  }
+  curve = summarize(counts);
+  tCurves = now() - t0;
+  if (notReached)
+  {
+    std::printf("  (%d of %lld curves did not reach M1)\n", notReached,
+      static_cast<long long>(curves->GetNumberOfCells()));
+  }
+}
+
+double fieldValue(vtkFieldData* fd, const char* name)
+{
+  vtkDataArray* a = fd->GetArray(name);
+  return a ? a->GetTuple1(0) : -1.0;
 }
 }
 
 int main(int argc, char* argv[])
 {
   std::vector<std::string> models;
+  double percent = 1.0;
+  bool bothSigns = false, outward = false, compare = false;
+  int maxPaths = 1000;
   for (int i = 1; i < argc; ++i)
   {
-    models.emplace_back(argv[i]);
+    const std::string a = argv[i];
+    if (a == "--percent" && i + 1 < argc)
+    {
+      percent = std::atof(argv[++i]);
+    }
+    else if (a == "--both-signs")
+    {
+      bothSigns = true;
+    }
+    else if (a == "--outward")
+    {
+      outward = true;
+    }
+    else if (a == "--compare")
+    {
+      compare = true;
+    }
+    else if (a == "--paths" && i + 1 < argc)
+    {
+      maxPaths = std::max(1, std::atoi(argv[++i]));
+    }
+    else if (a.rfind("--", 0) == 0)
+    {
+      std::printf("usage: bench_tetgen [--percent P] [--both-signs | --outward] [--compare] [--paths N] "
+                  "[model ...]\n");
+      return 1;
+    }
+    else
+    {
+      models.push_back(a);
+    }
   }
   if (models.empty())
   {
     models = { "bunny.obj", "skull.obj" };
   }
-  std::printf("%-14s %-13s %10s %8s %8s %7s %8s %8s %8s %8s %10s %7s %5s %5s\n", "model",
-    "M1 from", "shell tris", "tets", "points", "Steiner", "mesher s", "(cpu s)", "plain s",
-    "(cpu s)", "plain tets", "min dih", "few x", "med x");
+  std::printf("%-17s %6s %-4s %8s %8s %8s %7s %7s %7s %7s %8s %6s %6s %7s %6s %9s %7s\n",
+    "model", "d %", "seed", "M0 tris", "M1 tris", "tets", "points", "seeds", "Steiner", "mesh s",
+    "plain s", "plain", "min", "seg x", "", "curve x", "");
+  std::printf("%-17s %6s %-4s %8s %8s %8s %7s %7s %7s %7s %8s %6s %6s %7s %6s %9s %7s\n", "", "",
+    "", "", "", "", "", "", "", "", "", "ktets", "dih", "few/med", "<3 %", "few/med", "<3 %");
   for (const std::string& name : models)
   {
     const std::string path = name.find('/') == std::string::npos ? modelsDir() + "/" + name : name;
@@ -292,7 +358,7 @@ int main(int argc, char* argv[])
     vtkPolyData* m0 = reader->GetOutput();
     if (m0->GetNumberOfCells() == 0)
     {
-      std::printf("%-14s cannot be read (%s)\n", name.c_str(), path.c_str());
+      std::printf("%-17s cannot be read (%s)\n", name.c_str(), path.c_str());
       continue;
     }
     double bounds[6];
@@ -300,55 +366,73 @@ int main(int argc, char* argv[])
     const double diag = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
       (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
       (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
-    std::string how;
-    double d = 0.01 * diag;
-    auto shell = makeShell(m0, d, how);
-    vtkNew<vtkShellTetMesher> mesher;
-    mesher->SetInputData(shell);
-    double t0 = now(), c0 = cpu();
-    mesher->Update();
-    double tMesher = now() - t0, cMesher = cpu() - c0;
-    // A normal offset can self-intersect where the model is thin: halve it until it does not.
-    while (mesher->GetOutput()->GetNumberOfCells() == 0 && how == "normal offset" && d > 1e-3 * diag)
+    std::vector<double> signs{ outward ? 1.0 : -1.0 };
+    if (bothSigns)
     {
-      d *= 0.5;
-      shell = normalOffsetShell(m0, d, how);
-      mesher->SetInputData(shell);
-      t0 = now();
-      c0 = cpu();
-      mesher->Update();
-      tMesher = now() - t0;
-      cMesher = cpu() - c0;
+      signs = { -1.0, 1.0 };
     }
-    vtkUnstructuredGrid* mesh = mesher->GetOutput();
-    if (mesh->GetNumberOfCells() == 0)
+    for (double sign : signs)
     {
-      std::printf("%-14s %-13s mesher failed\n", name.c_str(), how.c_str());
-      continue;
+      const double d = sign * 0.01 * percent * diag;
+      vtkNew<vtkOffsetShell> offset;
+      offset->SetInputData(m0);
+      offset->SetThickness(d);
+      offset->Update();
+      vtkPolyData* shell = offset->GetOutput();
+      if (shell->GetNumberOfCells() == 0)
+      {
+        std::printf("%-17s %+6.2f OffsetShell failed\n", name.c_str(), sign * percent);
+        continue;
+      }
+      vtkDataArray* sb = shell->GetCellData()->GetArray("ShellBoundary");
+      vtkIdType m0Tris = 0;
+      for (vtkIdType c = 0; c < shell->GetNumberOfCells(); ++c)
+      {
+        m0Tris += sb->GetTuple1(c) == 0 ? 1 : 0;
+      }
+      long long plainTets = 0;
+      const double tPlain = plainTetGen(shell, plainTets);
+      for (int refine = 1; refine >= (compare ? 0 : 1); --refine)
+      {
+        vtkNew<vtkShellTetMesher> mesher;
+        mesher->SetInputData(shell);
+        mesher->SetInteriorSeeds(refine != 0);
+        const double t0 = now();
+        mesher->Update();
+        const double tMesher = now() - t0;
+        vtkUnstructuredGrid* mesh = mesher->GetOutput();
+        if (mesh->GetNumberOfCells() == 0)
+        {
+          std::printf("%-17s %+6.2f %-4s mesher failed\n", name.c_str(), sign * percent,
+            refine ? "on" : "off");
+          continue;
+        }
+        vtkFieldData* fd = mesh->GetFieldData();
+        Stats seg, curve;
+        double tCurves = 0.0;
+        crossings(shell, mesh, std::fabs(d), maxPaths, seg, curve, tCurves);
+        char segText[32], curveText[32];
+        std::snprintf(segText, sizeof(segText), "%d/%d", seg.fewest, seg.median);
+        std::snprintf(curveText, sizeof(curveText), "%d/%d", curve.fewest, curve.median);
+        std::printf("%-17s %+6.2f %-4s %8lld %8lld %8lld %7lld %7.0f %7.0f %7.2f %8.2f %6.0f "
+                    "%6.2f %7s %6.1f %9s %7.1f\n",
+          name.c_str(), sign * percent, refine ? "on" : "off", static_cast<long long>(m0Tris),
+          static_cast<long long>(shell->GetNumberOfCells() - m0Tris),
+          static_cast<long long>(mesh->GetNumberOfCells()),
+          static_cast<long long>(mesh->GetNumberOfPoints()),
+          fieldValue(fd, "InteriorSeedsUsed"), fieldValue(fd, "SteinerPointsAdded"), tMesher,
+          tPlain, plainTets / 1000.0, fieldValue(fd, "MinimumDihedralAngle"), segText,
+          seg.under3, curveText, curve.under3);
+        std::fflush(stdout);
+        (void)tCurves;
+      }
     }
-    if (how == "normal offset")
-    {
-      char buf[64];
-      std::snprintf(buf, sizeof(buf), "normal %.2g%%", 100.0 * d / diag);
-      how = buf;
-    }
-    vtkFieldData* fd = mesh->GetFieldData();
-    const double h = fd->GetArray("TargetEdgeLength")->GetTuple1(0);
-    long long plainTets = 0;
-    const double c1 = cpu();
-    const double tPlain = plainTetGen(shell, h * h * h / (6.0 * std::sqrt(2.0)), plainTets);
-    const double cPlain = cpu() - c1;
-    int fewest = 0, median = 0;
-    crossings(shell, mesh, fewest, median);
-    std::printf("%-14s %-13s %10lld %8lld %8lld %7d %8.2f %8.2f %8.2f %8.2f %10lld %7.2f %5d %5d\n",
-      name.c_str(), how.c_str(), static_cast<long long>(shell->GetNumberOfCells()),
-      static_cast<long long>(mesh->GetNumberOfCells()),
-      static_cast<long long>(mesh->GetNumberOfPoints()),
-      static_cast<int>(fd->GetArray("SteinerPointsAdded")->GetTuple1(0)), tMesher, cMesher, tPlain,
-      cPlain, plainTets, fd->GetArray("MinimumDihedralAngle")->GetTuple1(0), fewest, median);
-    std::fflush(stdout);
   }
-  std::printf("(plain = one TetGen -pY call on the same input: the constrained Delaunay mesh alone, "
-              "cavity included; few x / med x = fewest / median tets crossed from M0 to M1)\n");
+  std::printf("(seed = InteriorSeeds; seeds = seeds kept in the mesh; Steiner = face centroids "
+              "splitting same-boundary tets; plain = one "
+              "TetGen -pY call on the same input: the constrained Delaunay mesh alone, cavity "
+              "included; seg x / curve x = fewest/median distinct tets containing the points of "
+              "the segment M0 vertex -> closest point of M1 / of the integral curve, sampled "
+              "every |d|/64; <3 %% = share of paths crossing fewer than 3 tets)\n");
   return 0;
 }

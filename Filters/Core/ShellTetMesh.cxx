@@ -7,9 +7,21 @@
 #endif
 #include <tetgen.h>
 
+#if defined(__unix__) || defined(__APPLE__)
+#define HEXSHELL_TETGEN_IN_CHILD 1
+#include <cerrno>
+#include <cstring>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#else
+#define HEXSHELL_TETGEN_IN_CHILD 0
+#endif
+
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <memory>
 #include <sstream>
@@ -67,9 +79,9 @@ std::string tetgenErrorText(int code)
   }
 }
 
-/// Run TetGen; returns "" on success, else the reason.
-std::string runTetGen(const std::string& switches, tetgenio* in, tetgenio* out, tetgenio* addin,
-  bool allowEmpty = false)
+/// Run TetGen in this process; returns "" on success, else the reason.
+std::string runTetGenHere(const std::string& switches, tetgenio* in, tetgenio* out,
+  tetgenio* addin, bool allowEmpty)
 {
   std::vector<char> buffer(switches.begin(), switches.end());
   buffer.push_back('\0');
@@ -90,6 +102,171 @@ std::string runTetGen(const std::string& switches, tetgenio* in, tetgenio* out, 
     return "TetGen produced no tetrahedra";
   }
   return std::string();
+}
+
+#if HEXSHELL_TETGEN_IN_CHILD
+bool writeAll(int fd, const void* data, std::size_t n)
+{
+  const char* p = static_cast<const char*>(data);
+  while (n > 0)
+  {
+    const ssize_t w = ::write(fd, p, n);
+    if (w < 0 && errno == EINTR)
+    {
+      continue;
+    }
+    if (w <= 0)
+    {
+      return false;
+    }
+    p += w;
+    n -= static_cast<std::size_t>(w);
+  }
+  return true;
+}
+
+template <typename T>
+bool writeArray(int fd, const T* data, std::int64_t n)
+{
+  if (!data)
+  {
+    n = 0;
+  }
+  return writeAll(fd, &n, sizeof(n)) &&
+    (n == 0 || writeAll(fd, data, static_cast<std::size_t>(n) * sizeof(T)));
+}
+
+/// Reads one array written by writeArray from buf at pos into a new[] block (nullptr if empty).
+template <typename T>
+bool readArray(const std::vector<char>& buf, std::size_t& pos, T*& data, std::int64_t& n)
+{
+  if (pos + sizeof(n) > buf.size())
+  {
+    return false;
+  }
+  std::memcpy(&n, buf.data() + pos, sizeof(n));
+  pos += sizeof(n);
+  const std::size_t bytes = static_cast<std::size_t>(n) * sizeof(T);
+  if (n < 0 || pos + bytes > buf.size())
+  {
+    return false;
+  }
+  data = n ? new T[static_cast<std::size_t>(n)] : nullptr;
+  if (n)
+  {
+    std::memcpy(data, buf.data() + pos, bytes);
+  }
+  pos += bytes;
+  return true;
+}
+#endif
+
+/**
+ * Run TetGen; returns "" on success, else the reason. TetGen 1.5.0 stops the whole process on
+ * some inputs (a failed assertion in its point location, seen with -Y on a cube in a cube), and
+ * a library must not take ParaView down with it: on POSIX systems TetGen runs in a forked child
+ * that sends back the arrays used here (points, tets, neighbours, boundary faces and their
+ * markers), and a crash of the child becomes an error message. Elsewhere it runs in-process.
+ */
+std::string runTetGen(const std::string& switches, tetgenio* in, tetgenio* out, tetgenio* addin,
+  bool allowEmpty = false)
+{
+#if HEXSHELL_TETGEN_IN_CHILD
+  if (!std::getenv("HEXSHELL_TETGEN_IN_PROCESS"))
+  {
+    int fds[2];
+    if (::pipe(fds) == 0)
+    {
+      std::fflush(stdout);
+      std::fflush(stderr);
+      const pid_t pid = ::fork();
+      if (pid == 0)
+      {
+        ::close(fds[0]);
+        const std::string why = runTetGenHere(switches, in, out, addin, allowEmpty);
+        const std::int64_t len = static_cast<std::int64_t>(why.size());
+        bool ok = writeArray(fds[1], why.data(), len);
+        ok = ok && writeAll(fds[1], &out->numberofcorners, sizeof(int));
+        ok = ok && writeArray(fds[1], out->pointlist, 3 * std::int64_t(out->numberofpoints));
+        ok = ok &&
+          writeArray(fds[1], out->tetrahedronlist,
+            std::int64_t(out->numberofcorners) * out->numberoftetrahedra);
+        ok = ok && writeArray(fds[1], out->neighborlist, 4 * std::int64_t(out->numberoftetrahedra));
+        ok = ok && writeArray(fds[1], out->trifacelist, 3 * std::int64_t(out->numberoftrifaces));
+        ok = ok && writeArray(fds[1], out->trifacemarkerlist, std::int64_t(out->numberoftrifaces));
+        ::close(fds[1]);
+        ::_exit(ok ? 0 : 3);
+      }
+      ::close(fds[1]);
+      if (pid > 0)
+      {
+        std::vector<char> buf;
+        char chunk[1 << 16];
+        for (;;)
+        {
+          const ssize_t n = ::read(fds[0], chunk, sizeof(chunk));
+          if (n < 0 && errno == EINTR)
+          {
+            continue;
+          }
+          if (n <= 0)
+          {
+            break;
+          }
+          buf.insert(buf.end(), chunk, chunk + n);
+        }
+        ::close(fds[0]);
+        int status = 0;
+        while (::waitpid(pid, &status, 0) < 0 && errno == EINTR)
+        {
+        }
+        if (WIFSIGNALED(status))
+        {
+          return "TetGen crashed (signal " + std::to_string(WTERMSIG(status)) +
+            ", an internal failure of TetGen 1.5 on this input)";
+        }
+        if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+        {
+          return "TetGen's process failed to return its mesh";
+        }
+        std::size_t pos = 0;
+        char* why = nullptr;
+        std::int64_t len = 0, n = 0;
+        if (!readArray(buf, pos, why, len))
+        {
+          return "TetGen's process returned a truncated mesh";
+        }
+        const std::string reason(why ? why : "", static_cast<std::size_t>(len));
+        delete[] why;
+        if (!reason.empty())
+        {
+          return reason;
+        }
+        bool ok = pos + sizeof(int) <= buf.size();
+        if (ok)
+        {
+          std::memcpy(&out->numberofcorners, buf.data() + pos, sizeof(int));
+          pos += sizeof(int);
+        }
+        ok = ok && readArray(buf, pos, out->pointlist, n);
+        out->numberofpoints = static_cast<int>(n / 3);
+        ok = ok && readArray(buf, pos, out->tetrahedronlist, n);
+        out->numberoftetrahedra = out->numberofcorners > 0 ? static_cast<int>(n / out->numberofcorners) : 0;
+        ok = ok && readArray(buf, pos, out->neighborlist, n);
+        ok = ok && readArray(buf, pos, out->trifacelist, n);
+        out->numberoftrifaces = static_cast<int>(n / 3);
+        ok = ok && readArray(buf, pos, out->trifacemarkerlist, n);
+        if (!ok)
+        {
+          return "TetGen's process returned a truncated mesh";
+        }
+        return std::string();
+      }
+      ::close(fds[0]); // fork failed: run here
+    }
+  }
+#endif
+  return runTetGenHere(switches, in, out, addin, allowEmpty);
 }
 
 double signedVolume6(const double* p0, const double* p1, const double* p2, const double* p3)
@@ -158,39 +335,6 @@ std::vector<int> classifyPoints(const tetgenio& out, const std::vector<int>& inp
   return label;
 }
 
-std::int64_t countSame(const tetgenio& out, const std::vector<int>& label, tetgenio* addin)
-{
-  std::int64_t count = 0;
-  std::vector<double> centroids;
-  for (int t = 0; t < out.numberoftetrahedra; ++t)
-  {
-    const int* v = out.tetrahedronlist + 4 * t;
-    const int l = label[v[0]];
-    if (l < 0 || label[v[1]] != l || label[v[2]] != l || label[v[3]] != l)
-    {
-      continue;
-    }
-    ++count;
-    if (addin)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        centroids.push_back(0.25 *
-          (out.pointlist[3 * v[0] + c] + out.pointlist[3 * v[1] + c] +
-            out.pointlist[3 * v[2] + c] + out.pointlist[3 * v[3] + c]));
-      }
-    }
-  }
-  if (addin && count)
-  {
-    addin->firstnumber = 0;
-    addin->numberofpoints = static_cast<int>(centroids.size() / 3);
-    addin->pointlist = new REAL[centroids.size()];
-    std::copy(centroids.begin(), centroids.end(), addin->pointlist);
-  }
-  return count;
-}
-
 std::string formatSwitch(char c, double v)
 {
   char buf[64];
@@ -215,11 +359,15 @@ std::int64_t countSameBoundaryTets(const std::vector<std::int64_t>& tets,
   return count;
 }
 
-ShellTetMeshResult meshShell(const std::vector<double>& xyz, const std::vector<Triangle>& tris,
-  const std::vector<int>& labels, const ShellTetMeshParams& params,
-  const ProgressFunction& progress)
+ShellTetMeshResult meshShell(const std::vector<double>& xyzIn,
+  const std::vector<Triangle>& trisIn, const std::vector<int>& labelsIn,
+  const ShellTetMeshParams& params, const ProgressFunction& progress)
 {
   ShellTetMeshResult r;
+  // Working copies: the boundary refinement appends points and triangles.
+  std::vector<double> xyz(xyzIn);
+  std::vector<Triangle> tris(trisIn);
+  std::vector<int> labels(labelsIn);
   auto report = [&](double f, const char* what) {
     if (progress)
     {
@@ -416,6 +564,8 @@ ShellTetMeshResult meshShell(const std::vector<double>& xyz, const std::vector<T
     r.holes = static_cast<int>(holes.size() / 3);
   }
 
+  const std::int64_t nBoundaryPts = static_cast<std::int64_t>(xyz.size() / 3);
+
   // Phase 2: the quality mesh of the shell alone.
   report(0.2, "Quality tetrahedralization of the shell");
   std::string quality = formatSwitch('q', params.radiusEdgeRatio);
@@ -425,78 +575,61 @@ ShellTetMeshResult meshShell(const std::vector<double>& xyz, const std::vector<T
   }
   const std::string keep = params.preserveBoundary ? "Y" : "";
   const bool seeded = params.interiorPoints.size() >= 3;
-  r.switches = "p" + keep + (seeded ? "i" : "") + quality + "Q";
+  r.switches = "p" + keep + quality + "Q";
   auto current = std::make_unique<tetgenio>();
-  {
-    tetgenio in, seeds;
-    if (seeded)
+  auto attempt = [&](bool withSeeds) {
+    tetgenio in;
+    std::vector<double> plcPoints;
+    const std::vector<double>* points = &xyz;
+    if (withSeeds)
     {
-      seeds.firstnumber = 0;
-      seeds.numberofpoints = static_cast<int>(params.interiorPoints.size() / 3);
-      seeds.pointlist = new REAL[3 * static_cast<std::size_t>(seeds.numberofpoints)];
-      std::copy_n(params.interiorPoints.begin(), 3 * seeds.numberofpoints, seeds.pointlist);
-      r.seedPoints = seeds.numberofpoints;
+      // The seeds are isolated vertices of the PLC, in the initial Delaunay tetrahedralization
+      // before the boundary is recovered (not TetGen -i, whose point location fails in a
+      // carved, non-convex mesh); seeds that fall in a cavity are left unused by the tets and
+      // dropped below.
+      plcPoints = xyz;
+      plcPoints.insert(plcPoints.end(), params.interiorPoints.begin(),
+        params.interiorPoints.end() - params.interiorPoints.size() % 3);
+      points = &plcPoints;
     }
-    fillPLC(in, xyz, tris, labels);
+    fillPLC(in, *points, tris, labels);
     in.numberofholes = static_cast<int>(holes.size() / 3);
     if (in.numberofholes)
     {
       in.holelist = new REAL[holes.size()];
       std::copy(holes.begin(), holes.end(), in.holelist);
     }
-    const std::string why = runTetGen(r.switches, &in, current.get(), seeded ? &seeds : nullptr);
-    if (!why.empty())
-    {
-      r.fail(Status::Failed, why);
-      return r;
-    }
-  }
-
-  // Phase 3: split the tets that have all four vertices on one boundary.
-  report(0.7, "Steiner points in same-boundary tets");
-  std::vector<int> label = classifyPoints(*current, pointLabel);
+    current = std::make_unique<tetgenio>();
+    return runTetGen(r.switches, &in, current.get(), nullptr);
+  };
+  std::string why = attempt(seeded);
+  if (seeded && !why.empty())
   {
-    auto addin = std::make_unique<tetgenio>();
-    std::int64_t bad = countSame(*current, label, addin.get());
-    r.initialSameBoundaryTets = bad;
-    while (bad > 0 && r.steinerRounds < params.maxSteinerRounds)
-    {
-      ++r.steinerRounds;
-      r.insertedPoints += addin->numberofpoints;
-      auto next = std::make_unique<tetgenio>();
-      // -r refines the given mesh (its boundary faces stay, no carving), -i inserts addin.
-      const std::string why = runTetGen("r" + keep + "i" + quality + "Q", current.get(), next.get(),
-        addin.get());
-      if (!why.empty())
-      {
-        r.fail(Status::Failed, "while inserting Steiner points into same-boundary tets: " + why);
-        return r;
-      }
-      current = std::move(next);
-      label = classifyPoints(*current, pointLabel);
-      addin = std::make_unique<tetgenio>();
-      bad = countSame(*current, label, addin.get());
-    }
-    if (bad > 0)
-    {
-      std::ostringstream s;
-      s << bad << " tets still have all four vertices on one boundary after " << r.steinerRounds
-        << " rounds of Steiner points; try a smaller TargetEdgeLength or PreserveBoundary off";
-      r.fail(Status::NotConverged, s.str());
-      return r;
-    }
+    // Without the seeds TetGen meets the input it meshed before seeds existed; the mesh is
+    // valid, only thinner across the shell.
+    r.seedFailure = why;
+    why = attempt(false);
+  }
+  else if (seeded)
+  {
+    r.seedPoints = static_cast<std::int64_t>(params.interiorPoints.size() / 3);
+  }
+  if (!why.empty())
+  {
+    r.fail(Status::Failed, why);
+    return r;
   }
 
-  // Phase 4: copy out, check the input points kept their ids, orient the tets.
-  report(0.95, "Output");
+  // Phase 3: copy out, check the input points kept their ids, orient the tets.
+  report(0.8, "Output");
   const tetgenio& out = *current;
-  if (out.numberofpoints < nPts)
+  if (out.numberofpoints < nBoundaryPts)
   {
     r.fail(Status::Failed, "TetGen dropped input points (duplicate points in the input?); "
                            "merge duplicates first (vtkCleanPolyData)");
     return r;
   }
-  for (std::int64_t i = 0; i < 3 * nPts; ++i)
+  for (std::int64_t i = 0; i < 3 * nBoundaryPts; ++i)
   {
     if (out.pointlist[i] != xyz[i])
     {
@@ -506,7 +639,7 @@ ShellTetMeshResult meshShell(const std::vector<double>& xyz, const std::vector<T
     }
   }
   r.points.assign(out.pointlist, out.pointlist + 3 * static_cast<std::size_t>(out.numberofpoints));
-  r.pointBoundary = std::move(label);
+  r.pointBoundary = classifyPoints(out, pointLabel);
   r.tets.resize(4 * static_cast<std::size_t>(out.numberoftetrahedra));
   for (int t = 0; t < out.numberoftetrahedra; ++t)
   {
@@ -520,6 +653,168 @@ ShellTetMeshResult meshShell(const std::vector<double>& xyz, const std::vector<T
           &r.points[3 * w[3]]) < 0.0)
     {
       std::swap(w[0], w[1]);
+    }
+  }
+  current.reset();
+  {
+    // Drop the points no tet uses (seeds that fell into a cavity): the input points are all
+    // corners of boundary faces, so only points after them move.
+    std::vector<std::int64_t> remap(r.points.size() / 3, -1);
+    for (const std::int64_t v : r.tets)
+    {
+      remap[v] = 0;
+    }
+    std::int64_t next = 0, dropped = 0;
+    for (std::size_t i = 0; i < remap.size(); ++i)
+    {
+      if (remap[i] < 0 && static_cast<std::int64_t>(i) < nBoundaryPts)
+      {
+        r.fail(Status::Failed, "TetGen left an input point out of the mesh; check that M0 and M1 "
+                               "are closed and nested");
+        return r;
+      }
+      if (remap[i] < 0)
+      {
+        ++dropped;
+        continue;
+      }
+      remap[i] = next;
+      if (next != static_cast<std::int64_t>(i))
+      {
+        std::copy_n(&r.points[3 * i], 3, &r.points[3 * next]);
+        r.pointBoundary[next] = r.pointBoundary[i];
+      }
+      ++next;
+    }
+    if (dropped)
+    {
+      r.points.resize(3 * static_cast<std::size_t>(next));
+      r.pointBoundary.resize(static_cast<std::size_t>(next));
+      for (std::int64_t& v : r.tets)
+      {
+        v = remap[v];
+      }
+    }
+    r.seedPointsDropped = dropped;
+  }
+
+  // Phase 4: a tet whose four vertices lie on one boundary has a zero harmonic gradient and
+  // stops the integral curves. A point inside it connected only to its corners would get f = 0
+  // (or 1) too, so instead an interior face F of the tet whose other tet N has its opposite
+  // vertex off that boundary is split at its centroid p: both tets become three (each keeps
+  // p and one edge of F), p is a neighbour of N's far vertex, so f(p) differs from the corners'
+  // value and none of the new tets is flat in f. p lies strictly inside F, on the same side of
+  // every other face plane as the corner it replaces, so the mesh stays conforming and every
+  // volume positive. A tet whose neighbours are all same-boundary tets waits for a later pass,
+  // when a split of a neighbour has given it an interior vertex across a face.
+  report(0.9, "Steiner points in same-boundary tets");
+  auto sameBoundary = [&r](std::size_t t) {
+    const std::int64_t* w = &r.tets[4 * t];
+    const int l = r.pointBoundary[w[0]];
+    return l >= 0 && r.pointBoundary[w[1]] == l && r.pointBoundary[w[2]] == l &&
+      r.pointBoundary[w[3]] == l;
+  };
+  for (int pass = 0;; ++pass)
+  {
+    const std::size_t nTets = r.tets.size() / 4;
+    std::vector<std::size_t> bad;
+    for (std::size_t t = 0; t < nTets; ++t)
+    {
+      if (sameBoundary(t))
+      {
+        bad.push_back(t);
+      }
+    }
+    if (pass == 0)
+    {
+      r.initialSameBoundaryTets = static_cast<std::int64_t>(bad.size());
+    }
+    if (bad.empty())
+    {
+      break;
+    }
+    // Face -> the (tet, opposite corner) pairs on each side.
+    std::unordered_map<Key, std::array<std::int64_t, 4>, KeyHash> faces;
+    faces.reserve(4 * nTets);
+    for (std::size_t t = 0; t < nTets; ++t)
+    {
+      const std::int64_t* w = &r.tets[4 * t];
+      for (int k = 0; k < 4; ++k)
+      {
+        auto& e = faces.emplace(sortedKey(w[(k + 1) % 4], w[(k + 2) % 4], w[(k + 3) % 4]),
+                         std::array<std::int64_t, 4>{ -1, -1, -1, -1 })
+                    .first->second;
+        const int side = e[0] < 0 ? 0 : 2;
+        e[side] = static_cast<std::int64_t>(t);
+        e[side + 1] = k;
+      }
+    }
+    std::vector<char> touched(nTets, 0);
+    std::int64_t splits = 0;
+    for (const std::size_t t : bad)
+    {
+      if (touched[t])
+      {
+        continue;
+      }
+      const std::int64_t* w = &r.tets[4 * t];
+      const int l = r.pointBoundary[w[0]];
+      for (int k = 0; k < 4; ++k)
+      {
+        const auto& e = faces[sortedKey(w[(k + 1) % 4], w[(k + 2) % 4], w[(k + 3) % 4])];
+        const int side = e[0] == static_cast<std::int64_t>(t) ? 2 : 0;
+        const std::int64_t n = e[side];
+        if (n < 0 || touched[n] || r.pointBoundary[r.tets[4 * n + e[side + 1]]] == l)
+        {
+          continue;
+        }
+        const std::int64_t f[3] = { w[(k + 1) % 4], w[(k + 2) % 4], w[(k + 3) % 4] };
+        const std::int64_t p = static_cast<std::int64_t>(r.points.size() / 3);
+        for (int c = 0; c < 3; ++c)
+        {
+          r.points.push_back(
+            (r.points[3 * f[0] + c] + r.points[3 * f[1] + c] + r.points[3 * f[2] + c]) / 3.0);
+        }
+        r.pointBoundary.push_back(-1);
+        for (const std::int64_t old : { static_cast<std::int64_t>(t), n })
+        {
+          std::int64_t v[4];
+          std::copy_n(&r.tets[4 * old], 4, v);
+          bool first = true;
+          for (int j = 0; j < 4; ++j)
+          {
+            if (v[j] != f[0] && v[j] != f[1] && v[j] != f[2])
+            {
+              continue; // the apex stays
+            }
+            std::int64_t* dst;
+            if (first)
+            {
+              dst = &r.tets[4 * old];
+              first = false;
+            }
+            else
+            {
+              r.tets.resize(r.tets.size() + 4);
+              dst = &r.tets[r.tets.size() - 4];
+            }
+            std::copy_n(v, 4, dst);
+            dst[j] = p;
+          }
+        }
+        touched[t] = touched[n] = 1;
+        ++splits;
+        ++r.insertedPoints;
+        break;
+      }
+    }
+    if (splits == 0 || pass >= 100)
+    {
+      std::ostringstream msg;
+      msg << bad.size() << " tets have all four vertices on one boundary and no face to split "
+          << "toward the other; try a smaller TargetEdgeLength or PreserveBoundary off";
+      r.fail(Status::NotConverged, msg.str());
+      return r;
     }
   }
   report(1.0, "Done");

@@ -15,15 +15,28 @@
  *     other region is a cavity, and the centroid of its largest tet becomes a TetGen hole point
  *     (a point strictly inside the cavity, found without assuming convexity or genus).
  *  2. The quality mesh: TetGen -pq<ratio>a<volume> (and -Y to keep the boundary triangles),
- *     with the hole points and the given interior points (-i).
+ *     with the hole points; the given interior points are isolated vertices of the input PLC
+ *     (so they enter the initial Delaunay tetrahedralization, before the boundary is
+ *     recovered; TetGen's -i inserts them later and its point location fails an assertion in
+ *     a carved mesh). Interior points that fall outside the shell are dropped. If TetGen fails
+ *     with the interior points, the shell is meshed without them (seedFailure says why).
  *  3. A tet whose four vertices lie on one boundary has a zero harmonic gradient and stops the
- *     integral curves that enter it. While such tets exist, their centroids are inserted into
- *     the mesh (TetGen -ri: refinement of the mesh with additional points; every tet created
- *     by the insertion contains the new interior point), at most maxSteinerRounds times.
+ *     integral curves that enter it. For each, an interior face whose other tet has its far
+ *     vertex off that boundary is split at its centroid (both tets become three), so the new
+ *     point is a neighbour of a vertex with another f and no new tet is flat in f; the mesh
+ *     stays conforming and every volume positive, and no TetGen call is needed. (A split at
+ *     the tet's own centroid would not do: a point joined only to corners with f = 0 gets
+ *     f = 0.) Tets surrounded by same-boundary tets are split in later passes.
+ *
+ * TetGen 1.5.0 aborts the process on some inputs (failed assertions). On POSIX systems every
+ * TetGen call therefore runs in a forked child process that sends its mesh back through a
+ * pipe; a crash of the child becomes a Status::Failed message instead of the end of the caller
+ * (ParaView, a script). Set the environment variable HEXSHELL_TETGEN_IN_PROCESS to run TetGen
+ * in-process (for debuggers).
  *
  * Point ids: the input points come first, in their order (point i of the output is point i of
- * the input); TetGen's Steiner points follow. Tets are oriented positively in VTK's convention
- * ((p1-p0) x (p2-p0) . (p3-p0) > 0).
+ * the input); the interior points kept, TetGen's Steiner points and the face centroids of
+ * step 3 follow. Tets are oriented positively in VTK's convention ((p1-p0) x (p2-p0) . (p3-p0) > 0).
  */
 #ifndef hexshell_ShellTetMesh_h
 #define hexshell_ShellTetMesh_h
@@ -46,12 +59,10 @@ struct ShellTetMeshParams
   double radiusEdgeRatio = 1.5;
   /// Keep the input triangles exactly (TetGen -Y): no Steiner point on the boundary.
   bool preserveBoundary = true;
-  /// Rounds of Steiner-point insertion for tets with four vertices on one boundary.
-  int maxSteinerRounds = 8;
-  /// Points (3 per point) inserted inside the shell before the quality refinement (TetGen -i);
-  /// points outside the shell are ignored. With a boundary kept exactly (-Y), TetGen rejects
-  /// every refinement point that encroaches on a boundary triangle, so where the triangles are
-  /// larger than the thickness only such seeds put vertices across the shell.
+  /// Points (3 per point) added inside the shell to the quality mesh (step 2); points outside
+  /// the shell are dropped. With a boundary kept exactly (-Y), TetGen rejects every refinement
+  /// point that encroaches on a boundary triangle, so where the triangles are larger than the
+  /// thickness only such seeds put vertices across the shell.
   std::vector<double> interiorPoints;
 };
 
@@ -60,10 +71,11 @@ struct ShellTetMeshResult : Result
   std::vector<double> points;       ///< 3 per point; the input points first, in order
   std::vector<std::int64_t> tets;   ///< 4 per tet, positively oriented
   std::vector<int> pointBoundary;   ///< per point: 0 on M0, 1 on M1, -1 interior
-  std::int64_t initialSameBoundaryTets = 0; ///< after step 2
-  std::int64_t insertedPoints = 0;  ///< Steiner points added in step 3
+  std::int64_t initialSameBoundaryTets = 0; ///< same-boundary tets before step 3
+  std::int64_t insertedPoints = 0;  ///< face centroids added in step 3 (one per split)
   std::int64_t seedPoints = 0;      ///< interior points given to step 2
-  int steinerRounds = 0;            ///< rounds of step 3 that were run
+  std::int64_t seedPointsDropped = 0; ///< of those, the ones outside the shell (not in a tet)
+  std::string seedFailure;          ///< why TetGen failed with the seeds (then meshed without)
   int holes = 0;                    ///< cavities removed
   std::string switches;             ///< the TetGen switches of step 2
 };

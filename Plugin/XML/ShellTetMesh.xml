@@ -12,9 +12,12 @@
         volume; with Preserve Boundary on, point i of the output is point i of the input and
         the boundary triangles are exactly the input triangles. Point data ShellBoundary
         (0 on M0, 1 on M1, -1 inside); field data MinimumDihedralAngle (degrees),
-        MaximumRadiusEdgeRatio, TargetEdgeLength, EstimatedThickness, SteinerPointsAdded.
-        No tet has its four vertices on one boundary (such a tet would stop the integral
-        curves of the harmonic field): Steiner points split them.
+        MaximumRadiusEdgeRatio, TargetEdgeLength, EstimatedThickness, InteriorSeedsUsed,
+        SteinerPointsAdded. With Interior Seeds on, layers of seed points across the shell let
+        every integral curve cross several tets even where the boundary triangles are larger
+        than the thickness. No tet has its four vertices on one boundary (such a tet would
+        stop the integral curves of the harmonic field): each is split, with its neighbour, at
+        the centroid of a face they share.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -59,10 +62,25 @@
           points of M0 into the mesh. Off lets TetGen split boundary triangles.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="InteriorSeeds" label="Interior Seeds"
+          command="SetInteriorSeeds" number_of_elements="1" default_values="1"
+          panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Seed layers of interior points across the shell before TetGen meshes it: on the
+          segment from each vertex of M0 to its closest point on M1, the points at k/n,
+          k = 1..n-1, n = max(3, round(length / Target Edge Length)), slightly jittered. With Preserve Boundary on,
+          TetGen may not split a boundary triangle, so where the triangles are larger than the
+          thickness only these seeds put vertices inside the shell; without them the tets span
+          the shell. If TetGen fails with the seeds, the shell is meshed without them (with a
+          warning). Off: TetGen's quality mesh alone.
+        </Documentation>
+      </IntVectorProperty>
       <PropertyGroup label="Mesh Quality">
         <Property name="TargetEdgeLength"/>
         <Property name="RadiusEdgeRatio"/>
         <Property name="PreserveBoundary"/>
+        <Property name="InteriorSeeds"/>
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="Hex Shell"/>

@@ -5,7 +5,8 @@
 // PreserveBoundary off. Every mesh: tets of positive volume whose total equals
 // vol(outer) - vol(inner) of the polyhedral surfaces to 1e-6 relative, no tet with four
 // vertices on one boundary, input ids and boundary triangles kept. The automatic edge length
-// must let every radial segment of the sphere shell cross at least three tets.
+// must let every radial segment of the sphere shell cross at least three tets, also in a 1%
+// shell whose boundary triangles are six times larger than the thickness (interior seeds).
 #include "HexShellTestUtilities.h"
 #include "ShellTestInputs.h"
 #include "vtkShellTetMesher.h"
@@ -77,6 +78,33 @@ int crossedTets(vtkUnstructuredGrid* mesh, vtkIdList* candidates, double a[3], d
   return n;
 }
 
+/// Fewest tets crossed by 200 random radial segments from radius a to radius b.
+int fewestCrossed(vtkUnstructuredGrid* mesh, double a, double b)
+{
+  vtkNew<vtkStaticCellLocator> loc;
+  loc->SetDataSet(mesh);
+  loc->BuildLocator();
+  vtkNew<vtkMinimalStandardRandomSequence> rnd;
+  rnd->SetSeed(11);
+  int fewest = 1 << 30;
+  for (int k = 0; k < 200; ++k)
+  {
+    double d[3];
+    for (int c = 0; c < 3; ++c)
+    {
+      d[c] = rnd->GetRangeValue(-1, 1);
+      rnd->Next();
+    }
+    vtkMath::Normalize(d);
+    double p0[3] = { a * d[0], a * d[1], a * d[2] };
+    double p1[3] = { b * d[0], b * d[1], b * d[2] };
+    vtkNew<vtkIdList> cells;
+    loc->FindCellsAlongLine(p0, p1, 0.0, cells);
+    fewest = std::min(fewest, crossedTets(mesh, cells, p0, p1));
+  }
+  return fewest;
+}
+
 /// Radial segments from the inner sphere to the outer one cross at least three tets.
 bool checkCrossings(vtkUnstructuredGrid* mesh, double rIn, double rOut)
 {
@@ -132,6 +160,41 @@ int TestShellTetMesher(int, char*[])
   // A thin shell (thickness 0.04, triangles about 0.1 across).
   ok &= meshAndCheck("thin sphere shell", shell_test::sphere(1.0, 48), shell_test::sphere(0.96, 40),
     0.05, true);
+
+  // A 1% shell (thickness 0.035 = 1% of the bounding-box diagonal) between two coarse spheres
+  // whose triangles (about 0.2 across) are six times larger than the thickness. TetGen may not
+  // split the kept boundary triangles, so without the interior seeds tets span the shell (a
+  // radial segment crosses one or two); with them every radial segment crosses at least three.
+  {
+    const double rOut = 1.0, rIn = 1.0 - 0.01 * 2.0 * std::sqrt(3.0);
+    // Polyhedral spheres of resolution 32: the outer one dips to about 0.9935 between its
+    // vertices, the inner one reaches rIn at its vertices; the segments stay between them.
+    const double a = rIn + 0.001, b = 0.992;
+    vtkSmartPointer<vtkUnstructuredGrid> seeded, plain;
+    ok &= meshAndCheck("1% sphere shell, big triangles", shell_test::sphere(rOut, 32),
+      shell_test::sphere(rIn, 32), 0.0, true, &seeded);
+    const int fewestSeeded = fewestCrossed(seeded, a, b);
+    std::cout << "  fewest tets along a radial segment: " << fewestSeeded << ", interior seeds "
+              << fieldValue(seeded, "InteriorSeedsUsed") << "\n";
+    ok &= checkRange("1% shell: fewest tets crossed (seeds)", fewestSeeded, 3, 1e9);
+    ok &= checkRange("1% shell: interior seeds kept", fieldValue(seeded, "InteriorSeedsUsed"),
+      2 * 962, 2 * 962 * 1.2);
+    // 17229 tets measured (TetGen 1.5.0); the range allows other TetGen builds.
+    ok &= checkRange("1% shell: tets (seeds)", seeded->GetNumberOfCells(), 12000, 26000);
+    {
+      auto shell = shell_test::makeShell(shell_test::sphere(rOut, 32), shell_test::sphere(rIn, 32));
+      vtkNew<vtkShellTetMesher> mesher;
+      mesher->SetInputData(shell);
+      mesher->InteriorSeedsOff();
+      mesher->Update();
+      plain = mesher->GetOutput();
+    }
+    const int fewestPlain = fewestCrossed(plain, a, b);
+    std::cout << "  without seeds: " << plain->GetNumberOfCells()
+              << " tets, fewest tets along a radial segment: " << fewestPlain << "\n";
+    // 0 = the segment lies inside one tet (it crosses no tet face).
+    ok &= checkRange("1% shell: fewest tets crossed (no seeds)", fewestPlain, 0, 2);
+  }
 
   // A small sphere inside one place of a torus tube, no volume bound, a loose quality bound:
   // far from the sphere the constrained Delaunay tets have four vertices on the torus, which
