@@ -22,6 +22,8 @@
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkCellData.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkUnstructuredGrid.h"
@@ -96,6 +98,18 @@ void addDouble(vtkFieldData* fd, const char* name, double v)
   a->InsertNextValue(v);
   fd->RemoveArray(name);
   fd->AddArray(a);
+}
+
+// The input carries a valid polycube map (vtkPolycubeMap's output contract).
+bool hasPolycubeMap(vtkPolyData* pd)
+{
+  vtkDataArray* coords = pd->GetPointData()->GetArray("PolycubeCoordinates");
+  vtkDataArray* labels = pd->GetCellData()->GetArray("ChartLabel");
+  vtkDataArray* u = pd->GetFieldData()->GetArray("PolycubeLatticeSpacing");
+  vtkDataArray* valid = pd->GetFieldData()->GetArray("PolycubeValid");
+  return coords && coords->GetNumberOfComponents() == 3 && coords->GetNumberOfTuples() == pd->GetNumberOfPoints() &&
+    labels && labels->GetNumberOfTuples() == pd->GetNumberOfCells() && u && u->GetTuple1(0) > 0 && valid &&
+    valid->GetTuple1(0) == 1;
 }
 
 void addId(vtkFieldData* fd, const char* name, vtkIdType v)
@@ -214,30 +228,38 @@ int vtkHexShellMesher::RequestData(
   vtkNew<vtkPolyData> m0;
   m0->ShallowCopy(input);
   // Phase 1: the polycube map of M0 (first: it is cheap, and a surface without a valid
-  // polycube fails before any volume meshing).
+  // polycube fails before any volume meshing), or the one the input carries.
   begin(0.0, 0.1, "Polycube map");
-  vtkNew<vtkPolycubeMap> polycube;
-  monitor.Attach(polycube);
-  polycube->SetInputData(m0);
-  polycube->Update();
-  addDouble(times, "TimePolycubeMap", elapsed());
-  vtkDataArray* valid = polycube->GetOutput()->GetFieldData()->GetArray("PolycubeValid");
-  if (failed(1, "PolycubeMap", polycube->GetOutput(),
-        valid && valid->GetTuple1(0) == 1
-          ? ""
-          : "no valid polycube map of this surface (PolycubeValid = 0" +
-            (monitor.Warnings.empty() ? std::string(")") : "; " + monitor.Warnings + ")")))
+  vtkSmartPointer<vtkPolyData> mapped = vtkSmartPointer<vtkPolyData>::New();
+  const bool givenMap = this->UseInputPolycubeMap && hasPolycubeMap(input);
+  if (givenMap)
   {
-    finishTimes();
-    return 0;
+    mapped->ShallowCopy(input);
   }
+  else
+  {
+    vtkNew<vtkPolycubeMap> polycube;
+    monitor.Attach(polycube);
+    polycube->SetInputData(m0);
+    polycube->Update();
+    vtkDataArray* valid = polycube->GetOutput()->GetFieldData()->GetArray("PolycubeValid");
+    if (failed(1, "PolycubeMap", polycube->GetOutput(),
+          valid && valid->GetTuple1(0) == 1
+            ? ""
+            : "no valid polycube map of this surface (PolycubeValid = 0" +
+              (monitor.Warnings.empty() ? std::string(")") : "; " + monitor.Warnings + ")")))
+    {
+      finishTimes();
+      return 0;
+    }
+    mapped->ShallowCopy(polycube->GetOutput(0));
+  }
+  addDouble(times, "TimePolycubeMap", elapsed());
 
   // Phase 2: the quad mesh of M0 (automatic size: the lattice may be refined in phase 6).
   begin(0.1, 0.15, "Quad mesh");
   vtkNew<vtkPolycubeQuadMesher> quadMesher;
   monitor.Attach(quadMesher);
-  vtkNew<vtkPolyData> mapped;
-  mapped->ShallowCopy(polycube->GetOutput(0));
   quadMesher->SetInputData(mapped);
   quadMesher->SetTargetEdgeLength(this->TargetEdgeLength);
   quadMesher->Update();
@@ -309,7 +331,7 @@ int vtkHexShellMesher::RequestData(
   sweep->SetInputData(0, field);
   sweep->SetNumberOfLayers(this->NumberOfLayers);
   const double shellVolume = hexshell::meshVolume(field);
-  vtkDataArray* latticeArray = polycube->GetOutput()->GetFieldData()->GetArray("PolycubeLatticeSpacing");
+  vtkDataArray* latticeArray = mapped->GetFieldData()->GetArray("PolycubeLatticeSpacing");
   const double u = latticeArray ? latticeArray->GetTuple1(0) : 0;
   vtkSmartPointer<vtkPolyData> quads = vtkSmartPointer<vtkPolyData>::New();
   vtkSmartPointer<vtkUnstructuredGrid> hexes;
@@ -400,6 +422,10 @@ int vtkHexShellMesher::RequestData(
   {
     addDouble(fd, "LatticeSpacing", s->GetTuple1(0));
   }
+  vtkNew<vtkIntArray> given;
+  given->SetName("InputPolycubeMapUsed");
+  given->InsertNextValue(givenMap ? 1 : 0);
+  fd->AddArray(given);
   vtkNew<vtkIntArray> refined;
   refined->SetName("LatticeRefinement");
   refined->InsertNextValue(refinement);
@@ -421,5 +447,6 @@ void vtkHexShellMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfLayers: " << this->NumberOfLayers << "\n";
   os << indent << "TargetEdgeLength: " << this->TargetEdgeLength << "\n";
   os << indent << "TetTargetEdgeLength: " << this->TetTargetEdgeLength << "\n";
+  os << indent << "UseInputPolycubeMap: " << this->UseInputPolycubeMap << "\n";
   os << indent << "MaximumVolumeError: " << this->MaximumVolumeError << "\n";
 }

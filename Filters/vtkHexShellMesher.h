@@ -23,7 +23,9 @@
  *   `Genus` (int, M0's), `NumberOfTetPoints`, `NumberOfTets`, `HexesPerLayer` (vtkIdType),
  *   `NumberOfQuads` (= HexesPerLayer), `LatticeSpacing` (double, the quad mesh's),
  *   `LatticeRefinement` (int k: the quad lattice spacing is the polycube's u / k),
- *   `VolumeError` (double, |hex volume - shell volume| / shell volume).
+ *   `VolumeError` (double, |hex volume - shell volume| / shell volume),
+ *   `InputPolycubeMapUsed` (int 1 when the input's own polycube map was used, see
+ *   UseInputPolycubeMap).
  * With the automatic quad size, step 2 and 6 are repeated on a finer lattice while the hexes'
  * volume is farther than MaximumVolumeError from the shell's (see there).
  * Progress runs over the six steps (each step's own progress is forwarded); an error of any
@@ -89,6 +91,19 @@ public:
 
   ///@{
   /**
+   * Use the polycube map that the input carries, when it has one (point data
+   * `PolycubeCoordinates`, cell data `ChartLabel`, field data `PolycubeLatticeSpacing` and
+   * `PolycubeValid` = 1: vtkPolycubeMap's output contract, e.g. vtkHexShellShapeSource's
+   * exact maps) instead of computing one (step 1 is then skipped; the input must face
+   * outward). Default: 1 (on).
+   */
+  vtkSetMacro(UseInputPolycubeMap, vtkTypeBool);
+  vtkGetMacro(UseInputPolycubeMap, vtkTypeBool);
+  vtkBooleanMacro(UseInputPolycubeMap, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
    * With the automatic quad size (TargetEdgeLength 0): the largest relative difference
    * between the hexes' total volume and the shell's (its tet mesh's), in [0, 1]. The quads'
    * bilinear faces are chords of the curved M0 and M1; when the automatic lattice is too
@@ -117,6 +132,7 @@ protected:
   double TargetEdgeLength = 0.0;
   double TetTargetEdgeLength = 0.0;
   double MaximumVolumeError = 0.02;
+  vtkTypeBool UseInputPolycubeMap = 1;
 
 private:
   vtkHexShellMesher(const vtkHexShellMesher&) = delete;

@@ -1,28 +1,51 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
 // SPDX-License-Identifier: BSD-3-Clause
 // bench_pipeline: the whole HexShell pipeline (vtkHexShellMesher) on shared models, timed step
-// by step, with the acceptance checks of HexShellMeshChecks, printed as the README's results
-// table (markdown, one row per model and sign of d).
+// by step, with the acceptance checks of HexShellMeshChecks, beside a peer measured in the
+// same run on the same quad mesh: the naive normal extrusion that users run today (every
+// quad-mesh vertex moved k d / L along its vertex normal, L layers), with its time, its
+// inverted hexes, its scaled Jacobian and its volume error. Prints markdown tables (the
+// README's results table is this output, see bench/update_readme_results.py).
 //
-//   bench_pipeline [--percent P] [--layers L] [--both-signs] [model ...]
+//   bench_pipeline [--percent P] [--layers L] [--both-signs] [--table] [model ...]
 //
 // Defaults: P = 1 (|d| = 1% of the bounding-box diagonal), L = 3, models bunny.obj and
-// skull.obj, d > 0 only (--both-signs adds d < 0). `--table` runs the nine judged models
-// (bunny rocker-arm eight kitten bob blub moai fandisk fertility) with both signs.
-// The peer measured in the same run is TetGen's own tetrahedralization time inside the
-// pipeline (step "tet"), the step the paper's timings also start from.
+// skull.obj, d > 0 only (--both-signs adds d < 0). `--table` runs the judged models (bunny
+// rocker-arm eight kitten bob blub moai fandisk fertility; armadillo and skull as a stretch)
+// and the generated shapes (the hexshell tool's default torus; CubeSphere, BoxTorus,
+// DoubleBoxTorus with their exact polycube maps) with both signs. A model name "shape:NAME"
+// is a generated shape. A failure is one row naming the step and its reason; the run goes on.
+// Selects the STDThread SMP back-end unless VTK_SMP_BACKEND_IN_USE is set.
+#include "HexShellHexQuality.h"
 #include "HexShellMeshChecks.h"
 #include "HexShellSurfaceTools.h"
+#include "HexSweep.h"
 #include "vtkHexShellMesher.h"
+#include "vtkHexShellShapeSource.h"
 #include "vtkHexShellSurfaceReader.h"
 
+#include "vtkCallbackCommand.h"
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkCommand.h"
 #include "vtkDataArray.h"
+#include "vtkExecutive.h"
 #include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
 #include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkPolyDataNormals.h"
+#include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
+#include <chrono>
+#include <cmath>
 #include <cstdlib>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -49,10 +72,176 @@ std::string fmt(double v, int prec)
   s << std::fixed << std::setprecision(prec) << v;
   return s.str();
 }
+
+// The mesher's last error, without VTK's "ERROR: In file, line" prefix.
+struct ErrorCatcher
+{
+  std::string message;
+  static void onError(vtkObject*, unsigned long, void* client, void* call)
+  {
+    auto* self = static_cast<ErrorCatcher*>(client);
+    std::string msg = call ? static_cast<const char*>(call) : "";
+    const std::size_t p = msg.find("): ");
+    self->message = p == std::string::npos ? msg : msg.substr(p + 3);
+    while (!self->message.empty() && (self->message.back() == '\n' || self->message.back() == ' '))
+    {
+      self->message.pop_back();
+    }
+  }
+};
+
+// A table cell must not contain '|' or line breaks; long reasons are cut.
+std::string cell(std::string s, std::size_t maxLength)
+{
+  for (char& c : s)
+  {
+    c = (c == '|' || c == '\n') ? '/' : c;
+  }
+  return s.size() > maxLength ? s.substr(0, maxLength - 3) + "..." : s;
+}
+
+// The peer: the naive normal extrusion of the quad mesh into L layers of thickness d / L
+// along the area-weighted vertex normals (vtkPolyDataNormals, no splitting), in the sweep's
+// point layout; hexes oriented like the sweep's.
+struct Extrusion
+{
+  vtkSmartPointer<vtkUnstructuredGrid> hexes;
+  double seconds = 0;
+};
+
+Extrusion extrude(vtkPolyData* quadMesh, double d, int layers)
+{
+  const auto t0 = std::chrono::steady_clock::now();
+  vtkNew<vtkPolyDataNormals> normals;
+  normals->SetInputData(quadMesh);
+  normals->SplittingOff();
+  normals->ConsistencyOff();
+  normals->AutoOrientNormalsOff();
+  normals->ComputePointNormalsOn();
+  normals->ComputeCellNormalsOff();
+  normals->Update();
+  vtkPolyData* withNormals = normals->GetOutput();
+  vtkDataArray* n = withNormals->GetPointData()->GetNormals();
+  const vtkIdType np = withNormals->GetNumberOfPoints();
+  std::vector<std::int64_t> quads;
+  auto it = vtk::TakeSmartPointer(withNormals->GetPolys()->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType c;
+    const vtkIdType* ids;
+    it->GetCurrentCell(c, ids);
+    if (c == 4)
+    {
+      quads.insert(quads.end(), ids, ids + 4);
+    }
+  }
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(np * (layers + 1));
+  for (int k = 0; k <= layers; ++k)
+  {
+    for (vtkIdType p = 0; p < np; ++p)
+    {
+      double x[3], nn[3];
+      withNormals->GetPoint(p, x);
+      n->GetTuple(p, nn);
+      for (int c = 0; c < 3; ++c)
+      {
+        x[c] += d * k / layers * nn[c];
+      }
+      points->SetPoint(p + k * np, x);
+    }
+  }
+  // Orientation as in vtkShellHexSweep: the quads' normals against the extrusion direction.
+  double orientation = 0;
+  for (std::size_t q = 0; q < quads.size() / 4; ++q)
+  {
+    double nq[3] = { 0, 0, 0 }, dir[3] = { 0, 0, 0 };
+    for (int i = 0; i < 4; ++i)
+    {
+      double a[3], b[3], top[3];
+      points->GetPoint(quads[4 * q + i], a);
+      points->GetPoint(quads[4 * q + (i + 1) % 4], b);
+      points->GetPoint(quads[4 * q + i] + np, top);
+      nq[0] += (a[1] - b[1]) * (a[2] + b[2]);
+      nq[1] += (a[2] - b[2]) * (a[0] + b[0]);
+      nq[2] += (a[0] - b[0]) * (a[1] + b[1]);
+      for (int c = 0; c < 3; ++c)
+      {
+        dir[c] += top[c] - a[c];
+      }
+    }
+    orientation += nq[0] * dir[0] + nq[1] * dir[1] + nq[2] * dir[2];
+  }
+  const std::vector<std::int64_t> hexes = hexshell::layeredHexes(quads, np, layers, orientation < 0);
+  const vtkIdType nh = static_cast<vtkIdType>(hexes.size() / 8);
+  vtkNew<vtkIdTypeArray> connectivity, offsets;
+  connectivity->SetNumberOfTuples(static_cast<vtkIdType>(hexes.size()));
+  std::copy(hexes.begin(), hexes.end(), connectivity->GetPointer(0));
+  offsets->SetNumberOfTuples(nh + 1);
+  for (vtkIdType h = 0; h <= nh; ++h)
+  {
+    offsets->SetValue(h, 8 * h);
+  }
+  vtkNew<vtkCellArray> cells;
+  cells->SetData(offsets, connectivity);
+  vtkNew<vtkUnsignedCharArray> types;
+  types->SetNumberOfTuples(nh);
+  types->FillValue(VTK_HEXAHEDRON);
+  Extrusion e;
+  e.hexes = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  e.hexes->SetPoints(points);
+  e.hexes->SetCells(types, cells);
+  e.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return e;
+}
+
+vtkSmartPointer<vtkPolyData> loadModel(const std::string& m, std::string& why)
+{
+  if (m.rfind("shape:", 0) == 0)
+  {
+    const std::string shape = m.substr(6);
+    vtkNew<vtkHexShellShapeSource> src;
+    if (shape == "Torus")
+    {
+      // The hexshell tool's default model.
+      src->SetShapeToTorus();
+      src->SetRadius(1.0);
+      src->SetMinorRadius(0.4);
+      src->SetResolution(8);
+    }
+    else if (shape == "CubeSphere" || shape == "BoxTorus" || shape == "DoubleBoxTorus")
+    {
+      src->SetShape(shape == "CubeSphere" ? 0 : shape == "BoxTorus" ? 2 : 3);
+      src->GeneratePolycubeMapOn();
+    }
+    else
+    {
+      why = "unknown shape '" + shape + "' (Torus, CubeSphere, BoxTorus, DoubleBoxTorus)";
+      return nullptr;
+    }
+    src->Update();
+    return src->GetOutput();
+  }
+  const std::string path = m.find('/') == std::string::npos ? modelsDir() + "/" + m : m;
+  if (!std::ifstream(path).good())
+  {
+    why = "file " + path + " not found";
+    return nullptr;
+  }
+  vtkNew<vtkHexShellSurfaceReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  return reader->GetOutput();
+}
 }
 
 int main(int argc, char* argv[])
 {
+  if (!std::getenv("VTK_SMP_BACKEND_IN_USE"))
+  {
+    vtkSMPTools::SetBackend("STDThread");
+  }
   double percent = 1;
   int layers = 3;
   bool bothSigns = false;
@@ -70,7 +259,13 @@ int main(int argc, char* argv[])
     {
       bothSigns = true;
       models = { "bunny.obj", "rocker-arm.obj", "eight.off", "kitten.nf20k.off", "bob_tri.obj",
-        "blub_triangulated.obj", "moai.obj", "fandisk.obj", "fertility.off" };
+        "blub_triangulated.obj", "moai.obj", "fandisk.obj", "fertility.off", "armadillo.obj", "skull.obj",
+        "shape:Torus", "shape:CubeSphere", "shape:BoxTorus", "shape:DoubleBoxTorus" };
+    }
+    else if (!a.empty() && a[0] == '-')
+    {
+      std::cerr << "usage: bench_pipeline [--percent P] [--layers L] [--both-signs] [--table] [model ...]\n";
+      return 2;
     }
     else
       models.push_back(a);
@@ -78,22 +273,27 @@ int main(int argc, char* argv[])
   if (models.empty())
     models = { "bunny.obj", "skull.obj" };
 
-  std::cout << "| model | genus | d | tet V | tets | L | hexes/layer | SJ worst / mean | Oddy mean / worst | cond mean / worst "
-               "| inverted | checks | t offset | t tet | t harmonic | t polycube | t quads | t sweep | t total (s) |\n"
-               "|---|---:|---:|---:|---:|---:|---:|---|---|---|---:|---|---:|---:|---:|---:|---:|---:|---:|\n";
-  int failures = 0;
+  std::ostringstream ours, peer, failed;
+  ours << "| model | genus | d | tet V | tets | L | hexes/layer | quad lattice | SJ worst / mean | Oddy mean / worst | "
+          "cond mean / worst | inverted | volume error | checks | t polycube | t quads | t offset | t tet | t harmonic "
+          "| t sweep | t total (s) |\n"
+          "|---|---:|---:|---:|---:|---:|---:|---:|---|---|---|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|\n";
+  peer << "| model | d | hexes | HexShell: inverted / SJ worst / mean / volume error / t sweep (s) | "
+          "normal extrusion (peer): inverted / SJ worst / mean / volume error / t (s) |\n"
+          "|---|---:|---:|---|---|\n";
+  failed << "| model | genus | d | failed at | reason | t (s) |\n|---|---:|---:|---|---|---:|\n";
+  int failures = 0, passed = 0, failedRows = 0;
   for (const std::string& m : models)
   {
-    const std::string path = m.find('/') == std::string::npos ? modelsDir() + "/" + m : m;
-    vtkNew<vtkHexShellSurfaceReader> reader;
-    reader->SetFileName(path.c_str());
-    reader->Update();
-    hexshell::SurfaceReport rep;
     std::string why;
-    if (!hexshell::checkClosedSurface(reader->GetOutput(), m, rep, why))
+    vtkSmartPointer<vtkPolyData> surface = loadModel(m, why);
+    hexshell::SurfaceReport rep;
+    if (!surface || !hexshell::checkClosedSurface(surface, m, rep, why))
     {
-      std::cout << "| " << m << " | - | - | not a valid surface: " << why << " |\n";
+      failed << "| " << m << " | - | - | reading | " << cell(why, 200) << " | - |\n";
+      std::cerr << m << ": " << why << "\n";
       ++failures;
+      ++failedRows;
       continue;
     }
     for (double sign : { 1.0, -1.0 })
@@ -101,36 +301,80 @@ int main(int argc, char* argv[])
       if (sign < 0 && !bothSigns)
         break;
       const double d = sign * percent * 0.01 * rep.diagonal;
+      const std::string dText = (sign > 0 ? "+" : "-") + fmt(percent, percent == std::floor(percent) ? 0 : 2) + "%";
+      std::cerr << "== " << m << " d = " << dText << " (" << d << ")\n" << std::flush;
       vtkNew<vtkHexShellMesher> mesher;
-      mesher->SetInputConnection(reader->GetOutputPort());
+      ErrorCatcher errors;
+      vtkNew<vtkCallbackCommand> onError, swallow;
+      onError->SetCallback(&ErrorCatcher::onError);
+      onError->SetClientData(&errors);
+      mesher->AddObserver(vtkCommand::ErrorEvent, onError);
+      mesher->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, swallow);
+      mesher->SetInputData(surface);
       mesher->SetThickness(d);
       mesher->SetNumberOfLayers(layers);
+      const auto t0 = std::chrono::steady_clock::now();
       mesher->Update();
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       vtkUnstructuredGrid* hex = mesher->GetOutput();
-      const std::string dText = (sign > 0 ? "+" : "-") + fmt(percent, 0) + "%";
       if (hex->GetNumberOfCells() == 0)
       {
-        std::cout << "| " << m << " | " << rep.genus << " | " << dText << " | failed (see the error above) |\n"
-                  << std::flush;
+        // "Step N (Name) failed: reason" -> where and why.
+        std::string where = "-", reason = errors.message.empty() ? "empty output" : errors.message;
+        const std::size_t p = reason.find(" failed: ");
+        if (reason.rfind("Step ", 0) == 0 && p != std::string::npos)
+        {
+          where = reason.substr(0, p);
+          reason = reason.substr(p + 9);
+        }
+        failed << "| " << m << " | " << rep.genus << " | " << dText << " | " << where << " | " << cell(reason, 240)
+               << " | " << fmt(wall, 2) << " |\n";
+        std::cerr << "   failed: " << errors.message << "\n";
         ++failures;
+        ++failedRows;
         continue;
       }
       const hexshell::HexShellCheck c = hexshell::checkHexShell(hex, mesher->GetTetMesh(), rep.genus);
       vtkFieldData* fd = hex->GetFieldData();
       failures += c.ok() ? 0 : 1;
-      std::cout << "| " << m << " | " << rep.genus << " | " << dText << " | "
-                << static_cast<long long>(field(fd, "NumberOfTetPoints")) << " | "
-                << static_cast<long long>(field(fd, "NumberOfTets")) << " | " << layers << " | " << c.hexesPerLayer
-                << " | " << fmt(c.quality.scaledJacobian[0], 3) << " / " << fmt(c.quality.scaledJacobian[1], 3)
-                << " | " << fmt(c.quality.oddy[1], 2) << " / " << fmt(c.quality.oddy[2], 2) << " | "
-                << fmt(c.quality.condition[1], 2) << " / " << fmt(c.quality.condition[2], 2) << " | "
-                << c.quality.inverted << " | " << (c.ok() ? "pass" : c.failures) << " | "
-                << fmt(field(fd, "TimeOffsetShell"), 2) << " | " << fmt(field(fd, "TimeShellTetMesh"), 2) << " | "
-                << fmt(field(fd, "TimeShellHarmonicField"), 2) << " | " << fmt(field(fd, "TimePolycubeMap"), 2)
-                << " | " << fmt(field(fd, "TimePolycubeQuadMesh"), 2) << " | "
-                << fmt(field(fd, "TimeShellHexSweep"), 2) << " | " << fmt(field(fd, "TimeTotal"), 2) << " |\n"
-                << std::flush;
+      passed += c.ok() ? 1 : 0;
+      const double volumeError = (c.hexVolume - c.shellVolume) / std::fabs(c.shellVolume);
+      ours << "| " << m << " | " << rep.genus << " | " << dText << " | "
+           << static_cast<long long>(field(fd, "NumberOfTetPoints")) << " | "
+           << static_cast<long long>(field(fd, "NumberOfTets")) << " | " << layers << " | " << c.hexesPerLayer
+           << " | u/" << static_cast<int>(field(fd, "LatticeRefinement"))
+           << (field(fd, "InputPolycubeMapUsed") == 1 ? " (exact map)" : "") << " | "
+           << fmt(c.quality.scaledJacobian[0], 3) << " / " << fmt(c.quality.scaledJacobian[1], 3) << " | "
+           << fmt(c.quality.oddy[1], 2) << " / " << fmt(c.quality.oddy[2], 2) << " | "
+           << fmt(c.quality.condition[1], 2) << " / " << fmt(c.quality.condition[2], 2) << " | "
+           << c.quality.inverted << " | " << fmt(100 * volumeError, 2) << "% | "
+           << (c.ok() ? "pass" : cell(c.failures, 200)) << " | " << fmt(field(fd, "TimePolycubeMap"), 2) << " | "
+           << fmt(field(fd, "TimePolycubeQuadMesh"), 2) << " | " << fmt(field(fd, "TimeOffsetShell"), 2) << " | "
+           << fmt(field(fd, "TimeShellTetMesh"), 2) << " | " << fmt(field(fd, "TimeShellHarmonicField"), 2) << " | "
+           << fmt(field(fd, "TimeShellHexSweep"), 2) << " | " << fmt(field(fd, "TimeTotal"), 2) << " |\n";
+
+      // The peer on the same quad mesh and thickness.
+      const Extrusion e = extrude(mesher->GetQuadMesh(), d, layers);
+      const hexshell::HexQualitySummary pq = hexshell::hexQuality(e.hexes);
+      const double peerVolumeError = (hexshell::meshVolume(e.hexes) - c.shellVolume) / std::fabs(c.shellVolume);
+      peer << "| " << m << " | " << dText << " | " << hex->GetNumberOfCells() << " | " << c.quality.inverted << " / "
+           << fmt(c.quality.scaledJacobian[0], 3) << " / " << fmt(c.quality.scaledJacobian[1], 3) << " / "
+           << fmt(100 * volumeError, 2) << "% / " << fmt(field(fd, "TimeShellHexSweep"), 2) << " | " << pq.inverted
+           << " / " << fmt(pq.scaledJacobian[0], 3) << " / " << fmt(pq.scaledJacobian[1], 3) << " / "
+           << fmt(100 * peerVolumeError, 2) << "% / " << fmt(e.seconds, 3) << " |\n";
+      std::cerr << "   done in " << fmt(wall, 2) << " s: " << (c.ok() ? "pass" : c.failures) << "\n";
     }
   }
+  std::cout << "Meshed (L = " << layers << ", |d| = " << percent << "% of the bounding-box diagonal; times in seconds, "
+            << "wall clock):\n\n"
+            << ours.str() << "\nThe peer in the same run, on the same quad mesh (hexes = L x quads): the naive "
+            << "normal extrusion moves every quad vertex k d / L along its area-weighted vertex normal; its volume "
+            << "error is against the same tet mesh; its time excludes the quad mesh, as the sweep's does:\n\n"
+            << peer.str();
+  if (failedRows)
+  {
+    std::cout << "\nFailed (" << failedRows << " runs):\n\n" << failed.str();
+  }
+  std::cout << "\n" << passed << " runs passed every check, " << failures << " did not.\n";
   return failures ? EXIT_FAILURE : EXIT_SUCCESS;
 }

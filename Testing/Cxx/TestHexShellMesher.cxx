@@ -7,7 +7,8 @@
 // = shell (tet) volume within 2% (the target; the mesher refines the automatic quad lattice
 // until it is within MaximumVolumeError = 2%, and reports VolumeError and the refinement:
 // eight.off at +1% needs it, 3.5% at the automatic lattice);
-// the per-step times and the summary are in the field data; zero layers and a NaN thickness
+// the per-step times and the summary are in the field data; a cube-sphere with its exact
+// polycube map (d < 0) is meshed with that map (InputPolycubeMapUsed); zero layers and a NaN thickness
 // are errors naming the problem.
 #include "HexShellMeshChecks.h"
 #include "HexShellSurfaceTools.h"
@@ -36,7 +37,7 @@ struct ErrorText : public vtkCommand
   std::string Last;
 };
 
-bool judge(vtkPolyData* surface, const std::string& name, double sign)
+bool judge(vtkPolyData* surface, const std::string& name, double sign, int expectGivenMap = 0)
 {
   hexshell::SurfaceReport rep;
   std::string why;
@@ -75,6 +76,8 @@ bool judge(vtkPolyData* surface, const std::string& name, double sign)
   ok &= checkRange(what + ": field VolumeError", fd->GetArray("VolumeError")->GetTuple1(0), 0, 0.02);
   ok &= checkNear(what + ": field VolumeError = the check's", fd->GetArray("VolumeError")->GetTuple1(0),
     std::fabs(c.hexVolume - c.shellVolume) / std::fabs(c.shellVolume), 1e-9);
+  ok &= checkNear(what + ": field InputPolycubeMapUsed", fd->GetArray("InputPolycubeMapUsed")->GetTuple1(0),
+    expectGivenMap, 0);
   ok &= checkNear(what + ": field Genus", fd->GetArray("Genus")->GetTuple1(0), rep.genus, 0);
   ok &= checkNear(what + ": field HexesPerLayer", fd->GetArray("HexesPerLayer")->GetTuple1(0), double(c.hexesPerLayer), 0);
   return ok;
@@ -90,6 +93,13 @@ int TestHexShellMesher(int, char*[])
   torus->Update();
   ok &= judge(torus->GetOutput(), "torus", +1);
   ok &= judge(torus->GetOutput(), "torus", -1);
+
+  // A surface that carries its own (exact) polycube map: step 1 uses it.
+  vtkNew<vtkHexShellShapeSource> sphere;
+  sphere->SetShapeToCubeSphere();
+  sphere->GeneratePolycubeMapOn();
+  sphere->Update();
+  ok &= judge(sphere->GetOutput(), "cube-sphere (exact map)", -1, 1);
 
   // Errors, named.
   std::cout << "(errors expected next)" << std::endl;
