@@ -296,12 +296,21 @@ int main(int argc, char* argv[])
       ++failedRows;
       continue;
     }
+    std::string polycubeFailure; // steps 1-2 do not depend on d: a failure there holds for both signs
     for (double sign : { 1.0, -1.0 })
     {
       if (sign < 0 && !bothSigns)
         break;
       const double d = sign * percent * 0.01 * rep.diagonal;
       const std::string dText = (sign > 0 ? "+" : "-") + fmt(percent, percent == std::floor(percent) ? 0 : 2) + "%";
+      if (!polycubeFailure.empty())
+      {
+        failed << "| " << m << " | " << rep.genus << " | " << dText << " | " << polycubeFailure
+               << " (as for +; not run again: steps 1-2 do not depend on d) | - |\n";
+        ++failures;
+        ++failedRows;
+        continue;
+      }
       std::cerr << "== " << m << " d = " << dText << " (" << d << ")\n" << std::flush;
       vtkNew<vtkHexShellMesher> mesher;
       ErrorCatcher errors;
@@ -329,6 +338,10 @@ int main(int argc, char* argv[])
         }
         failed << "| " << m << " | " << rep.genus << " | " << dText << " | " << where << " | " << cell(reason, 240)
                << " | " << fmt(wall, 2) << " |\n";
+        if (where.rfind("Step 1 ", 0) == 0 || where.rfind("Step 2 ", 0) == 0)
+        {
+          polycubeFailure = where + " | " + cell(reason, 120);
+        }
         std::cerr << "   failed: " << errors.message << "\n";
         ++failures;
         ++failedRows;
