@@ -331,8 +331,9 @@ int main(int argc, char* argv[])
   std::ostringstream row;
   row << std::fixed;
   std::cout << "| model | genus | tet V | tets | L | hexes/layer | d | SJ best/mean/worst | Oddy best/mean/worst | "
-               "cond best/mean/worst | t offset | t tet | t harmonic | t polycube | t quads | t sweep | t total |\n";
-  std::cout << "|---|---:|---:|---:|---:|---:|---:|---|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
+               "cond best/mean/worst | t offset | t tet | t harmonic | t polycube | t quads | t sweep | t total | "
+               "volume error |\n";
+  std::cout << "|---|---:|---:|---:|---:|---:|---:|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   auto f3 = [](double v) {
     std::ostringstream s;
     s << std::fixed << std::setprecision(3) << v;
@@ -351,6 +352,7 @@ int main(int argc, char* argv[])
             << " / " << f3(q.condition[1]) << " / " << f3(q.condition[2]) << " | " << f2(field(fd, "TimeOffsetShell"))
             << " | " << f2(field(fd, "TimeShellTetMesh")) << " | " << f2(field(fd, "TimeShellHarmonicField")) << " | "
             << f2(field(fd, "TimePolycubeMap")) << " | " << f2(field(fd, "TimePolycubeQuadMesh")) << " | "
-            << f2(field(fd, "TimeShellHexSweep")) << " | " << f2(field(fd, "TimeTotal")) << " |\n";
+            << f2(field(fd, "TimeShellHexSweep")) << " | " << f2(field(fd, "TimeTotal")) << " | "
+            << f2(100 * field(fd, "VolumeError")) << "% |\n";
   return EXIT_SUCCESS;
 }

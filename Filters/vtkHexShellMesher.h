@@ -109,7 +109,7 @@ public:
    * bilinear faces are chords of the curved M0 and M1; when the automatic lattice is too
    * coarse for the shell's thickness, it is refined (spacing u / k, k = 2, 3, ...; up to
    * three refinements and 2e6 quads) until the volume is within this tolerance. 0 = never
-   * refine. Default: 0.02 (the project's target).
+   * refine. Default: 0.015 (a margin under the project's 2% target).
    */
   vtkSetClampMacro(MaximumVolumeError, double, 0.0, 1.0);
   vtkGetMacro(MaximumVolumeError, double);
@@ -131,7 +131,7 @@ protected:
   int NumberOfLayers = 3;
   double TargetEdgeLength = 0.0;
   double TetTargetEdgeLength = 0.0;
-  double MaximumVolumeError = 0.02;
+  double MaximumVolumeError = 0.015;
   vtkTypeBool UseInputPolycubeMap = 1;
 
 private:

@@ -41,7 +41,7 @@
         <BooleanDomain name="bool"/>
         <Documentation>Use the polycube map that the input carries (PolycubeCoordinates, ChartLabel, PolycubeLatticeSpacing, PolycubeValid = 1, e.g. the exact maps of Hex Shell Shape Source) instead of computing one.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="MaximumVolumeError" label="Maximum Volume Error" command="SetMaximumVolumeError" number_of_elements="1" default_values="0.02" panel_visibility="advanced">
+      <DoubleVectorProperty name="MaximumVolumeError" label="Maximum Volume Error" command="SetMaximumVolumeError" number_of_elements="1" default_values="0.015" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>With the automatic quad size: the largest relative difference between the hexes' volume and the shell's. The quads' flat-ish faces are chords of the curved boundaries; a lattice too coarse for the thickness is refined (up to three times) until the volume is within this tolerance. 0 = never refine.</Documentation>
       </DoubleVectorProperty>

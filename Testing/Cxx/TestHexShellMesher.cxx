@@ -5,7 +5,7 @@
 // shared eight.off (genus 2, d > 0): only hexes, none inverted, mean scaled Jacobian >= 0.9,
 // every layer = #quads hexes, conforming, two closed quad boundaries of M0's genus, hex volume
 // = shell (tet) volume within 2% (the target; the mesher refines the automatic quad lattice
-// until it is within MaximumVolumeError = 2%, and reports VolumeError and the refinement:
+// until it is within MaximumVolumeError = 1.5%, and reports VolumeError and the refinement:
 // eight.off at +1% needs it, 3.5% at the automatic lattice);
 // the per-step times and the summary are in the field data; a cube-sphere with its exact
 // polycube map (d < 0) is meshed with that map (InputPolycubeMapUsed); zero layers and a NaN thickness
@@ -73,7 +73,7 @@ bool judge(vtkPolyData* surface, const std::string& name, double sign, int expec
   {
     ok &= check(what + ": field data " + a, fd->GetArray(a) != nullptr);
   }
-  ok &= checkRange(what + ": field VolumeError", fd->GetArray("VolumeError")->GetTuple1(0), 0, 0.02);
+  ok &= checkRange(what + ": field VolumeError", fd->GetArray("VolumeError")->GetTuple1(0), 0, 0.015);
   ok &= checkNear(what + ": field VolumeError = the check's", fd->GetArray("VolumeError")->GetTuple1(0),
     std::fabs(c.hexVolume - c.shellVolume) / std::fabs(c.shellVolume), 1e-9);
   ok &= checkNear(what + ": field InputPolycubeMapUsed", fd->GetArray("InputPolycubeMapUsed")->GetTuple1(0),
