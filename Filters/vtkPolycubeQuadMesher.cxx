@@ -35,10 +35,10 @@ namespace
 {
 // Fold-free smoothing of the quad vertices on M0 (see the class documentation). Returns the
 // number of accepted moves.
-// Squared distance from p to triangle abc, and the closest point q (Ericson, Real-Time
-// Collision Detection, 5.1.5).
+// Squared distance from p to triangle abc, the closest point q and (if asked) its barycentric
+// coordinates (Ericson, Real-Time Collision Detection, 5.1.5).
 double closestOnTriangle(const double p[3], const double a[3], const double b[3], const double c[3],
-  double q[3])
+  double q[3], double* bary = nullptr)
 {
   double ab[3], ac[3], ap[3];
   for (int d = 0; d < 3; ++d)
@@ -51,6 +51,12 @@ double closestOnTriangle(const double p[3], const double a[3], const double b[3]
     for (int d = 0; d < 3; ++d)
     {
       q[d] = u * a[d] + v * b[d] + w * c[d];
+    }
+    if (bary)
+    {
+      bary[0] = u;
+      bary[1] = v;
+      bary[2] = w;
     }
     return vtkMath::Distance2BetweenPoints(p, q);
   };
@@ -255,13 +261,74 @@ std::int64_t smoothOnSurface(const std::vector<double>& xyz,
     return best;
   };
   double* x = res.points.data();
+  // M0's smooth normal field (area-weighted vertex normals, interpolated in the triangle that
+  // holds a point). The hex sweep leaves M0 along the harmonic gradient, which is close to
+  // this normal, so a quad corner whose edges turn the wrong way around it (a quad bent over a
+  // crease or a tight fold) would give an inverted hex even where Verdict's quad scaled
+  // Jacobian, taken around the quad's own centre normal, is positive.
+  std::vector<double> m0Normal(3 * np, 0.0);
+  for (const auto& t : tris)
+  {
+    const double* a = &xyz[3 * t[0]];
+    const double* b = &xyz[3 * t[1]];
+    const double* c = &xyz[3 * t[2]];
+    const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+    const double w[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+    double n[3];
+    vtkMath::Cross(u, w, n);
+    for (auto p : t)
+    {
+      for (int d = 0; d < 3; ++d)
+      {
+        m0Normal[3 * p + d] += n[d];
+      }
+    }
+  }
+  for (std::int64_t p = 0; p < np; ++p)
+  {
+    vtkMath::Normalize(&m0Normal[3 * p]);
+  }
+  std::vector<double> qNormal(3 * nv, 0.0);
+  auto updateNormal = [&](std::int64_t v) {
+    const auto& t = tris[res.vertexTriangle[v]];
+    double cp[3], bc[3];
+    closestOnTriangle(x + 3 * v, &xyz[3 * t[0]], &xyz[3 * t[1]], &xyz[3 * t[2]], cp, bc);
+    double* n = &qNormal[3 * v];
+    for (int d = 0; d < 3; ++d)
+    {
+      n[d] = bc[0] * m0Normal[3 * t[0] + d] + bc[1] * m0Normal[3 * t[1] + d] +
+        bc[2] * m0Normal[3 * t[2] + d];
+    }
+    vtkMath::Normalize(n);
+  };
+  for (std::int64_t v = 0; v < nv; ++v)
+  {
+    updateNormal(v);
+  }
   auto sj = [&](std::int64_t q) {
     const double* p[4];
     for (int k = 0; k < 4; ++k)
     {
       p[k] = x + 3 * res.quads[q][k];
     }
-    return quadScaledJacobian(p);
+    double m = quadScaledJacobian(p);
+    for (int k = 0; k < 4; ++k)
+    {
+      double e0[3], e1[3], c[3];
+      for (int d = 0; d < 3; ++d)
+      {
+        e0[d] = p[k][d] - p[(k + 3) % 4][d];
+        e1[d] = p[(k + 1) % 4][d] - p[k][d];
+      }
+      const double l = vtkMath::Norm(e0) * vtkMath::Norm(e1);
+      if (l <= 1e-300)
+      {
+        return 0.0;
+      }
+      vtkMath::Cross(e0, e1, c);
+      m = std::min(m, vtkMath::Dot(c, &qNormal[3 * res.quads[q][k]]) / l);
+    }
+    return m;
   };
   // Smallest and summed scaled Jacobian of the quads around v.
   auto local = [&](std::int64_t v, double& sum) {
@@ -340,15 +407,20 @@ std::int64_t smoothOnSurface(const std::vector<double>& xyz,
     const double before = local(v, sumBefore);
     const double old[3] = { x[3 * v], x[3 * v + 1], x[3 * v + 2] };
     std::copy(cp, cp + 3, x + 3 * v);
+    const std::int64_t oldTriangle = res.vertexTriangle[v];
+    const double oldNormal[3] = { qNormal[3 * v], qNormal[3 * v + 1], qNormal[3 * v + 2] };
+    res.vertexTriangle[v] = cid;
+    updateNormal(v);
     const double after = local(v, sumAfter);
     // Keep the move if it raises the local minimum, or keeps it and raises the local sum.
     if (after < before || (after <= before + 1e-12 && sumAfter <= sumBefore))
     {
       std::copy(old, old + 3, x + 3 * v);
+      std::copy(oldNormal, oldNormal + 3, &qNormal[3 * v]);
+      res.vertexTriangle[v] = oldTriangle;
     }
     else
     {
-      res.vertexTriangle[v] = cid;
       ++accepted;
     }
   };
