@@ -488,17 +488,17 @@ struct ShellTracer::Impl
     int endFace = -1;
   };
 
-  // Evaluate the normalized interpolated gradient at x, walking from F (a copy is used).
-  bool stageDirection(const double x[3], const Frame& from, double d[3]) const
+  // Evaluate the normalized interpolated gradient at x, walking G (a scratch frame, kept
+  // from one stage to the next: the stage points of a step are close together) to it.
+  bool stageDirection(const double x[3], Frame& G, double d[3]) const
   {
     double l[4];
-    from.bary(x, l);
+    G.bary(x, l);
     if (std::min({ l[0], l[1], l[2], l[3] }) >= -kInsideTol)
     {
-      return direction(from, l, d); // the usual case: the stage point is in the step's tet
+      return direction(G, l, d); // the usual case: the stage point is in the current tet
     }
-    Frame G = from;
-    locateWalk(x, G, l, kInsideTol); // outside: the last tet's linear extrapolation
+    locateWalk(x, G, l, kInsideTol); // outside the mesh: the last tet's linear extrapolation
     return direction(G, l, d);
   }
 
@@ -604,17 +604,18 @@ struct ShellTracer::Impl
         {
           x[k] = p[k] + 0.5 * h * k1[k];
         }
-        bool ok = stageDirection(x, F, k2);
+        Frame G = F;
+        bool ok = stageDirection(x, G, k2);
         for (int k = 0; k < 3; ++k)
         {
           x[k] = p[k] + 0.5 * h * k2[k];
         }
-        ok = ok && stageDirection(x, F, k3);
+        ok = ok && stageDirection(x, G, k3);
         for (int k = 0; k < 3; ++k)
         {
           x[k] = p[k] + h * k3[k];
         }
-        ok = ok && stageDirection(x, F, k4);
+        ok = ok && stageDirection(x, G, k4);
         if (!ok)
         {
           out.reason = Termination::Stagnated;
