@@ -946,6 +946,15 @@ int vtkOffsetShell::RequestData(
 
   Surface m1, fine;
   double h = 0.0;
+  // The thickness used, in model units (ThicknessMode picks Thickness or a fraction of M0's
+  // bounding-box diagonal).
+  const bool relative = this->ThicknessMode == static_cast<int>(ThicknessModeType::Relative);
+  const double thickness = relative ? this->RelativeThickness * rep0.diagonal : this->Thickness;
+  // How to suggest another thickness in an error message: in the property the user set.
+  auto suggest = [&](double value) {
+    return relative ? "RelativeThickness = " + num(value / rep0.diagonal)
+                    : "Thickness = " + num(value);
+  };
   std::function<bool()> retry;
   const bool given = second != nullptr;
   if (given)
@@ -973,10 +982,12 @@ int vtkOffsetShell::RequestData(
   }
   else
   {
-    const double d = this->Thickness;
+    const double d = thickness;
     if (!std::isfinite(d) || d == 0.0)
     {
-      vtkErrorMacro(<< "Thickness is " << d
+      vtkErrorMacro(<< (relative ? "RelativeThickness is " + num(this->RelativeThickness) +
+                            " (a thickness of " + num(d) + ")"
+                                 : "Thickness is " + num(d))
                     << ": give a non-zero thickness in model units (negative grows the shell "
                        "inward, positive outward; for example "
                     << num(-0.01 * rep0.diagonal) << ", 1% of the bounding-box diagonal).");
@@ -1035,7 +1046,7 @@ int vtkOffsetShell::RequestData(
         const double safe = safeThickness(oracle0, m0, rep0, d, std::min(this->MaximumNumberOfVoxels, 4e6));
         vtkErrorMacro(<< "Thickness " << d << " is too large for this model: " << why
                       << " (the solid is nowhere thicker than 2|d|); use a smaller |Thickness|"
-                      << (safe != 0.0 ? ", for example " + num(0.9 * safe) + " (the largest safe "
+                      << (safe != 0.0 ? ", for example " + suggest(0.9 * safe) + " (the largest safe "
                                         "thickness found is about " + num(safe) + ")"
                                       : std::string())
                       << ".");
@@ -1105,7 +1116,7 @@ int vtkOffsetShell::RequestData(
         rep1.eulerCharacteristic != rep0.eulerCharacteristic))
     {
       std::ostringstream o;
-      o << "Thickness " << this->Thickness << " is too large for this model: the offset surface has "
+      o << "Thickness " << thickness << " is too large for this model: the offset surface has "
         << rep1.components << " components and Euler characteristic " << rep1.eulerCharacteristic
         << " (genus " << rep1.genus << ") where the input has " << rep0.components << " and "
         << rep0.eulerCharacteristic << " (genus " << rep0.genus << ")";
@@ -1114,7 +1125,7 @@ int vtkOffsetShell::RequestData(
         o << " and is not a valid closed surface (" << rep1.describeProblems() << ")";
       }
       o << ": the offset "
-        << (this->Thickness < 0 ? "splits or loses a handle where the solid is thinner than 2|d|"
+        << (thickness < 0 ? "splits or loses a handle where the solid is thinner than 2|d|"
                                 : "merges or fills a handle where parts are closer than 2|d|");
       msg = o.str();
       return 1;
@@ -1170,13 +1181,13 @@ int vtkOffsetShell::RequestData(
     {
       this->UpdateProgress(0.85);
       const double safe =
-        safeThickness(oracle0, m0, rep0, this->Thickness, std::min(this->MaximumNumberOfVoxels, 4e6));
+        safeThickness(oracle0, m0, rep0, thickness, std::min(this->MaximumNumberOfVoxels, 4e6));
       std::ostringstream o;
       o << msg << ". ";
       if (safe != 0.0)
       {
         o << "The largest safe thickness found is about " << num(safe)
-          << " (bisection on a coarser grid); use for example Thickness = " << num(0.9 * safe) << ".";
+          << " (bisection on a coarser grid); use for example " << suggest(0.9 * safe) << ".";
       }
       else
       {
@@ -1197,7 +1208,7 @@ int vtkOffsetShell::RequestData(
   int side = 0;
   bool mixed = false;
   {
-    const double ad = std::abs(this->Thickness);
+    const double ad = std::abs(thickness);
     const vtkIdType n1 = static_cast<vtkIdType>(m1.xyz.size() / 3);
     std::vector<double> sd(static_cast<std::size_t>(n1));
     vtkSMPThreadLocalObject<vtkGenericCell> cells;
@@ -1274,7 +1285,7 @@ int vtkOffsetShell::RequestData(
   output->GetCellData()->AddArray(boundary);
   if (!given)
   {
-    addField(output, "Thickness", this->Thickness);
+    addField(output, "Thickness", thickness);
     this->MaximumDeviation = maxDev;
     this->MeanDeviation = m1.xyz.empty() ? 0.0 : sumDev / double(m1.xyz.size() / 3);
     addField(output, "OffsetDeviationMaximum", this->MaximumDeviation);
@@ -1292,6 +1303,11 @@ void vtkOffsetShell::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Thickness: " << this->Thickness << "\n";
+  os << indent << "ThicknessMode: "
+     << (this->ThicknessMode == static_cast<int>(ThicknessModeType::Relative) ? "Relative"
+                                                                               : "Absolute")
+     << "\n";
+  os << indent << "RelativeThickness: " << this->RelativeThickness << "\n";
   os << indent << "SampleSpacing: " << this->SampleSpacing << "\n";
   os << indent << "MaximumNumberOfVoxels: " << this->MaximumNumberOfVoxels << "\n";
   os << indent << "MaximumDeviation: " << this->MaximumDeviation << "\n";

@@ -20,7 +20,7 @@
  *   inside a sphere). It must be a closed, manifold triangle surface with M0's number of
  *   components and Euler characteristic (so M0's genus), disjoint from M0 (no triangle pair
  *   intersects, every vertex at a positive distance) and nested with it (one inside the
- *   other). Thickness and SampleSpacing are then unused.
+ *   other). Thickness, ThicknessMode, RelativeThickness and SampleSpacing are then unused.
  *
  * Output: one vtkPolyData of triangles: M0's triangles first (the input triangulation, in the
  * input order; if the input needed no triangulation and has no duplicate or unused points,
@@ -74,13 +74,47 @@ public:
   vtkTypeMacro(vtkOffsetShell, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  /// How the thickness is given: Absolute = Thickness in model units; Relative =
+  /// RelativeThickness times the bounding-box diagonal of M0 (the same relative shell on any
+  /// model).
+  enum class ThicknessModeType : int
+  {
+    Absolute = 0,
+    Relative = 1
+  };
+
   ///@{
   /**
    * Signed thickness of the shell, in model units: negative grows the shell into the solid
-   * that M0 bounds, positive outward. Zero is an error. Default: -0.01.
+   * that M0 bounds, positive outward. Zero is an error. Used when ThicknessMode is Absolute.
+   * Default: -0.01.
    */
   vtkSetMacro(Thickness, double);
   vtkGetMacro(Thickness, double);
+  ///@}
+
+  ///@{
+  /**
+   * How the thickness is given: 0 = Absolute (Thickness, model units), 1 = Relative
+   * (RelativeThickness times M0's bounding-box diagonal). Relative suits interactive use: a
+   * model-independent default (-1% of the diagonal), where an absolute -0.01 is razor thin on a
+   * large model and TetGen then needs minutes. The field data `Thickness` always holds the
+   * thickness used, in model units. Default: 0 (Absolute).
+   */
+  vtkSetClampMacro(ThicknessMode, int, 0, 1);
+  vtkGetMacro(ThicknessMode, int);
+  void SetThicknessMode(ThicknessModeType m) { this->SetThicknessMode(static_cast<int>(m)); }
+  void SetThicknessModeToAbsolute() { this->SetThicknessMode(ThicknessModeType::Absolute); }
+  void SetThicknessModeToRelative() { this->SetThicknessMode(ThicknessModeType::Relative); }
+  ///@}
+
+  ///@{
+  /**
+   * Signed thickness as a fraction of M0's bounding-box diagonal (-0.01 = 1% inward), in
+   * [-1, 1]. Used when ThicknessMode is Relative; zero is then an error. Default: -0.01.
+   */
+  vtkSetClampMacro(RelativeThickness, double, -1.0, 1.0);
+  vtkGetMacro(RelativeThickness, double);
   ///@}
 
   ///@{
@@ -132,6 +166,8 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   double Thickness = -0.01;
+  int ThicknessMode = 0;
+  double RelativeThickness = -0.01;
   double SampleSpacing = 0.0;
   double MaximumNumberOfVoxels = 2e7;
 

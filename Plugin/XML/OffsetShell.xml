@@ -50,9 +50,40 @@
       </InputProperty>
       <DoubleVectorProperty name="Thickness" label="Thickness" command="SetThickness"
           number_of_elements="1" default_values="-0.01">
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+              property="ThicknessMode" value="0"/>
+        </Hints>
         <Documentation>
           Signed thickness of the shell in model units: negative grows the shell into the
-          solid, positive outward. Zero is an error. Default: -0.01.
+          solid, positive outward. Zero is an error. Used when Thickness Mode is Absolute.
+          Default: -0.01.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="ThicknessMode" label="Thickness Mode" command="SetThicknessMode"
+          number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Absolute"/>
+          <Entry value="1" text="Relative"/>
+        </EnumerationDomain>
+        <Documentation>
+          How the thickness is given: Absolute = Thickness in model units; Relative = Relative
+          Thickness times the input's bounding-box diagonal (the same relative shell on any
+          model; an absolute -0.01 is razor thin on a large model and TetGen then needs
+          minutes). The output's field data Thickness holds the thickness used in model units.
+          Default: Absolute.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="RelativeThickness" label="Relative Thickness"
+          command="SetRelativeThickness" number_of_elements="1" default_values="-0.01">
+        <DoubleRangeDomain name="range" min="-1" max="1"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+              property="ThicknessMode" value="1"/>
+        </Hints>
+        <Documentation>
+          Signed thickness as a fraction of the input's bounding-box diagonal (-0.01 = 1%
+          inward), used when Thickness Mode is Relative; zero is then an error. Default: -0.01.
         </Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="SampleSpacing" label="Sample Spacing" command="SetSampleSpacing"
@@ -73,6 +104,11 @@
           an error. Default: 2e7.
         </Documentation>
       </DoubleVectorProperty>
+      <PropertyGroup label="Thickness">
+        <Property name="ThicknessMode"/>
+        <Property name="Thickness"/>
+        <Property name="RelativeThickness"/>
+      </PropertyGroup>
       <PropertyGroup label="Sampling">
         <Property name="SampleSpacing"/>
         <Property name="MaximumNumberOfVoxels"/>

@@ -110,9 +110,47 @@ bool sphereCase(double d)
 }
 }
 
+/// ThicknessMode Relative: the thickness used is RelativeThickness times M0's bounding-box
+/// diagonal (the field data Thickness says so, in model units); Thickness is ignored; zero is
+/// an error with an empty output.
+bool relativeCase()
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetRadius(2.0);
+  sphere->SetThetaResolution(32);
+  sphere->SetPhiResolution(32);
+  sphere->Update();
+  double b[6];
+  sphere->GetOutput()->GetBounds(b);
+  const double diag = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+    (b[5] - b[4]) * (b[5] - b[4]));
+  vtkNew<vtkOffsetShell> f;
+  f->SetInputData(sphere->GetOutput());
+  f->SetThickness(-0.5); // ignored in relative mode
+  f->SetThicknessModeToRelative();
+  f->SetRelativeThickness(-0.02);
+  f->Update();
+  vtkPolyData* out = f->GetOutput();
+  bool ok = check("relative: non-empty output", out->GetNumberOfCells() > 0);
+  ok &= checkNear("relative: field Thickness = -0.02 * diagonal",
+    offset_test::field(out, "Thickness"), -0.02 * diag, 1e-12 * diag);
+  ok &= checkRange("relative: OffsetDeviationMaximum", f->GetMaximumDeviation(), 0.0, 0.1);
+  f->SetRelativeThickness(0.0);
+  f->Update();
+  ok &= check("relative: zero RelativeThickness gives an empty output",
+    f->GetOutput()->GetNumberOfCells() == 0);
+  f->SetThicknessModeToAbsolute();
+  f->SetThickness(-0.1);
+  f->Update();
+  ok &= checkNear("absolute again: field Thickness", offset_test::field(f->GetOutput(), "Thickness"),
+    -0.1, 0);
+  return ok;
+}
+
 int TestOffsetShell(int, char*[])
 {
   bool ok = true;
+  ok &= relativeCase();
   ok &= sphereCase(-0.05);
   ok &= sphereCase(0.05);
   ok &= sphereCase(-0.3);
@@ -132,6 +170,11 @@ int TestOffsetShell(int, char*[])
     };
     ok &= checkNear("default Thickness", f->GetThickness(), -0.01, 0);
     ok &= checkNear("XML Thickness default", xmlDefault("Thickness"), f->GetThickness(), 0);
+    ok &= checkNear("default ThicknessMode (Absolute)", f->GetThicknessMode(), 0, 0);
+    ok &= checkNear("default RelativeThickness", f->GetRelativeThickness(), -0.01, 0);
+    ok &= checkNear("XML ThicknessMode default", xmlDefault("ThicknessMode"), f->GetThicknessMode(), 0);
+    ok &= checkNear("XML RelativeThickness default", xmlDefault("RelativeThickness"),
+      f->GetRelativeThickness(), 0);
     ok &= checkNear("XML SampleSpacing default", xmlDefault("SampleSpacing"), f->GetSampleSpacing(), 0);
     ok &= checkNear("XML MaximumNumberOfVoxels default", xmlDefault("MaximumNumberOfVoxels"),
       f->GetMaximumNumberOfVoxels(), 0);

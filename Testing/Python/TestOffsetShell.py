@@ -17,6 +17,20 @@ f = OffsetShell(Input=s)
 T.check_near("Thickness default", f.Thickness, -0.01, 0)
 T.check_near("SampleSpacing default", f.SampleSpacing, 0.0, 0)
 T.check_near("MaximumNumberOfVoxels default", f.MaximumNumberOfVoxels, 2e7, 0)
+T.check("ThicknessMode default Absolute (%r)" % f.ThicknessMode, f.ThicknessMode == "Absolute")
+T.check_near("RelativeThickness default", f.RelativeThickness, -0.01, 0)
+
+# Relative mode: -2% of the diagonal of a radius-10 sphere, whatever Thickness says.
+big = Sphere(Radius=10.0, ThetaResolution=32, PhiResolution=32)
+big.UpdatePipeline()
+bb = big.GetDataInformation().GetBounds()
+big_diag = math.sqrt(sum((bb[2 * i + 1] - bb[2 * i]) ** 2 for i in range(3)))
+rel = OffsetShell(Input=big, ThicknessMode="Relative", RelativeThickness=-0.02)
+rel.UpdatePipeline()
+rel_out = servermanager.Fetch(rel)
+T.check_near("relative mode: field Thickness = -0.02 * diagonal",
+             rel_out.GetFieldData().GetArray("Thickness").GetValue(0), -0.02 * big_diag,
+             1e-12 * big_diag)
 
 # Smoke + analytic: a sphere of radius 1 offset by -0.1 gives radii in [rIn - 0.1, 0.9].
 f.Thickness = -0.1
