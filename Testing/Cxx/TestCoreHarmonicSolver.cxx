@@ -243,6 +243,50 @@ bool checkBadInputs()
   ok &= expectInvalid("island without boundary", island, "touch neither");
   return ok;
 }
+
+// The maximum-principle repair. The jittered slab of 6^3 Kuhn cubes (interior points moved by
+// up to 0.3 of the spacing) stretched to [0, 4] x [0, 1] x [0, 1] has obtuse dihedral angles;
+// with M0 on the face x = 0 and M1 on the face y = 1 (they meet at an edge, so f is far from
+// linear) its exact P1 solution breaks the maximum principle (measured: 20 vertices above 1,
+// up to 1.00086, and 2 interior extrema). With the repair (the default) no vertex is outside
+// [0, 1], no interior extremum is left and some couplings were dropped (measured: 238, in 2
+// extra solves; f changed by up to 0.064 on this deliberately bad mesh).
+bool checkMaximumPrinciple()
+{
+  bool ok = true;
+  TetMesh mesh = slab(6, 0.3);
+  for (std::int64_t i = 0; i < mesh.numberOfPoints(); ++i)
+  {
+    double* x = &mesh.points[3 * i];
+    mesh.boundary[i] = x[0] == 0.0 ? 0 : (x[1] == 1.0 ? 1 : -1);
+    x[0] *= 4.0;
+  }
+  hexshell::HarmonicParams off, on;
+  off.enforceMaximumPrinciple = false;
+  const auto a = solve(mesh, off);
+  const auto b = solve(mesh, on);
+  double maxDiff = 0.0;
+  for (std::int64_t i = 0; i < mesh.numberOfPoints(); ++i)
+  {
+    maxDiff = std::max(maxDiff, std::fabs(a.field[i] - b.field[i]));
+  }
+  std::cout << "stretched box (" << mesh.numberOfTets() << " tets): without the repair " << a.verticesOutsideRange
+            << " vertices outside [0, 1] (range [" << a.minimumValue << ", " << a.maximumValue << "]), "
+            << a.interiorExtrema << " interior extrema; with it " << b.verticesOutsideRange << " and "
+            << b.interiorExtrema << " (range [" << b.minimumValue << ", " << b.maximumValue << "]), "
+            << b.clippedEdges << " couplings dropped in " << b.repairRounds << " extra solves; max |change| "
+            << maxDiff << "\n";
+  ok &= check("solves", a.ok() && b.ok());
+  ok &= checkRange("without the repair: vertices outside [0, 1] or extrema (the case needs some)",
+    double(a.verticesOutsideRange + a.interiorExtrema), 1, 1e9);
+  ok &= checkNear("with the repair: vertices outside [0, 1]", double(b.verticesOutsideRange), 0, 0);
+  ok &= checkNear("with the repair: interior extrema", double(b.interiorExtrema), 0, 0);
+  ok &= checkRange("with the repair: f range", b.minimumValue, -1e-9, 1 + 1e-9);
+  ok &= checkRange("with the repair: f range", b.maximumValue, -1e-9, 1 + 1e-9);
+  ok &= checkRange("couplings dropped", double(b.clippedEdges), 1, 1e9);
+  ok &= checkRange("no change without violations (clippedEdges 0)", double(a.clippedEdges), 0, 0);
+  return ok;
+}
 }
 
 int TestCoreHarmonicSolver(int, char*[])
@@ -250,5 +294,6 @@ int TestCoreHarmonicSolver(int, char*[])
   bool ok = checkSlab();
   ok &= checkSphere();
   ok &= checkBadInputs();
+  ok &= checkMaximumPrinciple();
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -6,8 +6,11 @@
 // reaches M1, f within [0, 1], no interior extremum. The bunny at -1% genuinely splits (its
 // ears are thinner than 2%): vtkOffsetShell refuses it (checked here) and reports the largest
 // safe thickness as about -0.0189 = -0.76% of the diagonal, so the inward bunny is run at
-// -0.75%. Measured 06:50 UTC (load ~3): 77k-101k tets per rocker-arm / kitten shell, 48k-49k
-// for fertility, 6-12 s per shell, about 50 s in all: hence label "slow" (run by .ci/run,
+// -0.75%. Measured 08:00 UTC (load ~8, with ShellTetMesh's interior seed layers): 99k tets
+// (bunny -0.75%), 379k-405k (rocker-arm), 345k-346k (kitten), 117k-124k (fertility), 10-26 s
+// per shell, about 2 min in all; every curve reached M1, no positive coupling had to be
+// dropped (ShellHarmonicField's repair; with the earlier one-or-two-tets-across meshes it
+// dropped 19-317 per shell and was what kept f in [0, 1]). Hence label "slow" (run by .ci/run,
 // which sets HEXSHELL_RUN_SLOW_TESTS=1; skipped elsewhere).
 #include "ShellTracerModelCase.h"
 
