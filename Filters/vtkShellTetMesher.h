@@ -47,9 +47,11 @@
  * other tet reaches off that boundary is split at its centroid (both tets become three), so
  * the new point takes a value of f between the two boundaries. TargetEdgeLength 0 picks a third of the shell thickness (its 10th percentile,
  * measured as the distance from the vertices of each surface to the other surface).
- * Measured (bench/bench_tetgen, |d| = 1% of the diagonal, 500 integral curves per shell):
- * the median curve crosses 5 to 9 tets and fewer than 0.3% of the curves cross fewer than 3
- * (97% without the seeds) on the bunny, eight, rocker-arm and kitten.
+ * Measured (bench/bench_tetgen, |d| = 1% of the diagonal, 500-1000 integral curves per
+ * shell, table in bench/README.md): on the bunny, skull, eight, rocker-arm and kitten the
+ * median curve crosses 5 to 10 tets and no curve crosses fewer than 3 except one of 1000 on the
+ * bunny (without the seeds: 11% to 97% of the curves cross fewer than 3), for 1.4 to 5 times
+ * the tets.
  *
  * TetGen 1.5.0 aborts the whole process on some inputs (failed assertions); on POSIX systems
  * it runs in a child process (see Core/ShellTetMesh.h), so such a failure is reported as an
