@@ -15,6 +15,7 @@
 #include "vtkGenericCell.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkIdTypeArray.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -390,11 +391,64 @@ int vtkShellHexSweep::RequestData(
   // Phase 6: the quality summary.
   const hexshell::HexQualitySummary q = hexshell::hexQuality(output);
   hexshell::addHexQualityFieldData(output->GetFieldData(), q);
+  // Quads that do not follow M0: the bilinear quad's centre farther from M0 than half the
+  // local shell thickness (a quad mesh too coarse for M0 there, e.g. where a polycube map
+  // squeezes a feature into a few lattice cells); the hexes over them fold or lose volume.
+  vtkIdType farQuads = 0, worstQuad = -1;
+  double worstRatio = 0;
+  {
+    vtkNew<vtkGenericCell> cell;
+    for (std::int64_t qd = 0; qd < nq; ++qd)
+    {
+      double centre[3] = { 0, 0, 0 }, thickness = 0;
+      for (int i = 0; i < 4; ++i)
+      {
+        const double* a = levelPoint(quads[4 * qd + i], 0);
+        const double* b = levelPoint(quads[4 * qd + i], L);
+        for (int c = 0; c < 3; ++c)
+        {
+          centre[c] += a[c] / 4;
+        }
+        thickness += std::sqrt((b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]) + (b[2] - a[2]) * (b[2] - a[2])) / 4;
+      }
+      double closest[3], d2 = 0;
+      vtkIdType cellId = -1;
+      int subId = 0;
+      locator->FindClosestPoint(centre, closest, cell, cellId, subId, d2);
+      const double ratio = thickness > 0 ? std::sqrt(d2) / thickness : 0;
+      if (ratio > 0.5)
+      {
+        ++farQuads;
+      }
+      if (ratio > worstRatio)
+      {
+        worstRatio = ratio;
+        worstQuad = static_cast<vtkIdType>(qd);
+      }
+    }
+  }
+  {
+    vtkNew<vtkIdTypeArray> far;
+    far->SetName("QuadsFarFromM0");
+    far->InsertNextValue(farQuads);
+    output->GetFieldData()->AddArray(far);
+  }
   if (q.inverted)
   {
+    std::ostringstream why;
+    if (farQuads)
+    {
+      why << farQuads << " quads do not follow M0 (their centres lie farther from M0 than half the shell's "
+          << "thickness; worst: quad " << worstQuad << ", " << worstRatio
+          << " thicknesses): the quad mesh is too coarse for M0 there (a polycube map that squeezes a "
+             "feature, or a feature thinner than the quads); give a finer or better quad mesh";
+    }
+    else
+    {
+      why << "the quad mesh folds or the curves were traced too coarsely (lower StepLength)";
+    }
     vtkWarningMacro(<< q.inverted << " of " << nh << " hexes are inverted (scaled Jacobian <= 0, min "
-                    << q.scaledJacobian[0]
-                    << "): the quad mesh folds or the curves were traced too coarsely (lower StepLength).");
+                    << q.scaledJacobian[0] << "): " << why.str() << ".");
   }
   this->UpdateProgress(1.0);
   return 1;

@@ -31,7 +31,10 @@
  *   from);
  * - point data `HarmonicField` (double, t_k);
  * - field data `ScaledJacobianMin/Mean/Max`, `ConditionMin/Mean/Max`, `OddyMin/Mean/Max`
- *   (doubles) and `InvertedHexes` (vtkIdType): vtkMeshQuality's measures of the hexes.
+ *   (doubles) and `InvertedHexes` (vtkIdType): vtkMeshQuality's measures of the hexes;
+ *   `QuadsFarFromM0` (vtkIdType): quads whose centre lies farther from M0 than half the local
+ *   shell thickness (the quad mesh is too coarse for M0 there; the warning about inverted
+ *   hexes names them as the cause).
  * Hex nodes 0-3 lie on the lower level (toward M0), 4-7 on the upper one; the quads' order is
  * kept or reversed so that the hexes have positive volume (the quads' right-hand normal is
  * compared with the sweep direction: for an outward shell the sweep runs out of the solid,

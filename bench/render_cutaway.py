@@ -25,7 +25,8 @@ if model == "torus":
     src = HexShellShapeSource(Shape="Torus", Radius=1.0, MinorRadius=0.4, Resolution=8)
 else:
     models = os.environ.get("HEXSHELL_MODELS_DIR") or os.path.join(here, "..", "..", "shared", "models")
-    src = OpenDataFile(os.path.join(models, model))
+    # Clean: ParaView's OBJ reader gives every triangle its own corners.
+    src = Clean(Input=OpenDataFile(os.path.join(models, model)))
 src.UpdatePipeline()
 b = src.GetDataInformation().GetBounds()
 diag = ((b[1] - b[0]) ** 2 + (b[3] - b[2]) ** 2 + (b[5] - b[4]) ** 2) ** 0.5

@@ -76,6 +76,8 @@ bool judge(vtkPolyData* surface, const std::string& name, double sign, int expec
   ok &= checkRange(what + ": field VolumeError", fd->GetArray("VolumeError")->GetTuple1(0), 0, 0.015);
   ok &= checkNear(what + ": field VolumeError = the check's", fd->GetArray("VolumeError")->GetTuple1(0),
     std::fabs(c.hexVolume - c.shellVolume) / std::fabs(c.shellVolume), 1e-9);
+  ok &= check(what + ": field QuadsFarFromM0", fd->GetArray("QuadsFarFromM0") != nullptr) &&
+    checkNear(what + ": no quad far from M0", fd->GetArray("QuadsFarFromM0")->GetTuple1(0), 0, 0);
   ok &= checkNear(what + ": field InputPolycubeMapUsed", fd->GetArray("InputPolycubeMapUsed")->GetTuple1(0),
     expectGivenMap, 0);
   ok &= checkNear(what + ": field Genus", fd->GetArray("Genus")->GetTuple1(0), rep.genus, 0);
