@@ -335,7 +335,7 @@ int vtkHexShellMesher::RequestData(
   const double u = latticeArray ? latticeArray->GetTuple1(0) : 0;
   vtkSmartPointer<vtkPolyData> quads = vtkSmartPointer<vtkPolyData>::New();
   vtkSmartPointer<vtkUnstructuredGrid> hexes;
-  double timeSweep = 0, volumeError = 0;
+  double timeSweep = 0, volumeError = 0, previousError = 0;
   int refinement = 0;
   std::string sweepWarnings;
   for (int round = 0;; ++round)
@@ -359,8 +359,12 @@ int vtkHexShellMesher::RequestData(
     const double s = sArray ? sArray->GetTuple1(0) : 0;
     const int k = s > 0 && u > 0 ? std::max(1, static_cast<int>(std::lround(u / s))) : 0;
     refinement = k;
+    // Stop also when a refinement did not pay (the error fell by less than a third: it is not
+    // the chords', e.g. quads that do not follow M0 at all; see QuadsFarFromM0).
+    const bool converging = round == 0 || volumeError < (2.0 / 3.0) * previousError;
+    previousError = volumeError;
     if (this->TargetEdgeLength != 0 || this->MaximumVolumeError <= 0 || volumeError <= this->MaximumVolumeError ||
-      k == 0 || round >= 3)
+      k == 0 || round >= 3 || !converging)
     {
       break;
     }

@@ -108,7 +108,8 @@ public:
    * between the hexes' total volume and the shell's (its tet mesh's), in [0, 1]. The quads'
    * bilinear faces are chords of the curved M0 and M1; when the automatic lattice is too
    * coarse for the shell's thickness, it is refined (spacing u / k, k = 2, 3, ...; up to
-   * three refinements and 2e6 quads) until the volume is within this tolerance. 0 = never
+   * three refinements and 2e6 quads, and while each one cuts the error by a third) until the
+   * volume is within this tolerance. 0 = never
    * refine. Default: 0.015 (a margin under the project's 2% target).
    */
   vtkSetClampMacro(MaximumVolumeError, double, 0.0, 1.0);

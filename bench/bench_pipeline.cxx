@@ -68,6 +68,10 @@ double field(vtkFieldData* fd, const char* name)
 
 std::string fmt(double v, int prec)
 {
+  if (std::fabs(v) > 1e6)
+  {
+    return v > 0 ? ">1e6" : "<-1e6"; // Oddy / condition of degenerate or inverted hexes
+  }
   std::ostringstream s;
   s << std::fixed << std::setprecision(prec) << v;
   return s.str();
