@@ -53,11 +53,12 @@
  *
  * Measured (bench/bench_polycube, default settings): valid on the cube-sphere, vtkSphereSource,
  * a round torus (10 charts, 16 corners), cuboid_torus_with_step (10, 16) and eight (14, 24)
- * with the shape-following labeling; bunny, blub, moai and fandisk through the cube fallback
- * (6 charts, 8 corners). Not yet on the genus >= 1 organic models (kitten, rocker-arm, bob,
- * fertility: flipped triangles near reflex corners of non-convex charts, or corners of four
- * charts), nor on armadillo (the cube fallback leaves numerically degenerate triangles in the
- * fingers) or the skull.
+ * with the shape-following labeling; bunny, blub, moai, fandisk and armadillo through the
+ * cube fallback (6 charts, 8 corners; mean angle distortion 1.04-1.10, but mean area
+ * distortion 1e4-6e4 on bunny, blub and armadillo, whose ears and limbs get few, large quads).
+ * Not yet on the genus >= 1 organic models (kitten, rocker-arm, bob, fertility: flipped
+ * triangles near reflex corners of non-convex charts, or corners of four charts) nor on the
+ * skull.
  *
  * @warning Where no valid polycube results (for instance a labeling with a corner of four
  * charts, a chart around a handle, or flipped triangles that the untangling cannot remove),
