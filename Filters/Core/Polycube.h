@@ -95,6 +95,22 @@ struct ChartStructure
 /// Split a labeling into charts and check it (step 3).
 ChartStructure analyzeCharts(const PolycubeMesh& mesh, const std::vector<int>& labels);
 
+/// One round of chord repairs. A chord is an edge inside chart C whose two ends both touch one
+/// neighbour chart N: it lies on the line where the planes of C and N meet, so the part of C
+/// between it and the boundary collapses on P0. The triangle on that side (the one touching N
+/// along more edges) takes N's label; triangles next to a changed one wait for the next round.
+/// With `keepOppositeApart`, a change that would put opposite labels side by side is skipped.
+/// Returns whether a label changed.
+bool repairChords(const PolycubeMesh& mesh, const ChartStructure& cs, std::vector<int>& labels,
+  bool keepOppositeApart);
+
+/// Cotangent of the angle opposite the edge (v[i], v[i+1]) of `tri` in geometry x (0 for a
+/// degenerate angle).
+double oppositeCotangent(const std::vector<double>& x, const Triangle& tri, int i);
+
+/// Positive (clamped) cotangent weight of that edge: 0.5 cot, cot clamped to [0.1, 10].
+double polycubeEdgeWeight(const std::vector<double>& x, const Triangle& tri, int i);
+
 struct PolycubeParams
 {
   double compactness = 1.0;          ///< weight of the boundary length in the labeling (>= 0)

@@ -13,7 +13,6 @@
 
 namespace hexshell
 {
-double polycubeEdgeWeight(const std::vector<double>& x, const Triangle& tri, int i);
 
 namespace
 {

@@ -71,8 +71,7 @@ void rotate(const double k[3], double th, const double v[3], double out[3])
 }
 }
 
-/// Positive (clamped) cotangent weight of the edge (v[i], v[i+1]) of triangle t in geometry x.
-double polycubeEdgeWeight(const std::vector<double>& x, const Triangle& tri, int i)
+double oppositeCotangent(const std::vector<double>& x, const Triangle& tri, int i)
 {
   const double* a = &x[3 * tri[i]];
   const double* b = &x[3 * tri[(i + 1) % 3]];
@@ -83,8 +82,12 @@ double polycubeEdgeWeight(const std::vector<double>& x, const Triangle& tri, int
   const double cr[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
     u[0] * v[1] - u[1] * v[0] };
   const double cl = std::sqrt(cr[0] * cr[0] + cr[1] * cr[1] + cr[2] * cr[2]);
-  const double cot = cl > 0 ? dot / cl : 0.0;
-  return 0.5 * std::min(std::max(cot, 0.1), 10.0);
+  return cl > 0 ? dot / cl : 0.0;
+}
+
+double polycubeEdgeWeight(const std::vector<double>& x, const Triangle& tri, int i)
+{
+  return 0.5 * std::min(std::max(oppositeCotangent(x, tri, i), 0.1), 10.0);
 }
 
 std::vector<int> computeLabeling(const PolycubeMesh& mesh, const PolycubeParams& params,
@@ -417,54 +420,7 @@ std::vector<int> computeLabeling(const PolycubeMesh& mesh, const PolycubeParams&
     bool chordsOnly = false;
     if (!changed)
     {
-      // Chords: an edge inside chart C whose two ends both touch the same neighbour chart N
-      // lies on the line where the planes of C and N meet, so the part of C between it and
-      // the boundary collapses on P0. The triangle on that side (the one touching N along
-      // more edges) goes to N.
-      std::vector<char> dirty(nt, 0);
-      for (std::int64_t t = 0; t < nt; ++t)
-      {
-        const int c = cs.chartOfTriangle[t];
-        for (int i = 0; i < 3 && !dirty[t]; ++i)
-        {
-          const std::int64_t sn = mesh.adjacent[t][i];
-          if (cs.chartOfTriangle[sn] != c || dirty[sn])
-          {
-            continue;
-          }
-          const auto& ca = cs.chartsOfVertex[mesh.tris[t][i]];
-          const auto& cb = cs.chartsOfVertex[mesh.tris[t][(i + 1) % 3]];
-          int common = -1;
-          for (int x : ca)
-          {
-            if (x != c && std::find(cb.begin(), cb.end(), x) != cb.end())
-            {
-              common = x;
-              break;
-            }
-          }
-          if (common < 0)
-          {
-            continue;
-          }
-          auto touching = [&](std::int64_t tri) {
-            int k = 0;
-            for (int e = 0; e < 3; ++e)
-            {
-              k += cs.chartOfTriangle[mesh.adjacent[tri][e]] == common;
-            }
-            return k;
-          };
-          const std::int64_t victim = touching(sn) > touching(t) ? sn : t;
-          labels[victim] = cs.chartLabel[common];
-          dirty[victim] = 1;
-          for (int e = 0; e < 3; ++e)
-          {
-            dirty[mesh.adjacent[victim][e]] = 1;
-          }
-          changed = chordsOnly = true;
-        }
-      }
+      changed = chordsOnly = repairChords(mesh, cs, labels, false);
     }
     if (!changed)
     {

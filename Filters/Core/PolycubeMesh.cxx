@@ -419,6 +419,70 @@ ChartStructure analyzeCharts(const PolycubeMesh& mesh, const std::vector<int>& l
   return cs;
 }
 
+bool repairChords(const PolycubeMesh& mesh, const ChartStructure& cs, std::vector<int>& labels,
+  bool keepOppositeApart)
+{
+  const std::int64_t nt = static_cast<std::int64_t>(mesh.tris.size());
+  std::vector<char> dirty(nt, 0);
+  bool changed = false;
+  for (std::int64_t t = 0; t < nt; ++t)
+  {
+    const int c = cs.chartOfTriangle[t];
+    for (int i = 0; i < 3 && !dirty[t]; ++i)
+    {
+      const std::int64_t sn = mesh.adjacent[t][i];
+      if (cs.chartOfTriangle[sn] != c || dirty[sn])
+      {
+        continue;
+      }
+      const auto& ca = cs.chartsOfVertex[mesh.tris[t][i]];
+      const auto& cb = cs.chartsOfVertex[mesh.tris[t][(i + 1) % 3]];
+      int common = -1;
+      for (int x : ca)
+      {
+        if (x != c && std::find(cb.begin(), cb.end(), x) != cb.end())
+        {
+          common = x;
+          break;
+        }
+      }
+      if (common < 0 || (keepOppositeApart && labelsOpposite(cs.chartLabel[common], labels[t])))
+      {
+        continue;
+      }
+      auto touching = [&](std::int64_t tri) {
+        int k = 0;
+        for (int e = 0; e < 3; ++e)
+        {
+          k += cs.chartOfTriangle[mesh.adjacent[tri][e]] == common;
+        }
+        return k;
+      };
+      const std::int64_t victim = touching(sn) > touching(t) ? sn : t;
+      if (keepOppositeApart)
+      {
+        bool opposite = false;
+        for (int e = 0; e < 3; ++e)
+        {
+          opposite |= labelsOpposite(labels[mesh.adjacent[victim][e]], cs.chartLabel[common]);
+        }
+        if (opposite)
+        {
+          continue;
+        }
+      }
+      labels[victim] = cs.chartLabel[common];
+      dirty[victim] = 1;
+      for (int e = 0; e < 3; ++e)
+      {
+        dirty[mesh.adjacent[victim][e]] = 1;
+      }
+      changed = true;
+    }
+  }
+  return changed;
+}
+
 std::string PolycubeResult::summary() const
 {
   std::ostringstream s;

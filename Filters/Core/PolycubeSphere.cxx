@@ -20,22 +20,6 @@ namespace hexshell
 {
 namespace
 {
-/// Half the cotangent of the angle opposite edge (v[i], v[i+1]) (the cotangent Laplacian's
-/// weight, not clamped: the flow needs the true conformal weights; 0 for a degenerate angle).
-double cotangentWeight(const std::vector<double>& x, const Triangle& tri, int i)
-{
-  const double* a = &x[3 * tri[i]];
-  const double* b = &x[3 * tri[(i + 1) % 3]];
-  const double* o = &x[3 * tri[(i + 2) % 3]];
-  const double u[3] = { a[0] - o[0], a[1] - o[1], a[2] - o[2] };
-  const double v[3] = { b[0] - o[0], b[1] - o[1], b[2] - o[2] };
-  const double dot = u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
-  const double cr[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
-    u[0] * v[1] - u[1] * v[0] };
-  const double cl = std::sqrt(cr[0] * cr[0] + cr[1] * cr[1] + cr[2] * cr[2]);
-  return cl > 1e-300 ? 0.5 * std::max(std::min(dot / cl, 1e3), -1e3) : 0.0;
-}
-
 constexpr double Pi = 3.14159265358979323846;
 
 double triangleArea(const std::vector<double>& x, const Triangle& t)
@@ -97,7 +81,9 @@ std::vector<int> computeCubeLabeling(const PolycubeMesh& mesh, std::vector<doubl
   {
     for (int i = 0; i < 3; ++i)
     {
-      const double w = cotangentWeight(mesh.xyz, mesh.tris[t], i);
+      // The true cotangent weights, not polycubeEdgeWeight's clamped ones: the flow needs them
+      // to be conformal (clamped, a UV sphere's skinny polar triangles keep it from rounding).
+      const double w = 0.5 * std::max(std::min(oppositeCotangent(mesh.xyz, mesh.tris[t], i), 1e3), -1e3);
       const std::int64_t a = mesh.tris[t][i], b = mesh.tris[t][(i + 1) % 3];
       trip.emplace_back(a, a, w);
       trip.emplace_back(b, b, w);
@@ -199,12 +185,15 @@ std::vector<int> computeCubeLabeling(const PolycubeMesh& mesh, std::vector<doubl
       }
     }
     const double r = std::max(std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]), 1e-300);
+    for (int d = 0; d < 3; ++d)
+    {
+      dir[t][d] = c[d] / r;
+    }
     int best = 0;
     double bv = -2;
     for (int l = 0; l < 6; ++l)
     {
-      dir[t][labelAxis(l)] = c[labelAxis(l)] / r;
-      const double v = labelSign(l) * c[labelAxis(l)] / r;
+      const double v = labelSign(l) * dir[t][labelAxis(l)];
       if (v > bv)
       {
         bv = v;
@@ -325,61 +314,7 @@ std::vector<int> computeCubeLabeling(const PolycubeMesh& mesh, std::vector<doubl
     {
       continue;
     }
-    std::vector<char> dirty(nt, 0);
-    for (std::int64_t t = 0; t < nt; ++t)
-    {
-      const int c = cs.chartOfTriangle[t];
-      for (int i = 0; i < 3 && !dirty[t]; ++i)
-      {
-        const std::int64_t sn = mesh.adjacent[t][i];
-        if (cs.chartOfTriangle[sn] != c || dirty[sn])
-        {
-          continue;
-        }
-        const auto& ca = cs.chartsOfVertex[mesh.tris[t][i]];
-        const auto& cb = cs.chartsOfVertex[mesh.tris[t][(i + 1) % 3]];
-        int common = -1;
-        for (int y : ca)
-        {
-          if (y != c && std::find(cb.begin(), cb.end(), y) != cb.end())
-          {
-            common = y;
-            break;
-          }
-        }
-        if (common < 0 || labelsOpposite(cs.chartLabel[common], labels[t]))
-        {
-          continue;
-        }
-        auto touching = [&](std::int64_t tri) {
-          int k = 0;
-          for (int e = 0; e < 3; ++e)
-          {
-            k += cs.chartOfTriangle[mesh.adjacent[tri][e]] == common;
-          }
-          return k;
-        };
-        const std::int64_t victim = touching(sn) > touching(t) ? sn : t;
-        // Never give a triangle a label opposite to one of its neighbours'.
-        bool opposite = false;
-        for (int e = 0; e < 3; ++e)
-        {
-          opposite |= labelsOpposite(labels[mesh.adjacent[victim][e]], cs.chartLabel[common]);
-        }
-        if (opposite)
-        {
-          continue;
-        }
-        labels[victim] = cs.chartLabel[common];
-        dirty[victim] = 1;
-        for (int e = 0; e < 3; ++e)
-        {
-          dirty[mesh.adjacent[victim][e]] = 1;
-        }
-        changed = true;
-      }
-    }
-    if (!changed)
+    if (!repairChords(mesh, cs, labels, true))
     {
       break;
     }
