@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "HarmonicSolver.h"
 
+#include "MortonOrder.h"
+
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
@@ -1223,36 +1225,12 @@ HarmonicResult solveHarmonicField(const double* points, std::int64_t numberOfPoi
   // the tets sorted by their smallest new vertex id, so that a row's tets, its neighbours and
   // the vector entries a matrix row reads sit close in memory (meshers such as TetGen emit
   // Steiner points and tets in refinement order, which is nearly random in space).
-  double lo[3] = { points[0], points[1], points[2] }, hi[3] = { lo[0], lo[1], lo[2] };
-  for (std::int64_t i = 0; i < n; ++i)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      lo[c] = std::min(lo[c], points[3 * i + c]);
-      hi[c] = std::max(hi[c], points[3 * i + c]);
-    }
-  }
-  const double span = std::max({ hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 1e-300 });
-  auto spread = [](std::uint64_t x) {
-    x &= 0x1fffff;
-    x = (x | x << 32) & 0x1f00000000ffffULL;
-    x = (x | x << 16) & 0x1f0000ff0000ffULL;
-    x = (x | x << 8) & 0x100f00f00f00f00fULL;
-    x = (x | x << 4) & 0x10c30c30c30c30c3ULL;
-    x = (x | x << 2) & 0x1249249249249249ULL;
-    return x;
-  };
+  const MortonFrame frame(points, n);
   std::vector<std::pair<std::uint64_t, std::int64_t>> keyed(n);
   forRange(pf, n, [&](std::int64_t i0, std::int64_t i1) {
     for (std::int64_t i = i0; i < i1; ++i)
     {
-      std::uint64_t key = 0;
-      for (int c = 0; c < 3; ++c)
-      {
-        const double u = (points[3 * i + c] - lo[c]) / span * 2097151.0;
-        key |= spread(static_cast<std::uint64_t>(std::min(2097151.0, std::max(0.0, u)))) << c;
-      }
-      keyed[i] = { key, i };
+      keyed[i] = { frame.key(points + 3 * i), i };
     }
   });
   std::sort(keyed.begin(), keyed.end());

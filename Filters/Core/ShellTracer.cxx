@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ShellTracer.h"
 
+#include "MortonOrder.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -971,38 +973,11 @@ Result ShellTracer::build(const TracerMesh& m)
   // vertices a curve visits one after another sit close in memory (a walk is bound by cache
   // misses). The public API speaks the caller's ids; the maps convert at its boundary.
   {
-    double lo[3] = { m.points[0], m.points[1], m.points[2] }, hi[3] = { lo[0], lo[1], lo[2] };
-    for (std::int64_t i = 0; i < n; ++i)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        lo[k] = std::min(lo[k], m.points[3 * i + k]);
-        hi[k] = std::max(hi[k], m.points[3 * i + k]);
-      }
-    }
-    const double span = std::max({ hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 1e-300 });
-    auto spread = [](std::uint64_t x) {
-      x &= 0x1fffff;
-      x = (x | x << 32) & 0x1f00000000ffffULL;
-      x = (x | x << 16) & 0x1f0000ff0000ffULL;
-      x = (x | x << 8) & 0x100f00f00f00f00fULL;
-      x = (x | x << 4) & 0x10c30c30c30c30c3ULL;
-      x = (x | x << 2) & 0x1249249249249249ULL;
-      return x;
-    };
-    auto morton = [&](const double* x) {
-      std::uint64_t key = 0;
-      for (int k = 0; k < 3; ++k)
-      {
-        const double u = (x[k] - lo[k]) / span * 2097151.0;
-        key |= spread(static_cast<std::uint64_t>(std::min(2097151.0, std::max(0.0, u)))) << k;
-      }
-      return key;
-    };
+    const MortonFrame frame(m.points, n);
     std::vector<std::uint64_t> keys(n);
     for (std::int64_t i = 0; i < n; ++i)
     {
-      keys[i] = morton(&m.points[3 * i]);
+      keys[i] = frame.key(&m.points[3 * i]);
     }
     vertexToExternal_.resize(n);
     for (std::int64_t i = 0; i < n; ++i)
@@ -1027,7 +1002,7 @@ Result ShellTracer::build(const TracerMesh& m)
           c[k] += 0.25 * m.points[3 * m.tets[4 * t + j] + k];
         }
       }
-      keys[t] = morton(c);
+      keys[t] = frame.key(c);
     }
     tetToExternal_.resize(nt);
     for (std::int64_t t = 0; t < nt; ++t)
