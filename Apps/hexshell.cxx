@@ -10,6 +10,7 @@
 // partial file). Without INPUT it meshes the embedded default model (a round torus, genus 1,
 // vtkHexShellShapeSource) into hexshell_default.vtu. Prints progress, then one row
 // of the paper's Table 1. Exits non-zero, with the reason, on any failure.
+#include "HexShellErrorCatcher.h"
 #include "HexShellHexQuality.h"
 #include "HexShellSurfaceTools.h"
 #include "vtkHexShellMeshWriter.h"
@@ -90,24 +91,6 @@ void onProgress(vtkObject* caller, unsigned long, void* client, void*)
               << std::flush;
   }
 }
-
-// Keeps the last error of the mesher (printed once, cleanly, by main) and silences the
-// executive's "returned failure for request" that follows it.
-struct ErrorCatcher
-{
-  std::string message;
-  static void onError(vtkObject*, unsigned long, void* client, void* call)
-  {
-    auto* self = static_cast<ErrorCatcher*>(client);
-    std::string msg = call ? static_cast<const char*>(call) : "";
-    const std::size_t p = msg.find("): ");
-    self->message = p == std::string::npos ? msg : msg.substr(p + 3);
-    while (!self->message.empty() && (self->message.back() == '\n' || self->message.back() == ' '))
-    {
-      self->message.pop_back();
-    }
-  }
-};
 
 double field(vtkFieldData* fd, const char* name)
 {
@@ -292,17 +275,13 @@ int main(int argc, char* argv[])
   progress->SetCallback(&onProgress);
   progress->SetClientData(&lastStep);
   mesher->AddObserver(vtkCommand::ProgressEvent, progress);
-  ErrorCatcher errors;
-  vtkNew<vtkCallbackCommand> onError, swallow;
-  onError->SetCallback(&ErrorCatcher::onError);
-  onError->SetClientData(&errors);
-  mesher->AddObserver(vtkCommand::ErrorEvent, onError);
-  mesher->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, swallow);
+  hexshell::ErrorCatcher errors;
+  errors.attach(mesher);
   mesher->Update();
   vtkUnstructuredGrid* hex = mesher->GetOutput();
   if (!hex || hex->GetNumberOfCells() == 0)
   {
-    std::cerr << "hexshell: " << (errors.message.empty() ? "meshing failed" : errors.message)
+    std::cerr << "hexshell: " << (errors.message().empty() ? "meshing failed" : errors.message())
               << "\nhexshell: nothing written\n";
     return EXIT_FAILURE;
   }

@@ -16,6 +16,7 @@
 // DoubleBoxTorus with their exact polycube maps) with both signs. A model name "shape:NAME"
 // is a generated shape. A failure is one row naming the step and its reason; the run goes on.
 // Selects the STDThread SMP back-end unless VTK_SMP_BACKEND_IN_USE is set.
+#include "HexShellErrorCatcher.h"
 #include "HexShellHexQuality.h"
 #include "HexShellMeshChecks.h"
 #include "HexShellSurfaceTools.h"
@@ -76,23 +77,6 @@ std::string fmt(double v, int prec)
   s << std::fixed << std::setprecision(prec) << v;
   return s.str();
 }
-
-// The mesher's last error, without VTK's "ERROR: In file, line" prefix.
-struct ErrorCatcher
-{
-  std::string message;
-  static void onError(vtkObject*, unsigned long, void* client, void* call)
-  {
-    auto* self = static_cast<ErrorCatcher*>(client);
-    std::string msg = call ? static_cast<const char*>(call) : "";
-    const std::size_t p = msg.find("): ");
-    self->message = p == std::string::npos ? msg : msg.substr(p + 3);
-    while (!self->message.empty() && (self->message.back() == '\n' || self->message.back() == ' '))
-    {
-      self->message.pop_back();
-    }
-  }
-};
 
 // A table cell must not contain '|' or line breaks; long reasons are cut.
 std::string cell(std::string s, std::size_t maxLength)
@@ -317,12 +301,8 @@ int main(int argc, char* argv[])
       }
       std::cerr << "== " << m << " d = " << dText << " (" << d << ")\n" << std::flush;
       vtkNew<vtkHexShellMesher> mesher;
-      ErrorCatcher errors;
-      vtkNew<vtkCallbackCommand> onError, swallow;
-      onError->SetCallback(&ErrorCatcher::onError);
-      onError->SetClientData(&errors);
-      mesher->AddObserver(vtkCommand::ErrorEvent, onError);
-      mesher->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, swallow);
+      hexshell::ErrorCatcher errors;
+      errors.attach(mesher);
       mesher->SetInputData(surface);
       mesher->SetThickness(d);
       mesher->SetNumberOfLayers(layers);
@@ -333,7 +313,7 @@ int main(int argc, char* argv[])
       if (hex->GetNumberOfCells() == 0)
       {
         // "Step N (Name) failed: reason" -> where and why.
-        std::string where = "-", reason = errors.message.empty() ? "empty output" : errors.message;
+        std::string where = "-", reason = errors.message().empty() ? "empty output" : errors.message();
         const std::size_t p = reason.find(" failed: ");
         if (reason.rfind("Step ", 0) == 0 && p != std::string::npos)
         {
@@ -346,7 +326,7 @@ int main(int argc, char* argv[])
         {
           polycubeFailure = where + " | " + cell(reason, 120);
         }
-        std::cerr << "   failed: " << errors.message << "\n";
+        std::cerr << "   failed: " << errors.message() << "\n";
         ++failures;
         ++failedRows;
         continue;
