@@ -343,6 +343,89 @@ int vtkShellHexSweep::RequestData(
   const std::vector<std::int64_t> hexes = hexshell::layeredHexes(quads, nv, L, reverse);
   const vtkIdType nh = static_cast<vtkIdType>(hexes.size() / 8);
 
+  // The hex vertices in the output's layout (point v + k * nv = quad vertex v at level k).
+  std::vector<double> hexXyz(3 * static_cast<std::size_t>(nv) * nlev);
+  for (int k = 0; k < nlev; ++k)
+  {
+    for (vtkIdType v = 0; v < nv; ++v)
+    {
+      std::copy(levelPoint(v, k), levelPoint(v, k) + 3, &hexXyz[3 * static_cast<std::size_t>(v + k * nv)]);
+    }
+  }
+  this->UpdateProgress(0.85);
+
+  // Phase 5b: untangling. Where a quad is bent over a crease of M0 or squeezed next to a
+  // polycube corner, a hex over it can fold although its curves are exact: the sweep cannot
+  // represent it with these vertices. Gauss-Seidel moves (Core/HexSweep.h untangleHexes)
+  // raise the worst scaled Jacobian: level-0 vertices slide on M0 and level-L vertices on M1
+  // (every trial position is projected back onto the surface's triangles), interior ones
+  // move within a ball of their curve point. The mesh's worst hex never gets worse.
+  hexshell::UntangleResult untangled;
+  if (this->Untangle)
+  {
+    std::vector<std::int64_t> m1Ids;
+    vtkNew<vtkCellArray> m1Tris;
+    for (vtkIdType t = 0; t < nt; ++t)
+    {
+      for (int i = 0; i < 4; ++i)
+      {
+        if (tracer.faceKind(t, i) == 1)
+        {
+          std::int64_t v[3];
+          tracer.faceVertices(t, i, v);
+          const vtkIdType tri[3] = { v[0], v[1], v[2] };
+          m1Tris->InsertNextCell(3, tri);
+          m1Ids.insert(m1Ids.end(), v, v + 3);
+        }
+      }
+    }
+    std::vector<hexshell::VertexConstraint> constraint(static_cast<std::size_t>(nv) * nlev,
+      hexshell::VertexConstraint::Free);
+    std::vector<std::int64_t> triangle(static_cast<std::size_t>(nv) * nlev, -1);
+    vtkNew<vtkPolyData> m1;
+    m1->SetPoints(tets->GetPoints());
+    m1->SetPolys(m1Tris);
+    vtkNew<vtkStaticCellLocator> m1Locator;
+    if (!m1Ids.empty())
+    {
+      m1Locator->SetDataSet(m1);
+      m1Locator->BuildLocator();
+    }
+    vtkNew<vtkGenericCell> cell;
+    for (vtkIdType v = 0; v < nv; ++v)
+    {
+      constraint[v] = hexshell::VertexConstraint::OnM0;
+      triangle[v] = startTri[v];
+      const vtkIdType top = v + L * nv;
+      constraint[top] = hexshell::VertexConstraint::Fixed;
+      if (!m1Ids.empty())
+      {
+        double closest[3], d2 = 0;
+        vtkIdType cellId = -1;
+        int subId = 0;
+        m1Locator->FindClosestPoint(&hexXyz[3 * static_cast<std::size_t>(top)], closest, cell, cellId, subId, d2);
+        if (cellId >= 0)
+        {
+          constraint[top] = hexshell::VertexConstraint::OnM1;
+          triangle[top] = cellId;
+        }
+      }
+    }
+    hexshell::SlideSurface s0, s1;
+    s0.points = s1.points = xyz.data();
+    s0.triangles = m0Ids.data();
+    s0.numberOfTriangles = static_cast<std::int64_t>(m0Ids.size() / 3);
+    s1.triangles = m1Ids.data();
+    s1.numberOfTriangles = static_cast<std::int64_t>(m1Ids.size() / 3);
+    untangled = hexshell::untangleHexes(hexXyz, hexes, constraint, s0, s1, triangle, hexshell::UntangleParams());
+    if (!untangled.ok())
+    {
+      vtkErrorMacro("Untangling failed: " << untangled.message);
+      return 0;
+    }
+  }
+  this->UpdateProgress(0.9);
+
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(nv * nlev);
@@ -353,7 +436,7 @@ int vtkShellHexSweep::RequestData(
   {
     for (vtkIdType v = 0; v < nv; ++v)
     {
-      points->SetPoint(v + k * nv, levelPoint(v, k));
+      points->SetPoint(v + k * nv, &hexXyz[3 * static_cast<std::size_t>(v + k * nv)]);
       levelField->SetValue(v + k * nv, levels.levels[k]);
     }
   }
@@ -386,7 +469,7 @@ int vtkShellHexSweep::RequestData(
   output->GetPointData()->AddArray(levelField);
   output->GetCellData()->AddArray(layer);
   output->GetCellData()->AddArray(quadId);
-  this->UpdateProgress(0.9);
+  this->UpdateProgress(0.95);
 
   // Phase 6: the quality summary.
   const hexshell::HexQualitySummary q = hexshell::hexQuality(output);
@@ -432,6 +515,13 @@ int vtkShellHexSweep::RequestData(
     far->SetName("QuadsFarFromM0");
     far->InsertNextValue(farQuads);
     output->GetFieldData()->AddArray(far);
+    vtkNew<vtkIdTypeArray> moved, before;
+    moved->SetName("UntangledVertices");
+    moved->InsertNextValue(untangled.movedVertices);
+    output->GetFieldData()->AddArray(moved);
+    before->SetName("InvertedHexesBeforeUntangling");
+    before->InsertNextValue(this->Untangle ? untangled.invertedBefore : q.inverted);
+    output->GetFieldData()->AddArray(before);
   }
   if (q.inverted)
   {
@@ -465,4 +555,5 @@ void vtkShellHexSweep::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Integrator: " << this->Integrator << "\n";
   os << indent << "StepLength: " << this->StepLength << "\n";
   os << indent << "MaximumNumberOfSteps: " << this->MaximumNumberOfSteps << "\n";
+  os << indent << "Untangle: " << (this->Untangle ? "On" : "Off") << "\n";
 }

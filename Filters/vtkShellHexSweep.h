@@ -29,12 +29,16 @@
  * (point p + k * Nq is quad vertex p at level k), L x (quads) hexes, layer by layer:
  * - cell data `Layer` (int, 0 on M0 .. L-1 on M1) and `QuadId` (int, the quad it was swept
  *   from);
- * - point data `HarmonicField` (double, t_k);
+ * - point data `HarmonicField` (double, t_k: the level the vertex was cut at; a vertex that
+ *   the untangling moved keeps its level's value);
  * - field data `ScaledJacobianMin/Mean/Max`, `ConditionMin/Mean/Max`, `OddyMin/Mean/Max`
  *   (doubles) and `InvertedHexes` (vtkIdType): vtkMeshQuality's measures of the hexes;
  *   `QuadsFarFromM0` (vtkIdType): quads whose centre lies farther from M0 than half the local
  *   shell thickness (the quad mesh is too coarse for M0 there; the warning about inverted
  *   hexes names them as the cause).
+ *   `UntangledVertices` (vtkIdType): hex vertices moved by the untangling (see Untangle; 0
+ *   when it is off); `InvertedHexesBeforeUntangling` (vtkIdType): inverted hexes of the raw
+ *   sweep (by the same scaled-Jacobian measure; equals InvertedHexes when Untangle is off).
  * Hex nodes 0-3 lie on the lower level (toward M0), 4-7 on the upper one; the quads' order is
  * kept or reversed so that the hexes have positive volume (the quads' right-hand normal is
  * compared with the sweep direction: for an outward shell the sweep runs out of the solid,
@@ -145,6 +149,21 @@ public:
   vtkGetMacro(MaximumNumberOfSteps, int);
   ///@}
 
+  ///@{
+  /**
+   * Untangle and optimise the hexes after the sweep: the vertices of every hex whose scaled
+   * Jacobian is below 0.3 are moved (Gauss-Seidel passes, each move raising the worst scaled
+   * Jacobian of the vertex's hexes): level-0 vertices slide on M0 and level-L vertices on M1
+   * (projected onto the surfaces' triangles, so they stay on them to rounding), interior
+   * vertices move within one mean edge length of their curve point. The mesh's worst hex
+   * never gets worse. Off: the hex vertices are exactly the curves' level points.
+   * Default: true (on).
+   */
+  vtkSetMacro(Untangle, bool);
+  vtkGetMacro(Untangle, bool);
+  vtkBooleanMacro(Untangle, bool);
+  ///@}
+
 protected:
   vtkShellHexSweep();
   ~vtkShellHexSweep() override = default;
@@ -160,6 +179,7 @@ protected:
   int Integrator = 2;
   double StepLength = 0.2;
   int MaximumNumberOfSteps = 2000;
+  bool Untangle = true;
 
 private:
   vtkShellHexSweep(const vtkShellHexSweep&) = delete;

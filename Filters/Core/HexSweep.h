@@ -11,6 +11,11 @@
  * level k+1, in VTK_HEXAHEDRON order; `reverse` lists each quad's vertices backwards, which is
  * needed when the quad's normal (right-hand rule) points against the sweep direction, so that
  * every hex gets a positive volume.
+ *
+ * untangleHexes repairs what the sweep cannot represent (a quad bent over a crease of M0,
+ * quads squeezed next to a polycube corner): it moves hex vertices, sliding those on M0 and
+ * M1 along their surface, until no hex is inverted where that is possible, never making the
+ * worst hex worse.
  */
 #ifndef hexshell_HexSweep_h
 #define hexshell_HexSweep_h
@@ -56,6 +61,69 @@ struct HexFaceReport : Result
 
 /// Face matching of an all-hex mesh (8 ids per hex).
 HexFaceReport hexFaces(const std::vector<std::int64_t>& hexes);
+
+/**
+ * Scaled Jacobian of one hexahedron (VTK_HEXAHEDRON node order, `x` = 8 points of 3
+ * doubles): the minimum over the 8 corners and the centre of the Jacobian determinant
+ * normalised by the lengths of its three edge vectors, exactly Verdict's (vtkMeshQuality's)
+ * definition; in [-1, 1], 1 for a cube, <= 0 for an inverted hex; a hex with a zero-length
+ * edge vector gets Verdict's DBL_MAX.
+ */
+double hexScaledJacobian(const double* const x[8]);
+
+/// How untangleHexes may move a vertex.
+enum class VertexConstraint : signed char
+{
+  Fixed = 0, ///< never moved
+  OnM0 = 1,  ///< slides on M0: every trial position is projected onto M0
+  OnM1 = 2,  ///< slides on M1: every trial position is projected onto M1
+  Free = 3   ///< moves freely (within UntangleParams::maximumDisplacement of its start)
+};
+
+/// A triangle surface (M0 or M1) that OnM0 / OnM1 vertices slide on: `points` 3 doubles per
+/// point, `triangles` 3 point ids each (ids into `points`).
+struct SlideSurface
+{
+  const double* points = nullptr;
+  const std::int64_t* triangles = nullptr;
+  std::int64_t numberOfTriangles = 0;
+};
+
+struct UntangleParams
+{
+  /// Hexes whose scaled Jacobian is below this are worked on (their vertices move).
+  double targetQuality = 0.3;
+  /// Gauss-Seidel passes over the vertices of the hexes below targetQuality, at most.
+  int maximumPasses = 30;
+  /// A vertex stays within this many of its mean incident edge lengths of its start.
+  double maximumDisplacement = 1.0;
+};
+
+struct UntangleResult : Result
+{
+  std::int64_t movedVertices = 0; ///< vertices whose position changed
+  std::int64_t moves = 0;         ///< accepted moves (a vertex can move in several passes)
+  int passes = 0;                 ///< passes run
+  std::int64_t invertedBefore = 0, invertedAfter = 0; ///< hexes with scaled Jacobian <= 0
+  double minimumBefore = 0, minimumAfter = 0;         ///< worst scaled Jacobian
+};
+
+/**
+ * Untangling and worst-quality optimisation of a hex mesh's vertex positions (`points`, 3
+ * doubles per vertex, changed in place; `hexes`, 8 ids each; `constraint` one per vertex).
+ * Gauss-Seidel passes over the movable vertices of the hexes whose scaled Jacobian is below
+ * targetQuality, worst hex first: each vertex tries a line search along the gradient of a
+ * soft minimum of its adjacent hexes' corner Jacobians and a step toward the centroid of its
+ * edge neighbours. Trial positions of OnM0 / OnM1 vertices are projected onto the closest
+ * point of `m0` / `m1` by a walk over the triangles around the vertex's current triangle
+ * (`startTriangle`: one per vertex, the index of the triangle of its surface that it lies
+ * on; ignored for Free and Fixed vertices), so they stay on the surface to rounding. A move is kept only if the worst scaled Jacobian of the vertex's
+ * hexes rises and no more of them are inverted, so the mesh's worst hex never gets worse and
+ * the inverted count never grows. Stops after a pass without a move or maximumPasses.
+ */
+UntangleResult untangleHexes(std::vector<double>& points, const std::vector<std::int64_t>& hexes,
+  const std::vector<VertexConstraint>& constraint, const SlideSurface& m0, const SlideSurface& m1,
+  const std::vector<std::int64_t>& startTriangle, const UntangleParams& params);
 }
 
 #endif

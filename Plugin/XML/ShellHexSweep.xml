@@ -10,7 +10,7 @@
         exactly the quad mesh's tessellation. Output: VTK_HEXAHEDRON only, cell data Layer
         (0 on M0 .. L-1) and QuadId, point data HarmonicField (t_k), field data
         ScaledJacobianMin/Mean/Max, ConditionMin/Mean/Max, OddyMin/Mean/Max and InvertedHexes
-        (vtkMeshQuality).
+        (vtkMeshQuality), UntangledVertices and InvertedHexesBeforeUntangling (see Untangle).
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection" port_index="0">
         <ProxyGroupDomain name="groups">
@@ -77,6 +77,10 @@
       <IntVectorProperty name="MaximumNumberOfSteps" label="Maximum Number Of Steps" command="SetMaximumNumberOfSteps" number_of_elements="1" default_values="2000" panel_visibility="advanced">
         <IntRangeDomain name="range" min="1" max="10000000"/>
         <Documentation>Steps after which a curve is abandoned (an error).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Untangle" label="Untangle" command="SetUntangle" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Untangle and optimise the hexes after the sweep: the vertices of every hex whose scaled Jacobian is below 0.3 move (level-0 vertices slide on M0, level-L vertices on M1, interior ones within one edge length of their curve point), each move raising the worst scaled Jacobian of its hexes, so the worst hex never gets worse. Field data UntangledVertices counts the moved vertices, InvertedHexesBeforeUntangling the inverted hexes of the raw sweep. Off: the hex vertices are exactly the curves' level points.</Documentation>
       </IntVectorProperty>
       <PropertyGroup label="Layers">
         <Property name="NumberOfLayers"/>

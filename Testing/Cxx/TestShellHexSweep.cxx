@@ -7,6 +7,10 @@
 // one hex per quad, the mesh is conforming with two closed genus-0 quad boundaries, and the
 // hexes fill the tet mesh's volume within 2%. Graded layers follow FirstLayerThickness /
 // GrowthRatio; zero layers and a quad mesh off M0 are errors with an empty output.
+// Untangling: hexshell::untangleHexes on a folded slab between two planes (exact volume, the
+// sliding vertices stay on their planes, hexScaledJacobian equals vtkMeshQuality's), and the
+// filter on a quad mesh of the sphere folded at one vertex: inverted hexes without it, none
+// with it, every level-0 / level-L vertex still on M0 / M1, and the volume kept.
 #include "HexShellTestUtilities.h"
 #include "HexSweep.h"
 #include "vtkHexShellShapeSource.h"
@@ -24,6 +28,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkStaticCellLocator.h"
 #include "vtkUnstructuredGrid.h"
 
 #include <tetgen.h>
@@ -225,6 +230,228 @@ double field(vtkUnstructuredGrid* ug, const char* name)
   return a ? a->GetTuple1(0) : std::nan("");
 }
 
+// A hex mesh (8 ids each) over flat points, for vtkMeshQuality.
+vtkSmartPointer<vtkUnstructuredGrid> hexGrid(const std::vector<double>& xyz, const std::vector<std::int64_t>& hexes)
+{
+  auto ug = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  vtkNew<vtkPoints> pts;
+  pts->SetDataTypeToDouble();
+  for (std::size_t i = 0; i < xyz.size() / 3; ++i)
+    pts->InsertNextPoint(&xyz[3 * i]);
+  ug->SetPoints(pts);
+  for (std::size_t h = 0; h < hexes.size() / 8; ++h)
+  {
+    vtkIdType ids[8];
+    for (int k = 0; k < 8; ++k)
+      ids[k] = hexes[8 * h + k];
+    ug->InsertNextCell(VTK_HEXAHEDRON, 8, ids);
+  }
+  return ug;
+}
+
+// untangleHexes on the slab 0 <= z <= 1 over the square [0, n-1]^2: an n x n vertex grid,
+// two layers; the bottom vertex at (2, 2) is pushed past its neighbour (3, 2), which folds
+// the bottom hexes around it. The outer ring is fixed, the bottom slides on z = 0, the top
+// on z = 1, the middle level is free. After: no inverted hex, the planes kept exactly, the
+// volume exactly (n-1)^2.
+bool checkUntangleSlab()
+{
+  bool ok = true;
+  const int n = 6, L = 2;
+  const std::int64_t nv = n * n;
+  std::vector<double> xyz;
+  for (int k = 0; k <= L; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        xyz.insert(xyz.end(), { double(i), double(j), double(k) / L });
+  std::vector<std::int64_t> quads;
+  for (int j = 0; j + 1 < n; ++j)
+    for (int i = 0; i + 1 < n; ++i)
+      quads.insert(quads.end(), { j * n + i, j * n + i + 1, (j + 1) * n + i + 1, (j + 1) * n + i });
+  const std::vector<std::int64_t> hexes = hexshell::layeredHexes(quads, nv, L, false);
+  // The two planes' triangles (the grid's squares split), over the level-0 / level-L points.
+  std::vector<std::int64_t> bottomTris, topTris;
+  for (std::size_t q = 0; q < quads.size() / 4; ++q)
+  {
+    const std::int64_t* c = &quads[4 * q];
+    for (const std::int64_t off : { std::int64_t(0), L * nv })
+    {
+      auto& t = off ? topTris : bottomTris;
+      t.insert(t.end(), { c[0] + off, c[1] + off, c[2] + off, c[0] + off, c[2] + off, c[3] + off });
+    }
+  }
+  std::vector<hexshell::VertexConstraint> constraint(xyz.size() / 3, hexshell::VertexConstraint::Free);
+  std::vector<std::int64_t> triangle(xyz.size() / 3, -1);
+  for (std::int64_t v = 0; v < nv; ++v)
+  {
+    const std::int64_t i = v % n, j = v / n;
+    const bool rim = i == 0 || j == 0 || i == n - 1 || j == n - 1;
+    const std::int64_t tri = 2 * (std::min<std::int64_t>(j, n - 2) * (n - 1) + std::min<std::int64_t>(i, n - 2));
+    for (int k = 0; k <= L; ++k)
+    {
+      const std::int64_t p = v + k * nv;
+      constraint[p] = rim ? hexshell::VertexConstraint::Fixed
+                          : (k == 0 ? hexshell::VertexConstraint::OnM0
+                                    : (k == L ? hexshell::VertexConstraint::OnM1 : hexshell::VertexConstraint::Free));
+      triangle[p] = k == 0 || k == L ? tri : -1;
+    }
+  }
+  const std::vector<double> flat = xyz; // the planes' triangles use the unfolded grid
+  // Fold: bottom vertex (2, 2) to (3.6, 2.3, 0); its triangle is then that of square (3, 2).
+  const std::int64_t folded = 2 * n + 2;
+  xyz[3 * folded] = 3.6;
+  xyz[3 * folded + 1] = 2.3;
+  triangle[folded] = 2 * (2 * (n - 1) + 3);
+  const std::vector<double> start = xyz;
+  hexshell::SlideSurface m0, m1;
+  m0.points = m1.points = flat.data();
+  m0.triangles = bottomTris.data();
+  m0.numberOfTriangles = static_cast<std::int64_t>(bottomTris.size() / 3);
+  m1.triangles = topTris.data();
+  m1.numberOfTriangles = static_cast<std::int64_t>(topTris.size() / 3);
+
+  // hexScaledJacobian is vtkMeshQuality's scaled Jacobian (the folded mesh has negative ones).
+  {
+    auto ug = hexGrid(xyz, hexes);
+    vtkNew<vtkMeshQuality> mq;
+    mq->SetInputData(ug);
+    mq->SetHexQualityMeasureToScaledJacobian();
+    mq->Update();
+    vtkDataArray* q = mq->GetOutput()->GetCellData()->GetArray("Quality");
+    double worstDiff = 0;
+    for (std::size_t h = 0; h < hexes.size() / 8; ++h)
+    {
+      const double* c[8];
+      for (int k = 0; k < 8; ++k)
+        c[k] = &xyz[3 * hexes[8 * h + k]];
+      worstDiff = std::max(worstDiff, std::fabs(hexshell::hexScaledJacobian(c) - q->GetTuple1(h)));
+    }
+    ok &= checkRange("slab: hexScaledJacobian - vtkMeshQuality", worstDiff, 0, 1e-12);
+  }
+  const hexshell::UntangleResult r =
+    hexshell::untangleHexes(xyz, hexes, constraint, m0, m1, triangle, hexshell::UntangleParams());
+  std::cout << "slab: inverted " << r.invertedBefore << " -> " << r.invertedAfter << ", worst scaled Jacobian "
+            << r.minimumBefore << " -> " << r.minimumAfter << ", " << r.movedVertices << " vertices moved in "
+            << r.passes << " passes\n";
+  ok &= check("slab: untangleHexes ok (" + r.message + ")", r.ok());
+  ok &= checkRange("slab: inverted before", double(r.invertedBefore), 1, 100);
+  ok &= checkNear("slab: inverted after", double(r.invertedAfter), 0, 0);
+  ok &= checkRange("slab: worst scaled Jacobian after", r.minimumAfter, 0.3, 1.0);
+  ok &= checkRange("slab: moved vertices", double(r.movedVertices), 1, double(xyz.size() / 3));
+  double planeError = 0, rimMove = 0, outside = 0;
+  for (std::int64_t p = 0; p < static_cast<std::int64_t>(xyz.size() / 3); ++p)
+  {
+    const double* x = &xyz[3 * p];
+    const int k = static_cast<int>(p / nv);
+    if (k == 0 || k == L)
+      planeError = std::max(planeError, std::fabs(x[2] - double(k) / L));
+    if (constraint[p] == hexshell::VertexConstraint::Fixed)
+      for (int c = 0; c < 3; ++c)
+        rimMove = std::max(rimMove, std::fabs(x[c] - start[3 * p + c]));
+    outside = std::max({ outside, -x[0], -x[1], x[0] - (n - 1), x[1] - (n - 1), -x[2], x[2] - 1 });
+  }
+  ok &= checkRange("slab: M0 / M1 vertices on their planes", planeError, 0, 1e-12);
+  ok &= checkNear("slab: fixed vertices unmoved", rimMove, 0, 0);
+  ok &= checkRange("slab: vertices inside the slab", outside, -1e300, 1e-12);
+  auto ug = hexGrid(xyz, hexes);
+  double minVol;
+  const double vol = hexVolume(ug, minVol);
+  ok &= checkNear("slab: volume (n-1)^2", vol, double((n - 1) * (n - 1)), 1e-9);
+  ok &= checkRange("slab: smallest hex volume", minVol, 1e-6, 1e300);
+  // Bad input: a sliding vertex without a start triangle.
+  std::vector<std::int64_t> noTriangle = triangle;
+  noTriangle[folded] = -1;
+  std::vector<double> again = start;
+  ok &= check("slab: missing start triangle is InvalidInput",
+    hexshell::untangleHexes(again, hexes, constraint, m0, m1, noTriangle, hexshell::UntangleParams()).status ==
+      hexshell::Status::InvalidInput);
+  return ok;
+}
+
+// The filter on the sphere shell with a folded quad mesh: one quad-mesh vertex of M0 (r = 1)
+// moved 0.6 of an edge past its neighbour (projected back onto M0), so the quads around it
+// fold and the raw sweep inverts hexes. With Untangle: none inverted, level-0 vertices on M0
+// and level-L vertices on M1 within 1e-6 of the diagonal, the volume within 2% of the shell's.
+bool checkUntangleFoldedSphere(vtkPolyData* outer, vtkPolyData* inner)
+{
+  bool ok = true;
+  Shell shell = makeShell(outer, inner, 1.0, 0.5);
+  vtkSmartPointer<vtkPolyData> quads = quadsOf(outer);
+  vtkNew<vtkPolyData> folded;
+  vtkNew<vtkPoints> pts;
+  pts->DeepCopy(quads->GetPoints());
+  folded->SetPoints(pts);
+  folded->SetPolys(quads->GetPolys());
+  // A vertex of valence 4 and its neighbour along the first quad that uses it.
+  const vtkIdType* q0;
+  vtkIdType n0;
+  quads->GetCellPoints(quads->GetNumberOfCells() / 3, n0, q0);
+  const vtkIdType v = q0[0], w = q0[1];
+  double pv[3], pw[3], x[3], y[3];
+  quads->GetPoint(v, pv);
+  quads->GetPoint(w, pw);
+  for (int c = 0; c < 3; ++c)
+    x[c] = pw[c] + 0.6 * (pw[c] - pv[c]);
+  vtkNew<vtkStaticCellLocator> onOuter, onInner;
+  onOuter->SetDataSet(outer);
+  onOuter->BuildLocator();
+  onInner->SetDataSet(inner);
+  onInner->BuildLocator();
+  auto distance = [](vtkStaticCellLocator* loc, const double* p, double* closest) {
+    vtkIdType cellId;
+    int subId;
+    double d2;
+    double q[3] = { p[0], p[1], p[2] };
+    loc->FindClosestPoint(q, closest, cellId, subId, d2);
+    return std::sqrt(d2);
+  };
+  distance(onOuter, x, y);
+  pts->SetPoint(v, y);
+
+  vtkNew<vtkShellHexSweep> raw;
+  raw->SetInputData(0, shell.tets);
+  raw->SetQuadMeshData(folded);
+  raw->UntangleOff();
+  raw->Update();
+  vtkNew<vtkShellHexSweep> sweep;
+  sweep->SetInputData(0, shell.tets);
+  sweep->SetQuadMeshData(folded);
+  ok &= check("folded sphere: Untangle on by default", sweep->GetUntangle());
+  sweep->Update();
+  vtkUnstructuredGrid* hex = sweep->GetOutput();
+  const double rawInverted = field(raw->GetOutput(), "InvertedHexes");
+  std::cout << "folded sphere: inverted " << rawInverted << " -> " << field(hex, "InvertedHexes")
+            << ", worst scaled Jacobian " << field(raw->GetOutput(), "ScaledJacobianMin") << " -> "
+            << field(hex, "ScaledJacobianMin") << ", " << field(hex, "UntangledVertices") << " vertices moved\n";
+  ok &= checkRange("folded sphere: inverted hexes without untangling", rawInverted, 1, 1000);
+  ok &= checkNear("folded sphere: UntangledVertices without untangling", field(raw->GetOutput(), "UntangledVertices"), 0, 0);
+  ok &= checkNear("folded sphere: InvertedHexes", field(hex, "InvertedHexes"), 0, 0);
+  ok &= checkRange("folded sphere: InvertedHexesBeforeUntangling", field(hex, "InvertedHexesBeforeUntangling"),
+    rawInverted, 1000);
+  ok &= checkRange("folded sphere: ScaledJacobianMin", field(hex, "ScaledJacobianMin"), 0.3, 1.0);
+  ok &= checkRange("folded sphere: ScaledJacobianMean", field(hex, "ScaledJacobianMean"), 0.9, 1.0);
+  ok &= checkRange("folded sphere: UntangledVertices", field(hex, "UntangledVertices"), 1, 200);
+  ok &= checkNear("folded sphere: hexes", double(hex->GetNumberOfCells()), double(3 * quads->GetNumberOfCells()), 0);
+  const vtkIdType nv = quads->GetNumberOfPoints();
+  const double diag = 2 * std::sqrt(3.0);
+  double off0 = 0, off1 = 0;
+  for (vtkIdType p = 0; p < nv; ++p)
+  {
+    double a[3], b[3], c[3];
+    hex->GetPoint(p, a);
+    hex->GetPoint(p + 3 * nv, b);
+    off0 = std::max(off0, distance(onOuter, a, c));
+    off1 = std::max(off1, distance(onInner, b, c));
+  }
+  ok &= checkRange("folded sphere: level-0 vertices on M0 (x diagonal)", off0 / diag, 0, 1e-6);
+  ok &= checkRange("folded sphere: level-L vertices on M1 (x diagonal)", off1 / diag, 0, 1e-6);
+  double minVol;
+  const double vol = hexVolume(hex, minVol);
+  ok &= checkRange("folded sphere: hex volume / tet volume", vol / shell.volume, 0.98, 1.02);
+  ok &= checkRange("folded sphere: smallest hex volume", minVol, 1e-12, 1e300);
+  return ok;
+}
+
 bool checkSweep(const std::string& name, vtkPolyData* s0, vtkPolyData* s1, double r0, double r1, int L)
 {
   bool ok = true;
@@ -343,6 +570,8 @@ int TestShellHexSweep(int, char*[])
   auto inner = sphere(0.5, res);
   ok &= checkSweep("inward shell (M0 r=1, M1 r=0.5)", outer, inner, 1.0, 0.5, 3);
   ok &= checkSweep("outward shell (M0 r=0.5, M1 r=1)", inner, outer, 0.5, 1.0, 2);
+  ok &= checkUntangleSlab();
+  ok &= checkUntangleFoldedSphere(outer, inner);
 
   // Levels: uniform and graded.
   auto lv = hexshell::sweepLevels(4, hexshell::LayerSpacing::Graded, 0.1, 2.0);
