@@ -14,6 +14,8 @@
  *     area * (1 - n.a) + compactness * edge length (never opposite labels side by side), then
  *     repairs: opposite labels, small charts, corners with more than three charts, chords
  *     (inner chart edges between two points of one polycube edge, which collapse on P0);
+ *     where issues remain, a local search (searchLabeling) tries moves around each one and
+ *     keeps the move that leaves the fewest issues, the cheapest in energy among equals;
  *  3. validation of the labeling: each chart of genus 0, every boundary loop with >= 4
  *     corners, corners of exactly three charts, no pinched chart, no opposite labels meeting;
  *  4. positions: per axis, one unknown per chart plane and per free vertex coordinate, a
@@ -144,6 +146,15 @@ using ProgressFunction = std::function<void(double, const char*)>;
 /// Automatic labeling (steps 1-2) of a built mesh.
 std::vector<int> computeLabeling(const PolycubeMesh& mesh, const PolycubeParams& params,
   std::vector<double>& deformed, const ProgressFunction& progress = nullptr);
+
+/// Local search on a labeling whose repairs left issues (step 2b): around each issue, moves
+/// that give a set of triangles one label (a vertex's k-ring or the part of it in one chart, a
+/// whole chart, a chart grown into a neighbour by a few rings) are scored by the number of
+/// issues of the result, then by the change of the labeling energy (fidelity to the normals of
+/// `deformed` plus `ell` times the boundary length); the best move that lowers the number of
+/// issues is applied, until none is left or no move helps. Returns the number of moves made.
+int searchLabeling(const PolycubeMesh& mesh, const std::vector<double>& deformed, double ell,
+  std::vector<int>& labels, int maximumMoves, const ProgressFunction& progress = nullptr);
 
 /// The single-cube labeling of a genus-0 surface: conformalized mean-curvature flow to a
 /// sphere, each triangle labelled by the cube face its direction points to, one chart per

@@ -434,6 +434,10 @@ std::vector<int> computeLabeling(const PolycubeMesh& mesh, const PolycubeParams&
       icm(3);
     }
   }
+  if (!analyzeCharts(mesh, labels).issues.empty())
+  {
+    searchLabeling(mesh, deformed, ell, labels, 200, progress);
+  }
   return labels;
 }
 }

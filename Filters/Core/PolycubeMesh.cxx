@@ -224,15 +224,16 @@ ChartStructure analyzeCharts(const PolycubeMesh& mesh, const std::vector<int>& l
     {
       cs.corners.push_back(v);
     }
-    std::ostringstream why;
+    std::string why; // built only for an issue (this loop runs over every vertex)
     if (runs >= 2 && distinct < runs)
     {
-      why << "a chart touches itself at a vertex (pinched chart: " << runs << " fan runs but "
-          << distinct << " charts)";
+      why = "a chart touches itself at a vertex (pinched chart: " + std::to_string(runs) +
+        " fan runs but " + std::to_string(distinct) + " charts)";
     }
     else if (distinct > 3)
     {
-      why << "corner where " << distinct << " charts meet (a polycube corner needs exactly 3)";
+      why = "corner where " + std::to_string(distinct) +
+        " charts meet (a polycube corner needs exactly 3)";
     }
     else
     {
@@ -251,21 +252,21 @@ ChartStructure analyzeCharts(const PolycubeMesh& mesh, const std::vector<int>& l
               continue;
             }
             oppositePairs[key] = std::make_pair(cs.issues.size(), 1);
-            why << "opposite labels " << labelName(cs.chartLabel[cv[a]]) << " (chart " << cv[a]
-                << ") and " << labelName(cs.chartLabel[cv[b]]) << " (chart " << cv[b]
-                << ") meet";
+            why += std::string("opposite labels ") + labelName(cs.chartLabel[cv[a]]) +
+              " (chart " + std::to_string(cv[a]) + ") and " + labelName(cs.chartLabel[cv[b]]) +
+              " (chart " + std::to_string(cv[b]) + ") meet";
           }
         }
       }
     }
-    if (!why.str().empty())
+    if (!why.empty())
     {
       ChartIssue is;
       is.kind = ChartIssue::Kind::Corner;
       is.vertex = v;
       is.chart = cv[0];
       is.label = cs.chartLabel[cv[0]];
-      is.reason = why.str();
+      is.reason = why;
       cs.issues.push_back(is);
     }
   }

@@ -1,0 +1,348 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
+// SPDX-License-Identifier: BSD-3-Clause
+// Step 2b of Polycube.h: a local search that removes the labeling issues the repairs leave.
+#include "Polycube.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <set>
+#include <vector>
+
+namespace hexshell
+{
+namespace
+{
+struct SearchState
+{
+  const PolycubeMesh& mesh;
+  const std::vector<std::array<double, 3>>& normals;
+  double ell;
+
+  double unary(std::int64_t t, int l) const
+  {
+    return mesh.area[t] * (1.0 - labelSign(l) * normals[t][labelAxis(l)]);
+  }
+  double edgeLength(std::int64_t t, int i) const
+  {
+    const double* a = &mesh.xyz[3 * mesh.tris[t][i]];
+    const double* b = &mesh.xyz[3 * mesh.tris[t][(i + 1) % 3]];
+    return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+      (a[2] - b[2]) * (a[2] - b[2]));
+  }
+  /// Energy change of giving the triangles `tris` the label `l` (each triangle once).
+  double delta(const std::vector<int>& labels, const std::vector<std::int64_t>& tris, int l,
+    std::vector<int>& scratch) const
+  {
+    double d = 0;
+    for (std::int64_t t : tris)
+    {
+      scratch[t] = l;
+    }
+    for (std::int64_t t : tris)
+    {
+      d += unary(t, l) - unary(t, labels[t]);
+      for (int i = 0; i < 3; ++i)
+      {
+        const std::int64_t n = mesh.adjacent[t][i];
+        const bool nChanged = scratch[n] != labels[n];
+        // An edge between two changed triangles is counted from both sides: halve it.
+        const double w = (nChanged ? 0.5 : 1.0) * ell * edgeLength(t, i);
+        const int before = labels[t] != labels[n];
+        const int after = scratch[t] != scratch[n];
+        d += w * (after - before);
+      }
+    }
+    for (std::int64_t t : tris)
+    {
+      scratch[t] = labels[t];
+    }
+    return d;
+  }
+};
+
+/// Triangles within `rings` vertex rings of the seed triangles.
+std::vector<std::int64_t> grow(const PolycubeMesh& mesh, std::vector<std::int64_t> seeds,
+  int rings, const std::function<bool(std::int64_t)>& allowed, std::vector<char>& mark)
+{
+  std::vector<std::int64_t> out;
+  for (std::int64_t t : seeds)
+  {
+    mark[t] = 1;
+  }
+  std::vector<std::int64_t> frontier = seeds;
+  for (int r = 0; r < rings; ++r)
+  {
+    std::vector<std::int64_t> next;
+    for (std::int64_t t : frontier)
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        for (std::int64_t n : mesh.fans[mesh.tris[t][i]])
+        {
+          if (!mark[n] && allowed(n))
+          {
+            mark[n] = 1;
+            next.push_back(n);
+            out.push_back(n);
+          }
+        }
+      }
+    }
+    frontier.swap(next);
+  }
+  for (std::int64_t t : seeds)
+  {
+    mark[t] = 0;
+  }
+  for (std::int64_t t : out)
+  {
+    mark[t] = 0;
+  }
+  return out;
+}
+}
+
+int searchLabeling(const PolycubeMesh& mesh, const std::vector<double>& deformed, double ell,
+  std::vector<int>& labels, int maximumMoves, const ProgressFunction& progress)
+{
+  const std::int64_t nt = static_cast<std::int64_t>(mesh.tris.size());
+  std::vector<std::array<double, 3>> normals(nt);
+  for (std::int64_t t = 0; t < nt; ++t)
+  {
+    const double* p0 = &deformed[3 * mesh.tris[t][0]];
+    const double* p1 = &deformed[3 * mesh.tris[t][1]];
+    const double* p2 = &deformed[3 * mesh.tris[t][2]];
+    const double e1[3] = { p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2] };
+    const double e2[3] = { p2[0] - p0[0], p2[1] - p0[1], p2[2] - p0[2] };
+    double n[3] = { e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+      e1[0] * e2[1] - e1[1] * e2[0] };
+    const double l = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    for (int d = 0; d < 3; ++d)
+    {
+      normals[t][d] = l > 0 ? n[d] / l : 0.0;
+    }
+  }
+  SearchState st{ mesh, normals, ell };
+  std::vector<int> scratch = labels;
+  std::vector<char> mark(nt, 0);
+
+  ChartStructure cs = analyzeCharts(mesh, labels);
+  std::size_t issues = cs.issues.size();
+  int moves = 0;
+  // A candidate move: the triangles `tris` take `label` (or perLabel[k], where given).
+  struct Move
+  {
+    std::vector<std::int64_t> tris;
+    int label;
+    std::vector<int> perLabel;
+  };
+  std::vector<std::vector<std::int64_t>> chartTris;
+  auto indexCharts = [&]() {
+    chartTris.assign(cs.numberOfCharts(), {});
+    for (std::int64_t t = 0; t < nt; ++t)
+    {
+      chartTris[cs.chartOfTriangle[t]].push_back(t);
+    }
+  };
+  indexCharts();
+  auto neighbours = [&](int c) {
+    std::set<int> out;
+    for (std::int64_t t : chartTris[c])
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        const int n = cs.chartOfTriangle[mesh.adjacent[t][i]];
+        if (n != c)
+        {
+          out.insert(n);
+        }
+      }
+    }
+    return out;
+  };
+  auto candidates = [&](const ChartIssue& is) {
+    std::vector<Move> out;
+    if (is.vertex >= 0)
+    {
+      // At a vertex: its k-ring (or the part of it in one chart) takes the label of one of the
+      // charts around it (any label for the 1-ring).
+      const auto& fan = mesh.fans[is.vertex];
+      const std::vector<std::int64_t> seeds(fan.begin(), fan.end());
+      const auto& around = cs.chartsOfVertex[is.vertex];
+      for (int k = 0; k <= 3; ++k)
+      {
+        std::vector<std::int64_t> ring = seeds;
+        const auto more = grow(mesh, seeds, k, [](std::int64_t) { return true; }, mark);
+        ring.insert(ring.end(), more.begin(), more.end());
+        for (int l = 0; l < 6; ++l)
+        {
+          const bool near = std::any_of(around.begin(), around.end(),
+            [&](int x) { return cs.chartLabel[x] == l; });
+          if (near || k == 0)
+          {
+            out.push_back({ ring, l, {} });
+          }
+        }
+        for (int x : around)
+        {
+          std::vector<std::int64_t> part;
+          for (std::int64_t t : ring)
+          {
+            if (cs.chartOfTriangle[t] == x)
+            {
+              part.push_back(t);
+            }
+          }
+          for (int y : around)
+          {
+            if (y != x && cs.chartLabel[y] != cs.chartLabel[x])
+            {
+              out.push_back({ part, cs.chartLabel[y], {} });
+            }
+          }
+        }
+      }
+    }
+    if (is.kind != ChartIssue::Kind::Corner && is.chart >= 0)
+    {
+      const int c = is.chart;
+      for (int l = 0; l < 6; ++l)
+      {
+        if (l != cs.chartLabel[c])
+        {
+          out.push_back({ chartTris[c], l, {} });
+        }
+      }
+      for (int n : neighbours(c))
+      {
+        if (chartTris[n].size() <= 4 * chartTris[c].size() + 50)
+        {
+          out.push_back({ chartTris[n], cs.chartLabel[c], {} });
+        }
+        // Grow c into n, and n into c, by a few rings.
+        for (int k : { 1, 2, 4 })
+        {
+          out.push_back({ grow(mesh, chartTris[c], k,
+                            [&](std::int64_t t) { return cs.chartOfTriangle[t] == n; }, mark),
+            cs.chartLabel[c], {} });
+          out.push_back({ grow(mesh, chartTris[n], k,
+                            [&](std::int64_t t) { return cs.chartOfTriangle[t] == c; }, mark),
+            cs.chartLabel[n], {} });
+        }
+      }
+    }
+    if (is.kind == ChartIssue::Kind::Chord)
+    {
+      // The chord repair of the labeling step, as one move.
+      std::vector<int> repaired = labels;
+      if (repairChords(mesh, cs, repaired, true))
+      {
+        Move mv{ {}, -1, {} };
+        for (std::int64_t t = 0; t < nt; ++t)
+        {
+          if (repaired[t] != labels[t])
+          {
+            mv.tris.push_back(t);
+            mv.perLabel.push_back(repaired[t]);
+          }
+        }
+        out.push_back(mv);
+      }
+    }
+    return out;
+  };
+  auto labelOf = [](const Move& mv, std::size_t k) {
+    return mv.perLabel.empty() ? mv.label : mv.perLabel[k];
+  };
+
+  // First improvement over the issues, best improvement among one issue's moves: fewest issues,
+  // then the lowest energy change.
+  // Work budget: each candidate is scored by a full analysis of the labeling (linear in the
+  // triangles), so the number of analyses shrinks as the surface grows (about 1500 at 20k
+  // triangles, a few seconds).
+  const double budget = 3e7;
+  double spent = 0;
+  std::size_t which = 0;
+  while (issues > 0 && moves < maximumMoves && which < cs.issues.size() && spent < budget)
+  {
+    if (progress)
+    {
+      progress(0.6 + 0.05 * moves / maximumMoves, "labeling search");
+    }
+    std::vector<Move> cands = candidates(cs.issues[which]);
+    // The energy change of each move (local, cheap).
+    std::vector<std::pair<double, int>> order;
+    for (std::size_t m = 0; m < cands.size(); ++m)
+    {
+      Move& mv = cands[m];
+      if (mv.perLabel.empty())
+      {
+        mv.tris.erase(std::remove_if(mv.tris.begin(), mv.tris.end(),
+                        [&](std::int64_t t) { return labels[t] == mv.label; }),
+          mv.tris.end());
+      }
+      if (mv.tris.empty())
+      {
+        continue;
+      }
+      double d = 0;
+      if (mv.perLabel.empty())
+      {
+        d = st.delta(labels, mv.tris, mv.label, scratch);
+      }
+      else
+      {
+        // Per-triangle labels (the chord repair): fidelity only.
+        for (std::size_t k = 0; k < mv.tris.size(); ++k)
+        {
+          d += st.unary(mv.tris[k], mv.perLabel[k]) - st.unary(mv.tris[k], labels[mv.tris[k]]);
+        }
+      }
+      order.emplace_back(d, static_cast<int>(m));
+    }
+    // All moves are scored (the first that helps is often a poor one: taking it leaves
+    // issues that no later move removes); the fewest issues win, then the lowest energy.
+    std::sort(order.begin(), order.end());
+    int best = -1;
+    std::size_t bestIssues = issues;
+    for (const auto& dm : order)
+    {
+      const Move& mv = cands[dm.second];
+      for (std::size_t k = 0; k < mv.tris.size(); ++k)
+      {
+        scratch[mv.tris[k]] = labelOf(mv, k);
+      }
+      const std::size_t count = analyzeCharts(mesh, scratch).issues.size();
+      spent += static_cast<double>(nt);
+      for (std::size_t k = 0; k < mv.tris.size(); ++k)
+      {
+        scratch[mv.tris[k]] = labels[mv.tris[k]];
+      }
+      if (count < bestIssues)
+      {
+        // Ties keep the earlier (cheaper) move.
+        bestIssues = count;
+        best = dm.second;
+      }
+    }
+    if (best < 0)
+    {
+      ++which;
+      continue;
+    }
+    const Move& mv = cands[best];
+    for (std::size_t k = 0; k < mv.tris.size(); ++k)
+    {
+      labels[mv.tris[k]] = labelOf(mv, k);
+      scratch[mv.tris[k]] = labels[mv.tris[k]];
+    }
+    ++moves;
+    cs = analyzeCharts(mesh, labels);
+    indexCharts();
+    issues = cs.issues.size();
+    which = 0;
+  }
+  return moves;
+}
+}

@@ -1,0 +1,90 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
+// SPDX-License-Identifier: BSD-3-Clause
+// The automatic labeling (Core computeLabeling: deformation, ICM, repairs, then the local
+// search of searchLabeling) on organic models of genus 0, 1 and 4 whose repairs alone leave
+// issues (corners of four charts, boundary loops of two or three corners, chords): the labeling
+// must pass every check of analyzeCharts (no issue at all), with an even number of corners of
+// exactly three charts each, and chart counts that follow the shape (not one cube), in a few
+// seconds. Measured: bob 19 charts / 36 corners, kitten 15 / 28, fertility 36 / 80, bunny
+// 25 / 46, blub 22 / 40. Also: searchLabeling on an already valid labeling makes no move.
+// Skipped (125) when the shared models are absent.
+#include "HexShellSurfaceTools.h"
+#include "HexShellTestUtilities.h"
+#include "Polycube.h"
+
+#include "vtkPolyData.h"
+#include "vtkTimerLog.h"
+
+#include <iostream>
+#include <string>
+
+using namespace hexshell_test;
+
+int TestPolycubeLabelSearch(int, char*[])
+{
+  bool ok = true;
+  bool any = false;
+  struct Model
+  {
+    const char* file;
+    int chartsLo, chartsHi;
+  };
+  const Model models[] = { { "bob_tri.obj", 12, 30 }, { "kitten.nf20k.off", 10, 30 },
+    { "fertility.off", 24, 60 }, { "bunny.obj", 12, 40 }, { "blub_triangulated.obj", 12, 40 } };
+  for (const Model& m : models)
+  {
+    const std::string path = modelPath(m.file);
+    if (path.empty())
+    {
+      continue;
+    }
+    any = true;
+    auto pd = readSurface(path);
+    std::vector<double> xyz;
+    std::vector<hexshell::Triangle> tris;
+    std::string why;
+    if (!pd || !hexshell::polyDataToTriangles(pd, xyz, tris, why))
+    {
+      std::cout << "FAIL: " << m.file << " could not be read: " << why << "\n";
+      ok = false;
+      continue;
+    }
+    hexshell::PolycubeMesh mesh;
+    ok &= check(std::string(m.file) + ": mesh built", mesh.build(xyz, tris).ok());
+    const hexshell::PolycubeParams params;
+    std::vector<double> deformed;
+    vtkNew<vtkTimerLog> timer;
+    timer->StartTimer();
+    std::vector<int> labels = hexshell::computeLabeling(mesh, params, deformed);
+    timer->StopTimer();
+    const hexshell::ChartStructure cs = hexshell::analyzeCharts(mesh, labels);
+    std::cout << m.file << ": " << cs.numberOfCharts() << " charts, " << cs.corners.size()
+              << " corners, " << cs.issues.size() << " issues, " << timer->GetElapsedTime()
+              << " s\n";
+    for (std::size_t k = 0; k < cs.issues.size() && k < 5; ++k)
+    {
+      std::cout << "  issue: chart " << cs.issues[k].chart << ": " << cs.issues[k].reason << "\n";
+    }
+    ok &= checkNear(std::string(m.file) + ": labeling issues", static_cast<double>(cs.issues.size()), 0, 0);
+    ok &= checkRange(std::string(m.file) + ": charts", cs.numberOfCharts(), m.chartsLo, m.chartsHi);
+    ok &= checkNear(std::string(m.file) + ": corners even", static_cast<double>(cs.corners.size() % 2), 0, 0);
+    int notThree = 0;
+    for (std::int64_t v : cs.corners)
+    {
+      notThree += cs.chartsOfVertex[v].size() != 3;
+    }
+    ok &= checkNear(std::string(m.file) + ": corners of other than three charts", notThree, 0, 0);
+    // Generous bound against a runaway search (measured 0.2-0.6 s at load 2).
+    ok &= checkRange(std::string(m.file) + ": labeling time (s)", timer->GetElapsedTime(), 0, 20);
+    // A valid labeling is left alone.
+    std::vector<int> again = labels;
+    const int moves = hexshell::searchLabeling(mesh, deformed, 1.0, again, 50);
+    ok &= checkNear(std::string(m.file) + ": moves on a valid labeling", moves, 0, 0);
+    ok &= check(std::string(m.file) + ": valid labeling unchanged", again == labels);
+  }
+  if (!any)
+  {
+    return 125;
+  }
+  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
+}
