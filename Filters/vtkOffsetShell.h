@@ -46,12 +46,19 @@
  * distance gradient, p <- c + d * grad s (c: closest point of M0), which is exact in one step
  * away from the medial axis. (4) Edges much shorter than h (the slivers of marching cubes) are
  * collapsed where the link condition holds and no triangle flips, so M1 stays manifold and
- * keeps its topology. (5) M1 is checked: closed, manifold, M0's components and Euler
+ * keeps its topology. This also closes the creases of the offset (an inward offset of a convex
+ * edge, an outward one of a reflex edge, as on CAD shapes): the projection puts vertices from
+ * both sides onto the crease line, as pairs of coincident points joined by zero-area
+ * triangles, and those zero-length edges collapse (the already-degenerate triangles do not
+ * count against a collapse). (5) M1 is checked: closed, manifold, M0's components and Euler
  * characteristic, no intersection with M0 or with itself.
  *
  * Threaded with vtkSMPTools (band distances, projection, intersection checks).
  *
- * @warning Rejected, with an error naming the problem and a remedy, and an empty output: an
+ * @warning Sharp features are not preserved: M1's vertices lie on the exact offset, but its
+ * triangles cut each crease of the offset with a chamfer about one grid cell wide (on the box
+ * torus at -1% of the diagonal, M1 encloses 0.13% less volume than the exact offset).
+ * Rejected, with an error naming the problem and a remedy, and an empty output: an
  * empty input; an input with only vertex or line cells; NaN or infinite coordinates; an open,
  * non-manifold (for example a pinched vertex), inconsistently oriented or self-intersecting
  * surface; a zero or non-finite thickness; a thickness so large that M1 changes genus, splits,

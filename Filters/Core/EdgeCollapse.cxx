@@ -199,6 +199,13 @@ EdgeCollapseResult collapseShortEdges(std::vector<double>& xyz, std::vector<Tria
           const double l0 = std::sqrt(n0[0] * n0[0] + n0[1] * n0[1] + n0[2] * n0[2]);
           const double l1 = std::sqrt(n1[0] * n1[0] + n1[1] * n1[1] + n1[2] * n1[2]);
           const double d = n0[0] * n1[0] + n0[1] * n1[1] + n0[2] * n1[2];
+          // A triangle that is already degenerate (two coincident corners: the offset's
+          // projection puts vertices from both sides of a crease onto the crease line) has no
+          // normal to keep; it goes away when its own zero-length edge collapses.
+          if (l0 <= 1e-6 * min2)
+          {
+            continue;
+          }
           if (l1 <= 1e-6 * min2 || d < 0.8 * l0 * l1)
           {
             safe = false;

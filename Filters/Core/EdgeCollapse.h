@@ -8,7 +8,9 @@
  * collapse is safe: the two end points' common neighbours are exactly the two opposite
  * corners of the edge's triangles (the link condition of Dey et al., which keeps the surface a
  * manifold of the same genus), neither end's neighbourhood is a tetrahedron, and no remaining
- * triangle around the new point turns by more than 37 degrees (cosine 0.8) or becomes degenerate. The
+ * triangle around the new point turns by more than 37 degrees (cosine 0.8) or becomes degenerate
+ * (triangles that are degenerate already, e.g. two coincident corners, are not tested: they go
+ * away when their own zero-length edge collapses). The
  * merged point goes to the edge's midpoint and then through `project` (for example onto an
  * exact offset surface). Unused points are removed at the end and triangles renumbered.
  */
