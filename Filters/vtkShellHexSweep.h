@@ -152,10 +152,11 @@ public:
   ///@{
   /**
    * Untangle and optimise the hexes after the sweep: the vertices of every hex whose scaled
-   * Jacobian is below 0.3 are moved (Gauss-Seidel passes, each move raising the worst scaled
+   * Jacobian is below 0.4 are moved (Gauss-Seidel passes, each move raising the worst scaled
    * Jacobian of the vertex's hexes): level-0 vertices slide on M0 and level-L vertices on M1
    * (projected onto the surfaces' triangles, so they stay on them to rounding), interior
-   * vertices move within one mean edge length of their curve point. The mesh's worst hex
+   * vertices move within four mean edge lengths of their curve point, and no vertex moves
+   * where every hex is at least 0.4. The mesh's worst hex
    * never gets worse. Off: the hex vertices are exactly the curves' level points.
    * Default: true (on).
    */

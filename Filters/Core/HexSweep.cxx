@@ -464,6 +464,7 @@ public:
   {
     double minimum;
     int inverted;
+    double soft = -DBL_MAX; // soft minimum of the corner Jacobians (the tie-breaker)
   };
 
   Local local(std::int64_t v, double* q = nullptr) const
@@ -507,7 +508,8 @@ public:
   {
     double* xv = &x_[3 * v];
     const double home[3] = { xv[0], xv[1], xv[2] };
-    const Local before = this->local(v);
+    Local before = this->local(v);
+    before.soft = this->softMinimum(v);
     // Length scale: mean incident edge length; the allowed ball around the start.
     double h = 0;
     const std::int64_t nn = nbrStart_[v + 1] - nbrStart_[v];
@@ -541,9 +543,12 @@ public:
     double best[3] = { home[0], home[1], home[2] };
     Local bestLocal = before;
     std::int64_t bestTriangle = triangle_[v];
+    // Better: fewer inverted, or a higher minimum, or (a tie) a higher soft minimum, which
+    // lifts the other nearly-worst corners and frees the next move from a plateau.
     auto better = [](const Local& a, const Local& b) {
       return (a.inverted < b.inverted && a.minimum >= b.minimum) ||
-        (a.inverted <= b.inverted && a.minimum > b.minimum + 1e-12);
+        (a.inverted <= b.inverted && a.minimum > b.minimum + 1e-12) ||
+        (a.inverted <= b.inverted && a.minimum >= b.minimum && a.soft > b.soft + 1e-6);
     };
     auto tryAt = [&](const double p[3]) {
       if (!this->place(v, p))
@@ -551,7 +556,8 @@ public:
         std::copy(home, home + 3, xv);
         return;
       }
-      const Local l = this->local(v);
+      Local l = this->local(v);
+      l.soft = this->softMinimum(v);
       if (better(l, bestLocal))
       {
         bestLocal = l;
@@ -575,7 +581,7 @@ public:
     const double gn = std::sqrt(norm2(g));
     if (gn > 0 && std::isfinite(gn))
     {
-      for (double t = 0.5 * h; t > 1e-4 * h; t *= 0.5)
+      for (double t = 2 * h; t > 1e-4 * h; t *= 0.5)
       {
         const double p[3] = { home[0] + t * g[0] / gn, home[1] + t * g[1] / gn, home[2] + t * g[2] / gn };
         tryAt(p);
@@ -622,54 +628,61 @@ public:
     // A vertex whose hexes did not change since its last failed attempt would fail again:
     // only "dirty" vertices (never tried, or a vertex of one of their hexes moved) are tried.
     std::vector<char> dirty(nv, 1);
-    for (r.passes = 0; r.passes < params_.maximumPasses;)
+    // Two phases: first the inverted and nearly inverted hexes alone (all the effort where
+    // it matters most), then every hex below the target.
+    const double phaseTarget[2] = { std::min(0.05, params_.targetQuality), params_.targetQuality };
+    for (int phase = 0; phase < 2; ++phase)
     {
-      // The hexes below the target, worst first; their movable vertices in that order.
-      std::vector<std::int64_t> poor;
-      for (std::size_t h = 0; h < nh; ++h)
+      std::fill(dirty.begin(), dirty.end(), 1);
+      for (int pass = 0; pass < params_.maximumPasses; ++pass)
       {
-        if (quality_[h] < params_.targetQuality)
+        // The hexes below the target, worst first; their movable vertices in that order.
+        std::vector<std::int64_t> poor;
+        for (std::size_t h = 0; h < nh; ++h)
         {
-          poor.push_back(static_cast<std::int64_t>(h));
-        }
-      }
-      if (poor.empty())
-      {
-        break;
-      }
-      ++r.passes;
-      std::sort(poor.begin(), poor.end(), [&](std::int64_t a, std::int64_t b) { return quality_[a] < quality_[b]; });
-      std::vector<char> queued(nv, 0);
-      std::int64_t movesThisPass = 0;
-      for (const std::int64_t h : poor)
-      {
-        for (int i = 0; i < 8; ++i)
-        {
-          const std::int64_t v = hexes_[8 * h + i];
-          if (queued[v] || !dirty[v] || constraint_[v] == VertexConstraint::Fixed)
+          if (quality_[h] < phaseTarget[phase])
           {
-            continue;
+            poor.push_back(static_cast<std::int64_t>(h));
           }
-          queued[v] = 1;
-          dirty[v] = 0;
-          if (this->relax(v))
+        }
+        if (poor.empty())
+        {
+          break;
+        }
+        ++r.passes;
+        std::sort(poor.begin(), poor.end(), [&](std::int64_t a, std::int64_t b) { return quality_[a] < quality_[b]; });
+        std::vector<char> queued(nv, 0);
+        std::int64_t movesThisPass = 0;
+        for (const std::int64_t h : poor)
+        {
+          for (int i = 0; i < 8; ++i)
           {
-            ++movesThisPass;
-            moved[v] = 1;
-            for (std::int64_t k = hexStart_[v]; k < hexStart_[v + 1]; ++k)
+            const std::int64_t v = hexes_[8 * h + i];
+            if (queued[v] || !dirty[v] || constraint_[v] == VertexConstraint::Fixed)
             {
-              for (int j = 0; j < 8; ++j)
+              continue;
+            }
+            queued[v] = 1;
+            dirty[v] = 0;
+            if (this->relax(v))
+            {
+              ++movesThisPass;
+              moved[v] = 1;
+              for (std::int64_t k = hexStart_[v]; k < hexStart_[v + 1]; ++k)
               {
-                dirty[hexes_[8 * hexOf_[k] + j]] = 1;
+                for (int j = 0; j < 8; ++j)
+                {
+                  dirty[hexes_[8 * hexOf_[k] + j]] = 1;
+                }
               }
             }
           }
         }
-      }
-      r.moves += movesThisPass;
-      if (movesThisPass == 0)
-      {
-        break;
+        r.moves += movesThisPass;
+        if (movesThisPass == 0)
+        {
+          break;
+        }
       }
     }
     summary(r.minimumAfter, r.invertedAfter);

@@ -92,11 +92,11 @@ struct SlideSurface
 struct UntangleParams
 {
   /// Hexes whose scaled Jacobian is below this are worked on (their vertices move).
-  double targetQuality = 0.3;
-  /// Gauss-Seidel passes over the vertices of the hexes below targetQuality, at most.
-  int maximumPasses = 30;
+  double targetQuality = 0.4;
+  /// Gauss-Seidel passes of each of the two phases (see untangleHexes), at most.
+  int maximumPasses = 50;
   /// A vertex stays within this many of its mean incident edge lengths of its start.
-  double maximumDisplacement = 1.0;
+  double maximumDisplacement = 4.0;
 };
 
 struct UntangleResult : Result
@@ -111,15 +111,18 @@ struct UntangleResult : Result
 /**
  * Untangling and worst-quality optimisation of a hex mesh's vertex positions (`points`, 3
  * doubles per vertex, changed in place; `hexes`, 8 ids each; `constraint` one per vertex).
- * Gauss-Seidel passes over the movable vertices of the hexes whose scaled Jacobian is below
- * targetQuality, worst hex first: each vertex tries a line search along the gradient of a
- * soft minimum of its adjacent hexes' corner Jacobians and a step toward the centroid of its
- * edge neighbours. Trial positions of OnM0 / OnM1 vertices are projected onto the closest
- * point of `m0` / `m1` by a walk over the triangles around the vertex's current triangle
- * (`startTriangle`: one per vertex, the index of the triangle of its surface that it lies
- * on; ignored for Free and Fixed vertices), so they stay on the surface to rounding. A move is kept only if the worst scaled Jacobian of the vertex's
- * hexes rises and no more of them are inverted, so the mesh's worst hex never gets worse and
- * the inverted count never grows. Stops after a pass without a move or maximumPasses.
+ * Gauss-Seidel passes over the movable vertices of the poor hexes, worst hex first, in two
+ * phases: first the hexes below min(0.05, targetQuality) alone (the inverted ones get all the
+ * effort), then every hex below targetQuality; each phase stops after a pass without a move
+ * or maximumPasses. Each vertex tries a line search (steps 2h, h, h/2, ..., h its mean edge
+ * length) along the gradient of a soft minimum of its hexes' corner Jacobians, and steps
+ * toward the centroid of its edge neighbours. Trial positions of OnM0 / OnM1 vertices are
+ * projected onto the closest point of `m0` / `m1` by a walk over the triangles around the
+ * vertex's current triangle (`startTriangle`: one per vertex, the index of the triangle of its
+ * surface that it lies on; ignored for Free and Fixed vertices), so they stay on the surface
+ * to rounding. A move is kept only if no more of the vertex's hexes are inverted and their
+ * worst scaled Jacobian does not fall (it rises, or it stays and the soft minimum rises), so
+ * the mesh's worst hex never gets worse and the inverted count never grows.
  */
 UntangleResult untangleHexes(std::vector<double>& points, const std::vector<std::int64_t>& hexes,
   const std::vector<VertexConstraint>& constraint, const SlideSurface& m0, const SlideSurface& m1,
