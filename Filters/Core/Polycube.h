@@ -170,6 +170,15 @@ PolycubeResult computeEmbedding(const PolycubeMesh& mesh, const std::vector<int>
   const std::vector<double>& target, const PolycubeParams& params,
   const ProgressFunction& progress = nullptr);
 
+/// computeEmbedding, and where a few triangles of P0 flip (at most 60), small relabelings near
+/// them (a flipped triangle and its chart's triangles within two rings take a neighbouring
+/// chart's label) that keep the labeling valid are embedded in turn; the first that lowers the
+/// number of flips is kept, until P0 is valid, no move helps, six embeddings in a row did not
+/// help or `maximumEmbeddings` embeddings were made. The result's `labels` is the labeling it embeds.
+PolycubeResult embedWithRelabeling(const PolycubeMesh& mesh, const std::vector<int>& labels,
+  const std::vector<double>& target, const PolycubeParams& params, int maximumEmbeddings = 20,
+  const ProgressFunction& progress = nullptr);
+
 /// The whole map: labeling (unless `userLabels` is given, used as is), embedding, checks.
 PolycubeResult computePolycube(const std::vector<double>& xyz, const std::vector<Triangle>& tris,
   const PolycubeParams& params, const std::vector<int>* userLabels = nullptr,

@@ -1004,7 +1004,7 @@ PolycubeResult computePolycube(const std::vector<double>& xyz, const std::vector
     {
       std::vector<double> d;
       std::vector<int> l = computeLabeling(mesh, q, d, progress);
-      PolycubeResult r = computeEmbedding(mesh, l, d, q, progress);
+      PolycubeResult r = embedWithRelabeling(mesh, l, d, q, 20, progress);
       if (!r.ok())
       {
         if (!have)

@@ -345,4 +345,115 @@ int searchLabeling(const PolycubeMesh& mesh, const std::vector<double>& deformed
   }
   return moves;
 }
+
+PolycubeResult embedWithRelabeling(const PolycubeMesh& mesh, const std::vector<int>& labels,
+  const std::vector<double>& target, const PolycubeParams& params, int maximumEmbeddings,
+  const ProgressFunction& progress)
+{
+  PolycubeResult res = computeEmbedding(mesh, labels, target, params, progress);
+  const std::int64_t nt = static_cast<std::int64_t>(mesh.tris.size());
+  std::vector<char> mark(nt, 0);
+  int embeddings = 1;
+  int sinceImprovement = 0;
+  const int maximumStall = 4; // embeddings without a lower flip count before giving up
+  // Only a few flips are a local matter of the labeling (a corner whose chart has one triangle
+  // at a reflex angle, a boundary point squeezed between two corners); many are not.
+  const std::size_t maximumFlips = 60;
+  while (res.ok() && !res.valid && embeddings < maximumEmbeddings)
+  {
+    std::vector<std::int64_t> flipped;
+    std::int64_t off = 0, flips = 0;
+    checkPolycube(mesh, res.labels, res.coordinates, off, flips, &flipped);
+    if (flipped.empty() || flipped.size() > maximumFlips || off > 0)
+    {
+      break;
+    }
+    const ChartStructure& cs = res.charts;
+    const std::vector<int>& current = res.labels;
+    bool improved = false;
+    // Moves near each flipped triangle, smallest first: the triangles of its chart within k
+    // rings of it take the label of another chart that touches those rings, or the other
+    // charts' triangles within k + 1 rings take its chart's label.
+    for (std::size_t f = 0; f < flipped.size() && !improved && embeddings < maximumEmbeddings &&
+         sinceImprovement < maximumStall; ++f)
+    {
+      const std::int64_t t0 = flipped[f];
+      const int c0 = cs.chartOfTriangle[t0];
+      for (int k = 0; k <= 2 && !improved && embeddings < maximumEmbeddings &&
+           sinceImprovement < maximumStall; ++k)
+      {
+        std::vector<std::int64_t> ring(1, t0);
+        const auto more = grow(mesh, ring, k, [&](std::int64_t t) { return cs.chartOfTriangle[t] == c0; }, mark);
+        ring.insert(ring.end(), more.begin(), more.end());
+        // The other way round: the other charts' triangles near it take the chart's label
+        // (a reflex corner whose chart has too few triangles to turn through 270 degrees).
+        const std::vector<std::int64_t> outside = grow(mesh, std::vector<std::int64_t>(1, t0),
+          k + 1, [&](std::int64_t t) { return cs.chartOfTriangle[t] != c0; }, mark);
+        std::vector<std::pair<std::vector<std::int64_t>, int>> trials;
+        std::set<int> others;
+        for (std::int64_t t : ring)
+        {
+          for (int i = 0; i < 3; ++i)
+          {
+            for (int c : cs.chartsOfVertex[mesh.tris[t][i]])
+            {
+              if (c != c0)
+              {
+                others.insert(cs.chartLabel[c]);
+              }
+            }
+          }
+        }
+        for (int l : others)
+        {
+          trials.emplace_back(ring, l);
+        }
+        if (!outside.empty())
+        {
+          trials.emplace_back(outside, cs.chartLabel[c0]);
+        }
+        for (const auto& trialMove : trials)
+        {
+          const int l = trialMove.second;
+          const std::vector<std::int64_t>& set = trialMove.first;
+          std::vector<int> trial = current;
+          for (std::int64_t t : set)
+          {
+            trial[t] = l;
+          }
+          if (!analyzeCharts(mesh, trial).issues.empty())
+          {
+            continue;
+          }
+          PolycubeResult r = computeEmbedding(mesh, trial, target, params, progress);
+          ++embeddings;
+          ++sinceImprovement;
+          if (!r.ok())
+          {
+            continue;
+          }
+          std::vector<std::int64_t> fl;
+          std::int64_t o2 = 0, f2 = 0;
+          checkPolycube(mesh, r.labels, r.coordinates, o2, f2, &fl);
+          if (r.valid || (o2 == 0 && fl.size() < flipped.size()))
+          {
+            res = std::move(r);
+            improved = true;
+            sinceImprovement = 0;
+            break;
+          }
+          if (embeddings >= maximumEmbeddings || sinceImprovement >= maximumStall)
+          {
+            break;
+          }
+        }
+      }
+    }
+    if (!improved)
+    {
+      break;
+    }
+  }
+  return res;
+}
 }

@@ -6,9 +6,10 @@
 // plane on the lattice u Z (to 1e-9 of the size), positive area seen along its label's outward
 // axis; PolycubeValid == 1; chart and corner counts in the expected ranges. Also the user's
 // labeling path (the cube-sphere's exact labeling gives 6 charts and 8 corners) and an invalid
-// labeling (reported, PolycubeValid == 0, labels returned as given), and the bunny, where the
-// automatic labeling gives no valid polycube yet: the flag must agree with the independent
-// check.
+// labeling (reported, PolycubeValid == 0, labels returned as given), fertility, where the
+// automatic labeling gives no valid polycube yet (the flag must agree with the independent
+// check), the bunny and bob (genus 1) with shape-following maps, fandisk through the cube
+// fallback.
 #include "HexShellTestUtilities.h"
 #include "vtkHexShellShapeSource.h"
 #include "vtkPolycubeMap.h"
@@ -219,11 +220,11 @@ int TestPolycubeMap(int, char*[])
     ok &= runCase(src->GetOutput(), "torus", 10, 14, 16, 24);
   }
   ok &= userLabeling();
-  // Models where the automatic labeling gives no valid polycube yet (the bunny without the cube
-  // fallback, bob at genus 1, where there is none): the flag must be honest
+  // A model where the automatic labeling gives no valid polycube yet (fertility, genus 4): the
+  // flag must be honest
   // (valid only if the independent check passes; invalid only if it finds bad triangles or the
   // filter reported invalid charts), and both outputs must still be there for inspection.
-  for (const char* m : { "bunny.obj", "bob_tri.obj" })
+  for (const char* m : { "fertility.off" })
   {
     const std::string path = modelPath(m);
     if (path.empty())
@@ -283,11 +284,28 @@ int TestPolycubeMap(int, char*[])
     auto pd = readSurface(path);
     ok &= pd && runCase(pd, m.file, m.chartsLo, m.chartsHi, m.cornersLo, m.cornersHi);
   }
-  // Genus-0 models where the shape-following labelings fail: the cube fallback maps them onto
+  // Organic models whose labelings the local searches (searchLabeling, embedWithRelabeling)
+  // make valid: a polycube that follows the shape (the bunny's ears get their own charts;
+  // measured 25 charts / 46 corners, angle / area distortion mean 1.38 / 1.33; bob, genus 1,
+  // 19 / 36, 1.24 / 2.36).
+  const Model organic[] = { { "bunny.obj", 15, 40, 30, 70 }, { "bob_tri.obj", 12, 30, 24, 50 } };
+  const double organicAreaMeanHi[] = { 2.0, 3.0 };
+  for (const Model& m : organic)
+  {
+    const double areaHi = organicAreaMeanHi[&m - organic];
+    const std::string path = modelPath(m.file);
+    if (path.empty())
+    {
+      continue;
+    }
+    auto pd = readSurface(path);
+    ok &= pd && runCase(pd, m.file, m.chartsLo, m.chartsHi, m.cornersLo, m.cornersHi, true, areaHi);
+  }
+  // A genus-0 model where the shape-following labelings fail: the cube fallback maps it onto
   // one cube (6 charts, 8 corners) without a flip. The angle distortion stays low (measured
-  // mean 1.10 on the bunny, 1.06 on fandisk); the area distortion is large where protrusions
-  // (the ears) are squeezed onto small parts of a face, so only the angle is bounded here.
-  for (const char* m : { "bunny.obj", "fandisk.obj" })
+  // mean 1.06 on fandisk); the area distortion is large where protrusions are squeezed onto
+  // small parts of a face, so only the angle is bounded here.
+  for (const char* m : { "fandisk.obj" })
   {
     const std::string path = modelPath(m);
     if (path.empty())

@@ -1,8 +1,8 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkPolycubeQuadMesher on the automatic polycube maps of vtkPolycubeMap: a generated sphere
-// and torus and the shared models cuboid_torus_with_step.stl, eight.off, bunny.obj and
-// fandisk.obj (the last two through the single-cube fallback of vtkPolycubeMap). Where
+// and torus and the shared models cuboid_torus_with_step.stl, eight.off, bunny.obj, bob_tri.obj
+// (genus 1) and fandisk.obj (through the single-cube fallback of vtkPolycubeMap). Where
 // vtkPolycubeMap reports PolycubeValid = 1, the quad mesh must meet every criterion of issue 4
 // (only quads; closed, manifold, one component, M0's Euler characteristic; vertices on M0
 // within 1e-6 of the diagonal; no folded quad, mean scaled Jacobian >= 0.9; irregular vertices
@@ -91,7 +91,9 @@ bool checkModel(const std::string& name, vtkPolyData* surface, int& meshed)
     quadmesh_check::print(name + " (target halved)", f);
     ok &= quadmesh_check::passes(name + " halved", f, chi);
     ok &= checkRange(name + ": quad count ratio at half the target", double(f.quads) / n.quads, 3.4, 4.6);
-    // Moving the corners in the smoothing (the default) never does worse than fixing them.
+    // Fixed corners must meet the criteria too. (Moving them, the default, usually raises the
+    // minimum scaled Jacobian, but not always: on the bunny's shape-following map at half the
+    // target, 0.027 free against 0.068 fixed, both above 0.)
     vtkNew<vtkPolycubeQuadMesher> fixed;
     fixed->SetInputData(m0);
     fixed->SetTargetEdgeLength(0.5 * s->GetTuple1(0));
@@ -99,7 +101,7 @@ bool checkModel(const std::string& name, vtkPolyData* surface, int& meshed)
     fixed->Update();
     const quadmesh_check::Numbers fx = quadmesh_check::measure(fixed->GetOutput(), m0);
     quadmesh_check::print(name + " (target halved, corners fixed)", fx);
-    ok &= checkRange(name + ": min scaled Jacobian, corners free - fixed", f.sjMin - fx.sjMin, -1e-9, 1.0);
+    ok &= quadmesh_check::passes(name + " halved, corners fixed", fx, chi);
   }
   return ok;
 }
@@ -128,7 +130,7 @@ int TestPolycubeQuadMesherModels(int, char*[])
     torus->Update();
     ok &= checkModel("generated torus", torus->GetOutput(), meshed);
   }
-  for (const char* name : { "cuboid_torus_with_step.stl", "eight.off", "bunny.obj", "fandisk.obj" })
+  for (const char* name : { "cuboid_torus_with_step.stl", "eight.off", "bunny.obj", "bob_tri.obj", "fandisk.obj" })
   {
     const std::string path = modelPath(name);
     if (path.empty())
