@@ -42,23 +42,27 @@
  * free coordinates are solved again; where triangles flip, the chart boundaries are placed by
  * arc length and the chart interiors by least squares or a Tutte embedding, and every candidate
  * is untangled by moving vertices into their kernels (inside a chart in 2D, along a polycube
- * edge in 1D); the best is kept. When the automatic labeling gives no valid polycube, up to
+ * edge in 1D); the best is kept. Where the repairs leave issues, a local search tries
+ * relabelings around each one (a vertex's rings, a whole chart, a chart grown into a
+ * neighbour) and keeps the one that leaves the fewest; where a valid labeling still gives a
+ * few flipped triangles (at most 60), small relabelings next to them are embedded in turn
+ * while they lower the count. When the automatic labeling gives no valid polycube, up to
  * NumberOfRetries labelings with other settings are tried. If none is valid and the surface
  * has genus 0, CubeFallback maps it onto one cube: the surface is flowed to a sphere by
  * conformalized mean-curvature flow (Kazhdan et al. 2012), each triangle takes the cube face
  * its direction points to, and each of the six rectangular charts is embedded inside its
  * boundary by positive weights (Tutte), which cannot fold in a convex face. This follows the
- * shape less closely (large area distortion in protrusions such as the bunny's ears) but is
+ * shape less closely (large area distortion in protrusions such as ears and limbs) but is
  * the polycube with the fewest corners (the trade-off of the paper's section 7).
  *
- * Measured (bench/bench_polycube, default settings): valid on the cube-sphere, vtkSphereSource,
- * a round torus (10 charts, 16 corners), cuboid_torus_with_step (10, 16) and eight (14, 24)
- * with the shape-following labeling; bunny, blub, moai, fandisk and armadillo through the
- * cube fallback (6 charts, 8 corners; mean angle distortion 1.04-1.10, but mean area
- * distortion 1e4-6e4 on bunny, blub and armadillo, whose ears and limbs get few, large quads).
- * Not yet on the genus >= 1 organic models (kitten, rocker-arm, bob, fertility: flipped
- * triangles near reflex corners of non-convex charts, or corners of four charts) nor on the
- * skull.
+ * Measured (bench/bench_polycube, default settings): valid with a shape-following labeling
+ * on the cube-sphere, vtkSphereSource, a round torus (10 charts, 16 corners),
+ * cuboid_torus_with_step (10, 16), eight (14, 24), the bunny (25, 46; angle / area
+ * distortion mean 1.38 / 1.33), bob (genus 1; 19, 36) and moai (18 charts); blub, fandisk and
+ * armadillo through the cube fallback (6 charts, 8 corners; mean angle distortion 1.07-1.10,
+ * mean area distortion 2.3 on fandisk but 3.6e4-5.6e4 on blub and armadillo, whose limbs get
+ * few, large quads). Not yet on kitten, rocker-arm and fertility: their labelings are valid,
+ * but 100-500 triangles flip in the embedding; nor on the skull (labeling issues left).
  *
  * @warning Where no valid polycube results (for instance a labeling with a corner of four
  * charts, a chart around a handle, or flipped triangles that the untangling cannot remove),
