@@ -170,7 +170,9 @@ PolycubeResult computeEmbedding(const PolycubeMesh& mesh, const std::vector<int>
   const std::vector<double>& target, const PolycubeParams& params,
   const ProgressFunction& progress = nullptr);
 
-/// computeEmbedding, and where a few triangles of P0 flip (at most 60), small relabelings near
+/// computeEmbedding; a chart that comes out inside out (most of its triangles flip) is removed
+/// (it takes a neighbour's label, searchLabeling repairs the rest) while that lowers the flips;
+/// and where a few triangles of P0 flip (at most 60), small relabelings near
 /// them (a flipped triangle and its chart's triangles within two rings take a neighbouring
 /// chart's label) that keep the labeling valid are embedded in turn; the first that lowers the
 /// number of flips is kept, until P0 is valid, no move helps, six embeddings in a row did not

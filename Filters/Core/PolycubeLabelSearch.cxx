@@ -364,13 +364,105 @@ PolycubeResult embedWithRelabeling(const PolycubeMesh& mesh, const std::vector<i
     std::vector<std::int64_t> flipped;
     std::int64_t off = 0, flips = 0;
     checkPolycube(mesh, res.labels, res.coordinates, off, flips, &flipped);
-    if (flipped.empty() || flipped.size() > maximumFlips || off > 0)
+    if (flipped.empty() || off > 0)
     {
       break;
     }
     const ChartStructure& cs = res.charts;
     const std::vector<int>& current = res.labels;
     bool improved = false;
+    // Charts that come out inside out (most of their triangles flip: a small chart whose
+    // planes are in the reverse order of its neighbours') are removed: each takes a
+    // neighbour's label, and the labeling search repairs what that breaks.
+    {
+      std::vector<int> perChart(cs.numberOfCharts(), 0), size(cs.numberOfCharts(), 0);
+      for (std::int64_t t : flipped)
+      {
+        ++perChart[cs.chartOfTriangle[t]];
+      }
+      for (std::int64_t t = 0; t < nt; ++t)
+      {
+        ++size[cs.chartOfTriangle[t]];
+      }
+      std::vector<int> inverted;
+      for (int c = 0; c < cs.numberOfCharts(); ++c)
+      {
+        if (2 * perChart[c] > size[c])
+        {
+          inverted.push_back(c);
+        }
+      }
+      std::sort(inverted.begin(), inverted.end(), [&](int a, int b) { return size[a] < size[b]; });
+      const double ell = 0.05 * std::sqrt(mesh.totalArea / 6.0) * params.compactness;
+      for (int c : inverted)
+      {
+        std::set<int> neighbourLabels;
+        for (std::int64_t t = 0; t < nt; ++t)
+        {
+          if (cs.chartOfTriangle[t] != c)
+          {
+            continue;
+          }
+          for (int i = 0; i < 3; ++i)
+          {
+            const int n = cs.chartOfTriangle[mesh.adjacent[t][i]];
+            if (n != c)
+            {
+              neighbourLabels.insert(cs.chartLabel[n]);
+            }
+          }
+        }
+        for (int l : neighbourLabels)
+        {
+          if (improved || embeddings >= maximumEmbeddings)
+          {
+            break;
+          }
+          std::vector<int> trial = current;
+          for (std::int64_t t = 0; t < nt; ++t)
+          {
+            if (cs.chartOfTriangle[t] == c)
+            {
+              trial[t] = l;
+            }
+          }
+          if (!analyzeCharts(mesh, trial).issues.empty())
+          {
+            searchLabeling(mesh, target, ell, trial, 50);
+            if (!analyzeCharts(mesh, trial).issues.empty())
+            {
+              continue;
+            }
+          }
+          PolycubeResult r = computeEmbedding(mesh, trial, target, params, progress);
+          ++embeddings;
+          std::vector<std::int64_t> fl;
+          std::int64_t o2 = 0, f2 = 0;
+          if (r.ok())
+          {
+            checkPolycube(mesh, r.labels, r.coordinates, o2, f2, &fl);
+          }
+          if (r.ok() && (r.valid || (o2 == 0 && fl.size() < flipped.size())))
+          {
+            res = std::move(r);
+            improved = true;
+            sinceImprovement = 0;
+          }
+        }
+        if (improved)
+        {
+          break;
+        }
+      }
+      if (improved)
+      {
+        continue;
+      }
+    }
+    if (flipped.size() > maximumFlips)
+    {
+      break;
+    }
     // Moves near each flipped triangle, smallest first: the triangles of its chart within k
     // rings of it take the label of another chart that touches those rings, or the other
     // charts' triangles within k + 1 rings take its chart's label.
