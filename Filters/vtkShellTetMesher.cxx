@@ -28,7 +28,10 @@
 #include "vtkUnstructuredGrid.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <unordered_map>
 #include <limits>
 #include <sstream>
 #include <vector>
@@ -120,15 +123,165 @@ struct ShellSurfaces
     return distances[k];
   }
 
-  /// Interior seeds: on the segment from every vertex of M0 to its closest point on M1, the
-  /// points at k/n, k = 1..n-1, n = max(3, round(length / h)), each moved by a deterministic
-  /// pseudo-random offset of at most 5% of the layer spacing per coordinate (exactly collinear
-  /// and cospherical seeds, e.g. along the diagonals of a cube in a cube, make TetGen 1.5.0
-  /// fail an assertion).
-  std::vector<double> seeds(double h) const
+  /// Angle-weighted normal of every vertex of M0 (indexed by point id; zero elsewhere), in the
+  /// orientation of M0's triangles.
+  std::vector<double> m0Normals(const std::vector<hexshell::Triangle>& tris,
+    const std::vector<int>& labels) const
   {
-    std::vector<double> out;
+    std::vector<double> n(3 * static_cast<std::size_t>(this->points->GetNumberOfPoints()), 0.0);
+    for (std::size_t t = 0; t < tris.size(); ++t)
+    {
+      if (labels[t] != 0)
+      {
+        continue;
+      }
+      double x[3][3];
+      for (int k = 0; k < 3; ++k)
+      {
+        this->points->GetPoint(tris[t][k], x[k]);
+      }
+      double e1[3], e2[3], fn[3];
+      vtkMath::Subtract(x[1], x[0], e1);
+      vtkMath::Subtract(x[2], x[0], e2);
+      vtkMath::Cross(e1, e2, fn);
+      if (vtkMath::Normalize(fn) <= 0.0)
+      {
+        continue;
+      }
+      for (int k = 0; k < 3; ++k)
+      {
+        double a[3], b[3];
+        vtkMath::Subtract(x[(k + 1) % 3], x[k], a);
+        vtkMath::Subtract(x[(k + 2) % 3], x[k], b);
+        const double angle = vtkMath::AngleBetweenVectors(a, b);
+        for (int c = 0; c < 3; ++c)
+        {
+          n[3 * tris[t][k] + c] += angle * fn[c];
+        }
+      }
+    }
+    for (vtkIdType v : this->vertices[0])
+    {
+      vtkMath::Normalize(&n[3 * v]);
+    }
+    return n;
+  }
+
+  /**
+   * Where a column of seeds from the point x of M0 ends on M1. The integral curve from x leaves
+   * along grad f, normal to M0, so the column follows the normal n (a vertex's angle-weighted
+   * normal), turned toward M1, up to its first hit on M1. The closest
+   * point of M1 is a poor guide where M0 is convex and curved (an ear's rim): all of M1 above a
+   * vertex's normal cone is at about the same distance, the locator returns any of it, up to 60
+   * degrees off the normal on the bunny, and the curve then leaves through tets with no seed.
+   * Falls back to the closest point q when the normal ray misses M1 within 3 |q - x| or meets
+   * M0 first (a warped vertex star, a thin part).
+   */
+  void seedColumn(const double x[3], const double* normal, double end[3], vtkGenericCell* cell) const
+  {
+    const double d = this->closest(1, x, end, cell);
+    double dir[3] = { normal[0], normal[1], normal[2] };
+    double toward[3];
+    vtkMath::Subtract(end, x, toward);
+    const double side = vtkMath::Dot(dir, toward);
+    if (!(d > 0.0) || side == 0.0 || vtkMath::Norm(dir) < 0.5)
+    {
+      return;
+    }
+    if (side < 0.0)
+    {
+      vtkMath::MultiplyScalar(dir, -1.0);
+    }
+    double a[3], b[3], hit[3], pc[3], t;
+    int sub;
+    vtkIdType cellId;
+    for (int c = 0; c < 3; ++c)
+    {
+      a[c] = x[c] + 1e-3 * d * dir[c];
+      b[c] = x[c] + 3.0 * d * dir[c];
+    }
+    if (!this->locator[1]->IntersectWithLine(a, b, 0.0, t, hit, pc, sub, cellId, cell))
+    {
+      return;
+    }
+    double m0hit[3];
+    if (this->locator[0]->IntersectWithLine(a, hit, 0.0, t, m0hit, pc, sub, cellId, cell))
+    {
+      return;
+    }
+    std::copy_n(hit, 3, end);
+  }
+
+  /**
+   * Interior seeds, in columns across the shell from the vertices of M0 to M1 (seedColumn()).
+   * A vertex whose column has length l gets one unless a vertex already given one lies within
+   * r = min(0.35 l, h) of it (h = TargetEdgeLength; 0 = automatic, no bound), so the columns
+   * stand about a third of the local thickness apart: where M0's triangles are small against
+   * the thickness (the skull at 1%) only some vertices get one, where they are large (the bunny
+   * at 1%) every vertex does. On a column, the points at k/n, k = 1..n-1,
+   * n = max(3, round(l / h)) (n = 3 when automatic), each moved by a deterministic
+   * pseudo-random offset of at most 5% of the layer spacing per coordinate (exactly collinear
+   * and cospherical seeds, e.g. along the diagonals of a cube in a cube, make TetGen 1.5.0 fail
+   * an assertion). Where M0's triangles are large against the thickness, the tet made of a
+   * triangle and an M1 vertex over its middle has a circumsphere that misses the columns'
+   * seeds, so the Delaunay mesh keeps it: Core/ShellTetMesh splits those tets afterwards.
+   * Returns the seeds; `medianLength` receives the median column length.
+   */
+  std::vector<double> seeds(double h, const std::vector<double>& normals, double& medianLength) const
+  {
+    // Why 0.35: a vertex v left without a column, under a small M1 triangle at height l, makes
+    // with it a tet whose circumsphere (centre at about l/2 above v, radius about l/2) holds a
+    // seed at height l/3 or 2l/3 only if that seed's column stands within 0.47 l of v; at
+    // 0.5 (tried) 0.4% of the skull's curves at +1% crossed one or two tets.
+    constexpr double kSpacing = 0.35;
+    struct Column
+    {
+      double x[3];
+      double q[3];
+      double length;
+    };
+    std::vector<Column> columns;
     vtkNew<vtkGenericCell> cell;
+    for (vtkIdType v : this->vertices[0])
+    {
+      Column c;
+      this->points->GetPoint(v, c.x);
+      this->seedColumn(c.x, &normals[3 * v], c.q, cell);
+      c.length = std::sqrt(vtkMath::Distance2BetweenPoints(c.x, c.q));
+      columns.push_back(c);
+    }
+    std::vector<double> lengths;
+    for (const Column& c : columns)
+    {
+      lengths.push_back(c.length);
+    }
+    medianLength = 0.0;
+    if (lengths.empty())
+    {
+      return {};
+    }
+    std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
+    medianLength = lengths[lengths.size() / 2];
+    if (!(medianLength > 0.0))
+    {
+      return {};
+    }
+
+    // Greedy thinning on a hash grid of cell size a third of the median length.
+    const double cellSize = medianLength / 3.0;
+    auto key = [cellSize](const double x[3], int i) {
+      return static_cast<std::int64_t>(std::floor(x[i] / cellSize));
+    };
+    struct KeyHash
+    {
+      std::size_t operator()(const std::array<std::int64_t, 3>& k) const
+      {
+        return static_cast<std::size_t>(
+          (k[0] * 73856093LL) ^ (k[1] * 19349663LL) ^ (k[2] * 83492791LL));
+      }
+    };
+    std::unordered_map<std::array<std::int64_t, 3>, std::vector<std::size_t>, KeyHash> grid;
+    std::vector<double> out;
     std::uint64_t state = 0x2545f4914f6cdd1dULL;
     auto jitter = [&state]() {
       state ^= state << 13;
@@ -136,19 +289,55 @@ struct ShellSurfaces
       state ^= state << 17;
       return static_cast<double>(state >> 11) * (2.0 / 9007199254740992.0) - 1.0; // [-1, 1)
     };
-    for (vtkIdType v : this->vertices[0])
+    for (std::size_t i = 0; i < columns.size(); ++i)
     {
-      double x[3], q[3];
-      this->points->GetPoint(v, x);
-      const double d = this->closest(1, x, q, cell);
-      const int n = std::max(3, std::min(1000, static_cast<int>(std::lround(d / h))));
-      const double amplitude = 0.05 * d / n;
+      const Column& c = columns[i];
+      if (!(c.length > 0.0))
+      {
+        continue;
+      }
+      // (At most the median length, so that a long column looks at a few grid cells only.)
+      const double r =
+        std::min(h > 0.0 ? std::min(kSpacing * c.length, h) : kSpacing * c.length, medianLength);
+      const int reach = static_cast<int>(std::ceil(r / cellSize));
+      const std::int64_t k0 = key(c.x, 0), k1 = key(c.x, 1), k2 = key(c.x, 2);
+      bool near = false;
+      for (std::int64_t a = k0 - reach; a <= k0 + reach && !near; ++a)
+      {
+        for (std::int64_t b = k1 - reach; b <= k1 + reach && !near; ++b)
+        {
+          for (std::int64_t z = k2 - reach; z <= k2 + reach && !near; ++z)
+          {
+            const auto it = grid.find({ a, b, z });
+            if (it == grid.end())
+            {
+              continue;
+            }
+            for (std::size_t j : it->second)
+            {
+              if (vtkMath::Distance2BetweenPoints(c.x, columns[j].x) < r * r)
+              {
+                near = true;
+                break;
+              }
+            }
+          }
+        }
+      }
+      if (near)
+      {
+        continue;
+      }
+      grid[{ k0, k1, k2 }].push_back(i);
+      const int n = h > 0.0 ? std::max(3, std::min(1000, static_cast<int>(std::lround(c.length / h))))
+                            : 3;
+      const double amplitude = 0.05 * c.length / n;
       for (int k = 1; k < n; ++k)
       {
         const double f = static_cast<double>(k) / n;
-        for (int c = 0; c < 3; ++c)
+        for (int j = 0; j < 3; ++j)
         {
-          out.push_back(x[c] + f * (q[c] - x[c]) + amplitude * jitter());
+          out.push_back(c.x[j] + f * (c.q[j] - c.x[j]) + amplitude * jitter());
         }
       }
     }
@@ -327,7 +516,14 @@ int vtkShellTetMesher::RequestData(vtkInformation* vtkNotUsed(request),
   // Phase 2: the edge length and the volume bound.
   const ShellSurfaces surfaces(xyz, tris, labels);
   const double thickness = surfaces.thickness();
-  double h = this->TargetEdgeLength;
+  // Explicit TargetEdgeLength h: the volume bound of a regular tet of edge h, seed layers
+  // about h apart. Automatic: with the seeds, three layers of seeds on every column and a
+  // volume bound of edge = the estimated thickness (the seeds, not the bound, put the tets
+  // across the shell; a bound of a third of the thickness made TetGen refine the whole shell to
+  // that size: 1.9-2.7M tets and 3-4.5 minutes on the skull at +1%); without the seeds, a
+  // third of the thickness.
+  const double target = this->TargetEdgeLength;
+  double h = target;
   if (h <= 0.0)
   {
     if (!(thickness > 0.0))
@@ -335,7 +531,7 @@ int vtkShellTetMesher::RequestData(vtkInformation* vtkNotUsed(request),
       vtkErrorMacro("M0 and M1 touch (estimated thickness 0): the surfaces must be disjoint.");
       return 0;
     }
-    h = thickness / 3.0;
+    h = this->InteriorSeeds ? thickness : thickness / 3.0;
   }
   this->UpdateProgress(0.05);
 
@@ -344,9 +540,11 @@ int vtkShellTetMesher::RequestData(vtkInformation* vtkNotUsed(request),
   params.maxVolume = h * h * h / (6.0 * std::sqrt(2.0));
   params.radiusEdgeRatio = this->RadiusEdgeRatio;
   params.preserveBoundary = this->PreserveBoundary;
+  double medianColumn = 0.0;
   if (this->InteriorSeeds)
   {
-    params.interiorPoints = surfaces.seeds(h);
+    params.interiorPoints =
+      surfaces.seeds(target, surfaces.m0Normals(tris, labels), medianColumn);
   }
   auto progress = [this](double f, const char* phase) {
     this->SetProgressText(phase);
@@ -370,7 +568,8 @@ int vtkShellTetMesher::RequestData(vtkInformation* vtkNotUsed(request),
                           << " cavities removed, " << r.seedPoints << " seeds ("
                           << r.seedPointsDropped << " outside), " << r.initialSameBoundaryTets
                           << " same-boundary tets split with " << r.insertedPoints
-                          << " points");
+                          << " points, " << r.spanningTetsSplit << " spanning tets split; median "
+                          << "seed column " << medianColumn);
 
   // Phase 4: the output grid.
   const vtkIdType nPts = static_cast<vtkIdType>(r.points.size() / 3);
@@ -412,6 +611,10 @@ int vtkShellTetMesher::RequestData(vtkInformation* vtkNotUsed(request),
   seedsUsed->SetName("InteriorSeedsUsed");
   seedsUsed->InsertNextValue(static_cast<int>(r.seedPoints - r.seedPointsDropped));
   fd->AddArray(seedsUsed);
+  vtkNew<vtkIntArray> spanning;
+  spanning->SetName("SpanningTetsSplit");
+  spanning->InsertNextValue(static_cast<int>(r.spanningTetsSplit));
+  fd->AddArray(spanning);
   vtkNew<vtkIntArray> steiner;
   steiner->SetName("SteinerPointsAdded");
   steiner->InsertNextValue(static_cast<int>(r.insertedPoints));

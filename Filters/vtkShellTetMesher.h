@@ -27,7 +27,8 @@
  *   `TargetEdgeLength` (the edge length actually used, model units), `EstimatedThickness` (the
  *   thickness estimate behind the automatic edge length, model units); (vtkIntArray)
  *   `InteriorSeedsUsed` (seed points kept in the mesh), `SteinerPointsAdded` (face centroids
- *   inserted to split tets with four vertices on one boundary).
+ *   inserted to split tets with four vertices on one boundary), `SpanningTetsSplit` (tets made
+ *   of an M0 triangle and an M1 vertex, split at their centroid).
  * - No tet has its four vertices on one boundary: such a tet would have a zero harmonic
  *   gradient and stop every integral curve that enters it.
  *
@@ -35,23 +36,31 @@
  * into regions bounded by the input triangles; the region bounded by both surfaces is the
  * shell, and a point inside each other region becomes a TetGen hole. The quality mesh follows
  * (TetGen -pq<RadiusEdgeRatio>a<volume>, -Y when PreserveBoundary is on), with the volume
- * bound of a regular tet of edge TargetEdgeLength. With PreserveBoundary on TetGen may not
- * split a boundary triangle and rejects every refinement point that encroaches on one, so
- * where the triangles are larger than the thickness (the usual case for a thin offset shell)
- * it cannot refine near the boundary and tets span the shell. InteriorSeeds (default on)
- * therefore adds layers of points across the shell to TetGen's input: on the segment from
- * each vertex of M0 to its closest point on M1, the points at k/n, k = 1..n-1,
- * n = max(3, round(length / TargetEdgeLength)), jittered by at most 5% of the layer spacing
- * (exactly collinear seeds make TetGen 1.5.0 fail). Seeds that fall outside the shell are
- * dropped. Finally, for each tet with four vertices on one boundary, an interior face whose
- * other tet reaches off that boundary is split at its centroid (both tets become three), so
- * the new point takes a value of f between the two boundaries. TargetEdgeLength 0 picks a third of the shell thickness (its 10th percentile,
- * measured as the distance from the vertices of each surface to the other surface).
- * Measured (bench/bench_tetgen, |d| = 1% of the diagonal, 500-1000 integral curves per
- * shell, table in bench/README.md): on the bunny, skull, eight, rocker-arm and kitten the
- * median curve crosses 5 to 10 tets and no curve crosses fewer than 3 except one of 1000 on the
- * bunny (without the seeds: 11% to 97% of the curves cross fewer than 3), for 1.4 to 5 times
- * the tets.
+ * bound of a regular tet of edge TargetEdgeLength (automatic: the estimated thickness with
+ * InteriorSeeds, a third of it without). With PreserveBoundary on TetGen may not split a
+ * boundary triangle and rejects every refinement point that encroaches on one, so where the
+ * triangles are larger than the thickness (the usual case for a thin offset shell) it cannot
+ * refine near the boundary and tets span the shell. InteriorSeeds (default on) therefore adds
+ * columns of points across the shell to TetGen's input: from a vertex v of M0 along its
+ * angle-weighted normal (the direction the integral curve leaves in) to the first hit on M1
+ * (the closest point of M1 when the ray misses or meets M0 first), the points at k/n,
+ * k = 1..n-1 (n = 3 when automatic, else max(3, round(length / TargetEdgeLength))), jittered by
+ * at most 5% of the layer spacing (exactly collinear seeds make TetGen 1.5.0 fail). Vertices
+ * closer than 0.35 times their column's length (or TargetEdgeLength) to a vertex already given a
+ * column get none, so fine triangles do not multiply the seeds. Seeds that fall outside the
+ * shell are dropped. Then, for each tet with four vertices on one boundary, an interior face
+ * whose other tet reaches off that boundary is split at its centroid (both tets become
+ * three), so the new point takes a value of f between the two boundaries. Last, each tet made
+ * of three vertices of M0 and one of M1 (a big M0 triangle under an M1 vertex) is split at its
+ * centroid, so that the integral curve from any point inside a triangle of M0 crosses at least
+ * three tets (see Core/ShellTetMesh.h). The estimated thickness is the 10th percentile of the
+ * distances from the vertices of each surface to the other surface.
+ * Measured (bench/bench_tetgen, |d| = 1% of the diagonal, 1000 curves from M0's vertices and
+ * 1000 from its triangle centroids per shell, table in bench/README.md): on the bunny (+1%),
+ * skull (+1%) and moai (+-1%) every curve crosses at least 3 tets (median 6 to 9), for 100k,
+ * 685k and 391-431k tets in 7, 55 and 19-23 s on a loaded 2-core machine (before: 88k, 1.95M
+ * and 1.0M tets in 6, 196 and 47-95 s, with 0.2% of the bunny's vertex curves and 1% of its
+ * centroid curves under 3).
  *
  * TetGen 1.5.0 aborts the whole process on some inputs (failed assertions); on POSIX systems
  * it runs in a child process (see Core/ShellTetMesh.h), so such a failure is reported as an
@@ -63,9 +72,9 @@
  * than 0 and 1, unused points, a point on both surfaces, surfaces that are not nested, and
  * anything TetGen cannot mesh (a self-intersecting input, or M0 and M1 touching, is named as
  * such). With PreserveBoundary on, tets next to big boundary triangles can be flat (minimum
- * dihedral angle under a degree on the shared models), and the seeds only guarantee layers
- * along the segments from M0's vertices: a few integral curves (0.2% on the bunny) still cross
- * fewer than three tets. TetGen itself is serial.
+ * dihedral angle of a few degrees or less on the shared models). The three-tet crossing is
+ * guaranteed for curves from inside M0's triangles; a curve from a vertex or an edge of M0 is
+ * only covered by the seed column above it (measured, not proven). TetGen itself is serial.
  *
  * @sa vtkOffsetShell vtkShellHarmonicField
  */
@@ -85,8 +94,10 @@ public:
   ///@{
   /**
    * Target tet edge length in model units, >= 0. The largest tet volume allowed is that of a
-   * regular tet with this edge. 0 = automatic: a third of the shell thickness, so that every
-   * integral curve crosses at least about three tets. Default: 0.
+   * regular tet with this edge, and the interior seeds are spaced about this far apart. 0 =
+   * automatic: three layers of seeds across the local thickness, columns about a third of the local
+   * thickness apart, and a volume bound of edge = the estimated thickness (a third of it
+   * without InteriorSeeds). Default: 0.
    */
   vtkSetClampMacro(TargetEdgeLength, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(TargetEdgeLength, double);
@@ -114,13 +125,14 @@ public:
 
   ///@{
   /**
-   * Seed layers of interior points across the shell before TetGen meshes it: on the segment
-   * from each vertex of M0 to its closest point on M1, the points at k/n (k = 1..n-1,
-   * n = max(3, round(length / TargetEdgeLength)), slightly jittered). With PreserveBoundary on,
-   * TetGen may not split a boundary triangle and rejects every point that encroaches on one,
-   * so where the triangles are larger than the thickness (the usual case for a thin offset
-   * shell) only these seeds put vertices inside, and the tets would otherwise span the shell.
-   * Off: TetGen's quality mesh alone. Default: on.
+   * Seed columns of interior points across the shell before TetGen meshes it: from each vertex
+   * of M0 along its normal to M1, the points at k/n (k = 1..n-1, n = 3 when TargetEdgeLength is
+   * automatic, else max(3, round(length / TargetEdgeLength)), slightly jittered), skipping
+   * vertices closer than 0.35 times the local thickness to a vertex already seeded. With
+   * PreserveBoundary on, TetGen may not split a boundary triangle and rejects every point that
+   * encroaches on one, so where the triangles are larger than the thickness (the usual case
+   * for a thin offset shell) only these seeds put vertices inside, and the tets would
+   * otherwise span the shell. Off: TetGen's quality mesh alone. Default: on.
    */
   vtkSetMacro(InteriorSeeds, bool);
   vtkGetMacro(InteriorSeeds, bool);

@@ -817,6 +817,59 @@ ShellTetMeshResult meshShell(const std::vector<double>& xyzIn,
       return r;
     }
   }
+  // Phase 5: a tet made of a triangle of M0 and a vertex of M1 (where M0's triangles are large
+  // against the thickness, its circumsphere misses the seeds, so the Delaunay mesh keeps it)
+  // lets the integral curve from the middle of that triangle cross the shell in two tets: this
+  // one and a neighbour on M1. Split at its centroid g (one tet becomes four, each with g in
+  // place of one corner, so orientation and conformity are kept and every volume positive),
+  // the curve crosses the sub-tet on the triangle, then one that holds g and M1's vertex but
+  // no boundary face, then leaves through a side face of the old tet into a third tet.
+  // f(g) lies strictly between 0 and 1 (g is joined to both boundaries), and none of the new
+  // tets has four vertices on one boundary.
+  if (params.splitSpanningTets)
+  {
+    report(0.95, "Splitting tets that span the shell");
+    const std::size_t nTets = r.tets.size() / 4;
+    for (std::size_t t = 0; t < nTets; ++t)
+    {
+      std::int64_t v[4];
+      std::copy_n(&r.tets[4 * t], 4, v);
+      int on0 = 0, on1 = 0;
+      for (const std::int64_t w : v)
+      {
+        on0 += r.pointBoundary[w] == 0;
+        on1 += r.pointBoundary[w] == 1;
+      }
+      if (on0 != 3 || on1 != 1)
+      {
+        continue;
+      }
+      const std::int64_t g = static_cast<std::int64_t>(r.points.size() / 3);
+      for (int c = 0; c < 3; ++c)
+      {
+        r.points.push_back(0.25 *
+          (r.points[3 * v[0] + c] + r.points[3 * v[1] + c] + r.points[3 * v[2] + c] +
+            r.points[3 * v[3] + c]));
+      }
+      r.pointBoundary.push_back(-1);
+      for (int k = 0; k < 4; ++k)
+      {
+        std::int64_t* dst;
+        if (k == 0)
+        {
+          dst = &r.tets[4 * t];
+        }
+        else
+        {
+          r.tets.resize(r.tets.size() + 4);
+          dst = &r.tets[r.tets.size() - 4];
+        }
+        std::copy_n(v, 4, dst);
+        dst[k] = g;
+      }
+      ++r.spanningTetsSplit;
+    }
+  }
   report(1.0, "Done");
   return r;
 }

@@ -27,6 +27,11 @@
  *     stays conforming and every volume positive, and no TetGen call is needed. (A split at
  *     the tet's own centroid would not do: a point joined only to corners with f = 0 gets
  *     f = 0.) Tets surrounded by same-boundary tets are split in later passes.
+ *  4. A tet made of three vertices of M0 and one of M1 (a big M0 triangle under an M1 vertex,
+ *     whose circumsphere the seeds miss) is split at its centroid into four: the integral
+ *     curve from inside any triangle of M0 then crosses at least three tets (the tet on the
+ *     triangle has an interior vertex, and no tet with a face on M0 and an interior vertex has
+ *     a face on M1).
  *
  * TetGen 1.5.0 aborts the process on some inputs (failed assertions). On POSIX systems every
  * TetGen call therefore runs in a forked child process that sends its mesh back through a
@@ -35,8 +40,8 @@
  * in-process (for debuggers).
  *
  * Point ids: the input points come first, in their order (point i of the output is point i of
- * the input); the interior points kept, TetGen's Steiner points and the face centroids of
- * step 3 follow. Tets are oriented positively in VTK's convention ((p1-p0) x (p2-p0) . (p3-p0) > 0).
+ * the input); the interior points kept, TetGen's Steiner points, the face centroids of
+ * step 3 and the tet centroids of step 4 follow. Tets are oriented positively in VTK's convention ((p1-p0) x (p2-p0) . (p3-p0) > 0).
  */
 #ifndef hexshell_ShellTetMesh_h
 #define hexshell_ShellTetMesh_h
@@ -64,6 +69,8 @@ struct ShellTetMeshParams
   /// point that encroaches on a boundary triangle, so where the triangles are larger than the
   /// thickness only such seeds put vertices across the shell.
   std::vector<double> interiorPoints;
+  /// Split every tet made of three vertices of M0 and one of M1 at its centroid (step 4).
+  bool splitSpanningTets = true;
 };
 
 struct ShellTetMeshResult : Result
@@ -73,6 +80,7 @@ struct ShellTetMeshResult : Result
   std::vector<int> pointBoundary;   ///< per point: 0 on M0, 1 on M1, -1 interior
   std::int64_t initialSameBoundaryTets = 0; ///< same-boundary tets before step 3
   std::int64_t insertedPoints = 0;  ///< face centroids added in step 3 (one per split)
+  std::int64_t spanningTetsSplit = 0; ///< tets split at their centroid in step 4 (one point each)
   std::int64_t seedPoints = 0;      ///< interior points given to step 2
   std::int64_t seedPointsDropped = 0; ///< of those, the ones outside the shell (not in a tet)
   std::string seedFailure;          ///< why TetGen failed with the seeds (then meshed without)

@@ -13,11 +13,13 @@
         the boundary triangles are exactly the input triangles. Point data ShellBoundary
         (0 on M0, 1 on M1, -1 inside); field data MinimumDihedralAngle (degrees),
         MaximumRadiusEdgeRatio, TargetEdgeLength, EstimatedThickness, InteriorSeedsUsed,
-        SteinerPointsAdded. With Interior Seeds on, layers of seed points across the shell let
+        SteinerPointsAdded, SpanningTetsSplit. With Interior Seeds on, layers of seed points across the shell let
         every integral curve cross several tets even where the boundary triangles are larger
         than the thickness. No tet has its four vertices on one boundary (such a tet would
         stop the integral curves of the harmonic field): each is split, with its neighbour, at
-        the centroid of a face they share.
+        the centroid of a face they share. Each tet made of a triangle of M0 and a vertex of M1
+        is split at its centroid, so that the integral curve from any point inside a triangle
+        of M0 crosses at least three tets.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -39,8 +41,10 @@
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>
           Target tet edge length in model units: the largest tet volume allowed is that of a
-          regular tet with this edge. 0 = automatic: a third of the shell thickness (its 10th
-          percentile), so that every integral curve crosses at least about three tets.
+          regular tet with this edge, and the interior seeds are spaced about this far apart.
+          0 = automatic: three layers of seeds across the local thickness, seed columns about
+          a third of the local thickness apart, and a volume bound of edge = the estimated thickness
+          (a third of it without Interior Seeds).
         </Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="RadiusEdgeRatio" label="Radius Edge Ratio"
@@ -67,13 +71,14 @@
           panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>
-          Seed layers of interior points across the shell before TetGen meshes it: on the
-          segment from each vertex of M0 to its closest point on M1, the points at k/n,
-          k = 1..n-1, n = max(3, round(length / Target Edge Length)), slightly jittered. With Preserve Boundary on,
-          TetGen may not split a boundary triangle, so where the triangles are larger than the
-          thickness only these seeds put vertices inside the shell; without them the tets span
-          the shell. If TetGen fails with the seeds, the shell is meshed without them (with a
-          warning). Off: TetGen's quality mesh alone.
+          Seed columns of interior points across the shell before TetGen meshes it: from each
+          vertex of M0 along its normal to M1, the points at k/n, k = 1..n-1 (n = 3 when Target
+          Edge Length is automatic, else max(3, round(length / Target Edge Length))), slightly
+          jittered; vertices closer than 0.35 times the local thickness to one already seeded get
+          none. With Preserve Boundary on, TetGen may not split a boundary triangle, so where
+          the triangles are larger than the thickness only these seeds put vertices inside the
+          shell; without them the tets span the shell. If TetGen fails with the seeds, the
+          shell is meshed without them (with a warning). Off: TetGen's quality mesh alone.
         </Documentation>
       </IntVectorProperty>
       <PropertyGroup label="Mesh Quality">

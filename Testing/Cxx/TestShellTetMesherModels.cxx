@@ -1,0 +1,262 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkShellTetMesher with its defaults on the bunny's shell at +1% of the bounding-box diagonal
+// (M1 from vtkOffsetShell): the case where, before the seeds followed M0's normals, one
+// integral curve in a thousand crossed a single tet (at the ears' rims the closest point of
+// M1 lies up to 60 degrees off the direction the curve leaves in), and where, with the seeds
+// alone, 1.1% of the curves from M0's triangle centroids crossed two (a big M0 triangle
+// under an M1 vertex). The integral curves of the harmonic field (vtkShellHarmonicField, then
+// vtkShellStreamTracer) from every vertex of M0 and from every centroid of an M0 triangle must
+// reach M1 and cross at least three tets, counted as the distinct tets that contain the
+// curve's points sampled every |d|/64 (ends excluded; a lower bound, as in bench_tetgen). No
+// tet may be made of three M0 vertices and one M1 vertex (the mesher splits them), the tets'
+// volume must equal vol(M1) - vol(M0) to 1e-6, and the mesh must stay under 160k tets (99.8k
+// measured; 238k with seed columns on the centroids too, 644k with those and the old bound).
+#include "HexShellTestUtilities.h"
+#include "vtkOffsetShell.h"
+#include "vtkShellHarmonicField.h"
+#include "vtkShellStreamTracer.h"
+#include "vtkShellTetMesher.h"
+
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkGenericCell.h"
+#include "vtkMath.h"
+#include "vtkMeshQuality.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkStaticCellLocator.h"
+#include "vtkTimerLog.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <vector>
+
+using namespace hexshell_test;
+
+namespace
+{
+/// Distinct tets containing the points of the polyline sampled every `step` (ends excluded).
+int tetsAlong(vtkPolyData* curves, vtkIdType c, vtkStaticCellLocator* locator, double step,
+  vtkGenericCell* cell)
+{
+  const vtkIdType* ids;
+  vtkIdType n;
+  curves->GetCellPoints(c, n, ids);
+  std::vector<double> line(3 * static_cast<std::size_t>(n));
+  double total = 0.0;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    curves->GetPoint(ids[i], &line[3 * i]);
+    if (i)
+    {
+      total += std::sqrt(vtkMath::Distance2BetweenPoints(&line[3 * i - 3], &line[3 * i]));
+    }
+  }
+  if (n < 2 || total <= 0.0)
+  {
+    return 0;
+  }
+  std::vector<vtkIdType> seen;
+  const int samples = std::max(8, static_cast<int>(std::ceil(total / step)));
+  vtkIdType seg = 1;
+  double segStart = 0.0;
+  double segLength = std::sqrt(vtkMath::Distance2BetweenPoints(&line[0], &line[3]));
+  for (int s = 0; s < samples; ++s)
+  {
+    const double at = (s + 0.5) * total / samples;
+    while (seg + 1 < n && at > segStart + segLength)
+    {
+      segStart += segLength;
+      ++seg;
+      segLength = std::sqrt(vtkMath::Distance2BetweenPoints(&line[3 * seg - 3], &line[3 * seg]));
+    }
+    const double f = segLength > 0 ? std::min(1.0, (at - segStart) / segLength) : 0.0;
+    double x[3], pc[3], w[4];
+    for (int k = 0; k < 3; ++k)
+    {
+      x[k] = line[3 * seg - 3 + k] + f * (line[3 * seg + k] - line[3 * seg - 3 + k]);
+    }
+    const vtkIdType id = locator->FindCell(x, 0.0, cell, pc, w);
+    if (id >= 0 && std::find(seen.begin(), seen.end(), id) == seen.end())
+    {
+      seen.push_back(id);
+    }
+  }
+  return static_cast<int>(seen.size());
+}
+}
+
+int TestShellTetMesherModels(int, char*[])
+{
+  const std::string path = modelPath("bunny.obj");
+  if (path.empty())
+  {
+    return SKIPPED;
+  }
+  auto m0 = readSurface(path);
+  if (!m0)
+  {
+    return EXIT_FAILURE;
+  }
+  bool ok = true;
+  double b[6];
+  m0->GetBounds(b);
+  const double diag =
+    std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
+  const double d = 0.01 * diag;
+  vtkNew<vtkOffsetShell> offset;
+  offset->SetInputData(m0);
+  offset->SetThickness(d);
+  offset->Update();
+  vtkPolyData* shell = offset->GetOutput();
+  ok &= check("offset shell", shell->GetNumberOfCells() > m0->GetNumberOfCells());
+  if (!ok)
+  {
+    return EXIT_FAILURE;
+  }
+
+  vtkNew<vtkShellTetMesher> mesher;
+  mesher->SetInputData(shell);
+  vtkNew<vtkTimerLog> timer;
+  timer->StartTimer();
+  mesher->Update();
+  timer->StopTimer();
+  vtkUnstructuredGrid* mesh = mesher->GetOutput();
+  const vtkIdType nTets = mesh->GetNumberOfCells();
+  std::cout << "bunny +1%: " << nTets << " tets, " << mesh->GetNumberOfPoints() << " points in "
+            << timer->GetElapsedTime() << " s; seeds "
+            << mesh->GetFieldData()->GetArray("InteriorSeedsUsed")->GetTuple1(0)
+            << ", spanning tets split "
+            << mesh->GetFieldData()->GetArray("SpanningTetsSplit")->GetTuple1(0) << "\n";
+  ok &= checkRange("tets", static_cast<double>(nTets), 50000, 160000);
+  if (nTets == 0)
+  {
+    return EXIT_FAILURE;
+  }
+
+  // Tets: positive volumes summing to the shell's volume, none of 3 M0 + 1 M1 vertices.
+  vtkDataArray* pb = mesh->GetPointData()->GetArray("ShellBoundary");
+  vtkNew<vtkMeshQuality> quality;
+  quality->SetInputData(mesh);
+  quality->SetTetQualityMeasureToVolume();
+  quality->Update();
+  vtkDataArray* volumes = quality->GetOutput()->GetCellData()->GetArray("Quality");
+  double total = 0.0, smallest = VTK_DOUBLE_MAX;
+  vtkIdType spanning = 0;
+  for (vtkIdType t = 0; t < nTets; ++t)
+  {
+    const double v = volumes->GetTuple1(t);
+    total += v;
+    smallest = std::min(smallest, v);
+    const vtkIdType* ids;
+    vtkIdType n;
+    mesh->GetCellPoints(t, n, ids);
+    int on0 = 0, on1 = 0;
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      on0 += pb->GetTuple1(ids[k]) == 0;
+      on1 += pb->GetTuple1(ids[k]) == 1;
+    }
+    spanning += on0 == 3 && on1 == 1;
+  }
+  ok &= check("every tet of positive volume", smallest > 0);
+  ok &= checkNear("tets of three M0 and one M1 vertices", static_cast<double>(spanning), 0, 0);
+  // The shell's volume from the two surfaces (divergence theorem over ShellBoundary 0 and 1).
+  double vol[2] = { 0, 0 };
+  vtkDataArray* sb = shell->GetCellData()->GetArray("ShellBoundary");
+  for (vtkIdType c = 0; c < shell->GetNumberOfCells(); ++c)
+  {
+    const vtkIdType* ids;
+    vtkIdType n;
+    shell->GetCellPoints(c, n, ids);
+    double p[3][3];
+    for (int k = 0; k < 3; ++k)
+    {
+      shell->GetPoint(ids[k], p[k]);
+    }
+    double cr[3];
+    vtkMath::Cross(p[1], p[2], cr);
+    vol[static_cast<int>(sb->GetTuple1(c))] += vtkMath::Dot(p[0], cr) / 6.0;
+  }
+  ok &= checkNear("tet volume / (vol(M1) - vol(M0))", total / (vol[1] - vol[0]), 1.0, 1e-6);
+
+  // Integral curves from every M0 vertex, then from every M0 triangle centroid.
+  vtkNew<vtkShellHarmonicField> harmonic;
+  harmonic->SetInputData(mesh);
+  vtkNew<vtkPoints> seedPoints;
+  seedPoints->SetDataTypeToDouble();
+  const vtkIdType n0 = m0->GetNumberOfPoints();
+  for (vtkIdType i = 0; i < n0; ++i)
+  {
+    seedPoints->InsertNextPoint(shell->GetPoint(i));
+  }
+  for (vtkIdType c = 0; c < shell->GetNumberOfCells(); ++c)
+  {
+    if (sb->GetTuple1(c) != 0)
+    {
+      continue;
+    }
+    const vtkIdType* ids;
+    vtkIdType n;
+    shell->GetCellPoints(c, n, ids);
+    double x[3] = { 0, 0, 0 };
+    for (int k = 0; k < 3; ++k)
+    {
+      const double* y = shell->GetPoint(ids[k]);
+      for (int j = 0; j < 3; ++j)
+      {
+        x[j] += y[j] / 3.0;
+      }
+    }
+    seedPoints->InsertNextPoint(x);
+  }
+  vtkNew<vtkPolyData> seeds;
+  seeds->SetPoints(seedPoints);
+  vtkNew<vtkShellStreamTracer> tracer;
+  tracer->SetInputConnection(0, harmonic->GetOutputPort());
+  tracer->SetInputData(1, seeds);
+  tracer->Update();
+  vtkPolyData* curves = tracer->GetOutput();
+  vtkDataArray* reason = curves->GetCellData()->GetArray("ReasonForTermination");
+  vtkDataArray* seedId = curves->GetCellData()->GetArray("SeedId");
+  ok &= check("curves with ReasonForTermination and SeedId", reason && seedId);
+  ok &= checkNear("curves", static_cast<double>(curves->GetNumberOfCells()),
+    static_cast<double>(seedPoints->GetNumberOfPoints()), 0);
+  if (!reason || !seedId)
+  {
+    return EXIT_FAILURE;
+  }
+  vtkNew<vtkStaticCellLocator> locator;
+  locator->SetDataSet(mesh);
+  locator->BuildLocator();
+  vtkNew<vtkGenericCell> cell;
+  int fewest[2] = { 1 << 30, 1 << 30 };
+  vtkIdType under3[2] = { 0, 0 }, notReached = 0;
+  for (vtkIdType c = 0; c < curves->GetNumberOfCells(); ++c)
+  {
+    if (reason->GetTuple1(c) != 1)
+    {
+      ++notReached;
+      continue;
+    }
+    const int kind = seedId->GetTuple1(c) < n0 ? 0 : 1;
+    const int crossed = tetsAlong(curves, c, locator, d / 64.0, cell);
+    fewest[kind] = std::min(fewest[kind], crossed);
+    under3[kind] += crossed < 3;
+  }
+  std::cout << "curves from " << n0 << " vertices: fewest " << fewest[0] << " tets, " << under3[0]
+            << " under 3; from " << seedPoints->GetNumberOfPoints() - n0
+            << " centroids: fewest " << fewest[1] << ", " << under3[1] << " under 3; "
+            << notReached << " did not reach M1\n";
+  ok &= checkNear("curves that did not reach M1", static_cast<double>(notReached), 0, 0);
+  ok &= checkRange("fewest tets crossed, curves from M0's vertices", fewest[0], 3, 1e9);
+  ok &= checkRange("fewest tets crossed, curves from M0's triangle centroids", fewest[1], 3, 1e9);
+  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
+}
