@@ -16,7 +16,8 @@
  * input is reoriented). Output: the output of vtkShellHexSweep (VTK_HEXAHEDRON only, cell
  * data `Layer`, `QuadId`, point data `HarmonicField`, field data of the quality summary
  * `ScaledJacobianMin/Mean/Max`, `ConditionMin/Mean/Max`, `OddyMin/Mean/Max`,
- * `InvertedHexes`), plus field data:
+ * `InvertedHexes`, `QuadsFarFromM0`, `UntangledVertices`, `InvertedHexesBeforeUntangling`;
+ * the sweep's untangling is on), plus field data:
  * - `TimeOffsetShell`, `TimeShellTetMesh`, `TimeShellHarmonicField`, `TimePolycubeMap`,
  *   `TimePolycubeQuadMesh`, `TimeShellHexSweep`, `TimeTotal` (double, seconds, wall clock);
  * - `Thickness` (double, the signed d used, model units), `NumberOfLayers` (int),

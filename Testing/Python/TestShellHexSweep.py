@@ -3,7 +3,7 @@
 """ShellHexSweep in pvpython: the proxy's defaults equal the C++ getters; on a slab shell
 (z in [0, 0.1], f = z / 0.1, tets of a grid) the sweep of a 6 x 6 quad grid of the bottom
 face gives 3 x 36 exact boxes (scaled Jacobian 1) with the Layer / QuadId arrays; zero layers
-give an empty output."""
+give an empty output; the untangling (on by default) moves nothing there."""
 from paraview.simple import *
 from paraview import servermanager
 import vtkmodules.all as vtk
@@ -61,6 +61,8 @@ for name in ("NumberOfLayers", "LayerSpacing", "FirstLayerThickness", "GrowthRat
              "MaximumDistance", "Integrator", "StepLength", "MaximumNumberOfSteps"):
     T.check_near("default %s" % name, float(sweep.GetProperty(name).SMProperty.GetElement(0)),
                  float(printed.get(name, "nan")), 1e-12)
+T.check_near("default Untangle", sweep.GetProperty("Untangle").SMProperty.GetElement(0),
+             {"On": 1, "Off": 0}.get(printed.get("Untangle"), -1), 0)
 
 sweep.UpdatePipeline()
 out = servermanager.Fetch(sweep)
@@ -74,6 +76,9 @@ fd = out.GetFieldData()
 T.check_near("InvertedHexes", fd.GetArray("InvertedHexes").GetTuple1(0), 0, 0)
 T.check_near("ScaledJacobianMin", fd.GetArray("ScaledJacobianMin").GetTuple1(0), 1.0, 1e-6)
 T.check_near("top level z", out.GetBounds()[5], 0.1, 1e-9)
+# Exact boxes: the untangling has nothing to do.
+T.check_near("UntangledVertices", fd.GetArray("UntangledVertices").GetTuple1(0), 0, 0)
+T.check_near("InvertedHexesBeforeUntangling", fd.GetArray("InvertedHexesBeforeUntangling").GetTuple1(0), 0, 0)
 
 sweep.NumberOfLayers = 0
 sweep.UpdatePipeline()
