@@ -403,7 +403,12 @@ int vtkShellHexSweep::RequestData(
         double closest[3], d2 = 0;
         vtkIdType cellId = -1;
         int subId = 0;
-        m1Locator->FindClosestPoint(&hexXyz[3 * static_cast<std::size_t>(top)], closest, cell, cellId, subId, d2);
+        // The exit points lie on M1: a search within a small radius is enough (and much faster).
+        double* x = &hexXyz[3 * static_cast<std::size_t>(top)];
+        if (!m1Locator->FindClosestPointWithinRadius(x, 1e-6 * diag, closest, cell, cellId, subId, d2))
+        {
+          m1Locator->FindClosestPoint(x, closest, cell, cellId, subId, d2);
+        }
         if (cellId >= 0)
         {
           constraint[top] = hexshell::VertexConstraint::OnM1;
@@ -536,6 +541,12 @@ int vtkShellHexSweep::RequestData(
     else
     {
       why << "the quad mesh folds or the curves were traced too coarsely (lower StepLength)";
+    }
+    if (this->Untangle)
+    {
+      why << " (the untangling moved " << untangled.movedVertices << " vertices and left " << q.inverted << " of "
+          << untangled.invertedBefore << " inverted: a layer of hexes over these quads cannot be untangled "
+          << "with the vertices on M0 and M1)";
     }
     vtkWarningMacro(<< q.inverted << " of " << nh << " hexes are inverted (scaled Jacobian <= 0, min "
                     << q.scaledJacobian[0] << "): " << why.str() << ".");

@@ -38,7 +38,8 @@
  *   hexes names them as the cause).
  *   `UntangledVertices` (vtkIdType): hex vertices moved by the untangling (see Untangle; 0
  *   when it is off); `InvertedHexesBeforeUntangling` (vtkIdType): inverted hexes of the raw
- *   sweep (by the same scaled-Jacobian measure; equals InvertedHexes when Untangle is off).
+ *   sweep (scaled Jacobian <= 0, a degenerate hex counted as inverted; InvertedHexes
+ *   when Untangle is off).
  * Hex nodes 0-3 lie on the lower level (toward M0), 4-7 on the upper one; the quads' order is
  * kept or reversed so that the hexes have positive volume (the quads' right-hand normal is
  * compared with the sweep direction: for an outward shell the sweep runs out of the solid,

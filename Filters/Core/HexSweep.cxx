@@ -430,10 +430,20 @@ public:
 
   // Soft minimum of all corner Jacobians of v's hexes (smooth, so its gradient pulls every
   // nearly-worst corner up, not only the one that happens to be the minimum).
-  double softMinimum(std::int64_t v) const
+  struct Local
+  {
+    double minimum = DBL_MAX; // worst scaled Jacobian of the vertex's hexes
+    int inverted = 0;         // how many of them are inverted
+    double soft = -DBL_MAX;   // soft minimum of all their corner Jacobians (the tie-breaker)
+  };
+
+  // The vertex's hexes at the current positions, in one pass over their Jacobians. The soft
+  // minimum (smooth, so its gradient pulls every nearly-worst corner up, not only the one that
+  // happens to be the minimum) is -tau log sum exp(-J / tau) over the corners.
+  Local evaluate(std::int64_t v) const
   {
     const double tau = 0.05;
-    double sum = 0, lo = DBL_MAX;
+    Local l;
     double js[64][9];
     int n = 0;
     for (std::int64_t k = hexStart_[v]; k < hexStart_[v + 1] && n < 64; ++k, ++n)
@@ -446,41 +456,21 @@ public:
       }
       if (!hexJacobians(c, js[n]))
       {
-        std::fill(js[n], js[n] + 9, -1.0);
+        std::fill(js[n], js[n] + 9, -1.0); // a degenerate hex counts as inverted here
       }
-      lo = std::min(lo, *std::min_element(js[n], js[n] + 9));
+      const double q = *std::min_element(js[n], js[n] + 9);
+      l.minimum = std::min(l.minimum, q);
+      l.inverted += q <= 0 ? 1 : 0;
     }
+    double sum = 0;
     for (int m = 0; m < n; ++m)
     {
       for (int i = 0; i < 9; ++i)
       {
-        sum += std::exp(-(js[m][i] - lo) / tau);
+        sum += std::exp(-(js[m][i] - l.minimum) / tau);
       }
     }
-    return lo - tau * std::log(sum);
-  }
-
-  struct Local
-  {
-    double minimum;
-    int inverted;
-    double soft = -DBL_MAX; // soft minimum of the corner Jacobians (the tie-breaker)
-  };
-
-  Local local(std::int64_t v, double* q = nullptr) const
-  {
-    Local l{ DBL_MAX, 0 };
-    int n = 0;
-    for (std::int64_t k = hexStart_[v]; k < hexStart_[v + 1]; ++k, ++n)
-    {
-      const double qh = this->hexQualityOf(hexOf_[k]);
-      if (q)
-      {
-        q[n] = qh;
-      }
-      l.minimum = std::min(l.minimum, qh);
-      l.inverted += qh <= 0 ? 1 : 0;
-    }
+    l.soft = n ? l.minimum - tau * std::log(sum) : -DBL_MAX;
     return l;
   }
 
@@ -508,8 +498,7 @@ public:
   {
     double* xv = &x_[3 * v];
     const double home[3] = { xv[0], xv[1], xv[2] };
-    Local before = this->local(v);
-    before.soft = this->softMinimum(v);
+    const Local before = this->evaluate(v);
     // Length scale: mean incident edge length; the allowed ball around the start.
     double h = 0;
     const std::int64_t nn = nbrStart_[v + 1] - nbrStart_[v];
@@ -550,21 +539,22 @@ public:
         (a.inverted <= b.inverted && a.minimum > b.minimum + 1e-12) ||
         (a.inverted <= b.inverted && a.minimum >= b.minimum && a.soft > b.soft + 1e-6);
     };
+    // Evaluate v at p; true (and remembered) if better than the best so far.
     auto tryAt = [&](const double p[3]) {
-      if (!this->place(v, p))
+      bool improved = false;
+      if (this->place(v, p))
       {
-        std::copy(home, home + 3, xv);
-        return;
-      }
-      Local l = this->local(v);
-      l.soft = this->softMinimum(v);
-      if (better(l, bestLocal))
-      {
-        bestLocal = l;
-        bestTriangle = trial_;
-        std::copy(xv, xv + 3, best);
+        const Local l = this->evaluate(v);
+        if (better(l, bestLocal))
+        {
+          bestLocal = l;
+          bestTriangle = trial_;
+          std::copy(xv, xv + 3, best);
+          improved = true;
+        }
       }
       std::copy(home, home + 3, xv);
+      return improved;
     };
     // Candidate 1: the gradient of the soft minimum (central differences).
     double g[3];
@@ -572,19 +562,26 @@ public:
     for (int c = 0; c < 3; ++c)
     {
       xv[c] = home[c] + delta;
-      const double fp = this->softMinimum(v);
+      const double fp = this->evaluate(v).soft;
       xv[c] = home[c] - delta;
-      const double fm = this->softMinimum(v);
+      const double fm = this->evaluate(v).soft;
       xv[c] = home[c];
       g[c] = (fp - fm) / (2 * delta);
     }
     const double gn = std::sqrt(norm2(g));
     if (gn > 0 && std::isfinite(gn))
     {
+      // Backtracking from 2h: stop at the first step that is not better than a found one.
+      bool found = false;
       for (double t = 2 * h; t > 1e-4 * h; t *= 0.5)
       {
         const double p[3] = { home[0] + t * g[0] / gn, home[1] + t * g[1] / gn, home[2] + t * g[2] / gn };
-        tryAt(p);
+        const bool improved = tryAt(p);
+        if (found && !improved)
+        {
+          break;
+        }
+        found = found || improved;
       }
     }
     // Candidate 2: toward the centroid of the neighbours (Laplacian smoothing).
@@ -594,11 +591,17 @@ public:
       {
         centroid[c] /= sameKind;
       }
+      bool found = false;
       for (double s = 1; s > 0.1; s *= 0.5)
       {
         const double p[3] = { home[0] + s * (centroid[0] - home[0]), home[1] + s * (centroid[1] - home[1]),
           home[2] + s * (centroid[2] - home[2]) };
-        tryAt(p);
+        const bool improved = tryAt(p);
+        if (found && !improved)
+        {
+          break;
+        }
+        found = found || improved;
       }
     }
     if (!better(bestLocal, before))

@@ -114,9 +114,10 @@ struct UntangleResult : Result
  * Gauss-Seidel passes over the movable vertices of the poor hexes, worst hex first, in two
  * phases: first the hexes below min(0.05, targetQuality) alone (the inverted ones get all the
  * effort), then every hex below targetQuality; each phase stops after a pass without a move
- * or maximumPasses. Each vertex tries a line search (steps 2h, h, h/2, ..., h its mean edge
- * length) along the gradient of a soft minimum of its hexes' corner Jacobians, and steps
- * toward the centroid of its edge neighbours. Trial positions of OnM0 / OnM1 vertices are
+ * or maximumPasses. Each vertex tries a backtracking line search (steps 2h, h, h/2, ..., h
+ * its mean edge length, until a step is no better than the previous one) along the gradient
+ * of a soft minimum of its hexes' corner Jacobians, and steps toward the centroid of its edge
+ * neighbours; only vertices whose hexes changed since their last attempt are tried again. Trial positions of OnM0 / OnM1 vertices are
  * projected onto the closest point of `m0` / `m1` by a walk over the triangles around the
  * vertex's current triangle (`startTriangle`: one per vertex, the index of the triangle of its
  * surface that it lies on; ignored for Free and Fixed vertices), so they stay on the surface
