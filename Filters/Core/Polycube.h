@@ -170,13 +170,16 @@ PolycubeResult computeEmbedding(const PolycubeMesh& mesh, const std::vector<int>
   const std::vector<double>& target, const PolycubeParams& params,
   const ProgressFunction& progress = nullptr);
 
-/// computeEmbedding; a chart that comes out inside out (most of its triangles flip) is removed
-/// (it takes a neighbour's label, searchLabeling repairs the rest) while that lowers the flips;
-/// and where a few triangles of P0 flip (at most 60), small relabelings near
-/// them (a flipped triangle and its chart's triangles within two rings take a neighbouring
-/// chart's label) that keep the labeling valid are embedded in turn; the first that lowers the
-/// number of flips is kept, until P0 is valid, no move helps, six embeddings in a row did not
-/// help or `maximumEmbeddings` embeddings were made. The result's `labels` is the labeling it embeds.
+/// computeEmbedding, then labeling moves while P0 has flipped triangles: a chart that comes
+/// out inside out (most of its triangles flip) takes a neighbour's label and searchLabeling
+/// repairs the rest; where at most 60 triangles flip, one move of a kind at every flipped spot
+/// at once (at a corner, the triangle across one of its edges takes its label; the flipped
+/// triangle and its chart's triangles within 0-1 rings take a neighbouring label; the
+/// neighbours within 1-2 rings take its label), then such moves one spot at a time. Only moves
+/// that keep the labeling valid are embedded; the first that lowers the number of flips is
+/// kept. It stops when P0 is valid, when no move helps, after four embeddings in a row without
+/// progress, or after `maximumEmbeddings` embeddings (at most 2e5 / triangles, at least 4). The
+/// result's `labels` is the labeling it embeds.
 PolycubeResult embedWithRelabeling(const PolycubeMesh& mesh, const std::vector<int>& labels,
   const std::vector<double>& target, const PolycubeParams& params, int maximumEmbeddings = 20,
   const ProgressFunction& progress = nullptr);

@@ -1004,7 +1004,8 @@ PolycubeResult computePolycube(const std::vector<double>& xyz, const std::vector
     {
       std::vector<double> d;
       std::vector<int> l = computeLabeling(mesh, q, d, progress);
-      PolycubeResult r = embedWithRelabeling(mesh, l, d, q, 20, progress);
+      // The retries get a smaller relabeling budget: they rarely need many embeddings.
+      PolycubeResult r = embedWithRelabeling(mesh, l, d, q, &q == &attempts[0] ? 20 : 6, progress);
       if (!r.ok())
       {
         if (!have)

@@ -354,6 +354,10 @@ PolycubeResult embedWithRelabeling(const PolycubeMesh& mesh, const std::vector<i
   const std::int64_t nt = static_cast<std::int64_t>(mesh.tris.size());
   std::vector<char> mark(nt, 0);
   int embeddings = 1;
+  // Each embedding costs about linear time in the triangles: fewer on large surfaces (30 on
+  // the bunny's 6.6k triangles, 6 on the moai's 35k).
+  maximumEmbeddings = std::min(maximumEmbeddings,
+    std::max(4, static_cast<int>(2e5 / static_cast<double>(std::max<std::int64_t>(nt, 1)))));
   int sinceImprovement = 0;
   const int maximumStall = 4; // embeddings without a lower flip count before giving up
   // Only a few flips are a local matter of the labeling (a corner whose chart has one triangle
@@ -387,7 +391,8 @@ PolycubeResult embedWithRelabeling(const PolycubeMesh& mesh, const std::vector<i
       std::vector<int> inverted;
       for (int c = 0; c < cs.numberOfCharts(); ++c)
       {
-        if (2 * perChart[c] > size[c])
+        // Small charts only (a large inside-out chart is an embedding matter).
+        if (2 * perChart[c] > size[c] && size[c] * 100 < nt)
         {
           inverted.push_back(c);
         }
@@ -428,7 +433,9 @@ PolycubeResult embedWithRelabeling(const PolycubeMesh& mesh, const std::vector<i
           }
           if (!analyzeCharts(mesh, trial).issues.empty())
           {
-            searchLabeling(mesh, target, ell, trial, 50);
+            // A repair costs about as much as an embedding: it counts as one.
+            ++embeddings;
+            searchLabeling(mesh, target, ell, trial, 5);
             if (!analyzeCharts(mesh, trial).issues.empty())
             {
               continue;
@@ -462,6 +469,123 @@ PolycubeResult embedWithRelabeling(const PolycubeMesh& mesh, const std::vector<i
     if (flipped.size() > maximumFlips)
     {
       break;
+    }
+    // First, one move of a kind at every flipped spot at once (one embedding for all): the
+    // neighbours' triangles within k rings take the flipped triangle's label (k = 1, 2), or the
+    // flipped triangle and its chart's triangles within k rings take the first other label
+    // around them (k = 0, 1), or, at a corner, the triangle across one of its two edges there
+    // takes its label. Moves that would make the labeling invalid are skipped.
+    // The surgical corner moves first; growing the neighbours into the chart rarely helps, so
+    // it comes last (measured on the kitten).
+    for (int kind : { 4, 5, 2, 3, 0, 1 })
+    {
+      if (improved || embeddings >= maximumEmbeddings)
+      {
+        break;
+      }
+      std::vector<int> trial = current;
+      std::vector<char> handled(nt, 0);
+      int applied = 0;
+      for (std::int64_t t0 : flipped)
+      {
+        if (handled[t0])
+        {
+          continue;
+        }
+        const int c0 = cs.chartOfTriangle[t0];
+        std::vector<std::int64_t> set;
+        int label = cs.chartLabel[c0];
+        if (kind >= 4)
+        {
+          // At a corner of the flipped triangle: one of the triangles across its edges there,
+          // from another chart, takes its label (a chart with one triangle at a reflex corner
+          // cannot turn through 270 degrees; two can).
+          for (int i = 0; i < 3 && set.empty(); ++i)
+          {
+            if (cs.chartsOfVertex[mesh.tris[t0][i]].size() < 3)
+            {
+              continue;
+            }
+            // The edges of t0 at vertex i are edges i (v_i v_i+1) and i+2 (v_i+2 v_i).
+            const std::int64_t across = mesh.adjacent[t0][kind == 4 ? i : (i + 2) % 3];
+            if (cs.chartOfTriangle[across] != c0)
+            {
+              set.push_back(across);
+            }
+          }
+        }
+        else if (kind < 2)
+        {
+          set = grow(mesh, std::vector<std::int64_t>(1, t0), kind + 1,
+            [&](std::int64_t t) { return cs.chartOfTriangle[t] != c0; }, mark);
+        }
+        else
+        {
+          set.assign(1, t0);
+          const auto more = grow(mesh, set, kind - 2,
+            [&](std::int64_t t) { return cs.chartOfTriangle[t] == c0; }, mark);
+          set.insert(set.end(), more.begin(), more.end());
+          label = -1;
+          for (int i = 0; i < 3 && label < 0; ++i)
+          {
+            for (int c : cs.chartsOfVertex[mesh.tris[t0][i]])
+            {
+              if (c != c0)
+              {
+                label = cs.chartLabel[c];
+                break;
+              }
+            }
+          }
+        }
+        if (set.empty() || label < 0)
+        {
+          continue;
+        }
+        std::vector<int> before(set.size());
+        for (std::size_t k = 0; k < set.size(); ++k)
+        {
+          before[k] = trial[set[k]];
+          trial[set[k]] = label;
+        }
+        if (!analyzeCharts(mesh, trial).issues.empty())
+        {
+          for (std::size_t k = 0; k < set.size(); ++k)
+          {
+            trial[set[k]] = before[k];
+          }
+          continue;
+        }
+        ++applied;
+        // The flipped triangles near this spot are handled by the same move.
+        for (std::int64_t t : grow(mesh, std::vector<std::int64_t>(1, t0), 3,
+               [](std::int64_t) { return true; }, mark))
+        {
+          handled[t] = 1;
+        }
+      }
+      if (applied == 0)
+      {
+        continue;
+      }
+      PolycubeResult r = computeEmbedding(mesh, trial, target, params, progress);
+      ++embeddings;
+      std::vector<std::int64_t> fl;
+      std::int64_t o2 = 0, f2 = 0;
+      if (r.ok())
+      {
+        checkPolycube(mesh, r.labels, r.coordinates, o2, f2, &fl);
+      }
+      if (r.ok() && (r.valid || (o2 == 0 && fl.size() < flipped.size())))
+      {
+        res = std::move(r);
+        improved = true;
+        sinceImprovement = 0;
+      }
+    }
+    if (improved)
+    {
+      continue;
     }
     // Moves near each flipped triangle, smallest first: the triangles of its chart within k
     // rings of it take the label of another chart that touches those rings, or the other
