@@ -35,7 +35,9 @@
  * Algorithm: a constrained Delaunay tetrahedralization of both surfaces (TetGen -pY) splits
  * into regions bounded by the input triangles; the region bounded by both surfaces is the
  * shell, and a point inside each other region becomes a TetGen hole. The quality mesh follows
- * (TetGen -pq<RadiusEdgeRatio>a<volume>, -Y when PreserveBoundary is on), with the volume
+ * (TetGen -pq<RadiusEdgeRatio>a<volume>o/150, -Y when PreserveBoundary is on; o/150 lets
+ * TetGen's optimisation pass work on tets with a dihedral angle above 150 degrees instead of
+ * 165, which raised the bunny's minimum dihedral angle from 1.95 to 3.78 degrees), with the volume
  * bound of a regular tet of edge TargetEdgeLength (automatic: the estimated thickness with
  * InteriorSeeds, a third of it without). With PreserveBoundary on TetGen may not split a
  * boundary triangle and rejects every refinement point that encroaches on one, so where the
@@ -57,8 +59,8 @@
  * distances from the vertices of each surface to the other surface.
  * Measured (bench/bench_tetgen, |d| = 1% of the diagonal, 1000 curves from M0's vertices and
  * 1000 from its triangle centroids per shell, table in bench/README.md): on the bunny (+1%),
- * skull (+1%) and moai (+-1%) every curve crosses at least 3 tets (median 6 to 9), for 100k,
- * 685k and 391-431k tets in 7, 55 and 19-23 s on a loaded 2-core machine (before: 88k, 1.95M
+ * skull (+1%) and moai (+-1%) every curve crosses at least 3 tets (median 6 to 9), for 91k,
+ * 666k and 384-423k tets in 4, 62 and 15-16 s on a loaded 2-core machine (before: 88k, 1.95M
  * and 1.0M tets in 6, 196 and 47-95 s, with 0.2% of the bunny's vertex curves and 1% of its
  * centroid curves under 3).
  *

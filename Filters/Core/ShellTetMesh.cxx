@@ -575,7 +575,19 @@ ShellTetMeshResult meshShell(const std::vector<double>& xyzIn,
   }
   const std::string keep = params.preserveBoundary ? "Y" : "";
   const bool seeded = params.interiorPoints.size() >= 3;
-  r.switches = "p" + keep + quality + "Q";
+  // TetGen's optimisation pass (-O, level 2, flips + smoothing + insertion by default) works on
+  // tets with a dihedral angle above -o/<angle>, 165 degrees by default; 150 lets it work on
+  // more of the slivers that the kept boundary leaves (measured: min dihedral 1.95 -> 3.78
+  // degrees on the bunny at +1%, 0.06 -> 0.09 on the skull, the moai unchanged, 1-9% fewer
+  // tets, no extra time; 120-140 gave fewer tets but smaller minimum angles).
+  std::string optimise;
+  if (params.optimizeMaxDihedral > 0.0)
+  {
+    char buf[64];
+    std::snprintf(buf, sizeof(buf), "o/%.17g", params.optimizeMaxDihedral);
+    optimise = buf;
+  }
+  r.switches = "p" + keep + quality + optimise + "Q";
   auto current = std::make_unique<tetgenio>();
   auto attempt = [&](bool withSeeds) {
     tetgenio in;

@@ -14,7 +14,7 @@
  *     triangle. The region whose boundary holds triangles of both surfaces is the shell; every
  *     other region is a cavity, and the centroid of its largest tet becomes a TetGen hole point
  *     (a point strictly inside the cavity, found without assuming convexity or genus).
- *  2. The quality mesh: TetGen -pq<ratio>a<volume> (and -Y to keep the boundary triangles),
+ *  2. The quality mesh: TetGen -pq<ratio>a<volume>o/150 (and -Y to keep the boundary triangles),
  *     with the hole points; the given interior points are isolated vertices of the input PLC
  *     (so they enter the initial Delaunay tetrahedralization, before the boundary is
  *     recovered; TetGen's -i inserts them later and its point location fails an assertion in
@@ -71,6 +71,9 @@ struct ShellTetMeshParams
   std::vector<double> interiorPoints;
   /// Split every tet made of three vertices of M0 and one of M1 at its centroid (step 4).
   bool splitSpanningTets = true;
+  /// Dihedral angle (degrees) above which TetGen's optimisation pass works on a tet (TetGen
+  /// -o/<angle>; TetGen's own default is 165); 0 = TetGen's default.
+  double optimizeMaxDihedral = 150.0;
 };
 
 struct ShellTetMeshResult : Result

@@ -10,7 +10,7 @@
 // reach M1 and cross at least three tets, counted as the distinct tets that contain the
 // curve's points sampled every |d|/64 (ends excluded; a lower bound, as in bench_tetgen). No
 // tet may be made of three M0 vertices and one M1 vertex (the mesher splits them), the tets'
-// volume must equal vol(M1) - vol(M0) to 1e-6, and the mesh must stay under 160k tets (99.8k
+// volume must equal vol(M1) - vol(M0) to 1e-6, and the mesh must stay under 160k tets (90.9k
 // measured; 238k with seed columns on the centroids too, 644k with those and the old bound).
 #include "HexShellTestUtilities.h"
 #include "vtkOffsetShell.h"
