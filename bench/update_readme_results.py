@@ -3,7 +3,7 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """Rebuild the results table of README.md from a run of bench_pipeline --table.
 
-    bench/update_readme_results.py [--bench BUILD/bin/bench_pipeline] [--from FILE] [README]
+    bench/update_readme_results.py [--bench BUILD/bin/bench_pipeline] [--from FILE] [--note TEXT] [README]
 
 Runs `bench_pipeline --table` (every judged model and the generated shapes, both signs,
 |d| = 1% of the diagonal, L = 3; it takes several minutes) or takes its saved output
@@ -26,6 +26,8 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--bench", default=os.path.join(root, "build", "bin", "bench_pipeline"))
     ap.add_argument("--from", dest="source", help="saved output of bench_pipeline --table")
+    ap.add_argument("--note", default="", help="a sentence added to the table's header line "
+                    "(e.g. which models a partial run left out, and why)")
     ap.add_argument("readme", nargs="?", default=os.path.join(root, "README.md"))
     args = ap.parse_args()
     if args.source:
@@ -46,8 +48,9 @@ def main():
         sys.exit("%s has no markers %r ... %r" % (args.readme, BEGIN, END))
     head, rest = text.split(BEGIN, 1)
     _, tail = rest.split(END, 1)
-    block = "%s\n*Made by `bench/update_readme_results.py` (`bench_pipeline --table`) on %s UTC.*\n\n%s\n%s" % (
-        BEGIN, when.strftime("%Y-%m-%d %H:%M"), table.strip(), END)
+    note = (" " + args.note.strip()) if args.note.strip() else ""
+    block = "%s\n*Made by `bench/update_readme_results.py` (`bench_pipeline --table`) on %s UTC.%s*\n\n%s\n%s" % (
+        BEGIN, when.strftime("%Y-%m-%d %H:%M"), note, table.strip(), END)
     with open(args.readme, "w") as f:
         f.write(head + block + tail)
     print("updated", args.readme)
