@@ -20,11 +20,15 @@
  *     corners, corners of exactly three charts, no pinched chart, no opposite labels meeting;
  *  4. positions: per axis, one unknown per chart plane and per free vertex coordinate, a
  *     positive-weight least squares toward the (deformed) edge vectors; chart planes are then
- *     quantized to the lattice u Z while every polycube edge keeps its direction and a
- *     length >= u, and the free coordinates are solved again; where triangles flip, the chart
- *     boundaries are re-placed by arc length and each chart's interior by least squares or a
- *     Tutte embedding, and each candidate is untangled by Gauss-Seidel moves of vertices into
- *     their kernels (2D in a chart, 1D along a polycube edge; a move never flips a triangle);
+ *     quantized to the lattice u Z (longest path over the plane orders) while every polycube
+ *     edge keeps its direction (from the convexity of the target along the whole edge) and a
+ *     length >= u, and parallel edges of one chart that face each other keep their order
+ *     and stay apart; the free coordinates are solved again; where triangles flip, the chart
+ *     boundaries are re-placed (least squares made monotone along each edge, or arc length)
+ *     and each chart's interior by least squares or a Tutte embedding, charts that still fold
+ *     are untangled with a barrier (ChartUntangle.h, Garanzha et al. 2021), and each candidate
+ *     by Gauss-Seidel moves of vertices into their kernels (2D in a chart, 1D along a
+ *     polycube edge; a move never flips a triangle);
  *  5. check: every triangle on its chart's plane and of positive area seen along its label's
  *     outward axis.
  */
@@ -135,6 +139,7 @@ struct PolycubeResult : Result
   bool valid = false;                    ///< P0 is a valid polycube and h a bijection
   std::int64_t flippedTriangles = 0;
   std::int64_t offPlaneTriangles = 0;
+  bool untangled = false;                ///< the first solve flipped triangles (step 4 re-placed them)
   double angleDistortionMean = 0, angleDistortionMax = 0;
   double areaDistortionMean = 0, areaDistortionMax = 0;
   std::vector<ChartIssue> issues;        ///< labeling and embedding problems (empty if valid)

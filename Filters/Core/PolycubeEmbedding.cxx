@@ -3,6 +3,8 @@
 // Steps 4-5 of Polycube.h: positions on P0, quantization to the lattice, checks, distortion.
 #include "Polycube.h"
 
+#include "ChartUntangle.h"
+
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 
@@ -483,6 +485,54 @@ void untangle(const PolycubeMesh& mesh, const ChartStructure& cs, const std::vec
   }
 }
 
+/// Convexity of a polycube edge in geometry x: the sum over its chain's edges (a, b), chart A
+/// on the left, of (n_A x n_B) . (b - a) with the unit normals of the two triangles at the
+/// edge; > 0 convex, < 0 concave (about the length times the sine of the dihedral's turn).
+double segmentConvexity(const PolycubeMesh& mesh, const std::vector<double>& x, const Segment& s)
+{
+  auto normal = [&](std::int64_t t, double n[3]) {
+    const double* p0 = &x[3 * mesh.tris[t][0]];
+    const double* p1 = &x[3 * mesh.tris[t][1]];
+    const double* p2 = &x[3 * mesh.tris[t][2]];
+    const double e1[3] = { p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2] };
+    const double e2[3] = { p2[0] - p0[0], p2[1] - p0[1], p2[2] - p0[2] };
+    n[0] = e1[1] * e2[2] - e1[2] * e2[1];
+    n[1] = e1[2] * e2[0] - e1[0] * e2[2];
+    n[2] = e1[0] * e2[1] - e1[1] * e2[0];
+    const double l = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    for (int k = 0; k < 3; ++k)
+    {
+      n[k] = l > 0 ? n[k] / l : 0.0;
+    }
+  };
+  double sum = 0;
+  for (std::size_t k = 0; k + 1 < s.chain.size(); ++k)
+  {
+    const std::int64_t a = s.chain[k], b = s.chain[k + 1];
+    for (std::int64_t t : mesh.fans[a])
+    {
+      int i = 0;
+      while (i < 3 && !(mesh.tris[t][i] == a && mesh.tris[t][(i + 1) % 3] == b))
+      {
+        ++i;
+      }
+      if (i == 3)
+      {
+        continue;
+      }
+      double nA[3], nB[3];
+      normal(t, nA);
+      normal(mesh.adjacent[t][i], nB);
+      const double c[3] = { nA[1] * nB[2] - nA[2] * nB[1], nA[2] * nB[0] - nA[0] * nB[2],
+        nA[0] * nB[1] - nA[1] * nB[0] };
+      sum += c[0] * (x[3 * b] - x[3 * a]) + c[1] * (x[3 * b + 1] - x[3 * a + 1]) +
+        c[2] * (x[3 * b + 2] - x[3 * a + 2]);
+      break;
+    }
+  }
+  return sum;
+}
+
 void distortion(const PolycubeMesh& mesh, const std::vector<double>& coords, double& angleMean,
   double& angleMax, double& areaMean, double& areaMax)
 {
@@ -694,11 +744,23 @@ PolycubeResult computeEmbedding(const PolycubeMesh& mesh, const std::vector<int>
   res.latticeSpacing = params.latticeSpacing > 0 ? params.latticeSpacing : mesh.diagonal / 40.0;
   const double u = res.latticeSpacing;
   const std::vector<Segment> segs = extractSegments(mesh, cs);
-  std::array<std::vector<std::vector<int>>, 3> succ;
-  for (int d = 0; d < 3; ++d)
+  // Each segment's direction along its axis t (which end corner's t-plane is the lower) is
+  // taken from the geometry the positions follow: the sign of target[to] - target[from] along
+  // t, which is the sum of the chain's edge vectors, so it follows the convexity of the whole
+  // polycube edge rather than the continuous planes (a least-squares solve can swap two
+  // nearby parallel planes, which mirrors the chart polygons between them). Where those
+  // directions contradict each other (a cycle), the continuous order is used instead.
+  struct Order
   {
-    succ[d].assign(nGroups[d], {});
-  }
+    int lo, hi;
+  };
+  std::array<std::vector<Order>, 3> geometric, continuous;
+  struct Side
+  {
+    int axis, group;
+    double lo, hi, pos; ///< extent along the edge, mean position across it (target)
+  };
+  std::vector<std::vector<Side>> sides(nc);
   for (const Segment& s : segs)
   {
     const int la = cs.chartLabel[s.chartA], lb = cs.chartLabel[s.chartB];
@@ -716,7 +778,7 @@ PolycubeResult computeEmbedding(const PolycubeMesh& mesh, const std::vector<int>
     if (g0 == g1)
     {
       ChartIssue is;
-        is.kind = ChartIssue::Kind::Embedding;
+      is.kind = ChartIssue::Kind::Embedding;
       is.chart = s.chartA;
       is.label = la;
       is.vertex = s.from;
@@ -728,42 +790,108 @@ PolycubeResult computeEmbedding(const PolycubeMesh& mesh, const std::vector<int>
       continue;
     }
     const double c0 = plane[t][g0], c1 = plane[t][g1];
-    const bool up = c0 < c1 || (c0 == c1 && target[3 * s.from + t] < target[3 * s.to + t]);
-    if (up)
+    const double dt = target[3 * s.to + t] - target[3 * s.from + t];
+    const double cv = segmentConvexity(mesh, target, s);
+    // Walking from -> to with chart A on the left runs along +-(n_A x n_B) on a convex edge
+    // and the other way on a concave one.
+    const double cross = labelSign(la) * labelSign(lb) * (((a + 1) % 3 == b) ? 1.0 : -1.0);
+    const bool upC = c0 < c1 || (c0 == c1 && dt > 0);
+    const bool upG = cv != 0 ? (cross * cv > 0) : (dt > 0 || (dt == 0 && c0 < c1));
+    continuous[t].push_back(upC ? Order{ g0, g1 } : Order{ g1, g0 });
+    geometric[t].push_back(upG ? Order{ g0, g1 } : Order{ g1, g0 });
+    double lo = 1e300, hi = -1e300, posA = 0, posB = 0;
+    for (std::int64_t v : s.chain)
     {
-      succ[t][g0].push_back(g1);
+      lo = std::min(lo, target[3 * v + t]);
+      hi = std::max(hi, target[3 * v + t]);
+      posA += target[3 * v + b] / static_cast<double>(s.chain.size());
+      posB += target[3 * v + a] / static_cast<double>(s.chain.size());
     }
-    else
+    const int gb = vertexGroup[b][s.from], ga = vertexGroup[a][s.from];
+    if (gb >= 0)
     {
-      succ[t][g1].push_back(g0);
+      sides[s.chartA].push_back({ b, gb, lo, hi, posA });
+    }
+    if (ga >= 0)
+    {
+      sides[s.chartB].push_back({ a, ga, lo, hi, posB });
     }
   }
+  // Inside one chart, two parallel polygon edges on different planes whose extents overlap
+  // face each other (or nest, a hole inside the outer loop): the polygon stays simple only if
+  // their order is kept and they stay apart, so their planes are ordered as in the target.
+  std::array<std::vector<Order>, 3> withSides = geometric;
+  for (int c = 0; c < nc; ++c)
+  {
+    const auto& sc = sides[c];
+    for (std::size_t i = 0; i < sc.size(); ++i)
+    {
+      for (std::size_t j = i + 1; j < sc.size(); ++j)
+      {
+        if (sc[i].axis != sc[j].axis || sc[i].group == sc[j].group ||
+          std::min(sc[i].hi, sc[j].hi) <= std::max(sc[i].lo, sc[j].lo))
+        {
+          continue;
+        }
+        withSides[sc[i].axis].push_back(sc[i].pos < sc[j].pos ? Order{ sc[i].group, sc[j].group }
+                                                              : Order{ sc[j].group, sc[i].group });
+      }
+    }
+  }
+  // Longest path over the DAG of plane orders, from the rounded continuous planes: every
+  // edge gets a length >= u. Returns false on a cycle.
+  auto quantize = [&](int d, const std::vector<Order>& orders, std::vector<long long>& qd) {
+    const int G = nGroups[d];
+    std::vector<std::vector<int>> succ(G);
+    std::vector<int> indeg(G, 0);
+    for (const Order& o : orders)
+    {
+      succ[o.lo].push_back(o.hi);
+      ++indeg[o.hi];
+    }
+    qd.resize(G);
+    for (int g = 0; g < G; ++g)
+    {
+      qd[g] = std::llround(plane[d][g] / u);
+    }
+    std::vector<int> ready;
+    for (int g = 0; g < G; ++g)
+    {
+      if (indeg[g] == 0)
+      {
+        ready.push_back(g);
+      }
+    }
+    int done = 0;
+    while (!ready.empty())
+    {
+      const int g = ready.back();
+      ready.pop_back();
+      ++done;
+      for (int h : succ[g])
+      {
+        qd[h] = std::max(qd[h], qd[g] + 1);
+        if (--indeg[h] == 0)
+        {
+          ready.push_back(h);
+        }
+      }
+    }
+    return done == G;
+  };
   std::array<std::vector<long long>, 3> q;
   for (int d = 0; d < 3; ++d)
   {
-    const int G = nGroups[d];
-    q[d].resize(G);
-    std::vector<int> order(G);
-    std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(), [&](int x, int y) {
-      return plane[d][x] != plane[d][y] ? plane[d][x] < plane[d][y] : x < y;
-    });
-    for (int g = 0; g < G; ++g)
+    if (!quantize(d, withSides[d], q[d]) && !quantize(d, geometric[d], q[d]) &&
+      !quantize(d, continuous[d], q[d]))
     {
-      q[d][g] = std::llround(plane[d][g] / u);
-    }
-    // Edges run from a lower to a higher continuous plane; relaxing in that order is a
-    // longest-path pass over a DAG (ties between equal planes are ordered by index, and an
-    // edge between equal planes that points backwards in that order is relaxed the next pass).
-    for (int pass = 0; pass < 3; ++pass)
-    {
-      for (int g : order)
-      {
-        for (int h : succ[d][g])
-        {
-          q[d][h] = std::max(q[d][h], q[d][g] + 1);
-        }
-      }
+      ChartIssue is;
+      is.kind = ChartIssue::Kind::Embedding;
+      std::ostringstream why;
+      why << "the order of the " << "XYZ"[d]
+          << " planes has a cycle (polycube edges that must run both ways)";
+      is.reason = why.str();
+      res.issues.push_back(is);
     }
   }
 
@@ -809,83 +937,198 @@ PolycubeResult computeEmbedding(const PolycubeMesh& mesh, const std::vector<int>
   std::vector<std::int64_t> flippedList;
   checkPolycube(mesh, labels, res.coordinates, res.offPlaneTriangles, res.flippedTriangles, &flippedList);
 
-  // Phase 4d: where triangles flipped, place each segment's vertices by arc length between its
-  // corners (monotone along the edge), then each chart's interior by least squares toward the
-  // target and, failing that, by a Tutte embedding (positive weights: no fold in a convex face).
+  // Phase 4d: where triangles flipped, the boundaries are placed again: each segment keeps its
+  // least-squares positions where they run monotonically between its corners, and is placed
+  // by arc length otherwise (or everywhere, the second variant). Each chart's interior is then
+  // solved by least squares toward the target and by a Tutte embedding (positive weights: no
+  // fold in a convex face), and the one with fewer flips is kept per chart (both share the
+  // boundary, so the charts combine freely); charts that still fold (non-convex faces) are
+  // untangled by the barrier of ChartUntangle.h with their boundary fixed.
   if (res.flippedTriangles > 0)
   {
+    res.untangled = true;
     if (progress)
     {
       progress(0.85, "untangling");
     }
-    std::vector<double> alt = res.coordinates;
     std::vector<char> held(nv, 0);
     for (std::int64_t v = 0; v < nv; ++v)
     {
       held[v] = cs.chartsOfVertex[v].size() >= 2;
     }
-    for (const Segment& s : segs)
+    std::vector<std::vector<std::int64_t>> trisOfChart(nc);
+    for (std::int64_t t = 0; t < nt; ++t)
     {
-      const int a = labelAxis(cs.chartLabel[s.chartA]), b = labelAxis(cs.chartLabel[s.chartB]);
-      if (a == b)
+      trisOfChart[cs.chartOfTriangle[t]].push_back(t);
+    }
+    auto placeBoundary = [&](std::vector<double>& x, bool keepMonotone) {
+      for (const Segment& s : segs)
+      {
+        const int a = labelAxis(cs.chartLabel[s.chartA]), b = labelAxis(cs.chartLabel[s.chartB]);
+        if (a == b)
+        {
+          continue;
+        }
+        const int t = 3 - a - b;
+        const double x0 = x[3 * s.from + t], x1 = x[3 * s.to + t];
+        std::vector<double> acc(s.chain.size(), 0.0);
+        for (std::size_t k = 1; k < s.chain.size(); ++k)
+        {
+          acc[k] = acc[k - 1] + dist3(&target[3 * s.chain[k - 1]], &target[3 * s.chain[k]]);
+        }
+        const double L = acc.back() > 0 ? acc.back() : 1.0;
+        const std::size_t n = s.chain.size();
+        if (!keepMonotone || n < 3 || x1 == x0)
+        {
+          for (std::size_t k = 1; k + 1 < n; ++k)
+          {
+            x[3 * s.chain[k] + t] = x0 + (x1 - x0) * acc[k] / L;
+          }
+          continue;
+        }
+        // The least-squares positions made monotone (pool-adjacent-violators isotonic
+        // regression of the fraction along the edge, clamped to [0, 1]), blended with a tenth
+        // of the arc length so that the order is strict.
+        std::vector<double> val, wgt;
+        std::vector<std::size_t> len;
+        for (std::size_t k = 1; k + 1 < n; ++k)
+        {
+          val.push_back(std::min(1.0, std::max(0.0, (x[3 * s.chain[k] + t] - x0) / (x1 - x0))));
+          wgt.push_back(1.0);
+          len.push_back(1);
+          while (val.size() > 1 && val[val.size() - 2] > val.back())
+          {
+            const std::size_t m = val.size();
+            val[m - 2] = (wgt[m - 2] * val[m - 2] + wgt[m - 1] * val[m - 1]) / (wgt[m - 2] + wgt[m - 1]);
+            wgt[m - 2] += wgt[m - 1];
+            len[m - 2] += len[m - 1];
+            val.pop_back();
+            wgt.pop_back();
+            len.pop_back();
+          }
+        }
+        std::size_t k = 1;
+        for (std::size_t blk = 0; blk < val.size(); ++blk)
+        {
+          for (std::size_t i = 0; i < len[blk]; ++i, ++k)
+          {
+            const double f = 0.9 * val[blk] + 0.1 * acc[k] / L;
+            x[3 * s.chain[k] + t] = x0 + (x1 - x0) * f;
+          }
+        }
+      }
+    };
+    auto flipsPerChart = [&](const std::vector<double>& x) {
+      std::vector<std::int64_t> list, per(nc, 0);
+      std::int64_t o = 0, f = 0;
+      checkPolycube(mesh, labels, x, o, f, &list);
+      for (std::int64_t t : list)
+      {
+        ++per[cs.chartOfTriangle[t]];
+      }
+      return per;
+    };
+    // The barrier untangling of one chart, in its plane's coordinates (the second one
+    // mirrored for a negative label, so that positive area is counter-clockwise), reference
+    // shapes from M0.
+    double workLeft = 1.5e7;
+    auto untangleCharts = [&](std::vector<double>& x) {
+      const std::vector<std::int64_t> per = flipsPerChart(x);
+      std::vector<std::int64_t> local(nv, -1);
+      for (int c = 0; c < nc; ++c)
+      {
+        // A chart with a large share of folded triangles has a polygon that is not simple
+        // (plane orders no embedding can satisfy): no untangling can help it.
+        if (per[c] == 0 || 3 * per[c] > static_cast<std::int64_t>(trisOfChart[c].size()))
+        {
+          continue;
+        }
+        const int l = cs.chartLabel[c], ax = labelAxis(l), pu = (ax + 1) % 3, pv = (ax + 2) % 3;
+        const double sg = labelSign(l);
+        std::vector<std::int64_t> verts;
+        std::vector<std::array<std::int64_t, 3>> ltris;
+        std::vector<std::array<double, 6>> ref;
+        for (std::int64_t t : trisOfChart[c])
+        {
+          std::array<std::int64_t, 3> lt;
+          for (int k = 0; k < 3; ++k)
+          {
+            const std::int64_t v = mesh.tris[t][k];
+            if (local[v] < 0)
+            {
+              local[v] = static_cast<std::int64_t>(verts.size());
+              verts.push_back(v);
+            }
+            lt[k] = local[v];
+          }
+          ltris.push_back(lt);
+          const double* p0 = &mesh.xyz[3 * mesh.tris[t][0]];
+          const double* p1 = &mesh.xyz[3 * mesh.tris[t][1]];
+          const double* p2 = &mesh.xyz[3 * mesh.tris[t][2]];
+          const double l1 = dist3(p0, p1), l2 = dist3(p0, p2);
+          const double dp = (p1[0] - p0[0]) * (p2[0] - p0[0]) + (p1[1] - p0[1]) * (p2[1] - p0[1]) +
+            (p1[2] - p0[2]) * (p2[2] - p0[2]);
+          const double x2 = l1 > 0 ? dp / l1 : 0.0;
+          ref.push_back({ 0.0, 0.0, l1, 0.0, x2, std::sqrt(std::max(0.0, l2 * l2 - x2 * x2)) });
+        }
+        std::vector<double> uv(2 * verts.size());
+        std::vector<char> freeVertex(verts.size());
+        for (std::size_t i = 0; i < verts.size(); ++i)
+        {
+          uv[2 * i] = x[3 * verts[i] + pu];
+          uv[2 * i + 1] = sg * x[3 * verts[i] + pv];
+          freeVertex[i] = !held[verts[i]];
+        }
+        // Work budget per embedding: about 1.5e7 triangle evaluations over all charts (a
+        // labeling that cannot be embedded must not cost minutes).
+        const double perStep = 2.0 * static_cast<double>(ltris.size());
+        const int steps = static_cast<int>(std::min(12000.0, workLeft / perStep));
+        if (steps < 50)
+        {
+          for (std::int64_t v : verts)
+          {
+            local[v] = -1;
+          }
+          continue;
+        }
+        const ChartUntangleResult ur = untangleChart(uv, ltris, ref, freeVertex, 30, steps);
+        workLeft -= perStep * ur.innerIterations;
+        for (std::size_t i = 0; i < verts.size(); ++i)
+        {
+          x[3 * verts[i] + pu] = uv[2 * i];
+          x[3 * verts[i] + pv] = sg * uv[2 * i + 1];
+          local[verts[i]] = -1;
+        }
+      }
+    };
+    std::vector<std::vector<double>> candidates;
+    for (bool keepMonotone : { true, false })
+    {
+      std::vector<double> bnd = res.coordinates;
+      placeBoundary(bnd, keepMonotone);
+      std::vector<double> ls = bnd, tutte = bnd;
+      if (!solveFree(ls, &held, 1.0) || !solveFree(tutte, &held, 0.0))
       {
         continue;
       }
-      const int t = 3 - a - b;
-      std::vector<double> acc(s.chain.size(), 0.0);
-      for (std::size_t k = 1; k < s.chain.size(); ++k)
-      {
-        acc[k] = acc[k - 1] + dist3(&target[3 * s.chain[k - 1]], &target[3 * s.chain[k]]);
-      }
-      const double L = acc.back() > 0 ? acc.back() : 1.0;
-      const double x0 = alt[3 * s.from + t], x1 = alt[3 * s.to + t];
-      for (std::size_t k = 1; k + 1 < s.chain.size(); ++k)
-      {
-        alt[3 * s.chain[k] + t] = x0 + (x1 - x0) * acc[k] / L;
-      }
-    }
-    // Candidates: the first solve, then arc-length boundaries with least squares or Tutte
-    // interiors; each is untangled (Phase 4e) and the first with the fewest flips is kept.
-    std::vector<std::vector<double>> candidates;
-    candidates.push_back(res.coordinates);
-    for (double tw : { 1.0, 0.0 })
-    {
-      std::vector<double> trial = alt;
-      if (solveFree(trial, &held, tw))
-      {
-        candidates.push_back(std::move(trial));
-      }
-    }
-    if (candidates.size() == 3)
-    {
-      // Per chart, the interior (least squares or Tutte) with fewer flips: both candidates
-      // share the boundary, so the charts combine freely.
-      std::vector<std::int64_t> l1, l2;
-      std::int64_t o = 0, f = 0;
-      checkPolycube(mesh, labels, candidates[1], o, f, &l1);
-      checkPolycube(mesh, labels, candidates[2], o, f, &l2);
-      std::vector<std::int64_t> c1(nc, 0), c2(nc, 0);
-      for (std::int64_t t : l1)
-      {
-        ++c1[cs.chartOfTriangle[t]];
-      }
-      for (std::int64_t t : l2)
-      {
-        ++c2[cs.chartOfTriangle[t]];
-      }
-      std::vector<double> mixed = candidates[1];
+      const std::vector<std::int64_t> c1 = flipsPerChart(ls), c2 = flipsPerChart(tutte);
       for (std::int64_t v = 0; v < nv; ++v)
       {
         if (cs.chartsOfVertex[v].size() == 1 && c2[cs.chartsOfVertex[v][0]] < c1[cs.chartsOfVertex[v][0]])
         {
           for (int d = 0; d < 3; ++d)
           {
-            mixed[3 * v + d] = candidates[2][3 * v + d];
+            ls[3 * v + d] = tutte[3 * v + d];
           }
         }
       }
-      candidates.insert(candidates.begin(), std::move(mixed));
+      if (keepMonotone)
+      {
+        untangleCharts(ls);
+      }
+      candidates.push_back(std::move(ls));
     }
+    candidates.push_back(res.coordinates);
     std::int64_t bestFlips = -1;
     for (std::size_t k = 0; k < candidates.size(); ++k)
     {
@@ -1031,13 +1274,19 @@ PolycubeResult computePolycube(const std::vector<double>& xyz, const std::vector
     }
     // A genus-0 surface always has a valid polycube: one cube. Where the labelings that follow
     // the shape fail, the six faces of a cube are taken from the surface flowed to a sphere.
+    // A shape-following map that is valid only after the untangling of step 4 can be much
+    // more distorted than the cube; then the cube is computed too and the one with the lower
+    // mean angle distortion is kept.
     const std::int64_t euler = mesh.numberOfPoints - static_cast<std::int64_t>(tris.size()) / 2;
-    if (!best.valid && params.cubeFallback && euler == 2)
+    if ((!best.valid || best.untangled) && params.cubeFallback && euler == 2)
     {
       std::vector<double> d;
       std::vector<int> l = computeCubeLabeling(mesh, d, nullptr, progress);
       PolycubeResult r = computeEmbedding(mesh, l, d, params, progress);
-      if (r.ok() && (r.valid || !have || !best.ok()))
+      const bool better = best.valid
+        ? (r.valid && r.angleDistortionMean < best.angleDistortionMean)
+        : (r.ok() && (r.valid || !have || !best.ok()));
+      if (better)
       {
         r.deformed = std::move(d);
         best = std::move(r);
