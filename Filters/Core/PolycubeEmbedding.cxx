@@ -1275,8 +1275,8 @@ PolycubeResult computePolycube(const std::vector<double>& xyz, const std::vector
     // A genus-0 surface always has a valid polycube: one cube. Where the labelings that follow
     // the shape fail, the six faces of a cube are taken from the surface flowed to a sphere.
     // A shape-following map that is valid only after the untangling of step 4 can be much
-    // more distorted than the cube; then the cube is computed too and the one with the lower
-    // mean angle distortion is kept.
+    // more distorted than the cube; then the cube is computed too and kept if both its mean
+    // angle and mean area distortion are lower.
     const std::int64_t euler = mesh.numberOfPoints - static_cast<std::int64_t>(tris.size()) / 2;
     if ((!best.valid || best.untangled) && params.cubeFallback && euler == 2)
     {
@@ -1284,7 +1284,8 @@ PolycubeResult computePolycube(const std::vector<double>& xyz, const std::vector
       std::vector<int> l = computeCubeLabeling(mesh, d, nullptr, progress);
       PolycubeResult r = computeEmbedding(mesh, l, d, params, progress);
       const bool better = best.valid
-        ? (r.valid && r.angleDistortionMean < best.angleDistortionMean)
+        ? (r.valid && r.angleDistortionMean < best.angleDistortionMean &&
+            r.areaDistortionMean < best.areaDistortionMean)
         : (r.ok() && (r.valid || !have || !best.ok()));
       if (better)
       {
