@@ -30,7 +30,9 @@ public:
   }
 
   double eps = 1.0;
-  static constexpr double theta = 1.0 / 128.0;
+  /// Weight of the area term. The paper takes 1/128 (shape first); the polycube's quad mesh
+  /// needs areas too: 0.3 halved the bob's mean area distortion at the same angles.
+  static constexpr double theta = 0.3;
 
   static double chi(double d, double e) { return 0.5 * (d + std::sqrt(e * e + d * d)); }
   static double chiPrime(double d, double e) { return 0.5 * (1.0 + d / std::sqrt(e * e + d * d)); }

@@ -10,7 +10,7 @@
  * "Foldover-free maps in 50 lines of code" (ACM TOG 40(4), 2021): per triangle, with J the
  * Jacobian from the triangle's reference shape,
  *   (1 - theta) |J|_F^2 / chi(det J, eps) + theta (det J^2 + 1) / chi(det J, eps),
- *   chi(D, eps) = (D + sqrt(eps^2 + D^2)) / 2,
+ *   chi(D, eps) = (D + sqrt(eps^2 + D^2)) / 2, theta = 0.3 (the paper: 1/128),
  * weighted by the reference area, minimised by L-BFGS for a decreasing sequence of eps (the
  * paper's update rule); as eps -> 0 the energy becomes a barrier against det J <= 0, so the
  * result has no inverted triangle whenever the sequence converges. The reference shapes are

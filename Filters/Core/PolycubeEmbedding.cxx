@@ -533,6 +533,90 @@ double segmentConvexity(const PolycubeMesh& mesh, const std::vector<double>& x, 
   return sum;
 }
 
+/// On a valid P0, the vertices of the most squeezed triangles (area ratio to M0's beyond 20
+/// either way, relative to the totals) move to the centre of their kernel where that lowers
+/// the worst ratio of their fan; every move keeps each triangle of the fan positive.
+void relieveSqueezed(const PolycubeMesh& mesh, const ChartStructure& cs,
+  const std::vector<int>& labels, std::vector<double>& x, int rounds)
+{
+  const std::int64_t nt = static_cast<std::int64_t>(mesh.tris.size());
+  double totalP = 0;
+  for (std::int64_t t = 0; t < nt; ++t)
+  {
+    totalP += std::abs(faceArea(mesh, labels, x, t));
+  }
+  if (!(totalP > 0))
+  {
+    return;
+  }
+  auto badness = [&](std::int64_t t) {
+    const double a = faceArea(mesh, labels, x, t);
+    if (a <= 0)
+    {
+      return 1e300;
+    }
+    const double r = (a / totalP) / (mesh.area[t] / mesh.totalArea);
+    return 0.5 * (r + 1 / r);
+  };
+  auto fanWorst = [&](std::int64_t v) {
+    double w = 0;
+    for (std::int64_t f : mesh.fans[v])
+    {
+      w = std::max(w, badness(f));
+    }
+    return w;
+  };
+  for (int r = 0; r < rounds; ++r)
+  {
+    std::vector<std::int64_t> verts;
+    for (std::int64_t t = 0; t < nt; ++t)
+    {
+      if (badness(t) > 20)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          if (cs.chartsOfVertex[mesh.tris[t][k]].size() <= 2)
+          {
+            verts.push_back(mesh.tris[t][k]);
+          }
+        }
+      }
+    }
+    if (verts.empty())
+    {
+      return;
+    }
+    std::sort(verts.begin(), verts.end());
+    verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
+    bool moved = false;
+    for (std::int64_t v : verts)
+    {
+      const double old[3] = { x[3 * v], x[3 * v + 1], x[3 * v + 2] };
+      const double before = fanWorst(v);
+      bool keep = moveIntoKernel(mesh, cs, labels, x, v, 1e-3);
+      if (keep)
+      {
+        for (std::int64_t f : mesh.fans[v])
+        {
+          keep &= faceArea(mesh, labels, x, f) > 0;
+        }
+        keep = keep && fanWorst(v) < before;
+      }
+      if (!keep)
+      {
+        x[3 * v] = old[0];
+        x[3 * v + 1] = old[1];
+        x[3 * v + 2] = old[2];
+      }
+      moved |= keep;
+    }
+    if (!moved)
+    {
+      return;
+    }
+  }
+}
+
 void distortion(const PolycubeMesh& mesh, const std::vector<double>& coords, double& angleMean,
   double& angleMax, double& areaMean, double& areaMax)
 {
@@ -961,6 +1045,7 @@ PolycubeResult computeEmbedding(const PolycubeMesh& mesh, const std::vector<int>
     {
       trisOfChart[cs.chartOfTriangle[t]].push_back(t);
     }
+    const double arcW = 0.5; // bunny/bob: 0.1 squeezes pooled runs (area max 7e3), 0.9 loses the fit
     auto placeBoundary = [&](std::vector<double>& x, bool keepMonotone) {
       for (const Segment& s : segs)
       {
@@ -987,8 +1072,8 @@ PolycubeResult computeEmbedding(const PolycubeMesh& mesh, const std::vector<int>
           continue;
         }
         // The least-squares positions made monotone (pool-adjacent-violators isotonic
-        // regression of the fraction along the edge, clamped to [0, 1]), blended with a tenth
-        // of the arc length so that the order is strict.
+        // regression of the fraction along the edge, clamped to [0, 1]), blended half and half
+        // with the arc length so that the order is strict and pooled runs keep some spacing.
         std::vector<double> val, wgt;
         std::vector<std::size_t> len;
         for (std::size_t k = 1; k + 1 < n; ++k)
@@ -1012,7 +1097,7 @@ PolycubeResult computeEmbedding(const PolycubeMesh& mesh, const std::vector<int>
         {
           for (std::size_t i = 0; i < len[blk]; ++i, ++k)
           {
-            const double f = 0.9 * val[blk] + 0.1 * acc[k] / L;
+            const double f = (1 - arcW) * val[blk] + arcW * acc[k] / L;
             x[3 * s.chain[k] + t] = x0 + (x1 - x0) * f;
           }
         }
@@ -1130,6 +1215,7 @@ PolycubeResult computeEmbedding(const PolycubeMesh& mesh, const std::vector<int>
     }
     candidates.push_back(res.coordinates);
     std::int64_t bestFlips = -1;
+    double bestScore = 0;
     for (std::size_t k = 0; k < candidates.size(); ++k)
     {
       std::vector<double>& x = candidates[k];
@@ -1140,14 +1226,24 @@ PolycubeResult computeEmbedding(const PolycubeMesh& mesh, const std::vector<int>
         untangle(mesh, cs, labels, x, 300);
         checkPolycube(mesh, labels, x, off2, flip2, nullptr);
       }
-      if (bestFlips < 0 || flip2 < bestFlips)
-      {
-        bestFlips = flip2;
-        res.coordinates = x;
-      }
       if (flip2 == 0)
       {
-        break;
+        relieveSqueezed(mesh, cs, labels, x, 5);
+        checkPolycube(mesh, labels, x, off2, flip2, nullptr);
+      }
+      // Fewest flips; between valid candidates, the lower mean angle + area distortion.
+      double score = 0;
+      if (flip2 == 0)
+      {
+        double am = 0, ax = 0, rm = 0, rx = 0;
+        distortion(mesh, x, am, ax, rm, rx);
+        score = am + rm;
+      }
+      if (bestFlips < 0 || flip2 < bestFlips || (flip2 == 0 && score < bestScore))
+      {
+        bestFlips = flip2;
+        bestScore = score;
+        res.coordinates = x;
       }
     }
     flippedList.clear();
@@ -1276,7 +1372,9 @@ PolycubeResult computePolycube(const std::vector<double>& xyz, const std::vector
     // the shape fail, the six faces of a cube are taken from the surface flowed to a sphere.
     // A shape-following map that is valid only after the untangling of step 4 can be much
     // more distorted than the cube; then the cube is computed too and kept if both its mean
-    // angle and mean area distortion are lower.
+    // angle and mean area distortion are lower, or if the shape-following map has nearly
+    // degenerate triangles (angle distortion above 100, where the quad mesh can fold:
+    // fandisk) and the cube's worst is lower.
     const std::int64_t euler = mesh.numberOfPoints - static_cast<std::int64_t>(tris.size()) / 2;
     if ((!best.valid || best.untangled) && params.cubeFallback && euler == 2)
     {
@@ -1284,8 +1382,10 @@ PolycubeResult computePolycube(const std::vector<double>& xyz, const std::vector
       std::vector<int> l = computeCubeLabeling(mesh, d, nullptr, progress);
       PolycubeResult r = computeEmbedding(mesh, l, d, params, progress);
       const bool better = best.valid
-        ? (r.valid && r.angleDistortionMean < best.angleDistortionMean &&
-            r.areaDistortionMean < best.areaDistortionMean)
+        ? (r.valid &&
+            ((r.angleDistortionMean < best.angleDistortionMean &&
+               r.areaDistortionMean < best.areaDistortionMean) ||
+              (best.angleDistortionMax > 100 && r.angleDistortionMax < best.angleDistortionMax)))
         : (r.ok() && (r.valid || !have || !best.ok()));
       if (better)
       {
