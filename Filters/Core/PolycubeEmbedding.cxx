@@ -1249,6 +1249,22 @@ PolycubeResult computeEmbedding(const PolycubeMesh& mesh, const std::vector<int>
     flippedList.clear();
     checkPolycube(mesh, labels, res.coordinates, res.offPlaneTriangles, res.flippedTriangles, &flippedList);
   }
+  else if (res.offPlaneTriangles == 0)
+  {
+    // A first solve without flips can still squeeze triangles (the cube maps' limbs); the
+    // relief is kept only if it lowers the mean area distortion without raising the angles'.
+    std::vector<double> relieved = res.coordinates;
+    relieveSqueezed(mesh, cs, labels, relieved, 5);
+    std::int64_t o = 0, f = 0;
+    checkPolycube(mesh, labels, relieved, o, f, nullptr);
+    double a0 = 0, a0x = 0, r0 = 0, r0x = 0, a1 = 0, a1x = 0, r1 = 0, r1x = 0;
+    distortion(mesh, res.coordinates, a0, a0x, r0, r0x);
+    distortion(mesh, relieved, a1, a1x, r1, r1x);
+    if (o == 0 && f == 0 && a1 <= a0 && r1 < r0)
+    {
+      res.coordinates.swap(relieved);
+    }
+  }
   if (res.flippedTriangles > 0)
   {
     // Report per chart.
