@@ -397,6 +397,39 @@ PolycubeResult embedWithRelabeling(const PolycubeMesh& mesh, const std::vector<i
           inverted.push_back(c);
         }
       }
+      // Where one chart holds most of the flips (a fold across a whole chart), a small chart
+      // next to it may be what makes the plane order contradictory (a thin step between two
+      // parallel charts): the small neighbours are candidates too.
+      const int worst = static_cast<int>(
+        std::max_element(perChart.begin(), perChart.end()) - perChart.begin());
+      if (4 * perChart[worst] > static_cast<int>(flipped.size()) && perChart[worst] >= 20)
+      {
+        std::set<int> near;
+        for (std::int64_t t = 0; t < nt; ++t)
+        {
+          if (cs.chartOfTriangle[t] != worst)
+          {
+            continue;
+          }
+          for (int i = 0; i < 3; ++i)
+          {
+            for (int c : cs.chartsOfVertex[mesh.tris[t][i]])
+            {
+              if (c != worst && size[c] * 50 < nt)
+              {
+                near.insert(c);
+              }
+            }
+          }
+        }
+        for (int c : near)
+        {
+          if (std::find(inverted.begin(), inverted.end(), c) == inverted.end())
+          {
+            inverted.push_back(c);
+          }
+        }
+      }
       std::sort(inverted.begin(), inverted.end(), [&](int a, int b) { return size[a] < size[b]; });
       const double ell = 0.05 * std::sqrt(mesh.totalArea / 6.0) * params.compactness;
       for (int c : inverted)
