@@ -351,6 +351,11 @@ PolycubeResult embedWithRelabeling(const PolycubeMesh& mesh, const std::vector<i
   const ProgressFunction& progress)
 {
   PolycubeResult res = computeEmbedding(mesh, labels, target, params, progress);
+  if (!res.charts.issues.empty())
+  {
+    // Every move below keeps a valid labeling valid; an invalid one is the search's matter.
+    return res;
+  }
   const std::int64_t nt = static_cast<std::int64_t>(mesh.tris.size());
   std::vector<char> mark(nt, 0);
   int embeddings = 1;
