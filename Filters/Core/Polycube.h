@@ -110,6 +110,12 @@ ChartStructure analyzeCharts(const PolycubeMesh& mesh, const std::vector<int>& l
 bool repairChords(const PolycubeMesh& mesh, const ChartStructure& cs, std::vector<int>& labels,
   bool keepOppositeApart);
 
+/// Unit normal of triangle `t` in geometry x (zero for a degenerate triangle).
+void triangleNormal(const std::vector<double>& x, const Triangle& t, double n[3]);
+
+/// Length of the edge (v[i], v[i+1]) of triangle t of the mesh.
+double meshEdgeLength(const PolycubeMesh& mesh, std::int64_t t, int i);
+
 /// Cotangent of the angle opposite the edge (v[i], v[i+1]) of `tri` in geometry x (0 for a
 /// degenerate angle).
 double oppositeCotangent(const std::vector<double>& x, const Triangle& tri, int i);
@@ -147,6 +153,10 @@ struct PolycubeResult : Result
 };
 
 using ProgressFunction = std::function<void(double, const char*)>;
+
+/// Weight of the boundary length in the labeling energy (model length units):
+/// 0.05 sqrt(area / 6) times the compactness.
+double labelingBoundaryWeight(const PolycubeMesh& mesh, const PolycubeParams& params);
 
 /// Automatic labeling (steps 1-2) of a built mesh.
 std::vector<int> computeLabeling(const PolycubeMesh& mesh, const PolycubeParams& params,

@@ -23,13 +23,6 @@ struct SearchState
   {
     return mesh.area[t] * (1.0 - labelSign(l) * normals[t][labelAxis(l)]);
   }
-  double edgeLength(std::int64_t t, int i) const
-  {
-    const double* a = &mesh.xyz[3 * mesh.tris[t][i]];
-    const double* b = &mesh.xyz[3 * mesh.tris[t][(i + 1) % 3]];
-    return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
-      (a[2] - b[2]) * (a[2] - b[2]));
-  }
   /// Energy change of giving the triangles `tris` the label `l` (each triangle once).
   double delta(const std::vector<int>& labels, const std::vector<std::int64_t>& tris, int l,
     std::vector<int>& scratch) const
@@ -47,7 +40,7 @@ struct SearchState
         const std::int64_t n = mesh.adjacent[t][i];
         const bool nChanged = scratch[n] != labels[n];
         // An edge between two changed triangles is counted from both sides: halve it.
-        const double w = (nChanged ? 0.5 : 1.0) * ell * edgeLength(t, i);
+        const double w = (nChanged ? 0.5 : 1.0) * ell * meshEdgeLength(mesh, t, i);
         const int before = labels[t] != labels[n];
         const int after = scratch[t] != scratch[n];
         d += w * (after - before);
@@ -110,18 +103,7 @@ int searchLabeling(const PolycubeMesh& mesh, const std::vector<double>& deformed
   std::vector<std::array<double, 3>> normals(nt);
   for (std::int64_t t = 0; t < nt; ++t)
   {
-    const double* p0 = &deformed[3 * mesh.tris[t][0]];
-    const double* p1 = &deformed[3 * mesh.tris[t][1]];
-    const double* p2 = &deformed[3 * mesh.tris[t][2]];
-    const double e1[3] = { p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2] };
-    const double e2[3] = { p2[0] - p0[0], p2[1] - p0[1], p2[2] - p0[2] };
-    double n[3] = { e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
-      e1[0] * e2[1] - e1[1] * e2[0] };
-    const double l = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    for (int d = 0; d < 3; ++d)
-    {
-      normals[t][d] = l > 0 ? n[d] / l : 0.0;
-    }
+    triangleNormal(deformed, mesh.tris[t], normals[t].data());
   }
   SearchState st{ mesh, normals, ell };
   std::vector<int> scratch = labels;
@@ -377,6 +359,25 @@ PolycubeResult embedWithRelabeling(const PolycubeMesh& mesh, const std::vector<i
     {
       break;
     }
+    // Embed a trial labeling; keep it (and say so) if P0 is valid or has fewer flips.
+    auto tryLabels = [&](const std::vector<int>& trial) {
+      PolycubeResult r = computeEmbedding(mesh, trial, target, params, progress);
+      ++embeddings;
+      if (!r.ok())
+      {
+        return false;
+      }
+      std::vector<std::int64_t> fl;
+      std::int64_t o2 = 0, f2 = 0;
+      checkPolycube(mesh, r.labels, r.coordinates, o2, f2, &fl);
+      if (!r.valid && (o2 != 0 || fl.size() >= flipped.size()))
+      {
+        return false;
+      }
+      res = std::move(r);
+      sinceImprovement = 0;
+      return true;
+    };
     const ChartStructure& cs = res.charts;
     const std::vector<int>& current = res.labels;
     bool improved = false;
@@ -436,7 +437,7 @@ PolycubeResult embedWithRelabeling(const PolycubeMesh& mesh, const std::vector<i
         }
       }
       std::sort(inverted.begin(), inverted.end(), [&](int a, int b) { return size[a] < size[b]; });
-      const double ell = 0.05 * std::sqrt(mesh.totalArea / 6.0) * params.compactness;
+      const double ell = labelingBoundaryWeight(mesh, params);
       for (int c : inverted)
       {
         std::set<int> neighbourLabels;
@@ -479,20 +480,7 @@ PolycubeResult embedWithRelabeling(const PolycubeMesh& mesh, const std::vector<i
               continue;
             }
           }
-          PolycubeResult r = computeEmbedding(mesh, trial, target, params, progress);
-          ++embeddings;
-          std::vector<std::int64_t> fl;
-          std::int64_t o2 = 0, f2 = 0;
-          if (r.ok())
-          {
-            checkPolycube(mesh, r.labels, r.coordinates, o2, f2, &fl);
-          }
-          if (r.ok() && (r.valid || (o2 == 0 && fl.size() < flipped.size())))
-          {
-            res = std::move(r);
-            improved = true;
-            sinceImprovement = 0;
-          }
+          improved = tryLabels(trial);
         }
         if (improved)
         {
@@ -606,20 +594,7 @@ PolycubeResult embedWithRelabeling(const PolycubeMesh& mesh, const std::vector<i
       {
         continue;
       }
-      PolycubeResult r = computeEmbedding(mesh, trial, target, params, progress);
-      ++embeddings;
-      std::vector<std::int64_t> fl;
-      std::int64_t o2 = 0, f2 = 0;
-      if (r.ok())
-      {
-        checkPolycube(mesh, r.labels, r.coordinates, o2, f2, &fl);
-      }
-      if (r.ok() && (r.valid || (o2 == 0 && fl.size() < flipped.size())))
-      {
-        res = std::move(r);
-        improved = true;
-        sinceImprovement = 0;
-      }
+      improved = tryLabels(trial);
     }
     if (improved)
     {
@@ -679,21 +654,10 @@ PolycubeResult embedWithRelabeling(const PolycubeMesh& mesh, const std::vector<i
           {
             continue;
           }
-          PolycubeResult r = computeEmbedding(mesh, trial, target, params, progress);
-          ++embeddings;
           ++sinceImprovement;
-          if (!r.ok())
+          if (tryLabels(trial))
           {
-            continue;
-          }
-          std::vector<std::int64_t> fl;
-          std::int64_t o2 = 0, f2 = 0;
-          checkPolycube(mesh, r.labels, r.coordinates, o2, f2, &fl);
-          if (r.valid || (o2 == 0 && fl.size() < flipped.size()))
-          {
-            res = std::move(r);
             improved = true;
-            sinceImprovement = 0;
             break;
           }
           if (embeddings >= maximumEmbeddings || sinceImprovement >= maximumStall)

@@ -12,8 +12,6 @@
 
 namespace hexshell
 {
-namespace
-{
 void triangleNormal(const std::vector<double>& x, const Triangle& t, double n[3])
 {
   const double* p0 = &x[3 * t[0]];
@@ -33,6 +31,21 @@ void triangleNormal(const std::vector<double>& x, const Triangle& t, double n[3]
   }
 }
 
+double meshEdgeLength(const PolycubeMesh& m, std::int64_t t, int i)
+{
+  const double* a = &m.xyz[3 * m.tris[t][i]];
+  const double* b = &m.xyz[3 * m.tris[t][(i + 1) % 3]];
+  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+    (a[2] - b[2]) * (a[2] - b[2]));
+}
+
+double labelingBoundaryWeight(const PolycubeMesh& mesh, const PolycubeParams& params)
+{
+  return 0.05 * std::sqrt(mesh.totalArea / 6.0) * params.compactness;
+}
+
+namespace
+{
 int nearestLabel(const double n[3])
 {
   int best = 0;
@@ -49,13 +62,6 @@ int nearestLabel(const double n[3])
   return best;
 }
 
-double edgeLength(const PolycubeMesh& m, std::int64_t t, int i)
-{
-  const double* a = &m.xyz[3 * m.tris[t][i]];
-  const double* b = &m.xyz[3 * m.tris[t][(i + 1) % 3]];
-  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
-    (a[2] - b[2]) * (a[2] - b[2]));
-}
 
 /// Rotate v about the unit axis k by angle th (Rodrigues).
 void rotate(const double k[3], double th, const double v[3], double out[3])
@@ -210,10 +216,10 @@ std::vector<int> computeLabeling(const PolycubeMesh& mesh, const PolycubeParams&
   {
     for (int i = 0; i < 3; ++i)
     {
-      elen[t][i] = edgeLength(mesh, t, i);
+      elen[t][i] = meshEdgeLength(mesh, t, i);
     }
   }
-  const double ell = 0.05 * std::sqrt(mesh.totalArea / 6.0) * params.compactness;
+  const double ell = labelingBoundaryWeight(mesh, params);
   auto unary = [&](std::int64_t t, int l) {
     return mesh.area[t] * (1.0 - labelSign(l) * normals[t][labelAxis(l)]);
   };
