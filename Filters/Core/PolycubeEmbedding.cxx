@@ -490,21 +490,7 @@ void untangle(const PolycubeMesh& mesh, const ChartStructure& cs, const std::vec
 /// edge; > 0 convex, < 0 concave (about the length times the sine of the dihedral's turn).
 double segmentConvexity(const PolycubeMesh& mesh, const std::vector<double>& x, const Segment& s)
 {
-  auto normal = [&](std::int64_t t, double n[3]) {
-    const double* p0 = &x[3 * mesh.tris[t][0]];
-    const double* p1 = &x[3 * mesh.tris[t][1]];
-    const double* p2 = &x[3 * mesh.tris[t][2]];
-    const double e1[3] = { p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2] };
-    const double e2[3] = { p2[0] - p0[0], p2[1] - p0[1], p2[2] - p0[2] };
-    n[0] = e1[1] * e2[2] - e1[2] * e2[1];
-    n[1] = e1[2] * e2[0] - e1[0] * e2[2];
-    n[2] = e1[0] * e2[1] - e1[1] * e2[0];
-    const double l = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    for (int k = 0; k < 3; ++k)
-    {
-      n[k] = l > 0 ? n[k] / l : 0.0;
-    }
-  };
+  auto normal = [&](std::int64_t t, double n[3]) { triangleNormal(x, mesh.tris[t], n); };
   double sum = 0;
   for (std::size_t k = 0; k + 1 < s.chain.size(); ++k)
   {
