@@ -17,7 +17,9 @@
  *     where issues remain, a local search (searchLabeling) tries moves around each one and
  *     keeps the move that leaves the fewest issues, the cheapest in energy among equals;
  *  3. validation of the labeling: each chart of genus 0, every boundary loop with >= 4
- *     corners, corners of exactly three charts, no pinched chart, no opposite labels meeting;
+ *     corners, corners of exactly three charts, no pinched chart, no opposite labels meeting,
+ *     no polycube edge whose two end corners lie on one plane (charts of one axis that share
+ *     a vertex share a plane; such an edge would have zero length);
  *  4. positions: per axis, one unknown per chart plane and per free vertex coordinate, a
  *     positive-weight least squares toward the (deformed) edge vectors; chart planes are then
  *     quantized to the lattice u Z (longest path over the plane orders) while every polycube
@@ -77,12 +79,15 @@ struct ChartIssue
     Corner, ///< at a vertex: corner of more than three charts, pinch, opposite labels meeting
     Chart,  ///< a chart that cannot be a polycube face (topology, corners of a loop)
     Chord,  ///< inner edges of a chart between two points of one polycube edge
+    Edge,   ///< a polycube edge whose two ends lie on one plane (zero length on P0)
     Embedding ///< found by the position solve: flipped triangles, collapsed edges
   };
   Kind kind = Kind::Chart;
   int chart = -1;       ///< chart id (-1 when the issue belongs to a vertex)
   int label = -1;       ///< the chart's label (-1 when not a chart issue)
   std::int64_t vertex = -1; ///< a vertex where the problem is (or -1)
+  std::int64_t otherVertex = -1; ///< a second such vertex (the far end of an edge), or -1
+  std::vector<int> related; ///< other charts involved (the repairs try moves between them)
   std::string reason;
 };
 
@@ -164,7 +169,10 @@ std::vector<int> computeLabeling(const PolycubeMesh& mesh, const PolycubeParams&
 
 /// Local search on a labeling whose repairs left issues (step 2b): around each issue, moves
 /// that give a set of triangles one label (a vertex's k-ring or the part of it in one chart, a
-/// whole chart, a chart grown into a neighbour by a few rings) are scored by the number of
+/// whole chart, a chart grown into a neighbour by a few rings; for opposite labels side by
+/// side, the band along their boundary taking a label of the third axes; for an edge with
+/// both ends on one plane, either chart of the edge, or its triangles near the edge's ends,
+/// taking the label of an end chart) are scored by the number of
 /// issues of the result, then by the change of the labeling energy (fidelity to the normals of
 /// `deformed` plus `ell` times the boundary length); the best move that lowers the number of
 /// issues is applied, until none is left or no move helps. Returns the number of moves made.

@@ -214,6 +214,96 @@ int searchLabeling(const PolycubeMesh& mesh, const std::vector<double>& deformed
         }
       }
     }
+    if (is.kind == ChartIssue::Kind::Corner && is.chart >= 0 && is.related.size() == 1)
+    {
+      // Opposite labels side by side: the band along their boundary, on either side, takes a
+      // label of another axis.
+      const int pair[2] = { is.chart, is.related[0] };
+      for (int side = 0; side < 2; ++side)
+      {
+        const int x = pair[side], y = pair[1 - side];
+        for (int k : { 1, 2, 3 })
+        {
+          const auto band =
+            grow(mesh, chartTris[y], k, [&](std::int64_t t) { return cs.chartOfTriangle[t] == x; },
+              mark);
+          for (int l = 0; l < 6; ++l)
+          {
+            if (labelAxis(l) != labelAxis(cs.chartLabel[x]))
+            {
+              out.push_back({ band, l, {} });
+            }
+          }
+        }
+      }
+    }
+    if (is.chart >= 0 && is.related.size() >= 2)
+    {
+      // An edge between is.chart and related[0] that related[1..] bound at both ends: one of
+      // the two charts, or the triangles along their edge, go to an end chart.
+      for (std::size_t e = 1; e < is.related.size(); ++e)
+      {
+        const int y = is.related[e];
+        for (int x : { is.chart, is.related[0] })
+        {
+          out.push_back({ chartTris[x], cs.chartLabel[y], {} });
+          for (int k : { 1, 2, 4 })
+          {
+            out.push_back({ grow(mesh, chartTris[y], k,
+                              [&](std::int64_t t) { return cs.chartOfTriangle[t] == x; }, mark),
+              cs.chartLabel[y], {} });
+          }
+        }
+      }
+    }
+    if (is.otherVertex >= 0 && is.vertex >= 0 && is.related.size() >= 2)
+    {
+      // Around both ends of the edge: the triangles of one or both of its charts within k
+      // rings of either end take an end chart's label.
+      std::vector<std::int64_t> seeds(mesh.fans[is.vertex].begin(), mesh.fans[is.vertex].end());
+      seeds.insert(seeds.end(), mesh.fans[is.otherVertex].begin(), mesh.fans[is.otherVertex].end());
+      for (int k = 0; k <= 3; ++k)
+      {
+        std::vector<std::int64_t> ring = seeds;
+        const auto more = grow(mesh, seeds, k, [](std::int64_t) { return true; }, mark);
+        ring.insert(ring.end(), more.begin(), more.end());
+        std::sort(ring.begin(), ring.end());
+        ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
+        for (std::size_t e = 1; e < is.related.size(); ++e)
+        {
+          const int y = is.related[e];
+          std::vector<std::int64_t> inC, inB, inBoth;
+          for (std::int64_t t : ring)
+          {
+            const int x = cs.chartOfTriangle[t];
+            if (x == is.chart || x == is.related[0])
+            {
+              inBoth.push_back(t);
+              (x == is.chart ? inC : inB).push_back(t);
+            }
+          }
+          out.push_back({ inC, cs.chartLabel[y], {} });
+          out.push_back({ inB, cs.chartLabel[y], {} });
+          out.push_back({ inBoth, cs.chartLabel[y], {} });
+        }
+      }
+    }
+    if (is.otherVertex >= 0)
+    {
+      // The far end's 0-2 rings take the label of a chart around it.
+      const auto& fan = mesh.fans[is.otherVertex];
+      const std::vector<std::int64_t> seeds(fan.begin(), fan.end());
+      for (int k = 0; k <= 2; ++k)
+      {
+        std::vector<std::int64_t> ring = seeds;
+        const auto more = grow(mesh, seeds, k, [](std::int64_t) { return true; }, mark);
+        ring.insert(ring.end(), more.begin(), more.end());
+        for (int x : cs.chartsOfVertex[is.otherVertex])
+        {
+          out.push_back({ ring, cs.chartLabel[x], {} });
+        }
+      }
+    }
     if (is.kind == ChartIssue::Kind::Chord)
     {
       // The chord repair of the labeling step, as one move.

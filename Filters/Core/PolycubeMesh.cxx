@@ -8,6 +8,7 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <set>
 #include <sstream>
 
 namespace hexshell
@@ -225,6 +226,7 @@ ChartStructure analyzeCharts(const PolycubeMesh& mesh, const std::vector<int>& l
       cs.corners.push_back(v);
     }
     std::string why; // built only for an issue (this loop runs over every vertex)
+    int pairA = -1, pairB = -1; // the first pair of opposite charts that meet here
     if (runs >= 2 && distinct < runs)
     {
       why = "a chart touches itself at a vertex (pinched chart: " + std::to_string(runs) +
@@ -252,6 +254,11 @@ ChartStructure analyzeCharts(const PolycubeMesh& mesh, const std::vector<int>& l
               continue;
             }
             oppositePairs[key] = std::make_pair(cs.issues.size(), 1);
+            if (pairA < 0)
+            {
+              pairA = cv[a];
+              pairB = cv[b];
+            }
             why += std::string("opposite labels ") + labelName(cs.chartLabel[cv[a]]) +
               " (chart " + std::to_string(cv[a]) + ") and " + labelName(cs.chartLabel[cv[b]]) +
               " (chart " + std::to_string(cv[b]) + ") meet";
@@ -264,8 +271,12 @@ ChartStructure analyzeCharts(const PolycubeMesh& mesh, const std::vector<int>& l
       ChartIssue is;
       is.kind = ChartIssue::Kind::Corner;
       is.vertex = v;
-      is.chart = cv[0];
-      is.label = cs.chartLabel[cv[0]];
+      is.chart = pairA >= 0 ? pairA : cv[0];
+      is.label = cs.chartLabel[is.chart];
+      if (pairB >= 0)
+      {
+        is.related.push_back(pairB);
+      }
       is.reason = why;
       cs.issues.push_back(is);
     }
@@ -328,6 +339,7 @@ ChartStructure analyzeCharts(const PolycubeMesh& mesh, const std::vector<int>& l
   {
     int c;
     std::int64_t a, b;
+    int n; ///< the chart across the edge
   };
   std::vector<Next> next;
   for (std::int64_t t = 0; t < nt; ++t)
@@ -339,7 +351,8 @@ ChartStructure analyzeCharts(const PolycubeMesh& mesh, const std::vector<int>& l
       if (cs.chartOfTriangle[mesh.adjacent[t][i]] != c)
       {
         ++boundaryEdges[c];
-        next.push_back({ c, mesh.tris[t][i], mesh.tris[t][(i + 1) % 3] });
+        next.push_back({ c, mesh.tris[t][i], mesh.tris[t][(i + 1) % 3],
+          cs.chartOfTriangle[mesh.adjacent[t][i]] });
       }
     }
   }
@@ -359,8 +372,48 @@ ChartStructure analyzeCharts(const PolycubeMesh& mesh, const std::vector<int>& l
     }
     return -1;
   };
+
+  // Plane groups, as the embedding makes them: charts of one axis that share a vertex lie on
+  // one plane. A polycube edge between charts of axes a and b runs along the third axis t;
+  // when the t-charts at its two end corners are of one group, the edge has zero length.
+  std::vector<int> group(nc);
+  std::iota(group.begin(), group.end(), 0);
+  auto findGroup = [&group](int c) {
+    while (group[c] != c)
+    {
+      c = group[c] = group[group[c]];
+    }
+    return c;
+  };
+  for (std::int64_t v = 0; v < nv; ++v)
+  {
+    const auto& cv = cs.chartsOfVertex[v];
+    for (std::size_t a = 0; a < cv.size(); ++a)
+    {
+      for (std::size_t b = a + 1; b < cv.size(); ++b)
+      {
+        if (labelAxis(cs.chartLabel[cv[a]]) == labelAxis(cs.chartLabel[cv[b]]))
+        {
+          group[findGroup(cv[a])] = findGroup(cv[b]);
+        }
+      }
+    }
+  }
+  auto groupAt = [&](std::int64_t v, int axis) {
+    for (int c : cs.chartsOfVertex[v])
+    {
+      if (labelAxis(cs.chartLabel[c]) == axis)
+      {
+        return findGroup(c);
+      }
+    }
+    return -1;
+  };
+  std::set<std::pair<int, int>> zeroLengthEdges;
+
   std::vector<int> loops(nc, 0);
   std::vector<std::vector<int>> loopCorners(nc);
+  std::vector<std::int64_t> loopEdges;
   for (std::size_t k = 0; k < next.size(); ++k)
   {
     if (used[k])
@@ -369,10 +422,12 @@ ChartStructure analyzeCharts(const PolycubeMesh& mesh, const std::vector<int>& l
     }
     const int c = next[k].c;
     int corners = 0;
+    loopEdges.clear();
     std::int64_t e = static_cast<std::int64_t>(k);
     while (e >= 0)
     {
       used[e] = 1;
+      loopEdges.push_back(e);
       if (cs.chartsOfVertex[next[e].b].size() >= 3)
       {
         ++corners;
@@ -381,6 +436,70 @@ ChartStructure analyzeCharts(const PolycubeMesh& mesh, const std::vector<int>& l
     }
     ++loops[c];
     loopCorners[c].push_back(corners);
+
+    // The loop's polycube edges, from corner to corner (each edge once: from its lower chart).
+    std::size_t first = loopEdges.size();
+    for (std::size_t i = 0; i < loopEdges.size(); ++i)
+    {
+      if (cs.chartsOfVertex[next[loopEdges[i]].a].size() >= 3)
+      {
+        first = i;
+        break;
+      }
+    }
+    if (corners < 2 || first == loopEdges.size())
+    {
+      continue;
+    }
+    const std::size_t m = loopEdges.size();
+    for (std::size_t i = 0; i < m;)
+    {
+      const Next& start = next[loopEdges[(first + i) % m]];
+      std::size_t j = i;
+      while (cs.chartsOfVertex[next[loopEdges[(first + j) % m]].b].size() < 3)
+      {
+        ++j;
+      }
+      const Next& end = next[loopEdges[(first + j) % m]];
+      const std::size_t edgeLength = j - i + 1;
+      i = j + 1;
+      const int b = start.n;
+      const int la = labelAxis(cs.chartLabel[c]), lb = labelAxis(cs.chartLabel[b]);
+      if (c > b || la == lb || end.n != b)
+      {
+        continue;
+      }
+      const int g0 = groupAt(start.a, 3 - la - lb);
+      if (g0 >= 0 && g0 == groupAt(end.b, 3 - la - lb) &&
+        zeroLengthEdges.insert(std::make_pair(c, b)).second)
+      {
+        ChartIssue is;
+        is.kind = ChartIssue::Kind::Edge;
+        is.chart = c;
+        is.label = cs.chartLabel[c];
+        is.vertex = start.a;
+        int endChart = -1, otherEnd = -1;
+        for (int x : cs.chartsOfVertex[start.a])
+        {
+          endChart = labelAxis(cs.chartLabel[x]) == 3 - la - lb ? x : endChart;
+        }
+        for (int x : cs.chartsOfVertex[end.b])
+        {
+          otherEnd = labelAxis(cs.chartLabel[x]) == 3 - la - lb ? x : otherEnd;
+        }
+        is.otherVertex = end.b;
+        is.related = { b, endChart };
+        if (otherEnd != endChart)
+        {
+          is.related.push_back(otherEnd);
+        }
+        is.reason = "its edge with chart " + std::to_string(b) + " (" +
+          labelName(cs.chartLabel[b]) + ", " + std::to_string(edgeLength) +
+          " mesh edges long) has both ends on the plane of chart " + std::to_string(endChart) +
+          " (the edge would have zero length)";
+        cs.issues.push_back(is);
+      }
+    }
   }
   for (int c = 0; c < nc; ++c)
   {

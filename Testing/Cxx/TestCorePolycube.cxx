@@ -222,6 +222,45 @@ int TestCorePolycube(int, char*[])
     foundCentre |= is.vertex >= 0 && xyz[3 * is.vertex] == 2 && xyz[3 * is.vertex + 1] == 2;
   }
   ok &= check("corner of four charts: reported at the face centre", foundCentre);
+  // A polycube edge whose two ends lie on one plane: an island in the +Z face, its left half
+  // +X and its right half +Y. Their edge (along Z, at x = 2 from y = 1 to 3) starts and ends
+  // on the +Z chart, so it would have zero length on P0.
+  std::vector<int> island = labels;
+  for (std::size_t t = 0; t < tris.size(); ++t)
+  {
+    double c[3] = { 0, 0, 0 };
+    for (int k = 0; k < 3; ++k)
+    {
+      for (int d = 0; d < 3; ++d)
+      {
+        c[d] += xyz[3 * tris[t][k] + d] / 3;
+      }
+    }
+    if (labels[t] == 4 && c[0] > 1 && c[0] < 3 && c[1] > 1 && c[1] < 3)
+    {
+      island[t] = c[0] < 2 ? 0 : 2;
+    }
+  }
+  // The island's two edges with the +Z chart are degenerate as well (each starts and ends on
+  // the other half's plane): three issues, one per edge.
+  const ChartStructure csi = analyzeCharts(mesh, island);
+  int zeroLength = 0, islandEdge = 0;
+  for (const auto& is : csi.issues)
+  {
+    if (is.kind != ChartIssue::Kind::Edge)
+    {
+      continue;
+    }
+    ++zeroLength;
+    const double* p = &xyz[3 * is.vertex];
+    const double* q = &xyz[3 * is.otherVertex];
+    ok &= check("zero-length edge: ends at the island's corners",
+      p[0] == 2 && q[0] == 2 && p[2] == 4 && q[2] == 4 && std::abs(p[1] - q[1]) == 2);
+    islandEdge += is.related.size() == 2 && csi.chartLabel[is.related[1]] == 4 &&
+      labelAxis(is.label) != 2 && labelAxis(csi.chartLabel[is.related[0]]) != 2;
+  }
+  ok &= checkNear("zero-length edges: reported once each", zeroLength, 3, 0);
+  ok &= checkNear("zero-length edge between +X and +Y: on the +Z chart's plane", islandEdge, 1, 0);
 
   // Automatic: a UV sphere and a round torus.
   std::vector<double> sx;
