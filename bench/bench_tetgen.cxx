@@ -12,8 +12,9 @@
 //  - tri: the integral curve from the centroid of an M0 triangle (the sweep starts curves
 //    anywhere on M0, not only at its vertices).
 // A path's count is the number of distinct tets that contain its points sampled every
-// thickness / 64 (the ends excluded), so a tet only grazed at an edge may be missed: the counts
-// are lower bounds. Up to --paths N (default 1000) evenly spread M0 vertices (and as many
+// thickness / 64 (the ends excluded; Filters/HexShellTetCrossings.h, as in
+// TestShellTetMesherModels), so a tet only grazed at an edge may be missed: the counts are
+// lower bounds. Up to --paths N (default 1000) evenly spread M0 vertices (and as many
 // triangles) are used. --worst K prints the K curves crossing the fewest tets, with the
 // angle between the curve's chord and the closest-point segment, and the tets crossed.
 // In the same run, the peer: one plain TetGen -pY call on the same input (the constrained
@@ -23,6 +24,7 @@
 //
 // usage: bench_tetgen [--percent P] [--both-signs | --outward] [--compare] [--paths N] [model ...]
 //        (models from $HEXSHELL_MODELS_DIR or ../shared/models)
+#include "HexShellTetCrossings.h"
 #include "vtkHexShellSurfaceReader.h"
 #include "vtkOffsetShell.h"
 #include "vtkShellHarmonicField.h"
@@ -127,49 +129,6 @@ struct Stats
   int paths = 0;
 };
 
-/// Distinct tets containing the points of the polyline sampled every `step` (ends excluded).
-int tetsAlong(const std::vector<double>& line, vtkStaticCellLocator* locator, double step,
-  vtkGenericCell* cell, std::vector<vtkIdType>& seen)
-{
-  seen.clear();
-  const std::size_t n = line.size() / 3;
-  double total = 0.0;
-  for (std::size_t i = 1; i < n; ++i)
-  {
-    total += std::sqrt(vtkMath::Distance2BetweenPoints(&line[3 * i - 3], &line[3 * i]));
-  }
-  if (n < 2 || total <= 0.0)
-  {
-    return 0;
-  }
-  const int samples = std::max(8, static_cast<int>(std::ceil(total / step)));
-  std::size_t seg = 1;
-  double segStart = 0.0;
-  double segLength = std::sqrt(vtkMath::Distance2BetweenPoints(&line[0], &line[3]));
-  for (int s = 0; s < samples; ++s)
-  {
-    const double at = (s + 0.5) * total / samples;
-    while (seg + 1 < n && at > segStart + segLength)
-    {
-      segStart += segLength;
-      ++seg;
-      segLength = std::sqrt(vtkMath::Distance2BetweenPoints(&line[3 * seg - 3], &line[3 * seg]));
-    }
-    const double f = segLength > 0 ? std::min(1.0, (at - segStart) / segLength) : 0.0;
-    double x[3], pc[3], w[4];
-    for (int c = 0; c < 3; ++c)
-    {
-      x[c] = line[3 * seg - 3 + c] + f * (line[3 * seg + c] - line[3 * seg - 3 + c]);
-    }
-    const vtkIdType id = locator->FindCell(x, 0.0, cell, pc, w);
-    if (id >= 0 && std::find(seen.begin(), seen.end(), id) == seen.end())
-    {
-      seen.push_back(id);
-    }
-  }
-  return static_cast<int>(seen.size());
-}
-
 Stats summarize(std::vector<int> counts)
 {
   Stats s;
@@ -248,7 +207,7 @@ void crossings(vtkPolyData* shell, vtkUnstructuredGrid* mesh, double thickness, 
     shell->GetPoint(v, p);
     surf->FindClosestPoint(p, q, cell, cid, sub, d2);
     const std::vector<double> line{ p[0], p[1], p[2], q[0], q[1], q[2] };
-    counts.push_back(tetsAlong(line, vol, step, cell, scratch));
+    counts.push_back(hexshell::cellsAlongPolyline(line, vol, step, &scratch));
     double u[3] = { q[0] - p[0], q[1] - p[1], q[2] - p[2] };
     vtkMath::Normalize(u);
     segDirection.insert(segDirection.end(), u, u + 3);
@@ -320,7 +279,7 @@ void crossings(vtkPolyData* shell, vtkUnstructuredGrid* mesh, double thickness, 
     {
       curves->GetPoint(ids[i], &line[3 * i]);
     }
-    const int crossed = tetsAlong(line, vol, step, cell, scratch);
+    const int crossed = hexshell::cellsAlongPolyline(line, vol, step, &scratch);
     const vtkIdType sid = seedId ? static_cast<vtkIdType>(seedId->GetTuple1(c)) : c;
     paths.push_back({ crossed, c });
     if (sid >= static_cast<vtkIdType>(chosen.size()))
@@ -365,7 +324,7 @@ void crossings(vtkPolyData* shell, vtkUnstructuredGrid* mesh, double thickness, 
       k, atVertex ? "vertex" : "centroid", atVertex ? static_cast<long long>(chosen[s]) : s,
       line[0], line[1], line[2], paths[k].count, atVertex ? segCounts[s] : -1, length, chord,
       thickness, angle);
-    tetsAlong(line, vol, step, cell, scratch);
+    hexshell::cellsAlongPolyline(line, vol, step, &scratch);
     for (vtkIdType t : scratch)
     {
       vtkIdType np;

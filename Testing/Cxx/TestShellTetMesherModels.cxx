@@ -8,11 +8,13 @@
 // under an M1 vertex). The integral curves of the harmonic field (vtkShellHarmonicField, then
 // vtkShellStreamTracer) from every vertex of M0 and from every centroid of an M0 triangle must
 // reach M1 and cross at least three tets, counted as the distinct tets that contain the
-// curve's points sampled every |d|/64 (ends excluded; a lower bound, as in bench_tetgen). No
-// tet may be made of three M0 vertices and one M1 vertex (the mesher splits them), the tets'
-// volume must equal vol(M1) - vol(M0) to 1e-6, and the mesh must stay under 160k tets (90.9k
+// curve's points sampled every |d|/64 (ends excluded; a lower bound; hexshell::cellsAlongCurve
+// of Filters/HexShellTetCrossings.h, which bench_tetgen uses too). No tet may be made of
+// three M0 vertices and one M1 vertex (the mesher splits them), the tets' volume must equal
+// vol(M1) - vol(M0) to 1e-6, and the mesh must stay under 160k tets (90.9k
 // measured; 238k with seed columns on the centroids too, 644k with those and the old bound).
 #include "HexShellTestUtilities.h"
+#include "HexShellTetCrossings.h"
 #include "vtkOffsetShell.h"
 #include "vtkShellHarmonicField.h"
 #include "vtkShellStreamTracer.h"
@@ -21,7 +23,6 @@
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
-#include "vtkGenericCell.h"
 #include "vtkMath.h"
 #include "vtkMeshQuality.h"
 #include "vtkNew.h"
@@ -39,59 +40,6 @@
 #include <vector>
 
 using namespace hexshell_test;
-
-namespace
-{
-/// Distinct tets containing the points of the polyline sampled every `step` (ends excluded).
-int tetsAlong(vtkPolyData* curves, vtkIdType c, vtkStaticCellLocator* locator, double step,
-  vtkGenericCell* cell)
-{
-  const vtkIdType* ids;
-  vtkIdType n;
-  curves->GetCellPoints(c, n, ids);
-  std::vector<double> line(3 * static_cast<std::size_t>(n));
-  double total = 0.0;
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    curves->GetPoint(ids[i], &line[3 * i]);
-    if (i)
-    {
-      total += std::sqrt(vtkMath::Distance2BetweenPoints(&line[3 * i - 3], &line[3 * i]));
-    }
-  }
-  if (n < 2 || total <= 0.0)
-  {
-    return 0;
-  }
-  std::vector<vtkIdType> seen;
-  const int samples = std::max(8, static_cast<int>(std::ceil(total / step)));
-  vtkIdType seg = 1;
-  double segStart = 0.0;
-  double segLength = std::sqrt(vtkMath::Distance2BetweenPoints(&line[0], &line[3]));
-  for (int s = 0; s < samples; ++s)
-  {
-    const double at = (s + 0.5) * total / samples;
-    while (seg + 1 < n && at > segStart + segLength)
-    {
-      segStart += segLength;
-      ++seg;
-      segLength = std::sqrt(vtkMath::Distance2BetweenPoints(&line[3 * seg - 3], &line[3 * seg]));
-    }
-    const double f = segLength > 0 ? std::min(1.0, (at - segStart) / segLength) : 0.0;
-    double x[3], pc[3], w[4];
-    for (int k = 0; k < 3; ++k)
-    {
-      x[k] = line[3 * seg - 3 + k] + f * (line[3 * seg + k] - line[3 * seg - 3 + k]);
-    }
-    const vtkIdType id = locator->FindCell(x, 0.0, cell, pc, w);
-    if (id >= 0 && std::find(seen.begin(), seen.end(), id) == seen.end())
-    {
-      seen.push_back(id);
-    }
-  }
-  return static_cast<int>(seen.size());
-}
-}
 
 int TestShellTetMesherModels(int, char*[])
 {
@@ -236,7 +184,6 @@ int TestShellTetMesherModels(int, char*[])
   vtkNew<vtkStaticCellLocator> locator;
   locator->SetDataSet(mesh);
   locator->BuildLocator();
-  vtkNew<vtkGenericCell> cell;
   int fewest[2] = { 1 << 30, 1 << 30 };
   vtkIdType under3[2] = { 0, 0 }, notReached = 0;
   for (vtkIdType c = 0; c < curves->GetNumberOfCells(); ++c)
@@ -247,7 +194,7 @@ int TestShellTetMesherModels(int, char*[])
       continue;
     }
     const int kind = seedId->GetTuple1(c) < n0 ? 0 : 1;
-    const int crossed = tetsAlong(curves, c, locator, d / 64.0, cell);
+    const int crossed = hexshell::cellsAlongCurve(curves, c, locator, d / 64.0);
     fewest[kind] = std::min(fewest[kind], crossed);
     under3[kind] += crossed < 3;
   }
