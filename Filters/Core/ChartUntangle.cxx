@@ -276,7 +276,7 @@ int minimize(const Energy& energy, std::vector<double>& x, int maximumIterations
 ChartUntangleResult untangleChart(std::vector<double>& uv,
   const std::vector<std::array<std::int64_t, 3>>& tris,
   const std::vector<std::array<double, 6>>& reference, const std::vector<char>& free,
-  int maximumOuterIterations, int maximumSteps)
+  int maximumOuterIterations, int maximumSteps, bool improve)
 {
   ChartUntangleResult res;
   const std::int64_t nv = static_cast<std::int64_t>(uv.size() / 2);
@@ -352,7 +352,7 @@ ChartUntangleResult untangleChart(std::vector<double>& uv,
   Energy energy(uv, elements, unknownOf);
   std::int64_t startInverted = 0;
   double detmin = energy.minimumDeterminant(x, &startInverted);
-  if (nu == 0 || startInverted == 0)
+  if (nu == 0 || (startInverted == 0 && !(improve && detmin > 0)))
   {
     res.minimumDeterminant = detmin;
     res.inverted = startInverted;
@@ -383,7 +383,7 @@ ChartUntangleResult untangleChart(std::vector<double>& uv,
   std::int64_t inverted = 0;
   res.minimumDeterminant = energy.minimumDeterminant(x, &inverted);
   res.inverted = inverted;
-  if (inverted < startInverted)
+  if (inverted < startInverted || (improve && startInverted == 0 && inverted == 0 && res.minimumDeterminant > 0))
   {
     for (std::int64_t v = 0; v < nv; ++v)
     {

@@ -42,12 +42,14 @@ struct ChartUntangleResult : Result
  * three corners in a 2D reference frame (6 doubles, counter-clockwise, e.g. the triangle of the
  * input surface laid flat). `uv` is changed only if the result has fewer inverted triangles
  * than the start. At most `maximumOuterIterations` values of eps and `maximumSteps` L-BFGS steps
- * in all (each costs about two evaluations over the triangles).
+ * in all (each costs about two evaluations over the triangles). With `improve`, a map that
+ * starts without inverted triangles is optimised too (the barrier keeps it so) and kept if it
+ * ends without one.
  */
 ChartUntangleResult untangleChart(std::vector<double>& uv,
   const std::vector<std::array<std::int64_t, 3>>& tris,
   const std::vector<std::array<double, 6>>& reference, const std::vector<char>& free,
-  int maximumOuterIterations = 40, int maximumSteps = 12000);
+  int maximumOuterIterations = 40, int maximumSteps = 12000, bool improve = false);
 }
 
 #endif

@@ -23,14 +23,20 @@
  *  4. positions: per axis, one unknown per chart plane and per free vertex coordinate, a
  *     positive-weight least squares toward the (deformed) edge vectors; chart planes are then
  *     quantized to the lattice u Z (longest path over the plane orders) while every polycube
- *     edge keeps its direction (from the convexity of the target along the whole edge) and a
- *     length >= u, and parallel edges of one chart that face each other keep their order
- *     and stay apart; the free coordinates are solved again; where triangles flip, the chart
- *     boundaries are re-placed (least squares made monotone along each edge, or arc length)
+ *     edge keeps its direction (one order per pair of planes, voted by the convexity of the
+ *     target along the edges between them, then reversed where that makes every chart polygon
+ *     turn +4 quarter turns around its outer loop and -4 around each hole) and a length >= u,
+ *     and parallel edges of one chart that face each other keep their order and stay apart
+ *     (the most clearly separated first, skipping any that would close a cycle); a polygon
+ *     that still turns wrongly, or a corner where a chart has one triangle and a 270-degree
+ *     angle, is reported as an Embedding issue of its chart; the free coordinates are solved
+ *     again; where triangles flip, the chart boundaries are re-placed (least squares made
+ *     monotone along each edge, or arc length)
  *     and each chart's interior by least squares or a Tutte embedding, charts that still fold
  *     are untangled with a barrier (ChartUntangle.h, Garanzha et al. 2021), and each candidate
  *     by Gauss-Seidel moves of vertices into their kernels (2D in a chart, 1D along a
- *     polycube edge; a move never flips a triangle);
+ *     polycube edge; a move never flips a triangle); flips left (at most 200) are untangled
+ *     by the barrier again on patches of 2, 4, 8, 16 rings around them;
  *  5. check: every triangle on its chart's plane and of positive area seen along its label's
  *     outward axis.
  */

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numeric>
 #include <sstream>
 
@@ -228,6 +229,382 @@ bool solveAxis(const PolycubeMesh& mesh, const std::vector<double>& target,
     unknownValues->assign(x.data(), x.data() + nUnknowns);
   }
   return true;
+}
+
+/// The order of two planes of one axis that polycube edges run between: every edge between
+/// them runs the same way along the axis.
+struct PlaneRelation
+{
+  int axis, lo, hi;      ///< planes lo < hi (indices) of one axis
+  double vote;           ///< > 0: the geometry wants plane lo below plane hi
+  double continuousVote; ///< the same from the continuous solve
+  int orientation;       ///< +1: plane lo below plane hi on P0, -1: above
+};
+
+/// Orientations of the plane relations (the directions of the polycube edges). Each starts
+/// from its vote (the convexity of the target along its edges); then, where a chart's polygon
+/// would not turn once around positively (a rectilinear polygon turns +4 quarter turns along
+/// its outer loop and -4 along each hole, counting +1 at each left and -1 at each right
+/// corner), single relations are reversed, the one that lowers the total turning error most
+/// and costs the least vote first, as long as the orders of each axis stay acyclic. A polygon
+/// with the wrong turning number cannot be simple, so no interior embedding of it can be free
+/// of flips (blub: two small charts came out mirrored, two large ones turned twice).
+std::vector<ChartIssue> chooseEdgeDirections(const PolycubeMesh& mesh, const ChartStructure& cs,
+  const std::vector<double>& target, const std::vector<Segment>& segs,
+  const std::vector<int>& segRelation, const std::vector<int>& segSense,
+  std::vector<PlaneRelation>& relations, bool search)
+{
+  if (search)
+  {
+    for (PlaneRelation& r : relations)
+    {
+      r.orientation = r.vote > 0 ? 1 : (r.vote < 0 ? -1 : (r.continuousVote >= 0 ? 1 : -1));
+    }
+  }
+  const int nc = cs.numberOfCharts();
+  // Loops of each chart as cycles of (segment, forward): chart A of a segment walks it
+  // from -> to, chart B to -> from (each keeps its chart on the left).
+  struct Step
+  {
+    int seg;
+    bool forward;
+  };
+  std::map<std::pair<int, std::int64_t>, std::vector<Step>> startsAt;
+  for (std::size_t k = 0; k < segs.size(); ++k)
+  {
+    startsAt[{ segs[k].chartA, segs[k].from }].push_back({ static_cast<int>(k), true });
+    startsAt[{ segs[k].chartB, segs[k].to }].push_back({ static_cast<int>(k), false });
+  }
+  struct Loop
+  {
+    int chart;
+    std::vector<Step> steps;
+    int required;
+    double area;
+    std::vector<char> singleFan; ///< per step: its end corner has one triangle of the chart
+  };
+  std::vector<Loop> loops;
+  std::map<std::pair<int, std::int64_t>, std::size_t> used;
+  for (auto& kv : startsAt)
+  {
+    while (used[kv.first] < kv.second.size())
+    {
+      auto key = kv.first;
+      Loop loop;
+      loop.chart = key.first;
+      loop.area = 0;
+      const int l = cs.chartLabel[loop.chart], ax = labelAxis(l), pu = (ax + 1) % 3, pv = (ax + 2) % 3;
+      bool closed = false;
+      for (std::size_t guard = 0; guard <= segs.size(); ++guard)
+      {
+        auto it = startsAt.find(key);
+        if (it == startsAt.end() || used[key] >= it->second.size())
+        {
+          break;
+        }
+        const Step st = it->second[used[key]++];
+        loop.steps.push_back(st);
+        const Segment& sg = segs[st.seg];
+        const std::size_t n = sg.chain.size();
+        for (std::size_t j = 0; j + 1 < n; ++j)
+        {
+          const std::int64_t p = st.forward ? sg.chain[j] : sg.chain[n - 1 - j];
+          const std::int64_t q = st.forward ? sg.chain[j + 1] : sg.chain[n - 2 - j];
+          loop.area += target[3 * p + pu] * target[3 * q + pv] - target[3 * q + pu] * target[3 * p + pv];
+        }
+        const std::int64_t end = st.forward ? sg.to : sg.from;
+        key = { loop.chart, end };
+        if (key == kv.first)
+        {
+          closed = true;
+          break;
+        }
+      }
+      loop.area *= 0.5 * labelSign(l);
+      if (closed)
+      {
+        for (const Step& st : loop.steps)
+        {
+          const std::int64_t v = st.forward ? segs[st.seg].to : segs[st.seg].from;
+          int inChart = 0;
+          for (std::int64_t t : mesh.fans[v])
+          {
+            inChart += cs.chartOfTriangle[t] == loop.chart;
+          }
+          loop.singleFan.push_back(inChart == 1);
+        }
+        loops.push_back(std::move(loop));
+      }
+    }
+  }
+  // The outer loop of each chart: the one of the largest signed area in the target.
+  std::vector<int> outer(nc, -1);
+  for (std::size_t k = 0; k < loops.size(); ++k)
+  {
+    int& o = outer[loops[k].chart];
+    if (o < 0 || loops[k].area > loops[o].area)
+    {
+      o = static_cast<int>(k);
+    }
+  }
+  for (std::size_t k = 0; k < loops.size(); ++k)
+  {
+    loops[k].required = outer[loops[k].chart] == static_cast<int>(k) ? 4 : -4;
+  }
+  auto turning = [&](const Loop& loop, bool& known, int* badReflex = nullptr) {
+    const int l = cs.chartLabel[loop.chart], ax = labelAxis(l), pu = (ax + 1) % 3, pv = (ax + 2) % 3;
+    const double sg = labelSign(l);
+    int sum = 0;
+    known = true;
+    const std::size_t n = loop.steps.size();
+    auto dir = [&](const Step& st, int& axis) {
+      const Segment& s = segs[st.seg];
+      const int la = labelAxis(cs.chartLabel[s.chartA]), lb = labelAxis(cs.chartLabel[s.chartB]);
+      axis = 3 - la - lb;
+      const int r = segRelation[st.seg];
+      if (r < 0)
+      {
+        return 0;
+      }
+      const int sigma = segSense[st.seg] * relations[r].orientation;
+      return st.forward ? sigma : -sigma;
+    };
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      int t1 = 0, t2 = 0;
+      const int s1 = dir(loop.steps[k], t1), s2 = dir(loop.steps[(k + 1) % n], t2);
+      if (s1 == 0 || s2 == 0)
+      {
+        known = false;
+        return 0;
+      }
+      double cross = 0;
+      if (t1 == pu && t2 == pv)
+      {
+        cross = sg * s1 * s2;
+      }
+      else if (t1 == pv && t2 == pu)
+      {
+        cross = -sg * s1 * s2;
+      }
+      sum += cross > 0 ? 1 : (cross < 0 ? -1 : 0);
+      if (badReflex && cross < 0 && loop.singleFan[k])
+      {
+        ++*badReflex;
+      }
+    }
+    return sum;
+  };
+  auto error = [&]() {
+    int e = 0;
+    for (const Loop& loop : loops)
+    {
+      bool known = true;
+      int bad = 0;
+      const int tn = turning(loop, known, &bad);
+      if (known)
+      {
+        e += std::abs(tn - loop.required);
+      }
+    }
+    return e;
+  };
+  auto acyclic = [&](int axis) {
+    int G = 0;
+    for (const PlaneRelation& r : relations)
+    {
+      if (r.axis == axis)
+      {
+        G = std::max(G, r.hi + 1);
+      }
+    }
+    std::vector<std::vector<int>> succ(G);
+    std::vector<int> indeg(G, 0);
+    for (const PlaneRelation& r : relations)
+    {
+      if (r.axis == axis)
+      {
+        const int a = r.orientation > 0 ? r.lo : r.hi, b = r.orientation > 0 ? r.hi : r.lo;
+        succ[a].push_back(b);
+        ++indeg[b];
+      }
+    }
+    std::vector<int> ready;
+    for (int g = 0; g < G; ++g)
+    {
+      if (indeg[g] == 0)
+      {
+        ready.push_back(g);
+      }
+    }
+    int done = 0;
+    while (!ready.empty())
+    {
+      const int g = ready.back();
+      ready.pop_back();
+      ++done;
+      for (int h : succ[g])
+      {
+        if (--indeg[h] == 0)
+        {
+          ready.push_back(h);
+        }
+      }
+    }
+    return done == G;
+  };
+  auto candidates = [&]() {
+    std::vector<int> list;
+    std::vector<char> seen(relations.size(), 0);
+    for (const Loop& loop : loops)
+    {
+      bool known = true;
+      int bad = 0;
+      if (turning(loop, known, &bad) != loop.required && known)
+      {
+        for (const Step& st : loop.steps)
+        {
+          const int r = segRelation[st.seg];
+          if (r >= 0 && !seen[r])
+          {
+            seen[r] = 1;
+            list.push_back(r);
+          }
+        }
+      }
+    }
+    return list;
+  };
+  // Reversing a relation loses the vote it agreed with (or gains the one it contradicted).
+  auto flip = [&](int r) {
+    relations[r].orientation = -relations[r].orientation;
+    return -relations[r].orientation * relations[r].vote * 2.0;
+  };
+  int e = error();
+  for (int iteration = 0; search && e > 0 && iteration < 200; ++iteration)
+  {
+    // Single reversals first; where none lowers the error, pairs (the second among the
+    // relations of the loops that the first one leaves wrong).
+    int best1 = -1, best2 = -1, bestE = e;
+    double bestCost = 0;
+    const std::vector<int> first = candidates();
+    for (int depth = 1; depth <= 2 && best1 < 0; ++depth)
+    {
+      for (int r : first)
+      {
+        const bool wasAcyclic = acyclic(relations[r].axis);
+        const double c1 = flip(r);
+        if (!acyclic(relations[r].axis) && wasAcyclic)
+        {
+          flip(r);
+          continue;
+        }
+        if (depth == 1)
+        {
+          const int e2 = error();
+          if (e2 < bestE || (e2 == bestE && best1 >= 0 && c1 < bestCost))
+          {
+            best1 = r;
+            bestE = e2;
+            bestCost = c1;
+          }
+        }
+        else
+        {
+          for (int r2 : candidates())
+          {
+            if (r2 == r)
+            {
+              continue;
+            }
+            const bool was2 = acyclic(relations[r2].axis);
+            const double c2 = flip(r2);
+            if (acyclic(relations[r2].axis) || !was2)
+            {
+              const int e2 = error();
+              if (e2 < bestE || (e2 == bestE && best1 >= 0 && c1 + c2 < bestCost))
+              {
+                best1 = r;
+                best2 = r2;
+                bestE = e2;
+                bestCost = c1 + c2;
+              }
+            }
+            flip(r2);
+          }
+        }
+        flip(r);
+      }
+    }
+    if (best1 < 0)
+    {
+      break;
+    }
+    flip(best1);
+    if (best2 >= 0)
+    {
+      flip(best2);
+    }
+    e = bestE;
+  }
+  // What is still wrong, as issues (every one of them flips a triangle on P0).
+  std::vector<ChartIssue> issues;
+  for (const Loop& loop : loops)
+  {
+    bool known = true;
+    int bad = 0;
+    const int tn = turning(loop, known, &bad);
+    if (!known)
+    {
+      continue;
+    }
+    const int l = cs.chartLabel[loop.chart];
+    if (tn != loop.required)
+    {
+      ChartIssue is;
+      is.kind = ChartIssue::Kind::Embedding;
+      is.chart = loop.chart;
+      is.label = l;
+      std::ostringstream why;
+      why << "its " << (loop.required > 0 ? "outer boundary" : "hole") << " of " << loop.steps.size()
+          << " polycube edges turns " << tn << " quarter turns instead of " << loop.required
+          << " with every order of its neighbours' planes that suits the other charts (its polygon"
+             " cannot be simple: e.g. two charts of one label between the same four planes, one"
+             " of them mirrored; relabel it)";
+      is.reason = why.str();
+      issues.push_back(is);
+    }
+    for (std::size_t k = 0; k < loop.steps.size() && bad > 0; ++k)
+    {
+      if (!loop.singleFan[k])
+      {
+        continue;
+      }
+      // Recount this corner's turn alone.
+      Loop one;
+      one.chart = loop.chart;
+      one.steps = { loop.steps[k], loop.steps[(k + 1) % loop.steps.size()] };
+      one.singleFan = { 1, 0 };
+      int b1 = 0;
+      bool kn = true;
+      turning(one, kn, &b1);
+      if (b1 > 0)
+      {
+        ChartIssue is;
+        is.kind = ChartIssue::Kind::Embedding;
+        is.chart = loop.chart;
+        is.label = l;
+        is.vertex = loop.steps[k].forward ? segs[loop.steps[k].seg].to : segs[loop.steps[k].seg].from;
+        std::ostringstream why;
+        why << "it has a single triangle at corner vertex " << is.vertex
+            << ", where its face turns through 270 degrees: that triangle must flip (give it a"
+               " neighbour's label, or grow the chart there)";
+        is.reason = why.str();
+        issues.push_back(is);
+      }
+    }
+  }
+  return issues;
 }
 
 /// Signed area (w.r.t. the label's outward axis) of triangle t on P0.
@@ -522,8 +899,47 @@ double segmentConvexity(const PolycubeMesh& mesh, const std::vector<double>& x, 
 /// On a valid P0, the vertices of the most squeezed triangles (area ratio to M0's beyond 20
 /// either way, relative to the totals) move to the centre of their kernel where that lowers
 /// the worst ratio of their fan; every move keeps each triangle of the fan positive.
+/// Conformal distortion (s1/s2 + s2/s1)/2 of triangle t from M0 to x (1e300 if degenerate).
+double conformalDistortion(const PolycubeMesh& mesh, const std::vector<double>& x, std::int64_t t)
+{
+  auto frame = [&](const std::vector<double>& p, double q[4]) {
+    const double* p0 = &p[3 * mesh.tris[t][0]];
+    const double* p1 = &p[3 * mesh.tris[t][1]];
+    const double* p2 = &p[3 * mesh.tris[t][2]];
+    const double e1[3] = { p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2] };
+    const double e2[3] = { p2[0] - p0[0], p2[1] - p0[1], p2[2] - p0[2] };
+    const double l1 = std::sqrt(e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2]);
+    const double x2 = l1 > 0 ? (e1[0] * e2[0] + e1[1] * e2[1] + e1[2] * e2[2]) / l1 : 0;
+    const double e2n2 = e2[0] * e2[0] + e2[1] * e2[1] + e2[2] * e2[2];
+    q[0] = l1;
+    q[1] = 0;
+    q[2] = x2;
+    q[3] = std::sqrt(std::max(0.0, e2n2 - x2 * x2));
+  };
+  double a[4], b[4];
+  frame(mesh.xyz, a);
+  frame(x, b);
+  const double detA = a[0] * a[3] - a[2] * a[1];
+  if (std::abs(detA) < 1e-300)
+  {
+    return 1.0;
+  }
+  const double Ai[2][2] = { { a[3] / detA, -a[2] / detA }, { -a[1] / detA, a[0] / detA } };
+  double J[2][2];
+  for (int r = 0; r < 2; ++r)
+  {
+    for (int c = 0; c < 2; ++c)
+    {
+      J[r][c] = b[r] * Ai[0][c] + b[2 + r] * Ai[1][c];
+    }
+  }
+  const double fro = J[0][0] * J[0][0] + J[0][1] * J[0][1] + J[1][0] * J[1][0] + J[1][1] * J[1][1];
+  const double det = std::abs(J[0][0] * J[1][1] - J[0][1] * J[1][0]);
+  return det > 1e-300 * fro ? fro / (2 * det) : 1e300;
+}
+
 void relieveSqueezed(const PolycubeMesh& mesh, const ChartStructure& cs,
-  const std::vector<int>& labels, std::vector<double>& x, int rounds)
+  const std::vector<int>& labels, std::vector<double>& x, int rounds, bool withAngles = false)
 {
   const std::int64_t nt = static_cast<std::int64_t>(mesh.tris.size());
   double totalP = 0;
@@ -542,7 +958,10 @@ void relieveSqueezed(const PolycubeMesh& mesh, const ChartStructure& cs,
       return 1e300;
     }
     const double r = (a / totalP) / (mesh.area[t] / mesh.totalArea);
-    return 0.5 * (r + 1 / r);
+    const double ar = 0.5 * (r + 1 / r);
+    // With angles: a conformal distortion of c counts as an area distortion of 2c (so the
+    // trigger at 20 means c = 10).
+    return withAngles ? std::max(ar, 2.0 * conformalDistortion(mesh, x, t)) : ar;
   };
   auto fanWorst = [&](std::int64_t v) {
     double w = 0;
@@ -825,6 +1244,10 @@ PolycubeResult computeEmbedding(const PolycubeMesh& mesh, const std::vector<int>
     int lo, hi;
   };
   std::array<std::vector<Order>, 3> geometric, continuous;
+  using Relation = PlaneRelation;
+  std::vector<Relation> relations;
+  std::map<long long, int> relationOf;
+  std::vector<int> segRelation(segs.size(), -1), segSense(segs.size(), 0);
   struct Side
   {
     int axis, group;
@@ -868,7 +1291,31 @@ PolycubeResult computeEmbedding(const PolycubeMesh& mesh, const std::vector<int>
     const bool upC = c0 < c1 || (c0 == c1 && dt > 0);
     const bool upG = cv != 0 ? (cross * cv > 0) : (dt > 0 || (dt == 0 && c0 < c1));
     continuous[t].push_back(upC ? Order{ g0, g1 } : Order{ g1, g0 });
-    geometric[t].push_back(upG ? Order{ g0, g1 } : Order{ g1, g0 });
+    // The relation between the planes g0 and g1 of axis t (one per pair of planes: every
+    // segment between them must run the same way) gets this segment's vote, weighted by how
+    // clearly the target turns at it.
+    {
+      const int lo = std::min(g0, g1), hi = std::max(g0, g1);
+      const long long key = (static_cast<long long>(t) * (nc + 1) + lo) * (nc + 1) + hi;
+      auto it = relationOf.find(key);
+      int r = 0;
+      if (it == relationOf.end())
+      {
+        r = static_cast<int>(relations.size());
+        relationOf.emplace(key, r);
+        relations.push_back({ t, lo, hi, 0.0, 0.0, 1 });
+      }
+      else
+      {
+        r = it->second;
+      }
+      const int sense = g0 == lo ? 1 : -1; // sigma = sense * orientation of r
+      const double strength = std::abs(cv) > 0 ? std::abs(cv) : 1e-6 * std::abs(dt);
+      relations[r].vote += strength * (upG ? sense : -sense);
+      relations[r].continuousVote += (upC ? sense : -sense);
+      segRelation[&s - segs.data()] = r;
+      segSense[&s - segs.data()] = sense;
+    }
     double lo = 1e300, hi = -1e300, posA = 0, posB = 0;
     for (std::int64_t v : s.chain)
     {
@@ -887,10 +1334,22 @@ PolycubeResult computeEmbedding(const PolycubeMesh& mesh, const std::vector<int>
       sides[s.chartB].push_back({ a, ga, lo, hi, posB });
     }
   }
+  chooseEdgeDirections(mesh, cs, target, segs, segRelation, segSense, relations, true);
+  for (const Relation& r : relations)
+  {
+    geometric[r.axis].push_back(r.orientation > 0 ? Order{ r.lo, r.hi } : Order{ r.hi, r.lo });
+  }
   // Inside one chart, two parallel polygon edges on different planes whose extents overlap
   // face each other (or nest, a hole inside the outer loop): the polygon stays simple only if
   // their order is kept and they stay apart, so their planes are ordered as in the target.
   std::array<std::vector<Order>, 3> withSides = geometric;
+  struct SideOrder
+  {
+    int axis;
+    double separation;
+    Order order;
+  };
+  std::vector<SideOrder> sideOrders;
   for (int c = 0; c < nc; ++c)
   {
     const auto& sc = sides[c];
@@ -903,9 +1362,49 @@ PolycubeResult computeEmbedding(const PolycubeMesh& mesh, const std::vector<int>
         {
           continue;
         }
-        withSides[sc[i].axis].push_back(sc[i].pos < sc[j].pos ? Order{ sc[i].group, sc[j].group }
-                                                              : Order{ sc[j].group, sc[i].group });
+        sideOrders.push_back({ sc[i].axis, std::abs(sc[i].pos - sc[j].pos),
+          sc[i].pos < sc[j].pos ? Order{ sc[i].group, sc[j].group } : Order{ sc[j].group, sc[i].group } });
       }
+    }
+  }
+  // The facing orders join the edge orders most clearly separated first; one that would close
+  // a cycle (contradicting the edge directions or the facing orders before it) is left out.
+  std::sort(sideOrders.begin(), sideOrders.end(),
+    [](const SideOrder& x, const SideOrder& y) { return x.separation > y.separation; });
+  for (const SideOrder& so : sideOrders)
+  {
+    const int d = so.axis;
+    std::vector<std::vector<int>> succ(nGroups[d]);
+    for (const Order& o : withSides[d])
+    {
+      succ[o.lo].push_back(o.hi);
+    }
+    // Does o.hi reach o.lo already?
+    std::vector<char> seen(nGroups[d], 0);
+    std::vector<int> stack(1, so.order.hi);
+    seen[so.order.hi] = 1;
+    bool cycle = false;
+    while (!stack.empty() && !cycle)
+    {
+      const int g = stack.back();
+      stack.pop_back();
+      for (int h : succ[g])
+      {
+        if (h == so.order.lo)
+        {
+          cycle = true;
+          break;
+        }
+        if (!seen[h])
+        {
+          seen[h] = 1;
+          stack.push_back(h);
+        }
+      }
+    }
+    if (!cycle)
+    {
+      withSides[d].push_back(so.order);
     }
   }
   // Longest path over the DAG of plane orders, from the rounded continuous planes: every
@@ -952,8 +1451,9 @@ PolycubeResult computeEmbedding(const PolycubeMesh& mesh, const std::vector<int>
   std::array<std::vector<long long>, 3> q;
   for (int d = 0; d < 3; ++d)
   {
-    if (!quantize(d, withSides[d], q[d]) && !quantize(d, geometric[d], q[d]) &&
-      !quantize(d, continuous[d], q[d]))
+    const bool qs = quantize(d, withSides[d], q[d]);
+    const bool qg = !qs && quantize(d, geometric[d], q[d]);
+    if (!qs && !qg && !quantize(d, continuous[d], q[d]))
     {
       ChartIssue is;
       is.kind = ChartIssue::Kind::Embedding;
@@ -963,6 +1463,19 @@ PolycubeResult computeEmbedding(const PolycubeMesh& mesh, const std::vector<int>
       is.reason = why.str();
       res.issues.push_back(is);
     }
+  }
+
+  // The turning of every chart polygon with the planes as quantized (the fallbacks above can
+  // change the directions): a polygon that does not turn once around cannot be simple.
+  for (Relation& r : relations)
+  {
+    const long long dq = q[r.axis][r.hi] - q[r.axis][r.lo];
+    r.orientation = dq > 0 ? 1 : (dq < 0 ? -1 : 0);
+  }
+  {
+    const std::vector<ChartIssue> turns =
+      chooseEdgeDirections(mesh, cs, target, segs, segRelation, segSense, relations, false);
+    res.issues.insert(res.issues.end(), turns.begin(), turns.end());
   }
 
   // Phase 4c: planes fixed at the lattice, free coordinates solved again.
@@ -1232,6 +1745,160 @@ PolycubeResult computeEmbedding(const PolycubeMesh& mesh, const std::vector<int>
         res.coordinates = x;
       }
     }
+    // The barrier on patches: the triangles of the same chart within `radius` edge rings of
+    // the seed triangles. Only vertices inside the chart whose whole fan is in the patch move,
+    // so no triangle outside the patch changes. With `improve`, patches without a fold are
+    // optimised too (the barrier's energy: conformal plus area distortion).
+    auto patchBarrier = [&](std::vector<double>& x, const std::vector<std::int64_t>& seeds,
+                          int radius, bool improve) {
+      std::vector<char> inPatch(nt, 0);
+      std::vector<std::int64_t> frontier = seeds;
+      for (std::int64_t t : seeds)
+      {
+        inPatch[t] = 1;
+      }
+      for (int r = 0; r < radius; ++r)
+      {
+        std::vector<std::int64_t> next;
+        for (std::int64_t t : frontier)
+        {
+          for (int i = 0; i < 3; ++i)
+          {
+            const std::int64_t n = mesh.adjacent[t][i];
+            if (!inPatch[n] && cs.chartOfTriangle[n] == cs.chartOfTriangle[t])
+            {
+              inPatch[n] = 1;
+              next.push_back(n);
+            }
+          }
+        }
+        frontier.swap(next);
+      }
+      std::vector<std::vector<std::int64_t>> patchOfChart(nc);
+      for (std::int64_t t = 0; t < nt; ++t)
+      {
+        if (inPatch[t])
+        {
+          patchOfChart[cs.chartOfTriangle[t]].push_back(t);
+        }
+      }
+      std::vector<std::int64_t> local(nv, -1);
+      for (int c = 0; c < nc; ++c)
+      {
+        if (patchOfChart[c].empty())
+        {
+          continue;
+        }
+        const int l = cs.chartLabel[c], ax = labelAxis(l), pu = (ax + 1) % 3, pv = (ax + 2) % 3;
+        const double sg = labelSign(l);
+        std::vector<std::int64_t> verts;
+        std::vector<std::array<std::int64_t, 3>> ltris;
+        std::vector<std::array<double, 6>> ref;
+        for (std::int64_t t : patchOfChart[c])
+        {
+          std::array<std::int64_t, 3> lt;
+          for (int k = 0; k < 3; ++k)
+          {
+            const std::int64_t v = mesh.tris[t][k];
+            if (local[v] < 0)
+            {
+              local[v] = static_cast<std::int64_t>(verts.size());
+              verts.push_back(v);
+            }
+            lt[k] = local[v];
+          }
+          ltris.push_back(lt);
+          const double* p0 = &mesh.xyz[3 * mesh.tris[t][0]];
+          const double* p1 = &mesh.xyz[3 * mesh.tris[t][1]];
+          const double* p2 = &mesh.xyz[3 * mesh.tris[t][2]];
+          const double l1 = dist3(p0, p1), l2 = dist3(p0, p2);
+          const double dp = (p1[0] - p0[0]) * (p2[0] - p0[0]) + (p1[1] - p0[1]) * (p2[1] - p0[1]) +
+            (p1[2] - p0[2]) * (p2[2] - p0[2]);
+          const double x2 = l1 > 0 ? dp / l1 : 0.0;
+          ref.push_back({ 0.0, 0.0, l1, 0.0, x2, std::sqrt(std::max(0.0, l2 * l2 - x2 * x2)) });
+        }
+        std::vector<double> uv(2 * verts.size());
+        std::vector<char> freeVertex(verts.size(), 0);
+        for (std::size_t i = 0; i < verts.size(); ++i)
+        {
+          uv[2 * i] = x[3 * verts[i] + pu];
+          uv[2 * i + 1] = sg * x[3 * verts[i] + pv];
+          bool inside = !held[verts[i]];
+          for (std::int64_t t : mesh.fans[verts[i]])
+          {
+            inside = inside && inPatch[t];
+          }
+          freeVertex[i] = inside;
+        }
+        const int steps = static_cast<int>(std::min(20000.0, 4e6 / (2.0 * static_cast<double>(ltris.size()))));
+        untangleChart(uv, ltris, ref, freeVertex, 40, std::max(steps, 50), improve);
+        for (std::size_t i = 0; i < verts.size(); ++i)
+        {
+          x[3 * verts[i] + pu] = uv[2 * i];
+          x[3 * verts[i] + pv] = sg * uv[2 * i + 1];
+          local[verts[i]] = -1;
+        }
+      }
+    };
+    // Few flips left (at most 200): patches of 2, 4, 8, 16 rings around them, with a
+    // generous budget each.
+    for (int radius : { 2, 4, 8, 16 })
+    {
+      std::vector<std::int64_t> list;
+      std::int64_t o = 0, f = 0;
+      checkPolycube(mesh, labels, res.coordinates, o, f, &list);
+      if (f == 0 || o > 0 || f > 200)
+      {
+        break;
+      }
+      std::vector<double> x = res.coordinates;
+      patchBarrier(x, list, radius, false);
+      std::int64_t o2 = 0, f2 = 0;
+      checkPolycube(mesh, labels, x, o2, f2, nullptr);
+      if (o2 == 0 && f2 < f)
+      {
+        if (f2 == 0)
+        {
+          relieveSqueezed(mesh, cs, labels, x, 10, true);
+          checkPolycube(mesh, labels, x, o2, f2, nullptr);
+        }
+        res.coordinates.swap(x);
+      }
+    }
+    // On a valid P0, nearly degenerate triangles (conformal distortion above 10) are
+    // optimised by the barrier on patches of 3 rings around them; kept if P0 stays valid and
+    // the worst conformal distortion drops.
+    {
+      std::int64_t o = 0, f = 0;
+      checkPolycube(mesh, labels, res.coordinates, o, f, nullptr);
+      std::vector<std::int64_t> bad;
+      double worst = 0;
+      for (std::int64_t t = 0; t < nt && o == 0 && f == 0; ++t)
+      {
+        const double c = conformalDistortion(mesh, res.coordinates, t);
+        worst = std::max(worst, c);
+        if (c > 10)
+        {
+          bad.push_back(t);
+        }
+      }
+      if (!bad.empty() && bad.size() < static_cast<std::size_t>(nt / 10))
+      {
+        std::vector<double> x = res.coordinates;
+        patchBarrier(x, bad, 3, true);
+        std::int64_t o2 = 0, f2 = 0;
+        checkPolycube(mesh, labels, x, o2, f2, nullptr);
+        double worst2 = 0;
+        for (std::int64_t t = 0; t < nt; ++t)
+        {
+          worst2 = std::max(worst2, conformalDistortion(mesh, x, t));
+        }
+        if (o2 == 0 && f2 == 0 && worst2 < worst)
+        {
+          res.coordinates.swap(x);
+        }
+      }
+    }
     flippedList.clear();
     checkPolycube(mesh, labels, res.coordinates, res.offPlaneTriangles, res.flippedTriangles, &flippedList);
   }
@@ -1375,8 +2042,9 @@ PolycubeResult computePolycube(const std::vector<double>& xyz, const std::vector
     // A shape-following map that is valid only after the untangling of step 4 can be much
     // more distorted than the cube; then the cube is computed too and kept if both its mean
     // angle and mean area distortion are lower, or if the shape-following map has nearly
-    // degenerate triangles (angle distortion above 100, where the quad mesh can fold:
-    // fandisk) and the cube's worst is lower.
+    // degenerate triangles (angle distortion above 30, where the quad mesh can fold: fandisk's
+    // 21-chart map, max 35, folds quads at half the target edge length; bob's, max 23, and
+    // the bunny's, max 9, do not) and the cube's worst is lower.
     const std::int64_t euler = mesh.numberOfPoints - static_cast<std::int64_t>(tris.size()) / 2;
     if ((!best.valid || best.untangled) && params.cubeFallback && euler == 2)
     {
@@ -1387,7 +2055,7 @@ PolycubeResult computePolycube(const std::vector<double>& xyz, const std::vector
         ? (r.valid &&
             ((r.angleDistortionMean < best.angleDistortionMean &&
                r.areaDistortionMean < best.areaDistortionMean) ||
-              (best.angleDistortionMax > 100 && r.angleDistortionMax < best.angleDistortionMax)))
+              (best.angleDistortionMax > 30 && r.angleDistortionMax < best.angleDistortionMax)))
         : (r.ok() && (r.valid || !have || !best.ok()));
       if (better)
       {

@@ -8,8 +8,8 @@
 // labeling path (the cube-sphere's exact labeling gives 6 charts and 8 corners) and an invalid
 // labeling (reported, PolycubeValid == 0, labels returned as given), fertility, where the
 // automatic labeling gives no valid polycube yet (the flag must agree with the independent
-// check), the bunny and bob (genus 1) with shape-following maps, fandisk through the cube
-// fallback.
+// check), the bunny, bob and kitten (genus 1) with shape-following maps, fandisk through the
+// cube fallback.
 #include "HexShellTestUtilities.h"
 #include "vtkHexShellShapeSource.h"
 #include "vtkPolycubeMap.h"
@@ -102,7 +102,8 @@ long long checkP0(vtkPolyData* out, vtkPolyData* cube, const std::string& what)
 }
 
 bool runCase(vtkPolyData* input, const std::string& what, int chartsLo, int chartsHi,
-  int cornersLo, int cornersHi, bool expectValid = true, double areaMeanHi = 2.0)
+  int cornersLo, int cornersHi, bool expectValid = true, double areaMeanHi = 2.0,
+  double angleMeanHi = -1.0)
 {
   vtkNew<vtkPolycubeMap> f;
   f->SetInputData(input);
@@ -125,7 +126,7 @@ bool runCase(vtkPolyData* input, const std::string& what, int chartsLo, int char
     ok &= checkRange(what + ": charts", charts, chartsLo, chartsHi);
     ok &= checkRange(what + ": corners", corners, cornersLo, cornersHi);
     ok &= checkRange(what + ": mean angle distortion", field(out, "AngleDistortionMean"), 1.0,
-      areaMeanHi > 2.0 ? 1.3 : 2.0);
+      angleMeanHi > 0 ? angleMeanHi : (areaMeanHi > 2.0 ? 1.3 : 2.0));
     ok &= checkRange(what + ": mean area distortion", field(out, "AreaDistortionMean"), 1.0, areaMeanHi);
   }
   return ok;
@@ -288,18 +289,24 @@ int TestPolycubeMap(int, char*[])
   // make valid: a polycube that follows the shape (the bunny's ears get their own charts;
   // measured 25 charts / 46 corners, angle / area distortion mean 1.38 / 1.33; bob, genus 1,
   // 19 / 36, 1.24 / 2.36).
-  const Model organic[] = { { "bunny.obj", 15, 40, 30, 70 }, { "bob_tri.obj", 12, 30, 24, 50 } };
-  const double organicAreaMeanHi[] = { 2.0, 3.0 };
+  // kitten (genus 1): 15 / 28; its last flips (points squeezed next to reflex corners) are
+  // untangled on patches around them and its nearly degenerate triangles optimised there
+  // (measured mean angle / area distortion 1.56 / 1.62).
+  const Model organic[] = { { "bunny.obj", 15, 40, 30, 70 }, { "bob_tri.obj", 12, 30, 24, 50 },
+    { "kitten.nf20k.off", 10, 25, 20, 45 } };
+  const double organicAreaMeanHi[] = { 2.0, 3.0, 2.5 };
+  const double organicAngleMeanHi[] = { -1.0, -1.0, 2.0 };
   for (const Model& m : organic)
   {
     const double areaHi = organicAreaMeanHi[&m - organic];
+    const double angleHi = organicAngleMeanHi[&m - organic];
     const std::string path = modelPath(m.file);
     if (path.empty())
     {
       continue;
     }
     auto pd = readSurface(path);
-    ok &= pd && runCase(pd, m.file, m.chartsLo, m.chartsHi, m.cornersLo, m.cornersHi, true, areaHi);
+    ok &= pd && runCase(pd, m.file, m.chartsLo, m.chartsHi, m.cornersLo, m.cornersHi, true, areaHi, angleHi);
   }
   // A genus-0 model where the shape-following labelings fail: the cube fallback maps it onto
   // one cube (6 charts, 8 corners) without a flip. The angle distortion stays low (measured
