@@ -407,7 +407,14 @@ int vtkShellHexSweep::RequestData(
         double* x = &hexXyz[3 * static_cast<std::size_t>(top)];
         if (!m1Locator->FindClosestPointWithinRadius(x, 1e-6 * diag, closest, cell, cellId, subId, d2))
         {
+          // A curve can reach f = 1 on an interior face whose three vertices lie on M1 (a tet
+          // that bridges a valley of M1), short of M1 itself (fandisk +1%: 68 points, up to
+          // 0.37 thicknesses): snap it onto M1, or it could never slide there.
           m1Locator->FindClosestPoint(x, closest, cell, cellId, subId, d2);
+          if (cellId >= 0)
+          {
+            std::copy(closest, closest + 3, x);
+          }
         }
         if (cellId >= 0)
         {

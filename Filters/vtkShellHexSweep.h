@@ -157,8 +157,12 @@ public:
    * Jacobian of the vertex's hexes): level-0 vertices slide on M0 and level-L vertices on M1
    * (projected onto the surfaces' triangles, so they stay on them to rounding), interior
    * vertices move within four mean edge lengths of their curve point, and no vertex moves
-   * where every hex is at least 0.4. The mesh's worst hex
-   * never gets worse. Off: the hex vertices are exactly the curves' level points.
+   * where every hex is at least 0.4. Level-L points that a curve reached short of M1 (on an
+   * interior tet face whose three vertices lie on M1, where a tet bridges a valley of M1)
+   * are first snapped to M1's closest point. After the untangling, quality rounds (see
+   * Core/HexSweep.h untangleHexes) raise the worst hex further; a round is kept only if it
+   * raised it. The mesh's worst hex never gets worse. Off: the hex vertices are exactly the
+   * curves' level points.
    * Default: true (on).
    */
   vtkSetMacro(Untangle, bool);

@@ -313,6 +313,23 @@ public:
     return (out[0] - p[0]) * (out[0] - p[0]) + (out[1] - p[1]) * (out[1] - p[1]) + (out[2] - p[2]) * (out[2] - p[2]);
   }
 
+  /// Unit normal of triangle t (zero for a degenerate one).
+  void normal(std::int64_t t, double n[3]) const
+  {
+    const double* a = s_.points + 3 * s_.triangles[3 * t];
+    const double* b = s_.points + 3 * s_.triangles[3 * t + 1];
+    const double* c = s_.points + 3 * s_.triangles[3 * t + 2];
+    const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] }, w[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+    n[0] = u[1] * w[2] - u[2] * w[1];
+    n[1] = u[2] * w[0] - u[0] * w[2];
+    n[2] = u[0] * w[1] - u[1] * w[0];
+    const double l = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    for (int i = 0; i < 3; ++i)
+    {
+      n[i] = l > 0 ? n[i] / l : 0;
+    }
+  }
+
   /// Project p, starting at triangle `t` (updated to the closest point's triangle).
   void project(const double* p, std::int64_t& t, double* out) const
   {
@@ -442,7 +459,7 @@ public:
   // happens to be the minimum) is -tau log sum exp(-J / tau) over the corners.
   Local evaluate(std::int64_t v) const
   {
-    const double tau = 0.05;
+    const double tau = tau_;
     Local l;
     double js[64][9];
     int n = 0;
@@ -534,7 +551,13 @@ public:
     std::int64_t bestTriangle = triangle_[v];
     // Better: fewer inverted, or a higher minimum, or (a tie) a higher soft minimum, which
     // lifts the other nearly-worst corners and frees the next move from a plateau.
-    auto better = [](const Local& a, const Local& b) {
+    // In the quality phase (energyMode_) the vertex's hexes' soft minimum alone decides (it
+    // falls monotonically over the sweep of vertices), as long as their worst stays above floor_.
+    auto better = [this](const Local& a, const Local& b) {
+      if (energyMode_)
+      {
+        return a.inverted <= b.inverted && a.minimum >= floor_ && a.soft > b.soft + 1e-9;
+      }
       return (a.inverted < b.inverted && a.minimum >= b.minimum) ||
         (a.inverted <= b.inverted && a.minimum > b.minimum + 1e-12) ||
         (a.inverted <= b.inverted && a.minimum >= b.minimum && a.soft > b.soft + 1e-6);
@@ -568,14 +591,20 @@ public:
       xv[c] = home[c];
       g[c] = (fp - fm) / (2 * delta);
     }
-    const double gn = std::sqrt(norm2(g));
-    if (gn > 0 && std::isfinite(gn))
-    {
+    // A sliding vertex follows the gradient's component in its triangle's plane first (the
+    // normal component only leaves the surface, and the projection would undo it), and the
+    // full gradient too (at a crease the neighbouring triangle's plane may be the one that helps).
+    auto lineSearch = [&](const double* d) {
+      const double dn = std::sqrt(norm2(d));
+      if (!(dn > 0) || !std::isfinite(dn))
+      {
+        return false;
+      }
       // Backtracking from 2h: stop at the first step that is not better than a found one.
       bool found = false;
       for (double t = 2 * h; t > 1e-4 * h; t *= 0.5)
       {
-        const double p[3] = { home[0] + t * g[0] / gn, home[1] + t * g[1] / gn, home[2] + t * g[2] / gn };
+        const double p[3] = { home[0] + t * d[0] / dn, home[1] + t * d[1] / dn, home[2] + t * d[2] / dn };
         const bool improved = tryAt(p);
         if (found && !improved)
         {
@@ -583,7 +612,19 @@ public:
         }
         found = found || improved;
       }
+      return found;
+    };
+    bool found = false;
+    if (constraint_[v] == VertexConstraint::OnM0 || constraint_[v] == VertexConstraint::OnM1)
+    {
+      double n[3];
+      (constraint_[v] == VertexConstraint::OnM0 ? m0_ : m1_).normal(triangle_[v], n);
+      const double gdn = g[0] * n[0] + g[1] * n[1] + g[2] * n[2];
+      const double tangent[3] = { g[0] - gdn * n[0], g[1] - gdn * n[1], g[2] - gdn * n[2] };
+      found = lineSearch(tangent);
     }
+    found = lineSearch(g) || found;
+    const double gn = std::sqrt(norm2(g));
     // Candidate 2: toward the centroid of the neighbours (Laplacian smoothing).
     if (sameKind)
     {
@@ -617,24 +658,14 @@ public:
     return true;
   }
 
-  UntangleResult run()
+  // Gauss-Seidel passes over the movable vertices of the hexes below target, worst first,
+  // until a pass without a move or maximumPasses.
+  void runPhase(double target, UntangleResult& r, std::vector<char>& moved)
   {
-    UntangleResult r;
     const std::size_t nh = quality_.size(), nv = x_.size() / 3;
-    radiusOf_.assign(nv, -1.0);
-    auto summary = [&](double& minimum, std::int64_t& inverted) {
-      minimum = nh ? *std::min_element(quality_.begin(), quality_.end()) : 0;
-      inverted = std::count_if(quality_.begin(), quality_.end(), [](double q) { return q <= 0; });
-    };
-    summary(r.minimumBefore, r.invertedBefore);
-    std::vector<char> moved(nv, 0);
     // A vertex whose hexes did not change since its last failed attempt would fail again:
     // only "dirty" vertices (never tried, or a vertex of one of their hexes moved) are tried.
     std::vector<char> dirty(nv, 1);
-    // Two phases: first the inverted and nearly inverted hexes alone (all the effort where
-    // it matters most), then every hex below the target.
-    const double phaseTarget[2] = { std::min(0.05, params_.targetQuality), params_.targetQuality };
-    for (int phase = 0; phase < 2; ++phase)
     {
       std::fill(dirty.begin(), dirty.end(), 1);
       for (int pass = 0; pass < params_.maximumPasses; ++pass)
@@ -643,7 +674,7 @@ public:
         std::vector<std::int64_t> poor;
         for (std::size_t h = 0; h < nh; ++h)
         {
-          if (quality_[h] < phaseTarget[phase])
+          if (quality_[h] < target)
           {
             poor.push_back(static_cast<std::int64_t>(h));
           }
@@ -688,6 +719,59 @@ public:
         }
       }
     }
+  }
+
+  UntangleResult run()
+  {
+    UntangleResult r;
+    const std::size_t nh = quality_.size(), nv = x_.size() / 3;
+    radiusOf_.assign(nv, -1.0);
+    auto summary = [&](double& minimum, std::int64_t& inverted) {
+      minimum = nh ? *std::min_element(quality_.begin(), quality_.end()) : 0;
+      inverted = std::count_if(quality_.begin(), quality_.end(), [](double q) { return q <= 0; });
+    };
+    summary(r.minimumBefore, r.invertedBefore);
+    std::vector<char> moved(nv, 0);
+    // Two phases: first the inverted and nearly inverted hexes alone (all the effort where
+    // it matters most), then every hex below the target.
+    this->runPhase(std::min(0.05, params_.targetQuality), r, moved);
+    this->runPhase(params_.targetQuality, r, moved);
+    // Quality rounds: a sweep that follows the soft minimum of the poor hexes' corners even
+    // where it lowers a vertex's worst hex for a while (down to a floor), which frees the
+    // configurations where two corners of one hex hold each other down (a Gauss-Seidel step
+    // on the worst value alone cannot raise both), then the max-min sweep again. A round is
+    // kept only if it raised the mesh's worst hex without adding an inverted one.
+    for (int round = 0; round < params_.qualityRounds; ++round)
+    {
+      double minimum = 0;
+      std::int64_t inverted = 0;
+      summary(minimum, inverted);
+      const std::vector<double> x0 = x_, q0 = quality_;
+      const std::vector<std::int64_t> t0 = triangle_;
+      const std::vector<char> moved0 = moved;
+      const std::int64_t moves0 = r.moves;
+      const int passes0 = r.passes;
+      energyMode_ = true;
+      tau_ = params_.qualityTau;
+      floor_ = minimum > 0 ? params_.qualityFloor * minimum : minimum;
+      this->runPhase(params_.targetQuality, r, moved);
+      energyMode_ = false;
+      tau_ = 0.05;
+      this->runPhase(params_.targetQuality, r, moved);
+      double after = 0;
+      std::int64_t invertedAfter = 0;
+      summary(after, invertedAfter);
+      if (!(after > minimum + 1e-6) || invertedAfter > inverted)
+      {
+        x_ = x0;
+        quality_ = q0;
+        triangle_ = t0;
+        moved = moved0;
+        r.moves = moves0;
+        r.passes = passes0;
+        break;
+      }
+    }
     summary(r.minimumAfter, r.invertedAfter);
     r.movedVertices = std::count(moved.begin(), moved.end(), 1);
     return r;
@@ -704,6 +788,9 @@ private:
   std::vector<std::int64_t> hexStart_, hexOf_, nbrStart_, nbrOf_;
   std::vector<double> quality_, start_, radiusOf_;
   double radius2_ = 0;
+  bool energyMode_ = false; // the quality rounds' acceptance (see run)
+  double floor_ = -DBL_MAX; // ... and the worst value a vertex's hexes may fall to there
+  double tau_ = 0.05;       // the soft minimum's temperature
 };
 }
 

@@ -97,6 +97,12 @@ struct UntangleParams
   int maximumPasses = 50;
   /// A vertex stays within this many of its mean incident edge lengths of its start.
   double maximumDisplacement = 4.0;
+  /// Quality rounds after the untangling (see untangleHexes), at most; 0 = none.
+  int qualityRounds = 3;
+  /// The soft minimum's temperature in the quality rounds.
+  double qualityTau = 0.05;
+  /// In a quality round a vertex's hexes may fall to this fraction of the mesh's worst.
+  double qualityFloor = 0.8;
 };
 
 struct UntangleResult : Result
@@ -117,7 +123,15 @@ struct UntangleResult : Result
  * or maximumPasses. Each vertex tries a backtracking line search (steps 2h, h, h/2, ..., h
  * its mean edge length, until a step is no better than the previous one) along the gradient
  * of a soft minimum of its hexes' corner Jacobians, and steps toward the centroid of its edge
- * neighbours; only vertices whose hexes changed since their last attempt are tried again. Trial positions of OnM0 / OnM1 vertices are
+ * neighbours; only vertices whose hexes changed since their last attempt are tried again.
+ * Then up to qualityRounds quality rounds: a pass sequence that accepts a move when it raises
+ * the soft minimum (temperature qualityTau) of the vertex's hexes while their worst stays
+ * above qualityFloor times the mesh's worst (this frees a hex whose two worst corners hold
+ * each other down, which a move of one vertex on the worst value alone cannot raise), then
+ * the max-min passes again; a round that did not raise the mesh's worst hex (or added an
+ * inverted one) is undone and ends the rounds. A sliding vertex searches along the
+ * gradient's component in its triangle's plane as well as along the full gradient. Trial
+ * positions of OnM0 / OnM1 vertices are
  * projected onto the closest point of `m0` / `m1` by a walk over the triangles around the
  * vertex's current triangle (`startTriangle`: one per vertex, the index of the triangle of its
  * surface that it lies on; ignored for Free and Fixed vertices), so they stay on the surface
