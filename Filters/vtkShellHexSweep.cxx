@@ -3,6 +3,7 @@
 #include "vtkShellHexSweep.h"
 
 #include "HexShellHexQuality.h"
+#include "HexShellSweepTools.h"
 #include "HexSweep.h"
 #include "ShellTracer.h"
 
@@ -31,6 +32,7 @@
 #include <atomic>
 #include <cmath>
 #include <sstream>
+#include <string>
 #include <vector>
 
 vtkStandardNewMacro(vtkShellHexSweep);
@@ -161,20 +163,7 @@ int vtkShellHexSweep::RequestData(
   vtkNew<vtkPolyData> m0;
   vtkNew<vtkCellArray> m0Tris;
   std::vector<std::int64_t> m0Ids; // 3 per triangle: tet-mesh point ids
-  for (vtkIdType t = 0; t < nt; ++t)
-  {
-    for (int i = 0; i < 4; ++i)
-    {
-      if (tracer.faceKind(t, i) == 2)
-      {
-        std::int64_t v[3];
-        tracer.faceVertices(t, i, v);
-        const vtkIdType tri[3] = { v[0], v[1], v[2] };
-        m0Tris->InsertNextCell(3, tri);
-        m0Ids.insert(m0Ids.end(), v, v + 3);
-      }
-    }
-  }
+  hexshell::tracerBoundaryTriangles(tracer, nt, 2, m0Ids, m0Tris);
   if (m0Tris->GetNumberOfCells() == 0)
   {
     vtkErrorMacro("The tet mesh has no boundary face on M0 (ShellBoundary 0 / HarmonicField 0): "
@@ -365,20 +354,7 @@ int vtkShellHexSweep::RequestData(
   {
     std::vector<std::int64_t> m1Ids;
     vtkNew<vtkCellArray> m1Tris;
-    for (vtkIdType t = 0; t < nt; ++t)
-    {
-      for (int i = 0; i < 4; ++i)
-      {
-        if (tracer.faceKind(t, i) == 1)
-        {
-          std::int64_t v[3];
-          tracer.faceVertices(t, i, v);
-          const vtkIdType tri[3] = { v[0], v[1], v[2] };
-          m1Tris->InsertNextCell(3, tri);
-          m1Ids.insert(m1Ids.end(), v, v + 3);
-        }
-      }
-    }
+    hexshell::tracerBoundaryTriangles(tracer, nt, 1, m1Ids, m1Tris);
     std::vector<hexshell::VertexConstraint> constraint(static_cast<std::size_t>(nv) * nlev,
       hexshell::VertexConstraint::Free);
     std::vector<std::int64_t> triangle(static_cast<std::size_t>(nv) * nlev, -1);
@@ -423,12 +399,7 @@ int vtkShellHexSweep::RequestData(
         }
       }
     }
-    hexshell::SlideSurface s0, s1;
-    s0.points = s1.points = xyz.data();
-    s0.triangles = m0Ids.data();
-    s0.numberOfTriangles = static_cast<std::int64_t>(m0Ids.size() / 3);
-    s1.triangles = m1Ids.data();
-    s1.numberOfTriangles = static_cast<std::int64_t>(m1Ids.size() / 3);
+    const hexshell::SlideSurface s0(xyz.data(), m0Ids), s1(xyz.data(), m1Ids);
     untangled = hexshell::untangleHexes(hexXyz, hexes, constraint, s0, s1, triangle, hexshell::UntangleParams());
     if (!untangled.ok())
     {
@@ -452,20 +423,6 @@ int vtkShellHexSweep::RequestData(
       levelField->SetValue(v + k * nv, levels.levels[k]);
     }
   }
-  vtkNew<vtkIdTypeArray> connectivity;
-  connectivity->SetNumberOfTuples(static_cast<vtkIdType>(hexes.size()));
-  std::copy(hexes.begin(), hexes.end(), connectivity->GetPointer(0));
-  vtkNew<vtkIdTypeArray> offsets;
-  offsets->SetNumberOfTuples(nh + 1);
-  for (vtkIdType h = 0; h <= nh; ++h)
-  {
-    offsets->SetValue(h, 8 * h);
-  }
-  vtkNew<vtkCellArray> cells;
-  cells->SetData(offsets, connectivity);
-  vtkNew<vtkUnsignedCharArray> types;
-  types->SetNumberOfTuples(nh);
-  types->FillValue(VTK_HEXAHEDRON);
   vtkNew<vtkIntArray> layer, quadId;
   layer->SetName("Layer");
   quadId->SetName("QuadId");
@@ -476,8 +433,7 @@ int vtkShellHexSweep::RequestData(
     layer->SetValue(h, static_cast<int>(h / nq));
     quadId->SetValue(h, static_cast<int>(h % nq));
   }
-  output->SetPoints(points);
-  output->SetCells(types, cells);
+  output->ShallowCopy(hexshell::hexGrid(points, hexes));
   output->GetPointData()->AddArray(levelField);
   output->GetCellData()->AddArray(layer);
   output->GetCellData()->AddArray(quadId);
@@ -509,8 +465,15 @@ int vtkShellHexSweep::RequestData(
       double closest[3], d2 = 0;
       vtkIdType cellId = -1;
       int subId = 0;
-      locator->FindClosestPoint(centre, closest, cell, cellId, subId, d2);
-      const double ratio = thickness > 0 ? std::sqrt(d2) / thickness : 0;
+      // Bounded: only whether the centre is within half a thickness matters (and, for the
+      // message, how far up to two thicknesses); an unbounded search is slow off the surface.
+      double ratio = 0;
+      if (thickness > 0)
+      {
+        ratio = locator->FindClosestPointWithinRadius(centre, 2 * thickness, closest, cell, cellId, subId, d2)
+          ? std::sqrt(d2) / thickness
+          : 2.0;
+      }
       if (ratio > 0.5)
       {
         ++farQuads;
@@ -541,7 +504,7 @@ int vtkShellHexSweep::RequestData(
     if (farQuads)
     {
       why << farQuads << " quads do not follow M0 (their centres lie farther from M0 than half the shell's "
-          << "thickness; worst: quad " << worstQuad << ", " << worstRatio
+          << "thickness; worst: quad " << worstQuad << ", " << (worstRatio >= 2 ? "2 or more" : std::to_string(worstRatio))
           << " thicknesses): the quad mesh is too coarse for M0 there (a polycube map that squeezes a "
              "feature, or a feature thinner than the quads); give a finer or better quad mesh";
     }

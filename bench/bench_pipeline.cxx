@@ -19,6 +19,7 @@
 #include "HexShellErrorCatcher.h"
 #include "HexShellHexQuality.h"
 #include "HexShellMeshChecks.h"
+#include "HexShellSweepTools.h"
 #include "HexShellSurfaceTools.h"
 #include "HexSweep.h"
 #include "vtkHexShellMesher.h"
@@ -162,24 +163,8 @@ Extrusion extrude(vtkPolyData* quadMesh, double d, int layers)
     orientation += nq[0] * dir[0] + nq[1] * dir[1] + nq[2] * dir[2];
   }
   const std::vector<std::int64_t> hexes = hexshell::layeredHexes(quads, np, layers, orientation < 0);
-  const vtkIdType nh = static_cast<vtkIdType>(hexes.size() / 8);
-  vtkNew<vtkIdTypeArray> connectivity, offsets;
-  connectivity->SetNumberOfTuples(static_cast<vtkIdType>(hexes.size()));
-  std::copy(hexes.begin(), hexes.end(), connectivity->GetPointer(0));
-  offsets->SetNumberOfTuples(nh + 1);
-  for (vtkIdType h = 0; h <= nh; ++h)
-  {
-    offsets->SetValue(h, 8 * h);
-  }
-  vtkNew<vtkCellArray> cells;
-  cells->SetData(offsets, connectivity);
-  vtkNew<vtkUnsignedCharArray> types;
-  types->SetNumberOfTuples(nh);
-  types->FillValue(VTK_HEXAHEDRON);
   Extrusion e;
-  e.hexes = vtkSmartPointer<vtkUnstructuredGrid>::New();
-  e.hexes->SetPoints(points);
-  e.hexes->SetCells(types, cells);
+  e.hexes = hexshell::hexGrid(points, hexes);
   e.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return e;
 }

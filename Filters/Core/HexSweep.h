@@ -87,6 +87,15 @@ struct SlideSurface
   const double* points = nullptr;
   const std::int64_t* triangles = nullptr;
   std::int64_t numberOfTriangles = 0;
+
+  SlideSurface() = default;
+  /// Over `points` and the triangles of `triangles` (3 ids each); both must outlive it.
+  SlideSurface(const double* p, const std::vector<std::int64_t>& triangles_)
+    : points(p)
+    , triangles(triangles_.data())
+    , numberOfTriangles(static_cast<std::int64_t>(triangles_.size() / 3))
+  {
+  }
 };
 
 struct UntangleParams

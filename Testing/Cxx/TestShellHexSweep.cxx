@@ -11,6 +11,7 @@
 // sliding vertices stay on their planes, hexScaledJacobian equals vtkMeshQuality's), and the
 // filter on a quad mesh of the sphere folded at one vertex: inverted hexes without it, none
 // with it, every level-0 / level-L vertex still on M0 / M1, and the volume kept.
+#include "HexShellSweepTools.h"
 #include "HexShellTestUtilities.h"
 #include "HexSweep.h"
 #include "vtkHexShellShapeSource.h"
@@ -231,24 +232,6 @@ double field(vtkUnstructuredGrid* ug, const char* name)
 }
 
 // A hex mesh (8 ids each) over flat points, for vtkMeshQuality.
-vtkSmartPointer<vtkUnstructuredGrid> hexGrid(const std::vector<double>& xyz, const std::vector<std::int64_t>& hexes)
-{
-  auto ug = vtkSmartPointer<vtkUnstructuredGrid>::New();
-  vtkNew<vtkPoints> pts;
-  pts->SetDataTypeToDouble();
-  for (std::size_t i = 0; i < xyz.size() / 3; ++i)
-    pts->InsertNextPoint(&xyz[3 * i]);
-  ug->SetPoints(pts);
-  for (std::size_t h = 0; h < hexes.size() / 8; ++h)
-  {
-    vtkIdType ids[8];
-    for (int k = 0; k < 8; ++k)
-      ids[k] = hexes[8 * h + k];
-    ug->InsertNextCell(VTK_HEXAHEDRON, 8, ids);
-  }
-  return ug;
-}
-
 // untangleHexes on the slab 0 <= z <= 1 over the square [0, n-1]^2: an n x n vertex grid,
 // two layers; the bottom vertex at (2, 2) is pushed past its neighbour (3, 2), which folds
 // the bottom hexes around it. The outer ring is fixed, the bottom slides on z = 0, the top
@@ -303,16 +286,11 @@ bool checkUntangleSlab()
   xyz[3 * folded + 1] = 2.3;
   triangle[folded] = 2 * (2 * (n - 1) + 3);
   const std::vector<double> start = xyz;
-  hexshell::SlideSurface m0, m1;
-  m0.points = m1.points = flat.data();
-  m0.triangles = bottomTris.data();
-  m0.numberOfTriangles = static_cast<std::int64_t>(bottomTris.size() / 3);
-  m1.triangles = topTris.data();
-  m1.numberOfTriangles = static_cast<std::int64_t>(topTris.size() / 3);
+  const hexshell::SlideSurface m0(flat.data(), bottomTris), m1(flat.data(), topTris);
 
   // hexScaledJacobian is vtkMeshQuality's scaled Jacobian (the folded mesh has negative ones).
   {
-    auto ug = hexGrid(xyz, hexes);
+    auto ug = hexshell::hexGrid(xyz, hexes);
     vtkNew<vtkMeshQuality> mq;
     mq->SetInputData(ug);
     mq->SetHexQualityMeasureToScaledJacobian();
@@ -353,7 +331,7 @@ bool checkUntangleSlab()
   ok &= checkRange("slab: M0 / M1 vertices on their planes", planeError, 0, 1e-12);
   ok &= checkNear("slab: fixed vertices unmoved", rimMove, 0, 0);
   ok &= checkRange("slab: vertices inside the slab", outside, -1e300, 1e-12);
-  auto ug = hexGrid(xyz, hexes);
+  auto ug = hexshell::hexGrid(xyz, hexes);
   double minVol;
   const double vol = hexVolume(ug, minVol);
   ok &= checkNear("slab: volume (n-1)^2", vol, double((n - 1) * (n - 1)), 1e-9);
