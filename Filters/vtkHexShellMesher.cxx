@@ -294,6 +294,7 @@ int vtkHexShellMesher::RequestData(
   shell->ShallowCopy(offset->GetOutput());
   tetMesher->SetInputData(shell);
   tetMesher->SetTargetEdgeLength(this->TetTargetEdgeLength);
+  tetMesher->SetInteriorSeeds(this->InteriorSeeds);
   tetMesher->PreserveBoundaryOn();
   tetMesher->Update();
   addDouble(times, "TimeShellTetMesh", elapsed());
@@ -451,6 +452,7 @@ void vtkHexShellMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfLayers: " << this->NumberOfLayers << "\n";
   os << indent << "TargetEdgeLength: " << this->TargetEdgeLength << "\n";
   os << indent << "TetTargetEdgeLength: " << this->TetTargetEdgeLength << "\n";
+  os << indent << "InteriorSeeds: " << (this->InteriorSeeds ? "On" : "Off") << "\n";
   os << indent << "UseInputPolycubeMap: " << this->UseInputPolycubeMap << "\n";
   os << indent << "MaximumVolumeError: " << this->MaximumVolumeError << "\n";
 }

@@ -92,6 +92,17 @@ public:
 
   ///@{
   /**
+   * Seed columns of interior points across the shell before the tet mesher meshes it
+   * (vtkShellTetMesher's InteriorSeeds): without them, where M0's triangles are larger than
+   * the shell's thickness the tets span the shell. Default: true (on, as vtkShellTetMesher).
+   */
+  vtkSetMacro(InteriorSeeds, bool);
+  vtkGetMacro(InteriorSeeds, bool);
+  vtkBooleanMacro(InteriorSeeds, bool);
+  ///@}
+
+  ///@{
+  /**
    * Use the polycube map that the input carries, when it has one (point data
    * `PolycubeCoordinates`, cell data `ChartLabel`, field data `PolycubeLatticeSpacing` and
    * `PolycubeValid` = 1: vtkPolycubeMap's output contract, e.g. vtkHexShellShapeSource's
@@ -133,6 +144,7 @@ protected:
   int NumberOfLayers = 3;
   double TargetEdgeLength = 0.0;
   double TetTargetEdgeLength = 0.0;
+  bool InteriorSeeds = true;
   double MaximumVolumeError = 0.015;
   vtkTypeBool UseInputPolycubeMap = 1;
 

@@ -37,6 +37,10 @@
         <DoubleRangeDomain name="range" min="0" max="1e300"/>
         <Documentation>Target tet edge length of the shell's tet mesh in model units (0 = automatic).</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="InteriorSeeds" label="Interior Seeds" command="SetInteriorSeeds" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Seed columns of interior points across the shell before the tet mesh is made (Shell Tet Mesh's Interior Seeds): without them, where M0's triangles are larger than the shell's thickness the tets span the shell.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="UseInputPolycubeMap" label="Use Input Polycube Map" command="SetUseInputPolycubeMap" number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>Use the polycube map that the input carries (PolycubeCoordinates, ChartLabel, PolycubeLatticeSpacing, PolycubeValid = 1, e.g. the exact maps of Hex Shell Shape Source) instead of computing one.</Documentation>
