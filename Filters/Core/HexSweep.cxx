@@ -313,23 +313,6 @@ public:
     return (out[0] - p[0]) * (out[0] - p[0]) + (out[1] - p[1]) * (out[1] - p[1]) + (out[2] - p[2]) * (out[2] - p[2]);
   }
 
-  /// Unit normal of triangle t (zero for a degenerate one).
-  void normal(std::int64_t t, double n[3]) const
-  {
-    const double* a = s_.points + 3 * s_.triangles[3 * t];
-    const double* b = s_.points + 3 * s_.triangles[3 * t + 1];
-    const double* c = s_.points + 3 * s_.triangles[3 * t + 2];
-    const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] }, w[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-    n[0] = u[1] * w[2] - u[2] * w[1];
-    n[1] = u[2] * w[0] - u[0] * w[2];
-    n[2] = u[0] * w[1] - u[1] * w[0];
-    const double l = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    for (int i = 0; i < 3; ++i)
-    {
-      n[i] = l > 0 ? n[i] / l : 0;
-    }
-  }
-
   /// Project p, starting at triangle `t` (updated to the closest point's triangle).
   void project(const double* p, std::int64_t& t, double* out) const
   {
@@ -591,20 +574,14 @@ public:
       xv[c] = home[c];
       g[c] = (fp - fm) / (2 * delta);
     }
-    // A sliding vertex follows the gradient's component in its triangle's plane first (the
-    // normal component only leaves the surface, and the projection would undo it), and the
-    // full gradient too (at a crease the neighbouring triangle's plane may be the one that helps).
-    auto lineSearch = [&](const double* d) {
-      const double dn = std::sqrt(norm2(d));
-      if (!(dn > 0) || !std::isfinite(dn))
-      {
-        return false;
-      }
+    const double gn = std::sqrt(norm2(g));
+    if (gn > 0 && std::isfinite(gn))
+    {
       // Backtracking from 2h: stop at the first step that is not better than a found one.
       bool found = false;
       for (double t = 2 * h; t > 1e-4 * h; t *= 0.5)
       {
-        const double p[3] = { home[0] + t * d[0] / dn, home[1] + t * d[1] / dn, home[2] + t * d[2] / dn };
+        const double p[3] = { home[0] + t * g[0] / gn, home[1] + t * g[1] / gn, home[2] + t * g[2] / gn };
         const bool improved = tryAt(p);
         if (found && !improved)
         {
@@ -612,19 +589,7 @@ public:
         }
         found = found || improved;
       }
-      return found;
-    };
-    bool found = false;
-    if (constraint_[v] == VertexConstraint::OnM0 || constraint_[v] == VertexConstraint::OnM1)
-    {
-      double n[3];
-      (constraint_[v] == VertexConstraint::OnM0 ? m0_ : m1_).normal(triangle_[v], n);
-      const double gdn = g[0] * n[0] + g[1] * n[1] + g[2] * n[2];
-      const double tangent[3] = { g[0] - gdn * n[0], g[1] - gdn * n[1], g[2] - gdn * n[2] };
-      found = lineSearch(tangent);
     }
-    found = lineSearch(g) || found;
-    const double gn = std::sqrt(norm2(g));
     // Candidate 2: toward the centroid of the neighbours (Laplacian smoothing).
     if (sameKind)
     {

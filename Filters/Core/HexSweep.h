@@ -103,7 +103,7 @@ struct UntangleParams
   /// Hexes whose scaled Jacobian is below this are worked on (their vertices move).
   double targetQuality = 0.4;
   /// Gauss-Seidel passes of each of the two phases (see untangleHexes), at most.
-  int maximumPasses = 50;
+  int maximumPasses = 100;
   /// A vertex stays within this many of its mean incident edge lengths of its start.
   double maximumDisplacement = 4.0;
   /// Quality rounds after the untangling (see untangleHexes), at most; 0 = none.
@@ -138,9 +138,7 @@ struct UntangleResult : Result
  * above qualityFloor times the mesh's worst (this frees a hex whose two worst corners hold
  * each other down, which a move of one vertex on the worst value alone cannot raise), then
  * the max-min passes again; a round that did not raise the mesh's worst hex (or added an
- * inverted one) is undone and ends the rounds. A sliding vertex searches along the
- * gradient's component in its triangle's plane as well as along the full gradient. Trial
- * positions of OnM0 / OnM1 vertices are
+ * inverted one) is undone and ends the rounds. Trial positions of OnM0 / OnM1 vertices are
  * projected onto the closest point of `m0` / `m1` by a walk over the triangles around the
  * vertex's current triangle (`startTriangle`: one per vertex, the index of the triangle of its
  * surface that it lies on; ignored for Free and Fixed vertices), so they stay on the surface
