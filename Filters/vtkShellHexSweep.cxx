@@ -350,6 +350,7 @@ int vtkShellHexSweep::RequestData(
   // (every trial position is projected back onto the surface's triangles), interior ones
   // move within a ball of their curve point. The mesh's worst hex never gets worse.
   hexshell::UntangleResult untangled;
+  vtkIdType outside = 0; // interior hex vertices outside the tet mesh after the untangling
   if (this->Untangle)
   {
     std::vector<std::int64_t> m1Ids;
@@ -400,7 +401,26 @@ int vtkShellHexSweep::RequestData(
       }
     }
     const hexshell::SlideSurface s0(xyz.data(), m0Ids), s1(xyz.data(), m1Ids);
-    untangled = hexshell::untangleHexes(hexXyz, hexes, constraint, s0, s1, triangle, hexshell::UntangleParams());
+    // Interior vertices stay inside the shell (its tet mesh).
+    vtkNew<vtkStaticCellLocator> tetLocator;
+    tetLocator->SetDataSet(tets);
+    tetLocator->BuildLocator();
+    vtkNew<vtkGenericCell> tetCell;
+    double pcoords[3], weights[4];
+    hexshell::UntangleParams up;
+    up.insideShell = [&](const double* x) {
+      int subId = 0;
+      return tetLocator->FindCell(const_cast<double*>(x), 0.0, tetCell, subId, pcoords, weights) >= 0;
+    };
+    untangled = hexshell::untangleHexes(hexXyz, hexes, constraint, s0, s1, triangle, up);
+    // The check (also of the curve points the untangling did not move).
+    for (vtkIdType p = nv; p < L * nv; ++p)
+    {
+      if (!up.insideShell(&hexXyz[3 * static_cast<std::size_t>(p)]))
+      {
+        ++outside;
+      }
+    }
     if (!untangled.ok())
     {
       vtkErrorMacro("Untangling failed: " << untangled.message);
@@ -494,6 +514,10 @@ int vtkShellHexSweep::RequestData(
     moved->SetName("UntangledVertices");
     moved->InsertNextValue(untangled.movedVertices);
     output->GetFieldData()->AddArray(moved);
+    vtkNew<vtkIdTypeArray> outsideArray;
+    outsideArray->SetName("UntangledVerticesOutside");
+    outsideArray->InsertNextValue(outside);
+    output->GetFieldData()->AddArray(outsideArray);
     before->SetName("InvertedHexesBeforeUntangling");
     before->InsertNextValue(this->Untangle ? untangled.invertedBefore : q.inverted);
     output->GetFieldData()->AddArray(before);

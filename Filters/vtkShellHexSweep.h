@@ -39,7 +39,9 @@
  *   `UntangledVertices` (vtkIdType): hex vertices moved by the untangling (see Untangle; 0
  *   when it is off); `InvertedHexesBeforeUntangling` (vtkIdType): inverted hexes of the raw
  *   sweep (scaled Jacobian <= 0, a degenerate hex counted as inverted; InvertedHexes
- *   when Untangle is off).
+ *   when Untangle is off); `UntangledVerticesOutside` (vtkIdType): vertices of the interior
+ *   levels that lie outside the tet mesh after the untangling (0: the untangling only moves
+ *   them to positions inside it; 0 when Untangle is off).
  * Hex nodes 0-3 lie on the lower level (toward M0), 4-7 on the upper one; the quads' order is
  * kept or reversed so that the hexes have positive volume (the quads' right-hand normal is
  * compared with the sweep direction: for an outward shell the sweep runs out of the solid,
@@ -156,7 +158,7 @@ public:
    * Jacobian is below 0.4 are moved (Gauss-Seidel passes, each move raising the worst scaled
    * Jacobian of the vertex's hexes): level-0 vertices slide on M0 and level-L vertices on M1
    * (projected onto the surfaces' triangles, so they stay on them to rounding), interior
-   * vertices move within four mean edge lengths of their curve point, and no vertex moves
+   * vertices move within four mean edge lengths of their curve point and inside the tet mesh, and no vertex moves
    * where every hex is at least 0.4. Level-L points that a curve reached short of M1 (on an
    * interior tet face whose three vertices lie on M1, where a tet bridges a valley of M1)
    * are first snapped to M1's closest point. After the untangling, quality rounds (see

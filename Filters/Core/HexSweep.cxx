@@ -610,7 +610,9 @@ public:
         found = found || improved;
       }
     }
-    if (!better(bestLocal, before))
+    // The shell test is costly (a point location): only the chosen position is tested.
+    if (!better(bestLocal, before) ||
+      (constraint_[v] == VertexConstraint::Free && params_.insideShell && !params_.insideShell(best)))
     {
       return false;
     }

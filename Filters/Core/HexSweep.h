@@ -23,6 +23,7 @@
 #include "Result.h"
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace hexshell
@@ -112,6 +113,9 @@ struct UntangleParams
   double qualityTau = 0.05;
   /// In a quality round a vertex's hexes may fall to this fraction of the mesh's worst.
   double qualityFloor = 0.8;
+  /// If set, a Free vertex may only move to positions where this returns true (e.g. inside
+  /// the shell's tet mesh): a move whose chosen position is outside is not made.
+  std::function<bool(const double*)> insideShell;
 };
 
 struct UntangleResult : Result

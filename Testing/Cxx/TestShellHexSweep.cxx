@@ -336,6 +336,28 @@ bool checkUntangleSlab()
   const double vol = hexVolume(ug, minVol);
   ok &= checkNear("slab: volume (n-1)^2", vol, double((n - 1) * (n - 1)), 1e-9);
   ok &= checkRange("slab: smallest hex volume", minVol, 1e-6, 1e300);
+  // insideShell: the free (middle-level) vertices may only go where it allows. Allowing only
+  // x <= 2.5 keeps the middle vertices of column x = 3 (and beyond) at their start; the
+  // untangling still succeeds by moving the others.
+  {
+    std::vector<double> bounded = start;
+    hexshell::UntangleParams params;
+    params.insideShell = [](const double* x) { return x[0] <= 2.5; };
+    const hexshell::UntangleResult rb =
+      hexshell::untangleHexes(bounded, hexes, constraint, m0, m1, triangle, params);
+    double movedBeyond = 0;
+    for (std::int64_t p = 0; p < static_cast<std::int64_t>(bounded.size() / 3); ++p)
+    {
+      if (constraint[p] == hexshell::VertexConstraint::Free && start[3 * p] > 2.5)
+        for (int c = 0; c < 3; ++c)
+          movedBeyond = std::max(movedBeyond, std::fabs(bounded[3 * p + c] - start[3 * p + c]));
+    }
+    std::cout << "slab with insideShell x <= 2.5: worst scaled Jacobian " << rb.minimumAfter << ", inverted "
+              << rb.invertedAfter << "\n";
+    ok &= check("slab insideShell: ok", rb.ok());
+    ok &= checkNear("slab insideShell: free vertices outside x <= 2.5 unmoved", movedBeyond, 0, 0);
+    ok &= checkNear("slab insideShell: inverted after", double(rb.invertedAfter), 0, 0);
+  }
   // Bad input: a sliding vertex without a start triangle.
   std::vector<std::int64_t> noTriangle = triangle;
   noTriangle[folded] = -1;
@@ -420,6 +442,21 @@ bool checkUntangleFoldedSphere(vtkPolyData* outer, vtkPolyData* inner)
     hex->GetPoint(p + 3 * nv, b);
     off0 = std::max(off0, distance(onOuter, a, c));
     off1 = std::max(off1, distance(onInner, b, c));
+  }
+  // The interior levels' vertices (moved or not) lie inside the shell's tet mesh.
+  {
+    vtkNew<vtkStaticCellLocator> tetLocator;
+    tetLocator->SetDataSet(shell.tets);
+    tetLocator->BuildLocator();
+    vtkIdType outsideTets = 0;
+    for (vtkIdType p = nv; p < 3 * nv; ++p)
+    {
+      double x[3];
+      hex->GetPoint(p, x);
+      outsideTets += tetLocator->FindCell(x) < 0 ? 1 : 0;
+    }
+    ok &= checkNear("folded sphere: interior hex vertices outside the tet mesh", double(outsideTets), 0, 0);
+    ok &= checkNear("folded sphere: UntangledVerticesOutside", field(hex, "UntangledVerticesOutside"), 0, 0);
   }
   ok &= checkRange("folded sphere: level-0 vertices on M0 (x diagonal)", off0 / diag, 0, 1e-6);
   ok &= checkRange("folded sphere: level-L vertices on M1 (x diagonal)", off1 / diag, 0, 1e-6);

@@ -79,6 +79,7 @@ T.check_near("top level z", out.GetBounds()[5], 0.1, 1e-9)
 # Exact boxes: the untangling has nothing to do.
 T.check_near("UntangledVertices", fd.GetArray("UntangledVertices").GetTuple1(0), 0, 0)
 T.check_near("InvertedHexesBeforeUntangling", fd.GetArray("InvertedHexesBeforeUntangling").GetTuple1(0), 0, 0)
+T.check_near("UntangledVerticesOutside", fd.GetArray("UntangledVerticesOutside").GetTuple1(0), 0, 0)
 
 sweep.NumberOfLayers = 0
 sweep.UpdatePipeline()
