@@ -414,6 +414,11 @@ public:
       quality_[h] = hexQualityOf(static_cast<std::int64_t>(h));
     }
     start_ = points;
+    shortestStart_.resize(nv);
+    for (std::size_t v = 0; v < nv; ++v)
+    {
+      shortestStart_[v] = this->shortestEdge(static_cast<std::int64_t>(v));
+    }
   }
 
   // A degenerate hex counts as inverted here (Verdict would give it DBL_MAX).
@@ -472,6 +477,19 @@ public:
     }
     l.soft = n ? l.minimum - tau * std::log(sum) : -DBL_MAX;
     return l;
+  }
+
+  // The shortest edge at v (at the current positions).
+  double shortestEdge(std::int64_t v) const
+  {
+    double shortest = DBL_MAX;
+    const double* xv = &x_[3 * v];
+    for (std::int64_t k = nbrStart_[v]; k < nbrStart_[v + 1]; ++k)
+    {
+      const double* y = &x_[3 * nbrOf_[k]];
+      shortest = std::min(shortest, (y[0] - xv[0]) * (y[0] - xv[0]) + (y[1] - xv[1]) * (y[1] - xv[1]) + (y[2] - xv[2]) * (y[2] - xv[2]));
+    }
+    return std::sqrt(shortest);
   }
 
   // Put v at p (projected for surface vertices); false if that leaves its allowed ball.
@@ -546,9 +564,14 @@ public:
         (a.inverted <= b.inverted && a.minimum >= b.minimum && a.soft > b.soft + 1e-6);
     };
     // Evaluate v at p; true (and remembered) if better than the best so far.
+    // The quality rounds follow the scaled Jacobian alone, which does not see a hex being
+    // flattened (its corners stay right-angled while an edge shrinks; fandisk +1%: condition
+    // numbers of 4000 at scaled Jacobian 0.4): there no incident edge of v may become shorter
+    // than half v's shortest one at the start, or shorter than it is now.
+    const double edgeFloor = energyMode_ ? std::min(0.5 * shortestStart_[v], this->shortestEdge(v)) : 0.0;
     auto tryAt = [&](const double p[3]) {
       bool improved = false;
-      if (this->place(v, p))
+      if (this->place(v, p) && (!energyMode_ || this->shortestEdge(v) >= edgeFloor))
       {
         const Local l = this->evaluate(v);
         if (better(l, bestLocal))
@@ -627,7 +650,7 @@ public:
 
   // Gauss-Seidel passes over the movable vertices of the hexes below target, worst first,
   // until a pass without a move or maximumPasses.
-  void runPhase(double target, UntangleResult& r, std::vector<char>& moved)
+  void runPhase(double target, int maximumPasses, UntangleResult& r, std::vector<char>& moved)
   {
     const std::size_t nh = quality_.size(), nv = x_.size() / 3;
     // A vertex whose hexes did not change since its last failed attempt would fail again:
@@ -635,7 +658,7 @@ public:
     std::vector<char> dirty(nv, 1);
     {
       std::fill(dirty.begin(), dirty.end(), 1);
-      for (int pass = 0; pass < params_.maximumPasses; ++pass)
+      for (int pass = 0; pass < maximumPasses; ++pass)
       {
         // The hexes below the target, worst first; their movable vertices in that order.
         std::vector<std::int64_t> poor;
@@ -701,8 +724,8 @@ public:
     std::vector<char> moved(nv, 0);
     // Two phases: first the inverted and nearly inverted hexes alone (all the effort where
     // it matters most), then every hex below the target.
-    this->runPhase(std::min(0.05, params_.targetQuality), r, moved);
-    this->runPhase(params_.targetQuality, r, moved);
+    this->runPhase(std::min(0.05, params_.targetQuality), params_.maximumPasses, r, moved);
+    this->runPhase(params_.targetQuality, params_.maximumPasses, r, moved);
     // Quality rounds: a sweep that follows the soft minimum of the poor hexes' corners even
     // where it lowers a vertex's worst hex for a while (down to a floor), which frees the
     // configurations where two corners of one hex hold each other down (a Gauss-Seidel step
@@ -721,10 +744,10 @@ public:
       energyMode_ = true;
       tau_ = params_.qualityTau;
       floor_ = minimum > 0 ? params_.qualityFloor * minimum : minimum;
-      this->runPhase(params_.targetQuality, r, moved);
+      this->runPhase(params_.targetQuality, params_.qualityPasses, r, moved);
       energyMode_ = false;
       tau_ = 0.05;
-      this->runPhase(params_.targetQuality, r, moved);
+      this->runPhase(params_.targetQuality, params_.qualityPasses, r, moved);
       double after = 0;
       std::int64_t invertedAfter = 0;
       summary(after, invertedAfter);
@@ -753,7 +776,7 @@ private:
   std::int64_t trial_ = -1;           // the triangle of the last trial position
   const UntangleParams& params_;
   std::vector<std::int64_t> hexStart_, hexOf_, nbrStart_, nbrOf_;
-  std::vector<double> quality_, start_, radiusOf_;
+  std::vector<double> quality_, start_, radiusOf_, shortestStart_;
   double radius2_ = 0;
   bool energyMode_ = false; // the quality rounds' acceptance (see run)
   double floor_ = -DBL_MAX; // ... and the worst value a vertex's hexes may fall to there

@@ -109,6 +109,8 @@ struct UntangleParams
   double maximumDisplacement = 4.0;
   /// Quality rounds after the untangling (see untangleHexes), at most; 0 = none.
   int qualityRounds = 3;
+  /// Gauss-Seidel passes of each of a quality round's two sweeps, at most.
+  int qualityPasses = 20;
   /// The soft minimum's temperature in the quality rounds.
   double qualityTau = 0.05;
   /// In a quality round a vertex's hexes may fall to this fraction of the mesh's worst.
@@ -137,11 +139,13 @@ struct UntangleResult : Result
  * its mean edge length, until a step is no better than the previous one) along the gradient
  * of a soft minimum of its hexes' corner Jacobians, and steps toward the centroid of its edge
  * neighbours; only vertices whose hexes changed since their last attempt are tried again.
- * Then up to qualityRounds quality rounds: a pass sequence that accepts a move when it raises
- * the soft minimum (temperature qualityTau) of the vertex's hexes while their worst stays
- * above qualityFloor times the mesh's worst (this frees a hex whose two worst corners hold
+ * Then up to qualityRounds quality rounds: up to qualityPasses passes that accept a move when
+ * it raises the soft minimum (temperature qualityTau) of the vertex's hexes while their worst
+ * stays above qualityFloor times the mesh's worst and no edge at the vertex becomes shorter
+ * than half the vertex's shortest edge at the start (the scaled Jacobian does not see a hex
+ * being flattened) (this frees a hex whose two worst corners hold
  * each other down, which a move of one vertex on the worst value alone cannot raise), then
- * the max-min passes again; a round that did not raise the mesh's worst hex (or added an
+ * up to qualityPasses max-min passes again; a round that did not raise the mesh's worst hex (or added an
  * inverted one) is undone and ends the rounds. Trial positions of OnM0 / OnM1 vertices are
  * projected onto the closest point of `m0` / `m1` by a walk over the triangles around the
  * vertex's current triangle (`startTriangle`: one per vertex, the index of the triangle of its
