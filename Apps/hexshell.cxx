@@ -28,13 +28,13 @@
 #include "vtkSmartPointer.h"
 #include "vtkUnstructuredGrid.h"
 
+#include "vtkSMPTools.h"
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <iomanip>
-#include "vtkSMPTools.h"
 
 #include <cstdlib>
 #include <iostream>
@@ -53,7 +53,8 @@ void usage(std::ostream& os)
         "  --layers L       number of hex layers, >= 1. Default: 3\n"
         "  --edge-length S  target quad edge length in model units (0 = automatic). Default: 0\n"
         "  -o OUT           output: .vtu, .inp (Abaqus/CalculiX), .exo or .e (Exodus II).\n"
-        "                   Default: INPUT's name with .vtu (hexshell_default.vtu for the default model)\n";
+        "                   Default: INPUT's name with .vtu (hexshell_default.vtu for the default "
+        "model)\n";
 }
 
 bool parseDouble(const std::string& s, double& v)
@@ -87,7 +88,8 @@ void onProgress(vtkObject* caller, unsigned long, void* client, void*)
   if (text && *last != text)
   {
     *last = text;
-    std::cout << "[" << std::setw(3) << static_cast<int>(100 * alg->GetProgress() + 0.5) << "%] " << text << "\n"
+    std::cout << "[" << std::setw(3) << static_cast<int>(100 * alg->GetProgress() + 0.5) << "%] "
+              << text << "\n"
               << std::flush;
   }
 }
@@ -113,7 +115,8 @@ int main(int argc, char* argv[])
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
-    auto value = [&](const char* what) -> std::string {
+    auto value = [&](const char* what) -> std::string
+    {
       if (i + 1 >= argc)
       {
         std::cerr << "hexshell: " << a << " needs " << what << "\n";
@@ -173,7 +176,8 @@ int main(int argc, char* argv[])
   }
   if (layers <= 0)
   {
-    std::cerr << "hexshell: --layers " << layers << " (zero layers): a hex shell needs at least one layer\n";
+    std::cerr << "hexshell: --layers " << layers
+              << " (zero layers): a hex shell needs at least one layer\n";
     return EXIT_FAILURE;
   }
   if (output.empty())
@@ -184,15 +188,18 @@ int main(int argc, char* argv[])
     }
     else
     {
-      std::string base = input.substr(input.find_last_of('/') == std::string::npos ? 0 : input.find_last_of('/') + 1);
+      std::string base = input.substr(
+        input.find_last_of('/') == std::string::npos ? 0 : input.find_last_of('/') + 1);
       base = base.substr(0, base.find_last_of('.'));
       output = base + ".hex.vtu";
     }
   }
   const std::string ext = lower(output);
-  if (!endsWith(ext, ".vtu") && !endsWith(ext, ".inp") && !endsWith(ext, ".exo") && !endsWith(ext, ".e"))
+  if (!endsWith(ext, ".vtu") && !endsWith(ext, ".inp") && !endsWith(ext, ".exo") &&
+    !endsWith(ext, ".e"))
   {
-    std::cerr << "hexshell: unknown output format of '" << output << "': use .vtu, .inp, .exo or .e\n";
+    std::cerr << "hexshell: unknown output format of '" << output
+              << "': use .vtu, .inp, .exo or .e\n";
     return 2;
   }
 
@@ -204,7 +211,8 @@ int main(int argc, char* argv[])
     // The round torus meshes end to end with the automatic polycube (the box shapes' concave
     // edges are harder on the offset).
     modelName = "default model (torus)";
-    std::cout << "hexshell: no input given, meshing the embedded default model (round torus R=1, r=0.4, genus 1)\n";
+    std::cout << "hexshell: no input given, meshing the embedded default model (round torus R=1, "
+                 "r=0.4, genus 1)\n";
     vtkNew<vtkHexShellShapeSource> src;
     src->SetShapeToTorus();
     src->SetRadius(1.0);
@@ -232,8 +240,8 @@ int main(int argc, char* argv[])
     std::cerr << "hexshell: " << why << "\n";
     return EXIT_FAILURE;
   }
-  std::cout << "surface: " << rep.numberOfPoints << " vertices, " << rep.numberOfTriangles << " triangles, genus "
-            << rep.genus << ", bounding-box diagonal " << rep.diagonal
+  std::cout << "surface: " << rep.numberOfPoints << " vertices, " << rep.numberOfTriangles
+            << " triangles, genus " << rep.genus << ", bounding-box diagonal " << rep.diagonal
             << (rep.signedVolume < 0 ? ", inward-facing (will be reoriented)" : "") << "\n";
 
   // The thickness: model units, or a percentage of the diagonal.
@@ -261,8 +269,9 @@ int main(int argc, char* argv[])
       return EXIT_FAILURE;
     }
   }
-  std::cout << "shell: thickness " << thickness << " (" << 100 * thickness / rep.diagonal << "% of the diagonal, "
-            << (thickness > 0 ? "outward" : "inward") << "), " << layers << " layers\n";
+  std::cout << "shell: thickness " << thickness << " (" << 100 * thickness / rep.diagonal
+            << "% of the diagonal, " << (thickness > 0 ? "outward" : "inward") << "), " << layers
+            << " layers\n";
 
   // The pipeline.
   vtkNew<vtkHexShellMesher> mesher;
@@ -290,7 +299,8 @@ int main(int argc, char* argv[])
   hexshell::readHexQualityFieldData(fd, q);
   if (q.inverted > 0)
   {
-    std::cerr << "hexshell: " << q.inverted << " inverted hexes (scaled Jacobian <= 0); nothing written\n";
+    std::cerr << "hexshell: " << q.inverted
+              << " inverted hexes (scaled Jacobian <= 0); nothing written\n";
     return EXIT_FAILURE;
   }
 
@@ -303,35 +313,43 @@ int main(int argc, char* argv[])
     std::cerr << "hexshell: could not write '" << output << "'\n";
     return EXIT_FAILURE;
   }
-  std::cout << "wrote " << output << ": " << hex->GetNumberOfCells() << " hexes, " << hex->GetNumberOfPoints()
-            << " points\n\n";
+  std::cout << "wrote " << output << ": " << hex->GetNumberOfCells() << " hexes, "
+            << hex->GetNumberOfPoints() << " points\n\n";
 
   // One row of the paper's Table 1.
   std::ostringstream row;
   row << std::fixed;
-  std::cout << "| model | genus | tet V | tets | L | hexes/layer | d | SJ best/mean/worst | Oddy best/mean/worst | "
-               "cond best/mean/worst | t offset | t tet | t harmonic | t polycube | t quads | t sweep | t total | "
+  std::cout << "| model | genus | tet V | tets | L | hexes/layer | d | SJ best/mean/worst | Oddy "
+               "best/mean/worst | "
+               "cond best/mean/worst | t offset | t tet | t harmonic | t polycube | t quads | t "
+               "sweep | t total | "
                "volume error |\n";
-  std::cout << "|---|---:|---:|---:|---:|---:|---:|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
-  auto f3 = [](double v) {
+  std::cout
+    << "|---|---:|---:|---:|---:|---:|---:|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  auto f3 = [](double v)
+  {
     std::ostringstream s;
     s << std::fixed << std::setprecision(3) << v;
     return s.str();
   };
-  auto f2 = [](double v) {
+  auto f2 = [](double v)
+  {
     std::ostringstream s;
     s << std::fixed << std::setprecision(2) << v;
     return s.str();
   };
-  std::cout << "| " << modelName << " | " << rep.genus << " | " << static_cast<long long>(field(fd, "NumberOfTetPoints"))
-            << " | " << static_cast<long long>(field(fd, "NumberOfTets")) << " | " << layers << " | "
-            << static_cast<long long>(field(fd, "HexesPerLayer")) << " | " << std::setprecision(4) << thickness << " | "
-            << f3(q.scaledJacobian[2]) << " / " << f3(q.scaledJacobian[1]) << " / " << f3(q.scaledJacobian[0]) << " | "
-            << f3(q.oddy[0]) << " / " << f3(q.oddy[1]) << " / " << f3(q.oddy[2]) << " | " << f3(q.condition[0])
-            << " / " << f3(q.condition[1]) << " / " << f3(q.condition[2]) << " | " << f2(field(fd, "TimeOffsetShell"))
-            << " | " << f2(field(fd, "TimeShellTetMesh")) << " | " << f2(field(fd, "TimeShellHarmonicField")) << " | "
-            << f2(field(fd, "TimePolycubeMap")) << " | " << f2(field(fd, "TimePolycubeQuadMesh")) << " | "
-            << f2(field(fd, "TimeShellHexSweep")) << " | " << f2(field(fd, "TimeTotal")) << " | "
-            << f2(100 * field(fd, "VolumeError")) << "% |\n";
+  std::cout << "| " << modelName << " | " << rep.genus << " | "
+            << static_cast<long long>(field(fd, "NumberOfTetPoints")) << " | "
+            << static_cast<long long>(field(fd, "NumberOfTets")) << " | " << layers << " | "
+            << static_cast<long long>(field(fd, "HexesPerLayer")) << " | " << std::setprecision(4)
+            << thickness << " | " << f3(q.scaledJacobian[2]) << " / " << f3(q.scaledJacobian[1])
+            << " / " << f3(q.scaledJacobian[0]) << " | " << f3(q.oddy[0]) << " / " << f3(q.oddy[1])
+            << " / " << f3(q.oddy[2]) << " | " << f3(q.condition[0]) << " / " << f3(q.condition[1])
+            << " / " << f3(q.condition[2]) << " | " << f2(field(fd, "TimeOffsetShell")) << " | "
+            << f2(field(fd, "TimeShellTetMesh")) << " | " << f2(field(fd, "TimeShellHarmonicField"))
+            << " | " << f2(field(fd, "TimePolycubeMap")) << " | "
+            << f2(field(fd, "TimePolycubeQuadMesh")) << " | " << f2(field(fd, "TimeShellHexSweep"))
+            << " | " << f2(field(fd, "TimeTotal")) << " | " << f2(100 * field(fd, "VolumeError"))
+            << "% |\n";
   return EXIT_SUCCESS;
 }

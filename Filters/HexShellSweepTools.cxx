@@ -16,7 +16,8 @@
 
 namespace hexshell
 {
-vtkSmartPointer<vtkUnstructuredGrid> hexGrid(vtkPoints* points, const std::vector<std::int64_t>& hexes)
+vtkSmartPointer<vtkUnstructuredGrid> hexGrid(
+  vtkPoints* points, const std::vector<std::int64_t>& hexes)
 {
   const vtkIdType nh = static_cast<vtkIdType>(hexes.size() / 8);
   vtkNew<vtkIdTypeArray> connectivity, offsets;
@@ -38,7 +39,8 @@ vtkSmartPointer<vtkUnstructuredGrid> hexGrid(vtkPoints* points, const std::vecto
   return grid;
 }
 
-vtkSmartPointer<vtkUnstructuredGrid> hexGrid(const std::vector<double>& xyz, const std::vector<std::int64_t>& hexes)
+vtkSmartPointer<vtkUnstructuredGrid> hexGrid(
+  const std::vector<double>& xyz, const std::vector<std::int64_t>& hexes)
 {
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();

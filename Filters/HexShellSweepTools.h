@@ -23,10 +23,12 @@ class ShellTracer;
 
 /// An unstructured grid of VTK_HEXAHEDRON cells (8 point ids each in `hexes`, VTK order)
 /// over `points` (shared, not copied); no point or cell data.
-vtkSmartPointer<vtkUnstructuredGrid> hexGrid(vtkPoints* points, const std::vector<std::int64_t>& hexes);
+vtkSmartPointer<vtkUnstructuredGrid> hexGrid(
+  vtkPoints* points, const std::vector<std::int64_t>& hexes);
 
 /// The same over flat coordinates (3 doubles per point, copied into double-precision points).
-vtkSmartPointer<vtkUnstructuredGrid> hexGrid(const std::vector<double>& xyz, const std::vector<std::int64_t>& hexes);
+vtkSmartPointer<vtkUnstructuredGrid> hexGrid(
+  const std::vector<double>& xyz, const std::vector<std::int64_t>& hexes);
 
 /**
  * The boundary faces of kind `kind` (ShellTracer::faceKind: 1 = M1, 2 = M0) of the tracer's

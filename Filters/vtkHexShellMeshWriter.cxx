@@ -46,10 +46,10 @@ int vtkHexShellMeshWriter::GetResolvedFileFormat()
     return this->FileFormat;
   }
   std::string name = this->FileName ? this->FileName : "";
-  std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return std::tolower(c); });
-  auto endsWith = [&](const std::string& e) {
-    return name.size() >= e.size() && name.compare(name.size() - e.size(), e.size(), e) == 0;
-  };
+  std::transform(
+    name.begin(), name.end(), name.begin(), [](unsigned char c) { return std::tolower(c); });
+  auto endsWith = [&](const std::string& e)
+  { return name.size() >= e.size() && name.compare(name.size() - e.size(), e.size(), e) == 0; };
   if (endsWith(".inp"))
   {
     return static_cast<int>(Format::Abaqus);
@@ -72,8 +72,8 @@ void vtkHexShellMeshWriter::WriteData()
   }
   if (!input || input->GetNumberOfCells() == 0)
   {
-    vtkErrorMacro("The input mesh is empty: nothing written to '" << this->FileName
-                                                                   << "'. Check the upstream filter's errors.");
+    vtkErrorMacro("The input mesh is empty: nothing written to '"
+      << this->FileName << "'. Check the upstream filter's errors.");
     this->SetErrorCode(vtkErrorCode::UnknownError);
     return;
   }
@@ -95,9 +95,10 @@ void vtkHexShellMeshWriter::WriteData()
     {
       if (input->GetCellType(c) != VTK_HEXAHEDRON)
       {
-        vtkErrorMacro("Cell " << c << " is of VTK type " << input->GetCellType(c)
-                              << ", not a hexahedron (12): the .inp export writes C3D8 elements only. "
-                                 "Write a .vtu for mixed meshes.");
+        vtkErrorMacro(
+          "Cell " << c << " is of VTK type " << input->GetCellType(c)
+                  << ", not a hexahedron (12): the .inp export writes C3D8 elements only. "
+                     "Write a .vtu for mixed meshes.");
         this->SetErrorCode(vtkErrorCode::UnknownError);
         return;
       }
@@ -123,35 +124,38 @@ void vtkHexShellMeshWriter::WriteData()
   {
     vtkNew<vtkUnstructuredGrid> copy;
     copy->ShallowCopy(input);
-    r = hexshell::writeAtomically(this->FileName, [&](const std::string& tmp) {
-      hexshell::Result w;
-      int ok = 0;
-      if (format == static_cast<int>(Format::Exodus))
+    r = hexshell::writeAtomically(this->FileName,
+      [&](const std::string& tmp)
       {
-        vtkNew<vtkExodusIIWriter> ex;
-        ex->SetInputData(copy);
-        ex->SetFileName(tmp.c_str());
-        ex->WriteAllTimeStepsOff();
-        ok = ex->Write();
-        ok = ok && ex->GetErrorCode() == 0;
-      }
-      else
-      {
-        vtkNew<vtkXMLUnstructuredGridWriter> xml;
-        xml->SetInputData(copy);
-        xml->SetFileName(tmp.c_str());
-        xml->SetDataModeToAppended();
-        xml->SetCompressorTypeToZLib();
-        ok = xml->Write();
-        ok = ok && xml->GetErrorCode() == 0;
-      }
-      if (!ok)
-      {
-        w.fail(hexshell::Status::Failed, "The " + std::string(format == static_cast<int>(Format::Exodus) ? "Exodus II" : "VTU") +
-            " writer failed on '" + tmp + "': check that the folder exists and is writable.");
-      }
-      return w;
-    });
+        hexshell::Result w;
+        int ok = 0;
+        if (format == static_cast<int>(Format::Exodus))
+        {
+          vtkNew<vtkExodusIIWriter> ex;
+          ex->SetInputData(copy);
+          ex->SetFileName(tmp.c_str());
+          ex->WriteAllTimeStepsOff();
+          ok = ex->Write();
+          ok = ok && ex->GetErrorCode() == 0;
+        }
+        else
+        {
+          vtkNew<vtkXMLUnstructuredGridWriter> xml;
+          xml->SetInputData(copy);
+          xml->SetFileName(tmp.c_str());
+          xml->SetDataModeToAppended();
+          xml->SetCompressorTypeToZLib();
+          ok = xml->Write();
+          ok = ok && xml->GetErrorCode() == 0;
+        }
+        if (!ok)
+        {
+          w.fail(hexshell::Status::Failed,
+            "The " + std::string(format == static_cast<int>(Format::Exodus) ? "Exodus II" : "VTU") +
+              " writer failed on '" + tmp + "': check that the folder exists and is writable.");
+        }
+        return w;
+      });
   }
   if (!r.ok())
   {

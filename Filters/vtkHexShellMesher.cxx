@@ -12,6 +12,7 @@
 #include "vtkShellTetMesher.h"
 
 #include "vtkCallbackCommand.h"
+#include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkExecutive.h"
@@ -22,7 +23,6 @@
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkCellData.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
@@ -62,7 +62,8 @@ struct StepMonitor
   {
     auto* self = static_cast<StepMonitor*>(client);
     std::string msg = call ? static_cast<const char*>(call) : "";
-    // vtkErrorMacro's text starts with "ERROR: In <file>, line N\n<class> (<ptr>): ": keep the message.
+    // vtkErrorMacro's text starts with "ERROR: In <file>, line N\n<class> (<ptr>): ": keep the
+    // message.
     const std::size_t p = msg.find("): ");
     if (p != std::string::npos)
     {
@@ -107,8 +108,9 @@ bool hasPolycubeMap(vtkPolyData* pd)
   vtkDataArray* labels = pd->GetCellData()->GetArray("ChartLabel");
   vtkDataArray* u = pd->GetFieldData()->GetArray("PolycubeLatticeSpacing");
   vtkDataArray* valid = pd->GetFieldData()->GetArray("PolycubeValid");
-  return coords && coords->GetNumberOfComponents() == 3 && coords->GetNumberOfTuples() == pd->GetNumberOfPoints() &&
-    labels && labels->GetNumberOfTuples() == pd->GetNumberOfCells() && u && u->GetTuple1(0) > 0 && valid &&
+  return coords && coords->GetNumberOfComponents() == 3 &&
+    coords->GetNumberOfTuples() == pd->GetNumberOfPoints() && labels &&
+    labels->GetNumberOfTuples() == pd->GetNumberOfCells() && u && u->GetTuple1(0) > 0 && valid &&
     valid->GetTuple1(0) == 1;
 }
 
@@ -167,15 +169,17 @@ int vtkHexShellMesher::RequestData(
   // Phase 0: validate (cheap checks first, so that a bad call fails before any meshing).
   if (this->NumberOfLayers <= 0)
   {
-    vtkErrorMacro("NumberOfLayers is " << this->NumberOfLayers
-                                       << " (zero layers): a hex shell needs at least one layer; set "
-                                          "NumberOfLayers >= 1.");
+    vtkErrorMacro("NumberOfLayers is "
+      << this->NumberOfLayers
+      << " (zero layers): a hex shell needs at least one layer; set "
+         "NumberOfLayers >= 1.");
     return 0;
   }
   if (!std::isfinite(this->Thickness))
   {
-    vtkErrorMacro("Thickness is not a finite number: give the signed shell thickness in model units "
-                  "(> 0 outward, < 0 inward, 0 automatic).");
+    vtkErrorMacro(
+      "Thickness is not a finite number: give the signed shell thickness in model units "
+      "(> 0 outward, < 0 inward, 0 automatic).");
     return 0;
   }
   hexshell::SurfaceReport report;
@@ -190,7 +194,8 @@ int vtkHexShellMesher::RequestData(
   vtkFieldData* times = vtkFieldData::New();
   auto finishTimes = [&]() { times->Delete(); };
   double last = 0;
-  auto elapsed = [&]() {
+  auto elapsed = [&]()
+  {
     const double now = std::chrono::duration<double>(Clock::now() - t0).count();
     const double dt = now - last;
     last = now;
@@ -198,7 +203,8 @@ int vtkHexShellMesher::RequestData(
   };
   StepMonitor monitor;
   monitor.Outer = this;
-  auto failed = [&](int step, const char* name, vtkDataObject* out, const std::string& extra) {
+  auto failed = [&](int step, const char* name, vtkDataObject* out, const std::string& extra)
+  {
     const bool empty = !out || out->GetNumberOfElements(vtkDataObject::CELL) == 0;
     if (!monitor.Errors.empty() || empty || !extra.empty())
     {
@@ -209,14 +215,16 @@ int vtkHexShellMesher::RequestData(
       }
       if (msg.empty())
       {
-        msg = "empty output" + (monitor.Warnings.empty() ? std::string() : " (warnings: " + monitor.Warnings + ")");
+        msg = "empty output" +
+          (monitor.Warnings.empty() ? std::string() : " (warnings: " + monitor.Warnings + ")");
       }
       vtkErrorMacro("Step " << step << " (" << name << ") failed: " << msg);
       return true;
     }
     return false;
   };
-  auto begin = [&](double lo, double hi, const char* label) {
+  auto begin = [&](double lo, double hi, const char* label)
+  {
     monitor.Lo = lo;
     monitor.Hi = hi;
     monitor.Errors.clear();
@@ -355,7 +363,9 @@ int vtkHexShellMesher::RequestData(
     sweepWarnings = monitor.Warnings;
     hexes = vtkSmartPointer<vtkUnstructuredGrid>::New();
     hexes->ShallowCopy(sweep->GetOutput());
-    volumeError = shellVolume != 0 ? std::fabs(hexshell::meshVolume(hexes) - shellVolume) / std::fabs(shellVolume) : 0;
+    volumeError = shellVolume != 0
+      ? std::fabs(hexshell::meshVolume(hexes) - shellVolume) / std::fabs(shellVolume)
+      : 0;
     vtkDataArray* sArray = quadMesher->GetOutput()->GetFieldData()->GetArray("LatticeSpacing");
     const double s = sArray ? sArray->GetTuple1(0) : 0;
     const int k = s > 0 && u > 0 ? std::max(1, static_cast<int>(std::lround(u / s))) : 0;
@@ -364,15 +374,16 @@ int vtkHexShellMesher::RequestData(
     // the chords', e.g. quads that do not follow M0 at all; see QuadsFarFromM0).
     const bool converging = round == 0 || volumeError < (2.0 / 3.0) * previousError;
     previousError = volumeError;
-    if (this->TargetEdgeLength != 0 || this->MaximumVolumeError <= 0 || volumeError <= this->MaximumVolumeError ||
-      k == 0 || round >= 3 || !converging)
+    if (this->TargetEdgeLength != 0 || this->MaximumVolumeError <= 0 ||
+      volumeError <= this->MaximumVolumeError || k == 0 || round >= 3 || !converging)
     {
       break;
     }
     // The next k from the 1/k^2 law (aiming at 70% of the tolerance), at least k + 1; at most
     // 4x the quads of the previous round and 2e6 quads in all.
     const vtkIdType nq = quads->GetNumberOfPolys();
-    int next = static_cast<int>(std::ceil(k * std::sqrt(volumeError / (0.7 * this->MaximumVolumeError))));
+    int next =
+      static_cast<int>(std::ceil(k * std::sqrt(volumeError / (0.7 * this->MaximumVolumeError))));
     next = std::min(std::max(next, k + 1), 2 * k);
     if (static_cast<double>(nq) * next * next / (static_cast<double>(k) * k) > 2e6)
     {
@@ -396,9 +407,11 @@ int vtkHexShellMesher::RequestData(
   }
   if (this->MaximumVolumeError > 0 && volumeError > this->MaximumVolumeError)
   {
-    vtkWarningMacro("The hexes' volume differs from the shell's by " << 100 * volumeError << "% (more than "
-                    << "MaximumVolumeError " << 100 * this->MaximumVolumeError << "%)"
-                    << (this->TargetEdgeLength != 0 ? ": give a smaller TargetEdgeLength (or 0, automatic)." : "."));
+    vtkWarningMacro("The hexes' volume differs from the shell's by "
+      << 100 * volumeError << "% (more than "
+      << "MaximumVolumeError " << 100 * this->MaximumVolumeError << "%)"
+      << (this->TargetEdgeLength != 0 ? ": give a smaller TargetEdgeLength (or 0, automatic)."
+                                      : "."));
   }
 
   output->ShallowCopy(hexes);

@@ -14,9 +14,9 @@
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkGenericCell.h"
+#include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
-#include "vtkIdTypeArray.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -44,7 +44,8 @@ vtkShellHexSweep::vtkShellHexSweep()
 
 int vtkShellHexSweep::FillInputPortInformation(int port, vtkInformation* info)
 {
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), port == 0 ? "vtkUnstructuredGrid" : "vtkPolyData");
+  info->Set(
+    vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), port == 0 ? "vtkUnstructuredGrid" : "vtkPolyData");
   return 1;
 }
 
@@ -53,8 +54,10 @@ namespace
 vtkDataArray* pointArray(vtkDataSet* ds, const char* name, int components)
 {
   vtkDataArray* a = ds->GetPointData()->GetArray(name);
-  return a && a->GetNumberOfComponents() == components && a->GetNumberOfTuples() == ds->GetNumberOfPoints() ? a
-                                                                                                            : nullptr;
+  return a && a->GetNumberOfComponents() == components &&
+      a->GetNumberOfTuples() == ds->GetNumberOfPoints()
+    ? a
+    : nullptr;
 }
 }
 
@@ -67,7 +70,8 @@ int vtkShellHexSweep::RequestData(
 
   // Phase 1: validate the inputs.
   const hexshell::LevelsResult levels = hexshell::sweepLevels(this->NumberOfLayers,
-    static_cast<hexshell::LayerSpacing>(this->LayerSpacing), this->FirstLayerThickness, this->GrowthRatio);
+    static_cast<hexshell::LayerSpacing>(this->LayerSpacing), this->FirstLayerThickness,
+    this->GrowthRatio);
   if (!levels.ok())
   {
     vtkErrorMacro(<< levels.message);
@@ -76,12 +80,14 @@ int vtkShellHexSweep::RequestData(
   const int L = this->NumberOfLayers;
   if (!tets || tets->GetNumberOfCells() == 0)
   {
-    vtkErrorMacro("Input 0 (the tet mesh) is empty or missing: connect ShellHarmonicField's output.");
+    vtkErrorMacro(
+      "Input 0 (the tet mesh) is empty or missing: connect ShellHarmonicField's output.");
     return 0;
   }
   if (!quadMesh || quadMesh->GetNumberOfPolys() == 0)
   {
-    vtkErrorMacro("Input 1 (the quad mesh of M0) is empty or missing: connect PolycubeQuadMesh's output.");
+    vtkErrorMacro(
+      "Input 1 (the quad mesh of M0) is empty or missing: connect PolycubeQuadMesh's output.");
     return 0;
   }
   const vtkIdType nt = tets->GetNumberOfCells(), np = tets->GetNumberOfPoints();
@@ -89,9 +95,10 @@ int vtkShellHexSweep::RequestData(
   {
     if (tets->GetCellType(c) != VTK_TETRA)
     {
-      vtkErrorMacro("Input 0 has a cell of VTK type " << tets->GetCellType(c) << " (cell " << c
-                                                      << "): a tet mesh (VTK_TETRA only) is expected, "
-                                                         "as ShellTetMesh gives it.");
+      vtkErrorMacro("Input 0 has a cell of VTK type "
+        << tets->GetCellType(c) << " (cell " << c
+        << "): a tet mesh (VTK_TETRA only) is expected, "
+           "as ShellTetMesh gives it.");
       return 0;
     }
   }
@@ -112,7 +119,8 @@ int vtkShellHexSweep::RequestData(
   vtkDataArray* boundary = pointArray(tets, "ShellBoundary", 1);
 
   // Phase 2: the tracer (Core/ShellTracer.h) over flat copies of the tet mesh.
-  std::vector<double> xyz(3 * static_cast<std::size_t>(np)), f(np), vg(3 * static_cast<std::size_t>(np));
+  std::vector<double> xyz(3 * static_cast<std::size_t>(np)), f(np),
+    vg(3 * static_cast<std::size_t>(np));
   std::vector<double> cg(cgrad ? 3 * static_cast<std::size_t>(nt) : 0);
   std::vector<int> sb(boundary ? np : 0);
   for (vtkIdType i = 0; i < np; ++i)
@@ -190,8 +198,9 @@ int vtkShellHexSweep::RequestData(
       it->GetCurrentCell(n, ids);
       if (n != 4)
       {
-        vtkErrorMacro("Input 1 has a polygon of " << n << " points (polygon " << index
-                                                  << "): give an all-quad mesh of M0 (PolycubeQuadMesh).");
+        vtkErrorMacro("Input 1 has a polygon of "
+          << n << " points (polygon " << index
+          << "): give an all-quad mesh of M0 (PolycubeQuadMesh).");
         return 0;
       }
       for (int k = 0; k < 4; ++k)
@@ -214,7 +223,8 @@ int vtkShellHexSweep::RequestData(
   double bounds[6];
   tets->GetBounds(bounds);
   const double diag = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
-    (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) + (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
+    (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
+    (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
   const double maxDistance = this->MaximumDistance * diag;
   std::vector<double> start(3 * static_cast<std::size_t>(nv));
   std::vector<vtkIdType> startTri(nv);
@@ -248,11 +258,12 @@ int vtkShellHexSweep::RequestData(
     }
     if (farCount)
     {
-      vtkErrorMacro(<< farCount << " of " << nv << " quad-mesh vertices lie farther than MaximumDistance ("
-                    << maxDistance << " = " << this->MaximumDistance
-                    << " x diagonal) from M0 (worst: point " << farExample << " at " << farthest
-                    << "): the quad mesh is not a mesh of this shell's M0. Mesh M0 itself (PolycubeQuadMesh "
-                       "on the same surface), or raise MaximumDistance if the offset is intended.");
+      vtkErrorMacro(
+        << farCount << " of " << nv << " quad-mesh vertices lie farther than MaximumDistance ("
+        << maxDistance << " = " << this->MaximumDistance << " x diagonal) from M0 (worst: point "
+        << farExample << " at " << farthest
+        << "): the quad mesh is not a mesh of this shell's M0. Mesh M0 itself (PolycubeQuadMesh "
+           "on the same surface), or raise MaximumDistance if the offset is intended.");
       return 0;
     }
   }
@@ -267,16 +278,19 @@ int vtkShellHexSweep::RequestData(
   std::vector<double> levelXyz(3 * static_cast<std::size_t>(nv) * nlev);
   std::vector<hexshell::LevelStatus> status(static_cast<std::size_t>(nv) * nlev);
   std::vector<signed char> reason(nv, 0);
-  vtkSMPTools::For(0, nv, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType v = begin; v < end; ++v)
+  vtkSMPTools::For(0, nv,
+    [&](vtkIdType begin, vtkIdType end)
     {
-      const std::int64_t* tri = &m0Ids[3 * startTri[v]];
-      const hexshell::Termination t = tracer.levelPoints(&start[3 * v], hexshell::StartHint::triangle(tri[0], tri[1], tri[2]),
-        levels.levels.data(), nlev, &levelXyz[3 * static_cast<std::size_t>(v) * nlev],
-        &status[static_cast<std::size_t>(v) * nlev], params);
-      reason[v] = static_cast<signed char>(t);
-    }
-  });
+      for (vtkIdType v = begin; v < end; ++v)
+      {
+        const std::int64_t* tri = &m0Ids[3 * startTri[v]];
+        const hexshell::Termination t =
+          tracer.levelPoints(&start[3 * v], hexshell::StartHint::triangle(tri[0], tri[1], tri[2]),
+            levels.levels.data(), nlev, &levelXyz[3 * static_cast<std::size_t>(v) * nlev],
+            &status[static_cast<std::size_t>(v) * nlev], params);
+        reason[v] = static_cast<signed char>(t);
+      }
+    });
   this->UpdateProgress(0.8);
   {
     vtkIdType failed = 0, example = -1;
@@ -297,18 +311,20 @@ int vtkShellHexSweep::RequestData(
     }
     if (failed)
     {
-      vtkErrorMacro(<< failed << " of " << nv << " quad-vertex curves did not reach every level up to M1 (e.g. "
-                    << "quad-mesh point " << example << "; curves that left the mesh elsewhere: " << counts[3]
-                    << ", reached M0: " << counts[2] << ", step limit: " << counts[4] << ", stagnated: "
-                    << counts[5] << ", not traced: " << counts[0]
-                    << "). Refine the tet mesh, lower StepLength or raise MaximumNumberOfSteps, and check that "
-                       "the harmonic field has no interior extremum.");
+      vtkErrorMacro(
+        << failed << " of " << nv << " quad-vertex curves did not reach every level up to M1 (e.g. "
+        << "quad-mesh point " << example << "; curves that left the mesh elsewhere: " << counts[3]
+        << ", reached M0: " << counts[2] << ", step limit: " << counts[4]
+        << ", stagnated: " << counts[5] << ", not traced: " << counts[0]
+        << "). Refine the tet mesh, lower StepLength or raise MaximumNumberOfSteps, and check that "
+           "the harmonic field has no interior extremum.");
       return 0;
     }
   }
 
   // Phase 5: hexes. Orient by the quads' normals against the sweep direction (level 0 -> 1).
-  auto levelPoint = [&](std::int64_t v, int k) { return &levelXyz[3 * (static_cast<std::size_t>(v) * nlev + k)]; };
+  auto levelPoint = [&](std::int64_t v, int k)
+  { return &levelXyz[3 * (static_cast<std::size_t>(v) * nlev + k)]; };
   double orientation = 0;
   for (std::int64_t q = 0; q < nq; ++q)
   {
@@ -338,7 +354,8 @@ int vtkShellHexSweep::RequestData(
   {
     for (vtkIdType v = 0; v < nv; ++v)
     {
-      std::copy(levelPoint(v, k), levelPoint(v, k) + 3, &hexXyz[3 * static_cast<std::size_t>(v + k * nv)]);
+      std::copy(
+        levelPoint(v, k), levelPoint(v, k) + 3, &hexXyz[3 * static_cast<std::size_t>(v + k * nv)]);
     }
   }
   this->UpdateProgress(0.85);
@@ -356,8 +373,8 @@ int vtkShellHexSweep::RequestData(
     std::vector<std::int64_t> m1Ids;
     vtkNew<vtkCellArray> m1Tris;
     hexshell::tracerBoundaryTriangles(tracer, nt, 1, m1Ids, m1Tris);
-    std::vector<hexshell::VertexConstraint> constraint(static_cast<std::size_t>(nv) * nlev,
-      hexshell::VertexConstraint::Free);
+    std::vector<hexshell::VertexConstraint> constraint(
+      static_cast<std::size_t>(nv) * nlev, hexshell::VertexConstraint::Free);
     std::vector<std::int64_t> triangle(static_cast<std::size_t>(nv) * nlev, -1);
     vtkNew<vtkPolyData> m1;
     m1->SetPoints(tets->GetPoints());
@@ -382,7 +399,8 @@ int vtkShellHexSweep::RequestData(
         int subId = 0;
         // The exit points lie on M1: a search within a small radius is enough (and much faster).
         double* x = &hexXyz[3 * static_cast<std::size_t>(top)];
-        if (!m1Locator->FindClosestPointWithinRadius(x, 1e-6 * diag, closest, cell, cellId, subId, d2))
+        if (!m1Locator->FindClosestPointWithinRadius(
+              x, 1e-6 * diag, closest, cell, cellId, subId, d2))
         {
           // A curve can reach f = 1 on an interior face whose three vertices lie on M1 (a tet
           // that bridges a valley of M1), short of M1 itself (fandisk +1%: 68 points, up to
@@ -408,9 +426,11 @@ int vtkShellHexSweep::RequestData(
     vtkNew<vtkGenericCell> tetCell;
     double pcoords[3], weights[4];
     hexshell::UntangleParams up;
-    up.insideShell = [&](const double* x) {
+    up.insideShell = [&](const double* x)
+    {
       int subId = 0;
-      return tetLocator->FindCell(const_cast<double*>(x), 0.0, tetCell, subId, pcoords, weights) >= 0;
+      return tetLocator->FindCell(const_cast<double*>(x), 0.0, tetCell, subId, pcoords, weights) >=
+        0;
     };
     untangled = hexshell::untangleHexes(hexXyz, hexes, constraint, s0, s1, triangle, up);
     // The check (also of the curve points the untangling did not move).
@@ -480,7 +500,9 @@ int vtkShellHexSweep::RequestData(
         {
           centre[c] += a[c] / 4;
         }
-        thickness += std::sqrt((b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]) + (b[2] - a[2]) * (b[2] - a[2])) / 4;
+        thickness += std::sqrt((b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]) +
+                       (b[2] - a[2]) * (b[2] - a[2])) /
+          4;
       }
       double closest[3], d2 = 0;
       vtkIdType cellId = -1;
@@ -490,7 +512,8 @@ int vtkShellHexSweep::RequestData(
       double ratio = 0;
       if (thickness > 0)
       {
-        ratio = locator->FindClosestPointWithinRadius(centre, 2 * thickness, closest, cell, cellId, subId, d2)
+        ratio = locator->FindClosestPointWithinRadius(
+                  centre, 2 * thickness, closest, cell, cellId, subId, d2)
           ? std::sqrt(d2) / thickness
           : 2.0;
       }
@@ -527,9 +550,12 @@ int vtkShellHexSweep::RequestData(
     std::ostringstream why;
     if (farQuads)
     {
-      why << farQuads << " quads do not follow M0 (their centres lie farther from M0 than half the shell's "
-          << "thickness; worst: quad " << worstQuad << ", " << (worstRatio >= 2 ? "2 or more" : std::to_string(worstRatio))
-          << " thicknesses): the quad mesh is too coarse for M0 there (a polycube map that squeezes a "
+      why << farQuads
+          << " quads do not follow M0 (their centres lie farther from M0 than half the shell's "
+          << "thickness; worst: quad " << worstQuad << ", "
+          << (worstRatio >= 2 ? "2 or more" : std::to_string(worstRatio))
+          << " thicknesses): the quad mesh is too coarse for M0 there (a polycube map that "
+             "squeezes a "
              "feature, or a feature thinner than the quads); give a finer or better quad mesh";
     }
     else
@@ -538,12 +564,14 @@ int vtkShellHexSweep::RequestData(
     }
     if (this->Untangle)
     {
-      why << " (the untangling moved " << untangled.movedVertices << " vertices and left " << q.inverted << " of "
-          << untangled.invertedBefore << " inverted: a layer of hexes over these quads cannot be untangled "
+      why << " (the untangling moved " << untangled.movedVertices << " vertices and left "
+          << q.inverted << " of " << untangled.invertedBefore
+          << " inverted: a layer of hexes over these quads cannot be untangled "
           << "with the vertices on M0 and M1)";
     }
-    vtkWarningMacro(<< q.inverted << " of " << nh << " hexes are inverted (scaled Jacobian <= 0, min "
-                    << q.scaledJacobian[0] << "): " << why.str() << ".");
+    vtkWarningMacro(<< q.inverted << " of " << nh
+                    << " hexes are inverted (scaled Jacobian <= 0, min " << q.scaledJacobian[0]
+                    << "): " << why.str() << ".");
   }
   this->UpdateProgress(1.0);
   return 1;

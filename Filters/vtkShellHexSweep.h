@@ -2,7 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkShellHexSweep
- * @brief   sweeps a quad mesh of M0 along the integral curves of the harmonic field into layered hexes
+ * @brief   sweeps a quad mesh of M0 along the integral curves of the harmonic field into layered
+ * hexes
  *
  * vtkShellHexSweep builds the layered all-hex mesh of a shell (Han, Xia & He 2011, section
  * 3.4): every vertex p of a quad mesh of M0 is followed along the integral curve of grad f of
@@ -158,9 +159,9 @@ public:
    * Jacobian is below 0.4 are moved (Gauss-Seidel passes, each move raising the worst scaled
    * Jacobian of the vertex's hexes): level-0 vertices slide on M0 and level-L vertices on M1
    * (projected onto the surfaces' triangles, so they stay on them to rounding), interior
-   * vertices move within four mean edge lengths of their curve point and inside the tet mesh, and no vertex moves
-   * where every hex is at least 0.4. Level-L points that a curve reached short of M1 (on an
-   * interior tet face whose three vertices lie on M1, where a tet bridges a valley of M1)
+   * vertices move within four mean edge lengths of their curve point and inside the tet mesh, and
+   * no vertex moves where every hex is at least 0.4. Level-L points that a curve reached short of
+   * M1 (on an interior tet face whose three vertices lie on M1, where a tet bridges a valley of M1)
    * are first snapped to M1's closest point. After the untangling, quality rounds (see
    * Core/HexSweep.h untangleHexes) raise the worst hex further; a round is kept only if it
    * raised it. The mesh's worst hex never gets worse. Off: the hex vertices are exactly the

@@ -19,8 +19,8 @@
 #include "HexShellErrorCatcher.h"
 #include "HexShellHexQuality.h"
 #include "HexShellMeshChecks.h"
-#include "HexShellSweepTools.h"
 #include "HexShellSurfaceTools.h"
+#include "HexShellSweepTools.h"
 #include "HexSweep.h"
 #include "vtkHexShellMesher.h"
 #include "vtkHexShellShapeSource.h"
@@ -162,7 +162,8 @@ Extrusion extrude(vtkPolyData* quadMesh, double d, int layers)
     }
     orientation += nq[0] * dir[0] + nq[1] * dir[1] + nq[2] * dir[2];
   }
-  const std::vector<std::int64_t> hexes = hexshell::layeredHexes(quads, np, layers, orientation < 0);
+  const std::vector<std::int64_t> hexes =
+    hexshell::layeredHexes(quads, np, layers, orientation < 0);
   Extrusion e;
   e.hexes = hexshell::hexGrid(points, hexes);
   e.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -232,12 +233,13 @@ int main(int argc, char* argv[])
     {
       bothSigns = true;
       models = { "bunny.obj", "rocker-arm.obj", "eight.off", "kitten.nf20k.off", "bob_tri.obj",
-        "blub_triangulated.obj", "moai.obj", "fandisk.obj", "fertility.off", "armadillo.obj", "skull.obj",
-        "shape:Torus", "shape:CubeSphere", "shape:BoxTorus", "shape:DoubleBoxTorus" };
+        "blub_triangulated.obj", "moai.obj", "fandisk.obj", "fertility.off", "armadillo.obj",
+        "skull.obj", "shape:Torus", "shape:CubeSphere", "shape:BoxTorus", "shape:DoubleBoxTorus" };
     }
     else if (!a.empty() && a[0] == '-')
     {
-      std::cerr << "usage: bench_pipeline [--percent P] [--layers L] [--both-signs] [--table] [model ...]\n";
+      std::cerr << "usage: bench_pipeline [--percent P] [--layers L] [--both-signs] [--table] "
+                   "[model ...]\n";
       return 2;
     }
     else
@@ -247,13 +249,17 @@ int main(int argc, char* argv[])
     models = { "bunny.obj", "skull.obj" };
 
   std::ostringstream ours, peer, failed;
-  ours << "| model | genus | d | tet V | tets | L | hexes/layer | quad lattice | SJ worst / mean | Oddy mean / worst | "
-          "cond mean / worst | inverted | volume error | checks | t polycube | t quads | t offset | t tet | t harmonic "
+  ours << "| model | genus | d | tet V | tets | L | hexes/layer | quad lattice | SJ worst / mean | "
+          "Oddy mean / worst | "
+          "cond mean / worst | inverted | volume error | checks | t polycube | t quads | t offset "
+          "| t tet | t harmonic "
           "| t sweep | t total (s) |\n"
-          "|---|---:|---:|---:|---:|---:|---:|---:|---|---|---|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|\n";
-  peer << "| model | d | hexes | HexShell: inverted / SJ worst / mean / volume error / t sweep (s) | "
-          "normal extrusion (peer): inverted / SJ worst / mean / volume error / t (s) |\n"
-          "|---|---:|---:|---|---|\n";
+          "|---|---:|---:|---:|---:|---:|---:|---:|---|---|---|---:|---:|---|---:|---:|---:|---:|--"
+          "-:|---:|---:|\n";
+  peer
+    << "| model | d | hexes | HexShell: inverted / SJ worst / mean / volume error / t sweep (s) | "
+       "normal extrusion (peer): inverted / SJ worst / mean / volume error / t (s) |\n"
+       "|---|---:|---:|---|---|\n";
   failed << "| model | genus | d | failed at | reason | t (s) |\n|---|---:|---:|---|---|---:|\n";
   int failures = 0, passed = 0, failedRows = 0;
   for (const std::string& m : models)
@@ -269,13 +275,15 @@ int main(int argc, char* argv[])
       ++failedRows;
       continue;
     }
-    std::string polycubeFailure; // steps 1-2 do not depend on d: a failure there holds for both signs
+    std::string
+      polycubeFailure; // steps 1-2 do not depend on d: a failure there holds for both signs
     for (double sign : { 1.0, -1.0 })
     {
       if (sign < 0 && !bothSigns)
         break;
       const double d = sign * percent * 0.01 * rep.diagonal;
-      const std::string dText = (sign > 0 ? "+" : "-") + fmt(percent, percent == std::floor(percent) ? 0 : 2) + "%";
+      const std::string dText =
+        (sign > 0 ? "+" : "-") + fmt(percent, percent == std::floor(percent) ? 0 : 2) + "%";
       if (!polycubeFailure.empty())
       {
         failed << "| " << m << " | " << rep.genus << " | " << dText << " | " << polycubeFailure
@@ -293,20 +301,22 @@ int main(int argc, char* argv[])
       mesher->SetNumberOfLayers(layers);
       const auto t0 = std::chrono::steady_clock::now();
       mesher->Update();
-      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       vtkUnstructuredGrid* hex = mesher->GetOutput();
       if (hex->GetNumberOfCells() == 0)
       {
         // "Step N (Name) failed: reason" -> where and why.
-        std::string where = "-", reason = errors.message().empty() ? "empty output" : errors.message();
+        std::string where = "-",
+                    reason = errors.message().empty() ? "empty output" : errors.message();
         const std::size_t p = reason.find(" failed: ");
         if (reason.rfind("Step ", 0) == 0 && p != std::string::npos)
         {
           where = reason.substr(0, p);
           reason = reason.substr(p + 9);
         }
-        failed << "| " << m << " | " << rep.genus << " | " << dText << " | " << where << " | " << cell(reason, 240)
-               << " | " << fmt(wall, 2) << " |\n";
+        failed << "| " << m << " | " << rep.genus << " | " << dText << " | " << where << " | "
+               << cell(reason, 240) << " | " << fmt(wall, 2) << " |\n";
         if (where.rfind("Step 1 ", 0) == 0 || where.rfind("Step 2 ", 0) == 0)
         {
           polycubeFailure = where + " | " + cell(reason, 120);
@@ -316,42 +326,53 @@ int main(int argc, char* argv[])
         ++failedRows;
         continue;
       }
-      const hexshell::HexShellCheck c = hexshell::checkHexShell(hex, mesher->GetTetMesh(), rep.genus);
+      const hexshell::HexShellCheck c =
+        hexshell::checkHexShell(hex, mesher->GetTetMesh(), rep.genus);
       vtkFieldData* fd = hex->GetFieldData();
       failures += c.ok() ? 0 : 1;
       passed += c.ok() ? 1 : 0;
       const double volumeError = (c.hexVolume - c.shellVolume) / std::fabs(c.shellVolume);
       ours << "| " << m << " | " << rep.genus << " | " << dText << " | "
            << static_cast<long long>(field(fd, "NumberOfTetPoints")) << " | "
-           << static_cast<long long>(field(fd, "NumberOfTets")) << " | " << layers << " | " << c.hexesPerLayer
-           << " | u/" << static_cast<int>(field(fd, "LatticeRefinement"))
+           << static_cast<long long>(field(fd, "NumberOfTets")) << " | " << layers << " | "
+           << c.hexesPerLayer << " | u/" << static_cast<int>(field(fd, "LatticeRefinement"))
            << (field(fd, "InputPolycubeMapUsed") == 1 ? " (exact map)" : "") << " | "
-           << fmt(c.quality.scaledJacobian[0], 3) << " / " << fmt(c.quality.scaledJacobian[1], 3) << " | "
-           << fmt(c.quality.oddy[1], 2) << " / " << fmt(c.quality.oddy[2], 2) << " | "
+           << fmt(c.quality.scaledJacobian[0], 3) << " / " << fmt(c.quality.scaledJacobian[1], 3)
+           << " | " << fmt(c.quality.oddy[1], 2) << " / " << fmt(c.quality.oddy[2], 2) << " | "
            << fmt(c.quality.condition[1], 2) << " / " << fmt(c.quality.condition[2], 2) << " | "
            << c.quality.inverted << " | " << fmt(100 * volumeError, 2) << "% | "
-           << (c.ok() ? "pass" : cell(c.failures, 200)) << " | " << fmt(field(fd, "TimePolycubeMap"), 2) << " | "
-           << fmt(field(fd, "TimePolycubeQuadMesh"), 2) << " | " << fmt(field(fd, "TimeOffsetShell"), 2) << " | "
-           << fmt(field(fd, "TimeShellTetMesh"), 2) << " | " << fmt(field(fd, "TimeShellHarmonicField"), 2) << " | "
-           << fmt(field(fd, "TimeShellHexSweep"), 2) << " | " << fmt(field(fd, "TimeTotal"), 2) << " |\n";
+           << (c.ok() ? "pass" : cell(c.failures, 200)) << " | "
+           << fmt(field(fd, "TimePolycubeMap"), 2) << " | "
+           << fmt(field(fd, "TimePolycubeQuadMesh"), 2) << " | "
+           << fmt(field(fd, "TimeOffsetShell"), 2) << " | " << fmt(field(fd, "TimeShellTetMesh"), 2)
+           << " | " << fmt(field(fd, "TimeShellHarmonicField"), 2) << " | "
+           << fmt(field(fd, "TimeShellHexSweep"), 2) << " | " << fmt(field(fd, "TimeTotal"), 2)
+           << " |\n";
 
       // The peer on the same quad mesh and thickness.
       const Extrusion e = extrude(mesher->GetQuadMesh(), d, layers);
       const hexshell::HexQualitySummary pq = hexshell::hexQuality(e.hexes);
-      const double peerVolumeError = (hexshell::meshVolume(e.hexes) - c.shellVolume) / std::fabs(c.shellVolume);
-      peer << "| " << m << " | " << dText << " | " << hex->GetNumberOfCells() << " | " << c.quality.inverted << " / "
-           << fmt(c.quality.scaledJacobian[0], 3) << " / " << fmt(c.quality.scaledJacobian[1], 3) << " / "
-           << fmt(100 * volumeError, 2) << "% / " << fmt(field(fd, "TimeShellHexSweep"), 2) << " | " << pq.inverted
-           << " / " << fmt(pq.scaledJacobian[0], 3) << " / " << fmt(pq.scaledJacobian[1], 3) << " / "
+      const double peerVolumeError =
+        (hexshell::meshVolume(e.hexes) - c.shellVolume) / std::fabs(c.shellVolume);
+      peer << "| " << m << " | " << dText << " | " << hex->GetNumberOfCells() << " | "
+           << c.quality.inverted << " / " << fmt(c.quality.scaledJacobian[0], 3) << " / "
+           << fmt(c.quality.scaledJacobian[1], 3) << " / " << fmt(100 * volumeError, 2) << "% / "
+           << fmt(field(fd, "TimeShellHexSweep"), 2) << " | " << pq.inverted << " / "
+           << fmt(pq.scaledJacobian[0], 3) << " / " << fmt(pq.scaledJacobian[1], 3) << " / "
            << fmt(100 * peerVolumeError, 2) << "% / " << fmt(e.seconds, 3) << " |\n";
-      std::cerr << "   done in " << fmt(wall, 2) << " s: " << (c.ok() ? "pass" : c.failures) << "\n";
+      std::cerr << "   done in " << fmt(wall, 2) << " s: " << (c.ok() ? "pass" : c.failures)
+                << "\n";
     }
   }
-  std::cout << "Meshed (L = " << layers << ", |d| = " << percent << "% of the bounding-box diagonal; times in seconds, "
+  std::cout << "Meshed (L = " << layers << ", |d| = " << percent
+            << "% of the bounding-box diagonal; times in seconds, "
             << "wall clock):\n\n"
-            << ours.str() << "\nThe peer in the same run, on the same quad mesh (hexes = L x quads): the naive "
-            << "normal extrusion moves every quad vertex k d / L along its area-weighted vertex normal; its volume "
-            << "error is against the same tet mesh; its time excludes the quad mesh, as the sweep's does:\n\n"
+            << ours.str()
+            << "\nThe peer in the same run, on the same quad mesh (hexes = L x quads): the naive "
+            << "normal extrusion moves every quad vertex k d / L along its area-weighted vertex "
+               "normal; its volume "
+            << "error is against the same tet mesh; its time excludes the quad mesh, as the "
+               "sweep's does:\n\n"
             << peer.str();
   if (failedRows)
   {

@@ -34,11 +34,11 @@ namespace hexshell
 /// A layered hex mesh as flat arrays (not owned).
 struct HexMeshView
 {
-  const double* points = nullptr;     ///< 3 * numberOfPoints
+  const double* points = nullptr; ///< 3 * numberOfPoints
   std::int64_t numberOfPoints = 0;
   const std::int64_t* hexes = nullptr; ///< 8 * numberOfHexes point ids (VTK_HEXAHEDRON order)
   std::int64_t numberOfHexes = 0;
-  const int* layer = nullptr;         ///< layer per hex (0 = on M0); nullptr: one layer
+  const int* layer = nullptr; ///< layer per hex (0 = on M0); nullptr: one layer
 };
 
 /// Write the `.inp` deck described above to `path` (atomically). `heading` goes to *HEADING.
@@ -49,7 +49,8 @@ Result writeAbaqusInp(const std::string& path, const HexMeshView& mesh, const st
  * temporary file to `path` (replacing it), on failure remove the temporary file and return
  * the failure. The temporary file lives in the folder of `path`, so the rename is atomic.
  */
-Result writeAtomically(const std::string& path, const std::function<Result(const std::string&)>& write);
+Result writeAtomically(
+  const std::string& path, const std::function<Result(const std::string&)>& write);
 }
 
 #endif

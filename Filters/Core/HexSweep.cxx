@@ -12,13 +12,15 @@
 
 namespace hexshell
 {
-LevelsResult sweepLevels(int numberOfLayers, LayerSpacing spacing, double firstLayerThickness, double growthRatio)
+LevelsResult sweepLevels(
+  int numberOfLayers, LayerSpacing spacing, double firstLayerThickness, double growthRatio)
 {
   LevelsResult r;
   const int L = numberOfLayers;
   if (L <= 0)
   {
-    r.fail(Status::InvalidInput, "NumberOfLayers is " + std::to_string(L) +
+    r.fail(Status::InvalidInput,
+      "NumberOfLayers is " + std::to_string(L) +
         " (zero layers): a hex shell needs at least one layer; set NumberOfLayers >= 1.");
     return r;
   }
@@ -36,7 +38,8 @@ LevelsResult sweepLevels(int numberOfLayers, LayerSpacing spacing, double firstL
     const double a = firstLayerThickness, g = growthRatio;
     if (!(a > 0 && a < 1) || !(g > 0) || !std::isfinite(g))
     {
-      r.fail(Status::InvalidInput, "Graded layers need 0 < FirstLayerThickness < 1 and GrowthRatio > 0 (got " +
+      r.fail(Status::InvalidInput,
+        "Graded layers need 0 < FirstLayerThickness < 1 and GrowthRatio > 0 (got " +
           std::to_string(a) + " and " + std::to_string(g) + ").");
       return r;
     }
@@ -56,10 +59,11 @@ LevelsResult sweepLevels(int numberOfLayers, LayerSpacing spacing, double firstL
         s += p;
       }
       r.levels.clear();
-      r.fail(Status::InvalidInput, "Graded layers: the first " + std::to_string(L - 1) +
-          " layers already fill the shell (FirstLayerThickness " + std::to_string(a) + ", GrowthRatio " +
-          std::to_string(g) + "); use FirstLayerThickness < " + std::to_string(1.0 / s) +
-          " or a smaller GrowthRatio.");
+      r.fail(Status::InvalidInput,
+        "Graded layers: the first " + std::to_string(L - 1) +
+          " layers already fill the shell (FirstLayerThickness " + std::to_string(a) +
+          ", GrowthRatio " + std::to_string(g) + "); use FirstLayerThickness < " +
+          std::to_string(1.0 / s) + " or a smaller GrowthRatio.");
       return r;
     }
   }
@@ -67,8 +71,8 @@ LevelsResult sweepLevels(int numberOfLayers, LayerSpacing spacing, double firstL
   return r;
 }
 
-std::vector<std::int64_t> layeredHexes(const std::vector<std::int64_t>& quads, std::int64_t numberOfQuadVertices,
-  int numberOfLayers, bool reverse)
+std::vector<std::int64_t> layeredHexes(const std::vector<std::int64_t>& quads,
+  std::int64_t numberOfQuadVertices, int numberOfLayers, bool reverse)
 {
   const std::size_t nq = quads.size() / 4;
   std::vector<std::int64_t> hexes(8 * nq * static_cast<std::size_t>(std::max(0, numberOfLayers)));
@@ -91,8 +95,8 @@ std::vector<std::int64_t> layeredHexes(const std::vector<std::int64_t>& quads, s
 HexFaceReport hexFaces(const std::vector<std::int64_t>& hexes)
 {
   // VTK_HEXAHEDRON faces, oriented outward for a hex of positive volume.
-  static const int faces[6][4] = { { 0, 3, 2, 1 }, { 4, 5, 6, 7 }, { 0, 1, 5, 4 }, { 1, 2, 6, 5 }, { 2, 3, 7, 6 },
-    { 3, 0, 4, 7 } };
+  static const int faces[6][4] = { { 0, 3, 2, 1 }, { 4, 5, 6, 7 }, { 0, 1, 5, 4 }, { 1, 2, 6, 5 },
+    { 2, 3, 7, 6 }, { 3, 0, 4, 7 } };
   HexFaceReport r;
   struct Use
   {
@@ -106,8 +110,8 @@ HexFaceReport hexFaces(const std::vector<std::int64_t>& hexes)
   {
     for (const auto& f : faces)
     {
-      std::array<std::int64_t, 4> q = { hexes[8 * h + f[0]], hexes[8 * h + f[1]], hexes[8 * h + f[2]],
-        hexes[8 * h + f[3]] };
+      std::array<std::int64_t, 4> q = { hexes[8 * h + f[0]], hexes[8 * h + f[1]],
+        hexes[8 * h + f[2]], hexes[8 * h + f[3]] };
       std::array<std::int64_t, 4> key = q;
       std::sort(key.begin(), key.end());
       Use& u = uses[key];
@@ -144,7 +148,8 @@ HexFaceReport hexFaces(const std::vector<std::int64_t>& hexes)
   }
   if (r.nonConformingFaces)
   {
-    r.fail(Status::Failed, std::to_string(r.nonConformingFaces) +
+    r.fail(Status::Failed,
+      std::to_string(r.nonConformingFaces) +
         " hex faces are shared by more than two hexes or by two hexes of the same orientation.");
   }
   return r;
@@ -154,7 +159,8 @@ namespace
 {
 inline double det3(const double a[3], const double b[3], const double c[3])
 {
-  return a[0] * (b[1] * c[2] - b[2] * c[1]) + a[1] * (b[2] * c[0] - b[0] * c[2]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
+  return a[0] * (b[1] * c[2] - b[2] * c[1]) + a[1] * (b[2] * c[0] - b[0] * c[2]) +
+    a[2] * (b[0] * c[1] - b[1] * c[0]);
 }
 
 inline double norm2(const double a[3])
@@ -167,8 +173,8 @@ inline double norm2(const double a[3])
 bool hexJacobians(const double* const x[8], double out[9])
 {
   // Corner i: the edges to its three neighbours, in the order that gives +1 for a cube.
-  static const int nb[8][3] = { { 1, 3, 4 }, { 2, 0, 5 }, { 3, 1, 6 }, { 0, 2, 7 }, { 7, 5, 0 }, { 4, 6, 1 },
-    { 5, 7, 2 }, { 6, 4, 3 } };
+  static const int nb[8][3] = { { 1, 3, 4 }, { 2, 0, 5 }, { 3, 1, 6 }, { 0, 2, 7 }, { 7, 5, 0 },
+    { 4, 6, 1 }, { 5, 7, 2 }, { 6, 4, 3 } };
   for (int i = 0; i < 8; ++i)
   {
     double e[3][3];
@@ -216,7 +222,8 @@ double hexScaledJacobian(const double* const x[8])
 namespace
 {
 // Closest point of triangle abc to p (Ericson, Real-Time Collision Detection, 5.1.5).
-void closestOnTriangle(const double* p, const double* a, const double* b, const double* c, double* out)
+void closestOnTriangle(
+  const double* p, const double* a, const double* b, const double* c, double* out)
 {
   double ab[3], ac[3], ap[3];
   for (int i = 0; i < 3; ++i)
@@ -225,7 +232,8 @@ void closestOnTriangle(const double* p, const double* a, const double* b, const 
     ac[i] = c[i] - a[i];
     ap[i] = p[i] - a[i];
   }
-  auto dot = [](const double* u, const double* v) { return u[0] * v[0] + u[1] * v[1] + u[2] * v[2]; };
+  auto dot = [](const double* u, const double* v)
+  { return u[0] * v[0] + u[1] * v[1] + u[2] * v[2]; };
   auto set = [&](double u, double v) { // out = a + u ab + v ac
     for (int i = 0; i < 3; ++i)
     {
@@ -310,7 +318,8 @@ public:
   {
     const std::int64_t* v = &s_.triangles[3 * t];
     closestOnTriangle(p, &s_.points[3 * v[0]], &s_.points[3 * v[1]], &s_.points[3 * v[2]], out);
-    return (out[0] - p[0]) * (out[0] - p[0]) + (out[1] - p[1]) * (out[1] - p[1]) + (out[2] - p[2]) * (out[2] - p[2]);
+    return (out[0] - p[0]) * (out[0] - p[0]) + (out[1] - p[1]) * (out[1] - p[1]) +
+      (out[2] - p[2]) * (out[2] - p[2]);
   }
 
   /// Project p, starting at triangle `t` (updated to the closest point's triangle).
@@ -383,8 +392,8 @@ public:
         hexOf_[fill[hexes[8 * h + i]]++] = static_cast<std::int64_t>(h);
       }
     }
-    static const int edges[12][2] = { { 0, 1 }, { 1, 2 }, { 2, 3 }, { 3, 0 }, { 4, 5 }, { 5, 6 }, { 6, 7 },
-      { 7, 4 }, { 0, 4 }, { 1, 5 }, { 2, 6 }, { 3, 7 } };
+    static const int edges[12][2] = { { 0, 1 }, { 1, 2 }, { 2, 3 }, { 3, 0 }, { 4, 5 }, { 5, 6 },
+      { 6, 7 }, { 7, 4 }, { 0, 4 }, { 1, 5 }, { 2, 6 }, { 3, 7 } };
     std::vector<std::vector<std::int64_t>> nbr(nv);
     for (std::size_t h = 0; h < nh; ++h)
     {
@@ -487,7 +496,9 @@ public:
     for (std::int64_t k = nbrStart_[v]; k < nbrStart_[v + 1]; ++k)
     {
       const double* y = &x_[3 * nbrOf_[k]];
-      shortest = std::min(shortest, (y[0] - xv[0]) * (y[0] - xv[0]) + (y[1] - xv[1]) * (y[1] - xv[1]) + (y[2] - xv[2]) * (y[2] - xv[2]));
+      shortest = std::min(shortest,
+        (y[0] - xv[0]) * (y[0] - xv[0]) + (y[1] - xv[1]) * (y[1] - xv[1]) +
+          (y[2] - xv[2]) * (y[2] - xv[2]));
     }
     return std::sqrt(shortest);
   }
@@ -502,7 +513,8 @@ public:
       (constraint_[v] == VertexConstraint::OnM0 ? m0_ : m1_).project(p, trial_, y);
     }
     const double* s = &start_[3 * v];
-    const double d2 = (y[0] - s[0]) * (y[0] - s[0]) + (y[1] - s[1]) * (y[1] - s[1]) + (y[2] - s[2]) * (y[2] - s[2]);
+    const double d2 =
+      (y[0] - s[0]) * (y[0] - s[0]) + (y[1] - s[1]) * (y[1] - s[1]) + (y[2] - s[2]) * (y[2] - s[2]);
     if (!(d2 <= radius2_))
     {
       return false;
@@ -525,7 +537,8 @@ public:
     for (std::int64_t k = nbrStart_[v]; k < nbrStart_[v + 1]; ++k)
     {
       const double* y = &x_[3 * nbrOf_[k]];
-      h += std::sqrt((y[0] - xv[0]) * (y[0] - xv[0]) + (y[1] - xv[1]) * (y[1] - xv[1]) + (y[2] - xv[2]) * (y[2] - xv[2]));
+      h += std::sqrt((y[0] - xv[0]) * (y[0] - xv[0]) + (y[1] - xv[1]) * (y[1] - xv[1]) +
+        (y[2] - xv[2]) * (y[2] - xv[2]));
       // Surface vertices smooth toward their neighbours on the same surface only.
       if (constraint_[v] == VertexConstraint::Free || constraint_[nbrOf_[k]] == constraint_[v])
       {
@@ -554,7 +567,8 @@ public:
     // lifts the other nearly-worst corners and frees the next move from a plateau.
     // In the quality phase (energyMode_) the vertex's hexes' soft minimum alone decides (it
     // falls monotonically over the sweep of vertices), as long as their worst stays above floor_.
-    auto better = [this](const Local& a, const Local& b) {
+    auto better = [this](const Local& a, const Local& b)
+    {
       if (energyMode_)
       {
         return a.inverted <= b.inverted && a.minimum >= floor_ && a.soft > b.soft + 1e-9;
@@ -568,8 +582,10 @@ public:
     // flattened (its corners stay right-angled while an edge shrinks; fandisk +1%: condition
     // numbers of 4000 at scaled Jacobian 0.4): there no incident edge of v may become shorter
     // than half v's shortest one at the start, or shorter than it is now.
-    const double edgeFloor = energyMode_ ? std::min(0.5 * shortestStart_[v], this->shortestEdge(v)) : 0.0;
-    auto tryAt = [&](const double p[3]) {
+    const double edgeFloor =
+      energyMode_ ? std::min(0.5 * shortestStart_[v], this->shortestEdge(v)) : 0.0;
+    auto tryAt = [&](const double p[3])
+    {
       bool improved = false;
       if (this->place(v, p) && (!energyMode_ || this->shortestEdge(v) >= edgeFloor))
       {
@@ -604,7 +620,8 @@ public:
       bool found = false;
       for (double t = 2 * h; t > 1e-4 * h; t *= 0.5)
       {
-        const double p[3] = { home[0] + t * g[0] / gn, home[1] + t * g[1] / gn, home[2] + t * g[2] / gn };
+        const double p[3] = { home[0] + t * g[0] / gn, home[1] + t * g[1] / gn,
+          home[2] + t * g[2] / gn };
         const bool improved = tryAt(p);
         if (found && !improved)
         {
@@ -623,8 +640,8 @@ public:
       bool found = false;
       for (double s = 1; s > 0.1; s *= 0.5)
       {
-        const double p[3] = { home[0] + s * (centroid[0] - home[0]), home[1] + s * (centroid[1] - home[1]),
-          home[2] + s * (centroid[2] - home[2]) };
+        const double p[3] = { home[0] + s * (centroid[0] - home[0]),
+          home[1] + s * (centroid[1] - home[1]), home[2] + s * (centroid[2] - home[2]) };
         const bool improved = tryAt(p);
         if (found && !improved)
         {
@@ -635,7 +652,8 @@ public:
     }
     // The shell test is costly (a point location): only the chosen position is tested.
     if (!better(bestLocal, before) ||
-      (constraint_[v] == VertexConstraint::Free && params_.insideShell && !params_.insideShell(best)))
+      (constraint_[v] == VertexConstraint::Free && params_.insideShell &&
+        !params_.insideShell(best)))
     {
       return false;
     }
@@ -674,7 +692,8 @@ public:
           break;
         }
         ++r.passes;
-        std::sort(poor.begin(), poor.end(), [&](std::int64_t a, std::int64_t b) { return quality_[a] < quality_[b]; });
+        std::sort(poor.begin(), poor.end(),
+          [&](std::int64_t a, std::int64_t b) { return quality_[a] < quality_[b]; });
         std::vector<char> queued(nv, 0);
         std::int64_t movesThisPass = 0;
         for (const std::int64_t h : poor)
@@ -716,7 +735,8 @@ public:
     UntangleResult r;
     const std::size_t nh = quality_.size(), nv = x_.size() / 3;
     radiusOf_.assign(nv, -1.0);
-    auto summary = [&](double& minimum, std::int64_t& inverted) {
+    auto summary = [&](double& minimum, std::int64_t& inverted)
+    {
       minimum = nh ? *std::min_element(quality_.begin(), quality_.end()) : 0;
       inverted = std::count_if(quality_.begin(), quality_.end(), [](double q) { return q <= 0; });
     };
@@ -773,7 +793,7 @@ private:
   const std::vector<VertexConstraint>& constraint_;
   SurfaceWalker m0_, m1_;
   std::vector<std::int64_t> triangle_; // each sliding vertex's current triangle
-  std::int64_t trial_ = -1;           // the triangle of the last trial position
+  std::int64_t trial_ = -1;            // the triangle of the last trial position
   const UntangleParams& params_;
   std::vector<std::int64_t> hexStart_, hexOf_, nbrStart_, nbrOf_;
   std::vector<double> quality_, start_, radiusOf_, shortestStart_;
@@ -790,19 +810,23 @@ UntangleResult untangleHexes(std::vector<double>& points, const std::vector<std:
 {
   UntangleResult bad;
   const std::size_t nv = points.size() / 3;
-  if (constraint.size() != nv || startTriangle.size() != nv || points.size() % 3 || hexes.size() % 8)
+  if (constraint.size() != nv || startTriangle.size() != nv || points.size() % 3 ||
+    hexes.size() % 8)
   {
-    bad.fail(Status::InvalidInput, "untangleHexes: points (" + std::to_string(points.size()) + " values), hexes (" +
+    bad.fail(Status::InvalidInput,
+      "untangleHexes: points (" + std::to_string(points.size()) + " values), hexes (" +
         std::to_string(hexes.size()) + " ids), constraints (" + std::to_string(constraint.size()) +
         ") and start triangles (" + std::to_string(startTriangle.size()) +
-        ") do not match: 3 values per point, 8 ids per hex, one constraint and one triangle per point.");
+        ") do not match: 3 values per point, 8 ids per hex, one constraint and one triangle per "
+        "point.");
     return bad;
   }
   for (const std::int64_t v : hexes)
   {
     if (v < 0 || static_cast<std::size_t>(v) >= nv)
     {
-      bad.fail(Status::InvalidInput, "untangleHexes: a hex uses point id " + std::to_string(v) + " out of range.");
+      bad.fail(Status::InvalidInput,
+        "untangleHexes: a hex uses point id " + std::to_string(v) + " out of range.");
       return bad;
     }
   }
@@ -813,9 +837,10 @@ UntangleResult untangleHexes(std::vector<double>& points, const std::vector<std:
     if ((c == VertexConstraint::OnM0 || c == VertexConstraint::OnM1) &&
       (startTriangle[v] < 0 || startTriangle[v] >= s.numberOfTriangles))
     {
-      bad.fail(Status::InvalidInput, "untangleHexes: sliding vertex " + std::to_string(v) +
-          " has no valid start triangle (" + std::to_string(startTriangle[v]) + " of " +
-          std::to_string(s.numberOfTriangles) + "): give the triangle of its surface that it lies on.");
+      bad.fail(Status::InvalidInput,
+        "untangleHexes: sliding vertex " + std::to_string(v) + " has no valid start triangle (" +
+          std::to_string(startTriangle[v]) + " of " + std::to_string(s.numberOfTriangles) +
+          "): give the triangle of its surface that it lies on.");
       return bad;
     }
   }

@@ -45,18 +45,20 @@ struct LevelsResult : Result
  * which must be positive (else InvalidInput with the largest first thickness that fits).
  * L <= 0 fails ("zero layers").
  */
-LevelsResult sweepLevels(int numberOfLayers, LayerSpacing spacing, double firstLayerThickness, double growthRatio);
+LevelsResult sweepLevels(
+  int numberOfLayers, LayerSpacing spacing, double firstLayerThickness, double growthRatio);
 
 /// Hexes of a sweep (8 point ids each) of `quads` (4 ids each), in the layout above.
-std::vector<std::int64_t> layeredHexes(const std::vector<std::int64_t>& quads, std::int64_t numberOfQuadVertices,
-  int numberOfLayers, bool reverse);
+std::vector<std::int64_t> layeredHexes(const std::vector<std::int64_t>& quads,
+  std::int64_t numberOfQuadVertices, int numberOfLayers, bool reverse);
 
 /// Counts of a hex mesh's quad faces: interior faces must be shared by exactly two hexes.
 struct HexFaceReport : Result
 {
-  std::int64_t interiorFaces = 0;      ///< faces shared by two hexes
-  std::int64_t boundaryFaces = 0;      ///< faces of one hex
-  std::int64_t nonConformingFaces = 0; ///< faces of three or more hexes, or two with the same orientation
+  std::int64_t interiorFaces = 0; ///< faces shared by two hexes
+  std::int64_t boundaryFaces = 0; ///< faces of one hex
+  /// Faces of three or more hexes, or of two with the same orientation.
+  std::int64_t nonConformingFaces = 0;
   std::vector<std::int64_t> boundaryQuads; ///< 4 ids per boundary face, oriented out of its hex
 };
 
@@ -139,20 +141,23 @@ struct UntangleResult : Result
  * its mean edge length, until a step is no better than the previous one) along the gradient
  * of a soft minimum of its hexes' corner Jacobians, and steps toward the centroid of its edge
  * neighbours; only vertices whose hexes changed since their last attempt are tried again.
- * Then up to qualityRounds quality rounds: up to qualityPasses passes that accept a move when
- * it raises the soft minimum (temperature qualityTau) of the vertex's hexes while their worst
- * stays above qualityFloor times the mesh's worst and no edge at the vertex becomes shorter
- * than half the vertex's shortest edge at the start (the scaled Jacobian does not see a hex
- * being flattened) (this frees a hex whose two worst corners hold
- * each other down, which a move of one vertex on the worst value alone cannot raise), then
- * up to qualityPasses max-min passes again; a round that did not raise the mesh's worst hex (or added an
- * inverted one) is undone and ends the rounds. Trial positions of OnM0 / OnM1 vertices are
+ * Trial positions of OnM0 / OnM1 vertices are
  * projected onto the closest point of `m0` / `m1` by a walk over the triangles around the
  * vertex's current triangle (`startTriangle`: one per vertex, the index of the triangle of its
  * surface that it lies on; ignored for Free and Fixed vertices), so they stay on the surface
  * to rounding. A move is kept only if no more of the vertex's hexes are inverted and their
  * worst scaled Jacobian does not fall (it rises, or it stays and the soft minimum rises), so
- * the mesh's worst hex never gets worse and the inverted count never grows.
+ * the mesh's worst hex never gets worse and the inverted count never grows; Free vertices
+ * move only where params.insideShell (if set) allows.
+ *
+ * Then up to qualityRounds quality rounds, each of up to qualityPasses passes that accept a
+ * move when it raises the soft minimum (temperature qualityTau) of the vertex's hexes while
+ * their worst stays above qualityFloor times the mesh's worst (this frees a hex whose two
+ * worst corners hold each other down, which a move of one vertex on the worst value alone
+ * cannot raise) and no edge at the vertex becomes shorter than half its shortest edge at the
+ * start (the scaled Jacobian does not see a hex being flattened), then up to qualityPasses
+ * max-min passes again. A round that did not raise the mesh's worst hex (or added an inverted
+ * one) is undone and ends the rounds.
  */
 UntangleResult untangleHexes(std::vector<double>& points, const std::vector<std::int64_t>& hexes,
   const std::vector<VertexConstraint>& constraint, const SlideSurface& m0, const SlideSurface& m1,

@@ -42,7 +42,8 @@ vtkSmartPointer<vtkUnstructuredGrid> makeGrid(bool invertOne)
   auto ug = vtkSmartPointer<vtkUnstructuredGrid>::New();
   vtkNew<vtkPoints> pts;
   pts->SetDataTypeToDouble();
-  auto pid = [](int i, int j, int k) { return vtkIdType(k * (NX + 1) * (NY + 1) + j * (NX + 1) + i); };
+  auto pid = [](int i, int j, int k)
+  { return vtkIdType(k * (NX + 1) * (NY + 1) + j * (NX + 1) + i); };
   for (int k = 0; k <= NL; ++k)
     for (int j = 0; j <= NY; ++j)
       for (int i = 0; i <= NX; ++i)
@@ -54,8 +55,8 @@ vtkSmartPointer<vtkUnstructuredGrid> makeGrid(bool invertOne)
     for (int j = 0; j < NY; ++j)
       for (int i = 0; i < NX; ++i)
       {
-        vtkIdType h[8] = { pid(i, j, k), pid(i + 1, j, k), pid(i + 1, j + 1, k), pid(i, j + 1, k), pid(i, j, k + 1),
-          pid(i + 1, j, k + 1), pid(i + 1, j + 1, k + 1), pid(i, j + 1, k + 1) };
+        vtkIdType h[8] = { pid(i, j, k), pid(i + 1, j, k), pid(i + 1, j + 1, k), pid(i, j + 1, k),
+          pid(i, j, k + 1), pid(i + 1, j, k + 1), pid(i + 1, j + 1, k + 1), pid(i, j + 1, k + 1) };
         if (invertOne && ug->GetNumberOfCells() == 0)
         {
           std::swap(h[1], h[3]);
@@ -97,7 +98,8 @@ std::string option(const std::string& kw, const std::string& name)
   if (p == std::string::npos)
     return "";
   const std::size_t e = kw.find(',', p);
-  return kw.substr(p + name.size() + 1, e == std::string::npos ? std::string::npos : e - p - name.size() - 1);
+  return kw.substr(
+    p + name.size() + 1, e == std::string::npos ? std::string::npos : e - p - name.size() - 1);
 }
 
 std::vector<std::string> split(const std::string& line)
@@ -156,8 +158,8 @@ bool parseInp(const std::string& path, InpDeck& deck)
 // Signed volume of a C3D8 / VTK hex (6 tets of the 0-6 diagonal).
 double hexVolume(const std::array<std::array<double, 3>, 8>& p)
 {
-  static const int tets[6][4] = { { 0, 1, 2, 6 }, { 0, 2, 3, 6 }, { 0, 3, 7, 6 }, { 0, 7, 4, 6 }, { 0, 4, 5, 6 },
-    { 0, 5, 1, 6 } };
+  static const int tets[6][4] = { { 0, 1, 2, 6 }, { 0, 2, 3, 6 }, { 0, 3, 7, 6 }, { 0, 7, 4, 6 },
+    { 0, 4, 5, 6 }, { 0, 5, 1, 6 } };
   double v = 0;
   for (auto& t : tets)
   {
@@ -168,7 +170,9 @@ double hexVolume(const std::array<std::array<double, 3>, 8>& p)
       b[k] = p[t[2]][k] - p[t[0]][k];
       c[k] = p[t[3]][k] - p[t[0]][k];
     }
-    v += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0])) / 6;
+    v += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+           a[2] * (b[0] * c[1] - b[1] * c[0])) /
+      6;
   }
   return v;
 }
@@ -212,11 +216,13 @@ int TestHexShellMeshWriter(int, char*[])
     zM1 = std::max(zM1, std::fabs(deck.nodes[n][2] - NL));
   ok &= checkRange(".inp M0 nodes at z = 0", zM0, 0, 1e-12);
   ok &= checkRange(".inp M1 nodes at z = L", zM1, 0, 1e-12);
-  ok &= checkNear(".inp elset M0_ELEMENTS", double(deck.elsets["M0_ELEMENTS"].size()), double(nq), 0);
-  ok &= checkNear(".inp elset M1_ELEMENTS", double(deck.elsets["M1_ELEMENTS"].size()), double(nq), 0);
+  ok &=
+    checkNear(".inp elset M0_ELEMENTS", double(deck.elsets["M0_ELEMENTS"].size()), double(nq), 0);
+  ok &=
+    checkNear(".inp elset M1_ELEMENTS", double(deck.elsets["M1_ELEMENTS"].size()), double(nq), 0);
   for (int l = 1; l <= NL; ++l)
-    ok &= checkNear(".inp elset LAYER" + std::to_string(l), double(deck.elsets["LAYER" + std::to_string(l)].size()),
-      double(nq), 0);
+    ok &= checkNear(".inp elset LAYER" + std::to_string(l),
+      double(deck.elsets["LAYER" + std::to_string(l)].size()), double(nq), 0);
   ok &= check(".inp M0_SURFACE = M0_ELEMENTS, S1",
     deck.surfaces["M0_SURFACE"] == std::vector<std::string>{ "M0_ELEMENTS,S1" });
   ok &= check(".inp M1_SURFACE = M1_ELEMENTS, S2",
@@ -292,7 +298,8 @@ int TestHexShellMeshWriter(int, char*[])
   wm->SetFileName(inp.c_str());
   ok &= check("a tet in an .inp fails", wm->Write() == 0);
   InpDeck again;
-  ok &= check("the previous .inp is intact", parseInp(inp, again) && again.elements.size() == deck.elements.size());
+  ok &= check("the previous .inp is intact",
+    parseInp(inp, again) && again.elements.size() == deck.elements.size());
 
   // Quality summary: unit cubes are perfect; one inverted hex is counted.
   hexshell::HexQualitySummary q = hexshell::hexQuality(grid);
@@ -308,7 +315,9 @@ int TestHexShellMeshWriter(int, char*[])
   vtkNew<vtkFieldData> fd;
   hexshell::addHexQualityFieldData(fd, qi);
   hexshell::HexQualitySummary back;
-  ok &= check("field data round trip", hexshell::readHexQualityFieldData(fd, back) && back.inverted == 1 &&
-      back.scaledJacobian[1] == qi.scaledJacobian[1] && fd->GetArray("OddyMean") && fd->GetArray("ConditionMin"));
+  ok &= check("field data round trip",
+    hexshell::readHexQualityFieldData(fd, back) && back.inverted == 1 &&
+      back.scaledJacobian[1] == qi.scaledJacobian[1] && fd->GetArray("OddyMean") &&
+      fd->GetArray("ConditionMin"));
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -8,8 +8,8 @@
 // until it is within MaximumVolumeError = 1.5%, and reports VolumeError and the refinement:
 // eight.off at +1% needs it, 3.5% at the automatic lattice);
 // the per-step times and the summary are in the field data; a cube-sphere with its exact
-// polycube map (d < 0) is meshed with that map (InputPolycubeMapUsed); zero layers and a NaN thickness
-// are errors naming the problem.
+// polycube map (d < 0) is meshed with that map (InputPolycubeMapUsed); zero layers and a NaN
+// thickness are errors naming the problem.
 #include "HexShellMeshChecks.h"
 #include "HexShellSurfaceTools.h"
 #include "HexShellTestUtilities.h"
@@ -33,7 +33,10 @@ namespace
 struct ErrorText : public vtkCommand
 {
   static ErrorText* New() { return new ErrorText; }
-  void Execute(vtkObject*, unsigned long, void* data) override { this->Last = data ? static_cast<const char*>(data) : ""; }
+  void Execute(vtkObject*, unsigned long, void* data) override
+  {
+    this->Last = data ? static_cast<const char*>(data) : "";
+  }
   std::string Last;
 };
 
@@ -41,7 +44,8 @@ bool judge(vtkPolyData* surface, const std::string& name, double sign, int expec
 {
   hexshell::SurfaceReport rep;
   std::string why;
-  if (!check(name + " is a valid surface: " + why, hexshell::checkClosedSurface(surface, name, rep, why)))
+  if (!check(name + " is a valid surface: " + why,
+        hexshell::checkClosedSurface(surface, name, rep, why)))
   {
     return false;
   }
@@ -56,32 +60,38 @@ bool judge(vtkPolyData* surface, const std::string& name, double sign, int expec
   {
     return false;
   }
-  const hexshell::HexShellCheck c = hexshell::checkHexShell(hex, mesher->GetTetMesh(), rep.genus, 0.9, 0.02);
+  const hexshell::HexShellCheck c =
+    hexshell::checkHexShell(hex, mesher->GetTetMesh(), rep.genus, 0.9, 0.02);
   vtkFieldData* fd = hex->GetFieldData();
-  std::cout << what << ": " << hex->GetNumberOfCells() << " hexes (" << c.hexesPerLayer << " per layer), SJ "
-            << c.quality.scaledJacobian[0] << " / " << c.quality.scaledJacobian[1] << ", inverted "
-            << c.quality.inverted << ", genus M0/M1 " << c.genusM0 << "/" << c.genusM1 << ", volume "
-            << c.hexVolume << " vs " << c.shellVolume << " (lattice u/"
-            << fd->GetArray("LatticeRefinement")->GetTuple1(0) << "), time " << fd->GetArray("TimeTotal")->GetTuple1(0)
-            << " s\n";
+  std::cout << what << ": " << hex->GetNumberOfCells() << " hexes (" << c.hexesPerLayer
+            << " per layer), SJ " << c.quality.scaledJacobian[0] << " / "
+            << c.quality.scaledJacobian[1] << ", inverted " << c.quality.inverted
+            << ", genus M0/M1 " << c.genusM0 << "/" << c.genusM1 << ", volume " << c.hexVolume
+            << " vs " << c.shellVolume << " (lattice u/"
+            << fd->GetArray("LatticeRefinement")->GetTuple1(0) << "), time "
+            << fd->GetArray("TimeTotal")->GetTuple1(0) << " s\n";
   bool ok = check(what + ": " + c.failures, c.ok());
   ok &= checkNear(what + ": layers", c.numberOfLayers, 3, 0);
   ok &= checkRange(what + ": worst scaled Jacobian", c.quality.scaledJacobian[0], 1e-6, 1.0);
-  for (const char* a : { "TimeOffsetShell", "TimeShellTetMesh", "TimeShellHarmonicField", "TimePolycubeMap",
-         "TimePolycubeQuadMesh", "TimeShellHexSweep", "TimeTotal", "Genus", "NumberOfTets", "HexesPerLayer",
-         "ScaledJacobianMean", "InvertedHexes", "LatticeRefinement", "VolumeError" })
+  for (const char* a :
+    { "TimeOffsetShell", "TimeShellTetMesh", "TimeShellHarmonicField", "TimePolycubeMap",
+      "TimePolycubeQuadMesh", "TimeShellHexSweep", "TimeTotal", "Genus", "NumberOfTets",
+      "HexesPerLayer", "ScaledJacobianMean", "InvertedHexes", "LatticeRefinement", "VolumeError" })
   {
     ok &= check(what + ": field data " + a, fd->GetArray(a) != nullptr);
   }
-  ok &= checkRange(what + ": field VolumeError", fd->GetArray("VolumeError")->GetTuple1(0), 0, 0.015);
-  ok &= checkNear(what + ": field VolumeError = the check's", fd->GetArray("VolumeError")->GetTuple1(0),
-    std::fabs(c.hexVolume - c.shellVolume) / std::fabs(c.shellVolume), 1e-9);
+  ok &=
+    checkRange(what + ": field VolumeError", fd->GetArray("VolumeError")->GetTuple1(0), 0, 0.015);
+  ok &=
+    checkNear(what + ": field VolumeError = the check's", fd->GetArray("VolumeError")->GetTuple1(0),
+      std::fabs(c.hexVolume - c.shellVolume) / std::fabs(c.shellVolume), 1e-9);
   ok &= check(what + ": field QuadsFarFromM0", fd->GetArray("QuadsFarFromM0") != nullptr) &&
     checkNear(what + ": no quad far from M0", fd->GetArray("QuadsFarFromM0")->GetTuple1(0), 0, 0);
-  ok &= checkNear(what + ": field InputPolycubeMapUsed", fd->GetArray("InputPolycubeMapUsed")->GetTuple1(0),
-    expectGivenMap, 0);
+  ok &= checkNear(what + ": field InputPolycubeMapUsed",
+    fd->GetArray("InputPolycubeMapUsed")->GetTuple1(0), expectGivenMap, 0);
   ok &= checkNear(what + ": field Genus", fd->GetArray("Genus")->GetTuple1(0), rep.genus, 0);
-  ok &= checkNear(what + ": field HexesPerLayer", fd->GetArray("HexesPerLayer")->GetTuple1(0), double(c.hexesPerLayer), 0);
+  ok &= checkNear(what + ": field HexesPerLayer", fd->GetArray("HexesPerLayer")->GetTuple1(0),
+    double(c.hexesPerLayer), 0);
   return ok;
 }
 }
@@ -112,7 +122,8 @@ int TestHexShellMesher(int, char*[])
   bad->SetNumberOfLayers(0);
   bad->Update();
   ok &= check("zero layers: empty and named (" + err->Last + ")",
-    bad->GetOutput()->GetNumberOfCells() == 0 && err->Last.find("zero layers") != std::string::npos);
+    bad->GetOutput()->GetNumberOfCells() == 0 &&
+      err->Last.find("zero layers") != std::string::npos);
   bad->SetNumberOfLayers(3);
   bad->SetThickness(std::nan(""));
   bad->Update();

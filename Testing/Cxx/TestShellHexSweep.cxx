@@ -263,19 +263,22 @@ bool checkUntangleSlab()
       t.insert(t.end(), { c[0] + off, c[1] + off, c[2] + off, c[0] + off, c[2] + off, c[3] + off });
     }
   }
-  std::vector<hexshell::VertexConstraint> constraint(xyz.size() / 3, hexshell::VertexConstraint::Free);
+  std::vector<hexshell::VertexConstraint> constraint(
+    xyz.size() / 3, hexshell::VertexConstraint::Free);
   std::vector<std::int64_t> triangle(xyz.size() / 3, -1);
   for (std::int64_t v = 0; v < nv; ++v)
   {
     const std::int64_t i = v % n, j = v / n;
     const bool rim = i == 0 || j == 0 || i == n - 1 || j == n - 1;
-    const std::int64_t tri = 2 * (std::min<std::int64_t>(j, n - 2) * (n - 1) + std::min<std::int64_t>(i, n - 2));
+    const std::int64_t tri =
+      2 * (std::min<std::int64_t>(j, n - 2) * (n - 1) + std::min<std::int64_t>(i, n - 2));
     for (int k = 0; k <= L; ++k)
     {
       const std::int64_t p = v + k * nv;
-      constraint[p] = rim ? hexshell::VertexConstraint::Fixed
-                          : (k == 0 ? hexshell::VertexConstraint::OnM0
-                                    : (k == L ? hexshell::VertexConstraint::OnM1 : hexshell::VertexConstraint::Free));
+      constraint[p] = rim
+        ? hexshell::VertexConstraint::Fixed
+        : (k == 0 ? hexshell::VertexConstraint::OnM0
+                  : (k == L ? hexshell::VertexConstraint::OnM1 : hexshell::VertexConstraint::Free));
       triangle[p] = k == 0 || k == L ? tri : -1;
     }
   }
@@ -308,9 +311,9 @@ bool checkUntangleSlab()
   }
   const hexshell::UntangleResult r =
     hexshell::untangleHexes(xyz, hexes, constraint, m0, m1, triangle, hexshell::UntangleParams());
-  std::cout << "slab: inverted " << r.invertedBefore << " -> " << r.invertedAfter << ", worst scaled Jacobian "
-            << r.minimumBefore << " -> " << r.minimumAfter << ", " << r.movedVertices << " vertices moved in "
-            << r.passes << " passes\n";
+  std::cout << "slab: inverted " << r.invertedBefore << " -> " << r.invertedAfter
+            << ", worst scaled Jacobian " << r.minimumBefore << " -> " << r.minimumAfter << ", "
+            << r.movedVertices << " vertices moved in " << r.passes << " passes\n";
   ok &= check("slab: untangleHexes ok (" + r.message + ")", r.ok());
   ok &= checkRange("slab: inverted before", double(r.invertedBefore), 1, 100);
   ok &= checkNear("slab: inverted after", double(r.invertedAfter), 0, 0);
@@ -352,8 +355,8 @@ bool checkUntangleSlab()
         for (int c = 0; c < 3; ++c)
           movedBeyond = std::max(movedBeyond, std::fabs(bounded[3 * p + c] - start[3 * p + c]));
     }
-    std::cout << "slab with insideShell x <= 2.5: worst scaled Jacobian " << rb.minimumAfter << ", inverted "
-              << rb.invertedAfter << "\n";
+    std::cout << "slab with insideShell x <= 2.5: worst scaled Jacobian " << rb.minimumAfter
+              << ", inverted " << rb.invertedAfter << "\n";
     ok &= check("slab insideShell: ok", rb.ok());
     ok &= checkNear("slab insideShell: free vertices outside x <= 2.5 unmoved", movedBeyond, 0, 0);
     ok &= checkNear("slab insideShell: inverted after", double(rb.invertedAfter), 0, 0);
@@ -363,8 +366,9 @@ bool checkUntangleSlab()
   noTriangle[folded] = -1;
   std::vector<double> again = start;
   ok &= check("slab: missing start triangle is InvalidInput",
-    hexshell::untangleHexes(again, hexes, constraint, m0, m1, noTriangle, hexshell::UntangleParams()).status ==
-      hexshell::Status::InvalidInput);
+    hexshell::untangleHexes(
+      again, hexes, constraint, m0, m1, noTriangle, hexshell::UntangleParams())
+        .status == hexshell::Status::InvalidInput);
   return ok;
 }
 
@@ -397,7 +401,8 @@ bool checkUntangleFoldedSphere(vtkPolyData* outer, vtkPolyData* inner)
   onOuter->BuildLocator();
   onInner->SetDataSet(inner);
   onInner->BuildLocator();
-  auto distance = [](vtkStaticCellLocator* loc, const double* p, double* closest) {
+  auto distance = [](vtkStaticCellLocator* loc, const double* p, double* closest)
+  {
     vtkIdType cellId;
     int subId;
     double d2;
@@ -422,16 +427,19 @@ bool checkUntangleFoldedSphere(vtkPolyData* outer, vtkPolyData* inner)
   const double rawInverted = field(raw->GetOutput(), "InvertedHexes");
   std::cout << "folded sphere: inverted " << rawInverted << " -> " << field(hex, "InvertedHexes")
             << ", worst scaled Jacobian " << field(raw->GetOutput(), "ScaledJacobianMin") << " -> "
-            << field(hex, "ScaledJacobianMin") << ", " << field(hex, "UntangledVertices") << " vertices moved\n";
+            << field(hex, "ScaledJacobianMin") << ", " << field(hex, "UntangledVertices")
+            << " vertices moved\n";
   ok &= checkRange("folded sphere: inverted hexes without untangling", rawInverted, 1, 1000);
-  ok &= checkNear("folded sphere: UntangledVertices without untangling", field(raw->GetOutput(), "UntangledVertices"), 0, 0);
+  ok &= checkNear("folded sphere: UntangledVertices without untangling",
+    field(raw->GetOutput(), "UntangledVertices"), 0, 0);
   ok &= checkNear("folded sphere: InvertedHexes", field(hex, "InvertedHexes"), 0, 0);
-  ok &= checkRange("folded sphere: InvertedHexesBeforeUntangling", field(hex, "InvertedHexesBeforeUntangling"),
-    rawInverted, 1000);
+  ok &= checkRange("folded sphere: InvertedHexesBeforeUntangling",
+    field(hex, "InvertedHexesBeforeUntangling"), rawInverted, 1000);
   ok &= checkRange("folded sphere: ScaledJacobianMin", field(hex, "ScaledJacobianMin"), 0.3, 1.0);
   ok &= checkRange("folded sphere: ScaledJacobianMean", field(hex, "ScaledJacobianMean"), 0.9, 1.0);
   ok &= checkRange("folded sphere: UntangledVertices", field(hex, "UntangledVertices"), 1, 200);
-  ok &= checkNear("folded sphere: hexes", double(hex->GetNumberOfCells()), double(3 * quads->GetNumberOfCells()), 0);
+  ok &= checkNear("folded sphere: hexes", double(hex->GetNumberOfCells()),
+    double(3 * quads->GetNumberOfCells()), 0);
   const vtkIdType nv = quads->GetNumberOfPoints();
   const double diag = 2 * std::sqrt(3.0);
   double off0 = 0, off1 = 0;
@@ -455,8 +463,10 @@ bool checkUntangleFoldedSphere(vtkPolyData* outer, vtkPolyData* inner)
       hex->GetPoint(p, x);
       outsideTets += tetLocator->FindCell(x) < 0 ? 1 : 0;
     }
-    ok &= checkNear("folded sphere: interior hex vertices outside the tet mesh", double(outsideTets), 0, 0);
-    ok &= checkNear("folded sphere: UntangledVerticesOutside", field(hex, "UntangledVerticesOutside"), 0, 0);
+    ok &= checkNear(
+      "folded sphere: interior hex vertices outside the tet mesh", double(outsideTets), 0, 0);
+    ok &= checkNear(
+      "folded sphere: UntangledVerticesOutside", field(hex, "UntangledVerticesOutside"), 0, 0);
   }
   ok &= checkRange("folded sphere: level-0 vertices on M0 (x diagonal)", off0 / diag, 0, 1e-6);
   ok &= checkRange("folded sphere: level-L vertices on M1 (x diagonal)", off1 / diag, 0, 1e-6);
@@ -467,7 +477,8 @@ bool checkUntangleFoldedSphere(vtkPolyData* outer, vtkPolyData* inner)
   return ok;
 }
 
-bool checkSweep(const std::string& name, vtkPolyData* s0, vtkPolyData* s1, double r0, double r1, int L)
+bool checkSweep(
+  const std::string& name, vtkPolyData* s0, vtkPolyData* s1, double r0, double r1, int L)
 {
   bool ok = true;
   Shell shell = makeShell(s0, s1, r0, r1);
@@ -481,7 +492,8 @@ bool checkSweep(const std::string& name, vtkPolyData* s0, vtkPolyData* s1, doubl
   sweep->Update();
   vtkUnstructuredGrid* hex = sweep->GetOutput();
   ok &= checkNear(name + ": hexes", double(hex->GetNumberOfCells()), double(nq * L), 0);
-  ok &= checkNear(name + ": points", double(hex->GetNumberOfPoints()), double(s0->GetNumberOfPoints() * (L + 1)), 0);
+  ok &= checkNear(name + ": points", double(hex->GetNumberOfPoints()),
+    double(s0->GetNumberOfPoints() * (L + 1)), 0);
   if (!ok)
   {
     return false;
@@ -518,7 +530,8 @@ bool checkSweep(const std::string& name, vtkPolyData* s0, vtkPolyData* s1, doubl
       quadOk = quadOk && quadId->GetTuple1(c) == double(c % nq);
     }
     for (int l = 0; l < L; ++l)
-      ok &= checkNear(name + ": hexes in layer " + std::to_string(l), double(perLayer[l]), double(nq), 0);
+      ok &= checkNear(
+        name + ": hexes in layer " + std::to_string(l), double(perLayer[l]), double(nq), 0);
     ok &= check(name + ": QuadId", quadOk);
   }
 
@@ -544,9 +557,10 @@ bool checkSweep(const std::string& name, vtkPolyData* s0, vtkPolyData* s1, doubl
       worstRadius = std::max(worstRadius, std::fabs(n - r) / std::fabs(r1 - r0));
     }
   }
-  std::cout << name << ": worst angle to the radial line " << worstAngle << " rad, worst level radius error "
-            << worstRadius << " x thickness, hex/tet volume " << vol / shell.volume << ", scaled Jacobian "
-            << field(hex, "ScaledJacobianMin") << " / " << field(hex, "ScaledJacobianMean") << "\n";
+  std::cout << name << ": worst angle to the radial line " << worstAngle
+            << " rad, worst level radius error " << worstRadius << " x thickness, hex/tet volume "
+            << vol / shell.volume << ", scaled Jacobian " << field(hex, "ScaledJacobianMin")
+            << " / " << field(hex, "ScaledJacobianMean") << "\n";
   ok &= checkRange(name + ": curves radial (rad)", worstAngle, 0, 0.02);
   // The level points are exact for the P1 interpolant of f; its error against 1/r on this mesh is a
   // few percent of the thickness.
@@ -568,11 +582,14 @@ bool checkSweep(const std::string& name, vtkPolyData* s0, vtkPolyData* s1, doubl
   for (std::size_t q = 0; q < faces.boundaryQuads.size() / 4; ++q)
   {
     auto& side = faces.boundaryQuads[4 * q] < nv ? bottom : top;
-    side.insert(side.end(), faces.boundaryQuads.begin() + 4 * q, faces.boundaryQuads.begin() + 4 * q + 4);
+    side.insert(
+      side.end(), faces.boundaryQuads.begin() + 4 * q, faces.boundaryQuads.begin() + 4 * q + 4);
   }
   ok &= checkNear(name + ": M0 boundary quads", double(bottom.size() / 4), double(nq), 0);
-  ok &= checkNear(name + ": M0 boundary Euler characteristic", double(eulerCharacteristic(bottom)), 2, 0);
-  ok &= checkNear(name + ": M1 boundary Euler characteristic", double(eulerCharacteristic(top)), 2, 0);
+  ok &= checkNear(
+    name + ": M0 boundary Euler characteristic", double(eulerCharacteristic(bottom)), 2, 0);
+  ok &=
+    checkNear(name + ": M1 boundary Euler characteristic", double(eulerCharacteristic(top)), 2, 0);
   return ok;
 }
 }
@@ -598,7 +615,8 @@ int TestShellHexSweep(int, char*[])
     ok &= checkNear("graded t3", lv.levels[3], 0.7, 1e-15);
     ok &= checkNear("graded t4", lv.levels[4], 1.0, 0);
   }
-  ok &= check("graded levels that overfill fail", !hexshell::sweepLevels(4, hexshell::LayerSpacing::Graded, 0.3, 2.0).ok());
+  ok &= check("graded levels that overfill fail",
+    !hexshell::sweepLevels(4, hexshell::LayerSpacing::Graded, 0.3, 2.0).ok());
 
   Shell shell = makeShell(outer, inner, 1.0, 0.5);
   auto quads = quadsOf(outer);
@@ -613,7 +631,8 @@ int TestShellHexSweep(int, char*[])
     graded->Update();
     vtkDataArray* hf = graded->GetOutput()->GetPointData()->GetArray("HarmonicField");
     const vtkIdType nv = outer->GetNumberOfPoints();
-    ok &= check("graded sweep output", hf && graded->GetOutput()->GetNumberOfCells() == 3 * quads->GetNumberOfCells());
+    ok &= check("graded sweep output",
+      hf && graded->GetOutput()->GetNumberOfCells() == 3 * quads->GetNumberOfCells());
     if (hf)
     {
       ok &= checkNear("graded sweep t1", hf->GetTuple1(nv), 0.2, 1e-15);
