@@ -568,7 +568,8 @@ int vtkShellTetMesher::RequestData(vtkInformation* vtkNotUsed(request),
                           << " cavities removed, " << r.seedPoints << " seeds ("
                           << r.seedPointsDropped << " outside), " << r.initialSameBoundaryTets
                           << " same-boundary tets split with " << r.insertedPoints
-                          << " points, " << r.spanningTetsSplit << " spanning tets split; median "
+                          << " points, " << r.spanningTetsSplit << " spanning tets split, "
+                          << r.crossingFacesSplit << " M0-vertex/M1-edge faces split; median "
                           << "seed column " << medianColumn);
 
   // Phase 4: the output grid.
@@ -615,6 +616,10 @@ int vtkShellTetMesher::RequestData(vtkInformation* vtkNotUsed(request),
   spanning->SetName("SpanningTetsSplit");
   spanning->InsertNextValue(static_cast<int>(r.spanningTetsSplit));
   fd->AddArray(spanning);
+  vtkNew<vtkIntArray> crossingFaces;
+  crossingFaces->SetName("CrossingFacesSplit");
+  crossingFaces->InsertNextValue(static_cast<int>(r.crossingFacesSplit));
+  fd->AddArray(crossingFaces);
   vtkNew<vtkIntArray> steiner;
   steiner->SetName("SteinerPointsAdded");
   steiner->InsertNextValue(static_cast<int>(r.insertedPoints));

@@ -28,7 +28,8 @@
  *   thickness estimate behind the automatic edge length, model units); (vtkIntArray)
  *   `InteriorSeedsUsed` (seed points kept in the mesh), `SteinerPointsAdded` (face centroids
  *   inserted to split tets with four vertices on one boundary), `SpanningTetsSplit` (tets made
- *   of an M0 triangle and an M1 vertex, split at their centroid).
+ *   of an M0 triangle and an M1 vertex, split at their centroid), `CrossingFacesSplit` (faces
+ *   of an M0 vertex and an M1 edge split at their centroid, see below).
  * - No tet has its four vertices on one boundary: such a tet would have a zero harmonic
  *   gradient and stop every integral curve that enters it.
  *
@@ -55,8 +56,14 @@
  * three), so the new point takes a value of f between the two boundaries. Last, each tet made
  * of three vertices of M0 and one of M1 (a big M0 triangle under an M1 vertex) is split at its
  * centroid, so that the integral curve from any point inside a triangle of M0 crosses at least
- * three tets (see Core/ShellTetMesh.h). The estimated thickness is the 10th percentile of the
- * distances from the vertices of each surface to the other surface.
+ * three tets (see Core/ShellTetMesh.h). And where the curve from a vertex v of M0 could leave
+ * its first tet through a face holding an M1 edge into a tet with a face on M1 (crossing the
+ * shell in two tets: 0.2% of the rocker-arm's inward curves at 1%, 0.1% of the blub's outward
+ * ones), the face made of v and that edge is split at its centroid, for the tets whose cone at
+ * v comes within 30 degrees of v's normal (at 10 degrees 0.1% of the blub's curves still
+ * crossed two; splitting at every angle gave 1.1-3.5 times the tets). The estimated thickness
+ * is the 10th percentile of the distances from the vertices of each surface to the other
+ * surface.
  * Measured (bench/bench_tetgen, |d| = 1% of the diagonal, 1000 curves from M0's vertices and
  * 1000 from its triangle centroids per shell, table in bench/README.md): on the bunny (+1%),
  * skull (+1%) and moai (+-1%) every curve crosses at least 3 tets (median 6 to 9), for 91k,
@@ -75,8 +82,10 @@
  * anything TetGen cannot mesh (a self-intersecting input, or M0 and M1 touching, is named as
  * such). With PreserveBoundary on, tets next to big boundary triangles can be flat (minimum
  * dihedral angle of a few degrees or less on the shared models). The three-tet crossing is
- * guaranteed for curves from inside M0's triangles; a curve from a vertex or an edge of M0 is
- * only covered by the seed column above it (measured, not proven). TetGen itself is serial.
+ * guaranteed for curves from inside M0's triangles; a curve from a vertex of M0 is covered by
+ * the seed column above it and the face splits within 30 degrees of its normal (measured on
+ * the shared models, not proven: a curve leaving a vertex further off its normal is not
+ * covered), a curve from inside an M0 edge only by the seeds. TetGen itself is serial.
  *
  * @sa vtkOffsetShell vtkShellHarmonicField
  */

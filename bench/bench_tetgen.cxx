@@ -483,7 +483,7 @@ int main(int argc, char* argv[])
           static_cast<long long>(shell->GetNumberOfCells() - m0Tris),
           static_cast<long long>(mesh->GetNumberOfCells()),
           static_cast<long long>(mesh->GetNumberOfPoints()),
-          fieldValue(fd, "InteriorSeedsUsed"), fieldValue(fd, "SteinerPointsAdded") + std::max(0.0, fieldValue(fd, "SpanningTetsSplit")), tMesher,
+          fieldValue(fd, "InteriorSeedsUsed"), fieldValue(fd, "SteinerPointsAdded") + std::max(0.0, fieldValue(fd, "SpanningTetsSplit")) + std::max(0.0, fieldValue(fd, "CrossingFacesSplit")), tMesher,
           tPlain, plainTets / 1000.0, fieldValue(fd, "MinimumDihedralAngle"), segText,
           seg.under3, curveText, curve.under3, centroidText, centroid.under3);
         std::fflush(stdout);

@@ -27,6 +27,7 @@
 #include <sstream>
 #include <unordered_map>
 #include <unordered_set>
+#include <utility>
 
 namespace hexshell
 {
@@ -276,6 +277,63 @@ double signedVolume6(const double* p0, const double* p1, const double* p2, const
   const double c[3] = { p3[0] - p0[0], p3[1] - p0[1], p3[2] - p0[2] };
   return (a[1] * b[2] - a[2] * b[1]) * c[0] + (a[2] * b[0] - a[0] * b[2]) * c[1] +
     (a[0] * b[1] - a[1] * b[0]) * c[2];
+}
+
+/// Angle (radians) between the unit direction n and the cone {a e0 + b e1 + c e2 : a, b, c >= 0}
+/// spanned by the edges e[k] of a tet at one of its vertices (0 when n lies inside the cone).
+double coneAngle(const double n[3], const double e[3][3])
+{
+  const auto dot = [](const double* a, const double* b) {
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+  };
+  const auto cross = [](const double* a, const double* b, double* c) {
+    c[0] = a[1] * b[2] - a[2] * b[1];
+    c[1] = a[2] * b[0] - a[0] * b[2];
+    c[2] = a[0] * b[1] - a[1] * b[0];
+  };
+  const auto angle = [&dot](const double* a, const double* b) {
+    const double la = std::sqrt(dot(a, a)), lb = std::sqrt(dot(b, b));
+    return la > 0 && lb > 0 ? std::acos(std::max(-1.0, std::min(1.0, dot(a, b) / (la * lb))))
+                            : M_PI;
+  };
+  double c12[3], c20[3], c01[3];
+  cross(e[1], e[2], c12);
+  cross(e[2], e[0], c20);
+  cross(e[0], e[1], c01);
+  const double det = dot(e[0], c12);
+  if (det != 0.0)
+  {
+    // n = a e0 + b e1 + c e2 with a = n.(e1 x e2)/det, ...
+    const double a = dot(n, c12) / det, b = dot(n, c20) / det, c = dot(n, c01) / det;
+    if (a >= 0 && b >= 0 && c >= 0)
+    {
+      return 0.0;
+    }
+  }
+  double best = M_PI;
+  for (int i = 0; i < 3; ++i)
+  {
+    const double* u = e[i];
+    const double* v = e[(i + 1) % 3];
+    best = std::min(best, angle(n, u));
+    double m[3];
+    cross(u, v, m);
+    const double lm = std::sqrt(dot(m, m));
+    if (!(lm > 0))
+    {
+      continue;
+    }
+    const double h = dot(n, m) / (lm * lm);
+    const double p[3] = { n[0] - h * m[0], n[1] - h * m[1], n[2] - h * m[2] };
+    const double guu = dot(u, u), gvv = dot(v, v), guv = dot(u, v);
+    const double D = guu * gvv - guv * guv;
+    const double pu = dot(p, u), pv = dot(p, v);
+    if (D > 0 && (pu * gvv - pv * guv) >= 0 && (pv * guu - pu * guv) >= 0)
+    {
+      best = std::min(best, angle(n, p));
+    }
+  }
+  return best;
 }
 
 /// Fill a tetgenio PLC with one facet per triangle, marker = label + 1.
@@ -880,6 +938,265 @@ ShellTetMeshResult meshShell(const std::vector<double>& xyzIn,
         dst[k] = g;
       }
       ++r.spanningTetsSplit;
+    }
+  }
+  // Phase 6: the integral curve from a vertex v of M0 starts in a tet T of v's star and leaves
+  // it through the face F opposite v. If F lies on M1, or F holds two M1 vertices and the tet
+  // behind F has its last vertex on M1 too (so a face on M1), the curve crosses the shell in
+  // one or two tets (the rocker-arm inward at 1%: 0.2% of the curves from M0's vertices; the
+  // blub outward: 0.1%). Such a T is split where its M0 vertex meets the M1 edge: the face
+  // (v, p, q), p and q the M1 vertices of F (of the three pairs when F is on M1, the one
+  // making the largest face), at its centroid g like the faces of phase 4 above (both tets on it
+  // become three, each with g in place of one corner, so orientation and conformity are kept
+  // and every volume stays positive). Every new tet has one boundary vertex fewer than its
+  // parent, so the splits end; a child still in that position is split again. Then the curve
+  // from v leaves through a face with at most one M1 vertex, into a tet with at most two, and
+  // crosses a third. Only the tets T whose cone at v comes within crossingFaceMaxAngle of v's
+  // normal are split: the curve leaves v close to the normal, and splitting every such tet
+  // at any angle (or every tet with an M0 vertex and two M1 vertices) gave 1.4-3.5 times the
+  // tets on the bunny and eight, whose M0 triangles are large against the thickness; at 10
+  // degrees 0.1% of the blub's outward curves still crossed two.
+  if (params.splitCrossingFaces)
+  {
+    report(0.97, "Splitting tets between an M0 vertex and an M1 edge");
+    const double maxAngle = params.crossingFaceMaxAngle * M_PI / 180.0;
+    // Unit area-weighted normals of M0's vertices (the input points keep their ids).
+    std::vector<double> m0Normal(3 * static_cast<std::size_t>(nBoundaryPts), 0.0);
+    for (std::size_t t = 0; t < tris.size(); ++t)
+    {
+      if (labels[t] != 0)
+      {
+        continue;
+      }
+      const double* a = &xyz[3 * tris[t][0]];
+      const double* b = &xyz[3 * tris[t][1]];
+      const double* c = &xyz[3 * tris[t][2]];
+      const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+      const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+      const double n[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+        u[0] * v[1] - u[1] * v[0] };
+      for (const auto p : tris[t])
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          m0Normal[3 * p + k] += n[k];
+        }
+      }
+    }
+    for (std::int64_t p = 0; p < nBoundaryPts; ++p)
+    {
+      double* n = &m0Normal[3 * p];
+      const double l = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+      for (int k = 0; k < 3 && l > 0; ++k)
+      {
+        n[k] /= l;
+      }
+    }
+    const auto faceOf = [&r](std::int64_t t, int k) {
+      const std::int64_t* w = &r.tets[4 * t];
+      return sortedKey(w[(k + 1) % 4], w[(k + 2) % 4], w[(k + 3) % 4]);
+    };
+    const auto onM1 = [&r](const Key& f) {
+      return (r.pointBoundary[f[0]] == 1) + (r.pointBoundary[f[1]] == 1) +
+        (r.pointBoundary[f[2]] == 1);
+    };
+    // Every face with exactly two M1 vertices -> the (at most two) tets on it, kept current.
+    std::unordered_map<Key, std::array<std::int64_t, 2>, KeyHash> faceTets;
+    const auto enter = [&](std::int64_t t) {
+      for (int k = 0; k < 4; ++k)
+      {
+        const Key f = faceOf(t, k);
+        if (onM1(f) == 2)
+        {
+          auto& e = faceTets.emplace(f, std::array<std::int64_t, 2>{ -1, -1 }).first->second;
+          if (e[0] != t && e[1] != t)
+          {
+            e[e[0] < 0 ? 0 : 1] = t;
+          }
+        }
+      }
+    };
+    const auto leave = [&](std::int64_t t) {
+      for (int k = 0; k < 4; ++k)
+      {
+        const auto it = faceTets.find(faceOf(t, k));
+        if (it != faceTets.end())
+        {
+          for (std::int64_t& side : it->second)
+          {
+            side = side == t ? -1 : side;
+          }
+        }
+      }
+    };
+    // The corner k of t (a vertex of M0) whose curve may cross only t and the tet behind the
+    // face opposite k, or -1.
+    const auto danger = [&](std::int64_t t) {
+      const std::int64_t* w = &r.tets[4 * t];
+      for (int k = 0; k < 4; ++k)
+      {
+        if (r.pointBoundary[w[k]] != 0)
+        {
+          continue;
+        }
+        const Key f = faceOf(t, k);
+        const int m1 = onM1(f);
+        bool flat = m1 == 3;
+        if (m1 == 2)
+        {
+          const auto it = faceTets.find(f);
+          const std::int64_t n = it == faceTets.end() ? -1
+            : it->second[0] == t                      ? it->second[1]
+                                                      : it->second[0];
+          if (n >= 0)
+          {
+            for (int j = 0; j < 4; ++j)
+            {
+              const std::int64_t x = r.tets[4 * n + j];
+              if (x != f[0] && x != f[1] && x != f[2])
+              {
+                flat = r.pointBoundary[x] == 1;
+              }
+            }
+          }
+        }
+        if (!flat)
+        {
+          continue;
+        }
+        if (maxAngle < M_PI)
+        {
+          const double* x = &r.points[3 * w[k]];
+          double e[3][3];
+          for (int j = 1; j < 4; ++j)
+          {
+            const double* y = &r.points[3 * w[(k + j) % 4]];
+            for (int c = 0; c < 3; ++c)
+            {
+              e[j - 1][c] = y[c] - x[c];
+            }
+          }
+          const double* nv = &m0Normal[3 * w[k]];
+          const double minus[3] = { -nv[0], -nv[1], -nv[2] };
+          if (!(std::min(coneAngle(nv, e), coneAngle(minus, e)) < maxAngle))
+          {
+            continue;
+          }
+        }
+        return k;
+      }
+      return -1;
+    };
+    const std::int64_t nTets0 = static_cast<std::int64_t>(r.tets.size() / 4);
+    for (std::int64_t t = 0; t < nTets0; ++t)
+    {
+      enter(t);
+    }
+    std::vector<std::int64_t> work;
+    for (std::int64_t t = nTets0 - 1; t >= 0; --t)
+    {
+      if (danger(t) >= 0)
+      {
+        work.push_back(t); // popped from the back: lowest tet first
+      }
+    }
+    while (!work.empty())
+    {
+      const std::int64_t t0 = work.back();
+      work.pop_back();
+      const int k0 = danger(t0);
+      if (k0 < 0)
+      {
+        continue;
+      }
+      // The face of the M0 vertex and two M1 vertices of the opposite face (the largest).
+      const std::int64_t v0 = r.tets[4 * t0 + k0];
+      const Key opposite = faceOf(t0, k0);
+      Key key{ -1, -1, -1 };
+      double largest = -1.0;
+      for (int i = 0; i < 3; ++i)
+      {
+        const std::int64_t p = opposite[i], q = opposite[(i + 1) % 3];
+        if (r.pointBoundary[p] != 1 || r.pointBoundary[q] != 1)
+        {
+          continue;
+        }
+        const double* x = &r.points[3 * v0];
+        const double* y = &r.points[3 * p];
+        const double* z = &r.points[3 * q];
+        const double u[3] = { y[0] - x[0], y[1] - x[1], y[2] - x[2] };
+        const double v[3] = { z[0] - x[0], z[1] - x[1], z[2] - x[2] };
+        const double c[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+          u[0] * v[1] - u[1] * v[0] };
+        const double area2 = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
+        if (area2 > largest)
+        {
+          largest = area2;
+          key = sortedKey(v0, p, q);
+        }
+      }
+      const auto found = faceTets.find(key);
+      if (found == faceTets.end())
+      {
+        r.fail(Status::Failed, "internal error: a face of the tet mesh was not indexed");
+        return r;
+      }
+      const std::array<std::int64_t, 2> sides = found->second;
+      for (const std::int64_t t : sides)
+      {
+        if (t >= 0)
+        {
+          leave(t);
+        }
+      }
+      faceTets.erase(key);
+      const std::int64_t g = static_cast<std::int64_t>(r.points.size() / 3);
+      for (int c = 0; c < 3; ++c)
+      {
+        r.points.push_back(
+          (r.points[3 * key[0] + c] + r.points[3 * key[1] + c] + r.points[3 * key[2] + c]) /
+          3.0);
+      }
+      r.pointBoundary.push_back(-1);
+      std::vector<std::int64_t> children;
+      for (const std::int64_t t : sides)
+      {
+        if (t < 0)
+        {
+          continue;
+        }
+        std::int64_t v[4];
+        std::copy_n(&r.tets[4 * t], 4, v);
+        bool first = true;
+        for (int k = 0; k < 4; ++k)
+        {
+          if (v[k] != key[0] && v[k] != key[1] && v[k] != key[2])
+          {
+            continue; // the apex stays in every child
+          }
+          std::int64_t child = t;
+          if (!first)
+          {
+            child = static_cast<std::int64_t>(r.tets.size() / 4);
+            r.tets.insert(r.tets.end(), v, v + 4);
+          }
+          first = false;
+          r.tets[4 * child + k] = g;
+          children.push_back(child);
+        }
+      }
+      for (const std::int64_t c : children)
+      {
+        enter(c);
+      }
+      for (const std::int64_t c : children)
+      {
+        if (danger(c) >= 0)
+        {
+          work.push_back(c);
+        }
+      }
+      ++r.crossingFacesSplit;
     }
   }
   report(1.0, "Done");

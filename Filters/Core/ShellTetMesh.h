@@ -32,6 +32,14 @@
  *     curve from inside any triangle of M0 then crosses at least three tets (the tet on the
  *     triangle has an interior vertex, and no tet with a face on M0 and an interior vertex has
  *     a face on M1).
+ *  5. The curve from a vertex v of M0 starts in a tet T of v's star and leaves it through the
+ *     face F opposite v. Where F lies on M1, or holds two M1 vertices p, q with the tet behind F
+ *     having a face on M1, the curve crosses the shell in one or two tets. Such a T is split at
+ *     the centroid of its face (v, p, q) (both tets on it become three), again until no tet is
+ *     in that position; then the curve from v leaves T through a face with at most one M1
+ *     vertex into a tet without a face on M1, and crosses a third tet. Only the tets whose cone
+ *     at v comes within crossingFaceMaxAngle of v's normal are split (the curve leaves v close
+ *     to its normal), so the guarantee for curves from M0's vertices is measured, not proven.
  *
  * TetGen 1.5.0 aborts the process on some inputs (failed assertions). On POSIX systems every
  * TetGen call therefore runs in a forked child process that sends its mesh back through a
@@ -41,7 +49,8 @@
  *
  * Point ids: the input points come first, in their order (point i of the output is point i of
  * the input); the interior points kept, TetGen's Steiner points, the face centroids of
- * step 3 and the tet centroids of step 4 follow. Tets are oriented positively in VTK's convention ((p1-p0) x (p2-p0) . (p3-p0) > 0).
+ * step 3, the tet centroids of step 4 and the face centroids of step 5 follow. Tets are
+ * oriented positively in VTK's convention ((p1-p0) x (p2-p0) . (p3-p0) > 0).
  */
 #ifndef hexshell_ShellTetMesh_h
 #define hexshell_ShellTetMesh_h
@@ -71,6 +80,12 @@ struct ShellTetMeshParams
   std::vector<double> interiorPoints;
   /// Split every tet made of three vertices of M0 and one of M1 at its centroid (step 4).
   bool splitSpanningTets = true;
+  /// Split the tets through which the curve from an M0 vertex could cross the shell in one or
+  /// two tets (step 5).
+  bool splitCrossingFaces = true;
+  /// Step 5 only splits the tets whose cone at the M0 vertex comes within this angle
+  /// (degrees) of the vertex's normal (area-weighted, either sense); >= 180 = all of them.
+  double crossingFaceMaxAngle = 30.0;
   /// Dihedral angle (degrees) above which TetGen's optimisation pass works on a tet (TetGen
   /// -o/<angle>; TetGen's own default is 165); 0 = TetGen's default.
   double optimizeMaxDihedral = 150.0;
@@ -84,6 +99,7 @@ struct ShellTetMeshResult : Result
   std::int64_t initialSameBoundaryTets = 0; ///< same-boundary tets before step 3
   std::int64_t insertedPoints = 0;  ///< face centroids added in step 3 (one per split)
   std::int64_t spanningTetsSplit = 0; ///< tets split at their centroid in step 4 (one point each)
+  std::int64_t crossingFacesSplit = 0; ///< faces split at their centroid in step 5 (one point each)
   std::int64_t seedPoints = 0;      ///< interior points given to step 2
   std::int64_t seedPointsDropped = 0; ///< of those, the ones outside the shell (not in a tet)
   std::string seedFailure;          ///< why TetGen failed with the seeds (then meshed without)

@@ -13,13 +13,16 @@
         the boundary triangles are exactly the input triangles. Point data ShellBoundary
         (0 on M0, 1 on M1, -1 inside); field data MinimumDihedralAngle (degrees),
         MaximumRadiusEdgeRatio, TargetEdgeLength, EstimatedThickness, InteriorSeedsUsed,
-        SteinerPointsAdded, SpanningTetsSplit. With Interior Seeds on, layers of seed points across the shell let
+        SteinerPointsAdded, SpanningTetsSplit, CrossingFacesSplit. With Interior Seeds on,
+        layers of seed points across the shell let
         every integral curve cross several tets even where the boundary triangles are larger
         than the thickness. No tet has its four vertices on one boundary (such a tet would
         stop the integral curves of the harmonic field): each is split, with its neighbour, at
         the centroid of a face they share. Each tet made of a triangle of M0 and a vertex of M1
         is split at its centroid, so that the integral curve from any point inside a triangle
-        of M0 crosses at least three tets.
+        of M0 crosses at least three tets. Where the curve from a vertex of M0 could leave its
+        first tet into a tet on M1 (the M0 vertex faces an edge of M1 within 30 degrees of its
+        normal), the face of that vertex and that edge is split at its centroid.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">

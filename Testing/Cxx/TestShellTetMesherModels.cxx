@@ -11,8 +11,12 @@
 // curve's points sampled every |d|/64 (ends excluded; a lower bound; hexshell::cellsAlongCurve
 // of Filters/HexShellTetCrossings.h, which bench_tetgen uses too). No tet may be made of
 // three M0 vertices and one M1 vertex (the mesher splits them), the tets' volume must equal
-// vol(M1) - vol(M0) to 1e-6, and the mesh must stay under 160k tets (90.9k
-// measured; 238k with seed columns on the centroids too, 644k with those and the old bound).
+// vol(M1) - vol(M0) to 1e-6, and the mesh must stay under 160k tets (111k measured with the
+// face splits at M0 vertices facing an M1 edge, 90.9k before them; 238k with seed columns on
+// the centroids too, 644k with those and the old bound). The rocker-arm inward at 1%, where
+// 0.2% of the vertex curves crossed two tets before those splits, is measured in
+// bench/bench_tetgen only (its mesh, field and 30k curves take over a minute on the loaded
+// machine).
 #include "HexShellTestUtilities.h"
 #include "HexShellTetCrossings.h"
 #include "vtkOffsetShell.h"
@@ -82,7 +86,9 @@ int TestShellTetMesherModels(int, char*[])
             << timer->GetElapsedTime() << " s; seeds "
             << mesh->GetFieldData()->GetArray("InteriorSeedsUsed")->GetTuple1(0)
             << ", spanning tets split "
-            << mesh->GetFieldData()->GetArray("SpanningTetsSplit")->GetTuple1(0) << "\n";
+            << mesh->GetFieldData()->GetArray("SpanningTetsSplit")->GetTuple1(0)
+            << ", M0-vertex/M1-edge faces split "
+            << mesh->GetFieldData()->GetArray("CrossingFacesSplit")->GetTuple1(0) << "\n";
   ok &= checkRange("tets", static_cast<double>(nTets), 50000, 160000);
   if (nTets == 0)
   {
