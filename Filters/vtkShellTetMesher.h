@@ -70,6 +70,12 @@
  * 666k and 384-423k tets in 4, 62 and 15-16 s on a loaded 2-core machine (before: 88k, 1.95M
  * and 1.0M tets in 6, 196 and 47-95 s, with 0.2% of the bunny's vertex curves and 1% of its
  * centroid curves under 3).
+ * With the face splits at M0 vertices facing an M1 edge (second table there): every such curve
+ * crosses at least 3 tets on all 17 shells of the shared models at +-1% that OffsetShell
+ * accepts (skull and cuboid_torus_with_step not rerun), where the rocker-arm inward and the blub outward had 0.2% and
+ * 0.1% of their vertex curves crossing two; for 0-13% more tets on most models (rocker-arm
+ * -1% 183k -> 191k), 22% on the bunny (91k -> 111k) and 40-47% on the eight (33-37k ->
+ * 48-52k), whose M0 triangles are large against the thickness.
  *
  * TetGen 1.5.0 aborts the whole process on some inputs (failed assertions); on POSIX systems
  * it runs in a child process (see Core/ShellTetMesh.h), so such a failure is reported as an
