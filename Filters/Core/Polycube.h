@@ -19,7 +19,9 @@
  *  3. validation of the labeling: each chart of genus 0, every boundary loop with >= 4
  *     corners, corners of exactly three charts, no pinched chart, no opposite labels meeting,
  *     no polycube edge whose two end corners lie on one plane (charts of one axis that share
- *     a vertex share a plane; such an edge would have zero length);
+ *     a vertex share a plane; such an edge would have zero length), no two rectangular charts
+ *     of one label between the same four planes in opposite cyclic orders (one of them would
+ *     be mirrored: the smaller is merged into a neighbour);
  *  4. positions: per axis, one unknown per chart plane and per free vertex coordinate, a
  *     positive-weight least squares toward the (deformed) edge vectors; chart planes are then
  *     quantized to the lattice u Z (longest path over the plane orders) while every polycube

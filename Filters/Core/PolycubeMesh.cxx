@@ -413,6 +413,8 @@ ChartStructure analyzeCharts(const PolycubeMesh& mesh, const std::vector<int>& l
 
   std::vector<int> loops(nc, 0);
   std::vector<std::vector<int>> loopCorners(nc);
+  // Per chart, the plane groups of its neighbours in the order its (first) loop meets them.
+  std::vector<std::vector<int>> sidePlanes(nc);
   std::vector<std::int64_t> loopEdges;
   for (std::size_t k = 0; k < next.size(); ++k)
   {
@@ -452,6 +454,7 @@ ChartStructure analyzeCharts(const PolycubeMesh& mesh, const std::vector<int>& l
       continue;
     }
     const std::size_t m = loopEdges.size();
+    const bool firstLoop = loops[c] == 1;
     for (std::size_t i = 0; i < m;)
     {
       const Next& start = next[loopEdges[(first + i) % m]];
@@ -464,6 +467,10 @@ ChartStructure analyzeCharts(const PolycubeMesh& mesh, const std::vector<int>& l
       const std::size_t edgeLength = j - i + 1;
       i = j + 1;
       const int b = start.n;
+      if (firstLoop)
+      {
+        sidePlanes[c].push_back(findGroup(b));
+      }
       const int la = labelAxis(cs.chartLabel[c]), lb = labelAxis(cs.chartLabel[b]);
       if (c > b || la == lb || end.n != b)
       {
@@ -498,6 +505,67 @@ ChartStructure analyzeCharts(const PolycubeMesh& mesh, const std::vector<int>& l
           " mesh edges long) has both ends on the plane of chart " + std::to_string(endChart) +
           " (the edge would have zero length)";
         cs.issues.push_back(is);
+      }
+    }
+  }
+  // Mirrored twins: two rectangular charts of one label between the same four planes, met in
+  // opposite cyclic orders. A rectangle between four given planes has one orientation, so one
+  // of the two comes out mirrored on P0 whatever the plane positions: the smaller is reported.
+  {
+    std::map<std::pair<int, std::vector<int>>, std::vector<int>> rectangles;
+    for (int c = 0; c < nc; ++c)
+    {
+      const auto& sp = sidePlanes[c];
+      if (loops[c] != 1 || sp.size() != 4)
+      {
+        continue;
+      }
+      std::vector<int> key = sp;
+      std::sort(key.begin(), key.end());
+      if (std::adjacent_find(key.begin(), key.end()) == key.end())
+      {
+        rectangles[std::make_pair(cs.chartLabel[c], key)].push_back(c);
+      }
+    }
+    auto sameCycle = [](const std::vector<int>& x, const std::vector<int>& y) {
+      for (std::size_t r = 0; r < x.size(); ++r)
+      {
+        bool same = true;
+        for (std::size_t k = 0; k < x.size() && same; ++k)
+        {
+          same = x[k] == y[(k + r) % y.size()];
+        }
+        if (same)
+        {
+          return true;
+        }
+      }
+      return false;
+    };
+    for (const auto& kv : rectangles)
+    {
+      const auto& list = kv.second;
+      for (std::size_t a = 0; a < list.size(); ++a)
+      {
+        for (std::size_t b = a + 1; b < list.size(); ++b)
+        {
+          const int ca = list[a], cb = list[b];
+          if (sameCycle(sidePlanes[ca], sidePlanes[cb]))
+          {
+            continue;
+          }
+          const int smaller = cs.chartArea[ca] <= cs.chartArea[cb] ? ca : cb;
+          const int larger = smaller == ca ? cb : ca;
+          ChartIssue is;
+          is.kind = ChartIssue::Kind::Chart;
+          is.chart = smaller;
+          is.label = cs.chartLabel[smaller];
+          is.related = { larger };
+          is.reason = "it and chart " + std::to_string(larger) + " (" +
+            labelName(cs.chartLabel[larger]) + ") lie between the same four planes in opposite " +
+            "orders, so one of them would be mirrored on P0 (merge this one into a neighbour)";
+          cs.issues.push_back(is);
+        }
       }
     }
   }

@@ -193,6 +193,28 @@ int TestCorePolycube(int, char*[])
   }
   PolycubeResult rm = computePolycube(xyz, tris, params, &mirrored);
   ok &= check("mirrored face: not valid", rm.ok() && !rm.valid && rm.flippedTriangles > 0);
+  // Mirrored twins: the +Z face relabelled -Z lies, like the -Z face, between the four side
+  // faces, but meets them in the opposite cyclic order (one of the two must come out
+  // mirrored); reported once, on one of the two, naming the other.
+  std::vector<int> twins = labels;
+  for (auto& l : twins)
+  {
+    l = l == 4 ? 5 : l;
+  }
+  const ChartStructure cst = analyzeCharts(mesh, twins);
+  int twinIssues = 0;
+  for (const auto& is : cst.issues)
+  {
+    if (is.kind == ChartIssue::Kind::Chart && is.related.size() == 1 &&
+      is.reason.find("opposite orders") != std::string::npos)
+    {
+      ++twinIssues;
+      ok &= check("mirrored twins: both -Z",
+        cst.chartLabel[is.chart] == 5 && cst.chartLabel[is.related[0]] == 5);
+    }
+  }
+  ok &= checkNear("mirrored twins: reported once", twinIssues, 1, 0);
+  ok &= checkNear("mirrored twins: the only issue", static_cast<double>(cst.issues.size()), 1, 0);
   // A corner of four charts: two opposite quarters of the +Z face relabelled +Y meet the
   // other two quarters at the face centre.
   std::vector<int> four = labels;
