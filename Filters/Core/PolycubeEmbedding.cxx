@@ -896,9 +896,77 @@ double segmentConvexity(const PolycubeMesh& mesh, const std::vector<double>& x, 
   return sum;
 }
 
-/// On a valid P0, the vertices of the most squeezed triangles (area ratio to M0's beyond 20
-/// either way, relative to the totals) move to the centre of their kernel where that lowers
-/// the worst ratio of their fan; every move keeps each triangle of the fan positive.
+/// Triangles of one chart as a patch for untangleChart (ChartUntangle.h): the patch's
+/// vertices (mesh ids), its triangles in patch ids, each triangle's reference shape (its M0
+/// triangle laid flat) and the vertices' positions in the chart's plane (u along axis + 1,
+/// v along axis + 2 times the label's sign, so that positive area is counter-clockwise).
+struct ChartPatch
+{
+  int pu = 0, pv = 0;
+  double sign = 1.0;
+  std::vector<std::int64_t> verts;
+  std::vector<std::array<std::int64_t, 3>> tris;
+  std::vector<std::array<double, 6>> ref;
+  std::vector<double> uv;
+};
+
+/// `local` (mesh point -> patch id) must be all -1; it holds the patch ids until storePatch.
+ChartPatch makeChartPatch(const PolycubeMesh& mesh, int label,
+  const std::vector<std::int64_t>& triangles, const std::vector<double>& x,
+  std::vector<std::int64_t>& local)
+{
+  ChartPatch p;
+  const int ax = labelAxis(label);
+  p.pu = (ax + 1) % 3;
+  p.pv = (ax + 2) % 3;
+  p.sign = labelSign(label);
+  for (std::int64_t t : triangles)
+  {
+    std::array<std::int64_t, 3> lt;
+    for (int k = 0; k < 3; ++k)
+    {
+      const std::int64_t v = mesh.tris[t][k];
+      if (local[v] < 0)
+      {
+        local[v] = static_cast<std::int64_t>(p.verts.size());
+        p.verts.push_back(v);
+      }
+      lt[k] = local[v];
+    }
+    p.tris.push_back(lt);
+    const double* p0 = &mesh.xyz[3 * mesh.tris[t][0]];
+    const double* p1 = &mesh.xyz[3 * mesh.tris[t][1]];
+    const double* p2 = &mesh.xyz[3 * mesh.tris[t][2]];
+    const double l1 = dist3(p0, p1), l2 = dist3(p0, p2);
+    const double dp = (p1[0] - p0[0]) * (p2[0] - p0[0]) + (p1[1] - p0[1]) * (p2[1] - p0[1]) +
+      (p1[2] - p0[2]) * (p2[2] - p0[2]);
+    const double x2 = l1 > 0 ? dp / l1 : 0.0;
+    p.ref.push_back({ 0.0, 0.0, l1, 0.0, x2, std::sqrt(std::max(0.0, l2 * l2 - x2 * x2)) });
+  }
+  p.uv.resize(2 * p.verts.size());
+  for (std::size_t i = 0; i < p.verts.size(); ++i)
+  {
+    p.uv[2 * i] = x[3 * p.verts[i] + p.pu];
+    p.uv[2 * i + 1] = p.sign * x[3 * p.verts[i] + p.pv];
+  }
+  return p;
+}
+
+/// Write the patch's positions back into `x` (unless `keep` is false) and reset `local`.
+void storePatch(const ChartPatch& p, std::vector<double>& x, std::vector<std::int64_t>& local,
+  bool keep = true)
+{
+  for (std::size_t i = 0; i < p.verts.size(); ++i)
+  {
+    if (keep)
+    {
+      x[3 * p.verts[i] + p.pu] = p.uv[2 * i];
+      x[3 * p.verts[i] + p.pv] = p.sign * p.uv[2 * i + 1];
+    }
+    local[p.verts[i]] = -1;
+  }
+}
+
 /// Conformal distortion (s1/s2 + s2/s1)/2 of triangle t from M0 to x (1e300 if degenerate).
 double conformalDistortion(const PolycubeMesh& mesh, const std::vector<double>& x, std::int64_t t)
 {
@@ -938,6 +1006,9 @@ double conformalDistortion(const PolycubeMesh& mesh, const std::vector<double>& 
   return det > 1e-300 * fro ? fro / (2 * det) : 1e300;
 }
 
+/// On a valid P0, the vertices of the most squeezed triangles (area ratio to M0's beyond 20
+/// either way, relative to the totals) move to the centre of their kernel where that lowers
+/// the worst ratio of their fan; every move keeps each triangle of the fan positive.
 void relieveSqueezed(const PolycubeMesh& mesh, const ChartStructure& cs,
   const std::vector<int>& labels, std::vector<double>& x, int rounds, bool withAngles = false)
 {
@@ -1627,62 +1698,25 @@ PolycubeResult computeEmbedding(const PolycubeMesh& mesh, const std::vector<int>
         {
           continue;
         }
-        const int l = cs.chartLabel[c], ax = labelAxis(l), pu = (ax + 1) % 3, pv = (ax + 2) % 3;
-        const double sg = labelSign(l);
-        std::vector<std::int64_t> verts;
-        std::vector<std::array<std::int64_t, 3>> ltris;
-        std::vector<std::array<double, 6>> ref;
-        for (std::int64_t t : trisOfChart[c])
+        ChartPatch patch = makeChartPatch(mesh, cs.chartLabel[c], trisOfChart[c], x, local);
+        std::vector<char> freeVertex(patch.verts.size());
+        for (std::size_t i = 0; i < patch.verts.size(); ++i)
         {
-          std::array<std::int64_t, 3> lt;
-          for (int k = 0; k < 3; ++k)
-          {
-            const std::int64_t v = mesh.tris[t][k];
-            if (local[v] < 0)
-            {
-              local[v] = static_cast<std::int64_t>(verts.size());
-              verts.push_back(v);
-            }
-            lt[k] = local[v];
-          }
-          ltris.push_back(lt);
-          const double* p0 = &mesh.xyz[3 * mesh.tris[t][0]];
-          const double* p1 = &mesh.xyz[3 * mesh.tris[t][1]];
-          const double* p2 = &mesh.xyz[3 * mesh.tris[t][2]];
-          const double l1 = dist3(p0, p1), l2 = dist3(p0, p2);
-          const double dp = (p1[0] - p0[0]) * (p2[0] - p0[0]) + (p1[1] - p0[1]) * (p2[1] - p0[1]) +
-            (p1[2] - p0[2]) * (p2[2] - p0[2]);
-          const double x2 = l1 > 0 ? dp / l1 : 0.0;
-          ref.push_back({ 0.0, 0.0, l1, 0.0, x2, std::sqrt(std::max(0.0, l2 * l2 - x2 * x2)) });
-        }
-        std::vector<double> uv(2 * verts.size());
-        std::vector<char> freeVertex(verts.size());
-        for (std::size_t i = 0; i < verts.size(); ++i)
-        {
-          uv[2 * i] = x[3 * verts[i] + pu];
-          uv[2 * i + 1] = sg * x[3 * verts[i] + pv];
-          freeVertex[i] = !held[verts[i]];
+          freeVertex[i] = !held[patch.verts[i]];
         }
         // Work budget per embedding: about 1.5e7 triangle evaluations over all charts (a
         // labeling that cannot be embedded must not cost minutes).
-        const double perStep = 2.0 * static_cast<double>(ltris.size());
+        const double perStep = 2.0 * static_cast<double>(patch.tris.size());
         const int steps = static_cast<int>(std::min(12000.0, workLeft / perStep));
         if (steps < 50)
         {
-          for (std::int64_t v : verts)
-          {
-            local[v] = -1;
-          }
+          storePatch(patch, x, local, false);
           continue;
         }
-        const ChartUntangleResult ur = untangleChart(uv, ltris, ref, freeVertex, 30, steps);
+        const ChartUntangleResult ur =
+          untangleChart(patch.uv, patch.tris, patch.ref, freeVertex, 30, steps);
         workLeft -= perStep * ur.innerIterations;
-        for (std::size_t i = 0; i < verts.size(); ++i)
-        {
-          x[3 * verts[i] + pu] = uv[2 * i];
-          x[3 * verts[i] + pv] = sg * uv[2 * i + 1];
-          local[verts[i]] = -1;
-        }
+        storePatch(patch, x, local);
       }
     };
     std::vector<std::vector<double>> candidates;
@@ -1789,55 +1823,21 @@ PolycubeResult computeEmbedding(const PolycubeMesh& mesh, const std::vector<int>
         {
           continue;
         }
-        const int l = cs.chartLabel[c], ax = labelAxis(l), pu = (ax + 1) % 3, pv = (ax + 2) % 3;
-        const double sg = labelSign(l);
-        std::vector<std::int64_t> verts;
-        std::vector<std::array<std::int64_t, 3>> ltris;
-        std::vector<std::array<double, 6>> ref;
-        for (std::int64_t t : patchOfChart[c])
+        ChartPatch patch = makeChartPatch(mesh, cs.chartLabel[c], patchOfChart[c], x, local);
+        std::vector<char> freeVertex(patch.verts.size(), 0);
+        for (std::size_t i = 0; i < patch.verts.size(); ++i)
         {
-          std::array<std::int64_t, 3> lt;
-          for (int k = 0; k < 3; ++k)
-          {
-            const std::int64_t v = mesh.tris[t][k];
-            if (local[v] < 0)
-            {
-              local[v] = static_cast<std::int64_t>(verts.size());
-              verts.push_back(v);
-            }
-            lt[k] = local[v];
-          }
-          ltris.push_back(lt);
-          const double* p0 = &mesh.xyz[3 * mesh.tris[t][0]];
-          const double* p1 = &mesh.xyz[3 * mesh.tris[t][1]];
-          const double* p2 = &mesh.xyz[3 * mesh.tris[t][2]];
-          const double l1 = dist3(p0, p1), l2 = dist3(p0, p2);
-          const double dp = (p1[0] - p0[0]) * (p2[0] - p0[0]) + (p1[1] - p0[1]) * (p2[1] - p0[1]) +
-            (p1[2] - p0[2]) * (p2[2] - p0[2]);
-          const double x2 = l1 > 0 ? dp / l1 : 0.0;
-          ref.push_back({ 0.0, 0.0, l1, 0.0, x2, std::sqrt(std::max(0.0, l2 * l2 - x2 * x2)) });
-        }
-        std::vector<double> uv(2 * verts.size());
-        std::vector<char> freeVertex(verts.size(), 0);
-        for (std::size_t i = 0; i < verts.size(); ++i)
-        {
-          uv[2 * i] = x[3 * verts[i] + pu];
-          uv[2 * i + 1] = sg * x[3 * verts[i] + pv];
-          bool inside = !held[verts[i]];
-          for (std::int64_t t : mesh.fans[verts[i]])
+          bool inside = !held[patch.verts[i]];
+          for (std::int64_t t : mesh.fans[patch.verts[i]])
           {
             inside = inside && inPatch[t];
           }
           freeVertex[i] = inside;
         }
-        const int steps = static_cast<int>(std::min(20000.0, 4e6 / (2.0 * static_cast<double>(ltris.size()))));
-        untangleChart(uv, ltris, ref, freeVertex, 40, std::max(steps, 50), improve);
-        for (std::size_t i = 0; i < verts.size(); ++i)
-        {
-          x[3 * verts[i] + pu] = uv[2 * i];
-          x[3 * verts[i] + pv] = sg * uv[2 * i + 1];
-          local[verts[i]] = -1;
-        }
+        const int steps = static_cast<int>(
+          std::min(20000.0, 4e6 / (2.0 * static_cast<double>(patch.tris.size()))));
+        untangleChart(patch.uv, patch.tris, patch.ref, freeVertex, 40, std::max(steps, 50), improve);
+        storePatch(patch, x, local);
       }
     };
     // Few flips left (at most 200): patches of 2, 4, 8, 16 rings around them, with a
