@@ -83,4 +83,20 @@ int cellsAlongCurve(vtkPolyData* curves, vtkIdType c, vtkAbstractCellLocator* lo
   }
   return cellsAlongPolyline(line, locator, step, seen);
 }
+
+void cellCentroid(vtkPolyData* pd, vtkIdType c, double x[3])
+{
+  const vtkIdType* ids;
+  vtkIdType n;
+  pd->GetCellPoints(c, n, ids);
+  x[0] = x[1] = x[2] = 0.0;
+  for (vtkIdType k = 0; k < n; ++k)
+  {
+    const double* y = pd->GetPoint(ids[k]);
+    for (int j = 0; j < 3; ++j)
+    {
+      x[j] += y[j] / static_cast<double>(n);
+    }
+  }
+}
 }

@@ -32,6 +32,10 @@ int cellsAlongPolyline(const std::vector<double>& line, vtkAbstractCellLocator* 
 /// `curves`.
 int cellsAlongCurve(vtkPolyData* curves, vtkIdType c, vtkAbstractCellLocator* locator,
   double step, std::vector<vtkIdType>* seen = nullptr);
+
+/// The mean of the points of cell `c` of `pd` (a triangle's centroid: where the curves from
+/// inside M0's triangles start).
+void cellCentroid(vtkPolyData* pd, vtkIdType c, double x[3]);
 }
 
 #endif

@@ -231,18 +231,8 @@ void crossings(vtkPolyData* shell, vtkUnstructuredGrid* mesh, double thickness, 
     std::max<std::size_t>(1, m0Triangles.size() / static_cast<std::size_t>(maxPaths));
   for (std::size_t k = 0; k < m0Triangles.size(); k += triStride)
   {
-    const vtkIdType* ids;
-    vtkIdType n;
-    shell->GetCellPoints(m0Triangles[k], n, ids);
-    double x[3] = { 0, 0, 0 };
-    for (int j = 0; j < 3; ++j)
-    {
-      const double* y = shell->GetPoint(ids[j]);
-      for (int c = 0; c < 3; ++c)
-      {
-        x[c] += y[c] / 3.0;
-      }
-    }
+    double x[3];
+    hexshell::cellCentroid(shell, m0Triangles[k], x);
     seedPoints->InsertNextPoint(x);
   }
   vtkNew<vtkPolyData> seeds;
@@ -271,15 +261,7 @@ void crossings(vtkPolyData* shell, vtkUnstructuredGrid* mesh, double thickness, 
       ++notReached;
       continue;
     }
-    const vtkIdType* ids;
-    vtkIdType n;
-    curves->GetCellPoints(c, n, ids);
-    std::vector<double> line(3 * static_cast<std::size_t>(n));
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      curves->GetPoint(ids[i], &line[3 * i]);
-    }
-    const int crossed = hexshell::cellsAlongPolyline(line, vol, step, &scratch);
+    const int crossed = hexshell::cellsAlongCurve(curves, c, vol, step, &scratch);
     const vtkIdType sid = seedId ? static_cast<vtkIdType>(seedId->GetTuple1(c)) : c;
     paths.push_back({ crossed, c });
     if (sid >= static_cast<vtkIdType>(chosen.size()))

@@ -157,18 +157,8 @@ int TestShellTetMesherModels(int, char*[])
     {
       continue;
     }
-    const vtkIdType* ids;
-    vtkIdType n;
-    shell->GetCellPoints(c, n, ids);
-    double x[3] = { 0, 0, 0 };
-    for (int k = 0; k < 3; ++k)
-    {
-      const double* y = shell->GetPoint(ids[k]);
-      for (int j = 0; j < 3; ++j)
-      {
-        x[j] += y[j] / 3.0;
-      }
-    }
+    double x[3];
+    hexshell::cellCentroid(shell, c, x);
     seedPoints->InsertNextPoint(x);
   }
   vtkNew<vtkPolyData> seeds;
