@@ -107,6 +107,8 @@ struct ChartStructure
   std::vector<double> chartArea;        ///< per chart
   std::vector<std::int64_t> corners;    ///< vertices of >= 3 charts
   std::vector<std::vector<int>> chartsOfVertex; ///< distinct charts around each vertex
+  std::vector<int> planeGroup;          ///< per chart: a chart of its plane group (charts of one
+                                        ///< axis that share a vertex lie on one plane)
   std::vector<ChartIssue> issues;       ///< empty when the labeling is valid
   int numberOfCharts() const { return static_cast<int>(chartLabel.size()); }
 };

@@ -11,7 +11,6 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <numeric>
 #include <sstream>
 
 namespace hexshell
@@ -19,25 +18,6 @@ namespace hexshell
 
 namespace
 {
-struct DisjointSets
-{
-  std::vector<int> parent;
-  explicit DisjointSets(int n)
-    : parent(n)
-  {
-    std::iota(parent.begin(), parent.end(), 0);
-  }
-  int find(int a)
-  {
-    while (parent[a] != a)
-    {
-      parent[a] = parent[parent[a]];
-      a = parent[a];
-    }
-    return a;
-  }
-  void unite(int a, int b) { parent[find(a)] = find(b); }
-};
 
 /// A polycube edge: the chain of boundary vertices between two corners, between two charts.
 struct Segment
@@ -1223,29 +1203,14 @@ PolycubeResult computeEmbedding(const PolycubeMesh& mesh, const std::vector<int>
   res.issues = cs.issues;
   const int nc = cs.numberOfCharts();
 
-  // Plane groups: charts of one axis that share a vertex share a plane.
-  DisjointSets groups(nc);
-  for (std::int64_t v = 0; v < nv; ++v)
-  {
-    const auto& cv = cs.chartsOfVertex[v];
-    for (std::size_t a = 0; a < cv.size(); ++a)
-    {
-      for (std::size_t b = a + 1; b < cv.size(); ++b)
-      {
-        if (labelAxis(cs.chartLabel[cv[a]]) == labelAxis(cs.chartLabel[cv[b]]))
-        {
-          groups.unite(cv[a], cv[b]);
-        }
-      }
-    }
-  }
+  // Plane groups (charts of one axis that share a vertex share a plane): cs.planeGroup.
   // Per axis: plane unknowns [0, G_d), then one unknown per free vertex coordinate.
   std::vector<int> groupIndex(nc, -1);
   std::array<int, 3> nGroups = { 0, 0, 0 };
   std::vector<int> groupOfIndex[3];
   for (int c = 0; c < nc; ++c)
   {
-    const int r = groups.find(c);
+    const int r = cs.planeGroup[c];
     if (groupIndex[r] < 0)
     {
       const int d = labelAxis(cs.chartLabel[r]);
@@ -1263,7 +1228,7 @@ PolycubeResult computeEmbedding(const PolycubeMesh& mesh, const std::vector<int>
     for (int c : cs.chartsOfVertex[v])
     {
       const int d = labelAxis(cs.chartLabel[c]);
-      vertexGroup[d][v] = groupIndex[groups.find(c)];
+      vertexGroup[d][v] = groupIndex[cs.planeGroup[c]];
     }
   }
   std::vector<std::array<double, 3>> w(nt);

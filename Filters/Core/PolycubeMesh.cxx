@@ -399,6 +399,11 @@ ChartStructure analyzeCharts(const PolycubeMesh& mesh, const std::vector<int>& l
       }
     }
   }
+  cs.planeGroup.resize(nc);
+  for (int c = 0; c < nc; ++c)
+  {
+    cs.planeGroup[c] = findGroup(c);
+  }
   auto groupAt = [&](std::int64_t v, int axis) {
     for (int c : cs.chartsOfVertex[v])
     {
