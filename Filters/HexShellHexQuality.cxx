@@ -2,83 +2,27 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "HexShellHexQuality.h"
 
-#include "vtkCellData.h"
 #include "vtkCellTypes.h"
 #include "vtkDataArray.h"
 #include "vtkDataSet.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkGenericCell.h"
 #include "vtkIdTypeArray.h"
 #include "vtkMeshQuality.h"
 #include "vtkNew.h"
-#include "vtkSmartPointer.h"
+#include "vtkSMPThreadLocalObject.h"
+#include "vtkSMPTools.h"
 
 #include <algorithm>
 #include <limits>
 #include <string>
+#include <vector>
 
 namespace hexshell
 {
 namespace
 {
-// vtkMeshQuality works on a copy so the caller's cell data is left alone.
-enum class Measure
-{
-  ScaledJacobian,
-  Condition,
-  Oddy
-};
-
-vtkSmartPointer<vtkDataArray> measure(vtkDataSet* mesh, Measure m)
-{
-  vtkSmartPointer<vtkDataSet> copy;
-  copy.TakeReference(mesh->NewInstance());
-  copy->CopyStructure(mesh);
-  vtkNew<vtkMeshQuality> q;
-  q->SetInputData(copy);
-  // The named setters exist in VTK 9.1 and 9.2 alike (9.2 added an enum class).
-  if (m == Measure::ScaledJacobian)
-  {
-    q->SetHexQualityMeasureToScaledJacobian();
-  }
-  else if (m == Measure::Condition)
-  {
-    q->SetHexQualityMeasureToCondition();
-  }
-  else
-  {
-    q->SetHexQualityMeasureToOddy();
-  }
-  q->SaveCellQualityOn();
-  q->Update();
-  return q->GetOutput()->GetCellData()->GetArray("Quality");
-}
-
-void reduce(vtkDataSet* mesh, vtkDataArray* a, double out[3], vtkIdType* nonPositive)
-{
-  double lo = std::numeric_limits<double>::max(), hi = -lo, sum = 0;
-  vtkIdType n = 0;
-  for (vtkIdType c = 0; a && c < a->GetNumberOfTuples(); ++c)
-  {
-    if (mesh->GetCellType(c) != VTK_HEXAHEDRON)
-    {
-      continue;
-    }
-    const double v = a->GetTuple1(c);
-    lo = std::min(lo, v);
-    hi = std::max(hi, v);
-    sum += v;
-    ++n;
-    if (nonPositive && !(v > 0))
-    {
-      ++*nonPositive;
-    }
-  }
-  out[0] = n ? lo : 0;
-  out[1] = n ? sum / n : 0;
-  out[2] = n ? hi : 0;
-}
-
 void setDouble(vtkFieldData* fd, const char* name, double v)
 {
   vtkNew<vtkDoubleArray> a;
@@ -92,21 +36,74 @@ void setDouble(vtkFieldData* fd, const char* name, double v)
 HexQualitySummary hexQuality(vtkDataSet* mesh)
 {
   HexQualitySummary s;
-  if (!mesh || mesh->GetNumberOfCells() == 0)
+  const vtkIdType n = mesh ? mesh->GetNumberOfCells() : 0;
+  if (n == 0)
   {
     return s;
   }
-  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  // One pass over the cells in parallel, with vtkMeshQuality's (Verdict's) per-cell measures;
+  // the values are kept per cell and reduced serially, so the summary does not depend on the
+  // number of threads. The first GetCell from one thread makes the later ones thread-safe.
+  std::vector<double> value(3 * static_cast<std::size_t>(n), 0.0);
+  std::vector<unsigned char> isHex(n, 0);
   {
-    s.numberOfHexes += mesh->GetCellType(c) == VTK_HEXAHEDRON ? 1 : 0;
+    vtkNew<vtkGenericCell> warmUp;
+    mesh->GetCell(0, warmUp);
   }
-  if (s.numberOfHexes == 0)
+  vtkSMPThreadLocalObject<vtkGenericCell> cells;
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      vtkGenericCell* cell = cells.Local();
+      for (vtkIdType c = begin; c < end; ++c)
+      {
+        if (mesh->GetCellType(c) != VTK_HEXAHEDRON)
+        {
+          continue;
+        }
+        mesh->GetCell(c, cell);
+        isHex[c] = 1;
+        value[3 * c] = vtkMeshQuality::HexScaledJacobian(cell);
+        value[3 * c + 1] = vtkMeshQuality::HexCondition(cell);
+        value[3 * c + 2] = vtkMeshQuality::HexOddy(cell);
+      }
+    });
+  double* out[3] = { s.scaledJacobian, s.condition, s.oddy };
+  for (int m = 0; m < 3; ++m)
   {
-    return s;
+    out[m][0] = std::numeric_limits<double>::max();
+    out[m][2] = -std::numeric_limits<double>::max();
   }
-  reduce(mesh, measure(mesh, Measure::ScaledJacobian), s.scaledJacobian, &s.inverted);
-  reduce(mesh, measure(mesh, Measure::Condition), s.condition, nullptr);
-  reduce(mesh, measure(mesh, Measure::Oddy), s.oddy, nullptr);
+  for (vtkIdType c = 0; c < n; ++c)
+  {
+    if (!isHex[c])
+    {
+      continue;
+    }
+    ++s.numberOfHexes;
+    for (int m = 0; m < 3; ++m)
+    {
+      const double v = value[3 * c + m];
+      out[m][0] = std::min(out[m][0], v);
+      out[m][1] += v;
+      out[m][2] = std::max(out[m][2], v);
+    }
+    if (!(value[3 * c] > 0))
+    {
+      ++s.inverted;
+    }
+  }
+  for (int m = 0; m < 3; ++m)
+  {
+    if (s.numberOfHexes)
+    {
+      out[m][1] /= static_cast<double>(s.numberOfHexes);
+    }
+    else
+    {
+      out[m][0] = out[m][1] = out[m][2] = 0;
+    }
+  }
   return s;
 }
 
