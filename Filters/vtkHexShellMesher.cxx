@@ -347,8 +347,13 @@ int vtkHexShellMesher::RequestData(
   double timeSweep = 0, volumeError = 0, previousError = 0;
   int refinement = 0;
   std::string sweepWarnings;
-  for (int round = 0;; ++round)
+  // The refinement rounds measure the chord error only, so they sweep without the untangling
+  // (the most expensive part of the sweep, and it barely changes the volume: fandisk +1%,
+  // 4 rounds); the lattice chosen is then swept once more with it.
+  const bool refining = this->TargetEdgeLength == 0 && this->MaximumVolumeError > 0 && u > 0;
+  auto runSweep = [&](bool untangle) -> bool
   {
+    sweep->SetUntangle(untangle);
     quads = vtkSmartPointer<vtkPolyData>::New();
     quads->ShallowCopy(quadMesher->GetOutput());
     sweep->SetInputData(1, quads);
@@ -357,8 +362,7 @@ int vtkHexShellMesher::RequestData(
     timeSweep += elapsed();
     if (failed(6, "ShellHexSweep", sweep->GetOutput(), ""))
     {
-      finishTimes();
-      return 0;
+      return false;
     }
     sweepWarnings = monitor.Warnings;
     hexes = vtkSmartPointer<vtkUnstructuredGrid>::New();
@@ -366,6 +370,15 @@ int vtkHexShellMesher::RequestData(
     volumeError = shellVolume != 0
       ? std::fabs(hexshell::meshVolume(hexes) - shellVolume) / std::fabs(shellVolume)
       : 0;
+    return true;
+  };
+  for (int round = 0;; ++round)
+  {
+    if (!runSweep(!refining))
+    {
+      finishTimes();
+      return 0;
+    }
     vtkDataArray* sArray = quadMesher->GetOutput()->GetFieldData()->GetArray("LatticeSpacing");
     const double s = sArray ? sArray->GetTuple1(0) : 0;
     const int k = s > 0 && u > 0 ? std::max(1, static_cast<int>(std::lround(u / s))) : 0;
@@ -374,8 +387,8 @@ int vtkHexShellMesher::RequestData(
     // the chords', e.g. quads that do not follow M0 at all; see QuadsFarFromM0).
     const bool converging = round == 0 || volumeError < (2.0 / 3.0) * previousError;
     previousError = volumeError;
-    if (this->TargetEdgeLength != 0 || this->MaximumVolumeError <= 0 ||
-      volumeError <= this->MaximumVolumeError || k == 0 || round >= 3 || !converging)
+    if (!refining || volumeError <= this->MaximumVolumeError || k == 0 || round >= 3 ||
+      !converging)
     {
       break;
     }
@@ -394,6 +407,15 @@ int vtkHexShellMesher::RequestData(
     quadMesher->Update();
     timeQuads += elapsed();
     if (failed(2, "PolycubeQuadMesh", quadMesher->GetOutput(), ""))
+    {
+      finishTimes();
+      return 0;
+    }
+  }
+  if (refining)
+  {
+    begin(0.85, 1.0, "Hex sweep (untangling)");
+    if (!runSweep(true))
     {
       finishTimes();
       return 0;
