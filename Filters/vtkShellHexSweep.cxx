@@ -23,6 +23,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSMPThreadLocalObject.h"
 #include "vtkSMPTools.h"
 #include "vtkStaticCellLocator.h"
 #include "vtkUnsignedCharArray.h"
@@ -31,6 +32,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -229,29 +231,45 @@ int vtkShellHexSweep::RequestData(
   std::vector<double> start(3 * static_cast<std::size_t>(nv));
   std::vector<vtkIdType> startTri(nv);
   {
-    vtkNew<vtkGenericCell> cell;
-    vtkIdType farCount = 0, farExample = -1;
-    double farthest = 0;
     for (vtkIdType v = 0; v < nv; ++v)
     {
       double x[3];
       quadMesh->GetPoint(quadPoints[v], x);
-      vtkIdType cellId = -1;
-      int subId;
-      double d2 = 0;
       if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
       {
         vtkErrorMacro("Quad-mesh point " << quadPoints[v] << " has a non-finite coordinate.");
         return 0;
       }
-      locator->FindClosestPoint(x, &start[3 * v], cell, cellId, subId, d2);
-      startTri[v] = cellId;
-      if (cellId < 0 || std::sqrt(d2) > maxDistance)
+    }
+    // The closest points on M0 in parallel (the locator's queries with a cell of their own
+    // are thread-safe), then the count of far ones.
+    std::vector<double> distance(nv, 0.0);
+    vtkSMPThreadLocalObject<vtkGenericCell> cells;
+    vtkSMPTools::For(0, nv,
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        vtkGenericCell* cell = cells.Local();
+        for (vtkIdType v = begin; v < end; ++v)
+        {
+          double x[3], d2 = 0;
+          quadMesh->GetPoint(quadPoints[v], x);
+          vtkIdType cellId = -1;
+          int subId = 0;
+          locator->FindClosestPoint(x, &start[3 * v], cell, cellId, subId, d2);
+          startTri[v] = cellId;
+          distance[v] = cellId < 0 ? std::numeric_limits<double>::infinity() : std::sqrt(d2);
+        }
+      });
+    vtkIdType farCount = 0, farExample = -1;
+    double farthest = 0;
+    for (vtkIdType v = 0; v < nv; ++v)
+    {
+      if (distance[v] > maxDistance)
       {
         ++farCount;
-        if (std::sqrt(d2) > farthest)
+        if (distance[v] > farthest)
         {
-          farthest = std::sqrt(d2);
+          farthest = distance[v];
           farExample = quadPoints[v];
         }
       }
@@ -385,39 +403,46 @@ int vtkShellHexSweep::RequestData(
       m1Locator->SetDataSet(m1);
       m1Locator->BuildLocator();
     }
-    vtkNew<vtkGenericCell> cell;
-    for (vtkIdType v = 0; v < nv; ++v)
-    {
-      constraint[v] = hexshell::VertexConstraint::OnM0;
-      triangle[v] = startTri[v];
-      const vtkIdType top = v + L * nv;
-      constraint[top] = hexshell::VertexConstraint::Fixed;
-      if (!m1Ids.empty())
+    vtkSMPThreadLocalObject<vtkGenericCell> cells;
+    vtkSMPTools::For(0, nv,
+      [&](vtkIdType begin, vtkIdType end)
       {
-        double closest[3], d2 = 0;
-        vtkIdType cellId = -1;
-        int subId = 0;
-        // The exit points lie on M1: a search within a small radius is enough (and much faster).
-        double* x = &hexXyz[3 * static_cast<std::size_t>(top)];
-        if (!m1Locator->FindClosestPointWithinRadius(
-              x, 1e-6 * diag, closest, cell, cellId, subId, d2))
+        vtkGenericCell* cell = cells.Local();
+        for (vtkIdType v = begin; v < end; ++v)
         {
-          // A curve can reach f = 1 on an interior face whose three vertices lie on M1 (a tet
-          // that bridges a valley of M1), short of M1 itself (fandisk +1%: 68 points, up to
-          // 0.37 thicknesses): snap it onto M1, or it could never slide there.
-          m1Locator->FindClosestPoint(x, closest, cell, cellId, subId, d2);
+          constraint[v] = hexshell::VertexConstraint::OnM0;
+          triangle[v] = startTri[v];
+          const vtkIdType top = v + L * nv;
+          constraint[top] = hexshell::VertexConstraint::Fixed;
+          if (m1Ids.empty())
+          {
+            continue;
+          }
+          double closest[3], d2 = 0;
+          vtkIdType cellId = -1;
+          int subId = 0;
+          // The exit points lie on M1: a search within a small radius is enough (and much
+          // faster).
+          double* x = &hexXyz[3 * static_cast<std::size_t>(top)];
+          if (!m1Locator->FindClosestPointWithinRadius(
+                x, 1e-6 * diag, closest, cell, cellId, subId, d2))
+          {
+            // A curve can reach f = 1 on an interior face whose three vertices lie on M1 (a
+            // tet that bridges a valley of M1), short of M1 itself (fandisk +1%: 68 points,
+            // up to 0.37 thicknesses): snap it onto M1, or it could never slide there.
+            m1Locator->FindClosestPoint(x, closest, cell, cellId, subId, d2);
+            if (cellId >= 0)
+            {
+              std::copy(closest, closest + 3, x);
+            }
+          }
           if (cellId >= 0)
           {
-            std::copy(closest, closest + 3, x);
+            constraint[top] = hexshell::VertexConstraint::OnM1;
+            triangle[top] = cellId;
           }
         }
-        if (cellId >= 0)
-        {
-          constraint[top] = hexshell::VertexConstraint::OnM1;
-          triangle[top] = cellId;
-        }
-      }
-    }
+      });
     const hexshell::SlideSurface s0(xyz.data(), m0Ids), s1(xyz.data(), m1Ids);
     // Interior vertices stay inside the shell (its tet mesh).
     vtkNew<vtkStaticCellLocator> tetLocator;
@@ -488,42 +513,51 @@ int vtkShellHexSweep::RequestData(
   vtkIdType farQuads = 0, worstQuad = -1;
   double worstRatio = 0;
   {
-    vtkNew<vtkGenericCell> cell;
+    std::vector<double> ratios(nq, 0.0);
+    vtkSMPThreadLocalObject<vtkGenericCell> cells;
+    vtkSMPTools::For(0, nq,
+      [&](std::int64_t begin, std::int64_t end)
+      {
+        vtkGenericCell* cell = cells.Local();
+        for (std::int64_t qd = begin; qd < end; ++qd)
+        {
+          double centre[3] = { 0, 0, 0 }, thickness = 0;
+          for (int i = 0; i < 4; ++i)
+          {
+            const double* a = levelPoint(quads[4 * qd + i], 0);
+            const double* b = levelPoint(quads[4 * qd + i], L);
+            for (int c = 0; c < 3; ++c)
+            {
+              centre[c] += a[c] / 4;
+            }
+            thickness += std::sqrt((b[0] - a[0]) * (b[0] - a[0]) +
+                           (b[1] - a[1]) * (b[1] - a[1]) + (b[2] - a[2]) * (b[2] - a[2])) /
+              4;
+          }
+          double closest[3], d2 = 0;
+          vtkIdType cellId = -1;
+          int subId = 0;
+          // Bounded: only whether the centre is within half a thickness matters (and, for the
+          // message, how far up to two thicknesses); an unbounded search is slow off the
+          // surface.
+          if (thickness > 0)
+          {
+            ratios[qd] = locator->FindClosestPointWithinRadius(
+                           centre, 2 * thickness, closest, cell, cellId, subId, d2)
+              ? std::sqrt(d2) / thickness
+              : 2.0;
+          }
+        }
+      });
     for (std::int64_t qd = 0; qd < nq; ++qd)
     {
-      double centre[3] = { 0, 0, 0 }, thickness = 0;
-      for (int i = 0; i < 4; ++i)
-      {
-        const double* a = levelPoint(quads[4 * qd + i], 0);
-        const double* b = levelPoint(quads[4 * qd + i], L);
-        for (int c = 0; c < 3; ++c)
-        {
-          centre[c] += a[c] / 4;
-        }
-        thickness += std::sqrt((b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]) +
-                       (b[2] - a[2]) * (b[2] - a[2])) /
-          4;
-      }
-      double closest[3], d2 = 0;
-      vtkIdType cellId = -1;
-      int subId = 0;
-      // Bounded: only whether the centre is within half a thickness matters (and, for the
-      // message, how far up to two thicknesses); an unbounded search is slow off the surface.
-      double ratio = 0;
-      if (thickness > 0)
-      {
-        ratio = locator->FindClosestPointWithinRadius(
-                  centre, 2 * thickness, closest, cell, cellId, subId, d2)
-          ? std::sqrt(d2) / thickness
-          : 2.0;
-      }
-      if (ratio > 0.5)
+      if (ratios[qd] > 0.5)
       {
         ++farQuads;
       }
-      if (ratio > worstRatio)
+      if (ratios[qd] > worstRatio)
       {
-        worstRatio = ratio;
+        worstRatio = ratios[qd];
         worstQuad = static_cast<vtkIdType>(qd);
       }
     }
