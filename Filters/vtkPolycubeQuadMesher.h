@@ -41,15 +41,35 @@
  * uneven (automatic maps of curved surfaces squeeze the quads along polycube edges): each
  * vertex moves to the centroid of its neighbours projected back onto M0 (closest point), a
  * vertex on a polycube edge only toward its two neighbours along that edge, a polycube corner
- * toward all its neighbours (unless FixCorners),
- * and a move is kept only if it raises the smallest scaled Jacobian of the quads around the
- * vertex, or keeps it and raises their sum. So smoothing never folds a quad, never lowers the minimum, and keeps every vertex on
- * M0; the vertices are then no longer exactly h^-1 of their lattice points (PolycubeCoordinates
- * keeps the lattice point, the vertex's logical position).
+ * toward all its neighbours (unless FixCorners), and a move is kept only if it raises the
+ * smallest quality of the quads around the vertex, or keeps it and raises their sum. The
+ * quality of a quad is the smaller of Verdict's quad scaled Jacobian (vtkMeshQuality's) and
+ * the scaled Jacobians of its corners around M0's smooth normal there (the hex sweep leaves
+ * M0 close to that normal). So smoothing never lowers the minimum and keeps every vertex on M0.
  *
- * The point location (rasterisation of the charts' triangles) and the smoothing are threaded
- * with vtkSMPTools; the smoothing moves the vertices colour by colour (no two vertices of one
- * colour share a quad), so its result does not depend on the number of threads.
+ * Untangling (Untangle, default on) mends the quads that h^-1 folds, where the map squeezes
+ * (area distortion in the thousands: lattice squares of P0 land on tiny or sheared regions of
+ * M0). It runs after the smoothing only if a quad's quality is <= 0: every vertex within a
+ * few quad rings of a quad of quality below 0.1 (the rings widened while the worst quad does
+ * not improve) minimises, in its tangent plane, the untangling and shape energy of the quad
+ * corners around it, sum of (|a|^2 + |b|^2) / (2 h(sigma)) over the corners of edges a, b and
+ * signed area sigma = (a x b).N around M0's normal N at the corner, h(sigma) = (sigma +
+ * sqrt(sigma^2 + 4 delta^2)) / 2 with delta > 0 only while a corner around the vertex is
+ * (nearly) folded (Escobar et al. 2003, simultaneous untangling and smoothing), by Newton
+ * steps with a line search; the vertex is then projected onto M0 (closest point near its
+ * triangle) and kept only if the energy dropped. Vertices move colour by colour; a vertex on a
+ * polycube edge may leave the edge (the quads stay on M0, their ChartLabel and
+ * PolycubeCoordinates are the lattice's), corners move unless FixCorners. It stops when every
+ * quad's quality is >= 0.1 or nothing improves, keeps the best state seen (never a lower
+ * minimum than before it) and is followed by SmoothingIterations more smoothing sweeps.
+ * Vertices that moved are no longer exactly h^-1 of their lattice points
+ * (PolycubeCoordinates keeps the lattice point, the vertex's logical position); every vertex
+ * stays on M0 (closest points on M0's triangles).
+ *
+ * The point location (rasterisation of the charts' triangles), the smoothing and the
+ * untangling are threaded with vtkSMPTools; they move the vertices colour by colour (no two
+ * vertices of one colour share a quad), so the result does not depend on the number of
+ * threads.
  *
  * @warning Refuses (error, empty output) an input without the arrays above, with
  * PolycubeValid != 1, with cells other than triangles, that is not closed and manifold, whose
@@ -85,8 +105,9 @@ public:
 
   ///@{
   /**
-   * Sweeps of the fold-free smoothing of the quad vertices on M0, in [0, 100]. 0 = none:
-   * every vertex is exactly h^-1 of its lattice point. Default: 10 (measured on vtkPolycubeMap's
+   * Sweeps of the fold-free smoothing of the quad vertices on M0, in [0, 100] (run again
+   * after an untangling). 0 = none: every vertex is exactly h^-1 of its lattice point unless
+   * the untangling moves it. Default: 10 (measured on vtkPolycubeMap's
    * maps, corners free: it raises the minimum quad scaled Jacobian of the torus from 0.11 to
    * 0.63 and of eight.off from 0.20 to 0.72 for a few milliseconds per thousand vertices).
    */
@@ -108,6 +129,19 @@ public:
   vtkBooleanMacro(FixCorners, bool);
   ///@}
 
+  ///@{
+  /**
+   * Untangle quads that h^-1 folds (see the class documentation; it runs only if a quad's
+   * quality is <= 0 after the smoothing, so on a fold-free mesh this changes nothing).
+   * Off: only the never-lower-the-minimum smoothing, which cannot unfold them (measured on
+   * vtkPolycubeMap's maps, default settings, minimum quad scaled Jacobian off / on: kitten
+   * -0.615 / 0.273, rocker-arm -0.562 / 0.118). Default: on.
+   */
+  vtkSetMacro(Untangle, bool);
+  vtkGetMacro(Untangle, bool);
+  vtkBooleanMacro(Untangle, bool);
+  ///@}
+
 protected:
   vtkPolycubeQuadMesher() = default;
   ~vtkPolycubeQuadMesher() override = default;
@@ -117,6 +151,7 @@ protected:
   double TargetEdgeLength = 0.0;
   int SmoothingIterations = 10;
   bool FixCorners = false;
+  bool Untangle = true;
 
 private:
   vtkPolycubeQuadMesher(const vtkPolycubeQuadMesher&) = delete;

@@ -3,7 +3,7 @@
 // vtkPolycubeQuadMesher on the exact polycube maps of vtkHexShellShapeSource and on
 // vtkPolycubeMap's maps of the shared models: time, quads, vertices, min/mean quad scaled
 // Jacobian, irregular vertices off corners, all criteria of issue 4 met or not, without and
-// with smoothing. The peer in the same run: locating the same quad vertices on P0 with VTK's
+// with smoothing, with and without the untangling (column "unt"). The peer in the same run: locating the same quad vertices on P0 with VTK's
 // vtkStaticCellLocator (FindClosestPoint over P0's triangles, build included), the generic
 // alternative to the mesher's per-chart rasterisation.
 //   bench_quadmesh [model ...]      (default: the shapes, then the models of issue 4)
@@ -121,12 +121,13 @@ double peerSeconds(vtkPolyData* m0, vtkPolyData* quads)
   return t->GetElapsedTime();
 }
 
-void run(const Input& in, double target, int smoothing)
+void run(const Input& in, double target, int smoothing, bool untangle = true)
 {
   vtkNew<vtkPolycubeQuadMesher> qm;
   qm->SetInputData(in.m0);
   qm->SetTargetEdgeLength(target);
   qm->SetSmoothingIterations(smoothing);
+  qm->SetUntangle(untangle);
   vtkNew<vtkTimerLog> t;
   t->StartTimer();
   qm->Update();
@@ -134,7 +135,8 @@ void run(const Input& in, double target, int smoothing)
   vtkPolyData* q = qm->GetOutput();
   if (q->GetNumberOfCells() == 0)
   {
-    std::printf("%-28s %7s %4d  mesher refused the map\n", in.name.c_str(), "", smoothing);
+    std::printf("%-28s %7s %4d %3s  mesher refused the map\n", in.name.c_str(), "", smoothing,
+      untangle ? "on" : "off");
     return;
   }
   const quadmesh_check::Numbers n = quadmesh_check::measure(q, in.m0);
@@ -160,8 +162,8 @@ void run(const Input& in, double target, int smoothing)
   const bool ok = quadmesh_check::passes(in.name, n, chi);
   std::cout.clear();
   const double peer = smoothing == 0 ? peerSeconds(in.m0, q) : 0.0;
-  std::printf("%-28s %7.4g %4d %8ld %8ld %9.2f %9.2f %8.4f %8.4f %5ld %4s %8.2f\n", in.name.c_str(), s,
-    smoothing, n.quads, n.vertices, 1e3 * t->GetElapsedTime(), 1e3 * peer, n.sjMin, n.sjMean,
+  std::printf("%-28s %7.4g %4d %3s %8ld %8ld %9.2f %9.2f %8.4f %8.4f %5ld %4s %8.2f\n",
+    in.name.c_str(), s, smoothing, untangle ? "on" : "off", n.quads, n.vertices, 1e3 * t->GetElapsedTime(), 1e3 * peer, n.sjMin, n.sjMean,
     n.irregularNonCorner, ok ? "yes" : "NO", in.mapSeconds);
 }
 }
@@ -173,7 +175,7 @@ int main(int argc, char* argv[])
   {
     models.emplace_back(argv[i]);
   }
-  std::printf("%-28s %7s %4s %8s %8s %9s %9s %8s %8s %5s %4s %8s\n", "input", "s", "smth", "quads",
+  std::printf("%-28s %7s %4s %3s %8s %8s %9s %9s %8s %8s %5s %4s %8s\n", "input", "s", "smth", "unt", "quads",
     "verts", "mesh ms", "peer ms", "SJ min", "SJ mean", "irr", "ok", "map s");
   if (models.empty())
   {
@@ -192,7 +194,7 @@ int main(int argc, char* argv[])
     run(dbox, 0.0625, 10);
     models = { "sphere", "torus", "cuboid_torus_with_step.stl", "eight.off", "bunny.obj",
       "rocker-arm.obj", "kitten.nf20k.off", "fandisk.obj", "blub_triangulated.obj", "bob_tri.obj",
-      "moai.obj", "fertility.off" };
+      "moai.obj", "fertility.off", "armadillo.obj" };
   }
 #ifndef HEXSHELL_HAVE_POLYCUBE_MAP
   std::printf("(vtkPolycubeMap is not built in this tree: no model maps)\n");
@@ -211,6 +213,7 @@ int main(int argc, char* argv[])
       std::printf("%-28s PolycubeValid = 0 (map %.2f s): not meshed\n", name.c_str(), in.mapSeconds);
       continue;
     }
+    run(in, 0.0, 10, false); // the smoothing alone (before the untangling existed)
     for (int smoothing : { 0, 10, 20 })
     {
       run(in, 0.0, smoothing);

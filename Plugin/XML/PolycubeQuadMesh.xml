@@ -14,7 +14,8 @@
         input triangle holding the vertex), cell data ChartLabel
         (0..5 = +X, -X, +Y, -Y, +Z, -Z) and field data LatticeSpacing (s = u / k),
         LatticeSubdivisions (k), NumberOfCorners and IrregularVertices. Optional fold-free
-        smoothing on M0 (Smoothing Iterations) evens out the quads where the map is uneven. The input is refused
+        smoothing on M0 (Smoothing Iterations) evens out the quads where the map is uneven,
+        and the untangling (Untangle) unfolds quads where it squeezes. The input is refused
         if PolycubeValid is not 1, if an array is missing, if it has cells other than
         triangles, or if a chart is not planar or not on the lattice.
       </Documentation>
@@ -59,6 +60,17 @@
           Keep the polycube-corner vertices where the inverse map puts them during smoothing.
           Off, they move like the others, under the same rule (never lower the smallest scaled
           Jacobian around the vertex), which mends the squeezed corner quads of automatic maps.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Untangle" label="Untangle" command="SetUntangle" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Untangle the quads that the inverse polycube map folds where the map squeezes: runs
+          only if a quad is folded after the smoothing (scaled Jacobian, or a corner turning
+          the wrong way around the surface normal). Vertices near the folds minimise an
+          untangling and shape energy of their quad corners in their tangent plane and are
+          projected back onto M0 (vertices on polycube edges may leave the edge; corners move
+          unless Fix Corners); then the smoothing runs again. Off: only the smoothing.
         </Documentation>
       </IntVectorProperty>
       <Hints>

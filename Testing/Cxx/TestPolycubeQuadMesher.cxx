@@ -309,6 +309,13 @@ int TestPolycubeQuadMesher(int, char*[])
     {
       ok &= checkNear("XML default SmoothingIterations", std::stod(m[1]), qm->GetSmoothingIterations(), 0);
     }
+    const bool foundU =
+      std::regex_search(t, m, std::regex("name=\"Untangle\"[^>]*default_values=\"([^\"]*)\""));
+    ok &= check("XML declares Untangle", foundU);
+    if (foundU)
+    {
+      ok &= checkNear("XML default Untangle", std::stod(m[1]), qm->GetUntangle() ? 1 : 0, 0);
+    }
   }
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

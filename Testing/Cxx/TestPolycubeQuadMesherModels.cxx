@@ -2,7 +2,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkPolycubeQuadMesher on the automatic polycube maps of vtkPolycubeMap: a generated sphere
 // and torus and the shared models cuboid_torus_with_step.stl, eight.off, bunny.obj, bob_tri.obj
-// (genus 1) and fandisk.obj (through the single-cube fallback of vtkPolycubeMap). Where
+// (genus 1) and fandisk.obj (through the single-cube fallback of vtkPolycubeMap), and the
+// kitten and rocker-arm, whose maps squeeze so much that h^-1 folds quads (the untangling
+// must unfold them). Where
 // vtkPolycubeMap reports PolycubeValid = 1, the quad mesh must meet every criterion of issue 4
 // (only quads; closed, manifold, one component, M0's Euler characteristic; vertices on M0
 // within 1e-6 of the diagonal; no folded quad, mean scaled Jacobian >= 0.9; irregular vertices
@@ -54,8 +56,12 @@ int eulerOf(vtkPolyData* pd)
   return hexshell::analyzeSurface(xyz, tris).eulerCharacteristic;
 }
 
-// Returns false on a failed criterion; counts the models whose map was valid.
-bool checkModel(const std::string& name, vtkPolyData* surface, int& meshed)
+// Returns false on a failed criterion; counts the models whose map was valid. `folds`: the map
+// squeezes so that h^-1 folds quads: without the untangling the mesh must fold (minimum
+// scaled Jacobian < 0), with it every criterion holds and the minimum is at least
+// `minimumSJ`. `halved`: also the halved target, with free and fixed corners.
+bool checkModel(const std::string& name, vtkPolyData* surface, int& meshed, bool folds = false,
+  double minimumSJ = 0, bool halved = true)
 {
   vtkNew<vtkPolycubeMap> map;
   map->SetInputData(surface);
@@ -79,6 +85,21 @@ bool checkModel(const std::string& name, vtkPolyData* surface, int& meshed)
   const quadmesh_check::Numbers n = quadmesh_check::measure(qm->GetOutput(), m0);
   quadmesh_check::print(name + " (automatic)", n);
   bool ok = quadmesh_check::passes(name, n, chi);
+  if (folds)
+  {
+    ok &= checkRange(name + ": untangled minimum scaled Jacobian", n.sjMin, minimumSJ, 1.0);
+    vtkNew<vtkPolycubeQuadMesher> off;
+    off->SetInputData(m0);
+    off->UntangleOff();
+    off->Update();
+    const quadmesh_check::Numbers f = quadmesh_check::measure(off->GetOutput(), m0);
+    quadmesh_check::print(name + " (untangling off)", f);
+    ok &= checkRange(name + ": without untangling the mesh folds", f.sjMin, -1.0, 0.0);
+  }
+  if (!halved)
+  {
+    return ok;
+  }
   // Halving the target: about four times the quads (exactly 4 when both spacings divide u).
   vtkDataArray* s = qm->GetOutput()->GetFieldData()->GetArray("LatticeSpacing");
   if (check(name + ": LatticeSpacing", s != nullptr))
@@ -144,6 +165,26 @@ int TestPolycubeQuadMesherModels(int, char*[])
       continue;
     }
     ok &= checkModel(name, pd, meshed);
+  }
+  // The two maps that squeeze most (area distortion max 232 and 4e3): h^-1 folds quads, the
+  // untangling unfolds them. Measured minimum scaled Jacobian with the defaults: kitten 0.273
+  // (mean 0.932), rocker-arm 0.118 (mean 0.933); asserted >= 0.1 (the untangling's target),
+  // the mean by the criteria (>= 0.9). Kitten also at half the target (0.121 free, 0.115
+  // fixed corners); rocker-arm only at the automatic target, to keep the test short.
+  for (const char* name : { "kitten.nf20k.off", "rocker-arm.obj" })
+  {
+    const std::string path = modelPath(name);
+    if (path.empty())
+    {
+      continue;
+    }
+    vtkSmartPointer<vtkPolyData> pd = readSurface(path);
+    if (!check(std::string("read ") + name, pd != nullptr))
+    {
+      ok = false;
+      continue;
+    }
+    ok &= checkModel(name, pd, meshed, true, 0.1, std::string(name) == "kitten.nf20k.off");
   }
   std::cout << meshed << " of the surfaces had a valid polycube map and were quad-meshed\n";
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
