@@ -10,22 +10,22 @@
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkGenericCell.h"
+#include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
-#include "vtkMath.h"
-#include "vtkIdTypeArray.h"
 #include "vtkIntArray.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkGenericCell.h"
 #include "vtkSMPTools.h"
 
 #include <algorithm>
-#include <limits>
 #include <cmath>
+#include <limits>
 #include <tuple>
 #include <vector>
 
@@ -47,7 +47,8 @@ double closestOnTriangle(const double p[3], const double a[3], const double b[3]
     ac[d] = c[d] - a[d];
     ap[d] = p[d] - a[d];
   }
-  auto set = [&](double u, double v, double w) {
+  auto set = [&](double u, double v, double w)
+  {
     for (int d = 0; d < 3; ++d)
     {
       q[d] = u * a[d] + v * b[d] + w * c[d];
@@ -222,16 +223,30 @@ public:
     return m;
   }
 
-  /// Quality of every quad (threaded).
-  void qualities(std::vector<double>& out) const
+  /// Verdict's quad scaled Jacobian of quad q (vtkMeshQuality's, the criterion of issue 4).
+  double verdict(std::int64_t q) const
+  {
+    const double* p[4];
+    for (int k = 0; k < 4; ++k)
+    {
+      p[k] = this->X + 3 * this->Res.quads[q][k];
+    }
+    return quadScaledJacobian(p);
+  }
+
+  /// Quality of every quad (threaded); returns the smallest Verdict quad scaled Jacobian.
+  double qualities(std::vector<double>& out) const
   {
     out.resize(this->Nq);
+    std::vector<double> v(this->Nq);
     vtkSMPTools::For(0, this->Nq, [&](vtkIdType b, vtkIdType e) {
       for (vtkIdType q = b; q < e; ++q)
       {
         out[q] = this->quality(q);
+        v[q] = this->verdict(q);
       }
     });
+    return this->Nq ? *std::min_element(v.begin(), v.end()) : 1.0;
   }
 
   /// Runs f(v) over the vertices for which `pick(v)` holds, colour by colour.
@@ -240,15 +255,17 @@ public:
   {
     for (const auto& g : this->Groups)
     {
-      vtkSMPTools::For(0, static_cast<vtkIdType>(g.size()), [&](vtkIdType b, vtkIdType e) {
-        for (vtkIdType i = b; i < e; ++i)
+      vtkSMPTools::For(0, static_cast<vtkIdType>(g.size()),
+        [&](vtkIdType b, vtkIdType e)
         {
-          if (pick(g[i]))
+          for (vtkIdType i = b; i < e; ++i)
           {
-            f(g[i]);
+            if (pick(g[i]))
+            {
+              f(g[i]);
+            }
           }
-        }
-      });
+        });
     }
   }
 
@@ -357,8 +374,8 @@ private:
     const auto& xyz = this->Xyz;
     const auto& tris = this->Tris;
     std::int64_t best = start;
-    double bestD2 = closestOnTriangle(c, &xyz[3 * tris[start][0]], &xyz[3 * tris[start][1]],
-      &xyz[3 * tris[start][2]], cp);
+    double bestD2 = closestOnTriangle(
+      c, &xyz[3 * tris[start][0]], &xyz[3 * tris[start][1]], &xyz[3 * tris[start][2]], cp);
     for (int step = 0; step < 64; ++step)
     {
       const std::int64_t from = best;
@@ -391,8 +408,8 @@ private:
   {
     const auto& t = this->Tris[this->Res.vertexTriangle[v]];
     double cp[3], bc[3];
-    closestOnTriangle(this->X + 3 * v, &this->Xyz[3 * t[0]], &this->Xyz[3 * t[1]],
-      &this->Xyz[3 * t[2]], cp, bc);
+    closestOnTriangle(
+      this->X + 3 * v, &this->Xyz[3 * t[0]], &this->Xyz[3 * t[1]], &this->Xyz[3 * t[2]], cp, bc);
     double* n = &this->QNormal[3 * v];
     for (int d = 0; d < 3; ++d)
     {
@@ -445,9 +462,9 @@ private:
         edges.push_back({ std::min(a, b), std::max(a, b), this->Res.quadChart[q] });
       }
     }
-    std::sort(edges.begin(), edges.end(), [](const E& x, const E& y) {
-      return std::tie(x.a, x.b, x.chart) < std::tie(y.a, y.b, y.chart);
-    });
+    std::sort(edges.begin(), edges.end(),
+      [](const E& x, const E& y)
+      { return std::tie(x.a, x.b, x.chart) < std::tie(y.a, y.b, y.chart); });
     this->All.assign(this->Nv, {});
     this->Feature.assign(this->Nv, {});
     for (std::size_t e = 0; e + 1 < edges.size(); e += 2)
@@ -698,7 +715,8 @@ bool QuadSurface::untangleVertex(std::int64_t v, bool fixCorners, double epsilon
   const double* n = start.n;
   double t1[3], t2[3];
   vtkMath::Perpendiculars(n, t1, t2, 0.0);
-  auto energy2 = [&](const double st[2], double g2[2]) {
+  auto energy2 = [&](const double st[2], double g2[2])
+  {
     double y[3], g[3];
     for (int d = 0; d < 3; ++d)
     {
@@ -806,7 +824,8 @@ bool QuadSurface::untangleVertex(std::int64_t v, bool fixCorners, double epsilon
     }
     this->moveTo(v, y);
     std::copy(start.n, start.n + 3, &this->QNormal[3 * v]);
-    const double ep = cornerEnergy(terms, v, this->X + 3 * v, this->X, invL2, delta2, nullptr, nullptr);
+    const double ep =
+      cornerEnergy(terms, v, this->X + 3 * v, this->X, invL2, delta2, nullptr, nullptr);
     if (std::isfinite(ep) && ep < e0)
     {
       this->updateNormal(v);
@@ -828,23 +847,23 @@ int untangleOnSurface(QuadSurface& qs, const hexshell::PolycubeQuadResult& res, 
   double margin, int maxSweeps)
 {
   std::vector<double> quality;
-  qs.qualities(quality);
+  double folded = std::min(qs.qualities(quality), 0.0);
   double worst = *std::min_element(quality.begin(), quality.end());
-  if (worst > 0)
+  if (folded == 0)
   {
-    return 0; // nothing folded
+    return 0; // no quad folded by Verdict's measure
   }
   const std::int64_t nv = qs.numberOfVertices(), nq = qs.numberOfQuads();
   std::vector<char> active(nv, 0);
   int rings = 2, stalled = 0, sweep = 0;
-  double best = worst, bestSeen = worst, bestBelow = 0;
+  double best = worst, bestSeen = worst, bestBelow = 0, bestFolded = folded;
   for (double q : quality)
   {
     bestBelow += std::min(q - margin, 0.0);
   }
   std::vector<double> bestState;
   qs.snapshot(bestState);
-  for (; sweep < maxSweeps && worst < margin; ++sweep)
+  for (; sweep < maxSweeps && (worst < margin || folded < 0); ++sweep)
   {
     // Active: vertices of bad quads, then `rings` rings of quads around them.
     std::fill(active.begin(), active.end(), 0);
@@ -877,15 +896,20 @@ int untangleOnSurface(QuadSurface& qs, const hexshell::PolycubeQuadResult& res, 
     const double epsilon = 1e-3;
     qs.forEachByColour([&](std::int64_t v) { return active[v] != 0; },
       [&](std::int64_t v) { qs.untangleVertex(v, fixCorners, epsilon); });
-    qs.qualities(quality);
+    folded = std::min(qs.qualities(quality), 0.0);
     worst = *std::min_element(quality.begin(), quality.end());
     double below = 0;
     for (double q : quality)
     {
       below += std::min(q - margin, 0.0);
     }
-    if (worst > bestSeen + 1e-12 || (worst >= bestSeen - 1e-12 && below > bestBelow))
+    // Better: less folded by Verdict's measure, then a higher worst quality, then less of
+    // the quality below the margin summed over the quads.
+    if (folded > bestFolded + 1e-12 ||
+      (folded >= bestFolded - 1e-12 &&
+        (worst > bestSeen + 1e-12 || (worst >= bestSeen - 1e-12 && below > bestBelow))))
     {
+      bestFolded = folded;
       bestSeen = worst;
       bestBelow = below;
       qs.snapshot(bestState);
@@ -1012,10 +1036,9 @@ int vtkPolycubeQuadMesher::RequestData(
   this->SetProgressText("Locating the lattice points on P0");
   hexshell::PolycubeQuadParams params;
   params.latticeSpacing = s;
-  params.parallelFor = [](std::int64_t n,
-                         const std::function<void(std::int64_t, std::int64_t)>& body) {
-    vtkSMPTools::For(0, n, [&body](std::int64_t b, std::int64_t e) { body(b, e); });
-  };
+  params.parallelFor =
+    [](std::int64_t n, const std::function<void(std::int64_t, std::int64_t)>& body)
+  { vtkSMPTools::For(0, n, [&body](std::int64_t b, std::int64_t e) { body(b, e); }); };
   params.progress = [this](double f) { this->UpdateProgress(0.1 + 0.7 * f); };
   hexshell::PolycubeQuadResult res = hexshell::polycubeQuadMesh(xyz, pc, tris, labels, u, params);
   if (!res.ok())
@@ -1030,7 +1053,8 @@ int vtkPolycubeQuadMesher::RequestData(
   {
     this->SetProgressText("Untangling and smoothing the quad mesh on the surface");
     QuadSurface qs(xyz, tris, res);
-    auto smooth = [&](double from, double to) {
+    auto smooth = [&](double from, double to)
+    {
       for (int it = 0; it < this->SmoothingIterations; ++it)
       {
         qs.forEachByColour([](std::int64_t) { return true; },
