@@ -836,13 +836,15 @@ bool QuadSurface::untangleVertex(std::int64_t v, bool fixCorners, double epsilon
   return false;
 }
 
-// Untangles the quad mesh on M0 where its quality (QuadSurface::quality) is below `margin`:
-// vertex by vertex, colour by colour, each vertex near a bad quad (within `rings` quad rings,
+// If a quad is folded (Verdict's scaled Jacobian <= 0), untangles the quad mesh on M0 where
+// its quality (QuadSurface::quality) is below `margin`: vertex by vertex, colour by colour, each vertex near a bad quad (within `rings` quad rings,
 // widened while the worst quad does not improve) minimises the untangling energy of its quad
 // corners (cornerEnergy) in its tangent plane and is projected back onto M0. Vertices on
 // polycube edges may leave the edge (the quads only have to lie on M0); corners move unless
-// fixCorners. Stops when every quad's quality is >= margin or after maxSweeps sweeps.
-// Returns the sweeps run.
+// fixCorners. Stops when no quad is folded and every quad's quality is >= margin, when
+// nothing improved for 10 sweeps at 16 rings, or after maxSweeps sweeps, and ends in the best
+// state seen (fewest Verdict folds, then the highest worst quality, then the least quality
+// below the margin). Returns the sweeps run (0: nothing was folded).
 int untangleOnSurface(QuadSurface& qs, const hexshell::PolycubeQuadResult& res, bool fixCorners,
   double margin, int maxSweeps)
 {
@@ -1065,7 +1067,7 @@ int vtkPolycubeQuadMesher::RequestData(
     smooth(0.8, 0.85);
     if (this->Untangle)
     {
-      // Untangle only if a quad is folded after the smoothing (quality <= 0), up to a
+      // Untangle only if a quad is folded after the smoothing (scaled Jacobian <= 0), up to a
       // quality of 0.1 everywhere (a margin for the smoothing after it; higher margins were
       // measured to end lower on rocker-arm: 0.3 gave 0.09, 0.5 ran out of sweeps).
       const int sweeps = untangleOnSurface(qs, res, this->FixCorners, 0.1, 500);

@@ -49,9 +49,9 @@
  *
  * Untangling (Untangle, default on) mends the quads that h^-1 folds, where the map squeezes
  * (area distortion in the thousands: lattice squares of P0 land on tiny or sheared regions of
- * M0). It runs after the smoothing only if a quad's quality is <= 0: every vertex within a
- * few quad rings of a quad of quality below 0.1 (the rings widened while the worst quad does
- * not improve) minimises, in its tangent plane, the untangling and shape energy of the quad
+ * M0). It runs after the smoothing only if a quad is folded (Verdict's quad scaled Jacobian
+ * <= 0): every vertex within a few quad rings of a quad of quality below 0.1 (the rings
+ * widened while the worst quad does not improve) minimises, in its tangent plane, the untangling and shape energy of the quad
  * corners around it, sum of (|a|^2 + |b|^2) / (2 h(sigma)) over the corners of edges a, b and
  * signed area sigma = (a x b).N around M0's normal N at the corner, h(sigma) = (sigma +
  * sqrt(sigma^2 + 4 delta^2)) / 2 with delta > 0 only while a corner around the vertex is
@@ -60,8 +60,12 @@
  * triangle) and kept only if the energy dropped. Vertices move colour by colour; a vertex on a
  * polycube edge may leave the edge (the quads stay on M0, their ChartLabel and
  * PolycubeCoordinates are the lattice's), corners move unless FixCorners. It stops when every
- * quad's quality is >= 0.1 or nothing improves, keeps the best state seen (never a lower
- * minimum than before it) and is followed by SmoothingIterations more smoothing sweeps.
+ * quad's quality is >= 0.1 or nothing improves for 10 sweeps at 16 rings (at most 500 sweeps),
+ * keeps the best state seen (fewest folds by Verdict's measure first, then the highest worst
+ * quality; so never worse than before it) and is followed by SmoothingIterations more
+ * smoothing sweeps. A mesh without a Verdict fold is left to the smoothing alone, even where a
+ * corner turns against M0's normal (fandisk's and bob's creases: untangling them there was
+ * measured to lower fandisk's minimum scaled Jacobian from 0.675 to 0.514).
  * Vertices that moved are no longer exactly h^-1 of their lattice points
  * (PolycubeCoordinates keeps the lattice point, the vertex's logical position); every vertex
  * stays on M0 (closest points on M0's triangles).
@@ -132,7 +136,7 @@ public:
   ///@{
   /**
    * Untangle quads that h^-1 folds (see the class documentation; it runs only if a quad's
-   * quality is <= 0 after the smoothing, so on a fold-free mesh this changes nothing).
+   * scaled Jacobian is <= 0 after the smoothing, so on a fold-free mesh this changes nothing).
    * Off: only the never-lower-the-minimum smoothing, which cannot unfold them (measured on
    * vtkPolycubeMap's maps, default settings, minimum quad scaled Jacobian off / on: kitten
    * -0.615 / 0.273, rocker-arm -0.562 / 0.118). Default: on.

@@ -57,7 +57,8 @@
       <IntVectorProperty name="FixCorners" label="Fix Corners" command="SetFixCorners" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>
-          Keep the polycube-corner vertices where the inverse map puts them during smoothing.
+          Keep the polycube-corner vertices where the inverse map puts them during smoothing
+          and untangling.
           Off, they move like the others, under the same rule (never lower the smallest scaled
           Jacobian around the vertex), which mends the squeezed corner quads of automatic maps.
         </Documentation>
@@ -66,8 +67,7 @@
         <BooleanDomain name="bool"/>
         <Documentation>
           Untangle the quads that the inverse polycube map folds where the map squeezes: runs
-          only if a quad is folded after the smoothing (scaled Jacobian, or a corner turning
-          the wrong way around the surface normal). Vertices near the folds minimise an
+          only if a quad is folded after the smoothing (scaled Jacobian at most 0). Vertices near the folds minimise an
           untangling and shape energy of their quad corners in their tangent plane and are
           projected back onto M0 (vertices on polycube edges may leave the edge; corners move
           unless Fix Corners); then the smoothing runs again. Off: only the smoothing.

@@ -3,7 +3,8 @@
 """PolycubeQuadMesh in pvpython on the exact polycube maps of HexShellShapeSource: smoke test
 (output type and arrays), invariants (only quads, exact lattice quad counts 6 (2k)^2 on the
 cube-sphere and 32 (2k)^2 on the box torus, Euler characteristic V - E + F, valence 4 except at
-the corners, LatticeSpacing = u / k, quality from MeshQuality), the default, and a refused input (the round Torus has no map)."""
+the corners, LatticeSpacing = u / k, quality from MeshQuality), the defaults, Untangle leaving a
+fold-free mesh unchanged, and a refused input (the round Torus has no map)."""
 from paraview.simple import *
 from paraview import servermanager as sm
 import hexshell_testing as T
@@ -70,8 +71,16 @@ fresh = PolycubeQuadMesh(Input=sphere)
 T.check_near("default TargetEdgeLength", fresh.TargetEdgeLength, 0.0, 0)
 T.check_near("default SmoothingIterations", fresh.SmoothingIterations, 10, 0)
 T.check_near("default FixCorners", fresh.FixCorners, 0, 0)
+T.check_near("default Untangle", fresh.Untangle, 1, 0)
 auto = fetch(fresh)
 T.check_near("automatic: quad vertices == M0 points", auto.GetNumberOfPoints(), 218, 0)
+
+# Untangle only acts on folded quads: on the cube-sphere's exact map (none folded) it changes
+# no vertex.
+still = fetch(PolycubeQuadMesh(Input=sphere, Untangle=0))
+moved = max(max(abs(a - b) for a, b in zip(auto.GetPoint(i), still.GetPoint(i)))
+            for i in range(auto.GetNumberOfPoints()))
+T.check_near("Untangle off gives the same vertices on a fold-free mesh", moved, 0.0, 0)
 
 # Refusal: the round torus has no polycube map: empty output.
 torus = HexShellShapeSource(Shape="Torus", GeneratePolycubeMap=1)
