@@ -428,8 +428,10 @@ int vtkShellHexSweep::RequestData(
                 x, 1e-6 * diag, closest, cell, cellId, subId, d2))
           {
             // A curve can reach f = 1 on an interior face whose three vertices lie on M1 (a
-            // tet that bridges a valley of M1), short of M1 itself (fandisk +1%: 68 points,
-            // up to 0.37 thicknesses): snap it onto M1, or it could never slide there.
+            // tet that bridges a valley of M1), short of M1 itself: snap it onto M1, or it
+            // could never slide there. vtkShellTetMesher splits such faces (RidgeFacesSplit;
+            // fandisk +1% had 68 such points, up to 0.37 thicknesses short); a tet mesh from
+            // elsewhere may still have them.
             m1Locator->FindClosestPoint(x, closest, cell, cellId, subId, d2);
             if (cellId >= 0)
             {

@@ -569,7 +569,8 @@ int vtkShellTetMesher::RequestData(vtkInformation* vtkNotUsed(request),
                           << r.seedPointsDropped << " outside), " << r.initialSameBoundaryTets
                           << " same-boundary tets split with " << r.insertedPoints
                           << " points, " << r.spanningTetsSplit << " spanning tets split, "
-                          << r.crossingFacesSplit << " M0-vertex/M1-edge faces split; median "
+                          << r.crossingFacesSplit << " M0-vertex/M1-edge faces and "
+                          << r.ridgeFacesSplit << " interior faces on M1 split; median "
                           << "seed column " << medianColumn);
 
   // Phase 4: the output grid.
@@ -620,6 +621,10 @@ int vtkShellTetMesher::RequestData(vtkInformation* vtkNotUsed(request),
   crossingFaces->SetName("CrossingFacesSplit");
   crossingFaces->InsertNextValue(static_cast<int>(r.crossingFacesSplit));
   fd->AddArray(crossingFaces);
+  vtkNew<vtkIntArray> ridgeFaces;
+  ridgeFaces->SetName("RidgeFacesSplit");
+  ridgeFaces->InsertNextValue(static_cast<int>(r.ridgeFacesSplit));
+  fd->AddArray(ridgeFaces);
   vtkNew<vtkIntArray> steiner;
   steiner->SetName("SteinerPointsAdded");
   steiner->InsertNextValue(static_cast<int>(r.insertedPoints));

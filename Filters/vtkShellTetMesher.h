@@ -29,9 +29,12 @@
  *   `InteriorSeedsUsed` (seed points kept in the mesh), `SteinerPointsAdded` (face centroids
  *   inserted to split tets with four vertices on one boundary), `SpanningTetsSplit` (tets made
  *   of an M0 triangle and an M1 vertex, split at their centroid), `CrossingFacesSplit` (faces
- *   of an M0 vertex and an M1 edge split at their centroid, see below).
+ *   of an M0 vertex and an M1 edge split at their centroid, see below), `RidgeFacesSplit`
+ *   (interior faces with three vertices on M1, split at their centroid).
  * - No tet has its four vertices on one boundary: such a tet would have a zero harmonic
  *   gradient and stop every integral curve that enters it.
+ * - No interior face has its three vertices on M1: the harmonic field would be 1 all over it,
+ *   a ridge where integral curves end short of M1.
  *
  * Algorithm: a constrained Delaunay tetrahedralization of both surfaces (TetGen -pY) splits
  * into regions bounded by the input triangles; the region bounded by both surfaces is the

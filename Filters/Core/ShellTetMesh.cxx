@@ -399,6 +399,55 @@ std::string formatSwitch(char c, double v)
   std::snprintf(buf, sizeof(buf), "%c%.17g", c, v);
   return buf;
 }
+
+/**
+ * Split the face `f` (three point ids) of the tets `sides` (one or two; -1 = none) at the face's
+ * centroid, a new interior point: each tet becomes three, each with the centroid in place of
+ * one of the face's corners (the first child keeps the tet's slot, the others are appended),
+ * so orientation and conformity are kept and every volume stays positive. Returns the new
+ * point's id; `children` (if given) receives the tets that replace the sides.
+ */
+std::int64_t splitFaceAtCentroid(ShellTetMeshResult& r, const std::int64_t f[3],
+  const std::int64_t sides[2], std::vector<std::int64_t>* children = nullptr)
+{
+  const std::int64_t g = static_cast<std::int64_t>(r.points.size() / 3);
+  for (int c = 0; c < 3; ++c)
+  {
+    r.points.push_back((r.points[3 * f[0] + c] + r.points[3 * f[1] + c] + r.points[3 * f[2] + c]) / 3.0);
+  }
+  r.pointBoundary.push_back(-1);
+  for (int s = 0; s < 2; ++s)
+  {
+    const std::int64_t t = sides[s];
+    if (t < 0)
+    {
+      continue;
+    }
+    std::int64_t v[4];
+    std::copy_n(&r.tets[4 * t], 4, v);
+    bool first = true;
+    for (int k = 0; k < 4; ++k)
+    {
+      if (v[k] != f[0] && v[k] != f[1] && v[k] != f[2])
+      {
+        continue; // the apex stays in every child
+      }
+      std::int64_t child = t;
+      if (!first)
+      {
+        child = static_cast<std::int64_t>(r.tets.size() / 4);
+        r.tets.insert(r.tets.end(), v, v + 4);
+      }
+      first = false;
+      r.tets[4 * child + k] = g;
+      if (children)
+      {
+        children->push_back(child);
+      }
+    }
+  }
+  return g;
+}
 }
 
 std::int64_t countSameBoundaryTets(const std::vector<std::int64_t>& tets,
@@ -839,39 +888,8 @@ ShellTetMeshResult meshShell(const std::vector<double>& xyzIn,
           continue;
         }
         const std::int64_t f[3] = { w[(k + 1) % 4], w[(k + 2) % 4], w[(k + 3) % 4] };
-        const std::int64_t p = static_cast<std::int64_t>(r.points.size() / 3);
-        for (int c = 0; c < 3; ++c)
-        {
-          r.points.push_back(
-            (r.points[3 * f[0] + c] + r.points[3 * f[1] + c] + r.points[3 * f[2] + c]) / 3.0);
-        }
-        r.pointBoundary.push_back(-1);
-        for (const std::int64_t old : { static_cast<std::int64_t>(t), n })
-        {
-          std::int64_t v[4];
-          std::copy_n(&r.tets[4 * old], 4, v);
-          bool first = true;
-          for (int j = 0; j < 4; ++j)
-          {
-            if (v[j] != f[0] && v[j] != f[1] && v[j] != f[2])
-            {
-              continue; // the apex stays
-            }
-            std::int64_t* dst;
-            if (first)
-            {
-              dst = &r.tets[4 * old];
-              first = false;
-            }
-            else
-            {
-              r.tets.resize(r.tets.size() + 4);
-              dst = &r.tets[r.tets.size() - 4];
-            }
-            std::copy_n(v, 4, dst);
-            dst[j] = p;
-          }
-        }
+        const std::int64_t sides[2] = { static_cast<std::int64_t>(t), n };
+        splitFaceAtCentroid(r, f, sides);
         touched[t] = touched[n] = 1;
         ++splits;
         ++r.insertedPoints;
@@ -1150,41 +1168,8 @@ ShellTetMeshResult meshShell(const std::vector<double>& xyzIn,
         }
       }
       faceTets.erase(key);
-      const std::int64_t g = static_cast<std::int64_t>(r.points.size() / 3);
-      for (int c = 0; c < 3; ++c)
-      {
-        r.points.push_back(
-          (r.points[3 * key[0] + c] + r.points[3 * key[1] + c] + r.points[3 * key[2] + c]) /
-          3.0);
-      }
-      r.pointBoundary.push_back(-1);
       std::vector<std::int64_t> children;
-      for (const std::int64_t t : sides)
-      {
-        if (t < 0)
-        {
-          continue;
-        }
-        std::int64_t v[4];
-        std::copy_n(&r.tets[4 * t], 4, v);
-        bool first = true;
-        for (int k = 0; k < 4; ++k)
-        {
-          if (v[k] != key[0] && v[k] != key[1] && v[k] != key[2])
-          {
-            continue; // the apex stays in every child
-          }
-          std::int64_t child = t;
-          if (!first)
-          {
-            child = static_cast<std::int64_t>(r.tets.size() / 4);
-            r.tets.insert(r.tets.end(), v, v + 4);
-          }
-          first = false;
-          r.tets[4 * child + k] = g;
-          children.push_back(child);
-        }
-      }
+      splitFaceAtCentroid(r, key.data(), sides.data(), &children);
       for (const std::int64_t c : children)
       {
         enter(c);
@@ -1197,6 +1182,50 @@ ShellTetMeshResult meshShell(const std::vector<double>& xyzIn,
         }
       }
       ++r.crossingFacesSplit;
+    }
+  }
+  // Phase 7: an interior face whose three vertices lie on M1 (a tet bridging a valley of M1,
+  // or filling a thin gap under a crease) has f = 1 all over it while the far vertices of its
+  // two tets lie below 1: the field has a ridge there, and an integral curve that reaches the
+  // face ends on it, short of M1 (fandisk +1%: 68 curves from the quad mesh's vertices, up to
+  // 0.37 thicknesses short). Each such face is split at its centroid (both tets become three,
+  // like the faces above); the centroid is interior, its f falls below 1, and the curves go on
+  // to M1 itself. A tet has at most one such face (two would put its four vertices on M1,
+  // which step 3 removed), and no new face has three M1 vertices, so one pass is enough.
+  if (params.splitRidgeFaces)
+  {
+    report(0.99, "Splitting interior faces on M1");
+    std::unordered_map<Key, std::array<std::int64_t, 2>, KeyHash> ridge;
+    const std::int64_t nTets = static_cast<std::int64_t>(r.tets.size() / 4);
+    for (std::int64_t t = 0; t < nTets; ++t)
+    {
+      const std::int64_t* w = &r.tets[4 * t];
+      for (int k = 0; k < 4; ++k)
+      {
+        const Key f = sortedKey(w[(k + 1) % 4], w[(k + 2) % 4], w[(k + 3) % 4]);
+        if (r.pointBoundary[f[0]] == 1 && r.pointBoundary[f[1]] == 1 &&
+          r.pointBoundary[f[2]] == 1)
+        {
+          auto& e = ridge.emplace(f, std::array<std::int64_t, 2>{ -1, -1 }).first->second;
+          e[e[0] < 0 ? 0 : 1] = t;
+        }
+      }
+    }
+    // In a fixed order (the hash map's is not): the faces with two tets (a face of M1 itself
+    // has one).
+    std::vector<std::pair<Key, std::array<std::int64_t, 2>>> faces;
+    for (const auto& e : ridge)
+    {
+      if (e.second[1] >= 0)
+      {
+        faces.emplace_back(e.first, e.second);
+      }
+    }
+    std::sort(faces.begin(), faces.end());
+    for (const auto& e : faces)
+    {
+      splitFaceAtCentroid(r, e.first.data(), e.second.data());
+      ++r.ridgeFacesSplit;
     }
   }
   report(1.0, "Done");

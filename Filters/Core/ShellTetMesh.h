@@ -40,6 +40,9 @@
  *     vertex into a tet without a face on M1, and crosses a third tet. Only the tets whose cone
  *     at v comes within crossingFaceMaxAngle of v's normal are split (the curve leaves v close
  *     to its normal), so the guarantee for curves from M0's vertices is measured, not proven.
+ *  6. An interior face whose three vertices lie on M1 (a tet bridging a valley of M1) has
+ *     f = 1 all over it, a ridge of the field where integral curves end short of M1. Each is
+ *     split at its centroid (an interior point, so f < 1 there); the curves then end on M1.
  *
  * TetGen 1.5.0 aborts the process on some inputs (failed assertions). On POSIX systems every
  * TetGen call therefore runs in a forked child process that sends its mesh back through a
@@ -49,7 +52,7 @@
  *
  * Point ids: the input points come first, in their order (point i of the output is point i of
  * the input); the interior points kept, TetGen's Steiner points, the face centroids of
- * step 3, the tet centroids of step 4 and the face centroids of step 5 follow. Tets are
+ * step 3, the tet centroids of step 4 and the face centroids of steps 5 and 6 follow. Tets are
  * oriented positively in VTK's convention ((p1-p0) x (p2-p0) . (p3-p0) > 0).
  */
 #ifndef hexshell_ShellTetMesh_h
@@ -86,6 +89,8 @@ struct ShellTetMeshParams
   /// Step 5 only splits the tets whose cone at the M0 vertex comes within this angle
   /// (degrees) of the vertex's normal (area-weighted, either sense); >= 180 = all of them.
   double crossingFaceMaxAngle = 30.0;
+  /// Split every interior face whose three vertices lie on M1 at its centroid (step 6).
+  bool splitRidgeFaces = true;
   /// Dihedral angle (degrees) above which TetGen's optimisation pass works on a tet (TetGen
   /// -o/<angle>; TetGen's own default is 165); 0 = TetGen's default.
   double optimizeMaxDihedral = 150.0;
@@ -100,6 +105,7 @@ struct ShellTetMeshResult : Result
   std::int64_t insertedPoints = 0;  ///< face centroids added in step 3 (one per split)
   std::int64_t spanningTetsSplit = 0; ///< tets split at their centroid in step 4 (one point each)
   std::int64_t crossingFacesSplit = 0; ///< faces split at their centroid in step 5 (one point each)
+  std::int64_t ridgeFacesSplit = 0; ///< interior faces on M1 split in step 6 (one point each)
   std::int64_t seedPoints = 0;      ///< interior points given to step 2
   std::int64_t seedPointsDropped = 0; ///< of those, the ones outside the shell (not in a tet)
   std::string seedFailure;          ///< why TetGen failed with the seeds (then meshed without)

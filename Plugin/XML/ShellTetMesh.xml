@@ -13,7 +13,9 @@
         the boundary triangles are exactly the input triangles. Point data ShellBoundary
         (0 on M0, 1 on M1, -1 inside); field data MinimumDihedralAngle (degrees),
         MaximumRadiusEdgeRatio, TargetEdgeLength, EstimatedThickness, InteriorSeedsUsed,
-        SteinerPointsAdded, SpanningTetsSplit, CrossingFacesSplit. With Interior Seeds on,
+        SteinerPointsAdded, SpanningTetsSplit, CrossingFacesSplit, RidgeFacesSplit (interior
+        faces with three vertices on M1, split so that no integral curve ends short of M1).
+        With Interior Seeds on,
         layers of seed points across the shell let
         every integral curve cross several tets even where the boundary triangles are larger
         than the thickness. No tet has its four vertices on one boundary (such a tet would

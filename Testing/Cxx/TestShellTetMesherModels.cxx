@@ -16,7 +16,9 @@
 // the centroids too, 644k with those and the old bound). The rocker-arm inward at 1%, where
 // 0.2% of the vertex curves crossed two tets before those splits, is measured in
 // bench/bench_tetgen only (its mesh, field and 30k curves take over a minute on the loaded
-// machine).
+// machine). No interior face may have its three vertices on M1 (a ridge of the field where
+// curves end short of M1): checked on the bunny and on the fandisk's shell at +1%, which has
+// such faces along its creases before the mesher splits them.
 #include "HexShellTestUtilities.h"
 #include "HexShellTetCrossings.h"
 #include "vtkOffsetShell.h"
@@ -38,12 +40,47 @@
 #include "vtkUnstructuredGrid.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <vector>
 
 using namespace hexshell_test;
+
+namespace
+{
+// Interior faces (shared by two tets) whose three vertices lie on M1 (ShellBoundary 1): the
+// harmonic field is 1 all over such a face, a ridge where integral curves would end short of
+// M1; the mesher splits them (RidgeFacesSplit).
+vtkIdType ridgeFaces(vtkUnstructuredGrid* mesh)
+{
+  vtkDataArray* pb = mesh->GetPointData()->GetArray("ShellBoundary");
+  std::vector<std::array<vtkIdType, 3>> faces;
+  for (vtkIdType t = 0; t < mesh->GetNumberOfCells(); ++t)
+  {
+    const vtkIdType* ids;
+    vtkIdType n;
+    mesh->GetCellPoints(t, n, ids);
+    for (int k = 0; k < 4; ++k)
+    {
+      std::array<vtkIdType, 3> f = { ids[(k + 1) % 4], ids[(k + 2) % 4], ids[(k + 3) % 4] };
+      if (pb->GetTuple1(f[0]) == 1 && pb->GetTuple1(f[1]) == 1 && pb->GetTuple1(f[2]) == 1)
+      {
+        std::sort(f.begin(), f.end());
+        faces.push_back(f);
+      }
+    }
+  }
+  std::sort(faces.begin(), faces.end());
+  vtkIdType shared = 0;
+  for (std::size_t i = 1; i < faces.size(); ++i)
+  {
+    shared += faces[i] == faces[i - 1];
+  }
+  return shared;
+}
+}
 
 int TestShellTetMesherModels(int, char*[])
 {
@@ -122,6 +159,7 @@ int TestShellTetMesherModels(int, char*[])
   }
   ok &= check("every tet of positive volume", smallest > 0);
   ok &= checkNear("tets of three M0 and one M1 vertices", static_cast<double>(spanning), 0, 0);
+  ok &= checkNear("interior faces with three M1 vertices", static_cast<double>(ridgeFaces(mesh)), 0, 0);
   // The shell's volume from the two surfaces (divergence theorem over ShellBoundary 0 and 1).
   double vol[2] = { 0, 0 };
   vtkDataArray* sb = shell->GetCellData()->GetArray("ShellBoundary");
@@ -201,5 +239,35 @@ int TestShellTetMesherModels(int, char*[])
   ok &= checkNear("curves that did not reach M1", static_cast<double>(notReached), 0, 0);
   ok &= checkRange("fewest tets crossed, curves from M0's vertices", fewest[0], 3, 1e9);
   ok &= checkRange("fewest tets crossed, curves from M0's triangle centroids", fewest[1], 3, 1e9);
+
+  // The fandisk's shell at +1%: M1's valleys along the creases hold tets that bridge them, with
+  // interior faces on M1 (RidgeFacesSplit 12 measured; before the splits, 68 integral curves
+  // from the quad mesh's vertices ended on such faces, up to 0.37 thicknesses short of M1).
+  const std::string fandiskPath = modelPath("fandisk.obj");
+  auto fandisk = fandiskPath.empty() ? nullptr : readSurface(fandiskPath);
+  if (!fandisk)
+  {
+    return EXIT_FAILURE;
+  }
+  fandisk->GetBounds(b);
+  vtkNew<vtkOffsetShell> fandiskOffset;
+  fandiskOffset->SetInputData(fandisk);
+  fandiskOffset->SetThickness(0.01 *
+    std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+      (b[5] - b[4]) * (b[5] - b[4])));
+  vtkNew<vtkShellTetMesher> fandiskMesher;
+  fandiskMesher->SetInputConnection(fandiskOffset->GetOutputPort());
+  fandiskMesher->Update();
+  vtkUnstructuredGrid* fm = fandiskMesher->GetOutput();
+  vtkDataArray* ridgeSplit = fm->GetFieldData()->GetArray("RidgeFacesSplit");
+  std::cout << "fandisk +1%: " << fm->GetNumberOfCells() << " tets, ridge faces split "
+            << (ridgeSplit ? ridgeSplit->GetTuple1(0) : -1) << "\n";
+  ok &= check("fandisk +1% tet mesh", fm->GetNumberOfCells() > 0 && ridgeSplit);
+  if (fm->GetNumberOfCells() > 0 && ridgeSplit)
+  {
+    ok &= checkRange("fandisk: ridge faces split", ridgeSplit->GetTuple1(0), 1, 1000);
+    ok &= checkNear("fandisk: interior faces with three M1 vertices",
+      static_cast<double>(ridgeFaces(fm)), 0, 0);
+  }
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
