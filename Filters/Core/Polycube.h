@@ -39,6 +39,10 @@
  *     by Gauss-Seidel moves of vertices into their kernels (2D in a chart, 1D along a
  *     polycube edge; a move never flips a triangle); flips left (at most 200) are untangled
  *     by the barrier again on patches of 2, 4, 8, 16 rings around them;
+ *  4e. on the valid P0 that computePolycube returns, the distortion is lowered without
+ *     changing the polycube: projected Newton on a mostly conformal energy from M0,
+ *     chart-interior vertices in their planes, edge vertices along their edges, corners fixed,
+ *     no step flipping a triangle (PolycubeDistortion.h, reduceMapDistortion);
  *  5. check: every triangle on its chart's plane and of positive area seen along its label's
  *     outward axis.
  */
@@ -147,6 +151,9 @@ struct PolycubeParams
   int maximumRepairIterations = 100;///< rounds of the labeling repairs
   int automaticRetries = 3;          ///< labelings with other settings tried when invalid
   bool cubeFallback = true;          ///< genus 0: one cube when no labeling above is valid
+  int distortionIterations = 30;     ///< Newton steps lowering the distortion of a valid P0
+                                     ///< (step 4e, PolycubeDistortion.h; 0 = off)
+  double distortionAreaWeight = 0.02;///< weight of the area term against the angles in step 4e
 };
 
 /// Everything the filter needs.
@@ -163,6 +170,10 @@ struct PolycubeResult : Result
   bool untangled = false;                ///< the first solve flipped triangles (step 4 re-placed them)
   double angleDistortionMean = 0, angleDistortionMax = 0;
   double areaDistortionMean = 0, areaDistortionMax = 0;
+  double distortionEnergyBefore = 0;     ///< step 4e's energy per area at its start (1 = a
+                                         ///< similarity keeping areas; 0 if 4e did not run)
+  double distortionEnergyAfter = 0;      ///< and at its end
+  int distortionIterations = 0;          ///< step 4e's Newton steps
   std::vector<ChartIssue> issues;        ///< labeling and embedding problems (empty if valid)
   std::string summary() const;           ///< issues as text, a line each (first 20)
 };

@@ -4,6 +4,7 @@
 #include "Polycube.h"
 
 #include "ChartUntangle.h"
+#include "PolycubeDistortion.h"
 
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
@@ -1925,6 +1926,46 @@ PolycubeResult computeEmbedding(const PolycubeMesh& mesh, const std::vector<int>
   return res;
 }
 
+void reduceMapDistortion(const PolycubeMesh& mesh, PolycubeResult& res, const PolycubeParams& params,
+  const ProgressFunction& progress)
+{
+  if (params.distortionIterations <= 0 || !res.ok() || !res.valid)
+  {
+    return;
+  }
+  if (progress)
+  {
+    progress(0.96, "distortion reduction");
+  }
+  std::vector<double> x = res.coordinates;
+  const DistortionReductionResult dr = reduceDistortion(
+    mesh, res.charts, res.labels, x, params.distortionIterations, params.distortionAreaWeight);
+  std::int64_t o = 0, f = 0;
+  checkPolycube(mesh, res.labels, x, o, f, nullptr);
+  res.distortionEnergyBefore = dr.energyBefore;
+  res.distortionEnergyAfter = dr.energyBefore;
+  if (dr.iterations == 0 || o != 0 || f != 0)
+  {
+    return;
+  }
+  // Kept only if none of the four measures gets worse: on a map that is nearly isometric
+  // already (the blown cube of TestPolycubeDistortion, area mean 1.012), the mostly conformal
+  // energy trades area for angles.
+  double a0 = 0, a0x = 0, r0 = 0, r0x = 0, a1 = 0, a1x = 0, r1 = 0, r1x = 0;
+  distortion(mesh, res.coordinates, a0, a0x, r0, r0x);
+  distortion(mesh, x, a1, a1x, r1, r1x);
+  if (a1 <= a0 && a1x <= a0x && r1 <= r0 && r1x <= r0x)
+  {
+    res.coordinates.swap(x);
+    res.distortionEnergyAfter = dr.energyAfter;
+    res.distortionIterations = dr.iterations;
+    res.angleDistortionMean = a1;
+    res.angleDistortionMax = a1x;
+    res.areaDistortionMean = r1;
+    res.areaDistortionMax = r1x;
+  }
+}
+
 PolycubeResult computePolycube(const std::vector<double>& xyz, const std::vector<Triangle>& tris,
   const PolycubeParams& params, const std::vector<int>* userLabels, const ProgressFunction& progress)
 {
@@ -2028,10 +2069,12 @@ PolycubeResult computePolycube(const std::vector<double>& xyz, const std::vector
         best = std::move(r);
       }
     }
+    reduceMapDistortion(mesh, best, params, progress);
     return best;
   }
   PolycubeResult r = computeEmbedding(mesh, labels, deformed, params, progress);
   r.deformed = std::move(deformed);
+  reduceMapDistortion(mesh, r, params, progress);
   return r;
 }
 }
