@@ -3,8 +3,10 @@
 // vtkPolycubeQuadMesher on the automatic polycube maps of vtkPolycubeMap: a generated sphere
 // and torus and the shared models cuboid_torus_with_step.stl, eight.off, bunny.obj, bob_tri.obj
 // (genus 1) and fandisk.obj (through the single-cube fallback of vtkPolycubeMap), and the
-// kitten and rocker-arm, whose maps squeeze so much that h^-1 folds quads (the untangling
-// must unfold them). Where
+// kitten and rocker-arm: the rocker-arm's map squeezes so much that h^-1 folds quads (the
+// untangling must unfold them), the kitten's, since the distortion reduction of
+// vtkPolycubeMap (Core/PolycubeDistortion.h), no longer (it must meet every criterion with the
+// untangling off too). Where
 // vtkPolycubeMap reports PolycubeValid = 1, the quad mesh must meet every criterion of issue 4
 // (only quads; closed, manifold, one component, M0's Euler characteristic; vertices on M0
 // within 1e-6 of the diagonal; no folded quad, mean scaled Jacobian >= 0.9; irregular vertices
@@ -56,11 +58,12 @@ int eulerOf(vtkPolyData* pd)
   return hexshell::analyzeSurface(xyz, tris).eulerCharacteristic;
 }
 
-// Returns false on a failed criterion; counts the models whose map was valid. `folds`: the map
-// squeezes so that h^-1 folds quads: without the untangling the mesh must fold (minimum
+// Returns false on a failed criterion; counts the models whose map was valid. `folds` = 1: the
+// map squeezes so that h^-1 folds quads: without the untangling the mesh must fold (minimum
 // scaled Jacobian < 0), with it every criterion holds and the minimum is at least
-// `minimumSJ`. `halved`: also the halved target, with free and fixed corners.
-bool checkModel(const std::string& name, vtkPolyData* surface, int& meshed, bool folds = false,
+// `minimumSJ`; `folds` = 2: the minimum is at least `minimumSJ` and every criterion holds
+// without the untangling too. `halved`: also the halved target, with free and fixed corners.
+bool checkModel(const std::string& name, vtkPolyData* surface, int& meshed, int folds = 0,
   double minimumSJ = 0, bool halved = true)
 {
   vtkNew<vtkPolycubeMap> map;
@@ -94,7 +97,14 @@ bool checkModel(const std::string& name, vtkPolyData* surface, int& meshed, bool
     off->Update();
     const quadmesh_check::Numbers f = quadmesh_check::measure(off->GetOutput(), m0);
     quadmesh_check::print(name + " (untangling off)", f);
-    ok &= checkRange(name + ": without untangling the mesh folds", f.sjMin, -1.0, 0.0);
+    if (folds == 1)
+    {
+      ok &= checkRange(name + ": without untangling the mesh folds", f.sjMin, -1.0, 0.0);
+    }
+    else
+    {
+      ok &= quadmesh_check::passes(name + " untangling off", f, chi);
+    }
   }
   if (!halved)
   {
@@ -166,11 +176,13 @@ int TestPolycubeQuadMesherModels(int, char*[])
     }
     ok &= checkModel(name, pd, meshed);
   }
-  // The two maps that squeeze most (area distortion max 232 and 4e3): h^-1 folds quads, the
-  // untangling unfolds them. Measured minimum scaled Jacobian with the defaults: kitten 0.273
-  // (mean 0.932), rocker-arm 0.118 (mean 0.933); asserted >= 0.1 (the untangling's target),
-  // the mean by the criteria (>= 0.9). Kitten also at half the target (0.121 free, 0.115
-  // fixed corners); rocker-arm only at the automatic target, to keep the test short.
+  // The two maps that squeezed most (area distortion max 232 and 4e3 before the distortion
+  // reduction, 134 and 1.1e3 after it). Rocker-arm: h^-1 folds quads, the untangling unfolds
+  // them: measured minimum scaled Jacobian 0.120 (mean 0.943), asserted >= 0.1 (the
+  // untangling's target). Kitten: no quad folds without the untangling (which then leaves it
+  // as it is): measured 0.045 (mean 0.943), asserted >= 0.03. The means by the criteria
+  // (>= 0.9). Kitten also at half the target (0.113 free and fixed corners); rocker-arm only at
+  // the automatic target, to keep the test short.
   for (const char* name : { "kitten.nf20k.off", "rocker-arm.obj" })
   {
     const std::string path = modelPath(name);
@@ -184,7 +196,8 @@ int TestPolycubeQuadMesherModels(int, char*[])
       ok = false;
       continue;
     }
-    ok &= checkModel(name, pd, meshed, true, 0.1, std::string(name) == "kitten.nf20k.off");
+    const bool kitten = std::string(name) == "kitten.nf20k.off";
+    ok &= checkModel(name, pd, meshed, kitten ? 2 : 1, kitten ? 0.03 : 0.1, kitten);
   }
   std::cout << meshed << " of the surfaces had a valid polycube map and were quad-meshed\n";
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
