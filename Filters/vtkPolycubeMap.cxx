@@ -123,6 +123,7 @@ int vtkPolycubeMap::RequestData(
   params.maximumRepairIterations = this->MaximumNumberOfRepairIterations;
   params.automaticRetries = this->NumberOfRetries;
   params.cubeFallback = this->CubeFallback;
+  params.distortionIterations = this->NumberOfDistortionIterations;
   auto progress = [this](double p, const char* phase) {
     this->SetProgressText(phase);
     this->UpdateProgress(p);
@@ -223,5 +224,6 @@ void vtkPolycubeMap::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "NumberOfRetries: " << this->NumberOfRetries << "\n";
   os << indent << "CubeFallback: " << (this->CubeFallback ? "On" : "Off") << "\n";
+  os << indent << "NumberOfDistortionIterations: " << this->NumberOfDistortionIterations << "\n";
   os << indent << "UseInputLabels: " << (this->UseInputLabels ? "On" : "Off") << "\n";
 }

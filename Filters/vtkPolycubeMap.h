@@ -53,7 +53,12 @@
  * its direction points to, and each of the six rectangular charts is embedded inside its
  * boundary by positive weights (Tutte), which cannot fold in a convex face. This follows the
  * shape less closely (large area distortion in protrusions such as ears and limbs) but is
- * the polycube with the fewest corners (the trade-off of the paper's section 7).
+ * the polycube with the fewest corners (the trade-off of the paper's section 7). Finally the
+ * valid map's distortion is lowered without changing the polycube (NumberOfDistortionIterations
+ * Newton steps on a mostly conformal energy from M0: chart-interior vertices move in their
+ * planes, edge vertices along their edges, corners stay, no triangle flips; kept only if no
+ * mean or worst distortion rises; kitten angle / area mean 1.56 / 1.62 -> 1.24 / 1.27, its quad
+ * mesh then folds nowhere).
  *
  * Measured (bench/bench_polycube, default settings): valid with a shape-following labeling
  * on the cube-sphere, vtkSphereSource, a round torus (10 charts, 16 corners),
@@ -155,6 +160,15 @@ public:
 
   ///@{
   /**
+   * Newton steps of the distortion reduction of a valid map (Core/PolycubeDistortion.h), in
+   * [0, 200]; 0 = off. Default: 30.
+   */
+  vtkSetClampMacro(NumberOfDistortionIterations, int, 0, 200);
+  vtkGetMacro(NumberOfDistortionIterations, int);
+  ///@}
+
+  ///@{
+  /**
    * Use a `ChartLabel` cell array of the input as the labeling (instead of computing one).
    * Default: on.
    */
@@ -176,6 +190,7 @@ protected:
   int MaximumNumberOfRepairIterations = 100;
   int NumberOfRetries = 3;
   bool CubeFallback = true;
+  int NumberOfDistortionIterations = 30;
   bool UseInputLabels = true;
 
 private:

@@ -81,6 +81,16 @@
         closely (protrusions get few quads). Not used with a given labeling or at genus 1 or
         more.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="NumberOfDistortionIterations"
+          label="Number Of Distortion Iterations" command="SetNumberOfDistortionIterations"
+          number_of_elements="1" default_values="30" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="200"/>
+        <Documentation>Newton steps lowering the distortion of a valid map without changing the
+        polycube: chart-interior vertices move in their planes, vertices on polycube edges
+        along the edges, corners stay, no triangle flips (a mostly conformal energy from the
+        input surface). Kept only if no mean or worst angle or area distortion rises. 0 =
+        off.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="UseInputLabels" label="Use Input Labels"
           command="SetUseInputLabels" number_of_elements="1" default_values="1"
           panel_visibility="advanced">
@@ -96,6 +106,9 @@
         <Property name="NumberOfRetries"/>
         <Property name="CubeFallback"/>
         <Property name="UseInputLabels"/>
+      </PropertyGroup>
+      <PropertyGroup label="Distortion">
+        <Property name="NumberOfDistortionIterations"/>
       </PropertyGroup>
       <PropertyGroup label="Lattice">
         <Property name="LatticeSpacing"/>

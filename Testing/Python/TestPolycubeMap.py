@@ -66,7 +66,8 @@ for line in str(fresh.GetClientSideObject()).splitlines():
         k, v = line.strip().split(":", 1)
         printed[k.strip()] = v.strip()
 for prop in ["Compactness", "MinimumChartArea", "NumberOfDeformationIterations",
-             "LatticeSpacing", "MaximumNumberOfRepairIterations", "NumberOfRetries", "UseInputLabels"]:
+             "LatticeSpacing", "MaximumNumberOfRepairIterations", "NumberOfRetries", "UseInputLabels",
+             "NumberOfDistortionIterations"]:
     if not T.check("PrintSelf prints %s" % prop, prop in printed):
         continue
     v = printed[prop]
