@@ -156,11 +156,11 @@ public:
   ///@{
   /**
    * Untangle and optimise the hexes after the sweep: the vertices of every hex whose scaled
-   * Jacobian is below 0.4 are moved (Gauss-Seidel passes, each move raising the worst scaled
+   * Jacobian is below 0.6 are moved (Gauss-Seidel passes, each move raising the worst scaled
    * Jacobian of the vertex's hexes): level-0 vertices slide on M0 and level-L vertices on M1
    * (projected onto the surfaces' triangles, so they stay on them to rounding), interior
    * vertices move within four mean edge lengths of their curve point and inside the tet mesh, and
-   * no vertex moves where every hex is at least 0.4. Level-L points that a curve reached short of
+   * no vertex moves where every hex is at least 0.6. Level-L points that a curve reached short of
    * M1 (on an interior tet face whose three vertices lie on M1, where a tet bridges a valley of M1)
    * are first snapped to M1's closest point. After the untangling, quality rounds (see
    * Core/HexSweep.h untangleHexes) raise the worst hex further; a round is kept only if it

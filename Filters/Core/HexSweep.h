@@ -104,7 +104,7 @@ struct SlideSurface
 struct UntangleParams
 {
   /// Hexes whose scaled Jacobian is below this are worked on (their vertices move).
-  double targetQuality = 0.4;
+  double targetQuality = 0.6;
   /// Gauss-Seidel passes of each of the two phases (see untangleHexes), at most.
   int maximumPasses = 100;
   /// A vertex stays within this many of its mean incident edge lengths of its start.

@@ -80,7 +80,7 @@
       </IntVectorProperty>
       <IntVectorProperty name="Untangle" label="Untangle" command="SetUntangle" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
-        <Documentation>Untangle and optimise the hexes after the sweep: the vertices of every hex whose scaled Jacobian is below 0.4 move (level-0 vertices slide on M0, level-L vertices on M1, interior ones within four mean edge lengths of their curve point), each move raising the worst scaled Jacobian of its hexes, then quality rounds that raise the worst hex further (a round is kept only if it did), so the worst hex never gets worse; level-L points that a curve reached short of M1 are first snapped onto M1. Field data UntangledVertices counts the moved vertices, InvertedHexesBeforeUntangling the inverted hexes of the raw sweep. Off: the hex vertices are exactly the curves' level points.</Documentation>
+        <Documentation>Untangle and optimise the hexes after the sweep: the vertices of every hex whose scaled Jacobian is below 0.6 move (level-0 vertices slide on M0, level-L vertices on M1, interior ones within four mean edge lengths of their curve point), each move raising the worst scaled Jacobian of its hexes, then quality rounds that raise the worst hex further (a round is kept only if it did), so the worst hex never gets worse; level-L points that a curve reached short of M1 are first snapped onto M1. Field data UntangledVertices counts the moved vertices, InvertedHexesBeforeUntangling the inverted hexes of the raw sweep. Off: the hex vertices are exactly the curves' level points.</Documentation>
       </IntVectorProperty>
       <PropertyGroup label="Layers">
         <Property name="NumberOfLayers"/>
