@@ -210,15 +210,23 @@ public:
   }
 
   /// Smallest and summed quality of the quads around v.
-  double local(std::int64_t v, double& sum) const
+  double local(std::int64_t v, double& sum, double* verdictMin = nullptr) const
   {
     double m = 1e300;
     sum = 0;
+    if (verdictMin)
+    {
+      *verdictMin = 1e300;
+    }
     for (std::int64_t i = this->QOff[v]; i < this->QOff[v + 1]; ++i)
     {
       const double q = this->quality(this->QAdj[i]);
       m = std::min(m, q);
       sum += q;
+      if (verdictMin)
+      {
+        *verdictMin = std::min(*verdictMin, this->verdict(this->QAdj[i]));
+      }
     }
     return m;
   }
@@ -239,13 +247,15 @@ public:
   {
     out.resize(this->Nq);
     std::vector<double> v(this->Nq);
-    vtkSMPTools::For(0, this->Nq, [&](vtkIdType b, vtkIdType e) {
-      for (vtkIdType q = b; q < e; ++q)
+    vtkSMPTools::For(0, this->Nq,
+      [&](vtkIdType b, vtkIdType e)
       {
-        out[q] = this->quality(q);
-        v[q] = this->verdict(q);
-      }
-    });
+        for (vtkIdType q = b; q < e; ++q)
+        {
+          out[q] = this->quality(q);
+          v[q] = this->verdict(q);
+        }
+      });
     return this->Nq ? *std::min_element(v.begin(), v.end()) : 1.0;
   }
 
@@ -297,13 +307,15 @@ public:
         c[d] += this->X[3 * w + d] / static_cast<double>(nb->size());
       }
     }
-    double sumBefore, sumAfter;
-    const double before = this->local(v, sumBefore);
+    double sumBefore, sumAfter, verdictBefore, verdictAfter;
+    const double before = this->local(v, sumBefore, &verdictBefore);
     const Saved old = this->save(v);
     this->moveTo(v, c);
-    const double after = this->local(v, sumAfter);
-    // Keep the move if it raises the local minimum, or keeps it and raises the local sum.
-    if (after < before || (after <= before + 1e-12 && sumAfter <= sumBefore))
+    const double after = this->local(v, sumAfter, &verdictAfter);
+    // Keep the move if it raises the local minimum, or keeps it and raises the local sum,
+    // and does not lower the local minimum of Verdict's measure alone.
+    if (after < before || (after <= before + 1e-12 && sumAfter <= sumBefore) ||
+      verdictAfter < verdictBefore - 1e-12)
     {
       this->restore(v, old);
       return false;
@@ -312,9 +324,11 @@ public:
   }
 
   /// One untangling step of v: minimises over v's tangent plane the untangling and shape
-  /// energy of the quad corners around v (see untangleOnSurface), then projects onto M0.
-  /// Returns true if v moved.
-  bool untangleVertex(std::int64_t v, bool fixCorners, double epsilon);
+  /// energy of the quad corners around v (see untangleOnSurface), then projects onto M0 and
+  /// keeps the move if the energy dropped (and, with keepMinimum, under the smoothing's rule:
+  /// the local minimum quality and the local minimum Verdict scaled Jacobian do not drop, and
+  /// one of them or the local sum rises). Returns true if v moved.
+  bool untangleVertex(std::int64_t v, bool fixCorners, double epsilon, bool keepMinimum = false);
 
   /// Positions, triangles and normals of all vertices (to keep the best state seen).
   void snapshot(std::vector<double>& out) const
@@ -673,7 +687,7 @@ double cornerEnergy(const std::vector<CornerTerm>& terms, std::int64_t v, const 
   return e;
 }
 
-bool QuadSurface::untangleVertex(std::int64_t v, bool fixCorners, double epsilon)
+bool QuadSurface::untangleVertex(std::int64_t v, bool fixCorners, double epsilon, bool keepMinimum)
 {
   if (fixCorners && this->isCorner(v))
   {
@@ -706,6 +720,11 @@ bool QuadSurface::untangleVertex(std::int64_t v, bool fixCorners, double epsilon
     return false;
   }
   const double invL2 = 1.0 / l2, len = std::sqrt(l2);
+  double sumBefore = 0, minBefore = 0, verdictBefore = 0;
+  if (keepMinimum)
+  {
+    minBefore = this->local(v, sumBefore, &verdictBefore);
+  }
   // The corner normal at v itself stays v's present normal during the step.
   const Saved start = this->save(v);
   double minSigma;
@@ -829,7 +848,18 @@ bool QuadSurface::untangleVertex(std::int64_t v, bool fixCorners, double epsilon
     if (std::isfinite(ep) && ep < e0)
     {
       this->updateNormal(v);
-      return true;
+      if (!keepMinimum)
+      {
+        return true;
+      }
+      double sumAfter, verdictAfter;
+      const double minAfter = this->local(v, sumAfter, &verdictAfter);
+      if (minAfter >= minBefore - 1e-12 && verdictAfter >= verdictBefore - 1e-12 &&
+        (minAfter > minBefore + 1e-12 || verdictAfter > verdictBefore + 1e-12 ||
+          sumAfter > sumBefore))
+      {
+        return true;
+      }
     }
     this->restore(v, start);
   }
@@ -837,14 +867,14 @@ bool QuadSurface::untangleVertex(std::int64_t v, bool fixCorners, double epsilon
 }
 
 // If a quad is folded (Verdict's scaled Jacobian <= 0), untangles the quad mesh on M0 where
-// its quality (QuadSurface::quality) is below `margin`: vertex by vertex, colour by colour, each vertex near a bad quad (within `rings` quad rings,
-// widened while the worst quad does not improve) minimises the untangling energy of its quad
-// corners (cornerEnergy) in its tangent plane and is projected back onto M0. Vertices on
-// polycube edges may leave the edge (the quads only have to lie on M0); corners move unless
-// fixCorners. Stops when no quad is folded and every quad's quality is >= margin, when
-// nothing improved for 10 sweeps at 16 rings, or after maxSweeps sweeps, and ends in the best
-// state seen (fewest Verdict folds, then the highest worst quality, then the least quality
-// below the margin). Returns the sweeps run (0: nothing was folded).
+// its quality (QuadSurface::quality) is below `margin`: vertex by vertex, colour by colour, each
+// vertex near a bad quad (within `rings` quad rings, widened while the worst quad does not improve)
+// minimises the untangling energy of its quad corners (cornerEnergy) in its tangent plane and is
+// projected back onto M0. Vertices on polycube edges may leave the edge (the quads only have to lie
+// on M0); corners move unless fixCorners. Stops when no quad is folded and every quad's quality is
+// >= margin, when nothing improved for 10 sweeps at 16 rings, or after maxSweeps sweeps, and ends
+// in the best state seen (fewest Verdict folds, then the highest worst quality, then the least
+// quality below the margin). Returns the sweeps run (0: nothing was folded).
 int untangleOnSurface(QuadSurface& qs, const hexshell::PolycubeQuadResult& res, bool fixCorners,
   double margin, int maxSweeps)
 {
@@ -1059,8 +1089,16 @@ int vtkPolycubeQuadMesher::RequestData(
     {
       for (int it = 0; it < this->SmoothingIterations; ++it)
       {
+        // The centroid move, else the minimiser of the corner energy (the untangler's step,
+        // a barrier once no corner around the vertex folds), both under the smoothing's rule.
         qs.forEachByColour([](std::int64_t) { return true; },
-          [&](std::int64_t v) { qs.smoothVertex(v, this->FixCorners); });
+          [&](std::int64_t v)
+          {
+            if (!qs.smoothVertex(v, this->FixCorners))
+            {
+              qs.untangleVertex(v, this->FixCorners, 1e-3, true);
+            }
+          });
         this->UpdateProgress(from + (to - from) * (it + 1) / this->SmoothingIterations);
       }
     };

@@ -41,8 +41,11 @@
  * uneven (automatic maps of curved surfaces squeeze the quads along polycube edges): each
  * vertex moves to the centroid of its neighbours projected back onto M0 (closest point), a
  * vertex on a polycube edge only toward its two neighbours along that edge, a polycube corner
- * toward all its neighbours (unless FixCorners), and a move is kept only if it raises the
- * smallest quality of the quads around the vertex, or keeps it and raises their sum. The
+ * toward all its neighbours (unless FixCorners); where that move is rejected, the vertex tries
+ * the minimiser of the untangler's corner energy (below; a barrier against folding once no
+ * corner around the vertex folds; the vertex may leave a polycube edge). A move is kept only if it raises the smallest
+ * quality of the quads around the vertex, or keeps it and raises their sum, and does not
+ * lower the smallest Verdict scaled Jacobian around it. The
  * quality of a quad is the smaller of Verdict's quad scaled Jacobian (vtkMeshQuality's) and
  * the scaled Jacobians of its corners around M0's smooth normal there (the hex sweep leaves
  * M0 close to that normal). So smoothing never lowers the minimum and keeps every vertex on M0.
@@ -111,9 +114,9 @@ public:
   /**
    * Sweeps of the fold-free smoothing of the quad vertices on M0, in [0, 100] (run again
    * after an untangling). 0 = none: every vertex is exactly h^-1 of its lattice point unless
-   * the untangling moves it. Default: 10 (measured on vtkPolycubeMap's
-   * maps, corners free: it raises the minimum quad scaled Jacobian of the torus from 0.11 to
-   * 0.63 and of eight.off from 0.20 to 0.72 for a few milliseconds per thousand vertices).
+   * the untangling moves it. Default: 10 (measured on vtkPolycubeMap's maps, corners free:
+   * it raises the minimum quad scaled Jacobian of the torus from 0.11 to 0.82 and of eight.off
+   * from 0.20 to 0.78, for about 0.1 s per thousand vertices on the loaded 2-core machine).
    */
   vtkSetClampMacro(SmoothingIterations, int, 0, 100);
   vtkGetMacro(SmoothingIterations, int);
@@ -124,7 +127,8 @@ public:
    * Keep the polycube-corner vertices where h^-1 puts them during smoothing. Off, they move
    * like the others (under the same never-lower-the-minimum rule): where the map squeezes the
    * angles at a polycube corner (automatic maps of curved surfaces), the corner quads are the
-   * worst ones and only moving the corner mends them (measured with 10 sweeps, minimum quad
+   * worst ones and only moving the corner mends them (measured with 10 centroid-only sweeps,
+   * before the energy step and the untangling, minimum quad
    * scaled Jacobian fixed / free: sphere at half the automatic spacing 0.15 / 0.71, torus
    * 0.36 / 0.63, eight.off 0.66 / 0.72). Default: off.
    */
@@ -137,9 +141,10 @@ public:
   /**
    * Untangle quads that h^-1 folds (see the class documentation; it runs only if a quad's
    * scaled Jacobian is <= 0 after the smoothing, so on a fold-free mesh this changes nothing).
-   * Off: only the never-lower-the-minimum smoothing, which cannot unfold them (measured on
-   * vtkPolycubeMap's maps, default settings, minimum quad scaled Jacobian off / on: kitten
-   * -0.615 / 0.273, rocker-arm -0.562 / 0.118). Default: on.
+   * Off: the smoothing alone, whose moves never lower the minimum and so cannot always unfold
+   * (measured on vtkPolycubeMap's maps, default settings, minimum quad scaled Jacobian of h^-1
+   * / smoothing alone / defaults: kitten -0.998 / 0.386 / 0.386 (the smoothing's energy step
+   * unfolds it), rocker-arm -0.911 / -0.109 / 0.206). Default: on.
    */
   vtkSetMacro(Untangle, bool);
   vtkGetMacro(Untangle, bool);

@@ -48,9 +48,10 @@
         <Documentation>
           Sweeps of the fold-free smoothing of the quad vertices on the surface: each vertex
           moves toward the centroid of its neighbours, projected back onto M0 (vertices on
-          polycube edges only along the edge; corners too unless Fix Corners), and a move is kept only if it
-          raises the smallest scaled Jacobian of the quads around it (or keeps it and raises
-          their sum). 0 = none: every vertex is exactly the inverse polycube map of its lattice
+          polycube edges only along the edge; corners too unless Fix Corners), or else to the
+          minimiser of the untangler's corner energy in its tangent plane, and a move is kept
+          only if it raises the smallest scaled Jacobian of the quads around it (or keeps it
+          and raises their sum) without lowering the smallest Verdict scaled Jacobian there. 0 = none: every vertex is exactly the inverse polycube map of its lattice
           point.
         </Documentation>
       </IntVectorProperty>

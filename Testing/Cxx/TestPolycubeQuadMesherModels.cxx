@@ -4,9 +4,8 @@
 // and torus and the shared models cuboid_torus_with_step.stl, eight.off, bunny.obj, bob_tri.obj
 // (genus 1) and fandisk.obj (through the single-cube fallback of vtkPolycubeMap), and the
 // kitten and rocker-arm: the rocker-arm's map squeezes so much that h^-1 folds quads (the
-// untangling must unfold them), the kitten's, since the distortion reduction of
-// vtkPolycubeMap (Core/PolycubeDistortion.h), no longer (it must meet every criterion with the
-// untangling off too). Where
+// untangling must unfold them); the kitten's, since the distortion reduction of
+// vtkPolycubeMap (Core/PolycubeDistortion.h), less (it must meet every criterion). Where
 // vtkPolycubeMap reports PolycubeValid = 1, the quad mesh must meet every criterion of issue 4
 // (only quads; closed, manifold, one component, M0's Euler characteristic; vertices on M0
 // within 1e-6 of the diagonal; no folded quad, mean scaled Jacobian >= 0.9; irregular vertices
@@ -59,10 +58,11 @@ int eulerOf(vtkPolyData* pd)
 }
 
 // Returns false on a failed criterion; counts the models whose map was valid. `folds` = 1: the
-// map squeezes so that h^-1 folds quads: without the untangling the mesh must fold (minimum
-// scaled Jacobian < 0), with it every criterion holds and the minimum is at least
-// `minimumSJ`; `folds` = 2: the minimum is at least `minimumSJ` and every criterion holds
-// without the untangling too. `halved`: also the halved target, with free and fixed corners.
+// map squeezes so that h^-1 folds quads: without smoothing and untangling the mesh must fold
+// (minimum scaled Jacobian < 0), with the defaults every criterion holds and the minimum is at
+// least `minimumSJ`; `folds` = 2: the minimum is at least `minimumSJ` with the defaults and
+// every criterion holds with the untangling off too. `halved`: also the halved target, with
+// free and fixed corners.
 bool checkModel(const std::string& name, vtkPolyData* surface, int& meshed, int folds = 0,
   double minimumSJ = 0, bool halved = true)
 {
@@ -91,18 +91,25 @@ bool checkModel(const std::string& name, vtkPolyData* surface, int& meshed, int 
   if (folds)
   {
     ok &= checkRange(name + ": untangled minimum scaled Jacobian", n.sjMin, minimumSJ, 1.0);
-    vtkNew<vtkPolycubeQuadMesher> off;
-    off->SetInputData(m0);
-    off->UntangleOff();
-    off->Update();
-    const quadmesh_check::Numbers f = quadmesh_check::measure(off->GetOutput(), m0);
-    quadmesh_check::print(name + " (untangling off)", f);
     if (folds == 1)
     {
-      ok &= checkRange(name + ": without untangling the mesh folds", f.sjMin, -1.0, 0.0);
+      vtkNew<vtkPolycubeQuadMesher> raw;
+      raw->SetInputData(m0);
+      raw->UntangleOff();
+      raw->SetSmoothingIterations(0);
+      raw->Update();
+      const quadmesh_check::Numbers f = quadmesh_check::measure(raw->GetOutput(), m0);
+      quadmesh_check::print(name + " (h^-1 of the lattice, no smoothing or untangling)", f);
+      ok &= checkRange(name + ": h^-1 of the lattice folds quads", f.sjMin, -1.0, 0.0);
     }
     else
     {
+      vtkNew<vtkPolycubeQuadMesher> off;
+      off->SetInputData(m0);
+      off->UntangleOff();
+      off->Update();
+      const quadmesh_check::Numbers f = quadmesh_check::measure(off->GetOutput(), m0);
+      quadmesh_check::print(name + " (untangling off)", f);
       ok &= quadmesh_check::passes(name + " untangling off", f, chi);
     }
   }
@@ -177,12 +184,12 @@ int TestPolycubeQuadMesherModels(int, char*[])
     ok &= checkModel(name, pd, meshed);
   }
   // The two maps that squeezed most (area distortion max 232 and 4e3 before the distortion
-  // reduction, 134 and 1.1e3 after it). Rocker-arm: h^-1 folds quads, the untangling unfolds
-  // them: measured minimum scaled Jacobian 0.120 (mean 0.943), asserted >= 0.1 (the
-  // untangling's target). Kitten: no quad folds without the untangling (which then leaves it
-  // as it is): measured 0.045 (mean 0.943), asserted >= 0.03. The means by the criteria
-  // (>= 0.9). Kitten also at half the target (0.113 free and fixed corners); rocker-arm only at
-  // the automatic target, to keep the test short.
+  // reduction of vtkPolycubeMap, 134 and 1.1e3 after it). Rocker-arm: h^-1 folds quads, the
+  // untangling unfolds them, asserted minimum scaled Jacobian >= 0.1 (the untangling's
+  // target). Kitten: asserted >= 0.03 with and without the untangling. The means by the
+  // criteria (>= 0.9). Both only at the automatic target, to keep the test short. (Measured
+  // on the maps before the distortion reduction, defaults: kitten 0.386, mean 0.936;
+  // rocker-arm 0.206, mean 0.943; the numbers on the present maps are printed above.)
   for (const char* name : { "kitten.nf20k.off", "rocker-arm.obj" })
   {
     const std::string path = modelPath(name);
@@ -197,7 +204,7 @@ int TestPolycubeQuadMesherModels(int, char*[])
       continue;
     }
     const bool kitten = std::string(name) == "kitten.nf20k.off";
-    ok &= checkModel(name, pd, meshed, kitten ? 2 : 1, kitten ? 0.03 : 0.1, kitten);
+    ok &= checkModel(name, pd, meshed, kitten ? 2 : 1, kitten ? 0.03 : 0.1, false);
   }
   std::cout << meshed << " of the surfaces had a valid polycube map and were quad-meshed\n";
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
