@@ -866,7 +866,7 @@ bool QuadSurface::untangleVertex(std::int64_t v, bool fixCorners, double epsilon
   return false;
 }
 
-// If a quad is folded (Verdict's scaled Jacobian <= 0), untangles the quad mesh on M0 where
+// If a quad is (nearly) folded (Verdict's scaled Jacobian < margin), untangles the mesh where
 // its quality (QuadSurface::quality) is below `margin`: vertex by vertex, colour by colour, each
 // vertex near a bad quad (within `rings` quad rings, widened while the worst quad does not improve)
 // minimises the untangling energy of its quad corners (cornerEnergy) in its tangent plane and is
@@ -874,16 +874,17 @@ bool QuadSurface::untangleVertex(std::int64_t v, bool fixCorners, double epsilon
 // on M0); corners move unless fixCorners. Stops when no quad is folded and every quad's quality is
 // >= margin, when nothing improved for 10 sweeps at 16 rings, or after maxSweeps sweeps, and ends
 // in the best state seen (fewest Verdict folds, then the highest worst quality, then the least
-// quality below the margin). Returns the sweeps run (0: nothing was folded).
+// quality below the margin). Returns the sweeps run (0: every Verdict SJ >= margin).
 int untangleOnSurface(QuadSurface& qs, const hexshell::PolycubeQuadResult& res, bool fixCorners,
   double margin, int maxSweeps)
 {
   std::vector<double> quality;
-  double folded = std::min(qs.qualities(quality), 0.0);
+  const double verdictMin = qs.qualities(quality);
+  double folded = std::min(verdictMin, 0.0);
   double worst = *std::min_element(quality.begin(), quality.end());
-  if (folded == 0)
+  if (verdictMin >= margin)
   {
-    return 0; // no quad folded by Verdict's measure
+    return 0; // no quad folded or nearly folded by Verdict's measure
   }
   const std::int64_t nv = qs.numberOfVertices(), nq = qs.numberOfQuads();
   std::vector<char> active(nv, 0);
@@ -1105,7 +1106,8 @@ int vtkPolycubeQuadMesher::RequestData(
     smooth(0.8, 0.85);
     if (this->Untangle)
     {
-      // Untangle only if a quad is folded after the smoothing (scaled Jacobian <= 0), up to a
+      // Untangle only if a quad is (nearly) folded after the smoothing (scaled Jacobian < 0.1;
+      // rocker-arm's distortion-reduced map: 0.025 without, 0.350 with it), up to a
       // quality of 0.1 everywhere (a margin for the smoothing after it; higher margins were
       // measured to end lower on rocker-arm: 0.3 gave 0.09, 0.5 ran out of sweeps).
       const int sweeps = untangleOnSurface(qs, res, this->FixCorners, 0.1, 500);

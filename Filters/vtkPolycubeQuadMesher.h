@@ -52,8 +52,8 @@
  *
  * Untangling (Untangle, default on) mends the quads that h^-1 folds, where the map squeezes
  * (area distortion in the thousands: lattice squares of P0 land on tiny or sheared regions of
- * M0). It runs after the smoothing only if a quad is folded (Verdict's quad scaled Jacobian
- * <= 0): every vertex within a few quad rings of a quad of quality below 0.1 (the rings
+ * M0). It runs after the smoothing only if a quad is folded or nearly so (Verdict's quad
+ * scaled Jacobian < 0.1): every vertex within a few quad rings of a quad of quality below 0.1 (the rings
  * widened while the worst quad does not improve) minimises, in its tangent plane, the untangling and shape energy of the quad
  * corners around it, sum of (|a|^2 + |b|^2) / (2 h(sigma)) over the corners of edges a, b and
  * signed area sigma = (a x b).N around M0's normal N at the corner, h(sigma) = (sigma +
@@ -66,7 +66,7 @@
  * quad's quality is >= 0.1 or nothing improves for 10 sweeps at 16 rings (at most 500 sweeps),
  * keeps the best state seen (fewest folds by Verdict's measure first, then the highest worst
  * quality; so never worse than before it) and is followed by SmoothingIterations more
- * smoothing sweeps. A mesh without a Verdict fold is left to the smoothing alone, even where a
+ * smoothing sweeps. A mesh whose Verdict minimum is >= 0.1 is left to the smoothing alone, even where a
  * corner turns against M0's normal (fandisk's and bob's creases: untangling them there was
  * measured to lower fandisk's minimum scaled Jacobian from 0.675 to 0.514).
  * Vertices that moved are no longer exactly h^-1 of their lattice points
@@ -140,11 +140,12 @@ public:
   ///@{
   /**
    * Untangle quads that h^-1 folds (see the class documentation; it runs only if a quad's
-   * scaled Jacobian is <= 0 after the smoothing, so on a fold-free mesh this changes nothing).
+   * scaled Jacobian is < 0.1 after the smoothing, else this changes nothing).
    * Off: the smoothing alone, whose moves never lower the minimum and so cannot always unfold
-   * (measured on vtkPolycubeMap's maps, default settings, minimum quad scaled Jacobian of h^-1
-   * / smoothing alone / defaults: kitten -0.998 / 0.386 / 0.386 (the smoothing's energy step
-   * unfolds it), rocker-arm -0.911 / -0.109 / 0.206). Default: on.
+   * (measured on vtkPolycubeMap's maps before its distortion reduction, default settings,
+   * minimum quad scaled Jacobian of h^-1 / smoothing alone / defaults: kitten -0.998 / 0.386 /
+   * 0.386 (the smoothing's energy step unfolds it), rocker-arm -0.911 / -0.109 / 0.206; after
+   * it, rocker-arm -0.907 / 0.025 / 0.350). Default: on.
    */
   vtkSetMacro(Untangle, bool);
   vtkGetMacro(Untangle, bool);

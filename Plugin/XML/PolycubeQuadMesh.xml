@@ -68,7 +68,7 @@
         <BooleanDomain name="bool"/>
         <Documentation>
           Untangle the quads that the inverse polycube map folds where the map squeezes: runs
-          only if a quad is folded after the smoothing (scaled Jacobian at most 0). Vertices near the folds minimise an
+          only if a quad is folded or nearly so after the smoothing (scaled Jacobian below 0.1). Vertices near the folds minimise an
           untangling and shape energy of their quad corners in their tangent plane and are
           projected back onto M0 (vertices on polycube edges may leave the edge; corners move
           unless Fix Corners); then the smoothing runs again. Off: only the smoothing.

@@ -189,7 +189,8 @@ int TestPolycubeQuadMesherModels(int, char*[])
   // target). Kitten: asserted >= 0.03 with and without the untangling. The means by the
   // criteria (>= 0.9). Both only at the automatic target, to keep the test short. (Measured
   // on the maps before the distortion reduction, defaults: kitten 0.386, mean 0.936;
-  // rocker-arm 0.206, mean 0.943; the numbers on the present maps are printed above.)
+  // rocker-arm 0.206, mean 0.943; after it: kitten 0.122, mean 0.944 (untangling off: the
+  // same), rocker-arm 0.350, mean 0.953.)
   for (const char* name : { "kitten.nf20k.off", "rocker-arm.obj" })
   {
     const std::string path = modelPath(name);
