@@ -92,7 +92,8 @@ struct ChartIssue
     Chart,  ///< a chart that cannot be a polycube face (topology, corners of a loop)
     Chord,  ///< inner edges of a chart between two points of one polycube edge
     Edge,   ///< a polycube edge whose two ends lie on one plane (zero length on P0)
-    Embedding ///< found by the position solve: flipped triangles, collapsed edges
+    Embedding, ///< found by the position solve: flipped triangles, collapsed edges
+    Facing     ///< two sides of a chart facing each other on one plane (facingSideIssues)
   };
   Kind kind = Kind::Chart;
   int chart = -1;       ///< chart id (-1 when the issue belongs to a vertex)
@@ -119,6 +120,15 @@ struct ChartStructure
 
 /// Split a labeling into charts and check it (step 3).
 ChartStructure analyzeCharts(const PolycubeMesh& mesh, const std::vector<int>& labels);
+
+/// Sides of a chart that face each other on one plane: two polycube edges of chart C with
+/// charts of one plane group (one plane on P0), one convex and one concave in `target` (so C
+/// lies on opposite sides of that plane at them), overlapping along their common direction.
+/// Between them C would have zero width on P0 (its triangles there flip). One issue (Kind::Facing,
+/// `related` = the two neighbour charts, `vertex` / `otherVertex` on either edge) per chart and
+/// plane.
+std::vector<ChartIssue> facingSideIssues(const PolycubeMesh& mesh, const ChartStructure& cs,
+  const std::vector<double>& target);
 
 /// One round of chord repairs. A chord is an edge inside chart C whose two ends both touch one
 /// neighbour chart N: it lies on the line where the planes of C and N meet, so the part of C
@@ -196,9 +206,20 @@ std::vector<int> computeLabeling(const PolycubeMesh& mesh, const PolycubeParams&
 /// taking the label of an end chart) are scored by the number of
 /// issues of the result, then by the change of the labeling energy (fidelity to the normals of
 /// `deformed` plus `ell` times the boundary length); the best move that lowers the number of
-/// issues is applied, until none is left or no move helps. Returns the number of moves made.
+/// issues is applied, until none is left or no move helps. With `facingSides`, the issues of
+/// facingSideIssues (in `deformed`) count too. Returns the number of moves made.
 int searchLabeling(const PolycubeMesh& mesh, const std::vector<double>& deformed, double ell,
-  std::vector<int>& labels, int maximumMoves, const ProgressFunction& progress = nullptr);
+  std::vector<int>& labels, int maximumMoves, const ProgressFunction& progress = nullptr,
+  bool facingSides = false);
+
+/// Removes the sides facing each other on one plane (facingSideIssues in `deformed`) from a
+/// valid labeling: searchLabeling counting them (its moves for them include a step: the
+/// triangles of the plane's charts between the two edges' levels, tilted toward the chart's
+/// direction, take its label), then chord repairs and the plain search for what that leaves.
+/// The labels change only if the result is valid and has fewer such sides. Returns the number
+/// of facing-side issues left.
+std::size_t repairFacingSides(const PolycubeMesh& mesh, const std::vector<double>& deformed,
+  double ell, std::vector<int>& labels);
 
 /// The single-cube labeling of a genus-0 surface: conformalized mean-curvature flow to a
 /// sphere, each triangle labelled by the cube face its direction points to, one chart per
@@ -214,7 +235,9 @@ PolycubeResult computeEmbedding(const PolycubeMesh& mesh, const std::vector<int>
   const std::vector<double>& target, const PolycubeParams& params,
   const ProgressFunction& progress = nullptr);
 
-/// computeEmbedding, then labeling moves while P0 has flipped triangles: a chart that comes
+/// computeEmbedding, then, where P0 is not valid and the labeling has sides facing each other on
+/// one plane, repairFacingSides (its labeling is kept if it embeds with fewer flips; the moves
+/// below then never add such sides), then labeling moves while P0 has flipped triangles: a chart that comes
 /// out inside out (most of its triangles flip) takes a neighbour's label and searchLabeling
 /// repairs the rest; where at most 60 triangles flip, one move of a kind at every flipped spot
 /// at once (at a corner, the triangle across one of its edges takes its label; the flipped
@@ -223,7 +246,8 @@ PolycubeResult computeEmbedding(const PolycubeMesh& mesh, const std::vector<int>
 /// that keep the labeling valid are embedded; the first that lowers the number of flips is
 /// kept. It stops when P0 is valid, when no move helps, after four embeddings in a row without
 /// progress, or after `maximumEmbeddings` embeddings (at most 2e5 / triangles, at least 4). The
-/// result's `labels` is the labeling it embeds.
+/// result's `labels` is the labeling it embeds; where P0 is not valid, its issues include the
+/// facing sides left.
 PolycubeResult embedWithRelabeling(const PolycubeMesh& mesh, const std::vector<int>& labels,
   const std::vector<double>& target, const PolycubeParams& params, int maximumEmbeddings = 20,
   const ProgressFunction& progress = nullptr);

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <set>
 #include <vector>
 
@@ -97,8 +98,18 @@ std::vector<std::int64_t> grow(const PolycubeMesh& mesh, std::vector<std::int64_
 }
 
 int searchLabeling(const PolycubeMesh& mesh, const std::vector<double>& deformed, double ell,
-  std::vector<int>& labels, int maximumMoves, const ProgressFunction& progress)
+  std::vector<int>& labels, int maximumMoves, const ProgressFunction& progress, bool facingSides)
 {
+  // The labeling's issues, with the facing sides (in `deformed`) where asked for.
+  auto analyze = [&](const std::vector<int>& l) {
+    ChartStructure c = analyzeCharts(mesh, l);
+    if (facingSides)
+    {
+      const std::vector<ChartIssue> more = facingSideIssues(mesh, c, deformed);
+      c.issues.insert(c.issues.end(), more.begin(), more.end());
+    }
+    return c;
+  };
   const std::int64_t nt = static_cast<std::int64_t>(mesh.tris.size());
   std::vector<std::array<double, 3>> normals(nt);
   for (std::int64_t t = 0; t < nt; ++t)
@@ -109,7 +120,7 @@ int searchLabeling(const PolycubeMesh& mesh, const std::vector<double>& deformed
   std::vector<int> scratch = labels;
   std::vector<char> mark(nt, 0);
 
-  ChartStructure cs = analyzeCharts(mesh, labels);
+  ChartStructure cs = analyze(labels);
   std::size_t issues = cs.issues.size();
   int moves = 0;
   // A candidate move: the triangles `tris` take `label` (or perLabel[k], where given).
@@ -304,6 +315,47 @@ int searchLabeling(const PolycubeMesh& mesh, const std::vector<double>& deformed
         }
       }
     }
+    if (is.kind == ChartIssue::Kind::Facing && is.vertex >= 0 && is.otherVertex >= 0 &&
+      is.related.size() == 2)
+    {
+      // A step: the triangles of the facing plane's charts between the two edges' levels (in
+      // the target), tilted toward the chart's direction, take its label, so that the two
+      // edges can lie on two planes.
+      const int lc = cs.chartLabel[is.chart], ac = labelAxis(lc);
+      const int e = labelAxis(cs.chartLabel[is.related[0]]);
+      const int g = cs.planeGroup[is.related[0]];
+      const double z0 = deformed[3 * is.vertex + e], z1 = deformed[3 * is.otherVertex + e];
+      const double lo = std::min(z0, z1), hi = std::max(z0, z1), span = hi - lo;
+      for (double margin : { 0.0, 0.1, 0.25 })
+      {
+        for (double tilt : { 0.0, 0.3 })
+        {
+          Move mv{ {}, lc, {} };
+          for (std::int64_t t = 0; t < nt; ++t)
+          {
+            const int n = cs.chartOfTriangle[t];
+            if (cs.planeGroup[n] != g || labelAxis(cs.chartLabel[n]) != e)
+            {
+              continue;
+            }
+            double z = 0;
+            for (int i = 0; i < 3; ++i)
+            {
+              z += deformed[3 * mesh.tris[t][i] + e] / 3.0;
+            }
+            if (z > lo + margin * span && z < hi - margin * span &&
+              labelSign(lc) * normals[t][ac] > tilt)
+            {
+              mv.tris.push_back(t);
+            }
+          }
+          if (!mv.tris.empty())
+          {
+            out.push_back(mv);
+          }
+        }
+      }
+    }
     if (is.kind == ChartIssue::Kind::Chord)
     {
       // The chord repair of the labeling step, as one move.
@@ -385,8 +437,8 @@ int searchLabeling(const PolycubeMesh& mesh, const std::vector<double>& deformed
       {
         scratch[mv.tris[k]] = labelOf(mv, k);
       }
-      const std::size_t count = analyzeCharts(mesh, scratch).issues.size();
-      spent += static_cast<double>(nt);
+      const std::size_t count = analyze(scratch).issues.size();
+      spent += static_cast<double>(facingSides ? 2 * nt : nt);
       for (std::size_t k = 0; k < mv.tris.size(); ++k)
       {
         scratch[mv.tris[k]] = labels[mv.tris[k]];
@@ -410,12 +462,46 @@ int searchLabeling(const PolycubeMesh& mesh, const std::vector<double>& deformed
       scratch[mv.tris[k]] = labels[mv.tris[k]];
     }
     ++moves;
-    cs = analyzeCharts(mesh, labels);
+    cs = analyze(labels);
     indexCharts();
     issues = cs.issues.size();
     which = 0;
   }
   return moves;
+}
+
+std::size_t repairFacingSides(const PolycubeMesh& mesh, const std::vector<double>& deformed,
+  double ell, std::vector<int>& labels)
+{
+  const std::vector<int> given = labels;
+  const std::size_t before = facingSideIssues(mesh, analyzeCharts(mesh, labels), deformed).size();
+  if (before == 0)
+  {
+    return 0;
+  }
+  searchLabeling(mesh, deformed, ell, labels, 50, nullptr, true);
+  // A move that removes a facing pair may leave a labeling issue (facing pairs and labeling
+  // issues count alike there): chord repairs and the plain search remove it.
+  for (int round = 0; round < 10; ++round)
+  {
+    const ChartStructure rc = analyzeCharts(mesh, labels);
+    if (rc.issues.empty() || !repairChords(mesh, rc, labels, true))
+    {
+      break;
+    }
+  }
+  if (!analyzeCharts(mesh, labels).issues.empty())
+  {
+    searchLabeling(mesh, deformed, ell, labels, 50);
+  }
+  const ChartStructure cs = analyzeCharts(mesh, labels);
+  const std::size_t after = facingSideIssues(mesh, cs, deformed).size();
+  if (!cs.issues.empty() || after >= before)
+  {
+    labels = given;
+    return before;
+  }
+  return after;
 }
 
 PolycubeResult embedWithRelabeling(const PolycubeMesh& mesh, const std::vector<int>& labels,
@@ -431,6 +517,37 @@ PolycubeResult embedWithRelabeling(const PolycubeMesh& mesh, const std::vector<i
   const std::int64_t nt = static_cast<std::int64_t>(mesh.tris.size());
   std::vector<char> mark(nt, 0);
   int embeddings = 1;
+  // Sides of a chart facing each other on one plane (a band between two parts of one chart,
+  // e.g. fertility's) give the chart zero width on P0, whatever the plane positions: the
+  // labeling search removes them first, and the result is kept if it embeds better.
+  // Where the labeling has such sides, the moves below must not add any.
+  std::size_t facingLimit = std::numeric_limits<std::size_t>::max();
+  if (!res.valid)
+  {
+    const std::size_t facing = facingSideIssues(mesh, res.charts, target).size();
+    if (facing > 0)
+    {
+      facingLimit = facing;
+      std::vector<int> trial = labels;
+      repairFacingSides(mesh, target, labelingBoundaryWeight(mesh, params), trial);
+      if (trial != labels)
+      {
+        PolycubeResult r = computeEmbedding(mesh, trial, target, params, progress);
+        ++embeddings;
+        if (r.ok() && (r.valid || r.flippedTriangles < res.flippedTriangles))
+        {
+          res = std::move(r);
+          facingLimit = facingSideIssues(mesh, res.charts, target).size();
+        }
+      }
+    }
+  }
+  const bool watchFacing = facingLimit != std::numeric_limits<std::size_t>::max();
+  auto acceptable = [&](const std::vector<int>& trial) {
+    const ChartStructure tc = analyzeCharts(mesh, trial);
+    return tc.issues.empty() &&
+      (!watchFacing || facingSideIssues(mesh, tc, target).size() <= facingLimit);
+  };
   // Each embedding costs about linear time in the triangles: fewer on large surfaces (30 on
   // the bunny's 6.6k triangles, 6 on the moai's 35k).
   maximumEmbeddings = std::min(maximumEmbeddings,
@@ -564,11 +681,11 @@ PolycubeResult embedWithRelabeling(const PolycubeMesh& mesh, const std::vector<i
           {
             // A repair costs about as much as an embedding: it counts as one.
             ++embeddings;
-            searchLabeling(mesh, target, ell, trial, 5);
-            if (!analyzeCharts(mesh, trial).issues.empty())
-            {
-              continue;
-            }
+            searchLabeling(mesh, target, ell, trial, 5, nullptr, watchFacing);
+          }
+          if (!acceptable(trial))
+          {
+            continue;
           }
           improved = tryLabels(trial);
         }
@@ -664,7 +781,7 @@ PolycubeResult embedWithRelabeling(const PolycubeMesh& mesh, const std::vector<i
           before[k] = trial[set[k]];
           trial[set[k]] = label;
         }
-        if (!analyzeCharts(mesh, trial).issues.empty())
+        if (!acceptable(trial))
         {
           for (std::size_t k = 0; k < set.size(); ++k)
           {
@@ -740,7 +857,7 @@ PolycubeResult embedWithRelabeling(const PolycubeMesh& mesh, const std::vector<i
           {
             trial[t] = l;
           }
-          if (!analyzeCharts(mesh, trial).issues.empty())
+          if (!acceptable(trial))
           {
             continue;
           }
@@ -761,6 +878,12 @@ PolycubeResult embedWithRelabeling(const PolycubeMesh& mesh, const std::vector<i
     {
       break;
     }
+  }
+  if (res.ok() && !res.valid)
+  {
+    // Say where the labeling gives a chart zero width (the flips there are the labeling's).
+    const std::vector<ChartIssue> facing = facingSideIssues(mesh, res.charts, target);
+    res.issues.insert(res.issues.end(), facing.begin(), facing.end());
   }
   return res;
 }

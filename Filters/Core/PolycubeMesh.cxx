@@ -700,3 +700,192 @@ std::string PolycubeResult::summary() const
   return s.str();
 }
 }
+
+namespace hexshell
+{
+std::vector<ChartIssue> facingSideIssues(const PolycubeMesh& mesh, const ChartStructure& cs,
+  const std::vector<double>& target)
+{
+  const std::int64_t nt = static_cast<std::int64_t>(mesh.tris.size());
+  // Boundary mesh edges between charts of different axes, joined into segments (maximal
+  // chains between one pair of charts, through vertices of only those two charts).
+  struct Edge
+  {
+    int c, n;
+    std::int64_t a, b;
+    double cv;
+  };
+  std::vector<Edge> edges;
+  std::vector<std::array<double, 3>> normal(nt);
+  for (std::int64_t t = 0; t < nt; ++t)
+  {
+    triangleNormal(target, mesh.tris[t], normal[t].data());
+  }
+  for (std::int64_t t = 0; t < nt; ++t)
+  {
+    const int c = cs.chartOfTriangle[t];
+    for (int i = 0; i < 3; ++i)
+    {
+      const std::int64_t s = mesh.adjacent[t][i];
+      const int n = cs.chartOfTriangle[s];
+      if (n == c || labelAxis(cs.chartLabel[n]) == labelAxis(cs.chartLabel[c]))
+      {
+        continue;
+      }
+      const std::int64_t a = mesh.tris[t][i], b = mesh.tris[t][(i + 1) % 3];
+      const double* na = normal[t].data();
+      const double* nb = normal[s].data();
+      const double x[3] = { na[1] * nb[2] - na[2] * nb[1], na[2] * nb[0] - na[0] * nb[2],
+        na[0] * nb[1] - na[1] * nb[0] };
+      double cv = 0;
+      for (int d = 0; d < 3; ++d)
+      {
+        cv += x[d] * (target[3 * b + d] - target[3 * a + d]);
+      }
+      edges.push_back({ c, n, a, b, cv });
+    }
+  }
+  // Chain the edges of each (chart, neighbour) pair: edge k ends at the vertex where the next
+  // one starts, unless that vertex is a corner.
+  std::map<std::pair<int, std::int64_t>, std::size_t> startAt; // (chart, a) -> edge
+  for (std::size_t k = 0; k < edges.size(); ++k)
+  {
+    startAt[{ edges[k].c, edges[k].a }] = k;
+  }
+  std::vector<int> segOf(edges.size(), -1);
+  struct Seg
+  {
+    int c, n;
+    double cv = 0, length = 0;
+    double lo = 1e300, hi = -1e300; // extent along the edge axis
+    std::int64_t vertex = -1;        // a vertex in its middle
+  };
+  std::vector<Seg> segs;
+  for (std::size_t k0 = 0; k0 < edges.size(); ++k0)
+  {
+    if (segOf[k0] >= 0)
+    {
+      continue;
+    }
+    // Walk back to the segment's start (a corner), or around a closed loop.
+    std::size_t k = k0;
+    for (std::size_t guard = 0; guard < edges.size(); ++guard)
+    {
+      if (cs.chartsOfVertex[edges[k].a].size() >= 3)
+      {
+        break;
+      }
+      // The edge before k ends at k.a: find it by searching the edges of chart c ending at a.
+      bool found = false;
+      for (std::int64_t t : mesh.fans[edges[k].a])
+      {
+        if (cs.chartOfTriangle[t] != edges[k].c)
+        {
+          continue;
+        }
+        for (int i = 0; i < 3 && !found; ++i)
+        {
+          if (mesh.tris[t][(i + 1) % 3] == edges[k].a &&
+            cs.chartOfTriangle[mesh.adjacent[t][i]] == edges[k].n)
+          {
+            auto it = startAt.find({ edges[k].c, mesh.tris[t][i] });
+            if (it != startAt.end() && edges[it->second].n == edges[k].n)
+            {
+              k = it->second;
+              found = true;
+            }
+          }
+        }
+        if (found)
+        {
+          break;
+        }
+      }
+      if (!found || k == k0)
+      {
+        break;
+      }
+    }
+    const int id = static_cast<int>(segs.size());
+    Seg sg;
+    sg.c = edges[k].c;
+    sg.n = edges[k].n;
+    const int t = 3 - labelAxis(cs.chartLabel[sg.c]) - labelAxis(cs.chartLabel[sg.n]);
+    std::vector<std::int64_t> chain;
+    for (std::size_t guard = 0; guard <= edges.size(); ++guard)
+    {
+      if (segOf[k] >= 0)
+      {
+        break;
+      }
+      segOf[k] = id;
+      const Edge& e = edges[k];
+      chain.push_back(e.b);
+      sg.cv += e.cv;
+      double l2 = 0;
+      for (int d = 0; d < 3; ++d)
+      {
+        l2 += (target[3 * e.b + d] - target[3 * e.a + d]) * (target[3 * e.b + d] - target[3 * e.a + d]);
+      }
+      sg.length += std::sqrt(l2);
+      sg.lo = std::min({ sg.lo, target[3 * e.a + t], target[3 * e.b + t] });
+      sg.hi = std::max({ sg.hi, target[3 * e.a + t], target[3 * e.b + t] });
+      if (cs.chartsOfVertex[e.b].size() >= 3)
+      {
+        break;
+      }
+      auto it = startAt.find({ e.c, e.b });
+      if (it == startAt.end() || edges[it->second].n != e.n)
+      {
+        break;
+      }
+      k = it->second;
+    }
+    sg.vertex = chain.empty() ? edges[k].a : chain[chain.size() / 2];
+    segs.push_back(sg);
+  }
+  // Per chart and neighbouring plane: the segments, with the side of that plane the chart lies
+  // on (behind the neighbour's outward normal at a convex edge, in front at a concave one).
+  std::map<std::pair<int, int>, std::vector<int>> byPlane;
+  for (std::size_t k = 0; k < segs.size(); ++k)
+  {
+    byPlane[{ segs[k].c, cs.planeGroup[segs[k].n] }].push_back(static_cast<int>(k));
+  }
+  std::vector<ChartIssue> issues;
+  std::set<std::pair<int, int>> reported;
+  for (const auto& kv : byPlane)
+  {
+    const auto& list = kv.second;
+    for (std::size_t i = 0; i < list.size(); ++i)
+    {
+      for (std::size_t j = i + 1; j < list.size(); ++j)
+      {
+        const Seg& p = segs[list[i]];
+        const Seg& q = segs[list[j]];
+        const double bp = p.cv / std::max(p.length, 1e-300), bq = q.cv / std::max(q.length, 1e-300);
+        if (std::abs(bp) < 0.05 || std::abs(bq) < 0.05 || (bp > 0) == (bq > 0))
+        {
+          continue; // same side (or a bend too slight to tell)
+        }
+        if (std::min(p.hi, q.hi) <= std::max(p.lo, q.lo) || !reported.insert(kv.first).second)
+        {
+          continue; // the two edges do not overlap along their axis
+        }
+        ChartIssue is;
+        is.kind = ChartIssue::Kind::Facing;
+        is.chart = p.c;
+        is.label = cs.chartLabel[p.c];
+        is.related = { p.n, q.n };
+        is.vertex = p.vertex;
+        is.otherVertex = q.vertex;
+        is.reason = "its edges with chart " + std::to_string(p.n) + " (" +
+          labelName(cs.chartLabel[p.n]) + ") and chart " + std::to_string(q.n) + " (" +
+          labelName(cs.chartLabel[q.n]) + ") lie on one plane, one convex and one concave, " +
+          "facing each other: the chart between them would have zero width on P0";
+        issues.push_back(is);
+      }
+    }
+  }
+  return issues;
+}
+}

@@ -7,6 +7,10 @@
 // exactly three charts each, and chart counts that follow the shape (not one cube), in a few
 // seconds. Measured: bob 19 charts / 36 corners, kitten 15 / 28, fertility 36 / 80, bunny
 // 25 / 46, blub 22 / 40. Also: searchLabeling on an already valid labeling makes no move.
+// facingSideIssues: fertility's labeling has a +Y band between two parts of one +Z chart (and
+// of one -Z chart) that face each other on one plane (measured 4 issues: the band and the two
+// charts); repairFacingSides removes them (measured 4 -> 0, at least one asserted) and keeps
+// the labeling valid; the other models have none.
 // Skipped (125) when the shared models are absent.
 #include "HexShellSurfaceTools.h"
 #include "HexShellTestUtilities.h"
@@ -28,9 +32,11 @@ int TestPolycubeLabelSearch(int, char*[])
   {
     const char* file;
     int chartsLo, chartsHi;
+    int facingLo, facingHi; ///< facing-side issues of the labeling
   };
-  const Model models[] = { { "bob_tri.obj", 12, 30 }, { "kitten.nf20k.off", 10, 30 },
-    { "fertility.off", 24, 60 }, { "bunny.obj", 12, 40 }, { "blub_triangulated.obj", 12, 40 } };
+  const Model models[] = { { "bob_tri.obj", 12, 30, 0, 0 }, { "kitten.nf20k.off", 10, 30, 0, 0 },
+    { "fertility.off", 24, 60, 2, 8 }, { "bunny.obj", 12, 40, 0, 0 },
+    { "blub_triangulated.obj", 12, 40, 0, 0 } };
   for (const Model& m : models)
   {
     const std::string path = modelPath(m.file);
@@ -81,6 +87,26 @@ int TestPolycubeLabelSearch(int, char*[])
     const int moves = hexshell::searchLabeling(mesh, deformed, 1.0, again, 50);
     ok &= checkNear(std::string(m.file) + ": moves on a valid labeling", moves, 0, 0);
     ok &= check(std::string(m.file) + ": valid labeling unchanged", again == labels);
+    // Sides facing each other on one plane (zero-width charts).
+    const std::size_t facing = hexshell::facingSideIssues(mesh, cs, deformed).size();
+    std::cout << m.file << ": " << facing << " facing-side issues\n";
+    ok &= checkRange(std::string(m.file) + ": facing-side issues", static_cast<double>(facing),
+      m.facingLo, m.facingHi);
+    if (facing > 0)
+    {
+      std::vector<int> repaired = labels;
+      const std::size_t after = hexshell::repairFacingSides(mesh, deformed,
+        hexshell::labelingBoundaryWeight(mesh, params), repaired);
+      const hexshell::ChartStructure rs = hexshell::analyzeCharts(mesh, repaired);
+      ok &= checkNear(std::string(m.file) + ": facing count returned",
+        static_cast<double>(after),
+        static_cast<double>(hexshell::facingSideIssues(mesh, rs, deformed).size()), 0);
+      std::cout << m.file << ": " << after << " facing-side issues after the search\n";
+      ok &= checkNear(std::string(m.file) + ": issues after the facing search",
+        static_cast<double>(rs.issues.size()), 0, 0);
+      ok &= checkRange(std::string(m.file) + ": facing-side issues after the search",
+        static_cast<double>(after), 0, static_cast<double>(facing) - 1);
+    }
   }
   if (!any)
   {
