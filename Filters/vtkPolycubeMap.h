@@ -63,11 +63,13 @@
  * Measured (bench/bench_polycube, default settings): valid with a shape-following labeling
  * on the cube-sphere, vtkSphereSource, a round torus (10 charts, 16 corners),
  * cuboid_torus_with_step (10, 16), eight (14, 24), the bunny (25, 46; angle / area
- * distortion mean 1.38 / 1.33), bob (genus 1; 19, 36) and moai (18 charts); blub, fandisk and
- * armadillo through the cube fallback (6 charts, 8 corners; mean angle distortion 1.07-1.10,
- * mean area distortion 2.3 on fandisk but 3.6e4-5.6e4 on blub and armadillo, whose limbs get
- * few, large quads). Not yet on kitten, rocker-arm and fertility: their labelings are valid,
- * but 100-500 triangles flip in the embedding; nor on the skull (labeling issues left).
+ * distortion mean 1.38 / 1.33), bob (genus 1; 19, 36), moai (18 charts), kitten (genus 1, 15
+ * charts; angle / area mean 1.24 / 1.27) and rocker-arm (genus 1, 29 charts; 1.55 / 3.01, its
+ * quads fold in two charts until vtkPolycubeQuadMesher untangles them); blub, fandisk and
+ * armadillo through the cube fallback (6 charts, 8 corners; fandisk angle / area mean
+ * 1.02 / 1.63, while blub's and armadillo's limbs get few, large quads). Not yet on fertility
+ * (genus 4: its labeling passes every check but 15 triangles flip in the embedding, at
+ * single-triangle corners of 270 degrees and two charts that wind wrongly) and the skull.
  *
  * @warning Where no valid polycube results (for instance a labeling with a corner of four
  * charts, a chart around a handle, or flipped triangles that the untangling cannot remove),
