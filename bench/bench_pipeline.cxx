@@ -9,6 +9,8 @@
 //
 //   bench_pipeline [--percent P] [--layers L] [--both-signs] [--table] [model ...]
 //
+// A negative P runs only the inward shell, d = -|P|% (with --both-signs, both as for |P|).
+//
 // Defaults: P = 1 (|d| = 1% of the bounding-box diagonal), L = 3, models bunny.obj and
 // skull.obj, d > 0 only (--both-signs adds d < 0). `--table` runs the judged models (bunny
 // rocker-arm eight kitten bob blub moai fandisk fertility; armadillo and skull as a stretch)
@@ -247,6 +249,14 @@ int main(int argc, char* argv[])
   }
   if (models.empty())
     models = { "bunny.obj", "skull.obj" };
+  // A negative P means the inward shell only (d < 0), labelled "-P%".
+  const bool inwardOnly = percent < 0;
+  percent = std::fabs(percent);
+  if (percent == 0 || !std::isfinite(percent))
+  {
+    std::cerr << "bench_pipeline: --percent must be a non-zero number (1 = 1% of the diagonal)\n";
+    return 2;
+  }
 
   std::ostringstream ours, peer, failed;
   ours << "| model | genus | d | tet V | tets | L | hexes/layer | quad lattice | SJ worst / mean | "
@@ -279,7 +289,9 @@ int main(int argc, char* argv[])
       polycubeFailure; // steps 1-2 do not depend on d: a failure there holds for both signs
     for (double sign : { 1.0, -1.0 })
     {
-      if (sign < 0 && !bothSigns)
+      if (sign > 0 && inwardOnly && !bothSigns)
+        continue;
+      if (sign < 0 && !bothSigns && !inwardOnly)
         break;
       const double d = sign * percent * 0.01 * rep.diagonal;
       const std::string dText =
