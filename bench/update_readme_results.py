@@ -4,17 +4,100 @@
 """Rebuild the results table of README.md from a run of bench_pipeline --table.
 
     bench/update_readme_results.py [--bench BUILD/bin/bench_pipeline] [--from FILE] [--note TEXT] [README]
+    bench/update_readme_results.py --merge FILE [--note TEXT] [README]
 
 Runs `bench_pipeline --table` (every judged model and the generated shapes, both signs,
 |d| = 1% of the diagonal, L = 3; it takes several minutes) or takes its saved output
 (--from FILE), and replaces the text between the markers
 `<!-- bench_pipeline --table: begin -->` and `<!-- bench_pipeline --table: end -->` of README.md
-with it, headed by the date and the machine's load. Plain python3, no VTK."""
+with it, headed by the date and the machine's load. --merge FILE takes the saved output of a
+partial run (`bench_pipeline [--both-signs] MODEL ...`) and replaces only the rows of the
+(model, d) runs it holds, in all three tables, keeping the others; the pass count is recounted
+and the header says which rows were re-measured when. Plain python3, no VTK."""
 import argparse
 import datetime
 import os
 import subprocess
 import sys
+
+# bench_pipeline --table's models, in its order (the merged tables are sorted by it, + before -).
+TABLE_MODELS = ["bunny.obj", "rocker-arm.obj", "eight.off", "kitten.nf20k.off", "bob_tri.obj",
+                "blub_triangulated.obj", "moai.obj", "fandisk.obj", "fertility.off",
+                "armadillo.obj", "skull.obj", "shape:Torus", "shape:CubeSphere", "shape:BoxTorus",
+                "shape:DoubleBoxTorus"]
+
+
+def split_tables(text):
+    """The block's three tables (meshed, peer, failed): for each, its header lines and its rows."""
+    tables = []
+    current = None
+    for line in text.splitlines():
+        if line.startswith("|"):
+            if current is None:
+                current = {"head": [], "rows": []}
+                tables.append(current)
+            if len(current["head"]) < 2:
+                current["head"].append(line)
+            else:
+                current["rows"].append(line)
+        else:
+            current = None
+    if len(tables) != 3:
+        sys.exit("expected the meshed, peer and failed tables; found %d tables" % len(tables))
+    return tables
+
+
+def cells(row):
+    return [c.strip() for c in row.strip().strip("|").split("|")]
+
+
+def row_key(row, d_column):
+    c = cells(row)
+    return (c[0], c[d_column])
+
+
+def sort_key(key):
+    model, d = key
+    rank = TABLE_MODELS.index(model) if model in TABLE_MODELS else len(TABLE_MODELS)
+    return (rank, model, 0 if d.startswith("+") else 1)
+
+
+def merge(old_block, new_output):
+    """Replaces the (model, d) rows of old_block's tables by those of new_output's."""
+    old = split_tables(old_block)
+    new = split_tables(new_output)
+    d_columns = [2, 1, 2]  # the d column of the meshed, peer and failed tables
+    # A failed run of the partial output is keyed by its model and d, like the meshed rows.
+    new_keys = set()
+    for t, dc in zip(new, d_columns):
+        new_keys.update(row_key(r, dc) for r in t["rows"])
+    merged = []
+    for o, n, dc in zip(old, new, d_columns):
+        rows = [r for r in o["rows"] if row_key(r, dc) not in new_keys] + n["rows"]
+        rows.sort(key=lambda r: sort_key(row_key(r, dc)))
+        merged.append(rows)
+    passed = sum(1 for r in merged[0] if cells(r)[13] == "pass")
+    failed_runs = len(merged[2])
+    not_passed = len(merged[0]) - passed + failed_runs
+    lines = []
+    table_index = 0
+    in_table = False
+    for line in old_block.splitlines():
+        if line.startswith("|"):
+            if not in_table:
+                in_table = True
+                lines.extend(old[table_index]["head"])
+                lines.extend(merged[table_index])
+                table_index += 1
+            continue
+        in_table = False
+        if line.startswith("Failed ("):
+            line = "Failed (%d runs):" % failed_runs
+        elif "runs passed every check" in line:
+            line = "%d runs passed every check, %d did not." % (passed, not_passed)
+        lines.append(line)
+    merged_text = "\n".join(lines) + ("\n" if old_block.endswith("\n") else "")
+    return merged_text, sorted(new_keys, key=sort_key)
 
 BEGIN = "<!-- bench_pipeline --table: begin -->"
 END = "<!-- bench_pipeline --table: end -->"
@@ -26,10 +109,31 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--bench", default=os.path.join(root, "build", "bin", "bench_pipeline"))
     ap.add_argument("--from", dest="source", help="saved output of bench_pipeline --table")
+    ap.add_argument("--merge", help="saved output of a partial bench_pipeline run: replaces "
+                    "only its (model, d) rows")
     ap.add_argument("--note", default="", help="a sentence added to the table's header line "
                     "(e.g. which models a partial run left out, and why)")
     ap.add_argument("readme", nargs="?", default=os.path.join(root, "README.md"))
     args = ap.parse_args()
+    if args.merge:
+        with open(args.merge) as f:
+            partial = f.read()
+        with open(args.readme) as f:
+            text = f.read()
+        if BEGIN not in text or END not in text:
+            sys.exit("%s has no markers %r ... %r" % (args.readme, BEGIN, END))
+        head, rest = text.split(BEGIN, 1)
+        body, tail = rest.split(END, 1)
+        body, keys = merge(body, partial)
+        when = datetime.datetime.utcfromtimestamp(os.path.getmtime(args.merge))
+        runs = ", ".join("%s %s" % k for k in keys)
+        note = " Re-measured on %s UTC (partial run, `--merge`): %s.%s" % (
+            when.strftime("%Y-%m-%d %H:%M"), runs, (" " + args.note.strip()) if args.note.strip() else "")
+        body = body.replace("*\n", note + "*\n", 1) if body.lstrip("\n").startswith("*") else body
+        with open(args.readme, "w") as f:
+            f.write(head + BEGIN + body + END + tail)
+        print("merged", len(keys), "runs into", args.readme)
+        return
     if args.source:
         with open(args.source) as f:
             table = f.read()
