@@ -343,26 +343,9 @@ int vtkShellHexSweep::RequestData(
   // Phase 5: hexes. Orient by the quads' normals against the sweep direction (level 0 -> 1).
   auto levelPoint = [&](std::int64_t v, int k)
   { return &levelXyz[3 * (static_cast<std::size_t>(v) * nlev + k)]; };
-  double orientation = 0;
-  for (std::int64_t q = 0; q < nq; ++q)
-  {
-    double n[3] = { 0, 0, 0 }, d[3] = { 0, 0, 0 };
-    for (int i = 0; i < 4; ++i)
-    {
-      const double* a = levelPoint(quads[4 * q + i], 0);
-      const double* b = levelPoint(quads[4 * q + (i + 1) % 4], 0);
-      n[0] += (a[1] - b[1]) * (a[2] + b[2]); // Newell's normal
-      n[1] += (a[2] - b[2]) * (a[0] + b[0]);
-      n[2] += (a[0] - b[0]) * (a[1] + b[1]);
-      const double* top = levelPoint(quads[4 * q + i], 1);
-      for (int c = 0; c < 3; ++c)
-      {
-        d[c] += top[c] - a[c];
-      }
-    }
-    orientation += n[0] * d[0] + n[1] * d[1] + n[2] * d[2];
-  }
-  const bool reverse = orientation < 0;
+  const bool reverse = hexshell::quadsFaceAgainstSweep(
+    quads, [&](std::int64_t v) { return levelPoint(v, 0); },
+    [&](std::int64_t v) { return levelPoint(v, 1); });
   const std::vector<std::int64_t> hexes = hexshell::layeredHexes(quads, nv, L, reverse);
   const vtkIdType nh = static_cast<vtkIdType>(hexes.size() / 8);
 
@@ -532,8 +515,8 @@ int vtkShellHexSweep::RequestData(
             {
               centre[c] += a[c] / 4;
             }
-            thickness += std::sqrt((b[0] - a[0]) * (b[0] - a[0]) +
-                           (b[1] - a[1]) * (b[1] - a[1]) + (b[2] - a[2]) * (b[2] - a[2])) /
+            thickness += std::sqrt((b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]) +
+                           (b[2] - a[2]) * (b[2] - a[2])) /
               4;
           }
           double closest[3], d2 = 0;

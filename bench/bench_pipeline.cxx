@@ -143,29 +143,16 @@ Extrusion extrude(vtkPolyData* quadMesh, double d, int layers)
       points->SetPoint(p + k * np, x);
     }
   }
-  // Orientation as in vtkShellHexSweep: the quads' normals against the extrusion direction.
-  double orientation = 0;
-  for (std::size_t q = 0; q < quads.size() / 4; ++q)
+  // Oriented as in vtkShellHexSweep: the quads' normals against the extrusion direction.
+  std::vector<double> xyz(3 * static_cast<std::size_t>(np) * 2);
+  for (vtkIdType p = 0; p < 2 * np; ++p)
   {
-    double nq[3] = { 0, 0, 0 }, dir[3] = { 0, 0, 0 };
-    for (int i = 0; i < 4; ++i)
-    {
-      double a[3], b[3], top[3];
-      points->GetPoint(quads[4 * q + i], a);
-      points->GetPoint(quads[4 * q + (i + 1) % 4], b);
-      points->GetPoint(quads[4 * q + i] + np, top);
-      nq[0] += (a[1] - b[1]) * (a[2] + b[2]);
-      nq[1] += (a[2] - b[2]) * (a[0] + b[0]);
-      nq[2] += (a[0] - b[0]) * (a[1] + b[1]);
-      for (int c = 0; c < 3; ++c)
-      {
-        dir[c] += top[c] - a[c];
-      }
-    }
-    orientation += nq[0] * dir[0] + nq[1] * dir[1] + nq[2] * dir[2];
+    points->GetPoint(p, &xyz[3 * p]);
   }
-  const std::vector<std::int64_t> hexes =
-    hexshell::layeredHexes(quads, np, layers, orientation < 0);
+  const bool reverse = hexshell::quadsFaceAgainstSweep(
+    quads, [&](std::int64_t v) { return &xyz[3 * v]; },
+    [&](std::int64_t v) { return &xyz[3 * (v + np)]; });
+  const std::vector<std::int64_t> hexes = hexshell::layeredHexes(quads, np, layers, reverse);
   Extrusion e;
   e.hexes = hexshell::hexGrid(points, hexes);
   e.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -52,6 +52,39 @@ LevelsResult sweepLevels(
 std::vector<std::int64_t> layeredHexes(const std::vector<std::int64_t>& quads,
   std::int64_t numberOfQuadVertices, int numberOfLayers, bool reverse);
 
+/**
+ * Whether the quads face against the sweep: the sum over the quads of (the Newell normal of
+ * the quad at level 0) . (the sum of its 4 vertices' moves from level 0 to level 1) is
+ * negative. `bottom(v)` / `top(v)` give quad vertex v's point (3 doubles) at level 0 / 1. Pass
+ * the result as layeredHexes' `reverse` so that the hexes have positive volume when the
+ * layers move the way the quads' normals point on the whole (vtkShellHexSweep and the normal
+ * extrusion of bench_pipeline both orient their hexes so).
+ */
+template <class Bottom, class Top>
+bool quadsFaceAgainstSweep(const std::vector<std::int64_t>& quads, Bottom bottom, Top top)
+{
+  double orientation = 0;
+  for (std::size_t q = 0; q + 3 < quads.size(); q += 4)
+  {
+    double n[3] = { 0, 0, 0 }, d[3] = { 0, 0, 0 };
+    for (std::size_t i = 0; i < 4; ++i)
+    {
+      const double* a = bottom(quads[q + i]);
+      const double* b = bottom(quads[q + (i + 1) % 4]);
+      n[0] += (a[1] - b[1]) * (a[2] + b[2]); // Newell's normal
+      n[1] += (a[2] - b[2]) * (a[0] + b[0]);
+      n[2] += (a[0] - b[0]) * (a[1] + b[1]);
+      const double* t = top(quads[q + i]);
+      for (int c = 0; c < 3; ++c)
+      {
+        d[c] += t[c] - a[c];
+      }
+    }
+    orientation += n[0] * d[0] + n[1] * d[1] + n[2] * d[2];
+  }
+  return orientation < 0;
+}
+
 /// Counts of a hex mesh's quad faces: interior faces must be shared by exactly two hexes.
 struct HexFaceReport : Result
 {

@@ -34,10 +34,12 @@
 
 #include <tetgen.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <map>
 #include <set>
+#include <string>
 #include <vector>
 
 using namespace hexshell_test;
@@ -594,6 +596,56 @@ bool checkSweep(
 }
 }
 
+// quadsFaceAgainstSweep + layeredHexes on a 3 x 3 grid of unit squares in z = 0 (wound
+// counter-clockwise seen from +z): a sweep toward +z keeps the winding, one toward -z reverses
+// it, as do reversed quads toward +z; in all four cases every hex of the one layer is a unit
+// cube (scaled Jacobian 1, to rounding), so the orientation gives positive volume.
+bool checkQuadOrientation()
+{
+  bool ok = true;
+  const int n = 4;
+  const std::int64_t nv = n * n;
+  std::vector<std::int64_t> ccw, cw;
+  for (int j = 0; j + 1 < n; ++j)
+    for (int i = 0; i + 1 < n; ++i)
+    {
+      ccw.insert(ccw.end(), { j * n + i, j * n + i + 1, (j + 1) * n + i + 1, (j + 1) * n + i });
+      cw.insert(cw.end(), { j * n + i, (j + 1) * n + i, (j + 1) * n + i + 1, j * n + i + 1 });
+    }
+  for (const double dz : { 1.0, -1.0 })
+  {
+    std::vector<double> xyz;
+    for (int k = 0; k <= 1; ++k)
+      for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i)
+          xyz.insert(xyz.end(), { double(i), double(j), k * dz });
+    auto bottom = [&](std::int64_t v) { return &xyz[3 * v]; };
+    auto top = [&](std::int64_t v) { return &xyz[3 * (v + nv)]; };
+    for (const bool reversedQuads : { false, true })
+    {
+      const auto& quads = reversedQuads ? cw : ccw;
+      const bool against = hexshell::quadsFaceAgainstSweep(quads, bottom, top);
+      const bool expected = (dz < 0) != reversedQuads;
+      const std::string what = std::string(dz > 0 ? "toward +z" : "toward -z") +
+        (reversedQuads ? ", reversed quads" : "");
+      ok &= check("quadsFaceAgainstSweep " + what, against == expected);
+      const std::vector<std::int64_t> hexes = hexshell::layeredHexes(quads, nv, 1, against);
+      double worst = 2;
+      for (std::size_t h = 0; h + 7 < hexes.size(); h += 8)
+      {
+        const double* x[8];
+        for (int c = 0; c < 8; ++c)
+        {
+          x[c] = &xyz[3 * hexes[h + c]];
+        }
+        worst = std::min(worst, hexshell::hexScaledJacobian(x));
+      }
+      ok &= checkNear("scaled Jacobian of the oriented hexes, " + what, worst, 1, 1e-12);
+    }
+  }
+  return ok;
+}
+
 int TestShellHexSweep(int, char*[])
 {
   bool ok = true;
@@ -603,6 +655,7 @@ int TestShellHexSweep(int, char*[])
   ok &= checkSweep("inward shell (M0 r=1, M1 r=0.5)", outer, inner, 1.0, 0.5, 3);
   ok &= checkSweep("outward shell (M0 r=0.5, M1 r=1)", inner, outer, 0.5, 1.0, 2);
   ok &= checkUntangleSlab();
+  ok &= checkQuadOrientation();
   ok &= checkUntangleFoldedSphere(outer, inner);
 
   // Levels: uniform and graded.
