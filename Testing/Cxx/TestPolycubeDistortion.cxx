@@ -12,6 +12,7 @@
 #include "HexShellTestUtilities.h"
 #include "Polycube.h"
 #include "PolycubeDistortion.h"
+#include "PolycubeTestMeshes.h"
 
 #include <cmath>
 #include <iostream>
@@ -20,60 +21,10 @@ using namespace hexshell;
 using hexshell_test::check;
 using hexshell_test::checkNear;
 using hexshell_test::checkRange;
+using hexshell_test::makeCube;
 
 namespace
 {
-/// A cube [0,n]^3 with an n x n grid per face, outward, and its exact labeling.
-void makeCube(
-  int n, std::vector<double>& xyz, std::vector<Triangle>& tris, std::vector<int>& labels)
-{
-  std::vector<std::int64_t> index((n + 1) * (n + 1) * (n + 1), -1);
-  auto id = [&](int i, int j, int k)
-  {
-    std::int64_t& r = index[(i * (n + 1) + j) * (n + 1) + k];
-    if (r < 0)
-    {
-      r = static_cast<std::int64_t>(xyz.size() / 3);
-      xyz.insert(xyz.end(), { double(i), double(j), double(k) });
-    }
-    return r;
-  };
-  for (int l = 0; l < 6; ++l)
-  {
-    const int a = l / 2, p = (a + 1) % 3, q = (a + 2) % 3;
-    const bool plus = (l % 2) == 0;
-    for (int s = 0; s < n; ++s)
-    {
-      for (int t = 0; t < n; ++t)
-      {
-        std::int64_t c[4];
-        const int st[4][2] = { { s, t }, { s + 1, t }, { s + 1, t + 1 }, { s, t + 1 } };
-        for (int m = 0; m < 4; ++m)
-        {
-          int ijk[3];
-          ijk[a] = plus ? n : 0;
-          ijk[p] = st[m][0];
-          ijk[q] = st[m][1];
-          c[m] = id(ijk[0], ijk[1], ijk[2]);
-        }
-        // (p, q, a) is right-handed: counter-clockwise in (p, q) faces +a.
-        if (plus)
-        {
-          tris.push_back({ c[0], c[1], c[2] });
-          tris.push_back({ c[0], c[2], c[3] });
-        }
-        else
-        {
-          tris.push_back({ c[0], c[2], c[1] });
-          tris.push_back({ c[0], c[3], c[2] });
-        }
-        labels.push_back(l);
-        labels.push_back(l);
-      }
-    }
-  }
-}
-
 /// Number of coordinates of a vertex on the cube's boundary planes (0 or n): 1 inside a face,
 /// 2 on an edge, 3 at a corner.
 int onPlanes(const double* p, int n)
