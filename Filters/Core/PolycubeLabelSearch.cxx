@@ -879,6 +879,72 @@ PolycubeResult embedWithRelabeling(const PolycubeMesh& mesh, const std::vector<i
       break;
     }
   }
+  // Corners where a chart has a single triangle at a 270-degree angle (the embedding reports
+  // them; each forces a flip): where the moves above leave P0 invalid, the chart takes the
+  // triangles next to its one in the corner's fan, at every such corner at once, and the search
+  // repairs what that breaks; kept while it embeds with fewer flips.
+  for (int round = 0; round < 3 && res.ok() && !res.valid && res.charts.issues.empty(); ++round)
+  {
+    const ChartStructure& cs = res.charts;
+    std::vector<int> trial = res.labels;
+    int grown = 0;
+    for (const ChartIssue& is : res.issues)
+    {
+      if (is.kind != ChartIssue::Kind::Embedding || is.vertex < 0 || is.chart < 0 ||
+        is.chart >= cs.numberOfCharts())
+      {
+        continue;
+      }
+      const auto& fan = mesh.fans[is.vertex];
+      const std::size_t n = fan.size();
+      const int l = cs.chartLabel[is.chart];
+      for (std::size_t k = 0; k < n; ++k)
+      {
+        if (cs.chartOfTriangle[fan[k]] != is.chart)
+        {
+          continue;
+        }
+        std::size_t b = k, e = k;
+        while (cs.chartOfTriangle[fan[(e + 1) % n]] == is.chart && (e + 1) % n != k)
+        {
+          e = (e + 1) % n;
+        }
+        while (cs.chartOfTriangle[fan[(b + n - 1) % n]] == is.chart && (b + n - 1) % n != k)
+        {
+          b = (b + n - 1) % n;
+        }
+        for (const std::int64_t t : { fan[(b + n - 1) % n], fan[(e + 1) % n] })
+        {
+          if (cs.chartOfTriangle[t] != is.chart && !labelsOpposite(trial[t], l))
+          {
+            trial[t] = l;
+            ++grown;
+          }
+        }
+        break;
+      }
+    }
+    if (grown == 0 || embeddings >= maximumEmbeddings + 3)
+    {
+      break;
+    }
+    if (!analyzeCharts(mesh, trial).issues.empty())
+    {
+      searchLabeling(mesh, target, labelingBoundaryWeight(mesh, params), trial, 50, nullptr,
+        watchFacing);
+    }
+    if (!acceptable(trial))
+    {
+      break;
+    }
+    PolycubeResult r = computeEmbedding(mesh, trial, target, params, progress);
+    ++embeddings;
+    if (!r.ok() || !(r.valid || r.flippedTriangles < res.flippedTriangles))
+    {
+      break;
+    }
+    res = std::move(r);
+  }
   if (res.ok() && !res.valid)
   {
     // Say where the labeling gives a chart zero width (the flips there are the labeling's).
