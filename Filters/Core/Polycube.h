@@ -123,7 +123,9 @@ ChartStructure analyzeCharts(const PolycubeMesh& mesh, const std::vector<int>& l
 
 /// Sides of a chart that face each other on one plane: two polycube edges of chart C with
 /// charts of one plane group (one plane on P0), one convex and one concave in `target` (so C
-/// lies on opposite sides of that plane at them), overlapping along their common direction.
+/// lies on opposite sides of that plane at them), overlapping along their common direction, or
+/// both with one and the same chart N (they lie on one line, and C and N would both have to
+/// cross it between them), overlapping or not.
 /// Between them C would have zero width on P0 (its triangles there flip). One issue (Kind::Facing,
 /// `related` = the two neighbour charts, `vertex` / `otherVertex` on either edge) per chart and
 /// plane.

@@ -867,9 +867,18 @@ std::vector<ChartIssue> facingSideIssues(const PolycubeMesh& mesh, const ChartSt
         {
           continue; // same side (or a bend too slight to tell)
         }
-        if (std::min(p.hi, q.hi) <= std::max(p.lo, q.lo) || !reported.insert(kv.first).second)
+        // Edges with one and the same neighbour N lie on one line (where the planes of C and N
+        // meet), with C on opposite sides of N's plane and N on opposite sides of C's: both
+        // charts must cross that line between the edges, which the plane orders the target
+        // votes for do not allow (fertility: a -Z and a +Y chart meeting convex at x in
+        // [16, 70] and concave at x in [-30, 14]; the only turning-number fix reversed the
+        // convex edge's order and squeezed the -Z chart). Such edges count whether or not they
+        // overlap; edges with two different charts of one plane only where they overlap.
+        const bool oneNeighbour = p.n == q.n;
+        if ((!oneNeighbour && std::min(p.hi, q.hi) <= std::max(p.lo, q.lo)) ||
+          !reported.insert(kv.first).second)
         {
-          continue; // the two edges do not overlap along their axis
+          continue; // apart along their axis (with two charts), or reported already
         }
         ChartIssue is;
         is.kind = ChartIssue::Kind::Facing;
