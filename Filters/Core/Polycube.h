@@ -56,6 +56,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace hexshell
@@ -209,10 +210,20 @@ std::vector<int> computeLabeling(const PolycubeMesh& mesh, const PolycubeParams&
 /// issues of the result, then by the change of the labeling energy (fidelity to the normals of
 /// `deformed` plus `ell` times the boundary length); the best move that lowers the number of
 /// issues is applied, until none is left or no move helps. With `facingSides`, the issues of
-/// facingSideIssues (in `deformed`) count too. Returns the number of moves made.
+/// facingSideIssues (in `deformed`) count too; with `reflexCorners`, those of
+/// singleTriangleCornerIssues (a move that puts a single triangle back at such a corner is no
+/// gain). Returns the number of moves made.
 int searchLabeling(const PolycubeMesh& mesh, const std::vector<double>& deformed, double ell,
   std::vector<int>& labels, int maximumMoves, const ProgressFunction& progress = nullptr,
-  bool facingSides = false);
+  bool facingSides = false,
+  const std::vector<std::pair<std::int64_t, int>>& reflexCorners = {});
+
+/// Corners (vertex, label) where a chart of that label turns through 270 degrees on P0: one
+/// issue (Kind::Embedding, `vertex`, `chart`) for each that is still a corner and where a chart
+/// of that label has a single triangle in the vertex's fan (a triangle cannot span 270
+/// degrees: it flips).
+std::vector<ChartIssue> singleTriangleCornerIssues(const PolycubeMesh& mesh,
+  const ChartStructure& cs, const std::vector<std::pair<std::int64_t, int>>& corners);
 
 /// Removes the sides facing each other on one plane (facingSideIssues in `deformed`) from a
 /// valid labeling: searchLabeling counting them (its moves for them include a step: the
@@ -246,8 +257,14 @@ PolycubeResult computeEmbedding(const PolycubeMesh& mesh, const std::vector<int>
 /// triangle and its chart's triangles within 0-1 rings take a neighbouring label; the
 /// neighbours within 1-2 rings take its label), then such moves one spot at a time. Only moves
 /// that keep the labeling valid are embedded; the first that lowers the number of flips is
-/// kept. It stops when P0 is valid, when no move helps, after four embeddings in a row without
-/// progress, or after `maximumEmbeddings` embeddings (at most 2e5 / triangles, at least 4). The
+/// kept. Where the one-spot moves find nothing, the ones that would break the labeling are
+/// tried once more, each repaired by a short searchLabeling (counted as an embedding). It stops
+/// when P0 is valid, when no move helps, after four embeddings in a row without
+/// progress, or after `maximumEmbeddings` embeddings (at most 2e5 / triangles, at least 4).
+/// Then, where the embedding reports corners at which a chart has a single triangle and turns
+/// through 270 degrees, up to three rounds: each such chart takes the triangle's two fan
+/// neighbours, the search (with these corners counted, singleTriangleCornerIssues) repairs the
+/// labeling, singles put back are grown again; kept while it embeds with fewer flips. The
 /// result's `labels` is the labeling it embeds; where P0 is not valid, its issues include the
 /// facing sides left.
 PolycubeResult embedWithRelabeling(const PolycubeMesh& mesh, const std::vector<int>& labels,

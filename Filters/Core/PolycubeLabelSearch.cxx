@@ -97,15 +97,59 @@ std::vector<std::int64_t> grow(const PolycubeMesh& mesh, std::vector<std::int64_
 }
 }
 
-int searchLabeling(const PolycubeMesh& mesh, const std::vector<double>& deformed, double ell,
-  std::vector<int>& labels, int maximumMoves, const ProgressFunction& progress, bool facingSides)
+std::vector<ChartIssue> singleTriangleCornerIssues(const PolycubeMesh& mesh,
+  const ChartStructure& cs, const std::vector<std::pair<std::int64_t, int>>& corners)
 {
-  // The labeling's issues, with the facing sides (in `deformed`) where asked for.
+  std::vector<ChartIssue> issues;
+  for (const auto& vl : corners)
+  {
+    const std::int64_t v = vl.first;
+    if (v < 0 || v >= mesh.numberOfPoints || cs.chartsOfVertex[v].size() < 3)
+    {
+      continue;
+    }
+    for (const int c : cs.chartsOfVertex[v])
+    {
+      if (cs.chartLabel[c] != vl.second)
+      {
+        continue;
+      }
+      int inChart = 0;
+      for (const std::int64_t t : mesh.fans[v])
+      {
+        inChart += cs.chartOfTriangle[t] == c;
+      }
+      if (inChart == 1)
+      {
+        ChartIssue is;
+        is.kind = ChartIssue::Kind::Embedding;
+        is.chart = c;
+        is.label = vl.second;
+        is.vertex = v;
+        is.reason = "a single triangle at a corner where the chart turns through 270 degrees";
+        issues.push_back(is);
+      }
+    }
+  }
+  return issues;
+}
+
+int searchLabeling(const PolycubeMesh& mesh, const std::vector<double>& deformed, double ell,
+  std::vector<int>& labels, int maximumMoves, const ProgressFunction& progress, bool facingSides,
+  const std::vector<std::pair<std::int64_t, int>>& reflexCorners)
+{
+  // The labeling's issues, with the facing sides (in `deformed`) and the single triangles at
+  // the given reflex corners where asked for.
   auto analyze = [&](const std::vector<int>& l) {
     ChartStructure c = analyzeCharts(mesh, l);
     if (facingSides)
     {
       const std::vector<ChartIssue> more = facingSideIssues(mesh, c, deformed);
+      c.issues.insert(c.issues.end(), more.begin(), more.end());
+    }
+    if (!reflexCorners.empty())
+    {
+      const std::vector<ChartIssue> more = singleTriangleCornerIssues(mesh, c, reflexCorners);
       c.issues.insert(c.issues.end(), more.begin(), more.end());
     }
     return c;
@@ -543,6 +587,7 @@ PolycubeResult embedWithRelabeling(const PolycubeMesh& mesh, const std::vector<i
     }
   }
   const bool watchFacing = facingLimit != std::numeric_limits<std::size_t>::max();
+  const double ell = labelingBoundaryWeight(mesh, params);
   auto acceptable = [&](const std::vector<int>& trial) {
     const ChartStructure tc = analyzeCharts(mesh, trial);
     return tc.issues.empty() &&
@@ -644,7 +689,6 @@ PolycubeResult embedWithRelabeling(const PolycubeMesh& mesh, const std::vector<i
         }
       }
       std::sort(inverted.begin(), inverted.end(), [&](int a, int b) { return size[a] < size[b]; });
-      const double ell = labelingBoundaryWeight(mesh, params);
       for (int c : inverted)
       {
         std::set<int> neighbourLabels;
@@ -809,67 +853,93 @@ PolycubeResult embedWithRelabeling(const PolycubeMesh& mesh, const std::vector<i
     }
     // Moves near each flipped triangle, smallest first: the triangles of its chart within k
     // rings of it take the label of another chart that touches those rings, or the other
-    // charts' triangles within k + 1 rings take its chart's label.
-    for (std::size_t f = 0; f < flipped.size() && !improved && embeddings < maximumEmbeddings &&
-         sinceImprovement < maximumStall; ++f)
+    // charts' triangles within k + 1 rings take its chart's label. The moves that would make
+    // the labeling invalid are skipped; a second pass, only where the first finds nothing,
+    // takes just those, each repaired by a short search (5 moves, counted as an embedding),
+    // with a stall count of its own (fertility: its last two flips, on a +X sliver folded in
+    // the target, went only so).
+    for (int pass = 0; pass < 2 && !improved; ++pass)
     {
-      const std::int64_t t0 = flipped[f];
-      const int c0 = cs.chartOfTriangle[t0];
-      for (int k = 0; k <= 2 && !improved && embeddings < maximumEmbeddings &&
-           sinceImprovement < maximumStall; ++k)
+      int stall = pass == 0 ? sinceImprovement : 0;
+      for (std::size_t f = 0; f < flipped.size() && !improved && embeddings < maximumEmbeddings &&
+           stall < maximumStall; ++f)
       {
-        std::vector<std::int64_t> ring(1, t0);
-        const auto more = grow(mesh, ring, k, [&](std::int64_t t) { return cs.chartOfTriangle[t] == c0; }, mark);
-        ring.insert(ring.end(), more.begin(), more.end());
-        // The other way round: the other charts' triangles near it take the chart's label
-        // (a reflex corner whose chart has too few triangles to turn through 270 degrees).
-        const std::vector<std::int64_t> outside = grow(mesh, std::vector<std::int64_t>(1, t0),
-          k + 1, [&](std::int64_t t) { return cs.chartOfTriangle[t] != c0; }, mark);
-        std::vector<std::pair<std::vector<std::int64_t>, int>> trials;
-        std::set<int> others;
-        for (std::int64_t t : ring)
+        const std::int64_t t0 = flipped[f];
+        const int c0 = cs.chartOfTriangle[t0];
+        for (int k = 0; k <= 2 && !improved && embeddings < maximumEmbeddings &&
+             stall < maximumStall; ++k)
         {
-          for (int i = 0; i < 3; ++i)
+          std::vector<std::int64_t> ring(1, t0);
+          const auto more = grow(
+            mesh, ring, k, [&](std::int64_t t) { return cs.chartOfTriangle[t] == c0; }, mark);
+          ring.insert(ring.end(), more.begin(), more.end());
+          // The other way round: the other charts' triangles near it take the chart's label
+          // (a reflex corner whose chart has too few triangles to turn through 270 degrees).
+          const std::vector<std::int64_t> outside = grow(mesh, std::vector<std::int64_t>(1, t0),
+            k + 1, [&](std::int64_t t) { return cs.chartOfTriangle[t] != c0; }, mark);
+          std::vector<std::pair<std::vector<std::int64_t>, int>> trials;
+          std::set<int> others;
+          for (std::int64_t t : ring)
           {
-            for (int c : cs.chartsOfVertex[mesh.tris[t][i]])
+            for (int i = 0; i < 3; ++i)
             {
-              if (c != c0)
+              for (int c : cs.chartsOfVertex[mesh.tris[t][i]])
               {
-                others.insert(cs.chartLabel[c]);
+                if (c != c0)
+                {
+                  others.insert(cs.chartLabel[c]);
+                }
               }
             }
           }
-        }
-        for (int l : others)
-        {
-          trials.emplace_back(ring, l);
-        }
-        if (!outside.empty())
-        {
-          trials.emplace_back(outside, cs.chartLabel[c0]);
-        }
-        for (const auto& trialMove : trials)
-        {
-          const int l = trialMove.second;
-          const std::vector<std::int64_t>& set = trialMove.first;
-          std::vector<int> trial = current;
-          for (std::int64_t t : set)
+          for (int l : others)
           {
-            trial[t] = l;
+            trials.emplace_back(ring, l);
           }
-          if (!acceptable(trial))
+          if (!outside.empty())
           {
-            continue;
+            trials.emplace_back(outside, cs.chartLabel[c0]);
           }
-          ++sinceImprovement;
-          if (tryLabels(trial))
+          for (const auto& trialMove : trials)
           {
-            improved = true;
-            break;
-          }
-          if (embeddings >= maximumEmbeddings || sinceImprovement >= maximumStall)
-          {
-            break;
+            const int l = trialMove.second;
+            const std::vector<std::int64_t>& set = trialMove.first;
+            std::vector<int> trial = current;
+            for (std::int64_t t : set)
+            {
+              trial[t] = l;
+            }
+            if (acceptable(trial) == (pass == 1))
+            {
+              continue; // pass 1 embeds only the repaired moves
+            }
+            if (pass == 1)
+            {
+              if (analyzeCharts(mesh, trial).issues.empty())
+              {
+                continue; // it adds facing sides only
+              }
+              ++embeddings;
+              searchLabeling(mesh, target, ell, trial, 5, nullptr, watchFacing);
+              if (!acceptable(trial))
+              {
+                continue;
+              }
+            }
+            ++stall;
+            if (pass == 0)
+            {
+              ++sinceImprovement;
+            }
+            if (tryLabels(trial))
+            {
+              improved = true;
+              break;
+            }
+            if (embeddings >= maximumEmbeddings || stall >= maximumStall)
+            {
+              break;
+            }
           }
         }
       }
@@ -882,61 +952,90 @@ PolycubeResult embedWithRelabeling(const PolycubeMesh& mesh, const std::vector<i
   // Corners where a chart has a single triangle at a 270-degree angle (the embedding reports
   // them; each forces a flip): where the moves above leave P0 invalid, the chart takes the
   // triangles next to its one in the corner's fan, at every such corner at once, and the search
-  // repairs what that breaks; kept while it embeds with fewer flips.
-  for (int round = 0; round < 3 && res.ok() && !res.valid && res.charts.issues.empty(); ++round)
-  {
-    const ChartStructure& cs = res.charts;
-    std::vector<int> trial = res.labels;
+  // repairs what that breaks while counting a single triangle back at any of these corners as
+  // an issue (singleTriangleCornerIssues); singles it still puts back are grown again. Kept
+  // while it embeds with fewer flips. The corners are remembered from round to round.
+  std::vector<std::pair<std::int64_t, int>> reflex;
+  // The chart of each single triangle at the remembered corners takes its two fan neighbours
+  // (never next to an opposite label); returns the number of triangles relabeled.
+  auto growSingles = [&](std::vector<int>& trial) {
+    const ChartStructure tc = analyzeCharts(mesh, trial);
     int grown = 0;
-    for (const ChartIssue& is : res.issues)
+    for (const ChartIssue& is : singleTriangleCornerIssues(mesh, tc, reflex))
     {
-      if (is.kind != ChartIssue::Kind::Embedding || is.vertex < 0 || is.chart < 0 ||
-        is.chart >= cs.numberOfCharts())
-      {
-        continue;
-      }
       const auto& fan = mesh.fans[is.vertex];
       const std::size_t n = fan.size();
-      const int l = cs.chartLabel[is.chart];
       for (std::size_t k = 0; k < n; ++k)
       {
-        if (cs.chartOfTriangle[fan[k]] != is.chart)
+        if (tc.chartOfTriangle[fan[k]] != is.chart)
         {
           continue;
         }
-        std::size_t b = k, e = k;
-        while (cs.chartOfTriangle[fan[(e + 1) % n]] == is.chart && (e + 1) % n != k)
+        for (const std::int64_t t : { fan[(k + n - 1) % n], fan[(k + 1) % n] })
         {
-          e = (e + 1) % n;
-        }
-        while (cs.chartOfTriangle[fan[(b + n - 1) % n]] == is.chart && (b + n - 1) % n != k)
-        {
-          b = (b + n - 1) % n;
-        }
-        for (const std::int64_t t : { fan[(b + n - 1) % n], fan[(e + 1) % n] })
-        {
-          if (cs.chartOfTriangle[t] != is.chart && !labelsOpposite(trial[t], l))
+          if (trial[t] != is.label && !labelsOpposite(trial[t], is.label))
           {
-            trial[t] = l;
+            trial[t] = is.label;
             ++grown;
           }
         }
         break;
       }
     }
-    if (grown == 0 || embeddings >= maximumEmbeddings + 3)
+    return grown;
+  };
+  for (int round = 0; round < 3 && res.ok() && !res.valid && res.charts.issues.empty() &&
+       embeddings < maximumEmbeddings + 3;
+       ++round)
+  {
+    const std::size_t known = reflex.size();
+    for (const ChartIssue& is : res.issues)
+    {
+      if (is.kind == ChartIssue::Kind::Embedding && is.vertex >= 0 && is.chart >= 0 &&
+        is.chart < res.charts.numberOfCharts())
+      {
+        const std::pair<std::int64_t, int> vl(is.vertex, res.charts.chartLabel[is.chart]);
+        if (std::find(reflex.begin(), reflex.end(), vl) == reflex.end())
+        {
+          reflex.push_back(vl);
+        }
+      }
+    }
+    std::vector<int> trial = res.labels;
+    if (growSingles(trial) == 0)
+    {
+      if (reflex.size() == known)
+      {
+        break;
+      }
+      continue;
+    }
+    std::vector<int> candidate; // the last valid labeling of the passes
+    for (int pass = 0; pass < 3; ++pass)
+    {
+      if (!analyzeCharts(mesh, trial).issues.empty())
+      {
+        searchLabeling(mesh, target, ell, trial, 50, nullptr, watchFacing, reflex);
+        if (!analyzeCharts(mesh, trial).issues.empty())
+        {
+          // What the search cannot make valid with the corners counted: the plain search.
+          searchLabeling(mesh, target, ell, trial, 50, nullptr, watchFacing);
+        }
+      }
+      if (acceptable(trial))
+      {
+        candidate = trial;
+      }
+      if (growSingles(trial) == 0)
+      {
+        break;
+      }
+    }
+    if (candidate.empty())
     {
       break;
     }
-    if (!analyzeCharts(mesh, trial).issues.empty())
-    {
-      searchLabeling(mesh, target, labelingBoundaryWeight(mesh, params), trial, 50, nullptr,
-        watchFacing);
-    }
-    if (!acceptable(trial))
-    {
-      break;
-    }
+    trial.swap(candidate);
     PolycubeResult r = computeEmbedding(mesh, trial, target, params, progress);
     ++embeddings;
     if (!r.ok() || !(r.valid || r.flippedTriangles < res.flippedTriangles))
