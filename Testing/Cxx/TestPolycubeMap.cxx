@@ -6,10 +6,10 @@
 // plane on the lattice u Z (to 1e-9 of the size), positive area seen along its label's outward
 // axis; PolycubeValid == 1; chart and corner counts in the expected ranges. Also the user's
 // labeling path (the cube-sphere's exact labeling gives 6 charts and 8 corners) and an invalid
-// labeling (reported, PolycubeValid == 0, labels returned as given), fertility, where the
-// automatic labeling gives no valid polycube yet (the flag must agree with the independent
-// check), the bunny, bob and kitten (genus 1) with shape-following maps, fandisk through the
-// cube fallback.
+// labeling (reported, PolycubeValid == 0, labels returned as given), fertility (genus 4) with a
+// valid map and, through its nearest-normal labeling, an invalid one (the flag must agree with
+// the independent check), the bunny, bob and kitten (genus 1) with shape-following maps,
+// fandisk through the cube fallback.
 #include "HexShellTestUtilities.h"
 #include "vtkHexShellShapeSource.h"
 #include "vtkPolycubeMap.h"
@@ -221,10 +221,13 @@ int TestPolycubeMap(int, char*[])
     ok &= runCase(src->GetOutput(), "torus", 10, 14, 16, 24);
   }
   ok &= userLabeling();
-  // A model where the automatic labeling gives no valid polycube yet (fertility, genus 4): the
-  // flag must be honest
-  // (valid only if the independent check passes; invalid only if it finds bad triangles or the
-  // filter reported invalid charts), and both outputs must still be there for inspection.
+  // Fertility (genus 4, 9000 triangles): the automatic labeling gives a valid polycube (its
+  // first attempt: the facing-side repair, with edges of one chart pair on one line counted,
+  // and the relabel loop; measured 37 charts / 78 corners, mean angle / area distortion
+  // 1.88 / 1.39). Then an invalid map of it (the plain nearest-normal labeling, no deformation,
+  // no retries, no cube: measured ~200 flips): the flag must be honest (invalid only if the
+  // independent check finds bad triangles or the filter reports flips or invalid charts), and
+  // both outputs must still be there for inspection.
   for (const char* m : { "fertility.off" })
   {
     const std::string path = modelPath(m);
@@ -238,33 +241,29 @@ int TestPolycubeMap(int, char*[])
       ok = false;
       continue;
     }
+    ok &= runCase(pd, m, 30, 45, 66, 90, true, 1.8, 2.2);
     vtkNew<vtkPolycubeMap> f;
     f->SetInputData(pd);
+    f->SetNumberOfDeformationIterations(0);
     f->SetNumberOfRetries(0);
     f->CubeFallbackOff();
     f->GlobalWarningDisplayOff();
     f->Update();
     vtkPolyData* out = f->GetOutput(0);
-    const long long bad = checkP0(out, f->GetOutput(1), m);
+    const std::string what = std::string(m) + " (nearest-normal labeling)";
+    const long long bad = checkP0(out, f->GetOutput(1), what);
     const double valid = field(out, "PolycubeValid");
-    std::cout << m << ": valid " << valid << ", bad triangles " << bad << ", flipped (reported) "
-              << field(out, "FlippedTriangles") << "\n";
-    ok &= check(std::string(m) + ": outputs produced", out->GetNumberOfCells() == pd->GetNumberOfCells() &&
+    std::cout << what << ": valid " << valid << ", bad triangles " << bad
+              << ", flipped (reported) " << field(out, "FlippedTriangles") << "\n";
+    ok &= check(what + ": outputs produced", out->GetNumberOfCells() == pd->GetNumberOfCells() &&
         f->GetOutput(1)->GetNumberOfCells() == pd->GetNumberOfCells());
-    ok &= check(std::string(m) + ": PolycubeValid is 0 or 1", valid == 0 || valid == 1);
-    if (valid == 1)
-    {
-      ok &= checkNear(std::string(m) + ": valid map has no bad triangle", static_cast<double>(bad), 0, 0);
-    }
-    else
-    {
-      ok &= check(std::string(m) + ": invalid map has bad triangles or reported flips",
-        bad > 0 || field(out, "FlippedTriangles") > 0 || field(out, "NumberOfCharts") > 0);
-      // The filter also counts degenerate triangles (area below 1e-14 of P0's size squared)
-      // that this check, which looks only at the sign, lets pass: at most 10% more.
-      ok &= checkRange(std::string(m) + ": reported flips >= independently found flips",
-        field(out, "FlippedTriangles"), static_cast<double>(bad), 1.1 * static_cast<double>(bad));
-    }
+    ok &= checkNear(what + ": PolycubeValid", valid, 0, 0);
+    ok &= check(what + ": invalid map has bad triangles and reported flips",
+      bad > 0 && field(out, "FlippedTriangles") > 0);
+    // The filter also counts degenerate triangles (area below 1e-14 of P0's size squared)
+    // that this check, which looks only at the sign, lets pass: at most 10% more.
+    ok &= checkRange(what + ": reported flips >= independently found flips",
+      field(out, "FlippedTriangles"), static_cast<double>(bad), 1.1 * static_cast<double>(bad));
   }
   // The CAD ring with a step (genus 1, 52 long thin triangles): a box torus with a step,
   // 10 charts and 16 corners; eight (genus 2).
