@@ -1,9 +1,10 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
 // SPDX-License-Identifier: BSD-3-Clause
 // Core/Polycube without VTK: the chart structure of a cube's exact labeling (6 charts, 8
-// corners, valid), the issues of broken labelings (one label everywhere, a corner of four
-// charts, opposite labels side by side), and the whole map on a UV sphere and a round torus
-// built here: every triangle on a lattice plane of its axis, none flipped, valid.
+// corners, valid; singleTriangleCornerIssues: 12 of the 24 corner-face pairs have a single
+// triangle), the issues of broken labelings (one label everywhere, a corner of four charts,
+// opposite labels side by side), and the whole map on a UV sphere and a round torus built
+// here: every triangle on a lattice plane of its axis, none flipped, valid.
 #include "HexShellTestUtilities.h"
 #include "Polycube.h"
 
@@ -172,6 +173,48 @@ int TestCorePolycube(int, char*[])
   }
   ok &= checkRange("cube maps onto itself", maxMove, 0, 1e-9);
   ok &= checkRange("cube: angle distortion", rc.angleDistortionMax, 1, 1 + 1e-9);
+
+  // Single triangles at given corners (singleTriangleCornerIssues): each face's grid is split
+  // along the (s, t) -> (s + 1, t + 1) diagonals, so two of its four corners have one triangle
+  // of it and two have two: 12 of the 24 (corner, incident label) pairs; none for a label not
+  // at the vertex or a vertex that is not a corner.
+  {
+    std::vector<std::pair<std::int64_t, int>> incident, absent, notCorner;
+    for (const std::int64_t v : cs.corners)
+    {
+      for (int l = 0; l < 6; ++l)
+      {
+        const double c = xyz[3 * v + l / 2];
+        const bool at = (l % 2 == 0) ? c == 4.0 : c == 0.0;
+        (at ? incident : absent).emplace_back(v, l);
+      }
+    }
+    for (std::int64_t v = 0; v < mesh.numberOfPoints; ++v)
+    {
+      if (cs.chartsOfVertex[v].size() == 2)
+      {
+        notCorner.emplace_back(v, cs.chartLabel[cs.chartsOfVertex[v][0]]);
+      }
+    }
+    const auto single = singleTriangleCornerIssues(mesh, cs, incident);
+    ok &= checkNear("cube: single triangles at corners", static_cast<double>(single.size()), 12, 0);
+    int wrong = 0;
+    for (const ChartIssue& is : single)
+    {
+      int inChart = 0;
+      for (const std::int64_t t : mesh.fans[is.vertex])
+      {
+        inChart += cs.chartOfTriangle[t] == is.chart;
+      }
+      wrong += inChart != 1 || cs.chartLabel[is.chart] != is.label ||
+        is.kind != ChartIssue::Kind::Embedding;
+    }
+    ok &= checkNear("cube: single-triangle issues name their chart and vertex", wrong, 0, 0);
+    ok &= checkNear("cube: labels absent at the corners",
+      static_cast<double>(singleTriangleCornerIssues(mesh, cs, absent).size()), 0, 0);
+    ok &= checkNear("cube: vertices that are not corners",
+      static_cast<double>(singleTriangleCornerIssues(mesh, cs, notCorner).size()), 0, 0);
+  }
 
   // One label everywhere: reported.
   std::vector<int> one(tris.size(), 0);

@@ -9,8 +9,9 @@
 // 25 / 46, blub 22 / 40. Also: searchLabeling on an already valid labeling makes no move.
 // facingSideIssues: fertility's labeling has a +Y band between two parts of one +Z chart (and
 // of one -Z chart) that face each other on one plane (measured 4 issues: the band and the two
-// charts); repairFacingSides removes them (measured 4 -> 0, at least one asserted) and keeps
-// the labeling valid; the other models have none.
+// charts, with the edges of one chart pair on one line counted too); repairFacingSides lowers
+// them (measured 4 -> 2, at least one asserted) and keeps the labeling valid; the other models
+// have none.
 // Skipped (125) when the shared models are absent.
 #include "HexShellSurfaceTools.h"
 #include "HexShellTestUtilities.h"
