@@ -42,7 +42,8 @@
  *  4e. on the valid P0 that computePolycube returns, the distortion is lowered without
  *     changing the polycube: projected Newton on a mostly conformal energy from M0,
  *     chart-interior vertices in their planes, edge vertices along their edges, corners fixed,
- *     no step flipping a triangle (PolycubeDistortion.h, reduceMapDistortion);
+ *     no step flipping a triangle, kept only if no mean or worst distortion rises (else tried
+ *     again with a 5x, then 25x area weight) (PolycubeDistortion.h, reduceMapDistortion);
  *  5. check: every triangle on its chart's plane and of positive area seen along its label's
  *     outward axis.
  */

@@ -57,7 +57,10 @@ DistortionReductionResult reduceDistortion(const PolycubeMesh& mesh, const Chart
  * result is kept only if P0 stays valid (checkPolycube) and none of the mean and worst angle
  * and area distortions (as in PolycubeResult) rises; then `result`'s coordinates, distortion
  * numbers, distortionEnergyAfter and distortionIterations are updated (distortionIterations
- * stays 0 when the result is not kept). computePolycube
+ * stays 0 when the result is not kept). Where the first run is refused by these measures
+ * (the mostly conformal energy trading area for angles), it is run again from the same start
+ * with the area weight 5x, then 25x, and the first result that none of them refuses is kept
+ * (fertility: kept at 5x). computePolycube
  * calls it on the map it returns (after the choice between the shape-following map and the
  * cube, which compares the maps without it), not computeEmbedding.
  */

@@ -1937,32 +1937,54 @@ void reduceMapDistortion(const PolycubeMesh& mesh, PolycubeResult& res, const Po
   {
     progress(0.96, "distortion reduction");
   }
-  std::vector<double> x = res.coordinates;
-  const DistortionReductionResult dr = reduceDistortion(
-    mesh, res.charts, res.labels, x, params.distortionIterations, params.distortionAreaWeight);
-  std::int64_t o = 0, f = 0;
-  checkPolycube(mesh, res.labels, x, o, f, nullptr);
-  res.distortionEnergyBefore = dr.energyBefore;
-  res.distortionEnergyAfter = dr.energyBefore;
-  if (dr.iterations == 0 || o != 0 || f != 0)
-  {
-    return;
-  }
   // Kept only if none of the four measures gets worse: on a map that is nearly isometric
   // already (the blown cube of TestPolycubeDistortion, area mean 1.012), the mostly conformal
-  // energy trades area for angles.
-  double a0 = 0, a0x = 0, r0 = 0, r0x = 0, a1 = 0, a1x = 0, r1 = 0, r1x = 0;
+  // energy trades area for angles. Where it does, the area weight is raised (5x, then 25x) and
+  // the reduction run again from the same start: fertility's map, w = 0.02: angle mean / max
+  // 1.88 / 48.7 -> 1.42 / 24.3 but area 1.39 / 58.5 -> 1.42 / 99.9 (refused); w = 0.1: area
+  // 1.35 / 49.4, every measure lower (kept).
+  double a0 = 0, a0x = 0, r0 = 0, r0x = 0;
   distortion(mesh, res.coordinates, a0, a0x, r0, r0x);
-  distortion(mesh, x, a1, a1x, r1, r1x);
-  if (a1 <= a0 && a1x <= a0x && r1 <= r0 && r1x <= r0x)
+  const double w0 = params.distortionAreaWeight;
+  for (const double w : { w0, 5 * w0, 25 * w0 })
   {
-    res.coordinates.swap(x);
-    res.distortionEnergyAfter = dr.energyAfter;
-    res.distortionIterations = dr.iterations;
-    res.angleDistortionMean = a1;
-    res.angleDistortionMax = a1x;
-    res.areaDistortionMean = r1;
-    res.areaDistortionMax = r1x;
+    std::vector<double> x = res.coordinates;
+    const DistortionReductionResult dr =
+      reduceDistortion(mesh, res.charts, res.labels, x, params.distortionIterations, w);
+    std::int64_t o = 0, f = 0;
+    checkPolycube(mesh, res.labels, x, o, f, nullptr);
+    if (w == w0)
+    {
+      res.distortionEnergyBefore = dr.energyBefore;
+      res.distortionEnergyAfter = dr.energyBefore;
+    }
+    if (dr.iterations == 0 || o != 0 || f != 0)
+    {
+      if (w == w0)
+      {
+        return; // nothing to keep (as before the retries)
+      }
+      continue;
+    }
+    double a1 = 0, a1x = 0, r1 = 0, r1x = 0;
+    distortion(mesh, x, a1, a1x, r1, r1x);
+    if (a1 <= a0 && a1x <= a0x && r1 <= r0 && r1x <= r0x)
+    {
+      res.coordinates.swap(x);
+      // The energies of the weight that was kept (per area, 1 = a similarity keeping areas).
+      res.distortionEnergyBefore = dr.energyBefore;
+      res.distortionEnergyAfter = dr.energyAfter;
+      res.distortionIterations = dr.iterations;
+      res.angleDistortionMean = a1;
+      res.angleDistortionMax = a1x;
+      res.areaDistortionMean = r1;
+      res.areaDistortionMax = r1x;
+      return;
+    }
+    if (w0 <= 0)
+    {
+      return; // no area term to raise
+    }
   }
 }
 

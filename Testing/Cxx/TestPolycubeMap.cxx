@@ -223,8 +223,9 @@ int TestPolycubeMap(int, char*[])
   ok &= userLabeling();
   // Fertility (genus 4, 9000 triangles): the automatic labeling gives a valid polycube (its
   // first attempt: the facing-side repair, with edges of one chart pair on one line counted,
-  // and the relabel loop; measured 37 charts / 78 corners, mean angle / area distortion
-  // 1.88 / 1.39). Then an invalid map of it (the plain nearest-normal labeling, no deformation,
+  // and the relabel loop; measured 37 charts / 78 corners). Its distortion reduction (step 4e)
+  // is kept only with the area weight raised 5x (at the default weight the area distortion
+  // rises): mean angle / area distortion 1.88 / 1.39 -> 1.42 / 1.35, bounded at 1.6 / 1.5. Then an invalid map of it (the plain nearest-normal labeling, no deformation,
   // no retries, no cube: measured ~200 flips): the flag must be honest (invalid only if the
   // independent check finds bad triangles or the filter reports flips or invalid charts), and
   // both outputs must still be there for inspection.
@@ -241,7 +242,7 @@ int TestPolycubeMap(int, char*[])
       ok = false;
       continue;
     }
-    ok &= runCase(pd, m, 30, 45, 66, 90, true, 1.8, 2.2);
+    ok &= runCase(pd, m, 30, 45, 66, 90, true, 1.5, 1.6);
     vtkNew<vtkPolycubeMap> f;
     f->SetInputData(pd);
     f->SetNumberOfDeformationIterations(0);
