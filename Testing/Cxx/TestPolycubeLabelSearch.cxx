@@ -103,6 +103,17 @@ int TestPolycubeLabelSearch(int, char*[])
         static_cast<double>(after),
         static_cast<double>(hexshell::facingSideIssues(mesh, rs, deformed).size()), 0);
       std::cout << m.file << ": " << after << " facing-side issues after the search\n";
+      // The edges of one chart pair on one line (one convex, one concave) count whether or not
+      // they overlap: on fertility the repaired labeling keeps two such pairs (+Z chart and +Y
+      // band; measured: the overlap rule alone reports none on it).
+      int oneLine = 0;
+      for (const hexshell::ChartIssue& is : hexshell::facingSideIssues(mesh, rs, deformed))
+      {
+        std::cout << "  facing: chart " << is.chart << ": " << is.reason << "\n";
+        oneLine += is.related.size() == 2 && is.related[0] == is.related[1];
+      }
+      ok &= checkRange(std::string(m.file) + ": one-line facing pairs after the search",
+        oneLine, after > 0 ? 1 : 0, static_cast<double>(after));
       ok &= checkNear(std::string(m.file) + ": issues after the facing search",
         static_cast<double>(rs.issues.size()), 0, 0);
       ok &= checkRange(std::string(m.file) + ": facing-side issues after the search",
