@@ -235,6 +235,41 @@ PolycubeResult computeEmbedding(const PolycubeMesh& mesh, const std::vector<int>
   const std::vector<double>& target, const PolycubeParams& params,
   const ProgressFunction& progress = nullptr);
 
+/// Charts whose polygon turns wrongly under the plane orders that the convexity of `target`
+/// votes for (each plane relation oriented as the polycube edges between its two planes say,
+/// before computeEmbedding reverses any to repair the turning): a loop of a chart's boundary
+/// that does not turn +4 quarter turns (outer loop) or -4 (hole), counting +1 at each left and
+/// -1 at each right corner. Such a chart cannot be embedded without flips under the voted
+/// orders, and reversing an order to repair it moves planes against the target's shape (blub:
+/// charts 0, 2, 10 turn 12, 8, 8; the reversals fold the -Z chart). One issue (Kind::Embedding,
+/// `vertex` a corner of the loop, `related` the neighbour chart of each of the loop's polycube
+/// edges in the loop's order, so a chart the loop meets twice appears twice) per loop;
+/// with `describe`, the reason lists the loop's edges as neighbour (label) and the turn at its
+/// end corner (L, R); `totalError` (if given) receives the sum over the loops of |turning -
+/// required|. Uses only the labels, the plane groups and the target's dihedral signs.
+std::vector<ChartIssue> votedTurningIssues(const PolycubeMesh& mesh, const ChartStructure& cs,
+  const std::vector<double>& target, bool describe = false, int* totalError = nullptr);
+
+/// Relabeling of the charts that turn wrongly under the voted plane orders (votedTurningIssues
+/// in `deformed`) of a valid labeling: around each such chart C and each chart n along its
+/// loop, the moves "n takes C's label", "n takes the label of one of its neighbours", "C's
+/// triangles within k rings of n take n's label" and "n's triangles within k rings of C take
+/// C's label" (k = 1, 2, 3, 5, 8), each followed by chord repairs, are scored; the move that
+/// keeps the labeling valid, adds no facing sides (facingSideIssues) and lowers the total
+/// turning error most (then the labeling energy: fidelity to the normals of `deformed` plus
+/// `ell` times the boundary length) is applied, up to `maximumMoves` times. Returns the turning
+/// error left (-1 if the given labeling is not valid; it is then left as it is).
+int repairTurning(const PolycubeMesh& mesh, const std::vector<double>& deformed, double ell,
+  std::vector<int>& labels, int maximumMoves = 8);
+
+/// The last resort of embedWithRelabeling: where `labels` has charts that turn wrongly under the
+/// voted plane orders (votedTurningIssues in `target`), repairTurning relabels them and
+/// embedWithRelabeling runs on the result (whose turning error is lower, so the recursion ends);
+/// its result replaces `res` if it is valid or has fewer flipped triangles.
+void embedWithTurningRepair(const PolycubeMesh& mesh, const std::vector<int>& labels,
+  const std::vector<double>& target, const PolycubeParams& params, int maximumEmbeddings,
+  const ProgressFunction& progress, PolycubeResult& res);
+
 /// computeEmbedding, then, where P0 is not valid and the labeling has sides facing each other on
 /// one plane, repairFacingSides (its labeling is kept if it embeds with fewer flips; the moves
 /// below then never add such sides), then labeling moves while P0 has flipped triangles: a chart that comes

@@ -233,7 +233,8 @@ struct PlaneRelation
 std::vector<ChartIssue> chooseEdgeDirections(const PolycubeMesh& mesh, const ChartStructure& cs,
   const std::vector<double>& target, const std::vector<Segment>& segs,
   const std::vector<int>& segRelation, const std::vector<int>& segSense,
-  std::vector<PlaneRelation>& relations, bool search)
+  std::vector<PlaneRelation>& relations, bool search, bool describe = false,
+  int* totalError = nullptr)
 {
   if (search)
   {
@@ -332,7 +333,8 @@ std::vector<ChartIssue> chooseEdgeDirections(const PolycubeMesh& mesh, const Cha
   {
     loops[k].required = outer[loops[k].chart] == static_cast<int>(k) ? 4 : -4;
   }
-  auto turning = [&](const Loop& loop, bool& known, int* badReflex = nullptr) {
+  auto turning = [&](const Loop& loop, bool& known, int* badReflex = nullptr,
+                   std::vector<int>* perCorner = nullptr) {
     const int l = cs.chartLabel[loop.chart], ax = labelAxis(l), pu = (ax + 1) % 3, pv = (ax + 2) % 3;
     const double sg = labelSign(l);
     int sum = 0;
@@ -369,6 +371,10 @@ std::vector<ChartIssue> chooseEdgeDirections(const PolycubeMesh& mesh, const Cha
         cross = -sg * s1 * s2;
       }
       sum += cross > 0 ? 1 : (cross < 0 ? -1 : 0);
+      if (perCorner)
+      {
+        perCorner->push_back(cross > 0 ? 1 : (cross < 0 ? -1 : 0));
+      }
       if (badReflex && cross < 0 && loop.singleFan[k])
       {
         ++*badReflex;
@@ -529,6 +535,10 @@ std::vector<ChartIssue> chooseEdgeDirections(const PolycubeMesh& mesh, const Cha
     e = bestE;
   }
   // What is still wrong, as issues (every one of them flips a triangle on P0).
+  if (totalError)
+  {
+    *totalError = error();
+  }
   std::vector<ChartIssue> issues;
   for (const Loop& loop : loops)
   {
@@ -546,12 +556,37 @@ std::vector<ChartIssue> chooseEdgeDirections(const PolycubeMesh& mesh, const Cha
       is.kind = ChartIssue::Kind::Embedding;
       is.chart = loop.chart;
       is.label = l;
+      is.vertex = loop.steps.empty()
+        ? -1
+        : (loop.steps[0].forward ? segs[loop.steps[0].seg].from : segs[loop.steps[0].seg].to);
+      // The charts along the loop, in its order, one entry per polycube edge (a chart that the
+      // loop meets twice appears twice: the repairs try moves between them).
+      for (const Step& st : loop.steps)
+      {
+        const Segment& sg = segs[st.seg];
+        is.related.push_back(sg.chartA == loop.chart ? sg.chartB : sg.chartA);
+      }
       std::ostringstream why;
       why << "its " << (loop.required > 0 ? "outer boundary" : "hole") << " of " << loop.steps.size()
           << " polycube edges turns " << tn << " quarter turns instead of " << loop.required
-          << " with every order of its neighbours' planes that suits the other charts (its polygon"
-             " cannot be simple: e.g. two charts of one label between the same four planes, one"
-             " of them mirrored; relabel it)";
+          << (search ? " with every order of its neighbours' planes that suits the other charts"
+                     : " with these orders of its neighbours' planes")
+          << " (its polygon cannot be simple: e.g. two charts of one label between the same four"
+             " planes, one of them mirrored; relabel it)";
+      if (describe)
+      {
+        // Each polycube edge as neighbour chart (label), then the turn at its end corner.
+        why << "; edges:";
+        std::vector<int> perCorner;
+        turning(loop, known, nullptr, &perCorner);
+        for (std::size_t k = 0; k < loop.steps.size(); ++k)
+        {
+          const Segment& sg = segs[loop.steps[k].seg];
+          const int other = sg.chartA == loop.chart ? sg.chartB : sg.chartA;
+          why << " " << other << "(" << labelName(cs.chartLabel[other]) << ")"
+              << (perCorner[k] > 0 ? "L" : (perCorner[k] < 0 ? "R" : "-"));
+        }
+      }
       is.reason = why.str();
       issues.push_back(is);
     }
@@ -875,6 +910,75 @@ double segmentConvexity(const PolycubeMesh& mesh, const std::vector<double>& x, 
     }
   }
   return sum;
+}
+
+/// The plane relations of a labeling with their votes (the convexity of `target` along each
+/// polycube edge, as in computeEmbedding's phase 4b), each oriented as its vote says (where the
+/// vote is zero, as the target's coordinates along the edges say).
+std::vector<PlaneRelation> votedRelations(const PolycubeMesh& mesh, const ChartStructure& cs,
+  const std::vector<double>& target, const std::vector<Segment>& segs,
+  std::vector<int>& segRelation, std::vector<int>& segSense)
+{
+  const int nc = cs.numberOfCharts();
+  auto groupAt = [&](std::int64_t v, int d) {
+    for (int c : cs.chartsOfVertex[v])
+    {
+      if (labelAxis(cs.chartLabel[c]) == d)
+      {
+        return cs.planeGroup[c];
+      }
+    }
+    return -1;
+  };
+  std::vector<PlaneRelation> relations;
+  std::map<long long, int> relationOf;
+  segRelation.assign(segs.size(), -1);
+  segSense.assign(segs.size(), 0);
+  for (std::size_t k = 0; k < segs.size(); ++k)
+  {
+    const Segment& s = segs[k];
+    const int la = cs.chartLabel[s.chartA], lb = cs.chartLabel[s.chartB];
+    const int a = labelAxis(la), b = labelAxis(lb);
+    if (a == b)
+    {
+      continue;
+    }
+    const int t = 3 - a - b;
+    const int g0 = groupAt(s.from, t), g1 = groupAt(s.to, t);
+    if (g0 < 0 || g1 < 0 || g0 == g1)
+    {
+      continue;
+    }
+    const double dt = target[3 * s.to + t] - target[3 * s.from + t];
+    const double cv = segmentConvexity(mesh, target, s);
+    const double cross = labelSign(la) * labelSign(lb) * (((a + 1) % 3 == b) ? 1.0 : -1.0);
+    const bool up = cv != 0 ? (cross * cv > 0) : dt > 0;
+    const int lo = std::min(g0, g1), hi = std::max(g0, g1);
+    const long long key = (static_cast<long long>(t) * (nc + 1) + lo) * (nc + 1) + hi;
+    auto it = relationOf.find(key);
+    int r = 0;
+    if (it == relationOf.end())
+    {
+      r = static_cast<int>(relations.size());
+      relationOf.emplace(key, r);
+      relations.push_back({ t, lo, hi, 0.0, 0.0, 1 });
+    }
+    else
+    {
+      r = it->second;
+    }
+    const int sense = g0 == lo ? 1 : -1;
+    const double strength = std::abs(cv) > 0 ? std::abs(cv) : 1e-6 * std::abs(dt);
+    relations[r].vote += strength * (up ? sense : -sense);
+    relations[r].continuousVote += dt > 0 ? sense : -sense;
+    segRelation[k] = r;
+    segSense[k] = sense;
+  }
+  for (PlaneRelation& r : relations)
+  {
+    r.orientation = r.vote > 0 ? 1 : (r.vote < 0 ? -1 : (r.continuousVote >= 0 ? 1 : -1));
+  }
+  return relations;
 }
 
 /// Triangles of one chart as a patch for untangleChart (ChartUntangle.h): the patch's
@@ -1964,6 +2068,27 @@ void reduceMapDistortion(const PolycubeMesh& mesh, PolycubeResult& res, const Po
     res.areaDistortionMean = r1;
     res.areaDistortionMax = r1x;
   }
+}
+
+std::vector<ChartIssue> votedTurningIssues(const PolycubeMesh& mesh, const ChartStructure& cs,
+  const std::vector<double>& target, bool describe, int* totalError)
+{
+  const std::vector<Segment> segs = extractSegments(mesh, cs);
+  std::vector<int> segRelation, segSense;
+  std::vector<PlaneRelation> relations =
+    votedRelations(mesh, cs, target, segs, segRelation, segSense);
+  std::vector<ChartIssue> all = chooseEdgeDirections(
+    mesh, cs, target, segs, segRelation, segSense, relations, false, describe, totalError);
+  // Only the loops' turning (a single-triangle reflex corner is a matter of its own).
+  std::vector<ChartIssue> issues;
+  for (ChartIssue& is : all)
+  {
+    if (!is.related.empty())
+    {
+      issues.push_back(std::move(is));
+    }
+  }
+  return issues;
 }
 
 PolycubeResult computePolycube(const std::vector<double>& xyz, const std::vector<Triangle>& tris,
