@@ -2,11 +2,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The automatic labeling of a model (Core computeLabeling, default settings) and its charts
 // that turn wrongly under the plane orders the target's convexity votes for
-// (votedTurningIssues), their relabeling (repairTurning), then the relabel-and-embed
-// (embedWithRelabeling) of the repaired labeling (of the given one with --no-repair) and the
+// (votedTurningIssues), their relabeling alone (repairTurning), then the relabel-and-embed
+// (embedWithRelabeling, which ends with embedWithTurningRepair where P0 is not valid) and the
 // distortion reduction (step 4e): charts with their neighbours and boxes, the wrong loops (each
-// edge's neighbour and the turn at its end), flips and conformal distortion per chart, time.
-//   bench_polycube_turning [--compactness c] [--deformation n] [--no-embed] [--no-repair] model ...
+// edge's neighbour and the turn at its end), flips, boxes on P0 and conformal distortion per
+// chart, time.
+//   bench_polycube_turning [--compactness c] [--deformation n] [--no-embed] model ...
 #include "HexShellSurfaceTools.h"
 #include "Polycube.h"
 #include "PolycubeDistortion.h"
@@ -28,7 +29,7 @@
 int main(int argc, char* argv[])
 {
   hexshell::PolycubeParams params;
-  bool embed = true, repair = true;
+  bool embed = true;
   std::vector<std::string> models;
   for (int i = 1; i < argc; ++i)
   {
@@ -45,10 +46,7 @@ int main(int argc, char* argv[])
     {
       embed = false;
     }
-    else if (a == "--no-repair")
-    {
-      repair = false;
-    }
+
     else
     {
       models.push_back(a);
@@ -169,8 +167,7 @@ int main(int argc, char* argv[])
       continue;
     }
     timer->StartTimer();
-    hexshell::PolycubeResult res =
-      hexshell::embedWithRelabeling(mesh, repair ? repaired : labels, deformed, params);
+    hexshell::PolycubeResult res = hexshell::embedWithRelabeling(mesh, labels, deformed, params);
     timer->StopTimer();
     std::map<int, int> perChart;
     {
@@ -244,8 +241,24 @@ int main(int argc, char* argv[])
         worst[c] = std::max(worst[c], conf);
         above[c] += conf > 10;
       }
+      std::vector<std::array<double, 6>> pbox(nc, { 1e300, 1e300, 1e300, -1e300, -1e300, -1e300 });
+      for (std::size_t t = 0; t < tris.size(); ++t)
+      {
+        auto& b = pbox[res.charts.chartOfTriangle[t]];
+        for (int i = 0; i < 3; ++i)
+        {
+          for (int d = 0; d < 3; ++d)
+          {
+            b[d] = std::min(b[d], res.coordinates[3 * tris[t][i] + d]);
+            b[3 + d] = std::max(b[3 + d], res.coordinates[3 * tris[t][i] + d]);
+          }
+        }
+      }
       for (int c = 0; c < nc; ++c)
       {
+        const auto& b = pbox[c];
+        std::printf("    chart %2d on P0: [%6.3f %6.3f] [%6.3f %6.3f] [%6.3f %6.3f]\n", c, b[0],
+          b[3], b[1], b[4], b[2], b[5]);
         std::printf("    chart %2d %s area %.4f conformal mean %.3f max %.3g, %d above 10\n", c,
           hexshell::labelName(res.charts.chartLabel[c]), area[c] / mesh.totalArea, sum[c] / area[c],
           worst[c], above[c]);

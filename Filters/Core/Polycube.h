@@ -16,6 +16,11 @@
  *     (inner chart edges between two points of one polycube edge, which collapse on P0);
  *     where issues remain, a local search (searchLabeling) tries moves around each one and
  *     keeps the move that leaves the fewest issues, the cheapest in energy among equals;
+ *     where the relabel-and-embed of step 4 leaves flips and charts turn wrongly under the
+ *     plane orders the target's convexity votes for (a chart winding once more around a fin),
+ *     those are relabelled (repairTurning: a fin taken away, PolycubeTurningRepair.cxx), and
+ *     on the valid map the largest charts of an axis may be split by level bands
+ *     (embedWithTurningRepair);
  *  3. validation of the labeling: each chart of genus 0, every boundary loop with >= 4
  *     corners, corners of exactly three charts, no pinched chart, no opposite labels meeting,
  *     no polycube edge whose two end corners lie on one plane (charts of one axis that share
@@ -264,8 +269,14 @@ int repairTurning(const PolycubeMesh& mesh, const std::vector<double>& deformed,
 
 /// The last resort of embedWithRelabeling: where `labels` has charts that turn wrongly under the
 /// voted plane orders (votedTurningIssues in `target`), repairTurning relabels them and
-/// embedWithRelabeling runs on the result (whose turning error is lower, so the recursion ends);
-/// its result replaces `res` if it is valid or has fewer flipped triangles.
+/// embedWithRelabeling runs on the result (whose turning error is lower, so the recursion ends).
+/// Where that P0 is valid, level bands are tried to lower its distortion: per axis, the largest
+/// chart of each of its two labels has the triangles between 0.2 and 0.7 of its level range
+/// along its axis (from the inside) relabelled to the nearest label of the other axes (a chart
+/// spanning parts of the surface at different levels is split into parts on planes that can
+/// lie apart), the labeling is repaired (chords, searchLabeling, repairTurning) and embedded;
+/// the valid map of the lowest mean angle plus area distortion is kept. The result replaces
+/// `res` if it is valid or has fewer flipped triangles.
 void embedWithTurningRepair(const PolycubeMesh& mesh, const std::vector<int>& labels,
   const std::vector<double>& target, const PolycubeParams& params, int maximumEmbeddings,
   const ProgressFunction& progress, PolycubeResult& res);
@@ -280,9 +291,10 @@ void embedWithTurningRepair(const PolycubeMesh& mesh, const std::vector<int>& la
 /// neighbours within 1-2 rings take its label), then such moves one spot at a time. Only moves
 /// that keep the labeling valid are embedded; the first that lowers the number of flips is
 /// kept. It stops when P0 is valid, when no move helps, after four embeddings in a row without
-/// progress, or after `maximumEmbeddings` embeddings (at most 2e5 / triangles, at least 4). The
-/// result's `labels` is the labeling it embeds; where P0 is not valid, its issues include the
-/// facing sides left.
+/// progress, or after `maximumEmbeddings` embeddings (at most 2e5 / triangles, at least 4).
+/// Where P0 is still not valid, embedWithTurningRepair (charts turning wrongly under the voted
+/// plane orders relabeled, then this function again on the result). The result's `labels` is
+/// the labeling it embeds; where P0 is not valid, its issues include the facing sides left.
 PolycubeResult embedWithRelabeling(const PolycubeMesh& mesh, const std::vector<int>& labels,
   const std::vector<double>& target, const PolycubeParams& params, int maximumEmbeddings = 20,
   const ProgressFunction& progress = nullptr);

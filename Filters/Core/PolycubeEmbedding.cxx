@@ -2188,6 +2188,20 @@ PolycubeResult computePolycube(const std::vector<double>& xyz, const std::vector
                r.areaDistortionMean < best.areaDistortionMean) ||
               (best.angleDistortionMax > 30 && r.angleDistortionMax < best.angleDistortionMax)))
         : (r.ok() && (r.valid || !have || !best.ok()));
+      // A cube that squeezes whole parts of the surface (mean area distortion above 1000:
+      // blub's fins and tail, armadillo's limbs; the quad mesh then misses them) loses to a valid
+      // shape-following map whose distortion reduction (step 4e) brings its mean area
+      // distortion below a hundredth of the cube's: the comparison above, before 4e, sees
+      // only the shape map's nearly degenerate triangles, which 4e removes.
+      if (better && best.valid && r.areaDistortionMean > 1000)
+      {
+        PolycubeResult reduced = best;
+        reduceMapDistortion(mesh, reduced, params, progress);
+        if (reduced.valid && 100 * reduced.areaDistortionMean < r.areaDistortionMean)
+        {
+          return reduced;
+        }
+      }
       if (better)
       {
         r.deformed = std::move(d);

@@ -881,6 +881,11 @@ PolycubeResult embedWithRelabeling(const PolycubeMesh& mesh, const std::vector<i
   }
   if (res.ok() && !res.valid)
   {
+    // Charts that turn wrongly under the voted plane orders (blub's fins): relabeled, embedded.
+    embedWithTurningRepair(mesh, labels, target, params, maximumEmbeddings, progress, res);
+  }
+  if (res.ok() && !res.valid)
+  {
     // Say where the labeling gives a chart zero width (the flips there are the labeling's).
     const std::vector<ChartIssue> facing = facingSideIssues(mesh, res.charts, target);
     res.issues.insert(res.issues.end(), facing.begin(), facing.end());

@@ -69,6 +69,74 @@ std::vector<std::int64_t> ringsInto(const PolycubeMesh& mesh, const ChartStructu
   }
   return out;
 }
+
+/// Level band of chart c: its triangles whose centroid level along the chart's axis (in
+/// `deformed`) lies between the fractions f1 and f2 of its range, counted from the inside (the
+/// side the label points away from), each take the label of the other two axes nearest to its
+/// normal. A chart that covers parts of the surface at very different levels (blub's sides: the
+/// body, the tail and the dorsal fin, all on one plane) is so split into parts whose planes can
+/// lie apart, joined by steps.
+void relabelLevelBand(const PolycubeMesh& mesh, const std::vector<double>& deformed,
+  const std::vector<std::array<double, 3>>& normals, const ChartStructure& cs, int c, double f1,
+  double f2, std::vector<int>& labels)
+{
+  const std::int64_t nt = static_cast<std::int64_t>(mesh.tris.size());
+  const int lc = cs.chartLabel[c], ax = labelAxis(lc);
+  auto level = [&](std::int64_t t) {
+    return (deformed[3 * mesh.tris[t][0] + ax] + deformed[3 * mesh.tris[t][1] + ax] +
+             deformed[3 * mesh.tris[t][2] + ax]) /
+      3.0;
+  };
+  double lo = std::numeric_limits<double>::max(), hi = -lo;
+  for (std::int64_t t = 0; t < nt; ++t)
+  {
+    if (cs.chartOfTriangle[t] == c)
+    {
+      lo = std::min(lo, level(t));
+      hi = std::max(hi, level(t));
+    }
+  }
+  if (!(hi > lo))
+  {
+    return;
+  }
+  for (std::int64_t t = 0; t < nt; ++t)
+  {
+    if (cs.chartOfTriangle[t] != c)
+    {
+      continue;
+    }
+    const double f = (labelSign(lc) > 0 ? level(t) - lo : hi - level(t)) / (hi - lo);
+    if (f < f1 || f > f2)
+    {
+      continue;
+    }
+    int best = -1;
+    double nearest = -2;
+    for (int l = 0; l < 6; ++l)
+    {
+      const double dot = labelSign(l) * normals[t][labelAxis(l)];
+      if (labelAxis(l) != ax && dot > nearest)
+      {
+        nearest = dot;
+        best = l;
+      }
+    }
+    labels[t] = best;
+  }
+}
+
+std::vector<std::array<double, 3>> triangleNormals(
+  const PolycubeMesh& mesh, const std::vector<double>& x)
+{
+  const std::int64_t nt = static_cast<std::int64_t>(mesh.tris.size());
+  std::vector<std::array<double, 3>> normals(nt);
+  for (std::int64_t t = 0; t < nt; ++t)
+  {
+    triangleNormal(x, mesh.tris[t], normals[t].data());
+  }
+  return normals;
+}
 }
 
 int repairTurning(const PolycubeMesh& mesh, const std::vector<double>& deformed, double ell,
@@ -332,6 +400,79 @@ void embedWithTurningRepair(const PolycubeMesh& mesh, const std::vector<int>& la
     return;
   }
   PolycubeResult r = embedWithRelabeling(mesh, trial, target, params, maximumEmbeddings, progress);
+  if (r.ok() && r.valid)
+  {
+    // On the valid map: per axis, the largest charts of its two labels split by their level
+    // bands (fractions 0.2-0.7 from the inside) at once, the labeling repaired (chord repairs,
+    // the labeling search, repairTurning), embedded; the valid result of the lowest mean angle
+    // plus area distortion is kept if it is below the map's. blub: its sides (+X, -X) cover
+    // the body, the tail and the dorsal fin on one plane each, which squeezed P0 to one lattice
+    // step in x; split, the tail gets its own planes (angle mean 505 -> 2.4, area 1039 -> 5.6
+    // before step 4e). One side alone leaves the other turning wrongly.
+    const double ell = labelingBoundaryWeight(mesh, params);
+    const std::vector<std::array<double, 3>> normals = triangleNormals(mesh, target);
+    const ChartStructure rc = analyzeCharts(mesh, r.labels);
+    const std::size_t facing = facingSideIssues(mesh, rc, target).size();
+    PolycubeResult best;
+    double bestScore = r.angleDistortionMean + r.areaDistortionMean;
+    for (int d = 0; d < 3; ++d)
+    {
+      int largest[2] = { -1, -1 };
+      for (int c = 0; c < rc.numberOfCharts(); ++c)
+      {
+        const int side = rc.chartLabel[c] % 2;
+        if (labelAxis(rc.chartLabel[c]) == d &&
+          (largest[side] < 0 || rc.chartArea[c] > rc.chartArea[largest[side]]))
+        {
+          largest[side] = c;
+        }
+      }
+      if (largest[0] < 0 || largest[1] < 0)
+      {
+        continue;
+      }
+      std::vector<int> band = r.labels;
+      for (int c : largest)
+      {
+        relabelLevelBand(mesh, target, normals, rc, c, 0.2, 0.7, band);
+      }
+      ChartStructure bc = analyzeCharts(mesh, band);
+      for (int round = 0; round < 10 && !bc.issues.empty(); ++round)
+      {
+        if (!repairChords(mesh, bc, band, true))
+        {
+          break;
+        }
+        bc = analyzeCharts(mesh, band);
+      }
+      for (int round = 0; round < 4 && !bc.issues.empty(); ++round)
+      {
+        searchLabeling(mesh, target, ell, band, 50);
+        bc = analyzeCharts(mesh, band);
+      }
+      if (!bc.issues.empty() || repairTurning(mesh, target, ell, band) != 0)
+      {
+        continue;
+      }
+      bc = analyzeCharts(mesh, band);
+      if (!bc.issues.empty() || facingSideIssues(mesh, bc, target).size() > facing)
+      {
+        continue;
+      }
+      PolycubeResult rb =
+        embedWithRelabeling(mesh, band, target, params, maximumEmbeddings, progress);
+      const double score = rb.angleDistortionMean + rb.areaDistortionMean;
+      if (rb.ok() && rb.valid && score < bestScore)
+      {
+        bestScore = score;
+        best = std::move(rb);
+      }
+    }
+    if (best.ok() && best.valid)
+    {
+      r = std::move(best);
+    }
+  }
   if (r.ok() && (r.valid || r.flippedTriangles < res.flippedTriangles))
   {
     res = std::move(r);

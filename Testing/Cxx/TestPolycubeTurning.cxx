@@ -7,8 +7,9 @@
 //   bottom and outer side belong to them (measured: 3 loops, turning 12, 8, 8 instead of 4,
 //   total error 16; each wrong loop meets a chart twice); repairTurning removes both fins
 //   (error 16 -> 0, 667 triangles relabelled, 22 -> 14 charts), the labeling stays valid
-//   without facing sides, and the relabel-and-embed of the result gives a valid P0 (0 flips;
-//   the labeling before it embeds with 811);
+//   without facing sides; embedWithTurningRepair from the given labeling's embedding (848
+//   flips) gives a valid P0 whose sides the level bands split (13 charts, angle / area
+//   distortion mean 2.38 / 5.64 before step 4e);
 // - bunny, bob, kitten (valid maps): no such chart, and repairTurning changes nothing.
 // Skipped (125) when the shared models are absent.
 #include "HexShellSurfaceTools.h"
@@ -107,14 +108,26 @@ int TestPolycubeTurning(int, char*[])
     ok &= checkRange(
       name + ": charts after the repair", rc.numberOfCharts(), 10, cs.numberOfCharts() - 1);
     ok &= checkRange(name + ": triangles relabelled", static_cast<double>(changed), 100, 2000);
-    const hexshell::PolycubeResult res =
-      hexshell::embedWithRelabeling(mesh, repaired, deformed, params);
-    std::cout << name << ": embedded: " << res.flippedTriangles << " flipped, valid " << res.valid
-              << "\n";
+    // The last resort of the relabel-and-embed, from the given labeling's embedding: the
+    // repair, its relabel-and-embed, then the level bands on the valid map.
+    hexshell::PolycubeResult res = hexshell::computeEmbedding(mesh, labels, deformed, params);
+    const std::int64_t flipsBefore = res.flippedTriangles;
+    hexshell::embedWithTurningRepair(mesh, labels, deformed, params, 20, nullptr, res);
+    std::cout << name << ": " << flipsBefore << " flipped before; after: " << res.flippedTriangles
+              << " flipped, valid " << res.valid << ", " << res.charts.numberOfCharts()
+              << " charts, angle mean " << res.angleDistortionMean << ", area mean "
+              << res.areaDistortionMean << "\n";
+    ok &= checkRange(
+      name + ": flips of the given labeling", static_cast<double>(flipsBefore), 100, 1e5);
     ok &= check(name + ": P0 valid", res.ok() && res.valid);
     ok &= checkNear(name + ": flipped triangles", static_cast<double>(res.flippedTriangles), 0, 0);
     ok &=
       checkNear(name + ": off-plane triangles", static_cast<double>(res.offPlaneTriangles), 0, 0);
+    // The level bands split the sides (measured 13 charts, angle mean 2.38, area mean 5.64
+    // before step 4e; without them 14 charts, 505 and 1039: P0 one lattice step wide in x).
+    ok &= checkRange(name + ": charts", res.charts.numberOfCharts(), 10, 20);
+    ok &= checkRange(name + ": angle distortion mean", res.angleDistortionMean, 1, 4);
+    ok &= checkRange(name + ": area distortion mean", res.areaDistortionMean, 1, 10);
   }
   if (!any)
   {
