@@ -259,11 +259,15 @@ std::vector<ChartIssue> votedTurningIssues(const PolycubeMesh& mesh, const Chart
 /// in `deformed`) of a valid labeling: around each such chart C and each chart n along its
 /// loop, the moves "n takes C's label", "n takes the label of one of its neighbours", "C's
 /// triangles within k rings of n take n's label" and "n's triangles within k rings of C take
-/// C's label" (k = 1, 2, 3, 5, 8), each followed by chord repairs, are scored; the move that
-/// keeps the labeling valid, adds no facing sides (facingSideIssues) and lowers the total
-/// turning error most (then the labeling energy: fidelity to the normals of `deformed` plus
-/// `ell` times the boundary length) is applied, up to `maximumMoves` times. Returns the turning
-/// error left (-1 if the given labeling is not valid; it is then left as it is).
+/// C's label" (k = 1, 2, 3, 5, 8), and, where the loop meets a chart m twice, the excursion
+/// between the two meetings (the charts it passes the shorter way round plus the charts they
+/// enclose with C and m: a protrusion such as blub's fins) taking C's label, m's, or per chart
+/// the nearer of the two, each followed by chord repairs (and, for an excursion, the labeling
+/// search), are scored; the move that keeps the labeling valid, adds no facing sides
+/// (facingSideIssues) and lowers the total turning error most is applied, among equals an
+/// excursion move first, then the lowest labeling energy (fidelity to the normals of
+/// `deformed` plus `ell` times the boundary length), up to `maximumMoves` times. Returns the
+/// turning error left (-1 if the given labeling is not valid; it is then left as it is).
 int repairTurning(const PolycubeMesh& mesh, const std::vector<double>& deformed, double ell,
   std::vector<int>& labels, int maximumMoves = 8);
 
