@@ -16,6 +16,11 @@
  *     (inner chart edges between two points of one polycube edge, which collapse on P0);
  *     where issues remain, a local search (searchLabeling) tries moves around each one and
  *     keeps the move that leaves the fewest issues, the cheapest in energy among equals;
+ *     (not in the pipeline yet: where the relabel-and-embed of step 4 leaves flips and charts
+ *     turn wrongly under the plane orders the target's convexity votes for, a chart winding
+ *     once more around a fin, embedWithTurningRepair relabels them, repairTurning in
+ *     PolycubeTurningRepair.cxx, and splits the largest charts of an axis by level bands; it
+ *     gives blub a valid map, but one whose quad mesh and sweep are worse than the cube's);
  *  3. validation of the labeling: each chart of genus 0, every boundary loop with >= 4
  *     corners, corners of exactly three charts, no pinched chart, no opposite labels meeting,
  *     no polycube edge whose two end corners lie on one plane (charts of one axis that share
@@ -248,6 +253,53 @@ std::vector<int> computeCubeLabeling(const PolycubeMesh& mesh, std::vector<doubl
 PolycubeResult computeEmbedding(const PolycubeMesh& mesh, const std::vector<int>& labels,
   const std::vector<double>& target, const PolycubeParams& params,
   const ProgressFunction& progress = nullptr);
+
+/// Charts whose polygon turns wrongly under the plane orders that the convexity of `target`
+/// votes for (each plane relation oriented as the polycube edges between its two planes say,
+/// before computeEmbedding reverses any to repair the turning): a loop of a chart's boundary
+/// that does not turn +4 quarter turns (outer loop) or -4 (hole), counting +1 at each left and
+/// -1 at each right corner. Such a chart cannot be embedded without flips under the voted
+/// orders, and reversing an order to repair it moves planes against the target's shape (blub:
+/// charts 0, 2, 10 turn 12, 8, 8; the reversals fold the -Z chart). One issue (Kind::Embedding,
+/// `vertex` a corner of the loop, `related` the neighbour chart of each of the loop's polycube
+/// edges in the loop's order, so a chart the loop meets twice appears twice) per loop;
+/// with `describe`, the reason lists the loop's edges as neighbour (label) and the turn at its
+/// end corner (L, R); `totalError` (if given) receives the sum over the loops of |turning -
+/// required|. Uses only the labels, the plane groups and the target's dihedral signs.
+std::vector<ChartIssue> votedTurningIssues(const PolycubeMesh& mesh, const ChartStructure& cs,
+  const std::vector<double>& target, bool describe = false, int* totalError = nullptr);
+
+/// Relabeling of the charts that turn wrongly under the voted plane orders (votedTurningIssues
+/// in `deformed`) of a valid labeling: around each such chart C and each chart n along its
+/// loop, the moves "n takes C's label", "n takes the label of one of its neighbours", "C's
+/// triangles within k rings of n take n's label" and "n's triangles within k rings of C take
+/// C's label" (k = 1, 2, 3, 5, 8), and, where the loop meets a chart m twice, the excursion
+/// between the two meetings (the charts it passes the shorter way round plus the charts they
+/// enclose with C and m: a protrusion such as blub's fins) taking C's label, m's, or per chart
+/// the nearer of the two, each followed by chord repairs (and, for an excursion, the labeling
+/// search), are scored; the move that keeps the labeling valid, adds no facing sides
+/// (facingSideIssues) and lowers the total turning error most is applied, among equals an
+/// excursion move first, then the lowest labeling energy (fidelity to the normals of
+/// `deformed` plus `ell` times the boundary length), up to `maximumMoves` times. Returns the
+/// turning error left (-1 if the given labeling is not valid; it is then left as it is).
+int repairTurning(const PolycubeMesh& mesh, const std::vector<double>& deformed, double ell,
+  std::vector<int>& labels, int maximumMoves = 8);
+
+/// A last resort after embedWithRelabeling (not called by computePolycube yet: on blub its valid
+/// shape-following map flattens the pectoral fins, whose quads then lie off M0, so the sweep
+/// refines to u/21 and keeps 303 inverted hexes where the cube map gives none; see bench/README,
+/// session 6): where `labels` has charts that turn wrongly under the voted plane orders (votedTurningIssues in `target`), repairTurning relabels them and
+/// embedWithRelabeling runs on the result (whose turning error is lower, so the recursion ends).
+/// Where that P0 is valid, level bands are tried to lower its distortion: per axis, the largest
+/// chart of each of its two labels has the triangles between 0.2 and 0.7 of its level range
+/// along its axis (from the inside) relabelled to the nearest label of the other axes (a chart
+/// spanning parts of the surface at different levels is split into parts on planes that can
+/// lie apart), the labeling is repaired (chords, searchLabeling, repairTurning) and embedded;
+/// the valid map of the lowest mean angle plus area distortion is kept. The result replaces
+/// `res` if it is valid or has fewer flipped triangles.
+void embedWithTurningRepair(const PolycubeMesh& mesh, const std::vector<int>& labels,
+  const std::vector<double>& target, const PolycubeParams& params, int maximumEmbeddings,
+  const ProgressFunction& progress, PolycubeResult& res);
 
 /// computeEmbedding, then, where P0 is not valid and the labeling has sides facing each other on
 /// one plane, repairFacingSides (its labeling is kept if it embeds with fewer flips; the moves

@@ -1044,6 +1044,9 @@ PolycubeResult embedWithRelabeling(const PolycubeMesh& mesh, const std::vector<i
     }
     res = std::move(r);
   }
+  // Not called here yet: embedWithTurningRepair (charts turning wrongly under the voted plane
+  // orders relabeled) gives blub a valid shape-following map, but its quad mesh folds a quad and
+  // the sweep keeps 303 inverted hexes where the cube map gives none (bench/README, session 6).
   if (res.ok() && !res.valid)
   {
     // Say where the labeling gives a chart zero width (the flips there are the labeling's).
