@@ -67,9 +67,9 @@
  * charts; angle / area mean 1.24 / 1.27) and rocker-arm (genus 1, 29 charts; 1.55 / 3.01, its
  * quads fold in two charts until vtkPolycubeQuadMesher untangles them); blub, fandisk and
  * armadillo through the cube fallback (6 charts, 8 corners; fandisk angle / area mean
- * 1.02 / 1.63, while blub's and armadillo's limbs get few, large quads). Not yet on fertility
- * (genus 4: its labeling passes every check but 15 triangles flip in the embedding, at
- * single-triangle corners of 270 degrees and two charts that wind wrongly) and the skull.
+ * 1.02 / 1.63, while blub's and armadillo's limbs get few, large quads); fertility (genus 4,
+ * 37 charts, 78 corners; angle / area mean 1.42 / 1.35, after session 6's wider facing-side
+ * rule and second relabel pass). Not yet on the skull (99 charts, issues left).
  *
  * @warning Where no valid polycube results (for instance a labeling with a corner of four
  * charts, a chart around a handle, or flipped triangles that the untangling cannot remove),
