@@ -265,11 +265,19 @@ int vtkHexShellMesher::RequestData(
   addDouble(times, "TimePolycubeMap", elapsed());
 
   // Phase 2: the quad mesh of M0 (automatic size: the lattice may be refined in phase 6).
+  // A refined lattice (u / k) gets k times the quad smoothing iterations (at most 100), so that
+  // the smoothing still reaches as far on M0, where the map follows the shape (more than 6
+  // charts: M0's creases then lie mostly along chart boundaries, which the smoothing keeps).
+  // On the single cube, creases cross the charts and more smoothing pulls quads over them
+  // (fandisk -1%: inverted hexes), so there the smoothing stays as it is.
+  vtkDataArray* chartsArray = mapped->GetFieldData()->GetArray("NumberOfCharts");
+  const bool shapeFollowing = chartsArray && chartsArray->GetTuple1(0) > 6;
   begin(0.1, 0.15, "Quad mesh");
   vtkNew<vtkPolycubeQuadMesher> quadMesher;
   monitor.Attach(quadMesher);
   quadMesher->SetInputData(mapped);
   quadMesher->SetTargetEdgeLength(this->TargetEdgeLength);
+  const int baseSmoothing = quadMesher->GetSmoothingIterations();
   quadMesher->Update();
   double timeQuads = elapsed();
   if (failed(2, "PolycubeQuadMesh", quadMesher->GetOutput(), ""))
@@ -387,8 +395,7 @@ int vtkHexShellMesher::RequestData(
     // the chords', e.g. quads that do not follow M0 at all; see QuadsFarFromM0).
     const bool converging = round == 0 || volumeError < (2.0 / 3.0) * previousError;
     previousError = volumeError;
-    if (!refining || volumeError <= this->MaximumVolumeError || k == 0 || round >= 3 ||
-      !converging)
+    if (!refining || volumeError <= this->MaximumVolumeError || k == 0 || round >= 3 || !converging)
     {
       break;
     }
@@ -404,6 +411,10 @@ int vtkHexShellMesher::RequestData(
     }
     begin(0.85, 1.0, "Hex sweep (finer quads)");
     quadMesher->SetTargetEdgeLength(u / next);
+    if (shapeFollowing)
+    {
+      quadMesher->SetSmoothingIterations(std::min(100, baseSmoothing * next));
+    }
     quadMesher->Update();
     timeQuads += elapsed();
     if (failed(2, "PolycubeQuadMesh", quadMesher->GetOutput(), ""))
@@ -470,6 +481,10 @@ int vtkHexShellMesher::RequestData(
   refined->SetName("LatticeRefinement");
   refined->InsertNextValue(refinement);
   fd->AddArray(refined);
+  vtkNew<vtkIntArray> smoothing;
+  smoothing->SetName("QuadSmoothingIterations");
+  smoothing->InsertNextValue(quadMesher->GetSmoothingIterations());
+  fd->AddArray(smoothing);
   addDouble(fd, "VolumeError", volumeError);
   output->SetFieldData(fd);
   this->Internal->Shell = offset->GetOutput();

@@ -24,6 +24,8 @@
  *   `Genus` (int, M0's), `NumberOfTetPoints`, `NumberOfTets`, `HexesPerLayer` (vtkIdType),
  *   `NumberOfQuads` (= HexesPerLayer), `LatticeSpacing` (double, the quad mesh's),
  *   `LatticeRefinement` (int k: the quad lattice spacing is the polycube's u / k),
+ *   `QuadSmoothingIterations` (int, of the final quad mesh: vtkPolycubeQuadMesher's default
+ *   10, times k on a refined lattice of a shape-following map, at most 100),
  *   `VolumeError` (double, |hex volume - shell volume| / shell volume),
  *   `InputPolycubeMapUsed` (int 1 when the input's own polycube map was used, see
  *   UseInputPolycubeMap).
@@ -122,7 +124,11 @@ public:
    * coarse for the shell's thickness, it is refined (spacing u / k, k = 2, 3, ...; up to
    * three refinements and 2e6 quads, and while each one cuts the error by a third) until the
    * volume is within this tolerance. 0 = never
-   * refine. Default: 0.015 (a margin under the project's 2% target).
+   * refine. Default: 0.015 (a margin under the project's 2% target). A refined lattice of a
+   * shape-following map (more than 6 charts) gets k times the quad smoothing iterations (at
+   * most 100), so that the smoothing reaches as far on M0 as on the coarse lattice (fertility
+   * -1%: mean scaled Jacobian 0.896 -> 0.908); the single cube's stays at 10, as more
+   * smoothing pulls its quads over creases that cross its charts (fandisk -1% then inverts).
    */
   vtkSetClampMacro(MaximumVolumeError, double, 0.0, 1.0);
   vtkGetMacro(MaximumVolumeError, double);

@@ -23,6 +23,7 @@
 #include "vtkPolyData.h"
 #include "vtkUnstructuredGrid.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 
@@ -90,6 +91,16 @@ bool judge(vtkPolyData* surface, const std::string& name, double sign, int expec
   ok &= checkNear(what + ": field InputPolycubeMapUsed",
     fd->GetArray("InputPolycubeMapUsed")->GetTuple1(0), expectGivenMap, 0);
   ok &= checkNear(what + ": field Genus", fd->GetArray("Genus")->GetTuple1(0), rep.genus, 0);
+  // The quad smoothing: 10 iterations (vtkPolycubeQuadMesher's default) times the lattice
+  // refinement k on a shape-following map (more than 6 charts), at most 100; 10 otherwise.
+  vtkDataArray* smoothing = fd->GetArray("QuadSmoothingIterations");
+  if (check(what + ": field QuadSmoothingIterations", smoothing != nullptr))
+  {
+    const int k = static_cast<int>(fd->GetArray("LatticeRefinement")->GetTuple1(0));
+    const bool shapeFollowing = !expectGivenMap && k > 1;
+    ok &= checkNear(what + ": QuadSmoothingIterations = 10 k (refined shape map) or 10",
+      smoothing->GetTuple1(0), shapeFollowing ? std::min(100, 10 * k) : 10, 0);
+  }
   ok &= checkNear(what + ": field HexesPerLayer", fd->GetArray("HexesPerLayer")->GetTuple1(0),
     double(c.hexesPerLayer), 0);
   return ok;
