@@ -222,6 +222,20 @@ struct PlaneRelation
   int orientation;       ///< +1: plane lo below plane hi on P0, -1: above
 };
 
+/// The index in `relations` of the relation between planes lo < hi of axis t (out of nc plane
+/// groups), added with no votes (orientation +1) where it is new.
+int relationIndex(std::vector<PlaneRelation>& relations, std::map<long long, int>& relationOf,
+  int t, int lo, int hi, int nc)
+{
+  const long long key = (static_cast<long long>(t) * (nc + 1) + lo) * (nc + 1) + hi;
+  const auto found = relationOf.emplace(key, static_cast<int>(relations.size()));
+  if (found.second)
+  {
+    relations.push_back({ t, lo, hi, 0.0, 0.0, 1 });
+  }
+  return found.first->second;
+}
+
 /// Orientations of the plane relations (the directions of the polycube edges). Each starts
 /// from its vote (the convexity of the target along its edges); then, where a chart's polygon
 /// would not turn once around positively (a rectilinear polygon turns +4 quarter turns along
@@ -954,19 +968,7 @@ std::vector<PlaneRelation> votedRelations(const PolycubeMesh& mesh, const ChartS
     const double cross = labelSign(la) * labelSign(lb) * (((a + 1) % 3 == b) ? 1.0 : -1.0);
     const bool up = cv != 0 ? (cross * cv > 0) : dt > 0;
     const int lo = std::min(g0, g1), hi = std::max(g0, g1);
-    const long long key = (static_cast<long long>(t) * (nc + 1) + lo) * (nc + 1) + hi;
-    auto it = relationOf.find(key);
-    int r = 0;
-    if (it == relationOf.end())
-    {
-      r = static_cast<int>(relations.size());
-      relationOf.emplace(key, r);
-      relations.push_back({ t, lo, hi, 0.0, 0.0, 1 });
-    }
-    else
-    {
-      r = it->second;
-    }
+    const int r = relationIndex(relations, relationOf, t, lo, hi, nc);
     const int sense = g0 == lo ? 1 : -1;
     const double strength = std::abs(cv) > 0 ? std::abs(cv) : 1e-6 * std::abs(dt);
     relations[r].vote += strength * (up ? sense : -sense);
@@ -1437,19 +1439,7 @@ PolycubeResult computeEmbedding(const PolycubeMesh& mesh, const std::vector<int>
     // clearly the target turns at it.
     {
       const int lo = std::min(g0, g1), hi = std::max(g0, g1);
-      const long long key = (static_cast<long long>(t) * (nc + 1) + lo) * (nc + 1) + hi;
-      auto it = relationOf.find(key);
-      int r = 0;
-      if (it == relationOf.end())
-      {
-        r = static_cast<int>(relations.size());
-        relationOf.emplace(key, r);
-        relations.push_back({ t, lo, hi, 0.0, 0.0, 1 });
-      }
-      else
-      {
-        r = it->second;
-      }
+      const int r = relationIndex(relations, relationOf, t, lo, hi, nc);
       const int sense = g0 == lo ? 1 : -1; // sigma = sense * orientation of r
       const double strength = std::abs(cv) > 0 ? std::abs(cv) : 1e-6 * std::abs(dt);
       relations[r].vote += strength * (upG ? sense : -sense);
