@@ -207,6 +207,12 @@ double labelingBoundaryWeight(const PolycubeMesh& mesh, const PolycubeParams& pa
 std::vector<int> computeLabeling(const PolycubeMesh& mesh, const PolycubeParams& params,
   std::vector<double>& deformed, const ProgressFunction& progress = nullptr);
 
+/// Triangles within `rings` vertex rings of the `seeds` (not the seeds themselves) for which
+/// `allowed` holds, in breadth-first order; `mark` (one per triangle, all 0) is left all 0.
+std::vector<std::int64_t> trianglesWithinRings(const PolycubeMesh& mesh,
+  std::vector<std::int64_t> seeds, int rings, const std::function<bool(std::int64_t)>& allowed,
+  std::vector<char>& mark);
+
 /// Local search on a labeling whose repairs left issues (step 2b): around each issue, moves
 /// that give a set of triangles one label (a vertex's k-ring or the part of it in one chart, a
 /// whole chart, a chart grown into a neighbour by a few rings; for opposite labels side by

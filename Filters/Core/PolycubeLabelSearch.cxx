@@ -55,9 +55,11 @@ struct SearchState
   }
 };
 
-/// Triangles within `rings` vertex rings of the seed triangles.
-std::vector<std::int64_t> grow(const PolycubeMesh& mesh, std::vector<std::int64_t> seeds,
-  int rings, const std::function<bool(std::int64_t)>& allowed, std::vector<char>& mark)
+}
+
+std::vector<std::int64_t> trianglesWithinRings(const PolycubeMesh& mesh,
+  std::vector<std::int64_t> seeds, int rings, const std::function<bool(std::int64_t)>& allowed,
+  std::vector<char>& mark)
 {
   std::vector<std::int64_t> out;
   for (std::int64_t t : seeds)
@@ -94,7 +96,6 @@ std::vector<std::int64_t> grow(const PolycubeMesh& mesh, std::vector<std::int64_
     mark[t] = 0;
   }
   return out;
-}
 }
 
 std::vector<ChartIssue> singleTriangleCornerIssues(const PolycubeMesh& mesh,
@@ -210,7 +211,8 @@ int searchLabeling(const PolycubeMesh& mesh, const std::vector<double>& deformed
       for (int k = 0; k <= 3; ++k)
       {
         std::vector<std::int64_t> ring = seeds;
-        const auto more = grow(mesh, seeds, k, [](std::int64_t) { return true; }, mark);
+        const auto more = trianglesWithinRings(
+          mesh, seeds, k, [](std::int64_t) { return true; }, mark);
         ring.insert(ring.end(), more.begin(), more.end());
         for (int l = 0; l < 6; ++l)
         {
@@ -260,10 +262,12 @@ int searchLabeling(const PolycubeMesh& mesh, const std::vector<double>& deformed
         // Grow c into n, and n into c, by a few rings.
         for (int k : { 1, 2, 4 })
         {
-          out.push_back({ grow(mesh, chartTris[c], k,
+          out.push_back({ trianglesWithinRings(
+                            mesh, chartTris[c], k,
                             [&](std::int64_t t) { return cs.chartOfTriangle[t] == n; }, mark),
             cs.chartLabel[c], {} });
-          out.push_back({ grow(mesh, chartTris[n], k,
+          out.push_back({ trianglesWithinRings(
+                            mesh, chartTris[n], k,
                             [&](std::int64_t t) { return cs.chartOfTriangle[t] == c; }, mark),
             cs.chartLabel[n], {} });
         }
@@ -279,9 +283,9 @@ int searchLabeling(const PolycubeMesh& mesh, const std::vector<double>& deformed
         const int x = pair[side], y = pair[1 - side];
         for (int k : { 1, 2, 3 })
         {
-          const auto band =
-            grow(mesh, chartTris[y], k, [&](std::int64_t t) { return cs.chartOfTriangle[t] == x; },
-              mark);
+          const auto band = trianglesWithinRings(
+            mesh, chartTris[y], k, [&](std::int64_t t) { return cs.chartOfTriangle[t] == x; },
+            mark);
           for (int l = 0; l < 6; ++l)
           {
             if (labelAxis(l) != labelAxis(cs.chartLabel[x]))
@@ -304,7 +308,8 @@ int searchLabeling(const PolycubeMesh& mesh, const std::vector<double>& deformed
           out.push_back({ chartTris[x], cs.chartLabel[y], {} });
           for (int k : { 1, 2, 4 })
           {
-            out.push_back({ grow(mesh, chartTris[y], k,
+            out.push_back({ trianglesWithinRings(
+                              mesh, chartTris[y], k,
                               [&](std::int64_t t) { return cs.chartOfTriangle[t] == x; }, mark),
               cs.chartLabel[y], {} });
           }
@@ -320,7 +325,8 @@ int searchLabeling(const PolycubeMesh& mesh, const std::vector<double>& deformed
       for (int k = 0; k <= 3; ++k)
       {
         std::vector<std::int64_t> ring = seeds;
-        const auto more = grow(mesh, seeds, k, [](std::int64_t) { return true; }, mark);
+        const auto more = trianglesWithinRings(
+          mesh, seeds, k, [](std::int64_t) { return true; }, mark);
         ring.insert(ring.end(), more.begin(), more.end());
         std::sort(ring.begin(), ring.end());
         ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
@@ -351,7 +357,8 @@ int searchLabeling(const PolycubeMesh& mesh, const std::vector<double>& deformed
       for (int k = 0; k <= 2; ++k)
       {
         std::vector<std::int64_t> ring = seeds;
-        const auto more = grow(mesh, seeds, k, [](std::int64_t) { return true; }, mark);
+        const auto more = trianglesWithinRings(
+          mesh, seeds, k, [](std::int64_t) { return true; }, mark);
         ring.insert(ring.end(), more.begin(), more.end());
         for (int x : cs.chartsOfVertex[is.otherVertex])
         {
@@ -793,14 +800,15 @@ PolycubeResult embedWithRelabeling(const PolycubeMesh& mesh, const std::vector<i
         }
         else if (kind < 2)
         {
-          set = grow(mesh, std::vector<std::int64_t>(1, t0), kind + 1,
+          set = trianglesWithinRings(
+            mesh, std::vector<std::int64_t>(1, t0), kind + 1,
             [&](std::int64_t t) { return cs.chartOfTriangle[t] != c0; }, mark);
         }
         else
         {
           set.assign(1, t0);
-          const auto more = grow(mesh, set, kind - 2,
-            [&](std::int64_t t) { return cs.chartOfTriangle[t] == c0; }, mark);
+          const auto more = trianglesWithinRings(
+            mesh, set, kind - 2, [&](std::int64_t t) { return cs.chartOfTriangle[t] == c0; }, mark);
           set.insert(set.end(), more.begin(), more.end());
           label = -1;
           for (int i = 0; i < 3 && label < 0; ++i)
@@ -835,8 +843,8 @@ PolycubeResult embedWithRelabeling(const PolycubeMesh& mesh, const std::vector<i
         }
         ++applied;
         // The flipped triangles near this spot are handled by the same move.
-        for (std::int64_t t : grow(mesh, std::vector<std::int64_t>(1, t0), 3,
-               [](std::int64_t) { return true; }, mark))
+        for (std::int64_t t : trianglesWithinRings(
+               mesh, std::vector<std::int64_t>(1, t0), 3, [](std::int64_t) { return true; }, mark))
         {
           handled[t] = 1;
         }
@@ -870,13 +878,14 @@ PolycubeResult embedWithRelabeling(const PolycubeMesh& mesh, const std::vector<i
              stall < maximumStall; ++k)
         {
           std::vector<std::int64_t> ring(1, t0);
-          const auto more = grow(
+          const auto more = trianglesWithinRings(
             mesh, ring, k, [&](std::int64_t t) { return cs.chartOfTriangle[t] == c0; }, mark);
           ring.insert(ring.end(), more.begin(), more.end());
           // The other way round: the other charts' triangles near it take the chart's label
           // (a reflex corner whose chart has too few triangles to turn through 270 degrees).
-          const std::vector<std::int64_t> outside = grow(mesh, std::vector<std::int64_t>(1, t0),
-            k + 1, [&](std::int64_t t) { return cs.chartOfTriangle[t] != c0; }, mark);
+          const std::vector<std::int64_t> outside = trianglesWithinRings(
+            mesh, std::vector<std::int64_t>(1, t0), k + 1,
+            [&](std::int64_t t) { return cs.chartOfTriangle[t] != c0; }, mark);
           std::vector<std::pair<std::vector<std::int64_t>, int>> trials;
           std::set<int> others;
           for (std::int64_t t : ring)

@@ -42,32 +42,8 @@ double labelingEnergy(const PolycubeMesh& mesh, const std::vector<std::array<dou
 std::vector<std::int64_t> ringsInto(const PolycubeMesh& mesh, const ChartStructure& cs,
   const std::vector<std::int64_t>& from, int into, int rings, std::vector<char>& mark)
 {
-  std::vector<std::int64_t> out, frontier = from;
-  for (int r = 0; r < rings && !frontier.empty(); ++r)
-  {
-    std::vector<std::int64_t> next;
-    for (std::int64_t t : frontier)
-    {
-      for (int i = 0; i < 3; ++i)
-      {
-        for (std::int64_t n : mesh.fans[mesh.tris[t][i]])
-        {
-          if (!mark[n] && cs.chartOfTriangle[n] == into)
-          {
-            mark[n] = 1;
-            next.push_back(n);
-            out.push_back(n);
-          }
-        }
-      }
-    }
-    frontier.swap(next);
-  }
-  for (std::int64_t t : out)
-  {
-    mark[t] = 0;
-  }
-  return out;
+  return trianglesWithinRings(
+    mesh, from, rings, [&](std::int64_t n) { return cs.chartOfTriangle[n] == into; }, mark);
 }
 
 /// Level band of chart c: its triangles whose centroid level along the chart's axis (in
