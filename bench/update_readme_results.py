@@ -103,6 +103,17 @@ BEGIN = "<!-- bench_pipeline --table: begin -->"
 END = "<!-- bench_pipeline --table: end -->"
 
 
+def read_block(readme):
+    """README's text before the results block, the block's body, and the text after it."""
+    with open(readme) as f:
+        text = f.read()
+    if BEGIN not in text or END not in text:
+        sys.exit("%s has no markers %r ... %r" % (readme, BEGIN, END))
+    head, rest = text.split(BEGIN, 1)
+    body, tail = rest.split(END, 1)
+    return head, body, tail
+
+
 def main():
     here = os.path.dirname(os.path.abspath(__file__))
     root = os.path.dirname(here)
@@ -118,12 +129,7 @@ def main():
     if args.merge:
         with open(args.merge) as f:
             partial = f.read()
-        with open(args.readme) as f:
-            text = f.read()
-        if BEGIN not in text or END not in text:
-            sys.exit("%s has no markers %r ... %r" % (args.readme, BEGIN, END))
-        head, rest = text.split(BEGIN, 1)
-        body, tail = rest.split(END, 1)
+        head, body, tail = read_block(args.readme)
         body, keys = merge(body, partial)
         when = datetime.datetime.utcfromtimestamp(os.path.getmtime(args.merge))
         runs = ", ".join("%s %s" % k for k in keys)
@@ -146,12 +152,7 @@ def main():
         when = datetime.datetime.utcnow()
     if "| model |" not in table:
         sys.exit("the bench output has no table; nothing changed")
-    with open(args.readme) as f:
-        text = f.read()
-    if BEGIN not in text or END not in text:
-        sys.exit("%s has no markers %r ... %r" % (args.readme, BEGIN, END))
-    head, rest = text.split(BEGIN, 1)
-    _, tail = rest.split(END, 1)
+    head, _, tail = read_block(args.readme)
     note = (" " + args.note.strip()) if args.note.strip() else ""
     block = "%s\n*Made by `bench/update_readme_results.py` (`bench_pipeline --table`) on %s UTC.%s*\n\n%s\n%s" % (
         BEGIN, when.strftime("%Y-%m-%d %H:%M"), note, table.strip(), END)
