@@ -33,6 +33,7 @@
 #include "vtkCellArrayIterator.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
@@ -144,11 +145,7 @@ Extrusion extrude(vtkPolyData* quadMesh, double d, int layers)
     }
   }
   // Oriented as in vtkShellHexSweep: the quads' normals against the extrusion direction.
-  std::vector<double> xyz(3 * static_cast<std::size_t>(np) * 2);
-  for (vtkIdType p = 0; p < 2 * np; ++p)
-  {
-    points->GetPoint(p, &xyz[3 * p]);
-  }
+  const double* xyz = vtkDoubleArray::FastDownCast(points->GetData())->GetPointer(0);
   const bool reverse = hexshell::quadsFaceAgainstSweep(
     quads, [&](std::int64_t v) { return &xyz[3 * v]; },
     [&](std::int64_t v) { return &xyz[3 * (v + np)]; });
