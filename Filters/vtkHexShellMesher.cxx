@@ -477,6 +477,10 @@ int vtkHexShellMesher::RequestData(
   given->SetName("InputPolycubeMapUsed");
   given->InsertNextValue(givenMap ? 1 : 0);
   fd->AddArray(given);
+  vtkNew<vtkIntArray> charts;
+  charts->SetName("PolycubeCharts");
+  charts->InsertNextValue(chartsArray ? static_cast<int>(chartsArray->GetTuple1(0)) : 0);
+  fd->AddArray(charts);
   vtkNew<vtkIntArray> refined;
   refined->SetName("LatticeRefinement");
   refined->InsertNextValue(refinement);

@@ -28,7 +28,8 @@
  *   10, times k on a refined lattice of a shape-following map, at most 100),
  *   `VolumeError` (double, |hex volume - shell volume| / shell volume),
  *   `InputPolycubeMapUsed` (int 1 when the input's own polycube map was used, see
- *   UseInputPolycubeMap).
+ *   UseInputPolycubeMap), `PolycubeCharts` (int, the map's number of charts: 6 for the
+ *   single cube, more where the map follows the shape; 0 if the given map does not say).
  * With the automatic quad size, step 2 and 6 are repeated on a finer lattice while the hexes'
  * volume is farther than MaximumVolumeError from the shell's (see there).
  * Progress runs over the six steps (each step's own progress is forwarded); an error of any

@@ -48,7 +48,9 @@
  *     changing the polycube: projected Newton on a mostly conformal energy from M0,
  *     chart-interior vertices in their planes, edge vertices along their edges, corners fixed,
  *     no step flipping a triangle, kept only if no mean or worst distortion rises (else tried
- *     again with a 5x, then 25x area weight) (PolycubeDistortion.h, reduceMapDistortion);
+ *     again with a 5x, then 25x area weight); a map with a mean area distortion above 100
+ *     (a cube that squeezes limbs) is first tried with the 25x weight and kept where its
+ *     mean area distortion falls tenfold (PolycubeDistortion.h, reduceMapDistortion);
  *  5. check: every triangle on its chart's plane and of positive area seen along its label's
  *     outward axis.
  */

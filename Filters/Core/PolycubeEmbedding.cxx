@@ -2037,24 +2037,43 @@ void reduceMapDistortion(const PolycubeMesh& mesh, PolycubeResult& res, const Po
   // the reduction run again from the same start: fertility's map, w = 0.02: angle mean / max
   // 1.88 / 48.7 -> 1.42 / 24.3 but area 1.39 / 58.5 -> 1.42 / 99.9 (refused); w = 0.1: area
   // 1.35 / 49.4, every measure lower (kept).
+  //
+  // A map that squeezes whole parts of the surface (mean area distortion above 100: the single
+  // cube of blub, 36268, and of the armadillo, 56162, whose fins and limbs get a few lattice
+  // cells, so that their quads no longer follow M0 and the hexes miss 20-32% of the shell's
+  // volume) needs the opposite trade: areas first. There the 25x weight is tried first, with
+  // up to 3x the Newton steps, and kept where it lowers the mean area distortion at least
+  // tenfold and leaves no angle distortion above 30 (where quads can fold, as in
+  // computePolycube's cube rule), even though the mean angle distortion rises: blub's cube
+  // area mean / max 36268 / 5e8 -> 1.50 / 8.9, angle 1.10 / 40.9 -> 1.38 / 11.6 (33 steps);
+  // the armadillo's area 56163 / 4e9 -> 2.58 / 32.6, angle 1.07 / 3.4 -> 1.68 / 9.1.
   double a0 = 0, a0x = 0, r0 = 0, r0x = 0;
   distortion(mesh, res.coordinates, a0, a0x, r0, r0x);
   const double w0 = params.distortionAreaWeight;
-  for (const double w : { w0, 5 * w0, 25 * w0 })
+  const bool squeezed = r0 > 100 && w0 > 0;
+  std::vector<double> weights{ w0, 5 * w0, 25 * w0 };
+  if (squeezed)
   {
+    weights.insert(weights.begin(), 25 * w0);
+  }
+  for (std::size_t attempt = 0; attempt < weights.size(); ++attempt)
+  {
+    const double w = weights[attempt];
+    const bool areaFirst = squeezed && attempt == 0;
+    const bool first = attempt == (squeezed ? 1u : 0u); // the run at the given weight
     std::vector<double> x = res.coordinates;
-    const DistortionReductionResult dr =
-      reduceDistortion(mesh, res.charts, res.labels, x, params.distortionIterations, w);
+    const DistortionReductionResult dr = reduceDistortion(mesh, res.charts, res.labels, x,
+      areaFirst ? 3 * params.distortionIterations : params.distortionIterations, w);
     std::int64_t o = 0, f = 0;
     checkPolycube(mesh, res.labels, x, o, f, nullptr);
-    if (w == w0)
+    if (first)
     {
       res.distortionEnergyBefore = dr.energyBefore;
       res.distortionEnergyAfter = dr.energyBefore;
     }
     if (dr.iterations == 0 || o != 0 || f != 0)
     {
-      if (w == w0)
+      if (first)
       {
         return; // nothing to keep (as before the retries)
       }
@@ -2062,7 +2081,9 @@ void reduceMapDistortion(const PolycubeMesh& mesh, PolycubeResult& res, const Po
     }
     double a1 = 0, a1x = 0, r1 = 0, r1x = 0;
     distortion(mesh, x, a1, a1x, r1, r1x);
-    if (a1 <= a0 && a1x <= a0x && r1 <= r0 && r1x <= r0x)
+    const bool keep =
+      areaFirst ? 10 * r1 <= r0 && a1x <= 30 : a1 <= a0 && a1x <= a0x && r1 <= r0 && r1x <= r0x;
+    if (keep)
     {
       res.coordinates.swap(x);
       // The energies of the weight that was kept (per area, 1 = a similarity keeping areas).

@@ -1,0 +1,38 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkHexShellMesher on a judged model whose polycube is the single cube that squeezes whole
+// parts of the surface: blub at d = +1% of the bounding-box diagonal, L = 3, judged as the
+// targets say (HexShellMesherJudge.h: only hexes, none inverted, mean scaled Jacobian >= 0.9,
+// equal layers, conforming, two closed boundaries of genus 0, hex volume = shell volume within
+// 2%, no quad far from M0). Before the area-first distortion reduction of squeezed maps
+// (reduceMapDistortion, PolycubeDistortion.h) its cube's fins and tail got a few lattice cells
+// (area distortion mean 36268), quads spanned them and the hexes missed 19.8% of the volume;
+// now the cube's area distortion mean is 1.5 and the volume error -1.37% (SJ worst / mean
+// 0.349 / 0.907, 29376 quads at u/6). About 80-100 s on the 2-core machine, hence label "slow"
+// (run by .ci/run, which sets HEXSHELL_RUN_SLOW_TESTS=1; skipped elsewhere).
+#include "HexShellMesherJudge.h"
+#include "HexShellTestUtilities.h"
+
+#include <cstdlib>
+#include <iostream>
+
+using namespace hexshell_test;
+
+int TestHexShellMesherModelsSlow(int, char*[])
+{
+  if (!std::getenv("HEXSHELL_RUN_SLOW_TESTS"))
+  {
+    std::cout << "SKIPPED: set HEXSHELL_RUN_SLOW_TESTS=1 to mesh blub at +1% (about 90 s)\n";
+    return SKIPPED;
+  }
+  const std::string path = modelPath("blub_triangulated.obj");
+  if (path.empty())
+  {
+    return SKIPPED;
+  }
+  auto surface = readSurface(path);
+  bool ok = check("blub read", surface != nullptr);
+  // The map is still the single cube (blub's shape-following labelings do not embed).
+  ok = ok && judgeHexShellMesher(surface, "blub_triangulated.obj", +1, 0, 6);
+  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
+}
