@@ -249,6 +249,7 @@ int vtkHexShellMesher::RequestData(
     vtkNew<vtkPolycubeMap> polycube;
     monitor.Attach(polycube);
     polycube->SetInputData(m0);
+    polycube->SetSqueezedAreaWeight(this->SqueezedAreaWeight);
     polycube->Update();
     vtkDataArray* valid = polycube->GetOutput()->GetFieldData()->GetArray("PolycubeValid");
     if (failed(1, "PolycubeMap", polycube->GetOutput(),
@@ -509,4 +510,5 @@ void vtkHexShellMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "InteriorSeeds: " << (this->InteriorSeeds ? "On" : "Off") << "\n";
   os << indent << "UseInputPolycubeMap: " << this->UseInputPolycubeMap << "\n";
   os << indent << "MaximumVolumeError: " << this->MaximumVolumeError << "\n";
+  os << indent << "SqueezedAreaWeight: " << this->SqueezedAreaWeight << "\n";
 }

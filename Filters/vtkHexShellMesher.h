@@ -135,6 +135,20 @@ public:
   vtkGetMacro(MaximumVolumeError, double);
   ///@}
 
+  ///@{
+  /**
+   * Step 1's vtkPolycubeMap::SqueezedAreaWeight, in [0, 100]: on a map that squeezes fins or
+   * limbs (the single cube of blub or of the armadillo, mean area distortion above 100), the
+   * area weight with which the distortion reduction evens out the areas first. Default: 0.5,
+   * not vtkPolycubeMap's 0.1: the shell needs the squeezed parts covered by quads of the size
+   * of the rest, or the hexes miss their volume. Blub +1% at 0.5: volume -1.37%, 0 inverted
+   * hexes at u/6; at 0.1 the lattice refines to u/10 and the sweep keeps 11 inverted hexes;
+   * without it (0) the hexes miss 19.8% of the volume.
+   */
+  vtkSetClampMacro(SqueezedAreaWeight, double, 0.0, 100.0);
+  vtkGetMacro(SqueezedAreaWeight, double);
+  ///@}
+
   /// The intermediate results of the last run (nullptr before a run or after a failed step).
   vtkUnstructuredGrid* GetTetMesh();
   vtkPolyData* GetQuadMesh();
@@ -153,6 +167,7 @@ protected:
   double TetTargetEdgeLength = 0.0;
   bool InteriorSeeds = true;
   double MaximumVolumeError = 0.015;
+  double SqueezedAreaWeight = 0.5;
   vtkTypeBool UseInputPolycubeMap = 1;
 
 private:

@@ -124,6 +124,7 @@ int vtkPolycubeMap::RequestData(
   params.automaticRetries = this->NumberOfRetries;
   params.cubeFallback = this->CubeFallback;
   params.distortionIterations = this->NumberOfDistortionIterations;
+  params.squeezedAreaWeight = this->SqueezedAreaWeight;
   auto progress = [this](double p, const char* phase) {
     this->SetProgressText(phase);
     this->UpdateProgress(p);
@@ -225,5 +226,6 @@ void vtkPolycubeMap::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfRetries: " << this->NumberOfRetries << "\n";
   os << indent << "CubeFallback: " << (this->CubeFallback ? "On" : "Off") << "\n";
   os << indent << "NumberOfDistortionIterations: " << this->NumberOfDistortionIterations << "\n";
+  os << indent << "SqueezedAreaWeight: " << this->SqueezedAreaWeight << "\n";
   os << indent << "UseInputLabels: " << (this->UseInputLabels ? "On" : "Off") << "\n";
 }

@@ -171,6 +171,21 @@ public:
 
   ///@{
   /**
+   * The area weight that the distortion reduction tries first on a map that squeezes parts of
+   * the surface (mean area distortion above 100: the single cube of blub or of the armadillo,
+   * whose fins and limbs then get a few lattice cells and quads that span them), in [0, 100];
+   * 0 = treat it as any other map (whose reduction is mostly conformal, area weight 0.02).
+   * Kept where the mean area distortion falls at least tenfold with no angle distortion above
+   * 30. Larger evens the areas more and the angles less: blub at 0.1 area / angle mean 2.38 /
+   * 1.22, at 0.5 1.50 / 1.38 (from 36268 / 1.10). Default: 0.1 (the squarer quads);
+   * vtkHexShellMesher asks for 0.5, where the shell's volume needs the fins covered.
+   */
+  vtkSetClampMacro(SqueezedAreaWeight, double, 0.0, 100.0);
+  vtkGetMacro(SqueezedAreaWeight, double);
+  ///@}
+
+  ///@{
+  /**
    * Use a `ChartLabel` cell array of the input as the labeling (instead of computing one).
    * Default: on.
    */
@@ -193,6 +208,7 @@ protected:
   int NumberOfRetries = 3;
   bool CubeFallback = true;
   int NumberOfDistortionIterations = 30;
+  double SqueezedAreaWeight = 0.1;
   bool UseInputLabels = true;
 
 private:

@@ -49,7 +49,7 @@
  *     chart-interior vertices in their planes, edge vertices along their edges, corners fixed,
  *     no step flipping a triangle, kept only if no mean or worst distortion rises (else tried
  *     again with a 5x, then 25x area weight); a map with a mean area distortion above 100
- *     (a cube that squeezes limbs) is first tried with the 25x weight and kept where its
+ *     (a cube that squeezes limbs) is first tried with squeezedAreaWeight and kept where its
  *     mean area distortion falls tenfold (PolycubeDistortion.h, reduceMapDistortion);
  *  5. check: every triangle on its chart's plane and of positive area seen along its label's
  *     outward axis.
@@ -175,6 +175,8 @@ struct PolycubeParams
   int distortionIterations = 30;     ///< Newton steps lowering the distortion of a valid P0
                                      ///< (step 4e, PolycubeDistortion.h; 0 = off)
   double distortionAreaWeight = 0.02;///< weight of the area term against the angles in step 4e
+  double squeezedAreaWeight = 0.1;   ///< step 4e on a map with mean area distortion > 100: the
+                                     ///< area weight tried first (0 = as any other map)
 };
 
 /// Everything the filter needs.

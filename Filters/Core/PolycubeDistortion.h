@@ -61,10 +61,10 @@ DistortionReductionResult reduceDistortion(const PolycubeMesh& mesh, const Chart
  * (the mostly conformal energy trading area for angles), it is run again from the same start
  * with the area weight 5x, then 25x, and the first result that none of them refuses is kept
  * (fertility: kept at 5x). A map that squeezes parts of the surface (mean area distortion above
- * 100: blub's and the armadillo's single cube) is first tried at the 25x weight with 3x the
- * steps, kept where the mean area distortion falls at least tenfold with no angle distortion
- * above 30, although the mean angle distortion rises (blub: area mean 36268 -> 1.50, angle
- * mean 1.10 -> 1.38). computePolycube
+ * 100: blub's and the armadillo's single cube) is first tried at params.squeezedAreaWeight
+ * with 3x the steps, kept where the mean area distortion falls at least tenfold with no angle
+ * distortion above 30, although the mean angle distortion rises (blub at w = 0.5: area mean
+ * 36268 -> 1.50, angle mean 1.10 -> 1.38). computePolycube
  * calls it on the map it returns (after the choice between the shape-following map and the
  * cube, which compares the maps without it), not computeEmbedding.
  */

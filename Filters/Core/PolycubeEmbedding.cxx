@@ -2041,20 +2041,23 @@ void reduceMapDistortion(const PolycubeMesh& mesh, PolycubeResult& res, const Po
   // A map that squeezes whole parts of the surface (mean area distortion above 100: the single
   // cube of blub, 36268, and of the armadillo, 56162, whose fins and limbs get a few lattice
   // cells, so that their quads no longer follow M0 and the hexes miss 20-32% of the shell's
-  // volume) needs the opposite trade: areas first. There the 25x weight is tried first, with
-  // up to 3x the Newton steps, and kept where it lowers the mean area distortion at least
-  // tenfold and leaves no angle distortion above 30 (where quads can fold, as in
-  // computePolycube's cube rule), even though the mean angle distortion rises: blub's cube
-  // area mean / max 36268 / 5e8 -> 1.50 / 8.9, angle 1.10 / 40.9 -> 1.38 / 11.6 (33 steps);
-  // the armadillo's area 56163 / 4e9 -> 2.58 / 32.6, angle 1.07 / 3.4 -> 1.68 / 9.1.
+  // volume) needs the opposite trade: areas first. There params.squeezedAreaWeight is tried
+  // first, with up to 3x the Newton steps, and kept where it lowers the mean area distortion at
+  // least tenfold and leaves no angle distortion above 30 (where quads can fold, as in
+  // computePolycube's cube rule), even though the mean angle distortion rises. At w = 0.1 (the
+  // default): blub's cube area mean / max 36268 / 5e8 -> 2.38 / 30, angle 1.10 / 40.9 -> 1.22 /
+  // 8.0; the armadillo's area 56163 / 4e9 -> 5.07 / 122, angle 1.07 / 3.4 -> 1.42 / 5.7. At
+  // w = 0.5 (what vtkHexShellMesher asks for): blub 1.50 / 8.9 and 1.38 / 11.6 (33 steps), the
+  // armadillo 2.58 / 32.6 and 1.68 / 9.1. The stronger weight covers the fins with quads of
+  // the same size as the rest (the shell's volume), the weaker keeps the quads squarer.
   double a0 = 0, a0x = 0, r0 = 0, r0x = 0;
   distortion(mesh, res.coordinates, a0, a0x, r0, r0x);
   const double w0 = params.distortionAreaWeight;
-  const bool squeezed = r0 > 100 && w0 > 0;
+  const bool squeezed = r0 > 100 && params.squeezedAreaWeight > 0;
   std::vector<double> weights{ w0, 5 * w0, 25 * w0 };
   if (squeezed)
   {
-    weights.insert(weights.begin(), 25 * w0);
+    weights.insert(weights.begin(), params.squeezedAreaWeight);
   }
   for (std::size_t attempt = 0; attempt < weights.size(); ++attempt)
   {

@@ -49,6 +49,10 @@
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>With the automatic quad size: the largest relative difference between the hexes' volume and the shell's. The quads' flat-ish faces are chords of the curved boundaries; a lattice too coarse for the thickness is refined (up to three times) until the volume is within this tolerance. 0 = never refine.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="SqueezedAreaWeight" label="Squeezed Area Weight" command="SetSqueezedAreaWeight" number_of_elements="1" default_values="0.5" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <Documentation>The polycube step's Squeezed Area Weight (PolycubeMap's default is 0.1): on a single-cube map that squeezes fins or limbs, how strongly the areas are evened out first. The shell needs those parts covered by quads of the size of the rest, or the hexes miss their volume (blub +1%: -19.8% without it, -1.4% at 0.5). 0 = off.</Documentation>
+      </DoubleVectorProperty>
       <Hints>
         <ShowInMenu category="Hex Shell"/>
       </Hints>

@@ -91,6 +91,18 @@
         input surface). Kept only if no mean or worst angle or area distortion rises. 0 =
         off.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="SqueezedAreaWeight" label="Squeezed Area Weight"
+          command="SetSqueezedAreaWeight" number_of_elements="1" default_values="0.1"
+          panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <Documentation>On a map that squeezes parts of the surface (mean area distortion above
+        100: the single cube of a model with fins or limbs, which then get few, large quads),
+        the distortion reduction evens out the areas first, with this weight of the area term,
+        and keeps the result where the mean area distortion falls at least tenfold with no
+        angle distortion above 30. Larger covers the squeezed parts better, smaller keeps the
+        quads squarer (blub: area / angle distortion mean 2.38 / 1.22 at 0.1, 1.50 / 1.38 at
+        0.5). HexShellMesh uses 0.5. 0 = treat it as any other map.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="UseInputLabels" label="Use Input Labels"
           command="SetUseInputLabels" number_of_elements="1" default_values="1"
           panel_visibility="advanced">
@@ -109,6 +121,7 @@
       </PropertyGroup>
       <PropertyGroup label="Distortion">
         <Property name="NumberOfDistortionIterations"/>
+        <Property name="SqueezedAreaWeight"/>
       </PropertyGroup>
       <PropertyGroup label="Lattice">
         <Property name="LatticeSpacing"/>

@@ -5,11 +5,12 @@
 // targets say (HexShellMesherJudge.h: only hexes, none inverted, mean scaled Jacobian >= 0.9,
 // equal layers, conforming, two closed boundaries of genus 0, hex volume = shell volume within
 // 2%, no quad far from M0). Before the area-first distortion reduction of squeezed maps
-// (reduceMapDistortion, PolycubeDistortion.h) its cube's fins and tail got a few lattice cells
-// (area distortion mean 36268), quads spanned them and the hexes missed 19.8% of the volume;
-// now the cube's area distortion mean is 1.5 and the volume error -1.37% (SJ worst / mean
-// 0.349 / 0.907, 29376 quads at u/6). About 80-100 s on the 2-core machine, hence label "slow"
-// (run by .ci/run, which sets HEXSHELL_RUN_SLOW_TESTS=1; skipped elsewhere).
+// (reduceMapDistortion, PolycubeDistortion.h; the mesher's SqueezedAreaWeight 0.5) its cube's
+// fins and tail got a few lattice cells (area distortion mean 36268), quads spanned them and
+// the hexes missed 19.8% of the volume; now the cube's area distortion mean is 1.5 and the
+// volume error -1.37% (SJ worst / mean 0.349 / 0.907, 29376 quads at u/6). About 80-100 s on the
+// 2-core machine, hence label "slow" (run by .ci/run, which sets HEXSHELL_RUN_SLOW_TESTS=1; skipped
+// elsewhere).
 #include "HexShellMesherJudge.h"
 #include "HexShellTestUtilities.h"
 
