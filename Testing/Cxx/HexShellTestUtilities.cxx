@@ -2,6 +2,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "HexShellTestUtilities.h"
 
+#include "vtkDataArray.h"
+#include "vtkDataObject.h"
+#include "vtkFieldData.h"
 #include "vtkHexShellSurfaceReader.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
@@ -17,6 +20,22 @@ std::string modelsDir()
 {
   const char* env = std::getenv("HEXSHELL_MODELS_DIR");
   return env && *env ? std::string(env) : std::string(HEXSHELL_DEFAULT_MODELS_DIR);
+}
+
+double fieldValue(vtkDataObject* d, const char* name)
+{
+  vtkDataArray* a = d && d->GetFieldData() ? d->GetFieldData()->GetArray(name) : nullptr;
+  return a && a->GetNumberOfTuples() > 0 ? a->GetTuple1(0) : std::nan("");
+}
+
+bool slowTestsEnabled(const std::string& what)
+{
+  if (std::getenv("HEXSHELL_RUN_SLOW_TESTS"))
+  {
+    return true;
+  }
+  std::cout << "SKIPPED: set HEXSHELL_RUN_SLOW_TESTS=1 to " << what << "\n";
+  return false;
 }
 
 std::string modelPath(const std::string& name)

@@ -11,6 +11,7 @@
 
 #include <string>
 
+class vtkDataObject;
 class vtkPolyData;
 
 namespace hexshell_test
@@ -26,6 +27,15 @@ std::string modelPath(const std::string& name);
 
 /// Read a surface with vtkHexShellSurfaceReader; nullptr (and a message) on failure.
 vtkSmartPointer<vtkPolyData> readSurface(const std::string& path);
+
+/// The first value of the field-data array `name` of `d`; NaN (which every check below
+/// rejects) if there is none.
+double fieldValue(vtkDataObject* d, const char* name);
+
+/// True where HEXSHELL_RUN_SLOW_TESTS is set (.ci/run sets it); otherwise prints
+/// "SKIPPED: set HEXSHELL_RUN_SLOW_TESTS=1 to <what>" (the line CTest's skip pattern for slow
+/// tests matches) and returns false.
+bool slowTestsEnabled(const std::string& what);
 
 /// Where tests may write files.
 std::string outputDir();

@@ -150,12 +150,6 @@ inline Deviation deviation(vtkPolyData* out, const Split& s, double absD)
   return d;
 }
 
-inline double field(vtkPolyData* pd, const char* name)
-{
-  auto* a = pd->GetFieldData()->GetArray(name);
-  return a ? a->GetTuple1(0) : std::nan("");
-}
-
 /// Collects the text of the error events of an algorithm.
 class ErrorCatcher : public vtkCommand
 {

@@ -21,9 +21,8 @@ using namespace hexshell_test;
 
 int TestHexShellMesherModelsSlow(int, char*[])
 {
-  if (!std::getenv("HEXSHELL_RUN_SLOW_TESTS"))
+  if (!slowTestsEnabled("mesh blub at +1% (about 90 s)"))
   {
-    std::cout << "SKIPPED: set HEXSHELL_RUN_SLOW_TESTS=1 to mesh blub at +1% (about 90 s)\n";
     return SKIPPED;
   }
   const std::string path = modelPath("blub_triangulated.obj");

@@ -102,10 +102,10 @@ bool sphereCase(double d)
   ok &= check(tag + "M1 faces outward", r1.signedVolume > 0);
   const double v1 = 4.0 / 3.0 * M_PI * std::pow(R + d, 3);
   ok &= checkNear(tag + "M1 volume / sphere volume", r1.signedVolume / v1, 1.0, 0.03);
-  ok &= checkNear(tag + "field Thickness", offset_test::field(out, "Thickness"), d, 0);
-  ok &= check(tag + "field SampleSpacing > 0", offset_test::field(out, "SampleSpacing") > 0);
+  ok &= checkNear(tag + "field Thickness", fieldValue(out, "Thickness"), d, 0);
+  ok &= check(tag + "field SampleSpacing > 0", fieldValue(out, "SampleSpacing") > 0);
   std::cout << tag << "M1 " << s.m1c.size() << " triangles, max dev " << dev.maxDev << ", h "
-            << offset_test::field(out, "SampleSpacing") << "\n";
+            << fieldValue(out, "SampleSpacing") << "\n";
   return ok;
 }
 }
@@ -132,8 +132,8 @@ bool relativeCase()
   f->Update();
   vtkPolyData* out = f->GetOutput();
   bool ok = check("relative: non-empty output", out->GetNumberOfCells() > 0);
-  ok &= checkNear("relative: field Thickness = -0.02 * diagonal",
-    offset_test::field(out, "Thickness"), -0.02 * diag, 1e-12 * diag);
+  ok &= checkNear("relative: field Thickness = -0.02 * diagonal", fieldValue(out, "Thickness"),
+    -0.02 * diag, 1e-12 * diag);
   ok &= checkRange("relative: OffsetDeviationMaximum", f->GetMaximumDeviation(), 0.0, 0.1);
   f->SetRelativeThickness(0.0);
   f->Update();
@@ -142,8 +142,8 @@ bool relativeCase()
   f->SetThicknessModeToAbsolute();
   f->SetThickness(-0.1);
   f->Update();
-  ok &= checkNear("absolute again: field Thickness", offset_test::field(f->GetOutput(), "Thickness"),
-    -0.1, 0);
+  ok &=
+    checkNear("absolute again: field Thickness", fieldValue(f->GetOutput(), "Thickness"), -0.1, 0);
   return ok;
 }
 

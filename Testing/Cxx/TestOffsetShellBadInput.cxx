@@ -182,8 +182,8 @@ int TestOffsetShellBadInput(int, char*[])
     offset_test::Split s;
     ok &= check("SecondSurface accepted", offset_test::split(out, s));
     ok &= checkNear("SecondSurface: M1 triangles", double(s.m1.size()), double(sphere(1.5)->GetNumberOfPolys()), 0);
-    ok &= check("SecondSurface: no Thickness field", std::isnan(offset_test::field(out, "Thickness")));
-    ok &= checkNear("SecondSurface: SampleSpacing field", offset_test::field(out, "SampleSpacing"), 0, 0);
+    ok &= check("SecondSurface: no Thickness field", std::isnan(fieldValue(out, "Thickness")));
+    ok &= checkNear("SecondSurface: SampleSpacing field", fieldValue(out, "SampleSpacing"), 0, 0);
     const hexshell::SurfaceReport r1 = hexshell::analyzeSurface(s.xyz1, s.m1c);
     ok &= check("SecondSurface: M1 faces outward", r1.signedVolume > 0);
     // An inward-facing given M1 is reoriented.

@@ -17,8 +17,6 @@
 #include "vtkPolycubeMap.h"
 #include "vtkPolycubeQuadMesher.h"
 
-#include "vtkDataArray.h"
-#include "vtkFieldData.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
 
@@ -28,20 +26,10 @@
 
 using namespace hexshell_test;
 
-namespace
-{
-double field(vtkPolyData* pd, const char* name)
-{
-  vtkDataArray* a = pd->GetFieldData()->GetArray(name);
-  return a ? a->GetTuple1(0) : -1;
-}
-}
-
 int TestPolycubeSqueezedSlow(int, char*[])
 {
-  if (!std::getenv("HEXSHELL_RUN_SLOW_TESTS"))
+  if (!slowTestsEnabled("map blub three times (about 75 s)"))
   {
-    std::cout << "SKIPPED: set HEXSHELL_RUN_SLOW_TESTS=1 to map blub three times (about 75 s)\n";
     return SKIPPED;
   }
   const std::string path = modelPath("blub_triangulated.obj");
@@ -68,13 +56,13 @@ int TestPolycubeSqueezedSlow(int, char*[])
     map->Update();
     vtkPolyData* m0 = map->GetOutput(0);
     const std::string what = "blub, SqueezedAreaWeight " + std::to_string(weights[i]);
-    areaMean[i] = field(m0, "AreaDistortionMean");
-    angleMean[i] = field(m0, "AngleDistortionMean");
-    const double angleMax = field(m0, "AngleDistortionMax");
+    areaMean[i] = fieldValue(m0, "AreaDistortionMean");
+    angleMean[i] = fieldValue(m0, "AngleDistortionMean");
+    const double angleMax = fieldValue(m0, "AngleDistortionMax");
     std::cout << what << ": area mean " << areaMean[i] << ", angle mean / max " << angleMean[i]
               << " / " << angleMax << "\n";
-    ok &= checkNear(what + ": valid", field(m0, "PolycubeValid"), 1, 0);
-    ok &= checkNear(what + ": the single cube", field(m0, "NumberOfCharts"), 6, 0);
+    ok &= checkNear(what + ": valid", fieldValue(m0, "PolycubeValid"), 1, 0);
+    ok &= checkNear(what + ": the single cube", fieldValue(m0, "NumberOfCharts"), 6, 0);
     if (i == 0)
     {
       ok &= checkRange(what + ": still squeezed (area mean)", areaMean[i], 1000, 1e300);

@@ -227,12 +227,6 @@ long eulerCharacteristic(const std::vector<std::int64_t>& quads)
   return long(v.size()) - long(e.size()) + long(quads.size() / 4);
 }
 
-double field(vtkUnstructuredGrid* ug, const char* name)
-{
-  vtkDataArray* a = ug->GetFieldData()->GetArray(name);
-  return a ? a->GetTuple1(0) : std::nan("");
-}
-
 // A hex mesh (8 ids each) over flat points, for vtkMeshQuality.
 // untangleHexes on the slab 0 <= z <= 1 over the square [0, n-1]^2: an n x n vertex grid,
 // two layers; the bottom vertex at (2, 2) is pushed past its neighbour (3, 2), which folds
@@ -426,20 +420,24 @@ bool checkUntangleFoldedSphere(vtkPolyData* outer, vtkPolyData* inner)
   ok &= check("folded sphere: Untangle on by default", sweep->GetUntangle());
   sweep->Update();
   vtkUnstructuredGrid* hex = sweep->GetOutput();
-  const double rawInverted = field(raw->GetOutput(), "InvertedHexes");
-  std::cout << "folded sphere: inverted " << rawInverted << " -> " << field(hex, "InvertedHexes")
-            << ", worst scaled Jacobian " << field(raw->GetOutput(), "ScaledJacobianMin") << " -> "
-            << field(hex, "ScaledJacobianMin") << ", " << field(hex, "UntangledVertices")
+  const double rawInverted = fieldValue(raw->GetOutput(), "InvertedHexes");
+  std::cout << "folded sphere: inverted " << rawInverted << " -> "
+            << fieldValue(hex, "InvertedHexes") << ", worst scaled Jacobian "
+            << fieldValue(raw->GetOutput(), "ScaledJacobianMin") << " -> "
+            << fieldValue(hex, "ScaledJacobianMin") << ", " << fieldValue(hex, "UntangledVertices")
             << " vertices moved\n";
   ok &= checkRange("folded sphere: inverted hexes without untangling", rawInverted, 1, 1000);
   ok &= checkNear("folded sphere: UntangledVertices without untangling",
-    field(raw->GetOutput(), "UntangledVertices"), 0, 0);
-  ok &= checkNear("folded sphere: InvertedHexes", field(hex, "InvertedHexes"), 0, 0);
+    fieldValue(raw->GetOutput(), "UntangledVertices"), 0, 0);
+  ok &= checkNear("folded sphere: InvertedHexes", fieldValue(hex, "InvertedHexes"), 0, 0);
   ok &= checkRange("folded sphere: InvertedHexesBeforeUntangling",
-    field(hex, "InvertedHexesBeforeUntangling"), rawInverted, 1000);
-  ok &= checkRange("folded sphere: ScaledJacobianMin", field(hex, "ScaledJacobianMin"), 0.3, 1.0);
-  ok &= checkRange("folded sphere: ScaledJacobianMean", field(hex, "ScaledJacobianMean"), 0.9, 1.0);
-  ok &= checkRange("folded sphere: UntangledVertices", field(hex, "UntangledVertices"), 1, 200);
+    fieldValue(hex, "InvertedHexesBeforeUntangling"), rawInverted, 1000);
+  ok &=
+    checkRange("folded sphere: ScaledJacobianMin", fieldValue(hex, "ScaledJacobianMin"), 0.3, 1.0);
+  ok &= checkRange(
+    "folded sphere: ScaledJacobianMean", fieldValue(hex, "ScaledJacobianMean"), 0.9, 1.0);
+  ok &=
+    checkRange("folded sphere: UntangledVertices", fieldValue(hex, "UntangledVertices"), 1, 200);
   ok &= checkNear("folded sphere: hexes", double(hex->GetNumberOfCells()),
     double(3 * quads->GetNumberOfCells()), 0);
   const vtkIdType nv = quads->GetNumberOfPoints();
@@ -468,7 +466,7 @@ bool checkUntangleFoldedSphere(vtkPolyData* outer, vtkPolyData* inner)
     ok &= checkNear(
       "folded sphere: interior hex vertices outside the tet mesh", double(outsideTets), 0, 0);
     ok &= checkNear(
-      "folded sphere: UntangledVerticesOutside", field(hex, "UntangledVerticesOutside"), 0, 0);
+      "folded sphere: UntangledVerticesOutside", fieldValue(hex, "UntangledVerticesOutside"), 0, 0);
   }
   ok &= checkRange("folded sphere: level-0 vertices on M0 (x diagonal)", off0 / diag, 0, 1e-6);
   ok &= checkRange("folded sphere: level-L vertices on M1 (x diagonal)", off1 / diag, 0, 1e-6);
@@ -506,11 +504,11 @@ bool checkSweep(
     onlyHex = onlyHex && hex->GetCellType(c) == VTK_HEXAHEDRON;
   }
   ok &= check(name + ": only VTK_HEXAHEDRON", onlyHex);
-  ok &= checkNear(name + ": InvertedHexes", field(hex, "InvertedHexes"), 0, 0);
-  ok &= checkRange(name + ": ScaledJacobianMin", field(hex, "ScaledJacobianMin"), 0.5, 1.0);
-  ok &= checkRange(name + ": ScaledJacobianMean", field(hex, "ScaledJacobianMean"), 0.9, 1.0);
-  ok &= checkRange(name + ": ConditionMax", field(hex, "ConditionMax"), 1.0, 3.0);
-  ok &= check(name + ": OddyMean present", std::isfinite(field(hex, "OddyMean")));
+  ok &= checkNear(name + ": InvertedHexes", fieldValue(hex, "InvertedHexes"), 0, 0);
+  ok &= checkRange(name + ": ScaledJacobianMin", fieldValue(hex, "ScaledJacobianMin"), 0.5, 1.0);
+  ok &= checkRange(name + ": ScaledJacobianMean", fieldValue(hex, "ScaledJacobianMean"), 0.9, 1.0);
+  ok &= checkRange(name + ": ConditionMax", fieldValue(hex, "ConditionMax"), 1.0, 3.0);
+  ok &= check(name + ": OddyMean present", std::isfinite(fieldValue(hex, "OddyMean")));
   double minVol;
   const double vol = hexVolume(hex, minVol);
   ok &= checkRange(name + ": smallest hex volume", minVol, 1e-12, 1e300);
@@ -561,8 +559,8 @@ bool checkSweep(
   }
   std::cout << name << ": worst angle to the radial line " << worstAngle
             << " rad, worst level radius error " << worstRadius << " x thickness, hex/tet volume "
-            << vol / shell.volume << ", scaled Jacobian " << field(hex, "ScaledJacobianMin")
-            << " / " << field(hex, "ScaledJacobianMean") << "\n";
+            << vol / shell.volume << ", scaled Jacobian " << fieldValue(hex, "ScaledJacobianMin")
+            << " / " << fieldValue(hex, "ScaledJacobianMean") << "\n";
   ok &= checkRange(name + ": curves radial (rad)", worstAngle, 0, 0.02);
   // The level points are exact for the P1 interpolant of f; its error against 1/r on this mesh is a
   // few percent of the thickness.
@@ -690,7 +688,8 @@ int TestShellHexSweep(int, char*[])
     {
       ok &= checkNear("graded sweep t1", hf->GetTuple1(nv), 0.2, 1e-15);
       ok &= checkNear("graded sweep t2", hf->GetTuple1(2 * nv), 0.5, 1e-15);
-      ok &= checkNear("InvertedHexes (graded)", field(graded->GetOutput(), "InvertedHexes"), 0, 0);
+      ok &=
+        checkNear("InvertedHexes (graded)", fieldValue(graded->GetOutput(), "InvertedHexes"), 0, 0);
     }
   }
 

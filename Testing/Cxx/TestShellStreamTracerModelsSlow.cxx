@@ -24,9 +24,8 @@ using namespace hexshell_test;
 
 int TestShellStreamTracerModelsSlow(int, char*[])
 {
-  if (!std::getenv("HEXSHELL_RUN_SLOW_TESTS"))
+  if (!slowTestsEnabled("run the tracer on the five judged models"))
   {
-    std::cout << "SKIPPED: set HEXSHELL_RUN_SLOW_TESTS=1 to run the tracer on the five judged models\n";
     return SKIPPED;
   }
   bool ok = true;

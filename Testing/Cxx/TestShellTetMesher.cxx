@@ -25,12 +25,6 @@ using namespace hexshell_test;
 
 namespace
 {
-double fieldValue(vtkUnstructuredGrid* g, const char* name)
-{
-  vtkDataArray* a = g->GetFieldData()->GetArray(name);
-  return a ? a->GetTuple1(0) : std::nan("");
-}
-
 bool meshAndCheck(const std::string& name, vtkPolyData* m0, vtkPolyData* m1, double target,
   bool preserve, vtkSmartPointer<vtkUnstructuredGrid>* keep = nullptr, double ratio = 1.5)
 {
