@@ -45,13 +45,18 @@ namespace
 {
 void usage(std::ostream& os)
 {
-  os << "usage: hexshell [INPUT] [--thickness D|P%] [--layers L] [--edge-length S] [-o OUT]\n"
+  os << "usage: hexshell [INPUT] [--thickness D|P%] [--layers L] [--edge-length S]\n"
+        "                [--quads auto|polycube|split] [-o OUT]\n"
         "  INPUT            closed triangle surface (.stl .obj .ply .vtp .vtk .off); without it,\n"
         "                   the embedded default model (a round torus, genus 1)\n"
         "  --thickness D    signed shell thickness in model units, or P% of the bounding-box\n"
         "                   diagonal (> 0 outward, < 0 inward). Default: 1%\n"
         "  --layers L       number of hex layers, >= 1. Default: 3\n"
         "  --edge-length S  target quad edge length in model units (0 = automatic). Default: 0\n"
+        "  --quads M        where the quads come from: polycube (the polycube lattice, or\n"
+        "                   fail), split (three quads per triangle of INPUT: valid hexes, but\n"
+        "                   irregular vertices), auto (polycube, split where INPUT has no valid\n"
+        "                   polycube map). Default: auto\n"
         "  -o OUT           output: .vtu, .inp (Abaqus/CalculiX), .exo or .e (Exodus II).\n"
         "                   Default: INPUT's name with .vtu (hexshell_default.vtu for the default "
         "model)\n";
@@ -112,6 +117,7 @@ int main(int argc, char* argv[])
   std::string input, output, thicknessArg = "1%";
   int layers = 3;
   double edgeLength = 0;
+  int quadMethod = vtkHexShellMesher::AUTOMATIC;
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -151,6 +157,27 @@ int main(int argc, char* argv[])
       if (!parseDouble(s, edgeLength) || !std::isfinite(edgeLength) || edgeLength < 0)
       {
         std::cerr << "hexshell: --edge-length '" << s << "' is not a length >= 0\n";
+        return 2;
+      }
+    }
+    else if (a == "--quads")
+    {
+      const std::string s = value("auto, polycube or split");
+      if (s == "auto")
+      {
+        quadMethod = vtkHexShellMesher::AUTOMATIC;
+      }
+      else if (s == "polycube")
+      {
+        quadMethod = vtkHexShellMesher::POLYCUBE_ONLY;
+      }
+      else if (s == "split")
+      {
+        quadMethod = vtkHexShellMesher::TRIANGLE_SPLIT;
+      }
+      else
+      {
+        std::cerr << "hexshell: --quads '" << s << "' is not auto, polycube or split\n";
         return 2;
       }
     }
@@ -279,6 +306,7 @@ int main(int argc, char* argv[])
   mesher->SetThickness(thickness);
   mesher->SetNumberOfLayers(layers);
   mesher->SetTargetEdgeLength(edgeLength);
+  mesher->SetQuadMethod(quadMethod);
   std::string lastStep;
   vtkNew<vtkCallbackCommand> progress;
   progress->SetCallback(&onProgress);
@@ -314,7 +342,10 @@ int main(int argc, char* argv[])
     return EXIT_FAILURE;
   }
   std::cout << "wrote " << output << ": " << hex->GetNumberOfCells() << " hexes, "
-            << hex->GetNumberOfPoints() << " points\n\n";
+            << hex->GetNumberOfPoints() << " points; quads: "
+            << (field(fd, "QuadMeshMethod") == 1 ? "split triangles (no polycube map)"
+                                                 : "polycube lattice")
+            << "\n\n";
 
   // One row of the paper's Table 1.
   std::ostringstream row;

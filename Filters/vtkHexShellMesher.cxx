@@ -239,12 +239,13 @@ int vtkHexShellMesher::RequestData(
   // polycube fails before any volume meshing), or the one the input carries.
   begin(0.0, 0.1, "Polycube map");
   vtkSmartPointer<vtkPolyData> mapped = vtkSmartPointer<vtkPolyData>::New();
-  const bool givenMap = this->UseInputPolycubeMap && hasPolycubeMap(input);
+  bool split = this->QuadMethod == vtkHexShellMesher::TRIANGLE_SPLIT;
+  const bool givenMap = !split && this->UseInputPolycubeMap && hasPolycubeMap(input);
   if (givenMap)
   {
     mapped->ShallowCopy(input);
   }
-  else
+  else if (!split)
   {
     vtkNew<vtkPolycubeMap> polycube;
     monitor.Attach(polycube);
@@ -252,16 +253,35 @@ int vtkHexShellMesher::RequestData(
     polycube->SetSqueezedAreaWeight(this->SqueezedAreaWeight);
     polycube->Update();
     vtkDataArray* valid = polycube->GetOutput()->GetFieldData()->GetArray("PolycubeValid");
-    if (failed(1, "PolycubeMap", polycube->GetOutput(),
-          valid && valid->GetTuple1(0) == 1
-            ? ""
-            : "no valid polycube map of this surface (PolycubeValid = 0" +
-              (monitor.Warnings.empty() ? std::string(")") : "; " + monitor.Warnings + ")")))
+    const bool ok = valid && valid->GetTuple1(0) == 1 && monitor.Errors.empty() &&
+      polycube->GetOutput()->GetNumberOfCells() > 0;
+    if (!ok && this->QuadMethod == vtkHexShellMesher::AUTOMATIC && valid)
+    {
+      // No valid map (the labeling's charts cannot all be made planar): the split quads.
+      std::string why = monitor.Errors.empty() ? monitor.Warnings : monitor.Errors;
+      if (why.size() > 400)
+      {
+        why = why.substr(0, 400) + " ...";
+      }
+      vtkWarningMacro("Step 1 (PolycubeMap): no valid polycube map of this surface ("
+        << why
+        << "); the quads are split triangles instead (QuadMethod Automatic): the hexes are "
+           "valid, but M0's vertices keep their valence and the quality follows M0's "
+           "triangles. Set QuadMethod to PolycubeOnly to fail here instead.");
+      split = true;
+    }
+    else if (failed(1, "PolycubeMap", polycube->GetOutput(),
+               ok ? ""
+                  : "no valid polycube map of this surface (PolycubeValid = 0" +
+                   (monitor.Warnings.empty() ? std::string(")") : "; " + monitor.Warnings + ")")))
     {
       finishTimes();
       return 0;
     }
-    mapped->ShallowCopy(polycube->GetOutput(0));
+    if (!split)
+    {
+      mapped->ShallowCopy(polycube->GetOutput(0));
+    }
   }
   addDouble(times, "TimePolycubeMap", elapsed());
 
@@ -272,11 +292,13 @@ int vtkHexShellMesher::RequestData(
   // On the single cube, creases cross the charts and more smoothing pulls quads over them
   // (fandisk -1%: inverted hexes), so there the smoothing stays as it is.
   vtkDataArray* chartsArray = mapped->GetFieldData()->GetArray("NumberOfCharts");
-  const bool shapeFollowing = chartsArray && chartsArray->GetTuple1(0) > 6;
+  const bool shapeFollowing = !split && chartsArray && chartsArray->GetTuple1(0) > 6;
   begin(0.1, 0.15, "Quad mesh");
   vtkNew<vtkPolycubeQuadMesher> quadMesher;
   monitor.Attach(quadMesher);
-  quadMesher->SetInputData(mapped);
+  quadMesher->SetInputData(split ? m0.GetPointer() : mapped.GetPointer());
+  quadMesher->SetMethod(
+    split ? vtkPolycubeQuadMesher::TRIANGLE_SPLIT : vtkPolycubeQuadMesher::POLYCUBE_LATTICE);
   quadMesher->SetTargetEdgeLength(this->TargetEdgeLength);
   const int baseSmoothing = quadMesher->GetSmoothingIterations();
   quadMesher->Update();
@@ -349,7 +371,11 @@ int vtkHexShellMesher::RequestData(
   sweep->SetInputData(0, field);
   sweep->SetNumberOfLayers(this->NumberOfLayers);
   const double shellVolume = hexshell::meshVolume(field);
-  vtkDataArray* latticeArray = mapped->GetFieldData()->GetArray("PolycubeLatticeSpacing");
+  // u: the polycube's lattice spacing, or the split quads' spacing at k = 1 (each is refined
+  // as u / k).
+  vtkDataArray* latticeArray = split
+    ? quadMesher->GetOutput()->GetFieldData()->GetArray("LatticeSpacing")
+    : mapped->GetFieldData()->GetArray("PolycubeLatticeSpacing");
   const double u = latticeArray ? latticeArray->GetTuple1(0) : 0;
   vtkSmartPointer<vtkPolyData> quads = vtkSmartPointer<vtkPolyData>::New();
   vtkSmartPointer<vtkUnstructuredGrid> hexes;
@@ -480,8 +506,12 @@ int vtkHexShellMesher::RequestData(
   fd->AddArray(given);
   vtkNew<vtkIntArray> charts;
   charts->SetName("PolycubeCharts");
-  charts->InsertNextValue(chartsArray ? static_cast<int>(chartsArray->GetTuple1(0)) : 0);
+  charts->InsertNextValue(!split && chartsArray ? static_cast<int>(chartsArray->GetTuple1(0)) : 0);
   fd->AddArray(charts);
+  vtkNew<vtkIntArray> method;
+  method->SetName("QuadMeshMethod");
+  method->InsertNextValue(quadMesher->GetMethod());
+  fd->AddArray(method);
   vtkNew<vtkIntArray> refined;
   refined->SetName("LatticeRefinement");
   refined->InsertNextValue(refinement);
@@ -511,4 +541,9 @@ void vtkHexShellMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "UseInputPolycubeMap: " << this->UseInputPolycubeMap << "\n";
   os << indent << "MaximumVolumeError: " << this->MaximumVolumeError << "\n";
   os << indent << "SqueezedAreaWeight: " << this->SqueezedAreaWeight << "\n";
+  os << indent << "QuadMethod: "
+     << (this->QuadMethod == AUTOMATIC          ? "Automatic"
+            : this->QuadMethod == POLYCUBE_ONLY ? "PolycubeOnly"
+                                                : "TriangleSplit")
+     << "\n";
 }

@@ -29,7 +29,9 @@
  *   `VolumeError` (double, |hex volume - shell volume| / shell volume),
  *   `InputPolycubeMapUsed` (int 1 when the input's own polycube map was used, see
  *   UseInputPolycubeMap), `PolycubeCharts` (int, the map's number of charts: 6 for the
- *   single cube, more where the map follows the shape; 0 if the given map does not say).
+ *   single cube, more where the map follows the shape; 0 if the given map does not say or
+ *   there is no map), `QuadMeshMethod` (int, vtkPolycubeQuadMesher's Method of the quads:
+ *   0 the polycube lattice, 1 the triangle split; see QuadMethod).
  * With the automatic quad size, step 2 and 6 are repeated on a finer lattice while the hexes'
  * volume is farther than MaximumVolumeError from the shell's (see there).
  * Progress runs over the six steps (each step's own progress is forwarded); an error of any
@@ -38,7 +40,9 @@
  *
  * @warning Thickness 0 means automatic (1% of the bounding-box diagonal, outward); a
  * thickness too large for the model is rejected by vtkOffsetShell (its message suggests a
- * safe value). Surfaces whose automatic polycube is not valid are rejected at step 1 or 2.
+ * safe value). A surface whose automatic polycube map is not valid (the skull) is meshed
+ * with triangle-split quads instead, with a warning (QuadMethod AUTOMATIC, the default), or
+ * rejected at step 1 (POLYCUBE_ONLY).
  *
  * @sa vtkOffsetShell vtkShellTetMesher vtkShellHarmonicField vtkPolycubeMap
  * vtkPolycubeQuadMesher vtkShellHexSweep vtkHexShellMeshWriter
@@ -149,6 +153,30 @@ public:
   vtkGetMacro(SqueezedAreaWeight, double);
   ///@}
 
+  enum QuadMethods
+  {
+    AUTOMATIC = 0,     ///< the polycube lattice; triangle-split quads where no valid map exists
+    POLYCUBE_ONLY = 1, ///< the polycube lattice, or fail at step 1
+    TRIANGLE_SPLIT = 2 ///< triangle-split quads, no polycube map (step 1 skipped)
+  };
+
+  ///@{
+  /**
+   * Where the quads come from. AUTOMATIC (0): step 1's polycube map and its lattice (the
+   * method, every vertex regular but at polycube corners); where step 1 finds no valid map,
+   * a warning names the reason and the quads are vtkPolycubeQuadMesher's TRIANGLE_SPLIT ones
+   * (three quads per triangle of M0, smoothed on M0: the hexes are valid and conforming, but
+   * M0's vertices keep their valence, the centroids have three quads, and the quality
+   * follows M0's triangles: skull +1%, whose 99-chart labeling has no valid map, gets mean
+   * scaled Jacobian about 0.66). POLYCUBE_ONLY (1): the polycube lattice or a failure at
+   * step 1. TRIANGLE_SPLIT (2): the split quads on any surface (step 1 skipped). With the
+   * automatic quad size, split quads are refined k x k like the lattice (see
+   * MaximumVolumeError). Default: AUTOMATIC.
+   */
+  vtkSetClampMacro(QuadMethod, int, AUTOMATIC, TRIANGLE_SPLIT);
+  vtkGetMacro(QuadMethod, int);
+  ///@}
+
   /// The intermediate results of the last run (nullptr before a run or after a failed step).
   vtkUnstructuredGrid* GetTetMesh();
   vtkPolyData* GetQuadMesh();
@@ -169,6 +197,7 @@ protected:
   double MaximumVolumeError = 0.015;
   double SqueezedAreaWeight = 0.5;
   vtkTypeBool UseInputPolycubeMap = 1;
+  int QuadMethod = AUTOMATIC;
 
 private:
   vtkHexShellMesher(const vtkHexShellMesher&) = delete;

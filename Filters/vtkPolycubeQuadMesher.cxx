@@ -978,108 +978,164 @@ int vtkPolycubeQuadMesher::RequestData(
     return 0;
   }
 
-  // Phase 1: validate the polycube map.
-  this->SetProgressText("Checking the polycube map");
-  vtkDataArray* pcArray = input->GetPointData()->GetArray("PolycubeCoordinates");
-  vtkDataArray* labelArray = input->GetCellData()->GetArray("ChartLabel");
-  vtkDataArray* uArray = input->GetFieldData()->GetArray("PolycubeLatticeSpacing");
-  vtkDataArray* validArray = input->GetFieldData()->GetArray("PolycubeValid");
-  if (!pcArray || pcArray->GetNumberOfComponents() != 3 ||
-    pcArray->GetNumberOfTuples() != input->GetNumberOfPoints())
-  {
-    vtkErrorMacro("The input has no point array PolycubeCoordinates with 3 components per point: "
-                  "give the output of Polycube Map (vtkPolycubeMap).");
-    return 0;
-  }
-  if (!labelArray || labelArray->GetNumberOfComponents() != 1 ||
-    labelArray->GetNumberOfTuples() != input->GetNumberOfCells())
-  {
-    vtkErrorMacro("The input has no cell array ChartLabel with one value per cell: give the "
-                  "output of Polycube Map (vtkPolycubeMap).");
-    return 0;
-  }
-  if (!uArray || uArray->GetNumberOfTuples() < 1 || !(uArray->GetTuple1(0) > 0))
-  {
-    vtkErrorMacro("The input has no positive field value PolycubeLatticeSpacing: give the "
-                  "output of Polycube Map (vtkPolycubeMap).");
-    return 0;
-  }
-  if (!validArray || validArray->GetNumberOfTuples() < 1)
-  {
-    vtkErrorMacro("The input has no field value PolycubeValid: give the output of Polycube Map "
-                  "(vtkPolycubeMap).");
-    return 0;
-  }
-  if (validArray->GetTuple1(0) != 1)
-  {
-    vtkErrorMacro("The polycube map is not valid (PolycubeValid = "
-      << validArray->GetTuple1(0)
-      << "): Polycube Map could not make every chart planar or h a bijection; fix the labeling "
-         "(see its error messages) before meshing.");
-    return 0;
-  }
+  // The surface, checked (closed, manifold triangles) for either method.
   hexshell::SurfaceReport report;
-  std::string why;
   std::vector<double> xyz;
   std::vector<hexshell::Triangle> tris;
-  if (!hexshell::checkClosedSurface(input, "The input surface", report, why, xyz, tris))
+  auto checkSurface = [&]()
   {
-    vtkErrorMacro(<< why);
-    return 0;
-  }
-  const vtkIdType nPts = input->GetNumberOfPoints();
-  std::vector<double> pc(static_cast<std::size_t>(3 * nPts));
-  for (vtkIdType i = 0; i < nPts; ++i)
+    std::string why;
+    if (!hexshell::checkClosedSurface(input, "The input surface", report, why, xyz, tris))
+    {
+      vtkErrorMacro(<< why);
+      return false;
+    }
+    return true;
+  };
+  hexshell::PolycubeQuadResult res;
+  double s = 0; // the lattice spacing (TriangleSplit: the mean quad edge length before smoothing)
+  int k = 1;    // its subdivisions
+  if (this->Method == vtkPolycubeQuadMesher::TRIANGLE_SPLIT)
   {
-    pcArray->GetTuple(i, &pc[3 * i]);
+    // Phases 1-3 (TriangleSplit): three quads per triangle, each split k x k, k from the
+    // target edge length (1 when automatic: as fine as M0's own triangles).
+    this->SetProgressText("Splitting the triangles into quads");
+    if (!checkSurface())
+    {
+      return 0;
+    }
+    double edges = 0;
+    for (const auto& t : tris)
+    {
+      for (int e = 0; e < 3; ++e)
+      {
+        edges +=
+          std::sqrt(vtkMath::Distance2BetweenPoints(&xyz[3 * t[e]], &xyz[3 * t[(e + 1) % 3]]));
+      }
+    }
+    // A quad's edges at k = 1: half edges of M0 (and, in an unpaired triangle, two from the
+    // midpoints to the centroid, about 0.29 of an edge): about half the mean edge.
+    const double base = 0.5 * edges / (3.0 * static_cast<double>(tris.size()));
+    const double kReal = this->TargetEdgeLength > 0 ? std::round(base / this->TargetEdgeLength) : 1;
+    if (!(3.0 * static_cast<double>(tris.size()) * kReal * kReal <= 5e7))
+    {
+      vtkErrorMacro("TargetEdgeLength " << this->TargetEdgeLength << " would split each of the "
+                                        << tris.size() << " triangles into " << 3 * kReal * kReal
+                                        << " quads (more than 5e7 in all): give a larger "
+                                           "TargetEdgeLength.");
+      return 0;
+    }
+    k = std::max(1, static_cast<int>(kReal));
+    s = base / k;
+    res = hexshell::triangleSplitQuadMesh(xyz, tris, k);
+    if (!res.ok())
+    {
+      vtkErrorMacro("Cannot build the quad mesh: " << res.message << ".");
+      return 0;
+    }
+    this->UpdateProgress(0.8);
   }
-  std::vector<int> labels(tris.size());
-  for (std::size_t t = 0; t < tris.size(); ++t)
+  else
   {
-    labels[t] = static_cast<int>(labelArray->GetTuple1(static_cast<vtkIdType>(t)));
-  }
-  const double u = uArray->GetTuple1(0);
-  this->UpdateProgress(0.1);
+    // Phase 1: validate the polycube map.
+    this->SetProgressText("Checking the polycube map");
+    vtkDataArray* pcArray = input->GetPointData()->GetArray("PolycubeCoordinates");
+    vtkDataArray* labelArray = input->GetCellData()->GetArray("ChartLabel");
+    vtkDataArray* uArray = input->GetFieldData()->GetArray("PolycubeLatticeSpacing");
+    vtkDataArray* validArray = input->GetFieldData()->GetArray("PolycubeValid");
+    if (!pcArray || pcArray->GetNumberOfComponents() != 3 ||
+      pcArray->GetNumberOfTuples() != input->GetNumberOfPoints())
+    {
+      vtkErrorMacro("The input has no point array PolycubeCoordinates with 3 components per point: "
+                    "give the output of Polycube Map (vtkPolycubeMap).");
+      return 0;
+    }
+    if (!labelArray || labelArray->GetNumberOfComponents() != 1 ||
+      labelArray->GetNumberOfTuples() != input->GetNumberOfCells())
+    {
+      vtkErrorMacro("The input has no cell array ChartLabel with one value per cell: give the "
+                    "output of Polycube Map (vtkPolycubeMap).");
+      return 0;
+    }
+    if (!uArray || uArray->GetNumberOfTuples() < 1 || !(uArray->GetTuple1(0) > 0))
+    {
+      vtkErrorMacro("The input has no positive field value PolycubeLatticeSpacing: give the "
+                    "output of Polycube Map (vtkPolycubeMap).");
+      return 0;
+    }
+    if (!validArray || validArray->GetNumberOfTuples() < 1)
+    {
+      vtkErrorMacro("The input has no field value PolycubeValid: give the output of Polycube Map "
+                    "(vtkPolycubeMap).");
+      return 0;
+    }
+    if (validArray->GetTuple1(0) != 1)
+    {
+      vtkErrorMacro("The polycube map is not valid (PolycubeValid = "
+        << validArray->GetTuple1(0)
+        << "): Polycube Map could not make every chart planar or h a bijection; fix the labeling "
+           "(see its error messages) before meshing.");
+      return 0;
+    }
+    if (!checkSurface())
+    {
+      return 0;
+    }
+    const vtkIdType nPts = input->GetNumberOfPoints();
+    std::vector<double> pc(static_cast<std::size_t>(3 * nPts));
+    for (vtkIdType i = 0; i < nPts; ++i)
+    {
+      pcArray->GetTuple(i, &pc[3 * i]);
+    }
+    std::vector<int> labels(tris.size());
+    for (std::size_t t = 0; t < tris.size(); ++t)
+    {
+      labels[t] = static_cast<int>(labelArray->GetTuple1(static_cast<vtkIdType>(t)));
+    }
+    const double u = uArray->GetTuple1(0);
+    this->UpdateProgress(0.1);
 
-  // Phase 2: the lattice spacing. Automatic: about as many quad vertices as M0 has points
-  // (a closed quad mesh has about as many vertices as quads, area(P0) / s^2).
-  const double area = hexshell::polycubeArea(pc, tris);
-  double target = this->TargetEdgeLength;
-  if (target <= 0)
-  {
-    target = std::sqrt(area / static_cast<double>(nPts));
-  }
-  const double kReal = std::round(u / target);
-  if (!(kReal < 1e6))
-  {
-    vtkErrorMacro("TargetEdgeLength " << target << " is too small for the polycube lattice "
-                                      << "spacing " << u << " (more than 1e6 subdivisions).");
-    return 0;
-  }
-  const int k = std::max(1, static_cast<int>(kReal));
-  const double s = u / k;
-  if (area / (s * s) > 5e7)
-  {
-    vtkErrorMacro("TargetEdgeLength " << target << " would give about " << area / (s * s)
-                                      << " quads (more than 5e7): give a larger TargetEdgeLength.");
-    return 0;
-  }
+    // Phase 2: the lattice spacing. Automatic: about as many quad vertices as M0 has points
+    // (a closed quad mesh has about as many vertices as quads, area(P0) / s^2).
+    const double area = hexshell::polycubeArea(pc, tris);
+    double target = this->TargetEdgeLength;
+    if (target <= 0)
+    {
+      target = std::sqrt(area / static_cast<double>(nPts));
+    }
+    const double kReal = std::round(u / target);
+    if (!(kReal < 1e6))
+    {
+      vtkErrorMacro("TargetEdgeLength " << target << " is too small for the polycube lattice "
+                                        << "spacing " << u << " (more than 1e6 subdivisions).");
+      return 0;
+    }
+    k = std::max(1, static_cast<int>(kReal));
+    s = u / k;
+    if (area / (s * s) > 5e7)
+    {
+      vtkErrorMacro("TargetEdgeLength "
+        << target << " would give about " << area / (s * s)
+        << " quads (more than 5e7): give a larger TargetEdgeLength.");
+      return 0;
+    }
 
-  // Phase 3: the lattice quads (Core), with the point location threaded.
-  this->SetProgressText("Locating the lattice points on P0");
-  hexshell::PolycubeQuadParams params;
-  params.latticeSpacing = s;
-  params.parallelFor =
-    [](std::int64_t n, const std::function<void(std::int64_t, std::int64_t)>& body)
-  { vtkSMPTools::For(0, n, [&body](std::int64_t b, std::int64_t e) { body(b, e); }); };
-  params.progress = [this](double f) { this->UpdateProgress(0.1 + 0.7 * f); };
-  hexshell::PolycubeQuadResult res = hexshell::polycubeQuadMesh(xyz, pc, tris, labels, u, params);
-  if (!res.ok())
-  {
-    vtkErrorMacro("Cannot build the quad mesh: " << res.message << ".");
-    return 0;
+    // Phase 3: the lattice quads (Core), with the point location threaded.
+    this->SetProgressText("Locating the lattice points on P0");
+    hexshell::PolycubeQuadParams params;
+    params.latticeSpacing = s;
+    params.parallelFor =
+      [](std::int64_t n, const std::function<void(std::int64_t, std::int64_t)>& body)
+    { vtkSMPTools::For(0, n, [&body](std::int64_t b, std::int64_t e) { body(b, e); }); };
+    params.progress = [this](double f) { this->UpdateProgress(0.1 + 0.7 * f); };
+    res = hexshell::polycubeQuadMesh(xyz, pc, tris, labels, u, params);
+    if (!res.ok())
+    {
+      vtkErrorMacro("Cannot build the quad mesh: " << res.message << ".");
+      return 0;
+    }
+    this->UpdateProgress(0.8);
   }
-  this->UpdateProgress(0.8);
 
   // Phase 4: optional untangling and fold-free smoothing on M0.
   if (this->Untangle || this->SmoothingIterations > 0)
@@ -1153,7 +1209,10 @@ int vtkPolycubeQuadMesher::RequestData(
   }
   output->SetPoints(points);
   output->SetPolys(quads);
-  output->GetPointData()->AddArray(outPc);
+  if (this->Method != vtkPolycubeQuadMesher::TRIANGLE_SPLIT)
+  {
+    output->GetPointData()->AddArray(outPc); // no polycube behind the split quads
+  }
   output->GetPointData()->AddArray(outTri);
   output->GetCellData()->AddArray(outLabel);
   vtkNew<vtkDoubleArray> spacing;
@@ -1168,6 +1227,13 @@ int vtkPolycubeQuadMesher::RequestData(
   corners->SetName("NumberOfCorners");
   corners->InsertNextValue(static_cast<int>(res.numberOfCorners));
   output->GetFieldData()->AddArray(corners);
+  if (this->Method == vtkPolycubeQuadMesher::TRIANGLE_SPLIT)
+  {
+    vtkNew<vtkIntArray> paired;
+    paired->SetName("PairedTriangles");
+    paired->InsertNextValue(static_cast<int>(res.pairedTriangles));
+    output->GetFieldData()->AddArray(paired);
+  }
   vtkNew<vtkIntArray> irregular;
   irregular->SetName("IrregularVertices");
   irregular->InsertNextValue(static_cast<int>(res.irregularVertices));
@@ -1179,6 +1245,10 @@ int vtkPolycubeQuadMesher::RequestData(
 void vtkPolycubeQuadMesher::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "Method: "
+     << (this->Method == vtkPolycubeQuadMesher::TRIANGLE_SPLIT ? "TriangleSplit"
+                                                               : "PolycubeLattice")
+     << "\n";
   os << indent << "TargetEdgeLength: " << this->TargetEdgeLength << "\n";
   os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
   os << indent << "FixCorners: " << this->FixCorners << "\n";

@@ -43,31 +43,31 @@
  * vertex on a polycube edge only toward its two neighbours along that edge, a polycube corner
  * toward all its neighbours (unless FixCorners); where that move is rejected, the vertex tries
  * the minimiser of the untangler's corner energy (below; a barrier against folding once no
- * corner around the vertex folds; the vertex may leave a polycube edge). A move is kept only if it raises the smallest
- * quality of the quads around the vertex, or keeps it and raises their sum, and does not
- * lower the smallest Verdict scaled Jacobian around it. The
- * quality of a quad is the smaller of Verdict's quad scaled Jacobian (vtkMeshQuality's) and
- * the scaled Jacobians of its corners around M0's smooth normal there (the hex sweep leaves
- * M0 close to that normal). So smoothing never lowers the minimum and keeps every vertex on M0.
+ * corner around the vertex folds; the vertex may leave a polycube edge). A move is kept only if it
+ * raises the smallest quality of the quads around the vertex, or keeps it and raises their sum, and
+ * does not lower the smallest Verdict scaled Jacobian around it. The quality of a quad is the
+ * smaller of Verdict's quad scaled Jacobian (vtkMeshQuality's) and the scaled Jacobians of its
+ * corners around M0's smooth normal there (the hex sweep leaves M0 close to that normal). So
+ * smoothing never lowers the minimum and keeps every vertex on M0.
  *
  * Untangling (Untangle, default on) mends the quads that h^-1 folds, where the map squeezes
  * (area distortion in the thousands: lattice squares of P0 land on tiny or sheared regions of
  * M0). It runs after the smoothing only if a quad is folded or nearly so (Verdict's quad
- * scaled Jacobian < 0.1): every vertex within a few quad rings of a quad of quality below 0.1 (the rings
- * widened while the worst quad does not improve) minimises, in its tangent plane, the untangling and shape energy of the quad
- * corners around it, sum of (|a|^2 + |b|^2) / (2 h(sigma)) over the corners of edges a, b and
- * signed area sigma = (a x b).N around M0's normal N at the corner, h(sigma) = (sigma +
- * sqrt(sigma^2 + 4 delta^2)) / 2 with delta > 0 only while a corner around the vertex is
- * (nearly) folded (Escobar et al. 2003, simultaneous untangling and smoothing), by Newton
- * steps with a line search; the vertex is then projected onto M0 (closest point near its
- * triangle) and kept only if the energy dropped. Vertices move colour by colour; a vertex on a
- * polycube edge may leave the edge (the quads stay on M0, their ChartLabel and
+ * scaled Jacobian < 0.1): every vertex within a few quad rings of a quad of quality below 0.1 (the
+ * rings widened while the worst quad does not improve) minimises, in its tangent plane, the
+ * untangling and shape energy of the quad corners around it, sum of (|a|^2 + |b|^2) / (2 h(sigma))
+ * over the corners of edges a, b and signed area sigma = (a x b).N around M0's normal N at the
+ * corner, h(sigma) = (sigma + sqrt(sigma^2 + 4 delta^2)) / 2 with delta > 0 only while a corner
+ * around the vertex is (nearly) folded (Escobar et al. 2003, simultaneous untangling and
+ * smoothing), by Newton steps with a line search; the vertex is then projected onto M0 (closest
+ * point near its triangle) and kept only if the energy dropped. Vertices move colour by colour; a
+ * vertex on a polycube edge may leave the edge (the quads stay on M0, their ChartLabel and
  * PolycubeCoordinates are the lattice's), corners move unless FixCorners. It stops when every
  * quad's quality is >= 0.1 or nothing improves for 10 sweeps at 16 rings (at most 500 sweeps),
  * keeps the best state seen (fewest folds by Verdict's measure first, then the highest worst
  * quality; so never worse than before it) and is followed by SmoothingIterations more
- * smoothing sweeps. A mesh whose Verdict minimum is >= 0.1 is left to the smoothing alone, even where a
- * corner turns against M0's normal (fandisk's and bob's creases: untangling them there was
+ * smoothing sweeps. A mesh whose Verdict minimum is >= 0.1 is left to the smoothing alone, even
+ * where a corner turns against M0's normal (fandisk's and bob's creases: untangling them there was
  * measured to lower fandisk's minimum scaled Jacobian from 0.675 to 0.514).
  * Vertices that moved are no longer exactly h^-1 of their lattice points
  * (PolycubeCoordinates keeps the lattice point, the vertex's logical position); every vertex
@@ -77,6 +77,22 @@
  * untangling are threaded with vtkSMPTools; they move the vertices colour by colour (no two
  * vertices of one colour share a quad), so the result does not depend on the number of
  * threads.
+ *
+ * Method TriangleSplit (no polycube map needed): the fallback for a closed surface that has
+ * no valid polycube map (the skull). Triangles are first paired across their shared edges
+ * into quads, greedily, best first, where the quad's worst corner scaled Jacobian is at least
+ * 0.5 and the two triangles are at most 30 degrees apart; a pair is split into 2k x 2k quads
+ * (the square's grid mapped affinely onto its two triangles), every other triangle into three
+ * quads (its corner, the midpoints of its two edges there and its centroid), each into k x k
+ * (k = max(1, round(0.5 e / TargetEdgeLength)), e the mean edge length of M0; k = 1 when
+ * automatic). Then the quads are smoothed and untangled on M0 as above (no polycube edges or
+ * corners: every vertex moves). The quads are valid for the sweep, but not all regular: a
+ * vertex of M0 has as many quads as pairs and unpaired triangles around it, a centroid three.
+ * The input needs no arrays; the output has `SurfaceCellId`, `ChartLabel` = -1,
+ * `LatticeSpacing` (0.5 e / k, about the quads' edge length before smoothing),
+ * `LatticeSubdivisions` (k), `PairedTriangles`, `NumberOfCorners` (0) and
+ * `IrregularVertices`, and no `PolycubeCoordinates` (Core/PolycubeQuadMesh.h,
+ * triangleSplitQuadMesh).
  *
  * @warning Refuses (error, empty output) an input without the arrays above, with
  * PolycubeValid != 1, with cells other than triangles, that is not closed and manifold, whose
@@ -99,9 +115,28 @@ public:
   vtkTypeMacro(vtkPolycubeQuadMesher, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  enum Methods
+  {
+    POLYCUBE_LATTICE = 0, ///< the lattice of the input's polycube map (Han et al.)
+    TRIANGLE_SPLIT = 1    ///< three quads per triangle of M0, no map needed (irregular)
+  };
+
   ///@{
   /**
-   * Wanted quad edge length on P0, in model units, >= 0. The lattice spacing is u / k with
+   * How the quads are made: POLYCUBE_LATTICE (0, the method: needs vtkPolycubeMap's output)
+   * or TRIANGLE_SPLIT (1, any closed triangle surface; see the class documentation).
+   * Default: POLYCUBE_LATTICE.
+   */
+  vtkSetClampMacro(Method, int, POLYCUBE_LATTICE, TRIANGLE_SPLIT);
+  vtkGetMacro(Method, int);
+  void SetMethodToPolycubeLattice() { this->SetMethod(POLYCUBE_LATTICE); }
+  void SetMethodToTriangleSplit() { this->SetMethod(TRIANGLE_SPLIT); }
+  ///@}
+
+  ///@{
+  /**
+   * Wanted quad edge length on P0, in model units, >= 0 (TRIANGLE_SPLIT: on M0, see the class
+   * documentation). The lattice spacing is u / k with
    * k = max(1, round(u / TargetEdgeLength)). 0 = automatic: the target is sqrt(area(P0) / N),
    * N the number of points of M0, so that the quad mesh has about as many vertices as M0.
    * Default: 0.
@@ -158,6 +193,7 @@ protected:
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
+  int Method = POLYCUBE_LATTICE;
   double TargetEdgeLength = 0.0;
   int SmoothingIterations = 10;
   bool FixCorners = false;

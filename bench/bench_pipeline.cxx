@@ -7,7 +7,8 @@
 // inverted hexes, its scaled Jacobian and its volume error. Prints markdown tables (the
 // README's results table is this output, see bench/update_readme_results.py).
 //
-//   bench_pipeline [--percent P] [--layers L] [--both-signs] [--table] [model ...]
+//   bench_pipeline [--percent P] [--layers L] [--both-signs] [--table]
+//                  [--quads auto|polycube|split] [model ...]
 //
 // A negative P runs only the inward shell, d = -|P|% (with --both-signs, both as for |P|).
 //
@@ -17,7 +18,10 @@
 // and the generated shapes (the hexshell tool's default torus; CubeSphere, BoxTorus,
 // DoubleBoxTorus with their exact polycube maps) with both signs. A model name "shape:NAME"
 // is a generated shape. A failure is one row naming the step and its reason; the run goes on.
-// Selects the STDThread SMP back-end unless VTK_SMP_BACKEND_IN_USE is set.
+// --quads sets vtkHexShellMesher's QuadMethod (default auto: the polycube lattice, split
+// triangles where step 1 finds no valid map); the "quad lattice" column says "u/k" for the
+// lattice and "split k" for the split triangles. Selects the STDThread SMP back-end unless
+// VTK_SMP_BACKEND_IN_USE is set.
 #include "HexShellErrorCatcher.h"
 #include "HexShellHexQuality.h"
 #include "HexShellMeshChecks.h"
@@ -205,6 +209,7 @@ int main(int argc, char* argv[])
   double percent = 1;
   int layers = 3;
   bool bothSigns = false;
+  int quadMethod = vtkHexShellMesher::AUTOMATIC;
   std::vector<std::string> models;
   for (int i = 1; i < argc; ++i)
   {
@@ -215,6 +220,18 @@ int main(int argc, char* argv[])
       layers = std::atoi(argv[++i]);
     else if (a == "--both-signs")
       bothSigns = true;
+    else if (a == "--quads" && i + 1 < argc)
+    {
+      const std::string q = argv[++i];
+      if (q != "auto" && q != "polycube" && q != "split")
+      {
+        std::cerr << "bench_pipeline: --quads takes auto, polycube or split\n";
+        return 2;
+      }
+      quadMethod = q == "auto" ? vtkHexShellMesher::AUTOMATIC
+        : q == "polycube"      ? vtkHexShellMesher::POLYCUBE_ONLY
+                               : vtkHexShellMesher::TRIANGLE_SPLIT;
+    }
     else if (a == "--table")
     {
       bothSigns = true;
@@ -225,7 +242,7 @@ int main(int argc, char* argv[])
     else if (!a.empty() && a[0] == '-')
     {
       std::cerr << "usage: bench_pipeline [--percent P] [--layers L] [--both-signs] [--table] "
-                   "[model ...]\n";
+                   "[--quads auto|polycube|split] [model ...]\n";
       return 2;
     }
     else
@@ -295,6 +312,7 @@ int main(int argc, char* argv[])
       mesher->SetInputData(surface);
       mesher->SetThickness(d);
       mesher->SetNumberOfLayers(layers);
+      mesher->SetQuadMethod(quadMethod);
       const auto t0 = std::chrono::steady_clock::now();
       mesher->Update();
       const double wall =
@@ -331,7 +349,8 @@ int main(int argc, char* argv[])
       ours << "| " << m << " | " << rep.genus << " | " << dText << " | "
            << static_cast<long long>(field(fd, "NumberOfTetPoints")) << " | "
            << static_cast<long long>(field(fd, "NumberOfTets")) << " | " << layers << " | "
-           << c.hexesPerLayer << " | u/" << static_cast<int>(field(fd, "LatticeRefinement"))
+           << c.hexesPerLayer << " | " << (field(fd, "QuadMeshMethod") == 1 ? "split " : "u/")
+           << static_cast<int>(field(fd, "LatticeRefinement"))
            << (field(fd, "InputPolycubeMapUsed") == 1 ? " (exact map)" : "") << " | "
            << fmt(c.quality.scaledJacobian[0], 3) << " / " << fmt(c.quality.scaledJacobian[1], 3)
            << " | " << fmt(c.quality.oddy[1], 2) << " / " << fmt(c.quality.oddy[2], 2) << " | "

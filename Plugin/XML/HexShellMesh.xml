@@ -10,7 +10,9 @@
         field data of the quality summary (ScaledJacobian/Condition/Oddy Min/Mean/Max,
         InvertedHexes), the time of each step (TimeOffsetShell ... TimeShellHexSweep,
         TimeTotal, seconds) and Thickness, NumberOfLayers, Genus, NumberOfTetPoints,
-        NumberOfTets, HexesPerLayer. An error of any step is reported with the step named.
+        NumberOfTets, HexesPerLayer, QuadMeshMethod. An error of any step is reported with the
+        step named. A surface with no valid polycube map is meshed from split triangles
+        (Quad Method), with a warning.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -53,6 +55,14 @@
         <DoubleRangeDomain name="range" min="0" max="100"/>
         <Documentation>The polycube step's Squeezed Area Weight (PolycubeMap's default is 0.1): on a single-cube map that squeezes fins or limbs, how strongly the areas are evened out first. The shell needs those parts covered by quads of the size of the rest, or the hexes miss their volume (blub +1%: -19.8% without it, -1.4% at 0.5). 0 = off.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="QuadMethod" label="Quad Method" command="SetQuadMethod" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Automatic"/>
+          <Entry value="1" text="Polycube Only"/>
+          <Entry value="2" text="Triangle Split"/>
+        </EnumerationDomain>
+        <Documentation>Where the quads come from. Automatic: the polycube lattice (the method: every vertex regular except at polycube corners), and where the polycube step finds no valid map (the skull), a warning and Polycube Quad Mesh's Triangle Split quads instead: three per triangle of the input, smoothed on it. Their hexes are valid and conforming, but the input's vertices keep their valence, the centroids have three quads, and the quality follows the input's triangles (skull +1%: mean scaled Jacobian about 0.66). Polycube Only: fail at the polycube step instead. Triangle Split: the split quads on any surface (the polycube step is skipped). The field QuadMeshMethod says which was used (0 lattice, 1 split).</Documentation>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Hex Shell"/>
       </Hints>

@@ -17,7 +17,9 @@
         smoothing on M0 (Smoothing Iterations) evens out the quads where the map is uneven,
         and the untangling (Untangle) unfolds quads where it squeezes. The input is refused
         if PolycubeValid is not 1, if an array is missing, if it has cells other than
-        triangles, or if a chart is not planar or not on the lattice.
+        triangles, or if a chart is not planar or not on the lattice. Method Triangle Split
+        is the fallback for a surface without a valid polycube map: three quads per triangle
+        of any closed surface (valid for the sweep, but not regular).
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -34,13 +36,32 @@
           (double u) and PolycubeValid (int, must be 1).
         </Documentation>
       </InputProperty>
+      <IntVectorProperty name="Method" label="Method" command="SetMethod" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Polycube Lattice"/>
+          <Entry value="1" text="Triangle Split"/>
+        </EnumerationDomain>
+        <Documentation>
+          Polycube Lattice (the method; needs Polycube Map's output): the lattice squares of
+          P0 mapped to M0, every vertex regular except at polycube corners. Triangle Split
+          (any closed triangle surface, no map needed; the fallback where Polycube Map finds
+          no valid map): triangles are paired across shared edges into quads where the quad is
+          good (worst corner scaled Jacobian at least 0.5, the two triangles at most 30 degrees
+          apart), each pair split into 2k x 2k quads and every other triangle into three (its
+          corner, the midpoints of its two edges there and its centroid), each k x k; then
+          smoothed and untangled on M0. Not every vertex is regular: a vertex of the input has
+          as many quads as pairs and unpaired triangles around it, a centroid three. No
+          PolycubeCoordinates; ChartLabel = -1; field data PairedTriangles.
+        </Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="TargetEdgeLength" label="Target Edge Length" command="SetTargetEdgeLength" number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>
           Wanted quad edge length on the polycube, in model units. The lattice spacing is
           u / k with k = max(1, round(u / Target Edge Length)). 0 = automatic: the target is
           sqrt(area of P0 / number of points of M0), so that the quad mesh has about as many
-          vertices as the input.
+          vertices as the input. Triangle Split: k = max(1, round(0.5 e / Target Edge Length)),
+          e the mean edge length of M0 (0 = automatic: k = 1).
         </Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="SmoothingIterations" label="Smoothing Iterations" command="SetSmoothingIterations" number_of_elements="1" default_values="10" panel_visibility="advanced">

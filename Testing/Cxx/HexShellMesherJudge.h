@@ -28,9 +28,12 @@
 namespace hexshell_test
 {
 /// `expectGivenMap`: the expected InputPolycubeMapUsed; `expectCharts` >= 0: the expected
-/// PolycubeCharts (6 = the single cube).
+/// PolycubeCharts (6 = the single cube). `quadMethod`: the mesher's QuadMethod (the field
+/// QuadMeshMethod must then be 1 for TRIANGLE_SPLIT, else 0), `minimumMean`: the mean scaled
+/// Jacobian asked for (the target's 0.9 for the polycube quads).
 inline bool judgeHexShellMesher(vtkPolyData* surface, const std::string& name, double sign,
-  int expectGivenMap = 0, int expectCharts = -1)
+  int expectGivenMap = 0, int expectCharts = -1, int quadMethod = vtkHexShellMesher::AUTOMATIC,
+  double minimumMean = 0.9)
 {
   hexshell::SurfaceReport rep;
   std::string why;
@@ -43,6 +46,7 @@ inline bool judgeHexShellMesher(vtkPolyData* surface, const std::string& name, d
   mesher->SetInputData(surface);
   mesher->SetThickness(sign * 0.01 * rep.diagonal);
   mesher->SetNumberOfLayers(3);
+  mesher->SetQuadMethod(quadMethod);
   mesher->Update();
   vtkUnstructuredGrid* hex = mesher->GetOutput();
   const std::string what = name + (sign > 0 ? " d=+1%" : " d=-1%");
@@ -51,7 +55,7 @@ inline bool judgeHexShellMesher(vtkPolyData* surface, const std::string& name, d
     return false;
   }
   const hexshell::HexShellCheck c =
-    hexshell::checkHexShell(hex, mesher->GetTetMesh(), rep.genus, 0.9, 0.02);
+    hexshell::checkHexShell(hex, mesher->GetTetMesh(), rep.genus, minimumMean, 0.02);
   vtkFieldData* fd = hex->GetFieldData();
   std::cout << what << ": " << hex->GetNumberOfCells() << " hexes (" << c.hexesPerLayer
             << " per layer), SJ " << c.quality.scaledJacobian[0] << " / "
@@ -79,6 +83,10 @@ inline bool judgeHexShellMesher(vtkPolyData* surface, const std::string& name, d
     checkNear(what + ": no quad far from M0", fd->GetArray("QuadsFarFromM0")->GetTuple1(0), 0, 0);
   ok &= checkNear(what + ": field InputPolycubeMapUsed",
     fd->GetArray("InputPolycubeMapUsed")->GetTuple1(0), expectGivenMap, 0);
+  const bool split = quadMethod == vtkHexShellMesher::TRIANGLE_SPLIT;
+  ok &= check(what + ": field QuadMeshMethod", fd->GetArray("QuadMeshMethod") != nullptr) &&
+    checkNear(
+      what + ": QuadMeshMethod", fd->GetArray("QuadMeshMethod")->GetTuple1(0), split ? 1 : 0, 0);
   ok &= checkNear(what + ": field Genus", fd->GetArray("Genus")->GetTuple1(0), rep.genus, 0);
   // The quad smoothing: 10 iterations (vtkPolycubeQuadMesher's default) times the lattice
   // refinement k on a shape-following map (more than 6 charts), at most 100; 10 otherwise.

@@ -5,10 +5,19 @@
 // affine image of its lattice point; the lattice counts (6 (2k)^2 quads, 6 (2k)^2 + 2 vertices,
 // 8 corners of valence 3, the rest of valence 4); the same result with a chunked parallelFor;
 // two sheets of P0 through the same lattice points (two cubes whose polycubes touch along an
-// edge, or share a whole face) stay two sheets; and the refusals (opposite labels side by side, a chart plane off the lattice, a flipped
-// triangle, a spacing that does not divide u).
+// edge, or share a whole face) stay two sheets; and the refusals (opposite labels side by side, a
+// chart plane off the lattice, a flipped triangle, a spacing that does not divide u).
+// triangleSplitQuadMesh on the same 12 triangles (V = 8, E = 18, T = 12), without pairs: 3 T k^2
+// quads and V + E (2k - 1) + T (1 + 3 (k - 1) + 3 (k - 1)^2) vertices (k = 1: 36 and 38; k = 3: 324
+// and 326); with pairs, the two triangles of each of the 6 faces paired (the cube's edges are 90
+// degrees): 24 k^2 quads and 8 + 12 (2k - 1) + 6 (2k - 1)^2 vertices, valence 3 at the corners
+// only; closed and of M0's Euler characteristic, every vertex in its triangle's plane and inside
+// it, every quad planar, wound like its triangle, their areas summing to M0's (to 1e-12 relative);
+// valence 3 at the 12 centroids, M0's valence at M0's vertices; refusals of k = 0, an id out of
+// range and an open surface.
 #include "PolycubeQuadMesh.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
@@ -193,6 +202,181 @@ int TestCorePolycubeQuadMesh(int, char*[])
     const SurfaceReport rep = analyzeQuadSurface(r.points, r.quads);
     ok &= expect(name + ": closed manifold, 2 components, chi 4",
       rep.isValidClosedSurface() && rep.components == 2 && rep.eulerCharacteristic == 4);
+  }
+
+  for (const int k : { 1, 3 })
+    for (const bool pairs : { false, true })
+    {
+      const std::string name =
+        std::string(pairs ? "paired" : "unpaired") + " triangle split k=" + std::to_string(k);
+      const PolycubeQuadResult r = triangleSplitQuadMesh(c.m0, c.tris, k, pairs ? 0.5 : 2.0);
+      ok &= expect(name + ": ok (" + r.message + ")", r.ok());
+      // Paired: the two triangles of each face of the cube (its edges are 90 degrees), each
+      // pair a 2k x 2k grid.
+      const std::size_t nq = pairs ? 6 * 4 * k * k : 12 * 3 * k * k,
+                        nv = pairs
+        ? 8 + 12 * (2 * k - 1) + 6 * (2 * k - 1) * (2 * k - 1)
+        : 8 + 18 * (2 * k - 1) + 12 * (1 + 3 * (k - 1) + 3 * (k - 1) * (k - 1));
+      ok &= expect(name + ": paired triangles", r.pairedTriangles == (pairs ? 12 : 0));
+      ok &= expect(name + ": " + std::to_string(nq) + " quads", r.quads.size() == nq);
+      ok &= expect(name + ": " + std::to_string(nv) + " vertices", r.points.size() / 3 == nv);
+      const SurfaceReport rep = analyzeQuadSurface(r.points, r.quads);
+      ok &= expect(name + ": closed manifold, chi 2",
+        rep.isValidClosedSurface() && rep.components == 1 && rep.eulerCharacteristic == 2);
+      auto sub = [](const double* a, const double* b, double* o)
+      {
+        for (int d = 0; d < 3; ++d)
+        {
+          o[d] = a[d] - b[d];
+        }
+      };
+      auto cross = [](const double* a, const double* b, double* o)
+      {
+        o[0] = a[1] * b[2] - a[2] * b[1];
+        o[1] = a[2] * b[0] - a[0] * b[2];
+        o[2] = a[0] * b[1] - a[1] * b[0];
+      };
+      auto dot = [](const double* a, const double* b)
+      { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
+      // Each vertex in its triangle: barycentric coordinates >= 0 and on the plane.
+      double worstOff = 0, worstInside = 0;
+      for (std::size_t v = 0; v < nv; ++v)
+      {
+        const Triangle& t = c.tris[r.vertexTriangle[v]];
+        const double *a = &c.m0[3 * t[0]], *b = &c.m0[3 * t[1]], *cc = &c.m0[3 * t[2]];
+        double e1[3], e2[3], n[3], p[3], q[3];
+        sub(b, a, e1);
+        sub(cc, a, e2);
+        cross(e1, e2, n);
+        sub(&r.points[3 * v], a, p);
+        const double nn = dot(n, n);
+        worstOff = std::max(worstOff, std::fabs(dot(p, n)) / std::sqrt(nn));
+        // Barycentric: the signed areas of the sub-triangles.
+        double pb[3], pc[3];
+        sub(b, &r.points[3 * v], pb);
+        sub(cc, &r.points[3 * v], pc);
+        cross(pb, pc, q);
+        const double la = dot(q, n) / nn;
+        cross(p, e2, q);
+        const double lb = dot(q, n) / nn;
+        worstInside = std::min({ worstInside, la, lb, 1 - la - lb });
+      }
+      ok &= expect(name + ": vertices in their triangles' planes", worstOff < 1e-12);
+      ok &= expect(name + ": vertices inside their triangles", worstInside > -1e-12);
+      // Quads planar, wound like their triangle (unpaired: quad q lies in triangle q / (3 k^2);
+      // paired: in a face of the convex cube, so outward from its centre), areas.
+      double centre[3] = { 0, 0, 0 };
+      for (int v = 0; v < 8; ++v)
+      {
+        for (int d = 0; d < 3; ++d)
+        {
+          centre[d] += c.m0[3 * v + d] / 8;
+        }
+      }
+      double area = 0, m0Area = 0, worstPlanar = 0, worstWinding = 1;
+      for (std::size_t q = 0; q < std::min(nq, r.quads.size()); ++q)
+      {
+        const double* x[4];
+        for (int i = 0; i < 4; ++i)
+        {
+          x[i] = &r.points[3 * r.quads[q][i]];
+        }
+        double d02[3], d13[3], qn[3], off[3], n[3];
+        sub(x[2], x[0], d02);
+        sub(x[3], x[1], d13);
+        cross(d02, d13, qn);
+        if (pairs)
+        {
+          sub(x[0], centre, n); // a face's outward normal has a positive dot with it...
+          const double outward = dot(n, qn) > 0 ? 1 : -1;
+          for (int d = 0; d < 3; ++d)
+          {
+            n[d] = qn[d]; // ... and planarity is measured against the quad's own normal
+          }
+          worstWinding = std::min(worstWinding, outward);
+        }
+        else
+        {
+          const Triangle& t = c.tris[q / (3 * k * k)];
+          double e1[3], e2[3];
+          sub(&c.m0[3 * t[1]], &c.m0[3 * t[0]], e1);
+          sub(&c.m0[3 * t[2]], &c.m0[3 * t[0]], e2);
+          cross(e1, e2, n);
+        }
+        const double nl = std::sqrt(dot(n, n));
+        area += 0.5 * std::sqrt(dot(qn, qn));
+        worstWinding = std::min(worstWinding, dot(qn, n) / (nl * std::sqrt(dot(qn, qn))));
+        for (int i = 1; i < 4; ++i)
+        {
+          sub(x[i], x[0], off);
+          worstPlanar = std::max(worstPlanar, std::fabs(dot(off, n)) / nl);
+        }
+      }
+      for (const Triangle& t : c.tris)
+      {
+        double e1[3], e2[3], n[3];
+        sub(&c.m0[3 * t[1]], &c.m0[3 * t[0]], e1);
+        sub(&c.m0[3 * t[2]], &c.m0[3 * t[0]], e2);
+        cross(e1, e2, n);
+        m0Area += 0.5 * std::sqrt(dot(n, n));
+      }
+      ok &= expect(name + ": quads planar", worstPlanar < 1e-12);
+      ok &= expect(name + ": quads wound like their triangles (outward)", worstWinding > 1 - 1e-9);
+      ok &= expect(name + ": quad area = M0's area", std::fabs(area - m0Area) < 1e-12 * m0Area);
+      const std::vector<int> val = quadValences(static_cast<std::int64_t>(nv), r.quads);
+      std::vector<int> triValence(8, 0);
+      for (const Triangle& t : c.tris)
+      {
+        for (const std::int64_t v : t)
+        {
+          ++triValence[v];
+        }
+      }
+      int three = 0, m0Kept = 0;
+      for (std::size_t v = 0; v < nv; ++v)
+      {
+        three += val[v] == 3 ? 1 : 0;
+      }
+      for (std::size_t v = 0; v < nv; ++v)
+      {
+        const double* x = &r.points[3 * v];
+        for (int w = 0; w < 8; ++w)
+        {
+          if (x[0] == c.m0[3 * w] && x[1] == c.m0[3 * w + 1] && x[2] == c.m0[3 * w + 2])
+          {
+            m0Kept += val[v] == triValence[w] ? 1 : 0;
+          }
+        }
+      }
+      int m0Three = 0;
+      for (int w = 0; w < 8; ++w)
+      {
+        m0Three += triValence[w] == 3 ? 1 : 0;
+      }
+      if (pairs)
+      {
+        // A cube corner has three faces, so three quads; everything else four.
+        ok &= expect(name + ": valence 3 at the 8 corners, 4 elsewhere",
+          three == 8 && r.irregularVertices == 8);
+      }
+      else
+      {
+        ok &= expect(name + ": M0's 8 vertices keep their valence", m0Kept == 8);
+        ok &= expect(name + ": valence 3 at the 12 centroids (and M0's valence-3 vertices)",
+          three == 12 + m0Three);
+      }
+    }
+  {
+    ok &= expect("triangle split k=0 refused", !triangleSplitQuadMesh(c.m0, c.tris, 0).ok());
+    std::vector<Triangle> outOfRange = c.tris;
+    outOfRange[3][1] = 8;
+    const PolycubeQuadResult r1 = triangleSplitQuadMesh(c.m0, outOfRange, 1);
+    ok &= expect("triangle split, id out of range refused (" + r1.message + ")",
+      !r1.ok() && r1.message.find("out of range") != std::string::npos);
+    std::vector<Triangle> open(c.tris.begin() + 1, c.tris.end());
+    const PolycubeQuadResult r2 = triangleSplitQuadMesh(c.m0, open, 1);
+    ok &= expect("triangle split, open surface refused (" + r2.message + ")",
+      !r2.ok() && r2.message.find("boundary edges") != std::string::npos);
   }
 
   Cube opposite = c;

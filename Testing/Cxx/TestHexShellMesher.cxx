@@ -9,8 +9,11 @@
 // eight.off at +1% needs it, 3.5% at the automatic lattice);
 // the per-step times and the summary are in the field data; a cube-sphere with its exact
 // polycube map (d < 0) is meshed with that map (InputPolycubeMapUsed); zero layers and a NaN
-// thickness are errors naming the problem. The checks are HexShellMesherJudge.h's (shared with
-// TestHexShellMesherModelsSlow, blub +1%).
+// thickness are errors naming the problem. With QuadMethod TriangleSplit (the fallback for
+// surfaces without a valid polycube map) the torus at +1% is meshed from its triangles, paired
+// into quads (all of them: the halves of its grid's quads) and split 2k x 2k: the same checks,
+// k^2 (4 P + 3 (T - 2P)) hexes per layer for P pairs. The checks are HexShellMesherJudge.h's
+// (shared with TestHexShellMesherModelsSlow, blub +1%).
 #include "HexShellMesherJudge.h"
 #include "HexShellTestUtilities.h"
 #include "vtkHexShellMesher.h"
@@ -51,6 +54,28 @@ int TestHexShellMesher(int, char*[])
   torus->Update();
   ok &= judgeHexShellMesher(torus->GetOutput(), "torus", +1);
   ok &= judgeHexShellMesher(torus->GetOutput(), "torus", -1);
+
+  // The fallback quads: three per triangle, k x k each (k = LatticeRefinement).
+  {
+    const double MIN_SPLIT_MEAN = 0.9; // measured 0.989: the torus's triangles pair into its grid
+    ok &= judgeHexShellMesher(torus->GetOutput(), "torus (split triangles)", +1, 0, 0,
+      vtkHexShellMesher::TRIANGLE_SPLIT, MIN_SPLIT_MEAN);
+    vtkNew<vtkHexShellMesher> mesher;
+    mesher->SetInputConnection(torus->GetOutputPort());
+    mesher->SetThickness(0.01 * torus->GetOutput()->GetLength());
+    mesher->SetQuadMethod(vtkHexShellMesher::TRIANGLE_SPLIT);
+    mesher->Update();
+    vtkFieldData* fd = mesher->GetOutput()->GetFieldData();
+    const double k = fieldValue(mesher->GetOutput(), "LatticeRefinement");
+    const double pairs = fieldValue(mesher->GetQuadMesh(), "PairedTriangles") / 2,
+                 nt = static_cast<double>(torus->GetOutput()->GetNumberOfCells());
+    ok &= checkNear("split torus: every triangle paired", pairs, nt / 2, 0);
+    ok &= checkNear("split torus: hexes per layer = k^2 (4 P + 3 (T - 2P))",
+      fieldValue(mesher->GetOutput(), "HexesPerLayer"), k * k * (4 * pairs + 3 * (nt - 2 * pairs)),
+      0);
+    ok &= checkNear(
+      "split torus: no polycube charts", fd->GetArray("PolycubeCharts")->GetTuple1(0), 0, 0);
+  }
 
   // A surface that carries its own (exact) polycube map: step 1 uses it.
   vtkNew<vtkHexShellShapeSource> sphere;

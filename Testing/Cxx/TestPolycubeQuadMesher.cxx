@@ -5,6 +5,12 @@
 // one component, M0's Euler characteristic; vertices on M0; no folded quad, mean scaled
 // Jacobian >= 0.9; irregular vertices only at corners), the exact quad counts of the lattice
 // (6 (2k)^2 on the cube-sphere, 4x when the target halves), and the refusals of bad input.
+// Method TriangleSplit on the round torus without any map (T = 1024 triangles, the halves of
+// its grid's quads): every triangle paired (P = 512), k^2 (4 P + 3 (T - 2P)) quads (k = 1
+// automatic, k = 2 at TargetEdgeLength 0.25 e), closed, oriented, genus 1, every vertex on M0,
+// no folded quad, mean quad scaled Jacobian >= 0.95 (measured 0.998: the pairs are the grid's
+// quads; unpaired, the three quads per right triangle gave 0.65) and no irregular vertex;
+// ChartLabel -1, no PolycubeCoordinates, LatticeSubdivisions k; an open surface refused.
 #include "HexShellTestUtilities.h"
 #include "QuadMeshChecks.h"
 #include "vtkHexShellShapeSource.h"
@@ -17,6 +23,7 @@
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkIntArray.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
@@ -278,6 +285,78 @@ int TestPolycubeQuadMesher(int, char*[])
     ok &= refuses("non-triangle cell", bad, "triangle");
   }
 
+  // Triangle split: no map needed.
+  {
+    vtkNew<vtkHexShellShapeSource> src;
+    src->SetShapeToTorus();
+    src->SetResolution(8);
+    src->Update();
+    vtkPolyData* torus = src->GetOutput();
+    const vtkIdType nt = torus->GetNumberOfCells();
+    double edges = 0;
+    for (vtkIdType c = 0; c < nt; ++c)
+    {
+      const vtkIdType* ids;
+      vtkIdType np;
+      torus->GetCellPoints(c, np, ids);
+      for (int e = 0; e < 3; ++e)
+      {
+        double a[3], b[3];
+        torus->GetPoint(ids[e], a);
+        torus->GetPoint(ids[(e + 1) % 3], b);
+        edges += std::sqrt(vtkMath::Distance2BetweenPoints(a, b));
+      }
+    }
+    const double meanEdge = edges / (3.0 * nt);
+    const double MIN_PAIRS = nt / 2.0;
+    for (const int k : { 1, 2 })
+    {
+      const std::string name = "torus triangle split k=" + std::to_string(k);
+      vtkNew<vtkPolycubeQuadMesher> qm;
+      qm->SetInputData(torus);
+      qm->SetMethodToTriangleSplit();
+      qm->SetTargetEdgeLength(k == 1 ? 0.0 : 0.25 * meanEdge);
+      qm->Update();
+      vtkPolyData* q = qm->GetOutput();
+      const quadmesh_check::Numbers n = quadmesh_check::measure(q, torus);
+      quadmesh_check::print(name, n);
+      // P pairs give 4 k^2 quads each, the T - 2P other triangles 3 k^2.
+      const double pairs = fieldValue(q, "PairedTriangles") / 2;
+      ok &= checkNear(name + " quad count k^2 (4 P + 3 (T - 2P))", n.quads,
+        k * k * (4 * pairs + 3 * (nt - 2 * pairs)), 0);
+      ok &= checkRange(name + " pairs", pairs, MIN_PAIRS, nt / 2.0);
+      ok &= check(name + " closed manifold, one component, genus 1",
+        n.closedManifold && n.components == 1 && n.euler == 0 && n.nonQuads == 0);
+      ok &= checkRange(name + " oriented like M0 (signed volume)", n.signedVolume, 1e-9, 1e300);
+      ok &= checkRange(name + " vertices on M0", n.maxDistance, 0, 1e-6 * n.diagonal);
+      ok &= checkRange(name + " no folded quad", n.sjMin, 1e-6, 1.0);
+      ok &= checkRange(name + " mean quad scaled Jacobian", n.sjMean, 0.95, 1.0);
+      ok &= checkNear(name + " no irregular vertex", n.irregular, 0, 0);
+      ok &= check(name + " has no PolycubeCoordinates",
+        q->GetPointData()->GetArray("PolycubeCoordinates") == nullptr);
+      vtkDataArray* label = q->GetCellData()->GetArray("ChartLabel");
+      ok &= check(
+        name + " ChartLabel -1", label && label->GetRange()[0] == -1 && label->GetRange()[1] == -1);
+      ok &= checkNear(name + " LatticeSubdivisions", fieldValue(q, "LatticeSubdivisions"), k, 0);
+      ok &= checkNear(name + " LatticeSpacing = 0.5 e / k", fieldValue(q, "LatticeSpacing"),
+        0.5 * meanEdge / k, 1e-12 * meanEdge);
+      vtkDataArray* tri = q->GetPointData()->GetArray("SurfaceCellId");
+      ok &= check(
+        name + " has SurfaceCellId", tri && tri->GetRange()[0] >= 0 && tri->GetRange()[1] < nt);
+    }
+    vtkNew<vtkPolyData> open;
+    open->DeepCopy(torus);
+    open->DeleteCell(0);
+    open->RemoveDeletedCells();
+    vtkNew<vtkPolycubeQuadMesher> qm;
+    ErrorCatcher err(qm);
+    qm->SetInputData(open);
+    qm->SetMethodToTriangleSplit();
+    qm->Update();
+    ok &= check("triangle split of an open surface refused (" + err.last + ")",
+      qm->GetOutput()->GetNumberOfCells() == 0 && !err.last.empty());
+  }
+
   // The XML default equals the C++ in-class default.
   {
     std::string root = HEXSHELL_DATA_DIR; // <source>/Data, which need not exist
@@ -308,6 +387,13 @@ int TestPolycubeQuadMesher(int, char*[])
     if (foundS)
     {
       ok &= checkNear("XML default SmoothingIterations", std::stod(m[1]), qm->GetSmoothingIterations(), 0);
+    }
+    const bool foundM =
+      std::regex_search(t, m, std::regex("name=\"Method\"[^>]*default_values=\"([^\"]*)\""));
+    ok &= check("XML declares Method", foundM);
+    if (foundM)
+    {
+      ok &= checkNear("XML default Method", std::stod(m[1]), qm->GetMethod(), 0);
     }
     const bool foundU =
       std::regex_search(t, m, std::regex("name=\"Untangle\"[^>]*default_values=\"([^\"]*)\""));

@@ -4,7 +4,10 @@
 (output type and arrays), invariants (only quads, exact lattice quad counts 6 (2k)^2 on the
 cube-sphere and 32 (2k)^2 on the box torus, Euler characteristic V - E + F, valence 4 except at
 the corners, LatticeSpacing = u / k, quality from MeshQuality), the defaults, Untangle leaving a
-fold-free mesh unchanged, and a refused input (the round Torus has no map)."""
+fold-free mesh unchanged, a refused input (the round Torus has no map), and the same torus
+meshed with Method 'Triangle Split', which needs no map: each of its 1024 triangles paired
+(PairedTriangles 1024), 512 x 4 = 2048 quads, Euler characteristic 0, every vertex of
+valence 4, ChartLabel -1, no PolycubeCoordinates."""
 from paraview.simple import *
 from paraview import servermanager as sm
 import hexshell_testing as T
@@ -87,4 +90,22 @@ torus = HexShellShapeSource(Shape="Torus", GeneratePolycubeMap=1)
 bad = PolycubeQuadMesh(Input=torus)
 pd = fetch(bad)
 T.check_near("refused input gives an empty output", pd.GetNumberOfCells(), 0, 0)
+
+# The same torus from split triangles: no map needed.
+split = fetch(PolycubeQuadMesh(Input=torus, Method="Triangle Split"))
+T.check_near("split torus: PolycubeQuadMesh default Method is Polycube Lattice",
+             PolycubeQuadMesh(Input=sphere).Method == "Polycube Lattice", 1, 0)
+T.check_near("split torus: every triangle paired",
+             split.GetFieldData().GetArray("PairedTriangles").GetValue(0), 1024, 0)
+T.check_near("split torus: 4 quads per pair", split.GetNumberOfCells(), 2048, 0)
+T.check_near("split torus: Euler characteristic", euler(split), 0, 0)
+val = [0] * split.GetNumberOfPoints()
+for c in range(split.GetNumberOfCells()):
+    ids = split.GetCell(c).GetPointIds()
+    for j in range(4):
+        val[ids.GetId(j)] += 1
+T.check_near("split torus: every vertex of valence 4", sum(1 for v in val if v != 4), 0, 0)
+T.check_near("split torus: ChartLabel -1", split.GetCellData().GetArray("ChartLabel").GetRange()[1], -1, 0)
+T.check("split torus: no PolycubeCoordinates",
+        split.GetPointData().GetArray("PolycubeCoordinates") is None)
 T.finish()

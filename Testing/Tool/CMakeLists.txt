@@ -32,6 +32,11 @@ hexshell_tool_test(Default success hexshell_default.vtu "\\| default model.*\\| 
 hexshell_tool_test(ZeroLayers failure out.vtu "zero layers" ARGS --layers 0 -o out.vtu)
 hexshell_tool_test(NaNThickness failure out.vtu "not a finite number" ARGS --thickness nan -o out.vtu)
 hexshell_tool_test(TooThick failure out.vtu "[Tt]hickness.*(large|thick|safe)" ARGS --thickness 60% -o out.vtu)
+hexshell_tool_test(BadQuadMethod failure out.vtu "--quads 'lattice' is not auto, polycube or split"
+  ARGS --quads lattice -o out.vtu)
+# The default model from split triangles (every triangle of the torus pairs: a regular mesh).
+hexshell_tool_test(SplitQuads success split.vtu "quads: split triangles.*\\| default model"
+  FILE_REGEX "UnstructuredGrid" ARGS --quads split -o split.vtu)
 hexshell_tool_test(BadOutputFormat failure out.txt "unknown output format" ARGS -o out.txt)
 hexshell_tool_test(MissingInput failure out.vtu "could not read|not found|cannot|does not exist"
   ARGS "${CMAKE_CURRENT_BINARY_DIR}/no-such-model.obj" -o out.vtu)
