@@ -165,12 +165,14 @@ public:
    * Where the quads come from. AUTOMATIC (0): step 1's polycube map and its lattice (the
    * method, every vertex regular but at polycube corners); where step 1 finds no valid map,
    * a warning names the reason and the quads are vtkPolycubeQuadMesher's TRIANGLE_SPLIT ones
-   * (three quads per triangle of M0, smoothed on M0: the hexes are valid and conforming, but
-   * M0's vertices keep their valence, the centroids have three quads, and the quality
-   * follows M0's triangles: skull +1%, whose 99-chart labeling has no valid map, gets mean
-   * scaled Jacobian about 0.66). POLYCUBE_ONLY (1): the polycube lattice or a failure at
-   * step 1. TRIANGLE_SPLIT (2): the split quads on any surface (step 1 skipped). With the
-   * automatic quad size, split quads are refined k x k like the lattice (see
+   * (M0's triangles paired into quads where the pair makes a good one, the rest split in
+   * three, smoothed on M0): the hexes are conforming like the lattice's, but about one vertex
+   * in eight is irregular on scanned models and the quality follows M0's triangles (skull
+   * +1%, whose 99-chart labeling has no valid map: mean scaled Jacobian 0.82; forced on the
+   * bunny 0.876 where the lattice gives 0.952, on bob 0.992 where it gives 0.971).
+   * POLYCUBE_ONLY (1): the polycube lattice or a failure at step 1. TRIANGLE_SPLIT (2): the
+   * split quads on any surface (step 1 skipped). With the automatic quad size, split quads
+   * are refined k x k like the lattice (see
    * MaximumVolumeError). Default: AUTOMATIC.
    */
   vtkSetClampMacro(QuadMethod, int, AUTOMATIC, TRIANGLE_SPLIT);
