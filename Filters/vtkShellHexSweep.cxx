@@ -32,6 +32,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <iomanip>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -567,6 +568,49 @@ int vtkShellHexSweep::RequestData(
   if (q.inverted)
   {
     std::ostringstream why;
+    // Where the quads follow M0: curves much longer than the typical one under the inverted
+    // hexes mean that the shell fills a crevice of M0 narrower than twice the thickness there
+    // (the skull at +1%: up to 4.8 times the median curve, widening sixfold toward M1), which
+    // no quad mesh mends.
+    bool crevices = false;
+    if (!farQuads)
+    {
+      std::vector<double> chord(static_cast<std::size_t>(nv));
+      for (vtkIdType v = 0; v < nv; ++v)
+      {
+        const double* a = &hexXyz[3 * static_cast<std::size_t>(v)];
+        const double* b = &hexXyz[3 * static_cast<std::size_t>(v + L * nv)];
+        chord[v] = std::sqrt((b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]) +
+          (b[2] - a[2]) * (b[2] - a[2]));
+      }
+      std::vector<double> sorted(chord);
+      std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+      const double median = sorted.empty() ? 0 : sorted[sorted.size() / 2];
+      double longest = 0;
+      for (vtkIdType h = 0; h < nh && median > 0; ++h)
+      {
+        const double* c[8];
+        for (int i = 0; i < 8; ++i)
+        {
+          c[i] = &hexXyz[3 * static_cast<std::size_t>(hexes[8 * h + i])];
+        }
+        if (hexshell::hexScaledJacobian(c) <= 0)
+        {
+          for (int i = 0; i < 4; ++i)
+          {
+            longest = std::max(longest, chord[quads[4 * (h % nq) + i]] / median);
+          }
+        }
+      }
+      crevices = longest >= 2;
+      if (crevices)
+      {
+        why << "the curves under them are up to " << std::setprecision(3) << longest
+            << " times as long as the median curve: the shell is much thicker there than "
+               "elsewhere, typically where it fills a crevice of M0 narrower than twice its "
+               "thickness (a smaller thickness would avoid them)";
+      }
+    }
     if (farQuads)
     {
       why << farQuads
@@ -577,7 +621,7 @@ int vtkShellHexSweep::RequestData(
              "squeezes a "
              "feature, or a feature thinner than the quads); give a finer or better quad mesh";
     }
-    else
+    else if (!crevices)
     {
       why << "the quad mesh folds or the curves were traced too coarsely (lower StepLength)";
     }

@@ -50,7 +50,11 @@
  *
  * @warning Every curve must reach M1: a vertex whose curve leaves the mesh elsewhere, stalls
  * or exceeds the step limit is an error naming how many did (refine the tet mesh or lower
- * StepLength). Quads must be quads (VTK_QUAD or 4-point polygons).
+ * StepLength). Quads must be quads (VTK_QUAD or 4-point polygons). Inverted hexes that the
+ * untangling leaves are a warning with the likely cause: quads far from M0 (see
+ * QuadsFarFromM0); else curves under them more than twice as long as the median curve (the
+ * shell fills a crevice of M0 narrower than twice its thickness: the skull at +1%, up to 4.8
+ * times); else folded quads or too coarse a tracing.
  *
  * The tracing of the quad vertices runs in parallel with vtkSMPTools (Core/ShellTracer.h).
  *

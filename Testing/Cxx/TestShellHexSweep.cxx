@@ -17,6 +17,7 @@
 #include "vtkHexShellShapeSource.h"
 #include "vtkShellHexSweep.h"
 
+#include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCommand.h"
@@ -413,7 +414,17 @@ bool checkUntangleFoldedSphere(vtkPolyData* outer, vtkPolyData* inner)
   raw->SetInputData(0, shell.tets);
   raw->SetQuadMeshData(folded);
   raw->UntangleOff();
+  std::string warning;
+  vtkNew<vtkCallbackCommand> onWarning;
+  onWarning->SetClientData(&warning);
+  onWarning->SetCallback([](vtkObject*, unsigned long, void* client, void* text)
+    { *static_cast<std::string*>(client) = text ? static_cast<const char*>(text) : ""; });
+  raw->AddObserver(vtkCommand::WarningEvent, onWarning);
   raw->Update();
+  // The warning names the fold, not a crevice (the curves are all of one length here).
+  ok &= check("folded sphere: the warning names the folded quads (" + warning + ")",
+    warning.find("quad mesh folds") != std::string::npos &&
+      warning.find("crevice") == std::string::npos);
   vtkNew<vtkShellHexSweep> sweep;
   sweep->SetInputData(0, shell.tets);
   sweep->SetQuadMeshData(folded);
