@@ -434,15 +434,19 @@ int vtkShellHexSweep::RequestData(
     vtkNew<vtkStaticCellLocator> tetLocator;
     tetLocator->SetDataSet(tets);
     tetLocator->BuildLocator();
-    vtkNew<vtkGenericCell> tetCell;
-    double pcoords[3], weights[4];
+    // Thread-safe (the untangler relaxes the vertices of one colour in parallel): a cell per
+    // thread, vtkStaticCellLocator's FindCell with it.
+    vtkSMPThreadLocalObject<vtkGenericCell> tetCells;
     hexshell::UntangleParams up;
     up.insideShell = [&](const double* x)
     {
       int subId = 0;
-      return tetLocator->FindCell(const_cast<double*>(x), 0.0, tetCell, subId, pcoords, weights) >=
-        0;
+      double pcoords[3], weights[4];
+      return tetLocator->FindCell(
+               const_cast<double*>(x), 0.0, tetCells.Local(), subId, pcoords, weights) >= 0;
     };
+    up.parallelFor = [](std::int64_t n, const std::function<void(std::int64_t, std::int64_t)>& body)
+    { vtkSMPTools::For(0, n, [&body](std::int64_t b, std::int64_t e) { body(b, e); }); };
     untangled = hexshell::untangleHexes(hexXyz, hexes, constraint, s0, s1, triangle, up);
     // The check (also of the curve points the untangling did not move).
     for (vtkIdType p = nv; p < L * nv; ++p)

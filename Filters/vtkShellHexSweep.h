@@ -56,7 +56,10 @@
  * shell fills a crevice of M0 narrower than twice its thickness: the skull at +1%, up to 4.8
  * times); else folded quads or too coarse a tracing.
  *
- * The tracing of the quad vertices runs in parallel with vtkSMPTools (Core/ShellTracer.h).
+ * The tracing of the quad vertices runs in parallel with vtkSMPTools (Core/ShellTracer.h),
+ * and so do the untangling's passes: in waves of vertices that share no hex, which gives the
+ * serial order's result to the bit for any number of threads (Core/HexSweep.h; blub +1%, 2
+ * cores: sweep 65 s serial, 50 s in waves).
  *
  * @sa vtkShellHarmonicField vtkShellStreamTracer vtkPolycubeQuadMesher vtkHexShellMesher
  */

@@ -503,19 +503,20 @@ public:
     return std::sqrt(shortest);
   }
 
-  // Put v at p (projected for surface vertices); false if that leaves its allowed ball.
-  bool place(std::int64_t v, const double p[3])
+  // Put v at p (projected for surface vertices, `trial` then the triangle of the projection);
+  // false if that leaves its allowed ball (radius2: its squared radius).
+  bool place(std::int64_t v, const double p[3], std::int64_t& trial, double radius2)
   {
     double y[3] = { p[0], p[1], p[2] };
     if (constraint_[v] == VertexConstraint::OnM0 || constraint_[v] == VertexConstraint::OnM1)
     {
-      trial_ = triangle_[v];
-      (constraint_[v] == VertexConstraint::OnM0 ? m0_ : m1_).project(p, trial_, y);
+      trial = triangle_[v];
+      (constraint_[v] == VertexConstraint::OnM0 ? m0_ : m1_).project(p, trial, y);
     }
     const double* s = &start_[3 * v];
     const double d2 =
       (y[0] - s[0]) * (y[0] - s[0]) + (y[1] - s[1]) * (y[1] - s[1]) + (y[2] - s[2]) * (y[2] - s[2]);
-    if (!(d2 <= radius2_))
+    if (!(d2 <= radius2))
     {
       return false;
     }
@@ -559,7 +560,8 @@ public:
     {
       radiusOf_[v] = params_.maximumDisplacement * h;
     }
-    radius2_ = radiusOf_[v] * radiusOf_[v];
+    const double radius2 = radiusOf_[v] * radiusOf_[v];
+    std::int64_t trial = -1;
     double best[3] = { home[0], home[1], home[2] };
     Local bestLocal = before;
     std::int64_t bestTriangle = triangle_[v];
@@ -587,13 +589,13 @@ public:
     auto tryAt = [&](const double p[3])
     {
       bool improved = false;
-      if (this->place(v, p) && (!energyMode_ || this->shortestEdge(v) >= edgeFloor))
+      if (this->place(v, p, trial, radius2) && (!energyMode_ || this->shortestEdge(v) >= edgeFloor))
       {
         const Local l = this->evaluate(v);
         if (better(l, bestLocal))
         {
           bestLocal = l;
-          bestTriangle = trial_;
+          bestTriangle = trial;
           std::copy(xv, xv + 3, best);
           improved = true;
         }
@@ -666,9 +668,158 @@ public:
     return true;
   }
 
+  // Passes over the movable vertices of the hexes below target, worst hex first, until a
+  // pass without a move or maximumPasses: in parallel waves with params_.parallelFor, else
+  // one after the other (the same result).
+  void runPhase(double target, int maximumPasses, UntangleResult& r, std::vector<char>& moved)
+  {
+    if (params_.parallelFor)
+    {
+      this->runPhaseInWaves(target, maximumPasses, r, moved);
+    }
+    else
+    {
+      this->runPhaseSerial(target, maximumPasses, r, moved);
+    }
+  }
+
+  // runPhaseSerial's passes with the same result, in parallel: each pass's attempts (a
+  // vertex of a poor hex, in runPhaseSerial's order) are put in waves, an attempt one wave
+  // after the last earlier attempt at its vertex or at a vertex sharing a hex with it. An
+  // attempt reads and writes only its vertex's hexes, so the attempts of one wave are
+  // independent and see what they would see in the serial order; the dirty marks of a
+  // wave's moves are set after it. A vertex dirty at the start of the pass is tried at its
+  // first occurrence; any other may become dirty during the pass, so each of its occurrences
+  // is an attempt (skipped unless dirty by then), as in the serial order.
+  void runPhaseInWaves(
+    double target, int maximumPasses, UntangleResult& r, std::vector<char>& moved)
+  {
+    const std::size_t nh = quality_.size(), nv = x_.size() / 3;
+    std::vector<char> dirty(nv, 1), queued(nv, 0), seen(nv, 0), ok;
+    std::vector<int> lastWave(nv, -1);
+    std::vector<std::int64_t> attempts, waveStart, order;
+    std::vector<int> waveOf;
+    for (int pass = 0; pass < maximumPasses; ++pass)
+    {
+      std::vector<std::int64_t> poor;
+      for (std::size_t h = 0; h < nh; ++h)
+      {
+        if (quality_[h] < target)
+        {
+          poor.push_back(static_cast<std::int64_t>(h));
+        }
+      }
+      if (poor.empty())
+      {
+        break;
+      }
+      ++r.passes;
+      std::sort(poor.begin(), poor.end(),
+        [&](std::int64_t a, std::int64_t b) { return quality_[a] < quality_[b]; });
+      // The attempts and their waves.
+      attempts.clear();
+      waveOf.clear();
+      int waves = 0;
+      for (const std::int64_t h : poor)
+      {
+        for (int i = 0; i < 8; ++i)
+        {
+          const std::int64_t v = hexes_[8 * h + i];
+          if (constraint_[v] == VertexConstraint::Fixed || (dirty[v] && seen[v]))
+          {
+            continue;
+          }
+          seen[v] = 1;
+          int w = lastWave[v];
+          for (std::int64_t k = hexStart_[v]; k < hexStart_[v + 1]; ++k)
+          {
+            for (int j = 0; j < 8; ++j)
+            {
+              w = std::max(w, lastWave[hexes_[8 * hexOf_[k] + j]]);
+            }
+          }
+          lastWave[v] = w + 1;
+          waves = std::max(waves, w + 2);
+          attempts.push_back(v);
+          waveOf.push_back(w + 1);
+        }
+      }
+      // Attempts by wave (counting sort, keeping their order).
+      waveStart.assign(static_cast<std::size_t>(waves) + 1, 0);
+      for (const int w : waveOf)
+      {
+        ++waveStart[w + 1];
+      }
+      std::partial_sum(waveStart.begin(), waveStart.end(), waveStart.begin());
+      order.resize(attempts.size());
+      {
+        std::vector<std::int64_t> fill(waveStart.begin(), waveStart.end() - 1);
+        for (std::size_t e = 0; e < attempts.size(); ++e)
+        {
+          order[fill[waveOf[e]]++] = attempts[e];
+        }
+      }
+      for (const std::int64_t v : attempts)
+      {
+        lastWave[v] = -1; // only attempts' vertices were given a wave
+        seen[v] = 0;
+      }
+      std::fill(queued.begin(), queued.end(), 0);
+      std::int64_t movesThisPass = 0;
+      for (int w = 0; w < waves; ++w)
+      {
+        const std::int64_t b0 = waveStart[w], n = waveStart[w + 1] - b0;
+        ok.assign(static_cast<std::size_t>(n), 0);
+        auto body = [&](std::int64_t begin, std::int64_t end)
+        {
+          for (std::int64_t i = begin; i < end; ++i)
+          {
+            const std::int64_t v = order[b0 + i];
+            if (queued[v] || !dirty[v])
+            {
+              continue;
+            }
+            queued[v] = 1;
+            dirty[v] = 0;
+            ok[i] = this->relax(v) ? 1 : 0;
+          }
+        };
+        if (n > 1)
+        {
+          params_.parallelFor(n, body);
+        }
+        else
+        {
+          body(0, n);
+        }
+        for (std::int64_t i = 0; i < n; ++i)
+        {
+          if (ok[i])
+          {
+            const std::int64_t v = order[b0 + i];
+            ++movesThisPass;
+            moved[v] = 1;
+            for (std::int64_t k = hexStart_[v]; k < hexStart_[v + 1]; ++k)
+            {
+              for (int j = 0; j < 8; ++j)
+              {
+                dirty[hexes_[8 * hexOf_[k] + j]] = 1;
+              }
+            }
+          }
+        }
+      }
+      r.moves += movesThisPass;
+      if (movesThisPass == 0)
+      {
+        break;
+      }
+    }
+  }
+
   // Gauss-Seidel passes over the movable vertices of the hexes below target, worst first,
   // until a pass without a move or maximumPasses.
-  void runPhase(double target, int maximumPasses, UntangleResult& r, std::vector<char>& moved)
+  void runPhaseSerial(double target, int maximumPasses, UntangleResult& r, std::vector<char>& moved)
   {
     const std::size_t nh = quality_.size(), nv = x_.size() / 3;
     // A vertex whose hexes did not change since its last failed attempt would fail again:
@@ -793,11 +944,9 @@ private:
   const std::vector<VertexConstraint>& constraint_;
   SurfaceWalker m0_, m1_;
   std::vector<std::int64_t> triangle_; // each sliding vertex's current triangle
-  std::int64_t trial_ = -1;            // the triangle of the last trial position
   const UntangleParams& params_;
   std::vector<std::int64_t> hexStart_, hexOf_, nbrStart_, nbrOf_;
   std::vector<double> quality_, start_, radiusOf_, shortestStart_;
-  double radius2_ = 0;
   bool energyMode_ = false; // the quality rounds' acceptance (see run)
   double floor_ = -DBL_MAX; // ... and the worst value a vertex's hexes may fall to there
   double tau_ = 0.05;       // the soft minimum's temperature

@@ -151,8 +151,17 @@ struct UntangleParams
   /// In a quality round a vertex's hexes may fall to this fraction of the mesh's worst.
   double qualityFloor = 0.8;
   /// If set, a Free vertex may only move to positions where this returns true (e.g. inside
-  /// the shell's tet mesh): a move whose chosen position is outside is not made.
+  /// the shell's tet mesh): a move whose chosen position is outside is not made. Called from
+  /// several threads at once when parallelFor is set.
   std::function<bool(const double*)> insideShell;
+  /// Optional: runs body(begin, end) over sub-ranges covering [0, n), possibly concurrently.
+  /// When set, each pass's attempts (the serial order's: the vertices of the poor hexes, worst
+  /// hex first) run in waves, an attempt one wave after the last earlier attempt at a vertex
+  /// that shares a hex with it, the attempts of a wave in parallel (they read and write only
+  /// their own vertex's hexes): the result is the serial one to the bit, for any number of
+  /// threads. Empty: one attempt after the other.
+  std::function<void(std::int64_t n, const std::function<void(std::int64_t, std::int64_t)>& body)>
+    parallelFor;
 };
 
 struct UntangleResult : Result

@@ -38,6 +38,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <map>
 #include <set>
 #include <string>
@@ -306,8 +307,23 @@ bool checkUntangleSlab()
     }
     ok &= checkRange("slab: hexScaledJacobian - vtkMeshQuality", worstDiff, 0, 1e-12);
   }
+  // In parallel waves (chunks of 2 attempts, run in reverse order): the serial result, to the
+  // bit.
+  std::vector<double> xyzWaves = xyz;
+  hexshell::UntangleParams waves;
+  waves.parallelFor =
+    [](std::int64_t count, const std::function<void(std::int64_t, std::int64_t)>& body)
+  {
+    for (std::int64_t b = ((count - 1) / 2) * 2; b >= 0; b -= 2)
+      body(b, std::min(count, b + 2));
+  };
+  const hexshell::UntangleResult rw =
+    hexshell::untangleHexes(xyzWaves, hexes, constraint, m0, m1, triangle, waves);
   const hexshell::UntangleResult r =
     hexshell::untangleHexes(xyz, hexes, constraint, m0, m1, triangle, hexshell::UntangleParams());
+  ok &= check("slab: parallel waves give the serial positions exactly", xyzWaves == xyz);
+  ok &= checkNear("slab: parallel waves, the same moves", double(rw.moves), double(r.moves), 0);
+  ok &= checkNear("slab: parallel waves, the same passes", rw.passes, r.passes, 0);
   std::cout << "slab: inverted " << r.invertedBefore << " -> " << r.invertedAfter
             << ", worst scaled Jacobian " << r.minimumBefore << " -> " << r.minimumAfter << ", "
             << r.movedVertices << " vertices moved in " << r.passes << " passes\n";
