@@ -574,7 +574,7 @@ int vtkShellHexSweep::RequestData(
     std::ostringstream why;
     // Where the quads follow M0: curves much longer than the typical one under the inverted
     // hexes mean that the shell fills a crevice of M0 narrower than twice the thickness there
-    // (the skull at +1%: up to 4.8 times the median curve, widening sixfold toward M1), which
+    // (the skull at +1%: up to 4.8-6.5 times the median curve, widening sixfold toward M1), which
     // no quad mesh mends.
     bool crevices = false;
     if (!farQuads)

@@ -53,7 +53,7 @@
  * StepLength). Quads must be quads (VTK_QUAD or 4-point polygons). Inverted hexes that the
  * untangling leaves are a warning with the likely cause: quads far from M0 (see
  * QuadsFarFromM0); else curves under them more than twice as long as the median curve (the
- * shell fills a crevice of M0 narrower than twice its thickness: the skull at +1%, up to 4.8
+ * shell fills a crevice of M0 narrower than twice its thickness: the skull at +1%, up to 4.8-6.5
  * times); else folded quads or too coarse a tracing.
  *
  * The tracing of the quad vertices runs in parallel with vtkSMPTools (Core/ShellTracer.h),
