@@ -235,8 +235,9 @@ int vtkHexShellMesher::RequestData(
 
   vtkNew<vtkPolyData> m0;
   m0->ShallowCopy(input);
-  // Phase 1: the polycube map of M0 (first: it is cheap, and a surface without a valid
-  // polycube fails before any volume meshing), or the one the input carries.
+  // Phase 1: the polycube map of M0 (first: it is cheap, and with PolycubeOnly a surface
+  // without a valid polycube fails before any volume meshing), or the one the input carries;
+  // none with TriangleSplit, or where Automatic finds no valid map.
   begin(0.0, 0.1, "Polycube map");
   vtkSmartPointer<vtkPolyData> mapped = vtkSmartPointer<vtkPolyData>::New();
   bool split = this->QuadMethod == vtkHexShellMesher::TRIANGLE_SPLIT;
@@ -265,9 +266,9 @@ int vtkHexShellMesher::RequestData(
       }
       vtkWarningMacro("Step 1 (PolycubeMap): no valid polycube map of this surface ("
         << why
-        << "); the quads are split triangles instead (QuadMethod Automatic): the hexes are "
-           "valid, but M0's vertices keep their valence and the quality follows M0's "
-           "triangles. Set QuadMethod to PolycubeOnly to fail here instead.");
+        << "); the quads are split triangles instead (QuadMethod Automatic): not every "
+           "vertex is regular, and the quality follows M0's triangles. Set QuadMethod to "
+           "PolycubeOnly to fail here instead.");
       split = true;
     }
     else if (failed(1, "PolycubeMap", polycube->GetOutput(),
