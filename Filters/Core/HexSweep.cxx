@@ -668,6 +668,34 @@ public:
     return true;
   }
 
+  // The hexes below target, worst first.
+  std::vector<std::int64_t> poorHexes(double target) const
+  {
+    std::vector<std::int64_t> poor;
+    for (std::size_t h = 0; h < quality_.size(); ++h)
+    {
+      if (quality_[h] < target)
+      {
+        poor.push_back(static_cast<std::int64_t>(h));
+      }
+    }
+    std::sort(poor.begin(), poor.end(),
+      [&](std::int64_t a, std::int64_t b) { return quality_[a] < quality_[b]; });
+    return poor;
+  }
+
+  // After v moved: every vertex of its hexes may now improve (dirty).
+  void markAround(std::int64_t v, std::vector<char>& dirty) const
+  {
+    for (std::int64_t k = hexStart_[v]; k < hexStart_[v + 1]; ++k)
+    {
+      for (int j = 0; j < 8; ++j)
+      {
+        dirty[hexes_[8 * hexOf_[k] + j]] = 1;
+      }
+    }
+  }
+
   // Passes over the movable vertices of the hexes below target, worst hex first, until a
   // pass without a move or maximumPasses: in parallel waves with params_.parallelFor, else
   // one after the other (the same result).
@@ -694,28 +722,19 @@ public:
   void runPhaseInWaves(
     double target, int maximumPasses, UntangleResult& r, std::vector<char>& moved)
   {
-    const std::size_t nh = quality_.size(), nv = x_.size() / 3;
+    const std::size_t nv = x_.size() / 3;
     std::vector<char> dirty(nv, 1), queued(nv, 0), seen(nv, 0), ok;
     std::vector<int> lastWave(nv, -1);
     std::vector<std::int64_t> attempts, waveStart, order;
     std::vector<int> waveOf;
     for (int pass = 0; pass < maximumPasses; ++pass)
     {
-      std::vector<std::int64_t> poor;
-      for (std::size_t h = 0; h < nh; ++h)
-      {
-        if (quality_[h] < target)
-        {
-          poor.push_back(static_cast<std::int64_t>(h));
-        }
-      }
+      const std::vector<std::int64_t> poor = this->poorHexes(target);
       if (poor.empty())
       {
         break;
       }
       ++r.passes;
-      std::sort(poor.begin(), poor.end(),
-        [&](std::int64_t a, std::int64_t b) { return quality_[a] < quality_[b]; });
       // The attempts and their waves.
       attempts.clear();
       waveOf.clear();
@@ -799,13 +818,7 @@ public:
             const std::int64_t v = order[b0 + i];
             ++movesThisPass;
             moved[v] = 1;
-            for (std::int64_t k = hexStart_[v]; k < hexStart_[v + 1]; ++k)
-            {
-              for (int j = 0; j < 8; ++j)
-              {
-                dirty[hexes_[8 * hexOf_[k] + j]] = 1;
-              }
-            }
+            this->markAround(v, dirty);
           }
         }
       }
@@ -821,7 +834,7 @@ public:
   // until a pass without a move or maximumPasses.
   void runPhaseSerial(double target, int maximumPasses, UntangleResult& r, std::vector<char>& moved)
   {
-    const std::size_t nh = quality_.size(), nv = x_.size() / 3;
+    const std::size_t nv = x_.size() / 3;
     // A vertex whose hexes did not change since its last failed attempt would fail again:
     // only "dirty" vertices (never tried, or a vertex of one of their hexes moved) are tried.
     std::vector<char> dirty(nv, 1);
@@ -830,21 +843,12 @@ public:
       for (int pass = 0; pass < maximumPasses; ++pass)
       {
         // The hexes below the target, worst first; their movable vertices in that order.
-        std::vector<std::int64_t> poor;
-        for (std::size_t h = 0; h < nh; ++h)
-        {
-          if (quality_[h] < target)
-          {
-            poor.push_back(static_cast<std::int64_t>(h));
-          }
-        }
+        const std::vector<std::int64_t> poor = this->poorHexes(target);
         if (poor.empty())
         {
           break;
         }
         ++r.passes;
-        std::sort(poor.begin(), poor.end(),
-          [&](std::int64_t a, std::int64_t b) { return quality_[a] < quality_[b]; });
         std::vector<char> queued(nv, 0);
         std::int64_t movesThisPass = 0;
         for (const std::int64_t h : poor)
@@ -862,13 +866,7 @@ public:
             {
               ++movesThisPass;
               moved[v] = 1;
-              for (std::int64_t k = hexStart_[v]; k < hexStart_[v + 1]; ++k)
-              {
-                for (int j = 0; j < 8; ++j)
-                {
-                  dirty[hexes_[8 * hexOf_[k] + j]] = 1;
-                }
-              }
+              this->markAround(v, dirty);
             }
           }
         }
