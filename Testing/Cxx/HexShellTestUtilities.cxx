@@ -65,6 +65,19 @@ vtkSmartPointer<vtkPolyData> readSurface(const std::string& path)
   return out;
 }
 
+vtkSmartPointer<vtkPolyData> readModel(const std::string& name, int& exitCode)
+{
+  const std::string path = modelPath(name);
+  if (path.empty())
+  {
+    exitCode = SKIPPED;
+    return nullptr;
+  }
+  vtkSmartPointer<vtkPolyData> surface = readSurface(path);
+  exitCode = surface ? EXIT_SUCCESS : EXIT_FAILURE;
+  return surface;
+}
+
 std::string outputDir()
 {
   return HEXSHELL_TEST_OUTPUT_DIR;

@@ -28,6 +28,10 @@ std::string modelPath(const std::string& name);
 /// Read a surface with vtkHexShellSurfaceReader; nullptr (and a message) on failure.
 vtkSmartPointer<vtkPolyData> readSurface(const std::string& path);
 
+/// The shared model `name`, read (modelPath, then readSurface); nullptr with `exitCode` set to
+/// SKIPPED where the model is absent, or to EXIT_FAILURE where it cannot be read (both say so).
+vtkSmartPointer<vtkPolyData> readModel(const std::string& name, int& exitCode);
+
 /// The first value of the field-data array `name` of `d`; NaN (which every check below
 /// rejects) if there is none.
 double fieldValue(vtkDataObject* d, const char* name);

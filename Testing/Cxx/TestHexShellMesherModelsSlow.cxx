@@ -25,14 +25,13 @@ int TestHexShellMesherModelsSlow(int, char*[])
   {
     return SKIPPED;
   }
-  const std::string path = modelPath("blub_triangulated.obj");
-  if (path.empty())
+  int exitCode = 0;
+  auto surface = readModel("blub_triangulated.obj", exitCode);
+  if (!surface)
   {
-    return SKIPPED;
+    return exitCode;
   }
-  auto surface = readSurface(path);
-  bool ok = check("blub read", surface != nullptr);
   // The map is still the single cube (blub's shape-following labelings do not embed).
-  ok = ok && judgeHexShellMesher(surface, "blub_triangulated.obj", +1, 0, 6);
+  const bool ok = judgeHexShellMesher(surface, "blub_triangulated.obj", +1, 0, 6);
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

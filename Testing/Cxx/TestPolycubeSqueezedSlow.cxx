@@ -32,17 +32,13 @@ int TestPolycubeSqueezedSlow(int, char*[])
   {
     return SKIPPED;
   }
-  const std::string path = modelPath("blub_triangulated.obj");
-  if (path.empty())
+  int exitCode = 0;
+  auto surface = readModel("blub_triangulated.obj", exitCode);
+  if (!surface)
   {
-    return SKIPPED;
+    return exitCode;
   }
-  auto surface = readSurface(path);
-  bool ok = check("blub read", surface != nullptr);
-  if (!ok)
-  {
-    return EXIT_FAILURE;
-  }
+  bool ok = true;
   double areaMean[3] = { 0, 0, 0 }, angleMean[3] = { 0, 0, 0 };
   const double weights[3] = { 0.0, 0.1, 0.5 };
   for (int i = 0; i < 3; ++i)

@@ -31,15 +31,11 @@ int TestShellStreamTracerModelsSlow(int, char*[])
   bool ok = true;
   // The bunny at -1% of the diagonal: vtkOffsetShell must refuse it (empty output).
   {
-    const std::string path = modelPath("bunny.obj");
-    if (path.empty())
-    {
-      return SKIPPED;
-    }
-    auto surface = readSurface(path);
+    int exitCode = 0;
+    auto surface = readModel("bunny.obj", exitCode);
     if (!surface)
     {
-      return EXIT_FAILURE;
+      return exitCode;
     }
     vtkNew<vtkOffsetShell> offset;
     offset->SetInputData(surface);

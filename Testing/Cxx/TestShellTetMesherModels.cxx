@@ -84,15 +84,11 @@ vtkIdType ridgeFaces(vtkUnstructuredGrid* mesh)
 
 int TestShellTetMesherModels(int, char*[])
 {
-  const std::string path = modelPath("bunny.obj");
-  if (path.empty())
-  {
-    return SKIPPED;
-  }
-  auto m0 = readSurface(path);
+  int exitCode = 0;
+  auto m0 = readModel("bunny.obj", exitCode);
   if (!m0)
   {
-    return EXIT_FAILURE;
+    return exitCode;
   }
   bool ok = true;
   double b[6];
