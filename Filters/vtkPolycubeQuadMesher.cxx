@@ -1004,18 +1004,9 @@ int vtkPolycubeQuadMesher::RequestData(
     {
       return 0;
     }
-    double edges = 0;
-    for (const auto& t : tris)
-    {
-      for (int e = 0; e < 3; ++e)
-      {
-        edges +=
-          std::sqrt(vtkMath::Distance2BetweenPoints(&xyz[3 * t[e]], &xyz[3 * t[(e + 1) % 3]]));
-      }
-    }
     // A quad's edges at k = 1: half edges of M0 (and, in an unpaired triangle, two from the
     // midpoints to the centroid, about 0.29 of an edge): about half the mean edge.
-    const double base = 0.5 * edges / (3.0 * static_cast<double>(tris.size()));
+    const double base = 0.5 * hexshell::meanEdgeLength(input);
     const double kReal = this->TargetEdgeLength > 0 ? std::round(base / this->TargetEdgeLength) : 1;
     if (!(3.0 * static_cast<double>(tris.size()) * kReal * kReal <= 5e7))
     {
