@@ -58,6 +58,9 @@ file(RELATIVE_PATH hexshell_bin_to_lib "/${CMAKE_INSTALL_BINDIR}" "/${CMAKE_INST
 set(CMAKE_INSTALL_RPATH "$ORIGIN/${hexshell_bin_to_lib}" "$ORIGIN/../../..")
 set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
 
+# Core: the VTK-free static library of the mathematics (Filters/Core/CMakeLists.txt).
+add_subdirectory(Filters/Core)
+
 # The Filters module: built once, here, and shared by plain VTK users and the plugin.
 set(HEXSHELL_ENABLE_WRAPPING OFF)
 if (HEXSHELL_BUILD_PARAVIEW_PLUGIN)
@@ -98,6 +101,12 @@ endif ()
 add_subdirectory(Apps)
 
 option(HEXSHELL_BUILD_BENCHMARKS "Build the benchmarks in bench/ (run on demand, not by ctest)" ON)
+# The acceptance checks of a hex shell and the tet-crossing counts, shared by the tests and the
+# benchmarks (never part of the shipped library).
+if (BUILD_TESTING OR HEXSHELL_BUILD_BENCHMARKS)
+  add_subdirectory(Testing/Support)
+endif ()
+
 if (HEXSHELL_BUILD_BENCHMARKS AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt")
   if (NOT DEFINED HEXSHELL_MODELS_DIR)
     set(HEXSHELL_MODELS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/models" CACHE PATH

@@ -12,7 +12,7 @@
 // of the paper's Table 1. Exits non-zero, with the reason, on any failure.
 #include "HexShellErrorCatcher.h"
 #include "HexShellHexQuality.h"
-#include "HexShellSurfaceTools.h"
+#include "HexShellData.h"
 #include "vtkHexShellMeshWriter.h"
 #include "vtkHexShellMesher.h"
 #include "vtkHexShellShapeSource.h"

@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "HexShellHexQuality.h"
 
+#include "HexShellData.h"
+
 #include "vtkCellTypes.h"
 #include "vtkDataArray.h"
 #include "vtkDataSet.h"
@@ -13,6 +15,8 @@
 #include "vtkNew.h"
 #include "vtkSMPThreadLocalObject.h"
 #include "vtkSMPTools.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkCellData.h"
 
 #include <algorithm>
 #include <limits>
@@ -21,18 +25,6 @@
 
 namespace hexshell
 {
-namespace
-{
-void setDouble(vtkFieldData* fd, const char* name, double v)
-{
-  vtkNew<vtkDoubleArray> a;
-  a->SetName(name);
-  a->InsertNextValue(v);
-  fd->RemoveArray(name);
-  fd->AddArray(a);
-}
-}
-
 HexQualitySummary hexQuality(vtkDataSet* mesh)
 {
   HexQualitySummary s;
@@ -112,9 +104,9 @@ void addHexQualityFieldData(vtkFieldData* fd, const HexQualitySummary& q)
   const char* suffix[3] = { "Min", "Mean", "Max" };
   for (int i = 0; i < 3; ++i)
   {
-    setDouble(fd, (std::string("ScaledJacobian") + suffix[i]).c_str(), q.scaledJacobian[i]);
-    setDouble(fd, (std::string("Condition") + suffix[i]).c_str(), q.condition[i]);
-    setDouble(fd, (std::string("Oddy") + suffix[i]).c_str(), q.oddy[i]);
+    setFieldValue(fd, (std::string("ScaledJacobian") + suffix[i]).c_str(), q.scaledJacobian[i]);
+    setFieldValue(fd, (std::string("Condition") + suffix[i]).c_str(), q.condition[i]);
+    setFieldValue(fd, (std::string("Oddy") + suffix[i]).c_str(), q.oddy[i]);
   }
   vtkNew<vtkIdTypeArray> inv;
   inv->SetName("InvertedHexes");
@@ -145,5 +137,27 @@ bool readHexQualityFieldData(vtkFieldData* fd, HexQualitySummary& q)
   }
   q.inverted = static_cast<vtkIdType>(fd->GetArray("InvertedHexes")->GetTuple1(0));
   return true;
+}
+
+double meshVolume(vtkUnstructuredGrid* mesh)
+{
+  if (!mesh || mesh->GetNumberOfCells() == 0)
+  {
+    return 0;
+  }
+  vtkNew<vtkUnstructuredGrid> copy;
+  copy->CopyStructure(mesh);
+  vtkNew<vtkMeshQuality> mq;
+  mq->SetInputData(copy);
+  mq->SetTetQualityMeasureToVolume();
+  mq->SetHexQualityMeasureToVolume();
+  mq->Update();
+  vtkDataArray* vol = mq->GetOutput()->GetCellData()->GetArray("Quality");
+  double sum = 0;
+  for (vtkIdType c = 0; vol && c < vol->GetNumberOfTuples(); ++c)
+  {
+    sum += vol->GetTuple1(c);
+  }
+  return sum;
 }
 }

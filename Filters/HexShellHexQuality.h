@@ -14,6 +14,7 @@
 
 class vtkDataSet;
 class vtkFieldData;
+class vtkUnstructuredGrid;
 
 namespace hexshell
 {
@@ -34,6 +35,9 @@ void addHexQualityFieldData(vtkFieldData* fd, const HexQualitySummary& q);
 
 /// Read a summary back from field data written by addHexQualityFieldData (false if absent).
 bool readHexQualityFieldData(vtkFieldData* fd, HexQualitySummary& q);
+
+/// Sum of the signed volumes of the cells of `mesh` (vtkMeshQuality: tets and hexes).
+double meshVolume(vtkUnstructuredGrid* mesh);
 }
 
 #endif

@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkHexShellMeshWriter.h"
 
-#include "HexMeshExport.h"
+#include "common/HexMeshExport.h"
 
 #include "vtkCellData.h"
 #include "vtkDataArray.h"

@@ -2,8 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkHexShellMesher.h"
 
-#include "HexShellMeshChecks.h"
-#include "HexShellSurfaceTools.h"
+#include "HexShellHexQuality.h"
+#include "HexShellData.h"
 #include "vtkOffsetShell.h"
 #include "vtkPolycubeMap.h"
 #include "vtkPolycubeQuadMesher.h"
@@ -61,18 +61,7 @@ struct StepMonitor
   static void OnMessage(vtkObject*, unsigned long event, void* client, void* call)
   {
     auto* self = static_cast<StepMonitor*>(client);
-    std::string msg = call ? static_cast<const char*>(call) : "";
-    // vtkErrorMacro's text starts with "ERROR: In <file>, line N\n<class> (<ptr>): ": keep the
-    // message.
-    const std::size_t p = msg.find("): ");
-    if (p != std::string::npos)
-    {
-      msg = msg.substr(p + 3);
-    }
-    while (!msg.empty() && (msg.back() == '\n' || msg.back() == ' '))
-    {
-      msg.pop_back();
-    }
+    const std::string msg = hexshell::vtkMessageText(call);
     std::string& into = event == vtkCommand::ErrorEvent ? self->Errors : self->Warnings;
     into += (into.empty() ? "" : " | ") + msg;
   }
@@ -92,15 +81,6 @@ struct StepMonitor
   }
 };
 
-void addDouble(vtkFieldData* fd, const char* name, double v)
-{
-  vtkNew<vtkDoubleArray> a;
-  a->SetName(name);
-  a->InsertNextValue(v);
-  fd->RemoveArray(name);
-  fd->AddArray(a);
-}
-
 // The input carries a valid polycube map (vtkPolycubeMap's output contract).
 bool hasPolycubeMap(vtkPolyData* pd)
 {
@@ -114,14 +94,6 @@ bool hasPolycubeMap(vtkPolyData* pd)
     valid->GetTuple1(0) == 1;
 }
 
-void addId(vtkFieldData* fd, const char* name, vtkIdType v)
-{
-  vtkNew<vtkIdTypeArray> a;
-  a->SetName(name);
-  a->InsertNextValue(v);
-  fd->RemoveArray(name);
-  fd->AddArray(a);
-}
 }
 
 vtkHexShellMesher::vtkHexShellMesher()
@@ -284,7 +256,7 @@ int vtkHexShellMesher::RequestData(
       mapped->ShallowCopy(polycube->GetOutput(0));
     }
   }
-  addDouble(times, "TimePolycubeMap", elapsed());
+  hexshell::setFieldValue(times, "TimePolycubeMap", elapsed());
 
   // Phase 2: the quad mesh of M0 (automatic size: the lattice may be refined in phase 6).
   // A refined lattice (u / k) gets k times the quad smoothing iterations (at most 100), so that
@@ -317,7 +289,7 @@ int vtkHexShellMesher::RequestData(
   offset->SetInputData(m0);
   offset->SetThickness(thickness);
   offset->Update();
-  addDouble(times, "TimeOffsetShell", elapsed());
+  hexshell::setFieldValue(times, "TimeOffsetShell", elapsed());
   if (failed(3, "OffsetShell", offset->GetOutput(), ""))
   {
     finishTimes();
@@ -337,7 +309,7 @@ int vtkHexShellMesher::RequestData(
   tetMesher->SetInteriorSeeds(this->InteriorSeeds);
   tetMesher->PreserveBoundaryOn();
   tetMesher->Update();
-  addDouble(times, "TimeShellTetMesh", elapsed());
+  hexshell::setFieldValue(times, "TimeShellTetMesh", elapsed());
   if (failed(4, "ShellTetMesh", tetMesher->GetOutput(), ""))
   {
     finishTimes();
@@ -352,7 +324,7 @@ int vtkHexShellMesher::RequestData(
   tets->ShallowCopy(tetMesher->GetOutput());
   harmonic->SetInputData(tets);
   harmonic->Update();
-  addDouble(times, "TimeShellHarmonicField", elapsed());
+  hexshell::setFieldValue(times, "TimeShellHarmonicField", elapsed());
   if (failed(5, "ShellHarmonicField", harmonic->GetOutput(), ""))
   {
     finishTimes();
@@ -460,8 +432,8 @@ int vtkHexShellMesher::RequestData(
       return 0;
     }
   }
-  addDouble(times, "TimePolycubeQuadMesh", timeQuads);
-  addDouble(times, "TimeShellHexSweep", timeSweep);
+  hexshell::setFieldValue(times, "TimePolycubeQuadMesh", timeQuads);
+  hexshell::setFieldValue(times, "TimeShellHexSweep", timeSweep);
   if (!sweepWarnings.empty())
   {
     vtkWarningMacro("Step 6 (ShellHexSweep): " << sweepWarnings);
@@ -483,45 +455,24 @@ int vtkHexShellMesher::RequestData(
     fd->AddArray(times->GetAbstractArray(i));
   }
   finishTimes();
-  addDouble(fd, "TimeTotal", std::chrono::duration<double>(Clock::now() - t0).count());
-  addDouble(fd, "Thickness", thickness);
-  vtkNew<vtkIntArray> layers;
-  layers->SetName("NumberOfLayers");
-  layers->InsertNextValue(this->NumberOfLayers);
-  fd->AddArray(layers);
-  vtkNew<vtkIntArray> genus;
-  genus->SetName("Genus");
-  genus->InsertNextValue(static_cast<int>(report.genus));
-  fd->AddArray(genus);
-  addId(fd, "NumberOfTetPoints", tetMesher->GetOutput()->GetNumberOfPoints());
-  addId(fd, "NumberOfTets", tetMesher->GetOutput()->GetNumberOfCells());
-  addId(fd, "HexesPerLayer", quadMesher->GetOutput()->GetNumberOfCells());
-  addId(fd, "NumberOfQuads", quadMesher->GetOutput()->GetNumberOfCells());
+  hexshell::setFieldValue(fd, "TimeTotal", std::chrono::duration<double>(Clock::now() - t0).count());
+  hexshell::setFieldValue(fd, "Thickness", thickness);
+  hexshell::setFieldInt(fd, "NumberOfLayers", this->NumberOfLayers);
+  hexshell::setFieldInt(fd, "Genus", static_cast<int>(report.genus));
+  hexshell::setFieldId(fd, "NumberOfTetPoints", tetMesher->GetOutput()->GetNumberOfPoints());
+  hexshell::setFieldId(fd, "NumberOfTets", tetMesher->GetOutput()->GetNumberOfCells());
+  hexshell::setFieldId(fd, "HexesPerLayer", quadMesher->GetOutput()->GetNumberOfCells());
+  hexshell::setFieldId(fd, "NumberOfQuads", quadMesher->GetOutput()->GetNumberOfCells());
   if (vtkDataArray* s = quadMesher->GetOutput()->GetFieldData()->GetArray("LatticeSpacing"))
   {
-    addDouble(fd, "LatticeSpacing", s->GetTuple1(0));
+    hexshell::setFieldValue(fd, "LatticeSpacing", s->GetTuple1(0));
   }
-  vtkNew<vtkIntArray> given;
-  given->SetName("InputPolycubeMapUsed");
-  given->InsertNextValue(givenMap ? 1 : 0);
-  fd->AddArray(given);
-  vtkNew<vtkIntArray> charts;
-  charts->SetName("PolycubeCharts");
-  charts->InsertNextValue(!split && chartsArray ? static_cast<int>(chartsArray->GetTuple1(0)) : 0);
-  fd->AddArray(charts);
-  vtkNew<vtkIntArray> method;
-  method->SetName("QuadMeshMethod");
-  method->InsertNextValue(quadMesher->GetMethod());
-  fd->AddArray(method);
-  vtkNew<vtkIntArray> refined;
-  refined->SetName("LatticeRefinement");
-  refined->InsertNextValue(refinement);
-  fd->AddArray(refined);
-  vtkNew<vtkIntArray> smoothing;
-  smoothing->SetName("QuadSmoothingIterations");
-  smoothing->InsertNextValue(quadMesher->GetSmoothingIterations());
-  fd->AddArray(smoothing);
-  addDouble(fd, "VolumeError", volumeError);
+  hexshell::setFieldInt(fd, "InputPolycubeMapUsed", givenMap ? 1 : 0);
+  hexshell::setFieldInt(fd, "PolycubeCharts", !split && chartsArray ? static_cast<int>(chartsArray->GetTuple1(0)) : 0);
+  hexshell::setFieldInt(fd, "QuadMeshMethod", quadMesher->GetMethod());
+  hexshell::setFieldInt(fd, "LatticeRefinement", refinement);
+  hexshell::setFieldInt(fd, "QuadSmoothingIterations", quadMesher->GetSmoothingIterations());
+  hexshell::setFieldValue(fd, "VolumeError", volumeError);
   output->SetFieldData(fd);
   this->Internal->Shell = offset->GetOutput();
   this->Internal->Tets = harmonic->GetOutput();

@@ -2,10 +2,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkOffsetShell.h"
 
-#include "EdgeCollapse.h"
-#include "HexShellSurfaceTools.h"
-#include "OffsetGeometry.h"
-#include "SurfaceCheck.h"
+#include "offset/EdgeCollapse.h"
+#include "HexShellData.h"
+#include "offset/OffsetGeometry.h"
+#include "common/SurfaceCheck.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
@@ -706,15 +706,6 @@ double safeThickness(DistanceOracle& oracle, const Surface& m0, const hexshell::
   return sign * lo;
 }
 
-void addField(vtkPolyData* pd, const char* name, double v)
-{
-  vtkNew<vtkDoubleArray> a;
-  a->SetName(name);
-  a->SetNumberOfValues(1);
-  a->SetValue(0, v);
-  pd->GetFieldData()->AddArray(a);
-}
-
 std::string num(double v)
 {
   std::ostringstream s;
@@ -1285,13 +1276,13 @@ int vtkOffsetShell::RequestData(
   output->GetCellData()->AddArray(boundary);
   if (!given)
   {
-    addField(output, "Thickness", thickness);
+    hexshell::setFieldValue(output->GetFieldData(), "Thickness", thickness);
     this->MaximumDeviation = maxDev;
     this->MeanDeviation = m1.xyz.empty() ? 0.0 : sumDev / double(m1.xyz.size() / 3);
-    addField(output, "OffsetDeviationMaximum", this->MaximumDeviation);
-    addField(output, "OffsetDeviationMean", this->MeanDeviation);
+    hexshell::setFieldValue(output->GetFieldData(), "OffsetDeviationMaximum", this->MaximumDeviation);
+    hexshell::setFieldValue(output->GetFieldData(), "OffsetDeviationMean", this->MeanDeviation);
   }
-  addField(output, "SampleSpacing", h);
+  hexshell::setFieldValue(output->GetFieldData(), "SampleSpacing", h);
   this->NumberOfOffsetTriangles = static_cast<vtkIdType>(m1.tris.size());
   this->UpdateProgress(1.0);
   timer.mark("output");

@@ -2,8 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPolycubeMap.h"
 
-#include "HexShellSurfaceTools.h"
-#include "Polycube.h"
+#include "HexShellData.h"
+#include "polycube/Polycube.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -34,24 +34,6 @@ vtkPolycubeMap::~vtkPolycubeMap() = default;
 
 namespace
 {
-template <typename T>
-void addField(vtkFieldData* fd, const char* name, T value)
-{
-  if (std::is_integral<T>::value)
-  {
-    vtkNew<vtkIntArray> a;
-    a->SetName(name);
-    a->InsertNextValue(static_cast<int>(value));
-    fd->AddArray(a);
-  }
-  else
-  {
-    vtkNew<vtkDoubleArray> a;
-    a->SetName(name);
-    a->InsertNextValue(static_cast<double>(value));
-    fd->AddArray(a);
-  }
-}
 }
 
 int vtkPolycubeMap::RequestData(
@@ -186,15 +168,15 @@ int vtkPolycubeMap::RequestData(
   output->GetCellData()->AddArray(chartIds);
   vtkNew<vtkFieldData> fd;
   fd->ShallowCopy(input->GetFieldData());
-  addField(fd, "PolycubeLatticeSpacing", res.latticeSpacing);
-  addField(fd, "PolycubeValid", res.valid ? 1 : 0);
-  addField(fd, "NumberOfCharts", res.charts.numberOfCharts());
-  addField(fd, "NumberOfCorners", static_cast<int>(res.charts.corners.size()));
-  addField(fd, "FlippedTriangles", static_cast<int>(res.flippedTriangles));
-  addField(fd, "AngleDistortionMean", res.angleDistortionMean);
-  addField(fd, "AngleDistortionMax", res.angleDistortionMax);
-  addField(fd, "AreaDistortionMean", res.areaDistortionMean);
-  addField(fd, "AreaDistortionMax", res.areaDistortionMax);
+  hexshell::setFieldValue(fd, "PolycubeLatticeSpacing", res.latticeSpacing);
+  hexshell::setFieldInt(fd, "PolycubeValid", res.valid ? 1 : 0);
+  hexshell::setFieldInt(fd, "NumberOfCharts", res.charts.numberOfCharts());
+  hexshell::setFieldInt(fd, "NumberOfCorners", static_cast<int>(res.charts.corners.size()));
+  hexshell::setFieldInt(fd, "FlippedTriangles", static_cast<int>(res.flippedTriangles));
+  hexshell::setFieldValue(fd, "AngleDistortionMean", res.angleDistortionMean);
+  hexshell::setFieldValue(fd, "AngleDistortionMax", res.angleDistortionMax);
+  hexshell::setFieldValue(fd, "AreaDistortionMean", res.areaDistortionMean);
+  hexshell::setFieldValue(fd, "AreaDistortionMax", res.areaDistortionMax);
   output->SetFieldData(fd);
 
   // Output 1: P0.

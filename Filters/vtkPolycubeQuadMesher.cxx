@@ -2,8 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPolycubeQuadMesher.h"
 
-#include "HexShellSurfaceTools.h"
-#include "PolycubeQuadMesh.h"
+#include "HexShellData.h"
+#include "quadmesh/PolycubeQuadMesh.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"

@@ -2,7 +2,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkShellHarmonicField.h"
 
-#include "HarmonicSolver.h"
+#include "HexShellData.h"
+
+#include "harmonic/HarmonicSolver.h"
 
 #include "vtkCellData.h"
 #include "vtkCellType.h"
@@ -44,13 +46,6 @@ vtkSmartPointer<vtkDataArray> makeArray(
   return a;
 }
 
-void addInt(vtkFieldData* fd, const char* name, long long v)
-{
-  vtkNew<vtkIntArray> a;
-  a->SetName(name);
-  a->InsertNextValue(static_cast<int>(v));
-  fd->AddArray(a);
-}
 }
 
 int vtkShellHarmonicField::FillInputPortInformation(int, vtkInformation* info)
@@ -237,14 +232,14 @@ int vtkShellHarmonicField::RequestData(
   name->SetName("SolverName");
   name->InsertNextValue(res.solverName);
   fd->AddArray(name);
-  addInt(fd, "SolverIterations", res.iterations);
+  hexshell::setFieldInt(fd, "SolverIterations", static_cast<int>(res.iterations));
   vtkNew<vtkDoubleArray> residual;
   residual->SetName("SolverResidual");
   residual->InsertNextValue(res.residual);
   fd->AddArray(residual);
-  addInt(fd, "VerticesOutsideRange", res.verticesOutsideRange);
-  addInt(fd, "InteriorExtrema", res.interiorExtrema);
-  addInt(fd, "ClippedCouplings", res.clippedEdges);
+  hexshell::setFieldInt(fd, "VerticesOutsideRange", static_cast<int>(res.verticesOutsideRange));
+  hexshell::setFieldInt(fd, "InteriorExtrema", static_cast<int>(res.interiorExtrema));
+  hexshell::setFieldInt(fd, "ClippedCouplings", static_cast<int>(res.clippedEdges));
   output->SetFieldData(fd);
   this->UpdateProgress(1.0);
   return 1;

@@ -3,9 +3,9 @@
 #include "vtkShellHexSweep.h"
 
 #include "HexShellHexQuality.h"
-#include "HexShellSweepTools.h"
-#include "HexSweep.h"
-#include "ShellTracer.h"
+#include "HexShellData.h"
+#include "sweep/HexSweep.h"
+#include "tracing/ShellTracer.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"

@@ -2,8 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkShellStreamTracer.h"
 
-#include "HexShellTracerTools.h"
-#include "ShellTracer.h"
+#include "HexShellData.h"
+#include "tracing/ShellTracer.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"

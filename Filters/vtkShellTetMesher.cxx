@@ -2,8 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkShellTetMesher.h"
 
-#include "HexShellSurfaceTools.h"
-#include "ShellTetMesh.h"
+#include "HexShellData.h"
+#include "tetmesh/ShellTetMesh.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -420,13 +420,6 @@ void tetQuality(const std::vector<double>& p, const std::vector<std::int64_t>& t
   }
 }
 
-void addFieldValue(vtkFieldData* fd, const char* name, double value)
-{
-  vtkNew<vtkDoubleArray> a;
-  a->SetName(name);
-  a->InsertNextValue(value);
-  fd->AddArray(a);
-}
 }
 
 //------------------------------------------------------------------------------
@@ -605,10 +598,10 @@ int vtkShellTetMesher::RequestData(vtkInformation* vtkNotUsed(request),
   double minDihedral, maxRadiusEdge;
   tetQuality(r.points, r.tets, minDihedral, maxRadiusEdge);
   vtkFieldData* fd = output->GetFieldData();
-  addFieldValue(fd, "MinimumDihedralAngle", minDihedral);
-  addFieldValue(fd, "MaximumRadiusEdgeRatio", maxRadiusEdge);
-  addFieldValue(fd, "TargetEdgeLength", h);
-  addFieldValue(fd, "EstimatedThickness", thickness);
+  hexshell::setFieldValue(fd, "MinimumDihedralAngle", minDihedral);
+  hexshell::setFieldValue(fd, "MaximumRadiusEdgeRatio", maxRadiusEdge);
+  hexshell::setFieldValue(fd, "TargetEdgeLength", h);
+  hexshell::setFieldValue(fd, "EstimatedThickness", thickness);
   vtkNew<vtkIntArray> seedsUsed;
   seedsUsed->SetName("InteriorSeedsUsed");
   seedsUsed->InsertNextValue(static_cast<int>(r.seedPoints - r.seedPointsDropped));

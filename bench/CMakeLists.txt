@@ -8,7 +8,8 @@ foreach (bench_file IN LISTS hexshell_benchmarks)
   add_executable(${bench_name} ${bench_file})
   target_compile_definitions(${bench_name} PRIVATE
     "HEXSHELL_DEFAULT_MODELS_DIR=\"${HEXSHELL_MODELS_DIR}\"")
-  target_link_libraries(${bench_name} PRIVATE HexShell::Filters Eigen3::Eigen HexShell::TetGen
+  target_link_libraries(${bench_name} PRIVATE HexShell::Filters HexShell::Core HexShellTestSupport
+    Eigen3::Eigen HexShell::TetGen
     VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::CommonSystem
     VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersGeometry VTK::FiltersModeling
     VTK::FiltersSources VTK::FiltersVerdict VTK::FiltersFlowPaths VTK::IOCore VTK::IOXML
@@ -16,6 +17,11 @@ foreach (bench_file IN LISTS hexshell_benchmarks)
   # vtkSampleFunction (the peer of bench_offset) lives in ImagingHybrid.
   if (TARGET VTK::ImagingHybrid)
     target_link_libraries(${bench_name} PRIVATE VTK::ImagingCore VTK::ImagingHybrid)
+  endif ()
+  if (bench_name STREQUAL "bench_pipeline")
+    # It reports the steps' errors as the tool does.
+    target_sources(${bench_name} PRIVATE "${PROJECT_SOURCE_DIR}/Apps/HexShellErrorCatcher.cxx")
+    target_include_directories(${bench_name} PRIVATE "${PROJECT_SOURCE_DIR}/Apps")
   endif ()
   vtk_module_autoinit(TARGETS ${bench_name} MODULES HexShell::Filters VTK::IOXML)
 endforeach ()

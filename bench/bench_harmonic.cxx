@@ -17,7 +17,7 @@
 // --case thick --tets 200000 for the peers there); --no-ldlt skips them.
 // Wall-clock times: on a shared machine print the load average (at the top) beside them.
 #include "../Testing/Cxx/HexShellHarmonicTestMeshes.h"
-#include "HarmonicSolver.h"
+#include "harmonic/HarmonicSolver.h"
 
 #include "vtkSMPTools.h"
 

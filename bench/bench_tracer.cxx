@@ -10,7 +10,7 @@
 // the end point to the sphere r = 0.5.
 //   bench_tracer [seeds=20000] [outerLevel=6] [innerLevel=5] [maxTetVolume=8e-6]   (about 943k tets)
 #include "../Testing/Cxx/HexShellSphereShell.h"
-#include "ShellTracer.h"
+#include "tracing/ShellTracer.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"

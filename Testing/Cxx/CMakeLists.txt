@@ -12,7 +12,8 @@ target_compile_definitions(HexShellCxxTests PRIVATE
   "HEXSHELL_DEFAULT_MODELS_DIR=\"${HEXSHELL_MODELS_DIR}\""
   "HEXSHELL_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Data\""
   "HEXSHELL_TEST_OUTPUT_DIR=\"${CMAKE_CURRENT_BINARY_DIR}\"")
-target_link_libraries(HexShellCxxTests PRIVATE HexShell::Filters Eigen3::Eigen HexShell::TetGen
+target_link_libraries(HexShellCxxTests PRIVATE HexShell::Filters HexShell::Core HexShellTestSupport
+  Eigen3::Eigen HexShell::TetGen
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::CommonSystem
   VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersGeometry VTK::FiltersModeling
   VTK::FiltersSources VTK::FiltersVerdict VTK::FiltersFlowPaths VTK::FiltersExtraction

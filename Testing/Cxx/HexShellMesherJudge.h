@@ -10,7 +10,7 @@
 #define HexShellMesherJudge_h
 
 #include "HexShellMeshChecks.h"
-#include "HexShellSurfaceTools.h"
+#include "HexShellData.h"
 #include "HexShellTestUtilities.h"
 #include "vtkHexShellMesher.h"
 

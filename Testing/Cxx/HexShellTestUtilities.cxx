@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "HexShellTestUtilities.h"
 
+#include "HexShellData.h"
+
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
 #include "vtkFieldData.h"
@@ -24,8 +26,7 @@ std::string modelsDir()
 
 double fieldValue(vtkDataObject* d, const char* name)
 {
-  vtkDataArray* a = d && d->GetFieldData() ? d->GetFieldData()->GetArray(name) : nullptr;
-  return a && a->GetNumberOfTuples() > 0 ? a->GetTuple1(0) : std::nan("");
+  return hexshell::fieldValue(d, name);
 }
 
 bool slowTestsEnabled(const std::string& what)

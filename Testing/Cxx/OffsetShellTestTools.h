@@ -6,7 +6,7 @@
 #ifndef OffsetShellTestTools_h
 #define OffsetShellTestTools_h
 
-#include "SurfaceCheck.h"
+#include "common/SurfaceCheck.h"
 
 #include "vtkCellData.h"
 #include "vtkCommand.h"

@@ -9,7 +9,7 @@
 #ifndef PolycubeTestMeshes_h
 #define PolycubeTestMeshes_h
 
-#include "SurfaceCheck.h" // for Triangle
+#include "common/SurfaceCheck.h" // for Triangle
 
 #include <cstdint>
 #include <vector>

@@ -11,8 +11,8 @@
 #ifndef QuadMeshChecks_h
 #define QuadMeshChecks_h
 
-#include "PolycubeQuadMesh.h"
-#include "SurfaceCheck.h"
+#include "quadmesh/PolycubeQuadMesh.h"
+#include "common/SurfaceCheck.h"
 
 #include "vtkCellData.h"
 #include "vtkCellType.h"

@@ -4,7 +4,7 @@
 // embedding can fold) whose interior vertices are scrambled so that many triangles are
 // inverted; the barrier untangling with the boundary fixed must leave none inverted, keep the
 // boundary where it was and every vertex inside the polygon; an already valid map is left as is.
-#include "ChartUntangle.h"
+#include "polycube/ChartUntangle.h"
 #include "HexShellTestUtilities.h"
 
 #include <cmath>

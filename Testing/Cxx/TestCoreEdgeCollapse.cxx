@@ -4,9 +4,9 @@
 // of 1e-3 of the grid's): every short edge is collapsed, each collapse removes one point and
 // two triangles, and the result is still a closed, manifold, oriented torus. A 4-point
 // tetrahedron is left alone (collapsing it would not leave a surface).
-#include "EdgeCollapse.h"
+#include "offset/EdgeCollapse.h"
 #include "HexShellTestUtilities.h"
-#include "SurfaceCheck.h"
+#include "common/SurfaceCheck.h"
 
 #include <cmath>
 #include <iostream>

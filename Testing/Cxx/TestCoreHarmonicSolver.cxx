@@ -8,7 +8,7 @@
 //   the residual under the tolerance, and all solvers agreeing;
 // - a threaded run (std::thread through ParallelFor) gives the serial run's field bit for bit;
 // - bad inputs fail with InvalidInput and a message naming the problem.
-#include "HarmonicSolver.h"
+#include "harmonic/HarmonicSolver.h"
 #include "HexShellHarmonicTestMeshes.h"
 #include "HexShellTestUtilities.h"
 

@@ -5,7 +5,7 @@
 // the unit cube against its analytic signed distance at 3000 random points, many of them
 // nearest to an edge or a corner (where a face normal alone gives the wrong sign).
 #include "HexShellTestUtilities.h"
-#include "OffsetGeometry.h"
+#include "offset/OffsetGeometry.h"
 
 #include <algorithm>
 #include <cmath>

@@ -6,7 +6,7 @@
 // opposite labels side by side), and the whole map on a UV sphere and a round torus built
 // here: every triangle on a lattice plane of its axis, none flipped, valid.
 #include "HexShellTestUtilities.h"
-#include "Polycube.h"
+#include "polycube/Polycube.h"
 #include "PolycubeTestMeshes.h"
 
 #include <cmath>

@@ -15,7 +15,7 @@
 // it, every quad planar, wound like its triangle, their areas summing to M0's (to 1e-12 relative);
 // valence 3 at the 12 centroids, M0's valence at M0's vertices; refusals of k = 0, an id out of
 // range and an open surface.
-#include "PolycubeQuadMesh.h"
+#include "quadmesh/PolycubeQuadMesh.h"
 
 #include <algorithm>
 #include <cmath>

@@ -11,7 +11,7 @@
 // next to it still reach M1 (no reason 2), with every integrator.
 #include "HexShellSphereShell.h"
 #include "HexShellTestUtilities.h"
-#include "ShellTracer.h"
+#include "tracing/ShellTracer.h"
 
 #include <algorithm>
 #include <chrono>

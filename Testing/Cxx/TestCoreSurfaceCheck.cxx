@@ -4,7 +4,7 @@
 // the same cube inside out, with a hole, with a flipped triangle, with a NaN, two cubes
 // sharing a vertex (pinched), and a torus grid (genus 1).
 #include "HexShellTestUtilities.h"
-#include "SurfaceCheck.h"
+#include "common/SurfaceCheck.h"
 
 #include <cmath>
 #include <iostream>

@@ -4,7 +4,7 @@
 // analytic volume (exact for the box shapes, converging for the curved ones), and the attached
 // polycube map puts every triangle on an axis-aligned plane at a multiple of the lattice
 // spacing, facing its label's direction.
-#include "HexShellSurfaceTools.h"
+#include "HexShellData.h"
 #include "HexShellTestUtilities.h"
 #include "vtkHexShellShapeSource.h"
 

@@ -6,7 +6,7 @@
 // spheres; every M1 vertex must also be at exactly |d| from M0 (1e-6 |d|). Output layout,
 // arrays, orientation and topology follow the contract (contracts.md).
 #include "HexShellTestUtilities.h"
-#include "OffsetGeometry.h"
+#include "offset/OffsetGeometry.h"
 #include "OffsetShellTestTools.h"
 #include "vtkOffsetShell.h"
 

@@ -22,7 +22,7 @@
 // a torus in TestOffsetShellBadInput). bench/bench_offset measures any model.
 #include "HexShellTestUtilities.h"
 #include "OffsetShellTestTools.h"
-#include "SurfaceCheck.h"
+#include "common/SurfaceCheck.h"
 #include "vtkOffsetShell.h"
 
 #include "vtkNew.h"

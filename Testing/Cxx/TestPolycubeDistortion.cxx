@@ -10,8 +10,8 @@
 // it. (3b) A sphere mapped onto the perturbed cube: step 4e is kept (no distortion measure
 // rises) and lowers the energy by more than 2% (measured 1.101 -> 1.006), P0 valid.
 #include "HexShellTestUtilities.h"
-#include "Polycube.h"
-#include "PolycubeDistortion.h"
+#include "polycube/Polycube.h"
+#include "polycube/PolycubeDistortion.h"
 #include "PolycubeTestMeshes.h"
 
 #include <cmath>

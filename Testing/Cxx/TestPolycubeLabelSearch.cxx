@@ -13,9 +13,9 @@
 // them (measured 4 -> 2, at least one asserted) and keeps the labeling valid; the other models
 // have none.
 // Skipped (125) when the shared models are absent.
-#include "HexShellSurfaceTools.h"
+#include "HexShellData.h"
 #include "HexShellTestUtilities.h"
-#include "Polycube.h"
+#include "polycube/Polycube.h"
 
 #include "vtkPolyData.h"
 #include "vtkTimerLog.h"

@@ -16,7 +16,7 @@
 
 #if __has_include("vtkPolycubeMap.h")
 #include "QuadMeshChecks.h"
-#include "SurfaceCheck.h"
+#include "common/SurfaceCheck.h"
 #include "vtkHexShellShapeSource.h"
 #include "vtkPolycubeMap.h"
 #include "vtkPolycubeQuadMesher.h"

@@ -11,9 +11,9 @@
 // sliding vertices stay on their planes, hexScaledJacobian equals vtkMeshQuality's), and the
 // filter on a quad mesh of the sphere folded at one vertex: inverted hexes without it, none
 // with it, every level-0 / level-L vertex still on M0 / M1, and the volume kept.
-#include "HexShellSweepTools.h"
+#include "HexShellData.h"
 #include "HexShellTestUtilities.h"
-#include "HexSweep.h"
+#include "sweep/HexSweep.h"
 #include "vtkHexShellShapeSource.h"
 #include "vtkShellHexSweep.h"
 

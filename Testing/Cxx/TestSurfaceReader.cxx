@@ -3,7 +3,7 @@
 // vtkHexShellSurfaceReader and vtkOFFReader on every shared model: the counts, genus and
 // orientation must be those listed in ../shared/models/README.md (exactly: they are integers),
 // and the bad models must be read but found invalid for the reason the README gives.
-#include "HexShellSurfaceTools.h"
+#include "HexShellData.h"
 #include "HexShellTestUtilities.h"
 #include "vtkOFFReader.h"
 #include "vtkHexShellSurfaceReader.h"

@@ -1,0 +1,1298 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
+// SPDX-License-Identifier: BSD-3-Clause
+#include "harmonic/HarmonicSolver.h"
+
+#include "common/MortonOrder.h"
+
+#include <Eigen/IterativeLinearSolvers>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+#ifdef HEXSHELL_HAVE_CHOLMOD
+#include <Eigen/CholmodSupport>
+#endif
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <limits>
+#include <new>
+#include <sstream>
+#include <utility>
+#include <vector>
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
+
+namespace hexshell
+{
+namespace
+{
+using Clock = std::chrono::steady_clock;
+
+// Large work arrays. First touch of fresh memory is a page fault per 4 KiB page, and in
+// virtual machines such faults are slow (measured on the project's 2-core VM: 100 MB zeroed
+// in 0.7 s with 4 KiB pages, 0.03 s with 2 MiB pages), which made the assembly of a 1M-tet
+// mesh bound by page faults. On Linux, blocks of 4 MiB and more are therefore 2 MiB-aligned
+// and marked MADV_HUGEPAGE (transparent huge pages in "madvise" mode); elsewhere, and for
+// smaller blocks, this is the plain allocator.
+constexpr std::size_t kHugePage = std::size_t(2) << 20;
+constexpr std::size_t kBigBlock = std::size_t(4) << 20;
+template <class T>
+struct BigAlloc
+{
+  using value_type = T;
+  BigAlloc() = default;
+  template <class U>
+  BigAlloc(const BigAlloc<U>&)
+  {
+  }
+  T* allocate(std::size_t count)
+  {
+    const std::size_t bytes = count * sizeof(T);
+#ifdef __linux__
+    if (bytes >= kBigBlock)
+    {
+      const std::size_t rounded = (bytes + kHugePage - 1) / kHugePage * kHugePage;
+      void* p = nullptr;
+      if (posix_memalign(&p, kHugePage, rounded) != 0)
+      {
+        throw std::bad_alloc();
+      }
+      madvise(p, rounded, MADV_HUGEPAGE);
+      return static_cast<T*>(p);
+    }
+#endif
+    return static_cast<T*>(::operator new(bytes));
+  }
+  void deallocate(T* p, std::size_t count)
+  {
+#ifdef __linux__
+    if (count * sizeof(T) >= kBigBlock)
+    {
+      std::free(p);
+      return;
+    }
+#endif
+    ::operator delete(p);
+  }
+};
+template <class T, class U>
+bool operator==(const BigAlloc<T>&, const BigAlloc<U>&)
+{
+  return true;
+}
+template <class T, class U>
+bool operator!=(const BigAlloc<T>&, const BigAlloc<U>&)
+{
+  return false;
+}
+template <class T>
+using BigVector = std::vector<T, BigAlloc<T>>;
+double secondsSince(Clock::time_point t0)
+{
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// The 6 edges of a tet as pairs of local vertex indices, and the edge index of each local pair.
+constexpr int EdgeA[6] = { 0, 0, 0, 1, 1, 2 };
+constexpr int EdgeB[6] = { 1, 2, 3, 2, 3, 3 };
+constexpr int EdgeOf[4][4] = { { -1, 0, 1, 2 }, { 0, -1, 3, 4 }, { 1, 3, -1, 5 }, { 2, 4, 5, -1 } };
+
+// Runs body over [0, n) through the callback, or serially without one.
+void forRange(const ParallelFor& pf, std::int64_t n, const RangeBody& body)
+{
+  if (n <= 0)
+  {
+    return;
+  }
+  if (pf)
+  {
+    pf(n, body);
+  }
+  else
+  {
+    body(0, n);
+  }
+}
+
+// Fixed blocks for reductions: partial sums are formed per block and added in block order, so
+// sums do not depend on how the threads split the range.
+struct Blocks
+{
+  std::int64_t n = 0, size = 1, count = 0;
+  explicit Blocks(std::int64_t n_)
+    : n(n_)
+  {
+    size = std::max<std::int64_t>(4096, (n + 255) / 256);
+    count = (n + size - 1) / size;
+  }
+  std::int64_t begin(std::int64_t b) const { return b * size; }
+  std::int64_t end(std::int64_t b) const { return std::min(n, (b + 1) * size); }
+};
+
+// Gradients of the 4 barycentric basis functions of a tet (g[i][0..2]) and its signed 6 *
+// volume. grad(phi_1..3) are the rows of J^-1 with J = [p1-p0, p2-p0, p3-p0]; phi_0's is minus
+// their sum, so the four add to zero exactly and a linear field has an exact gradient.
+double basisGradients(const double* pts, const std::int64_t* tet, double g[4][3])
+{
+  const double* p0 = pts + 3 * tet[0];
+  double e[3][3];
+  for (int k = 0; k < 3; ++k)
+  {
+    const double* pk = pts + 3 * tet[k + 1];
+    for (int c = 0; c < 3; ++c)
+    {
+      e[k][c] = pk[c] - p0[c];
+    }
+  }
+  // Rows of J^-1 are (e2 x e3, e3 x e1, e1 x e2) / det.
+  double c[3][3];
+  for (int k = 0; k < 3; ++k)
+  {
+    const double* a = e[(k + 1) % 3];
+    const double* b = e[(k + 2) % 3];
+    c[k][0] = a[1] * b[2] - a[2] * b[1];
+    c[k][1] = a[2] * b[0] - a[0] * b[2];
+    c[k][2] = a[0] * b[1] - a[1] * b[0];
+  }
+  const double det = e[0][0] * c[0][0] + e[0][1] * c[0][1] + e[0][2] * c[0][2];
+  const double inv = det != 0.0 ? 1.0 / det : 0.0;
+  for (int c2 = 0; c2 < 3; ++c2)
+  {
+    g[0][c2] = 0.0;
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    for (int c2 = 0; c2 < 3; ++c2)
+    {
+      g[k + 1][c2] = c[k][c2] * inv;
+      g[0][c2] -= g[k + 1][c2];
+    }
+  }
+  return det;
+}
+
+double maxEdgeLength(const double* pts, const std::int64_t* tet)
+{
+  double m = 0.0;
+  for (int e = 0; e < 6; ++e)
+  {
+    const double* a = pts + 3 * tet[EdgeA[e]];
+    const double* b = pts + 3 * tet[EdgeB[e]];
+    const double d2 =
+      (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]);
+    m = std::max(m, d2);
+  }
+  return std::sqrt(m);
+}
+
+// Compressed rows: start[i]..start[i+1] index into items.
+struct Csr
+{
+  BigVector<std::int64_t> start;
+  BigVector<std::int64_t> items;
+};
+
+// Number of edges on the shortest path from a set of sources (multi-source breadth-first
+// search): one pass over the edges, about the cost of two matrix-vector products.
+std::vector<double> hopDistance(const Csr& nbr, const int* boundary, int sourceCode, std::int64_t n)
+{
+  std::vector<double> d(n, std::numeric_limits<double>::infinity());
+  std::vector<std::int64_t> queue;
+  queue.reserve(n);
+  for (std::int64_t i = 0; i < n; ++i)
+  {
+    if (boundary[i] == sourceCode)
+    {
+      d[i] = 0.0;
+      queue.push_back(i);
+    }
+  }
+  for (std::size_t q = 0; q < queue.size(); ++q)
+  {
+    const std::int64_t i = queue[q];
+    for (std::int64_t k = nbr.start[i]; k < nbr.start[i + 1]; ++k)
+    {
+      const std::int64_t j = nbr.items[k];
+      if (d[j] == std::numeric_limits<double>::infinity())
+      {
+        d[j] = d[i] + 1.0;
+        queue.push_back(j);
+      }
+    }
+  }
+  return d;
+}
+
+using SpMat = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+
+// The reduced matrix in compressed rows (symmetric, so also its compressed columns: Eigen's
+// solvers see it through a Map).
+struct CsrMatrix
+{
+  std::int64_t rows = 0;
+  BigVector<int> outer, inner;
+  BigVector<double> val;
+};
+using Vec = Eigen::VectorXd;
+
+// Jacobi-preconditioned conjugate gradient on a symmetric matrix stored in compressed form
+// (as A is symmetric its compressed columns are also its rows, so each row's product is
+// independent and the product threads without races). Three fused passes per iteration.
+struct CgOutcome
+{
+  int iterations = 0;
+  double residual = 0.0;
+  bool converged = false;
+};
+
+CgOutcome jacobiCg(const CsrMatrix& A, const Vec& b, Vec& x, double tol, int maxIter,
+  const ParallelFor& pf)
+{
+  const std::int64_t n = A.rows;
+  const int* outer = A.outer.data();
+  const int* inner = A.inner.data();
+  const double* val = A.val.data();
+  Vec invDiag(n), r(n), p(n), q(n);
+  const Blocks blocks(n);
+  std::vector<double> part(2 * blocks.count);
+  auto reduce = [&](int k) {
+    double s = 0.0;
+    for (std::int64_t bl = 0; bl < blocks.count; ++bl)
+    {
+      s += part[2 * bl + k];
+    }
+    return s;
+  };
+
+  // r = b - A x, p = D^-1 r, partial sums of b.b and r.p.
+  forRange(pf, blocks.count, [&](std::int64_t b0, std::int64_t b1) {
+    for (std::int64_t bl = b0; bl < b1; ++bl)
+    {
+      double bb = 0.0, rz = 0.0;
+      for (std::int64_t i = blocks.begin(bl); i < blocks.end(bl); ++i)
+      {
+        double ax = 0.0, dii = 0.0;
+        for (int k = outer[i]; k < outer[i + 1]; ++k)
+        {
+          ax += val[k] * x[inner[k]];
+          if (inner[k] == i)
+          {
+            dii = val[k];
+          }
+        }
+        invDiag[i] = dii > 0.0 ? 1.0 / dii : 1.0;
+        r[i] = b[i] - ax;
+        p[i] = invDiag[i] * r[i];
+        bb += b[i] * b[i];
+        rz += r[i] * p[i];
+      }
+      part[2 * bl] = bb;
+      part[2 * bl + 1] = rz;
+    }
+  });
+  const double bNorm = std::sqrt(reduce(0));
+  double rz = reduce(1);
+  CgOutcome out;
+  if (bNorm == 0.0)
+  {
+    x.setZero();
+    out.converged = true;
+    return out;
+  }
+  const double threshold = tol * bNorm;
+  double rNorm = 0.0;
+  {
+    double s = 0.0;
+    for (std::int64_t i = 0; i < n; ++i)
+    {
+      s += r[i] * r[i];
+    }
+    rNorm = std::sqrt(s);
+  }
+  int it = 0;
+  while (rNorm > threshold && it < maxIter)
+  {
+    // q = A p, partial p.q
+    forRange(pf, blocks.count, [&](std::int64_t b0, std::int64_t b1) {
+      for (std::int64_t bl = b0; bl < b1; ++bl)
+      {
+        double pq = 0.0;
+        for (std::int64_t i = blocks.begin(bl); i < blocks.end(bl); ++i)
+        {
+          double s = 0.0;
+          for (int k = outer[i]; k < outer[i + 1]; ++k)
+          {
+            s += val[k] * p[inner[k]];
+          }
+          q[i] = s;
+          pq += p[i] * s;
+        }
+        part[2 * bl] = pq;
+      }
+    });
+    const double pq = reduce(0);
+    if (!(pq > 0.0))
+    {
+      break; // not positive definite along p (or breakdown): stop with the current iterate
+    }
+    const double alpha = rz / pq;
+    // x += alpha p, r -= alpha q, partial r.r and r.D^-1 r
+    forRange(pf, blocks.count, [&](std::int64_t b0, std::int64_t b1) {
+      for (std::int64_t bl = b0; bl < b1; ++bl)
+      {
+        double rr = 0.0, rzl = 0.0;
+        for (std::int64_t i = blocks.begin(bl); i < blocks.end(bl); ++i)
+        {
+          x[i] += alpha * p[i];
+          r[i] -= alpha * q[i];
+          rr += r[i] * r[i];
+          rzl += r[i] * r[i] * invDiag[i];
+        }
+        part[2 * bl] = rr;
+        part[2 * bl + 1] = rzl;
+      }
+    });
+    rNorm = std::sqrt(reduce(0));
+    const double rzNew = reduce(1);
+    const double beta = rzNew / rz;
+    rz = rzNew;
+    ++it;
+    if (rNorm <= threshold)
+    {
+      break;
+    }
+    forRange(pf, n, [&](std::int64_t i0, std::int64_t i1) {
+      for (std::int64_t i = i0; i < i1; ++i)
+      {
+        p[i] = invDiag[i] * r[i] + beta * p[i];
+      }
+    });
+  }
+  out.iterations = it;
+  out.converged = rNorm <= threshold;
+  return out;
+}
+
+// ||b - A x|| / ||b||, threaded and block-ordered.
+double relativeResidual(const CsrMatrix& A, const Vec& b, const Vec& x, const ParallelFor& pf)
+{
+  const std::int64_t n = A.rows;
+  const int* outer = A.outer.data();
+  const int* inner = A.inner.data();
+  const double* val = A.val.data();
+  const Blocks blocks(n);
+  std::vector<double> part(2 * blocks.count, 0.0);
+  forRange(pf, blocks.count, [&](std::int64_t b0, std::int64_t b1) {
+    for (std::int64_t bl = b0; bl < b1; ++bl)
+    {
+      double rr = 0.0, bb = 0.0;
+      for (std::int64_t i = blocks.begin(bl); i < blocks.end(bl); ++i)
+      {
+        double s = 0.0;
+        for (int k = outer[i]; k < outer[i + 1]; ++k)
+        {
+          s += val[k] * x[inner[k]];
+        }
+        rr += (b[i] - s) * (b[i] - s);
+        bb += b[i] * b[i];
+      }
+      part[2 * bl] = rr;
+      part[2 * bl + 1] = bb;
+    }
+  });
+  double rr = 0.0, bb = 0.0;
+  for (std::int64_t bl = 0; bl < blocks.count; ++bl)
+  {
+    rr += part[2 * bl];
+    bb += part[2 * bl + 1];
+  }
+  return bb > 0.0 ? std::sqrt(rr / bb) : std::sqrt(rr);
+}
+}
+
+std::string harmonicSolverName(HarmonicSolverType type)
+{
+  switch (type)
+  {
+    case HarmonicSolverType::ConjugateGradient:
+      return "ConjugateGradient(Jacobi)";
+    case HarmonicSolverType::ConjugateGradientIncompleteCholesky:
+      return "Eigen::ConjugateGradient(IncompleteCholesky)";
+    case HarmonicSolverType::SimplicialLDLT:
+      return "Eigen::SimplicialLDLT";
+    case HarmonicSolverType::Cholmod:
+      return "CHOLMOD(SupernodalLLT)";
+  }
+  return "unknown";
+}
+
+bool harmonicSolverAvailable(HarmonicSolverType type)
+{
+#ifdef HEXSHELL_HAVE_CHOLMOD
+  (void)type;
+  return true;
+#else
+  return type != HarmonicSolverType::Cholmod;
+#endif
+}
+
+namespace
+{
+// The solve on the mesh as given (solveHarmonicField calls it on a locality-ordered copy).
+HarmonicResult solveInOrder(const double* points, std::int64_t numberOfPoints,
+  const std::int64_t* tets, std::int64_t numberOfTets, const int* boundary,
+  const HarmonicParams& params, const std::int64_t* pointOrder = nullptr,
+  const std::int64_t* tetOrder = nullptr)
+{
+  HarmonicResult res;
+  const std::int64_t n = numberOfPoints, m = numberOfTets;
+  const ParallelFor& pf = params.parallelFor;
+  res.solverName = harmonicSolverName(params.solver);
+  auto t0 = Clock::now();
+
+  // Phase 1: validate.
+  if (n <= 0 || m <= 0 || !points || !tets || !boundary)
+  {
+    res.fail(Status::InvalidInput,
+      "the mesh is empty (" + std::to_string(n) + " points, " + std::to_string(m) +
+        " tets): give a tetrahedral mesh of the shell");
+    return res;
+  }
+  if (!harmonicSolverAvailable(params.solver))
+  {
+    res.fail(Status::InvalidInput,
+      res.solverName + " is not available in this build (SuiteSparse was not found): choose "
+                       "ConjugateGradient");
+    return res;
+  }
+  for (std::int64_t k = 0; k < 4 * m; ++k)
+  {
+    if (tets[k] < 0 || tets[k] >= n)
+    {
+      res.fail(Status::InvalidInput,
+        "tet " + std::to_string(k / 4) + " refers to point " + std::to_string(tets[k]) +
+          ", outside [0, " + std::to_string(n - 1) + "]");
+      return res;
+    }
+  }
+  std::int64_t nonFinite = 0, count0 = 0, count1 = 0;
+  for (std::int64_t i = 0; i < n; ++i)
+  {
+    if (!std::isfinite(points[3 * i]) || !std::isfinite(points[3 * i + 1]) ||
+      !std::isfinite(points[3 * i + 2]))
+    {
+      ++nonFinite;
+    }
+    count0 += boundary[i] == 0;
+    count1 += boundary[i] == 1;
+  }
+  if (nonFinite > 0)
+  {
+    res.fail(Status::InvalidInput,
+      std::to_string(nonFinite) +
+        " points have non-finite (NaN or infinite) coordinates: repair or remove them");
+    return res;
+  }
+
+  // Phase 2: point -> tet incidence (compressed rows), and which points are used.
+  Csr incid;
+  incid.start.assign(n + 1, 0);
+  for (std::int64_t k = 0; k < 4 * m; ++k)
+  {
+    ++incid.start[tets[k] + 1];
+  }
+  for (std::int64_t i = 0; i < n; ++i)
+  {
+    incid.start[i + 1] += incid.start[i];
+  }
+  incid.items.resize(4 * m);
+  {
+    std::vector<std::int64_t> fill(incid.start.begin(), incid.start.end() - 1);
+    for (std::int64_t k = 0; k < 4 * m; ++k)
+    {
+      incid.items[fill[tets[k]]++] = k; // tet k/4, local vertex k%4
+    }
+  }
+  std::int64_t used0 = 0, used1 = 0;
+  for (std::int64_t i = 0; i < n; ++i)
+  {
+    const bool used = incid.start[i + 1] > incid.start[i];
+    res.unusedPoints += !used;
+    used0 += used && boundary[i] == 0;
+    used1 += used && boundary[i] == 1;
+  }
+  if (used0 == 0 || used1 == 0)
+  {
+    std::ostringstream os;
+    os << "no point of a tet has ShellBoundary " << (used0 == 0 ? "0 (M0, where f = 0)" : "1 (M1, where f = 1)")
+       << "; " << used0 << " have 0 and " << used1
+       << " have 1: both boundary values are needed, mark the points of M0 with 0 and those of "
+          "M1 with 1";
+    res.fail(Status::InvalidInput, os.str());
+    return res;
+  }
+
+  // Phase 3: element matrices. w[6t + e] = |t| grad(phi_a) . grad(phi_b) for edge e = (a, b).
+  BigVector<double> w(6 * m), vol(m);
+  const Blocks tetBlocks(m);
+  std::vector<std::int64_t> degeneratePart(tetBlocks.count, 0);
+  forRange(pf, tetBlocks.count, [&](std::int64_t b0, std::int64_t b1) {
+    for (std::int64_t bl = b0; bl < b1; ++bl)
+    {
+      std::int64_t bad = 0;
+      for (std::int64_t t = tetBlocks.begin(bl); t < tetBlocks.end(bl); ++t)
+      {
+        double g[4][3];
+        const double det = basisGradients(points, tets + 4 * t, g);
+        const double h = maxEdgeLength(points, tets + 4 * t);
+        // A tet flatter than 1e-12 of its longest edge cubed has no meaningful gradients.
+        if (!(std::fabs(det) > 1e-12 * h * h * h))
+        {
+          ++bad;
+          vol[t] = 0.0;
+          std::fill(w.begin() + 6 * t, w.begin() + 6 * t + 6, 0.0);
+          continue;
+        }
+        const double v = std::fabs(det) / 6.0;
+        vol[t] = v;
+        for (int e = 0; e < 6; ++e)
+        {
+          const double* ga = g[EdgeA[e]];
+          const double* gb = g[EdgeB[e]];
+          w[6 * t + e] = v * (ga[0] * gb[0] + ga[1] * gb[1] + ga[2] * gb[2]);
+        }
+      }
+      degeneratePart[bl] = bad;
+    }
+  });
+  std::int64_t degenerate = 0;
+  for (auto d : degeneratePart)
+  {
+    degenerate += d;
+  }
+  if (degenerate > 0)
+  {
+    res.fail(Status::InvalidInput,
+      std::to_string(degenerate) + " of " + std::to_string(m) +
+        " tets are degenerate (zero volume): remesh the shell (ShellTetMesh gives none)");
+    return res;
+  }
+
+  // Phase 4: the full neighbour pattern of every point (sorted, without itself) with the summed
+  // off-diagonal stiffness of each edge. Built per point from its tets, so rows are
+  // independent: two passes (count, then fill).
+  Csr nbr;
+  nbr.start.assign(n + 1, 0);
+  BigVector<double> offDiag;
+  {
+    // A row has about 15 distinct neighbours met about 5 times each. slot[j] (one array per
+    // thread, all -1 between rows) is j's position in the row being gathered, so each entry is
+    // found in O(1). Weights are summed in the fixed incidence order, so the sums do not
+    // depend on the threads.
+    auto gatherRow = [&](std::int64_t i, std::vector<std::int64_t>& cols, std::vector<double>& vals,
+                       std::vector<int>& slot) {
+      cols.clear();
+      vals.clear();
+      for (std::int64_t k = incid.start[i]; k < incid.start[i + 1]; ++k)
+      {
+        const std::int64_t t = incid.items[k] >> 2;
+        const int a = static_cast<int>(incid.items[k] & 3);
+        const std::int64_t* tv = tets + 4 * t;
+        const double* wt = w.data() + 6 * t;
+        for (int b = 0; b < 4; ++b)
+        {
+          if (b == a)
+          {
+            continue;
+          }
+          const std::int64_t j = tv[b];
+          const double wij = wt[EdgeOf[a][b]];
+          int& s = slot[j];
+          if (s < 0)
+          {
+            s = static_cast<int>(cols.size());
+            cols.push_back(j);
+            vals.push_back(wij);
+          }
+          else
+          {
+            vals[s] += wij;
+          }
+        }
+      }
+      for (const std::int64_t j : cols)
+      {
+        slot[j] = -1;
+      }
+      // insertion sort by column (short rows)
+      for (std::size_t s = 1; s < cols.size(); ++s)
+      {
+        const std::int64_t c = cols[s];
+        const double v = vals[s];
+        std::size_t r = s;
+        for (; r > 0 && cols[r - 1] > c; --r)
+        {
+          cols[r] = cols[r - 1];
+          vals[r] = vals[r - 1];
+        }
+        cols[r] = c;
+        vals[r] = v;
+      }
+    };
+    // Two passes over the rows, written straight into the compressed rows (no scratch copy):
+    // the row lengths, then the sorted rows with their summed weights.
+    std::vector<std::int64_t> rowLength(n);
+    forRange(pf, n, [&](std::int64_t i0, std::int64_t i1) {
+      static thread_local std::vector<int> slot;
+      if (slot.size() < static_cast<std::size_t>(n))
+      {
+        slot.assign(n, -1);
+      }
+      std::vector<std::int64_t> seen;
+      seen.reserve(64);
+      for (std::int64_t i = i0; i < i1; ++i)
+      {
+        seen.clear();
+        for (std::int64_t k = incid.start[i]; k < incid.start[i + 1]; ++k)
+        {
+          const std::int64_t* tv = tets + 4 * (incid.items[k] >> 2);
+          const int a = static_cast<int>(incid.items[k] & 3);
+          for (int b = 0; b < 4; ++b)
+          {
+            if (b != a && slot[tv[b]] < 0)
+            {
+              slot[tv[b]] = 0;
+              seen.push_back(tv[b]);
+            }
+          }
+        }
+        for (const std::int64_t j : seen)
+        {
+          slot[j] = -1;
+        }
+        rowLength[i] = static_cast<std::int64_t>(seen.size());
+      }
+    });
+    for (std::int64_t i = 0; i < n; ++i)
+    {
+      nbr.start[i + 1] = nbr.start[i] + rowLength[i];
+    }
+    std::vector<std::int64_t>().swap(rowLength);
+    nbr.items.resize(nbr.start[n]);
+    offDiag.resize(nbr.start[n]);
+    forRange(pf, n, [&](std::int64_t i0, std::int64_t i1) {
+      std::vector<std::int64_t> cols;
+      std::vector<double> vals;
+      cols.reserve(64);
+      vals.reserve(64);
+      static thread_local std::vector<int> slot;
+      if (slot.size() < static_cast<std::size_t>(n))
+      {
+        slot.assign(n, -1);
+      }
+      for (std::int64_t i = i0; i < i1; ++i)
+      {
+        gatherRow(i, cols, vals, slot);
+        std::copy(cols.begin(), cols.end(), nbr.items.begin() + nbr.start[i]);
+        std::copy(vals.begin(), vals.end(), offDiag.begin() + nbr.start[i]);
+      }
+    });
+  }
+
+  // Phase 5: unknowns (used points that are neither on M0 nor on M1) and the reduced system.
+  std::vector<std::int64_t> unknownOf(n, -1);
+  std::vector<std::int64_t> pointOf;
+  for (std::int64_t i = 0; i < n; ++i)
+  {
+    if (boundary[i] != 0 && boundary[i] != 1 && incid.start[i + 1] > incid.start[i])
+    {
+      unknownOf[i] = static_cast<std::int64_t>(pointOf.size());
+      pointOf.push_back(i);
+    }
+  }
+  const std::int64_t nu = static_cast<std::int64_t>(pointOf.size());
+  res.numberOfUnknowns = nu;
+
+  // Every free point must reach a boundary point through edges, or its block is singular.
+  {
+    std::vector<char> seen(n, 0);
+    std::vector<std::int64_t> stack;
+    for (std::int64_t i = 0; i < n; ++i)
+    {
+      if ((boundary[i] == 0 || boundary[i] == 1) && incid.start[i + 1] > incid.start[i])
+      {
+        seen[i] = 1;
+        stack.push_back(i);
+      }
+    }
+    while (!stack.empty())
+    {
+      const std::int64_t i = stack.back();
+      stack.pop_back();
+      for (std::int64_t k = nbr.start[i]; k < nbr.start[i + 1]; ++k)
+      {
+        const std::int64_t j = nbr.items[k];
+        if (!seen[j])
+        {
+          seen[j] = 1;
+          stack.push_back(j);
+        }
+      }
+    }
+    std::int64_t isolated = 0;
+    for (std::int64_t u = 0; u < nu; ++u)
+    {
+      isolated += !seen[pointOf[u]];
+    }
+    if (isolated > 0)
+    {
+      res.fail(Status::InvalidInput,
+        std::to_string(isolated) +
+          " interior points lie in parts of the mesh that touch neither M0 nor M1, so f is "
+          "undefined there: remove those parts or mark their boundary with ShellBoundary");
+      return res;
+    }
+  }
+
+  std::vector<int> outer(nu + 1, 0);
+  Vec rhs(nu);
+  forRange(pf, nu, [&](std::int64_t u0, std::int64_t u1) {
+    for (std::int64_t u = u0; u < u1; ++u)
+    {
+      const std::int64_t i = pointOf[u];
+      int c = 1; // the diagonal
+      for (std::int64_t k = nbr.start[i]; k < nbr.start[i + 1]; ++k)
+      {
+        c += unknownOf[nbr.items[k]] >= 0;
+      }
+      outer[u + 1] = c;
+    }
+  });
+  std::int64_t nnz = 0;
+  for (std::int64_t u = 0; u < nu; ++u)
+  {
+    nnz += outer[u + 1];
+    if (nnz > std::numeric_limits<int>::max())
+    {
+      res.fail(Status::InvalidInput, "the system has more than 2^31 nonzeros: split the mesh");
+      return res;
+    }
+    outer[u + 1] = static_cast<int>(nnz);
+  }
+  res.numberOfNonZeros = nnz;
+  CsrMatrix A;
+  A.rows = nu;
+  A.outer.assign(outer.begin(), outer.end());
+  A.inner.resize(nnz);
+  A.val.resize(nnz);
+  // Values of A and of the right-hand side from offDiag (rerun after a maximum-principle repair
+  // changed offDiag; the pattern stays).
+  auto fillMatrix = [&]() {
+    int* inner = A.inner.data();
+    double* val = A.val.data();
+    forRange(pf, nu, [&](std::int64_t u0, std::int64_t u1) {
+      for (std::int64_t u = u0; u < u1; ++u)
+      {
+        const std::int64_t i = pointOf[u];
+        int pos = outer[u];
+        double diag = 0.0, b = 0.0;
+        int diagPos = -1;
+        for (std::int64_t k = nbr.start[i]; k < nbr.start[i + 1]; ++k)
+        {
+          const std::int64_t j = nbr.items[k];
+          diag -= offDiag[k];
+          const std::int64_t v = unknownOf[j];
+          if (v >= 0)
+          {
+            if (diagPos < 0 && v > u)
+            {
+              diagPos = pos++;
+            }
+            inner[pos] = static_cast<int>(v);
+            val[pos] = offDiag[k];
+            ++pos;
+          }
+          else if (boundary[j] == 1)
+          {
+            b -= offDiag[k]; // moves K_ij * f_j (f_j = 1) to the right-hand side
+          }
+        }
+        if (diagPos < 0)
+        {
+          diagPos = pos++;
+        }
+        inner[diagPos] = static_cast<int>(u);
+        val[diagPos] = diag;
+        rhs[u] = b;
+      }
+    });
+  };
+  fillMatrix();
+  res.assemblySeconds = secondsSince(t0);
+
+  // Phase 6: solve.
+  t0 = Clock::now();
+  Vec x = Vec::Zero(nu);
+  const bool iterative = params.solver == HarmonicSolverType::ConjugateGradient ||
+    params.solver == HarmonicSolverType::ConjugateGradientIncompleteCholesky;
+  if (iterative && params.warmStart && nu > 0)
+  {
+    // f0 = d0 / (d0 + d1): exact for a slab, close to f in a thin shell.
+    std::vector<double> d[2];
+    forRange(pf, 2, [&](std::int64_t c0, std::int64_t c1) {
+      for (std::int64_t c = c0; c < c1; ++c)
+      {
+        d[c] = hopDistance(nbr, boundary, static_cast<int>(c), n);
+      }
+    });
+    for (std::int64_t u = 0; u < nu; ++u)
+    {
+      const std::int64_t i = pointOf[u];
+      const double s = d[0][i] + d[1][i];
+      x[u] = s > 0.0 && std::isfinite(s) ? d[0][i] / s : 0.5;
+    }
+  }
+  const int maxIter = params.maxIterations > 0
+    ? params.maxIterations
+    : static_cast<int>(std::min<std::int64_t>(std::max<std::int64_t>(nu, 1000), 1000000));
+  bool converged = true;
+  // Solves A x = rhs, starting the iterative solvers from x. False (res failed) on a
+  // factorization failure.
+  auto solve = [&]() -> bool {
+    if (nu == 0)
+    {
+      return true;
+    }
+    switch (params.solver)
+    {
+      case HarmonicSolverType::ConjugateGradient:
+      {
+        const CgOutcome o = jacobiCg(A, rhs, x, params.tolerance, maxIter, pf);
+        res.iterations += o.iterations;
+        converged = o.converged;
+        break;
+      }
+      case HarmonicSolverType::ConjugateGradientIncompleteCholesky:
+      {
+        Eigen::ConjugateGradient<SpMat, Eigen::Lower | Eigen::Upper,
+          Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::AMDOrdering<int>>>
+          cg;
+        cg.setTolerance(params.tolerance);
+        cg.setMaxIterations(maxIter);
+        const SpMat As = Eigen::Map<const SpMat>(nu, nu, nnz, A.outer.data(), A.inner.data(), A.val.data());
+        cg.compute(As);
+        if (cg.info() != Eigen::Success)
+        {
+          res.fail(Status::Failed, "the incomplete Cholesky factorization failed");
+          return false;
+        }
+        x = cg.solveWithGuess(rhs, x);
+        res.iterations += static_cast<int>(cg.iterations());
+        converged = cg.info() == Eigen::Success;
+        break;
+      }
+      case HarmonicSolverType::SimplicialLDLT:
+      {
+        const SpMat As = Eigen::Map<const SpMat>(nu, nu, nnz, A.outer.data(), A.inner.data(), A.val.data());
+        Eigen::SimplicialLDLT<SpMat, Eigen::Lower> ldlt(As);
+        if (ldlt.info() != Eigen::Success)
+        {
+          res.fail(Status::Failed,
+            "the LDLT factorization failed (the matrix is not positive definite)");
+          return false;
+        }
+        x = ldlt.solve(rhs);
+        break;
+      }
+      case HarmonicSolverType::Cholmod:
+      {
+#ifdef HEXSHELL_HAVE_CHOLMOD
+        const SpMat As = Eigen::Map<const SpMat>(nu, nu, nnz, A.outer.data(), A.inner.data(), A.val.data());
+        Eigen::CholmodSupernodalLLT<SpMat, Eigen::Lower> llt(As);
+        if (llt.info() != Eigen::Success)
+        {
+          res.fail(Status::Failed,
+            "the CHOLMOD factorization failed (the matrix is not positive definite)");
+          return false;
+        }
+        x = llt.solve(rhs);
+#endif
+        break;
+      }
+    }
+    return true;
+  };
+  if (!solve())
+  {
+    return res;
+  }
+
+  // The free points that break the discrete maximum principle: f outside [0, 1] or above /
+  // below every edge neighbour (x: the free values; boundary values are 0 and 1).
+  const double eps = params.rangeEpsilon;
+  // Below this, a value outside [0, 1] or a local extremum is the iterative solver's error
+  // (relative residual `tolerance`), not a failure of the maximum principle: it is clamped.
+  const double noise = iterative ? std::max(eps, 10.0 * params.tolerance) : eps;
+  auto valueOf = [&](std::int64_t j) {
+    const std::int64_t v = unknownOf[j];
+    return v >= 0 ? x[v] : (boundary[j] == 1 ? 1.0 : 0.0);
+  };
+  auto violates = [&](std::int64_t u) {
+    const std::int64_t i = pointOf[u];
+    const double fi = x[u];
+    if (fi < -noise || fi > 1.0 + noise)
+    {
+      return true;
+    }
+    bool above = true, below = true;
+    for (std::int64_t k = nbr.start[i]; k < nbr.start[i + 1] && (above || below); ++k)
+    {
+      const double fj = valueOf(nbr.items[k]);
+      above = above && fi > fj + noise;
+      below = below && fi < fj - noise;
+    }
+    return above || below;
+  };
+  // Sets the positive off-diagonal stiffness (obtuse dihedral angles) of row i and of its
+  // mirror entries to 0; returns how many edges it changed.
+  auto clipRow = [&](std::int64_t i) {
+    std::int64_t changed = 0;
+    for (std::int64_t k = nbr.start[i]; k < nbr.start[i + 1]; ++k)
+    {
+      if (offDiag[k] > 0.0)
+      {
+        offDiag[k] = 0.0;
+        const std::int64_t j = nbr.items[k];
+        const auto first = nbr.items.begin() + nbr.start[j], last = nbr.items.begin() + nbr.start[j + 1];
+        const auto it = std::lower_bound(first, last, i);
+        if (it != last && *it == i)
+        {
+          offDiag[it - nbr.items.begin()] = 0.0;
+        }
+        ++changed;
+      }
+    }
+    return changed;
+  };
+  // Maximum-principle repair: the P1 Laplacian is not an M-matrix where dihedral angles are
+  // obtuse, and thin shells meshed with one or two tets across give f a few percent below 0 or
+  // above 1 next to such edges (and interior extrema, i.e. critical points). Around each
+  // offending point (and its ring of neighbours) those positive couplings are dropped (the
+  // diagonal stays minus the row sum, so constants remain in the kernel), and the system is
+  // solved again from the last solution. Rows with no positive coupling are convex averages of
+  // their neighbours; when no local step is left (or after 6 rounds) every positive coupling is
+  // dropped: the matrix is then an M-matrix and f lies in [0, 1] with no interior extremum.
+  // Elsewhere the matrix stays the exact P1 one.
+  if (params.enforceMaximumPrinciple && nu > 0)
+  {
+    constexpr int kLocalRounds = 6;
+    std::vector<char> rowMark(n, 0);
+    for (int round = 0; round <= kLocalRounds; ++round)
+    {
+      std::vector<std::int64_t> bad;
+      for (std::int64_t u = 0; u < nu; ++u)
+      {
+        if (violates(u))
+        {
+          bad.push_back(pointOf[u]);
+        }
+      }
+      if (bad.empty())
+      {
+        break;
+      }
+      std::int64_t changed = 0;
+      if (round < kLocalRounds)
+      {
+        std::vector<std::int64_t> rows;
+        for (const std::int64_t i : bad)
+        {
+          if (!rowMark[i])
+          {
+            rowMark[i] = 1;
+            rows.push_back(i);
+          }
+          for (std::int64_t k = nbr.start[i]; k < nbr.start[i + 1]; ++k)
+          {
+            const std::int64_t j = nbr.items[k];
+            if (!rowMark[j])
+            {
+              rowMark[j] = 1;
+              rows.push_back(j);
+            }
+          }
+        }
+        for (const std::int64_t i : rows)
+        {
+          changed += clipRow(i);
+          rowMark[i] = 0;
+        }
+      }
+      if (changed == 0)
+      {
+        for (std::int64_t i = 0; i < n; ++i)
+        {
+          changed += clipRow(i);
+        }
+        round = kLocalRounds; // the last solve: the matrix is now an M-matrix
+      }
+      if (changed == 0)
+      {
+        break; // already an M-matrix: what is left is the solver's tolerance
+      }
+      res.clippedEdges += changed;
+      ++res.repairRounds;
+      fillMatrix();
+      if (!solve())
+      {
+        return res;
+      }
+    }
+  }
+  if (nu > 0)
+  {
+    res.residual = relativeResidual(A, rhs, x, pf);
+  }
+  for (std::int64_t u = 0; u < nu; ++u)
+  {
+    if (x[u] < 0.0 && x[u] >= -noise)
+    {
+      x[u] = 0.0;
+    }
+    else if (x[u] > 1.0 && x[u] <= 1.0 + noise)
+    {
+      x[u] = 1.0;
+    }
+  }
+  res.solveSeconds = secondsSince(t0);
+
+  // Phase 7: the field, the gradients and the checks.
+  t0 = Clock::now();
+  BigVector<double> fI(n, 0.0), cgI(3 * m, 0.0), pgI(3 * n, 0.0);
+  for (std::int64_t i = 0; i < n; ++i)
+  {
+    if (boundary[i] == 1 && incid.start[i + 1] > incid.start[i])
+    {
+      fI[i] = 1.0;
+    }
+  }
+  for (std::int64_t u = 0; u < nu; ++u)
+  {
+    fI[pointOf[u]] = x[u];
+  }
+  const BigVector<double>& f = fI;
+  forRange(pf, m, [&](std::int64_t t0_, std::int64_t t1) {
+    for (std::int64_t t = t0_; t < t1; ++t)
+    {
+      double g[4][3];
+      basisGradients(points, tets + 4 * t, g);
+      // sum_i f_i grad(phi_i) = sum_{i>0} (f_i - f_0) grad(phi_i): exact for constants.
+      const double f0 = f[tets[4 * t]];
+      for (int c = 0; c < 3; ++c)
+      {
+        double s = 0.0;
+        for (int k = 1; k < 4; ++k)
+        {
+          s += (f[tets[4 * t + k]] - f0) * g[k][c];
+        }
+        cgI[3 * t + c] = s;
+      }
+    }
+  });
+  forRange(pf, n, [&](std::int64_t i0, std::int64_t i1) {
+    for (std::int64_t i = i0; i < i1; ++i)
+    {
+      double s[3] = { 0.0, 0.0, 0.0 }, vs = 0.0;
+      for (std::int64_t k = incid.start[i]; k < incid.start[i + 1]; ++k)
+      {
+        const std::int64_t t = incid.items[k] / 4;
+        for (int c = 0; c < 3; ++c)
+        {
+          s[c] += vol[t] * cgI[3 * t + c];
+        }
+        vs += vol[t];
+      }
+      if (vs > 0.0)
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          pgI[3 * i + c] = s[c] / vs;
+        }
+      }
+    }
+  });
+  // The results, in the caller's numbering (pointOrder[k] / tetOrder[t]: the caller's id of
+  // point k / tet t; nullptr: the same).
+  res.field.resize(n);
+  res.pointGradient.resize(3 * n);
+  res.cellGradient.resize(3 * m);
+  forRange(pf, n, [&](std::int64_t k0, std::int64_t k1) {
+    for (std::int64_t k = k0; k < k1; ++k)
+    {
+      const std::int64_t i = pointOrder ? pointOrder[k] : k;
+      res.field[i] = fI[k];
+      std::copy(&pgI[3 * k], &pgI[3 * k] + 3, &res.pointGradient[3 * i]);
+    }
+  });
+  forRange(pf, m, [&](std::int64_t t0_, std::int64_t t1) {
+    for (std::int64_t t = t0_; t < t1; ++t)
+    {
+      const std::int64_t e = tetOrder ? tetOrder[t] : t;
+      std::copy(&cgI[3 * t], &cgI[3 * t] + 3, &res.cellGradient[3 * e]);
+    }
+  });
+  res.minimumValue = std::numeric_limits<double>::infinity();
+  res.maximumValue = -std::numeric_limits<double>::infinity();
+  for (std::int64_t i = 0; i < n; ++i)
+  {
+    if (incid.start[i + 1] == incid.start[i])
+    {
+      continue;
+    }
+    res.verticesOutsideRange += f[i] < -eps || f[i] > 1.0 + eps;
+    res.minimumValue = std::min(res.minimumValue, f[i]);
+    res.maximumValue = std::max(res.maximumValue, f[i]);
+  }
+  for (std::int64_t u = 0; u < nu; ++u)
+  {
+    const std::int64_t i = pointOf[u];
+    bool above = true, below = true;
+    for (std::int64_t k = nbr.start[i]; k < nbr.start[i + 1] && (above || below); ++k)
+    {
+      const double fj = f[nbr.items[k]];
+      above = above && f[i] > fj + eps;
+      below = below && f[i] < fj - eps;
+    }
+    res.interiorExtrema += above || below;
+  }
+  res.gradientSeconds = secondsSince(t0);
+
+  if (!converged)
+  {
+    std::ostringstream os;
+    os << res.solverName << " stopped after " << res.iterations
+       << " iterations at relative residual " << res.residual << " (tolerance "
+       << params.tolerance << "): raise the tolerance or the iteration limit";
+    res.fail(Status::NotConverged, os.str());
+  }
+  return res;
+}
+
+}
+
+HarmonicResult solveHarmonicField(const double* points, std::int64_t numberOfPoints,
+  const std::int64_t* tets, std::int64_t numberOfTets, const int* boundary,
+  const HarmonicParams& params)
+{
+  const std::int64_t n = numberOfPoints, m = numberOfTets;
+  const ParallelFor& pf = params.parallelFor;
+  if (n <= 0 || m <= 0 || !points || !tets || !boundary)
+  {
+    return solveInOrder(points, n, tets, m, boundary, params); // reports the problem
+  }
+  const auto t0 = Clock::now();
+  // Invalid ids or coordinates: the in-order solve reports them in the caller's numbering.
+  const Blocks tetBlocks(m), pointBlocks(n);
+  std::vector<char> badPart(tetBlocks.count + pointBlocks.count, 0);
+  forRange(pf, tetBlocks.count, [&](std::int64_t b0, std::int64_t b1) {
+    for (std::int64_t bl = b0; bl < b1; ++bl)
+    {
+      for (std::int64_t k = 4 * tetBlocks.begin(bl); k < 4 * tetBlocks.end(bl); ++k)
+      {
+        badPart[bl] |= tets[k] < 0 || tets[k] >= n;
+      }
+    }
+  });
+  forRange(pf, pointBlocks.count, [&](std::int64_t b0, std::int64_t b1) {
+    for (std::int64_t bl = b0; bl < b1; ++bl)
+    {
+      for (std::int64_t k = 3 * pointBlocks.begin(bl); k < 3 * pointBlocks.end(bl); ++k)
+      {
+        badPart[tetBlocks.count + bl] |= !std::isfinite(points[k]);
+      }
+    }
+  });
+  if (std::find(badPart.begin(), badPart.end(), 1) != badPart.end())
+  {
+    return solveInOrder(points, n, tets, m, boundary, params);
+  }
+
+  // Locality: the vertices renumbered along a Morton (Z-order) curve of their positions and
+  // the tets sorted by their smallest new vertex id, so that a row's tets, its neighbours and
+  // the vector entries a matrix row reads sit close in memory (meshers such as TetGen emit
+  // Steiner points and tets in refinement order, which is nearly random in space).
+  const MortonFrame frame(points, n);
+  std::vector<std::pair<std::uint64_t, std::int64_t>> keyed(n);
+  forRange(pf, n, [&](std::int64_t i0, std::int64_t i1) {
+    for (std::int64_t i = i0; i < i1; ++i)
+    {
+      keyed[i] = { frame.key(points + 3 * i), i };
+    }
+  });
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<std::int64_t> newId(n);
+  std::vector<double> pts(3 * n);
+  std::vector<int> bnd(n);
+  forRange(pf, n, [&](std::int64_t k0, std::int64_t k1) {
+    for (std::int64_t k = k0; k < k1; ++k)
+    {
+      const std::int64_t i = keyed[k].second;
+      newId[i] = k;
+      std::copy(points + 3 * i, points + 3 * i + 3, &pts[3 * k]);
+      bnd[k] = boundary[i];
+    }
+  });
+  std::vector<std::int64_t> pointOrder(n);
+  for (std::int64_t k = 0; k < n; ++k)
+  {
+    pointOrder[k] = keyed[k].second;
+  }
+  std::vector<std::pair<std::uint64_t, std::int64_t>>().swap(keyed);
+  // Tets: counting sort by the smallest new vertex id (stable, O(m)).
+  BigVector<std::int64_t> minId(m);
+  forRange(pf, m, [&](std::int64_t t0_, std::int64_t t1) {
+    for (std::int64_t t = t0_; t < t1; ++t)
+    {
+      const std::int64_t* v = tets + 4 * t;
+      minId[t] = std::min(std::min(newId[v[0]], newId[v[1]]), std::min(newId[v[2]], newId[v[3]]));
+    }
+  });
+  std::vector<std::int64_t> bucket(n + 1, 0);
+  BigVector<std::int64_t> tetOrder(m);
+  for (std::int64_t t = 0; t < m; ++t)
+  {
+    ++bucket[minId[t] + 1];
+  }
+  for (std::int64_t i = 0; i < n; ++i)
+  {
+    bucket[i + 1] += bucket[i];
+  }
+  for (std::int64_t t = 0; t < m; ++t)
+  {
+    tetOrder[bucket[minId[t]]++] = t;
+  }
+  BigVector<std::int64_t>().swap(minId);
+  std::vector<std::int64_t>().swap(bucket);
+  BigVector<std::int64_t> tv(4 * m);
+  forRange(pf, m, [&](std::int64_t p0, std::int64_t p1) {
+    for (std::int64_t p = p0; p < p1; ++p)
+    {
+      const std::int64_t* v = tets + 4 * tetOrder[p];
+      for (int k = 0; k < 4; ++k)
+      {
+        tv[4 * p + k] = newId[v[k]];
+      }
+    }
+  });
+  const double reorderSeconds = secondsSince(t0);
+
+  HarmonicResult res =
+    solveInOrder(pts.data(), n, tv.data(), m, bnd.data(), params, pointOrder.data(), tetOrder.data());
+  res.assemblySeconds += reorderSeconds;
+  return res;
+}
+}

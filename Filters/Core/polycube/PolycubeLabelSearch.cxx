@@ -1,0 +1,1064 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
+// SPDX-License-Identifier: BSD-3-Clause
+// Step 2b of Polycube.h: a local search that removes the labeling issues the repairs leave.
+#include "polycube/Polycube.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <set>
+#include <vector>
+
+namespace hexshell
+{
+namespace
+{
+struct SearchState
+{
+  const PolycubeMesh& mesh;
+  const std::vector<std::array<double, 3>>& normals;
+  double ell;
+
+  double unary(std::int64_t t, int l) const
+  {
+    return mesh.area[t] * (1.0 - labelSign(l) * normals[t][labelAxis(l)]);
+  }
+  /// Energy change of giving the triangles `tris` the label `l` (each triangle once).
+  double delta(const std::vector<int>& labels, const std::vector<std::int64_t>& tris, int l,
+    std::vector<int>& scratch) const
+  {
+    double d = 0;
+    for (std::int64_t t : tris)
+    {
+      scratch[t] = l;
+    }
+    for (std::int64_t t : tris)
+    {
+      d += unary(t, l) - unary(t, labels[t]);
+      for (int i = 0; i < 3; ++i)
+      {
+        const std::int64_t n = mesh.adjacent[t][i];
+        const bool nChanged = scratch[n] != labels[n];
+        // An edge between two changed triangles is counted from both sides: halve it.
+        const double w = (nChanged ? 0.5 : 1.0) * ell * meshEdgeLength(mesh, t, i);
+        const int before = labels[t] != labels[n];
+        const int after = scratch[t] != scratch[n];
+        d += w * (after - before);
+      }
+    }
+    for (std::int64_t t : tris)
+    {
+      scratch[t] = labels[t];
+    }
+    return d;
+  }
+};
+
+}
+
+std::vector<std::int64_t> trianglesWithinRings(const PolycubeMesh& mesh,
+  std::vector<std::int64_t> seeds, int rings, const std::function<bool(std::int64_t)>& allowed,
+  std::vector<char>& mark)
+{
+  std::vector<std::int64_t> out;
+  for (std::int64_t t : seeds)
+  {
+    mark[t] = 1;
+  }
+  std::vector<std::int64_t> frontier = seeds;
+  for (int r = 0; r < rings; ++r)
+  {
+    std::vector<std::int64_t> next;
+    for (std::int64_t t : frontier)
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        for (std::int64_t n : mesh.fans[mesh.tris[t][i]])
+        {
+          if (!mark[n] && allowed(n))
+          {
+            mark[n] = 1;
+            next.push_back(n);
+            out.push_back(n);
+          }
+        }
+      }
+    }
+    frontier.swap(next);
+  }
+  for (std::int64_t t : seeds)
+  {
+    mark[t] = 0;
+  }
+  for (std::int64_t t : out)
+  {
+    mark[t] = 0;
+  }
+  return out;
+}
+
+std::vector<ChartIssue> singleTriangleCornerIssues(const PolycubeMesh& mesh,
+  const ChartStructure& cs, const std::vector<std::pair<std::int64_t, int>>& corners)
+{
+  std::vector<ChartIssue> issues;
+  for (const auto& vl : corners)
+  {
+    const std::int64_t v = vl.first;
+    if (v < 0 || v >= mesh.numberOfPoints || cs.chartsOfVertex[v].size() < 3)
+    {
+      continue;
+    }
+    for (const int c : cs.chartsOfVertex[v])
+    {
+      if (cs.chartLabel[c] != vl.second)
+      {
+        continue;
+      }
+      int inChart = 0;
+      for (const std::int64_t t : mesh.fans[v])
+      {
+        inChart += cs.chartOfTriangle[t] == c;
+      }
+      if (inChart == 1)
+      {
+        ChartIssue is;
+        is.kind = ChartIssue::Kind::Embedding;
+        is.chart = c;
+        is.label = vl.second;
+        is.vertex = v;
+        is.reason = "a single triangle at a corner where the chart turns through 270 degrees";
+        issues.push_back(is);
+      }
+    }
+  }
+  return issues;
+}
+
+int searchLabeling(const PolycubeMesh& mesh, const std::vector<double>& deformed, double ell,
+  std::vector<int>& labels, int maximumMoves, const ProgressFunction& progress, bool facingSides,
+  const std::vector<std::pair<std::int64_t, int>>& reflexCorners)
+{
+  // The labeling's issues, with the facing sides (in `deformed`) and the single triangles at
+  // the given reflex corners where asked for.
+  auto analyze = [&](const std::vector<int>& l) {
+    ChartStructure c = analyzeCharts(mesh, l);
+    if (facingSides)
+    {
+      const std::vector<ChartIssue> more = facingSideIssues(mesh, c, deformed);
+      c.issues.insert(c.issues.end(), more.begin(), more.end());
+    }
+    if (!reflexCorners.empty())
+    {
+      const std::vector<ChartIssue> more = singleTriangleCornerIssues(mesh, c, reflexCorners);
+      c.issues.insert(c.issues.end(), more.begin(), more.end());
+    }
+    return c;
+  };
+  const std::int64_t nt = static_cast<std::int64_t>(mesh.tris.size());
+  std::vector<std::array<double, 3>> normals(nt);
+  for (std::int64_t t = 0; t < nt; ++t)
+  {
+    triangleNormal(deformed, mesh.tris[t], normals[t].data());
+  }
+  SearchState st{ mesh, normals, ell };
+  std::vector<int> scratch = labels;
+  std::vector<char> mark(nt, 0);
+
+  ChartStructure cs = analyze(labels);
+  std::size_t issues = cs.issues.size();
+  int moves = 0;
+  // A candidate move: the triangles `tris` take `label` (or perLabel[k], where given).
+  struct Move
+  {
+    std::vector<std::int64_t> tris;
+    int label;
+    std::vector<int> perLabel;
+  };
+  std::vector<std::vector<std::int64_t>> chartTris;
+  auto indexCharts = [&]() {
+    chartTris.assign(cs.numberOfCharts(), {});
+    for (std::int64_t t = 0; t < nt; ++t)
+    {
+      chartTris[cs.chartOfTriangle[t]].push_back(t);
+    }
+  };
+  indexCharts();
+  auto neighbours = [&](int c) {
+    std::set<int> out;
+    for (std::int64_t t : chartTris[c])
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        const int n = cs.chartOfTriangle[mesh.adjacent[t][i]];
+        if (n != c)
+        {
+          out.insert(n);
+        }
+      }
+    }
+    return out;
+  };
+  auto candidates = [&](const ChartIssue& is) {
+    std::vector<Move> out;
+    if (is.vertex >= 0)
+    {
+      // At a vertex: its k-ring (or the part of it in one chart) takes the label of one of the
+      // charts around it (any label for the 1-ring).
+      const auto& fan = mesh.fans[is.vertex];
+      const std::vector<std::int64_t> seeds(fan.begin(), fan.end());
+      const auto& around = cs.chartsOfVertex[is.vertex];
+      for (int k = 0; k <= 3; ++k)
+      {
+        std::vector<std::int64_t> ring = seeds;
+        const auto more = trianglesWithinRings(
+          mesh, seeds, k, [](std::int64_t) { return true; }, mark);
+        ring.insert(ring.end(), more.begin(), more.end());
+        for (int l = 0; l < 6; ++l)
+        {
+          const bool near = std::any_of(around.begin(), around.end(),
+            [&](int x) { return cs.chartLabel[x] == l; });
+          if (near || k == 0)
+          {
+            out.push_back({ ring, l, {} });
+          }
+        }
+        for (int x : around)
+        {
+          std::vector<std::int64_t> part;
+          for (std::int64_t t : ring)
+          {
+            if (cs.chartOfTriangle[t] == x)
+            {
+              part.push_back(t);
+            }
+          }
+          for (int y : around)
+          {
+            if (y != x && cs.chartLabel[y] != cs.chartLabel[x])
+            {
+              out.push_back({ part, cs.chartLabel[y], {} });
+            }
+          }
+        }
+      }
+    }
+    if (is.kind != ChartIssue::Kind::Corner && is.chart >= 0)
+    {
+      const int c = is.chart;
+      for (int l = 0; l < 6; ++l)
+      {
+        if (l != cs.chartLabel[c])
+        {
+          out.push_back({ chartTris[c], l, {} });
+        }
+      }
+      for (int n : neighbours(c))
+      {
+        if (chartTris[n].size() <= 4 * chartTris[c].size() + 50)
+        {
+          out.push_back({ chartTris[n], cs.chartLabel[c], {} });
+        }
+        // Grow c into n, and n into c, by a few rings.
+        for (int k : { 1, 2, 4 })
+        {
+          out.push_back({ trianglesWithinRings(
+                            mesh, chartTris[c], k,
+                            [&](std::int64_t t) { return cs.chartOfTriangle[t] == n; }, mark),
+            cs.chartLabel[c], {} });
+          out.push_back({ trianglesWithinRings(
+                            mesh, chartTris[n], k,
+                            [&](std::int64_t t) { return cs.chartOfTriangle[t] == c; }, mark),
+            cs.chartLabel[n], {} });
+        }
+      }
+    }
+    if (is.kind == ChartIssue::Kind::Corner && is.chart >= 0 && is.related.size() == 1)
+    {
+      // Opposite labels side by side: the band along their boundary, on either side, takes a
+      // label of another axis.
+      const int pair[2] = { is.chart, is.related[0] };
+      for (int side = 0; side < 2; ++side)
+      {
+        const int x = pair[side], y = pair[1 - side];
+        for (int k : { 1, 2, 3 })
+        {
+          const auto band = trianglesWithinRings(
+            mesh, chartTris[y], k, [&](std::int64_t t) { return cs.chartOfTriangle[t] == x; },
+            mark);
+          for (int l = 0; l < 6; ++l)
+          {
+            if (labelAxis(l) != labelAxis(cs.chartLabel[x]))
+            {
+              out.push_back({ band, l, {} });
+            }
+          }
+        }
+      }
+    }
+    if (is.chart >= 0 && is.related.size() >= 2)
+    {
+      // An edge between is.chart and related[0] that related[1..] bound at both ends: one of
+      // the two charts, or the triangles along their edge, go to an end chart.
+      for (std::size_t e = 1; e < is.related.size(); ++e)
+      {
+        const int y = is.related[e];
+        for (int x : { is.chart, is.related[0] })
+        {
+          out.push_back({ chartTris[x], cs.chartLabel[y], {} });
+          for (int k : { 1, 2, 4 })
+          {
+            out.push_back({ trianglesWithinRings(
+                              mesh, chartTris[y], k,
+                              [&](std::int64_t t) { return cs.chartOfTriangle[t] == x; }, mark),
+              cs.chartLabel[y], {} });
+          }
+        }
+      }
+    }
+    if (is.otherVertex >= 0 && is.vertex >= 0 && is.related.size() >= 2)
+    {
+      // Around both ends of the edge: the triangles of one or both of its charts within k
+      // rings of either end take an end chart's label.
+      std::vector<std::int64_t> seeds(mesh.fans[is.vertex].begin(), mesh.fans[is.vertex].end());
+      seeds.insert(seeds.end(), mesh.fans[is.otherVertex].begin(), mesh.fans[is.otherVertex].end());
+      for (int k = 0; k <= 3; ++k)
+      {
+        std::vector<std::int64_t> ring = seeds;
+        const auto more = trianglesWithinRings(
+          mesh, seeds, k, [](std::int64_t) { return true; }, mark);
+        ring.insert(ring.end(), more.begin(), more.end());
+        std::sort(ring.begin(), ring.end());
+        ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
+        for (std::size_t e = 1; e < is.related.size(); ++e)
+        {
+          const int y = is.related[e];
+          std::vector<std::int64_t> inC, inB, inBoth;
+          for (std::int64_t t : ring)
+          {
+            const int x = cs.chartOfTriangle[t];
+            if (x == is.chart || x == is.related[0])
+            {
+              inBoth.push_back(t);
+              (x == is.chart ? inC : inB).push_back(t);
+            }
+          }
+          out.push_back({ inC, cs.chartLabel[y], {} });
+          out.push_back({ inB, cs.chartLabel[y], {} });
+          out.push_back({ inBoth, cs.chartLabel[y], {} });
+        }
+      }
+    }
+    if (is.otherVertex >= 0)
+    {
+      // The far end's 0-2 rings take the label of a chart around it.
+      const auto& fan = mesh.fans[is.otherVertex];
+      const std::vector<std::int64_t> seeds(fan.begin(), fan.end());
+      for (int k = 0; k <= 2; ++k)
+      {
+        std::vector<std::int64_t> ring = seeds;
+        const auto more = trianglesWithinRings(
+          mesh, seeds, k, [](std::int64_t) { return true; }, mark);
+        ring.insert(ring.end(), more.begin(), more.end());
+        for (int x : cs.chartsOfVertex[is.otherVertex])
+        {
+          out.push_back({ ring, cs.chartLabel[x], {} });
+        }
+      }
+    }
+    if (is.kind == ChartIssue::Kind::Facing && is.vertex >= 0 && is.otherVertex >= 0 &&
+      is.related.size() == 2)
+    {
+      // A step: the triangles of the facing plane's charts between the two edges' levels (in
+      // the target), tilted toward the chart's direction, take its label, so that the two
+      // edges can lie on two planes.
+      const int lc = cs.chartLabel[is.chart], ac = labelAxis(lc);
+      const int e = labelAxis(cs.chartLabel[is.related[0]]);
+      const int g = cs.planeGroup[is.related[0]];
+      const double z0 = deformed[3 * is.vertex + e], z1 = deformed[3 * is.otherVertex + e];
+      const double lo = std::min(z0, z1), hi = std::max(z0, z1), span = hi - lo;
+      for (double margin : { 0.0, 0.1, 0.25 })
+      {
+        for (double tilt : { 0.0, 0.3 })
+        {
+          Move mv{ {}, lc, {} };
+          for (std::int64_t t = 0; t < nt; ++t)
+          {
+            const int n = cs.chartOfTriangle[t];
+            if (cs.planeGroup[n] != g || labelAxis(cs.chartLabel[n]) != e)
+            {
+              continue;
+            }
+            double z = 0;
+            for (int i = 0; i < 3; ++i)
+            {
+              z += deformed[3 * mesh.tris[t][i] + e] / 3.0;
+            }
+            if (z > lo + margin * span && z < hi - margin * span &&
+              labelSign(lc) * normals[t][ac] > tilt)
+            {
+              mv.tris.push_back(t);
+            }
+          }
+          if (!mv.tris.empty())
+          {
+            out.push_back(mv);
+          }
+        }
+      }
+    }
+    if (is.kind == ChartIssue::Kind::Chord)
+    {
+      // The chord repair of the labeling step, as one move.
+      std::vector<int> repaired = labels;
+      if (repairChords(mesh, cs, repaired, true))
+      {
+        Move mv{ {}, -1, {} };
+        for (std::int64_t t = 0; t < nt; ++t)
+        {
+          if (repaired[t] != labels[t])
+          {
+            mv.tris.push_back(t);
+            mv.perLabel.push_back(repaired[t]);
+          }
+        }
+        out.push_back(mv);
+      }
+    }
+    return out;
+  };
+  auto labelOf = [](const Move& mv, std::size_t k) {
+    return mv.perLabel.empty() ? mv.label : mv.perLabel[k];
+  };
+
+  // First improvement over the issues, best improvement among one issue's moves: fewest issues,
+  // then the lowest energy change.
+  // Work budget: each candidate is scored by a full analysis of the labeling (linear in the
+  // triangles), so the number of analyses shrinks as the surface grows (about 1500 at 20k
+  // triangles, a few seconds).
+  const double budget = 3e7;
+  double spent = 0;
+  std::size_t which = 0;
+  while (issues > 0 && moves < maximumMoves && which < cs.issues.size() && spent < budget)
+  {
+    if (progress)
+    {
+      progress(0.6 + 0.05 * moves / maximumMoves, "labeling search");
+    }
+    std::vector<Move> cands = candidates(cs.issues[which]);
+    // The energy change of each move (local, cheap).
+    std::vector<std::pair<double, int>> order;
+    for (std::size_t m = 0; m < cands.size(); ++m)
+    {
+      Move& mv = cands[m];
+      if (mv.perLabel.empty())
+      {
+        mv.tris.erase(std::remove_if(mv.tris.begin(), mv.tris.end(),
+                        [&](std::int64_t t) { return labels[t] == mv.label; }),
+          mv.tris.end());
+      }
+      if (mv.tris.empty())
+      {
+        continue;
+      }
+      double d = 0;
+      if (mv.perLabel.empty())
+      {
+        d = st.delta(labels, mv.tris, mv.label, scratch);
+      }
+      else
+      {
+        // Per-triangle labels (the chord repair): fidelity only.
+        for (std::size_t k = 0; k < mv.tris.size(); ++k)
+        {
+          d += st.unary(mv.tris[k], mv.perLabel[k]) - st.unary(mv.tris[k], labels[mv.tris[k]]);
+        }
+      }
+      order.emplace_back(d, static_cast<int>(m));
+    }
+    // All moves are scored (the first that helps is often a poor one: taking it leaves
+    // issues that no later move removes); the fewest issues win, then the lowest energy.
+    std::sort(order.begin(), order.end());
+    int best = -1;
+    std::size_t bestIssues = issues;
+    for (const auto& dm : order)
+    {
+      const Move& mv = cands[dm.second];
+      for (std::size_t k = 0; k < mv.tris.size(); ++k)
+      {
+        scratch[mv.tris[k]] = labelOf(mv, k);
+      }
+      const std::size_t count = analyze(scratch).issues.size();
+      spent += static_cast<double>(facingSides ? 2 * nt : nt);
+      for (std::size_t k = 0; k < mv.tris.size(); ++k)
+      {
+        scratch[mv.tris[k]] = labels[mv.tris[k]];
+      }
+      if (count < bestIssues)
+      {
+        // Ties keep the earlier (cheaper) move.
+        bestIssues = count;
+        best = dm.second;
+      }
+    }
+    if (best < 0)
+    {
+      ++which;
+      continue;
+    }
+    const Move& mv = cands[best];
+    for (std::size_t k = 0; k < mv.tris.size(); ++k)
+    {
+      labels[mv.tris[k]] = labelOf(mv, k);
+      scratch[mv.tris[k]] = labels[mv.tris[k]];
+    }
+    ++moves;
+    cs = analyze(labels);
+    indexCharts();
+    issues = cs.issues.size();
+    which = 0;
+  }
+  return moves;
+}
+
+std::size_t repairFacingSides(const PolycubeMesh& mesh, const std::vector<double>& deformed,
+  double ell, std::vector<int>& labels)
+{
+  const std::vector<int> given = labels;
+  const std::size_t before = facingSideIssues(mesh, analyzeCharts(mesh, labels), deformed).size();
+  if (before == 0)
+  {
+    return 0;
+  }
+  searchLabeling(mesh, deformed, ell, labels, 50, nullptr, true);
+  // A move that removes a facing pair may leave a labeling issue (facing pairs and labeling
+  // issues count alike there): chord repairs and the plain search remove it.
+  for (int round = 0; round < 10; ++round)
+  {
+    const ChartStructure rc = analyzeCharts(mesh, labels);
+    if (rc.issues.empty() || !repairChords(mesh, rc, labels, true))
+    {
+      break;
+    }
+  }
+  if (!analyzeCharts(mesh, labels).issues.empty())
+  {
+    searchLabeling(mesh, deformed, ell, labels, 50);
+  }
+  const ChartStructure cs = analyzeCharts(mesh, labels);
+  const std::size_t after = facingSideIssues(mesh, cs, deformed).size();
+  if (!cs.issues.empty() || after >= before)
+  {
+    labels = given;
+    return before;
+  }
+  return after;
+}
+
+PolycubeResult embedWithRelabeling(const PolycubeMesh& mesh, const std::vector<int>& labels,
+  const std::vector<double>& target, const PolycubeParams& params, int maximumEmbeddings,
+  const ProgressFunction& progress)
+{
+  PolycubeResult res = computeEmbedding(mesh, labels, target, params, progress);
+  if (!res.charts.issues.empty())
+  {
+    // Every move below keeps a valid labeling valid; an invalid one is the search's matter.
+    return res;
+  }
+  const std::int64_t nt = static_cast<std::int64_t>(mesh.tris.size());
+  std::vector<char> mark(nt, 0);
+  int embeddings = 1;
+  // Sides of a chart facing each other on one plane (a band between two parts of one chart,
+  // e.g. fertility's) give the chart zero width on P0, whatever the plane positions: the
+  // labeling search removes them first, and the result is kept if it embeds better.
+  // Where the labeling has such sides, the moves below must not add any.
+  std::size_t facingLimit = std::numeric_limits<std::size_t>::max();
+  if (!res.valid)
+  {
+    const std::size_t facing = facingSideIssues(mesh, res.charts, target).size();
+    if (facing > 0)
+    {
+      facingLimit = facing;
+      std::vector<int> trial = labels;
+      repairFacingSides(mesh, target, labelingBoundaryWeight(mesh, params), trial);
+      if (trial != labels)
+      {
+        PolycubeResult r = computeEmbedding(mesh, trial, target, params, progress);
+        ++embeddings;
+        if (r.ok() && (r.valid || r.flippedTriangles < res.flippedTriangles))
+        {
+          res = std::move(r);
+          facingLimit = facingSideIssues(mesh, res.charts, target).size();
+        }
+      }
+    }
+  }
+  const bool watchFacing = facingLimit != std::numeric_limits<std::size_t>::max();
+  const double ell = labelingBoundaryWeight(mesh, params);
+  auto acceptable = [&](const std::vector<int>& trial) {
+    const ChartStructure tc = analyzeCharts(mesh, trial);
+    return tc.issues.empty() &&
+      (!watchFacing || facingSideIssues(mesh, tc, target).size() <= facingLimit);
+  };
+  // Each embedding costs about linear time in the triangles: fewer on large surfaces (30 on
+  // the bunny's 6.6k triangles, 6 on the moai's 35k).
+  maximumEmbeddings = std::min(maximumEmbeddings,
+    std::max(4, static_cast<int>(2e5 / static_cast<double>(std::max<std::int64_t>(nt, 1)))));
+  int sinceImprovement = 0;
+  const int maximumStall = 4; // embeddings without a lower flip count before giving up
+  // Only a few flips are a local matter of the labeling (a corner whose chart has one triangle
+  // at a reflex angle, a boundary point squeezed between two corners); many are not.
+  const std::size_t maximumFlips = 60;
+  while (res.ok() && !res.valid && embeddings < maximumEmbeddings)
+  {
+    std::vector<std::int64_t> flipped;
+    std::int64_t off = 0, flips = 0;
+    checkPolycube(mesh, res.labels, res.coordinates, off, flips, &flipped);
+    if (flipped.empty() || off > 0)
+    {
+      break;
+    }
+    // Embed a trial labeling; keep it (and say so) if P0 is valid or has fewer flips.
+    auto tryLabels = [&](const std::vector<int>& trial) {
+      PolycubeResult r = computeEmbedding(mesh, trial, target, params, progress);
+      ++embeddings;
+      if (!r.ok())
+      {
+        return false;
+      }
+      std::vector<std::int64_t> fl;
+      std::int64_t o2 = 0, f2 = 0;
+      checkPolycube(mesh, r.labels, r.coordinates, o2, f2, &fl);
+      if (!r.valid && (o2 != 0 || fl.size() >= flipped.size()))
+      {
+        return false;
+      }
+      res = std::move(r);
+      sinceImprovement = 0;
+      return true;
+    };
+    const ChartStructure& cs = res.charts;
+    const std::vector<int>& current = res.labels;
+    bool improved = false;
+    // Charts that come out inside out (most of their triangles flip: a small chart whose
+    // planes are in the reverse order of its neighbours') are removed: each takes a
+    // neighbour's label, and the labeling search repairs what that breaks.
+    {
+      std::vector<int> perChart(cs.numberOfCharts(), 0), size(cs.numberOfCharts(), 0);
+      for (std::int64_t t : flipped)
+      {
+        ++perChart[cs.chartOfTriangle[t]];
+      }
+      for (std::int64_t t = 0; t < nt; ++t)
+      {
+        ++size[cs.chartOfTriangle[t]];
+      }
+      std::vector<int> inverted;
+      for (int c = 0; c < cs.numberOfCharts(); ++c)
+      {
+        // Small charts only (a large inside-out chart is an embedding matter).
+        if (2 * perChart[c] > size[c] && size[c] * 100 < nt)
+        {
+          inverted.push_back(c);
+        }
+      }
+      // Where one chart holds most of the flips (a fold across a whole chart), a small chart
+      // next to it may be what makes the plane order contradictory (a thin step between two
+      // parallel charts): the small neighbours are candidates too.
+      const int worst = static_cast<int>(
+        std::max_element(perChart.begin(), perChart.end()) - perChart.begin());
+      if (4 * perChart[worst] > static_cast<int>(flipped.size()) && perChart[worst] >= 20)
+      {
+        std::set<int> near;
+        for (std::int64_t t = 0; t < nt; ++t)
+        {
+          if (cs.chartOfTriangle[t] != worst)
+          {
+            continue;
+          }
+          for (int i = 0; i < 3; ++i)
+          {
+            for (int c : cs.chartsOfVertex[mesh.tris[t][i]])
+            {
+              if (c != worst && size[c] * 50 < nt)
+              {
+                near.insert(c);
+              }
+            }
+          }
+        }
+        for (int c : near)
+        {
+          if (std::find(inverted.begin(), inverted.end(), c) == inverted.end())
+          {
+            inverted.push_back(c);
+          }
+        }
+      }
+      std::sort(inverted.begin(), inverted.end(), [&](int a, int b) { return size[a] < size[b]; });
+      for (int c : inverted)
+      {
+        std::set<int> neighbourLabels;
+        for (std::int64_t t = 0; t < nt; ++t)
+        {
+          if (cs.chartOfTriangle[t] != c)
+          {
+            continue;
+          }
+          for (int i = 0; i < 3; ++i)
+          {
+            const int n = cs.chartOfTriangle[mesh.adjacent[t][i]];
+            if (n != c)
+            {
+              neighbourLabels.insert(cs.chartLabel[n]);
+            }
+          }
+        }
+        for (int l : neighbourLabels)
+        {
+          if (improved || embeddings >= maximumEmbeddings)
+          {
+            break;
+          }
+          std::vector<int> trial = current;
+          for (std::int64_t t = 0; t < nt; ++t)
+          {
+            if (cs.chartOfTriangle[t] == c)
+            {
+              trial[t] = l;
+            }
+          }
+          if (!analyzeCharts(mesh, trial).issues.empty())
+          {
+            // A repair costs about as much as an embedding: it counts as one.
+            ++embeddings;
+            searchLabeling(mesh, target, ell, trial, 5, nullptr, watchFacing);
+          }
+          if (!acceptable(trial))
+          {
+            continue;
+          }
+          improved = tryLabels(trial);
+        }
+        if (improved)
+        {
+          break;
+        }
+      }
+      if (improved)
+      {
+        continue;
+      }
+    }
+    if (flipped.size() > maximumFlips)
+    {
+      break;
+    }
+    // First, one move of a kind at every flipped spot at once (one embedding for all): the
+    // neighbours' triangles within k rings take the flipped triangle's label (k = 1, 2), or the
+    // flipped triangle and its chart's triangles within k rings take the first other label
+    // around them (k = 0, 1), or, at a corner, the triangle across one of its two edges there
+    // takes its label. Moves that would make the labeling invalid are skipped.
+    // The surgical corner moves first; growing the neighbours into the chart rarely helps, so
+    // it comes last (measured on the kitten).
+    for (int kind : { 4, 5, 2, 3, 0, 1 })
+    {
+      if (improved || embeddings >= maximumEmbeddings)
+      {
+        break;
+      }
+      std::vector<int> trial = current;
+      std::vector<char> handled(nt, 0);
+      int applied = 0;
+      for (std::int64_t t0 : flipped)
+      {
+        if (handled[t0])
+        {
+          continue;
+        }
+        const int c0 = cs.chartOfTriangle[t0];
+        std::vector<std::int64_t> set;
+        int label = cs.chartLabel[c0];
+        if (kind >= 4)
+        {
+          // At a corner of the flipped triangle: one of the triangles across its edges there,
+          // from another chart, takes its label (a chart with one triangle at a reflex corner
+          // cannot turn through 270 degrees; two can).
+          for (int i = 0; i < 3 && set.empty(); ++i)
+          {
+            if (cs.chartsOfVertex[mesh.tris[t0][i]].size() < 3)
+            {
+              continue;
+            }
+            // The edges of t0 at vertex i are edges i (v_i v_i+1) and i+2 (v_i+2 v_i).
+            const std::int64_t across = mesh.adjacent[t0][kind == 4 ? i : (i + 2) % 3];
+            if (cs.chartOfTriangle[across] != c0)
+            {
+              set.push_back(across);
+            }
+          }
+        }
+        else if (kind < 2)
+        {
+          set = trianglesWithinRings(
+            mesh, std::vector<std::int64_t>(1, t0), kind + 1,
+            [&](std::int64_t t) { return cs.chartOfTriangle[t] != c0; }, mark);
+        }
+        else
+        {
+          set.assign(1, t0);
+          const auto more = trianglesWithinRings(
+            mesh, set, kind - 2, [&](std::int64_t t) { return cs.chartOfTriangle[t] == c0; }, mark);
+          set.insert(set.end(), more.begin(), more.end());
+          label = -1;
+          for (int i = 0; i < 3 && label < 0; ++i)
+          {
+            for (int c : cs.chartsOfVertex[mesh.tris[t0][i]])
+            {
+              if (c != c0)
+              {
+                label = cs.chartLabel[c];
+                break;
+              }
+            }
+          }
+        }
+        if (set.empty() || label < 0)
+        {
+          continue;
+        }
+        std::vector<int> before(set.size());
+        for (std::size_t k = 0; k < set.size(); ++k)
+        {
+          before[k] = trial[set[k]];
+          trial[set[k]] = label;
+        }
+        if (!acceptable(trial))
+        {
+          for (std::size_t k = 0; k < set.size(); ++k)
+          {
+            trial[set[k]] = before[k];
+          }
+          continue;
+        }
+        ++applied;
+        // The flipped triangles near this spot are handled by the same move.
+        for (std::int64_t t : trianglesWithinRings(
+               mesh, std::vector<std::int64_t>(1, t0), 3, [](std::int64_t) { return true; }, mark))
+        {
+          handled[t] = 1;
+        }
+      }
+      if (applied == 0)
+      {
+        continue;
+      }
+      improved = tryLabels(trial);
+    }
+    if (improved)
+    {
+      continue;
+    }
+    // Moves near each flipped triangle, smallest first: the triangles of its chart within k
+    // rings of it take the label of another chart that touches those rings, or the other
+    // charts' triangles within k + 1 rings take its chart's label. The moves that would make
+    // the labeling invalid are skipped; a second pass, only where the first finds nothing,
+    // takes just those, each repaired by a short search (5 moves, counted as an embedding),
+    // with a stall count of its own (fertility: its last two flips, on a +X sliver folded in
+    // the target, went only so).
+    for (int pass = 0; pass < 2 && !improved; ++pass)
+    {
+      int stall = pass == 0 ? sinceImprovement : 0;
+      for (std::size_t f = 0; f < flipped.size() && !improved && embeddings < maximumEmbeddings &&
+           stall < maximumStall; ++f)
+      {
+        const std::int64_t t0 = flipped[f];
+        const int c0 = cs.chartOfTriangle[t0];
+        for (int k = 0; k <= 2 && !improved && embeddings < maximumEmbeddings &&
+             stall < maximumStall; ++k)
+        {
+          std::vector<std::int64_t> ring(1, t0);
+          const auto more = trianglesWithinRings(
+            mesh, ring, k, [&](std::int64_t t) { return cs.chartOfTriangle[t] == c0; }, mark);
+          ring.insert(ring.end(), more.begin(), more.end());
+          // The other way round: the other charts' triangles near it take the chart's label
+          // (a reflex corner whose chart has too few triangles to turn through 270 degrees).
+          const std::vector<std::int64_t> outside = trianglesWithinRings(
+            mesh, std::vector<std::int64_t>(1, t0), k + 1,
+            [&](std::int64_t t) { return cs.chartOfTriangle[t] != c0; }, mark);
+          std::vector<std::pair<std::vector<std::int64_t>, int>> trials;
+          std::set<int> others;
+          for (std::int64_t t : ring)
+          {
+            for (int i = 0; i < 3; ++i)
+            {
+              for (int c : cs.chartsOfVertex[mesh.tris[t][i]])
+              {
+                if (c != c0)
+                {
+                  others.insert(cs.chartLabel[c]);
+                }
+              }
+            }
+          }
+          for (int l : others)
+          {
+            trials.emplace_back(ring, l);
+          }
+          if (!outside.empty())
+          {
+            trials.emplace_back(outside, cs.chartLabel[c0]);
+          }
+          for (const auto& trialMove : trials)
+          {
+            const int l = trialMove.second;
+            const std::vector<std::int64_t>& set = trialMove.first;
+            std::vector<int> trial = current;
+            for (std::int64_t t : set)
+            {
+              trial[t] = l;
+            }
+            if (acceptable(trial) == (pass == 1))
+            {
+              continue; // pass 1 embeds only the repaired moves
+            }
+            if (pass == 1)
+            {
+              if (analyzeCharts(mesh, trial).issues.empty())
+              {
+                continue; // it adds facing sides only
+              }
+              ++embeddings;
+              searchLabeling(mesh, target, ell, trial, 5, nullptr, watchFacing);
+              if (!acceptable(trial))
+              {
+                continue;
+              }
+            }
+            ++stall;
+            if (pass == 0)
+            {
+              ++sinceImprovement;
+            }
+            if (tryLabels(trial))
+            {
+              improved = true;
+              break;
+            }
+            if (embeddings >= maximumEmbeddings || stall >= maximumStall)
+            {
+              break;
+            }
+          }
+        }
+      }
+    }
+    if (!improved)
+    {
+      break;
+    }
+  }
+  // Corners where a chart has a single triangle at a 270-degree angle (the embedding reports
+  // them; each forces a flip): where the moves above leave P0 invalid, the chart takes the
+  // triangles next to its one in the corner's fan, at every such corner at once, and the search
+  // repairs what that breaks while counting a single triangle back at any of these corners as
+  // an issue (singleTriangleCornerIssues); singles it still puts back are grown again. Kept
+  // while it embeds with fewer flips. The corners are remembered from round to round.
+  std::vector<std::pair<std::int64_t, int>> reflex;
+  // The chart of each single triangle at the remembered corners takes its two fan neighbours
+  // (never next to an opposite label); returns the number of triangles relabeled.
+  auto growSingles = [&](std::vector<int>& trial) {
+    const ChartStructure tc = analyzeCharts(mesh, trial);
+    int grown = 0;
+    for (const ChartIssue& is : singleTriangleCornerIssues(mesh, tc, reflex))
+    {
+      const auto& fan = mesh.fans[is.vertex];
+      const std::size_t n = fan.size();
+      for (std::size_t k = 0; k < n; ++k)
+      {
+        if (tc.chartOfTriangle[fan[k]] != is.chart)
+        {
+          continue;
+        }
+        for (const std::int64_t t : { fan[(k + n - 1) % n], fan[(k + 1) % n] })
+        {
+          if (trial[t] != is.label && !labelsOpposite(trial[t], is.label))
+          {
+            trial[t] = is.label;
+            ++grown;
+          }
+        }
+        break;
+      }
+    }
+    return grown;
+  };
+  for (int round = 0; round < 3 && res.ok() && !res.valid && res.charts.issues.empty() &&
+       embeddings < maximumEmbeddings + 3;
+       ++round)
+  {
+    const std::size_t known = reflex.size();
+    for (const ChartIssue& is : res.issues)
+    {
+      if (is.kind == ChartIssue::Kind::Embedding && is.vertex >= 0 && is.chart >= 0 &&
+        is.chart < res.charts.numberOfCharts())
+      {
+        const std::pair<std::int64_t, int> vl(is.vertex, res.charts.chartLabel[is.chart]);
+        if (std::find(reflex.begin(), reflex.end(), vl) == reflex.end())
+        {
+          reflex.push_back(vl);
+        }
+      }
+    }
+    std::vector<int> trial = res.labels;
+    if (growSingles(trial) == 0)
+    {
+      if (reflex.size() == known)
+      {
+        break;
+      }
+      continue;
+    }
+    std::vector<int> candidate; // the last valid labeling of the passes
+    for (int pass = 0; pass < 3; ++pass)
+    {
+      if (!analyzeCharts(mesh, trial).issues.empty())
+      {
+        searchLabeling(mesh, target, ell, trial, 50, nullptr, watchFacing, reflex);
+        if (!analyzeCharts(mesh, trial).issues.empty())
+        {
+          // What the search cannot make valid with the corners counted: the plain search.
+          searchLabeling(mesh, target, ell, trial, 50, nullptr, watchFacing);
+        }
+      }
+      if (acceptable(trial))
+      {
+        candidate = trial;
+      }
+      if (growSingles(trial) == 0)
+      {
+        break;
+      }
+    }
+    if (candidate.empty())
+    {
+      break;
+    }
+    trial.swap(candidate);
+    PolycubeResult r = computeEmbedding(mesh, trial, target, params, progress);
+    ++embeddings;
+    if (!r.ok() || !(r.valid || r.flippedTriangles < res.flippedTriangles))
+    {
+      break;
+    }
+    res = std::move(r);
+  }
+  if (res.ok() && !res.valid)
+  {
+    // Say where the labeling gives a chart zero width (the flips there are the labeling's).
+    const std::vector<ChartIssue> facing = facingSideIssues(mesh, res.charts, target);
+    res.issues.insert(res.issues.end(), facing.begin(), facing.end());
+  }
+  return res;
+}
+}

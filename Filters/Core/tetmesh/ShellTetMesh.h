@@ -1,0 +1,135 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * Tetrahedral mesh of the region between two nested closed triangle surfaces (a shell), with
+ * TetGen 1.5, in plain C++ (no VTK).
+ *
+ * meshShell() takes the points and triangles of both boundaries, each triangle labelled 0 (M0)
+ * or 1 (M1), and returns the tets that fill only the shell: the cavity inside the inner surface
+ * and the outside of the outer one are removed, whichever of M0 and M1 is the inner one.
+ *
+ * Algorithm.
+ *  1. A constrained Delaunay tetrahedralization of the two surfaces (TetGen -pY, no
+ *     refinement). Its tets are split into face-connected regions, never crossing an input
+ *     triangle. The region whose boundary holds triangles of both surfaces is the shell; every
+ *     other region is a cavity, and the centroid of its largest tet becomes a TetGen hole point
+ *     (a point strictly inside the cavity, found without assuming convexity or genus).
+ *  2. The quality mesh: TetGen -pq<ratio>a<volume>o/150 (and -Y to keep the boundary triangles),
+ *     with the hole points; the given interior points are isolated vertices of the input PLC
+ *     (so they enter the initial Delaunay tetrahedralization, before the boundary is
+ *     recovered; TetGen's -i inserts them later and its point location fails an assertion in
+ *     a carved mesh). Interior points that fall outside the shell are dropped. If TetGen fails
+ *     with the interior points, the shell is meshed without them (seedFailure says why).
+ *  3. A tet whose four vertices lie on one boundary has a zero harmonic gradient and stops the
+ *     integral curves that enter it. For each, an interior face whose other tet has its far
+ *     vertex off that boundary is split at its centroid (both tets become three), so the new
+ *     point is a neighbour of a vertex with another f and no new tet is flat in f; the mesh
+ *     stays conforming and every volume positive, and no TetGen call is needed. (A split at
+ *     the tet's own centroid would not do: a point joined only to corners with f = 0 gets
+ *     f = 0.) Tets surrounded by same-boundary tets are split in later passes.
+ *  4. A tet made of three vertices of M0 and one of M1 (a big M0 triangle under an M1 vertex,
+ *     whose circumsphere the seeds miss) is split at its centroid into four: the integral
+ *     curve from inside any triangle of M0 then crosses at least three tets (the tet on the
+ *     triangle has an interior vertex, and no tet with a face on M0 and an interior vertex has
+ *     a face on M1).
+ *  5. The curve from a vertex v of M0 starts in a tet T of v's star and leaves it through the
+ *     face F opposite v. Where F lies on M1, or holds two M1 vertices p, q with the tet behind F
+ *     having a face on M1, the curve crosses the shell in one or two tets. Such a T is split at
+ *     the centroid of its face (v, p, q) (both tets on it become three), again until no tet is
+ *     in that position; then the curve from v leaves T through a face with at most one M1
+ *     vertex into a tet without a face on M1, and crosses a third tet. Only the tets whose cone
+ *     at v comes within crossingFaceMaxAngle of v's normal are split (the curve leaves v close
+ *     to its normal), so the guarantee for curves from M0's vertices is measured, not proven.
+ *  6. An interior face whose three vertices lie on M1 (a tet bridging a valley of M1) has
+ *     f = 1 all over it, a ridge of the field where integral curves end short of M1. Each is
+ *     split at its centroid (an interior point, so f < 1 there); the curves then end on M1.
+ *
+ * TetGen 1.5.0 aborts the process on some inputs (failed assertions). On POSIX systems every
+ * TetGen call therefore runs in a forked child process that sends its mesh back through a
+ * pipe; a crash of the child becomes a Status::Failed message instead of the end of the caller
+ * (ParaView, a script). Set the environment variable HEXSHELL_TETGEN_IN_PROCESS to run TetGen
+ * in-process (for debuggers).
+ *
+ * Point ids: the input points come first, in their order (point i of the output is point i of
+ * the input); the interior points kept, TetGen's Steiner points, the face centroids of
+ * step 3, the tet centroids of step 4 and the face centroids of steps 5 and 6 follow. Tets are
+ * oriented positively in VTK's convention ((p1-p0) x (p2-p0) . (p3-p0) > 0).
+ */
+#ifndef hexshell_ShellTetMesh_h
+#define hexshell_ShellTetMesh_h
+
+#include "common/Result.h"
+#include "common/SurfaceCheck.h"
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace hexshell
+{
+struct ShellTetMeshParams
+{
+  /// Largest tet volume (TetGen -a); 0 = no volume bound.
+  double maxVolume = 0.0;
+  /// Largest radius-edge ratio (TetGen -q); must be >= 1.
+  double radiusEdgeRatio = 1.5;
+  /// Keep the input triangles exactly (TetGen -Y): no Steiner point on the boundary.
+  bool preserveBoundary = true;
+  /// Points (3 per point) added inside the shell to the quality mesh (step 2); points outside
+  /// the shell are dropped. With a boundary kept exactly (-Y), TetGen rejects every refinement
+  /// point that encroaches on a boundary triangle, so where the triangles are larger than the
+  /// thickness only such seeds put vertices across the shell.
+  std::vector<double> interiorPoints;
+  /// Split every tet made of three vertices of M0 and one of M1 at its centroid (step 4).
+  bool splitSpanningTets = true;
+  /// Split the tets through which the curve from an M0 vertex could cross the shell in one or
+  /// two tets (step 5).
+  bool splitCrossingFaces = true;
+  /// Step 5 only splits the tets whose cone at the M0 vertex comes within this angle
+  /// (degrees) of the vertex's normal (area-weighted, either sense); >= 180 = all of them.
+  double crossingFaceMaxAngle = 30.0;
+  /// Split every interior face whose three vertices lie on M1 at its centroid (step 6).
+  bool splitRidgeFaces = true;
+  /// Dihedral angle (degrees) above which TetGen's optimisation pass works on a tet (TetGen
+  /// -o/<angle>; TetGen's own default is 165); 0 = TetGen's default.
+  double optimizeMaxDihedral = 150.0;
+};
+
+struct ShellTetMeshResult : Result
+{
+  std::vector<double> points;       ///< 3 per point; the input points first, in order
+  std::vector<std::int64_t> tets;   ///< 4 per tet, positively oriented
+  std::vector<int> pointBoundary;   ///< per point: 0 on M0, 1 on M1, -1 interior
+  std::int64_t initialSameBoundaryTets = 0; ///< same-boundary tets before step 3
+  std::int64_t insertedPoints = 0;  ///< face centroids added in step 3 (one per split)
+  std::int64_t spanningTetsSplit = 0; ///< tets split at their centroid in step 4 (one point each)
+  std::int64_t crossingFacesSplit = 0; ///< faces split at their centroid in step 5 (one point each)
+  std::int64_t ridgeFacesSplit = 0; ///< interior faces on M1 split in step 6 (one point each)
+  std::int64_t seedPoints = 0;      ///< interior points given to step 2
+  std::int64_t seedPointsDropped = 0; ///< of those, the ones outside the shell (not in a tet)
+  std::string seedFailure;          ///< why TetGen failed with the seeds (then meshed without)
+  int holes = 0;                    ///< cavities removed
+  std::string switches;             ///< the TetGen switches of step 2
+};
+
+/// Progress callback: fraction in [0, 1] and a phase label.
+using ProgressFunction = std::function<void(double, const char*)>;
+
+/**
+ * Mesh the shell between the labelled triangles (label 0 = M0, 1 = M1) over `xyz`. Every point
+ * of `xyz` must be a corner of at least one triangle, and no point may belong to both surfaces.
+ * Fails with Status::InvalidInput for bad labels, unused or shared points, or non-nested
+ * surfaces; with Status::Failed when TetGen fails (the message says why, e.g. a
+ * self-intersection of the input).
+ */
+ShellTetMeshResult meshShell(const std::vector<double>& xyz, const std::vector<Triangle>& tris,
+  const std::vector<int>& labels, const ShellTetMeshParams& params,
+  const ProgressFunction& progress = nullptr);
+
+/// Number of tets whose four vertices carry the same boundary label (0 or 1).
+std::int64_t countSameBoundaryTets(const std::vector<std::int64_t>& tets,
+  const std::vector<int>& pointBoundary);
+}
+
+#endif

@@ -1,0 +1,1418 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
+// SPDX-License-Identifier: BSD-3-Clause
+#include "tracing/ShellTracer.h"
+
+#include "common/MortonOrder.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace hexshell
+{
+namespace
+{
+// Barycentric tolerances. Inside a walk a point may sit a rounding error outside its tet;
+// a start point may come from a locator that accepts points a little outside.
+constexpr double kInsideTol = 1e-10;
+constexpr double kStartTol = 1e-6;
+constexpr double kExitTol = 1e-12;
+constexpr int kMaxWalk = 4096;
+constexpr int kMaxZeroMoves = 16;
+constexpr int kMaxSlides = 8; // slides along M0 per curve before it ends with ReachedM0
+
+inline double dot3(const double a[3], const double b[3])
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+inline void cross3(const double a[3], const double b[3], double c[3])
+{
+  c[0] = a[1] * b[2] - a[2] * b[1];
+  c[1] = a[2] * b[0] - a[0] * b[2];
+  c[2] = a[0] * b[1] - a[1] * b[0];
+}
+inline double dist3(const double a[3], const double b[3])
+{
+  const double d[3] = { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
+  return std::sqrt(dot3(d, d));
+}
+}
+
+// The affine map x -> barycentric coordinates of one tet, computed when the walk enters it.
+struct Frame
+{
+  std::int64_t tet = -1;
+  std::int64_t v[4];
+  double x[4][3];
+  double grad[4][3]; // gradients of the four barycentric coordinates
+  double g[4][3];    // vertex gradients of f
+  double f[4];       // vertex values of f
+  double meanEdge = 0;
+
+  void bary(const double p[3], double l[4]) const
+  {
+    const double d[3] = { p[0] - x[3][0], p[1] - x[3][1], p[2] - x[3][2] };
+    l[0] = dot3(grad[0], d);
+    l[1] = dot3(grad[1], d);
+    l[2] = dot3(grad[2], d);
+    l[3] = 1.0 - l[0] - l[1] - l[2];
+  }
+  int localIndex(std::int64_t id) const
+  {
+    for (int i = 0; i < 4; ++i)
+    {
+      if (v[i] == id)
+      {
+        return i;
+      }
+    }
+    return -1;
+  }
+};
+
+struct ShellTracer::Impl
+{
+  const ShellTracer& T;
+
+  void setFrame(Frame& F, std::int64_t t) const
+  {
+    F.tet = t;
+    for (int i = 0; i < 4; ++i)
+    {
+      F.v[i] = T.tets_[4 * t + i];
+      const double* p = &T.vertexData_[8 * F.v[i]];
+      F.x[i][0] = p[0];
+      F.x[i][1] = p[1];
+      F.x[i][2] = p[2];
+      F.g[i][0] = p[3];
+      F.g[i][1] = p[4];
+      F.g[i][2] = p[5];
+      F.f[i] = p[6];
+    }
+    double c[3][3];
+    for (int i = 0; i < 3; ++i)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        c[i][k] = F.x[i][k] - F.x[3][k];
+      }
+    }
+    cross3(c[1], c[2], F.grad[0]);
+    cross3(c[2], c[0], F.grad[1]);
+    cross3(c[0], c[1], F.grad[2]);
+    const double det = dot3(c[0], F.grad[0]);
+    const double inv = 1.0 / det; // build() rejects degenerate tets
+    for (int i = 0; i < 3; ++i)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        F.grad[i][k] *= inv;
+      }
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      F.grad[3][k] = -(F.grad[0][k] + F.grad[1][k] + F.grad[2][k]);
+    }
+    F.meanEdge = T.tetMeanEdge_[t];
+  }
+
+  double fieldAt(const Frame& F, const double l[4]) const
+  {
+    return l[0] * F.f[0] + l[1] * F.f[1] + l[2] * F.f[2] + l[3] * F.f[3];
+  }
+
+  void interpGradient(const Frame& F, const double l[4], double g[3]) const
+  {
+    g[0] = g[1] = g[2] = 0;
+    for (int i = 0; i < 4; ++i)
+    {
+      const double* gv = F.g[i];
+      g[0] += l[i] * gv[0];
+      g[1] += l[i] * gv[1];
+      g[2] += l[i] * gv[2];
+    }
+  }
+
+  // Normalized interpolated gradient at the located point; false if it vanishes.
+  bool direction(const Frame& F, const double l[4], double d[3]) const
+  {
+    interpGradient(F, l, d);
+    const double n = std::sqrt(dot3(d, d));
+    if (!(n * F.meanEdge > 1e-12))
+    {
+      return false;
+    }
+    d[0] /= n;
+    d[1] /= n;
+    d[2] /= n;
+    return true;
+  }
+
+  // Point with the given barycentrics after forcing coordinate `zero` to 0 and clamping
+  // negatives: it lies on the tet (on face `zero` when zero >= 0) to rounding error.
+  void clampedPoint(const Frame& F, double l[4], int zero, double p[3]) const
+  {
+    if (zero >= 0)
+    {
+      l[zero] = 0;
+    }
+    double s = 0;
+    for (int i = 0; i < 4; ++i)
+    {
+      l[i] = std::max(l[i], 0.0);
+      s += l[i];
+    }
+    if (s <= 0)
+    {
+      l[0] = l[1] = l[2] = l[3] = 0.25;
+      s = 1;
+    }
+    p[0] = p[1] = p[2] = 0;
+    for (int i = 0; i < 4; ++i)
+    {
+      l[i] /= s;
+      p[0] += l[i] * F.x[i][0];
+      p[1] += l[i] * F.x[i][1];
+      p[2] += l[i] * F.x[i][2];
+    }
+  }
+
+  // Local index, in tet n, of the vertex not on face i of tet F.
+  int entryFaceIn(const Frame& F, int i, std::int64_t n) const
+  {
+    const std::int64_t* nv = &T.tets_[4 * n];
+    for (int j = 0; j < 4; ++j)
+    {
+      bool onFace = false;
+      for (int k = 0; k < 4; ++k)
+      {
+        if (k != i && F.v[k] == nv[j])
+        {
+          onFace = true;
+        }
+      }
+      if (!onFace)
+      {
+        return j;
+      }
+    }
+    return -1;
+  }
+
+  // Visibility walk from F's tet towards p. On return F is the tet reached and l the
+  // barycentrics of p in it (unclamped); true when p is inside it within tol.
+  bool locateWalk(const double p[3], Frame& F, double l[4], double tol) const
+  {
+    std::int64_t previous = -1;
+    for (int it = 0; it < kMaxWalk; ++it)
+    {
+      F.bary(p, l);
+      int worst = -1;
+      double worstValue = -tol;
+      for (int i = 0; i < 4; ++i)
+      {
+        if (l[i] < worstValue)
+        {
+          worstValue = l[i];
+          worst = i;
+        }
+      }
+      if (worst < 0)
+      {
+        return true;
+      }
+      std::int64_t n = T.neighbors_[4 * F.tet + worst];
+      if (n < 0 || n == previous)
+      {
+        // The most violated face is on the boundary: try another violated face that leads
+        // somewhere new (concave boundary); otherwise p is outside.
+        n = -1;
+        double best = -tol;
+        for (int i = 0; i < 4; ++i)
+        {
+          const std::int64_t c = T.neighbors_[4 * F.tet + i];
+          if (l[i] < best && c >= 0 && c != previous)
+          {
+            best = l[i];
+            n = c;
+          }
+        }
+        if (n < 0)
+        {
+          return false;
+        }
+      }
+      previous = F.tet;
+      setFrame(F, n);
+    }
+    return false;
+  }
+
+  // How well direction d points into tet t from its vertex v: the smallest rate of increase
+  // of the other three barycentrics, scaled to the tet size (>= 0: d is in the tet's cone).
+  double coneScore(std::int64_t t, std::int64_t v, const double d[3]) const
+  {
+    Frame F;
+    setFrame(F, t);
+    const int j = F.localIndex(v);
+    const double n = std::sqrt(dot3(d, d));
+    if (j < 0 || !(n > 0))
+    {
+      return -std::numeric_limits<double>::infinity();
+    }
+    double score = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < 4; ++i)
+    {
+      if (i != j)
+      {
+        score = std::min(score, dot3(F.grad[i], d) * F.meanEdge / n);
+      }
+    }
+    return score;
+  }
+
+  // True when d, from F's local vertex j (a vertex of M0), leaves the tet (a barycentric
+  // decreases) or runs along one of its M0 faces (a face through j on M0, on which f stays 0).
+  // Running along another face (a side of the shell, an interior face) is fine.
+  bool pointsOutOfM0(const Frame& F, int j, const double d[3]) const
+  {
+    const double n = std::sqrt(dot3(d, d));
+    if (!(n > 0))
+    {
+      return false;
+    }
+    for (int k = 0; k < 4; ++k)
+    {
+      if (k != j)
+      {
+        const double rate = dot3(F.grad[k], d) * F.meanEdge / n;
+        if (rate < -1e-9 || (rate < 1e-9 && T.kindOf(F.tet, k) == static_cast<int>(Termination::ReachedM0)))
+        {
+          return true;
+        }
+      }
+    }
+    return false;
+  }
+
+  // A unit direction strictly inside the cone of tet F at its local vertex j, close to d: the
+  // rates a_k = grad(lambda_k) . d of the other barycentrics are raised to at least a tenth
+  // of their largest (all set equal when none is positive), d' = sum a_k (x_k - x_j).
+  void projectIntoCone(const Frame& F, int j, const double d[3], double out[3]) const
+  {
+    double a[4] = { 0, 0, 0, 0 }, amax = 0;
+    for (int k = 0; k < 4; ++k)
+    {
+      if (k != j)
+      {
+        a[k] = dot3(F.grad[k], d);
+        amax = std::max(amax, a[k]);
+      }
+    }
+    out[0] = out[1] = out[2] = 0;
+    for (int k = 0; k < 4; ++k)
+    {
+      if (k != j)
+      {
+        const double ak = amax > 0 ? std::max(a[k], 0.1 * amax) : 1.0;
+        for (int c = 0; c < 3; ++c)
+        {
+          out[c] += ak * (F.x[k][c] - F.x[j][c]);
+        }
+      }
+    }
+    const double n = std::sqrt(dot3(out, out));
+    for (int c = 0; c < 3; ++c)
+    {
+      out[c] /= n;
+    }
+  }
+
+  // The incident tet of vertex v into which d points best (per tet: its own gradient when
+  // perTetGradient is set).
+  std::int64_t bestIncidentTet(std::int64_t v, const double* d, bool perTetGradient) const
+  {
+    std::int64_t best = -1;
+    double bestScore = -std::numeric_limits<double>::infinity();
+    for (std::int64_t k = T.vertexTetOffsets_[v]; k < T.vertexTetOffsets_[v + 1]; ++k)
+    {
+      const std::int64_t t = T.vertexTets_[k];
+      const double* dir = perTetGradient ? &T.cellGradient_[3 * t] : d;
+      const double s = dir ? coneScore(t, v, dir) : 0.0;
+      if (best < 0 || s > bestScore)
+      {
+        best = t;
+        bestScore = s;
+      }
+    }
+    if (perTetGradient && bestScore < 0 && d)
+    {
+      return bestIncidentTet(v, d, false);
+    }
+    return best;
+  }
+
+  // Start tet for the hint, before walking to the point.
+  std::int64_t hintTet(const double p[3], const StartHint& hint, const double* direction, bool perTet) const
+  {
+    const std::int64_t nt = T.numberOfTets();
+    const std::int64_t np = T.numberOfPoints();
+    switch (hint.kind)
+    {
+      case StartHint::Kind::Tet:
+        return (hint.ids[0] >= 0 && hint.ids[0] < nt) ? hint.ids[0] : -1;
+      case StartHint::Kind::Vertex:
+      {
+        const std::int64_t v = hint.ids[0];
+        if (v < 0 || v >= np || T.vertexTetOffsets_[v] == T.vertexTetOffsets_[v + 1])
+        {
+          return -1;
+        }
+        const double* x = &T.points_[3 * v];
+        const double off[3] = { p[0] - x[0], p[1] - x[1], p[2] - x[2] };
+        Frame F;
+        setFrame(F, T.vertexTets_[T.vertexTetOffsets_[v]]);
+        if (std::sqrt(dot3(off, off)) > 1e-9 * F.meanEdge)
+        {
+          return bestIncidentTet(v, off, false);
+        }
+        return bestIncidentTet(v, direction ? direction : &T.vertexGradient_[3 * v], perTet);
+      }
+      case StartHint::Kind::Triangle:
+      {
+        const std::int64_t a = hint.ids[0], b = hint.ids[1], c = hint.ids[2];
+        if (a < 0 || a >= np || b < 0 || b >= np || c < 0 || c >= np)
+        {
+          return -1;
+        }
+        std::int64_t found = -1;
+        for (std::int64_t k = T.vertexTetOffsets_[a]; k < T.vertexTetOffsets_[a + 1]; ++k)
+        {
+          const std::int64_t t = T.vertexTets_[k];
+          const std::int64_t* tv = &T.tets_[4 * t];
+          int hits = 0, other = -1;
+          for (int i = 0; i < 4; ++i)
+          {
+            if (tv[i] == a || tv[i] == b || tv[i] == c)
+            {
+              ++hits;
+            }
+            else
+            {
+              other = i;
+            }
+          }
+          if (hits == 3)
+          {
+            found = t;
+            if (T.neighbors_[4 * t + other] < 0)
+            {
+              break; // prefer the tet on which the triangle is a boundary face
+            }
+          }
+        }
+        return found;
+      }
+      default:
+        return -1;
+    }
+  }
+
+  // Walk the straight segment p0 -> q from F's tet. Returns 0 when q is reached (F = its tet),
+  // 1 when the segment leaves the mesh (exit point, f and face set), 2 when the walk failed.
+  // Crossing points with interior faces are passed to vis.crossing().
+  template <class V>
+  int segmentWalk(const double p0[3], const double q[3], Frame& F, int entry, V& vis, double exitPoint[3],
+    double& exitField, int& exitFace) const
+  {
+    double p[3] = { p0[0], p0[1], p0[2] };
+    for (int it = 0; it < kMaxWalk; ++it)
+    {
+      double lp[4], lq[4];
+      F.bary(p, lp);
+      F.bary(q, lq);
+      int best = -1;
+      double sBest = std::numeric_limits<double>::infinity();
+      for (int i = 0; i < 4; ++i)
+      {
+        if (i == entry || !(lq[i] < -kExitTol))
+        {
+          continue;
+        }
+        const double a = std::max(lp[i], 0.0);
+        const double s = a / (a - lq[i]);
+        const bool tie = std::abs(s - sBest) <= 1e-14;
+        if (s < sBest - 1e-14 ||
+          (tie && best >= 0 && T.neighbors_[4 * F.tet + best] < 0 && T.neighbors_[4 * F.tet + i] >= 0))
+        {
+          sBest = s;
+          best = i;
+        }
+      }
+      if (best < 0)
+      {
+        return 0;
+      }
+      double mu[4];
+      for (int i = 0; i < 4; ++i)
+      {
+        mu[i] = lp[i] + sBest * (lq[i] - lp[i]);
+      }
+      double c[3];
+      clampedPoint(F, mu, best, c);
+      const double fc = fieldAt(F, mu);
+      const std::int64_t n = T.neighbors_[4 * F.tet + best];
+      if (n < 0)
+      {
+        exitPoint[0] = c[0];
+        exitPoint[1] = c[1];
+        exitPoint[2] = c[2];
+        exitField = fc;
+        exitFace = best;
+        return 1;
+      }
+      vis.crossing(c, fc);
+      entry = entryFaceIn(F, best, n);
+      setFrame(F, n);
+      p[0] = c[0];
+      p[1] = c[1];
+      p[2] = c[2];
+    }
+    return 2;
+  }
+
+  struct Outcome
+  {
+    Termination reason = Termination::None;
+    int steps = 0;
+    std::int64_t endTet = -1;
+    int endFace = -1;
+  };
+
+  // Evaluate the normalized interpolated gradient at x, walking G (a scratch frame, kept
+  // from one stage to the next: the stage points of a step are close together) to it.
+  bool stageDirection(const double x[3], Frame& G, double d[3]) const
+  {
+    double l[4];
+    G.bary(x, l);
+    if (std::min({ l[0], l[1], l[2], l[3] }) >= -kInsideTol)
+    {
+      return direction(G, l, d); // the usual case: the stage point is in the current tet
+    }
+    locateWalk(x, G, l, kInsideTol); // outside the mesh: the last tet's linear extrapolation
+    return direction(G, l, d);
+  }
+
+  // The tracing loop, shared by trace() and levelPoints(). vis.start/step/crossing receive the
+  // path's points; step() returning false stops the trace (reason None).
+  template <class V>
+  Outcome run(const double start[3], const StartHint& hint, const TraceParams& prm, V& vis) const
+  {
+    Outcome out;
+    const bool constant = prm.integrator == TracerIntegrator::ConstantPerTet;
+    const std::int64_t t0 = hintTet(start, hint, nullptr, constant);
+    if (t0 < 0)
+    {
+      vis.start(start, std::numeric_limits<double>::quiet_NaN());
+      out.reason = Termination::LeftMesh;
+      return out;
+    }
+    Frame F;
+    setFrame(F, t0);
+    double l[4];
+    const bool inside = locateWalk(start, F, l, kStartTol);
+    if (inside && hint.kind != StartHint::Kind::Vertex)
+    {
+      // A start at a mesh vertex (a seed on M0's vertices given by a tet or triangle hint):
+      // start in the incident tet into which the field points, so that the first step
+      // does not leave through a boundary face at the vertex.
+      for (int i = 0; i < 4; ++i)
+      {
+        if (l[i] > 1.0 - 1e-9)
+        {
+          const std::int64_t t = bestIncidentTet(F.v[i], &T.vertexGradient_[3 * F.v[i]], constant);
+          if (t >= 0 && t != F.tet)
+          {
+            setFrame(F, t);
+            F.bary(start, l);
+          }
+          break;
+        }
+      }
+    }
+    out.endTet = F.tet;
+    if (!inside)
+    {
+      vis.start(start, std::numeric_limits<double>::quiet_NaN());
+      out.reason = Termination::LeftMesh;
+      return out;
+    }
+    // A start point outside its tet by more than rounding (a locator's tolerance) is moved
+    // onto the tet; otherwise it is kept bit for bit (level 0 gives the seed itself).
+    double p[3] = { start[0], start[1], start[2] };
+    if (*std::min_element(l, l + 4) < -kInsideTol)
+    {
+      clampedPoint(F, l, -1, p);
+    }
+    double fp = fieldAt(F, l);
+    if (!vis.start(p, fp))
+    {
+      return out;
+    }
+    const int maxSteps = std::max(prm.maximumNumberOfSteps, 0);
+    const double stepFraction = prm.stepLength;
+    auto finishAt = [&](const double c[3], double fc, int face) {
+      out.endTet = F.tet;
+      out.endFace = face;
+      out.reason = static_cast<Termination>(T.kindOf(F.tet, face));
+      vis.step(c, fc);
+    };
+
+    // One step along the interpolated gradient (Euler or RK4) from p in F. Returns false when
+    // the curve ended (out.reason set).
+    // forced: a direction into the mesh that replaces the field's for one Euler step (set at a
+    // seed whose gradient points out of the shell, and after a step that ran into M0).
+    bool forcedSet = false;
+    double forced[3] = { 0, 0, 0 };
+    int slides = 0;
+    auto smoothStep = [&](bool rk4) -> bool {
+      F.bary(p, l);
+      const double h = stepFraction * F.meanEdge;
+      double k1[3];
+      const bool useForced = forcedSet;
+      forcedSet = false;
+      if (useForced)
+      {
+        std::copy(forced, forced + 3, k1);
+      }
+      else if (!direction(F, l, k1))
+      {
+        out.reason = Termination::Stagnated;
+        return false;
+      }
+      double q[3];
+      if (!rk4 || useForced)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          q[k] = p[k] + h * k1[k];
+        }
+      }
+      else
+      {
+        double k2[3], k3[3], k4[3], x[3];
+        for (int k = 0; k < 3; ++k)
+        {
+          x[k] = p[k] + 0.5 * h * k1[k];
+        }
+        Frame G = F;
+        bool ok = stageDirection(x, G, k2);
+        for (int k = 0; k < 3; ++k)
+        {
+          x[k] = p[k] + 0.5 * h * k2[k];
+        }
+        ok = ok && stageDirection(x, G, k3);
+        for (int k = 0; k < 3; ++k)
+        {
+          x[k] = p[k] + h * k3[k];
+        }
+        ok = ok && stageDirection(x, G, k4);
+        if (!ok)
+        {
+          out.reason = Termination::Stagnated;
+          return false;
+        }
+        for (int k = 0; k < 3; ++k)
+        {
+          q[k] = p[k] + h / 6.0 * (k1[k] + 2.0 * k2[k] + 2.0 * k3[k] + k4[k]);
+        }
+      }
+      double c[3], fc;
+      int face = -1;
+      const int r = segmentWalk(p, q, F, -1, vis, c, fc, face);
+      if (r == 1 && T.kindOf(F.tet, face) == static_cast<int>(Termination::ReachedM0) && slides < kMaxSlides)
+      {
+        // f rises along a gradient curve, so it cannot come back to M0 (f = 0); a discrete
+        // step can, next to a crease of M0 where the interpolated gradient points out of the
+        // shell. Slide instead: continue from the crossing point along the step's direction
+        // turned into the tet (its component along the face's inward normal made positive).
+        ++slides;
+        const double* nrm = F.grad[face]; // grad of the face's barycentric: points inward
+        double dir[3] = { q[0] - p[0], q[1] - p[1], q[2] - p[2] };
+        const double dn = std::sqrt(dot3(dir, dir)), nn = dot3(nrm, nrm);
+        if (dn > 0 && nn > 0)
+        {
+          const double a = (0.1 * dn * std::sqrt(nn) - dot3(nrm, dir)) / nn;
+          for (int k = 0; k < 3; ++k)
+          {
+            forced[k] = (dir[k] + a * nrm[k]);
+          }
+          const double fn = std::sqrt(dot3(forced, forced));
+          for (int k = 0; k < 3; ++k)
+          {
+            forced[k] /= fn;
+          }
+          forcedSet = true;
+          p[0] = c[0];
+          p[1] = c[1];
+          p[2] = c[2];
+          fp = fc;
+          return true;
+        }
+      }
+      if (r == 1)
+      {
+        finishAt(c, fc, face);
+        return false;
+      }
+      if (r == 2 && !locateWalk(q, F, l, kInsideTol))
+      {
+        out.reason = Termination::LeftMesh;
+        out.endTet = F.tet;
+        return false;
+      }
+      F.bary(q, l);
+      const double moved = dist3(p, q);
+      p[0] = q[0];
+      p[1] = q[1];
+      p[2] = q[2];
+      fp = fieldAt(F, l);
+      if (!(moved > 1e-12 * F.meanEdge))
+      {
+        out.reason = Termination::Stagnated;
+        return false;
+      }
+      return true;
+    };
+
+    // A seed at a vertex of M0 whose gradient does not point into the start tet (at a crease
+    // of M0 the averaged vertex gradient can point out of the shell): the first step goes
+    // along the gradient projected into the start tet's cone at that vertex.
+    int entry = -1;
+    int zeroMoves = 0;
+    out.steps = 0;
+    for (int i = 0; i < 4 && maxSteps > 0; ++i)
+    {
+      if (l[i] > 1.0 - 1e-9 && T.boundary_[F.v[i]] == 0)
+      {
+        const double* gv = &T.vertexGradient_[3 * F.v[i]];
+        const double* g0 = constant ? &T.cellGradient_[3 * F.tet] : gv;
+        if (pointsOutOfM0(F, i, g0))
+        {
+          projectIntoCone(F, i, gv, forced);
+          forcedSet = true;
+          if (!smoothStep(false))
+          {
+            out.endTet = F.tet;
+            return out;
+          }
+          out.steps = 1;
+          out.endTet = F.tet;
+          if (!vis.step(p, fp))
+          {
+            return out;
+          }
+        }
+        break;
+      }
+    }
+    for (; out.steps < maxSteps; ++out.steps)
+    {
+      if (forcedSet)
+      {
+        // a slide along M0 (see smoothStep), whatever the integrator
+        entry = -1;
+        if (!smoothStep(false))
+        {
+          out.endTet = F.tet;
+          return out;
+        }
+        out.endTet = F.tet;
+        if (!vis.step(p, fp))
+        {
+          return out;
+        }
+        continue;
+      }
+      if (!constant)
+      {
+        if (!smoothStep(prm.integrator == TracerIntegrator::RK4))
+        {
+          out.endTet = F.tet;
+          return out;
+        }
+        out.endTet = F.tet;
+        if (!vis.step(p, fp))
+        {
+          return out;
+        }
+        continue;
+      }
+
+      // Constant gradient per tet: follow it exactly to the exit face.
+      const double* g = &T.cellGradient_[3 * F.tet];
+      const double gn = std::sqrt(dot3(g, g));
+      if (!(gn * F.meanEdge > 1e-12))
+      {
+        out.reason = Termination::Stagnated;
+        return out;
+      }
+      F.bary(p, l);
+      double dl[4];
+      for (int i = 0; i < 4; ++i)
+      {
+        l[i] = std::max(l[i], 0.0);
+        dl[i] = dot3(F.grad[i], g);
+      }
+      bool stuck = entry >= 0 && dl[entry] * F.meanEdge / gn < -1e-9;
+      int best = -1;
+      double sBest = std::numeric_limits<double>::infinity();
+      if (!stuck)
+      {
+        for (int i = 0; i < 4; ++i)
+        {
+          if (i != entry && dl[i] * F.meanEdge / gn < -1e-14)
+          {
+            const double s = l[i] / -dl[i];
+            if (s < sBest)
+            {
+              sBest = s;
+              best = i;
+            }
+          }
+        }
+        stuck = best < 0;
+      }
+      if (stuck || zeroMoves > kMaxZeroMoves)
+      {
+        // No transversal continuation of the piecewise-constant field here: bridge with
+        // one Euler step of the interpolated gradient.
+        entry = -1;
+        zeroMoves = 0;
+        if (!smoothStep(false))
+        {
+          out.endTet = F.tet;
+          return out;
+        }
+        out.endTet = F.tet;
+        if (!vis.step(p, fp))
+        {
+          return out;
+        }
+        continue;
+      }
+      double mu[4];
+      for (int i = 0; i < 4; ++i)
+      {
+        mu[i] = l[i] + sBest * dl[i];
+      }
+      double c[3];
+      clampedPoint(F, mu, best, c);
+      const double fc = fieldAt(F, mu);
+      const std::int64_t n = T.neighbors_[4 * F.tet + best];
+      if (n < 0)
+      {
+        finishAt(c, fc, best);
+        return out;
+      }
+      const bool moved = dist3(p, c) > 1e-12 * F.meanEdge;
+      zeroMoves = moved ? 0 : zeroMoves + 1;
+      entry = entryFaceIn(F, best, n);
+      setFrame(F, n);
+      p[0] = c[0];
+      p[1] = c[1];
+      p[2] = c[2];
+      fp = fc;
+      out.endTet = F.tet;
+      if (moved && !vis.step(p, fp))
+      {
+        return out;
+      }
+    }
+    out.reason = Termination::StepLimit;
+    return out;
+  }
+};
+
+namespace
+{
+struct CurveVisitor
+{
+  TracedCurve& c;
+  void add(const double x[3], double f)
+  {
+    c.points.push_back(x[0]);
+    c.points.push_back(x[1]);
+    c.points.push_back(x[2]);
+    c.field.push_back(f);
+  }
+  bool start(const double x[3], double f)
+  {
+    add(x, f);
+    return true;
+  }
+  bool step(const double x[3], double f)
+  {
+    add(x, f);
+    return true;
+  }
+  void crossing(const double*, double) {}
+};
+
+struct LevelVisitor
+{
+  const double* levels;
+  int k;
+  double* out;
+  LevelStatus* status;
+  int next = 0;
+  double prev[3] = { 0, 0, 0 };
+  double prevF = 0;
+  double last[3] = { 0, 0, 0 };
+  double lastF = 0;
+
+  void put(int i, const double x[3], LevelStatus s)
+  {
+    out[3 * i] = x[0];
+    out[3 * i + 1] = x[1];
+    out[3 * i + 2] = x[2];
+    status[i] = s;
+  }
+  bool start(const double x[3], double f)
+  {
+    std::copy(x, x + 3, prev);
+    std::copy(x, x + 3, last);
+    prevF = lastF = f;
+    if (std::isnan(f))
+    {
+      return false;
+    }
+    while (next < k && levels[next] <= f + 1e-12)
+    {
+      put(next, x, levels[next] < f - 1e-9 ? LevelStatus::BelowStart : LevelStatus::Ok);
+      ++next;
+    }
+    return next < k;
+  }
+  void crossing(const double x[3], double f)
+  {
+    while (next < k && levels[next] <= f)
+    {
+      const double t = levels[next];
+      double w = f > prevF ? (t - prevF) / (f - prevF) : 1.0;
+      w = std::min(1.0, std::max(0.0, w));
+      const double y[3] = { prev[0] + w * (x[0] - prev[0]), prev[1] + w * (x[1] - prev[1]),
+        prev[2] + w * (x[2] - prev[2]) };
+      put(next, y, LevelStatus::Ok);
+      ++next;
+    }
+    // f is monotone along the curve up to rounding; the running maximum keeps the
+    // bracketing consistent if it is not.
+    if (f >= prevF)
+    {
+      std::copy(x, x + 3, prev);
+      prevF = f;
+    }
+    std::copy(x, x + 3, last);
+    lastF = f;
+  }
+  bool step(const double x[3], double f)
+  {
+    crossing(x, f);
+    return next < k;
+  }
+  void finish(Termination reason)
+  {
+    for (; next < k; ++next)
+    {
+      const bool ok = reason == Termination::ReachedM1 && levels[next] <= std::max(lastF, 1.0) + 1e-9;
+      put(next, last, ok ? LevelStatus::Ok : LevelStatus::NotReached);
+    }
+  }
+};
+}
+
+Result ShellTracer::build(const TracerMesh& m)
+{
+  Result r;
+  built_ = false;
+  if (!m.points || !m.tets || !m.field || !m.vertexGradient || m.numberOfPoints <= 0 || m.numberOfTets <= 0)
+  {
+    r.fail(Status::InvalidInput,
+      "the tracer needs points, tets, the field f and its vertex gradient (got an empty or missing array); "
+      "give a tetrahedral mesh with HarmonicField and HarmonicGradient");
+    return r;
+  }
+  const std::int64_t n = m.numberOfPoints, nt = m.numberOfTets;
+  for (std::int64_t i = 0; i < 4 * nt; ++i)
+  {
+    if (m.tets[i] < 0 || m.tets[i] >= n)
+    {
+      std::ostringstream s;
+      s << "tet " << i / 4 << " refers to point " << m.tets[i] << " outside [0, " << n
+        << "); give a valid tetrahedral mesh";
+      r.fail(Status::InvalidInput, s.str());
+      return r;
+    }
+  }
+  for (std::int64_t i = 0; i < n; ++i)
+  {
+    if (!std::isfinite(m.field[i]) || !std::isfinite(m.vertexGradient[3 * i]) ||
+      !std::isfinite(m.vertexGradient[3 * i + 1]) || !std::isfinite(m.vertexGradient[3 * i + 2]) ||
+      !std::isfinite(m.points[3 * i]) || !std::isfinite(m.points[3 * i + 1]) || !std::isfinite(m.points[3 * i + 2]))
+    {
+      std::ostringstream s;
+      s << "a coordinate, f or its gradient is not finite at point " << i << "; recompute the harmonic field";
+      r.fail(Status::InvalidInput, s.str());
+      return r;
+    }
+  }
+
+  // Internally points and tets are renumbered along a Morton curve, so that the tets and
+  // vertices a curve visits one after another sit close in memory (a walk is bound by cache
+  // misses). The public API speaks the caller's ids; the maps convert at its boundary.
+  {
+    const MortonFrame frame(m.points, n);
+    std::vector<std::uint64_t> keys(n);
+    for (std::int64_t i = 0; i < n; ++i)
+    {
+      keys[i] = frame.key(&m.points[3 * i]);
+    }
+    vertexToExternal_.resize(n);
+    for (std::int64_t i = 0; i < n; ++i)
+    {
+      vertexToExternal_[i] = i;
+    }
+    std::sort(vertexToExternal_.begin(), vertexToExternal_.end(),
+      [&](std::int64_t a, std::int64_t b) { return keys[a] != keys[b] ? keys[a] < keys[b] : a < b; });
+    vertexToInternal_.resize(n);
+    for (std::int64_t i = 0; i < n; ++i)
+    {
+      vertexToInternal_[vertexToExternal_[i]] = i;
+    }
+    keys.resize(nt);
+    for (std::int64_t t = 0; t < nt; ++t)
+    {
+      double c[3] = { 0, 0, 0 };
+      for (int j = 0; j < 4; ++j)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          c[k] += 0.25 * m.points[3 * m.tets[4 * t + j] + k];
+        }
+      }
+      keys[t] = frame.key(c);
+    }
+    tetToExternal_.resize(nt);
+    for (std::int64_t t = 0; t < nt; ++t)
+    {
+      tetToExternal_[t] = t;
+    }
+    std::sort(tetToExternal_.begin(), tetToExternal_.end(),
+      [&](std::int64_t a, std::int64_t b) { return keys[a] != keys[b] ? keys[a] < keys[b] : a < b; });
+    tetToInternal_.resize(nt);
+    for (std::int64_t t = 0; t < nt; ++t)
+    {
+      tetToInternal_[tetToExternal_[t]] = t;
+    }
+  }
+  points_.resize(3 * n);
+  field_.resize(n);
+  vertexGradient_.resize(3 * n);
+  for (std::int64_t i = 0; i < n; ++i)
+  {
+    const std::int64_t e = vertexToExternal_[i];
+    std::copy(m.points + 3 * e, m.points + 3 * e + 3, &points_[3 * i]);
+    std::copy(m.vertexGradient + 3 * e, m.vertexGradient + 3 * e + 3, &vertexGradient_[3 * i]);
+    field_[i] = m.field[e];
+  }
+  tets_.resize(4 * nt);
+  for (std::int64_t t = 0; t < nt; ++t)
+  {
+    const std::int64_t e = tetToExternal_[t];
+    for (int j = 0; j < 4; ++j)
+    {
+      tets_[4 * t + j] = vertexToInternal_[m.tets[4 * e + j]];
+    }
+  }
+
+  vertexData_.assign(8 * n, 0.0);
+  for (std::int64_t i = 0; i < n; ++i)
+  {
+    std::copy(&points_[3 * i], &points_[3 * i] + 3, &vertexData_[8 * i]);
+    std::copy(&vertexGradient_[3 * i], &vertexGradient_[3 * i] + 3, &vertexData_[8 * i + 3]);
+    vertexData_[8 * i + 6] = field_[i];
+  }
+  tetMeanEdge_.assign(nt, 0.0f);
+  for (std::int64_t t = 0; t < nt; ++t)
+  {
+    double sum = 0;
+    for (int i = 0; i < 4; ++i)
+    {
+      for (int j = i + 1; j < 4; ++j)
+      {
+        sum += dist3(&points_[3 * tets_[4 * t + i]], &points_[3 * tets_[4 * t + j]]);
+      }
+    }
+    tetMeanEdge_[t] = static_cast<float>(sum / 6.0);
+  }
+
+  // Degenerate tets would make the barycentric walk divide by zero.
+  Impl impl{ *this };
+  std::int64_t degenerate = 0;
+  cellGradient_.assign(3 * nt, 0.0);
+  for (std::int64_t t = 0; t < nt; ++t)
+  {
+    Frame F;
+    F.tet = t;
+    double c[3][3];
+    const std::int64_t* v = &tets_[4 * t];
+    for (int i = 0; i < 3; ++i)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        c[i][k] = points_[3 * v[i] + k] - points_[3 * v[3] + k];
+      }
+    }
+    double cx[3];
+    cross3(c[1], c[2], cx);
+    const double det = dot3(c[0], cx);
+    const double scale = std::max({ dot3(c[0], c[0]), dot3(c[1], c[1]), dot3(c[2], c[2]) });
+    if (!(std::abs(det) > 1e-14 * scale * std::sqrt(scale)))
+    {
+      ++degenerate;
+      continue;
+    }
+    if (m.cellGradient)
+    {
+      const std::int64_t e = tetToExternal_[t];
+      std::copy(m.cellGradient + 3 * e, m.cellGradient + 3 * e + 3, &cellGradient_[3 * t]);
+    }
+    else
+    {
+      impl.setFrame(F, t);
+      for (int i = 0; i < 4; ++i)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          cellGradient_[3 * t + k] += field_[v[i]] * F.grad[i][k];
+        }
+      }
+    }
+  }
+  if (degenerate)
+  {
+    std::ostringstream s;
+    s << degenerate << " of the " << nt << " tets have (nearly) zero volume; remesh (ShellTetMesh) so that every "
+      << "tet has positive volume";
+    r.fail(Status::InvalidInput, s.str());
+    return r;
+  }
+
+  boundary_.assign(n, -1);
+  for (std::int64_t i = 0; i < n; ++i)
+  {
+    if (m.boundary)
+    {
+      const int b = m.boundary[vertexToExternal_[i]];
+      boundary_[i] = static_cast<signed char>(b == 0 ? 0 : (b == 1 ? 1 : -1));
+    }
+    else
+    {
+      boundary_[i] = static_cast<signed char>(field_[i] <= 1e-9 ? 0 : (field_[i] >= 1.0 - 1e-9 ? 1 : -1));
+    }
+  }
+
+  // Vertex -> tet incidence (CSR).
+  vertexTetOffsets_.assign(n + 1, 0);
+  for (std::int64_t i = 0; i < 4 * nt; ++i)
+  {
+    ++vertexTetOffsets_[tets_[i] + 1];
+  }
+  for (std::int64_t i = 0; i < n; ++i)
+  {
+    vertexTetOffsets_[i + 1] += vertexTetOffsets_[i];
+  }
+  vertexTets_.assign(4 * nt, -1);
+  {
+    std::vector<std::int64_t> fill(vertexTetOffsets_.begin(), vertexTetOffsets_.end() - 1);
+    for (std::int64_t t = 0; t < nt; ++t)
+    {
+      for (int i = 0; i < 4; ++i)
+      {
+        vertexTets_[fill[tets_[4 * t + i]]++] = t;
+      }
+    }
+  }
+
+  // Face adjacency: bucket every tet face by its smallest vertex id, sort each (small)
+  // bucket by the other two ids and pair equal neighbours. O(m) with small sorts.
+  neighbors_.assign(4 * nt, -1);
+  std::int64_t nonManifold = 0;
+  {
+    struct FaceEntry
+    {
+      std::int64_t b, c, tf; // the two larger vertex ids, 4 * tet + local face
+    };
+    std::vector<std::int64_t> bucketOffsets(n + 1, 0);
+    auto sortedFace = [&](std::int64_t t, int i, std::int64_t f[3]) {
+      for (int j = 0, k = 0; j < 4; ++j)
+      {
+        if (j != i)
+        {
+          f[k++] = tets_[4 * t + j];
+        }
+      }
+      if (f[0] > f[1])
+        std::swap(f[0], f[1]);
+      if (f[1] > f[2])
+        std::swap(f[1], f[2]);
+      if (f[0] > f[1])
+        std::swap(f[0], f[1]);
+    };
+    for (std::int64_t t = 0; t < nt; ++t)
+    {
+      for (int i = 0; i < 4; ++i)
+      {
+        std::int64_t f[3];
+        sortedFace(t, i, f);
+        ++bucketOffsets[f[0] + 1];
+      }
+    }
+    for (std::int64_t i = 0; i < n; ++i)
+    {
+      bucketOffsets[i + 1] += bucketOffsets[i];
+    }
+    std::vector<FaceEntry> faces(4 * nt);
+    {
+      std::vector<std::int64_t> fill(bucketOffsets.begin(), bucketOffsets.end() - 1);
+      for (std::int64_t t = 0; t < nt; ++t)
+      {
+        for (int i = 0; i < 4; ++i)
+        {
+          std::int64_t f[3];
+          sortedFace(t, i, f);
+          faces[fill[f[0]]++] = { f[1], f[2], 4 * t + i };
+        }
+      }
+    }
+    for (std::int64_t a = 0; a < n; ++a)
+    {
+      FaceEntry* first = faces.data() + bucketOffsets[a];
+      FaceEntry* last = faces.data() + bucketOffsets[a + 1];
+      std::sort(first, last, [](const FaceEntry& x, const FaceEntry& y) {
+        return x.b != y.b ? x.b < y.b : (x.c != y.c ? x.c < y.c : x.tf < y.tf);
+      });
+      for (FaceEntry* e = first; e < last;)
+      {
+        FaceEntry* g = e + 1;
+        while (g < last && g->b == e->b && g->c == e->c)
+        {
+          ++g;
+        }
+        if (g - e == 2)
+        {
+          neighbors_[e->tf] = e[1].tf / 4;
+          neighbors_[e[1].tf] = e->tf / 4;
+        }
+        else if (g - e > 2)
+        {
+          ++nonManifold;
+        }
+        e = g;
+      }
+    }
+  }
+  if (nonManifold)
+  {
+    std::ostringstream s;
+    s << nonManifold << " triangles are shared by more than two tets; give a conforming tetrahedral mesh";
+    r.fail(Status::InvalidInput, s.str());
+    return r;
+  }
+  std::fill(boundaryFaceCounts_, boundaryFaceCounts_ + 4, 0);
+  for (std::int64_t t = 0; t < nt; ++t)
+  {
+    for (int i = 0; i < 4; ++i)
+    {
+      ++boundaryFaceCounts_[kindOf(t, i)];
+    }
+  }
+  boundaryFaceCounts_[0] = 0;
+  built_ = true;
+  return r;
+}
+
+int ShellTracer::kindOf(std::int64_t t, int i) const
+{
+  if (neighbors_[4 * t + i] >= 0)
+  {
+    return 0;
+  }
+  int ones = 0, zeros = 0;
+  for (int j = 0; j < 4; ++j)
+  {
+    if (j != i)
+    {
+      const signed char b = boundary_[tets_[4 * t + j]];
+      ones += b == 1;
+      zeros += b == 0;
+    }
+  }
+  return ones == 3 ? 1 : (zeros == 3 ? 2 : 3);
+}
+
+int ShellTracer::faceKind(std::int64_t t, int i) const
+{
+  return kindOf(tetToInternal_[t], i);
+}
+
+std::int64_t ShellTracer::neighbor(std::int64_t t, int i) const
+{
+  const std::int64_t n = neighbors_[4 * tetToInternal_[t] + i];
+  return n < 0 ? -1 : tetToExternal_[n];
+}
+
+void ShellTracer::faceVertices(std::int64_t t, int i, std::int64_t ids[3]) const
+{
+  const std::int64_t u = tetToInternal_[t];
+  for (int j = 0, k = 0; j < 4; ++j)
+  {
+    if (j != i)
+    {
+      ids[k++] = vertexToExternal_[tets_[4 * u + j]];
+    }
+  }
+}
+
+StartHint ShellTracer::toInternal(const StartHint& hint) const
+{
+  StartHint h;
+  const std::int64_t np = numberOfPoints(), nt = numberOfTets();
+  switch (hint.kind)
+  {
+    case StartHint::Kind::Tet:
+      if (hint.ids[0] >= 0 && hint.ids[0] < nt)
+      {
+        h = StartHint::tet(tetToInternal_[hint.ids[0]]);
+      }
+      break;
+    case StartHint::Kind::Vertex:
+      if (hint.ids[0] >= 0 && hint.ids[0] < np)
+      {
+        h = StartHint::vertex(vertexToInternal_[hint.ids[0]]);
+      }
+      break;
+    case StartHint::Kind::Triangle:
+    {
+      bool valid = true;
+      for (int k = 0; k < 3; ++k)
+      {
+        valid = valid && hint.ids[k] >= 0 && hint.ids[k] < np;
+      }
+      if (valid)
+      {
+        h = StartHint::triangle(
+          vertexToInternal_[hint.ids[0]], vertexToInternal_[hint.ids[1]], vertexToInternal_[hint.ids[2]]);
+      }
+      break;
+    }
+    default:
+      break;
+  }
+  return h;
+}
+
+TetLocation ShellTracer::locate(const double p[3], const StartHint& hint, const double* direction) const
+{
+  TetLocation loc;
+  if (!built_)
+  {
+    return loc;
+  }
+  Impl impl{ *this };
+  const std::int64_t t0 = impl.hintTet(p, toInternal(hint), direction, false);
+  if (t0 < 0)
+  {
+    return loc;
+  }
+  Frame F;
+  impl.setFrame(F, t0);
+  loc.inside = impl.locateWalk(p, F, loc.bary, kStartTol);
+  loc.tet = tetToExternal_[F.tet];
+  return loc;
+}
+
+TracedCurve ShellTracer::trace(const double start[3], const StartHint& hint, const TraceParams& params) const
+{
+  TracedCurve c;
+  if (!built_)
+  {
+    c.fail(Status::InvalidInput, "ShellTracer::trace called before a successful build()");
+    return c;
+  }
+  if (!(params.stepLength > 0))
+  {
+    c.fail(Status::InvalidInput, "the step length must be > 0 (a fraction of the local mean edge length)");
+    return c;
+  }
+  Impl impl{ *this };
+  c.points.reserve(3 * 64);
+  c.field.reserve(64);
+  CurveVisitor vis{ c };
+  const Impl::Outcome o = impl.run(start, toInternal(hint), params, vis);
+  c.reason = o.reason;
+  c.numberOfSteps = o.steps;
+  c.endTet = o.endTet >= 0 ? tetToExternal_[o.endTet] : -1;
+  c.endFace = o.endFace;
+  return c;
+}
+
+Termination ShellTracer::levelPoints(const double start[3], const StartHint& hint, const double* levels, int k,
+  double* out, LevelStatus* status, const TraceParams& params) const
+{
+  if (!built_ || k < 0 || (k > 0 && (!levels || !out || !status)) || !(params.stepLength > 0))
+  {
+    return Termination::None;
+  }
+  for (int i = 1; i < k; ++i)
+  {
+    if (levels[i] < levels[i - 1])
+    {
+      return Termination::None;
+    }
+  }
+  Impl impl{ *this };
+  LevelVisitor vis{ levels, k, out, status };
+  const Impl::Outcome o = impl.run(start, toInternal(hint), params, vis);
+  vis.finish(o.reason);
+  return o.reason;
+}
+
+LevelPointsResult ShellTracer::levelPoints(const double start[3], const StartHint& hint,
+  const std::vector<double>& levels, const TraceParams& params) const
+{
+  LevelPointsResult r;
+  const int k = static_cast<int>(levels.size());
+  if (!built_)
+  {
+    r.fail(Status::InvalidInput, "ShellTracer::levelPoints called before a successful build()");
+    return r;
+  }
+  if (!std::is_sorted(levels.begin(), levels.end()))
+  {
+    r.fail(Status::InvalidInput, "levelPoints needs the levels sorted in ascending order");
+    return r;
+  }
+  if (!(params.stepLength > 0))
+  {
+    r.fail(Status::InvalidInput, "the step length must be > 0 (a fraction of the local mean edge length)");
+    return r;
+  }
+  r.points.assign(3 * static_cast<std::size_t>(k), 0.0);
+  r.levelStatus.assign(k, LevelStatus::NotReached);
+  r.reason = levelPoints(start, hint, levels.data(), k, r.points.data(), r.levelStatus.data(), params);
+  return r;
+}
+}
