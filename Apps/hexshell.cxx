@@ -2,17 +2,18 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // hexshell: the command-line tool, a plain VTK application over the HexShell::Filters module.
 //
-//   hexshell [INPUT] [--thickness D|P%] [--layers L] [--edge-length S] [-o OUT]
+//   hexshell [INPUT] [--thickness D|P%] [--layers L] [--edge-length S] [-o OUT] ...
 //
 // Meshes the shell of thickness D (model units, or P% of the bounding-box diagonal; negative:
 // inward) of the closed surface INPUT with L layers of hexes (vtkHexShellMesher) and writes
 // OUT (.vtu, .inp for Abaqus/CalculiX, .exo/.e for Exodus II; vtkHexShellMeshWriter, never a
 // partial file). Without INPUT it meshes the embedded default model (a round torus, genus 1,
-// vtkHexShellShapeSource) into hexshell_default.vtu. Prints progress, then one row
-// of the paper's Table 1. Exits non-zero, with the reason, on any failure.
+// vtkHexShellShapeSource) into hexshell_default.vtu. Prints progress, a warning where the mesh
+// misses a quality check, then one row of the paper's Table 1. Exits non-zero, with the
+// reason, on any failure, and writes nothing then.
+#include "HexShellData.h"
 #include "HexShellErrorCatcher.h"
 #include "HexShellHexQuality.h"
-#include "HexShellData.h"
 #include "vtkHexShellMeshWriter.h"
 #include "vtkHexShellMesher.h"
 #include "vtkHexShellShapeSource.h"
@@ -20,24 +21,20 @@
 
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
-#include "vtkDataArray.h"
-#include "vtkExecutive.h"
 #include "vtkFieldData.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkUnstructuredGrid.h"
 
-#include "vtkSMPTools.h"
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <iomanip>
-
-#include <cstdlib>
 #include <iostream>
+#include <new>
 #include <sstream>
 #include <string>
 
@@ -46,21 +43,56 @@ namespace
 void usage(std::ostream& os)
 {
   os << "usage: hexshell [INPUT] [--thickness D|P%] [--layers L] [--edge-length S]\n"
-        "                [--quads auto|polycube|split] [-o OUT]\n"
+        "                [--adaptive-thickness on|off] [--min-thickness-ratio R]\n"
+        "                [--thickness-array NAME] [--quads auto|polycube|split]\n"
+        "                [--require-valid] [-o OUT]\n"
         "  INPUT            closed triangle surface (.stl .obj .ply .vtp .vtk .off); without it,\n"
         "                   the embedded default model (a round torus, genus 1)\n"
         "  --thickness D    signed shell thickness in model units, or P% of the bounding-box\n"
-        "                   diagonal (> 0 outward, < 0 inward). Default: 1%\n"
+        "                   diagonal (> 0 outward, < 0 inward; 0 is refused). Default: 1%\n"
+        "  --adaptive-thickness on|off\n"
+        "                   on: keep D where the shell fits and reduce it smoothly only where\n"
+        "                   the solid is thinner, or parts closer, than 2|D|; off: exactly D or\n"
+        "                   an error naming where it does not fit. Default: on\n"
+        "  --min-thickness-ratio R\n"
+        "                   the adaptive thickness stays >= R |D|, R in (0, 1]. Default: 0.25\n"
+        "  --thickness-array NAME\n"
+        "                   a point-data array of INPUT with a per-vertex thickness (model\n"
+        "                   units; the side is D's sign). Default: none\n"
         "  --layers L       number of hex layers, >= 1. Default: 3\n"
         "  --edge-length S  target quad edge length in model units (0 = automatic). Default: 0\n"
         "  --quads M        where the quads come from: polycube (the polycube lattice, or\n"
-        "                   fail), split (three quads per triangle of INPUT: valid hexes, but\n"
+        "                   fail), split (quads from INPUT's triangles: valid hexes, but\n"
         "                   irregular vertices), auto (polycube, split where INPUT has no valid\n"
         "                   polycube map). Default: auto\n"
+        "  --require-valid  fail, writing nothing, where the mesh misses a quality check (mean\n"
+        "                   scaled Jacobian under 0.9, worst under 0.1). A mesh with an inverted\n"
+        "                   hex is never written.\n"
         "  -o OUT           output: .vtu, .inp (Abaqus/CalculiX), .exo or .e (Exodus II).\n"
-        "                   Default: INPUT's name with .vtu (hexshell_default.vtu for the default "
-        "model)\n";
+        "                   Default: INPUT's name with .hex.vtu (hexshell_default.vtu for the\n"
+        "                   default model)\n";
 }
+
+// The command line, parsed.
+struct Options
+{
+  std::string Input, Output;
+  double Thickness = 1;      // in the units below
+  bool ThicknessPercent = true;
+  bool Adaptive = true;
+  double MinimumRatio = 0.25;
+  std::string ThicknessArray;
+  int Layers = 3;
+  double EdgeLength = 0;
+  int QuadMethod = vtkHexShellMesher::AUTOMATIC;
+  bool RequireValid = false;
+};
+
+// Exit codes: 2 for a malformed command line, EXIT_FAILURE for a run that failed.
+struct UsageError
+{
+  std::string Message;
+};
 
 bool parseDouble(const std::string& s, double& v)
 {
@@ -84,6 +116,157 @@ bool endsWith(const std::string& s, const std::string& e)
   return s.size() >= e.size() && s.compare(s.size() - e.size(), e.size(), e) == 0;
 }
 
+// "--thickness": model units, or P% of the diagonal; finite and non-zero.
+void parseThickness(const std::string& arg, Options& o)
+{
+  std::string s = arg;
+  o.ThicknessPercent = !s.empty() && s.back() == '%';
+  if (o.ThicknessPercent)
+  {
+    s.pop_back();
+  }
+  if (!parseDouble(s, o.Thickness) || !std::isfinite(o.Thickness))
+  {
+    throw UsageError{ "--thickness '" + arg +
+      "' is not a finite number (give model units, or P% of the diagonal)" };
+  }
+  if (o.Thickness == 0)
+  {
+    throw UsageError{ "--thickness 0: a shell needs a non-zero thickness" };
+  }
+}
+
+int parseQuadMethod(const std::string& s)
+{
+  if (s == "auto")
+  {
+    return vtkHexShellMesher::AUTOMATIC;
+  }
+  if (s == "polycube")
+  {
+    return vtkHexShellMesher::POLYCUBE_ONLY;
+  }
+  if (s == "split")
+  {
+    return vtkHexShellMesher::TRIANGLE_SPLIT;
+  }
+  throw UsageError{ "--quads '" + s + "' is not auto, polycube or split" };
+}
+
+bool parseOnOff(const std::string& option, const std::string& s)
+{
+  if (s == "on" || s == "off")
+  {
+    return s == "on";
+  }
+  throw UsageError{ option + " '" + s + "' is not on or off" };
+}
+
+// Reads one option (and its value) at argv[i]; returns false for -h.
+bool parseOption(int argc, char* argv[], int& i, Options& o)
+{
+  const std::string a = argv[i];
+  auto value = [&](const char* what) -> std::string
+  {
+    if (i + 1 >= argc)
+    {
+      throw UsageError{ a + " needs " + what };
+    }
+    return argv[++i];
+  };
+  double v = 0;
+  if (a == "-h" || a == "--help")
+  {
+    return false;
+  }
+  else if (a == "--thickness" || a == "-d")
+  {
+    parseThickness(value("a thickness (model units, or P%)"), o);
+  }
+  else if (a == "--adaptive-thickness")
+  {
+    o.Adaptive = parseOnOff(a, value("on or off"));
+  }
+  else if (a == "--min-thickness-ratio")
+  {
+    const std::string s = value("a ratio in (0, 1]");
+    if (!parseDouble(s, o.MinimumRatio) || !(o.MinimumRatio > 0 && o.MinimumRatio <= 1))
+    {
+      throw UsageError{ "--min-thickness-ratio '" + s + "' is not a ratio in (0, 1]" };
+    }
+  }
+  else if (a == "--thickness-array")
+  {
+    o.ThicknessArray = value("the name of a point-data array");
+  }
+  else if (a == "--layers" || a == "-l" || a == "-L")
+  {
+    const std::string s = value("a number of layers");
+    if (!parseDouble(s, v) || v != std::floor(v) || std::fabs(v) > 1e6)
+    {
+      throw UsageError{ "--layers '" + s + "' is not an integer number of layers" };
+    }
+    o.Layers = static_cast<int>(v);
+  }
+  else if (a == "--edge-length")
+  {
+    const std::string s = value("a length");
+    if (!parseDouble(s, o.EdgeLength) || !std::isfinite(o.EdgeLength) || o.EdgeLength < 0)
+    {
+      throw UsageError{ "--edge-length '" + s + "' is not a length >= 0" };
+    }
+  }
+  else if (a == "--quads")
+  {
+    o.QuadMethod = parseQuadMethod(value("auto, polycube or split"));
+  }
+  else if (a == "--require-valid")
+  {
+    o.RequireValid = true;
+  }
+  else if (a == "-o" || a == "--output")
+  {
+    o.Output = value("an output file name");
+  }
+  else if (!a.empty() && a[0] == '-' && a.size() > 1)
+  {
+    throw UsageError{ "unknown option '" + a + "'" };
+  }
+  else if (!o.Input.empty())
+  {
+    throw UsageError{ "more than one input given ('" + o.Input + "' and '" + a + "')" };
+  }
+  else
+  {
+    o.Input = a;
+  }
+  return true;
+}
+
+// The output's default name and its format.
+void checkOutput(Options& o)
+{
+  if (o.Output.empty())
+  {
+    if (o.Input.empty())
+    {
+      o.Output = "hexshell_default.vtu";
+    }
+    else
+    {
+      const std::size_t slash = o.Input.find_last_of('/');
+      std::string base = o.Input.substr(slash == std::string::npos ? 0 : slash + 1);
+      o.Output = base.substr(0, base.find_last_of('.')) + ".hex.vtu";
+    }
+  }
+  const std::string ext = lower(o.Output);
+  if (!endsWith(ext, ".vtu") && !endsWith(ext, ".inp") && !endsWith(ext, ".exo") &&
+    !endsWith(ext, ".e"))
+  {
+    throw UsageError{ "unknown output format of '" + o.Output + "': use .vtu, .inp, .exo or .e" };
+  }
+}
+
 // Prints "[ 42%] <step>" whenever the mesher's step (progress text) changes.
 void onProgress(vtkObject* caller, unsigned long, void* client, void*)
 {
@@ -99,144 +282,13 @@ void onProgress(vtkObject* caller, unsigned long, void* client, void*)
   }
 }
 
-double field(vtkFieldData* fd, const char* name)
+// The surface: INPUT, or the embedded default model; nullptr (with a message) on failure.
+vtkSmartPointer<vtkPolyData> readSurface(const Options& o, std::string& modelName)
 {
-  vtkDataArray* a = fd->GetArray(name);
-  return a ? a->GetTuple1(0) : std::nan("");
-}
-}
-
-int main(int argc, char* argv[])
-{
-  // Debian's ParaView-bundled VTK starts vtkSMPTools on its Sequential back-end; the tool uses
-  // every core unless the user chose a back-end with VTK_SMP_BACKEND_IN_USE.
-  if (!std::getenv("VTK_SMP_BACKEND_IN_USE"))
+  modelName = o.Input;
+  if (o.Input.empty())
   {
-    vtkSMPTools::SetBackend("STDThread");
-  }
-  std::string input, output, thicknessArg = "1%";
-  int layers = 3;
-  double edgeLength = 0;
-  int quadMethod = vtkHexShellMesher::AUTOMATIC;
-  for (int i = 1; i < argc; ++i)
-  {
-    const std::string a = argv[i];
-    auto value = [&](const char* what) -> std::string
-    {
-      if (i + 1 >= argc)
-      {
-        std::cerr << "hexshell: " << a << " needs " << what << "\n";
-        usage(std::cerr);
-        std::exit(2);
-      }
-      return argv[++i];
-    };
-    if (a == "-h" || a == "--help")
-    {
-      usage(std::cout);
-      return EXIT_SUCCESS;
-    }
-    else if (a == "--thickness" || a == "-d")
-    {
-      thicknessArg = value("a thickness (model units, or P%)");
-    }
-    else if (a == "--layers" || a == "-l" || a == "-L")
-    {
-      const std::string s = value("a number of layers");
-      double v;
-      if (!parseDouble(s, v) || v != std::floor(v) || std::fabs(v) > 1e6)
-      {
-        std::cerr << "hexshell: --layers '" << s << "' is not an integer number of layers\n";
-        return 2;
-      }
-      layers = static_cast<int>(v);
-    }
-    else if (a == "--edge-length")
-    {
-      const std::string s = value("a length");
-      if (!parseDouble(s, edgeLength) || !std::isfinite(edgeLength) || edgeLength < 0)
-      {
-        std::cerr << "hexshell: --edge-length '" << s << "' is not a length >= 0\n";
-        return 2;
-      }
-    }
-    else if (a == "--quads")
-    {
-      const std::string s = value("auto, polycube or split");
-      if (s == "auto")
-      {
-        quadMethod = vtkHexShellMesher::AUTOMATIC;
-      }
-      else if (s == "polycube")
-      {
-        quadMethod = vtkHexShellMesher::POLYCUBE_ONLY;
-      }
-      else if (s == "split")
-      {
-        quadMethod = vtkHexShellMesher::TRIANGLE_SPLIT;
-      }
-      else
-      {
-        std::cerr << "hexshell: --quads '" << s << "' is not auto, polycube or split\n";
-        return 2;
-      }
-    }
-    else if (a == "-o" || a == "--output")
-    {
-      output = value("an output file name");
-    }
-    else if (!a.empty() && a[0] == '-' && a.size() > 1)
-    {
-      std::cerr << "hexshell: unknown option '" << a << "'\n";
-      usage(std::cerr);
-      return 2;
-    }
-    else if (!input.empty())
-    {
-      std::cerr << "hexshell: more than one input given ('" << input << "' and '" << a << "')\n";
-      return 2;
-    }
-    else
-    {
-      input = a;
-    }
-  }
-  if (layers <= 0)
-  {
-    std::cerr << "hexshell: --layers " << layers
-              << " (zero layers): a hex shell needs at least one layer\n";
-    return EXIT_FAILURE;
-  }
-  if (output.empty())
-  {
-    if (input.empty())
-    {
-      output = "hexshell_default.vtu";
-    }
-    else
-    {
-      std::string base = input.substr(
-        input.find_last_of('/') == std::string::npos ? 0 : input.find_last_of('/') + 1);
-      base = base.substr(0, base.find_last_of('.'));
-      output = base + ".hex.vtu";
-    }
-  }
-  const std::string ext = lower(output);
-  if (!endsWith(ext, ".vtu") && !endsWith(ext, ".inp") && !endsWith(ext, ".exo") &&
-    !endsWith(ext, ".e"))
-  {
-    std::cerr << "hexshell: unknown output format of '" << output
-              << "': use .vtu, .inp, .exo or .e\n";
-    return 2;
-  }
-
-  // The surface.
-  vtkSmartPointer<vtkPolyData> surface;
-  std::string modelName = input;
-  if (input.empty())
-  {
-    // The round torus meshes end to end with the automatic polycube (the box shapes' concave
-    // edges are harder on the offset).
+    // The round torus meshes end to end with the automatic polycube.
     modelName = "default model (torus)";
     std::cout << "hexshell: no input given, meshing the embedded default model (round torus R=1, "
                  "r=0.4, genus 1)\n";
@@ -246,19 +298,123 @@ int main(int argc, char* argv[])
     src->SetMinorRadius(0.4);
     src->SetResolution(8);
     src->Update();
-    surface = src->GetOutput();
+    return src->GetOutput();
   }
-  else
+  vtkNew<vtkHexShellSurfaceReader> reader;
+  hexshell::ErrorCatcher errors;
+  errors.attach(reader);
+  reader->SetFileName(o.Input.c_str());
+  reader->Update();
+  vtkSmartPointer<vtkPolyData> surface = reader->GetOutput();
+  if (!surface || surface->GetNumberOfCells() == 0)
   {
-    vtkNew<vtkHexShellSurfaceReader> reader;
-    reader->SetFileName(input.c_str());
-    reader->Update();
-    surface = reader->GetOutput();
-    if (!surface || surface->GetNumberOfCells() == 0)
-    {
-      std::cerr << "hexshell: could not read a surface from '" << input << "'\n";
-      return EXIT_FAILURE;
-    }
+    std::cerr << "hexshell: could not read a surface from '" << o.Input << "'"
+              << (errors.message().empty() ? "" : ": " + errors.message()) << "\n";
+    return nullptr;
+  }
+  return surface;
+}
+
+// The mesh, or nullptr (with the step's message) on failure.
+vtkSmartPointer<vtkUnstructuredGrid> mesh(const Options& o, vtkPolyData* surface)
+{
+  vtkNew<vtkHexShellMesher> mesher;
+  mesher->SetInputData(surface);
+  mesher->SetThicknessUnits(
+    o.ThicknessPercent ? vtkHexShellMesher::PERCENT_OF_DIAGONAL : vtkHexShellMesher::MODEL_UNITS);
+  mesher->SetThickness(o.Thickness);
+  mesher->SetAdaptiveThickness(o.Adaptive);
+  mesher->SetMinimumThicknessRatio(o.MinimumRatio);
+  mesher->SetThicknessArray(o.ThicknessArray.empty() ? nullptr : o.ThicknessArray.c_str());
+  mesher->SetNumberOfLayers(o.Layers);
+  mesher->SetTargetEdgeLength(o.EdgeLength);
+  mesher->SetQuadMethod(o.QuadMethod);
+  std::string lastStep;
+  vtkNew<vtkCallbackCommand> progress;
+  progress->SetCallback(&onProgress);
+  progress->SetClientData(&lastStep);
+  mesher->AddObserver(vtkCommand::ProgressEvent, progress);
+  hexshell::ErrorCatcher errors;
+  errors.attach(mesher);
+  mesher->Update();
+  vtkSmartPointer<vtkUnstructuredGrid> hex = mesher->GetOutput();
+  if (!hex || hex->GetNumberOfCells() == 0)
+  {
+    std::cerr << "hexshell: " << (errors.message().empty() ? "meshing failed" : errors.message())
+              << "\n";
+    return nullptr;
+  }
+  return hex;
+}
+
+// A mesh with an inverted hex is never written; with --require-valid, neither is one that
+// misses another quality check. Prints one line per missed check.
+bool qualityAccepted(const Options& o, vtkUnstructuredGrid* hex)
+{
+  hexshell::HexQualitySummary q;
+  hexshell::readHexQualityFieldData(hex->GetFieldData(), q);
+  if (q.inverted > 0)
+  {
+    std::cerr << "hexshell: " << q.inverted << " inverted hexes (scaled Jacobian <= 0)\n";
+    return false;
+  }
+  const bool lowMean = q.scaledJacobian[1] < 0.9, lowWorst = q.scaledJacobian[0] < 0.1;
+  if (lowMean || lowWorst)
+  {
+    std::cerr << "hexshell: " << (o.RequireValid ? "error" : "warning")
+              << ": the mesh misses the quality checks (scaled Jacobian mean "
+              << q.scaledJacobian[1] << ", check >= 0.9; worst " << q.scaledJacobian[0]
+              << ", check >= 0.1; worst hex " << q.worstHex << ")"
+              << (o.RequireValid ? "" : "; --require-valid makes this a failure") << "\n";
+  }
+  return !(o.RequireValid && (lowMean || lowWorst));
+}
+
+std::string fixed(double v, int digits)
+{
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(digits) << v;
+  return s.str();
+}
+
+// One row of the paper's Table 1.
+void printTableRow(const std::string& modelName, int genus, int layers, vtkUnstructuredGrid* hex)
+{
+  vtkFieldData* fd = hex->GetFieldData();
+  auto field = [fd](const char* name) { return hexshell::fieldValue(fd, name); };
+  auto count = [&](const char* name) { return std::to_string(static_cast<long long>(field(name))); };
+  auto triple = [&](const char* name, bool bestIsMax)
+  {
+    const std::string lo = fixed(field((std::string(name) + "Min").c_str()), 3);
+    const std::string hi = fixed(field((std::string(name) + "Max").c_str()), 3);
+    const std::string mean = fixed(field((std::string(name) + "Mean").c_str()), 3);
+    return (bestIsMax ? hi : lo) + " / " + mean + " / " + (bestIsMax ? lo : hi);
+  };
+  std::cout << "| model | genus | tet V | tets | L | hexes/layer | d | SJ best/mean/worst | Oddy "
+               "best/mean/worst | cond best/mean/worst | t offset | t tet | t harmonic | t "
+               "polycube | t quads | t sweep | t total | volume error |\n";
+  std::cout
+    << "|---|---:|---:|---:|---:|---:|---:|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  std::ostringstream d;
+  d << std::setprecision(4) << field("Thickness");
+  std::cout << "| " << modelName << " | " << genus << " | " << count("NumberOfTetPoints") << " | "
+            << count("NumberOfTets") << " | " << layers << " | " << count("HexesPerLayer") << " | "
+            << d.str() << " | " << triple("ScaledJacobian", true) << " | "
+            << triple("Oddy", false) << " | " << triple("Condition", false) << " | "
+            << fixed(field("TimeOffsetShell"), 2) << " | " << fixed(field("TimeShellTetMesh"), 2)
+            << " | " << fixed(field("TimeShellHarmonicField"), 2) << " | "
+            << fixed(field("TimePolycubeMap"), 2) << " | " << fixed(field("TimePolycubeQuadMesh"), 2)
+            << " | " << fixed(field("TimeShellHexSweep"), 2) << " | " << fixed(field("TimeTotal"), 2)
+            << " | " << fixed(100 * field("VolumeError"), 2) << "% |\n";
+}
+
+int run(const Options& o)
+{
+  std::string modelName;
+  vtkSmartPointer<vtkPolyData> surface = readSurface(o, modelName);
+  if (!surface)
+  {
+    return EXIT_FAILURE;
   }
   hexshell::SurfaceReport rep;
   std::string why;
@@ -270,117 +426,81 @@ int main(int argc, char* argv[])
   std::cout << "surface: " << rep.numberOfPoints << " vertices, " << rep.numberOfTriangles
             << " triangles, genus " << rep.genus << ", bounding-box diagonal " << rep.diagonal
             << (rep.signedVolume < 0 ? ", inward-facing (will be reoriented)" : "") << "\n";
-
-  // The thickness: model units, or a percentage of the diagonal.
-  double thickness;
+  const double d = o.ThicknessPercent ? 0.01 * o.Thickness * rep.diagonal : o.Thickness;
+  std::cout << "shell: thickness " << d << " (" << 100 * d / rep.diagonal << "% of the diagonal, "
+            << (d > 0 ? "outward" : "inward") << (o.Adaptive ? ", adaptive" : "") << "), "
+            << o.Layers << " layers\n";
+  vtkSmartPointer<vtkUnstructuredGrid> hex = mesh(o, surface);
+  if (!hex || !qualityAccepted(o, hex))
   {
-    std::string s = thicknessArg;
-    const bool percent = !s.empty() && s.back() == '%';
-    if (percent)
-    {
-      s.pop_back();
-    }
-    if (!parseDouble(s, thickness) || !std::isfinite(thickness))
-    {
-      std::cerr << "hexshell: --thickness '" << thicknessArg
-                << "' is not a finite number (give model units, or P% of the diagonal)\n";
-      return EXIT_FAILURE;
-    }
-    if (percent)
-    {
-      thickness *= 0.01 * rep.diagonal;
-    }
-    if (thickness == 0)
-    {
-      std::cerr << "hexshell: --thickness 0: a shell needs a non-zero thickness\n";
-      return EXIT_FAILURE;
-    }
-  }
-  std::cout << "shell: thickness " << thickness << " (" << 100 * thickness / rep.diagonal
-            << "% of the diagonal, " << (thickness > 0 ? "outward" : "inward") << "), " << layers
-            << " layers\n";
-
-  // The pipeline.
-  vtkNew<vtkHexShellMesher> mesher;
-  mesher->SetInputData(surface);
-  mesher->SetThickness(thickness);
-  mesher->SetNumberOfLayers(layers);
-  mesher->SetTargetEdgeLength(edgeLength);
-  mesher->SetQuadMethod(quadMethod);
-  std::string lastStep;
-  vtkNew<vtkCallbackCommand> progress;
-  progress->SetCallback(&onProgress);
-  progress->SetClientData(&lastStep);
-  mesher->AddObserver(vtkCommand::ProgressEvent, progress);
-  hexshell::ErrorCatcher errors;
-  errors.attach(mesher);
-  mesher->Update();
-  vtkUnstructuredGrid* hex = mesher->GetOutput();
-  if (!hex || hex->GetNumberOfCells() == 0)
-  {
-    std::cerr << "hexshell: " << (errors.message().empty() ? "meshing failed" : errors.message())
-              << "\nhexshell: nothing written\n";
+    std::cerr << "hexshell: nothing written\n";
     return EXIT_FAILURE;
   }
-  vtkFieldData* fd = hex->GetFieldData();
-  hexshell::HexQualitySummary q;
-  hexshell::readHexQualityFieldData(fd, q);
-  if (q.inverted > 0)
-  {
-    std::cerr << "hexshell: " << q.inverted
-              << " inverted hexes (scaled Jacobian <= 0); nothing written\n";
-    return EXIT_FAILURE;
-  }
-
-  // The output file (written to a temporary file and renamed: never partial).
+  // Written to a temporary file and renamed: never a partial file.
   vtkNew<vtkHexShellMeshWriter> writer;
   writer->SetInputData(hex);
-  writer->SetFileName(output.c_str());
+  writer->SetFileName(o.Output.c_str());
   if (writer->Write() != 1)
   {
-    std::cerr << "hexshell: could not write '" << output << "'\n";
+    std::cerr << "hexshell: could not write '" << o.Output << "'\n";
     return EXIT_FAILURE;
   }
-  std::cout << "wrote " << output << ": " << hex->GetNumberOfCells() << " hexes, "
+  std::cout << "wrote " << o.Output << ": " << hex->GetNumberOfCells() << " hexes, "
             << hex->GetNumberOfPoints() << " points; quads: "
-            << (field(fd, "QuadMeshMethod") == 1 ? "split triangles (no polycube map)"
-                                                 : "polycube lattice")
+            << (hexshell::fieldValue(hex->GetFieldData(), "QuadMeshMethod") == 1
+                   ? "split triangles (no polycube map)"
+                   : "polycube lattice")
             << "\n\n";
-
-  // One row of the paper's Table 1.
-  std::ostringstream row;
-  row << std::fixed;
-  std::cout << "| model | genus | tet V | tets | L | hexes/layer | d | SJ best/mean/worst | Oddy "
-               "best/mean/worst | "
-               "cond best/mean/worst | t offset | t tet | t harmonic | t polycube | t quads | t "
-               "sweep | t total | "
-               "volume error |\n";
-  std::cout
-    << "|---|---:|---:|---:|---:|---:|---:|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
-  auto f3 = [](double v)
-  {
-    std::ostringstream s;
-    s << std::fixed << std::setprecision(3) << v;
-    return s.str();
-  };
-  auto f2 = [](double v)
-  {
-    std::ostringstream s;
-    s << std::fixed << std::setprecision(2) << v;
-    return s.str();
-  };
-  std::cout << "| " << modelName << " | " << rep.genus << " | "
-            << static_cast<long long>(field(fd, "NumberOfTetPoints")) << " | "
-            << static_cast<long long>(field(fd, "NumberOfTets")) << " | " << layers << " | "
-            << static_cast<long long>(field(fd, "HexesPerLayer")) << " | " << std::setprecision(4)
-            << thickness << " | " << f3(q.scaledJacobian[2]) << " / " << f3(q.scaledJacobian[1])
-            << " / " << f3(q.scaledJacobian[0]) << " | " << f3(q.oddy[0]) << " / " << f3(q.oddy[1])
-            << " / " << f3(q.oddy[2]) << " | " << f3(q.condition[0]) << " / " << f3(q.condition[1])
-            << " / " << f3(q.condition[2]) << " | " << f2(field(fd, "TimeOffsetShell")) << " | "
-            << f2(field(fd, "TimeShellTetMesh")) << " | " << f2(field(fd, "TimeShellHarmonicField"))
-            << " | " << f2(field(fd, "TimePolycubeMap")) << " | "
-            << f2(field(fd, "TimePolycubeQuadMesh")) << " | " << f2(field(fd, "TimeShellHexSweep"))
-            << " | " << f2(field(fd, "TimeTotal")) << " | " << f2(100 * field(fd, "VolumeError"))
-            << "% |\n";
+  printTableRow(modelName, static_cast<int>(rep.genus), o.Layers, hex);
   return EXIT_SUCCESS;
+}
+}
+
+int main(int argc, char* argv[])
+{
+  // Debian's ParaView-bundled VTK starts vtkSMPTools on its Sequential back-end; the tool uses
+  // every core unless the user chose a back-end with VTK_SMP_BACKEND_IN_USE.
+  if (!std::getenv("VTK_SMP_BACKEND_IN_USE"))
+  {
+    vtkSMPTools::SetBackend("STDThread");
+  }
+  Options o;
+  try
+  {
+    for (int i = 1; i < argc; ++i)
+    {
+      if (!parseOption(argc, argv, i, o))
+      {
+        usage(std::cout);
+        return EXIT_SUCCESS;
+      }
+    }
+    checkOutput(o);
+  }
+  catch (const UsageError& e)
+  {
+    std::cerr << "hexshell: " << e.Message << "\n";
+    usage(std::cerr);
+    return 2;
+  }
+  if (o.Layers <= 0)
+  {
+    std::cerr << "hexshell: --layers " << o.Layers
+              << " (zero layers): a hex shell needs at least one layer\n";
+    return EXIT_FAILURE;
+  }
+  try
+  {
+    return run(o);
+  }
+  catch (const std::bad_alloc&)
+  {
+    std::cerr << "hexshell: out of memory; give a larger --edge-length or a smaller model\n"
+                 "hexshell: nothing written\n";
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << "hexshell: " << e.what() << "\nhexshell: nothing written\n";
+  }
+  return EXIT_FAILURE;
 }

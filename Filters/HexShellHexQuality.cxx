@@ -19,6 +19,7 @@
 #include "vtkCellData.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <string>
 #include <vector>
@@ -76,6 +77,10 @@ HexQualitySummary hexQuality(vtkDataSet* mesh)
     for (int m = 0; m < 3; ++m)
     {
       const double v = value[3 * c + m];
+      if (m == 0 && v < out[m][0])
+      {
+        s.worstHex = c;
+      }
       out[m][0] = std::min(out[m][0], v);
       out[m][1] += v;
       out[m][2] = std::max(out[m][2], v);
@@ -108,11 +113,8 @@ void addHexQualityFieldData(vtkFieldData* fd, const HexQualitySummary& q)
     setFieldValue(fd, (std::string("Condition") + suffix[i]).c_str(), q.condition[i]);
     setFieldValue(fd, (std::string("Oddy") + suffix[i]).c_str(), q.oddy[i]);
   }
-  vtkNew<vtkIdTypeArray> inv;
-  inv->SetName("InvertedHexes");
-  inv->InsertNextValue(q.inverted);
-  fd->RemoveArray("InvertedHexes");
-  fd->AddArray(inv);
+  setFieldId(fd, "InvertedHexes", q.inverted);
+  setFieldId(fd, "WorstHexId", q.worstHex);
 }
 
 bool readHexQualityFieldData(vtkFieldData* fd, HexQualitySummary& q)
@@ -136,6 +138,8 @@ bool readHexQualityFieldData(vtkFieldData* fd, HexQualitySummary& q)
     q.oddy[i] = c->GetTuple1(0);
   }
   q.inverted = static_cast<vtkIdType>(fd->GetArray("InvertedHexes")->GetTuple1(0));
+  const double worst = fieldValue(fd, "WorstHexId");
+  q.worstHex = std::isnan(worst) ? -1 : static_cast<vtkIdType>(worst);
   return true;
 }
 

@@ -25,12 +25,13 @@ struct HexQualitySummary
   double condition[3] = { 0, 0, 0 };      ///< min, mean, max (1 is best)
   double oddy[3] = { 0, 0, 0 };           ///< min, mean, max (0 is best)
   vtkIdType inverted = 0;                 ///< hexes with scaled Jacobian <= 0
+  vtkIdType worstHex = -1;                ///< cell id of the (first) lowest scaled Jacobian
 };
 
 /// Measure every hexahedron of `mesh` (other cells are ignored).
 HexQualitySummary hexQuality(vtkDataSet* mesh);
 
-/// Add (replace) the summary's arrays in `fd`.
+/// Add (replace) the summary's arrays in `fd` (WorstHexId: the cell id of worstHex).
 void addHexQualityFieldData(vtkFieldData* fd, const HexQualitySummary& q);
 
 /// Read a summary back from field data written by addHexQualityFieldData (false if absent).

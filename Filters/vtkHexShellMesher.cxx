@@ -2,8 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkHexShellMesher.h"
 
-#include "HexShellHexQuality.h"
 #include "HexShellData.h"
+#include "HexShellHexQuality.h"
 #include "vtkOffsetShell.h"
 #include "vtkPolycubeMap.h"
 #include "vtkPolycubeQuadMesher.h"
@@ -12,15 +12,13 @@
 #include "vtkShellTetMesher.h"
 
 #include "vtkCallbackCommand.h"
+#include "vtkCell.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
-#include "vtkDoubleArray.h"
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
-#include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
-#include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -31,6 +29,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <sstream>
 #include <string>
 
 vtkStandardNewMacro(vtkHexShellMesher);
@@ -44,19 +43,44 @@ struct vtkHexShellMesher::Internals
 
 namespace
 {
-// Runs one internal filter: forwards its progress into [lo, hi] of the outer filter and
-// collects its error (and warning) messages, so that they can be passed on with the step named.
+// The share of the progress bar of each step, in the order the steps run.
+struct ProgressRange
+{
+  double Lo, Hi;
+};
+constexpr ProgressRange OffsetRange{ 0.0, 0.15 };
+constexpr ProgressRange TetRange{ 0.15, 0.40 };
+constexpr ProgressRange HarmonicRange{ 0.40, 0.50 };
+constexpr ProgressRange PolycubeRange{ 0.50, 0.65 };
+constexpr ProgressRange QuadRange{ 0.65, 0.70 };
+constexpr ProgressRange SweepRange{ 0.70, 1.0 };
+
+// Runs the internal filters of one step: forwards their progress into the step's range of the
+// outer filter (never backwards), forwards an abort of the outer filter to them, and collects
+// their error and warning messages, so that they can be passed on with the step named.
 struct StepMonitor
 {
   vtkAlgorithm* Outer = nullptr;
-  double Lo = 0, Hi = 1;
+  double Lo = 0, Hi = 1, Reported = 0;
   std::string Errors, Warnings;
 
+  void Report(double p)
+  {
+    if (p > this->Reported)
+    {
+      this->Reported = p;
+      this->Outer->UpdateProgress(p);
+    }
+  }
   static void OnProgress(vtkObject* caller, unsigned long, void* client, void*)
   {
     auto* self = static_cast<StepMonitor*>(client);
-    const double p = static_cast<vtkAlgorithm*>(caller)->GetProgress();
-    self->Outer->UpdateProgress(self->Lo + (self->Hi - self->Lo) * p);
+    auto* inner = static_cast<vtkAlgorithm*>(caller);
+    self->Report(self->Lo + (self->Hi - self->Lo) * inner->GetProgress());
+    if (self->Outer->GetAbortExecute())
+    {
+      inner->SetAbortExecute(1);
+    }
   }
   static void OnMessage(vtkObject*, unsigned long event, void* client, void* call)
   {
@@ -79,6 +103,16 @@ struct StepMonitor
     vtkNew<vtkCallbackCommand> swallow;
     a->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, swallow);
   }
+  // Starts a step: its share of the bar and its name as progress text.
+  void Begin(ProgressRange range, const char* label)
+  {
+    this->Lo = std::max(range.Lo, this->Reported);
+    this->Hi = std::max(range.Hi, this->Lo);
+    this->Errors.clear();
+    this->Warnings.clear();
+    this->Outer->SetProgressText(label);
+    this->Report(this->Lo);
+  }
 };
 
 // The input carries a valid polycube map (vtkPolycubeMap's output contract).
@@ -86,14 +120,91 @@ bool hasPolycubeMap(vtkPolyData* pd)
 {
   vtkDataArray* coords = pd->GetPointData()->GetArray("PolycubeCoordinates");
   vtkDataArray* labels = pd->GetCellData()->GetArray("ChartLabel");
-  vtkDataArray* u = pd->GetFieldData()->GetArray("PolycubeLatticeSpacing");
-  vtkDataArray* valid = pd->GetFieldData()->GetArray("PolycubeValid");
   return coords && coords->GetNumberOfComponents() == 3 &&
     coords->GetNumberOfTuples() == pd->GetNumberOfPoints() && labels &&
-    labels->GetNumberOfTuples() == pd->GetNumberOfCells() && u && u->GetTuple1(0) > 0 && valid &&
-    valid->GetTuple1(0) == 1;
+    labels->GetNumberOfTuples() == pd->GetNumberOfCells() &&
+    hexshell::fieldValue(pd, "PolycubeLatticeSpacing") > 0 &&
+    hexshell::fieldValue(pd, "PolycubeValid") == 1;
 }
 
+std::string shortened(std::string s, std::size_t n = 400)
+{
+  return s.size() > n ? s.substr(0, n) + " ..." : s;
+}
+
+std::string point(const double x[3])
+{
+  std::ostringstream os;
+  os.precision(4);
+  os << "(" << x[0] << ", " << x[1] << ", " << x[2] << ")";
+  return os.str();
+}
+}
+
+// One run of the pipeline: the state that passes from step to step.
+struct vtkHexShellMesher::Run
+{
+  vtkHexShellMesher* Self;
+  StepMonitor Monitor;
+  std::chrono::steady_clock::time_point Start = std::chrono::steady_clock::now();
+  double Last = 0;
+  vtkNew<vtkFieldData> Times;
+  double Thickness = 0;  // signed, model units
+  int Genus = 0;
+  bool Split = false;    // triangle-split quads
+  bool GivenMap = false; // the input's own polycube map
+  vtkSmartPointer<vtkPolyData> M0, Mapped;
+  vtkNew<vtkOffsetShell> Offset;
+  vtkNew<vtkShellTetMesher> TetMesher;
+  vtkNew<vtkShellHarmonicField> Harmonic;
+  vtkNew<vtkPolycubeQuadMesher> QuadMesher;
+  vtkSmartPointer<vtkUnstructuredGrid> Hexes;
+  double VolumeError = 0;
+  int Refinement = 0;
+
+  explicit Run(vtkHexShellMesher* self)
+    : Self(self)
+  {
+    this->Monitor.Outer = self;
+  }
+  double Elapsed()
+  {
+    const double now =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - this->Start).count();
+    const double dt = now - this->Last;
+    this->Last = now;
+    return dt;
+  }
+  bool Aborted() const { return this->Self->GetAbortExecute() != 0; }
+  // Reports a failed step (an error message of its filters, an empty output or `extra`);
+  // false when the step succeeded.
+  bool Failed(int step, const char* name, vtkDataObject* out, const std::string& extra = "");
+};
+
+bool vtkHexShellMesher::Run::Failed(
+  int step, const char* name, vtkDataObject* out, const std::string& extra)
+{
+  if (this->Aborted())
+  {
+    return true;
+  }
+  const bool empty = !out || out->GetNumberOfElements(vtkDataObject::CELL) == 0;
+  if (this->Monitor.Errors.empty() && !empty && extra.empty())
+  {
+    return false;
+  }
+  std::string msg = this->Monitor.Errors;
+  if (!extra.empty())
+  {
+    msg += (msg.empty() ? "" : " | ") + extra;
+  }
+  if (msg.empty())
+  {
+    msg = "empty output" +
+      (this->Monitor.Warnings.empty() ? std::string() : " (" + this->Monitor.Warnings + ")");
+  }
+  vtkErrorWithObjectMacro(this->Self, "Step " << step << " (" << name << ") failed: " << msg);
+  return true;
 }
 
 vtkHexShellMesher::vtkHexShellMesher()
@@ -103,6 +214,7 @@ vtkHexShellMesher::vtkHexShellMesher()
 
 vtkHexShellMesher::~vtkHexShellMesher()
 {
+  this->SetThicknessArray(nullptr);
   delete this->Internal;
 }
 
@@ -135,357 +247,384 @@ int vtkHexShellMesher::RequestData(
   this->Internal->Shell = nullptr;
   this->Internal->Tets = nullptr;
   this->Internal->Quads = nullptr;
-  using Clock = std::chrono::steady_clock;
-  const auto t0 = Clock::now();
+  Run run(this);
 
-  // Phase 0: validate (cheap checks first, so that a bad call fails before any meshing).
-  if (this->NumberOfLayers <= 0)
+  // Phase 0: the settings and the surface (cheap checks first).
+  if (!this->CheckInput(run, input))
   {
-    vtkErrorMacro("NumberOfLayers is "
-      << this->NumberOfLayers
-      << " (zero layers): a hex shell needs at least one layer; set "
-         "NumberOfLayers >= 1.");
     return 0;
   }
-  if (!std::isfinite(this->Thickness))
+  // Phases 1-7: the steps in the order of their numbers; each returns false on failure or
+  // abort (an aborted run returns an empty output and no error).
+  const bool done = this->RunOffsetShell(run) && this->RunTetMesh(run) &&
+    this->RunHarmonicField(run) && this->RunPolycubeMap(run, input) && this->RunQuadMesh(run) &&
+    this->RunSweep(run);
+  if (!done)
   {
-    vtkErrorMacro(
-      "Thickness is not a finite number: give the signed shell thickness in model units "
-      "(> 0 outward, < 0 inward, 0 automatic).");
-    return 0;
+    return run.Aborted() ? 1 : 0;
+  }
+  // Phase 8: the output and its field data; the warnings a user must see.
+  this->WarnAboutQuality(run);
+  this->AssembleOutput(run, output);
+  this->SetProgressText(nullptr);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+bool vtkHexShellMesher::CheckInput(Run& run, vtkPolyData* input)
+{
+  if (this->NumberOfLayers <= 0)
+  {
+    vtkErrorMacro("NumberOfLayers is " << this->NumberOfLayers
+                                       << " (zero layers): a hex shell needs at least one "
+                                          "layer; set NumberOfLayers >= 1.");
+    return false;
+  }
+  if (!std::isfinite(this->Thickness) || this->Thickness == 0)
+  {
+    vtkErrorMacro("Thickness is " << this->Thickness
+                                  << ": give a finite, non-zero signed shell thickness (> 0 "
+                                     "outward, < 0 inward), in ThicknessUnits.");
+    return false;
   }
   hexshell::SurfaceReport report;
   std::string why;
   if (!hexshell::checkClosedSurface(input, "The input surface", report, why))
   {
     vtkErrorMacro(<< why);
-    return 0;
-  }
-  const double thickness = this->Thickness != 0 ? this->Thickness : 0.01 * report.diagonal;
-
-  vtkFieldData* times = vtkFieldData::New();
-  auto finishTimes = [&]() { times->Delete(); };
-  double last = 0;
-  auto elapsed = [&]()
-  {
-    const double now = std::chrono::duration<double>(Clock::now() - t0).count();
-    const double dt = now - last;
-    last = now;
-    return dt;
-  };
-  StepMonitor monitor;
-  monitor.Outer = this;
-  auto failed = [&](int step, const char* name, vtkDataObject* out, const std::string& extra)
-  {
-    const bool empty = !out || out->GetNumberOfElements(vtkDataObject::CELL) == 0;
-    if (!monitor.Errors.empty() || empty || !extra.empty())
-    {
-      std::string msg = monitor.Errors;
-      if (!extra.empty())
-      {
-        msg += (msg.empty() ? "" : " | ") + extra;
-      }
-      if (msg.empty())
-      {
-        msg = "empty output" +
-          (monitor.Warnings.empty() ? std::string() : " (warnings: " + monitor.Warnings + ")");
-      }
-      vtkErrorMacro("Step " << step << " (" << name << ") failed: " << msg);
-      return true;
-    }
     return false;
-  };
-  auto begin = [&](double lo, double hi, const char* label)
-  {
-    monitor.Lo = lo;
-    monitor.Hi = hi;
-    monitor.Errors.clear();
-    monitor.Warnings.clear();
-    this->SetProgressText(label);
-    this->UpdateProgress(lo);
-  };
-
-  vtkNew<vtkPolyData> m0;
-  m0->ShallowCopy(input);
-  // Phase 1: the polycube map of M0 (first: it is cheap, and with PolycubeOnly a surface
-  // without a valid polycube fails before any volume meshing), or the one the input carries;
-  // none with TriangleSplit, or where Automatic finds no valid map.
-  begin(0.0, 0.1, "Polycube map");
-  vtkSmartPointer<vtkPolyData> mapped = vtkSmartPointer<vtkPolyData>::New();
-  bool split = this->QuadMethod == vtkHexShellMesher::TRIANGLE_SPLIT;
-  const bool givenMap = !split && this->UseInputPolycubeMap && hasPolycubeMap(input);
-  if (givenMap)
-  {
-    mapped->ShallowCopy(input);
   }
-  else if (!split)
-  {
-    vtkNew<vtkPolycubeMap> polycube;
-    monitor.Attach(polycube);
-    polycube->SetInputData(m0);
-    polycube->SetSqueezedAreaWeight(this->SqueezedAreaWeight);
-    polycube->Update();
-    vtkDataArray* valid = polycube->GetOutput()->GetFieldData()->GetArray("PolycubeValid");
-    const bool ok = valid && valid->GetTuple1(0) == 1 && monitor.Errors.empty() &&
-      polycube->GetOutput()->GetNumberOfCells() > 0;
-    if (!ok && this->QuadMethod == vtkHexShellMesher::AUTOMATIC && valid)
-    {
-      // No valid map (the labeling's charts cannot all be made planar): the split quads.
-      std::string why = monitor.Errors.empty() ? monitor.Warnings : monitor.Errors;
-      if (why.size() > 400)
-      {
-        why = why.substr(0, 400) + " ...";
-      }
-      vtkWarningMacro("Step 1 (PolycubeMap): no valid polycube map of this surface ("
-        << why
-        << "); the quads are split triangles instead (QuadMethod Automatic): not every "
-           "vertex is regular, and the quality follows M0's triangles. Set QuadMethod to "
-           "PolycubeOnly to fail here instead.");
-      split = true;
-    }
-    else if (failed(1, "PolycubeMap", polycube->GetOutput(),
-               ok ? ""
-                  : "no valid polycube map of this surface (PolycubeValid = 0" +
-                   (monitor.Warnings.empty() ? std::string(")") : "; " + monitor.Warnings + ")")))
-    {
-      finishTimes();
-      return 0;
-    }
-    if (!split)
-    {
-      mapped->ShallowCopy(polycube->GetOutput(0));
-    }
-  }
-  hexshell::setFieldValue(times, "TimePolycubeMap", elapsed());
+  run.Genus = static_cast<int>(report.genus);
+  run.Thickness = this->ThicknessUnits == PERCENT_OF_DIAGONAL
+    ? 0.01 * this->Thickness * report.diagonal
+    : this->Thickness;
+  run.M0 = vtkSmartPointer<vtkPolyData>::New();
+  run.M0->ShallowCopy(input);
+  return true;
+}
 
-  // Phase 2: the quad mesh of M0 (automatic size: the lattice may be refined in phase 6).
-  // A refined lattice (u / k) gets k times the quad smoothing iterations (at most 100), so that
-  // the smoothing still reaches as far on M0, where the map follows the shape (more than 6
-  // charts: M0's creases then lie mostly along chart boundaries, which the smoothing keeps).
-  // On the single cube, creases cross the charts and more smoothing pulls quads over them
-  // (fandisk -1%: inverted hexes), so there the smoothing stays as it is.
-  vtkDataArray* chartsArray = mapped->GetFieldData()->GetArray("NumberOfCharts");
-  const bool shapeFollowing = !split && chartsArray && chartsArray->GetTuple1(0) > 6;
-  begin(0.1, 0.15, "Quad mesh");
-  vtkNew<vtkPolycubeQuadMesher> quadMesher;
-  monitor.Attach(quadMesher);
-  quadMesher->SetInputData(split ? m0.GetPointer() : mapped.GetPointer());
-  quadMesher->SetMethod(
-    split ? vtkPolycubeQuadMesher::TRIANGLE_SPLIT : vtkPolycubeQuadMesher::POLYCUBE_LATTICE);
-  quadMesher->SetTargetEdgeLength(this->TargetEdgeLength);
-  const int baseSmoothing = quadMesher->GetSmoothingIterations();
-  quadMesher->Update();
-  double timeQuads = elapsed();
-  if (failed(2, "PolycubeQuadMesh", quadMesher->GetOutput(), ""))
-  {
-    finishTimes();
-    return 0;
-  }
+// Step 1: the offset shell (M0 and M1); first, since a thickness that cannot work is found
+// in seconds here.
+bool vtkHexShellMesher::RunOffsetShell(Run& run)
+{
+  run.Monitor.Begin(OffsetRange, "Step 1: offset shell");
+  run.Monitor.Attach(run.Offset);
+  run.Offset->SetInputData(run.M0);
+  run.Offset->SetThickness(run.Thickness);
+  run.Offset->Update();
+  hexshell::setFieldValue(run.Times, "TimeOffsetShell", run.Elapsed());
+  return !run.Failed(1, "OffsetShell", run.Offset->GetOutput());
+}
 
-  // Phase 3: the offset shell (M0 and M1).
-  begin(0.15, 0.35, "Offset shell");
-  vtkNew<vtkOffsetShell> offset;
-  monitor.Attach(offset);
-  offset->SetInputData(m0);
-  offset->SetThickness(thickness);
-  offset->Update();
-  hexshell::setFieldValue(times, "TimeOffsetShell", elapsed());
-  if (failed(3, "OffsetShell", offset->GetOutput(), ""))
-  {
-    finishTimes();
-    return 0;
-  }
-
-  // Phase 4: the tet mesh of the shell, M0 kept exactly.
-  begin(0.35, 0.7, "Tet mesh");
-  vtkNew<vtkShellTetMesher> tetMesher;
-  monitor.Attach(tetMesher);
+// Step 2: the tet mesh of the shell, M0 kept exactly.
+bool vtkHexShellMesher::RunTetMesh(Run& run)
+{
+  run.Monitor.Begin(TetRange, "Step 2: tet mesh");
+  run.Monitor.Attach(run.TetMesher);
   // Each step gets a shallow copy of the previous output, not a pipeline connection: a
   // finished step never runs again when a later one updates.
   vtkNew<vtkPolyData> shell;
-  shell->ShallowCopy(offset->GetOutput());
-  tetMesher->SetInputData(shell);
-  tetMesher->SetTargetEdgeLength(this->TetTargetEdgeLength);
-  tetMesher->SetInteriorSeeds(this->InteriorSeeds);
-  tetMesher->PreserveBoundaryOn();
-  tetMesher->Update();
-  hexshell::setFieldValue(times, "TimeShellTetMesh", elapsed());
-  if (failed(4, "ShellTetMesh", tetMesher->GetOutput(), ""))
-  {
-    finishTimes();
-    return 0;
-  }
+  shell->ShallowCopy(run.Offset->GetOutput());
+  run.TetMesher->SetInputData(shell);
+  run.TetMesher->SetTargetEdgeLength(this->TetTargetEdgeLength);
+  run.TetMesher->SetInteriorSeeds(this->InteriorSeeds);
+  run.TetMesher->PreserveBoundaryOn();
+  run.TetMesher->Update();
+  hexshell::setFieldValue(run.Times, "TimeShellTetMesh", run.Elapsed());
+  return !run.Failed(2, "ShellTetMesh", run.TetMesher->GetOutput());
+}
 
-  // Phase 5: the harmonic field.
-  begin(0.7, 0.85, "Harmonic field");
-  vtkNew<vtkShellHarmonicField> harmonic;
-  monitor.Attach(harmonic);
+// Step 3: the harmonic field.
+bool vtkHexShellMesher::RunHarmonicField(Run& run)
+{
+  run.Monitor.Begin(HarmonicRange, "Step 3: harmonic field");
+  run.Monitor.Attach(run.Harmonic);
   vtkNew<vtkUnstructuredGrid> tets;
-  tets->ShallowCopy(tetMesher->GetOutput());
-  harmonic->SetInputData(tets);
-  harmonic->Update();
-  hexshell::setFieldValue(times, "TimeShellHarmonicField", elapsed());
-  if (failed(5, "ShellHarmonicField", harmonic->GetOutput(), ""))
-  {
-    finishTimes();
-    return 0;
-  }
+  tets->ShallowCopy(run.TetMesher->GetOutput());
+  run.Harmonic->SetInputData(tets);
+  run.Harmonic->Update();
+  hexshell::setFieldValue(run.Times, "TimeShellHarmonicField", run.Elapsed());
+  return !run.Failed(3, "ShellHarmonicField", run.Harmonic->GetOutput());
+}
 
-  // Phase 6: the sweep. With the automatic quad size, the quads' bilinear faces are chords
-  // of the curved M0 and M1, and a lattice that suits M0's triangulation can be too coarse
-  // for a thin shell: the chords then cut off several percent of its volume (eight.off at
-  // +1%: -3.5%). The lattice is refined (s = u / k, k = 2, 3, ...; the chord error falls
-  // as 1/k^2) until the hexes keep the shell's (tet mesh) volume within MaximumVolumeError.
-  begin(0.85, 1.0, "Hex sweep");
-  vtkNew<vtkShellHexSweep> sweep;
-  monitor.Attach(sweep);
-  vtkNew<vtkUnstructuredGrid> field;
-  field->ShallowCopy(harmonic->GetOutput());
-  sweep->SetInputData(0, field);
-  sweep->SetNumberOfLayers(this->NumberOfLayers);
-  const double shellVolume = hexshell::meshVolume(field);
-  // u: the polycube's lattice spacing, or the split quads' spacing at k = 1 (each is refined
-  // as u / k).
-  vtkDataArray* latticeArray = split
-    ? quadMesher->GetOutput()->GetFieldData()->GetArray("LatticeSpacing")
-    : mapped->GetFieldData()->GetArray("PolycubeLatticeSpacing");
-  const double u = latticeArray ? latticeArray->GetTuple1(0) : 0;
-  vtkSmartPointer<vtkPolyData> quads = vtkSmartPointer<vtkPolyData>::New();
-  vtkSmartPointer<vtkUnstructuredGrid> hexes;
-  double timeSweep = 0, volumeError = 0, previousError = 0;
-  int refinement = 0;
-  std::string sweepWarnings;
-  // The refinement rounds measure the chord error only, so they sweep without the untangling
-  // (the most expensive part of the sweep, and it barely changes the volume: fandisk +1%,
-  // 4 rounds); the lattice chosen is then swept once more with it.
-  const bool refining = this->TargetEdgeLength == 0 && this->MaximumVolumeError > 0 && u > 0;
-  auto runSweep = [&](bool untangle) -> bool
+// Step 5: the polycube map of M0, or the one the input carries; none with TriangleSplit, or
+// where Automatic finds no valid map.
+bool vtkHexShellMesher::RunPolycubeMap(Run& run, vtkPolyData* input)
+{
+  run.Monitor.Begin(PolycubeRange, "Step 5: polycube map");
+  run.Mapped = vtkSmartPointer<vtkPolyData>::New();
+  run.Split = this->QuadMethod == TRIANGLE_SPLIT;
+  run.GivenMap = !run.Split && this->UseInputPolycubeMap && hasPolycubeMap(input);
+  if (run.GivenMap)
   {
-    sweep->SetUntangle(untangle);
-    quads = vtkSmartPointer<vtkPolyData>::New();
-    quads->ShallowCopy(quadMesher->GetOutput());
-    sweep->SetInputData(1, quads);
-    sweep->Modified();
-    sweep->Update();
-    timeSweep += elapsed();
-    if (failed(6, "ShellHexSweep", sweep->GetOutput(), ""))
+    run.Mapped->ShallowCopy(input);
+  }
+  else if (!run.Split)
+  {
+    vtkNew<vtkPolycubeMap> polycube;
+    run.Monitor.Attach(polycube);
+    polycube->SetInputData(run.M0);
+    polycube->SetSqueezedAreaWeight(this->SqueezedAreaWeight);
+    polycube->Update();
+    const double valid = hexshell::fieldValue(polycube->GetOutput(), "PolycubeValid");
+    const bool ok =
+      valid == 1 && run.Monitor.Errors.empty() && polycube->GetOutput()->GetNumberOfCells() > 0;
+    if (!ok && this->QuadMethod == AUTOMATIC && !std::isnan(valid) && !run.Aborted())
+    {
+      this->FallBackToSplitQuads(run, 5, "no valid polycube map of this surface",
+        run.Monitor.Errors.empty() ? run.Monitor.Warnings : run.Monitor.Errors);
+    }
+    else if (run.Failed(5, "PolycubeMap", polycube->GetOutput(),
+               ok ? ""
+                  : "no valid polycube map of this surface (PolycubeValid = 0" +
+                   (run.Monitor.Warnings.empty() ? std::string(")")
+                                                 : "; " + run.Monitor.Warnings + ")")))
     {
       return false;
     }
-    sweepWarnings = monitor.Warnings;
-    hexes = vtkSmartPointer<vtkUnstructuredGrid>::New();
-    hexes->ShallowCopy(sweep->GetOutput());
-    volumeError = shellVolume != 0
-      ? std::fabs(hexshell::meshVolume(hexes) - shellVolume) / std::fabs(shellVolume)
+    if (!run.Split)
+    {
+      run.Mapped->ShallowCopy(polycube->GetOutput(0));
+    }
+  }
+  hexshell::setFieldValue(run.Times, "TimePolycubeMap", run.Elapsed());
+  return true;
+}
+
+void vtkHexShellMesher::FallBackToSplitQuads(
+  Run& run, int step, const char* what, const std::string& why)
+{
+  vtkWarningMacro("Step " << step << ": " << what << " (" << shortened(why)
+                          << "); the quads are split triangles instead (QuadMethod Automatic): "
+                             "not every vertex is regular, and the quality follows M0's "
+                             "triangles. Set QuadMethod to PolycubeOnly to fail here instead.");
+  run.Split = true;
+}
+
+// Step 6: the quad mesh of M0 (with the automatic size, step 7 may refine it). Where the
+// lattice of a map cannot be built, Automatic falls back to the split quads.
+bool vtkHexShellMesher::RunQuadMesh(Run& run)
+{
+  run.Monitor.Begin(QuadRange, "Step 6: quad mesh");
+  run.Monitor.Attach(run.QuadMesher);
+  for (;;)
+  {
+    run.QuadMesher->SetInputData(run.Split ? run.M0.GetPointer() : run.Mapped.GetPointer());
+    run.QuadMesher->SetMethod(run.Split ? vtkPolycubeQuadMesher::TRIANGLE_SPLIT
+                                        : vtkPolycubeQuadMesher::POLYCUBE_LATTICE);
+    run.QuadMesher->SetTargetEdgeLength(this->TargetEdgeLength);
+    run.QuadMesher->Update();
+    const bool failed =
+      !run.Monitor.Errors.empty() || run.QuadMesher->GetOutput()->GetNumberOfCells() == 0;
+    if (!failed || run.Split || this->QuadMethod != AUTOMATIC || run.Aborted())
+    {
+      break;
+    }
+    this->FallBackToSplitQuads(
+      run, 6, "the polycube lattice of this surface cannot be built", run.Monitor.Errors);
+    run.Monitor.Errors.clear();
+  }
+  hexshell::setFieldValue(run.Times, "TimePolycubeQuadMesh", run.Elapsed());
+  return !run.Failed(6, "PolycubeQuadMesh", run.QuadMesher->GetOutput());
+}
+
+// Step 7: the sweep. With the automatic quad size, the quads' bilinear faces are chords of the
+// curved M0 and M1, and a lattice that suits M0's triangulation can be too coarse for a thin
+// shell: the lattice is refined (s = u / k; the chord error falls as 1/k^2) until the hexes
+// keep the shell's volume within MaximumVolumeError. The refinement rounds measure the chord
+// error only, so they sweep without the untangling (the sweep's most expensive part, which
+// barely changes the volume); the lattice chosen is then swept once more with it.
+bool vtkHexShellMesher::RunSweep(Run& run)
+{
+  run.Monitor.Begin(SweepRange, "Step 7: hex sweep");
+  vtkNew<vtkShellHexSweep> sweep;
+  run.Monitor.Attach(sweep);
+  vtkNew<vtkUnstructuredGrid> field;
+  field->ShallowCopy(run.Harmonic->GetOutput());
+  sweep->SetInputData(0, field);
+  sweep->SetNumberOfLayers(this->NumberOfLayers);
+  const double shellVolume = hexshell::meshVolume(field);
+  // u: the polycube's lattice spacing, or the split quads' spacing at k = 1.
+  const double u = run.Split ? hexshell::fieldValue(run.QuadMesher->GetOutput(), "LatticeSpacing")
+                             : hexshell::fieldValue(run.Mapped, "PolycubeLatticeSpacing");
+  const bool refining = this->TargetEdgeLength == 0 && this->MaximumVolumeError > 0 && u > 0;
+  // A refined lattice gets k times the smoothing where the map follows the shape (more than
+  // six charts: M0's creases then lie along chart boundaries, which the smoothing keeps); the
+  // single cube's charts cross creases, and more smoothing would pull quads over them.
+  const bool shapeFollowing = !run.Split && hexshell::fieldValue(run.Mapped, "NumberOfCharts") > 6;
+  const int baseSmoothing = run.QuadMesher->GetSmoothingIterations();
+  double timeQuads = 0, timeSweep = 0, previousError = 0;
+  std::string warnings;
+  auto sweepOnce = [&](bool untangle) -> bool
+  {
+    sweep->SetUntangle(untangle);
+    vtkNew<vtkPolyData> quads;
+    quads->ShallowCopy(run.QuadMesher->GetOutput());
+    sweep->SetInputData(1, quads);
+    sweep->Modified();
+    sweep->Update();
+    timeSweep += run.Elapsed();
+    if (run.Failed(7, "ShellHexSweep", sweep->GetOutput()))
+    {
+      return false;
+    }
+    warnings = run.Monitor.Warnings;
+    run.Hexes = vtkSmartPointer<vtkUnstructuredGrid>::New();
+    run.Hexes->ShallowCopy(sweep->GetOutput());
+    run.VolumeError = shellVolume != 0
+      ? std::fabs(hexshell::meshVolume(run.Hexes) - shellVolume) / std::fabs(shellVolume)
       : 0;
     return true;
   };
   for (int round = 0;; ++round)
   {
-    if (!runSweep(!refining))
+    if (!sweepOnce(!refining))
     {
-      finishTimes();
-      return 0;
+      return false;
     }
-    vtkDataArray* sArray = quadMesher->GetOutput()->GetFieldData()->GetArray("LatticeSpacing");
-    const double s = sArray ? sArray->GetTuple1(0) : 0;
+    const double s = hexshell::fieldValue(run.QuadMesher->GetOutput(), "LatticeSpacing");
     const int k = s > 0 && u > 0 ? std::max(1, static_cast<int>(std::lround(u / s))) : 0;
-    refinement = k;
-    // Stop also when a refinement did not pay (the error fell by less than a third: it is not
-    // the chords', e.g. quads that do not follow M0 at all; see QuadsFarFromM0).
-    const bool converging = round == 0 || volumeError < (2.0 / 3.0) * previousError;
-    previousError = volumeError;
-    if (!refining || volumeError <= this->MaximumVolumeError || k == 0 || round >= 3 || !converging)
+    run.Refinement = k;
+    // Stop also when a refinement did not pay (the error fell by less than a third: it is
+    // not the chords', e.g. quads that do not follow M0 at all; see QuadsFarFromM0).
+    const bool converging = round == 0 || run.VolumeError < (2.0 / 3.0) * previousError;
+    previousError = run.VolumeError;
+    if (!refining || run.VolumeError <= this->MaximumVolumeError || k == 0 || round >= 3 ||
+      !converging)
     {
       break;
     }
-    // The next k from the 1/k^2 law (aiming at 70% of the tolerance), at least k + 1; at most
-    // 4x the quads of the previous round and 2e6 quads in all.
-    const vtkIdType nq = quads->GetNumberOfPolys();
-    int next =
-      static_cast<int>(std::ceil(k * std::sqrt(volumeError / (0.7 * this->MaximumVolumeError))));
+    // The next k from the 1/k^2 law (aiming at 70% of the tolerance), at least k + 1; at
+    // most 4x the quads of the previous round and 2e6 quads in all.
+    const double nq = static_cast<double>(run.QuadMesher->GetOutput()->GetNumberOfPolys());
+    int next = static_cast<int>(
+      std::ceil(k * std::sqrt(run.VolumeError / (0.7 * this->MaximumVolumeError))));
     next = std::min(std::max(next, k + 1), 2 * k);
-    if (static_cast<double>(nq) * next * next / (static_cast<double>(k) * k) > 2e6)
+    if (nq * next * next / (static_cast<double>(k) * k) > 2e6)
     {
       break;
     }
-    begin(0.85, 1.0, "Hex sweep (finer quads)");
-    quadMesher->SetTargetEdgeLength(u / next);
+    const double from = run.Monitor.Reported;
+    run.Monitor.Begin({ from, from + 0.5 * (1 - from) }, "Step 7: hex sweep (finer quads)");
+    run.QuadMesher->SetTargetEdgeLength(u / next);
     if (shapeFollowing)
     {
-      quadMesher->SetSmoothingIterations(std::min(100, baseSmoothing * next));
+      run.QuadMesher->SetSmoothingIterations(std::min(100, baseSmoothing * next));
     }
-    quadMesher->Update();
-    timeQuads += elapsed();
-    if (failed(2, "PolycubeQuadMesh", quadMesher->GetOutput(), ""))
+    run.QuadMesher->Update();
+    timeQuads += run.Elapsed();
+    if (run.Failed(6, "PolycubeQuadMesh", run.QuadMesher->GetOutput()))
     {
-      finishTimes();
-      return 0;
+      return false;
     }
   }
   if (refining)
   {
-    begin(0.85, 1.0, "Hex sweep (untangling)");
-    if (!runSweep(true))
+    run.Monitor.Begin({ run.Monitor.Reported, 1.0 }, "Step 7: hex sweep (untangling)");
+    if (!sweepOnce(true))
     {
-      finishTimes();
-      return 0;
+      return false;
     }
   }
-  hexshell::setFieldValue(times, "TimePolycubeQuadMesh", timeQuads);
-  hexshell::setFieldValue(times, "TimeShellHexSweep", timeSweep);
-  if (!sweepWarnings.empty())
+  const double quadTime = hexshell::fieldValue(run.Times, "TimePolycubeQuadMesh");
+  hexshell::setFieldValue(run.Times, "TimePolycubeQuadMesh", quadTime + timeQuads);
+  hexshell::setFieldValue(run.Times, "TimeShellHexSweep", timeSweep);
+  if (!warnings.empty())
   {
-    vtkWarningMacro("Step 6 (ShellHexSweep): " << sweepWarnings);
+    vtkWarningMacro("Step 7 (ShellHexSweep): " << warnings);
   }
-  if (this->MaximumVolumeError > 0 && volumeError > this->MaximumVolumeError)
+  if (this->MaximumVolumeError > 0 && run.VolumeError > this->MaximumVolumeError)
   {
     vtkWarningMacro("The hexes' volume differs from the shell's by "
-      << 100 * volumeError << "% (more than "
-      << "MaximumVolumeError " << 100 * this->MaximumVolumeError << "%)"
+      << 100 * run.VolumeError << "% (more than MaximumVolumeError "
+      << 100 * this->MaximumVolumeError << "%)"
       << (this->TargetEdgeLength != 0 ? ": give a smaller TargetEdgeLength (or 0, automatic)."
                                       : "."));
   }
+  return true;
+}
 
-  output->ShallowCopy(hexes);
+// One line where the mesh misses a check of the project's targets, naming its worst hex.
+void vtkHexShellMesher::WarnAboutQuality(Run& run)
+{
+  hexshell::HexQualitySummary q;
+  if (!hexshell::readHexQualityFieldData(run.Hexes->GetFieldData(), q))
+  {
+    return;
+  }
+  const bool poor = q.inverted > 0 || q.scaledJacobian[1] < 0.9 || q.scaledJacobian[0] < 0.1;
+  hexshell::setFieldInt(run.Hexes->GetFieldData(), "QualityWarning", poor ? 1 : 0);
+  if (!poor || q.worstHex < 0 || q.worstHex >= run.Hexes->GetNumberOfCells())
+  {
+    return;
+  }
+  double centre[3] = { 0, 0, 0 };
+  vtkCell* cell = run.Hexes->GetCell(q.worstHex);
+  for (vtkIdType i = 0; i < cell->GetNumberOfPoints(); ++i)
+  {
+    double x[3];
+    run.Hexes->GetPoint(cell->GetPointId(i), x);
+    for (int c = 0; c < 3; ++c)
+    {
+      centre[c] += x[c] / cell->GetNumberOfPoints();
+    }
+  }
+  vtkWarningMacro("The hex mesh misses the quality checks: "
+    << q.inverted << " inverted hexes, scaled Jacobian mean " << q.scaledJacobian[1]
+    << " (check: >= 0.9), worst " << q.scaledJacobian[0] << " (check: >= 0.1); the worst hex, "
+    << q.worstHex << ", is at " << point(centre) << ".");
+}
+
+void vtkHexShellMesher::AssembleOutput(Run& run, vtkUnstructuredGrid* output)
+{
+  output->ShallowCopy(run.Hexes);
   vtkNew<vtkFieldData> fd;
-  fd->DeepCopy(hexes->GetFieldData());
-  for (int i = 0; i < times->GetNumberOfArrays(); ++i)
+  fd->DeepCopy(run.Hexes->GetFieldData());
+  const char* times[] = { "TimePolycubeMap", "TimeOffsetShell", "TimeShellTetMesh",
+    "TimeShellHarmonicField", "TimePolycubeQuadMesh", "TimeShellHexSweep" };
+  for (const char* name : times)
   {
-    fd->AddArray(times->GetAbstractArray(i));
+    hexshell::setFieldValue(fd, name, hexshell::fieldValue(run.Times, name));
   }
-  finishTimes();
-  hexshell::setFieldValue(fd, "TimeTotal", std::chrono::duration<double>(Clock::now() - t0).count());
-  hexshell::setFieldValue(fd, "Thickness", thickness);
+  hexshell::setFieldValue(fd, "TimeTotal",
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - run.Start).count());
+  hexshell::setFieldValue(fd, "Thickness", run.Thickness);
   hexshell::setFieldInt(fd, "NumberOfLayers", this->NumberOfLayers);
-  hexshell::setFieldInt(fd, "Genus", static_cast<int>(report.genus));
-  hexshell::setFieldId(fd, "NumberOfTetPoints", tetMesher->GetOutput()->GetNumberOfPoints());
-  hexshell::setFieldId(fd, "NumberOfTets", tetMesher->GetOutput()->GetNumberOfCells());
-  hexshell::setFieldId(fd, "HexesPerLayer", quadMesher->GetOutput()->GetNumberOfCells());
-  hexshell::setFieldId(fd, "NumberOfQuads", quadMesher->GetOutput()->GetNumberOfCells());
-  if (vtkDataArray* s = quadMesher->GetOutput()->GetFieldData()->GetArray("LatticeSpacing"))
+  hexshell::setFieldInt(fd, "Genus", run.Genus);
+  vtkPolyData* quads = run.QuadMesher->GetOutput();
+  hexshell::setFieldId(fd, "NumberOfTetPoints", run.TetMesher->GetOutput()->GetNumberOfPoints());
+  hexshell::setFieldId(fd, "NumberOfTets", run.TetMesher->GetOutput()->GetNumberOfCells());
+  hexshell::setFieldId(fd, "HexesPerLayer", quads->GetNumberOfCells());
+  hexshell::setFieldId(fd, "NumberOfQuads", quads->GetNumberOfCells());
+  const double s = hexshell::fieldValue(quads, "LatticeSpacing");
+  if (!std::isnan(s))
   {
-    hexshell::setFieldValue(fd, "LatticeSpacing", s->GetTuple1(0));
+    hexshell::setFieldValue(fd, "LatticeSpacing", s);
   }
-  hexshell::setFieldInt(fd, "InputPolycubeMapUsed", givenMap ? 1 : 0);
-  hexshell::setFieldInt(fd, "PolycubeCharts", !split && chartsArray ? static_cast<int>(chartsArray->GetTuple1(0)) : 0);
-  hexshell::setFieldInt(fd, "QuadMeshMethod", quadMesher->GetMethod());
-  hexshell::setFieldInt(fd, "LatticeRefinement", refinement);
-  hexshell::setFieldInt(fd, "QuadSmoothingIterations", quadMesher->GetSmoothingIterations());
-  hexshell::setFieldValue(fd, "VolumeError", volumeError);
+  const double charts = hexshell::fieldValue(run.Mapped, "NumberOfCharts");
+  hexshell::setFieldInt(fd, "InputPolycubeMapUsed", run.GivenMap ? 1 : 0);
+  hexshell::setFieldInt(
+    fd, "PolycubeCharts", !run.Split && !std::isnan(charts) ? static_cast<int>(charts) : 0);
+  hexshell::setFieldInt(fd, "QuadMeshMethod", run.QuadMesher->GetMethod());
+  hexshell::setFieldInt(fd, "LatticeRefinement", run.Refinement);
+  hexshell::setFieldInt(fd, "QuadSmoothingIterations", run.QuadMesher->GetSmoothingIterations());
+  hexshell::setFieldValue(fd, "VolumeError", run.VolumeError);
   output->SetFieldData(fd);
-  this->Internal->Shell = offset->GetOutput();
-  this->Internal->Tets = harmonic->GetOutput();
-  this->Internal->Quads = quadMesher->GetOutput();
-  this->SetProgressText(nullptr);
-  this->UpdateProgress(1.0);
-  return 1;
+  this->Internal->Shell = run.Offset->GetOutput();
+  this->Internal->Tets = run.Harmonic->GetOutput();
+  this->Internal->Quads = quads;
 }
 
 void vtkHexShellMesher::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Thickness: " << this->Thickness << "\n";
+  os << indent << "ThicknessUnits: "
+     << (this->ThicknessUnits == PERCENT_OF_DIAGONAL ? "PercentOfDiagonal" : "ModelUnits") << "\n";
+  os << indent << "AdaptiveThickness: " << (this->AdaptiveThickness ? "On" : "Off") << "\n";
+  os << indent << "MinimumThicknessRatio: " << this->MinimumThicknessRatio << "\n";
+  os << indent << "ThicknessArray: " << (this->ThicknessArray ? this->ThicknessArray : "(none)")
+     << "\n";
   os << indent << "NumberOfLayers: " << this->NumberOfLayers << "\n";
   os << indent << "TargetEdgeLength: " << this->TargetEdgeLength << "\n";
   os << indent << "TetTargetEdgeLength: " << this->TetTargetEdgeLength << "\n";

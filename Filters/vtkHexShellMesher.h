@@ -4,45 +4,41 @@
  * @class   vtkHexShellMesher
  * @brief   the whole hex shell pipeline in one filter: closed surface in, layered all-hex shell out
  *
- * vtkHexShellMesher runs the HexShell pipeline (DESIGN.md) on a closed surface M0 and a
- * signed thickness d, in this order (cheapest first, so that a surface without a valid
- * polycube fails fast): 1 vtkPolycubeMap (M0's polycube) -> 2 vtkPolycubeQuadMesher (regular
- * quad mesh of M0); 3 vtkOffsetShell (M1 at distance |d|, outward for d > 0, inward for
- * d < 0) -> 4 vtkShellTetMesher (tet mesh of the shell, M0 kept exactly) ->
- * 5 vtkShellHarmonicField (f = 0 on M0, 1 on M1); 6 vtkShellHexSweep (L layers of hexes
- * along the integral curves of grad f). It follows Han, Xia and He 2011.
+ * vtkHexShellMesher runs the steps of the HexShell pipeline (Han, Xia and He 2011) on a closed
+ * surface M0 and a signed thickness d, in the order of their numbers: 1 vtkOffsetShell (M1 at
+ * distance |d|: the cheap check of the thickness comes first, so a thickness that cannot work
+ * is refused in seconds), 2 vtkShellTetMesher (tets of the shell, M0 kept exactly),
+ * 3 vtkShellHarmonicField (f = 0 on M0, 1 on M1), 5 vtkPolycubeMap and 6 vtkPolycubeQuadMesher
+ * (a regular quad mesh of M0), 7 vtkShellHexSweep (L layers of hexes along the integral curves
+ * of grad f; step 4's curves are traced inside the sweep).
  *
- * Input: a vtkPolyData of triangles, closed, manifold, consistently oriented (inward-facing
- * input is reoriented). Output: the output of vtkShellHexSweep (VTK_HEXAHEDRON only, cell
- * data `Layer`, `QuadId`, point data `HarmonicField`, field data of the quality summary
- * `ScaledJacobianMin/Mean/Max`, `ConditionMin/Mean/Max`, `OddyMin/Mean/Max`,
- * `InvertedHexes`, `QuadsFarFromM0`, `UntangledVertices`, `InvertedHexesBeforeUntangling`;
- * the sweep's untangling is on), plus field data:
+ * Input: a vtkPolyData surface as any reader gives it: polygons are triangulated and
+ * coincident points merged; it must then be closed, manifold and consistently oriented
+ * (an inward-facing surface is reoriented).
+ *
+ * Output: vtkShellHexSweep's output (VTK_HEXAHEDRON only, cell data `Layer`, `QuadId`, point
+ * data `HarmonicField`, field data of the quality summary `ScaledJacobianMin/Mean/Max`,
+ * `ConditionMin/Mean/Max`, `OddyMin/Mean/Max`, `InvertedHexes`, `WorstHexId`), plus field data:
  * - `TimeOffsetShell`, `TimeShellTetMesh`, `TimeShellHarmonicField`, `TimePolycubeMap`,
  *   `TimePolycubeQuadMesh`, `TimeShellHexSweep`, `TimeTotal` (double, seconds, wall clock);
- * - `Thickness` (double, the signed d used, model units), `NumberOfLayers` (int),
- *   `Genus` (int, M0's), `NumberOfTetPoints`, `NumberOfTets`, `HexesPerLayer` (vtkIdType),
- *   `NumberOfQuads` (= HexesPerLayer), `LatticeSpacing` (double, the quad mesh's),
- *   `LatticeRefinement` (int k: the quad lattice spacing is the polycube's u / k),
- *   `QuadSmoothingIterations` (int, of the final quad mesh: vtkPolycubeQuadMesher's default
- *   10, times k on a refined lattice of a shape-following map, at most 100),
- *   `VolumeError` (double, |hex volume - shell volume| / shell volume),
- *   `InputPolycubeMapUsed` (int 1 when the input's own polycube map was used, see
- *   UseInputPolycubeMap), `PolycubeCharts` (int, the map's number of charts: 6 for the
- *   single cube, more where the map follows the shape; 0 if the given map does not say or
- *   there is no map), `QuadMeshMethod` (int, vtkPolycubeQuadMesher's Method of the quads:
- *   0 the polycube lattice, 1 the triangle split; see QuadMethod).
- * With the automatic quad size, step 2 and 6 are repeated on a finer lattice while the hexes'
- * volume is farther than MaximumVolumeError from the shell's (see there).
- * Progress runs over the six steps (each step's own progress is forwarded); an error of any
- * step is passed through with the step named ("Step 4 (ShellTetMesh) failed: ..."), and the
- * output is then empty.
+ * - `Thickness` (double, the signed nominal d used, model units), `NumberOfLayers`, `Genus`
+ *   (int, M0's), `NumberOfTetPoints`, `NumberOfTets`, `HexesPerLayer`, `NumberOfQuads`
+ *   (vtkIdType), `LatticeSpacing` (double), `LatticeRefinement` (int k: the quad spacing is
+ *   the lattice's u / k), `QuadSmoothingIterations` (int), `VolumeError` (double,
+ *   |hex volume - shell volume| / shell volume), `InputPolycubeMapUsed` (int 0/1),
+ *   `PolycubeCharts` (int: 6 for the single cube, 0 without a map), `QuadMeshMethod` (int:
+ *   0 polycube lattice, 1 triangle split), `QualityWarning` (int 1 when the mesh misses a
+ *   quality check: an inverted hex, mean scaled Jacobian under 0.9 or worst under 0.1).
  *
- * @warning Thickness 0 means automatic (1% of the bounding-box diagonal, outward); a
- * thickness too large for the model is rejected by vtkOffsetShell (its message suggests a
- * safe value). A surface whose automatic polycube map is not valid (the skull) is meshed
- * with triangle-split quads instead, with a warning (QuadMethod AUTOMATIC, the default), or
- * rejected at step 1 (POLYCUBE_ONLY).
+ * Progress rises once from 0 to 1 through the steps, with the step's name as progress text.
+ * An error of any step is passed on with the step named ("Step 2 (ShellTetMesh) failed: ...")
+ * and the output is then empty; so is an aborted run.
+ *
+ * @warning A thickness that no offset of M0 can have (see vtkOffsetShell's AdaptiveThickness)
+ * is refused at step 1. A surface without a valid polycube map, or whose lattice cannot be
+ * built, is meshed from triangle-split quads, with a warning that names the reason (QuadMethod
+ * AUTOMATIC), or refused (POLYCUBE_ONLY). A mesh that misses a quality check gets a one-line
+ * warning naming where its worst hex is.
  *
  * @sa vtkOffsetShell vtkShellTetMesher vtkShellHarmonicField vtkPolycubeMap
  * vtkPolycubeQuadMesher vtkShellHexSweep vtkHexShellMeshWriter
@@ -53,6 +49,8 @@
 #include "HexShellFiltersModule.h" // for export macro
 #include "vtkUnstructuredGridAlgorithm.h"
 
+#include <string> // for std::string
+
 class vtkPolyData;
 
 class HEXSHELLFILTERS_EXPORT vtkHexShellMesher : public vtkUnstructuredGridAlgorithm
@@ -62,10 +60,17 @@ public:
   vtkTypeMacro(vtkHexShellMesher, vtkUnstructuredGridAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  /// The units of Thickness (vtkOffsetShell's).
+  enum ThicknessUnitsType
+  {
+    PERCENT_OF_DIAGONAL = 0, ///< percent of M0's bounding-box diagonal
+    MODEL_UNITS = 1          ///< the units of M0's coordinates
+  };
+
   ///@{
   /**
-   * Signed shell thickness d in model units: > 0 the shell grows outward from M0, < 0
-   * inward. 0 = automatic: 1% of M0's bounding-box diagonal, outward. Default: 0.
+   * Signed shell thickness d: > 0 the shell grows outward from M0, < 0 inward; zero is an
+   * error. In ThicknessUnits. Default: 1 (with the default units: 1% of the diagonal, outward).
    */
   vtkSetMacro(Thickness, double);
   vtkGetMacro(Thickness, double);
@@ -73,7 +78,47 @@ public:
 
   ///@{
   /**
-   * Number of hex layers L, >= 1 (0 or negative: an error "zero layers"). Default: 3.
+   * The units of Thickness: PERCENT_OF_DIAGONAL (0) or MODEL_UNITS (1).
+   * Default: PERCENT_OF_DIAGONAL.
+   */
+  vtkSetClampMacro(ThicknessUnits, int, PERCENT_OF_DIAGONAL, MODEL_UNITS);
+  vtkGetMacro(ThicknessUnits, int);
+  void SetThicknessUnitsToPercentOfDiagonal() { this->SetThicknessUnits(PERCENT_OF_DIAGONAL); }
+  void SetThicknessUnitsToModelUnits() { this->SetThicknessUnits(MODEL_UNITS); }
+  ///@}
+
+  ///@{
+  /**
+   * Step 1's AdaptiveThickness: keep |d| wherever the shell fits, and reduce it smoothly only
+   * where the solid is thinner, or parts are closer, than 2|d|. Off: exactly |d| or a refusal
+   * that names where. Default: on.
+   */
+  vtkSetMacro(AdaptiveThickness, bool);
+  vtkGetMacro(AdaptiveThickness, bool);
+  vtkBooleanMacro(AdaptiveThickness, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Step 1's MinimumThicknessRatio, in (0, 1]: the adaptive thickness never goes below this
+   * fraction of |d|. Default: 0.25.
+   */
+  vtkSetClampMacro(MinimumThicknessRatio, double, 1e-3, 1.0);
+  vtkGetMacro(MinimumThicknessRatio, double);
+  ///@}
+
+  ///@{
+  /**
+   * Step 1's ThicknessArray: the name of a point-data array of M0 with a per-vertex thickness
+   * magnitude in model units (the side is Thickness's sign); empty: none. Default: empty.
+   */
+  vtkSetStringMacro(ThicknessArray);
+  vtkGetStringMacro(ThicknessArray);
+  ///@}
+
+  ///@{
+  /**
+   * Number of hex layers L, >= 1 (0 or less is an error). Default: 3.
    */
   vtkSetMacro(NumberOfLayers, int);
   vtkGetMacro(NumberOfLayers, int);
@@ -81,8 +126,7 @@ public:
 
   ///@{
   /**
-   * Target quad edge length on M0 in model units (vtkPolycubeQuadMesher's), >= 0;
-   * 0 = automatic. Default: 0.
+   * Target quad edge length on M0 in model units (step 6's), >= 0; 0 = automatic. Default: 0.
    */
   vtkSetClampMacro(TargetEdgeLength, double, 0.0, 1e300);
   vtkGetMacro(TargetEdgeLength, double);
@@ -90,8 +134,7 @@ public:
 
   ///@{
   /**
-   * Target tet edge length in model units (vtkShellTetMesher's), >= 0; 0 = automatic.
-   * Default: 0.
+   * Target tet edge length in model units (step 2's), >= 0; 0 = automatic. Default: 0.
    */
   vtkSetClampMacro(TetTargetEdgeLength, double, 0.0, 1e300);
   vtkGetMacro(TetTargetEdgeLength, double);
@@ -99,9 +142,8 @@ public:
 
   ///@{
   /**
-   * Seed columns of interior points across the shell before the tet mesher meshes it
-   * (vtkShellTetMesher's InteriorSeeds): without them, where M0's triangles are larger than
-   * the shell's thickness the tets span the shell. Default: true (on, as vtkShellTetMesher).
+   * Step 2's InteriorSeeds: columns of interior points across the shell, so that tets do not
+   * span the shell where M0's triangles are larger than its thickness. Default: on.
    */
   vtkSetMacro(InteriorSeeds, bool);
   vtkGetMacro(InteriorSeeds, bool);
@@ -110,11 +152,10 @@ public:
 
   ///@{
   /**
-   * Use the polycube map that the input carries, when it has one (point data
+   * Use the polycube map that the input carries (vtkPolycubeMap's output contract: point data
    * `PolycubeCoordinates`, cell data `ChartLabel`, field data `PolycubeLatticeSpacing` and
-   * `PolycubeValid` = 1: vtkPolycubeMap's output contract, e.g. vtkHexShellShapeSource's
-   * exact maps) instead of computing one (step 1 is then skipped; the input must face
-   * outward). Default: 1 (on).
+   * `PolycubeValid` = 1) instead of computing one (step 5 is then skipped; the input must face
+   * outward). Default: on.
    */
   vtkSetMacro(UseInputPolycubeMap, vtkTypeBool);
   vtkGetMacro(UseInputPolycubeMap, vtkTypeBool);
@@ -123,17 +164,13 @@ public:
 
   ///@{
   /**
-   * With the automatic quad size (TargetEdgeLength 0): the largest relative difference
-   * between the hexes' total volume and the shell's (its tet mesh's), in [0, 1]. The quads'
-   * bilinear faces are chords of the curved M0 and M1; when the automatic lattice is too
-   * coarse for the shell's thickness, it is refined (spacing u / k, k = 2, 3, ...; up to
-   * three refinements and 2e6 quads, and while each one cuts the error by a third) until the
-   * volume is within this tolerance. 0 = never
-   * refine. Default: 0.015 (a margin under the project's 2% target). A refined lattice of a
-   * shape-following map (more than 6 charts) gets k times the quad smoothing iterations (at
-   * most 100), so that the smoothing reaches as far on M0 as on the coarse lattice (fertility
-   * -1%: mean scaled Jacobian 0.896 -> 0.908); the single cube's stays at 10, as more
-   * smoothing pulls its quads over creases that cross its charts (fandisk -1% then inverts).
+   * With the automatic quad size: the largest relative difference between the hexes' volume
+   * and the shell's, in [0, 1]. The quads' faces are chords of the curved boundaries, so a
+   * lattice too coarse for a thin shell loses volume; it is refined (spacing u / k, up to three
+   * times, 2e6 quads, and while each refinement cuts the error by a third) until the volume is
+   * within this tolerance. A refined lattice of a map with more than six charts gets k times
+   * the quad smoothing (at most 100 iterations) so that the smoothing reaches as far on M0;
+   * the single cube's stays, since its charts cross creases. 0 = never refine. Default: 0.015.
    */
   vtkSetClampMacro(MaximumVolumeError, double, 0.0, 1.0);
   vtkGetMacro(MaximumVolumeError, double);
@@ -141,13 +178,9 @@ public:
 
   ///@{
   /**
-   * Step 1's vtkPolycubeMap::SqueezedAreaWeight, in [0, 100]: on a map that squeezes fins or
-   * limbs (the single cube of blub or of the armadillo, mean area distortion above 100), the
-   * area weight with which the distortion reduction evens out the areas first. Default: 0.5,
-   * not vtkPolycubeMap's 0.1: the shell needs the squeezed parts covered by quads of the size
-   * of the rest, or the hexes miss their volume. Blub +1% at 0.5: volume -1.37%, 0 inverted
-   * hexes at u/6; at 0.1 the lattice refines to u/10 and the sweep keeps 11 inverted hexes;
-   * without it (0) the hexes miss 19.8% of the volume.
+   * Step 5's SqueezedAreaWeight, in [0, 100]: on a map that squeezes thin parts (mean area
+   * distortion above 100), the weight with which the distortion reduction evens the areas out
+   * first, so that those parts get quads of the size of the rest. Default: 0.5.
    */
   vtkSetClampMacro(SqueezedAreaWeight, double, 0.0, 100.0);
   vtkGetMacro(SqueezedAreaWeight, double);
@@ -155,25 +188,19 @@ public:
 
   enum QuadMethods
   {
-    AUTOMATIC = 0,     ///< the polycube lattice; triangle-split quads where no valid map exists
-    POLYCUBE_ONLY = 1, ///< the polycube lattice, or fail at step 1
-    TRIANGLE_SPLIT = 2 ///< triangle-split quads, no polycube map (step 1 skipped)
+    AUTOMATIC = 0,     ///< the polycube lattice; triangle-split quads where it cannot be built
+    POLYCUBE_ONLY = 1, ///< the polycube lattice, or fail
+    TRIANGLE_SPLIT = 2 ///< triangle-split quads, no polycube map (step 5 skipped)
   };
 
   ///@{
   /**
-   * Where the quads come from. AUTOMATIC (0): step 1's polycube map and its lattice (the
-   * method, every vertex regular but at polycube corners); where step 1 finds no valid map,
-   * a warning names the reason and the quads are vtkPolycubeQuadMesher's TRIANGLE_SPLIT ones
-   * (M0's triangles paired into quads where the pair makes a good one, the rest split in
-   * three, smoothed on M0): the hexes are conforming like the lattice's, but about one vertex
-   * in eight is irregular on scanned models and the quality follows M0's triangles (skull
-   * +1%, whose 99-chart labeling has no valid map: mean scaled Jacobian 0.82; forced on the
-   * bunny 0.876 where the lattice gives 0.952, on bob 0.992 where it gives 0.971).
-   * POLYCUBE_ONLY (1): the polycube lattice or a failure at step 1. TRIANGLE_SPLIT (2): the
-   * split quads on any surface (step 1 skipped). With the automatic quad size, split quads
-   * are refined k x k like the lattice (see
-   * MaximumVolumeError). Default: AUTOMATIC.
+   * Where the quads come from. AUTOMATIC: the polycube lattice (every vertex regular but at
+   * polycube corners), and where steps 5-6 cannot give one (no valid map, or a lattice that
+   * cannot be built), a warning naming why and vtkPolycubeQuadMesher's TRIANGLE_SPLIT quads
+   * (conforming hexes, but irregular vertices and a quality that follows M0's triangles).
+   * POLYCUBE_ONLY: the lattice or a failure. TRIANGLE_SPLIT: always the split quads.
+   * Default: AUTOMATIC.
    */
   vtkSetClampMacro(QuadMethod, int, AUTOMATIC, TRIANGLE_SPLIT);
   vtkGetMacro(QuadMethod, int);
@@ -191,7 +218,11 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  double Thickness = 0.0;
+  double Thickness = 1.0;
+  int ThicknessUnits = PERCENT_OF_DIAGONAL;
+  bool AdaptiveThickness = true;
+  double MinimumThicknessRatio = 0.25;
+  char* ThicknessArray = nullptr;
   int NumberOfLayers = 3;
   double TargetEdgeLength = 0.0;
   double TetTargetEdgeLength = 0.0;
@@ -206,6 +237,19 @@ private:
   void operator=(const vtkHexShellMesher&) = delete;
   struct Internals;
   Internals* Internal;
+
+  // The phases of RequestData; each returns false where its step failed or the run was aborted.
+  struct Run;
+  bool CheckInput(Run& run, vtkPolyData* input);
+  bool RunOffsetShell(Run& run);
+  bool RunTetMesh(Run& run);
+  bool RunHarmonicField(Run& run);
+  bool RunPolycubeMap(Run& run, vtkPolyData* input);
+  bool RunQuadMesh(Run& run);
+  bool RunSweep(Run& run);
+  void FallBackToSplitQuads(Run& run, int step, const char* what, const std::string& why);
+  void WarnAboutQuality(Run& run);
+  void AssembleOutput(Run& run, vtkUnstructuredGrid* output);
 };
 
 #endif

@@ -309,6 +309,7 @@ int main(int argc, char* argv[])
       hexshell::ErrorCatcher errors;
       errors.attach(mesher);
       mesher->SetInputData(surface);
+      mesher->SetThicknessUnitsToModelUnits();
       mesher->SetThickness(d);
       mesher->SetNumberOfLayers(layers);
       mesher->SetQuadMethod(quadMethod);

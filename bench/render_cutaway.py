@@ -30,7 +30,7 @@ else:
 src.UpdatePipeline()
 b = src.GetDataInformation().GetBounds()
 diag = ((b[1] - b[0]) ** 2 + (b[3] - b[2]) ** 2 + (b[5] - b[4]) ** 2) ** 0.5
-mesh = HexShellMesh(Input=src, Thickness=0.01 * percent * diag, NumberOfLayers=3)
+mesh = HexShellMesh(Input=src, Thickness=percent, NumberOfLayers=3)
 mesh.UpdatePipeline()
 n = mesh.GetDataInformation().GetNumberOfCells()
 if n == 0:

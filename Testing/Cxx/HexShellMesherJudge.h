@@ -44,6 +44,7 @@ inline bool judgeHexShellMesher(vtkPolyData* surface, const std::string& name, d
   }
   vtkNew<vtkHexShellMesher> mesher;
   mesher->SetInputData(surface);
+  mesher->SetThicknessUnitsToModelUnits();
   mesher->SetThickness(sign * 0.01 * rep.diagonal);
   mesher->SetNumberOfLayers(3);
   mesher->SetQuadMethod(quadMethod);

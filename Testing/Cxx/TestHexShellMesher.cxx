@@ -62,6 +62,7 @@ int TestHexShellMesher(int, char*[])
       vtkHexShellMesher::TRIANGLE_SPLIT, MIN_SPLIT_MEAN);
     vtkNew<vtkHexShellMesher> mesher;
     mesher->SetInputConnection(torus->GetOutputPort());
+    mesher->SetThicknessUnitsToModelUnits();
     mesher->SetThickness(0.01 * torus->GetOutput()->GetLength());
     mesher->SetQuadMethod(vtkHexShellMesher::TRIANGLE_SPLIT);
     mesher->Update();

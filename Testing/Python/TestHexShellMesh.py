@@ -16,14 +16,15 @@ printed = {}
 for line in str(mesh.GetClientSideObject()).splitlines():
     key, _, value = line.strip().partition(": ")
     printed[key] = value
-for name in ("Thickness", "NumberOfLayers", "TargetEdgeLength", "TetTargetEdgeLength"):
+for name in ("Thickness", "NumberOfLayers", "TargetEdgeLength", "TetTargetEdgeLength",
+             "MinimumThicknessRatio"):
     T.check_near("default %s" % name, float(mesh.GetProperty(name).SMProperty.GetElement(0)),
                  float(printed.get(name, "nan")), 1e-12)
 
 torus.UpdatePipeline()
 b = torus.GetDataInformation().GetBounds()
 diag = ((b[1] - b[0]) ** 2 + (b[3] - b[2]) ** 2 + (b[5] - b[4]) ** 2) ** 0.5
-mesh.Thickness = -0.01 * diag
+mesh.Thickness = -1.0  # percent of the diagonal (ThicknessUnits' default)
 mesh.NumberOfLayers = 2
 mesh.UpdatePipeline()
 out = servermanager.Fetch(mesh)
@@ -37,6 +38,8 @@ T.check_near("InvertedHexes", fd.GetArray("InvertedHexes").GetTuple1(0), 0, 0)
 T.check_range("ScaledJacobianMean", fd.GetArray("ScaledJacobianMean").GetTuple1(0), 0.9, 1.0)
 T.check_near("Genus", fd.GetArray("Genus").GetTuple1(0), 1, 0)
 T.check_near("HexesPerLayer", fd.GetArray("HexesPerLayer").GetTuple1(0), n / 2, 0)
+T.check_near("Thickness used (model units)", fd.GetArray("Thickness").GetTuple1(0), -0.01 * diag,
+             1e-12 * diag)
 for a in ("TimeOffsetShell", "TimeShellTetMesh", "TimeShellHarmonicField", "TimePolycubeMap",
           "TimePolycubeQuadMesh", "TimeShellHexSweep", "TimeTotal"):
     T.check("field data %s" % a, fd.GetArray(a) is not None and fd.GetArray(a).GetTuple1(0) >= 0)
