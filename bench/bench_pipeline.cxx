@@ -19,7 +19,7 @@
 // DoubleBoxTorus with their exact polycube maps) with both signs. A model name "shape:NAME"
 // is a generated shape. A failure is one row naming the step and its reason; the run goes on.
 // --quads sets vtkHexShellMesher's QuadMethod (default auto: the polycube lattice, split
-// triangles where step 1 finds no valid map); the "quad lattice" column says "u/k" for the
+// triangles where step 5 finds no valid map); the "quad lattice" column says "u/k" for the
 // lattice and "split k" for the split triangles. Selects the STDThread SMP back-end unless
 // VTK_SMP_BACKEND_IN_USE is set.
 #include "HexShellErrorCatcher.h"
@@ -285,8 +285,9 @@ int main(int argc, char* argv[])
       ++failedRows;
       continue;
     }
-    std::string
-      polycubeFailure; // steps 1-2 do not depend on d: a failure there holds for both signs
+    // Steps 5-6 (polycube map, quad mesh) do not depend on d: a failure there holds for both
+    // signs.
+    std::string polycubeFailure;
     for (double sign : { 1.0, -1.0 })
     {
       if (sign > 0 && inwardOnly && !bothSigns)
@@ -299,7 +300,7 @@ int main(int argc, char* argv[])
       if (!polycubeFailure.empty())
       {
         failed << "| " << m << " | " << rep.genus << " | " << dText << " | " << polycubeFailure
-               << " (as for +; not run again: steps 1-2 do not depend on d) | - |\n";
+               << " (as for +; not run again: steps 5-6 do not depend on d) | - |\n";
         ++failures;
         ++failedRows;
         continue;
@@ -331,7 +332,7 @@ int main(int argc, char* argv[])
         }
         failed << "| " << m << " | " << rep.genus << " | " << dText << " | " << where << " | "
                << cell(reason, 240) << " | " << fmt(wall, 2) << " |\n";
-        if (where.rfind("Step 1 ", 0) == 0 || where.rfind("Step 2 ", 0) == 0)
+        if (where.rfind("Step 5 ", 0) == 0 || where.rfind("Step 6 ", 0) == 0)
         {
           polycubeFailure = where + " | " + cell(reason, 120);
         }
