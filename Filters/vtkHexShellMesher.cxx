@@ -288,6 +288,7 @@ int vtkHexShellMesher::RequestData(
   monitor.Attach(offset);
   offset->SetInputData(m0);
   offset->SetThickness(thickness);
+  offset->SetThicknessUnitsToModelUnits();
   offset->Update();
   hexshell::setFieldValue(times, "TimeOffsetShell", elapsed());
   if (failed(3, "OffsetShell", offset->GetOutput(), ""))

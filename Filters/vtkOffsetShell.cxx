@@ -892,6 +892,7 @@ int vtkOffsetShell::RequestData(
     : nullptr;
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   output->Initialize();
+  this->ThicknessUsed = 0.0;
   this->MaximumDeviation = 0.0;
   this->MeanDeviation = 0.0;
   this->NumberOfOffsetTriangles = 0;
@@ -937,14 +938,13 @@ int vtkOffsetShell::RequestData(
 
   Surface m1, fine;
   double h = 0.0;
-  // The thickness used, in model units (ThicknessMode picks Thickness or a fraction of M0's
-  // bounding-box diagonal).
-  const bool relative = this->ThicknessMode == static_cast<int>(ThicknessModeType::Relative);
-  const double thickness = relative ? this->RelativeThickness * rep0.diagonal : this->Thickness;
-  // How to suggest another thickness in an error message: in the property the user set.
+  // The thickness used, in model units.
+  const bool percent = this->ThicknessUnits == static_cast<int>(ThicknessUnitsType::PercentOfDiagonal);
+  const double thickness = percent ? 0.01 * this->Thickness * rep0.diagonal : this->Thickness;
+  // How to suggest another thickness in an error message: in the units the user set.
   auto suggest = [&](double value) {
-    return relative ? "RelativeThickness = " + num(value / rep0.diagonal)
-                    : "Thickness = " + num(value);
+    return percent ? "Thickness = " + num(100.0 * value / rep0.diagonal) + " (percent of the diagonal)"
+                   : "Thickness = " + num(value);
   };
   std::function<bool()> retry;
   const bool given = second != nullptr;
@@ -976,14 +976,13 @@ int vtkOffsetShell::RequestData(
     const double d = thickness;
     if (!std::isfinite(d) || d == 0.0)
     {
-      vtkErrorMacro(<< (relative ? "RelativeThickness is " + num(this->RelativeThickness) +
-                            " (a thickness of " + num(d) + ")"
-                                 : "Thickness is " + num(d))
-                    << ": give a non-zero thickness in model units (negative grows the shell "
-                       "inward, positive outward; for example "
-                    << num(-0.01 * rep0.diagonal) << ", 1% of the bounding-box diagonal).");
+      vtkErrorMacro(<< "Thickness is " << num(this->Thickness)
+                    << (percent ? " percent of the diagonal" : " model units")
+                    << ": give a non-zero thickness (negative grows the shell inward, positive "
+                       "outward; for example Thickness = 1 with ThicknessUnits PercentOfDiagonal).");
       return 0;
     }
+    this->ThicknessUsed = d;
     const double ad = std::abs(d);
     // Phase 1: the grid.
     h = this->SampleSpacing > 0 ? this->SampleSpacing : 0.5 * ad;
@@ -1294,11 +1293,11 @@ void vtkOffsetShell::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Thickness: " << this->Thickness << "\n";
-  os << indent << "ThicknessMode: "
-     << (this->ThicknessMode == static_cast<int>(ThicknessModeType::Relative) ? "Relative"
-                                                                               : "Absolute")
+  os << indent << "ThicknessUnits: "
+     << (this->ThicknessUnits == static_cast<int>(ThicknessUnitsType::ModelUnits) ? "ModelUnits"
+                                                                                   : "PercentOfDiagonal")
      << "\n";
-  os << indent << "RelativeThickness: " << this->RelativeThickness << "\n";
+  os << indent << "ThicknessUsed: " << this->ThicknessUsed << "\n";
   os << indent << "SampleSpacing: " << this->SampleSpacing << "\n";
   os << indent << "MaximumNumberOfVoxels: " << this->MaximumNumberOfVoxels << "\n";
   os << indent << "MaximumDeviation: " << this->MaximumDeviation << "\n";

@@ -20,7 +20,7 @@
  *   inside a sphere). It must be a closed, manifold triangle surface with M0's number of
  *   components and Euler characteristic (so M0's genus), disjoint from M0 (no triangle pair
  *   intersects, every vertex at a positive distance) and nested with it (one inside the
- *   other). Thickness, ThicknessMode, RelativeThickness and SampleSpacing are then unused.
+ *   other). Thickness, ThicknessUnits and SampleSpacing are then unused.
  *
  * Output: one vtkPolyData of triangles: M0's triangles first (the input triangulation, in the
  * input order; if the input needed no triangulation and has no duplicate or unused points,
@@ -81,20 +81,17 @@ public:
   vtkTypeMacro(vtkOffsetShell, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /// How the thickness is given: Absolute = Thickness in model units; Relative =
-  /// RelativeThickness times the bounding-box diagonal of M0 (the same relative shell on any
-  /// model).
-  enum class ThicknessModeType : int
+  /// How Thickness is given.
+  enum class ThicknessUnitsType : int
   {
-    Absolute = 0,
-    Relative = 1
+    PercentOfDiagonal = 0, ///< percent of M0's bounding-box diagonal
+    ModelUnits = 1         ///< the units of M0's coordinates
   };
 
   ///@{
   /**
-   * Signed thickness of the shell, in model units: negative grows the shell into the solid
-   * that M0 bounds, positive outward. Zero is an error. Used when ThicknessMode is Absolute.
-   * Default: -0.01.
+   * Signed thickness d of the shell: negative grows the shell into the solid that M0 bounds,
+   * positive outward. In ThicknessUnits. Zero or non-finite is an error. Default: 1.0.
    */
   vtkSetMacro(Thickness, double);
   vtkGetMacro(Thickness, double);
@@ -102,31 +99,28 @@ public:
 
   ///@{
   /**
-   * How the thickness is given: 0 = Absolute (Thickness, model units), 1 = Relative
-   * (RelativeThickness times M0's bounding-box diagonal). Relative suits interactive use: a
-   * model-independent default (-1% of the diagonal), where an absolute -0.01 is razor thin on a
-   * large model and TetGen then needs minutes. The field data `Thickness` always holds the
-   * thickness used, in model units. Default: 0 (Absolute).
+   * Units of Thickness: 0 = PercentOfDiagonal (percent of M0's bounding-box diagonal),
+   * 1 = ModelUnits. Default: 0, so the default shell is 1% of the diagonal outward.
    */
-  vtkSetClampMacro(ThicknessMode, int, 0, 1);
-  vtkGetMacro(ThicknessMode, int);
-  void SetThicknessMode(ThicknessModeType m) { this->SetThicknessMode(static_cast<int>(m)); }
-  void SetThicknessModeToAbsolute() { this->SetThicknessMode(ThicknessModeType::Absolute); }
-  void SetThicknessModeToRelative() { this->SetThicknessMode(ThicknessModeType::Relative); }
+  vtkSetClampMacro(ThicknessUnits, int, 0, 1);
+  vtkGetMacro(ThicknessUnits, int);
+  void SetThicknessUnits(ThicknessUnitsType u) { this->SetThicknessUnits(static_cast<int>(u)); }
+  void SetThicknessUnitsToPercentOfDiagonal()
+  {
+    this->SetThicknessUnits(ThicknessUnitsType::PercentOfDiagonal);
+  }
+  void SetThicknessUnitsToModelUnits() { this->SetThicknessUnits(ThicknessUnitsType::ModelUnits); }
   ///@}
+
+  /**
+   * After an update: the signed nominal thickness d used, in model units (Thickness converted
+   * by ThicknessUnits); 0 before an update or when the thickness was invalid.
+   */
+  vtkGetMacro(ThicknessUsed, double);
 
   ///@{
   /**
-   * Signed thickness as a fraction of M0's bounding-box diagonal (-0.01 = 1% inward), in
-   * [-1, 1]. Used when ThicknessMode is Relative; zero is then an error. Default: -0.01.
-   */
-  vtkSetClampMacro(RelativeThickness, double, -1.0, 1.0);
-  vtkGetMacro(RelativeThickness, double);
-  ///@}
-
-  ///@{
-  /**
-   * Spacing of the distance grid, in model units, >= 0. 0 = automatic: |Thickness| / 2, enlarged
+   * Spacing of the distance grid, in model units, >= 0. 0 = automatic: |d| / 2, enlarged
    * if the grid would exceed MaximumNumberOfVoxels. Smaller spacings resolve thinner features
    * of the offset and give more triangles on M1. Default: 0.
    */
@@ -137,7 +131,7 @@ public:
   ///@{
   /**
    * Largest number of voxels of the distance grid, in [1e4, 1e9]. An automatic spacing is
-   * enlarged to respect it (an error if it must exceed |Thickness|); an explicit SampleSpacing
+   * enlarged to respect it (an error if it must exceed |d|); an explicit SampleSpacing
    * that exceeds it is an error. Default: 2e7 (about 160 MB of doubles).
    */
   vtkSetClampMacro(MaximumNumberOfVoxels, double, 1e4, 1e9);
@@ -172,12 +166,12 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  double Thickness = -0.01;
-  int ThicknessMode = 0;
-  double RelativeThickness = -0.01;
+  double Thickness = 1.0;
+  int ThicknessUnits = 0;
   double SampleSpacing = 0.0;
   double MaximumNumberOfVoxels = 2e7;
 
+  double ThicknessUsed = 0.0;
   double MaximumDeviation = 0.0;
   double MeanDeviation = 0.0;
   vtkIdType NumberOfOffsetTriangles = 0;

@@ -65,6 +65,7 @@ int main(int argc, char* argv[])
       vtkNew<vtkOffsetShell> f;
       f->SetInputData(m0);
       f->SetThickness(d);
+      f->SetThicknessUnitsToModelUnits();
       vtkNew<vtkTimerLog> t;
       t->StartTimer();
       f->Update();

@@ -421,6 +421,7 @@ int main(int argc, char* argv[])
       vtkNew<vtkOffsetShell> offset;
       offset->SetInputData(m0);
       offset->SetThickness(d);
+      offset->SetThicknessUnitsToModelUnits();
       offset->Update();
       vtkPolyData* shell = offset->GetOutput();
       if (shell->GetNumberOfCells() == 0)

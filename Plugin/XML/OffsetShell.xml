@@ -49,48 +49,35 @@
         </Documentation>
       </InputProperty>
       <DoubleVectorProperty name="Thickness" label="Thickness" command="SetThickness"
-          number_of_elements="1" default_values="-0.01">
-        <Hints>
-          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
-              property="ThicknessMode" value="0"/>
-        </Hints>
+          number_of_elements="1" default_values="1.0">
         <Documentation>
-          Signed thickness of the shell in model units: negative grows the shell into the
-          solid, positive outward. Zero is an error. Used when Thickness Mode is Absolute.
-          Default: -0.01.
+          Signed thickness of the shell in Thickness Units: negative grows the shell into the
+          solid, positive outward. Zero is an error. Default: 1 (percent of the diagonal).
         </Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="ThicknessMode" label="Thickness Mode" command="SetThicknessMode"
+      <IntVectorProperty name="ThicknessUnits" label="Thickness Units" command="SetThicknessUnits"
           number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
-          <Entry value="0" text="Absolute"/>
-          <Entry value="1" text="Relative"/>
+          <Entry value="0" text="PercentOfDiagonal"/>
+          <Entry value="1" text="ModelUnits"/>
         </EnumerationDomain>
         <Documentation>
-          How the thickness is given: Absolute = Thickness in model units; Relative = Relative
-          Thickness times the input's bounding-box diagonal (the same relative shell on any
-          model; an absolute -0.01 is razor thin on a large model and TetGen then needs
-          minutes). The output's field data Thickness holds the thickness used in model units.
-          Default: Absolute.
+          Units of Thickness: percent of the input's bounding-box diagonal (the same relative
+          shell on any model) or model units. Default: PercentOfDiagonal.
         </Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="RelativeThickness" label="Relative Thickness"
-          command="SetRelativeThickness" number_of_elements="1" default_values="-0.01">
-        <DoubleRangeDomain name="range" min="-1" max="1"/>
-        <Hints>
-          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
-              property="ThicknessMode" value="1"/>
-        </Hints>
+      <DoubleVectorProperty name="ThicknessUsed" label="Thickness Used" command="GetThicknessUsed"
+          information_only="1">
+        <SimpleDoubleInformationHelper/>
         <Documentation>
-          Signed thickness as a fraction of the input's bounding-box diagonal (-0.01 = 1%
-          inward), used when Thickness Mode is Relative; zero is then an error. Default: -0.01.
+          Read only: the signed thickness of the last run in model units (0 before a run).
         </Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="SampleSpacing" label="Sample Spacing" command="SetSampleSpacing"
           number_of_elements="1" default_values="0" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>
-          Spacing of the distance grid in model units; 0 = automatic (|Thickness| / 2,
+          Spacing of the distance grid in model units; 0 = automatic (half the thickness,
           enlarged to respect Maximum Number Of Voxels). Default: 0.
         </Documentation>
       </DoubleVectorProperty>
@@ -105,9 +92,9 @@
         </Documentation>
       </DoubleVectorProperty>
       <PropertyGroup label="Thickness">
-        <Property name="ThicknessMode"/>
         <Property name="Thickness"/>
-        <Property name="RelativeThickness"/>
+        <Property name="ThicknessUnits"/>
+        <Property name="ThicknessUsed"/>
       </PropertyGroup>
       <PropertyGroup label="Sampling">
         <Property name="SampleSpacing"/>

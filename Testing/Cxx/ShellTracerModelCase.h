@@ -57,6 +57,7 @@ inline int runTracerModelCase(const std::string& name, double fraction)
   vtkNew<vtkOffsetShell> offset;
   offset->SetInputData(surface);
   offset->SetThickness(fraction * diag);
+  offset->SetThicknessUnitsToModelUnits();
   vtkNew<vtkShellTetMesher> tets;
   tets->SetInputConnection(offset->GetOutputPort());
   vtkNew<vtkShellHarmonicField> harmonic;

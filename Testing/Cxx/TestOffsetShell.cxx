@@ -39,6 +39,7 @@ bool sphereCase(double d)
   vtkNew<vtkOffsetShell> f;
   f->SetInputData(in);
   f->SetThickness(d);
+  f->SetThicknessUnitsToModelUnits();
   f->Update();
   vtkPolyData* out = f->GetOutput();
   const std::string tag = "sphere d=" + std::to_string(d) + ": ";
@@ -110,10 +111,10 @@ bool sphereCase(double d)
 }
 }
 
-/// ThicknessMode Relative: the thickness used is RelativeThickness times M0's bounding-box
-/// diagonal (the field data Thickness says so, in model units); Thickness is ignored; zero is
-/// an error with an empty output.
-bool relativeCase()
+/// ThicknessUnits PercentOfDiagonal (the default): the thickness used is Thickness percent of
+/// M0's bounding-box diagonal (the field data Thickness and ThicknessUsed say so, in model
+/// units); zero is an error with an empty output; ModelUnits takes Thickness as it is.
+bool unitsCase()
 {
   vtkNew<vtkSphereSource> sphere;
   sphere->SetRadius(2.0);
@@ -126,31 +127,31 @@ bool relativeCase()
     (b[5] - b[4]) * (b[5] - b[4]));
   vtkNew<vtkOffsetShell> f;
   f->SetInputData(sphere->GetOutput());
-  f->SetThickness(-0.5); // ignored in relative mode
-  f->SetThicknessModeToRelative();
-  f->SetRelativeThickness(-0.02);
+  f->SetThickness(-2.0);
   f->Update();
   vtkPolyData* out = f->GetOutput();
-  bool ok = check("relative: non-empty output", out->GetNumberOfCells() > 0);
-  ok &= checkNear("relative: field Thickness = -0.02 * diagonal", fieldValue(out, "Thickness"),
+  bool ok = check("percent: non-empty output", out->GetNumberOfCells() > 0);
+  ok &= checkNear("percent: field Thickness = -0.02 * diagonal", fieldValue(out, "Thickness"),
     -0.02 * diag, 1e-12 * diag);
-  ok &= checkRange("relative: OffsetDeviationMaximum", f->GetMaximumDeviation(), 0.0, 0.1);
-  f->SetRelativeThickness(0.0);
+  ok &= checkNear("percent: ThicknessUsed = -0.02 * diagonal", f->GetThicknessUsed(), -0.02 * diag,
+    1e-12 * diag);
+  ok &= checkRange("percent: OffsetDeviationMaximum", f->GetMaximumDeviation(), 0.0, 0.1);
+  f->SetThickness(0.0);
   f->Update();
-  ok &= check("relative: zero RelativeThickness gives an empty output",
-    f->GetOutput()->GetNumberOfCells() == 0);
-  f->SetThicknessModeToAbsolute();
+  ok &= check("percent: zero Thickness gives an empty output", f->GetOutput()->GetNumberOfCells() == 0);
+  ok &= checkNear("percent: zero Thickness: ThicknessUsed 0", f->GetThicknessUsed(), 0, 0);
+  f->SetThicknessUnitsToModelUnits();
   f->SetThickness(-0.1);
   f->Update();
-  ok &=
-    checkNear("absolute again: field Thickness", fieldValue(f->GetOutput(), "Thickness"), -0.1, 0);
+  ok &= checkNear("model units: field Thickness", fieldValue(f->GetOutput(), "Thickness"), -0.1, 0);
+  ok &= checkNear("model units: ThicknessUsed", f->GetThicknessUsed(), -0.1, 0);
   return ok;
 }
 
 int TestOffsetShell(int, char*[])
 {
   bool ok = true;
-  ok &= relativeCase();
+  ok &= unitsCase();
   ok &= sphereCase(-0.05);
   ok &= sphereCase(0.05);
   ok &= sphereCase(-0.3);
@@ -168,13 +169,10 @@ int TestOffsetShell(int, char*[])
       std::smatch m;
       return std::regex_search(xml, m, re) ? std::stod(m[1]) : std::nan("");
     };
-    ok &= checkNear("default Thickness", f->GetThickness(), -0.01, 0);
+    ok &= checkNear("default Thickness", f->GetThickness(), 1.0, 0);
     ok &= checkNear("XML Thickness default", xmlDefault("Thickness"), f->GetThickness(), 0);
-    ok &= checkNear("default ThicknessMode (Absolute)", f->GetThicknessMode(), 0, 0);
-    ok &= checkNear("default RelativeThickness", f->GetRelativeThickness(), -0.01, 0);
-    ok &= checkNear("XML ThicknessMode default", xmlDefault("ThicknessMode"), f->GetThicknessMode(), 0);
-    ok &= checkNear("XML RelativeThickness default", xmlDefault("RelativeThickness"),
-      f->GetRelativeThickness(), 0);
+    ok &= checkNear("default ThicknessUnits (PercentOfDiagonal)", f->GetThicknessUnits(), 0, 0);
+    ok &= checkNear("XML ThicknessUnits default", xmlDefault("ThicknessUnits"), f->GetThicknessUnits(), 0);
     ok &= checkNear("XML SampleSpacing default", xmlDefault("SampleSpacing"), f->GetSampleSpacing(), 0);
     ok &= checkNear("XML MaximumNumberOfVoxels default", xmlDefault("MaximumNumberOfVoxels"),
       f->GetMaximumNumberOfVoxels(), 0);

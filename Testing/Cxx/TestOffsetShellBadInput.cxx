@@ -81,6 +81,7 @@ bool expectError(const std::string& what, vtkPolyData* in, double d, std::vector
     f->SetSecondSurfaceData(second);
   }
   f->SetThickness(d);
+  f->SetThicknessUnitsToModelUnits();
   f->Update();
   bool ok = check(what + ": an error is reported", errors->Count > 0);
   ok &= checkNear(what + ": output cells", double(f->GetOutput()->GetNumberOfCells()), 0, 0);

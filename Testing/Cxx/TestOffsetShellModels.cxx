@@ -84,6 +84,7 @@ int TestOffsetShellModels(int, char*[])
         bad->AddObserver(vtkCommand::ErrorEvent, errors);
         bad->SetInputData(in);
         bad->SetThickness(d);
+        bad->SetThicknessUnitsToModelUnits();
         vtkNew<vtkTimerLog> refusal;
         refusal->StartTimer();
         const std::clock_t c0 = std::clock();
@@ -100,6 +101,7 @@ int TestOffsetShellModels(int, char*[])
       vtkNew<vtkOffsetShell> f;
       f->SetInputData(in);
       f->SetThickness(d);
+      f->SetThicknessUnitsToModelUnits();
       vtkNew<vtkTimerLog> timer;
       timer->StartTimer();
       const std::clock_t c1 = std::clock();

@@ -39,6 +39,7 @@ bool sharpCase(int shape, double percent, int genus, double exactVolume = 0.0)
   vtkNew<vtkOffsetShell> f;
   f->SetInputData(src->GetOutput());
   f->SetThickness(d);
+  f->SetThicknessUnitsToModelUnits();
   f->Update();
   vtkPolyData* out = f->GetOutput();
   const std::string tag = "shape " + std::to_string(shape) + " d=" + std::to_string(d) + ": ";

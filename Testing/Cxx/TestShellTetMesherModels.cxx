@@ -99,6 +99,7 @@ int TestShellTetMesherModels(int, char*[])
   vtkNew<vtkOffsetShell> offset;
   offset->SetInputData(m0);
   offset->SetThickness(d);
+  offset->SetThicknessUnitsToModelUnits();
   offset->Update();
   vtkPolyData* shell = offset->GetOutput();
   ok &= check("offset shell", shell->GetNumberOfCells() > m0->GetNumberOfCells());
@@ -251,6 +252,7 @@ int TestShellTetMesherModels(int, char*[])
   fandiskOffset->SetThickness(0.01 *
     std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
       (b[5] - b[4]) * (b[5] - b[4])));
+  fandiskOffset->SetThicknessUnitsToModelUnits();
   vtkNew<vtkShellTetMesher> fandiskMesher;
   fandiskMesher->SetInputConnection(fandiskOffset->GetOutputPort());
   fandiskMesher->Update();

@@ -14,25 +14,29 @@ T.load_plugin(globals())
 # XML file with the C++ getters (the client-side object is not Python-wrapped here).
 s = Sphere(Radius=1.0, ThetaResolution=48, PhiResolution=48)
 f = OffsetShell(Input=s)
-T.check_near("Thickness default", f.Thickness, -0.01, 0)
+T.check_near("Thickness default", f.Thickness, 1.0, 0)
 T.check_near("SampleSpacing default", f.SampleSpacing, 0.0, 0)
 T.check_near("MaximumNumberOfVoxels default", f.MaximumNumberOfVoxels, 2e7, 0)
-T.check("ThicknessMode default Absolute (%r)" % f.ThicknessMode, f.ThicknessMode == "Absolute")
-T.check_near("RelativeThickness default", f.RelativeThickness, -0.01, 0)
+T.check("ThicknessUnits default PercentOfDiagonal (%r)" % f.ThicknessUnits,
+        f.ThicknessUnits == "PercentOfDiagonal")
 
-# Relative mode: -2% of the diagonal of a radius-10 sphere, whatever Thickness says.
+# Percent of the diagonal: -2% of the diagonal of a radius-10 sphere; ThicknessUsed reads it back.
 big = Sphere(Radius=10.0, ThetaResolution=32, PhiResolution=32)
 big.UpdatePipeline()
 bb = big.GetDataInformation().GetBounds()
 big_diag = math.sqrt(sum((bb[2 * i + 1] - bb[2 * i]) ** 2 for i in range(3)))
-rel = OffsetShell(Input=big, ThicknessMode="Relative", RelativeThickness=-0.02)
+rel = OffsetShell(Input=big, Thickness=-2.0)
 rel.UpdatePipeline()
 rel_out = servermanager.Fetch(rel)
-T.check_near("relative mode: field Thickness = -0.02 * diagonal",
+T.check_near("percent: field Thickness = -0.02 * diagonal",
              rel_out.GetFieldData().GetArray("Thickness").GetValue(0), -0.02 * big_diag,
+             1e-12 * big_diag)
+rel.UpdatePropertyInformation()
+T.check_near("percent: ThicknessUsed = -0.02 * diagonal", rel.GetPropertyValue("ThicknessUsed"), -0.02 * big_diag,
              1e-12 * big_diag)
 
 # Smoke + analytic: a sphere of radius 1 offset by -0.1 gives radii in [rIn - 0.1, 0.9].
+f.ThicknessUnits = "ModelUnits"
 f.Thickness = -0.1
 f.UpdatePipeline()
 info = f.GetDataInformation()
@@ -65,7 +69,7 @@ path = T.model("eight.off", required=False)
 if path:
     r = OpenDataFile(path)
     diag = 2.89801
-    g = OffsetShell(Input=r, Thickness=-0.01 * diag)
+    g = OffsetShell(Input=r, Thickness=-0.01 * diag, ThicknessUnits="ModelUnits")
     g.UpdatePipeline()
     gi = g.GetDataInformation()
     T.check_range("eight: cells", gi.GetNumberOfCells(), 1536 + 1000, 1536 + 100000)
