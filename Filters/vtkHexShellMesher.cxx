@@ -310,6 +310,7 @@ bool vtkHexShellMesher::RunOffsetShell(Run& run)
   run.Monitor.Begin(OffsetRange, "Step 1: offset shell");
   run.Monitor.Attach(run.Offset);
   run.Offset->SetInputData(run.M0);
+  run.Offset->SetThicknessUnitsToModelUnits();
   run.Offset->SetThickness(run.Thickness);
   run.Offset->Update();
   hexshell::setFieldValue(run.Times, "TimeOffsetShell", run.Elapsed());
