@@ -31,7 +31,8 @@ public:
 
   double eps = 1.0;
   /// Weight of the area term. The paper takes 1/128 (shape first); the polycube's quad mesh
-  /// needs areas too: 0.3 halved the bob's mean area distortion at the same angles.
+  /// needs areas too, and 0.3 lowers the mean area distortion at about the same angles
+  /// (bench/README.md).
   static constexpr double theta = 0.3;
 
   static double chi(double d, double e) { return 0.5 * (d + std::sqrt(e * e + d * d)); }
@@ -92,7 +93,8 @@ public:
       double J[2][2];
       jacobian(x, e, J);
       const double D = J[0][0] * J[1][1] - J[0][1] * J[1][0];
-      const double F = J[0][0] * J[0][0] + J[0][1] * J[0][1] + J[1][0] * J[1][0] + J[1][1] * J[1][1];
+      const double F =
+        J[0][0] * J[0][0] + J[0][1] * J[0][1] + J[1][0] * J[1][0] + J[1][1] * J[1][1];
       const double c = chi(D, eps);
       E += e.weight * ((1 - theta) * F / c + theta * (D * D + 1) / c);
       if (!g)
@@ -102,7 +104,8 @@ public:
       const double cp = chiPrime(D, eps);
       const double cof[2][2] = { { J[1][1], -J[1][0] }, { -J[0][1], J[0][0] } };
       const double a = (1 - theta) * 2 / c;
-      const double b = -(1 - theta) * F * cp / (c * c) + theta * (2 * D / c - (D * D + 1) * cp / (c * c));
+      const double b =
+        -(1 - theta) * F * cp / (c * c) + theta * (2 * D / c - (D * D + 1) * cp / (c * c));
       double dJ[2][2], G[2][2];
       for (int r = 0; r < 2; ++r)
       {
@@ -150,48 +153,86 @@ double dot(const std::vector<double>& a, const std::vector<double>& b)
   return s;
 }
 
+/// The L-BFGS memory (at most 8 pairs) of steps s, gradient changes y and 1 / (s . y).
+struct History
+{
+  std::deque<std::vector<double>> S, Y;
+  std::deque<double> rho;
+};
+
+/// The search direction d = -H g of the two-loop recursion over the memory.
+void lbfgsDirection(const History& h, const std::vector<double>& g, std::vector<double>& d)
+{
+  const std::size_t n = g.size();
+  d = g;
+  std::vector<double> alpha(h.S.size());
+  for (std::size_t k = h.S.size(); k-- > 0;)
+  {
+    alpha[k] = h.rho[k] * dot(h.S[k], d);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      d[i] -= alpha[k] * h.Y[k][i];
+    }
+  }
+  if (!h.S.empty())
+  {
+    const double gamma = dot(h.S.back(), h.Y.back()) / dot(h.Y.back(), h.Y.back());
+    for (double& v : d)
+    {
+      v *= gamma;
+    }
+  }
+  for (std::size_t k = 0; k < h.S.size(); ++k)
+  {
+    const double beta = h.rho[k] * dot(h.Y[k], d);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      d[i] += h.S[k][i] * (alpha[k] - beta);
+    }
+  }
+  for (double& v : d)
+  {
+    v = -v;
+  }
+}
+
+/// Backtracking from `step` along d (directional derivative `slope`) until the energy
+/// decreases enough (Armijo); xNew, ENew and gNew at the accepted step. False when 40 halvings
+/// find none.
+bool armijo(const Energy& energy, const std::vector<double>& x, const std::vector<double>& d,
+  double E, double slope, double step, std::vector<double>& xNew, double& ENew,
+  std::vector<double>& gNew)
+{
+  for (int ls = 0; ls < 40; ++ls)
+  {
+    for (std::size_t i = 0; i < x.size(); ++i)
+    {
+      xNew[i] = x[i] + step * d[i];
+    }
+    ENew = energy.evaluate(xNew, &gNew);
+    if (std::isfinite(ENew) && ENew <= E + 1e-4 * step * slope)
+    {
+      return true;
+    }
+    step *= 0.5;
+  }
+  return false;
+}
+
 /// L-BFGS (memory 8) with a backtracking Armijo line search; returns the steps taken.
 int minimize(const Energy& energy, std::vector<double>& x, int maximumIterations)
 {
   const std::size_t n = x.size();
   std::vector<double> g, gNew, d(n), xNew(n);
   double E = energy.evaluate(x, &g);
-  std::deque<std::vector<double>> S, Y;
-  std::deque<double> rho;
+  History h;
+  auto& S = h.S;
+  auto& Y = h.Y;
+  auto& rho = h.rho;
   int it = 0;
   for (; it < maximumIterations; ++it)
   {
-    // Two-loop recursion.
-    d = g;
-    std::vector<double> alpha(S.size());
-    for (std::size_t k = S.size(); k-- > 0;)
-    {
-      alpha[k] = rho[k] * dot(S[k], d);
-      for (std::size_t i = 0; i < n; ++i)
-      {
-        d[i] -= alpha[k] * Y[k][i];
-      }
-    }
-    if (!S.empty())
-    {
-      const double gamma = dot(S.back(), Y.back()) / dot(Y.back(), Y.back());
-      for (double& v : d)
-      {
-        v *= gamma;
-      }
-    }
-    for (std::size_t k = 0; k < S.size(); ++k)
-    {
-      const double beta = rho[k] * dot(Y[k], d);
-      for (std::size_t i = 0; i < n; ++i)
-      {
-        d[i] += S[k][i] * (alpha[k] - beta);
-      }
-    }
-    for (double& v : d)
-    {
-      v = -v;
-    }
+    lbfgsDirection(h, g, d);
     double slope = dot(g, d);
     if (!(slope < 0))
     {
@@ -221,22 +262,7 @@ int minimize(const Energy& energy, std::vector<double>& x, int maximumIterations
       step = gmax > 0 ? std::min(1.0, 1e-3 * std::max(xmax, 1e-12) / gmax) : 1.0;
     }
     double ENew = 0;
-    bool accepted = false;
-    for (int ls = 0; ls < 40; ++ls)
-    {
-      for (std::size_t i = 0; i < n; ++i)
-      {
-        xNew[i] = x[i] + step * d[i];
-      }
-      ENew = energy.evaluate(xNew, &gNew);
-      if (std::isfinite(ENew) && ENew <= E + 1e-4 * step * slope)
-      {
-        accepted = true;
-        break;
-      }
-      step *= 0.5;
-    }
-    if (!accepted)
+    if (!armijo(energy, x, d, E, slope, step, xNew, ENew, gNew))
     {
       break;
     }
@@ -271,22 +297,15 @@ int minimize(const Energy& energy, std::vector<double>& x, int maximumIterations
   }
   return it;
 }
-}
 
-ChartUntangleResult untangleChart(std::vector<double>& uv,
+/// The elements of the triangles that have a free vertex and a non-degenerate reference,
+/// the references scaled so that their total area equals the polygon's (the signed sum of the
+/// current triangles, independent of folds). False where either area is not positive.
+bool makeElements(const std::vector<double>& uv,
   const std::vector<std::array<std::int64_t, 3>>& tris,
   const std::vector<std::array<double, 6>>& reference, const std::vector<char>& free,
-  int maximumOuterIterations, int maximumSteps, bool improve)
+  std::vector<Element>& elements)
 {
-  ChartUntangleResult res;
-  const std::int64_t nv = static_cast<std::int64_t>(uv.size() / 2);
-  if (reference.size() != tris.size() || static_cast<std::int64_t>(free.size()) != nv)
-  {
-    res.fail(Status::InvalidInput, "untangleChart: one reference per triangle and one flag per vertex");
-    return res;
-  }
-  // Reference scale: total reference area = the polygon's area (signed sum of the current
-  // triangles, independent of folds).
   double polygonArea = 0, referenceArea = 0;
   for (std::size_t t = 0; t < tris.size(); ++t)
   {
@@ -299,11 +318,9 @@ ChartUntangleResult untangleChart(std::vector<double>& uv,
   }
   if (!(polygonArea > 0) || !(referenceArea > 0))
   {
-    res.fail(Status::Failed, "untangleChart: the boundary polygon is not positively oriented");
-    return res;
+    return false;
   }
   const double scale = std::sqrt(polygonArea / referenceArea);
-  std::vector<Element> elements;
   elements.reserve(tris.size());
   for (std::size_t t = 0; t < tris.size(); ++t)
   {
@@ -331,34 +348,15 @@ ChartUntangleResult untangleChart(std::vector<double>& uv,
     e.weight = 0.5 * det;
     elements.push_back(e);
   }
-  std::vector<std::int64_t> unknownOf(nv, -1);
-  std::int64_t nu = 0;
-  for (std::int64_t v = 0; v < nv; ++v)
-  {
-    if (free[v])
-    {
-      unknownOf[v] = nu++;
-    }
-  }
-  std::vector<double> x(2 * nu);
-  for (std::int64_t v = 0; v < nv; ++v)
-  {
-    if (unknownOf[v] >= 0)
-    {
-      x[2 * unknownOf[v]] = uv[2 * v];
-      x[2 * unknownOf[v] + 1] = uv[2 * v + 1];
-    }
-  }
-  Energy energy(uv, elements, unknownOf);
-  std::int64_t startInverted = 0;
-  double detmin = energy.minimumDeterminant(x, &startInverted);
-  if (nu == 0 || (startInverted == 0 && !(improve && detmin > 0)))
-  {
-    res.minimumDeterminant = detmin;
-    res.inverted = startInverted;
-    return res;
-  }
-  // The eps schedule of Garanzha et al. 2021.
+  return true;
+}
+
+/// The eps schedule of Garanzha et al. 2021 from the smallest determinant `detmin` of x: per
+/// value of eps, L-BFGS on the regularised energy, then eps from the energy's decrease and
+/// the new smallest determinant, until the map is untangled and the energy settles.
+void epsSchedule(Energy& energy, std::vector<double>& x, double detmin, int maximumOuterIterations,
+  int maximumSteps, ChartUntangleResult& res)
+{
   energy.eps = detmin > 0 ? 1e-10 : std::sqrt(1e-10 + 0.04 * detmin * detmin);
   for (int outer = 0; outer < maximumOuterIterations; ++outer)
   {
@@ -380,10 +378,61 @@ ChartUntangleResult untangleChart(std::vector<double>& uv,
       break;
     }
   }
+}
+}
+
+ChartUntangleResult untangleChart(std::vector<double>& uv,
+  const std::vector<std::array<std::int64_t, 3>>& tris,
+  const std::vector<std::array<double, 6>>& reference, const std::vector<char>& free,
+  int maximumOuterIterations, int maximumSteps, bool improve)
+{
+  ChartUntangleResult res;
+  const std::int64_t nv = static_cast<std::int64_t>(uv.size() / 2);
+  if (reference.size() != tris.size() || static_cast<std::int64_t>(free.size()) != nv)
+  {
+    res.fail(
+      Status::InvalidInput, "untangleChart: one reference per triangle and one flag per vertex");
+    return res;
+  }
+  std::vector<Element> elements;
+  if (!makeElements(uv, tris, reference, free, elements))
+  {
+    res.fail(Status::Failed, "untangleChart: the boundary polygon is not positively oriented");
+    return res;
+  }
+  std::vector<std::int64_t> unknownOf(nv, -1);
+  std::int64_t nu = 0;
+  for (std::int64_t v = 0; v < nv; ++v)
+  {
+    if (free[v])
+    {
+      unknownOf[v] = nu++;
+    }
+  }
+  std::vector<double> x(2 * nu);
+  for (std::int64_t v = 0; v < nv; ++v)
+  {
+    if (unknownOf[v] >= 0)
+    {
+      x[2 * unknownOf[v]] = uv[2 * v];
+      x[2 * unknownOf[v] + 1] = uv[2 * v + 1];
+    }
+  }
+  Energy energy(uv, elements, unknownOf);
+  std::int64_t startInverted = 0;
+  const double detmin = energy.minimumDeterminant(x, &startInverted);
+  if (nu == 0 || (startInverted == 0 && !(improve && detmin > 0)))
+  {
+    res.minimumDeterminant = detmin;
+    res.inverted = startInverted;
+    return res;
+  }
+  epsSchedule(energy, x, detmin, maximumOuterIterations, maximumSteps, res);
   std::int64_t inverted = 0;
   res.minimumDeterminant = energy.minimumDeterminant(x, &inverted);
   res.inverted = inverted;
-  if (inverted < startInverted || (improve && startInverted == 0 && inverted == 0 && res.minimumDeterminant > 0))
+  if (inverted < startInverted ||
+    (improve && startInverted == 0 && inverted == 0 && res.minimumDeterminant > 0))
   {
     for (std::int64_t v = 0; v < nv; ++v)
     {

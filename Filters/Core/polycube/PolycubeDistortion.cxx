@@ -1,6 +1,7 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
 // SPDX-License-Identifier: BSD-3-Clause
-// Projected-Newton symmetric Dirichlet optimisation of a valid P0 (see PolycubeDistortion.h).
+// Projected-Newton minimisation of the distortion energy over a valid P0 (see
+// PolycubeDistortion.h).
 #include "polycube/PolycubeDistortion.h"
 
 #include <Eigen/Dense>
@@ -171,26 +172,20 @@ double firstDegeneracy(const Element& e, const std::vector<double>& x, const std
   }
   return best;
 }
-}
 
-DistortionReductionResult reduceDistortion(const PolycubeMesh& mesh, const ChartStructure& cs,
-  const std::vector<int>& labels, std::vector<double>& coords, int maximumIterations,
-  double areaWeight, double relativeTolerance)
+/// The free coordinates of P0: 2 inside a chart, the edge's axis on a polycube edge, none at
+/// a corner. unknownOf[3 v + c] is the unknown of coordinate c of vertex v (or -1).
+struct Unknowns
 {
-  DistortionReductionResult res;
-  const std::int64_t nv = mesh.numberOfPoints;
-  const std::int64_t nt = static_cast<std::int64_t>(mesh.tris.size());
-  if (static_cast<std::int64_t>(coords.size()) != 3 * nv ||
-    static_cast<std::int64_t>(labels.size()) != nt ||
-    static_cast<std::int64_t>(cs.chartOfTriangle.size()) != nt)
-  {
-    res.fail(Status::InvalidInput,
-      "reduceDistortion: coordinates, labels and charts do not match the mesh");
-    return res;
-  }
-  // Free coordinates: 2 inside a chart, the edge's axis on a polycube edge, none at a corner.
-  std::vector<std::int64_t> unknownOf(3 * nv, -1);
+  std::vector<std::int64_t> unknownOf;
   std::vector<std::int64_t> coordOfUnknown;
+};
+
+Unknowns freeUnknowns(const PolycubeMesh& mesh, const ChartStructure& cs)
+{
+  const std::int64_t nv = mesh.numberOfPoints;
+  Unknowns un;
+  un.unknownOf.assign(3 * nv, -1);
   for (std::int64_t v = 0; v < nv; ++v)
   {
     const auto& cv = cs.chartsOfVertex[v];
@@ -199,8 +194,8 @@ DistortionReductionResult reduceDistortion(const PolycubeMesh& mesh, const Chart
       const int a = labelAxis(cs.chartLabel[cv[0]]);
       for (int c : { (a + 1) % 3, (a + 2) % 3 })
       {
-        unknownOf[3 * v + c] = static_cast<std::int64_t>(coordOfUnknown.size());
-        coordOfUnknown.push_back(3 * v + c);
+        un.unknownOf[3 * v + c] = static_cast<std::int64_t>(un.coordOfUnknown.size());
+        un.coordOfUnknown.push_back(3 * v + c);
       }
     }
     else if (cv.size() == 2)
@@ -209,41 +204,84 @@ DistortionReductionResult reduceDistortion(const PolycubeMesh& mesh, const Chart
       if (a0 != a1)
       {
         const int t = 3 - a0 - a1;
-        unknownOf[3 * v + t] = static_cast<std::int64_t>(coordOfUnknown.size());
-        coordOfUnknown.push_back(3 * v + t);
+        un.unknownOf[3 * v + t] = static_cast<std::int64_t>(un.coordOfUnknown.size());
+        un.coordOfUnknown.push_back(3 * v + t);
       }
     }
   }
-  const std::int64_t n = static_cast<std::int64_t>(coordOfUnknown.size());
-  res.freeCoordinates = n;
-  // Per chart: area on P0 / area on M0, the square of the reference scale.
+  return un;
+}
+
+/// Per chart: its area on P0 (areaP) and on M0 (areaM). False where a triangle of P0 is
+/// flipped or degenerate.
+bool chartAreas(const PolycubeMesh& mesh, const ChartStructure& cs, const std::vector<int>& labels,
+  const std::vector<double>& coords, std::vector<double>& areaP, std::vector<double>& areaM)
+{
   const int nc = cs.numberOfCharts();
-  std::vector<double> areaP(nc, 0.0), areaM(nc, 0.0);
-  auto planeArea = [&](std::int64_t t)
+  areaP.assign(nc, 0.0);
+  areaM.assign(nc, 0.0);
+  for (std::size_t t = 0; t < mesh.tris.size(); ++t)
   {
     const int l = labels[t], a = labelAxis(l), pu = (a + 1) % 3, pv = (a + 2) % 3;
     const double* x0 = &coords[3 * mesh.tris[t][0]];
     const double* x1 = &coords[3 * mesh.tris[t][1]];
     const double* x2 = &coords[3 * mesh.tris[t][2]];
-    return 0.5 * labelSign(l) *
+    const double area = 0.5 * labelSign(l) *
       ((x1[pu] - x0[pu]) * (x2[pv] - x0[pv]) - (x1[pv] - x0[pv]) * (x2[pu] - x0[pu]));
-  };
-  for (std::int64_t t = 0; t < nt; ++t)
-  {
-    const double a = planeArea(t);
-    if (!(a > 0))
+    if (!(area > 0))
     {
-      res.fail(Status::InvalidInput, "reduceDistortion: P0 has a flipped or degenerate triangle");
-      return res;
+      return false;
     }
-    areaP[cs.chartOfTriangle[t]] += a;
+    areaP[cs.chartOfTriangle[t]] += area;
     areaM[cs.chartOfTriangle[t]] += mesh.area[t];
   }
+  return true;
+}
+
+/// The reference of element e: its M0 triangle laid flat (r0 = 0, r1 = (l1, 0),
+/// r2 = (x2, y2)) scaled by s; sets Dc and the weight (both 0 for a degenerate reference).
+void setReference(const PolycubeMesh& mesh, double s, Element& e)
+{
+  const double* p0 = &mesh.xyz[3 * e.v[0]];
+  const double* p1 = &mesh.xyz[3 * e.v[1]];
+  const double* p2 = &mesh.xyz[3 * e.v[2]];
+  const double e1[3] = { p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2] };
+  const double e2[3] = { p2[0] - p0[0], p2[1] - p0[1], p2[2] - p0[2] };
+  const double l1 = std::sqrt(e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2]);
+  const double x2 = l1 > 0 ? (e1[0] * e2[0] + e1[1] * e2[1] + e1[2] * e2[2]) / l1 : 0.0;
+  const double y2 =
+    std::sqrt(std::max(0.0, e2[0] * e2[0] + e2[1] * e2[1] + e2[2] * e2[2] - x2 * x2));
+  const double R[2][2] = { { s * l1, s * x2 }, { 0.0, s * y2 } };
+  const double det = R[0][0] * R[1][1] - R[0][1] * R[1][0];
+  e.weight = 0;
+  for (auto& row : e.Dc)
+  {
+    row[0] = row[1] = 0;
+  }
+  if (det > 1e-14 * (R[0][0] * R[0][0] + R[0][1] * R[0][1] + R[1][1] * R[1][1]))
+  {
+    const double Ri[2][2] = { { R[1][1] / det, -R[0][1] / det },
+      { -R[1][0] / det, R[0][0] / det } };
+    // J = [q1 - q0, q2 - q0] Ri: J_rc = sum_j Dc[j][c] q_{j,r}.
+    for (int cc = 0; cc < 2; ++cc)
+    {
+      e.Dc[1][cc] = Ri[0][cc];
+      e.Dc[2][cc] = Ri[1][cc];
+      e.Dc[0][cc] = -Ri[0][cc] - Ri[1][cc];
+    }
+    e.weight = 0.5 * det;
+  }
+}
+
+/// The elements: every triangle with a free coordinate, its reference scaled so that each
+/// chart's total area equals its area on P0; `totalWeight` sums their weights.
+std::vector<Element> makeElements(const PolycubeMesh& mesh, const ChartStructure& cs,
+  const std::vector<int>& labels, const std::vector<std::int64_t>& unknownOf,
+  const std::vector<double>& areaP, const std::vector<double>& areaM, double& totalWeight)
+{
   std::vector<Element> elems;
-  const double w = areaWeight;
-  const double identity[2][2] = { { 1.0, 0.0 }, { 0.0, 1.0 } };
-  double totalWeight = 0;
-  for (std::int64_t t = 0; t < nt; ++t)
+  totalWeight = 0;
+  for (std::size_t t = 0; t < mesh.tris.size(); ++t)
   {
     Element e;
     const int l = labels[t], a = labelAxis(l);
@@ -265,43 +303,215 @@ DistortionReductionResult reduceDistortion(const PolycubeMesh& mesh, const Chart
       continue; // three held corners: a constant
     }
     const int c = cs.chartOfTriangle[t];
-    const double s = areaM[c] > 0 ? std::sqrt(areaP[c] / areaM[c]) : 0.0;
-    // The M0 triangle laid flat: r0 = 0, r1 = (l1, 0), r2 = (x2, y2), scaled by s.
-    const double* p0 = &mesh.xyz[3 * e.v[0]];
-    const double* p1 = &mesh.xyz[3 * e.v[1]];
-    const double* p2 = &mesh.xyz[3 * e.v[2]];
-    const double e1[3] = { p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2] };
-    const double e2[3] = { p2[0] - p0[0], p2[1] - p0[1], p2[2] - p0[2] };
-    const double l1 = std::sqrt(e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2]);
-    const double x2 = l1 > 0 ? (e1[0] * e2[0] + e1[1] * e2[1] + e1[2] * e2[2]) / l1 : 0.0;
-    const double y2 =
-      std::sqrt(std::max(0.0, e2[0] * e2[0] + e2[1] * e2[1] + e2[2] * e2[2] - x2 * x2));
-    const double R[2][2] = { { s * l1, s * x2 }, { 0.0, s * y2 } };
-    const double det = R[0][0] * R[1][1] - R[0][1] * R[1][0];
-    e.weight = 0;
-    for (auto& row : e.Dc)
-    {
-      row[0] = row[1] = 0;
-    }
-    if (det > 1e-14 * (R[0][0] * R[0][0] + R[0][1] * R[0][1] + R[1][1] * R[1][1]))
-    {
-      const double Ri[2][2] = { { R[1][1] / det, -R[0][1] / det },
-        { -R[1][0] / det, R[0][0] / det } };
-      // J = [q1 - q0, q2 - q0] Ri: J_rc = sum_j Dc[j][c] q_{j,r}.
-      for (int cc = 0; cc < 2; ++cc)
-      {
-        e.Dc[1][cc] = Ri[0][cc];
-        e.Dc[2][cc] = Ri[1][cc];
-        e.Dc[0][cc] = -Ri[0][cc] - Ri[1][cc];
-      }
-      e.weight = 0.5 * det;
-      totalWeight += e.weight;
-    }
+    setReference(mesh, areaM[c] > 0 ? std::sqrt(areaP[c] / areaM[c]) : 0.0, e);
+    totalWeight += e.weight;
     elems.push_back(e);
   }
+  return elems;
+}
+
+/// The projected Newton system of one step: gradient g, the lower triangle of the
+/// projected Hessian as triplets, its diagonal, and the factorisation reused across steps.
+struct NewtonSystem
+{
+  std::vector<Eigen::Triplet<double>> trip;
+  Eigen::SparseMatrix<double> H;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
+  bool analyzed = false;
+  Eigen::VectorXd g, step;
+  std::vector<double> diag;
+
+  explicit NewtonSystem(std::int64_t n, std::size_t numberOfElements)
+    : H(n, n)
+    , g(n)
+    , step(n)
+  {
+    trip.reserve(36 * numberOfElements);
+  }
+};
+
+/// Element e's gradient and projected Hessian (eigenvalues clamped at 0) in its six plane
+/// coordinates, at coords.
+void elementDerivatives(const Element& e, double w, const std::vector<double>& coords,
+  Eigen::Matrix<double, 6, 1>& gq, Eigen::Matrix<double, 6, 6>& Hq)
+{
+  double q[3][2], J[2][2];
+  corners(e, coords, nullptr, 0.0, q);
+  jacobian(e, q, J);
+  Eigen::Vector4d gJ;
+  Eigen::Matrix4d HJ;
+  density(w, J, &gJ, &HJ);
+  gJ *= e.weight;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> eig(HJ);
+  Eigen::Vector4d lam = eig.eigenvalues();
+  for (int k = 0; k < 4; ++k)
+  {
+    lam[k] = std::max(lam[k], 0.0);
+  }
+  HJ = e.weight * eig.eigenvectors() * lam.asDiagonal() * eig.eigenvectors().transpose();
+  // B: d vecJ / d q, vecJ index 2r + c, local coordinate 2j + r.
+  Eigen::Matrix<double, 4, 6> B = Eigen::Matrix<double, 4, 6>::Zero();
+  for (int r = 0; r < 2; ++r)
+  {
+    for (int c = 0; c < 2; ++c)
+    {
+      for (int jj = 0; jj < 3; ++jj)
+      {
+        B(2 * r + c, 2 * jj + r) = e.Dc[jj][c];
+      }
+    }
+  }
+  gq = B.transpose() * gJ;
+  Hq = B.transpose() * HJ * B;
+}
+
+/// Gradient and projected Hessian of the energy over the unknowns at coords.
+void assemble(const std::vector<Element>& elems, double w, const std::vector<double>& coords,
+  std::int64_t n, NewtonSystem& ns)
+{
+  ns.trip.clear();
+  ns.g.setZero();
+  ns.diag.assign(n, 0.0);
+  for (const Element& e : elems)
+  {
+    if (e.weight <= 0)
+    {
+      continue;
+    }
+    Eigen::Matrix<double, 6, 1> gq;
+    Eigen::Matrix<double, 6, 6> Hq;
+    elementDerivatives(e, w, coords, gq, Hq);
+    for (int a = 0; a < 6; ++a)
+    {
+      const std::int64_t ua = e.u[a];
+      if (ua < 0)
+      {
+        continue;
+      }
+      ns.g[ua] += e.f[a] * gq[a];
+      for (int b = 0; b < 6; ++b)
+      {
+        const std::int64_t ub = e.u[b];
+        if (ub >= 0 && ub <= ua)
+        {
+          ns.trip.emplace_back(
+            static_cast<int>(ua), static_cast<int>(ub), e.f[a] * e.f[b] * Hq(a, b));
+        }
+      }
+      ns.diag[ua] += Hq(a, a);
+    }
+  }
+}
+
+enum class NewtonSolve
+{
+  Solved,
+  Stop,  ///< no curvature left to step along
+  Failed ///< the system could not be factorised
+};
+
+/// The Newton step ns.step = -H^-1 g, with a small shift that keeps the projected Hessian
+/// definite (its null modes: vertices whose triangles all project to zero curvature along
+/// some direction), raised 100x per failed attempt.
+NewtonSolve solveStep(std::int64_t n, NewtonSystem& ns)
+{
+  double meanDiag = 0;
+  for (double v : ns.diag)
+  {
+    meanDiag += v;
+  }
+  meanDiag = meanDiag / static_cast<double>(n);
+  if (!(meanDiag > 0) || !std::isfinite(meanDiag))
+  {
+    return NewtonSolve::Stop;
+  }
+  double mu = 1e-8 * meanDiag;
+  for (int attempt = 0; attempt < 6; ++attempt, mu *= 100)
+  {
+    std::vector<Eigen::Triplet<double>> all = ns.trip;
+    for (std::int64_t i = 0; i < n; ++i)
+    {
+      all.emplace_back(
+        static_cast<int>(i), static_cast<int>(i), mu + 1e-12 * std::max(ns.diag[i], 0.0));
+    }
+    ns.H.setFromTriplets(all.begin(), all.end());
+    if (!ns.analyzed)
+    {
+      ns.solver.analyzePattern(ns.H);
+      ns.analyzed = true;
+    }
+    ns.solver.factorize(ns.H);
+    if (ns.solver.info() != Eigen::Success)
+    {
+      continue;
+    }
+    ns.step = ns.solver.solve(-ns.g);
+    if (ns.solver.info() == Eigen::Success && ns.step.allFinite())
+    {
+      return NewtonSolve::Solved;
+    }
+  }
+  return NewtonSolve::Failed;
+}
+
+/// The line search along d from energy E (directional derivative `slope`): from 0.9 times the
+/// first step at which a triangle degenerates (at most 1), halved until the energy decreases
+/// enough (Armijo). Returns false when no step is accepted; else the step `alpha` and its
+/// energy ENew.
+bool lineSearch(double w, const std::vector<Element>& elems, const std::vector<double>& coords,
+  const std::vector<double>& d, double E, double slope, double& alpha, double& ENew)
+{
+  double alphaMax = std::numeric_limits<double>::infinity();
+  for (const Element& e : elems)
+  {
+    alphaMax = std::min(alphaMax, firstDegeneracy(e, coords, d));
+  }
+  alpha = std::min(1.0, 0.9 * alphaMax);
+  ENew = std::numeric_limits<double>::infinity();
+  for (int ls = 0; ls < 40; ++ls, alpha *= 0.5)
+  {
+    ENew = energy(w, elems, coords, &d, alpha);
+    if (std::isfinite(ENew) && ENew <= E + 1e-4 * alpha * slope)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+}
+
+DistortionReductionResult reduceDistortion(const PolycubeMesh& mesh, const ChartStructure& cs,
+  const std::vector<int>& labels, std::vector<double>& coords, int maximumIterations,
+  double areaWeight, double relativeTolerance)
+{
+  DistortionReductionResult res;
+  const std::int64_t nv = mesh.numberOfPoints;
+  const std::int64_t nt = static_cast<std::int64_t>(mesh.tris.size());
+  if (static_cast<std::int64_t>(coords.size()) != 3 * nv ||
+    static_cast<std::int64_t>(labels.size()) != nt ||
+    static_cast<std::int64_t>(cs.chartOfTriangle.size()) != nt)
+  {
+    res.fail(Status::InvalidInput,
+      "reduceDistortion: coordinates, labels and charts do not match the mesh");
+    return res;
+  }
+  const Unknowns un = freeUnknowns(mesh, cs);
+  const std::int64_t n = static_cast<std::int64_t>(un.coordOfUnknown.size());
+  res.freeCoordinates = n;
+  // Per chart: area on P0 / area on M0, the square of the reference scale.
+  std::vector<double> areaP, areaM;
+  if (!chartAreas(mesh, cs, labels, coords, areaP, areaM))
+  {
+    res.fail(Status::InvalidInput, "reduceDistortion: P0 has a flipped or degenerate triangle");
+    return res;
+  }
+  const double w = areaWeight;
+  const double identity[2][2] = { { 1.0, 0.0 }, { 0.0, 1.0 } };
+  double totalWeight = 0;
+  const std::vector<Element> elems =
+    makeElements(mesh, cs, labels, un.unknownOf, areaP, areaM, totalWeight);
   double E = energy(w, elems, coords, nullptr, 0.0);
   const double norm = totalWeight > 0 ? totalWeight * density(w, identity, nullptr, nullptr) : 1.0;
-
   res.energyBefore = res.energyAfter = E / norm;
   if (n == 0 || !(totalWeight > 0))
   {
@@ -312,146 +522,37 @@ DistortionReductionResult reduceDistortion(const PolycubeMesh& mesh, const Chart
     res.fail(Status::InvalidInput, "reduceDistortion: P0 has a flipped or degenerate triangle");
     return res;
   }
-  std::vector<Eigen::Triplet<double>> trip;
-  trip.reserve(36 * elems.size());
-  Eigen::SparseMatrix<double> H(n, n);
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
-  bool analyzed = false;
-  Eigen::VectorXd g(n), step(n);
+  NewtonSystem ns(n, elems.size());
   std::vector<double> d(n);
   for (int it = 0; it < maximumIterations; ++it)
   {
-    trip.clear();
-    g.setZero();
-    std::vector<double> diag(n, 0.0);
-    for (const Element& e : elems)
-    {
-      if (e.weight <= 0)
-      {
-        continue;
-      }
-      double q[3][2], J[2][2];
-      corners(e, coords, nullptr, 0.0, q);
-      jacobian(e, q, J);
-      Eigen::Vector4d gJ;
-      Eigen::Matrix4d HJ;
-      density(w, J, &gJ, &HJ);
-      gJ *= e.weight;
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> eig(HJ);
-      Eigen::Vector4d lam = eig.eigenvalues();
-      for (int k = 0; k < 4; ++k)
-      {
-        lam[k] = std::max(lam[k], 0.0);
-      }
-      HJ = e.weight * eig.eigenvectors() * lam.asDiagonal() * eig.eigenvectors().transpose();
-      // B: d vecJ / d q, vecJ index 2r + c, local coordinate 2j + r.
-      Eigen::Matrix<double, 4, 6> B = Eigen::Matrix<double, 4, 6>::Zero();
-      for (int r = 0; r < 2; ++r)
-      {
-        for (int c = 0; c < 2; ++c)
-        {
-          for (int jj = 0; jj < 3; ++jj)
-          {
-            B(2 * r + c, 2 * jj + r) = e.Dc[jj][c];
-          }
-        }
-      }
-      const Eigen::Matrix<double, 6, 1> gq = B.transpose() * gJ;
-      const Eigen::Matrix<double, 6, 6> Hq = B.transpose() * HJ * B;
-      for (int a = 0; a < 6; ++a)
-      {
-        const std::int64_t ua = e.u[a];
-        if (ua < 0)
-        {
-          continue;
-        }
-        g[ua] += e.f[a] * gq[a];
-        for (int b = 0; b < 6; ++b)
-        {
-          const std::int64_t ub = e.u[b];
-          if (ub >= 0 && ub <= ua)
-          {
-            trip.emplace_back(
-              static_cast<int>(ua), static_cast<int>(ub), e.f[a] * e.f[b] * Hq(a, b));
-          }
-        }
-        diag[ua] += Hq(a, a);
-      }
-    }
-    double meanDiag = 0;
-    for (double v : diag)
-    {
-      meanDiag += v;
-    }
-    meanDiag = meanDiag / static_cast<double>(n);
-    if (!(meanDiag > 0) || !std::isfinite(meanDiag))
-    {
-      break;
-    }
-    // A small shift keeps the projected Hessian definite (its null modes: vertices whose
-    // triangles all project to zero curvature along some direction).
-    double mu = 1e-8 * meanDiag;
-    bool solved = false;
-    for (int attempt = 0; attempt < 6 && !solved; ++attempt, mu *= 100)
-    {
-      std::vector<Eigen::Triplet<double>> all = trip;
-      for (std::int64_t i = 0; i < n; ++i)
-      {
-        all.emplace_back(
-          static_cast<int>(i), static_cast<int>(i), mu + 1e-12 * std::max(diag[i], 0.0));
-      }
-      H.setFromTriplets(all.begin(), all.end());
-      if (!analyzed)
-      {
-        solver.analyzePattern(H);
-        analyzed = true;
-      }
-      solver.factorize(H);
-      if (solver.info() != Eigen::Success)
-      {
-        continue;
-      }
-      step = solver.solve(-g);
-      solved = solver.info() == Eigen::Success && step.allFinite();
-    }
-    if (!solved)
+    assemble(elems, w, coords, n, ns);
+    const NewtonSolve solved = solveStep(n, ns);
+    if (solved == NewtonSolve::Failed)
     {
       res.fail(Status::Failed, "reduceDistortion: the Newton system could not be factorised");
+    }
+    if (solved != NewtonSolve::Solved)
+    {
       break;
     }
-    const double slope = g.dot(step);
+    const double slope = ns.g.dot(ns.step);
     if (!(slope < 0))
     {
       break;
     }
     for (std::int64_t i = 0; i < n; ++i)
     {
-      d[i] = step[i];
+      d[i] = ns.step[i];
     }
-    double alphaMax = std::numeric_limits<double>::infinity();
-    for (const Element& e : elems)
-    {
-      alphaMax = std::min(alphaMax, firstDegeneracy(e, coords, d));
-    }
-    double alpha = std::min(1.0, 0.9 * alphaMax);
-    double ENew = std::numeric_limits<double>::infinity();
-    bool accepted = false;
-    for (int ls = 0; ls < 40; ++ls, alpha *= 0.5)
-    {
-      ENew = energy(w, elems, coords, &d, alpha);
-      if (std::isfinite(ENew) && ENew <= E + 1e-4 * alpha * slope)
-      {
-        accepted = true;
-        break;
-      }
-    }
-    if (!accepted)
+    double alpha = 0, ENew = 0;
+    if (!lineSearch(w, elems, coords, d, E, slope, alpha, ENew))
     {
       break;
     }
     for (std::int64_t i = 0; i < n; ++i)
     {
-      coords[coordOfUnknown[i]] += alpha * d[i];
+      coords[un.coordOfUnknown[i]] += alpha * d[i];
     }
     ++res.iterations;
     const double drop = E - ENew;

@@ -19,10 +19,10 @@
  * (Smith & Schaefer 2015, "Bijective parameterization with free boundaries"; Teran et al. 2005
  * for the projection).
  *
- * Mostly conformal, because the quad mesh needs angles: on the kitten's and rocker-arm's maps
- * the symmetric Dirichlet energy (|J|^2 + |J^-1|^2, angles and areas alike) lowered the mean
- * area distortion most but left more folded quads (13 / 33) than before it (2 / 25); w = 0.02
- * left 0 / 22 and lowered both distortions' mean and worst (bench/README.md).
+ * Mostly conformal, because the quad mesh needs angles: the symmetric Dirichlet energy
+ * (|J|^2 + |J^-1|^2, angles and areas alike) lowers the mean area distortion more but leaves
+ * more folded quads; a small area weight lowers both distortions' mean and worst
+ * (measurements in bench/README.md).
  */
 #ifndef hexshell_PolycubeDistortion_h
 #define hexshell_PolycubeDistortion_h
@@ -52,21 +52,21 @@ DistortionReductionResult reduceDistortion(const PolycubeMesh& mesh, const Chart
   double areaWeight = 0.02, double relativeTolerance = 1e-4);
 
 /**
- * Step 4e of Polycube.h on a computed map: reduceDistortion with the iteration count and area
- * weight of `params` (nothing when distortionIterations is 0 or the map is not valid). The
- * result is kept only if P0 stays valid (checkPolycube) and none of the mean and worst angle
- * and area distortions (as in PolycubeResult) rises; then `result`'s coordinates, distortion
- * numbers, distortionEnergyAfter and distortionIterations are updated (distortionIterations
- * stays 0 when the result is not kept). Where the first run is refused by these measures
- * (the mostly conformal energy trading area for angles), it is run again from the same start
- * with the area weight 5x, then 25x, and the first result that none of them refuses is kept
- * (fertility: kept at 5x). A map that squeezes parts of the surface (mean area distortion above
- * 100: blub's and the armadillo's single cube) is first tried at params.squeezedAreaWeight
- * with 3x the steps, kept where the mean area distortion falls at least tenfold with no angle
- * distortion above 30, although the mean angle distortion rises (blub at w = 0.5: area mean
- * 36268 -> 1.50, angle mean 1.10 -> 1.38). computePolycube
- * calls it on the map it returns (after the choice between the shape-following map and the
- * cube, which compares the maps without it), not computeEmbedding.
+ * The distortion reduction of a computed map (the last part of step 5): reduceDistortion
+ * with the iteration count and area weight of `params` (nothing when distortionIterations is
+ * 0 or the map is not valid). The result is kept only if P0 stays valid (checkPolycube) and
+ * none of the mean and worst angle and area distortions (as in PolycubeResult) rises; then
+ * `result`'s coordinates, distortion numbers, distortionEnergyAfter and distortionIterations
+ * are updated (distortionIterations stays 0 when the result is not kept). Where the first run
+ * is refused by these measures (the mostly conformal energy trading area for angles), it is
+ * run again from the same start with the area weight 5x, then 25x, and the first result that
+ * none of them refuses is kept. A map that squeezes parts of the surface (mean area
+ * distortion above 100, as a single cube over a shape with thin parts) is first tried at
+ * params.squeezedAreaWeight with 3x the steps, kept where the mean area distortion falls at
+ * least tenfold with no angle distortion above 30, although the mean angle distortion rises.
+ * computePolycube calls it on the map it returns (after the choice between the
+ * shape-following map and the cube, which compares the maps without it), not
+ * computeEmbedding.
  */
 void reduceMapDistortion(const PolycubeMesh& mesh, PolycubeResult& result,
   const PolycubeParams& params, const ProgressFunction& progress = nullptr);

@@ -1,6 +1,7 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
 // SPDX-License-Identifier: BSD-3-Clause
-// Steps 4-5 of Polycube.h: positions on P0, quantization to the lattice, checks, distortion.
+// Step 5, the embedding of a labeling: positions on P0, the planes on the lattice, the
+// untangling of flipped triangles, the checks, the distortion and the whole map (computePolycube).
 #include "polycube/Polycube.h"
 
 #include "polycube/ChartUntangle.h"
@@ -30,8 +31,8 @@ struct Segment
 
 double dist3(const double* a, const double* b)
 {
-  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
-    (a[2] - b[2]) * (a[2] - b[2]));
+  return std::sqrt(
+    (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
 }
 
 /// Chains of chart-boundary edges between corners (loops without a corner are skipped: the
@@ -54,7 +55,8 @@ std::vector<Segment> extractSegments(const PolycubeMesh& mesh, const ChartStruct
     }
   }
   auto isCorner = [&](std::int64_t v) { return cs.chartsOfVertex[v].size() >= 3; };
-  auto edgeCharts = [&](std::int64_t a, std::int64_t b, int& ca, int& cb) {
+  auto edgeCharts = [&](std::int64_t a, std::int64_t b, int& ca, int& cb)
+  {
     for (std::int64_t t : mesh.fans[a])
     {
       for (int i = 0; i < 3; ++i)
@@ -69,7 +71,6 @@ std::vector<Segment> extractSegments(const PolycubeMesh& mesh, const ChartStruct
     }
   };
   std::vector<Segment> segs;
-  std::vector<char> visitedStart(nv, 0);
   for (std::int64_t c : cs.corners)
   {
     for (std::int64_t first : bnbr[c])
@@ -112,7 +113,6 @@ std::vector<Segment> extractSegments(const PolycubeMesh& mesh, const ChartStruct
       }
     }
   }
-  (void)visitedStart;
   return segs;
 }
 
@@ -122,7 +122,8 @@ std::vector<Segment> extractSegments(const PolycubeMesh& mesh, const ChartStruct
 /// [0, nUnknowns). Plus a tiny anchor to `target` that removes the null space.
 bool solveAxis(const PolycubeMesh& mesh, const std::vector<double>& target,
   const std::vector<std::array<double, 3>>& w, int d, const std::vector<int>& unknownOf,
-  int nUnknowns, double targetWeight, std::vector<double>& coords, std::vector<double>* unknownValues)
+  int nUnknowns, double targetWeight, std::vector<double>& coords,
+  std::vector<double>* unknownValues)
 {
   if (nUnknowns == 0)
   {
@@ -222,119 +223,167 @@ struct PlaneRelation
   int orientation;       ///< +1: plane lo below plane hi on P0, -1: above
 };
 
-/// The index in `relations` of the relation between planes lo < hi of axis t (out of nc plane
-/// groups), added with no votes (orientation +1) where it is new.
-int relationIndex(std::vector<PlaneRelation>& relations, std::map<long long, int>& relationOf,
-  int t, int lo, int hi, int nc)
+/// The plane relations of a labeling and, per segment, the relation it runs along (or -1)
+/// and its sense (+1 when it runs from plane lo to plane hi where the orientation is +1).
+struct RelationSet
 {
-  const long long key = (static_cast<long long>(t) * (nc + 1) + lo) * (nc + 1) + hi;
-  const auto found = relationOf.emplace(key, static_cast<int>(relations.size()));
-  if (found.second)
-  {
-    relations.push_back({ t, lo, hi, 0.0, 0.0, 1 });
-  }
-  return found.first->second;
-}
+  std::vector<PlaneRelation> relations;
+  std::map<long long, int> relationOf; ///< key of (axis, lo, hi) -> index in relations
+  std::vector<int> segRelation, segSense;
 
-/// Orientations of the plane relations (the directions of the polycube edges). Each starts
-/// from its vote (the convexity of the target along its edges); then, where a chart's polygon
-/// would not turn once around positively (a rectilinear polygon turns +4 quarter turns along
-/// its outer loop and -4 along each hole, counting +1 at each left and -1 at each right
-/// corner), single relations are reversed, the one that lowers the total turning error most
-/// and costs the least vote first, as long as the orders of each axis stay acyclic. A polygon
-/// with the wrong turning number cannot be simple, so no interior embedding of it can be free
-/// of flips (blub: two small charts came out mirrored, two large ones turned twice).
-std::vector<ChartIssue> chooseEdgeDirections(const PolycubeMesh& mesh, const ChartStructure& cs,
-  const std::vector<double>& target, const std::vector<Segment>& segs,
-  const std::vector<int>& segRelation, const std::vector<int>& segSense,
-  std::vector<PlaneRelation>& relations, bool search, bool describe = false,
-  int* totalError = nullptr)
-{
-  if (search)
+  explicit RelationSet(std::size_t numberOfSegments)
+    : segRelation(numberOfSegments, -1)
+    , segSense(numberOfSegments, 0)
+  {
+  }
+
+  /// The index of the relation between planes lo < hi of axis t (out of nc plane groups),
+  /// added with no votes (orientation +1) where it is new.
+  int index(int t, int lo, int hi, int nc)
+  {
+    const long long key = (static_cast<long long>(t) * (nc + 1) + lo) * (nc + 1) + hi;
+    const auto found = relationOf.emplace(key, static_cast<int>(relations.size()));
+    if (found.second)
+    {
+      relations.push_back({ t, lo, hi, 0.0, 0.0, 1 });
+    }
+    return found.first->second;
+  }
+
+  /// Segment k runs along axis t from plane g0 to plane g1 (g0 != g1): its vote for the
+  /// relation of the two planes, weighted by how clearly the target turns at it (the
+  /// convexity cv, else the extent dt along t), `up` where the geometry wants g0 below g1,
+  /// `continuousUp` where the continuous solve does.
+  void vote(
+    std::size_t k, int t, int g0, int g1, int nc, double cv, double dt, bool up, bool continuousUp)
+  {
+    const int lo = std::min(g0, g1), hi = std::max(g0, g1);
+    const int r = index(t, lo, hi, nc);
+    const int sense = g0 == lo ? 1 : -1; // sigma = sense * orientation of r
+    const double strength = std::abs(cv) > 0 ? std::abs(cv) : 1e-6 * std::abs(dt);
+    relations[r].vote += strength * (up ? sense : -sense);
+    relations[r].continuousVote += continuousUp ? sense : -sense;
+    segRelation[k] = r;
+    segSense[k] = sense;
+  }
+
+  /// Each relation oriented as its vote says (where the vote is zero, as the continuous one).
+  void orientByVotes()
   {
     for (PlaneRelation& r : relations)
     {
       r.orientation = r.vote > 0 ? 1 : (r.vote < 0 ? -1 : (r.continuousVote >= 0 ? 1 : -1));
     }
   }
-  const int nc = cs.numberOfCharts();
-  // Loops of each chart as cycles of (segment, forward): chart A of a segment walks it
-  // from -> to, chart B to -> from (each keeps its chart on the left).
-  struct Step
+};
+
+/// Walking a segment from -> to with chart A (label la) on the left runs along
+/// +-(n_A x n_B) on a convex edge and the other way on a concave one: this sign.
+double edgeCross(int la, int lb)
+{
+  const int a = labelAxis(la), b = labelAxis(lb);
+  return labelSign(la) * labelSign(lb) * (((a + 1) % 3 == b) ? 1.0 : -1.0);
+}
+
+/// One polycube edge of a chart loop: chart A of a segment walks it from -> to, chart B
+/// to -> from (each keeps its chart on the left).
+struct Step
+{
+  int seg;
+  bool forward;
+};
+
+/// A closed boundary loop of one chart.
+struct Loop
+{
+  int chart;
+  std::vector<Step> steps;
+  int required;                ///< the turning it must have: +4 the outer loop, -4 a hole
+  double area;                 ///< signed area in the target, seen along the label
+  std::vector<char> singleFan; ///< per step: its end corner has one triangle of the chart
+};
+
+using LoopStarts = std::map<std::pair<int, std::int64_t>, std::vector<Step>>;
+
+/// Follows the steps of one chart from `start` (the chart and a corner) until the loop comes
+/// back there, taking at each corner the next step not `used` yet; the loop's area is summed
+/// on the way. Returns false when it does not close.
+bool walkLoop(const ChartStructure& cs, const std::vector<double>& target,
+  const std::vector<Segment>& segs, const LoopStarts& startsAt,
+  std::map<std::pair<int, std::int64_t>, std::size_t>& used,
+  const std::pair<int, std::int64_t>& start, Loop& loop)
+{
+  auto key = start;
+  loop.chart = key.first;
+  loop.area = 0;
+  const int l = cs.chartLabel[loop.chart], ax = labelAxis(l), pu = (ax + 1) % 3, pv = (ax + 2) % 3;
+  bool closed = false;
+  for (std::size_t guard = 0; guard <= segs.size(); ++guard)
   {
-    int seg;
-    bool forward;
-  };
-  std::map<std::pair<int, std::int64_t>, std::vector<Step>> startsAt;
+    auto it = startsAt.find(key);
+    if (it == startsAt.end() || used[key] >= it->second.size())
+    {
+      break;
+    }
+    const Step st = it->second[used[key]++];
+    loop.steps.push_back(st);
+    const Segment& sg = segs[st.seg];
+    const std::size_t n = sg.chain.size();
+    for (std::size_t j = 0; j + 1 < n; ++j)
+    {
+      const std::int64_t p = st.forward ? sg.chain[j] : sg.chain[n - 1 - j];
+      const std::int64_t q = st.forward ? sg.chain[j + 1] : sg.chain[n - 2 - j];
+      loop.area +=
+        target[3 * p + pu] * target[3 * q + pv] - target[3 * q + pu] * target[3 * p + pv];
+    }
+    const std::int64_t end = st.forward ? sg.to : sg.from;
+    key = { loop.chart, end };
+    if (key == start)
+    {
+      closed = true;
+      break;
+    }
+  }
+  loop.area *= 0.5 * labelSign(l);
+  return closed;
+}
+
+/// The closed boundary loops of every chart, each with its required turning: the outer loop
+/// of a chart is the one of the largest signed area in the target.
+std::vector<Loop> chartLoops(const PolycubeMesh& mesh, const ChartStructure& cs,
+  const std::vector<double>& target, const std::vector<Segment>& segs)
+{
+  LoopStarts startsAt;
   for (std::size_t k = 0; k < segs.size(); ++k)
   {
     startsAt[{ segs[k].chartA, segs[k].from }].push_back({ static_cast<int>(k), true });
     startsAt[{ segs[k].chartB, segs[k].to }].push_back({ static_cast<int>(k), false });
   }
-  struct Loop
-  {
-    int chart;
-    std::vector<Step> steps;
-    int required;
-    double area;
-    std::vector<char> singleFan; ///< per step: its end corner has one triangle of the chart
-  };
   std::vector<Loop> loops;
   std::map<std::pair<int, std::int64_t>, std::size_t> used;
   for (auto& kv : startsAt)
   {
     while (used[kv.first] < kv.second.size())
     {
-      auto key = kv.first;
       Loop loop;
-      loop.chart = key.first;
-      loop.area = 0;
-      const int l = cs.chartLabel[loop.chart], ax = labelAxis(l), pu = (ax + 1) % 3, pv = (ax + 2) % 3;
-      bool closed = false;
-      for (std::size_t guard = 0; guard <= segs.size(); ++guard)
+      if (!walkLoop(cs, target, segs, startsAt, used, kv.first, loop))
       {
-        auto it = startsAt.find(key);
-        if (it == startsAt.end() || used[key] >= it->second.size())
-        {
-          break;
-        }
-        const Step st = it->second[used[key]++];
-        loop.steps.push_back(st);
-        const Segment& sg = segs[st.seg];
-        const std::size_t n = sg.chain.size();
-        for (std::size_t j = 0; j + 1 < n; ++j)
-        {
-          const std::int64_t p = st.forward ? sg.chain[j] : sg.chain[n - 1 - j];
-          const std::int64_t q = st.forward ? sg.chain[j + 1] : sg.chain[n - 2 - j];
-          loop.area += target[3 * p + pu] * target[3 * q + pv] - target[3 * q + pu] * target[3 * p + pv];
-        }
-        const std::int64_t end = st.forward ? sg.to : sg.from;
-        key = { loop.chart, end };
-        if (key == kv.first)
-        {
-          closed = true;
-          break;
-        }
+        continue;
       }
-      loop.area *= 0.5 * labelSign(l);
-      if (closed)
+      for (const Step& st : loop.steps)
       {
-        for (const Step& st : loop.steps)
+        const std::int64_t v = st.forward ? segs[st.seg].to : segs[st.seg].from;
+        int inChart = 0;
+        for (std::int64_t t : mesh.fans[v])
         {
-          const std::int64_t v = st.forward ? segs[st.seg].to : segs[st.seg].from;
-          int inChart = 0;
-          for (std::int64_t t : mesh.fans[v])
-          {
-            inChart += cs.chartOfTriangle[t] == loop.chart;
-          }
-          loop.singleFan.push_back(inChart == 1);
+          inChart += cs.chartOfTriangle[t] == loop.chart;
         }
-        loops.push_back(std::move(loop));
+        loop.singleFan.push_back(inChart == 1);
       }
+      loops.push_back(std::move(loop));
     }
   }
-  // The outer loop of each chart: the one of the largest signed area in the target.
-  std::vector<int> outer(nc, -1);
+  std::vector<int> outer(cs.numberOfCharts(), -1);
   for (std::size_t k = 0; k < loops.size(); ++k)
   {
     int& o = outer[loops[k].chart];
@@ -347,29 +396,105 @@ std::vector<ChartIssue> chooseEdgeDirections(const PolycubeMesh& mesh, const Cha
   {
     loops[k].required = outer[loops[k].chart] == static_cast<int>(k) ? 4 : -4;
   }
-  auto turning = [&](const Loop& loop, bool& known, int* badReflex = nullptr,
-                   std::vector<int>* perCorner = nullptr) {
-    const int l = cs.chartLabel[loop.chart], ax = labelAxis(l), pu = (ax + 1) % 3, pv = (ax + 2) % 3;
+  return loops;
+}
+
+/// An order lo -> hi of two planes of one axis (plane lo below plane hi on P0).
+struct Order
+{
+  int lo, hi;
+};
+
+/// Kahn's topological sort of the planes [0, G) under `orders`, the ready planes taken last
+/// in first out; `visit(g, h)` is called for each order g -> h when g is taken, while h's
+/// count of open predecessors still counts g. Returns false when a cycle leaves planes untaken.
+template <class Visit>
+bool topologicalSort(int G, const std::vector<Order>& orders, Visit visit)
+{
+  std::vector<std::vector<int>> succ(G);
+  std::vector<int> indeg(G, 0);
+  for (const Order& o : orders)
+  {
+    succ[o.lo].push_back(o.hi);
+    ++indeg[o.hi];
+  }
+  std::vector<int> ready;
+  for (int g = 0; g < G; ++g)
+  {
+    if (indeg[g] == 0)
+    {
+      ready.push_back(g);
+    }
+  }
+  int done = 0;
+  while (!ready.empty())
+  {
+    const int g = ready.back();
+    ready.pop_back();
+    ++done;
+    for (int h : succ[g])
+    {
+      visit(g, h);
+      if (--indeg[h] == 0)
+      {
+        ready.push_back(h);
+      }
+    }
+  }
+  return done == G;
+}
+
+/// A reversal of one or two plane relations, the chart loops' total turning error after it
+/// and the votes it costs.
+struct Reversal
+{
+  int first = -1, second = -1;
+  int error = 0;
+  double cost = 0;
+};
+
+/// The turning of the chart loops under the relations' current orientations (a rectilinear
+/// polygon turns +4 quarter turns along its outer loop and -4 along each hole, counting +1 at
+/// each left and -1 at each right corner), and the search over reversals that lowers the
+/// total turning error.
+struct TurningSearch
+{
+  const ChartStructure& cs;
+  const std::vector<Segment>& segs;
+  RelationSet& rs;
+  std::vector<Loop> loops;
+
+  /// The direction (+-1) of a step along its axis, 0 where its segment has no relation.
+  int direction(const Step& st, int& axis) const
+  {
+    const Segment& s = segs[st.seg];
+    const int la = labelAxis(cs.chartLabel[s.chartA]), lb = labelAxis(cs.chartLabel[s.chartB]);
+    axis = 3 - la - lb;
+    const int r = rs.segRelation[st.seg];
+    if (r < 0)
+    {
+      return 0;
+    }
+    const int sigma = rs.segSense[st.seg] * rs.relations[r].orientation;
+    return st.forward ? sigma : -sigma;
+  }
+
+  /// The loop's turning number (known false where a step has no direction); counts in
+  /// `badReflex` the right turns at corners with a single triangle of the chart and lists in
+  /// `perCorner` each corner's turn.
+  int turning(const Loop& loop, bool& known, int* badReflex = nullptr,
+    std::vector<int>* perCorner = nullptr) const
+  {
+    const int l = cs.chartLabel[loop.chart], ax = labelAxis(l), pu = (ax + 1) % 3,
+              pv = (ax + 2) % 3;
     const double sg = labelSign(l);
     int sum = 0;
     known = true;
     const std::size_t n = loop.steps.size();
-    auto dir = [&](const Step& st, int& axis) {
-      const Segment& s = segs[st.seg];
-      const int la = labelAxis(cs.chartLabel[s.chartA]), lb = labelAxis(cs.chartLabel[s.chartB]);
-      axis = 3 - la - lb;
-      const int r = segRelation[st.seg];
-      if (r < 0)
-      {
-        return 0;
-      }
-      const int sigma = segSense[st.seg] * relations[r].orientation;
-      return st.forward ? sigma : -sigma;
-    };
     for (std::size_t k = 0; k < n; ++k)
     {
       int t1 = 0, t2 = 0;
-      const int s1 = dir(loop.steps[k], t1), s2 = dir(loop.steps[(k + 1) % n], t2);
+      const int s1 = direction(loop.steps[k], t1), s2 = direction(loop.steps[(k + 1) % n], t2);
       if (s1 == 0 || s2 == 0)
       {
         known = false;
@@ -395,8 +520,10 @@ std::vector<ChartIssue> chooseEdgeDirections(const PolycubeMesh& mesh, const Cha
       }
     }
     return sum;
-  };
-  auto error = [&]() {
+  }
+
+  int error() const
+  {
     int e = 0;
     for (const Loop& loop : loops)
     {
@@ -409,54 +536,34 @@ std::vector<ChartIssue> chooseEdgeDirections(const PolycubeMesh& mesh, const Cha
       }
     }
     return e;
-  };
-  auto acyclic = [&](int axis) {
+  }
+
+  bool acyclic(int axis) const
+  {
     int G = 0;
-    for (const PlaneRelation& r : relations)
+    std::vector<Order> orders;
+    for (const PlaneRelation& r : rs.relations)
     {
       if (r.axis == axis)
       {
         G = std::max(G, r.hi + 1);
       }
     }
-    std::vector<std::vector<int>> succ(G);
-    std::vector<int> indeg(G, 0);
-    for (const PlaneRelation& r : relations)
+    for (const PlaneRelation& r : rs.relations)
     {
       if (r.axis == axis)
       {
-        const int a = r.orientation > 0 ? r.lo : r.hi, b = r.orientation > 0 ? r.hi : r.lo;
-        succ[a].push_back(b);
-        ++indeg[b];
+        orders.push_back(r.orientation > 0 ? Order{ r.lo, r.hi } : Order{ r.hi, r.lo });
       }
     }
-    std::vector<int> ready;
-    for (int g = 0; g < G; ++g)
-    {
-      if (indeg[g] == 0)
-      {
-        ready.push_back(g);
-      }
-    }
-    int done = 0;
-    while (!ready.empty())
-    {
-      const int g = ready.back();
-      ready.pop_back();
-      ++done;
-      for (int h : succ[g])
-      {
-        if (--indeg[h] == 0)
-        {
-          ready.push_back(h);
-        }
-      }
-    }
-    return done == G;
-  };
-  auto candidates = [&]() {
+    return topologicalSort(G, orders, [](int, int) {});
+  }
+
+  /// The relations along the loops whose turning is wrong, each once.
+  std::vector<int> candidates() const
+  {
     std::vector<int> list;
-    std::vector<char> seen(relations.size(), 0);
+    std::vector<char> seen(rs.relations.size(), 0);
     for (const Loop& loop : loops)
     {
       bool known = true;
@@ -465,7 +572,7 @@ std::vector<ChartIssue> chooseEdgeDirections(const PolycubeMesh& mesh, const Cha
       {
         for (const Step& st : loop.steps)
         {
-          const int r = segRelation[st.seg];
+          const int r = rs.segRelation[st.seg];
           if (r >= 0 && !seen[r])
           {
             seen[r] = 1;
@@ -475,27 +582,55 @@ std::vector<ChartIssue> chooseEdgeDirections(const PolycubeMesh& mesh, const Cha
       }
     }
     return list;
-  };
-  // Reversing a relation loses the vote it agreed with (or gains the one it contradicted).
-  auto flip = [&](int r) {
-    relations[r].orientation = -relations[r].orientation;
-    return -relations[r].orientation * relations[r].vote * 2.0;
-  };
-  int e = error();
-  for (int iteration = 0; search && e > 0 && iteration < 200; ++iteration)
+  }
+
+  /// Reverses relation r; returns the vote that costs (reversing a relation loses the vote it
+  /// agreed with, or gains the one it contradicted).
+  double flip(int r)
   {
-    // Single reversals first; where none lowers the error, pairs (the second among the
-    // relations of the loops that the first one leaves wrong).
-    int best1 = -1, best2 = -1, bestE = e;
-    double bestCost = 0;
+    rs.relations[r].orientation = -rs.relations[r].orientation;
+    return -rs.relations[r].orientation * rs.relations[r].vote * 2.0;
+  }
+
+  /// With relation r reversed already (at cost c1): the best second reversal among the
+  /// relations of the loops still wrong.
+  void tryPairs(int r, double c1, Reversal& best)
+  {
+    for (int r2 : candidates())
+    {
+      if (r2 == r)
+      {
+        continue;
+      }
+      const bool was2 = acyclic(rs.relations[r2].axis);
+      const double c2 = flip(r2);
+      if (acyclic(rs.relations[r2].axis) || !was2)
+      {
+        const int e2 = error();
+        if (e2 < best.error || (e2 == best.error && best.first >= 0 && c1 + c2 < best.cost))
+        {
+          best = { r, r2, e2, c1 + c2 };
+        }
+      }
+      flip(r2);
+    }
+  }
+
+  /// The reversal that lowers the error `e` most and costs the least vote: single reversals
+  /// first; where none lowers the error, pairs. Every order of an axis that was acyclic stays
+  /// so. first < 0 when none helps.
+  Reversal bestReversal(int e)
+  {
+    Reversal best;
+    best.error = e;
     const std::vector<int> first = candidates();
-    for (int depth = 1; depth <= 2 && best1 < 0; ++depth)
+    for (int depth = 1; depth <= 2 && best.first < 0; ++depth)
     {
       for (int r : first)
       {
-        const bool wasAcyclic = acyclic(relations[r].axis);
+        const bool wasAcyclic = acyclic(rs.relations[r].axis);
         const double c1 = flip(r);
-        if (!acyclic(relations[r].axis) && wasAcyclic)
+        if (!acyclic(rs.relations[r].axis) && wasAcyclic)
         {
           flip(r);
           continue;
@@ -503,107 +638,87 @@ std::vector<ChartIssue> chooseEdgeDirections(const PolycubeMesh& mesh, const Cha
         if (depth == 1)
         {
           const int e2 = error();
-          if (e2 < bestE || (e2 == bestE && best1 >= 0 && c1 < bestCost))
+          if (e2 < best.error || (e2 == best.error && best.first >= 0 && c1 < best.cost))
           {
-            best1 = r;
-            bestE = e2;
-            bestCost = c1;
+            best = { r, -1, e2, c1 };
           }
         }
         else
         {
-          for (int r2 : candidates())
-          {
-            if (r2 == r)
-            {
-              continue;
-            }
-            const bool was2 = acyclic(relations[r2].axis);
-            const double c2 = flip(r2);
-            if (acyclic(relations[r2].axis) || !was2)
-            {
-              const int e2 = error();
-              if (e2 < bestE || (e2 == bestE && best1 >= 0 && c1 + c2 < bestCost))
-              {
-                best1 = r;
-                best2 = r2;
-                bestE = e2;
-                bestCost = c1 + c2;
-              }
-            }
-            flip(r2);
-          }
+          tryPairs(r, c1, best);
         }
         flip(r);
       }
     }
-    if (best1 < 0)
-    {
-      break;
-    }
-    flip(best1);
-    if (best2 >= 0)
-    {
-      flip(best2);
-    }
-    e = bestE;
+    return best;
   }
-  // What is still wrong, as issues (every one of them flips a triangle on P0).
-  if (totalError)
+
+  void search()
   {
-    *totalError = error();
-  }
-  std::vector<ChartIssue> issues;
-  for (const Loop& loop : loops)
-  {
-    bool known = true;
-    int bad = 0;
-    const int tn = turning(loop, known, &bad);
-    if (!known)
+    int e = error();
+    for (int iteration = 0; e > 0 && iteration < 200; ++iteration)
     {
-      continue;
-    }
-    const int l = cs.chartLabel[loop.chart];
-    if (tn != loop.required)
-    {
-      ChartIssue is;
-      is.kind = ChartIssue::Kind::Embedding;
-      is.chart = loop.chart;
-      is.label = l;
-      is.vertex = loop.steps.empty()
-        ? -1
-        : (loop.steps[0].forward ? segs[loop.steps[0].seg].from : segs[loop.steps[0].seg].to);
-      // The charts along the loop, in its order, one entry per polycube edge (a chart that the
-      // loop meets twice appears twice: the repairs try moves between them).
-      for (const Step& st : loop.steps)
+      const Reversal best = bestReversal(e);
+      if (best.first < 0)
       {
-        const Segment& sg = segs[st.seg];
-        is.related.push_back(sg.chartA == loop.chart ? sg.chartB : sg.chartA);
+        break;
       }
-      std::ostringstream why;
-      why << "its " << (loop.required > 0 ? "outer boundary" : "hole") << " of " << loop.steps.size()
-          << " polycube edges turns " << tn << " quarter turns instead of " << loop.required
-          << (search ? " with every order of its neighbours' planes that suits the other charts"
+      flip(best.first);
+      if (best.second >= 0)
+      {
+        flip(best.second);
+      }
+      e = best.error;
+    }
+  }
+
+  /// The issue of a loop whose turning tn is not the required one; with `describe`, each
+  /// polycube edge as neighbour chart (label), then the turn at its end corner.
+  ChartIssue turningIssue(const Loop& loop, int tn, bool searched, bool describe) const
+  {
+    ChartIssue is;
+    is.kind = ChartIssue::Kind::Embedding;
+    is.chart = loop.chart;
+    is.label = cs.chartLabel[loop.chart];
+    is.vertex = loop.steps.empty()
+      ? -1
+      : (loop.steps[0].forward ? segs[loop.steps[0].seg].from : segs[loop.steps[0].seg].to);
+    // The charts along the loop, in its order, one entry per polycube edge (a chart that the
+    // loop meets twice appears twice: the repairs try moves between them).
+    for (const Step& st : loop.steps)
+    {
+      const Segment& sg = segs[st.seg];
+      is.related.push_back(sg.chartA == loop.chart ? sg.chartB : sg.chartA);
+    }
+    std::ostringstream why;
+    why << "its " << (loop.required > 0 ? "outer boundary" : "hole") << " of " << loop.steps.size()
+        << " polycube edges turns " << tn << " quarter turns instead of " << loop.required
+        << (searched ? " with every order of its neighbours' planes that suits the other charts"
                      : " with these orders of its neighbours' planes")
-          << " (its polygon cannot be simple: e.g. two charts of one label between the same four"
-             " planes, one of them mirrored; relabel it)";
-      if (describe)
+        << " (its polygon cannot be simple: e.g. two charts of one label between the same four"
+           " planes, one of them mirrored; relabel it)";
+    if (describe)
+    {
+      why << "; edges:";
+      std::vector<int> perCorner;
+      bool known = true;
+      turning(loop, known, nullptr, &perCorner);
+      for (std::size_t k = 0; k < loop.steps.size(); ++k)
       {
-        // Each polycube edge as neighbour chart (label), then the turn at its end corner.
-        why << "; edges:";
-        std::vector<int> perCorner;
-        turning(loop, known, nullptr, &perCorner);
-        for (std::size_t k = 0; k < loop.steps.size(); ++k)
-        {
-          const Segment& sg = segs[loop.steps[k].seg];
-          const int other = sg.chartA == loop.chart ? sg.chartB : sg.chartA;
-          why << " " << other << "(" << labelName(cs.chartLabel[other]) << ")"
-              << (perCorner[k] > 0 ? "L" : (perCorner[k] < 0 ? "R" : "-"));
-        }
+        const Segment& sg = segs[loop.steps[k].seg];
+        const int other = sg.chartA == loop.chart ? sg.chartB : sg.chartA;
+        why << " " << other << "(" << labelName(cs.chartLabel[other]) << ")"
+            << (perCorner[k] > 0 ? "L" : (perCorner[k] < 0 ? "R" : "-"));
       }
-      is.reason = why.str();
-      issues.push_back(is);
     }
+    is.reason = why.str();
+    return is;
+  }
+
+  /// The corners of the loop where a single triangle of the chart turns right (`bad` of
+  /// them in all): each such triangle must flip.
+  void reflexIssues(const Loop& loop, int bad, std::vector<ChartIssue>& issues) const
+  {
     for (std::size_t k = 0; k < loop.steps.size() && bad > 0; ++k)
     {
       if (!loop.singleFan[k])
@@ -623,8 +738,9 @@ std::vector<ChartIssue> chooseEdgeDirections(const PolycubeMesh& mesh, const Cha
         ChartIssue is;
         is.kind = ChartIssue::Kind::Embedding;
         is.chart = loop.chart;
-        is.label = l;
-        is.vertex = loop.steps[k].forward ? segs[loop.steps[k].seg].to : segs[loop.steps[k].seg].from;
+        is.label = cs.chartLabel[loop.chart];
+        is.vertex =
+          loop.steps[k].forward ? segs[loop.steps[k].seg].to : segs[loop.steps[k].seg].from;
         std::ostringstream why;
         why << "it has a single triangle at corner vertex " << is.vertex
             << ", where its face turns through 270 degrees: that triangle must flip (give it a"
@@ -634,7 +750,56 @@ std::vector<ChartIssue> chooseEdgeDirections(const PolycubeMesh& mesh, const Cha
       }
     }
   }
-  return issues;
+
+  /// What is still wrong, as issues (every one of them flips a triangle on P0).
+  std::vector<ChartIssue> issues(bool searched, bool describe) const
+  {
+    std::vector<ChartIssue> list;
+    for (const Loop& loop : loops)
+    {
+      bool known = true;
+      int bad = 0;
+      const int tn = turning(loop, known, &bad);
+      if (!known)
+      {
+        continue;
+      }
+      if (tn != loop.required)
+      {
+        list.push_back(turningIssue(loop, tn, searched, describe));
+      }
+      reflexIssues(loop, bad, list);
+    }
+    return list;
+  }
+};
+
+/// Orientations of the plane relations (the directions of the polycube edges). With
+/// `search`, each starts from its vote (the convexity of the target along its edges); then,
+/// where a chart's polygon would not turn once around positively, single relations are
+/// reversed, the one that lowers the total turning error most and costs the least vote first,
+/// as long as the orders of each axis stay acyclic. A polygon with the wrong turning number
+/// cannot be simple, so no interior embedding of it can be free of flips (two charts of one
+/// label between the same planes come out mirrored, or a large chart turns twice). Returns
+/// the loops still wrong as issues and their total turning error in `totalError`.
+std::vector<ChartIssue> chooseEdgeDirections(const PolycubeMesh& mesh, const ChartStructure& cs,
+  const std::vector<double>& target, const std::vector<Segment>& segs, RelationSet& rs, bool search,
+  bool describe = false, int* totalError = nullptr)
+{
+  if (search)
+  {
+    rs.orientByVotes();
+  }
+  TurningSearch ts{ cs, segs, rs, chartLoops(mesh, cs, target, segs) };
+  if (search)
+  {
+    ts.search();
+  }
+  if (totalError)
+  {
+    *totalError = ts.error();
+  }
+  return ts.issues(search, describe);
 }
 
 /// Signed area (w.r.t. the label's outward axis) of triangle t on P0.
@@ -649,87 +814,169 @@ double faceArea(const PolycubeMesh& mesh, const std::vector<int>& labels,
     ((x1[pu] - x0[pu]) * (x2[pv] - x0[pv]) - (x1[pv] - x0[pv]) * (x2[pu] - x0[pu]));
 }
 
-/// Moves vertex v to the centre of its kernel: the points of its plane (interior vertex: 2D)
-/// or of its polycube edge (boundary vertex: 1D) from which every triangle around it has
-/// positive area (at least `margin` times its opposite edge squared). Corners do not move.
-/// Returns false when the kernel is empty (v stays).
-bool moveIntoKernel(const PolycubeMesh& mesh, const ChartStructure& cs, const std::vector<int>& labels,
-  std::vector<double>& x, std::int64_t v, double margin)
+/// The edge (b, c) of triangle f opposite its vertex v (v, b, c in the triangle's order), in
+/// the plane coordinates pu, pv, and its length squared.
+struct OppositeEdge
 {
-  const auto& cv = cs.chartsOfVertex[v];
-  const auto& fan = mesh.fans[v];
-  if (cv.size() == 1)
+  double bu, bv, cu, cv, len2;
+};
+
+OppositeEdge oppositeEdge(const PolycubeMesh& mesh, const std::vector<double>& x, std::int64_t f,
+  std::int64_t v, int pu, int pv)
+{
+  int k = 0;
+  while (mesh.tris[f][k] != v)
   {
-    const int l = cs.chartLabel[cv[0]], a = labelAxis(l), pu = (a + 1) % 3, pv = (a + 2) % 3;
-    const double s = labelSign(l);
-    // Half-planes g . p >= h, then Sutherland-Hodgman clipping of a box around the ring.
-    double lo[2] = { 1e300, 1e300 }, hi[2] = { -1e300, -1e300 };
-    std::vector<std::array<double, 3>> hp;
-    for (std::int64_t f : fan)
-    {
-      int k = 0;
-      while (mesh.tris[f][k] != v)
-      {
-        ++k;
-      }
-      const double* b = &x[3 * mesh.tris[f][(k + 1) % 3]];
-      const double* c = &x[3 * mesh.tris[f][(k + 2) % 3]];
-      const double bu = b[pu], bv = b[pv], cu = c[pu], cvv = c[pv];
-      const double len2 = (bu - cu) * (bu - cu) + (bv - cvv) * (bv - cvv);
-      hp.push_back({ s * (bv - cvv), s * (cu - bu), margin * len2 - s * (bu * cvv - bv * cu) });
-      lo[0] = std::min({ lo[0], bu, cu });
-      lo[1] = std::min({ lo[1], bv, cvv });
-      hi[0] = std::max({ hi[0], bu, cu });
-      hi[1] = std::max({ hi[1], bv, cvv });
-    }
-    std::vector<std::array<double, 2>> poly = { { lo[0], lo[1] }, { hi[0], lo[1] },
-      { hi[0], hi[1] }, { lo[0], hi[1] } };
-    std::vector<std::array<double, 2>> out;
-    for (const auto& h : hp)
-    {
-      out.clear();
-      const std::size_t n = poly.size();
-      for (std::size_t i = 0; i < n; ++i)
-      {
-        const auto& P = poly[i];
-        const auto& Q = poly[(i + 1) % n];
-        const double dp = h[0] * P[0] + h[1] * P[1] - h[2];
-        const double dq = h[0] * Q[0] + h[1] * Q[1] - h[2];
-        if (dp >= 0)
-        {
-          out.push_back(P);
-        }
-        if ((dp >= 0) != (dq >= 0))
-        {
-          const double r = dp / (dp - dq);
-          out.push_back({ P[0] + r * (Q[0] - P[0]), P[1] + r * (Q[1] - P[1]) });
-        }
-      }
-      poly.swap(out);
-      if (poly.size() < 3)
-      {
-        return false;
-      }
-    }
-    // Area centroid of the kernel.
-    double A = 0, cx = 0, cy = 0;
+    ++k;
+  }
+  const double* b = &x[3 * mesh.tris[f][(k + 1) % 3]];
+  const double* c = &x[3 * mesh.tris[f][(k + 2) % 3]];
+  const double bu = b[pu], bv = b[pv], cu = c[pu], cvv = c[pv];
+  return { bu, bv, cu, cvv, (bu - cu) * (bu - cu) + (bv - cvv) * (bv - cvv) };
+}
+
+/// The kernel of an interior vertex v in its chart's plane: the polygon of the points from
+/// which every triangle of its fan has positive area (at least `margin` times its opposite
+/// edge squared), as half-planes g . p >= h clipping (Sutherland-Hodgman) a box around the
+/// ring. Returns false when the kernel is empty.
+bool interiorKernel(const PolycubeMesh& mesh, const std::vector<double>& x, std::int64_t v, int l,
+  double margin, std::vector<std::array<double, 2>>& poly)
+{
+  const int a = labelAxis(l), pu = (a + 1) % 3, pv = (a + 2) % 3;
+  const double s = labelSign(l);
+  double lo[2] = { 1e300, 1e300 }, hi[2] = { -1e300, -1e300 };
+  std::vector<std::array<double, 3>> hp;
+  for (std::int64_t f : mesh.fans[v])
+  {
+    const OppositeEdge oe = oppositeEdge(mesh, x, f, v, pu, pv);
+    const double bu = oe.bu, bv = oe.bv, cu = oe.cu, cvv = oe.cv, len2 = oe.len2;
+    hp.push_back({ s * (bv - cvv), s * (cu - bu), margin * len2 - s * (bu * cvv - bv * cu) });
+    lo[0] = std::min({ lo[0], bu, cu });
+    lo[1] = std::min({ lo[1], bv, cvv });
+    hi[0] = std::max({ hi[0], bu, cu });
+    hi[1] = std::max({ hi[1], bv, cvv });
+  }
+  poly = { { lo[0], lo[1] }, { hi[0], lo[1] }, { hi[0], hi[1] }, { lo[0], hi[1] } };
+  std::vector<std::array<double, 2>> out;
+  for (const auto& h : hp)
+  {
+    out.clear();
     const std::size_t n = poly.size();
     for (std::size_t i = 0; i < n; ++i)
     {
       const auto& P = poly[i];
       const auto& Q = poly[(i + 1) % n];
-      const double cr = P[0] * Q[1] - Q[0] * P[1];
-      A += cr;
-      cx += (P[0] + Q[0]) * cr;
-      cy += (P[1] + Q[1]) * cr;
+      const double dp = h[0] * P[0] + h[1] * P[1] - h[2];
+      const double dq = h[0] * Q[0] + h[1] * Q[1] - h[2];
+      if (dp >= 0)
+      {
+        out.push_back(P);
+      }
+      if ((dp >= 0) != (dq >= 0))
+      {
+        const double r = dp / (dp - dq);
+        out.push_back({ P[0] + r * (Q[0] - P[0]), P[1] + r * (Q[1] - P[1]) });
+      }
     }
-    if (std::abs(A) < 1e-300)
+    poly.swap(out);
+    if (poly.size() < 3)
     {
       return false;
     }
-    x[3 * v + pu] = cx / (3 * A);
-    x[3 * v + pv] = cy / (3 * A);
-    return true;
+  }
+  return true;
+}
+
+/// Moves interior vertex v (of the chart of label l) to the area centroid of its kernel.
+bool moveIntoPlaneKernel(
+  const PolycubeMesh& mesh, std::vector<double>& x, std::int64_t v, int l, double margin)
+{
+  std::vector<std::array<double, 2>> poly;
+  if (!interiorKernel(mesh, x, v, l, margin, poly))
+  {
+    return false;
+  }
+  const int a = labelAxis(l), pu = (a + 1) % 3, pv = (a + 2) % 3;
+  double A = 0, cx = 0, cy = 0;
+  const std::size_t n = poly.size();
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const auto& P = poly[i];
+    const auto& Q = poly[(i + 1) % n];
+    const double cr = P[0] * Q[1] - Q[0] * P[1];
+    A += cr;
+    cx += (P[0] + Q[0]) * cr;
+    cy += (P[1] + Q[1]) * cr;
+  }
+  if (std::abs(A) < 1e-300)
+  {
+    return false;
+  }
+  x[3 * v + pu] = cx / (3 * A);
+  x[3 * v + pv] = cy / (3 * A);
+  return true;
+}
+
+/// Moves vertex v of a polycube edge along the edge's axis t to the middle of its kernel
+/// (an interval: each triangle of its fan bounds it on one side).
+bool moveIntoEdgeKernel(const PolycubeMesh& mesh, const std::vector<int>& labels,
+  std::vector<double>& x, std::int64_t v, int t, double margin)
+{
+  double lo = -1e300, hi = 1e300;
+  for (std::int64_t f : mesh.fans[v])
+  {
+    const int l = labels[f], a = labelAxis(l), pu = (a + 1) % 3, pv = (a + 2) % 3;
+    const double s = labelSign(l);
+    const OppositeEdge oe = oppositeEdge(mesh, x, f, v, pu, pv);
+    const double bu = oe.bu, bv = oe.bv, cu = oe.cu, cvv = oe.cv, len2 = oe.len2;
+    double coef, cst;
+    if (t == pu)
+    {
+      coef = s * (bv - cvv);
+      cst = s * ((bu * cvv - bv * cu) + x[3 * v + pv] * (cu - bu));
+    }
+    else
+    {
+      coef = s * (cu - bu);
+      cst = s * ((bu * cvv - bv * cu) + x[3 * v + pu] * (bv - cvv));
+    }
+    const double need = margin * len2 - cst;
+    if (std::abs(coef) < 1e-300)
+    {
+      if (need > 0)
+      {
+        return false;
+      }
+      continue;
+    }
+    if (coef > 0)
+    {
+      lo = std::max(lo, need / coef);
+    }
+    else
+    {
+      hi = std::min(hi, need / coef);
+    }
+  }
+  if (!(lo < hi) || lo < -1e299 || hi > 1e299)
+  {
+    return false;
+  }
+  x[3 * v + t] = 0.5 * (lo + hi);
+  return true;
+}
+
+/// Moves vertex v to the centre of its kernel: the points of its plane (interior vertex: 2D)
+/// or of its polycube edge (boundary vertex: 1D) from which every triangle around it has
+/// positive area (at least `margin` times its opposite edge squared). Corners do not move.
+/// Returns false when the kernel is empty (v stays).
+bool moveIntoKernel(const PolycubeMesh& mesh, const ChartStructure& cs,
+  const std::vector<int>& labels, std::vector<double>& x, std::int64_t v, double margin)
+{
+  const auto& cv = cs.chartsOfVertex[v];
+  if (cv.size() == 1)
+  {
+    return moveIntoPlaneKernel(mesh, x, v, cs.chartLabel[cv[0]], margin);
   }
   if (cv.size() == 2)
   {
@@ -738,56 +985,7 @@ bool moveIntoKernel(const PolycubeMesh& mesh, const ChartStructure& cs, const st
     {
       return false;
     }
-    const int t = 3 - a0 - a1;
-    double lo = -1e300, hi = 1e300;
-    for (std::int64_t f : fan)
-    {
-      const int l = labels[f], a = labelAxis(l), pu = (a + 1) % 3, pv = (a + 2) % 3;
-      const double s = labelSign(l);
-      int k = 0;
-      while (mesh.tris[f][k] != v)
-      {
-        ++k;
-      }
-      const double* b = &x[3 * mesh.tris[f][(k + 1) % 3]];
-      const double* c = &x[3 * mesh.tris[f][(k + 2) % 3]];
-      const double bu = b[pu], bv = b[pv], cu = c[pu], cvv = c[pv];
-      const double len2 = (bu - cu) * (bu - cu) + (bv - cvv) * (bv - cvv);
-      double coef, cst;
-      if (t == pu)
-      {
-        coef = s * (bv - cvv);
-        cst = s * ((bu * cvv - bv * cu) + x[3 * v + pv] * (cu - bu));
-      }
-      else
-      {
-        coef = s * (cu - bu);
-        cst = s * ((bu * cvv - bv * cu) + x[3 * v + pu] * (bv - cvv));
-      }
-      const double need = margin * len2 - cst;
-      if (std::abs(coef) < 1e-300)
-      {
-        if (need > 0)
-        {
-          return false;
-        }
-        continue;
-      }
-      if (coef > 0)
-      {
-        lo = std::max(lo, need / coef);
-      }
-      else
-      {
-        hi = std::min(hi, need / coef);
-      }
-    }
-    if (!(lo < hi) || lo < -1e299 || hi > 1e299)
-    {
-      return false;
-    }
-    x[3 * v + t] = 0.5 * (lo + hi);
-    return true;
+    return moveIntoEdgeKernel(mesh, labels, x, v, 3 - a0 - a1, margin);
   }
   return false;
 }
@@ -927,14 +1125,15 @@ double segmentConvexity(const PolycubeMesh& mesh, const std::vector<double>& x, 
 }
 
 /// The plane relations of a labeling with their votes (the convexity of `target` along each
-/// polycube edge, as in computeEmbedding's phase 4b), each oriented as its vote says (where the
-/// vote is zero, as the target's coordinates along the edges say).
-std::vector<PlaneRelation> votedRelations(const PolycubeMesh& mesh, const ChartStructure& cs,
-  const std::vector<double>& target, const std::vector<Segment>& segs,
-  std::vector<int>& segRelation, std::vector<int>& segSense)
+/// polycube edge, as computeEmbedding votes), each oriented as its vote says (where the vote
+/// is zero, as the target's coordinates along the edges say). Planes are named here by their
+/// representative chart (ChartStructure::planeGroup).
+RelationSet votedRelations(const PolycubeMesh& mesh, const ChartStructure& cs,
+  const std::vector<double>& target, const std::vector<Segment>& segs)
 {
   const int nc = cs.numberOfCharts();
-  auto groupAt = [&](std::int64_t v, int d) {
+  auto groupAt = [&](std::int64_t v, int d)
+  {
     for (int c : cs.chartsOfVertex[v])
     {
       if (labelAxis(cs.chartLabel[c]) == d)
@@ -944,10 +1143,7 @@ std::vector<PlaneRelation> votedRelations(const PolycubeMesh& mesh, const ChartS
     }
     return -1;
   };
-  std::vector<PlaneRelation> relations;
-  std::map<long long, int> relationOf;
-  segRelation.assign(segs.size(), -1);
-  segSense.assign(segs.size(), 0);
+  RelationSet rs(segs.size());
   for (std::size_t k = 0; k < segs.size(); ++k)
   {
     const Segment& s = segs[k];
@@ -965,22 +1161,11 @@ std::vector<PlaneRelation> votedRelations(const PolycubeMesh& mesh, const ChartS
     }
     const double dt = target[3 * s.to + t] - target[3 * s.from + t];
     const double cv = segmentConvexity(mesh, target, s);
-    const double cross = labelSign(la) * labelSign(lb) * (((a + 1) % 3 == b) ? 1.0 : -1.0);
-    const bool up = cv != 0 ? (cross * cv > 0) : dt > 0;
-    const int lo = std::min(g0, g1), hi = std::max(g0, g1);
-    const int r = relationIndex(relations, relationOf, t, lo, hi, nc);
-    const int sense = g0 == lo ? 1 : -1;
-    const double strength = std::abs(cv) > 0 ? std::abs(cv) : 1e-6 * std::abs(dt);
-    relations[r].vote += strength * (up ? sense : -sense);
-    relations[r].continuousVote += dt > 0 ? sense : -sense;
-    segRelation[k] = r;
-    segSense[k] = sense;
+    const bool up = cv != 0 ? (edgeCross(la, lb) * cv > 0) : dt > 0;
+    rs.vote(k, t, g0, g1, nc, cv, dt, up, dt > 0);
   }
-  for (PlaneRelation& r : relations)
-  {
-    r.orientation = r.vote > 0 ? 1 : (r.vote < 0 ? -1 : (r.continuousVote >= 0 ? 1 : -1));
-  }
-  return relations;
+  rs.orientByVotes();
+  return rs;
 }
 
 /// Triangles of one chart as a patch for untangleChart (ChartUntangle.h): the patch's
@@ -1040,8 +1225,8 @@ ChartPatch makeChartPatch(const PolycubeMesh& mesh, int label,
 }
 
 /// Write the patch's positions back into `x` (unless `keep` is false) and reset `local`.
-void storePatch(const ChartPatch& p, std::vector<double>& x, std::vector<std::int64_t>& local,
-  bool keep = true)
+void storePatch(
+  const ChartPatch& p, std::vector<double>& x, std::vector<std::int64_t>& local, bool keep = true)
 {
   for (std::size_t i = 0; i < p.verts.size(); ++i)
   {
@@ -1057,7 +1242,8 @@ void storePatch(const ChartPatch& p, std::vector<double>& x, std::vector<std::in
 /// Conformal distortion (s1/s2 + s2/s1)/2 of triangle t from M0 to x (1e300 if degenerate).
 double conformalDistortion(const PolycubeMesh& mesh, const std::vector<double>& x, std::int64_t t)
 {
-  auto frame = [&](const std::vector<double>& p, double q[4]) {
+  auto frame = [&](const std::vector<double>& p, double q[4])
+  {
     const double* p0 = &p[3 * mesh.tris[t][0]];
     const double* p1 = &p[3 * mesh.tris[t][1]];
     const double* p2 = &p[3 * mesh.tris[t][2]];
@@ -1109,7 +1295,8 @@ void relieveSqueezed(const PolycubeMesh& mesh, const ChartStructure& cs,
   {
     return;
   }
-  auto badness = [&](std::int64_t t) {
+  auto badness = [&](std::int64_t t)
+  {
     const double a = faceArea(mesh, labels, x, t);
     if (a <= 0)
     {
@@ -1121,7 +1308,8 @@ void relieveSqueezed(const PolycubeMesh& mesh, const ChartStructure& cs,
     // trigger at 20 means c = 10).
     return withAngles ? std::max(ar, 2.0 * conformalDistortion(mesh, x, t)) : ar;
   };
-  auto fanWorst = [&](std::int64_t v) {
+  auto fanWorst = [&](std::int64_t v)
+  {
     double w = 0;
     for (std::int64_t f : mesh.fans[v])
     {
@@ -1204,7 +1392,8 @@ void distortion(const PolycubeMesh& mesh, const std::vector<double>& coords, dou
   for (std::int64_t t = 0; t < nt; ++t)
   {
     // Local 2D frames of the triangle on M0 and on P0; J maps the first to the second.
-    auto frame = [&](const std::vector<double>& x, double q[3][2]) {
+    auto frame = [&](const std::vector<double>& x, double q[3][2])
+    {
       const double* p0 = &x[3 * mesh.tris[t][0]];
       const double* p1 = &x[3 * mesh.tris[t][1]];
       const double* p2 = &x[3 * mesh.tris[t][2]];
@@ -1231,7 +1420,8 @@ void distortion(const PolycubeMesh& mesh, const std::vector<double>& coords, dou
     {
       continue;
     }
-    const double Ai[2][2] = { { a[2][1] / detA, -a[2][0] / detA }, { -a[1][1] / detA, a[1][0] / detA } };
+    const double Ai[2][2] = { { a[2][1] / detA, -a[2][0] / detA },
+      { -a[1][1] / detA, a[1][0] / detA } };
     double J[2][2];
     for (int r = 0; r < 2; ++r)
     {
@@ -1240,7 +1430,8 @@ void distortion(const PolycubeMesh& mesh, const std::vector<double>& coords, dou
         J[r][c] = s * (b[1][r] * Ai[0][c] + b[2][r] * Ai[1][c]);
       }
     }
-    const double fro = J[0][0] * J[0][0] + J[0][1] * J[0][1] + J[1][0] * J[1][0] + J[1][1] * J[1][1];
+    const double fro =
+      J[0][0] * J[0][0] + J[0][1] * J[0][1] + J[1][0] * J[1][0] + J[1][1] * J[1][1];
     const double det = std::abs(J[0][0] * J[1][1] - J[0][1] * J[1][0]);
     // Conformal distortion (s1/s2 + s2/s1)/2 = |J|_F^2 / (2 det); area (det + 1/det)/2.
     const double ang = det > 1e-300 ? fro / (2 * det) : 1e300;
@@ -1251,6 +1442,775 @@ void distortion(const PolycubeMesh& mesh, const std::vector<double>& coords, dou
     angleMax = std::max(angleMax, ang);
     areaMax = std::max(areaMax, ar);
   }
+}
+
+/// What the phases of computeEmbedding share: the input, its charts, the plane groups and
+/// the polycube edges.
+struct Embedding
+{
+  const PolycubeMesh& mesh;
+  const std::vector<int>& labels;
+  const std::vector<double>& target;
+  const ChartStructure& cs;
+  std::int64_t nv = 0, nt = 0;
+  int nc = 0;
+  /// Planes per axis: charts of one axis that share a vertex share a plane (cs.planeGroup),
+  /// numbered [0, nGroups[d]) per axis d.
+  std::array<int, 3> nGroups = { 0, 0, 0 };
+  std::array<std::vector<int>, 3> vertexGroup; ///< per axis: plane index of the vertex or -1
+  std::vector<std::array<double, 3>> w;        ///< per triangle edge: polycubeEdgeWeight
+  std::vector<Segment> segs;
+  std::vector<char> held;                             ///< vertices on two or more charts
+  std::vector<std::vector<std::int64_t>> trisOfChart; ///< filled for the untangling
+
+  Embedding(const PolycubeMesh& m, const std::vector<int>& l, const std::vector<double>& t,
+    const ChartStructure& c)
+    : mesh(m)
+    , labels(l)
+    , target(t)
+    , cs(c)
+    , nv(m.numberOfPoints)
+    , nt(static_cast<std::int64_t>(m.tris.size()))
+    , nc(c.numberOfCharts())
+  {
+    std::vector<int> groupIndex(nc, -1);
+    for (int ch = 0; ch < nc; ++ch)
+    {
+      const int r = cs.planeGroup[ch];
+      if (groupIndex[r] < 0)
+      {
+        groupIndex[r] = nGroups[labelAxis(cs.chartLabel[r])]++;
+      }
+    }
+    for (int d = 0; d < 3; ++d)
+    {
+      vertexGroup[d].assign(nv, -1);
+    }
+    for (std::int64_t v = 0; v < nv; ++v)
+    {
+      for (int ch : cs.chartsOfVertex[v])
+      {
+        vertexGroup[labelAxis(cs.chartLabel[ch])][v] = groupIndex[cs.planeGroup[ch]];
+      }
+    }
+    w.resize(nt);
+    for (std::int64_t tr = 0; tr < nt; ++tr)
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        w[tr][i] = polycubeEdgeWeight(target, mesh.tris[tr], i);
+      }
+    }
+  }
+
+  /// Solves every axis for the coordinates that lie on no plane and are not `heldVertex`
+  /// (targetWeight as in solveAxis), the others as they are in `coords`.
+  bool solveFree(std::vector<double>& coords, const std::vector<char>* heldVertex, double tw) const
+  {
+    for (int d = 0; d < 3; ++d)
+    {
+      std::vector<int> unknownOf(nv, -1);
+      int n = 0;
+      for (std::int64_t v = 0; v < nv; ++v)
+      {
+        if (vertexGroup[d][v] < 0 && !(heldVertex && (*heldVertex)[v]))
+        {
+          unknownOf[v] = n++;
+        }
+      }
+      if (!solveAxis(mesh, target, w, d, unknownOf, n, tw, coords, nullptr))
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  /// The triangles that flip or degenerate in x, counted per chart.
+  std::vector<std::int64_t> flipsPerChart(const std::vector<double>& x) const
+  {
+    std::vector<std::int64_t> list, per(nc, 0);
+    std::int64_t o = 0, f = 0;
+    checkPolycube(mesh, labels, x, o, f, &list);
+    for (std::int64_t t : list)
+    {
+      ++per[cs.chartOfTriangle[t]];
+    }
+    return per;
+  }
+
+  /// Off-plane and flipped triangles of x (checkPolycube).
+  void check(const std::vector<double>& x, std::int64_t& offPlane, std::int64_t& flipped,
+    std::vector<std::int64_t>* list = nullptr) const
+  {
+    checkPolycube(mesh, labels, x, offPlane, flipped, list);
+  }
+};
+
+ChartIssue embeddingIssue(int chart, int label, const std::string& reason)
+{
+  ChartIssue is;
+  is.kind = ChartIssue::Kind::Embedding;
+  is.chart = chart;
+  is.label = label;
+  is.reason = reason;
+  return is;
+}
+
+/// The continuous solve, planes free: `coords` from the target, `plane[d]` each plane's
+/// position on axis d.
+bool solveContinuous(
+  const Embedding& e, std::vector<double>& coords, std::array<std::vector<double>, 3>& plane)
+{
+  for (int d = 0; d < 3; ++d)
+  {
+    std::vector<int> unknownOf(e.nv, -1);
+    int n = e.nGroups[d];
+    for (std::int64_t v = 0; v < e.nv; ++v)
+    {
+      unknownOf[v] = e.vertexGroup[d][v] >= 0 ? e.vertexGroup[d][v] : n++;
+    }
+    std::vector<double> values;
+    if (!solveAxis(e.mesh, e.target, e.w, d, unknownOf, n, 1.0, coords, &values))
+    {
+      return false;
+    }
+    plane[d].assign(values.begin(), values.begin() + e.nGroups[d]);
+  }
+  return true;
+}
+
+/// A polycube edge as a side of one chart's polygon: its axis and plane across, its extent
+/// along the edge and its mean position across it (target).
+struct Side
+{
+  int axis, group;
+  double lo, hi, pos;
+};
+
+/// The orders of the planes that the polycube edges run between.
+struct EdgeOrders
+{
+  RelationSet rs;
+  std::array<std::vector<Order>, 3> continuous; ///< as the continuous planes lie
+  std::vector<std::vector<Side>> sides;         ///< per chart
+
+  EdgeOrders(std::size_t numberOfSegments, int nc)
+    : rs(numberOfSegments)
+    , sides(nc)
+  {
+  }
+};
+
+/// Segment s, which runs along axis t (charts of axes a, b), as a side of each of its charts.
+void addSides(const Embedding& e, const Segment& s, int t, int a, int b, EdgeOrders& eo)
+{
+  double lo = 1e300, hi = -1e300, posA = 0, posB = 0;
+  for (std::int64_t v : s.chain)
+  {
+    lo = std::min(lo, e.target[3 * v + t]);
+    hi = std::max(hi, e.target[3 * v + t]);
+    posA += e.target[3 * v + b] / static_cast<double>(s.chain.size());
+    posB += e.target[3 * v + a] / static_cast<double>(s.chain.size());
+  }
+  const int gb = e.vertexGroup[b][s.from], ga = e.vertexGroup[a][s.from];
+  if (gb >= 0)
+  {
+    eo.sides[s.chartA].push_back({ b, gb, lo, hi, posA });
+  }
+  if (ga >= 0)
+  {
+    eo.sides[s.chartB].push_back({ a, ga, lo, hi, posB });
+  }
+}
+
+/// Each polycube edge (segment) along axis t runs between the planes of its two end corners
+/// in axis t. Its direction (which end's plane is the lower) is voted from the geometry the
+/// positions follow: the convexity of the target along the edge, else the sign of
+/// target[to] - target[from] along t (the sum of the chain's edge vectors), rather than from
+/// the continuous planes (a least-squares solve can swap two nearby parallel planes, which
+/// mirrors the chart polygons between them); the continuous order is kept as the fallback.
+/// A segment with both ends on one plane is an issue.
+EdgeOrders collectEdgeOrders(const Embedding& e, const std::array<std::vector<double>, 3>& plane,
+  std::vector<ChartIssue>& issues)
+{
+  const ChartStructure& cs = e.cs;
+  EdgeOrders eo(e.segs.size(), e.nc);
+  for (std::size_t k = 0; k < e.segs.size(); ++k)
+  {
+    const Segment& s = e.segs[k];
+    const int la = cs.chartLabel[s.chartA], lb = cs.chartLabel[s.chartB];
+    const int a = labelAxis(la), b = labelAxis(lb);
+    if (a == b)
+    {
+      continue; // opposite labels: reported by the labeling check
+    }
+    const int t = 3 - a - b;
+    const int g0 = e.vertexGroup[t][s.from], g1 = e.vertexGroup[t][s.to];
+    if (g0 < 0 || g1 < 0)
+    {
+      continue;
+    }
+    if (g0 == g1)
+    {
+      std::ostringstream why;
+      why << "its edge with chart " << s.chartB << " (" << labelName(lb)
+          << ") has both ends on one plane (the edge would have zero length)";
+      ChartIssue is = embeddingIssue(s.chartA, la, why.str());
+      is.vertex = s.from;
+      issues.push_back(is);
+      continue;
+    }
+    const double c0 = plane[t][g0], c1 = plane[t][g1];
+    const double dt = e.target[3 * s.to + t] - e.target[3 * s.from + t];
+    const double cv = segmentConvexity(e.mesh, e.target, s);
+    const bool upC = c0 < c1 || (c0 == c1 && dt > 0);
+    const bool upG = cv != 0 ? (edgeCross(la, lb) * cv > 0) : (dt > 0 || (dt == 0 && c0 < c1));
+    eo.continuous[t].push_back(upC ? Order{ g0, g1 } : Order{ g1, g0 });
+    eo.rs.vote(k, t, g0, g1, e.nc, cv, dt, upG, upC);
+    addSides(e, s, t, a, b, eo);
+  }
+  return eo;
+}
+
+/// Does plane `from` reach plane `to` along `orders` (G planes)?
+bool reaches(int G, const std::vector<Order>& orders, int from, int to)
+{
+  std::vector<std::vector<int>> succ(G);
+  for (const Order& o : orders)
+  {
+    succ[o.lo].push_back(o.hi);
+  }
+  std::vector<char> seen(G, 0);
+  std::vector<int> stack(1, from);
+  seen[from] = 1;
+  while (!stack.empty())
+  {
+    const int g = stack.back();
+    stack.pop_back();
+    for (int h : succ[g])
+    {
+      if (h == to)
+      {
+        return true;
+      }
+      if (!seen[h])
+      {
+        seen[h] = 1;
+        stack.push_back(h);
+      }
+    }
+  }
+  return false;
+}
+
+/// Inside one chart, two parallel polygon edges on different planes whose extents overlap
+/// face each other (or nest, a hole inside the outer loop): the polygon stays simple only if
+/// their order is kept and they stay apart, so their planes are ordered as in the target.
+/// These facing orders join the edge orders `geometric` most clearly separated first; one
+/// that would close a cycle (contradicting the orders taken already) is left out.
+std::array<std::vector<Order>, 3> withFacingOrders(const Embedding& e,
+  const std::array<std::vector<Order>, 3>& geometric, const std::vector<std::vector<Side>>& sides)
+{
+  struct SideOrder
+  {
+    int axis;
+    double separation;
+    Order order;
+  };
+  std::vector<SideOrder> sideOrders;
+  for (int c = 0; c < e.nc; ++c)
+  {
+    const auto& sc = sides[c];
+    for (std::size_t i = 0; i < sc.size(); ++i)
+    {
+      for (std::size_t j = i + 1; j < sc.size(); ++j)
+      {
+        if (sc[i].axis != sc[j].axis || sc[i].group == sc[j].group ||
+          std::min(sc[i].hi, sc[j].hi) <= std::max(sc[i].lo, sc[j].lo))
+        {
+          continue;
+        }
+        sideOrders.push_back({ sc[i].axis, std::abs(sc[i].pos - sc[j].pos),
+          sc[i].pos < sc[j].pos ? Order{ sc[i].group, sc[j].group }
+                                : Order{ sc[j].group, sc[i].group } });
+      }
+    }
+  }
+  std::sort(sideOrders.begin(), sideOrders.end(),
+    [](const SideOrder& x, const SideOrder& y) { return x.separation > y.separation; });
+  std::array<std::vector<Order>, 3> withSides = geometric;
+  for (const SideOrder& so : sideOrders)
+  {
+    const int d = so.axis;
+    if (!reaches(e.nGroups[d], withSides[d], so.order.hi, so.order.lo))
+    {
+      withSides[d].push_back(so.order);
+    }
+  }
+  return withSides;
+}
+
+/// Longest path over the DAG of plane orders, from the rounded continuous planes: every
+/// edge gets a length >= u. Returns false on a cycle.
+bool quantize(int G, const std::vector<double>& plane, double u, const std::vector<Order>& orders,
+  std::vector<long long>& qd)
+{
+  qd.resize(G);
+  for (int g = 0; g < G; ++g)
+  {
+    qd[g] = std::llround(plane[g] / u);
+  }
+  return topologicalSort(G, orders, [&](int g, int h) { qd[h] = std::max(qd[h], qd[g] + 1); });
+}
+
+/// The planes on the lattice of spacing u: quantized under the edge and facing orders, else
+/// the edge orders alone, else the continuous orders; an axis where all three have a cycle
+/// is an issue.
+std::array<std::vector<long long>, 3> quantizePlanes(const Embedding& e,
+  const std::array<std::vector<double>, 3>& plane, double u, const EdgeOrders& eo,
+  std::vector<ChartIssue>& issues)
+{
+  std::array<std::vector<Order>, 3> geometric;
+  for (const PlaneRelation& r : eo.rs.relations)
+  {
+    geometric[r.axis].push_back(r.orientation > 0 ? Order{ r.lo, r.hi } : Order{ r.hi, r.lo });
+  }
+  const std::array<std::vector<Order>, 3> withSides = withFacingOrders(e, geometric, eo.sides);
+  std::array<std::vector<long long>, 3> q;
+  for (int d = 0; d < 3; ++d)
+  {
+    const int G = e.nGroups[d];
+    const bool qs = quantize(G, plane[d], u, withSides[d], q[d]);
+    const bool qg = !qs && quantize(G, plane[d], u, geometric[d], q[d]);
+    if (!qs && !qg && !quantize(G, plane[d], u, eo.continuous[d], q[d]))
+    {
+      std::ostringstream why;
+      why << "the order of the "
+          << "XYZ"[d] << " planes has a cycle (polycube edges that must run both ways)";
+      issues.push_back(embeddingIssue(-1, -1, why.str()));
+    }
+  }
+  return q;
+}
+
+/// The fractions along a polycube edge (chain of n vertices, ends x0 != x1 on axis t) of its
+/// inner vertices' positions in x, clamped to [0, 1] and made monotone by the
+/// pool-adjacent-violators isotonic regression: `val` per pooled block of `len` vertices.
+void monotoneFractions(const Segment& s, const std::vector<double>& x, int t, double x0, double x1,
+  std::vector<double>& val, std::vector<std::size_t>& len)
+{
+  std::vector<double> wgt;
+  const std::size_t n = s.chain.size();
+  for (std::size_t k = 1; k + 1 < n; ++k)
+  {
+    val.push_back(std::min(1.0, std::max(0.0, (x[3 * s.chain[k] + t] - x0) / (x1 - x0))));
+    wgt.push_back(1.0);
+    len.push_back(1);
+    while (val.size() > 1 && val[val.size() - 2] > val.back())
+    {
+      const std::size_t m = val.size();
+      val[m - 2] = (wgt[m - 2] * val[m - 2] + wgt[m - 1] * val[m - 1]) / (wgt[m - 2] + wgt[m - 1]);
+      wgt[m - 2] += wgt[m - 1];
+      len[m - 2] += len[m - 1];
+      val.pop_back();
+      wgt.pop_back();
+      len.pop_back();
+    }
+  }
+}
+
+/// Places the inner vertices of every polycube edge again along its axis: by arc length (in
+/// the target) or, with `keepMonotone`, at the least-squares positions made monotone,
+/// blended with the arc length so that the order is strict and pooled runs keep some
+/// spacing (arcW = 0.5: a small share squeezes the pooled runs, a large one loses the fit).
+void placeBoundary(const Embedding& e, std::vector<double>& x, bool keepMonotone)
+{
+  const double arcW = 0.5;
+  for (const Segment& s : e.segs)
+  {
+    const int a = labelAxis(e.cs.chartLabel[s.chartA]), b = labelAxis(e.cs.chartLabel[s.chartB]);
+    if (a == b)
+    {
+      continue;
+    }
+    const int t = 3 - a - b;
+    const double x0 = x[3 * s.from + t], x1 = x[3 * s.to + t];
+    std::vector<double> acc(s.chain.size(), 0.0);
+    for (std::size_t k = 1; k < s.chain.size(); ++k)
+    {
+      acc[k] = acc[k - 1] + dist3(&e.target[3 * s.chain[k - 1]], &e.target[3 * s.chain[k]]);
+    }
+    const double L = acc.back() > 0 ? acc.back() : 1.0;
+    const std::size_t n = s.chain.size();
+    if (!keepMonotone || n < 3 || x1 == x0)
+    {
+      for (std::size_t k = 1; k + 1 < n; ++k)
+      {
+        x[3 * s.chain[k] + t] = x0 + (x1 - x0) * acc[k] / L;
+      }
+      continue;
+    }
+    std::vector<double> val;
+    std::vector<std::size_t> len;
+    monotoneFractions(s, x, t, x0, x1, val, len);
+    std::size_t k = 1;
+    for (std::size_t blk = 0; blk < val.size(); ++blk)
+    {
+      for (std::size_t i = 0; i < len[blk]; ++i, ++k)
+      {
+        const double f = (1 - arcW) * val[blk] + arcW * acc[k] / L;
+        x[3 * s.chain[k] + t] = x0 + (x1 - x0) * f;
+      }
+    }
+  }
+}
+
+/// The barrier untangling (ChartUntangle.h) of each chart of x that folds, boundary fixed,
+/// in its plane's coordinates, reference shapes from M0; `workLeft` is the budget of triangle
+/// evaluations left over all charts (a labeling that cannot be embedded must not cost
+/// minutes).
+void untangleCharts(const Embedding& e, std::vector<double>& x, double& workLeft)
+{
+  const std::vector<std::int64_t> per = e.flipsPerChart(x);
+  std::vector<std::int64_t> local(e.nv, -1);
+  for (int c = 0; c < e.nc; ++c)
+  {
+    // A chart with a large share of folded triangles has a polygon that is not simple
+    // (plane orders no embedding can satisfy): no untangling can help it.
+    if (per[c] == 0 || 3 * per[c] > static_cast<std::int64_t>(e.trisOfChart[c].size()))
+    {
+      continue;
+    }
+    ChartPatch patch = makeChartPatch(e.mesh, e.cs.chartLabel[c], e.trisOfChart[c], x, local);
+    std::vector<char> freeVertex(patch.verts.size());
+    for (std::size_t i = 0; i < patch.verts.size(); ++i)
+    {
+      freeVertex[i] = !e.held[patch.verts[i]];
+    }
+    const double perStep = 2.0 * static_cast<double>(patch.tris.size());
+    const int steps = static_cast<int>(std::min(12000.0, workLeft / perStep));
+    if (steps < 50)
+    {
+      storePatch(patch, x, local, false);
+      continue;
+    }
+    const ChartUntangleResult ur =
+      untangleChart(patch.uv, patch.tris, patch.ref, freeVertex, 30, steps);
+    workLeft -= perStep * ur.innerIterations;
+    storePatch(patch, x, local);
+  }
+}
+
+/// The candidate embeddings of the untangling from the lattice solve `coords`: per
+/// boundary placement (monotone, then arc length), each chart's interior by least squares
+/// toward the target or by a Tutte embedding (positive weights: no fold in a convex face),
+/// whichever flips fewer triangles of the chart (both share the boundary, so the charts
+/// combine freely); the monotone one untangled by the barrier. `coords` itself last.
+std::vector<std::vector<double>> candidateEmbeddings(
+  const Embedding& e, const std::vector<double>& coords)
+{
+  double workLeft = 1.5e7;
+  std::vector<std::vector<double>> candidates;
+  for (bool keepMonotone : { true, false })
+  {
+    std::vector<double> bnd = coords;
+    placeBoundary(e, bnd, keepMonotone);
+    std::vector<double> ls = bnd, tutte = bnd;
+    if (!e.solveFree(ls, &e.held, 1.0) || !e.solveFree(tutte, &e.held, 0.0))
+    {
+      continue;
+    }
+    const std::vector<std::int64_t> c1 = e.flipsPerChart(ls), c2 = e.flipsPerChart(tutte);
+    for (std::int64_t v = 0; v < e.nv; ++v)
+    {
+      const auto& cv = e.cs.chartsOfVertex[v];
+      if (cv.size() == 1 && c2[cv[0]] < c1[cv[0]])
+      {
+        for (int d = 0; d < 3; ++d)
+        {
+          ls[3 * v + d] = tutte[3 * v + d];
+        }
+      }
+    }
+    if (keepMonotone)
+    {
+      untangleCharts(e, ls, workLeft);
+    }
+    candidates.push_back(std::move(ls));
+  }
+  candidates.push_back(coords);
+  return candidates;
+}
+
+/// Each candidate untangled locally where it still flips and relieved where it is valid;
+/// `coords` becomes the one with the fewest flips and, between valid ones, the lowest mean
+/// angle + area distortion.
+void chooseCandidate(
+  const Embedding& e, std::vector<std::vector<double>>& candidates, std::vector<double>& coords)
+{
+  std::int64_t bestFlips = -1;
+  double bestScore = 0;
+  for (std::size_t k = 0; k < candidates.size(); ++k)
+  {
+    std::vector<double>& x = candidates[k];
+    std::int64_t off2 = 0, flip2 = 0;
+    e.check(x, off2, flip2);
+    if (flip2 > 0)
+    {
+      untangle(e.mesh, e.cs, e.labels, x, 300);
+      e.check(x, off2, flip2);
+    }
+    if (flip2 == 0)
+    {
+      relieveSqueezed(e.mesh, e.cs, e.labels, x, 5);
+      e.check(x, off2, flip2);
+    }
+    double score = 0;
+    if (flip2 == 0)
+    {
+      double am = 0, ax = 0, rm = 0, rx = 0;
+      distortion(e.mesh, x, am, ax, rm, rx);
+      score = am + rm;
+    }
+    if (bestFlips < 0 || flip2 < bestFlips || (flip2 == 0 && score < bestScore))
+    {
+      bestFlips = flip2;
+      bestScore = score;
+      coords = x;
+    }
+  }
+}
+
+/// The triangles of the same chart within `radius` edge rings of the seed triangles.
+std::vector<char> growPatch(const Embedding& e, const std::vector<std::int64_t>& seeds, int radius)
+{
+  std::vector<char> inPatch(e.nt, 0);
+  std::vector<std::int64_t> frontier = seeds;
+  for (std::int64_t t : seeds)
+  {
+    inPatch[t] = 1;
+  }
+  for (int r = 0; r < radius; ++r)
+  {
+    std::vector<std::int64_t> next;
+    for (std::int64_t t : frontier)
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        const std::int64_t n = e.mesh.adjacent[t][i];
+        if (!inPatch[n] && e.cs.chartOfTriangle[n] == e.cs.chartOfTriangle[t])
+        {
+          inPatch[n] = 1;
+          next.push_back(n);
+        }
+      }
+    }
+    frontier.swap(next);
+  }
+  return inPatch;
+}
+
+/// The barrier on patches: the triangles of the same chart within `radius` edge rings of
+/// the seed triangles. Only vertices inside the chart whose whole fan is in the patch move,
+/// so no triangle outside the patch changes. With `improve`, patches without a fold are
+/// optimised too (the barrier's energy: conformal plus area distortion).
+void patchBarrier(const Embedding& e, std::vector<double>& x,
+  const std::vector<std::int64_t>& seeds, int radius, bool improve)
+{
+  const std::vector<char> inPatch = growPatch(e, seeds, radius);
+  std::vector<std::vector<std::int64_t>> patchOfChart(e.nc);
+  for (std::int64_t t = 0; t < e.nt; ++t)
+  {
+    if (inPatch[t])
+    {
+      patchOfChart[e.cs.chartOfTriangle[t]].push_back(t);
+    }
+  }
+  std::vector<std::int64_t> local(e.nv, -1);
+  for (int c = 0; c < e.nc; ++c)
+  {
+    if (patchOfChart[c].empty())
+    {
+      continue;
+    }
+    ChartPatch patch = makeChartPatch(e.mesh, e.cs.chartLabel[c], patchOfChart[c], x, local);
+    std::vector<char> freeVertex(patch.verts.size(), 0);
+    for (std::size_t i = 0; i < patch.verts.size(); ++i)
+    {
+      bool inside = !e.held[patch.verts[i]];
+      for (std::int64_t t : e.mesh.fans[patch.verts[i]])
+      {
+        inside = inside && inPatch[t];
+      }
+      freeVertex[i] = inside;
+    }
+    const int steps =
+      static_cast<int>(std::min(20000.0, 4e6 / (2.0 * static_cast<double>(patch.tris.size()))));
+    untangleChart(patch.uv, patch.tris, patch.ref, freeVertex, 40, std::max(steps, 50), improve);
+    storePatch(patch, x, local);
+  }
+}
+
+/// Few flips left (at most 200): the barrier on patches of 2, 4, 8, 16 rings around them,
+/// with a generous budget each, kept where it lowers the flips (and relieved where none is
+/// left).
+void barrierOnFlips(const Embedding& e, std::vector<double>& coords)
+{
+  for (int radius : { 2, 4, 8, 16 })
+  {
+    std::vector<std::int64_t> list;
+    std::int64_t o = 0, f = 0;
+    e.check(coords, o, f, &list);
+    if (f == 0 || o > 0 || f > 200)
+    {
+      break;
+    }
+    std::vector<double> x = coords;
+    patchBarrier(e, x, list, radius, false);
+    std::int64_t o2 = 0, f2 = 0;
+    e.check(x, o2, f2);
+    if (o2 == 0 && f2 < f)
+    {
+      if (f2 == 0)
+      {
+        relieveSqueezed(e.mesh, e.cs, e.labels, x, 10, true);
+        e.check(x, o2, f2);
+      }
+      coords.swap(x);
+    }
+  }
+}
+
+/// On a valid P0, nearly degenerate triangles (conformal distortion above 10) are optimised
+/// by the barrier on patches of 3 rings around them; kept if P0 stays valid and the worst
+/// conformal distortion drops.
+void barrierOnDegenerate(const Embedding& e, std::vector<double>& coords)
+{
+  std::int64_t o = 0, f = 0;
+  e.check(coords, o, f);
+  std::vector<std::int64_t> bad;
+  double worst = 0;
+  for (std::int64_t t = 0; t < e.nt && o == 0 && f == 0; ++t)
+  {
+    const double c = conformalDistortion(e.mesh, coords, t);
+    worst = std::max(worst, c);
+    if (c > 10)
+    {
+      bad.push_back(t);
+    }
+  }
+  if (bad.empty() || bad.size() >= static_cast<std::size_t>(e.nt / 10))
+  {
+    return;
+  }
+  std::vector<double> x = coords;
+  patchBarrier(e, x, bad, 3, true);
+  std::int64_t o2 = 0, f2 = 0;
+  e.check(x, o2, f2);
+  double worst2 = 0;
+  for (std::int64_t t = 0; t < e.nt; ++t)
+  {
+    worst2 = std::max(worst2, conformalDistortion(e.mesh, x, t));
+  }
+  if (o2 == 0 && f2 == 0 && worst2 < worst)
+  {
+    coords.swap(x);
+  }
+}
+
+/// Where the lattice solve flips triangles, the boundaries are placed again and the
+/// interiors solved and untangled (candidateEmbeddings, chooseCandidate); the flips left are
+/// untangled by the barrier on patches around them, and nearly degenerate triangles after.
+void untangleEmbedding(Embedding& e, std::vector<double>& coords)
+{
+  e.held.assign(e.nv, 0);
+  for (std::int64_t v = 0; v < e.nv; ++v)
+  {
+    e.held[v] = e.cs.chartsOfVertex[v].size() >= 2;
+  }
+  e.trisOfChart.assign(e.nc, {});
+  for (std::int64_t t = 0; t < e.nt; ++t)
+  {
+    e.trisOfChart[e.cs.chartOfTriangle[t]].push_back(t);
+  }
+  std::vector<std::vector<double>> candidates = candidateEmbeddings(e, coords);
+  chooseCandidate(e, candidates, coords);
+  barrierOnFlips(e, coords);
+  barrierOnDegenerate(e, coords);
+}
+
+/// A lattice solve without flips can still squeeze triangles: the relief is kept only if
+/// it lowers the mean area distortion without raising the angles'.
+void relieveValid(const Embedding& e, std::vector<double>& coords)
+{
+  std::vector<double> relieved = coords;
+  relieveSqueezed(e.mesh, e.cs, e.labels, relieved, 5);
+  std::int64_t o = 0, f = 0;
+  e.check(relieved, o, f);
+  double a0 = 0, a0x = 0, r0 = 0, r0x = 0, a1 = 0, a1x = 0, r1 = 0, r1x = 0;
+  distortion(e.mesh, coords, a0, a0x, r0, r0x);
+  distortion(e.mesh, relieved, a1, a1x, r1, r1x);
+  if (o == 0 && f == 0 && a1 <= a0 && r1 < r0)
+  {
+    coords.swap(relieved);
+  }
+}
+
+/// The flipped triangles (`flippedList`), as one issue per chart, and the off-plane ones.
+void reportInvalid(
+  const Embedding& e, const std::vector<std::int64_t>& flippedList, PolycubeResult& res)
+{
+  if (res.flippedTriangles > 0)
+  {
+    std::vector<int> perChart(e.nc, 0);
+    for (std::int64_t t : flippedList)
+    {
+      ++perChart[e.cs.chartOfTriangle[t]];
+    }
+    for (int c = 0; c < e.nc; ++c)
+    {
+      if (perChart[c])
+      {
+        std::ostringstream why;
+        why << perChart[c] << " triangles flip or degenerate on the polycube face";
+        res.issues.push_back(embeddingIssue(c, e.cs.chartLabel[c], why.str()));
+      }
+    }
+  }
+  if (res.offPlaneTriangles > 0)
+  {
+    std::ostringstream why;
+    why << res.offPlaneTriangles << " triangles are off their chart plane";
+    res.issues.push_back(embeddingIssue(-1, -1, why.str()));
+  }
+}
+
+/// The planes of P0 on the lattice: the continuous solve gives their positions, the edge
+/// orders (chooseEdgeDirections) and facing orders their order, quantizePlanes their lattice
+/// positions; the chart polygons' turning under the planes as quantized (the fallbacks of
+/// quantizePlanes can change the directions) is checked, since a polygon that does not turn
+/// once around cannot be simple. Returns false where the solve fails.
+bool latticePlanes(
+  const Embedding& e, PolycubeResult& res, double u, std::array<std::vector<long long>, 3>& q)
+{
+  std::array<std::vector<double>, 3> plane;
+  if (!solveContinuous(e, res.coordinates, plane))
+  {
+    return false;
+  }
+  EdgeOrders eo = collectEdgeOrders(e, plane, res.issues);
+  chooseEdgeDirections(e.mesh, e.cs, e.target, e.segs, eo.rs, true);
+  q = quantizePlanes(e, plane, u, eo, res.issues);
+  for (PlaneRelation& r : eo.rs.relations)
+  {
+    const long long dq = q[r.axis][r.hi] - q[r.axis][r.lo];
+    r.orientation = dq > 0 ? 1 : (dq < 0 ? -1 : 0);
+  }
+  const std::vector<ChartIssue> turns =
+    chooseEdgeDirections(e.mesh, e.cs, e.target, e.segs, eo.rs, false);
+  res.issues.insert(res.issues.end(), turns.begin(), turns.end());
+  return true;
 }
 }
 
@@ -1299,365 +2259,54 @@ PolycubeResult computeEmbedding(const PolycubeMesh& mesh, const std::vector<int>
 {
   PolycubeResult res;
   res.labels = labels;
-  const std::int64_t nv = mesh.numberOfPoints;
-  const std::int64_t nt = static_cast<std::int64_t>(mesh.tris.size());
   if (progress)
   {
     progress(0.6, "charts and corners");
   }
   res.charts = analyzeCharts(mesh, labels);
-  const ChartStructure& cs = res.charts;
-  res.issues = cs.issues;
-  const int nc = cs.numberOfCharts();
+  res.issues = res.charts.issues;
+  Embedding e(mesh, labels, target, res.charts);
 
-  // Plane groups (charts of one axis that share a vertex share a plane): cs.planeGroup.
-  // Per axis: plane unknowns [0, G_d), then one unknown per free vertex coordinate.
-  std::vector<int> groupIndex(nc, -1);
-  std::array<int, 3> nGroups = { 0, 0, 0 };
-  std::vector<int> groupOfIndex[3];
-  for (int c = 0; c < nc; ++c)
-  {
-    const int r = cs.planeGroup[c];
-    if (groupIndex[r] < 0)
-    {
-      const int d = labelAxis(cs.chartLabel[r]);
-      groupIndex[r] = nGroups[d]++;
-      groupOfIndex[d].push_back(r);
-    }
-  }
-  std::array<std::vector<int>, 3> vertexGroup; // per axis: plane index of the vertex or -1
-  for (int d = 0; d < 3; ++d)
-  {
-    vertexGroup[d].assign(nv, -1);
-  }
-  for (std::int64_t v = 0; v < nv; ++v)
-  {
-    for (int c : cs.chartsOfVertex[v])
-    {
-      const int d = labelAxis(cs.chartLabel[c]);
-      vertexGroup[d][v] = groupIndex[cs.planeGroup[c]];
-    }
-  }
-  std::vector<std::array<double, 3>> w(nt);
-  for (std::int64_t t = 0; t < nt; ++t)
-  {
-    for (int i = 0; i < 3; ++i)
-    {
-      w[t][i] = polycubeEdgeWeight(target, mesh.tris[t], i);
-    }
-  }
-
-  // Phase 4a: continuous solve, planes free.
+  // The planes: solved freely, then ordered and put on the lattice of spacing u, each
+  // polycube edge keeping its direction and a length >= u.
   if (progress)
   {
     progress(0.65, "positions");
   }
   res.coordinates = target;
-  std::array<std::vector<double>, 3> plane;
-  for (int d = 0; d < 3; ++d)
-  {
-    std::vector<int> unknownOf(nv, -1);
-    int n = nGroups[d];
-    for (std::int64_t v = 0; v < nv; ++v)
-    {
-      unknownOf[v] = vertexGroup[d][v] >= 0 ? vertexGroup[d][v] : n++;
-    }
-    std::vector<double> values;
-    if (!solveAxis(mesh, target, w, d, unknownOf, n, 1.0, res.coordinates, &values))
-    {
-      res.fail(Status::Failed, "the position solve failed (singular system)");
-      return res;
-    }
-    plane[d].assign(values.begin(), values.begin() + nGroups[d]);
-  }
-
-  // Phase 4b: quantize the planes. Each polycube edge (segment) along axis t runs between the
-  // planes of its two end corners in axis t: their order is kept and they stay >= u apart.
-  res.latticeSpacing = params.latticeSpacing > 0 ? params.latticeSpacing : mesh.diagonal / 40.0;
-  const double u = res.latticeSpacing;
-  const std::vector<Segment> segs = extractSegments(mesh, cs);
-  // Each segment's direction along its axis t (which end corner's t-plane is the lower) is
-  // taken from the geometry the positions follow: the sign of target[to] - target[from] along
-  // t, which is the sum of the chain's edge vectors, so it follows the convexity of the whole
-  // polycube edge rather than the continuous planes (a least-squares solve can swap two
-  // nearby parallel planes, which mirrors the chart polygons between them). Where those
-  // directions contradict each other (a cycle), the continuous order is used instead.
-  struct Order
-  {
-    int lo, hi;
-  };
-  std::array<std::vector<Order>, 3> geometric, continuous;
-  using Relation = PlaneRelation;
-  std::vector<Relation> relations;
-  std::map<long long, int> relationOf;
-  std::vector<int> segRelation(segs.size(), -1), segSense(segs.size(), 0);
-  struct Side
-  {
-    int axis, group;
-    double lo, hi, pos; ///< extent along the edge, mean position across it (target)
-  };
-  std::vector<std::vector<Side>> sides(nc);
-  for (const Segment& s : segs)
-  {
-    const int la = cs.chartLabel[s.chartA], lb = cs.chartLabel[s.chartB];
-    const int a = labelAxis(la), b = labelAxis(lb);
-    if (a == b)
-    {
-      continue; // opposite labels: reported by the labeling check
-    }
-    const int t = 3 - a - b;
-    const int g0 = vertexGroup[t][s.from], g1 = vertexGroup[t][s.to];
-    if (g0 < 0 || g1 < 0)
-    {
-      continue;
-    }
-    if (g0 == g1)
-    {
-      ChartIssue is;
-      is.kind = ChartIssue::Kind::Embedding;
-      is.chart = s.chartA;
-      is.label = la;
-      is.vertex = s.from;
-      std::ostringstream why;
-      why << "its edge with chart " << s.chartB << " (" << labelName(lb)
-          << ") has both ends on one plane (the edge would have zero length)";
-      is.reason = why.str();
-      res.issues.push_back(is);
-      continue;
-    }
-    const double c0 = plane[t][g0], c1 = plane[t][g1];
-    const double dt = target[3 * s.to + t] - target[3 * s.from + t];
-    const double cv = segmentConvexity(mesh, target, s);
-    // Walking from -> to with chart A on the left runs along +-(n_A x n_B) on a convex edge
-    // and the other way on a concave one.
-    const double cross = labelSign(la) * labelSign(lb) * (((a + 1) % 3 == b) ? 1.0 : -1.0);
-    const bool upC = c0 < c1 || (c0 == c1 && dt > 0);
-    const bool upG = cv != 0 ? (cross * cv > 0) : (dt > 0 || (dt == 0 && c0 < c1));
-    continuous[t].push_back(upC ? Order{ g0, g1 } : Order{ g1, g0 });
-    // The relation between the planes g0 and g1 of axis t (one per pair of planes: every
-    // segment between them must run the same way) gets this segment's vote, weighted by how
-    // clearly the target turns at it.
-    {
-      const int lo = std::min(g0, g1), hi = std::max(g0, g1);
-      const int r = relationIndex(relations, relationOf, t, lo, hi, nc);
-      const int sense = g0 == lo ? 1 : -1; // sigma = sense * orientation of r
-      const double strength = std::abs(cv) > 0 ? std::abs(cv) : 1e-6 * std::abs(dt);
-      relations[r].vote += strength * (upG ? sense : -sense);
-      relations[r].continuousVote += (upC ? sense : -sense);
-      segRelation[&s - segs.data()] = r;
-      segSense[&s - segs.data()] = sense;
-    }
-    double lo = 1e300, hi = -1e300, posA = 0, posB = 0;
-    for (std::int64_t v : s.chain)
-    {
-      lo = std::min(lo, target[3 * v + t]);
-      hi = std::max(hi, target[3 * v + t]);
-      posA += target[3 * v + b] / static_cast<double>(s.chain.size());
-      posB += target[3 * v + a] / static_cast<double>(s.chain.size());
-    }
-    const int gb = vertexGroup[b][s.from], ga = vertexGroup[a][s.from];
-    if (gb >= 0)
-    {
-      sides[s.chartA].push_back({ b, gb, lo, hi, posA });
-    }
-    if (ga >= 0)
-    {
-      sides[s.chartB].push_back({ a, ga, lo, hi, posB });
-    }
-  }
-  chooseEdgeDirections(mesh, cs, target, segs, segRelation, segSense, relations, true);
-  for (const Relation& r : relations)
-  {
-    geometric[r.axis].push_back(r.orientation > 0 ? Order{ r.lo, r.hi } : Order{ r.hi, r.lo });
-  }
-  // Inside one chart, two parallel polygon edges on different planes whose extents overlap
-  // face each other (or nest, a hole inside the outer loop): the polygon stays simple only if
-  // their order is kept and they stay apart, so their planes are ordered as in the target.
-  std::array<std::vector<Order>, 3> withSides = geometric;
-  struct SideOrder
-  {
-    int axis;
-    double separation;
-    Order order;
-  };
-  std::vector<SideOrder> sideOrders;
-  for (int c = 0; c < nc; ++c)
-  {
-    const auto& sc = sides[c];
-    for (std::size_t i = 0; i < sc.size(); ++i)
-    {
-      for (std::size_t j = i + 1; j < sc.size(); ++j)
-      {
-        if (sc[i].axis != sc[j].axis || sc[i].group == sc[j].group ||
-          std::min(sc[i].hi, sc[j].hi) <= std::max(sc[i].lo, sc[j].lo))
-        {
-          continue;
-        }
-        sideOrders.push_back({ sc[i].axis, std::abs(sc[i].pos - sc[j].pos),
-          sc[i].pos < sc[j].pos ? Order{ sc[i].group, sc[j].group } : Order{ sc[j].group, sc[i].group } });
-      }
-    }
-  }
-  // The facing orders join the edge orders most clearly separated first; one that would close
-  // a cycle (contradicting the edge directions or the facing orders before it) is left out.
-  std::sort(sideOrders.begin(), sideOrders.end(),
-    [](const SideOrder& x, const SideOrder& y) { return x.separation > y.separation; });
-  for (const SideOrder& so : sideOrders)
-  {
-    const int d = so.axis;
-    std::vector<std::vector<int>> succ(nGroups[d]);
-    for (const Order& o : withSides[d])
-    {
-      succ[o.lo].push_back(o.hi);
-    }
-    // Does o.hi reach o.lo already?
-    std::vector<char> seen(nGroups[d], 0);
-    std::vector<int> stack(1, so.order.hi);
-    seen[so.order.hi] = 1;
-    bool cycle = false;
-    while (!stack.empty() && !cycle)
-    {
-      const int g = stack.back();
-      stack.pop_back();
-      for (int h : succ[g])
-      {
-        if (h == so.order.lo)
-        {
-          cycle = true;
-          break;
-        }
-        if (!seen[h])
-        {
-          seen[h] = 1;
-          stack.push_back(h);
-        }
-      }
-    }
-    if (!cycle)
-    {
-      withSides[d].push_back(so.order);
-    }
-  }
-  // Longest path over the DAG of plane orders, from the rounded continuous planes: every
-  // edge gets a length >= u. Returns false on a cycle.
-  auto quantize = [&](int d, const std::vector<Order>& orders, std::vector<long long>& qd) {
-    const int G = nGroups[d];
-    std::vector<std::vector<int>> succ(G);
-    std::vector<int> indeg(G, 0);
-    for (const Order& o : orders)
-    {
-      succ[o.lo].push_back(o.hi);
-      ++indeg[o.hi];
-    }
-    qd.resize(G);
-    for (int g = 0; g < G; ++g)
-    {
-      qd[g] = std::llround(plane[d][g] / u);
-    }
-    std::vector<int> ready;
-    for (int g = 0; g < G; ++g)
-    {
-      if (indeg[g] == 0)
-      {
-        ready.push_back(g);
-      }
-    }
-    int done = 0;
-    while (!ready.empty())
-    {
-      const int g = ready.back();
-      ready.pop_back();
-      ++done;
-      for (int h : succ[g])
-      {
-        qd[h] = std::max(qd[h], qd[g] + 1);
-        if (--indeg[h] == 0)
-        {
-          ready.push_back(h);
-        }
-      }
-    }
-    return done == G;
-  };
+  const double u = params.latticeSpacing > 0 ? params.latticeSpacing : mesh.diagonal / 40.0;
+  e.segs = extractSegments(mesh, res.charts);
   std::array<std::vector<long long>, 3> q;
-  for (int d = 0; d < 3; ++d)
+  if (!latticePlanes(e, res, u, q))
   {
-    const bool qs = quantize(d, withSides[d], q[d]);
-    const bool qg = !qs && quantize(d, geometric[d], q[d]);
-    if (!qs && !qg && !quantize(d, continuous[d], q[d]))
-    {
-      ChartIssue is;
-      is.kind = ChartIssue::Kind::Embedding;
-      std::ostringstream why;
-      why << "the order of the " << "XYZ"[d]
-          << " planes has a cycle (polycube edges that must run both ways)";
-      is.reason = why.str();
-      res.issues.push_back(is);
-    }
+    res.fail(Status::Failed, "the position solve failed (singular system)");
+    return res;
   }
+  res.latticeSpacing = u;
 
-  // The turning of every chart polygon with the planes as quantized (the fallbacks above can
-  // change the directions): a polygon that does not turn once around cannot be simple.
-  for (Relation& r : relations)
-  {
-    const long long dq = q[r.axis][r.hi] - q[r.axis][r.lo];
-    r.orientation = dq > 0 ? 1 : (dq < 0 ? -1 : 0);
-  }
-  {
-    const std::vector<ChartIssue> turns =
-      chooseEdgeDirections(mesh, cs, target, segs, segRelation, segSense, relations, false);
-    res.issues.insert(res.issues.end(), turns.begin(), turns.end());
-  }
-
-  // Phase 4c: planes fixed at the lattice, free coordinates solved again.
+  // The planes fixed at the lattice, the free coordinates solved again.
   if (progress)
   {
     progress(0.75, "positions on the lattice");
   }
-  for (std::int64_t v = 0; v < nv; ++v)
+  for (std::int64_t v = 0; v < e.nv; ++v)
   {
     for (int d = 0; d < 3; ++d)
     {
-      if (vertexGroup[d][v] >= 0)
+      if (e.vertexGroup[d][v] >= 0)
       {
-        res.coordinates[3 * v + d] = static_cast<double>(q[d][vertexGroup[d][v]]) * u;
+        res.coordinates[3 * v + d] = static_cast<double>(q[d][e.vertexGroup[d][v]]) * u;
       }
     }
   }
-  auto solveFree = [&](std::vector<double>& coords, const std::vector<char>* held, double tw) {
-    for (int d = 0; d < 3; ++d)
-    {
-      std::vector<int> unknownOf(nv, -1);
-      int n = 0;
-      for (std::int64_t v = 0; v < nv; ++v)
-      {
-        if (vertexGroup[d][v] < 0 && !(held && (*held)[v]))
-        {
-          unknownOf[v] = n++;
-        }
-      }
-      if (!solveAxis(mesh, target, w, d, unknownOf, n, tw, coords, nullptr))
-      {
-        return false;
-      }
-    }
-    return true;
-  };
-  if (!solveFree(res.coordinates, nullptr, 1.0))
+  if (!e.solveFree(res.coordinates, nullptr, 1.0))
   {
     res.fail(Status::Failed, "the position solve on the lattice failed (singular system)");
     return res;
   }
   std::vector<std::int64_t> flippedList;
-  checkPolycube(mesh, labels, res.coordinates, res.offPlaneTriangles, res.flippedTriangles, &flippedList);
+  e.check(res.coordinates, res.offPlaneTriangles, res.flippedTriangles, &flippedList);
 
-  // Phase 4d: where triangles flipped, the boundaries are placed again: each segment keeps its
-  // least-squares positions where they run monotonically between its corners, and is placed
-  // by arc length otherwise (or everywhere, the second variant). Each chart's interior is then
-  // solved by least squares toward the target and by a Tutte embedding (positive weights: no
-  // fold in a convex face), and the one with fewer flips is kept per chart (both share the
-  // boundary, so the charts combine freely); charts that still fold (non-convex faces) are
-  // untangled by the barrier of ChartUntangle.h with their boundary fixed.
   if (res.flippedTriangles > 0)
   {
     res.untangled = true;
@@ -1665,351 +2314,15 @@ PolycubeResult computeEmbedding(const PolycubeMesh& mesh, const std::vector<int>
     {
       progress(0.85, "untangling");
     }
-    std::vector<char> held(nv, 0);
-    for (std::int64_t v = 0; v < nv; ++v)
-    {
-      held[v] = cs.chartsOfVertex[v].size() >= 2;
-    }
-    std::vector<std::vector<std::int64_t>> trisOfChart(nc);
-    for (std::int64_t t = 0; t < nt; ++t)
-    {
-      trisOfChart[cs.chartOfTriangle[t]].push_back(t);
-    }
-    const double arcW = 0.5; // bunny/bob: 0.1 squeezes pooled runs (area max 7e3), 0.9 loses the fit
-    auto placeBoundary = [&](std::vector<double>& x, bool keepMonotone) {
-      for (const Segment& s : segs)
-      {
-        const int a = labelAxis(cs.chartLabel[s.chartA]), b = labelAxis(cs.chartLabel[s.chartB]);
-        if (a == b)
-        {
-          continue;
-        }
-        const int t = 3 - a - b;
-        const double x0 = x[3 * s.from + t], x1 = x[3 * s.to + t];
-        std::vector<double> acc(s.chain.size(), 0.0);
-        for (std::size_t k = 1; k < s.chain.size(); ++k)
-        {
-          acc[k] = acc[k - 1] + dist3(&target[3 * s.chain[k - 1]], &target[3 * s.chain[k]]);
-        }
-        const double L = acc.back() > 0 ? acc.back() : 1.0;
-        const std::size_t n = s.chain.size();
-        if (!keepMonotone || n < 3 || x1 == x0)
-        {
-          for (std::size_t k = 1; k + 1 < n; ++k)
-          {
-            x[3 * s.chain[k] + t] = x0 + (x1 - x0) * acc[k] / L;
-          }
-          continue;
-        }
-        // The least-squares positions made monotone (pool-adjacent-violators isotonic
-        // regression of the fraction along the edge, clamped to [0, 1]), blended half and half
-        // with the arc length so that the order is strict and pooled runs keep some spacing.
-        std::vector<double> val, wgt;
-        std::vector<std::size_t> len;
-        for (std::size_t k = 1; k + 1 < n; ++k)
-        {
-          val.push_back(std::min(1.0, std::max(0.0, (x[3 * s.chain[k] + t] - x0) / (x1 - x0))));
-          wgt.push_back(1.0);
-          len.push_back(1);
-          while (val.size() > 1 && val[val.size() - 2] > val.back())
-          {
-            const std::size_t m = val.size();
-            val[m - 2] = (wgt[m - 2] * val[m - 2] + wgt[m - 1] * val[m - 1]) / (wgt[m - 2] + wgt[m - 1]);
-            wgt[m - 2] += wgt[m - 1];
-            len[m - 2] += len[m - 1];
-            val.pop_back();
-            wgt.pop_back();
-            len.pop_back();
-          }
-        }
-        std::size_t k = 1;
-        for (std::size_t blk = 0; blk < val.size(); ++blk)
-        {
-          for (std::size_t i = 0; i < len[blk]; ++i, ++k)
-          {
-            const double f = (1 - arcW) * val[blk] + arcW * acc[k] / L;
-            x[3 * s.chain[k] + t] = x0 + (x1 - x0) * f;
-          }
-        }
-      }
-    };
-    auto flipsPerChart = [&](const std::vector<double>& x) {
-      std::vector<std::int64_t> list, per(nc, 0);
-      std::int64_t o = 0, f = 0;
-      checkPolycube(mesh, labels, x, o, f, &list);
-      for (std::int64_t t : list)
-      {
-        ++per[cs.chartOfTriangle[t]];
-      }
-      return per;
-    };
-    // The barrier untangling of one chart, in its plane's coordinates (the second one
-    // mirrored for a negative label, so that positive area is counter-clockwise), reference
-    // shapes from M0.
-    double workLeft = 1.5e7;
-    auto untangleCharts = [&](std::vector<double>& x) {
-      const std::vector<std::int64_t> per = flipsPerChart(x);
-      std::vector<std::int64_t> local(nv, -1);
-      for (int c = 0; c < nc; ++c)
-      {
-        // A chart with a large share of folded triangles has a polygon that is not simple
-        // (plane orders no embedding can satisfy): no untangling can help it.
-        if (per[c] == 0 || 3 * per[c] > static_cast<std::int64_t>(trisOfChart[c].size()))
-        {
-          continue;
-        }
-        ChartPatch patch = makeChartPatch(mesh, cs.chartLabel[c], trisOfChart[c], x, local);
-        std::vector<char> freeVertex(patch.verts.size());
-        for (std::size_t i = 0; i < patch.verts.size(); ++i)
-        {
-          freeVertex[i] = !held[patch.verts[i]];
-        }
-        // Work budget per embedding: about 1.5e7 triangle evaluations over all charts (a
-        // labeling that cannot be embedded must not cost minutes).
-        const double perStep = 2.0 * static_cast<double>(patch.tris.size());
-        const int steps = static_cast<int>(std::min(12000.0, workLeft / perStep));
-        if (steps < 50)
-        {
-          storePatch(patch, x, local, false);
-          continue;
-        }
-        const ChartUntangleResult ur =
-          untangleChart(patch.uv, patch.tris, patch.ref, freeVertex, 30, steps);
-        workLeft -= perStep * ur.innerIterations;
-        storePatch(patch, x, local);
-      }
-    };
-    std::vector<std::vector<double>> candidates;
-    for (bool keepMonotone : { true, false })
-    {
-      std::vector<double> bnd = res.coordinates;
-      placeBoundary(bnd, keepMonotone);
-      std::vector<double> ls = bnd, tutte = bnd;
-      if (!solveFree(ls, &held, 1.0) || !solveFree(tutte, &held, 0.0))
-      {
-        continue;
-      }
-      const std::vector<std::int64_t> c1 = flipsPerChart(ls), c2 = flipsPerChart(tutte);
-      for (std::int64_t v = 0; v < nv; ++v)
-      {
-        if (cs.chartsOfVertex[v].size() == 1 && c2[cs.chartsOfVertex[v][0]] < c1[cs.chartsOfVertex[v][0]])
-        {
-          for (int d = 0; d < 3; ++d)
-          {
-            ls[3 * v + d] = tutte[3 * v + d];
-          }
-        }
-      }
-      if (keepMonotone)
-      {
-        untangleCharts(ls);
-      }
-      candidates.push_back(std::move(ls));
-    }
-    candidates.push_back(res.coordinates);
-    std::int64_t bestFlips = -1;
-    double bestScore = 0;
-    for (std::size_t k = 0; k < candidates.size(); ++k)
-    {
-      std::vector<double>& x = candidates[k];
-      std::int64_t off2 = 0, flip2 = 0;
-      checkPolycube(mesh, labels, x, off2, flip2, nullptr);
-      if (flip2 > 0)
-      {
-        untangle(mesh, cs, labels, x, 300);
-        checkPolycube(mesh, labels, x, off2, flip2, nullptr);
-      }
-      if (flip2 == 0)
-      {
-        relieveSqueezed(mesh, cs, labels, x, 5);
-        checkPolycube(mesh, labels, x, off2, flip2, nullptr);
-      }
-      // Fewest flips; between valid candidates, the lower mean angle + area distortion.
-      double score = 0;
-      if (flip2 == 0)
-      {
-        double am = 0, ax = 0, rm = 0, rx = 0;
-        distortion(mesh, x, am, ax, rm, rx);
-        score = am + rm;
-      }
-      if (bestFlips < 0 || flip2 < bestFlips || (flip2 == 0 && score < bestScore))
-      {
-        bestFlips = flip2;
-        bestScore = score;
-        res.coordinates = x;
-      }
-    }
-    // The barrier on patches: the triangles of the same chart within `radius` edge rings of
-    // the seed triangles. Only vertices inside the chart whose whole fan is in the patch move,
-    // so no triangle outside the patch changes. With `improve`, patches without a fold are
-    // optimised too (the barrier's energy: conformal plus area distortion).
-    auto patchBarrier = [&](std::vector<double>& x, const std::vector<std::int64_t>& seeds,
-                          int radius, bool improve) {
-      std::vector<char> inPatch(nt, 0);
-      std::vector<std::int64_t> frontier = seeds;
-      for (std::int64_t t : seeds)
-      {
-        inPatch[t] = 1;
-      }
-      for (int r = 0; r < radius; ++r)
-      {
-        std::vector<std::int64_t> next;
-        for (std::int64_t t : frontier)
-        {
-          for (int i = 0; i < 3; ++i)
-          {
-            const std::int64_t n = mesh.adjacent[t][i];
-            if (!inPatch[n] && cs.chartOfTriangle[n] == cs.chartOfTriangle[t])
-            {
-              inPatch[n] = 1;
-              next.push_back(n);
-            }
-          }
-        }
-        frontier.swap(next);
-      }
-      std::vector<std::vector<std::int64_t>> patchOfChart(nc);
-      for (std::int64_t t = 0; t < nt; ++t)
-      {
-        if (inPatch[t])
-        {
-          patchOfChart[cs.chartOfTriangle[t]].push_back(t);
-        }
-      }
-      std::vector<std::int64_t> local(nv, -1);
-      for (int c = 0; c < nc; ++c)
-      {
-        if (patchOfChart[c].empty())
-        {
-          continue;
-        }
-        ChartPatch patch = makeChartPatch(mesh, cs.chartLabel[c], patchOfChart[c], x, local);
-        std::vector<char> freeVertex(patch.verts.size(), 0);
-        for (std::size_t i = 0; i < patch.verts.size(); ++i)
-        {
-          bool inside = !held[patch.verts[i]];
-          for (std::int64_t t : mesh.fans[patch.verts[i]])
-          {
-            inside = inside && inPatch[t];
-          }
-          freeVertex[i] = inside;
-        }
-        const int steps = static_cast<int>(
-          std::min(20000.0, 4e6 / (2.0 * static_cast<double>(patch.tris.size()))));
-        untangleChart(patch.uv, patch.tris, patch.ref, freeVertex, 40, std::max(steps, 50), improve);
-        storePatch(patch, x, local);
-      }
-    };
-    // Few flips left (at most 200): patches of 2, 4, 8, 16 rings around them, with a
-    // generous budget each.
-    for (int radius : { 2, 4, 8, 16 })
-    {
-      std::vector<std::int64_t> list;
-      std::int64_t o = 0, f = 0;
-      checkPolycube(mesh, labels, res.coordinates, o, f, &list);
-      if (f == 0 || o > 0 || f > 200)
-      {
-        break;
-      }
-      std::vector<double> x = res.coordinates;
-      patchBarrier(x, list, radius, false);
-      std::int64_t o2 = 0, f2 = 0;
-      checkPolycube(mesh, labels, x, o2, f2, nullptr);
-      if (o2 == 0 && f2 < f)
-      {
-        if (f2 == 0)
-        {
-          relieveSqueezed(mesh, cs, labels, x, 10, true);
-          checkPolycube(mesh, labels, x, o2, f2, nullptr);
-        }
-        res.coordinates.swap(x);
-      }
-    }
-    // On a valid P0, nearly degenerate triangles (conformal distortion above 10) are
-    // optimised by the barrier on patches of 3 rings around them; kept if P0 stays valid and
-    // the worst conformal distortion drops.
-    {
-      std::int64_t o = 0, f = 0;
-      checkPolycube(mesh, labels, res.coordinates, o, f, nullptr);
-      std::vector<std::int64_t> bad;
-      double worst = 0;
-      for (std::int64_t t = 0; t < nt && o == 0 && f == 0; ++t)
-      {
-        const double c = conformalDistortion(mesh, res.coordinates, t);
-        worst = std::max(worst, c);
-        if (c > 10)
-        {
-          bad.push_back(t);
-        }
-      }
-      if (!bad.empty() && bad.size() < static_cast<std::size_t>(nt / 10))
-      {
-        std::vector<double> x = res.coordinates;
-        patchBarrier(x, bad, 3, true);
-        std::int64_t o2 = 0, f2 = 0;
-        checkPolycube(mesh, labels, x, o2, f2, nullptr);
-        double worst2 = 0;
-        for (std::int64_t t = 0; t < nt; ++t)
-        {
-          worst2 = std::max(worst2, conformalDistortion(mesh, x, t));
-        }
-        if (o2 == 0 && f2 == 0 && worst2 < worst)
-        {
-          res.coordinates.swap(x);
-        }
-      }
-    }
+    untangleEmbedding(e, res.coordinates);
     flippedList.clear();
-    checkPolycube(mesh, labels, res.coordinates, res.offPlaneTriangles, res.flippedTriangles, &flippedList);
+    e.check(res.coordinates, res.offPlaneTriangles, res.flippedTriangles, &flippedList);
   }
   else if (res.offPlaneTriangles == 0)
   {
-    // A first solve without flips can still squeeze triangles (the cube maps' limbs); the
-    // relief is kept only if it lowers the mean area distortion without raising the angles'.
-    std::vector<double> relieved = res.coordinates;
-    relieveSqueezed(mesh, cs, labels, relieved, 5);
-    std::int64_t o = 0, f = 0;
-    checkPolycube(mesh, labels, relieved, o, f, nullptr);
-    double a0 = 0, a0x = 0, r0 = 0, r0x = 0, a1 = 0, a1x = 0, r1 = 0, r1x = 0;
-    distortion(mesh, res.coordinates, a0, a0x, r0, r0x);
-    distortion(mesh, relieved, a1, a1x, r1, r1x);
-    if (o == 0 && f == 0 && a1 <= a0 && r1 < r0)
-    {
-      res.coordinates.swap(relieved);
-    }
+    relieveValid(e, res.coordinates);
   }
-  if (res.flippedTriangles > 0)
-  {
-    // Report per chart.
-    std::vector<int> perChart(nc, 0);
-    for (std::int64_t t : flippedList)
-    {
-      ++perChart[cs.chartOfTriangle[t]];
-    }
-    for (int c = 0; c < nc; ++c)
-    {
-      if (perChart[c])
-      {
-        ChartIssue is;
-        is.kind = ChartIssue::Kind::Embedding;
-        is.chart = c;
-        is.label = cs.chartLabel[c];
-        std::ostringstream why;
-        why << perChart[c] << " triangles flip or degenerate on the polycube face";
-        is.reason = why.str();
-        res.issues.push_back(is);
-      }
-    }
-  }
-  if (res.offPlaneTriangles > 0)
-  {
-    ChartIssue is;
-        is.kind = ChartIssue::Kind::Embedding;
-    std::ostringstream why;
-    why << res.offPlaneTriangles << " triangles are off their chart plane";
-    is.reason = why.str();
-    res.issues.push_back(is);
-  }
+  reportInvalid(e, flippedList, res);
   if (progress)
   {
     progress(0.95, "distortion");
@@ -2020,8 +2333,8 @@ PolycubeResult computeEmbedding(const PolycubeMesh& mesh, const std::vector<int>
   return res;
 }
 
-void reduceMapDistortion(const PolycubeMesh& mesh, PolycubeResult& res, const PolycubeParams& params,
-  const ProgressFunction& progress)
+void reduceMapDistortion(const PolycubeMesh& mesh, PolycubeResult& res,
+  const PolycubeParams& params, const ProgressFunction& progress)
 {
   if (params.distortionIterations <= 0 || !res.ok() || !res.valid)
   {
@@ -2032,24 +2345,17 @@ void reduceMapDistortion(const PolycubeMesh& mesh, PolycubeResult& res, const Po
     progress(0.96, "distortion reduction");
   }
   // Kept only if none of the four measures gets worse: on a map that is nearly isometric
-  // already (the blown cube of TestPolycubeDistortion, area mean 1.012), the mostly conformal
-  // energy trades area for angles. Where it does, the area weight is raised (5x, then 25x) and
-  // the reduction run again from the same start: fertility's map, w = 0.02: angle mean / max
-  // 1.88 / 48.7 -> 1.42 / 24.3 but area 1.39 / 58.5 -> 1.42 / 99.9 (refused); w = 0.1: area
-  // 1.35 / 49.4, every measure lower (kept).
+  // already, the mostly conformal energy trades area for angles. Where it does, the area
+  // weight is raised (5x, then 25x) and the reduction run again from the same start.
   //
-  // A map that squeezes whole parts of the surface (mean area distortion above 100: the single
-  // cube of blub, 36268, and of the armadillo, 56162, whose fins and limbs get a few lattice
-  // cells, so that their quads no longer follow M0 and the hexes miss 20-32% of the shell's
-  // volume) needs the opposite trade: areas first. There params.squeezedAreaWeight is tried
-  // first, with up to 3x the Newton steps, and kept where it lowers the mean area distortion at
-  // least tenfold and leaves no angle distortion above 30 (where quads can fold, as in
-  // computePolycube's cube rule), even though the mean angle distortion rises. At w = 0.1 (the
-  // default): blub's cube area mean / max 36268 / 5e8 -> 2.38 / 30, angle 1.10 / 40.9 -> 1.22 /
-  // 8.0; the armadillo's area 56163 / 4e9 -> 5.07 / 122, angle 1.07 / 3.4 -> 1.42 / 5.7. At
-  // w = 0.5 (what vtkHexShellMesher asks for): blub 1.50 / 8.9 and 1.38 / 11.6 (33 steps), the
-  // armadillo 2.58 / 32.6 and 1.68 / 9.1. The stronger weight covers the fins with quads of
-  // the same size as the rest (the shell's volume), the weaker keeps the quads squarer.
+  // A map that squeezes whole parts of the surface (mean area distortion above 100: thin
+  // parts that get a few lattice cells, so that their quads no longer follow M0 and the hexes
+  // miss part of the shell's volume) needs the opposite trade: areas first. There
+  // params.squeezedAreaWeight is tried first, with 3x the Newton steps, and kept where it
+  // lowers the mean area distortion at least tenfold and leaves no angle distortion above 30
+  // (where quads can fold, as in computePolycube's cube rule), even though the mean angle
+  // distortion rises. A stronger weight covers the squeezed parts with quads of the same size
+  // as the rest (the shell's volume), a weaker one keeps the quads squarer.
   double a0 = 0, a0x = 0, r0 = 0, r0x = 0;
   distortion(mesh, res.coordinates, a0, a0x, r0, r0x);
   const double w0 = params.distortionAreaWeight;
@@ -2078,7 +2384,7 @@ void reduceMapDistortion(const PolycubeMesh& mesh, PolycubeResult& res, const Po
     {
       if (first)
       {
-        return; // nothing to keep (as before the retries)
+        return; // the run at the given weight could not move: no retry
       }
       continue;
     }
@@ -2110,11 +2416,9 @@ std::vector<ChartIssue> votedTurningIssues(const PolycubeMesh& mesh, const Chart
   const std::vector<double>& target, bool describe, int* totalError)
 {
   const std::vector<Segment> segs = extractSegments(mesh, cs);
-  std::vector<int> segRelation, segSense;
-  std::vector<PlaneRelation> relations =
-    votedRelations(mesh, cs, target, segs, segRelation, segSense);
-  std::vector<ChartIssue> all = chooseEdgeDirections(
-    mesh, cs, target, segs, segRelation, segSense, relations, false, describe, totalError);
+  RelationSet rs = votedRelations(mesh, cs, target, segs);
+  std::vector<ChartIssue> all =
+    chooseEdgeDirections(mesh, cs, target, segs, rs, false, describe, totalError);
   // Only the loops' turning (a single-triangle reflex corner is a matter of its own).
   std::vector<ChartIssue> issues;
   for (ChartIssue& is : all)
@@ -2127,8 +2431,130 @@ std::vector<ChartIssue> votedTurningIssues(const PolycubeMesh& mesh, const Chart
   return issues;
 }
 
+namespace
+{
+/// A failed result where the given labeling has not one label in 0..5 per triangle.
+bool badUserLabels(
+  const std::vector<int>& userLabels, std::size_t numberOfTriangles, PolycubeResult& r)
+{
+  if (userLabels.size() != numberOfTriangles)
+  {
+    r.fail(Status::InvalidInput, "the given labeling has not one label per triangle");
+    return true;
+  }
+  for (int l : userLabels)
+  {
+    if (l < 0 || l > 5)
+    {
+      r.fail(Status::InvalidInput, "a given label is outside 0..5 (+X,-X,+Y,-Y,+Z,-Z)");
+      return true;
+    }
+  }
+  return false;
+}
+
+/// The automatic labeling that follows the shape: the given settings first; where they give
+/// no valid polycube, a few variations (stronger compactness, more deformation) are tried,
+/// and the first valid result, else the one with the fewest problems, is kept. `have` says
+/// whether any attempt gave a result that is ok().
+PolycubeResult shapeFollowingMap(const PolycubeMesh& mesh, const PolycubeParams& params,
+  const ProgressFunction& progress, bool& have)
+{
+  std::vector<PolycubeParams> attempts(1, params);
+  for (int k = 1; k <= params.automaticRetries; ++k)
+  {
+    PolycubeParams q = params;
+    q.compactness = params.compactness * (k % 2 ? 3.0 : 0.5) * (1 + k / 2);
+    q.deformationIterations = params.deformationIterations + 4 * ((k + 1) / 2);
+    attempts.push_back(q);
+  }
+  const auto badness = [](const PolycubeResult& x)
+  {
+    return static_cast<double>(x.flippedTriangles + x.offPlaneTriangles) +
+      1000.0 * static_cast<double>(x.charts.issues.size());
+  };
+  PolycubeResult best;
+  have = false;
+  for (const PolycubeParams& q : attempts)
+  {
+    std::vector<double> d;
+    std::vector<int> l = computeLabeling(mesh, q, d, progress);
+    // The retries get a smaller relabeling budget: they rarely need many embeddings.
+    PolycubeResult r = embedWithRelabeling(mesh, l, d, q, &q == &attempts[0] ? 20 : 6, progress);
+    if (!r.ok())
+    {
+      if (!have)
+      {
+        best = std::move(r);
+      }
+      continue;
+    }
+    if (!have || !best.ok() || badness(r) < badness(best))
+    {
+      r.deformed = std::move(d);
+      best = std::move(r);
+      have = true;
+    }
+    if (best.valid)
+    {
+      break;
+    }
+  }
+  return best;
+}
+
+/// The automatic map. A genus-0 surface always has a valid polycube: one cube. Where the
+/// labelings that follow the shape fail, the six faces of a cube are taken from the surface
+/// flowed to a sphere. A shape-following map that is valid only after the untangling can be
+/// much more distorted than the cube; then the cube is computed too and kept if both its mean
+/// angle and mean area distortion are lower, or if the shape-following map has nearly
+/// degenerate triangles (angle distortion above 30, where the quad mesh can fold) and the
+/// cube's worst is lower. The map returned has its distortion reduced.
+PolycubeResult automaticMap(const PolycubeMesh& mesh, std::size_t numberOfTriangles,
+  const PolycubeParams& params, const ProgressFunction& progress)
+{
+  bool have = false;
+  PolycubeResult best = shapeFollowingMap(mesh, params, progress, have);
+  const std::int64_t euler = mesh.numberOfPoints - static_cast<std::int64_t>(numberOfTriangles) / 2;
+  if ((!best.valid || best.untangled) && params.cubeFallback && euler == 2)
+  {
+    std::vector<double> d;
+    std::vector<int> l = computeCubeLabeling(mesh, d, nullptr, progress);
+    PolycubeResult r = computeEmbedding(mesh, l, d, params, progress);
+    const bool better = best.valid
+      ? (r.valid &&
+          ((r.angleDistortionMean < best.angleDistortionMean &&
+             r.areaDistortionMean < best.areaDistortionMean) ||
+            (best.angleDistortionMax > 30 && r.angleDistortionMax < best.angleDistortionMax)))
+      : (r.ok() && (r.valid || !have || !best.ok()));
+    // A cube that squeezes whole parts of the surface (mean area distortion above 1000: the
+    // quad mesh then misses them) loses to a valid shape-following map whose distortion
+    // reduction brings its mean area distortion below a hundredth of the cube's: the
+    // comparison above, made without the reduction, sees only the shape map's nearly
+    // degenerate triangles, which the reduction removes.
+    if (better && best.valid && r.areaDistortionMean > 1000)
+    {
+      PolycubeResult reduced = best;
+      reduceMapDistortion(mesh, reduced, params, progress);
+      if (reduced.valid && 100 * reduced.areaDistortionMean < r.areaDistortionMean)
+      {
+        return reduced;
+      }
+    }
+    if (better)
+    {
+      r.deformed = std::move(d);
+      best = std::move(r);
+    }
+  }
+  reduceMapDistortion(mesh, best, params, progress);
+  return best;
+}
+}
+
 PolycubeResult computePolycube(const std::vector<double>& xyz, const std::vector<Triangle>& tris,
-  const PolycubeParams& params, const std::vector<int>* userLabels, const ProgressFunction& progress)
+  const PolycubeParams& params, const std::vector<int>* userLabels,
+  const ProgressFunction& progress)
 {
   PolycubeMesh mesh;
   Result b = mesh.build(xyz, tris);
@@ -2138,116 +2564,17 @@ PolycubeResult computePolycube(const std::vector<double>& xyz, const std::vector
     r.fail(b.status, b.message);
     return r;
   }
-  std::vector<double> deformed;
-  std::vector<int> labels;
-  if (userLabels)
+  if (!userLabels)
   {
-    if (userLabels->size() != tris.size())
-    {
-      PolycubeResult r;
-      r.fail(Status::InvalidInput, "the given labeling has not one label per triangle");
-      return r;
-    }
-    for (int l : *userLabels)
-    {
-      if (l < 0 || l > 5)
-      {
-        PolycubeResult r;
-        r.fail(Status::InvalidInput, "a given label is outside 0..5 (+X,-X,+Y,-Y,+Z,-Z)");
-        return r;
-      }
-    }
-    labels = *userLabels;
-    deformed = xyz;
+    return automaticMap(mesh, tris.size(), params, progress);
   }
-  else
+  PolycubeResult r;
+  if (badUserLabels(*userLabels, tris.size(), r))
   {
-    // Automatic labeling: the given settings first; where they give no valid polycube, a few
-    // variations (stronger compactness, more deformation) are tried, and the first valid
-    // result, else the one with the fewest problems, is kept.
-    std::vector<PolycubeParams> attempts(1, params);
-    for (int k = 1; k <= params.automaticRetries; ++k)
-    {
-      PolycubeParams q = params;
-      q.compactness = params.compactness * (k % 2 ? 3.0 : 0.5) * (1 + k / 2);
-      q.deformationIterations = params.deformationIterations + 4 * ((k + 1) / 2);
-      attempts.push_back(q);
-    }
-    PolycubeResult best;
-    bool have = false;
-    for (const PolycubeParams& q : attempts)
-    {
-      std::vector<double> d;
-      std::vector<int> l = computeLabeling(mesh, q, d, progress);
-      // The retries get a smaller relabeling budget: they rarely need many embeddings.
-      PolycubeResult r = embedWithRelabeling(mesh, l, d, q, &q == &attempts[0] ? 20 : 6, progress);
-      if (!r.ok())
-      {
-        if (!have)
-        {
-          best = std::move(r);
-        }
-        continue;
-      }
-      const auto badness = [](const PolycubeResult& x) {
-        return static_cast<double>(x.flippedTriangles + x.offPlaneTriangles) +
-          1000.0 * static_cast<double>(x.charts.issues.size());
-      };
-      if (!have || !best.ok() || badness(r) < badness(best))
-      {
-        r.deformed = std::move(d);
-        best = std::move(r);
-        have = true;
-      }
-      if (best.valid)
-      {
-        break;
-      }
-    }
-    // A genus-0 surface always has a valid polycube: one cube. Where the labelings that follow
-    // the shape fail, the six faces of a cube are taken from the surface flowed to a sphere.
-    // A shape-following map that is valid only after the untangling of step 4 can be much
-    // more distorted than the cube; then the cube is computed too and kept if both its mean
-    // angle and mean area distortion are lower, or if the shape-following map has nearly
-    // degenerate triangles (angle distortion above 30, where the quad mesh can fold: fandisk's
-    // 21-chart map, max 35, folds quads at half the target edge length; bob's, max 23, and
-    // the bunny's, max 9, do not) and the cube's worst is lower.
-    const std::int64_t euler = mesh.numberOfPoints - static_cast<std::int64_t>(tris.size()) / 2;
-    if ((!best.valid || best.untangled) && params.cubeFallback && euler == 2)
-    {
-      std::vector<double> d;
-      std::vector<int> l = computeCubeLabeling(mesh, d, nullptr, progress);
-      PolycubeResult r = computeEmbedding(mesh, l, d, params, progress);
-      const bool better = best.valid
-        ? (r.valid &&
-            ((r.angleDistortionMean < best.angleDistortionMean &&
-               r.areaDistortionMean < best.areaDistortionMean) ||
-              (best.angleDistortionMax > 30 && r.angleDistortionMax < best.angleDistortionMax)))
-        : (r.ok() && (r.valid || !have || !best.ok()));
-      // A cube that squeezes whole parts of the surface (mean area distortion above 1000:
-      // blub's fins and tail, armadillo's limbs; the quad mesh then misses them) loses to a valid
-      // shape-following map whose distortion reduction (step 4e) brings its mean area
-      // distortion below a hundredth of the cube's: the comparison above, before 4e, sees
-      // only the shape map's nearly degenerate triangles, which 4e removes.
-      if (better && best.valid && r.areaDistortionMean > 1000)
-      {
-        PolycubeResult reduced = best;
-        reduceMapDistortion(mesh, reduced, params, progress);
-        if (reduced.valid && 100 * reduced.areaDistortionMean < r.areaDistortionMean)
-        {
-          return reduced;
-        }
-      }
-      if (better)
-      {
-        r.deformed = std::move(d);
-        best = std::move(r);
-      }
-    }
-    reduceMapDistortion(mesh, best, params, progress);
-    return best;
+    return r;
   }
-  PolycubeResult r = computeEmbedding(mesh, labels, deformed, params, progress);
+  std::vector<double> deformed = xyz;
+  r = computeEmbedding(mesh, *userLabels, deformed, params, progress);
   r.deformed = std::move(deformed);
   reduceMapDistortion(mesh, r, params, progress);
   return r;
