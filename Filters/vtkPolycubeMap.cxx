@@ -4,6 +4,7 @@
 
 #include "HexShellData.h"
 #include "polycube/Polycube.h"
+#include "polycube/PolycubeBijection.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -119,6 +120,7 @@ int vtkPolycubeMap::RequestData(
     vtkErrorMacro(<< "The polycube map failed: " << res.message);
     return 0;
   }
+  hexshell::checkBijection(tris, res);
   if (!res.valid)
   {
     vtkWarningMacro(<< "No valid polycube for this " << (haveUser ? "given" : "automatic")

@@ -22,7 +22,8 @@
  * - cell data `ChartId` (int): the chart of the triangle, 0..NumberOfCharts-1;
  * - field data `PolycubeLatticeSpacing` (double u > 0: every chart's constant coordinate is an
  *   integer multiple of u), `PolycubeValid` (int: 1 if every chart is planar and axis-aligned,
- *   no triangle of P0 is flipped or degenerate and the labeling is valid; 0 otherwise),
+ *   no triangle of P0 is flipped or degenerate, no chart overlaps itself or another chart on
+ *   its plane and the labeling is valid, so that h is a bijection; 0 otherwise),
  *   `NumberOfCharts`, `NumberOfCorners` (int), `FlippedTriangles` (int),
  *   `AngleDistortionMean`, `AngleDistortionMax` (double: (s1/s2 + s2/s1)/2 of the Jacobian of h
  *   per triangle, 1 = conformal; mean weighted by area), `AreaDistortionMean`,
@@ -31,52 +32,32 @@
  * Output 1: P0, M0's triangles at their PolycubeCoordinates, with cell data `ChartLabel` and
  * `ChartId`.
  *
- * Algorithm (see Core/Polycube.h): a few Poisson steps deform the surface toward the axes
- * (Gregson et al. 2011); each triangle takes the axis nearest its deformed normal, then
- * iterated conditional modes trade fidelity to the normal against boundary length
- * (Compactness), never putting opposite labels side by side (Livesu et al. 2013); repairs
- * merge charts that are too small or that cannot be a polycube face and split corners of more
- * than three charts. Positions: per axis, one unknown per chart plane and per free vertex
- * coordinate, in a positive-weight least squares toward the deformed edge vectors; the planes
- * are rounded to the lattice with every polycube edge kept >= u long and in its direction; the
- * free coordinates are solved again; where triangles flip, the chart boundaries are placed by
- * arc length and the chart interiors by least squares or a Tutte embedding, and every candidate
- * is untangled by moving vertices into their kernels (inside a chart in 2D, along a polycube
- * edge in 1D); the best is kept. Where the repairs leave issues, a local search tries
- * relabelings around each one (a vertex's rings, a whole chart, a chart grown into a
- * neighbour) and keeps the one that leaves the fewest; where a valid labeling still gives a
- * few flipped triangles (at most 60), small relabelings next to them are embedded in turn
- * while they lower the count. When the automatic labeling gives no valid polycube, up to
- * NumberOfRetries labelings with other settings are tried. If none is valid and the surface
- * has genus 0, CubeFallback maps it onto one cube: the surface is flowed to a sphere by
- * conformalized mean-curvature flow (Kazhdan et al. 2012), each triangle takes the cube face
- * its direction points to, and each of the six rectangular charts is embedded inside its
- * boundary by positive weights (Tutte), which cannot fold in a convex face. This follows the
- * shape less closely (large area distortion in protrusions such as ears and limbs) but is
- * the polycube with the fewest corners (the trade-off of the paper's section 7). Finally the
- * valid map's distortion is lowered without changing the polycube (NumberOfDistortionIterations
- * Newton steps on a mostly conformal energy from M0: chart-interior vertices move in their
- * planes, edge vertices along their edges, corners stay, no triangle flips; kept only if no
- * mean or worst distortion rises; kitten angle / area mean 1.56 / 1.62 -> 1.24 / 1.27, its quad
- * mesh then folds nowhere).
+ * Algorithm (Core polycube/Polycube.h, step 5 of the pipeline), in named phases:
+ * - labeling: the surface is deformed toward the axes (Gregson et al. 2011), each triangle takes
+ *   the axis nearest its deformed normal, iterated conditional modes trade fidelity to the
+ *   normal against boundary length (Compactness), never putting opposite labels side by side
+ *   (Livesu et al. 2013), and repairs and a local search remove what cannot be a polycube;
+ * - validation: charts of disk topology, corners of three charts, no zero-length edge;
+ * - positions: per axis, a positive-weight least squares for the chart planes and the free
+ *   vertex coordinates;
+ * - quantization: chart planes on the lattice u Z, every polycube edge in its direction and at
+ *   least u long;
+ * - untangling: where triangles flip, chart boundaries and interiors are placed again and
+ *   vertices moved into their kernels; small relabelings next to flips are tried while they
+ *   lower their number;
+ * - distortion reduction: Newton steps on a mostly conformal energy that keep the polycube and
+ *   flip no triangle (NumberOfDistortionIterations, SqueezedAreaWeight);
+ * - check: every triangle on its plane and positive, and h a bijection (no chart overlapping
+ *   itself, no two charts overlapping on one plane).
+ * Where the automatic labeling gives no valid polycube, NumberOfRetries labelings with other
+ * settings are tried, and a genus-0 surface falls back to one cube (CubeFallback: the surface
+ * flowed to a sphere by conformalized mean-curvature flow, Kazhdan et al. 2012), which follows
+ * the shape less closely but has the fewest corners.
  *
- * Measured (bench/bench_polycube, default settings): valid with a shape-following labeling
- * on the cube-sphere, vtkSphereSource, a round torus (10 charts, 16 corners),
- * cuboid_torus_with_step (10, 16), eight (14, 24), the bunny (25, 46; angle / area
- * distortion mean 1.38 / 1.33), bob (genus 1; 19, 36), moai (18 charts), kitten (genus 1, 15
- * charts; angle / area mean 1.24 / 1.27) and rocker-arm (genus 1, 29 charts; 1.55 / 3.01, its
- * quads fold in two charts until vtkPolycubeQuadMesher untangles them); blub, fandisk and
- * armadillo through the cube fallback (6 charts, 8 corners; fandisk angle / area mean
- * 1.02 / 1.63, while blub's and armadillo's limbs get few, large quads); fertility (genus 4,
- * 37 charts, 78 corners; angle / area mean 1.42 / 1.35, after session 6's wider facing-side
- * rule and second relabel pass). Not yet on the skull (99 charts, issues left).
- *
- * @warning Where no valid polycube results (for instance a labeling with a corner of four
- * charts, a chart around a handle, or flipped triangles that the untangling cannot remove),
- * the filter warns with the chart ids, labels and reasons, and still produces both outputs
- * with PolycubeValid = 0, for inspection. Consumers must check PolycubeValid. Self-intersection
- * of P0 (two distant parts of the polycube overlapping) is not checked.
- * Input that is not a closed manifold triangle surface gives an error and empty outputs.
+ * @warning Where no valid polycube results, the filter warns with the chart ids, labels and
+ * reasons, and still produces both outputs with PolycubeValid = 0, for inspection. Consumers
+ * must check PolycubeValid. Input that is not a closed manifold triangle surface gives an error
+ * and empty outputs.
  *
  * @sa vtkPolycubeQuadMesher vtkShellHexSweep
  */
@@ -172,13 +153,10 @@ public:
   ///@{
   /**
    * The area weight that the distortion reduction tries first on a map that squeezes parts of
-   * the surface (mean area distortion above 100: the single cube of blub or of the armadillo,
-   * whose fins and limbs then get a few lattice cells and quads that span them), in [0, 100];
-   * 0 = treat it as any other map (whose reduction is mostly conformal, area weight 0.02).
-   * Kept where the mean area distortion falls at least tenfold with no angle distortion above
-   * 30. Larger evens the areas more and the angles less: blub at 0.1 area / angle mean 2.38 /
-   * 1.22, at 0.5 1.50 / 1.38 (from 36268 / 1.10). Default: 0.1 (the squarer quads);
-   * vtkHexShellMesher asks for 0.5, where the shell's volume needs the fins covered.
+   * the surface (mean area distortion above 100, where thin parts get few, large quads), in
+   * [0, 100]; 0 = treat it as any other map (mostly conformal, area weight 0.02). Kept where
+   * the mean area distortion falls at least tenfold with no angle distortion above 30. Larger
+   * evens the areas more, smaller keeps the quads squarer. Default: 0.5 (as vtkHexShellMesher).
    */
   vtkSetClampMacro(SqueezedAreaWeight, double, 0.0, 100.0);
   vtkGetMacro(SqueezedAreaWeight, double);
@@ -208,7 +186,7 @@ protected:
   int NumberOfRetries = 3;
   bool CubeFallback = true;
   int NumberOfDistortionIterations = 30;
-  double SqueezedAreaWeight = 0.1;
+  double SqueezedAreaWeight = 0.5;
   bool UseInputLabels = true;
 
 private:

@@ -4,21 +4,26 @@
 // triangles, distortion, valid or not. The peer in the same run is the plain nearest-normal
 // labeling (NumberOfDeformationIterations = 0, no retries), the labeling most polycube methods
 // start from.
-//   bench_polycube [--compactness c] [--min-chart-area a] [model ...]
-//   (default: all models of the issue, default settings)
+//   bench_polycube [--compactness c] [--min-chart-area a] [--checksum] [model ...]
+//   (default: all models of the issue, default settings; --checksum: the default method only,
+//   with a hash of PolycubeCoordinates and ChartLabel, to compare two builds bit for bit)
 #include "vtkHexShellShapeSource.h"
 #include "vtkHexShellSurfaceReader.h"
 #include "vtkPolycubeMap.h"
 
+#include "vtkCellData.h"
 #include "vtkDataArray.h"
+#include "vtkPointData.h"
 #include "vtkFieldData.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkTimerLog.h"
 
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -28,6 +33,33 @@ double field(vtkPolyData* pd, const char* name)
 {
   vtkDataArray* a = pd->GetFieldData()->GetArray(name);
   return a ? a->GetTuple1(0) : -1;
+}
+
+// FNV-1a over the bytes of the point coordinates on P0 and the chart labels.
+unsigned long long checksum(vtkPolyData* pd)
+{
+  std::uint64_t h = 1469598103934665603ULL;
+  auto mix = [&h](const void* p, std::size_t n) {
+    const unsigned char* b = static_cast<const unsigned char*>(p);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      h = (h ^ b[i]) * 1099511628211ULL;
+    }
+  };
+  vtkDataArray* pc = pd->GetPointData()->GetArray("PolycubeCoordinates");
+  vtkDataArray* labels = pd->GetCellData()->GetArray("ChartLabel");
+  for (vtkIdType i = 0; pc && i < pc->GetNumberOfTuples(); ++i)
+  {
+    double x[3];
+    pc->GetTuple(i, x);
+    mix(x, sizeof(x));
+  }
+  for (vtkIdType i = 0; labels && i < labels->GetNumberOfTuples(); ++i)
+  {
+    const int l = static_cast<int>(labels->GetTuple1(i));
+    mix(&l, sizeof(l));
+  }
+  return static_cast<unsigned long long>(h);
 }
 
 vtkSmartPointer<vtkPolyData> load(const std::string& name)
@@ -53,6 +85,7 @@ int main(int argc, char* argv[])
 {
   std::vector<std::string> models;
   double compactness = -1, minArea = -1;
+  bool hash = false;
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -63,6 +96,10 @@ int main(int argc, char* argv[])
     else if (a == "--min-chart-area" && i + 1 < argc)
     {
       minArea = std::atof(argv[++i]);
+    }
+    else if (a == "--checksum")
+    {
+      hash = true;
     }
     else
     {
@@ -87,6 +124,10 @@ int main(int argc, char* argv[])
     }
     for (int deform : { 6, 0 })
     {
+      if (hash && deform == 0)
+      {
+        continue;
+      }
       vtkNew<vtkPolycubeMap> f;
       f->SetInputData(pd);
       f->SetNumberOfDeformationIterations(deform);
@@ -118,6 +159,11 @@ int main(int argc, char* argv[])
         field(o, "AngleDistortionMean"), field(o, "AngleDistortionMax"),
         field(o, "AreaDistortionMean"), field(o, "AreaDistortionMax"),
         field(o, "PolycubeValid") == 1 ? "yes" : "no");
+      if (hash)
+      {
+        std::printf("%-28s checksum %016llx lattice %.17g\n", m.c_str(), checksum(o),
+          field(o, "PolycubeLatticeSpacing"));
+      }
       std::fflush(stdout);
     }
   }

@@ -4,18 +4,12 @@
   <ProxyGroup name="filters">
     <SourceProxy name="PolycubeMap" class="vtkPolycubeMap" label="Polycube Map">
       <Documentation short_help="Maps a closed triangle surface onto a polycube.">
-        Labels every triangle of a closed surface M0 with one of the six axis directions
-        (+X, -X, +Y, -Y, +Z, -Z), groups them into charts, and places every vertex on a
-        polycube P0: each chart in one axis-aligned plane on the lattice u Z, no triangle of P0
-        flipped, so that the map M0 to P0 is a bijection. The surface is first deformed toward
-        the axes (a few Poisson steps), labeled by the nearest axis with a compactness term
-        (never opposite labels side by side), and the labeling repaired (small charts merged,
-        corners of more than three charts split). Output 0: M0 with point data
-        PolycubeCoordinates, cell data ChartLabel (0..5 = +X,-X,+Y,-Y,+Z,-Z) and ChartId,
-        field data PolycubeLatticeSpacing, PolycubeValid, NumberOfCharts, NumberOfCorners,
-        FlippedTriangles and the angle and area distortion (mean and max). Output 1: P0.
-        Where no valid polycube results, a warning names the invalid charts and why, and
-        PolycubeValid is 0.
+        Step 5: labels each triangle of a closed surface with an axis direction, groups them
+        into charts and places every vertex on a polycube whose charts lie on the lattice,
+        so that the map is a bijection. Output 0: the surface with PolycubeCoordinates,
+        ChartLabel, ChartId and field data PolycubeValid (1 only for a bijection), the chart
+        and corner counts and the distortion. Output 1: the polycube. Where no valid map
+        results, a warning names the invalid charts.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -92,16 +86,12 @@
         off.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="SqueezedAreaWeight" label="Squeezed Area Weight"
-          command="SetSqueezedAreaWeight" number_of_elements="1" default_values="0.1"
+          command="SetSqueezedAreaWeight" number_of_elements="1" default_values="0.5"
           panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="100"/>
-        <Documentation>On a map that squeezes parts of the surface (mean area distortion above
-        100: the single cube of a model with fins or limbs, which then get few, large quads),
-        the distortion reduction evens out the areas first, with this weight of the area term,
-        and keeps the result where the mean area distortion falls at least tenfold with no
-        angle distortion above 30. Larger covers the squeezed parts better, smaller keeps the
-        quads squarer (blub: area / angle distortion mean 2.38 / 1.22 at 0.1, 1.50 / 1.38 at
-        0.5). HexShellMesh uses 0.5. 0 = treat it as any other map.</Documentation>
+        <Documentation>Area weight tried first on a map that squeezes parts of the surface
+        (mean area distortion above 100). Larger covers thin parts with more even quads,
+        smaller keeps them squarer. Default 0.5; 0 = treat it as any other map.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="UseInputLabels" label="Use Input Labels"
           command="SetUseInputLabels" number_of_elements="1" default_values="1"

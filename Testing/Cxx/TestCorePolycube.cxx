@@ -4,9 +4,12 @@
 // corners, valid; singleTriangleCornerIssues: 12 of the 24 corner-face pairs have a single
 // triangle), the issues of broken labelings (one label everywhere, a corner of four charts,
 // opposite labels side by side), and the whole map on a UV sphere and a round torus built
-// here: every triangle on a lattice plane of its axis, none flipped, valid.
+// here: every triangle on a lattice plane of its axis, none flipped, valid. The bijectivity
+// check: a doubly covered square (a fan around a vertex that turns twice) overlaps itself, two
+// cubes placed across each other on P0 overlap on their common planes, the exact cube does not.
 #include "HexShellTestUtilities.h"
 #include "polycube/Polycube.h"
+#include "polycube/PolycubeBijection.h"
 #include "PolycubeTestMeshes.h"
 
 #include <cmath>
@@ -95,11 +98,86 @@ bool checkMap(const std::string& what, const PolycubeResult& r, const std::vecto
   ok &= checkNear(what + ": triangles off-plane, off-lattice or flipped", static_cast<double>(bad), 0, 0);
   return ok;
 }
+
+// planeOverlaps, bijectionIssues and checkBijection on maps that are flip-free and planar but
+// not injective, and on one that is.
+bool testBijection()
+{
+  bool ok = true;
+  // A fan of eight triangles around vertex 0 whose rim turns twice around it: each triangle is
+  // counter-clockwise, yet each point of the square is covered twice (one chart, +Z).
+  const double pi = 3.14159265358979323846;
+  std::vector<double> fan = { 0, 0, 0 };
+  std::vector<Triangle> fanTris;
+  for (int k = 0; k < 8; ++k)
+  {
+    fan.insert(fan.end(), { std::cos(k * pi / 2), std::sin(k * pi / 2), 0 });
+    fanTris.push_back({ 0, 1 + k, 1 + (k + 1) % 8 });
+  }
+  const std::vector<int> fanLabels(8, 4);
+  const auto fanPairs = planeOverlaps(fan, fanTris, fanLabels, 1e-9);
+  // Triangle k and k + 4 cover the same quarter: 4 pairs.
+  ok &= checkNear("doubly covered square: overlapping pairs", static_cast<double>(fanPairs.size()), 4, 0);
+  ChartStructure fanCs;
+  fanCs.chartOfTriangle.assign(8, 0);
+  fanCs.chartLabel = { 4 };
+  const std::vector<ChartIssue> fanIssues = bijectionIssues(fanTris, fanCs, fanLabels, fan, 1.0);
+  ok &= checkNear("doubly covered square: issues", static_cast<double>(fanIssues.size()), 1, 0);
+  ok &= check("doubly covered square: the chart overlaps itself",
+    !fanIssues.empty() && fanIssues[0].reason.find("overlaps itself") != std::string::npos);
+
+  // Two cubes [0,2]^3 (M0: apart); on P0 the second is moved by (1, 1, 0), so their +Z faces
+  // (z = 2) and -Z faces (z = 0) overlap on [1,2]^2, while every triangle stays on its plane.
+  std::vector<double> xyz, second;
+  std::vector<Triangle> tris, secondTris;
+  std::vector<int> labels, secondLabels;
+  makeCube(2, xyz, tris, labels);
+  makeCube(2, second, secondTris, secondLabels);
+  const std::int64_t np = static_cast<std::int64_t>(xyz.size() / 3);
+  std::vector<double> pc = xyz;
+  for (std::size_t v = 0; v < second.size() / 3; ++v)
+  {
+    xyz.insert(xyz.end(), { second[3 * v] + 10, second[3 * v + 1], second[3 * v + 2] });
+    pc.insert(pc.end(), { second[3 * v] + 1, second[3 * v + 1] + 1, second[3 * v + 2] });
+  }
+  for (std::size_t t = 0; t < secondTris.size(); ++t)
+  {
+    tris.push_back({ secondTris[t][0] + np, secondTris[t][1] + np, secondTris[t][2] + np });
+    labels.push_back(secondLabels[t]);
+  }
+  PolycubeMesh mesh;
+  ok &= check("two cubes: mesh builds", mesh.build(xyz, tris).ok());
+  PolycubeResult res;
+  res.labels = labels;
+  res.charts = analyzeCharts(mesh, labels);
+  res.coordinates = xyz; // the exact map of each cube, apart
+  res.latticeSpacing = 1.0;
+  res.valid = true;
+  checkBijection(tris, res);
+  ok &= check("two cubes apart on P0: valid", res.valid && res.issues.empty());
+  res.coordinates = pc;
+  checkBijection(tris, res);
+  ok &= check("two cubes across each other on P0: not valid", !res.valid);
+  ok &= checkNear("two cubes across each other: issues (+Z and -Z pairs of charts)",
+    static_cast<double>(res.issues.size()), 2, 0);
+  ok &= check("two cubes: the issue names the other chart",
+    !res.issues.empty() && res.issues[0].related.size() == 1 &&
+      res.issues[0].reason.find("overlaps chart") != std::string::npos);
+  // Off the lattice: the same two cubes apart with a lattice spacing that no plane is a
+  // multiple of (0.3: the planes 0 and 2 ... 0 is, 2 is not).
+  res.coordinates = xyz;
+  res.valid = true;
+  res.issues.clear();
+  res.latticeSpacing = 0.3;
+  checkBijection(tris, res);
+  ok &= check("planes off the lattice: not valid", !res.valid);
+  return ok;
+}
 }
 
 int TestCorePolycube(int, char*[])
 {
-  bool ok = true;
+  bool ok = testBijection();
   std::vector<double> xyz;
   std::vector<Triangle> tris;
   std::vector<int> labels;

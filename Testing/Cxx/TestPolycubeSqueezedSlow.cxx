@@ -5,10 +5,10 @@
 // and tail (mean area distortion 36268 before step 4e):
 // - SqueezedAreaWeight 0 (the reduction as on any other map, which refuses every result here
 //   because the mean angle distortion would rise): the cube stays squeezed (area mean > 1000);
-// - the default 0.1: valid, 6 charts, area mean 2.38 (< 3), angle mean 1.22 and max 8.0
+// - 0.1: valid, 6 charts, area mean 2.38 (< 3), angle mean 1.22 and max 8.0
 //   (< 1.3 and < 30), and its quad mesh at the defaults meets issue 4's criteria
 //   (QuadMeshChecks.h: no folded quad, mean scaled Jacobian 0.932 >= 0.9, ...);
-// - 0.5 (vtkHexShellMesher's): area mean 1.50 (< 2), angle max 11.6 (< 30), the areas more even
+// - the default 0.5 (as vtkHexShellMesher's): area mean 1.50 (< 2), angle max 11.6 (< 30), the areas more even
 //   than at 0.1 and the angles less.
 // Three polycube maps of blub, about 25 s each on the 2-core machine, hence label "slow" (run
 // by .ci/run, which sets HEXSHELL_RUN_SLOW_TESTS=1; skipped elsewhere).
@@ -45,7 +45,7 @@ int TestPolycubeSqueezedSlow(int, char*[])
   {
     vtkNew<vtkPolycubeMap> map;
     map->SetInputData(surface);
-    if (i != 1)
+    if (i != 2)
     {
       map->SetSqueezedAreaWeight(weights[i]);
     }
@@ -69,7 +69,7 @@ int TestPolycubeSqueezedSlow(int, char*[])
     if (i == 1)
     {
       ok &= checkRange(what + ": angle mean", angleMean[i], 1.0, 1.3);
-      // Issue 4's criteria on the quad mesh of the default map, at the defaults.
+      // Issue 4's criteria on the quad mesh of the map at 0.1, at the quad mesher's defaults.
       vtkNew<vtkPolycubeQuadMesher> qm;
       qm->SetInputData(m0);
       qm->Update();

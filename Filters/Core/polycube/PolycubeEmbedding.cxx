@@ -4,6 +4,7 @@
 #include "polycube/Polycube.h"
 
 #include "polycube/ChartUntangle.h"
+#include "polycube/PolycubeBijection.h"
 #include "polycube/PolycubeDistortion.h"
 
 #include <Eigen/Sparse>
@@ -2017,6 +2018,7 @@ PolycubeResult computeEmbedding(const PolycubeMesh& mesh, const std::vector<int>
   distortion(mesh, res.coordinates, res.angleDistortionMean, res.angleDistortionMax,
     res.areaDistortionMean, res.areaDistortionMax);
   res.valid = res.issues.empty() && res.flippedTriangles == 0 && res.offPlaneTriangles == 0;
+  checkBijection(mesh.tris, res);
   return res;
 }
 

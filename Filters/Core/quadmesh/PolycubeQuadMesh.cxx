@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "quadmesh/PolycubeQuadMesh.h"
 
+#include "polycube/PolycubeBijection.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -349,6 +351,17 @@ PolycubeQuadResult polycubeQuadMesh(const std::vector<double>& m0, const std::ve
     res.fail(Status::InvalidInput, why.str());
     return res;
   }
+  for (const auto& o : planeOverlaps(pc, tris, labels, tol))
+  {
+    const std::int64_t c = triChart[o[0]];
+    if (c == triChart[o[1]])
+    {
+      why << "chart " << c << " (" << labelName(chartLabel[c]) << ") overlaps itself in its plane "
+          << "(its triangles " << o[0] << " and " << o[1] << " overlap): h is not a bijection";
+      res.fail(Status::InvalidInput, why.str());
+      return res;
+    }
+  }
   progress(0.15);
 
   // Phase 3: point location by rasterisation, in two passes (count, fill) over the triangles.
@@ -414,8 +427,8 @@ PolycubeQuadResult polycubeQuadMesh(const std::vector<double>& m0, const std::ve
   });
   progress(0.5);
 
-  // Phase 4: one slot per (chart, i, j), keeping the most interior hit; a lattice point deep
-  // inside two triangles of one chart means the chart overlaps itself in its plane.
+  // Phase 4: one slot per (chart, i, j), keeping the most interior hit (no chart overlaps
+  // itself: checked in phase 2).
   std::sort(vHits.begin(), vHits.end(), [](const Hit& a, const Hit& b) {
     if (!keyEqual(a, b))
     {
@@ -427,19 +440,9 @@ PolycubeQuadResult polycubeQuadMesh(const std::vector<double>& m0, const std::ve
   for (std::size_t h = 0; h < vHits.size();)
   {
     std::size_t g = h;
-    int deep = 0;
     while (g < vHits.size() && keyEqual(vHits[g], vHits[h]))
     {
-      deep += vHits[g].minBary() > 1e-6 ? 1 : 0;
       ++g;
-    }
-    if (deep > 1)
-    {
-      why << "chart " << vHits[h].chart << " (" << labelName(chartLabel[vHits[h].chart])
-          << ") overlaps itself in its plane (lattice point (" << vHits[h].i << ", " << vHits[h].j
-          << ") lies inside two of its triangles): h is not a bijection";
-      res.fail(Status::InvalidInput, why.str());
-      return res;
     }
     slots.push_back(vHits[h]);
     h = g;
