@@ -10,6 +10,9 @@
 #include "HexShellTestUtilities.h"
 #include "polycube/Polycube.h"
 #include "polycube/PolycubeBijection.h"
+#include "polycube/PolycubeLabelSearch.h"
+#include "polycube/PolycubeMesh.h"
+#include "polycube/PolycubeSphere.h"
 #include "PolycubeTestMeshes.h"
 
 #include <cmath>

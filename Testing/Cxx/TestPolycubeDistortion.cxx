@@ -11,6 +11,7 @@
 // rises) and lowers the energy by more than 2% (measured 1.101 -> 1.006), P0 valid.
 #include "HexShellTestUtilities.h"
 #include "polycube/Polycube.h"
+#include "polycube/PolycubeMesh.h"
 #include "polycube/PolycubeDistortion.h"
 #include "PolycubeTestMeshes.h"
 

@@ -16,6 +16,9 @@
 #include "HexShellData.h"
 #include "HexShellTestUtilities.h"
 #include "polycube/Polycube.h"
+#include "polycube/PolycubeLabelSearch.h"
+#include "polycube/PolycubeLabeling.h"
+#include "polycube/PolycubeMesh.h"
 
 #include "vtkPolyData.h"
 #include "vtkTimerLog.h"

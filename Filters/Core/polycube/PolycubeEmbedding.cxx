@@ -5,6 +5,9 @@
 
 #include "polycube/ChartUntangle.h"
 #include "polycube/PolycubeBijection.h"
+#include "polycube/PolycubeLabeling.h"
+#include "polycube/PolycubeMesh.h"
+#include "polycube/PolycubeSphere.h"
 #include "polycube/PolycubeDistortion.h"
 
 #include <Eigen/Sparse>

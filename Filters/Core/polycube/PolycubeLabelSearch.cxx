@@ -1,7 +1,10 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
 // SPDX-License-Identifier: BSD-3-Clause
 // Step 2b of Polycube.h: a local search that removes the labeling issues the repairs leave.
-#include "polycube/Polycube.h"
+#include "polycube/PolycubeLabelSearch.h"
+
+#include "polycube/PolycubeLabeling.h"
+#include "polycube/PolycubeMesh.h"
 
 #include <algorithm>
 #include <cmath>

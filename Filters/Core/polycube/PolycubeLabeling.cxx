@@ -1,7 +1,10 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
 // SPDX-License-Identifier: BSD-3-Clause
 // Steps 1-2 of Polycube.h: deformation toward the axes, labeling, repairs of the labeling.
-#include "polycube/Polycube.h"
+#include "polycube/PolycubeLabeling.h"
+
+#include "polycube/PolycubeLabelSearch.h"
+#include "polycube/PolycubeMesh.h"
 
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>

@@ -2,7 +2,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Adjacency of the surface, the chart structure of a labeling and its validation (steps 3 of
 // Polycube.h).
-#include "polycube/Polycube.h"
+#include "polycube/PolycubeMesh.h"
+
+#include "polycube/PolycubeLabeling.h"
 
 #include <algorithm>
 #include <cmath>

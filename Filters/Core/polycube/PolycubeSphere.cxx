@@ -7,7 +7,10 @@
 // The six charts are then the six faces of one cube, which is always a valid polycube of a
 // genus-0 surface; each chart has four corners and a convex (rectangular) face, so that the
 // positive-weight (Tutte) embedding of each chart inside its fixed boundary cannot fold.
-#include "polycube/Polycube.h"
+#include "polycube/PolycubeSphere.h"
+
+#include "polycube/PolycubeLabeling.h"
+#include "polycube/PolycubeMesh.h"
 
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
