@@ -19,7 +19,9 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -35,6 +37,110 @@ vtkPolycubeMap::~vtkPolycubeMap() = default;
 
 namespace
 {
+// The user's labeling: the input cell array ChartLabel, checked (one integer 0..5 per
+// triangle). Returns false with `why` set where it is not one.
+bool readUserLabels(vtkDataArray* given, std::size_t numberOfTriangles, std::vector<int>& labels,
+  std::string& why)
+{
+  std::ostringstream msg;
+  if (given->GetNumberOfComponents() != 1 ||
+    given->GetNumberOfTuples() != static_cast<vtkIdType>(numberOfTriangles))
+  {
+    msg << "The input cell array ChartLabel has " << given->GetNumberOfComponents()
+        << " components and " << given->GetNumberOfTuples()
+        << " tuples; expected 1 component per triangle (" << numberOfTriangles
+        << "). Remove it or turn UseInputLabels off.";
+    why = msg.str();
+    return false;
+  }
+  labels.resize(numberOfTriangles);
+  for (std::size_t t = 0; t < numberOfTriangles; ++t)
+  {
+    const double v = given->GetComponent(static_cast<vtkIdType>(t), 0);
+    if (v < 0 || v > 5 || v != static_cast<int>(v))
+    {
+      msg << "The input ChartLabel of triangle " << t << " is " << v
+          << "; labels are integers 0..5 (+X,-X,+Y,-Y,+Z,-Z).";
+      why = msg.str();
+      return false;
+    }
+    labels[t] = static_cast<int>(v);
+  }
+  return true;
+}
+
+// Output 0: M0 (its triangles as oriented for the map) with PolycubeCoordinates, ChartLabel,
+// ChartId and the field data; returns the field data, which output 1 shares.
+vtkSmartPointer<vtkFieldData> attachMap(vtkPolyData* input, vtkPolyData* output,
+  const std::vector<hexshell::Triangle>& tris, bool reoriented,
+  const hexshell::PolycubeResult& res, vtkIntArray* labels, vtkIntArray* chartIds)
+{
+  output->ShallowCopy(input);
+  if (reoriented)
+  {
+    vtkNew<vtkCellArray> polys;
+    for (const auto& t : tris)
+    {
+      const vtkIdType ids[3] = { t[0], t[1], t[2] };
+      polys->InsertNextCell(3, ids);
+    }
+    output->SetPolys(polys);
+  }
+  const vtkIdType np = input->GetNumberOfPoints();
+  vtkNew<vtkDoubleArray> coords;
+  coords->SetName("PolycubeCoordinates");
+  coords->SetNumberOfComponents(3);
+  coords->SetNumberOfTuples(np);
+  for (vtkIdType i = 0; i < np; ++i)
+  {
+    coords->SetTypedTuple(i, &res.coordinates[3 * i]);
+  }
+  output->GetPointData()->AddArray(coords);
+  labels->SetName("ChartLabel");
+  chartIds->SetName("ChartId");
+  labels->SetNumberOfTuples(static_cast<vtkIdType>(tris.size()));
+  chartIds->SetNumberOfTuples(static_cast<vtkIdType>(tris.size()));
+  for (std::size_t t = 0; t < tris.size(); ++t)
+  {
+    labels->SetValue(static_cast<vtkIdType>(t), res.labels[t]);
+    chartIds->SetValue(static_cast<vtkIdType>(t), res.charts.chartOfTriangle[t]);
+  }
+  output->GetCellData()->RemoveArray("ChartLabel");
+  output->GetCellData()->AddArray(labels);
+  output->GetCellData()->AddArray(chartIds);
+  vtkSmartPointer<vtkFieldData> fd = vtkSmartPointer<vtkFieldData>::New();
+  fd->ShallowCopy(input->GetFieldData());
+  hexshell::setFieldValue(fd, "PolycubeLatticeSpacing", res.latticeSpacing);
+  hexshell::setFieldInt(fd, "PolycubeValid", res.valid ? 1 : 0);
+  hexshell::setFieldInt(fd, "NumberOfCharts", res.charts.numberOfCharts());
+  hexshell::setFieldInt(fd, "NumberOfCorners", static_cast<int>(res.charts.corners.size()));
+  hexshell::setFieldInt(fd, "FlippedTriangles", static_cast<int>(res.flippedTriangles));
+  hexshell::setFieldValue(fd, "AngleDistortionMean", res.angleDistortionMean);
+  hexshell::setFieldValue(fd, "AngleDistortionMax", res.angleDistortionMax);
+  hexshell::setFieldValue(fd, "AreaDistortionMean", res.areaDistortionMean);
+  hexshell::setFieldValue(fd, "AreaDistortionMax", res.areaDistortionMax);
+  output->SetFieldData(fd);
+  return fd;
+}
+
+// Output 1: P0, M0's triangles at their polycube positions.
+void makePolycube(vtkPolyData* output, vtkPolyData* cube, const hexshell::PolycubeResult& res,
+  vtkIntArray* labels, vtkIntArray* chartIds, vtkFieldData* fd)
+{
+  const vtkIdType np = output->GetNumberOfPoints();
+  vtkNew<vtkPoints> pts;
+  pts->SetDataTypeToDouble();
+  pts->SetNumberOfPoints(np);
+  for (vtkIdType i = 0; i < np; ++i)
+  {
+    pts->SetPoint(i, &res.coordinates[3 * i]);
+  }
+  cube->SetPoints(pts);
+  cube->SetPolys(output->GetPolys());
+  cube->GetCellData()->AddArray(labels);
+  cube->GetCellData()->AddArray(chartIds);
+  cube->SetFieldData(fd);
+}
 }
 
 int vtkPolycubeMap::RequestData(
@@ -49,7 +155,7 @@ int vtkPolycubeMap::RequestData(
     return 0;
   }
 
-  // Phase 0: validate and convert.
+  // Validation: a closed surface (oriented outward), and the user's labeling if given.
   hexshell::SurfaceReport report;
   std::string why;
   std::vector<double> xyz;
@@ -68,36 +174,16 @@ int vtkPolycubeMap::RequestData(
     }
   }
   std::vector<int> userLabels;
-  bool haveUser = false;
   vtkDataArray* given = input->GetCellData()->GetArray("ChartLabel");
-  if (this->UseInputLabels && given)
+  const bool haveUser = this->UseInputLabels && given;
+  if (haveUser && !readUserLabels(given, tris.size(), userLabels, why))
   {
-    if (given->GetNumberOfComponents() != 1 ||
-      given->GetNumberOfTuples() != static_cast<vtkIdType>(tris.size()))
-    {
-      vtkErrorMacro(<< "The input cell array ChartLabel has " << given->GetNumberOfComponents()
-                    << " components and " << given->GetNumberOfTuples()
-                    << " tuples; expected 1 component per triangle (" << tris.size()
-                    << "). Remove it or turn UseInputLabels off.");
-      return 0;
-    }
-    userLabels.resize(tris.size());
-    for (std::size_t t = 0; t < tris.size(); ++t)
-    {
-      const double v = given->GetComponent(static_cast<vtkIdType>(t), 0);
-      if (v < 0 || v > 5 || v != static_cast<int>(v))
-      {
-        vtkErrorMacro(<< "The input ChartLabel of triangle " << t << " is " << v
-                      << "; labels are integers 0..5 (+X,-X,+Y,-Y,+Z,-Z).");
-        return 0;
-      }
-      userLabels[t] = static_cast<int>(v);
-    }
-    haveUser = true;
+    vtkErrorMacro(<< why);
+    return 0;
   }
 
-  // Phases 1-5 in Core: deformation, labeling and repairs (unless given), charts, positions,
-  // quantization, untangling, checks.
+  // The map in Core (labeling unless given, validation, positions, quantization, untangling,
+  // distortion reduction, check), then the bijection check on the result.
   hexshell::PolycubeParams params;
   params.compactness = this->Compactness;
   params.minimumChartArea = this->MinimumChartArea;
@@ -132,68 +218,12 @@ int vtkPolycubeMap::RequestData(
                        "iterations, or give a ChartLabel array.");
   }
 
-  // Output 0: M0 with the arrays.
-  output->ShallowCopy(input);
-  if (reoriented)
-  {
-    vtkNew<vtkCellArray> polys;
-    for (const auto& t : tris)
-    {
-      const vtkIdType ids[3] = { t[0], t[1], t[2] };
-      polys->InsertNextCell(3, ids);
-    }
-    output->SetPolys(polys);
-  }
-  const vtkIdType np = input->GetNumberOfPoints();
-  vtkNew<vtkDoubleArray> coords;
-  coords->SetName("PolycubeCoordinates");
-  coords->SetNumberOfComponents(3);
-  coords->SetNumberOfTuples(np);
-  for (vtkIdType i = 0; i < np; ++i)
-  {
-    coords->SetTypedTuple(i, &res.coordinates[3 * i]);
-  }
-  output->GetPointData()->AddArray(coords);
+  // Outputs: M0 with the arrays, and P0.
   vtkNew<vtkIntArray> labels;
-  labels->SetName("ChartLabel");
   vtkNew<vtkIntArray> chartIds;
-  chartIds->SetName("ChartId");
-  labels->SetNumberOfTuples(static_cast<vtkIdType>(tris.size()));
-  chartIds->SetNumberOfTuples(static_cast<vtkIdType>(tris.size()));
-  for (std::size_t t = 0; t < tris.size(); ++t)
-  {
-    labels->SetValue(static_cast<vtkIdType>(t), res.labels[t]);
-    chartIds->SetValue(static_cast<vtkIdType>(t), res.charts.chartOfTriangle[t]);
-  }
-  output->GetCellData()->RemoveArray("ChartLabel");
-  output->GetCellData()->AddArray(labels);
-  output->GetCellData()->AddArray(chartIds);
-  vtkNew<vtkFieldData> fd;
-  fd->ShallowCopy(input->GetFieldData());
-  hexshell::setFieldValue(fd, "PolycubeLatticeSpacing", res.latticeSpacing);
-  hexshell::setFieldInt(fd, "PolycubeValid", res.valid ? 1 : 0);
-  hexshell::setFieldInt(fd, "NumberOfCharts", res.charts.numberOfCharts());
-  hexshell::setFieldInt(fd, "NumberOfCorners", static_cast<int>(res.charts.corners.size()));
-  hexshell::setFieldInt(fd, "FlippedTriangles", static_cast<int>(res.flippedTriangles));
-  hexshell::setFieldValue(fd, "AngleDistortionMean", res.angleDistortionMean);
-  hexshell::setFieldValue(fd, "AngleDistortionMax", res.angleDistortionMax);
-  hexshell::setFieldValue(fd, "AreaDistortionMean", res.areaDistortionMean);
-  hexshell::setFieldValue(fd, "AreaDistortionMax", res.areaDistortionMax);
-  output->SetFieldData(fd);
-
-  // Output 1: P0.
-  vtkNew<vtkPoints> pts;
-  pts->SetDataTypeToDouble();
-  pts->SetNumberOfPoints(np);
-  for (vtkIdType i = 0; i < np; ++i)
-  {
-    pts->SetPoint(i, &res.coordinates[3 * i]);
-  }
-  cube->SetPoints(pts);
-  cube->SetPolys(output->GetPolys());
-  cube->GetCellData()->AddArray(labels);
-  cube->GetCellData()->AddArray(chartIds);
-  cube->SetFieldData(fd);
+  vtkSmartPointer<vtkFieldData> fd =
+    attachMap(input, output, tris, reoriented, res, labels, chartIds);
+  makePolycube(output, cube, res, labels, chartIds, fd);
   this->UpdateProgress(1.0);
   return 1;
 }

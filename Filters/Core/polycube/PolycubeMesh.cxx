@@ -705,19 +705,32 @@ std::string PolycubeResult::summary() const
 
 namespace hexshell
 {
-std::vector<ChartIssue> facingSideIssues(const PolycubeMesh& mesh, const ChartStructure& cs,
-  const std::vector<double>& target)
+namespace
+{
+// A mesh edge on the boundary of chart c with chart n of another axis, with the sign of the
+// bend of `target` across it (cv: positive convex).
+struct FacingEdge
+{
+  int c, n;
+  std::int64_t a, b;
+  double cv;
+};
+
+// A maximal chain of such edges between one pair of charts.
+struct FacingSegment
+{
+  int c, n;
+  double cv = 0, length = 0;
+  double lo = 1e300, hi = -1e300; // extent along the edge axis
+  std::int64_t vertex = -1;        // a vertex in its middle
+};
+
+// Boundary mesh edges between charts of different axes.
+std::vector<FacingEdge> facingEdges(
+  const PolycubeMesh& mesh, const ChartStructure& cs, const std::vector<double>& target)
 {
   const std::int64_t nt = static_cast<std::int64_t>(mesh.tris.size());
-  // Boundary mesh edges between charts of different axes, joined into segments (maximal
-  // chains between one pair of charts, through vertices of only those two charts).
-  struct Edge
-  {
-    int c, n;
-    std::int64_t a, b;
-    double cv;
-  };
-  std::vector<Edge> edges;
+  std::vector<FacingEdge> edges;
   std::vector<std::array<double, 3>> normal(nt);
   for (std::int64_t t = 0; t < nt; ++t)
   {
@@ -747,105 +760,105 @@ std::vector<ChartIssue> facingSideIssues(const PolycubeMesh& mesh, const ChartSt
       edges.push_back({ c, n, a, b, cv });
     }
   }
-  // Chain the edges of each (chart, neighbour) pair: edge k ends at the vertex where the next
-  // one starts, unless that vertex is a corner.
-  std::map<std::pair<int, std::int64_t>, std::size_t> startAt; // (chart, a) -> edge
-  for (std::size_t k = 0; k < edges.size(); ++k)
+  return edges;
+}
+
+// The first edge of the segment through edge k0: walked back to a corner, or k0 itself around a
+// closed loop.
+std::size_t segmentStart(const PolycubeMesh& mesh, const ChartStructure& cs,
+  const std::vector<FacingEdge>& edges,
+  const std::map<std::pair<int, std::int64_t>, std::size_t>& startAt, std::size_t k0)
+{
+  // Walk back to the segment's start (a corner), or around a closed loop.
+  std::size_t k = k0;
+  for (std::size_t guard = 0; guard < edges.size(); ++guard)
   {
-    startAt[{ edges[k].c, edges[k].a }] = k;
-  }
-  std::vector<int> segOf(edges.size(), -1);
-  struct Seg
-  {
-    int c, n;
-    double cv = 0, length = 0;
-    double lo = 1e300, hi = -1e300; // extent along the edge axis
-    std::int64_t vertex = -1;        // a vertex in its middle
-  };
-  std::vector<Seg> segs;
-  for (std::size_t k0 = 0; k0 < edges.size(); ++k0)
-  {
-    if (segOf[k0] >= 0)
+    if (cs.chartsOfVertex[edges[k].a].size() >= 3)
     {
-      continue;
+      break;
     }
-    // Walk back to the segment's start (a corner), or around a closed loop.
-    std::size_t k = k0;
-    for (std::size_t guard = 0; guard < edges.size(); ++guard)
+    // The edge before k ends at k.a: find it by searching the edges of chart c ending at a.
+    bool found = false;
+    for (std::int64_t t : mesh.fans[edges[k].a])
     {
-      if (cs.chartsOfVertex[edges[k].a].size() >= 3)
+      if (cs.chartOfTriangle[t] != edges[k].c)
       {
-        break;
+        continue;
       }
-      // The edge before k ends at k.a: find it by searching the edges of chart c ending at a.
-      bool found = false;
-      for (std::int64_t t : mesh.fans[edges[k].a])
+      for (int i = 0; i < 3 && !found; ++i)
       {
-        if (cs.chartOfTriangle[t] != edges[k].c)
+        if (mesh.tris[t][(i + 1) % 3] == edges[k].a &&
+          cs.chartOfTriangle[mesh.adjacent[t][i]] == edges[k].n)
         {
-          continue;
-        }
-        for (int i = 0; i < 3 && !found; ++i)
-        {
-          if (mesh.tris[t][(i + 1) % 3] == edges[k].a &&
-            cs.chartOfTriangle[mesh.adjacent[t][i]] == edges[k].n)
+          auto it = startAt.find({ edges[k].c, mesh.tris[t][i] });
+          if (it != startAt.end() && edges[it->second].n == edges[k].n)
           {
-            auto it = startAt.find({ edges[k].c, mesh.tris[t][i] });
-            if (it != startAt.end() && edges[it->second].n == edges[k].n)
-            {
-              k = it->second;
-              found = true;
-            }
+            k = it->second;
+            found = true;
           }
         }
-        if (found)
-        {
-          break;
-        }
       }
-      if (!found || k == k0)
+      if (found)
       {
         break;
       }
     }
-    const int id = static_cast<int>(segs.size());
-    Seg sg;
-    sg.c = edges[k].c;
-    sg.n = edges[k].n;
-    const int t = 3 - labelAxis(cs.chartLabel[sg.c]) - labelAxis(cs.chartLabel[sg.n]);
-    std::vector<std::int64_t> chain;
-    for (std::size_t guard = 0; guard <= edges.size(); ++guard)
+    if (!found || k == k0)
     {
-      if (segOf[k] >= 0)
-      {
-        break;
-      }
-      segOf[k] = id;
-      const Edge& e = edges[k];
-      chain.push_back(e.b);
-      sg.cv += e.cv;
-      double l2 = 0;
-      for (int d = 0; d < 3; ++d)
-      {
-        l2 += (target[3 * e.b + d] - target[3 * e.a + d]) * (target[3 * e.b + d] - target[3 * e.a + d]);
-      }
-      sg.length += std::sqrt(l2);
-      sg.lo = std::min({ sg.lo, target[3 * e.a + t], target[3 * e.b + t] });
-      sg.hi = std::max({ sg.hi, target[3 * e.a + t], target[3 * e.b + t] });
-      if (cs.chartsOfVertex[e.b].size() >= 3)
-      {
-        break;
-      }
-      auto it = startAt.find({ e.c, e.b });
-      if (it == startAt.end() || edges[it->second].n != e.n)
-      {
-        break;
-      }
-      k = it->second;
+      break;
     }
-    sg.vertex = chain.empty() ? edges[k].a : chain[chain.size() / 2];
-    segs.push_back(sg);
   }
+  return k;
+}
+
+// The segment that starts at edge k: its edges marked `id` in segOf, its bend, length, extent
+// and middle vertex.
+FacingSegment chainSegment(const ChartStructure& cs, const std::vector<FacingEdge>& edges,
+  const std::map<std::pair<int, std::int64_t>, std::size_t>& startAt,
+  const std::vector<double>& target, std::size_t k, int id, std::vector<int>& segOf)
+{
+  FacingSegment sg;
+  sg.c = edges[k].c;
+  sg.n = edges[k].n;
+  const int t = 3 - labelAxis(cs.chartLabel[sg.c]) - labelAxis(cs.chartLabel[sg.n]);
+  std::vector<std::int64_t> chain;
+  for (std::size_t guard = 0; guard <= edges.size(); ++guard)
+  {
+    if (segOf[k] >= 0)
+    {
+      break;
+    }
+    segOf[k] = id;
+    const FacingEdge& e = edges[k];
+    chain.push_back(e.b);
+    sg.cv += e.cv;
+    double l2 = 0;
+    for (int d = 0; d < 3; ++d)
+    {
+      l2 += (target[3 * e.b + d] - target[3 * e.a + d]) * (target[3 * e.b + d] - target[3 * e.a + d]);
+    }
+    sg.length += std::sqrt(l2);
+    sg.lo = std::min({ sg.lo, target[3 * e.a + t], target[3 * e.b + t] });
+    sg.hi = std::max({ sg.hi, target[3 * e.a + t], target[3 * e.b + t] });
+    if (cs.chartsOfVertex[e.b].size() >= 3)
+    {
+      break;
+    }
+    auto it = startAt.find({ e.c, e.b });
+    if (it == startAt.end() || edges[it->second].n != e.n)
+    {
+      break;
+    }
+    k = it->second;
+  }
+  sg.vertex = chain.empty() ? edges[k].a : chain[chain.size() / 2];
+  return sg;
+}
+
+// One Facing issue per chart and plane with two segments facing each other.
+std::vector<ChartIssue> facingIssues(const ChartStructure& cs,
+  const std::vector<FacingSegment>& segs)
+{
   // Per chart and neighbouring plane: the segments, with the side of that plane the chart lies
   // on (behind the neighbour's outward normal at a convex edge, in front at a concave one).
   std::map<std::pair<int, int>, std::vector<int>> byPlane;
@@ -862,8 +875,8 @@ std::vector<ChartIssue> facingSideIssues(const PolycubeMesh& mesh, const ChartSt
     {
       for (std::size_t j = i + 1; j < list.size(); ++j)
       {
-        const Seg& p = segs[list[i]];
-        const Seg& q = segs[list[j]];
+        const FacingSegment& p = segs[list[i]];
+        const FacingSegment& q = segs[list[j]];
         const double bp = p.cv / std::max(p.length, 1e-300), bq = q.cv / std::max(q.length, 1e-300);
         if (std::abs(bp) < 0.05 || std::abs(bq) < 0.05 || (bp > 0) == (bq > 0))
         {
@@ -872,9 +885,8 @@ std::vector<ChartIssue> facingSideIssues(const PolycubeMesh& mesh, const ChartSt
         // Edges with one and the same neighbour N lie on one line (where the planes of C and N
         // meet), with C on opposite sides of N's plane and N on opposite sides of C's: both
         // charts must cross that line between the edges, which the plane orders the target
-        // votes for do not allow (fertility: a -Z and a +Y chart meeting convex at x in
-        // [16, 70] and concave at x in [-30, 14]; the only turning-number fix reversed the
-        // convex edge's order and squeezed the -Z chart). Such edges count whether or not they
+        // votes for do not allow (the only turning-number fix reverses the convex edge's order
+        // and squeezes the chart). Such edges count whether or not they
         // overlap; edges with two different charts of one plane only where they overlap.
         const bool oneNeighbour = p.n == q.n;
         if ((!oneNeighbour && std::min(p.hi, q.hi) <= std::max(p.lo, q.lo)) ||
@@ -898,5 +910,33 @@ std::vector<ChartIssue> facingSideIssues(const PolycubeMesh& mesh, const ChartSt
     }
   }
   return issues;
+}
+}
+
+std::vector<ChartIssue> facingSideIssues(const PolycubeMesh& mesh, const ChartStructure& cs,
+  const std::vector<double>& target)
+{
+  // Boundary mesh edges between charts of different axes, joined into segments (maximal
+  // chains between one pair of charts, through vertices of only those two charts).
+  const std::vector<FacingEdge> edges = facingEdges(mesh, cs, target);
+  // Chain the edges of each (chart, neighbour) pair: edge k ends at the vertex where the next
+  // one starts, unless that vertex is a corner.
+  std::map<std::pair<int, std::int64_t>, std::size_t> startAt; // (chart, a) -> edge
+  for (std::size_t k = 0; k < edges.size(); ++k)
+  {
+    startAt[{ edges[k].c, edges[k].a }] = k;
+  }
+  std::vector<int> segOf(edges.size(), -1);
+  std::vector<FacingSegment> segs;
+  for (std::size_t k0 = 0; k0 < edges.size(); ++k0)
+  {
+    if (segOf[k0] >= 0)
+    {
+      continue;
+    }
+    const std::size_t k = segmentStart(mesh, cs, edges, startAt, k0);
+    segs.push_back(chainSegment(cs, edges, startAt, target, k, static_cast<int>(segs.size()), segOf));
+  }
+  return facingIssues(cs, segs);
 }
 }
