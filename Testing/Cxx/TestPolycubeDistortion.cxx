@@ -12,6 +12,7 @@
 #include "HexShellTestUtilities.h"
 #include "PolycubeTestMeshes.h"
 #include "polycube/Polycube.h"
+#include "polycube/PolycubeMesh.h"
 #include "polycube/PolycubeDistortion.h"
 
 #include <cmath>

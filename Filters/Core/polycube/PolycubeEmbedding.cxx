@@ -5,6 +5,10 @@
 #include "polycube/Polycube.h"
 
 #include "polycube/ChartUntangle.h"
+#include "polycube/PolycubeBijection.h"
+#include "polycube/PolycubeLabeling.h"
+#include "polycube/PolycubeMesh.h"
+#include "polycube/PolycubeSphere.h"
 #include "polycube/PolycubeDistortion.h"
 
 #include <Eigen/Sparse>
@@ -2330,6 +2334,7 @@ PolycubeResult computeEmbedding(const PolycubeMesh& mesh, const std::vector<int>
   distortion(mesh, res.coordinates, res.angleDistortionMean, res.angleDistortionMax,
     res.areaDistortionMean, res.areaDistortionMax);
   res.valid = res.issues.empty() && res.flippedTriangles == 0 && res.offPlaneTriangles == 0;
+  checkBijection(mesh.tris, res);
   return res;
 }
 
