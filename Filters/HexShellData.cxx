@@ -30,6 +30,7 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace hexshell
@@ -205,7 +206,8 @@ void tracerBoundaryTriangles(const ShellTracer& tracer, std::int64_t numberOfTet
   }
 }
 
-bool buildShellTracer(vtkDataSet* mesh, ShellTracer& tracer, std::string& why)
+bool buildShellTracer(
+  vtkDataSet* mesh, ShellTracer& tracer, std::string& why, std::vector<double>* points)
 {
   if (!mesh || mesh->GetNumberOfPoints() == 0 || mesh->GetNumberOfCells() == 0)
   {
@@ -226,27 +228,25 @@ bool buildShellTracer(vtkDataSet* mesh, ShellTracer& tracer, std::string& why)
     why = s.str();
     return false;
   }
-  vtkDataArray* f = mesh->GetPointData()->GetArray("HarmonicField");
-  vtkDataArray* vg = mesh->GetPointData()->GetArray("HarmonicGradient");
-  vtkDataArray* cg = mesh->GetCellData()->GetArray("HarmonicGradient");
-  vtkDataArray* b = mesh->GetPointData()->GetArray("ShellBoundary");
-  if (!f || f->GetNumberOfComponents() != 1 || !vg || vg->GetNumberOfComponents() != 3)
+  // An array of the wrong shape counts as absent.
+  auto array = [](vtkDataArray* a, int components, vtkIdType tuples) -> vtkDataArray*
+  {
+    return a && a->GetNumberOfComponents() == components && a->GetNumberOfTuples() == tuples
+      ? a
+      : nullptr;
+  };
+  vtkDataArray* f = array(mesh->GetPointData()->GetArray("HarmonicField"), 1, n);
+  vtkDataArray* vg = array(mesh->GetPointData()->GetArray("HarmonicGradient"), 3, n);
+  vtkDataArray* cg = array(mesh->GetCellData()->GetArray("HarmonicGradient"), 3, nc);
+  vtkDataArray* b = array(mesh->GetPointData()->GetArray("ShellBoundary"), 1, n);
+  if (!f || !vg)
   {
     std::ostringstream s;
-    s << "The mesh lacks " << (!f || f->GetNumberOfComponents() != 1 ? "point data HarmonicField (1 component)" : "")
-      << ((!f || f->GetNumberOfComponents() != 1) && (!vg || vg->GetNumberOfComponents() != 3) ? " and " : "")
-      << (!vg || vg->GetNumberOfComponents() != 3 ? "point data HarmonicGradient (3 components)" : "")
+    s << "The mesh lacks " << (!f ? "point data HarmonicField (1 component)" : "")
+      << (!f && !vg ? " and " : "") << (!vg ? "point data HarmonicGradient (3 components)" : "")
       << ": apply ShellHarmonicField to the tet mesh first.";
     why = s.str();
     return false;
-  }
-  if (cg && cg->GetNumberOfComponents() != 3)
-  {
-    cg = nullptr;
-  }
-  if (b && b->GetNumberOfComponents() != 1)
-  {
-    b = nullptr;
   }
 
   std::vector<double> xyz(3 * n), field(n), vgrad(3 * n), cgrad;
@@ -297,6 +297,10 @@ bool buildShellTracer(vtkDataSet* mesh, ShellTracer& tracer, std::string& why)
   {
     why = "The tracer could not use the mesh: " + r.message + ".";
     return false;
+  }
+  if (points)
+  {
+    *points = std::move(xyz);
   }
   return true;
 }

@@ -71,9 +71,12 @@ void tracerBoundaryTriangles(const ShellTracer& tracer, std::int64_t numberOfTet
 /// Build `tracer` from `mesh`. Every cell must be a VTK_TETRA; HarmonicField (1 component)
 /// and point-data HarmonicGradient (3 components) are required; cell-data HarmonicGradient is
 /// used when present (else the P1 gradient of f); ShellBoundary (point data) is used when
-/// present (else the boundary faces are classified by f = 0 / f = 1). On failure returns false
-/// and a message naming the problem and the remedy.
-bool buildShellTracer(vtkDataSet* mesh, ShellTracer& tracer, std::string& why);
+/// present (else the boundary faces are classified by f = 0 / f = 1); an array with the wrong
+/// number of components or tuples counts as absent. On failure returns false and a message
+/// naming the problem and the remedy. If `points` is given, it receives the mesh's points (3
+/// doubles each, in the mesh's order).
+bool buildShellTracer(vtkDataSet* mesh, ShellTracer& tracer, std::string& why,
+  std::vector<double>* points = nullptr);
 
 /// Set the one-value field array `name` of `fd` (replacing one of that name): a
 /// vtkDoubleArray, a vtkIntArray or a vtkIdTypeArray.

@@ -200,6 +200,18 @@ protected:
 private:
   vtkShellHexSweep(const vtkShellHexSweep&) = delete;
   void operator=(const vtkShellHexSweep&) = delete;
+
+  struct Sweep; // one RequestData's working data (vtkShellHexSweep.cxx)
+  bool CheckInputs(Sweep& s);
+  bool BuildTracer(Sweep& s);
+  bool CollectQuads(Sweep& s);
+  bool LocateQuadVertices(Sweep& s);
+  bool TraceLevelPoints(Sweep& s);
+  void BuildHexes(Sweep& s);
+  bool UntangleSweep(Sweep& s);
+  void FillOutput(const Sweep& s, vtkUnstructuredGrid* output);
+  void CountFarQuads(Sweep& s);
+  void AddSweepFieldData(const Sweep& s, vtkUnstructuredGrid* output, vtkIdType inverted);
 };
 
 #endif
