@@ -2,8 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkShellHexSweep.h"
 
-#include "HexShellHexQuality.h"
 #include "HexShellData.h"
+#include "HexShellHexQuality.h"
 #include "sweep/HexSweep.h"
 #include "sweep/SweepDiagnosis.h"
 #include "tracing/ShellTracer.h"
@@ -77,7 +77,7 @@ struct vtkShellHexSweep::Sweep
   std::vector<double> hexXyz; // the hex vertices in the output's layout
 
   hexshell::UntangleResult untangled;
-  vtkIdType outside = 0; // interior hex vertices outside the tet mesh after the untangling
+  vtkIdType outside = 0;  // interior hex vertices outside the tet mesh after the untangling
   hexshell::FarQuads far; // quads that do not follow M0
 
   const double* levelPoint(std::int64_t v, int k) const
@@ -149,8 +149,8 @@ int vtkShellHexSweep::RequestData(
     vtkWarningMacro(<< q.inverted << " of " << s.nh
                     << " hexes are inverted (scaled Jacobian <= 0, min " << q.scaledJacobian[0]
                     << "): "
-                    << hexshell::invertedHexesCause(s.view(), s.far,
-                         this->Untangle ? &s.untangled : nullptr, q.inverted)
+                    << hexshell::invertedHexesCause(
+                         s.view(), s.far, this->Untangle ? &s.untangled : nullptr, q.inverted)
                     << ".");
   }
   this->UpdateProgress(1.0);
@@ -463,8 +463,8 @@ bool vtkShellHexSweep::UntangleSweep(Sweep& s)
   }
   std::vector<hexshell::VertexConstraint> constraint;
   std::vector<std::int64_t> triangle;
-  slideConstraints(s.nv, s.L, s.diag, s.startTri, m1Locator, !m1Ids.empty(), s.hexXyz,
-    constraint, triangle);
+  slideConstraints(
+    s.nv, s.L, s.diag, s.startTri, m1Locator, !m1Ids.empty(), s.hexXyz, constraint, triangle);
   const hexshell::SlideSurface s0(s.xyz.data(), s.m0Ids), s1(s.xyz.data(), m1Ids);
   // Interior vertices stay inside the shell (its tet mesh). Thread-safe (the untangler relaxes
   // the vertices of a wave in parallel): a cell per thread for vtkStaticCellLocator::FindCell.
@@ -574,8 +574,8 @@ void vtkShellHexSweep::AddSweepFieldData(
   hexshell::setFieldId(fd, "QuadsFarFromM0", s.far.count);
   hexshell::setFieldId(fd, "UntangledVertices", s.untangled.movedVertices);
   hexshell::setFieldId(fd, "UntangledVerticesOutside", s.outside);
-  hexshell::setFieldId(fd, "InvertedHexesBeforeUntangling",
-    this->Untangle ? s.untangled.invertedBefore : inverted);
+  hexshell::setFieldId(
+    fd, "InvertedHexesBeforeUntangling", this->Untangle ? s.untangled.invertedBefore : inverted);
 }
 
 void vtkShellHexSweep::PrintSelf(ostream& os, vtkIndent indent)

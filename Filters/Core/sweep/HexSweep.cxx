@@ -524,23 +524,34 @@ public:
     return true;
   }
 
-  // One Gauss-Seidel step at v; true if v moved.
-  bool relax(std::int64_t v)
+  // Better: fewer inverted, or a higher minimum, or (a tie) a higher soft minimum, which lifts
+  // the other nearly-worst corners and frees the next move from a plateau. In the quality
+  // phase (energyMode_) the vertex's hexes' soft minimum alone decides (it falls monotonically
+  // over the sweep of vertices), as long as their worst stays above floor_.
+  bool better(const Local& a, const Local& b) const
   {
-    double* xv = &x_[3 * v];
-    const double home[3] = { xv[0], xv[1], xv[2] };
-    const Local before = this->evaluate(v);
-    // Length scale: mean incident edge length; the allowed ball around the start.
-    double h = 0;
+    if (energyMode_)
+    {
+      return a.inverted <= b.inverted && a.minimum >= floor_ && a.soft > b.soft + 1e-9;
+    }
+    return (a.inverted < b.inverted && a.minimum >= b.minimum) ||
+      (a.inverted <= b.inverted && a.minimum > b.minimum + 1e-12) ||
+      (a.inverted <= b.inverted && a.minimum >= b.minimum && a.soft > b.soft + 1e-6);
+  }
+
+  // The mean incident edge length h at v and the sum and count of its neighbours on the same
+  // surface (all of them for a Free vertex, which smooths toward every neighbour); false if v
+  // has no edge of positive length.
+  bool edgeScale(std::int64_t v, double& h, double centroid[3], int& sameKind) const
+  {
+    const double* xv = &x_[3 * v];
     const std::int64_t nn = nbrStart_[v + 1] - nbrStart_[v];
-    double centroid[3] = { 0, 0, 0 };
-    int sameKind = 0;
+    h = 0;
     for (std::int64_t k = nbrStart_[v]; k < nbrStart_[v + 1]; ++k)
     {
       const double* y = &x_[3 * nbrOf_[k]];
       h += std::sqrt((y[0] - xv[0]) * (y[0] - xv[0]) + (y[1] - xv[1]) * (y[1] - xv[1]) +
         (y[2] - xv[2]) * (y[2] - xv[2]));
-      // Surface vertices smooth toward their neighbours on the same surface only.
       if (constraint_[v] == VertexConstraint::Free || constraint_[nbrOf_[k]] == constraint_[v])
       {
         for (int c = 0; c < 3; ++c)
@@ -555,119 +566,156 @@ public:
       return false;
     }
     h /= static_cast<double>(nn);
-    // The ball is fixed at the first attempt (from the edge lengths around the start).
-    if (radiusOf_[v] < 0)
+    return true;
+  }
+
+  // One relax(v) call's search: v's start, its allowed ball and the best position so far.
+  struct Search
+  {
+    std::int64_t v = -1;
+    double home[3] = { 0, 0, 0 };
+    double radius2 = 0;
+    double edgeFloor = 0;    // the shortest edge v may get (quality rounds; 0 otherwise)
+    std::int64_t trial = -1; // the triangle of the last projection
+    double best[3] = { 0, 0, 0 };
+    Local bestLocal;
+    std::int64_t bestTriangle = -1;
+  };
+
+  // Evaluate v at p; true (and remembered) if better than the best so far. v goes back home.
+  bool tryAt(Search& s, const double p[3])
+  {
+    double* xv = &x_[3 * s.v];
+    bool improved = false;
+    if (this->place(s.v, p, s.trial, s.radius2) &&
+      (!energyMode_ || this->shortestEdge(s.v) >= s.edgeFloor))
     {
-      radiusOf_[v] = params_.maximumDisplacement * h;
+      const Local l = this->evaluate(s.v);
+      if (this->better(l, s.bestLocal))
+      {
+        s.bestLocal = l;
+        s.bestTriangle = s.trial;
+        std::copy(xv, xv + 3, s.best);
+        improved = true;
+      }
     }
-    const double radius2 = radiusOf_[v] * radiusOf_[v];
-    std::int64_t trial = -1;
-    double best[3] = { home[0], home[1], home[2] };
-    Local bestLocal = before;
-    std::int64_t bestTriangle = triangle_[v];
-    // Better: fewer inverted, or a higher minimum, or (a tie) a higher soft minimum, which
-    // lifts the other nearly-worst corners and frees the next move from a plateau.
-    // In the quality phase (energyMode_) the vertex's hexes' soft minimum alone decides (it
-    // falls monotonically over the sweep of vertices), as long as their worst stays above floor_.
-    auto better = [this](const Local& a, const Local& b)
+    std::copy(s.home, s.home + 3, xv);
+    return improved;
+  }
+
+  // Tries point(t) for t = t0, t0 / 2, ... while t > tEnd, up to the first step that is not
+  // better than a found one.
+  template <class Point>
+  void backtrack(Search& s, double t0, double tEnd, Point point)
+  {
+    bool found = false;
+    for (double t = t0; t > tEnd; t *= 0.5)
     {
-      if (energyMode_)
+      double p[3];
+      point(t, p);
+      const bool improved = this->tryAt(s, p);
+      if (found && !improved)
       {
-        return a.inverted <= b.inverted && a.minimum >= floor_ && a.soft > b.soft + 1e-9;
+        break;
       }
-      return (a.inverted < b.inverted && a.minimum >= b.minimum) ||
-        (a.inverted <= b.inverted && a.minimum > b.minimum + 1e-12) ||
-        (a.inverted <= b.inverted && a.minimum >= b.minimum && a.soft > b.soft + 1e-6);
-    };
-    // Evaluate v at p; true (and remembered) if better than the best so far.
-    // The quality rounds follow the scaled Jacobian alone, which does not see a hex being
-    // flattened (its corners stay right-angled while an edge shrinks; fandisk +1%: condition
-    // numbers of 4000 at scaled Jacobian 0.4): there no incident edge of v may become shorter
-    // than half v's shortest one at the start, or shorter than it is now.
-    const double edgeFloor =
-      energyMode_ ? std::min(0.5 * shortestStart_[v], this->shortestEdge(v)) : 0.0;
-    auto tryAt = [&](const double p[3])
-    {
-      bool improved = false;
-      if (this->place(v, p, trial, radius2) && (!energyMode_ || this->shortestEdge(v) >= edgeFloor))
-      {
-        const Local l = this->evaluate(v);
-        if (better(l, bestLocal))
-        {
-          bestLocal = l;
-          bestTriangle = trial;
-          std::copy(xv, xv + 3, best);
-          improved = true;
-        }
-      }
-      std::copy(home, home + 3, xv);
-      return improved;
-    };
-    // Candidate 1: the gradient of the soft minimum (central differences).
+      found = found || improved;
+    }
+  }
+
+  // Candidate 1: along the gradient of the soft minimum (central differences), from 2h.
+  void tryGradient(Search& s, double h)
+  {
+    double* xv = &x_[3 * s.v];
+    const double* home = s.home;
     double g[3];
     const double delta = 1e-4 * h;
     for (int c = 0; c < 3; ++c)
     {
       xv[c] = home[c] + delta;
-      const double fp = this->evaluate(v).soft;
+      const double fp = this->evaluate(s.v).soft;
       xv[c] = home[c] - delta;
-      const double fm = this->evaluate(v).soft;
+      const double fm = this->evaluate(s.v).soft;
       xv[c] = home[c];
       g[c] = (fp - fm) / (2 * delta);
     }
     const double gn = std::sqrt(norm2(g));
     if (gn > 0 && std::isfinite(gn))
     {
-      // Backtracking from 2h: stop at the first step that is not better than a found one.
-      bool found = false;
-      for (double t = 2 * h; t > 1e-4 * h; t *= 0.5)
-      {
-        const double p[3] = { home[0] + t * g[0] / gn, home[1] + t * g[1] / gn,
-          home[2] + t * g[2] / gn };
-        const bool improved = tryAt(p);
-        if (found && !improved)
+      this->backtrack(s, 2 * h, 1e-4 * h,
+        [&](double t, double p[3])
         {
-          break;
-        }
-        found = found || improved;
-      }
+          p[0] = home[0] + t * g[0] / gn;
+          p[1] = home[1] + t * g[1] / gn;
+          p[2] = home[2] + t * g[2] / gn;
+        });
     }
-    // Candidate 2: toward the centroid of the neighbours (Laplacian smoothing).
+  }
+
+  // Candidate 2: toward the centroid of the neighbours (Laplacian smoothing).
+  void tryCentroid(Search& s, const double centroid[3])
+  {
+    const double* home = s.home;
+    this->backtrack(s, 1, 0.1,
+      [&](double t, double p[3])
+      {
+        p[0] = home[0] + t * (centroid[0] - home[0]);
+        p[1] = home[1] + t * (centroid[1] - home[1]);
+        p[2] = home[2] + t * (centroid[2] - home[2]);
+      });
+  }
+
+  // One Gauss-Seidel step at v; true if v moved.
+  bool relax(std::int64_t v)
+  {
+    double* xv = &x_[3 * v];
+    Search s;
+    s.v = v;
+    std::copy(xv, xv + 3, s.home);
+    const Local before = this->evaluate(v);
+    // Length scale: the mean incident edge length; the allowed ball around the start.
+    double h = 0, centroid[3] = { 0, 0, 0 };
+    int sameKind = 0;
+    if (!this->edgeScale(v, h, centroid, sameKind))
+    {
+      return false;
+    }
+    // The ball is fixed at the first attempt (from the edge lengths around the start).
+    if (radiusOf_[v] < 0)
+    {
+      radiusOf_[v] = params_.maximumDisplacement * h;
+    }
+    s.radius2 = radiusOf_[v] * radiusOf_[v];
+    std::copy(s.home, s.home + 3, s.best);
+    s.bestLocal = before;
+    s.bestTriangle = triangle_[v];
+    // The quality rounds follow the scaled Jacobian alone, which does not see a hex being
+    // flattened (its corners stay right-angled while an edge shrinks): there no incident edge
+    // of v may become shorter than half v's shortest one at the start, or than it is now.
+    s.edgeFloor = energyMode_ ? std::min(0.5 * shortestStart_[v], this->shortestEdge(v)) : 0.0;
+    this->tryGradient(s, h);
     if (sameKind)
     {
       for (int c = 0; c < 3; ++c)
       {
         centroid[c] /= sameKind;
       }
-      bool found = false;
-      for (double s = 1; s > 0.1; s *= 0.5)
-      {
-        const double p[3] = { home[0] + s * (centroid[0] - home[0]),
-          home[1] + s * (centroid[1] - home[1]), home[2] + s * (centroid[2] - home[2]) };
-        const bool improved = tryAt(p);
-        if (found && !improved)
-        {
-          break;
-        }
-        found = found || improved;
-      }
+      this->tryCentroid(s, centroid);
     }
     // The shell test is costly (a point location): only the chosen position is tested.
-    if (!better(bestLocal, before) ||
+    if (!this->better(s.bestLocal, before) ||
       (constraint_[v] == VertexConstraint::Free && params_.insideShell &&
-        !params_.insideShell(best)))
+        !params_.insideShell(s.best)))
     {
       return false;
     }
-    std::copy(best, best + 3, xv);
-    triangle_[v] = bestTriangle;
+    std::copy(s.best, s.best + 3, xv);
+    triangle_[v] = s.bestTriangle;
     for (std::int64_t k = hexStart_[v]; k < hexStart_[v + 1]; ++k)
     {
       quality_[hexOf_[k]] = this->hexQualityOf(hexOf_[k]);
     }
     return true;
   }
-
   // The hexes below target, worst first.
   std::vector<std::int64_t> poorHexes(double target) const
   {
@@ -684,49 +732,44 @@ public:
     return poor;
   }
 
-  // After v moved: every vertex of its hexes may now improve (dirty).
-  void markAround(std::int64_t v, std::vector<char>& dirty) const
+  // A phase's bookkeeping. A vertex whose hexes did not change since its last failed attempt
+  // would fail again: only dirty vertices (never tried, or a vertex of one of their hexes
+  // moved) are tried; queued: tried in this pass. The rest serves wavePass.
+  struct PassState
   {
+    explicit PassState(std::size_t nv)
+      : dirty(nv, 1)
+      , queued(nv, 0)
+      , seen(nv, 0)
+      , lastWave(nv, -1)
+    {
+    }
+    std::vector<char> dirty, queued, seen, ok;
+    std::vector<int> lastWave, waveOf;
+    std::vector<std::int64_t> attempts, waveStart, order;
+  };
+
+  // After v moved: one more move, v moved, and every vertex of its hexes may now improve.
+  void recordMove(
+    std::int64_t v, PassState& st, std::vector<char>& moved, std::int64_t& moves) const
+  {
+    ++moves;
+    moved[v] = 1;
     for (std::int64_t k = hexStart_[v]; k < hexStart_[v + 1]; ++k)
     {
       for (int j = 0; j < 8; ++j)
       {
-        dirty[hexes_[8 * hexOf_[k] + j]] = 1;
+        st.dirty[hexes_[8 * hexOf_[k] + j]] = 1;
       }
     }
   }
 
-  // Passes over the movable vertices of the hexes below target, worst hex first, until a
-  // pass without a move or maximumPasses: in parallel waves with params_.parallelFor, else
-  // one after the other (the same result).
+  // Gauss-Seidel passes over the movable vertices of the hexes below target, worst hex first,
+  // until a pass without a move or maximumPasses: in parallel waves with params_.parallelFor,
+  // else one after the other (the same result).
   void runPhase(double target, int maximumPasses, UntangleResult& r, std::vector<char>& moved)
   {
-    if (params_.parallelFor)
-    {
-      this->runPhaseInWaves(target, maximumPasses, r, moved);
-    }
-    else
-    {
-      this->runPhaseSerial(target, maximumPasses, r, moved);
-    }
-  }
-
-  // runPhaseSerial's passes with the same result, in parallel: each pass's attempts (a
-  // vertex of a poor hex, in runPhaseSerial's order) are put in waves, an attempt one wave
-  // after the last earlier attempt at its vertex or at a vertex sharing a hex with it. An
-  // attempt reads and writes only its vertex's hexes, so the attempts of one wave are
-  // independent and see what they would see in the serial order; the dirty marks of a
-  // wave's moves are set after it. A vertex dirty at the start of the pass is tried at its
-  // first occurrence; any other may become dirty during the pass, so each of its occurrences
-  // is an attempt (skipped unless dirty by then), as in the serial order.
-  void runPhaseInWaves(
-    double target, int maximumPasses, UntangleResult& r, std::vector<char>& moved)
-  {
-    const std::size_t nv = x_.size() / 3;
-    std::vector<char> dirty(nv, 1), queued(nv, 0), seen(nv, 0), ok;
-    std::vector<int> lastWave(nv, -1);
-    std::vector<std::int64_t> attempts, waveStart, order;
-    std::vector<int> waveOf;
+    PassState st(x_.size() / 3);
     for (int pass = 0; pass < maximumPasses; ++pass)
     {
       const std::vector<std::int64_t> poor = this->poorHexes(target);
@@ -735,150 +778,142 @@ public:
         break;
       }
       ++r.passes;
-      // The attempts and their waves.
-      attempts.clear();
-      waveOf.clear();
-      int waves = 0;
-      for (const std::int64_t h : poor)
-      {
-        for (int i = 0; i < 8; ++i)
-        {
-          const std::int64_t v = hexes_[8 * h + i];
-          if (constraint_[v] == VertexConstraint::Fixed || (dirty[v] && seen[v]))
-          {
-            continue;
-          }
-          seen[v] = 1;
-          int w = lastWave[v];
-          for (std::int64_t k = hexStart_[v]; k < hexStart_[v + 1]; ++k)
-          {
-            for (int j = 0; j < 8; ++j)
-            {
-              w = std::max(w, lastWave[hexes_[8 * hexOf_[k] + j]]);
-            }
-          }
-          lastWave[v] = w + 1;
-          waves = std::max(waves, w + 2);
-          attempts.push_back(v);
-          waveOf.push_back(w + 1);
-        }
-      }
-      // Attempts by wave (counting sort, keeping their order).
-      waveStart.assign(static_cast<std::size_t>(waves) + 1, 0);
-      for (const int w : waveOf)
-      {
-        ++waveStart[w + 1];
-      }
-      std::partial_sum(waveStart.begin(), waveStart.end(), waveStart.begin());
-      order.resize(attempts.size());
-      {
-        std::vector<std::int64_t> fill(waveStart.begin(), waveStart.end() - 1);
-        for (std::size_t e = 0; e < attempts.size(); ++e)
-        {
-          order[fill[waveOf[e]]++] = attempts[e];
-        }
-      }
-      for (const std::int64_t v : attempts)
-      {
-        lastWave[v] = -1; // only attempts' vertices were given a wave
-        seen[v] = 0;
-      }
-      std::fill(queued.begin(), queued.end(), 0);
-      std::int64_t movesThisPass = 0;
-      for (int w = 0; w < waves; ++w)
-      {
-        const std::int64_t b0 = waveStart[w], n = waveStart[w + 1] - b0;
-        ok.assign(static_cast<std::size_t>(n), 0);
-        auto body = [&](std::int64_t begin, std::int64_t end)
-        {
-          for (std::int64_t i = begin; i < end; ++i)
-          {
-            const std::int64_t v = order[b0 + i];
-            if (queued[v] || !dirty[v])
-            {
-              continue;
-            }
-            queued[v] = 1;
-            dirty[v] = 0;
-            ok[i] = this->relax(v) ? 1 : 0;
-          }
-        };
-        if (n > 1)
-        {
-          params_.parallelFor(n, body);
-        }
-        else
-        {
-          body(0, n);
-        }
-        for (std::int64_t i = 0; i < n; ++i)
-        {
-          if (ok[i])
-          {
-            const std::int64_t v = order[b0 + i];
-            ++movesThisPass;
-            moved[v] = 1;
-            this->markAround(v, dirty);
-          }
-        }
-      }
-      r.moves += movesThisPass;
-      if (movesThisPass == 0)
+      std::fill(st.queued.begin(), st.queued.end(), 0);
+      const std::int64_t moves =
+        params_.parallelFor ? this->wavePass(poor, st, moved) : this->serialPass(poor, st, moved);
+      r.moves += moves;
+      if (moves == 0)
       {
         break;
       }
     }
   }
 
-  // Gauss-Seidel passes over the movable vertices of the hexes below target, worst first,
-  // until a pass without a move or maximumPasses.
-  void runPhaseSerial(double target, int maximumPasses, UntangleResult& r, std::vector<char>& moved)
+  // One pass in the serial order: the movable vertices of the poor hexes, worst hex first.
+  std::int64_t serialPass(
+    const std::vector<std::int64_t>& poor, PassState& st, std::vector<char>& moved)
   {
-    const std::size_t nv = x_.size() / 3;
-    // A vertex whose hexes did not change since its last failed attempt would fail again:
-    // only "dirty" vertices (never tried, or a vertex of one of their hexes moved) are tried.
-    std::vector<char> dirty(nv, 1);
+    std::int64_t moves = 0;
+    for (const std::int64_t h : poor)
     {
-      std::fill(dirty.begin(), dirty.end(), 1);
-      for (int pass = 0; pass < maximumPasses; ++pass)
+      for (int i = 0; i < 8; ++i)
       {
-        // The hexes below the target, worst first; their movable vertices in that order.
-        const std::vector<std::int64_t> poor = this->poorHexes(target);
-        if (poor.empty())
+        const std::int64_t v = hexes_[8 * h + i];
+        if (st.queued[v] || !st.dirty[v] || constraint_[v] == VertexConstraint::Fixed)
         {
-          break;
+          continue;
         }
-        ++r.passes;
-        std::vector<char> queued(nv, 0);
-        std::int64_t movesThisPass = 0;
-        for (const std::int64_t h : poor)
+        st.queued[v] = 1;
+        st.dirty[v] = 0;
+        if (this->relax(v))
         {
-          for (int i = 0; i < 8; ++i)
-          {
-            const std::int64_t v = hexes_[8 * h + i];
-            if (queued[v] || !dirty[v] || constraint_[v] == VertexConstraint::Fixed)
-            {
-              continue;
-            }
-            queued[v] = 1;
-            dirty[v] = 0;
-            if (this->relax(v))
-            {
-              ++movesThisPass;
-              moved[v] = 1;
-              this->markAround(v, dirty);
-            }
-          }
-        }
-        r.moves += movesThisPass;
-        if (movesThisPass == 0)
-        {
-          break;
+          this->recordMove(v, st, moved, moves);
         }
       }
     }
+    return moves;
   }
 
+  // serialPass's attempts (a vertex of a poor hex, in its order) in waves: an attempt one
+  // wave after the last earlier attempt at its vertex or at a vertex sharing a hex with it. A
+  // vertex dirty at the start of the pass is tried at its first occurrence; any other may
+  // become dirty during the pass, so each of its occurrences is an attempt (skipped unless
+  // dirty by then), as in the serial order. Fills st.order (the attempts by wave, in their
+  // order) and st.waveStart; returns the number of waves.
+  int planWaves(const std::vector<std::int64_t>& poor, PassState& st) const
+  {
+    st.attempts.clear();
+    st.waveOf.clear();
+    int waves = 0;
+    for (const std::int64_t h : poor)
+    {
+      for (int i = 0; i < 8; ++i)
+      {
+        const std::int64_t v = hexes_[8 * h + i];
+        if (constraint_[v] == VertexConstraint::Fixed || (st.dirty[v] && st.seen[v]))
+        {
+          continue;
+        }
+        st.seen[v] = 1;
+        int w = st.lastWave[v];
+        for (std::int64_t k = hexStart_[v]; k < hexStart_[v + 1]; ++k)
+        {
+          for (int j = 0; j < 8; ++j)
+          {
+            w = std::max(w, st.lastWave[hexes_[8 * hexOf_[k] + j]]);
+          }
+        }
+        st.lastWave[v] = w + 1;
+        waves = std::max(waves, w + 2);
+        st.attempts.push_back(v);
+        st.waveOf.push_back(w + 1);
+      }
+    }
+    // Attempts by wave (counting sort, keeping their order).
+    st.waveStart.assign(static_cast<std::size_t>(waves) + 1, 0);
+    for (const int w : st.waveOf)
+    {
+      ++st.waveStart[w + 1];
+    }
+    std::partial_sum(st.waveStart.begin(), st.waveStart.end(), st.waveStart.begin());
+    st.order.resize(st.attempts.size());
+    std::vector<std::int64_t> fill(st.waveStart.begin(), st.waveStart.end() - 1);
+    for (std::size_t e = 0; e < st.attempts.size(); ++e)
+    {
+      st.order[fill[st.waveOf[e]]++] = st.attempts[e];
+    }
+    for (const std::int64_t v : st.attempts)
+    {
+      st.lastWave[v] = -1; // only attempts' vertices were given a wave
+      st.seen[v] = 0;
+    }
+    return waves;
+  }
+
+  // serialPass with the same result, in parallel: an attempt reads and writes only its
+  // vertex's hexes, so the attempts of one wave (planWaves) are independent and see what they
+  // would see in the serial order; the dirty marks of a wave's moves are set after it.
+  std::int64_t wavePass(
+    const std::vector<std::int64_t>& poor, PassState& st, std::vector<char>& moved)
+  {
+    const int waves = this->planWaves(poor, st);
+    std::int64_t moves = 0;
+    for (int w = 0; w < waves; ++w)
+    {
+      const std::int64_t b0 = st.waveStart[w], n = st.waveStart[w + 1] - b0;
+      st.ok.assign(static_cast<std::size_t>(n), 0);
+      auto body = [&](std::int64_t begin, std::int64_t end)
+      {
+        for (std::int64_t i = begin; i < end; ++i)
+        {
+          const std::int64_t v = st.order[b0 + i];
+          if (st.queued[v] || !st.dirty[v])
+          {
+            continue;
+          }
+          st.queued[v] = 1;
+          st.dirty[v] = 0;
+          st.ok[i] = this->relax(v) ? 1 : 0;
+        }
+      };
+      if (n > 1)
+      {
+        params_.parallelFor(n, body);
+      }
+      else
+      {
+        body(0, n);
+      }
+      for (std::int64_t i = 0; i < n; ++i)
+      {
+        if (st.ok[i])
+        {
+          this->recordMove(st.order[b0 + i], st, moved, moves);
+        }
+      }
+    }
+    return moves;
+  }
   UntangleResult run()
   {
     UntangleResult r;

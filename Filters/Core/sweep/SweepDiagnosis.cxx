@@ -15,8 +15,8 @@ namespace
 {
 double distance(const double* a, const double* b)
 {
-  return std::sqrt((b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]) +
-    (b[2] - a[2]) * (b[2] - a[2]));
+  return std::sqrt(
+    (b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]) + (b[2] - a[2]) * (b[2] - a[2]));
 }
 }
 
