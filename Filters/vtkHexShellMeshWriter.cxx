@@ -5,6 +5,7 @@
 #include "common/HexMeshExport.h"
 
 #include "vtkCellData.h"
+#include "vtkCellType.h"
 #include "vtkDataArray.h"
 #include "vtkErrorCode.h"
 #include "vtkExodusIIWriter.h"
@@ -18,6 +19,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -61,6 +64,88 @@ int vtkHexShellMeshWriter::GetResolvedFileFormat()
   return static_cast<int>(Format::VTU);
 }
 
+namespace
+{
+// The input as writeAbaqusInp's flat arrays (`layer` filled only where the input has cell data
+// Layer); false, with `why`, at the first cell that is not a hexahedron.
+bool hexArrays(vtkUnstructuredGrid* input, std::vector<double>& xyz,
+  std::vector<std::int64_t>& hexes, std::vector<int>& layer, bool& hasLayer, std::string& why)
+{
+  const vtkIdType nc = input->GetNumberOfCells(), np = input->GetNumberOfPoints();
+  xyz.resize(3 * static_cast<std::size_t>(np));
+  for (vtkIdType i = 0; i < np; ++i)
+  {
+    input->GetPoint(i, &xyz[3 * i]);
+  }
+  hexes.resize(8 * static_cast<std::size_t>(nc));
+  vtkDataArray* layerArray = input->GetCellData()->GetArray("Layer");
+  hasLayer = layerArray != nullptr;
+  layer.resize(layerArray ? nc : 0);
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < nc; ++c)
+  {
+    if (input->GetCellType(c) != VTK_HEXAHEDRON)
+    {
+      std::ostringstream s;
+      s << "Cell " << c << " is of VTK type " << input->GetCellType(c)
+        << ", not a hexahedron (12): the .inp export writes C3D8 elements only. "
+           "Write a .vtu for mixed meshes.";
+      why = s.str();
+      return false;
+    }
+    input->GetCellPoints(c, ids);
+    for (int k = 0; k < 8; ++k)
+    {
+      hexes[8 * c + k] = ids->GetId(k);
+    }
+    if (layerArray)
+    {
+      layer[c] = static_cast<int>(layerArray->GetTuple1(c));
+    }
+  }
+  return true;
+}
+
+// The input through VTK's Exodus II or XML writer, atomically.
+hexshell::Result writeWithVTK(vtkUnstructuredGrid* input, bool exodus, const std::string& path)
+{
+  vtkNew<vtkUnstructuredGrid> copy;
+  copy->ShallowCopy(input);
+  return hexshell::writeAtomically(path,
+    [&](const std::string& tmp)
+    {
+      hexshell::Result w;
+      int ok = 0;
+      if (exodus)
+      {
+        vtkNew<vtkExodusIIWriter> ex;
+        ex->SetInputData(copy);
+        ex->SetFileName(tmp.c_str());
+        ex->WriteAllTimeStepsOff();
+        ok = ex->Write();
+        ok = ok && ex->GetErrorCode() == 0;
+      }
+      else
+      {
+        vtkNew<vtkXMLUnstructuredGridWriter> xml;
+        xml->SetInputData(copy);
+        xml->SetFileName(tmp.c_str());
+        xml->SetDataModeToAppended();
+        xml->SetCompressorTypeToZLib();
+        ok = xml->Write();
+        ok = ok && xml->GetErrorCode() == 0;
+      }
+      if (!ok)
+      {
+        w.fail(hexshell::Status::Failed,
+          "The " + std::string(exodus ? "Exodus II" : "VTU") + " writer failed on '" + tmp +
+            "': check that the folder exists and is writable.");
+      }
+      return w;
+    });
+}
+}
+
 void vtkHexShellMeshWriter::WriteData()
 {
   vtkUnstructuredGrid* input = this->GetInput();
@@ -81,81 +166,28 @@ void vtkHexShellMeshWriter::WriteData()
   hexshell::Result r;
   if (format == static_cast<int>(Format::Abaqus))
   {
-    const vtkIdType nc = input->GetNumberOfCells(), np = input->GetNumberOfPoints();
-    std::vector<double> xyz(3 * static_cast<std::size_t>(np));
-    for (vtkIdType i = 0; i < np; ++i)
+    std::vector<double> xyz;
+    std::vector<std::int64_t> hexes;
+    std::vector<int> layer;
+    bool hasLayer = false;
+    std::string why;
+    if (!hexArrays(input, xyz, hexes, layer, hasLayer, why))
     {
-      input->GetPoint(i, &xyz[3 * i]);
-    }
-    std::vector<std::int64_t> hexes(8 * static_cast<std::size_t>(nc));
-    vtkDataArray* layerArray = input->GetCellData()->GetArray("Layer");
-    std::vector<int> layer(layerArray ? nc : 0);
-    vtkNew<vtkIdList> ids;
-    for (vtkIdType c = 0; c < nc; ++c)
-    {
-      if (input->GetCellType(c) != VTK_HEXAHEDRON)
-      {
-        vtkErrorMacro(
-          "Cell " << c << " is of VTK type " << input->GetCellType(c)
-                  << ", not a hexahedron (12): the .inp export writes C3D8 elements only. "
-                     "Write a .vtu for mixed meshes.");
-        this->SetErrorCode(vtkErrorCode::UnknownError);
-        return;
-      }
-      input->GetCellPoints(c, ids);
-      for (int k = 0; k < 8; ++k)
-      {
-        hexes[8 * c + k] = ids->GetId(k);
-      }
-      if (layerArray)
-      {
-        layer[c] = static_cast<int>(layerArray->GetTuple1(c));
-      }
+      vtkErrorMacro(<< why);
+      this->SetErrorCode(vtkErrorCode::UnknownError);
+      return;
     }
     hexshell::HexMeshView view;
     view.points = xyz.data();
-    view.numberOfPoints = np;
+    view.numberOfPoints = input->GetNumberOfPoints();
     view.hexes = hexes.data();
-    view.numberOfHexes = nc;
-    view.layer = layerArray ? layer.data() : nullptr;
+    view.numberOfHexes = input->GetNumberOfCells();
+    view.layer = hasLayer ? layer.data() : nullptr;
     r = hexshell::writeAbaqusInp(this->FileName, view, "HexShell layered hex shell mesh");
   }
   else
   {
-    vtkNew<vtkUnstructuredGrid> copy;
-    copy->ShallowCopy(input);
-    r = hexshell::writeAtomically(this->FileName,
-      [&](const std::string& tmp)
-      {
-        hexshell::Result w;
-        int ok = 0;
-        if (format == static_cast<int>(Format::Exodus))
-        {
-          vtkNew<vtkExodusIIWriter> ex;
-          ex->SetInputData(copy);
-          ex->SetFileName(tmp.c_str());
-          ex->WriteAllTimeStepsOff();
-          ok = ex->Write();
-          ok = ok && ex->GetErrorCode() == 0;
-        }
-        else
-        {
-          vtkNew<vtkXMLUnstructuredGridWriter> xml;
-          xml->SetInputData(copy);
-          xml->SetFileName(tmp.c_str());
-          xml->SetDataModeToAppended();
-          xml->SetCompressorTypeToZLib();
-          ok = xml->Write();
-          ok = ok && xml->GetErrorCode() == 0;
-        }
-        if (!ok)
-        {
-          w.fail(hexshell::Status::Failed,
-            "The " + std::string(format == static_cast<int>(Format::Exodus) ? "Exodus II" : "VTU") +
-              " writer failed on '" + tmp + "': check that the folder exists and is writable.");
-        }
-        return w;
-      });
+    r = writeWithVTK(input, format == static_cast<int>(Format::Exodus), this->FileName);
   }
   if (!r.ok())
   {

@@ -51,15 +51,14 @@
  * @warning Every curve must reach M1: a vertex whose curve leaves the mesh elsewhere, stalls
  * or exceeds the step limit is an error naming how many did (refine the tet mesh or lower
  * StepLength). Quads must be quads (VTK_QUAD or 4-point polygons). Inverted hexes that the
- * untangling leaves are a warning with the likely cause: quads far from M0 (see
- * QuadsFarFromM0); else curves under them more than twice as long as the median curve (the
- * shell fills a crevice of M0 narrower than twice its thickness: the skull at +1%, up to 4.8-6.5
- * times); else folded quads or too coarse a tracing.
+ * untangling leaves are a warning with the likely cause (sweep/SweepDiagnosis.h): quads far
+ * from M0 (see QuadsFarFromM0); else curves under them more than twice as long as the median
+ * curve (the shell fills a crevice of M0 narrower than twice its thickness); else folded quads
+ * or too coarse a tracing.
  *
- * The tracing of the quad vertices runs in parallel with vtkSMPTools (Core/ShellTracer.h),
+ * The tracing of the quad vertices runs in parallel with vtkSMPTools (tracing/ShellTracer.h),
  * and so do the untangling's passes: in waves of vertices that share no hex, which gives the
- * serial order's result to the bit for any number of threads (Core/HexSweep.h; blub +1%, 2
- * cores: sweep 65 s serial, 50 s in waves).
+ * serial order's result to the bit for any number of threads (sweep/HexSweep.h).
  *
  * @sa vtkShellHarmonicField vtkShellStreamTracer vtkPolycubeQuadMesher vtkHexShellMesher
  */
@@ -136,7 +135,7 @@ public:
 
   ///@{
   /**
-   * Integrator of the curves: 0 constant gradient per tet, 1 Euler and 2 RK4 on the
+   * Integrator of the curves: 0 the gradient constant per tet, 1 Euler and 2 RK4 on the
    * barycentric-interpolated vertex gradients (vtkShellStreamTracer's codes). Default: 2.
    */
   vtkSetClampMacro(Integrator, int, 0, 2);
@@ -145,8 +144,9 @@ public:
 
   ///@{
   /**
-   * Step length of Euler / RK4 as a fraction of the current tet's mean edge length, in
-   * [1e-3, 1]. Default: 0.2.
+   * Step length of Integrators 1 and 2, as a fraction of the local mean edge length (of the tet
+   * the step starts in), in [1e-3, 1]; unused by Integrator 0. Lower it if curves fail to reach
+   * M1. Default: 0.2.
    */
   vtkSetClampMacro(StepLength, double, 1e-3, 1.0);
   vtkGetMacro(StepLength, double);
@@ -162,17 +162,14 @@ public:
 
   ///@{
   /**
-   * Untangle and optimise the hexes after the sweep: the vertices of every hex whose scaled
-   * Jacobian is below 0.6 are moved (Gauss-Seidel passes, each move raising the worst scaled
-   * Jacobian of the vertex's hexes): level-0 vertices slide on M0 and level-L vertices on M1
-   * (projected onto the surfaces' triangles, so they stay on them to rounding), interior
-   * vertices move within four mean edge lengths of their curve point and inside the tet mesh, and
-   * no vertex moves where every hex is at least 0.6. Level-L points that a curve reached short of
-   * M1 (on an interior tet face whose three vertices lie on M1, where a tet bridges a valley of M1)
-   * are first snapped to M1's closest point. After the untangling, quality rounds (see
-   * Core/HexSweep.h untangleHexes) raise the worst hex further; a round is kept only if it
-   * raised it. The mesh's worst hex never gets worse. Off: the hex vertices are exactly the
-   * curves' level points.
+   * Untangle and optimise the hexes after the sweep (sweep/HexSweep.h untangleHexes): the
+   * vertices of every hex whose scaled Jacobian is below 0.6 move, each move raising the worst
+   * scaled Jacobian of the vertex's hexes; level-0 vertices slide on M0 and level-L vertices on
+   * M1 (projected onto their triangles), interior vertices stay within four mean edge lengths
+   * of their curve point and inside the tet mesh. Level-L points that a curve reached short of
+   * M1 (on an interior face whose three vertices lie on M1) are first snapped onto M1. Then
+   * quality rounds raise the worst hex further, each kept only if it did. The mesh's worst hex
+   * never gets worse. Off: the hex vertices are exactly the curves' level points.
    * Default: true (on).
    */
   vtkSetMacro(Untangle, bool);

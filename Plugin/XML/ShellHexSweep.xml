@@ -5,12 +5,11 @@
     <SourceProxy name="ShellHexSweep" class="vtkShellHexSweep" label="Shell Hex Sweep">
       <Documentation short_help="Sweep a quad mesh of M0 along the harmonic field's integral curves into layered hexes.">
         Builds the layered all-hex mesh of a shell (Han, Xia and He 2011): every vertex of a
-        quad mesh of M0 is followed along the integral curve of grad f, and the hex vertices are
-        the points of that curve where f = t_k, 0 = t_0 &lt; ... &lt; t_L = 1. Every layer has
-        exactly the quad mesh's tessellation. Output: VTK_HEXAHEDRON only, cell data Layer
-        (0 on M0 .. L-1) and QuadId, point data HarmonicField (t_k), field data
-        ScaledJacobianMin/Mean/Max, ConditionMin/Mean/Max, OddyMin/Mean/Max and InvertedHexes
-        (vtkMeshQuality), UntangledVertices and InvertedHexesBeforeUntangling (see Untangle).
+        quad mesh of M0 follows the integral curve of grad f, and the hex vertices are the
+        points of that curve where f = t_k, 0 = t_0 &lt; ... &lt; t_L = 1; every layer has the
+        quad mesh's tessellation. Output: hexes with cell data Layer and QuadId, point data
+        HarmonicField (t_k), and field data of hex quality (vtkMeshQuality) and of the
+        untangling.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection" port_index="0">
         <ProxyGroupDomain name="groups">
@@ -35,32 +34,32 @@
       </InputProperty>
       <IntVectorProperty name="NumberOfLayers" label="Number Of Layers" command="SetNumberOfLayers" number_of_elements="1" default_values="3">
         <IntRangeDomain name="range" min="1" max="1000"/>
-        <Documentation>Number of hex layers L (at least 1).</Documentation>
+        <Documentation>Number of hex layers L (at least 1). Default 3.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="LayerSpacing" label="Layer Spacing" command="SetLayerSpacing" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Uniform"/>
           <Entry value="1" text="Graded"/>
         </EnumerationDomain>
-        <Documentation>Uniform: t_k = k / L. Graded: the first L-1 layers have f-thickness First Layer Thickness x Growth Ratio^k, the last layer the rest.</Documentation>
+        <Documentation>Uniform: t_k = k / L. Graded: the first L-1 layers have f-thickness First Layer Thickness x Growth Ratio^k, the last layer the rest. Default Uniform.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="FirstLayerThickness" label="First Layer Thickness" command="SetFirstLayerThickness" number_of_elements="1" default_values="0.1">
         <DoubleRangeDomain name="range" min="1e-6" max="0.999999"/>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="LayerSpacing" value="1"/>
         </Hints>
-        <Documentation>Graded spacing: f-thickness of the layer on M0, a fraction of f's range.</Documentation>
+        <Documentation>Graded spacing: f-thickness of the layer on M0, a fraction of f's range. Default 0.1.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="GrowthRatio" label="Growth Ratio" command="SetGrowthRatio" number_of_elements="1" default_values="1.2">
         <DoubleRangeDomain name="range" min="0.01" max="100"/>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="LayerSpacing" value="1"/>
         </Hints>
-        <Documentation>Graded spacing: ratio of consecutive layers' f-thickness.</Documentation>
+        <Documentation>Graded spacing: ratio of consecutive layers' f-thickness. Default 1.2.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="MaximumDistance" label="Maximum Distance" command="SetMaximumDistance" number_of_elements="1" default_values="1e-3" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1"/>
-        <Documentation>Largest distance of a quad-mesh vertex from M0, as a fraction of the tet mesh's bounding-box diagonal.</Documentation>
+        <Documentation>Largest distance of a quad-mesh vertex from M0, as a fraction of the tet mesh's bounding-box diagonal. Default 1e-3; raise it only if the quad mesh is meant to lie off M0.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="Integrator" label="Integrator" command="SetIntegrator" number_of_elements="1" default_values="2" panel_visibility="advanced">
         <EnumerationDomain name="enum">
@@ -68,19 +67,19 @@
           <Entry value="1" text="Euler"/>
           <Entry value="2" text="RK4"/>
         </EnumerationDomain>
-        <Documentation>Integrator of the curves: constant gradient per tet, or Euler / RK4 on the interpolated vertex gradients.</Documentation>
+        <Documentation>Integrator of the curves: the gradient constant per tet, or Euler / RK4 on the interpolated vertex gradients. Default RK4.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="StepLength" label="Step Length" command="SetStepLength" number_of_elements="1" default_values="0.2" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="1e-3" max="1"/>
-        <Documentation>Euler / RK4 step as a fraction of the current tet's mean edge length.</Documentation>
+        <Documentation>Step of Euler / RK4 as a fraction of the local mean edge length; unused by ConstantPerTet. Default 0.2. Lower it if curves fail to reach M1.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="MaximumNumberOfSteps" label="Maximum Number Of Steps" command="SetMaximumNumberOfSteps" number_of_elements="1" default_values="2000" panel_visibility="advanced">
         <IntRangeDomain name="range" min="1" max="10000000"/>
-        <Documentation>Steps after which a curve is abandoned (an error).</Documentation>
+        <Documentation>Steps after which a curve is abandoned (an error). Default 2000; raise it for very fine tet meshes.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Untangle" label="Untangle" command="SetUntangle" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
-        <Documentation>Untangle and optimise the hexes after the sweep: the vertices of every hex whose scaled Jacobian is below 0.6 move (level-0 vertices slide on M0, level-L vertices on M1, interior ones within four mean edge lengths of their curve point), each move raising the worst scaled Jacobian of its hexes, then quality rounds that raise the worst hex further (a round is kept only if it did), so the worst hex never gets worse; level-L points that a curve reached short of M1 are first snapped onto M1. Field data UntangledVertices counts the moved vertices, InvertedHexesBeforeUntangling the inverted hexes of the raw sweep. Off: the hex vertices are exactly the curves' level points.</Documentation>
+        <Documentation>Move the vertices of hexes whose scaled Jacobian is below 0.6 (those on M0 and M1 slide on their surface) so that the worst hex rises and never falls. UntangledVertices counts the moved vertices, InvertedHexesBeforeUntangling the inverted hexes of the raw sweep. Default on.</Documentation>
       </IntVectorProperty>
       <PropertyGroup label="Layers">
         <Property name="NumberOfLayers"/>

@@ -56,7 +56,10 @@ Result writeAtomically(
   return r;
 }
 
-Result writeAbaqusInp(const std::string& path, const HexMeshView& mesh, const std::string& heading)
+namespace
+{
+// Point ids in range, finite coordinates.
+Result checkHexMesh(const HexMeshView& mesh)
 {
   Result r;
   if (!mesh.points || !mesh.hexes || mesh.numberOfHexes <= 0)
@@ -83,13 +86,19 @@ Result writeAbaqusInp(const std::string& path, const HexMeshView& mesh, const st
       return r;
     }
   }
+  return r;
+}
+
+// The hexes of each layer (one layer without mesh.layer); fails on a negative layer.
+Result hexesByLayer(const HexMeshView& mesh, std::vector<std::vector<std::int64_t>>& layerHexes)
+{
+  Result r;
   int numberOfLayers = 1;
   if (mesh.layer)
   {
     numberOfLayers = 1 + *std::max_element(mesh.layer, mesh.layer + mesh.numberOfHexes);
   }
-  std::vector<std::vector<std::int64_t>> layerHexes(
-    static_cast<std::size_t>(std::max(1, numberOfLayers)));
+  layerHexes.assign(static_cast<std::size_t>(std::max(1, numberOfLayers)), {});
   for (std::int64_t h = 0; h < mesh.numberOfHexes; ++h)
   {
     const int l = mesh.layer ? mesh.layer[h] : 0;
@@ -100,23 +109,80 @@ Result writeAbaqusInp(const std::string& path, const HexMeshView& mesh, const st
     }
     layerHexes[static_cast<std::size_t>(l)].push_back(h);
   }
-  auto faceNodes = [&](const std::vector<std::int64_t>& hexes, int first)
+  return r;
+}
+
+// The sorted nodes of the faces first..first+3 (0: bottom, 4: top) of `hexes`.
+std::vector<std::int64_t> faceNodes(
+  const HexMeshView& mesh, const std::vector<std::int64_t>& hexes, int first)
+{
+  std::vector<std::int64_t> nodes;
+  for (std::int64_t h : hexes)
   {
-    std::vector<std::int64_t> nodes;
-    for (std::int64_t h : hexes)
+    for (int k = 0; k < 4; ++k)
     {
-      for (int k = 0; k < 4; ++k)
-      {
-        nodes.push_back(mesh.hexes[8 * h + first + k]);
-      }
+      nodes.push_back(mesh.hexes[8 * h + first + k]);
     }
-    std::sort(nodes.begin(), nodes.end());
-    nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
-    return nodes;
-  };
+  }
+  std::sort(nodes.begin(), nodes.end());
+  nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+  return nodes;
+}
+
+// The deck described in the header.
+void writeDeck(std::ostream& os, const HexMeshView& mesh, const std::string& heading,
+  const std::vector<std::vector<std::int64_t>>& layerHexes)
+{
+  const std::size_t numberOfLayers = layerHexes.size();
   const std::vector<std::int64_t>& m0 = layerHexes.front();
   const std::vector<std::int64_t>& m1 = layerHexes.back();
+  os << std::setprecision(17);
+  os << "*HEADING\n" << (heading.empty() ? "HexShell layered hex mesh" : heading) << "\n";
+  os << "** " << mesh.numberOfPoints << " nodes, " << mesh.numberOfHexes << " C3D8 elements, "
+     << numberOfLayers << " layers. Surfaces M0_SURFACE (layer 1, face S1) and M1_SURFACE (layer "
+     << numberOfLayers << ", face S2).\n";
+  os << "*NODE, NSET=ALLNODES\n";
+  for (std::int64_t i = 0; i < mesh.numberOfPoints; ++i)
+  {
+    os << i + 1 << ", " << mesh.points[3 * i] << ", " << mesh.points[3 * i + 1] << ", "
+       << mesh.points[3 * i + 2] << "\n";
+  }
+  os << "*ELEMENT, TYPE=C3D8, ELSET=SHELL\n";
+  for (std::int64_t h = 0; h < mesh.numberOfHexes; ++h)
+  {
+    os << h + 1;
+    for (int k = 0; k < 8; ++k)
+    {
+      os << ", " << mesh.hexes[8 * h + k] + 1;
+    }
+    os << "\n";
+  }
+  for (std::size_t l = 0; l < numberOfLayers; ++l)
+  {
+    os << "*ELSET, ELSET=LAYER" << l + 1 << "\n";
+    writeIdList(os, layerHexes[l]);
+  }
+  os << "*NSET, NSET=M0\n";
+  writeIdList(os, faceNodes(mesh, m0, 0));
+  os << "*NSET, NSET=M1\n";
+  writeIdList(os, faceNodes(mesh, m1, 4));
+  os << "*ELSET, ELSET=M0_ELEMENTS\n";
+  writeIdList(os, m0);
+  os << "*ELSET, ELSET=M1_ELEMENTS\n";
+  writeIdList(os, m1);
+  os << "*SURFACE, TYPE=ELEMENT, NAME=M0_SURFACE\nM0_ELEMENTS, S1\n";
+  os << "*SURFACE, TYPE=ELEMENT, NAME=M1_SURFACE\nM1_ELEMENTS, S2\n";
+}
+}
 
+Result writeAbaqusInp(const std::string& path, const HexMeshView& mesh, const std::string& heading)
+{
+  Result r = checkHexMesh(mesh);
+  std::vector<std::vector<std::int64_t>> layerHexes;
+  if (!r.ok() || !(r = hexesByLayer(mesh, layerHexes)).ok())
+  {
+    return r;
+  }
   return writeAtomically(path,
     [&](const std::string& tmp)
     {
@@ -129,43 +195,7 @@ Result writeAbaqusInp(const std::string& path, const HexMeshView& mesh, const st
             "' for writing: check that the folder exists and is writable.");
         return w;
       }
-      os << std::setprecision(17);
-      os << "*HEADING\n" << (heading.empty() ? "HexShell layered hex mesh" : heading) << "\n";
-      os << "** " << mesh.numberOfPoints << " nodes, " << mesh.numberOfHexes << " C3D8 elements, "
-         << numberOfLayers
-         << " layers. Surfaces M0_SURFACE (layer 1, face S1) and M1_SURFACE (layer "
-         << numberOfLayers << ", face S2).\n";
-      os << "*NODE, NSET=ALLNODES\n";
-      for (std::int64_t i = 0; i < mesh.numberOfPoints; ++i)
-      {
-        os << i + 1 << ", " << mesh.points[3 * i] << ", " << mesh.points[3 * i + 1] << ", "
-           << mesh.points[3 * i + 2] << "\n";
-      }
-      os << "*ELEMENT, TYPE=C3D8, ELSET=SHELL\n";
-      for (std::int64_t h = 0; h < mesh.numberOfHexes; ++h)
-      {
-        os << h + 1;
-        for (int k = 0; k < 8; ++k)
-        {
-          os << ", " << mesh.hexes[8 * h + k] + 1;
-        }
-        os << "\n";
-      }
-      for (std::size_t l = 0; l < layerHexes.size(); ++l)
-      {
-        os << "*ELSET, ELSET=LAYER" << l + 1 << "\n";
-        writeIdList(os, layerHexes[l]);
-      }
-      os << "*NSET, NSET=M0\n";
-      writeIdList(os, faceNodes(m0, 0));
-      os << "*NSET, NSET=M1\n";
-      writeIdList(os, faceNodes(m1, 4));
-      os << "*ELSET, ELSET=M0_ELEMENTS\n";
-      writeIdList(os, m0);
-      os << "*ELSET, ELSET=M1_ELEMENTS\n";
-      writeIdList(os, m1);
-      os << "*SURFACE, TYPE=ELEMENT, NAME=M0_SURFACE\nM0_ELEMENTS, S1\n";
-      os << "*SURFACE, TYPE=ELEMENT, NAME=M1_SURFACE\nM1_ELEMENTS, S2\n";
+      writeDeck(os, mesh, heading, layerHexes);
       os.flush();
       if (!os)
       {
