@@ -12,7 +12,7 @@
  *   order is the C3D8 order), `*ELSET` LAYER1..LAYERL (from cell data `Layer`), node sets `M0`
  *   and `M1`, element sets `M0_ELEMENTS` / `M1_ELEMENTS` and element surfaces `M0_SURFACE`
  *   (face S1 of the layer-0 hexes, on M0) and `M1_SURFACE` (face S2 of the last layer's hexes)
- *   on which loads and supports are put (see Core/HexMeshExport.h);
+ *   on which loads and supports are put (see common/HexMeshExport.h);
  * - `.exo`, `.e`, `.ex2`: Exodus II through vtkExodusIIWriter (one element block HEX8, point
  *   and cell arrays as nodal and element variables).
  *

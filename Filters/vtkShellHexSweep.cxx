@@ -5,6 +5,7 @@
 #include "HexShellData.h"
 #include "HexShellHexQuality.h"
 #include "sweep/HexSweep.h"
+#include "sweep/HexUntangle.h"
 #include "sweep/SweepDiagnosis.h"
 #include "tracing/ShellTracer.h"
 
@@ -447,7 +448,7 @@ void slideConstraints(vtkIdType nv, int L, double diag, const std::vector<vtkIdT
 bool vtkShellHexSweep::UntangleSweep(Sweep& s)
 {
   // Where a quad is bent over a crease of M0 or squeezed next to a polycube corner, a hex over
-  // it can fold although its curves are exact: the untangler (sweep/HexSweep.h) moves its
+  // it can fold although its curves are exact: the untangler (sweep/HexUntangle.h) moves its
   // vertices, sliding those on M0 and M1 along their surface.
   std::vector<std::int64_t> m1Ids;
   vtkNew<vtkCellArray> m1Tris;

@@ -58,7 +58,7 @@
  *
  * The tracing of the quad vertices runs in parallel with vtkSMPTools (tracing/ShellTracer.h),
  * and so do the untangling's passes: in waves of vertices that share no hex, which gives the
- * serial order's result to the bit for any number of threads (sweep/HexSweep.h).
+ * serial order's result to the bit for any number of threads (sweep/HexUntangle.h).
  *
  * @sa vtkShellHarmonicField vtkShellStreamTracer vtkPolycubeQuadMesher vtkHexShellMesher
  */
@@ -162,7 +162,7 @@ public:
 
   ///@{
   /**
-   * Untangle and optimise the hexes after the sweep (sweep/HexSweep.h untangleHexes): the
+   * Untangle and optimise the hexes after the sweep (sweep/HexUntangle.h): the
    * vertices of every hex whose scaled Jacobian is below 0.6 move, each move raising the worst
    * scaled Jacobian of the vertex's hexes; level-0 vertices slide on M0 and level-L vertices on
    * M1 (projected onto their triangles), interior vertices stay within four mean edge lengths

@@ -5,6 +5,7 @@
 // longest curve under an inverted hex, and which cause the warning names.
 #include "HexShellTestUtilities.h"
 #include "sweep/HexSweep.h"
+#include "sweep/HexUntangle.h"
 #include "sweep/SweepDiagnosis.h"
 
 #include <cstdlib>

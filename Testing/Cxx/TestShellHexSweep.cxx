@@ -14,6 +14,7 @@
 #include "HexShellData.h"
 #include "HexShellTestUtilities.h"
 #include "sweep/HexSweep.h"
+#include "sweep/HexUntangle.h"
 #include "vtkHexShellShapeSource.h"
 #include "vtkShellHexSweep.h"
 

@@ -3,6 +3,7 @@
 #include "sweep/SweepDiagnosis.h"
 
 #include "sweep/HexSweep.h"
+#include "sweep/HexUntangle.h"
 
 #include <algorithm>
 #include <cmath>
