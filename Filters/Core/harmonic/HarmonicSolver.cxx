@@ -249,26 +249,37 @@ struct CgOutcome
   bool converged = false;
 };
 
-CgOutcome jacobiCg(const CsrMatrix& A, const Vec& b, Vec& x, double tol, int maxIter,
-  const ParallelFor& pf)
+// The sum of the k-th of the two partial sums of every block, in block order.
+double blockSum(const std::vector<double>& part, const Blocks& blocks, int k)
 {
-  const std::int64_t n = A.rows;
+  double s = 0.0;
+  for (std::int64_t bl = 0; bl < blocks.count; ++bl)
+  {
+    s += part[2 * bl + k];
+  }
+  return s;
+}
+
+// The CG state: D^-1, the residual r, the search direction p and q = A p.
+struct CgVectors
+{
+  Vec invDiag, r, p, q;
+  explicit CgVectors(std::int64_t n)
+    : invDiag(n)
+    , r(n)
+    , p(n)
+    , q(n)
+  {
+  }
+};
+
+// r = b - A x, p = D^-1 r; part holds the block sums of b.b and r.p.
+void cgStart(const CsrMatrix& A, const Vec& b, const Vec& x, CgVectors& v, const Blocks& blocks,
+  std::vector<double>& part, const ParallelFor& pf)
+{
   const int* outer = A.outer.data();
   const int* inner = A.inner.data();
   const double* val = A.val.data();
-  Vec invDiag(n), r(n), p(n), q(n);
-  const Blocks blocks(n);
-  std::vector<double> part(2 * blocks.count);
-  auto reduce = [&](int k) {
-    double s = 0.0;
-    for (std::int64_t bl = 0; bl < blocks.count; ++bl)
-    {
-      s += part[2 * bl + k];
-    }
-    return s;
-  };
-
-  // r = b - A x, p = D^-1 r, partial sums of b.b and r.p.
   forRange(pf, blocks.count, [&](std::int64_t b0, std::int64_t b1) {
     for (std::int64_t bl = b0; bl < b1; ++bl)
     {
@@ -284,18 +295,75 @@ CgOutcome jacobiCg(const CsrMatrix& A, const Vec& b, Vec& x, double tol, int max
             dii = val[k];
           }
         }
-        invDiag[i] = dii > 0.0 ? 1.0 / dii : 1.0;
-        r[i] = b[i] - ax;
-        p[i] = invDiag[i] * r[i];
+        v.invDiag[i] = dii > 0.0 ? 1.0 / dii : 1.0;
+        v.r[i] = b[i] - ax;
+        v.p[i] = v.invDiag[i] * v.r[i];
         bb += b[i] * b[i];
-        rz += r[i] * p[i];
+        rz += v.r[i] * v.p[i];
       }
       part[2 * bl] = bb;
       part[2 * bl + 1] = rz;
     }
   });
-  const double bNorm = std::sqrt(reduce(0));
-  double rz = reduce(1);
+}
+
+// q = A p; part holds the block sums of p.q.
+void cgProduct(const CsrMatrix& A, CgVectors& v, const Blocks& blocks, std::vector<double>& part,
+  const ParallelFor& pf)
+{
+  const int* outer = A.outer.data();
+  const int* inner = A.inner.data();
+  const double* val = A.val.data();
+  forRange(pf, blocks.count, [&](std::int64_t b0, std::int64_t b1) {
+    for (std::int64_t bl = b0; bl < b1; ++bl)
+    {
+      double pq = 0.0;
+      for (std::int64_t i = blocks.begin(bl); i < blocks.end(bl); ++i)
+      {
+        double s = 0.0;
+        for (int k = outer[i]; k < outer[i + 1]; ++k)
+        {
+          s += val[k] * v.p[inner[k]];
+        }
+        v.q[i] = s;
+        pq += v.p[i] * s;
+      }
+      part[2 * bl] = pq;
+    }
+  });
+}
+
+// x += alpha p, r -= alpha q; part holds the block sums of r.r and r.D^-1 r.
+void cgUpdate(double alpha, Vec& x, CgVectors& v, const Blocks& blocks, std::vector<double>& part,
+  const ParallelFor& pf)
+{
+  forRange(pf, blocks.count, [&](std::int64_t b0, std::int64_t b1) {
+    for (std::int64_t bl = b0; bl < b1; ++bl)
+    {
+      double rr = 0.0, rzl = 0.0;
+      for (std::int64_t i = blocks.begin(bl); i < blocks.end(bl); ++i)
+      {
+        x[i] += alpha * v.p[i];
+        v.r[i] -= alpha * v.q[i];
+        rr += v.r[i] * v.r[i];
+        rzl += v.r[i] * v.r[i] * v.invDiag[i];
+      }
+      part[2 * bl] = rr;
+      part[2 * bl + 1] = rzl;
+    }
+  });
+}
+
+CgOutcome jacobiCg(const CsrMatrix& A, const Vec& b, Vec& x, double tol, int maxIter,
+  const ParallelFor& pf)
+{
+  const std::int64_t n = A.rows;
+  CgVectors v(n);
+  const Blocks blocks(n);
+  std::vector<double> part(2 * blocks.count);
+  cgStart(A, b, x, v, blocks, part, pf);
+  const double bNorm = std::sqrt(blockSum(part, blocks, 0));
+  double rz = blockSum(part, blocks, 1);
   CgOutcome out;
   if (bNorm == 0.0)
   {
@@ -309,55 +377,23 @@ CgOutcome jacobiCg(const CsrMatrix& A, const Vec& b, Vec& x, double tol, int max
     double s = 0.0;
     for (std::int64_t i = 0; i < n; ++i)
     {
-      s += r[i] * r[i];
+      s += v.r[i] * v.r[i];
     }
     rNorm = std::sqrt(s);
   }
   int it = 0;
   while (rNorm > threshold && it < maxIter)
   {
-    // q = A p, partial p.q
-    forRange(pf, blocks.count, [&](std::int64_t b0, std::int64_t b1) {
-      for (std::int64_t bl = b0; bl < b1; ++bl)
-      {
-        double pq = 0.0;
-        for (std::int64_t i = blocks.begin(bl); i < blocks.end(bl); ++i)
-        {
-          double s = 0.0;
-          for (int k = outer[i]; k < outer[i + 1]; ++k)
-          {
-            s += val[k] * p[inner[k]];
-          }
-          q[i] = s;
-          pq += p[i] * s;
-        }
-        part[2 * bl] = pq;
-      }
-    });
-    const double pq = reduce(0);
+    cgProduct(A, v, blocks, part, pf);
+    const double pq = blockSum(part, blocks, 0);
     if (!(pq > 0.0))
     {
       break; // not positive definite along p (or breakdown): stop with the current iterate
     }
     const double alpha = rz / pq;
-    // x += alpha p, r -= alpha q, partial r.r and r.D^-1 r
-    forRange(pf, blocks.count, [&](std::int64_t b0, std::int64_t b1) {
-      for (std::int64_t bl = b0; bl < b1; ++bl)
-      {
-        double rr = 0.0, rzl = 0.0;
-        for (std::int64_t i = blocks.begin(bl); i < blocks.end(bl); ++i)
-        {
-          x[i] += alpha * p[i];
-          r[i] -= alpha * q[i];
-          rr += r[i] * r[i];
-          rzl += r[i] * r[i] * invDiag[i];
-        }
-        part[2 * bl] = rr;
-        part[2 * bl + 1] = rzl;
-      }
-    });
-    rNorm = std::sqrt(reduce(0));
-    const double rzNew = reduce(1);
+    cgUpdate(alpha, x, v, blocks, part, pf);
+    rNorm = std::sqrt(blockSum(part, blocks, 0));
+    const double rzNew = blockSum(part, blocks, 1);
     const double beta = rzNew / rz;
     rz = rzNew;
     ++it;
@@ -368,7 +404,7 @@ CgOutcome jacobiCg(const CsrMatrix& A, const Vec& b, Vec& x, double tol, int max
     forRange(pf, n, [&](std::int64_t i0, std::int64_t i1) {
       for (std::int64_t i = i0; i < i1; ++i)
       {
-        p[i] = invDiag[i] * r[i] + beta * p[i];
+        v.p[i] = v.invDiag[i] * v.r[i] + beta * v.p[i];
       }
     });
   }
@@ -404,12 +440,7 @@ double relativeResidual(const CsrMatrix& A, const Vec& b, const Vec& x, const Pa
       part[2 * bl + 1] = bb;
     }
   });
-  double rr = 0.0, bb = 0.0;
-  for (std::int64_t bl = 0; bl < blocks.count; ++bl)
-  {
-    rr += part[2 * bl];
-    bb += part[2 * bl + 1];
-  }
+  const double rr = blockSum(part, blocks, 0), bb = blockSum(part, blocks, 1);
   return bb > 0.0 ? std::sqrt(rr / bb) : std::sqrt(rr);
 }
 }
@@ -442,68 +473,70 @@ bool harmonicSolverAvailable(HarmonicSolverType type)
 
 namespace
 {
-// The solve on the mesh as given (solveHarmonicField calls it on a locality-ordered copy).
-HarmonicResult solveInOrder(const double* points, std::int64_t numberOfPoints,
-  const std::int64_t* tets, std::int64_t numberOfTets, const int* boundary,
-  const HarmonicParams& params, const std::int64_t* pointOrder = nullptr,
-  const std::int64_t* tetOrder = nullptr)
+// The tet mesh of one solve (not owned).
+struct TetInput
 {
-  HarmonicResult res;
-  const std::int64_t n = numberOfPoints, m = numberOfTets;
-  const ParallelFor& pf = params.parallelFor;
-  res.solverName = harmonicSolverName(params.solver);
-  auto t0 = Clock::now();
+  const double* points = nullptr;
+  std::int64_t n = 0; // points
+  const std::int64_t* tets = nullptr;
+  std::int64_t m = 0; // tets
+  const int* boundary = nullptr;
+  bool used(const Csr& incid, std::int64_t i) const { return incid.start[i + 1] > incid.start[i]; }
+};
 
-  // Phase 1: validate.
-  if (n <= 0 || m <= 0 || !points || !tets || !boundary)
+// Phase 1: an empty mesh, an unavailable solver, ids out of range, non-finite coordinates.
+bool validateInput(const TetInput& in, const HarmonicParams& params, HarmonicResult& res)
+{
+  const std::int64_t n = in.n, m = in.m;
+  if (n <= 0 || m <= 0 || !in.points || !in.tets || !in.boundary)
   {
     res.fail(Status::InvalidInput,
       "the mesh is empty (" + std::to_string(n) + " points, " + std::to_string(m) +
         " tets): give a tetrahedral mesh of the shell");
-    return res;
+    return false;
   }
   if (!harmonicSolverAvailable(params.solver))
   {
     res.fail(Status::InvalidInput,
       res.solverName + " is not available in this build (SuiteSparse was not found): choose "
                        "ConjugateGradient");
-    return res;
+    return false;
   }
   for (std::int64_t k = 0; k < 4 * m; ++k)
   {
-    if (tets[k] < 0 || tets[k] >= n)
+    if (in.tets[k] < 0 || in.tets[k] >= n)
     {
       res.fail(Status::InvalidInput,
-        "tet " + std::to_string(k / 4) + " refers to point " + std::to_string(tets[k]) +
+        "tet " + std::to_string(k / 4) + " refers to point " + std::to_string(in.tets[k]) +
           ", outside [0, " + std::to_string(n - 1) + "]");
-      return res;
+      return false;
     }
   }
-  std::int64_t nonFinite = 0, count0 = 0, count1 = 0;
+  std::int64_t nonFinite = 0;
   for (std::int64_t i = 0; i < n; ++i)
   {
-    if (!std::isfinite(points[3 * i]) || !std::isfinite(points[3 * i + 1]) ||
-      !std::isfinite(points[3 * i + 2]))
-    {
-      ++nonFinite;
-    }
-    count0 += boundary[i] == 0;
-    count1 += boundary[i] == 1;
+    const double* p = in.points + 3 * i;
+    nonFinite += !std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]);
   }
   if (nonFinite > 0)
   {
     res.fail(Status::InvalidInput,
       std::to_string(nonFinite) +
         " points have non-finite (NaN or infinite) coordinates: repair or remove them");
-    return res;
+    return false;
   }
+  return true;
+}
 
-  // Phase 2: point -> tet incidence (compressed rows), and which points are used.
-  Csr incid;
+// Phase 2: point -> tet incidence (compressed rows; item 4t + a: tet t, local vertex a), the
+// unused points, and both boundary values present on used points.
+bool pointTetIncidence(const TetInput& in, Csr& incid, HarmonicResult& res)
+{
+  const std::int64_t n = in.n, m = in.m;
   incid.start.assign(n + 1, 0);
   for (std::int64_t k = 0; k < 4 * m; ++k)
   {
-    ++incid.start[tets[k] + 1];
+    ++incid.start[in.tets[k] + 1];
   }
   for (std::int64_t i = 0; i < n; ++i)
   {
@@ -514,16 +547,16 @@ HarmonicResult solveInOrder(const double* points, std::int64_t numberOfPoints,
     std::vector<std::int64_t> fill(incid.start.begin(), incid.start.end() - 1);
     for (std::int64_t k = 0; k < 4 * m; ++k)
     {
-      incid.items[fill[tets[k]]++] = k; // tet k/4, local vertex k%4
+      incid.items[fill[in.tets[k]]++] = k;
     }
   }
   std::int64_t used0 = 0, used1 = 0;
   for (std::int64_t i = 0; i < n; ++i)
   {
-    const bool used = incid.start[i + 1] > incid.start[i];
+    const bool used = in.used(incid, i);
     res.unusedPoints += !used;
-    used0 += used && boundary[i] == 0;
-    used1 += used && boundary[i] == 1;
+    used0 += used && in.boundary[i] == 0;
+    used1 += used && in.boundary[i] == 1;
   }
   if (used0 == 0 || used1 == 0)
   {
@@ -533,11 +566,19 @@ HarmonicResult solveInOrder(const double* points, std::int64_t numberOfPoints,
        << " have 1: both boundary values are needed, mark the points of M0 with 0 and those of "
           "M1 with 1";
     res.fail(Status::InvalidInput, os.str());
-    return res;
+    return false;
   }
+  return true;
+}
 
-  // Phase 3: element matrices. w[6t + e] = |t| grad(phi_a) . grad(phi_b) for edge e = (a, b).
-  BigVector<double> w(6 * m), vol(m);
+// Phase 3: element matrices, w[6t + e] = |t| grad(phi_a) . grad(phi_b) for edge e = (a, b), and
+// the tet volumes. False (res failed) if a tet is degenerate.
+bool elementMatrices(const TetInput& in, const ParallelFor& pf, BigVector<double>& w,
+  BigVector<double>& vol, HarmonicResult& res)
+{
+  const std::int64_t m = in.m;
+  w.resize(6 * m);
+  vol.resize(m);
   const Blocks tetBlocks(m);
   std::vector<std::int64_t> degeneratePart(tetBlocks.count, 0);
   forRange(pf, tetBlocks.count, [&](std::int64_t b0, std::int64_t b1) {
@@ -547,8 +588,8 @@ HarmonicResult solveInOrder(const double* points, std::int64_t numberOfPoints,
       for (std::int64_t t = tetBlocks.begin(bl); t < tetBlocks.end(bl); ++t)
       {
         double g[4][3];
-        const double det = basisGradients(points, tets + 4 * t, g);
-        const double h = maxEdgeLength(points, tets + 4 * t);
+        const double det = basisGradients(in.points, in.tets + 4 * t, g);
+        const double h = maxEdgeLength(in.points, in.tets + 4 * t);
         // A tet flatter than 1e-12 of its longest edge cubed has no meaningful gradients.
         if (!(std::fabs(det) > 1e-12 * h * h * h))
         {
@@ -579,485 +620,524 @@ HarmonicResult solveInOrder(const double* points, std::int64_t numberOfPoints,
     res.fail(Status::InvalidInput,
       std::to_string(degenerate) + " of " + std::to_string(m) +
         " tets are degenerate (zero volume): remesh the shell (ShellTetMesh gives none)");
-    return res;
+    return false;
   }
+  return true;
+}
 
-  // Phase 4: the full neighbour pattern of every point (sorted, without itself) with the summed
-  // off-diagonal stiffness of each edge. Built per point from its tets, so rows are
-  // independent: two passes (count, then fill).
-  Csr nbr;
-  nbr.start.assign(n + 1, 0);
-  BigVector<double> offDiag;
+// The scratch of one thread for gathering rows: slot[j] is j's position in the row being
+// gathered, -1 between rows (so each entry is found in O(1)).
+std::vector<int>& rowSlots(std::int64_t n)
+{
+  static thread_local std::vector<int> slot;
+  if (slot.size() < static_cast<std::size_t>(n))
   {
-    // A row has about 15 distinct neighbours met about 5 times each. slot[j] (one array per
-    // thread, all -1 between rows) is j's position in the row being gathered, so each entry is
-    // found in O(1). Weights are summed in the fixed incidence order, so the sums do not
-    // depend on the threads.
-    auto gatherRow = [&](std::int64_t i, std::vector<std::int64_t>& cols, std::vector<double>& vals,
-                       std::vector<int>& slot) {
-      cols.clear();
-      vals.clear();
+    slot.assign(n, -1);
+  }
+  return slot;
+}
+
+// The distinct neighbours of point i (a row has about 15, met about 5 times each), sorted,
+// with their weights summed in the fixed incidence order (so the sums do not depend on the
+// threads).
+void gatherRow(const TetInput& in, const Csr& incid, const BigVector<double>& w, std::int64_t i,
+  std::vector<std::int64_t>& cols, std::vector<double>& vals, std::vector<int>& slot)
+{
+  cols.clear();
+  vals.clear();
+  for (std::int64_t k = incid.start[i]; k < incid.start[i + 1]; ++k)
+  {
+    const std::int64_t t = incid.items[k] >> 2;
+    const int a = static_cast<int>(incid.items[k] & 3);
+    const std::int64_t* tv = in.tets + 4 * t;
+    const double* wt = w.data() + 6 * t;
+    for (int b = 0; b < 4; ++b)
+    {
+      if (b == a)
+      {
+        continue;
+      }
+      const std::int64_t j = tv[b];
+      const double wij = wt[EdgeOf[a][b]];
+      int& s = slot[j];
+      if (s < 0)
+      {
+        s = static_cast<int>(cols.size());
+        cols.push_back(j);
+        vals.push_back(wij);
+      }
+      else
+      {
+        vals[s] += wij;
+      }
+    }
+  }
+  for (const std::int64_t j : cols)
+  {
+    slot[j] = -1;
+  }
+  // insertion sort by column (short rows)
+  for (std::size_t s = 1; s < cols.size(); ++s)
+  {
+    const std::int64_t c = cols[s];
+    const double v = vals[s];
+    std::size_t r = s;
+    for (; r > 0 && cols[r - 1] > c; --r)
+    {
+      cols[r] = cols[r - 1];
+      vals[r] = vals[r - 1];
+    }
+    cols[r] = c;
+    vals[r] = v;
+  }
+}
+
+// The number of distinct neighbours of every point.
+std::vector<std::int64_t> rowLengths(const TetInput& in, const ParallelFor& pf, const Csr& incid)
+{
+  std::vector<std::int64_t> rowLength(in.n);
+  forRange(pf, in.n, [&](std::int64_t i0, std::int64_t i1) {
+    std::vector<int>& slot = rowSlots(in.n);
+    std::vector<std::int64_t> seen;
+    seen.reserve(64);
+    for (std::int64_t i = i0; i < i1; ++i)
+    {
+      seen.clear();
       for (std::int64_t k = incid.start[i]; k < incid.start[i + 1]; ++k)
       {
-        const std::int64_t t = incid.items[k] >> 2;
+        const std::int64_t* tv = in.tets + 4 * (incid.items[k] >> 2);
         const int a = static_cast<int>(incid.items[k] & 3);
-        const std::int64_t* tv = tets + 4 * t;
-        const double* wt = w.data() + 6 * t;
         for (int b = 0; b < 4; ++b)
         {
-          if (b == a)
+          if (b != a && slot[tv[b]] < 0)
           {
-            continue;
-          }
-          const std::int64_t j = tv[b];
-          const double wij = wt[EdgeOf[a][b]];
-          int& s = slot[j];
-          if (s < 0)
-          {
-            s = static_cast<int>(cols.size());
-            cols.push_back(j);
-            vals.push_back(wij);
-          }
-          else
-          {
-            vals[s] += wij;
+            slot[tv[b]] = 0;
+            seen.push_back(tv[b]);
           }
         }
       }
-      for (const std::int64_t j : cols)
+      for (const std::int64_t j : seen)
       {
         slot[j] = -1;
       }
-      // insertion sort by column (short rows)
-      for (std::size_t s = 1; s < cols.size(); ++s)
-      {
-        const std::int64_t c = cols[s];
-        const double v = vals[s];
-        std::size_t r = s;
-        for (; r > 0 && cols[r - 1] > c; --r)
-        {
-          cols[r] = cols[r - 1];
-          vals[r] = vals[r - 1];
-        }
-        cols[r] = c;
-        vals[r] = v;
-      }
-    };
-    // Two passes over the rows, written straight into the compressed rows (no scratch copy):
-    // the row lengths, then the sorted rows with their summed weights.
-    std::vector<std::int64_t> rowLength(n);
-    forRange(pf, n, [&](std::int64_t i0, std::int64_t i1) {
-      static thread_local std::vector<int> slot;
-      if (slot.size() < static_cast<std::size_t>(n))
-      {
-        slot.assign(n, -1);
-      }
-      std::vector<std::int64_t> seen;
-      seen.reserve(64);
-      for (std::int64_t i = i0; i < i1; ++i)
-      {
-        seen.clear();
-        for (std::int64_t k = incid.start[i]; k < incid.start[i + 1]; ++k)
-        {
-          const std::int64_t* tv = tets + 4 * (incid.items[k] >> 2);
-          const int a = static_cast<int>(incid.items[k] & 3);
-          for (int b = 0; b < 4; ++b)
-          {
-            if (b != a && slot[tv[b]] < 0)
-            {
-              slot[tv[b]] = 0;
-              seen.push_back(tv[b]);
-            }
-          }
-        }
-        for (const std::int64_t j : seen)
-        {
-          slot[j] = -1;
-        }
-        rowLength[i] = static_cast<std::int64_t>(seen.size());
-      }
-    });
+      rowLength[i] = static_cast<std::int64_t>(seen.size());
+    }
+  });
+  return rowLength;
+}
+
+// Phase 4: the full neighbour pattern of every point (sorted, without itself) with the summed
+// off-diagonal stiffness of each edge. Built per point from its tets, so rows are independent:
+// two threaded passes (the row lengths, then the rows) straight into the compressed rows.
+void neighbourPattern(const TetInput& in, const ParallelFor& pf, const Csr& incid,
+  const BigVector<double>& w, Csr& nbr, BigVector<double>& offDiag)
+{
+  const std::int64_t n = in.n;
+  nbr.start.assign(n + 1, 0);
+  {
+    const std::vector<std::int64_t> rowLength = rowLengths(in, pf, incid);
     for (std::int64_t i = 0; i < n; ++i)
     {
       nbr.start[i + 1] = nbr.start[i] + rowLength[i];
     }
-    std::vector<std::int64_t>().swap(rowLength);
-    nbr.items.resize(nbr.start[n]);
-    offDiag.resize(nbr.start[n]);
-    forRange(pf, n, [&](std::int64_t i0, std::int64_t i1) {
-      std::vector<std::int64_t> cols;
-      std::vector<double> vals;
-      cols.reserve(64);
-      vals.reserve(64);
-      static thread_local std::vector<int> slot;
-      if (slot.size() < static_cast<std::size_t>(n))
-      {
-        slot.assign(n, -1);
-      }
-      for (std::int64_t i = i0; i < i1; ++i)
-      {
-        gatherRow(i, cols, vals, slot);
-        std::copy(cols.begin(), cols.end(), nbr.items.begin() + nbr.start[i]);
-        std::copy(vals.begin(), vals.end(), offDiag.begin() + nbr.start[i]);
-      }
-    });
   }
+  nbr.items.resize(nbr.start[n]);
+  offDiag.resize(nbr.start[n]);
+  forRange(pf, n, [&](std::int64_t i0, std::int64_t i1) {
+    std::vector<std::int64_t> cols;
+    std::vector<double> vals;
+    cols.reserve(64);
+    vals.reserve(64);
+    std::vector<int>& slot = rowSlots(n);
+    for (std::int64_t i = i0; i < i1; ++i)
+    {
+      gatherRow(in, incid, w, i, cols, vals, slot);
+      std::copy(cols.begin(), cols.end(), nbr.items.begin() + nbr.start[i]);
+      std::copy(vals.begin(), vals.end(), offDiag.begin() + nbr.start[i]);
+    }
+  });
+}
 
-  // Phase 5: unknowns (used points that are neither on M0 nor on M1) and the reduced system.
-  std::vector<std::int64_t> unknownOf(n, -1);
-  std::vector<std::int64_t> pointOf;
-  for (std::int64_t i = 0; i < n; ++i)
+// The reduced system over the unknowns (used points that are neither on M0 nor on M1).
+struct Reduced
+{
+  std::vector<std::int64_t> unknownOf; ///< per point: its unknown, or -1
+  std::vector<std::int64_t> pointOf;   ///< per unknown: its point
+  std::int64_t nu = 0, nnz = 0;
+  std::vector<int> outer;
+  CsrMatrix A;
+  Vec rhs;
+};
+
+// Phase 5a: number the unknowns in point order.
+void numberUnknowns(const TetInput& in, const Csr& incid, Reduced& S)
+{
+  S.unknownOf.assign(in.n, -1);
+  for (std::int64_t i = 0; i < in.n; ++i)
   {
-    if (boundary[i] != 0 && boundary[i] != 1 && incid.start[i + 1] > incid.start[i])
+    if (in.boundary[i] != 0 && in.boundary[i] != 1 && in.used(incid, i))
     {
-      unknownOf[i] = static_cast<std::int64_t>(pointOf.size());
-      pointOf.push_back(i);
+      S.unknownOf[i] = static_cast<std::int64_t>(S.pointOf.size());
+      S.pointOf.push_back(i);
     }
   }
-  const std::int64_t nu = static_cast<std::int64_t>(pointOf.size());
-  res.numberOfUnknowns = nu;
+  S.nu = static_cast<std::int64_t>(S.pointOf.size());
+}
 
-  // Every free point must reach a boundary point through edges, or its block is singular.
+// Phase 5b: every free point must reach a boundary point through edges, or its block is
+// singular. False (res failed) otherwise.
+bool checkConnected(const TetInput& in, const Csr& incid, const Csr& nbr, const Reduced& S,
+  HarmonicResult& res)
+{
+  std::vector<char> seen(in.n, 0);
+  std::vector<std::int64_t> stack;
+  for (std::int64_t i = 0; i < in.n; ++i)
   {
-    std::vector<char> seen(n, 0);
-    std::vector<std::int64_t> stack;
-    for (std::int64_t i = 0; i < n; ++i)
+    if ((in.boundary[i] == 0 || in.boundary[i] == 1) && in.used(incid, i))
     {
-      if ((boundary[i] == 0 || boundary[i] == 1) && incid.start[i + 1] > incid.start[i])
-      {
-        seen[i] = 1;
-        stack.push_back(i);
-      }
-    }
-    while (!stack.empty())
-    {
-      const std::int64_t i = stack.back();
-      stack.pop_back();
-      for (std::int64_t k = nbr.start[i]; k < nbr.start[i + 1]; ++k)
-      {
-        const std::int64_t j = nbr.items[k];
-        if (!seen[j])
-        {
-          seen[j] = 1;
-          stack.push_back(j);
-        }
-      }
-    }
-    std::int64_t isolated = 0;
-    for (std::int64_t u = 0; u < nu; ++u)
-    {
-      isolated += !seen[pointOf[u]];
-    }
-    if (isolated > 0)
-    {
-      res.fail(Status::InvalidInput,
-        std::to_string(isolated) +
-          " interior points lie in parts of the mesh that touch neither M0 nor M1, so f is "
-          "undefined there: remove those parts or mark their boundary with ShellBoundary");
-      return res;
+      seen[i] = 1;
+      stack.push_back(i);
     }
   }
+  while (!stack.empty())
+  {
+    const std::int64_t i = stack.back();
+    stack.pop_back();
+    for (std::int64_t k = nbr.start[i]; k < nbr.start[i + 1]; ++k)
+    {
+      const std::int64_t j = nbr.items[k];
+      if (!seen[j])
+      {
+        seen[j] = 1;
+        stack.push_back(j);
+      }
+    }
+  }
+  std::int64_t isolated = 0;
+  for (std::int64_t u = 0; u < S.nu; ++u)
+  {
+    isolated += !seen[S.pointOf[u]];
+  }
+  if (isolated > 0)
+  {
+    res.fail(Status::InvalidInput,
+      std::to_string(isolated) +
+        " interior points lie in parts of the mesh that touch neither M0 nor M1, so f is "
+        "undefined there: remove those parts or mark their boundary with ShellBoundary");
+    return false;
+  }
+  return true;
+}
 
-  std::vector<int> outer(nu + 1, 0);
-  Vec rhs(nu);
+// Phase 5c: the pattern of the reduced matrix (each row: its unknown neighbours and the
+// diagonal). False (res failed) past 2^31 nonzeros.
+bool reducedPattern(const ParallelFor& pf, const Csr& nbr, Reduced& S, HarmonicResult& res)
+{
+  const std::int64_t nu = S.nu;
+  S.outer.assign(nu + 1, 0);
+  S.rhs.resize(nu);
   forRange(pf, nu, [&](std::int64_t u0, std::int64_t u1) {
     for (std::int64_t u = u0; u < u1; ++u)
     {
-      const std::int64_t i = pointOf[u];
+      const std::int64_t i = S.pointOf[u];
       int c = 1; // the diagonal
       for (std::int64_t k = nbr.start[i]; k < nbr.start[i + 1]; ++k)
       {
-        c += unknownOf[nbr.items[k]] >= 0;
+        c += S.unknownOf[nbr.items[k]] >= 0;
       }
-      outer[u + 1] = c;
+      S.outer[u + 1] = c;
     }
   });
   std::int64_t nnz = 0;
   for (std::int64_t u = 0; u < nu; ++u)
   {
-    nnz += outer[u + 1];
+    nnz += S.outer[u + 1];
     if (nnz > std::numeric_limits<int>::max())
     {
       res.fail(Status::InvalidInput, "the system has more than 2^31 nonzeros: split the mesh");
-      return res;
+      return false;
     }
-    outer[u + 1] = static_cast<int>(nnz);
+    S.outer[u + 1] = static_cast<int>(nnz);
   }
-  res.numberOfNonZeros = nnz;
-  CsrMatrix A;
-  A.rows = nu;
-  A.outer.assign(outer.begin(), outer.end());
-  A.inner.resize(nnz);
-  A.val.resize(nnz);
-  // Values of A and of the right-hand side from offDiag (rerun after a maximum-principle repair
-  // changed offDiag; the pattern stays).
-  auto fillMatrix = [&]() {
-    int* inner = A.inner.data();
-    double* val = A.val.data();
-    forRange(pf, nu, [&](std::int64_t u0, std::int64_t u1) {
-      for (std::int64_t u = u0; u < u1; ++u)
-      {
-        const std::int64_t i = pointOf[u];
-        int pos = outer[u];
-        double diag = 0.0, b = 0.0;
-        int diagPos = -1;
-        for (std::int64_t k = nbr.start[i]; k < nbr.start[i + 1]; ++k)
-        {
-          const std::int64_t j = nbr.items[k];
-          diag -= offDiag[k];
-          const std::int64_t v = unknownOf[j];
-          if (v >= 0)
-          {
-            if (diagPos < 0 && v > u)
-            {
-              diagPos = pos++;
-            }
-            inner[pos] = static_cast<int>(v);
-            val[pos] = offDiag[k];
-            ++pos;
-          }
-          else if (boundary[j] == 1)
-          {
-            b -= offDiag[k]; // moves K_ij * f_j (f_j = 1) to the right-hand side
-          }
-        }
-        if (diagPos < 0)
-        {
-          diagPos = pos++;
-        }
-        inner[diagPos] = static_cast<int>(u);
-        val[diagPos] = diag;
-        rhs[u] = b;
-      }
-    });
-  };
-  fillMatrix();
-  res.assemblySeconds = secondsSince(t0);
+  S.nnz = nnz;
+  S.A.rows = nu;
+  S.A.outer.assign(S.outer.begin(), S.outer.end());
+  S.A.inner.resize(nnz);
+  S.A.val.resize(nnz);
+  return true;
+}
 
-  // Phase 6: solve.
-  t0 = Clock::now();
-  Vec x = Vec::Zero(nu);
-  const bool iterative = params.solver == HarmonicSolverType::ConjugateGradient ||
-    params.solver == HarmonicSolverType::ConjugateGradientIncompleteCholesky;
-  if (iterative && params.warmStart && nu > 0)
+// Phase 5d: the values of A and of the right-hand side from offDiag (run again after a
+// maximum-principle repair changed offDiag; the pattern stays).
+void fillMatrix(const TetInput& in, const ParallelFor& pf, const Csr& nbr,
+  const BigVector<double>& offDiag, Reduced& S)
+{
+  int* inner = S.A.inner.data();
+  double* val = S.A.val.data();
+  forRange(pf, S.nu, [&](std::int64_t u0, std::int64_t u1) {
+    for (std::int64_t u = u0; u < u1; ++u)
+    {
+      const std::int64_t i = S.pointOf[u];
+      int pos = S.outer[u];
+      double diag = 0.0, b = 0.0;
+      int diagPos = -1;
+      for (std::int64_t k = nbr.start[i]; k < nbr.start[i + 1]; ++k)
+      {
+        const std::int64_t j = nbr.items[k];
+        diag -= offDiag[k];
+        const std::int64_t v = S.unknownOf[j];
+        if (v >= 0)
+        {
+          if (diagPos < 0 && v > u)
+          {
+            diagPos = pos++;
+          }
+          inner[pos] = static_cast<int>(v);
+          val[pos] = offDiag[k];
+          ++pos;
+        }
+        else if (in.boundary[j] == 1)
+        {
+          b -= offDiag[k]; // moves K_ij * f_j (f_j = 1) to the right-hand side
+        }
+      }
+      if (diagPos < 0)
+      {
+        diagPos = pos++;
+      }
+      inner[diagPos] = static_cast<int>(u);
+      val[diagPos] = diag;
+      S.rhs[u] = b;
+    }
+  });
+}
+
+// Phase 6a: the warm start f0 = d0 / (d0 + d1) (exact for a slab, close to f in a thin shell).
+void warmStartGuess(const TetInput& in, const ParallelFor& pf, const Csr& nbr, const Reduced& S, Vec& x)
+{
+  std::vector<double> d[2];
+  forRange(pf, 2, [&](std::int64_t c0, std::int64_t c1) {
+    for (std::int64_t c = c0; c < c1; ++c)
+    {
+      d[c] = hopDistance(nbr, in.boundary, static_cast<int>(c), in.n);
+    }
+  });
+  for (std::int64_t u = 0; u < S.nu; ++u)
   {
-    // f0 = d0 / (d0 + d1): exact for a slab, close to f in a thin shell.
-    std::vector<double> d[2];
-    forRange(pf, 2, [&](std::int64_t c0, std::int64_t c1) {
-      for (std::int64_t c = c0; c < c1; ++c)
-      {
-        d[c] = hopDistance(nbr, boundary, static_cast<int>(c), n);
-      }
-    });
-    for (std::int64_t u = 0; u < nu; ++u)
-    {
-      const std::int64_t i = pointOf[u];
-      const double s = d[0][i] + d[1][i];
-      x[u] = s > 0.0 && std::isfinite(s) ? d[0][i] / s : 0.5;
-    }
+    const std::int64_t i = S.pointOf[u];
+    const double s = d[0][i] + d[1][i];
+    x[u] = s > 0.0 && std::isfinite(s) ? d[0][i] / s : 0.5;
   }
-  const int maxIter = params.maxIterations > 0
-    ? params.maxIterations
-    : static_cast<int>(std::min<std::int64_t>(std::max<std::int64_t>(nu, 1000), 1000000));
-  bool converged = true;
-  // Solves A x = rhs, starting the iterative solvers from x. False (res failed) on a
-  // factorization failure.
-  auto solve = [&]() -> bool {
-    if (nu == 0)
-    {
-      return true;
-    }
-    switch (params.solver)
-    {
-      case HarmonicSolverType::ConjugateGradient:
-      {
-        const CgOutcome o = jacobiCg(A, rhs, x, params.tolerance, maxIter, pf);
-        res.iterations += o.iterations;
-        converged = o.converged;
-        break;
-      }
-      case HarmonicSolverType::ConjugateGradientIncompleteCholesky:
-      {
-        Eigen::ConjugateGradient<SpMat, Eigen::Lower | Eigen::Upper,
-          Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::AMDOrdering<int>>>
-          cg;
-        cg.setTolerance(params.tolerance);
-        cg.setMaxIterations(maxIter);
-        const SpMat As = Eigen::Map<const SpMat>(nu, nu, nnz, A.outer.data(), A.inner.data(), A.val.data());
-        cg.compute(As);
-        if (cg.info() != Eigen::Success)
-        {
-          res.fail(Status::Failed, "the incomplete Cholesky factorization failed");
-          return false;
-        }
-        x = cg.solveWithGuess(rhs, x);
-        res.iterations += static_cast<int>(cg.iterations());
-        converged = cg.info() == Eigen::Success;
-        break;
-      }
-      case HarmonicSolverType::SimplicialLDLT:
-      {
-        const SpMat As = Eigen::Map<const SpMat>(nu, nu, nnz, A.outer.data(), A.inner.data(), A.val.data());
-        Eigen::SimplicialLDLT<SpMat, Eigen::Lower> ldlt(As);
-        if (ldlt.info() != Eigen::Success)
-        {
-          res.fail(Status::Failed,
-            "the LDLT factorization failed (the matrix is not positive definite)");
-          return false;
-        }
-        x = ldlt.solve(rhs);
-        break;
-      }
-      case HarmonicSolverType::Cholmod:
-      {
-#ifdef HEXSHELL_HAVE_CHOLMOD
-        const SpMat As = Eigen::Map<const SpMat>(nu, nu, nnz, A.outer.data(), A.inner.data(), A.val.data());
-        Eigen::CholmodSupernodalLLT<SpMat, Eigen::Lower> llt(As);
-        if (llt.info() != Eigen::Success)
-        {
-          res.fail(Status::Failed,
-            "the CHOLMOD factorization failed (the matrix is not positive definite)");
-          return false;
-        }
-        x = llt.solve(rhs);
-#endif
-        break;
-      }
-    }
+}
+
+// The reduced matrix as an Eigen matrix (a copy), for Eigen's and CHOLMOD's solvers.
+SpMat eigenMatrix(const Reduced& S)
+{
+  return Eigen::Map<const SpMat>(S.nu, S.nu, S.nnz, S.A.outer.data(), S.A.inner.data(), S.A.val.data());
+}
+
+// Phase 6b: solve A x = rhs, the iterative solvers starting from x. `converged` is set by the
+// iterative solvers; iterations add up in res. False (res failed) on a factorization failure.
+bool solveReduced(const HarmonicParams& params, const Reduced& S, int maxIter, Vec& x,
+  bool& converged, HarmonicResult& res)
+{
+  if (S.nu == 0)
+  {
     return true;
-  };
-  if (!solve())
-  {
-    return res;
   }
+  switch (params.solver)
+  {
+    case HarmonicSolverType::ConjugateGradient:
+    {
+      const CgOutcome o = jacobiCg(S.A, S.rhs, x, params.tolerance, maxIter, params.parallelFor);
+      res.iterations += o.iterations;
+      converged = o.converged;
+      break;
+    }
+    case HarmonicSolverType::ConjugateGradientIncompleteCholesky:
+    {
+      Eigen::ConjugateGradient<SpMat, Eigen::Lower | Eigen::Upper,
+        Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::AMDOrdering<int>>>
+        cg;
+      cg.setTolerance(params.tolerance);
+      cg.setMaxIterations(maxIter);
+      const SpMat As = eigenMatrix(S);
+      cg.compute(As);
+      if (cg.info() != Eigen::Success)
+      {
+        res.fail(Status::Failed, "the incomplete Cholesky factorization failed");
+        return false;
+      }
+      x = cg.solveWithGuess(S.rhs, x);
+      res.iterations += static_cast<int>(cg.iterations());
+      converged = cg.info() == Eigen::Success;
+      break;
+    }
+    case HarmonicSolverType::SimplicialLDLT:
+    {
+      const SpMat As = eigenMatrix(S);
+      Eigen::SimplicialLDLT<SpMat, Eigen::Lower> ldlt(As);
+      if (ldlt.info() != Eigen::Success)
+      {
+        res.fail(Status::Failed, "the LDLT factorization failed (the matrix is not positive definite)");
+        return false;
+      }
+      x = ldlt.solve(S.rhs);
+      break;
+    }
+    case HarmonicSolverType::Cholmod:
+    {
+#ifdef HEXSHELL_HAVE_CHOLMOD
+      const SpMat As = eigenMatrix(S);
+      Eigen::CholmodSupernodalLLT<SpMat, Eigen::Lower> llt(As);
+      if (llt.info() != Eigen::Success)
+      {
+        res.fail(Status::Failed, "the CHOLMOD factorization failed (the matrix is not positive definite)");
+        return false;
+      }
+      x = llt.solve(S.rhs);
+#endif
+      break;
+    }
+  }
+  return true;
+}
 
-  // The free points that break the discrete maximum principle: f outside [0, 1] or above /
-  // below every edge neighbour (x: the free values; boundary values are 0 and 1).
-  const double eps = params.rangeEpsilon;
-  // Below this, a value outside [0, 1] or a local extremum is the iterative solver's error
-  // (relative residual `tolerance`), not a failure of the maximum principle: it is clamped.
-  const double noise = iterative ? std::max(eps, 10.0 * params.tolerance) : eps;
-  auto valueOf = [&](std::int64_t j) {
-    const std::int64_t v = unknownOf[j];
-    return v >= 0 ? x[v] : (boundary[j] == 1 ? 1.0 : 0.0);
-  };
-  auto violates = [&](std::int64_t u) {
-    const std::int64_t i = pointOf[u];
-    const double fi = x[u];
-    if (fi < -noise || fi > 1.0 + noise)
+// True if free point u breaks the discrete maximum principle: f outside [0, 1] or above / below
+// every edge neighbour by more than `noise` (x: the free values; boundary values are 0 and 1).
+bool violates(const TetInput& in, const Csr& nbr, const Reduced& S, const Vec& x, double noise,
+  std::int64_t u)
+{
+  const std::int64_t i = S.pointOf[u];
+  const double fi = x[u];
+  if (fi < -noise || fi > 1.0 + noise)
+  {
+    return true;
+  }
+  bool above = true, below = true;
+  for (std::int64_t k = nbr.start[i]; k < nbr.start[i + 1] && (above || below); ++k)
+  {
+    const std::int64_t j = nbr.items[k];
+    const std::int64_t v = S.unknownOf[j];
+    const double fj = v >= 0 ? x[v] : (in.boundary[j] == 1 ? 1.0 : 0.0);
+    above = above && fi > fj + noise;
+    below = below && fi < fj - noise;
+  }
+  return above || below;
+}
+
+// Sets the positive off-diagonal stiffness (obtuse dihedral angles) of row i and of its mirror
+// entries to 0; returns how many edges it changed.
+std::int64_t clipRow(const Csr& nbr, BigVector<double>& offDiag, std::int64_t i)
+{
+  std::int64_t changed = 0;
+  for (std::int64_t k = nbr.start[i]; k < nbr.start[i + 1]; ++k)
+  {
+    if (offDiag[k] > 0.0)
     {
-      return true;
+      offDiag[k] = 0.0;
+      const std::int64_t j = nbr.items[k];
+      const auto first = nbr.items.begin() + nbr.start[j], last = nbr.items.begin() + nbr.start[j + 1];
+      const auto it = std::lower_bound(first, last, i);
+      if (it != last && *it == i)
+      {
+        offDiag[it - nbr.items.begin()] = 0.0;
+      }
+      ++changed;
     }
-    bool above = true, below = true;
-    for (std::int64_t k = nbr.start[i]; k < nbr.start[i + 1] && (above || below); ++k)
+  }
+  return changed;
+}
+
+// Clips the rows of the `bad` points and of their neighbours (each once, in the order met;
+// rowMark is all 0 before and after); returns how many edges changed.
+std::int64_t clipAround(const std::vector<std::int64_t>& bad, const Csr& nbr, BigVector<double>& offDiag,
+  std::vector<char>& rowMark)
+{
+  std::vector<std::int64_t> rows;
+  for (const std::int64_t i : bad)
+  {
+    if (!rowMark[i])
     {
-      const double fj = valueOf(nbr.items[k]);
-      above = above && fi > fj + noise;
-      below = below && fi < fj - noise;
+      rowMark[i] = 1;
+      rows.push_back(i);
     }
-    return above || below;
-  };
-  // Sets the positive off-diagonal stiffness (obtuse dihedral angles) of row i and of its
-  // mirror entries to 0; returns how many edges it changed.
-  auto clipRow = [&](std::int64_t i) {
-    std::int64_t changed = 0;
     for (std::int64_t k = nbr.start[i]; k < nbr.start[i + 1]; ++k)
     {
-      if (offDiag[k] > 0.0)
+      const std::int64_t j = nbr.items[k];
+      if (!rowMark[j])
       {
-        offDiag[k] = 0.0;
-        const std::int64_t j = nbr.items[k];
-        const auto first = nbr.items.begin() + nbr.start[j], last = nbr.items.begin() + nbr.start[j + 1];
-        const auto it = std::lower_bound(first, last, i);
-        if (it != last && *it == i)
-        {
-          offDiag[it - nbr.items.begin()] = 0.0;
-        }
-        ++changed;
+        rowMark[j] = 1;
+        rows.push_back(j);
       }
     }
-    return changed;
-  };
-  // Maximum-principle repair: the P1 Laplacian is not an M-matrix where dihedral angles are
-  // obtuse, and thin shells meshed with one or two tets across give f a few percent below 0 or
-  // above 1 next to such edges (and interior extrema, i.e. critical points). Around each
-  // offending point (and its ring of neighbours) those positive couplings are dropped (the
-  // diagonal stays minus the row sum, so constants remain in the kernel), and the system is
-  // solved again from the last solution. Rows with no positive coupling are convex averages of
-  // their neighbours; when no local step is left (or after 6 rounds) every positive coupling is
-  // dropped: the matrix is then an M-matrix and f lies in [0, 1] with no interior extremum.
-  // Elsewhere the matrix stays the exact P1 one.
-  if (params.enforceMaximumPrinciple && nu > 0)
+  }
+  std::int64_t changed = 0;
+  for (const std::int64_t i : rows)
   {
-    constexpr int kLocalRounds = 6;
-    std::vector<char> rowMark(n, 0);
-    for (int round = 0; round <= kLocalRounds; ++round)
+    changed += clipRow(nbr, offDiag, i);
+    rowMark[i] = 0;
+  }
+  return changed;
+}
+
+// Phase 6c, the maximum-principle repair: the P1 Laplacian is not an M-matrix where dihedral
+// angles are obtuse, and thin shells meshed with one or two tets across give f a few percent
+// below 0 or above 1 next to such edges (and interior extrema, i.e. critical points). Around
+// each offending point (and its ring of neighbours) those positive couplings are dropped (the
+// diagonal stays minus the row sum, so constants remain in the kernel), and the system is
+// solved again from the last solution. Rows with no positive coupling are convex averages of
+// their neighbours; when no local step is left (or after 6 rounds) every positive coupling is
+// dropped: the matrix is then an M-matrix and f lies in [0, 1] with no interior extremum.
+// Elsewhere the matrix stays the exact P1 one. False (res failed) if a solve failed.
+bool repairMaximumPrinciple(const TetInput& in, const HarmonicParams& params, const Csr& nbr,
+  BigVector<double>& offDiag, Reduced& S, int maxIter, double noise, Vec& x, bool& converged,
+  HarmonicResult& res)
+{
+  constexpr int kLocalRounds = 6;
+  std::vector<char> rowMark(in.n, 0);
+  for (int round = 0; round <= kLocalRounds; ++round)
+  {
+    std::vector<std::int64_t> bad;
+    for (std::int64_t u = 0; u < S.nu; ++u)
     {
-      std::vector<std::int64_t> bad;
-      for (std::int64_t u = 0; u < nu; ++u)
+      if (violates(in, nbr, S, x, noise, u))
       {
-        if (violates(u))
-        {
-          bad.push_back(pointOf[u]);
-        }
-      }
-      if (bad.empty())
-      {
-        break;
-      }
-      std::int64_t changed = 0;
-      if (round < kLocalRounds)
-      {
-        std::vector<std::int64_t> rows;
-        for (const std::int64_t i : bad)
-        {
-          if (!rowMark[i])
-          {
-            rowMark[i] = 1;
-            rows.push_back(i);
-          }
-          for (std::int64_t k = nbr.start[i]; k < nbr.start[i + 1]; ++k)
-          {
-            const std::int64_t j = nbr.items[k];
-            if (!rowMark[j])
-            {
-              rowMark[j] = 1;
-              rows.push_back(j);
-            }
-          }
-        }
-        for (const std::int64_t i : rows)
-        {
-          changed += clipRow(i);
-          rowMark[i] = 0;
-        }
-      }
-      if (changed == 0)
-      {
-        for (std::int64_t i = 0; i < n; ++i)
-        {
-          changed += clipRow(i);
-        }
-        round = kLocalRounds; // the last solve: the matrix is now an M-matrix
-      }
-      if (changed == 0)
-      {
-        break; // already an M-matrix: what is left is the solver's tolerance
-      }
-      res.clippedEdges += changed;
-      ++res.repairRounds;
-      fillMatrix();
-      if (!solve())
-      {
-        return res;
+        bad.push_back(S.pointOf[u]);
       }
     }
+    if (bad.empty())
+    {
+      break;
+    }
+    std::int64_t changed = round < kLocalRounds ? clipAround(bad, nbr, offDiag, rowMark) : 0;
+    if (changed == 0)
+    {
+      for (std::int64_t i = 0; i < in.n; ++i)
+      {
+        changed += clipRow(nbr, offDiag, i);
+      }
+      round = kLocalRounds; // the last solve: the matrix is now an M-matrix
+    }
+    if (changed == 0)
+    {
+      break; // already an M-matrix: what is left is the solver's tolerance
+    }
+    res.clippedEdges += changed;
+    ++res.repairRounds;
+    fillMatrix(in, params.parallelFor, nbr, offDiag, S);
+    if (!solveReduced(params, S, maxIter, x, converged, res))
+    {
+      return false;
+    }
   }
-  if (nu > 0)
-  {
-    res.residual = relativeResidual(A, rhs, x, pf);
-  }
-  for (std::int64_t u = 0; u < nu; ++u)
+  return true;
+}
+
+// Values outside [0, 1] by at most `noise` (the iterative solver's error) are set to 0 or 1.
+void clampNoise(Vec& x, double noise)
+{
+  for (Eigen::Index u = 0; u < x.size(); ++u)
   {
     if (x[u] < 0.0 && x[u] >= -noise)
     {
@@ -1068,42 +1148,57 @@ HarmonicResult solveInOrder(const double* points, std::int64_t numberOfPoints,
       x[u] = 1.0;
     }
   }
-  res.solveSeconds = secondsSince(t0);
+}
 
-  // Phase 7: the field, the gradients and the checks.
-  t0 = Clock::now();
-  BigVector<double> fI(n, 0.0), cgI(3 * m, 0.0), pgI(3 * n, 0.0);
-  for (std::int64_t i = 0; i < n; ++i)
+// Phase 7a: f on every point: x on the unknowns, 1 on used points of M1, 0 elsewhere.
+BigVector<double> fieldValues(const TetInput& in, const Csr& incid, const Reduced& S, const Vec& x)
+{
+  BigVector<double> f(in.n, 0.0);
+  for (std::int64_t i = 0; i < in.n; ++i)
   {
-    if (boundary[i] == 1 && incid.start[i + 1] > incid.start[i])
+    if (in.boundary[i] == 1 && in.used(incid, i))
     {
-      fI[i] = 1.0;
+      f[i] = 1.0;
     }
   }
-  for (std::int64_t u = 0; u < nu; ++u)
+  for (std::int64_t u = 0; u < S.nu; ++u)
   {
-    fI[pointOf[u]] = x[u];
+    f[S.pointOf[u]] = x[u];
   }
-  const BigVector<double>& f = fI;
-  forRange(pf, m, [&](std::int64_t t0_, std::int64_t t1) {
-    for (std::int64_t t = t0_; t < t1; ++t)
+  return f;
+}
+
+// Phase 7b: the exact constant gradient of f in every tet.
+void cellGradients(const TetInput& in, const ParallelFor& pf, const BigVector<double>& f, BigVector<double>& cg)
+{
+  cg.assign(3 * in.m, 0.0);
+  forRange(pf, in.m, [&](std::int64_t t0, std::int64_t t1) {
+    for (std::int64_t t = t0; t < t1; ++t)
     {
+      const std::int64_t* tv = in.tets + 4 * t;
       double g[4][3];
-      basisGradients(points, tets + 4 * t, g);
+      basisGradients(in.points, tv, g);
       // sum_i f_i grad(phi_i) = sum_{i>0} (f_i - f_0) grad(phi_i): exact for constants.
-      const double f0 = f[tets[4 * t]];
+      const double f0 = f[tv[0]];
       for (int c = 0; c < 3; ++c)
       {
         double s = 0.0;
         for (int k = 1; k < 4; ++k)
         {
-          s += (f[tets[4 * t + k]] - f0) * g[k][c];
+          s += (f[tv[k]] - f0) * g[k][c];
         }
-        cgI[3 * t + c] = s;
+        cg[3 * t + c] = s;
       }
     }
   });
-  forRange(pf, n, [&](std::int64_t i0, std::int64_t i1) {
+}
+
+// Phase 7c: the volume-weighted mean of the gradients of the tets around every point.
+void pointGradients(const TetInput& in, const ParallelFor& pf, const Csr& incid, const BigVector<double>& vol,
+  const BigVector<double>& cg, BigVector<double>& pg)
+{
+  pg.assign(3 * in.n, 0.0);
+  forRange(pf, in.n, [&](std::int64_t i0, std::int64_t i1) {
     for (std::int64_t i = i0; i < i1; ++i)
     {
       double s[3] = { 0.0, 0.0, 0.0 }, vs = 0.0;
@@ -1112,7 +1207,7 @@ HarmonicResult solveInOrder(const double* points, std::int64_t numberOfPoints,
         const std::int64_t t = incid.items[k] / 4;
         for (int c = 0; c < 3; ++c)
         {
-          s[c] += vol[t] * cgI[3 * t + c];
+          s[c] += vol[t] * cg[3 * t + c];
         }
         vs += vol[t];
       }
@@ -1120,36 +1215,49 @@ HarmonicResult solveInOrder(const double* points, std::int64_t numberOfPoints,
       {
         for (int c = 0; c < 3; ++c)
         {
-          pgI[3 * i + c] = s[c] / vs;
+          pg[3 * i + c] = s[c] / vs;
         }
       }
     }
   });
-  // The results, in the caller's numbering (pointOrder[k] / tetOrder[t]: the caller's id of
-  // point k / tet t; nullptr: the same).
-  res.field.resize(n);
-  res.pointGradient.resize(3 * n);
-  res.cellGradient.resize(3 * m);
-  forRange(pf, n, [&](std::int64_t k0, std::int64_t k1) {
+}
+
+// Phase 7d: the results in the caller's numbering (pointOrder[k] / tetOrder[t]: the caller's
+// id of point k / tet t; nullptr: the same).
+void toCallerOrder(const TetInput& in, const ParallelFor& pf, const BigVector<double>& f,
+  const BigVector<double>& pg, const BigVector<double>& cg, const std::int64_t* pointOrder,
+  const std::int64_t* tetOrder, HarmonicResult& res)
+{
+  res.field.resize(in.n);
+  res.pointGradient.resize(3 * in.n);
+  res.cellGradient.resize(3 * in.m);
+  forRange(pf, in.n, [&](std::int64_t k0, std::int64_t k1) {
     for (std::int64_t k = k0; k < k1; ++k)
     {
       const std::int64_t i = pointOrder ? pointOrder[k] : k;
-      res.field[i] = fI[k];
-      std::copy(&pgI[3 * k], &pgI[3 * k] + 3, &res.pointGradient[3 * i]);
+      res.field[i] = f[k];
+      std::copy(&pg[3 * k], &pg[3 * k] + 3, &res.pointGradient[3 * i]);
     }
   });
-  forRange(pf, m, [&](std::int64_t t0_, std::int64_t t1) {
-    for (std::int64_t t = t0_; t < t1; ++t)
+  forRange(pf, in.m, [&](std::int64_t t0, std::int64_t t1) {
+    for (std::int64_t t = t0; t < t1; ++t)
     {
       const std::int64_t e = tetOrder ? tetOrder[t] : t;
-      std::copy(&cgI[3 * t], &cgI[3 * t] + 3, &res.cellGradient[3 * e]);
+      std::copy(&cg[3 * t], &cg[3 * t] + 3, &res.cellGradient[3 * e]);
     }
   });
+}
+
+// Phase 7e: the range of f on used points, the points outside [0, 1] by more than eps, and the
+// interior local extrema.
+void fieldChecks(const TetInput& in, const Csr& incid, const Csr& nbr, const Reduced& S,
+  const BigVector<double>& f, double eps, HarmonicResult& res)
+{
   res.minimumValue = std::numeric_limits<double>::infinity();
   res.maximumValue = -std::numeric_limits<double>::infinity();
-  for (std::int64_t i = 0; i < n; ++i)
+  for (std::int64_t i = 0; i < in.n; ++i)
   {
-    if (incid.start[i + 1] == incid.start[i])
+    if (!in.used(incid, i))
     {
       continue;
     }
@@ -1157,9 +1265,9 @@ HarmonicResult solveInOrder(const double* points, std::int64_t numberOfPoints,
     res.minimumValue = std::min(res.minimumValue, f[i]);
     res.maximumValue = std::max(res.maximumValue, f[i]);
   }
-  for (std::int64_t u = 0; u < nu; ++u)
+  for (std::int64_t u = 0; u < S.nu; ++u)
   {
-    const std::int64_t i = pointOf[u];
+    const std::int64_t i = S.pointOf[u];
     bool above = true, below = true;
     for (std::int64_t k = nbr.start[i]; k < nbr.start[i + 1] && (above || below); ++k)
     {
@@ -1169,6 +1277,78 @@ HarmonicResult solveInOrder(const double* points, std::int64_t numberOfPoints,
     }
     res.interiorExtrema += above || below;
   }
+}
+
+// The solve on the mesh as given (solveHarmonicField calls it on a locality-ordered copy).
+HarmonicResult solveInOrder(const TetInput& in, const HarmonicParams& params,
+  const std::int64_t* pointOrder = nullptr, const std::int64_t* tetOrder = nullptr)
+{
+  HarmonicResult res;
+  const ParallelFor& pf = params.parallelFor;
+  res.solverName = harmonicSolverName(params.solver);
+
+  // Assembly.
+  auto t0 = Clock::now();
+  Csr incid, nbr;
+  BigVector<double> w, vol, offDiag;
+  Reduced S;
+  if (!validateInput(in, params, res) || !pointTetIncidence(in, incid, res) ||
+    !elementMatrices(in, pf, w, vol, res))
+  {
+    return res;
+  }
+  neighbourPattern(in, pf, incid, w, nbr, offDiag);
+  BigVector<double>().swap(w);
+  numberUnknowns(in, incid, S);
+  res.numberOfUnknowns = S.nu;
+  if (!checkConnected(in, incid, nbr, S, res) || !reducedPattern(pf, nbr, S, res))
+  {
+    return res;
+  }
+  res.numberOfNonZeros = S.nnz;
+  fillMatrix(in, pf, nbr, offDiag, S);
+  res.assemblySeconds = secondsSince(t0);
+
+  // Solve, with the maximum-principle repair.
+  t0 = Clock::now();
+  Vec x = Vec::Zero(S.nu);
+  const bool iterative = params.solver == HarmonicSolverType::ConjugateGradient ||
+    params.solver == HarmonicSolverType::ConjugateGradientIncompleteCholesky;
+  if (iterative && params.warmStart && S.nu > 0)
+  {
+    warmStartGuess(in, pf, nbr, S, x);
+  }
+  const int maxIter = params.maxIterations > 0
+    ? params.maxIterations
+    : static_cast<int>(std::min<std::int64_t>(std::max<std::int64_t>(S.nu, 1000), 1000000));
+  bool converged = true;
+  if (!solveReduced(params, S, maxIter, x, converged, res))
+  {
+    return res;
+  }
+  // Below this, a value outside [0, 1] or a local extremum is the iterative solver's error
+  // (relative residual `tolerance`), not a failure of the maximum principle: it is clamped.
+  const double noise = iterative ? std::max(params.rangeEpsilon, 10.0 * params.tolerance) : params.rangeEpsilon;
+  if (params.enforceMaximumPrinciple && S.nu > 0 &&
+    !repairMaximumPrinciple(in, params, nbr, offDiag, S, maxIter, noise, x, converged, res))
+  {
+    return res;
+  }
+  if (S.nu > 0)
+  {
+    res.residual = relativeResidual(S.A, S.rhs, x, pf);
+  }
+  clampNoise(x, noise);
+  res.solveSeconds = secondsSince(t0);
+
+  // The field, the gradients and the checks.
+  t0 = Clock::now();
+  const BigVector<double> f = fieldValues(in, incid, S, x);
+  BigVector<double> cg, pg;
+  cellGradients(in, pf, f, cg);
+  pointGradients(in, pf, incid, vol, cg, pg);
+  toCallerOrder(in, pf, f, pg, cg, pointOrder, tetOrder, res);
+  fieldChecks(in, incid, nbr, S, f, params.rangeEpsilon, res);
   res.gradientSeconds = secondsSince(t0);
 
   if (!converged)
@@ -1182,28 +1362,17 @@ HarmonicResult solveInOrder(const double* points, std::int64_t numberOfPoints,
   return res;
 }
 
-}
-
-HarmonicResult solveHarmonicField(const double* points, std::int64_t numberOfPoints,
-  const std::int64_t* tets, std::int64_t numberOfTets, const int* boundary,
-  const HarmonicParams& params)
+// True if a tet refers to a point out of range or a coordinate is not finite (threaded).
+bool hasInvalidValues(const TetInput& in, const ParallelFor& pf)
 {
-  const std::int64_t n = numberOfPoints, m = numberOfTets;
-  const ParallelFor& pf = params.parallelFor;
-  if (n <= 0 || m <= 0 || !points || !tets || !boundary)
-  {
-    return solveInOrder(points, n, tets, m, boundary, params); // reports the problem
-  }
-  const auto t0 = Clock::now();
-  // Invalid ids or coordinates: the in-order solve reports them in the caller's numbering.
-  const Blocks tetBlocks(m), pointBlocks(n);
+  const Blocks tetBlocks(in.m), pointBlocks(in.n);
   std::vector<char> badPart(tetBlocks.count + pointBlocks.count, 0);
   forRange(pf, tetBlocks.count, [&](std::int64_t b0, std::int64_t b1) {
     for (std::int64_t bl = b0; bl < b1; ++bl)
     {
       for (std::int64_t k = 4 * tetBlocks.begin(bl); k < 4 * tetBlocks.end(bl); ++k)
       {
-        badPart[bl] |= tets[k] < 0 || tets[k] >= n;
+        badPart[bl] |= in.tets[k] < 0 || in.tets[k] >= in.n;
       }
     }
   });
@@ -1212,86 +1381,125 @@ HarmonicResult solveHarmonicField(const double* points, std::int64_t numberOfPoi
     {
       for (std::int64_t k = 3 * pointBlocks.begin(bl); k < 3 * pointBlocks.end(bl); ++k)
       {
-        badPart[tetBlocks.count + bl] |= !std::isfinite(points[k]);
+        badPart[tetBlocks.count + bl] |= !std::isfinite(in.points[k]);
       }
     }
   });
-  if (std::find(badPart.begin(), badPart.end(), 1) != badPart.end())
-  {
-    return solveInOrder(points, n, tets, m, boundary, params);
-  }
+  return std::find(badPart.begin(), badPart.end(), 1) != badPart.end();
+}
 
-  // Locality: the vertices renumbered along a Morton (Z-order) curve of their positions and
-  // the tets sorted by their smallest new vertex id, so that a row's tets, its neighbours and
-  // the vector entries a matrix row reads sit close in memory (meshers such as TetGen emit
-  // Steiner points and tets in refinement order, which is nearly random in space).
-  const MortonFrame frame(points, n);
+// A copy of the mesh in memory order: the vertices renumbered along a Morton (Z-order) curve of
+// their positions and the tets sorted by their smallest new vertex id, so that a row's tets,
+// its neighbours and the vector entries a matrix row reads sit close in memory (meshers such as
+// TetGen emit Steiner points and tets in refinement order, which is nearly random in space).
+struct LocalityOrder
+{
+  std::vector<double> points;
+  std::vector<int> boundary;
+  BigVector<std::int64_t> tets;
+  std::vector<std::int64_t> pointOrder; ///< the caller's id of each new point
+  BigVector<std::int64_t> tetOrder;     ///< the caller's id of each new tet
+  std::vector<std::int64_t> newId;      ///< the new id of each of the caller's points
+  TetInput input() const
+  {
+    return { points.data(), static_cast<std::int64_t>(boundary.size()), tets.data(),
+      static_cast<std::int64_t>(tetOrder.size()), boundary.data() };
+  }
+};
+
+// The points of a LocalityOrder, along the Morton curve.
+void orderPoints(const TetInput& in, const ParallelFor& pf, LocalityOrder& o)
+{
+  const std::int64_t n = in.n;
+  const MortonFrame frame(in.points, n);
   std::vector<std::pair<std::uint64_t, std::int64_t>> keyed(n);
   forRange(pf, n, [&](std::int64_t i0, std::int64_t i1) {
     for (std::int64_t i = i0; i < i1; ++i)
     {
-      keyed[i] = { frame.key(points + 3 * i), i };
+      keyed[i] = { frame.key(in.points + 3 * i), i };
     }
   });
   std::sort(keyed.begin(), keyed.end());
-  std::vector<std::int64_t> newId(n);
-  std::vector<double> pts(3 * n);
-  std::vector<int> bnd(n);
+  o.newId.resize(n);
+  o.points.resize(3 * n);
+  o.boundary.resize(n);
   forRange(pf, n, [&](std::int64_t k0, std::int64_t k1) {
     for (std::int64_t k = k0; k < k1; ++k)
     {
       const std::int64_t i = keyed[k].second;
-      newId[i] = k;
-      std::copy(points + 3 * i, points + 3 * i + 3, &pts[3 * k]);
-      bnd[k] = boundary[i];
+      o.newId[i] = k;
+      std::copy(in.points + 3 * i, in.points + 3 * i + 3, &o.points[3 * k]);
+      o.boundary[k] = in.boundary[i];
     }
   });
-  std::vector<std::int64_t> pointOrder(n);
+  o.pointOrder.resize(n);
   for (std::int64_t k = 0; k < n; ++k)
   {
-    pointOrder[k] = keyed[k].second;
+    o.pointOrder[k] = keyed[k].second;
   }
-  std::vector<std::pair<std::uint64_t, std::int64_t>>().swap(keyed);
-  // Tets: counting sort by the smallest new vertex id (stable, O(m)).
-  BigVector<std::int64_t> minId(m);
-  forRange(pf, m, [&](std::int64_t t0_, std::int64_t t1) {
-    for (std::int64_t t = t0_; t < t1; ++t)
+}
+
+// The tets of a LocalityOrder: a counting sort by the smallest new vertex id (stable, O(m)).
+void orderTets(const TetInput& in, const ParallelFor& pf, LocalityOrder& o)
+{
+  const std::int64_t n = in.n, m = in.m;
+  {
+    BigVector<std::int64_t> minId(m);
+    forRange(pf, m, [&](std::int64_t t0, std::int64_t t1) {
+      for (std::int64_t t = t0; t < t1; ++t)
+      {
+        const std::int64_t* v = in.tets + 4 * t;
+        minId[t] = std::min(std::min(o.newId[v[0]], o.newId[v[1]]), std::min(o.newId[v[2]], o.newId[v[3]]));
+      }
+    });
+    std::vector<std::int64_t> bucket(n + 1, 0);
+    o.tetOrder.resize(m);
+    for (std::int64_t t = 0; t < m; ++t)
     {
-      const std::int64_t* v = tets + 4 * t;
-      minId[t] = std::min(std::min(newId[v[0]], newId[v[1]]), std::min(newId[v[2]], newId[v[3]]));
+      ++bucket[minId[t] + 1];
     }
-  });
-  std::vector<std::int64_t> bucket(n + 1, 0);
-  BigVector<std::int64_t> tetOrder(m);
-  for (std::int64_t t = 0; t < m; ++t)
-  {
-    ++bucket[minId[t] + 1];
+    for (std::int64_t i = 0; i < n; ++i)
+    {
+      bucket[i + 1] += bucket[i];
+    }
+    for (std::int64_t t = 0; t < m; ++t)
+    {
+      o.tetOrder[bucket[minId[t]]++] = t;
+    }
   }
-  for (std::int64_t i = 0; i < n; ++i)
-  {
-    bucket[i + 1] += bucket[i];
-  }
-  for (std::int64_t t = 0; t < m; ++t)
-  {
-    tetOrder[bucket[minId[t]]++] = t;
-  }
-  BigVector<std::int64_t>().swap(minId);
-  std::vector<std::int64_t>().swap(bucket);
-  BigVector<std::int64_t> tv(4 * m);
+  o.tets.resize(4 * m);
   forRange(pf, m, [&](std::int64_t p0, std::int64_t p1) {
     for (std::int64_t p = p0; p < p1; ++p)
     {
-      const std::int64_t* v = tets + 4 * tetOrder[p];
+      const std::int64_t* v = in.tets + 4 * o.tetOrder[p];
       for (int k = 0; k < 4; ++k)
       {
-        tv[4 * p + k] = newId[v[k]];
+        o.tets[4 * p + k] = o.newId[v[k]];
       }
     }
   });
+}
+}
+
+HarmonicResult solveHarmonicField(const double* points, std::int64_t numberOfPoints,
+  const std::int64_t* tets, std::int64_t numberOfTets, const int* boundary,
+  const HarmonicParams& params)
+{
+  const TetInput in{ points, numberOfPoints, tets, numberOfTets, boundary };
+  // An empty mesh, invalid ids or coordinates: the in-order solve reports them in the caller's
+  // numbering.
+  if (in.n <= 0 || in.m <= 0 || !points || !tets || !boundary || hasInvalidValues(in, params.parallelFor))
+  {
+    return solveInOrder(in, params);
+  }
+  const auto t0 = Clock::now();
+  LocalityOrder order;
+  orderPoints(in, params.parallelFor, order);
+  orderTets(in, params.parallelFor, order);
+  std::vector<std::int64_t>().swap(order.newId);
   const double reorderSeconds = secondsSince(t0);
 
-  HarmonicResult res =
-    solveInOrder(pts.data(), n, tv.data(), m, bnd.data(), params, pointOrder.data(), tetOrder.data());
+  HarmonicResult res = solveInOrder(order.input(), params, order.pointOrder.data(), order.tetOrder.data());
   res.assemblySeconds += reorderSeconds;
   return res;
 }
