@@ -504,81 +504,178 @@ struct ShellTracer::Impl
     return direction(G, l, d);
   }
 
-  // The tracing loop, shared by trace() and levelPoints(). vis.start/step/crossing receive the
-  // path's points; step() returning false stops the trace (reason None).
+  // One curve being traced: the current tet F, the barycentrics l of the current point p in
+  // it, f(p), and the state of the slides along M0. vis.start/step/crossing receive the path's
+  // points; step() returning false stops the trace (reason None).
   template <class V>
-  Outcome run(const double start[3], const StartHint& hint, const TraceParams& prm, V& vis) const
+  struct Walk
   {
-    Outcome out;
+    const Impl& I;
+    const TraceParams& prm;
+    V& vis;
     const bool constant = prm.integrator == TracerIntegrator::ConstantPerTet;
-    const std::int64_t t0 = hintTet(start, hint, nullptr, constant);
-    if (t0 < 0)
-    {
-      vis.start(start, std::numeric_limits<double>::quiet_NaN());
-      out.reason = Termination::LeftMesh;
-      return out;
-    }
+    Outcome out;
     Frame F;
-    setFrame(F, t0);
-    double l[4];
-    const bool inside = locateWalk(start, F, l, kStartTol);
-    if (inside && hint.kind != StartHint::Kind::Vertex)
-    {
-      // A start at a mesh vertex (a seed on M0's vertices given by a tet or triangle hint):
-      // start in the incident tet into which the field points, so that the first step
-      // does not leave through a boundary face at the vertex.
-      for (int i = 0; i < 4; ++i)
-      {
-        if (l[i] > 1.0 - 1e-9)
-        {
-          const std::int64_t t = bestIncidentTet(F.v[i], &T.vertexGradient_[3 * F.v[i]], constant);
-          if (t >= 0 && t != F.tet)
-          {
-            setFrame(F, t);
-            F.bary(start, l);
-          }
-          break;
-        }
-      }
-    }
-    out.endTet = F.tet;
-    if (!inside)
-    {
-      vis.start(start, std::numeric_limits<double>::quiet_NaN());
-      out.reason = Termination::LeftMesh;
-      return out;
-    }
-    // A start point outside its tet by more than rounding (a locator's tolerance) is moved
-    // onto the tet; otherwise it is kept bit for bit (level 0 gives the seed itself).
-    double p[3] = { start[0], start[1], start[2] };
-    if (*std::min_element(l, l + 4) < -kInsideTol)
-    {
-      clampedPoint(F, l, -1, p);
-    }
-    double fp = fieldAt(F, l);
-    if (!vis.start(p, fp))
-    {
-      return out;
-    }
-    const int maxSteps = std::max(prm.maximumNumberOfSteps, 0);
-    const double stepFraction = prm.stepLength;
-    auto finishAt = [&](const double c[3], double fc, int face) {
-      out.endTet = F.tet;
-      out.endFace = face;
-      out.reason = static_cast<Termination>(T.kindOf(F.tet, face));
-      vis.step(c, fc);
-    };
-
-    // One step along the interpolated gradient (Euler or RK4) from p in F. Returns false when
-    // the curve ended (out.reason set).
+    double l[4] = { 0, 0, 0, 0 };
+    double p[3] = { 0, 0, 0 };
+    double fp = 0;
     // forced: a direction into the mesh that replaces the field's for one Euler step (set at a
     // seed whose gradient points out of the shell, and after a step that ran into M0).
     bool forcedSet = false;
     double forced[3] = { 0, 0, 0 };
     int slides = 0;
-    auto smoothStep = [&](bool rk4) -> bool {
-      F.bary(p, l);
-      const double h = stepFraction * F.meanEdge;
+    int entry = -1;    // ConstantPerTet: the local face the walk entered F through
+    int zeroMoves = 0; // ConstantPerTet: crossings in a row that did not move the point
+
+    void trace(const double start[3], const StartHint& hint)
+    {
+      if (!locateStart(start, hint))
+      {
+        return;
+      }
+      const int maxSteps = std::max(prm.maximumNumberOfSteps, 0);
+      if (maxSteps > 0 && !creaseSeedStep())
+      {
+        return;
+      }
+      for (; out.steps < maxSteps; ++out.steps)
+      {
+        bool more = true;
+        if (forcedSet)
+        {
+          entry = -1; // a slide along M0 (see smoothStep), whatever the integrator
+          more = smoothStepReported(false);
+        }
+        else if (!constant)
+        {
+          more = smoothStepReported(prm.integrator == TracerIntegrator::RK4);
+        }
+        else
+        {
+          more = constantStep();
+        }
+        if (!more)
+        {
+          return;
+        }
+      }
+      out.reason = Termination::StepLimit;
+    }
+
+    // Locate the start in its tet (F, l, p, fp) and report it; false when the trace ends there.
+    bool locateStart(const double start[3], const StartHint& hint)
+    {
+      const std::int64_t t0 = I.hintTet(start, hint, nullptr, constant);
+      bool inside = false;
+      if (t0 >= 0)
+      {
+        I.setFrame(F, t0);
+        inside = I.locateWalk(start, F, l, kStartTol);
+        if (inside && hint.kind != StartHint::Kind::Vertex)
+        {
+          startAtVertex(start);
+        }
+        out.endTet = F.tet;
+      }
+      if (!inside)
+      {
+        vis.start(start, std::numeric_limits<double>::quiet_NaN());
+        out.reason = Termination::LeftMesh;
+        return false;
+      }
+      // A start point outside its tet by more than rounding (a locator's tolerance) is moved
+      // onto the tet; otherwise it is kept bit for bit (level 0 gives the seed itself).
+      p[0] = start[0];
+      p[1] = start[1];
+      p[2] = start[2];
+      if (*std::min_element(l, l + 4) < -kInsideTol)
+      {
+        I.clampedPoint(F, l, -1, p);
+      }
+      fp = I.fieldAt(F, l);
+      return vis.start(p, fp);
+    }
+
+    // A start at a mesh vertex (a seed on M0's vertices given by a tet or triangle hint): start
+    // in the incident tet into which the field points, so that the first step does not leave
+    // through a boundary face at the vertex.
+    void startAtVertex(const double start[3])
+    {
+      for (int i = 0; i < 4; ++i)
+      {
+        if (l[i] > 1.0 - 1e-9)
+        {
+          const std::int64_t t = I.bestIncidentTet(F.v[i], &I.T.vertexGradient_[3 * F.v[i]], constant);
+          if (t >= 0 && t != F.tet)
+          {
+            I.setFrame(F, t);
+            F.bary(start, l);
+          }
+          return;
+        }
+      }
+    }
+
+    // A seed at a vertex of M0 whose gradient does not point into the start tet (at a crease of
+    // M0 the averaged vertex gradient can point out of the shell): the first step goes along the
+    // gradient projected into the start tet's cone at that vertex. False when the trace ends.
+    bool creaseSeedStep()
+    {
+      for (int i = 0; i < 4; ++i)
+      {
+        if (l[i] > 1.0 - 1e-9 && I.T.boundary_[F.v[i]] == 0)
+        {
+          const double* gv = &I.T.vertexGradient_[3 * F.v[i]];
+          const double* g0 = constant ? &I.T.cellGradient_[3 * F.tet] : gv;
+          if (!I.pointsOutOfM0(F, i, g0))
+          {
+            return true;
+          }
+          I.projectIntoCone(F, i, gv, forced);
+          forcedSet = true;
+          if (!smoothStep(false))
+          {
+            out.endTet = F.tet;
+            return false;
+          }
+          out.steps = 1;
+          return report();
+        }
+      }
+      return true;
+    }
+
+    // Record the tet of the current point and report the point; false when the visitor stops.
+    bool report()
+    {
+      out.endTet = F.tet;
+      return vis.step(p, fp);
+    }
+
+    // smoothStep and its report; false when the trace ends.
+    bool smoothStepReported(bool rk4)
+    {
+      if (!smoothStep(rk4))
+      {
+        out.endTet = F.tet;
+        return false;
+      }
+      return report();
+    }
+
+    // The curve ends at c on local face `face` of F (a boundary face).
+    void finishAt(const double c[3], double fc, int face)
+    {
+      out.endTet = F.tet;
+      out.endFace = face;
+      out.reason = static_cast<Termination>(I.T.kindOf(F.tet, face));
+      vis.step(c, fc);
+    }
+
+    // The end q of one step from p of length h (Euler or RK4; the forced direction, if set,
+    // for one Euler step). False (reason Stagnated) where the gradient vanishes.
+    bool stepTarget(bool rk4, double h, double q[3])
+    {
       double k1[3];
       const bool useForced = forcedSet;
       forcedSet = false;
@@ -586,87 +683,106 @@ struct ShellTracer::Impl
       {
         std::copy(forced, forced + 3, k1);
       }
-      else if (!direction(F, l, k1))
+      else if (!I.direction(F, l, k1))
       {
         out.reason = Termination::Stagnated;
         return false;
       }
-      double q[3];
       if (!rk4 || useForced)
       {
         for (int k = 0; k < 3; ++k)
         {
           q[k] = p[k] + h * k1[k];
         }
+        return true;
       }
-      else
+      double k2[3], k3[3], k4[3], x[3];
+      for (int k = 0; k < 3; ++k)
       {
-        double k2[3], k3[3], k4[3], x[3];
-        for (int k = 0; k < 3; ++k)
-        {
-          x[k] = p[k] + 0.5 * h * k1[k];
-        }
-        Frame G = F;
-        bool ok = stageDirection(x, G, k2);
-        for (int k = 0; k < 3; ++k)
-        {
-          x[k] = p[k] + 0.5 * h * k2[k];
-        }
-        ok = ok && stageDirection(x, G, k3);
-        for (int k = 0; k < 3; ++k)
-        {
-          x[k] = p[k] + h * k3[k];
-        }
-        ok = ok && stageDirection(x, G, k4);
-        if (!ok)
-        {
-          out.reason = Termination::Stagnated;
-          return false;
-        }
-        for (int k = 0; k < 3; ++k)
-        {
-          q[k] = p[k] + h / 6.0 * (k1[k] + 2.0 * k2[k] + 2.0 * k3[k] + k4[k]);
-        }
+        x[k] = p[k] + 0.5 * h * k1[k];
+      }
+      Frame G = F;
+      bool ok = I.stageDirection(x, G, k2);
+      for (int k = 0; k < 3; ++k)
+      {
+        x[k] = p[k] + 0.5 * h * k2[k];
+      }
+      ok = ok && I.stageDirection(x, G, k3);
+      for (int k = 0; k < 3; ++k)
+      {
+        x[k] = p[k] + h * k3[k];
+      }
+      ok = ok && I.stageDirection(x, G, k4);
+      if (!ok)
+      {
+        out.reason = Termination::Stagnated;
+        return false;
+      }
+      for (int k = 0; k < 3; ++k)
+      {
+        q[k] = p[k] + h / 6.0 * (k1[k] + 2.0 * k2[k] + 2.0 * k3[k] + k4[k]);
+      }
+      return true;
+    }
+
+    // f rises along a gradient curve, so it cannot come back to M0 (f = 0); a discrete step can,
+    // next to a crease of M0 where the interpolated gradient points out of the shell. Slide
+    // instead: continue from the crossing point c on M0 face `face` along the step's direction
+    // turned into the tet (its component along the face's inward normal made positive). True
+    // if it slid (p, fp and the forced direction set).
+    bool slideAlongM0(const double q[3], const double c[3], double fc, int face)
+    {
+      ++slides;
+      const double* nrm = F.grad[face]; // grad of the face's barycentric: points inward
+      double dir[3] = { q[0] - p[0], q[1] - p[1], q[2] - p[2] };
+      const double dn = std::sqrt(dot3(dir, dir)), nn = dot3(nrm, nrm);
+      if (!(dn > 0 && nn > 0))
+      {
+        return false;
+      }
+      const double a = (0.1 * dn * std::sqrt(nn) - dot3(nrm, dir)) / nn;
+      for (int k = 0; k < 3; ++k)
+      {
+        forced[k] = (dir[k] + a * nrm[k]);
+      }
+      const double fn = std::sqrt(dot3(forced, forced));
+      for (int k = 0; k < 3; ++k)
+      {
+        forced[k] /= fn;
+      }
+      forcedSet = true;
+      p[0] = c[0];
+      p[1] = c[1];
+      p[2] = c[2];
+      fp = fc;
+      return true;
+    }
+
+    // One step along the interpolated gradient (Euler or RK4) from p in F, its segment walked
+    // through the tets it crosses. Returns false when the curve ended (out.reason set).
+    bool smoothStep(bool rk4)
+    {
+      F.bary(p, l);
+      const double h = prm.stepLength * F.meanEdge;
+      double q[3];
+      if (!stepTarget(rk4, h, q))
+      {
+        return false;
       }
       double c[3], fc;
       int face = -1;
-      const int r = segmentWalk(p, q, F, -1, vis, c, fc, face);
-      if (r == 1 && T.kindOf(F.tet, face) == static_cast<int>(Termination::ReachedM0) && slides < kMaxSlides)
+      const int r = I.segmentWalk(p, q, F, -1, vis, c, fc, face);
+      if (r == 1 && I.T.kindOf(F.tet, face) == static_cast<int>(Termination::ReachedM0) && slides < kMaxSlides &&
+        slideAlongM0(q, c, fc, face))
       {
-        // f rises along a gradient curve, so it cannot come back to M0 (f = 0); a discrete
-        // step can, next to a crease of M0 where the interpolated gradient points out of the
-        // shell. Slide instead: continue from the crossing point along the step's direction
-        // turned into the tet (its component along the face's inward normal made positive).
-        ++slides;
-        const double* nrm = F.grad[face]; // grad of the face's barycentric: points inward
-        double dir[3] = { q[0] - p[0], q[1] - p[1], q[2] - p[2] };
-        const double dn = std::sqrt(dot3(dir, dir)), nn = dot3(nrm, nrm);
-        if (dn > 0 && nn > 0)
-        {
-          const double a = (0.1 * dn * std::sqrt(nn) - dot3(nrm, dir)) / nn;
-          for (int k = 0; k < 3; ++k)
-          {
-            forced[k] = (dir[k] + a * nrm[k]);
-          }
-          const double fn = std::sqrt(dot3(forced, forced));
-          for (int k = 0; k < 3; ++k)
-          {
-            forced[k] /= fn;
-          }
-          forcedSet = true;
-          p[0] = c[0];
-          p[1] = c[1];
-          p[2] = c[2];
-          fp = fc;
-          return true;
-        }
+        return true;
       }
       if (r == 1)
       {
         finishAt(c, fc, face);
         return false;
       }
-      if (r == 2 && !locateWalk(q, F, l, kInsideTol))
+      if (r == 2 && !I.locateWalk(q, F, l, kInsideTol))
       {
         out.reason = Termination::LeftMesh;
         out.endTet = F.tet;
@@ -677,86 +793,26 @@ struct ShellTracer::Impl
       p[0] = q[0];
       p[1] = q[1];
       p[2] = q[2];
-      fp = fieldAt(F, l);
+      fp = I.fieldAt(F, l);
       if (!(moved > 1e-12 * F.meanEdge))
       {
         out.reason = Termination::Stagnated;
         return false;
       }
       return true;
-    };
-
-    // A seed at a vertex of M0 whose gradient does not point into the start tet (at a crease
-    // of M0 the averaged vertex gradient can point out of the shell): the first step goes
-    // along the gradient projected into the start tet's cone at that vertex.
-    int entry = -1;
-    int zeroMoves = 0;
-    out.steps = 0;
-    for (int i = 0; i < 4 && maxSteps > 0; ++i)
-    {
-      if (l[i] > 1.0 - 1e-9 && T.boundary_[F.v[i]] == 0)
-      {
-        const double* gv = &T.vertexGradient_[3 * F.v[i]];
-        const double* g0 = constant ? &T.cellGradient_[3 * F.tet] : gv;
-        if (pointsOutOfM0(F, i, g0))
-        {
-          projectIntoCone(F, i, gv, forced);
-          forcedSet = true;
-          if (!smoothStep(false))
-          {
-            out.endTet = F.tet;
-            return out;
-          }
-          out.steps = 1;
-          out.endTet = F.tet;
-          if (!vis.step(p, fp))
-          {
-            return out;
-          }
-        }
-        break;
-      }
     }
-    for (; out.steps < maxSteps; ++out.steps)
-    {
-      if (forcedSet)
-      {
-        // a slide along M0 (see smoothStep), whatever the integrator
-        entry = -1;
-        if (!smoothStep(false))
-        {
-          out.endTet = F.tet;
-          return out;
-        }
-        out.endTet = F.tet;
-        if (!vis.step(p, fp))
-        {
-          return out;
-        }
-        continue;
-      }
-      if (!constant)
-      {
-        if (!smoothStep(prm.integrator == TracerIntegrator::RK4))
-        {
-          out.endTet = F.tet;
-          return out;
-        }
-        out.endTet = F.tet;
-        if (!vis.step(p, fp))
-        {
-          return out;
-        }
-        continue;
-      }
 
-      // Constant gradient per tet: follow it exactly to the exit face.
-      const double* g = &T.cellGradient_[3 * F.tet];
+    // ConstantPerTet: follow the tet's constant gradient exactly to the exit face. Where the
+    // piecewise-constant field has no transversal continuation, bridge with one Euler step of
+    // the interpolated gradient. False when the trace ends.
+    bool constantStep()
+    {
+      const double* g = &I.T.cellGradient_[3 * F.tet];
       const double gn = std::sqrt(dot3(g, g));
       if (!(gn * F.meanEdge > 1e-12))
       {
         out.reason = Termination::Stagnated;
-        return out;
+        return false;
       }
       F.bary(p, l);
       double dl[4];
@@ -765,42 +821,14 @@ struct ShellTracer::Impl
         l[i] = std::max(l[i], 0.0);
         dl[i] = dot3(F.grad[i], g);
       }
-      bool stuck = entry >= 0 && dl[entry] * F.meanEdge / gn < -1e-9;
       int best = -1;
       double sBest = std::numeric_limits<double>::infinity();
-      if (!stuck)
-      {
-        for (int i = 0; i < 4; ++i)
-        {
-          if (i != entry && dl[i] * F.meanEdge / gn < -1e-14)
-          {
-            const double s = l[i] / -dl[i];
-            if (s < sBest)
-            {
-              sBest = s;
-              best = i;
-            }
-          }
-        }
-        stuck = best < 0;
-      }
+      const bool stuck = !exitFace(dl, gn, best, sBest);
       if (stuck || zeroMoves > kMaxZeroMoves)
       {
-        // No transversal continuation of the piecewise-constant field here: bridge with
-        // one Euler step of the interpolated gradient.
         entry = -1;
         zeroMoves = 0;
-        if (!smoothStep(false))
-        {
-          out.endTet = F.tet;
-          return out;
-        }
-        out.endTet = F.tet;
-        if (!vis.step(p, fp))
-        {
-          return out;
-        }
-        continue;
+        return smoothStepReported(false);
       }
       double mu[4];
       for (int i = 0; i < 4; ++i)
@@ -808,30 +836,57 @@ struct ShellTracer::Impl
         mu[i] = l[i] + sBest * dl[i];
       }
       double c[3];
-      clampedPoint(F, mu, best, c);
-      const double fc = fieldAt(F, mu);
-      const std::int64_t n = T.neighbors_[4 * F.tet + best];
+      I.clampedPoint(F, mu, best, c);
+      const double fc = I.fieldAt(F, mu);
+      const std::int64_t n = I.T.neighbors_[4 * F.tet + best];
       if (n < 0)
       {
         finishAt(c, fc, best);
-        return out;
+        return false;
       }
       const bool moved = dist3(p, c) > 1e-12 * F.meanEdge;
       zeroMoves = moved ? 0 : zeroMoves + 1;
-      entry = entryFaceIn(F, best, n);
-      setFrame(F, n);
+      entry = I.entryFaceIn(F, best, n);
+      I.setFrame(F, n);
       p[0] = c[0];
       p[1] = c[1];
       p[2] = c[2];
       fp = fc;
       out.endTet = F.tet;
-      if (moved && !vis.step(p, fp))
-      {
-        return out;
-      }
+      return !moved || vis.step(p, fp);
     }
-    out.reason = Termination::StepLimit;
-    return out;
+
+    // The face through which the constant gradient leaves F (best) and the parameter of the
+    // exit (sBest); false if it has none, or if it runs back through the entry face.
+    bool exitFace(const double dl[4], double gn, int& best, double& sBest) const
+    {
+      if (entry >= 0 && dl[entry] * F.meanEdge / gn < -1e-9)
+      {
+        return false;
+      }
+      for (int i = 0; i < 4; ++i)
+      {
+        if (i != entry && dl[i] * F.meanEdge / gn < -1e-14)
+        {
+          const double s = l[i] / -dl[i];
+          if (s < sBest)
+          {
+            sBest = s;
+            best = i;
+          }
+        }
+      }
+      return best >= 0;
+    }
+  };
+
+  // The tracing loop, shared by trace() and levelPoints().
+  template <class V>
+  Outcome run(const double start[3], const StartHint& hint, const TraceParams& prm, V& vis) const
+  {
+    Walk<V> walk{ *this, prm, vis };
+    walk.trace(start, hint);
+    return walk.out;
   }
 };
 
@@ -933,45 +988,74 @@ struct LevelVisitor
 };
 }
 
-Result ShellTracer::build(const TracerMesh& m)
+// The steps of ShellTracer::build, in their order, on the tracer being built.
+struct ShellTracer::Builder
 {
-  Result r;
-  built_ = false;
-  if (!m.points || !m.tets || !m.field || !m.vertexGradient || m.numberOfPoints <= 0 || m.numberOfTets <= 0)
-  {
-    r.fail(Status::InvalidInput,
-      "the tracer needs points, tets, the field f and its vertex gradient (got an empty or missing array); "
-      "give a tetrahedral mesh with HarmonicField and HarmonicGradient");
-    return r;
-  }
+  ShellTracer& T;
+  const TracerMesh& m;
   const std::int64_t n = m.numberOfPoints, nt = m.numberOfTets;
-  for (std::int64_t i = 0; i < 4 * nt; ++i)
+
+  // Missing arrays, point ids out of range, non-finite values. False (r failed) on any.
+  bool checkInput(Result& r) const
   {
-    if (m.tets[i] < 0 || m.tets[i] >= n)
+    if (!m.points || !m.tets || !m.field || !m.vertexGradient || m.numberOfPoints <= 0 || m.numberOfTets <= 0)
     {
-      std::ostringstream s;
-      s << "tet " << i / 4 << " refers to point " << m.tets[i] << " outside [0, " << n
-        << "); give a valid tetrahedral mesh";
-      r.fail(Status::InvalidInput, s.str());
-      return r;
+      r.fail(Status::InvalidInput,
+        "the tracer needs points, tets, the field f and its vertex gradient (got an empty or missing array); "
+        "give a tetrahedral mesh with HarmonicField and HarmonicGradient");
+      return false;
     }
-  }
-  for (std::int64_t i = 0; i < n; ++i)
-  {
-    if (!std::isfinite(m.field[i]) || !std::isfinite(m.vertexGradient[3 * i]) ||
-      !std::isfinite(m.vertexGradient[3 * i + 1]) || !std::isfinite(m.vertexGradient[3 * i + 2]) ||
-      !std::isfinite(m.points[3 * i]) || !std::isfinite(m.points[3 * i + 1]) || !std::isfinite(m.points[3 * i + 2]))
+    for (std::int64_t i = 0; i < 4 * nt; ++i)
     {
-      std::ostringstream s;
-      s << "a coordinate, f or its gradient is not finite at point " << i << "; recompute the harmonic field";
-      r.fail(Status::InvalidInput, s.str());
-      return r;
+      if (m.tets[i] < 0 || m.tets[i] >= n)
+      {
+        std::ostringstream s;
+        s << "tet " << i / 4 << " refers to point " << m.tets[i] << " outside [0, " << n
+          << "); give a valid tetrahedral mesh";
+        r.fail(Status::InvalidInput, s.str());
+        return false;
+      }
+    }
+    for (std::int64_t i = 0; i < n; ++i)
+    {
+      const double* g = m.vertexGradient + 3 * i;
+      const double* x = m.points + 3 * i;
+      if (!std::isfinite(m.field[i]) || !std::isfinite(g[0]) || !std::isfinite(g[1]) || !std::isfinite(g[2]) ||
+        !std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
+      {
+        std::ostringstream s;
+        s << "a coordinate, f or its gradient is not finite at point " << i << "; recompute the harmonic field";
+        r.fail(Status::InvalidInput, s.str());
+        return false;
+      }
+    }
+    return true;
+  }
+
+  // The ids 0..k-1 sorted by key (ties by id), and the inverse permutation.
+  static void sortByKey(const std::vector<std::uint64_t>& keys, std::vector<std::int64_t>& toExternal,
+    std::vector<std::int64_t>& toInternal)
+  {
+    const std::int64_t k = static_cast<std::int64_t>(keys.size());
+    toExternal.resize(k);
+    for (std::int64_t i = 0; i < k; ++i)
+    {
+      toExternal[i] = i;
+    }
+    std::sort(toExternal.begin(), toExternal.end(),
+      [&](std::int64_t a, std::int64_t b) { return keys[a] != keys[b] ? keys[a] < keys[b] : a < b; });
+    toInternal.resize(k);
+    for (std::int64_t i = 0; i < k; ++i)
+    {
+      toInternal[toExternal[i]] = i;
     }
   }
 
-  // Internally points and tets are renumbered along a Morton curve, so that the tets and
-  // vertices a curve visits one after another sit close in memory (a walk is bound by cache
-  // misses). The public API speaks the caller's ids; the maps convert at its boundary.
+  // Internally points (by position) and tets (by centroid) are renumbered along a Morton curve,
+  // so that the tets and vertices a curve visits one after another sit close in memory (a walk
+  // is bound by cache misses). The public API speaks the caller's ids; the maps convert at its
+  // boundary.
+  void renumber()
   {
     const MortonFrame frame(m.points, n);
     std::vector<std::uint64_t> keys(n);
@@ -979,18 +1063,7 @@ Result ShellTracer::build(const TracerMesh& m)
     {
       keys[i] = frame.key(&m.points[3 * i]);
     }
-    vertexToExternal_.resize(n);
-    for (std::int64_t i = 0; i < n; ++i)
-    {
-      vertexToExternal_[i] = i;
-    }
-    std::sort(vertexToExternal_.begin(), vertexToExternal_.end(),
-      [&](std::int64_t a, std::int64_t b) { return keys[a] != keys[b] ? keys[a] < keys[b] : a < b; });
-    vertexToInternal_.resize(n);
-    for (std::int64_t i = 0; i < n; ++i)
-    {
-      vertexToInternal_[vertexToExternal_[i]] = i;
-    }
+    sortByKey(keys, T.vertexToExternal_, T.vertexToInternal_);
     keys.resize(nt);
     for (std::int64_t t = 0; t < nt; ++t)
     {
@@ -1004,203 +1077,209 @@ Result ShellTracer::build(const TracerMesh& m)
       }
       keys[t] = frame.key(c);
     }
-    tetToExternal_.resize(nt);
+    sortByKey(keys, T.tetToExternal_, T.tetToInternal_);
+  }
+
+  // The points, f, the vertex gradients and the tets in the internal numbering; the per-vertex
+  // block of what a step reads, and the mean edge length of every tet.
+  void copyRenumbered()
+  {
+    T.points_.resize(3 * n);
+    T.field_.resize(n);
+    T.vertexGradient_.resize(3 * n);
+    for (std::int64_t i = 0; i < n; ++i)
+    {
+      const std::int64_t e = T.vertexToExternal_[i];
+      std::copy(m.points + 3 * e, m.points + 3 * e + 3, &T.points_[3 * i]);
+      std::copy(m.vertexGradient + 3 * e, m.vertexGradient + 3 * e + 3, &T.vertexGradient_[3 * i]);
+      T.field_[i] = m.field[e];
+    }
+    T.tets_.resize(4 * nt);
     for (std::int64_t t = 0; t < nt; ++t)
     {
-      tetToExternal_[t] = t;
+      const std::int64_t e = T.tetToExternal_[t];
+      for (int j = 0; j < 4; ++j)
+      {
+        T.tets_[4 * t + j] = T.vertexToInternal_[m.tets[4 * e + j]];
+      }
     }
-    std::sort(tetToExternal_.begin(), tetToExternal_.end(),
-      [&](std::int64_t a, std::int64_t b) { return keys[a] != keys[b] ? keys[a] < keys[b] : a < b; });
-    tetToInternal_.resize(nt);
+    T.vertexData_.assign(8 * n, 0.0);
+    for (std::int64_t i = 0; i < n; ++i)
+    {
+      std::copy(&T.points_[3 * i], &T.points_[3 * i] + 3, &T.vertexData_[8 * i]);
+      std::copy(&T.vertexGradient_[3 * i], &T.vertexGradient_[3 * i] + 3, &T.vertexData_[8 * i + 3]);
+      T.vertexData_[8 * i + 6] = T.field_[i];
+    }
+    T.tetMeanEdge_.assign(nt, 0.0f);
     for (std::int64_t t = 0; t < nt; ++t)
     {
-      tetToInternal_[tetToExternal_[t]] = t;
-    }
-  }
-  points_.resize(3 * n);
-  field_.resize(n);
-  vertexGradient_.resize(3 * n);
-  for (std::int64_t i = 0; i < n; ++i)
-  {
-    const std::int64_t e = vertexToExternal_[i];
-    std::copy(m.points + 3 * e, m.points + 3 * e + 3, &points_[3 * i]);
-    std::copy(m.vertexGradient + 3 * e, m.vertexGradient + 3 * e + 3, &vertexGradient_[3 * i]);
-    field_[i] = m.field[e];
-  }
-  tets_.resize(4 * nt);
-  for (std::int64_t t = 0; t < nt; ++t)
-  {
-    const std::int64_t e = tetToExternal_[t];
-    for (int j = 0; j < 4; ++j)
-    {
-      tets_[4 * t + j] = vertexToInternal_[m.tets[4 * e + j]];
+      double sum = 0;
+      for (int i = 0; i < 4; ++i)
+      {
+        for (int j = i + 1; j < 4; ++j)
+        {
+          sum += dist3(&T.points_[3 * T.tets_[4 * t + i]], &T.points_[3 * T.tets_[4 * t + j]]);
+        }
+      }
+      T.tetMeanEdge_[t] = static_cast<float>(sum / 6.0);
     }
   }
 
-  vertexData_.assign(8 * n, 0.0);
-  for (std::int64_t i = 0; i < n; ++i)
+  // The per-tet gradients (the caller's, or the P1 gradient of f); returns the number of
+  // degenerate tets, which would make the barycentric walk divide by zero.
+  std::int64_t cellGradients()
   {
-    std::copy(&points_[3 * i], &points_[3 * i] + 3, &vertexData_[8 * i]);
-    std::copy(&vertexGradient_[3 * i], &vertexGradient_[3 * i] + 3, &vertexData_[8 * i + 3]);
-    vertexData_[8 * i + 6] = field_[i];
-  }
-  tetMeanEdge_.assign(nt, 0.0f);
-  for (std::int64_t t = 0; t < nt; ++t)
-  {
-    double sum = 0;
-    for (int i = 0; i < 4; ++i)
+    Impl impl{ T };
+    std::int64_t degenerate = 0;
+    T.cellGradient_.assign(3 * nt, 0.0);
+    for (std::int64_t t = 0; t < nt; ++t)
     {
-      for (int j = i + 1; j < 4; ++j)
+      double c[3][3];
+      const std::int64_t* v = &T.tets_[4 * t];
+      for (int i = 0; i < 3; ++i)
       {
-        sum += dist3(&points_[3 * tets_[4 * t + i]], &points_[3 * tets_[4 * t + j]]);
+        for (int k = 0; k < 3; ++k)
+        {
+          c[i][k] = T.points_[3 * v[i] + k] - T.points_[3 * v[3] + k];
+        }
       }
-    }
-    tetMeanEdge_[t] = static_cast<float>(sum / 6.0);
-  }
-
-  // Degenerate tets would make the barycentric walk divide by zero.
-  Impl impl{ *this };
-  std::int64_t degenerate = 0;
-  cellGradient_.assign(3 * nt, 0.0);
-  for (std::int64_t t = 0; t < nt; ++t)
-  {
-    Frame F;
-    F.tet = t;
-    double c[3][3];
-    const std::int64_t* v = &tets_[4 * t];
-    for (int i = 0; i < 3; ++i)
-    {
-      for (int k = 0; k < 3; ++k)
+      double cx[3];
+      cross3(c[1], c[2], cx);
+      const double det = dot3(c[0], cx);
+      const double scale = std::max({ dot3(c[0], c[0]), dot3(c[1], c[1]), dot3(c[2], c[2]) });
+      if (!(std::abs(det) > 1e-14 * scale * std::sqrt(scale)))
       {
-        c[i][k] = points_[3 * v[i] + k] - points_[3 * v[3] + k];
+        ++degenerate;
+        continue;
       }
-    }
-    double cx[3];
-    cross3(c[1], c[2], cx);
-    const double det = dot3(c[0], cx);
-    const double scale = std::max({ dot3(c[0], c[0]), dot3(c[1], c[1]), dot3(c[2], c[2]) });
-    if (!(std::abs(det) > 1e-14 * scale * std::sqrt(scale)))
-    {
-      ++degenerate;
-      continue;
-    }
-    if (m.cellGradient)
-    {
-      const std::int64_t e = tetToExternal_[t];
-      std::copy(m.cellGradient + 3 * e, m.cellGradient + 3 * e + 3, &cellGradient_[3 * t]);
-    }
-    else
-    {
+      if (m.cellGradient)
+      {
+        const std::int64_t e = T.tetToExternal_[t];
+        std::copy(m.cellGradient + 3 * e, m.cellGradient + 3 * e + 3, &T.cellGradient_[3 * t]);
+        continue;
+      }
+      Frame F;
       impl.setFrame(F, t);
       for (int i = 0; i < 4; ++i)
       {
         for (int k = 0; k < 3; ++k)
         {
-          cellGradient_[3 * t + k] += field_[v[i]] * F.grad[i][k];
+          T.cellGradient_[3 * t + k] += T.field_[v[i]] * F.grad[i][k];
         }
       }
     }
-  }
-  if (degenerate)
-  {
-    std::ostringstream s;
-    s << degenerate << " of the " << nt << " tets have (nearly) zero volume; remesh (ShellTetMesh) so that every "
-      << "tet has positive volume";
-    r.fail(Status::InvalidInput, s.str());
-    return r;
+    return degenerate;
   }
 
-  boundary_.assign(n, -1);
-  for (std::int64_t i = 0; i < n; ++i)
+  // ShellBoundary per point: the caller's (0, 1, else -1), or f <= 1e-9 / f >= 1 - 1e-9.
+  void classifyBoundary()
   {
-    if (m.boundary)
+    T.boundary_.assign(n, -1);
+    for (std::int64_t i = 0; i < n; ++i)
     {
-      const int b = m.boundary[vertexToExternal_[i]];
-      boundary_[i] = static_cast<signed char>(b == 0 ? 0 : (b == 1 ? 1 : -1));
-    }
-    else
-    {
-      boundary_[i] = static_cast<signed char>(field_[i] <= 1e-9 ? 0 : (field_[i] >= 1.0 - 1e-9 ? 1 : -1));
+      if (m.boundary)
+      {
+        const int b = m.boundary[T.vertexToExternal_[i]];
+        T.boundary_[i] = static_cast<signed char>(b == 0 ? 0 : (b == 1 ? 1 : -1));
+      }
+      else
+      {
+        T.boundary_[i] = static_cast<signed char>(T.field_[i] <= 1e-9 ? 0 : (T.field_[i] >= 1.0 - 1e-9 ? 1 : -1));
+      }
     }
   }
 
-  // Vertex -> tet incidence (CSR).
-  vertexTetOffsets_.assign(n + 1, 0);
-  for (std::int64_t i = 0; i < 4 * nt; ++i)
+  // Vertex -> tet incidence (compressed rows).
+  void vertexTetIncidence()
   {
-    ++vertexTetOffsets_[tets_[i] + 1];
-  }
-  for (std::int64_t i = 0; i < n; ++i)
-  {
-    vertexTetOffsets_[i + 1] += vertexTetOffsets_[i];
-  }
-  vertexTets_.assign(4 * nt, -1);
-  {
-    std::vector<std::int64_t> fill(vertexTetOffsets_.begin(), vertexTetOffsets_.end() - 1);
+    T.vertexTetOffsets_.assign(n + 1, 0);
+    for (std::int64_t i = 0; i < 4 * nt; ++i)
+    {
+      ++T.vertexTetOffsets_[T.tets_[i] + 1];
+    }
+    for (std::int64_t i = 0; i < n; ++i)
+    {
+      T.vertexTetOffsets_[i + 1] += T.vertexTetOffsets_[i];
+    }
+    T.vertexTets_.assign(4 * nt, -1);
+    std::vector<std::int64_t> fill(T.vertexTetOffsets_.begin(), T.vertexTetOffsets_.end() - 1);
     for (std::int64_t t = 0; t < nt; ++t)
     {
       for (int i = 0; i < 4; ++i)
       {
-        vertexTets_[fill[tets_[4 * t + i]]++] = t;
+        T.vertexTets_[fill[T.tets_[4 * t + i]]++] = t;
       }
     }
   }
 
-  // Face adjacency: bucket every tet face by its smallest vertex id, sort each (small)
-  // bucket by the other two ids and pair equal neighbours. O(m) with small sorts.
-  neighbors_.assign(4 * nt, -1);
-  std::int64_t nonManifold = 0;
+  struct FaceEntry
   {
-    struct FaceEntry
+    std::int64_t b, c, tf; // the two larger vertex ids, 4 * tet + local face
+  };
+
+  // The vertex ids of local face i of tet t, sorted.
+  void sortedFace(std::int64_t t, int i, std::int64_t f[3]) const
+  {
+    for (int j = 0, k = 0; j < 4; ++j)
     {
-      std::int64_t b, c, tf; // the two larger vertex ids, 4 * tet + local face
-    };
-    std::vector<std::int64_t> bucketOffsets(n + 1, 0);
-    auto sortedFace = [&](std::int64_t t, int i, std::int64_t f[3]) {
-      for (int j = 0, k = 0; j < 4; ++j)
+      if (j != i)
       {
-        if (j != i)
-        {
-          f[k++] = tets_[4 * t + j];
-        }
+        f[k++] = T.tets_[4 * t + j];
       }
-      if (f[0] > f[1])
-        std::swap(f[0], f[1]);
-      if (f[1] > f[2])
-        std::swap(f[1], f[2]);
-      if (f[0] > f[1])
-        std::swap(f[0], f[1]);
-    };
+    }
+    if (f[0] > f[1])
+      std::swap(f[0], f[1]);
+    if (f[1] > f[2])
+      std::swap(f[1], f[2]);
+    if (f[0] > f[1])
+      std::swap(f[0], f[1]);
+  }
+
+  // Every tet face in the bucket of its smallest vertex id (bucket a: faces[offsets[a] ..
+  // offsets[a + 1]), in tet order).
+  void bucketFaces(std::vector<std::int64_t>& offsets, std::vector<FaceEntry>& faces) const
+  {
+    offsets.assign(n + 1, 0);
     for (std::int64_t t = 0; t < nt; ++t)
     {
       for (int i = 0; i < 4; ++i)
       {
         std::int64_t f[3];
         sortedFace(t, i, f);
-        ++bucketOffsets[f[0] + 1];
+        ++offsets[f[0] + 1];
       }
     }
     for (std::int64_t i = 0; i < n; ++i)
     {
-      bucketOffsets[i + 1] += bucketOffsets[i];
+      offsets[i + 1] += offsets[i];
     }
-    std::vector<FaceEntry> faces(4 * nt);
+    faces.resize(4 * nt);
+    std::vector<std::int64_t> fill(offsets.begin(), offsets.end() - 1);
+    for (std::int64_t t = 0; t < nt; ++t)
     {
-      std::vector<std::int64_t> fill(bucketOffsets.begin(), bucketOffsets.end() - 1);
-      for (std::int64_t t = 0; t < nt; ++t)
+      for (int i = 0; i < 4; ++i)
       {
-        for (int i = 0; i < 4; ++i)
-        {
-          std::int64_t f[3];
-          sortedFace(t, i, f);
-          faces[fill[f[0]]++] = { f[1], f[2], 4 * t + i };
-        }
+        std::int64_t f[3];
+        sortedFace(t, i, f);
+        faces[fill[f[0]]++] = { f[1], f[2], 4 * t + i };
       }
     }
+  }
+
+  // Face adjacency: bucket every tet face by its smallest vertex id, sort each (small) bucket
+  // by the other two ids and pair equal neighbours. O(m) with small sorts. Returns the number
+  // of triangles shared by more than two tets.
+  std::int64_t faceAdjacency()
+  {
+    T.neighbors_.assign(4 * nt, -1);
+    std::vector<std::int64_t> offsets;
+    std::vector<FaceEntry> faces;
+    bucketFaces(offsets, faces);
+    std::int64_t nonManifold = 0;
     for (std::int64_t a = 0; a < n; ++a)
     {
-      FaceEntry* first = faces.data() + bucketOffsets[a];
-      FaceEntry* last = faces.data() + bucketOffsets[a + 1];
+      FaceEntry* first = faces.data() + offsets[a];
+      FaceEntry* last = faces.data() + offsets[a + 1];
       std::sort(first, last, [](const FaceEntry& x, const FaceEntry& y) {
         return x.b != y.b ? x.b < y.b : (x.c != y.c ? x.c < y.c : x.tf < y.tf);
       });
@@ -1213,8 +1292,8 @@ Result ShellTracer::build(const TracerMesh& m)
         }
         if (g - e == 2)
         {
-          neighbors_[e->tf] = e[1].tf / 4;
-          neighbors_[e[1].tf] = e->tf / 4;
+          T.neighbors_[e->tf] = e[1].tf / 4;
+          T.neighbors_[e[1].tf] = e->tf / 4;
         }
         else if (g - e > 2)
         {
@@ -1223,23 +1302,53 @@ Result ShellTracer::build(const TracerMesh& m)
         e = g;
       }
     }
+    return nonManifold;
   }
-  if (nonManifold)
+
+  // The number of boundary faces of each kind.
+  void countBoundaryFaces()
+  {
+    std::fill(T.boundaryFaceCounts_, T.boundaryFaceCounts_ + 4, 0);
+    for (std::int64_t t = 0; t < nt; ++t)
+    {
+      for (int i = 0; i < 4; ++i)
+      {
+        ++T.boundaryFaceCounts_[T.kindOf(t, i)];
+      }
+    }
+    T.boundaryFaceCounts_[0] = 0;
+  }
+};
+
+Result ShellTracer::build(const TracerMesh& m)
+{
+  Result r;
+  built_ = false;
+  Builder b{ *this, m };
+  if (!b.checkInput(r))
+  {
+    return r;
+  }
+  b.renumber();
+  b.copyRenumbered();
+  if (const std::int64_t degenerate = b.cellGradients())
+  {
+    std::ostringstream s;
+    s << degenerate << " of the " << b.nt << " tets have (nearly) zero volume; remesh (ShellTetMesh) so that every "
+      << "tet has positive volume";
+    r.fail(Status::InvalidInput, s.str());
+    return r;
+  }
+  b.classifyBoundary();
+  b.vertexTetIncidence();
+  if (const std::int64_t nonManifold = b.faceAdjacency())
   {
     std::ostringstream s;
     s << nonManifold << " triangles are shared by more than two tets; give a conforming tetrahedral mesh";
     r.fail(Status::InvalidInput, s.str());
     return r;
   }
-  std::fill(boundaryFaceCounts_, boundaryFaceCounts_ + 4, 0);
-  for (std::int64_t t = 0; t < nt; ++t)
-  {
-    for (int i = 0; i < 4; ++i)
-    {
-      ++boundaryFaceCounts_[kindOf(t, i)];
-    }
-  }
-  boundaryFaceCounts_[0] = 0;
+  b.countBoundaryFaces();
   built_ = true;
   return r;
 }

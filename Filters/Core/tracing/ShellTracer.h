@@ -190,6 +190,7 @@ public:
   struct Impl; // the walker (private)
 
 private:
+  struct Builder; // the steps of build()
   int kindOf(std::int64_t internalTet, int i) const;
   StartHint toInternal(const StartHint& hint) const;
 
