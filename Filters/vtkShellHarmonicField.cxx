@@ -29,6 +29,7 @@
 #include <cstdint>
 #include <map>
 #include <sstream>
+#include <string>
 #include <vector>
 
 vtkStandardNewMacro(vtkShellHarmonicField);
@@ -46,33 +47,17 @@ vtkSmartPointer<vtkDataArray> makeArray(
   return a;
 }
 
-}
-
-int vtkShellHarmonicField::FillInputPortInformation(int, vtkInformation* info)
+// The input's problem, as the error message; empty if it is a tet mesh with ShellBoundary.
+std::string inputProblem(vtkDataSet* input)
 {
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
-  return 1;
-}
-
-int vtkShellHarmonicField::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
-{
-  // Phase 1: fetch and validate the input.
-  vtkDataSet* input = vtkDataSet::GetData(inputVector[0], 0);
-  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
-  if (!input || !output)
-  {
-    vtkErrorMacro("No input dataset: connect a tetrahedral mesh of the shell (ShellTetMesh).");
-    return 0;
-  }
   const vtkIdType nPoints = input->GetNumberOfPoints();
   const vtkIdType nCells = input->GetNumberOfCells();
+  std::ostringstream msg;
   if (nPoints == 0 || nCells == 0)
   {
-    vtkErrorMacro("The input is empty (" << nPoints << " points, " << nCells
-                                         << " cells): connect a tetrahedral mesh of the shell "
-                                            "(ShellTetMesh).");
-    return 0;
+    msg << "The input is empty (" << nPoints << " points, " << nCells
+        << " cells): connect a tetrahedral mesh of the shell (ShellTetMesh).";
+    return msg.str();
   }
   std::map<int, vtkIdType> otherTypes;
   for (vtkIdType c = 0; c < nCells; ++c)
@@ -92,44 +77,51 @@ int vtkShellHarmonicField::RequestData(
       os << (bad ? ", " : "") << kv.second << " " << vtkCellTypes::GetClassNameFromTypeId(kv.first);
       bad += kv.second;
     }
-    vtkErrorMacro("The input must contain only tetrahedra (VTK_TETRA), but " << bad << " of "
-                                                                               << nCells
-                                                                               << " cells are not: "
-                                                                               << os.str()
-                                                                               << ". Tetrahedralize it first "
-                                                                                  "(ShellTetMesh or Tetrahedralize).");
-    return 0;
+    msg << "The input must contain only tetrahedra (VTK_TETRA), but " << bad << " of " << nCells
+        << " cells are not: " << os.str() << ". Tetrahedralize it first (ShellTetMesh or Tetrahedralize).";
+    return msg.str();
   }
   vtkDataArray* boundaryArray = input->GetPointData()->GetArray("ShellBoundary");
   if (!boundaryArray)
   {
-    vtkErrorMacro("The input has no point array ShellBoundary (0 on M0, 1 on M1, -1 inside): "
-                  "use ShellTetMesh's output, or add that array to the points.");
-    return 0;
+    return "The input has no point array ShellBoundary (0 on M0, 1 on M1, -1 inside): use ShellTetMesh's "
+           "output, or add that array to the points.";
   }
-  if (boundaryArray->GetNumberOfComponents() != 1 ||
-    boundaryArray->GetNumberOfTuples() != nPoints)
+  if (boundaryArray->GetNumberOfComponents() != 1 || boundaryArray->GetNumberOfTuples() != nPoints)
   {
-    vtkErrorMacro("The point array ShellBoundary must have 1 component and one value per point, "
-                  "but has "
-      << boundaryArray->GetNumberOfComponents() << " components and "
-      << boundaryArray->GetNumberOfTuples() << " tuples for " << nPoints << " points.");
-    return 0;
+    msg << "The point array ShellBoundary must have 1 component and one value per point, but has "
+        << boundaryArray->GetNumberOfComponents() << " components and " << boundaryArray->GetNumberOfTuples()
+        << " tuples for " << nPoints << " points.";
+    return msg.str();
   }
-  this->UpdateProgress(0.05);
+  return std::string();
+}
 
-  // Phase 2: convert to Core.
-  std::vector<double> xyz(3 * static_cast<std::size_t>(nPoints));
-  std::vector<int> boundary(nPoints);
+// The input as Core's flat arrays.
+struct CoreMesh
+{
+  std::vector<double> xyz;         // 3 per point
+  std::vector<int> boundary;       // ShellBoundary per point (non-finite: -1)
+  std::vector<std::int64_t> tets;  // 4 per tet
+};
+
+CoreMesh toCore(vtkDataSet* input)
+{
+  const vtkIdType nPoints = input->GetNumberOfPoints();
+  const vtkIdType nCells = input->GetNumberOfCells();
+  vtkDataArray* boundaryArray = input->GetPointData()->GetArray("ShellBoundary");
+  CoreMesh mesh;
+  mesh.xyz.resize(3 * static_cast<std::size_t>(nPoints));
+  mesh.boundary.resize(nPoints);
   vtkSMPTools::For(0, nPoints, [&](vtkIdType b, vtkIdType e) {
     for (vtkIdType i = b; i < e; ++i)
     {
-      input->GetPoint(i, &xyz[3 * i]);
+      input->GetPoint(i, &mesh.xyz[3 * i]);
       const double v = boundaryArray->GetComponent(i, 0);
-      boundary[i] = std::isfinite(v) ? static_cast<int>(std::lround(v)) : -1;
+      mesh.boundary[i] = std::isfinite(v) ? static_cast<int>(std::lround(v)) : -1;
     }
   });
-  std::vector<std::int64_t> tets(4 * static_cast<std::size_t>(nCells));
+  mesh.tets.resize(4 * static_cast<std::size_t>(nCells));
   if (auto* ug = vtkUnstructuredGrid::SafeDownCast(input))
   {
     // vtkUnstructuredGrid::GetCellPoints(id, npts, pts, ids) is thread-safe with its own list.
@@ -140,84 +132,57 @@ int vtkShellHarmonicField::RequestData(
         vtkIdType npts = 0;
         const vtkIdType* pts = nullptr;
         ug->GetCellPoints(c, npts, pts, scratch);
-        for (int k = 0; k < 4; ++k)
-        {
-          tets[4 * c + k] = pts[k];
-        }
+        std::copy(pts, pts + 4, &mesh.tets[4 * c]);
       }
     });
+    return mesh;
   }
-  else
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < nCells; ++c)
   {
-    vtkNew<vtkIdList> ids;
-    for (vtkIdType c = 0; c < nCells; ++c)
+    input->GetCellPoints(c, ids);
+    for (int k = 0; k < 4; ++k)
     {
-      input->GetCellPoints(c, ids);
-      for (int k = 0; k < 4; ++k)
-      {
-        tets[4 * c + k] = ids->GetId(k);
-      }
+      mesh.tets[4 * c + k] = ids->GetId(k);
     }
   }
-  this->UpdateProgress(0.1);
+  return mesh;
+}
 
-  // Phase 3: assemble and solve (Core), threaded through vtkSMPTools.
-  hexshell::HarmonicParams params;
-  params.tolerance = this->Tolerance;
-  params.solver = static_cast<hexshell::HarmonicSolverType>(this->Solver);
-  params.warmStart = this->WarmStart;
-  params.enforceMaximumPrinciple = this->EnforceMaximumPrinciple;
-  params.parallelFor = [](std::int64_t n, const hexshell::RangeBody& body) {
-    vtkSMPTools::For(0, static_cast<vtkIdType>(n),
-      [&body](vtkIdType b, vtkIdType e) { body(static_cast<std::int64_t>(b), e); });
-  };
-  hexshell::HarmonicResult res =
-    hexshell::solveHarmonicField(xyz.data(), nPoints, tets.data(), nCells, boundary.data(), params);
-  if (res.status == hexshell::Status::InvalidInput || res.status == hexshell::Status::Failed)
-  {
-    vtkErrorMacro("Cannot compute the harmonic field: " << res.message << ".");
-    return 0;
-  }
-  if (res.status == hexshell::Status::NotConverged)
-  {
-    vtkWarningMacro("The harmonic field is not converged: " << res.message << ".");
-  }
-  if (res.unusedPoints > 0)
-  {
-    vtkWarningMacro(<< res.unusedPoints << " points are used by no tet: they get f = 0.");
-  }
-  vtkDebugMacro("harmonic field: " << res.numberOfUnknowns << " unknowns, assembly "
-                                   << res.assemblySeconds << " s, solve " << res.solveSeconds
-                                   << " s, " << res.iterations << " iterations");
-  this->UpdateProgress(0.9);
-
-  // Phase 4: the output is the input plus the new arrays.
+// The output's mesh: the input's (shallow copy), or an unstructured grid of its tets.
+void copyMesh(vtkDataSet* input, const CoreMesh& mesh, vtkUnstructuredGrid* output)
+{
   if (auto* ug = vtkUnstructuredGrid::SafeDownCast(input))
   {
     output->ShallowCopy(ug);
+    return;
   }
-  else
+  const vtkIdType nPoints = input->GetNumberOfPoints();
+  const vtkIdType nCells = input->GetNumberOfCells();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(nPoints);
+  for (vtkIdType i = 0; i < nPoints; ++i)
   {
-    vtkNew<vtkPoints> points;
-    points->SetDataTypeToDouble();
-    points->SetNumberOfPoints(nPoints);
-    for (vtkIdType i = 0; i < nPoints; ++i)
-    {
-      points->SetPoint(i, &xyz[3 * i]);
-    }
-    output->SetPoints(points);
-    output->Allocate(nCells);
-    for (vtkIdType c = 0; c < nCells; ++c)
-    {
-      const vtkIdType ids[4] = { static_cast<vtkIdType>(tets[4 * c]),
-        static_cast<vtkIdType>(tets[4 * c + 1]), static_cast<vtkIdType>(tets[4 * c + 2]),
-        static_cast<vtkIdType>(tets[4 * c + 3]) };
-      output->InsertNextCell(VTK_TETRA, 4, ids);
-    }
-    output->GetPointData()->PassData(input->GetPointData());
-    output->GetCellData()->PassData(input->GetCellData());
-    output->GetFieldData()->PassData(input->GetFieldData());
+    points->SetPoint(i, &mesh.xyz[3 * i]);
   }
+  output->SetPoints(points);
+  output->Allocate(nCells);
+  for (vtkIdType c = 0; c < nCells; ++c)
+  {
+    const vtkIdType ids[4] = { static_cast<vtkIdType>(mesh.tets[4 * c]),
+      static_cast<vtkIdType>(mesh.tets[4 * c + 1]), static_cast<vtkIdType>(mesh.tets[4 * c + 2]),
+      static_cast<vtkIdType>(mesh.tets[4 * c + 3]) };
+    output->InsertNextCell(VTK_TETRA, 4, ids);
+  }
+  output->GetPointData()->PassData(input->GetPointData());
+  output->GetCellData()->PassData(input->GetCellData());
+  output->GetFieldData()->PassData(input->GetFieldData());
+}
+
+// The field, the gradients and the solver's report on the output.
+void attachResults(const hexshell::HarmonicResult& res, vtkDataSet* input, vtkUnstructuredGrid* output)
+{
   output->GetPointData()->AddArray(makeArray("HarmonicField", 1, res.field));
   output->GetPointData()->SetActiveScalars("HarmonicField");
   output->GetPointData()->AddArray(makeArray("HarmonicGradient", 3, res.pointGradient));
@@ -241,6 +206,72 @@ int vtkShellHarmonicField::RequestData(
   hexshell::setFieldInt(fd, "InteriorExtrema", static_cast<int>(res.interiorExtrema));
   hexshell::setFieldInt(fd, "ClippedCouplings", static_cast<int>(res.clippedEdges));
   output->SetFieldData(fd);
+}
+}
+
+int vtkShellHarmonicField::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
+  return 1;
+}
+
+int vtkShellHarmonicField::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // Phase 1: fetch and validate the input.
+  vtkDataSet* input = vtkDataSet::GetData(inputVector[0], 0);
+  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
+  if (!input || !output)
+  {
+    vtkErrorMacro("No input dataset: connect a tetrahedral mesh of the shell (ShellTetMesh).");
+    return 0;
+  }
+  const std::string problem = inputProblem(input);
+  if (!problem.empty())
+  {
+    vtkErrorMacro(<< problem);
+    return 0;
+  }
+  this->SetProgressText("Step 3 (ShellHarmonicField): assembling and solving");
+  this->UpdateProgress(0.05);
+
+  // Phase 2: convert to Core.
+  const CoreMesh mesh = toCore(input);
+  this->UpdateProgress(0.1);
+
+  // Phase 3: assemble and solve (Core), threaded through vtkSMPTools.
+  hexshell::HarmonicParams params;
+  params.tolerance = this->Tolerance;
+  params.solver = static_cast<hexshell::HarmonicSolverType>(this->Solver);
+  params.warmStart = this->WarmStart;
+  params.enforceMaximumPrinciple = this->EnforceMaximumPrinciple;
+  params.parallelFor = [](std::int64_t n, const hexshell::RangeBody& body) {
+    vtkSMPTools::For(0, static_cast<vtkIdType>(n),
+      [&body](vtkIdType b, vtkIdType e) { body(static_cast<std::int64_t>(b), e); });
+  };
+  const hexshell::HarmonicResult res = hexshell::solveHarmonicField(mesh.xyz.data(), input->GetNumberOfPoints(),
+    mesh.tets.data(), input->GetNumberOfCells(), mesh.boundary.data(), params);
+  if (res.status == hexshell::Status::InvalidInput || res.status == hexshell::Status::Failed)
+  {
+    vtkErrorMacro("Cannot compute the harmonic field: " << res.message << ".");
+    return 0;
+  }
+  if (res.status == hexshell::Status::NotConverged)
+  {
+    vtkWarningMacro("The harmonic field is not converged: " << res.message << ".");
+  }
+  if (res.unusedPoints > 0)
+  {
+    vtkWarningMacro(<< res.unusedPoints << " points are used by no tet: they get f = 0.");
+  }
+  vtkDebugMacro("harmonic field: " << res.numberOfUnknowns << " unknowns, assembly "
+                                   << res.assemblySeconds << " s, solve " << res.solveSeconds
+                                   << " s, " << res.iterations << " iterations");
+  this->UpdateProgress(0.9);
+
+  // Phase 4: the output is the input plus the new arrays.
+  copyMesh(input, mesh, output);
+  attachResults(res, input, output);
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -23,6 +23,15 @@ using namespace hexshell_test;
 
 namespace
 {
+// The parameters these checks' bounds were set with: step 0.5 (TraceParams' default is 0.2).
+TraceParams halfStep(int integrator = static_cast<int>(TracerIntegrator::RK4))
+{
+  TraceParams prm;
+  prm.integrator = static_cast<TracerIntegrator>(integrator);
+  prm.stepLength = 0.5;
+  return prm;
+}
+
 // P1 value of f at p (located from the hint tet).
 double p1Field(const ShellTracer& tr, const SphereShell& s, const double p[3], std::int64_t hintTet, bool& inside)
 {
@@ -113,8 +122,7 @@ bool creaseSeeds()
   const std::int64_t w = v + (n + 1); // (0, 0.75, 0.5), the next M0 vertex
   for (int integrator = 0; integrator < 3; ++integrator)
   {
-    TraceParams prm;
-    prm.integrator = static_cast<TracerIntegrator>(integrator);
+    const TraceParams prm = halfStep(integrator);
     const std::string tag = "crease seed, integrator " + std::to_string(integrator) + ": ";
     const TracedCurve a = tr.trace(&pts[3 * v], StartHint::vertex(v), prm);
     const TracedCurve b = tr.trace(&pts[3 * v], StartHint::tet(incident), prm);
@@ -186,8 +194,7 @@ int TestCoreShellTracer(int, char*[])
   double maxAngle[3] = { 0, 0, 0 };
   for (int integ = 0; integ < 3; ++integ)
   {
-    TraceParams prm;
-    prm.integrator = static_cast<TracerIntegrator>(integ);
+    const TraceParams prm = halfStep(integ);
     int reached = 0;
     double worstOnFace = 0, worstRadius = 0;
     for (int k = 0; k < nSeeds; ++k)
@@ -254,8 +261,7 @@ int TestCoreShellTracer(int, char*[])
     int bad = 0;
     for (int integ = 0; integ < 3; ++integ)
     {
-      TraceParams prm;
-      prm.integrator = static_cast<TracerIntegrator>(integ);
+      const TraceParams prm = halfStep(integ);
       for (int k = 0; k < 100; ++k)
       {
         const std::int64_t v = (static_cast<std::int64_t>(k) * 31337) % nOuter;
@@ -313,7 +319,7 @@ int TestCoreShellTracer(int, char*[])
     int reached = 0;
     for (std::int64_t v = 0; v < 200; ++v)
     {
-      reached += tr.trace(&s.points[3 * v], StartHint::tet(anyTet[v])).reason == Termination::ReachedM1;
+      reached += tr.trace(&s.points[3 * v], StartHint::tet(anyTet[v]), halfStep()).reason == Termination::ReachedM1;
     }
     ok &= checkNear("vertex seeds with tet hints reaching M1", reached, 200, 0);
   }

@@ -172,6 +172,7 @@ int TestShellStreamTracer(int, char*[])
     vtkNew<vtkShellStreamTracer> tracer;
     tracer->SetInputData(grid);
     tracer->SetIntegrator(integ);
+    tracer->SetStepLength(0.5); // the step the angle bounds were set with (default 0.2)
     tracer->Update();
     vtkPolyData* out = tracer->GetOutput();
     auto* reasons = vtkIntArray::SafeDownCast(out->GetCellData()->GetArray("ReasonForTermination"));
@@ -243,6 +244,7 @@ int TestShellStreamTracer(int, char*[])
     harmonic->SetInputData(bare);
     vtkNew<vtkShellStreamTracer> tracer;
     tracer->SetInputConnection(harmonic->GetOutputPort());
+    tracer->SetStepLength(0.5);
     tracer->Update();
     vtkPolyData* out = tracer->GetOutput();
     auto* reasons = vtkIntArray::SafeDownCast(out->GetCellData()->GetArray("ReasonForTermination"));

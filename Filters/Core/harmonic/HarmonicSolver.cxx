@@ -33,11 +33,10 @@ namespace
 using Clock = std::chrono::steady_clock;
 
 // Large work arrays. First touch of fresh memory is a page fault per 4 KiB page, and in
-// virtual machines such faults are slow (measured on the project's 2-core VM: 100 MB zeroed
-// in 0.7 s with 4 KiB pages, 0.03 s with 2 MiB pages), which made the assembly of a 1M-tet
-// mesh bound by page faults. On Linux, blocks of 4 MiB and more are therefore 2 MiB-aligned
-// and marked MADV_HUGEPAGE (transparent huge pages in "madvise" mode); elsewhere, and for
-// smaller blocks, this is the plain allocator.
+// virtual machines such faults are slow enough to bound the assembly of a large mesh
+// (bench/README.md). On Linux, blocks of 4 MiB and more are therefore 2 MiB-aligned and marked
+// MADV_HUGEPAGE (transparent huge pages in "madvise" mode); elsewhere, and for smaller blocks,
+// this is the plain allocator.
 constexpr std::size_t kHugePage = std::size_t(2) << 20;
 constexpr std::size_t kBigBlock = std::size_t(4) << 20;
 template <class T>

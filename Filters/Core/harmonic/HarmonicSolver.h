@@ -1,31 +1,30 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
 // SPDX-License-Identifier: BSD-3-Clause
 /**
- * The harmonic field of a shell (Han, Xia & He 2011, section 3.3), in plain C++: the P1
- * finite-element Laplacian of a tetrahedral mesh (the cotangent weights of the paper),
- * Dirichlet conditions f = 0 on M0 and f = 1 on M1, the solve of the reduced system, the exact
- * per-tet gradients and their volume-weighted per-vertex averages, and two checks of the
- * result (the maximum principle and interior local extrema).
+ * Step 3, the harmonic field of a shell (Han, Xia & He 2011, section 3.3), in plain C++: the P1
+ * finite-element Laplacian of a tet mesh (the paper's cotangent weights), Dirichlet conditions
+ * f = 0 on M0 and f = 1 on M1, the solve of the reduced system, the exact per-tet gradients and
+ * their volume-weighted per-vertex means, and two checks of the result (the maximum principle
+ * and interior local extrema).
  *
  * The stiffness matrix is K_ij = sum over the tets t that hold edge ij of |t| grad(phi_i) .
  * grad(phi_j); its diagonal is minus the sum of the row's off-diagonal entries, so constants
- * lie in its kernel exactly. Only the vertices whose boundary code is neither 0 nor 1 (and
- * that some tet uses) are unknowns; the system K_II f_I = -K_IB f_B is symmetric positive
- * definite when every free vertex is connected to a boundary vertex.
+ * lie in its kernel exactly. The unknowns are the used vertices whose boundary code is neither
+ * 0 nor 1; K_II f_I = -K_IB f_B is symmetric positive definite when every free vertex is
+ * connected to a boundary vertex.
  *
  * Maximum principle: P1 elements satisfy the discrete maximum principle only where the
  * off-diagonal entries are <= 0 (no obtuse dihedral angle). Where the solution breaks it (f
- * outside [0, 1] or an interior local extremum, seen on thin shells meshed with one or two tets
- * across) HarmonicParams::enforceMaximumPrinciple drops the positive couplings around the
- * offending vertices and solves again (see there); HarmonicResult::clippedEdges says how many.
+ * outside [0, 1], or an interior local extremum) HarmonicParams::enforceMaximumPrinciple drops
+ * the positive couplings around the offending vertices and solves again;
+ * HarmonicResult::clippedEdges says how many.
  *
  * Memory order: the solve runs on an internal copy whose vertices follow a Morton curve and
- * whose tets are sorted by their smallest vertex, so that the rows, their tets and the vector
- * entries a matrix row reads are close in memory (meshers emit Steiner points and tets in
- * refinement order, nearly random in space); the matrix pattern is built row by row in two
- * threaded passes straight into compressed rows, and large work arrays use transparent huge
- * pages on Linux (first-touch page faults dominated the assembly on a VM). Every result is in
- * the caller's numbering. Measured in bench/bench_harmonic.cxx.
+ * whose tets are sorted by their smallest vertex, so that a matrix row, its tets and the vector
+ * entries it reads are close in memory (meshers emit points and tets in refinement order,
+ * nearly random in space); the pattern is built row by row in two threaded passes straight into
+ * compressed rows, and large work arrays ask for transparent huge pages on Linux (first touches
+ * of fresh memory are page faults). Every result is in the caller's numbering.
  *
  * Threads: the per-tet, per-vertex and vector loops run through the ParallelFor callback of
  * the parameters (the VTK filter passes one built on vtkSMPTools); without one they run
@@ -53,8 +52,7 @@ using ParallelFor = std::function<void(std::int64_t n, const RangeBody& body)>;
 enum class HarmonicSolverType
 {
   /// Conjugate gradient with the Jacobi (diagonal) preconditioner, threaded through
-  /// ParallelFor. The default: the fastest measured (bench/bench_harmonic.cxx), and it needs
-  /// no factor memory.
+  /// ParallelFor. The default: the fastest (bench/bench_harmonic), no factor memory.
   ConjugateGradient = 0,
   /// Eigen's ConjugateGradient with its IncompleteCholesky preconditioner (serial).
   ConjugateGradientIncompleteCholesky = 1,
@@ -78,9 +76,8 @@ struct HarmonicParams
   /// Iteration limit of the iterative solvers; 0 = automatic (max(1000, unknowns), at most 1e6).
   int maxIterations = 0;
   /// Start the iterative solvers from the guess f0 = d0 / (d0 + d1) (d0, d1: edge counts of
-  /// the shortest paths to M0 and M1) instead of from zero. Off by default: it saved only 3 of
-  /// ~100 CG iterations on the Fig. 5 shell and 3 of 24 on a thin one, about what it costs
-  /// (bench/bench_harmonic.cxx).
+  /// the shortest paths to M0 and M1) instead of from zero. Off by default: it saves about as
+  /// much as it costs (bench/README.md).
   bool warmStart = false;
   /// Values further than this outside [0, 1] count in HarmonicResult::verticesOutsideRange.
   double rangeEpsilon = 1e-9;

@@ -90,9 +90,9 @@ enum class Termination
 struct TraceParams
 {
   TracerIntegrator integrator = TracerIntegrator::RK4;
-  /// Step length as a fraction of the mean edge length of the current tet (Euler and RK4).
-  /// Default 0.5, as vtkShellStreamTracer's StepLength (see there for the measurement).
-  double stepLength = 0.5;
+  /// Step length as a fraction of the mean edge length of the current tet (Euler and RK4, and
+  /// the bridging Euler steps of ConstantPerTet); > 0. Default 0.2, the filters' StepLength.
+  double stepLength = 0.2;
   /// Steps (ConstantPerTet: tet crossings) after which a curve stops with StepLimit.
   int maximumNumberOfSteps = 2000;
 };
