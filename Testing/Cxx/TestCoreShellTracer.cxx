@@ -149,46 +149,12 @@ bool creaseSeeds()
   }
   return ok;
 }
-}
 
-int TestCoreShellTracer(int, char*[])
+// 500 seeds on M0: vertices spread over the sphere, every other one given as a point inside an
+// M0 triangle (triangle hint) instead of a vertex; every curve reaches M1 on its triangle.
+bool checkSphereCurves(const SphereShell& s, const ShellTracer& tr, double diag)
 {
   bool ok = true;
-  SphereShell s;
-  std::string why;
-  const auto t0 = std::chrono::steady_clock::now();
-  // Level-4 icospheres (edge 0.077 on M0, 0.039 on M1), tets of volume <= 5e-5: 133k tets.
-  if (!makeSphereShell(4, 4, 5e-5, s, 1.5, &why))
-  {
-    std::cerr << "FAIL: sphere shell: " << why << "\n";
-    return EXIT_FAILURE;
-  }
-  const double diag = 2.0 * std::sqrt(3.0);
-  std::cout << "sphere shell: " << s.numberOfPoints() << " points, " << s.numberOfTets() << " tets ("
-            << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s)\n";
-
-  ShellTracer tr;
-  TracerMesh m;
-  m.points = s.points.data();
-  m.numberOfPoints = s.numberOfPoints();
-  m.tets = s.tets.data();
-  m.numberOfTets = s.numberOfTets();
-  m.field = s.field.data();
-  m.vertexGradient = s.vertexGradient.data();
-  m.cellGradient = s.cellGradient.data();
-  m.boundary = s.boundary.data();
-  Result br = tr.build(m);
-  ok &= check("build: " + br.message, br.ok());
-  if (!br.ok())
-  {
-    return EXIT_FAILURE;
-  }
-  ok &= checkNear("M0 boundary faces", double(tr.boundaryFaceCounts()[2]), double(s.outerTriangles.size()), 0);
-  ok &= checkNear("M1 boundary faces", double(tr.boundaryFaceCounts()[1]), double(s.innerTriangles.size()), 0);
-  ok &= checkNear("other boundary faces", double(tr.boundaryFaceCounts()[3]), 0, 0);
-
-  // 500 seeds on M0: vertices spread over the sphere, every other one given as a point inside
-  // an M0 triangle (triangle hint) instead of a vertex.
   const std::int64_t nOuter = static_cast<std::int64_t>(s.outerTriangles.size() / 2 + 2);
   const int nSeeds = 500;
   double maxAngle[3] = { 0, 0, 0 };
@@ -253,8 +219,14 @@ int TestCoreShellTracer(int, char*[])
   ok &= checkRange("max angle, Euler (deg)", maxAngle[1], 0, 0.5);
   ok &= checkRange("max angle, RK4 (deg)", maxAngle[2], 0, 0.5);
   ok &= check("RK4 max angle < constant-per-tet max angle", maxAngle[2] < maxAngle[0]);
+  return ok;
+}
 
-  // levelPoints: f (P1) at each returned point equals its level; points in curve order.
+// levelPoints: f (P1) at each returned point equals its level; points in curve order.
+bool checkLevelPoints(const SphereShell& s, const ShellTracer& tr)
+{
+  bool ok = true;
+  const std::int64_t nOuter = static_cast<std::int64_t>(s.outerTriangles.size() / 2 + 2);
   {
     const std::vector<double> levels = { 0.0, 0.1, 0.25, 1.0 / 3.0, 0.5, 2.0 / 3.0, 0.9, 1.0 };
     double worstF = 0, worstR = 0;
@@ -305,8 +277,13 @@ int TestCoreShellTracer(int, char*[])
     ok &= checkRange("levelPoints |f - level|", worstF, 0, 1e-6);
     ok &= checkRange("levelPoints |r - r_exact(level)|", worstR, 0, 5e-3);
   }
+  return ok;
+}
 
-  // Seeds at M0 vertices given by an arbitrary incident tet (as a locator would give them).
+// Seeds at M0 vertices given by an arbitrary incident tet (as a locator would give them).
+bool checkTetHints(const SphereShell& s, const ShellTracer& tr)
+{
+  bool ok = true;
   {
     std::vector<std::int64_t> anyTet(s.numberOfPoints(), -1);
     for (std::int64_t t = s.numberOfTets() - 1; t >= 0; --t)
@@ -323,8 +300,13 @@ int TestCoreShellTracer(int, char*[])
     }
     ok &= checkNear("vertex seeds with tet hints reaching M1", reached, 200, 0);
   }
+  return ok;
+}
 
-  // Seeds outside the mesh: in the hole, beyond M0, without a hint.
+// Seeds outside the mesh: in the hole, beyond M0, without a hint; the step limit.
+bool checkOutsideSeeds(const SphereShell& s, const ShellTracer& tr)
+{
+  bool ok = true;
   {
     const double hole[3] = { 0.01, 0.02, 0.0 };
     const double far[3] = { 3.0, 0.0, 0.0 };
@@ -350,10 +332,13 @@ int TestCoreShellTracer(int, char*[])
     TracedCurve d = tr.trace(&s.points[0], StartHint::vertex(0), few);
     ok &= check("step limit: reason 4, 4 points", d.reason == Termination::StepLimit && d.points.size() == 12);
   }
+  return ok;
+}
 
-  ok &= creaseSeeds();
-
-  // Bad input.
+// Bad input.
+bool checkBadInput()
+{
+  bool ok = true;
   {
     ShellTracer bad;
     TracerMesh e;
@@ -364,5 +349,50 @@ int TestCoreShellTracer(int, char*[])
     const Result r = bad.build(d);
     ok &= check("flat tet rejected: " + r.message, r.status == Status::InvalidInput);
   }
+  return ok;
+}
+}
+
+int TestCoreShellTracer(int, char*[])
+{
+  bool ok = true;
+  SphereShell s;
+  std::string why;
+  const auto t0 = std::chrono::steady_clock::now();
+  // Level-4 icospheres (edge 0.077 on M0, 0.039 on M1), tets of volume <= 5e-5: 133k tets.
+  if (!makeSphereShell(4, 4, 5e-5, s, 1.5, &why))
+  {
+    std::cerr << "FAIL: sphere shell: " << why << "\n";
+    return EXIT_FAILURE;
+  }
+  const double diag = 2.0 * std::sqrt(3.0);
+  std::cout << "sphere shell: " << s.numberOfPoints() << " points, " << s.numberOfTets() << " tets ("
+            << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s)\n";
+
+  ShellTracer tr;
+  TracerMesh m;
+  m.points = s.points.data();
+  m.numberOfPoints = s.numberOfPoints();
+  m.tets = s.tets.data();
+  m.numberOfTets = s.numberOfTets();
+  m.field = s.field.data();
+  m.vertexGradient = s.vertexGradient.data();
+  m.cellGradient = s.cellGradient.data();
+  m.boundary = s.boundary.data();
+  Result br = tr.build(m);
+  ok &= check("build: " + br.message, br.ok());
+  if (!br.ok())
+  {
+    return EXIT_FAILURE;
+  }
+  ok &= checkNear("M0 boundary faces", double(tr.boundaryFaceCounts()[2]), double(s.outerTriangles.size()), 0);
+  ok &= checkNear("M1 boundary faces", double(tr.boundaryFaceCounts()[1]), double(s.innerTriangles.size()), 0);
+  ok &= checkNear("other boundary faces", double(tr.boundaryFaceCounts()[3]), 0, 0);
+  ok &= checkSphereCurves(s, tr, diag);
+  ok &= checkLevelPoints(s, tr);
+  ok &= checkTetHints(s, tr);
+  ok &= checkOutsideSeeds(s, tr);
+  ok &= creaseSeeds();
+  ok &= checkBadInput();
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

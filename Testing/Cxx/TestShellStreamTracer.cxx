@@ -6,7 +6,7 @@
 // largest angle to the radial direction under 0.5 degree for 1 and 2 and smaller for 2 than 0;
 // the output is bit-for-bit the same with 1 and 2 threads; seeds outside the mesh get
 // reason 3 on their own curves only; bad input gives an error and no output.
-#include "HexShellSphereShell.h"
+#include "HexShellSphereShellGrid.h"
 #include "HexShellTestUtilities.h"
 #include "vtkShellHarmonicField.h"
 #include "vtkShellStreamTracer.h"
@@ -37,60 +37,6 @@ using namespace hexshell_test;
 
 namespace
 {
-vtkSmartPointer<vtkUnstructuredGrid> toGrid(const SphereShell& s, bool withArrays = true)
-{
-  auto ug = vtkSmartPointer<vtkUnstructuredGrid>::New();
-  vtkNew<vtkPoints> pts;
-  pts->SetDataTypeToDouble();
-  pts->SetNumberOfPoints(s.numberOfPoints());
-  for (vtkIdType i = 0; i < s.numberOfPoints(); ++i)
-  {
-    pts->SetPoint(i, &s.points[3 * i]);
-  }
-  ug->SetPoints(pts);
-  ug->Allocate(s.numberOfTets());
-  for (vtkIdType t = 0; t < s.numberOfTets(); ++t)
-  {
-    vtkIdType ids[4];
-    for (int k = 0; k < 4; ++k)
-    {
-      ids[k] = s.tets[4 * t + k];
-    }
-    ug->InsertNextCell(VTK_TETRA, 4, ids);
-  }
-  if (!withArrays)
-  {
-    return ug;
-  }
-  vtkNew<vtkDoubleArray> f, vg, cg;
-  vtkNew<vtkIntArray> b;
-  f->SetName("HarmonicField");
-  vg->SetName("HarmonicGradient");
-  cg->SetName("HarmonicGradient");
-  b->SetName("ShellBoundary");
-  vg->SetNumberOfComponents(3);
-  cg->SetNumberOfComponents(3);
-  f->SetNumberOfTuples(s.numberOfPoints());
-  vg->SetNumberOfTuples(s.numberOfPoints());
-  b->SetNumberOfTuples(s.numberOfPoints());
-  cg->SetNumberOfTuples(s.numberOfTets());
-  for (vtkIdType i = 0; i < s.numberOfPoints(); ++i)
-  {
-    f->SetValue(i, s.field[i]);
-    vg->SetTuple(i, &s.vertexGradient[3 * i]);
-    b->SetValue(i, s.boundary[i]);
-  }
-  for (vtkIdType t = 0; t < s.numberOfTets(); ++t)
-  {
-    cg->SetTuple(t, &s.cellGradient[3 * t]);
-  }
-  ug->GetPointData()->AddArray(f);
-  ug->GetPointData()->AddArray(vg);
-  ug->GetPointData()->AddArray(b);
-  ug->GetCellData()->AddArray(cg);
-  return ug;
-}
-
 struct ErrorCatcher : public vtkCommand
 {
   static ErrorCatcher* New() { return new ErrorCatcher; }
@@ -140,22 +86,13 @@ bool sameOutput(vtkPolyData* a, vtkPolyData* b)
   return oa && ob && oa->GetNumberOfTuples() == ob->GetNumberOfTuples() &&
     std::equal(oa->GetPointer(0), oa->GetPointer(0) + oa->GetNumberOfTuples(), ob->GetPointer(0));
 }
-}
 
-int TestShellStreamTracer(int, char*[])
+// Default seeds (the M0 vertices), the three integrators: every curve reaches M1, ends on it,
+// f rises along it, small angles to the radial direction.
+bool checkIntegrators(const SphereShell& s, vtkUnstructuredGrid* grid, vtkIdType nM0)
 {
   bool ok = true;
-  SphereShell s;
-  std::string why;
-  if (!makeSphereShell(4, 4, 5e-5, s, 1.5, &why))
-  {
-    std::cerr << "FAIL: sphere shell: " << why << "\n";
-    return EXIT_FAILURE;
-  }
-  auto grid = toGrid(s);
   const double diag = grid->GetLength();
-  const vtkIdType nM0 = static_cast<vtkIdType>(s.outerTriangles.size() / 2 + 2);
-
   std::vector<double> centroids;
   for (const auto& t : s.innerTriangles)
   {
@@ -165,7 +102,6 @@ int TestShellStreamTracer(int, char*[])
     }
   }
 
-  // Default seeds (the M0 vertices), the three integrators.
   double maxAngle[3] = { 0, 0, 0 };
   for (int integ = 0; integ < 3; ++integ)
   {
@@ -182,7 +118,7 @@ int TestShellStreamTracer(int, char*[])
     ok &= check(tag + "output arrays", reasons && seedIds && field);
     if (!reasons || !seedIds || !field)
     {
-      return EXIT_FAILURE;
+      return false;
     }
     ok &= checkNear(tag + "curves", out->GetNumberOfCells(), nM0, 0);
     int reached = 0, nonMonotone = 0, wrongSeed = 0;
@@ -228,10 +164,15 @@ int TestShellStreamTracer(int, char*[])
   ok &= checkRange("max angle Euler (deg)", maxAngle[1], 0, 0.5);
   ok &= checkRange("max angle RK4 (deg)", maxAngle[2], 0, 0.5);
   ok &= check("RK4 angle < constant-per-tet angle", maxAngle[2] < maxAngle[0]);
+  return ok;
+}
 
-  // The same shell through ShellHarmonicField (the FE solution instead of the analytic f).
+// The same shell through ShellHarmonicField (the FE solution instead of the analytic f).
+bool checkHarmonicFilterField(const SphereShell& s, vtkIdType nM0)
+{
+  bool ok = true;
   {
-    auto bare = toGrid(s, false);
+    auto bare = sphereShellGrid(s, false);
     vtkNew<vtkIntArray> b;
     b->SetName("ShellBoundary");
     b->SetNumberOfTuples(s.numberOfPoints());
@@ -267,8 +208,13 @@ int TestShellStreamTracer(int, char*[])
     ok &= checkNear("harmonic filter field: curves reaching M1", reached, nM0, 0);
     ok &= checkRange("harmonic filter field: max angle RK4 (deg)", worst, 0, 0.5);
   }
+  return ok;
+}
 
-  // Thread-count independence, with a seed input that mixes good and outside seeds.
+// Thread-count independence, with a seed input that mixes good and outside seeds.
+bool checkSeedInputAndThreads(const SphereShell& s, vtkUnstructuredGrid* grid)
+{
+  bool ok = true;
   vtkNew<vtkPolyData> seeds;
   {
     vtkNew<vtkPoints> sp;
@@ -339,8 +285,13 @@ int TestShellStreamTracer(int, char*[])
     ok &= checkNear("seeds: other reasons", other, 0, 0);
     ok &= checkNear("seeds: reason 3 exactly on the outside seeds, one point each", badOutside, 0, 0);
   }
+  return ok;
+}
 
-  // The XML defaults equal the C++ in-class defaults.
+// The XML defaults equal the C++ in-class defaults.
+bool checkXmlDefaults()
+{
+  bool ok = true;
   {
     std::string source = HEXSHELL_DATA_DIR; // <source>/Data
     source = source.substr(0, source.rfind('/'));
@@ -360,19 +311,24 @@ int TestShellStreamTracer(int, char*[])
     ok &= checkNear("XML default MaximumNumberOfSteps", xmlDefault("MaximumNumberOfSteps"),
       fresh->GetMaximumNumberOfSteps(), 0);
   }
+  return ok;
+}
 
-  // Bad input: no field arrays; cells that are not tets.
+// Bad input: no field arrays; cells that are not tets.
+bool checkBadInput(const SphereShell& s)
+{
+  bool ok = true;
   {
     vtkNew<ErrorCatcher> catcher;
     vtkNew<vtkShellStreamTracer> tracer;
     tracer->AddObserver(vtkCommand::ErrorEvent, catcher);
-    tracer->SetInputData(toGrid(s, false));
+    tracer->SetInputData(sphereShellGrid(s, false));
     tracer->Update();
     ok &= check("no arrays: error naming HarmonicField (" + catcher->message + ")",
       catcher->errors > 0 && catcher->message.find("HarmonicField") != std::string::npos);
     ok &= checkNear("no arrays: empty output", tracer->GetOutput()->GetNumberOfPoints(), 0, 0);
 
-    auto mixed = toGrid(s);
+    auto mixed = sphereShellGrid(s);
     vtkIdType tri[3] = { 0, 1, 2 };
     mixed->InsertNextCell(VTK_TRIANGLE, 3, tri);
     vtkNew<ErrorCatcher> catcher2;
@@ -384,5 +340,25 @@ int TestShellStreamTracer(int, char*[])
       catcher2->errors > 0 && catcher2->message.find("tetrahedra") != std::string::npos);
     ok &= checkNear("non-tet cell: empty output", tracer2->GetOutput()->GetNumberOfPoints(), 0, 0);
   }
+  return ok;
+}
+}
+
+int TestShellStreamTracer(int, char*[])
+{
+  SphereShell s;
+  std::string why;
+  if (!makeSphereShell(4, 4, 5e-5, s, 1.5, &why))
+  {
+    std::cerr << "FAIL: sphere shell: " << why << "\n";
+    return EXIT_FAILURE;
+  }
+  auto grid = sphereShellGrid(s);
+  const vtkIdType nM0 = static_cast<vtkIdType>(s.outerTriangles.size() / 2 + 2);
+  bool ok = checkIntegrators(s, grid, nM0);
+  ok &= checkHarmonicFilterField(s, nM0);
+  ok &= checkSeedInputAndThreads(s, grid);
+  ok &= checkXmlDefaults();
+  ok &= checkBadInput(s);
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -783,6 +783,20 @@ void numberUnknowns(const TetInput& in, const Csr& incid, Reduced& S)
   S.nu = static_cast<std::int64_t>(S.pointOf.size());
 }
 
+// Appends the neighbours j of point i with mark[j] == 0 to `list`, in row order, marking them.
+void pushUnmarkedNeighbours(const Csr& nbr, std::int64_t i, std::vector<char>& mark, std::vector<std::int64_t>& list)
+{
+  for (std::int64_t k = nbr.start[i]; k < nbr.start[i + 1]; ++k)
+  {
+    const std::int64_t j = nbr.items[k];
+    if (!mark[j])
+    {
+      mark[j] = 1;
+      list.push_back(j);
+    }
+  }
+}
+
 // Phase 5b: every free point must reach a boundary point through edges, or its block is
 // singular. False (res failed) otherwise.
 bool checkConnected(const TetInput& in, const Csr& incid, const Csr& nbr, const Reduced& S,
@@ -802,15 +816,7 @@ bool checkConnected(const TetInput& in, const Csr& incid, const Csr& nbr, const 
   {
     const std::int64_t i = stack.back();
     stack.pop_back();
-    for (std::int64_t k = nbr.start[i]; k < nbr.start[i + 1]; ++k)
-    {
-      const std::int64_t j = nbr.items[k];
-      if (!seen[j])
-      {
-        seen[j] = 1;
-        stack.push_back(j);
-      }
-    }
+    pushUnmarkedNeighbours(nbr, i, seen, stack);
   }
   std::int64_t isolated = 0;
   for (std::int64_t u = 0; u < S.nu; ++u)
@@ -1061,15 +1067,7 @@ std::int64_t clipAround(const std::vector<std::int64_t>& bad, const Csr& nbr, Bi
       rowMark[i] = 1;
       rows.push_back(i);
     }
-    for (std::int64_t k = nbr.start[i]; k < nbr.start[i + 1]; ++k)
-    {
-      const std::int64_t j = nbr.items[k];
-      if (!rowMark[j])
-      {
-        rowMark[j] = 1;
-        rows.push_back(j);
-      }
-    }
+    pushUnmarkedNeighbours(nbr, i, rowMark, rows);
   }
   std::int64_t changed = 0;
   for (const std::int64_t i : rows)
