@@ -4,7 +4,7 @@
  * One case of the tracer tests on the shared models: a model's shell (vtkOffsetShell at a signed
  * thickness given as a fraction of the bounding-box diagonal -> vtkShellTetMesher with its
  * automatic tet size -> vtkShellHarmonicField) traced by vtkShellStreamTracer from its default
- * seeds (every M0 vertex), RK4. Checks (issue 3): every curve reaches M1 (reason 1), one curve
+ * seeds (every M0 vertex), RK4. Checks: every curve reaches M1 (reason 1), one curve
  * per M0 vertex, each end point on M1 (f = 1 to 1e-9), f in [0, 1] at every mesh vertex
  * (VerticesOutsideRange 0) and along the curves, f rising along each curve. Prints the
  * failing seeds (position, vertex gradient, curve) to make a failure diagnosable.
@@ -35,6 +35,8 @@
 #include <cmath>
 #include <iostream>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace hexshell_test
 {
@@ -148,6 +150,23 @@ inline int runTracerModelCase(const std::string& name, double fraction)
   ok &= checkRange(tag + "fraction of non-increasing f steps", double(nonMonotone) / out->GetNumberOfPoints(), 0,
     1e-3);
   return ok ? 1 : 0;
+}
+
+/// Runs the cases (model file, signed thickness as a fraction of the diagonal): SKIPPED where a
+/// model is absent, else EXIT_SUCCESS when every case passes.
+inline int runTracerModelCases(const std::vector<std::pair<std::string, double>>& cases)
+{
+  bool ok = true;
+  for (const auto& c : cases)
+  {
+    const int r = runTracerModelCase(c.first, c.second);
+    if (r == SKIPPED)
+    {
+      return SKIPPED;
+    }
+    ok &= r == 1;
+  }
+  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
 }
 

@@ -32,15 +32,5 @@ int TestShellStreamTracerModels(int, char*[])
       }
     }
   }
-  bool ok = true;
-  for (const auto& c : cases)
-  {
-    const int r = runTracerModelCase(c.first, c.second);
-    if (r == SKIPPED)
-    {
-      return SKIPPED;
-    }
-    ok &= r == 1;
-  }
-  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
+  return runTracerModelCases(cases);
 }
