@@ -161,11 +161,11 @@ bool checkSphere(int outerLevel, int innerLevel, double maxVolume, double maxErr
 
 bool checkSphere()
 {
-  // Coarse (19k tets): every solver, and the error is still 2.3%.
+  // Coarse (about 19k tets): every solver, error bound 2.5%.
   TetMesh mesh;
   bool ok = checkSphere(3, 2, 3e-4, 0.025,
     { std::begin(AllSolvers), std::end(AllSolvers) }, mesh);
-  // The criterion, under 1% (300k tets, measured 0.74%): the default solver only.
+  // Finer (about 300k tets): error under 1%, the default solver only.
   TetMesh fine;
   ok &= checkSphere(4, 3, 2e-5, 0.01, { hexshell::HarmonicSolverType::ConjugateGradient }, fine);
 
@@ -247,10 +247,9 @@ bool checkBadInputs()
 // The maximum-principle repair. The jittered slab of 6^3 Kuhn cubes (interior points moved by
 // up to 0.3 of the spacing) stretched to [0, 4] x [0, 1] x [0, 1] has obtuse dihedral angles;
 // with M0 on the face x = 0 and M1 on the face y = 1 (they meet at an edge, so f is far from
-// linear) its exact P1 solution breaks the maximum principle (measured: 20 vertices above 1,
-// up to 1.00086, and 2 interior extrema). With the repair (the default) no vertex is outside
-// [0, 1], no interior extremum is left and some couplings were dropped (measured: 238, in 2
-// extra solves; f changed by up to 0.064 on this deliberately bad mesh).
+// linear) its exact P1 solution breaks the maximum principle (vertices above 1, interior
+// extrema). With the repair (the default) no vertex is outside [0, 1], no interior extremum is
+// left and some couplings were dropped (the test prints how many).
 bool checkMaximumPrinciple()
 {
   bool ok = true;

@@ -1,8 +1,8 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
 // SPDX-License-Identifier: BSD-3-Clause
 /**
- * Integral curves of the gradient of a harmonic field f on a tetrahedral shell mesh, in plain
- * C++ (no VTK): the core of vtkShellStreamTracer and of the hex sweep.
+ * Step 4, the integral curves of the gradient of a harmonic field f on a tetrahedral shell
+ * mesh, in plain C++ (no VTK): the core of vtkShellStreamTracer and of the hex sweep (step 7).
  *
  * Build once from flat arrays (points 3n doubles, tets 4m int64, f n doubles, the vertex
  * gradient 3n, the per-tet gradient 3m, ShellBoundary n ints); build() copies them (renumbered
