@@ -232,7 +232,7 @@ int vtkShellHarmonicField::RequestData(
     vtkErrorMacro(<< problem);
     return 0;
   }
-  this->SetProgressText("Step 3 (ShellHarmonicField): assembling and solving");
+  this->SetProgressText("Step 3: harmonic field");
   this->UpdateProgress(0.05);
 
   // Phase 2: convert to Core.

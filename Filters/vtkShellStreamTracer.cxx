@@ -190,7 +190,7 @@ int vtkShellStreamTracer::RequestData(
   }
 
   // Phase 1: the tracing core (tet adjacency) from the mesh and its field arrays.
-  this->SetProgressText("Step 4 (ShellStreamlines): building the tet adjacency");
+  this->SetProgressText("Step 4: curves (tet adjacency)");
   hexshell::ShellTracer tracer;
   std::string why;
   if (!hexshell::buildShellTracer(mesh, tracer, why))
@@ -201,7 +201,7 @@ int vtkShellStreamTracer::RequestData(
   this->UpdateProgress(0.1);
 
   // Phase 2: the seeds and their start hints.
-  this->SetProgressText("Step 4 (ShellStreamlines): locating the seeds");
+  this->SetProgressText("Step 4: curves (locating the seeds)");
   const Seeds seeds = seedInput ? seedsFromInput(seedInput, mesh) : seedsOnM0(mesh, why);
   if (!why.empty())
   {
@@ -211,7 +211,7 @@ int vtkShellStreamTracer::RequestData(
   this->UpdateProgress(0.2);
 
   // Phase 3: trace, one slot per seed (the output does not depend on the thread count).
-  this->SetProgressText("Step 4 (ShellStreamlines): tracing");
+  this->SetProgressText("Step 4: curves (tracing)");
   hexshell::TraceParams prm;
   prm.integrator = static_cast<hexshell::TracerIntegrator>(this->Integrator);
   prm.stepLength = this->StepLength;
@@ -227,7 +227,7 @@ int vtkShellStreamTracer::RequestData(
   this->UpdateProgress(0.9);
 
   // Phase 4: the polylines, in seed order.
-  this->SetProgressText("Step 4 (ShellStreamlines): assembling the curves");
+  this->SetProgressText("Step 4: curves (polylines)");
   curvesToPolyData(curves, seeds.ids, output);
   this->UpdateProgress(1.0);
   return 1;
