@@ -23,6 +23,15 @@ using namespace hexshell_test;
 
 namespace
 {
+// The parameters these checks' bounds were set with: step 0.5 (TraceParams' default is 0.2).
+TraceParams halfStep(int integrator = static_cast<int>(TracerIntegrator::RK4))
+{
+  TraceParams prm;
+  prm.integrator = static_cast<TracerIntegrator>(integrator);
+  prm.stepLength = 0.5;
+  return prm;
+}
+
 // P1 value of f at p (located from the hint tet).
 double p1Field(const ShellTracer& tr, const SphereShell& s, const double p[3], std::int64_t hintTet, bool& inside)
 {
@@ -113,8 +122,7 @@ bool creaseSeeds()
   const std::int64_t w = v + (n + 1); // (0, 0.75, 0.5), the next M0 vertex
   for (int integrator = 0; integrator < 3; ++integrator)
   {
-    TraceParams prm;
-    prm.integrator = static_cast<TracerIntegrator>(integrator);
+    const TraceParams prm = halfStep(integrator);
     const std::string tag = "crease seed, integrator " + std::to_string(integrator) + ": ";
     const TracedCurve a = tr.trace(&pts[3 * v], StartHint::vertex(v), prm);
     const TracedCurve b = tr.trace(&pts[3 * v], StartHint::tet(incident), prm);
@@ -141,53 +149,18 @@ bool creaseSeeds()
   }
   return ok;
 }
-}
 
-int TestCoreShellTracer(int, char*[])
+// 500 seeds on M0: vertices spread over the sphere, every other one given as a point inside an
+// M0 triangle (triangle hint) instead of a vertex; every curve reaches M1 on its triangle.
+bool checkSphereCurves(const SphereShell& s, const ShellTracer& tr, double diag)
 {
   bool ok = true;
-  SphereShell s;
-  std::string why;
-  const auto t0 = std::chrono::steady_clock::now();
-  // Level-4 icospheres (edge 0.077 on M0, 0.039 on M1), tets of volume <= 5e-5: 133k tets.
-  if (!makeSphereShell(4, 4, 5e-5, s, 1.5, &why))
-  {
-    std::cerr << "FAIL: sphere shell: " << why << "\n";
-    return EXIT_FAILURE;
-  }
-  const double diag = 2.0 * std::sqrt(3.0);
-  std::cout << "sphere shell: " << s.numberOfPoints() << " points, " << s.numberOfTets() << " tets ("
-            << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s)\n";
-
-  ShellTracer tr;
-  TracerMesh m;
-  m.points = s.points.data();
-  m.numberOfPoints = s.numberOfPoints();
-  m.tets = s.tets.data();
-  m.numberOfTets = s.numberOfTets();
-  m.field = s.field.data();
-  m.vertexGradient = s.vertexGradient.data();
-  m.cellGradient = s.cellGradient.data();
-  m.boundary = s.boundary.data();
-  Result br = tr.build(m);
-  ok &= check("build: " + br.message, br.ok());
-  if (!br.ok())
-  {
-    return EXIT_FAILURE;
-  }
-  ok &= checkNear("M0 boundary faces", double(tr.boundaryFaceCounts()[2]), double(s.outerTriangles.size()), 0);
-  ok &= checkNear("M1 boundary faces", double(tr.boundaryFaceCounts()[1]), double(s.innerTriangles.size()), 0);
-  ok &= checkNear("other boundary faces", double(tr.boundaryFaceCounts()[3]), 0, 0);
-
-  // 500 seeds on M0: vertices spread over the sphere, every other one given as a point inside
-  // an M0 triangle (triangle hint) instead of a vertex.
   const std::int64_t nOuter = static_cast<std::int64_t>(s.outerTriangles.size() / 2 + 2);
   const int nSeeds = 500;
   double maxAngle[3] = { 0, 0, 0 };
   for (int integ = 0; integ < 3; ++integ)
   {
-    TraceParams prm;
-    prm.integrator = static_cast<TracerIntegrator>(integ);
+    const TraceParams prm = halfStep(integ);
     int reached = 0;
     double worstOnFace = 0, worstRadius = 0;
     for (int k = 0; k < nSeeds; ++k)
@@ -246,16 +219,21 @@ int TestCoreShellTracer(int, char*[])
   ok &= checkRange("max angle, Euler (deg)", maxAngle[1], 0, 0.5);
   ok &= checkRange("max angle, RK4 (deg)", maxAngle[2], 0, 0.5);
   ok &= check("RK4 max angle < constant-per-tet max angle", maxAngle[2] < maxAngle[0]);
+  return ok;
+}
 
-  // levelPoints: f (P1) at each returned point equals its level; points in curve order.
+// levelPoints: f (P1) at each returned point equals its level; points in curve order.
+bool checkLevelPoints(const SphereShell& s, const ShellTracer& tr)
+{
+  bool ok = true;
+  const std::int64_t nOuter = static_cast<std::int64_t>(s.outerTriangles.size() / 2 + 2);
   {
     const std::vector<double> levels = { 0.0, 0.1, 0.25, 1.0 / 3.0, 0.5, 2.0 / 3.0, 0.9, 1.0 };
     double worstF = 0, worstR = 0;
     int bad = 0;
     for (int integ = 0; integ < 3; ++integ)
     {
-      TraceParams prm;
-      prm.integrator = static_cast<TracerIntegrator>(integ);
+      const TraceParams prm = halfStep(integ);
       for (int k = 0; k < 100; ++k)
       {
         const std::int64_t v = (static_cast<std::int64_t>(k) * 31337) % nOuter;
@@ -299,8 +277,13 @@ int TestCoreShellTracer(int, char*[])
     ok &= checkRange("levelPoints |f - level|", worstF, 0, 1e-6);
     ok &= checkRange("levelPoints |r - r_exact(level)|", worstR, 0, 5e-3);
   }
+  return ok;
+}
 
-  // Seeds at M0 vertices given by an arbitrary incident tet (as a locator would give them).
+// Seeds at M0 vertices given by an arbitrary incident tet (as a locator would give them).
+bool checkTetHints(const SphereShell& s, const ShellTracer& tr)
+{
+  bool ok = true;
   {
     std::vector<std::int64_t> anyTet(s.numberOfPoints(), -1);
     for (std::int64_t t = s.numberOfTets() - 1; t >= 0; --t)
@@ -313,12 +296,17 @@ int TestCoreShellTracer(int, char*[])
     int reached = 0;
     for (std::int64_t v = 0; v < 200; ++v)
     {
-      reached += tr.trace(&s.points[3 * v], StartHint::tet(anyTet[v])).reason == Termination::ReachedM1;
+      reached += tr.trace(&s.points[3 * v], StartHint::tet(anyTet[v]), halfStep()).reason == Termination::ReachedM1;
     }
     ok &= checkNear("vertex seeds with tet hints reaching M1", reached, 200, 0);
   }
+  return ok;
+}
 
-  // Seeds outside the mesh: in the hole, beyond M0, without a hint.
+// Seeds outside the mesh: in the hole, beyond M0, without a hint; the step limit.
+bool checkOutsideSeeds(const SphereShell& s, const ShellTracer& tr)
+{
+  bool ok = true;
   {
     const double hole[3] = { 0.01, 0.02, 0.0 };
     const double far[3] = { 3.0, 0.0, 0.0 };
@@ -344,10 +332,13 @@ int TestCoreShellTracer(int, char*[])
     TracedCurve d = tr.trace(&s.points[0], StartHint::vertex(0), few);
     ok &= check("step limit: reason 4, 4 points", d.reason == Termination::StepLimit && d.points.size() == 12);
   }
+  return ok;
+}
 
-  ok &= creaseSeeds();
-
-  // Bad input.
+// Bad input.
+bool checkBadInput()
+{
+  bool ok = true;
   {
     ShellTracer bad;
     TracerMesh e;
@@ -358,5 +349,50 @@ int TestCoreShellTracer(int, char*[])
     const Result r = bad.build(d);
     ok &= check("flat tet rejected: " + r.message, r.status == Status::InvalidInput);
   }
+  return ok;
+}
+}
+
+int TestCoreShellTracer(int, char*[])
+{
+  bool ok = true;
+  SphereShell s;
+  std::string why;
+  const auto t0 = std::chrono::steady_clock::now();
+  // Level-4 icospheres (edge 0.077 on M0, 0.039 on M1), tets of volume <= 5e-5: 133k tets.
+  if (!makeSphereShell(4, 4, 5e-5, s, 1.5, &why))
+  {
+    std::cerr << "FAIL: sphere shell: " << why << "\n";
+    return EXIT_FAILURE;
+  }
+  const double diag = 2.0 * std::sqrt(3.0);
+  std::cout << "sphere shell: " << s.numberOfPoints() << " points, " << s.numberOfTets() << " tets ("
+            << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s)\n";
+
+  ShellTracer tr;
+  TracerMesh m;
+  m.points = s.points.data();
+  m.numberOfPoints = s.numberOfPoints();
+  m.tets = s.tets.data();
+  m.numberOfTets = s.numberOfTets();
+  m.field = s.field.data();
+  m.vertexGradient = s.vertexGradient.data();
+  m.cellGradient = s.cellGradient.data();
+  m.boundary = s.boundary.data();
+  Result br = tr.build(m);
+  ok &= check("build: " + br.message, br.ok());
+  if (!br.ok())
+  {
+    return EXIT_FAILURE;
+  }
+  ok &= checkNear("M0 boundary faces", double(tr.boundaryFaceCounts()[2]), double(s.outerTriangles.size()), 0);
+  ok &= checkNear("M1 boundary faces", double(tr.boundaryFaceCounts()[1]), double(s.innerTriangles.size()), 0);
+  ok &= checkNear("other boundary faces", double(tr.boundaryFaceCounts()[3]), 0, 0);
+  ok &= checkSphereCurves(s, tr, diag);
+  ok &= checkLevelPoints(s, tr);
+  ok &= checkTetHints(s, tr);
+  ok &= checkOutsideSeeds(s, tr);
+  ok &= creaseSeeds();
+  ok &= checkBadInput();
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -1,8 +1,8 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
 // SPDX-License-Identifier: BSD-3-Clause
 /**
- * Integral curves of the gradient of a harmonic field f on a tetrahedral shell mesh, in plain
- * C++ (no VTK): the core of vtkShellStreamTracer and of the hex sweep.
+ * Step 4, the integral curves of the gradient of a harmonic field f on a tetrahedral shell
+ * mesh, in plain C++ (no VTK): the core of vtkShellStreamTracer and of the hex sweep (step 7).
  *
  * Build once from flat arrays (points 3n doubles, tets 4m int64, f n doubles, the vertex
  * gradient 3n, the per-tet gradient 3m, ShellBoundary n ints); build() copies them (renumbered
@@ -90,9 +90,9 @@ enum class Termination
 struct TraceParams
 {
   TracerIntegrator integrator = TracerIntegrator::RK4;
-  /// Step length as a fraction of the mean edge length of the current tet (Euler and RK4).
-  /// Default 0.5, as vtkShellStreamTracer's StepLength (see there for the measurement).
-  double stepLength = 0.5;
+  /// Step length as a fraction of the mean edge length of the current tet (Euler and RK4, and
+  /// the bridging Euler steps of ConstantPerTet); > 0. Default 0.2, the filters' StepLength.
+  double stepLength = 0.2;
   /// Steps (ConstantPerTet: tet crossings) after which a curve stops with StepLimit.
   int maximumNumberOfSteps = 2000;
 };
@@ -190,6 +190,7 @@ public:
   struct Impl; // the walker (private)
 
 private:
+  struct Builder; // the steps of build()
   int kindOf(std::int64_t internalTet, int i) const;
   StartHint toInternal(const StartHint& hint) const;
 
