@@ -70,6 +70,7 @@ inline double orient(const double* a, const double* b, const double* c)
 {
   return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
 }
+}
 
 void runParallel(const ParallelFor& pf, std::int64_t n,
   const std::function<void(std::int64_t, std::int64_t)>& body)
@@ -86,7 +87,6 @@ void runParallel(const ParallelFor& pf, std::int64_t n,
   {
     body(0, n);
   }
-}
 }
 
 double polycubeArea(const std::vector<double>& pc, const std::vector<Triangle>& tris)

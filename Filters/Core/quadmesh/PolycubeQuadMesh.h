@@ -46,6 +46,10 @@ using Quad = std::array<std::int64_t, 4>;
 using ParallelFor =
   std::function<void(std::int64_t n, const std::function<void(std::int64_t, std::int64_t)>& body)>;
 
+/// Runs body(begin, end) over [0, n) through pf (serially when pf is empty); nothing if n <= 0.
+void runParallel(const ParallelFor& pf, std::int64_t n,
+  const std::function<void(std::int64_t, std::int64_t)>& body);
+
 struct PolycubeQuadParams
 {
   double latticeSpacing = 0.0; ///< s > 0, with u / s an integer (to 1e-9)
