@@ -5,6 +5,7 @@
 #include "HexShellData.h"
 #include "quadmesh/PolycubeQuadMesh.h"
 #include "quadmesh/QuadSmoothing.h"
+#include "quadmesh/TriangleSplit.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"

@@ -16,6 +16,8 @@
 // valence 3 at the 12 centroids, M0's valence at M0's vertices; refusals of k = 0, an id out of
 // range and an open surface.
 #include "quadmesh/PolycubeQuadMesh.h"
+#include "quadmesh/QuadSmoothing.h"
+#include "quadmesh/TriangleSplit.h"
 
 #include <algorithm>
 #include <cmath>

@@ -85,25 +85,6 @@ PolycubeQuadResult polycubeQuadMesh(const std::vector<double>& m0, const std::ve
   const std::vector<Triangle>& tris, const std::vector<int>& labels, double u,
   const PolycubeQuadParams& params);
 
-/// Quad mesh of any closed triangle surface, without a polycube map (the fallback where no
-/// valid map exists). First, triangles are paired across shared edges into quads (a, b, c, d),
-/// greedily, best first, where the quad's worst corner scaled Jacobian (around the two
-/// triangles' mean normal) is at least `pairQuality` and the two triangles are at most 30
-/// degrees apart (pairQuality > 1: no pairs). A pair is split into 2k x 2k quads: the grid of
-/// the unit square mapped affinely onto each of its two triangles (the diagonal onto their
-/// shared edge). Each unpaired triangle is split into three quads, one per corner (the corner,
-/// the midpoints of its two edges and the centroid, wound like the triangle), each into k x k.
-/// Every vertex lies on M0 (in its triangle), and every quad of an unpaired triangle is planar.
-/// Vertices on a triangle edge are shared by the faces on both sides (identified by the edge
-/// and the position along it, never by coordinates). Valence: a vertex of M0 has one quad per
-/// pair and per unpaired triangle around it, a centroid 3, every other vertex 4. Fields as
-/// polycubeQuadMesh's: `polycube` is the vertex itself, `quadLabel` -1 (no chart), `quadChart`
-/// 0, `vertexCharts` 0; the result is checked like polycubeQuadMesh's (closed, manifold,
-/// oriented, M0's Euler characteristic). Fails (InvalidInput) on k < 1 or a triangle with an
-/// out-of-range point id.
-PolycubeQuadResult triangleSplitQuadMesh(const std::vector<double>& m0,
-  const std::vector<Triangle>& tris, int k, double pairQuality = 0.5);
-
 /// Topology of a quad surface: the quads split into two triangles each and analysed by
 /// analyzeSurface (same closedness, manifoldness, orientation, components and Euler
 /// characteristic as the quad surface).

@@ -1,0 +1,447 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
+// SPDX-License-Identifier: BSD-3-Clause
+#include "quadmesh/TriangleSplit.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <tuple>
+#include <unordered_map>
+
+namespace hexshell
+{
+namespace
+{
+using SplitKey = std::array<std::int64_t, 4>;
+struct SplitKeyHash
+{
+  std::size_t operator()(const SplitKey& key) const
+  {
+    std::uint64_t h = 0x9e3779b97f4a7c15ULL;
+    for (const std::int64_t x : key)
+    {
+      std::uint64_t z = static_cast<std::uint64_t>(x) + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
+      z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+      z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+      h ^= z ^ (z >> 31);
+    }
+    return static_cast<std::size_t>(h);
+  }
+};
+
+void cross(const double* u, const double* w, double* o)
+{
+  o[0] = u[1] * w[2] - u[2] * w[1];
+  o[1] = u[2] * w[0] - u[0] * w[2];
+  o[2] = u[0] * w[1] - u[1] * w[0];
+}
+
+double dot(const double* u, const double* w)
+{
+  return u[0] * w[0] + u[1] * w[1] + u[2] * w[2];
+}
+
+// Unit normal n of triangle t of M0; false (n = 0) where it is degenerate.
+bool unitNormal(const std::vector<double>& m0, const Triangle& t, double* n)
+{
+  double e1[3], e2[3];
+  for (int d = 0; d < 3; ++d)
+  {
+    e1[d] = m0[3 * t[1] + d] - m0[3 * t[0] + d];
+    e2[d] = m0[3 * t[2] + d] - m0[3 * t[0] + d];
+  }
+  cross(e1, e2, n);
+  const double l = std::sqrt(dot(n, n));
+  for (int d = 0; d < 3; ++d)
+  {
+    n[d] = l > 0 ? n[d] / l : 0;
+  }
+  return l > 0;
+}
+
+struct HalfEdge
+{
+  std::int64_t lo, hi, tri;
+  int corner; // the edge runs from corner to corner + 1 of tri
+};
+
+struct Pair
+{
+  double score;
+  std::int64_t t1, t2;
+  std::array<std::int64_t, 4> quad;
+};
+
+// The triangles' edges sorted by their end points (the two sides of an edge side by side).
+std::vector<HalfEdge> sortedHalfEdges(const std::vector<Triangle>& tris)
+{
+  std::vector<HalfEdge> half;
+  half.reserve(3 * tris.size());
+  for (std::size_t t = 0; t < tris.size(); ++t)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      const std::int64_t u = tris[t][i], w = tris[t][(i + 1) % 3];
+      half.push_back({ std::min(u, w), std::max(u, w), static_cast<std::int64_t>(t), i });
+    }
+  }
+  std::sort(half.begin(), half.end(),
+    [](const HalfEdge& p, const HalfEdge& q)
+    { return std::tie(p.lo, p.hi) < std::tie(q.lo, q.hi); });
+  return half;
+}
+
+// The worst corner scaled Jacobian of quad q around the normal n (-1 at a degenerate corner).
+double pairScore(const std::vector<double>& m0, const std::array<std::int64_t, 4>& q,
+  const double* n)
+{
+  double score = 1;
+  for (int i = 0; i < 4; ++i)
+  {
+    double u[3], w[3], cr[3];
+    for (int dd = 0; dd < 3; ++dd)
+    {
+      u[dd] = m0[3 * q[(i + 1) % 4] + dd] - m0[3 * q[i] + dd];
+      w[dd] = m0[3 * q[(i + 3) % 4] + dd] - m0[3 * q[i] + dd];
+    }
+    cross(u, w, cr);
+    const double l = std::sqrt(dot(u, u) * dot(w, w) * dot(n, n));
+    score = std::min(score, l > 0 ? dot(cr, n) / l : -1.0);
+  }
+  return score;
+}
+
+// Every pair of triangles across a manifold, consistently oriented edge that is a good quad
+// (score >= pairQuality, the two triangles at most 30 degrees apart).
+std::vector<Pair> candidatePairs(
+  const std::vector<double>& m0, const std::vector<Triangle>& tris, double pairQuality)
+{
+  const std::vector<HalfEdge> half = sortedHalfEdges(tris);
+  std::vector<Pair> pairs;
+  for (std::size_t e = 0; e + 1 < half.size(); ++e)
+  {
+    const HalfEdge &h1 = half[e], &h2 = half[e + 1];
+    if (h1.lo != h2.lo || h1.hi != h2.hi ||
+      (e + 2 < half.size() && half[e + 2].lo == h1.lo && half[e + 2].hi == h1.hi))
+    {
+      continue; // a boundary or non-manifold edge: the final check reports it
+    }
+    // t1 = (a, b, c) with the shared edge c -> a, t2 = (c, d, a) with it a -> c.
+    const Triangle &t1 = tris[h1.tri], &t2 = tris[h2.tri];
+    const std::int64_t c = t1[h1.corner], a = t1[(h1.corner + 1) % 3],
+                       b = t1[(h1.corner + 2) % 3], d = t2[(h2.corner + 2) % 3];
+    if (t2[h2.corner] != a || t2[(h2.corner + 1) % 3] != c || b == d)
+    {
+      continue; // inconsistently oriented: the final check reports it
+    }
+    double n1[3], n2[3], n[3];
+    if (!unitNormal(m0, t1, n1) || !unitNormal(m0, t2, n2) || dot(n1, n2) < std::cos(M_PI / 6))
+    {
+      continue;
+    }
+    for (int dd = 0; dd < 3; ++dd)
+    {
+      n[dd] = n1[dd] + n2[dd];
+    }
+    const std::array<std::int64_t, 4> q = { a, b, c, d };
+    const double score = pairScore(m0, q, n);
+    if (score >= pairQuality)
+    {
+      pairs.push_back({ score, h1.tri, h2.tri, q });
+    }
+  }
+  return pairs;
+}
+
+// Phase 1: the pairs, best first, each triangle in at most one, ordered by their first
+// triangle; `paired` marks the triangles in a pair.
+std::vector<Pair> choosePairs(const std::vector<double>& m0, const std::vector<Triangle>& tris,
+  double pairQuality, std::vector<char>& paired)
+{
+  std::vector<Pair> pairs;
+  if (pairQuality <= 1)
+  {
+    pairs = candidatePairs(m0, tris, pairQuality);
+  }
+  std::stable_sort(
+    pairs.begin(), pairs.end(), [](const Pair& p, const Pair& q) { return p.score > q.score; });
+  paired.assign(tris.size(), 0);
+  std::vector<Pair> chosen;
+  for (const Pair& p : pairs)
+  {
+    if (!paired[p.t1] && !paired[p.t2])
+    {
+      paired[p.t1] = paired[p.t2] = 1;
+      chosen.push_back(p);
+    }
+  }
+  std::sort(chosen.begin(), chosen.end(),
+    [](const Pair& p, const Pair& q) { return std::min(p.t1, p.t2) < std::min(q.t1, q.t2); });
+  return chosen;
+}
+
+// Phase 2: the vertices and quads. A vertex is named by where it lies, so that the quads of
+// neighbouring faces share it: {0, v} a vertex of M0; {1, a, b, n} the n-th of the 2k
+// segments' ends along the edge (a < b) from a; {2, t} the centroid of unpaired triangle t;
+// {3, t, e, n} the n-th point from the midpoint of t's edge e (corners e, e + 1) toward the
+// centroid; {4, t, i, m} a point inside quad i of t; {5, p, m} a point inside pair p.
+class SplitBuilder
+{
+public:
+  SplitBuilder(const std::vector<double>& m0, std::size_t nt, int k, PolycubeQuadResult& res)
+    : m0_(m0)
+    , k_(k)
+    , n2_(2 * static_cast<std::int64_t>(k))
+    , res_(res)
+  {
+    const std::size_t expected = nt * static_cast<std::size_t>(3 * k * k + 1) / 2 + 16;
+    ids_.reserve(expected);
+    res_.points.reserve(3 * expected);
+    res_.vertexTriangle.reserve(expected);
+    res_.quads.reserve(nt * static_cast<std::size_t>(3 * k * k));
+    grid_.resize(static_cast<std::size_t>((n2_ + 1) * (n2_ + 1)));
+  }
+
+  void splitPair(const Pair& pr, std::int64_t pi);
+  void splitTriangle(const Triangle& tri, std::int64_t tt);
+
+private:
+  const double* x(std::int64_t v) const { return &m0_[3 * v]; }
+
+  SplitKey edgeKey(std::int64_t a, std::int64_t b, std::int64_t n) const
+  {
+    if (n == 0)
+    {
+      return { 0, a, 0, 0 };
+    }
+    if (n == n2_)
+    {
+      return { 0, b, 0, 0 };
+    }
+    return a < b ? SplitKey{ 1, a, b, n } : SplitKey{ 1, b, a, n2_ - n };
+  }
+
+  std::int64_t vertex(const SplitKey& key, const double* p, std::int64_t tri)
+  {
+    const auto found = ids_.emplace(key, static_cast<std::int64_t>(res_.vertexTriangle.size()));
+    if (found.second)
+    {
+      res_.points.insert(res_.points.end(), p, p + 3);
+      res_.vertexTriangle.push_back(tri);
+    }
+    return found.first->second;
+  }
+
+  // The quads of the n x n grid of grid_ (row length `side`).
+  void gridQuads(std::int64_t n, std::int64_t side)
+  {
+    for (std::int64_t i = 0; i < n; ++i)
+    {
+      for (std::int64_t j = 0; j < n; ++j)
+      {
+        res_.quads.push_back({ grid_[i * side + j], grid_[(i + 1) * side + j],
+          grid_[(i + 1) * side + j + 1], grid_[i * side + j + 1] });
+      }
+    }
+  }
+
+  const std::vector<double>& m0_;
+  const int k_;
+  const std::int64_t n2_;
+  PolycubeQuadResult& res_;
+  std::unordered_map<SplitKey, std::int64_t, SplitKeyHash> ids_;
+  std::vector<std::int64_t> grid_;
+};
+
+// A pair (a, b, c, d) is the 2k x 2k grid of the unit square (s, t) mapped affinely onto its two
+// triangles: (a, b, c) where s >= t, (a, c, d) where s <= t (so every vertex is on M0 and the
+// diagonal s = t is the shared edge a-c); its centre is the midpoint of a-c.
+void SplitBuilder::splitPair(const Pair& pr, std::int64_t pi)
+{
+  const std::int64_t n2 = n2_, side = n2 + 1;
+  const double *a = x(pr.quad[0]), *b = x(pr.quad[1]), *c = x(pr.quad[2]), *d = x(pr.quad[3]);
+  for (std::int64_t i = 0; i <= n2; ++i)
+  {
+    for (std::int64_t j = 0; j <= n2; ++j)
+    {
+      SplitKey key;
+      if (j == 0)
+      {
+        key = edgeKey(pr.quad[0], pr.quad[1], i);
+      }
+      else if (i == n2)
+      {
+        key = edgeKey(pr.quad[1], pr.quad[2], j);
+      }
+      else if (j == n2)
+      {
+        key = edgeKey(pr.quad[3], pr.quad[2], i);
+      }
+      else if (i == 0)
+      {
+        key = edgeKey(pr.quad[0], pr.quad[3], j);
+      }
+      else
+      {
+        key = { 5, pi, i * side + j, 0 };
+      }
+      const double su = double(i) / n2, tu = double(j) / n2;
+      double p[3];
+      for (int dd = 0; dd < 3; ++dd)
+      {
+        p[dd] = su >= tu ? a[dd] + su * (b[dd] - a[dd]) + tu * (c[dd] - b[dd])
+                         : a[dd] + tu * (d[dd] - a[dd]) + su * (c[dd] - d[dd]);
+      }
+      grid_[i * side + j] = vertex(key, p, su >= tu ? pr.t1 : pr.t2);
+    }
+  }
+  gridQuads(n2, side);
+}
+
+// An unpaired triangle: three quads (v, m1, g, m2), each k x k; a runs from v toward m1 (j), b
+// from v toward m2 (l).
+void SplitBuilder::splitTriangle(const Triangle& tri, std::int64_t tt)
+{
+  const int k = k_;
+  double g[3];
+  for (int dd = 0; dd < 3; ++dd)
+  {
+    g[dd] = (x(tri[0])[dd] + x(tri[1])[dd] + x(tri[2])[dd]) / 3;
+  }
+  for (int i = 0; i < 3; ++i)
+  {
+    const std::int64_t v = tri[i], next = tri[(i + 1) % 3], prev = tri[(i + 2) % 3];
+    const double* xv = x(v);
+    double m1[3], m2[3];
+    for (int dd = 0; dd < 3; ++dd)
+    {
+      m1[dd] = 0.5 * (xv[dd] + x(next)[dd]);
+      m2[dd] = 0.5 * (xv[dd] + x(prev)[dd]);
+    }
+    for (int j = 0; j <= k; ++j)
+    {
+      for (int l = 0; l <= k; ++l)
+      {
+        SplitKey key;
+        if (l == 0)
+        {
+          key = edgeKey(v, next, j);
+        }
+        else if (j == 0)
+        {
+          key = edgeKey(v, prev, l);
+        }
+        else if (j == k && l == k)
+        {
+          key = { 2, tt, 0, 0 };
+        }
+        else if (j == k)
+        {
+          key = { 3, tt, i, l };
+        }
+        else if (l == k)
+        {
+          key = { 3, tt, (i + 2) % 3, j };
+        }
+        else
+        {
+          key = { 4, tt, i, j * (k + 1) + l };
+        }
+        const double aa = double(j) / k, bb = double(l) / k;
+        double p[3];
+        for (int dd = 0; dd < 3; ++dd)
+        {
+          p[dd] = (1 - aa) * (1 - bb) * xv[dd] + aa * (1 - bb) * m1[dd] + aa * bb * g[dd] +
+            (1 - aa) * bb * m2[dd];
+        }
+        grid_[j * (k + 1) + l] = vertex(key, p, tt);
+      }
+    }
+    gridQuads(k, k + 1);
+  }
+}
+
+// Phase 3: the same check as the polycube quads': M0's topology, closed, manifold and oriented;
+// then the irregular vertices.
+void checkSplit(const std::vector<double>& m0, const std::vector<Triangle>& tris,
+  PolycubeQuadResult& res)
+{
+  const SurfaceReport qr = analyzeQuadSurface(res.points, res.quads);
+  const SurfaceReport mr = analyzeSurface(m0, tris);
+  res.eulerCharacteristic = qr.eulerCharacteristic;
+  if (qr.boundaryEdges || qr.nonManifoldEdges || qr.nonManifoldVertices ||
+    qr.orientationConflicts || qr.eulerCharacteristic != mr.eulerCharacteristic ||
+    qr.components != mr.components)
+  {
+    std::ostringstream why;
+    why << "the split quads are not a closed, manifold, oriented surface of M0's topology ("
+        << qr.boundaryEdges << " boundary edges, " << qr.nonManifoldEdges << " non-manifold edges, "
+        << qr.nonManifoldVertices << " pinched vertices, " << qr.orientationConflicts
+        << " orientation conflicts, Euler characteristic " << qr.eulerCharacteristic << " for M0's "
+        << mr.eulerCharacteristic << "): the triangles are not a closed oriented manifold";
+    res.fail(Status::Failed, why.str());
+    return;
+  }
+  const std::int64_t nOut = static_cast<std::int64_t>(res.vertexTriangle.size());
+  const std::vector<int> valence = quadValences(nOut, res.quads);
+  for (std::int64_t v = 0; v < nOut; ++v)
+  {
+    if (valence[v] != 4)
+    {
+      ++res.irregularVertices;
+      ++res.irregularNonCorners;
+    }
+  }
+}
+}
+
+PolycubeQuadResult triangleSplitQuadMesh(
+  const std::vector<double>& m0, const std::vector<Triangle>& tris, int k, double pairQuality)
+{
+  PolycubeQuadResult res;
+  const std::int64_t np = static_cast<std::int64_t>(m0.size() / 3);
+  if (k < 1)
+  {
+    res.fail(Status::InvalidInput,
+      "triangleSplitQuadMesh: " + std::to_string(k) + " subdivisions; give k >= 1");
+    return res;
+  }
+  for (const Triangle& t : tris)
+  {
+    for (const std::int64_t v : t)
+    {
+      if (v < 0 || v >= np)
+      {
+        res.fail(Status::InvalidInput,
+          "triangleSplitQuadMesh: a triangle uses point id " + std::to_string(v) +
+            " out of range (" + std::to_string(np) + " points)");
+        return res;
+      }
+    }
+  }
+  const std::size_t nt = tris.size();
+  std::vector<char> paired;
+  const std::vector<Pair> chosen = choosePairs(m0, tris, pairQuality, paired);
+  SplitBuilder split(m0, nt, k, res);
+  for (std::size_t pi = 0; pi < chosen.size(); ++pi)
+  {
+    split.splitPair(chosen[pi], static_cast<std::int64_t>(pi));
+  }
+  for (std::size_t t = 0; t < nt; ++t)
+  {
+    if (!paired[t])
+    {
+      split.splitTriangle(tris[t], static_cast<std::int64_t>(t));
+    }
+  }
+  res.pairedTriangles = static_cast<std::int64_t>(2 * chosen.size());
+  res.polycube = res.points;
+  res.vertexCharts.assign(res.vertexTriangle.size(), 0);
+  res.quadLabel.assign(res.quads.size(), -1);
+  res.quadChart.assign(res.quads.size(), 0);
+  res.numberOfCharts = 0;
+  checkSplit(m0, tris, res);
+  return res;
+}
+}
