@@ -1,0 +1,271 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
+// SPDX-License-Identifier: BSD-3-Clause
+// Core smoothQuadMesh without VTK, on the cube M0 = P0 = [0, 2]^3 (each face a 4 x 4 grid of
+// squares, two triangles each) and its lattice quad mesh at s = 1/4 (384 quads): the face
+// vertices are moved in their face's plane by up to 0.4 s, and three face centres by 1.2 s, which
+// folds quads. The untangling alone must run and end with no folded quad and a worst Verdict
+// scaled Jacobian >= its margin 0.1, the same (bitwise) with a chunked, out-of-order
+// parallelFor; the defaults end with a worst scaled Jacobian above 0.5 and a mean above 0.9;
+// every vertex stays on M0 (to 1e-12) and the quads are unchanged. The smoothing alone, on a
+// mesh perturbed without folds, never lowers the worst scaled Jacobian and raises the mean.
+#include "quadmesh/PolycubeQuadMesh.h"
+#include "quadmesh/QuadSmoothing.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <functional>
+#include <iostream>
+#include <string>
+
+using namespace hexshell;
+
+namespace
+{
+bool expect(const std::string& what, bool cond)
+{
+  if (!cond)
+  {
+    std::cout << "FAIL: " << what << "\n";
+  }
+  return cond;
+}
+
+// The cube [0, 2]^3 with m x m squares per face, labelled by face (its own polycube map).
+struct GridCube
+{
+  std::vector<double> xyz;
+  std::vector<Triangle> tris;
+  std::vector<int> labels;
+};
+
+GridCube gridCube(int m)
+{
+  GridCube c;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    for (int side = 0; side < 2; ++side)
+    {
+      const int ua = (axis + 1) % 3, va = (axis + 2) % 3;
+      const std::int64_t base = static_cast<std::int64_t>(c.xyz.size() / 3);
+      for (int i = 0; i <= m; ++i)
+      {
+        for (int j = 0; j <= m; ++j)
+        {
+          double p[3];
+          p[axis] = side ? 0.0 : 2.0;
+          p[ua] = 2.0 * i / m;
+          p[va] = 2.0 * j / m;
+          c.xyz.insert(c.xyz.end(), p, p + 3);
+        }
+      }
+      auto id = [&](int i, int j) { return base + i * (m + 1) + j; };
+      for (int i = 0; i < m; ++i)
+      {
+        for (int j = 0; j < m; ++j)
+        {
+          // Counter-clockwise around +axis on side 0 (label 2 axis), reversed on side 1.
+          if (side == 0)
+          {
+            c.tris.push_back({ id(i, j), id(i + 1, j), id(i + 1, j + 1) });
+            c.tris.push_back({ id(i, j), id(i + 1, j + 1), id(i, j + 1) });
+          }
+          else
+          {
+            c.tris.push_back({ id(i, j), id(i + 1, j + 1), id(i + 1, j) });
+            c.tris.push_back({ id(i, j), id(i, j + 1), id(i + 1, j + 1) });
+          }
+          c.labels.push_back(2 * axis + side);
+          c.labels.push_back(2 * axis + side);
+        }
+      }
+    }
+  }
+  // Merge the copies of the points on the cube's edges (exact coordinates).
+  std::vector<std::int64_t> remap(c.xyz.size() / 3);
+  std::vector<double> merged;
+  for (std::size_t p = 0; p < remap.size(); ++p)
+  {
+    std::int64_t found = -1;
+    for (std::size_t q = 0; q < merged.size() / 3 && found < 0; ++q)
+    {
+      if (std::equal(&c.xyz[3 * p], &c.xyz[3 * p] + 3, &merged[3 * q]))
+      {
+        found = static_cast<std::int64_t>(q);
+      }
+    }
+    if (found < 0)
+    {
+      found = static_cast<std::int64_t>(merged.size() / 3);
+      merged.insert(merged.end(), &c.xyz[3 * p], &c.xyz[3 * p] + 3);
+    }
+    remap[p] = found;
+  }
+  c.xyz = merged;
+  for (Triangle& t : c.tris)
+  {
+    for (auto& v : t)
+    {
+      v = remap[v];
+    }
+  }
+  return c;
+}
+
+// A deterministic value in [-1, 1).
+double jitter(std::uint64_t& state)
+{
+  state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+  return static_cast<double>(state >> 11) / static_cast<double>(1ULL << 52) - 1.0;
+}
+
+// Moves every vertex inside a face (one chart around it) in the face's plane by up to
+// amplitude * s per axis, and the face centres by fold * s along the face's first axis.
+void perturb(PolycubeQuadResult& r, double s, double amplitude, double fold)
+{
+  std::uint64_t state = 12345;
+  for (std::size_t v = 0; v < r.points.size() / 3; ++v)
+  {
+    if (r.vertexCharts[v] != 1)
+    {
+      continue;
+    }
+    double* x = &r.points[3 * v];
+    int axis = 0;
+    for (int d = 0; d < 3; ++d)
+    {
+      if (x[d] == 0.0 || x[d] == 2.0)
+      {
+        axis = d;
+      }
+    }
+    const int ua = (axis + 1) % 3, va = (axis + 2) % 3;
+    const bool centre = x[ua] == 1.0 && x[va] == 1.0;
+    x[ua] += amplitude * s * jitter(state);
+    x[va] += amplitude * s * jitter(state);
+    if (centre && x[axis] == 2.0)
+    {
+      x[ua] += fold * s;
+    }
+  }
+}
+
+struct Quality
+{
+  double min = 1e300, mean = 0;
+  int folded = 0;
+};
+
+Quality measure(const PolycubeQuadResult& r)
+{
+  Quality q;
+  for (const Quad& quad : r.quads)
+  {
+    const double* p[4];
+    for (int k = 0; k < 4; ++k)
+    {
+      p[k] = &r.points[3 * quad[k]];
+    }
+    const double sj = quadScaledJacobian(p);
+    q.min = std::min(q.min, sj);
+    q.mean += sj / static_cast<double>(r.quads.size());
+    q.folded += sj <= 0 ? 1 : 0;
+  }
+  return q;
+}
+
+// Largest distance of a vertex to the cube's surface.
+double offSurface(const PolycubeQuadResult& r)
+{
+  double worst = 0;
+  for (std::size_t v = 0; v < r.points.size() / 3; ++v)
+  {
+    double toFace = 1e300, outside = 0;
+    for (int d = 0; d < 3; ++d)
+    {
+      const double x = r.points[3 * v + d];
+      toFace = std::min({ toFace, std::fabs(x), std::fabs(x - 2.0) });
+      outside = std::max({ outside, -x, x - 2.0 });
+    }
+    worst = std::max({ worst, toFace, outside });
+  }
+  return worst;
+}
+}
+
+int TestCoreQuadSmoothing(int, char*[])
+{
+  const GridCube c = gridCube(4);
+  const double s = 0.25;
+  PolycubeQuadParams lp;
+  lp.latticeSpacing = s;
+  const PolycubeQuadResult lattice = polycubeQuadMesh(c.xyz, c.xyz, c.tris, c.labels, 1.0, lp);
+  bool ok = expect("lattice ok (" + lattice.message + ")", lattice.ok());
+  if (!ok)
+  {
+    return EXIT_FAILURE;
+  }
+  ok &= expect("384 quads", lattice.quads.size() == 384);
+
+  // Untangling and smoothing of a folded mesh.
+  PolycubeQuadResult folded = lattice;
+  perturb(folded, s, 0.4, 1.2);
+  const Quality before = measure(folded);
+  ok &= expect("the perturbation folds quads (" + std::to_string(before.folded) + ")",
+    before.folded > 0);
+  // The untangling alone (no smoothing sweeps, which could unfold the mesh first).
+  PolycubeQuadResult serial = folded;
+  QuadSmoothingParams params;
+  params.smoothingIterations = 0;
+  const int sweeps = smoothQuadMesh(c.xyz, c.tris, serial, params);
+  const Quality untangled = measure(serial);
+  std::cout << "folded " << before.folded << ", min " << before.min << " -> untangled min "
+            << untangled.min << " after " << sweeps << " sweeps\n";
+  ok &= expect("the untangling ran", sweeps > 0);
+  ok &= expect("no folded quad after the untangling", untangled.folded == 0);
+  ok &= expect("worst scaled Jacobian >= 0.1 after the untangling", untangled.min >= 0.1);
+  ok &= expect("untangled vertices on M0", offSurface(serial) < 1e-12);
+  ok &= expect("quads unchanged", serial.quads == lattice.quads);
+
+  // The defaults: smoothing, untangling if still needed, smoothing.
+  PolycubeQuadResult defaults = folded;
+  smoothQuadMesh(c.xyz, c.tris, defaults, QuadSmoothingParams());
+  const Quality after = measure(defaults);
+  std::cout << "defaults: min " << after.min << ", mean " << after.mean << "\n";
+  ok &= expect("no folded quad with the defaults", after.folded == 0);
+  ok &= expect("worst scaled Jacobian > 0.5", after.min > 0.5);
+  ok &= expect("mean scaled Jacobian > 0.9", after.mean > 0.9);
+  ok &= expect("every vertex on M0", offSurface(defaults) < 1e-12);
+
+  // The same with a parallelFor that runs chunks of 7 in reverse order.
+  PolycubeQuadResult chunked = folded;
+  params.parallelFor =
+    [](std::int64_t n, const std::function<void(std::int64_t, std::int64_t)>& body)
+  {
+    for (std::int64_t b = ((n - 1) / 7) * 7; b >= 0; b -= 7)
+    {
+      body(b, std::min(n, b + 7));
+    }
+  };
+  smoothQuadMesh(c.xyz, c.tris, chunked, params);
+  ok &= expect("same points with a chunked parallelFor", chunked.points == serial.points);
+  ok &= expect("same triangles with a chunked parallelFor",
+    chunked.vertexTriangle == serial.vertexTriangle);
+
+  // The smoothing alone never lowers the worst scaled Jacobian.
+  PolycubeQuadResult jittered = lattice;
+  perturb(jittered, s, 0.3, 0.0);
+  const Quality unfoldedBefore = measure(jittered);
+  QuadSmoothingParams smoothOnly;
+  smoothOnly.untangle = false;
+  const int none = smoothQuadMesh(c.xyz, c.tris, jittered, smoothOnly);
+  const Quality smoothed = measure(jittered);
+  std::cout << "smoothing alone: min " << unfoldedBefore.min << " -> " << smoothed.min << "\n";
+  ok &= expect("no untangling when off", none == 0);
+  ok &= expect("the jitter folds nothing", unfoldedBefore.folded == 0);
+  ok &= expect("smoothing keeps the minimum", smoothed.min >= unfoldedBefore.min - 1e-12);
+  ok &= expect("smoothing raises the mean", smoothed.mean > unfoldedBefore.mean);
+  ok &= expect("smoothed vertices on M0", offSurface(jittered) < 1e-12);
+  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
+}
