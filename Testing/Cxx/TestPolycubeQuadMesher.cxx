@@ -147,111 +147,91 @@ bool refuses(const std::string& name, vtkPolyData* m0, const std::string& expect
   }
   return ok;
 }
-}
 
-int TestPolycubeQuadMesher(int, char*[])
+// Smoothing never lowers the minimum quad scaled Jacobian and keeps the vertices on M0;
+// without it every vertex is exactly h^-1 of its lattice point: on the cube-sphere the
+// radial projection of the PolycubeCoordinates, at distance R from the centre.
+bool checkSmoothing(vtkPolyData* sphere, double r)
 {
   bool ok = true;
-  const double r = 1.3;
-
-  // Cube-sphere, u = R: each cube face [-R, R]^2 carries (2k)^2 quads.
-  vtkSmartPointer<vtkPolyData> sphere = shape(0, r, 8, 0);
-  ok &= checkShape("cube-sphere k=4", sphere, r / 4, 2, 6 * 8 * 8);
-  ok &= checkShape("cube-sphere k=8", sphere, r / 8, 2, 6 * 16 * 16);
-  ok &= checkShape("cube-sphere k=3 (off the input grid)", sphere, r / 3, 2, 6 * 6 * 6);
-  ok &= checkShape("cube-sphere automatic", sphere, 0, 2, 6 * 8 * 8);
-
-  // Box torus: 8 cubes of edge a, u = a/2; 32 unit faces of the cube ring, each (2k)^2 quads.
-  const double a = 0.8;
-  vtkSmartPointer<vtkPolyData> box = shape(2, a, 4, 0);
-  ok &= checkShape("box torus k=1", box, a / 2, 0, 32 * 4);
-  ok &= checkShape("box torus k=3", box, a / 6, 0, 32 * 36);
-  vtkSmartPointer<vtkPolyData> wbox = shape(2, a, 6, 0.05);
-  ok &= checkShape("warped box torus k=2", wbox, a / 4, 0, 32 * 16);
-
-  // Double box torus (13 cubes, genus 2: 2*13 + 2*(5+3) + 2*4 = 50 unit faces), warped.
-  vtkSmartPointer<vtkPolyData> dbox = shape(3, a, 4, 0.08);
-  ok &= checkShape("warped double box torus k=2", dbox, a / 4, -2, 50 * 16);
-
-  // Smoothing never lowers the minimum quad scaled Jacobian and keeps the vertices on M0;
-  // without it every vertex is exactly h^-1 of its lattice point: on the cube-sphere the
-  // radial projection of the PolycubeCoordinates, at distance R from the centre.
+  const quadmesh_check::Numbers raw = quadmesh_check::measure(mesh(sphere, r / 6, 0), sphere);
+  const quadmesh_check::Numbers sm = quadmesh_check::measure(mesh(sphere, r / 6, 30), sphere);
+  quadmesh_check::print("cube-sphere k=6 no smoothing", raw);
+  quadmesh_check::print("cube-sphere k=6 30 sweeps", sm);
+  ok &= quadmesh_check::passes("cube-sphere k=6 no smoothing", raw, 2);
+  ok &= quadmesh_check::passes("cube-sphere k=6 30 sweeps", sm, 2);
+  ok &= checkRange("smoothing keeps the minimum", sm.sjMin - raw.sjMin, -1e-12, 1.0);
+  ok &= checkRange("smoothing does not lower the mean much", sm.sjMean - raw.sjMean, -0.005, 1.0);
+  vtkSmartPointer<vtkPolyData> q = mesh(sphere, r / 6, 0);
+  vtkDataArray* pc = q->GetPointData()->GetArray("PolycubeCoordinates");
+  double worst = 0;
+  for (vtkIdType i = 0; i < q->GetNumberOfPoints(); ++i)
   {
-    const quadmesh_check::Numbers raw = quadmesh_check::measure(mesh(sphere, r / 6, 0), sphere);
-    const quadmesh_check::Numbers sm = quadmesh_check::measure(mesh(sphere, r / 6, 30), sphere);
-    quadmesh_check::print("cube-sphere k=6 no smoothing", raw);
-    quadmesh_check::print("cube-sphere k=6 30 sweeps", sm);
-    ok &= quadmesh_check::passes("cube-sphere k=6 no smoothing", raw, 2);
-    ok &= quadmesh_check::passes("cube-sphere k=6 30 sweeps", sm, 2);
-    ok &= checkRange("smoothing keeps the minimum", sm.sjMin - raw.sjMin, -1e-12, 1.0);
-    ok &= checkRange("smoothing does not lower the mean much", sm.sjMean - raw.sjMean, -0.005, 1.0);
-    vtkSmartPointer<vtkPolyData> q = mesh(sphere, r / 6, 0);
-    vtkDataArray* pc = q->GetPointData()->GetArray("PolycubeCoordinates");
-    double worst = 0;
-    for (vtkIdType i = 0; i < q->GetNumberOfPoints(); ++i)
-    {
-      double x[3], p[3];
-      q->GetPoint(i, x);
-      pc->GetTuple(i, p);
-      const double lp = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
-      const double lx = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
-      // The vertex lies on a chord of the sphere through the radial direction of p: its
-      // direction is p's to the accuracy of the M0 triangulation (flat triangles, n = 8).
-      const double cosang = (x[0] * p[0] + x[1] * p[1] + x[2] * p[2]) / (lx * lp);
-      worst = std::max(worst, 1.0 - cosang);
-    }
-    ok &= checkRange("without smoothing, vertex direction = lattice point direction", worst, 0, 1e-3);
+    double x[3], p[3];
+    q->GetPoint(i, x);
+    pc->GetTuple(i, p);
+    const double lp = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+    const double lx = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+    // The vertex lies on a chord of the sphere through the radial direction of p: its
+    // direction is p's to the accuracy of the M0 triangulation (flat triangles, n = 8).
+    const double cosang = (x[0] * p[0] + x[1] * p[1] + x[2] * p[2]) / (lx * lp);
+    worst = std::max(worst, 1.0 - cosang);
   }
+  ok &= checkRange("without smoothing, vertex direction = lattice point direction", worst, 0, 1e-3);
+  return ok;
+}
 
-  // Thread-count independence: one thread and the default give the same points (the point
-  // location writes to precomputed slots and the smoothing moves a colour at a time).
+// Thread-count independence: one thread and the default give the same points (the point
+// location writes to precomputed slots and the smoothing moves a colour at a time).
+bool checkThreads(vtkPolyData* dbox, double a)
+{
+  bool ok = true;
+  vtkSmartPointer<vtkPolyData> many = mesh(dbox, a / 4, 10);
+  vtkSmartPointer<vtkPolyData> one;
+  vtkSMPTools::Config config;
+  config.MaxNumberOfThreads = 1;
+  vtkSMPTools::LocalScope(config, [&]() { one = mesh(dbox, a / 4, 10); });
+  double worst = many->GetNumberOfPoints() == one->GetNumberOfPoints() ? 0.0 : 1.0;
+  for (vtkIdType i = 0; worst == 0.0 && i < many->GetNumberOfPoints(); ++i)
   {
-    vtkSmartPointer<vtkPolyData> many = mesh(dbox, a / 4, 10);
-    vtkSmartPointer<vtkPolyData> one;
-    vtkSMPTools::Config config;
-    config.MaxNumberOfThreads = 1;
-    vtkSMPTools::LocalScope(config, [&]() { one = mesh(dbox, a / 4, 10); });
-    double worst = many->GetNumberOfPoints() == one->GetNumberOfPoints() ? 0.0 : 1.0;
-    for (vtkIdType i = 0; worst == 0.0 && i < many->GetNumberOfPoints(); ++i)
-    {
-      double x[3], y[3];
-      many->GetPoint(i, x);
-      one->GetPoint(i, y);
-      worst = std::max({ worst, std::fabs(x[0] - y[0]), std::fabs(x[1] - y[1]), std::fabs(x[2] - y[2]) });
-    }
-    ok &= checkRange("same points with 1 thread and with " +
-        std::to_string(vtkSMPTools::GetEstimatedNumberOfThreads()) + " threads", worst, 0, 0);
+    double x[3], y[3];
+    many->GetPoint(i, x);
+    one->GetPoint(i, y);
+    worst = std::max({ worst, std::fabs(x[0] - y[0]), std::fabs(x[1] - y[1]), std::fabs(x[2] - y[2]) });
   }
+  ok &= checkRange("same points with 1 thread and with " +
+      std::to_string(vtkSMPTools::GetEstimatedNumberOfThreads()) + " threads", worst, 0, 0);
+  return ok;
+}
 
-  // Refusals.
+// A copy of src without the named array of its point (0), cell (1) or field (2) data.
+vtkSmartPointer<vtkPolyData> without(vtkPolyData* src, int where, const char* name)
+{
+  vtkSmartPointer<vtkPolyData> bad = vtkSmartPointer<vtkPolyData>::New();
+  bad->DeepCopy(src);
+  vtkFieldData* data = where == 0 ? bad->GetPointData()
+    : where == 1                  ? static_cast<vtkFieldData*>(bad->GetCellData())
+                                  : bad->GetFieldData();
+  data->RemoveArray(name);
+  return bad;
+}
+
+bool checkRefusals(vtkPolyData* sphere, vtkPolyData* box, double r)
+{
+  bool ok = true;
   {
-    vtkNew<vtkPolyData> bad;
-    bad->DeepCopy(sphere);
-    bad->GetFieldData()->RemoveArray("PolycubeValid");
+    vtkSmartPointer<vtkPolyData> bad = without(sphere, 2, "PolycubeValid");
     vtkNew<vtkIntArray> v;
     v->SetName("PolycubeValid");
     v->InsertNextValue(0);
     bad->GetFieldData()->AddArray(v);
     ok &= refuses("PolycubeValid = 0", bad, "not valid");
   }
-  {
-    vtkNew<vtkPolyData> bad;
-    bad->DeepCopy(sphere);
-    bad->GetPointData()->RemoveArray("PolycubeCoordinates");
-    ok &= refuses("no PolycubeCoordinates", bad, "PolycubeCoordinates");
-  }
-  {
-    vtkNew<vtkPolyData> bad;
-    bad->DeepCopy(sphere);
-    bad->GetCellData()->RemoveArray("ChartLabel");
-    ok &= refuses("no ChartLabel", bad, "ChartLabel");
-  }
-  {
-    vtkNew<vtkPolyData> bad;
-    bad->DeepCopy(sphere);
-    bad->GetFieldData()->RemoveArray("PolycubeLatticeSpacing");
-    ok &= refuses("no PolycubeLatticeSpacing", bad, "PolycubeLatticeSpacing");
-  }
+  ok &= refuses("no PolycubeCoordinates", without(sphere, 0, "PolycubeCoordinates"),
+    "PolycubeCoordinates");
+  ok &= refuses("no ChartLabel", without(sphere, 1, "ChartLabel"), "ChartLabel");
+  ok &= refuses("no PolycubeLatticeSpacing", without(sphere, 2, "PolycubeLatticeSpacing"),
+    "PolycubeLatticeSpacing");
   {
     // Move one P0 vertex off its chart's plane (a point inside the +X face, x = R).
     vtkNew<vtkPolyData> bad;
@@ -284,124 +264,159 @@ int TestPolycubeQuadMesher(int, char*[])
     bad->GetCellData()->GetArray("ChartLabel")->InsertNextTuple1(0);
     ok &= refuses("non-triangle cell", bad, "triangle");
   }
+  return ok;
+}
 
-  // Triangle split: no map needed.
+// Mean edge length of a triangle surface.
+double meanEdge(vtkPolyData* surface)
+{
+  const vtkIdType nt = surface->GetNumberOfCells();
+  double edges = 0;
+  for (vtkIdType c = 0; c < nt; ++c)
   {
-    vtkNew<vtkHexShellShapeSource> src;
-    src->SetShapeToTorus();
-    src->SetResolution(8);
-    src->Update();
-    vtkPolyData* torus = src->GetOutput();
-    const vtkIdType nt = torus->GetNumberOfCells();
-    double edges = 0;
-    for (vtkIdType c = 0; c < nt; ++c)
+    const vtkIdType* ids;
+    vtkIdType np;
+    surface->GetCellPoints(c, np, ids);
+    for (int e = 0; e < 3; ++e)
     {
-      const vtkIdType* ids;
-      vtkIdType np;
-      torus->GetCellPoints(c, np, ids);
-      for (int e = 0; e < 3; ++e)
-      {
-        double a[3], b[3];
-        torus->GetPoint(ids[e], a);
-        torus->GetPoint(ids[(e + 1) % 3], b);
-        edges += std::sqrt(vtkMath::Distance2BetweenPoints(a, b));
-      }
+      double a[3], b[3];
+      surface->GetPoint(ids[e], a);
+      surface->GetPoint(ids[(e + 1) % 3], b);
+      edges += std::sqrt(vtkMath::Distance2BetweenPoints(a, b));
     }
-    const double meanEdge = edges / (3.0 * nt);
-    const double MIN_PAIRS = nt / 2.0;
-    for (const int k : { 1, 2 })
-    {
-      const std::string name = "torus triangle split k=" + std::to_string(k);
-      vtkNew<vtkPolycubeQuadMesher> qm;
-      qm->SetInputData(torus);
-      qm->SetMethodToTriangleSplit();
-      qm->SetTargetEdgeLength(k == 1 ? 0.0 : 0.25 * meanEdge);
-      qm->Update();
-      vtkPolyData* q = qm->GetOutput();
-      const quadmesh_check::Numbers n = quadmesh_check::measure(q, torus);
-      quadmesh_check::print(name, n);
-      // P pairs give 4 k^2 quads each, the T - 2P other triangles 3 k^2.
-      const double pairs = fieldValue(q, "PairedTriangles") / 2;
-      ok &= checkNear(name + " quad count k^2 (4 P + 3 (T - 2P))", n.quads,
-        k * k * (4 * pairs + 3 * (nt - 2 * pairs)), 0);
-      ok &= checkRange(name + " pairs", pairs, MIN_PAIRS, nt / 2.0);
-      ok &= check(name + " closed manifold, one component, genus 1",
-        n.closedManifold && n.components == 1 && n.euler == 0 && n.nonQuads == 0);
-      ok &= checkRange(name + " oriented like M0 (signed volume)", n.signedVolume, 1e-9, 1e300);
-      ok &= checkRange(name + " vertices on M0", n.maxDistance, 0, 1e-6 * n.diagonal);
-      ok &= checkRange(name + " no folded quad", n.sjMin, 1e-6, 1.0);
-      ok &= checkRange(name + " mean quad scaled Jacobian", n.sjMean, 0.95, 1.0);
-      ok &= checkNear(name + " no irregular vertex", n.irregular, 0, 0);
-      ok &= check(name + " has no PolycubeCoordinates",
-        q->GetPointData()->GetArray("PolycubeCoordinates") == nullptr);
-      vtkDataArray* label = q->GetCellData()->GetArray("ChartLabel");
-      ok &= check(
-        name + " ChartLabel -1", label && label->GetRange()[0] == -1 && label->GetRange()[1] == -1);
-      ok &= checkNear(name + " LatticeSubdivisions", fieldValue(q, "LatticeSubdivisions"), k, 0);
-      ok &= checkNear(name + " LatticeSpacing = 0.5 e / k", fieldValue(q, "LatticeSpacing"),
-        0.5 * meanEdge / k, 1e-12 * meanEdge);
-      vtkDataArray* tri = q->GetPointData()->GetArray("SurfaceCellId");
-      ok &= check(
-        name + " has SurfaceCellId", tri && tri->GetRange()[0] >= 0 && tri->GetRange()[1] < nt);
-    }
-    vtkNew<vtkPolyData> open;
-    open->DeepCopy(torus);
-    open->DeleteCell(0);
-    open->RemoveDeletedCells();
-    vtkNew<vtkPolycubeQuadMesher> qm;
-    ErrorCatcher err(qm);
-    qm->SetInputData(open);
-    qm->SetMethodToTriangleSplit();
-    qm->Update();
-    ok &= check("triangle split of an open surface refused (" + err.last + ")",
-      qm->GetOutput()->GetNumberOfCells() == 0 && !err.last.empty());
   }
+  return edges / (3.0 * nt);
+}
 
-  // The XML default equals the C++ in-class default.
+// Triangle split of the torus at k subdivisions: no map needed.
+bool checkSplit(vtkPolyData* torus, int k, double meanEdge)
+{
+  bool ok = true;
+  const vtkIdType nt = torus->GetNumberOfCells();
+  const double MIN_PAIRS = nt / 2.0;
+  const std::string name = "torus triangle split k=" + std::to_string(k);
+  vtkNew<vtkPolycubeQuadMesher> qm;
+  qm->SetInputData(torus);
+  qm->SetMethodToTriangleSplit();
+  qm->SetTargetEdgeLength(k == 1 ? 0.0 : 0.25 * meanEdge);
+  qm->Update();
+  vtkPolyData* q = qm->GetOutput();
+  const quadmesh_check::Numbers n = quadmesh_check::measure(q, torus);
+  quadmesh_check::print(name, n);
+  // P pairs give 4 k^2 quads each, the T - 2P other triangles 3 k^2.
+  const double pairs = fieldValue(q, "PairedTriangles") / 2;
+  ok &= checkNear(name + " quad count k^2 (4 P + 3 (T - 2P))", n.quads,
+    k * k * (4 * pairs + 3 * (nt - 2 * pairs)), 0);
+  ok &= checkRange(name + " pairs", pairs, MIN_PAIRS, nt / 2.0);
+  ok &= check(name + " closed manifold, one component, genus 1",
+    n.closedManifold && n.components == 1 && n.euler == 0 && n.nonQuads == 0);
+  ok &= checkRange(name + " oriented like M0 (signed volume)", n.signedVolume, 1e-9, 1e300);
+  ok &= checkRange(name + " vertices on M0", n.maxDistance, 0, 1e-6 * n.diagonal);
+  ok &= checkRange(name + " no folded quad", n.sjMin, 1e-6, 1.0);
+  ok &= checkRange(name + " mean quad scaled Jacobian", n.sjMean, 0.95, 1.0);
+  ok &= checkNear(name + " no irregular vertex", n.irregular, 0, 0);
+  ok &= check(name + " has no PolycubeCoordinates",
+    q->GetPointData()->GetArray("PolycubeCoordinates") == nullptr);
+  vtkDataArray* label = q->GetCellData()->GetArray("ChartLabel");
+  ok &= check(
+    name + " ChartLabel -1", label && label->GetRange()[0] == -1 && label->GetRange()[1] == -1);
+  ok &= checkNear(name + " LatticeSubdivisions", fieldValue(q, "LatticeSubdivisions"), k, 0);
+  ok &= checkNear(name + " LatticeSpacing = 0.5 e / k", fieldValue(q, "LatticeSpacing"),
+    0.5 * meanEdge / k, 1e-12 * meanEdge);
+  vtkDataArray* tri = q->GetPointData()->GetArray("SurfaceCellId");
+  ok &= check(
+    name + " has SurfaceCellId", tri && tri->GetRange()[0] >= 0 && tri->GetRange()[1] < nt);
+  return ok;
+}
+
+bool checkTriangleSplit()
+{
+  bool ok = true;
+  vtkNew<vtkHexShellShapeSource> src;
+  src->SetShapeToTorus();
+  src->SetResolution(8);
+  src->Update();
+  vtkPolyData* torus = src->GetOutput();
+  const double e = meanEdge(torus);
+  for (const int k : { 1, 2 })
   {
-    std::string root = HEXSHELL_DATA_DIR; // <source>/Data, which need not exist
-    root = root.substr(0, root.find_last_of('/'));
-    std::ifstream xml(root + "/Plugin/XML/PolycubeQuadMesh.xml");
-    std::stringstream text;
-    text << xml.rdbuf();
+    ok &= checkSplit(torus, k, e);
+  }
+  vtkNew<vtkPolyData> open;
+  open->DeepCopy(torus);
+  open->DeleteCell(0);
+  open->RemoveDeletedCells();
+  vtkNew<vtkPolycubeQuadMesher> qm;
+  ErrorCatcher err(qm);
+  qm->SetInputData(open);
+  qm->SetMethodToTriangleSplit();
+  qm->Update();
+  ok &= check("triangle split of an open surface refused (" + err.last + ")",
+    qm->GetOutput()->GetNumberOfCells() == 0 && !err.last.empty());
+  return ok;
+}
+
+// The XML default equals the C++ in-class default.
+bool checkXmlDefaults()
+{
+  bool ok = true;
+  std::string root = HEXSHELL_DATA_DIR; // <source>/Data, which need not exist
+  root = root.substr(0, root.find_last_of('/'));
+  std::ifstream xml(root + "/Plugin/XML/PolycubeQuadMesh.xml");
+  std::stringstream text;
+  text << xml.rdbuf();
+  const std::string t = text.str();
+  vtkNew<vtkPolycubeQuadMesher> qm;
+  const std::pair<const char*, double> defaults[] = {
+    { "TargetEdgeLength", qm->GetTargetEdgeLength() },
+    { "FixCorners", qm->GetFixCorners() ? 1.0 : 0.0 },
+    { "SmoothingIterations", static_cast<double>(qm->GetSmoothingIterations()) },
+    { "Method", static_cast<double>(qm->GetMethod()) },
+    { "Untangle", qm->GetUntangle() ? 1.0 : 0.0 },
+  };
+  for (const auto& d : defaults)
+  {
     std::smatch m;
-    const std::string t = text.str();
     const bool found = std::regex_search(t, m,
-      std::regex("name=\"TargetEdgeLength\"[^>]*default_values=\"([^\"]*)\""));
-    vtkNew<vtkPolycubeQuadMesher> qm;
-    ok &= check("XML declares TargetEdgeLength", found);
+      std::regex(std::string("name=\"") + d.first + "\"[^>]*default_values=\"([^\"]*)\""));
+    ok &= check(std::string("XML declares ") + d.first, found);
     if (found)
     {
-      ok &= checkNear("XML default TargetEdgeLength", std::stod(m[1]), qm->GetTargetEdgeLength(), 0);
-    }
-    const bool foundF = std::regex_search(t, m,
-      std::regex("name=\"FixCorners\"[^>]*default_values=\"([^\"]*)\""));
-    ok &= check("XML declares FixCorners", foundF);
-    if (foundF)
-    {
-      ok &= checkNear("XML default FixCorners", std::stod(m[1]), qm->GetFixCorners() ? 1 : 0, 0);
-    }
-    const bool foundS = std::regex_search(t, m,
-      std::regex("name=\"SmoothingIterations\"[^>]*default_values=\"([^\"]*)\""));
-    ok &= check("XML declares SmoothingIterations", foundS);
-    if (foundS)
-    {
-      ok &= checkNear("XML default SmoothingIterations", std::stod(m[1]), qm->GetSmoothingIterations(), 0);
-    }
-    const bool foundM =
-      std::regex_search(t, m, std::regex("name=\"Method\"[^>]*default_values=\"([^\"]*)\""));
-    ok &= check("XML declares Method", foundM);
-    if (foundM)
-    {
-      ok &= checkNear("XML default Method", std::stod(m[1]), qm->GetMethod(), 0);
-    }
-    const bool foundU =
-      std::regex_search(t, m, std::regex("name=\"Untangle\"[^>]*default_values=\"([^\"]*)\""));
-    ok &= check("XML declares Untangle", foundU);
-    if (foundU)
-    {
-      ok &= checkNear("XML default Untangle", std::stod(m[1]), qm->GetUntangle() ? 1 : 0, 0);
+      ok &= checkNear(std::string("XML default ") + d.first, std::stod(m[1]), d.second, 0);
     }
   }
+  return ok;
+}
+}
+
+int TestPolycubeQuadMesher(int, char*[])
+{
+  bool ok = true;
+  const double r = 1.3;
+
+  // Cube-sphere, u = R: each cube face [-R, R]^2 carries (2k)^2 quads.
+  vtkSmartPointer<vtkPolyData> sphere = shape(0, r, 8, 0);
+  ok &= checkShape("cube-sphere k=4", sphere, r / 4, 2, 6 * 8 * 8);
+  ok &= checkShape("cube-sphere k=8", sphere, r / 8, 2, 6 * 16 * 16);
+  ok &= checkShape("cube-sphere k=3 (off the input grid)", sphere, r / 3, 2, 6 * 6 * 6);
+  ok &= checkShape("cube-sphere automatic", sphere, 0, 2, 6 * 8 * 8);
+
+  // Box torus: 8 cubes of edge a, u = a/2; 32 unit faces of the cube ring, each (2k)^2 quads.
+  const double a = 0.8;
+  vtkSmartPointer<vtkPolyData> box = shape(2, a, 4, 0);
+  ok &= checkShape("box torus k=1", box, a / 2, 0, 32 * 4);
+  ok &= checkShape("box torus k=3", box, a / 6, 0, 32 * 36);
+  vtkSmartPointer<vtkPolyData> wbox = shape(2, a, 6, 0.05);
+  ok &= checkShape("warped box torus k=2", wbox, a / 4, 0, 32 * 16);
+
+  // Double box torus (13 cubes, genus 2: 2*13 + 2*(5+3) + 2*4 = 50 unit faces), warped.
+  vtkSmartPointer<vtkPolyData> dbox = shape(3, a, 4, 0.08);
+  ok &= checkShape("warped double box torus k=2", dbox, a / 4, -2, 50 * 16);
+
+  ok &= checkSmoothing(sphere, r);
+  ok &= checkThreads(dbox, a);
+  ok &= checkRefusals(sphere, box, r);
+  ok &= checkTriangleSplit();
+  ok &= checkXmlDefaults();
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
