@@ -18,6 +18,7 @@
 #include "quadmesh/PolycubeQuadMesh.h"
 #include "quadmesh/QuadSmoothing.h"
 #include "quadmesh/TriangleSplit.h"
+#include "quadmesh/Vector3.h"
 
 #include <algorithm>
 #include <cmath>
@@ -155,26 +156,6 @@ bool refused(const std::string& name, const Cube& c, double u, double s, const s
   return ok;
 }
 
-void sub(const double* a, const double* b, double* o)
-{
-  for (int d = 0; d < 3; ++d)
-  {
-    o[d] = a[d] - b[d];
-  }
-}
-
-void cross(const double* a, const double* b, double* o)
-{
-  o[0] = a[1] * b[2] - a[2] * b[1];
-  o[1] = a[2] * b[0] - a[0] * b[2];
-  o[2] = a[0] * b[1] - a[1] * b[0];
-}
-
-double dot(const double* a, const double* b)
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
 // Two disjoint cubes of M0 whose P0 cubes touch: along the edge x = y = 2 (second cube
 // shifted by (2, 2, 0)), or over the whole face x = 2 (shifted by (2, 0, 0)). Coordinates
 // alone would merge the lattice points there; the charts' adjacency keeps two sheets: two
@@ -224,20 +205,20 @@ bool checkSplitVertices(const Cube& c, const PolycubeQuadResult& r, std::size_t 
     const Triangle& t = c.tris[r.vertexTriangle[v]];
     const double *a = &c.m0[3 * t[0]], *b = &c.m0[3 * t[1]], *cc = &c.m0[3 * t[2]];
     double e1[3], e2[3], n[3], p[3], q[3];
-    sub(b, a, e1);
-    sub(cc, a, e2);
-    cross(e1, e2, n);
-    sub(&r.points[3 * v], a, p);
-    const double nn = dot(n, n);
-    worstOff = std::max(worstOff, std::fabs(dot(p, n)) / std::sqrt(nn));
+    sub3(b, a, e1);
+    sub3(cc, a, e2);
+    cross3(e1, e2, n);
+    sub3(&r.points[3 * v], a, p);
+    const double nn = dot3(n, n);
+    worstOff = std::max(worstOff, std::fabs(dot3(p, n)) / std::sqrt(nn));
     // Barycentric: the signed areas of the sub-triangles.
     double pb[3], pc[3];
-    sub(b, &r.points[3 * v], pb);
-    sub(cc, &r.points[3 * v], pc);
-    cross(pb, pc, q);
-    const double la = dot(q, n) / nn;
-    cross(p, e2, q);
-    const double lb = dot(q, n) / nn;
+    sub3(b, &r.points[3 * v], pb);
+    sub3(cc, &r.points[3 * v], pc);
+    cross3(pb, pc, q);
+    const double la = dot3(q, n) / nn;
+    cross3(p, e2, q);
+    const double lb = dot3(q, n) / nn;
     worstInside = std::min({ worstInside, la, lb, 1 - la - lb });
   }
   ok &= expect(name + ": vertices in their triangles' planes", worstOff < 1e-12);
@@ -268,13 +249,13 @@ bool checkSplitQuads(const Cube& c, const PolycubeQuadResult& r, std::size_t nq,
       x[i] = &r.points[3 * r.quads[q][i]];
     }
     double d02[3], d13[3], qn[3], off[3], n[3];
-    sub(x[2], x[0], d02);
-    sub(x[3], x[1], d13);
-    cross(d02, d13, qn);
+    sub3(x[2], x[0], d02);
+    sub3(x[3], x[1], d13);
+    cross3(d02, d13, qn);
     if (pairs)
     {
-      sub(x[0], centre, n); // a face's outward normal has a positive dot with it...
-      const double outward = dot(n, qn) > 0 ? 1 : -1;
+      sub3(x[0], centre, n); // a face's outward normal has a positive dot with it...
+      const double outward = dot3(n, qn) > 0 ? 1 : -1;
       for (int d = 0; d < 3; ++d)
       {
         n[d] = qn[d]; // ... and planarity is measured against the quad's own normal
@@ -285,26 +266,26 @@ bool checkSplitQuads(const Cube& c, const PolycubeQuadResult& r, std::size_t nq,
     {
       const Triangle& t = c.tris[q / (3 * k * k)];
       double e1[3], e2[3];
-      sub(&c.m0[3 * t[1]], &c.m0[3 * t[0]], e1);
-      sub(&c.m0[3 * t[2]], &c.m0[3 * t[0]], e2);
-      cross(e1, e2, n);
+      sub3(&c.m0[3 * t[1]], &c.m0[3 * t[0]], e1);
+      sub3(&c.m0[3 * t[2]], &c.m0[3 * t[0]], e2);
+      cross3(e1, e2, n);
     }
-    const double nl = std::sqrt(dot(n, n));
-    area += 0.5 * std::sqrt(dot(qn, qn));
-    worstWinding = std::min(worstWinding, dot(qn, n) / (nl * std::sqrt(dot(qn, qn))));
+    const double nl = std::sqrt(dot3(n, n));
+    area += 0.5 * std::sqrt(dot3(qn, qn));
+    worstWinding = std::min(worstWinding, dot3(qn, n) / (nl * std::sqrt(dot3(qn, qn))));
     for (int i = 1; i < 4; ++i)
     {
-      sub(x[i], x[0], off);
-      worstPlanar = std::max(worstPlanar, std::fabs(dot(off, n)) / nl);
+      sub3(x[i], x[0], off);
+      worstPlanar = std::max(worstPlanar, std::fabs(dot3(off, n)) / nl);
     }
   }
   for (const Triangle& t : c.tris)
   {
     double e1[3], e2[3], n[3];
-    sub(&c.m0[3 * t[1]], &c.m0[3 * t[0]], e1);
-    sub(&c.m0[3 * t[2]], &c.m0[3 * t[0]], e2);
-    cross(e1, e2, n);
-    m0Area += 0.5 * std::sqrt(dot(n, n));
+    sub3(&c.m0[3 * t[1]], &c.m0[3 * t[0]], e1);
+    sub3(&c.m0[3 * t[2]], &c.m0[3 * t[0]], e2);
+    cross3(e1, e2, n);
+    m0Area += 0.5 * std::sqrt(dot3(n, n));
   }
   ok &= expect(name + ": quads planar", worstPlanar < 1e-12);
   ok &= expect(name + ": quads wound like their triangles (outward)", worstWinding > 1 - 1e-9);

@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
 // SPDX-License-Identifier: BSD-3-Clause
-// Core smoothQuadMesh without VTK, on the cube M0 = P0 = [0, 2]^3 (each face a 4 x 4 grid of
+// Core smoothQuadMesh on plain containers, on the cube M0 = P0 = [0, 2]^3 (each face a 4 x 4 grid of
 // squares, two triangles each) and its lattice quad mesh at s = 1/4 (384 quads): the face
 // vertices are moved in their face's plane by up to 0.4 s, and three face centres by 1.2 s, which
 // folds quads. The untangling alone must run and end with no folded quad and a worst Verdict
@@ -8,6 +8,7 @@
 // parallelFor; the defaults end with a worst scaled Jacobian above 0.5 and a mean above 0.9;
 // every vertex stays on M0 (to 1e-12) and the quads are unchanged. The smoothing alone, on a
 // mesh perturbed without folds, never lowers the worst scaled Jacobian and raises the mean.
+#include "HexShellTestUtilities.h"
 #include "quadmesh/PolycubeQuadMesh.h"
 #include "quadmesh/QuadSmoothing.h"
 
@@ -20,18 +21,10 @@
 #include <string>
 
 using namespace hexshell;
+using hexshell_test::check;
 
 namespace
 {
-bool expect(const std::string& what, bool cond)
-{
-  if (!cond)
-  {
-    std::cout << "FAIL: " << what << "\n";
-  }
-  return cond;
-}
-
 // The cube [0, 2]^3 with m x m squares per face, labelled by face (its own polycube map).
 struct GridCube
 {
@@ -201,18 +194,18 @@ int TestCoreQuadSmoothing(int, char*[])
   PolycubeQuadParams lp;
   lp.latticeSpacing = s;
   const PolycubeQuadResult lattice = polycubeQuadMesh(c.xyz, c.xyz, c.tris, c.labels, 1.0, lp);
-  bool ok = expect("lattice ok (" + lattice.message + ")", lattice.ok());
+  bool ok = check("lattice ok (" + lattice.message + ")", lattice.ok());
   if (!ok)
   {
     return EXIT_FAILURE;
   }
-  ok &= expect("384 quads", lattice.quads.size() == 384);
+  ok &= check("384 quads", lattice.quads.size() == 384);
 
   // Untangling and smoothing of a folded mesh.
   PolycubeQuadResult folded = lattice;
   perturb(folded, s, 0.4, 1.2);
   const Quality before = measure(folded);
-  ok &= expect("the perturbation folds quads (" + std::to_string(before.folded) + ")",
+  ok &= check("the perturbation folds quads (" + std::to_string(before.folded) + ")",
     before.folded > 0);
   // The untangling alone (no smoothing sweeps, which could unfold the mesh first).
   PolycubeQuadResult serial = folded;
@@ -222,21 +215,21 @@ int TestCoreQuadSmoothing(int, char*[])
   const Quality untangled = measure(serial);
   std::cout << "folded " << before.folded << ", min " << before.min << " -> untangled min "
             << untangled.min << " after " << sweeps << " sweeps\n";
-  ok &= expect("the untangling ran", sweeps > 0);
-  ok &= expect("no folded quad after the untangling", untangled.folded == 0);
-  ok &= expect("worst scaled Jacobian >= 0.1 after the untangling", untangled.min >= 0.1);
-  ok &= expect("untangled vertices on M0", offSurface(serial) < 1e-12);
-  ok &= expect("quads unchanged", serial.quads == lattice.quads);
+  ok &= check("the untangling ran", sweeps > 0);
+  ok &= check("no folded quad after the untangling", untangled.folded == 0);
+  ok &= check("worst scaled Jacobian >= 0.1 after the untangling", untangled.min >= 0.1);
+  ok &= check("untangled vertices on M0", offSurface(serial) < 1e-12);
+  ok &= check("quads unchanged", serial.quads == lattice.quads);
 
   // The defaults: smoothing, untangling if still needed, smoothing.
   PolycubeQuadResult defaults = folded;
   smoothQuadMesh(c.xyz, c.tris, defaults, QuadSmoothingParams());
   const Quality after = measure(defaults);
   std::cout << "defaults: min " << after.min << ", mean " << after.mean << "\n";
-  ok &= expect("no folded quad with the defaults", after.folded == 0);
-  ok &= expect("worst scaled Jacobian > 0.5", after.min > 0.5);
-  ok &= expect("mean scaled Jacobian > 0.9", after.mean > 0.9);
-  ok &= expect("every vertex on M0", offSurface(defaults) < 1e-12);
+  ok &= check("no folded quad with the defaults", after.folded == 0);
+  ok &= check("worst scaled Jacobian > 0.5", after.min > 0.5);
+  ok &= check("mean scaled Jacobian > 0.9", after.mean > 0.9);
+  ok &= check("every vertex on M0", offSurface(defaults) < 1e-12);
 
   // The same with a parallelFor that runs chunks of 7 in reverse order.
   PolycubeQuadResult chunked = folded;
@@ -249,8 +242,8 @@ int TestCoreQuadSmoothing(int, char*[])
     }
   };
   smoothQuadMesh(c.xyz, c.tris, chunked, params);
-  ok &= expect("same points with a chunked parallelFor", chunked.points == serial.points);
-  ok &= expect("same triangles with a chunked parallelFor",
+  ok &= check("same points with a chunked parallelFor", chunked.points == serial.points);
+  ok &= check("same triangles with a chunked parallelFor",
     chunked.vertexTriangle == serial.vertexTriangle);
 
   // The smoothing alone never lowers the worst scaled Jacobian.
@@ -262,10 +255,10 @@ int TestCoreQuadSmoothing(int, char*[])
   const int none = smoothQuadMesh(c.xyz, c.tris, jittered, smoothOnly);
   const Quality smoothed = measure(jittered);
   std::cout << "smoothing alone: min " << unfoldedBefore.min << " -> " << smoothed.min << "\n";
-  ok &= expect("no untangling when off", none == 0);
-  ok &= expect("the jitter folds nothing", unfoldedBefore.folded == 0);
-  ok &= expect("smoothing keeps the minimum", smoothed.min >= unfoldedBefore.min - 1e-12);
-  ok &= expect("smoothing raises the mean", smoothed.mean > unfoldedBefore.mean);
-  ok &= expect("smoothed vertices on M0", offSurface(jittered) < 1e-12);
+  ok &= check("no untangling when off", none == 0);
+  ok &= check("the jitter folds nothing", unfoldedBefore.folded == 0);
+  ok &= check("smoothing keeps the minimum", smoothed.min >= unfoldedBefore.min - 1e-12);
+  ok &= check("smoothing raises the mean", smoothed.mean > unfoldedBefore.mean);
+  ok &= check("smoothed vertices on M0", offSurface(jittered) < 1e-12);
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

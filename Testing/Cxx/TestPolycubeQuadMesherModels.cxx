@@ -168,40 +168,23 @@ int TestPolycubeQuadMesherModels(int, char*[])
     torus->Update();
     ok &= checkModel("generated torus", torus->GetOutput(), meshed);
   }
+  // A model that is absent is skipped; one that cannot be read fails the test.
+  int code = EXIT_SUCCESS;
   for (const char* name : { "cuboid_torus_with_step.stl", "eight.off", "bunny.obj", "bob_tri.obj", "fandisk.obj" })
   {
-    const std::string path = modelPath(name);
-    if (path.empty())
-    {
-      continue;
-    }
-    vtkSmartPointer<vtkPolyData> pd = readSurface(path);
-    if (!check(std::string("read ") + name, pd != nullptr))
-    {
-      ok = false;
-      continue;
-    }
-    ok &= checkModel(name, pd, meshed);
+    vtkSmartPointer<vtkPolyData> pd = readModel(name, code);
+    ok &= pd ? checkModel(name, pd, meshed) : code == SKIPPED;
   }
-  // The two maps that squeezed most (area distortion max 232 and 4e3 before the distortion
-  // reduction of vtkPolycubeMap, 134 and 1.1e3 after it). Rocker-arm: h^-1 folds quads, the
-  // untangling unfolds them, asserted minimum scaled Jacobian >= 0.1 (the untangling's
-  // target). Kitten: asserted >= 0.03 with and without the untangling. The means by the
-  // criteria (>= 0.9). Both only at the automatic target, to keep the test short. (Measured
-  // on the maps before the distortion reduction, defaults: kitten 0.386, mean 0.936;
-  // rocker-arm 0.206, mean 0.943; after it: kitten 0.122, mean 0.944 (untangling off: the
-  // same), rocker-arm 0.350, mean 0.953.)
+  // The two maps that squeeze most. Rocker-arm: h^-1 folds quads and the untangling unfolds
+  // them: minimum scaled Jacobian >= 0.1 (the untangling's margin). Kitten: >= 0.03 with and
+  // without the untangling. The means by the criteria (>= 0.9). Both only at the automatic
+  // target, to keep the test short (bench/README.md has the measured values).
   for (const char* name : { "kitten.nf20k.off", "rocker-arm.obj" })
   {
-    const std::string path = modelPath(name);
-    if (path.empty())
+    vtkSmartPointer<vtkPolyData> pd = readModel(name, code);
+    if (!pd)
     {
-      continue;
-    }
-    vtkSmartPointer<vtkPolyData> pd = readSurface(path);
-    if (!check(std::string("read ") + name, pd != nullptr))
-    {
-      ok = false;
+      ok &= code == SKIPPED;
       continue;
     }
     const bool kitten = std::string(name) == "kitten.nf20k.off";

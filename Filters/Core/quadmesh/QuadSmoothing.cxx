@@ -1,56 +1,18 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
 // SPDX-License-Identifier: BSD-3-Clause
 #include "quadmesh/QuadSmoothing.h"
+#include "quadmesh/Vector3.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <tuple>
+#include <utility>
 
 namespace hexshell
 {
 namespace
 {
-// 3-vector helpers, each the same operations in the same order as vtkMath's.
-inline double dot3(const double a[3], const double b[3])
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
-inline void cross3(const double a[3], const double b[3], double c[3])
-{
-  const double cx = a[1] * b[2] - a[2] * b[1];
-  const double cy = a[2] * b[0] - a[0] * b[2];
-  const double cz = a[0] * b[1] - a[1] * b[0];
-  c[0] = cx;
-  c[1] = cy;
-  c[2] = cz;
-}
-
-inline double norm3(const double v[3])
-{
-  return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-}
-
-inline double normalize3(double v[3])
-{
-  const double den = norm3(v);
-  if (den != 0.0)
-  {
-    for (int i = 0; i < 3; ++i)
-    {
-      v[i] /= den;
-    }
-  }
-  return den;
-}
-
-inline double distance2(const double p[3], const double q[3])
-{
-  return (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
-    (p[2] - q[2]) * (p[2] - q[2]);
-}
-
 // Two unit vectors t1, t2 that complete n to an orthonormal frame (vtkMath::Perpendiculars
 // with theta = 0): n's components are taken from its largest one, so nothing divides by 0.
 void perpendiculars(const double n[3], double t1[3], double t2[3])
@@ -189,6 +151,36 @@ double quadScaledJacobian(const double* p[4])
 
 namespace
 {
+// The cells around each of the n vertices, as compressed rows: cells off[v] .. off[v + 1] - 1 of
+// adj, in increasing order.
+template <typename Cells>
+void cellsAroundVertices(std::int64_t n, const Cells& cells, std::vector<std::int64_t>& off,
+  std::vector<std::int64_t>& adj)
+{
+  const std::int64_t nc = static_cast<std::int64_t>(cells.size());
+  off.assign(n + 1, 0);
+  adj.resize(std::tuple_size<typename Cells::value_type>::value * cells.size());
+  for (const auto& cell : cells)
+  {
+    for (auto v : cell)
+    {
+      ++off[v + 1];
+    }
+  }
+  for (std::int64_t v = 0; v < n; ++v)
+  {
+    off[v + 1] += off[v];
+  }
+  std::vector<std::int64_t> fill(off.begin(), off.end() - 1);
+  for (std::int64_t c = 0; c < nc; ++c)
+  {
+    for (auto v : cells[c])
+    {
+      adj[fill[v]++] = c;
+    }
+  }
+}
+
 struct CornerTerm
 {
   std::int64_t c, next, prev; // corner vertex and its neighbours in the quad
@@ -499,30 +491,7 @@ private:
     normalize3(n);
   }
 
-  void buildQuadAdjacency()
-  {
-    qOff_.assign(nv_ + 1, 0);
-    qAdj_.resize(4 * nq_);
-    for (const auto& q : res_.quads)
-    {
-      for (auto v : q)
-      {
-        ++qOff_[v + 1];
-      }
-    }
-    for (std::int64_t v = 0; v < nv_; ++v)
-    {
-      qOff_[v + 1] += qOff_[v];
-    }
-    std::vector<std::int64_t> fill(qOff_.begin(), qOff_.end() - 1);
-    for (std::int64_t q = 0; q < nq_; ++q)
-    {
-      for (auto v : res_.quads[q])
-      {
-        qAdj_[fill[v]++] = q;
-      }
-    }
-  }
+  void buildQuadAdjacency() { cellsAroundVertices(nv_, res_.quads, qOff_, qAdj_); }
 
   // Mesh edges with the charts of their two quads: an edge between two charts is on a
   // polycube edge.
@@ -562,29 +531,7 @@ private:
 
   void buildTriangleAdjacency()
   {
-    const std::int64_t np = static_cast<std::int64_t>(xyz_.size() / 3);
-    const std::int64_t nt = static_cast<std::int64_t>(tris_.size());
-    tOff_.assign(np + 1, 0);
-    tAdj_.resize(3 * nt);
-    for (const auto& t : tris_)
-    {
-      for (auto p : t)
-      {
-        ++tOff_[p + 1];
-      }
-    }
-    for (std::int64_t p = 0; p < np; ++p)
-    {
-      tOff_[p + 1] += tOff_[p];
-    }
-    std::vector<std::int64_t> fill(tOff_.begin(), tOff_.end() - 1);
-    for (std::int64_t t = 0; t < nt; ++t)
-    {
-      for (auto p : tris_[t])
-      {
-        tAdj_[fill[p]++] = t;
-      }
-    }
+    cellsAroundVertices(static_cast<std::int64_t>(xyz_.size() / 3), tris_, tOff_, tAdj_);
   }
 
   void buildNormals()

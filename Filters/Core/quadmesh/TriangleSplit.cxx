@@ -1,6 +1,7 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
 // SPDX-License-Identifier: BSD-3-Clause
 #include "quadmesh/TriangleSplit.h"
+#include "quadmesh/Vector3.h"
 
 #include <algorithm>
 #include <cmath>
@@ -30,18 +31,6 @@ struct SplitKeyHash
   }
 };
 
-void cross(const double* u, const double* w, double* o)
-{
-  o[0] = u[1] * w[2] - u[2] * w[1];
-  o[1] = u[2] * w[0] - u[0] * w[2];
-  o[2] = u[0] * w[1] - u[1] * w[0];
-}
-
-double dot(const double* u, const double* w)
-{
-  return u[0] * w[0] + u[1] * w[1] + u[2] * w[2];
-}
-
 // Unit normal n of triangle t of M0; false (n = 0) where it is degenerate.
 bool unitNormal(const std::vector<double>& m0, const Triangle& t, double* n)
 {
@@ -51,8 +40,8 @@ bool unitNormal(const std::vector<double>& m0, const Triangle& t, double* n)
     e1[d] = m0[3 * t[1] + d] - m0[3 * t[0] + d];
     e2[d] = m0[3 * t[2] + d] - m0[3 * t[0] + d];
   }
-  cross(e1, e2, n);
-  const double l = std::sqrt(dot(n, n));
+  cross3(e1, e2, n);
+  const double l = std::sqrt(dot3(n, n));
   for (int d = 0; d < 3; ++d)
   {
     n[d] = l > 0 ? n[d] / l : 0;
@@ -105,9 +94,9 @@ double pairScore(const std::vector<double>& m0, const std::array<std::int64_t, 4
       u[dd] = m0[3 * q[(i + 1) % 4] + dd] - m0[3 * q[i] + dd];
       w[dd] = m0[3 * q[(i + 3) % 4] + dd] - m0[3 * q[i] + dd];
     }
-    cross(u, w, cr);
-    const double l = std::sqrt(dot(u, u) * dot(w, w) * dot(n, n));
-    score = std::min(score, l > 0 ? dot(cr, n) / l : -1.0);
+    cross3(u, w, cr);
+    const double l = std::sqrt(dot3(u, u) * dot3(w, w) * dot3(n, n));
+    score = std::min(score, l > 0 ? dot3(cr, n) / l : -1.0);
   }
   return score;
 }
@@ -136,7 +125,7 @@ std::vector<Pair> candidatePairs(
       continue; // inconsistently oriented: the final check reports it
     }
     double n1[3], n2[3], n[3];
-    if (!unitNormal(m0, t1, n1) || !unitNormal(m0, t2, n2) || dot(n1, n2) < std::cos(M_PI / 6))
+    if (!unitNormal(m0, t1, n1) || !unitNormal(m0, t2, n2) || dot3(n1, n2) < std::cos(M_PI / 6))
     {
       continue;
     }
