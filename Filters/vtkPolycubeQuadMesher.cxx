@@ -51,8 +51,7 @@ struct PolycubeInput
   double u = 0;
 };
 
-void smpFor(
-  std::int64_t n, const std::function<void(std::int64_t, std::int64_t)>& body)
+void smpFor(std::int64_t n, const std::function<void(std::int64_t, std::int64_t)>& body)
 {
   vtkSMPTools::For(0, n, [&body](std::int64_t b, std::int64_t e) { body(b, e); });
 }
@@ -280,8 +279,8 @@ int vtkPolycubeQuadMesher::RequestData(
     this->UpdateProgress(0.1);
 
     // Phase 2: the lattice spacing.
-    if (!chooseLatticeSpacing(map, tris, input->GetNumberOfPoints(), this->TargetEdgeLength,
-          mesh, why))
+    if (!chooseLatticeSpacing(
+          map, tris, input->GetNumberOfPoints(), this->TargetEdgeLength, mesh, why))
     {
       vtkErrorMacro(<< why);
       return 0;

@@ -1,7 +1,7 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
 // SPDX-License-Identifier: BSD-3-Clause
-// Core smoothQuadMesh on plain containers, on the cube M0 = P0 = [0, 2]^3 (each face a 4 x 4 grid of
-// squares, two triangles each) and its lattice quad mesh at s = 1/4 (384 quads): the face
+// Core smoothQuadMesh on plain containers, on the cube M0 = P0 = [0, 2]^3 (each face a 4 x 4 grid
+// of squares, two triangles each) and its lattice quad mesh at s = 1/4 (384 quads): the face
 // vertices are moved in their face's plane by up to 0.4 s, and three face centres by 1.2 s, which
 // folds quads. The untangling alone must run and end with no folded quad and a worst Verdict
 // scaled Jacobian >= its margin 0.1, the same (bitwise) with a chunked, out-of-order
@@ -205,8 +205,8 @@ int TestCoreQuadSmoothing(int, char*[])
   PolycubeQuadResult folded = lattice;
   perturb(folded, s, 0.4, 1.2);
   const Quality before = measure(folded);
-  ok &= check("the perturbation folds quads (" + std::to_string(before.folded) + ")",
-    before.folded > 0);
+  ok &= check(
+    "the perturbation folds quads (" + std::to_string(before.folded) + ")", before.folded > 0);
   // The untangling alone (no smoothing sweeps, which could unfold the mesh first).
   PolycubeQuadResult serial = folded;
   QuadSmoothingParams params;
@@ -243,8 +243,8 @@ int TestCoreQuadSmoothing(int, char*[])
   };
   smoothQuadMesh(c.xyz, c.tris, chunked, params);
   ok &= check("same points with a chunked parallelFor", chunked.points == serial.points);
-  ok &= check("same triangles with a chunked parallelFor",
-    chunked.vertexTriangle == serial.vertexTriangle);
+  ok &= check(
+    "same triangles with a chunked parallelFor", chunked.vertexTriangle == serial.vertexTriangle);
 
   // The smoothing alone never lowers the worst scaled Jacobian.
   PolycubeQuadResult jittered = lattice;

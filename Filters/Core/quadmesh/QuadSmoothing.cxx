@@ -218,10 +218,7 @@ public:
   std::int64_t numberOfQuads() const { return nq_; }
 
   /// A polycube corner (three or more charts meet at the vertex).
-  bool isCorner(std::int64_t v) const
-  {
-    return !feature_[v].empty() && feature_[v].size() != 2;
-  }
+  bool isCorner(std::int64_t v) const { return !feature_[v].empty() && feature_[v].size() != 2; }
 
   /// Quality of quad q: the smaller of Verdict's quad scaled Jacobian and the corners'
   /// scaled Jacobians around M0's normal at each corner. The hex sweep leaves M0 along the
@@ -480,8 +477,7 @@ private:
   {
     const auto& t = tris_[res_.vertexTriangle[v]];
     double cp[3], bc[3];
-    closestOnTriangle(
-      x_ + 3 * v, &xyz_[3 * t[0]], &xyz_[3 * t[1]], &xyz_[3 * t[2]], cp, bc);
+    closestOnTriangle(x_ + 3 * v, &xyz_[3 * t[0]], &xyz_[3 * t[1]], &xyz_[3 * t[2]], cp, bc);
     double* n = &qNormal_[3 * v];
     for (int d = 0; d < 3; ++d)
     {
@@ -802,8 +798,8 @@ bool descentDirection(
 
 // Up to 8 damped Newton steps from st = 0 (energy e0, gradient g), with an Armijo line search;
 // st receives the displacement reached.
-void minimiseInTangentPlane(const TangentEnergy& energy, double e0, double g[2], double len,
-  double st[2])
+void minimiseInTangentPlane(
+  const TangentEnergy& energy, double e0, double g[2], double len, double st[2])
 {
   double e = e0;
   for (int it = 0; it < 8; ++it)
@@ -860,8 +856,8 @@ bool QuadSurface::keepProjected(std::int64_t v, const Saved& start, const Tangen
     }
     moveTo(v, y);
     std::copy(start.n, start.n + 3, &qNormal_[3 * v]);
-    const double ep = cornerEnergy(
-      energy.terms, v, x_ + 3 * v, x_, energy.invL2, energy.delta2, nullptr, nullptr);
+    const double ep =
+      cornerEnergy(energy.terms, v, x_ + 3 * v, x_, energy.invL2, energy.delta2, nullptr, nullptr);
     if (std::isfinite(ep) && ep < e0)
     {
       updateNormal(v);
@@ -972,8 +968,8 @@ double belowMargin(const std::vector<double>& quality, double margin)
 // If a quad is (nearly) folded (Verdict's scaled Jacobian < margin), untangles the mesh where
 // its quality (QuadSurface::quality) is below `margin` (see the header). Returns the sweeps
 // run (0: every Verdict scaled Jacobian >= margin).
-int untangleOnSurface(QuadSurface& qs, const PolycubeQuadResult& res, bool fixCorners,
-  double margin, int maxSweeps)
+int untangleOnSurface(
+  QuadSurface& qs, const PolycubeQuadResult& res, bool fixCorners, double margin, int maxSweeps)
 {
   std::vector<double> quality;
   const double verdictMin = qs.qualities(quality);

@@ -82,8 +82,8 @@ std::vector<HalfEdge> sortedHalfEdges(const std::vector<Triangle>& tris)
 }
 
 // The worst corner scaled Jacobian of quad q around the normal n (-1 at a degenerate corner).
-double pairScore(const std::vector<double>& m0, const std::array<std::int64_t, 4>& q,
-  const double* n)
+double pairScore(
+  const std::vector<double>& m0, const std::array<std::int64_t, 4>& q, const double* n)
 {
   double score = 1;
   for (int i = 0; i < 4; ++i)
@@ -118,8 +118,8 @@ std::vector<Pair> candidatePairs(
     }
     // t1 = (a, b, c) with the shared edge c -> a, t2 = (c, d, a) with it a -> c.
     const Triangle &t1 = tris[h1.tri], &t2 = tris[h2.tri];
-    const std::int64_t c = t1[h1.corner], a = t1[(h1.corner + 1) % 3],
-                       b = t1[(h1.corner + 2) % 3], d = t2[(h2.corner + 2) % 3];
+    const std::int64_t c = t1[h1.corner], a = t1[(h1.corner + 1) % 3], b = t1[(h1.corner + 2) % 3],
+                       d = t2[(h2.corner + 2) % 3];
     if (t2[h2.corner] != a || t2[(h2.corner + 1) % 3] != c || b == d)
     {
       continue; // inconsistently oriented: the final check reports it
@@ -353,8 +353,8 @@ void SplitBuilder::splitTriangle(const Triangle& tri, std::int64_t tt)
 
 // Phase 3: the same check as the polycube quads': M0's topology, closed, manifold and oriented;
 // then the irregular vertices.
-void checkSplit(const std::vector<double>& m0, const std::vector<Triangle>& tris,
-  PolycubeQuadResult& res)
+void checkSplit(
+  const std::vector<double>& m0, const std::vector<Triangle>& tris, PolycubeQuadResult& res)
 {
   const SurfaceReport qr = analyzeQuadSurface(res.points, res.quads);
   const SurfaceReport mr = analyzeSurface(m0, tris);
