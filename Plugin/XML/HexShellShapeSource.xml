@@ -4,12 +4,7 @@
   <ProxyGroup name="sources">
     <SourceProxy name="HexShellShapeSource" class="vtkHexShellShapeSource" label="Hex Shell Shape Source">
       <Documentation short_help="Closed test surfaces with known genus, volume and polycube map.">
-        Makes closed, outward-facing triangle surfaces of known genus and volume: CubeSphere
-        (genus 0; the six cube-face grids projected radially onto a sphere, an exact polycube
-        map), Torus (genus 1, round), BoxTorus (genus 1, a square ring of 8 cubes) and
-        DoubleBoxTorus (genus 2). With Generate Polycube Map on, the box shapes and the
-        cube-sphere carry PolycubeCoordinates (point data), ChartLabel (cell data, 0..5 =
-        +X, -X, +Y, -Y, +Z, -Z) and PolycubeLatticeSpacing, as Polycube Map gives them.
+        Closed, outward-facing test surfaces of known genus: CubeSphere (genus 0), Torus (1), BoxTorus (1) and DoubleBoxTorus (2). With Generate Polycube Map, the cube-sphere and the box shapes carry their exact polycube map (PolycubeCoordinates, ChartLabel, PolycubeLatticeSpacing), as Polycube Map gives it.
       </Documentation>
       <IntVectorProperty name="Shape" label="Shape" command="SetShape" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">

@@ -4,12 +4,7 @@
   <ProxyGroup name="filters">
     <SourceProxy name="PolycubeQuadMesh" class="vtkPolycubeQuadMesher" label="Polycube Quad Mesh">
       <Documentation short_help="Regular quad mesh of a surface from its polycube map.">
-        Step 6: the all-quad mesh of a closed surface that the hex sweep extrudes. The squares of
-        the polycube's lattice are mapped back to the surface through the inverse polycube map;
-        every vertex has four quads except at polycube corners. The quads are then smoothed and,
-        where folded, untangled on the surface. Output: quads with PolycubeCoordinates,
-        SurfaceCellId, ChartLabel and field data LatticeSpacing, LatticeSubdivisions,
-        NumberOfCorners, IrregularVertices. Triangle Split needs no polycube map.
+        Step 6: the quad mesh that the sweep extrudes: the polycube's lattice squares mapped back to the surface (every vertex regular but at polycube corners), smoothed and untangled on it; or, with Triangle Split, quads from the surface's own triangles. Output: quads with PolycubeCoordinates, SurfaceCellId, ChartLabel and field data LatticeSpacing.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">

@@ -4,12 +4,7 @@
   <ProxyGroup name="filters">
     <SourceProxy name="ShellHexSweep" class="vtkShellHexSweep" label="Shell Hex Sweep">
       <Documentation short_help="Sweep a quad mesh of M0 along the harmonic field's integral curves into layered hexes.">
-        Builds the layered all-hex mesh of a shell (Han, Xia and He 2011): every vertex of a
-        quad mesh of M0 follows the integral curve of grad f, and the hex vertices are the
-        points of that curve where f = t_k, 0 = t_0 &lt; ... &lt; t_L = 1; every layer has the
-        quad mesh's tessellation. Output: hexes with cell data Layer and QuadId, point data
-        HarmonicField (t_k), and field data of hex quality (vtkMeshQuality) and of the
-        untangling.
+        Step 7: every vertex of a quad mesh of M0 follows the integral curve of grad f, and the hex vertices are the points where f = k / L, so every layer has the quads' tessellation. Output: hexes with cell data Layer and QuadId, point data HarmonicField, field data of hex quality and of the untangling.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection" port_index="0">
         <ProxyGroupDomain name="groups">
