@@ -100,23 +100,6 @@ constexpr int EdgeA[6] = { 0, 0, 0, 1, 1, 2 };
 constexpr int EdgeB[6] = { 1, 2, 3, 2, 3, 3 };
 constexpr int EdgeOf[4][4] = { { -1, 0, 1, 2 }, { 0, -1, 3, 4 }, { 1, 3, -1, 5 }, { 2, 4, 5, -1 } };
 
-// Runs body over [0, n) through the callback, or serially without one.
-void forRange(const ParallelFor& pf, std::int64_t n, const RangeBody& body)
-{
-  if (n <= 0)
-  {
-    return;
-  }
-  if (pf)
-  {
-    pf(n, body);
-  }
-  else
-  {
-    body(0, n);
-  }
-}
-
 // Fixed blocks for reductions: partial sums are formed per block and added in block order, so
 // sums do not depend on how the threads split the range.
 struct Blocks
@@ -279,7 +262,7 @@ void cgStart(const CsrMatrix& A, const Vec& b, const Vec& x, CgVectors& v, const
   const int* outer = A.outer.data();
   const int* inner = A.inner.data();
   const double* val = A.val.data();
-  forRange(pf, blocks.count, [&](std::int64_t b0, std::int64_t b1) {
+  runParallel(pf, blocks.count, [&](std::int64_t b0, std::int64_t b1) {
     for (std::int64_t bl = b0; bl < b1; ++bl)
     {
       double bb = 0.0, rz = 0.0;
@@ -313,7 +296,7 @@ void cgProduct(const CsrMatrix& A, CgVectors& v, const Blocks& blocks, std::vect
   const int* outer = A.outer.data();
   const int* inner = A.inner.data();
   const double* val = A.val.data();
-  forRange(pf, blocks.count, [&](std::int64_t b0, std::int64_t b1) {
+  runParallel(pf, blocks.count, [&](std::int64_t b0, std::int64_t b1) {
     for (std::int64_t bl = b0; bl < b1; ++bl)
     {
       double pq = 0.0;
@@ -336,7 +319,7 @@ void cgProduct(const CsrMatrix& A, CgVectors& v, const Blocks& blocks, std::vect
 void cgUpdate(double alpha, Vec& x, CgVectors& v, const Blocks& blocks, std::vector<double>& part,
   const ParallelFor& pf)
 {
-  forRange(pf, blocks.count, [&](std::int64_t b0, std::int64_t b1) {
+  runParallel(pf, blocks.count, [&](std::int64_t b0, std::int64_t b1) {
     for (std::int64_t bl = b0; bl < b1; ++bl)
     {
       double rr = 0.0, rzl = 0.0;
@@ -400,7 +383,7 @@ CgOutcome jacobiCg(const CsrMatrix& A, const Vec& b, Vec& x, double tol, int max
     {
       break;
     }
-    forRange(pf, n, [&](std::int64_t i0, std::int64_t i1) {
+    runParallel(pf, n, [&](std::int64_t i0, std::int64_t i1) {
       for (std::int64_t i = i0; i < i1; ++i)
       {
         v.p[i] = v.invDiag[i] * v.r[i] + beta * v.p[i];
@@ -421,7 +404,7 @@ double relativeResidual(const CsrMatrix& A, const Vec& b, const Vec& x, const Pa
   const double* val = A.val.data();
   const Blocks blocks(n);
   std::vector<double> part(2 * blocks.count, 0.0);
-  forRange(pf, blocks.count, [&](std::int64_t b0, std::int64_t b1) {
+  runParallel(pf, blocks.count, [&](std::int64_t b0, std::int64_t b1) {
     for (std::int64_t bl = b0; bl < b1; ++bl)
     {
       double rr = 0.0, bb = 0.0;
@@ -580,7 +563,7 @@ bool elementMatrices(const TetInput& in, const ParallelFor& pf, BigVector<double
   vol.resize(m);
   const Blocks tetBlocks(m);
   std::vector<std::int64_t> degeneratePart(tetBlocks.count, 0);
-  forRange(pf, tetBlocks.count, [&](std::int64_t b0, std::int64_t b1) {
+  runParallel(pf, tetBlocks.count, [&](std::int64_t b0, std::int64_t b1) {
     for (std::int64_t bl = b0; bl < b1; ++bl)
     {
       std::int64_t bad = 0;
@@ -695,7 +678,7 @@ void gatherRow(const TetInput& in, const Csr& incid, const BigVector<double>& w,
 std::vector<std::int64_t> rowLengths(const TetInput& in, const ParallelFor& pf, const Csr& incid)
 {
   std::vector<std::int64_t> rowLength(in.n);
-  forRange(pf, in.n, [&](std::int64_t i0, std::int64_t i1) {
+  runParallel(pf, in.n, [&](std::int64_t i0, std::int64_t i1) {
     std::vector<int>& slot = rowSlots(in.n);
     std::vector<std::int64_t> seen;
     seen.reserve(64);
@@ -742,7 +725,7 @@ void neighbourPattern(const TetInput& in, const ParallelFor& pf, const Csr& inci
   }
   nbr.items.resize(nbr.start[n]);
   offDiag.resize(nbr.start[n]);
-  forRange(pf, n, [&](std::int64_t i0, std::int64_t i1) {
+  runParallel(pf, n, [&](std::int64_t i0, std::int64_t i1) {
     std::vector<std::int64_t> cols;
     std::vector<double> vals;
     cols.reserve(64);
@@ -841,7 +824,7 @@ bool reducedPattern(const ParallelFor& pf, const Csr& nbr, Reduced& S, HarmonicR
   const std::int64_t nu = S.nu;
   S.outer.assign(nu + 1, 0);
   S.rhs.resize(nu);
-  forRange(pf, nu, [&](std::int64_t u0, std::int64_t u1) {
+  runParallel(pf, nu, [&](std::int64_t u0, std::int64_t u1) {
     for (std::int64_t u = u0; u < u1; ++u)
     {
       const std::int64_t i = S.pointOf[u];
@@ -879,7 +862,7 @@ void fillMatrix(const TetInput& in, const ParallelFor& pf, const Csr& nbr,
 {
   int* inner = S.A.inner.data();
   double* val = S.A.val.data();
-  forRange(pf, S.nu, [&](std::int64_t u0, std::int64_t u1) {
+  runParallel(pf, S.nu, [&](std::int64_t u0, std::int64_t u1) {
     for (std::int64_t u = u0; u < u1; ++u)
     {
       const std::int64_t i = S.pointOf[u];
@@ -921,7 +904,7 @@ void fillMatrix(const TetInput& in, const ParallelFor& pf, const Csr& nbr,
 void warmStartGuess(const TetInput& in, const ParallelFor& pf, const Csr& nbr, const Reduced& S, Vec& x)
 {
   std::vector<double> d[2];
-  forRange(pf, 2, [&](std::int64_t c0, std::int64_t c1) {
+  runParallel(pf, 2, [&](std::int64_t c0, std::int64_t c1) {
     for (std::int64_t c = c0; c < c1; ++c)
     {
       d[c] = hopDistance(nbr, in.boundary, static_cast<int>(c), in.n);
@@ -1169,7 +1152,7 @@ BigVector<double> fieldValues(const TetInput& in, const Csr& incid, const Reduce
 void cellGradients(const TetInput& in, const ParallelFor& pf, const BigVector<double>& f, BigVector<double>& cg)
 {
   cg.assign(3 * in.m, 0.0);
-  forRange(pf, in.m, [&](std::int64_t t0, std::int64_t t1) {
+  runParallel(pf, in.m, [&](std::int64_t t0, std::int64_t t1) {
     for (std::int64_t t = t0; t < t1; ++t)
     {
       const std::int64_t* tv = in.tets + 4 * t;
@@ -1195,7 +1178,7 @@ void pointGradients(const TetInput& in, const ParallelFor& pf, const Csr& incid,
   const BigVector<double>& cg, BigVector<double>& pg)
 {
   pg.assign(3 * in.n, 0.0);
-  forRange(pf, in.n, [&](std::int64_t i0, std::int64_t i1) {
+  runParallel(pf, in.n, [&](std::int64_t i0, std::int64_t i1) {
     for (std::int64_t i = i0; i < i1; ++i)
     {
       double s[3] = { 0.0, 0.0, 0.0 }, vs = 0.0;
@@ -1228,7 +1211,7 @@ void toCallerOrder(const TetInput& in, const ParallelFor& pf, const BigVector<do
   res.field.resize(in.n);
   res.pointGradient.resize(3 * in.n);
   res.cellGradient.resize(3 * in.m);
-  forRange(pf, in.n, [&](std::int64_t k0, std::int64_t k1) {
+  runParallel(pf, in.n, [&](std::int64_t k0, std::int64_t k1) {
     for (std::int64_t k = k0; k < k1; ++k)
     {
       const std::int64_t i = pointOrder ? pointOrder[k] : k;
@@ -1236,7 +1219,7 @@ void toCallerOrder(const TetInput& in, const ParallelFor& pf, const BigVector<do
       std::copy(&pg[3 * k], &pg[3 * k] + 3, &res.pointGradient[3 * i]);
     }
   });
-  forRange(pf, in.m, [&](std::int64_t t0, std::int64_t t1) {
+  runParallel(pf, in.m, [&](std::int64_t t0, std::int64_t t1) {
     for (std::int64_t t = t0; t < t1; ++t)
     {
       const std::int64_t e = tetOrder ? tetOrder[t] : t;
@@ -1364,7 +1347,7 @@ bool hasInvalidValues(const TetInput& in, const ParallelFor& pf)
 {
   const Blocks tetBlocks(in.m), pointBlocks(in.n);
   std::vector<char> badPart(tetBlocks.count + pointBlocks.count, 0);
-  forRange(pf, tetBlocks.count, [&](std::int64_t b0, std::int64_t b1) {
+  runParallel(pf, tetBlocks.count, [&](std::int64_t b0, std::int64_t b1) {
     for (std::int64_t bl = b0; bl < b1; ++bl)
     {
       for (std::int64_t k = 4 * tetBlocks.begin(bl); k < 4 * tetBlocks.end(bl); ++k)
@@ -1373,7 +1356,7 @@ bool hasInvalidValues(const TetInput& in, const ParallelFor& pf)
       }
     }
   });
-  forRange(pf, pointBlocks.count, [&](std::int64_t b0, std::int64_t b1) {
+  runParallel(pf, pointBlocks.count, [&](std::int64_t b0, std::int64_t b1) {
     for (std::int64_t bl = b0; bl < b1; ++bl)
     {
       for (std::int64_t k = 3 * pointBlocks.begin(bl); k < 3 * pointBlocks.end(bl); ++k)
@@ -1410,7 +1393,7 @@ void orderPoints(const TetInput& in, const ParallelFor& pf, LocalityOrder& o)
   const std::int64_t n = in.n;
   const MortonFrame frame(in.points, n);
   std::vector<std::pair<std::uint64_t, std::int64_t>> keyed(n);
-  forRange(pf, n, [&](std::int64_t i0, std::int64_t i1) {
+  runParallel(pf, n, [&](std::int64_t i0, std::int64_t i1) {
     for (std::int64_t i = i0; i < i1; ++i)
     {
       keyed[i] = { frame.key(in.points + 3 * i), i };
@@ -1420,7 +1403,7 @@ void orderPoints(const TetInput& in, const ParallelFor& pf, LocalityOrder& o)
   o.newId.resize(n);
   o.points.resize(3 * n);
   o.boundary.resize(n);
-  forRange(pf, n, [&](std::int64_t k0, std::int64_t k1) {
+  runParallel(pf, n, [&](std::int64_t k0, std::int64_t k1) {
     for (std::int64_t k = k0; k < k1; ++k)
     {
       const std::int64_t i = keyed[k].second;
@@ -1442,7 +1425,7 @@ void orderTets(const TetInput& in, const ParallelFor& pf, LocalityOrder& o)
   const std::int64_t n = in.n, m = in.m;
   {
     BigVector<std::int64_t> minId(m);
-    forRange(pf, m, [&](std::int64_t t0, std::int64_t t1) {
+    runParallel(pf, m, [&](std::int64_t t0, std::int64_t t1) {
       for (std::int64_t t = t0; t < t1; ++t)
       {
         const std::int64_t* v = in.tets + 4 * t;
@@ -1465,7 +1448,7 @@ void orderTets(const TetInput& in, const ParallelFor& pf, LocalityOrder& o)
     }
   }
   o.tets.resize(4 * m);
-  forRange(pf, m, [&](std::int64_t p0, std::int64_t p1) {
+  runParallel(pf, m, [&](std::int64_t p0, std::int64_t p1) {
     for (std::int64_t p = p0; p < p1; ++p)
     {
       const std::int64_t* v = in.tets + 4 * o.tetOrder[p];

@@ -34,6 +34,7 @@
 #ifndef hexshell_HarmonicSolver_h
 #define hexshell_HarmonicSolver_h
 
+#include "common/Parallel.h"
 #include "common/Result.h"
 
 #include <cstdint>
@@ -43,10 +44,6 @@
 
 namespace hexshell
 {
-/// body(begin, end) processes the items [begin, end).
-using RangeBody = std::function<void(std::int64_t begin, std::int64_t end)>;
-/// Calls body on disjoint ranges that cover [0, n), possibly at once on several threads.
-using ParallelFor = std::function<void(std::int64_t n, const RangeBody& body)>;
 
 /// The linear solvers of the reduced system.
 enum class HarmonicSolverType

@@ -74,23 +74,6 @@ inline double orient(const double* a, const double* b, const double* c)
 }
 }
 
-void runParallel(const ParallelFor& pf, std::int64_t n,
-  const std::function<void(std::int64_t, std::int64_t)>& body)
-{
-  if (n <= 0)
-  {
-    return;
-  }
-  if (pf)
-  {
-    pf(n, body);
-  }
-  else
-  {
-    body(0, n);
-  }
-}
-
 double polycubeArea(const std::vector<double>& pc, const std::vector<Triangle>& tris)
 {
   double area = 0;

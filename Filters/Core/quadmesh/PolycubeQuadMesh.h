@@ -30,6 +30,7 @@
 #ifndef hexshell_PolycubeQuadMesh_h
 #define hexshell_PolycubeQuadMesh_h
 
+#include "common/Parallel.h"
 #include "common/Result.h"
 #include "common/SurfaceCheck.h"
 
@@ -41,14 +42,6 @@
 namespace hexshell
 {
 using Quad = std::array<std::int64_t, 4>;
-
-/// Runs body(begin, end) over sub-ranges covering [0, n), possibly concurrently.
-using ParallelFor =
-  std::function<void(std::int64_t n, const std::function<void(std::int64_t, std::int64_t)>& body)>;
-
-/// Runs body(begin, end) over [0, n) through pf (serially when pf is empty); nothing if n <= 0.
-void runParallel(const ParallelFor& pf, std::int64_t n,
-  const std::function<void(std::int64_t, std::int64_t)>& body);
 
 struct PolycubeQuadParams
 {

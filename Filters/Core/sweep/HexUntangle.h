@@ -10,6 +10,7 @@
 #ifndef hexshell_HexUntangle_h
 #define hexshell_HexUntangle_h
 
+#include "common/Parallel.h"
 #include "common/Result.h"
 
 #include <cstdint>
@@ -71,8 +72,7 @@ struct UntangleParams
   /// that shares a hex with it, the attempts of a wave in parallel (they read and write only
   /// their own vertex's hexes): the result is the serial one to the bit, for any number of
   /// threads. Empty: one attempt after the other.
-  std::function<void(std::int64_t n, const std::function<void(std::int64_t, std::int64_t)>& body)>
-    parallelFor;
+  ParallelFor parallelFor;
 };
 
 struct UntangleResult : Result
