@@ -2,8 +2,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * The module's one internal bridge between VTK data and Core's plain containers (not
- * installed, not wrapped): surfaces to points and triangles with the input check whose message
- * names the problem and the remedy, hex connectivity to a VTK_HEXAHEDRON grid, a tet mesh with
+ * installed, not wrapped): a surface as readers give it to one closed triangle surface in a
+ * canonical order (prepareSurface, PreparedInput), surfaces to points and triangles with the
+ * input check whose message names the problem and the remedy, hex connectivity to a VTK_HEXAHEDRON grid, a tet mesh with
  * ShellHarmonicField's arrays to a hexshell::ShellTracer, one-value field data, and the text of
  * a VTK error or warning event without VTK's "ERROR: In file, line N / vtkClass (0x...): "
  * prefix.
@@ -25,12 +26,91 @@ class vtkCellArray;
 class vtkDataObject;
 class vtkDataSet;
 class vtkFieldData;
+class vtkObject;
 class vtkPoints;
 class vtkPolyData;
 class vtkUnstructuredGrid;
 
 namespace hexshell
 {
+/// What prepareSurface did to its input (counts of this call; the field data it writes adds
+/// the counts that the input's own field data carries from an earlier preparation).
+struct SurfacePreparation
+{
+  vtkIdType triangulatedPolygons = 0; ///< polygons of 4+ corners and strips split into triangles
+  vtkIdType droppedCells = 0;         ///< vertex and line cells (only polygons make a surface)
+  vtkIdType degenerateCells = 0;      ///< polygons left with fewer than 3 distinct corners
+  vtkIdType mergedPoints = 0;         ///< points merged into another (exactly or within tolerance)
+  vtkIdType unusedPoints = 0;         ///< points that no polygon uses (dropped)
+  double mergeTolerance = 0.0;        ///< model units; 0 where only exact duplicates were merged
+  double relativeTolerance = 0.0;     ///< mergeTolerance / bounding-box diagonal
+  vtkIdType boundaryEdges = 0;        ///< edges with one face after merging (0: closed)
+  int holes = 0;                      ///< boundary loops after merging
+  std::string note;                   ///< one line for a warning (dropped cells, tolerance merge)
+  std::vector<vtkIdType> sourceCells; ///< the input cell of each output face
+};
+
+/// How prepareSurface treats its input.
+struct SurfacePreparationOptions
+{
+  std::string what = "The input surface"; ///< how messages name the input
+  bool triangulate = true;    ///< off: polygons keep their corners (a quad mesh stays quads)
+  bool canonicalOrder = true; ///< off: points keep their relative order, faces their order
+  bool requireClosed = true;  ///< an open surface (after merging) is an error naming its holes
+};
+
+/**
+ * The one entry of every filter that takes a surface. Into `out`: the polygons (and strips) of
+ * `in` as triangles (a quad split along its shorter diagonal, the first one where both are
+ * equal; larger polygons by vtkPolygon's ear cut), vertex and line cells dropped (said in
+ * report.note), exactly coincident points merged and, only where the surface is still open,
+ * points within 1e-6 and then 1e-5 of the bounding-box diagonal, if that closes it (said in
+ * report.note); unused points dropped. Point data follows the points (a merged point keeps the
+ * data of the first of its points in (x, y, z, id) order), cell data the faces (a triangle takes
+ * its polygon's). With canonicalOrder the points are sorted by (x, y, z), each face starts at
+ * its smallest point id (orientation kept) and the faces are sorted by their sorted ids, so that any
+ * permutation of the input's points and cells gives the same `out`. Field data: the input's,
+ * with `MergedPoints` and `TriangulatedPolygons` (vtkIdType) and `MergeTolerance` (double,
+ * model units) added to the input's values. Returns false, with `why`, where no surface can be
+ * made (empty, no polygons, a bad point id, non-finite coordinates) or, with requireClosed,
+ * where the surface is open: the message gives the number of holes, where they are and how
+ * large, and whether a larger merge tolerance would close them.
+ */
+bool prepareSurface(vtkPolyData* in, vtkPolyData* out, SurfacePreparation& report,
+  std::string& why, const SurfacePreparationOptions& options = SurfacePreparationOptions());
+
+/**
+ * prepareSurface for a filter's RequestData, in one call at its start:
+ * `hexshell::PreparedInput prepared(this, output); if (!prepared.prepare(input, why)) ...;
+ * input = prepared.surface();`. prepare() warns through `owner` with report().note where it
+ * is not empty. When it goes out of scope with a non-empty `output`, it writes MergedPoints,
+ * MergeTolerance and TriangulatedPolygons into the output's field data (replacing arrays of
+ * those names), so that every return path of the filter carries them, and maps the point
+ * array SurfaceCellId of the output (ids of prepared faces) to the input's cell ids.
+ */
+class PreparedInput
+{
+public:
+  PreparedInput(vtkObject* owner, vtkDataObject* output);
+  ~PreparedInput();
+  PreparedInput(const PreparedInput&) = delete;
+  PreparedInput& operator=(const PreparedInput&) = delete;
+  bool prepare(vtkPolyData* in, std::string& why,
+    const SurfacePreparationOptions& options = SurfacePreparationOptions());
+  vtkPolyData* surface() const;
+  const SurfacePreparation& report() const { return this->Report; }
+
+private:
+  vtkObject* Owner;
+  vtkDataObject* Output;
+  vtkSmartPointer<vtkPolyData> Surface;
+  SurfacePreparation Report;
+};
+
+/// A description of the holes of an open triangle surface: how many boundary loops, how many
+/// edges, where the largest (or each of up to three) is centred and how wide it is.
+std::string describeHoles(const std::vector<double>& xyz, const std::vector<Triangle>& tris);
+
 /// Copy the points (as doubles) and the triangles of `pd`. Returns false, with `why` set, if
 /// `pd` has cells other than triangles (vertices, lines, strips, polygons of other sizes).
 bool polyDataToTriangles(vtkPolyData* pd, std::vector<double>& xyz, std::vector<Triangle>& tris,

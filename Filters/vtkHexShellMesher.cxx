@@ -156,6 +156,13 @@ int vtkHexShellMesher::RequestData(
   }
   hexshell::SurfaceReport report;
   std::string why;
+  hexshell::PreparedInput prepared(this, output);
+  if (!prepared.prepare(input, why))
+  {
+    vtkErrorMacro(<< why);
+    return 0;
+  }
+  input = prepared.surface();
   if (!hexshell::checkClosedSurface(input, "The input surface", report, why))
   {
     vtkErrorMacro(<< why);

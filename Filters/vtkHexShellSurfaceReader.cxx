@@ -2,9 +2,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkHexShellSurfaceReader.h"
 
+#include "HexShellData.h"
+
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
-#include "vtkCleanPolyData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
@@ -17,7 +18,6 @@
 #include "vtkPolyDataReader.h"
 #include "vtkSTLReader.h"
 #include "vtkSmartPointer.h"
-#include "vtkTriangleFilter.h"
 #include "vtkXMLPolyDataReader.h"
 #include "vtksys/SystemTools.hxx"
 
@@ -125,34 +125,24 @@ int vtkHexShellSurfaceReader::RequestData(
     return 0;
   }
 
-  // Phase 2: keep the polygons only, as triangles, with exactly coincident points merged.
-  vtkNew<vtkPolyData> polysOnly;
-  polysOnly->SetPoints(raw->GetPoints());
-  polysOnly->SetPolys(raw->GetPolys());
-  vtkNew<vtkTriangleFilter> triangles;
-  triangles->SetInputData(polysOnly);
-  triangles->PassVertsOff();
-  triangles->PassLinesOff();
-  vtkNew<vtkCleanPolyData> clean;
-  clean->SetInputConnection(triangles->GetOutputPort());
-  clean->ToleranceIsAbsoluteOn();
-  clean->SetAbsoluteTolerance(0.0);
-  clean->PointMergingOn();
-  clean->ConvertLinesToPointsOff();
-  clean->ConvertPolysToLinesOff();
-  clean->ConvertStripsToPolysOff();
-  clean->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
-  clean->Update();
-
-  output->ShallowCopy(clean->GetOutput());
-  output->GetPointData()->Initialize();
-  output->GetCellData()->Initialize();
-  if (output->GetNumberOfPolys() == 0)
+  // Phase 2: the polygons as triangles, coincident points merged, in canonical order; an
+  // open surface is read as it is (the filters refuse it, naming its holes).
+  hexshell::SurfacePreparation report;
+  std::string why;
+  hexshell::SurfacePreparationOptions options;
+  options.what = "'" + std::string(this->FileName) + "'";
+  options.requireClosed = false;
+  if (!hexshell::prepareSurface(raw, output, report, why, options))
   {
-    vtkErrorMacro("'" << this->FileName << "': no triangle is left after merging duplicate points "
-                      "(every face is degenerate).");
+    vtkErrorMacro(<< why);
     output->Initialize();
     return 0;
+  }
+  output->GetPointData()->Initialize();
+  output->GetCellData()->Initialize();
+  if (!report.note.empty())
+  {
+    vtkWarningMacro(<< report.note);
   }
   return 1;
 }

@@ -8,13 +8,18 @@
  * `.stl` (binary or ASCII, vtkSTLReader), `.obj` (vtkOBJReader: `f v/vt/vn`, groups,
  * materials and smoothing lines are accepted, a missing material library is ignored), `.ply`
  * (vtkPLYReader), `.vtp` (vtkXMLPolyDataReader), `.vtk` (legacy polydata, vtkPolyDataReader),
- * `.off` (vtkOFFReader). It then triangulates the polygons and merges points with exactly equal
- * coordinates (STL stores each triangle's corners separately, OBJ readers split vertices where
- * texture coordinates differ), and drops unused points, vertices and lines.
+ * `.off` (vtkOFFReader). It then prepares the surface as every HexShell filter does
+ * (HexShellData's prepareSurface): polygons and strips triangulated, exactly coincident points
+ * merged (STL stores each triangle's corners separately, OBJ readers split vertices where
+ * texture coordinates differ), and where the surface is still open, points within 1e-6 or
+ * 1e-5 of the bounding-box diagonal if that closes it (with a warning); unused points,
+ * vertices and lines dropped; points sorted by (x, y, z) and triangles by their point ids, so
+ * that the same surface in any vertex order reads the same.
  *
  * Output: a vtkPolyData of triangles only, with the points and no point or cell arrays: what
- * the HexShell filters take as M0. No repair is made: an open or non-manifold surface stays
- * so, for the filters to report.
+ * the HexShell filters take as M0; field data `MergedPoints`, `TriangulatedPolygons`
+ * (vtkIdType) and `MergeTolerance` (double, model units, 0 for exact merging only). No repair
+ * is made: an open or non-manifold surface stays so, for the filters to report.
  *
  * @warning An unknown extension, a missing file, or a file that yields no triangle is an
  * error with an empty output.

@@ -902,6 +902,13 @@ int vtkOffsetShell::RequestData(
   Surface m0;
   hexshell::SurfaceReport rep0;
   std::string why, warning;
+  hexshell::PreparedInput prepared(this, output);
+  if (!prepared.prepare(input, why))
+  {
+    vtkErrorMacro(<< why);
+    return 0;
+  }
+  input = prepared.surface();
   if (!prepareSurface(input, "The input surface", m0, rep0, why, warning))
   {
     vtkErrorMacro(<< why);

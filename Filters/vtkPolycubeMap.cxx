@@ -51,6 +51,13 @@ int vtkPolycubeMap::RequestData(
   // Phase 0: validate and convert.
   hexshell::SurfaceReport report;
   std::string why;
+  hexshell::PreparedInput prepared(this, output);
+  if (!prepared.prepare(input, why))
+  {
+    vtkErrorMacro(<< why);
+    return 0;
+  }
+  input = prepared.surface();
   std::vector<double> xyz;
   std::vector<hexshell::Triangle> tris;
   if (!hexshell::checkClosedSurface(input, "The input surface", report, why, xyz, tris))

@@ -977,6 +977,13 @@ int vtkPolycubeQuadMesher::RequestData(
     vtkErrorMacro("Missing input or output polydata.");
     return 0;
   }
+  hexshell::PreparedInput prepared(this, output);
+  if (std::string why; !prepared.prepare(input, why))
+  {
+    vtkErrorMacro(<< why);
+    return 0;
+  }
+  input = prepared.surface();
 
   // The surface, checked (closed, manifold triangles) for either method.
   hexshell::SurfaceReport report;

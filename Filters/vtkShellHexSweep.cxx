@@ -71,7 +71,15 @@ int vtkShellHexSweep::RequestData(
   vtkPolyData* quadMesh = vtkPolyData::GetData(inputVector[1], 0);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
 
-  // Phase 1: validate the inputs.
+  // Phase 1: validate the inputs; the quad mesh as readers give it, coincident points merged.
+  hexshell::PreparedInput prepared(this, output);
+  if (std::string why; quadMesh && quadMesh->GetNumberOfPolys() > 0 &&
+    !prepared.prepare(quadMesh, why, { "Input 1 (the quad mesh of M0)", false, false, false }))
+  {
+    vtkErrorMacro(<< why);
+    return 0;
+  }
+  quadMesh = prepared.surface() ? prepared.surface() : quadMesh;
   const hexshell::LevelsResult levels = hexshell::sweepLevels(this->NumberOfLayers,
     static_cast<hexshell::LayerSpacing>(this->LayerSpacing), this->FirstLayerThickness,
     this->GrowthRatio);

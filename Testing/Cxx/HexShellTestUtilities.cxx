@@ -39,14 +39,31 @@ bool slowTestsEnabled(const std::string& what)
   return false;
 }
 
+std::string dataDir()
+{
+  return HEXSHELL_DATA_DIR;
+}
+
+std::string findModel(const std::string& name)
+{
+  for (const std::string& dir : { dataDir(), modelsDir() })
+  {
+    const std::string path = dir + "/" + name;
+    if (vtksys::SystemTools::FileExists(path, true))
+    {
+      return path;
+    }
+  }
+  return std::string();
+}
+
 std::string modelPath(const std::string& name)
 {
-  const std::string path = modelsDir() + "/" + name;
-  if (!vtksys::SystemTools::FileExists(path, true))
+  const std::string path = findModel(name);
+  if (path.empty())
   {
-    std::cout << "SKIPPED: shared model " << path
-              << " is absent (set HEXSHELL_MODELS_DIR to the shared models folder)\n";
-    return std::string();
+    std::cout << "SKIPPED: model " << name << " is neither in " << dataDir() << " nor in "
+              << modelsDir() << " (set HEXSHELL_MODELS_DIR to the shared models folder)\n";
   }
   return path;
 }

@@ -1,7 +1,7 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
 // SPDX-License-Identifier: BSD-3-Clause
 /**
- * Small helpers for the C++ tests: where the shared models are, reading one, and checks that
+ * Small helpers for the C++ tests: where the models are (Data/ first, then the shared folder), reading one, and checks that
  * print the values they compare when they fail.
  */
 #ifndef HexShellTestUtilities_h
@@ -22,7 +22,13 @@ constexpr int SKIPPED = 125;
 /// $HEXSHELL_MODELS_DIR, else the folder configured at build time (../shared/models).
 std::string modelsDir();
 
-/// Full path of a shared model, or "" (with a line saying the test skips) if it is absent.
+/// The project's own test models: Data/ of the source tree.
+std::string dataDir();
+
+/// Full path of a model: Data/<name> where it exists, else modelsDir()/<name>, else "".
+std::string findModel(const std::string& name);
+
+/// findModel, with a line saying the test (or its part) skips where the model is in neither.
 std::string modelPath(const std::string& name);
 
 /// Read a surface with vtkHexShellSurfaceReader; nullptr (and a message) on failure.

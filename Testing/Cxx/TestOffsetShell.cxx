@@ -5,6 +5,7 @@
 // exact offset of the polyhedron lies between the offsets of its inscribed and circumscribed
 // spheres; every M1 vertex must also be at exactly |d| from M0 (1e-6 |d|). Output layout,
 // arrays, orientation and topology follow the contract (contracts.md).
+#include "HexShellData.h"
 #include "HexShellTestUtilities.h"
 #include "offset/OffsetGeometry.h"
 #include "OffsetShellTestTools.h"
@@ -34,10 +35,19 @@ bool sphereCase(double d)
   sphere->SetThetaResolution(64);
   sphere->SetPhiResolution(64);
   sphere->Update();
-  vtkPolyData* in = sphere->GetOutput();
+  // M0 in the output is the input prepared as every filter prepares it (hexshell::
+  // prepareSurface: the same points and triangles, in canonical order).
+  vtkNew<vtkPolyData> in;
+  hexshell::SurfacePreparation preparation;
+  std::string why;
+  if (!check("sphere prepared (" + why + ")",
+        hexshell::prepareSurface(sphere->GetOutput(), in, preparation, why)))
+  {
+    return false;
+  }
 
   vtkNew<vtkOffsetShell> f;
-  f->SetInputData(in);
+  f->SetInputData(sphere->GetOutput());
   f->SetThickness(d);
   f->Update();
   vtkPolyData* out = f->GetOutput();
@@ -49,7 +59,7 @@ bool sphereCase(double d)
   {
     return false;
   }
-  // M0 first: the input points and triangles unchanged.
+  // M0 first: the (prepared) input points and triangles unchanged.
   ok &= checkNear(tag + "M0 triangles", double(s.m0.size()), double(in->GetNumberOfPolys()), 0);
   double maxMove = 0;
   for (vtkIdType i = 0; i < in->GetNumberOfPoints(); ++i)

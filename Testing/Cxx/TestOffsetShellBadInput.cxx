@@ -145,7 +145,7 @@ int TestOffsetShellBadInput(int, char*[])
     vtkNew<vtkPolyData> open;
     open->SetPoints(s->GetPoints());
     open->SetPolys(polys);
-    ok &= expectError("open sphere", open, -0.1, { "open", "3 edges belong to one triangle" });
+    ok &= expectError("open sphere", open, -0.1, { "open", "1 hole (boundary loops; 3 edges belong to one face only)" });
   }
   // Self-intersecting: two overlapping spheres in one surface.
   {

@@ -22,15 +22,24 @@ def models_dir():
         os.path.dirname(__file__), "..", "..", "..", "shared", "models")
 
 
+def data_dir():
+    """The project's own test models (Data/ of the source tree)."""
+    return os.path.join(os.environ.get("HEXSHELL_SOURCE_DIR") or os.path.join(
+        os.path.dirname(__file__), "..", ".."), "Data")
+
+
 def model(name, required=True):
-    """Path of a shared model; exits as skipped when the models folder is absent."""
-    path = os.path.join(models_dir(), name)
-    if not os.path.exists(path):
-        if required:
-            print("SKIPPED: shared model %s is absent (set HEXSHELL_MODELS_DIR)" % path)
-            sys.exit(SKIPPED)
-        return None
-    return path
+    """Path of a model: Data/name where it exists, else the shared models folder's; where it is
+    in neither, exits as skipped (required) or returns None."""
+    for d in (data_dir(), models_dir()):
+        path = os.path.join(d, name)
+        if os.path.exists(path):
+            return path
+    if required:
+        print("SKIPPED: model %s is neither in %s nor in %s (set HEXSHELL_MODELS_DIR)"
+              % (name, data_dir(), models_dir()))
+        sys.exit(SKIPPED)
+    return None
 
 
 def output_dir():

@@ -2,17 +2,22 @@
 # SPDX-License-Identifier: BSD-3-Clause
 
 # Tests of the hexshell tool itself (Tool.*): exit codes, messages, output files. Each runs the
-# tool once through RunTool.cmake in its own folder. Tests on the shared bad models skip
-# (return 125 via a missing-file guard) where ../shared/models is absent.
+# tool once through RunTool.cmake in its own folder. A MODEL is looked up in Data/ first, then in
+# HEXSHELL_MODELS_DIR; a test whose model is in neither (the shared bad models) is not added, and
+# its Data/ twin runs in its place.
 set(tool_dir "${CMAKE_CURRENT_BINARY_DIR}")
 function (hexshell_tool_test name expect output regex)
   cmake_parse_arguments(arg "" "FILE_REGEX;MODEL" "ARGS" ${ARGN})
   set(args ${arg_ARGS})
   if (arg_MODEL)
-    if (NOT EXISTS "${HEXSHELL_MODELS_DIR}/${arg_MODEL}")
+    # Data/ first, then the shared models folder; a test whose model is in neither is not added.
+    if (EXISTS "${PROJECT_SOURCE_DIR}/Data/${arg_MODEL}")
+      list(PREPEND args "${PROJECT_SOURCE_DIR}/Data/${arg_MODEL}")
+    elseif (EXISTS "${HEXSHELL_MODELS_DIR}/${arg_MODEL}")
+      list(PREPEND args "${HEXSHELL_MODELS_DIR}/${arg_MODEL}")
+    else ()
       return ()
     endif ()
-    list(PREPEND args "${HEXSHELL_MODELS_DIR}/${arg_MODEL}")
   endif ()
   string(REPLACE ";" "|" args "${args}")
   add_test(NAME "Tool.${name}" COMMAND "${CMAKE_COMMAND}"
@@ -44,3 +49,8 @@ hexshell_tool_test(OpenSurface failure out.vtu "boundary|closed|hole"
   MODEL bad/stanford-bunny.obj ARGS -o out.vtu)
 hexshell_tool_test(PinchedSurface failure out.vtu "manifold|pinched"
   MODEL bad/cow.obj ARGS -o out.vtu)
+# The same two errors on the project's own bad models (Data/).
+hexshell_tool_test(OpenSurfaceData failure out.vtu "2 holes \\(boundary loops"
+  MODEL eight_open.off ARGS -o out.vtu)
+hexshell_tool_test(PinchedSurfaceData failure out.vtu "pinched"
+  MODEL pinched_tetrahedra.off ARGS -o out.vtu)
