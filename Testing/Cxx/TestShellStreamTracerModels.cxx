@@ -32,15 +32,19 @@ int TestShellStreamTracerModels(int, char*[])
       }
     }
   }
+  // A case whose model is neither in Data/ nor in the shared folder is skipped alone (eight.off
+  // is in Data/); the test skips only where no case ran.
   bool ok = true;
+  int ran = 0;
   for (const auto& c : cases)
   {
     const int r = runTracerModelCase(c.first, c.second);
     if (r == SKIPPED)
     {
-      return SKIPPED;
+      continue;
     }
+    ++ran;
     ok &= r == 1;
   }
-  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
+  return ran == 0 ? SKIPPED : ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -85,7 +85,9 @@ vtkIdType ridgeFaces(vtkUnstructuredGrid* mesh)
 int TestShellTetMesherModels(int, char*[])
 {
   int exitCode = 0;
-  auto m0 = readModel("bunny.obj", exitCode);
+  // The bunny where the shared models are; else a genus-0 organic model of Data/ of the same
+  // size (goathead.obj, 5522 triangles) for the same checks.
+  auto m0 = readModel(findModel("bunny.obj").empty() ? "goathead.obj" : "bunny.obj", exitCode);
   if (!m0)
   {
     return exitCode;
