@@ -10,6 +10,7 @@
 // valid map and, through its nearest-normal labeling, an invalid one (the flag must agree with
 // the independent check), the bunny, bob and kitten (genus 1) with shape-following maps,
 // fandisk through the cube fallback.
+#include "HexShellData.h"
 #include "HexShellTestUtilities.h"
 #include "vtkHexShellShapeSource.h"
 #include "vtkPolycubeMap.h"
@@ -132,6 +133,17 @@ bool runCase(vtkPolyData* input, const std::string& what, int chartsLo, int char
   return ok;
 }
 
+/// The ChartLabel of `in` as the filter sees it: carried, triangle by triangle, into the
+/// canonical order of hexshell::prepareSurface (the order of the filter's output).
+vtkSmartPointer<vtkDataArray> preparedLabels(vtkPolyData* in)
+{
+  vtkNew<vtkPolyData> prepared;
+  hexshell::SurfacePreparation report;
+  std::string why;
+  hexshell::prepareSurface(in, prepared, report, why);
+  return prepared->GetCellData()->GetArray("ChartLabel");
+}
+
 bool userLabeling()
 {
   // The cube-sphere's exact labeling, given as ChartLabel: used as is.
@@ -152,7 +164,7 @@ bool userLabeling()
   ok &= checkNear("user labeling: charts", field(out, "NumberOfCharts"), 6, 0);
   ok &= checkNear("user labeling: corners", field(out, "NumberOfCorners"), 8, 0);
   ok &= checkNear("user labeling: bad triangles", static_cast<double>(checkP0(out, f->GetOutput(1), "user")), 0, 0);
-  vtkDataArray* given = in->GetCellData()->GetArray("ChartLabel");
+  vtkSmartPointer<vtkDataArray> given = preparedLabels(in);
   vtkDataArray* lab = out->GetCellData()->GetArray("ChartLabel");
   long long differ = 0;
   for (vtkIdType t = 0; t < in->GetNumberOfCells(); ++t)
@@ -168,7 +180,8 @@ bool userLabeling()
   badLabels->SetNumberOfTuples(in->GetNumberOfCells());
   for (vtkIdType t = 0; t < in->GetNumberOfCells(); ++t)
   {
-    badLabels->SetValue(t, static_cast<int>(given->GetTuple1(t)) == 0 ? 1 : 0);
+    badLabels->SetValue(
+      t, static_cast<int>(in->GetCellData()->GetArray("ChartLabel")->GetTuple1(t)) == 0 ? 1 : 0);
   }
   vtkNew<vtkPolyData> in2;
   in2->ShallowCopy(in);
@@ -183,10 +196,11 @@ bool userLabeling()
     o2->GetNumberOfCells() == in->GetNumberOfCells() &&
       o2->GetPointData()->GetArray("PolycubeCoordinates") != nullptr);
   vtkDataArray* l2 = o2->GetCellData()->GetArray("ChartLabel");
+  vtkSmartPointer<vtkDataArray> bad = preparedLabels(in2);
   differ = 0;
   for (vtkIdType t = 0; t < in->GetNumberOfCells(); ++t)
   {
-    differ += badLabels->GetValue(t) != l2->GetTuple1(t);
+    differ += bad->GetTuple1(t) != l2->GetTuple1(t);
   }
   ok &= checkNear("invalid labeling: labels returned as given", static_cast<double>(differ), 0, 0);
   return ok;
