@@ -655,7 +655,7 @@ bool prepareSurface(vtkPolyData* in, vtkPolyData* out, SurfacePreparation& repor
     {
       const double rel = closingTolerance(pts, order, faces, diagonal, nPts);
       std::ostringstream s;
-      s << what << ": " << text;
+      s << what << " is open: " << text.substr(text.find(": ") + 2);
       if (rel > 0)
       {
         s << " Merging points closer than " << rel * diagonal << " (" << rel
