@@ -249,7 +249,15 @@ int vtkHexShellMesher::RequestData(
   this->Internal->Quads = nullptr;
   Run run(this);
 
-  // Phase 0: the settings and the surface (cheap checks first).
+  // Phase 0: the surface as readers give it (triangulated, coincident points merged, in an
+  // order that does not depend on the file's), then the settings (cheap checks first).
+  hexshell::PreparedInput prepared(this, output);
+  if (std::string why; !prepared.prepare(input, why))
+  {
+    vtkErrorMacro(<< why);
+    return 0;
+  }
+  input = prepared.surface();
   if (!this->CheckInput(run, input))
   {
     return 0;

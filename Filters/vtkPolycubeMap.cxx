@@ -158,6 +158,13 @@ int vtkPolycubeMap::RequestData(
   // Validation: a closed surface (oriented outward), and the user's labeling if given.
   hexshell::SurfaceReport report;
   std::string why;
+  hexshell::PreparedInput prepared(this, output);
+  if (!prepared.prepare(input, why))
+  {
+    vtkErrorMacro(<< why);
+    return 0;
+  }
+  input = prepared.surface();
   std::vector<double> xyz;
   std::vector<hexshell::Triangle> tris;
   if (!hexshell::checkClosedSurface(input, "The input surface", report, why, xyz, tris))

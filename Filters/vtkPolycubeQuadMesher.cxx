@@ -248,6 +248,15 @@ int vtkPolycubeQuadMesher::RequestData(
     vtkErrorMacro("Missing input or output polydata.");
     return 0;
   }
+  // Phase 0: the surface as readers give it (triangulated, coincident points merged, in an
+  // order that does not depend on the file's); its polycube arrays follow their points.
+  hexshell::PreparedInput prepared(this, output);
+  if (std::string why; !prepared.prepare(input, why))
+  {
+    vtkErrorMacro(<< why);
+    return 0;
+  }
+  input = prepared.surface();
   const bool triangleSplit = this->Method == vtkPolycubeQuadMesher::TRIANGLE_SPLIT;
   hexshell::SurfaceReport report;
   std::vector<double> xyz;

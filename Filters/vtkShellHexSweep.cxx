@@ -105,7 +105,16 @@ int vtkShellHexSweep::RequestData(
   s.quadMesh = vtkPolyData::GetData(inputVector[1], 0);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
 
-  // Phase 1: validate the inputs and the levels.
+  // Phase 1: validate the inputs and the levels; the quad mesh as readers give it, coincident
+  // points merged (its order kept, so that QuadId refers to the user's quads).
+  hexshell::PreparedInput prepared(this, output);
+  if (std::string why; s.quadMesh && s.quadMesh->GetNumberOfPolys() > 0 &&
+    !prepared.prepare(s.quadMesh, why, { "Input 1 (the quad mesh of M0)", false, false, false }))
+  {
+    vtkErrorMacro(<< why);
+    return 0;
+  }
+  s.quadMesh = prepared.surface() ? prepared.surface() : s.quadMesh;
   if (!this->CheckInputs(s))
   {
     return 0;

@@ -155,19 +155,23 @@ inline int runTracerModelCase(const std::string& name, double fraction)
 
 /// Runs the cases (model file, signed thickness as a fraction of the diagonal): SKIPPED where a
 /// model is absent, else EXIT_SUCCESS when every case passes.
+// A case whose model is neither in Data/ nor in the shared folder is skipped alone; the test
+// skips only where no case ran.
 inline int runTracerModelCases(const std::vector<std::pair<std::string, double>>& cases)
 {
   bool ok = true;
+  int ran = 0;
   for (const auto& c : cases)
   {
     const int r = runTracerModelCase(c.first, c.second);
     if (r == SKIPPED)
     {
-      return SKIPPED;
+      continue;
     }
+    ++ran;
     ok &= r == 1;
   }
-  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
+  return ran == 0 ? SKIPPED : ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
 }
 
