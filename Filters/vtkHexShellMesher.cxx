@@ -289,6 +289,7 @@ int vtkHexShellMesher::RequestData(
   offset->SetInputData(m0);
   offset->SetThickness(thickness);
   offset->SetThicknessUnitsToModelUnits();
+  offset->SetAdaptiveThickness(false);
   offset->Update();
   hexshell::setFieldValue(times, "TimeOffsetShell", elapsed());
   if (failed(3, "OffsetShell", offset->GetOutput(), ""))

@@ -3,13 +3,16 @@
 #include "vtkOffsetShell.h"
 
 #include "offset/EdgeCollapse.h"
+#include "offset/LocalThickness.h"
 #include "HexShellData.h"
+#include "offset/DistanceOracle.h"
 #include "offset/OffsetGeometry.h"
 #include "common/SurfaceCheck.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
+#include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFlyingEdges3D.h"
@@ -68,12 +71,23 @@ struct PhaseTimer
 namespace
 {
 using hexshell::Triangle;
+using Surface = hexshell::TriangleSurface;
+using hexshell::DistanceOracle;
+using hexshell::TriangleBins;
+using Grid = hexshell::OffsetGrid;
 
-struct Surface
+Grid makeGrid(const Surface& m0, double d, double h)
 {
-  std::vector<double> xyz;
-  std::vector<Triangle> tris;
-};
+  return hexshell::makeOffsetGrid(m0, d, h);
+}
+
+/// vtkSMPTools as the Core's thread hook.
+hexshell::ParallelFor smpFor()
+{
+  return [](std::int64_t n, const hexshell::RangeBody& body) {
+    vtkSMPTools::For(0, static_cast<vtkIdType>(n), [&](vtkIdType b, vtkIdType e) { body(b, e); });
+  };
+}
 
 vtkSmartPointer<vtkPolyData> toPolyData(const Surface& s)
 {
@@ -105,435 +119,23 @@ void flip(Surface& s)
   }
 }
 
-/// Triangles binned in a uniform grid by their bounding boxes, for box queries from threads
-/// (vtkStaticCellLocator::FindCellsWithinBounds is serial and inserts ids one by one).
-struct TriangleBins
-{
-  double origin[3] = { 0, 0, 0 };
-  double size = 1.0;
-  vtkIdType dims[3] = { 1, 1, 1 };
-  std::vector<vtkIdType> offsets, ids;
-
-  void range(const double bb[6], vtkIdType r[6]) const
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      r[2 * k] = std::max<vtkIdType>(0, static_cast<vtkIdType>(std::floor((bb[2 * k] - origin[k]) / size)));
-      r[2 * k + 1] =
-        std::min<vtkIdType>(dims[k] - 1, static_cast<vtkIdType>(std::floor((bb[2 * k + 1] - origin[k]) / size)));
-    }
-  }
-
-  void build(const Surface& s)
-  {
-    double lo[3] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
-    double hi[3] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
-    double extent = 0;
-    for (const Triangle& t : s.tris)
-    {
-      double bb[6];
-      box(s, t, bb);
-      for (int k = 0; k < 3; ++k)
-      {
-        lo[k] = std::min(lo[k], bb[2 * k]);
-        hi[k] = std::max(hi[k], bb[2 * k + 1]);
-        extent += bb[2 * k + 1] - bb[2 * k];
-      }
-    }
-    extent /= std::max<std::size_t>(1, 3 * s.tris.size());
-    const double span = std::max({ hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 1e-300 });
-    size = std::max({ 2 * extent, span / 200, 1e-300 });
-    for (int k = 0; k < 3; ++k)
-    {
-      origin[k] = lo[k];
-      dims[k] = std::max<vtkIdType>(1, static_cast<vtkIdType>((hi[k] - lo[k]) / size) + 1);
-    }
-    const vtkIdType nb = dims[0] * dims[1] * dims[2];
-    offsets.assign(static_cast<std::size_t>(nb + 1), 0);
-    for (int pass = 0; pass < 2; ++pass)
-    {
-      std::vector<vtkIdType> fill;
-      if (pass == 1)
-      {
-        for (vtkIdType i = 0; i < nb; ++i)
-        {
-          offsets[i + 1] += offsets[i];
-        }
-        ids.assign(static_cast<std::size_t>(offsets[nb]), 0);
-        fill.assign(offsets.begin(), offsets.end() - 1);
-      }
-      for (std::size_t t = 0; t < s.tris.size(); ++t)
-      {
-        double bb[6];
-        vtkIdType r[6];
-        box(s, s.tris[t], bb);
-        range(bb, r);
-        for (vtkIdType z = r[4]; z <= r[5]; ++z)
-        {
-          for (vtkIdType y = r[2]; y <= r[3]; ++y)
-          {
-            for (vtkIdType x = r[0]; x <= r[1]; ++x)
-            {
-              const vtkIdType bin = (z * dims[1] + y) * dims[0] + x;
-              if (pass == 0)
-              {
-                ++offsets[bin + 1];
-              }
-              else
-              {
-                ids[fill[bin]++] = static_cast<vtkIdType>(t);
-              }
-            }
-          }
-        }
-      }
-    }
-  }
-
-  /// Triangles whose bins overlap the box (sorted, unique).
-  void query(const double bb[6], std::vector<vtkIdType>& out) const
-  {
-    out.clear();
-    vtkIdType r[6];
-    range(bb, r);
-    for (vtkIdType z = r[4]; z <= r[5]; ++z)
-    {
-      for (vtkIdType y = r[2]; y <= r[3]; ++y)
-      {
-        for (vtkIdType x = r[0]; x <= r[1]; ++x)
-        {
-          const vtkIdType bin = (z * dims[1] + y) * dims[0] + x;
-          out.insert(out.end(), ids.begin() + offsets[bin], ids.begin() + offsets[bin + 1]);
-        }
-      }
-    }
-    std::sort(out.begin(), out.end());
-    out.erase(std::unique(out.begin(), out.end()), out.end());
-  }
-
-  static void box(const Surface& s, const Triangle& t, double bb[6])
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      const double a = s.xyz[3 * t[0] + k], b = s.xyz[3 * t[1] + k], c = s.xyz[3 * t[2] + k];
-      bb[2 * k] = std::min({ a, b, c });
-      bb[2 * k + 1] = std::max({ a, b, c });
-    }
-  }
-};
-
 bool boxesOverlap(const double a[6], const double b[6])
 {
   return a[0] <= b[1] && b[0] <= a[1] && a[2] <= b[3] && b[2] <= a[3] && a[4] <= b[5] && b[4] <= a[5];
 }
 
-/// Exact signed distance to a closed surface: the closest triangle from a search of the
-/// triangle bins (growing boxes around the point), the sign from the pseudo-normals. Const and
-/// thread-safe once built. (vtkStaticCellLocator / vtkCellLocator answered the same queries
-/// 10-50 times slower here: see the commit message.)
-class DistanceOracle
-{
-public:
-  bool build(const Surface& s, std::string& why)
-  {
-    this->surface = &s;
-    this->bins.build(s);
-    double lo[3] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
-    double hi[3] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
-    for (std::size_t i = 0; i < s.xyz.size(); i += 3)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        lo[k] = std::min(lo[k], s.xyz[i + k]);
-        hi[k] = std::max(hi[k], s.xyz[i + k]);
-      }
-    }
-    this->diagonal = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
-      (hi[2] - lo[2]) * (hi[2] - lo[2]));
-    this->searchRadius = std::max(0.02 * this->diagonal, this->bins.size);
-    hexshell::Result r = this->normals.build(s.xyz, s.tris);
-    why = r.message;
-    return r.ok();
-  }
-
-  /// Closest triangle to p within `radius` (-1 if none); `dist2` its squared distance.
-  vtkIdType closestWithin(const double p[3], double radius, double& dist2) const
-  {
-    thread_local std::vector<vtkIdType> cand;
-    const double bb[6] = { p[0] - radius, p[0] + radius, p[1] - radius, p[1] + radius, p[2] - radius,
-      p[2] + radius };
-    this->bins.query(bb, cand);
-    vtkIdType best = -1;
-    dist2 = radius * radius;
-    const Surface& s = *this->surface;
-    for (const vtkIdType t : cand)
-    {
-      const Triangle& tr = s.tris[t];
-      const hexshell::TriangleClosestPoint cp =
-        hexshell::closestPointOnTriangle(p, &s.xyz[3 * tr[0]], &s.xyz[3 * tr[1]], &s.xyz[3 * tr[2]]);
-      if (cp.distance2 <= dist2)
-      {
-        dist2 = cp.distance2;
-        best = t;
-      }
-    }
-    return best;
-  }
-
-  /// Signed distance of p; `closest` receives the closest point, `tri` its triangle.
-  /// `radius`: a distance within which M0 is likely to be (0: searchRadius); the search
-  /// doubles its radius until it finds a triangle.
-  double signedDistance(const double p[3], vtkGenericCell*, double closest[3], vtkIdType* tri = nullptr,
-    double radius = 0.0) const
-  {
-    double r = radius > 0 ? radius : this->searchRadius;
-    double d2;
-    vtkIdType t = -1;
-    for (int i = 0; i < 64 && t < 0; ++i, r *= 2)
-    {
-      t = this->closestWithin(p, r, d2);
-    }
-    if (t < 0)
-    {
-      return VTK_DOUBLE_MAX;
-    }
-    if (tri)
-    {
-      *tri = t;
-    }
-    return this->normals.signedDistance(p, t, closest);
-  }
-
-  /// Move p onto the level set s = d by Newton steps along the exact gradient; returns the
-  /// final |s - d|.
-  double project(double p[3], double d, vtkGenericCell* cell, double firstRadius) const
-  {
-    double best[3] = { p[0], p[1], p[2] };
-    double bestErr = VTK_DOUBLE_MAX;
-    for (int it = 0; it < 12; ++it)
-    {
-      double c[3];
-      vtkIdType tri = -1;
-      // After a step p is at |d| from the previous closest point, so M0 is within |d|.
-      const double radius = it == 0 ? firstRadius : std::abs(d) * (1 + 1e-6) + 1e-12;
-      const double s = this->signedDistance(p, cell, c, &tri, radius);
-      if (tri < 0)
-      {
-        break;
-      }
-      const double err = std::abs(s - d);
-      if (err < bestErr)
-      {
-        bestErr = err;
-        std::copy(p, p + 3, best);
-      }
-      if (err <= 1e-7 * std::abs(d))
-      {
-        break;
-      }
-      double g[3];
-      const double a = std::abs(s);
-      if (a > 1e-12 * std::abs(d))
-      {
-        // grad s = (p - c) / s (unit, pointing to increasing s).
-        for (int k = 0; k < 3; ++k)
-        {
-          g[k] = (p[k] - c[k]) / s;
-        }
-      }
-      else
-      {
-        const auto& n = this->normals.faceNormal(tri);
-        g[0] = n[0];
-        g[1] = n[1];
-        g[2] = n[2];
-      }
-      // Exact where the closest point does not change: p <- c + d grad s. Past the first
-      // steps (a point near the medial axis, where the closest point jumps between branches)
-      // damp the step so that alternating projections settle on the crease.
-      const double damp = it < 4 ? 1.0 : 0.5;
-      for (int k = 0; k < 3; ++k)
-      {
-        p[k] = p[k] + damp * ((c[k] + d * g[k]) - p[k]);
-      }
-    }
-    std::copy(best, best + 3, p);
-    return bestErr;
-  }
-
-  const Surface* surface = nullptr;
-  double searchRadius = 1.0; ///< first radius tried by signedDistance() without a hint
-  double diagonal = 0.0;
-  TriangleBins bins;
-  hexshell::PseudoNormals normals;
-};
-
-struct Grid
-{
-  double origin[3];
-  double h;
-  vtkIdType dims[3];
-  double voxels() const { return double(dims[0]) * double(dims[1]) * double(dims[2]); }
-};
-
-Grid makeGrid(const Surface& m0, double d, double h)
-{
-  double lo[3] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
-  double hi[3] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
-  for (std::size_t i = 0; i < m0.xyz.size(); i += 3)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      lo[k] = std::min(lo[k], m0.xyz[i + k]);
-      hi[k] = std::max(hi[k], m0.xyz[i + k]);
-    }
-  }
-  Grid g;
-  g.h = h;
-  const double pad = (d > 0 ? d : 0.0) + 3 * h;
-  for (int k = 0; k < 3; ++k)
-  {
-    g.origin[k] = lo[k] - pad;
-    g.dims[k] = static_cast<vtkIdType>(std::ceil((hi[k] - lo[k] + 2 * pad) / h)) + 1;
-  }
-  return g;
-}
-
 /// Phases 1-2 of the method: the narrow-band signed distance on `g` and its iso-surface
-/// s = d (unprojected). Returns false with `why` on failure.
-bool levelSet(DistanceOracle& oracle, const Surface& m0, double d, const Grid& g, Surface& out,
-  std::string& why)
+/// s = d (unprojected; with a field, s = t(c)). Returns false with `why` on failure.
+bool levelSet(const DistanceOracle& oracle, const Surface& m0, double d, const Grid& g, Surface& out,
+  std::string& why, const hexshell::ThicknessField* field = nullptr)
 {
   const double h = g.h;
-  const double w = std::abs(d) + 2 * h; // band half-width
   const vtkIdType nx = g.dims[0], ny = g.dims[1], nz = g.dims[2];
-  const vtkIdType n = nx * ny * nz;
+  const std::vector<double> values = hexshell::sampleNarrowBand(oracle, m0, d, g, field, smpFor());
   vtkNew<vtkDoubleArray> scalars;
   scalars->SetName("SignedDistance");
-  scalars->SetNumberOfValues(n);
-  double* F = scalars->GetPointer(0);
-  // band[v]: 1 = exact value in the band, 0 = farther than w (filled below), 2 = filled.
-  std::vector<unsigned char> band(static_cast<std::size_t>(n), 0);
-  std::vector<std::int32_t> closestTri(static_cast<std::size_t>(n), -1);
-  const double w2 = w * w;
-  std::fill(F, F + n, w2);
-
-  // Band voxels, with their exact distance: each triangle scans the voxels of its bounding
-  // box dilated by w and keeps, per voxel, the nearest triangle so far. A voxel within w of
-  // M0 lies in the dilated box of its nearest triangle, so its distance is exact. Threads
-  // own slabs of z-planes, so no two threads write the same voxel.
-  const vtkIdType slab = 4;
-  const vtkIdType nSlabs = (nz + slab - 1) / slab;
-  std::vector<std::vector<std::int32_t>> slabTris(static_cast<std::size_t>(nSlabs));
-  std::vector<std::array<vtkIdType, 6>> ranges(m0.tris.size());
-  for (std::size_t t = 0; t < m0.tris.size(); ++t)
-  {
-    const Triangle& tr = m0.tris[t];
-    auto& r = ranges[t];
-    for (int k = 0; k < 3; ++k)
-    {
-      const double a = m0.xyz[3 * tr[0] + k], b = m0.xyz[3 * tr[1] + k], c = m0.xyz[3 * tr[2] + k];
-      const double lo = std::min({ a, b, c }) - w, hi = std::max({ a, b, c }) + w;
-      r[2 * k] = std::max<vtkIdType>(0, static_cast<vtkIdType>(std::ceil((lo - g.origin[k]) / h)));
-      r[2 * k + 1] =
-        std::min<vtkIdType>(g.dims[k] - 1, static_cast<vtkIdType>(std::floor((hi - g.origin[k]) / h)));
-    }
-    for (vtkIdType sl = r[4] / slab; sl <= r[5] / slab && sl < nSlabs; ++sl)
-    {
-      slabTris[sl].push_back(static_cast<std::int32_t>(t));
-    }
-  }
-  vtkSMPTools::For(0, nSlabs, [&](vtkIdType sb, vtkIdType se) {
-    for (vtkIdType sl = sb; sl < se; ++sl)
-    {
-      const vtkIdType z0 = sl * slab, z1 = std::min(nz - 1, z0 + slab - 1);
-      for (std::int32_t t : slabTris[sl])
-      {
-        const Triangle& tr = m0.tris[t];
-        const double* A = &m0.xyz[3 * tr[0]];
-        const double* B = &m0.xyz[3 * tr[1]];
-        const double* C = &m0.xyz[3 * tr[2]];
-        const auto& r = ranges[t];
-        for (vtkIdType z = std::max(z0, r[4]); z <= std::min(z1, r[5]); ++z)
-        {
-          for (vtkIdType y = r[2]; y <= r[3]; ++y)
-          {
-            const vtkIdType row = (z * ny + y) * nx;
-            double p[3] = { 0, g.origin[1] + h * y, g.origin[2] + h * z };
-            for (vtkIdType x = r[0]; x <= r[1]; ++x)
-            {
-              p[0] = g.origin[0] + h * x;
-              const hexshell::TriangleClosestPoint cp = hexshell::closestPointOnTriangle(p, A, B, C);
-              if (cp.distance2 < F[row + x])
-              {
-                F[row + x] = cp.distance2;
-                closestTri[row + x] = t;
-              }
-            }
-          }
-        }
-      }
-    }
-  });
-  // Signs from the pseudo-normal of the nearest feature. A value equal to the iso-value would
-  // give marching cubes a vertex on a grid point (degenerate triangles): nudge it off.
-  vtkSMPTools::For(0, n, [&](vtkIdType b, vtkIdType e) {
-    for (vtkIdType id = b; id < e; ++id)
-    {
-      if (closestTri[id] < 0)
-      {
-        continue;
-      }
-      const double p[3] = { g.origin[0] + h * (id % nx), g.origin[1] + h * ((id / nx) % ny),
-        g.origin[2] + h * (id / (nx * ny)) };
-      double s = oracle.normals.signedDistance(p, closestTri[id]);
-      if (std::abs(s - d) < 1e-6 * h)
-      {
-        s = d + (s >= d ? 1e-6 : -1e-6) * h;
-      }
-      F[id] = s;
-      band[id] = 1;
-    }
-  });
-
-  // Voxels outside the band: +-w with the sign of their connected region (M0 cannot pass
-  // between two 6-adjacent voxels that are both farther than w > h from it).
-  {
-    std::vector<vtkIdType> queue;
-    vtkNew<vtkGenericCell> cell;
-    for (vtkIdType seed = 0; seed < n; ++seed)
-    {
-      if (band[seed])
-      {
-        continue;
-      }
-      const double p[3] = { g.origin[0] + h * (seed % nx), g.origin[1] + h * ((seed / nx) % ny),
-        g.origin[2] + h * (seed / (nx * ny)) };
-      double c[3];
-      const double s = oracle.signedDistance(p, cell, c);
-      const double value = s < 0 ? -w : w;
-      band[seed] = 2;
-      F[seed] = value;
-      queue.assign(1, seed);
-      while (!queue.empty())
-      {
-        const vtkIdType v = queue.back();
-        queue.pop_back();
-        const vtkIdType x = v % nx, y = (v / nx) % ny, z = v / (nx * ny);
-        const vtkIdType nb[6] = { x > 0 ? v - 1 : -1, x + 1 < nx ? v + 1 : -1, y > 0 ? v - nx : -1,
-          y + 1 < ny ? v + nx : -1, z > 0 ? v - nx * ny : -1, z + 1 < nz ? v + nx * ny : -1 };
-        for (vtkIdType u : nb)
-        {
-          if (u >= 0 && !band[u])
-          {
-            band[u] = 2;
-            F[u] = value;
-            queue.push_back(u);
-          }
-        }
-      }
-    }
-  }
+  scalars->SetNumberOfValues(static_cast<vtkIdType>(values.size()));
+  std::copy(values.begin(), values.end(), scalars->GetPointer(0));
 
   vtkNew<vtkImageData> image;
   image->SetDimensions(static_cast<int>(nx), static_cast<int>(ny), static_cast<int>(nz));
@@ -582,9 +184,9 @@ bool levelSet(DistanceOracle& oracle, const Surface& m0, double d, const Grid& g
 vtkIdType countIntersections(const Surface& a, const Surface& b, const TriangleBins& bBins, bool same)
 {
   std::atomic<vtkIdType> count(0);
-  vtkSMPThreadLocal<std::vector<vtkIdType>> lists;
+  vtkSMPThreadLocal<std::vector<std::int64_t>> lists;
   vtkSMPTools::For(0, static_cast<vtkIdType>(a.tris.size()), [&](vtkIdType begin, vtkIdType end) {
-    std::vector<vtkIdType>& cand = lists.Local();
+    std::vector<std::int64_t>& cand = lists.Local();
     vtkIdType local = 0;
     for (vtkIdType t = begin; t < end; ++t)
     {
@@ -600,7 +202,7 @@ vtkIdType countIntersections(const Surface& a, const Surface& b, const TriangleB
         }
       }
       bBins.query(bbA, cand);
-      for (const vtkIdType u : cand)
+      for (const std::int64_t u : cand)
       {
         const Triangle& tb = b.tris[u];
         if (same)
@@ -636,10 +238,17 @@ vtkIdType countIntersections(const Surface& a, const Surface& b, const TriangleB
             Q[i][k] = b.xyz[3 * tb[i] + k];
           }
         }
+        // TriangleTriangleIntersection writes past its output arrays (seen as a clobbered
+        // stack): give it room on both sides of every array it gets.
+        struct
+        {
+          double before[32];
+          double x0[3], x1[3], sid[2];
+          double after[32];
+        } out;
         int coplanar = 0;
-        double x0[3], x1[3], sid[2];
         if (vtkIntersectionPolyDataFilter::TriangleTriangleIntersection(
-              P[0], P[1], P[2], Q[0], Q[1], Q[2], coplanar, x0, x1, sid, 0.0))
+              P[0], P[1], P[2], Q[0], Q[1], Q[2], coplanar, out.x0, out.x1, out.sid, 0.0))
         {
           ++local;
         }
@@ -721,7 +330,10 @@ vtkOffsetShell::vtkOffsetShell()
   this->SetNumberOfInputPorts(2);
 }
 
-vtkOffsetShell::~vtkOffsetShell() = default;
+vtkOffsetShell::~vtkOffsetShell()
+{
+  this->SetThicknessArray(nullptr);
+}
 
 int vtkOffsetShell::FillInputPortInformation(int port, vtkInformation* info)
 {
@@ -739,7 +351,8 @@ namespace
 /// dropped, exactly equal points merged and unused points removed (in first-use order; when
 /// nothing needs merging or removing the points keep their ids).
 bool prepareSurface(vtkPolyData* input, const std::string& what, Surface& s,
-  hexshell::SurfaceReport& report, std::string& why, std::string& warning)
+  hexshell::SurfaceReport& report, std::string& why, std::string& warning,
+  std::vector<std::int64_t>* source)
 {
   if (!input || input->GetNumberOfPoints() == 0 || input->GetNumberOfCells() == 0)
   {
@@ -861,6 +474,10 @@ bool prepareSurface(vtkPolyData* input, const std::string& what, Surface& s,
         {
           newId[v] = static_cast<std::int64_t>(s.xyz.size() / 3);
           s.xyz.insert(s.xyz.end(), &xyz[3 * v], &xyz[3 * v] + 3);
+          if (source)
+          {
+            source->push_back(v);
+          }
         }
         v = newId[v];
       }
@@ -869,6 +486,14 @@ bool prepareSurface(vtkPolyData* input, const std::string& what, Surface& s,
   else
   {
     s.xyz.swap(xyz);
+    if (source)
+    {
+      source->resize(s.xyz.size() / 3);
+      for (std::size_t i = 0; i < source->size(); ++i)
+      {
+        (*source)[i] = static_cast<std::int64_t>(i);
+      }
+    }
   }
   // Drop triangles that merging made degenerate only if they are exact repeats; report others.
   s.tris.swap(tris);
@@ -882,376 +507,575 @@ bool prepareSurface(vtkPolyData* input, const std::string& what, Surface& s,
 }
 }
 
-//------------------------------------------------------------------------------
-int vtkOffsetShell::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+namespace
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
-  vtkPolyData* second = inputVector[1]->GetNumberOfInformationObjects() > 0
-    ? vtkPolyData::GetData(inputVector[1], 0)
-    : nullptr;
-  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  output->Initialize();
-  this->ThicknessUsed = 0.0;
-  this->MaximumDeviation = 0.0;
-  this->MeanDeviation = 0.0;
-  this->NumberOfOffsetTriangles = 0;
-
-  // Phase 0: M0, checked and oriented outward.
-  PhaseTimer timer;
-  this->UpdateProgress(0.0);
-  Surface m0;
+/// The state of one run, passed from phase to phase.
+struct OffsetRun
+{
+  Surface m0, m1, fine;
   hexshell::SurfaceReport rep0;
-  std::string why, warning;
-  if (!prepareSurface(input, "The input surface", m0, rep0, why, warning))
-  {
-    vtkErrorMacro(<< why);
-    return 0;
-  }
-  if (!warning.empty())
-  {
-    vtkWarningMacro(<< warning);
-  }
-  if (rep0.signedVolume < 0)
-  {
-    flip(m0);
-  }
-  DistanceOracle oracle0;
-  if (!oracle0.build(m0, why))
-  {
-    vtkErrorMacro(<< "The input surface: " << why);
-    return 0;
-  }
-  {
-    const vtkIdType self = countIntersections(m0, m0, oracle0.bins, true);
-    if (self > 0)
-    {
-      vtkErrorMacro(<< "The input surface intersects itself (" << self
-                    << " pairs of non-adjacent triangles cross): the inside of the solid and "
-                       "the sign of the distance are undefined; repair the self-intersections "
-                       "(for example with a remeshing or mesh-repair tool).");
-      return 0;
-    }
-  }
-  this->UpdateProgress(0.1);
-  timer.mark("input checks");
+  DistanceOracle oracle0, oracle1;
+  std::vector<std::int64_t> sourcePoint; ///< M0's point -> input point
+  bool given = false;                    ///< M1 from the SecondSurface input
+  bool percent = true;                   ///< Thickness in percent of the diagonal
+  double d = 0.0;                        ///< signed nominal thickness, model units
+  double h = 0.0;                        ///< grid spacing
+  double userSpacing = 0.0, maxVoxels = 2e7, meanEdge0 = 0.0;
+  hexshell::ThicknessField field;        ///< the local thickness (empty values: uniform d)
+  std::vector<double> widths;            ///< free-space widths, when computed
+  double maxDev = 0.0, meanDev = 0.0;
+  std::vector<double> m1Thickness;       ///< the thickness at each M1 vertex's closest point
+  std::string levelSetWhy;
+  std::function<void(double)> progress;
 
-  Surface m1, fine;
-  double h = 0.0;
-  // The thickness used, in model units.
-  const bool percent = this->ThicknessUnits == static_cast<int>(ThicknessUnitsType::PercentOfDiagonal);
-  const double thickness = percent ? 0.01 * this->Thickness * rep0.diagonal : this->Thickness;
-  // How to suggest another thickness in an error message: in the units the user set.
-  auto suggest = [&](double value) {
+  const hexshell::ThicknessField* variable() const { return field.values.empty() ? nullptr : &field; }
+  double reach() const
+  {
+    double r = std::abs(d);
+    for (const double t : field.values)
+    {
+      r = std::max(r, std::abs(t));
+    }
+    return r;
+  }
+  std::string suggest(double value) const
+  {
     return percent ? "Thickness = " + num(100.0 * value / rep0.diagonal) + " (percent of the diagonal)"
                    : "Thickness = " + num(value);
-  };
-  std::function<bool()> retry;
-  const bool given = second != nullptr;
-  if (given)
-  {
-    // Phase 1 (given M1): checks of the SecondSurface input.
-    hexshell::SurfaceReport rep1;
-    if (!prepareSurface(second, "The SecondSurface input", m1, rep1, why, warning))
-    {
-      vtkErrorMacro(<< why);
-      return 0;
-    }
-    if (rep1.components != rep0.components || rep1.eulerCharacteristic != rep0.eulerCharacteristic)
-    {
-      vtkErrorMacro(<< "The SecondSurface input has " << rep1.components << " components and Euler "
-                    << "characteristic " << rep1.eulerCharacteristic << " (genus " << rep1.genus
-                    << ") but the input surface has " << rep0.components << " and "
-                    << rep0.eulerCharacteristic << " (genus " << rep0.genus
-                    << "): give a second surface of the same topology.");
-      return 0;
-    }
-    if (rep1.signedVolume < 0)
-    {
-      flip(m1);
-    }
   }
-  else
+  std::string where(std::int64_t v) const
   {
-    const double d = thickness;
-    if (!std::isfinite(d) || d == 0.0)
+    return "(" + num(m0.xyz[3 * v]) + ", " + num(m0.xyz[3 * v + 1]) + ", " + num(m0.xyz[3 * v + 2]) + ")";
+  }
+};
+
+/// The grid spacing: SampleSpacing, or |d| / 2 enlarged to respect the voxel budget.
+bool chooseSpacing(OffsetRun& run, std::string& error, std::string& warning)
+{
+  const double ad = std::abs(run.d);
+  double h = run.userSpacing > 0 ? run.userSpacing : 0.5 * ad;
+  Grid grid = makeGrid(run.m0, run.d, h);
+  if (grid.voxels() > run.maxVoxels)
+  {
+    if (run.userSpacing > 0)
     {
-      vtkErrorMacro(<< "Thickness is " << num(this->Thickness)
-                    << (percent ? " percent of the diagonal" : " model units")
-                    << ": give a non-zero thickness (negative grows the shell inward, positive "
-                       "outward; for example Thickness = 1 with ThicknessUnits PercentOfDiagonal).");
-      return 0;
+      error = "SampleSpacing " + num(h) + " needs a grid of " + num(grid.voxels()) +
+        " voxels, more than MaximumNumberOfVoxels (" + num(run.maxVoxels) +
+        "): increase SampleSpacing or MaximumNumberOfVoxels.";
+      return false;
     }
-    this->ThicknessUsed = d;
-    const double ad = std::abs(d);
-    // Phase 1: the grid.
-    h = this->SampleSpacing > 0 ? this->SampleSpacing : 0.5 * ad;
-    Grid grid = makeGrid(m0, d, h);
-    if (grid.voxels() > this->MaximumNumberOfVoxels)
-    {
-      if (this->SampleSpacing > 0)
-      {
-        vtkErrorMacro(<< "SampleSpacing " << h << " needs a grid of " << grid.voxels()
-                      << " voxels, more than MaximumNumberOfVoxels (" << this->MaximumNumberOfVoxels
-                      << "): increase SampleSpacing or MaximumNumberOfVoxels.");
-        return 0;
-      }
-      h *= std::cbrt(grid.voxels() / this->MaximumNumberOfVoxels) * 1.01;
-      grid = makeGrid(m0, d, h);
-      if (h > ad)
-      {
-        vtkErrorMacro(<< "|Thickness| = " << ad << " is too small for this model ("
-                      << "bounding-box diagonal " << rep0.diagonal << "): the grid spacing "
-                      << "would have to be " << h << " > |Thickness| to stay under "
-                      << "MaximumNumberOfVoxels (" << this->MaximumNumberOfVoxels
-                      << "); increase |Thickness| or MaximumNumberOfVoxels.");
-        return 0;
-      }
-    }
+    h *= std::cbrt(grid.voxels() / run.maxVoxels) * 1.01;
     if (h > ad)
     {
-      vtkWarningMacro(<< "SampleSpacing " << h << " is larger than |Thickness| " << ad
-                      << ": thin parts of the offset may be missed.");
-    }
-
-    double meanEdge0 = 0.0;
-    for (const Triangle& t : m0.tris)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        const double* a = &m0.xyz[3 * t[k]];
-        const double* b = &m0.xyz[3 * t[(k + 1) % 3]];
-        meanEdge0 += std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
-      }
-    }
-    meanEdge0 /= 3.0 * double(m0.tris.size());
-
-    // Phases 2-4 as one step, run again on a finer grid if M1 comes out folded (below).
-    auto makeM1 = [&]() -> bool {
-      // Phase 2: narrow-band signed distance and its iso-surface.
-      oracle0.searchRadius = 2 * ad + 4 * h;
-      const Grid grid = makeGrid(m0, d, h);
-      if (!levelSet(oracle0, m0, d, grid, m1, why))
-      {
-        const double safe = safeThickness(oracle0, m0, rep0, d, std::min(this->MaximumNumberOfVoxels, 4e6));
-        vtkErrorMacro(<< "Thickness " << d << " is too large for this model: " << why
-                      << " (the solid is nowhere thicker than 2|d|); use a smaller |Thickness|"
-                      << (safe != 0.0 ? ", for example " + suggest(0.9 * safe) + " (the largest safe "
-                                        "thickness found is about " + num(safe) + ")"
-                                      : std::string())
-                      << ".");
-        return false;
-      }
-      this->UpdateProgress(0.5);
-    timer.mark("distance field + contour");
-
-      // Phase 3: Newton projection of every vertex onto the exact offset (threaded).
-      {
-        vtkSMPThreadLocalObject<vtkGenericCell> cells;
-        vtkSMPTools::For(0, static_cast<vtkIdType>(m1.xyz.size() / 3), [&](vtkIdType b, vtkIdType e) {
-          vtkGenericCell* cell = cells.Local();
-          for (vtkIdType i = b; i < e; ++i)
-          {
-            oracle0.project(&m1.xyz[3 * i], d, cell, ad + 1.5 * h);
-          }
-        });
-      }
-      this->UpdateProgress(0.7);
-    timer.mark("projection");
-
-      // Phase 4: collapse the slivers of marching cubes (edges much shorter than h), then
-      // coarsen M1 to edges of about |d| (the grid resolves the offset's shape; M1 does not need
-      // the grid's density). The coarse M1 is checked first and the fine one kept as fallback.
-      {
-        vtkNew<vtkGenericCell> cell;
-        hexshell::collapseShortEdges(m1.xyz, m1.tris, 0.2 * h,
-          [&](double p[3]) { oracle0.project(p, d, cell, ad + 0.5 * h); });
-        fine = m1;
-        hexshell::collapseShortEdges(m1.xyz, m1.tris, std::max(0.2 * h, std::min(0.8 * ad, meanEdge0)),
-          [&](double p[3]) { oracle0.project(p, d, cell, 1.5 * ad); });
-      }
-      this->UpdateProgress(0.8);
-      timer.mark("edge collapse");
-      return true;
-    };
-    if (!makeM1())
-    {
-      return 0;
-    }
-    retry = [&]() -> bool {
-      // A fold of M1 (where vertices from both sides of a crease of the offset were projected
-      // onto it) is a sampling artefact: a finer grid resolves the crease.
-      const double h2 = h / 1.5;
-      if (this->SampleSpacing > 0 || makeGrid(m0, d, h2).voxels() > this->MaximumNumberOfVoxels)
-      {
-        return false;
-      }
-      h = h2;
-      m1 = Surface();
-      fine = Surface();
-      return makeM1();
-    };
-  }
-
-  // Phase 5: checks of M1 (orientation, topology, disjointness, self-intersection).
-  DistanceOracle oracle1;
-  auto verify = [&](Surface& cand, std::string& msg) -> int {
-    if (hexshell::signedVolume(cand.xyz, cand.tris) < 0)
-    {
-      flip(cand);
-    }
-    const hexshell::SurfaceReport rep1 = hexshell::analyzeSurface(cand.xyz, cand.tris);
-    if (!given &&
-      (!rep1.isValidClosedSurface() || rep1.components != rep0.components ||
-        rep1.eulerCharacteristic != rep0.eulerCharacteristic))
-    {
-      std::ostringstream o;
-      o << "Thickness " << thickness << " is too large for this model: the offset surface has "
-        << rep1.components << " components and Euler characteristic " << rep1.eulerCharacteristic
-        << " (genus " << rep1.genus << ") where the input has " << rep0.components << " and "
-        << rep0.eulerCharacteristic << " (genus " << rep0.genus << ")";
-      if (!rep1.isValidClosedSurface())
-      {
-        o << " and is not a valid closed surface (" << rep1.describeProblems() << ")";
-      }
-      o << ": the offset "
-        << (thickness < 0 ? "splits or loses a handle where the solid is thinner than 2|d|"
-                                : "merges or fills a handle where parts are closer than 2|d|");
-      msg = o.str();
-      return 1;
-    }
-    std::string w;
-    if (!oracle1.build(cand, w))
-    {
-      msg = (given ? "The SecondSurface input: " : "The offset surface: ") + w;
-      return 2;
-    }
-    const vtkIdType cross01 = countIntersections(cand, m0, oracle0.bins, false);
-    const vtkIdType self1 = countIntersections(cand, cand, oracle1.bins, true);
-    if (cross01 || self1)
-    {
-      std::ostringstream o;
-      o << (given ? "The SecondSurface input" : "The offset surface") << " intersects the input "
-        << "surface in " << cross01 << " triangle pairs and itself in " << self1;
-      msg = o.str();
-      return 2;
-    }
-    return 0;
-  };
-  std::string msg;
-  int status = verify(m1, msg);
-  if (status == 2 && !given && !fine.tris.empty())
-  {
-    std::string msgFine;
-    if (verify(fine, msgFine) != 0 && retry && retry())
-    {
-      status = verify(m1, msg);
+      error = "|Thickness| = " + num(ad) + " is too small for this model (bounding-box diagonal " +
+        num(run.rep0.diagonal) + "): the grid spacing would have to be " + num(h) +
+        " > |Thickness| to stay under MaximumNumberOfVoxels (" + num(run.maxVoxels) +
+        "); increase |Thickness| or MaximumNumberOfVoxels.";
+      return false;
     }
   }
-  if (status != 0 && !given && !fine.tris.empty())
+  if (h > ad)
+  {
+    warning = "SampleSpacing " + num(h) + " is larger than |Thickness| " + num(ad) +
+      ": thin parts of the offset may be missed.";
+  }
+  run.h = h;
+  double meanEdge0 = 0.0;
+  for (const Triangle& t : run.m0.tris)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const double* a = &run.m0.xyz[3 * t[k]];
+      const double* b = &run.m0.xyz[3 * t[(k + 1) % 3]];
+      meanEdge0 += std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+    }
+  }
+  run.meanEdge0 = meanEdge0 / (3.0 * double(run.m0.tris.size()));
+  return true;
+}
+
+/// M1 from the level set on the grid of spacing run.h: contour, Newton projection of every
+/// vertex onto the exact (or variable) offset, collapse of the slivers of marching cubes, then
+/// coarsening to edges of about |d| (the fine M1 is kept in run.fine as a fallback).
+bool makeM1(OffsetRun& run)
+{
+  const double d = run.d, ad = run.variable() ? run.reach() : std::abs(d), h = run.h;
+  const hexshell::ThicknessField* field = run.variable();
+  run.oracle0.searchRadius = 2 * ad + 4 * h;
+  run.m1 = Surface();
+  run.fine = Surface();
+  if (!levelSet(run.oracle0, run.m0, d, makeGrid(run.m0, field ? std::copysign(ad, d) : d, h), run.m1,
+        run.levelSetWhy, field))
+  {
+    return false;
+  }
+  run.progress(0.5);
+  vtkSMPTools::For(0, static_cast<vtkIdType>(run.m1.xyz.size() / 3), [&](vtkIdType b, vtkIdType e) {
+    for (vtkIdType i = b; i < e; ++i)
+    {
+      run.oracle0.project(&run.m1.xyz[3 * i], d, ad + 1.5 * h, field);
+    }
+  });
+  run.progress(0.7);
+  hexshell::collapseShortEdges(run.m1.xyz, run.m1.tris, 0.2 * h,
+    [&](double p[3]) { run.oracle0.project(p, d, ad + 0.5 * h, field); });
+  run.fine = run.m1;
+  hexshell::collapseShortEdges(run.m1.xyz, run.m1.tris, std::max(0.2 * h, std::min(0.8 * ad, run.meanEdge0)),
+    [&](double p[3]) { run.oracle0.project(p, d, 1.5 * ad, field); });
+  run.progress(0.8);
+  return true;
+}
+
+/// Checks of a candidate M1 (oriented outward first): 0 = fine; 1 = other topology than M0;
+/// 2 = intersects M0 or itself (or its normals cannot be built).
+int verifyM1(OffsetRun& run, Surface& cand, std::string& msg)
+{
+  if (hexshell::signedVolume(cand.xyz, cand.tris) < 0)
+  {
+    flip(cand);
+  }
+  const hexshell::SurfaceReport& rep0 = run.rep0;
+  const hexshell::SurfaceReport rep1 = hexshell::analyzeSurface(cand.xyz, cand.tris);
+  if (!run.given &&
+    (!rep1.isValidClosedSurface() || rep1.components != rep0.components ||
+      rep1.eulerCharacteristic != rep0.eulerCharacteristic))
+  {
+    std::ostringstream o;
+    o << "Thickness " << run.d << " is too large for this model: the offset surface has "
+      << rep1.components << " components and Euler characteristic " << rep1.eulerCharacteristic
+      << " (genus " << rep1.genus << ") where the input has " << rep0.components << " and "
+      << rep0.eulerCharacteristic << " (genus " << rep0.genus << ")";
+    if (!rep1.isValidClosedSurface())
+    {
+      o << " and is not a valid closed surface (" << rep1.describeProblems() << ")";
+    }
+    o << ": the offset "
+      << (run.d < 0 ? "splits or loses a handle where the solid is thinner than 2|d|"
+                    : "merges or fills a handle where parts are closer than 2|d|");
+    msg = o.str();
+    return 1;
+  }
+  const hexshell::Result built = run.oracle1.build(cand);
+  if (!built.ok())
+  {
+    msg = (run.given ? "The SecondSurface input: " : "The offset surface: ") + built.message;
+    return 2;
+  }
+  const vtkIdType cross01 = countIntersections(cand, run.m0, run.oracle0.bins, false);
+  const vtkIdType self1 = countIntersections(cand, cand, run.oracle1.bins, true);
+  if (cross01 || self1)
+  {
+    std::ostringstream o;
+    o << (run.given ? "The SecondSurface input" : "The offset surface") << " intersects the input "
+      << "surface in " << cross01 << " triangle pairs and itself in " << self1;
+    msg = o.str();
+    return 2;
+  }
+  return 0;
+}
+
+/// The checks of run.m1, with the fine M1 as fallback and, for a uniform offset, one retry on
+/// a finer grid when both are folded. Returns verifyM1's status for the M1 kept.
+int checkM1(OffsetRun& run, std::string& msg)
+{
+  const bool retryAllowed = !run.given && !run.variable() && run.userSpacing <= 0;
+  int status = verifyM1(run, run.m1, msg);
+  if (status == 2 && !run.given && !run.fine.tris.empty())
+  {
+    // A fold of M1 (where vertices from both sides of a crease of the offset were projected
+    // onto it) is a sampling artefact: a finer grid resolves the crease.
+    std::string msgFine;
+    const double h2 = run.h / 1.5;
+    if (verifyM1(run, run.fine, msgFine) != 0 && retryAllowed &&
+      makeGrid(run.m0, run.d, h2).voxels() <= run.maxVoxels)
+    {
+      const double h = run.h;
+      run.h = h2;
+      if (makeM1(run))
+      {
+        status = verifyM1(run, run.m1, msg);
+      }
+      else
+      {
+        run.h = h;
+      }
+    }
+  }
+  if (status != 0 && !run.given && !run.fine.tris.empty())
   {
     std::string msgFine;
-    const int statusFine = verify(fine, msgFine);
+    const int statusFine = verifyM1(run, run.fine, msgFine);
     if (statusFine == 0)
     {
-      m1.xyz.swap(fine.xyz);
-      m1.tris.swap(fine.tris);
-      oracle1.build(m1, msgFine); // it pointed at `fine`
+      run.m1.xyz.swap(run.fine.xyz);
+      run.m1.tris.swap(run.fine.tris);
+      run.oracle1.build(run.m1); // it pointed at `fine`
     }
     status = statusFine;
     msg = statusFine ? msgFine : std::string();
   }
-  if (status != 0)
-  {
-    if (given)
-    {
-      vtkErrorMacro(<< msg << ": give a second surface disjoint from the input surface.");
-    }
-    else if (status == 1)
-    {
-      this->UpdateProgress(0.85);
-      const double safe =
-        safeThickness(oracle0, m0, rep0, thickness, std::min(this->MaximumNumberOfVoxels, 4e6));
-      std::ostringstream o;
-      o << msg << ". ";
-      if (safe != 0.0)
-      {
-        o << "The largest safe thickness found is about " << num(safe)
-          << " (bisection on a coarser grid); use for example " << suggest(0.9 * safe) << ".";
-      }
-      else
-      {
-        o << "No thickness down to |d|/64 keeps the topology: check the input surface.";
-      }
-      vtkErrorMacro(<< o.str());
-    }
-    else
-    {
-      vtkErrorMacro(<< msg << ": use a smaller |Thickness| or a smaller SampleSpacing.");
-    }
-    return 0;
-  }
-  timer.mark("M1 checks");
+  return status;
+}
 
-  // Every M1 vertex at a positive distance from M0, on one side; nesting by the sign.
+/// Every M1 vertex at a positive distance from M0 and on one side; the deviations from the
+/// offset (uniform: |d|; variable: the thickness at the closest point). 0 = fine, 3 = not.
+int checkSide(OffsetRun& run, std::string& msg)
+{
+  const double ad = std::abs(run.d);
+  const hexshell::ThicknessField* field = run.variable();
+  const vtkIdType n1 = static_cast<vtkIdType>(run.m1.xyz.size() / 3);
+  std::vector<double> sd(static_cast<std::size_t>(n1));
+  run.m1Thickness.assign(static_cast<std::size_t>(n1), run.d);
+  vtkSMPTools::For(0, n1, [&](vtkIdType b, vtkIdType e) {
+    for (vtkIdType i = b; i < e; ++i)
+    {
+      double c[3];
+      std::int64_t tri = -1;
+      sd[i] = run.oracle0.signedDistance(&run.m1.xyz[3 * i], c, &tri,
+        run.given ? 0.0 : (field ? run.reach() : ad) * (1 + 1e-3));
+      if (field && tri >= 0)
+      {
+        run.m1Thickness[i] = field->at(tri, c);
+      }
+    }
+  });
   double minDist = VTK_DOUBLE_MAX, maxDev = 0.0, sumDev = 0.0;
   int side = 0;
   bool mixed = false;
+  for (vtkIdType i = 0; i < n1; ++i)
   {
-    const double ad = std::abs(thickness);
-    const vtkIdType n1 = static_cast<vtkIdType>(m1.xyz.size() / 3);
-    std::vector<double> sd(static_cast<std::size_t>(n1));
-    vtkSMPThreadLocalObject<vtkGenericCell> cells;
-    vtkSMPTools::For(0, n1, [&](vtkIdType b, vtkIdType e) {
-      vtkGenericCell* cell = cells.Local();
-      for (vtkIdType i = b; i < e; ++i)
-      {
-        double c[3];
-        sd[i] = oracle0.signedDistance(&m1.xyz[3 * i], cell, c, nullptr, given ? 0.0 : ad * (1 + 1e-3));
-      }
-    });
-    for (const double s : sd)
+    const double s = sd[i];
+    minDist = std::min(minDist, std::abs(s));
+    const int sgn = s < 0 ? -1 : 1;
+    if (side == 0)
     {
-      minDist = std::min(minDist, std::abs(s));
-      const int sgn = s < 0 ? -1 : 1;
-      if (side == 0)
-      {
-        side = sgn;
-      }
-      mixed |= sgn != side;
-      if (!given)
-      {
-        const double dev = std::abs(std::abs(s) - ad) / ad;
-        maxDev = std::max(maxDev, dev);
-        sumDev += dev;
-      }
+      side = sgn;
+    }
+    mixed |= sgn != side;
+    if (!run.given)
+    {
+      const double t = field ? std::abs(run.m1Thickness[i]) : ad;
+      const double dev = std::abs(std::abs(s) - t) / t;
+      maxDev = std::max(maxDev, dev);
+      sumDev += dev;
     }
   }
+  run.maxDev = maxDev;
+  run.meanDev = n1 > 0 ? sumDev / double(n1) : 0.0;
   if (minDist <= 0 || mixed)
   {
-    vtkErrorMacro(<< (given ? "The SecondSurface input" : "The offset surface")
-                  << " touches or crosses the input surface (closest vertex distance " << minDist
-                  << (mixed ? ", vertices on both sides" : "") << "): "
-                  << (given ? "give a second surface disjoint from the input."
-                            : "use a smaller |Thickness|."));
-    return 0;
+    msg = std::string(run.given ? "The SecondSurface input" : "The offset surface") +
+      " touches or crosses the input surface (closest vertex distance " + num(minDist) +
+      (mixed ? ", vertices on both sides" : "") + ")";
+    return 3;
   }
-  if (given && side > 0)
+  return 0;
+}
+
+/// One offset at the current thickness: 0 = M1 fine, else the failing check (4 = empty level
+/// set) with its message.
+int tryOffset(OffsetRun& run, std::string& msg)
+{
+  if (!makeM1(run))
   {
-    // M1 outside M0: M0 must then lie inside M1.
-    vtkNew<vtkGenericCell> cell;
-    double c[3];
-    if (oracle1.signedDistance(&m0.xyz[0], cell, c) >= 0)
+    msg = run.levelSetWhy;
+    return 4;
+  }
+  const int status = checkM1(run, msg);
+  return status != 0 ? status : checkSide(run, msg);
+}
+
+/// The grid spacing for a variable thickness: fine enough for its smallest value, within the
+/// voxel budget, never coarser than the uniform one.
+void variableSpacing(OffsetRun& run, double uniformH)
+{
+  if (run.userSpacing > 0)
+  {
+    run.h = run.userSpacing;
+    return;
+  }
+  double tmin = VTK_DOUBLE_MAX;
+  for (const double t : run.field.values)
+  {
+    tmin = std::min(tmin, std::abs(t));
+  }
+  double h = std::min(uniformH, 0.5 * tmin);
+  const Grid g = makeGrid(run.m0, std::copysign(run.reach(), run.d), h);
+  if (g.voxels() > run.maxVoxels)
+  {
+    h = std::min(uniformH, h * std::cbrt(g.voxels() / run.maxVoxels) * 1.01);
+  }
+  run.h = h;
+}
+
+/// The adaptive offset: rounds of (thickness field, offset, checks), lowering the thickness
+/// where an offset fails, never below MinimumThicknessRatio |d|. `base` holds per-vertex
+/// magnitudes to start from (a ThicknessArray) or is empty (|d| everywhere).
+bool adaptiveOffset(OffsetRun& run, const hexshell::LocalThicknessOptions& o, const std::vector<double>& base,
+  std::string& msg)
+{
+  const double uniformH = run.h;
+  std::vector<double> t = hexshell::limitThickness(run.m0, run.widths, o);
+  for (std::size_t v = 0; v < base.size(); ++v)
+  {
+    t[v] = std::min(t[v], base[v]);
+  }
+  for (int round = 0; round < 6; ++round)
+  {
+    run.field.values.resize(t.size());
+    for (std::size_t v = 0; v < t.size(); ++v)
     {
-      vtkErrorMacro(<< "The SecondSurface input and the input surface are not nested (neither "
-                       "lies inside the other): give a second surface that encloses the input "
-                       "or lies inside it.");
-      return 0;
+      run.field.values[v] = std::copysign(t[v], run.d);
+    }
+    variableSpacing(run, uniformH);
+    if (tryOffset(run, msg) == 0)
+    {
+      return true;
+    }
+    std::vector<char> flagged;
+    if (!run.fine.tris.empty())
+    {
+      flagged = hexshell::flagFailures(run.oracle0, run.fine, run.field, run.rep0.components, 1e-3 * o.thickness, smpFor());
+    }
+    if (std::find(flagged.begin(), flagged.end(), 1) == flagged.end())
+    {
+      // Nowhere to point at: lower where the thickness is lowered already, or everywhere.
+      flagged.assign(t.size(), 0);
+      bool any = false;
+      for (std::size_t v = 0; v < t.size(); ++v)
+      {
+        any |= (flagged[v] = t[v] < o.thickness) != 0;
+      }
+      if (!any)
+      {
+        flagged.assign(t.size(), 1);
+      }
+    }
+    if (!hexshell::reduceThickness(run.m0, t, flagged, 0.6, o))
+    {
+      break;
     }
   }
-  this->UpdateProgress(0.95);
+  run.field.values.clear();
+  return false;
+}
 
-  // Phase 6: output, M0 then M1.
+/// Phase 0: M0 converted, checked, oriented outward, with its distance oracle.
+bool prepareInput(vtkOffsetShell* self, vtkPolyData* input, OffsetRun& run)
+{
+  std::string why, warning;
+  if (!prepareSurface(input, "The input surface", run.m0, run.rep0, why, warning, &run.sourcePoint))
+  {
+    vtkErrorWithObjectMacro(self, << why);
+    return false;
+  }
+  if (!warning.empty())
+  {
+    vtkWarningWithObjectMacro(self, << warning);
+  }
+  if (run.rep0.signedVolume < 0)
+  {
+    flip(run.m0);
+  }
+  const hexshell::Result built = run.oracle0.build(run.m0);
+  if (!built.ok())
+  {
+    vtkErrorWithObjectMacro(self, << "The input surface: " << built.message);
+    return false;
+  }
+  const vtkIdType crossings = countIntersections(run.m0, run.m0, run.oracle0.bins, true);
+  if (crossings > 0)
+  {
+    vtkErrorWithObjectMacro(self, << "The input surface intersects itself (" << crossings
+                  << " pairs of non-adjacent triangles cross): the inside of the solid and "
+                     "the sign of the distance are undefined; repair the self-intersections "
+                     "(for example with a remeshing or mesh-repair tool).");
+    return false;
+  }
+  run.field.surface = &run.m0;
+  return true;
+}
+
+/// Phase 1 with a given M1: its topology, disjointness and nesting.
+bool acceptSecondSurface(vtkOffsetShell* self, vtkPolyData* second, OffsetRun& run)
+{
+  std::string why, warning;
+  hexshell::SurfaceReport rep1;
+  if (!prepareSurface(second, "The SecondSurface input", run.m1, rep1, why, warning, nullptr))
+  {
+    vtkErrorWithObjectMacro(self, << why);
+    return false;
+  }
+  const hexshell::SurfaceReport& rep0 = run.rep0;
+  if (rep1.components != rep0.components || rep1.eulerCharacteristic != rep0.eulerCharacteristic)
+  {
+    vtkErrorWithObjectMacro(self, << "The SecondSurface input has " << rep1.components << " components and Euler "
+                  << "characteristic " << rep1.eulerCharacteristic << " (genus " << rep1.genus
+                  << ") but the input surface has " << rep0.components << " and "
+                  << rep0.eulerCharacteristic << " (genus " << rep0.genus
+                  << "): give a second surface of the same topology.");
+    return false;
+  }
+  if (rep1.signedVolume < 0)
+  {
+    flip(run.m1);
+  }
+  std::string msg;
+  if (verifyM1(run, run.m1, msg) != 0 || checkSide(run, msg) != 0)
+  {
+    vtkErrorWithObjectMacro(self, << msg << ": give a second surface disjoint from the input surface.");
+    return false;
+  }
+  double c[3];
+  if (run.oracle0.signedDistance(&run.m1.xyz[0], c) > 0 && run.oracle1.signedDistance(&run.m0.xyz[0], c) >= 0)
+  {
+    vtkErrorWithObjectMacro(self, << "The SecondSurface input and the input surface are not nested (neither "
+                     "lies inside the other): give a second surface that encloses the input "
+                     "or lies inside it.");
+    return false;
+  }
+  return true;
+}
+
+/// Phase 1: d in model units, the grid spacing, the ThicknessArray if any.
+bool resolveThickness(vtkOffsetShell* self, vtkPolyData* input, OffsetRun& run)
+{
+  run.percent = self->GetThicknessUnits() == static_cast<int>(vtkOffsetShell::ThicknessUnitsType::PercentOfDiagonal);
+  run.d = run.percent ? 0.01 * self->GetThickness() * run.rep0.diagonal : self->GetThickness();
+  if (!std::isfinite(run.d) || run.d == 0.0)
+  {
+    vtkErrorWithObjectMacro(self, << "Thickness is " << num(self->GetThickness())
+                  << (run.percent ? " percent of the diagonal" : " model units")
+                  << ": give a non-zero thickness (negative grows the shell inward, positive "
+                     "outward; for example Thickness = 1 with ThicknessUnits PercentOfDiagonal).");
+    return false;
+  }
+  run.userSpacing = self->GetSampleSpacing();
+  run.maxVoxels = self->GetMaximumNumberOfVoxels();
+  std::string error, warning;
+  if (!chooseSpacing(run, error, warning))
+  {
+    vtkErrorWithObjectMacro(self, << error);
+    return false;
+  }
+  if (!warning.empty())
+  {
+    vtkWarningWithObjectMacro(self, << warning);
+  }
+  if (!self->GetThicknessArray() || !*self->GetThicknessArray())
+  {
+    return true;
+  }
+  vtkDataArray* array = input->GetPointData()->GetArray(self->GetThicknessArray());
+  if (!array || array->GetNumberOfComponents() != 1)
+  {
+    vtkErrorWithObjectMacro(self, << "ThicknessArray '" << self->GetThicknessArray() << "' is "
+                  << (array ? "not a one-component point-data array" : "not a point-data array of the input")
+                  << ": name a point-data array with one thickness (model units) per point, or "
+                     "leave ThicknessArray empty.");
+    return false;
+  }
+  run.field.values.resize(run.sourcePoint.size());
+  for (std::size_t v = 0; v < run.sourcePoint.size(); ++v)
+  {
+    const double t = array->GetTuple1(static_cast<vtkIdType>(run.sourcePoint[v]));
+    if (!std::isfinite(t) || t <= 0)
+    {
+      vtkErrorWithObjectMacro(self, << "ThicknessArray '" << self->GetThicknessArray() << "' has the value " << num(t)
+                    << " at point " << run.sourcePoint[v]
+                    << ": give a positive thickness magnitude at every point (the side is the sign "
+                       "of Thickness).");
+      return false;
+    }
+    run.field.values[v] = std::copysign(t, run.d);
+  }
+  return true;
+}
+
+/// The refusal of a uniform offset, with the largest safe thickness where the topology fails.
+void reportUniformFailure(vtkOffsetShell* self, int status, const std::string& msg, OffsetRun& run)
+{
+  const double budget = std::min(run.maxVoxels, 4e6);
+  if (status == 1 || status == 4)
+  {
+    self->UpdateProgress(0.85);
+    const double safe = safeThickness(run.oracle0, run.m0, run.rep0, run.d, budget);
+    std::ostringstream o;
+    if (status == 4)
+    {
+      o << "Thickness " << run.d << " is too large for this model: " << msg
+        << " (the solid is nowhere thicker than 2|d|).";
+    }
+    else
+    {
+      o << msg;
+    }
+    if (safe != 0.0)
+    {
+      o << " The largest safe thickness found is about " << num(safe)
+        << " (bisection on a coarser grid); use for example " << run.suggest(0.9 * safe)
+        << ", or turn AdaptiveThickness on.";
+    }
+    else
+    {
+      o << " No thickness down to |d|/64 keeps the topology: check the input surface.";
+    }
+    vtkErrorWithObjectMacro(self, << o.str());
+    return;
+  }
+  vtkErrorWithObjectMacro(self, << msg << " Use a smaller |Thickness| or a smaller SampleSpacing, or turn "
+                          "AdaptiveThickness on.");
+}
+
+/// Phases 2-5: the uniform (or ThicknessArray) offset; where it fails, the adaptive one.
+bool buildOffset(vtkOffsetShell* self, OffsetRun& run)
+{
+  const double uniformH = run.h;
+  std::string msg;
+  int status = tryOffset(run, msg);
+  if (status == 0)
+  {
+    return true;
+  }
+  hexshell::LocalThicknessOptions o;
+  o.side = run.d < 0 ? -1 : 1;
+  o.thickness = run.variable() ? run.reach() : std::abs(run.d);
+  o.minimumRatio = self->GetMinimumThicknessRatio();
+  run.widths = hexshell::freeSpaceWidths(run.oracle0, o, 2.5 * o.thickness, smpFor());
+  double width = 0.0;
+  const std::int64_t narrowest = hexshell::narrowestPlace(run.widths, width);
+  const std::string place = width < 2 * o.thickness
+    ? " The narrowest place is near " + run.where(narrowest) + ", " + num(width) + " wide."
+    : std::string();
+  if (self->GetAdaptiveThickness())
+  {
+    std::vector<double> base;
+    for (const double t : run.field.values)
+    {
+      base.push_back(std::abs(t));
+    }
+    run.h = uniformH;
+    std::string adaptiveMsg;
+    if (adaptiveOffset(run, o, base, adaptiveMsg))
+    {
+      return true;
+    }
+    vtkErrorWithObjectMacro(self, << "No offset with a thickness of at least MinimumThicknessRatio ("
+                  << num(o.minimumRatio) << ") x " << num(o.thickness)
+                  << " keeps the input's topology (" << msg << ")." << place
+                  << " Lower MinimumThicknessRatio or |Thickness|, or thicken the model there.");
+    return false;
+  }
+  run.h = uniformH;
+  reportUniformFailure(self, status, msg + "." + place, run);
+  return false;
+}
+
+/// Phase 6: M0 then M1, ShellBoundary, the thickness arrays and field data.
+void writeOutput(vtkOffsetShell* self, vtkPolyData* output, OffsetRun& run)
+{
+  const Surface& m0 = run.m0;
+  const Surface& m1 = run.m1;
   const std::size_t n0 = m0.xyz.size() / 3;
   Surface both = m0;
   both.xyz.insert(both.xyz.end(), m1.xyz.begin(), m1.xyz.end());
@@ -1273,16 +1097,112 @@ int vtkOffsetShell::RequestData(
     boundary->SetValue(static_cast<vtkIdType>(t), t < m0.tris.size() ? 0 : 1);
   }
   output->GetCellData()->AddArray(boundary);
-  if (!given)
+  vtkFieldData* fd = output->GetFieldData();
+  hexshell::setFieldValue(fd, "SampleSpacing", run.h);
+  if (run.given)
   {
-    hexshell::setFieldValue(output->GetFieldData(), "Thickness", thickness);
-    this->MaximumDeviation = maxDev;
-    this->MeanDeviation = m1.xyz.empty() ? 0.0 : sumDev / double(m1.xyz.size() / 3);
-    hexshell::setFieldValue(output->GetFieldData(), "OffsetDeviationMaximum", this->MaximumDeviation);
-    hexshell::setFieldValue(output->GetFieldData(), "OffsetDeviationMean", this->MeanDeviation);
+    return;
   }
-  hexshell::setFieldValue(output->GetFieldData(), "SampleSpacing", h);
-  this->NumberOfOffsetTriangles = static_cast<vtkIdType>(m1.tris.size());
+  hexshell::setFieldValue(fd, "Thickness", run.d);
+  hexshell::setFieldValue(fd, "OffsetDeviationMaximum", run.maxDev);
+  hexshell::setFieldValue(fd, "OffsetDeviationMean", run.meanDev);
+  // LocalThickness: the thickness used at M0's points; at M1's points, the value at their
+  // closest point of M0.
+  vtkNew<vtkDoubleArray> local;
+  local->SetName("LocalThickness");
+  local->SetNumberOfValues(static_cast<vtkIdType>(both.xyz.size() / 3));
+  std::vector<double> t(n0, std::abs(run.d));
+  for (std::size_t v = 0; v < n0; ++v)
+  {
+    const double value = run.variable() ? run.field.values[v] : run.d;
+    t[v] = std::abs(value);
+    local->SetValue(static_cast<vtkIdType>(v), value);
+  }
+  for (std::size_t i = 0; i < run.m1Thickness.size(); ++i)
+  {
+    local->SetValue(static_cast<vtkIdType>(n0 + i), run.m1Thickness[i]);
+  }
+  output->GetPointData()->AddArray(local);
+  const hexshell::LocalThicknessSummary sum = hexshell::summarizeThickness(m0, t, std::abs(run.d));
+  hexshell::setFieldValue(fd, "LocalThicknessMinimum", sum.minimum);
+  hexshell::setFieldValue(fd, "LocalThicknessMean", sum.mean);
+  hexshell::setFieldValue(fd, "ReducedAreaFraction", sum.reducedAreaFraction);
+  if (sum.reducedAreaFraction > 0)
+  {
+    vtkWarningWithObjectMacro(self, << "Thickness reduced on " << num(100 * sum.reducedAreaFraction)
+                    << "% of M0's area, down to " << num(sum.minimum) << " ("
+                    << num(100 * sum.minimum / std::abs(run.d)) << "% of |d|) near "
+                    << run.where(sum.minimumVertex) << ".");
+  }
+}
+
+}
+
+//------------------------------------------------------------------------------
+int vtkOffsetShell::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* second = inputVector[1]->GetNumberOfInformationObjects() > 0
+    ? vtkPolyData::GetData(inputVector[1], 0)
+    : nullptr;
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  output->Initialize();
+  this->ThicknessUsed = 0.0;
+  this->MaximumDeviation = 0.0;
+  this->MeanDeviation = 0.0;
+  this->LocalThicknessMinimum = 0.0;
+  this->ReducedAreaFraction = 0.0;
+  this->NumberOfOffsetTriangles = 0;
+  PhaseTimer timer;
+  OffsetRun run;
+  run.progress = [this](double f) { this->UpdateProgress(f); };
+  run.given = second != nullptr;
+  this->UpdateProgress(0.0);
+
+  // Phase 0: M0, checked and oriented outward.
+  if (!prepareInput(this, input, run))
+  {
+    return 0;
+  }
+  this->UpdateProgress(0.1);
+  timer.mark("input checks");
+  if (run.given)
+  {
+    // Phase 1 (given M1): checks of the SecondSurface input.
+    if (!acceptSecondSurface(this, second, run))
+    {
+      return 0;
+    }
+  }
+  else
+  {
+    // Phase 1: the thickness in model units, the grid, the per-vertex thickness if given.
+    const bool resolved = resolveThickness(this, input, run);
+    this->ThicknessUsed = std::isfinite(run.d) ? run.d : 0.0;
+    if (!resolved)
+    {
+      return 0;
+    }
+    // Phases 2-5: level set, projection, coarsening, checks; adaptive where uniform fails.
+    if (!buildOffset(this, run))
+    {
+      return 0;
+    }
+  }
+  timer.mark("M1");
+  this->UpdateProgress(0.95);
+
+  // Phase 6: output, M0 then M1, with the thickness used.
+  writeOutput(this, output, run);
+  this->NumberOfOffsetTriangles = static_cast<vtkIdType>(run.m1.tris.size());
+  if (!run.given)
+  {
+    this->MaximumDeviation = run.maxDev;
+    this->MeanDeviation = run.meanDev;
+    this->LocalThicknessMinimum = hexshell::fieldValue(output->GetFieldData(), "LocalThicknessMinimum");
+    this->ReducedAreaFraction = hexshell::fieldValue(output->GetFieldData(), "ReducedAreaFraction");
+  }
   this->UpdateProgress(1.0);
   timer.mark("output");
   return 1;
@@ -1298,6 +1218,9 @@ void vtkOffsetShell::PrintSelf(ostream& os, vtkIndent indent)
                                                                                    : "PercentOfDiagonal")
      << "\n";
   os << indent << "ThicknessUsed: " << this->ThicknessUsed << "\n";
+  os << indent << "AdaptiveThickness: " << (this->AdaptiveThickness ? "on" : "off") << "\n";
+  os << indent << "MinimumThicknessRatio: " << this->MinimumThicknessRatio << "\n";
+  os << indent << "ThicknessArray: " << (this->ThicknessArray ? this->ThicknessArray : "(none)") << "\n";
   os << indent << "SampleSpacing: " << this->SampleSpacing << "\n";
   os << indent << "MaximumNumberOfVoxels: " << this->MaximumNumberOfVoxels << "\n";
   os << indent << "MaximumDeviation: " << this->MaximumDeviation << "\n";

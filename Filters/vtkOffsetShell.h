@@ -2,71 +2,54 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkOffsetShell
- * @brief   builds the two boundaries of a shell: a closed surface and its exact offset
+ * @brief   builds the two boundaries of a shell: a closed surface and its offset
  *
- * vtkOffsetShell takes a closed triangle surface M0 and a signed thickness d and computes M1,
- * the surface at distance |d| from M0 on the inside (d < 0) or the outside (d > 0) of the
- * solid that M0 bounds. M0 and M1 together bound the shell that vtkShellTetMesher fills with
- * tetrahedra (step 1 of the HexShell pipeline; section 3.2 of Han, Xia & He, "Constructing
- * hexahedral shell meshes via volumetric polycube maps", CAD 2011).
+ * Step 1 of the HexShell pipeline (section 3.2 of Han, Xia & He, "Constructing hexahedral
+ * shell meshes via volumetric polycube maps", CAD 2011). Takes a closed triangle surface M0
+ * and a signed thickness d and computes M1 at distance |d| from M0 inside (d < 0) or outside
+ * (d > 0) the solid that M0 bounds; M0 and M1 bound the shell that vtkShellTetMesher fills.
  *
  * Inputs:
  * - port 0: vtkPolyData, a closed, manifold, consistently oriented triangle surface (M0).
- *   Polygons and strips are triangulated and points with exactly equal coordinates merged;
- *   vertex and line cells are ignored (with a warning). No arrays are needed. A surface whose
- *   triangles face inward (signed volume < 0) is reoriented; the sign of the thickness keeps
- *   its meaning (negative = into the solid).
- * - port 1 (optional, `SecondSurface`): vtkPolyData, a given M1 (for example the paper's duck
- *   inside a sphere). It must be a closed, manifold triangle surface with M0's number of
- *   components and Euler characteristic (so M0's genus), disjoint from M0 (no triangle pair
- *   intersects, every vertex at a positive distance) and nested with it (one inside the
- *   other). Thickness, ThicknessUnits and SampleSpacing are then unused.
+ *   Polygons and strips are triangulated and exactly equal points merged; vertex and line
+ *   cells are ignored (with a warning). A surface facing inward is reoriented.
+ * - port 1 (optional, `SecondSurface`): a given M1: closed, manifold, of M0's topology,
+ *   disjoint from M0 and nested with it. The thickness properties are then unused.
  *
- * Output: one vtkPolyData of triangles: M0's triangles first (the input triangulation, in the
- * input order; if the input needed no triangulation and has no duplicate or unused points,
- * points 0..N0-1 are exactly the input points), then M1's triangles. Both surfaces face
- * outward with respect to the solid each one encloses (signed volume > 0 each).
- * - cell data `ShellBoundary` (vtkIntArray, 1 component): 0 on M0's triangles, 1 on M1's.
- * - field data `Thickness` (vtkDoubleArray, 1 value): the signed thickness used; absent when
- *   M1 came from the SecondSurface input.
- * - field data `SampleSpacing` (vtkDoubleArray, 1 value): the grid spacing actually used
- *   (0 when M1 came from the SecondSurface input).
- * - field data `OffsetDeviationMaximum`, `OffsetDeviationMean` (vtkDoubleArray, 1 value
- *   each): max and mean over M1's vertices of | dist(v, M0) - |d| | / |d| (absent with a
- *   SecondSurface).
+ * Output: one vtkPolyData of triangles, M0's (the input triangulation, in input order) then
+ * M1's, both facing outward.
+ * - cell data `ShellBoundary` (int): 0 on M0, 1 on M1.
+ * - point data `LocalThickness` (double, signed like d, model units): on M0's points the
+ *   thickness used there; on M1's points the value at their closest point of M0.
+ * - field data `Thickness` (d, model units), `LocalThicknessMinimum`, `LocalThicknessMean`
+ *   (magnitudes, model units), `ReducedAreaFraction` (share of M0's area where the local
+ *   thickness is below |d|), `SampleSpacing` (grid spacing used), `OffsetDeviationMaximum`,
+ *   `OffsetDeviationMean` (over M1's vertices, | dist(v, M0) - t | / t with t the local
+ *   thickness). Without SecondSurface only, except SampleSpacing (then 0).
  *
- * Algorithm. (1) An exact signed distance s to M0 is sampled on a vtkImageData of spacing h,
- * but only in a narrow band of half-width |d| + 2h around M0: band voxels are found by
- * rasterising the triangles' bounding boxes dilated by the band width; each band voxel gets
- * its closest triangle from a vtkStaticCellLocator and the sign of the angle-weighted
- * pseudo-normal of the closest feature (hexshell::PseudoNormals, Baerentzen & Aanaes 2005).
- * Voxels outside the band get +-(band width), with the sign of their connected region of
- * non-band voxels (one exact query per region). (2) vtkFlyingEdges3D extracts the iso-surface
- * s = d. (3) Each vertex of it is moved onto the exact offset by Newton steps along the exact
- * distance gradient, p <- c + d * grad s (c: closest point of M0), which is exact in one step
- * away from the medial axis. (4) Edges much shorter than h (the slivers of marching cubes) are
- * collapsed where the link condition holds and no triangle flips, so M1 stays manifold and
- * keeps its topology. This also closes the creases of the offset (an inward offset of a convex
- * edge, an outward one of a reflex edge, as on CAD shapes): the projection puts vertices from
- * both sides onto the crease line, as pairs of coincident points joined by zero-area
- * triangles, and those zero-length edges collapse (the already-degenerate triangles do not
- * count against a collapse). (5) M1 is checked: closed, manifold, M0's components and Euler
- * characteristic, no intersection with M0 or with itself.
+ * Method (Core/offset): the exact signed distance to M0 (closest triangle from triangle bins,
+ * sign from angle-weighted pseudo-normals) sampled in a narrow band of a grid; the iso-surface
+ * s = d by vtkFlyingEdges3D; each vertex moved onto the exact offset by Newton steps; short
+ * edges collapsed without changing the topology; then M1 is checked, after its last change:
+ * closed, manifold, M0's components and Euler characteristic, no intersection with M0 or
+ * itself, every vertex on one side at a positive distance. Where this fails and
+ * AdaptiveThickness is on, a local thickness t(v) in [MinimumThicknessRatio |d|, |d|] is
+ * derived from the width of the free space at each vertex of M0 (0.45 of it, limited in slope
+ * and smoothed), M1 is the level set s(x) = t(c(x)) with c(x) the closest point of M0, and t
+ * is lowered further where the checks still fail, for a few rounds. Where the uniform offset
+ * passes, the adaptive path does not run, so the output is the same with it on or off.
  *
- * Threaded with vtkSMPTools (band distances, projection, intersection checks).
+ * Errors (empty output, a message naming the problem and a remedy): empty or non-finite
+ * input; open, non-manifold, inconsistently oriented or self-intersecting M0; zero or
+ * non-finite thickness; an offset that cannot keep M0's topology (with AdaptiveThickness off:
+ * the largest safe uniform thickness and the narrowest place; on: the narrowest place and its
+ * width); a grid over MaximumNumberOfVoxels; a bad ThicknessArray; a bad SecondSurface.
  *
- * @warning Sharp features are not preserved: M1's vertices lie on the exact offset, but its
- * triangles cut each crease of the offset with a chamfer about one grid cell wide (on the box
- * torus at -1% of the diagonal, M1 encloses 0.13% less volume than the exact offset).
- * Rejected, with an error naming the problem and a remedy, and an empty output: an
- * empty input; an input with only vertex or line cells; NaN or infinite coordinates; an open,
- * non-manifold (for example a pinched vertex), inconsistently oriented or self-intersecting
- * surface; a zero or non-finite thickness; a thickness so large that M1 changes genus, splits,
- * vanishes or touches M0 (the error gives the largest safe thickness, found by bisection on a
- * coarser grid); a grid that would need more than MaximumNumberOfVoxels voxels; a
- * SecondSurface that is open, of another topology, intersecting or not nested.
+ * @warning Sharp creases of the offset are cut by a chamfer about one grid cell wide.
  *
- * @sa vtkShellTetMesher vtkHexShellSurfaceReader vtkImplicitPolyDataDistance
+ * Threaded with vtkSMPTools; results do not depend on the number of threads.
+ *
+ * @sa vtkShellTetMesher vtkHexShellSurfaceReader
  */
 #ifndef vtkOffsetShell_h
 #define vtkOffsetShell_h
@@ -120,6 +103,37 @@ public:
 
   ///@{
   /**
+   * Where the uniform offset at |d| cannot keep M0's topology (the solid thinner than 2|d|
+   * inward, parts closer than 2|d| outward): on, the thickness is lowered smoothly there only,
+   * never below MinimumThicknessRatio |d|; off, the filter refuses and names the narrowest
+   * place. Where the uniform offset works the result is the same either way. Default: on.
+   */
+  vtkSetMacro(AdaptiveThickness, bool);
+  vtkGetMacro(AdaptiveThickness, bool);
+  vtkBooleanMacro(AdaptiveThickness, bool);
+  ///@}
+
+  ///@{
+  /**
+   * The smallest local thickness the adaptive mode may use, as a fraction of |d|, in
+   * [0.001, 1]. Default: 0.25.
+   */
+  vtkSetClampMacro(MinimumThicknessRatio, double, 0.001, 1.0);
+  vtkGetMacro(MinimumThicknessRatio, double);
+  ///@}
+
+  ///@{
+  /**
+   * The name of a one-component point-data array of M0 giving a positive thickness magnitude
+   * per point, in model units (the side is the sign of Thickness); empty (the default) = the
+   * uniform thickness |d|. Between the points the thickness is interpolated linearly.
+   */
+  vtkSetStringMacro(ThicknessArray);
+  vtkGetStringMacro(ThicknessArray);
+  ///@}
+
+  ///@{
+  /**
    * Spacing of the distance grid, in model units, >= 0. 0 = automatic: |d| / 2, enlarged
    * if the grid would exceed MaximumNumberOfVoxels. Smaller spacings resolve thinner features
    * of the offset and give more triangles on M1. Default: 0.
@@ -159,6 +173,15 @@ public:
   vtkGetMacro(NumberOfOffsetTriangles, vtkIdType);
   ///@}
 
+  ///@{
+  /**
+   * After an update: the smallest local thickness used (model units, magnitude) and the share
+   * of M0's area where it is below |d|; 0 before an update or after an error.
+   */
+  vtkGetMacro(LocalThicknessMinimum, double);
+  vtkGetMacro(ReducedAreaFraction, double);
+  ///@}
+
 protected:
   vtkOffsetShell();
   ~vtkOffsetShell() override;
@@ -168,12 +191,17 @@ protected:
 
   double Thickness = 1.0;
   int ThicknessUnits = 0;
+  bool AdaptiveThickness = true;
+  double MinimumThicknessRatio = 0.25;
+  char* ThicknessArray = nullptr;
   double SampleSpacing = 0.0;
   double MaximumNumberOfVoxels = 2e7;
 
   double ThicknessUsed = 0.0;
   double MaximumDeviation = 0.0;
   double MeanDeviation = 0.0;
+  double LocalThicknessMinimum = 0.0;
+  double ReducedAreaFraction = 0.0;
   vtkIdType NumberOfOffsetTriangles = 0;
 
 private:

@@ -5,17 +5,14 @@
     <SourceProxy name="OffsetShell" class="vtkOffsetShell" label="Offset Shell">
       <Documentation long_help="Builds the two boundaries of a shell: a closed surface M0 and its exact offset M1 at a signed thickness."
                      short_help="Closed surface and its exact offset, the two boundaries of a shell.">
-        Takes a closed, manifold, oriented triangle surface M0 and computes M1, the surface at
-        distance |Thickness| from M0 inside (Thickness &lt; 0) or outside (Thickness &gt; 0)
-        the solid. The exact signed distance to M0 is sampled on a grid in a narrow band
-        around M0 (angle-weighted pseudo-normals give the sign), the iso-surface at the
-        thickness is extracted with flying edges, each vertex is moved onto the exact offset by
-        Newton steps, and short edges are collapsed without changing the topology. M1 must be
-        closed, manifold, of M0's genus and disjoint from M0; otherwise the filter reports the
-        problem and the largest safe thickness. An inward-facing M0 is reoriented.
-        Output: one polydata with M0's triangles (first, as given) and M1's; cell data
-        ShellBoundary (int: 0 = M0, 1 = M1); field data Thickness, SampleSpacing,
-        OffsetDeviationMaximum and OffsetDeviationMean (fractions of |Thickness|).
+        Takes a closed, manifold, oriented triangle surface M0 and computes M1, its offset at
+        the signed thickness (negative: inside the solid, positive: outside), from the exact
+        signed distance to M0 on a narrow-band grid, flying edges and Newton projection onto
+        the exact offset. M1 is closed, of M0's genus and disjoint from M0; where a uniform
+        offset cannot be, Adaptive Thickness lowers it locally. Output: M0's triangles then
+        M1's; cell data ShellBoundary (0 = M0, 1 = M1); point data LocalThickness; field data
+        Thickness, LocalThicknessMinimum, LocalThicknessMean, ReducedAreaFraction,
+        SampleSpacing, OffsetDeviationMaximum, OffsetDeviationMean.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection" port_index="0">
         <ProxyGroupDomain name="groups">
@@ -43,9 +40,9 @@
           <Optional/>
         </Hints>
         <Documentation>
-          Optional: a given M1 instead of the computed offset (for example a sphere around a
-          duck). It must be closed, manifold, of M0's genus, disjoint from M0 and nested with
-          it. Thickness and Sample Spacing are then unused.
+          Optional: a given M1 instead of the computed offset. It must be closed, manifold,
+          of M0's genus, disjoint from M0 and nested with it. The thickness properties are then
+          unused.
         </Documentation>
       </InputProperty>
       <DoubleVectorProperty name="Thickness" label="Thickness" command="SetThickness"
@@ -73,6 +70,31 @@
           Read only: the signed thickness of the last run in model units (0 before a run).
         </Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="AdaptiveThickness" label="Adaptive Thickness"
+          command="SetAdaptiveThickness" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Where the solid is thinner than 2|d| (inward) or parts are closer than 2|d|
+          (outward), lower the thickness smoothly there only, never below Minimum Thickness
+          Ratio x |d|. Off: exactly |d|, or an error naming the narrowest place. Default: on.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="MinimumThicknessRatio" label="Minimum Thickness Ratio"
+          command="SetMinimumThicknessRatio" number_of_elements="1" default_values="0.25">
+        <DoubleRangeDomain name="range" min="0.001" max="1"/>
+        <Documentation>
+          The smallest local thickness Adaptive Thickness may use, as a fraction of |d|.
+          Lower it for models with very thin parts. Default: 0.25.
+        </Documentation>
+      </DoubleVectorProperty>
+      <StringVectorProperty name="ThicknessArray" label="Thickness Array"
+          command="SetThicknessArray" number_of_elements="1" panel_visibility="advanced">
+        <Documentation>
+          Optional: the name of a point-data array of the input with a positive thickness per
+          point in model units (the side is the sign of Thickness), for walls of varying
+          thickness. Empty: the uniform thickness.
+        </Documentation>
+      </StringVectorProperty>
       <DoubleVectorProperty name="SampleSpacing" label="Sample Spacing" command="SetSampleSpacing"
           number_of_elements="1" default_values="0" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
@@ -95,6 +117,9 @@
         <Property name="Thickness"/>
         <Property name="ThicknessUnits"/>
         <Property name="ThicknessUsed"/>
+        <Property name="AdaptiveThickness"/>
+        <Property name="MinimumThicknessRatio"/>
+        <Property name="ThicknessArray"/>
       </PropertyGroup>
       <PropertyGroup label="Sampling">
         <Property name="SampleSpacing"/>

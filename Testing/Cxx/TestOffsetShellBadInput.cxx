@@ -82,6 +82,7 @@ bool expectError(const std::string& what, vtkPolyData* in, double d, std::vector
   }
   f->SetThickness(d);
   f->SetThicknessUnitsToModelUnits();
+  f->SetAdaptiveThickness(false); // the refusals of a uniform offset
   f->Update();
   bool ok = check(what + ": an error is reported", errors->Count > 0);
   ok &= checkNear(what + ": output cells", double(f->GetOutput()->GetNumberOfCells()), 0, 0);

@@ -85,6 +85,7 @@ int TestOffsetShellModels(int, char*[])
         bad->SetInputData(in);
         bad->SetThickness(d);
         bad->SetThicknessUnitsToModelUnits();
+        bad->SetAdaptiveThickness(false);
         vtkNew<vtkTimerLog> refusal;
         refusal->StartTimer();
         const std::clock_t c0 = std::clock();

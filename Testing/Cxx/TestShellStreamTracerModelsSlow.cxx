@@ -41,6 +41,7 @@ int TestShellStreamTracerModelsSlow(int, char*[])
     offset->SetInputData(surface);
     offset->SetThickness(-0.01 * surface->GetLength());
     offset->SetThicknessUnitsToModelUnits();
+    offset->SetAdaptiveThickness(false);
     std::cout << "bunny at -1%: vtkOffsetShell is expected to refuse it (an error follows)\n";
     offset->Update();
     ok &= check("bunny at -1%: vtkOffsetShell refuses the splitting offset",
