@@ -8,12 +8,14 @@
 
 #include "common/SurfaceCheck.h"
 
+#include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkGenericCell.h"
 #include "vtkNew.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkCellLocator.h"
 
@@ -163,6 +165,42 @@ public:
   std::string Text;
   int Count = 0;
 };
+
+/// The two triangles (a, b, c) and (a, c, d) of the quad a b c d.
+inline void addQuad(vtkCellArray* cells, vtkIdType a, vtkIdType b, vtkIdType c, vtkIdType d)
+{
+  const vtkIdType t0[3] = { a, b, c };
+  const vtkIdType t1[3] = { a, c, d };
+  cells->InsertNextCell(3, t0);
+  cells->InsertNextCell(3, t1);
+}
+
+/// A torus about z (radii R > r), n x m quads split in two, facing outward.
+inline vtkSmartPointer<vtkPolyData> torus(double R, double r, int n = 48, int m = 24)
+{
+  vtkNew<vtkPoints> pts;
+  for (int i = 0; i < n; ++i)
+  {
+    for (int j = 0; j < m; ++j)
+    {
+      const double u = 2 * M_PI * i / n, v = 2 * M_PI * j / m;
+      pts->InsertNextPoint((R + r * std::cos(v)) * std::cos(u), (R + r * std::cos(v)) * std::sin(u), r * std::sin(v));
+    }
+  }
+  vtkNew<vtkCellArray> tris;
+  auto id = [&](int i, int j) { return vtkIdType(((i + n) % n) * m + (j + m) % m); };
+  for (int i = 0; i < n; ++i)
+  {
+    for (int j = 0; j < m; ++j)
+    {
+      addQuad(tris, id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1));
+    }
+  }
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->SetPoints(pts);
+  pd->SetPolys(tris);
+  return pd;
+}
 }
 
 #endif

@@ -61,10 +61,7 @@ vtkSmartPointer<vtkPolyData> revolve(const std::function<double(double)>& r,
     polys->InsertNextCell(3, bottom);
     for (int i = 1; i + 1 < nPhi; ++i)
     {
-      const vtkIdType a[3] = { id(i, j), id(i + 1, j), id(i + 1, j + 1) };
-      const vtkIdType b[3] = { id(i, j), id(i + 1, j + 1), id(i, j + 1) };
-      polys->InsertNextCell(3, a);
-      polys->InsertNextCell(3, b);
+      offset_test::addQuad(polys, id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1));
     }
   }
   auto pd = vtkSmartPointer<vtkPolyData>::New();
@@ -73,35 +70,6 @@ vtkSmartPointer<vtkPolyData> revolve(const std::function<double(double)>& r,
   return pd;
 }
 
-vtkSmartPointer<vtkPolyData> torus(double R, double r, int n, int m)
-{
-  vtkNew<vtkPoints> pts;
-  pts->SetDataTypeToDouble();
-  for (int i = 0; i < n; ++i)
-  {
-    for (int j = 0; j < m; ++j)
-    {
-      const double u = 2 * M_PI * i / n, v = 2 * M_PI * j / m;
-      pts->InsertNextPoint((R + r * std::cos(v)) * std::cos(u), (R + r * std::cos(v)) * std::sin(u), r * std::sin(v));
-    }
-  }
-  vtkNew<vtkCellArray> polys;
-  auto id = [&](int i, int j) { return vtkIdType(((i + n) % n) * m + (j + m) % m); };
-  for (int i = 0; i < n; ++i)
-  {
-    for (int j = 0; j < m; ++j)
-    {
-      const vtkIdType a[3] = { id(i, j), id(i + 1, j), id(i + 1, j + 1) };
-      const vtkIdType b[3] = { id(i, j), id(i + 1, j + 1), id(i, j + 1) };
-      polys->InsertNextCell(3, a);
-      polys->InsertNextCell(3, b);
-    }
-  }
-  auto pd = vtkSmartPointer<vtkPolyData>::New();
-  pd->SetPoints(pts);
-  pd->SetPolys(polys);
-  return pd;
-}
 
 /// Run the filter at d (model units); `errors` gets the error text.
 vtkSmartPointer<vtkPolyData> offset(vtkPolyData* in, double d, bool adaptive, std::string& errors,
@@ -161,7 +129,7 @@ int TestOffsetShellAdaptive(int, char*[])
   // Dumbbell: neck radius 0.06 at z = 0, lobes of radius ~1.
   auto dumbbell = revolve(
     [](double phi) { return std::sin(phi) * (1.0 - 0.94 * std::exp(-std::pow((phi - M_PI / 2) / 0.12, 2))); },
-    [](double phi) { return 2.0 * std::cos(phi); }, 160, 48);
+    [](double phi) { return 2.0 * std::cos(phi); }, 120, 32);
   const vtkIdType nd = dumbbell->GetNumberOfPoints();
   {
     auto refused = offset(dumbbell, -0.1, false, err);
@@ -170,7 +138,7 @@ int TestOffsetShellAdaptive(int, char*[])
       err.find("narrowest place is near") != std::string::npos);
     auto out = offset(dumbbell, -0.1, true, err);
     ok &= check("dumbbell, adaptive: an offset (" + err + ")", out->GetNumberOfCells() > 0);
-    ok &= checkShell("dumbbell, adaptive: ", out, 0, 0.2 * 0.1);
+    ok &= checkShell("dumbbell, adaptive: ", out, 0, 0.1 * 0.1);
     double lo, hi;
     localRange(out, nd, lo, hi);
     ok &= checkRange("dumbbell: smallest LocalThickness", lo, 0.025, 0.45 * 0.12 + 1e-9);
@@ -182,7 +150,7 @@ int TestOffsetShellAdaptive(int, char*[])
   }
   // Torus with a small hole, outward.
   {
-    auto t = torus(1.0, 0.8, 96, 48);
+    auto t = offset_test::torus(1.0, 0.8, 64, 32);
     auto refused = offset(t, 0.25, false, err);
     ok &= check("torus, adaptive off: refused", refused->GetNumberOfCells() == 0);
     auto out = offset(t, 0.25, true, err);

@@ -39,34 +39,7 @@ vtkSmartPointer<vtkPolyData> sphere(double r, double cx = 0, int res = 32)
   return pd;
 }
 
-vtkSmartPointer<vtkPolyData> torus(double R, double r, int n = 48, int m = 24)
-{
-  vtkNew<vtkPoints> pts;
-  for (int i = 0; i < n; ++i)
-  {
-    for (int j = 0; j < m; ++j)
-    {
-      const double u = 2 * M_PI * i / n, v = 2 * M_PI * j / m;
-      pts->InsertNextPoint((R + r * std::cos(v)) * std::cos(u), (R + r * std::cos(v)) * std::sin(u), r * std::sin(v));
-    }
-  }
-  vtkNew<vtkCellArray> tris;
-  auto id = [&](int i, int j) { return vtkIdType(((i + n) % n) * m + (j + m) % m); };
-  for (int i = 0; i < n; ++i)
-  {
-    for (int j = 0; j < m; ++j)
-    {
-      const vtkIdType a[3] = { id(i, j), id(i + 1, j), id(i + 1, j + 1) };
-      const vtkIdType b[3] = { id(i, j), id(i + 1, j + 1), id(i, j + 1) };
-      tris->InsertNextCell(3, a);
-      tris->InsertNextCell(3, b);
-    }
-  }
-  auto pd = vtkSmartPointer<vtkPolyData>::New();
-  pd->SetPoints(pts);
-  pd->SetPolys(tris);
-  return pd;
-}
+using offset_test::torus;
 
 /// Run the filter and expect failure with every word of `words` in the error text.
 bool expectError(const std::string& what, vtkPolyData* in, double d, std::vector<std::string> words,
