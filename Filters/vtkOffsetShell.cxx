@@ -242,9 +242,9 @@ vtkIdType countIntersections(const Surface& a, const Surface& b, const TriangleB
         // stack): give it room on both sides of every array it gets.
         struct
         {
-          double before[32];
+          double guardLow[32];
           double x0[3], x1[3], sid[2];
-          double after[32];
+          double guardHigh[32];
         } out;
         int coplanar = 0;
         if (vtkIntersectionPolyDataFilter::TriangleTriangleIntersection(
@@ -347,78 +347,12 @@ int vtkOffsetShell::FillInputPortInformation(int port, vtkInformation* info)
 
 namespace
 {
-/// Convert a polydata to a surface: polygons and strips triangulated, vertex and line cells
-/// dropped, exactly equal points merged and unused points removed (in first-use order; when
-/// nothing needs merging or removing the points keep their ids).
-bool prepareSurface(vtkPolyData* input, const std::string& what, Surface& s,
-  hexshell::SurfaceReport& report, std::string& why, std::string& warning,
+/// Merge exactly equal points (sorted by coordinates) and drop unused ones, into s.xyz (in
+/// first-use order; when nothing is merged or dropped the points keep their ids); `tris` is
+/// renumbered. `source`, if given, receives the input point of each point of s.
+void mergeEqualPoints(std::vector<double>& xyz, std::vector<Triangle>& tris, Surface& s,
   std::vector<std::int64_t>* source)
 {
-  if (!input || input->GetNumberOfPoints() == 0 || input->GetNumberOfCells() == 0)
-  {
-    why = what + " is empty: give a closed triangle surface.";
-    return false;
-  }
-  if (input->GetNumberOfPolys() == 0 && input->GetNumberOfStrips() == 0)
-  {
-    std::ostringstream o;
-    o << what << " has no polygons, only " << input->GetNumberOfVerts() << " vertex cells and "
-      << input->GetNumberOfLines() << " lines: give a closed triangle surface.";
-    why = o.str();
-    return false;
-  }
-  for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
-  {
-    double p[3];
-    input->GetPoint(i, p);
-    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
-    {
-      std::ostringstream o;
-      o << what << " has NaN or infinite coordinates (point " << i
-        << " first): fix or remove those points.";
-      why = o.str();
-      return false;
-    }
-  }
-  vtkSmartPointer<vtkPolyData> tri = input;
-  bool needsTriangulation = input->GetNumberOfVerts() || input->GetNumberOfLines() || input->GetNumberOfStrips();
-  if (!needsTriangulation)
-  {
-    auto it = vtk::TakeSmartPointer(input->GetPolys()->NewIterator());
-    for (it->GoToFirstCell(); !it->IsDoneWithTraversal() && !needsTriangulation; it->GoToNextCell())
-    {
-      needsTriangulation = it->GetCurrentCell()->GetNumberOfIds() != 3;
-    }
-  }
-  if (input->GetNumberOfVerts() || input->GetNumberOfLines())
-  {
-    std::ostringstream o;
-    o << what << ": " << input->GetNumberOfVerts() << " vertex cells and " << input->GetNumberOfLines()
-      << " lines are ignored (only its polygons make the surface).";
-    warning = o.str();
-  }
-  if (needsTriangulation)
-  {
-    vtkNew<vtkPolyData> polysOnly;
-    polysOnly->SetPoints(input->GetPoints());
-    polysOnly->SetPolys(input->GetPolys());
-    polysOnly->SetStrips(input->GetStrips());
-    vtkNew<vtkTriangleFilter> tf;
-    tf->SetInputData(polysOnly);
-    tf->PassVertsOff();
-    tf->PassLinesOff();
-    tf->Update();
-    tri = tf->GetOutput();
-  }
-  std::string conv;
-  std::vector<double> xyz;
-  std::vector<Triangle> tris;
-  if (!hexshell::polyDataToTriangles(tri, xyz, tris, conv))
-  {
-    why = what + " is not a triangle surface: " + conv + ".";
-    return false;
-  }
-  // Merge exactly equal points (sorted by coordinates), drop unused ones.
   const std::int64_t np = static_cast<std::int64_t>(xyz.size() / 3);
   std::vector<std::int64_t> order(static_cast<std::size_t>(np));
   for (std::int64_t i = 0; i < np; ++i)
@@ -495,6 +429,80 @@ bool prepareSurface(vtkPolyData* input, const std::string& what, Surface& s,
       }
     }
   }
+}
+
+/// Convert a polydata to a surface: polygons and strips triangulated, vertex and line cells
+/// dropped, exactly equal points merged and unused points removed (in first-use order; when
+/// nothing needs merging or removing the points keep their ids).
+bool prepareSurface(vtkPolyData* input, const std::string& what, Surface& s,
+  hexshell::SurfaceReport& report, std::string& why, std::string& warning,
+  std::vector<std::int64_t>* source)
+{
+  if (!input || input->GetNumberOfPoints() == 0 || input->GetNumberOfCells() == 0)
+  {
+    why = what + " is empty: give a closed triangle surface.";
+    return false;
+  }
+  if (input->GetNumberOfPolys() == 0 && input->GetNumberOfStrips() == 0)
+  {
+    std::ostringstream o;
+    o << what << " has no polygons, only " << input->GetNumberOfVerts() << " vertex cells and "
+      << input->GetNumberOfLines() << " lines: give a closed triangle surface.";
+    why = o.str();
+    return false;
+  }
+  for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    input->GetPoint(i, p);
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+    {
+      std::ostringstream o;
+      o << what << " has NaN or infinite coordinates (point " << i
+        << " first): fix or remove those points.";
+      why = o.str();
+      return false;
+    }
+  }
+  vtkSmartPointer<vtkPolyData> tri = input;
+  bool needsTriangulation = input->GetNumberOfVerts() || input->GetNumberOfLines() || input->GetNumberOfStrips();
+  if (!needsTriangulation)
+  {
+    auto it = vtk::TakeSmartPointer(input->GetPolys()->NewIterator());
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal() && !needsTriangulation; it->GoToNextCell())
+    {
+      needsTriangulation = it->GetCurrentCell()->GetNumberOfIds() != 3;
+    }
+  }
+  if (input->GetNumberOfVerts() || input->GetNumberOfLines())
+  {
+    std::ostringstream o;
+    o << what << ": " << input->GetNumberOfVerts() << " vertex cells and " << input->GetNumberOfLines()
+      << " lines are ignored (only its polygons make the surface).";
+    warning = o.str();
+  }
+  if (needsTriangulation)
+  {
+    vtkNew<vtkPolyData> polysOnly;
+    polysOnly->SetPoints(input->GetPoints());
+    polysOnly->SetPolys(input->GetPolys());
+    polysOnly->SetStrips(input->GetStrips());
+    vtkNew<vtkTriangleFilter> tf;
+    tf->SetInputData(polysOnly);
+    tf->PassVertsOff();
+    tf->PassLinesOff();
+    tf->Update();
+    tri = tf->GetOutput();
+  }
+  std::string conv;
+  std::vector<double> xyz;
+  std::vector<Triangle> tris;
+  if (!hexshell::polyDataToTriangles(tri, xyz, tris, conv))
+  {
+    why = what + " is not a triangle surface: " + conv + ".";
+    return false;
+  }
+  mergeEqualPoints(xyz, tris, s, source);
   // Drop triangles that merging made degenerate only if they are exact repeats; report others.
   s.tris.swap(tris);
   report = hexshell::analyzeSurface(s.xyz, s.tris);
