@@ -320,6 +320,9 @@ bool vtkHexShellMesher::RunOffsetShell(Run& run)
   run.Offset->SetInputData(run.M0);
   run.Offset->SetThicknessUnitsToModelUnits();
   run.Offset->SetThickness(run.Thickness);
+  run.Offset->SetAdaptiveThickness(this->AdaptiveThickness);
+  run.Offset->SetMinimumThicknessRatio(this->MinimumThicknessRatio);
+  run.Offset->SetThicknessArray(this->ThicknessArray);
   run.Offset->Update();
   hexshell::setFieldValue(run.Times, "TimeOffsetShell", run.Elapsed());
   return !run.Failed(1, "OffsetShell", run.Offset->GetOutput());
