@@ -236,6 +236,7 @@ bool checkPermutations(const std::string& name, bool mesh)
   auto meshOf = [&](vtkPolyData* surface, double& hexes, double& sjMean, double& sjMin) {
     vtkNew<vtkHexShellMesher> mesher;
     mesher->SetInputData(surface);
+    mesher->SetThicknessUnitsToModelUnits();
     mesher->SetThickness(0.01 * surface->GetLength());
     mesher->SetNumberOfLayers(3);
     mesher->Update();
