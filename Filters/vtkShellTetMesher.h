@@ -19,7 +19,8 @@
  * Output: vtkUnstructuredGrid of VTK_TETRA cells only, every one of positive volume.
  * - Points: with PreserveBoundary on, point i of the output is point i of the input for every
  *   input point (so the vertices of M0 keep their ids) and the boundary triangles of the mesh
- *   are exactly the input triangles; the interior seeds kept, TetGen's Steiner points and the
+ *   are the input triangles (where TetGen merges coplanar neighbours, a triangulation of their
+ *   union over the same points); the interior seeds kept, TetGen's Steiner points and the
  *   face centroids of the same-boundary splits follow.
  * - Point data `ShellBoundary` (vtkIntArray, 1 component): 0 on M0, 1 on M1, -1 inside.
  * - Field data (vtkDoubleArray, 1 tuple each): `MinimumDihedralAngle` (degrees, over all tets),
@@ -89,7 +90,7 @@
  * `ShellBoundary` array, cells other than triangles, only one boundary present, labels other
  * than 0 and 1, unused points, a point on both surfaces, surfaces that are not nested, and
  * anything TetGen cannot mesh (a self-intersecting input, or M0 and M1 touching, is named as
- * such). With PreserveBoundary on, tets next to big boundary triangles can be flat (minimum
+ * such), and a mesh without boundary faces on both M0 and M1. With PreserveBoundary on, tets next to big boundary triangles can be flat (minimum
  * dihedral angle of a few degrees or less on the shared models). The three-tet crossing is
  * guaranteed for curves from inside M0's triangles; a curve from a vertex of M0 is covered by
  * the seed column above it and the face splits within 30 degrees of its normal (measured on

@@ -10,7 +10,9 @@
 #if defined(__unix__) || defined(__APPLE__)
 #define HEXSHELL_TETGEN_IN_CHILD 1
 #include <cerrno>
+#include <csignal>
 #include <cstring>
+#include <fcntl.h>
 #include <sys/types.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -126,6 +128,24 @@ bool writeAll(int fd, const void* data, std::size_t n)
   return true;
 }
 
+/// In the child: the default action for the signals of a failed assertion or a crash (a host
+/// application's handler, e.g. ParaView's, would print its stack trace as if the host had
+/// died), and TetGen's messages (assertion texts) to /dev/null: the parent reports the failure.
+void quietChild()
+{
+  for (const int sig : { SIGABRT, SIGSEGV, SIGBUS, SIGFPE, SIGILL })
+  {
+    std::signal(sig, SIG_DFL);
+  }
+  const int null = ::open("/dev/null", O_WRONLY);
+  if (null >= 0)
+  {
+    ::dup2(null, STDOUT_FILENO);
+    ::dup2(null, STDERR_FILENO);
+    ::close(null);
+  }
+}
+
 template <typename T>
 bool writeArray(int fd, const T* data, std::int64_t n)
 {
@@ -184,6 +204,7 @@ std::string runTetGen(const std::string& switches, tetgenio* in, tetgenio* out, 
       if (pid == 0)
       {
         ::close(fds[0]);
+        quietChild();
         const std::string why = runTetGenHere(switches, in, out, addin, allowEmpty);
         const std::int64_t len = static_cast<std::int64_t>(why.size());
         bool ok = writeArray(fds[1], why.data(), len);
@@ -223,8 +244,9 @@ std::string runTetGen(const std::string& switches, tetgenio* in, tetgenio* out, 
         }
         if (WIFSIGNALED(status))
         {
-          return "TetGen crashed (signal " + std::to_string(WTERMSIG(status)) +
-            ", an internal failure of TetGen 1.5 on this input)";
+          return "TetGen failed on this input (signal " + std::to_string(WTERMSIG(status)) +
+            " in TetGen 1.5); remesh the surface with fewer long thin triangles, or change "
+            "the thickness";
         }
         if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
         {
@@ -268,6 +290,32 @@ std::string runTetGen(const std::string& switches, tetgenio* in, tetgenio* out, 
   }
 #endif
   return runTetGenHere(switches, in, out, addin, allowEmpty);
+}
+
+/// TetGen 1.5's Steiner-point algorithms for recovering a kept boundary (-Y, -Y/2, -Y/0),
+/// tried in turn: the default one first; the other two get past inputs where it fails an
+/// assertion (long sliver triangles close to many vertices of the other surface).
+constexpr const char* kKeepSwitches[] = { "Y", "Y/2", "Y/0" };
+
+/// Run TetGen with the switches head + Y + tail, Y from kKeepSwitches in turn until one
+/// succeeds (with keep off: head + tail once). Returns "" and the switches used, else the
+/// reason of the first failure; `out` holds the last run's output.
+std::string runTetGenKeeping(const std::string& head, const std::string& tail, bool keep,
+  tetgenio& in, std::unique_ptr<tetgenio>& out, std::string& used)
+{
+  std::string first;
+  for (const char* y : kKeepSwitches)
+  {
+    used = head + (keep ? y : "") + tail;
+    out = std::make_unique<tetgenio>();
+    const std::string why = runTetGen(used, &in, out.get(), nullptr);
+    if (why.empty() || !keep)
+    {
+      return why;
+    }
+    first = first.empty() ? why : first;
+  }
+  return first;
 }
 
 double signedVolume6(const double* p0, const double* p1, const double* p2, const double* p3)
@@ -448,6 +496,40 @@ std::int64_t splitFaceAtCentroid(ShellTetMeshResult& r, const std::int64_t f[3],
   }
   return g;
 }
+
+/// Fails `r` when the mesh has no boundary face on M0 or none on M1 (a cavity left filled,
+/// or the shell carved away): the later steps need both.
+void checkBothBoundaries(ShellTetMeshResult& r)
+{
+  std::unordered_map<Key, int, KeyHash> uses;
+  uses.reserve(r.tets.size());
+  for (std::size_t t = 0; t + 3 < r.tets.size(); t += 4)
+  {
+    const std::int64_t* w = &r.tets[t];
+    for (int k = 0; k < 4; ++k)
+    {
+      ++uses[sortedKey(w[(k + 1) % 4], w[(k + 2) % 4], w[(k + 3) % 4])];
+    }
+  }
+  std::int64_t on[2] = { 0, 0 };
+  for (const auto& e : uses)
+  {
+    const int l = r.pointBoundary[e.first[0]];
+    if (e.second == 1 && l >= 0 && r.pointBoundary[e.first[1]] == l &&
+      r.pointBoundary[e.first[2]] == l)
+    {
+      ++on[l];
+    }
+  }
+  if (on[0] == 0 || on[1] == 0)
+  {
+    r.fail(Status::Failed,
+      std::string("the tets do not fill the shell alone: no boundary face lies on ") +
+        (on[0] == 0 ? "M0" : "M1") +
+        " (TetGen could not separate the shell from the cavity); remesh the surface with "
+        "fewer long thin triangles, or change the thickness");
+  }
+}
 }
 
 std::int64_t countSameBoundaryTets(const std::vector<std::int64_t>& tets,
@@ -579,19 +661,34 @@ ShellTetMeshResult meshShell(const std::vector<double>& xyzIn,
   report(0.05, "Constrained Delaunay tetrahedralization");
   std::vector<double> holes;
   {
-    tetgenio in, out;
+    tetgenio in;
     fillPLC(in, xyz, tris, labels);
-    const std::string why = runTetGen("pYnQ", &in, &out, nullptr);
+    std::unique_ptr<tetgenio> cdt;
+    std::string used;
+    const std::string why = runTetGenKeeping("p", "nQ", true, in, cdt, used);
     if (!why.empty())
     {
       r.fail(Status::Failed, why);
       return r;
     }
+    const tetgenio& out = *cdt;
     std::unordered_map<Key, int, KeyHash> faceLabel;
     faceLabel.reserve(tris.size() * 2);
     for (std::size_t t = 0; t < tris.size(); ++t)
     {
       faceLabel[sortedKey(tris[t][0], tris[t][1], tris[t][2])] = labels[t];
+    }
+    // TetGen merges coplanar neighbouring facets (fan-triangulated planar faces of CAD parts)
+    // and may triangulate them anew: its own boundary faces (marker = label + 1) bound the
+    // regions too, else the flood below leaks through them.
+    for (int f = 0; f < out.numberoftrifaces && out.trifacemarkerlist; ++f)
+    {
+      const int m = out.trifacemarkerlist[f] - 1;
+      const int* v = out.trifacelist + 3 * f;
+      if (m == 0 || m == 1)
+      {
+        faceLabel.emplace(sortedKey(v[0], v[1], v[2]), m);
+      }
     }
     const int nTets = out.numberoftetrahedra;
     std::vector<int> region(static_cast<std::size_t>(nTets), -1);
@@ -680,7 +777,6 @@ ShellTetMeshResult meshShell(const std::vector<double>& xyzIn,
   {
     quality += formatSwitch('a', params.maxVolume);
   }
-  const std::string keep = params.preserveBoundary ? "Y" : "";
   const bool seeded = params.interiorPoints.size() >= 3;
   // TetGen's optimisation pass (-O, level 2, flips + smoothing + insertion by default) works on
   // tets with a dihedral angle above -o/<angle>, 165 degrees by default; 150 lets it work on
@@ -694,8 +790,7 @@ ShellTetMeshResult meshShell(const std::vector<double>& xyzIn,
     std::snprintf(buf, sizeof(buf), "o/%.17g", params.optimizeMaxDihedral);
     optimise = buf;
   }
-  r.switches = "p" + keep + quality + optimise + "Q";
-  auto current = std::make_unique<tetgenio>();
+  std::unique_ptr<tetgenio> current = std::make_unique<tetgenio>();
   auto attempt = [&](bool withSeeds) {
     tetgenio in;
     std::vector<double> plcPoints;
@@ -718,8 +813,8 @@ ShellTetMeshResult meshShell(const std::vector<double>& xyzIn,
       in.holelist = new REAL[holes.size()];
       std::copy(holes.begin(), holes.end(), in.holelist);
     }
-    current = std::make_unique<tetgenio>();
-    return runTetGen(r.switches, &in, current.get(), nullptr);
+    return runTetGenKeeping("p", quality + optimise + "Q", params.preserveBoundary, in, current,
+      r.switches);
   };
   std::string why = attempt(seeded);
   if (seeded && !why.empty())
@@ -1228,6 +1323,7 @@ ShellTetMeshResult meshShell(const std::vector<double>& xyzIn,
       ++r.ridgeFacesSplit;
     }
   }
+  checkBothBoundaries(r);
   report(1.0, "Done");
   return r;
 }

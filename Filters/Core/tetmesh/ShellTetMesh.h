@@ -44,10 +44,18 @@
  *     f = 1 all over it, a ridge of the field where integral curves end short of M1. Each is
  *     split at its centroid (an interior point, so f < 1 there); the curves then end on M1.
  *
+ * Coarse CAD triangulations (long thin triangles, coplanar fans). Where TetGen's default
+ * recovery of a kept boundary (-Y) fails, its two other Steiner-point algorithms (-Y/2, -Y/0)
+ * are tried in turn; the boundary stays the input's. TetGen merges coplanar neighbouring
+ * triangles and may triangulate them anew, so the regions of step 1 are bounded by TetGen's own
+ * boundary faces as well as by the input triangles. The result always has boundary faces on
+ * both M0 and M1, or the call fails with Status::Failed.
+ *
  * TetGen 1.5.0 aborts the process on some inputs (failed assertions). On POSIX systems every
  * TetGen call therefore runs in a forked child process that sends its mesh back through a
  * pipe; a crash of the child becomes a Status::Failed message instead of the end of the caller
- * (ParaView, a script). Set the environment variable HEXSHELL_TETGEN_IN_PROCESS to run TetGen
+ * (ParaView, a script); the child runs with the default signal actions and without output.
+ * Set the environment variable HEXSHELL_TETGEN_IN_PROCESS to run TetGen
  * in-process (for debuggers).
  *
  * Point ids: the input points come first, in their order (point i of the output is point i of
