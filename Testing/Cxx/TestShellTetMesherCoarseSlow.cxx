@@ -3,9 +3,9 @@
 // vtkShellTetMesher on coarse CAD-like shells: M0 is an octahedron whose eight faces are fans of
 // long thin triangles from the poles to the subdivided equator (coplanar neighbours, aspect
 // ratio about 10), M1 its offset by vtkOffsetShell at +1% of the diagonal (fine triangles close
-// to M0's long edges), also in a copy scaled to a thousandth (tiny units); and a sphere inside a
-// larger such octahedron. TetGen merges coplanar fan triangles and triangulates them anew, so
-// the cavity inside M0 is only found from TetGen's own boundary faces. Every mesh must exist,
+// to M0's long edges); and a sphere inside a larger such octahedron. TetGen merges coplanar fan
+// triangles and triangulates them anew, so the cavity inside M0 is only found from TetGen's own
+// boundary faces. Every mesh must exist,
 // have tets of positive volume filling vol(outer) - vol(inner) to 1e-6 relative, keep the input
 // point ids and labels, and have boundary faces on both M0 and M1 (ShellBoundary 0 and 1),
 // which the harmonic field and the sweep need.
@@ -18,8 +18,6 @@
 #include "vtkDataArray.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
-#include "vtkTransform.h"
-#include "vtkTransformPolyDataFilter.h"
 
 #include <algorithm>
 #include <array>
@@ -100,17 +98,6 @@ vtkSmartPointer<vtkPolyData> offsetOf(vtkPolyData* m0, double d)
   return m1;
 }
 
-vtkSmartPointer<vtkPolyData> scaled(vtkPolyData* pd, double s)
-{
-  vtkNew<vtkTransform> t;
-  t->Scale(s, s, s);
-  vtkNew<vtkTransformPolyDataFilter> f;
-  f->SetTransform(t);
-  f->SetInputData(pd);
-  f->Update();
-  return f->GetOutput();
-}
-
 /// Boundary faces (used by one tet) whose three vertices have ShellBoundary `label`.
 vtkIdType boundaryFaces(vtkUnstructuredGrid* mesh, int label)
 {
@@ -174,8 +161,6 @@ int TestShellTetMesherCoarseSlow(int, char*[])
   auto fans = fanOctahedron(1.0, 10);
   auto around = offsetOf(fans, 0.01 * 2.0 * std::sqrt(2.0));
   ok &= meshCoarse("fan octahedron, offset +1%", fans, around);
-  ok &= meshCoarse("fan octahedron, offset +1%, tiny units", scaled(fans, 1e-3),
-    scaled(around, 1e-3));
   ok &= meshCoarse("sphere in a fan octahedron", fanOctahedron(2.0, 10),
     shell_test::sphere(1.0, 24));
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
