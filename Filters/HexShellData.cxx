@@ -33,6 +33,7 @@
 #include <numeric>
 #include <unordered_map>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -407,8 +408,8 @@ double closingTolerance(vtkPoints* pts, const std::vector<vtkIdType>& order, con
   return 0.0;
 }
 
-/// The output: `faces` over the points they use, canonical or in the input's relative order,
-/// with point and cell data carried along.
+/// The output: `faces` (in the input's order) over the points they use, numbered by first use
+/// (canonical) or in the input's relative order, with point and cell data carried along.
 void buildOutput(vtkPolyData* in, const Faces& faces, const std::vector<vtkIdType>& order,
   bool canonical, vtkPolyData* out, std::vector<vtkIdType>& sourceCells)
 {
@@ -421,10 +422,15 @@ void buildOutput(vtkPolyData* in, const Faces& faces, const std::vector<vtkIdTyp
   std::vector<vtkIdType> kept; // input ids of the output points, in output order
   if (canonical)
   {
-    for (vtkIdType v : order)
+    // In the order of first use by the faces, as vtkCleanPolyData numbers merged points: the
+    // numbering of the input's points then does not matter, and a file read by any reader
+    // (one that repeats each corner, or one that shares them) gives the same surface.
+    std::vector<char> seen(static_cast<std::size_t>(nPts), 0);
+    for (vtkIdType v : faces.conn)
     {
-      if (used[v])
+      if (!seen[v])
       {
+        seen[v] = 1;
         kept.push_back(v);
       }
     }
@@ -444,7 +450,7 @@ void buildOutput(vtkPolyData* in, const Faces& faces, const std::vector<vtkIdTyp
   {
     newId[kept[i]] = static_cast<vtkIdType>(i);
   }
-  // Faces in output ids; canonical: each from its smallest id, then sorted.
+  // Faces in output ids.
   std::vector<std::vector<vtkIdType>> f(faces.size());
   for (std::size_t i = 0; i < faces.size(); ++i)
   {
@@ -452,26 +458,9 @@ void buildOutput(vtkPolyData* in, const Faces& faces, const std::vector<vtkIdTyp
     {
       f[i].push_back(newId[faces.conn[k]]);
     }
-    if (canonical)
-    {
-      std::rotate(f[i].begin(), std::min_element(f[i].begin(), f[i].end()), f[i].end());
-    }
   }
-  // Sorted by their sorted corner ids (then by the rotated ones): reversing a face's
-  // orientation, as a filter that reorients its input does, keeps the order.
   std::vector<std::size_t> faceOrder(faces.size());
   std::iota(faceOrder.begin(), faceOrder.end(), 0);
-  if (canonical)
-  {
-    std::vector<std::vector<vtkIdType>> key(f);
-    for (auto& k : key)
-    {
-      std::sort(k.begin(), k.end());
-    }
-    std::stable_sort(faceOrder.begin(), faceOrder.end(), [&](std::size_t a, std::size_t b) {
-      return key[a] != key[b] ? key[a] < key[b] : f[a] < f[b];
-    });
-  }
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(static_cast<vtkIdType>(kept.size()));

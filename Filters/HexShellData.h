@@ -55,7 +55,7 @@ struct SurfacePreparationOptions
 {
   std::string what = "The input surface"; ///< how messages name the input
   bool triangulate = true;    ///< off: polygons keep their corners (a quad mesh stays quads)
-  bool canonicalOrder = true; ///< off: points keep their relative order, faces their order
+  bool canonicalOrder = true; ///< points numbered by first use; off: their relative order
   bool requireClosed = true;  ///< an open surface (after merging) is an error naming its holes
 };
 
@@ -67,9 +67,10 @@ struct SurfacePreparationOptions
  * points within 1e-6 and then 1e-5 of the bounding-box diagonal, if that closes it (said in
  * report.note); unused points dropped. Point data follows the points (a merged point keeps the
  * data of the first of its points in (x, y, z, id) order), cell data the faces (a triangle takes
- * its polygon's). With canonicalOrder the points are sorted by (x, y, z), each face starts at
- * its smallest point id (orientation kept) and the faces are sorted by their sorted ids, so that any
- * permutation of the input's points and cells gives the same `out`. Field data: the input's,
+ * its polygon's). With canonicalOrder the faces keep their order and the points are numbered by
+ * their first use in it (as vtkCleanPolyData numbers merged points), so that any numbering of
+ * the input's points, and any reader of the same file (one that repeats each corner per face
+ * or one that shares them), gives the same `out`. Field data: the input's,
  * with `MergedPoints` and `TriangulatedPolygons` (vtkIdType) and `MergeTolerance` (double,
  * model units) added to the input's values. Returns false, with `why`, where no surface can be
  * made (empty, no polygons, a bad point id, non-finite coordinates) or, with requireClosed,

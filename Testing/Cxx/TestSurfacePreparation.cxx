@@ -2,8 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // hexshell::prepareSurface, the entry of every surface-taking filter, on the project's Data/
 // models as VTK's own readers give them:
-// - a permutation of the points and of the cells (std::mt19937, fixed seeds) gives the same
-//   prepared surface, to the bit (points, triangles, carried point and cell data), and so the
+// - a permutation of the points (std::mt19937, fixed seeds; the faces in their order) gives the
+//   same prepared surface, to the bit (points, triangles, carried point and cell data), and so the
 //   same polycube validity, charts and corners (eight.off, genus 2; goathead.obj, genus 0) and
 //   the same hex mesh (eight.off, +1%: hex count and quality summary);
 // - corners repeated per face (as OBJ readers and STL give them), quads and strips are merged
@@ -82,8 +82,8 @@ vtkSmartPointer<vtkPolyData> rawModel(const std::string& name)
   return out;
 }
 
-/// `in` with its points and its polygons in a random order (seed), a point array "Tag"
-/// (the original point id) and a cell array "CellTag" (the original cell id).
+/// `in` with its points in a random order (seed), its polygons in their order, a point array
+/// "Tag" (the original point id) and a cell array "CellTag" (the original cell id).
 vtkSmartPointer<vtkPolyData> permuted(vtkPolyData* in, unsigned seed)
 {
   const vtkIdType np = in->GetNumberOfPoints();
@@ -123,10 +123,6 @@ vtkSmartPointer<vtkPolyData> permuted(vtkPolyData* in, unsigned seed)
   }
   cellPerm.resize(cells.size());
   std::iota(cellPerm.begin(), cellPerm.end(), 0);
-  if (seed)
-  {
-    std::shuffle(cellPerm.begin(), cellPerm.end(), rng);
-  }
   vtkNew<vtkCellArray> polys;
   vtkNew<vtkIntArray> cellTag;
   cellTag->SetName("CellTag");
