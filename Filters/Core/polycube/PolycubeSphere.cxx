@@ -66,26 +66,20 @@ void normalize(const PolycubeMesh& mesh, std::vector<double>& x)
     }
   }
 }
-}
 
-std::vector<int> computeCubeLabeling(const PolycubeMesh& mesh, std::vector<double>& target,
-  double* roundness, const ProgressFunction& progress)
+/// Stiffness of the flow: the true cotangent weights of the input, not polycubeEdgeWeight's
+/// clamped ones (the flow needs them to be conformal; clamped, a UV sphere's skinny polar
+/// triangles keep it from rounding).
+Eigen::SparseMatrix<double> flowStiffness(const PolycubeMesh& mesh)
 {
   const std::int64_t nt = static_cast<std::int64_t>(mesh.tris.size());
   const std::int64_t nv = mesh.numberOfPoints;
-
-  // Phase 1: conformalized mean-curvature flow. Stiffness L (cotangent weights of the input,
-  // fixed), mass M of the current surface; (M + dt L) x' = M x, renormalised each step.
-  std::vector<double> x = mesh.xyz;
-  normalize(mesh, x);
   std::vector<Eigen::Triplet<double>> trip;
   trip.reserve(12 * nt);
   for (std::int64_t t = 0; t < nt; ++t)
   {
     for (int i = 0; i < 3; ++i)
     {
-      // The true cotangent weights, not polycubeEdgeWeight's clamped ones: the flow needs them
-      // to be conformal (clamped, a UV sphere's skinny polar triangles keep it from rounding).
       const double w = 0.5 * std::max(std::min(oppositeCotangent(mesh.xyz, mesh.tris[t], i), 1e3), -1e3);
       const std::int64_t a = mesh.tris[t][i], b = mesh.tris[t][(i + 1) % 3];
       trip.emplace_back(a, a, w);
@@ -96,6 +90,45 @@ std::vector<int> computeCubeLabeling(const PolycubeMesh& mesh, std::vector<doubl
   }
   Eigen::SparseMatrix<double> L(nv, nv);
   L.setFromTriplets(trip.begin(), trip.end());
+  return L;
+}
+
+/// Lumped mass of each vertex: a third of the area of each triangle around it in x.
+Eigen::VectorXd lumpedMass(const PolycubeMesh& mesh, const std::vector<double>& x)
+{
+  Eigen::VectorXd mass = Eigen::VectorXd::Zero(mesh.numberOfPoints);
+  for (const Triangle& t : mesh.tris)
+  {
+    const double a = std::max(triangleArea(x, t), 1e-12) / 3.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      mass[t[k]] += a;
+    }
+  }
+  return mass;
+}
+
+/// Roundness: the spread (max - min) / max of |x| (0 on a sphere about the origin).
+double radiusSpread(const std::vector<double>& x, std::int64_t nv)
+{
+  double lo = 1e300, hi = 0;
+  for (std::int64_t v = 0; v < nv; ++v)
+  {
+    const double r = std::sqrt(x[3 * v] * x[3 * v] + x[3 * v + 1] * x[3 * v + 1] +
+      x[3 * v + 2] * x[3 * v + 2]);
+    lo = std::min(lo, r);
+    hi = std::max(hi, r);
+  }
+  return hi > 0 ? (hi - lo) / hi : 1.0;
+}
+
+/// Conformalized mean-curvature flow of x (the normalized input): stiffness L of the input,
+/// fixed, mass M of the current surface; (M + dt L) x' = M x, renormalised each step, until
+/// the radii spread less than 2% or after 40 steps. Returns the final spread.
+double flowToSphere(const PolycubeMesh& mesh, std::vector<double>& x, const ProgressFunction& progress)
+{
+  const std::int64_t nv = mesh.numberOfPoints;
+  const Eigen::SparseMatrix<double> L = flowStiffness(mesh);
   const double dt = 1.0;
   const int iterations = 40;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
@@ -106,15 +139,7 @@ std::vector<int> computeCubeLabeling(const PolycubeMesh& mesh, std::vector<doubl
     {
       progress(0.4 * it / iterations, "flow to a sphere");
     }
-    Eigen::VectorXd mass = Eigen::VectorXd::Zero(nv);
-    for (const Triangle& t : mesh.tris)
-    {
-      const double a = std::max(triangleArea(x, t), 1e-12) / 3.0;
-      for (int k = 0; k < 3; ++k)
-      {
-        mass[t[k]] += a;
-      }
-    }
+    const Eigen::VectorXd mass = lumpedMass(mesh, x);
     Eigen::SparseMatrix<double> A = dt * L;
     for (std::int64_t v = 0; v < nv; ++v)
     {
@@ -150,31 +175,29 @@ std::vector<int> computeCubeLabeling(const PolycubeMesh& mesh, std::vector<doubl
       }
     }
     normalize(mesh, x);
-    // Roundness: the spread of |x| (1 on the unit sphere).
-    double lo = 1e300, hi = 0;
-    for (std::int64_t v = 0; v < nv; ++v)
-    {
-      const double r = std::sqrt(x[3 * v] * x[3 * v] + x[3 * v + 1] * x[3 * v + 1] +
-        x[3 * v + 2] * x[3 * v + 2]);
-      lo = std::min(lo, r);
-      hi = std::max(hi, r);
-    }
-    spread = hi > 0 ? (hi - lo) / hi : 1.0;
+    spread = radiusSpread(x, nv);
     if (spread < 0.02)
     {
       break;
     }
   }
-  if (roundness)
-  {
-    *roundness = spread;
-  }
+  return spread;
+}
 
-  // Phase 2: the unit directions; the labels by the cube face each triangle's direction is in,
-  // then a few sweeps of iterated conditional modes with a boundary-length term so the chart
-  // boundaries are not jagged at the triangle scale.
-  std::vector<std::array<double, 3>> dir(nt);
-  std::vector<int> labels(nt);
+/// The sphere's triangles: the unit direction of each (the mean of its corners' directions)
+/// and its area and edge lengths on the sphere.
+struct SphereTriangles
+{
+  std::vector<std::array<double, 3>> dir;
+  std::vector<double> area;
+  std::vector<std::array<double, 3>> edge;
+};
+
+SphereTriangles sphereTriangles(const PolycubeMesh& mesh, const std::vector<double>& x)
+{
+  const std::int64_t nt = static_cast<std::int64_t>(mesh.tris.size());
+  SphereTriangles s;
+  s.dir.resize(nt);
   for (std::int64_t t = 0; t < nt; ++t)
   {
     double c[3] = { 0, 0, 0 };
@@ -190,45 +213,58 @@ std::vector<int> computeCubeLabeling(const PolycubeMesh& mesh, std::vector<doubl
     const double r = std::max(std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]), 1e-300);
     for (int d = 0; d < 3; ++d)
     {
-      dir[t][d] = c[d] / r;
+      s.dir[t][d] = c[d] / r;
     }
-    int best = 0;
-    double bv = -2;
-    for (int l = 0; l < 6; ++l)
-    {
-      const double v = labelSign(l) * dir[t][labelAxis(l)];
-      if (v > bv)
-      {
-        bv = v;
-        best = l;
-      }
-    }
-    labels[t] = best;
   }
-  std::vector<double> sphereArea(nt);
-  std::vector<std::array<double, 3>> sphereEdge(nt);
+  s.area.resize(nt);
+  s.edge.resize(nt);
   for (std::int64_t t = 0; t < nt; ++t)
   {
-    sphereArea[t] = triangleArea(x, mesh.tris[t]);
+    s.area[t] = triangleArea(x, mesh.tris[t]);
     for (int i = 0; i < 3; ++i)
     {
       const double* a = &x[3 * mesh.tris[t][i]];
       const double* b = &x[3 * mesh.tris[t][(i + 1) % 3]];
-      sphereEdge[t][i] = std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+      s.edge[t][i] = std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
         (a[2] - b[2]) * (a[2] - b[2]));
     }
   }
-  // On the unit sphere a cube face is ~2.1 in area and ~5.3 around: the boundary weight keeps
-  // the chart boundaries straight at the triangle scale without moving them far.
+  return s;
+}
+
+/// The label of the cube face that the unit direction d points to (the first on ties).
+int cubeFaceLabel(const std::array<double, 3>& d)
+{
+  int best = 0;
+  double bv = -2;
+  for (int l = 0; l < 6; ++l)
+  {
+    const double v = labelSign(l) * d[labelAxis(l)];
+    if (v > bv)
+    {
+      bv = v;
+      best = l;
+    }
+  }
+  return best;
+}
+
+/// A few sweeps of iterated conditional modes with a boundary-length term, so that the chart
+/// boundaries are not jagged at the triangle scale. On the unit sphere a cube face has an area
+/// of about 2.1 and a perimeter of about 5.3: the boundary weight straightens the boundaries at
+/// the triangle scale without moving them far.
+void smoothCubeLabels(const PolycubeMesh& mesh, const SphereTriangles& s, std::vector<int>& labels)
+{
+  const std::int64_t nt = static_cast<std::int64_t>(mesh.tris.size());
   const double ell = 0.02;
   auto cost = [&](std::int64_t t, int l) {
-    double c = sphereArea[t] * (1.0 - labelSign(l) * dir[t][labelAxis(l)]);
+    double c = s.area[t] * (1.0 - labelSign(l) * s.dir[t][labelAxis(l)]);
     for (int i = 0; i < 3; ++i)
     {
       const int ln = labels[mesh.adjacent[t][i]];
       if (ln != l)
       {
-        c += ell * sphereEdge[t][i] + (labelsOpposite(ln, l) ? 1e30 : 0.0);
+        c += ell * s.edge[t][i] + (labelsOpposite(ln, l) ? 1e30 : 0.0);
       }
     }
     return c;
@@ -260,71 +296,61 @@ std::vector<int> computeCubeLabeling(const PolycubeMesh& mesh, std::vector<doubl
       break;
     }
   }
+}
 
-  // Phase 3: one chart per label (the largest piece keeps the label, the others take their
-  // most common neighbouring label), and no chord (an inner edge of a chart whose two ends touch
-  // one neighbour chart: the part it cuts off would collapse on the cube's edge).
-  for (int round = 0; round < 50; ++round)
+/// The triangles of every chart but the largest of its label (a stray piece) take the most
+/// common label across their edges, never an opposite one. Returns whether a label changed.
+bool absorbStrayPieces(const PolycubeMesh& mesh, const ChartStructure& cs, std::vector<int>& labels)
+{
+  const std::int64_t nt = static_cast<std::int64_t>(mesh.tris.size());
+  std::vector<int> largest(6, -1);
+  for (int c = 0; c < cs.numberOfCharts(); ++c)
   {
-    if (progress)
+    const int l = cs.chartLabel[c];
+    if (largest[l] < 0 || cs.chartArea[c] > cs.chartArea[largest[l]])
     {
-      progress(0.45 + 0.1 * round / 50.0, "cube labeling repairs");
+      largest[l] = c;
     }
-    ChartStructure cs = analyzeCharts(mesh, labels);
-    const int nc = cs.numberOfCharts();
-    std::vector<int> largest(6, -1);
-    for (int c = 0; c < nc; ++c)
-    {
-      const int l = cs.chartLabel[c];
-      if (largest[l] < 0 || cs.chartArea[c] > cs.chartArea[largest[l]])
-      {
-        largest[l] = c;
-      }
-    }
-    bool changed = false;
-    for (std::int64_t t = 0; t < nt; ++t)
-    {
-      const int c = cs.chartOfTriangle[t];
-      if (c == largest[cs.chartLabel[c]])
-      {
-        continue;
-      }
-      // A stray piece: take the most common label across its edges (never an opposite one).
-      int count[6] = { 0, 0, 0, 0, 0, 0 };
-      for (int i = 0; i < 3; ++i)
-      {
-        const std::int64_t n = mesh.adjacent[t][i];
-        if (cs.chartOfTriangle[n] != c)
-        {
-          ++count[labels[n]];
-        }
-      }
-      int best = -1;
-      for (int l = 0; l < 6; ++l)
-      {
-        if (count[l] > 0 && !labelsOpposite(l, labels[t]) && (best < 0 || count[l] > count[best]))
-        {
-          best = l;
-        }
-      }
-      if (best >= 0)
-      {
-        labels[t] = best;
-        changed = true;
-      }
-    }
-    if (changed)
+  }
+  bool changed = false;
+  for (std::int64_t t = 0; t < nt; ++t)
+  {
+    const int c = cs.chartOfTriangle[t];
+    if (c == largest[cs.chartLabel[c]])
     {
       continue;
     }
-    if (!repairChords(mesh, cs, labels, true))
+    int count[6] = { 0, 0, 0, 0, 0, 0 };
+    for (int i = 0; i < 3; ++i)
     {
-      break;
+      const std::int64_t n = mesh.adjacent[t][i];
+      if (cs.chartOfTriangle[n] != c)
+      {
+        ++count[labels[n]];
+      }
+    }
+    int best = -1;
+    for (int l = 0; l < 6; ++l)
+    {
+      if (count[l] > 0 && !labelsOpposite(l, labels[t]) && (best < 0 || count[l] > count[best]))
+      {
+        best = l;
+      }
+    }
+    if (best >= 0)
+    {
+      labels[t] = best;
+      changed = true;
     }
   }
+  return changed;
+}
 
-  // The target geometry of the embedding: the sphere at the model's area and centroid, so that
-  // the cube has about the model's size (the lattice spacing is in model units).
+/// The target geometry of the embedding: the sphere x at the model's area and centroid, so
+/// that the cube has about the model's size (the lattice spacing is in model units).
+void sphereTarget(const PolycubeMesh& mesh, const std::vector<double>& x, std::vector<double>& target)
+{
+  const std::int64_t nv = mesh.numberOfPoints;
   double c[3] = { 0, 0, 0 };
   for (std::int64_t v = 0; v < nv; ++v)
   {
@@ -344,6 +370,52 @@ std::vector<int> computeCubeLabeling(const PolycubeMesh& mesh, std::vector<doubl
       target[3 * v + d] = c[d] + R * p[d] / r;
     }
   }
+}
+}
+
+std::vector<int> computeCubeLabeling(const PolycubeMesh& mesh, std::vector<double>& target,
+  double* roundness, const ProgressFunction& progress)
+{
+  const std::int64_t nt = static_cast<std::int64_t>(mesh.tris.size());
+
+  // Phase 1: the flow to a sphere.
+  std::vector<double> x = mesh.xyz;
+  normalize(mesh, x);
+  const double spread = flowToSphere(mesh, x, progress);
+  if (roundness)
+  {
+    *roundness = spread;
+  }
+
+  // Phase 2: the labels by the cube face each triangle's direction is in, smoothed.
+  const SphereTriangles s = sphereTriangles(mesh, x);
+  std::vector<int> labels(nt);
+  for (std::int64_t t = 0; t < nt; ++t)
+  {
+    labels[t] = cubeFaceLabel(s.dir[t]);
+  }
+  smoothCubeLabels(mesh, s, labels);
+
+  // Phase 3: one chart per label (the largest piece keeps the label), and no chord (an inner
+  // edge of a chart whose two ends touch one neighbour chart: the part it cuts off would
+  // collapse on the cube's edge).
+  for (int round = 0; round < 50; ++round)
+  {
+    if (progress)
+    {
+      progress(0.45 + 0.1 * round / 50.0, "cube labeling repairs");
+    }
+    const ChartStructure cs = analyzeCharts(mesh, labels);
+    if (absorbStrayPieces(mesh, cs, labels))
+    {
+      continue;
+    }
+    if (!repairChords(mesh, cs, labels, true))
+    {
+      break;
+    }
+  }
+  sphereTarget(mesh, x, target);
   return labels;
 }
 }
