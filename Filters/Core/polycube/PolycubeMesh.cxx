@@ -157,53 +157,90 @@ Result PolycubeMesh::build(const std::vector<double>& pts, const std::vector<Tri
   return r;
 }
 
-ChartStructure analyzeCharts(const PolycubeMesh& mesh, const std::vector<int>& labels)
+namespace
 {
-  ChartStructure cs;
-  const std::int64_t nt = static_cast<std::int64_t>(mesh.tris.size());
-  const std::int64_t nv = mesh.numberOfPoints;
-  cs.chartOfTriangle.assign(nt, -1);
-  std::vector<std::int64_t> stack;
-  for (std::int64_t s = 0; s < nt; ++s)
+/// A boundary half-edge of chart c, from a to b, with chart n across it.
+struct BoundaryEdge
+{
+  int c;
+  std::int64_t a, b;
+  int n;
+};
+
+bool boundaryEdgeBefore(const BoundaryEdge& x, const BoundaryEdge& y)
+{
+  return x.c != y.c ? x.c < y.c : x.a < y.a;
+}
+
+/// The work of analyzeCharts, phase by phase; the issues are appended to cs.issues in the
+/// order of the phases.
+struct ChartAnalysis
+{
+  const PolycubeMesh& mesh;
+  const std::vector<int>& labels;
+  ChartStructure& cs;
+  std::int64_t nt = 0, nv = 0;
+  int nc = 0;
+  std::vector<int> vertexCount;           ///< per chart: its vertices
+  std::vector<std::int64_t> boundaryEdges; ///< per chart
+  std::vector<std::int64_t> faces;         ///< per chart: its triangles
+  std::vector<BoundaryEdge> next;          ///< sorted by chart and start
+  std::vector<char> used;                  ///< per entry of next: walked
+  std::vector<int> group;                  ///< union-find of the plane groups
+  std::set<std::pair<int, int>> zeroLengthEdges;
+  std::vector<int> loops;                  ///< per chart: boundary loops
+  std::vector<std::vector<int>> loopCorners; ///< per chart and loop: corners
+  /// Per chart, the plane groups of its neighbours in the order its (first) loop meets them.
+  std::vector<std::vector<int>> sidePlanes;
+
+  ChartAnalysis(const PolycubeMesh& m, const std::vector<int>& l, ChartStructure& s)
+    : mesh(m)
+    , labels(l)
+    , cs(s)
+    , nt(static_cast<std::int64_t>(m.tris.size()))
+    , nv(m.numberOfPoints)
   {
-    if (cs.chartOfTriangle[s] >= 0)
+  }
+
+  /// The charts: connected pieces of one label, each flooded from its first triangle.
+  void floodCharts()
+  {
+    cs.chartOfTriangle.assign(nt, -1);
+    std::vector<std::int64_t> stack;
+    for (std::int64_t s = 0; s < nt; ++s)
     {
-      continue;
-    }
-    const int id = static_cast<int>(cs.chartLabel.size());
-    cs.chartLabel.push_back(labels[s]);
-    cs.chartArea.push_back(0.0);
-    cs.chartOfTriangle[s] = id;
-    stack.assign(1, s);
-    while (!stack.empty())
-    {
-      const std::int64_t t = stack.back();
-      stack.pop_back();
-      cs.chartArea[id] += mesh.area[t];
-      for (int i = 0; i < 3; ++i)
+      if (cs.chartOfTriangle[s] >= 0)
       {
-        const std::int64_t n = mesh.adjacent[t][i];
-        if (cs.chartOfTriangle[n] < 0 && labels[n] == labels[t])
+        continue;
+      }
+      const int id = static_cast<int>(cs.chartLabel.size());
+      cs.chartLabel.push_back(labels[s]);
+      cs.chartArea.push_back(0.0);
+      cs.chartOfTriangle[s] = id;
+      stack.assign(1, s);
+      while (!stack.empty())
+      {
+        const std::int64_t t = stack.back();
+        stack.pop_back();
+        cs.chartArea[id] += mesh.area[t];
+        for (int i = 0; i < 3; ++i)
         {
-          cs.chartOfTriangle[n] = id;
-          stack.push_back(n);
+          const std::int64_t n = mesh.adjacent[t][i];
+          if (cs.chartOfTriangle[n] < 0 && labels[n] == labels[t])
+          {
+            cs.chartOfTriangle[n] = id;
+            stack.push_back(n);
+          }
         }
       }
     }
+    nc = cs.numberOfCharts();
   }
-  const int nc = cs.numberOfCharts();
 
-  // Vertices: distinct charts, runs of the fan, corners.
-  cs.chartsOfVertex.assign(nv, {});
-  std::vector<int> vertexCount(nc, 0);
-  std::map<std::pair<int, int>, std::pair<std::size_t, int>> oppositePairs;
-  for (std::int64_t v = 0; v < nv; ++v)
+  /// Fills chartsOfVertex[v] (in fan order) and returns the number of runs of the fan.
+  int fanRuns(std::int64_t v)
   {
     const auto& fan = mesh.fans[v];
-    if (fan.empty())
-    {
-      continue;
-    }
     auto& cv = cs.chartsOfVertex[v];
     int runs = 0;
     for (std::size_t k = 0; k < fan.size(); ++k)
@@ -218,152 +255,181 @@ ChartStructure analyzeCharts(const PolycubeMesh& mesh, const std::vector<int>& l
         ++runs;
       }
     }
-    for (int c : cv)
+    return runs;
+  }
+
+  /// The opposite charts that meet at the vertex with charts cv, each pair once (counting
+  /// its vertices in oppositePairs); pairA, pairB receive the first new pair.
+  std::string oppositeReason(const std::vector<int>& cv,
+    std::map<std::pair<int, int>, std::pair<std::size_t, int>>& oppositePairs, int& pairA,
+    int& pairB)
+  {
+    std::string why;
+    for (std::size_t a = 0; a < cv.size(); ++a)
     {
-      ++vertexCount[c];
-    }
-    const int distinct = static_cast<int>(cv.size());
-    if (distinct >= 3)
-    {
-      cs.corners.push_back(v);
-    }
-    std::string why; // built only for an issue (this loop runs over every vertex)
-    int pairA = -1, pairB = -1; // the first pair of opposite charts that meet here
-    if (runs >= 2 && distinct < runs)
-    {
-      why = "a chart touches itself at a vertex (pinched chart: " + std::to_string(runs) +
-        " fan runs but " + std::to_string(distinct) + " charts)";
-    }
-    else if (distinct > 3)
-    {
-      why = "corner where " + std::to_string(distinct) +
-        " charts meet (a polycube corner needs exactly 3)";
-    }
-    else
-    {
-      for (std::size_t a = 0; a < cv.size(); ++a)
+      for (std::size_t b = a + 1; b < cv.size(); ++b)
       {
-        for (std::size_t b = a + 1; b < cv.size(); ++b)
+        if (labelsOpposite(cs.chartLabel[cv[a]], cs.chartLabel[cv[b]]))
         {
-          if (labelsOpposite(cs.chartLabel[cv[a]], cs.chartLabel[cv[b]]))
+          const auto key = std::make_pair(std::min(cv[a], cv[b]), std::max(cv[a], cv[b]));
+          auto found = oppositePairs.find(key);
+          if (found != oppositePairs.end())
           {
-            // One issue per pair of charts, counting the vertices.
-            const auto key = std::make_pair(std::min(cv[a], cv[b]), std::max(cv[a], cv[b]));
-            auto found = oppositePairs.find(key);
-            if (found != oppositePairs.end())
-            {
-              ++found->second.second;
-              continue;
-            }
-            oppositePairs[key] = std::make_pair(cs.issues.size(), 1);
-            if (pairA < 0)
-            {
-              pairA = cv[a];
-              pairB = cv[b];
-            }
-            why += std::string("opposite labels ") + labelName(cs.chartLabel[cv[a]]) +
-              " (chart " + std::to_string(cv[a]) + ") and " + labelName(cs.chartLabel[cv[b]]) +
-              " (chart " + std::to_string(cv[b]) + ") meet";
+            ++found->second.second;
+            continue;
+          }
+          oppositePairs[key] = std::make_pair(cs.issues.size(), 1);
+          if (pairA < 0)
+          {
+            pairA = cv[a];
+            pairB = cv[b];
+          }
+          why += std::string("opposite labels ") + labelName(cs.chartLabel[cv[a]]) +
+            " (chart " + std::to_string(cv[a]) + ") and " + labelName(cs.chartLabel[cv[b]]) +
+            " (chart " + std::to_string(cv[b]) + ") meet";
+        }
+      }
+    }
+    return why;
+  }
+
+  /// Vertices: distinct charts, runs of the fan, corners; one issue per pinched vertex, corner
+  /// of more than three charts, or pair of opposite charts that meet.
+  void vertexIssues()
+  {
+    cs.chartsOfVertex.assign(nv, {});
+    vertexCount.assign(nc, 0);
+    std::map<std::pair<int, int>, std::pair<std::size_t, int>> oppositePairs;
+    for (std::int64_t v = 0; v < nv; ++v)
+    {
+      if (mesh.fans[v].empty())
+      {
+        continue;
+      }
+      const int runs = fanRuns(v);
+      const auto& cv = cs.chartsOfVertex[v];
+      for (int c : cv)
+      {
+        ++vertexCount[c];
+      }
+      const int distinct = static_cast<int>(cv.size());
+      if (distinct >= 3)
+      {
+        cs.corners.push_back(v);
+      }
+      std::string why; // built only for an issue (this loop runs over every vertex)
+      int pairA = -1, pairB = -1; // the first pair of opposite charts that meet here
+      if (runs >= 2 && distinct < runs)
+      {
+        why = "a chart touches itself at a vertex (pinched chart: " + std::to_string(runs) +
+          " fan runs but " + std::to_string(distinct) + " charts)";
+      }
+      else if (distinct > 3)
+      {
+        why = "corner where " + std::to_string(distinct) +
+          " charts meet (a polycube corner needs exactly 3)";
+      }
+      else
+      {
+        why = oppositeReason(cv, oppositePairs, pairA, pairB);
+      }
+      if (!why.empty())
+      {
+        ChartIssue is;
+        is.kind = ChartIssue::Kind::Corner;
+        is.vertex = v;
+        is.chart = pairA >= 0 ? pairA : cv[0];
+        is.label = cs.chartLabel[is.chart];
+        if (pairB >= 0)
+        {
+          is.related.push_back(pairB);
+        }
+        is.reason = why;
+        cs.issues.push_back(is);
+      }
+    }
+    for (const auto& kv : oppositePairs)
+    {
+      if (kv.second.second > 1)
+      {
+        cs.issues[kv.second.first].reason +=
+          " (at " + std::to_string(kv.second.second) + " vertices)";
+      }
+    }
+  }
+
+  /// Chords: an edge inside a chart whose two ends both touch one neighbour chart lies on the
+  /// line where the two planes meet, so the part of the chart it cuts off collapses on P0.
+  void chordIssues()
+  {
+    std::vector<int> chords(nc, 0);
+    std::vector<std::int64_t> chordVertex(nc, -1);
+    for (std::int64_t t = 0; t < nt; ++t)
+    {
+      const int c = cs.chartOfTriangle[t];
+      for (int i = 0; i < 3; ++i)
+      {
+        const std::int64_t sn = mesh.adjacent[t][i];
+        if (sn < t || cs.chartOfTriangle[sn] != c)
+        {
+          continue;
+        }
+        const auto& ca = cs.chartsOfVertex[mesh.tris[t][i]];
+        const auto& cb = cs.chartsOfVertex[mesh.tris[t][(i + 1) % 3]];
+        for (int x : ca)
+        {
+          if (x != c && std::find(cb.begin(), cb.end(), x) != cb.end())
+          {
+            ++chords[c];
+            chordVertex[c] = mesh.tris[t][i];
+            break;
           }
         }
       }
     }
-    if (!why.empty())
+    for (int c = 0; c < nc; ++c)
     {
-      ChartIssue is;
-      is.kind = ChartIssue::Kind::Corner;
-      is.vertex = v;
-      is.chart = pairA >= 0 ? pairA : cv[0];
-      is.label = cs.chartLabel[is.chart];
-      if (pairB >= 0)
+      if (chords[c])
       {
-        is.related.push_back(pairB);
+        ChartIssue is;
+        is.kind = ChartIssue::Kind::Chord;
+        is.chart = c;
+        is.label = cs.chartLabel[c];
+        is.vertex = chordVertex[c];
+        is.reason = std::to_string(chords[c]) +
+          " inner edges join two points of one polycube edge (the part they cut off collapses)";
+        cs.issues.push_back(is);
       }
-      is.reason = why;
-      cs.issues.push_back(is);
     }
   }
 
-  for (const auto& kv : oppositePairs)
+  /// The boundary half-edges of every chart, sorted; the triangles and boundary edges per chart.
+  void collectBoundaries()
   {
-    if (kv.second.second > 1)
+    boundaryEdges.assign(nc, 0);
+    faces.assign(nc, 0);
+    for (std::int64_t t = 0; t < nt; ++t)
     {
-      cs.issues[kv.second.first].reason +=
-        " (at " + std::to_string(kv.second.second) + " vertices)";
-    }
-  }
-
-  // Chords: an edge inside a chart whose two ends both touch one neighbour chart lies on the
-  // line where the two planes meet, so the part of the chart it cuts off collapses on P0.
-  std::vector<int> chords(nc, 0);
-  std::vector<std::int64_t> chordVertex(nc, -1);
-  for (std::int64_t t = 0; t < nt; ++t)
-  {
-    const int c = cs.chartOfTriangle[t];
-    for (int i = 0; i < 3; ++i)
-    {
-      const std::int64_t sn = mesh.adjacent[t][i];
-      if (sn < t || cs.chartOfTriangle[sn] != c)
+      const int c = cs.chartOfTriangle[t];
+      ++faces[c];
+      for (int i = 0; i < 3; ++i)
       {
-        continue;
-      }
-      const auto& ca = cs.chartsOfVertex[mesh.tris[t][i]];
-      const auto& cb = cs.chartsOfVertex[mesh.tris[t][(i + 1) % 3]];
-      for (int x : ca)
-      {
-        if (x != c && std::find(cb.begin(), cb.end(), x) != cb.end())
+        if (cs.chartOfTriangle[mesh.adjacent[t][i]] != c)
         {
-          ++chords[c];
-          chordVertex[c] = mesh.tris[t][i];
-          break;
+          ++boundaryEdges[c];
+          next.push_back({ c, mesh.tris[t][i], mesh.tris[t][(i + 1) % 3],
+            cs.chartOfTriangle[mesh.adjacent[t][i]] });
         }
       }
     }
-  }
-  for (int c = 0; c < nc; ++c)
-  {
-    if (chords[c])
-    {
-      ChartIssue is;
-      is.kind = ChartIssue::Kind::Chord;
-      is.chart = c;
-      is.label = cs.chartLabel[c];
-      is.vertex = chordVertex[c];
-      is.reason = std::to_string(chords[c]) +
-        " inner edges join two points of one polycube edge (the part they cut off collapses)";
-      cs.issues.push_back(is);
-    }
+    std::sort(next.begin(), next.end(), boundaryEdgeBefore);
+    used.assign(next.size(), 0);
   }
 
-  // Charts: genus from the Euler characteristic, boundary loops and their corners.
-  std::vector<std::int64_t> boundaryEdges(nc, 0), faces(nc, 0);
-  struct Next
+  /// The first unwalked boundary half-edge of chart c that starts at a, or -1.
+  std::int64_t findNext(int c, std::int64_t a) const
   {
-    int c;
-    std::int64_t a, b;
-    int n; ///< the chart across the edge
-  };
-  std::vector<Next> next;
-  for (std::int64_t t = 0; t < nt; ++t)
-  {
-    const int c = cs.chartOfTriangle[t];
-    ++faces[c];
-    for (int i = 0; i < 3; ++i)
-    {
-      if (cs.chartOfTriangle[mesh.adjacent[t][i]] != c)
-      {
-        ++boundaryEdges[c];
-        next.push_back({ c, mesh.tris[t][i], mesh.tris[t][(i + 1) % 3],
-          cs.chartOfTriangle[mesh.adjacent[t][i]] });
-      }
-    }
-  }
-  std::sort(next.begin(), next.end(),
-    [](const Next& x, const Next& y) { return x.c != y.c ? x.c < y.c : x.a < y.a; });
-  std::vector<char> used(next.size(), 0);
-  auto findNext = [&](int c, std::int64_t a) -> std::int64_t {
-    auto it = std::lower_bound(next.begin(), next.end(), Next{ c, a, 0 },
-      [](const Next& x, const Next& y) { return x.c != y.c ? x.c < y.c : x.a < y.a; });
+    auto it = std::lower_bound(next.begin(), next.end(), BoundaryEdge{ c, a, 0 }, boundaryEdgeBefore);
     while (it != next.end() && it->c == c && it->a == a)
     {
       if (!used[it - next.begin()])
@@ -373,40 +439,47 @@ ChartStructure analyzeCharts(const PolycubeMesh& mesh, const std::vector<int>& l
       ++it;
     }
     return -1;
-  };
+  }
 
-  // Plane groups, as the embedding makes them: charts of one axis that share a vertex lie on
-  // one plane. A polycube edge between charts of axes a and b runs along the third axis t;
-  // when the t-charts at its two end corners are of one group, the edge has zero length.
-  std::vector<int> group(nc);
-  std::iota(group.begin(), group.end(), 0);
-  auto findGroup = [&group](int c) {
+  int findGroup(int c)
+  {
     while (group[c] != c)
     {
       c = group[c] = group[group[c]];
     }
     return c;
-  };
-  for (std::int64_t v = 0; v < nv; ++v)
+  }
+
+  /// Plane groups, as the embedding makes them: charts of one axis that share a vertex lie on
+  /// one plane.
+  void planeGroups()
   {
-    const auto& cv = cs.chartsOfVertex[v];
-    for (std::size_t a = 0; a < cv.size(); ++a)
+    group.resize(nc);
+    std::iota(group.begin(), group.end(), 0);
+    for (std::int64_t v = 0; v < nv; ++v)
     {
-      for (std::size_t b = a + 1; b < cv.size(); ++b)
+      const auto& cv = cs.chartsOfVertex[v];
+      for (std::size_t a = 0; a < cv.size(); ++a)
       {
-        if (labelAxis(cs.chartLabel[cv[a]]) == labelAxis(cs.chartLabel[cv[b]]))
+        for (std::size_t b = a + 1; b < cv.size(); ++b)
         {
-          group[findGroup(cv[a])] = findGroup(cv[b]);
+          if (labelAxis(cs.chartLabel[cv[a]]) == labelAxis(cs.chartLabel[cv[b]]))
+          {
+            group[findGroup(cv[a])] = findGroup(cv[b]);
+          }
         }
       }
     }
+    cs.planeGroup.resize(nc);
+    for (int c = 0; c < nc; ++c)
+    {
+      cs.planeGroup[c] = findGroup(c);
+    }
   }
-  cs.planeGroup.resize(nc);
-  for (int c = 0; c < nc; ++c)
+
+  /// The plane group of the chart of that axis at v, or -1.
+  int groupAt(std::int64_t v, int axis)
   {
-    cs.planeGroup[c] = findGroup(c);
-  }
-  auto groupAt = [&](std::int64_t v, int axis) {
     for (int c : cs.chartsOfVertex[v])
     {
       if (labelAxis(cs.chartLabel[c]) == axis)
@@ -415,62 +488,57 @@ ChartStructure analyzeCharts(const PolycubeMesh& mesh, const std::vector<int>& l
       }
     }
     return -1;
-  };
-  std::set<std::pair<int, int>> zeroLengthEdges;
+  }
 
-  std::vector<int> loops(nc, 0);
-  std::vector<std::vector<int>> loopCorners(nc);
-  // Per chart, the plane groups of its neighbours in the order its (first) loop meets them.
-  std::vector<std::vector<int>> sidePlanes(nc);
-  std::vector<std::int64_t> loopEdges;
-  for (std::size_t k = 0; k < next.size(); ++k)
+  /// The issue of the polycube edge between charts c and b, from start.a to end.b, whose two
+  /// end corners lie on one plane of the third axis t (the edge would have zero length).
+  void zeroLengthEdgeIssue(int c, int b, int t, const BoundaryEdge& start, const BoundaryEdge& end,
+    std::size_t edgeLength)
   {
-    if (used[k])
+    ChartIssue is;
+    is.kind = ChartIssue::Kind::Edge;
+    is.chart = c;
+    is.label = cs.chartLabel[c];
+    is.vertex = start.a;
+    int endChart = -1, otherEnd = -1;
+    for (int x : cs.chartsOfVertex[start.a])
     {
-      continue;
+      endChart = labelAxis(cs.chartLabel[x]) == t ? x : endChart;
     }
-    const int c = next[k].c;
-    int corners = 0;
-    loopEdges.clear();
-    std::int64_t e = static_cast<std::int64_t>(k);
-    while (e >= 0)
+    for (int x : cs.chartsOfVertex[end.b])
     {
-      used[e] = 1;
-      loopEdges.push_back(e);
-      if (cs.chartsOfVertex[next[e].b].size() >= 3)
-      {
-        ++corners;
-      }
-      e = findNext(c, next[e].b);
+      otherEnd = labelAxis(cs.chartLabel[x]) == t ? x : otherEnd;
     }
-    ++loops[c];
-    loopCorners[c].push_back(corners);
+    is.otherVertex = end.b;
+    is.related = { b, endChart };
+    if (otherEnd != endChart)
+    {
+      is.related.push_back(otherEnd);
+    }
+    is.reason = "its edge with chart " + std::to_string(b) + " (" + labelName(cs.chartLabel[b]) +
+      ", " + std::to_string(edgeLength) + " mesh edges long) has both ends on the plane of chart " +
+      std::to_string(endChart) + " (the edge would have zero length)";
+    cs.issues.push_back(is);
+  }
 
-    // The loop's polycube edges, from corner to corner (each edge once: from its lower chart).
-    std::size_t first = loopEdges.size();
-    for (std::size_t i = 0; i < loopEdges.size(); ++i)
-    {
-      if (cs.chartsOfVertex[next[loopEdges[i]].a].size() >= 3)
-      {
-        first = i;
-        break;
-      }
-    }
-    if (corners < 2 || first == loopEdges.size())
-    {
-      continue;
-    }
+  /// The polycube edges of a loop of chart c (its half-edges loopEdges, a corner at the start
+  /// of loopEdges[first]), from corner to corner: the side planes of the first loop, and the
+  /// issue of each zero-length edge (each edge once: from its lower chart). A polycube edge
+  /// between charts of axes a and b runs along the third axis t; when the t-charts at its two
+  /// end corners are of one group, the edge has zero length.
+  void polycubeEdges(int c, const std::vector<std::int64_t>& loopEdges, std::size_t first)
+  {
     const std::size_t m = loopEdges.size();
     const bool firstLoop = loops[c] == 1;
     for (std::size_t i = 0; i < m;)
     {
-      const Next& start = next[loopEdges[(first + i) % m]];
+      const BoundaryEdge& start = next[loopEdges[(first + i) % m]];
       std::size_t j = i;
       while (cs.chartsOfVertex[next[loopEdges[(first + j) % m]].b].size() < 3)
       {
         ++j;
       }
-      const Next& end = next[loopEdges[(first + j) % m]];
+      const BoundaryEdge& end = next[loopEdges[(first + j) % m]];
       const std::size_t edgeLength = j - i + 1;
       i = j + 1;
       const int b = start.n;
@@ -487,37 +555,60 @@ ChartStructure analyzeCharts(const PolycubeMesh& mesh, const std::vector<int>& l
       if (g0 >= 0 && g0 == groupAt(end.b, 3 - la - lb) &&
         zeroLengthEdges.insert(std::make_pair(c, b)).second)
       {
-        ChartIssue is;
-        is.kind = ChartIssue::Kind::Edge;
-        is.chart = c;
-        is.label = cs.chartLabel[c];
-        is.vertex = start.a;
-        int endChart = -1, otherEnd = -1;
-        for (int x : cs.chartsOfVertex[start.a])
-        {
-          endChart = labelAxis(cs.chartLabel[x]) == 3 - la - lb ? x : endChart;
-        }
-        for (int x : cs.chartsOfVertex[end.b])
-        {
-          otherEnd = labelAxis(cs.chartLabel[x]) == 3 - la - lb ? x : otherEnd;
-        }
-        is.otherVertex = end.b;
-        is.related = { b, endChart };
-        if (otherEnd != endChart)
-        {
-          is.related.push_back(otherEnd);
-        }
-        is.reason = "its edge with chart " + std::to_string(b) + " (" +
-          labelName(cs.chartLabel[b]) + ", " + std::to_string(edgeLength) +
-          " mesh edges long) has both ends on the plane of chart " + std::to_string(endChart) +
-          " (the edge would have zero length)";
-        cs.issues.push_back(is);
+        zeroLengthEdgeIssue(c, b, 3 - la - lb, start, end, edgeLength);
       }
     }
   }
-  // Mirrored twins: two rectangular charts of one label between the same four planes, met in
-  // opposite cyclic orders. A rectangle between four given planes has one orientation, so one
-  // of the two comes out mirrored on P0 whatever the plane positions: the smaller is reported.
+
+  /// Walks every boundary loop of every chart: its corners, then its polycube edges.
+  void walkLoops()
+  {
+    loops.assign(nc, 0);
+    loopCorners.assign(nc, {});
+    sidePlanes.assign(nc, {});
+    std::vector<std::int64_t> loopEdges;
+    for (std::size_t k = 0; k < next.size(); ++k)
+    {
+      if (used[k])
+      {
+        continue;
+      }
+      const int c = next[k].c;
+      int corners = 0;
+      loopEdges.clear();
+      std::int64_t e = static_cast<std::int64_t>(k);
+      while (e >= 0)
+      {
+        used[e] = 1;
+        loopEdges.push_back(e);
+        if (cs.chartsOfVertex[next[e].b].size() >= 3)
+        {
+          ++corners;
+        }
+        e = findNext(c, next[e].b);
+      }
+      ++loops[c];
+      loopCorners[c].push_back(corners);
+      std::size_t first = loopEdges.size();
+      for (std::size_t i = 0; i < loopEdges.size(); ++i)
+      {
+        if (cs.chartsOfVertex[next[loopEdges[i]].a].size() >= 3)
+        {
+          first = i;
+          break;
+        }
+      }
+      if (corners >= 2 && first != loopEdges.size())
+      {
+        polycubeEdges(c, loopEdges, first);
+      }
+    }
+  }
+
+  /// Mirrored twins: two rectangular charts of one label between the same four planes, met in
+  /// opposite cyclic orders. A rectangle between four given planes has one orientation, so one
+  /// of the two comes out mirrored on P0 whatever the plane positions: the smaller is reported.
+  void mirroredTwinIssues()
   {
     std::map<std::pair<int, std::vector<int>>, std::vector<int>> rectangles;
     for (int c = 0; c < nc; ++c)
@@ -534,21 +625,6 @@ ChartStructure analyzeCharts(const PolycubeMesh& mesh, const std::vector<int>& l
         rectangles[std::make_pair(cs.chartLabel[c], key)].push_back(c);
       }
     }
-    auto sameCycle = [](const std::vector<int>& x, const std::vector<int>& y) {
-      for (std::size_t r = 0; r < x.size(); ++r)
-      {
-        bool same = true;
-        for (std::size_t k = 0; k < x.size() && same; ++k)
-        {
-          same = x[k] == y[(k + r) % y.size()];
-        }
-        if (same)
-        {
-          return true;
-        }
-      }
-      return false;
-    };
     for (const auto& kv : rectangles)
     {
       const auto& list = kv.second;
@@ -576,41 +652,80 @@ ChartStructure analyzeCharts(const PolycubeMesh& mesh, const std::vector<int>& l
       }
     }
   }
-  for (int c = 0; c < nc; ++c)
+
+  /// Whether y is a cyclic rotation of x (of the same size).
+  static bool sameCycle(const std::vector<int>& x, const std::vector<int>& y)
   {
-    const std::int64_t E = (3 * faces[c] + boundaryEdges[c]) / 2;
-    const std::int64_t chi = vertexCount[c] - E + faces[c];
-    const std::int64_t genus2 = 2 - chi - loops[c];
-    std::ostringstream why;
-    if (loops[c] == 0)
+    for (std::size_t r = 0; r < x.size(); ++r)
     {
-      why << "one label covers the whole surface";
-    }
-    else if (genus2 != 0)
-    {
-      why << "the chart wraps around a handle (genus " << genus2 / 2.0 << ")";
-    }
-    else
-    {
-      for (int k : loopCorners[c])
+      bool same = true;
+      for (std::size_t k = 0; k < x.size() && same; ++k)
       {
-        if (k < 4)
-        {
-          why << "a boundary loop of the chart has " << k
-              << " corners (a polycube face needs at least 4)";
-          break;
-        }
+        same = x[k] == y[(k + r) % y.size()];
+      }
+      if (same)
+      {
+        return true;
       }
     }
-    if (!why.str().empty())
+    return false;
+  }
+
+  /// Charts that cannot be a polycube face: the whole surface, a handle (genus from the Euler
+  /// characteristic), a boundary loop with fewer than 4 corners.
+  void topologyIssues()
+  {
+    for (int c = 0; c < nc; ++c)
     {
-      ChartIssue is;
-      is.chart = c;
-      is.label = cs.chartLabel[c];
-      is.reason = why.str();
-      cs.issues.push_back(is);
+      const std::int64_t E = (3 * faces[c] + boundaryEdges[c]) / 2;
+      const std::int64_t chi = vertexCount[c] - E + faces[c];
+      const std::int64_t genus2 = 2 - chi - loops[c];
+      std::ostringstream why;
+      if (loops[c] == 0)
+      {
+        why << "one label covers the whole surface";
+      }
+      else if (genus2 != 0)
+      {
+        why << "the chart wraps around a handle (genus " << genus2 / 2.0 << ")";
+      }
+      else
+      {
+        for (int k : loopCorners[c])
+        {
+          if (k < 4)
+          {
+            why << "a boundary loop of the chart has " << k
+                << " corners (a polycube face needs at least 4)";
+            break;
+          }
+        }
+      }
+      if (!why.str().empty())
+      {
+        ChartIssue is;
+        is.chart = c;
+        is.label = cs.chartLabel[c];
+        is.reason = why.str();
+        cs.issues.push_back(is);
+      }
     }
   }
+};
+}
+
+ChartStructure analyzeCharts(const PolycubeMesh& mesh, const std::vector<int>& labels)
+{
+  ChartStructure cs;
+  ChartAnalysis a(mesh, labels, cs);
+  a.floodCharts();
+  a.vertexIssues();
+  a.chordIssues();
+  a.collectBoundaries();
+  a.planeGroups();
+  a.walkLoops();
+  a.mirroredTwinIssues();
+  a.topologyIssues();
   return cs;
 }
 
