@@ -138,13 +138,70 @@ std::vector<ChartIssue> singleTriangleCornerIssues(const PolycubeMesh& mesh,
   return issues;
 }
 
-int searchLabeling(const PolycubeMesh& mesh, const std::vector<double>& deformed, double ell,
-  std::vector<int>& labels, int maximumMoves, const ProgressFunction& progress, bool facingSides,
-  const std::vector<std::pair<std::int64_t, int>>& reflexCorners)
+namespace
 {
-  // The labeling's issues, with the facing sides (in `deformed`) and the single triangles at
-  // the given reflex corners where asked for.
-  auto analyze = [&](const std::vector<int>& l) {
+/// A candidate move: the triangles `tris` take `label` (or perLabel[k], where given).
+struct Move
+{
+  std::vector<std::int64_t> tris;
+  int label;
+  std::vector<int> perLabel;
+};
+
+int labelOf(const Move& mv, std::size_t k)
+{
+  return mv.perLabel.empty() ? mv.label : mv.perLabel[k];
+}
+
+std::vector<std::array<double, 3>> triangleNormals(
+  const PolycubeMesh& mesh, const std::vector<double>& x)
+{
+  const std::int64_t nt = static_cast<std::int64_t>(mesh.tris.size());
+  std::vector<std::array<double, 3>> normals(nt);
+  for (std::int64_t t = 0; t < nt; ++t)
+  {
+    triangleNormal(x, mesh.tris[t], normals[t].data());
+  }
+  return normals;
+}
+
+/// The state of searchLabeling: the labels, their chart structure and the moves around an
+/// issue.
+struct LabelSearch
+{
+  const PolycubeMesh& mesh;
+  const std::vector<double>& deformed;
+  std::vector<int>& labels;
+  const bool facingSides;
+  const std::vector<std::pair<std::int64_t, int>>& reflexCorners;
+  const std::int64_t nt;
+  const std::vector<std::array<double, 3>> normals; ///< of `deformed`
+  const SearchState st;
+  std::vector<int> scratch; ///< equal to labels between moves
+  std::vector<char> mark;   ///< all 0 between calls of trianglesWithinRings
+  ChartStructure cs;        ///< of labels
+  std::vector<std::vector<std::int64_t>> chartTris; ///< the triangles of each chart of cs
+
+  LabelSearch(const PolycubeMesh& m, const std::vector<double>& d, double ell,
+    std::vector<int>& l, bool facing, const std::vector<std::pair<std::int64_t, int>>& reflex)
+    : mesh(m)
+    , deformed(d)
+    , labels(l)
+    , facingSides(facing)
+    , reflexCorners(reflex)
+    , nt(static_cast<std::int64_t>(m.tris.size()))
+    , normals(triangleNormals(m, d))
+    , st{ m, normals, ell }
+    , scratch(l)
+    , mark(nt, 0)
+  {
+    this->update();
+  }
+
+  /// The labeling's issues, with the facing sides (in `deformed`) and the single triangles at
+  /// the given reflex corners where asked for.
+  ChartStructure analyze(const std::vector<int>& l) const
+  {
     ChartStructure c = analyzeCharts(mesh, l);
     if (facingSides)
     {
@@ -157,37 +214,21 @@ int searchLabeling(const PolycubeMesh& mesh, const std::vector<double>& deformed
       c.issues.insert(c.issues.end(), more.begin(), more.end());
     }
     return c;
-  };
-  const std::int64_t nt = static_cast<std::int64_t>(mesh.tris.size());
-  std::vector<std::array<double, 3>> normals(nt);
-  for (std::int64_t t = 0; t < nt; ++t)
-  {
-    triangleNormal(deformed, mesh.tris[t], normals[t].data());
   }
-  SearchState st{ mesh, normals, ell };
-  std::vector<int> scratch = labels;
-  std::vector<char> mark(nt, 0);
 
-  ChartStructure cs = analyze(labels);
-  std::size_t issues = cs.issues.size();
-  int moves = 0;
-  // A candidate move: the triangles `tris` take `label` (or perLabel[k], where given).
-  struct Move
+  /// cs and chartTris of the current labels.
+  void update()
   {
-    std::vector<std::int64_t> tris;
-    int label;
-    std::vector<int> perLabel;
-  };
-  std::vector<std::vector<std::int64_t>> chartTris;
-  auto indexCharts = [&]() {
+    cs = analyze(labels);
     chartTris.assign(cs.numberOfCharts(), {});
     for (std::int64_t t = 0; t < nt; ++t)
     {
       chartTris[cs.chartOfTriangle[t]].push_back(t);
     }
-  };
-  indexCharts();
-  auto neighbours = [&](int c) {
+  }
+
+  std::set<int> neighbours(int c) const
+  {
     std::set<int> out;
     for (std::int64_t t : chartTris[c])
     {
@@ -201,255 +242,281 @@ int searchLabeling(const PolycubeMesh& mesh, const std::vector<double>& deformed
       }
     }
     return out;
-  };
-  auto candidates = [&](const ChartIssue& is) {
-    std::vector<Move> out;
-    if (is.vertex >= 0)
+  }
+
+  /// The seeds and the triangles within k rings of them.
+  std::vector<std::int64_t> ringOf(const std::vector<std::int64_t>& seeds, int k)
+  {
+    std::vector<std::int64_t> ring = seeds;
+    const auto more = trianglesWithinRings(
+      mesh, seeds, k, [](std::int64_t) { return true; }, mark);
+    ring.insert(ring.end(), more.begin(), more.end());
+    return ring;
+  }
+
+  /// The triangles of chart `into` within k rings of the triangles of chart `from`.
+  std::vector<std::int64_t> grownInto(int from, int k, int into)
+  {
+    return trianglesWithinRings(
+      mesh, chartTris[from], k, [&](std::int64_t t) { return cs.chartOfTriangle[t] == into; },
+      mark);
+  }
+
+  /// At a vertex: its k-ring (or the part of it in one chart) takes the label of one of the
+  /// charts around it (any label for the 1-ring).
+  void vertexMoves(const ChartIssue& is, std::vector<Move>& out)
+  {
+    const auto& fan = mesh.fans[is.vertex];
+    const std::vector<std::int64_t> seeds(fan.begin(), fan.end());
+    const auto& around = cs.chartsOfVertex[is.vertex];
+    for (int k = 0; k <= 3; ++k)
     {
-      // At a vertex: its k-ring (or the part of it in one chart) takes the label of one of the
-      // charts around it (any label for the 1-ring).
-      const auto& fan = mesh.fans[is.vertex];
-      const std::vector<std::int64_t> seeds(fan.begin(), fan.end());
-      const auto& around = cs.chartsOfVertex[is.vertex];
-      for (int k = 0; k <= 3; ++k)
-      {
-        std::vector<std::int64_t> ring = seeds;
-        const auto more = trianglesWithinRings(
-          mesh, seeds, k, [](std::int64_t) { return true; }, mark);
-        ring.insert(ring.end(), more.begin(), more.end());
-        for (int l = 0; l < 6; ++l)
-        {
-          const bool near = std::any_of(around.begin(), around.end(),
-            [&](int x) { return cs.chartLabel[x] == l; });
-          if (near || k == 0)
-          {
-            out.push_back({ ring, l, {} });
-          }
-        }
-        for (int x : around)
-        {
-          std::vector<std::int64_t> part;
-          for (std::int64_t t : ring)
-          {
-            if (cs.chartOfTriangle[t] == x)
-            {
-              part.push_back(t);
-            }
-          }
-          for (int y : around)
-          {
-            if (y != x && cs.chartLabel[y] != cs.chartLabel[x])
-            {
-              out.push_back({ part, cs.chartLabel[y], {} });
-            }
-          }
-        }
-      }
-    }
-    if (is.kind != ChartIssue::Kind::Corner && is.chart >= 0)
-    {
-      const int c = is.chart;
+      const std::vector<std::int64_t> ring = ringOf(seeds, k);
       for (int l = 0; l < 6; ++l)
       {
-        if (l != cs.chartLabel[c])
+        const bool near = std::any_of(
+          around.begin(), around.end(), [&](int x) { return cs.chartLabel[x] == l; });
+        if (near || k == 0)
         {
-          out.push_back({ chartTris[c], l, {} });
+          out.push_back({ ring, l, {} });
         }
       }
-      for (int n : neighbours(c))
+      for (int x : around)
       {
-        if (chartTris[n].size() <= 4 * chartTris[c].size() + 50)
+        std::vector<std::int64_t> part;
+        for (std::int64_t t : ring)
         {
-          out.push_back({ chartTris[n], cs.chartLabel[c], {} });
-        }
-        // Grow c into n, and n into c, by a few rings.
-        for (int k : { 1, 2, 4 })
-        {
-          out.push_back({ trianglesWithinRings(
-                            mesh, chartTris[c], k,
-                            [&](std::int64_t t) { return cs.chartOfTriangle[t] == n; }, mark),
-            cs.chartLabel[c], {} });
-          out.push_back({ trianglesWithinRings(
-                            mesh, chartTris[n], k,
-                            [&](std::int64_t t) { return cs.chartOfTriangle[t] == c; }, mark),
-            cs.chartLabel[n], {} });
-        }
-      }
-    }
-    if (is.kind == ChartIssue::Kind::Corner && is.chart >= 0 && is.related.size() == 1)
-    {
-      // Opposite labels side by side: the band along their boundary, on either side, takes a
-      // label of another axis.
-      const int pair[2] = { is.chart, is.related[0] };
-      for (int side = 0; side < 2; ++side)
-      {
-        const int x = pair[side], y = pair[1 - side];
-        for (int k : { 1, 2, 3 })
-        {
-          const auto band = trianglesWithinRings(
-            mesh, chartTris[y], k, [&](std::int64_t t) { return cs.chartOfTriangle[t] == x; },
-            mark);
-          for (int l = 0; l < 6; ++l)
+          if (cs.chartOfTriangle[t] == x)
           {
-            if (labelAxis(l) != labelAxis(cs.chartLabel[x]))
-            {
-              out.push_back({ band, l, {} });
-            }
+            part.push_back(t);
+          }
+        }
+        for (int y : around)
+        {
+          if (y != x && cs.chartLabel[y] != cs.chartLabel[x])
+          {
+            out.push_back({ part, cs.chartLabel[y], {} });
           }
         }
       }
     }
-    if (is.chart >= 0 && is.related.size() >= 2)
+  }
+
+  /// A chart's issue: the chart takes another label, a neighbour takes its label, or it grows
+  /// into a neighbour (or the neighbour into it) by a few rings.
+  void chartMoves(const ChartIssue& is, std::vector<Move>& out)
+  {
+    const int c = is.chart;
+    for (int l = 0; l < 6; ++l)
     {
-      // An edge between is.chart and related[0] that related[1..] bound at both ends: one of
-      // the two charts, or the triangles along their edge, go to an end chart.
+      if (l != cs.chartLabel[c])
+      {
+        out.push_back({ chartTris[c], l, {} });
+      }
+    }
+    for (int n : neighbours(c))
+    {
+      if (chartTris[n].size() <= 4 * chartTris[c].size() + 50)
+      {
+        out.push_back({ chartTris[n], cs.chartLabel[c], {} });
+      }
+      for (int k : { 1, 2, 4 })
+      {
+        out.push_back({ grownInto(c, k, n), cs.chartLabel[c], {} });
+        out.push_back({ grownInto(n, k, c), cs.chartLabel[n], {} });
+      }
+    }
+  }
+
+  /// Opposite labels side by side: the band along their boundary, on either side, takes a
+  /// label of another axis.
+  void oppositeBandMoves(const ChartIssue& is, std::vector<Move>& out)
+  {
+    const int pair[2] = { is.chart, is.related[0] };
+    for (int side = 0; side < 2; ++side)
+    {
+      const int x = pair[side], y = pair[1 - side];
+      for (int k : { 1, 2, 3 })
+      {
+        const auto band = grownInto(y, k, x);
+        for (int l = 0; l < 6; ++l)
+        {
+          if (labelAxis(l) != labelAxis(cs.chartLabel[x]))
+          {
+            out.push_back({ band, l, {} });
+          }
+        }
+      }
+    }
+  }
+
+  /// An edge between is.chart and related[0] that related[1..] bound at both ends: one of the
+  /// two charts, or the triangles along their edge, go to an end chart.
+  void edgeMoves(const ChartIssue& is, std::vector<Move>& out)
+  {
+    for (std::size_t e = 1; e < is.related.size(); ++e)
+    {
+      const int y = is.related[e];
+      for (int x : { is.chart, is.related[0] })
+      {
+        out.push_back({ chartTris[x], cs.chartLabel[y], {} });
+        for (int k : { 1, 2, 4 })
+        {
+          out.push_back({ grownInto(y, k, x), cs.chartLabel[y], {} });
+        }
+      }
+    }
+  }
+
+  /// Around both ends of the edge: the triangles of one or both of its charts within k rings
+  /// of either end take an end chart's label.
+  void edgeEndMoves(const ChartIssue& is, std::vector<Move>& out)
+  {
+    std::vector<std::int64_t> seeds(mesh.fans[is.vertex].begin(), mesh.fans[is.vertex].end());
+    seeds.insert(seeds.end(), mesh.fans[is.otherVertex].begin(), mesh.fans[is.otherVertex].end());
+    for (int k = 0; k <= 3; ++k)
+    {
+      std::vector<std::int64_t> ring = ringOf(seeds, k);
+      std::sort(ring.begin(), ring.end());
+      ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
       for (std::size_t e = 1; e < is.related.size(); ++e)
       {
         const int y = is.related[e];
-        for (int x : { is.chart, is.related[0] })
+        std::vector<std::int64_t> inC, inB, inBoth;
+        for (std::int64_t t : ring)
         {
-          out.push_back({ chartTris[x], cs.chartLabel[y], {} });
-          for (int k : { 1, 2, 4 })
+          const int x = cs.chartOfTriangle[t];
+          if (x == is.chart || x == is.related[0])
           {
-            out.push_back({ trianglesWithinRings(
-                              mesh, chartTris[y], k,
-                              [&](std::int64_t t) { return cs.chartOfTriangle[t] == x; }, mark),
-              cs.chartLabel[y], {} });
+            inBoth.push_back(t);
+            (x == is.chart ? inC : inB).push_back(t);
           }
         }
+        out.push_back({ inC, cs.chartLabel[y], {} });
+        out.push_back({ inB, cs.chartLabel[y], {} });
+        out.push_back({ inBoth, cs.chartLabel[y], {} });
       }
+    }
+  }
+
+  /// The far end's 0-2 rings take the label of a chart around it.
+  void farEndMoves(const ChartIssue& is, std::vector<Move>& out)
+  {
+    const auto& fan = mesh.fans[is.otherVertex];
+    const std::vector<std::int64_t> seeds(fan.begin(), fan.end());
+    for (int k = 0; k <= 2; ++k)
+    {
+      const std::vector<std::int64_t> ring = ringOf(seeds, k);
+      for (int x : cs.chartsOfVertex[is.otherVertex])
+      {
+        out.push_back({ ring, cs.chartLabel[x], {} });
+      }
+    }
+  }
+
+  /// A step: the triangles of the facing plane's charts between the two edges' levels (in the
+  /// target), tilted toward the chart's direction, take its label, so that the two edges can
+  /// lie on two planes.
+  void stepMoves(const ChartIssue& is, std::vector<Move>& out)
+  {
+    const int lc = cs.chartLabel[is.chart], ac = labelAxis(lc);
+    const int e = labelAxis(cs.chartLabel[is.related[0]]);
+    const int g = cs.planeGroup[is.related[0]];
+    const double z0 = deformed[3 * is.vertex + e], z1 = deformed[3 * is.otherVertex + e];
+    const double lo = std::min(z0, z1), hi = std::max(z0, z1), span = hi - lo;
+    for (double margin : { 0.0, 0.1, 0.25 })
+    {
+      for (double tilt : { 0.0, 0.3 })
+      {
+        Move mv{ {}, lc, {} };
+        for (std::int64_t t = 0; t < nt; ++t)
+        {
+          const int n = cs.chartOfTriangle[t];
+          if (cs.planeGroup[n] != g || labelAxis(cs.chartLabel[n]) != e)
+          {
+            continue;
+          }
+          double z = 0;
+          for (int i = 0; i < 3; ++i)
+          {
+            z += deformed[3 * mesh.tris[t][i] + e] / 3.0;
+          }
+          if (z > lo + margin * span && z < hi - margin * span &&
+            labelSign(lc) * normals[t][ac] > tilt)
+          {
+            mv.tris.push_back(t);
+          }
+        }
+        if (!mv.tris.empty())
+        {
+          out.push_back(mv);
+        }
+      }
+    }
+  }
+
+  /// The chord repair of the labeling step, as one move.
+  void chordMove(std::vector<Move>& out)
+  {
+    std::vector<int> repaired = labels;
+    if (repairChords(mesh, cs, repaired, true))
+    {
+      Move mv{ {}, -1, {} };
+      for (std::int64_t t = 0; t < nt; ++t)
+      {
+        if (repaired[t] != labels[t])
+        {
+          mv.tris.push_back(t);
+          mv.perLabel.push_back(repaired[t]);
+        }
+      }
+      out.push_back(mv);
+    }
+  }
+
+  std::vector<Move> candidates(const ChartIssue& is)
+  {
+    std::vector<Move> out;
+    if (is.vertex >= 0)
+    {
+      vertexMoves(is, out);
+    }
+    if (is.kind != ChartIssue::Kind::Corner && is.chart >= 0)
+    {
+      chartMoves(is, out);
+    }
+    if (is.kind == ChartIssue::Kind::Corner && is.chart >= 0 && is.related.size() == 1)
+    {
+      oppositeBandMoves(is, out);
+    }
+    if (is.chart >= 0 && is.related.size() >= 2)
+    {
+      edgeMoves(is, out);
     }
     if (is.otherVertex >= 0 && is.vertex >= 0 && is.related.size() >= 2)
     {
-      // Around both ends of the edge: the triangles of one or both of its charts within k
-      // rings of either end take an end chart's label.
-      std::vector<std::int64_t> seeds(mesh.fans[is.vertex].begin(), mesh.fans[is.vertex].end());
-      seeds.insert(seeds.end(), mesh.fans[is.otherVertex].begin(), mesh.fans[is.otherVertex].end());
-      for (int k = 0; k <= 3; ++k)
-      {
-        std::vector<std::int64_t> ring = seeds;
-        const auto more = trianglesWithinRings(
-          mesh, seeds, k, [](std::int64_t) { return true; }, mark);
-        ring.insert(ring.end(), more.begin(), more.end());
-        std::sort(ring.begin(), ring.end());
-        ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
-        for (std::size_t e = 1; e < is.related.size(); ++e)
-        {
-          const int y = is.related[e];
-          std::vector<std::int64_t> inC, inB, inBoth;
-          for (std::int64_t t : ring)
-          {
-            const int x = cs.chartOfTriangle[t];
-            if (x == is.chart || x == is.related[0])
-            {
-              inBoth.push_back(t);
-              (x == is.chart ? inC : inB).push_back(t);
-            }
-          }
-          out.push_back({ inC, cs.chartLabel[y], {} });
-          out.push_back({ inB, cs.chartLabel[y], {} });
-          out.push_back({ inBoth, cs.chartLabel[y], {} });
-        }
-      }
+      edgeEndMoves(is, out);
     }
     if (is.otherVertex >= 0)
     {
-      // The far end's 0-2 rings take the label of a chart around it.
-      const auto& fan = mesh.fans[is.otherVertex];
-      const std::vector<std::int64_t> seeds(fan.begin(), fan.end());
-      for (int k = 0; k <= 2; ++k)
-      {
-        std::vector<std::int64_t> ring = seeds;
-        const auto more = trianglesWithinRings(
-          mesh, seeds, k, [](std::int64_t) { return true; }, mark);
-        ring.insert(ring.end(), more.begin(), more.end());
-        for (int x : cs.chartsOfVertex[is.otherVertex])
-        {
-          out.push_back({ ring, cs.chartLabel[x], {} });
-        }
-      }
+      farEndMoves(is, out);
     }
     if (is.kind == ChartIssue::Kind::Facing && is.vertex >= 0 && is.otherVertex >= 0 &&
       is.related.size() == 2)
     {
-      // A step: the triangles of the facing plane's charts between the two edges' levels (in
-      // the target), tilted toward the chart's direction, take its label, so that the two
-      // edges can lie on two planes.
-      const int lc = cs.chartLabel[is.chart], ac = labelAxis(lc);
-      const int e = labelAxis(cs.chartLabel[is.related[0]]);
-      const int g = cs.planeGroup[is.related[0]];
-      const double z0 = deformed[3 * is.vertex + e], z1 = deformed[3 * is.otherVertex + e];
-      const double lo = std::min(z0, z1), hi = std::max(z0, z1), span = hi - lo;
-      for (double margin : { 0.0, 0.1, 0.25 })
-      {
-        for (double tilt : { 0.0, 0.3 })
-        {
-          Move mv{ {}, lc, {} };
-          for (std::int64_t t = 0; t < nt; ++t)
-          {
-            const int n = cs.chartOfTriangle[t];
-            if (cs.planeGroup[n] != g || labelAxis(cs.chartLabel[n]) != e)
-            {
-              continue;
-            }
-            double z = 0;
-            for (int i = 0; i < 3; ++i)
-            {
-              z += deformed[3 * mesh.tris[t][i] + e] / 3.0;
-            }
-            if (z > lo + margin * span && z < hi - margin * span &&
-              labelSign(lc) * normals[t][ac] > tilt)
-            {
-              mv.tris.push_back(t);
-            }
-          }
-          if (!mv.tris.empty())
-          {
-            out.push_back(mv);
-          }
-        }
-      }
+      stepMoves(is, out);
     }
     if (is.kind == ChartIssue::Kind::Chord)
     {
-      // The chord repair of the labeling step, as one move.
-      std::vector<int> repaired = labels;
-      if (repairChords(mesh, cs, repaired, true))
-      {
-        Move mv{ {}, -1, {} };
-        for (std::int64_t t = 0; t < nt; ++t)
-        {
-          if (repaired[t] != labels[t])
-          {
-            mv.tris.push_back(t);
-            mv.perLabel.push_back(repaired[t]);
-          }
-        }
-        out.push_back(mv);
-      }
+      chordMove(out);
     }
     return out;
-  };
-  auto labelOf = [](const Move& mv, std::size_t k) {
-    return mv.perLabel.empty() ? mv.label : mv.perLabel[k];
-  };
+  }
 
-  // First improvement over the issues, best improvement among one issue's moves: fewest issues,
-  // then the lowest energy change.
-  // Work budget: each candidate is scored by a full analysis of the labeling (linear in the
-  // triangles), so the number of analyses shrinks as the surface grows (about 1500 at 20k
-  // triangles, a few seconds).
-  const double budget = 3e7;
-  double spent = 0;
-  std::size_t which = 0;
-  while (issues > 0 && moves < maximumMoves && which < cs.issues.size() && spent < budget)
+  /// Drops from each move the triangles that keep their label, and returns the (energy
+  /// change, index) of each move left, sorted (local, cheap).
+  std::vector<std::pair<double, int>> byEnergy(std::vector<Move>& cands)
   {
-    if (progress)
-    {
-      progress(0.6 + 0.05 * moves / maximumMoves, "labeling search");
-    }
-    std::vector<Move> cands = candidates(cs.issues[which]);
-    // The energy change of each move (local, cheap).
     std::vector<std::pair<double, int>> order;
     for (std::size_t m = 0; m < cands.size(); ++m)
     {
@@ -479,9 +546,17 @@ int searchLabeling(const PolycubeMesh& mesh, const std::vector<double>& deformed
       }
       order.emplace_back(d, static_cast<int>(m));
     }
-    // All moves are scored (the first that helps is often a poor one: taking it leaves
-    // issues that no later move removes); the fewest issues win, then the lowest energy.
     std::sort(order.begin(), order.end());
+    return order;
+  }
+
+  /// The move (index) that leaves the fewest issues, fewer than `issues`, the earlier (lower
+  /// energy) on ties; -1 if none lowers the count. Each move is scored (the first that helps
+  /// is often a poor one: taking it leaves issues that no later move removes); `spent` counts
+  /// the work.
+  int bestMove(const std::vector<Move>& cands, const std::vector<std::pair<double, int>>& order,
+    std::size_t issues, double& spent)
+  {
     int best = -1;
     std::size_t bestIssues = issues;
     for (const auto& dm : order)
@@ -499,29 +574,59 @@ int searchLabeling(const PolycubeMesh& mesh, const std::vector<double>& deformed
       }
       if (count < bestIssues)
       {
-        // Ties keep the earlier (cheaper) move.
         bestIssues = count;
         best = dm.second;
       }
     }
-    if (best < 0)
-    {
-      ++which;
-      continue;
-    }
-    const Move& mv = cands[best];
-    for (std::size_t k = 0; k < mv.tris.size(); ++k)
-    {
-      labels[mv.tris[k]] = labelOf(mv, k);
-      scratch[mv.tris[k]] = labels[mv.tris[k]];
-    }
-    ++moves;
-    cs = analyze(labels);
-    indexCharts();
-    issues = cs.issues.size();
-    which = 0;
+    return best;
   }
-  return moves;
+
+  /// First improvement over the issues, best improvement among one issue's moves. Work
+  /// budget: each candidate is scored by a full analysis of the labeling (linear in the
+  /// triangles), so the number of analyses shrinks as the surface grows.
+  int run(int maximumMoves, const ProgressFunction& progress)
+  {
+    const double budget = 3e7;
+    double spent = 0;
+    std::size_t which = 0;
+    std::size_t issues = cs.issues.size();
+    int moves = 0;
+    while (issues > 0 && moves < maximumMoves && which < cs.issues.size() && spent < budget)
+    {
+      if (progress)
+      {
+        progress(0.6 + 0.05 * moves / maximumMoves, "labeling search");
+      }
+      std::vector<Move> cands = candidates(cs.issues[which]);
+      const std::vector<std::pair<double, int>> order = byEnergy(cands);
+      const int best = bestMove(cands, order, issues, spent);
+      if (best < 0)
+      {
+        ++which;
+        continue;
+      }
+      const Move& mv = cands[best];
+      for (std::size_t k = 0; k < mv.tris.size(); ++k)
+      {
+        labels[mv.tris[k]] = labelOf(mv, k);
+        scratch[mv.tris[k]] = labels[mv.tris[k]];
+      }
+      ++moves;
+      update();
+      issues = cs.issues.size();
+      which = 0;
+    }
+    return moves;
+  }
+};
+}
+
+int searchLabeling(const PolycubeMesh& mesh, const std::vector<double>& deformed, double ell,
+  std::vector<int>& labels, int maximumMoves, const ProgressFunction& progress, bool facingSides,
+  const std::vector<std::pair<std::int64_t, int>>& reflexCorners)
+{
+  LabelSearch search(mesh, deformed, ell, labels, facingSides, reflexCorners);
+  return search.run(maximumMoves, progress);
 }
 
 std::size_t repairFacingSides(const PolycubeMesh& mesh, const std::vector<double>& deformed,
