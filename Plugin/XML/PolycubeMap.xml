@@ -4,12 +4,10 @@
   <ProxyGroup name="filters">
     <SourceProxy name="PolycubeMap" class="vtkPolycubeMap" label="Polycube Map">
       <Documentation short_help="Maps a closed triangle surface onto a polycube.">
-        Step 5: labels each triangle of a closed surface with an axis direction, groups them
-        into charts and places every vertex on a polycube whose charts lie on the lattice,
-        so that the map is a bijection. Output 0: the surface with PolycubeCoordinates,
-        ChartLabel, ChartId and field data PolycubeValid (1 only for a bijection), the chart
-        and corner counts and the distortion. Output 1: the polycube. Where no valid map
-        results, a warning names the invalid charts.
+        Step 5: labels each triangle of a closed surface with an axis direction and maps the
+        surface one to one onto a polycube on the lattice. Output 0: the surface with
+        PolycubeCoordinates, ChartLabel, ChartId and field data PolycubeValid and the
+        distortion. Output 1: the polycube. An invalid map gets a warning.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -69,21 +67,19 @@
           command="SetCubeFallback" number_of_elements="1" default_values="1"
           panel_visibility="advanced">
         <BooleanDomain name="bool"/>
-        <Documentation>For a genus-0 surface whose automatic labelings give no valid polycube:
-        map it onto a single cube (six charts, eight corners), from the surface flowed to a
-        sphere by conformalized mean-curvature flow. Always valid, but it follows the shape less
-        closely (protrusions get few quads). Not used with a given labeling or at genus 1 or
-        more.</Documentation>
+        <Documentation>On (default): a genus-0 surface whose automatic labelings give no valid
+        polycube is mapped onto one cube, from the surface flowed to a sphere. Always valid but
+        follows the shape less closely. Turn off to get the invalid map instead. Not used with
+        input labels.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="NumberOfDistortionIterations"
           label="Number Of Distortion Iterations" command="SetNumberOfDistortionIterations"
           number_of_elements="1" default_values="30" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="200"/>
-        <Documentation>Newton steps lowering the distortion of a valid map without changing the
-        polycube: chart-interior vertices move in their planes, vertices on polycube edges
-        along the edges, corners stay, no triangle flips (a mostly conformal energy from the
-        input surface). Kept only if no mean or worst angle or area distortion rises. 0 =
-        off.</Documentation>
+        <Documentation>Newton steps (default 30, 0 = off) lowering the distortion of a valid map
+        without changing the polycube or flipping a triangle; kept only if no angle or area
+        distortion rises. Lower it (or 0) to save time or to see the map before the
+        reduction.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="SqueezedAreaWeight" label="Squeezed Area Weight"
           command="SetSqueezedAreaWeight" number_of_elements="1" default_values="0.5"

@@ -1,6 +1,7 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
 // SPDX-License-Identifier: BSD-3-Clause
-// Step 2b of Polycube.h: a local search that removes the labeling issues the repairs leave.
+// Part of the labeling phase of Polycube.h: a local search that removes the labeling issues the
+// repairs leave, and the relabeling of a labeling whose embedding flips triangles.
 #include "polycube/PolycubeLabelSearch.h"
 
 #include "polycube/PolycubeLabeling.h"
@@ -663,419 +664,510 @@ std::size_t repairFacingSides(const PolycubeMesh& mesh, const std::vector<double
   return after;
 }
 
-PolycubeResult embedWithRelabeling(const PolycubeMesh& mesh, const std::vector<int>& labels,
-  const std::vector<double>& target, const PolycubeParams& params, int maximumEmbeddings,
-  const ProgressFunction& progress)
+namespace
 {
-  PolycubeResult res = computeEmbedding(mesh, labels, target, params, progress);
-  if (!res.charts.issues.empty())
-  {
-    // Every move below keeps a valid labeling valid; an invalid one is the search's matter.
-    return res;
-  }
-  const std::int64_t nt = static_cast<std::int64_t>(mesh.tris.size());
-  std::vector<char> mark(nt, 0);
+/// The state of embedWithRelabeling: the best embedding so far, the flipped triangles of its
+/// P0, and the budget of embeddings.
+struct Relabeler
+{
+  /// Embeddings without a lower flip count before the moves near each flip give up.
+  static constexpr int maximumStall = 4;
+  /// Only a few flips are a local matter of the labeling (a corner whose chart has one triangle
+  /// at a reflex angle, a boundary point squeezed between two corners); many are not.
+  static constexpr std::size_t maximumFlips = 60;
+
+  const PolycubeMesh& mesh;
+  const std::vector<double>& target;
+  const PolycubeParams& params;
+  const ProgressFunction& progress;
+  const std::int64_t nt;
+  const double ell;
+  std::vector<char> mark;
+  PolycubeResult res;
   int embeddings = 1;
-  // Sides of a chart facing each other on one plane (a band between two parts of one chart,
-  // e.g. fertility's) give the chart zero width on P0, whatever the plane positions: the
-  // labeling search removes them first, and the result is kept if it embeds better.
-  // Where the labeling has such sides, the moves below must not add any.
+  int maximumEmbeddings;
+  int sinceImprovement = 0;
+  /// Where the labeling has sides facing each other on one plane, the moves must not add any.
   std::size_t facingLimit = std::numeric_limits<std::size_t>::max();
-  if (!res.valid)
+  bool watchFacing = false;
+  std::vector<std::int64_t> flipped; ///< of res's P0, this round
+  /// Corners (vertex, label) where a chart turns through 270 degrees, remembered from round to
+  /// round.
+  std::vector<std::pair<std::int64_t, int>> reflex;
+
+  Relabeler(const PolycubeMesh& m, const std::vector<double>& t, const PolycubeParams& p,
+    const ProgressFunction& pr, PolycubeResult first, int maximum)
+    : mesh(m)
+    , target(t)
+    , params(p)
+    , progress(pr)
+    , nt(static_cast<std::int64_t>(m.tris.size()))
+    , ell(labelingBoundaryWeight(m, p))
+    , mark(nt, 0)
+    , res(std::move(first))
+    // Each embedding costs about linear time in the triangles: fewer on large surfaces.
+    , maximumEmbeddings(std::min(maximum,
+        std::max(4, static_cast<int>(2e5 / static_cast<double>(std::max<std::int64_t>(nt, 1))))))
   {
-    const std::size_t facing = facingSideIssues(mesh, res.charts, target).size();
-    if (facing > 0)
+  }
+
+  /// Sides of a chart facing each other on one plane (a band between two parts of one chart)
+  /// give the chart zero width on P0, whatever the plane positions: the labeling search
+  /// removes them first, and the result is kept if it embeds better.
+  void removeFacingSides(const std::vector<int>& labels)
+  {
+    if (!res.valid)
     {
-      facingLimit = facing;
-      std::vector<int> trial = labels;
-      repairFacingSides(mesh, target, labelingBoundaryWeight(mesh, params), trial);
-      if (trial != labels)
+      const std::size_t facing = facingSideIssues(mesh, res.charts, target).size();
+      if (facing > 0)
       {
-        PolycubeResult r = computeEmbedding(mesh, trial, target, params, progress);
-        ++embeddings;
-        if (r.ok() && (r.valid || r.flippedTriangles < res.flippedTriangles))
+        facingLimit = facing;
+        std::vector<int> trial = labels;
+        repairFacingSides(mesh, target, ell, trial);
+        if (trial != labels)
         {
-          res = std::move(r);
-          facingLimit = facingSideIssues(mesh, res.charts, target).size();
+          PolycubeResult r = computeEmbedding(mesh, trial, target, params, progress);
+          ++embeddings;
+          if (r.ok() && (r.valid || r.flippedTriangles < res.flippedTriangles))
+          {
+            res = std::move(r);
+            facingLimit = facingSideIssues(mesh, res.charts, target).size();
+          }
         }
       }
     }
+    watchFacing = facingLimit != std::numeric_limits<std::size_t>::max();
   }
-  const bool watchFacing = facingLimit != std::numeric_limits<std::size_t>::max();
-  const double ell = labelingBoundaryWeight(mesh, params);
-  auto acceptable = [&](const std::vector<int>& trial) {
+
+  /// Valid, and with no more facing sides than the limit where they are watched.
+  bool acceptable(const std::vector<int>& trial) const
+  {
     const ChartStructure tc = analyzeCharts(mesh, trial);
     return tc.issues.empty() &&
       (!watchFacing || facingSideIssues(mesh, tc, target).size() <= facingLimit);
-  };
-  // Each embedding costs about linear time in the triangles: fewer on large surfaces (30 on
-  // the bunny's 6.6k triangles, 6 on the moai's 35k).
-  maximumEmbeddings = std::min(maximumEmbeddings,
-    std::max(4, static_cast<int>(2e5 / static_cast<double>(std::max<std::int64_t>(nt, 1)))));
-  int sinceImprovement = 0;
-  const int maximumStall = 4; // embeddings without a lower flip count before giving up
-  // Only a few flips are a local matter of the labeling (a corner whose chart has one triangle
-  // at a reflex angle, a boundary point squeezed between two corners); many are not.
-  const std::size_t maximumFlips = 60;
-  while (res.ok() && !res.valid && embeddings < maximumEmbeddings)
+  }
+
+  /// Embeds a trial labeling; keeps it (and says so) if P0 is valid or has fewer flips.
+  bool tryLabels(const std::vector<int>& trial)
   {
-    std::vector<std::int64_t> flipped;
-    std::int64_t off = 0, flips = 0;
-    checkPolycube(mesh, res.labels, res.coordinates, off, flips, &flipped);
-    if (flipped.empty() || off > 0)
+    PolycubeResult r = computeEmbedding(mesh, trial, target, params, progress);
+    ++embeddings;
+    if (!r.ok())
     {
-      break;
+      return false;
     }
-    // Embed a trial labeling; keep it (and say so) if P0 is valid or has fewer flips.
-    auto tryLabels = [&](const std::vector<int>& trial) {
-      PolycubeResult r = computeEmbedding(mesh, trial, target, params, progress);
-      ++embeddings;
-      if (!r.ok())
-      {
-        return false;
-      }
-      std::vector<std::int64_t> fl;
-      std::int64_t o2 = 0, f2 = 0;
-      checkPolycube(mesh, r.labels, r.coordinates, o2, f2, &fl);
-      if (!r.valid && (o2 != 0 || fl.size() >= flipped.size()))
-      {
-        return false;
-      }
-      res = std::move(r);
-      sinceImprovement = 0;
-      return true;
-    };
-    const ChartStructure& cs = res.charts;
-    const std::vector<int>& current = res.labels;
-    bool improved = false;
-    // Charts that come out inside out (most of their triangles flip: a small chart whose
-    // planes are in the reverse order of its neighbours') are removed: each takes a
-    // neighbour's label, and the labeling search repairs what that breaks.
+    std::vector<std::int64_t> fl;
+    std::int64_t o2 = 0, f2 = 0;
+    checkPolycube(mesh, r.labels, r.coordinates, o2, f2, &fl);
+    if (!r.valid && (o2 != 0 || fl.size() >= flipped.size()))
     {
-      std::vector<int> perChart(cs.numberOfCharts(), 0), size(cs.numberOfCharts(), 0);
-      for (std::int64_t t : flipped)
+      return false;
+    }
+    res = std::move(r);
+    sinceImprovement = 0;
+    return true;
+  }
+
+  /// The charts that come out inside out (most of their triangles flip: a small chart whose
+  /// planes are in the reverse order of its neighbours'), smallest first; where one chart
+  /// holds most of the flips (a fold across a whole chart), its small neighbours too (one of
+  /// them may make the plane order contradictory: a thin step between two parallel charts).
+  std::vector<int> invertedCharts(const std::vector<int>& size) const
+  {
+    const ChartStructure& cs = res.charts;
+    std::vector<int> perChart(cs.numberOfCharts(), 0);
+    for (std::int64_t t : flipped)
+    {
+      ++perChart[cs.chartOfTriangle[t]];
+    }
+    std::vector<int> inverted;
+    for (int c = 0; c < cs.numberOfCharts(); ++c)
+    {
+      // Small charts only (a large inside-out chart is an embedding matter).
+      if (2 * perChart[c] > size[c] && size[c] * 100 < nt)
       {
-        ++perChart[cs.chartOfTriangle[t]];
+        inverted.push_back(c);
       }
+    }
+    const int worst = static_cast<int>(
+      std::max_element(perChart.begin(), perChart.end()) - perChart.begin());
+    if (4 * perChart[worst] > static_cast<int>(flipped.size()) && perChart[worst] >= 20)
+    {
+      std::set<int> near;
       for (std::int64_t t = 0; t < nt; ++t)
       {
-        ++size[cs.chartOfTriangle[t]];
+        if (cs.chartOfTriangle[t] != worst)
+        {
+          continue;
+        }
+        for (int i = 0; i < 3; ++i)
+        {
+          for (int c : cs.chartsOfVertex[mesh.tris[t][i]])
+          {
+            if (c != worst && size[c] * 50 < nt)
+            {
+              near.insert(c);
+            }
+          }
+        }
       }
-      std::vector<int> inverted;
-      for (int c = 0; c < cs.numberOfCharts(); ++c)
+      for (int c : near)
       {
-        // Small charts only (a large inside-out chart is an embedding matter).
-        if (2 * perChart[c] > size[c] && size[c] * 100 < nt)
+        if (std::find(inverted.begin(), inverted.end(), c) == inverted.end())
         {
           inverted.push_back(c);
         }
       }
-      // Where one chart holds most of the flips (a fold across a whole chart), a small chart
-      // next to it may be what makes the plane order contradictory (a thin step between two
-      // parallel charts): the small neighbours are candidates too.
-      const int worst = static_cast<int>(
-        std::max_element(perChart.begin(), perChart.end()) - perChart.begin());
-      if (4 * perChart[worst] > static_cast<int>(flipped.size()) && perChart[worst] >= 20)
-      {
-        std::set<int> near;
-        for (std::int64_t t = 0; t < nt; ++t)
-        {
-          if (cs.chartOfTriangle[t] != worst)
-          {
-            continue;
-          }
-          for (int i = 0; i < 3; ++i)
-          {
-            for (int c : cs.chartsOfVertex[mesh.tris[t][i]])
-            {
-              if (c != worst && size[c] * 50 < nt)
-              {
-                near.insert(c);
-              }
-            }
-          }
-        }
-        for (int c : near)
-        {
-          if (std::find(inverted.begin(), inverted.end(), c) == inverted.end())
-          {
-            inverted.push_back(c);
-          }
-        }
-      }
-      std::sort(inverted.begin(), inverted.end(), [&](int a, int b) { return size[a] < size[b]; });
-      for (int c : inverted)
-      {
-        std::set<int> neighbourLabels;
-        for (std::int64_t t = 0; t < nt; ++t)
-        {
-          if (cs.chartOfTriangle[t] != c)
-          {
-            continue;
-          }
-          for (int i = 0; i < 3; ++i)
-          {
-            const int n = cs.chartOfTriangle[mesh.adjacent[t][i]];
-            if (n != c)
-            {
-              neighbourLabels.insert(cs.chartLabel[n]);
-            }
-          }
-        }
-        for (int l : neighbourLabels)
-        {
-          if (improved || embeddings >= maximumEmbeddings)
-          {
-            break;
-          }
-          std::vector<int> trial = current;
-          for (std::int64_t t = 0; t < nt; ++t)
-          {
-            if (cs.chartOfTriangle[t] == c)
-            {
-              trial[t] = l;
-            }
-          }
-          if (!analyzeCharts(mesh, trial).issues.empty())
-          {
-            // A repair costs about as much as an embedding: it counts as one.
-            ++embeddings;
-            searchLabeling(mesh, target, ell, trial, 5, nullptr, watchFacing);
-          }
-          if (!acceptable(trial))
-          {
-            continue;
-          }
-          improved = tryLabels(trial);
-        }
-        if (improved)
-        {
-          break;
-        }
-      }
-      if (improved)
+    }
+    std::sort(inverted.begin(), inverted.end(), [&](int a, int b) { return size[a] < size[b]; });
+    return inverted;
+  }
+
+  /// Chart c takes a neighbour's label (each in turn), the labeling search repairing what that
+  /// breaks. Returns whether an embedding improved.
+  bool relabelChart(int c)
+  {
+    const ChartStructure& cs = res.charts;
+    std::set<int> neighbourLabels;
+    for (std::int64_t t = 0; t < nt; ++t)
+    {
+      if (cs.chartOfTriangle[t] != c)
       {
         continue;
       }
+      for (int i = 0; i < 3; ++i)
+      {
+        const int n = cs.chartOfTriangle[mesh.adjacent[t][i]];
+        if (n != c)
+        {
+          neighbourLabels.insert(cs.chartLabel[n]);
+        }
+      }
     }
-    if (flipped.size() > maximumFlips)
+    for (int l : neighbourLabels)
     {
-      break;
-    }
-    // First, one move of a kind at every flipped spot at once (one embedding for all): the
-    // neighbours' triangles within k rings take the flipped triangle's label (k = 1, 2), or the
-    // flipped triangle and its chart's triangles within k rings take the first other label
-    // around them (k = 0, 1), or, at a corner, the triangle across one of its two edges there
-    // takes its label. Moves that would make the labeling invalid are skipped.
-    // The surgical corner moves first; growing the neighbours into the chart rarely helps, so
-    // it comes last (measured on the kitten).
-    for (int kind : { 4, 5, 2, 3, 0, 1 })
-    {
-      if (improved || embeddings >= maximumEmbeddings)
+      if (embeddings >= maximumEmbeddings)
       {
         break;
       }
-      std::vector<int> trial = current;
-      std::vector<char> handled(nt, 0);
-      int applied = 0;
-      for (std::int64_t t0 : flipped)
+      std::vector<int> trial = res.labels;
+      for (std::int64_t t = 0; t < nt; ++t)
       {
-        if (handled[t0])
+        if (cs.chartOfTriangle[t] == c)
         {
-          continue;
-        }
-        const int c0 = cs.chartOfTriangle[t0];
-        std::vector<std::int64_t> set;
-        int label = cs.chartLabel[c0];
-        if (kind >= 4)
-        {
-          // At a corner of the flipped triangle: one of the triangles across its edges there,
-          // from another chart, takes its label (a chart with one triangle at a reflex corner
-          // cannot turn through 270 degrees; two can).
-          for (int i = 0; i < 3 && set.empty(); ++i)
-          {
-            if (cs.chartsOfVertex[mesh.tris[t0][i]].size() < 3)
-            {
-              continue;
-            }
-            // The edges of t0 at vertex i are edges i (v_i v_i+1) and i+2 (v_i+2 v_i).
-            const std::int64_t across = mesh.adjacent[t0][kind == 4 ? i : (i + 2) % 3];
-            if (cs.chartOfTriangle[across] != c0)
-            {
-              set.push_back(across);
-            }
-          }
-        }
-        else if (kind < 2)
-        {
-          set = trianglesWithinRings(
-            mesh, std::vector<std::int64_t>(1, t0), kind + 1,
-            [&](std::int64_t t) { return cs.chartOfTriangle[t] != c0; }, mark);
-        }
-        else
-        {
-          set.assign(1, t0);
-          const auto more = trianglesWithinRings(
-            mesh, set, kind - 2, [&](std::int64_t t) { return cs.chartOfTriangle[t] == c0; }, mark);
-          set.insert(set.end(), more.begin(), more.end());
-          label = -1;
-          for (int i = 0; i < 3 && label < 0; ++i)
-          {
-            for (int c : cs.chartsOfVertex[mesh.tris[t0][i]])
-            {
-              if (c != c0)
-              {
-                label = cs.chartLabel[c];
-                break;
-              }
-            }
-          }
-        }
-        if (set.empty() || label < 0)
-        {
-          continue;
-        }
-        std::vector<int> before(set.size());
-        for (std::size_t k = 0; k < set.size(); ++k)
-        {
-          before[k] = trial[set[k]];
-          trial[set[k]] = label;
-        }
-        if (!acceptable(trial))
-        {
-          for (std::size_t k = 0; k < set.size(); ++k)
-          {
-            trial[set[k]] = before[k];
-          }
-          continue;
-        }
-        ++applied;
-        // The flipped triangles near this spot are handled by the same move.
-        for (std::int64_t t : trianglesWithinRings(
-               mesh, std::vector<std::int64_t>(1, t0), 3, [](std::int64_t) { return true; }, mark))
-        {
-          handled[t] = 1;
+          trial[t] = l;
         }
       }
-      if (applied == 0)
+      if (!analyzeCharts(mesh, trial).issues.empty())
+      {
+        // A repair costs about as much as an embedding: it counts as one.
+        ++embeddings;
+        searchLabeling(mesh, target, ell, trial, 5, nullptr, watchFacing);
+      }
+      if (acceptable(trial) && tryLabels(trial))
+      {
+        return true;
+      }
+    }
+    return false;
+  }
+
+  /// The inside-out charts are removed: each takes a neighbour's label.
+  bool removeInvertedCharts()
+  {
+    std::vector<int> size(res.charts.numberOfCharts(), 0);
+    for (std::int64_t t = 0; t < nt; ++t)
+    {
+      ++size[res.charts.chartOfTriangle[t]];
+    }
+    for (int c : invertedCharts(size))
+    {
+      if (relabelChart(c))
+      {
+        return true;
+      }
+    }
+    return false;
+  }
+
+  /// The triangles that the move of `kind` at flipped triangle t0 relabels, and their label
+  /// (see movesAtAllFlips); an empty set or a negative label where it has none.
+  void flipSpotMove(int kind, std::int64_t t0, std::vector<std::int64_t>& set, int& label)
+  {
+    const ChartStructure& cs = res.charts;
+    const int c0 = cs.chartOfTriangle[t0];
+    label = cs.chartLabel[c0];
+    if (kind >= 4)
+    {
+      // At a corner of the flipped triangle: one of the triangles across its edges there, from
+      // another chart, takes its label (a chart with one triangle at a reflex corner cannot
+      // turn through 270 degrees; two can).
+      for (int i = 0; i < 3 && set.empty(); ++i)
+      {
+        if (cs.chartsOfVertex[mesh.tris[t0][i]].size() < 3)
+        {
+          continue;
+        }
+        // The edges of t0 at vertex i are edges i (v_i v_i+1) and i+2 (v_i+2 v_i).
+        const std::int64_t across = mesh.adjacent[t0][kind == 4 ? i : (i + 2) % 3];
+        if (cs.chartOfTriangle[across] != c0)
+        {
+          set.push_back(across);
+        }
+      }
+    }
+    else if (kind < 2)
+    {
+      set = trianglesWithinRings(
+        mesh, std::vector<std::int64_t>(1, t0), kind + 1,
+        [&](std::int64_t t) { return cs.chartOfTriangle[t] != c0; }, mark);
+    }
+    else
+    {
+      set.assign(1, t0);
+      const auto more = trianglesWithinRings(
+        mesh, set, kind - 2, [&](std::int64_t t) { return cs.chartOfTriangle[t] == c0; }, mark);
+      set.insert(set.end(), more.begin(), more.end());
+      label = -1;
+      for (int i = 0; i < 3 && label < 0; ++i)
+      {
+        for (int c : cs.chartsOfVertex[mesh.tris[t0][i]])
+        {
+          if (c != c0)
+          {
+            label = cs.chartLabel[c];
+            break;
+          }
+        }
+      }
+    }
+  }
+
+  /// The move of `kind` at every flipped spot at once, in one embedding; the moves that would
+  /// make the labeling unacceptable are skipped, and the flipped triangles within 3 rings of a
+  /// spot are handled by its move. Returns whether the embedding improved.
+  bool moveAtAllFlips(int kind)
+  {
+    std::vector<int> trial = res.labels;
+    std::vector<char> handled(nt, 0);
+    int applied = 0;
+    for (std::int64_t t0 : flipped)
+    {
+      if (handled[t0])
       {
         continue;
       }
-      improved = tryLabels(trial);
-    }
-    if (improved)
-    {
-      continue;
-    }
-    // Moves near each flipped triangle, smallest first: the triangles of its chart within k
-    // rings of it take the label of another chart that touches those rings, or the other
-    // charts' triangles within k + 1 rings take its chart's label. The moves that would make
-    // the labeling invalid are skipped; a second pass, only where the first finds nothing,
-    // takes just those, each repaired by a short search (5 moves, counted as an embedding),
-    // with a stall count of its own (fertility: its last two flips, on a +X sliver folded in
-    // the target, went only so).
-    for (int pass = 0; pass < 2 && !improved; ++pass)
-    {
-      int stall = pass == 0 ? sinceImprovement : 0;
-      for (std::size_t f = 0; f < flipped.size() && !improved && embeddings < maximumEmbeddings &&
-           stall < maximumStall; ++f)
+      std::vector<std::int64_t> set;
+      int label = -1;
+      flipSpotMove(kind, t0, set, label);
+      if (set.empty() || label < 0)
       {
-        const std::int64_t t0 = flipped[f];
-        const int c0 = cs.chartOfTriangle[t0];
-        for (int k = 0; k <= 2 && !improved && embeddings < maximumEmbeddings &&
-             stall < maximumStall; ++k)
+        continue;
+      }
+      std::vector<int> before(set.size());
+      for (std::size_t k = 0; k < set.size(); ++k)
+      {
+        before[k] = trial[set[k]];
+        trial[set[k]] = label;
+      }
+      if (!acceptable(trial))
+      {
+        for (std::size_t k = 0; k < set.size(); ++k)
         {
-          std::vector<std::int64_t> ring(1, t0);
-          const auto more = trianglesWithinRings(
-            mesh, ring, k, [&](std::int64_t t) { return cs.chartOfTriangle[t] == c0; }, mark);
-          ring.insert(ring.end(), more.begin(), more.end());
-          // The other way round: the other charts' triangles near it take the chart's label
-          // (a reflex corner whose chart has too few triangles to turn through 270 degrees).
-          const std::vector<std::int64_t> outside = trianglesWithinRings(
-            mesh, std::vector<std::int64_t>(1, t0), k + 1,
-            [&](std::int64_t t) { return cs.chartOfTriangle[t] != c0; }, mark);
-          std::vector<std::pair<std::vector<std::int64_t>, int>> trials;
-          std::set<int> others;
-          for (std::int64_t t : ring)
+          trial[set[k]] = before[k];
+        }
+        continue;
+      }
+      ++applied;
+      for (std::int64_t t : trianglesWithinRings(
+             mesh, std::vector<std::int64_t>(1, t0), 3, [](std::int64_t) { return true; }, mark))
+      {
+        handled[t] = 1;
+      }
+    }
+    return applied > 0 && tryLabels(trial);
+  }
+
+  /// One move of a kind at every flipped spot at once: at a corner, the triangle across one of
+  /// the flipped triangle's two edges there takes its label (kinds 4, 5); the flipped triangle
+  /// and its chart's triangles within k rings take the first other label around them (kinds 2,
+  /// 3: k = 0, 1); the neighbours' triangles within k rings take the flipped triangle's label
+  /// (kinds 0, 1: k = 1, 2). The surgical corner moves first; growing the neighbours into the
+  /// chart rarely helps, so it comes last.
+  bool movesAtAllFlips()
+  {
+    for (int kind : { 4, 5, 2, 3, 0, 1 })
+    {
+      if (embeddings >= maximumEmbeddings)
+      {
+        break;
+      }
+      if (moveAtAllFlips(kind))
+      {
+        return true;
+      }
+    }
+    return false;
+  }
+
+  /// The moves near flipped triangle t0 at ring k: the triangles of its chart within k rings
+  /// take the label of another chart that touches those rings, or (the other way round: a
+  /// reflex corner whose chart has too few triangles to turn through 270 degrees) the other
+  /// charts' triangles within k + 1 rings take its chart's label.
+  std::vector<std::pair<std::vector<std::int64_t>, int>> nearFlipMoves(std::int64_t t0, int k)
+  {
+    const ChartStructure& cs = res.charts;
+    const int c0 = cs.chartOfTriangle[t0];
+    std::vector<std::int64_t> ring(1, t0);
+    const auto more = trianglesWithinRings(
+      mesh, ring, k, [&](std::int64_t t) { return cs.chartOfTriangle[t] == c0; }, mark);
+    ring.insert(ring.end(), more.begin(), more.end());
+    const std::vector<std::int64_t> outside = trianglesWithinRings(
+      mesh, std::vector<std::int64_t>(1, t0), k + 1,
+      [&](std::int64_t t) { return cs.chartOfTriangle[t] != c0; }, mark);
+    std::vector<std::pair<std::vector<std::int64_t>, int>> trials;
+    std::set<int> others;
+    for (std::int64_t t : ring)
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        for (int c : cs.chartsOfVertex[mesh.tris[t][i]])
+        {
+          if (c != c0)
           {
-            for (int i = 0; i < 3; ++i)
-            {
-              for (int c : cs.chartsOfVertex[mesh.tris[t][i]])
-              {
-                if (c != c0)
-                {
-                  others.insert(cs.chartLabel[c]);
-                }
-              }
-            }
-          }
-          for (int l : others)
-          {
-            trials.emplace_back(ring, l);
-          }
-          if (!outside.empty())
-          {
-            trials.emplace_back(outside, cs.chartLabel[c0]);
-          }
-          for (const auto& trialMove : trials)
-          {
-            const int l = trialMove.second;
-            const std::vector<std::int64_t>& set = trialMove.first;
-            std::vector<int> trial = current;
-            for (std::int64_t t : set)
-            {
-              trial[t] = l;
-            }
-            if (acceptable(trial) == (pass == 1))
-            {
-              continue; // pass 1 embeds only the repaired moves
-            }
-            if (pass == 1)
-            {
-              if (analyzeCharts(mesh, trial).issues.empty())
-              {
-                continue; // it adds facing sides only
-              }
-              ++embeddings;
-              searchLabeling(mesh, target, ell, trial, 5, nullptr, watchFacing);
-              if (!acceptable(trial))
-              {
-                continue;
-              }
-            }
-            ++stall;
-            if (pass == 0)
-            {
-              ++sinceImprovement;
-            }
-            if (tryLabels(trial))
-            {
-              improved = true;
-              break;
-            }
-            if (embeddings >= maximumEmbeddings || stall >= maximumStall)
-            {
-              break;
-            }
+            others.insert(cs.chartLabel[c]);
           }
         }
       }
     }
-    if (!improved)
+    for (int l : others)
     {
-      break;
+      trials.emplace_back(ring, l);
+    }
+    if (!outside.empty())
+    {
+      trials.emplace_back(outside, cs.chartLabel[c0]);
+    }
+    return trials;
+  }
+
+  /// Whether a trial of the moves near the flips is embedded in this pass: pass 0 takes the
+  /// acceptable ones; pass 1 only the others that make the labeling invalid, each repaired by a
+  /// short search (5 moves, counted as an embedding) and then acceptable.
+  bool nearTrialReady(int pass, std::vector<int>& trial)
+  {
+    if (acceptable(trial) == (pass == 1))
+    {
+      return false;
+    }
+    if (pass == 1)
+    {
+      if (analyzeCharts(mesh, trial).issues.empty())
+      {
+        return false; // it adds facing sides only
+      }
+      ++embeddings;
+      searchLabeling(mesh, target, ell, trial, 5, nullptr, watchFacing);
+      if (!acceptable(trial))
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  /// One pass of the moves near each flipped triangle, smallest first, with a stall count
+  /// (embeddings without improvement). Returns whether an embedding improved.
+  bool nearFlipPass(int pass)
+  {
+    int stall = pass == 0 ? sinceImprovement : 0;
+    for (std::size_t f = 0;
+         f < flipped.size() && embeddings < maximumEmbeddings && stall < maximumStall; ++f)
+    {
+      for (int k = 0; k <= 2 && embeddings < maximumEmbeddings && stall < maximumStall; ++k)
+      {
+        for (const auto& trialMove : nearFlipMoves(flipped[f], k))
+        {
+          std::vector<int> trial = res.labels;
+          for (std::int64_t t : trialMove.first)
+          {
+            trial[t] = trialMove.second;
+          }
+          if (!nearTrialReady(pass, trial))
+          {
+            continue;
+          }
+          ++stall;
+          if (pass == 0)
+          {
+            ++sinceImprovement;
+          }
+          if (tryLabels(trial))
+          {
+            return true;
+          }
+          if (embeddings >= maximumEmbeddings || stall >= maximumStall)
+          {
+            break;
+          }
+        }
+      }
+    }
+    return false;
+  }
+
+  /// Moves against the flips of P0, one embedding at a time, while one improves.
+  void improveFlips()
+  {
+    while (res.ok() && !res.valid && embeddings < maximumEmbeddings)
+    {
+      flipped.clear();
+      std::int64_t off = 0, flips = 0;
+      checkPolycube(mesh, res.labels, res.coordinates, off, flips, &flipped);
+      if (flipped.empty() || off > 0)
+      {
+        break;
+      }
+      if (removeInvertedCharts())
+      {
+        continue;
+      }
+      if (flipped.size() > maximumFlips)
+      {
+        break;
+      }
+      if (movesAtAllFlips())
+      {
+        continue;
+      }
+      if (!nearFlipPass(0) && !nearFlipPass(1))
+      {
+        break;
+      }
     }
   }
-  // Corners where a chart has a single triangle at a 270-degree angle (the embedding reports
-  // them; each forces a flip): where the moves above leave P0 invalid, the chart takes the
-  // triangles next to its one in the corner's fan, at every such corner at once, and the search
-  // repairs what that breaks while counting a single triangle back at any of these corners as
-  // an issue (singleTriangleCornerIssues); singles it still puts back are grown again. Kept
-  // while it embeds with fewer flips. The corners are remembered from round to round.
-  std::vector<std::pair<std::int64_t, int>> reflex;
-  // The chart of each single triangle at the remembered corners takes its two fan neighbours
-  // (never next to an opposite label); returns the number of triangles relabeled.
-  auto growSingles = [&](std::vector<int>& trial) {
+
+  /// Adds the corners of res's embedding issues to the remembered reflex corners.
+  void rememberReflexCorners()
+  {
+    for (const ChartIssue& is : res.issues)
+    {
+      if (is.kind == ChartIssue::Kind::Embedding && is.vertex >= 0 && is.chart >= 0 &&
+        is.chart < res.charts.numberOfCharts())
+      {
+        const std::pair<std::int64_t, int> vl(is.vertex, res.charts.chartLabel[is.chart]);
+        if (std::find(reflex.begin(), reflex.end(), vl) == reflex.end())
+        {
+          reflex.push_back(vl);
+        }
+      }
+    }
+  }
+
+  /// The chart of each single triangle at the remembered corners takes its two fan neighbours
+  /// (never next to an opposite label); returns the number of triangles relabeled.
+  int growSingles(std::vector<int>& trial) const
+  {
     const ChartStructure tc = analyzeCharts(mesh, trial);
     int grown = 0;
     for (const ChartIssue& is : singleTriangleCornerIssues(mesh, tc, reflex))
@@ -1100,34 +1192,15 @@ PolycubeResult embedWithRelabeling(const PolycubeMesh& mesh, const std::vector<i
       }
     }
     return grown;
-  };
-  for (int round = 0; round < 3 && res.ok() && !res.valid && res.charts.issues.empty() &&
-       embeddings < maximumEmbeddings + 3;
-       ++round)
+  }
+
+  /// Up to three passes: the search repairs the grown trial (counting a single triangle back
+  /// at a remembered corner as an issue, then, where that cannot make it valid, the plain
+  /// search), and the singles it still puts back are grown again. Returns the last acceptable
+  /// labeling of the passes (empty if none).
+  std::vector<int> repairedGrowth(std::vector<int>& trial)
   {
-    const std::size_t known = reflex.size();
-    for (const ChartIssue& is : res.issues)
-    {
-      if (is.kind == ChartIssue::Kind::Embedding && is.vertex >= 0 && is.chart >= 0 &&
-        is.chart < res.charts.numberOfCharts())
-      {
-        const std::pair<std::int64_t, int> vl(is.vertex, res.charts.chartLabel[is.chart]);
-        if (std::find(reflex.begin(), reflex.end(), vl) == reflex.end())
-        {
-          reflex.push_back(vl);
-        }
-      }
-    }
-    std::vector<int> trial = res.labels;
-    if (growSingles(trial) == 0)
-    {
-      if (reflex.size() == known)
-      {
-        break;
-      }
-      continue;
-    }
-    std::vector<int> candidate; // the last valid labeling of the passes
+    std::vector<int> candidate;
     for (int pass = 0; pass < 3; ++pass)
     {
       if (!analyzeCharts(mesh, trial).issues.empty())
@@ -1135,7 +1208,6 @@ PolycubeResult embedWithRelabeling(const PolycubeMesh& mesh, const std::vector<i
         searchLabeling(mesh, target, ell, trial, 50, nullptr, watchFacing, reflex);
         if (!analyzeCharts(mesh, trial).issues.empty())
         {
-          // What the search cannot make valid with the corners counted: the plain search.
           searchLabeling(mesh, target, ell, trial, 50, nullptr, watchFacing);
         }
       }
@@ -1148,25 +1220,67 @@ PolycubeResult embedWithRelabeling(const PolycubeMesh& mesh, const std::vector<i
         break;
       }
     }
-    if (candidate.empty())
-    {
-      break;
-    }
-    trial.swap(candidate);
-    PolycubeResult r = computeEmbedding(mesh, trial, target, params, progress);
-    ++embeddings;
-    if (!r.ok() || !(r.valid || r.flippedTriangles < res.flippedTriangles))
-    {
-      break;
-    }
-    res = std::move(r);
+    return candidate;
   }
-  if (res.ok() && !res.valid)
+
+  /// Corners where a chart has a single triangle at a 270-degree angle (the embedding reports
+  /// them; each forces a flip): where the moves above leave P0 invalid, the chart takes the
+  /// triangles next to its one in the corner's fan, at every such corner at once, and the
+  /// search repairs what that breaks. Kept while it embeds with fewer flips.
+  void growReflexCorners()
+  {
+    for (int round = 0; round < 3 && res.ok() && !res.valid && res.charts.issues.empty() &&
+         embeddings < maximumEmbeddings + 3;
+         ++round)
+    {
+      const std::size_t known = reflex.size();
+      rememberReflexCorners();
+      std::vector<int> trial = res.labels;
+      if (growSingles(trial) == 0)
+      {
+        if (reflex.size() == known)
+        {
+          break;
+        }
+        continue;
+      }
+      const std::vector<int> candidate = repairedGrowth(trial);
+      if (candidate.empty())
+      {
+        break;
+      }
+      PolycubeResult r = computeEmbedding(mesh, candidate, target, params, progress);
+      ++embeddings;
+      if (!r.ok() || !(r.valid || r.flippedTriangles < res.flippedTriangles))
+      {
+        break;
+      }
+      res = std::move(r);
+    }
+  }
+};
+}
+
+PolycubeResult embedWithRelabeling(const PolycubeMesh& mesh, const std::vector<int>& labels,
+  const std::vector<double>& target, const PolycubeParams& params, int maximumEmbeddings,
+  const ProgressFunction& progress)
+{
+  PolycubeResult first = computeEmbedding(mesh, labels, target, params, progress);
+  if (!first.charts.issues.empty())
+  {
+    // Every move below keeps a valid labeling valid; an invalid one is the search's matter.
+    return first;
+  }
+  Relabeler r(mesh, target, params, progress, std::move(first), maximumEmbeddings);
+  r.removeFacingSides(labels);
+  r.improveFlips();
+  r.growReflexCorners();
+  if (r.res.ok() && !r.res.valid)
   {
     // Say where the labeling gives a chart zero width (the flips there are the labeling's).
-    const std::vector<ChartIssue> facing = facingSideIssues(mesh, res.charts, target);
-    res.issues.insert(res.issues.end(), facing.begin(), facing.end());
+    const std::vector<ChartIssue> facing = facingSideIssues(mesh, r.res.charts, target);
+    r.res.issues.insert(r.res.issues.end(), facing.begin(), facing.end());
   }
-  return res;
+  return std::move(r.res);
 }
 }

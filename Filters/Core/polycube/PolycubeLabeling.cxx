@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
 // SPDX-License-Identifier: BSD-3-Clause
-// Steps 1-2 of Polycube.h: deformation toward the axes, labeling, repairs of the labeling.
+// The labeling phase of Polycube.h: deformation toward the axes, labeling, repairs of the labeling.
 #include "polycube/PolycubeLabeling.h"
 
 #include "polycube/PolycubeLabelSearch.h"

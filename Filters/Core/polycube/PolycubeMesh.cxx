@@ -1,7 +1,7 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
 // SPDX-License-Identifier: BSD-3-Clause
-// Adjacency of the surface, the chart structure of a labeling and its validation (steps 3 of
-// Polycube.h).
+// Adjacency of the surface, the chart structure of a labeling and its validation (the
+// validation phase of Polycube.h).
 #include "polycube/PolycubeMesh.h"
 
 #include "polycube/PolycubeLabeling.h"
