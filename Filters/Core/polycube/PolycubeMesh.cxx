@@ -21,6 +21,152 @@ const char* labelName(int label)
   return (label >= 0 && label < 6) ? names[label] : "?";
 }
 
+namespace
+{
+/// Adjacency across each triangle edge (every edge must have exactly two triangles) and the
+/// mean edge length.
+Result buildAdjacency(PolycubeMesh& m)
+{
+  Result r;
+  const std::int64_t nt = static_cast<std::int64_t>(m.tris.size());
+  struct HalfEdge
+  {
+    std::int64_t a, b, t;
+    int i;
+  };
+  std::vector<HalfEdge> he;
+  he.reserve(3 * nt);
+  for (std::int64_t t = 0; t < nt; ++t)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      const std::int64_t a = m.tris[t][i], b = m.tris[t][(i + 1) % 3];
+      if (a < 0 || b < 0 || a >= m.numberOfPoints || b >= m.numberOfPoints || a == b)
+      {
+        r.fail(Status::InvalidInput, "a triangle has a bad or repeated point index");
+        return r;
+      }
+      he.push_back({ std::min(a, b), std::max(a, b), t, i });
+    }
+  }
+  std::sort(he.begin(), he.end(), [](const HalfEdge& x, const HalfEdge& y) {
+    return x.a != y.a ? x.a < y.a : x.b < y.b;
+  });
+  m.adjacent.assign(nt, { { -1, -1, -1 } });
+  double edgeSum = 0.0;
+  std::size_t nEdges = 0;
+  for (std::size_t k = 0; k < he.size();)
+  {
+    std::size_t n = k + 1;
+    while (n < he.size() && he[n].a == he[k].a && he[n].b == he[k].b)
+    {
+      ++n;
+    }
+    if (n - k != 2)
+    {
+      r.fail(Status::InvalidInput,
+        n - k == 1 ? "the surface is open (an edge with one triangle): close it first"
+                   : "the surface is not manifold (an edge with three or more triangles)");
+      return r;
+    }
+    m.adjacent[he[k].t][he[k].i] = he[k + 1].t;
+    m.adjacent[he[k + 1].t][he[k + 1].i] = he[k].t;
+    double l2 = 0;
+    for (int c = 0; c < 3; ++c)
+    {
+      const double d = m.xyz[3 * he[k].a + c] - m.xyz[3 * he[k].b + c];
+      l2 += d * d;
+    }
+    edgeSum += std::sqrt(l2);
+    ++nEdges;
+    k = n;
+  }
+  m.meanEdge = edgeSum / static_cast<double>(std::max<std::size_t>(nEdges, 1));
+  return r;
+}
+
+/// Ordered fans: the triangle after t around v is the one across t's edge (v_prev, v). Fails
+/// where a vertex has more than one fan or the orientation is not consistent.
+Result buildFans(PolycubeMesh& m)
+{
+  Result r;
+  const std::int64_t nt = static_cast<std::int64_t>(m.tris.size());
+  std::vector<std::vector<std::int64_t>> unordered(m.numberOfPoints);
+  for (std::int64_t t = 0; t < nt; ++t)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      unordered[m.tris[t][i]].push_back(t);
+    }
+  }
+  m.fans.assign(m.numberOfPoints, {});
+  for (std::int64_t v = 0; v < m.numberOfPoints; ++v)
+  {
+    if (unordered[v].empty())
+    {
+      continue;
+    }
+    auto& fan = m.fans[v];
+    const std::int64_t t0 = unordered[v][0];
+    std::int64_t cur = t0;
+    do
+    {
+      fan.push_back(cur);
+      int k = 0;
+      while (m.tris[cur][k] != v)
+      {
+        ++k;
+      }
+      cur = m.adjacent[cur][(k + 2) % 3];
+    } while (cur != t0 && fan.size() <= unordered[v].size());
+    if (fan.size() != unordered[v].size())
+    {
+      r.fail(Status::InvalidInput,
+        "the surface has a pinched vertex (more than one fan of triangles) or is not consistently "
+        "oriented: repair it first");
+      return r;
+    }
+  }
+  return r;
+}
+
+/// Triangle areas, their total, and the diagonal of the bounding box of the used points.
+void measure(PolycubeMesh& m)
+{
+  const std::int64_t nt = static_cast<std::int64_t>(m.tris.size());
+  const std::vector<double>& pts = m.xyz;
+  m.area.assign(nt, 0.0);
+  m.totalArea = 0.0;
+  for (std::int64_t t = 0; t < nt; ++t)
+  {
+    const double* p0 = &pts[3 * m.tris[t][0]];
+    const double* p1 = &pts[3 * m.tris[t][1]];
+    const double* p2 = &pts[3 * m.tris[t][2]];
+    const double e1[3] = { p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2] };
+    const double e2[3] = { p2[0] - p0[0], p2[1] - p0[1], p2[2] - p0[2] };
+    const double c[3] = { e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+      e1[0] * e2[1] - e1[1] * e2[0] };
+    m.area[t] = 0.5 * std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+    m.totalArea += m.area[t];
+  }
+  double lo[3] = { 1e300, 1e300, 1e300 }, hi[3] = { -1e300, -1e300, -1e300 };
+  for (std::int64_t v = 0; v < m.numberOfPoints; ++v)
+  {
+    if (m.fans[v].empty())
+    {
+      continue;
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+      lo[c] = std::min(lo[c], pts[3 * v + c]);
+      hi[c] = std::max(hi[c], pts[3 * v + c]);
+    }
+  }
+  m.diagonal = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+    (hi[2] - lo[2]) * (hi[2] - lo[2]));
+}
+}
+
 Result PolycubeMesh::build(const std::vector<double>& pts, const std::vector<Triangle>& triangles)
 {
   Result r;
@@ -33,127 +179,15 @@ Result PolycubeMesh::build(const std::vector<double>& pts, const std::vector<Tri
     r.fail(Status::InvalidInput, "the surface has fewer than 4 triangles or points");
     return r;
   }
-  struct HalfEdge
+  r = buildAdjacency(*this);
+  if (r.ok())
   {
-    std::int64_t a, b, t;
-    int i;
-  };
-  std::vector<HalfEdge> he;
-  he.reserve(3 * nt);
-  for (std::int64_t t = 0; t < nt; ++t)
-  {
-    for (int i = 0; i < 3; ++i)
-    {
-      const std::int64_t a = triangles[t][i], b = triangles[t][(i + 1) % 3];
-      if (a < 0 || b < 0 || a >= this->numberOfPoints || b >= this->numberOfPoints || a == b)
-      {
-        r.fail(Status::InvalidInput, "a triangle has a bad or repeated point index");
-        return r;
-      }
-      he.push_back({ std::min(a, b), std::max(a, b), t, i });
-    }
+    r = buildFans(*this);
   }
-  std::sort(he.begin(), he.end(), [](const HalfEdge& x, const HalfEdge& y) {
-    return x.a != y.a ? x.a < y.a : x.b < y.b;
-  });
-  this->adjacent.assign(nt, { { -1, -1, -1 } });
-  double edgeSum = 0.0;
-  std::size_t nEdges = 0;
-  for (std::size_t k = 0; k < he.size();)
+  if (r.ok())
   {
-    std::size_t m = k + 1;
-    while (m < he.size() && he[m].a == he[k].a && he[m].b == he[k].b)
-    {
-      ++m;
-    }
-    if (m - k != 2)
-    {
-      r.fail(Status::InvalidInput,
-        m - k == 1 ? "the surface is open (an edge with one triangle): close it first"
-                   : "the surface is not manifold (an edge with three or more triangles)");
-      return r;
-    }
-    this->adjacent[he[k].t][he[k].i] = he[k + 1].t;
-    this->adjacent[he[k + 1].t][he[k + 1].i] = he[k].t;
-    double l2 = 0;
-    for (int c = 0; c < 3; ++c)
-    {
-      const double d = pts[3 * he[k].a + c] - pts[3 * he[k].b + c];
-      l2 += d * d;
-    }
-    edgeSum += std::sqrt(l2);
-    ++nEdges;
-    k = m;
+    measure(*this);
   }
-  this->meanEdge = edgeSum / static_cast<double>(std::max<std::size_t>(nEdges, 1));
-
-  // Ordered fans: the triangle after t around v is the one across t's edge (v_prev, v).
-  std::vector<std::vector<std::int64_t>> unordered(this->numberOfPoints);
-  for (std::int64_t t = 0; t < nt; ++t)
-  {
-    for (int i = 0; i < 3; ++i)
-    {
-      unordered[triangles[t][i]].push_back(t);
-    }
-  }
-  this->fans.assign(this->numberOfPoints, {});
-  for (std::int64_t v = 0; v < this->numberOfPoints; ++v)
-  {
-    if (unordered[v].empty())
-    {
-      continue;
-    }
-    auto& fan = this->fans[v];
-    const std::int64_t t0 = unordered[v][0];
-    std::int64_t cur = t0;
-    do
-    {
-      fan.push_back(cur);
-      int k = 0;
-      while (triangles[cur][k] != v)
-      {
-        ++k;
-      }
-      cur = this->adjacent[cur][(k + 2) % 3];
-    } while (cur != t0 && fan.size() <= unordered[v].size());
-    if (fan.size() != unordered[v].size())
-    {
-      r.fail(Status::InvalidInput,
-        "the surface has a pinched vertex (more than one fan of triangles) or is not consistently "
-        "oriented: repair it first");
-      return r;
-    }
-  }
-
-  this->area.assign(nt, 0.0);
-  this->totalArea = 0.0;
-  for (std::int64_t t = 0; t < nt; ++t)
-  {
-    const double* p0 = &pts[3 * triangles[t][0]];
-    const double* p1 = &pts[3 * triangles[t][1]];
-    const double* p2 = &pts[3 * triangles[t][2]];
-    const double e1[3] = { p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2] };
-    const double e2[3] = { p2[0] - p0[0], p2[1] - p0[1], p2[2] - p0[2] };
-    const double c[3] = { e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
-      e1[0] * e2[1] - e1[1] * e2[0] };
-    this->area[t] = 0.5 * std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
-    this->totalArea += this->area[t];
-  }
-  double lo[3] = { 1e300, 1e300, 1e300 }, hi[3] = { -1e300, -1e300, -1e300 };
-  for (std::int64_t v = 0; v < this->numberOfPoints; ++v)
-  {
-    if (this->fans[v].empty())
-    {
-      continue;
-    }
-    for (int c = 0; c < 3; ++c)
-    {
-      lo[c] = std::min(lo[c], pts[3 * v + c]);
-      hi[c] = std::max(hi[c], pts[3 * v + c]);
-    }
-  }
-  this->diagonal = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
-    (hi[2] - lo[2]) * (hi[2] - lo[2]));
   return r;
 }
 
