@@ -47,8 +47,6 @@ double labelingBoundaryWeight(const PolycubeMesh& mesh, const PolycubeParams& pa
   return 0.05 * std::sqrt(mesh.totalArea / 6.0) * params.compactness;
 }
 
-namespace
-{
 int nearestLabel(const double n[3])
 {
   int best = 0;
@@ -65,7 +63,8 @@ int nearestLabel(const double n[3])
   return best;
 }
 
-
+namespace
+{
 /// Rotate v about the unit axis k by angle th (Rodrigues).
 void rotate(const double k[3], double th, const double v[3], double out[3])
 {

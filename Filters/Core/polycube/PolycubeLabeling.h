@@ -17,6 +17,9 @@ namespace hexshell
 /// Unit normal of triangle `t` in geometry x (zero for a degenerate triangle).
 void triangleNormal(const std::vector<double>& x, const Triangle& t, double n[3]);
 
+/// The label (0..5) of the axis direction nearest to the unit vector n (the first on ties).
+int nearestLabel(const double n[3]);
+
 /// Length of the edge (v[i], v[i+1]) of triangle t of the mesh.
 double meshEdgeLength(const PolycubeMesh& mesh, std::int64_t t, int i);
 

@@ -232,23 +232,6 @@ SphereTriangles sphereTriangles(const PolycubeMesh& mesh, const std::vector<doub
   return s;
 }
 
-/// The label of the cube face that the unit direction d points to (the first on ties).
-int cubeFaceLabel(const std::array<double, 3>& d)
-{
-  int best = 0;
-  double bv = -2;
-  for (int l = 0; l < 6; ++l)
-  {
-    const double v = labelSign(l) * d[labelAxis(l)];
-    if (v > bv)
-    {
-      bv = v;
-      best = l;
-    }
-  }
-  return best;
-}
-
 /// A few sweeps of iterated conditional modes with a boundary-length term, so that the chart
 /// boundaries are not jagged at the triangle scale. On the unit sphere a cube face has an area
 /// of about 2.1 and a perimeter of about 5.3: the boundary weight straightens the boundaries at
@@ -387,12 +370,12 @@ std::vector<int> computeCubeLabeling(const PolycubeMesh& mesh, std::vector<doubl
     *roundness = spread;
   }
 
-  // Phase 2: the labels by the cube face each triangle's direction is in, smoothed.
+  // Phase 2: the labels by the cube face each triangle's direction points to, smoothed.
   const SphereTriangles s = sphereTriangles(mesh, x);
   std::vector<int> labels(nt);
   for (std::int64_t t = 0; t < nt; ++t)
   {
-    labels[t] = cubeFaceLabel(s.dir[t]);
+    labels[t] = nearestLabel(s.dir[t].data());
   }
   smoothCubeLabels(mesh, s, labels);
 
