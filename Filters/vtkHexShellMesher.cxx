@@ -179,7 +179,25 @@ struct vtkHexShellMesher::Run
   // Reports a failed step (an error message of its filters, an empty output or `extra`);
   // false when the step succeeded.
   bool Failed(int step, const char* name, vtkDataObject* out, const std::string& extra = "");
+  // Runs step `step`'s filter on a shallow copy of `input`, not a pipeline connection (a
+  // finished step never runs again when a later one updates), and records its time; false
+  // where it failed.
+  bool Step(vtkAlgorithm* filter, vtkDataObject* input, ProgressRange range, const char* label,
+    int step, const char* name, const char* timeName);
 };
+
+bool vtkHexShellMesher::Run::Step(vtkAlgorithm* filter, vtkDataObject* input, ProgressRange range,
+  const char* label, int step, const char* name, const char* timeName)
+{
+  this->Monitor.Begin(range, label);
+  this->Monitor.Attach(filter);
+  vtkSmartPointer<vtkDataObject> copy = vtk::TakeSmartPointer(input->NewInstance());
+  copy->ShallowCopy(input);
+  filter->SetInputDataObject(copy);
+  filter->Update();
+  hexshell::setFieldValue(this->Times, timeName, this->Elapsed());
+  return !this->Failed(step, name, filter->GetOutputDataObject(0));
+}
 
 bool vtkHexShellMesher::Run::Failed(
   int step, const char* name, vtkDataObject* out, const std::string& extra)
@@ -315,48 +333,30 @@ bool vtkHexShellMesher::CheckInput(Run& run, vtkPolyData* input)
 // in seconds here.
 bool vtkHexShellMesher::RunOffsetShell(Run& run)
 {
-  run.Monitor.Begin(OffsetRange, "Step 1: offset shell");
-  run.Monitor.Attach(run.Offset);
-  run.Offset->SetInputData(run.M0);
   run.Offset->SetThicknessUnitsToModelUnits();
   run.Offset->SetThickness(run.Thickness);
   run.Offset->SetAdaptiveThickness(this->AdaptiveThickness);
   run.Offset->SetMinimumThicknessRatio(this->MinimumThicknessRatio);
   run.Offset->SetThicknessArray(this->ThicknessArray);
-  run.Offset->Update();
-  hexshell::setFieldValue(run.Times, "TimeOffsetShell", run.Elapsed());
-  return !run.Failed(1, "OffsetShell", run.Offset->GetOutput());
+  return run.Step(run.Offset, run.M0, OffsetRange, "Step 1: offset shell", 1, "OffsetShell",
+    "TimeOffsetShell");
 }
 
 // Step 2: the tet mesh of the shell, M0 kept exactly.
 bool vtkHexShellMesher::RunTetMesh(Run& run)
 {
-  run.Monitor.Begin(TetRange, "Step 2: tet mesh");
-  run.Monitor.Attach(run.TetMesher);
-  // Each step gets a shallow copy of the previous output, not a pipeline connection: a
-  // finished step never runs again when a later one updates.
-  vtkNew<vtkPolyData> shell;
-  shell->ShallowCopy(run.Offset->GetOutput());
-  run.TetMesher->SetInputData(shell);
   run.TetMesher->SetTargetEdgeLength(this->TetTargetEdgeLength);
   run.TetMesher->SetInteriorSeeds(this->InteriorSeeds);
   run.TetMesher->PreserveBoundaryOn();
-  run.TetMesher->Update();
-  hexshell::setFieldValue(run.Times, "TimeShellTetMesh", run.Elapsed());
-  return !run.Failed(2, "ShellTetMesh", run.TetMesher->GetOutput());
+  return run.Step(run.TetMesher, run.Offset->GetOutput(), TetRange, "Step 2: tet mesh", 2,
+    "ShellTetMesh", "TimeShellTetMesh");
 }
 
 // Step 3: the harmonic field.
 bool vtkHexShellMesher::RunHarmonicField(Run& run)
 {
-  run.Monitor.Begin(HarmonicRange, "Step 3: harmonic field");
-  run.Monitor.Attach(run.Harmonic);
-  vtkNew<vtkUnstructuredGrid> tets;
-  tets->ShallowCopy(run.TetMesher->GetOutput());
-  run.Harmonic->SetInputData(tets);
-  run.Harmonic->Update();
-  hexshell::setFieldValue(run.Times, "TimeShellHarmonicField", run.Elapsed());
-  return !run.Failed(3, "ShellHarmonicField", run.Harmonic->GetOutput());
+  return run.Step(run.Harmonic, run.TetMesher->GetOutput(), HarmonicRange,
+    "Step 3: harmonic field", 3, "ShellHarmonicField", "TimeShellHarmonicField");
 }
 
 // Step 5: the polycube map of M0, or the one the input carries; none with TriangleSplit, or

@@ -65,6 +65,7 @@ vtkSmartPointer<vtkPolyData> offsetOf(vtkPolyData* m0, double d)
 {
   vtkNew<vtkOffsetShell> offset;
   offset->SetInputData(m0);
+  offset->SetThicknessUnitsToModelUnits();
   offset->SetThickness(d);
   offset->Update();
   vtkSmartPointer<vtkPolyData> m1 = vtkSmartPointer<vtkPolyData>::New();

@@ -101,19 +101,12 @@ std::string SurfaceReport::describeProblems() const
   return out;
 }
 
-SurfaceReport analyzeSurface(const std::vector<double>& xyz, const std::vector<Triangle>& tris)
+namespace
 {
-  SurfaceReport r;
-  const std::int64_t nPts = static_cast<std::int64_t>(xyz.size() / 3);
-  const std::int64_t nTris = static_cast<std::int64_t>(tris.size());
-  r.numberOfTriangles = nTris;
-  if (nTris == 0)
-  {
-    r.unusedPoints = nPts;
-    return r;
-  }
-
-  // Phase 1: referenced points, indices, finiteness, bounds.
+// Phase 1: referenced points, indices, finiteness, bounds; false where an index is bad.
+bool checkPoints(const std::vector<double>& xyz, const std::vector<Triangle>& tris, std::int64_t nPts,
+  SurfaceReport& r)
+{
   std::vector<char> used(static_cast<std::size_t>(nPts), 0);
   for (const Triangle& t : tris)
   {
@@ -131,7 +124,7 @@ SurfaceReport analyzeSurface(const std::vector<double>& xyz, const std::vector<T
   }
   if (r.badIndices)
   {
-    return r;
+    return false;
   }
   bool first = true;
   for (std::int64_t p = 0; p < nPts; ++p)
@@ -163,8 +156,12 @@ SurfaceReport analyzeSurface(const std::vector<double>& xyz, const std::vector<T
   }
   r.diagonal = std::sqrt(std::pow(r.bounds[1] - r.bounds[0], 2) + std::pow(r.bounds[3] - r.bounds[2], 2) +
     std::pow(r.bounds[5] - r.bounds[4], 2));
+  return true;
+}
 
-  // Phase 2: degenerate triangles and the signed volume.
+// Phase 2: degenerate triangles and the signed volume.
+void checkTriangles(const std::vector<double>& xyz, const std::vector<Triangle>& tris, SurfaceReport& r)
+{
   const double areaEps = 1e-14 * r.diagonal * r.diagonal;
   for (const Triangle& t : tris)
   {
@@ -186,8 +183,14 @@ SurfaceReport analyzeSurface(const std::vector<double>& xyz, const std::vector<T
     r.signedVolume += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
                         a[2] * (b[0] * c[1] - b[1] * c[0])) / 6.0;
   }
+}
 
-  // Phase 3: edges, sorted so that the triangles of one edge are adjacent.
+// Phase 3: edges, sorted so that the triangles of one edge are adjacent: boundary, non-manifold
+// and inconsistently oriented edges; the triangles' components and the corners' fans united.
+void checkEdges(const std::vector<Triangle>& tris, SurfaceReport& r, UnionFind& triSets,
+  UnionFind& cornerSets)
+{
+  const std::int64_t nTris = static_cast<std::int64_t>(tris.size());
   std::vector<HalfEdge> he;
   he.reserve(static_cast<std::size_t>(3 * nTris));
   for (std::int64_t t = 0; t < nTris; ++t)
@@ -207,8 +210,6 @@ SurfaceReport analyzeSurface(const std::vector<double>& xyz, const std::vector<T
     return x.lo != y.lo ? x.lo < y.lo : (x.hi != y.hi ? x.hi < y.hi : x.tri < y.tri);
   });
 
-  UnionFind triSets(nTris);
-  UnionFind cornerSets(3 * nTris); // corner (t, k) = 3t + k; one set per fan around a vertex
   for (std::size_t i = 0; i < he.size();)
   {
     std::size_t j = i;
@@ -251,8 +252,13 @@ SurfaceReport analyzeSurface(const std::vector<double>& xyz, const std::vector<T
     }
     i = j;
   }
+}
 
-  // Phase 4: fans per vertex, components, Euler characteristic and genus.
+// Phase 4: fans per vertex (a vertex with two is pinched) and components.
+void checkFans(const std::vector<Triangle>& tris, std::int64_t nPts, SurfaceReport& r,
+  UnionFind& triSets, UnionFind& cornerSets)
+{
+  const std::int64_t nTris = static_cast<std::int64_t>(tris.size());
   std::vector<std::int64_t> fanRoot(static_cast<std::size_t>(nPts), -1);
   std::vector<char> pinched(static_cast<std::size_t>(nPts), 0);
   for (std::int64_t t = 0; t < nTris; ++t)
@@ -279,6 +285,29 @@ SurfaceReport analyzeSurface(const std::vector<double>& xyz, const std::vector<T
       ++r.components;
     }
   }
+}
+}
+
+SurfaceReport analyzeSurface(const std::vector<double>& xyz, const std::vector<Triangle>& tris)
+{
+  SurfaceReport r;
+  const std::int64_t nPts = static_cast<std::int64_t>(xyz.size() / 3);
+  const std::int64_t nTris = static_cast<std::int64_t>(tris.size());
+  r.numberOfTriangles = nTris;
+  if (nTris == 0)
+  {
+    r.unusedPoints = nPts;
+    return r;
+  }
+  if (!checkPoints(xyz, tris, nPts, r))
+  {
+    return r;
+  }
+  checkTriangles(xyz, tris, r);
+  UnionFind triSets(nTris);
+  UnionFind cornerSets(3 * nTris); // corner (t, k) = 3t + k; one set per fan around a vertex
+  checkEdges(tris, r, triSets, cornerSets);
+  checkFans(tris, nPts, r, triSets, cornerSets);
   r.eulerCharacteristic = static_cast<int>(r.numberOfPoints - r.numberOfEdges + r.numberOfTriangles);
   if (r.isValidClosedSurface() && r.components == 1)
   {
