@@ -172,8 +172,8 @@ struct ShellSurfaces
    * along grad f, normal to M0, so the column follows the normal n (a vertex's angle-weighted
    * normal), turned toward M1, up to its first hit on M1. The closest
    * point of M1 is a poor guide where M0 is convex and curved (an ear's rim): all of M1 above a
-   * vertex's normal cone is at about the same distance, the locator returns any of it, up to 60
-   * degrees off the normal on the bunny, and the curve then leaves through tets with no seed.
+   * vertex's normal cone is at about the same distance, the locator returns any of it, possibly
+   * far off the normal, and the curve then leaves through tets with no seed.
    * Falls back to the closest point q when the normal ray misses M1 within 3 |q - x| or meets
    * M0 first (a warped vertex star, a thin part).
    */
@@ -217,10 +217,9 @@ struct ShellSurfaces
    * A vertex whose column has length l gets one unless a vertex already given one lies within
    * r = min(0.35 l, h) of it (h = TargetEdgeLength; 0 = automatic, no bound), so the columns
    * stand about a third of the local thickness apart: where M0's triangles are small against
-   * the thickness (the skull at 1%) only some vertices get one, where they are large (the bunny
-   * at 1%) every vertex does. On a column, the points at k/n, k = 1..n-1,
+   * the thickness only some vertices get one, where they are large every vertex does. On a column, the points at k/n, k = 1..n-1,
    * n = max(3, round(l / h)) (n = 3 when automatic), each moved by a deterministic
-   * pseudo-random offset of at most 5% of the layer spacing per coordinate (exactly collinear
+   * pseudo-random offset of at most 5 percent of the layer spacing per coordinate (exactly collinear
    * and cospherical seeds, e.g. along the diagonals of a cube in a cube, make TetGen 1.5.0 fail
    * an assertion). Where M0's triangles are large against the thickness, the tet made of a
    * triangle and an M1 vertex over its middle has a circumsphere that misses the columns'
@@ -231,8 +230,8 @@ struct ShellSurfaces
   {
     // Why 0.35: a vertex v left without a column, under a small M1 triangle at height l, makes
     // with it a tet whose circumsphere (centre at about l/2 above v, radius about l/2) holds a
-    // seed at height l/3 or 2l/3 only if that seed's column stands within 0.47 l of v; at
-    // 0.5 (tried) 0.4% of the skull's curves at +1% crossed one or two tets.
+    // seed at height l/3 or 2l/3 only if that seed's column stands within 0.47 l of v; 0.35
+    // keeps a margin below that bound.
     constexpr double kSpacing = 0.35;
     struct Column
     {
@@ -512,9 +511,9 @@ int vtkShellTetMesher::RequestData(vtkInformation* vtkNotUsed(request),
   // Explicit TargetEdgeLength h: the volume bound of a regular tet of edge h, seed layers
   // about h apart. Automatic: with the seeds, three layers of seeds on every column and a
   // volume bound of edge = the estimated thickness (the seeds, not the bound, put the tets
-  // across the shell; a bound of a third of the thickness made TetGen refine the whole shell to
-  // that size: 1.9-2.7M tets and 3-4.5 minutes on the skull at +1%); without the seeds, a
-  // third of the thickness.
+  // across the shell; a bound of a third of the thickness would make TetGen refine the whole
+  // shell to that size, for many times the tets and the time); without the seeds, a third of
+  // the thickness.
   const double target = this->TargetEdgeLength;
   double h = target;
   if (h <= 0.0)

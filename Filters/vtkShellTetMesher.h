@@ -37,65 +37,50 @@
  * - No interior face has its three vertices on M1: the harmonic field would be 1 all over it,
  *   a ridge where integral curves end short of M1.
  *
- * Algorithm: a constrained Delaunay tetrahedralization of both surfaces (TetGen -pY) splits
- * into regions bounded by the input triangles; the region bounded by both surfaces is the
- * shell, and a point inside each other region becomes a TetGen hole. The quality mesh follows
- * (TetGen -pq<RadiusEdgeRatio>a<volume>o/150, -Y when PreserveBoundary is on; o/150 lets
- * TetGen's optimisation pass work on tets with a dihedral angle above 150 degrees instead of
- * 165, which raised the bunny's minimum dihedral angle from 1.95 to 3.78 degrees), with the volume
- * bound of a regular tet of edge TargetEdgeLength (automatic: the estimated thickness with
- * InteriorSeeds, a third of it without). With PreserveBoundary on TetGen may not split a
- * boundary triangle and rejects every refinement point that encroaches on one, so where the
- * triangles are larger than the thickness (the usual case for a thin offset shell) it cannot
- * refine near the boundary and tets span the shell. InteriorSeeds (default on) therefore adds
- * columns of points across the shell to TetGen's input: from a vertex v of M0 along its
+ * Algorithm (details in Core/tetmesh/ShellTetMesh.h): a constrained Delaunay
+ * tetrahedralization of both surfaces (TetGen -pY) splits into regions bounded by the input
+ * triangles; the region bounded by both surfaces is the shell, and a point inside each other
+ * region becomes a TetGen hole. The quality mesh follows (TetGen -pq<RadiusEdgeRatio>a<volume>
+ * o/150, -Y when PreserveBoundary is on; o/150 lets TetGen's optimisation pass work on more of
+ * the slivers that a kept boundary leaves), with the volume bound of a regular tet of edge
+ * TargetEdgeLength (automatic: the estimated thickness with InteriorSeeds, a third of it
+ * without). With PreserveBoundary on, TetGen may not split a boundary triangle and rejects
+ * every refinement point that encroaches on one, so where the triangles are larger than the
+ * thickness it cannot refine near the boundary and tets span the shell. InteriorSeeds therefore
+ * adds columns of points across the shell to TetGen's input: from a vertex v of M0 along its
  * angle-weighted normal (the direction the integral curve leaves in) to the first hit on M1
  * (the closest point of M1 when the ray misses or meets M0 first), the points at k/n,
- * k = 1..n-1 (n = 3 when automatic, else max(3, round(length / TargetEdgeLength))), jittered by
- * at most 5% of the layer spacing (exactly collinear seeds make TetGen 1.5.0 fail). Vertices
- * closer than 0.35 times their column's length (or TargetEdgeLength) to a vertex already given a
- * column get none, so fine triangles do not multiply the seeds. Seeds that fall outside the
- * shell are dropped. Then, for each tet with four vertices on one boundary, an interior face
- * whose other tet reaches off that boundary is split at its centroid (both tets become
- * three), so the new point takes a value of f between the two boundaries. Last, each tet made
- * of three vertices of M0 and one of M1 (a big M0 triangle under an M1 vertex) is split at its
- * centroid, so that the integral curve from any point inside a triangle of M0 crosses at least
- * three tets (see Core/ShellTetMesh.h). And where the curve from a vertex v of M0 could leave
- * its first tet through a face holding an M1 edge into a tet with a face on M1 (crossing the
- * shell in two tets: 0.2% of the rocker-arm's inward curves at 1%, 0.1% of the blub's outward
- * ones), the face made of v and that edge is split at its centroid, for the tets whose cone at
- * v comes within 30 degrees of v's normal (at 10 degrees 0.1% of the blub's curves still
- * crossed two; splitting at every angle gave 1.1-3.5 times the tets). The estimated thickness
- * is the 10th percentile of the distances from the vertices of each surface to the other
- * surface.
- * Measured (bench/bench_tetgen, |d| = 1% of the diagonal, 1000 curves from M0's vertices and
- * 1000 from its triangle centroids per shell, table in bench/README.md): on the bunny (+1%),
- * skull (+1%) and moai (+-1%) every curve crosses at least 3 tets (median 6 to 9), for 91k,
- * 666k and 384-423k tets in 4, 62 and 15-16 s on a loaded 2-core machine (before: 88k, 1.95M
- * and 1.0M tets in 6, 196 and 47-95 s, with 0.2% of the bunny's vertex curves and 1% of its
- * centroid curves under 3).
- * With the face splits at M0 vertices facing an M1 edge (second table there): every such curve
- * crosses at least 3 tets on all 17 shells of the shared models at +-1% that OffsetShell
- * accepts (skull and cuboid_torus_with_step not rerun), where the rocker-arm inward and the blub outward had 0.2% and
- * 0.1% of their vertex curves crossing two; for 0-13% more tets on most models (rocker-arm
- * -1% 183k -> 191k), 22% on the bunny (91k -> 111k) and 40-47% on the eight (33-37k ->
- * 48-52k), whose M0 triangles are large against the thickness.
+ * k = 1..n-1 (n = 3 when automatic, else max(3, round(length / TargetEdgeLength))), slightly
+ * jittered (exactly collinear seeds make TetGen 1.5.0 fail). Vertices closer than 0.35 times
+ * their column's length (or TargetEdgeLength) to a vertex already given a column get none, so
+ * fine triangles do not multiply the seeds. Seeds that fall outside the shell are dropped.
+ * Then the mesh is split locally, with no further TetGen call: a tet with four vertices on one
+ * boundary is split with a neighbour at the centroid of their shared face; a tet made of three
+ * vertices of M0 and one of M1 is split at its centroid, so the integral curve from any point
+ * inside a triangle of M0 crosses at least three tets; where the curve from a vertex v of M0
+ * could leave its first tet through a face holding an M1 edge into a tet with a face on M1, the
+ * face of v and that edge is split at its centroid, for the tets whose cone at v comes within
+ * 30 degrees of v's normal (the curve leaves v close to its normal; a larger angle multiplies
+ * the tets where M0's triangles are large against the thickness); and an interior face with
+ * three vertices on M1 is split at its centroid. The estimated thickness is the 10th
+ * percentile of the distances from the vertices of each surface to the other surface.
+ * Measurements are in bench/README.md.
  *
  * TetGen 1.5.0 aborts the whole process on some inputs (failed assertions); on POSIX systems
- * it runs in a child process (see Core/ShellTetMesh.h), so such a failure is reported as an
- * error (or, with the seeds, the shell is meshed again without them, with a warning) instead
- * of ending ParaView.
+ * it runs in a child process (see Core/tetmesh/ShellTetMesh.h), so such a failure is reported
+ * as an error (or, with the seeds, the shell is meshed again without them, with a warning)
+ * instead of ending ParaView.
  *
  * @warning Rejected with an error and an empty output: a missing or non-integer
  * `ShellBoundary` array, cells other than triangles, only one boundary present, labels other
- * than 0 and 1, unused points, a point on both surfaces, surfaces that are not nested, and
+ * than 0 and 1, unused points, a point on both surfaces, surfaces that are not nested,
  * anything TetGen cannot mesh (a self-intersecting input, or M0 and M1 touching, is named as
- * such), and a mesh without boundary faces on both M0 and M1. With PreserveBoundary on, tets next to big boundary triangles can be flat (minimum
- * dihedral angle of a few degrees or less on the shared models). The three-tet crossing is
- * guaranteed for curves from inside M0's triangles; a curve from a vertex of M0 is covered by
- * the seed column above it and the face splits within 30 degrees of its normal (measured on
- * the shared models, not proven: a curve leaving a vertex further off its normal is not
- * covered), a curve from inside an M0 edge only by the seeds. TetGen itself is serial.
+ * such), and a mesh without boundary faces on both M0 and M1. With PreserveBoundary on, tets
+ * next to big boundary triangles can be flat (a small minimum dihedral angle). The three-tet
+ * crossing is guaranteed for curves from inside M0's triangles; a curve from a vertex of M0 is
+ * covered by the seed column above it and the face splits within 30 degrees of its normal (not
+ * proven: a curve leaving a vertex further off its normal is not covered), a curve from inside
+ * an M0 edge only by the seeds. TetGen itself is serial.
  *
  * @sa vtkOffsetShell vtkShellHarmonicField
  */

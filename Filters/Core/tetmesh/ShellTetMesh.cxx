@@ -780,9 +780,8 @@ ShellTetMeshResult meshShell(const std::vector<double>& xyzIn,
   const bool seeded = params.interiorPoints.size() >= 3;
   // TetGen's optimisation pass (-O, level 2, flips + smoothing + insertion by default) works on
   // tets with a dihedral angle above -o/<angle>, 165 degrees by default; 150 lets it work on
-  // more of the slivers that the kept boundary leaves (measured: min dihedral 1.95 -> 3.78
-  // degrees on the bunny at +1%, 0.06 -> 0.09 on the skull, the moai unchanged, 1-9% fewer
-  // tets, no extra time; 120-140 gave fewer tets but smaller minimum angles).
+  // more of the slivers that the kept boundary leaves: larger minimum dihedral angles and no
+  // more tets (smaller angles give fewer tets but smaller minimum angles; bench/README.md).
   std::string optimise;
   if (params.optimizeMaxDihedral > 0.0)
   {
@@ -819,8 +818,8 @@ ShellTetMeshResult meshShell(const std::vector<double>& xyzIn,
   std::string why = attempt(seeded);
   if (seeded && !why.empty())
   {
-    // Without the seeds TetGen meets the input it meshed before seeds existed; the mesh is
-    // valid, only thinner across the shell.
+    // Without the seeds TetGen meets the bare two-surface input; the mesh is valid, only
+    // thinner across the shell.
     r.seedFailure = why;
     why = attempt(false);
   }
@@ -1056,8 +1055,7 @@ ShellTetMeshResult meshShell(const std::vector<double>& xyzIn,
   // Phase 6: the integral curve from a vertex v of M0 starts in a tet T of v's star and leaves
   // it through the face F opposite v. If F lies on M1, or F holds two M1 vertices and the tet
   // behind F has its last vertex on M1 too (so a face on M1), the curve crosses the shell in
-  // one or two tets (the rocker-arm inward at 1%: 0.2% of the curves from M0's vertices; the
-  // blub outward: 0.1%). Such a T is split where its M0 vertex meets the M1 edge: the face
+  // one or two tets. Such a T is split where its M0 vertex meets the M1 edge: the face
   // (v, p, q), p and q the M1 vertices of F (of the three pairs when F is on M1, the one
   // making the largest face), at its centroid g like the faces of phase 4 above (both tets on it
   // become three, each with g in place of one corner, so orientation and conformity are kept
@@ -1066,9 +1064,9 @@ ShellTetMeshResult meshShell(const std::vector<double>& xyzIn,
   // from v leaves through a face with at most one M1 vertex, into a tet with at most two, and
   // crosses a third. Only the tets T whose cone at v comes within crossingFaceMaxAngle of v's
   // normal are split: the curve leaves v close to the normal, and splitting every such tet
-  // at any angle (or every tet with an M0 vertex and two M1 vertices) gave 1.4-3.5 times the
-  // tets on the bunny and eight, whose M0 triangles are large against the thickness; at 10
-  // degrees 0.1% of the blub's outward curves still crossed two.
+  // at any angle (or every tet with an M0 vertex and two M1 vertices) multiplies the tets
+  // where M0's triangles are large against the thickness, while a much smaller angle leaves
+  // some curves crossing two.
   if (params.splitCrossingFaces)
   {
     report(0.97, "Splitting tets between an M0 vertex and an M1 edge");
@@ -1282,8 +1280,7 @@ ShellTetMeshResult meshShell(const std::vector<double>& xyzIn,
   // Phase 7: an interior face whose three vertices lie on M1 (a tet bridging a valley of M1,
   // or filling a thin gap under a crease) has f = 1 all over it while the far vertices of its
   // two tets lie below 1: the field has a ridge there, and an integral curve that reaches the
-  // face ends on it, short of M1 (fandisk +1%: 68 curves from the quad mesh's vertices, up to
-  // 0.37 thicknesses short). Each such face is split at its centroid (both tets become three,
+  // face ends on it, short of M1 (by a sizeable part of the thickness). Each such face is split at its centroid (both tets become three,
   // like the faces above); the centroid is interior, its f falls below 1, and the curves go on
   // to M1 itself. A tet has at most one such face (two would put its four vertices on M1,
   // which step 3 removed), and no new face has three M1 vertices, so one pass is enough.

@@ -39,7 +39,8 @@
  *     in that position; then the curve from v leaves T through a face with at most one M1
  *     vertex into a tet without a face on M1, and crosses a third tet. Only the tets whose cone
  *     at v comes within crossingFaceMaxAngle of v's normal are split (the curve leaves v close
- *     to its normal), so the guarantee for curves from M0's vertices is measured, not proven.
+ *     to its normal), so curves from M0's vertices that leave further off the normal are not
+ *     covered: the guarantee holds for those within the angle only.
  *  6. An interior face whose three vertices lie on M1 (a tet bridging a valley of M1) has
  *     f = 1 all over it, a ridge of the field where integral curves end short of M1. Each is
  *     split at its centroid (an interior point, so f < 1 there); the curves then end on M1.
