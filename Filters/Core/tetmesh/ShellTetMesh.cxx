@@ -548,45 +548,58 @@ std::int64_t countSameBoundaryTets(const std::vector<std::int64_t>& tets,
   return count;
 }
 
-ShellTetMeshResult meshShell(const std::vector<double>& xyzIn,
-  const std::vector<Triangle>& trisIn, const std::vector<int>& labelsIn,
-  const ShellTetMeshParams& params, const ProgressFunction& progress)
+namespace
 {
-  ShellTetMeshResult r;
-  // Working copies: the boundary refinement appends points and triangles.
-  std::vector<double> xyz(xyzIn);
-  std::vector<Triangle> tris(trisIn);
-  std::vector<int> labels(labelsIn);
-  auto report = [&](double f, const char* what) {
+/// The input of meshShell, what the validation finds in it, and the progress callback: the
+/// state that the steps share besides the result.
+struct ShellInput
+{
+  const std::vector<double>& xyz;
+  const std::vector<Triangle>& tris;
+  const std::vector<int>& labels;
+  const ProgressFunction& progress;
+  std::vector<int> pointLabel;   ///< per input point: 0 on M0, 1 on M1
+  std::int64_t nBoundaryPts = 0; ///< the input points, all on M0 or M1
+
+  void report(double f, const char* what) const
+  {
     if (progress)
     {
       progress(f, what);
     }
-  };
+  }
+};
 
-  // Phase 0: validate the labelled triangles.
+/// Input check: validate the labelled triangles and label the input points. False (and `r`
+/// failed) on bad input.
+bool validateInput(ShellTetMeshResult& r, ShellInput& shell, const ShellTetMeshParams& params)
+{
+  const std::vector<double>& xyz = shell.xyz;
+  const std::vector<Triangle>& tris = shell.tris;
+  const std::vector<int>& labels = shell.labels;
   const std::int64_t nPts = static_cast<std::int64_t>(xyz.size() / 3);
   if (tris.empty() || nPts < 4)
   {
     r.fail(Status::InvalidInput, "the input has no triangles: give both shell boundaries");
-    return r;
+    return false;
   }
   if (labels.size() != tris.size())
   {
     r.fail(Status::InvalidInput, "one ShellBoundary label per triangle is needed");
-    return r;
+    return false;
   }
   if (nPts > 0x7ffffff0LL || tris.size() > 0x7ffffff0ULL)
   {
     r.fail(Status::InvalidInput, "the input is too large for TetGen (more than 2^31 items)");
-    return r;
+    return false;
   }
   if (!(params.radiusEdgeRatio >= 1.0))
   {
     r.fail(Status::InvalidInput, "RadiusEdgeRatio must be at least 1");
-    return r;
+    return false;
   }
-  std::vector<int> pointLabel(static_cast<std::size_t>(nPts), -1);
+  std::vector<int>& pointLabel = shell.pointLabel;
+  pointLabel.assign(static_cast<std::size_t>(nPts), -1);
   std::int64_t count[2] = { 0, 0 };
   for (std::size_t t = 0; t < tris.size(); ++t)
   {
@@ -596,7 +609,7 @@ ShellTetMeshResult meshShell(const std::vector<double>& xyzIn,
       std::ostringstream s;
       s << "triangle " << t << " has ShellBoundary " << l << "; only 0 (M0) and 1 (M1) are valid";
       r.fail(Status::InvalidInput, s.str());
-      return r;
+      return false;
     }
     ++count[l];
     for (auto p : tris[t])
@@ -606,14 +619,14 @@ ShellTetMeshResult meshShell(const std::vector<double>& xyzIn,
         std::ostringstream s;
         s << "triangle " << t << " refers to point " << p << " outside [0, " << nPts << ")";
         r.fail(Status::InvalidInput, s.str());
-        return r;
+        return false;
       }
       if (pointLabel[p] >= 0 && pointLabel[p] != l)
       {
         std::ostringstream s;
         s << "point " << p << " belongs to both M0 and M1: the two surfaces must be disjoint";
         r.fail(Status::InvalidInput, s.str());
-        return r;
+        return false;
       }
       pointLabel[p] = l;
     }
@@ -624,7 +637,7 @@ ShellTetMeshResult meshShell(const std::vector<double>& xyzIn,
     s << "only one boundary is present (" << count[0] << " triangles with ShellBoundary 0, "
       << count[1] << " with 1): give both M0 and M1, e.g. the output of OffsetShell";
     r.fail(Status::InvalidInput, s.str());
-    return r;
+    return false;
   }
   const auto unused = std::count(pointLabel.begin(), pointLabel.end(), -1);
   if (unused)
@@ -633,145 +646,177 @@ ShellTetMeshResult meshShell(const std::vector<double>& xyzIn,
     s << unused << " input points are not used by any triangle; remove them first "
       << "(vtkCleanPolyData) so that tet point ids can equal input point ids";
     r.fail(Status::InvalidInput, s.str());
-    return r;
+    return false;
   }
+  return true;
+}
 
-  // Phase 1: constrained Delaunay tetrahedralization of both surfaces, to find the cavities.
-  // TetGen 1.5.0 crashes (in freememory, before it can throw) when it meets intersecting
-  // facets during boundary recovery, so intersections are looked for first (-d only reports).
-  report(0.0, "Self-intersection check");
+/// Step 1, first: TetGen 1.5.0 crashes (in freememory, before it can throw) when it meets
+/// intersecting facets during boundary recovery, so intersections are looked for first (-d
+/// only reports).
+bool checkSelfIntersections(ShellTetMeshResult& r, const ShellInput& shell)
+{
+  const std::vector<double>& xyz = shell.xyz;
+  const std::vector<Triangle>& tris = shell.tris;
+  const std::vector<int>& labels = shell.labels;
+  shell.report(0.0, "Self-intersection check");
+  tetgenio in, out;
+  fillPLC(in, xyz, tris, labels);
+  const std::string why = runTetGen("dQ", &in, &out, nullptr, true);
+  if (!why.empty())
   {
-    tetgenio in, out;
-    fillPLC(in, xyz, tris, labels);
-    const std::string why = runTetGen("dQ", &in, &out, nullptr, true);
-    if (!why.empty())
-    {
-      r.fail(Status::Failed, why);
-      return r;
-    }
-    if (out.numberoftrifaces > 0)
-    {
-      std::ostringstream s;
-      s << out.numberoftrifaces << " input triangles intersect others: "
-        << tetgenErrorText(3);
-      r.fail(Status::Failed, s.str());
-      return r;
-    }
+    r.fail(Status::Failed, why);
+    return false;
   }
-  report(0.05, "Constrained Delaunay tetrahedralization");
-  std::vector<double> holes;
+  if (out.numberoftrifaces > 0)
   {
-    tetgenio in;
-    fillPLC(in, xyz, tris, labels);
-    std::unique_ptr<tetgenio> cdt;
-    std::string used;
-    const std::string why = runTetGenKeeping("p", "nQ", true, in, cdt, used);
-    if (!why.empty())
-    {
-      r.fail(Status::Failed, why);
-      return r;
-    }
-    const tetgenio& out = *cdt;
-    std::unordered_map<Key, int, KeyHash> faceLabel;
-    faceLabel.reserve(tris.size() * 2);
-    for (std::size_t t = 0; t < tris.size(); ++t)
-    {
-      faceLabel[sortedKey(tris[t][0], tris[t][1], tris[t][2])] = labels[t];
-    }
-    // TetGen merges coplanar neighbouring facets (fan-triangulated planar faces of CAD parts)
-    // and may triangulate them anew: its own boundary faces (marker = label + 1) bound the
-    // regions too, else the flood below leaks through them.
-    for (int f = 0; f < out.numberoftrifaces && out.trifacemarkerlist; ++f)
-    {
-      const int m = out.trifacemarkerlist[f] - 1;
-      const int* v = out.trifacelist + 3 * f;
-      if (m == 0 || m == 1)
-      {
-        faceLabel.emplace(sortedKey(v[0], v[1], v[2]), m);
-      }
-    }
-    const int nTets = out.numberoftetrahedra;
-    std::vector<int> region(static_cast<std::size_t>(nTets), -1);
-    struct Region
-    {
-      bool touches[2] = { false, false };
-      int largestTet = -1;
-      double largestVolume = -1.0;
-    };
-    std::vector<Region> regions;
-    std::vector<int> stack;
-    for (int seed = 0; seed < nTets; ++seed)
-    {
-      if (region[seed] >= 0)
-      {
-        continue;
-      }
-      const int id = static_cast<int>(regions.size());
-      regions.emplace_back();
-      Region& reg = regions.back();
-      region[seed] = id;
-      stack.assign(1, seed);
-      while (!stack.empty())
-      {
-        const int t = stack.back();
-        stack.pop_back();
-        const int* v = out.tetrahedronlist + 4 * t;
-        const double vol = std::fabs(signedVolume6(out.pointlist + 3 * v[0],
-          out.pointlist + 3 * v[1], out.pointlist + 3 * v[2], out.pointlist + 3 * v[3]));
-        if (vol > reg.largestVolume)
-        {
-          reg.largestVolume = vol;
-          reg.largestTet = t;
-        }
-        for (int k = 0; k < 4; ++k)
-        {
-          // Face k is opposite vertex k; neighbour k shares it.
-          const auto key = sortedKey(v[(k + 1) % 4], v[(k + 2) % 4], v[(k + 3) % 4]);
-          const auto it = faceLabel.find(key);
-          if (it != faceLabel.end())
-          {
-            reg.touches[it->second] = true;
-            continue;
-          }
-          const int n = out.neighborlist[4 * t + k];
-          if (n >= 0 && region[n] < 0)
-          {
-            region[n] = id;
-            stack.push_back(n);
-          }
-        }
-      }
-    }
-    int shells = 0;
-    for (const Region& reg : regions)
-    {
-      if (reg.touches[0] && reg.touches[1])
-      {
-        ++shells;
-        continue;
-      }
-      const int* v = out.tetrahedronlist + 4 * reg.largestTet;
-      for (int c = 0; c < 3; ++c)
-      {
-        holes.push_back(0.25 *
-          (out.pointlist[3 * v[0] + c] + out.pointlist[3 * v[1] + c] +
-            out.pointlist[3 * v[2] + c] + out.pointlist[3 * v[3] + c]));
-      }
-    }
-    if (shells == 0)
-    {
-      r.fail(Status::InvalidInput,
-        "M0 and M1 are not nested: no region lies between them; one surface must enclose "
-        "the other");
-      return r;
-    }
-    r.holes = static_cast<int>(holes.size() / 3);
+    std::ostringstream s;
+    s << out.numberoftrifaces << " input triangles intersect others: "
+      << tetgenErrorText(3);
+    r.fail(Status::Failed, s.str());
+    return false;
   }
+  return true;
+}
 
-  const std::int64_t nBoundaryPts = static_cast<std::int64_t>(xyz.size() / 3);
+/// The label (0 = M0, 1 = M1) of every boundary face of the constrained Delaunay mesh `out`:
+/// the input triangles and TetGen's own boundary faces.
+std::unordered_map<Key, int, KeyHash> boundaryFaceLabels(
+  const tetgenio& out, const ShellInput& shell)
+{
+  const std::vector<Triangle>& tris = shell.tris;
+  const std::vector<int>& labels = shell.labels;
+  std::unordered_map<Key, int, KeyHash> faceLabel;
+  faceLabel.reserve(tris.size() * 2);
+  for (std::size_t t = 0; t < tris.size(); ++t)
+  {
+    faceLabel[sortedKey(tris[t][0], tris[t][1], tris[t][2])] = labels[t];
+  }
+  // TetGen merges coplanar neighbouring facets (fan-triangulated planar faces of CAD parts)
+  // and may triangulate them anew: its own boundary faces (marker = label + 1) bound the
+  // regions too, else the flood below leaks through them.
+  for (int f = 0; f < out.numberoftrifaces && out.trifacemarkerlist; ++f)
+  {
+    const int m = out.trifacemarkerlist[f] - 1;
+    const int* v = out.trifacelist + 3 * f;
+    if (m == 0 || m == 1)
+    {
+      faceLabel.emplace(sortedKey(v[0], v[1], v[2]), m);
+    }
+  }
+  return faceLabel;
+}
 
-  // Phase 2: the quality mesh of the shell alone.
-  report(0.2, "Quality tetrahedralization of the shell");
+/// Step 1: constrained Delaunay tetrahedralization of both surfaces, split into
+/// face-connected regions that never cross a boundary face; the region bounded by both
+/// surfaces is the shell, and the centroid of the largest tet of every other region (a cavity)
+/// is appended to `holes`. False (and `r` failed) when TetGen fails or no region is a shell.
+bool findCavityHoles(ShellTetMeshResult& r, const ShellInput& shell, std::vector<double>& holes)
+{
+  const std::vector<double>& xyz = shell.xyz;
+  const std::vector<Triangle>& tris = shell.tris;
+  const std::vector<int>& labels = shell.labels;
+  shell.report(0.05, "Constrained Delaunay tetrahedralization");
+  tetgenio in;
+  fillPLC(in, xyz, tris, labels);
+  std::unique_ptr<tetgenio> cdt;
+  std::string used;
+  const std::string why = runTetGenKeeping("p", "nQ", true, in, cdt, used);
+  if (!why.empty())
+  {
+    r.fail(Status::Failed, why);
+    return false;
+  }
+  const tetgenio& out = *cdt;
+  const std::unordered_map<Key, int, KeyHash> faceLabel = boundaryFaceLabels(out, shell);
+  const int nTets = out.numberoftetrahedra;
+  std::vector<int> region(static_cast<std::size_t>(nTets), -1);
+  struct Region
+  {
+    bool touches[2] = { false, false };
+    int largestTet = -1;
+    double largestVolume = -1.0;
+  };
+  std::vector<Region> regions;
+  std::vector<int> stack;
+  for (int seed = 0; seed < nTets; ++seed)
+  {
+    if (region[seed] >= 0)
+    {
+      continue;
+    }
+    const int id = static_cast<int>(regions.size());
+    regions.emplace_back();
+    Region& reg = regions.back();
+    region[seed] = id;
+    stack.assign(1, seed);
+    while (!stack.empty())
+    {
+      const int t = stack.back();
+      stack.pop_back();
+      const int* v = out.tetrahedronlist + 4 * t;
+      const double vol = std::fabs(signedVolume6(out.pointlist + 3 * v[0],
+        out.pointlist + 3 * v[1], out.pointlist + 3 * v[2], out.pointlist + 3 * v[3]));
+      if (vol > reg.largestVolume)
+      {
+        reg.largestVolume = vol;
+        reg.largestTet = t;
+      }
+      for (int k = 0; k < 4; ++k)
+      {
+        // Face k is opposite vertex k; neighbour k shares it.
+        const auto key = sortedKey(v[(k + 1) % 4], v[(k + 2) % 4], v[(k + 3) % 4]);
+        const auto it = faceLabel.find(key);
+        if (it != faceLabel.end())
+        {
+          reg.touches[it->second] = true;
+          continue;
+        }
+        const int n = out.neighborlist[4 * t + k];
+        if (n >= 0 && region[n] < 0)
+        {
+          region[n] = id;
+          stack.push_back(n);
+        }
+      }
+    }
+  }
+  int shells = 0;
+  for (const Region& reg : regions)
+  {
+    if (reg.touches[0] && reg.touches[1])
+    {
+      ++shells;
+      continue;
+    }
+    const int* v = out.tetrahedronlist + 4 * reg.largestTet;
+    for (int c = 0; c < 3; ++c)
+    {
+      holes.push_back(0.25 *
+        (out.pointlist[3 * v[0] + c] + out.pointlist[3 * v[1] + c] +
+          out.pointlist[3 * v[2] + c] + out.pointlist[3 * v[3] + c]));
+    }
+  }
+  if (shells == 0)
+  {
+    r.fail(Status::InvalidInput,
+      "M0 and M1 are not nested: no region lies between them; one surface must enclose "
+      "the other");
+    return false;
+  }
+  r.holes = static_cast<int>(holes.size() / 3);
+  return true;
+}
+
+/// Step 2: the quality mesh of the shell alone, with the seeds if any (without them if
+/// TetGen fails with them). Null (and `r` failed) when TetGen fails.
+std::unique_ptr<tetgenio> qualityMesh(ShellTetMeshResult& r, const ShellInput& shell,
+  const ShellTetMeshParams& params, const std::vector<double>& holes)
+{
+  const std::vector<double>& xyz = shell.xyz;
+  const std::vector<Triangle>& tris = shell.tris;
+  const std::vector<int>& labels = shell.labels;
+  shell.report(0.2, "Quality tetrahedralization of the shell");
   std::string quality = formatSwitch('q', params.radiusEdgeRatio);
   if (params.maxVolume > 0.0)
   {
@@ -830,29 +875,33 @@ ShellTetMeshResult meshShell(const std::vector<double>& xyzIn,
   if (!why.empty())
   {
     r.fail(Status::Failed, why);
-    return r;
+    return nullptr;
   }
+  return current;
+}
 
-  // Phase 3: copy out, check the input points kept their ids, orient the tets.
-  report(0.8, "Output");
-  const tetgenio& out = *current;
-  if (out.numberofpoints < nBoundaryPts)
+/// End of step 2: copy TetGen's mesh out, check that the input points kept their ids, orient the
+/// tets positively.
+bool copyOut(ShellTetMeshResult& r, const ShellInput& shell, const tetgenio& out)
+{
+  shell.report(0.8, "Output");
+  if (out.numberofpoints < shell.nBoundaryPts)
   {
     r.fail(Status::Failed, "TetGen dropped input points (duplicate points in the input?); "
                            "merge duplicates first (vtkCleanPolyData)");
-    return r;
+    return false;
   }
-  for (std::int64_t i = 0; i < 3 * nBoundaryPts; ++i)
+  for (std::int64_t i = 0; i < 3 * shell.nBoundaryPts; ++i)
   {
-    if (out.pointlist[i] != xyz[i])
+    if (out.pointlist[i] != shell.xyz[i])
     {
       r.fail(Status::Failed, "TetGen merged or moved input points (nearly coincident points in "
                              "the input?); merge them first (vtkCleanPolyData with a tolerance)");
-      return r;
+      return false;
     }
   }
   r.points.assign(out.pointlist, out.pointlist + 3 * static_cast<std::size_t>(out.numberofpoints));
-  r.pointBoundary = classifyPoints(out, pointLabel);
+  r.pointBoundary = classifyPoints(out, shell.pointLabel);
   r.tets.resize(4 * static_cast<std::size_t>(out.numberoftetrahedra));
   for (int t = 0; t < out.numberoftetrahedra; ++t)
   {
@@ -868,59 +917,65 @@ ShellTetMeshResult meshShell(const std::vector<double>& xyzIn,
       std::swap(w[0], w[1]);
     }
   }
-  current.reset();
-  {
-    // Drop the points no tet uses (seeds that fell into a cavity): the input points are all
-    // corners of boundary faces, so only points after them move.
-    std::vector<std::int64_t> remap(r.points.size() / 3, -1);
-    for (const std::int64_t v : r.tets)
-    {
-      remap[v] = 0;
-    }
-    std::int64_t next = 0, dropped = 0;
-    for (std::size_t i = 0; i < remap.size(); ++i)
-    {
-      if (remap[i] < 0 && static_cast<std::int64_t>(i) < nBoundaryPts)
-      {
-        r.fail(Status::Failed, "TetGen left an input point out of the mesh; check that M0 and M1 "
-                               "are closed and nested");
-        return r;
-      }
-      if (remap[i] < 0)
-      {
-        ++dropped;
-        continue;
-      }
-      remap[i] = next;
-      if (next != static_cast<std::int64_t>(i))
-      {
-        std::copy_n(&r.points[3 * i], 3, &r.points[3 * next]);
-        r.pointBoundary[next] = r.pointBoundary[i];
-      }
-      ++next;
-    }
-    if (dropped)
-    {
-      r.points.resize(3 * static_cast<std::size_t>(next));
-      r.pointBoundary.resize(static_cast<std::size_t>(next));
-      for (std::int64_t& v : r.tets)
-      {
-        v = remap[v];
-      }
-    }
-    r.seedPointsDropped = dropped;
-  }
+  return true;
+}
 
-  // Phase 4: a tet whose four vertices lie on one boundary has a zero harmonic gradient and
-  // stops the integral curves. A point inside it connected only to its corners would get f = 0
-  // (or 1) too, so instead an interior face F of the tet whose other tet N has its opposite
-  // vertex off that boundary is split at its centroid p: both tets become three (each keeps
-  // p and one edge of F), p is a neighbour of N's far vertex, so f(p) differs from the corners'
-  // value and none of the new tets is flat in f. p lies strictly inside F, on the same side of
-  // every other face plane as the corner it replaces, so the mesh stays conforming and every
-  // volume positive. A tet whose neighbours are all same-boundary tets waits for a later pass,
-  // when a split of a neighbour has given it an interior vertex across a face.
-  report(0.9, "Steiner points in same-boundary tets");
+/// Drop the points no tet uses (seeds that fell into a cavity): the input points are all
+/// corners of boundary faces, so only points after them move.
+bool dropUnusedPoints(ShellTetMeshResult& r, std::int64_t nBoundaryPts)
+{
+  std::vector<std::int64_t> remap(r.points.size() / 3, -1);
+  for (const std::int64_t v : r.tets)
+  {
+    remap[v] = 0;
+  }
+  std::int64_t next = 0, dropped = 0;
+  for (std::size_t i = 0; i < remap.size(); ++i)
+  {
+    if (remap[i] < 0 && static_cast<std::int64_t>(i) < nBoundaryPts)
+    {
+      r.fail(Status::Failed, "TetGen left an input point out of the mesh; check that M0 and M1 "
+                             "are closed and nested");
+      return false;
+    }
+    if (remap[i] < 0)
+    {
+      ++dropped;
+      continue;
+    }
+    remap[i] = next;
+    if (next != static_cast<std::int64_t>(i))
+    {
+      std::copy_n(&r.points[3 * i], 3, &r.points[3 * next]);
+      r.pointBoundary[next] = r.pointBoundary[i];
+    }
+    ++next;
+  }
+  if (dropped)
+  {
+    r.points.resize(3 * static_cast<std::size_t>(next));
+    r.pointBoundary.resize(static_cast<std::size_t>(next));
+    for (std::int64_t& v : r.tets)
+    {
+      v = remap[v];
+    }
+  }
+  r.seedPointsDropped = dropped;
+  return true;
+}
+
+/// Step 3: a tet whose four vertices lie on one boundary has a zero harmonic gradient and
+/// stops the integral curves. A point inside it connected only to its corners would get f = 0
+/// (or 1) too, so instead an interior face F of the tet whose other tet N has its opposite
+/// vertex off that boundary is split at its centroid p: both tets become three (each keeps
+/// p and one edge of F), p is a neighbour of N's far vertex, so f(p) differs from the corners'
+/// value and none of the new tets is flat in f. p lies strictly inside F, on the same side of
+/// every other face plane as the corner it replaces, so the mesh stays conforming and every
+/// volume positive. A tet whose neighbours are all same-boundary tets waits for a later pass,
+/// when a split of a neighbour has given it an interior vertex across a face.
+bool splitSameBoundaryTets(ShellTetMeshResult& r, const ShellInput& shell)
+{
+  shell.report(0.9, "Steiner points in same-boundary tets");
   auto sameBoundary = [&r](std::size_t t) {
     const std::int64_t* w = &r.tets[4 * t];
     const int l = r.pointBoundary[w[0]];
@@ -996,332 +1051,414 @@ ShellTetMeshResult meshShell(const std::vector<double>& xyzIn,
       msg << bad.size() << " tets have all four vertices on one boundary and no face to split "
           << "toward the other; try a smaller TargetEdgeLength or PreserveBoundary off";
       r.fail(Status::NotConverged, msg.str());
-      return r;
+      return false;
     }
   }
-  // Phase 5: a tet made of a triangle of M0 and a vertex of M1 (where M0's triangles are large
-  // against the thickness, its circumsphere misses the seeds, so the Delaunay mesh keeps it)
-  // lets the integral curve from the middle of that triangle cross the shell in two tets: this
-  // one and a neighbour on M1. Split at its centroid g (one tet becomes four, each with g in
-  // place of one corner, so orientation and conformity are kept and every volume positive),
-  // the curve crosses the sub-tet on the triangle, then one that holds g and M1's vertex but
-  // no boundary face, then leaves through a side face of the old tet into a third tet.
-  // f(g) lies strictly between 0 and 1 (g is joined to both boundaries), and none of the new
-  // tets has four vertices on one boundary.
-  if (params.splitSpanningTets)
+  return true;
+}
+
+/// Step 4: a tet made of a triangle of M0 and a vertex of M1 (where M0's triangles are large
+/// against the thickness, its circumsphere misses the seeds, so the Delaunay mesh keeps it)
+/// lets the integral curve from the middle of that triangle cross the shell in two tets: this
+/// one and a neighbour on M1. Split at its centroid g (one tet becomes four, each with g in
+/// place of one corner, so orientation and conformity are kept and every volume positive),
+/// the curve crosses the sub-tet on the triangle, then one that holds g and M1's vertex but
+/// no boundary face, then leaves through a side face of the old tet into a third tet.
+/// f(g) lies strictly between 0 and 1 (g is joined to both boundaries), and none of the new
+/// tets has four vertices on one boundary.
+void splitSpanningTets(ShellTetMeshResult& r, const ShellInput& shell)
+{
+  shell.report(0.95, "Splitting tets that span the shell");
+  const std::size_t nTets = r.tets.size() / 4;
+  for (std::size_t t = 0; t < nTets; ++t)
   {
-    report(0.95, "Splitting tets that span the shell");
-    const std::size_t nTets = r.tets.size() / 4;
-    for (std::size_t t = 0; t < nTets; ++t)
+    std::int64_t v[4];
+    std::copy_n(&r.tets[4 * t], 4, v);
+    int on0 = 0, on1 = 0;
+    for (const std::int64_t w : v)
     {
-      std::int64_t v[4];
-      std::copy_n(&r.tets[4 * t], 4, v);
-      int on0 = 0, on1 = 0;
-      for (const std::int64_t w : v)
+      on0 += r.pointBoundary[w] == 0;
+      on1 += r.pointBoundary[w] == 1;
+    }
+    if (on0 != 3 || on1 != 1)
+    {
+      continue;
+    }
+    const std::int64_t g = static_cast<std::int64_t>(r.points.size() / 3);
+    for (int c = 0; c < 3; ++c)
+    {
+      r.points.push_back(0.25 *
+        (r.points[3 * v[0] + c] + r.points[3 * v[1] + c] + r.points[3 * v[2] + c] +
+          r.points[3 * v[3] + c]));
+    }
+    r.pointBoundary.push_back(-1);
+    for (int k = 0; k < 4; ++k)
+    {
+      std::int64_t* dst;
+      if (k == 0)
       {
-        on0 += r.pointBoundary[w] == 0;
-        on1 += r.pointBoundary[w] == 1;
+        dst = &r.tets[4 * t];
       }
-      if (on0 != 3 || on1 != 1)
+      else
       {
-        continue;
+        r.tets.resize(r.tets.size() + 4);
+        dst = &r.tets[r.tets.size() - 4];
       }
-      const std::int64_t g = static_cast<std::int64_t>(r.points.size() / 3);
-      for (int c = 0; c < 3; ++c)
+      std::copy_n(v, 4, dst);
+      dst[k] = g;
+    }
+    ++r.spanningTetsSplit;
+  }
+}
+
+/// Unit area-weighted normals of M0's vertices (the input points keep their ids; zero on M1).
+std::vector<double> m0VertexNormals(const ShellInput& shell)
+{
+  const std::vector<double>& xyz = shell.xyz;
+  const std::vector<Triangle>& tris = shell.tris;
+  const std::vector<int>& labels = shell.labels;
+  std::vector<double> m0Normal(3 * static_cast<std::size_t>(shell.nBoundaryPts), 0.0);
+  for (std::size_t t = 0; t < tris.size(); ++t)
+  {
+    if (labels[t] != 0)
+    {
+      continue;
+    }
+    const double* a = &xyz[3 * tris[t][0]];
+    const double* b = &xyz[3 * tris[t][1]];
+    const double* c = &xyz[3 * tris[t][2]];
+    const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+    const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+    const double n[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+      u[0] * v[1] - u[1] * v[0] };
+    for (const auto p : tris[t])
+    {
+      for (int k = 0; k < 3; ++k)
       {
-        r.points.push_back(0.25 *
-          (r.points[3 * v[0] + c] + r.points[3 * v[1] + c] + r.points[3 * v[2] + c] +
-            r.points[3 * v[3] + c]));
+        m0Normal[3 * p + k] += n[k];
       }
-      r.pointBoundary.push_back(-1);
-      for (int k = 0; k < 4; ++k)
-      {
-        std::int64_t* dst;
-        if (k == 0)
-        {
-          dst = &r.tets[4 * t];
-        }
-        else
-        {
-          r.tets.resize(r.tets.size() + 4);
-          dst = &r.tets[r.tets.size() - 4];
-        }
-        std::copy_n(v, 4, dst);
-        dst[k] = g;
-      }
-      ++r.spanningTetsSplit;
     }
   }
-  // Phase 6: the integral curve from a vertex v of M0 starts in a tet T of v's star and leaves
-  // it through the face F opposite v. If F lies on M1, or F holds two M1 vertices and the tet
-  // behind F has its last vertex on M1 too (so a face on M1), the curve crosses the shell in
-  // one or two tets. Such a T is split where its M0 vertex meets the M1 edge: the face
-  // (v, p, q), p and q the M1 vertices of F (of the three pairs when F is on M1, the one
-  // making the largest face), at its centroid g like the faces of phase 4 above (both tets on it
-  // become three, each with g in place of one corner, so orientation and conformity are kept
-  // and every volume stays positive). Every new tet has one boundary vertex fewer than its
-  // parent, so the splits end; a child still in that position is split again. Then the curve
-  // from v leaves through a face with at most one M1 vertex, into a tet with at most two, and
-  // crosses a third. Only the tets T whose cone at v comes within crossingFaceMaxAngle of v's
-  // normal are split: the curve leaves v close to the normal, and splitting every such tet
-  // at any angle (or every tet with an M0 vertex and two M1 vertices) multiplies the tets
-  // where M0's triangles are large against the thickness, while a much smaller angle leaves
-  // some curves crossing two.
-  if (params.splitCrossingFaces)
+  for (std::int64_t p = 0; p < shell.nBoundaryPts; ++p)
   {
-    report(0.97, "Splitting tets between an M0 vertex and an M1 edge");
-    const double maxAngle = params.crossingFaceMaxAngle * M_PI / 180.0;
-    // Unit area-weighted normals of M0's vertices (the input points keep their ids).
-    std::vector<double> m0Normal(3 * static_cast<std::size_t>(nBoundaryPts), 0.0);
-    for (std::size_t t = 0; t < tris.size(); ++t)
+    double* n = &m0Normal[3 * p];
+    const double l = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    for (int k = 0; k < 3 && l > 0; ++k)
     {
-      if (labels[t] != 0)
-      {
-        continue;
-      }
-      const double* a = &xyz[3 * tris[t][0]];
-      const double* b = &xyz[3 * tris[t][1]];
-      const double* c = &xyz[3 * tris[t][2]];
-      const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-      const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-      const double n[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
-        u[0] * v[1] - u[1] * v[0] };
-      for (const auto p : tris[t])
-      {
-        for (int k = 0; k < 3; ++k)
-        {
-          m0Normal[3 * p + k] += n[k];
-        }
-      }
-    }
-    for (std::int64_t p = 0; p < nBoundaryPts; ++p)
-    {
-      double* n = &m0Normal[3 * p];
-      const double l = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-      for (int k = 0; k < 3 && l > 0; ++k)
-      {
-        n[k] /= l;
-      }
-    }
-    const auto faceOf = [&r](std::int64_t t, int k) {
-      const std::int64_t* w = &r.tets[4 * t];
-      return sortedKey(w[(k + 1) % 4], w[(k + 2) % 4], w[(k + 3) % 4]);
-    };
-    const auto onM1 = [&r](const Key& f) {
-      return (r.pointBoundary[f[0]] == 1) + (r.pointBoundary[f[1]] == 1) +
-        (r.pointBoundary[f[2]] == 1);
-    };
-    // Every face with exactly two M1 vertices -> the (at most two) tets on it, kept current.
-    std::unordered_map<Key, std::array<std::int64_t, 2>, KeyHash> faceTets;
-    const auto enter = [&](std::int64_t t) {
-      for (int k = 0; k < 4; ++k)
-      {
-        const Key f = faceOf(t, k);
-        if (onM1(f) == 2)
-        {
-          auto& e = faceTets.emplace(f, std::array<std::int64_t, 2>{ -1, -1 }).first->second;
-          if (e[0] != t && e[1] != t)
-          {
-            e[e[0] < 0 ? 0 : 1] = t;
-          }
-        }
-      }
-    };
-    const auto leave = [&](std::int64_t t) {
-      for (int k = 0; k < 4; ++k)
-      {
-        const auto it = faceTets.find(faceOf(t, k));
-        if (it != faceTets.end())
-        {
-          for (std::int64_t& side : it->second)
-          {
-            side = side == t ? -1 : side;
-          }
-        }
-      }
-    };
-    // The corner k of t (a vertex of M0) whose curve may cross only t and the tet behind the
-    // face opposite k, or -1.
-    const auto danger = [&](std::int64_t t) {
-      const std::int64_t* w = &r.tets[4 * t];
-      for (int k = 0; k < 4; ++k)
-      {
-        if (r.pointBoundary[w[k]] != 0)
-        {
-          continue;
-        }
-        const Key f = faceOf(t, k);
-        const int m1 = onM1(f);
-        bool flat = m1 == 3;
-        if (m1 == 2)
-        {
-          const auto it = faceTets.find(f);
-          const std::int64_t n = it == faceTets.end() ? -1
-            : it->second[0] == t                      ? it->second[1]
-                                                      : it->second[0];
-          if (n >= 0)
-          {
-            for (int j = 0; j < 4; ++j)
-            {
-              const std::int64_t x = r.tets[4 * n + j];
-              if (x != f[0] && x != f[1] && x != f[2])
-              {
-                flat = r.pointBoundary[x] == 1;
-              }
-            }
-          }
-        }
-        if (!flat)
-        {
-          continue;
-        }
-        if (maxAngle < M_PI)
-        {
-          const double* x = &r.points[3 * w[k]];
-          double e[3][3];
-          for (int j = 1; j < 4; ++j)
-          {
-            const double* y = &r.points[3 * w[(k + j) % 4]];
-            for (int c = 0; c < 3; ++c)
-            {
-              e[j - 1][c] = y[c] - x[c];
-            }
-          }
-          const double* nv = &m0Normal[3 * w[k]];
-          const double minus[3] = { -nv[0], -nv[1], -nv[2] };
-          if (!(std::min(coneAngle(nv, e), coneAngle(minus, e)) < maxAngle))
-          {
-            continue;
-          }
-        }
-        return k;
-      }
-      return -1;
-    };
-    const std::int64_t nTets0 = static_cast<std::int64_t>(r.tets.size() / 4);
-    for (std::int64_t t = 0; t < nTets0; ++t)
-    {
-      enter(t);
-    }
-    std::vector<std::int64_t> work;
-    for (std::int64_t t = nTets0 - 1; t >= 0; --t)
-    {
-      if (danger(t) >= 0)
-      {
-        work.push_back(t); // popped from the back: lowest tet first
-      }
-    }
-    while (!work.empty())
-    {
-      const std::int64_t t0 = work.back();
-      work.pop_back();
-      const int k0 = danger(t0);
-      if (k0 < 0)
-      {
-        continue;
-      }
-      // The face of the M0 vertex and two M1 vertices of the opposite face (the largest).
-      const std::int64_t v0 = r.tets[4 * t0 + k0];
-      const Key opposite = faceOf(t0, k0);
-      Key key{ -1, -1, -1 };
-      double largest = -1.0;
-      for (int i = 0; i < 3; ++i)
-      {
-        const std::int64_t p = opposite[i], q = opposite[(i + 1) % 3];
-        if (r.pointBoundary[p] != 1 || r.pointBoundary[q] != 1)
-        {
-          continue;
-        }
-        const double* x = &r.points[3 * v0];
-        const double* y = &r.points[3 * p];
-        const double* z = &r.points[3 * q];
-        const double u[3] = { y[0] - x[0], y[1] - x[1], y[2] - x[2] };
-        const double v[3] = { z[0] - x[0], z[1] - x[1], z[2] - x[2] };
-        const double c[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
-          u[0] * v[1] - u[1] * v[0] };
-        const double area2 = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
-        if (area2 > largest)
-        {
-          largest = area2;
-          key = sortedKey(v0, p, q);
-        }
-      }
-      const auto found = faceTets.find(key);
-      if (found == faceTets.end())
-      {
-        r.fail(Status::Failed, "internal error: a face of the tet mesh was not indexed");
-        return r;
-      }
-      const std::array<std::int64_t, 2> sides = found->second;
-      for (const std::int64_t t : sides)
-      {
-        if (t >= 0)
-        {
-          leave(t);
-        }
-      }
-      faceTets.erase(key);
-      std::vector<std::int64_t> children;
-      splitFaceAtCentroid(r, key.data(), sides.data(), &children);
-      for (const std::int64_t c : children)
-      {
-        enter(c);
-      }
-      for (const std::int64_t c : children)
-      {
-        if (danger(c) >= 0)
-        {
-          work.push_back(c);
-        }
-      }
-      ++r.crossingFacesSplit;
+      n[k] /= l;
     }
   }
-  // Phase 7: an interior face whose three vertices lie on M1 (a tet bridging a valley of M1,
-  // or filling a thin gap under a crease) has f = 1 all over it while the far vertices of its
-  // two tets lie below 1: the field has a ridge there, and an integral curve that reaches the
-  // face ends on it, short of M1 (by a sizeable part of the thickness). Each such face is split at its centroid (both tets become three,
-  // like the faces above); the centroid is interior, its f falls below 1, and the curves go on
-  // to M1 itself. A tet has at most one such face (two would put its four vertices on M1,
-  // which step 3 removed), and no new face has three M1 vertices, so one pass is enough.
-  if (params.splitRidgeFaces)
+  return m0Normal;
+}
+
+/// The faces with exactly two M1 vertices and the tets on them, kept current while step 5
+/// splits, and the test of a tet whose M0 vertex faces an M1 edge.
+struct CrossingFaceIndex
+{
+  ShellTetMeshResult& r;
+  const std::vector<double>& m0Normal;
+  double maxAngle;
+  /// Every face with exactly two M1 vertices -> the (at most two) tets on it, kept current.
+  std::unordered_map<Key, std::array<std::int64_t, 2>, KeyHash> faceTets;
+
+  Key faceOf(std::int64_t t, int k) const
   {
-    report(0.99, "Splitting interior faces on M1");
-    std::unordered_map<Key, std::array<std::int64_t, 2>, KeyHash> ridge;
-    const std::int64_t nTets = static_cast<std::int64_t>(r.tets.size() / 4);
-    for (std::int64_t t = 0; t < nTets; ++t)
+    const std::int64_t* w = &r.tets[4 * t];
+    return sortedKey(w[(k + 1) % 4], w[(k + 2) % 4], w[(k + 3) % 4]);
+  }
+
+  int onM1(const Key& f) const
+  {
+    return (r.pointBoundary[f[0]] == 1) + (r.pointBoundary[f[1]] == 1) +
+      (r.pointBoundary[f[2]] == 1);
+  }
+
+  void enter(std::int64_t t)
+  {
+    for (int k = 0; k < 4; ++k)
     {
-      const std::int64_t* w = &r.tets[4 * t];
-      for (int k = 0; k < 4; ++k)
+      const Key f = faceOf(t, k);
+      if (onM1(f) == 2)
       {
-        const Key f = sortedKey(w[(k + 1) % 4], w[(k + 2) % 4], w[(k + 3) % 4]);
-        if (r.pointBoundary[f[0]] == 1 && r.pointBoundary[f[1]] == 1 &&
-          r.pointBoundary[f[2]] == 1)
+        auto& e = faceTets.emplace(f, std::array<std::int64_t, 2>{ -1, -1 }).first->second;
+        if (e[0] != t && e[1] != t)
         {
-          auto& e = ridge.emplace(f, std::array<std::int64_t, 2>{ -1, -1 }).first->second;
           e[e[0] < 0 ? 0 : 1] = t;
         }
       }
     }
-    // In a fixed order (the hash map's is not): the faces with two tets (a face of M1 itself
-    // has one).
-    std::vector<std::pair<Key, std::array<std::int64_t, 2>>> faces;
-    for (const auto& e : ridge)
+  }
+
+  void leave(std::int64_t t)
+  {
+    for (int k = 0; k < 4; ++k)
     {
-      if (e.second[1] >= 0)
+      const auto it = faceTets.find(faceOf(t, k));
+      if (it != faceTets.end())
       {
-        faces.emplace_back(e.first, e.second);
+        for (std::int64_t& side : it->second)
+        {
+          side = side == t ? -1 : side;
+        }
       }
     }
-    std::sort(faces.begin(), faces.end());
-    for (const auto& e : faces)
+  }
+
+  /// The corner k of t (a vertex of M0) whose curve may cross only t and the tet behind the
+  /// face opposite k, or -1.
+  int danger(std::int64_t t) const
+  {
+    const std::int64_t* w = &r.tets[4 * t];
+    for (int k = 0; k < 4; ++k)
     {
-      splitFaceAtCentroid(r, e.first.data(), e.second.data());
-      ++r.ridgeFacesSplit;
+      if (r.pointBoundary[w[k]] != 0)
+      {
+        continue;
+      }
+      const Key f = faceOf(t, k);
+      const int m1 = onM1(f);
+      bool flat = m1 == 3;
+      if (m1 == 2)
+      {
+        const auto it = faceTets.find(f);
+        const std::int64_t n = it == faceTets.end() ? -1
+          : it->second[0] == t                      ? it->second[1]
+                                                    : it->second[0];
+        if (n >= 0)
+        {
+          for (int j = 0; j < 4; ++j)
+          {
+            const std::int64_t x = r.tets[4 * n + j];
+            if (x != f[0] && x != f[1] && x != f[2])
+            {
+              flat = r.pointBoundary[x] == 1;
+            }
+          }
+        }
+      }
+      if (!flat)
+      {
+        continue;
+      }
+      if (maxAngle < M_PI)
+      {
+        const double* x = &r.points[3 * w[k]];
+        double e[3][3];
+        for (int j = 1; j < 4; ++j)
+        {
+          const double* y = &r.points[3 * w[(k + j) % 4]];
+          for (int c = 0; c < 3; ++c)
+          {
+            e[j - 1][c] = y[c] - x[c];
+          }
+        }
+        const double* nv = &m0Normal[3 * w[k]];
+        const double minus[3] = { -nv[0], -nv[1], -nv[2] };
+        if (!(std::min(coneAngle(nv, e), coneAngle(minus, e)) < maxAngle))
+        {
+          continue;
+        }
+      }
+      return k;
+    }
+    return -1;
+  }
+};
+
+/// The face of the M0 vertex k0 of t0 and two M1 vertices of the opposite face (of the
+/// pairs, the one making the largest face).
+Key largestCrossingFace(const ShellTetMeshResult& r, const CrossingFaceIndex& index,
+  std::int64_t t0, int k0)
+{
+  const std::int64_t v0 = r.tets[4 * t0 + k0];
+  const Key opposite = index.faceOf(t0, k0);
+  Key key{ -1, -1, -1 };
+  double largest = -1.0;
+  for (int i = 0; i < 3; ++i)
+  {
+    const std::int64_t p = opposite[i], q = opposite[(i + 1) % 3];
+    if (r.pointBoundary[p] != 1 || r.pointBoundary[q] != 1)
+    {
+      continue;
+    }
+    const double* x = &r.points[3 * v0];
+    const double* y = &r.points[3 * p];
+    const double* z = &r.points[3 * q];
+    const double u[3] = { y[0] - x[0], y[1] - x[1], y[2] - x[2] };
+    const double v[3] = { z[0] - x[0], z[1] - x[1], z[2] - x[2] };
+    const double c[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+      u[0] * v[1] - u[1] * v[0] };
+    const double area2 = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
+    if (area2 > largest)
+    {
+      largest = area2;
+      key = sortedKey(v0, p, q);
     }
   }
+  return key;
+}
+
+/// Step 5: the integral curve from a vertex v of M0 starts in a tet T of v's star and leaves
+/// it through the face F opposite v. If F lies on M1, or F holds two M1 vertices and the tet
+/// behind F has its last vertex on M1 too (so a face on M1), the curve crosses the shell in
+/// one or two tets. Such a T is split where its M0 vertex meets the M1 edge: the face
+/// (v, p, q), p and q the M1 vertices of F (of the three pairs when F is on M1, the one
+/// making the largest face), at its centroid g like the faces of step 3 above (both tets on it
+/// become three, each with g in place of one corner, so orientation and conformity are kept
+/// and every volume stays positive). Every new tet has one boundary vertex fewer than its
+/// parent, so the splits end; a child still in that position is split again. Then the curve
+/// from v leaves through a face with at most one M1 vertex, into a tet with at most two, and
+/// crosses a third. Only the tets T whose cone at v comes within crossingFaceMaxAngle of v's
+/// normal are split: the curve leaves v close to the normal, and splitting every such tet
+/// at any angle (or every tet with an M0 vertex and two M1 vertices) multiplies the tets
+/// where M0's triangles are large against the thickness, while a much smaller angle leaves
+/// some curves crossing two.
+bool splitCrossingFaces(
+  ShellTetMeshResult& r, const ShellInput& shell, const ShellTetMeshParams& params)
+{
+  shell.report(0.97, "Splitting tets between an M0 vertex and an M1 edge");
+  const double maxAngle = params.crossingFaceMaxAngle * M_PI / 180.0;
+  const std::vector<double> m0Normal = m0VertexNormals(shell);
+  CrossingFaceIndex index{ r, m0Normal, maxAngle, {} };
+  const std::int64_t nTets0 = static_cast<std::int64_t>(r.tets.size() / 4);
+  for (std::int64_t t = 0; t < nTets0; ++t)
+  {
+    index.enter(t);
+  }
+  std::vector<std::int64_t> work;
+  for (std::int64_t t = nTets0 - 1; t >= 0; --t)
+  {
+    if (index.danger(t) >= 0)
+    {
+      work.push_back(t); // popped from the back: lowest tet first
+    }
+  }
+  while (!work.empty())
+  {
+    const std::int64_t t0 = work.back();
+    work.pop_back();
+    const int k0 = index.danger(t0);
+    if (k0 < 0)
+    {
+      continue;
+    }
+    const Key key = largestCrossingFace(r, index, t0, k0);
+    const auto found = index.faceTets.find(key);
+    if (found == index.faceTets.end())
+    {
+      r.fail(Status::Failed, "internal error: a face of the tet mesh was not indexed");
+      return false;
+    }
+    const std::array<std::int64_t, 2> sides = found->second;
+    for (const std::int64_t t : sides)
+    {
+      if (t >= 0)
+      {
+        index.leave(t);
+      }
+    }
+    index.faceTets.erase(key);
+    std::vector<std::int64_t> children;
+    splitFaceAtCentroid(r, key.data(), sides.data(), &children);
+    for (const std::int64_t c : children)
+    {
+      index.enter(c);
+    }
+    for (const std::int64_t c : children)
+    {
+      if (index.danger(c) >= 0)
+      {
+        work.push_back(c);
+      }
+    }
+    ++r.crossingFacesSplit;
+  }
+  return true;
+}
+
+/// Step 6: an interior face whose three vertices lie on M1 (a tet bridging a valley of M1,
+/// or filling a thin gap under a crease) has f = 1 all over it while the far vertices of its
+/// two tets lie below 1: the field has a ridge there, and an integral curve that reaches the
+/// face ends on it, short of M1 (by a sizeable part of the thickness). Each such face is split
+/// at its centroid (both tets become three, like the faces above); the centroid is interior,
+/// its f falls below 1, and the curves go on to M1 itself. A tet has at most one such face
+/// (two would put its four vertices on M1, which step 3 removed), and no new face has three
+/// M1 vertices, so one pass is enough.
+void splitRidgeFaces(ShellTetMeshResult& r, const ShellInput& shell)
+{
+  shell.report(0.99, "Splitting interior faces on M1");
+  std::unordered_map<Key, std::array<std::int64_t, 2>, KeyHash> ridge;
+  const std::int64_t nTets = static_cast<std::int64_t>(r.tets.size() / 4);
+  for (std::int64_t t = 0; t < nTets; ++t)
+  {
+    const std::int64_t* w = &r.tets[4 * t];
+    for (int k = 0; k < 4; ++k)
+    {
+      const Key f = sortedKey(w[(k + 1) % 4], w[(k + 2) % 4], w[(k + 3) % 4]);
+      if (r.pointBoundary[f[0]] == 1 && r.pointBoundary[f[1]] == 1 &&
+        r.pointBoundary[f[2]] == 1)
+      {
+        auto& e = ridge.emplace(f, std::array<std::int64_t, 2>{ -1, -1 }).first->second;
+        e[e[0] < 0 ? 0 : 1] = t;
+      }
+    }
+  }
+  // In a fixed order (the hash map's is not): the faces with two tets (a face of M1 itself
+  // has one).
+  std::vector<std::pair<Key, std::array<std::int64_t, 2>>> faces;
+  for (const auto& e : ridge)
+  {
+    if (e.second[1] >= 0)
+    {
+      faces.emplace_back(e.first, e.second);
+    }
+  }
+  std::sort(faces.begin(), faces.end());
+  for (const auto& e : faces)
+  {
+    splitFaceAtCentroid(r, e.first.data(), e.second.data());
+    ++r.ridgeFacesSplit;
+  }
+}
+}
+
+ShellTetMeshResult meshShell(const std::vector<double>& xyz, const std::vector<Triangle>& tris,
+  const std::vector<int>& labels, const ShellTetMeshParams& params,
+  const ProgressFunction& progress)
+{
+  ShellTetMeshResult r;
+  ShellInput shell{ xyz, tris, labels, progress };
+  std::vector<double> holes;
+  if (!validateInput(r, shell, params) || !checkSelfIntersections(r, shell) ||
+    !findCavityHoles(r, shell, holes))
+  {
+    return r;
+  }
+  shell.nBoundaryPts = static_cast<std::int64_t>(xyz.size() / 3);
+  std::unique_ptr<tetgenio> current = qualityMesh(r, shell, params, holes);
+  if (!current || !copyOut(r, shell, *current))
+  {
+    return r;
+  }
+  current.reset();
+  if (!dropUnusedPoints(r, shell.nBoundaryPts) || !splitSameBoundaryTets(r, shell))
+  {
+    return r;
+  }
+  if (params.splitSpanningTets)
+  {
+    splitSpanningTets(r, shell);
+  }
+  if (params.splitCrossingFaces && !splitCrossingFaces(r, shell, params))
+  {
+    return r;
+  }
+  if (params.splitRidgeFaces)
+  {
+    splitRidgeFaces(r, shell);
+  }
   checkBothBoundaries(r);
-  report(1.0, "Done");
+  shell.report(1.0, "Done");
   return r;
 }
 }
