@@ -217,11 +217,11 @@ struct ShellSurfaces
    * A vertex whose column has length l gets one unless a vertex already given one lies within
    * r = min(0.35 l, h) of it (h = TargetEdgeLength; 0 = automatic, no bound), so the columns
    * stand about a third of the local thickness apart: where M0's triangles are small against
-   * the thickness only some vertices get one, where they are large every vertex does. On a column, the points at k/n, k = 1..n-1,
-   * n = max(3, round(l / h)) (n = 3 when automatic), each moved by a deterministic
-   * pseudo-random offset of at most 5 percent of the layer spacing per coordinate (exactly collinear
-   * and cospherical seeds, e.g. along the diagonals of a cube in a cube, make TetGen 1.5.0 fail
-   * an assertion). Where M0's triangles are large against the thickness, the tet made of a
+   * the thickness only some vertices get one, where they are large every vertex does. On a
+   * column, the points at k/n, k = 1..n-1, n = max(3, round(l / h)) (n = 3 when automatic),
+   * each moved by a deterministic pseudo-random offset of at most 5 percent of the layer
+   * spacing per coordinate (exactly collinear and cospherical seeds, e.g. along the diagonals
+   * of a cube in a cube, make TetGen 1.5.0 fail an assertion). Where M0's triangles are large against the thickness, the tet made of a
    * triangle and an M1 vertex over its middle has a circumsphere that misses the columns'
    * seeds, so the Delaunay mesh keeps it: Core/ShellTetMesh splits those tets afterwards.
    * Returns the seeds; `medianLength` receives the median column length.
@@ -432,65 +432,70 @@ int vtkShellTetMesher::FillInputPortInformation(int vtkNotUsed(port), vtkInforma
   return 1;
 }
 
-//------------------------------------------------------------------------------
-int vtkShellTetMesher::RequestData(vtkInformation* vtkNotUsed(request),
-  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+namespace
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
-  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
-  if (!input || !output)
-  {
-    vtkErrorMacro("No input polydata: connect the output of OffsetShell.");
-    return 0;
-  }
-
-  // Phase 1: validate.
-  if (input->GetNumberOfPoints() == 0 || input->GetNumberOfCells() == 0)
-  {
-    vtkErrorMacro("The input is empty: give both shell boundaries (the output of OffsetShell).");
-    return 0;
-  }
+/// The labelled triangles of the input, checked (phase 1 of RequestData).
+struct ShellInput
+{
   std::vector<double> xyz;
   std::vector<hexshell::Triangle> tris;
+  std::vector<int> labels; ///< per triangle: 0 on M0, 1 on M1
+};
+
+/// Phase 1: read and validate the input. False (with an error) when it cannot be meshed.
+bool readShellInput(vtkShellTetMesher* self, vtkPolyData* input, ShellInput& shell)
+{
+  if (input->GetNumberOfPoints() == 0 || input->GetNumberOfCells() == 0)
+  {
+    vtkErrorWithObjectMacro(
+      self, "The input is empty: give both shell boundaries (the output of OffsetShell).");
+    return false;
+  }
+  std::vector<double>& xyz = shell.xyz;
+  std::vector<hexshell::Triangle>& tris = shell.tris;
   std::string why;
   if (!hexshell::polyDataToTriangles(input, xyz, tris, why))
   {
-    vtkErrorMacro("The input is not a triangle surface: " << why << ".");
-    return 0;
+    vtkErrorWithObjectMacro(self, "The input is not a triangle surface: " << why << ".");
+    return false;
   }
   vtkDataArray* boundary = input->GetCellData()->GetArray("ShellBoundary");
   if (!boundary)
   {
-    vtkErrorMacro("The input has no cell array ShellBoundary (0 = M0, 1 = M1): give the output "
-                  "of OffsetShell, or label the triangles of both surfaces.");
-    return 0;
+    vtkErrorWithObjectMacro(self,
+      "The input has no cell array ShellBoundary (0 = M0, 1 = M1): give the output "
+      "of OffsetShell, or label the triangles of both surfaces.");
+    return false;
   }
   if (boundary->GetNumberOfComponents() != 1 ||
     boundary->GetNumberOfTuples() != input->GetNumberOfCells())
   {
-    vtkErrorMacro("The cell array ShellBoundary must have one component and one value per "
-                  "cell (found "
-      << boundary->GetNumberOfComponents() << " components, " << boundary->GetNumberOfTuples()
-      << " tuples, type " << boundary->GetDataTypeAsString() << ").");
-    return 0;
+    vtkErrorWithObjectMacro(self,
+      "The cell array ShellBoundary must have one component and one value per "
+      "cell (found "
+        << boundary->GetNumberOfComponents() << " components, " << boundary->GetNumberOfTuples()
+        << " tuples, type " << boundary->GetDataTypeAsString() << ").");
+    return false;
   }
   for (double v : xyz)
   {
     if (!std::isfinite(v))
     {
-      vtkErrorMacro("The input has NaN or infinite coordinates: repair the surfaces.");
-      return 0;
+      vtkErrorWithObjectMacro(
+        self, "The input has NaN or infinite coordinates: repair the surfaces.");
+      return false;
     }
   }
-  std::vector<int> labels(tris.size());
+  std::vector<int>& labels = shell.labels;
+  labels.resize(tris.size());
   for (std::size_t t = 0; t < tris.size(); ++t)
   {
     const double v = boundary->GetTuple1(static_cast<vtkIdType>(t));
     if (v != 0.0 && v != 1.0)
     {
-      vtkErrorMacro("Triangle " << t << " has ShellBoundary " << v
-                                << "; only 0 (M0) and 1 (M1) are valid.");
-      return 0;
+      vtkErrorWithObjectMacro(self,
+        "Triangle " << t << " has ShellBoundary " << v << "; only 0 (M0) and 1 (M1) are valid.");
+      return false;
     }
     labels[t] = static_cast<int>(v);
   }
@@ -498,74 +503,65 @@ int vtkShellTetMesher::RequestData(vtkInformation* vtkNotUsed(request),
   const auto nM1 = std::count(labels.begin(), labels.end(), 1);
   if (nM0 == 0 || nM1 == 0)
   {
-    vtkErrorMacro("Only one shell boundary is present ("
-      << nM0 << " triangles with ShellBoundary 0, " << nM1
-      << " with 1): give both M0 and M1, e.g. the output of OffsetShell.");
-    return 0;
+    vtkErrorWithObjectMacro(self,
+      "Only one shell boundary is present ("
+        << nM0 << " triangles with ShellBoundary 0, " << nM1
+        << " with 1): give both M0 and M1, e.g. the output of OffsetShell.");
+    return false;
   }
-  this->UpdateProgress(0.02);
+  return true;
+}
 
-  // Phase 2: the edge length and the volume bound.
-  const ShellSurfaces surfaces(xyz, tris, labels);
-  const double thickness = surfaces.thickness();
-  // Explicit TargetEdgeLength h: the volume bound of a regular tet of edge h, seed layers
-  // about h apart. Automatic: with the seeds, three layers of seeds on every column and a
-  // volume bound of edge = the estimated thickness (the seeds, not the bound, put the tets
-  // across the shell; a bound of a third of the thickness would make TetGen refine the whole
-  // shell to that size, for many times the tets and the time); without the seeds, a third of
-  // the thickness.
-  const double target = this->TargetEdgeLength;
-  double h = target;
-  if (h <= 0.0)
-  {
-    if (!(thickness > 0.0))
-    {
-      vtkErrorMacro("M0 and M1 touch (estimated thickness 0): the surfaces must be disjoint.");
-      return 0;
-    }
-    h = this->InteriorSeeds ? thickness : thickness / 3.0;
-  }
-  this->UpdateProgress(0.05);
-
-  // Phase 3: TetGen.
+/// Phase 3: the seeds and TetGen (Core/tetmesh/ShellTetMesh) with the volume bound of a
+/// regular tet of edge h. False (with an error) when meshing fails.
+bool meshShellTets(vtkShellTetMesher* self, const ShellInput& shell, const ShellSurfaces& surfaces,
+  double h, hexshell::ShellTetMeshResult& r)
+{
+  const double target = self->GetTargetEdgeLength();
   hexshell::ShellTetMeshParams params;
   params.maxVolume = h * h * h / (6.0 * std::sqrt(2.0));
-  params.radiusEdgeRatio = this->RadiusEdgeRatio;
-  params.preserveBoundary = this->PreserveBoundary;
+  params.radiusEdgeRatio = self->GetRadiusEdgeRatio();
+  params.preserveBoundary = self->GetPreserveBoundary();
   double medianColumn = 0.0;
-  if (this->InteriorSeeds)
+  if (self->GetInteriorSeeds())
   {
     params.interiorPoints =
-      surfaces.seeds(target, surfaces.m0Normals(tris, labels), medianColumn);
+      surfaces.seeds(target, surfaces.m0Normals(shell.tris, shell.labels), medianColumn);
   }
-  auto progress = [this](double f, const char* phase) {
-    this->SetProgressText(phase);
-    this->UpdateProgress(0.05 + 0.85 * f);
+  auto progress = [self](double f, const char* phase)
+  {
+    self->SetProgressText(phase);
+    self->UpdateProgress(0.05 + 0.85 * f);
   };
-  const hexshell::ShellTetMeshResult r = hexshell::meshShell(xyz, tris, labels, params, progress);
-  this->SetProgressText(nullptr);
+  r = hexshell::meshShell(shell.xyz, shell.tris, shell.labels, params, progress);
+  self->SetProgressText(nullptr);
   if (!r.ok())
   {
-    vtkErrorMacro("Tet meshing of the shell failed: " << r.message << ".");
-    return 0;
+    vtkErrorWithObjectMacro(self, "Tet meshing of the shell failed: " << r.message << ".");
+    return false;
   }
   if (!r.seedFailure.empty())
   {
-    vtkWarningMacro("TetGen failed with the interior seeds (" << r.seedFailure
-                                                               << "); the shell was meshed "
-                                                                  "without them, so fewer than "
-                                                                  "three tets may lie across it.");
+    vtkWarningWithObjectMacro(self,
+      "TetGen failed with the interior seeds (" << r.seedFailure
+                                                << "); the shell was meshed "
+                                                   "without them, so fewer than "
+                                                   "three tets may lie across it.");
   }
-  vtkDebugMacro("TetGen " << r.switches << ": " << r.tets.size() / 4 << " tets, " << r.holes
-                          << " cavities removed, " << r.seedPoints << " seeds ("
-                          << r.seedPointsDropped << " outside), " << r.initialSameBoundaryTets
-                          << " same-boundary tets split with " << r.insertedPoints
-                          << " points, " << r.spanningTetsSplit << " spanning tets split, "
-                          << r.crossingFacesSplit << " M0-vertex/M1-edge faces and "
-                          << r.ridgeFacesSplit << " interior faces on M1 split; median "
-                          << "seed column " << medianColumn);
+  vtkDebugWithObjectMacro(self,
+    "TetGen " << r.switches << ": " << r.tets.size() / 4 << " tets, " << r.holes
+              << " cavities removed, " << r.seedPoints << " seeds (" << r.seedPointsDropped
+              << " outside), " << r.initialSameBoundaryTets << " same-boundary tets split with "
+              << r.insertedPoints << " points, " << r.spanningTetsSplit << " spanning tets split, "
+              << r.crossingFacesSplit << " M0-vertex/M1-edge faces and " << r.ridgeFacesSplit
+              << " interior faces on M1 split; median "
+              << "seed column " << medianColumn);
+  return true;
+}
 
-  // Phase 4: the output grid.
+/// Phase 4: the tets, their points and the point data ShellBoundary.
+void fillTetGrid(const hexshell::ShellTetMeshResult& r, vtkUnstructuredGrid* output)
+{
   const vtkIdType nPts = static_cast<vtkIdType>(r.points.size() / 3);
   const vtkIdType nTets = static_cast<vtkIdType>(r.tets.size() / 4);
   vtkNew<vtkDoubleArray> coords;
@@ -593,7 +589,12 @@ int vtkShellTetMesher::RequestData(vtkInformation* vtkNotUsed(request),
   pointBoundary->SetNumberOfTuples(nPts);
   std::copy(r.pointBoundary.begin(), r.pointBoundary.end(), pointBoundary->GetPointer(0));
   output->GetPointData()->AddArray(pointBoundary);
+}
 
+/// Phase 5: the field data (tet quality, edge length, thickness, the counts of the splits).
+void addTetFieldData(
+  const hexshell::ShellTetMeshResult& r, double h, double thickness, vtkUnstructuredGrid* output)
+{
   double minDihedral, maxRadiusEdge;
   tetQuality(r.points, r.tets, minDihedral, maxRadiusEdge);
   vtkFieldData* fd = output->GetFieldData();
@@ -601,26 +602,67 @@ int vtkShellTetMesher::RequestData(vtkInformation* vtkNotUsed(request),
   hexshell::setFieldValue(fd, "MaximumRadiusEdgeRatio", maxRadiusEdge);
   hexshell::setFieldValue(fd, "TargetEdgeLength", h);
   hexshell::setFieldValue(fd, "EstimatedThickness", thickness);
-  vtkNew<vtkIntArray> seedsUsed;
-  seedsUsed->SetName("InteriorSeedsUsed");
-  seedsUsed->InsertNextValue(static_cast<int>(r.seedPoints - r.seedPointsDropped));
-  fd->AddArray(seedsUsed);
-  vtkNew<vtkIntArray> spanning;
-  spanning->SetName("SpanningTetsSplit");
-  spanning->InsertNextValue(static_cast<int>(r.spanningTetsSplit));
-  fd->AddArray(spanning);
-  vtkNew<vtkIntArray> crossingFaces;
-  crossingFaces->SetName("CrossingFacesSplit");
-  crossingFaces->InsertNextValue(static_cast<int>(r.crossingFacesSplit));
-  fd->AddArray(crossingFaces);
-  vtkNew<vtkIntArray> ridgeFaces;
-  ridgeFaces->SetName("RidgeFacesSplit");
-  ridgeFaces->InsertNextValue(static_cast<int>(r.ridgeFacesSplit));
-  fd->AddArray(ridgeFaces);
-  vtkNew<vtkIntArray> steiner;
-  steiner->SetName("SteinerPointsAdded");
-  steiner->InsertNextValue(static_cast<int>(r.insertedPoints));
-  fd->AddArray(steiner);
+  hexshell::setFieldInt(
+    fd, "InteriorSeedsUsed", static_cast<int>(r.seedPoints - r.seedPointsDropped));
+  hexshell::setFieldInt(fd, "SpanningTetsSplit", static_cast<int>(r.spanningTetsSplit));
+  hexshell::setFieldInt(fd, "CrossingFacesSplit", static_cast<int>(r.crossingFacesSplit));
+  hexshell::setFieldInt(fd, "RidgeFacesSplit", static_cast<int>(r.ridgeFacesSplit));
+  hexshell::setFieldInt(fd, "SteinerPointsAdded", static_cast<int>(r.insertedPoints));
+}
+}
+
+//------------------------------------------------------------------------------
+int vtkShellTetMesher::RequestData(vtkInformation* vtkNotUsed(request),
+  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
+  if (!input || !output)
+  {
+    vtkErrorMacro("No input polydata: connect the output of OffsetShell.");
+    return 0;
+  }
+
+  // Phase 1: validate.
+  ShellInput shell;
+  if (!readShellInput(this, input, shell))
+  {
+    return 0;
+  }
+  this->UpdateProgress(0.02);
+
+  // Phase 2: the edge length and the volume bound.
+  const ShellSurfaces surfaces(shell.xyz, shell.tris, shell.labels);
+  const double thickness = surfaces.thickness();
+  // Explicit TargetEdgeLength h: the volume bound of a regular tet of edge h, seed layers
+  // about h apart. Automatic: with the seeds, three layers of seeds on every column and a
+  // volume bound of edge = the estimated thickness (the seeds, not the bound, put the tets
+  // across the shell; a bound of a third of the thickness would make TetGen refine the whole
+  // shell to that size, for many times the tets and the time); without the seeds, a third of
+  // the thickness.
+  const double target = this->TargetEdgeLength;
+  double h = target;
+  if (h <= 0.0)
+  {
+    if (!(thickness > 0.0))
+    {
+      vtkErrorMacro("M0 and M1 touch (estimated thickness 0): the surfaces must be disjoint.");
+      return 0;
+    }
+    h = this->InteriorSeeds ? thickness : thickness / 3.0;
+  }
+  this->UpdateProgress(0.05);
+
+  // Phase 3: TetGen.
+  hexshell::ShellTetMeshResult r;
+  if (!meshShellTets(this, shell, surfaces, h, r))
+  {
+    return 0;
+  }
+
+  // Phases 4 and 5: the output grid and its field data.
+  fillTetGrid(r, output);
+  addTetFieldData(r, h, thickness, output);
   this->UpdateProgress(1.0);
   return 1;
 }
