@@ -22,10 +22,13 @@ int TestShellStreamTracerModelsSlow(int, char*[])
     return SKIPPED;
   }
   bool ok = true;
-  // The bunny at -1% of the diagonal: vtkOffsetShell must refuse it (empty output).
+  // The bunny at -1% of the diagonal (where the shared models are; else Data/'s humanoid, whose
+  // limbs are thinner than 2% of its diagonal too): vtkOffsetShell with AdaptiveThickness off
+  // must refuse it (empty output).
   {
     int exitCode = 0;
-    auto surface = readModel("bunny.obj", exitCode);
+    const char* thin = findModel("bunny.obj").empty() ? "humanoid.off" : "bunny.obj";
+    auto surface = readModel(thin, exitCode);
     if (!surface)
     {
       return exitCode;
@@ -35,9 +38,9 @@ int TestShellStreamTracerModelsSlow(int, char*[])
     offset->SetThickness(-0.01 * surface->GetLength());
     offset->SetThicknessUnitsToModelUnits();
     offset->SetAdaptiveThickness(false);
-    std::cout << "bunny at -1%: vtkOffsetShell is expected to refuse it (an error follows)\n";
+    std::cout << thin << " at -1%: vtkOffsetShell is expected to refuse it (an error follows)\n";
     offset->Update();
-    ok &= check("bunny at -1%: vtkOffsetShell refuses the splitting offset",
+    ok &= check(std::string(thin) + " at -1%: vtkOffsetShell refuses the splitting offset",
       offset->GetOutput()->GetNumberOfCells() == 0);
   }
   const std::vector<std::pair<std::string, double>> cases = { { "bunny.obj", -0.0075 },

@@ -242,7 +242,10 @@ int TestShellTetMesherModels(int, char*[])
   // The fandisk's shell at +1%: M1's valleys along the creases hold tets that bridge them, with
   // interior faces on M1 (RidgeFacesSplit 12 measured; before the splits, 68 integral curves
   // from the quad mesh's vertices ended on such faces, up to 0.37 thicknesses short of M1).
-  const std::string fandiskPath = modelPath("fandisk.obj");
+  // Where the shared models are absent, Data/'s cube minus a sphere (sharp edges where the
+  // spherical cut meets the flat faces) takes its place.
+  const std::string fandiskPath =
+    findModel("fandisk.obj").empty() ? modelPath("cube_minus_sphere.obj") : modelPath("fandisk.obj");
   auto fandisk = fandiskPath.empty() ? nullptr : readSurface(fandiskPath);
   if (!fandisk)
   {
