@@ -5,14 +5,10 @@
     <SourceProxy name="OffsetShell" class="vtkOffsetShell" label="Offset Shell">
       <Documentation long_help="Builds the two boundaries of a shell: a closed surface M0 and its exact offset M1 at a signed thickness."
                      short_help="Closed surface and its exact offset, the two boundaries of a shell.">
-        Takes a closed, manifold, oriented triangle surface M0 and computes M1, its offset at
-        the signed thickness (negative: inside the solid, positive: outside), from the exact
-        signed distance to M0 on a narrow-band grid, flying edges and Newton projection onto
-        the exact offset. M1 is closed, of M0's genus and disjoint from M0; where a uniform
-        offset cannot be, Adaptive Thickness lowers it locally. Output: M0's triangles then
-        M1's; cell data ShellBoundary (0 = M0, 1 = M1); point data LocalThickness; field data
-        Thickness, LocalThicknessMinimum, LocalThicknessMean, ReducedAreaFraction,
-        SampleSpacing, OffsetDeviationMaximum, OffsetDeviationMean.
+        Step 1: M1, the offset of a closed surface M0 at the signed thickness (negative: inside,
+        positive: outside), from the exact signed distance to M0; closed, of M0's genus, disjoint
+        from it, the thickness lowered locally where it cannot fit (Adaptive Thickness). Output:
+        M0 then M1, cell data ShellBoundary, point data LocalThickness.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection" port_index="0">
         <ProxyGroupDomain name="groups">
