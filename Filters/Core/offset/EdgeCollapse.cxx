@@ -33,57 +33,74 @@ struct Candidate
 };
 }
 
-EdgeCollapseResult collapseShortEdges(std::vector<double>& xyz, std::vector<Triangle>& tris,
-  double minLength, const std::function<void(double p[3])>& project)
+namespace
 {
-  EdgeCollapseResult res;
-  const std::int64_t nPts = static_cast<std::int64_t>(xyz.size() / 3);
-  const std::int64_t nTris = static_cast<std::int64_t>(tris.size());
-  if (minLength <= 0 || nTris == 0)
-  {
-    return res;
-  }
-  const double min2 = minLength * minLength;
-
-  // Phase 1: point -> triangles incidence (lists shrink and grow as edges collapse).
-  std::vector<std::vector<std::int64_t>> star(static_cast<std::size_t>(nPts));
-  for (std::int64_t t = 0; t < nTris; ++t)
-  {
-    for (std::int64_t v : tris[t])
-    {
-      star[v].push_back(t);
-    }
-  }
-  std::vector<char> triAlive(static_cast<std::size_t>(nTris), 1);
-  std::vector<char> ptAlive(static_cast<std::size_t>(nPts), 1);
-
+// The state of one collapse run: the surface, the incidence lists (which shrink and grow as
+// edges collapse), what is alive and the queue of short edges, shortest first.
+struct Collapser
+{
+  std::vector<double>& xyz;
+  std::vector<Triangle>& tris;
+  const std::function<void(double p[3])>& project;
+  double min2;
+  std::int64_t nPts, nTris;
+  std::vector<std::vector<std::int64_t>> star;
+  std::vector<char> triAlive, ptAlive;
   std::priority_queue<Candidate> heap;
-  for (std::int64_t t = 0; t < nTris; ++t)
+  std::vector<std::int64_t> nbA, nbB, common;
+  EdgeCollapseResult res;
+
+  Collapser(std::vector<double>& x, std::vector<Triangle>& t, double minLength,
+    const std::function<void(double p[3])>& p)
+    : xyz(x)
+    , tris(t)
+    , project(p)
+    , min2(minLength * minLength)
+    , nPts(static_cast<std::int64_t>(x.size() / 3))
+    , nTris(static_cast<std::int64_t>(t.size()))
   {
-    for (int k = 0; k < 3; ++k)
+  }
+
+  // Phase 1: point -> triangles incidence, and every edge shorter than the minimum queued.
+  void build()
+  {
+    star.resize(static_cast<std::size_t>(nPts));
+    for (std::int64_t t = 0; t < nTris; ++t)
     {
-      const std::int64_t a = tris[t][k], b = tris[t][(k + 1) % 3];
-      if (a < b)
+      for (std::int64_t v : tris[t])
       {
-        const double l2 = dist2(&xyz[3 * a], &xyz[3 * b]);
-        if (l2 < min2)
-        {
-          heap.push({ l2, a, b });
-        }
+        star[v].push_back(t);
       }
-      else
+    }
+    triAlive.assign(static_cast<std::size_t>(nTris), 1);
+    ptAlive.assign(static_cast<std::size_t>(nPts), 1);
+    for (std::int64_t t = 0; t < nTris; ++t)
+    {
+      for (int k = 0; k < 3; ++k)
       {
-        const double l2 = dist2(&xyz[3 * a], &xyz[3 * b]);
-        if (l2 < min2)
+        const std::int64_t a = tris[t][k], b = tris[t][(k + 1) % 3];
+        if (a < b)
         {
-          heap.push({ l2, b, a });
+          const double l2 = dist2(&xyz[3 * a], &xyz[3 * b]);
+          if (l2 < min2)
+          {
+            heap.push({ l2, a, b });
+          }
+        }
+        else
+        {
+          const double l2 = dist2(&xyz[3 * a], &xyz[3 * b]);
+          if (l2 < min2)
+          {
+            heap.push({ l2, b, a });
+          }
         }
       }
     }
   }
 
-  std::vector<std::int64_t> nbA, nbB, common;
-  auto neighbours = [&](std::int64_t v, std::vector<std::int64_t>& out) {
+  void neighbours(std::int64_t v, std::vector<std::int64_t>& out) const
+  {
     out.clear();
     for (std::int64_t t : star[v])
     {
@@ -97,25 +114,11 @@ EdgeCollapseResult collapseShortEdges(std::vector<double>& xyz, std::vector<Tria
     }
     std::sort(out.begin(), out.end());
     out.erase(std::unique(out.begin(), out.end()), out.end());
-  };
+  }
 
-  // Phase 2: collapse, shortest first.
-  while (!heap.empty())
+  // The triangles of edge ab (the first two in `shared`); their number.
+  int sharedTriangles(std::int64_t a, std::int64_t b, std::int64_t shared[2]) const
   {
-    const Candidate c = heap.top();
-    heap.pop();
-    const std::int64_t a = c.a, b = c.b;
-    if (!ptAlive[a] || !ptAlive[b])
-    {
-      continue;
-    }
-    const double l2 = dist2(&xyz[3 * a], &xyz[3 * b]);
-    if (l2 >= min2 || std::abs(l2 - c.length2) > 1e-12 * (l2 + c.length2))
-    {
-      continue; // stale entry: the edge moved since it was queued
-    }
-    // The triangles of edge ab.
-    std::int64_t shared[2];
     int nShared = 0;
     for (std::int64_t t : star[a])
     {
@@ -129,20 +132,18 @@ EdgeCollapseResult collapseShortEdges(std::vector<double>& xyz, std::vector<Tria
         ++nShared;
       }
     }
-    if (nShared == 0)
-    {
-      continue; // no longer an edge
-    }
-    if (nShared != 2)
-    {
-      ++res.refused;
-      continue;
-    }
+    return nShared;
+  }
+
+  // The link condition: the common neighbours of a and b are exactly the two opposite corners,
+  // and the neighbourhood has more than 4 points (4 would collapse a tetrahedron into a
+  // doubled triangle).
+  bool linkCondition(std::int64_t a, std::int64_t b, const std::int64_t shared[2])
+  {
     neighbours(a, nbA);
     neighbours(b, nbB);
     common.clear();
     std::set_intersection(nbA.begin(), nbA.end(), nbB.begin(), nbB.end(), std::back_inserter(common));
-    // Link condition: the common neighbours are exactly the two opposite corners.
     bool safe = common.size() == 2;
     if (safe)
     {
@@ -163,68 +164,58 @@ EdgeCollapseResult collapseShortEdges(std::vector<double>& xyz, std::vector<Tria
         }
       }
     }
-    // A neighbourhood of 4 points would collapse a tetrahedron into a doubled triangle.
     if (safe && nbA.size() + nbB.size() - 2 <= 4)
     {
       safe = false;
     }
-    double m[3] = { 0.5 * (xyz[3 * a] + xyz[3 * b]), 0.5 * (xyz[3 * a + 1] + xyz[3 * b + 1]),
-      0.5 * (xyz[3 * a + 2] + xyz[3 * b + 2]) };
-    if (safe && project)
+    return safe;
+  }
+
+  // No triangle around a or b (other than the two removed) flips or degenerates when a and b
+  // move to m.
+  bool noFlip(std::int64_t a, std::int64_t b, const std::int64_t shared[2], const double m[3]) const
+  {
+    for (std::int64_t v : { a, b })
     {
-      project(m);
-    }
-    // No triangle around a or b (other than the two removed) may flip or degenerate.
-    if (safe)
-    {
-      for (std::int64_t v : { a, b })
+      for (std::int64_t t : star[v])
       {
-        for (std::int64_t t : star[v])
+        if (t == shared[0] || t == shared[1])
         {
-          if (t == shared[0] || t == shared[1])
-          {
-            continue;
-          }
-          const double* P[3];
-          const double* Q[3];
-          for (int k = 0; k < 3; ++k)
-          {
-            const std::int64_t w = tris[t][k];
-            P[k] = &xyz[3 * w];
-            Q[k] = (w == a || w == b) ? m : &xyz[3 * w];
-          }
-          double n0[3], n1[3];
-          triNormal(P[0], P[1], P[2], n0);
-          triNormal(Q[0], Q[1], Q[2], n1);
-          const double l0 = std::sqrt(n0[0] * n0[0] + n0[1] * n0[1] + n0[2] * n0[2]);
-          const double l1 = std::sqrt(n1[0] * n1[0] + n1[1] * n1[1] + n1[2] * n1[2]);
-          const double d = n0[0] * n1[0] + n0[1] * n1[1] + n0[2] * n1[2];
-          // A triangle that is already degenerate (two coincident corners: the offset's
-          // projection puts vertices from both sides of a crease onto the crease line) has no
-          // normal to keep; it goes away when its own zero-length edge collapses.
-          if (l0 <= 1e-6 * min2)
-          {
-            continue;
-          }
-          if (l1 <= 1e-6 * min2 || d < 0.8 * l0 * l1)
-          {
-            safe = false;
-            break;
-          }
+          continue;
         }
-        if (!safe)
+        const double* P[3];
+        const double* Q[3];
+        for (int k = 0; k < 3; ++k)
         {
-          break;
+          const std::int64_t w = tris[t][k];
+          P[k] = &xyz[3 * w];
+          Q[k] = (w == a || w == b) ? m : &xyz[3 * w];
+        }
+        double n0[3], n1[3];
+        triNormal(P[0], P[1], P[2], n0);
+        triNormal(Q[0], Q[1], Q[2], n1);
+        const double l0 = std::sqrt(n0[0] * n0[0] + n0[1] * n0[1] + n0[2] * n0[2]);
+        const double l1 = std::sqrt(n1[0] * n1[0] + n1[1] * n1[1] + n1[2] * n1[2]);
+        const double d = n0[0] * n1[0] + n0[1] * n1[1] + n0[2] * n1[2];
+        // A triangle that is already degenerate (two coincident corners: the offset's
+        // projection puts vertices from both sides of a crease onto the crease line) has no
+        // normal to keep; it goes away when its own zero-length edge collapses.
+        if (l0 <= 1e-6 * min2)
+        {
+          continue;
+        }
+        if (l1 <= 1e-6 * min2 || d < 0.8 * l0 * l1)
+        {
+          return false;
         }
       }
     }
-    if (!safe)
-    {
-      ++res.refused;
-      continue;
-    }
+    return true;
+  }
 
-    // Commit: b merges into a at m.
+  // b merges into a at m; a's edges that are still short are queued again.
+  void commit(std::int64_t a, std::int64_t b, const std::int64_t shared[2], const double m[3])
+  {
     xyz[3 * a] = m[0];
     xyz[3 * a + 1] = m[1];
     xyz[3 * a + 2] = m[2];
@@ -252,7 +243,6 @@ EdgeCollapseResult collapseShortEdges(std::vector<double>& xyz, std::vector<Tria
     star[b].clear();
     ptAlive[b] = 0;
     ++res.collapsed;
-    // Re-queue a's edges that are still short.
     for (std::int64_t t : star[a])
     {
       for (std::int64_t w : tris[t])
@@ -268,37 +258,101 @@ EdgeCollapseResult collapseShortEdges(std::vector<double>& xyz, std::vector<Tria
       }
     }
   }
-  if (res.collapsed == 0)
+
+  // Phase 2: collapse, shortest first.
+  void collapse()
   {
-    return res;
+    while (!heap.empty())
+    {
+      const Candidate c = heap.top();
+      heap.pop();
+      const std::int64_t a = c.a, b = c.b;
+      if (!ptAlive[a] || !ptAlive[b])
+      {
+        continue;
+      }
+      const double l2 = dist2(&xyz[3 * a], &xyz[3 * b]);
+      if (l2 >= min2 || std::abs(l2 - c.length2) > 1e-12 * (l2 + c.length2))
+      {
+        continue; // stale entry: the edge moved since it was queued
+      }
+      std::int64_t shared[2];
+      const int nShared = sharedTriangles(a, b, shared);
+      if (nShared == 0)
+      {
+        continue; // no longer an edge
+      }
+      if (nShared != 2)
+      {
+        ++res.refused;
+        continue;
+      }
+      bool safe = linkCondition(a, b, shared);
+      double m[3] = { 0.5 * (xyz[3 * a] + xyz[3 * b]), 0.5 * (xyz[3 * a + 1] + xyz[3 * b + 1]),
+        0.5 * (xyz[3 * a + 2] + xyz[3 * b + 2]) };
+      if (safe && project)
+      {
+        project(m);
+      }
+      if (safe)
+      {
+        safe = noFlip(a, b, shared, m);
+      }
+      if (!safe)
+      {
+        ++res.refused;
+        continue;
+      }
+      commit(a, b, shared, m);
+    }
   }
 
-  // Phase 3: compact.
-  std::vector<std::int64_t> newId(static_cast<std::size_t>(nPts), -1);
-  std::vector<double> newXyz;
-  newXyz.reserve(xyz.size());
-  std::vector<Triangle> newTris;
-  newTris.reserve(tris.size());
-  for (std::int64_t t = 0; t < nTris; ++t)
+  // Phase 3: compact (the points in their order of first use by the live triangles).
+  void compact()
   {
-    if (!triAlive[t])
+    std::vector<std::int64_t> newId(static_cast<std::size_t>(nPts), -1);
+    std::vector<double> newXyz;
+    newXyz.reserve(xyz.size());
+    std::vector<Triangle> newTris;
+    newTris.reserve(tris.size());
+    for (std::int64_t t = 0; t < nTris; ++t)
     {
-      continue;
-    }
-    Triangle tr = tris[t];
-    for (auto& v : tr)
-    {
-      if (newId[v] < 0)
+      if (!triAlive[t])
       {
-        newId[v] = static_cast<std::int64_t>(newXyz.size() / 3);
-        newXyz.insert(newXyz.end(), &xyz[3 * v], &xyz[3 * v] + 3);
+        continue;
       }
-      v = newId[v];
+      Triangle tr = tris[t];
+      for (auto& v : tr)
+      {
+        if (newId[v] < 0)
+        {
+          newId[v] = static_cast<std::int64_t>(newXyz.size() / 3);
+          newXyz.insert(newXyz.end(), &xyz[3 * v], &xyz[3 * v] + 3);
+        }
+        v = newId[v];
+      }
+      newTris.push_back(tr);
     }
-    newTris.push_back(tr);
+    xyz.swap(newXyz);
+    tris.swap(newTris);
   }
-  xyz.swap(newXyz);
-  tris.swap(newTris);
-  return res;
+};
+}
+
+EdgeCollapseResult collapseShortEdges(std::vector<double>& xyz, std::vector<Triangle>& tris,
+  double minLength, const std::function<void(double p[3])>& project)
+{
+  if (minLength <= 0 || tris.empty())
+  {
+    return EdgeCollapseResult();
+  }
+  Collapser c(xyz, tris, minLength, project);
+  c.build();
+  c.collapse();
+  if (c.res.collapsed > 0)
+  {
+    c.compact();
+  }
+  return c.res;
 }
 }
