@@ -261,18 +261,7 @@ struct LabelingState
   }
   int bestLabel(std::int64_t t) const
   {
-    int best = labels[t];
-    double bc = localCost(t, best);
-    for (int l = 0; l < 6; ++l)
-    {
-      const double c = localCost(t, l);
-      if (c < bc)
-      {
-        bc = c;
-        best = l;
-      }
-    }
-    return best;
+    return cheapestLabel(labels[t], [&](int l) { return localCost(t, l); });
   }
   /// Iterated conditional modes: up to `sweeps` sweeps, until no label changes.
   void icm(int sweeps)

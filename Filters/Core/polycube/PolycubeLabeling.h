@@ -20,6 +20,25 @@ void triangleNormal(const std::vector<double>& x, const Triangle& t, double n[3]
 /// The label (0..5) of the axis direction nearest to the unit vector n (the first on ties).
 int nearestLabel(const double n[3]);
 
+/// The label (0..5) of least cost(label), `current` kept unless another is strictly cheaper
+/// (the first of equals wins): one move of iterated conditional modes.
+template <typename Cost>
+int cheapestLabel(int current, const Cost& cost)
+{
+  int best = current;
+  double bc = cost(best);
+  for (int l = 0; l < 6; ++l)
+  {
+    const double c = cost(l);
+    if (c < bc)
+    {
+      bc = c;
+      best = l;
+    }
+  }
+  return best;
+}
+
 /// Length of the edge (v[i], v[i+1]) of triangle t of the mesh.
 double meshEdgeLength(const PolycubeMesh& mesh, std::int64_t t, int i);
 

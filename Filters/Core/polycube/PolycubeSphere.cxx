@@ -257,17 +257,7 @@ void smoothCubeLabels(const PolycubeMesh& mesh, const SphereTriangles& s, std::v
     std::int64_t changed = 0;
     for (std::int64_t t = 0; t < nt; ++t)
     {
-      int best = labels[t];
-      double bc = cost(t, best);
-      for (int l = 0; l < 6; ++l)
-      {
-        const double c = cost(t, l);
-        if (c < bc)
-        {
-          bc = c;
-          best = l;
-        }
-      }
+      const int best = cheapestLabel(labels[t], [&](int l) { return cost(t, l); });
       if (best != labels[t])
       {
         labels[t] = best;
