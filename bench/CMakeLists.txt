@@ -13,7 +13,7 @@ foreach (bench_file IN LISTS hexshell_benchmarks)
     VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::CommonSystem
     VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersGeometry VTK::FiltersModeling
     VTK::FiltersSources VTK::FiltersVerdict VTK::FiltersFlowPaths VTK::IOCore VTK::IOXML
-    VTK::IOLegacy VTK::IOGeometry)
+    VTK::IOLegacy VTK::IOGeometry VTK::IOPLY)
   # vtkSampleFunction (the peer of bench_offset) lives in ImagingHybrid.
   if (TARGET VTK::ImagingHybrid)
     target_link_libraries(${bench_name} PRIVATE VTK::ImagingCore VTK::ImagingHybrid)

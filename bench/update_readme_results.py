@@ -3,29 +3,25 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """Rebuild the results table of README.md from a run of bench_pipeline --table.
 
-    bench/update_readme_results.py [--bench BUILD/bin/bench_pipeline] [--from FILE] [--note TEXT] [README]
+    bench/update_readme_results.py [--bench BUILD/bin/bench_pipeline] [--reader R] [--from FILE] [--note TEXT] [README]
     bench/update_readme_results.py --merge FILE [--note TEXT] [README]
 
-Runs `bench_pipeline --table` (every judged model and the generated shapes, both signs,
-|d| = 1% of the diagonal, L = 3; it takes several minutes) or takes its saved output
-(--from FILE), and replaces the text between the markers
-`<!-- bench_pipeline --table: begin -->` and `<!-- bench_pipeline --table: end -->` of README.md
-with it, headed by the date and the machine's load. --merge FILE takes the saved output of a
-partial run (`bench_pipeline [--both-signs] MODEL ...`) and replaces only the rows of the
-(model, d) runs it holds, in all three tables, keeping the others; the pass count is recounted
-and the header says which rows were re-measured when. Plain python3, no VTK."""
+Runs `bench_pipeline --table --reader R` (every model of the models folder and the generated
+shapes, both signs, |d| = 1% of the diagonal, L = 3, at most 300 s per run; R is the reader
+path, default paraview: ParaView's own readers with no Clean, as a pvpython user reads; it
+takes an hour or more) or takes its saved output (--from FILE), and replaces the text between
+the markers `<!-- bench_pipeline --table: begin -->` and `<!-- bench_pipeline --table: end -->`
+of README.md with it, headed by the date. --merge FILE takes the saved output of a partial run
+(`bench_pipeline [--both-signs] [--reader R] MODEL ...`) and replaces only the rows of the
+(model, reader, d) runs it holds, in all three tables, keeping the others; the pass count is
+recounted and the header says which rows were re-measured when. The columns are found by
+their headers ("model", "reader" where the table has one, "d", "checks"). Plain python3, no
+VTK."""
 import argparse
 import datetime
 import os
 import subprocess
 import sys
-
-# bench_pipeline --table's models, in its order (the merged tables are sorted by it, + before -).
-TABLE_MODELS = ["bunny.obj", "rocker-arm.obj", "eight.off", "kitten.nf20k.off", "bob_tri.obj",
-                "blub_triangulated.obj", "moai.obj", "fandisk.obj", "fertility.off",
-                "armadillo.obj", "skull.obj", "shape:Torus", "shape:CubeSphere", "shape:BoxTorus",
-                "shape:DoubleBoxTorus"]
-
 
 def split_tables(text):
     """The block's three tables (meshed, peer, failed): for each, its header lines and its rows."""
@@ -51,32 +47,44 @@ def cells(row):
     return [c.strip() for c in row.strip().strip("|").split("|")]
 
 
-def row_key(row, d_column):
+def row_key(row, header):
+    """(model, reader, d) of a row; the reader is "" in a table without that column."""
     c = cells(row)
-    return (c[0], c[d_column])
-
-
-def sort_key(key):
-    model, d = key
-    rank = TABLE_MODELS.index(model) if model in TABLE_MODELS else len(TABLE_MODELS)
-    return (rank, model, 0 if d.startswith("+") else 1)
+    names = cells(header)
+    reader = c[names.index("reader")] if "reader" in names else ""
+    return (c[0], reader, c[names.index("d")])
 
 
 def merge(old_block, new_output):
-    """Replaces the (model, d) rows of old_block's tables by those of new_output's."""
+    """Replaces the (model, reader, d) rows of old_block's tables by those of new_output's."""
     old = split_tables(old_block)
     new = split_tables(new_output)
-    d_columns = [2, 1, 2]  # the d column of the meshed, peer and failed tables
-    # A failed run of the partial output is keyed by its model and d, like the meshed rows.
+    for o, n in zip(old, new):
+        if cells(o["head"][0]) != cells(n["head"][0]):
+            sys.exit("the tables' columns differ (%s against %s): run the whole table instead"
+                     % (n["head"][0], o["head"][0]))
+    # The models in the order they first appear (the old block's, then the new output's).
+    order = []
+    for t in old + new:
+        for r in t["rows"]:
+            if cells(r)[0] not in order:
+                order.append(cells(r)[0])
+
+    def sort_key(key):
+        model, reader, d = key
+        return (order.index(model), reader, 0 if d.startswith("+") else 1)
+
     new_keys = set()
-    for t, dc in zip(new, d_columns):
-        new_keys.update(row_key(r, dc) for r in t["rows"])
+    for t in new:
+        new_keys.update(row_key(r, t["head"][0]) for r in t["rows"])
     merged = []
-    for o, n, dc in zip(old, new, d_columns):
-        rows = [r for r in o["rows"] if row_key(r, dc) not in new_keys] + n["rows"]
-        rows.sort(key=lambda r: sort_key(row_key(r, dc)))
+    for o, n in zip(old, new):
+        head = o["head"][0]
+        rows = [r for r in o["rows"] if row_key(r, head) not in new_keys] + n["rows"]
+        rows.sort(key=lambda r: sort_key(row_key(r, head)))
         merged.append(rows)
-    passed = sum(1 for r in merged[0] if cells(r)[13] == "pass")
+    checks = cells(old[0]["head"][0]).index("checks")
+    passed = sum(1 for r in merged[0] if cells(r)[checks] == "pass")
     failed_runs = len(merged[2])
     not_passed = len(merged[0]) - passed + failed_runs
     lines = []
@@ -119,6 +127,8 @@ def main():
     root = os.path.dirname(here)
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--bench", default=os.path.join(root, "build", "bin", "bench_pipeline"))
+    ap.add_argument("--reader", default="paraview", choices=["paraview", "hexshell"],
+                    help="bench_pipeline's reader path (default paraview)")
     ap.add_argument("--from", dest="source", help="saved output of bench_pipeline --table")
     ap.add_argument("--merge", help="saved output of a partial bench_pipeline run: replaces "
                     "only its (model, d) rows")
@@ -132,7 +142,7 @@ def main():
         head, body, tail = read_block(args.readme)
         body, keys = merge(body, partial)
         when = datetime.datetime.utcfromtimestamp(os.path.getmtime(args.merge))
-        runs = ", ".join("%s %s" % k for k in keys)
+        runs = ", ".join(" ".join(x for x in k if x) for k in keys)
         note = " Re-measured on %s UTC (partial run, `--merge`): %s.%s" % (
             when.strftime("%Y-%m-%d %H:%M"), runs, (" " + args.note.strip()) if args.note.strip() else "")
         body = body.replace("*\n", note + "*\n", 1) if body.lstrip("\n").startswith("*") else body
@@ -147,7 +157,7 @@ def main():
     else:
         if not os.path.exists(args.bench):
             sys.exit("no %s: build the project first (benchmarks are on by default)" % args.bench)
-        run = subprocess.run([args.bench, "--table"], stdout=subprocess.PIPE, universal_newlines=True)
+        run = subprocess.run([args.bench, "--table", "--reader", args.reader], stdout=subprocess.PIPE, universal_newlines=True)
         table = run.stdout  # the exit code is non-zero when a model fails: the table says which
         when = datetime.datetime.utcnow()
     if "| model |" not in table:
