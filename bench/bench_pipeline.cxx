@@ -380,18 +380,24 @@ std::string genusText(int genus)
 // Where a child process sends what step the mesher is in (-1: not in a child).
 int progressPipe = -1;
 
+// One record to the parent, if this is a child process.
+void tellParent(const std::string& key, const std::string& value)
+{
+  const std::string line = key + "\t" + value + "\n";
+  if (progressPipe >= 0 && ::write(progressPipe, line.data(), line.size()) < 0)
+  {
+    progressPipe = -1;
+  }
+}
+
 void onProgress(vtkObject* caller, unsigned long, void*, void*)
 {
   static std::string last;
   const char* text = vtkAlgorithm::SafeDownCast(caller)->GetProgressText();
-  if (progressPipe >= 0 && text && last != text)
+  if (text && last != text)
   {
     last = text;
-    const std::string line = "step\t" + last + "\n";
-    if (::write(progressPipe, line.data(), line.size()) < 0)
-    {
-      progressPipe = -1;
-    }
+    tellParent("step", last);
   }
 }
 
@@ -507,6 +513,8 @@ void runModel(const Options& o, const std::string& m, const std::vector<double>&
   hexshell::SurfaceReport rep;
   vtkSmartPointer<vtkPolyData> surface = loadModel(m, o.reader, rep, why);
   rows.genus = rep.genus;
+  // The parent's row names the genus even when it has to kill this run.
+  tellParent("genus", std::to_string(rep.genus));
   if (!surface)
   {
     rows.fail("| " + m + " | " + o.reader + " | - | - | reading | " + cell(why, 200) + " | - |\n");
@@ -565,6 +573,8 @@ bool receiveRows(const std::string& text, Rows& rows, std::string& step)
     const std::string key = line.substr(0, tab), value = line.substr(tab + 1);
     if (key == "step")
       step = value;
+    else if (key == "genus")
+      rows.genus = std::atoi(value.c_str());
     else if (key == "ours")
       rows.ours += value + "\n";
     else if (key == "peer")

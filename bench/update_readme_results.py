@@ -23,24 +23,35 @@ import os
 import subprocess
 import sys
 
+FAILED_HEAD = ["| model | reader | genus | d | failed at | reason | t (s) |",
+               "|---|---|---:|---:|---|---|---:|"]
+
+
 def split_tables(text):
-    """The block's three tables (meshed, peer, failed): for each, its header lines and its rows."""
+    """The block's tables (meshed, peer, failed: for each, its header lines and its rows) and
+    the text before the first table and between the first two. A run with no failure has no
+    failed table: it is given one without rows."""
     tables = []
+    texts = [[]]
     current = None
     for line in text.splitlines():
         if line.startswith("|"):
             if current is None:
                 current = {"head": [], "rows": []}
                 tables.append(current)
+                texts.append([])
             if len(current["head"]) < 2:
                 current["head"].append(line)
             else:
                 current["rows"].append(line)
         else:
             current = None
+            texts[-1].append(line)
+    if len(tables) == 2:
+        tables.append({"head": list(FAILED_HEAD), "rows": []})
     if len(tables) != 3:
         sys.exit("expected the meshed, peer and failed tables; found %d tables" % len(tables))
-    return tables
+    return tables, texts[0], texts[1]
 
 
 def cells(row):
@@ -57,8 +68,8 @@ def row_key(row, header):
 
 def merge(old_block, new_output):
     """Replaces the (model, reader, d) rows of old_block's tables by those of new_output's."""
-    old = split_tables(old_block)
-    new = split_tables(new_output)
+    old, before, between = split_tables(old_block)
+    new = split_tables(new_output)[0]
     for o, n in zip(old, new):
         if cells(o["head"][0]) != cells(n["head"][0]):
             sys.exit("the tables' columns differ (%s against %s): run the whole table instead"
@@ -87,25 +98,11 @@ def merge(old_block, new_output):
     passed = sum(1 for r in merged[0] if cells(r)[checks] == "pass")
     failed_runs = len(merged[2])
     not_passed = len(merged[0]) - passed + failed_runs
-    lines = []
-    table_index = 0
-    in_table = False
-    for line in old_block.splitlines():
-        if line.startswith("|"):
-            if not in_table:
-                in_table = True
-                lines.extend(old[table_index]["head"])
-                lines.extend(merged[table_index])
-                table_index += 1
-            continue
-        in_table = False
-        if line.startswith("Failed ("):
-            line = "Failed (%d runs):" % failed_runs
-        elif "runs passed every check" in line:
-            line = "%d runs passed every check, %d did not." % (passed, not_passed)
-        lines.append(line)
-    merged_text = "\n".join(lines) + ("\n" if old_block.endswith("\n") else "")
-    return merged_text, sorted(new_keys, key=sort_key)
+    lines = before + old[0]["head"] + merged[0] + between + old[1]["head"] + merged[1]
+    if failed_runs:
+        lines += ["", "Failed (%d runs):" % failed_runs, ""] + old[2]["head"] + merged[2]
+    lines += ["", "%d runs passed every check, %d did not." % (passed, not_passed)]
+    return "\n".join(lines) + "\n", sorted(new_keys, key=sort_key)
 
 BEGIN = "<!-- bench_pipeline --table: begin -->"
 END = "<!-- bench_pipeline --table: end -->"
