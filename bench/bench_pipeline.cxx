@@ -182,6 +182,14 @@ Extrusion extrude(vtkPolyData* quadMesh, double d, int layers)
   return e;
 }
 
+template <class Reader>
+vtkSmartPointer<Reader> newReader(const std::string& path)
+{
+  auto r = vtkSmartPointer<Reader>::New();
+  r->SetFileName(path.c_str());
+  return r;
+}
+
 // The reader path: "hexshell" (vtkHexShellSurfaceReader: merged, sorted, what the tool reads)
 // or "paraview" (the VTK reader and settings that ParaView 5.11's OpenDataFile picks for the
 // extension, no Clean: vtkOBJReader; vtkSTLReader with ScalarTags on; vtkPLYReader with
@@ -197,36 +205,28 @@ vtkSmartPointer<vtkPolyData> readParaView(const std::string& path, std::string& 
   vtkSmartPointer<vtkAlgorithm> reader;
   if (ext == "obj")
   {
-    auto r = vtkSmartPointer<vtkOBJReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
+    reader = newReader<vtkOBJReader>(path);
   }
   else if (ext == "stl")
   {
-    auto r = vtkSmartPointer<vtkSTLReader>::New();
-    r->SetFileName(path.c_str());
+    auto r = newReader<vtkSTLReader>(path);
     r->ScalarTagsOn();
     reader = r;
   }
   else if (ext == "ply")
   {
-    auto r = vtkSmartPointer<vtkPLYReader>::New();
-    r->SetFileName(path.c_str());
+    auto r = newReader<vtkPLYReader>(path);
     r->SetDuplicatePointsForFaceTexture(true);
     r->SetFaceTextureTolerance(1e-6);
     reader = r;
   }
   else if (ext == "vtp")
   {
-    auto r = vtkSmartPointer<vtkXMLPolyDataReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
+    reader = newReader<vtkXMLPolyDataReader>(path);
   }
   else if (ext == "off")
   {
-    auto r = vtkSmartPointer<vtkOFFReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
+    reader = newReader<vtkOFFReader>(path);
   }
   else
   {
