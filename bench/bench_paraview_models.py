@@ -19,7 +19,8 @@ hexes, none inverted, mean scaled Jacobian >= 0.9, equal layers, conforming, two
 sheets of M0's genus, hex volume within 2% of the shell's). One row per model and sign: pass or
 fail, the error (or the failed checks), whether the error names the step (what) and a place
 (where), the wall time (pvpython's start included), SJ worst / mean, and what file the run left
-(none, an empty mesh, or N hexes). Models: the given names, or every .obj .off .stl .ply .vtp of
+(none, an empty mesh, or N hexes); a killed run names the step it was in (the mesher's progress
+text, watched by an observer) and each run's messages are kept in --out-dir. Models: the given names, or every .obj .off .stl .ply .vtp of
 --models-dir (default $HEXSHELL_MODELS_DIR or ../shared/models), smallest file first. Rows are
 appended to --tsv as they come and --md is rewritten after each run; --resume skips the
 (model, sign) runs already in --tsv. The meshes are removed after the check unless --keep.
@@ -49,6 +50,17 @@ def run_one(path, sign, out, plugin):
     from paraview.simple import LoadPlugin, OpenDataFile, SaveData
     LoadPlugin(plugin, ns=globals())
     mesh = globals()["HexShellMesh"](Input=OpenDataFile(path), Thickness=sign, NumberOfLayers=3)
+    # Not the user's doing, only watched: the step the mesher is in, for a run that is killed.
+    last = [None]
+
+    def progress(algorithm, event):
+        text = algorithm.GetProgressText()
+        if text and text != last[0]:
+            last[0] = text
+            sys.stderr.write("HEXSHELL_STEP %s\n" % text)
+            sys.stderr.flush()
+
+    mesh.GetClientSideObject().AddObserver("ProgressEvent", progress)
     mesh.UpdatePipeline()
     SaveData(out, proxy=mesh)
     print("HEXSHELL_CELLS %d" % mesh.GetDataInformation().GetNumberOfCells())
@@ -108,6 +120,9 @@ def judge(args, model, path, sign):
         stdout, stderr = proc.communicate()
         timed_out = True
     wall = time.time() - t0
+    with open(out[:-4] + ".log", "w") as f:
+        f.write(stderr)
+    steps = re.findall(r"^HEXSHELL_STEP (.*)$", stderr, re.M)
     errors, warnings = messages(stderr)
     m = re.search(r"HEXSHELL_CELLS (\d+)", stdout)
     cells = int(m.group(1)) if m else None
@@ -117,8 +132,8 @@ def judge(args, model, path, sign):
     row = {"model": os.path.basename(model), "d": "%+d%%" % sign, "t (s)": "%.1f" % wall,
            "SJ worst / mean": "-", "file left": left}
     if timed_out:
-        row.update(result="over %d s" % args.timeout, reason="killed after %d s" % args.timeout,
-                   **{"what / where": "-"})
+        row.update(result="over %d s" % args.timeout, reason="killed after %d s%s" % (
+            args.timeout, (" in " + steps[-1]) if steps else ""), **{"what / where": "-"})
         # What the run had said so far (a warning or error before it was killed).
         if errors or warnings:
             row["reason"] += ": " + cell((errors or warnings)[-1], 200)
