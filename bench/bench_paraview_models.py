@@ -4,7 +4,7 @@
 
     pvpython bench/bench_paraview_models.py [--plugin SO] [--checker EXE] [--models-dir DIR]
         [--out-dir DIR] [--timeout S] [--tsv FILE] [--md FILE] [--resume] [--keep] [--jobs N]
-        [model ...]
+        [--summary] [model ...]
 
 Each run is its own pvpython subprocess (killed with its children after --timeout seconds,
 default 300) doing literally what a user does:
@@ -23,7 +23,8 @@ fail, the error (or the failed checks), whether the error names the step (what) 
 text, watched by an observer) and each run's messages are kept in --out-dir. Models: the given names, or every .obj .off .stl .ply .vtp of
 --models-dir (default $HEXSHELL_MODELS_DIR or ../shared/models), smallest file first. Rows are
 appended to --tsv as they come and --md is rewritten after each run; --resume skips the
-(model, sign) runs already in --tsv. The meshes are removed after the check unless --keep.
+(model, sign) runs already in --tsv; --summary only rewrites --md from --tsv (with the count of
+the runs that did not pass, by the step they ended in). The meshes are removed after the check unless --keep.
 """
 import argparse
 import concurrent.futures
@@ -161,14 +162,43 @@ def judge(args, model, path, sign):
     return row
 
 
+def failure_mode(row):
+    """The step a run that did not pass ended in, for grouping."""
+    if row["result"] == "pass":
+        return None
+    step = re.search(r"Step ([1-7])\b[^:|]*", row["reason"])
+    if row["result"].startswith("over"):
+        return "over the time limit, " + (("in step " + step.group(1)) if step else "step unknown")
+    if row["reason"].startswith("checks:"):
+        return "a mesh that misses the checks"
+    return ("step %s" % step.group(1)) if step else "other: " + row["reason"][:60]
+
+
+def model_order(models_dir):
+    """The models of the folder, smallest file first (the order of a run)."""
+    return [os.path.basename(p) for p in sorted(
+        (p for p in glob.glob(os.path.join(models_dir, "*")) if p.endswith(EXTENSIONS)),
+        key=os.path.getsize)]
+
+
 def write_md(args, rows):
+    order = model_order(args.models_dir)
+    rows = sorted(rows, key=lambda r: (order.index(r["model"]) if r["model"] in order
+                                       else len(order), r["d"] != "+1%"))
     passed = sum(1 for r in rows if r["result"] == "pass")
+    modes = {}
+    for r in rows:
+        mode = failure_mode(r)
+        if mode:
+            modes[mode] = modes.get(mode, 0) + 1
     lines = ["HexShellMesh in pvpython (`OpenDataFile`, no Clean, Thickness +-1 %%, "
              "NumberOfLayers 3, defaults), `bench/bench_paraview_models.py`, timeout %d s per run."
              % args.timeout, "",
              "%d of %d runs pass every check (%d runs planned)." % (passed, len(rows), args.planned),
              "", "| " + " | ".join(COLUMNS) + " |", "|" + "---|" * len(COLUMNS)]
     lines += ["| " + " | ".join(r.get(c, "") for c in COLUMNS) + " |" for r in rows]
+    lines += ["", "Runs that did not pass, by where they ended:", ""]
+    lines += ["- %s: %d" % (m, n) for m, n in sorted(modes.items())]
     with open(args.md, "w") as f:
         f.write("\n".join(lines) + "\n")
 
@@ -202,7 +232,12 @@ def main():
     ap.add_argument("--jobs", type=int, default=1, help="runs at a time (default 1)")
     ap.add_argument("--keep", action="store_true", help="keep the saved meshes")
     ap.add_argument("models", nargs="*")
+    ap.add_argument("--summary", action="store_true", help="only rewrite --md from --tsv")
     args = ap.parse_args()
+    if args.summary:
+        args.planned = 2 * len(model_order(args.models_dir))
+        write_md(args, read_tsv(args.tsv))
+        return
     for f in (args.plugin, args.checker):
         if not os.path.exists(f):
             sys.exit("no %s: build the project first" % f)
