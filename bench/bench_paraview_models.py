@@ -88,13 +88,14 @@ def messages(stderr):
     return errors, warnings
 
 
+ANSI = re.compile(r"\x1b\[[0-9;]*m")
 COORDINATES = re.compile(r"\(\s*-?[0-9.e+-]+,\s*-?[0-9.e+-]+,\s*-?[0-9.e+-]+\s*\)")
 
 
 def what_where(text):
     what = bool(re.search(r"Step [1-7]|OffsetShell|ShellTetMesh|ShellHarmonicField|"
                           r"ShellStreamlines|PolycubeMap|PolycubeQuadMesh|ShellHexSweep|"
-                          r"input surface", text))
+                          r"input surface|quality checks|volume differs", text))
     where = bool(COORDINATES.search(text) or re.search(r"\b(at|near) (vertex|point|triangle|"
                                                        r"hex|edge|chart)", text))
     return "%s / %s" % ("what" if what else "-", "where" if where else "-")
@@ -121,6 +122,7 @@ def judge(args, model, path, sign):
         stdout, stderr = proc.communicate()
         timed_out = True
     wall = time.time() - t0
+    stderr = ANSI.sub("", stderr)
     with open(out[:-4] + ".log", "w") as f:
         f.write(stderr)
     steps = re.findall(r"^HEXSHELL_STEP (.*)$", stderr, re.M)
@@ -149,7 +151,9 @@ def judge(args, model, path, sign):
         f = (check.stdout.strip().splitlines() or ["fail"])[-1].split("\t")
         f += ["-"] * (7 - len(f))
         row["SJ worst / mean"] = "%s / %s" % (f[2], f[3])
-        warning = [w for w in warnings if "quality" in w or "volume" in w]
+        # The mesher's own word on a mesh that misses a check: its quality line first.
+        warning = sorted((w for w in warnings if "quality" in w or "volume" in w),
+                         key=lambda w: "quality checks" not in w)
         if f[0] == "pass":
             row.update(result="pass", reason=cell(warning[0]) if warning else "",
                        **{"what / where": "-"})
@@ -196,7 +200,7 @@ def write_md(args, rows):
              % args.timeout, "",
              "%d of %d runs pass every check (%d runs planned)." % (passed, len(rows), args.planned),
              "", "| " + " | ".join(COLUMNS) + " |", "|" + "---|" * len(COLUMNS)]
-    lines += ["| " + " | ".join(r.get(c, "") for c in COLUMNS) + " |" for r in rows]
+    lines += ["| " + " | ".join(ANSI.sub("", r.get(c, "")) for c in COLUMNS) + " |" for r in rows]
     lines += ["", "Runs that did not pass, by where they ended:", ""]
     lines += ["- %s: %d" % (m, n) for m, n in sorted(modes.items())]
     with open(args.md, "w") as f:
