@@ -6,8 +6,8 @@
 //
 // Meshes the shell of thickness D (model units, or P% of the bounding-box diagonal; negative:
 // inward) of the closed surface INPUT with L layers of hexes (vtkHexShellMesher) and writes
-// OUT (.vtu, .inp for Abaqus/CalculiX, .exo/.e for Exodus II; vtkHexShellMeshWriter, never a
-// partial file). Without INPUT it meshes the embedded default model (a round torus, genus 1,
+// OUT (.vtu, .inp for Abaqus/CalculiX, .msh for Gmsh, .exo/.e for Exodus II;
+// vtkHexShellMeshWriter, never a partial file). Without INPUT it meshes the embedded default model (a round torus, genus 1,
 // vtkHexShellShapeSource) into hexshell_default.vtu. Prints progress, a warning where the mesh
 // misses a quality check, then one row of the paper's Table 1. Exits non-zero, with the
 // reason, on any failure, and writes nothing then.
@@ -45,7 +45,7 @@ void usage(std::ostream& os)
   os << "usage: hexshell [INPUT] [--thickness D|P%] [--layers L] [--edge-length S]\n"
         "                [--adaptive-thickness on|off] [--min-thickness-ratio R]\n"
         "                [--thickness-array NAME] [--quads auto|polycube|split]\n"
-        "                [--require-valid] [-o OUT]\n"
+        "                [--require-valid] [-o OUT] [--msh-version 4.1|2.2]\n"
         "  INPUT            closed triangle surface (.stl .obj .ply .vtp .vtk .off); without it,\n"
         "                   the embedded default model (a round torus, genus 1)\n"
         "  --thickness D    signed shell thickness in model units, or P% of the bounding-box\n"
@@ -68,9 +68,10 @@ void usage(std::ostream& os)
         "  --require-valid  fail, writing nothing, where the mesh misses a quality check (mean\n"
         "                   scaled Jacobian under 0.9, worst under 0.1). A mesh with an inverted\n"
         "                   hex is never written.\n"
-        "  -o OUT           output: .vtu, .inp (Abaqus/CalculiX), .exo or .e (Exodus II).\n"
-        "                   Default: INPUT's name with .hex.vtu (hexshell_default.vtu for the\n"
-        "                   default model)\n";
+        "  -o OUT           output: .vtu, .inp (Abaqus/CalculiX), .msh (Gmsh), .exo or .e\n"
+        "                   (Exodus II). Default: INPUT's name with .hex.vtu\n"
+        "                   (hexshell_default.vtu for the default model)\n"
+        "  --msh-version V  format of a .msh output: 4.1 or 2.2 (legacy). Default: 4.1\n";
 }
 
 // The command line, parsed.
@@ -86,6 +87,7 @@ struct Options
   double EdgeLength = 0;
   int QuadMethod = vtkHexShellMesher::AUTOMATIC;
   bool RequireValid = false;
+  bool Msh22 = false; // .msh in the legacy format 2.2 instead of 4.1
 };
 
 // Exit codes: 2 for a malformed command line, EXIT_FAILURE for a run that failed.
@@ -228,6 +230,15 @@ bool parseOption(int argc, char* argv[], int& i, Options& o)
   {
     o.Output = value("an output file name");
   }
+  else if (a == "--msh-version")
+  {
+    const std::string s = value("4.1 or 2.2");
+    if (s != "4.1" && s != "2.2")
+    {
+      throw UsageError{ "--msh-version '" + s + "' is not 4.1 or 2.2" };
+    }
+    o.Msh22 = s == "2.2";
+  }
   else if (!a.empty() && a[0] == '-' && a.size() > 1)
   {
     throw UsageError{ "unknown option '" + a + "'" };
@@ -260,10 +271,11 @@ void checkOutput(Options& o)
     }
   }
   const std::string ext = lower(o.Output);
-  if (!endsWith(ext, ".vtu") && !endsWith(ext, ".inp") && !endsWith(ext, ".exo") &&
-    !endsWith(ext, ".e"))
+  if (!endsWith(ext, ".vtu") && !endsWith(ext, ".inp") && !endsWith(ext, ".msh") &&
+    !endsWith(ext, ".exo") && !endsWith(ext, ".e"))
   {
-    throw UsageError{ "unknown output format of '" + o.Output + "': use .vtu, .inp, .exo or .e" };
+    throw UsageError{ "unknown output format of '" + o.Output +
+      "': use .vtu, .inp, .msh, .exo or .e" };
   }
 }
 
@@ -440,6 +452,7 @@ int run(const Options& o)
   vtkNew<vtkHexShellMeshWriter> writer;
   writer->SetInputData(hex);
   writer->SetFileName(o.Output.c_str());
+  writer->SetGmshFormat(o.Msh22 ? 1 : 0);
   if (writer->Write() != 1)
   {
     std::cerr << "hexshell: could not write '" << o.Output << "'\n";

@@ -57,6 +57,10 @@ int vtkHexShellMeshWriter::GetResolvedFileFormat()
   {
     return static_cast<int>(Format::Abaqus);
   }
+  if (endsWith(".msh"))
+  {
+    return static_cast<int>(Format::Gmsh);
+  }
   if (endsWith(".exo") || endsWith(".e") || endsWith(".ex2"))
   {
     return static_cast<int>(Format::Exodus);
@@ -66,7 +70,7 @@ int vtkHexShellMeshWriter::GetResolvedFileFormat()
 
 namespace
 {
-// The input as writeAbaqusInp's flat arrays (`layer` filled only where the input has cell data
+// The input as writeAbaqusInp's and writeGmshMsh's flat arrays (`layer` filled only where the input has cell data
 // Layer); false, with `why`, at the first cell that is not a hexahedron.
 bool hexArrays(vtkUnstructuredGrid* input, std::vector<double>& xyz,
   std::vector<std::int64_t>& hexes, std::vector<int>& layer, bool& hasLayer, std::string& why)
@@ -88,7 +92,7 @@ bool hexArrays(vtkUnstructuredGrid* input, std::vector<double>& xyz,
     {
       std::ostringstream s;
       s << "Cell " << c << " is of VTK type " << input->GetCellType(c)
-        << ", not a hexahedron (12): the .inp export writes C3D8 elements only. "
+        << ", not a hexahedron (12): the .inp and .msh exports write hexes only. "
            "Write a .vtu for mixed meshes.";
       why = s.str();
       return false;
@@ -151,7 +155,7 @@ void vtkHexShellMeshWriter::WriteData()
   vtkUnstructuredGrid* input = this->GetInput();
   if (!this->FileName || !*this->FileName)
   {
-    vtkErrorMacro("No FileName: set the output file (.vtu, .inp, .exo).");
+    vtkErrorMacro("No FileName: set the output file (.vtu, .inp, .msh, .exo).");
     this->SetErrorCode(vtkErrorCode::NoFileNameError);
     return;
   }
@@ -164,7 +168,7 @@ void vtkHexShellMeshWriter::WriteData()
   }
   const int format = this->GetResolvedFileFormat();
   hexshell::Result r;
-  if (format == static_cast<int>(Format::Abaqus))
+  if (format == static_cast<int>(Format::Abaqus) || format == static_cast<int>(Format::Gmsh))
   {
     std::vector<double> xyz;
     std::vector<std::int64_t> hexes;
@@ -183,7 +187,11 @@ void vtkHexShellMeshWriter::WriteData()
     view.hexes = hexes.data();
     view.numberOfHexes = input->GetNumberOfCells();
     view.layer = hasLayer ? layer.data() : nullptr;
-    r = hexshell::writeAbaqusInp(this->FileName, view, "HexShell layered hex shell mesh");
+    r = format == static_cast<int>(Format::Gmsh)
+      ? hexshell::writeGmshMsh(this->FileName, view,
+          this->GmshFormat == static_cast<int>(MshFormat::Msh22) ? hexshell::GmshVersion::V22
+                                                                  : hexshell::GmshVersion::V41)
+      : hexshell::writeAbaqusInp(this->FileName, view, "HexShell layered hex shell mesh");
   }
   else
   {
@@ -201,4 +209,5 @@ void vtkHexShellMeshWriter::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
   os << indent << "FileFormat: " << this->FileFormat << "\n";
+  os << indent << "GmshFormat: " << (this->GmshFormat ? "2.2" : "4.1") << "\n";
 }

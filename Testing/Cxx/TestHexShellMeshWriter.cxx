@@ -2,9 +2,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkHexShellMeshWriter and the hex quality summary: a 3 x 2 quad grid swept into 3 layers is
 // written as .inp (read back by a small parser here: node and element counts, C3D8 node
-// order of positive volume, the M0/M1 node sets, element sets and surfaces), as Exodus II
-// (read back with vtkExodusIIReader) and as .vtu; bad writes fail without leaving a file; the
-// quality summary of unit cubes is exact and an inverted hex is counted.
+// order of positive volume, the M0/M1 node sets, element sets and surfaces; with coordinates
+// of 17 significant digits, every field within 20 characters, every line within 256, set data
+// lines within 16 entries), as Gmsh .msh 4.1 and 2.2 (the groups' sizes, full precision), as
+// Exodus II (read back with vtkExodusIIReader) and as .vtu; bad writes (a missing or read-only
+// folder, a tet in an .inp) fail without leaving a file; the quality summary of unit cubes is
+// exact and an inverted hex is counted.
 #include "HexShellHexQuality.h"
 #include "HexShellTestUtilities.h"
 #include "vtkHexShellMeshWriter.h"
@@ -30,6 +33,10 @@
 #include <set>
 #include <sstream>
 #include <vector>
+
+#include <dirent.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 using namespace hexshell_test;
 
@@ -176,6 +183,163 @@ double hexVolume(const std::array<std::array<double, 3>, 8>& p)
   }
   return v;
 }
+
+// The grid with coordinates that need 17 significant digits, one of them tiny and negative.
+vtkSmartPointer<vtkUnstructuredGrid> awkwardGrid()
+{
+  auto grid = makeGrid(false);
+  vtkPoints* pts = grid->GetPoints();
+  for (vtkIdType i = 0; i < pts->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    pts->GetPoint(i, p);
+    pts->SetPoint(i, p[0] / 3 + 0.50169158054721574, p[1] / 7 - 4.4167411882666244E-05, p[2] / 3);
+  }
+  return grid;
+}
+
+// The card limits of CalculiX and Abaqus on every data line of an .inp (the heading is text), and the 13 significant digits
+// of its coordinates against the grid's.
+bool checkInpLimits(const std::string& path, vtkUnstructuredGrid* grid)
+{
+  std::ifstream in(path);
+  std::string line, kw;
+  std::size_t longestLine = 0, longestField = 0, mostSetEntries = 0;
+  while (std::getline(in, line))
+  {
+    longestLine = std::max(longestLine, line.size());
+    if (line[0] == '*')
+    {
+      kw = upper(line);
+      continue;
+    }
+    for (const std::string& field : split(line))
+      if (kw != "*HEADING") // the heading's line is free text
+        longestField = std::max(longestField, field.size());
+    if (kw.rfind("*NSET", 0) == 0 || kw.rfind("*ELSET", 0) == 0)
+      mostSetEntries = std::max(mostSetEntries, split(line).size());
+  }
+  InpDeck deck;
+  double worst = 0;
+  if (parseInp(path, deck))
+    for (const auto& n : deck.nodes)
+      for (int c = 0; c < 3; ++c)
+        worst = std::max(worst, std::fabs(n.second[c] - grid->GetPoint(n.first - 1)[c]));
+  bool ok = checkRange(".inp longest line (characters)", double(longestLine), 1, 256);
+  ok &= checkRange(".inp longest field (characters)", double(longestField), 1, 20);
+  ok &= checkRange(".inp most entries on a set's line", double(mostSetEntries), 1, 16);
+  ok &= checkNear(".inp node count (awkward grid)", double(deck.nodes.size()),
+    double(grid->GetNumberOfPoints()), 0);
+  ok &= checkRange(".inp coordinates to 13 significant digits", worst, 0, 1e-12);
+  return ok;
+}
+
+// A .msh 2.2 read back: nodes (with the largest coordinate difference to the grid's) and the
+// number of elements of each (type, physical tag).
+bool readMsh22(const std::string& path, vtkUnstructuredGrid* grid, long& nodes, double& worst,
+  std::map<std::pair<int, int>, long>& groups)
+{
+  std::ifstream in(path);
+  std::string line;
+  nodes = 0;
+  worst = 0;
+  while (std::getline(in, line) && line != "$Nodes")
+    ;
+  long n = 0;
+  in >> n;
+  for (long i = 0; i < n; ++i)
+  {
+    long id;
+    double p[3];
+    in >> id >> p[0] >> p[1] >> p[2];
+    for (int c = 0; c < 3 && in; ++c)
+      worst = std::max(worst, std::fabs(p[c] - grid->GetPoint(id - 1)[c]));
+    nodes += in ? 1 : 0;
+  }
+  while (std::getline(in, line) && line != "$Elements")
+    ;
+  in >> n;
+  std::getline(in, line);
+  for (long i = 0; i < n && std::getline(in, line); ++i)
+  {
+    std::istringstream s(line);
+    int id, type, ntags, physical;
+    s >> id >> type >> ntags >> physical;
+    ++groups[{ type, physical }];
+  }
+  return static_cast<bool>(in);
+}
+
+// Both Gmsh formats: the header, and for 2.2 (plain enough to read here) the groups; Gmsh itself
+// reads the tool's files in Tool.GmshReadBack.
+bool checkGmsh(vtkUnstructuredGrid* grid, const std::string& dir)
+{
+  bool ok = true;
+  for (int v = 0; v < 2; ++v)
+  {
+    const std::string msh = dir + "/TestHexShellMeshWriter" + (v ? "22" : "41") + ".msh";
+    vtkNew<vtkHexShellMeshWriter> w;
+    w->SetInputData(grid);
+    w->SetFileName(msh.c_str());
+    w->SetGmshFormat(v);
+    ok &= check(".msh resolved format", w->GetResolvedFileFormat() == 4);
+    ok &= check(".msh " + std::string(v ? "2.2" : "4.1") + " written", w->Write() == 1);
+    std::ifstream in(msh);
+    std::string a, b;
+    std::getline(in, a);
+    std::getline(in, b);
+    ok &= check(".msh header", a == "$MeshFormat" && b == (v ? "2.2 0 8" : "4.1 0 8"));
+  }
+  long nodes = 0;
+  double worst = 1;
+  std::map<std::pair<int, int>, long> groups;
+  ok &= check(".msh 2.2 read", readMsh22(dir + "/TestHexShellMeshWriter22.msh", grid, nodes,
+                                  worst, groups));
+  ok &= checkNear(".msh nodes", double(nodes), double(grid->GetNumberOfPoints()), 0);
+  ok &= checkNear(".msh coordinates in full precision", worst, 0, 0);
+  for (int l = 1; l <= NL; ++l)
+    ok &= checkNear(".msh hexes of LAYER" + std::to_string(l), double(groups[{ 5, l }]),
+      double(NX * NY), 0);
+  ok &= checkNear(".msh quads of M0", double(groups[{ 3, NL + 1 }]), double(NX * NY), 0);
+  ok &= checkNear(".msh quads of M1", double(groups[{ 3, NL + 2 }]), double(NX * NY), 0);
+  ok &= checkNear(".msh groups", double(groups.size()), double(NL + 2), 0);
+  return ok;
+}
+
+// Whether `dir` holds a file whose name contains `part` (a left-over temporary file).
+bool holdsFile(const std::string& dir, const std::string& part)
+{
+  bool found = false;
+  if (DIR* d = ::opendir(dir.c_str()))
+  {
+    while (dirent* e = ::readdir(d))
+      found = found || std::string(e->d_name).find(part) != std::string::npos;
+    ::closedir(d);
+  }
+  return found;
+}
+
+// A read-only folder: every format fails with an error and leaves no file, not even a
+// temporary one. Root writes into a folder of mode 0555 regardless, so there /proc (a file
+// system where no file can be made) stands in for it.
+bool checkReadOnlyFolder(vtkUnstructuredGrid* grid, const std::string& dir)
+{
+  std::string folder = dir + "/read-only";
+  ::mkdir(folder.c_str(), 0755);
+  ::chmod(folder.c_str(), 0555);
+  if (::geteuid() == 0)
+    folder = "/proc";
+  bool ok = true;
+  for (const char* name : { "out.msh", "out.inp", "out.vtu", "out.exo" })
+  {
+    vtkNew<vtkHexShellMeshWriter> w;
+    w->SetInputData(grid);
+    w->SetFileName((folder + "/" + name).c_str());
+    ok &= check(std::string("a read-only folder: ") + name + " fails, no file",
+      w->Write() == 0 && !exists(folder + "/" + name) && !holdsFile(folder, name));
+  }
+  return ok;
+}
 }
 
 int TestHexShellMeshWriter(int, char*[])
@@ -238,6 +402,15 @@ int TestHexShellMeshWriter(int, char*[])
   ok &= checkRange(".inp S1 faces on M0", s1, 0, 1e-12);
   ok &= checkRange(".inp S2 faces on M1", s2, 0, 1e-12);
 
+  const std::string awkwardInp = dir + "/TestHexShellMeshWriterDigits.inp";
+  auto awkward = awkwardGrid();
+  vtkNew<vtkHexShellMeshWriter> wa;
+  wa->SetInputData(awkward);
+  wa->SetFileName(awkwardInp.c_str());
+  ok &= check(".inp of 17-digit coordinates written", wa->Write() == 1);
+  ok &= checkInpLimits(awkwardInp, awkward);
+  ok &= checkGmsh(awkward, dir);
+
   // Exodus II
   const std::string exo = dir + "/TestHexShellMeshWriter.exo";
   std::remove(exo.c_str());
@@ -284,7 +457,8 @@ int TestHexShellMeshWriter(int, char*[])
 
   // Failures leave no file: a folder that does not exist; a non-hex cell in an .inp (and the
   // previous good file stays intact).
-  std::cout << "(two errors expected next)" << std::endl;
+  std::cout << "(six errors expected next)" << std::endl;
+  ok &= checkReadOnlyFolder(grid, dir);
   const std::string bad = dir + "/no/such/folder/out.inp";
   vtkNew<vtkHexShellMeshWriter> wb;
   wb->SetInputData(grid);
