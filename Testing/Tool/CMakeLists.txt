@@ -31,7 +31,8 @@ endfunction ()
 # Table 1 row.
 hexshell_tool_test(Default success hexshell_default.vtu "\\| default model.*\\| 1 \\|"
   FILE_REGEX "UnstructuredGrid")
-# (The .inp / .exo writers are tested in Cxx.TestHexShellMeshWriter; a second full run here
+# (The .inp / .msh / .exo writers are tested in Cxx.TestHexShellMeshWriter, their files in
+# Gmsh and CalculiX below; a second run of the default model here
 # would double the time of these tests.)
 # Bad inputs: exit code != 0, a message that names the problem, no output file.
 hexshell_tool_test(ZeroLayers failure out.vtu "zero layers" ARGS --layers 0 -o out.vtu)
@@ -43,6 +44,8 @@ hexshell_tool_test(BadQuadMethod failure out.vtu "--quads 'lattice' is not auto,
 hexshell_tool_test(SplitQuads success split.vtu "quads: split triangles.*\\| default model"
   FILE_REGEX "UnstructuredGrid" ARGS --quads split -o split.vtu)
 hexshell_tool_test(BadOutputFormat failure out.txt "unknown output format" ARGS -o out.txt)
+hexshell_tool_test(BadMshVersion failure out.msh "--msh-version .3.0. is not 4.1 or 2.2"
+  ARGS --msh-version 3.0 -o out.msh)
 hexshell_tool_test(MissingInput failure out.vtu "could not read|not found|cannot|does not exist"
   ARGS "${CMAKE_CURRENT_BINARY_DIR}/no-such-model.obj" -o out.vtu)
 hexshell_tool_test(OpenSurface failure out.vtu "boundary|closed|hole"
@@ -54,3 +57,19 @@ hexshell_tool_test(OpenSurfaceData failure out.vtu "2 holes \\(boundary loops"
   MODEL eight_open.off ARGS -o out.vtu)
 hexshell_tool_test(PinchedSurfaceData failure out.vtu "pinched"
   MODEL pinched_tetrahedra.off ARGS -o out.vtu)
+
+# The tool's FEA files in the programs that read them, through the system Python (Debian's
+# python3-gmsh installs Gmsh's module for /usr/bin/python3 only): Gmsh reads the .msh 4.1 and 2.2
+# of a generated sphere with the .inp's groups; CalculiX runs the README's example deck on its
+# .inp. Each reports itself skipped (125) where gmsh or ccx is missing.
+find_program(HEXSHELL_SYSTEM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if (HEXSHELL_SYSTEM_PYTHON3)
+  add_test(NAME Tool.GmshReadBack COMMAND "${HEXSHELL_SYSTEM_PYTHON3}"
+    "${CMAKE_CURRENT_SOURCE_DIR}/fea_read_back.py" gmsh "$<TARGET_FILE:hexshell>"
+    "${tool_dir}/GmshReadBack")
+  add_test(NAME Tool.CalculiXExampleDeck COMMAND "${HEXSHELL_SYSTEM_PYTHON3}"
+    "${CMAKE_CURRENT_SOURCE_DIR}/fea_read_back.py" ccx "$<TARGET_FILE:hexshell>"
+    "${tool_dir}/CalculiXExampleDeck" "${PROJECT_SOURCE_DIR}/docs/fea/shell_pressure.inp")
+  set_tests_properties(Tool.GmshReadBack Tool.CalculiXExampleDeck PROPERTIES TIMEOUT 300
+    SKIP_RETURN_CODE 125)
+endif ()
