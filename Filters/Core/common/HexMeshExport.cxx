@@ -304,12 +304,21 @@ void writeGmshElement(std::ostream& os, std::int64_t tag, const std::int64_t* no
   os << "\n";
 }
 
+// What both .msh formats hold: the mesh, its hexes by layer, its M0 and M1 quads.
+struct GmshContent
+{
+  const HexMeshView& mesh;
+  const std::vector<std::vector<std::int64_t>>& layerHexes;
+  std::vector<std::array<std::int64_t, 4>> quads[2];
+};
+
 // Format 4.1: all nodes in one block on volume 1; one element block per layer (hexes, type 5,
 // tags = cell id + 1) and per boundary (quads, type 3, tags after the hexes).
-void writeGmsh41(std::ostream& os, const HexMeshView& mesh,
-  const std::vector<std::vector<std::int64_t>>& layerHexes,
-  const std::vector<std::array<std::int64_t, 4>> (&quads)[2])
+void writeGmsh41(std::ostream& os, const GmshContent& content)
 {
+  const HexMeshView& mesh = content.mesh;
+  const auto& layerHexes = content.layerHexes;
+  const auto& quads = content.quads;
   const std::size_t numberOfLayers = layerHexes.size();
   writeGmshHeader(os, numberOfLayers, "4.1");
   writeGmshEntities(os, mesh, numberOfLayers);
@@ -349,10 +358,11 @@ void writeGmsh41(std::ostream& os, const HexMeshView& mesh,
 
 // Format 2.2: the same nodes, elements, tags and groups, each element with its physical and
 // elementary tag.
-void writeGmsh22(std::ostream& os, const HexMeshView& mesh,
-  const std::vector<std::vector<std::int64_t>>& layerHexes,
-  const std::vector<std::array<std::int64_t, 4>> (&quads)[2])
+void writeGmsh22(std::ostream& os, const GmshContent& content)
 {
+  const HexMeshView& mesh = content.mesh;
+  const auto& layerHexes = content.layerHexes;
+  const auto& quads = content.quads;
   const std::size_t numberOfLayers = layerHexes.size();
   writeGmshHeader(os, numberOfLayers, "2.2");
   os << "$Nodes\n" << mesh.numberOfPoints << "\n";
@@ -403,17 +413,16 @@ Result writeGmshMsh(const std::string& path, const HexMeshView& mesh, GmshVersio
   return writeMeshFile(path, mesh,
     [&](std::ostream& os, const std::vector<std::vector<std::int64_t>>& layerHexes)
     {
-      const std::vector<std::array<std::int64_t, 4>> quads[2] = {
-        boundaryQuads(mesh, layerHexes.front(), false),
-        boundaryQuads(mesh, layerHexes.back(), true)
-      };
+      const GmshContent content{ mesh, layerHexes,
+        { boundaryQuads(mesh, layerHexes.front(), false),
+          boundaryQuads(mesh, layerHexes.back(), true) } };
       if (version == GmshVersion::V22)
       {
-        writeGmsh22(os, mesh, layerHexes, quads);
+        writeGmsh22(os, content);
       }
       else
       {
-        writeGmsh41(os, mesh, layerHexes, quads);
+        writeGmsh41(os, content);
       }
     });
 }
