@@ -7,9 +7,10 @@
 // Meshes the shell of thickness D (model units, or P% of the bounding-box diagonal; negative:
 // inward) of the closed surface INPUT with L layers of hexes (vtkHexShellMesher) and writes
 // OUT (.vtu, .inp for Abaqus/CalculiX, .msh for Gmsh, .exo/.e for Exodus II;
-// vtkHexShellMeshWriter, never a partial file). Without INPUT it meshes the embedded default model (a round torus, genus 1,
-// vtkHexShellShapeSource) into hexshell_default.vtu. Prints progress, a warning where the mesh
-// misses a quality check, then one row of the paper's Table 1. Exits non-zero, with the
+// vtkHexShellMeshWriter, never a partial file). Without INPUT it meshes the embedded default
+// model (a round torus, genus 1, vtkHexShellShapeSource) into hexshell_default.vtu. Prints
+// progress, a warning where the mesh misses a quality check, then one row of the paper's
+// Table 1. Exits non-zero, with the
 // reason, on any failure, and writes nothing then.
 #include "HexShellData.h"
 #include "HexShellErrorCatcher.h"

@@ -70,8 +70,8 @@ int vtkHexShellMeshWriter::GetResolvedFileFormat()
 
 namespace
 {
-// The input as writeAbaqusInp's and writeGmshMsh's flat arrays (`layer` filled only where the input has cell data
-// Layer); false, with `why`, at the first cell that is not a hexahedron.
+// The input as writeAbaqusInp's and writeGmshMsh's flat arrays (`layer` filled only where the
+// input has cell data Layer); false, with `why`, at the first cell that is not a hexahedron.
 bool hexArrays(vtkUnstructuredGrid* input, std::vector<double>& xyz,
   std::vector<std::int64_t>& hexes, std::vector<int>& layer, bool& hasLayer, std::string& why)
 {

@@ -21,9 +21,9 @@
  * - `.exo`, `.e`, `.ex2`: Exodus II through vtkExodusIIWriter (one element block HEX8, point
  *   and cell arrays as nodal and element variables).
  *
- * Input: a vtkUnstructuredGrid. For `.inp` and `.msh` every cell must be a VTK_HEXAHEDRON; `Layer` (int
- * cell data, 0 at M0) is optional (without it, one layer: M0/M1 sets are then the bottom/top
- * faces of every hex).
+ * Input: a vtkUnstructuredGrid. For `.inp` and `.msh` every cell must be a VTK_HEXAHEDRON;
+ * `Layer` (int cell data, 0 at M0) is optional (without it, one layer: M0/M1 sets are then the
+ * bottom/top faces of every hex).
  *
  * The file is written to a temporary file in the target's folder and renamed when complete,
  * so a failed write never leaves a partial (or truncated previous) output file. Write()

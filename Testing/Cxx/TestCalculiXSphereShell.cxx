@@ -134,7 +134,8 @@ double radialError(vtkPoints* pts, const std::map<long, std::array<double, 3>>& 
     double p[3];
     pts->GetPoint(i, p);
     const double r = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
-    const double radial = (rest(3 * i) * p[0] + rest(3 * i + 1) * p[1] + rest(3 * i + 2) * p[2]) / r;
+    const double radial =
+      (rest(3 * i) * p[0] + rest(3 * i + 1) * p[1] + rest(3 * i + 2) * p[2]) / r;
     worst = std::max(worst, std::fabs(radial) / lame(A));
   }
   return worst;

@@ -198,8 +198,8 @@ vtkSmartPointer<vtkUnstructuredGrid> awkwardGrid()
   return grid;
 }
 
-// The card limits of CalculiX and Abaqus on every data line of an .inp (the heading is text), and the 13 significant digits
-// of its coordinates against the grid's.
+// The card limits of CalculiX and Abaqus on every data line of an .inp (the heading is text),
+// and the 13 significant digits of its coordinates against the grid's.
 bool checkInpLimits(const std::string& path, vtkUnstructuredGrid* grid)
 {
   std::ifstream in(path);
@@ -342,6 +342,45 @@ bool checkReadOnlyFolder(vtkUnstructuredGrid* grid, const std::string& dir)
 }
 }
 
+// Exodus II, read back with vtkExodusIIReader: the cells, hexes, points and the Layer variable.
+bool checkExodus(vtkUnstructuredGrid* grid, const std::string& dir)
+{
+  bool ok = true;
+  const long nq = NX * NY, nqv = (NX + 1) * (NY + 1);
+  const std::string exo = dir + "/TestHexShellMeshWriter.exo";
+  std::remove(exo.c_str());
+  vtkNew<vtkHexShellMeshWriter> we;
+  we->SetInputData(grid);
+  we->SetFileName(exo.c_str());
+  ok &= check(".exo written", we->Write() == 1);
+  vtkNew<vtkExodusIIReader> er;
+  er->SetFileName(exo.c_str());
+  er->UpdateInformation();
+  er->SetAllArrayStatus(vtkExodusIIReader::ELEM_BLOCK, 1);
+  er->SetAllArrayStatus(vtkExodusIIReader::NODAL, 1);
+  er->Update();
+  vtkIdType exoCells = 0, exoPoints = 0, exoHex = 0;
+  bool exoLayer = false;
+  vtkSmartPointer<vtkCompositeDataIterator> it;
+  it.TakeReference(er->GetOutput()->NewIterator());
+  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+  {
+    vtkDataSet* ds = vtkDataSet::SafeDownCast(it->GetCurrentDataObject());
+    if (!ds)
+      continue;
+    exoCells += ds->GetNumberOfCells();
+    exoPoints += ds->GetNumberOfPoints();
+    for (vtkIdType c = 0; c < ds->GetNumberOfCells(); ++c)
+      exoHex += ds->GetCellType(c) == VTK_HEXAHEDRON;
+    exoLayer = exoLayer || ds->GetCellData()->GetArray("Layer");
+  }
+  ok &= checkNear(".exo cells", double(exoCells), double(nq * NL), 0);
+  ok &= checkNear(".exo hexes", double(exoHex), double(nq * NL), 0);
+  ok &= checkNear(".exo points", double(exoPoints), double(nqv * (NL + 1)), 0);
+  ok &= check(".exo Layer element variable", exoLayer);
+  return ok;
+}
+
 int TestHexShellMeshWriter(int, char*[])
 {
   bool ok = true;
@@ -411,38 +450,7 @@ int TestHexShellMeshWriter(int, char*[])
   ok &= checkInpLimits(awkwardInp, awkward);
   ok &= checkGmsh(awkward, dir);
 
-  // Exodus II
-  const std::string exo = dir + "/TestHexShellMeshWriter.exo";
-  std::remove(exo.c_str());
-  vtkNew<vtkHexShellMeshWriter> we;
-  we->SetInputData(grid);
-  we->SetFileName(exo.c_str());
-  ok &= check(".exo written", we->Write() == 1);
-  vtkNew<vtkExodusIIReader> er;
-  er->SetFileName(exo.c_str());
-  er->UpdateInformation();
-  er->SetAllArrayStatus(vtkExodusIIReader::ELEM_BLOCK, 1);
-  er->SetAllArrayStatus(vtkExodusIIReader::NODAL, 1);
-  er->Update();
-  vtkIdType exoCells = 0, exoPoints = 0, exoHex = 0;
-  bool exoLayer = false;
-  vtkSmartPointer<vtkCompositeDataIterator> it;
-  it.TakeReference(er->GetOutput()->NewIterator());
-  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-  {
-    vtkDataSet* ds = vtkDataSet::SafeDownCast(it->GetCurrentDataObject());
-    if (!ds)
-      continue;
-    exoCells += ds->GetNumberOfCells();
-    exoPoints += ds->GetNumberOfPoints();
-    for (vtkIdType c = 0; c < ds->GetNumberOfCells(); ++c)
-      exoHex += ds->GetCellType(c) == VTK_HEXAHEDRON;
-    exoLayer = exoLayer || ds->GetCellData()->GetArray("Layer");
-  }
-  ok &= checkNear(".exo cells", double(exoCells), double(nq * NL), 0);
-  ok &= checkNear(".exo hexes", double(exoHex), double(nq * NL), 0);
-  ok &= checkNear(".exo points", double(exoPoints), double(nqv * (NL + 1)), 0);
-  ok &= check(".exo Layer element variable", exoLayer);
+  ok &= checkExodus(grid, dir);
 
   // .vtu
   const std::string vtu = dir + "/TestHexShellMeshWriter.vtu";

@@ -317,9 +317,7 @@ struct GmshContent
 void writeGmsh41(std::ostream& os, const GmshContent& content)
 {
   const HexMeshView& mesh = content.mesh;
-  const auto& layerHexes = content.layerHexes;
-  const auto& quads = content.quads;
-  const std::size_t numberOfLayers = layerHexes.size();
+  const std::size_t numberOfLayers = content.layerHexes.size();
   writeGmshHeader(os, numberOfLayers, "4.1");
   writeGmshEntities(os, mesh, numberOfLayers);
   const std::int64_t np = mesh.numberOfPoints;
@@ -333,13 +331,13 @@ void writeGmsh41(std::ostream& os, const GmshContent& content)
     writeXYZ(os, mesh, i);
     os << "\n";
   }
-  const std::int64_t ne =
-    mesh.numberOfHexes + static_cast<std::int64_t>(quads[0].size() + quads[1].size());
+  const std::int64_t ne = mesh.numberOfHexes +
+    static_cast<std::int64_t>(content.quads[0].size() + content.quads[1].size());
   os << "$EndNodes\n$Elements\n" << numberOfLayers + 2 << " " << ne << " 1 " << ne << "\n";
   for (std::size_t l = 0; l < numberOfLayers; ++l)
   {
-    os << "3 " << l + 1 << " 5 " << layerHexes[l].size() << "\n";
-    for (std::int64_t h : layerHexes[l])
+    os << "3 " << l + 1 << " 5 " << content.layerHexes[l].size() << "\n";
+    for (std::int64_t h : content.layerHexes[l])
     {
       writeGmshElement(os, h + 1, mesh.hexes + 8 * h, 8, "");
     }
@@ -347,8 +345,8 @@ void writeGmsh41(std::ostream& os, const GmshContent& content)
   std::int64_t tag = mesh.numberOfHexes;
   for (int s = 0; s < 2; ++s)
   {
-    os << "2 " << s + 1 << " 3 " << quads[s].size() << "\n";
-    for (const auto& q : quads[s])
+    os << "2 " << s + 1 << " 3 " << content.quads[s].size() << "\n";
+    for (const auto& q : content.quads[s])
     {
       writeGmshElement(os, ++tag, q.data(), 4, "");
     }
@@ -361,9 +359,7 @@ void writeGmsh41(std::ostream& os, const GmshContent& content)
 void writeGmsh22(std::ostream& os, const GmshContent& content)
 {
   const HexMeshView& mesh = content.mesh;
-  const auto& layerHexes = content.layerHexes;
-  const auto& quads = content.quads;
-  const std::size_t numberOfLayers = layerHexes.size();
+  const std::size_t numberOfLayers = content.layerHexes.size();
   writeGmshHeader(os, numberOfLayers, "2.2");
   os << "$Nodes\n" << mesh.numberOfPoints << "\n";
   for (std::int64_t i = 0; i < mesh.numberOfPoints; ++i)
@@ -375,13 +371,13 @@ void writeGmsh22(std::ostream& os, const GmshContent& content)
   std::vector<int> layerOf(static_cast<std::size_t>(mesh.numberOfHexes), 0);
   for (std::size_t l = 0; l < numberOfLayers; ++l)
   {
-    for (std::int64_t h : layerHexes[l])
+    for (std::int64_t h : content.layerHexes[l])
     {
       layerOf[static_cast<std::size_t>(h)] = static_cast<int>(l) + 1;
     }
   }
-  os << "$EndNodes\n$Elements\n" << mesh.numberOfHexes + quads[0].size() + quads[1].size()
-     << "\n";
+  os << "$EndNodes\n$Elements\n"
+     << mesh.numberOfHexes + content.quads[0].size() + content.quads[1].size() << "\n";
   for (std::int64_t h = 0; h < mesh.numberOfHexes; ++h)
   {
     const std::string l = std::to_string(layerOf[static_cast<std::size_t>(h)]);
@@ -392,7 +388,7 @@ void writeGmsh22(std::ostream& os, const GmshContent& content)
   {
     const std::string tags =
       " 3 2 " + std::to_string(numberOfLayers + 1 + s) + " " + std::to_string(s + 1);
-    for (const auto& q : quads[s])
+    for (const auto& q : content.quads[s])
     {
       writeGmshElement(os, ++tag, q.data(), 4, tags);
     }

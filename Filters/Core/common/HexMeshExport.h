@@ -2,9 +2,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * Export of a layered hex shell mesh to finite-element input decks, in plain C++ (no VTK):
- * the Abaqus / CalculiX `.inp` format, Gmsh's `.msh` (ASCII 4.1 or 2.2), and a helper that makes any file write atomic (write to
- * a temporary file next to the target, then rename), so a failed export never leaves a
- * partial output file behind.
+ * the Abaqus / CalculiX `.inp` format, Gmsh's `.msh` (ASCII 4.1 or 2.2), and a helper that
+ * makes any file write atomic (write to a temporary file next to the target, then rename), so
+ * a failed export never leaves a partial output file behind.
  *
  * The `.inp` deck holds:
  *  - `*NODE` (ids from 1), `*ELEMENT, TYPE=C3D8, ELSET=SHELL` (ids from 1). The C3D8 node
