@@ -440,71 +440,143 @@ bool vtkHexShellMesher::RunQuadMesh(Run& run)
   return !run.Failed(6, "PolycubeQuadMesh", run.QuadMesher->GetOutput());
 }
 
-// Step 7: the sweep. With the automatic quad size, the quads' bilinear faces are chords of the
-// curved M0 and M1, and a lattice that suits M0's triangulation can be too coarse for a thin
-// shell: the lattice is refined (s = u / k; the chord error falls as 1/k^2) until the hexes
-// keep the shell's volume within MaximumVolumeError. The refinement rounds measure the chord
-// error only, so they sweep without the untangling (the sweep's most expensive part, which
-// barely changes the volume); the lattice chosen is then swept once more with it.
+// The sweep step's state across its rounds: one vtkShellHexSweep on the shell's harmonic
+// field, swept again on refined lattices of the quad mesher.
+struct vtkHexShellMesher::SweepRounds
+{
+  vtkNew<vtkShellHexSweep> Sweep;
+  vtkNew<vtkUnstructuredGrid> Field;
+  double ShellVolume = 0;
+  double U = 0;                // the polycube's lattice spacing, or the split quads' at k = 1
+  bool Refining = false;       // the automatic quad size: the lattice may be refined
+  bool ShapeFollowing = false; // a refined lattice gets k times the smoothing
+  int BaseSmoothing = 0;
+  double TimeQuads = 0, TimeSweep = 0;
+  std::string Warnings; // the last sweep's
+
+  // Sweeps the quad mesher's output into run.Hexes (and its volume error); false where the
+  // sweep failed, reported as step 7's error if `report`.
+  bool Once(Run& run, bool untangle, bool report = true);
+  // The quad mesh at spacing u / k; false where it failed, reported if `report`.
+  bool Remesh(Run& run, int k, bool report = true);
+  // The refinement k of the quad mesher's output (0 where unknown).
+  int Refinement(Run& run) const
+  {
+    const double s = hexshell::fieldValue(run.QuadMesher->GetOutput(), "LatticeSpacing");
+    return s > 0 && this->U > 0 ? std::max(1, static_cast<int>(std::lround(this->U / s))) : 0;
+  }
+};
+
+bool vtkHexShellMesher::SweepRounds::Once(Run& run, bool untangle, bool report)
+{
+  this->Sweep->SetUntangle(untangle);
+  vtkNew<vtkPolyData> quads;
+  quads->ShallowCopy(run.QuadMesher->GetOutput());
+  this->Sweep->SetInputData(1, quads);
+  this->Sweep->Modified();
+  this->Sweep->Update();
+  this->TimeSweep += run.Elapsed();
+  if (report ? run.Failed(7, "ShellHexSweep", this->Sweep->GetOutput())
+             : !run.Monitor.Errors.empty() || this->Sweep->GetOutput()->GetNumberOfCells() == 0)
+  {
+    return false;
+  }
+  this->Warnings = run.Monitor.Warnings;
+  run.Hexes = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  run.Hexes->ShallowCopy(this->Sweep->GetOutput());
+  run.VolumeError = this->ShellVolume != 0
+    ? std::fabs(hexshell::meshVolume(run.Hexes) - this->ShellVolume) / std::fabs(this->ShellVolume)
+    : 0;
+  return true;
+}
+
+bool vtkHexShellMesher::SweepRounds::Remesh(Run& run, int k, bool report)
+{
+  run.QuadMesher->SetTargetEdgeLength(this->U / k);
+  if (this->ShapeFollowing)
+  {
+    run.QuadMesher->SetSmoothingIterations(std::min(100, this->BaseSmoothing * k));
+  }
+  run.QuadMesher->Update();
+  this->TimeQuads += run.Elapsed();
+  return report ? !run.Failed(6, "PolycubeQuadMesh", run.QuadMesher->GetOutput())
+                : run.Monitor.Errors.empty() && run.QuadMesher->GetOutput()->GetNumberOfCells() > 0;
+}
+
+// Step 7: the sweep, on the automatic lattice refined for the volume, then for the quality.
 bool vtkHexShellMesher::RunSweep(Run& run)
 {
   run.Monitor.Begin(SweepRange, "Step 7: hex sweep");
-  vtkNew<vtkShellHexSweep> sweep;
-  run.Monitor.Attach(sweep);
-  vtkNew<vtkUnstructuredGrid> field;
-  field->ShallowCopy(run.Harmonic->GetOutput());
-  sweep->SetInputData(0, field);
-  sweep->SetNumberOfLayers(this->NumberOfLayers);
-  const double shellVolume = hexshell::meshVolume(field);
-  // u: the polycube's lattice spacing, or the split quads' spacing at k = 1.
-  const double u = run.Split ? hexshell::fieldValue(run.QuadMesher->GetOutput(), "LatticeSpacing")
-                             : hexshell::fieldValue(run.Mapped, "PolycubeLatticeSpacing");
-  const bool refining = this->TargetEdgeLength == 0 && this->MaximumVolumeError > 0 && u > 0;
+  SweepRounds rounds;
+  run.Monitor.Attach(rounds.Sweep);
+  rounds.Field->ShallowCopy(run.Harmonic->GetOutput());
+  rounds.Sweep->SetInputData(0, rounds.Field);
+  rounds.Sweep->SetNumberOfLayers(this->NumberOfLayers);
+  rounds.ShellVolume = hexshell::meshVolume(rounds.Field);
+  rounds.U = run.Split ? hexshell::fieldValue(run.QuadMesher->GetOutput(), "LatticeSpacing")
+                       : hexshell::fieldValue(run.Mapped, "PolycubeLatticeSpacing");
+  rounds.Refining = this->TargetEdgeLength == 0 && this->MaximumVolumeError > 0 && rounds.U > 0;
   // A refined lattice gets k times the smoothing where the map follows the shape (more than
   // six charts: M0's creases then lie along chart boundaries, which the smoothing keeps); the
   // single cube's charts cross creases, and more smoothing would pull quads over them.
-  const bool shapeFollowing = !run.Split && hexshell::fieldValue(run.Mapped, "NumberOfCharts") > 6;
-  const int baseSmoothing = run.QuadMesher->GetSmoothingIterations();
-  double timeQuads = 0, timeSweep = 0, previousError = 0;
-  std::string warnings;
-  auto sweepOnce = [&](bool untangle) -> bool
+  rounds.ShapeFollowing =
+    !run.Split && hexshell::fieldValue(run.Mapped, "NumberOfCharts") > 6;
+  rounds.BaseSmoothing = run.QuadMesher->GetSmoothingIterations();
+  if (!this->RefineForVolume(run, rounds))
   {
-    sweep->SetUntangle(untangle);
-    vtkNew<vtkPolyData> quads;
-    quads->ShallowCopy(run.QuadMesher->GetOutput());
-    sweep->SetInputData(1, quads);
-    sweep->Modified();
-    sweep->Update();
-    timeSweep += run.Elapsed();
-    if (run.Failed(7, "ShellHexSweep", sweep->GetOutput()))
+    return false;
+  }
+  if (rounds.Refining)
+  {
+    run.Monitor.Begin({ run.Monitor.Reported, 1.0 }, "Step 7: hex sweep (untangling)");
+    if (!rounds.Once(run, true) || !this->RefineForQuality(run, rounds))
     {
       return false;
     }
-    warnings = run.Monitor.Warnings;
-    run.Hexes = vtkSmartPointer<vtkUnstructuredGrid>::New();
-    run.Hexes->ShallowCopy(sweep->GetOutput());
-    run.VolumeError = shellVolume != 0
-      ? std::fabs(hexshell::meshVolume(run.Hexes) - shellVolume) / std::fabs(shellVolume)
-      : 0;
-    return true;
-  };
+  }
+  const double quadTime = hexshell::fieldValue(run.Times, "TimePolycubeQuadMesh");
+  hexshell::setFieldValue(run.Times, "TimePolycubeQuadMesh", quadTime + rounds.TimeQuads);
+  hexshell::setFieldValue(run.Times, "TimeShellHexSweep", rounds.TimeSweep);
+  if (!rounds.Warnings.empty())
+  {
+    vtkWarningMacro("Step 7 (ShellHexSweep): " << rounds.Warnings);
+  }
+  if (this->MaximumVolumeError > 0 && run.VolumeError > this->MaximumVolumeError)
+  {
+    vtkWarningMacro("The hexes' volume differs from the shell's by "
+      << 100 * run.VolumeError << "% (more than MaximumVolumeError "
+      << 100 * this->MaximumVolumeError << "%)"
+      << (this->TargetEdgeLength != 0 ? ": give a smaller TargetEdgeLength (or 0, automatic)."
+                                      : "."));
+  }
+  return true;
+}
+
+// With the automatic quad size, the quads' bilinear faces are chords of the curved M0 and M1,
+// and a lattice that suits M0's triangulation can be too coarse for a thin shell: the lattice
+// is refined (s = u / k; the chord error falls as 1/k^2) until the hexes keep the shell's
+// volume within MaximumVolumeError. These rounds measure the chord error only, so they sweep
+// without the untangling (the sweep's most expensive part, which barely changes the volume);
+// RunSweep sweeps the lattice chosen once more with it. Without refinement, the one sweep.
+bool vtkHexShellMesher::RefineForVolume(Run& run, SweepRounds& rounds)
+{
+  double previousError = 0;
   for (int round = 0;; ++round)
   {
-    if (!sweepOnce(!refining))
+    if (!rounds.Once(run, !rounds.Refining))
     {
       return false;
     }
-    const double s = hexshell::fieldValue(run.QuadMesher->GetOutput(), "LatticeSpacing");
-    const int k = s > 0 && u > 0 ? std::max(1, static_cast<int>(std::lround(u / s))) : 0;
+    const int k = rounds.Refinement(run);
     run.Refinement = k;
     // Stop also when a refinement did not pay (the error fell by less than a third: it is
     // not the chords', e.g. quads that do not follow M0 at all; see QuadsFarFromM0).
     const bool converging = round == 0 || run.VolumeError < (2.0 / 3.0) * previousError;
     previousError = run.VolumeError;
-    if (!refining || run.VolumeError <= this->MaximumVolumeError || k == 0 || round >= 3 ||
-      !converging)
+    if (!rounds.Refining || run.VolumeError <= this->MaximumVolumeError || k == 0 ||
+      round >= 3 || !converging)
     {
-      break;
+      return true;
     }
     // The next k from the 1/k^2 law (aiming at 70% of the tolerance), at least k + 1; at
     // most 4x the quads of the previous round and 2e6 quads in all.
@@ -514,44 +586,99 @@ bool vtkHexShellMesher::RunSweep(Run& run)
     next = std::min(std::max(next, k + 1), 2 * k);
     if (nq * next * next / (static_cast<double>(k) * k) > 2e6)
     {
+      return true;
+    }
+    const double from = run.Monitor.Reported;
+    run.Monitor.Begin({ from, from + 0.5 * (1 - from) }, "Step 7: hex sweep (finer quads)");
+    if (!rounds.Remesh(run, next))
+    {
+      return false;
+    }
+  }
+}
+
+namespace
+{
+// The project's quality checks that a finer lattice can mend: no inverted hex, mean scaled
+// Jacobian >= 0.9.
+bool missesQualityChecks(const hexshell::HexQualitySummary& q)
+{
+  return q.inverted > 0 || q.scaledJacobian[1] < 0.9;
+}
+}
+
+// Over a crease of M0 the curves leave along the bisector, so the hexes there lean by up to
+// half the dihedral angle, and the larger the quads are against the layer height, the more of
+// the hexes are such: a finer lattice leaves fewer of them. Where the untangled mesh misses
+// the checks, the lattice is refined k -> k + 1 (up to three times, while a layer stays under
+// 2e5 quads: a larger mesh would take minutes a round), each round swept with the untangling
+// and kept only if it is better: fewer inverted hexes, or as many and a mean scaled Jacobian
+// higher by 1e-3, with the volume within MaximumVolumeError (or no farther off than before)
+// and the worst hex not below 0.1 (or, if it was already, not below it). The best is kept.
+bool vtkHexShellMesher::RefineForQuality(Run& run, SweepRounds& rounds)
+{
+  struct State
+  {
+    vtkSmartPointer<vtkUnstructuredGrid> Hexes;
+    double VolumeError;
+    int Refinement;
+    std::string Warnings;
+    hexshell::HexQualitySummary Quality;
+  };
+  auto current = [&]()
+  {
+    State s{ run.Hexes, run.VolumeError, run.Refinement, rounds.Warnings, {} };
+    hexshell::readHexQualityFieldData(run.Hexes->GetFieldData(), s.Quality);
+    return s;
+  };
+  State best = current();
+  for (int round = 0; round < 3 && best.Refinement > 0 && missesQualityChecks(best.Quality) &&
+       !run.Aborted();
+       ++round)
+  {
+    const int k = best.Refinement, next = k + 1;
+    const double nq = static_cast<double>(run.QuadMesher->GetOutput()->GetNumberOfPolys());
+    if (nq * next * next / (static_cast<double>(k) * k) > 2e5)
+    {
       break;
     }
     const double from = run.Monitor.Reported;
     run.Monitor.Begin({ from, from + 0.5 * (1 - from) }, "Step 7: hex sweep (finer quads)");
-    run.QuadMesher->SetTargetEdgeLength(u / next);
-    if (shapeFollowing)
+    if (!rounds.Remesh(run, next, false) || !rounds.Once(run, true, false))
     {
-      run.QuadMesher->SetSmoothingIterations(std::min(100, baseSmoothing * next));
+      break;
     }
-    run.QuadMesher->Update();
-    timeQuads += run.Elapsed();
-    if (run.Failed(6, "PolycubeQuadMesh", run.QuadMesher->GetOutput()))
+    run.Refinement = next;
+    const State s = current();
+    const double* q = s.Quality.scaledJacobian;
+    const bool volumeKept = this->MaximumVolumeError <= 0 ||
+      s.VolumeError <= std::max(this->MaximumVolumeError, best.VolumeError);
+    const bool worstKept = q[0] >= std::min(0.1, best.Quality.scaledJacobian[0]);
+    const bool better = s.Quality.inverted < best.Quality.inverted ||
+      (s.Quality.inverted == best.Quality.inverted &&
+        q[1] > best.Quality.scaledJacobian[1] + 1e-3);
+    if (!volumeKept || !worstKept || !better)
+    {
+      break;
+    }
+    best = s;
+  }
+  if (run.Aborted())
+  {
+    return false;
+  }
+  if (run.Refinement != best.Refinement)
+  {
+    // Back to the best lattice (the quad mesher is deterministic: the same quads again).
+    run.Monitor.Begin({ run.Monitor.Reported, 1.0 }, "Step 7: hex sweep");
+    if (!rounds.Remesh(run, best.Refinement))
     {
       return false;
     }
-  }
-  if (refining)
-  {
-    run.Monitor.Begin({ run.Monitor.Reported, 1.0 }, "Step 7: hex sweep (untangling)");
-    if (!sweepOnce(true))
-    {
-      return false;
-    }
-  }
-  const double quadTime = hexshell::fieldValue(run.Times, "TimePolycubeQuadMesh");
-  hexshell::setFieldValue(run.Times, "TimePolycubeQuadMesh", quadTime + timeQuads);
-  hexshell::setFieldValue(run.Times, "TimeShellHexSweep", timeSweep);
-  if (!warnings.empty())
-  {
-    vtkWarningMacro("Step 7 (ShellHexSweep): " << warnings);
-  }
-  if (this->MaximumVolumeError > 0 && run.VolumeError > this->MaximumVolumeError)
-  {
-    vtkWarningMacro("The hexes' volume differs from the shell's by "
-      << 100 * run.VolumeError << "% (more than MaximumVolumeError "
-      << 100 * this->MaximumVolumeError << "%)"
-      << (this->TargetEdgeLength != 0 ? ": give a smaller TargetEdgeLength (or 0, automatic)."
-                                      : "."));
+    run.Hexes = best.Hexes;
+    run.VolumeError = best.VolumeError;
+    run.Refinement = best.Refinement;
+    rounds.Warnings = best.Warnings;
   }
   return true;
 }

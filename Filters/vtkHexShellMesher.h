@@ -37,8 +37,12 @@
  * @warning A thickness that no offset of M0 can have (see vtkOffsetShell's AdaptiveThickness)
  * is refused at step 1. A surface without a valid polycube map, or whose lattice cannot be
  * built, is meshed from triangle-split quads, with a warning that names the reason (QuadMethod
- * AUTOMATIC), or refused (POLYCUBE_ONLY). A mesh that misses a quality check gets a one-line
- * warning naming where its worst hex is.
+ * AUTOMATIC), or refused (POLYCUBE_ONLY). With the automatic quad size, a mesh that misses
+ * the checks of an inverted hex or a mean scaled Jacobian under 0.9 is swept again on up to
+ * three finer lattices (k + 1 each, while a layer stays under 2e5 quads), the best one kept
+ * (LatticeRefinement says which): over M0's creases the hexes lean, and finer quads leave fewer
+ * of them. A mesh that still misses a quality check gets a one-line warning naming where its
+ * worst hex is.
  *
  * @sa vtkOffsetShell vtkShellTetMesher vtkShellHarmonicField vtkPolycubeMap
  * vtkPolycubeQuadMesher vtkShellHexSweep vtkHexShellMeshWriter
@@ -247,6 +251,9 @@ private:
   bool RunPolycubeMap(Run& run, vtkPolyData* input);
   bool RunQuadMesh(Run& run);
   bool RunSweep(Run& run);
+  struct SweepRounds; // step 7's state across its rounds (vtkHexShellMesher.cxx)
+  bool RefineForVolume(Run& run, SweepRounds& rounds);
+  bool RefineForQuality(Run& run, SweepRounds& rounds);
   void FallBackToSplitQuads(Run& run, int step, const char* what, const std::string& why);
   void WarnAboutQuality(Run& run);
   void AssembleOutput(Run& run, vtkUnstructuredGrid* output);
