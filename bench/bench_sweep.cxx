@@ -48,6 +48,16 @@ void report(vtkUnstructuredGrid* hex, vtkUnstructuredGrid* tets, double seconds)
     c.failures.empty() ? "" : "; ", c.failures.c_str());
 }
 
+// Updates `a`; the wall-clock seconds it took.
+double timedUpdate(vtkAlgorithm* a)
+{
+  vtkNew<vtkTimerLog> timer;
+  timer->StartTimer();
+  a->Update();
+  timer->StopTimer();
+  return timer->GetElapsedTime();
+}
+
 template <class Writer, class Data>
 void write(Data* data, const std::string& path)
 {
@@ -67,10 +77,7 @@ int save(const std::string& model, double percent, const std::string& prefix)
   mesher->SetInputConnection(reader->GetOutputPort());
   mesher->SetThickness(percent);
   mesher->SetNumberOfLayers(3);
-  vtkNew<vtkTimerLog> timer;
-  timer->StartTimer();
-  mesher->Update();
-  timer->StopTimer();
+  const double seconds = timedUpdate(mesher);
   vtkUnstructuredGrid* hex = mesher->GetOutput();
   if (hex->GetNumberOfCells() == 0)
   {
@@ -82,7 +89,7 @@ int save(const std::string& model, double percent, const std::string& prefix)
   write<vtkXMLUnstructuredGridWriter>(hex, prefix + "_hex.vtu");
   std::printf("%s %g%%: lattice refinement %g, sweep %.1f s: ", model.c_str(), percent,
     field(hex, "LatticeRefinement"), field(hex, "TimeShellHexSweep"));
-  report(hex, mesher->GetTetMesh(), timer->GetElapsedTime());
+  report(hex, mesher->GetTetMesh(), seconds);
   return 0;
 }
 
@@ -99,10 +106,7 @@ int run(const std::string& prefix, bool untangle)
   sweep->SetInputConnection(1, quads->GetOutputPort());
   sweep->SetNumberOfLayers(3);
   sweep->SetUntangle(untangle);
-  vtkNew<vtkTimerLog> timer;
-  timer->StartTimer();
-  sweep->Update();
-  timer->StopTimer();
+  const double seconds = timedUpdate(sweep);
   vtkUnstructuredGrid* hex = sweep->GetOutput();
   if (hex->GetNumberOfCells() == 0)
   {
@@ -111,7 +115,7 @@ int run(const std::string& prefix, bool untangle)
   }
   write<vtkXMLUnstructuredGridWriter>(hex, prefix + "_sweep.vtu");
   std::printf("%s, untangling %s: ", prefix.c_str(), untangle ? "on" : "off");
-  report(hex, tets->GetOutput(), timer->GetElapsedTime());
+  report(hex, tets->GetOutput(), seconds);
   return 0;
 }
 }
