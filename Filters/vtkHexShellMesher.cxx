@@ -644,11 +644,11 @@ bool vtkHexShellMesher::RefineForQuality(Run& run, SweepRounds& rounds)
     }
     const double from = run.Monitor.Reported;
     run.Monitor.Begin({ from, from + 0.5 * (1 - from) }, "Step 7: hex sweep (finer quads)");
+    run.Refinement = next; // from here on, the quad mesher's output is not the best's
     if (!rounds.Remesh(run, next, false) || !rounds.Once(run, true, false))
     {
       break;
     }
-    run.Refinement = next;
     const State s = current();
     const double* q = s.Quality.scaledJacobian;
     const bool volumeKept = this->MaximumVolumeError <= 0 ||
