@@ -12,6 +12,7 @@
 // misses a quality check, then one row of the paper's Table 1. Exits non-zero, with the
 // reason, on any failure, and writes nothing then.
 #include "HexShellData.h"
+#include "common/Abort.h"
 #include "HexShellErrorCatcher.h"
 #include "HexShellHexQuality.h"
 #include "vtkHexShellMeshWriter.h"
@@ -31,6 +32,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <csignal>
 #include <cstdlib>
 #include <iomanip>
 #include <iostream>
@@ -316,6 +318,15 @@ vtkSmartPointer<vtkPolyData> readSurface(const Options& o, std::string& modelNam
 }
 
 // The mesh, or nullptr (with the step's message) on failure.
+// Ctrl-C asks the run to stop: the steps poll it through Core's abort hook and return an empty
+// mesh, so nothing is written. A second Ctrl-C ends the process at once.
+volatile std::sig_atomic_t interrupted = 0;
+void onInterrupt(int)
+{
+  interrupted = 1;
+  std::signal(SIGINT, SIG_DFL);
+}
+
 vtkSmartPointer<vtkUnstructuredGrid> mesh(const Options& o, vtkPolyData* surface)
 {
   vtkNew<vtkHexShellMesher> mesher;
@@ -336,7 +347,17 @@ vtkSmartPointer<vtkUnstructuredGrid> mesh(const Options& o, vtkPolyData* surface
   mesher->AddObserver(vtkCommand::ProgressEvent, progress);
   hexshell::ErrorCatcher errors;
   errors.attach(mesher);
-  mesher->Update();
+  std::signal(SIGINT, &onInterrupt);
+  {
+    hexshell::AbortHook interrupt([]() { return interrupted != 0; });
+    mesher->Update();
+  }
+  std::signal(SIGINT, SIG_DFL);
+  if (interrupted)
+  {
+    std::cerr << "hexshell: interrupted\n";
+    return nullptr;
+  }
   vtkSmartPointer<vtkUnstructuredGrid> hex = mesher->GetOutput();
   if (!hex || hex->GetNumberOfCells() == 0)
   {

@@ -2,7 +2,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "HexShellData.h"
 
+#include "common/Abort.h"
 #include "tracing/ShellTracer.h"
+#include "vtkAlgorithm.h"
 #include "vtkCell.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
@@ -16,6 +18,8 @@
 #include "vtkGenericCell.h"
 #include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
 #include "vtkIntArray.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
@@ -23,6 +27,7 @@
 #include "vtkPoints.h"
 #include "vtkPolygon.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
@@ -34,6 +39,7 @@
 #include <unordered_map>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -1085,5 +1091,67 @@ std::string vtkMessageText(const void* callData)
     msg.pop_back();
   }
   return msg;
+}
+
+int runRequest(vtkAlgorithm* algorithm, vtkInformationVector* outputs, int numberOfThreads,
+  const std::function<int()>& body)
+{
+  // An explicit choice of back-end wins; Sequential without one is only VTK's build default.
+  std::string backend = vtkSMPTools::GetBackend();
+  if (!std::getenv("VTK_SMP_BACKEND_IN_USE") && backend == "Sequential")
+  {
+    backend = "STDThread";
+  }
+  int rc = 0;
+  vtkSMPTools::LocalScope(vtkSMPTools::Config{ std::max(0, numberOfThreads), backend, false },
+    [&]()
+    {
+      AbortHook hook([algorithm]() { return algorithm->CheckAbort(); });
+      try
+      {
+        rc = body();
+      }
+      catch (const Aborted&)
+      {
+        for (int i = 0; outputs && i < outputs->GetNumberOfInformationObjects(); ++i)
+        {
+          if (vtkDataObject* out = vtkDataObject::GetData(outputs, i))
+          {
+            out->Initialize();
+          }
+        }
+        rc = 1;
+      }
+    });
+  return rc;
+}
+
+ParallelFor smpParallelFor()
+{
+  return [](std::int64_t n, const RangeBody& body)
+  {
+    pollAbort();
+    vtkSMPTools::For(0, static_cast<vtkIdType>(n), [&body](vtkIdType b, vtkIdType e) { body(b, e); });
+  };
+}
+
+void smpForInBlocks(vtkIdType n, const std::function<void(vtkIdType, vtkIdType)>& body)
+{
+  constexpr vtkIdType block = 8192;
+  for (vtkIdType b = 0; b < n; b += block)
+  {
+    pollAbort();
+    vtkSMPTools::For(b, std::min(n, b + block), [&body](vtkIdType lo, vtkIdType hi) { body(lo, hi); });
+  }
+}
+
+std::string threadingBackend()
+{
+  return vtkSMPTools::GetBackend();
+}
+
+int numberOfThreadsInUse()
+{
+  return vtkSMPTools::GetEstimatedNumberOfThreads();
 }
 }

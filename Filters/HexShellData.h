@@ -12,6 +12,7 @@
 #ifndef HexShellData_h
 #define HexShellData_h
 
+#include "common/Parallel.h"
 #include "common/SurfaceCheck.h"
 #include "tracing/ShellTracer.h"
 
@@ -19,13 +20,16 @@
 #include "vtkType.h"
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
+class vtkAlgorithm;
 class vtkCellArray;
 class vtkDataObject;
 class vtkDataSet;
 class vtkFieldData;
+class vtkInformationVector;
 class vtkObject;
 class vtkPoints;
 class vtkPolyData;
@@ -169,6 +173,29 @@ void setFieldId(vtkFieldData* fd, const char* name, vtkIdType value);
 /// there is none.
 double fieldValue(vtkFieldData* fd, const char* name);
 double fieldValue(vtkDataObject* d, const char* name);
+
+/**
+ * The one wrapper of the filters' RequestData: runs `body` (the filter's work) with
+ * vtkSMPTools on `numberOfThreads` threads (0: all cores, or VTK_SMP_MAX_THREADS where set) and
+ * with Core's abort hook (common/Abort.h) on `algorithm->CheckAbort()`. The back-end: where the
+ * user chose none (VTK_SMP_BACKEND_IN_USE unset) and the active one is Sequential (ParaView's
+ * start-up default), STDThread for the length of the run; otherwise the active one. Both are
+ * restored on return. An abort (hexshell::Aborted) empties every output and returns 1.
+ */
+int runRequest(vtkAlgorithm* algorithm, vtkInformationVector* outputs, int numberOfThreads,
+  const std::function<int()>& body);
+
+/// vtkSMPTools as Core's ParallelFor (common/Parallel.h); it polls for an abort (common/Abort.h)
+/// before each parallel section, on the calling thread.
+ParallelFor smpParallelFor();
+
+/// vtkSMPTools::For(0, n, body) in blocks of a few thousand items, polling for an abort between
+/// them: for the loops whose items are expensive (tracing), so that an abort stops them soon.
+void smpForInBlocks(vtkIdType n, const std::function<void(vtkIdType, vtkIdType)>& body);
+
+/// The back-end and the number of threads that vtkSMPTools uses in the calling scope.
+std::string threadingBackend();
+int numberOfThreadsInUse();
 
 /// The message of a VTK error or warning event's call data, without the "ERROR: In file, line
 /// N\nvtkClass (0x...): " prefix and trailing white space.

@@ -4,6 +4,7 @@
 
 #include "HexShellData.h"
 #include "HexShellHexQuality.h"
+#include "common/Abort.h"
 #include "vtkOffsetShell.h"
 #include "vtkPolycubeMap.h"
 #include "vtkPolycubeQuadMesher.h"
@@ -175,7 +176,8 @@ struct vtkHexShellMesher::Run
     this->Last = now;
     return dt;
   }
-  bool Aborted() const { return this->Self->GetAbortExecute() != 0; }
+  // This filter's abort or an outer one (common/Abort.h: the hooks of the calling thread).
+  bool Aborted() const { return hexshell::abortRequested(); }
   // Reports a failed step (an error message of its filters, an empty output or `extra`);
   // false when the step succeeded.
   bool Failed(int step, const char* name, vtkDataObject* out, const std::string& extra = "");
@@ -260,6 +262,12 @@ int vtkHexShellMesher::FillInputPortInformation(int, vtkInformation* info)
 int vtkHexShellMesher::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  return hexshell::runRequest(this, outputVector, this->NumberOfThreads,
+    [&]() { return this->ExecuteRequest(inputVector, outputVector); });
+}
+
+int vtkHexShellMesher::ExecuteRequest(vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
   this->Internal->Shell = nullptr;
@@ -333,6 +341,7 @@ bool vtkHexShellMesher::CheckInput(Run& run, vtkPolyData* input)
 // in seconds here.
 bool vtkHexShellMesher::RunOffsetShell(Run& run)
 {
+  run.Offset->SetNumberOfThreads(this->NumberOfThreads);
   run.Offset->SetThicknessUnitsToModelUnits();
   run.Offset->SetThickness(run.Thickness);
   run.Offset->SetAdaptiveThickness(this->AdaptiveThickness);
@@ -345,6 +354,7 @@ bool vtkHexShellMesher::RunOffsetShell(Run& run)
 // Step 2: the tet mesh of the shell, M0 kept exactly.
 bool vtkHexShellMesher::RunTetMesh(Run& run)
 {
+  run.TetMesher->SetNumberOfThreads(this->NumberOfThreads);
   run.TetMesher->SetTargetEdgeLength(this->TetTargetEdgeLength);
   run.TetMesher->SetInteriorSeeds(this->InteriorSeeds);
   run.TetMesher->PreserveBoundaryOn();
@@ -355,6 +365,7 @@ bool vtkHexShellMesher::RunTetMesh(Run& run)
 // Step 3: the harmonic field.
 bool vtkHexShellMesher::RunHarmonicField(Run& run)
 {
+  run.Harmonic->SetNumberOfThreads(this->NumberOfThreads);
   return run.Step(run.Harmonic, run.TetMesher->GetOutput(), HarmonicRange,
     "Step 3: harmonic field", 3, "ShellHarmonicField", "TimeShellHarmonicField");
 }
@@ -419,6 +430,7 @@ bool vtkHexShellMesher::RunQuadMesh(Run& run)
 {
   run.Monitor.Begin(QuadRange, "Step 6: quad mesh");
   run.Monitor.Attach(run.QuadMesher);
+  run.QuadMesher->SetNumberOfThreads(this->NumberOfThreads);
   for (;;)
   {
     run.QuadMesher->SetInputData(run.Split ? run.M0.GetPointer() : run.Mapped.GetPointer());
@@ -455,6 +467,7 @@ bool vtkHexShellMesher::RunSweep(Run& run)
   field->ShallowCopy(run.Harmonic->GetOutput());
   sweep->SetInputData(0, field);
   sweep->SetNumberOfLayers(this->NumberOfLayers);
+  sweep->SetNumberOfThreads(this->NumberOfThreads);
   const double shellVolume = hexshell::meshVolume(field);
   // u: the polycube's lattice spacing, or the split quads' spacing at k = 1.
   const double u = run.Split ? hexshell::fieldValue(run.QuadMesher->GetOutput(), "LatticeSpacing")
@@ -602,6 +615,7 @@ void vtkHexShellMesher::AssembleOutput(Run& run, vtkUnstructuredGrid* output)
     std::chrono::duration<double>(std::chrono::steady_clock::now() - run.Start).count());
   hexshell::setFieldValue(fd, "Thickness", run.Thickness);
   hexshell::setFieldInt(fd, "NumberOfLayers", this->NumberOfLayers);
+  hexshell::setFieldInt(fd, "NumberOfThreads", hexshell::numberOfThreadsInUse());
   hexshell::setFieldInt(fd, "Genus", run.Genus);
   vtkPolyData* quads = run.QuadMesher->GetOutput();
   hexshell::setFieldId(fd, "NumberOfTetPoints", run.TetMesher->GetOutput()->GetNumberOfPoints());
@@ -649,4 +663,5 @@ void vtkHexShellMesher::PrintSelf(ostream& os, vtkIndent indent)
             : this->QuadMethod == POLYCUBE_ONLY ? "PolycubeOnly"
                                                 : "TriangleSplit")
      << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
 }

@@ -21,6 +21,7 @@
  * `ConditionMin/Mean/Max`, `OddyMin/Mean/Max`, `InvertedHexes`, `WorstHexId`), plus field data:
  * - `TimeOffsetShell`, `TimeShellTetMesh`, `TimeShellHarmonicField`, `TimePolycubeMap`,
  *   `TimePolycubeQuadMesh`, `TimeShellHexSweep`, `TimeTotal` (double, seconds, wall clock);
+ * - `NumberOfThreads` (int: the threads that vtkSMPTools ran the steps on);
  * - `Thickness` (double, the signed nominal d used, model units), `NumberOfLayers`, `Genus`
  *   (int, M0's), `NumberOfTetPoints`, `NumberOfTets`, `HexesPerLayer`, `NumberOfQuads`
  *   (vtkIdType), `LatticeSpacing` (double), `LatticeRefinement` (int k: the quad spacing is
@@ -29,6 +30,10 @@
  *   `PolycubeCharts` (int: 6 for the single cube, 0 without a map), `QuadMeshMethod` (int:
  *   0 polycube lattice, 1 triangle split), `QualityWarning` (int 1 when the mesh misses a
  *   quality check: an inverted hex, mean scaled Jacobian under 0.9 or worst under 0.1).
+ *
+ * Threads: every step runs through vtkSMPTools on NumberOfThreads threads, on the STDThread
+ * back-end unless the user chose one (VTK_SMP_BACKEND_IN_USE); the mesh is the same for any
+ * number of threads.
  *
  * Progress rises once from 0 to 1 through the steps, with the step's name as progress text.
  * An error of any step is passed on with the step named ("Step 2 (ShellTetMesh) failed: ...")
@@ -211,12 +216,25 @@ public:
   vtkPolyData* GetQuadMesh();
   vtkPolyData* GetShellBoundaries();
 
+  ///@{
+  /**
+   * The number of threads of the run, >= 0; 0 = all cores. The result is the same for any
+   * number. Default: 0.
+   */
+  vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
 protected:
   vtkHexShellMesher();
   ~vtkHexShellMesher() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  // RequestData's work, run by hexshell::runRequest (threads, abort).
+  int ExecuteRequest(vtkInformationVector** inputVector, vtkInformationVector* outputVector);
+
+  int NumberOfThreads = 0;
 
   double Thickness = 1.0;
   int ThicknessUnits = PERCENT_OF_DIAGONAL;

@@ -81,14 +81,6 @@ Grid makeGrid(const Surface& m0, double d, double h)
   return hexshell::makeOffsetGrid(m0, d, h);
 }
 
-/// vtkSMPTools as the Core's thread hook.
-hexshell::ParallelFor smpFor()
-{
-  return [](std::int64_t n, const hexshell::RangeBody& body) {
-    vtkSMPTools::For(0, static_cast<vtkIdType>(n), [&](vtkIdType b, vtkIdType e) { body(b, e); });
-  };
-}
-
 vtkSmartPointer<vtkPolyData> toPolyData(const Surface& s)
 {
   auto pd = vtkSmartPointer<vtkPolyData>::New();
@@ -131,7 +123,7 @@ bool levelSet(const DistanceOracle& oracle, const Surface& m0, double d, const G
 {
   const double h = g.h;
   const vtkIdType nx = g.dims[0], ny = g.dims[1], nz = g.dims[2];
-  const std::vector<double> values = hexshell::sampleNarrowBand(oracle, m0, d, g, field, smpFor());
+  const std::vector<double> values = hexshell::sampleNarrowBand(oracle, m0, d, g, field, hexshell::smpParallelFor());
   vtkNew<vtkDoubleArray> scalars;
   scalars->SetName("SignedDistance");
   scalars->SetNumberOfValues(static_cast<vtkIdType>(values.size()));
@@ -843,7 +835,7 @@ bool adaptiveOffset(OffsetRun& run, const hexshell::LocalThicknessOptions& o, co
     std::vector<char> flagged;
     if (!run.fine.tris.empty())
     {
-      flagged = hexshell::flagFailures(run.oracle0, run.fine, run.field, run.rep0.components, 1e-3 * o.thickness, smpFor());
+      flagged = hexshell::flagFailures(run.oracle0, run.fine, run.field, run.rep0.components, 1e-3 * o.thickness, hexshell::smpParallelFor());
     }
     if (std::find(flagged.begin(), flagged.end(), 1) == flagged.end())
     {
@@ -1049,7 +1041,7 @@ bool buildOffset(vtkOffsetShell* self, OffsetRun& run)
   o.side = run.d < 0 ? -1 : 1;
   o.thickness = run.variable() ? run.reach() : std::abs(run.d);
   o.minimumRatio = self->GetMinimumThicknessRatio();
-  run.widths = hexshell::freeSpaceWidths(run.oracle0, o, 2.5 * o.thickness, smpFor());
+  run.widths = hexshell::freeSpaceWidths(run.oracle0, o, 2.5 * o.thickness, hexshell::smpParallelFor());
   double width = 0.0;
   const std::int64_t narrowest = hexshell::narrowestPlace(run.widths, width);
   const std::string place = width < 2 * o.thickness
@@ -1150,6 +1142,12 @@ void writeOutput(vtkOffsetShell* self, vtkPolyData* output, OffsetRun& run)
 int vtkOffsetShell::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  return hexshell::runRequest(this, outputVector, this->NumberOfThreads,
+    [&]() { return this->ExecuteRequest(inputVector, outputVector); });
+}
+
+int vtkOffsetShell::ExecuteRequest(vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* second = inputVector[1]->GetNumberOfInformationObjects() > 0
     ? vtkPolyData::GetData(inputVector[1], 0)
@@ -1242,4 +1240,5 @@ void vtkOffsetShell::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumDeviation: " << this->MaximumDeviation << "\n";
   os << indent << "MeanDeviation: " << this->MeanDeviation << "\n";
   os << indent << "NumberOfOffsetTriangles: " << this->NumberOfOffsetTriangles << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
 }

@@ -182,12 +182,25 @@ public:
   vtkGetMacro(ReducedAreaFraction, double);
   ///@}
 
+  ///@{
+  /**
+   * The number of threads of the run, >= 0; 0 = all cores. The result is the same for any
+   * number. Default: 0.
+   */
+  vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
 protected:
   vtkOffsetShell();
   ~vtkOffsetShell() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  // RequestData's work, run by hexshell::runRequest (threads, abort).
+  int ExecuteRequest(vtkInformationVector** inputVector, vtkInformationVector* outputVector);
+
+  int NumberOfThreads = 0;
 
   double Thickness = 1.0;
   int ThicknessUnits = 0;

@@ -146,6 +146,12 @@ void makePolycube(vtkPolyData* output, vtkPolyData* cube, const hexshell::Polycu
 int vtkPolycubeMap::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  return hexshell::runRequest(this, outputVector, 0,
+    [&]() { return this->ExecuteRequest(inputVector, outputVector); });
+}
+
+int vtkPolycubeMap::ExecuteRequest(vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* cube = vtkPolyData::GetData(outputVector, 1);

@@ -177,6 +177,8 @@ protected:
   ~vtkPolycubeMap() override;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  // RequestData's work, run by hexshell::runRequest (threads, abort).
+  int ExecuteRequest(vtkInformationVector** inputVector, vtkInformationVector* outputVector);
 
   double Compactness = 1.0;
   double MinimumChartArea = 0.002;

@@ -21,7 +21,6 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkSMPTools.h"
 
 #include <algorithm>
 #include <cmath>
@@ -50,11 +49,6 @@ struct PolycubeInput
   std::vector<int> labels;
   double u = 0;
 };
-
-void smpFor(std::int64_t n, const std::function<void(std::int64_t, std::int64_t)>& body)
-{
-  vtkSMPTools::For(0, n, [&body](std::int64_t b, std::int64_t e) { body(b, e); });
-}
 
 // TriangleSplit: three quads per triangle (or 2k x 2k per pair), each split k x k, k from the
 // target edge length (1 when automatic: as fine as M0's own triangles).
@@ -241,6 +235,12 @@ void writeQuadMesh(const QuadMesh& mesh, bool triangleSplit, vtkPolyData* output
 int vtkPolycubeQuadMesher::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  return hexshell::runRequest(this, outputVector, this->NumberOfThreads,
+    [&]() { return this->ExecuteRequest(inputVector, outputVector); });
+}
+
+int vtkPolycubeQuadMesher::ExecuteRequest(vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   if (!input || !output)
@@ -299,7 +299,7 @@ int vtkPolycubeQuadMesher::RequestData(
     this->SetProgressText("Locating the lattice points on P0");
     hexshell::PolycubeQuadParams params;
     params.latticeSpacing = mesh.s;
-    params.parallelFor = smpFor;
+    params.parallelFor = hexshell::smpParallelFor();
     params.progress = [this](double f) { this->UpdateProgress(0.1 + 0.7 * f); };
     mesh.res = hexshell::polycubeQuadMesh(xyz, map.pc, tris, map.labels, map.u, params);
     if (!mesh.res.ok())
@@ -318,7 +318,7 @@ int vtkPolycubeQuadMesher::RequestData(
     params.smoothingIterations = this->SmoothingIterations;
     params.fixCorners = this->FixCorners;
     params.untangle = this->Untangle;
-    params.parallelFor = smpFor;
+    params.parallelFor = hexshell::smpParallelFor();
     params.progress = [this](double f) { this->UpdateProgress(0.8 + 0.2 * f); };
     hexshell::smoothQuadMesh(xyz, tris, mesh.res, params);
   }
@@ -341,4 +341,5 @@ void vtkPolycubeQuadMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
   os << indent << "FixCorners: " << this->FixCorners << "\n";
   os << indent << "Untangle: " << this->Untangle << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
 }

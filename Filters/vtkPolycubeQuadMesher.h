@@ -134,11 +134,24 @@ public:
   vtkBooleanMacro(Untangle, bool);
   ///@}
 
+  ///@{
+  /**
+   * The number of threads of the run, >= 0; 0 = all cores. The result is the same for any
+   * number. Default: 0.
+   */
+  vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
 protected:
   vtkPolycubeQuadMesher() = default;
   ~vtkPolycubeQuadMesher() override = default;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  // RequestData's work, run by hexshell::runRequest (threads, abort).
+  int ExecuteRequest(vtkInformationVector** inputVector, vtkInformationVector* outputVector);
+
+  int NumberOfThreads = 0;
 
   int Method = POLYCUBE_LATTICE;
   double TargetEdgeLength = 0.0;

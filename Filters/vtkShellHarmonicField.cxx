@@ -218,6 +218,12 @@ int vtkShellHarmonicField::FillInputPortInformation(int, vtkInformation* info)
 int vtkShellHarmonicField::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  return hexshell::runRequest(this, outputVector, this->NumberOfThreads,
+    [&]() { return this->ExecuteRequest(inputVector, outputVector); });
+}
+
+int vtkShellHarmonicField::ExecuteRequest(vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
   // Phase 1: fetch and validate the input.
   vtkDataSet* input = vtkDataSet::GetData(inputVector[0], 0);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
@@ -245,10 +251,7 @@ int vtkShellHarmonicField::RequestData(
   params.solver = static_cast<hexshell::HarmonicSolverType>(this->Solver);
   params.warmStart = this->WarmStart;
   params.enforceMaximumPrinciple = this->EnforceMaximumPrinciple;
-  params.parallelFor = [](std::int64_t n, const hexshell::RangeBody& body) {
-    vtkSMPTools::For(0, static_cast<vtkIdType>(n),
-      [&body](vtkIdType b, vtkIdType e) { body(static_cast<std::int64_t>(b), e); });
-  };
+  params.parallelFor = hexshell::smpParallelFor();
   const hexshell::HarmonicResult res = hexshell::solveHarmonicField(mesh.xyz.data(), input->GetNumberOfPoints(),
     mesh.tets.data(), input->GetNumberOfCells(), mesh.boundary.data(), params);
   if (res.status == hexshell::Status::InvalidInput || res.status == hexshell::Status::Failed)
@@ -285,4 +288,5 @@ void vtkShellHarmonicField::PrintSelf(ostream& os, vtkIndent indent)
      << ")\n";
   os << indent << "WarmStart: " << (this->WarmStart ? "On" : "Off") << "\n";
   os << indent << "EnforceMaximumPrinciple: " << (this->EnforceMaximumPrinciple ? "On" : "Off") << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
 }

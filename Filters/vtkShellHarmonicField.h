@@ -31,9 +31,8 @@
  * boundary value, NaN coordinates, degenerate tets and interior parts that touch no boundary
  * are errors (empty output). A solve that stops before Tolerance gives the output and a warning.
  *
- * Threads: vtkSMPTools (ParaView 5.11's VTK starts with the Sequential backend: set
- * VTK_SMP_BACKEND_IN_USE=STDThread to use the cores); the result is the same for any number
- * of threads.
+ * Threads: vtkSMPTools on NumberOfThreads threads, on the STDThread back-end unless the user
+ * chose one (VTK_SMP_BACKEND_IN_USE); the result is the same for any number of threads.
  *
  * @sa vtkShellTetMesher vtkShellStreamTracer vtkShellHexSweep
  */
@@ -110,12 +109,25 @@ public:
   vtkBooleanMacro(EnforceMaximumPrinciple, bool);
   ///@}
 
+  ///@{
+  /**
+   * The number of threads of the run, >= 0; 0 = all cores. The result is the same for any
+   * number. Default: 0.
+   */
+  vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
 protected:
   vtkShellHarmonicField() = default;
   ~vtkShellHarmonicField() override = default;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  // RequestData's work, run by hexshell::runRequest (threads, abort).
+  int ExecuteRequest(vtkInformationVector** inputVector, vtkInformationVector* outputVector);
+
+  int NumberOfThreads = 0;
 
   double Tolerance = 1e-8;
   int Solver = 0;

@@ -24,7 +24,6 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSMPThreadLocalObject.h"
-#include "vtkSMPTools.h"
 #include "vtkStaticCellLocator.h"
 #include "vtkUnstructuredGrid.h"
 
@@ -99,6 +98,12 @@ struct vtkShellHexSweep::Sweep
 
 int vtkShellHexSweep::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  return hexshell::runRequest(this, outputVector, this->NumberOfThreads,
+    [&]() { return this->ExecuteRequest(inputVector, outputVector); });
+}
+
+int vtkShellHexSweep::ExecuteRequest(vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   Sweep s;
   s.tets = vtkUnstructuredGrid::GetData(inputVector[0], 0);
@@ -282,7 +287,7 @@ bool vtkShellHexSweep::LocateQuadVertices(Sweep& s)
   s.startTri.resize(nv);
   std::vector<double> distance(nv, 0.0);
   vtkSMPThreadLocalObject<vtkGenericCell> cells;
-  vtkSMPTools::For(0, nv,
+  hexshell::smpForInBlocks(nv,
     [&](vtkIdType begin, vtkIdType end)
     {
       vtkGenericCell* cell = cells.Local();
@@ -336,7 +341,7 @@ bool vtkShellHexSweep::TraceLevelPoints(Sweep& s)
   s.levelXyz.resize(3 * static_cast<std::size_t>(nv) * nlev);
   std::vector<hexshell::LevelStatus> status(static_cast<std::size_t>(nv) * nlev);
   std::vector<signed char> reason(nv, 0);
-  vtkSMPTools::For(0, nv,
+  hexshell::smpForInBlocks(nv,
     [&](vtkIdType begin, vtkIdType end)
     {
       for (vtkIdType v = begin; v < end; ++v)
@@ -412,7 +417,7 @@ void slideConstraints(vtkIdType nv, int L, double diag, const std::vector<vtkIdT
   constraint.assign(static_cast<std::size_t>(nv) * (L + 1), hexshell::VertexConstraint::Free);
   triangle.assign(static_cast<std::size_t>(nv) * (L + 1), -1);
   vtkSMPThreadLocalObject<vtkGenericCell> cells;
-  vtkSMPTools::For(0, nv,
+  hexshell::smpForInBlocks(nv,
     [&](vtkIdType begin, vtkIdType end)
     {
       vtkGenericCell* cell = cells.Local();
@@ -490,8 +495,7 @@ bool vtkShellHexSweep::UntangleSweep(Sweep& s)
     return tetLocator->FindCell(
              const_cast<double*>(x), 0.0, tetCells.Local(), subId, pcoords, weights) >= 0;
   };
-  up.parallelFor = [](std::int64_t n, const std::function<void(std::int64_t, std::int64_t)>& body)
-  { vtkSMPTools::For(0, n, [&body](std::int64_t b, std::int64_t e) { body(b, e); }); };
+  up.parallelFor = hexshell::smpParallelFor();
   s.untangled = hexshell::untangleHexes(s.hexXyz, s.hexes, constraint, s0, s1, triangle, up);
   // The check (also of the curve points the untangling did not move).
   for (vtkIdType p = s.nv; p < s.L * s.nv; ++p)
@@ -549,7 +553,7 @@ void vtkShellHexSweep::CountFarQuads(Sweep& s)
   // the message, how far up to two thicknesses); an unbounded search is slow off the surface.
   std::vector<double> ratios(s.nq, 0.0);
   vtkSMPThreadLocalObject<vtkGenericCell> cells;
-  vtkSMPTools::For(0, s.nq,
+  hexshell::smpForInBlocks(s.nq,
     [&](std::int64_t begin, std::int64_t end)
     {
       vtkGenericCell* cell = cells.Local();
@@ -600,4 +604,5 @@ void vtkShellHexSweep::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "StepLength: " << this->StepLength << "\n";
   os << indent << "MaximumNumberOfSteps: " << this->MaximumNumberOfSteps << "\n";
   os << indent << "Untangle: " << (this->Untangle ? "On" : "Off") << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
 }

@@ -177,12 +177,25 @@ public:
   vtkBooleanMacro(Untangle, bool);
   ///@}
 
+  ///@{
+  /**
+   * The number of threads of the run, >= 0; 0 = all cores. The result is the same for any
+   * number. Default: 0.
+   */
+  vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
 protected:
   vtkShellHexSweep();
   ~vtkShellHexSweep() override = default;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  // RequestData's work, run by hexshell::runRequest (threads, abort).
+  int ExecuteRequest(vtkInformationVector** inputVector, vtkInformationVector* outputVector);
+
+  int NumberOfThreads = 0;
 
   int NumberOfLayers = 3;
   int LayerSpacing = 0;

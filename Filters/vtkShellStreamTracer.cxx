@@ -20,7 +20,6 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkSMPTools.h"
 #include "vtkStaticCellLocator.h"
 #include "vtkUnstructuredGrid.h"
 
@@ -179,6 +178,12 @@ int vtkShellStreamTracer::FillInputPortInformation(int port, vtkInformation* inf
 int vtkShellStreamTracer::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  return hexshell::runRequest(this, outputVector, this->NumberOfThreads,
+    [&]() { return this->ExecuteRequest(inputVector, outputVector); });
+}
+
+int vtkShellStreamTracer::ExecuteRequest(vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
   vtkUnstructuredGrid* mesh = vtkUnstructuredGrid::GetData(inputVector[0], 0);
   vtkDataSet* seedInput =
     inputVector[1]->GetNumberOfInformationObjects() > 0 ? vtkDataSet::GetData(inputVector[1], 0) : nullptr;
@@ -218,7 +223,7 @@ int vtkShellStreamTracer::RequestData(
   prm.maximumNumberOfSteps = this->MaximumNumberOfSteps;
   const vtkIdType ns = static_cast<vtkIdType>(seeds.hints.size());
   std::vector<hexshell::TracedCurve> curves(ns);
-  vtkSMPTools::For(0, ns, [&](vtkIdType begin, vtkIdType end) {
+  hexshell::smpForInBlocks(ns, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType i = begin; i < end; ++i)
     {
       curves[i] = tracer.trace(&seeds.points[3 * i], seeds.hints[i], prm);
@@ -239,4 +244,5 @@ void vtkShellStreamTracer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Integrator: " << this->Integrator << "\n";
   os << indent << "StepLength: " << this->StepLength << "\n";
   os << indent << "MaximumNumberOfSteps: " << this->MaximumNumberOfSteps << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
 }

@@ -91,12 +91,25 @@ public:
    */
   void SetSeedsConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
 
+  ///@{
+  /**
+   * The number of threads of the run, >= 0; 0 = all cores. The result is the same for any
+   * number. Default: 0.
+   */
+  vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
 protected:
   vtkShellStreamTracer();
   ~vtkShellStreamTracer() override = default;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  // RequestData's work, run by hexshell::runRequest (threads, abort).
+  int ExecuteRequest(vtkInformationVector** inputVector, vtkInformationVector* outputVector);
+
+  int NumberOfThreads = 0;
 
   int Integrator = 2;
   double StepLength = 0.2;

@@ -612,8 +612,14 @@ void addTetFieldData(
 }
 
 //------------------------------------------------------------------------------
-int vtkShellTetMesher::RequestData(vtkInformation* vtkNotUsed(request),
-  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkShellTetMesher::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  return hexshell::runRequest(this, outputVector, this->NumberOfThreads,
+    [&]() { return this->ExecuteRequest(inputVector, outputVector); });
+}
+
+int vtkShellTetMesher::ExecuteRequest(vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
@@ -675,4 +681,5 @@ void vtkShellTetMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RadiusEdgeRatio: " << this->RadiusEdgeRatio << "\n";
   os << indent << "PreserveBoundary: " << (this->PreserveBoundary ? "On" : "Off") << "\n";
   os << indent << "InteriorSeeds: " << (this->InteriorSeeds ? "On" : "Off") << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
 }

@@ -121,6 +121,10 @@
         <Property name="SampleSpacing"/>
         <Property name="MaximumNumberOfVoxels"/>
       </PropertyGroup>
+      <IntVectorProperty name="NumberOfThreads" label="Number Of Threads" command="SetNumberOfThreads" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1024"/>
+        <Documentation>Threads of the run (0 = all cores). Lower it on a machine that others share; the result is the same for any number.</Documentation>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Hex Shell"/>
       </Hints>

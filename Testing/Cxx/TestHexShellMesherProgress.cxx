@@ -5,8 +5,9 @@
 // - progress never falls, starts at 0 and ends at 1, and its texts name the steps in the order
 //   of their numbers (1 offset shell, 2 tet mesh, 3 harmonic field, 5 polycube map, 6 quad
 //   mesh, 7 hex sweep);
-// - an abort requested once the progress passes 6% stops the run: an empty output, no error,
-//   and no later step started;
+// - an abort requested once the progress passes 6%, 10%, 40% or 70% stops the run: an empty
+//   output, no error, the progress never falls, and no later step started (the time from the
+//   request to the return is printed);
 // - a zero thickness is an error that names it.
 #include "HexShellTestUtilities.h"
 #include "vtkHexShellMesher.h"
@@ -17,6 +18,8 @@
 #include "vtkPolyData.h"
 #include "vtkUnstructuredGrid.h"
 
+#include <algorithm>
+#include <chrono>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -42,12 +45,16 @@ struct ProgressLog : public vtkCommand
     {
       this->Texts.emplace_back(text);
     }
-    if (this->AbortAt >= 0 && alg->GetProgress() > this->AbortAt)
+    if (this->AbortAt >= 0 && alg->GetProgress() > this->AbortAt && !alg->GetAbortExecute())
     {
+      this->TextAtAbort = text ? text : "";
+      this->Requested = std::chrono::steady_clock::now();
       alg->SetAbortExecute(1);
     }
   }
   double AbortAt = -1;
+  std::string TextAtAbort;
+  std::chrono::steady_clock::time_point Requested{};
   std::vector<double> Values;
   std::vector<std::string> Texts;
   std::vector<std::string> Errors;
@@ -94,22 +101,40 @@ int TestHexShellMesherProgress(int, char*[])
   ok &= check("the steps in the order of their numbers",
     steps == std::vector<int>{ 1, 2, 3, 5, 6, 7 });
 
-  // An abort once the progress passes 6%: an empty output and no error.
-  vtkNew<ProgressLog> abortLog;
-  abortLog->AbortAt = 0.06;
-  vtkNew<vtkHexShellMesher> aborted;
-  aborted->AddObserver(vtkCommand::ProgressEvent, abortLog);
-  aborted->AddObserver(vtkCommand::ErrorEvent, abortLog);
-  aborted->SetInputData(torus->GetOutput());
-  aborted->Update();
-  ok &= checkNear("aborted: empty output", aborted->GetOutput()->GetNumberOfCells(), 0, 0);
-  ok &= checkNear("aborted: no error", static_cast<double>(abortLog->Errors.size()), 0, 0);
-  bool later = false;
-  for (const std::string& t : abortLog->Texts)
+  // Aborts once the progress passes 6%, 10% (the offset), 40% (the harmonic field) and 70%
+  // (the sweep): an empty output, no error, no later step started. The time from
+  // the request to the return is printed (not asserted: the machine's load decides it).
+  for (const double at : { 0.06, 0.10, 0.40, 0.70 })
   {
-    later |= stepOf(t) > 2;
+    vtkNew<ProgressLog> abortLog;
+    abortLog->AbortAt = at;
+    vtkNew<vtkHexShellMesher> aborted;
+    aborted->AddObserver(vtkCommand::ProgressEvent, abortLog);
+    aborted->AddObserver(vtkCommand::ErrorEvent, abortLog);
+    aborted->SetInputData(torus->GetOutput());
+    aborted->Update();
+    const auto returned = std::chrono::steady_clock::now();
+    const std::string tag = "abort at " + std::to_string(at) + ": ";
+    ok &= check(tag + "requested", abortLog->Requested != std::chrono::steady_clock::time_point{});
+    std::cout << tag << "requested in '" << abortLog->TextAtAbort << "', returned after "
+              << std::chrono::duration<double>(returned - abortLog->Requested).count() << " s\n";
+    ok &= checkNear(tag + "empty output", aborted->GetOutput()->GetNumberOfCells(), 0, 0);
+    ok &= checkNear(tag + "no error", static_cast<double>(abortLog->Errors.size()), 0, 0);
+    bool monotone = true;
+    for (std::size_t i = 1; i < abortLog->Values.size(); ++i)
+    {
+      monotone &= abortLog->Values[i] >= abortLog->Values[i - 1];
+    }
+    ok &= check(tag + "progress never falls", monotone);
+    int last = 0;
+    for (const std::string& t : abortLog->Texts)
+    {
+      last = std::max(last, stepOf(t));
+    }
+    ok &= check(tag + "no step after the one running at the abort started (last step " +
+        std::to_string(last) + ")",
+      last == stepOf(abortLog->TextAtAbort));
   }
-  ok &= check("aborted: no step after the tet mesh started", !later);
 
   // A zero thickness is named.
   vtkNew<ProgressLog> zeroLog;

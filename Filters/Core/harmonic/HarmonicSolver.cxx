@@ -1,6 +1,7 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
 // SPDX-License-Identifier: BSD-3-Clause
 #include "harmonic/HarmonicSolver.h"
+#include "common/Abort.h"
 
 #include "common/MortonOrder.h"
 
@@ -366,6 +367,7 @@ CgOutcome jacobiCg(const CsrMatrix& A, const Vec& b, Vec& x, double tol, int max
   int it = 0;
   while (rNorm > threshold && it < maxIter)
   {
+    pollAbort();
     cgProduct(A, v, blocks, part, pf);
     const double pq = blockSum(part, blocks, 0);
     if (!(pq > 0.0))

@@ -1,6 +1,7 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
 // SPDX-License-Identifier: BSD-3-Clause
 #include "offset/EdgeCollapse.h"
+#include "common/Abort.h"
 
 #include <algorithm>
 #include <cmath>
@@ -264,6 +265,7 @@ struct Collapser
   {
     while (!heap.empty())
     {
+      pollAbort();
       const Candidate c = heap.top();
       heap.pop();
       const std::int64_t a = c.a, b = c.b;

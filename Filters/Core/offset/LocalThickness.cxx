@@ -1,6 +1,7 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
 // SPDX-License-Identifier: BSD-3-Clause
 #include "offset/LocalThickness.h"
+#include "common/Abort.h"
 
 #include <algorithm>
 #include <cmath>
@@ -147,6 +148,7 @@ void limitInPlace(const TriangleSurface& m0, const std::vector<std::vector<std::
   }
   for (int pass = 0; pass < o.smoothingPasses; ++pass)
   {
+    pollAbort();
     std::vector<double> next = t;
     for (std::size_t v = 0; v < t.size(); ++v)
     {

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Barrier untangling of a 2D triangle map with fixed boundary (see ChartUntangle.h).
 #include "polycube/ChartUntangle.h"
+#include "common/Abort.h"
 
 #include <algorithm>
 #include <cmath>
@@ -360,6 +361,7 @@ void epsSchedule(Energy& energy, std::vector<double>& x, double detmin, int maxi
   energy.eps = detmin > 0 ? 1e-10 : std::sqrt(1e-10 + 0.04 * detmin * detmin);
   for (int outer = 0; outer < maximumOuterIterations; ++outer)
   {
+    pollAbort();
     const double Eprev = energy.evaluate(x, nullptr);
     const int budget = std::min(300, maximumSteps - res.innerIterations);
     if (budget <= 0)

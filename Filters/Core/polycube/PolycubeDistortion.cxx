@@ -3,6 +3,7 @@
 // Projected-Newton minimisation of the distortion energy over a valid P0 (see
 // PolycubeDistortion.h).
 #include "polycube/PolycubeDistortion.h"
+#include "common/Abort.h"
 
 #include <Eigen/Dense>
 #include <Eigen/Sparse>
@@ -526,6 +527,7 @@ DistortionReductionResult reduceDistortion(const PolycubeMesh& mesh, const Chart
   std::vector<double> d(n);
   for (int it = 0; it < maximumIterations; ++it)
   {
+    pollAbort();
     assemble(elems, w, coords, n, ns);
     const NewtonSolve solved = solveStep(n, ns);
     if (solved == NewtonSolve::Failed)

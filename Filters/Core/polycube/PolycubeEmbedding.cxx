@@ -3,6 +3,7 @@
 // Step 5, the embedding of a labeling: positions on P0, the planes on the lattice, the
 // untangling of flipped triangles, the checks, the distortion and the whole map (computePolycube).
 #include "polycube/Polycube.h"
+#include "common/Abort.h"
 
 #include "polycube/ChartUntangle.h"
 #include "polycube/PolycubeBijection.h"
@@ -1007,6 +1008,7 @@ void untangle(const PolycubeMesh& mesh, const ChartStructure& cs, const std::vec
   std::vector<int> mark(nv, -1);
   for (int r = 0; r < rounds; ++r)
   {
+    pollAbort();
     std::vector<std::int64_t> active;
     std::int64_t flipped = 0;
     for (std::int64_t t = 0; t < nt; ++t)
@@ -1323,6 +1325,7 @@ void relieveSqueezed(const PolycubeMesh& mesh, const ChartStructure& cs,
   };
   for (int r = 0; r < rounds; ++r)
   {
+    pollAbort();
     std::vector<std::int64_t> verts;
     for (std::int64_t t = 0; t < nt; ++t)
     {
@@ -2372,6 +2375,7 @@ void reduceMapDistortion(const PolycubeMesh& mesh, PolycubeResult& res,
   }
   for (std::size_t attempt = 0; attempt < weights.size(); ++attempt)
   {
+    pollAbort();
     const double w = weights[attempt];
     const bool areaFirst = squeezed && attempt == 0;
     const bool first = attempt == (squeezed ? 1u : 0u); // the run at the given weight
@@ -2468,6 +2472,7 @@ PolycubeResult shapeFollowingMap(const PolycubeMesh& mesh, const PolycubeParams&
   std::vector<PolycubeParams> attempts(1, params);
   for (int k = 1; k <= params.automaticRetries; ++k)
   {
+    pollAbort();
     PolycubeParams q = params;
     q.compactness = params.compactness * (k % 2 ? 3.0 : 0.5) * (1 + k / 2);
     q.deformationIterations = params.deformationIterations + 4 * ((k + 1) / 2);

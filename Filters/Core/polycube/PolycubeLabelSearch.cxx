@@ -3,6 +3,7 @@
 // Part of the labeling phase of Polycube.h: a local search that removes the labeling issues the
 // repairs leave, and the relabeling of a labeling whose embedding flips triangles.
 #include "polycube/PolycubeLabelSearch.h"
+#include "common/Abort.h"
 
 #include "polycube/PolycubeLabeling.h"
 #include "polycube/PolycubeMesh.h"
@@ -594,6 +595,7 @@ struct LabelSearch
     int moves = 0;
     while (issues > 0 && moves < maximumMoves && which < cs.issues.size() && spent < budget)
     {
+      pollAbort();
       if (progress)
       {
         progress(0.6 + 0.05 * moves / maximumMoves, "labeling search");
@@ -644,6 +646,7 @@ std::size_t repairFacingSides(const PolycubeMesh& mesh, const std::vector<double
   // issues count alike there): chord repairs and the plain search remove it.
   for (int round = 0; round < 10; ++round)
   {
+    pollAbort();
     const ChartStructure rc = analyzeCharts(mesh, labels);
     if (rc.issues.empty() || !repairChords(mesh, rc, labels, true))
     {
@@ -1121,6 +1124,7 @@ struct Relabeler
   {
     while (res.ok() && !res.valid && embeddings < maximumEmbeddings)
     {
+      pollAbort();
       flipped.clear();
       std::int64_t off = 0, flips = 0;
       checkPolycube(mesh, res.labels, res.coordinates, off, flips, &flipped);
@@ -1203,6 +1207,7 @@ struct Relabeler
     std::vector<int> candidate;
     for (int pass = 0; pass < 3; ++pass)
     {
+      pollAbort();
       if (!analyzeCharts(mesh, trial).issues.empty())
       {
         searchLabeling(mesh, target, ell, trial, 50, nullptr, watchFacing, reflex);
@@ -1233,6 +1238,7 @@ struct Relabeler
          embeddings < maximumEmbeddings + 3;
          ++round)
     {
+      pollAbort();
       const std::size_t known = reflex.size();
       rememberReflexCorners();
       std::vector<int> trial = res.labels;

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The labeling phase of Polycube.h: deformation toward the axes, labeling, repairs of the labeling.
 #include "polycube/PolycubeLabeling.h"
+#include "common/Abort.h"
 
 #include "polycube/PolycubeLabelSearch.h"
 #include "polycube/PolycubeMesh.h"
@@ -199,6 +200,7 @@ void deformTowardAxes(const PolycubeMesh& mesh, const PolycubeParams& params,
   Eigen::MatrixXd rhs(nv, 3), sol;
   for (int it = 0; it < params.deformationIterations; ++it)
   {
+    pollAbort();
     if (progress)
     {
       progress(0.3 * it / params.deformationIterations, "deformation toward the axes");

@@ -1,6 +1,7 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
 // SPDX-License-Identifier: BSD-3-Clause
 #include "quadmesh/QuadSmoothing.h"
+#include "common/Abort.h"
 #include "quadmesh/Vector3.h"
 
 #include <algorithm>
@@ -1037,6 +1038,7 @@ int smoothQuadMesh(const std::vector<double>& m0, const std::vector<Triangle>& t
   {
     for (int it = 0; it < params.smoothingIterations; ++it)
     {
+      pollAbort();
       // The centroid move, else the minimiser of the corner energy (the untangler's step,
       // a barrier once no corner around the vertex folds), both under the smoothing's rule.
       qs.forEachByColour([](std::int64_t) { return true; },

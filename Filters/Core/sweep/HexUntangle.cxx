@@ -1,6 +1,7 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
 // SPDX-License-Identifier: BSD-3-Clause
 #include "sweep/HexUntangle.h"
+#include "common/Abort.h"
 
 #include "sweep/HexSweep.h"
 
@@ -573,6 +574,7 @@ public:
     PassState st(x_.size() / 3);
     for (int pass = 0; pass < maximumPasses; ++pass)
     {
+      pollAbort();
       const std::vector<std::int64_t> poor = this->poorHexes(target);
       if (poor.empty())
       {
@@ -738,6 +740,7 @@ public:
     // kept only if it raised the mesh's worst hex without adding an inverted one.
     for (int round = 0; round < params_.qualityRounds; ++round)
     {
+      pollAbort();
       double minimum = 0;
       std::int64_t inverted = 0;
       summary(minimum, inverted);

@@ -1,6 +1,7 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
 // SPDX-License-Identifier: BSD-3-Clause
 #include "tetmesh/ShellTetMesh.h"
+#include "common/Abort.h"
 
 #ifndef TETLIBRARY
 #define TETLIBRARY
@@ -226,6 +227,7 @@ std::string runTetGen(const std::string& switches, tetgenio* in, tetgenio* out, 
         char chunk[1 << 16];
         for (;;)
         {
+          awaitReadable(fds[0], pid);
           const ssize_t n = ::read(fds[0], chunk, sizeof(chunk));
           if (n < 0 && errno == EINTR)
           {
