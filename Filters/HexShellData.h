@@ -5,9 +5,10 @@
  * installed, not wrapped): a surface as readers give it to one closed triangle surface in a
  * canonical order (prepareSurface, PreparedInput), surfaces to points and triangles with the
  * input check whose message names the problem and the remedy, hex connectivity to a VTK_HEXAHEDRON grid, a tet mesh with
- * ShellHarmonicField's arrays to a hexshell::ShellTracer, one-value field data, and the text of
+ * ShellHarmonicField's arrays to a hexshell::ShellTracer, one-value field data, the text of
  * a VTK error or warning event without VTK's "ERROR: In file, line N / vtkClass (0x...): "
- * prefix.
+ * prefix, and the run of a filter's RequestData with its threads and Core's abort hook
+ * (runRequest, smpParallelFor, smpForInBlocks).
  */
 #ifndef HexShellData_h
 #define HexShellData_h

@@ -4,9 +4,11 @@
 // (its time T and the progress text over time), then one run per fraction f of T: a second
 // thread sets AbortExecute at f T (as ParaView's abort button does, between progress events),
 // and the row gives the step that was running then, the time from the request to the return
-// of Update, and whether the output is empty. Prints the load average.
+// of Update, and whether the output is empty. With --progress, f is a fraction of the progress
+// instead, and the abort is set by the progress observer once the progress passes f. Prints the
+// load average.
 //
-//   bench_abort [--percent P] [--fractions N] [model]
+//   bench_abort [--percent P] [--fractions N] [--progress] [model]
 //
 // Defaults: P = 1 (d = +1% of the bounding-box diagonal), N = 10 (f = 0.05, 0.15, ... 0.95),
 // model bunny.obj of HEXSHELL_MODELS_DIR. Selects the STDThread SMP back-end unless
@@ -45,9 +47,16 @@ struct TextLog : public vtkCommand
   static TextLog* New() { return new TextLog; }
   void Execute(vtkObject* caller, unsigned long, void*) override
   {
-    const char* t = static_cast<vtkAlgorithm*>(caller)->GetProgressText();
+    auto* alg = static_cast<vtkAlgorithm*>(caller);
+    const char* t = alg->GetProgressText();
     std::lock_guard<std::mutex> lock(this->Mutex);
     this->Text = t ? t : this->Text;
+    if (this->AbortAt >= 0 && alg->GetProgress() > this->AbortAt && !alg->GetAbortExecute())
+    {
+      this->TextAtAbort = this->Text;
+      this->Requested = Clock::now();
+      alg->SetAbortExecute(1);
+    }
   }
   std::string Current()
   {
@@ -56,6 +65,9 @@ struct TextLog : public vtkCommand
   }
   std::mutex Mutex;
   std::string Text = "(start)";
+  double AbortAt = -1; // a progress fraction (--progress)
+  std::string TextAtAbort;
+  Clock::time_point Requested{};
 };
 
 std::string loadAverage()
@@ -75,6 +87,7 @@ int main(int argc, char* argv[])
   }
   double percent = 1;
   int fractions = 10;
+  bool byProgress = false;
   std::string model = "bunny.obj";
   for (int i = 1; i < argc; ++i)
   {
@@ -83,11 +96,13 @@ int main(int argc, char* argv[])
       percent = std::atof(argv[++i]);
     else if (a == "--fractions" && i + 1 < argc)
       fractions = std::max(1, std::atoi(argv[++i]));
+    else if (a == "--progress")
+      byProgress = true;
     else if (!a.empty() && a[0] != '-')
       model = a;
     else
     {
-      std::cerr << "usage: bench_abort [--percent P] [--fractions N] [model]\n";
+      std::cerr << "usage: bench_abort [--percent P] [--fractions N] [--progress] [model]\n";
       return EXIT_FAILURE;
     }
   }
@@ -102,9 +117,12 @@ int main(int argc, char* argv[])
     std::cerr << "bench_abort: cannot read " << path << "\n";
     return EXIT_FAILURE;
   }
+  // abortAfter: seconds (or a progress fraction with --progress); < 0: no abort.
   auto run = [&](double abortAfter, std::string& step, double& latency) -> vtkIdType
   {
     vtkNew<TextLog> log;
+    log->AbortAt = byProgress ? abortAfter : -1;
+    abortAfter = byProgress ? -1 : abortAfter;
     vtkNew<vtkHexShellMesher> mesher;
     mesher->AddObserver(vtkCommand::ProgressEvent, log);
     mesher->SetInputData(reader->GetOutput());
@@ -130,6 +148,11 @@ int main(int argc, char* argv[])
     const Clock::time_point done = Clock::now();
     finished = true;
     watcher.join();
+    if (log->Requested != Clock::time_point{})
+    {
+      requested = log->Requested;
+      step = log->TextAtAbort;
+    }
     latency = requested == Clock::time_point{} ? -1 : seconds(requested, done);
     return mesher->GetOutput()->GetNumberOfCells();
   };
@@ -141,12 +164,13 @@ int main(int argc, char* argv[])
   const double total = seconds(t0, Clock::now());
   std::cout << model << " d = +" << percent << "%: full run " << std::fixed
             << std::setprecision(2) << total << " s, " << hexes << " hexes\n\n"
-            << "| abort at (s) | step running | request to return (s) | output cells |\n"
+            << "| abort at " << (byProgress ? "(progress)" : "(s)")
+            << " | step running | request to return (s) | output cells |\n"
             << "|---:|---|---:|---:|\n";
   double worst = 0;
   for (int k = 0; k < fractions; ++k)
   {
-    const double at = total * (k + 0.5) / fractions;
+    const double at = (byProgress ? 1.0 : total) * (k + 0.5) / fractions;
     step.clear();
     const vtkIdType cells = run(at, step, latency);
     std::cout << "| " << std::setprecision(2) << at << " | " << (step.empty() ? "(done)" : step)

@@ -79,6 +79,8 @@ void runCase(const char* name, double innerRadius, int outerLevel, int innerLeve
     { "CG Jacobi, vtkSMPTools, warm start", hexshell::HarmonicSolverType::ConjugateGradient, true, true },
     { "CG Jacobi, serial", hexshell::HarmonicSolverType::ConjugateGradient, false, false },
     { "Eigen CG + IncompleteCholesky", hexshell::HarmonicSolverType::ConjugateGradientIncompleteCholesky, true, false },
+    { "hypre PCG + BoomerAMG, serial (1st: MPI start)", hexshell::HarmonicSolverType::BoomerAMG, false, false },
+    { "hypre PCG + BoomerAMG, serial", hexshell::HarmonicSolverType::BoomerAMG, false, false },
     { "CHOLMOD supernodal LLT", hexshell::HarmonicSolverType::Cholmod, true, false },
     { "Eigen SimplicialLDLT (peer)", hexshell::HarmonicSolverType::SimplicialLDLT, true, false },
   };

@@ -26,3 +26,21 @@ if (HEXSHELL_CHOLMOD_INCLUDE_DIR AND HEXSHELL_CHOLMOD_LIBRARY AND HEXSHELL_SUITE
     "$<BUILD_INTERFACE:${HEXSHELL_SUITESPARSECONFIG_LIBRARY}>")
   target_compile_definitions(HexShellCore PRIVATE HEXSHELL_HAVE_CHOLMOD)
 endif ()
+
+# hypre (Debian: libhypre-dev, built with MPI) is opt-in (HEXSHELL_USE_HYPRE, default off): with
+# it the harmonic field offers BoomerAMG-preconditioned CG on one process (harmonic/HypreSolver.h)
+# for bench_harmonic's comparison; it does not beat the default CG on the shells measured
+# (bench/README.md), so the default build does not link hypre and MPI.
+option(HEXSHELL_USE_HYPRE "Offer hypre's BoomerAMG solve of the harmonic field (needs libhypre-dev)" OFF)
+if (HEXSHELL_USE_HYPRE)
+  find_path(HEXSHELL_HYPRE_INCLUDE_DIR HYPRE.h PATH_SUFFIXES hypre)
+  find_library(HEXSHELL_HYPRE_LIBRARY NAMES HYPRE)
+  find_package(MPI COMPONENTS C CXX)
+  if (NOT HEXSHELL_HYPRE_INCLUDE_DIR OR NOT HEXSHELL_HYPRE_LIBRARY OR NOT MPI_CXX_FOUND)
+    message(FATAL_ERROR "HEXSHELL_USE_HYPRE: hypre or MPI not found (install libhypre-dev)")
+  endif ()
+  target_include_directories(HexShellCore PRIVATE "${HEXSHELL_HYPRE_INCLUDE_DIR}")
+  target_link_libraries(HexShellCore PUBLIC "$<BUILD_INTERFACE:${HEXSHELL_HYPRE_LIBRARY}>"
+    "$<BUILD_INTERFACE:MPI::MPI_C>" "$<BUILD_INTERFACE:MPI::MPI_CXX>")
+  target_compile_definitions(HexShellCore PRIVATE HEXSHELL_HAVE_HYPRE)
+endif ()

@@ -4,6 +4,7 @@
 #include "common/Abort.h"
 
 #include "common/MortonOrder.h"
+#include "harmonic/HypreSolver.h"
 
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
@@ -441,14 +442,19 @@ std::string harmonicSolverName(HarmonicSolverType type)
       return "Eigen::SimplicialLDLT";
     case HarmonicSolverType::Cholmod:
       return "CHOLMOD(SupernodalLLT)";
+    case HarmonicSolverType::BoomerAMG:
+      return "hypre::PCG(BoomerAMG)";
   }
   return "unknown";
 }
 
 bool harmonicSolverAvailable(HarmonicSolverType type)
 {
+  if (type == HarmonicSolverType::BoomerAMG)
+  {
+    return hypreAvailable();
+  }
 #ifdef HEXSHELL_HAVE_CHOLMOD
-  (void)type;
   return true;
 #else
   return type != HarmonicSolverType::Cholmod;
@@ -989,6 +995,19 @@ bool solveReduced(const HarmonicParams& params, const Reduced& S, int maxIter, V
 #endif
       break;
     }
+    case HarmonicSolverType::BoomerAMG:
+    {
+      const AmgOutcome o = boomerAmgPcg(S.nu, S.A.outer.data(), S.A.inner.data(), S.A.val.data(),
+        S.rhs.data(), x.data(), params.tolerance, maxIter);
+      if (!o.error.empty())
+      {
+        res.fail(Status::Failed, o.error);
+        return false;
+      }
+      res.iterations += o.iterations;
+      converged = o.converged;
+      break;
+    }
   }
   return true;
 }
@@ -1295,7 +1314,8 @@ HarmonicResult solveInOrder(const TetInput& in, const HarmonicParams& params,
   t0 = Clock::now();
   Vec x = Vec::Zero(S.nu);
   const bool iterative = params.solver == HarmonicSolverType::ConjugateGradient ||
-    params.solver == HarmonicSolverType::ConjugateGradientIncompleteCholesky;
+    params.solver == HarmonicSolverType::ConjugateGradientIncompleteCholesky ||
+    params.solver == HarmonicSolverType::BoomerAMG;
   if (iterative && params.warmStart && S.nu > 0)
   {
     warmStartGuess(in, pf, nbr, S, x);

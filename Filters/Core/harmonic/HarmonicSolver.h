@@ -56,7 +56,10 @@ enum class HarmonicSolverType
   /// Eigen's SimplicialLDLT sparse direct solver (serial), the reference.
   SimplicialLDLT = 2,
   /// CHOLMOD's supernodal Cholesky (SuiteSparse), where the build found it.
-  Cholmod = 3
+  Cholmod = 3,
+  /// hypre's conjugate gradient preconditioned by BoomerAMG (harmonic/HypreSolver.h), serial,
+  /// where the build has it (CMake option HEXSHELL_USE_HYPRE).
+  BoomerAMG = 4
 };
 
 /// Name of a solver as reported in the results ("ConjugateGradient(Jacobi)" and so on).
