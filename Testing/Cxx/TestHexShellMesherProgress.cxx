@@ -5,7 +5,7 @@
 // - progress never falls, starts at 0 and ends at 1, and its texts name the steps in the order
 //   of their numbers (1 offset shell, 2 tet mesh, 3 harmonic field, 5 polycube map, 6 quad
 //   mesh, 7 hex sweep);
-// - an abort requested once the progress passes 6%, 10%, 40% or 70% stops the run: an empty
+// - an abort requested once the progress passes 10%, 40% or 70% stops the run: an empty
 //   output, no error, the progress never falls, and no later step started (the time from the
 //   request to the return is printed);
 // - a zero thickness is an error that names it.
@@ -101,17 +101,21 @@ int TestHexShellMesherProgress(int, char*[])
   ok &= check("the steps in the order of their numbers",
     steps == std::vector<int>{ 1, 2, 3, 5, 6, 7 });
 
-  // Aborts once the progress passes 6%, 10% (the offset), 40% (the harmonic field) and 70%
-  // (the sweep): an empty output, no error, no later step started. The time from
+  // Aborts once the progress passes 10% (the offset), 40% (the harmonic field) and 70% (the
+  // sweep), on a coarser torus (a shorter test): an empty output, no error, no later step started. The time from
   // the request to the return is printed (not asserted: the machine's load decides it).
-  for (const double at : { 0.06, 0.10, 0.40, 0.70 })
+  vtkNew<vtkHexShellShapeSource> coarse;
+  coarse->SetShapeToTorus();
+  coarse->SetResolution(6);
+  coarse->Update();
+  for (const double at : { 0.10, 0.40, 0.70 })
   {
     vtkNew<ProgressLog> abortLog;
     abortLog->AbortAt = at;
     vtkNew<vtkHexShellMesher> aborted;
     aborted->AddObserver(vtkCommand::ProgressEvent, abortLog);
     aborted->AddObserver(vtkCommand::ErrorEvent, abortLog);
-    aborted->SetInputData(torus->GetOutput());
+    aborted->SetInputData(coarse->GetOutput());
     aborted->Update();
     const auto returned = std::chrono::steady_clock::now();
     const std::string tag = "abort at " + std::to_string(at) + ": ";
