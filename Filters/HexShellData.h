@@ -5,13 +5,15 @@
  * installed, not wrapped): a surface as readers give it to one closed triangle surface in a
  * canonical order (prepareSurface, PreparedInput), surfaces to points and triangles with the
  * input check whose message names the problem and the remedy, hex connectivity to a VTK_HEXAHEDRON grid, a tet mesh with
- * ShellHarmonicField's arrays to a hexshell::ShellTracer, one-value field data, and the text of
+ * ShellHarmonicField's arrays to a hexshell::ShellTracer, one-value field data, the text of
  * a VTK error or warning event without VTK's "ERROR: In file, line N / vtkClass (0x...): "
- * prefix.
+ * prefix, and the run of a filter's RequestData with its threads and Core's abort hook
+ * (runRequest, smpParallelFor, smpForInBlocks).
  */
 #ifndef HexShellData_h
 #define HexShellData_h
 
+#include "common/Parallel.h"
 #include "common/SurfaceCheck.h"
 #include "tracing/ShellTracer.h"
 
@@ -19,13 +21,16 @@
 #include "vtkType.h"
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
+class vtkAlgorithm;
 class vtkCellArray;
 class vtkDataObject;
 class vtkDataSet;
 class vtkFieldData;
+class vtkInformationVector;
 class vtkObject;
 class vtkPoints;
 class vtkPolyData;
@@ -169,6 +174,29 @@ void setFieldId(vtkFieldData* fd, const char* name, vtkIdType value);
 /// there is none.
 double fieldValue(vtkFieldData* fd, const char* name);
 double fieldValue(vtkDataObject* d, const char* name);
+
+/**
+ * The one wrapper of the filters' RequestData: runs `body` (the filter's work) with
+ * vtkSMPTools on `numberOfThreads` threads (0: all cores, or VTK_SMP_MAX_THREADS where set) and
+ * with Core's abort hook (common/Abort.h) on `algorithm->CheckAbort()`. The back-end: where the
+ * user chose none (VTK_SMP_BACKEND_IN_USE unset) and the active one is Sequential (ParaView's
+ * start-up default), STDThread for the length of the run; otherwise the active one. Both are
+ * restored on return. An abort (hexshell::Aborted) empties every output and returns 1.
+ */
+int runRequest(vtkAlgorithm* algorithm, vtkInformationVector* outputs, int numberOfThreads,
+  const std::function<int()>& body);
+
+/// vtkSMPTools as Core's ParallelFor (common/Parallel.h); it polls for an abort (common/Abort.h)
+/// before each parallel section, on the calling thread.
+ParallelFor smpParallelFor();
+
+/// vtkSMPTools::For(0, n, body) in blocks of a few thousand items, polling for an abort between
+/// them: for the loops whose items are expensive (tracing), so that an abort stops them soon.
+void smpForInBlocks(vtkIdType n, const std::function<void(vtkIdType, vtkIdType)>& body);
+
+/// The back-end and the number of threads that vtkSMPTools uses in the calling scope.
+std::string threadingBackend();
+int numberOfThreadsInUse();
 
 /// The message of a VTK error or warning event's call data, without the "ERROR: In file, line
 /// N\nvtkClass (0x...): " prefix and trailing white space.
