@@ -4,9 +4,11 @@
 
 #include "offset/EdgeCollapse.h"
 #include "offset/LocalThickness.h"
+#include "offset/MergePoints.h"
 #include "HexShellData.h"
 #include "offset/DistanceOracle.h"
 #include "offset/OffsetGeometry.h"
+#include "offset/TriangleIntersection.h"
 #include "common/SurfaceCheck.h"
 
 #include "vtkCellArray.h"
@@ -22,7 +24,6 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
-#include "vtkIntersectionPolyDataFilter.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -119,11 +120,6 @@ void flip(Surface& s)
   }
 }
 
-bool boxesOverlap(const double a[6], const double b[6])
-{
-  return a[0] <= b[1] && b[0] <= a[1] && a[2] <= b[3] && b[2] <= a[3] && a[4] <= b[5] && b[4] <= a[5];
-}
-
 /// Phases 1-2 of the method: the narrow-band signed distance on `g` and its iso-surface
 /// s = d (unprojected; with a field, s = t(c)). Returns false with `why` on failure.
 bool levelSet(const DistanceOracle& oracle, const Surface& m0, double d, const Grid& g, Surface& out,
@@ -179,84 +175,9 @@ bool levelSet(const DistanceOracle& oracle, const Surface& m0, double d, const G
   return true;
 }
 
-/// Number of triangle pairs (a from A, b from B) that intersect, skipping pairs that share a
-/// point when A and B are the same surface. Threaded.
 vtkIdType countIntersections(const Surface& a, const Surface& b, const TriangleBins& bBins, bool same)
 {
-  std::atomic<vtkIdType> count(0);
-  vtkSMPThreadLocal<std::vector<std::int64_t>> lists;
-  vtkSMPTools::For(0, static_cast<vtkIdType>(a.tris.size()), [&](vtkIdType begin, vtkIdType end) {
-    std::vector<std::int64_t>& cand = lists.Local();
-    vtkIdType local = 0;
-    for (vtkIdType t = begin; t < end; ++t)
-    {
-      const Triangle& ta = a.tris[t];
-      double bbA[6];
-      TriangleBins::box(a, ta, bbA);
-      double P[3][3];
-      for (int i = 0; i < 3; ++i)
-      {
-        for (int k = 0; k < 3; ++k)
-        {
-          P[i][k] = a.xyz[3 * ta[i] + k];
-        }
-      }
-      bBins.query(bbA, cand);
-      for (const std::int64_t u : cand)
-      {
-        const Triangle& tb = b.tris[u];
-        if (same)
-        {
-          if (u <= t)
-          {
-            continue;
-          }
-          bool sharesPoint = false;
-          for (auto x : ta)
-          {
-            for (auto y : tb)
-            {
-              sharesPoint |= (x == y);
-            }
-          }
-          if (sharesPoint)
-          {
-            continue;
-          }
-        }
-        double bbB[6];
-        TriangleBins::box(b, tb, bbB);
-        if (!boxesOverlap(bbA, bbB))
-        {
-          continue;
-        }
-        double Q[3][3];
-        for (int i = 0; i < 3; ++i)
-        {
-          for (int k = 0; k < 3; ++k)
-          {
-            Q[i][k] = b.xyz[3 * tb[i] + k];
-          }
-        }
-        // TriangleTriangleIntersection writes past its output arrays (seen as a clobbered
-        // stack): give it room on both sides of every array it gets.
-        struct
-        {
-          double guardLow[32];
-          double x0[3], x1[3], sid[2];
-          double guardHigh[32];
-        } out;
-        int coplanar = 0;
-        if (vtkIntersectionPolyDataFilter::TriangleTriangleIntersection(
-              P[0], P[1], P[2], Q[0], Q[1], Q[2], coplanar, out.x0, out.x1, out.sid, 0.0))
-        {
-          ++local;
-        }
-      }
-    }
-    count += local;
-  });
-  return count.load();
+  return static_cast<vtkIdType>(hexshell::countIntersections(a, b, bBins, same, smpFor()));
 }
 
 /// True if the iso-surface at signed thickness t, on a grid of at most maxVoxels voxels, has
@@ -347,90 +268,6 @@ int vtkOffsetShell::FillInputPortInformation(int port, vtkInformation* info)
 
 namespace
 {
-/// Merge exactly equal points (sorted by coordinates) and drop unused ones, into s.xyz (in
-/// first-use order; when nothing is merged or dropped the points keep their ids); `tris` is
-/// renumbered. `source`, if given, receives the input point of each point of s.
-void mergeEqualPoints(std::vector<double>& xyz, std::vector<Triangle>& tris, Surface& s,
-  std::vector<std::int64_t>* source)
-{
-  const std::int64_t np = static_cast<std::int64_t>(xyz.size() / 3);
-  std::vector<std::int64_t> order(static_cast<std::size_t>(np));
-  for (std::int64_t i = 0; i < np; ++i)
-  {
-    order[i] = i;
-  }
-  std::sort(order.begin(), order.end(), [&](std::int64_t a, std::int64_t b) {
-    for (int k = 0; k < 3; ++k)
-    {
-      if (xyz[3 * a + k] != xyz[3 * b + k])
-      {
-        return xyz[3 * a + k] < xyz[3 * b + k];
-      }
-    }
-    return a < b;
-  });
-  std::vector<std::int64_t> rep(static_cast<std::size_t>(np));
-  std::int64_t duplicates = 0;
-  for (std::size_t i = 0; i < order.size(); ++i)
-  {
-    const std::int64_t a = order[i];
-    if (i > 0)
-    {
-      const std::int64_t b = order[i - 1];
-      if (xyz[3 * a] == xyz[3 * b] && xyz[3 * a + 1] == xyz[3 * b + 1] && xyz[3 * a + 2] == xyz[3 * b + 2])
-      {
-        rep[a] = rep[b];
-        ++duplicates;
-        continue;
-      }
-    }
-    rep[a] = a;
-  }
-  std::vector<char> used(static_cast<std::size_t>(np), 0);
-  for (Triangle& t : tris)
-  {
-    for (auto& v : t)
-    {
-      v = rep[v];
-      used[v] = 1;
-    }
-  }
-  const bool compact = duplicates > 0 || std::find(used.begin(), used.end(), 0) != used.end();
-  if (compact)
-  {
-    std::vector<std::int64_t> newId(static_cast<std::size_t>(np), -1);
-    s.xyz.clear();
-    for (Triangle& t : tris)
-    {
-      for (auto& v : t)
-      {
-        if (newId[v] < 0)
-        {
-          newId[v] = static_cast<std::int64_t>(s.xyz.size() / 3);
-          s.xyz.insert(s.xyz.end(), &xyz[3 * v], &xyz[3 * v] + 3);
-          if (source)
-          {
-            source->push_back(v);
-          }
-        }
-        v = newId[v];
-      }
-    }
-  }
-  else
-  {
-    s.xyz.swap(xyz);
-    if (source)
-    {
-      source->resize(s.xyz.size() / 3);
-      for (std::size_t i = 0; i < source->size(); ++i)
-      {
-        (*source)[i] = static_cast<std::int64_t>(i);
-      }
-    }
-  }
-}
-
 /// Convert a polydata to a surface: polygons and strips triangulated, vertex and line cells
 /// dropped, exactly equal points merged and unused points removed (in first-use order; when
 /// nothing needs merging or removing the points keep their ids).
@@ -502,7 +339,7 @@ bool prepareSurface(vtkPolyData* input, const std::string& what, Surface& s,
     why = what + " is not a triangle surface: " + conv + ".";
     return false;
   }
-  mergeEqualPoints(xyz, tris, s, source);
+  hexshell::mergeEqualPoints(xyz, tris, s.xyz, source);
   // Drop triangles that merging made degenerate only if they are exact repeats; report others.
   s.tris.swap(tris);
   report = hexshell::analyzeSurface(s.xyz, s.tris);
@@ -535,6 +372,10 @@ struct OffsetRun
   std::vector<double> m1Thickness;       ///< the thickness at each M1 vertex's closest point
   std::string levelSetWhy;
   std::function<void(double)> progress;
+  /// Adaptive rounds: stop after the projection when the topology is wrong already (the edge
+  /// collapses keep it), leaving the projected contour in `fine` for the flagging.
+  bool topologyFirst = false;
+  bool topologyFailed = false;
 
   const hexshell::ThicknessField* variable() const { return field.values.empty() ? nullptr : &field; }
   double reach() const
@@ -612,12 +453,14 @@ bool makeM1(OffsetRun& run)
   run.oracle0.searchRadius = 2 * ad + 4 * h;
   run.m1 = Surface();
   run.fine = Surface();
+  PhaseTimer mt;
   if (!levelSet(run.oracle0, run.m0, d, makeGrid(run.m0, field ? std::copysign(ad, d) : d, h), run.m1,
         run.levelSetWhy, field))
   {
     return false;
   }
   run.progress(0.5);
+  mt.mark("level set");
   vtkSMPTools::For(0, static_cast<vtkIdType>(run.m1.xyz.size() / 3), [&](vtkIdType b, vtkIdType e) {
     for (vtkIdType i = b; i < e; ++i)
     {
@@ -625,12 +468,26 @@ bool makeM1(OffsetRun& run)
     }
   });
   run.progress(0.7);
+  mt.mark("project");
+  run.topologyFailed = false;
+  if (run.topologyFirst)
+  {
+    const hexshell::SurfaceReport rep = hexshell::analyzeSurface(run.m1.xyz, run.m1.tris);
+    if (rep.components != run.rep0.components || rep.eulerCharacteristic != run.rep0.eulerCharacteristic)
+    {
+      run.topologyFailed = true;
+      run.fine = run.m1;
+      return true;
+    }
+  }
   hexshell::collapseShortEdges(run.m1.xyz, run.m1.tris, 0.2 * h,
     [&](double p[3]) { run.oracle0.project(p, d, ad + 0.5 * h, field); });
   run.fine = run.m1;
+  mt.mark("collapse fine");
   hexshell::collapseShortEdges(run.m1.xyz, run.m1.tris, std::max(0.2 * h, std::min(0.8 * ad, run.meanEdge0)),
     [&](double p[3]) { run.oracle0.project(p, d, 1.5 * ad, field); });
   run.progress(0.8);
+  mt.mark("project+collapse");
   return true;
 }
 
@@ -687,7 +544,9 @@ int verifyM1(OffsetRun& run, Surface& cand, std::string& msg)
 int checkM1(OffsetRun& run, std::string& msg)
 {
   const bool retryAllowed = !run.given && !run.variable() && run.userSpacing <= 0;
+  PhaseTimer ct;
   int status = verifyM1(run, run.m1, msg);
+  ct.mark("verify");
   if (status == 2 && !run.given && !run.fine.tris.empty())
   {
     // A fold of M1 (where vertices from both sides of a crease of the offset were projected
@@ -789,13 +648,17 @@ int tryOffset(OffsetRun& run, std::string& msg)
     msg = run.levelSetWhy;
     return 4;
   }
+  if (run.topologyFailed)
+  {
+    return verifyM1(run, run.m1, msg);
+  }
   const int status = checkM1(run, msg);
   return status != 0 ? status : checkSide(run, msg);
 }
 
-/// The grid spacing for a variable thickness: fine enough for its smallest value, within the
-/// voxel budget, never coarser than the uniform one.
-void variableSpacing(OffsetRun& run, double uniformH)
+/// The grid spacing for a variable thickness: fine enough for its smallest value but not finer
+/// than `coarsest`, within the voxel budget, never coarser than the uniform one.
+void variableSpacing(OffsetRun& run, double uniformH, double coarsest)
 {
   if (run.userSpacing > 0)
   {
@@ -807,7 +670,7 @@ void variableSpacing(OffsetRun& run, double uniformH)
   {
     tmin = std::min(tmin, std::abs(t));
   }
-  double h = std::min(uniformH, 0.5 * tmin);
+  double h = std::min(uniformH, std::max(coarsest, 0.5 * tmin));
   const Grid g = makeGrid(run.m0, std::copysign(run.reach(), run.d), h);
   if (g.voxels() > run.maxVoxels)
   {
@@ -828,6 +691,8 @@ bool adaptiveOffset(OffsetRun& run, const hexshell::LocalThicknessOptions& o, co
   {
     t[v] = std::min(t[v], base[v]);
   }
+  run.topologyFirst = true;
+  bool refine = !base.empty();
   for (int round = 0; round < 6; ++round)
   {
     run.field.values.resize(t.size());
@@ -835,11 +700,20 @@ bool adaptiveOffset(OffsetRun& run, const hexshell::LocalThicknessOptions& o, co
     {
       run.field.values[v] = std::copysign(t[v], run.d);
     }
-    variableSpacing(run, uniformH);
-    if (tryOffset(run, msg) == 0)
+    // On the uniform grid until a round loses the topology (a narrow place the grid does not
+    // resolve), then on one twice as fine; a given ThicknessArray: fine enough for its
+    // smallest value from the start.
+    variableSpacing(run, uniformH, !base.empty() ? 0.0 : refine ? 0.5 * uniformH : uniformH);
+    PhaseTimer rt;
+    const int status = tryOffset(run, msg);
+    rt.mark(("adaptive round " + std::to_string(round) + " (grid spacing " + num(run.h) + ", status " +
+      std::to_string(status) + ")").c_str());
+    if (status == 0)
     {
+      run.topologyFirst = false;
       return true;
     }
+    refine |= status == 1;
     std::vector<char> flagged;
     if (!run.fine.tris.empty())
     {
@@ -865,6 +739,7 @@ bool adaptiveOffset(OffsetRun& run, const hexshell::LocalThicknessOptions& o, co
     }
   }
   run.field.values.clear();
+  run.topologyFirst = false;
   return false;
 }
 
@@ -1049,7 +924,12 @@ bool buildOffset(vtkOffsetShell* self, OffsetRun& run)
   o.side = run.d < 0 ? -1 : 1;
   o.thickness = run.variable() ? run.reach() : std::abs(run.d);
   o.minimumRatio = self->GetMinimumThicknessRatio();
-  run.widths = hexshell::freeSpaceWidths(run.oracle0, o, 2.5 * o.thickness, smpFor());
+  // A fifth of the width stays free between the two sheets of M1 in a thin part: wide enough
+  // for the uniform grid to resolve in most places, so the first round seldom needs a finer one.
+  o.fraction = 0.4;
+  PhaseTimer wt;
+  run.widths = hexshell::freeSpaceWidths(run.oracle0, o, std::max(2.5, 1.1 / o.fraction) * o.thickness, smpFor());
+  wt.mark("widths");
   double width = 0.0;
   const std::int64_t narrowest = hexshell::narrowestPlace(run.widths, width);
   const std::string place = width < 2 * o.thickness

@@ -8,7 +8,8 @@
 // everything (checks of M0, narrow band, contour, projection, coarsening, checks of M1); the
 // peer's only the distance field. Also printed: M1's triangles and its vertices' deviation
 // from the exact offset (max / mean, % of |d|). TetGen's time belongs to bench_tetmesh.
-//   bench_offset [model ...]      (default: bunny.obj skull.obj)
+// Also ReducedAreaFraction (share of M0's area where the adaptive thickness is below |d|).
+//   bench_offset [--in|--out] [--no-peer] [model ...]      (default: bunny.obj skull.obj, both signs)
 #include "vtkHexShellSurfaceReader.h"
 #include "vtkOffsetShell.h"
 
@@ -30,9 +31,23 @@
 int main(int argc, char* argv[])
 {
   std::vector<std::string> models;
+  std::vector<int> signs = { -1, 1 };
+  bool peer = true;
   for (int i = 1; i < argc; ++i)
   {
-    models.emplace_back(argv[i]);
+    const std::string a = argv[i];
+    if (a == "--in" || a == "--out")
+    {
+      signs = { a == "--in" ? -1 : 1 };
+    }
+    else if (a == "--no-peer")
+    {
+      peer = false;
+    }
+    else
+    {
+      models.emplace_back(a);
+    }
   }
   if (models.empty())
   {
@@ -41,8 +56,8 @@ int main(int argc, char* argv[])
   const char* env = std::getenv("HEXSHELL_MODELS_DIR");
   const std::string dir = env ? env : HEXSHELL_DEFAULT_MODELS_DIR;
 
-  std::printf("%-12s %4s %9s %16s %9s %9s %10s %10s %7s %9s %9s %9s\n", "model", "sign", "|d|",
-    "grid", "voxels", "M0 tris", "offset s", "peer s", "peer/off", "M1 tris", "maxdev %", "meandev %");
+  std::printf("%-12s %4s %9s %16s %9s %9s %10s %10s %7s %9s %9s %9s %8s\n", "model", "sign", "|d|",
+    "grid", "voxels", "M0 tris", "offset s", "peer s", "peer/off", "M1 tris", "maxdev %", "meandev %", "reduced");
   for (const std::string& name : models)
   {
     const std::string path = name.find('/') == std::string::npos ? dir + "/" + name : name;
@@ -59,7 +74,7 @@ int main(int argc, char* argv[])
     m0->GetBounds(b);
     const double diag = std::sqrt(
       (b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
-    for (const int sign : { -1, 1 })
+    for (const int sign : signs)
     {
       const double d = sign * 0.01 * diag;
       vtkNew<vtkOffsetShell> f;
@@ -86,33 +101,37 @@ int main(int argc, char* argv[])
         bounds[2 * k + 1] = bounds[2 * k] + (dims[k] - 1) * h;
       }
       const double voxels = double(dims[0]) * dims[1] * dims[2];
-      vtkNew<vtkTimerLog> tp;
-      tp->StartTimer();
-      vtkNew<vtkImplicitPolyDataDistance> dist;
-      dist->SetInput(m0);
-      vtkNew<vtkSampleFunction> sample;
-      sample->SetImplicitFunction(dist);
-      sample->SetSampleDimensions(dims);
-      sample->SetModelBounds(bounds);
-      sample->SetOutputScalarTypeToDouble();
-      sample->ComputeNormalsOff();
-      sample->Update();
-      tp->StopTimer();
-      const double peerSeconds = tp->GetElapsedTime();
+      double peerSeconds = 0.0;
+      if (peer)
+      {
+        vtkNew<vtkTimerLog> tp;
+        tp->StartTimer();
+        vtkNew<vtkImplicitPolyDataDistance> dist;
+        dist->SetInput(m0);
+        vtkNew<vtkSampleFunction> sample;
+        sample->SetImplicitFunction(dist);
+        sample->SetSampleDimensions(dims);
+        sample->SetModelBounds(bounds);
+        sample->SetOutputScalarTypeToDouble();
+        sample->ComputeNormalsOff();
+        sample->Update();
+        tp->StopTimer();
+        peerSeconds = tp->GetElapsedTime();
+      }
 
       char grid[64];
       std::snprintf(grid, sizeof(grid), "%dx%dx%d", dims[0], dims[1], dims[2]);
       if (out->GetNumberOfCells() == 0)
       {
-        std::printf("%-12s %4s %9.4g %16s %9.3g %9lld %10.2f %10.2f %7.1f %9s %9s %9s\n", name.c_str(),
+        std::printf("%-12s %4s %9.4g %16s %9.3g %9lld %10.2f %10.2f %7.1f %9s %9s %9s %8s\n", name.c_str(),
           sign < 0 ? "in" : "out", std::abs(d), grid, voxels, (long long)m0->GetNumberOfPolys(),
-          offsetSeconds, peerSeconds, peerSeconds / offsetSeconds, "error", "-", "-");
+          offsetSeconds, peerSeconds, peerSeconds / offsetSeconds, "error", "-", "-", "-");
         continue;
       }
-      std::printf("%-12s %4s %9.4g %16s %9.3g %9lld %10.2f %10.2f %7.1f %9lld %9.2e %9.2e\n", name.c_str(),
+      std::printf("%-12s %4s %9.4g %16s %9.3g %9lld %10.2f %10.2f %7.1f %9lld %9.2e %9.2e %8.3f\n", name.c_str(),
         sign < 0 ? "in" : "out", std::abs(d), grid, voxels, (long long)m0->GetNumberOfPolys(), offsetSeconds,
         peerSeconds, peerSeconds / offsetSeconds, (long long)f->GetNumberOfOffsetTriangles(),
-        100 * f->GetMaximumDeviation(), 100 * f->GetMeanDeviation());
+        100 * f->GetMaximumDeviation(), 100 * f->GetMeanDeviation(), f->GetReducedAreaFraction());
       std::fflush(stdout);
     }
   }

@@ -1,0 +1,228 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
+// SPDX-License-Identifier: BSD-3-Clause
+#include "offset/TriangleIntersection.h"
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <cmath>
+#include <vector>
+
+namespace hexshell
+{
+namespace
+{
+/// Sign of the volume of (a, b, c, d): > 0 when d is above the plane of (a, b, c) as seen with
+/// a, b, c counter-clockwise.
+double orient3d(const double a[3], const double b[3], const double c[3], const double d[3])
+{
+  const double ax = a[0] - d[0], ay = a[1] - d[1], az = a[2] - d[2];
+  const double bx = b[0] - d[0], by = b[1] - d[1], bz = b[2] - d[2];
+  const double cx = c[0] - d[0], cy = c[1] - d[1], cz = c[2] - d[2];
+  return ax * (by * cz - bz * cy) + ay * (bz * cx - bx * cz) + az * (bx * cy - by * cx);
+}
+
+int sign(double x)
+{
+  return (x > 0) - (x < 0);
+}
+
+double orient2d(const double a[2], const double b[2], const double c[2])
+{
+  return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+}
+
+bool onSegment2d(const double a[2], const double b[2], const double p[2])
+{
+  return std::min(a[0], b[0]) <= p[0] && p[0] <= std::max(a[0], b[0]) && std::min(a[1], b[1]) <= p[1] &&
+    p[1] <= std::max(a[1], b[1]);
+}
+
+bool segmentsIntersect2d(const double a[2], const double b[2], const double c[2], const double d[2])
+{
+  const int o1 = sign(orient2d(a, b, c)), o2 = sign(orient2d(a, b, d));
+  const int o3 = sign(orient2d(c, d, a)), o4 = sign(orient2d(c, d, b));
+  if (o1 * o2 < 0 && o3 * o4 < 0)
+  {
+    return true;
+  }
+  return (o1 == 0 && onSegment2d(a, b, c)) || (o2 == 0 && onSegment2d(a, b, d)) ||
+    (o3 == 0 && onSegment2d(c, d, a)) || (o4 == 0 && onSegment2d(c, d, b));
+}
+
+bool inTriangle2d(const double p[2], const double a[2], const double b[2], const double c[2])
+{
+  const int s0 = sign(orient2d(a, b, p)), s1 = sign(orient2d(b, c, p)), s2 = sign(orient2d(c, a, p));
+  return (s0 >= 0 && s1 >= 0 && s2 >= 0) || (s0 <= 0 && s1 <= 0 && s2 <= 0);
+}
+
+std::array<double, 3> normalOf(const double a[3], const double b[3], const double c[3])
+{
+  const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+  const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+  return { { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0] } };
+}
+
+/// The coordinate axis along which `n` is largest (the plane of the other two sees a
+/// polygon of normal n without folding it).
+int dominantAxis(const std::array<double, 3>& n)
+{
+  int drop = 0;
+  for (int k = 1; k < 3; ++k)
+  {
+    if (std::abs(n[k]) > std::abs(n[drop]))
+    {
+      drop = k;
+    }
+  }
+  return drop;
+}
+
+void project2d(const double* x, int drop, double out[2])
+{
+  out[0] = x[(drop + 1) % 3];
+  out[1] = x[(drop + 2) % 3];
+}
+
+/// Coplanar polygons of 2 (a segment) or 3 points: in the coordinate plane most perpendicular
+/// to their normal `n`.
+bool coplanarIntersect(const double* const* P, int np, const double* const Q[3], const std::array<double, 3>& n)
+{
+  const int drop = dominantAxis(n);
+  double p[3][2], q[3][2];
+  for (int k = 0; k < 3; ++k)
+  {
+    if (k < np)
+    {
+      project2d(P[k], drop, p[k]);
+    }
+    project2d(Q[k], drop, q[k]);
+  }
+  const int pEdges = np == 2 ? 1 : 3;
+  for (int a = 0; a < pEdges; ++a)
+  {
+    for (int b = 0; b < 3; ++b)
+    {
+      if (segmentsIntersect2d(p[a], p[(a + 1) % np], q[b], q[(b + 1) % 3]))
+      {
+        return true;
+      }
+    }
+  }
+  return inTriangle2d(p[0], q[0], q[1], q[2]) || (np == 3 && inTriangle2d(q[0], p[0], p[1], p[2]));
+}
+
+/// Segment (s, e) meets the non-degenerate triangle (a, b, c).
+bool segmentMeetsTriangle(const double s[3], const double e[3], const double a[3], const double b[3],
+  const double c[3])
+{
+  const int ds = sign(orient3d(a, b, c, s)), de = sign(orient3d(a, b, c, e));
+  if (ds * de > 0)
+  {
+    return false;
+  }
+  if (ds == 0 && de == 0)
+  {
+    const double* const S[2] = { s, e };
+    const double* const T[3] = { a, b, c };
+    return coplanarIntersect(S, 2, T, normalOf(a, b, c));
+  }
+  const int o0 = sign(orient3d(s, e, a, b)), o1 = sign(orient3d(s, e, b, c)), o2 = sign(orient3d(s, e, c, a));
+  return (o0 >= 0 && o1 >= 0 && o2 >= 0) || (o0 <= 0 && o1 <= 0 && o2 <= 0);
+}
+
+bool isZero(const std::array<double, 3>& n)
+{
+  return n[0] == 0 && n[1] == 0 && n[2] == 0;
+}
+}
+
+bool trianglesIntersect(const double p0[3], const double p1[3], const double p2[3], const double q0[3],
+  const double q1[3], const double q2[3])
+{
+  const double* const P[3] = { p0, p1, p2 };
+  const double* const Q[3] = { q0, q1, q2 };
+  const std::array<double, 3> np = normalOf(p0, p1, p2), nq = normalOf(q0, q1, q2);
+  const bool degP = isZero(np), degQ = isZero(nq);
+  if (degP && degQ)
+  {
+    return false;
+  }
+  if (!degP)
+  {
+    const int s0 = sign(orient3d(p0, p1, p2, q0)), s1 = sign(orient3d(p0, p1, p2, q1)),
+              s2 = sign(orient3d(p0, p1, p2, q2));
+    if ((s0 > 0 && s1 > 0 && s2 > 0) || (s0 < 0 && s1 < 0 && s2 < 0))
+    {
+      return false;
+    }
+    if (s0 == 0 && s1 == 0 && s2 == 0)
+    {
+      return coplanarIntersect(P, 3, Q, np);
+    }
+  }
+  if (!degQ)
+  {
+    const int s0 = sign(orient3d(q0, q1, q2, p0)), s1 = sign(orient3d(q0, q1, q2, p1)),
+              s2 = sign(orient3d(q0, q1, q2, p2));
+    if ((s0 > 0 && s1 > 0 && s2 > 0) || (s0 < 0 && s1 < 0 && s2 < 0))
+    {
+      return false;
+    }
+    if (s0 == 0 && s1 == 0 && s2 == 0)
+    {
+      return coplanarIntersect(P, 3, Q, nq);
+    }
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    if ((!degQ && segmentMeetsTriangle(P[k], P[(k + 1) % 3], q0, q1, q2)) ||
+      (!degP && segmentMeetsTriangle(Q[k], Q[(k + 1) % 3], p0, p1, p2)))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+std::int64_t countIntersections(const TriangleSurface& a, const TriangleSurface& b, const TriangleBins& bBins,
+  bool same, const ParallelFor& pf)
+{
+  std::atomic<std::int64_t> count(0);
+  runParallel(pf, static_cast<std::int64_t>(a.tris.size()), [&](std::int64_t begin, std::int64_t end) {
+    std::vector<std::int64_t> cand;
+    std::int64_t local = 0;
+    for (std::int64_t t = begin; t < end; ++t)
+    {
+      const Triangle& ta = a.tris[t];
+      double bbA[6];
+      TriangleBins::box(a, ta, bbA);
+      bBins.query(bbA, cand);
+      for (const std::int64_t u : cand)
+      {
+        const Triangle& tb = b.tris[u];
+        if (same &&
+          (u <= t ||
+            std::any_of(ta.begin(), ta.end(),
+              [&](std::int64_t x) { return x == tb[0] || x == tb[1] || x == tb[2]; })))
+        {
+          continue;
+        }
+        double bbB[6];
+        TriangleBins::box(b, tb, bbB);
+        if (bbA[0] > bbB[1] || bbB[0] > bbA[1] || bbA[2] > bbB[3] || bbB[2] > bbA[3] || bbA[4] > bbB[5] ||
+          bbB[4] > bbA[5])
+        {
+          continue;
+        }
+        local += trianglesIntersect(&a.xyz[3 * ta[0]], &a.xyz[3 * ta[1]], &a.xyz[3 * ta[2]], &b.xyz[3 * tb[0]],
+                   &b.xyz[3 * tb[1]], &b.xyz[3 * tb[2]])
+          ? 1
+          : 0;
+      }
+    }
+    count += local;
+  });
+  return count.load();
+}
+}
