@@ -148,30 +148,24 @@ bool trianglesIntersect(const double p0[3], const double p1[3], const double p2[
   {
     return false;
   }
-  if (!degP)
+  // Each non-degenerate triangle's plane: the other one wholly on one side, or in it.
+  for (int which = 0; which < 2; ++which)
   {
-    const int s0 = sign(orient3d(p0, p1, p2, q0)), s1 = sign(orient3d(p0, p1, p2, q1)),
-              s2 = sign(orient3d(p0, p1, p2, q2));
+    const double* const* A = which == 0 ? P : Q;
+    const double* const* B = which == 0 ? Q : P;
+    if (which == 0 ? degP : degQ)
+    {
+      continue;
+    }
+    const int s0 = sign(orient3d(A[0], A[1], A[2], B[0])), s1 = sign(orient3d(A[0], A[1], A[2], B[1])),
+              s2 = sign(orient3d(A[0], A[1], A[2], B[2]));
     if ((s0 > 0 && s1 > 0 && s2 > 0) || (s0 < 0 && s1 < 0 && s2 < 0))
     {
       return false;
     }
     if (s0 == 0 && s1 == 0 && s2 == 0)
     {
-      return coplanarIntersect(P, 3, Q, np);
-    }
-  }
-  if (!degQ)
-  {
-    const int s0 = sign(orient3d(q0, q1, q2, p0)), s1 = sign(orient3d(q0, q1, q2, p1)),
-              s2 = sign(orient3d(q0, q1, q2, p2));
-    if ((s0 > 0 && s1 > 0 && s2 > 0) || (s0 < 0 && s1 < 0 && s2 < 0))
-    {
-      return false;
-    }
-    if (s0 == 0 && s1 == 0 && s2 == 0)
-    {
-      return coplanarIntersect(P, 3, Q, nq);
+      return coplanarIntersect(P, 3, Q, which == 0 ? np : nq);
     }
   }
   for (int k = 0; k < 3; ++k)
