@@ -76,6 +76,7 @@ int TestCoreTriangleIntersection(int, char*[])
     { "degenerate beside", { { 0, 0, 0 }, { 2, 0, 0 }, { 0, 2, 0 } }, { { 3, 3, -1 }, { 3, 3, 1 }, { 3, 3, 0.5 } },
       false },
   };
+  initializePredicates();
   for (const Case& c : cases)
   {
     ok &= runCase(c);

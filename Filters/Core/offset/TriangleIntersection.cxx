@@ -2,6 +2,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "offset/TriangleIntersection.h"
 
+#ifndef TETLIBRARY
+#define TETLIBRARY
+#endif
+#include <tetgen.h> // Shewchuk's adaptive exact orient3d
+
 #include <algorithm>
 #include <array>
 #include <atomic>
@@ -12,14 +17,13 @@ namespace hexshell
 {
 namespace
 {
-/// Sign of the volume of (a, b, c, d): > 0 when d is above the plane of (a, b, c) as seen with
-/// a, b, c counter-clockwise.
+/// The sign of the volume of (a, b, c, d), exactly (Shewchuk's adaptive predicate): zero only
+/// for four coplanar points, whatever the rounding of the coordinates' differences.
 double orient3d(const double a[3], const double b[3], const double c[3], const double d[3])
 {
-  const double ax = a[0] - d[0], ay = a[1] - d[1], az = a[2] - d[2];
-  const double bx = b[0] - d[0], by = b[1] - d[1], bz = b[2] - d[2];
-  const double cx = c[0] - d[0], cy = c[1] - d[1], cz = c[2] - d[2];
-  return ax * (by * cz - bz * cy) + ay * (bz * cx - bx * cz) + az * (bx * cy - by * cx);
+  double A[3] = { a[0], a[1], a[2] }, B[3] = { b[0], b[1], b[2] }, C[3] = { c[0], c[1], c[2] },
+         D[3] = { d[0], d[1], d[2] };
+  return ::orient3d(A, B, C, D);
 }
 
 int sign(double x)
@@ -27,9 +31,13 @@ int sign(double x)
   return (x > 0) - (x < 0);
 }
 
+/// The orientation of three points of a plane, exactly: orient3d of the points lifted to z = 0
+/// and a point above the first (the sign is the same for every call, which is all the tests
+/// below compare).
 double orient2d(const double a[2], const double b[2], const double c[2])
 {
-  return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+  const double A[3] = { a[0], a[1], 0 }, B[3] = { b[0], b[1], 0 }, C[3] = { c[0], c[1], 0 }, D[3] = { a[0], a[1], 1 };
+  return orient3d(A, B, C, D);
 }
 
 bool onSegment2d(const double a[2], const double b[2], const double p[2])
@@ -179,9 +187,16 @@ bool trianglesIntersect(const double p0[3], const double p1[3], const double p2[
   return false;
 }
 
+void initializePredicates()
+{
+  // Exact arithmetic on, no static filter (its bounds would depend on the coordinates).
+  exactinit(0, 0, 1, 1.0, 1.0, 1.0);
+}
+
 std::int64_t countIntersections(const TriangleSurface& a, const TriangleSurface& b, const TriangleBins& bBins,
   bool same, const ParallelFor& pf)
 {
+  initializePredicates();
   std::atomic<std::int64_t> count(0);
   runParallel(pf, static_cast<std::int64_t>(a.tris.size()), [&](std::int64_t begin, std::int64_t end) {
     std::vector<std::int64_t> cand;

@@ -9,7 +9,8 @@
  *   tests by orientation determinants; coplanar triangles are tested in the plane that their
  *   normal is most perpendicular to (edge crossings and containment). Degenerate triangles
  *   (zero area) meet a triangle where one of their edges does; two degenerate ones never meet.
- *   Signs are those of floating-point determinants, without tolerance.
+ *   Signs are exact (Shewchuk's adaptive orientation predicate, as TetGen uses), so nearly
+ *   coplanar neighbours are neither missed nor reported by rounding.
  * - countIntersections: the number of triangle pairs (a of A, b of B) that meet, through B's
  *   bins; with `same` (A and B the same surface) each pair is counted once and pairs that
  *   share a point are skipped (neighbours touch by construction). The count does not depend
@@ -25,6 +26,10 @@
 
 namespace hexshell
 {
+/// Sets up the exact predicates that the tests use (countIntersections calls it; call it once,
+/// not concurrently with TetGen, before calling trianglesIntersect directly).
+void initializePredicates();
+
 /// Whether the closed triangles (p0, p1, p2) and (q0, q1, q2) have a common point.
 bool trianglesIntersect(const double p0[3], const double p1[3], const double p2[3], const double q0[3],
   const double q1[3], const double q2[3]);
