@@ -32,12 +32,14 @@
  * s = d by vtkFlyingEdges3D; each vertex moved onto the exact offset by Newton steps; short
  * edges collapsed without changing the topology; then M1 is checked, after its last change:
  * closed, manifold, M0's components and Euler characteristic, no intersection with M0 or
- * itself, every vertex on one side at a positive distance. Where this fails and
- * AdaptiveThickness is on, a local thickness t(v) in [MinimumThicknessRatio |d|, |d|] is
- * derived from the width of the free space at each vertex of M0 (0.45 of it, limited in slope
- * and smoothed), M1 is the level set s(x) = t(c(x)) with c(x) the closest point of M0, and t
- * is lowered further where the checks still fail, for a few rounds. Where the uniform offset
- * passes, the adaptive path does not run, so the output is the same with it on or off.
+ * itself (exact triangle-triangle tests), every vertex on one side at a positive distance.
+ * Where this fails and AdaptiveThickness is on, a local thickness t(v) in
+ * [MinimumThicknessRatio |d|, |d|] is derived from the width of the free space at each vertex
+ * of M0 (0.4 of it, limited in slope and smoothed), M1 is the level set s(x) = t(c(x)) with
+ * c(x) the closest point of M0, and t is lowered further where the checks still fail, for a
+ * few rounds: on the uniform grid until a round loses the topology, then on a grid twice as
+ * fine. Where the uniform offset passes, the adaptive path does not run, so the output is the
+ * same with it on or off.
  *
  * Errors (empty output, a message naming the problem and a remedy): empty or non-finite
  * input; open, non-manifold, inconsistently oriented or self-intersecting M0; zero or
