@@ -18,8 +18,6 @@
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFlyingEdges3D.h"
-#include "vtkGenericCell.h"
-#include "vtkIdList.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -29,11 +27,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkSMPThreadLocal.h"
-#include "vtkSMPThreadLocalObject.h"
 #include "vtkSMPTools.h"
-#include "vtkCellLocator.h"
-#include "vtkStaticCellLocator.h"
 #include "vtkTriangleFilter.h"
 
 #include <algorithm>
@@ -41,11 +35,9 @@
 #include <chrono>
 #include <cstdlib>
 #include <iostream>
-#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <functional>
-#include <map>
 #include <sstream>
 
 vtkStandardNewMacro(vtkOffsetShell);
