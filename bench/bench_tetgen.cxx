@@ -25,6 +25,7 @@
 // usage: bench_tetgen [--percent P] [--both-signs | --outward] [--compare] [--paths N] [model ...]
 //        (models from $HEXSHELL_MODELS_DIR or ../shared/models)
 #include "HexShellTetCrossings.h"
+#include "tetmesh/TetGenInput.h"
 #include "vtkHexShellSurfaceReader.h"
 #include "vtkOffsetShell.h"
 #include "vtkShellHarmonicField.h"
@@ -78,33 +79,21 @@ std::string modelsDir()
 /// One plain TetGen -pY call on the labelled triangles (the peer); returns the wall time.
 double plainTetGen(vtkPolyData* shell, long long& tets)
 {
-  tetgenio in, out;
-  in.firstnumber = 0;
-  in.numberofpoints = static_cast<int>(shell->GetNumberOfPoints());
-  in.pointlist = new REAL[3 * in.numberofpoints];
-  for (int i = 0; i < in.numberofpoints; ++i)
+  std::vector<double> xyz(3 * static_cast<std::size_t>(shell->GetNumberOfPoints()));
+  for (vtkIdType i = 0; i < shell->GetNumberOfPoints(); ++i)
   {
-    shell->GetPoint(i, in.pointlist + 3 * i);
+    shell->GetPoint(i, &xyz[3 * i]);
   }
-  in.numberoffacets = static_cast<int>(shell->GetNumberOfCells());
-  in.facetlist = new tetgenio::facet[in.numberoffacets];
-  for (int c = 0; c < in.numberoffacets; ++c)
+  std::vector<hexshell::Triangle> tris(static_cast<std::size_t>(shell->GetNumberOfCells()));
+  for (vtkIdType c = 0; c < shell->GetNumberOfCells(); ++c)
   {
-    tetgenio::facet& f = in.facetlist[c];
-    tetgenio::init(&f);
-    f.numberofpolygons = 1;
-    f.polygonlist = new tetgenio::polygon[1];
-    tetgenio::init(&f.polygonlist[0]);
-    f.polygonlist[0].numberofvertices = 3;
-    f.polygonlist[0].vertexlist = new int[3];
     const vtkIdType* ids;
     vtkIdType npts;
     shell->GetCellPoints(c, npts, ids);
-    for (int k = 0; k < 3; ++k)
-    {
-      f.polygonlist[0].vertexlist[k] = static_cast<int>(ids[k]);
-    }
+    std::copy(ids, ids + 3, tris[c].begin());
   }
+  tetgenio in, out;
+  hexshell::fillTetGenInput(in, xyz, tris);
   char sw[] = "pYQ";
   const double t0 = now();
   try

@@ -15,6 +15,8 @@
 #endif
 #include <tetgen.h>
 
+#include "tetmesh/TetGenInput.h"
+
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -124,26 +126,7 @@ inline bool makeSphereShell(int outerLevel, int innerLevel, double maxVolume, Sp
   all.insert(all.end(), s.innerTriangles.begin(), s.innerTriangles.end());
 
   tetgenio in, out;
-  in.firstnumber = 0;
-  in.numberofpoints = static_cast<int>(xyz.size() / 3);
-  in.pointlist = new REAL[xyz.size()];
-  std::copy(xyz.begin(), xyz.end(), in.pointlist);
-  in.numberoffacets = static_cast<int>(all.size());
-  in.facetlist = new tetgenio::facet[all.size()];
-  for (std::size_t i = 0; i < all.size(); ++i)
-  {
-    tetgenio::facet& f = in.facetlist[i];
-    tetgenio::init(&f);
-    f.numberofpolygons = 1;
-    f.polygonlist = new tetgenio::polygon[1];
-    tetgenio::init(&f.polygonlist[0]);
-    f.polygonlist[0].numberofvertices = 3;
-    f.polygonlist[0].vertexlist = new int[3];
-    for (int k = 0; k < 3; ++k)
-    {
-      f.polygonlist[0].vertexlist[k] = static_cast<int>(all[i][k]);
-    }
-  }
+  hexshell::fillTetGenInput(in, xyz, all);
   in.numberofholes = 1;
   in.holelist = new REAL[3]{ 0, 0, 0 };
   char sw[64];

@@ -15,6 +15,7 @@
 #include "HexShellTestUtilities.h"
 #include "sweep/HexSweep.h"
 #include "sweep/HexUntangle.h"
+#include "tetmesh/TetGenInput.h"
 #include "vtkHexShellShapeSource.h"
 #include "vtkShellHexSweep.h"
 
@@ -111,37 +112,26 @@ struct Shell
 // with the analytic harmonic field of the two spheres.
 Shell makeShell(vtkPolyData* s0, vtkPolyData* s1, double r0, double r1)
 {
-  tetgenio in, out;
-  in.firstnumber = 0;
   const vtkIdType n0 = s0->GetNumberOfPoints(), n1 = s1->GetNumberOfPoints();
-  in.numberofpoints = static_cast<int>(n0 + n1);
-  in.pointlist = new REAL[3 * in.numberofpoints];
+  std::vector<double> xyz(3 * static_cast<std::size_t>(n0 + n1));
   for (vtkIdType i = 0; i < n0 + n1; ++i)
   {
-    double p[3];
-    (i < n0 ? s0 : s1)->GetPoint(i < n0 ? i : i - n0, p);
-    std::copy(p, p + 3, in.pointlist + 3 * i);
+    (i < n0 ? s0 : s1)->GetPoint(i < n0 ? i : i - n0, &xyz[3 * i]);
   }
   const vtkIdType f0 = s0->GetNumberOfCells(), f1 = s1->GetNumberOfCells();
-  in.numberoffacets = static_cast<int>(f0 + f1);
-  in.facetlist = new tetgenio::facet[in.numberoffacets];
+  std::vector<hexshell::Triangle> tris(static_cast<std::size_t>(f0 + f1));
   for (vtkIdType c = 0; c < f0 + f1; ++c)
   {
-    tetgenio::facet& f = in.facetlist[c];
-    tetgenio::init(&f);
-    f.numberofpolygons = 1;
-    f.polygonlist = new tetgenio::polygon[1];
-    tetgenio::init(&f.polygonlist[0]);
-    f.polygonlist[0].numberofvertices = 3;
-    f.polygonlist[0].vertexlist = new int[3];
     const vtkIdType* ids;
     vtkIdType n;
     (c < f0 ? s0 : s1)->GetCellPoints(c < f0 ? c : c - f0, n, ids);
     for (int k = 0; k < 3; ++k)
     {
-      f.polygonlist[0].vertexlist[k] = static_cast<int>(ids[k] + (c < f0 ? 0 : n0));
+      tris[c][k] = ids[k] + (c < f0 ? 0 : n0);
     }
   }
+  tetgenio in, out;
+  hexshell::fillTetGenInput(in, xyz, tris);
   in.numberofholes = 1;
   in.holelist = new REAL[3]{ 0, 0, 0 };
   char sw[] = "pYQq1.4a0.002";

@@ -1,6 +1,7 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
 // SPDX-License-Identifier: BSD-3-Clause
 #include "tetmesh/ShellTetMesh.h"
+#include "tetmesh/TetGenInput.h"
 
 #ifndef TETLIBRARY
 #define TETLIBRARY
@@ -384,34 +385,6 @@ double coneAngle(const double n[3], const double e[3][3])
   return best;
 }
 
-/// Fill a tetgenio PLC with one facet per triangle, marker = label + 1.
-void fillPLC(tetgenio& in, const std::vector<double>& xyz, const std::vector<Triangle>& tris,
-  const std::vector<int>& labels)
-{
-  in.firstnumber = 0;
-  in.numberofpoints = static_cast<int>(xyz.size() / 3);
-  in.pointlist = new REAL[xyz.size()];
-  std::copy(xyz.begin(), xyz.end(), in.pointlist);
-  in.numberoffacets = static_cast<int>(tris.size());
-  in.facetlist = new tetgenio::facet[tris.size()];
-  in.facetmarkerlist = new int[tris.size()];
-  for (std::size_t t = 0; t < tris.size(); ++t)
-  {
-    tetgenio::facet& f = in.facetlist[t];
-    tetgenio::init(&f);
-    f.numberofpolygons = 1;
-    f.polygonlist = new tetgenio::polygon[1];
-    tetgenio::init(&f.polygonlist[0]);
-    f.polygonlist[0].numberofvertices = 3;
-    f.polygonlist[0].vertexlist = new int[3];
-    for (int k = 0; k < 3; ++k)
-    {
-      f.polygonlist[0].vertexlist[k] = static_cast<int>(tris[t][k]);
-    }
-    in.facetmarkerlist[t] = labels[t] + 1;
-  }
-}
-
 /// Boundary label of every output point: the input points keep theirs; a Steiner point is on
 /// the boundary when it is a corner of an output boundary face (marker = label + 1).
 std::vector<int> classifyPoints(const tetgenio& out, const std::vector<int>& inputPointLabel)
@@ -661,7 +634,7 @@ bool checkSelfIntersections(ShellTetMeshResult& r, const ShellInput& shell)
   const std::vector<int>& labels = shell.labels;
   shell.report(0.0, "Self-intersection check");
   tetgenio in, out;
-  fillPLC(in, xyz, tris, labels);
+  fillTetGenInput(in, xyz, tris, &labels);
   const std::string why = runTetGen("dQ", &in, &out, nullptr, true);
   if (!why.empty())
   {
@@ -718,7 +691,7 @@ bool findCavityHoles(ShellTetMeshResult& r, const ShellInput& shell, std::vector
   const std::vector<int>& labels = shell.labels;
   shell.report(0.05, "Constrained Delaunay tetrahedralization");
   tetgenio in;
-  fillPLC(in, xyz, tris, labels);
+  fillTetGenInput(in, xyz, tris, &labels);
   std::unique_ptr<tetgenio> cdt;
   std::string used;
   const std::string why = runTetGenKeeping("p", "nQ", true, in, cdt, used);
@@ -850,7 +823,7 @@ std::unique_ptr<tetgenio> qualityMesh(ShellTetMeshResult& r, const ShellInput& s
         params.interiorPoints.end() - params.interiorPoints.size() % 3);
       points = &plcPoints;
     }
-    fillPLC(in, *points, tris, labels);
+    fillTetGenInput(in, *points, tris, &labels);
     in.numberofholes = static_cast<int>(holes.size() / 3);
     if (in.numberofholes)
     {
