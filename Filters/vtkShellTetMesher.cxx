@@ -528,6 +528,24 @@ bool meshShellTets(vtkShellTetMesher* self, const ShellInput& shell, const Shell
     params.interiorPoints =
       surfaces.seeds(target, surfaces.m0Normals(shell.tris, shell.labels), medianColumn);
   }
+  // Bounded memory and time: refuse what would not fit in the machine, and give TetGen's
+  // refinement a CPU time in proportion to the expected mesh (at least 20 s).
+  const hexshell::ShellTetMeshEstimate estimate = hexshell::estimateShellTetMesh(shell.xyz,
+    shell.tris, shell.labels, params.maxVolume,
+    static_cast<std::int64_t>(params.interiorPoints.size() / 3));
+  const std::int64_t memory = hexshell::physicalMemoryBytes();
+  if (memory > 0 && static_cast<double>(estimate.bytes) > 0.8 * static_cast<double>(memory))
+  {
+    const double larger = h * std::cbrt(2.0 * static_cast<double>(estimate.bytes) / memory);
+    vtkErrorWithObjectMacro(self,
+      "The tet mesh of the shell would need about "
+        << estimate.tets << " tets and " << estimate.bytes / 1e9 << " GB of memory (shell volume "
+        << estimate.shellVolume << ", tet edge " << h << "), more than this machine's "
+        << memory / 1e9 << " GB: set TargetEdgeLength to " << larger
+        << " or more, or mesh a coarser surface.");
+    return false;
+  }
+  params.qualityCpuSeconds = std::max(20.0, static_cast<double>(estimate.tets) / 5000.0);
   auto progress = [self](double f, const char* phase)
   {
     self->SetProgressText(phase);
@@ -539,6 +557,12 @@ bool meshShellTets(vtkShellTetMesher* self, const ShellInput& shell, const Shell
   {
     vtkErrorWithObjectMacro(self, "Tet meshing of the shell failed: " << r.message << ".");
     return false;
+  }
+  if (!r.qualityFallback.empty())
+  {
+    vtkWarningWithObjectMacro(self,
+      "" << r.qualityFallback << " (long thin boundary triangles against the thickness); the shell "
+                           "was meshed without RadiusEdgeRatio and the volume bound.");
   }
   if (!r.seedFailure.empty())
   {
@@ -555,7 +579,8 @@ bool meshShellTets(vtkShellTetMesher* self, const ShellInput& shell, const Shell
               << r.insertedPoints << " points, " << r.spanningTetsSplit << " spanning tets split, "
               << r.crossingFacesSplit << " M0-vertex/M1-edge faces and " << r.ridgeFacesSplit
               << " interior faces on M1 split; median "
-              << "seed column " << medianColumn);
+              << "seed column " << medianColumn << "; estimated " << estimate.tets << " tets, "
+              << estimate.bytes / 1e6 << " MB");
   return true;
 }
 

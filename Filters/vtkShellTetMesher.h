@@ -66,6 +66,14 @@
  * percentile of the distances from the vertices of each surface to the other surface.
  * Measurements are in bench/README.md.
  *
+ * Bounded memory and time: before TetGen, the tets and the memory are estimated from the
+ * shell's volume, the volume bound and the points (estimateShellTetMesh in
+ * Core/tetmesh/ShellTetMesh.h); a mesh expected to need more than 80% of the machine's physical
+ * memory is refused with the estimate and a TargetEdgeLength that would fit. TetGen's quality
+ * refinement gets a CPU time in proportion to the expected tets (at least 20 s); where it runs
+ * out (long thin boundary triangles that PreserveBoundary keeps), the shell is meshed without
+ * the radius-edge and volume bounds, with a warning.
+ *
  * TetGen 1.5.0 aborts the whole process on some inputs (failed assertions); on POSIX systems
  * it runs in a child process (see Core/tetmesh/ShellTetMesh.h), so such a failure is reported
  * as an error (or, with the seeds, the shell is meshed again without them, with a warning)

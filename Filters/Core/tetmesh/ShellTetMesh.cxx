@@ -14,6 +14,7 @@
 #include <csignal>
 #include <cstring>
 #include <fcntl.h>
+#include <sys/resource.h>
 #include <sys/types.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -134,7 +135,7 @@ bool writeAll(int fd, const void* data, std::size_t n)
 /// died), and TetGen's messages (assertion texts) to /dev/null: the parent reports the failure.
 void quietChild()
 {
-  for (const int sig : { SIGABRT, SIGSEGV, SIGBUS, SIGFPE, SIGILL })
+  for (const int sig : { SIGABRT, SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGXCPU })
   {
     std::signal(sig, SIG_DFL);
   }
@@ -183,15 +184,19 @@ bool readArray(const std::vector<char>& buf, std::size_t& pos, T*& data, std::in
 }
 #endif
 
+/// What runTetGen returns when TetGen used up its CPU time.
+const std::string kTimedOut = "TetGen did not finish within its CPU time";
+
 /**
  * Run TetGen; returns "" on success, else the reason. TetGen 1.5.0 stops the whole process on
  * some inputs (a failed assertion in its point location, seen with -Y on a cube in a cube), and
  * a library must not take ParaView down with it: on POSIX systems TetGen runs in a forked child
  * that sends back the arrays used here (points, tets, neighbours, boundary faces and their
  * markers), and a crash of the child becomes an error message. Elsewhere it runs in-process.
+ * With cpuSeconds > 0 the child is stopped after that much CPU time and kTimedOut returned.
  */
 std::string runTetGen(const std::string& switches, tetgenio* in, tetgenio* out, tetgenio* addin,
-  bool allowEmpty = false)
+  bool allowEmpty = false, double cpuSeconds = 0.0)
 {
 #if HEXSHELL_TETGEN_IN_CHILD
   if (!std::getenv("HEXSHELL_TETGEN_IN_PROCESS"))
@@ -206,6 +211,14 @@ std::string runTetGen(const std::string& switches, tetgenio* in, tetgenio* out, 
       {
         ::close(fds[0]);
         quietChild();
+        if (cpuSeconds > 0.0)
+        {
+          // SIGXCPU at the soft limit (whole seconds; under half a second: at once), SIGKILL a
+          // second later if it is caught.
+          const rlim_t soft = static_cast<rlim_t>(std::floor(cpuSeconds + 0.5));
+          const struct rlimit limit = { soft, soft + 1 };
+          ::setrlimit(RLIMIT_CPU, &limit);
+        }
         const std::string why = runTetGenHere(switches, in, out, addin, allowEmpty);
         const std::int64_t len = static_cast<std::int64_t>(why.size());
         bool ok = writeArray(fds[1], why.data(), len);
@@ -242,6 +255,11 @@ std::string runTetGen(const std::string& switches, tetgenio* in, tetgenio* out, 
         int status = 0;
         while (::waitpid(pid, &status, 0) < 0 && errno == EINTR)
         {
+        }
+        if (WIFSIGNALED(status) && (WTERMSIG(status) == SIGXCPU || WTERMSIG(status) == SIGKILL) &&
+          cpuSeconds > 0.0)
+        {
+          return kTimedOut;
         }
         if (WIFSIGNALED(status))
         {
@@ -302,17 +320,17 @@ constexpr const char* kKeepSwitches[] = { "Y", "Y/2", "Y/0" };
 /// succeeds (with keep off: head + tail once). Returns "" and the switches used, else the
 /// reason of the first failure; `out` holds the last run's output.
 std::string runTetGenKeeping(const std::string& head, const std::string& tail, bool keep,
-  tetgenio& in, std::unique_ptr<tetgenio>& out, std::string& used)
+  tetgenio& in, std::unique_ptr<tetgenio>& out, std::string& used, double cpuSeconds = 0.0)
 {
   std::string first;
   for (const char* y : kKeepSwitches)
   {
     used = head + (keep ? y : "") + tail;
     out = std::make_unique<tetgenio>();
-    const std::string why = runTetGen(used, &in, out.get(), nullptr);
-    if (why.empty() || !keep)
+    const std::string why = runTetGen(used, &in, out.get(), nullptr, false, cpuSeconds);
+    if (why.empty() || !keep || why == kTimedOut)
     {
-      return why;
+      return why; // (a recovery that runs out of time would with the other algorithms too)
     }
     first = first.empty() ? why : first;
   }
@@ -503,6 +521,46 @@ void checkBothBoundaries(ShellTetMeshResult& r)
         "fewer long thin triangles, or change the thickness");
   }
 }
+}
+
+ShellTetMeshEstimate estimateShellTetMesh(const std::vector<double>& xyz,
+  const std::vector<Triangle>& tris, const std::vector<int>& labels, double maxVolume,
+  std::int64_t seedPoints)
+{
+  ShellTetMeshEstimate e;
+  double volume[2] = { 0.0, 0.0 };
+  for (std::size_t t = 0; t < tris.size() && t < labels.size(); ++t)
+  {
+    const double origin[3] = { 0.0, 0.0, 0.0 };
+    if (labels[t] == 0 || labels[t] == 1)
+    {
+      volume[labels[t]] += signedVolume6(origin, &xyz[3 * tris[t][0]], &xyz[3 * tris[t][1]],
+                             &xyz[3 * tris[t][2]]) / 6.0;
+    }
+  }
+  e.shellVolume = std::fabs(std::fabs(volume[0]) - std::fabs(volume[1]));
+  const double points = static_cast<double>(xyz.size() / 3) + static_cast<double>(seedPoints);
+  double tets = 4.0 * points;
+  if (maxVolume > 0.0)
+  {
+    tets += e.shellVolume / maxVolume;
+  }
+  e.tets = static_cast<std::int64_t>(std::min(tets, 9e15 / 600.0));
+  e.bytes = static_cast<std::int64_t>(600.0 * static_cast<double>(e.tets) + 200.0 * points);
+  return e;
+}
+
+std::int64_t physicalMemoryBytes()
+{
+#if HEXSHELL_TETGEN_IN_CHILD
+  const long pages = ::sysconf(_SC_PHYS_PAGES);
+  const long size = ::sysconf(_SC_PAGE_SIZE);
+  if (pages > 0 && size > 0)
+  {
+    return static_cast<std::int64_t>(pages) * size;
+  }
+#endif
+  return 0;
 }
 
 std::int64_t countSameBoundaryTets(const std::vector<std::int64_t>& tets,
@@ -808,7 +866,7 @@ std::unique_ptr<tetgenio> qualityMesh(ShellTetMeshResult& r, const ShellInput& s
     optimise = buf;
   }
   std::unique_ptr<tetgenio> current = std::make_unique<tetgenio>();
-  auto attempt = [&](bool withSeeds) {
+  auto attempt = [&](bool withSeeds, bool refine) {
     tetgenio in;
     std::vector<double> plcPoints;
     const std::vector<double>* points = &xyz;
@@ -830,16 +888,33 @@ std::unique_ptr<tetgenio> qualityMesh(ShellTetMeshResult& r, const ShellInput& s
       in.holelist = new REAL[holes.size()];
       std::copy(holes.begin(), holes.end(), in.holelist);
     }
-    return runTetGenKeeping("p", quality + optimise + "Q", params.preserveBoundary, in, current,
-      r.switches);
+    return runTetGenKeeping("p", (refine ? quality + optimise : std::string()) + "Q",
+      params.preserveBoundary, in, current, r.switches,
+      refine ? params.qualityCpuSeconds : 0.0);
   };
-  std::string why = attempt(seeded);
+  // Where TetGen runs out of time refining (next to long thin boundary triangles that -Y keeps,
+  // every refinement point encroaches and is rejected after a large cavity search), the mesh
+  // is made again without the quality and volume bounds: the constrained Delaunay mesh of the
+  // surfaces and the seeds, whose cost is that of step 1.
+  auto attemptBounded = [&](bool withSeeds) {
+    std::string why = attempt(withSeeds, r.qualityFallback.empty());
+    if (why == kTimedOut)
+    {
+      std::ostringstream s;
+      s << "TetGen's quality refinement did not finish within " << params.qualityCpuSeconds
+        << " s of CPU time";
+      r.qualityFallback = s.str();
+      why = attempt(withSeeds, false);
+    }
+    return why;
+  };
+  std::string why = attemptBounded(seeded);
   if (seeded && !why.empty())
   {
     // Without the seeds TetGen meets the bare two-surface input; the mesh is valid, only
     // thinner across the shell.
     r.seedFailure = why;
-    why = attempt(false);
+    why = attemptBounded(false);
   }
   else if (seeded)
   {

@@ -50,7 +50,13 @@
  * are tried in turn; the boundary stays the input's. TetGen merges coplanar neighbouring
  * triangles and may triangulate them anew, so the regions of step 1 are bounded by TetGen's own
  * boundary faces as well as by the input triangles. The result always has boundary faces on
- * both M0 and M1, or the call fails with Status::Failed.
+ * both M0 and M1, or the call fails with Status::Failed. Next to such triangles TetGen's
+ * refinement (-q, -a) may not split them and rejects every point it tries, each after a cavity
+ * search over many tets: with qualityCpuSeconds > 0 the quality mesh gets that much CPU time,
+ * and where it runs out the shell is meshed again with the seeds but without -q, -a and -o
+ * (qualityFallback says so). The limit is CPU time, not wall time, so a loaded machine does not
+ * cut a run short; a much slower processor may fall back where a fast one does not.
+ * estimateShellTetMesh() gives the expected tets and memory before any TetGen call.
  *
  * TetGen 1.5.0 aborts the process on some inputs (failed assertions). On POSIX systems every
  * TetGen call therefore runs in a forked child process that sends its mesh back through a
@@ -103,6 +109,11 @@ struct ShellTetMeshParams
   /// Dihedral angle (degrees) above which TetGen's optimisation pass works on a tet (TetGen
   /// -o/<angle>; TetGen's own default is 165); 0 = TetGen's default.
   double optimizeMaxDihedral = 150.0;
+  /// CPU time (seconds) that the quality mesh of step 2 may take in TetGen; where it runs out,
+  /// the shell is meshed again without the radius-edge, volume and optimisation switches (the
+  /// constrained Delaunay mesh of the surfaces and the seeds; qualityFallback says so).
+  /// 0 = no limit. Only where TetGen runs in a child process. Default: 0.
+  double qualityCpuSeconds = 0.0;
 };
 
 struct ShellTetMeshResult : Result
@@ -118,6 +129,7 @@ struct ShellTetMeshResult : Result
   std::int64_t seedPoints = 0;      ///< interior points given to step 2
   std::int64_t seedPointsDropped = 0; ///< of those, the ones outside the shell (not in a tet)
   std::string seedFailure;          ///< why TetGen failed with the seeds (then meshed without)
+  std::string qualityFallback;      ///< why step 2 was meshed without its quality bounds
   int holes = 0;                    ///< cavities removed
   std::string switches;             ///< the TetGen switches of step 2
 };
@@ -135,6 +147,28 @@ using ProgressFunction = std::function<void(double, const char*)>;
 ShellTetMeshResult meshShell(const std::vector<double>& xyz, const std::vector<Triangle>& tris,
   const std::vector<int>& labels, const ShellTetMeshParams& params,
   const ProgressFunction& progress = nullptr);
+
+/// What a meshShell call is expected to make and need, before TetGen runs.
+struct ShellTetMeshEstimate
+{
+  double shellVolume = 0.0; ///< |vol(M0) - vol(M1)|, from the labelled triangles (model units^3)
+  std::int64_t tets = 0;    ///< expected tets: 4 per input point and seed, plus shellVolume / maxVolume
+  std::int64_t bytes = 0;   ///< expected peak memory of the tet mesh step (bytes)
+};
+
+/**
+ * Estimate the tets and the memory of meshShell on this input: a thin shell's Delaunay mesh has
+ * about 4 tets per vertex (the boundary points and the seeds), and the volume bound adds about
+ * shellVolume / maxVolume tets where it refines (maxVolume 0: none). The memory counts TetGen's
+ * mesh in its child process, the arrays sent back, the result and the face tables of the
+ * local splits (about 600 bytes per tet and 200 per point).
+ */
+ShellTetMeshEstimate estimateShellTetMesh(const std::vector<double>& xyz,
+  const std::vector<Triangle>& tris, const std::vector<int>& labels, double maxVolume,
+  std::int64_t seedPoints);
+
+/// The machine's physical memory in bytes (0 where it cannot be read).
+std::int64_t physicalMemoryBytes();
 
 /// Number of tets whose four vertices carry the same boundary label (0 or 1).
 std::int64_t countSameBoundaryTets(const std::vector<std::int64_t>& tets,
