@@ -11,6 +11,7 @@
 #define HexShellHarmonicTestMeshes_h
 
 #include "tetgen.h"
+#include "tetmesh/TetGenInput.h"
 
 #include "vtkCellArray.h"
 #include "vtkIdTypeArray.h"
@@ -115,33 +116,23 @@ inline bool sphereShell(int outerLevel, int innerLevel, double innerRadius, doub
   icosphere(outerLevel, 1.0, p0, t0);
   icosphere(innerLevel, innerRadius, p1, t1);
   const int n0 = static_cast<int>(p0.size() / 3), n1 = static_cast<int>(p1.size() / 3);
-  tetgenio in, out;
-  in.firstnumber = 0;
-  in.numberofpoints = n0 + n1;
-  in.pointlist = new REAL[3 * (n0 + n1)];
-  std::copy(p0.begin(), p0.end(), in.pointlist);
-  std::copy(p1.begin(), p1.end(), in.pointlist + 3 * n0);
+  std::vector<double> xyz = p0;
+  xyz.insert(xyz.end(), p1.begin(), p1.end());
   const int nf = static_cast<int>((t0.size() + t1.size()) / 3);
-  in.numberoffacets = nf;
-  in.facetlist = new tetgenio::facet[nf];
-  in.facetmarkerlist = new int[nf];
+  std::vector<hexshell::Triangle> tris(static_cast<std::size_t>(nf));
+  std::vector<int> labels(static_cast<std::size_t>(nf)); // marker 1 outer, 2 inner
   for (int k = 0; k < nf; ++k)
   {
-    tetgenio::facet& fc = in.facetlist[k];
-    tetgenio::init(&fc);
-    fc.numberofpolygons = 1;
-    fc.polygonlist = new tetgenio::polygon[1];
-    tetgenio::init(&fc.polygonlist[0]);
-    fc.polygonlist[0].numberofvertices = 3;
-    fc.polygonlist[0].vertexlist = new int[3];
     const bool outer = 3 * k < static_cast<int>(t0.size());
     const int* tri = outer ? &t0[3 * k] : &t1[3 * k - t0.size()];
     for (int c = 0; c < 3; ++c)
     {
-      fc.polygonlist[0].vertexlist[c] = tri[c] + (outer ? 0 : n0);
+      tris[k][c] = tri[c] + (outer ? 0 : n0);
     }
-    in.facetmarkerlist[k] = outer ? 1 : 2;
+    labels[k] = outer ? 0 : 1;
   }
+  tetgenio in, out;
+  hexshell::fillTetGenInput(in, xyz, tris, &labels);
   in.numberofholes = 1;
   in.holelist = new REAL[3]{ 0.0, 0.0, 0.0 };
   std::string sw = "pq" + std::to_string(quality) + "YQ";
