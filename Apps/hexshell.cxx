@@ -45,7 +45,8 @@ void usage(std::ostream& os)
   os << "usage: hexshell [INPUT] [--thickness D|P%] [--layers L] [--edge-length S]\n"
         "                [--adaptive-thickness on|off] [--min-thickness-ratio R]\n"
         "                [--thickness-array NAME] [--quads auto|polycube|split]\n"
-        "                [--require-valid] [-o OUT]\n"
+        "                [--second-surface FILE] [--quad-surface input|second]\n"
+        "                [--domain polycube|sphere] [--require-valid] [-o OUT]\n"
         "  INPUT            closed triangle surface (.stl .obj .ply .vtp .vtk .off); without it,\n"
         "                   the embedded default model (a round torus, genus 1)\n"
         "  --thickness D    signed shell thickness in model units, or P% of the bounding-box\n"
@@ -65,6 +66,16 @@ void usage(std::ostream& os)
         "                   fail), split (quads from INPUT's triangles: valid hexes, but\n"
         "                   irregular vertices), auto (polycube, split where INPUT has no valid\n"
         "                   polycube map). Default: auto\n"
+        "  --second-surface FILE\n"
+        "                   the other boundary of the shell instead of an offset: a closed\n"
+        "                   surface of INPUT's topology enclosing it or inside it, disjoint\n"
+        "                   from it (the thickness options are then unused). Default: none\n"
+        "  --quad-surface input|second\n"
+        "                   the boundary that carries the quads, swept to the other one.\n"
+        "                   Default: input\n"
+        "  --domain polycube|sphere\n"
+        "                   the parametric domain of that boundary: the polycube, or the unit\n"
+        "                   sphere (genus 0 only; a cube-sphere of quads). Default: polycube\n"
         "  --require-valid  fail, writing nothing, where the mesh misses a quality check (mean\n"
         "                   scaled Jacobian under 0.9, worst under 0.1). A mesh with an inverted\n"
         "                   hex is never written.\n"
@@ -85,6 +96,9 @@ struct Options
   int Layers = 3;
   double EdgeLength = 0;
   int QuadMethod = vtkHexShellMesher::AUTOMATIC;
+  std::string SecondSurface;
+  int QuadSurface = vtkHexShellMesher::QUAD_SURFACE_M0;
+  int Domain = vtkHexShellMesher::DOMAIN_POLYCUBE;
   bool RequireValid = false;
 };
 
@@ -220,6 +234,30 @@ bool parseOption(int argc, char* argv[], int& i, Options& o)
   {
     o.QuadMethod = parseQuadMethod(value("auto, polycube or split"));
   }
+  else if (a == "--second-surface")
+  {
+    o.SecondSurface = value("a surface file");
+  }
+  else if (a == "--quad-surface")
+  {
+    const std::string s = value("input or second");
+    if (s != "input" && s != "second")
+    {
+      throw UsageError{ "--quad-surface '" + s + "' is not input or second" };
+    }
+    o.QuadSurface =
+      s == "input" ? vtkHexShellMesher::QUAD_SURFACE_M0 : vtkHexShellMesher::QUAD_SURFACE_SECOND;
+  }
+  else if (a == "--domain")
+  {
+    const std::string s = value("polycube or sphere");
+    if (s != "polycube" && s != "sphere")
+    {
+      throw UsageError{ "--domain '" + s + "' is not polycube or sphere" };
+    }
+    o.Domain =
+      s == "polycube" ? vtkHexShellMesher::DOMAIN_POLYCUBE : vtkHexShellMesher::DOMAIN_SPHERE;
+  }
   else if (a == "--require-valid")
   {
     o.RequireValid = true;
@@ -282,6 +320,24 @@ void onProgress(vtkObject* caller, unsigned long, void* client, void*)
   }
 }
 
+// A surface file; nullptr (with a message) on failure.
+vtkSmartPointer<vtkPolyData> readFile(const std::string& name)
+{
+  vtkNew<vtkHexShellSurfaceReader> reader;
+  hexshell::ErrorCatcher errors;
+  errors.attach(reader);
+  reader->SetFileName(name.c_str());
+  reader->Update();
+  vtkSmartPointer<vtkPolyData> surface = reader->GetOutput();
+  if (!surface || surface->GetNumberOfCells() == 0)
+  {
+    std::cerr << "hexshell: could not read a surface from '" << name << "'"
+              << (errors.message().empty() ? "" : ": " + errors.message()) << "\n";
+    return nullptr;
+  }
+  return surface;
+}
+
 // The surface: INPUT, or the embedded default model; nullptr (with a message) on failure.
 vtkSmartPointer<vtkPolyData> readSurface(const Options& o, std::string& modelName)
 {
@@ -300,19 +356,7 @@ vtkSmartPointer<vtkPolyData> readSurface(const Options& o, std::string& modelNam
     src->Update();
     return src->GetOutput();
   }
-  vtkNew<vtkHexShellSurfaceReader> reader;
-  hexshell::ErrorCatcher errors;
-  errors.attach(reader);
-  reader->SetFileName(o.Input.c_str());
-  reader->Update();
-  vtkSmartPointer<vtkPolyData> surface = reader->GetOutput();
-  if (!surface || surface->GetNumberOfCells() == 0)
-  {
-    std::cerr << "hexshell: could not read a surface from '" << o.Input << "'"
-              << (errors.message().empty() ? "" : ": " + errors.message()) << "\n";
-    return nullptr;
-  }
-  return surface;
+  return readFile(o.Input);
 }
 
 // The mesh, or nullptr (with the step's message) on failure.
@@ -329,6 +373,17 @@ vtkSmartPointer<vtkUnstructuredGrid> mesh(const Options& o, vtkPolyData* surface
   mesher->SetNumberOfLayers(o.Layers);
   mesher->SetTargetEdgeLength(o.EdgeLength);
   mesher->SetQuadMethod(o.QuadMethod);
+  mesher->SetQuadSurface(o.QuadSurface);
+  mesher->SetDomain(o.Domain);
+  if (!o.SecondSurface.empty())
+  {
+    vtkSmartPointer<vtkPolyData> second = readFile(o.SecondSurface);
+    if (!second)
+    {
+      return nullptr;
+    }
+    mesher->SetSecondSurfaceData(second);
+  }
   std::string lastStep;
   vtkNew<vtkCallbackCommand> progress;
   progress->SetCallback(&onProgress);
@@ -375,6 +430,13 @@ std::string fixed(double v, int digits)
   std::ostringstream s;
   s << std::fixed << std::setprecision(digits) << v;
   return s.str();
+}
+
+const char* quadMethodName(double method)
+{
+  return method == 1 ? "split triangles (no polycube map)"
+    : method == 2    ? "cube-sphere (sphere domain)"
+                     : "polycube lattice";
 }
 
 // One row of the paper's Table 1.
@@ -427,9 +489,17 @@ int run(const Options& o)
             << " triangles, genus " << rep.genus << ", bounding-box diagonal " << rep.diagonal
             << (rep.signedVolume < 0 ? ", inward-facing (will be reoriented)" : "") << "\n";
   const double d = o.ThicknessPercent ? 0.01 * o.Thickness * rep.diagonal : o.Thickness;
-  std::cout << "shell: thickness " << d << " (" << 100 * d / rep.diagonal << "% of the diagonal, "
-            << (d > 0 ? "outward" : "inward") << (o.Adaptive ? ", adaptive" : "") << "), "
-            << o.Layers << " layers\n";
+  if (o.SecondSurface.empty())
+  {
+    std::cout << "shell: thickness " << d << " (" << 100 * d / rep.diagonal
+              << "% of the diagonal, " << (d > 0 ? "outward" : "inward")
+              << (o.Adaptive ? ", adaptive" : "") << "), " << o.Layers << " layers\n";
+  }
+  else
+  {
+    std::cout << "shell: between the input and " << o.SecondSurface << ", " << o.Layers
+              << " layers\n";
+  }
   vtkSmartPointer<vtkUnstructuredGrid> hex = mesh(o, surface);
   if (!hex || !qualityAccepted(o, hex))
   {
@@ -447,9 +517,7 @@ int run(const Options& o)
   }
   std::cout << "wrote " << o.Output << ": " << hex->GetNumberOfCells() << " hexes, "
             << hex->GetNumberOfPoints() << " points; quads: "
-            << (hexshell::fieldValue(hex->GetFieldData(), "QuadMeshMethod") == 1
-                   ? "split triangles (no polycube map)"
-                   : "polycube lattice")
+            << quadMethodName(hexshell::fieldValue(hex->GetFieldData(), "QuadMeshMethod"))
             << "\n\n";
   printTableRow(modelName, static_cast<int>(rep.genus), o.Layers, hex);
   return EXIT_SUCCESS;

@@ -11,17 +11,24 @@
 #include "vtkShellHexSweep.h"
 #include "vtkShellTetMesher.h"
 
+#include "quadmesh/SphereQuadMesh.h"
+
 #include "vtkCallbackCommand.h"
 #include "vtkCell.h"
+#include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
+#include "vtkIdList.h"
+#include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkUnstructuredGrid.h"
@@ -31,6 +38,7 @@
 #include <cmath>
 #include <sstream>
 #include <string>
+#include <vector>
 
 vtkStandardNewMacro(vtkHexShellMesher);
 
@@ -139,6 +147,75 @@ std::string point(const double x[3])
   os << "(" << x[0] << ", " << x[1] << ", " << x[2] << ")";
   return os.str();
 }
+
+// The triangles of the offset shell's boundary `which` (ShellBoundary 0 M0, 1 M1) over the
+// points they use, facing outward as vtkOffsetShell gives them.
+vtkSmartPointer<vtkPolyData> shellBoundary(vtkPolyData* shell, int which)
+{
+  vtkDataArray* label = shell->GetCellData()->GetArray("ShellBoundary");
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> polys;
+  std::vector<vtkIdType> compact(shell->GetNumberOfPoints(), -1);
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; label && c < shell->GetNumberOfCells(); ++c)
+  {
+    if (static_cast<int>(label->GetComponent(c, 0)) != which)
+    {
+      continue;
+    }
+    shell->GetCellPoints(c, ids);
+    polys->InsertNextCell(ids->GetNumberOfIds());
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+    {
+      vtkIdType& id = compact[ids->GetId(k)];
+      if (id < 0)
+      {
+        id = points->InsertNextPoint(shell->GetPoint(ids->GetId(k)));
+      }
+      polys->InsertCellPoint(id);
+    }
+  }
+  out->SetPoints(points);
+  out->SetPolys(polys);
+  return out;
+}
+
+// The quad mesh of the sphere domain as polydata: quads, point data DomainCoordinates (the
+// sphere points) and SurfaceCellId (the boundary triangle holding each vertex).
+vtkSmartPointer<vtkPolyData> sphereQuadPolyData(const hexshell::SphereQuadResult& q)
+{
+  const vtkIdType nv = static_cast<vtkIdType>(q.xyz.size() / 3);
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(nv);
+  vtkNew<vtkDoubleArray> domain;
+  domain->SetName("DomainCoordinates");
+  domain->SetNumberOfComponents(3);
+  domain->SetNumberOfTuples(nv);
+  vtkNew<vtkIdTypeArray> cellId;
+  cellId->SetName("SurfaceCellId");
+  cellId->SetNumberOfTuples(nv);
+  for (vtkIdType v = 0; v < nv; ++v)
+  {
+    points->SetPoint(v, &q.xyz[3 * v]);
+    domain->SetTuple(v, &q.sphere[3 * v]);
+    cellId->SetValue(v, q.triangle[v]);
+  }
+  vtkNew<vtkCellArray> polys;
+  for (std::size_t i = 0; i + 3 < q.quads.size(); i += 4)
+  {
+    const vtkIdType quad[4] = { q.quads[i], q.quads[i + 1], q.quads[i + 2], q.quads[i + 3] };
+    polys->InsertNextCell(4, quad);
+  }
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->SetPoints(points);
+  out->SetPolys(polys);
+  out->GetPointData()->AddArray(domain);
+  out->GetPointData()->AddArray(cellId);
+  return out;
+}
 }
 
 // One run of the pipeline: the state that passes from step to step.
@@ -161,6 +238,15 @@ struct vtkHexShellMesher::Run
   vtkSmartPointer<vtkUnstructuredGrid> Hexes;
   double VolumeError = 0;
   int Refinement = 0;
+  // The second surface, the quad-carrying boundary, and the sphere domain's quads.
+  vtkSmartPointer<vtkPolyData> Second, Carrier, DomainQuads;
+  int SphereResolution = 0;
+
+  // The quads that the sweep takes: the sphere domain's, or step 6's.
+  vtkPolyData* Quads() const
+  {
+    return this->DomainQuads ? this->DomainQuads.GetPointer() : this->QuadMesher->GetOutput();
+  }
 
   explicit Run(vtkHexShellMesher* self)
     : Self(self)
@@ -228,6 +314,7 @@ bool vtkHexShellMesher::Run::Failed(
 vtkHexShellMesher::vtkHexShellMesher()
   : Internal(new Internals)
 {
+  this->SetNumberOfInputPorts(2);
 }
 
 vtkHexShellMesher::~vtkHexShellMesher()
@@ -251,9 +338,13 @@ vtkPolyData* vtkHexShellMesher::GetShellBoundaries()
   return this->Internal->Shell;
 }
 
-int vtkHexShellMesher::FillInputPortInformation(int, vtkInformation* info)
+int vtkHexShellMesher::FillInputPortInformation(int port, vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
   return 1;
 }
 
@@ -276,14 +367,25 @@ int vtkHexShellMesher::RequestData(
     return 0;
   }
   input = prepared.surface();
+  if (inputVector[1]->GetNumberOfInformationObjects() > 0)
+  {
+    run.Second = vtkPolyData::GetData(inputVector[1], 0);
+  }
   if (!this->CheckInput(run, input))
   {
     return 0;
   }
   // Phases 1-7: the steps in the order of their numbers; each returns false on failure or
   // abort (an aborted run returns an empty output and no error).
+  // Steps 5-6: the quads of the quad-carrying boundary in its domain.
+  auto quads = [&]
+  {
+    return this->Domain == DOMAIN_SPHERE
+      ? this->RunSphereQuadMesh(run)
+      : this->RunPolycubeMap(run, input) && this->RunQuadMesh(run);
+  };
   const bool done = this->RunOffsetShell(run) && this->RunTetMesh(run) &&
-    this->RunHarmonicField(run) && this->RunPolycubeMap(run, input) && this->RunQuadMesh(run) &&
+    this->RunHarmonicField(run) && this->ChooseQuadSurface(run) && quads() &&
     this->RunSweep(run);
   if (!done)
   {
@@ -306,7 +408,7 @@ bool vtkHexShellMesher::CheckInput(Run& run, vtkPolyData* input)
                                           "layer; set NumberOfLayers >= 1.");
     return false;
   }
-  if (!std::isfinite(this->Thickness) || this->Thickness == 0)
+  if (!run.Second && (!std::isfinite(this->Thickness) || this->Thickness == 0))
   {
     vtkErrorMacro("Thickness is " << this->Thickness
                                   << ": give a finite, non-zero signed shell thickness (> 0 "
@@ -321,6 +423,12 @@ bool vtkHexShellMesher::CheckInput(Run& run, vtkPolyData* input)
     return false;
   }
   run.Genus = static_cast<int>(report.genus);
+  if (this->Domain == DOMAIN_SPHERE && run.Genus != 0)
+  {
+    vtkErrorMacro("Domain Sphere needs a boundary of genus 0, but the input surface has genus "
+      << run.Genus << " (and the other boundary the same): use Domain Polycube for it.");
+    return false;
+  }
   run.Thickness = this->ThicknessUnits == PERCENT_OF_DIAGONAL
     ? 0.01 * this->Thickness * report.diagonal
     : this->Thickness;
@@ -338,6 +446,12 @@ bool vtkHexShellMesher::RunOffsetShell(Run& run)
   run.Offset->SetAdaptiveThickness(this->AdaptiveThickness);
   run.Offset->SetMinimumThicknessRatio(this->MinimumThicknessRatio);
   run.Offset->SetThicknessArray(this->ThicknessArray);
+  if (run.Second)
+  {
+    vtkNew<vtkPolyData> second;
+    second->ShallowCopy(run.Second);
+    run.Offset->SetInputData(1, second);
+  }
   return run.Step(run.Offset, run.M0, OffsetRange, "Step 1: offset shell", 1, "OffsetShell",
     "TimeOffsetShell");
 }
@@ -359,6 +473,61 @@ bool vtkHexShellMesher::RunHarmonicField(Run& run)
     "Step 3: harmonic field", 3, "ShellHarmonicField", "TimeShellHarmonicField");
 }
 
+// The boundary that carries the quads: M0 (the input as given, for the polycube path), or the
+// other boundary of the offset shell; the sphere domain takes either from the offset shell,
+// where both face outward.
+bool vtkHexShellMesher::ChooseQuadSurface(Run& run)
+{
+  const bool second = this->QuadSurface == QUAD_SURFACE_SECOND;
+  run.Carrier = !second && this->Domain == DOMAIN_POLYCUBE
+    ? run.M0
+    : shellBoundary(run.Offset->GetOutput(), second ? 1 : 0);
+  if (run.Carrier->GetNumberOfCells() == 0)
+  {
+    vtkErrorMacro("Step 1 (OffsetShell) gave no triangles of the quad-carrying boundary.");
+    return false;
+  }
+  return true;
+}
+
+// Steps 5-6 of the sphere domain: the quad-carrying boundary mapped bijectively onto the unit
+// sphere, and the cube-sphere's quads carried back onto it (quadmesh/SphereQuadMesh.h).
+bool vtkHexShellMesher::RunSphereQuadMesh(Run& run)
+{
+  run.Monitor.Begin(PolycubeRange, "Step 5: sphere map");
+  run.Mapped = vtkSmartPointer<vtkPolyData>::New();
+  std::vector<double> xyz;
+  std::vector<hexshell::Triangle> tris;
+  std::string why;
+  if (!hexshell::polyDataToTriangles(run.Carrier, xyz, tris, why))
+  {
+    vtkErrorMacro("Step 5 (sphere map) failed: " << why);
+    return false;
+  }
+  const hexshell::SphereMapResult map = hexshell::mapToSphere(xyz, tris);
+  hexshell::setFieldValue(run.Times, "TimePolycubeMap", run.Elapsed());
+  if (!map.ok())
+  {
+    vtkErrorMacro("Step 5 (sphere map) failed: "
+      << map.message << ". Use Domain Polycube for this "
+      << (this->QuadSurface == QUAD_SURFACE_M0 ? "surface." : "second surface."));
+    return false;
+  }
+  run.Monitor.Begin(QuadRange, "Step 6: quad mesh (cube-sphere)");
+  hexshell::SphereQuadParams params;
+  params.targetEdgeLength = this->TargetEdgeLength;
+  const hexshell::SphereQuadResult quads = hexshell::sphereQuadMesh(xyz, tris, map.sphere, params);
+  hexshell::setFieldValue(run.Times, "TimePolycubeQuadMesh", run.Elapsed());
+  if (!quads.ok())
+  {
+    vtkErrorMacro("Step 6 (sphere quad mesh) failed: " << quads.message << ".");
+    return false;
+  }
+  run.DomainQuads = sphereQuadPolyData(quads);
+  run.SphereResolution = quads.resolution;
+  return !run.Aborted();
+}
+
 // Step 5: the polycube map of M0, or the one the input carries; none with TriangleSplit, or
 // where Automatic finds no valid map.
 bool vtkHexShellMesher::RunPolycubeMap(Run& run, vtkPolyData* input)
@@ -366,7 +535,8 @@ bool vtkHexShellMesher::RunPolycubeMap(Run& run, vtkPolyData* input)
   run.Monitor.Begin(PolycubeRange, "Step 5: polycube map");
   run.Mapped = vtkSmartPointer<vtkPolyData>::New();
   run.Split = this->QuadMethod == TRIANGLE_SPLIT;
-  run.GivenMap = !run.Split && this->UseInputPolycubeMap && hasPolycubeMap(input);
+  run.GivenMap = !run.Split && this->UseInputPolycubeMap &&
+    this->QuadSurface == QUAD_SURFACE_M0 && hasPolycubeMap(input);
   if (run.GivenMap)
   {
     run.Mapped->ShallowCopy(input);
@@ -375,7 +545,7 @@ bool vtkHexShellMesher::RunPolycubeMap(Run& run, vtkPolyData* input)
   {
     vtkNew<vtkPolycubeMap> polycube;
     run.Monitor.Attach(polycube);
-    polycube->SetInputData(run.M0);
+    polycube->SetInputData(run.Carrier);
     polycube->SetSqueezedAreaWeight(this->SqueezedAreaWeight);
     polycube->Update();
     const double valid = hexshell::fieldValue(polycube->GetOutput(), "PolycubeValid");
@@ -421,7 +591,7 @@ bool vtkHexShellMesher::RunQuadMesh(Run& run)
   run.Monitor.Attach(run.QuadMesher);
   for (;;)
   {
-    run.QuadMesher->SetInputData(run.Split ? run.M0.GetPointer() : run.Mapped.GetPointer());
+    run.QuadMesher->SetInputData(run.Split ? run.Carrier.GetPointer() : run.Mapped.GetPointer());
     run.QuadMesher->SetMethod(run.Split ? vtkPolycubeQuadMesher::TRIANGLE_SPLIT
                                         : vtkPolycubeQuadMesher::POLYCUBE_LATTICE);
     run.QuadMesher->SetTargetEdgeLength(this->TargetEdgeLength);
@@ -455,9 +625,10 @@ bool vtkHexShellMesher::RunSweep(Run& run)
   field->ShallowCopy(run.Harmonic->GetOutput());
   sweep->SetInputData(0, field);
   sweep->SetNumberOfLayers(this->NumberOfLayers);
+  sweep->SetQuadSurface(this->QuadSurface);
   const double shellVolume = hexshell::meshVolume(field);
   // u: the polycube's lattice spacing, or the split quads' spacing at k = 1.
-  const double u = run.Split ? hexshell::fieldValue(run.QuadMesher->GetOutput(), "LatticeSpacing")
+  const double u = run.Split ? hexshell::fieldValue(run.Quads(), "LatticeSpacing")
                              : hexshell::fieldValue(run.Mapped, "PolycubeLatticeSpacing");
   const bool refining = this->TargetEdgeLength == 0 && this->MaximumVolumeError > 0 && u > 0;
   // A refined lattice gets k times the smoothing where the map follows the shape (more than
@@ -471,7 +642,7 @@ bool vtkHexShellMesher::RunSweep(Run& run)
   {
     sweep->SetUntangle(untangle);
     vtkNew<vtkPolyData> quads;
-    quads->ShallowCopy(run.QuadMesher->GetOutput());
+    quads->ShallowCopy(run.Quads());
     sweep->SetInputData(1, quads);
     sweep->Modified();
     sweep->Update();
@@ -494,7 +665,7 @@ bool vtkHexShellMesher::RunSweep(Run& run)
     {
       return false;
     }
-    const double s = hexshell::fieldValue(run.QuadMesher->GetOutput(), "LatticeSpacing");
+    const double s = hexshell::fieldValue(run.Quads(), "LatticeSpacing");
     const int k = s > 0 && u > 0 ? std::max(1, static_cast<int>(std::lround(u / s))) : 0;
     run.Refinement = k;
     // Stop also when a refinement did not pay (the error fell by less than a third: it is
@@ -600,10 +771,13 @@ void vtkHexShellMesher::AssembleOutput(Run& run, vtkUnstructuredGrid* output)
   }
   hexshell::setFieldValue(fd, "TimeTotal",
     std::chrono::duration<double>(std::chrono::steady_clock::now() - run.Start).count());
-  hexshell::setFieldValue(fd, "Thickness", run.Thickness);
+  if (!run.Second)
+  {
+    hexshell::setFieldValue(fd, "Thickness", run.Thickness);
+  }
   hexshell::setFieldInt(fd, "NumberOfLayers", this->NumberOfLayers);
   hexshell::setFieldInt(fd, "Genus", run.Genus);
-  vtkPolyData* quads = run.QuadMesher->GetOutput();
+  vtkPolyData* quads = run.Quads();
   hexshell::setFieldId(fd, "NumberOfTetPoints", run.TetMesher->GetOutput()->GetNumberOfPoints());
   hexshell::setFieldId(fd, "NumberOfTets", run.TetMesher->GetOutput()->GetNumberOfCells());
   hexshell::setFieldId(fd, "HexesPerLayer", quads->GetNumberOfCells());
@@ -617,7 +791,14 @@ void vtkHexShellMesher::AssembleOutput(Run& run, vtkUnstructuredGrid* output)
   hexshell::setFieldInt(fd, "InputPolycubeMapUsed", run.GivenMap ? 1 : 0);
   hexshell::setFieldInt(
     fd, "PolycubeCharts", !run.Split && !std::isnan(charts) ? static_cast<int>(charts) : 0);
-  hexshell::setFieldInt(fd, "QuadMeshMethod", run.QuadMesher->GetMethod());
+  hexshell::setFieldInt(
+    fd, "QuadMeshMethod", run.DomainQuads ? 2 : run.QuadMesher->GetMethod());
+  hexshell::setFieldInt(fd, "QuadSurface", this->QuadSurface);
+  hexshell::setFieldInt(fd, "Domain", this->Domain);
+  if (run.DomainQuads)
+  {
+    hexshell::setFieldInt(fd, "SphereResolution", run.SphereResolution);
+  }
   hexshell::setFieldInt(fd, "LatticeRefinement", run.Refinement);
   hexshell::setFieldInt(fd, "QuadSmoothingIterations", run.QuadMesher->GetSmoothingIterations());
   hexshell::setFieldValue(fd, "VolumeError", run.VolumeError);
@@ -649,4 +830,7 @@ void vtkHexShellMesher::PrintSelf(ostream& os, vtkIndent indent)
             : this->QuadMethod == POLYCUBE_ONLY ? "PolycubeOnly"
                                                 : "TriangleSplit")
      << "\n";
+  os << indent << "QuadSurface: " << (this->QuadSurface == QUAD_SURFACE_M0 ? "M0" : "Second")
+     << "\n";
+  os << indent << "Domain: " << (this->Domain == DOMAIN_SPHERE ? "Sphere" : "Polycube") << "\n";
 }

@@ -12,9 +12,19 @@
  * (a regular quad mesh of M0), 7 vtkShellHexSweep (L layers of hexes along the integral curves
  * of grad f; step 4's curves are traced inside the sweep).
  *
- * Input: a vtkPolyData surface as any reader gives it: polygons are triangulated and
- * coincident points merged; it must then be closed, manifold and consistently oriented
- * (an inward-facing surface is reoriented).
+ * Inputs:
+ * - port 0: a vtkPolyData surface M0 as any reader gives it: polygons are triangulated and
+ *   coincident points merged; it must then be closed, manifold and consistently oriented
+ *   (an inward-facing surface is reoriented).
+ * - port 1 (optional, `SecondSurface`): the other boundary M1, given instead of an offset
+ *   (vtkOffsetShell's second input): a closed surface of M0's topology, disjoint from M0 and
+ *   enclosing it or inside it. The thickness properties are then unused.
+ *
+ * QuadSurface chooses the boundary that carries the quads (M0, or M1: the offset or the given
+ * second surface); the sweep starts there and runs to the other (down the field from M1).
+ * Domain chooses that boundary's parametric domain: the polycube (steps 5-6), or the unit
+ * sphere for a genus-0 boundary (a bijective sphere map and a cube-sphere quad mesh of it,
+ * quadmesh/SphereQuadMesh.h, in place of steps 5-6).
  *
  * Output: vtkShellHexSweep's output (VTK_HEXAHEDRON only, cell data `Layer`, `QuadId`, point
  * data `HarmonicField`, field data of the quality summary `ScaledJacobianMin/Mean/Max`,
@@ -27,8 +37,13 @@
  *   the lattice's u / k), `QuadSmoothingIterations` (int), `VolumeError` (double,
  *   |hex volume - shell volume| / shell volume), `InputPolycubeMapUsed` (int 0/1),
  *   `PolycubeCharts` (int: 6 for the single cube, 0 without a map), `QuadMeshMethod` (int:
- *   0 polycube lattice, 1 triangle split), `QualityWarning` (int 1 when the mesh misses a
- *   quality check: an inverted hex, mean scaled Jacobian under 0.9 or worst under 0.1).
+ *   0 polycube lattice, 1 triangle split, 2 the sphere domain's cube-sphere), `QualityWarning`
+ *   (int 1 when the mesh misses a quality check: an inverted hex, mean scaled Jacobian under
+ *   0.9 or worst under 0.1), `QuadSurface` and `Domain` (int, the settings used),
+ *   `SphereResolution` (int n, quads per cube edge: 6 n^2 quads; sphere domain only);
+ * - point data `DomainCoordinates` (3 doubles; not with triangle-split quads): the domain
+ *   position of the foot of the point's integral curve on the quad-carrying boundary (its
+ *   polycube coordinates on P0, or its point on the unit sphere); its level is `HarmonicField`.
  *
  * Progress rises once from 0 to 1 through the steps, with the step's name as progress text.
  * An error of any step is passed on with the step named ("Step 2 (ShellTetMesh) failed: ...")
@@ -206,6 +221,54 @@ public:
   vtkGetMacro(QuadMethod, int);
   ///@}
 
+  ///@{
+  /**
+   * The given other boundary M1 (optional input port 1, `SecondSurface`): a closed surface of
+   * M0's topology, disjoint from M0, enclosing it or inside it; replaces step 1's offset.
+   */
+  void SetSecondSurfaceData(vtkDataObject* input) { this->SetInputData(1, input); }
+  void SetSecondSurfaceConnection(vtkAlgorithmOutput* output)
+  {
+    this->SetInputConnection(1, output);
+  }
+  ///@}
+
+  enum QuadSurfaceType
+  {
+    QUAD_SURFACE_M0 = 0,    ///< the input surface M0 (f = 0)
+    QUAD_SURFACE_SECOND = 1 ///< the other boundary M1 (f = 1): the offset or the second surface
+  };
+
+  ///@{
+  /**
+   * The boundary that carries the quads and where the sweep starts: QUAD_SURFACE_M0 (0) or
+   * QUAD_SURFACE_SECOND (1, e.g. an outer sphere around the model, swept inward).
+   * Default: QUAD_SURFACE_M0.
+   */
+  vtkSetClampMacro(QuadSurface, int, QUAD_SURFACE_M0, QUAD_SURFACE_SECOND);
+  vtkGetMacro(QuadSurface, int);
+  ///@}
+
+  enum DomainType
+  {
+    DOMAIN_POLYCUBE = 0, ///< the polycube map and its lattice (steps 5-6), any genus
+    DOMAIN_SPHERE = 1    ///< the unit sphere and its cube-sphere quads, genus 0 only
+  };
+
+  ///@{
+  /**
+   * The parametric domain of the quad-carrying boundary: DOMAIN_POLYCUBE (0) or DOMAIN_SPHERE
+   * (1: a bijective map onto the unit sphere and a cube-sphere of n x n quads per cube face,
+   * n from TargetEdgeLength (automatic: the boundary's mean edge length); the only irregular
+   * vertices are the cube's 8 corners; a boundary of genus > 0 is an error). QuadMethod and
+   * UseInputPolycubeMap apply to the polycube only. Default: DOMAIN_POLYCUBE.
+   */
+  vtkSetClampMacro(Domain, int, DOMAIN_POLYCUBE, DOMAIN_SPHERE);
+  vtkGetMacro(Domain, int);
+  void SetDomainToPolycube() { this->SetDomain(DOMAIN_POLYCUBE); }
+  void SetDomainToSphere() { this->SetDomain(DOMAIN_SPHERE); }
+  ///@}
+
   /// The intermediate results of the last run (nullptr before a run or after a failed step).
   vtkUnstructuredGrid* GetTetMesh();
   vtkPolyData* GetQuadMesh();
@@ -231,6 +294,8 @@ protected:
   double SqueezedAreaWeight = 0.5;
   vtkTypeBool UseInputPolycubeMap = 1;
   int QuadMethod = AUTOMATIC;
+  int QuadSurface = QUAD_SURFACE_M0;
+  int Domain = DOMAIN_POLYCUBE;
 
 private:
   vtkHexShellMesher(const vtkHexShellMesher&) = delete;
@@ -244,6 +309,8 @@ private:
   bool RunOffsetShell(Run& run);
   bool RunTetMesh(Run& run);
   bool RunHarmonicField(Run& run);
+  bool ChooseQuadSurface(Run& run);
+  bool RunSphereQuadMesh(Run& run);
   bool RunPolycubeMap(Run& run, vtkPolyData* input);
   bool RunQuadMesh(Run& run);
   bool RunSweep(Run& run);

@@ -25,6 +25,7 @@
 #include "vtkPolyData.h"
 #include "vtkSMPThreadLocalObject.h"
 #include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
 #include "vtkStaticCellLocator.h"
 #include "vtkUnstructuredGrid.h"
 
@@ -48,6 +49,51 @@ int vtkShellHexSweep::FillInputPortInformation(int port, vtkInformation* info)
   info->Set(
     vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), port == 0 ? "vtkUnstructuredGrid" : "vtkPolyData");
   return 1;
+}
+
+namespace
+{
+// A shallow copy of a shell's tet mesh with M0 and M1 exchanged: HarmonicField f -> 1 - f,
+// both HarmonicGradient arrays negated, ShellBoundary 0 <-> 1. False (and `out` untouched)
+// without a HarmonicField.
+bool reverseShellField(vtkUnstructuredGrid* tets, vtkUnstructuredGrid* out)
+{
+  vtkDataArray* f = tets->GetPointData()->GetArray("HarmonicField");
+  if (!f)
+  {
+    return false;
+  }
+  out->ShallowCopy(tets);
+  auto replace = [](vtkDataSetAttributes* data, vtkDataArray* a, auto value)
+  {
+    vtkSmartPointer<vtkDataArray> copy = vtk::TakeSmartPointer(a->NewInstance());
+    copy->DeepCopy(a);
+    copy->SetName(a->GetName());
+    for (vtkIdType i = 0; i < copy->GetNumberOfTuples(); ++i)
+    {
+      for (int c = 0; c < copy->GetNumberOfComponents(); ++c)
+      {
+        copy->SetComponent(i, c, value(copy->GetComponent(i, c)));
+      }
+    }
+    data->AddArray(copy); // replaces the array of the same name
+  };
+  replace(out->GetPointData(), f, [](double v) { return 1.0 - v; });
+  for (vtkDataSetAttributes* data :
+    { static_cast<vtkDataSetAttributes*>(out->GetPointData()),
+      static_cast<vtkDataSetAttributes*>(out->GetCellData()) })
+  {
+    if (vtkDataArray* g = data->GetArray("HarmonicGradient"))
+    {
+      replace(data, g, [](double v) { return -v; });
+    }
+  }
+  if (vtkDataArray* b = out->GetPointData()->GetArray("ShellBoundary"))
+  {
+    replace(out->GetPointData(), b, [](double v) { return v == 0 ? 1.0 : v == 1 ? 0.0 : v; });
+  }
+  return true;
+}
 }
 
 // The working data of one RequestData, phase by phase.
@@ -104,6 +150,13 @@ int vtkShellHexSweep::RequestData(
   s.tets = vtkUnstructuredGrid::GetData(inputVector[0], 0);
   s.quadMesh = vtkPolyData::GetData(inputVector[1], 0);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
+  // With the quads on M1, the sweep runs on a copy of the field turned upside down (f -> 1 - f),
+  // so that every phase below starts on the quads' boundary.
+  vtkNew<vtkUnstructuredGrid> reversed;
+  if (this->QuadSurface == QUAD_SURFACE_M1 && s.tets && reverseShellField(s.tets, reversed))
+  {
+    s.tets = reversed;
+  }
 
   // Phase 1: validate the inputs and the levels; the quad mesh as readers give it, coincident
   // points merged (its order kept, so that QuadId refers to the user's quads).
@@ -147,6 +200,11 @@ int vtkShellHexSweep::RequestData(
   this->UpdateProgress(0.9);
   // Phase 7: the output grid and its arrays.
   this->FillOutput(s, output);
+  this->AddDomainCoordinates(s, output);
+  if (this->QuadSurface == QUAD_SURFACE_M1)
+  {
+    this->ReverseLevels(s, output);
+  }
   this->UpdateProgress(0.95);
   // Phase 8: the quality summary and the sweep's counts.
   const hexshell::HexQualitySummary q = hexshell::hexQuality(output);
@@ -588,6 +646,45 @@ void vtkShellHexSweep::AddSweepFieldData(
     fd, "InvertedHexesBeforeUntangling", this->Untangle ? s.untangled.invertedBefore : inverted);
 }
 
+void vtkShellHexSweep::AddDomainCoordinates(const Sweep& s, vtkUnstructuredGrid* output)
+{
+  // Each hex vertex carries the domain position of its curve's foot: its quad vertex's.
+  vtkDataArray* given = s.quadMesh->GetPointData()->GetArray("DomainCoordinates");
+  if (!given || given->GetNumberOfComponents() != 3)
+  {
+    return;
+  }
+  vtkNew<vtkDoubleArray> domain;
+  domain->SetName("DomainCoordinates");
+  domain->SetNumberOfComponents(3);
+  domain->SetNumberOfTuples(s.nv * s.nlev);
+  for (int k = 0; k < s.nlev; ++k)
+  {
+    for (vtkIdType v = 0; v < s.nv; ++v)
+    {
+      double x[3];
+      given->GetTuple(s.quadPoints[v], x);
+      domain->SetTuple(v + k * s.nv, x);
+    }
+  }
+  output->GetPointData()->AddArray(domain);
+}
+
+void vtkShellHexSweep::ReverseLevels(const Sweep& s, vtkUnstructuredGrid* output)
+{
+  // The sweep ran on 1 - f: the levels back to f, the layers counted from M0.
+  vtkDataArray* f = output->GetPointData()->GetArray("HarmonicField");
+  for (vtkIdType i = 0; f && i < f->GetNumberOfTuples(); ++i)
+  {
+    f->SetComponent(i, 0, 1.0 - f->GetComponent(i, 0));
+  }
+  vtkDataArray* layer = output->GetCellData()->GetArray("Layer");
+  for (vtkIdType h = 0; layer && h < s.nh; ++h)
+  {
+    layer->SetComponent(h, 0, s.L - 1 - layer->GetComponent(h, 0));
+  }
+}
+
 void vtkShellHexSweep::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -600,4 +697,5 @@ void vtkShellHexSweep::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "StepLength: " << this->StepLength << "\n";
   os << indent << "MaximumNumberOfSteps: " << this->MaximumNumberOfSteps << "\n";
   os << indent << "Untangle: " << (this->Untangle ? "On" : "Off") << "\n";
+  os << indent << "QuadSurface: " << (this->QuadSurface == QUAD_SURFACE_M1 ? "M1" : "M0") << "\n";
 }

@@ -21,7 +21,7 @@
  *   `HarmonicGradient` (the exact per-tet gradient; computed from f when absent) and point
  *   data `ShellBoundary` (int 0 M0, 1 M1, -1 interior; without it, M0 and M1 are where f is 0
  *   and 1).
- * - port 1: a quad mesh of M0 (vtkPolyData of quads, e.g. vtkPolycubeQuadMesher's output or
+ * - port 1: a quad mesh of M0 (of M1 with QuadSurface M1; vtkPolyData of quads, e.g. vtkPolycubeQuadMesher's output or
  *   any quad mesh a user brings). Its vertices are located on M0 (the boundary faces of the
  *   tet mesh whose vertices are on M0) with a cell locator and projected onto it; a vertex
  *   farther than `MaximumDistance` from M0 is an error.
@@ -43,7 +43,12 @@
  *   when Untangle is off); `UntangledVerticesOutside` (vtkIdType): vertices of the interior
  *   levels that lie outside the tet mesh after the untangling (0: the untangling only moves
  *   them to positions inside it; 0 when Untangle is off).
- * Hex nodes 0-3 lie on the lower level (toward M0), 4-7 on the upper one; the quads' order is
+ * - point data `DomainCoordinates` (3 doubles), where the quad mesh has that point array: the
+ *   quad vertex's value on every level of its curve (the domain position of the curve's foot).
+ * With QuadSurface M1 the sweep starts on M1 and goes down the field (f from 1 to 0): the
+ * points of level k lie at f = 1 - t_k, `HarmonicField` holds that value, and `Layer` still
+ * counts from M0 (0 at M0 .. L-1 at M1).
+ * Hex nodes 0-3 lie on the lower level (toward the quads' boundary), 4-7 on the upper one; the quads' order is
  * kept or reversed so that the hexes have positive volume (the quads' right-hand normal is
  * compared with the sweep direction: for an outward shell the sweep runs out of the solid,
  * for an inward one into it).
@@ -160,6 +165,23 @@ public:
   vtkGetMacro(MaximumNumberOfSteps, int);
   ///@}
 
+  /// The boundary the quad mesh lies on and the sweep starts from.
+  enum QuadSurfaceType
+  {
+    QUAD_SURFACE_M0 = 0, ///< M0 (f = 0): the sweep goes up the field
+    QUAD_SURFACE_M1 = 1  ///< M1 (f = 1): the sweep goes down the field
+  };
+
+  ///@{
+  /**
+   * Where the quad mesh (port 1) lies and the sweep starts: QUAD_SURFACE_M0 (0) or
+   * QUAD_SURFACE_M1 (1, e.g. quads on a given outer surface swept inward). The quads are then
+   * located on that boundary and every curve runs to the other one. Default: 0 (M0).
+   */
+  vtkSetClampMacro(QuadSurface, int, QUAD_SURFACE_M0, QUAD_SURFACE_M1);
+  vtkGetMacro(QuadSurface, int);
+  ///@}
+
   ///@{
   /**
    * Untangle and optimise the hexes after the sweep (sweep/HexUntangle.h): the
@@ -193,6 +215,7 @@ protected:
   double StepLength = 0.2;
   int MaximumNumberOfSteps = 2000;
   bool Untangle = true;
+  int QuadSurface = QUAD_SURFACE_M0;
 
 private:
   vtkShellHexSweep(const vtkShellHexSweep&) = delete;
@@ -209,6 +232,8 @@ private:
   void FillOutput(const Sweep& s, vtkUnstructuredGrid* output);
   void CountFarQuads(Sweep& s);
   void AddSweepFieldData(const Sweep& s, vtkUnstructuredGrid* output, vtkIdType inverted);
+  void AddDomainCoordinates(const Sweep& s, vtkUnstructuredGrid* output);
+  void ReverseLevels(const Sweep& s, vtkUnstructuredGrid* output);
 };
 
 #endif

@@ -19,6 +19,19 @@
         </DataTypeDomain>
         <Documentation>A closed, manifold, consistently oriented triangle surface (inward-facing surfaces are reoriented).</Documentation>
       </InputProperty>
+      <InputProperty name="SecondSurface" label="Second Surface" command="SetInputConnection" port_index="1" null_on_empty="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Hints>
+          <Optional/>
+        </Hints>
+        <Documentation>Optional: the other boundary of the shell instead of an offset: a closed surface of the input's genus, disjoint from it, enclosing it or inside it. The thickness properties are then unused.</Documentation>
+      </InputProperty>
       <DoubleVectorProperty name="Thickness" label="Thickness" command="SetThickness" number_of_elements="1" default_values="1.0">
         <Documentation>Signed shell thickness in Thickness Units: positive grows outward, negative inward; zero is an error. Default: 1 (1% of the bounding-box diagonal).</Documentation>
       </DoubleVectorProperty>
@@ -75,6 +88,20 @@
           <Entry value="2" text="Triangle Split"/>
         </EnumerationDomain>
         <Documentation>Automatic: the polycube lattice (regular vertices), or split triangles with a warning where no valid map or lattice exists. Polycube Only: the lattice or an error. Triangle Split: always quads from paired and split input triangles (conforming, but irregular vertices).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="QuadSurface" label="Quad Surface" command="SetQuadSurface" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Input"/>
+          <Entry value="1" text="Second"/>
+        </EnumerationDomain>
+        <Documentation>The boundary that carries the quads; the sweep starts there and runs to the other. Input: the input surface. Second: the other boundary (the offset or the Second Surface), e.g. a sphere around the model, swept inward. Default: Input.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Domain" label="Domain" command="SetDomain" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Polycube"/>
+          <Entry value="1" text="Sphere"/>
+        </EnumerationDomain>
+        <Documentation>The parametric domain of the quad-carrying boundary. Polycube: the polycube lattice (any genus). Sphere: a bijective map onto the unit sphere and a cube-sphere of quads, sized by Target Edge Length (genus 0 only). Default: Polycube.</Documentation>
       </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Hex Shell"/>

@@ -391,4 +391,12 @@ std::vector<int> computeCubeLabeling(const PolycubeMesh& mesh, std::vector<doubl
   sphereTarget(mesh, x, target);
   return labels;
 }
+
+double flowSurfaceToSphere(
+  const PolycubeMesh& mesh, std::vector<double>& x, const ProgressFunction& progress)
+{
+  x = mesh.xyz;
+  normalize(mesh, x);
+  return flowToSphere(mesh, x, progress);
+}
 }

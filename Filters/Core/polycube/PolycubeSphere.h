@@ -20,6 +20,12 @@ namespace hexshell
 /// sphere's radii.
 std::vector<int> computeCubeLabeling(const PolycubeMesh& mesh, std::vector<double>& target,
   double* roundness = nullptr, const ProgressFunction& progress = nullptr);
+
+/// The same flow on its own: `x` receives the surface centred at its area centroid, scaled to
+/// the area of the unit sphere and flowed until its radii spread less than 2% (or 40 steps);
+/// returns that spread. Not projected onto the sphere, and not checked for folds.
+double flowSurfaceToSphere(
+  const PolycubeMesh& mesh, std::vector<double>& x, const ProgressFunction& progress = nullptr);
 }
 
 #endif
