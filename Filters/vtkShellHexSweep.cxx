@@ -683,6 +683,23 @@ void vtkShellHexSweep::ReverseLevels(const Sweep& s, vtkUnstructuredGrid* output
   {
     layer->SetComponent(h, 0, s.L - 1 - layer->GetComponent(h, 0));
   }
+  // Nodes 0-3 toward M0, as on a sweep from M0 (the exporters rely on it): the upper face
+  // becomes the lower one, both reversed, so that the volume stays positive.
+  vtkDataArray* conn = output->GetCells()->GetConnectivityArray();
+  for (vtkIdType h = 0; h < s.nh && conn->GetNumberOfTuples() == 8 * s.nh; ++h)
+  {
+    double n[8];
+    for (int i = 0; i < 8; ++i)
+    {
+      n[i] = conn->GetComponent(8 * h + i, 0);
+    }
+    const int order[8] = { 4, 7, 6, 5, 0, 3, 2, 1 };
+    for (int i = 0; i < 8; ++i)
+    {
+      conn->SetComponent(8 * h + i, 0, n[order[i]]);
+    }
+  }
+  output->GetCells()->Modified();
 }
 
 void vtkShellHexSweep::PrintSelf(ostream& os, vtkIndent indent)

@@ -48,10 +48,10 @@
  * With QuadSurface M1 the sweep starts on M1 and goes down the field (f from 1 to 0): the
  * points of level k lie at f = 1 - t_k, `HarmonicField` holds that value, and `Layer` still
  * counts from M0 (0 at M0 .. L-1 at M1).
- * Hex nodes 0-3 lie on the lower level (toward the quads' boundary), 4-7 on the upper one; the quads' order is
- * kept or reversed so that the hexes have positive volume (the quads' right-hand normal is
- * compared with the sweep direction: for an outward shell the sweep runs out of the solid,
- * for an inward one into it).
+ * Hex nodes 0-3 lie on the lower level (toward M0, with either QuadSurface), 4-7 on the upper
+ * one; the quads' order is kept or reversed so that the hexes have positive volume (the quads'
+ * right-hand normal is compared with the sweep direction: for an outward shell the sweep runs
+ * out of the solid, for an inward one into it).
  *
  * @warning Every curve must reach M1: a vertex whose curve leaves the mesh elsewhere, stalls
  * or exceeds the step limit is an error naming how many did (refine the tet mesh or lower

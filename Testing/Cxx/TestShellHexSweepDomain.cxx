@@ -9,13 +9,14 @@
 // this mesh (1e-2: the tracer's own test allows 0.5 degree; measured 5.1e-3 here, 1.7e-3 on a
 // mesh with tets ten times smaller, where the vertex gradients limit it); only hexes, none
 // inverted, every layer one hex per quad; HarmonicField at level k = t_k from the quads'
-// boundary (1 - t_k from M1); Layer 0 at M0 either way.
+// boundary (1 - t_k from M1); Layer 0 at M0 and hex nodes 0-3 toward M0 either way.
 #include "HexShellSphereShell.h"
 #include "HexShellSphereShellGrid.h"
 #include "HexShellTestUtilities.h"
 #include "quadmesh/SphereQuadMesh.h"
 #include "vtkShellHexSweep.h"
 
+#include "vtkCell.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCellType.h"
@@ -152,6 +153,21 @@ bool sweepFrom(const SphereShell& s, vtkUnstructuredGrid* grid, bool fromM1)
     perLayer[std::min(L - 1, std::max(0, l))]++;
   }
   ok &= check(what + ": Layer counted from M0", ok);
+  // Nodes 0-3 on the level toward M0 (r = 1), 4-7 on the one toward M1.
+  vtkIdType wrongSide = 0;
+  for (vtkIdType h = 0; h < hex->GetNumberOfCells(); ++h)
+  {
+    vtkCell* cell = hex->GetCell(h);
+    double lower = 0, upper = 0;
+    for (int i = 0; i < 8; ++i)
+    {
+      double x[3];
+      hex->GetPoint(cell->GetPointId(i), x);
+      (i < 4 ? lower : upper) += std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+    }
+    wrongSide += lower <= upper;
+  }
+  ok &= checkNear(what + ": hexes whose nodes 0-3 are not toward M0", wrongSide, 0, 0);
   for (int l = 0; l < L; ++l)
   {
     ok &= checkNear(what + ": hexes of layer " + std::to_string(l), perLayer[l], nq, 0);
