@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "HexShellData.h"
 
+#include "quadmesh/SphereQuadMesh.h"
 #include "tracing/ShellTracer.h"
 #include "vtkCell.h"
 #include "vtkCellArray.h"
@@ -1085,5 +1086,38 @@ std::string vtkMessageText(const void* callData)
     msg.pop_back();
   }
   return msg;
+}
+
+vtkSmartPointer<vtkPolyData> sphereQuadPolyData(const SphereQuadResult& q)
+{
+  const vtkIdType nv = static_cast<vtkIdType>(q.xyz.size() / 3);
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(nv);
+  vtkNew<vtkDoubleArray> domain;
+  domain->SetName("DomainCoordinates");
+  domain->SetNumberOfComponents(3);
+  domain->SetNumberOfTuples(nv);
+  vtkNew<vtkIdTypeArray> cellId;
+  cellId->SetName("SurfaceCellId");
+  cellId->SetNumberOfTuples(nv);
+  for (vtkIdType v = 0; v < nv; ++v)
+  {
+    points->SetPoint(v, &q.xyz[3 * v]);
+    domain->SetTuple(v, &q.sphere[3 * v]);
+    cellId->SetValue(v, q.triangle[v]);
+  }
+  vtkNew<vtkCellArray> polys;
+  for (std::size_t i = 0; i + 3 < q.quads.size(); i += 4)
+  {
+    const vtkIdType quad[4] = { q.quads[i], q.quads[i + 1], q.quads[i + 2], q.quads[i + 3] };
+    polys->InsertNextCell(4, quad);
+  }
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->SetPoints(points);
+  out->SetPolys(polys);
+  out->GetPointData()->AddArray(domain);
+  out->GetPointData()->AddArray(cellId);
+  return out;
 }
 }

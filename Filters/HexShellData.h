@@ -173,6 +173,13 @@ double fieldValue(vtkDataObject* d, const char* name);
 /// The message of a VTK error or warning event's call data, without the "ERROR: In file, line
 /// N\nvtkClass (0x...): " prefix and trailing white space.
 std::string vtkMessageText(const void* callData);
+
+struct SphereQuadResult;
+
+/// The quad mesh of the sphere domain (quadmesh/SphereQuadMesh.h) as polydata: its quads, point
+/// data `DomainCoordinates` (3 doubles, each vertex's point on the unit sphere) and
+/// `SurfaceCellId` (vtkIdType, the surface triangle that holds it).
+vtkSmartPointer<vtkPolyData> sphereQuadPolyData(const SphereQuadResult& quads);
 }
 
 #endif

@@ -18,11 +18,9 @@
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
-#include "vtkDoubleArray.h"
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
 #include "vtkIdList.h"
-#include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
@@ -182,40 +180,6 @@ vtkSmartPointer<vtkPolyData> shellBoundary(vtkPolyData* shell, int which)
   return out;
 }
 
-// The quad mesh of the sphere domain as polydata: quads, point data DomainCoordinates (the
-// sphere points) and SurfaceCellId (the boundary triangle holding each vertex).
-vtkSmartPointer<vtkPolyData> sphereQuadPolyData(const hexshell::SphereQuadResult& q)
-{
-  const vtkIdType nv = static_cast<vtkIdType>(q.xyz.size() / 3);
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(nv);
-  vtkNew<vtkDoubleArray> domain;
-  domain->SetName("DomainCoordinates");
-  domain->SetNumberOfComponents(3);
-  domain->SetNumberOfTuples(nv);
-  vtkNew<vtkIdTypeArray> cellId;
-  cellId->SetName("SurfaceCellId");
-  cellId->SetNumberOfTuples(nv);
-  for (vtkIdType v = 0; v < nv; ++v)
-  {
-    points->SetPoint(v, &q.xyz[3 * v]);
-    domain->SetTuple(v, &q.sphere[3 * v]);
-    cellId->SetValue(v, q.triangle[v]);
-  }
-  vtkNew<vtkCellArray> polys;
-  for (std::size_t i = 0; i + 3 < q.quads.size(); i += 4)
-  {
-    const vtkIdType quad[4] = { q.quads[i], q.quads[i + 1], q.quads[i + 2], q.quads[i + 3] };
-    polys->InsertNextCell(4, quad);
-  }
-  auto out = vtkSmartPointer<vtkPolyData>::New();
-  out->SetPoints(points);
-  out->SetPolys(polys);
-  out->GetPointData()->AddArray(domain);
-  out->GetPointData()->AddArray(cellId);
-  return out;
-}
 }
 
 // One run of the pipeline: the state that passes from step to step.
@@ -523,7 +487,7 @@ bool vtkHexShellMesher::RunSphereQuadMesh(Run& run)
     vtkErrorMacro("Step 6 (sphere quad mesh) failed: " << quads.message << ".");
     return false;
   }
-  run.DomainQuads = sphereQuadPolyData(quads);
+  run.DomainQuads = hexshell::sphereQuadPolyData(quads);
   run.SphereResolution = quads.resolution;
   return !run.Aborted();
 }

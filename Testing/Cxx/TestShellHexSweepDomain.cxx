@@ -10,6 +10,7 @@
 // mesh with tets ten times smaller, where the vertex gradients limit it); only hexes, none
 // inverted, every layer one hex per quad; HarmonicField at level k = t_k from the quads'
 // boundary (1 - t_k from M1); Layer 0 at M0 and hex nodes 0-3 toward M0 either way.
+#include "HexShellData.h"
 #include "HexShellSphereShell.h"
 #include "HexShellSphereShellGrid.h"
 #include "HexShellTestUtilities.h"
@@ -73,28 +74,7 @@ vtkSmartPointer<vtkPolyData> sphereQuads(const SphereShell& s, bool outer, std::
     why = map.message + q.message + " (or not the central projection)";
     return nullptr;
   }
-  const vtkIdType nv = static_cast<vtkIdType>(q.xyz.size() / 3);
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  vtkNew<vtkDoubleArray> domain;
-  domain->SetName("DomainCoordinates");
-  domain->SetNumberOfComponents(3);
-  for (vtkIdType v = 0; v < nv; ++v)
-  {
-    points->InsertNextPoint(&q.xyz[3 * v]);
-    domain->InsertNextTuple(&q.sphere[3 * v]);
-  }
-  vtkNew<vtkCellArray> polys;
-  for (std::size_t i = 0; i < q.quads.size(); i += 4)
-  {
-    const vtkIdType ids[4] = { q.quads[i], q.quads[i + 1], q.quads[i + 2], q.quads[i + 3] };
-    polys->InsertNextCell(4, ids);
-  }
-  auto pd = vtkSmartPointer<vtkPolyData>::New();
-  pd->SetPoints(points);
-  pd->SetPolys(polys);
-  pd->GetPointData()->AddArray(domain);
-  return pd;
+  return hexshell::sphereQuadPolyData(q);
 }
 
 bool sweepFrom(const SphereShell& s, vtkUnstructuredGrid* grid, bool fromM1)
@@ -197,15 +177,15 @@ bool sweepFrom(const SphereShell& s, vtkUnstructuredGrid* grid, bool fromM1)
 
 int TestShellHexSweepDomain(int, char*[])
 {
-  SphereShell s;
+  SphereShell shell;
   std::string why;
-  if (!makeSphereShell(4, 4, 5e-5, s, 1.5, &why))
+  const bool made = makeSphereShell(4, 4, 5e-5, shell, 1.5, &why);
+  if (!check("the sphere shell: " + why, made))
   {
-    std::cerr << "FAIL: sphere shell: " << why << "\n";
     return EXIT_FAILURE;
   }
-  auto grid = sphereShellGrid(s);
-  bool ok = sweepFrom(s, grid, false);
-  ok &= sweepFrom(s, grid, true);
-  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
+  vtkSmartPointer<vtkUnstructuredGrid> tets = sphereShellGrid(shell);
+  const bool fromM0 = sweepFrom(shell, tets, false);
+  const bool fromM1 = sweepFrom(shell, tets, true);
+  return fromM0 && fromM1 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
