@@ -76,6 +76,13 @@
         <BooleanDomain name="bool"/>
         <Documentation>Move the vertices of hexes whose scaled Jacobian is below 0.6 (those on M0 and M1 slide on their surface) so that the worst hex rises and never falls. UntangledVertices counts the moved vertices, InvertedHexesBeforeUntangling the inverted hexes of the raw sweep. Default on.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="QuadSurface" label="Quad Surface" command="SetQuadSurface" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="M0"/>
+          <Entry value="1" text="M1"/>
+        </EnumerationDomain>
+        <Documentation>The boundary the quad mesh lies on and the sweep starts from: M0 (f = 0, up the field) or M1 (f = 1, down the field, e.g. quads on an outer surface swept inward). Layer counts from M0 either way. Default: M0.</Documentation>
+      </IntVectorProperty>
       <PropertyGroup label="Layers">
         <Property name="NumberOfLayers"/>
         <Property name="LayerSpacing"/>
