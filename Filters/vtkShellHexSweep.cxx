@@ -649,7 +649,9 @@ void vtkShellHexSweep::AddSweepFieldData(
 void vtkShellHexSweep::AddDomainCoordinates(const Sweep& s, vtkUnstructuredGrid* output)
 {
   // Each hex vertex carries the domain position of its curve's foot: its quad vertex's.
+  // (or its polycube coordinates, vtkPolycubeQuadMesher's lattice points on P0).
   vtkDataArray* given = s.quadMesh->GetPointData()->GetArray("DomainCoordinates");
+  given = given ? given : s.quadMesh->GetPointData()->GetArray("PolycubeCoordinates");
   if (!given || given->GetNumberOfComponents() != 3)
   {
     return;

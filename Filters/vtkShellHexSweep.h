@@ -43,8 +43,9 @@
  *   when Untangle is off); `UntangledVerticesOutside` (vtkIdType): vertices of the interior
  *   levels that lie outside the tet mesh after the untangling (0: the untangling only moves
  *   them to positions inside it; 0 when Untangle is off).
- * - point data `DomainCoordinates` (3 doubles), where the quad mesh has that point array: the
- *   quad vertex's value on every level of its curve (the domain position of the curve's foot).
+ * - point data `DomainCoordinates` (3 doubles), where the quad mesh has that point array (or
+ *   else `PolycubeCoordinates`): the quad vertex's value on every level of its curve (the
+ *   domain position of the curve's foot).
  * With QuadSurface M1 the sweep starts on M1 and goes down the field (f from 1 to 0): the
  * points of level k lie at f = 1 - t_k, `HarmonicField` holds that value, and `Layer` still
  * counts from M0 (0 at M0 .. L-1 at M1).
