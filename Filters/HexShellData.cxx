@@ -3,6 +3,7 @@
 #include "HexShellData.h"
 
 #include "common/Abort.h"
+#include "quadmesh/SphereQuadMesh.h"
 #include "tracing/ShellTracer.h"
 #include "vtkAlgorithm.h"
 #include "vtkCell.h"
@@ -1153,5 +1154,38 @@ std::string threadingBackend()
 int numberOfThreadsInUse()
 {
   return vtkSMPTools::GetEstimatedNumberOfThreads();
+}
+
+vtkSmartPointer<vtkPolyData> sphereQuadPolyData(const SphereQuadResult& q)
+{
+  const vtkIdType nv = static_cast<vtkIdType>(q.xyz.size() / 3);
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(nv);
+  vtkNew<vtkDoubleArray> domain;
+  domain->SetName("DomainCoordinates");
+  domain->SetNumberOfComponents(3);
+  domain->SetNumberOfTuples(nv);
+  vtkNew<vtkIdTypeArray> cellId;
+  cellId->SetName("SurfaceCellId");
+  cellId->SetNumberOfTuples(nv);
+  for (vtkIdType v = 0; v < nv; ++v)
+  {
+    points->SetPoint(v, &q.xyz[3 * v]);
+    domain->SetTuple(v, &q.sphere[3 * v]);
+    cellId->SetValue(v, q.triangle[v]);
+  }
+  vtkNew<vtkCellArray> polys;
+  for (std::size_t i = 0; i + 3 < q.quads.size(); i += 4)
+  {
+    const vtkIdType quad[4] = { q.quads[i], q.quads[i + 1], q.quads[i + 2], q.quads[i + 3] };
+    polys->InsertNextCell(4, quad);
+  }
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->SetPoints(points);
+  out->SetPolys(polys);
+  out->GetPointData()->AddArray(domain);
+  out->GetPointData()->AddArray(cellId);
+  return out;
 }
 }
