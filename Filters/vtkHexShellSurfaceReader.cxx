@@ -3,6 +3,8 @@
 #include "vtkHexShellSurfaceReader.h"
 
 #include "HexShellData.h"
+#include "HexShellErrorCatcher.h"
+#include "HexShellSurfaceFiles.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -23,6 +25,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <new>
 #include <string>
 
 vtkStandardNewMacro(vtkHexShellSurfaceReader);
@@ -68,25 +71,94 @@ int vtkHexShellSurfaceReader::RequestData(
     vtkErrorMacro("Cannot open '" << this->FileName << "': no such file.");
     return 0;
   }
+  std::string why;
+  bool ok = false;
+  // Any exception (an allocation that fails, in VTK's readers too) becomes an error.
+  try
+  {
+    ok = this->ReadAndPrepare(output, why);
+  }
+  catch (const std::bad_alloc&)
+  {
+    why = "'" + std::string(this->FileName) +
+      "': out of memory while reading it (a count in the file may be corrupt).";
+  }
+  catch (const std::exception& e)
+  {
+    why = "'" + std::string(this->FileName) + "': reading failed: " + e.what();
+  }
+  if (!ok)
+  {
+    vtkErrorMacro(<< why);
+    output->Initialize();
+    return 0;
+  }
+  return 1;
+}
 
-  // Phase 1: read with the reader that the extension names.
+bool vtkHexShellSurfaceReader::ReadAndPrepare(vtkPolyData* output, std::string& why)
+{
+  // Phase 1: read: OBJ and STL by HexShellSurfaceFiles, which checks every count and index;
+  // the others by VTK's readers, PLY once its structure is checked, each output checked.
+  const std::string path = this->FileName;
   const std::string ext = lowerExtension(this->FileName);
+  vtkNew<vtkPolyData> raw;
+  std::string note;
+  if (ext == ".obj" || ext == ".stl")
+  {
+    if (!(ext == ".obj" ? hexshell::readOBJ(path, raw, why) : hexshell::readSTL(path, raw, note, why)))
+    {
+      return false;
+    }
+  }
+  else if (!this->ReadWithVTK(ext, raw, why))
+  {
+    return false;
+  }
+  if (!note.empty())
+  {
+    vtkWarningMacro(<< note);
+  }
+  const std::string what = "'" + path + "'";
+  if (!hexshell::checkSurfaceData(raw, what, why))
+  {
+    return false;
+  }
+  if (raw->GetNumberOfPolys() == 0)
+  {
+    why = what + " holds no polygons (" + std::to_string(raw->GetNumberOfPoints()) + " points, " +
+      std::to_string(raw->GetNumberOfCells()) + " cells): HexShell needs a closed triangle surface.";
+    return false;
+  }
+
+  // Phase 2: the polygons as triangles, coincident points merged, in canonical order; an
+  // open surface is read as it is (the filters refuse it, naming its holes).
+  hexshell::SurfacePreparation report;
+  hexshell::SurfacePreparationOptions options;
+  options.what = what;
+  options.requireClosed = false;
+  if (!hexshell::prepareSurface(raw, output, report, why, options))
+  {
+    return false;
+  }
+  output->GetPointData()->Initialize();
+  output->GetCellData()->Initialize();
+  if (!report.note.empty())
+  {
+    vtkWarningMacro(<< report.note);
+  }
+  return true;
+}
+
+bool vtkHexShellSurfaceReader::ReadWithVTK(const std::string& ext, vtkPolyData* raw, std::string& why)
+{
   vtkSmartPointer<vtkAlgorithm> reader;
-  if (ext == ".stl")
+  if (ext == ".ply")
   {
-    auto r = vtkSmartPointer<vtkSTLReader>::New();
-    r->SetFileName(this->FileName);
-    r->MergingOff(); // merged below, exactly, with the other formats
-    reader = r;
-  }
-  else if (ext == ".obj")
-  {
-    auto r = vtkSmartPointer<vtkOBJReader>::New();
-    r->SetFileName(this->FileName);
-    reader = r;
-  }
-  else if (ext == ".ply")
-  {
+    if (!hexshell::checkPLY(this->FileName, why))
+    {
+      return false;
+    }
     auto r = vtkSmartPointer<vtkPLYReader>::New();
     r->SetFileName(this->FileName);
     reader = r;
@@ -111,40 +183,26 @@ int vtkHexShellSurfaceReader::RequestData(
   }
   else
   {
-    vtkErrorMacro("'" << this->FileName << "': unknown extension '" << ext
-                      << "'; use .stl, .obj, .ply, .vtp, .vtk or .off.");
-    return 0;
+    why = "'" + std::string(this->FileName) + "': unknown extension '" + ext +
+      "'; use .stl, .obj, .ply, .vtp, .vtk or .off.";
+    return false;
   }
+  // The inner reader's errors are passed on as this reader's, the first one kept.
+  hexshell::ErrorCatcher errors;
+  errors.attach(reader);
   reader->Update();
-  vtkPolyData* raw = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
-  if (!raw || raw->GetNumberOfPolys() == 0)
+  vtkPolyData* out = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
+  if (!errors.message().empty())
   {
-    vtkErrorMacro("'" << this->FileName << "' holds no polygons (" << (raw ? raw->GetNumberOfPoints() : 0)
-                      << " points, " << (raw ? raw->GetNumberOfCells() : 0)
-                      << " cells): HexShell needs a closed triangle surface.");
-    return 0;
+    const std::string& m = errors.message();
+    why = m.find(this->FileName) == std::string::npos ? "'" + std::string(this->FileName) + "': " + m : m;
+    return false;
   }
-
-  // Phase 2: the polygons as triangles, coincident points merged, in canonical order; an
-  // open surface is read as it is (the filters refuse it, naming its holes).
-  hexshell::SurfacePreparation report;
-  std::string why;
-  hexshell::SurfacePreparationOptions options;
-  options.what = "'" + std::string(this->FileName) + "'";
-  options.requireClosed = false;
-  if (!hexshell::prepareSurface(raw, output, report, why, options))
+  if (out)
   {
-    vtkErrorMacro(<< why);
-    output->Initialize();
-    return 0;
+    raw->ShallowCopy(out);
   }
-  output->GetPointData()->Initialize();
-  output->GetCellData()->Initialize();
-  if (!report.note.empty())
-  {
-    vtkWarningMacro(<< report.note);
-  }
-  return 1;
+  return true;
 }
 
 void vtkHexShellSurfaceReader::PrintSelf(ostream& os, vtkIndent indent)

@@ -4,11 +4,14 @@
  * @class   vtkHexShellSurfaceReader
  * @brief   reads a triangle surface from any of the formats that surface models come in
  *
- * vtkHexShellSurfaceReader picks a VTK reader by the file's extension (case-insensitive):
- * `.stl` (binary or ASCII, vtkSTLReader), `.obj` (vtkOBJReader: `f v/vt/vn`, groups,
- * materials and smoothing lines are accepted, a missing material library is ignored), `.ply`
- * (vtkPLYReader), `.vtp` (vtkXMLPolyDataReader), `.vtk` (legacy polydata, vtkPolyDataReader),
- * `.off` (vtkOFFReader). It then prepares the surface as every HexShell filter does
+ * vtkHexShellSurfaceReader picks a reader by the file's extension (case-insensitive):
+ * `.stl` (binary or ASCII) and `.obj` (`f v/vt/vn`; groups, materials, texture coordinates
+ * and normals are skipped) by its own parser (HexShellSurfaceFiles), which gives the points
+ * VTK's readers give; `.ply` (vtkPLYReader, once the header's counts and every list length
+ * are checked against the file), `.vtp` (vtkXMLPolyDataReader), `.vtk` (legacy polydata,
+ * vtkPolyDataReader), `.off` (vtkOFFReader). Whatever reader ran, its output is checked
+ * before use: consistent cell arrays, every point id inside the point list, every coordinate
+ * finite and within +-1e100. It then prepares the surface as every HexShell filter does
  * (HexShellData's prepareSurface): polygons and strips triangulated, exactly coincident points
  * merged (STL stores each triangle's corners separately, OBJ readers split vertices where
  * texture coordinates differ), and where the surface is still open, points within 1e-6 or
@@ -21,8 +24,10 @@
  * (vtkIdType) and `MergeTolerance` (double, model units, 0 for exact merging only). No repair
  * is made: an open or non-manifold surface stays so, for the filters to report.
  *
- * @warning An unknown extension, a missing file, or a file that yields no triangle is an
- * error with an empty output.
+ * @warning An unknown extension, a missing file, a file that yields no triangle, and a corrupt
+ * file (a count that the file cannot hold, an index out of range, a number that is not
+ * finite, memory that cannot be had) are errors that name the file and, where it applies, the
+ * line, with an empty output; the reader never crashes on a file's content.
  *
  * @sa vtkOFFReader vtkOffsetShell
  */
@@ -31,6 +36,8 @@
 
 #include "HexShellFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
+
+#include <string> // for std::string
 
 class HEXSHELLFILTERS_EXPORT vtkHexShellSurfaceReader : public vtkPolyDataAlgorithm
 {
@@ -61,6 +68,11 @@ protected:
   char* FileName = nullptr;
 
 private:
+  // Reads FileName into `output`, prepared; false with `why` on any failure.
+  bool ReadAndPrepare(vtkPolyData* output, std::string& why);
+  // Reads FileName (extension `ext`, not .obj or .stl) with VTK's reader into `raw`.
+  bool ReadWithVTK(const std::string& ext, vtkPolyData* raw, std::string& why);
+
   vtkHexShellSurfaceReader(const vtkHexShellSurfaceReader&) = delete;
   void operator=(const vtkHexShellSurfaceReader&) = delete;
 };

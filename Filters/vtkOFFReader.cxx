@@ -10,8 +10,10 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <new>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -105,6 +107,24 @@ int vtkOFFReader::RequestData(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  // An allocation that fails (a file larger than memory) is an error too, not an abort.
+  try
+  {
+    if (this->ReadOFF(output))
+    {
+      return 1;
+    }
+  }
+  catch (const std::bad_alloc&)
+  {
+    vtkErrorMacro("'" << (this->FileName ? this->FileName : "") << "': out of memory while reading it.");
+  }
+  output->Initialize();
+  return 0;
+}
+
+int vtkOFFReader::ReadOFF(vtkPolyData* output)
+{
   if (!this->FileName || !*this->FileName)
   {
     vtkErrorMacro("No file name: set FileName to the path of an .off file.");
@@ -171,6 +191,16 @@ int vtkOFFReader::RequestData(
   }
   const long long nVerts = counts[0];
   const long long nFaces = counts[1];
+  // Each vertex needs three numbers and each face four: counts that the rest of the file
+  // cannot hold are refused before anything is allocated from them.
+  const long long left = static_cast<long long>(tokens.size() - pos);
+  if (nVerts > left / 3 || nFaces > (left - 3 * nVerts) / 4)
+  {
+    vtkErrorMacro("'" << this->FileName << "' line " << tokens[pos - 1].line << ": the header gives "
+                      << nVerts << " vertices and " << nFaces << " faces, but the file holds only "
+                      << left << " numbers after it (the counts are corrupt or the file is cut).");
+    return 0;
+  }
 
   // Phase 2: vertices.
   vtkNew<vtkPoints> points;
@@ -181,10 +211,10 @@ int vtkOFFReader::RequestData(
     double x[3];
     for (int k = 0; k < 3; ++k, ++pos)
     {
-      if (pos >= tokens.size() || !toDouble(tokens[pos].text, x[k]))
+      if (pos >= tokens.size() || !toDouble(tokens[pos].text, x[k]) || !std::isfinite(x[k]))
       {
         vtkErrorMacro("'" << this->FileName << "': vertex " << v << " of " << nVerts
-                          << " is incomplete or not a number"
+                          << " is incomplete or not a finite number"
                           << (pos < tokens.size() ? " (line " + std::to_string(tokens[pos].line) + ")" : std::string(" (end of file)"))
                           << ".");
         return 0;
@@ -217,10 +247,10 @@ int vtkOFFReader::RequestData(
       return 0;
     }
     const int line = tokens[pos].line;
-    if (n < 3)
+    if (n < 3 || n >= static_cast<long long>(tokens.size() - pos))
     {
       vtkErrorMacro("'" << this->FileName << "' line " << line << ": face " << f << " has " << n
-                        << " vertices; a face needs at least three.");
+                        << " vertices; a face needs at least three, and the file must hold them.");
       return 0;
     }
     ++pos;

@@ -12,8 +12,10 @@
  *
  * Output: a vtkPolyData with the points and one polygon per face; no point or cell arrays.
  *
- * @warning A malformed file (a bad header, too few numbers, an index out of range, a face with
- * fewer than three vertices) gives an error naming the line, and an empty output.
+ * @warning A malformed file (a bad header, counts that the rest of the file cannot hold, too
+ * few numbers, a coordinate that is not finite, an index out of range, a face with fewer than
+ * three vertices) gives an error naming the line, and an empty output; nothing is allocated
+ * from a count before it is checked against the file's content.
  * Binary OFF and the `4OFF`/`nOFF` dimension variants are rejected with an error.
  *
  * @sa vtkHexShellSurfaceReader
@@ -25,6 +27,8 @@
 #include "vtkPolyDataAlgorithm.h"
 
 #include <string> // for std::string
+
+class vtkPolyData;
 
 class HEXSHELLFILTERS_EXPORT vtkOFFReader : public vtkPolyDataAlgorithm
 {
@@ -55,6 +59,9 @@ protected:
   char* FileName = nullptr;
 
 private:
+  // RequestData's work; 0 with an error on a malformed file.
+  int ReadOFF(vtkPolyData* output);
+
   vtkOFFReader(const vtkOFFReader&) = delete;
   void operator=(const vtkOFFReader&) = delete;
 };

@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * Catches an algorithm's error events (VTK-side helper, not wrapped), shared by the hexshell
- * tool and bench_pipeline: the last error's text without VTK's "ERROR: In file, line ...
+ * tool, bench_pipeline and vtkHexShellSurfaceReader (for the readers it runs): the last error's text without VTK's "ERROR: In file, line ...
  * vtkClass (0x...): " prefix, for printing once and cleanly, and the executive's "returned
  * failure for request" that follows it, silenced.
  */
