@@ -11,6 +11,16 @@ if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif ()
 
 option(BUILD_SHARED_LIBS "Build shared libraries (the plugin needs them)" ON)
+
+# Sanitizers for everything built here (libraries, tool, tests): the list given to
+# -fsanitize=, e.g. "address,undefined"; empty (the default) for none. Any report stops the
+# program (no recovery), so that a test run fails on it. VTK itself is not instrumented.
+set(HEXSHELL_SANITIZE "" CACHE STRING "Sanitizers for -fsanitize= (e.g. address,undefined); empty: none")
+if (HEXSHELL_SANITIZE)
+  add_compile_options("-fsanitize=${HEXSHELL_SANITIZE}" -fno-sanitize-recover=all
+    -fno-omit-frame-pointer -g1)
+  add_link_options("-fsanitize=${HEXSHELL_SANITIZE}")
+endif ()
 include(GNUInstallDirs)
 include(CTest)
 

@@ -10,12 +10,14 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -434,6 +436,10 @@ struct PlyProperty
   int countSize = 0;
   bool countSigned = false;
   int size = 0;
+  bool itemSigned = false;
+  bool itemInteger = false;
+  // The face element's vertex_indices (or vertex_index): each item a point id, checked.
+  bool pointIds = false;
 };
 
 struct PlyElement
@@ -460,6 +466,32 @@ int plyTypeSize(const std::string& t, bool& isSigned)
     return 4;
   }
   return t == "double" || t == "float64" ? 8 : 0;
+}
+
+// A `size`-byte integer of the body (size <= 4).
+long long plyReadInt(const char* at, int size, bool isSigned, bool bigEndian)
+{
+  unsigned char b[4] = { 0, 0, 0, 0 };
+  std::memcpy(b, at, static_cast<std::size_t>(size));
+  std::uint32_t u = 0;
+  for (int i = 0; i < size; ++i)
+  {
+    u = (u << 8) | b[bigEndian ? i : size - 1 - i];
+  }
+  const bool negative = isSigned && ((u >> (8 * size - 1)) & 1u);
+  return negative ? static_cast<long long>(u) - (1ll << (8 * size)) : static_cast<long long>(u);
+}
+
+long long plyPointCount(const std::vector<PlyElement>& elements)
+{
+  for (const PlyElement& e : elements)
+  {
+    if (e.name == "vertex")
+    {
+      return e.count;
+    }
+  }
+  return 0;
 }
 
 // The header, up to and including the line `end_header`; `body` is the offset after it.
@@ -510,10 +542,18 @@ bool plyHeader(const std::string& path, const std::string& bytes, std::vector<Pl
       ((w.size() == 3 && w[1] != "list") || (w.size() == 5 && w[1] == "list")))
     {
       PlyProperty p;
-      bool itemSigned = false;
       p.list = w.size() == 5;
       p.countSize = p.list ? plyTypeSize(w[2], p.countSigned) : 0;
-      p.size = plyTypeSize(w[p.list ? 3 : 1], itemSigned);
+      const std::string& itemType = w[p.list ? 3 : 1];
+      p.size = plyTypeSize(itemType, p.itemSigned);
+      p.itemInteger = itemType.find("float") == std::string::npos && itemType != "double";
+      p.pointIds = p.list && elements.back().name == "face" &&
+        (w[4] == "vertex_indices" || w[4] == "vertex_index");
+      if (p.pointIds && !p.itemInteger)
+      {
+        why = where + "the face's vertex indices must be integers.";
+        return false;
+      }
       if (p.size == 0 || (p.list && (p.countSize == 0 || p.countSize == 8 || w[2] == "float" ||
                                        w[2] == "float32")))
       {
@@ -538,6 +578,7 @@ bool plyAsciiBody(const std::string& path, const std::string& bytes, std::size_t
   long long lineNo, const std::vector<PlyElement>& elements, std::string& why)
 {
   std::vector<std::string> w;
+  const long long points = plyPointCount(elements);
   for (const PlyElement& e : elements)
   {
     for (long long i = 0; i < e.count; ++i)
@@ -573,6 +614,16 @@ bool plyAsciiBody(const std::string& path, const std::string& bytes, std::size_t
           why = where + "element '" + e.name + "' has fewer values than its properties need.";
           return false;
         }
+        for (std::size_t j = k + 1; p.pointIds && j <= k + static_cast<std::size_t>(n); ++j)
+        {
+          long long id = -1;
+          if (!wordToInt(w[j], id) || id < 0 || id >= points)
+          {
+            why = where + "the face names vertex '" + w[j] + "' but the file has " +
+              std::to_string(points) + " vertices.";
+            return false;
+          }
+        }
         k += 1 + static_cast<std::size_t>(n);
       }
     }
@@ -580,28 +631,12 @@ bool plyAsciiBody(const std::string& path, const std::string& bytes, std::size_t
   return true;
 }
 
-long long plyReadCount(const char* at, const PlyProperty& p, bool bigEndian)
-{
-  unsigned char b[4] = { 0, 0, 0, 0 };
-  std::memcpy(b, at, static_cast<std::size_t>(p.countSize));
-  std::uint32_t u = 0;
-  for (int i = 0; i < p.countSize; ++i)
-  {
-    const int byte = bigEndian ? i : p.countSize - 1 - i;
-    u = (u << 8) | b[byte];
-  }
-  if (p.countSigned && (u >> (8 * p.countSize - 1)) & 1u)
-  {
-    return -1; // a negative length
-  }
-  return static_cast<long long>(u);
-}
-
 // Every element of a binary body within the file, list lengths included.
 bool plyBinaryBody(const std::string& path, const std::string& bytes, std::size_t pos,
   bool bigEndian, const std::vector<PlyElement>& elements, std::string& why)
 {
   const std::uint64_t size = bytes.size();
+  const long long points = plyPointCount(elements);
   std::uint64_t p0 = pos;
   for (const PlyElement& e : elements)
   {
@@ -623,7 +658,9 @@ bool plyBinaryBody(const std::string& path, const std::string& bytes, std::size_
         std::uint64_t n = p.size;
         if (p.list)
         {
-          const long long c = p0 + p.countSize <= size ? plyReadCount(bytes.data() + p0, p, bigEndian) : -2;
+          const long long c = p0 + p.countSize <= size
+            ? plyReadInt(bytes.data() + p0, p.countSize, p.countSigned, bigEndian)
+            : -1;
           p0 += p.countSize;
           n = c < 0 ? size + 1 : static_cast<std::uint64_t>(c) * p.size;
         }
@@ -632,6 +669,16 @@ bool plyBinaryBody(const std::string& path, const std::string& bytes, std::size_
           why = "'" + path + "' byte " + std::to_string(p0) + ": element " + std::to_string(i) +
             " of '" + e.name + "' runs past the end of the file (a count or list length is corrupt).";
           return false;
+        }
+        for (std::uint64_t k = 0; p.pointIds && p.size <= 4 && k < n; k += p.size)
+        {
+          const long long id = plyReadInt(bytes.data() + p0 + k, p.size, p.itemSigned, bigEndian);
+          if (id < 0 || id >= points)
+          {
+            why = "'" + path + "' byte " + std::to_string(p0 + k) + ": face " + std::to_string(i) +
+              " names vertex " + std::to_string(id) + " but the file has " + std::to_string(points) + ".";
+            return false;
+          }
         }
         p0 += n;
       }
@@ -729,5 +776,310 @@ bool checkSurfaceData(vtkPolyData* pd, const std::string& what, std::string& why
     checkCells(pd->GetLines(), n, "lines", what, why) &&
     checkCells(pd->GetPolys(), n, "polygons", what, why) &&
     checkCells(pd->GetStrips(), n, "strips", what, why);
+}
+}
+
+namespace hexshell
+{
+namespace
+{
+// The largest count a file of `size` bytes can back: one value per byte, or for compressed
+// XML data, zlib's largest ratio (about 1:1032) of a 4-byte value.
+constexpr std::uint64_t kXmlValuesPerByte = 260;
+
+bool countFits(const std::string& path, const std::string& where, const std::string& word,
+  std::uint64_t perByte, std::uint64_t size, std::string& why)
+{
+  long long n = 0;
+  if (!wordToInt(word, n) || n < 0 || static_cast<std::uint64_t>(n) > perByte * size + 64)
+  {
+    why = "'" + path + "'" + where + ": the count '" + word + "' is not a non-negative integer that a file of " +
+      std::to_string(size) + " bytes can hold.";
+    return false;
+  }
+  return true;
+}
+}
+
+bool checkVTP(const std::string& path, std::string& why)
+{
+  std::string bytes;
+  if (!readBytes(path, bytes, why))
+  {
+    return false;
+  }
+  // The XML part ends where appended raw data starts.
+  const std::size_t xmlEnd = std::min(bytes.size(), bytes.find("<AppendedData"));
+  static const char* const counts[] = { "NumberOfPoints=\"", "NumberOfVerts=\"", "NumberOfLines=\"",
+    "NumberOfStrips=\"", "NumberOfPolys=\"", "NumberOfTuples=\"", "NumberOfComponents=\"" };
+  for (const char* key : counts)
+  {
+    const std::size_t keyLength = std::strlen(key);
+    for (std::size_t at = bytes.find(key); at < xmlEnd; at = bytes.find(key, at + 1))
+    {
+      const std::size_t close = bytes.find('"', at + keyLength);
+      const std::string word = bytes.substr(at + keyLength, std::min(close, xmlEnd) - at - keyLength);
+      const bool components = key[8] == 'C';
+      long long n = 0;
+      const std::string where = " byte " + std::to_string(at);
+      if (components ? !(wordToInt(word, n) && n >= 1 && n <= 4096)
+                     : !countFits(path, where, word, kXmlValuesPerByte, bytes.size(), why))
+      {
+        why = components ? "'" + path + "'" + where + ": NumberOfComponents '" + word + "' is not in [1, 4096]." : why;
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+bool checkLegacyVTK(const std::string& path, std::string& why)
+{
+  std::string bytes;
+  if (!readBytes(path, bytes, why))
+  {
+    return false;
+  }
+  // The counts of the dataset's sections: each value takes at least one byte of the file.
+  static const char* const keys[] = { "POINTS", "VERTICES", "LINES", "POLYGONS", "TRIANGLE_STRIPS",
+    "POINT_DATA", "CELL_DATA", "FIELD", "SCALARS", "VECTORS", "NORMALS", "TEXTURE_COORDINATES",
+    "COLOR_SCALARS", "LOOKUP_TABLE", "METADATA", "INFORMATION" };
+  std::vector<std::string> w;
+  long long lineNo = 0;
+  std::size_t pos = 0;
+  bool fieldArrays = false;
+  while (pos < bytes.size())
+  {
+    std::size_t end = bytes.find('\n', pos);
+    end = end == std::string::npos ? bytes.size() : end;
+    splitWords(bytes, pos, std::min(end, pos + 256), false, w);
+    pos = end + 1;
+    ++lineNo;
+    const bool keyword = !w.empty() && std::find_if(std::begin(keys), std::end(keys),
+      [&](const char* k) { return w[0] == k; }) != std::end(keys);
+    // A FIELD's arrays are lines "name components tuples type".
+    const bool fieldArray = fieldArrays && w.size() == 4 && !keyword;
+    fieldArrays = (fieldArrays && !keyword) || (keyword && w[0] == "FIELD");
+    if (!keyword && !fieldArray)
+    {
+      continue;
+    }
+    for (std::size_t k = 1; k < w.size(); ++k)
+    {
+      long long n = 0;
+      if (wordToInt(w[k], n) && !countFits(path, " line " + std::to_string(lineNo), w[k], 1, bytes.size(), why))
+      {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+}
+
+#if defined(__unix__) || defined(__APPLE__)
+#include <csignal>
+#include <poll.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#define HEXSHELL_ISOLATED_READS 1
+#endif
+
+namespace hexshell
+{
+namespace
+{
+// The polydata's points (with their precision), polygons and strips as bytes, and back.
+void appendRaw(std::string& b, const void* p, std::size_t n)
+{
+  b.append(static_cast<const char*>(p), n);
+}
+
+void appendCells(std::string& b, vtkCellArray* cells)
+{
+  vtkNew<vtkIdTypeArray> off, conn;
+  cells->ExportLegacyFormat(conn); // n, ids..., n, ids...
+  const std::int64_t n = conn->GetNumberOfValues();
+  appendRaw(b, &n, sizeof n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const std::int64_t v = conn->GetValue(i);
+    appendRaw(b, &v, sizeof v);
+  }
+}
+
+std::string serialize(vtkPolyData* pd)
+{
+  std::string b;
+  const std::int64_t n = pd->GetNumberOfPoints();
+  const std::int64_t single = pd->GetPoints() && pd->GetPoints()->GetDataType() == VTK_FLOAT;
+  appendRaw(b, &n, sizeof n);
+  appendRaw(b, &single, sizeof single);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double x[3];
+    pd->GetPoint(i, x);
+    appendRaw(b, x, sizeof x);
+  }
+  appendCells(b, pd->GetPolys());
+  appendCells(b, pd->GetStrips());
+  return b;
+}
+
+bool takeRaw(const std::string& b, std::size_t& at, void* p, std::size_t n)
+{
+  if (at + n > b.size())
+  {
+    return false;
+  }
+  std::memcpy(p, b.data() + at, n);
+  at += n;
+  return true;
+}
+
+bool takeCells(const std::string& b, std::size_t& at, vtkCellArray* cells)
+{
+  std::int64_t n = 0;
+  if (!takeRaw(b, at, &n, sizeof n) || n < 0 || static_cast<std::uint64_t>(n) > (b.size() - at) / 8)
+  {
+    return false;
+  }
+  vtkNew<vtkIdTypeArray> legacy;
+  legacy->SetNumberOfValues(static_cast<vtkIdType>(n));
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    std::int64_t v = 0;
+    takeRaw(b, at, &v, sizeof v);
+    legacy->SetValue(i, static_cast<vtkIdType>(v));
+  }
+  // ImportLegacyFormat trusts the counts: they were written by serialize() from a cell array.
+  cells->ImportLegacyFormat(legacy);
+  return true;
+}
+
+bool deserialize(const std::string& b, vtkPolyData* out)
+{
+  std::size_t at = 0;
+  std::int64_t n = 0, single = 0;
+  if (!takeRaw(b, at, &n, sizeof n) || !takeRaw(b, at, &single, sizeof single) || n < 0 ||
+    static_cast<std::uint64_t>(n) > (b.size() - at) / 24)
+  {
+    return false;
+  }
+  vtkNew<vtkPoints> points;
+  points->SetDataType(single ? VTK_FLOAT : VTK_DOUBLE);
+  points->SetNumberOfPoints(static_cast<vtkIdType>(n));
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double x[3];
+    takeRaw(b, at, x, sizeof x);
+    points->SetPoint(i, x);
+  }
+  vtkNew<vtkCellArray> polys, strips;
+  if (!takeCells(b, at, polys) || !takeCells(b, at, strips))
+  {
+    return false;
+  }
+  out->Initialize();
+  out->SetPoints(points);
+  out->SetPolys(polys);
+  out->SetStrips(strips);
+  return true;
+}
+}
+
+bool readIsolated(const std::function<bool(vtkPolyData*, std::string&)>& read, vtkPolyData* out,
+  const std::string& what, double seconds, std::string& why)
+{
+#ifdef HEXSHELL_ISOLATED_READS
+  int fds[2];
+  if (pipe(fds) != 0)
+  {
+    return read(out, why);
+  }
+  const pid_t child = fork();
+  if (child < 0)
+  {
+    close(fds[0]);
+    close(fds[1]);
+    return read(out, why);
+  }
+  if (child == 0)
+  {
+    // The child: read, checked (cells and points), and send the result or the error.
+    close(fds[0]);
+    vtkNew<vtkPolyData> pd;
+    std::string message;
+    const bool ok = read(pd, message) && checkSurfaceData(pd, what, message);
+    const std::string body = ok ? serialize(pd) : message;
+    const std::string head = ok ? "K" : "E";
+    std::string all = head + body;
+    for (std::size_t sent = 0; sent < all.size();)
+    {
+      const ssize_t w = write(fds[1], all.data() + sent, all.size() - sent);
+      if (w <= 0)
+      {
+        break;
+      }
+      sent += static_cast<std::size_t>(w);
+    }
+    _exit(0);
+  }
+  close(fds[1]);
+  std::string received;
+  char buffer[65536];
+  int remainingMs = static_cast<int>(1000 * seconds);
+  bool timedOut = false;
+  for (;;)
+  {
+    pollfd p{ fds[0], POLLIN, 0 };
+    const int ready = poll(&p, 1, std::min(remainingMs, 1000));
+    if (ready == 0)
+    {
+      remainingMs -= 1000;
+      if (remainingMs <= 0)
+      {
+        timedOut = true;
+        break;
+      }
+      continue;
+    }
+    const ssize_t r = ready < 0 ? -1 : ::read(fds[0], buffer, sizeof buffer);
+    if (r <= 0)
+    {
+      break;
+    }
+    received.append(buffer, static_cast<std::size_t>(r));
+  }
+  close(fds[0]);
+  if (timedOut)
+  {
+    kill(child, SIGKILL);
+  }
+  int status = 0;
+  waitpid(child, &status, 0);
+  if (timedOut || !WIFEXITED(status) || WEXITSTATUS(status) != 0 || received.empty())
+  {
+    why = what + (timedOut ? ": VTK's reader did not finish within " + std::to_string(static_cast<int>(seconds)) + " s"
+                           : ": VTK's reader crashed (" + std::string(WIFSIGNALED(status) ? "signal " + std::to_string(WTERMSIG(status)) : "no result") + ")") +
+      " on this file: it is corrupt or not the format its extension names.";
+    return false;
+  }
+  if (received[0] == 'E')
+  {
+    why = received.substr(1);
+    return false;
+  }
+  if (!deserialize(received.substr(1), out))
+  {
+    why = what + ": the reader's result was incomplete.";
+    return false;
+  }
+  return true;
+#else
+  (void)what;
+  (void)seconds;
+  return read(out, why);
+#endif
 }
 }

@@ -165,12 +165,20 @@ bool vtkHexShellSurfaceReader::ReadWithVTK(const std::string& ext, vtkPolyData* 
   }
   else if (ext == ".vtp")
   {
+    if (!hexshell::checkVTP(this->FileName, why))
+    {
+      return false;
+    }
     auto r = vtkSmartPointer<vtkXMLPolyDataReader>::New();
     r->SetFileName(this->FileName);
     reader = r;
   }
   else if (ext == ".vtk")
   {
+    if (!hexshell::checkLegacyVTK(this->FileName, why))
+    {
+      return false;
+    }
     auto r = vtkSmartPointer<vtkPolyDataReader>::New();
     r->SetFileName(this->FileName);
     reader = r;
@@ -187,21 +195,32 @@ bool vtkHexShellSurfaceReader::ReadWithVTK(const std::string& ext, vtkPolyData* 
       "'; use .stl, .obj, .ply, .vtp, .vtk or .off.";
     return false;
   }
-  // The inner reader's errors are passed on as this reader's, the first one kept.
-  hexshell::ErrorCatcher errors;
-  errors.attach(reader);
-  reader->Update();
-  vtkPolyData* out = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
-  if (!errors.message().empty())
+  // The inner reader's errors are passed on as this reader's. VTK's readers trust the
+  // counts and offsets of their files: they run isolated (HexShellSurfaceFiles).
+  const std::string path = this->FileName;
+  auto read = [&](vtkPolyData* pd, std::string& message)
   {
-    const std::string& m = errors.message();
-    why = m.find(this->FileName) == std::string::npos ? "'" + std::string(this->FileName) + "': " + m : m;
-    return false;
-  }
-  if (out)
+    hexshell::ErrorCatcher errors;
+    errors.attach(reader);
+    reader->Update();
+    vtkPolyData* out = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
+    if (!errors.message().empty())
+    {
+      const std::string& m = errors.message();
+      message = m.find(path) == std::string::npos ? "'" + path + "': " + m : m;
+      return false;
+    }
+    if (out)
+    {
+      pd->ShallowCopy(out);
+    }
+    return true;
+  };
+  if (ext == ".off")
   {
-    raw->ShallowCopy(out);
+    return read(raw, why);
   }
+  return hexshell::readIsolated(read, raw, "'" + path + "'", 30, why);
   return true;
 }
 

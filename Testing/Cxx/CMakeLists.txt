@@ -17,7 +17,7 @@ target_link_libraries(HexShellCxxTests PRIVATE HexShell::Filters HexShell::Core 
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::CommonSystem
   VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersGeometry VTK::FiltersModeling
   VTK::FiltersSources VTK::FiltersVerdict VTK::FiltersFlowPaths VTK::FiltersExtraction
-  VTK::IOCore VTK::IOXML VTK::IOLegacy VTK::IOGeometry VTK::IOExodus)
+  VTK::IOCore VTK::IOXML VTK::IOLegacy VTK::IOGeometry VTK::IOPLY VTK::IOExodus)
 vtk_module_autoinit(TARGETS HexShellCxxTests MODULES HexShell::Filters VTK::IOExodus VTK::IOXML)
 
 # Tests that need ../shared/models return 125 when the folder is absent: CTest shows them as
