@@ -35,3 +35,13 @@ foreach (test_file IN LISTS hexshell_cxx_tests)
     set_tests_properties("Cxx.${test_name}" PROPERTIES LABELS "slow")
   endif ()
 endforeach ()
+# Each input that once crashed or hung a reader is a test of its own (TestReaderRegression.cxx).
+file(GLOB hexshell_reader_regressions CONFIGURE_DEPENDS RELATIVE
+  "${PROJECT_SOURCE_DIR}/Testing/Data/ReaderRegression" "${PROJECT_SOURCE_DIR}/Testing/Data/ReaderRegression/*")
+foreach (regression IN LISTS hexshell_reader_regressions)
+  add_test(NAME "Cxx.ReaderRegression.${regression}" COMMAND HexShellCxxTests TestReaderRegression "${regression}")
+  set_tests_properties("Cxx.ReaderRegression.${regression}" PROPERTIES TIMEOUT 120)
+endforeach ()
+# The tool on mutated inputs (TestToolFuzz.cxx) runs the tool itself.
+target_compile_definitions(HexShellCxxTests PRIVATE "HEXSHELL_TOOL=\"$<TARGET_FILE:hexshell>\"")
+add_dependencies(HexShellCxxTests hexshell)

@@ -9,7 +9,14 @@
 #ifndef ReaderFuzzer_h
 #define ReaderFuzzer_h
 
+#include "HexShellErrorCatcher.h"
+#include "HexShellSurfaceFiles.h"
 #include "HexShellTestUtilities.h"
+#include "vtkHexShellSurfaceReader.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCellArray.h"
+#include "vtkCommand.h"
 
 #include "vtkNew.h"
 #include "vtkPLYWriter.h"
@@ -250,6 +257,59 @@ inline std::string fuzzCase(const FuzzSeed& seed, std::uint64_t runSeed, std::ui
     mutateOnce(s, seed.binary, r);
   }
   return s;
+}
+
+struct Tally
+{
+  long long cases = 0, read = 0, refused = 0, broken = 0;
+};
+
+// One case: read with vtkHexShellSurfaceReader, then the invariants: no exception; an error
+// names the file and leaves an empty output; a read gives valid triangles.
+inline bool readCase(const std::string& path, const std::string& label, Tally& tally)
+{
+  vtkNew<vtkHexShellSurfaceReader> reader;
+  hexshell::ErrorCatcher errors;
+  errors.attach(reader);
+  vtkNew<vtkCallbackCommand> quiet; // warnings (merged points, open surfaces) are expected here
+  reader->AddObserver(vtkCommand::WarningEvent, quiet);
+  reader->SetFileName(path.c_str());
+  try
+  {
+    reader->Update();
+  }
+  catch (const std::exception& e)
+  {
+    std::cout << "FAIL: " << label << ": an exception left the reader: " << e.what() << "\n";
+    ++tally.broken;
+    return false;
+  }
+  vtkPolyData* out = reader->GetOutput();
+  ++tally.cases;
+  std::string why;
+  if (!errors.message().empty())
+  {
+    ++tally.refused;
+    if (out->GetNumberOfPoints() != 0 || errors.message().find(path) == std::string::npos)
+    {
+      std::cout << "FAIL: " << label << ": an error without an empty output or the file's name: "
+                << errors.message() << "\n";
+      ++tally.broken;
+      return false;
+    }
+    return true;
+  }
+  ++tally.read;
+  const bool triangles = out->GetNumberOfPolys() > 0 &&
+    out->GetPolys()->GetNumberOfConnectivityIds() == 3 * out->GetNumberOfPolys();
+  if (!triangles || !hexshell::checkSurfaceData(out, label, why))
+  {
+    std::cout << "FAIL: " << label << ": read without an error but not a valid triangle surface "
+              << why << "\n";
+    ++tally.broken;
+    return false;
+  }
+  return true;
 }
 
 inline void writeWholeFile(const std::string& path, const std::string& bytes)

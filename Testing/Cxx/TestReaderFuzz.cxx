@@ -9,17 +9,8 @@
 //   HEXSHELL_FUZZ_SEED=S    the run's seed (default 18)
 //   HEXSHELL_FUZZ_VERBOSE=1 print each case before reading it (the case file is left on
 //                           disk, so that a crash names the input that caused it)
-#include "HexShellErrorCatcher.h"
-#include "HexShellSurfaceFiles.h"
 #include "HexShellTestUtilities.h"
 #include "ReaderFuzzer.h"
-#include "vtkHexShellSurfaceReader.h"
-
-#include "vtkCallbackCommand.h"
-#include "vtkCellArray.h"
-#include "vtkCommand.h"
-#include "vtkNew.h"
-#include "vtkPolyData.h"
 
 #include <cstdlib>
 #include <iostream>
@@ -36,57 +27,6 @@ std::uint64_t envNumber(const char* name, std::uint64_t fallback)
   return v && *v ? std::strtoull(v, nullptr, 10) : fallback;
 }
 
-struct Tally
-{
-  long long cases = 0, read = 0, refused = 0, broken = 0;
-};
-
-// One case: read, then the invariants.
-bool readCase(const std::string& path, const std::string& label, Tally& tally)
-{
-  vtkNew<vtkHexShellSurfaceReader> reader;
-  hexshell::ErrorCatcher errors;
-  errors.attach(reader);
-  vtkNew<vtkCallbackCommand> quiet; // warnings (merged points, open surfaces) are expected here
-  reader->AddObserver(vtkCommand::WarningEvent, quiet);
-  reader->SetFileName(path.c_str());
-  try
-  {
-    reader->Update();
-  }
-  catch (const std::exception& e)
-  {
-    std::cout << "FAIL: " << label << ": an exception left the reader: " << e.what() << "\n";
-    ++tally.broken;
-    return false;
-  }
-  vtkPolyData* out = reader->GetOutput();
-  ++tally.cases;
-  std::string why;
-  if (!errors.message().empty())
-  {
-    ++tally.refused;
-    if (out->GetNumberOfPoints() != 0 || errors.message().find(path) == std::string::npos)
-    {
-      std::cout << "FAIL: " << label << ": an error without an empty output or the file's name: "
-                << errors.message() << "\n";
-      ++tally.broken;
-      return false;
-    }
-    return true;
-  }
-  ++tally.read;
-  const bool triangles = out->GetNumberOfPolys() > 0 &&
-    out->GetPolys()->GetNumberOfConnectivityIds() == 3 * out->GetNumberOfPolys();
-  if (!triangles || !hexshell::checkSurfaceData(out, label, why))
-  {
-    std::cout << "FAIL: " << label << ": read without an error but not a valid triangle surface "
-              << why << "\n";
-    ++tally.broken;
-    return false;
-  }
-  return true;
-}
 }
 
 int TestReaderFuzz(int, char*[])
