@@ -9,7 +9,9 @@
  * and normals are skipped) by its own parser (HexShellSurfaceFiles), which gives the points
  * VTK's readers give; `.ply` (vtkPLYReader, once the header's counts and every list length
  * are checked against the file), `.vtp` (vtkXMLPolyDataReader), `.vtk` (legacy polydata,
- * vtkPolyDataReader), `.off` (vtkOFFReader). Whatever reader ran, its output is checked
+ * vtkPolyDataReader), `.off` (vtkOFFReader); VTK's PLY, XML and legacy readers trust their
+ * files' counts and offsets, so they run in a child process where the system has fork() (a
+ * crash inside them, or a read past 30 s, is an error). Whatever reader ran, its output is checked
  * before use: consistent cell arrays, every point id inside the point list, every coordinate
  * finite and within +-1e100. It then prepares the surface as every HexShell filter does
  * (HexShellData's prepareSurface): polygons and strips triangulated, exactly coincident points
