@@ -1,11 +1,13 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
 // SPDX-License-Identifier: BSD-3-Clause
-// The same output every time: vtkHexShellMesher on two Data/ models (eight.off, genus 2, and
-// bamboo_pen.obj), default settings, on vtkSMPTools' STDThread back-end with 1 thread, 2
-// threads and 2 threads again: the hex meshes (points, connectivity, cell types, and every
-// point and cell array) must be bitwise identical. Slow (six full meshings).
+// The same output every time: vtkHexShellMesher on two models (Data/eight.off, genus 2, and
+// the tool's default model, vtkHexShellShapeSource's torus), default settings, on
+// vtkSMPTools' STDThread back-end with 1 thread, 2 threads and 2 threads again: the hex meshes
+// (points, connectivity, cell types, and every point and cell array) must be bitwise
+// identical. Slow (six full meshings).
 #include "HexShellTestUtilities.h"
 #include "vtkHexShellMesher.h"
+#include "vtkHexShellShapeSource.h"
 
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
@@ -69,7 +71,7 @@ std::string meshWith(vtkPolyData* surface, int threads, vtkIdType& hexes)
   mesher->SetInputData(surface);
   mesher->Update();
   hexes = mesher->GetOutput()->GetNumberOfCells();
-  return meshBytes(mesher->GetOutput());
+  return hexes > 0 && mesher->GetOutput()->GetPoints() ? meshBytes(mesher->GetOutput()) : std::string();
 }
 }
 
@@ -81,9 +83,12 @@ int TestDeterminismSlow(int, char*[])
   }
   vtkSMPTools::SetBackend("STDThread");
   bool ok = true;
-  for (const char* model : { "eight.off", "bamboo_pen.obj" })
+  vtkNew<vtkHexShellShapeSource> torus;
+  torus->Update();
+  for (const char* model : { "eight.off", "default model" })
   {
-    auto surface = readSurface(dataDir() + "/" + model);
+    vtkSmartPointer<vtkPolyData> surface = model[0] == 'e' ? readSurface(dataDir() + "/" + model)
+                                                           : vtkSmartPointer<vtkPolyData>(torus->GetOutput());
     if (!check(std::string(model) + " read", surface != nullptr))
     {
       ok = false;
@@ -94,7 +99,7 @@ int TestDeterminismSlow(int, char*[])
     const std::string two = meshWith(surface, 2, h2);
     const std::string again = meshWith(surface, 2, h3);
     std::cout << model << ": " << h1 << " / " << h2 << " / " << h3 << " hexes, " << one.size()
-              << " bytes of mesh\n";
+              << " bytes of mesh" << std::endl;
     ok &= check(std::string(model) + ": a mesh", h1 > 0);
     ok &= check(std::string(model) + ": 1 and 2 threads give the same mesh, bitwise", one == two);
     ok &= check(std::string(model) + ": two runs give the same mesh, bitwise", two == again);

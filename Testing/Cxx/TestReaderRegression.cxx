@@ -4,8 +4,9 @@
 // and texture indices out of range, counts that the file cannot hold, a face index past the
 // int range in PLY, a huge point count and a corrupt zlib block header in VTP), each read by
 // vtkHexShellSurfaceReader: no crash, and either an error naming the file with an empty
-// output, or a valid triangle surface. With an argument, that one file only (CTest runs each
-// file as its own test, Cxx.ReaderRegression.<file>).
+// output, or a valid triangle surface. With an argument, that one file (CTest runs each file as
+// its own test, Cxx.ReaderRegression.<file>); without, it checks that the files are there and
+// small.
 #include "HexShellTestUtilities.h"
 #include "ReaderFuzzer.h"
 
@@ -42,7 +43,9 @@ int TestReaderRegression(int argc, char* argv[])
   bool ok = check("regression files found", !files.empty());
   for (const std::string& f : files)
   {
-    ok &= readCase(f, f, tally);
+    // Without an argument, only that the files are there and small (CTest reads each).
+    const std::size_t size = readWholeFile(f).size();
+    ok &= argc > 1 ? readCase(f, f, tally) : check(f + ": small (" + std::to_string(size) + " bytes)", size > 0 && size < 16384);
   }
   std::cout << tally.cases << " files: " << tally.read << " read, " << tally.refused
             << " refused with an error, " << tally.broken << " broken\n";

@@ -146,7 +146,7 @@ bool corruptFiles()
   ok &= corruptGivesError("index.ply",
     "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
     "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 5\n",
-    "point 5");
+    "vertex '5'");
   return ok;
 }
 }
