@@ -5,6 +5,7 @@
 #include "HexShellData.h"
 #include "HexShellHexQuality.h"
 #include "common/Abort.h"
+#include "common/EdgeRefinement.h"
 #include "vtkOffsetShell.h"
 #include "vtkPolycubeMap.h"
 #include "vtkPolycubeQuadMesher.h"
@@ -196,6 +197,8 @@ struct vtkHexShellMesher::Run
   bool Split = false;    // triangle-split quads
   bool GivenMap = false; // the input's own polycube map
   vtkSmartPointer<vtkPolyData> M0, Mapped;
+  vtkSmartPointer<vtkPolyData> TetM0; // M0 for steps 1-3: its long edges split (or M0 itself)
+  vtkIdType EdgesSplit = 0;
   vtkNew<vtkOffsetShell> Offset;
   vtkNew<vtkShellTetMesher> TetMesher;
   vtkNew<vtkShellHarmonicField> Harmonic;
@@ -347,6 +350,7 @@ int vtkHexShellMesher::ExecuteRequest(vtkInformationVector** inputVector, vtkInf
   {
     return 0;
   }
+  this->SplitLongEdges(run);
   // Phases 1-7: the steps in the order of their numbers; each returns false on failure or
   // abort (an aborted run returns an empty output and no error).
   // Steps 5-6: the quads of the quad-carrying boundary in its domain.
@@ -409,6 +413,97 @@ bool vtkHexShellMesher::CheckInput(Run& run, vtkPolyData* input)
   return true;
 }
 
+namespace
+{
+// `surface` (triangles) refined by `r` (common/EdgeRefinement.h): point data interpolated at
+// the midpoints, cell data copied from each triangle's source.
+vtkSmartPointer<vtkPolyData> refinedPolyData(
+  vtkPolyData* surface, const hexshell::EdgeRefinementResult& r)
+{
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  const vtkIdType n0 = surface->GetNumberOfPoints();
+  const vtkIdType n = static_cast<vtkIdType>(r.xyz.size() / 3);
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    points->SetPoint(i, &r.xyz[3 * static_cast<std::size_t>(i)]);
+  }
+  out->SetPoints(points);
+  vtkNew<vtkCellArray> polys;
+  polys->AllocateExact(static_cast<vtkIdType>(r.triangles.size()), 3 * r.triangles.size());
+  for (const hexshell::Triangle& t : r.triangles)
+  {
+    const vtkIdType ids[3] = { t[0], t[1], t[2] };
+    polys->InsertNextCell(3, ids);
+  }
+  out->SetPolys(polys);
+  vtkPointData* inPD = surface->GetPointData();
+  for (int a = 0; a < inPD->GetNumberOfArrays(); ++a)
+  {
+    vtkDataArray* in = inPD->GetArray(a);
+    if (!in || in->GetNumberOfTuples() != n0)
+    {
+      continue;
+    }
+    vtkSmartPointer<vtkDataArray> values = vtk::TakeSmartPointer(in->NewInstance());
+    values->SetName(in->GetName());
+    values->SetNumberOfComponents(in->GetNumberOfComponents());
+    values->SetNumberOfTuples(n);
+    for (vtkIdType i = 0; i < n0; ++i)
+    {
+      values->SetTuple(i, i, in);
+    }
+    for (vtkIdType i = n0; i < n; ++i)
+    {
+      const auto& ab = r.parents[static_cast<std::size_t>(i - n0)];
+      for (int c = 0; c < in->GetNumberOfComponents(); ++c)
+      {
+        values->SetComponent(
+          i, c, 0.5 * (values->GetComponent(ab[0], c) + values->GetComponent(ab[1], c)));
+      }
+    }
+    out->GetPointData()->AddArray(values);
+  }
+  vtkCellData* inCD = surface->GetCellData();
+  out->GetCellData()->CopyAllocate(inCD, static_cast<vtkIdType>(r.triangles.size()));
+  for (std::size_t t = 0; t < r.triangles.size(); ++t)
+  {
+    out->GetCellData()->CopyData(inCD, r.sourceTriangle[t], static_cast<vtkIdType>(t));
+  }
+  return out;
+}
+}
+
+// Phase 0b: where M0 has an edge longer than 8 |d|, steps 1-3 get M0 with every edge longer
+// than 4 |d| split (the same surface; see the class documentation). Where the split would need
+// more than 2e6 triangles, M0 stays as it is.
+void vtkHexShellMesher::SplitLongEdges(Run& run)
+{
+  run.TetM0 = run.M0;
+  const double d = std::fabs(run.Thickness);
+  if (run.Second || !(d > 0))
+  {
+    return;
+  }
+  std::vector<double> xyz;
+  std::vector<hexshell::Triangle> tris;
+  std::string why;
+  if (!hexshell::polyDataToTriangles(run.M0, xyz, tris, why) ||
+    hexshell::countLongEdges(xyz, tris, 8 * d) == 0)
+  {
+    return;
+  }
+  const hexshell::EdgeRefinementResult r =
+    hexshell::refineLongEdges(xyz, tris, 4 * d, std::max<std::int64_t>(2000000, tris.size()));
+  if (r.ok())
+  {
+    run.TetM0 = refinedPolyData(run.M0, r);
+    run.EdgesSplit = r.splitEdges;
+  }
+}
+
 // Step 1: the offset shell (M0 and M1); first, since a thickness that cannot work is found
 // in seconds here.
 bool vtkHexShellMesher::RunOffsetShell(Run& run)
@@ -425,7 +520,7 @@ bool vtkHexShellMesher::RunOffsetShell(Run& run)
     second->ShallowCopy(run.Second);
     run.Offset->SetInputData(1, second);
   }
-  return run.Step(run.Offset, run.M0, OffsetRange, "Step 1: offset shell", 1, "OffsetShell",
+  return run.Step(run.Offset, run.TetM0, OffsetRange, "Step 1: offset shell", 1, "OffsetShell",
     "TimeOffsetShell");
 }
 
@@ -882,6 +977,7 @@ void vtkHexShellMesher::AssembleOutput(Run& run, vtkUnstructuredGrid* output)
   hexshell::setFieldInt(fd, "NumberOfLayers", this->NumberOfLayers);
   hexshell::setFieldInt(fd, "NumberOfThreads", hexshell::numberOfThreadsInUse());
   hexshell::setFieldInt(fd, "Genus", run.Genus);
+  hexshell::setFieldId(fd, "InputEdgesSplit", run.EdgesSplit);
   vtkPolyData* quads = run.Quads();
   hexshell::setFieldId(fd, "NumberOfTetPoints", run.TetMesher->GetOutput()->GetNumberOfPoints());
   hexshell::setFieldId(fd, "NumberOfTets", run.TetMesher->GetOutput()->GetNumberOfCells());

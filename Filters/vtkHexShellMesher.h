@@ -41,10 +41,17 @@
  *   0 polycube lattice, 1 triangle split, 2 the sphere domain's cube-sphere), `QualityWarning`
  *   (int 1 when the mesh misses a quality check: an inverted hex, mean scaled Jacobian under
  *   0.9 or worst under 0.1), `QuadSurface` and `Domain` (int, the settings used),
- *   `SphereResolution` (int n, quads per cube edge: 6 n^2 quads; sphere domain only);
+ *   `SphereResolution` (int n, quads per cube edge: 6 n^2 quads; sphere domain only),
+ *   `InputEdgesSplit` (vtkIdType: edges of M0 split for steps 1-3, see below);
  * - point data `DomainCoordinates` (3 doubles; not with triangle-split quads): the domain
  *   position of the foot of the point's integral curve on the quad-carrying boundary (its
  *   polycube coordinates on P0, or its point on the unit sphere); its level is `HarmonicField`.
+ *
+ * Coarse triangulations: where an edge of M0 is longer than 8 |d| (a CAD part's slivers),
+ * steps 1-3 work on M0 with every edge longer than 4 |d| split at its midpoint, longest first
+ * (common/EdgeRefinement.h): the same surface, finer triangles. TetGen keeps M0's triangles,
+ * and next to a triangle many thicknesses long its tets span the shell, which the integral
+ * curves follow badly (hexes fold by the thousand). Steps 5-6 keep the input's triangles.
  *
  * Threads: every step runs through vtkSMPTools on NumberOfThreads threads, on the STDThread
  * back-end unless the user chose one (VTK_SMP_BACKEND_IN_USE); the mesh is the same for any
@@ -328,6 +335,7 @@ private:
   // The phases of RequestData; each returns false where its step failed or the run was aborted.
   struct Run;
   bool CheckInput(Run& run, vtkPolyData* input);
+  void SplitLongEdges(Run& run);
   bool RunOffsetShell(Run& run);
   bool RunTetMesh(Run& run);
   bool RunHarmonicField(Run& run);
