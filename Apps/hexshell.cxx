@@ -49,7 +49,7 @@ void usage(std::ostream& os)
         "                [--adaptive-thickness on|off] [--min-thickness-ratio R]\n"
         "                [--thickness-array NAME] [--quads auto|polycube|split]\n"
         "                [--second-surface FILE] [--quad-surface input|second]\n"
-        "                [--domain polycube|sphere] [--require-valid] [-o OUT] [--msh-version 4.1|2.2]\n"
+        "                [--domain polycube|sphere|cylinder] [--require-valid] [-o OUT] [--msh-version 4.1|2.2]\n"
         "  INPUT            closed triangle surface (.stl .obj .ply .vtp .vtk .off); without it,\n"
         "                   the embedded default model (a round torus, genus 1)\n"
         "  --thickness D    signed shell thickness in model units, or P% of the bounding-box\n"
@@ -76,9 +76,11 @@ void usage(std::ostream& os)
         "  --quad-surface input|second\n"
         "                   the boundary that carries the quads, swept to the other one.\n"
         "                   Default: input\n"
-        "  --domain polycube|sphere\n"
-        "                   the parametric domain of that boundary: the polycube, or the unit\n"
-        "                   sphere (genus 0 only; a cube-sphere of quads). Default: polycube\n"
+        "  --domain polycube|sphere|cylinder\n"
+        "                   the parametric domain of that boundary: the polycube, the unit\n"
+        "                   sphere (genus 0 only; a cube-sphere of quads) or a capped cylinder\n"
+        "                   along the long axis (genus 0 only; a grid on the side, O-grids on\n"
+        "                   the caps). Default: polycube\n"
         "  --require-valid  fail, writing nothing, where the mesh misses a quality check (mean\n"
         "                   scaled Jacobian under 0.9, worst under 0.1). A mesh with an inverted\n"
         "                   hex is never written.\n"
@@ -255,13 +257,14 @@ bool parseOption(int argc, char* argv[], int& i, Options& o)
   }
   else if (a == "--domain")
   {
-    const std::string s = value("polycube or sphere");
-    if (s != "polycube" && s != "sphere")
+    const std::string s = value("polycube, sphere or cylinder");
+    if (s != "polycube" && s != "sphere" && s != "cylinder")
     {
-      throw UsageError{ "--domain '" + s + "' is not polycube or sphere" };
+      throw UsageError{ "--domain '" + s + "' is not polycube, sphere or cylinder" };
     }
-    o.Domain =
-      s == "polycube" ? vtkHexShellMesher::DOMAIN_POLYCUBE : vtkHexShellMesher::DOMAIN_SPHERE;
+    o.Domain = s == "polycube" ? vtkHexShellMesher::DOMAIN_POLYCUBE
+      : s == "sphere"          ? vtkHexShellMesher::DOMAIN_SPHERE
+                               : vtkHexShellMesher::DOMAIN_CYLINDER;
   }
   else if (a == "--require-valid")
   {
@@ -470,6 +473,7 @@ const char* quadMethodName(double method)
 {
   return method == 1 ? "split triangles (no polycube map)"
     : method == 2    ? "cube-sphere (sphere domain)"
+    : method == 3    ? "cylinder grid (cylinder domain)"
                      : "polycube lattice";
 }
 

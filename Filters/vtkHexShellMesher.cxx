@@ -12,6 +12,7 @@
 #include "vtkShellHexSweep.h"
 #include "vtkShellTetMesher.h"
 
+#include "quadmesh/CylinderQuadMesh.h"
 #include "quadmesh/SphereQuadMesh.h"
 
 #include "vtkCallbackCommand.h"
@@ -206,6 +207,7 @@ struct vtkHexShellMesher::Run
   // The second surface, the quad-carrying boundary, and the sphere domain's quads.
   vtkSmartPointer<vtkPolyData> Second, Carrier, DomainQuads;
   int SphereResolution = 0;
+  int CylinderColumns = 0, CylinderRows = 0;
 
   // The quads that the sweep takes: the sphere domain's, or step 6's.
   vtkPolyData* Quads() const
@@ -352,7 +354,7 @@ int vtkHexShellMesher::ExecuteRequest(vtkInformationVector** inputVector, vtkInf
   // Steps 5-6: the quads of the quad-carrying boundary in its domain.
   auto quads = [&]
   {
-    return this->Domain == DOMAIN_SPHERE
+    return this->Domain != DOMAIN_POLYCUBE
       ? this->RunSphereQuadMesh(run)
       : this->RunPolycubeMap(run, input) && this->RunQuadMesh(run);
   };
@@ -395,10 +397,12 @@ bool vtkHexShellMesher::CheckInput(Run& run, vtkPolyData* input)
     return false;
   }
   run.Genus = static_cast<int>(report.genus);
-  if (this->Domain == DOMAIN_SPHERE && run.Genus != 0)
+  if (this->Domain != DOMAIN_POLYCUBE && run.Genus != 0)
   {
-    vtkErrorMacro("Domain Sphere needs a boundary of genus 0, but the input surface has genus "
-      << run.Genus << " (and the other boundary the same): use Domain Polycube for it.");
+    vtkErrorMacro("Domain " << (this->Domain == DOMAIN_SPHERE ? "Sphere" : "Cylinder")
+                            << " needs a boundary of genus 0, but the input surface has genus "
+                            << run.Genus
+                            << " (and the other boundary the same): use Domain Polycube for it.");
     return false;
   }
   run.Thickness = this->ThicknessUnits == PERCENT_OF_DIAGONAL
@@ -465,8 +469,9 @@ bool vtkHexShellMesher::ChooseQuadSurface(Run& run)
   return true;
 }
 
-// Steps 5-6 of the sphere domain: the quad-carrying boundary mapped bijectively onto the unit
-// sphere, and the cube-sphere's quads carried back onto it (quadmesh/SphereQuadMesh.h).
+// Steps 5-6 of the sphere and cylinder domains: the quad-carrying boundary mapped bijectively
+// onto the unit sphere, and the cube-sphere's quads, or the capped cylinder's grid through the
+// sphere, carried back onto it (quadmesh/SphereQuadMesh.h, quadmesh/CylinderQuadMesh.h).
 bool vtkHexShellMesher::RunSphereQuadMesh(Run& run)
 {
   run.Monitor.Begin(PolycubeRange, "Step 5: sphere map");
@@ -487,6 +492,30 @@ bool vtkHexShellMesher::RunSphereQuadMesh(Run& run)
       << map.message << ". Use Domain Polycube for this "
       << (this->QuadSurface == QUAD_SURFACE_M0 ? "surface." : "second surface."));
     return false;
+  }
+  if (this->Domain == DOMAIN_CYLINDER)
+  {
+    // Step 6 of the cylinder domain: the capped cylinder's grid through the sphere map, as
+    // polydata of the sphere domain's layout with DomainCoordinates on the cylinder.
+    run.Monitor.Begin(QuadRange, "Step 6: quad mesh (cylinder)");
+    hexshell::CylinderQuadParams params;
+    params.targetEdgeLength = this->TargetEdgeLength;
+    hexshell::CylinderQuadResult grid = hexshell::cylinderQuadMesh(xyz, tris, map.sphere, params);
+    hexshell::setFieldValue(run.Times, "TimePolycubeQuadMesh", run.Elapsed());
+    if (!grid.ok())
+    {
+      vtkErrorMacro("Step 6 (cylinder quad mesh) failed: " << grid.message << ".");
+      return false;
+    }
+    hexshell::SphereQuadResult quads;
+    quads.xyz.swap(grid.xyz);
+    quads.sphere.swap(grid.cylinder);
+    quads.quads.swap(grid.quads);
+    quads.triangle.swap(grid.triangle);
+    run.DomainQuads = hexshell::sphereQuadPolyData(quads);
+    run.CylinderColumns = grid.columns;
+    run.CylinderRows = grid.rows;
+    return !run.Aborted();
   }
   run.Monitor.Begin(QuadRange, "Step 6: quad mesh (cube-sphere)");
   hexshell::SphereQuadParams params;
@@ -897,12 +926,17 @@ void vtkHexShellMesher::AssembleOutput(Run& run, vtkUnstructuredGrid* output)
   hexshell::setFieldInt(
     fd, "PolycubeCharts", !run.Split && !std::isnan(charts) ? static_cast<int>(charts) : 0);
   hexshell::setFieldInt(
-    fd, "QuadMeshMethod", run.DomainQuads ? 2 : run.QuadMesher->GetMethod());
+    fd, "QuadMeshMethod", run.DomainQuads ? this->Domain + 1 : run.QuadMesher->GetMethod());
   hexshell::setFieldInt(fd, "QuadSurface", this->QuadSurface);
   hexshell::setFieldInt(fd, "Domain", this->Domain);
-  if (run.DomainQuads)
+  if (run.DomainQuads && this->Domain == DOMAIN_SPHERE)
   {
     hexshell::setFieldInt(fd, "SphereResolution", run.SphereResolution);
+  }
+  if (run.DomainQuads && this->Domain == DOMAIN_CYLINDER)
+  {
+    hexshell::setFieldInt(fd, "CylinderColumns", run.CylinderColumns);
+    hexshell::setFieldInt(fd, "CylinderRows", run.CylinderRows);
   }
   hexshell::setFieldInt(fd, "LatticeRefinement", run.Refinement);
   hexshell::setFieldInt(fd, "QuadSmoothingIterations", run.QuadMesher->GetSmoothingIterations());
@@ -938,5 +972,9 @@ void vtkHexShellMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "QuadSurface: " << (this->QuadSurface == QUAD_SURFACE_M0 ? "M0" : "Second")
      << "\n";
-  os << indent << "Domain: " << (this->Domain == DOMAIN_SPHERE ? "Sphere" : "Polycube") << "\n";
+  os << indent << "Domain: "
+     << (this->Domain == DOMAIN_SPHERE         ? "Sphere"
+            : this->Domain == DOMAIN_CYLINDER ? "Cylinder"
+                                              : "Polycube")
+     << "\n";
 }

@@ -23,8 +23,9 @@
  * QuadSurface chooses the boundary that carries the quads (M0, or M1: the offset or the given
  * second surface); the sweep starts there and runs to the other (down the field from M1).
  * Domain chooses that boundary's parametric domain: the polycube (steps 5-6), or the unit
- * sphere for a genus-0 boundary (a bijective sphere map and a cube-sphere quad mesh of it,
- * quadmesh/SphereQuadMesh.h, in place of steps 5-6).
+ * sphere or a capped cylinder for a genus-0 boundary (a bijective map and a cube-sphere or a
+ * cylinder grid of quads, quadmesh/SphereQuadMesh.h and CylinderQuadMesh.h, in place of steps
+ * 5-6).
  *
  * Output: vtkShellHexSweep's output (VTK_HEXAHEDRON only, cell data `Layer`, `QuadId`, point
  * data `HarmonicField`, field data of the quality summary `ScaledJacobianMin/Mean/Max`,
@@ -38,13 +39,17 @@
  *   the lattice's u / k), `QuadSmoothingIterations` (int), `VolumeError` (double,
  *   |hex volume - shell volume| / shell volume), `InputPolycubeMapUsed` (int 0/1),
  *   `PolycubeCharts` (int: 6 for the single cube, 0 without a map), `QuadMeshMethod` (int:
- *   0 polycube lattice, 1 triangle split, 2 the sphere domain's cube-sphere), `QualityWarning`
+ *   0 polycube lattice, 1 triangle split, 2 the sphere domain's cube-sphere, 3 the cylinder
+ *   domain's grid), `QualityWarning`
  *   (int 1 when the mesh misses a quality check: an inverted hex, mean scaled Jacobian under
  *   0.9 or worst under 0.1), `QuadSurface` and `Domain` (int, the settings used),
- *   `SphereResolution` (int n, quads per cube edge: 6 n^2 quads; sphere domain only);
+ *   `SphereResolution` (int n, quads per cube edge: 6 n^2 quads; sphere domain only),
+ *   `CylinderColumns`, `CylinderRows` (int: quads around and along the side; cylinder only);
  * - point data `DomainCoordinates` (3 doubles; not with triangle-split quads): the domain
  *   position of the foot of the point's integral curve on the quad-carrying boundary (its
- *   polycube coordinates on P0, or its point on the unit sphere); its level is `HarmonicField`.
+ *   polycube coordinates on P0, its point on the unit sphere, or on the capped cylinder of
+ *   radius 1 along z: (cos phi, sin phi, z) on the side, (x, y, +-H/2) on the caps); its level
+ *   is `HarmonicField`.
  *
  * Threads: every step runs through vtkSMPTools on NumberOfThreads threads, on the STDThread
  * back-end unless the user chose one (VTK_SMP_BACKEND_IN_USE); the mesh is the same for any
@@ -261,7 +266,8 @@ public:
   enum DomainType
   {
     DOMAIN_POLYCUBE = 0, ///< the polycube map and its lattice (steps 5-6), any genus
-    DOMAIN_SPHERE = 1    ///< the unit sphere and its cube-sphere quads, genus 0 only
+    DOMAIN_SPHERE = 1,   ///< the unit sphere and its cube-sphere quads, genus 0 only
+    DOMAIN_CYLINDER = 2  ///< a capped cylinder along the long axis and its grid, genus 0 only
   };
 
   ///@{
@@ -269,13 +275,18 @@ public:
    * The parametric domain of the quad-carrying boundary: DOMAIN_POLYCUBE (0) or DOMAIN_SPHERE
    * (1: a bijective map onto the unit sphere and a cube-sphere of n x n quads per cube face,
    * n from TargetEdgeLength (automatic: the boundary's mean edge length); the only irregular
-   * vertices are the cube's 8 corners; a boundary of genus > 0 is an error). QuadMethod and
-   * UseInputPolycubeMap apply to the polycube only. Default: DOMAIN_POLYCUBE.
+   * vertices are the cube's 8 corners; a boundary of genus > 0 is an error) or DOMAIN_CYLINDER
+   * (2: a bijective map onto a capped cylinder along the principal axis of the boundary's
+   * vertices, a regular grid of m columns on the side and an O-grid on each cap, sized by
+   * TargetEdgeLength as the sphere's; the only irregular vertices are the 4 corners of each
+   * cap's central square around its pole; genus > 0 is an error; quadmesh/CylinderQuadMesh.h).
+   * QuadMethod and UseInputPolycubeMap apply to the polycube only. Default: DOMAIN_POLYCUBE.
    */
-  vtkSetClampMacro(Domain, int, DOMAIN_POLYCUBE, DOMAIN_SPHERE);
+  vtkSetClampMacro(Domain, int, DOMAIN_POLYCUBE, DOMAIN_CYLINDER);
   vtkGetMacro(Domain, int);
   void SetDomainToPolycube() { this->SetDomain(DOMAIN_POLYCUBE); }
   void SetDomainToSphere() { this->SetDomain(DOMAIN_SPHERE); }
+  void SetDomainToCylinder() { this->SetDomain(DOMAIN_CYLINDER); }
   ///@}
 
   /// The intermediate results of the last run (nullptr before a run or after a failed step).

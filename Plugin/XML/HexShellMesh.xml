@@ -104,8 +104,9 @@
         <EnumerationDomain name="enum">
           <Entry value="0" text="Polycube"/>
           <Entry value="1" text="Sphere"/>
+          <Entry value="2" text="Cylinder"/>
         </EnumerationDomain>
-        <Documentation>The parametric domain of the quad-carrying boundary. Polycube: the polycube lattice (any genus). Sphere: a bijective map onto the unit sphere and a cube-sphere of quads, sized by Target Edge Length (genus 0 only). Default: Polycube.</Documentation>
+        <Documentation>The parametric domain of the quad-carrying boundary. Polycube: the polycube lattice (any genus). Sphere: a cube-sphere of quads on a bijective sphere map. Cylinder: a capped cylinder along the long axis, grid on the side, O-grids on the caps. Sphere and Cylinder: genus 0, sized by Target Edge Length. Default: Polycube.</Documentation>
       </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Hex Shell"/>

@@ -4,6 +4,7 @@
 
 #include "polycube/Polycube.h"
 #include "polycube/PolycubeSphere.h"
+#include "quadmesh/QuadSmoothing.h"
 
 #include <algorithm>
 #include <array>
@@ -144,88 +145,6 @@ void relaxFolds(std::vector<double>& sphere, const std::vector<Triangle>& tris, 
   }
 }
 
-// Triangles of the sphere image binned on a grid over [-1, 1]^3 by their bounding boxes
-// (widened by their longest edge, which covers the cap between a chord triangle and the
-// sphere), for the point location of the cube-sphere's vertices.
-struct SphereBins
-{
-  int g = 1;
-  std::vector<std::vector<std::int64_t>> bins;
-
-  int cell(double x) const
-  {
-    return std::min(g - 1, std::max(0, static_cast<int>((x + 1.0) * 0.5 * g)));
-  }
-  std::size_t index(int i, int j, int k) const
-  {
-    return (static_cast<std::size_t>(i) * g + j) * g + k;
-  }
-  SphereBins(const std::vector<double>& sphere, const std::vector<Triangle>& tris)
-  {
-    g = std::max(4, std::min(128, static_cast<int>(std::sqrt(static_cast<double>(tris.size())))));
-    bins.resize(static_cast<std::size_t>(g) * g * g);
-    for (std::size_t t = 0; t < tris.size(); ++t)
-    {
-      double lo[3] = { 2, 2, 2 }, hi[3] = { -2, -2, -2 }, edge = 0;
-      for (int i = 0; i < 3; ++i)
-      {
-        const Vec a = at(sphere, tris[t][i]), b = at(sphere, tris[t][(i + 1) % 3]);
-        edge = std::max(edge, std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]));
-        for (int k = 0; k < 3; ++k)
-        {
-          lo[k] = std::min(lo[k], a[k]);
-          hi[k] = std::max(hi[k], a[k]);
-        }
-      }
-      int l[3], h[3];
-      for (int k = 0; k < 3; ++k)
-      {
-        l[k] = cell(lo[k] - edge);
-        h[k] = cell(hi[k] + edge);
-      }
-      for (int i = l[0]; i <= h[0]; ++i)
-        for (int j = l[1]; j <= h[1]; ++j)
-          for (int k = l[2]; k <= h[2]; ++k)
-            bins[index(i, j, k)].push_back(static_cast<std::int64_t>(t));
-    }
-  }
-};
-
-// The triangle whose spherical image holds direction p, and p's barycentric weights there
-// (those of the ray through p on the chord triangle); the best of the candidates (the largest
-// smallest weight), -1 where none holds it.
-std::int64_t locate(const Vec& p, const std::vector<std::int64_t>& candidates,
-  const std::vector<double>& sphere, const std::vector<Triangle>& tris, double w[3])
-{
-  std::int64_t best = -1;
-  double bestMin = -1e-9;
-  for (std::int64_t t : candidates)
-  {
-    const Vec a = at(sphere, tris[t][0]), b = at(sphere, tris[t][1]), c = at(sphere, tris[t][2]);
-    if (p[0] * (a[0] + b[0] + c[0]) + p[1] * (a[1] + b[1] + c[1]) + p[2] * (a[2] + b[2] + c[2]) <=
-      0)
-    {
-      continue;
-    }
-    const double wa = det(p, b, c), wb = det(a, p, c), wc = det(a, b, p);
-    const double sum = wa + wb + wc;
-    if (!(sum > 0))
-    {
-      continue;
-    }
-    const double m = std::min({ wa, wb, wc }) / sum;
-    if (m > bestMin)
-    {
-      bestMin = m;
-      best = t;
-      w[0] = wa / sum;
-      w[1] = wb / sum;
-      w[2] = wc / sum;
-    }
-  }
-  return best;
-}
-
 // The cube-sphere's vertices (the points of the cube's surface lattice {0..n}^3, each once)
 // and its quads, counter-clockwise seen from outside.
 void cubeSphere(int n, std::vector<double>& sphere, std::vector<std::int64_t>& quads)
@@ -352,30 +271,16 @@ SphereQuadResult sphereQuadMesh(const std::vector<double>& xyz, const std::vecto
   // Phase 2: the cube-sphere, each vertex carried to the surface.
   cubeSphere(r.resolution, r.sphere, r.quads);
   const std::int64_t nq = static_cast<std::int64_t>(r.sphere.size() / 3);
-  const SphereBins bins(sphere, tris);
-  std::vector<std::int64_t> all;
+  const SphereMapLocator locator(xyz, tris, sphere);
   r.xyz.resize(3 * nq);
   r.triangle.resize(nq);
   for (std::int64_t v = 0; v < nq; ++v)
   {
-    const Vec p = at(r.sphere, v);
     double w[3] = { 0, 0, 0 };
-    std::int64_t t =
-      locate(p, bins.bins[bins.index(bins.cell(p[0]), bins.cell(p[1]), bins.cell(p[2]))], sphere,
-        tris, w);
+    const std::int64_t t = locator.locate(&r.sphere[3 * v], w);
     if (t < 0)
     {
-      if (all.empty())
-      {
-        for (std::size_t i = 0; i < tris.size(); ++i)
-        {
-          all.push_back(static_cast<std::int64_t>(i));
-        }
-      }
-      t = locate(p, all, sphere, tris, w);
-    }
-    if (t < 0)
-    {
+      const double* p = &r.sphere[3 * v];
       r.fail(Status::InvalidInput,
         "the sphere map does not cover the sphere (no triangle holds the direction (" +
           std::to_string(p[0]) + ", " + std::to_string(p[1]) + ", " + std::to_string(p[2]) +
@@ -383,12 +288,176 @@ SphereQuadResult sphereQuadMesh(const std::vector<double>& xyz, const std::vecto
       return r;
     }
     r.triangle[v] = t;
-    for (int k = 0; k < 3; ++k)
-    {
-      r.xyz[3 * v + k] = w[0] * xyz[3 * tris[t][0] + k] + w[1] * xyz[3 * tris[t][1] + k] +
-        w[2] * xyz[3 * tris[t][2] + k];
-    }
+    locator.surfacePoint(t, w, &r.xyz[3 * v]);
   }
   return r;
+}
+
+SphereMapLocator::SphereMapLocator(
+  const std::vector<double>& xyz, const std::vector<Triangle>& tris, const std::vector<double>& sphere)
+  : xyz_(xyz)
+  , tris_(tris)
+  , sphere_(sphere)
+{
+  // Each triangle in the bins its bounding box meets, widened by its longest edge (which
+  // covers the cap between a chord triangle and the sphere).
+  g_ = std::max(4, std::min(128, static_cast<int>(std::sqrt(static_cast<double>(tris.size())))));
+  bins_.resize(static_cast<std::size_t>(g_) * g_ * g_);
+  for (std::size_t t = 0; t < tris.size(); ++t)
+  {
+    double lo[3] = { 2, 2, 2 }, hi[3] = { -2, -2, -2 }, edge = 0;
+    for (int i = 0; i < 3; ++i)
+    {
+      const Vec a = at(sphere, tris[t][i]), b = at(sphere, tris[t][(i + 1) % 3]);
+      edge = std::max(edge, std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]));
+      for (int k = 0; k < 3; ++k)
+      {
+        lo[k] = std::min(lo[k], a[k]);
+        hi[k] = std::max(hi[k], a[k]);
+      }
+    }
+    int l[3], h[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      l[k] = cell(lo[k] - edge);
+      h[k] = cell(hi[k] + edge);
+    }
+    for (int i = l[0]; i <= h[0]; ++i)
+      for (int j = l[1]; j <= h[1]; ++j)
+        for (int k = l[2]; k <= h[2]; ++k)
+          bins_[index(i, j, k)].push_back(static_cast<std::int64_t>(t));
+  }
+  all_.resize(tris.size());
+  for (std::size_t i = 0; i < tris.size(); ++i)
+  {
+    all_[i] = static_cast<std::int64_t>(i);
+  }
+}
+
+int SphereMapLocator::cell(double x) const
+{
+  return std::min(g_ - 1, std::max(0, static_cast<int>((x + 1.0) * 0.5 * g_)));
+}
+
+std::size_t SphereMapLocator::index(int i, int j, int k) const
+{
+  return (static_cast<std::size_t>(i) * g_ + j) * g_ + k;
+}
+
+// The best of the candidates (the largest smallest weight), -1 where none holds p.
+std::int64_t SphereMapLocator::best(
+  const double pp[3], const std::vector<std::int64_t>& candidates, double w[3]) const
+{
+  const Vec p{ pp[0], pp[1], pp[2] };
+  std::int64_t found = -1;
+  double bestMin = -1e-9;
+  for (std::int64_t t : candidates)
+  {
+    const Vec a = at(sphere_, tris_[t][0]), b = at(sphere_, tris_[t][1]),
+              c = at(sphere_, tris_[t][2]);
+    if (p[0] * (a[0] + b[0] + c[0]) + p[1] * (a[1] + b[1] + c[1]) + p[2] * (a[2] + b[2] + c[2]) <=
+      0)
+    {
+      continue;
+    }
+    const double wa = det(p, b, c), wb = det(a, p, c), wc = det(a, b, p);
+    const double sum = wa + wb + wc;
+    if (!(sum > 0))
+    {
+      continue;
+    }
+    const double m = std::min({ wa, wb, wc }) / sum;
+    if (m > bestMin)
+    {
+      bestMin = m;
+      found = t;
+      w[0] = wa / sum;
+      w[1] = wb / sum;
+      w[2] = wc / sum;
+    }
+  }
+  return found;
+}
+
+std::int64_t SphereMapLocator::locate(const double p[3], double w[3]) const
+{
+  const std::int64_t t = best(p, bins_[index(cell(p[0]), cell(p[1]), cell(p[2]))], w);
+  return t >= 0 ? t : best(p, all_, w);
+}
+
+void SphereMapLocator::surfacePoint(std::int64_t t, const double w[3], double x[3]) const
+{
+  for (int k = 0; k < 3; ++k)
+  {
+    x[k] = w[0] * xyz_[3 * tris_[t][0] + k] + w[1] * xyz_[3 * tris_[t][1] + k] +
+      w[2] * xyz_[3 * tris_[t][2] + k];
+  }
+}
+
+void SphereMapLocator::spherePoint(std::int64_t t, const double w[3], double s[3]) const
+{
+  for (int k = 0; k < 3; ++k)
+  {
+    s[k] = w[0] * sphere_[3 * tris_[t][0] + k] + w[1] * sphere_[3 * tris_[t][1] + k] +
+      w[2] * sphere_[3 * tris_[t][2] + k];
+  }
+  normalizeInPlace(s);
+}
+
+void SphereMapLocator::weights(std::int64_t t, const double x[3], double w[3]) const
+{
+  const Vec a = at(xyz_, tris_[t][0]), b = at(xyz_, tris_[t][1]), c = at(xyz_, tris_[t][2]);
+  const Vec e1{ b[0] - a[0], b[1] - a[1], b[2] - a[2] }, e2{ c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+  const Vec d{ x[0] - a[0], x[1] - a[1], x[2] - a[2] };
+  auto dot = [](const Vec& u, const Vec& v) { return u[0] * v[0] + u[1] * v[1] + u[2] * v[2]; };
+  const double a11 = dot(e1, e1), a12 = dot(e1, e2), a22 = dot(e2, e2);
+  const double b1 = dot(d, e1), b2 = dot(d, e2), den = a11 * a22 - a12 * a12;
+  double u = den > 0 ? (a22 * b1 - a12 * b2) / den : 0, v = den > 0 ? (a11 * b2 - a12 * b1) / den : 0;
+  u = std::max(0.0, u);
+  v = std::max(0.0, v);
+  if (u + v > 1)
+  {
+    const double s = u + v;
+    u /= s;
+    v /= s;
+  }
+  w[0] = 1 - u - v;
+  w[1] = u;
+  w[2] = v;
+}
+
+double smoothQuadsOnSurface(const std::vector<double>& surfaceXyz,
+  const std::vector<Triangle>& tris, const SphereMapLocator& locator,
+  const std::vector<std::int64_t>& quads, int iterations, std::vector<double>& xyz,
+  std::vector<std::int64_t>& triangle, std::vector<double>& domainOnSphere)
+{
+  PolycubeQuadResult res;
+  res.points = xyz;
+  res.vertexTriangle = triangle;
+  res.quads.resize(quads.size() / 4);
+  for (std::size_t q = 0; q < res.quads.size(); ++q)
+  {
+    res.quads[q] = { quads[4 * q], quads[4 * q + 1], quads[4 * q + 2], quads[4 * q + 3] };
+  }
+  res.quadChart.assign(res.quads.size(), 0);
+  QuadSmoothingParams params;
+  params.smoothingIterations = iterations;
+  smoothQuadMesh(surfaceXyz, tris, res, params);
+  xyz = res.points;
+  triangle = res.vertexTriangle;
+  domainOnSphere.resize(xyz.size());
+  double worst = 1;
+  for (std::size_t v = 0; v < triangle.size(); ++v)
+  {
+    double w[3];
+    locator.weights(triangle[v], &xyz[3 * v], w);
+    locator.spherePoint(triangle[v], w, &domainOnSphere[3 * v]);
+  }
+  for (const Quad& q : res.quads)
+  {
+    const double* p[4] = { &xyz[3 * q[0]], &xyz[3 * q[1]], &xyz[3 * q[2]], &xyz[3 * q[3]] };
+    worst = std::min(worst, quadScaledJacobian(p));
+  }
+  return worst;
 }
 }

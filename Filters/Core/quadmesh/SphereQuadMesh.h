@@ -72,6 +72,51 @@ struct SphereQuadResult : Result
  */
 SphereQuadResult sphereQuadMesh(const std::vector<double>& xyz, const std::vector<Triangle>& tris,
   const std::vector<double>& sphere, const SphereQuadParams& params);
+
+/**
+ * Point location through a sphere map: the triangle whose spherical image holds a direction,
+ * and the point of the surface there (the same barycentric weights on the surface triangle:
+ * those of the ray through the direction on the chord triangle). The triangles are binned on
+ * a grid over [-1, 1]^3; a direction that no binned candidate holds is searched among all.
+ * The arrays are referenced, not copied: they must outlive the locator.
+ */
+class SphereMapLocator
+{
+public:
+  SphereMapLocator(const std::vector<double>& xyz, const std::vector<Triangle>& tris,
+    const std::vector<double>& sphere);
+  /// The triangle that holds unit direction p and p's weights there; -1 where none does.
+  std::int64_t locate(const double p[3], double w[3]) const;
+  /// The surface point of triangle t at weights w.
+  void surfacePoint(std::int64_t t, const double w[3], double x[3]) const;
+  /// The sphere-map image of the surface point of triangle t at weights w (normalised).
+  void spherePoint(std::int64_t t, const double w[3], double s[3]) const;
+  /// The weights of surface point x (on or near triangle t) in t, clamped to the triangle.
+  void weights(std::int64_t t, const double x[3], double w[3]) const;
+
+private:
+  const std::vector<double>& xyz_;
+  const std::vector<Triangle>& tris_;
+  const std::vector<double>& sphere_;
+  int g_ = 1;
+  std::vector<std::vector<std::int64_t>> bins_;
+  std::vector<std::int64_t> all_;
+  int cell(double x) const;
+  std::size_t index(int i, int j, int k) const;
+  std::int64_t best(const double p[3], const std::vector<std::int64_t>& candidates, double w[3]) const;
+};
+
+/**
+ * Moves the vertices of a quad mesh on a surface (`xyz` the quad vertices, `triangle` the
+ * surface triangle of each) by quadmesh/QuadSmoothing.h's smoothing and untangling, all quads
+ * one chart, then updates `triangle` and `domainOnSphere` (each vertex's sphere-map image,
+ * SphereMapLocator::spherePoint). The irregular vertices move as the others do. Returns the
+ * smallest Verdict scaled Jacobian of the quads after smoothing.
+ */
+double smoothQuadsOnSurface(const std::vector<double>& surfaceXyz,
+  const std::vector<Triangle>& tris, const SphereMapLocator& locator,
+  const std::vector<std::int64_t>& quads, int iterations, std::vector<double>& xyz,
+  std::vector<std::int64_t>& triangle, std::vector<double>& domainOnSphere);
 }
 
 #endif
