@@ -406,23 +406,37 @@ CylinderQuadResult cylinderQuadMesh(const std::vector<double>& xyz,
       edges += distance(&xyz[3 * t[i]], &xyz[3 * t[(i + 1) % 3]]);
     }
   }
-  const double h =
-    params.targetEdgeLength > 0 ? params.targetEdgeLength : edges / (3.0 * tris.size());
-  // A cap ends where its circle's circumference falls to 2/pi of a flat disk's.
+  double lo[3] = { xyz[0], xyz[1], xyz[2] }, hi[3] = { xyz[0], xyz[1], xyz[2] };
+  for (std::size_t i = 0; i < xyz.size(); ++i)
+  {
+    lo[i % 3] = std::min(lo[i % 3], xyz[i]);
+    hi[i % 3] = std::max(hi[i % 3], xyz[i]);
+  }
+  const double diagonal = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) +
+    (hi[1] - lo[1]) * (hi[1] - lo[1]) + (hi[2] - lo[2]) * (hi[2] - lo[2]));
+  const double h = params.targetEdgeLength > 0
+    ? params.targetEdgeLength
+    : std::min(edges / (3.0 * tris.size()), 0.02 * diagonal);
+  // A cap ends where its circle's circumference stops growing: where dC/dsigma, over a window
+  // of +-h, first falls to a quarter of a flat disk's 2 pi.
+  auto circAt = [&](double sig)
+  {
+    const auto it = std::upper_bound(prof.sigma.begin(), prof.sigma.end(), sig);
+    const std::size_t i = std::min<std::size_t>(
+      prof.sigma.size() - 1, std::max<std::size_t>(1, static_cast<std::size_t>(it - prof.sigma.begin())));
+    const double d = prof.sigma[i] - prof.sigma[i - 1];
+    const double t = d > 0 ? std::max(0.0, std::min(1.0, (sig - prof.sigma[i - 1]) / d)) : 0;
+    return prof.circ[i - 1] + t * (prof.circ[i] - prof.circ[i - 1]);
+  };
   auto capEdge = [&](bool north)
   {
-    const std::size_t n = prof.sigma.size();
-    for (std::size_t i = 1; i < n; ++i)
+    const double step = std::max(1e-3 * h, length / 4096.0);
+    for (double sig = 2 * h; sig < 0.4 * length; sig += step)
     {
-      const std::size_t j = north ? i : n - 1 - i;
-      const double s = north ? prof.sigma[j] : length - prof.sigma[j];
-      if (s >= 2 * h && prof.circ[j] <= (2.0 / Pi) * 2 * Pi * s)
+      const double a = north ? sig - h : length - sig + h, b = north ? sig + h : length - sig - h;
+      if (std::fabs(circAt(b) - circAt(a)) <= 0.25 * 2 * Pi * 2 * h)
       {
-        return std::min(s, 0.4 * length);
-      }
-      if (s >= 0.4 * length)
-      {
-        return 0.4 * length;
+        return sig;
       }
     }
     return 0.4 * length;

@@ -13,9 +13,10 @@
  * become the caps (disks), the band between them the side. Latitudes are measured by the mean
  * arc length of the surface along 64 meridians from the north pole (sigma, model units), so
  * that rows are equally spaced on the surface, not on the sphere. A cap ends where the
- * circumference C of its latitude circle falls to 2/pi of 2 pi sigma (a flat disk keeps 1, a
- * hemisphere reaches 2/pi at its equator), at least 2 target edge lengths and at most 40% of the
- * pole-to-pole length from its pole.
+ * circumference C of its latitude circles stops growing (dC/dsigma over +-h, h the target edge
+ * length, first below a quarter of a flat disk's 2 pi: at the rim of a flat end, near the
+ * equator of a round one), at least 2 h and at most 40% of the pole-to-pole length from its
+ * pole.
  *
  * The quad mesh: m columns (a multiple of 4, about the mean side circumference over the target
  * edge length) by rows of about C/m on the side, a periodic grid in which every vertex has
@@ -47,7 +48,8 @@ namespace hexshell
 {
 struct CylinderQuadParams
 {
-  /// Quad edge length on the surface, model units; 0 = the surface's mean edge length.
+  /// Quad edge length h on the surface, model units; 0 = the surface's mean edge length, at
+  /// most 2% of its bounding-box diagonal.
   double targetEdgeLength = 0.0;
   /// Bounds of the number of columns around the side (rounded to a multiple of 4).
   int minimumColumns = 8, maximumColumns = 1024;
