@@ -504,7 +504,9 @@ bool vtkHexShellMesher::RunSphereQuadMesh(Run& run)
     hexshell::setFieldValue(run.Times, "TimePolycubeQuadMesh", run.Elapsed());
     if (!grid.ok())
     {
-      vtkErrorMacro("Step 6 (cylinder quad mesh) failed: " << grid.message << ".");
+      vtkErrorMacro("Step 6 (cylinder quad mesh) failed: "
+        << grid.message << ". Use Domain Polycube or Sphere for this "
+        << (this->QuadSurface == QUAD_SURFACE_M0 ? "surface." : "second surface."));
       return false;
     }
     hexshell::SphereQuadResult quads;

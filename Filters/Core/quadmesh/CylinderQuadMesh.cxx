@@ -377,7 +377,9 @@ CylinderQuadResult cylinderQuadMesh(const std::vector<double>& xyz,
       direction(theta, 2 * Pi * k / Meridians, n);
       if (!toSurface(locator, frame, n, &cur[3 * k]))
       {
-        r.fail(Status::InvalidInput, "the sphere map does not cover the sphere");
+        r.fail(Status::InvalidInput,
+          "the sphere map does not cover the sphere (no triangle holds the meridian sample at "
+          "polar angle " + std::to_string(theta) + ")");
         return r;
       }
       if (i > 0)
@@ -542,7 +544,9 @@ CylinderQuadResult cylinderQuadMesh(const std::vector<double>& xyz,
   {
     if (!toSurface(locator, frame, &nsphere[3 * v], &r.xyz[3 * v], &r.triangle[v]))
     {
-      r.fail(Status::InvalidInput, "the sphere map does not cover the sphere");
+      r.fail(Status::InvalidInput,
+        "the sphere map does not cover the sphere (no triangle holds grid vertex " +
+          std::to_string(v) + ")");
       return r;
     }
   }

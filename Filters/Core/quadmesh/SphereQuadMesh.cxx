@@ -344,13 +344,14 @@ std::size_t SphereMapLocator::index(int i, int j, int k) const
   return (static_cast<std::size_t>(i) * g_ + j) * g_ + k;
 }
 
-// The best of the candidates (the largest smallest weight), -1 where none holds p.
-std::int64_t SphereMapLocator::best(
-  const double pp[3], const std::vector<std::int64_t>& candidates, double w[3]) const
+// The best of the candidates (the largest smallest weight), -1 where none holds p within
+// `tolerance` (a smallest weight >= -tolerance).
+std::int64_t SphereMapLocator::best(const double pp[3],
+  const std::vector<std::int64_t>& candidates, double w[3], double tolerance) const
 {
   const Vec p{ pp[0], pp[1], pp[2] };
   std::int64_t found = -1;
-  double bestMin = -1e-9;
+  double bestMin = -tolerance;
   for (std::int64_t t : candidates)
   {
     const Vec a = at(sphere_, tris_[t][0]), b = at(sphere_, tris_[t][1]),
@@ -381,8 +382,27 @@ std::int64_t SphereMapLocator::best(
 
 std::int64_t SphereMapLocator::locate(const double p[3], double w[3]) const
 {
-  const std::int64_t t = best(p, bins_[index(cell(p[0]), cell(p[1]), cell(p[2]))], w);
-  return t >= 0 ? t : best(p, all_, w);
+  std::int64_t t = best(p, bins_[index(cell(p[0]), cell(p[1]), cell(p[2]))], w, 1e-9);
+  t = t >= 0 ? t : best(p, all_, w, 1e-9);
+  if (t < 0)
+  {
+    // Tiny images (a protrusion that the flow shrank) can leave rounding gaps between
+    // neighbours: the nearest triangle within 1e-4 of its weights, clamped into it.
+    t = best(p, all_, w, 1e-4);
+    if (t >= 0)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        w[k] = std::max(0.0, w[k]);
+      }
+      const double sum = w[0] + w[1] + w[2];
+      for (int k = 0; k < 3; ++k)
+      {
+        w[k] /= sum;
+      }
+    }
+  }
+  return t;
 }
 
 void SphereMapLocator::surfacePoint(std::int64_t t, const double w[3], double x[3]) const

@@ -77,7 +77,9 @@ SphereQuadResult sphereQuadMesh(const std::vector<double>& xyz, const std::vecto
  * Point location through a sphere map: the triangle whose spherical image holds a direction,
  * and the point of the surface there (the same barycentric weights on the surface triangle:
  * those of the ray through the direction on the chord triangle). The triangles are binned on
- * a grid over [-1, 1]^3; a direction that no binned candidate holds is searched among all.
+ * a grid over [-1, 1]^3; a direction that no binned candidate holds is searched among all, and
+ * one that none holds (a rounding gap between tiny images) goes to the nearest triangle whose
+ * smallest weight is >= -1e-4, its weights clamped into it.
  * The arrays are referenced, not copied: they must outlive the locator.
  */
 class SphereMapLocator
@@ -103,7 +105,8 @@ private:
   std::vector<std::int64_t> all_;
   int cell(double x) const;
   std::size_t index(int i, int j, int k) const;
-  std::int64_t best(const double p[3], const std::vector<std::int64_t>& candidates, double w[3]) const;
+  std::int64_t best(const double p[3], const std::vector<std::int64_t>& candidates, double w[3],
+    double tolerance) const;
 };
 
 /**
