@@ -27,6 +27,7 @@ struct PoleFrame
 {
   double r[3][3];
   double w0[2] = { 0, 0 };
+  double north[3], south[3]; // a and b themselves: the poles map back exactly
 
   static void project(const double y[3], double uv[2])
   {
@@ -43,6 +44,8 @@ struct PoleFrame
   }
   PoleFrame(const double a[3], const double b[3])
   {
+    std::copy(a, a + 3, north);
+    std::copy(b, b + 3, south);
     // Rows e1, e2, e3 = a, right-handed.
     const double* e3 = a;
     double t[3] = { 1, 0, 0 };
@@ -97,6 +100,11 @@ struct PoleFrame
   // The normalised sphere's direction n back to the original sphere.
   void inverse(const double n[3], double s[3]) const
   {
+    if (n[2] > 1 - 1e-15 || n[2] < -1 + 1e-15)
+    {
+      std::copy(n[2] > 0 ? north : south, (n[2] > 0 ? north : south) + 3, s);
+      return;
+    }
     double y[3] = { 0, 0, 1 };
     if (n[2] < 1 - 1e-15)
     {
