@@ -14,6 +14,7 @@
 // reason, on any failure, and writes nothing then.
 #include "HexShellData.h"
 #include "common/Abort.h"
+#include "tetmesh/ShellTetMesh.h"
 #include "HexShellErrorCatcher.h"
 #include "HexShellHexQuality.h"
 #include "vtkHexShellMeshWriter.h"
@@ -46,7 +47,7 @@ namespace
 void usage(std::ostream& os)
 {
   os << "usage: hexshell [INPUT] [--thickness D|P%] [--layers L] [--edge-length S]\n"
-        "                [--adaptive-thickness on|off] [--min-thickness-ratio R]\n"
+        "                [--tet-edge-length S] [--adaptive-thickness on|off] [--min-thickness-ratio R]\n"
         "                [--thickness-array NAME] [--quads auto|polycube|split]\n"
         "                [--second-surface FILE] [--quad-surface input|second]\n"
         "                [--domain polycube|sphere] [--require-valid] [-o OUT] [--msh-version 4.1|2.2]\n"
@@ -65,6 +66,13 @@ void usage(std::ostream& os)
         "                   units; the side is D's sign). Default: none\n"
         "  --layers L       number of hex layers, >= 1. Default: 3\n"
         "  --edge-length S  target quad edge length in model units (0 = automatic). Default: 0\n"
+        "  --tet-edge-length S\n"
+        "                   target tet edge length of the shell's tet mesh, model units (0 =\n"
+        "                   automatic: about the thickness). Larger: fewer tets, less memory.\n"
+        "                   Default: 0\n"
+        "  Memory: a run whose estimated peak passes HEXSHELL_MEMORY_LIMIT (bytes, or with K,\n"
+        "  M or G, e.g. 8G; default 80% of the physical memory) is refused before the step\n"
+        "  that would need it, with the estimate and a remedy.\n"
         "  --quads M        where the quads come from: polycube (the polycube lattice, or\n"
         "                   fail), split (quads from INPUT's triangles: valid hexes, but\n"
         "                   irregular vertices), auto (polycube, split where INPUT has no valid\n"
@@ -99,6 +107,7 @@ struct Options
   std::string ThicknessArray;
   int Layers = 3;
   double EdgeLength = 0;
+  double TetEdgeLength = 0;
   int QuadMethod = vtkHexShellMesher::AUTOMATIC;
   std::string SecondSurface;
   int QuadSurface = vtkHexShellMesher::QUAD_SURFACE_M0;
@@ -233,6 +242,15 @@ bool parseOption(int argc, char* argv[], int& i, Options& o)
     if (!parseDouble(s, o.EdgeLength) || !std::isfinite(o.EdgeLength) || o.EdgeLength < 0)
     {
       throw UsageError{ "--edge-length '" + s + "' is not a length >= 0" };
+    }
+  }
+  else if (a == "--tet-edge-length")
+  {
+    const std::string s = value("a length");
+    if (!parseDouble(s, o.TetEdgeLength) || !std::isfinite(o.TetEdgeLength) ||
+      o.TetEdgeLength < 0)
+    {
+      throw UsageError{ "--tet-edge-length '" + s + "' is not a length >= 0" };
     }
   }
   else if (a == "--quads")
@@ -396,6 +414,7 @@ vtkSmartPointer<vtkUnstructuredGrid> mesh(const Options& o, vtkPolyData* surface
   mesher->SetThicknessArray(o.ThicknessArray.empty() ? nullptr : o.ThicknessArray.c_str());
   mesher->SetNumberOfLayers(o.Layers);
   mesher->SetTargetEdgeLength(o.EdgeLength);
+  mesher->SetTetTargetEdgeLength(o.TetEdgeLength);
   mesher->SetQuadMethod(o.QuadMethod);
   mesher->SetQuadSurface(o.QuadSurface);
   mesher->SetDomain(o.Domain);
@@ -553,7 +572,16 @@ int run(const Options& o)
   std::cout << "wrote " << o.Output << ": " << hex->GetNumberOfCells() << " hexes, "
             << hex->GetNumberOfPoints() << " points; quads: "
             << quadMethodName(hexshell::fieldValue(hex->GetFieldData(), "QuadMeshMethod"))
-            << "\n\n";
+            << "\n";
+  vtkFieldData* fd = hex->GetFieldData();
+  std::cout << "memory: estimated peak "
+            << hexshell::formatBytes(hexshell::fieldValue(fd, "EstimatedPeakMemory"))
+            << " (tet mesh: "
+            << static_cast<long long>(hexshell::fieldValue(fd, "EstimatedTets")) << " tets, "
+            << hexshell::formatBytes(hexshell::fieldValue(fd, "EstimatedTetMeshPeakMemory"))
+            << "; hex sweep: "
+            << hexshell::formatBytes(hexshell::fieldValue(fd, "EstimatedSweepPeakMemory"))
+            << ")\n\n";
   printTableRow(modelName, static_cast<int>(rep.genus), o.Layers, hex);
   return EXIT_SUCCESS;
 }
@@ -598,7 +626,9 @@ int main(int argc, char* argv[])
   }
   catch (const std::bad_alloc&)
   {
-    std::cerr << "hexshell: out of memory; give a larger --edge-length or a smaller model\n"
+    std::cerr << "hexshell: out of memory; give a larger --tet-edge-length or --edge-length, or "
+                 "a smaller model (or set HEXSHELL_MEMORY_LIMIT lower, to refuse such runs "
+                 "before they start)\n"
                  "hexshell: nothing written\n";
   }
   catch (const std::exception& e)

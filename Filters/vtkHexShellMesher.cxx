@@ -13,6 +13,7 @@
 #include "vtkShellTetMesher.h"
 
 #include "quadmesh/SphereQuadMesh.h"
+#include "tetmesh/ShellTetMesh.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCell.h"
@@ -206,6 +207,7 @@ struct vtkHexShellMesher::Run
   // The second surface, the quad-carrying boundary, and the sphere domain's quads.
   vtkSmartPointer<vtkPolyData> Second, Carrier, DomainQuads;
   int SphereResolution = 0;
+  double SweepPeak = 0; // the largest expected peak of a sweep round (bytes)
 
   // The quads that the sweep takes: the sphere domain's, or step 6's.
   vtkPolyData* Quads() const
@@ -406,6 +408,62 @@ bool vtkHexShellMesher::CheckInput(Run& run, vtkPolyData* input)
     : this->Thickness;
   run.M0 = vtkSmartPointer<vtkPolyData>::New();
   run.M0->ShallowCopy(input);
+  return this->CheckMemory(run, input, report.numberOfPoints);
+}
+
+// Bounded memory, first: an input whose shell's tet mesh cannot fit is refused in seconds,
+// before the offset. A lower bound (4 tets per input point, and for an offset the volume bound
+// over area x |thickness|; M1's points and the seeds not counted), so that only a run that
+// step 2's own check (vtkShellTetMesher, on the real shell) would refuse is refused here.
+bool vtkHexShellMesher::CheckMemory(Run& run, vtkPolyData* input, std::int64_t points)
+{
+  double shellVolume = 0, h = this->TetTargetEdgeLength;
+  if (!run.Second)
+  {
+    double area = 0;
+    vtkCellArray* polys = input->GetPolys();
+    vtkPoints* pts = input->GetPoints();
+    const vtkIdType* ids = nullptr;
+    vtkIdType n = 0;
+    for (polys->InitTraversal(); polys->GetNextCell(n, ids);)
+    {
+      double p[3][3];
+      for (vtkIdType k = 2; k < n; ++k)
+      {
+        pts->GetPoint(ids[0], p[0]);
+        pts->GetPoint(ids[k - 1], p[1]);
+        pts->GetPoint(ids[k], p[2]);
+        double u[3], v[3], c[3];
+        for (int i = 0; i < 3; ++i)
+        {
+          u[i] = p[1][i] - p[0][i];
+          v[i] = p[2][i] - p[0][i];
+        }
+        c[0] = u[1] * v[2] - u[2] * v[1];
+        c[1] = u[2] * v[0] - u[0] * v[2];
+        c[2] = u[0] * v[1] - u[1] * v[0];
+        area += 0.5 * std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+      }
+    }
+    shellVolume = area * std::fabs(run.Thickness);
+    if (h <= 0)
+    {
+      // Step 2's automatic edge: the estimated thickness (at most |d|), a third of it without
+      // the seeds.
+      h = this->InteriorSeeds ? std::fabs(run.Thickness) : std::fabs(run.Thickness) / 3;
+    }
+  }
+  const double maxVolume = h > 0 ? h * h * h / (6 * std::sqrt(2.0)) : 0;
+  const hexshell::ShellTetMeshEstimate lower =
+    hexshell::estimateShellTetMesh(points, maxVolume > 0 ? shellVolume : 0, maxVolume);
+  const hexshell::TetMeshMemoryCheck check = hexshell::checkTetMeshMemory(lower,
+    maxVolume > 0 ? h : 0, hexshell::residentMemoryBytes(), hexshell::memoryLimitBytes(),
+    "The tet mesh of this input's shell (step 2; a lower bound from the input's points and area)");
+  if (!check.fits)
+  {
+    vtkErrorMacro(<< check.message << " Nothing was meshed.");
+    return false;
+  }
   return true;
 }
 
@@ -613,11 +671,32 @@ struct vtkHexShellMesher::SweepRounds
   }
 };
 
+// The memory a sweep round adds per hex: the hexes, their points and quality arrays and the
+// integral curves traced for them (bench/README.md, "Bounded memory").
+constexpr double kSweepBytesPerHex = 1000.0;
+
 bool vtkHexShellMesher::SweepRounds::Once(Run& run, bool untangle, bool report)
 {
   this->Sweep->SetUntangle(untangle);
   vtkNew<vtkPolyData> quads;
   quads->ShallowCopy(run.Quads());
+  // Bounded memory: a round whose hexes would not fit is refused before it sweeps.
+  const double hexes =
+    static_cast<double>(quads->GetNumberOfCells()) * run.Self->GetNumberOfLayers();
+  const double peak =
+    static_cast<double>(hexshell::residentMemoryBytes()) + kSweepBytesPerHex * hexes;
+  run.SweepPeak = std::max(run.SweepPeak, peak);
+  const std::int64_t limit = hexshell::memoryLimitBytes();
+  if (limit > 0 && peak > static_cast<double>(limit))
+  {
+    vtkErrorWithObjectMacro(run.Self,
+      "Step 7 (ShellHexSweep) would make " << static_cast<std::int64_t>(hexes)
+        << " hexes and need a peak of " << hexshell::formatBytes(peak)
+        << " of memory, more than the " << hexshell::formatBytes(static_cast<double>(limit))
+        << " allowed (HEXSHELL_MEMORY_LIMIT, default 80% of the physical memory): give a larger "
+           "TargetEdgeLength (quad edge) or fewer layers.");
+    return false;
+  }
   this->Sweep->SetInputData(1, quads);
   this->Sweep->Modified();
   this->Sweep->Update();
@@ -907,6 +986,16 @@ void vtkHexShellMesher::AssembleOutput(Run& run, vtkUnstructuredGrid* output)
   hexshell::setFieldInt(fd, "LatticeRefinement", run.Refinement);
   hexshell::setFieldInt(fd, "QuadSmoothingIterations", run.QuadMesher->GetSmoothingIterations());
   hexshell::setFieldValue(fd, "VolumeError", run.VolumeError);
+  // The memory estimates made before step 2 (TetGen) and before each sweep round; the larger
+  // is the run's expected peak.
+  vtkFieldData* tetFd = run.TetMesher->GetOutput()->GetFieldData();
+  const double tetPeak = hexshell::fieldValue(tetFd, "EstimatedPeakMemory");
+  hexshell::setFieldId(fd, "EstimatedTets",
+    static_cast<vtkIdType>(std::max(0.0, hexshell::fieldValue(tetFd, "EstimatedTets"))));
+  hexshell::setFieldValue(fd, "EstimatedTetMeshPeakMemory", tetPeak);
+  hexshell::setFieldValue(fd, "EstimatedSweepPeakMemory", run.SweepPeak);
+  hexshell::setFieldValue(fd, "EstimatedPeakMemory",
+    std::max(std::isnan(tetPeak) ? 0.0 : tetPeak, run.SweepPeak));
   output->SetFieldData(fd);
   this->Internal->Shell = run.Offset->GetOutput();
   this->Internal->Tets = run.Harmonic->GetOutput();

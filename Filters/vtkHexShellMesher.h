@@ -42,6 +42,14 @@
  *   (int 1 when the mesh misses a quality check: an inverted hex, mean scaled Jacobian under
  *   0.9 or worst under 0.1), `QuadSurface` and `Domain` (int, the settings used),
  *   `SphereResolution` (int n, quads per cube edge: 6 n^2 quads; sphere domain only);
+ * - memory estimates, made before the step they bound (bytes, double): `EstimatedPeakMemory`
+ *   (the larger of the next two), `EstimatedTetMeshPeakMemory` (step 2's, before TetGen),
+ *   `EstimatedSweepPeakMemory` (the largest over step 7's rounds, from the quads and the
+ *   layers); `EstimatedTets` (vtkIdType, step 2's expected tets). Each is the process's
+ *   resident memory before the step plus the step's expected growth; a step whose estimate
+ *   passes the limit (HEXSHELL_MEMORY_LIMIT, e.g. "2G", else 80% of the physical memory) is
+ *   refused with the estimate and a remedy, and an input whose tet mesh cannot fit even by a
+ *   lower bound (4 tets per input point) is refused before step 1;
  * - point data `DomainCoordinates` (3 doubles; not with triangle-split quads): the domain
  *   position of the foot of the point's integral curve on the quad-carrying boundary (its
  *   polycube coordinates on P0, or its point on the unit sphere); its level is `HarmonicField`.
@@ -73,7 +81,8 @@
 #include "HexShellFiltersModule.h" // for export macro
 #include "vtkUnstructuredGridAlgorithm.h"
 
-#include <string> // for std::string
+#include <cstdint> // for std::int64_t
+#include <string>  // for std::string
 
 class vtkPolyData;
 
@@ -328,6 +337,7 @@ private:
   // The phases of RequestData; each returns false where its step failed or the run was aborted.
   struct Run;
   bool CheckInput(Run& run, vtkPolyData* input);
+  bool CheckMemory(Run& run, vtkPolyData* input, std::int64_t points);
   bool RunOffsetShell(Run& run);
   bool RunTetMesh(Run& run);
   bool RunHarmonicField(Run& run);

@@ -515,7 +515,8 @@ bool readShellInput(vtkShellTetMesher* self, vtkPolyData* input, ShellInput& she
 /// Phase 3: the seeds and TetGen (Core/tetmesh/ShellTetMesh) with the volume bound of a
 /// regular tet of edge h. False (with an error) when meshing fails.
 bool meshShellTets(vtkShellTetMesher* self, const ShellInput& shell, const ShellSurfaces& surfaces,
-  double h, hexshell::ShellTetMeshResult& r)
+  double h, hexshell::ShellTetMeshResult& r, hexshell::ShellTetMeshEstimate& estimate,
+  double& estimatedPeak)
 {
   const double target = self->GetTargetEdgeLength();
   hexshell::ShellTetMeshParams params;
@@ -530,19 +531,15 @@ bool meshShellTets(vtkShellTetMesher* self, const ShellInput& shell, const Shell
   }
   // Bounded memory and time: refuse what would not fit in the machine, and give TetGen's
   // refinement a CPU time in proportion to the expected mesh (at least 20 s).
-  const hexshell::ShellTetMeshEstimate estimate = hexshell::estimateShellTetMesh(shell.xyz,
+  estimate = hexshell::estimateShellTetMesh(shell.xyz,
     shell.tris, shell.labels, params.maxVolume,
     static_cast<std::int64_t>(params.interiorPoints.size() / 3));
-  const std::int64_t memory = hexshell::physicalMemoryBytes();
-  if (memory > 0 && static_cast<double>(estimate.bytes) > 0.8 * static_cast<double>(memory))
+  const hexshell::TetMeshMemoryCheck memory = hexshell::checkTetMeshMemory(estimate, h,
+    hexshell::residentMemoryBytes(), hexshell::memoryLimitBytes(), "The tet mesh of the shell");
+  estimatedPeak = memory.peakBytes;
+  if (!memory.fits)
   {
-    const double larger = h * std::cbrt(2.0 * static_cast<double>(estimate.bytes) / memory);
-    vtkErrorWithObjectMacro(self,
-      "The tet mesh of the shell would need about "
-        << estimate.tets << " tets and " << estimate.bytes / 1e9 << " GB of memory (shell volume "
-        << estimate.shellVolume << ", tet edge " << h << "), more than this machine's "
-        << memory / 1e9 << " GB: set TargetEdgeLength to " << larger
-        << " or more, or mesh a coarser surface.");
+    vtkErrorWithObjectMacro(self, "" << memory.message);
     return false;
   }
   params.qualityCpuSeconds = std::max(20.0, static_cast<double>(estimate.tets) / 5000.0);
@@ -580,7 +577,7 @@ bool meshShellTets(vtkShellTetMesher* self, const ShellInput& shell, const Shell
               << r.crossingFacesSplit << " M0-vertex/M1-edge faces and " << r.ridgeFacesSplit
               << " interior faces on M1 split; median "
               << "seed column " << medianColumn << "; estimated " << estimate.tets << " tets, "
-              << estimate.bytes / 1e6 << " MB");
+              << "a peak of " << estimatedPeak / 1e6 << " MB");
   return true;
 }
 
@@ -617,8 +614,9 @@ void fillTetGrid(const hexshell::ShellTetMeshResult& r, vtkUnstructuredGrid* out
 }
 
 /// Phase 5: the field data (tet quality, edge length, thickness, the counts of the splits).
-void addTetFieldData(
-  const hexshell::ShellTetMeshResult& r, double h, double thickness, vtkUnstructuredGrid* output)
+void addTetFieldData(const hexshell::ShellTetMeshResult& r, double h, double thickness,
+  const hexshell::ShellTetMeshEstimate& estimate, double estimatedPeak,
+  vtkUnstructuredGrid* output)
 {
   double minDihedral, maxRadiusEdge;
   tetQuality(r.points, r.tets, minDihedral, maxRadiusEdge);
@@ -627,6 +625,8 @@ void addTetFieldData(
   hexshell::setFieldValue(fd, "MaximumRadiusEdgeRatio", maxRadiusEdge);
   hexshell::setFieldValue(fd, "TargetEdgeLength", h);
   hexshell::setFieldValue(fd, "EstimatedThickness", thickness);
+  hexshell::setFieldId(fd, "EstimatedTets", static_cast<vtkIdType>(estimate.tets));
+  hexshell::setFieldValue(fd, "EstimatedPeakMemory", estimatedPeak);
   hexshell::setFieldInt(
     fd, "InteriorSeedsUsed", static_cast<int>(r.seedPoints - r.seedPointsDropped));
   hexshell::setFieldInt(fd, "SpanningTetsSplit", static_cast<int>(r.spanningTetsSplit));
@@ -686,14 +686,16 @@ int vtkShellTetMesher::ExecuteRequest(vtkInformationVector** inputVector, vtkInf
 
   // Phase 3: TetGen.
   hexshell::ShellTetMeshResult r;
-  if (!meshShellTets(this, shell, surfaces, h, r))
+  hexshell::ShellTetMeshEstimate estimate;
+  double estimatedPeak = 0.0;
+  if (!meshShellTets(this, shell, surfaces, h, r, estimate, estimatedPeak))
   {
     return 0;
   }
 
   // Phases 4 and 5: the output grid and its field data.
   fillTetGrid(r, output);
-  addTetFieldData(r, h, thickness, output);
+  addTetFieldData(r, h, thickness, estimate, estimatedPeak, output);
   this->UpdateProgress(1.0);
   return 1;
 }

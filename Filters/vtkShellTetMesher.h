@@ -26,7 +26,10 @@
  * - Field data (vtkDoubleArray, 1 tuple each): `MinimumDihedralAngle` (degrees, over all tets),
  *   `MaximumRadiusEdgeRatio` (circumradius / shortest edge, over all tets),
  *   `TargetEdgeLength` (the edge length actually used, model units), `EstimatedThickness` (the
- *   thickness estimate behind the automatic edge length, model units); (vtkIntArray)
+ *   thickness estimate behind the automatic edge length, model units), `EstimatedPeakMemory`
+ *   (bytes: this process's resident memory before TetGen plus the step's estimate, the
+ *   figure checked against the limit below); (vtkIdTypeArray) `EstimatedTets` (the tets
+ *   expected before TetGen ran); (vtkIntArray)
  *   `InteriorSeedsUsed` (seed points kept in the mesh), `SteinerPointsAdded` (face centroids
  *   inserted to split tets with four vertices on one boundary), `SpanningTetsSplit` (tets made
  *   of an M0 triangle and an M1 vertex, split at their centroid), `CrossingFacesSplit` (faces
@@ -68,8 +71,11 @@
  *
  * Bounded memory and time: before TetGen, the tets and the memory are estimated from the
  * shell's volume, the volume bound and the points (estimateShellTetMesh in
- * Core/tetmesh/ShellTetMesh.h); a mesh expected to need more than 80% of the machine's physical
- * memory is refused with the estimate and a TargetEdgeLength that would fit. TetGen's quality
+ * Core/tetmesh/ShellTetMesh.h, about 700 bytes per tet); a mesh whose estimate, added to the
+ * process's resident memory, passes the limit (the environment variable HEXSHELL_MEMORY_LIMIT,
+ * e.g. "2G", else 80% of the physical memory) is refused before any TetGen call, with the
+ * estimate and a TargetEdgeLength that would fit (or, where the points alone are too many, the
+ * number of points a coarser surface may have). TetGen's quality
  * refinement gets a CPU time in proportion to the expected tets (at least 20 s); where it runs
  * out (long thin boundary triangles that PreserveBoundary keeps), the shell is meshed without
  * the radius-edge and volume bounds, with a warning.

@@ -529,7 +529,6 @@ ShellTetMeshEstimate estimateShellTetMesh(const std::vector<double>& xyz,
   const std::vector<Triangle>& tris, const std::vector<int>& labels, double maxVolume,
   std::int64_t seedPoints)
 {
-  ShellTetMeshEstimate e;
   double volume[2] = { 0.0, 0.0 };
   for (std::size_t t = 0; t < tris.size() && t < labels.size(); ++t)
   {
@@ -540,15 +539,26 @@ ShellTetMeshEstimate estimateShellTetMesh(const std::vector<double>& xyz,
                              &xyz[3 * tris[t][2]]) / 6.0;
     }
   }
-  e.shellVolume = std::fabs(std::fabs(volume[0]) - std::fabs(volume[1]));
-  const double points = static_cast<double>(xyz.size() / 3) + static_cast<double>(seedPoints);
-  double tets = 4.0 * points;
-  if (maxVolume > 0.0)
+  const std::int64_t points = static_cast<std::int64_t>(xyz.size() / 3) + seedPoints;
+  return estimateShellTetMesh(
+    points, std::fabs(std::fabs(volume[0]) - std::fabs(volume[1])), maxVolume);
+}
+
+ShellTetMeshEstimate estimateShellTetMesh(
+  std::int64_t points, double shellVolume, double maxVolume)
+{
+  ShellTetMeshEstimate e;
+  e.shellVolume = shellVolume;
+  e.points = std::max<std::int64_t>(0, points);
+  double tets = 4.0 * static_cast<double>(e.points);
+  if (maxVolume > 0.0 && std::isfinite(shellVolume))
   {
-    tets += e.shellVolume / maxVolume;
+    tets += std::fabs(shellVolume) / maxVolume;
   }
-  e.tets = static_cast<std::int64_t>(std::min(tets, 9e15 / 600.0));
-  e.bytes = static_cast<std::int64_t>(600.0 * static_cast<double>(e.tets) + 200.0 * points);
+  // (Capped so that the byte count stays an int64 for any input.)
+  e.tets = static_cast<std::int64_t>(std::min(tets, 1e15));
+  e.bytes = static_cast<std::int64_t>(kTetMeshBytesPerTet * static_cast<double>(e.tets) +
+    kTetMeshBytesPerPoint * static_cast<double>(e.points));
   return e;
 }
 
@@ -563,6 +573,121 @@ std::int64_t physicalMemoryBytes()
   }
 #endif
   return 0;
+}
+
+std::int64_t residentMemoryBytes()
+{
+#if HEXSHELL_TETGEN_IN_CHILD
+  // statm: total and resident pages.
+  if (FILE* f = std::fopen("/proc/self/statm", "r"))
+  {
+    long long total = 0, resident = 0;
+    const int n = std::fscanf(f, "%lld %lld", &total, &resident);
+    std::fclose(f);
+    const long size = ::sysconf(_SC_PAGE_SIZE);
+    if (n == 2 && resident > 0 && size > 0)
+    {
+      return static_cast<std::int64_t>(resident) * size;
+    }
+  }
+#endif
+  return 0;
+}
+
+std::int64_t memoryLimitBytes()
+{
+  if (const char* text = std::getenv("HEXSHELL_MEMORY_LIMIT"))
+  {
+    char* end = nullptr;
+    const double v = std::strtod(text, &end);
+    double scale = 1.0;
+    if (end && (*end == 'K' || *end == 'k'))
+    {
+      scale = 1024.0;
+      ++end;
+    }
+    else if (end && (*end == 'M' || *end == 'm'))
+    {
+      scale = 1024.0 * 1024.0;
+      ++end;
+    }
+    else if (end && (*end == 'G' || *end == 'g'))
+    {
+      scale = 1024.0 * 1024.0 * 1024.0;
+      ++end;
+    }
+    if (end && end != text && *end == '\0' && std::isfinite(v) && v > 0.0 && v * scale < 9e18)
+    {
+      return static_cast<std::int64_t>(v * scale);
+    }
+  }
+  return static_cast<std::int64_t>(0.8 * static_cast<double>(physicalMemoryBytes()));
+}
+
+std::string formatBytes(double bytes)
+{
+  std::ostringstream s;
+  s.precision(3);
+  if (bytes >= 1e9)
+  {
+    s << bytes / 1e9 << " GB";
+  }
+  else
+  {
+    s << bytes / 1e6 << " MB";
+  }
+  return s.str();
+}
+
+TetMeshMemoryCheck checkTetMeshMemory(const ShellTetMeshEstimate& e, double edgeLength,
+  std::int64_t resident, std::int64_t limit, const std::string& what)
+{
+  TetMeshMemoryCheck c;
+  c.peakBytes = static_cast<double>(std::max<std::int64_t>(0, resident)) +
+    static_cast<double>(e.bytes);
+  if (limit <= 0 || c.peakBytes <= static_cast<double>(limit))
+  {
+    return c;
+  }
+  c.fits = false;
+  // What is left for the step, 90% of it for a margin; the points alone take 4 tets each.
+  const double left = 0.9 * (static_cast<double>(limit) - static_cast<double>(resident));
+  const double perPoint = 4.0 * kTetMeshBytesPerTet + kTetMeshBytesPerPoint;
+  const double pointBytes = perPoint * static_cast<double>(e.points);
+  std::ostringstream m;
+  m << what << " would need about " << e.tets << " tets (" << e.points
+    << " boundary points and seeds";
+  if (edgeLength > 0.0)
+  {
+    m << ", shell volume " << e.shellVolume << ", tet edge " << edgeLength;
+  }
+  m << ") and a peak of " << formatBytes(c.peakBytes) << " of memory ("
+    << formatBytes(static_cast<double>(resident)) << " in use before it), more than the "
+    << formatBytes(static_cast<double>(limit)) << " allowed (HEXSHELL_MEMORY_LIMIT, default 80% "
+    << "of the physical memory): ";
+  const double volumeTets = static_cast<double>(e.tets) - 4.0 * static_cast<double>(e.points);
+  if (left > pointBytes && edgeLength > 0.0 && volumeTets > 0.0)
+  {
+    // tets from the bound scale as 1 / edge^3.
+    const double allowed = (left - pointBytes) / kTetMeshBytesPerTet;
+    c.edgeLength = edgeLength * std::cbrt(volumeTets / allowed);
+    m << "give a tet edge length (TargetEdgeLength of the tet mesh) of " << c.edgeLength
+      << " or more, or a coarser surface.";
+  }
+  else
+  {
+    c.points = left > 0.0 ? static_cast<std::int64_t>(left / perPoint) : 0;
+    m << "the points alone are too many for any tet edge length; remesh the surface coarser "
+      << "(at most about " << c.points << " boundary points and seeds in all, e.g. by "
+      << "decimating it)";
+    if (c.points == 0)
+    {
+      m << ", or raise the limit";
+    }
+    m << ".";
+  }
+  c.message = m.str();
+  return c;
 }
 
 std::int64_t countSameBoundaryTets(const std::vector<std::int64_t>& tets,

@@ -152,23 +152,71 @@ ShellTetMeshResult meshShell(const std::vector<double>& xyz, const std::vector<T
 struct ShellTetMeshEstimate
 {
   double shellVolume = 0.0; ///< |vol(M0) - vol(M1)|, from the labelled triangles (model units^3)
-  std::int64_t tets = 0;    ///< expected tets: 4 per input point and seed, plus shellVolume / maxVolume
-  std::int64_t bytes = 0;   ///< expected peak memory of the tet mesh step (bytes)
+  std::int64_t points = 0;  ///< input points plus interior seeds
+  std::int64_t tets = 0;    ///< expected tets: 4 per point, plus shellVolume / maxVolume
+  std::int64_t bytes = 0;   ///< memory the tet mesh step adds to its process at its peak (bytes)
 };
+
+/// Bytes the tet mesh step adds per expected tet and per point (estimateShellTetMesh's model).
+constexpr double kTetMeshBytesPerTet = 700.0;
+constexpr double kTetMeshBytesPerPoint = 200.0;
 
 /**
  * Estimate the tets and the memory of meshShell on this input: a thin shell's Delaunay mesh has
  * about 4 tets per vertex (the boundary points and the seeds), and the volume bound adds about
- * shellVolume / maxVolume tets where it refines (maxVolume 0: none). The memory counts TetGen's
- * mesh in its child process, the arrays sent back, the result and the face tables of the
- * local splits (about 600 bytes per tet and 200 per point).
+ * shellVolume / maxVolume tets where it refines (maxVolume 0: none). The memory is the peak that
+ * the step adds to a process: TetGen's mesh in its child process (whose resident size counts
+ * the caller's pages it shares), or in the caller the arrays sent back, the result and the face
+ * tables of the local splits: kTetMeshBytesPerTet per tet and kTetMeshBytesPerPoint per point.
  */
 ShellTetMeshEstimate estimateShellTetMesh(const std::vector<double>& xyz,
   const std::vector<Triangle>& tris, const std::vector<int>& labels, double maxVolume,
   std::int64_t seedPoints);
 
+/// The same model from counts alone, for a bound before the shell exists: `points` boundary
+/// points and seeds, a shell of volume `shellVolume` (model units^3), the volume bound
+/// `maxVolume` (0: none).
+ShellTetMeshEstimate estimateShellTetMesh(
+  std::int64_t points, double shellVolume, double maxVolume);
+
 /// The machine's physical memory in bytes (0 where it cannot be read).
 std::int64_t physicalMemoryBytes();
+
+/// This process's resident memory now, in bytes (0 where it cannot be read: only Linux's
+/// /proc/self/statm is read).
+std::int64_t residentMemoryBytes();
+
+/**
+ * The memory a run may use, in bytes: the environment variable HEXSHELL_MEMORY_LIMIT where set
+ * (a number of bytes, or with the suffix K, M or G: 1024-based; e.g. "512M"), else 80% of
+ * physicalMemoryBytes(); 0 where neither is known (no limit). An unreadable
+ * HEXSHELL_MEMORY_LIMIT is ignored.
+ */
+std::int64_t memoryLimitBytes();
+
+/// "1.25 GB", "310 MB": bytes for a message (decimal units, 3 significant digits).
+std::string formatBytes(double bytes);
+
+/// Where a tet mesh step of estimate `e` would not fit: what it needs and why not.
+struct TetMeshMemoryCheck
+{
+  bool fits = true;            ///< resident + e.bytes <= limit (always true with limit 0)
+  double peakBytes = 0.0;      ///< resident + e.bytes: the process's expected peak (bytes)
+  double edgeLength = 0.0;     ///< a tet edge length that would fit (0: none does, see points)
+  std::int64_t points = 0;     ///< where no edge length fits: the most points that would
+  std::string message;         ///< "" where it fits, else the estimate and the remedy
+};
+
+/**
+ * Check the estimate `e` of a tet mesh step with the tet edge length `edgeLength` (the volume
+ * bound of a regular tet of that edge, model units) against `limit` bytes, for a process that
+ * holds `resident` bytes already. Where it does not fit, the message gives the estimate and a
+ * remedy: a larger edge length (the one at which the estimate is 90% of what is left), or,
+ * where the 4 tets per point alone pass the limit, a coarser surface with at most `points`
+ * points. `what` names the step in the message (e.g. "The tet mesh of the shell").
+ */
+TetMeshMemoryCheck checkTetMeshMemory(const ShellTetMeshEstimate& e, double edgeLength,
+  std::int64_t resident, std::int64_t limit, const std::string& what);
 
 /// Number of tets whose four vertices carry the same boundary label (0 or 1).
 std::int64_t countSameBoundaryTets(const std::vector<std::int64_t>& tets,
