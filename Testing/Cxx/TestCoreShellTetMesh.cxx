@@ -3,7 +3,7 @@
 // Core/tetmesh's bounds, on the shell between two icospheres (radius 1 and 0.5):
 // - estimateShellTetMesh: the shell volume equals the polyhedral volumes' difference to 1e-12
 //   relative, and the expected tets and bytes are positive and grow with a smaller volume bound;
-// - the memory model from counts (4 tets per point plus volume / bound, 700 bytes per tet and
+// - the memory model from counts (max(4 tets per point, volume / bound), 700 bytes per tet and
 //   200 per point) and checkTetMeshMemory: a run that fits, one refused with a larger tet edge
 //   length that then fits, one refused where only fewer points help; HEXSHELL_MEMORY_LIMIT
 //   read with its K / M / G suffixes, an unreadable value ignored;
@@ -43,29 +43,32 @@ bool checkMemoryModel()
   // 1000 points, shell volume 10, the bound of a regular tet of edge h (volume 1e-3).
   const double h = std::cbrt(6.0 * std::sqrt(2.0) * 1e-3);
   const auto e = hexshell::estimateShellTetMesh(1000, 10.0, 1e-3);
-  ok &= checkRange("tets from counts (4 x 1000 + 10 / 1e-3)", static_cast<double>(e.tets),
-    13999.0, 14001.0);
-  ok &= checkRange("bytes from counts (700 x 14000 + 200 x 1000)", static_cast<double>(e.bytes),
-    1e7 - 1.0, 1e7 + 1.0);
+  ok &= checkRange("tets from counts (max(4 x 1000, 10 / 1e-3))", static_cast<double>(e.tets),
+    9999.0, 10001.0);
+  ok &= checkRange("bytes from counts (700 x 10000 + 200 x 1000)", static_cast<double>(e.bytes),
+    7.2e6 - 1.0, 7.2e6 + 1.0);
+  const auto coarseBound = hexshell::estimateShellTetMesh(1000, 10.0, 1e-2);
+  ok &= checkRange("tets where the points are the finer (4 x 1000)",
+    static_cast<double>(coarseBound.tets), 4000, 4000);
   const auto none = hexshell::estimateShellTetMesh(1000, 10.0, 0.0);
   ok &= checkRange("tets without a volume bound", static_cast<double>(none.tets), 4000, 4000);
 
-  // Fits: 1 MB resident + 10 MB < 20 MB; no limit (0) fits too.
+  // Fits: 1 MB resident + 7.2 MB < 20 MB; no limit (0) fits too.
   auto c = hexshell::checkTetMeshMemory(e, h, 1000000, 20000000, "The test mesh");
   ok &= checkRange("fits under 20 MB", c.fits ? 1 : 0, 1, 1);
-  ok &= checkRange("expected peak (bytes)", c.peakBytes, 1.1e7 - 1, 1.1e7 + 1);
+  ok &= checkRange("expected peak (bytes)", c.peakBytes, 8.2e6 - 1, 8.2e6 + 1);
   ok &= checkRange("no message where it fits", static_cast<double>(c.message.size()), 0, 0);
   ok &= checkRange("no limit: fits", hexshell::checkTetMeshMemory(e, h, 0, 0, "x").fits ? 1 : 0, 1, 1);
 
-  // 8 MB: the points take 3000 bytes each (3 MB of the 0.9 x 7 MB left), the bound's tets
-  // (4714 of them at most) need a tet edge of h x cbrt(10000 / 4714.29) = 1.2849 h.
+  // 8 MB: 0.9 x 7 MB left, less 200 bytes per point, holds 8714.29 tets of the bound: a tet
+  // edge of h x cbrt(10000 / 8714.29) = 1.04696 h.
   c = hexshell::checkTetMeshMemory(e, h, 1000000, 8000000, "The test mesh");
   std::cout << c.message << "\n";
   ok &= checkRange("refused under 8 MB", c.fits ? 1 : 0, 0, 0);
-  ok &= checkRange("larger tet edge / h", c.edgeLength / h, 1.2848, 1.2850);
+  ok &= checkRange("larger tet edge / h", c.edgeLength / h, 1.0469, 1.0470);
   ok &= checkRange("message names the estimate, the limit and the edge",
-    c.message.find("The test mesh would need about 14000 tets") == 0 &&
-        c.message.find("11 MB") != std::string::npos &&
+    c.message.find("The test mesh would need about 10000 tets") == 0 &&
+        c.message.find("8.2 MB") != std::string::npos &&
         c.message.find("8 MB allowed") != std::string::npos &&
         c.message.find("of " + std::to_string(c.edgeLength).substr(0, 5)) != std::string::npos
       ? 1

@@ -73,3 +73,15 @@ if (HEXSHELL_SYSTEM_PYTHON3)
   set_tests_properties(Tool.GmshReadBack Tool.CalculiXExampleDeck PROPERTIES TIMEOUT 300
     SKIP_RETURN_CODE 125)
 endif ()
+# Bounded memory: a run whose estimate passes the limit is refused before the offset, with the
+# estimate and a remedy, and writes nothing. HEXSHELL_MEMORY_LIMIT lowers the limit below what
+# the default model needs; a tet edge of 1e-3 (about 5e9 tets) passes the default limit of any
+# machine.
+hexshell_tool_test(MemoryLimit failure out.vtu
+  "tet mesh of this input's shell.*would need about [0-9]+ tets.*peak of [0-9.]+ [MG]B of memory.*more than the 1.05 MB allowed \\(HEXSHELL_MEMORY_LIMIT.*remesh the surface coarser.*nothing written"
+  ARGS -o out.vtu)
+set_tests_properties(Tool.MemoryLimit PROPERTIES ENVIRONMENT "HEXSHELL_MEMORY_LIMIT=1M")
+hexshell_tool_test(TetEdgeTooSmall failure out.vtu
+  "would need about [0-9]+ tets.*shell volume.*tet edge 0.001\\).*give a tet edge length \\(TargetEdgeLength of the tet mesh\\) of [0-9.e+-]+ or more.*nothing written"
+  ARGS --tet-edge-length 0.001 -o out.vtu)
+set_tests_properties(Tool.TetEdgeTooSmall PROPERTIES ENVIRONMENT "HEXSHELL_MEMORY_LIMIT=")

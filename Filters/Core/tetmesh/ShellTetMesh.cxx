@@ -550,10 +550,12 @@ ShellTetMeshEstimate estimateShellTetMesh(
   ShellTetMeshEstimate e;
   e.shellVolume = shellVolume;
   e.points = std::max<std::int64_t>(0, points);
+  // The points' 4 tets each, or the volume bound's tets where it is the finer of the two (the
+  // seeds already fill the shell with tets smaller than a bound of about their spacing).
   double tets = 4.0 * static_cast<double>(e.points);
   if (maxVolume > 0.0 && std::isfinite(shellVolume))
   {
-    tets += std::fabs(shellVolume) / maxVolume;
+    tets = std::max(tets, std::fabs(shellVolume) / maxVolume);
   }
   // (Capped so that the byte count stays an int64 for any input.)
   e.tets = static_cast<std::int64_t>(std::min(tets, 1e15));
@@ -665,11 +667,14 @@ TetMeshMemoryCheck checkTetMeshMemory(const ShellTetMeshEstimate& e, double edge
     << formatBytes(static_cast<double>(resident)) << " in use before it), more than the "
     << formatBytes(static_cast<double>(limit)) << " allowed (HEXSHELL_MEMORY_LIMIT, default 80% "
     << "of the physical memory): ";
-  const double volumeTets = static_cast<double>(e.tets) - 4.0 * static_cast<double>(e.points);
-  if (left > pointBytes && edgeLength > 0.0 && volumeTets > 0.0)
+  const double volumeTets = edgeLength > 0.0
+    ? std::fabs(e.shellVolume) * 6.0 * std::sqrt(2.0) / (edgeLength * edgeLength * edgeLength)
+    : 0.0;
+  if (left > pointBytes && volumeTets > 4.0 * static_cast<double>(e.points))
   {
-    // tets from the bound scale as 1 / edge^3.
-    const double allowed = (left - pointBytes) / kTetMeshBytesPerTet;
+    // The bound's tets scale as 1 / edge^3; the points' share stays.
+    const double allowed =
+      (left - kTetMeshBytesPerPoint * static_cast<double>(e.points)) / kTetMeshBytesPerTet;
     c.edgeLength = edgeLength * std::cbrt(volumeTets / allowed);
     m << "give a tet edge length (TargetEdgeLength of the tet mesh) of " << c.edgeLength
       << " or more, or a coarser surface.";

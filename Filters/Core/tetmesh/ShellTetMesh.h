@@ -153,7 +153,7 @@ struct ShellTetMeshEstimate
 {
   double shellVolume = 0.0; ///< |vol(M0) - vol(M1)|, from the labelled triangles (model units^3)
   std::int64_t points = 0;  ///< input points plus interior seeds
-  std::int64_t tets = 0;    ///< expected tets: 4 per point, plus shellVolume / maxVolume
+  std::int64_t tets = 0;    ///< expected tets: max(4 per point, shellVolume / maxVolume)
   std::int64_t bytes = 0;   ///< memory the tet mesh step adds to its process at its peak (bytes)
 };
 
@@ -163,8 +163,8 @@ constexpr double kTetMeshBytesPerPoint = 200.0;
 
 /**
  * Estimate the tets and the memory of meshShell on this input: a thin shell's Delaunay mesh has
- * about 4 tets per vertex (the boundary points and the seeds), and the volume bound adds about
- * shellVolume / maxVolume tets where it refines (maxVolume 0: none). The memory is the peak that
+ * about 4 tets per vertex (the boundary points and the seeds), or about shellVolume / maxVolume
+ * where that volume bound is the finer (maxVolume 0: none). The memory is the peak that
  * the step adds to a process: TetGen's mesh in its child process (whose resident size counts
  * the caller's pages it shares), or in the caller the arrays sent back, the result and the face
  * tables of the local splits: kTetMeshBytesPerTet per tet and kTetMeshBytesPerPoint per point.
