@@ -542,7 +542,11 @@ bool meshShellTets(vtkShellTetMesher* self, const ShellInput& shell, const Shell
     vtkErrorWithObjectMacro(self, "" << memory.message);
     return false;
   }
-  params.qualityCpuSeconds = std::max(20.0, static_cast<double>(estimate.tets) / 5000.0);
+  // (The CPU time from the points' and the bound's tets together, as before the memory model
+  // took the larger of the two: the refinement's time grows with both.)
+  const double refinedTets = 4.0 * static_cast<double>(estimate.points) +
+    (params.maxVolume > 0.0 ? estimate.shellVolume / params.maxVolume : 0.0);
+  params.qualityCpuSeconds = std::max(20.0, std::min(refinedTets, 1e12) / 5000.0);
   auto progress = [self](double f, const char* phase)
   {
     self->SetProgressText(phase);
