@@ -46,6 +46,14 @@
  *   `SphereResolution` (int n, quads per cube edge: 6 n^2 quads; sphere domain only),
  *   `CylinderColumns`, `CylinderRows` (int: quads around and along the side; cylinder only),
  *   `InputEdgesSplit` (vtkIdType: edges of M0 split for steps 1-3, see below);
+ * - memory estimates, made before the step they bound (bytes, double): `EstimatedPeakMemory`
+ *   (the larger of the next two), `EstimatedTetMeshPeakMemory` (step 2's, before TetGen),
+ *   `EstimatedSweepPeakMemory` (the largest over step 7's rounds, from the quads and the
+ *   layers); `EstimatedTets` (vtkIdType, step 2's expected tets). Each is the process's
+ *   resident memory before the step plus the step's expected growth; a step whose estimate
+ *   passes the limit (HEXSHELL_MEMORY_LIMIT, e.g. "2G", else 80% of the physical memory) is
+ *   refused with the estimate and a remedy, and an input whose tet mesh cannot fit even by a
+ *   lower bound (4 tets per input point) is refused before step 1;
  * - point data `DomainCoordinates` (3 doubles; not with triangle-split quads): the domain
  *   position of the foot of the point's integral curve on the quad-carrying boundary (its
  *   polycube coordinates on P0, its point on the unit sphere, or on the capped cylinder of
@@ -85,7 +93,8 @@
 #include "HexShellFiltersModule.h" // for export macro
 #include "vtkUnstructuredGridAlgorithm.h"
 
-#include <string> // for std::string
+#include <cstdint> // for std::int64_t
+#include <string>  // for std::string
 
 class vtkPolyData;
 
@@ -346,6 +355,7 @@ private:
   // The phases of RequestData; each returns false where its step failed or the run was aborted.
   struct Run;
   bool CheckInput(Run& run, vtkPolyData* input);
+  bool CheckMemory(Run& run, vtkPolyData* input, std::int64_t points);
   void SplitLongEdges(Run& run);
   bool RunOffsetShell(Run& run);
   bool RunTetMesh(Run& run);
