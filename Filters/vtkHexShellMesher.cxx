@@ -522,14 +522,23 @@ bool vtkHexShellMesher::RunPolycubeMap(Run& run, vtkPolyData* input)
     run.Monitor.Attach(polycube);
     polycube->SetInputData(run.Carrier);
     polycube->SetSqueezedAreaWeight(this->SqueezedAreaWeight);
+    polycube->SetMaximumWorkPerTriangle(this->PolycubeMaximumWorkPerTriangle);
     polycube->Update();
     const double valid = hexshell::fieldValue(polycube->GetOutput(), "PolycubeValid");
     const bool ok =
       valid == 1 && run.Monitor.Errors.empty() && polycube->GetOutput()->GetNumberOfCells() > 0;
+    // Where the search stopped at its work budget, that is the reason (one line).
+    const bool budget = hexshell::fieldValue(polycube->GetOutput(), "PolycubeBudgetSpent") == 1;
+    std::ostringstream spent;
+    spent << "the labeling search stopped at its work budget of "
+          << hexshell::fieldValue(polycube->GetOutput(), "PolycubeWorkBudget") << " units ("
+          << polycube->GetMaximumWorkPerTriangle() << " per triangle)";
     if (!ok && this->QuadMethod == AUTOMATIC && !std::isnan(valid) && !run.Aborted())
     {
       this->FallBackToSplitQuads(run, 5, "no valid polycube map of this surface",
-        run.Monitor.Errors.empty() ? run.Monitor.Warnings : run.Monitor.Errors);
+        budget && run.Monitor.Errors.empty()
+          ? spent.str()
+          : (run.Monitor.Errors.empty() ? run.Monitor.Warnings : run.Monitor.Errors));
     }
     else if (run.Failed(5, "PolycubeMap", polycube->GetOutput(),
                ok ? ""
@@ -930,6 +939,8 @@ void vtkHexShellMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "UseInputPolycubeMap: " << this->UseInputPolycubeMap << "\n";
   os << indent << "MaximumVolumeError: " << this->MaximumVolumeError << "\n";
   os << indent << "SqueezedAreaWeight: " << this->SqueezedAreaWeight << "\n";
+  os << indent << "PolycubeMaximumWorkPerTriangle: " << this->PolycubeMaximumWorkPerTriangle
+     << "\n";
   os << indent << "QuadMethod: "
      << (this->QuadMethod == AUTOMATIC          ? "Automatic"
             : this->QuadMethod == POLYCUBE_ONLY ? "PolycubeOnly"

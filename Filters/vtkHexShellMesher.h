@@ -210,6 +210,16 @@ public:
   vtkGetMacro(SqueezedAreaWeight, double);
   ///@}
 
+  ///@{
+  /**
+   * Step 5's MaximumWorkPerTriangle, in [0, 1e6] (0 = no limit): the work budget of the
+   * labeling search, in deterministic units per triangle. Where it is spent without a valid
+   * map, QuadMethod Automatic falls back to split quads and says so. Default: 6000.
+   */
+  vtkSetClampMacro(PolycubeMaximumWorkPerTriangle, double, 0.0, 1e6);
+  vtkGetMacro(PolycubeMaximumWorkPerTriangle, double);
+  ///@}
+
   enum QuadMethods
   {
     AUTOMATIC = 0,     ///< the polycube lattice; triangle-split quads where it cannot be built
@@ -314,6 +324,7 @@ protected:
   bool InteriorSeeds = true;
   double MaximumVolumeError = 0.015;
   double SqueezedAreaWeight = 0.5;
+  double PolycubeMaximumWorkPerTriangle = 6000.0;
   vtkTypeBool UseInputPolycubeMap = 1;
   int QuadMethod = AUTOMATIC;
   int QuadSurface = QUAD_SURFACE_M0;

@@ -119,6 +119,9 @@ vtkSmartPointer<vtkFieldData> attachMap(vtkPolyData* input, vtkPolyData* output,
   hexshell::setFieldValue(fd, "AngleDistortionMax", res.angleDistortionMax);
   hexshell::setFieldValue(fd, "AreaDistortionMean", res.areaDistortionMean);
   hexshell::setFieldValue(fd, "AreaDistortionMax", res.areaDistortionMax);
+  hexshell::setFieldValue(fd, "PolycubeWork", res.work);
+  hexshell::setFieldValue(fd, "PolycubeWorkBudget", res.workBudget);
+  hexshell::setFieldInt(fd, "PolycubeBudgetSpent", res.budgetSpent ? 1 : 0);
   output->SetFieldData(fd);
   return fd;
 }
@@ -207,6 +210,7 @@ int vtkPolycubeMap::ExecuteRequest(vtkInformationVector** inputVector, vtkInform
   params.cubeFallback = this->CubeFallback;
   params.distortionIterations = this->NumberOfDistortionIterations;
   params.squeezedAreaWeight = this->SqueezedAreaWeight;
+  params.workPerTriangle = this->MaximumWorkPerTriangle;
   auto progress = [this](double p, const char* phase) {
     this->SetProgressText(phase);
     this->UpdateProgress(p);
@@ -220,7 +224,16 @@ int vtkPolycubeMap::ExecuteRequest(vtkInformationVector** inputVector, vtkInform
     return 0;
   }
   hexshell::checkBijection(tris, res);
-  if (!res.valid)
+  if (!res.valid && res.budgetSpent)
+  {
+    vtkWarningMacro(<< "No valid polycube: the labeling search stopped at its work budget ("
+                    << this->MaximumWorkPerTriangle << " units per triangle, " << res.workBudget
+                    << " for " << tris.size()
+                    << " triangles) with no bijective map; PolycubeValid = 0. Raise "
+                       "MaximumWorkPerTriangle (0 = no limit) to search longer, or give a "
+                       "ChartLabel array.");
+  }
+  else if (!res.valid)
   {
     vtkWarningMacro(<< "No valid polycube for this " << (haveUser ? "given" : "automatic")
                     << " labeling (" << res.charts.numberOfCharts() << " charts, "
@@ -254,5 +267,6 @@ void vtkPolycubeMap::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CubeFallback: " << (this->CubeFallback ? "On" : "Off") << "\n";
   os << indent << "NumberOfDistortionIterations: " << this->NumberOfDistortionIterations << "\n";
   os << indent << "SqueezedAreaWeight: " << this->SqueezedAreaWeight << "\n";
+  os << indent << "MaximumWorkPerTriangle: " << this->MaximumWorkPerTriangle << "\n";
   os << indent << "UseInputLabels: " << (this->UseInputLabels ? "On" : "Off") << "\n";
 }

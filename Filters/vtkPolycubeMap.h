@@ -28,7 +28,10 @@
  *   `AngleDistortionMean`, `AngleDistortionMax` (double: (s1/s2 + s2/s1)/2 of the Jacobian of h
  *   per triangle, 1 = conformal; mean weighted by area), `AreaDistortionMean`,
  *   `AreaDistortionMax` (double: (r + 1/r)/2 of the area ratio r after the global scale is
- *   removed, 1 = area-preserving).
+ *   removed, 1 = area-preserving), `PolycubeWork` and `PolycubeWorkBudget` (double: the work
+ *   units the automatic map's search spent and its budget, MaximumWorkPerTriangle times the
+ *   triangles; 0 with a given labeling), `PolycubeBudgetSpent` (int: 1 where the search
+ *   stopped at the budget).
  * Output 1: P0, M0's triangles at their PolycubeCoordinates, with cell data `ChartLabel` and
  * `ChartId`.
  *
@@ -164,6 +167,20 @@ public:
 
   ///@{
   /**
+   * Work budget of the automatic map's search (labelings, their local search, the embeddings
+   * it tries, the retries and the cube fallback), in work units per triangle (one unit is
+   * about one visit of a triangle; Core polycube/PolycubeWork.h), in [0, 1e6]; 0 = no limit.
+   * The count is deterministic: a surface gives the same map on every run and thread count.
+   * Where the budget is spent, the best map found is output (PolycubeValid = 0 unless it is a
+   * bijection) and the warning says so. A surface of fewer than 50,000 triangles gets the
+   * budget of 50,000. Not used with a given labeling. Default: 6000.
+   */
+  vtkSetClampMacro(MaximumWorkPerTriangle, double, 0.0, 1e6);
+  vtkGetMacro(MaximumWorkPerTriangle, double);
+  ///@}
+
+  ///@{
+  /**
    * Use a `ChartLabel` cell array of the input as the labeling (instead of computing one).
    * Default: on.
    */
@@ -189,6 +206,7 @@ protected:
   bool CubeFallback = true;
   int NumberOfDistortionIterations = 30;
   double SqueezedAreaWeight = 0.5;
+  double MaximumWorkPerTriangle = 6000.0;
   bool UseInputLabels = true;
 
 private:

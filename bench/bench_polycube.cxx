@@ -4,9 +4,13 @@
 // triangles, distortion, valid or not. The peer in the same run is the plain nearest-normal
 // labeling (NumberOfDeformationIterations = 0, no retries), the labeling most polycube methods
 // start from.
-//   bench_polycube [--compactness c] [--min-chart-area a] [--checksum] [model ...]
+//   bench_polycube [--compactness c] [--min-chart-area a] [--work-per-triangle w] [--checksum]
+//                  [model ...]
 //   (default: all models of the issue, default settings; --checksum: the default method only,
-//   with a hash of PolycubeCoordinates and ChartLabel, to compare two builds bit for bit)
+//   with a hash of PolycubeCoordinates and ChartLabel, to compare two builds bit for bit;
+//   --work-per-triangle: the search's budget, MaximumWorkPerTriangle, 0 = no limit). Per row:
+//   wall and processor time, and the work units the search spent per triangle (budget spent:
+//   "stop").
 #include "vtkHexShellShapeSource.h"
 #include "vtkHexShellSurfaceReader.h"
 #include "vtkPolycubeMap.h"
@@ -22,6 +26,7 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <ctime>
 #include <cstdlib>
 #include <cstring>
 #include <string>
@@ -84,7 +89,7 @@ vtkSmartPointer<vtkPolyData> load(const std::string& name)
 int main(int argc, char* argv[])
 {
   std::vector<std::string> models;
-  double compactness = -1, minArea = -1;
+  double compactness = -1, minArea = -1, work = -1;
   bool hash = false;
   for (int i = 1; i < argc; ++i)
   {
@@ -96,6 +101,10 @@ int main(int argc, char* argv[])
     else if (a == "--min-chart-area" && i + 1 < argc)
     {
       minArea = std::atof(argv[++i]);
+    }
+    else if (a == "--work-per-triangle" && i + 1 < argc)
+    {
+      work = std::atof(argv[++i]);
     }
     else if (a == "--checksum")
     {
@@ -112,8 +121,9 @@ int main(int argc, char* argv[])
       "rocker-arm.obj", "kitten.nf20k.off", "fandisk.obj", "blub_triangulated.obj", "bob_tri.obj",
       "moai.obj", "fertility.off", "armadillo.obj", "skull.obj" };
   }
-  std::printf("%-28s %-9s %8s %6s %6s %7s %6s %8s %8s %8s %8s %5s\n", "model", "method", "tris",
-    "charts", "corner", "flipped", "time", "angMean", "angMax", "areaMean", "areaMax", "valid");
+  std::printf("%-28s %-9s %8s %6s %6s %7s %6s %6s %8s %8s %8s %8s %5s %9s\n", "model", "method",
+    "tris", "charts", "corner", "flipped", "time", "cpu", "angMean", "angMax", "areaMean",
+    "areaMax", "valid", "work/tri");
   for (const auto& m : models)
   {
     vtkSmartPointer<vtkPolyData> pd = load(m);
@@ -143,22 +153,30 @@ int main(int argc, char* argv[])
       {
         f->SetMinimumChartArea(minArea);
       }
+      if (work >= 0)
+      {
+        f->SetMaximumWorkPerTriangle(work);
+      }
       if (!std::getenv("HEXSHELL_POLYCUBE_DEBUG"))
       {
         f->GlobalWarningDisplayOff();
       }
       vtkNew<vtkTimerLog> timer;
+      const std::clock_t c0 = std::clock();
       timer->StartTimer();
       f->Update();
       timer->StopTimer();
+      const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
       vtkPolyData* o = f->GetOutput();
-      std::printf("%-28s %-9s %8lld %6d %6d %7d %6.2f %8.3f %8.3g %8.3f %8.3g %5s\n", m.c_str(),
-        deform ? "deform" : "normals", static_cast<long long>(pd->GetNumberOfCells()),
+      const double tris = static_cast<double>(pd->GetNumberOfCells());
+      std::printf("%-28s %-9s %8lld %6d %6d %7d %6.2f %6.2f %8.3f %8.3g %8.3f %8.3g %5s %8.0f%s\n",
+        m.c_str(), deform ? "deform" : "normals", static_cast<long long>(tris),
         static_cast<int>(field(o, "NumberOfCharts")), static_cast<int>(field(o, "NumberOfCorners")),
-        static_cast<int>(field(o, "FlippedTriangles")), timer->GetElapsedTime(),
+        static_cast<int>(field(o, "FlippedTriangles")), timer->GetElapsedTime(), cpu,
         field(o, "AngleDistortionMean"), field(o, "AngleDistortionMax"),
         field(o, "AreaDistortionMean"), field(o, "AreaDistortionMax"),
-        field(o, "PolycubeValid") == 1 ? "yes" : "no");
+        field(o, "PolycubeValid") == 1 ? "yes" : "no", field(o, "PolycubeWork") / tris,
+        field(o, "PolycubeBudgetSpent") == 1 ? " stop" : "");
       if (hash)
       {
         std::printf("%-28s checksum %016llx lattice %.17g\n", m.c_str(), checksum(o),

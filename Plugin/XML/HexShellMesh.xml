@@ -81,6 +81,10 @@
         <DoubleRangeDomain name="range" min="0" max="100"/>
         <Documentation>On a polycube map that squeezes thin parts, how strongly the distortion reduction evens the areas out first, so that those parts get quads of the size of the rest. 0 = off. Default: 0.5.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="PolycubeMaximumWorkPerTriangle" label="Polycube Maximum Work Per Triangle" command="SetPolycubeMaximumWorkPerTriangle" number_of_elements="1" default_values="6000" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1e6"/>
+        <Documentation>Work budget of step 5's labeling search, in units per triangle (the same on every run). Where it is spent without a valid map, Automatic falls back to split quads and says so. 0 = no limit. Default: 6000.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="QuadMethod" label="Quad Method" command="SetQuadMethod" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Automatic"/>

@@ -89,6 +89,15 @@
         (mean area distortion above 100). Larger covers thin parts with more even quads,
         smaller keeps them squarer. Default 0.5; 0 = treat it as any other map.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumWorkPerTriangle" label="Maximum Work Per Triangle"
+          command="SetMaximumWorkPerTriangle" number_of_elements="1" default_values="6000"
+          panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1e6"/>
+        <Documentation>Work budget of the labeling search, in units per triangle (about one
+        visit of a triangle each; at least 50,000 triangles counted). The same map on every
+        run; where it is spent, PolycubeValid = 0 unless bijective. Default 6000; 0 = no
+        limit.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="UseInputLabels" label="Use Input Labels"
           command="SetUseInputLabels" number_of_elements="1" default_values="1"
           panel_visibility="advanced">
@@ -103,6 +112,7 @@
         <Property name="MaximumNumberOfRepairIterations"/>
         <Property name="NumberOfRetries"/>
         <Property name="CubeFallback"/>
+        <Property name="MaximumWorkPerTriangle"/>
         <Property name="UseInputLabels"/>
       </PropertyGroup>
       <PropertyGroup label="Distortion">

@@ -67,7 +67,7 @@ for line in str(fresh.GetClientSideObject()).splitlines():
         printed[k.strip()] = v.strip()
 for prop in ["Compactness", "MinimumChartArea", "NumberOfDeformationIterations",
              "LatticeSpacing", "MaximumNumberOfRepairIterations", "NumberOfRetries", "UseInputLabels",
-             "NumberOfDistortionIterations", "SqueezedAreaWeight"]:
+             "NumberOfDistortionIterations", "SqueezedAreaWeight", "MaximumWorkPerTriangle"]:
     if not T.check("PrintSelf prints %s" % prop, prop in printed):
         continue
     v = printed[prop]

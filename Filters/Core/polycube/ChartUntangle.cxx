@@ -3,6 +3,7 @@
 // Barrier untangling of a 2D triangle map with fixed boundary (see ChartUntangle.h).
 #include "polycube/ChartUntangle.h"
 #include "common/Abort.h"
+#include "polycube/PolycubeWork.h"
 
 #include <algorithm>
 #include <cmath>
@@ -64,6 +65,7 @@ public:
 
   double minimumDeterminant(const std::vector<double>& x, std::int64_t* inverted) const
   {
+    chargeWork(static_cast<double>(elements_.size()));
     double m = 1e300;
     std::int64_t n = 0;
     for (const Element& e : elements_)
@@ -84,6 +86,7 @@ public:
   /// Energy and (if g) its gradient w.r.t. the unknowns.
   double evaluate(const std::vector<double>& x, std::vector<double>* g) const
   {
+    chargeWork(static_cast<double>(elements_.size()));
     if (g)
     {
       g->assign(x.size(), 0.0);

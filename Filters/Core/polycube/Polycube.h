@@ -144,6 +144,9 @@ struct PolycubeParams
   double distortionAreaWeight = 0.02;///< weight of the area term against the angles there
   double squeezedAreaWeight = 0.5;   ///< on a map with mean area distortion > 100: the area
                                      ///< weight tried first, in [0, 100] (0 = as any other map)
+  double workPerTriangle = 6000.0;   ///< work budget of the automatic map (PolycubeWork.h units)
+                                     ///< per triangle, counting at least workMinimumTriangles,
+                                     ///< >= 0 (0 = no limit); see computePolycube
 };
 
 /// Everything the filter needs.
@@ -166,6 +169,11 @@ struct PolycubeResult : Result
   double distortionEnergyAfter = 0;      ///< and at its end
   int distortionIterations = 0;          ///< the distortion reduction's Newton steps
   std::vector<ChartIssue> issues;        ///< labeling and embedding problems (empty if valid)
+  double work = 0;                       ///< work units (PolycubeWork.h) of computePolycube's
+                                         ///< search (labelings, embeddings, cube fallback)
+  double workBudget = 0;                 ///< the budget of that work (0 = none)
+  bool budgetSpent = false;              ///< the search stopped at the budget; this is the
+                                         ///< best result it had then
   std::string summary() const;           ///< issues as text, a line each (first 20)
 };
 
@@ -216,6 +224,17 @@ PolycubeResult embedWithRelabeling(const PolycubeMesh& mesh, const std::vector<i
 
 /// The whole map: labeling (unless `userLabels` is given, used as is), the other phases, the
 /// retries with other settings and the cube fallback (genus 0) where no map is valid.
+///
+/// The automatic map's search (labelings, their repairs and local search, the embeddings
+/// with the relabelings, the retries and the cube fallback) runs under a work budget of
+/// params.workPerTriangle units per triangle, counting at least workMinimumTriangles
+/// (PolycubeWork.h): the shape-following labelings get three quarters of it where a cube can
+/// follow (genus 0), all of it otherwise, and the cube fallback what is left. Where the budget
+/// is spent, the best map found until then is returned with `budgetSpent` set (valid if it is
+/// a bijection, else with an issue that says the search stopped at the budget). The count is
+/// deterministic, so the result is the same on every run. The distortion reduction of the map
+/// returned is bounded by its iteration count and is not charged; neither is the embedding of
+/// a given labeling.
 PolycubeResult computePolycube(const std::vector<double>& xyz, const std::vector<Triangle>& tris,
   const PolycubeParams& params, const std::vector<int>* userLabels = nullptr,
   const ProgressFunction& progress = nullptr);

@@ -11,6 +11,7 @@
 #include "polycube/PolycubeMesh.h"
 #include "polycube/PolycubeSphere.h"
 #include "polycube/PolycubeDistortion.h"
+#include "polycube/PolycubeWork.h"
 
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
@@ -18,6 +19,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 #include <sstream>
 
 namespace hexshell
@@ -1006,24 +1008,31 @@ void untangle(const PolycubeMesh& mesh, const ChartStructure& cs, const std::vec
   std::int64_t best = -1;
   int ring = 0, stall = 0;
   std::vector<int> mark(nv, -1);
+  // The flipped triangles, in increasing order: scanned once, then updated around the
+  // vertices that moved (only their fans can change).
+  std::set<std::int64_t> flippedSet;
+  chargeWork(static_cast<double>(nt));
+  for (std::int64_t t = 0; t < nt; ++t)
+  {
+    if (faceArea(mesh, labels, x, t) <= 0)
+    {
+      flippedSet.insert(t);
+    }
+  }
   for (int r = 0; r < rounds; ++r)
   {
     pollAbort();
     std::vector<std::int64_t> active;
-    std::int64_t flipped = 0;
-    for (std::int64_t t = 0; t < nt; ++t)
+    const std::int64_t flipped = static_cast<std::int64_t>(flippedSet.size());
+    for (std::int64_t t : flippedSet)
     {
-      if (faceArea(mesh, labels, x, t) <= 0)
+      for (int k = 0; k < 3; ++k)
       {
-        ++flipped;
-        for (int k = 0; k < 3; ++k)
+        const std::int64_t v = mesh.tris[t][k];
+        if (mark[v] != r)
         {
-          const std::int64_t v = mesh.tris[t][k];
-          if (mark[v] != r)
-          {
-            mark[v] = r;
-            active.push_back(v);
-          }
+          mark[v] = r;
+          active.push_back(v);
         }
       }
     }
@@ -1064,6 +1073,8 @@ void untangle(const PolycubeMesh& mesh, const ChartStructure& cs, const std::vec
         }
       }
     }
+    chargeWork(static_cast<double>(flipped + 8 * static_cast<std::int64_t>(active.size())));
+    std::vector<std::int64_t> moved;
     for (std::int64_t v : active)
     {
       // A move is kept only if every triangle around v ends positive (a kernel that is
@@ -1091,6 +1102,24 @@ void untangle(const PolycubeMesh& mesh, const ChartStructure& cs, const std::vec
         x[3 * v] = old[0];
         x[3 * v + 1] = old[1];
         x[3 * v + 2] = old[2];
+      }
+      if (x[3 * v] != old[0] || x[3 * v + 1] != old[1] || x[3 * v + 2] != old[2])
+      {
+        moved.push_back(v);
+      }
+    }
+    for (std::int64_t v : moved)
+    {
+      for (std::int64_t f : mesh.fans[v])
+      {
+        if (faceArea(mesh, labels, x, f) <= 0)
+        {
+          flippedSet.insert(f);
+        }
+        else
+        {
+          flippedSet.erase(f);
+        }
       }
     }
   }
@@ -1326,6 +1355,7 @@ void relieveSqueezed(const PolycubeMesh& mesh, const ChartStructure& cs,
   for (int r = 0; r < rounds; ++r)
   {
     pollAbort();
+    chargeWork(static_cast<double>(nt));
     std::vector<std::int64_t> verts;
     for (std::int64_t t = 0; t < nt; ++t)
     {
@@ -1379,6 +1409,7 @@ void distortion(const PolycubeMesh& mesh, const std::vector<double>& coords, dou
   double& angleMax, double& areaMean, double& areaMax)
 {
   const std::int64_t nt = static_cast<std::int64_t>(mesh.tris.size());
+  chargeWork(static_cast<double>(nt));
   double totalP = 0;
   std::vector<double> areaP(nt);
   for (std::int64_t t = 0; t < nt; ++t)
@@ -2225,6 +2256,7 @@ void checkPolycube(const PolycubeMesh& mesh, const std::vector<int>& labels,
   const std::vector<double>& coords, std::int64_t& offPlane, std::int64_t& flipped,
   std::vector<std::int64_t>* flippedList)
 {
+  chargeWork(static_cast<double>(mesh.tris.size()));
   offPlane = flipped = 0;
   double lo[3] = { 1e300, 1e300, 1e300 }, hi[3] = { -1e300, -1e300, -1e300 };
   for (std::int64_t v = 0; v < mesh.numberOfPoints; ++v)
@@ -2270,6 +2302,8 @@ PolycubeResult computeEmbedding(const PolycubeMesh& mesh, const std::vector<int>
   {
     progress(0.6, "charts and corners");
   }
+  // The sparse solves of the positions, on the lattice and of the candidates' interiors.
+  chargeWork(embeddingSolveWork * static_cast<double>(mesh.tris.size()));
   res.charts = analyzeCharts(mesh, labels);
   res.issues = res.charts.issues;
   Embedding e(mesh, labels, target, res.charts);
@@ -2485,12 +2519,23 @@ PolycubeResult shapeFollowingMap(const PolycubeMesh& mesh, const PolycubeParams&
   };
   PolycubeResult best;
   have = false;
+  bool stopped = false;
   for (const PolycubeParams& q : attempts)
   {
     std::vector<double> d;
-    std::vector<int> l = computeLabeling(mesh, q, d, progress);
-    // The retries get a smaller relabeling budget: they rarely need many embeddings.
-    PolycubeResult r = embedWithRelabeling(mesh, l, d, q, &q == &attempts[0] ? 20 : 6, progress);
+    PolycubeResult r;
+    try
+    {
+      std::vector<int> l = computeLabeling(mesh, q, d, progress);
+      // The retries get a smaller relabeling budget: they rarely need many embeddings.
+      r = embedWithRelabeling(mesh, l, d, q, &q == &attempts[0] ? 20 : 6, progress);
+    }
+    catch (const WorkBudgetSpent&)
+    {
+      stopped = true;
+      break;
+    }
+    stopped = r.budgetSpent;
     if (!r.ok())
     {
       if (!have)
@@ -2505,27 +2550,45 @@ PolycubeResult shapeFollowingMap(const PolycubeMesh& mesh, const PolycubeParams&
       best = std::move(r);
       have = true;
     }
-    if (best.valid)
+    if (best.valid || stopped)
     {
       break;
     }
   }
+  best.budgetSpent = stopped;
   return best;
 }
 
-/// The automatic map. A genus-0 surface always has a valid polycube: one cube. Where the
-/// labelings that follow the shape fail, the six faces of a cube are taken from the surface
-/// flowed to a sphere. A shape-following map that is valid only after the untangling can be
-/// much more distorted than the cube; then the cube is computed too and kept if both its mean
-/// angle and mean area distortion are lower, or if the shape-following map has nearly
-/// degenerate triangles (angle distortion above 30, where the quad mesh can fold) and the
-/// cube's worst is lower. The map returned has its distortion reduced.
-PolycubeResult automaticMap(const PolycubeMesh& mesh, std::size_t numberOfTriangles,
-  const PolycubeParams& params, const ProgressFunction& progress)
+/// Where the budget was spent before any labeling was embedded: the input's nearest-axis
+/// labeling, its charts and issues, P0 at M0's positions, not valid.
+PolycubeResult stoppedResult(const PolycubeMesh& mesh)
 {
-  bool have = false;
-  PolycubeResult best = shapeFollowingMap(mesh, params, progress, have);
-  const std::int64_t euler = mesh.numberOfPoints - static_cast<std::int64_t>(numberOfTriangles) / 2;
+  const WorkBudget report(0.0, true);
+  PolycubeResult r;
+  r.labels.resize(mesh.tris.size());
+  for (std::size_t t = 0; t < mesh.tris.size(); ++t)
+  {
+    double n[3];
+    triangleNormal(mesh.xyz, mesh.tris[t], n);
+    r.labels[t] = nearestLabel(n);
+  }
+  r.charts = analyzeCharts(mesh, r.labels);
+  r.issues = r.charts.issues;
+  r.coordinates = mesh.xyz;
+  r.deformed = mesh.xyz;
+  r.valid = false;
+  r.budgetSpent = true;
+  return r;
+}
+
+/// The cube fallback of automaticMap (genus 0): where the shape-following map `best` is not
+/// valid or was untangled, the cube map, kept as automaticMap says. Returns true where `best`
+/// has had its distortion reduced already.
+bool cubeFallback(const PolycubeMesh& mesh, const PolycubeParams& params,
+  const ProgressFunction& progress, bool have, PolycubeResult& best)
+{
+  const std::int64_t euler =
+    mesh.numberOfPoints - static_cast<std::int64_t>(mesh.tris.size()) / 2;
   if ((!best.valid || best.untangled) && params.cubeFallback && euler == 2)
   {
     std::vector<double> d;
@@ -2545,21 +2608,82 @@ PolycubeResult automaticMap(const PolycubeMesh& mesh, std::size_t numberOfTriang
     if (better && best.valid && r.areaDistortionMean > 1000)
     {
       PolycubeResult reduced = best;
-      reduceMapDistortion(mesh, reduced, params, progress);
+      {
+        const WorkBudget reduction(0.0, true); // bounded by its iteration count
+        reduceMapDistortion(mesh, reduced, params, progress);
+      }
       if (reduced.valid && 100 * reduced.areaDistortionMean < r.areaDistortionMean)
       {
-        return reduced;
+        // Reduced already: the second reduction (automaticMap's) finds nothing to lower.
+        best = std::move(reduced);
+        return true;
       }
     }
     if (better)
     {
       r.deformed = std::move(d);
+      const bool stopped = best.budgetSpent;
       best = std::move(r);
+      best.budgetSpent = stopped;
     }
   }
-  reduceMapDistortion(mesh, best, params, progress);
+  return false;
+}
+
+/// The automatic map. A genus-0 surface always has a valid polycube: one cube. Where the
+/// labelings that follow the shape fail, the six faces of a cube are taken from the surface
+/// flowed to a sphere. A shape-following map that is valid only after the untangling can be
+/// much more distorted than the cube; then the cube is computed too and kept if both its mean
+/// angle and mean area distortion are lower, or if the shape-following map has nearly
+/// degenerate triangles (angle distortion above 30, where the quad mesh can fold) and the
+/// cube's worst is lower. The map returned has its distortion reduced.
+PolycubeResult automaticMap(const PolycubeMesh& mesh, std::size_t numberOfTriangles,
+  const PolycubeParams& params, const ProgressFunction& progress)
+{
+  const double units = params.workPerTriangle *
+    std::max(static_cast<double>(numberOfTriangles), workMinimumTriangles);
+  const WorkBudget total(units);
+  bool have = false;
+  PolycubeResult best;
+  {
+    // A quarter is kept for the cube where there can be one (genus 0).
+    const std::int64_t euler =
+      mesh.numberOfPoints - static_cast<std::int64_t>(numberOfTriangles) / 2;
+    const WorkBudget shapes(params.cubeFallback && euler == 2 ? 0.75 * units : units);
+    best = shapeFollowingMap(mesh, params, progress, have);
+  }
+  const bool stopped = best.budgetSpent;
+  bool reduced = false;
+  try
+  {
+    reduced = cubeFallback(mesh, params, progress, have, best);
+  }
+  catch (const WorkBudgetSpent&)
+  {
+    best.budgetSpent = true;
+  }
+  best.budgetSpent = best.budgetSpent || stopped;
+  if (best.ok() && best.labels.empty())
+  {
+    best = stoppedResult(mesh);
+  }
+  best.work = total.spent();
+  best.workBudget = units;
+  if (best.budgetSpent && !best.valid)
+  {
+    std::ostringstream why;
+    why << "the search stopped at its work budget (" << params.workPerTriangle
+        << " units per triangle, " << units << " in all) without a valid polycube";
+    best.issues.push_back(embeddingIssue(-1, -1, why.str()));
+  }
+  if (!reduced)
+  {
+    const WorkBudget reduction(0.0, true); // bounded by its iteration count
+    reduceMapDistortion(mesh, best, params, progress);
+  }
   return best;
 }
+
 }
 
 PolycubeResult computePolycube(const std::vector<double>& xyz, const std::vector<Triangle>& tris,

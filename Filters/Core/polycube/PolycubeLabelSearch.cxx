@@ -7,6 +7,7 @@
 
 #include "polycube/PolycubeLabeling.h"
 #include "polycube/PolycubeMesh.h"
+#include "polycube/PolycubeWork.h"
 
 #include <algorithm>
 #include <cmath>
@@ -182,6 +183,7 @@ struct LabelSearch
   std::vector<int> scratch; ///< equal to labels between moves
   std::vector<char> mark;   ///< all 0 between calls of trianglesWithinRings
   ChartStructure cs;        ///< of labels
+  ChartStructure trial;     ///< of a candidate's labeling (its storage reused)
   std::vector<std::vector<std::int64_t>> chartTris; ///< the triangles of each chart of cs
 
   LabelSearch(const PolycubeMesh& m, const std::vector<double>& d, double ell,
@@ -216,6 +218,42 @@ struct LabelSearch
       c.issues.insert(c.issues.end(), more.begin(), more.end());
     }
     return c;
+  }
+
+  /// The number of issues of labeling l (as analyze(l).issues.size()).
+  std::size_t countIssues(const std::vector<int>& l)
+  {
+    analyzeCharts(mesh, l, trial);
+    std::size_t n = trial.issues.size();
+    if (facingSides)
+    {
+      n += facingSideIssues(mesh, trial, deformed).size();
+    }
+    if (!reflexCorners.empty())
+    {
+      n += singleTriangleCornerIssues(mesh, trial, reflexCorners).size();
+    }
+    return n;
+  }
+
+  /// The moves' labelings as sorted (triangle, label) lists: equal keys, equal labelings.
+  static std::vector<std::int64_t> moveKey(const Move& mv)
+  {
+    std::vector<std::pair<std::int64_t, int>> tl(mv.tris.size());
+    for (std::size_t k = 0; k < mv.tris.size(); ++k)
+    {
+      tl[k] = { mv.tris[k], labelOf(mv, k) };
+    }
+    std::sort(tl.begin(), tl.end());
+    tl.erase(std::unique(tl.begin(), tl.end()), tl.end());
+    std::vector<std::int64_t> key;
+    key.reserve(2 * tl.size());
+    for (const auto& p : tl)
+    {
+      key.push_back(p.first);
+      key.push_back(p.second);
+    }
+    return key;
   }
 
   /// cs and chartTris of the current labels.
@@ -561,15 +599,23 @@ struct LabelSearch
   {
     int best = -1;
     std::size_t bestIssues = issues;
+    // A move whose labeling an earlier one of the order gave cannot leave fewer issues than
+    // it: it is not scored again.
+    std::set<std::vector<std::int64_t>> seen;
     for (const auto& dm : order)
     {
       const Move& mv = cands[dm.second];
+      // The search's own budget counts a repeated move as scored, as it always has.
+      spent += static_cast<double>(facingSides ? 2 * nt : nt);
+      if (!seen.insert(moveKey(mv)).second)
+      {
+        continue;
+      }
       for (std::size_t k = 0; k < mv.tris.size(); ++k)
       {
         scratch[mv.tris[k]] = labelOf(mv, k);
       }
-      const std::size_t count = analyze(scratch).issues.size();
-      spent += static_cast<double>(facingSides ? 2 * nt : nt);
+      const std::size_t count = countIssues(scratch);
       for (std::size_t k = 0; k < mv.tris.size(); ++k)
       {
         scratch[mv.tris[k]] = labels[mv.tris[k]];
@@ -1278,11 +1324,20 @@ PolycubeResult embedWithRelabeling(const PolycubeMesh& mesh, const std::vector<i
     return first;
   }
   Relabeler r(mesh, target, params, progress, std::move(first), maximumEmbeddings);
-  r.removeFacingSides(labels);
-  r.improveFlips();
-  r.growReflexCorners();
+  try
+  {
+    r.removeFacingSides(labels);
+    r.improveFlips();
+    r.growReflexCorners();
+  }
+  catch (const WorkBudgetSpent&)
+  {
+    // r.res is only ever replaced by a whole embedding: it is the best one so far.
+    r.res.budgetSpent = true;
+  }
   if (r.res.ok() && !r.res.valid)
   {
+    const WorkBudget report(0.0, true); // the report is not part of the search
     // Say where the labeling gives a chart zero width (the flips there are the labeling's).
     const std::vector<ChartIssue> facing = facingSideIssues(mesh, r.res.charts, target);
     r.res.issues.insert(r.res.issues.end(), facing.begin(), facing.end());

@@ -6,6 +6,7 @@
 
 #include "polycube/PolycubeLabelSearch.h"
 #include "polycube/PolycubeMesh.h"
+#include "polycube/PolycubeWork.h"
 
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
@@ -201,6 +202,7 @@ void deformTowardAxes(const PolycubeMesh& mesh, const PolycubeParams& params,
   for (int it = 0; it < params.deformationIterations; ++it)
   {
     pollAbort();
+    chargeWork(solveWork * static_cast<double>(nt));
     if (progress)
     {
       progress(0.3 * it / params.deformationIterations, "deformation toward the axes");
@@ -271,6 +273,7 @@ struct LabelingState
     const std::int64_t nt = static_cast<std::int64_t>(mesh.tris.size());
     for (int s = 0; s < sweeps; ++s)
     {
+      chargeWork(static_cast<double>(nt));
       std::int64_t changed = 0;
       for (std::int64_t t = 0; t < nt; ++t)
       {

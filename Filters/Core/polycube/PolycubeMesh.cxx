@@ -5,6 +5,7 @@
 #include "polycube/PolycubeMesh.h"
 
 #include "polycube/PolycubeLabeling.h"
+#include "polycube/PolycubeWork.h"
 
 #include <algorithm>
 #include <cmath>
@@ -331,7 +332,12 @@ struct ChartAnalysis
   /// of more than three charts, or pair of opposite charts that meet.
   void vertexIssues()
   {
-    cs.chartsOfVertex.assign(nv, {});
+    // Cleared in place: the inner vectors keep their storage from an earlier analysis.
+    cs.chartsOfVertex.resize(nv);
+    for (auto& cv : cs.chartsOfVertex)
+    {
+      cv.clear();
+    }
     vertexCount.assign(nc, 0);
     std::map<std::pair<int, int>, std::pair<std::size_t, int>> oppositePairs;
     for (std::int64_t v = 0; v < nv; ++v)
@@ -748,9 +754,14 @@ struct ChartAnalysis
 };
 }
 
-ChartStructure analyzeCharts(const PolycubeMesh& mesh, const std::vector<int>& labels)
+void analyzeCharts(const PolycubeMesh& mesh, const std::vector<int>& labels, ChartStructure& cs)
 {
-  ChartStructure cs;
+  chargeWork(static_cast<double>(mesh.tris.size()));
+  cs.chartLabel.clear();
+  cs.chartArea.clear();
+  cs.corners.clear();
+  cs.planeGroup.clear();
+  cs.issues.clear();
   ChartAnalysis a(mesh, labels, cs);
   a.floodCharts();
   a.vertexIssues();
@@ -760,6 +771,12 @@ ChartStructure analyzeCharts(const PolycubeMesh& mesh, const std::vector<int>& l
   a.walkLoops();
   a.mirroredTwinIssues();
   a.topologyIssues();
+}
+
+ChartStructure analyzeCharts(const PolycubeMesh& mesh, const std::vector<int>& labels)
+{
+  ChartStructure cs;
+  analyzeCharts(mesh, labels, cs);
   return cs;
 }
 
@@ -1065,6 +1082,7 @@ std::vector<ChartIssue> facingIssues(const ChartStructure& cs,
 std::vector<ChartIssue> facingSideIssues(const PolycubeMesh& mesh, const ChartStructure& cs,
   const std::vector<double>& target)
 {
+  chargeWork(static_cast<double>(mesh.tris.size()));
   // Boundary mesh edges between charts of different axes, joined into segments (maximal
   // chains between one pair of charts, through vertices of only those two charts).
   const std::vector<FacingEdge> edges = facingEdges(mesh, cs, target);

@@ -20,6 +20,10 @@ namespace hexshell
 /// polycube's.
 ChartStructure analyzeCharts(const PolycubeMesh& mesh, const std::vector<int>& labels);
 
+/// The same analysis into `cs`, whose storage is reused (for the searches, which analyze many
+/// labelings of one mesh): the result equals analyzeCharts(mesh, labels).
+void analyzeCharts(const PolycubeMesh& mesh, const std::vector<int>& labels, ChartStructure& cs);
+
 /// Sides of a chart that face each other on one plane: two polycube edges of chart C with
 /// charts of one plane group (one plane on P0), one convex and one concave in `target` (so C
 /// lies on opposite sides of that plane at them), overlapping along their common direction, or

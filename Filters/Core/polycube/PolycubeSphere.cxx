@@ -11,6 +11,7 @@
 
 #include "polycube/PolycubeLabeling.h"
 #include "polycube/PolycubeMesh.h"
+#include "polycube/PolycubeWork.h"
 
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
@@ -135,6 +136,8 @@ double flowToSphere(const PolycubeMesh& mesh, std::vector<double>& x, const Prog
   double spread = 1.0;
   for (int it = 0; it < iterations; ++it)
   {
+    // A factorization and a solve per step.
+    chargeWork(4.0 * solveWork * static_cast<double>(nv));
     if (progress)
     {
       progress(0.4 * it / iterations, "flow to a sphere");
