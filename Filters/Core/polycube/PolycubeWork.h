@@ -7,12 +7,14 @@
  *
  * A unit is one visit of a triangle (or of a mesh element of an untangled patch) by a pass of
  * the search: an analysis of a labeling costs one unit per triangle, an evaluation of the
- * untangling energy one per element, a Gauss-Seidel or kernel pass one per triangle it scans.
- * computePolycube installs a WorkBudget of PolycubeParams::workPerTriangle units per triangle
- * for its search; the phases charge their work with chargeWork(), which throws
- * WorkBudgetSpent (on the thread that installed the budget) when a budget is spent. The search
- * catches it where it holds a result (the best embedding so far) and returns that result,
- * flagged as stopped by the budget.
+ * untangling energy one per element, a Gauss-Seidel or kernel pass one per triangle it scans
+ * (a kernel round of the local untangling: its flipped triangles and 8 per vertex it moves),
+ * a sparse solve solveWork per triangle. computePolycube installs a WorkBudget of
+ * PolycubeParams::workPerTriangle units per triangle (counting at least workMinimumTriangles)
+ * for its search; the phases charge their work with chargeWork(), which throws WorkBudgetSpent
+ * (on the thread that installed the budget) when a budget is spent. The search catches it
+ * where it holds a result (the best embedding so far) and returns that result, flagged as
+ * stopped by the budget.
  *
  * Budgets nest (a phase may get a part of the whole): a charge counts against every budget of
  * the calling thread up to the innermost isolating one, and the exception names the innermost
