@@ -660,6 +660,8 @@ bool vtkHexShellMesher::RunSweep(Run& run)
   rounds.Sweep->SetNumberOfLayers(this->NumberOfLayers);
   rounds.Sweep->SetNumberOfThreads(this->NumberOfThreads);
   rounds.Sweep->SetQuadSurface(this->QuadSurface);
+  // The check's mean scaled Jacobian: the untangled sweeps smooth the hexes below it.
+  rounds.Sweep->SetMeanQualityTarget(0.9);
   rounds.ShellVolume = hexshell::meshVolume(rounds.Field);
   rounds.U = run.Split ? hexshell::fieldValue(run.Quads(), "LatticeSpacing")
                        : hexshell::fieldValue(run.Mapped, "PolycubeLatticeSpacing");
@@ -940,3 +942,4 @@ void vtkHexShellMesher::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "Domain: " << (this->Domain == DOMAIN_SPHERE ? "Sphere" : "Polycube") << "\n";
 }
+
