@@ -283,14 +283,13 @@ int TestCoreQuadSmoothing(int, char*[])
   PolycubeQuadResult strict = onBall, traded = onBall;
   QuadSmoothingParams strictRule = smoothOnly, tradeRule = smoothOnly;
   strictRule.tradeFloor = 1.0;
-  tradeRule.tradeFloor = 0.5;
   smoothQuadMesh(ball, fine.tris, strict, strictRule);
   smoothQuadMesh(ball, fine.tris, traded, tradeRule);
   const Quality q0 = measure(onBall), qs = measure(strict), qt = measure(traded);
   std::cout << "ball: h^-1 min " << q0.min << ", mean " << q0.mean << "; max-min rule: min "
-            << qs.min << ", mean " << qs.mean << "; trade floor 0.5: min " << qt.min << ", mean "
+            << qs.min << ", mean " << qs.mean << "; trade floor " << tradeRule.tradeFloor << ": min " << qt.min << ", mean "
             << qt.mean << "\n";
-  ok &= check("the default trade floor is 0.5", QuadSmoothingParams().tradeFloor == 0.5);
+  ok &= check("the default trade floor is 0.7", QuadSmoothingParams().tradeFloor == 0.7);
   ok &= check("trades keep the worst", qt.min >= q0.min - 1e-12);
   ok &= check("trades raise the mean by >= 0.001 over the max-min rule's",
     qt.mean >= qs.mean + 0.001);

@@ -1058,12 +1058,13 @@ int smoothQuadMesh(const std::vector<double>& m0, const std::vector<Triangle>& t
     for (int it = 0; it < params.smoothingIterations; ++it)
     {
       pollAbort();
-      if (params.tradeFloor < 1)
+      const double tradeFloor = params.tradeFloor;
+      if (tradeFloor < 1)
       {
         // The floors are at least the mesh's worst qualities: a trade never lowers them.
         const double verdictWorst = qs.qualities(quality);
         const double worst = quality.empty() ? 1.0 : *std::min_element(quality.begin(), quality.end());
-        qs.setTradeFloor(std::max(params.tradeFloor, worst), std::max(params.tradeFloor, verdictWorst));
+        qs.setTradeFloor(std::max(tradeFloor, worst), std::max(tradeFloor, verdictWorst));
       }
       // The centroid move, else the minimiser of the corner energy (the untangler's step,
       // a barrier once no corner around the vertex folds), both under the smoothing's rule.
