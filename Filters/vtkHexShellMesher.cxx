@@ -660,8 +660,9 @@ bool vtkHexShellMesher::RunSweep(Run& run)
   rounds.Sweep->SetNumberOfLayers(this->NumberOfLayers);
   rounds.Sweep->SetNumberOfThreads(this->NumberOfThreads);
   rounds.Sweep->SetQuadSurface(this->QuadSurface);
-  // The check's mean scaled Jacobian: the untangled sweeps smooth the hexes below it.
-  rounds.Sweep->SetMeanQualityTarget(0.9);
+  // The check's mean scaled Jacobian: the untangled sweeps smooth the hexes below it, on the
+  // polycube domain (the sphere domain's DomainCoordinates stay those of exact curve points).
+  rounds.Sweep->SetMeanQualityTarget(this->Domain == DOMAIN_POLYCUBE ? 0.9 : 0.0);
   rounds.ShellVolume = hexshell::meshVolume(rounds.Field);
   rounds.U = run.Split ? hexshell::fieldValue(run.Quads(), "LatticeSpacing")
                        : hexshell::fieldValue(run.Mapped, "PolycubeLatticeSpacing");

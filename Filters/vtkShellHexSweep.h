@@ -207,7 +207,8 @@ public:
    * their shortest edge) where that raises the summed scaled Jacobian of the vertex's hexes,
    * inverts none of them and lowers none below the smaller of its value and max(0.5, the
    * mesh's worst), so the mean rises and the worst hex never falls. The moved vertices leave
-   * their curves (the hexes' edges no longer follow grad f exactly). In [0, 1]; 0 = off.
+   * their curves (the hexes' edges no longer follow grad f exactly, and a moved vertex keeps
+   * its column's DomainCoordinates). In [0, 1]; 0 = off.
    * Default: 0.
    */
   vtkSetClampMacro(MeanQualityTarget, double, 0.0, 1.0);
