@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkOffsetShell.h"
 
+#include "offset/CleanCoarsening.h"
 #include "offset/EdgeCollapse.h"
 #include "offset/LocalThickness.h"
 #include "offset/MergePoints.h"
@@ -353,6 +354,9 @@ struct OffsetRun
   hexshell::ThicknessField field;        ///< the local thickness (empty values: uniform d)
   std::vector<double> widths;            ///< free-space widths, when computed
   double maxDev = 0.0, meanDev = 0.0;
+  /// Centroids (3 per point) of the candidate M1's triangles in the intersections that the
+  /// last verifyM1 found; where a local repair or a lower thickness is needed.
+  std::vector<double> crossings;
   std::vector<double> m1Thickness;       ///< the thickness at each M1 vertex's closest point
   std::string levelSetWhy;
   std::function<void(double)> progress;
@@ -427,6 +431,25 @@ bool chooseSpacing(OffsetRun& run, std::string& error, std::string& warning)
   return true;
 }
 
+/// run.m1: the fine M1 coarsened to edges of about |d| (or M0's mean edge, if shorter), each
+/// merged vertex projected onto the offset, the coarsening undone where it would make M1 meet
+/// M0 or itself.
+void coarsen(OffsetRun& run)
+{
+  const double ad = run.variable() ? run.reach() : std::abs(run.d);
+  const hexshell::ThicknessField* field = run.variable();
+  const hexshell::CoarsenClearResult r = hexshell::coarsenClear(run.fine,
+    std::max(0.2 * run.h, std::min(0.8 * ad, run.meanEdge0)),
+    [&](double p[3]) { run.oracle0.project(p, run.d, 1.5 * ad, field); }, run.m0, run.oracle0.bins,
+    hexshell::smpParallelFor(), run.m1);
+  if (std::getenv("HEXSHELL_OFFSET_TIMING") && (r.retries > 0 || !r.ok()))
+  {
+    std::cerr << "  [offset] coarsening undone locally " << r.retries << " times, kept " << r.keptPoints
+              << " points" << (r.wholeFine ? " (the fine M1 whole)" : "") << (r.ok() ? "" : "; the fine M1 crosses")
+              << "\n";
+  }
+}
+
 /// M1 from the level set on the grid of spacing run.h: contour, Newton projection of every
 /// vertex onto the exact (or variable) offset, collapse of the slivers of marching cubes, then
 /// coarsening to edges of about |d| (the fine M1 is kept in run.fine as a fallback).
@@ -468,8 +491,7 @@ bool makeM1(OffsetRun& run)
     [&](double p[3]) { run.oracle0.project(p, d, ad + 0.5 * h, field); });
   run.fine = run.m1;
   mt.mark("collapse fine");
-  hexshell::collapseShortEdges(run.m1.xyz, run.m1.tris, std::max(0.2 * h, std::min(0.8 * ad, run.meanEdge0)),
-    [&](double p[3]) { run.oracle0.project(p, d, 1.5 * ad, field); });
+  coarsen(run);
   run.progress(0.8);
   mt.mark("project+collapse");
   return true;
@@ -510,60 +532,67 @@ int verifyM1(OffsetRun& run, Surface& cand, std::string& msg)
     msg = (run.given ? "The SecondSurface input: " : "The offset surface: ") + built.message;
     return 2;
   }
-  const vtkIdType cross01 = countIntersections(cand, run.m0, run.oracle0.bins, false);
-  const vtkIdType self1 = countIntersections(cand, cand, run.oracle1.bins, true);
-  if (cross01 || self1)
+  const auto cross01 = hexshell::findIntersections(cand, run.m0, run.oracle0.bins, false, hexshell::smpParallelFor());
+  const auto self1 = hexshell::findIntersections(cand, cand, run.oracle1.bins, true, hexshell::smpParallelFor());
+  run.crossings.clear();
+  const auto addCentroid = [&](std::int64_t t) {
+    for (int k = 0; k < 3; ++k)
+    {
+      run.crossings.push_back((cand.xyz[3 * cand.tris[t][0] + k] + cand.xyz[3 * cand.tris[t][1] + k] +
+                                cand.xyz[3 * cand.tris[t][2] + k]) / 3.0);
+    }
+  };
+  for (const auto& pair : cross01)
+  {
+    addCentroid(pair[0]);
+  }
+  for (const auto& pair : self1)
+  {
+    addCentroid(pair[0]);
+    addCentroid(pair[1]);
+  }
+  if (!run.crossings.empty())
   {
     std::ostringstream o;
     o << (run.given ? "The SecondSurface input" : "The offset surface") << " intersects the input "
-      << "surface in " << cross01 << " triangle pairs and itself in " << self1;
+      << "surface in " << cross01.size() << " triangle pairs and itself in " << self1.size()
+      << ", the first near (" << num(run.crossings[0]) << ", " << num(run.crossings[1]) << ", "
+      << num(run.crossings[2]) << ")";
     msg = o.str();
     return 2;
   }
   return 0;
 }
 
-/// The checks of run.m1, with the fine M1 as fallback and, for a uniform offset, one retry on
-/// a finer grid when both are folded. Returns verifyM1's status for the M1 kept.
+/// The checks of run.m1 and, for a uniform offset whose fine M1 meets M0 or itself already
+/// (coarsen() mends only what the coarsening did), one retry on a finer grid. Returns
+/// verifyM1's status for the M1 kept.
 int checkM1(OffsetRun& run, std::string& msg)
 {
   const bool retryAllowed = !run.given && !run.variable() && run.userSpacing <= 0;
   PhaseTimer ct;
   int status = verifyM1(run, run.m1, msg);
   ct.mark("verify");
-  if (status == 2 && !run.given && !run.fine.tris.empty())
+  const double h2 = run.h / 1.5;
+  if (status == 2 && retryAllowed && makeGrid(run.m0, run.d, h2).voxels() <= run.maxVoxels)
   {
-    // A fold of M1 (where vertices from both sides of a crease of the offset were projected
-    // onto it) is a sampling artefact: a finer grid resolves the crease.
-    std::string msgFine;
-    const double h2 = run.h / 1.5;
-    if (verifyM1(run, run.fine, msgFine) != 0 && retryAllowed &&
-      makeGrid(run.m0, run.d, h2).voxels() <= run.maxVoxels)
+    // A fold of the fine M1 (where vertices from both sides of a crease of the offset were
+    // projected onto it) is a sampling artefact: a finer grid resolves the crease.
+    const double h = run.h;
+    const std::vector<double> crossings = run.crossings;
+    std::string msgRetry;
+    run.h = h2;
+    if (makeM1(run) && (status = verifyM1(run, run.m1, msgRetry)) == 0)
     {
-      const double h = run.h;
-      run.h = h2;
-      if (makeM1(run))
-      {
-        status = verifyM1(run, run.m1, msg);
-      }
-      else
-      {
-        run.h = h;
-      }
+      msg.clear();
     }
-  }
-  if (status != 0 && !run.given && !run.fine.tris.empty())
-  {
-    std::string msgFine;
-    const int statusFine = verifyM1(run, run.fine, msgFine);
-    if (statusFine == 0)
+    else
     {
-      run.m1.xyz.swap(run.fine.xyz);
-      run.m1.tris.swap(run.fine.tris);
-      run.oracle1.build(run.m1); // it pointed at `fine`
+      status = 2;
+      run.h = h;
+      run.crossings = crossings; // the message and places of the first grid
     }
-    status = statusFine;
-    msg = statusFine ? msgFine : std::string();
+    ct.mark("finer grid");
   }
   return status;
 }
@@ -702,6 +731,21 @@ bool adaptiveOffset(OffsetRun& run, const hexshell::LocalThicknessOptions& o, co
     if (!run.fine.tris.empty())
     {
       flagged = hexshell::flagFailures(run.oracle0, run.fine, run.field, run.rep0.components, 1e-3 * o.thickness, hexshell::smpParallelFor());
+    }
+    if (status == 2)
+    {
+      // Intersections that no local undo or finer grid removed: thinner there.
+      flagged.resize(t.size(), 0);
+      for (std::size_t i = 0; i < run.crossings.size() / 3; ++i)
+      {
+        double c[3];
+        std::int64_t tri = -1;
+        run.oracle0.signedDistance(&run.crossings[3 * i], c, &tri);
+        for (int k = 0; k < 3 && tri >= 0; ++k)
+        {
+          flagged[run.m0.tris[tri][k]] = 1;
+        }
+      }
     }
     if (std::find(flagged.begin(), flagged.end(), 1) == flagged.end())
     {
@@ -934,7 +978,8 @@ bool buildOffset(vtkOffsetShell* self, OffsetRun& run)
     }
     vtkErrorWithObjectMacro(self, << "No offset with a thickness of at least MinimumThicknessRatio ("
                   << num(o.minimumRatio) << ") x " << num(o.thickness)
-                  << " keeps the input's topology (" << msg << ")." << place
+                  << " keeps the input's topology and stays clear of it and of itself ("
+                  << (adaptiveMsg.empty() ? msg : adaptiveMsg) << ")." << place
                   << " Lower MinimumThicknessRatio or |Thickness|, or thicken the model there.");
     return false;
   }

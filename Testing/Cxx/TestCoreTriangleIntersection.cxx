@@ -3,15 +3,20 @@
 // Core/TriangleIntersection: pairs of triangles that cross, touch at a point or along an edge,
 // stand on each other with an edge inside the other, lie in one plane overlapping or apart,
 // or are degenerate; every case also with the triangles swapped and their corners turned.
+// neighboursIntersect: triangles of one surface sharing a vertex (a fan, apart: no; folded so
+// that the edge opposite the vertex crosses the other: yes; coplanar, overlapping: yes) or an
+// edge (a ridge: no; flat, on both sides: no; flat, on one side: yes).
 // countIntersections: two nested octahedra (disjoint: 0 pairs), the same with a vertex of the
-// inner one pushed through the outer one (> 0), and an octahedron against itself (0: its
-// neighbours share points).
+// inner one pushed through the outer one (> 0), an octahedron against itself (0), and the
+// same with its top vertex pulled down through the bottom (> 0 pairs, the same count as
+// findIntersections' sorted pairs).
 #include "offset/TriangleIntersection.h"
 #include "HexShellTestUtilities.h"
 
 #include <array>
 #include <iostream>
 #include <string>
+#include <vector>
 
 using namespace hexshell;
 using namespace hexshell_test;
@@ -81,6 +86,35 @@ int TestCoreTriangleIntersection(int, char*[])
   {
     ok &= runCase(c);
   }
+  // Neighbours, as one surface: vertex 0 shared, or edge 0-1.
+  struct NeighbourCase
+  {
+    const char* name;
+    std::vector<double> xyz;
+    Triangle a, b;
+    bool meet;
+  };
+  const NeighbourCase neighbours[] = {
+    { "vertex fan, apart", { 0, 0, 0, 1, 0, 0, 0, 1, 0, -1, 0, 0, 0, -1, 0.2 }, { 0, 1, 2 }, { 0, 3, 4 }, false },
+    { "vertex fan, folded through", { 0, 0, 0, 2, 0, 0, 0, 2, 0, 0.7, 0.7, -1, 0.7, 0.7, 1 }, { 0, 1, 2 }, { 0, 3, 4 },
+      true },
+    { "vertex fan, coplanar overlap", { 0, 0, 0, 2, 0, 0, 0, 2, 0, 2, 1, 0, 1, 2, 0 }, { 0, 1, 2 }, { 0, 3, 4 },
+      true },
+    { "vertex fan, coplanar apart", { 0, 0, 0, 2, 0, 0, 1, 1, 0, -2, 0, 0, -1, -1, 0 }, { 0, 1, 2 }, { 0, 3, 4 },
+      false },
+    { "edge, ridge", { 0, 0, 0, 1, 0, 0, 0.5, 1, 0, 0.5, -1, 0.3 }, { 0, 1, 2 }, { 1, 0, 3 }, false },
+    { "edge, flat both sides", { 0, 0, 0, 1, 0, 0, 0.5, 1, 0, 0.5, -1, 0 }, { 0, 1, 2 }, { 1, 0, 3 }, false },
+    { "edge, flat one side", { 0, 0, 0, 1, 0, 0, 0.5, 1, 0, 0.7, 0.5, 0 }, { 0, 1, 2 }, { 1, 0, 3 }, true },
+  };
+  for (const NeighbourCase& c : neighbours)
+  {
+    TriangleSurface s;
+    s.xyz = c.xyz;
+    ok &= check(std::string(c.name), neighboursIntersect(s, c.a, c.b) == c.meet);
+    ok &= check(std::string(c.name) + " (swapped)", neighboursIntersect(s, c.b, c.a) == c.meet);
+    const Triangle turned = { c.a[1], c.a[2], c.a[0] };
+    ok &= check(std::string(c.name) + " (turned)", neighboursIntersect(s, turned, c.b) == c.meet);
+  }
   const ParallelFor serial;
   TriangleSurface outer = octahedron(2.0, 0.0), inner = octahedron(1.0, 0.2);
   TriangleBins outerBins, innerBins;
@@ -96,5 +130,23 @@ int TestCoreTriangleIntersection(int, char*[])
   ok &= check("pushed-through vertex: crossings found (" + std::to_string(pushed) + ")", pushed > 0);
   ok &= checkNear("pushed-through vertex: the same from the other side",
     double(countIntersections(outer, inner, innerBins, false, serial)), double(pushed), 0);
+  // The top vertex (4) pulled down below the bottom one: its four triangles pass through the
+  // lower four.
+  TriangleSurface folded = octahedron(2.0, 0.0);
+  folded.xyz[3 * 4 + 0] = 1.5;
+  folded.xyz[3 * 4 + 1] = 0.0;
+  folded.xyz[3 * 4 + 2] = -3.0;
+  TriangleBins foldedBins;
+  foldedBins.build(folded);
+  const auto pairs = findIntersections(folded, folded, foldedBins, true, serial);
+  ok &= check("folded octahedron: crossings found (" + std::to_string(pairs.size()) + ")", !pairs.empty());
+  bool ordered = true;
+  for (std::size_t i = 0; i < pairs.size(); ++i)
+  {
+    ordered &= pairs[i][0] < pairs[i][1] && (i == 0 || pairs[i - 1] < pairs[i]);
+  }
+  ok &= check("folded octahedron: pairs sorted, each once", ordered);
+  ok &= checkNear("folded octahedron: count = pairs", double(countIntersections(folded, folded, foldedBins, true, serial)),
+    double(pairs.size()), 0);
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -43,6 +43,7 @@ struct Collapser
   std::vector<double>& xyz;
   std::vector<Triangle>& tris;
   const std::function<void(double p[3])>& project;
+  const std::vector<char>& frozen;
   double min2;
   std::int64_t nPts, nTris;
   std::vector<std::vector<std::int64_t>> star;
@@ -52,10 +53,11 @@ struct Collapser
   EdgeCollapseResult res;
 
   Collapser(std::vector<double>& x, std::vector<Triangle>& t, double minLength,
-    const std::function<void(double p[3])>& p)
+    const std::function<void(double p[3])>& p, const std::vector<char>& f)
     : xyz(x)
     , tris(t)
     , project(p)
+    , frozen(f)
     , min2(minLength * minLength)
     , nPts(static_cast<std::int64_t>(x.size() / 3))
     , nTris(static_cast<std::int64_t>(t.size()))
@@ -269,7 +271,7 @@ struct Collapser
       const Candidate c = heap.top();
       heap.pop();
       const std::int64_t a = c.a, b = c.b;
-      if (!ptAlive[a] || !ptAlive[b])
+      if (!ptAlive[a] || !ptAlive[b] || (!frozen.empty() && (frozen[a] || frozen[b])))
       {
         continue;
       }
@@ -342,13 +344,13 @@ struct Collapser
 }
 
 EdgeCollapseResult collapseShortEdges(std::vector<double>& xyz, std::vector<Triangle>& tris,
-  double minLength, const std::function<void(double p[3])>& project)
+  double minLength, const std::function<void(double p[3])>& project, const std::vector<char>& frozen)
 {
   if (minLength <= 0 || tris.empty())
   {
     return EdgeCollapseResult();
   }
-  Collapser c(xyz, tris, minLength, project);
+  Collapser c(xyz, tris, minLength, project, frozen);
   c.build();
   c.collapse();
   if (c.res.collapsed > 0)

@@ -13,6 +13,9 @@
  * away when their own zero-length edge collapses). The
  * merged point goes to the edge's midpoint and then through `project` (for example onto an
  * exact offset surface). Unused points are removed at the end and triangles renumbered.
+ * Points flagged in `frozen` (one entry per point, or empty) are kept where they are: no edge
+ * with a frozen end collapses, so the surface is left as it was around them (for a local
+ * undo of a coarsening that went wrong there).
  */
 #ifndef hexshell_EdgeCollapse_h
 #define hexshell_EdgeCollapse_h
@@ -33,7 +36,8 @@ struct EdgeCollapseResult : Result
 
 /// Collapse the short edges of (xyz, tris) in place. `project` may be empty.
 EdgeCollapseResult collapseShortEdges(std::vector<double>& xyz, std::vector<Triangle>& tris,
-  double minLength, const std::function<void(double p[3])>& project);
+  double minLength, const std::function<void(double p[3])>& project,
+  const std::vector<char>& frozen = std::vector<char>());
 }
 
 #endif

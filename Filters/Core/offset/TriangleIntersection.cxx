@@ -9,7 +9,7 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
+#include <mutex>
 #include <cmath>
 #include <vector>
 
@@ -187,20 +187,102 @@ bool trianglesIntersect(const double p0[3], const double p1[3], const double p2[
   return false;
 }
 
+namespace
+{
+/// Non-degenerate triangles (v, a, b) and (v, c, d) that share exactly the vertex v (as
+/// points: a, b, c, d distinct from v and from each other) meet elsewhere than at v. Their
+/// intersection is convex and contains v; if it holds another point, one of its corners
+/// other than v is a corner of one triangle inside the other or a crossing of an edge with
+/// an edge, and every such corner lies on an edge opposite v (two edges from v meet away
+/// from v only when one contains the other's far end). So: ab meets (v, c, d) or cd meets
+/// (v, a, b).
+bool vertexNeighboursOverlap(const double* v, const double* a, const double* b, const double* c, const double* d)
+{
+  return segmentMeetsTriangle(a, b, v, c, d) || segmentMeetsTriangle(c, d, v, a, b);
+}
+
+/// Non-degenerate triangles (v, w, a) and (v, w, b) that share the edge vw meet elsewhere
+/// than on it only when they are coplanar and a and b lie on the same side of vw (a fold).
+bool edgeNeighboursOverlap(const double* v, const double* w, const double* a, const double* b)
+{
+  if (sign(orient3d(v, w, a, b)) != 0)
+  {
+    return false;
+  }
+  const int drop = dominantAxis(normalOf(v, w, a));
+  double V[2], W[2], A[2], B[2];
+  project2d(v, drop, V);
+  project2d(w, drop, W);
+  project2d(a, drop, A);
+  project2d(b, drop, B);
+  return sign(orient2d(V, W, A)) * sign(orient2d(V, W, B)) > 0;
+}
+}
+
+bool neighboursIntersect(const TriangleSurface& s, const Triangle& ta, const Triangle& tb)
+{
+  int shared = 0;
+  int ia = -1, ib = -1; // the corners of ta and tb at a shared vertex
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int j = 0; j < 3; ++j)
+    {
+      if (ta[i] == tb[j])
+      {
+        ++shared;
+        ia = i;
+        ib = j;
+      }
+    }
+  }
+  const auto P = [&](const Triangle& t, int k) { return &s.xyz[3 * t[(k + 3) % 3]]; };
+  if (shared == 0)
+  {
+    return trianglesIntersect(P(ta, 0), P(ta, 1), P(ta, 2), P(tb, 0), P(tb, 1), P(tb, 2));
+  }
+  if (shared == 3)
+  {
+    return true; // the same triangle twice
+  }
+  if (isZero(normalOf(P(ta, 0), P(ta, 1), P(ta, 2))) || isZero(normalOf(P(tb, 0), P(tb, 1), P(tb, 2))))
+  {
+    return false; // no plane: the surface checks report degenerate triangles
+  }
+  if (shared == 1)
+  {
+    return vertexNeighboursOverlap(P(ta, ia), P(ta, ia + 1), P(ta, ia + 2), P(tb, ib + 1), P(tb, ib + 2));
+  }
+  // Shared edge: the corners of ta and tb that are not on it.
+  int oa = 0, ob = 0;
+  for (int k = 0; k < 3; ++k)
+  {
+    if (std::find(tb.begin(), tb.end(), ta[k]) == tb.end())
+    {
+      oa = k;
+    }
+    if (std::find(ta.begin(), ta.end(), tb[k]) == ta.end())
+    {
+      ob = k;
+    }
+  }
+  return edgeNeighboursOverlap(P(ta, oa + 1), P(ta, oa + 2), P(ta, oa), P(tb, ob));
+}
+
 void initializePredicates()
 {
   // Exact arithmetic on, no static filter (its bounds would depend on the coordinates).
   exactinit(0, 0, 1, 1.0, 1.0, 1.0);
 }
 
-std::int64_t countIntersections(const TriangleSurface& a, const TriangleSurface& b, const TriangleBins& bBins,
-  bool same, const ParallelFor& pf)
+std::vector<std::array<std::int64_t, 2>> findIntersections(const TriangleSurface& a, const TriangleSurface& b,
+  const TriangleBins& bBins, bool same, const ParallelFor& pf)
 {
   initializePredicates();
-  std::atomic<std::int64_t> count(0);
+  std::mutex lock;
+  std::vector<std::array<std::int64_t, 2>> pairs;
   runParallel(pf, static_cast<std::int64_t>(a.tris.size()), [&](std::int64_t begin, std::int64_t end) {
     std::vector<std::int64_t> cand;
-    std::int64_t local = 0;
+    std::vector<std::array<std::int64_t, 2>> local;
     for (std::int64_t t = begin; t < end; ++t)
     {
       const Triangle& ta = a.tris[t];
@@ -209,14 +291,11 @@ std::int64_t countIntersections(const TriangleSurface& a, const TriangleSurface&
       bBins.query(bbA, cand);
       for (const std::int64_t u : cand)
       {
-        const Triangle& tb = b.tris[u];
-        if (same &&
-          (u <= t ||
-            std::any_of(ta.begin(), ta.end(),
-              [&](std::int64_t x) { return x == tb[0] || x == tb[1] || x == tb[2]; })))
+        if (same && u <= t)
         {
           continue;
         }
+        const Triangle& tb = b.tris[u];
         double bbB[6];
         TriangleBins::box(b, tb, bbB);
         if (bbA[0] > bbB[1] || bbB[0] > bbA[1] || bbA[2] > bbB[3] || bbB[2] > bbA[3] || bbA[4] > bbB[5] ||
@@ -224,14 +303,25 @@ std::int64_t countIntersections(const TriangleSurface& a, const TriangleSurface&
         {
           continue;
         }
-        local += trianglesIntersect(&a.xyz[3 * ta[0]], &a.xyz[3 * ta[1]], &a.xyz[3 * ta[2]], &b.xyz[3 * tb[0]],
-                   &b.xyz[3 * tb[1]], &b.xyz[3 * tb[2]])
-          ? 1
-          : 0;
+        const bool meet = same ? neighboursIntersect(a, ta, tb)
+                               : trianglesIntersect(&a.xyz[3 * ta[0]], &a.xyz[3 * ta[1]], &a.xyz[3 * ta[2]],
+                                   &b.xyz[3 * tb[0]], &b.xyz[3 * tb[1]], &b.xyz[3 * tb[2]]);
+        if (meet)
+        {
+          local.push_back({ { t, u } });
+        }
       }
     }
-    count += local;
+    const std::lock_guard<std::mutex> guard(lock);
+    pairs.insert(pairs.end(), local.begin(), local.end());
   });
-  return count.load();
+  std::sort(pairs.begin(), pairs.end());
+  return pairs;
+}
+
+std::int64_t countIntersections(const TriangleSurface& a, const TriangleSurface& b, const TriangleBins& bBins,
+  bool same, const ParallelFor& pf)
+{
+  return static_cast<std::int64_t>(findIntersections(a, b, bBins, same, pf).size());
 }
 }

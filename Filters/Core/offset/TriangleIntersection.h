@@ -11,10 +11,15 @@
  *   (zero area) meet a triangle where one of their edges does; two degenerate ones never meet.
  *   Signs are exact (Shewchuk's adaptive orientation predicate, as TetGen uses), so nearly
  *   coplanar neighbours are neither missed nor reported by rounding.
- * - countIntersections: the number of triangle pairs (a of A, b of B) that meet, through B's
- *   bins; with `same` (A and B the same surface) each pair is counted once and pairs that
- *   share a point are skipped (neighbours touch by construction). The count does not depend
- *   on the number of threads.
+ * - neighboursIntersect: whether two triangles of one surface meet anywhere but where their
+ *   shared corners say they touch: sharing one vertex, whether they meet elsewhere (a fold
+ *   across the vertex: an edge opposite it crosses the other triangle); sharing an edge,
+ *   whether they are coplanar on the same side of it; sharing nothing, trianglesIntersect.
+ *   TetGen rejects such folds as intersecting facets. Degenerate triangles are not tested.
+ * - findIntersections: the triangle pairs (a of A, b of B) that meet, through B's bins,
+ *   sorted; with `same` (A and B the same surface) each pair once (a < b), neighbours by
+ *   neighboursIntersect. countIntersections: their number. Neither depends on the number of
+ *   threads.
  */
 #ifndef hexshell_TriangleIntersection_h
 #define hexshell_TriangleIntersection_h
@@ -22,7 +27,9 @@
 #include "common/Parallel.h"
 #include "offset/DistanceOracle.h"
 
+#include <array>
 #include <cstdint>
+#include <vector>
 
 namespace hexshell
 {
@@ -34,7 +41,14 @@ void initializePredicates();
 bool trianglesIntersect(const double p0[3], const double p1[3], const double p2[3], const double q0[3],
   const double q1[3], const double q2[3]);
 
-/// Triangle pairs of A and B that meet (see above); `bBins` are B's bins.
+/// Whether triangles ta and tb of s meet beyond their shared corners (see above).
+bool neighboursIntersect(const TriangleSurface& s, const Triangle& ta, const Triangle& tb);
+
+/// The pairs (triangle of A, triangle of B) that meet, sorted (see above); `bBins` are B's bins.
+std::vector<std::array<std::int64_t, 2>> findIntersections(const TriangleSurface& a, const TriangleSurface& b,
+  const TriangleBins& bBins, bool same, const ParallelFor& pf);
+
+/// The number of pairs that findIntersections gives.
 std::int64_t countIntersections(const TriangleSurface& a, const TriangleSurface& b, const TriangleBins& bBins,
   bool same, const ParallelFor& pf);
 }

@@ -703,9 +703,29 @@ bool checkSelfIntersections(ShellTetMeshResult& r, const ShellInput& shell)
   }
   if (out.numberoftrifaces > 0)
   {
+    // TetGen lists the intersecting triangles: name the first one's centre and boundary.
+    const double* pts = out.pointlist && out.numberofpoints > 0 ? out.pointlist : xyz.data();
+    const std::int64_t nPts = out.pointlist && out.numberofpoints > 0 ? out.numberofpoints
+                                                                      : static_cast<std::int64_t>(xyz.size() / 3);
     std::ostringstream s;
-    s << out.numberoftrifaces << " input triangles intersect others: "
-      << tetgenErrorText(3);
+    s << out.numberoftrifaces << " input triangles intersect others";
+    const int* f = out.trifacelist;
+    if (f && f[0] >= 0 && f[1] >= 0 && f[2] >= 0 && f[0] < nPts && f[1] < nPts && f[2] < nPts)
+    {
+      s.precision(6);
+      s << ", the first";
+      if (out.trifacemarkerlist && (out.trifacemarkerlist[0] == 1 || out.trifacemarkerlist[0] == 2))
+      {
+        s << " on M" << out.trifacemarkerlist[0] - 1;
+      }
+      s << " near (";
+      for (int k = 0; k < 3; ++k)
+      {
+        s << (k ? ", " : "") << (pts[3 * f[0] + k] + pts[3 * f[1] + k] + pts[3 * f[2] + k]) / 3.0;
+      }
+      s << ")";
+    }
+    s << ": " << tetgenErrorText(3);
     r.fail(Status::Failed, s.str());
     return false;
   }
