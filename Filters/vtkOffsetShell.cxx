@@ -720,7 +720,7 @@ bool adaptiveOffset(OffsetRun& run, const hexshell::LocalThicknessOptions& o, co
     PhaseTimer rt;
     const int status = tryOffset(run, msg);
     rt.mark(("adaptive round " + std::to_string(round) + " (grid spacing " + num(run.h) + ", status " +
-      std::to_string(status) + ")").c_str());
+      std::to_string(status) + (status ? ": " + msg.substr(0, 160) : std::string()) + ")").c_str());
     if (status == 0)
     {
       run.topologyFirst = false;

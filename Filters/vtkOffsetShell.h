@@ -30,9 +30,13 @@
  * Method (Core/offset): the exact signed distance to M0 (closest triangle from triangle bins,
  * sign from angle-weighted pseudo-normals) sampled in a narrow band of a grid; the iso-surface
  * s = d by vtkFlyingEdges3D; each vertex moved onto the exact offset by Newton steps; short
- * edges collapsed without changing the topology; then M1 is checked, after its last change:
- * closed, manifold, M0's components and Euler characteristic, no intersection with M0 or
- * itself (exact triangle-triangle tests), every vertex on one side at a positive distance.
+ * edges collapsed without changing the topology, except near the places where the collapses
+ * would make M1 meet M0 or itself (there the fine contour is kept); then M1 is checked, after
+ * its last change: closed, manifold, M0's components and Euler characteristic, no
+ * intersection with M0 or itself (exact triangle-triangle tests; neighbouring triangles that
+ * fold over each other count, as TetGen rejects them), every vertex on one side at a positive
+ * distance. A fine contour that meets itself (a fold at a crease of the offset) is made again
+ * on a grid 1.5 times finer; where that fails too, the adaptive mode lowers the thickness there.
  * Where this fails and AdaptiveThickness is on, a local thickness t(v) in
  * [MinimumThicknessRatio |d|, |d|] is derived from the width of the free space at each vertex
  * of M0 (0.4 of it, limited in slope and smoothed), M1 is the level set s(x) = t(c(x)) with
@@ -45,7 +49,8 @@
  * input; open, non-manifold, inconsistently oriented or self-intersecting M0; zero or
  * non-finite thickness; an offset that cannot keep M0's topology (with AdaptiveThickness off:
  * the largest safe uniform thickness and the narrowest place; on: the narrowest place and its
- * width); a grid over MaximumNumberOfVoxels; a bad ThicknessArray; a bad SecondSurface.
+ * width); an offset that meets M0 or itself (the place of the first crossing); a grid over
+ * MaximumNumberOfVoxels; a bad ThicknessArray; a bad SecondSurface.
  *
  * @warning Sharp creases of the offset are cut by a chamfer about one grid cell wide.
  *
