@@ -357,6 +357,9 @@ struct OffsetRun
   /// Centroids (3 per point) of the candidate M1's triangles in the intersections that the
   /// last verifyM1 found; where a local repair or a lower thickness is needed.
   std::vector<double> crossings;
+  /// How far the last candidate's topology was from M0's (|components difference| + |Euler
+  /// characteristic difference|; 0 when it matched).
+  std::int64_t topologyDefect = 0;
   std::vector<double> m1Thickness;       ///< the thickness at each M1 vertex's closest point
   std::string levelSetWhy;
   std::function<void(double)> progress;
@@ -507,6 +510,8 @@ int verifyM1(OffsetRun& run, Surface& cand, std::string& msg)
   }
   const hexshell::SurfaceReport& rep0 = run.rep0;
   const hexshell::SurfaceReport rep1 = hexshell::analyzeSurface(cand.xyz, cand.tris);
+  run.topologyDefect = std::abs(rep1.components - rep0.components) +
+    std::abs(rep1.eulerCharacteristic - rep0.eulerCharacteristic);
   if (!run.given &&
     (!rep1.isValidClosedSurface() || rep1.components != rep0.components ||
       rep1.eulerCharacteristic != rep0.eulerCharacteristic))
@@ -706,6 +711,8 @@ bool adaptiveOffset(OffsetRun& run, const hexshell::LocalThicknessOptions& o, co
   }
   run.topologyFirst = true;
   bool refine = !base.empty();
+  double lastH = 0.0;
+  std::int64_t lastDefect = -1;
   for (int round = 0; round < 6; ++round)
   {
     run.field.values.resize(t.size());
@@ -726,6 +733,15 @@ bool adaptiveOffset(OffsetRun& run, const hexshell::LocalThicknessOptions& o, co
       run.topologyFirst = false;
       return true;
     }
+    // A round lowers the thickness only where the last one failed: when a round on the same
+    // grid brings the topology no closer to M0's, lowering there does not reach it; stop.
+    const std::int64_t defect = status == 1 ? run.topologyDefect : -1;
+    if (status == 1 && run.h == lastH && lastDefect >= 0 && defect >= lastDefect)
+    {
+      break;
+    }
+    lastH = run.h;
+    lastDefect = defect;
     refine |= status == 1;
     std::vector<char> flagged;
     if (!run.fine.tris.empty())
