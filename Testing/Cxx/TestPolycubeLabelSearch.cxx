@@ -4,8 +4,7 @@
 // search of searchLabeling) on organic models of genus 0, 1 and 4 whose repairs alone leave
 // issues (corners of four charts, boundary loops of two or three corners, chords): the labeling
 // must pass every check of analyzeCharts (no issue at all), with an even number of corners of
-// exactly three charts each, and chart counts that follow the shape (not one cube), in a few
-// seconds. Measured: bob 19 charts / 36 corners, kitten 15 / 28, fertility 36 / 80, bunny
+// exactly three charts each, and chart counts that follow the shape (not one cube). Measured: bob 19 charts / 36 corners, kitten 15 / 28, fertility 36 / 80, bunny
 // 25 / 46, blub 22 / 40. Also: searchLabeling on an already valid labeling makes no move.
 // facingSideIssues: fertility's labeling has a +Y band between two parts of one +Z chart (and
 // of one -Z chart) that face each other on one plane (measured 4 issues: the band and the two
@@ -84,8 +83,8 @@ int TestPolycubeLabelSearch(int, char*[])
       notThree += cs.chartsOfVertex[v].size() != 3;
     }
     ok &= checkNear(std::string(m.file) + ": corners of other than three charts", notThree, 0, 0);
-    // Generous bound against a runaway search (measured 0.2-0.6 s at load 2).
-    ok &= checkRange(std::string(m.file) + ": labeling time (s)", timer->GetElapsedTime(), 0, 20);
+    // No bound on the time here (speed is bench_polycube's): a runaway search is bounded by
+    // the search's own work budget, which TestCorePolycubeWork checks.
     // A valid labeling is left alone.
     std::vector<int> again = labels;
     const int moves = hexshell::searchLabeling(mesh, deformed, 1.0, again, 50);
