@@ -11,6 +11,7 @@
 
 #include "common/SurfaceCheck.h" // for Triangle
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -66,6 +67,34 @@ inline void makeCube(
         labels.push_back(l);
         labels.push_back(l);
       }
+    }
+  }
+}
+/// A round torus (major radius R, minor r) as an nu x nv grid of quads split into triangles,
+/// wound outward; appended to `xyz` and `tris`.
+inline void makeTorus(
+  double R, double r, int nu, int nv, std::vector<double>& xyz, std::vector<hexshell::Triangle>& tris)
+{
+  const double pi = 3.14159265358979323846;
+  const std::int64_t base = static_cast<std::int64_t>(xyz.size() / 3);
+  for (int i = 0; i < nu; ++i)
+  {
+    for (int j = 0; j < nv; ++j)
+    {
+      const double u = 2 * pi * i / nu, v = 2 * pi * j / nv;
+      xyz.insert(xyz.end(),
+        { (R + r * std::cos(v)) * std::cos(u), (R + r * std::cos(v)) * std::sin(u), r * std::sin(v) });
+    }
+  }
+  for (int i = 0; i < nu; ++i)
+  {
+    for (int j = 0; j < nv; ++j)
+    {
+      const std::int64_t a = base + i * nv + j, b = base + ((i + 1) % nu) * nv + j,
+                         c = base + ((i + 1) % nu) * nv + (j + 1) % nv,
+                         d = base + i * nv + (j + 1) % nv;
+      tris.push_back({ a, b, c });
+      tris.push_back({ a, c, d });
     }
   }
 }

@@ -23,33 +23,10 @@ using hexshell_test::check;
 using hexshell_test::checkNear;
 using hexshell_test::checkRange;
 using hexshell_test::makeCube;
+using hexshell_test::makeTorus;
 
 namespace
 {
-void makeTorus(double R, double r, int nu, int nv, std::vector<double>& xyz, std::vector<Triangle>& tris)
-{
-  const double pi = 3.14159265358979323846;
-  for (int i = 0; i < nu; ++i)
-  {
-    for (int j = 0; j < nv; ++j)
-    {
-      const double u = 2 * pi * i / nu, v = 2 * pi * j / nv;
-      xyz.insert(xyz.end(),
-        { (R + r * std::cos(v)) * std::cos(u), (R + r * std::cos(v)) * std::sin(u), r * std::sin(v) });
-    }
-  }
-  for (int i = 0; i < nu; ++i)
-  {
-    for (int j = 0; j < nv; ++j)
-    {
-      const std::int64_t a = i * nv + j, b = ((i + 1) % nu) * nv + j, c = ((i + 1) % nu) * nv + (j + 1) % nv,
-                         d = i * nv + (j + 1) % nv;
-      tris.push_back({ a, b, c });
-      tris.push_back({ a, c, d });
-    }
-  }
-}
-
 void makeUVSphere(int nth, int nph, std::vector<double>& xyz, std::vector<Triangle>& tris)
 {
   const double pi = 3.14159265358979323846;

@@ -7,6 +7,7 @@
 // every array still there, and the warning names the budget and the property to raise. A
 // given ChartLabel is embedded without a budget (PolycubeWorkBudget 0).
 #include "HexShellData.h"
+#include "HexShellMessages.h"
 #include "HexShellTestUtilities.h"
 #include "vtkHexShellShapeSource.h"
 #include "vtkPolycubeMap.h"
@@ -26,16 +27,6 @@ using namespace hexshell_test;
 
 namespace
 {
-struct Messages : public vtkCommand
-{
-  static Messages* New() { return new Messages; }
-  void Execute(vtkObject*, unsigned long, void* data) override
-  {
-    this->Text += hexshell::vtkMessageText(data) + "\n";
-  }
-  std::string Text;
-};
-
 double field(vtkPolyData* pd, const char* name)
 {
   vtkDataArray* a = pd->GetFieldData()->GetArray(name);

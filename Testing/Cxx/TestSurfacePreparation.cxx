@@ -14,6 +14,7 @@
 //   MergeTolerance > 0 and a warning), one moved by up to 4e-5 is refused with the advice that a
 //   merge within 1e-4 of the diagonal would close it.
 #include "HexShellData.h"
+#include "HexShellMessages.h"
 #include "HexShellTestUtilities.h"
 #include "vtkHexShellMesher.h"
 #include "vtkOFFReader.h"
@@ -46,16 +47,6 @@ using namespace hexshell_test;
 
 namespace
 {
-struct Messages : public vtkCommand
-{
-  static Messages* New() { return new Messages; }
-  void Execute(vtkObject*, unsigned long, void* data) override
-  {
-    this->Text += hexshell::vtkMessageText(data) + "\n";
-  }
-  std::string Text;
-};
-
 /// A Data/ model as VTK's readers give it (no merging, no triangulation).
 vtkSmartPointer<vtkPolyData> rawModel(const std::string& name)
 {
