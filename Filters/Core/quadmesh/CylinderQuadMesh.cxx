@@ -135,36 +135,28 @@ struct Profile
   std::vector<double> theta, sigma, circ;
 
   // theta where sigma = s (sigma is non-decreasing; linear between samples).
-  double thetaAt(double s) const
+  double thetaAt(double s) const { return interpolate(sigma, theta, s); }
+  // sigma at theta = th (theta is increasing).
+  double sigmaAt(double th) const { return interpolate(theta, sigma, th); }
+
+private:
+  // y at x on the piecewise-linear curve through (xs[i], ys[i]), xs non-decreasing, clamped to
+  // the ends; where xs repeats a value, the first sample's y.
+  static double interpolate(const std::vector<double>& xs, const std::vector<double>& ys, double x)
   {
-    if (s <= sigma.front())
+    if (x <= xs.front())
     {
-      return theta.front();
+      return ys.front();
     }
-    if (s >= sigma.back())
+    if (x >= xs.back())
     {
-      return theta.back();
+      return ys.back();
     }
-    const auto it = std::upper_bound(sigma.begin(), sigma.end(), s);
-    const std::size_t i = static_cast<std::size_t>(it - sigma.begin());
-    const double d = sigma[i] - sigma[i - 1];
-    const double t = d > 0 ? (s - sigma[i - 1]) / d : 0;
-    return theta[i - 1] + t * (theta[i] - theta[i - 1]);
-  }
-  double sigmaAt(double th) const
-  {
-    if (th <= theta.front())
-    {
-      return sigma.front();
-    }
-    if (th >= theta.back())
-    {
-      return sigma.back();
-    }
-    const auto it = std::upper_bound(theta.begin(), theta.end(), th);
-    const std::size_t i = static_cast<std::size_t>(it - theta.begin());
-    const double t = (th - theta[i - 1]) / (theta[i] - theta[i - 1]);
-    return sigma[i - 1] + t * (sigma[i] - sigma[i - 1]);
+    const auto it = std::upper_bound(xs.begin(), xs.end(), x);
+    const std::size_t i = static_cast<std::size_t>(it - xs.begin());
+    const double d = xs[i] - xs[i - 1];
+    const double t = d > 0 ? (x - xs[i - 1]) / d : 0;
+    return ys[i - 1] + t * (ys[i] - ys[i - 1]);
   }
 };
 
