@@ -27,7 +27,7 @@
  *   `OffsetDeviationMean` (over M1's vertices, | dist(v, M0) - t | / t with t the local
  *   thickness). Without SecondSurface only, except SampleSpacing (then 0).
  *
- * Method (Core/offset): the exact signed distance to M0 (closest triangle from triangle bins,
+ * Method (Core/offset/ShellOffset.h): the exact signed distance to M0 (closest triangle from triangle bins,
  * sign from angle-weighted pseudo-normals) sampled in a narrow band of a grid; the iso-surface
  * s = d by vtkFlyingEdges3D; each vertex moved onto the exact offset by Newton steps; short
  * edges collapsed without changing the topology, except near the places where the collapses

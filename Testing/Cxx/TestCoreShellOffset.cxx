@@ -1,0 +1,272 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
+// SPDX-License-Identifier: BSD-3-Clause
+// Core/ShellOffset (step 1 without VTK) on a round torus M0 (R = 2, r = 0.5: the tube is 1
+// wide, the hole 3 across), with a marching-tetrahedra contour of the test's own:
+// - outward d = 0.1: M1 has M0's topology, lies |d| from M0 (relative deviation < 0.1%);
+// - inward d = -0.6, wider than the tube's radius: refused with AdaptiveThickness off (the
+//   offset is empty; the safe thickness found is below the radius 0.5); with it on, the
+//   thickness is lowered, never under MinimumThicknessRatio |d|, and M1 keeps the topology;
+// - outward d = 1.6 closes the hole (parts closer than 2|d|): refused with "merges or fills a
+//   handle" and a safe thickness under 1.5;
+// - a given M1: a wider torus is accepted, a sphere (other genus) and a self-crossing M0 are
+//   refused with messages that say so.
+#include "HexShellTestUtilities.h"
+#include "PolycubeTestMeshes.h"
+#include "offset/ShellOffset.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <iostream>
+#include <map>
+
+using namespace hexshell;
+using namespace hexshell_test;
+
+namespace
+{
+/// Marching tetrahedra (six Kuhn tetrahedra a cube, welded points on grid edges), each
+/// triangle wound toward increasing values: a ContourFunction without VTK.
+void marchingTetrahedra(const std::vector<double>& v, const OffsetGrid& g, double iso, std::vector<double>& xyz,
+  std::vector<Triangle>& tris)
+{
+  const std::int64_t nx = g.dims[0], ny = g.dims[1], nz = g.dims[2];
+  const auto index = [&](std::int64_t i, std::int64_t j, std::int64_t k) { return i + nx * (j + ny * k); };
+  const auto position = [&](std::int64_t n, double p[3]) {
+    const std::int64_t ijk[3] = { n % nx, (n / nx) % ny, n / (nx * ny) };
+    for (int a = 0; a < 3; ++a)
+    {
+      p[a] = g.origin[a] + g.h * double(ijk[a]);
+    }
+  };
+  std::map<std::pair<std::int64_t, std::int64_t>, std::int64_t> onEdge;
+  const auto point = [&](std::int64_t a, std::int64_t b) {
+    const auto key = std::minmax(a, b);
+    const auto found = onEdge.find(key);
+    if (found != onEdge.end())
+    {
+      return found->second;
+    }
+    double pa[3], pb[3];
+    position(a, pa);
+    position(b, pb);
+    const double t = (iso - v[a]) / (v[b] - v[a]);
+    const std::int64_t id = static_cast<std::int64_t>(xyz.size() / 3);
+    for (int c = 0; c < 3; ++c)
+    {
+      xyz.push_back(pa[c] + t * (pb[c] - pa[c]));
+    }
+    onEdge[key] = id;
+    return id;
+  };
+  const auto emit = [&](std::int64_t p0, std::int64_t p1, std::int64_t p2, const double up[3]) {
+    const double* a = &xyz[3 * p0];
+    const double* b = &xyz[3 * p1];
+    const double* c = &xyz[3 * p2];
+    const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] }, w[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+    const double n[3] = { u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0] };
+    if (n[0] * up[0] + n[1] * up[1] + n[2] * up[2] >= 0)
+    {
+      tris.push_back({ p0, p1, p2 });
+    }
+    else
+    {
+      tris.push_back({ p0, p2, p1 });
+    }
+  };
+  static const int kuhn[6][4] = { { 0, 1, 3, 7 }, { 0, 3, 2, 7 }, { 0, 2, 6, 7 }, { 0, 6, 4, 7 }, { 0, 4, 5, 7 },
+    { 0, 5, 1, 7 } };
+  for (std::int64_t k = 0; k + 1 < nz; ++k)
+  {
+    for (std::int64_t j = 0; j + 1 < ny; ++j)
+    {
+      for (std::int64_t i = 0; i + 1 < nx; ++i)
+      {
+        std::int64_t corner[8];
+        for (int c = 0; c < 8; ++c)
+        {
+          corner[c] = index(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1));
+        }
+        for (const auto& tet : kuhn)
+        {
+          std::array<std::int64_t, 4> in{}, out{};
+          int nIn = 0, nOut = 0;
+          for (int c : tet)
+          {
+            (v[corner[c]] < iso ? in[nIn++] : out[nOut++]) = corner[c];
+          }
+          if (nIn == 0 || nOut == 0)
+          {
+            continue;
+          }
+          // "up": from the inside corners' centroid to the outside ones'.
+          double up[3] = { 0, 0, 0 }, p[3];
+          for (int m = 0; m < nOut; ++m)
+          {
+            position(out[m], p);
+            for (int c = 0; c < 3; ++c)
+            {
+              up[c] += p[c] / nOut;
+            }
+          }
+          for (int m = 0; m < nIn; ++m)
+          {
+            position(in[m], p);
+            for (int c = 0; c < 3; ++c)
+            {
+              up[c] -= p[c] / nIn;
+            }
+          }
+          if (nIn == 1)
+          {
+            emit(point(in[0], out[0]), point(in[0], out[1]), point(in[0], out[2]), up);
+          }
+          else if (nOut == 1)
+          {
+            emit(point(out[0], in[0]), point(out[0], in[1]), point(out[0], in[2]), up);
+          }
+          else
+          {
+            const std::int64_t q[4] = { point(in[0], out[0]), point(in[0], out[1]), point(in[1], out[1]),
+              point(in[1], out[0]) };
+            emit(q[0], q[1], q[2], up);
+            emit(q[0], q[2], q[3], up);
+          }
+        }
+      }
+    }
+  }
+}
+
+TriangleSurface torus(double R, double r)
+{
+  TriangleSurface s;
+  makeTorus(R, r, 64, 24, s.xyz, s.tris);
+  return s;
+}
+
+/// A run on M0 = `m0` ready for the offset phases (prepareM0 done).
+bool start(OffsetRun& run, const TriangleSurface& m0, std::string& error)
+{
+  run.m0 = m0;
+  run.rep0 = analyzeSurface(run.m0.xyz, run.m0.tris);
+  run.contour = marchingTetrahedra;
+  run.percent = false;
+  return prepareM0(run, error);
+}
+
+OffsetSettings settings(double d, bool adaptive)
+{
+  OffsetSettings s;
+  s.thickness = d;
+  s.percent = false;
+  s.adaptive = adaptive;
+  return s;
+}
+
+bool expect(bool condition, const std::string& what)
+{
+  return check(what, condition);
+}
+
+bool contains(const std::string& text, const std::string& part)
+{
+  return text.find(part) != std::string::npos;
+}
+
+/// The signed thickness that a refusal suggests after "The largest safe thickness found is about ".
+double suggested(const std::string& error)
+{
+  const std::string key = "The largest safe thickness found is about ";
+  const std::size_t at = error.find(key);
+  return at == std::string::npos ? 0.0 : std::atof(error.c_str() + at + key.size());
+}
+}
+
+int TestCoreShellOffset(int, char*[])
+{
+  bool ok = true;
+  const TriangleSurface m0 = torus(2.0, 0.5);
+  {
+    OffsetRun run;
+    std::string error, warning;
+    const OffsetSettings s = settings(0.1, false);
+    ok &= expect(start(run, m0, error), "prepareM0 on the torus: " + error);
+    ok &= expect(chooseSpacing(run, s, error, warning), "chooseSpacing at d = 0.1: " + error);
+    ok &= expect(std::abs(run.h - 0.05) < 1e-12, "grid spacing |d| / 2 = 0.05, got " + std::to_string(run.h));
+    ok &= expect(buildOffset(run, s, error), "outward d = 0.1: " + error);
+    const SurfaceReport rep1 = analyzeSurface(run.m1.xyz, run.m1.tris);
+    ok &= expect(rep1.isValidClosedSurface() && rep1.components == 1 && rep1.genus == 1,
+      "M1 at d = 0.1 is one closed genus-1 surface: " + rep1.describeProblems());
+    ok &= expect(run.maxDev < 1e-3, "M1's largest relative deviation from |d| < 0.1%, got " + std::to_string(run.maxDev));
+    ok &= expect(run.variable() == nullptr, "a uniform offset has no thickness field");
+  }
+  {
+    OffsetRun run;
+    std::string error, warning;
+    const OffsetSettings s = settings(-0.6, false);
+    ok &= expect(start(run, m0, error) && chooseSpacing(run, s, error, warning), "setup at d = -0.6: " + error);
+    ok &= expect(!buildOffset(run, s, error), "inward d = -0.6 with AdaptiveThickness off is refused");
+    const double safe = suggested(error);
+    ok &= expect(contains(error, "too large for this model") && safe < 0 && safe > -0.5,
+      "the refusal says the thickness is too large and suggests a safe one in (-0.5, 0): " + error);
+  }
+  {
+    OffsetRun run;
+    std::string error, warning;
+    const OffsetSettings s = settings(-0.6, true);
+    ok &= expect(start(run, m0, error) && chooseSpacing(run, s, error, warning), "setup at d = -0.6: " + error);
+    ok &= expect(buildOffset(run, s, error), "inward d = -0.6 with AdaptiveThickness on: " + error);
+    const SurfaceReport rep1 = analyzeSurface(run.m1.xyz, run.m1.tris);
+    ok &= expect(rep1.components == 1 && rep1.genus == 1, "the adaptive M1 keeps the torus' topology");
+    ok &= expect(run.variable() != nullptr, "the adaptive offset has a thickness field");
+    double lo = 1e300, hi = 0;
+    for (const double t : run.field.values)
+    {
+      lo = std::min(lo, std::abs(t));
+      hi = std::max(hi, std::abs(t));
+    }
+    ok &= expect(lo >= 0.25 * 0.6 - 1e-12 && hi < 0.5,
+      "the local thickness stays in [MinimumThicknessRatio |d|, tube radius): [" + std::to_string(lo) + ", " +
+        std::to_string(hi) + "]");
+  }
+  {
+    OffsetRun run;
+    std::string error, warning;
+    const OffsetSettings s = settings(1.6, false);
+    ok &= expect(start(run, m0, error) && chooseSpacing(run, s, error, warning), "setup at d = 1.6: " + error);
+    ok &= expect(!buildOffset(run, s, error), "outward d = 1.6 (the hole is 3 across) is refused");
+    const double safe = suggested(error);
+    ok &= expect(contains(error, "merges or fills a handle") && safe > 0 && safe < 1.5,
+      "the refusal names the closed handle and a safe thickness in (0, 1.5): " + error);
+  }
+  {
+    OffsetRun run;
+    std::string error;
+    ok &= expect(start(run, m0, error), "prepareM0: " + error);
+    run.given = true;
+    run.m1 = torus(2.0, 0.7);
+    ok &= expect(acceptSecondSurface(run, analyzeSurface(run.m1.xyz, run.m1.tris), error),
+      "a wider torus is accepted as M1: " + error);
+  }
+  {
+    OffsetRun run;
+    std::string error;
+    ok &= expect(start(run, m0, error), "prepareM0: " + error);
+    run.given = true;
+    std::vector<int> labels;
+    makeCube(2, run.m1.xyz, run.m1.tris, labels);
+    ok &= expect(!acceptSecondSurface(run, analyzeSurface(run.m1.xyz, run.m1.tris), error) &&
+        contains(error, "give a second surface of the same topology"),
+      "a genus-0 second surface is refused: " + error);
+  }
+  {
+    OffsetRun run;
+    std::string error;
+    TriangleSurface crossing = m0;
+    makeTorus(2.3, 0.5, 64, 24, crossing.xyz, crossing.tris);
+    ok &= expect(!start(run, crossing, error) && contains(error, "intersects itself"),
+      "two crossing tori are refused as M0: " + error);
+  }
+  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
+}
