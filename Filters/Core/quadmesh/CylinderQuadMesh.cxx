@@ -138,6 +138,8 @@ struct Profile
   double thetaAt(double s) const { return interpolate(sigma, theta, s); }
   // sigma at theta = th (theta is increasing).
   double sigmaAt(double th) const { return interpolate(theta, sigma, th); }
+  // The circumference of the latitude circle at sigma = s.
+  double circAt(double s) const { return interpolate(sigma, circ, s); }
 
 private:
   // y at x on the piecewise-linear curve through (xs[i], ys[i]), xs non-decreasing, clamped to
@@ -328,6 +330,241 @@ CapGrid capGrid(int s, int rings, double radius, double squareFraction, double p
   // The rim's local ids, in order, are the last m vertices.
   return g;
 }
+
+/// Phase 2: the latitude profile of the surface seen from the poles, on a Mercator spacing of
+/// the polar angle (dense at both poles, where a Moebius translation may have gathered much of
+/// the surface). False, with r failed, where the sphere map leaves a gap.
+bool measureProfile(const SphereMapLocator& locator, const PoleFrame& frame, Profile& prof, CylinderQuadResult& r)
+{
+  std::vector<double> prev(3 * Meridians), cur(3 * Meridians);
+  for (int i = 0; i <= Latitudes + 1; ++i)
+  {
+    double theta = 0;
+    if (i > Latitudes)
+    {
+      theta = Pi;
+    }
+    else if (i > 0)
+    {
+      const double y = -10.0 + 20.0 * (i - 1) / (Latitudes - 1);
+      theta = 2 * std::atan(std::exp(y));
+    }
+    double arc = 0, circ = 0;
+    for (int k = 0; k < Meridians; ++k)
+    {
+      double n[3];
+      direction(theta, 2 * Pi * k / Meridians, n);
+      if (!toSurface(locator, frame, n, &cur[3 * k]))
+      {
+        r.fail(Status::InvalidInput,
+          "the sphere map does not cover the sphere (no triangle holds the meridian sample at "
+          "polar angle " + std::to_string(theta) + ")");
+        return false;
+      }
+      if (i > 0)
+      {
+        arc += distance(&cur[3 * k], &prev[3 * k]);
+      }
+    }
+    for (int k = 0; k < Meridians; ++k)
+    {
+      circ += distance(&cur[3 * k], &cur[3 * ((k + 1) % Meridians)]);
+    }
+    prof.theta.push_back(theta);
+    prof.sigma.push_back(i == 0 ? 0.0 : prof.sigma.back() + arc / Meridians);
+    prof.circ.push_back(circ);
+    prev.swap(cur);
+  }
+  r.length = prof.sigma.back();
+  return true;
+}
+
+/// Where the side ends (arc lengths from the north pole) and how many columns it has.
+struct Layout
+{
+  double sTop = 0, sBottom = 0; ///< the side's rows run from sigma = sTop to sBottom
+  int s = 2;                    ///< quads along each side of a cap's square
+  int m = 8;                    ///< the side's columns (4 s)
+  double frac = 0.5;            ///< the cap square's half-width / the cap's radius
+};
+
+/// The edge length to aim for: TargetEdgeLength, or the surface's mean edge capped at 2% of
+/// its bounding-box diagonal.
+double targetEdge(const std::vector<double>& xyz, const std::vector<Triangle>& tris, const CylinderQuadParams& params)
+{
+  if (params.targetEdgeLength > 0)
+  {
+    return params.targetEdgeLength;
+  }
+  double edges = 0;
+  for (const Triangle& t : tris)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      edges += distance(&xyz[3 * t[i]], &xyz[3 * t[(i + 1) % 3]]);
+    }
+  }
+  double lo[3] = { xyz[0], xyz[1], xyz[2] }, hi[3] = { xyz[0], xyz[1], xyz[2] };
+  for (std::size_t i = 0; i < xyz.size(); ++i)
+  {
+    lo[i % 3] = std::min(lo[i % 3], xyz[i]);
+    hi[i % 3] = std::max(hi[i % 3], xyz[i]);
+  }
+  const double diagonal = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) +
+    (hi[1] - lo[1]) * (hi[1] - lo[1]) + (hi[2] - lo[2]) * (hi[2] - lo[2]));
+  return std::min(edges / (3.0 * tris.size()), 0.02 * diagonal);
+}
+
+/// Phase 3: the caps' edges, the columns and rows of the side, the caps' rings (in r).
+Layout chooseLayout(const Profile& prof, double h, const CylinderQuadParams& params, CylinderQuadResult& r)
+{
+  const double length = r.length;
+  // A cap ends where its circle's circumference stops growing: where dC/dsigma, over a window
+  // of +-h, first falls to a quarter of a flat disk's 2 pi.
+  auto capEdge = [&](bool north)
+  {
+    const double step = std::max(1e-3 * h, length / 4096.0);
+    for (double sig = 2 * h; sig < 0.4 * length; sig += step)
+    {
+      const double a = north ? sig - h : length - sig + h, b = north ? sig + h : length - sig - h;
+      if (std::fabs(prof.circAt(b) - prof.circAt(a)) <= 0.25 * 2 * Pi * 2 * h)
+      {
+        return sig;
+      }
+    }
+    return 0.4 * length;
+  };
+  Layout L;
+  r.capRadius[0] = capEdge(true);
+  r.capRadius[1] = capEdge(false);
+  L.sTop = r.capRadius[0];
+  L.sBottom = length - r.capRadius[1];
+  double circSum = 0, circWeight = 0;
+  for (std::size_t i = 1; i < prof.sigma.size(); ++i)
+  {
+    const double s = 0.5 * (prof.sigma[i] + prof.sigma[i - 1]);
+    if (s >= L.sTop && s <= L.sBottom)
+    {
+      const double ds = prof.sigma[i] - prof.sigma[i - 1];
+      circSum += ds * 0.5 * (prof.circ[i] + prof.circ[i - 1]);
+      circWeight += ds;
+    }
+  }
+  const double circMean = circWeight > 0 ? circSum / circWeight : prof.circ[prof.circ.size() / 2];
+  const int s = static_cast<int>(std::lround(circMean / (4 * h)));
+  L.s = std::max(std::max(2, params.minimumColumns / 4), std::min(params.maximumColumns / 4, s));
+  L.m = 4 * L.s;
+  r.columns = L.m;
+  r.rows = std::max(1, static_cast<int>(std::lround((L.sBottom - L.sTop) / (circMean / L.m))));
+  r.height = 2 * Pi * (L.sBottom - L.sTop) / circMean;
+  L.frac = std::min(0.65, std::max(0.1, params.squareFraction));
+  for (int c = 0; c < 2; ++c)
+  {
+    const double radius = r.capRadius[c];
+    const double a = L.frac * radius;
+    const double spacing = 0.5 * (2 * a / L.s + 2 * Pi * radius / L.m);
+    r.rings[c] = std::max(1, static_cast<int>(std::lround((radius - a) / spacing)));
+  }
+  return L;
+}
+
+/// Phase 4: the grid on the normalised sphere (3 per vertex): the side's rows (vertex
+/// (row, column)), then each cap's square and inner rings (the outermost ring is the side's
+/// first or last row); its quads and irregular vertices go to r.
+std::vector<double> gridOnSphere(const Profile& prof, const Layout& L, double phi0, CylinderQuadResult& r)
+{
+  const int m = L.m;
+  std::vector<double> nsphere;
+  auto addVertex = [&](double theta, double phi)
+  {
+    double n[3];
+    direction(theta, phi, n);
+    nsphere.insert(nsphere.end(), n, n + 3);
+    return static_cast<std::int64_t>(nsphere.size() / 3 - 1);
+  };
+  for (int row = 0; row <= r.rows; ++row)
+  {
+    const double theta = prof.thetaAt(L.sTop + (L.sBottom - L.sTop) * row / r.rows);
+    for (int c = 0; c < m; ++c)
+    {
+      addVertex(theta, phi0 + 2 * Pi * c / m);
+    }
+  }
+  auto side = [&](int row, int c) -> std::int64_t { return row * m + (c % m); };
+  for (int row = 0; row < r.rows; ++row)
+  {
+    for (int c = 0; c < m; ++c)
+    {
+      const std::int64_t q[4] = { side(row, c), side(row + 1, c), side(row + 1, c + 1),
+        side(row, c + 1) };
+      r.quads.insert(r.quads.end(), q, q + 4);
+    }
+  }
+  for (int cap = 0; cap < 2; ++cap)
+  {
+    CapGrid g = capGrid(L.s, r.rings[cap], r.capRadius[cap], L.frac, phi0);
+    const int nLocal = static_cast<int>(g.ids.size());
+    const int rimRow = cap == 0 ? 0 : r.rows;
+    for (int v = 0; v < nLocal; ++v)
+    {
+      if (v >= nLocal - m) // the rim: the side's row
+      {
+        g.ids[v] = side(rimRow, v - (nLocal - m));
+        continue;
+      }
+      const double x = g.disk[2 * v], y = g.disk[2 * v + 1];
+      const double rho = std::hypot(x, y);
+      const double theta = prof.thetaAt(cap == 0 ? rho : r.length - rho);
+      g.ids[v] = addVertex(theta, rho > 0 ? std::atan2(y, x) : 0.0);
+    }
+    for (const auto& q : g.quads)
+    {
+      // Counter-clockwise in (x, y) faces outward at the north pole, inward at the south.
+      std::int64_t ids[4] = { g.ids[q[0]], g.ids[q[1]], g.ids[q[2]], g.ids[q[3]] };
+      if (cap == 1)
+      {
+        std::swap(ids[1], ids[3]);
+      }
+      r.quads.insert(r.quads.end(), ids, ids + 4);
+    }
+    for (int c : g.corners)
+    {
+      r.irregular.push_back(g.ids[c]);
+    }
+  }
+  return nsphere;
+}
+
+/// Phase 5 (end): each vertex's cylinder coordinates from its final place on the sphere.
+void cylinderCoordinates(const PoleFrame& frame, const Profile& prof, const Layout& L,
+  const std::vector<double>& onSphere, CylinderQuadResult& r)
+{
+  const std::int64_t nq = static_cast<std::int64_t>(onSphere.size() / 3);
+  r.cylinder.resize(3 * nq);
+  for (std::int64_t v = 0; v < nq; ++v)
+  {
+    double n[3];
+    frame.forward(&onSphere[3 * v], n);
+    const double theta = std::acos(std::max(-1.0, std::min(1.0, n[2])));
+    const double phi = std::atan2(n[1], n[0]);
+    const double sigma = prof.sigmaAt(theta);
+    double* d = &r.cylinder[3 * v];
+    if (sigma <= L.sTop || sigma >= L.sBottom)
+    {
+      const bool north = sigma <= L.sTop;
+      const double rho = (north ? sigma : r.length - sigma) / r.capRadius[north ? 0 : 1];
+      d[0] = rho * std::cos(phi);
+      d[1] = rho * std::sin(phi);
+      d[2] = (north ? 0.5 : -0.5) * r.height;
+    }
+    else
+    {
+      d[0] = std::cos(phi);
+      d[1] = std::sin(phi);
+      d[2] = r.height * (0.5 - (sigma - L.sTop) / (L.sBottom - L.sTop));
+    }
+  }
+}
 }
 
 CylinderQuadResult cylinderQuadMesh(const std::vector<double>& xyz,
@@ -354,186 +591,16 @@ CylinderQuadResult cylinderQuadMesh(const std::vector<double>& xyz,
   const PoleFrame frame(a, b);
   const SphereMapLocator locator(xyz, tris, sphere);
 
-  // Phase 2: the latitude profile, on a Mercator spacing of the polar angle (dense at both
-  // poles, where a Moebius translation may have gathered much of the surface).
+  // Phase 2: the latitude profile.
   Profile prof;
-  std::vector<double> prev(3 * Meridians), cur(3 * Meridians);
-  for (int i = 0; i <= Latitudes + 1; ++i)
+  if (!measureProfile(locator, frame, prof, r))
   {
-    double theta = 0;
-    if (i > Latitudes)
-    {
-      theta = Pi;
-    }
-    else if (i > 0)
-    {
-      const double y = -10.0 + 20.0 * (i - 1) / (Latitudes - 1);
-      theta = 2 * std::atan(std::exp(y));
-    }
-    double arc = 0, circ = 0;
-    for (int k = 0; k < Meridians; ++k)
-    {
-      double n[3];
-      direction(theta, 2 * Pi * k / Meridians, n);
-      if (!toSurface(locator, frame, n, &cur[3 * k]))
-      {
-        r.fail(Status::InvalidInput,
-          "the sphere map does not cover the sphere (no triangle holds the meridian sample at "
-          "polar angle " + std::to_string(theta) + ")");
-        return r;
-      }
-      if (i > 0)
-      {
-        arc += distance(&cur[3 * k], &prev[3 * k]);
-      }
-    }
-    for (int k = 0; k < Meridians; ++k)
-    {
-      circ += distance(&cur[3 * k], &cur[3 * ((k + 1) % Meridians)]);
-    }
-    prof.theta.push_back(theta);
-    prof.sigma.push_back(i == 0 ? 0.0 : prof.sigma.back() + arc / Meridians);
-    prof.circ.push_back(circ);
-    prev.swap(cur);
+    return r;
   }
-  const double length = prof.sigma.back();
-  r.length = length;
-
   // Phase 3: the resolution, the caps' edges, the side's rows.
-  double edges = 0;
-  for (const Triangle& t : tris)
-  {
-    for (int i = 0; i < 3; ++i)
-    {
-      edges += distance(&xyz[3 * t[i]], &xyz[3 * t[(i + 1) % 3]]);
-    }
-  }
-  double lo[3] = { xyz[0], xyz[1], xyz[2] }, hi[3] = { xyz[0], xyz[1], xyz[2] };
-  for (std::size_t i = 0; i < xyz.size(); ++i)
-  {
-    lo[i % 3] = std::min(lo[i % 3], xyz[i]);
-    hi[i % 3] = std::max(hi[i % 3], xyz[i]);
-  }
-  const double diagonal = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) +
-    (hi[1] - lo[1]) * (hi[1] - lo[1]) + (hi[2] - lo[2]) * (hi[2] - lo[2]));
-  const double h = params.targetEdgeLength > 0
-    ? params.targetEdgeLength
-    : std::min(edges / (3.0 * tris.size()), 0.02 * diagonal);
-  // A cap ends where its circle's circumference stops growing: where dC/dsigma, over a window
-  // of +-h, first falls to a quarter of a flat disk's 2 pi.
-  auto circAt = [&](double sig)
-  {
-    const auto it = std::upper_bound(prof.sigma.begin(), prof.sigma.end(), sig);
-    const std::size_t i = std::min<std::size_t>(
-      prof.sigma.size() - 1, std::max<std::size_t>(1, static_cast<std::size_t>(it - prof.sigma.begin())));
-    const double d = prof.sigma[i] - prof.sigma[i - 1];
-    const double t = d > 0 ? std::max(0.0, std::min(1.0, (sig - prof.sigma[i - 1]) / d)) : 0;
-    return prof.circ[i - 1] + t * (prof.circ[i] - prof.circ[i - 1]);
-  };
-  auto capEdge = [&](bool north)
-  {
-    const double step = std::max(1e-3 * h, length / 4096.0);
-    for (double sig = 2 * h; sig < 0.4 * length; sig += step)
-    {
-      const double a = north ? sig - h : length - sig + h, b = north ? sig + h : length - sig - h;
-      if (std::fabs(circAt(b) - circAt(a)) <= 0.25 * 2 * Pi * 2 * h)
-      {
-        return sig;
-      }
-    }
-    return 0.4 * length;
-  };
-  r.capRadius[0] = capEdge(true);
-  r.capRadius[1] = capEdge(false);
-  const double sTop = r.capRadius[0], sBottom = length - r.capRadius[1];
-  double circSum = 0, circWeight = 0;
-  for (std::size_t i = 1; i < prof.sigma.size(); ++i)
-  {
-    const double s = 0.5 * (prof.sigma[i] + prof.sigma[i - 1]);
-    if (s >= sTop && s <= sBottom)
-    {
-      const double ds = prof.sigma[i] - prof.sigma[i - 1];
-      circSum += ds * 0.5 * (prof.circ[i] + prof.circ[i - 1]);
-      circWeight += ds;
-    }
-  }
-  const double circMean = circWeight > 0 ? circSum / circWeight : prof.circ[prof.circ.size() / 2];
-  int s = static_cast<int>(std::lround(circMean / (4 * h)));
-  s = std::max(std::max(2, params.minimumColumns / 4), std::min(params.maximumColumns / 4, s));
-  const int m = 4 * s;
-  r.columns = m;
-  r.rows = std::max(1, static_cast<int>(std::lround((sBottom - sTop) / (circMean / m))));
-  r.height = 2 * Pi * (sBottom - sTop) / circMean;
-  const double frac = std::min(0.65, std::max(0.1, params.squareFraction));
-  for (int c = 0; c < 2; ++c)
-  {
-    const double radius = r.capRadius[c];
-    const double a = frac * radius;
-    const double spacing = 0.5 * (2 * a / s + 2 * Pi * radius / m);
-    r.rings[c] = std::max(1, static_cast<int>(std::lround((radius - a) / spacing)));
-  }
-
-  // Phase 4: the grid on the normalised sphere: the side's rows (vertex (row, column)), then
-  // each cap's square and inner rings (the outermost ring is the side's first or last row).
-  const double phi0 = -Pi / 4;
-  std::vector<double> nsphere;
-  auto addVertex = [&](double theta, double phi)
-  {
-    double n[3];
-    direction(theta, phi, n);
-    nsphere.insert(nsphere.end(), n, n + 3);
-    return static_cast<std::int64_t>(nsphere.size() / 3 - 1);
-  };
-  for (int row = 0; row <= r.rows; ++row)
-  {
-    const double theta = prof.thetaAt(sTop + (sBottom - sTop) * row / r.rows);
-    for (int c = 0; c < m; ++c)
-    {
-      addVertex(theta, phi0 + 2 * Pi * c / m);
-    }
-  }
-  auto side = [&](int row, int c) -> std::int64_t { return row * m + (c % m); };
-  for (int row = 0; row < r.rows; ++row)
-  {
-    for (int c = 0; c < m; ++c)
-    {
-      const std::int64_t q[4] = { side(row, c), side(row + 1, c), side(row + 1, c + 1),
-        side(row, c + 1) };
-      r.quads.insert(r.quads.end(), q, q + 4);
-    }
-  }
-  for (int cap = 0; cap < 2; ++cap)
-  {
-    CapGrid g = capGrid(s, r.rings[cap], r.capRadius[cap], frac, phi0);
-    const int nLocal = static_cast<int>(g.ids.size());
-    const int rimRow = cap == 0 ? 0 : r.rows;
-    for (int v = 0; v < nLocal; ++v)
-    {
-      if (v >= nLocal - m) // the rim: the side's row
-      {
-        g.ids[v] = side(rimRow, v - (nLocal - m));
-        continue;
-      }
-      const double x = g.disk[2 * v], y = g.disk[2 * v + 1];
-      const double rho = std::hypot(x, y);
-      const double theta = prof.thetaAt(cap == 0 ? rho : length - rho);
-      g.ids[v] = addVertex(theta, rho > 0 ? std::atan2(y, x) : 0.0);
-    }
-    for (const auto& q : g.quads)
-    {
-      // Counter-clockwise in (x, y) faces outward at the north pole, inward at the south.
-      std::int64_t ids[4] = { g.ids[q[0]], g.ids[q[1]], g.ids[q[2]], g.ids[q[3]] };
-      if (cap == 1)
-      {
-        std::swap(ids[1], ids[3]);
-      }
-      r.quads.insert(r.quads.end(), ids, ids + 4);
-    }
-    for (int c : g.corners)
-    {
-      r.irregular.push_back(g.ids[c]);
-    }
-  }
+  const Layout layout = chooseLayout(prof, targetEdge(xyz, tris, params), params, r);
+  // Phase 4: the grid on the normalised sphere.
+  const std::vector<double> nsphere = gridOnSphere(prof, layout, -Pi / 4, r);
 
   // Phase 5: each vertex carried to the surface, smoothed there; its domain coordinates from
   // its final place.
@@ -553,30 +620,7 @@ CylinderQuadResult cylinderQuadMesh(const std::vector<double>& xyz,
   std::vector<double> onSphere;
   r.worstQuadScaledJacobian = smoothQuadsOnSurface(xyz, tris, locator, r.quads,
     params.smoothingIterations, r.xyz, r.triangle, onSphere);
-  r.cylinder.resize(3 * nq);
-  for (std::int64_t v = 0; v < nq; ++v)
-  {
-    double n[3];
-    frame.forward(&onSphere[3 * v], n);
-    const double theta = std::acos(std::max(-1.0, std::min(1.0, n[2])));
-    const double phi = std::atan2(n[1], n[0]);
-    const double sigma = prof.sigmaAt(theta);
-    double* d = &r.cylinder[3 * v];
-    if (sigma <= sTop || sigma >= sBottom)
-    {
-      const bool north = sigma <= sTop;
-      const double rho = (north ? sigma : length - sigma) / r.capRadius[north ? 0 : 1];
-      d[0] = rho * std::cos(phi);
-      d[1] = rho * std::sin(phi);
-      d[2] = (north ? 0.5 : -0.5) * r.height;
-    }
-    else
-    {
-      d[0] = std::cos(phi);
-      d[1] = std::sin(phi);
-      d[2] = r.height * (0.5 - (sigma - sTop) / (sBottom - sTop));
-    }
-  }
+  cylinderCoordinates(frame, prof, layout, onSphere, r);
   return r;
 }
 }
