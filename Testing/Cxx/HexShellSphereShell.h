@@ -102,6 +102,23 @@ inline void icosphere(int level, double radius, std::vector<double>& xyz, std::v
   tris = f;
 }
 
+/// An ellipsoid 3 x 0.5 x 0.5 (an icosphere of the given level, stretched) bent around the z
+/// axis through 240 degrees: its area centroid lies outside it, so a central projection onto
+/// a sphere folds. Outward triangles.
+inline void makeBentCapsule(int level, std::vector<double>& xyz, std::vector<std::array<std::int64_t, 3>>& tris)
+{
+  icosphere(level, 1.0, xyz, tris);
+  const double pi = 3.14159265358979323846;
+  for (std::size_t i = 0; i < xyz.size(); i += 3)
+  {
+    const double angle = -xyz[i] * (2.0 * pi / 3.0); // keeps the orientation
+    const double r = 1.5 + 0.5 * xyz[i + 1];
+    xyz[i] = r * std::cos(angle);
+    xyz[i + 1] = r * std::sin(angle);
+    xyz[i + 2] *= 0.5;
+  }
+}
+
 /// Tet-mesh the shell between an icosphere of radius 1 (level outerLevel) and one of radius
 /// 0.5 (level innerLevel) with TetGen ("pq<quality>a<maxVolume>Y": boundary preserved, so
 /// the surface points keep their ids: outer first, then inner). Returns false on failure.

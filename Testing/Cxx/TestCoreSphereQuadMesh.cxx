@@ -89,16 +89,7 @@ bool bentCapsule()
   // lies outside it, so the central projection folds and the flow must be taken.
   std::vector<double> xyz;
   std::vector<std::array<std::int64_t, 3>> t;
-  icosphere(3, 1.0, xyz, t);
-  const double pi = 3.14159265358979323846;
-  for (std::size_t i = 0; i < xyz.size(); i += 3)
-  {
-    const double angle = -xyz[i] * (2.0 * pi / 3.0); // keeps the orientation
-    const double r = 1.5 + 0.5 * xyz[i + 1];
-    xyz[i] = r * std::cos(angle);
-    xyz[i + 1] = r * std::sin(angle);
-    xyz[i + 2] *= 0.5;
-  }
+  makeBentCapsule(3, xyz, t);
   const auto tris = toTriangles(t);
   const hexshell::SphereMapResult map = hexshell::mapToSphere(xyz, tris);
   bool ok = check("bent capsule: sphere map " + map.message, map.ok());

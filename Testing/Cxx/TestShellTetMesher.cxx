@@ -72,14 +72,15 @@ int crossedTets(vtkUnstructuredGrid* mesh, vtkIdList* candidates, double a[3], d
   return n;
 }
 
-/// Fewest tets crossed by 200 random radial segments from radius a to radius b.
-int fewestCrossed(vtkUnstructuredGrid* mesh, double a, double b)
+/// Fewest tets crossed by 200 random radial segments from radius a to radius b (directions
+/// from the random sequence of the given seed).
+int fewestCrossed(vtkUnstructuredGrid* mesh, double a, double b, int seed = 11)
 {
   vtkNew<vtkStaticCellLocator> loc;
   loc->SetDataSet(mesh);
   loc->BuildLocator();
   vtkNew<vtkMinimalStandardRandomSequence> rnd;
-  rnd->SetSeed(11);
+  rnd->SetSeed(seed);
   int fewest = 1 << 30;
   for (int k = 0; k < 200; ++k)
   {
@@ -102,29 +103,8 @@ int fewestCrossed(vtkUnstructuredGrid* mesh, double a, double b)
 /// Radial segments from the inner sphere to the outer one cross at least three tets.
 bool checkCrossings(vtkUnstructuredGrid* mesh, double rIn, double rOut)
 {
-  vtkNew<vtkStaticCellLocator> loc;
-  loc->SetDataSet(mesh);
-  loc->BuildLocator();
-  vtkNew<vtkMinimalStandardRandomSequence> rnd;
-  rnd->SetSeed(7);
-  int fewest = 1 << 30;
-  for (int k = 0; k < 200; ++k)
-  {
-    double d[3];
-    for (int c = 0; c < 3; ++c)
-    {
-      d[c] = rnd->GetRangeValue(-1, 1);
-      rnd->Next();
-    }
-    vtkMath::Normalize(d);
-    // Stay clear of the polyhedral boundaries (inscribed in the spheres).
-    const double a = rIn * 1.02, b = rOut * 0.98;
-    double p0[3] = { a * d[0], a * d[1], a * d[2] };
-    double p1[3] = { b * d[0], b * d[1], b * d[2] };
-    vtkNew<vtkIdList> cells;
-    loc->FindCellsAlongLine(p0, p1, 0.0, cells);
-    fewest = std::min(fewest, crossedTets(mesh, cells, p0, p1));
-  }
+  // Stay clear of the polyhedral boundaries (inscribed in the spheres).
+  const int fewest = fewestCrossed(mesh, rIn * 1.02, rOut * 0.98, 7);
   std::cout << "  fewest tets along a radial segment: " << fewest << "\n";
   return checkRange("tets crossed by every radial segment", fewest, 3, 1e9);
 }
