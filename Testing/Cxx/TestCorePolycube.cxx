@@ -153,17 +153,29 @@ bool testBijection()
   ok &= check("planes off the lattice: not valid", !res.valid);
   return ok;
 }
+
+/// The centroid of triangle t.
+void centroid(const std::vector<double>& xyz, const Triangle& t, double c[3])
+{
+  for (int d = 0; d < 3; ++d)
+  {
+    c[d] = 0;
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    for (int d = 0; d < 3; ++d)
+    {
+      c[d] += xyz[3 * t[k] + d] / 3;
+    }
+  }
 }
 
-int TestCorePolycube(int, char*[])
+/// The 4 x 4 cube with its exact labeling: its charts, its map onto itself, the corners with a
+/// single triangle of a chart.
+bool testCube(const std::vector<double>& xyz, const std::vector<Triangle>& tris, const std::vector<int>& labels,
+  const PolycubeMesh& mesh)
 {
-  bool ok = testBijection();
-  std::vector<double> xyz;
-  std::vector<Triangle> tris;
-  std::vector<int> labels;
-  makeCube(4, xyz, tris, labels);
-  PolycubeMesh mesh;
-  ok &= check("cube mesh builds", mesh.build(xyz, tris).ok());
+  bool ok = true;
   ChartStructure cs = analyzeCharts(mesh, labels);
   ok &= checkNear("cube: charts", cs.numberOfCharts(), 6, 0);
   ok &= checkNear("cube: corners", static_cast<double>(cs.corners.size()), 8, 0);
@@ -224,6 +236,17 @@ int TestCorePolycube(int, char*[])
       static_cast<double>(singleTriangleCornerIssues(mesh, cs, notCorner).size()), 0, 0);
   }
 
+  return ok;
+}
+
+/// Labelings of the cube that are no polycube: one label, opposite labels side by side, a
+/// mirrored face, mirrored twins.
+bool testBadLabelings(const std::vector<double>& xyz, const std::vector<Triangle>& tris, const std::vector<int>& labels,
+  const PolycubeMesh& mesh)
+{
+  bool ok = true;
+  PolycubeParams params;
+  params.latticeSpacing = 1.0;
   // One label everywhere: reported.
   std::vector<int> one(tris.size(), 0);
   ok &= check("one label: reported", !analyzeCharts(mesh, one).issues.empty());
@@ -266,6 +289,14 @@ int TestCorePolycube(int, char*[])
   }
   ok &= checkNear("mirrored twins: reported once", twinIssues, 1, 0);
   ok &= checkNear("mirrored twins: the only issue", static_cast<double>(cst.issues.size()), 1, 0);
+  return ok;
+}
+
+/// Charts that meet wrongly: four charts at one corner, an edge whose ends lie on one plane.
+bool testDegenerateCharts(const std::vector<double>& xyz, const std::vector<Triangle>& tris, const std::vector<int>& labels,
+  const PolycubeMesh& mesh)
+{
+  bool ok = true;
   // A corner of four charts: two opposite quarters of the +Z face relabelled +Y meet the
   // other two quarters at the face centre.
   std::vector<int> four = labels;
@@ -275,14 +306,8 @@ int TestCorePolycube(int, char*[])
     {
       continue;
     }
-    double c[3] = { 0, 0, 0 };
-    for (int k = 0; k < 3; ++k)
-    {
-      for (int d = 0; d < 3; ++d)
-      {
-        c[d] += xyz[3 * tris[t][k] + d] / 3;
-      }
-    }
+    double c[3];
+    centroid(xyz, tris[t], c);
     if ((c[0] < 2) != (c[1] < 2))
     {
       four[t] = 2; // +Y on two opposite quarters of +Z: four runs meet at the face centre
@@ -301,14 +326,8 @@ int TestCorePolycube(int, char*[])
   std::vector<int> island = labels;
   for (std::size_t t = 0; t < tris.size(); ++t)
   {
-    double c[3] = { 0, 0, 0 };
-    for (int k = 0; k < 3; ++k)
-    {
-      for (int d = 0; d < 3; ++d)
-      {
-        c[d] += xyz[3 * tris[t][k] + d] / 3;
-      }
-    }
+    double c[3];
+    centroid(xyz, tris[t], c);
     if (labels[t] == 4 && c[0] > 1 && c[0] < 3 && c[1] > 1 && c[1] < 3)
     {
       island[t] = c[0] < 2 ? 0 : 2;
@@ -335,7 +354,13 @@ int TestCorePolycube(int, char*[])
   ok &= checkNear("zero-length edges: reported once each", zeroLength, 3, 0);
   ok &= checkNear("zero-length edge between +X and +Y: on the +Z chart's plane", islandEdge, 1, 0);
 
-  // Automatic: a UV sphere and a round torus.
+  return ok;
+}
+
+/// The automatic labeling of a UV sphere and a round torus.
+bool testAutomatic()
+{
+  bool ok = true;
   std::vector<double> sx;
   std::vector<Triangle> st;
   makeUVSphere(40, 24, sx, st);
@@ -351,36 +376,58 @@ int TestCorePolycube(int, char*[])
   ok &= checkMap("round torus", rt, tt);
   ok &= checkRange("round torus: charts", rt.charts.numberOfCharts(), 10, 14);
   ok &= checkRange("round torus: corners", static_cast<double>(rt.charts.corners.size()), 16, 24);
-  // The single-cube labeling of a genus-0 surface: a dumbbell (two lobes and a thin waist),
-  // turned 30 degrees about z so no lobe faces an axis. The flow (40 steps) must make it round
-  // (radii within 10%; measured 7.5%), and the labeling must be a cube: 6 charts, 8 corners, no issue, and a valid
-  // embedding.
+  return ok;
+}
+
+/// The single-cube labeling of a genus-0 surface: a dumbbell (two lobes and a thin waist),
+/// turned 30 degrees about z so no lobe faces an axis. The flow (40 steps) must make it round
+/// (radii within 10%; measured 7.5%), and the labeling must be a cube: 6 charts, 8 corners, no issue, and a valid
+/// embedding.
+bool testDumbbell()
+{
+  bool ok = true;
+  std::vector<double> dx;
+  std::vector<Triangle> dt;
+  makeUVSphere(48, 32, dx, dt);
+  const double c = std::cos(0.5236), sn = std::sin(0.5236);
+  for (std::size_t v = 0; v < dx.size() / 3; ++v)
   {
-    std::vector<double> dx;
-    std::vector<Triangle> dt;
-    makeUVSphere(48, 32, dx, dt);
-    const double c = std::cos(0.5236), sn = std::sin(0.5236);
-    for (std::size_t v = 0; v < dx.size() / 3; ++v)
-    {
-      const double x = dx[3 * v], y = dx[3 * v + 1], z = dx[3 * v + 2];
-      const double k = 0.6 + 0.4 * x * x;
-      const double X = 2.0 * x, Y = k * y, Z = k * z;
-      dx[3 * v] = c * X - sn * Y;
-      dx[3 * v + 1] = sn * X + c * Y;
-      dx[3 * v + 2] = Z;
-    }
-    PolycubeMesh dm;
-    ok &= check("dumbbell mesh builds", dm.build(dx, dt).ok());
-    std::vector<double> sphere;
-    double roundness = 1;
-    const std::vector<int> cl = computeCubeLabeling(dm, sphere, &roundness);
-    ok &= checkRange("dumbbell: spread of the flowed sphere's radii", roundness, 0, 0.1);
-    const ChartStructure ccs = analyzeCharts(dm, cl);
-    ok &= checkNear("dumbbell cube labeling: charts", ccs.numberOfCharts(), 6, 0);
-    ok &= checkNear("dumbbell cube labeling: corners", static_cast<double>(ccs.corners.size()), 8, 0);
-    ok &= checkNear("dumbbell cube labeling: issues", static_cast<double>(ccs.issues.size()), 0, 0);
-    PolycubeParams pc;
-    ok &= checkMap("dumbbell, cube labeling", computeEmbedding(dm, cl, sphere, pc), dt);
+    const double x = dx[3 * v], y = dx[3 * v + 1], z = dx[3 * v + 2];
+    const double k = 0.6 + 0.4 * x * x;
+    const double X = 2.0 * x, Y = k * y, Z = k * z;
+    dx[3 * v] = c * X - sn * Y;
+    dx[3 * v + 1] = sn * X + c * Y;
+    dx[3 * v + 2] = Z;
   }
+  PolycubeMesh dm;
+  ok &= check("dumbbell mesh builds", dm.build(dx, dt).ok());
+  std::vector<double> sphere;
+  double roundness = 1;
+  const std::vector<int> cl = computeCubeLabeling(dm, sphere, &roundness);
+  ok &= checkRange("dumbbell: spread of the flowed sphere's radii", roundness, 0, 0.1);
+  const ChartStructure ccs = analyzeCharts(dm, cl);
+  ok &= checkNear("dumbbell cube labeling: charts", ccs.numberOfCharts(), 6, 0);
+  ok &= checkNear("dumbbell cube labeling: corners", static_cast<double>(ccs.corners.size()), 8, 0);
+  ok &= checkNear("dumbbell cube labeling: issues", static_cast<double>(ccs.issues.size()), 0, 0);
+  PolycubeParams pc;
+  ok &= checkMap("dumbbell, cube labeling", computeEmbedding(dm, cl, sphere, pc), dt);
+  return ok;
+}
+}
+
+int TestCorePolycube(int, char*[])
+{
+  bool ok = testBijection();
+  std::vector<double> xyz;
+  std::vector<Triangle> tris;
+  std::vector<int> labels;
+  makeCube(4, xyz, tris, labels);
+  PolycubeMesh mesh;
+  ok &= check("cube mesh builds", mesh.build(xyz, tris).ok());
+  ok &= testCube(xyz, tris, labels, mesh);
+  ok &= testBadLabelings(xyz, tris, labels, mesh);
+  ok &= testDegenerateCharts(xyz, tris, labels, mesh);
+  ok &= testAutomatic();
+  ok &= testDumbbell();
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
