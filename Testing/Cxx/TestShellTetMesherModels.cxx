@@ -80,6 +80,169 @@ vtkIdType ridgeFaces(vtkUnstructuredGrid* mesh)
   }
   return shared;
 }
+
+/// The tets of a shell: positive volumes summing to the shell's volume, none of three M0 and
+/// one M1 vertices, no interior face with three M1 vertices.
+bool checkTets(vtkUnstructuredGrid* mesh, vtkPolyData* shell)
+{
+  bool ok = true;
+  const vtkIdType nTets = mesh->GetNumberOfCells();
+  vtkDataArray* pb = mesh->GetPointData()->GetArray("ShellBoundary");
+  vtkNew<vtkMeshQuality> quality;
+  quality->SetInputData(mesh);
+  quality->SetTetQualityMeasureToVolume();
+  quality->Update();
+  vtkDataArray* volumes = quality->GetOutput()->GetCellData()->GetArray("Quality");
+  double total = 0.0, smallest = VTK_DOUBLE_MAX;
+  vtkIdType spanning = 0;
+  for (vtkIdType t = 0; t < nTets; ++t)
+  {
+    const double v = volumes->GetTuple1(t);
+    total += v;
+    smallest = std::min(smallest, v);
+    const vtkIdType* ids;
+    vtkIdType n;
+    mesh->GetCellPoints(t, n, ids);
+    int on0 = 0, on1 = 0;
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      on0 += pb->GetTuple1(ids[k]) == 0;
+      on1 += pb->GetTuple1(ids[k]) == 1;
+    }
+    spanning += on0 == 3 && on1 == 1;
+  }
+  ok &= check("every tet of positive volume", smallest > 0);
+  ok &= checkNear("tets of three M0 and one M1 vertices", static_cast<double>(spanning), 0, 0);
+  ok &= checkNear("interior faces with three M1 vertices", static_cast<double>(ridgeFaces(mesh)), 0, 0);
+  // The shell's volume from the two surfaces (divergence theorem over ShellBoundary 0 and 1).
+  double vol[2] = { 0, 0 };
+  vtkDataArray* sb = shell->GetCellData()->GetArray("ShellBoundary");
+  for (vtkIdType c = 0; c < shell->GetNumberOfCells(); ++c)
+  {
+    const vtkIdType* ids;
+    vtkIdType n;
+    shell->GetCellPoints(c, n, ids);
+    double p[3][3];
+    for (int k = 0; k < 3; ++k)
+    {
+      shell->GetPoint(ids[k], p[k]);
+    }
+    double cr[3];
+    vtkMath::Cross(p[1], p[2], cr);
+    vol[static_cast<int>(sb->GetTuple1(c))] += vtkMath::Dot(p[0], cr) / 6.0;
+  }
+  ok &= checkNear("tet volume / (vol(M1) - vol(M0))", total / (vol[1] - vol[0]), 1.0, 1e-6);
+
+  return ok;
+}
+
+/// Integral curves of the harmonic field from every M0 vertex (the first n0 points of the
+/// shell) and every M0 triangle centroid reach M1 across at least three tets.
+bool checkCurves(vtkUnstructuredGrid* mesh, vtkPolyData* shell, vtkIdType n0, double d)
+{
+  bool ok = true;
+  vtkDataArray* sb = shell->GetCellData()->GetArray("ShellBoundary");
+  vtkNew<vtkShellHarmonicField> harmonic;
+  harmonic->SetInputData(mesh);
+  vtkNew<vtkPoints> seedPoints;
+  seedPoints->SetDataTypeToDouble();
+  for (vtkIdType i = 0; i < n0; ++i)
+  {
+    seedPoints->InsertNextPoint(shell->GetPoint(i));
+  }
+  for (vtkIdType c = 0; c < shell->GetNumberOfCells(); ++c)
+  {
+    if (sb->GetTuple1(c) != 0)
+    {
+      continue;
+    }
+    double x[3];
+    hexshell::cellCentroid(shell, c, x);
+    seedPoints->InsertNextPoint(x);
+  }
+  vtkNew<vtkPolyData> seeds;
+  seeds->SetPoints(seedPoints);
+  vtkNew<vtkShellStreamTracer> tracer;
+  tracer->SetInputConnection(0, harmonic->GetOutputPort());
+  tracer->SetInputData(1, seeds);
+  tracer->Update();
+  vtkPolyData* curves = tracer->GetOutput();
+  vtkDataArray* reason = curves->GetCellData()->GetArray("ReasonForTermination");
+  vtkDataArray* seedId = curves->GetCellData()->GetArray("SeedId");
+  ok &= check("curves with ReasonForTermination and SeedId", reason && seedId);
+  ok &= checkNear("curves", static_cast<double>(curves->GetNumberOfCells()),
+    static_cast<double>(seedPoints->GetNumberOfPoints()), 0);
+  if (!reason || !seedId)
+  {
+    return false;
+  }
+  vtkNew<vtkStaticCellLocator> locator;
+  locator->SetDataSet(mesh);
+  locator->BuildLocator();
+  int fewest[2] = { 1 << 30, 1 << 30 };
+  vtkIdType under3[2] = { 0, 0 }, notReached = 0;
+  for (vtkIdType c = 0; c < curves->GetNumberOfCells(); ++c)
+  {
+    if (reason->GetTuple1(c) != 1)
+    {
+      ++notReached;
+      continue;
+    }
+    const int kind = seedId->GetTuple1(c) < n0 ? 0 : 1;
+    const int crossed = hexshell::cellsAlongCurve(curves, c, locator, d / 64.0);
+    fewest[kind] = std::min(fewest[kind], crossed);
+    under3[kind] += crossed < 3;
+  }
+  std::cout << "curves from " << n0 << " vertices: fewest " << fewest[0] << " tets, " << under3[0]
+            << " under 3; from " << seedPoints->GetNumberOfPoints() - n0
+            << " centroids: fewest " << fewest[1] << ", " << under3[1] << " under 3; "
+            << notReached << " did not reach M1\n";
+  ok &= checkNear("curves that did not reach M1", static_cast<double>(notReached), 0, 0);
+  ok &= checkRange("fewest tets crossed, curves from M0's vertices", fewest[0], 3, 1e9);
+  ok &= checkRange("fewest tets crossed, curves from M0's triangle centroids", fewest[1], 3, 1e9);
+
+  return ok;
+}
+
+/// The fandisk's shell at +1%: M1's valleys along the creases hold tets that bridge them, with
+/// interior faces on M1 (RidgeFacesSplit 12 measured; before the splits, 68 integral curves
+/// from the quad mesh's vertices ended on such faces, up to 0.37 thicknesses short of M1).
+/// Where the shared models are absent, Data/'s cube minus a sphere (sharp edges where the
+/// spherical cut meets the flat faces) takes its place.
+bool checkRidgeFaces()
+{
+  bool ok = true;
+  const std::string fandiskPath =
+    findModel("fandisk.obj").empty() ? modelPath("cube_minus_sphere.obj") : modelPath("fandisk.obj");
+  auto fandisk = fandiskPath.empty() ? nullptr : readSurface(fandiskPath);
+  if (!fandisk)
+  {
+    return false;
+  }
+  double b[6];
+  fandisk->GetBounds(b);
+  vtkNew<vtkOffsetShell> fandiskOffset;
+  fandiskOffset->SetInputData(fandisk);
+  fandiskOffset->SetThickness(0.01 *
+    std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+      (b[5] - b[4]) * (b[5] - b[4])));
+  fandiskOffset->SetThicknessUnitsToModelUnits();
+  vtkNew<vtkShellTetMesher> fandiskMesher;
+  fandiskMesher->SetInputConnection(fandiskOffset->GetOutputPort());
+  fandiskMesher->Update();
+  vtkUnstructuredGrid* fm = fandiskMesher->GetOutput();
+  vtkDataArray* ridgeSplit = fm->GetFieldData()->GetArray("RidgeFacesSplit");
+  std::cout << "fandisk +1%: " << fm->GetNumberOfCells() << " tets, ridge faces split "
+            << (ridgeSplit ? ridgeSplit->GetTuple1(0) : -1) << "\n";
+  ok &= check("fandisk +1% tet mesh", fm->GetNumberOfCells() > 0 && ridgeSplit);
+  if (fm->GetNumberOfCells() > 0 && ridgeSplit)
+  {
+    ok &= checkRange("fandisk: ridge faces split", ridgeSplit->GetTuple1(0), 1, 1000);
+    ok &= checkNear("fandisk: interior faces with three M1 vertices",
+      static_cast<double>(ridgeFaces(fm)), 0, 0);
+  }
+  return ok;
+}
 }
 
 int TestShellTetMesherModels(int, char*[])
@@ -131,146 +294,8 @@ int TestShellTetMesherModels(int, char*[])
     return EXIT_FAILURE;
   }
 
-  // Tets: positive volumes summing to the shell's volume, none of 3 M0 + 1 M1 vertices.
-  vtkDataArray* pb = mesh->GetPointData()->GetArray("ShellBoundary");
-  vtkNew<vtkMeshQuality> quality;
-  quality->SetInputData(mesh);
-  quality->SetTetQualityMeasureToVolume();
-  quality->Update();
-  vtkDataArray* volumes = quality->GetOutput()->GetCellData()->GetArray("Quality");
-  double total = 0.0, smallest = VTK_DOUBLE_MAX;
-  vtkIdType spanning = 0;
-  for (vtkIdType t = 0; t < nTets; ++t)
-  {
-    const double v = volumes->GetTuple1(t);
-    total += v;
-    smallest = std::min(smallest, v);
-    const vtkIdType* ids;
-    vtkIdType n;
-    mesh->GetCellPoints(t, n, ids);
-    int on0 = 0, on1 = 0;
-    for (vtkIdType k = 0; k < n; ++k)
-    {
-      on0 += pb->GetTuple1(ids[k]) == 0;
-      on1 += pb->GetTuple1(ids[k]) == 1;
-    }
-    spanning += on0 == 3 && on1 == 1;
-  }
-  ok &= check("every tet of positive volume", smallest > 0);
-  ok &= checkNear("tets of three M0 and one M1 vertices", static_cast<double>(spanning), 0, 0);
-  ok &= checkNear("interior faces with three M1 vertices", static_cast<double>(ridgeFaces(mesh)), 0, 0);
-  // The shell's volume from the two surfaces (divergence theorem over ShellBoundary 0 and 1).
-  double vol[2] = { 0, 0 };
-  vtkDataArray* sb = shell->GetCellData()->GetArray("ShellBoundary");
-  for (vtkIdType c = 0; c < shell->GetNumberOfCells(); ++c)
-  {
-    const vtkIdType* ids;
-    vtkIdType n;
-    shell->GetCellPoints(c, n, ids);
-    double p[3][3];
-    for (int k = 0; k < 3; ++k)
-    {
-      shell->GetPoint(ids[k], p[k]);
-    }
-    double cr[3];
-    vtkMath::Cross(p[1], p[2], cr);
-    vol[static_cast<int>(sb->GetTuple1(c))] += vtkMath::Dot(p[0], cr) / 6.0;
-  }
-  ok &= checkNear("tet volume / (vol(M1) - vol(M0))", total / (vol[1] - vol[0]), 1.0, 1e-6);
-
-  // Integral curves from every M0 vertex, then from every M0 triangle centroid.
-  vtkNew<vtkShellHarmonicField> harmonic;
-  harmonic->SetInputData(mesh);
-  vtkNew<vtkPoints> seedPoints;
-  seedPoints->SetDataTypeToDouble();
-  const vtkIdType n0 = m0->GetNumberOfPoints();
-  for (vtkIdType i = 0; i < n0; ++i)
-  {
-    seedPoints->InsertNextPoint(shell->GetPoint(i));
-  }
-  for (vtkIdType c = 0; c < shell->GetNumberOfCells(); ++c)
-  {
-    if (sb->GetTuple1(c) != 0)
-    {
-      continue;
-    }
-    double x[3];
-    hexshell::cellCentroid(shell, c, x);
-    seedPoints->InsertNextPoint(x);
-  }
-  vtkNew<vtkPolyData> seeds;
-  seeds->SetPoints(seedPoints);
-  vtkNew<vtkShellStreamTracer> tracer;
-  tracer->SetInputConnection(0, harmonic->GetOutputPort());
-  tracer->SetInputData(1, seeds);
-  tracer->Update();
-  vtkPolyData* curves = tracer->GetOutput();
-  vtkDataArray* reason = curves->GetCellData()->GetArray("ReasonForTermination");
-  vtkDataArray* seedId = curves->GetCellData()->GetArray("SeedId");
-  ok &= check("curves with ReasonForTermination and SeedId", reason && seedId);
-  ok &= checkNear("curves", static_cast<double>(curves->GetNumberOfCells()),
-    static_cast<double>(seedPoints->GetNumberOfPoints()), 0);
-  if (!reason || !seedId)
-  {
-    return EXIT_FAILURE;
-  }
-  vtkNew<vtkStaticCellLocator> locator;
-  locator->SetDataSet(mesh);
-  locator->BuildLocator();
-  int fewest[2] = { 1 << 30, 1 << 30 };
-  vtkIdType under3[2] = { 0, 0 }, notReached = 0;
-  for (vtkIdType c = 0; c < curves->GetNumberOfCells(); ++c)
-  {
-    if (reason->GetTuple1(c) != 1)
-    {
-      ++notReached;
-      continue;
-    }
-    const int kind = seedId->GetTuple1(c) < n0 ? 0 : 1;
-    const int crossed = hexshell::cellsAlongCurve(curves, c, locator, d / 64.0);
-    fewest[kind] = std::min(fewest[kind], crossed);
-    under3[kind] += crossed < 3;
-  }
-  std::cout << "curves from " << n0 << " vertices: fewest " << fewest[0] << " tets, " << under3[0]
-            << " under 3; from " << seedPoints->GetNumberOfPoints() - n0
-            << " centroids: fewest " << fewest[1] << ", " << under3[1] << " under 3; "
-            << notReached << " did not reach M1\n";
-  ok &= checkNear("curves that did not reach M1", static_cast<double>(notReached), 0, 0);
-  ok &= checkRange("fewest tets crossed, curves from M0's vertices", fewest[0], 3, 1e9);
-  ok &= checkRange("fewest tets crossed, curves from M0's triangle centroids", fewest[1], 3, 1e9);
-
-  // The fandisk's shell at +1%: M1's valleys along the creases hold tets that bridge them, with
-  // interior faces on M1 (RidgeFacesSplit 12 measured; before the splits, 68 integral curves
-  // from the quad mesh's vertices ended on such faces, up to 0.37 thicknesses short of M1).
-  // Where the shared models are absent, Data/'s cube minus a sphere (sharp edges where the
-  // spherical cut meets the flat faces) takes its place.
-  const std::string fandiskPath =
-    findModel("fandisk.obj").empty() ? modelPath("cube_minus_sphere.obj") : modelPath("fandisk.obj");
-  auto fandisk = fandiskPath.empty() ? nullptr : readSurface(fandiskPath);
-  if (!fandisk)
-  {
-    return EXIT_FAILURE;
-  }
-  fandisk->GetBounds(b);
-  vtkNew<vtkOffsetShell> fandiskOffset;
-  fandiskOffset->SetInputData(fandisk);
-  fandiskOffset->SetThickness(0.01 *
-    std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
-      (b[5] - b[4]) * (b[5] - b[4])));
-  fandiskOffset->SetThicknessUnitsToModelUnits();
-  vtkNew<vtkShellTetMesher> fandiskMesher;
-  fandiskMesher->SetInputConnection(fandiskOffset->GetOutputPort());
-  fandiskMesher->Update();
-  vtkUnstructuredGrid* fm = fandiskMesher->GetOutput();
-  vtkDataArray* ridgeSplit = fm->GetFieldData()->GetArray("RidgeFacesSplit");
-  std::cout << "fandisk +1%: " << fm->GetNumberOfCells() << " tets, ridge faces split "
-            << (ridgeSplit ? ridgeSplit->GetTuple1(0) : -1) << "\n";
-  ok &= check("fandisk +1% tet mesh", fm->GetNumberOfCells() > 0 && ridgeSplit);
-  if (fm->GetNumberOfCells() > 0 && ridgeSplit)
-  {
-    ok &= checkRange("fandisk: ridge faces split", ridgeSplit->GetTuple1(0), 1, 1000);
-    ok &= checkNear("fandisk: interior faces with three M1 vertices",
-      static_cast<double>(ridgeFaces(fm)), 0, 0);
-  }
+  ok &= checkTets(mesh, shell);
+  ok &= checkCurves(mesh, shell, m0->GetNumberOfPoints(), d);
+  ok &= checkRidgeFaces();
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
