@@ -880,6 +880,7 @@ bool checkLegacyVTK(const std::string& path, std::string& why)
 #if defined(__unix__) || defined(__APPLE__)
 #include <csignal>
 #include <poll.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 #define HEXSHELL_ISOLATED_READS 1
@@ -1006,8 +1007,12 @@ bool readIsolated(const std::function<bool(vtkPolyData*, std::string&)>& read, v
   }
   if (child == 0)
   {
-    // The child: read, checked (cells and points), and send the result or the error.
+    // The child: read, checked (cells and points), and send the result or the error, within
+    // `seconds` of CPU time (SIGXCPU past it): a slow read on a busy machine is not a hang.
     close(fds[0]);
+    const rlim_t cpu = static_cast<rlim_t>(std::ceil(seconds));
+    const rlimit limit{ cpu, cpu + 1 };
+    setrlimit(RLIMIT_CPU, &limit);
     vtkNew<vtkPolyData> pd;
     std::string message;
     const bool ok = read(pd, message) && checkSurfaceData(pd, what, message);
@@ -1028,7 +1033,8 @@ bool readIsolated(const std::function<bool(vtkPolyData*, std::string&)>& read, v
   close(fds[1]);
   std::string received;
   char buffer[65536];
-  int remainingMs = static_cast<int>(1000 * seconds);
+  // A backstop for a read that waits without computing: ten times the CPU limit in wall time.
+  int remainingMs = static_cast<int>(10000 * seconds);
   bool timedOut = false;
   for (;;)
   {
@@ -1057,11 +1063,21 @@ bool readIsolated(const std::function<bool(vtkPolyData*, std::string&)>& read, v
     kill(child, SIGKILL);
   }
   int status = 0;
-  waitpid(child, &status, 0);
+  rusage usage{};
+  wait4(child, &status, 0, &usage);
+  const double cpuUsed = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+    1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+  // SIGXCPU at the soft limit; SIGKILL at the hard one, a second later, if that was ignored.
+  const bool overCpu = !timedOut && WIFSIGNALED(status) &&
+    (WTERMSIG(status) == SIGXCPU || (WTERMSIG(status) == SIGKILL && cpuUsed >= 0.9 * seconds));
   if (timedOut || !WIFEXITED(status) || WEXITSTATUS(status) != 0 || received.empty())
   {
-    why = what + (timedOut ? ": VTK's reader did not finish within " + std::to_string(static_cast<int>(seconds)) + " s"
-                           : ": VTK's reader crashed (" + std::string(WIFSIGNALED(status) ? "signal " + std::to_string(WTERMSIG(status)) : "no result") + ")") +
+    const std::string limit = std::to_string(static_cast<int>(seconds));
+    why = what +
+      (overCpu    ? ": VTK's reader did not finish within " + limit + " s of CPU time"
+        : timedOut ? ": VTK's reader did not finish within " + std::to_string(static_cast<int>(10 * seconds)) + " s"
+                   : ": VTK's reader crashed (" +
+            std::string(WIFSIGNALED(status) ? "signal " + std::to_string(WTERMSIG(status)) : "no result") + ")") +
       " on this file: it is corrupt or not the format its extension names.";
     return false;
   }

@@ -52,7 +52,8 @@ bool checkVTP(const std::string& path, std::string& why);
 bool checkLegacyVTK(const std::string& path, std::string& why);
 /// Runs `read` (which fills a vtkPolyData, or returns false with a message) in a child
 /// process where the system has fork(), so that a reader that crashes, aborts or runs past
-/// `seconds` gives an error naming `what` instead of taking the program down; the points (their
+/// `seconds` of CPU time (or ten times that in wall time, waiting) gives an error naming `what`
+/// instead of taking the program down or hanging; the points (their
 /// precision kept), polygons and strips come back, checked by checkSurfaceData. Elsewhere it
 /// calls `read` directly.
 bool readIsolated(const std::function<bool(vtkPolyData*, std::string&)>& read, vtkPolyData* out,
