@@ -40,7 +40,8 @@ file(GLOB hexshell_reader_regressions CONFIGURE_DEPENDS RELATIVE
   "${PROJECT_SOURCE_DIR}/Testing/Data/ReaderRegression" "${PROJECT_SOURCE_DIR}/Testing/Data/ReaderRegression/*")
 foreach (regression IN LISTS hexshell_reader_regressions)
   add_test(NAME "Cxx.ReaderRegression.${regression}" COMMAND HexShellCxxTests TestReaderRegression "${regression}")
-  set_tests_properties("Cxx.ReaderRegression.${regression}" PROPERTIES TIMEOUT 120)
+  # (A reader that spins is stopped after 30 s of CPU time: minutes of wall time on a busy machine.)
+  set_tests_properties("Cxx.ReaderRegression.${regression}" PROPERTIES TIMEOUT 300)
 endforeach ()
 # The tool on mutated inputs (TestToolFuzz.cxx) runs the tool itself.
 target_compile_definitions(HexShellCxxTests PRIVATE "HEXSHELL_TOOL=\"$<TARGET_FILE:hexshell>\"")
