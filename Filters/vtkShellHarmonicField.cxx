@@ -205,6 +205,7 @@ void attachResults(const hexshell::HarmonicResult& res, vtkDataSet* input, vtkUn
   hexshell::setFieldInt(fd, "VerticesOutsideRange", static_cast<int>(res.verticesOutsideRange));
   hexshell::setFieldInt(fd, "InteriorExtrema", static_cast<int>(res.interiorExtrema));
   hexshell::setFieldInt(fd, "ClippedCouplings", static_cast<int>(res.clippedEdges));
+  hexshell::setFieldInt(fd, "FlatTets", static_cast<int>(res.flatTets));
   output->SetFieldData(fd);
 }
 }
@@ -262,6 +263,12 @@ int vtkShellHarmonicField::ExecuteRequest(vtkInformationVector** inputVector, vt
   if (res.status == hexshell::Status::NotConverged)
   {
     vtkWarningMacro("The harmonic field is not converged: " << res.message << ".");
+  }
+  if (res.flatTets > 0)
+  {
+    vtkWarningMacro(<< res.flatTets << " of " << input->GetNumberOfCells()
+                    << " tets are flat (zero volume): they are left out of the field, and their "
+                       "gradient is their corners' mean.");
   }
   if (res.unusedPoints > 0)
   {

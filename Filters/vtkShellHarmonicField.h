@@ -19,17 +19,19 @@
  * - point data `HarmonicField` (double): f, exactly 0 on M0 and 1 on M1;
  * - point data `HarmonicGradient` (3 doubles): the volume-weighted mean of the gradients of the
  *   point's tets;
- * - cell data `HarmonicGradient` (3 doubles): the exact constant gradient of f in the tet;
+ * - cell data `HarmonicGradient` (3 doubles): the exact constant gradient of f in the tet (in a
+ *   flat tet, of zero volume, the mean of its corners' point gradients);
  * - field data `SolverName` (string), `SolverIterations` (int, 0 for a direct solver),
  *   `SolverResidual` (double, ||b - A x|| / ||b|| recomputed after the solve),
  *   `VerticesOutsideRange` (int: points with f < -1e-9 or f > 1 + 1e-9), `InteriorExtrema`
  *   (int: interior points above or below all their edge neighbours, each a critical point that
  *   would break the sweep) and `ClippedCouplings` (int: couplings dropped by
- *   EnforceMaximumPrinciple; 0 = the exact P1 solution).
+ *   EnforceMaximumPrinciple; 0 = the exact P1 solution), `FlatTets` (int: tets flatter than
+ *   1e-12 of their longest edge cubed, left out of the solve as of measure zero; a warning).
  *
  * @warning Cells other than VTK_TETRA, a missing or multi-component `ShellBoundary`, a missing
- * boundary value, NaN coordinates, degenerate tets and interior parts that touch no boundary
- * are errors (empty output). A solve that stops before Tolerance gives the output and a warning.
+ * boundary value, NaN coordinates, a tet that repeats a corner, a point in flat tets only and
+ * interior parts that touch no boundary are errors (empty output). A solve that stops before Tolerance gives the output and a warning.
  *
  * Threads: vtkSMPTools on NumberOfThreads threads, on the STDThread back-end unless the user
  * chose one (VTK_SMP_BACKEND_IN_USE); the result is the same for any number of threads.

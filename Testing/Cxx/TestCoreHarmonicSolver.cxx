@@ -288,11 +288,55 @@ bool checkMaximumPrinciple()
 }
 }
 
+// A flat tet (four distinct coplanar corners) in an otherwise valid mesh is left out of the
+// solve: the field is the mesh's without it (within 1e-12), FlatTets counts it, and its cell
+// gradient is its corners' mean point gradient. A free point in flat tets only is an error.
+bool checkFlatTets()
+{
+  bool ok = true;
+  const TetMesh good = slab(2, 0.0);
+  const int np = 3;
+  auto id = [np](int i, int j, int k) { return static_cast<std::int64_t>((k * np + j) * np + i); };
+  TetMesh flat = good;
+  flat.tets.insert(flat.tets.end(), { id(0, 0, 0), id(1, 0, 0), id(1, 1, 0), id(0, 1, 0) });
+  const auto a = solve(good, hexshell::HarmonicParams());
+  const auto b = solve(flat, hexshell::HarmonicParams());
+  ok &= check("a flat tet is tolerated: " + b.message, b.ok());
+  ok &= checkNear("flat tets counted", static_cast<double>(b.flatTets), 1, 0);
+  double d = 0.0;
+  for (std::size_t i = 0; i < a.field.size() && b.ok(); ++i)
+  {
+    d = std::max(d, std::fabs(a.field[i] - b.field[i]));
+  }
+  ok &= checkRange("the field without the flat tet's contribution", d, 0.0, 1e-12);
+  if (b.ok())
+  {
+    const std::int64_t t = static_cast<std::int64_t>(flat.tets.size() / 4) - 1;
+    for (int c = 0; c < 3; ++c)
+    {
+      double mean = 0.0;
+      for (int k = 0; k < 4; ++k)
+      {
+        mean += 0.25 * b.pointGradient[3 * flat.tets[4 * t + k] + c];
+      }
+      ok &= checkNear("the flat tet's gradient, component " + std::to_string(c), b.cellGradient[3 * t + c], mean, 1e-12);
+    }
+  }
+  TetMesh dangling = good;
+  const std::int64_t p = dangling.numberOfPoints();
+  dangling.points.insert(dangling.points.end(), { 0.25, 0.25, 0.0 });
+  dangling.boundary.push_back(-1);
+  dangling.tets.insert(dangling.tets.end(), { id(0, 0, 0), id(1, 0, 0), p, id(0, 1, 0) });
+  ok &= expectInvalid("free point in a flat tet only", dangling, "lies in flat (zero-volume) tets only");
+  return ok;
+}
+
 int TestCoreHarmonicSolver(int, char*[])
 {
   bool ok = checkSlab();
   ok &= checkSphere();
   ok &= checkBadInputs();
+  ok &= checkFlatTets();
   ok &= checkMaximumPrinciple();
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -562,28 +562,35 @@ bool pointTetIncidence(const TetInput& in, Csr& incid, HarmonicResult& res)
 }
 
 // Phase 3: element matrices, w[6t + e] = |t| grad(phi_a) . grad(phi_b) for edge e = (a, b), and
-// the tet volumes. False (res failed) if a tet is degenerate.
-bool elementMatrices(const TetInput& in, const ParallelFor& pf, BigVector<double>& w,
+// the tet volumes. A flat tet (distinct corners, flatter than 1e-12 of its longest edge cubed;
+// TetGen leaves a few slivers of that kind) has measure zero: it is left out (w = 0, vol = 0)
+// and counted in res.flatTets. False (res failed) if a tet repeats a corner, or a free point
+// lies in flat tets only (its row would be empty).
+bool elementMatrices(const TetInput& in, const Csr& incid, const ParallelFor& pf, BigVector<double>& w,
   BigVector<double>& vol, HarmonicResult& res)
 {
   const std::int64_t m = in.m;
   w.resize(6 * m);
   vol.resize(m);
   const Blocks tetBlocks(m);
-  std::vector<std::int64_t> degeneratePart(tetBlocks.count, 0);
+  std::vector<std::int64_t> flatPart(tetBlocks.count, 0), repeatedPart(tetBlocks.count, -1);
   runParallel(pf, tetBlocks.count, [&](std::int64_t b0, std::int64_t b1) {
     for (std::int64_t bl = b0; bl < b1; ++bl)
     {
-      std::int64_t bad = 0;
+      std::int64_t flat = 0;
       for (std::int64_t t = tetBlocks.begin(bl); t < tetBlocks.end(bl); ++t)
       {
+        const std::int64_t* c = in.tets + 4 * t;
+        if (c[0] == c[1] || c[0] == c[2] || c[0] == c[3] || c[1] == c[2] || c[1] == c[3] || c[2] == c[3])
+        {
+          repeatedPart[bl] = repeatedPart[bl] < 0 ? t : repeatedPart[bl];
+        }
         double g[4][3];
-        const double det = basisGradients(in.points, in.tets + 4 * t, g);
-        const double h = maxEdgeLength(in.points, in.tets + 4 * t);
-        // A tet flatter than 1e-12 of its longest edge cubed has no meaningful gradients.
+        const double det = basisGradients(in.points, c, g);
+        const double h = maxEdgeLength(in.points, c);
         if (!(std::fabs(det) > 1e-12 * h * h * h))
         {
-          ++bad;
+          ++flat;
           vol[t] = 0.0;
           std::fill(w.begin() + 6 * t, w.begin() + 6 * t + 6, 0.0);
           continue;
@@ -597,20 +604,47 @@ bool elementMatrices(const TetInput& in, const ParallelFor& pf, BigVector<double
           w[6 * t + e] = v * (ga[0] * gb[0] + ga[1] * gb[1] + ga[2] * gb[2]);
         }
       }
-      degeneratePart[bl] = bad;
+      flatPart[bl] = flat;
     }
   });
-  std::int64_t degenerate = 0;
-  for (auto d : degeneratePart)
+  for (const std::int64_t t : repeatedPart)
   {
-    degenerate += d;
+    if (t >= 0)
+    {
+      res.fail(Status::InvalidInput,
+        "a tet repeats a corner (it is degenerate): remesh the shell");
+      return false;
+    }
   }
-  if (degenerate > 0)
+  res.flatTets = 0;
+  for (const std::int64_t n : flatPart)
   {
-    res.fail(Status::InvalidInput,
-      std::to_string(degenerate) + " of " + std::to_string(m) +
-        " tets are degenerate (zero volume): remesh the shell (ShellTetMesh gives none)");
-    return false;
+    res.flatTets += n;
+  }
+  if (res.flatTets == 0)
+  {
+    return true;
+  }
+  for (std::int64_t p = 0; p < in.n; ++p)
+  {
+    if (in.boundary[p] == 0 || in.boundary[p] == 1 || incid.start[p] == incid.start[p + 1])
+    {
+      continue;
+    }
+    bool solid = false;
+    for (std::int64_t k = incid.start[p]; k < incid.start[p + 1] && !solid; ++k)
+    {
+      solid = vol[incid.items[k] / 4] > 0.0;
+    }
+    if (!solid)
+    {
+      // (Coordinates, not an id: `in` may be a reordered copy of the caller's mesh.)
+      std::ostringstream os;
+      os << "the point at (" << in.points[3 * p] << ", " << in.points[3 * p + 1] << ", " << in.points[3 * p + 2]
+         << ") lies in flat (zero-volume) tets only, of " << res.flatTets << " flat tets: remesh the shell";
+      res.fail(Status::InvalidInput, os.str());
+      return false;
+    }
   }
   return true;
 }
@@ -1223,6 +1257,31 @@ void pointGradients(const TetInput& in, const ParallelFor& pf, const Csr& incid,
   });
 }
 
+// Phase 7c': a flat tet has no gradient of its own: the mean of its corners' point gradients,
+// so that a curve that steps into it keeps its direction.
+void flatTetGradients(const TetInput& in, const ParallelFor& pf, const BigVector<double>& vol,
+  const BigVector<double>& pg, BigVector<double>& cg)
+{
+  runParallel(pf, in.m, [&](std::int64_t t0, std::int64_t t1) {
+    for (std::int64_t t = t0; t < t1; ++t)
+    {
+      if (vol[t] > 0.0)
+      {
+        continue;
+      }
+      for (int c = 0; c < 3; ++c)
+      {
+        double sum = 0.0;
+        for (int k = 0; k < 4; ++k)
+        {
+          sum += pg[3 * in.tets[4 * t + k] + c];
+        }
+        cg[3 * t + c] = 0.25 * sum;
+      }
+    }
+  });
+}
+
 // Phase 7d: the results in the caller's numbering (pointOrder[k] / tetOrder[t]: the caller's
 // id of point k / tet t; nullptr: the same).
 void toCallerOrder(const TetInput& in, const ParallelFor& pf, const BigVector<double>& f,
@@ -1294,7 +1353,7 @@ HarmonicResult solveInOrder(const TetInput& in, const HarmonicParams& params,
   BigVector<double> w, vol, offDiag;
   Reduced S;
   if (!validateInput(in, params, res) || !pointTetIncidence(in, incid, res) ||
-    !elementMatrices(in, pf, w, vol, res))
+    !elementMatrices(in, incid, pf, w, vol, res))
   {
     return res;
   }
@@ -1349,6 +1408,7 @@ HarmonicResult solveInOrder(const TetInput& in, const HarmonicParams& params,
   BigVector<double> cg, pg;
   cellGradients(in, pf, f, cg);
   pointGradients(in, pf, incid, vol, cg, pg);
+  flatTetGradients(in, pf, vol, pg, cg);
   toCallerOrder(in, pf, f, pg, cg, pointOrder, tetOrder, res);
   fieldChecks(in, incid, nbr, S, f, params.rangeEpsilon, res);
   res.gradientSeconds = secondsSince(t0);

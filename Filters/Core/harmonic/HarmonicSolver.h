@@ -104,6 +104,9 @@ struct HarmonicResult : Result
   std::int64_t numberOfUnknowns = 0;
   std::int64_t numberOfNonZeros = 0; ///< of the reduced matrix
   std::int64_t unusedPoints = 0;     ///< points that no tet uses (left out of the solve)
+  /// tets flatter than 1e-12 of their longest edge cubed: left out of the solve (measure zero),
+  /// their cell gradient the mean of their corners' point gradients
+  std::int64_t flatTets = 0;
   std::int64_t verticesOutsideRange = 0; ///< f < -eps or f > 1 + eps
   /// free vertices above or below all their neighbours (by more than rangeEpsilon)
   std::int64_t interiorExtrema = 0;
@@ -120,8 +123,9 @@ struct HarmonicResult : Result
  * @param points     3 * numberOfPoints coordinates
  * @param tets       4 * numberOfTets point ids
  * @param boundary   numberOfPoints codes: 0 = M0 (f = 0), 1 = M1 (f = 1), anything else free
- * Fails (InvalidInput) on an empty mesh, ids out of range, non-finite coordinates, degenerate
- * tets, a boundary value missing, or free vertices not connected to any boundary vertex;
+ * Fails (InvalidInput) on an empty mesh, ids out of range, non-finite coordinates, a tet that
+ * repeats a corner, a free point in flat tets only, a boundary value missing, or free vertices
+ * not connected to any boundary vertex;
  * NotConverged if the iterative solver stopped before the tolerance (the field is then still
  * filled with the last iterate).
  */
