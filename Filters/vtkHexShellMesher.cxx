@@ -788,7 +788,7 @@ struct vtkHexShellMesher::SweepRounds
   double ShellVolume = 0;
   double U = 0;                // the polycube's lattice spacing, or the split quads' at k = 1
   bool Refining = false;       // the automatic quad size: the lattice may be refined
-  bool ShapeFollowing = false; // a refined lattice gets k times the smoothing
+  bool ShapeFollowing = false; // a refined lattice gets 3k times the smoothing
   int BaseSmoothing = 0;
   double TimeQuads = 0, TimeSweep = 0;
   std::string Warnings; // the last sweep's
@@ -855,7 +855,7 @@ bool vtkHexShellMesher::SweepRounds::Remesh(Run& run, int k, bool report)
   run.QuadMesher->SetTargetEdgeLength(this->U / k);
   if (this->ShapeFollowing)
   {
-    run.QuadMesher->SetSmoothingIterations(std::min(100, this->BaseSmoothing * k));
+    run.QuadMesher->SetSmoothingIterations(std::min(100, 3 * this->BaseSmoothing * k));
   }
   run.QuadMesher->Update();
   this->TimeQuads += run.Elapsed();
@@ -874,11 +874,14 @@ bool vtkHexShellMesher::RunSweep(Run& run)
   rounds.Sweep->SetNumberOfLayers(this->NumberOfLayers);
   rounds.Sweep->SetNumberOfThreads(this->NumberOfThreads);
   rounds.Sweep->SetQuadSurface(this->QuadSurface);
+  // The check's mean scaled Jacobian: the untangled sweeps smooth the hexes below it, on the
+  // polycube domain (the sphere domain's DomainCoordinates stay those of exact curve points).
+  rounds.Sweep->SetMeanQualityTarget(this->Domain == DOMAIN_POLYCUBE ? 0.9 : 0.0);
   rounds.ShellVolume = hexshell::meshVolume(rounds.Field);
   rounds.U = run.Split ? hexshell::fieldValue(run.Quads(), "LatticeSpacing")
                        : hexshell::fieldValue(run.Mapped, "PolycubeLatticeSpacing");
   rounds.Refining = this->TargetEdgeLength == 0 && this->MaximumVolumeError > 0 && rounds.U > 0;
-  // A refined lattice gets k times the smoothing where the map follows the shape (more than
+  // A refined lattice gets 3k times the smoothing where the map follows the shape (more than
   // six charts: M0's creases then lie along chart boundaries, which the smoothing keeps); the
   // single cube's charts cross creases, and more smoothing would pull quads over them.
   rounds.ShapeFollowing =
@@ -1176,3 +1179,4 @@ void vtkHexShellMesher::PrintSelf(ostream& os, vtkIndent indent)
                                               : "Polycube")
      << "\n";
 }
+

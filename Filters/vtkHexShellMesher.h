@@ -213,7 +213,7 @@ public:
    * and the shell's, in [0, 1]. The quads' faces are chords of the curved boundaries, so a
    * lattice too coarse for a thin shell loses volume; it is refined (spacing u / k, up to three
    * times, 2e6 quads, and while each refinement cuts the error by a third) until the volume is
-   * within this tolerance. A refined lattice of a map with more than six charts gets k times
+   * within this tolerance. A refined lattice of a map with more than six charts gets 3k times
    * the quad smoothing (at most 100 iterations) so that the smoothing reaches as far on M0;
    * the single cube's stays, since its charts cross creases. 0 = never refine. Default: 0.015.
    */

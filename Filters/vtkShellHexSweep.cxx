@@ -555,6 +555,7 @@ bool vtkShellHexSweep::UntangleSweep(Sweep& s)
              const_cast<double*>(x), 0.0, tetCells.Local(), subId, pcoords, weights) >= 0;
   };
   up.parallelFor = hexshell::smpParallelFor();
+  up.meanTarget = this->MeanQualityTarget;
   s.untangled = hexshell::untangleHexes(s.hexXyz, s.hexes, constraint, s0, s1, triangle, up);
   // The check (also of the curve points the untangling did not move).
   for (vtkIdType p = s.nv; p < s.L * s.nv; ++p)
@@ -721,6 +722,7 @@ void vtkShellHexSweep::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "StepLength: " << this->StepLength << "\n";
   os << indent << "MaximumNumberOfSteps: " << this->MaximumNumberOfSteps << "\n";
   os << indent << "Untangle: " << (this->Untangle ? "On" : "Off") << "\n";
+  os << indent << "MeanQualityTarget: " << this->MeanQualityTarget << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "QuadSurface: " << (this->QuadSurface == QUAD_SURFACE_M1 ? "M1" : "M0") << "\n";
 }

@@ -202,6 +202,21 @@ public:
 
   ///@{
   /**
+   * With Untangle on, the hexes whose scaled Jacobian is below this value are then smoothed
+   * for the mean: their vertices move (as in the untangling, and never by less than half of
+   * their shortest edge) where that raises the summed scaled Jacobian of the vertex's hexes,
+   * inverts none of them and lowers none below the smaller of its value and max(0.5, the
+   * mesh's worst), so the mean rises and the worst hex never falls. The moved vertices leave
+   * their curves (the hexes' edges no longer follow grad f exactly, and a moved vertex keeps
+   * its column's DomainCoordinates). In [0, 1]; 0 = off.
+   * Default: 0.
+   */
+  vtkSetClampMacro(MeanQualityTarget, double, 0.0, 1.0);
+  vtkGetMacro(MeanQualityTarget, double);
+  ///@}
+
+  ///@{
+  /**
    * The number of threads of the run, >= 0; 0 = all cores. The result is the same for any
    * number. Default: 0.
    */
@@ -229,6 +244,7 @@ protected:
   double StepLength = 0.2;
   int MaximumNumberOfSteps = 2000;
   bool Untangle = true;
+  double MeanQualityTarget = 0.0;
   int QuadSurface = QUAD_SURFACE_M0;
 
 private:

@@ -76,6 +76,10 @@
         <BooleanDomain name="bool"/>
         <Documentation>Move the vertices of hexes whose scaled Jacobian is below 0.6 (those on M0 and M1 slide on their surface) so that the worst hex rises and never falls. UntangledVertices counts the moved vertices, InvertedHexesBeforeUntangling the inverted hexes of the raw sweep. Default on.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="MeanQualityTarget" label="Mean Quality Target" command="SetMeanQualityTarget" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>With Untangle on, smooth the hexes whose scaled Jacobian is below this for a higher mean (the worst never falls; moved vertices leave their curves). 0 = off, the paper's sweep. Default 0; 0.9 in HexShellMesh.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="QuadSurface" label="Quad Surface" command="SetQuadSurface" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
           <Entry value="0" text="M0"/>

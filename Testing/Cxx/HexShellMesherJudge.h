@@ -102,8 +102,8 @@ inline bool judgeHexShellMesher(vtkPolyData* surface, const std::string& name, d
     {
       ok &= checkNear(what + ": PolycubeCharts", charts->GetTuple1(0), expectCharts, 0);
     }
-    ok &= checkNear(what + ": QuadSmoothingIterations = 10 k (refined shape map) or 10",
-      smoothing->GetTuple1(0), shapeFollowing ? std::min(100, 10 * k) : 10, 0);
+    ok &= checkNear(what + ": QuadSmoothingIterations = 30 k (refined shape map) or 10",
+      smoothing->GetTuple1(0), shapeFollowing ? std::min(100, 30 * k) : 10, 0);
   }
   ok &= checkNear(what + ": field HexesPerLayer", fd->GetArray("HexesPerLayer")->GetTuple1(0),
     double(c.hexesPerLayer), 0);

@@ -7,7 +7,9 @@
 // scaled Jacobian >= its margin 0.1, the same (bitwise) with a chunked, out-of-order
 // parallelFor; the defaults end with a worst scaled Jacobian above 0.5 and a mean above 0.9;
 // every vertex stays on M0 (to 1e-12) and the quads are unchanged. The smoothing alone, on a
-// mesh perturbed without folds, never lowers the worst scaled Jacobian and raises the mean.
+// mesh perturbed without folds, never lowers the worst scaled Jacobian and raises the mean. On a
+// curved M0 (the cube's grid pushed onto a sphere, P0 the cube), the trades of a quad's quality
+// down to the floor raise the mean over the max-min rule's and keep h^-1's worst.
 #include "HexShellTestUtilities.h"
 #include "quadmesh/PolycubeQuadMesh.h"
 #include "quadmesh/QuadSmoothing.h"
@@ -260,5 +262,37 @@ int TestCoreQuadSmoothing(int, char*[])
   ok &= check("smoothing keeps the minimum", smoothed.min >= unfoldedBefore.min - 1e-12);
   ok &= check("smoothing raises the mean", smoothed.mean > unfoldedBefore.mean);
   ok &= check("smoothed vertices on M0", offSurface(jittered) < 1e-12);
+
+  // The trade floor, on a curved M0: the cube's grid pushed onto the sphere of radius sqrt(3)
+  // about its centre (P0 stays the cube), so that h^-1 skews the quads near the cube's corners.
+  // Moves that lower a quad (not below the floor or the mesh's worst) where they raise the
+  // quads around their vertex give a higher mean and keep the worst.
+  const GridCube fine = gridCube(8);
+  std::vector<double> ball = fine.xyz;
+  for (std::size_t p = 0; p < ball.size(); p += 3)
+  {
+    const double d[3] = { ball[p] - 1, ball[p + 1] - 1, ball[p + 2] - 1 };
+    const double r = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    for (int k = 0; k < 3; ++k)
+    {
+      ball[p + k] = 1 + std::sqrt(3.0) * d[k] / r;
+    }
+  }
+  const PolycubeQuadResult onBall = polycubeQuadMesh(ball, fine.xyz, fine.tris, fine.labels, 1.0, lp);
+  ok &= check("ball lattice ok (" + onBall.message + ")", onBall.ok());
+  PolycubeQuadResult strict = onBall, traded = onBall;
+  QuadSmoothingParams strictRule = smoothOnly, tradeRule = smoothOnly;
+  strictRule.tradeFloor = 1.0;
+  smoothQuadMesh(ball, fine.tris, strict, strictRule);
+  smoothQuadMesh(ball, fine.tris, traded, tradeRule);
+  const Quality q0 = measure(onBall), qs = measure(strict), qt = measure(traded);
+  std::cout << "ball: h^-1 min " << q0.min << ", mean " << q0.mean << "; max-min rule: min "
+            << qs.min << ", mean " << qs.mean << "; trade floor " << tradeRule.tradeFloor << ": min " << qt.min << ", mean "
+            << qt.mean << "\n";
+  ok &= check("the default trade floor is 0.7", QuadSmoothingParams().tradeFloor == 0.7);
+  ok &= check("trades keep the worst", qt.min >= q0.min - 1e-12);
+  ok &= check("trades raise the mean by >= 0.001 over the max-min rule's",
+    qt.mean >= qs.mean + 0.001);
+  ok &= check("mean after the trades >= 0.986 (h^-1: 0.961)", qt.mean >= 0.986);
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -2,7 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkHexShellMesher, the whole pipeline, judged as the project's targets say: |d| = 1% of the
 // bounding-box diagonal, L = 3, on a generated round torus (genus 1, both signs) and on the
-// shared eight.off (genus 2, d > 0): only hexes, none inverted, mean scaled Jacobian >= 0.9,
+// shared eight.off (genus 2, d > 0): only hexes, none inverted, mean scaled Jacobian >= 0.9
+// (eight.off: >= 0.975),
 // every layer = #quads hexes, conforming, two closed quad boundaries of M0's genus, hex volume
 // = shell (tet) volume within 2% (the target; the mesher refines the automatic quad lattice
 // until it is within MaximumVolumeError = 1.5%, and reports VolumeError and the refinement:
@@ -109,6 +110,9 @@ int TestHexShellMesher(int, char*[])
   }
   auto surface = readSurface(eight);
   // One sign here (the torus has both) keeps the test fast; bench_pipeline runs both.
-  ok &= surface && judgeHexShellMesher(surface, "eight.off", +1);
+  // Its mean scaled Jacobian at least 0.975: the quad smoothing's trades and the sweep's mean
+  // phase (without them 0.968).
+  ok &= surface &&
+    judgeHexShellMesher(surface, "eight.off", +1, 0, -1, vtkHexShellMesher::AUTOMATIC, 0.975);
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

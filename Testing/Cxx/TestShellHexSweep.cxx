@@ -343,6 +343,52 @@ bool checkUntangleSlab()
   const double vol = hexVolume(ug, minVol);
   ok &= checkNear("slab: volume (n-1)^2", vol, double((n - 1) * (n - 1)), 1e-9);
   ok &= checkRange("slab: smallest hex volume", minVol, 1e-6, 1e300);
+  // The mean phase (meanTarget 0.9) after the same untangling: a higher mean scaled Jacobian,
+  // the worst and the planes and the volume kept, the serial result in parallel waves.
+  {
+    auto meanOf = [&](const std::vector<double>& pts, double& worst)
+    {
+      double sum = 0;
+      worst = 1e300;
+      for (std::size_t h = 0; h < hexes.size() / 8; ++h)
+      {
+        const double* c[8];
+        for (int k = 0; k < 8; ++k)
+          c[k] = &pts[3 * hexes[8 * h + k]];
+        const double q = hexshell::hexScaledJacobian(c);
+        sum += q;
+        worst = std::min(worst, q);
+      }
+      return sum / double(hexes.size() / 8);
+    };
+    std::vector<double> smoothed = start, smoothedWaves = start;
+    hexshell::UntangleParams mp;
+    mp.meanTarget = 0.9;
+    const hexshell::UntangleResult rm =
+      hexshell::untangleHexes(smoothed, hexes, constraint, m0, m1, triangle, mp);
+    mp.parallelFor = waves.parallelFor;
+    hexshell::untangleHexes(smoothedWaves, hexes, constraint, m0, m1, triangle, mp);
+    double worst0 = 0, worstM = 0;
+    const double mean0 = meanOf(xyz, worst0), meanM = meanOf(smoothed, worstM);
+    double planeM = 0;
+    for (std::int64_t p = 0; p < static_cast<std::int64_t>(smoothed.size() / 3); ++p)
+    {
+      const int k = static_cast<int>(p / nv);
+      if (k == 0 || k == L)
+        planeM = std::max(planeM, std::fabs(smoothed[3 * p + 2] - double(k) / L));
+    }
+    double minVolM;
+    const double volM = hexVolume(hexshell::hexGrid(smoothed, hexes), minVolM);
+    std::cout << "slab, mean phase: mean scaled Jacobian " << mean0 << " -> " << meanM
+              << ", worst " << worst0 << " -> " << worstM << "\n";
+    ok &= check("slab mean phase: ok", rm.ok());
+    ok &= check("slab mean phase: parallel waves give the serial positions", smoothedWaves == smoothed);
+    ok &= checkNear("slab mean phase: inverted after", double(rm.invertedAfter), 0, 0);
+    ok &= checkRange("slab mean phase: worst not lower", worstM, worst0 - 1e-12, 1.0);
+    ok &= checkRange("slab mean phase: mean raised by >= 0.01", meanM, mean0 + 0.01, 1.0);
+    ok &= checkRange("slab mean phase: M0 / M1 vertices on their planes", planeM, 0, 1e-12);
+    ok &= checkNear("slab mean phase: volume (n-1)^2", volM, double((n - 1) * (n - 1)), 1e-9);
+  }
   // insideShell: the free (middle-level) vertices may only go where it allows. Allowing only
   // x <= 2.5 keeps the middle vertices of column x = 3 (and beyond) at their start; the
   // untangling still succeeds by moving the others.

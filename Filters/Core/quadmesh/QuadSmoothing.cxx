@@ -351,20 +351,24 @@ public:
         c[d] += x_[3 * w + d] / static_cast<double>(nb->size());
       }
     }
-    double sumBefore, sumAfter, verdictBefore, verdictAfter;
-    const double before = local(v, sumBefore, &verdictBefore);
+    LocalQuality before;
+    before.min = local(v, before.sum, &before.verdict);
     const Saved old = save(v);
     moveTo(v, c);
-    const double after = local(v, sumAfter, &verdictAfter);
-    // Keep the move if it raises the local minimum, or keeps it and raises the local sum,
-    // and does not lower the local minimum of Verdict's measure alone.
-    if (after < before || (after <= before + 1e-12 && sumAfter <= sumBefore) ||
-      verdictAfter < verdictBefore - 1e-12)
+    if (!accepted(v, before))
     {
       restore(v, old);
       return false;
     }
     return true;
+  }
+
+  /// The quality down to which a move may lower a quad of v's to raise the sum over v's quads
+  /// (see QuadSmoothingParams::tradeFloor); +inf (the default) allows no such trade.
+  void setTradeFloor(double quality, double verdict)
+  {
+    tradeFloor_ = quality;
+    verdictFloor_ = verdict;
   }
 
   /// One untangling step of v: minimises over v's tangent plane the untangling and shape
@@ -406,6 +410,28 @@ private:
   {
     double min = 0, sum = 0, verdict = 0;
   };
+  // The smoothing's rule for v's new position against `before`: the local minimum of the
+  // quality and of Verdict's measure do not fall, and one of them or the local sum rises; or,
+  // with a trade floor, the local sum rises and neither minimum falls below the smaller of its
+  // value before and the floor (so no quad falls below the floor unless it was lower already,
+  // and then it does not fall further).
+  bool accepted(std::int64_t v, const LocalQuality& before) const
+  {
+    double sumAfter, verdictAfter;
+    const double minAfter = local(v, sumAfter, &verdictAfter);
+    const bool kept = minAfter >= before.min - 1e-12 && verdictAfter >= before.verdict - 1e-12;
+    if (kept &&
+      (minAfter > before.min + 1e-12 || verdictAfter > before.verdict + 1e-12 ||
+        sumAfter > before.sum))
+    {
+      return true;
+    }
+    return sumAfter > before.sum + 1e-12 &&
+      minAfter >= std::min(before.min, tradeFloor_) - 1e-12 &&
+      verdictAfter >= std::min(before.verdict, verdictFloor_) - 1e-12;
+  }
+  double tradeFloor_ = std::numeric_limits<double>::infinity();
+  double verdictFloor_ = std::numeric_limits<double>::infinity();
   // The corner terms of the quads around v: the corner at v and its two neighbours' corners.
   std::vector<CornerTerm> cornerTerms(std::int64_t v) const;
   // Mean squared length of v's edges.
@@ -862,15 +888,7 @@ bool QuadSurface::keepProjected(std::int64_t v, const Saved& start, const Tangen
     if (std::isfinite(ep) && ep < e0)
     {
       updateNormal(v);
-      if (!before)
-      {
-        return true;
-      }
-      double sumAfter, verdictAfter;
-      const double minAfter = local(v, sumAfter, &verdictAfter);
-      if (minAfter >= before->min - 1e-12 && verdictAfter >= before->verdict - 1e-12 &&
-        (minAfter > before->min + 1e-12 || verdictAfter > before->verdict + 1e-12 ||
-          sumAfter > before->sum))
+      if (!before || accepted(v, *before))
       {
         return true;
       }
@@ -1036,9 +1054,18 @@ int smoothQuadMesh(const std::vector<double>& m0, const std::vector<Triangle>& t
   QuadSurface qs(m0, tris, quads, params.parallelFor);
   auto smooth = [&](double from, double to)
   {
+    std::vector<double> quality;
     for (int it = 0; it < params.smoothingIterations; ++it)
     {
       pollAbort();
+      const double tradeFloor = params.tradeFloor;
+      if (tradeFloor < 1)
+      {
+        // The floors are at least the mesh's worst qualities: a trade never lowers them.
+        const double verdictWorst = qs.qualities(quality);
+        const double worst = quality.empty() ? 1.0 : *std::min_element(quality.begin(), quality.end());
+        qs.setTradeFloor(std::max(tradeFloor, worst), std::max(tradeFloor, verdictWorst));
+      }
       // The centroid move, else the minimiser of the corner energy (the untangler's step,
       // a barrier once no corner around the vertex folds), both under the smoothing's rule.
       qs.forEachByColour([](std::int64_t) { return true; },

@@ -53,6 +53,10 @@ struct QuadSmoothingParams
   bool untangle = true;         ///< untangle where a quad is (nearly) folded
   double untangleMargin = 0.1;  ///< Verdict scaled Jacobian below which the untangling runs
   int maxUntangleSweeps = 500;  ///< at most this many untangling sweeps
+  /// A smoothing move may lower quads down to this quality (or to the mesh's worst, if that is
+  /// higher) where it raises the summed quality around its vertex; >= 1: no such trade, every
+  /// move keeps the local minimum.
+  double tradeFloor = 0.7;
   ParallelFor parallelFor;      ///< optional; serial when empty
   /// Optional progress callback with a fraction in [0, 1]: [0, 0.25] for the first smoothing,
   /// [0.5, 0.75] for the one after an untangling.

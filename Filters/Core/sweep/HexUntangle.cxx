@@ -251,6 +251,7 @@ public:
     double minimum = DBL_MAX; // worst scaled Jacobian of the vertex's hexes
     int inverted = 0;         // how many of them are inverted
     double soft = -DBL_MAX;   // soft minimum of all their corner Jacobians (the tie-breaker)
+    double sum = -DBL_MAX;    // the sum of their scaled Jacobians (the mean phase's measure)
   };
 
   // The vertex's hexes at the current positions, in one pass over their Jacobians. The soft
@@ -277,6 +278,7 @@ public:
       const double q = *std::min_element(js[n], js[n] + 9);
       l.minimum = std::min(l.minimum, q);
       l.inverted += q <= 0 ? 1 : 0;
+      l.sum = (n ? l.sum : 0.0) + q;
     }
     double sum = 0;
     for (int m = 0; m < n; ++m)
@@ -336,6 +338,11 @@ public:
     {
       return a.inverted <= b.inverted && a.minimum >= floor_ && a.soft > b.soft + 1e-9;
     }
+    if (meanMode_)
+    {
+      return a.inverted <= b.inverted && a.minimum >= std::min(b.minimum, floor_) &&
+        a.sum > b.sum + 1e-9;
+    }
     return (a.inverted < b.inverted && a.minimum >= b.minimum) ||
       (a.inverted <= b.inverted && a.minimum > b.minimum + 1e-12) ||
       (a.inverted <= b.inverted && a.minimum >= b.minimum && a.soft > b.soft + 1e-6);
@@ -390,7 +397,7 @@ public:
     double* xv = &x_[3 * s.v];
     bool improved = false;
     if (this->place(s.v, p, s.trial, s.radius2) &&
-      (!energyMode_ || this->shortestEdge(s.v) >= s.edgeFloor))
+      (!(energyMode_ || meanMode_) || this->shortestEdge(s.v) >= s.edgeFloor))
     {
       const Local l = this->evaluate(s.v);
       if (this->better(l, s.bestLocal))
@@ -434,9 +441,10 @@ public:
     for (int c = 0; c < 3; ++c)
     {
       xv[c] = home[c] + delta;
-      const double fp = this->evaluate(s.v).soft;
+      const Local lp = this->evaluate(s.v);
       xv[c] = home[c] - delta;
-      const double fm = this->evaluate(s.v).soft;
+      const Local lm = this->evaluate(s.v);
+      const double fp = meanMode_ ? lp.sum : lp.soft, fm = meanMode_ ? lm.sum : lm.soft;
       xv[c] = home[c];
       g[c] = (fp - fm) / (2 * delta);
     }
@@ -493,7 +501,7 @@ public:
     // The quality rounds follow the scaled Jacobian alone, which does not see a hex being
     // flattened (its corners stay right-angled while an edge shrinks): there no incident edge
     // of v may become shorter than half v's shortest one at the start, or than it is now.
-    s.edgeFloor = energyMode_ ? std::min(0.5 * shortestStart_[v], this->shortestEdge(v)) : 0.0;
+    s.edgeFloor = energyMode_ || meanMode_ ? std::min(0.5 * shortestStart_[v], this->shortestEdge(v)) : 0.0;
     this->tryGradient(s, h);
     if (sameKind)
     {
@@ -770,6 +778,20 @@ public:
         break;
       }
     }
+    // The mean phase: moves that raise the summed scaled Jacobian of a vertex's hexes, each
+    // hex staying above the smaller of its worst value and the floor (at least the mesh's
+    // worst, so the worst hex and the inverted count never get worse).
+    if (params_.meanTarget > 0 && params_.meanPasses > 0)
+    {
+      pollAbort();
+      double minimum = 0;
+      std::int64_t inverted = 0;
+      summary(minimum, inverted);
+      meanMode_ = true;
+      floor_ = std::max(minimum, params_.meanFloor);
+      this->runPhase(params_.meanTarget, params_.meanPasses, r, moved);
+      meanMode_ = false;
+    }
     summary(r.minimumAfter, r.invertedAfter);
     r.movedVertices = std::count(moved.begin(), moved.end(), 1);
     return r;
@@ -785,6 +807,7 @@ private:
   std::vector<std::int64_t> hexStart_, hexOf_, nbrStart_, nbrOf_;
   std::vector<double> quality_, start_, radiusOf_, shortestStart_;
   bool energyMode_ = false; // the quality rounds' acceptance (see run)
+  bool meanMode_ = false;   // the mean phase's acceptance (see run)
   double floor_ = -DBL_MAX; // ... and the worst value a vertex's hexes may fall to there
   double tau_ = 0.05;       // the soft minimum's temperature
 };

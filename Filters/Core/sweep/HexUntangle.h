@@ -62,6 +62,13 @@ struct UntangleParams
   double qualityTau = 0.05;
   /// In a quality round a vertex's hexes may fall to this fraction of the mesh's worst.
   double qualityFloor = 0.8;
+  /// After the quality rounds, up to meanPasses passes over the vertices of the hexes below
+  /// meanTarget (0: none) that keep a move where it raises the sum of the scaled Jacobians of
+  /// the vertex's hexes, inverts none of them and leaves each above the smaller of its worst
+  /// value and max(meanFloor, the mesh's worst): the mean rises, the worst never falls.
+  double meanTarget = 0.0;
+  int meanPasses = 10;
+  double meanFloor = 0.5;
   /// If set, a Free vertex may only move to positions where this returns true (e.g. inside
   /// the shell's tet mesh): a move whose chosen position is outside is not made. Called from
   /// several threads at once when parallelFor is set.
