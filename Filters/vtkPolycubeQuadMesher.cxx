@@ -316,6 +316,7 @@ int vtkPolycubeQuadMesher::ExecuteRequest(vtkInformationVector** inputVector, vt
     this->SetProgressText("Untangling and smoothing the quad mesh on the surface");
     hexshell::QuadSmoothingParams params;
     params.smoothingIterations = this->SmoothingIterations;
+    params.tradeFloor = this->SmoothingTradeFloor;
     params.fixCorners = this->FixCorners;
     params.untangle = this->Untangle;
     params.parallelFor = hexshell::smpParallelFor();
@@ -339,6 +340,7 @@ void vtkPolycubeQuadMesher::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "TargetEdgeLength: " << this->TargetEdgeLength << "\n";
   os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
+  os << indent << "SmoothingTradeFloor: " << this->SmoothingTradeFloor << "\n";
   os << indent << "FixCorners: " << this->FixCorners << "\n";
   os << indent << "Untangle: " << this->Untangle << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";

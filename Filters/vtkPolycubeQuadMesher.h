@@ -37,8 +37,10 @@
  * 2. Fold-free smoothing (SmoothingIterations): each vertex moves toward the centroid of its
  *    neighbours on M0 (along the edge on a polycube edge), or else to the minimiser of the
  *    untangler's corner energy; a move is kept only if it does not lower the worst quality of
- *    the quads around it. The quality of a quad is the smaller of Verdict's quad scaled
- *    Jacobian and its corners' scaled Jacobians around M0's smooth normal.
+ *    the quads around it, or (a trade, SmoothingTradeFloor) if it raises their summed quality
+ *    without lowering any below the floor or growing their chord volume under M0. The quality
+ *    of a quad is the smaller of Verdict's quad scaled Jacobian and its corners' scaled
+ *    Jacobians around M0's smooth normal.
  * 3. Untangling (Untangle), only if a quad's Verdict scaled Jacobian is below 0.1: the vertices
  *    near such quads minimise an untangling and shape energy of their quad corners in their
  *    tangent plane (Escobar et al. 2003) and are projected back onto M0; the best state seen is
@@ -113,6 +115,18 @@ public:
 
   ///@{
   /**
+   * The smoothing's trades: a move may lower quads around its vertex down to this quad quality
+   * (scaled Jacobian; or to the mesh's worst, if higher, so the worst never falls) where it
+   * raises their summed quality and does not grow their chord volume (the depth of the quads'
+   * centres under M0 times their area). A higher mean at the cost of some of the best quads.
+   * In [0, 1]; 1 = no trade, every move keeps the local minimum. Default: 0.7.
+   */
+  vtkSetClampMacro(SmoothingTradeFloor, double, 0.0, 1.0);
+  vtkGetMacro(SmoothingTradeFloor, double);
+  ///@}
+
+  ///@{
+  /**
    * Keep the polycube-corner vertices where h^-1 puts them during smoothing and untangling.
    * Off, they move like the others, under the same never-lower-the-minimum rule: where the map
    * squeezes the angles at a corner, only moving the corner mends its quads. Default: off.
@@ -156,6 +170,7 @@ protected:
   int Method = POLYCUBE_LATTICE;
   double TargetEdgeLength = 0.0;
   int SmoothingIterations = 10;
+  double SmoothingTradeFloor = 0.7;
   bool FixCorners = false;
   bool Untangle = true;
 

@@ -50,6 +50,14 @@
           lattice point.
         </Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="SmoothingTradeFloor" label="Smoothing Trade Floor" command="SetSmoothingTradeFloor" number_of_elements="1" default_values="0.7" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>
+          A smoothing move may lower quads down to this scaled Jacobian (never below the worst)
+          where it raises their summed quality and keeps their chord volume under the surface:
+          a higher mean. 1: every move keeps the worst quad around it. Default 0.7.
+        </Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="FixCorners" label="Fix Corners" command="SetFixCorners" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>

@@ -9,7 +9,9 @@
 // every vertex stays on M0 (to 1e-12) and the quads are unchanged. The smoothing alone, on a
 // mesh perturbed without folds, never lowers the worst scaled Jacobian and raises the mean. On a
 // curved M0 (the cube's grid pushed onto a sphere, P0 the cube), the trades of a quad's quality
-// down to the floor raise the mean over the max-min rule's and keep h^-1's worst.
+// down to the floor raise the mean over the max-min rule's and keep h^-1's worst; on a flattened
+// ellipsoid they keep the chord volume (what the quads' bilinear faces miss of M0) within 0.0475
+// of the volume, where trades without the chord condition miss 0.0483.
 #include "HexShellTestUtilities.h"
 #include "quadmesh/PolycubeQuadMesh.h"
 #include "quadmesh/QuadSmoothing.h"
@@ -170,6 +172,33 @@ Quality measure(const PolycubeQuadResult& r)
   return q;
 }
 
+// The volume the quads enclose, each quad's bilinear face taken as the mean of its two
+// diagonal splits (exact for a bilinear patch), against the point c inside.
+double enclosedVolume(const PolycubeQuadResult& r, const double c[3])
+{
+  auto tet = [&](std::int64_t a, std::int64_t b, std::int64_t d)
+  {
+    double u[3], v[3], w[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      u[k] = r.points[3 * a + k] - c[k];
+      v[k] = r.points[3 * b + k] - c[k];
+      w[k] = r.points[3 * d + k] - c[k];
+    }
+    return (u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
+             u[2] * (v[0] * w[1] - v[1] * w[0])) /
+      6;
+  };
+  double volume = 0;
+  for (const Quad& q : r.quads)
+  {
+    volume += 0.5 *
+      (tet(q[0], q[1], q[2]) + tet(q[0], q[2], q[3]) + tet(q[0], q[1], q[3]) +
+        tet(q[1], q[2], q[3]));
+  }
+  return std::fabs(volume);
+}
+
 // Largest distance of a vertex to the cube's surface.
 double offSurface(const PolycubeQuadResult& r)
 {
@@ -289,10 +318,54 @@ int TestCoreQuadSmoothing(int, char*[])
   std::cout << "ball: h^-1 min " << q0.min << ", mean " << q0.mean << "; max-min rule: min "
             << qs.min << ", mean " << qs.mean << "; trade floor " << tradeRule.tradeFloor << ": min " << qt.min << ", mean "
             << qt.mean << "\n";
+  const double centre[3] = { 1, 1, 1 };
+  // A flattened ellipsoid (semi-axes sqrt(3), sqrt(3), sqrt(3) / 4: its rim is curved 16 times
+  // more than its faces): a trade may not deepen the chords where it moves quads over the rim.
+  {
+    std::vector<double> lens = fine.xyz;
+    const double axes[3] = { std::sqrt(3.0), std::sqrt(3.0), std::sqrt(3.0) / 4 };
+    for (std::size_t p = 0; p < lens.size(); p += 3)
+    {
+      const double d[3] = { lens[p] - 1, lens[p + 1] - 1, lens[p + 2] - 1 };
+      double r = 0;
+      for (int k = 0; k < 3; ++k)
+      {
+        r += d[k] * d[k] / (axes[k] * axes[k]);
+      }
+      for (int k = 0; k < 3; ++k)
+      {
+        lens[p + k] = 1 + d[k] / std::sqrt(r);
+      }
+    }
+    const PolycubeQuadResult onLens = polycubeQuadMesh(lens, fine.xyz, fine.tris, fine.labels, 1.0, lp);
+    PolycubeQuadResult ls = onLens, lt = onLens;
+    smoothQuadMesh(lens, fine.tris, ls, strictRule);
+    smoothQuadMesh(lens, fine.tris, lt, tradeRule);
+    double lensVolume = 0;
+    {
+      PolycubeQuadResult tri;
+      tri.points = lens;
+      for (const Triangle& t : fine.tris)
+      {
+        tri.quads.push_back({ t[0], t[1], t[2], t[2] });
+      }
+      lensVolume = enclosedVolume(tri, centre);
+    }
+    const Quality q0l = measure(onLens), qsl = measure(ls), qtl = measure(lt);
+    const double chordLS = 1 - enclosedVolume(ls, centre) / lensVolume,
+                 chordLT = 1 - enclosedVolume(lt, centre) / lensVolume;
+    std::cout << "lens: mean h^-1 " << q0l.mean << ", max-min rule " << qsl.mean << ", trades "
+              << qtl.mean << "; chord volume / lens: max-min rule " << chordLS << ", trades "
+              << chordLT << "\n";
+    ok &= check("lens: trades keep the worst", qtl.min >= q0l.min - 1e-12);
+    ok &= check("lens: trades raise the mean over the max-min rule's", qtl.mean > qsl.mean);
+    // Without the chord condition the trades' chord volume is 0.0483 (0.0470 with it).
+    ok &= check("lens: trades' chord volume <= 0.0475 of the lens", chordLT <= 0.0475);
+  }
   ok &= check("the default trade floor is 0.7", QuadSmoothingParams().tradeFloor == 0.7);
   ok &= check("trades keep the worst", qt.min >= q0.min - 1e-12);
-  ok &= check("trades raise the mean by >= 0.001 over the max-min rule's",
-    qt.mean >= qs.mean + 0.001);
+  ok &= check("trades raise the mean by >= 0.0008 over the max-min rule's",
+    qt.mean >= qs.mean + 0.0008);
   ok &= check("mean after the trades >= 0.986 (h^-1: 0.961)", qt.mean >= 0.986);
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

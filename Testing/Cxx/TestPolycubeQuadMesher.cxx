@@ -371,6 +371,7 @@ bool checkXmlDefaults()
     { "TargetEdgeLength", qm->GetTargetEdgeLength() },
     { "FixCorners", qm->GetFixCorners() ? 1.0 : 0.0 },
     { "SmoothingIterations", static_cast<double>(qm->GetSmoothingIterations()) },
+    { "SmoothingTradeFloor", qm->GetSmoothingTradeFloor() },
     { "Method", static_cast<double>(qm->GetMethod()) },
     { "Untangle", qm->GetUntangle() ? 1.0 : 0.0 },
   };

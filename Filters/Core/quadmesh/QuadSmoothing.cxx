@@ -353,6 +353,7 @@ public:
     }
     LocalQuality before;
     before.min = local(v, before.sum, &before.verdict);
+    before.chord = localChord(v);
     const Saved old = save(v);
     moveTo(v, c);
     if (!accepted(v, before))
@@ -408,13 +409,15 @@ private:
   };
   struct LocalQuality
   {
-    double min = 0, sum = 0, verdict = 0;
+    double min = 0, sum = 0, verdict = 0, chord = 0;
   };
   // The smoothing's rule for v's new position against `before`: the local minimum of the
   // quality and of Verdict's measure do not fall, and one of them or the local sum rises; or,
-  // with a trade floor, the local sum rises and neither minimum falls below the smaller of its
+  // with a trade floor, the local sum rises, neither minimum falls below the smaller of its
   // value before and the floor (so no quad falls below the floor unless it was lower already,
-  // and then it does not fall further).
+  // and then it does not fall further) and the chord volume of v's quads does not grow (a
+  // trade must not make the hexes' faces miss more of the curved M0: that volume error is
+  // what the mesher refines the lattice for).
   bool accepted(std::int64_t v, const LocalQuality& before) const
   {
     double sumAfter, verdictAfter;
@@ -428,7 +431,45 @@ private:
     }
     return sumAfter > before.sum + 1e-12 &&
       minAfter >= std::min(before.min, tradeFloor_) - 1e-12 &&
-      verdictAfter >= std::min(before.verdict, verdictFloor_) - 1e-12;
+      verdictAfter >= std::min(before.verdict, verdictFloor_) - 1e-12 &&
+      localChord(v) <= before.chord * (1 + 1e-12);
+  }
+  // The chord volume of quad q: its area times the depth of its bilinear centre c under M0,
+  // estimated from M0's normals n_k at the corners x_k as |sum_k n_k . (x_k - c)| / 8 (exact
+  // to second order: on a sphere it is the centre's distance to the sphere). It is what the
+  // hexes' faces miss of the curved boundary, the volume error the lattice is refined for.
+  double chord(std::int64_t q) const
+  {
+    const double* p[4];
+    for (int k = 0; k < 4; ++k)
+    {
+      p[k] = x_ + 3 * res_.quads[q][k];
+    }
+    double c[3], d0[3], d1[3], n[3];
+    for (int d = 0; d < 3; ++d)
+    {
+      c[d] = 0.25 * (p[0][d] + p[1][d] + p[2][d] + p[3][d]);
+      d0[d] = p[2][d] - p[0][d];
+      d1[d] = p[3][d] - p[1][d];
+    }
+    cross3(d0, d1, n);
+    double depth = 0;
+    for (int k = 0; k < 4; ++k)
+    {
+      const double* nk = &qNormal_[3 * res_.quads[q][k]];
+      depth += nk[0] * (p[k][0] - c[0]) + nk[1] * (p[k][1] - c[1]) + nk[2] * (p[k][2] - c[2]);
+    }
+    return 0.5 * norm3(n) * std::fabs(depth) / 8;
+  }
+  // Summed chord volume of the quads around v.
+  double localChord(std::int64_t v) const
+  {
+    double sum = 0;
+    for (std::int64_t i = qOff_[v]; i < qOff_[v + 1]; ++i)
+    {
+      sum += chord(qAdj_[i]);
+    }
+    return sum;
   }
   double tradeFloor_ = std::numeric_limits<double>::infinity();
   double verdictFloor_ = std::numeric_limits<double>::infinity();
@@ -915,6 +956,7 @@ bool QuadSurface::untangleVertex(std::int64_t v, bool fixCorners, double epsilon
   if (keepMinimum)
   {
     before.min = local(v, before.sum, &before.verdict);
+    before.chord = localChord(v);
   }
   // The corner normal at v itself stays v's present normal during the step.
   const Saved start = save(v);

@@ -17,9 +17,13 @@
  * 1. Smoothing (smoothingIterations sweeps): each vertex moves to the centroid of its
  *    neighbours, projected onto M0 (a vertex on a polycube edge only toward its two neighbours
  *    along the edge; a corner toward all, unless fixCorners); where that move is rejected it
- *    tries the untangling step below. A move is kept only if it raises the smallest quality of
+ *    tries the untangling step below. A move is kept if it raises the smallest quality of
  *    the quads around the vertex, or keeps it and raises their sum, and does not lower their
- *    smallest Verdict scaled Jacobian: smoothing never lowers the minimum.
+ *    smallest Verdict scaled Jacobian; or (a trade, with tradeFloor < 1) if it raises their
+ *    summed quality, lowers no quad below the smaller of its quality and the floor (at least
+ *    the mesh's worst, so the minimum never falls), and does not grow the chord volume of the
+ *    quads around the vertex (area times the depth of the quad's centre under M0, from M0's
+ *    normals at its corners): the hexes' faces then miss no more of the curved surface.
  * 2. Untangling (untangle), only if a quad's Verdict scaled Jacobian is below untangleMargin:
  *    every vertex within a few quad rings of a quad of quality below the margin (the rings
  *    widened while the worst quad does not improve) minimises, in its tangent plane, the
@@ -54,8 +58,9 @@ struct QuadSmoothingParams
   double untangleMargin = 0.1;  ///< Verdict scaled Jacobian below which the untangling runs
   int maxUntangleSweeps = 500;  ///< at most this many untangling sweeps
   /// A smoothing move may lower quads down to this quality (or to the mesh's worst, if that is
-  /// higher) where it raises the summed quality around its vertex; >= 1: no such trade, every
-  /// move keeps the local minimum.
+  /// higher) where it raises the summed quality around its vertex and keeps its chord volume
+  /// (see above); a quality in [0, 1) (a quad scaled Jacobian), >= 1: no such trade, every
+  /// move keeps the local minimum. Default: 0.7.
   double tradeFloor = 0.7;
   ParallelFor parallelFor;      ///< optional; serial when empty
   /// Optional progress callback with a fraction in [0, 1]: [0, 0.25] for the first smoothing,
