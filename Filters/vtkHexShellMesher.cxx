@@ -760,6 +760,13 @@ bool vtkHexShellMesher::RunQuadMesh(Run& run)
   run.QuadMesher->SetNumberOfThreads(this->NumberOfThreads);
   for (;;)
   {
+    // The smoothing's trades (vtkPolycubeQuadMesher::SmoothingTradeFloor) only where the map
+    // follows the shape (more than six charts: M0's creases lie along chart boundaries). The
+    // single cube's charts cross M0's creases and thin parts, where a trade moves quads over
+    // them and the hexes above fold; the split quads keep M0's triangles, creases included.
+    const bool shapeFollowing =
+      !run.Split && hexshell::fieldValue(run.Mapped, "NumberOfCharts") > 6;
+    run.QuadMesher->SetSmoothingTradeFloor(shapeFollowing ? 0.7 : 1.0);
     run.QuadMesher->SetInputData(run.Split ? run.Carrier.GetPointer() : run.Mapped.GetPointer());
     run.QuadMesher->SetMethod(run.Split ? vtkPolycubeQuadMesher::TRIANGLE_SPLIT
                                         : vtkPolycubeQuadMesher::POLYCUBE_LATTICE);

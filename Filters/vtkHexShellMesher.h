@@ -81,8 +81,10 @@
  * the checks of an inverted hex or a mean scaled Jacobian under 0.9 is swept again on up to
  * three finer lattices (k + 1 each, while a layer stays under 2e5 quads), the best one kept
  * (LatticeRefinement says which): over M0's creases the hexes lean, and finer quads leave fewer
- * of them. A mesh that still misses a quality check gets a one-line warning naming where its
- * worst hex is.
+ * of them. On the polycube domain the sweep smooths the hexes under the check's 0.9 for the
+ * mean (vtkShellHexSweep's MeanQualityTarget 0.9; 0 on the sphere and cylinder domains, whose
+ * DomainCoordinates stay those of exact curve points). A mesh that still misses a quality
+ * check gets a one-line warning naming where its worst hex is.
  *
  * @sa vtkOffsetShell vtkShellTetMesher vtkShellHarmonicField vtkPolycubeMap
  * vtkPolycubeQuadMesher vtkShellHexSweep vtkHexShellMeshWriter
@@ -215,7 +217,9 @@ public:
    * times, 2e6 quads, and while each refinement cuts the error by a third) until the volume is
    * within this tolerance. A refined lattice of a map with more than six charts gets 3k times
    * the quad smoothing (at most 100 iterations) so that the smoothing reaches as far on M0;
-   * the single cube's stays, since its charts cross creases. 0 = never refine. Default: 0.015.
+   * the single cube's stays, since its charts cross creases (for the same reason only a map
+   * with more than six charts gets the smoothing's trades, vtkPolycubeQuadMesher's
+   * SmoothingTradeFloor 0.7; others 1). 0 = never refine. Default: 0.015.
    */
   vtkSetClampMacro(MaximumVolumeError, double, 0.0, 1.0);
   vtkGetMacro(MaximumVolumeError, double);
