@@ -356,7 +356,7 @@ public:
     before.chord = localChord(v);
     const Saved old = save(v);
     moveTo(v, c);
-    if (!accepted(v, before))
+    if (!accepted(v, before, true))
     {
       restore(v, old);
       return false;
@@ -418,14 +418,19 @@ private:
   // and then it does not fall further) and the chord volume of v's quads does not grow (a
   // trade must not make the hexes' faces miss more of the curved M0: that volume error is
   // what the mesher refines the lattice for).
-  bool accepted(std::int64_t v, const LocalQuality& before) const
+  // The centroid move (`centroid`) asks the local minimum not to fall at all and counts a rise
+  // of Verdict's minimum alone as no gain; the untangling step allows for rounding in both.
+  bool accepted(std::int64_t v, const LocalQuality& before, bool centroid = false) const
   {
     double sumAfter, verdictAfter;
     const double minAfter = local(v, sumAfter, &verdictAfter);
-    const bool kept = minAfter >= before.min - 1e-12 && verdictAfter >= before.verdict - 1e-12;
-    if (kept &&
-      (minAfter > before.min + 1e-12 || verdictAfter > before.verdict + 1e-12 ||
-        sumAfter > before.sum))
+    const bool kept = centroid
+      ? minAfter >= before.min && verdictAfter >= before.verdict - 1e-12 &&
+        (minAfter > before.min + 1e-12 || sumAfter > before.sum)
+      : minAfter >= before.min - 1e-12 && verdictAfter >= before.verdict - 1e-12 &&
+        (minAfter > before.min + 1e-12 || verdictAfter > before.verdict + 1e-12 ||
+          sumAfter > before.sum);
+    if (kept)
     {
       return true;
     }
