@@ -430,9 +430,9 @@ private:
       : minAfter >= before.min - 1e-12 && verdictAfter >= before.verdict - 1e-12 &&
         (minAfter > before.min + 1e-12 || verdictAfter > before.verdict + 1e-12 ||
           sumAfter > before.sum);
-    if (kept)
+    if (kept || !(tradeFloor_ < 1))
     {
-      return true;
+      return kept; // without a trade floor, the max-min rule alone
     }
     return sumAfter > before.sum + 1e-12 &&
       minAfter >= std::min(before.min, tradeFloor_) - 1e-12 &&
