@@ -351,20 +351,25 @@ public:
         c[d] += x_[3 * w + d] / static_cast<double>(nb->size());
       }
     }
-    double sumBefore, sumAfter, verdictBefore, verdictAfter;
-    const double before = local(v, sumBefore, &verdictBefore);
+    LocalQuality before;
+    before.min = local(v, before.sum, &before.verdict);
+    before.chord = localChord(v);
     const Saved old = save(v);
     moveTo(v, c);
-    const double after = local(v, sumAfter, &verdictAfter);
-    // Keep the move if it raises the local minimum, or keeps it and raises the local sum,
-    // and does not lower the local minimum of Verdict's measure alone.
-    if (after < before || (after <= before + 1e-12 && sumAfter <= sumBefore) ||
-      verdictAfter < verdictBefore - 1e-12)
+    if (!accepted(v, before, true))
     {
       restore(v, old);
       return false;
     }
     return true;
+  }
+
+  /// The quality down to which a move may lower a quad of v's to raise the sum over v's quads
+  /// (see QuadSmoothingParams::tradeFloor); +inf (the default) allows no such trade.
+  void setTradeFloor(double quality, double verdict)
+  {
+    tradeFloor_ = quality;
+    verdictFloor_ = verdict;
   }
 
   /// One untangling step of v: minimises over v's tangent plane the untangling and shape
@@ -404,8 +409,75 @@ private:
   };
   struct LocalQuality
   {
-    double min = 0, sum = 0, verdict = 0;
+    double min = 0, sum = 0, verdict = 0, chord = 0;
   };
+  // The smoothing's rule for v's new position against `before`: the local minimum of the
+  // quality and of Verdict's measure do not fall, and one of them or the local sum rises; or,
+  // with a trade floor, the local sum rises, neither minimum falls below the smaller of its
+  // value before and the floor (so no quad falls below the floor unless it was lower already,
+  // and then it does not fall further) and the chord volume of v's quads does not grow (a
+  // trade must not make the hexes' faces miss more of the curved M0: that volume error is
+  // what the mesher refines the lattice for).
+  // The centroid move (`centroid`) asks the local minimum not to fall at all and counts a rise
+  // of Verdict's minimum alone as no gain; the untangling step allows for rounding in both.
+  bool accepted(std::int64_t v, const LocalQuality& before, bool centroid = false) const
+  {
+    double sumAfter, verdictAfter;
+    const double minAfter = local(v, sumAfter, &verdictAfter);
+    const bool kept = centroid
+      ? minAfter >= before.min && verdictAfter >= before.verdict - 1e-12 &&
+        (minAfter > before.min + 1e-12 || sumAfter > before.sum)
+      : minAfter >= before.min - 1e-12 && verdictAfter >= before.verdict - 1e-12 &&
+        (minAfter > before.min + 1e-12 || verdictAfter > before.verdict + 1e-12 ||
+          sumAfter > before.sum);
+    if (kept || !(tradeFloor_ < 1))
+    {
+      return kept; // without a trade floor, the max-min rule alone
+    }
+    return sumAfter > before.sum + 1e-12 &&
+      minAfter >= std::min(before.min, tradeFloor_) - 1e-12 &&
+      verdictAfter >= std::min(before.verdict, verdictFloor_) - 1e-12 &&
+      localChord(v) <= before.chord * (1 + 1e-12);
+  }
+  // The chord volume of quad q: its area times the depth of its bilinear centre c under M0,
+  // estimated from M0's normals n_k at the corners x_k as |sum_k n_k . (x_k - c)| / 8 (exact
+  // to second order: on a sphere it is the centre's distance to the sphere). It is what the
+  // hexes' faces miss of the curved boundary, the volume error the lattice is refined for.
+  double chord(std::int64_t q) const
+  {
+    const double* p[4];
+    for (int k = 0; k < 4; ++k)
+    {
+      p[k] = x_ + 3 * res_.quads[q][k];
+    }
+    double c[3], d0[3], d1[3], n[3];
+    for (int d = 0; d < 3; ++d)
+    {
+      c[d] = 0.25 * (p[0][d] + p[1][d] + p[2][d] + p[3][d]);
+      d0[d] = p[2][d] - p[0][d];
+      d1[d] = p[3][d] - p[1][d];
+    }
+    cross3(d0, d1, n);
+    double depth = 0;
+    for (int k = 0; k < 4; ++k)
+    {
+      const double* nk = &qNormal_[3 * res_.quads[q][k]];
+      depth += nk[0] * (p[k][0] - c[0]) + nk[1] * (p[k][1] - c[1]) + nk[2] * (p[k][2] - c[2]);
+    }
+    return 0.5 * norm3(n) * std::fabs(depth) / 8;
+  }
+  // Summed chord volume of the quads around v.
+  double localChord(std::int64_t v) const
+  {
+    double sum = 0;
+    for (std::int64_t i = qOff_[v]; i < qOff_[v + 1]; ++i)
+    {
+      sum += chord(qAdj_[i]);
+    }
+    return sum;
+  }
+  double tradeFloor_ = std::numeric_limits<double>::infinity();
+  double verdictFloor_ = std::numeric_limits<double>::infinity();
   // The corner terms of the quads around v: the corner at v and its two neighbours' corners.
   std::vector<CornerTerm> cornerTerms(std::int64_t v) const;
   // Mean squared length of v's edges.
@@ -862,15 +934,7 @@ bool QuadSurface::keepProjected(std::int64_t v, const Saved& start, const Tangen
     if (std::isfinite(ep) && ep < e0)
     {
       updateNormal(v);
-      if (!before)
-      {
-        return true;
-      }
-      double sumAfter, verdictAfter;
-      const double minAfter = local(v, sumAfter, &verdictAfter);
-      if (minAfter >= before->min - 1e-12 && verdictAfter >= before->verdict - 1e-12 &&
-        (minAfter > before->min + 1e-12 || verdictAfter > before->verdict + 1e-12 ||
-          sumAfter > before->sum))
+      if (!before || accepted(v, *before))
       {
         return true;
       }
@@ -897,6 +961,7 @@ bool QuadSurface::untangleVertex(std::int64_t v, bool fixCorners, double epsilon
   if (keepMinimum)
   {
     before.min = local(v, before.sum, &before.verdict);
+    before.chord = localChord(v);
   }
   // The corner normal at v itself stays v's present normal during the step.
   const Saved start = save(v);
@@ -1036,9 +1101,18 @@ int smoothQuadMesh(const std::vector<double>& m0, const std::vector<Triangle>& t
   QuadSurface qs(m0, tris, quads, params.parallelFor);
   auto smooth = [&](double from, double to)
   {
+    std::vector<double> quality;
     for (int it = 0; it < params.smoothingIterations; ++it)
     {
       pollAbort();
+      const double tradeFloor = params.tradeFloor;
+      if (tradeFloor < 1)
+      {
+        // The floors are at least the mesh's worst qualities: a trade never lowers them.
+        const double verdictWorst = qs.qualities(quality);
+        const double worst = quality.empty() ? 1.0 : *std::min_element(quality.begin(), quality.end());
+        qs.setTradeFloor(std::max(tradeFloor, worst), std::max(tradeFloor, verdictWorst));
+      }
       // The centroid move, else the minimiser of the corner energy (the untangler's step,
       // a barrier once no corner around the vertex folds), both under the smoothing's rule.
       qs.forEachByColour([](std::int64_t) { return true; },
