@@ -18,7 +18,7 @@
 #include "quadmesh/PolycubeQuadMesh.h"
 #include "quadmesh/QuadSmoothing.h"
 #include "quadmesh/TriangleSplit.h"
-#include "quadmesh/Vector3.h"
+#include "common/Vector3.h"
 
 #include <algorithm>
 #include <cmath>

@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "quadmesh/QuadSmoothing.h"
 #include "common/Abort.h"
-#include "quadmesh/Vector3.h"
+#include "common/Vector3.h"
 
 #include <algorithm>
 #include <cmath>

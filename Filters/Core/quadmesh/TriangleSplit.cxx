@@ -1,7 +1,7 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
 // SPDX-License-Identifier: BSD-3-Clause
 #include "quadmesh/TriangleSplit.h"
-#include "quadmesh/Vector3.h"
+#include "common/Vector3.h"
 
 #include <algorithm>
 #include <cmath>

@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "tetmesh/ShellSeeds.h"
 
+#include "common/Vector3.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -12,62 +14,15 @@ namespace hexshell
 {
 namespace
 {
-void subtract(const double a[3], const double b[3], double c[3])
-{
-  for (int i = 0; i < 3; ++i)
-  {
-    c[i] = a[i] - b[i];
-  }
-}
-
-void cross(const double a[3], const double b[3], double c[3])
-{
-  const double x = a[1] * b[2] - a[2] * b[1];
-  const double y = a[2] * b[0] - a[0] * b[2];
-  const double z = a[0] * b[1] - a[1] * b[0];
-  c[0] = x;
-  c[1] = y;
-  c[2] = z;
-}
-
-double dot(const double a[3], const double b[3])
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
-double norm(const double a[3])
-{
-  return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
-}
-
-/// a scaled to unit length where it is not zero; returns its former length.
-double normalize(double a[3])
-{
-  const double den = norm(a);
-  if (den != 0.0)
-  {
-    for (int i = 0; i < 3; ++i)
-    {
-      a[i] /= den;
-    }
-  }
-  return den;
-}
-
-double distance2(const double a[3], const double b[3])
-{
-  return (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]);
-}
-
 /// Where the column of seeds from x (on M0, vertex normal `normal`) ends on M1 (shellSeeds()).
 void seedColumn(const ShellQueries& queries, const double x[3], const double* normal, double end[3])
 {
   const double d = queries.closest(1, x, end);
   double dir[3] = { normal[0], normal[1], normal[2] };
   double toward[3];
-  subtract(end, x, toward);
-  const double side = dot(dir, toward);
-  if (!(d > 0.0) || side == 0.0 || norm(dir) < 0.5)
+  sub3(end, x, toward);
+  const double side = dot3(dir, toward);
+  if (!(d > 0.0) || side == 0.0 || norm3(dir) < 0.5)
   {
     return;
   }
@@ -95,25 +50,25 @@ void seedColumn(const ShellQueries& queries, const double x[3], const double* no
 double circumradius2(const double* a, const double* b, const double* c, const double* d)
 {
   double u[3], v[3], w[3];
-  subtract(b, a, u);
-  subtract(c, a, v);
-  subtract(d, a, w);
+  sub3(b, a, u);
+  sub3(c, a, v);
+  sub3(d, a, w);
   double vw[3], wu[3], uv[3];
-  cross(v, w, vw);
-  cross(w, u, wu);
-  cross(u, v, uv);
-  const double det = 2.0 * dot(u, vw);
+  cross3(v, w, vw);
+  cross3(w, u, wu);
+  cross3(u, v, uv);
+  const double det = 2.0 * dot3(u, vw);
   if (det == 0.0)
   {
     return std::numeric_limits<double>::max();
   }
-  const double uu = dot(u, u), vv = dot(v, v), ww = dot(w, w);
+  const double uu = dot3(u, u), vv = dot3(v, v), ww = dot3(w, w);
   double o[3];
   for (int i = 0; i < 3; ++i)
   {
     o[i] = (uu * vw[i] + vv * wu[i] + ww * uv[i]) / det;
   }
-  return dot(o, o);
+  return dot3(o, o);
 }
 }
 
@@ -178,20 +133,20 @@ std::vector<double> m0VertexNormals(const std::vector<double>& xyz, const std::v
     }
     const double* x[3] = { &xyz[3 * tris[t][0]], &xyz[3 * tris[t][1]], &xyz[3 * tris[t][2]] };
     double e1[3], e2[3], fn[3];
-    subtract(x[1], x[0], e1);
-    subtract(x[2], x[0], e2);
-    cross(e1, e2, fn);
-    if (normalize(fn) <= 0.0)
+    sub3(x[1], x[0], e1);
+    sub3(x[2], x[0], e2);
+    cross3(e1, e2, fn);
+    if (normalize3(fn) <= 0.0)
     {
       continue;
     }
     for (int k = 0; k < 3; ++k)
     {
       double a[3], b[3], ab[3];
-      subtract(x[(k + 1) % 3], x[k], a);
-      subtract(x[(k + 2) % 3], x[k], b);
-      cross(a, b, ab);
-      const double angle = std::atan2(norm(ab), dot(a, b));
+      sub3(x[(k + 1) % 3], x[k], a);
+      sub3(x[(k + 2) % 3], x[k], b);
+      cross3(a, b, ab);
+      const double angle = std::atan2(norm3(ab), dot3(a, b));
       for (int c = 0; c < 3; ++c)
       {
         n[3 * tris[t][k] + c] += angle * fn[c];
@@ -200,7 +155,7 @@ std::vector<double> m0VertexNormals(const std::vector<double>& xyz, const std::v
   }
   for (const std::int64_t v : m0Vertices)
   {
-    normalize(&n[3 * v]);
+    normalize3(&n[3 * v]);
   }
   return n;
 }
@@ -336,25 +291,25 @@ void tetQuality(const std::vector<double>& p, const std::vector<std::int64_t>& t
       {
         const double* a = x[(k + 1) % 4];
         double u[3], v[3], w[3];
-        subtract(x[(k + 2) % 4], a, u);
-        subtract(x[(k + 3) % 4], a, v);
-        cross(u, v, nrm[k]);
-        subtract(x[k], a, w);
-        if (dot(nrm[k], w) > 0)
+        sub3(x[(k + 2) % 4], a, u);
+        sub3(x[(k + 3) % 4], a, v);
+        cross3(u, v, nrm[k]);
+        sub3(x[k], a, w);
+        if (dot3(nrm[k], w) > 0)
         {
           for (double& c : nrm[k])
           {
             c = -c;
           }
         }
-        normalize(nrm[k]);
+        normalize3(nrm[k]);
       }
       double lmin = 180.0;
       for (int i = 0; i < 4; ++i)
       {
         for (int j = i + 1; j < 4; ++j)
         {
-          const double c = std::max(-1.0, std::min(1.0, -dot(nrm[i], nrm[j])));
+          const double c = std::max(-1.0, std::min(1.0, -dot3(nrm[i], nrm[j])));
           lmin = std::min(lmin, std::acos(c) * (180.0 / 3.14159265358979323846));
         }
       }

@@ -1,7 +1,7 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
 // SPDX-License-Identifier: BSD-3-Clause
 /**
- * 3-vector helpers of the quad mesh step, on double[3]: each is the same operations in the same
+ * 3-vector helpers on double[3]: each is the same operations in the same
  * order as vtkMath's function of that name, so that Core's results match the filters' bit for
  * bit.
  */
