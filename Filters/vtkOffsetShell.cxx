@@ -103,14 +103,6 @@ vtkSmartPointer<vtkPolyData> toPolyData(const Surface& s)
   pd->SetPolys(cells);
   return pd;
 }
-
-std::string num(double v)
-{
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
 }
 
 //------------------------------------------------------------------------------
@@ -269,7 +261,7 @@ bool resolveThickness(vtkOffsetShell* self, vtkPolyData* input, const std::vecto
   run.d = s.thickness;
   if (!std::isfinite(s.thickness) || s.thickness == 0.0)
   {
-    vtkErrorWithObjectMacro(self, << "Thickness is " << num(self->GetThickness())
+    vtkErrorWithObjectMacro(self, << "Thickness is " << hexshell::formatNumber(self->GetThickness())
                   << (s.percent ? " percent of the diagonal" : " model units")
                   << ": give a non-zero thickness (negative grows the shell inward, positive "
                      "outward; for example Thickness = 1 with ThicknessUnits PercentOfDiagonal).");
@@ -304,7 +296,7 @@ bool resolveThickness(vtkOffsetShell* self, vtkPolyData* input, const std::vecto
     const double t = array->GetTuple1(static_cast<vtkIdType>(sourcePoint[v]));
     if (!std::isfinite(t) || t <= 0)
     {
-      vtkErrorWithObjectMacro(self, << "ThicknessArray '" << self->GetThicknessArray() << "' has the value " << num(t)
+      vtkErrorWithObjectMacro(self, << "ThicknessArray '" << self->GetThicknessArray() << "' has the value " << hexshell::formatNumber(t)
                     << " at point " << sourcePoint[v]
                     << ": give a positive thickness magnitude at every point (the side is the sign "
                        "of Thickness).");
@@ -373,9 +365,9 @@ void writeOutput(vtkOffsetShell* self, vtkPolyData* output, OffsetRun& run)
   hexshell::setFieldValue(fd, "ReducedAreaFraction", sum.reducedAreaFraction);
   if (sum.reducedAreaFraction > 0)
   {
-    vtkWarningWithObjectMacro(self, << "Thickness reduced on " << num(100 * sum.reducedAreaFraction)
-                    << "% of M0's area, down to " << num(sum.minimum) << " ("
-                    << num(100 * sum.minimum / std::abs(run.d)) << "% of |d|) near "
+    vtkWarningWithObjectMacro(self, << "Thickness reduced on " << hexshell::formatNumber(100 * sum.reducedAreaFraction)
+                    << "% of M0's area, down to " << hexshell::formatNumber(sum.minimum) << " ("
+                    << hexshell::formatNumber(100 * sum.minimum / std::abs(run.d)) << "% of |d|) near "
                     << run.where(sum.minimumVertex) << ".");
   }
 }

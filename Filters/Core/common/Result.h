@@ -9,6 +9,7 @@
 #ifndef hexshell_Result_h
 #define hexshell_Result_h
 
+#include <sstream>
 #include <string>
 #include <utility>
 
@@ -33,6 +34,15 @@ struct Result
     message = std::move(why);
   }
 };
+
+/// v at six significant digits, as messages print numbers and coordinates.
+inline std::string formatNumber(double v)
+{
+  std::ostringstream s;
+  s.precision(6);
+  s << v;
+  return s.str();
+}
 }
 
 #endif

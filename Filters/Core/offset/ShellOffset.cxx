@@ -43,13 +43,6 @@ Grid makeGrid(const Surface& m0, double d, double h)
   return makeOffsetGrid(m0, d, h);
 }
 
-std::string num(double v)
-{
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
 
 void flip(Surface& s)
 {
@@ -119,24 +112,24 @@ bool chooseGridSpacing(OffsetRun& run, std::string& error, std::string& warning)
   {
     if (run.userSpacing > 0)
     {
-      error = "SampleSpacing " + num(h) + " needs a grid of " + num(grid.voxels()) +
-        " voxels, more than MaximumNumberOfVoxels (" + num(run.maxVoxels) +
+      error = "SampleSpacing " + formatNumber(h) + " needs a grid of " + formatNumber(grid.voxels()) +
+        " voxels, more than MaximumNumberOfVoxels (" + formatNumber(run.maxVoxels) +
         "): increase SampleSpacing or MaximumNumberOfVoxels.";
       return false;
     }
     h *= std::cbrt(grid.voxels() / run.maxVoxels) * 1.01;
     if (h > ad)
     {
-      error = "|Thickness| = " + num(ad) + " is too small for this model (bounding-box diagonal " +
-        num(run.rep0.diagonal) + "): the grid spacing would have to be " + num(h) +
-        " > |Thickness| to stay under MaximumNumberOfVoxels (" + num(run.maxVoxels) +
+      error = "|Thickness| = " + formatNumber(ad) + " is too small for this model (bounding-box diagonal " +
+        formatNumber(run.rep0.diagonal) + "): the grid spacing would have to be " + formatNumber(h) +
+        " > |Thickness| to stay under MaximumNumberOfVoxels (" + formatNumber(run.maxVoxels) +
         "); increase |Thickness| or MaximumNumberOfVoxels.";
       return false;
     }
   }
   if (h > ad)
   {
-    warning = "SampleSpacing " + num(h) + " is larger than |Thickness| " + num(ad) +
+    warning = "SampleSpacing " + formatNumber(h) + " is larger than |Thickness| " + formatNumber(ad) +
       ": thin parts of the offset may be missed.";
   }
   run.h = h;
@@ -280,8 +273,8 @@ int verifyM1(OffsetRun& run, Surface& cand, std::string& msg)
     std::ostringstream o;
     o << (run.given ? "The SecondSurface input" : "The offset surface") << " intersects the input "
       << "surface in " << cross01.size() << " triangle pairs and itself in " << self1.size()
-      << ", the first near (" << num(run.crossings[0]) << ", " << num(run.crossings[1]) << ", "
-      << num(run.crossings[2]) << ")";
+      << ", the first near (" << formatNumber(run.crossings[0]) << ", " << formatNumber(run.crossings[1]) << ", "
+      << formatNumber(run.crossings[2]) << ")";
     msg = o.str();
     return 2;
   }
@@ -369,7 +362,7 @@ int checkSide(OffsetRun& run, std::string& msg)
   if (minDist <= 0 || mixed)
   {
     msg = std::string(run.given ? "The SecondSurface input" : "The offset surface") +
-      " touches or crosses the input surface (closest vertex distance " + num(minDist) +
+      " touches or crosses the input surface (closest vertex distance " + formatNumber(minDist) +
       (mixed ? ", vertices on both sides" : "") + ")";
     return 3;
   }
@@ -445,7 +438,7 @@ bool adaptiveOffset(OffsetRun& run, const LocalThicknessOptions& o, const std::v
     variableSpacing(run, uniformH, !base.empty() ? 0.0 : refine ? 0.5 * uniformH : uniformH);
     PhaseTimer rt;
     const int status = tryOffset(run, msg);
-    rt.mark(("adaptive round " + std::to_string(round) + " (grid spacing " + num(run.h) + ", status " +
+    rt.mark(("adaptive round " + std::to_string(round) + " (grid spacing " + formatNumber(run.h) + ", status " +
       std::to_string(status) + (status ? ": " + msg.substr(0, 160) : std::string()) + ")").c_str());
     if (status == 0)
     {
@@ -528,7 +521,7 @@ std::string uniformFailure(OffsetRun& run, int status, const std::string& msg, c
   }
   if (safe != 0.0)
   {
-    o << " The largest safe thickness found is about " << num(safe)
+    o << " The largest safe thickness found is about " << formatNumber(safe)
       << " (bisection on a coarser grid); use for example " << run.suggest(0.9 * safe)
       << ", or turn AdaptiveThickness on.";
   }
@@ -553,13 +546,13 @@ double OffsetRun::reach() const
 
 std::string OffsetRun::suggest(double value) const
 {
-  return percent ? "Thickness = " + num(100.0 * value / rep0.diagonal) + " (percent of the diagonal)"
-                 : "Thickness = " + num(value);
+  return percent ? "Thickness = " + formatNumber(100.0 * value / rep0.diagonal) + " (percent of the diagonal)"
+                 : "Thickness = " + formatNumber(value);
 }
 
 std::string OffsetRun::where(std::int64_t v) const
 {
-  return "(" + num(m0.xyz[3 * v]) + ", " + num(m0.xyz[3 * v + 1]) + ", " + num(m0.xyz[3 * v + 2]) + ")";
+  return "(" + formatNumber(m0.xyz[3 * v]) + ", " + formatNumber(m0.xyz[3 * v + 1]) + ", " + formatNumber(m0.xyz[3 * v + 2]) + ")";
 }
 
 //------------------------------------------------------------------------------
@@ -621,7 +614,7 @@ bool buildOffset(OffsetRun& run, const OffsetSettings& s, std::string& error)
   double width = 0.0;
   const std::int64_t narrowest = narrowestPlace(run.widths, width);
   const std::string place = width < 2 * o.thickness
-    ? " The narrowest place is near " + run.where(narrowest) + ", " + num(width) + " wide."
+    ? " The narrowest place is near " + run.where(narrowest) + ", " + formatNumber(width) + " wide."
     : std::string();
   run.h = uniformH;
   if (!s.adaptive)
@@ -639,8 +632,8 @@ bool buildOffset(OffsetRun& run, const OffsetSettings& s, std::string& error)
   {
     return true;
   }
-  error = "No offset with a thickness of at least MinimumThicknessRatio (" + num(o.minimumRatio) + ") x " +
-    num(o.thickness) + " keeps the input's topology and stays clear of it and of itself (" +
+  error = "No offset with a thickness of at least MinimumThicknessRatio (" + formatNumber(o.minimumRatio) + ") x " +
+    formatNumber(o.thickness) + " keeps the input's topology and stays clear of it and of itself (" +
     (adaptiveMsg.empty() ? msg : adaptiveMsg) + ")." + place +
     " Lower MinimumThicknessRatio or |Thickness|, or thicken the model there.";
   return false;
