@@ -17,6 +17,7 @@
 
 #include "tetmesh/TetGenInput.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -100,6 +101,29 @@ inline void icosphere(int level, double radius, std::vector<double>& xyz, std::v
     xyz.push_back(radius * p[2]);
   }
   tris = f;
+}
+
+/// The largest distance of a quad vertex (quadXyz, 3 each) from the plane of the surface
+/// triangle that holds it (quadTriangle[v], an index into tris).
+inline double offSurface(const std::vector<double>& xyz, const std::vector<std::array<std::int64_t, 3>>& tris,
+  const std::vector<double>& quadXyz, const std::vector<std::int64_t>& quadTriangle)
+{
+  double worst = 0;
+  for (std::size_t v = 0; v < quadTriangle.size(); ++v)
+  {
+    const auto& t = tris[quadTriangle[v]];
+    const double* a = &xyz[3 * t[0]];
+    const double* b = &xyz[3 * t[1]];
+    const double* c = &xyz[3 * t[2]];
+    const double e1[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+    const double e2[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+    const double n[3] = { e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+      e1[0] * e2[1] - e1[1] * e2[0] };
+    const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    const double* p = &quadXyz[3 * v];
+    worst = std::max(worst, std::fabs(((p[0] - a[0]) * n[0] + (p[1] - a[1]) * n[1] + (p[2] - a[2]) * n[2]) / len));
+  }
+  return worst;
 }
 
 /// An ellipsoid 3 x 0.5 x 0.5 (an icosphere of the given level, stretched) bent around the z

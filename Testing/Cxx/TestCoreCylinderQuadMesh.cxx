@@ -30,28 +30,6 @@ using namespace hexshell_test;
 
 namespace
 {
-double offSurface(const std::vector<double>& xyz, const std::vector<hexshell::Triangle>& tris,
-  const hexshell::CylinderQuadResult& q)
-{
-  double worst = 0;
-  for (std::size_t v = 0; v < q.triangle.size(); ++v)
-  {
-    const auto& t = tris[q.triangle[v]];
-    const double* a = &xyz[3 * t[0]];
-    const double* b = &xyz[3 * t[1]];
-    const double* c = &xyz[3 * t[2]];
-    const double e1[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-    const double e2[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-    const double n[3] = { e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
-      e1[0] * e2[1] - e1[1] * e2[0] };
-    const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    const double* p = &q.xyz[3 * v];
-    worst = std::max(worst,
-      std::fabs(((p[0] - a[0]) * n[0] + (p[1] - a[1]) * n[1] + (p[2] - a[2]) * n[2]) / len));
-  }
-  return worst;
-}
-
 // The checks that hold on any surface.
 bool checkMesh(const std::string& what, const std::vector<double>& xyz,
   const std::vector<hexshell::Triangle>& tris, const hexshell::CylinderQuadResult& q)
@@ -122,7 +100,7 @@ bool checkMesh(const std::string& what, const std::vector<double>& xyz,
   ok &= checkRange(what + ": domain coordinates on the capped cylinder", worstCyl, 0, 1e-9);
   ok &= checkRange(what + ": irregular vertices near the pole (domain radius)", worstSquare, 0,
     0.65 * std::sqrt(2.0));
-  ok &= checkRange(what + ": vertices on the surface", offSurface(xyz, tris, q), 0, 1e-9);
+  ok &= checkRange(what + ": vertices on the surface", offSurface(xyz, tris, q.xyz, q.triangle), 0, 1e-9);
   ok &= checkRange(what + ": worst quad scaled Jacobian", q.worstQuadScaledJacobian, 0.3, 1);
   std::cout << what << ": " << nq << " quads, m = " << m << ", rows " << q.rows << ", rings "
             << q.rings[0] << " / " << q.rings[1] << ", H = " << q.height << ", worst quad SJ "

@@ -24,29 +24,6 @@ std::vector<hexshell::Triangle> toTriangles(const std::vector<std::array<std::in
   return std::vector<hexshell::Triangle>(t.begin(), t.end());
 }
 
-// Largest distance of a quad vertex from the plane of the triangle that holds it.
-double offSurface(const std::vector<double>& xyz, const std::vector<hexshell::Triangle>& tris,
-  const hexshell::SphereQuadResult& q)
-{
-  double worst = 0;
-  for (std::size_t v = 0; v < q.triangle.size(); ++v)
-  {
-    const auto& t = tris[q.triangle[v]];
-    const double* a = &xyz[3 * t[0]];
-    const double* b = &xyz[3 * t[1]];
-    const double* c = &xyz[3 * t[2]];
-    const double e1[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-    const double e2[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-    double n[3] = { e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
-      e1[0] * e2[1] - e1[1] * e2[0] };
-    const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    const double* p = &q.xyz[3 * v];
-    const double d = ((p[0] - a[0]) * n[0] + (p[1] - a[1]) * n[1] + (p[2] - a[2]) * n[2]) / len;
-    worst = std::max(worst, std::fabs(d));
-  }
-  return worst;
-}
-
 bool icosphereOffOrigin()
 {
   std::vector<double> xyz;
@@ -79,7 +56,7 @@ bool icosphereOffOrigin()
   ok &= checkRange("icosphere: resolution", n, 6, 7);
   ok &= checkNear("icosphere: quads", static_cast<double>(q.quads.size() / 4), 6 * n * n, 0);
   ok &= checkNear("icosphere: vertices", static_cast<double>(q.xyz.size() / 3), 6 * n * n + 2, 0);
-  ok &= checkRange("icosphere: vertices on the surface", offSurface(xyz, tris, q), 0, 1e-12);
+  ok &= checkRange("icosphere: vertices on the surface", offSurface(xyz, tris, q.xyz, q.triangle), 0, 1e-12);
   return ok;
 }
 
@@ -97,7 +74,7 @@ bool bentCapsule()
     "bent capsule: curvature flow", map.method == hexshell::SphereMapMethod::CurvatureFlow);
   const hexshell::SphereQuadResult q = hexshell::sphereQuadMesh(xyz, tris, map.sphere, {});
   ok &= check("bent capsule: quad mesh " + q.message, q.ok());
-  ok &= checkRange("bent capsule: vertices on the surface", offSurface(xyz, tris, q), 0, 1e-9);
+  ok &= checkRange("bent capsule: vertices on the surface", offSurface(xyz, tris, q.xyz, q.triangle), 0, 1e-9);
   std::cout << "bent capsule: " << q.quads.size() / 4 << " quads, n = " << q.resolution << "\n";
   return ok;
 }
