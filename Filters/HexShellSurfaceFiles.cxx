@@ -998,6 +998,8 @@ bool readIsolated(const std::function<bool(vtkPolyData*, std::string&)>& read, v
   {
     return read(out, why);
   }
+  // Whole seconds of CPU time for the child (what RLIMIT_CPU counts in).
+  const rlim_t cpuLimit = static_cast<rlim_t>(std::ceil(seconds));
   const pid_t child = fork();
   if (child < 0)
   {
@@ -1010,8 +1012,7 @@ bool readIsolated(const std::function<bool(vtkPolyData*, std::string&)>& read, v
     // The child: read, checked (cells and points), and send the result or the error, within
     // `seconds` of CPU time (SIGXCPU past it): a slow read on a busy machine is not a hang.
     close(fds[0]);
-    const rlim_t cpu = static_cast<rlim_t>(std::ceil(seconds));
-    const rlimit limit{ cpu, cpu + 1 };
+    const rlimit limit{ cpuLimit, cpuLimit + 1 };
     setrlimit(RLIMIT_CPU, &limit);
     vtkNew<vtkPolyData> pd;
     std::string message;
@@ -1069,10 +1070,10 @@ bool readIsolated(const std::function<bool(vtkPolyData*, std::string&)>& read, v
     1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
   // SIGXCPU at the soft limit; SIGKILL at the hard one, a second later, if that was ignored.
   const bool overCpu = !timedOut && WIFSIGNALED(status) &&
-    (WTERMSIG(status) == SIGXCPU || (WTERMSIG(status) == SIGKILL && cpuUsed >= 0.9 * seconds));
+    (WTERMSIG(status) == SIGXCPU || (WTERMSIG(status) == SIGKILL && cpuUsed >= 0.9 * static_cast<double>(cpuLimit)));
   if (timedOut || !WIFEXITED(status) || WEXITSTATUS(status) != 0 || received.empty())
   {
-    const std::string limit = std::to_string(static_cast<int>(seconds));
+    const std::string limit = std::to_string(static_cast<long long>(cpuLimit));
     why = what +
       (overCpu    ? ": VTK's reader did not finish within " + limit + " s of CPU time"
         : timedOut ? ": VTK's reader did not finish within " + std::to_string(static_cast<int>(10 * seconds)) + " s"
