@@ -36,6 +36,25 @@ vtkStandardNewMacro(vtkShellHarmonicField);
 
 namespace
 {
+// Core's solver for a value of the Solver property (the property's values are in the order
+// the solvers were added; Core numbers its own, with one the property does not offer).
+hexshell::HarmonicSolverType coreSolver(int solver)
+{
+  switch (solver)
+  {
+    case 1:
+      return hexshell::HarmonicSolverType::ConjugateGradientIncompleteCholesky;
+    case 2:
+      return hexshell::HarmonicSolverType::SimplicialLDLT;
+    case 3:
+      return hexshell::HarmonicSolverType::Cholmod;
+    case 4:
+      return hexshell::HarmonicSolverType::ConjugateGradientGaussSeidel;
+    default:
+      return hexshell::HarmonicSolverType::ConjugateGradient;
+  }
+}
+
 vtkSmartPointer<vtkDataArray> makeArray(
   const char* name, int components, const std::vector<double>& values)
 {
@@ -249,7 +268,7 @@ int vtkShellHarmonicField::ExecuteRequest(vtkInformationVector** inputVector, vt
   // Phase 3: assemble and solve (Core), threaded through vtkSMPTools.
   hexshell::HarmonicParams params;
   params.tolerance = this->Tolerance;
-  params.solver = static_cast<hexshell::HarmonicSolverType>(this->Solver);
+  params.solver = coreSolver(this->Solver);
   params.warmStart = this->WarmStart;
   params.enforceMaximumPrinciple = this->EnforceMaximumPrinciple;
   params.parallelFor = hexshell::smpParallelFor();
@@ -291,7 +310,7 @@ void vtkShellHarmonicField::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Tolerance: " << this->Tolerance << "\n";
   os << indent << "Solver: " << this->Solver << " ("
-     << hexshell::harmonicSolverName(static_cast<hexshell::HarmonicSolverType>(this->Solver))
+     << hexshell::harmonicSolverName(coreSolver(this->Solver))
      << ")\n";
   os << indent << "WarmStart: " << (this->WarmStart ? "On" : "Off") << "\n";
   os << indent << "EnforceMaximumPrinciple: " << (this->EnforceMaximumPrinciple ? "On" : "Off") << "\n";

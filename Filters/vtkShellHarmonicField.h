@@ -54,10 +54,11 @@ public:
   /// The linear solvers (values of Solver).
   enum class SolverType : int
   {
-    ConjugateGradient = 0, ///< Jacobi-preconditioned CG, threaded (default)
+    ConjugateGradient = 0, ///< Jacobi-preconditioned CG, threaded
     ConjugateGradientIncompleteCholesky = 1, ///< Eigen's CG with incomplete Cholesky (serial)
     SimplicialLDLT = 2, ///< Eigen's sparse LDLT (direct, serial)
-    Cholmod = 3         ///< CHOLMOD supernodal Cholesky (direct; only if built with SuiteSparse)
+    Cholmod = 3,        ///< CHOLMOD supernodal Cholesky (direct; only if built with SuiteSparse)
+    ConjugateGradientGaussSeidel = 4 ///< CG preconditioned by symmetric Gauss-Seidel (default)
   };
 
   ///@{
@@ -73,9 +74,11 @@ public:
   /**
    * The linear solver: 0 = ConjugateGradient (Jacobi-preconditioned, threaded, no factor
    * memory), 1 = ConjugateGradientIncompleteCholesky, 2 = SimplicialLDLT, 3 = Cholmod (an error
-   * where the build has no SuiteSparse). Default: 0 (the fastest; bench/bench_harmonic).
+   * where the build has no SuiteSparse), 4 = ConjugateGradientGaussSeidel (preconditioned by
+   * symmetric Gauss-Seidel, serial, no factor memory). Default: 4 (the fastest, also on busy
+   * cores; bench/bench_harmonic).
    */
-  vtkSetClampMacro(Solver, int, 0, 3);
+  vtkSetClampMacro(Solver, int, 0, 4);
   vtkGetMacro(Solver, int);
 #ifndef __VTK_WRAP__
   void SetSolver(SolverType s) { this->SetSolver(static_cast<int>(s)); }
@@ -84,6 +87,7 @@ public:
   void SetSolverToConjugateGradientIncompleteCholesky() { this->SetSolver(1); }
   void SetSolverToSimplicialLDLT() { this->SetSolver(2); }
   void SetSolverToCholmod() { this->SetSolver(3); }
+  void SetSolverToConjugateGradientGaussSeidel() { this->SetSolver(4); }
   ///@}
 
   ///@{
@@ -132,7 +136,7 @@ protected:
   int NumberOfThreads = 0;
 
   double Tolerance = 1e-8;
-  int Solver = 0;
+  int Solver = 4;
   bool WarmStart = false;
   bool EnforceMaximumPrinciple = true;
 

@@ -2,15 +2,17 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // bench_harmonic: the harmonic-field solve (Core/HarmonicSolver, as vtkShellHarmonicField runs
 // it) on TetGen shells of about 1M tets, every solver on the same matrix in the same run:
-//   ConjugateGradient (Jacobi, threaded with vtkSMPTools) -- the default; the same with the
-//   hop-count warm start, and serial; Eigen's CG + IncompleteCholesky; CHOLMOD;
-//   and the peer, Eigen's SimplicialLDLT.
+//   ConjugateGradientGaussSeidel (CG + symmetric Gauss-Seidel, serial sweeps; the rest of
+//   the assembly threaded) -- the default; ConjugateGradient (Jacobi, threaded with
+//   vtkSMPTools), with the hop-count warm start, and serial; Eigen's CG + IncompleteCholesky;
+//   CHOLMOD; and the peer, Eigen's SimplicialLDLT.
 // Cases: "thick", the paper's Fig. 5 shell between spheres of radii 1 and 0.5; "thin", radii 1
 // and 0.95 (a shell like the method's targets: thickness small against the size). Both have the
 // analytic field f(r) = (1/r - 1)/(1/r1 - 1), so the table also gives the largest vertex error.
 //
 // usage: bench_harmonic [--case thick|thin|both] [--tets N] [--no-ldlt] [--ldlt-max-unknowns K]
-//                       [--quick]   (--quick: the default solver only)
+//                       [--quick] [--repeat R]   (--quick: the default solver only;
+//                       --repeat: R interleaved rounds, each row its fastest round)
 // The direct solvers (SimplicialLDLT, CHOLMOD) fill in heavily on 3D meshes (SimplicialLDLT
 // takes over a minute on the thick shell of 300k tets), so they run only where the unknowns
 // are at most K (default 150000: the 1M-tet thin shell, not the 1M-tet thick one; run
@@ -48,7 +50,7 @@ void smpFor(std::int64_t n, const hexshell::RangeBody& body)
 }
 
 void runCase(const char* name, double innerRadius, int outerLevel, int innerLevel,
-  std::int64_t targetTets, bool ldlt, std::int64_t ldltMax, bool quick)
+  std::int64_t targetTets, bool ldlt, std::int64_t ldltMax, bool quick, int repeat)
 {
   const double pi = 3.14159265358979323846;
   const double volume = 4.0 / 3.0 * pi * (1.0 - innerRadius * innerRadius * innerRadius);
@@ -75,7 +77,8 @@ void runCase(const char* name, double innerRadius, int outerLevel, int innerLeve
     bool threaded, warm;
   };
   std::vector<Config> configs = {
-    { "CG Jacobi, vtkSMPTools (default)", hexshell::HarmonicSolverType::ConjugateGradient, true, false },
+    { "CG symmetric Gauss-Seidel (default)", hexshell::HarmonicSolverType::ConjugateGradientGaussSeidel, true, false },
+    { "CG Jacobi, vtkSMPTools", hexshell::HarmonicSolverType::ConjugateGradient, true, false },
     { "CG Jacobi, vtkSMPTools, warm start", hexshell::HarmonicSolverType::ConjugateGradient, true, true },
     { "CG Jacobi, serial", hexshell::HarmonicSolverType::ConjugateGradient, false, false },
     { "Eigen CG + IncompleteCholesky", hexshell::HarmonicSolverType::ConjugateGradientIncompleteCholesky, true, false },
@@ -88,9 +91,14 @@ void runCase(const char* name, double innerRadius, int outerLevel, int innerLeve
   {
     configs.resize(1);
   }
+  // Each round runs every solver once, so that the rounds interleave; a row keeps its fastest
+  // round (assembly + solve): on a shared machine the minimum is the least disturbed figure.
   std::vector<Row> rows;
-  for (const auto& c : configs)
+  std::vector<int> rowOfConfig(configs.size(), -1);
+  for (int round = 0; round < repeat; ++round)
+  for (std::size_t ci = 0; ci < configs.size(); ++ci)
   {
+    const Config& c = configs[ci];
     if (!hexshell::harmonicSolverAvailable(c.type))
     {
       std::printf("  (%s: not in this build)\n", c.label);
@@ -132,7 +140,19 @@ void runCase(const char* name, double innerRadius, int outerLevel, int innerLeve
     }
     std::printf("  done: %-40s solve %.3f s\n", c.label, row.r.solveSeconds);
     std::fflush(stdout);
-    rows.push_back(row);
+    if (rowOfConfig[ci] < 0)
+    {
+      rowOfConfig[ci] = static_cast<int>(rows.size());
+      rows.push_back(row);
+    }
+    else
+    {
+      Row& best = rows[rowOfConfig[ci]];
+      if (row.r.assemblySeconds + row.r.solveSeconds < best.r.assemblySeconds + best.r.solveSeconds)
+      {
+        best = row;
+      }
+    }
   }
   if (rows.empty())
   {
@@ -185,6 +205,7 @@ int main(int argc, char* argv[])
   std::int64_t tets = 1000000;
   bool ldlt = true;
   bool quick = false;
+  int repeat = 1;
   std::int64_t ldltMax = 150000;
   for (int i = 1; i < argc; ++i)
   {
@@ -200,6 +221,10 @@ int main(int argc, char* argv[])
     {
       quick = true;
     }
+    else if (!std::strcmp(argv[i], "--repeat") && i + 1 < argc)
+    {
+      repeat = std::max(1, std::atoi(argv[++i]));
+    }
     else if (!std::strcmp(argv[i], "--no-ldlt"))
     {
       ldlt = false;
@@ -211,7 +236,7 @@ int main(int argc, char* argv[])
     else
     {
       std::cerr << "usage: bench_harmonic [--case thick|thin|both] [--tets N] [--no-ldlt] "
-                   "[--ldlt-max-unknowns K] [--quick]\n";
+                   "[--ldlt-max-unknowns K] [--quick] [--repeat R]\n";
       return 2;
     }
   }
@@ -225,12 +250,12 @@ int main(int argc, char* argv[])
   if (which == "thick" || which == "both")
   {
     const double edge = 0.031 / scale;
-    runCase("thick (Fig. 5)", 0.5, level(edge, 1.0), level(edge, 0.5), tets, ldlt, ldltMax, quick);
+    runCase("thick (Fig. 5)", 0.5, level(edge, 1.0), level(edge, 0.5), tets, ldlt, ldltMax, quick, repeat);
   }
   if (which == "thin" || which == "both")
   {
     const double edge = 0.017 / scale;
-    runCase("thin", 0.95, level(edge, 1.0), level(edge, 0.95), tets, ldlt, ldltMax, quick);
+    runCase("thin", 0.95, level(edge, 1.0), level(edge, 0.95), tets, ldlt, ldltMax, quick, repeat);
   }
   return 0;
 }

@@ -33,17 +33,18 @@
         </Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="Solver" label="Solver" command="SetSolver"
-          number_of_elements="1" default_values="0" panel_visibility="advanced">
+          number_of_elements="1" default_values="4" panel_visibility="advanced">
         <EnumerationDomain name="enum">
+          <Entry value="4" text="Conjugate Gradient (symmetric Gauss-Seidel)"/>
           <Entry value="0" text="Conjugate Gradient (Jacobi, threaded)"/>
           <Entry value="1" text="Conjugate Gradient (Incomplete Cholesky)"/>
           <Entry value="2" text="Simplicial LDLT (direct)"/>
           <Entry value="3" text="CHOLMOD (direct)"/>
         </EnumerationDomain>
         <Documentation>
-          The linear solver; default Conjugate Gradient with the Jacobi preconditioner
-          (threaded, no factor memory, the fastest). The others are for comparison; CHOLMOD
-          only where the build found SuiteSparse.
+          The linear solver; default Conjugate Gradient preconditioned by symmetric
+          Gauss-Seidel (no factor memory, the fastest, also on busy cores). The others are for
+          comparison; CHOLMOD only where the build found SuiteSparse.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="WarmStart" label="Warm Start" command="SetWarmStart"

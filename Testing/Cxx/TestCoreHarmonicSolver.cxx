@@ -41,6 +41,7 @@ void twoThreads(std::int64_t n, const hexshell::RangeBody& body)
 
 const hexshell::HarmonicSolverType AllSolvers[] = {
   hexshell::HarmonicSolverType::ConjugateGradient,
+  hexshell::HarmonicSolverType::ConjugateGradientGaussSeidel,
   hexshell::HarmonicSolverType::ConjugateGradientIncompleteCholesky,
   hexshell::HarmonicSolverType::SimplicialLDLT, hexshell::HarmonicSolverType::Cholmod
 };
@@ -165,12 +166,30 @@ bool checkSphere()
   TetMesh mesh;
   bool ok = checkSphere(3, 2, 3e-4, 0.025,
     { std::begin(AllSolvers), std::end(AllSolvers) }, mesh);
-  // Finer (about 300k tets): error under 1%, the default solver only.
+  // Finer (about 300k tets): error under 1%, the default solver and the threaded one.
   TetMesh fine;
-  ok &= checkSphere(4, 3, 2e-5, 0.01, { hexshell::HarmonicSolverType::ConjugateGradient }, fine);
+  ok &= checkSphere(4, 3, 2e-5, 0.01,
+    { hexshell::HarmonicSolverType::ConjugateGradientGaussSeidel,
+      hexshell::HarmonicSolverType::ConjugateGradient },
+    fine);
 
-  // Threads change nothing: the same bits as the serial run.
+  // The symmetric Gauss-Seidel preconditioner takes well under half of Jacobi's iterations
+  // (about 0.4 on the shells of bench_harmonic), at the cost of one product with A each.
+  {
+    hexshell::HarmonicParams jacobi, gaussSeidel;
+    jacobi.solver = hexshell::HarmonicSolverType::ConjugateGradient;
+    const auto j = solve(mesh, jacobi);
+    const auto g = solve(mesh, gaussSeidel);
+    std::cout << "iterations: Jacobi " << j.iterations << ", symmetric Gauss-Seidel "
+              << g.iterations << "\n";
+    ok &= check("the default solver is " + g.solverName,
+      g.solverName == "ConjugateGradient(SymmetricGaussSeidel)");
+    ok &= checkRange("Gauss-Seidel / Jacobi iterations", g.iterations / double(j.iterations), 0.2, 0.5);
+  }
+
+  // Threads change nothing: the same bits as the serial run (the threaded Jacobi CG).
   hexshell::HarmonicParams serial, threaded;
+  serial.solver = threaded.solver = hexshell::HarmonicSolverType::ConjugateGradient;
   threaded.parallelFor = twoThreads;
   const auto a = solve(mesh, serial);
   const auto b = solve(mesh, threaded);
@@ -180,7 +199,7 @@ bool checkSphere()
   ok &= checkNear("threaded iterations", b.iterations, a.iterations, 0);
 
   // The warm start must not change the answer, only the iteration count.
-  hexshell::HarmonicParams warm;
+  hexshell::HarmonicParams warm = serial;
   warm.warmStart = true;
   const auto c = solve(mesh, warm);
   double d = 0.0;

@@ -82,7 +82,7 @@ bool checkSphere()
     return false;
   }
   auto* name = vtkArrayDownCast<vtkStringArray>(out->GetFieldData()->GetAbstractArray("SolverName"));
-  ok &= check("SolverName", name && name->GetValue(0) == "ConjugateGradient(Jacobi)");
+  ok &= check("SolverName", name && name->GetValue(0) == "ConjugateGradient(SymmetricGaussSeidel)");
   ok &= checkRange("SolverIterations", fieldValue(out, "SolverIterations"), 1, 1000);
   ok &= checkRange("SolverResidual", fieldValue(out, "SolverResidual"), 0.0, 1e-8);
   ok &= checkNear("VerticesOutsideRange", fieldValue(out, "VerticesOutsideRange"), 0, 0);
@@ -242,7 +242,7 @@ bool checkParameters()
 {
   vtkNew<vtkShellHarmonicField> f;
   bool ok = checkNear("default Tolerance", f->GetTolerance(), 1e-8, 0);
-  ok &= checkNear("default Solver", f->GetSolver(), 0, 0);
+  ok &= checkNear("default Solver", f->GetSolver(), 4, 0);
   ok &= check("default WarmStart off", !f->GetWarmStart());
   f->WarmStartOn();
   f->SetTolerance(10.0);
@@ -253,6 +253,11 @@ bool checkParameters()
   ok &= checkNear("SetSolverToCholmod", f->GetSolver(), 3, 0);
   f->SetSolver(vtkShellHarmonicField::SolverType::SimplicialLDLT);
   ok &= checkNear("SetSolver(enum)", f->GetSolver(), 2, 0);
+  f->SetSolverToConjugateGradient();
+  ok &= checkNear("SetSolverToConjugateGradient", f->GetSolver(), 0, 0);
+  f->SetSolver(7);
+  ok &= checkNear("Solver clamped to 4", f->GetSolver(), 4, 0);
+  f->SetSolver(vtkShellHarmonicField::SolverType::SimplicialLDLT);
   std::ostringstream os;
   f->Print(os);
   ok &= check("PrintSelf lists Tolerance, Solver, WarmStart",

@@ -51,13 +51,13 @@ fd = out.GetFieldData()
 for name in ("SolverName", "SolverIterations", "SolverResidual", "VerticesOutsideRange",
              "InteriorExtrema"):
     T.check("field data %s" % name, fd.GetAbstractArray(name) is not None)
-T.check("SolverName", fd.GetAbstractArray("SolverName").GetValue(0) == "ConjugateGradient(Jacobi)")
+T.check("SolverName", fd.GetAbstractArray("SolverName").GetValue(0) == "ConjugateGradient(SymmetricGaussSeidel)")
 T.check_range("SolverResidual", fd.GetArray("SolverResidual").GetValue(0), 0.0, 1e-13)
 T.check_near("VerticesOutsideRange", fd.GetArray("VerticesOutsideRange").GetValue(0), 0, 0)
 T.check_near("InteriorExtrema", fd.GetArray("InteriorExtrema").GetValue(0), 0, 0)
 
 # Every solver gives the same field.
-for solver in (1, 2, 3):
+for solver in (0, 1, 2, 3):
     other = ShellHarmonicField(Input=boundary, Solver=solver, Tolerance=1e-14)
     o = servermanager.Fetch(other)
     fo = o.GetPointData().GetArray("HarmonicField")

@@ -398,6 +398,164 @@ CgOutcome jacobiCg(const CsrMatrix& A, const Vec& b, Vec& x, double tol, int max
   return out;
 }
 
+// Conjugate gradient preconditioned by symmetric Gauss-Seidel (SSOR with omega = 1), in
+// Eisenstat's form: with A = L + D + U (U = L^T), CG runs on the symmetric
+// A^ = D^1/2 (D+L)^-1 A (D+U)^-1 D^1/2, whose product costs one backward and one forward sweep
+// over half of A each (the cost of one product with A), since
+// (D+L)^-1 A (D+U)^-1 s = t + (D+L)^-1 (s - D t) with t = (D+U)^-1 s. Serial (the sweeps are
+// sequential). Stops on the residual of A x = b itself, checked whenever the transformed one
+// says so.
+CgOutcome gaussSeidelCg(const CsrMatrix& A, const Vec& b, Vec& x, double tol, int maxIter)
+{
+  const std::int64_t n = A.rows;
+  const int* outer = A.outer.data();
+  const int* inner = A.inner.data();
+  const double* val = A.val.data();
+  std::vector<int> diagPos(n, -1);
+  Vec d(n), sq(n);
+  for (std::int64_t i = 0; i < n; ++i)
+  {
+    for (int k = outer[i]; k < outer[i + 1]; ++k)
+    {
+      if (inner[k] == i)
+      {
+        diagPos[i] = k;
+      }
+    }
+    d[i] = diagPos[i] >= 0 && val[diagPos[i]] > 0.0 ? val[diagPos[i]] : 1.0;
+    sq[i] = std::sqrt(d[i]);
+  }
+  // y <- (D+L)^-1 y in place (forward), y <- (D+U)^-1 y in place (backward).
+  auto forward = [&](Vec& y) {
+    for (std::int64_t i = 0; i < n; ++i)
+    {
+      double s = y[i];
+      for (int k = outer[i]; k < diagPos[i]; ++k)
+      {
+        s -= val[k] * y[inner[k]];
+      }
+      y[i] = s / d[i];
+    }
+  };
+  auto backward = [&](Vec& y) {
+    for (std::int64_t i = n - 1; i >= 0; --i)
+    {
+      double s = y[i];
+      for (int k = diagPos[i] + 1; k < outer[i + 1]; ++k)
+      {
+        s -= val[k] * y[inner[k]];
+      }
+      y[i] = s / d[i];
+    }
+  };
+  const double bNorm = b.norm();
+  CgOutcome out;
+  if (bNorm == 0.0)
+  {
+    x.setZero();
+    out.converged = true;
+    return out;
+  }
+  // x = x0 + (D+U)^-1 D^1/2 y, y from 0: the transformed right-hand side is
+  // D^1/2 (D+L)^-1 (b - A x0).
+  Vec r0(n);
+  for (std::int64_t i = 0; i < n; ++i)
+  {
+    double s = 0.0;
+    for (int k = outer[i]; k < outer[i + 1]; ++k)
+    {
+      s += val[k] * x[inner[k]];
+    }
+    r0[i] = b[i] - s;
+  }
+  const double r0Norm = r0.norm();
+  Vec r = r0;
+  forward(r);
+  r = r.cwiseProduct(sq);
+  Vec y = Vec::Zero(n), p = r, q(n), t(n), w(n);
+  double rr = r.squaredNorm();
+  // the transformed residual's target, tightened if the true residual is not yet there
+  double hatTol = tol * bNorm / std::max(r0Norm, 1e-300) * std::sqrt(rr);
+  int it = 0;
+  auto trueResidual = [&]() {
+    Vec z = y.cwiseProduct(sq);
+    backward(z);
+    Vec xx = x + z;
+    double s2 = 0.0;
+    for (std::int64_t i = 0; i < n; ++i)
+    {
+      double s = 0.0;
+      for (int k = outer[i]; k < outer[i + 1]; ++k)
+      {
+        s += val[k] * xx[inner[k]];
+      }
+      s2 += (b[i] - s) * (b[i] - s);
+    }
+    return std::sqrt(s2);
+  };
+  while (it < maxIter)
+  {
+    if (std::sqrt(rr) <= hatTol)
+    {
+      const double tr = trueResidual();
+      if (tr <= tol * bNorm)
+      {
+        out.converged = true;
+        break;
+      }
+      hatTol *= 0.5 * tol * bNorm / tr;
+    }
+    pollAbort();
+    // q = A^ p: t = (D+U)^-1 D^1/2 p (backward), then u = (D+L)^-1 (D^1/2 p - D t)
+    // (forward), q = D^1/2 (t + u), and p.q, each in one pass.
+    for (std::int64_t i = n - 1; i >= 0; --i)
+    {
+      double s = p[i] * sq[i];
+      for (int k = diagPos[i] + 1; k < outer[i + 1]; ++k)
+      {
+        s -= val[k] * t[inner[k]];
+      }
+      t[i] = s / d[i];
+    }
+    double pq = 0.0;
+    for (std::int64_t i = 0; i < n; ++i)
+    {
+      double s = p[i] * sq[i] - d[i] * t[i];
+      for (int k = outer[i]; k < diagPos[i]; ++k)
+      {
+        s -= val[k] * w[inner[k]];
+      }
+      w[i] = s / d[i];
+      q[i] = (t[i] + w[i]) * sq[i];
+      pq += p[i] * q[i];
+    }
+    if (!(pq > 0.0))
+    {
+      break;
+    }
+    const double alpha = rr / pq;
+    double rrNew = 0.0;
+    for (std::int64_t i = 0; i < n; ++i)
+    {
+      y[i] += alpha * p[i];
+      r[i] -= alpha * q[i];
+      rrNew += r[i] * r[i];
+    }
+    const double beta = rrNew / rr;
+    for (std::int64_t i = 0; i < n; ++i)
+    {
+      p[i] = r[i] + beta * p[i];
+    }
+    rr = rrNew;
+    ++it;
+  }
+  Vec z = y.cwiseProduct(sq);
+  backward(z);
+  x += z;
+  out.iterations = it;
+  return out;
+}
+
 // ||b - A x|| / ||b||, threaded and block-ordered.
 double relativeResidual(const CsrMatrix& A, const Vec& b, const Vec& x, const ParallelFor& pf)
 {
@@ -436,6 +594,8 @@ std::string harmonicSolverName(HarmonicSolverType type)
   {
     case HarmonicSolverType::ConjugateGradient:
       return "ConjugateGradient(Jacobi)";
+    case HarmonicSolverType::ConjugateGradientGaussSeidel:
+      return "ConjugateGradient(SymmetricGaussSeidel)";
     case HarmonicSolverType::ConjugateGradientIncompleteCholesky:
       return "Eigen::ConjugateGradient(IncompleteCholesky)";
     case HarmonicSolverType::SimplicialLDLT:
@@ -716,68 +876,54 @@ void gatherRow(const TetInput& in, const Csr& incid, const BigVector<double>& w,
   }
 }
 
-// The number of distinct neighbours of every point.
-std::vector<std::int64_t> rowLengths(const TetInput& in, const ParallelFor& pf, const Csr& incid)
-{
-  std::vector<std::int64_t> rowLength(in.n);
-  runParallel(pf, in.n, [&](std::int64_t i0, std::int64_t i1) {
-    std::vector<int>& slot = rowSlots(in.n);
-    std::vector<std::int64_t> seen;
-    seen.reserve(64);
-    for (std::int64_t i = i0; i < i1; ++i)
-    {
-      seen.clear();
-      for (std::int64_t k = incid.start[i]; k < incid.start[i + 1]; ++k)
-      {
-        const std::int64_t* tv = in.tets + 4 * (incid.items[k] >> 2);
-        const int a = static_cast<int>(incid.items[k] & 3);
-        for (int b = 0; b < 4; ++b)
-        {
-          if (b != a && slot[tv[b]] < 0)
-          {
-            slot[tv[b]] = 0;
-            seen.push_back(tv[b]);
-          }
-        }
-      }
-      for (const std::int64_t j : seen)
-      {
-        slot[j] = -1;
-      }
-      rowLength[i] = static_cast<std::int64_t>(seen.size());
-    }
-  });
-  return rowLength;
-}
-
 // Phase 4: the full neighbour pattern of every point (sorted, without itself) with the summed
 // off-diagonal stiffness of each edge. Built per point from its tets, so rows are independent:
-// two threaded passes (the row lengths, then the rows) straight into the compressed rows.
+// one threaded pass gathers the rows of each fixed block of points into the block's buffer,
+// a second copies the buffers into the compressed rows (gathering is the expensive part, and
+// it runs once).
 void neighbourPattern(const TetInput& in, const ParallelFor& pf, const Csr& incid,
   const BigVector<double>& w, Csr& nbr, BigVector<double>& offDiag)
 {
   const std::int64_t n = in.n;
+  const Blocks blocks(n);
+  std::vector<std::vector<std::int64_t>> blockCols(blocks.count);
+  std::vector<std::vector<double>> blockVals(blocks.count);
   nbr.start.assign(n + 1, 0);
-  {
-    const std::vector<std::int64_t> rowLength = rowLengths(in, pf, incid);
-    for (std::int64_t i = 0; i < n; ++i)
-    {
-      nbr.start[i + 1] = nbr.start[i] + rowLength[i];
-    }
-  }
-  nbr.items.resize(nbr.start[n]);
-  offDiag.resize(nbr.start[n]);
-  runParallel(pf, n, [&](std::int64_t i0, std::int64_t i1) {
+  runParallel(pf, blocks.count, [&](std::int64_t b0, std::int64_t b1) {
     std::vector<std::int64_t> cols;
     std::vector<double> vals;
     cols.reserve(64);
     vals.reserve(64);
     std::vector<int>& slot = rowSlots(n);
-    for (std::int64_t i = i0; i < i1; ++i)
+    for (std::int64_t bl = b0; bl < b1; ++bl)
     {
-      gatherRow(in, incid, w, i, cols, vals, slot);
-      std::copy(cols.begin(), cols.end(), nbr.items.begin() + nbr.start[i]);
-      std::copy(vals.begin(), vals.end(), offDiag.begin() + nbr.start[i]);
+      std::vector<std::int64_t>& bc = blockCols[bl];
+      std::vector<double>& bv = blockVals[bl];
+      bc.reserve(16 * (blocks.end(bl) - blocks.begin(bl)));
+      bv.reserve(bc.capacity());
+      for (std::int64_t i = blocks.begin(bl); i < blocks.end(bl); ++i)
+      {
+        gatherRow(in, incid, w, i, cols, vals, slot);
+        bc.insert(bc.end(), cols.begin(), cols.end());
+        bv.insert(bv.end(), vals.begin(), vals.end());
+        nbr.start[i + 1] = static_cast<std::int64_t>(cols.size());
+      }
+    }
+  });
+  for (std::int64_t i = 0; i < n; ++i)
+  {
+    nbr.start[i + 1] += nbr.start[i];
+  }
+  nbr.items.resize(nbr.start[n]);
+  offDiag.resize(nbr.start[n]);
+  runParallel(pf, blocks.count, [&](std::int64_t b0, std::int64_t b1) {
+    for (std::int64_t bl = b0; bl < b1; ++bl)
+    {
+      const std::int64_t at = nbr.start[blocks.begin(bl)];
+      std::copy(blockCols[bl].begin(), blockCols[bl].end(), nbr.items.begin() + at);
+      std::copy(blockVals[bl].begin(), blockVals[bl].end(), offDiag.begin() + at);
+      std::vector<std::int64_t>().swap(blockCols[bl]);
+      std::vector<double>().swap(blockVals[bl]);
     }
   });
 }
@@ -980,6 +1126,13 @@ bool solveReduced(const HarmonicParams& params, const Reduced& S, int maxIter, V
     case HarmonicSolverType::ConjugateGradient:
     {
       const CgOutcome o = jacobiCg(S.A, S.rhs, x, params.tolerance, maxIter, params.parallelFor);
+      res.iterations += o.iterations;
+      converged = o.converged;
+      break;
+    }
+    case HarmonicSolverType::ConjugateGradientGaussSeidel:
+    {
+      const CgOutcome o = gaussSeidelCg(S.A, S.rhs, x, params.tolerance, maxIter);
       res.iterations += o.iterations;
       converged = o.converged;
       break;
@@ -1373,6 +1526,7 @@ HarmonicResult solveInOrder(const TetInput& in, const HarmonicParams& params,
   t0 = Clock::now();
   Vec x = Vec::Zero(S.nu);
   const bool iterative = params.solver == HarmonicSolverType::ConjugateGradient ||
+    params.solver == HarmonicSolverType::ConjugateGradientGaussSeidel ||
     params.solver == HarmonicSolverType::ConjugateGradientIncompleteCholesky ||
     params.solver == HarmonicSolverType::BoomerAMG;
   if (iterative && params.warmStart && S.nu > 0)

@@ -49,7 +49,7 @@ namespace hexshell
 enum class HarmonicSolverType
 {
   /// Conjugate gradient with the Jacobi (diagonal) preconditioner, threaded through
-  /// ParallelFor. The default: the fastest (bench/bench_harmonic), no factor memory.
+  /// ParallelFor; no factor memory.
   ConjugateGradient = 0,
   /// Eigen's ConjugateGradient with its IncompleteCholesky preconditioner (serial).
   ConjugateGradientIncompleteCholesky = 1,
@@ -59,7 +59,12 @@ enum class HarmonicSolverType
   Cholmod = 3,
   /// hypre's conjugate gradient preconditioned by BoomerAMG (harmonic/HypreSolver.h), serial,
   /// where the build has it (CMake option HEXSHELL_USE_HYPRE).
-  BoomerAMG = 4
+  BoomerAMG = 4,
+  /// Conjugate gradient preconditioned by symmetric Gauss-Seidel (SSOR with omega = 1, in
+  /// Eisenstat's form: an iteration costs one product with A, as Jacobi's does), serial. About
+  /// a third of Jacobi's iterations on a shell; no factor memory. The default: the fastest
+  /// (bench/bench_harmonic), also when the cores are busy.
+  ConjugateGradientGaussSeidel = 5
 };
 
 /// Name of a solver as reported in the results ("ConjugateGradient(Jacobi)" and so on).
@@ -72,7 +77,7 @@ struct HarmonicParams
 {
   /// Relative residual ||b - A x|| / ||b|| at which the iterative solvers stop.
   double tolerance = 1e-8;
-  HarmonicSolverType solver = HarmonicSolverType::ConjugateGradient;
+  HarmonicSolverType solver = HarmonicSolverType::ConjugateGradientGaussSeidel;
   /// Iteration limit of the iterative solvers; 0 = automatic (max(1000, unknowns), at most 1e6).
   int maxIterations = 0;
   /// Start the iterative solvers from the guess f0 = d0 / (d0 + d1) (d0, d1: edge counts of
