@@ -1,0 +1,436 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkShellDomainMap, vtkShellSolidTexture and vtkShellGeometricTexture on hex meshes of the
+// generated shapes (vtkHexShellShapeSource, vtkHexShellMesher, L = 3, thickness 1%): the box
+// torus on the polycube domain (genus 1) and the cube-sphere on the sphere domain.
+// - The map: no cell of the hex mesh inverted in P's image; level-0 points land on their
+//   DomainCoordinates (exactly); M -> P -> M returns the hex points, and 300 random points of
+//   random hexes (no arrays: located in M), within 1e-6 of the shell's thickness |d|.
+// - Solid texture: a linear ramp image over P gives, at every point, a x X + b of its place X;
+//   on M0 (level 0) a x DomainCoordinates + b; along every column (the points of one
+//   DomainCoordinates) a field linear in the level: all within 1e-9 of the ramp's range.
+//   Wood and marble lie in [0, 1].
+// - Geometric texture: small spheres placed in P at level 1/2 land in M's shell (every point in
+//   a hex), their points' levels within 1/2 +- the sphere radius over h (2e-3), their mean 1/2 +- 0.02.
+// - Errors: a dataset without DomainCoordinates, points outside P, an image that does not
+//   cover P, INVERSE without the reference: each an error naming it.
+#include "HexShellMessages.h"
+#include "HexShellTestUtilities.h"
+#include "vtkHexShellMesher.h"
+#include "vtkHexShellShapeSource.h"
+#include "vtkShellDomainMap.h"
+#include "vtkShellGeometricTexture.h"
+#include "vtkShellSolidTexture.h"
+
+#include "vtkAppendPolyData.h"
+#include "vtkCellArray.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkGenericCell.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSphereSource.h"
+#include "vtkStaticCellLocator.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <map>
+#include <random>
+#include <string>
+
+using namespace hexshell_test;
+
+namespace
+{
+double dist(const double a[3], const double b[3])
+{
+  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+    (a[2] - b[2]) * (a[2] - b[2]));
+}
+
+vtkSmartPointer<vtkUnstructuredGrid> hexMesh(int shape, bool sphere)
+{
+  vtkNew<vtkHexShellShapeSource> source;
+  source->SetShape(shape);
+  source->SetResolution(4);
+  vtkNew<vtkHexShellMesher> mesher;
+  mesher->SetInputConnection(source->GetOutputPort());
+  mesher->SetNumberOfLayers(3);
+  if (sphere)
+  {
+    mesher->SetDomainToSphere();
+  }
+  mesher->Update();
+  auto out = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  out->ShallowCopy(mesher->GetOutput());
+  return out;
+}
+
+// Runs `alg`, expecting an error containing `expected`.
+bool refused(const std::string& what, vtkAlgorithm* alg, const std::string& expected)
+{
+  vtkNew<Messages> errors;
+  alg->AddObserver(vtkCommand::ErrorEvent, errors);
+  alg->Update();
+  std::cout << what << ": " << errors->Text;
+  return check(what + ": error names '" + expected + "'",
+    errors->Text.find(expected) != std::string::npos);
+}
+
+bool mapRoundTrip(const std::string& what, vtkUnstructuredGrid* hex, double size)
+{
+  vtkNew<vtkShellDomainMap> forward;
+  forward->SetInputData(hex);
+  forward->Update();
+  vtkPointSet* p = forward->GetOutput();
+  bool ok = checkNear(what + ": points in P", p->GetNumberOfPoints(), hex->GetNumberOfPoints(), 0);
+  ok &= checkNear(what + ": InvertedDomainCells", fieldValue(p, "InvertedDomainCells"), 0, 0);
+  vtkDataArray* dc = hex->GetPointData()->GetArray("DomainCoordinates");
+  vtkDataArray* f = hex->GetPointData()->GetArray("HarmonicField");
+  double onP0 = 0.0;
+  for (vtkIdType i = 0; i < hex->GetNumberOfPoints(); ++i)
+  {
+    if (f->GetComponent(i, 0) == 0.0)
+    {
+      double X[3], d[3];
+      p->GetPoint(i, X);
+      dc->GetTuple(i, d);
+      onP0 = std::max(onP0, dist(X, d));
+    }
+  }
+  ok &= checkRange(what + ": level 0 on P0", onP0, 0, 0);
+
+  vtkNew<vtkShellDomainMap> inverse;
+  inverse->SetInputData(p);
+  inverse->SetReferenceData(hex);
+  inverse->SetDirectionToInverse();
+  inverse->Update();
+  ok &= checkNear(what + ": points back in M", inverse->GetOutput()->GetNumberOfPoints(),
+    hex->GetNumberOfPoints(), 0);
+  if (!ok)
+  {
+    return false;
+  }
+  double worst = 0.0;
+  for (vtkIdType i = 0; i < hex->GetNumberOfPoints(); ++i)
+  {
+    double a[3], b[3];
+    hex->GetPoint(i, a);
+    inverse->GetOutput()->GetPoint(i, b);
+    worst = std::max(worst, dist(a, b) / size);
+  }
+  ok &= checkRange(what + ": hex points M -> P -> M", worst, 0, 1e-6);
+
+  // Random points of random hexes, without arrays: located in M, then in P.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkGenericCell> cell;
+  for (int i = 0; i < 300; ++i)
+  {
+    const vtkIdType c = std::min<vtkIdType>(
+      static_cast<vtkIdType>(u(rng) * hex->GetNumberOfCells()), hex->GetNumberOfCells() - 1);
+    hex->GetCell(c, cell);
+    double r[3] = { u(rng), u(rng), u(rng) }, x[3], w[8];
+    int sub = 0;
+    cell->EvaluateLocation(sub, r, x, w);
+    pts->InsertNextPoint(x);
+  }
+  vtkNew<vtkPolyData> cloud;
+  cloud->SetPoints(pts);
+  vtkNew<vtkShellDomainMap> f2;
+  f2->SetInputData(cloud);
+  f2->SetReferenceData(hex);
+  vtkNew<vtkShellDomainMap> i2;
+  i2->SetInputConnection(f2->GetOutputPort());
+  i2->SetReferenceData(hex);
+  i2->SetDirectionToInverse();
+  i2->Update();
+  double worstRandom = 0.0;
+  ok &= checkNear(what + ": random points mapped", i2->GetOutput()->GetNumberOfPoints(), 300, 0);
+  if (!ok)
+  {
+    return false;
+  }
+  for (vtkIdType i = 0; i < i2->GetOutput()->GetNumberOfPoints(); ++i)
+  {
+    double a[3], b[3];
+    pts->GetPoint(i, a);
+    i2->GetOutput()->GetPoint(i, b);
+    worstRandom = std::max(worstRandom, dist(a, b) / size);
+  }
+  std::cout << what << ": " << hex->GetNumberOfCells() << " hexes, h "
+            << fieldValue(p, "DomainShellThickness") << ", direction "
+            << fieldValue(p, "DomainShellDirection") << "; round trip off by " << worst
+            << " (hex points), " << worstRandom << " (random points) of |d|\n";
+  ok &= checkRange(what + ": random points M -> P -> M", worstRandom, 0, 1e-6);
+  return ok;
+}
+
+bool solidTexture(const std::string& what, vtkUnstructuredGrid* hex)
+{
+  vtkNew<vtkShellDomainMap> forward;
+  forward->SetInputData(hex);
+  forward->Update();
+  double b[6];
+  forward->GetOutput()->GetBounds(b);
+  // A ramp image a . x + b over P's box, a little larger.
+  const double a[3] = { 0.7, -0.4, 1.3 }, c = 0.25;
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(9, 8, 7);
+  double origin[3], spacing[3];
+  for (int d = 0; d < 3; ++d)
+  {
+    const double pad = 0.05 * (b[2 * d + 1] - b[2 * d]);
+    origin[d] = b[2 * d] - pad;
+    spacing[d] = (b[2 * d + 1] - b[2 * d] + 2 * pad) / (image->GetDimensions()[d] - 1);
+  }
+  image->SetOrigin(origin);
+  image->SetSpacing(spacing);
+  vtkNew<vtkDoubleArray> ramp;
+  ramp->SetName("Ramp");
+  for (vtkIdType i = 0; i < image->GetNumberOfPoints(); ++i)
+  {
+    double x[3];
+    image->GetPoint(i, x);
+    ramp->InsertNextValue(a[0] * x[0] + a[1] * x[1] + a[2] * x[2] + c);
+  }
+  image->GetPointData()->SetScalars(ramp);
+  vtkNew<vtkShellSolidTexture> texture;
+  texture->SetInputData(hex);
+  if (!check(what + ": P's box", forward->GetOutput()->GetNumberOfPoints() > 0))
+  {
+    return false;
+  }
+  texture->SetTextureImageData(image);
+  texture->SetTextureToImage();
+  texture->Update();
+  vtkDataArray* t = vtkDataSet::SafeDownCast(texture->GetOutput())->GetPointData()->GetArray("SolidTexture");
+  bool ok = check(what + ": SolidTexture", t != nullptr);
+  if (!ok)
+  {
+    return false;
+  }
+  const double range = std::abs(a[0]) * (b[1] - b[0]) + std::abs(a[1]) * (b[3] - b[2]) +
+    std::abs(a[2]) * (b[5] - b[4]);
+  vtkDataArray* dc = hex->GetPointData()->GetArray("DomainCoordinates");
+  vtkDataArray* f = hex->GetPointData()->GetArray("HarmonicField");
+  double offPlace = 0.0, offP0 = 0.0, offColumn = 0.0;
+  std::map<std::array<double, 3>, std::vector<vtkIdType>> columns;
+  for (vtkIdType i = 0; i < hex->GetNumberOfPoints(); ++i)
+  {
+    double X[3], d[3];
+    forward->GetOutput()->GetPoint(i, X);
+    dc->GetTuple(i, d);
+    const double v = t->GetComponent(i, 0);
+    offPlace = std::max(offPlace, std::abs(v - (a[0] * X[0] + a[1] * X[1] + a[2] * X[2] + c)));
+    if (f->GetComponent(i, 0) == 0.0)
+    {
+      offP0 = std::max(offP0, std::abs(v - (a[0] * d[0] + a[1] * d[1] + a[2] * d[2] + c)));
+    }
+    columns[{ d[0], d[1], d[2] }].push_back(i);
+  }
+  // Along each column: the texture is linear in the level (a line through its two ends).
+  for (const auto& col : columns)
+  {
+    vtkIdType lo = col.second[0], hi = col.second[0];
+    for (vtkIdType i : col.second)
+    {
+      lo = f->GetComponent(i, 0) < f->GetComponent(lo, 0) ? i : lo;
+      hi = f->GetComponent(i, 0) > f->GetComponent(hi, 0) ? i : hi;
+    }
+    const double f0 = f->GetComponent(lo, 0), f1 = f->GetComponent(hi, 0);
+    for (vtkIdType i : col.second)
+    {
+      if (f1 > f0)
+      {
+        const double s = (f->GetComponent(i, 0) - f0) / (f1 - f0);
+        const double line = t->GetComponent(lo, 0) + s * (t->GetComponent(hi, 0) - t->GetComponent(lo, 0));
+        offColumn = std::max(offColumn, std::abs(t->GetComponent(i, 0) - line));
+      }
+    }
+  }
+  std::cout << what << ": ramp texture off by " << offPlace / range << " (places), "
+            << offP0 / range << " (M0 in the domain coordinates), " << offColumn / range
+            << " (columns) of its range, " << columns.size() << " columns\n";
+  ok &= checkRange(what + ": ramp at the places", offPlace / range, 0, 1e-9);
+  ok &= checkRange(what + ": ramp on M0 in the domain coordinates", offP0 / range, 0, 1e-9);
+  ok &= checkRange(what + ": ramp linear along the columns", offColumn / range, 0, 1e-9);
+
+  for (int kind : { vtkShellSolidTexture::WOOD, vtkShellSolidTexture::MARBLE })
+  {
+    vtkNew<vtkShellSolidTexture> proc;
+    proc->SetInputData(hex);
+    proc->SetTexture(kind);
+    proc->Update();
+    double r[2];
+    vtkDataSet::SafeDownCast(proc->GetOutput())->GetPointData()->GetArray("SolidTexture")->GetRange(r);
+    ok &= checkRange(what + ": procedural texture low", r[0], 0, 0.2);
+    ok &= checkRange(what + ": procedural texture high", r[1], 0.8, 1);
+  }
+  // An image that covers half of P.
+  vtkNew<vtkImageData> small;
+  small->DeepCopy(image);
+  double half[3] = { spacing[0] * 0.5, spacing[1], spacing[2] };
+  small->SetSpacing(half);
+  vtkNew<vtkShellSolidTexture> uncovered;
+  uncovered->SetInputData(hex);
+  uncovered->SetTextureImageData(small);
+  uncovered->SetTextureToImage();
+  ok &= refused(what + ": an image short of P", uncovered, "outside the texture image");
+  return ok;
+}
+
+bool geometricTexture(const std::string& what, vtkUnstructuredGrid* hex)
+{
+  vtkNew<vtkShellDomainMap> forward;
+  forward->SetInputData(hex);
+  forward->Update();
+  vtkPointSet* p = forward->GetOutput();
+  const double h = fieldValue(p, "DomainShellThickness");
+  if (!check(what + ": points in P", p->GetNumberOfPoints() == hex->GetNumberOfPoints()))
+  {
+    return false;
+  }
+  const double radius = 0.2 * h;
+  // Spheres centred half-way up the columns of a few level-0 points: the middle of the segment
+  // from the point's place at level 0 to that at level 1 (P's levels are linear there).
+  vtkDataArray* dc = hex->GetPointData()->GetArray("DomainCoordinates");
+  vtkDataArray* f = hex->GetPointData()->GetArray("HarmonicField");
+  std::map<std::array<double, 3>, std::array<vtkIdType, 2>> ends;
+  for (vtkIdType i = 0; i < hex->GetNumberOfPoints(); ++i)
+  {
+    double d[3];
+    dc->GetTuple(i, d);
+    auto& e = ends.emplace(std::array<double, 3>{ d[0], d[1], d[2] }, std::array<vtkIdType, 2>{ -1, -1 }).first->second;
+    if (f->GetComponent(i, 0) == 0.0)
+    {
+      e[0] = i;
+    }
+    if (f->GetComponent(i, 0) == 1.0)
+    {
+      e[1] = i;
+    }
+  }
+  vtkNew<vtkAppendPolyData> spheres;
+  int placed = 0, k = 0;
+  for (const auto& e : ends)
+  {
+    if (e.second[0] < 0 || e.second[1] < 0 || (k++ % 37) != 0 || placed >= 12)
+    {
+      continue;
+    }
+    double a[3], b[3];
+    p->GetPoint(e.second[0], a);
+    p->GetPoint(e.second[1], b);
+    vtkNew<vtkSphereSource> s;
+    s->SetCenter(0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2]));
+    s->SetRadius(radius);
+    s->SetThetaResolution(12);
+    s->SetPhiResolution(8);
+    spheres->AddInputConnection(s->GetOutputPort());
+    ++placed;
+  }
+  vtkNew<vtkShellGeometricTexture> geo;
+  geo->SetInputConnection(spheres->GetOutputPort());
+  geo->SetReferenceData(hex);
+  geo->Update();
+  vtkPolyData* out = geo->GetOutput();
+  vtkDataArray* level = out->GetPointData()->GetArray("HarmonicField");
+  bool ok = check(what + ": spheres mapped", out->GetNumberOfPoints() > 0 && level);
+  if (!ok)
+  {
+    return false;
+  }
+  vtkNew<vtkStaticCellLocator> locator;
+  locator->SetDataSet(hex);
+  locator->BuildLocator();
+  vtkIdType outside = 0;
+  double lo = 1, hi = 0, mean = 0;
+  vtkNew<vtkGenericCell> cell;
+  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+  {
+    double x[3], pc[3], w[8];
+    out->GetPoint(i, x);
+    outside += locator->FindCell(x, 1e-9, cell, pc, w) < 0 ? 1 : 0;
+    const double l = level->GetComponent(i, 0);
+    lo = std::min(lo, l);
+    hi = std::max(hi, l);
+    mean += l;
+  }
+  mean /= out->GetNumberOfPoints();
+  std::cout << what << ": " << placed << " spheres, " << out->GetNumberOfPoints()
+            << " points in M, " << outside << " outside the hexes, levels [" << lo << ", " << hi
+            << "], mean " << mean << "\n";
+  ok &= checkNear(what + ": sphere points outside M's shell", outside, 0, 0);
+  // (P's image of a hex is trilinear: on the sphere its faces are chords, 1e-3 off the levels.)
+  ok &= checkRange(what + ": lowest level", lo, 0.5 - 0.2 - 2e-3, 0.5);
+  ok &= checkRange(what + ": highest level", hi, 0.5, 0.5 + 0.2 + 2e-3);
+  ok &= checkNear(what + ": mean level", mean, 0.5, 0.02);
+
+  // A sphere above P1.
+  vtkNew<vtkSphereSource> far;
+  double a[3];
+  p->GetPoint(ends.begin()->second[1], a);
+  far->SetCenter(a[0] * 3, a[1] * 3, a[2] * 3);
+  far->SetRadius(radius);
+  vtkNew<vtkShellGeometricTexture> bad;
+  bad->SetInputConnection(far->GetOutputPort());
+  bad->SetReferenceData(hex);
+  ok &= refused(what + ": a sphere outside P", bad, "outside the domain shell P");
+  return ok;
+}
+
+bool errors()
+{
+  vtkNew<vtkSphereSource> plain;
+  vtkNew<vtkShellDomainMap> map;
+  map->SetInputConnection(plain->GetOutputPort());
+  bool ok = refused("no DomainCoordinates (map)", map, "no point data DomainCoordinates");
+  vtkNew<vtkShellSolidTexture> tex;
+  tex->SetInputConnection(plain->GetOutputPort());
+  ok &= refused("no DomainCoordinates (texture)", tex, "no point data DomainCoordinates");
+  vtkNew<vtkShellDomainMap> inverse;
+  inverse->SetInputConnection(plain->GetOutputPort());
+  inverse->SetDirectionToInverse();
+  ok &= refused("INVERSE without a reference", inverse, "needs the reference mesh");
+  vtkNew<vtkShellSolidTexture> image;
+  image->SetInputConnection(plain->GetOutputPort());
+  image->SetTextureToImage();
+  ok &= refused("IMAGE without an image", image, "needs the texture image");
+  return ok;
+}
+}
+
+int TestShellDomainMap(int, char*[])
+{
+  bool ok = errors();
+  struct Case
+  {
+    const char* name;
+    int shape;
+    bool sphere;
+  };
+  for (const Case& c : { Case{ "box torus, polycube", 2, false }, Case{ "cube-sphere, sphere", 0, true } })
+  {
+    vtkSmartPointer<vtkUnstructuredGrid> hex = hexMesh(c.shape, c.sphere);
+    if (!check(std::string(c.name) + ": hex mesh", hex->GetNumberOfCells() > 0 &&
+          hex->GetPointData()->GetArray("DomainCoordinates")))
+    {
+      ok = false;
+      continue;
+    }
+    const double size = std::abs(fieldValue(hex, "Thickness"));
+    ok &= mapRoundTrip(c.name, hex, size);
+    ok &= solidTexture(c.name, hex);
+    ok &= geometricTexture(c.name, hex);
+  }
+  return ok ? EXIT_SUCCESS : EXIT_FAILURE;
+}
