@@ -49,9 +49,9 @@ int vtkShellDomainMap::RequestData(
     vtkErrorMacro("ShellDomainMap needs a point set (polydata, unstructured grid) on port 0");
     return 0;
   }
-  output->ShallowCopy(input);
   if (input->GetNumberOfPoints() == 0)
   {
+    output->ShallowCopy(input);
     return 1;
   }
   const bool inverse = this->Direction == INVERSE;
@@ -72,7 +72,8 @@ int vtkShellDomainMap::RequestData(
     return 0;
   }
   this->UpdateProgress(0.3);
-  // A deep copy of the points only: the input's stay as they are.
+  // The points are replaced, not modified: the input's stay as they are.
+  output->ShallowCopy(input);
   const bool mapped = inverse ? hexshell::mapPointsToShell(ref, output, why)
                               : hexshell::mapPointsToDomain(ref, output, true, why);
   if (!mapped)

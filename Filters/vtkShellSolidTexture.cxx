@@ -117,10 +117,10 @@ int vtkShellSolidTexture::RequestData(
     vtkErrorMacro("ShellSolidTexture needs a dataset on port 0");
     return 0;
   }
-  output->ShallowCopy(input);
   const vtkIdType n = input->GetNumberOfPoints();
   if (n == 0)
   {
+    output->ShallowCopy(input);
     return 1;
   }
   if (this->Texture == IMAGE && !image)
@@ -199,7 +199,6 @@ int vtkShellSolidTexture::RequestData(
                     << X[3 * i] << ", " << X[3 * i + 1] << ", " << X[3 * i + 2]
                     << ")); P spans " << bounds6(b)
                     << " with this DomainThickness: give an image that covers it");
-      output->Initialize();
       return 0;
     }
   }
@@ -228,6 +227,7 @@ int vtkShellSolidTexture::RequestData(
       }
     });
   }
+  output->ShallowCopy(input);
   output->GetPointData()->AddArray(texture);
   output->GetPointData()->SetActiveScalars("SolidTexture");
   hexshell::addDomainShellFieldData(ref, output->GetFieldData());
