@@ -9,9 +9,10 @@
 //   image either way (both domains); levelFaces: the 6 n^2 quads of M0;
 // - ShellCellLocator: random points of random hexes in P's image are found in their own hex
 //   with their own weights (1e-9), and the map P -> M -> P returns them within 1e-9 of the
-//   shell's size; a point outside P is not found; tets by their barycentric weights;
+//   shell's size; a point outside P is not found; tets by their barycentric weights; a small
+//   hex far from the origin (Newton stalls at rounding there) still locates its points;
 // - textures: a linear ramp sampled trilinearly is exact (1e-12) inside its box and refused
-//   outside it; the noise is 0 at lattice points and within [-1.1, 1.1], wood in [0, 1),
+//   outside it; the noise is 0 at lattice points and within [-1.1, 1.1], wood and
 //   marble in [0, 1]; a seed changes the noise.
 #include "DomainMapTestMeshes.h"
 #include "HexShellTestUtilities.h"
@@ -217,6 +218,52 @@ bool tetLocation()
   return ok;
 }
 
+// A small, sheared hex far from the origin: Newton's steps stall at rounding there, and the
+// point must still be found (with weights that reproduce it to 1e-9 of the cell).
+bool farHex()
+{
+  std::vector<double> xyz;
+  const double base[3] = { 700.3, -650.1, 60.7 }, e = 2e-3;
+  for (int i = 0; i < 8; ++i)
+  {
+    const double u = (i == 1 || i == 2 || i == 5 || i == 6) ? 1 : 0,
+                 v = (i == 2 || i == 3 || i == 6 || i == 7) ? 1 : 0, w = i >= 4 ? 1 : 0;
+    xyz.push_back(base[0] + e * (u + 0.3 * v * w));
+    xyz.push_back(base[1] + e * (v + 0.2 * u * w));
+    xyz.push_back(base[2] + e * 0.4 * (w + 0.1 * u * v));
+  }
+  hexshell::CellList cells;
+  cells.nodes = { 0, 1, 2, 3, 4, 5, 6, 7 };
+  cells.offsets = { 0, 8 };
+  hexshell::ShellCellLocator loc;
+  bool ok = check("far hex: built", loc.build(xyz, cells).ok());
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> u(0.05, 0.95);
+  int missed = 0;
+  double worst = 0.0;
+  for (int i = 0; i < 200; ++i)
+  {
+    hexshell::CellLocation at;
+    at.cell = 0;
+    at.count = 8;
+    const double r[3] = { u(rng), u(rng), u(rng) };
+    hexshell::ShellCellLocator::hexWeights(r, at.weights);
+    double x[3], y[3];
+    loc.interpolate(at, xyz, 3, x);
+    const hexshell::CellLocation found = loc.locate(x);
+    if (found.cell < 0)
+    {
+      ++missed;
+      continue;
+    }
+    loc.interpolate(found, xyz, 3, y);
+    worst = std::max(worst, std::sqrt(hexshell::distance2(x, y)) / e);
+  }
+  ok &= checkNear("far hex: points not found", missed, 0, 0);
+  ok &= checkRange("far hex: reproduced", worst, 0, 1e-9);
+  return ok;
+}
+
 bool textures()
 {
   hexshell::ImageGrid g;
@@ -281,7 +328,7 @@ bool textures()
   ok &= checkRange("noise high", hi, 0.3, 1.1);
   ok &= checkRange("noise: another seed differs", seedDiff, 0.1, 3);
   ok &= checkRange("wood low", woodLo, 0, 0.05);
-  ok &= checkRange("wood high", woodHi, 0.95, 1.0 - 1e-300);
+  ok &= checkRange("wood high", woodHi, 0.95, 1.0);
   ok &= checkRange("marble low", marbleLo, 0, 0.05);
   ok &= checkRange("marble high", marbleHi, 0.95, 1);
   return ok;
@@ -296,6 +343,7 @@ int TestCoreDomainMap(int, char*[])
   ok &= polycubeDomain(-0.15);
   ok &= cylinderNormals();
   ok &= tetLocation();
+  ok &= farHex();
   ok &= textures();
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

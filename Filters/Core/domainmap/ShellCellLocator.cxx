@@ -54,6 +54,7 @@ bool ShellCellLocator::hexParametric(const double nodes[8][3], const double x[3]
   {
     scale = std::max(scale, std::sqrt(distance2(nodes[0], nodes[i])));
   }
+  double last = 1.0;
   for (int it = 0; it < 30; ++it)
   {
     double w[8], f[3] = { -x[0], -x[1], -x[2] }, J[3][3] = { { 0 } };
@@ -90,8 +91,11 @@ bool ShellCellLocator::hexParametric(const double nodes[8][3], const double x[3]
     {
       r[k] -= dr[k];
     }
-    if (std::max({ std::abs(dr[0]), std::abs(dr[1]), std::abs(dr[2]) }) < 1e-13 ||
-      norm3(f) <= 1e-15 * scale)
+    // Rounding bounds the step at about 1e-16 |x| over the cell's size: on small cells far
+    // from the origin the steps stall near 1e-13, so converged means a step under 1e-11, or
+    // under 1e-8 once the iterations are spent.
+    last = std::max({ std::abs(dr[0]), std::abs(dr[1]), std::abs(dr[2]) });
+    if (last < 1e-11 || norm3(f) <= 1e-15 * scale)
     {
       return std::isfinite(r[0] + r[1] + r[2]);
     }
@@ -100,7 +104,7 @@ bool ShellCellLocator::hexParametric(const double nodes[8][3], const double x[3]
       return false; // far outside: not this cell
     }
   }
-  return false;
+  return last < 1e-8 && std::isfinite(r[0] + r[1] + r[2]);
 }
 
 Result ShellCellLocator::build(const std::vector<double>& xyz, const CellList& cells)

@@ -8,7 +8,7 @@
  *
  * Cells go into a uniform grid of bins (about one cell per bin) by their bounding boxes; a
  * query tests the cells of its bin: a tet by its barycentric coordinates, a hex by Newton's
- * method on the trilinear map from the unit cube (start at the centre, at most 30 steps). A
+ * method on the trilinear map from the unit cube (start at the centre, at most 30 steps, converged at a step under 1e-11 of the cell). A
  * point is inside a cell when its parametric coordinates are within the tolerance of the
  * cell's range; among several (points on shared faces) the one least outside is taken.
  */

@@ -102,7 +102,7 @@ double woodTexture(const ProceduralTexture& t, const double x[3])
   }
   const double s[3] = { x[0] * t.noiseScale, x[1] * t.noiseScale, x[2] * t.noiseScale };
   const double v = t.frequency * std::sqrt(r2) + t.amplitude * gradientNoise(s, t.seed);
-  return v - std::floor(v);
+  return 0.5 * (1.0 - std::cos(2.0 * pi * v));
 }
 
 double marbleTexture(const ProceduralTexture& t, const double x[3])

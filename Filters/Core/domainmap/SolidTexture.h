@@ -7,7 +7,9 @@
  * pseudo-random unit gradient at each integer lattice point, blended by the quintic fade).
  *
  * - Wood: rings around an axis through a centre: v = frequency r + amplitude noise(noiseScale x),
- *   r the distance from the axis; the value is frac(v) in [0, 1) (0 at the start of a ring).
+ *   r the distance from the axis; the value is (1 - cos(2 pi v)) / 2 in [0, 1] (0 where a ring
+ *   starts: a smooth profile, so that the rings stay smooth where the value is interpolated
+ *   between mesh points).
  * - Marble: v = frequency (x - centre) . axis + amplitude turbulence(noiseScale x), turbulence
  *   the sum over 5 octaves of |noise| halved per octave; the value is (1 + sin(2 pi v)) / 2.
  * Both are seamless over P because they are functions of the place in space only.
