@@ -209,11 +209,21 @@ bool setUpReferenceShell(vtkDataSet* ds, const char* what, double thicknessFract
           : "");
     return false;
   }
+  // P0's normal at each point once (a polycube's is a face search), then X = p0 + s h f n.
+  std::vector<double> normals(ref.domain.size());
+  for (std::size_t i = 0; i < ref.level.size(); ++i)
+  {
+    ref.shell.normal(&ref.domain[3 * i], &normals[3 * i]);
+  }
   auto placeAll = [&]() {
     ref.image.resize(ref.domain.size());
+    const double t = ref.shell.direction() * ref.shell.thickness();
     for (std::size_t i = 0; i < ref.level.size(); ++i)
     {
-      ref.shell.place(&ref.domain[3 * i], ref.level[i], &ref.image[3 * i]);
+      for (int d = 0; d < 3; ++d)
+      {
+        ref.image[3 * i + d] = ref.domain[3 * i + d] + t * ref.level[i] * normals[3 * i + d];
+      }
     }
   };
   placeAll();
@@ -308,7 +318,8 @@ bool mapPointsToShell(ReferenceShell& ref, vtkPointSet* out, std::string& why)
   return true;
 }
 
-bool mapPointsToDomain(ReferenceShell& ref, vtkPointSet* out, bool useArrays, std::string& why)
+bool mapPointsToDomain(
+  ReferenceShell& ref, vtkPointSet* out, bool useArrays, bool isReference, std::string& why)
 {
   const vtkIdType n = out->GetNumberOfPoints();
   vtkNew<vtkPoints> points;
@@ -316,6 +327,16 @@ bool mapPointsToDomain(ReferenceShell& ref, vtkPointSet* out, bool useArrays, st
   points->SetNumberOfPoints(n);
   std::vector<double> domain, level;
   std::string arraysWhy;
+  if (useArrays && isReference)
+  {
+    // The reference itself: its places are known.
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      points->SetPoint(i, &ref.image[3 * static_cast<std::size_t>(i)]);
+    }
+    out->SetPoints(points);
+    return true;
+  }
   if (useArrays && readDomainArrays(out, "the input", domain, level, arraysWhy))
   {
     for (vtkIdType i = 0; i < n; ++i)

@@ -76,8 +76,10 @@ bool mapPointsToShell(ReferenceShell& ref, vtkPointSet* out, std::string& why);
 /**
  * Maps the points of `out` from M to P: by their own DomainCoordinates and HarmonicField when
  * `out` has them (and useArrays), else by locating them in the reference mesh in M.
+ * isReference: `out` is a copy of the reference itself (its places are ref.image).
  */
-bool mapPointsToDomain(ReferenceShell& ref, vtkPointSet* out, bool useArrays, std::string& why);
+bool mapPointsToDomain(
+  ReferenceShell& ref, vtkPointSet* out, bool useArrays, bool isReference, std::string& why);
 
 /// The DomainCoordinates and HarmonicField of ds (3 and 1 components, one tuple per point);
 /// false with `why` naming what is missing and the remedy.

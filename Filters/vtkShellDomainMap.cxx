@@ -75,7 +75,7 @@ int vtkShellDomainMap::RequestData(
   // The points are replaced, not modified: the input's stay as they are.
   output->ShallowCopy(input);
   const bool mapped = inverse ? hexshell::mapPointsToShell(ref, output, why)
-                              : hexshell::mapPointsToDomain(ref, output, true, why);
+                              : hexshell::mapPointsToDomain(ref, output, true, !reference || reference == input, why);
   if (!mapped)
   {
     vtkErrorMacro(<< (inverse ? "INVERSE (P -> M): " : "FORWARD (M -> P): ") << why);

@@ -218,8 +218,9 @@ bool tetLocation()
   return ok;
 }
 
-// A small, sheared hex far from the origin: Newton's steps stall at rounding there, and the
-// point must still be found (with weights that reproduce it to 1e-9 of the cell).
+// A small, sheared hex far from the origin (Newton's steps stall at rounding there) and a hex
+// pinched to 2% at one end: their points must be found, with weights that reproduce them to
+// 1e-9 of the cell.
 bool farHex()
 {
   std::vector<double> xyz;
@@ -259,7 +260,31 @@ bool farHex()
     loc.interpolate(found, xyz, 3, y);
     worst = std::max(worst, std::sqrt(hexshell::distance2(x, y)) / e);
   }
-  ok &= checkNear("far hex: points not found", missed, 0, 0);
+  // A hex pinched in v at its centre's level (the v edges of its top face nearly collapsed):
+  // Newton's first step from the centre lands tens of cells away and comes back.
+  std::vector<double> pinched = { 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 1, 0.02,
+    1, 0, 0.02, 1 };
+  hexshell::ShellCellLocator pl;
+  pl.build(pinched, cells);
+  for (int i = 0; i < 200; ++i)
+  {
+    hexshell::CellLocation at;
+    at.cell = 0;
+    at.count = 8;
+    const double r[3] = { u(rng), u(rng), u(rng) };
+    hexshell::ShellCellLocator::hexWeights(r, at.weights);
+    double x[3], y[3];
+    pl.interpolate(at, pinched, 3, x);
+    const hexshell::CellLocation found = pl.locate(x);
+    if (found.cell < 0)
+    {
+      ++missed;
+      continue;
+    }
+    pl.interpolate(found, pinched, 3, y);
+    worst = std::max(worst, std::sqrt(hexshell::distance2(x, y)));
+  }
+  ok &= checkNear("far and pinched hexes: points not found", missed, 0, 0);
   ok &= checkRange("far hex: reproduced", worst, 0, 1e-9);
   return ok;
 }

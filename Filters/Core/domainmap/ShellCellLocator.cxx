@@ -48,24 +48,23 @@ void ShellCellLocator::hexWeights(const double r[3], double w[8])
 
 bool ShellCellLocator::hexParametric(const double nodes[8][3], const double x[3], double r[3])
 {
-  r[0] = r[1] = r[2] = 0.5;
-  double scale = 0.0;
-  for (int i = 1; i < 8; ++i)
-  {
-    scale = std::max(scale, std::sqrt(distance2(nodes[0], nodes[i])));
-  }
-  double last = 1.0;
-  for (int it = 0; it < 30; ++it)
-  {
-    double w[8], f[3] = { -x[0], -x[1], -x[2] }, J[3][3] = { { 0 } };
-    hexWeights(r, w);
+  // The residual F(r) = X(r) - x and its Jacobian J = dX/dr of the trilinear map.
+  auto evaluate = [&](const double q[3], double f[3], double J[3][3]) {
+    double w[8];
+    hexWeights(q, w);
+    f[0] = -x[0];
+    f[1] = -x[1];
+    f[2] = -x[2];
+    for (int d = 0; d < 3; ++d)
+    {
+      J[d][0] = J[d][1] = J[d][2] = 0.0;
+    }
     for (int i = 0; i < 8; ++i)
     {
       for (int d = 0; d < 3; ++d)
       {
         f[d] += w[i] * nodes[i][d];
       }
-      // dw_i / dr_k
       for (int k = 0; k < 3; ++k)
       {
         double g = corner[i][k] ? 1.0 : -1.0;
@@ -73,7 +72,7 @@ bool ShellCellLocator::hexParametric(const double nodes[8][3], const double x[3]
         {
           if (j != k)
           {
-            g *= corner[i][j] ? r[j] : 1 - r[j];
+            g *= corner[i][j] ? q[j] : 1 - q[j];
           }
         }
         for (int d = 0; d < 3; ++d)
@@ -82,15 +81,41 @@ bool ShellCellLocator::hexParametric(const double nodes[8][3], const double x[3]
         }
       }
     }
+  };
+  double scale = 0.0;
+  for (int i = 1; i < 8; ++i)
+  {
+    scale = std::max(scale, std::sqrt(distance2(nodes[0], nodes[i])));
+  }
+  r[0] = r[1] = r[2] = 0.5;
+  double f[3], J[3][3], last = 1.0;
+  evaluate(r, f, J);
+  for (int it = 0; it < 40; ++it)
+  {
     double dr[3];
     if (!solve3(J, f, dr))
     {
       return false;
     }
-    for (int k = 0; k < 3; ++k)
+    // Damped: halve the step while it does not lower the residual (a distorted hex's map is
+    // far from linear, and a full step can overshoot into another branch).
+    const double before = norm3(f);
+    double t = 1.0, q[3], g[3], K[3][3];
+    for (int halving = 0; halving < 12; ++halving, t *= 0.5)
     {
-      r[k] -= dr[k];
+      for (int k = 0; k < 3; ++k)
+      {
+        q[k] = r[k] - t * dr[k];
+      }
+      evaluate(q, g, K);
+      if (norm3(g) < before || halving == 11)
+      {
+        break;
+      }
     }
+    std::copy(q, q + 3, r);
+    std::copy(g, g + 3, f);
+    std::copy(&K[0][0], &K[0][0] + 9, &J[0][0]);
     // Rounding bounds the step at about 1e-16 |x| over the cell's size: on small cells far
     // from the origin the steps stall near 1e-13, so converged means a step under 1e-11, or
     // under 1e-8 once the iterations are spent.
@@ -99,9 +124,11 @@ bool ShellCellLocator::hexParametric(const double nodes[8][3], const double x[3]
     {
       return std::isfinite(r[0] + r[1] + r[2]);
     }
-    if (std::max({ std::abs(r[0]), std::abs(r[1]), std::abs(r[2]) }) > 10.0)
+    // Near a degenerate direction a first step can land far out and come back: only a
+    // divergence is given up early.
+    if (std::max({ std::abs(r[0]), std::abs(r[1]), std::abs(r[2]) }) > 1e3)
     {
-      return false; // far outside: not this cell
+      return false;
     }
   }
   return last < 1e-8 && std::isfinite(r[0] + r[1] + r[2]);
@@ -187,8 +214,31 @@ Result ShellCellLocator::build(const std::vector<double>& xyz, const CellList& c
         for (int i = bl[0]; i <= bh[0]; ++i)
           fn((static_cast<std::size_t>(k) * this->bins_[1] + j) * this->bins_[0] + i);
   };
+  this->cellBounds_.assign(6 * static_cast<std::size_t>(nc), 0.0);
   for (std::int64_t c = 0; c < nc; ++c)
   {
+    double* b = &this->cellBounds_[6 * static_cast<std::size_t>(c)];
+    for (int d = 0; d < 3; ++d)
+    {
+      b[2 * d] = std::numeric_limits<double>::max();
+      b[2 * d + 1] = -std::numeric_limits<double>::max();
+    }
+    for (std::int64_t k = cells.offsets[c]; k < cells.offsets[c + 1]; ++k)
+    {
+      const double* p = &xyz[3 * static_cast<std::size_t>(cells.nodes[static_cast<std::size_t>(k)])];
+      for (int d = 0; d < 3; ++d)
+      {
+        b[2 * d] = std::min(b[2 * d], p[d]);
+        b[2 * d + 1] = std::max(b[2 * d + 1], p[d]);
+      }
+    }
+    // Widened by a millionth of the cell, for the parametric tolerance of locate.
+    for (int d = 0; d < 3; ++d)
+    {
+      const double pad = 1e-6 * (b[2 * d + 1] - b[2 * d]) + 1e-300;
+      b[2 * d] -= pad;
+      b[2 * d + 1] += pad;
+    }
     forBins(c, [&](std::size_t b) { ++count[b + 1]; });
   }
   for (std::size_t b = 0; b < nb; ++b)
@@ -275,8 +325,14 @@ CellLocation ShellCellLocator::locate(const double x[3], double tolerance) const
   const std::size_t bin = (static_cast<std::size_t>(b[2]) * this->bins_[1] + b[1]) * this->bins_[0] + b[0];
   for (std::int64_t s = this->binStart_[bin]; s < this->binStart_[bin + 1]; ++s)
   {
+    const std::int64_t c = this->binCells_[static_cast<std::size_t>(s)];
+    const double* cb = &this->cellBounds_[6 * static_cast<std::size_t>(c)];
+    if (x[0] < cb[0] || x[0] > cb[1] || x[1] < cb[2] || x[1] > cb[3] || x[2] < cb[4] || x[2] > cb[5])
+    {
+      continue;
+    }
     CellLocation at;
-    if (this->inCell(this->binCells_[static_cast<std::size_t>(s)], x, at) && at.outside < best.outside)
+    if (this->inCell(c, x, at) && at.outside < best.outside)
     {
       best = at;
       if (best.outside <= 0.0)

@@ -7,9 +7,9 @@
  * interpolates the reference's positions in M with the weights found.
  *
  * Cells go into a uniform grid of bins (about one cell per bin) by their bounding boxes; a
- * query tests the cells of its bin: a tet by its barycentric coordinates, a hex by Newton's
- * method on the trilinear map from the unit cube (start at the centre, at most 30 steps, converged at a step under 1e-11 of the cell). A
- * point is inside a cell when its parametric coordinates are within the tolerance of the
+ * query tests the cells of its bin whose bounding box holds it: a tet by its barycentric coordinates, a hex by damped
+ * Newton on the trilinear map from the unit cube (from the centre; a step is halved while it
+ * does not lower the residual; at most 40 steps; converged at a step under 1e-11). A point is inside a cell when its parametric coordinates are within the tolerance of the
  * cell's range; among several (points on shared faces) the one least outside is taken.
  */
 #ifndef hexshell_ShellCellLocator_h
@@ -51,7 +51,7 @@ public:
   void interpolate(const CellLocation& at, const std::vector<double>& values, int components,
     double* out) const;
 
-  /// The parametric coordinates of x in a hex (8 points in VTK order) by Newton's method;
+  /// The parametric coordinates of x in a hex (8 points in VTK order) by damped Newton;
   /// false when it does not converge. Exposed for tests.
   static bool hexParametric(const double nodes[8][3], const double x[3], double r[3]);
   /// The trilinear weights of the hex's nodes at parametric r.
@@ -65,6 +65,7 @@ private:
   double lo_[3] = { 0, 0, 0 }, binSize_[3] = { 1, 1, 1 };
   int bins_[3] = { 1, 1, 1 };
   std::vector<std::int64_t> binStart_, binCells_;
+  std::vector<double> cellBounds_; // 6 per cell: x min, x max, y min, ...
 };
 }
 
