@@ -1,7 +1,8 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkShellDomainMap, vtkShellSolidTexture and vtkShellGeometricTexture on hex meshes of the
-// generated shapes (vtkHexShellShapeSource, vtkHexShellMesher, L = 3, thickness 1%): the box
+// generated shapes (vtkHexShellShapeSource, vtkHexShellMesher, L = 3, thickness 2%, the first
+// lattice): the box
 // torus on the polycube domain (genus 1) and the cube-sphere on the sphere domain.
 // - The map: no cell of the hex mesh inverted in P's image; level-0 points land on their
 //   DomainCoordinates (exactly); M -> P -> M returns the hex points, and 300 random points of
@@ -63,6 +64,8 @@ vtkSmartPointer<vtkUnstructuredGrid> hexMesh(int shape, bool sphere)
   vtkNew<vtkHexShellMesher> mesher;
   mesher->SetInputConnection(source->GetOutputPort());
   mesher->SetNumberOfLayers(3);
+  mesher->SetThickness(2.0);
+  mesher->SetMaximumVolumeError(0.0); // the first lattice: a small mesh is enough here
   if (sphere)
   {
     mesher->SetDomainToSphere();
