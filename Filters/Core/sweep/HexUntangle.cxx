@@ -162,6 +162,11 @@ private:
 
 namespace
 {
+// The fewest attempts of a wave that are run on the threads (a smaller wave runs on the
+// calling thread: the attempts cost tens of microseconds each, about what it costs to wake the
+// threads, and much less than that on a busy machine).
+constexpr std::int64_t kMinimumParallelWave = 64;
+
 // The untangler's state: the mesh, its adjacency and every hex's current quality.
 class Untangler
 {
@@ -254,42 +259,82 @@ public:
     double sum = -DBL_MAX;    // the sum of their scaled Jacobians (the mean phase's measure)
   };
 
-  // The vertex's hexes at the current positions, in one pass over their Jacobians. The soft
-  // minimum (smooth, so its gradient pulls every nearly-worst corner up, not only the one that
-  // happens to be the minimum) is -tau log sum exp(-J / tau) over the corners.
-  Local evaluate(std::int64_t v) const
+  // The corner Jacobians of a vertex's hexes (at most 64 of them), kept for the soft minimum.
+  struct Corners
   {
-    const double tau = tau_;
-    Local l;
-    double js[64][9];
+    double j[64][9];
     int n = 0;
-    for (std::int64_t k = hexStart_[v]; k < hexStart_[v + 1] && n < 64; ++k, ++n)
+  };
+
+  // The vertex's hexes at the current positions, in one pass over their Jacobians: the worst,
+  // the inverted count and the sum (`soft` is left unset: softOf gives it from `c`).
+  Local evaluate(std::int64_t v, Corners& c) const
+  {
+    Local l;
+    c.n = 0;
+    for (std::int64_t k = hexStart_[v]; k < hexStart_[v + 1] && c.n < 64; ++k, ++c.n)
     {
       const std::int64_t h = hexOf_[k];
-      const double* c[8];
+      const double* x[8];
       for (int i = 0; i < 8; ++i)
       {
-        c[i] = &x_[3 * static_cast<std::size_t>(hexes_[8 * h + i])];
+        x[i] = &x_[3 * static_cast<std::size_t>(hexes_[8 * h + i])];
       }
-      if (!hexCornerJacobians(c, js[n]))
+      double* js = c.j[c.n];
+      if (!hexCornerJacobians(x, js))
       {
-        std::fill(js[n], js[n] + 9, -1.0); // a degenerate hex counts as inverted here
+        std::fill(js, js + 9, -1.0); // a degenerate hex counts as inverted here
       }
-      const double q = *std::min_element(js[n], js[n] + 9);
+      const double q = *std::min_element(js, js + 9);
       l.minimum = std::min(l.minimum, q);
       l.inverted += q <= 0 ? 1 : 0;
-      l.sum = (n ? l.sum : 0.0) + q;
+      l.sum = (c.n ? l.sum : 0.0) + q;
     }
+    return l;
+  }
+
+  // The soft minimum (smooth, so its gradient pulls every nearly-worst corner up, not only the
+  // one that happens to be the minimum) of the corners `c` whose minimum is `minimum`:
+  // -tau log sum exp(-J / tau) over the corners.
+  double softOf(const Corners& c, double minimum) const
+  {
+    const double tau = tau_;
     double sum = 0;
-    for (int m = 0; m < n; ++m)
+    for (int m = 0; m < c.n; ++m)
     {
       for (int i = 0; i < 9; ++i)
       {
-        sum += std::exp(-(js[m][i] - l.minimum) / tau);
+        sum += std::exp(-(c.j[m][i] - minimum) / tau);
       }
     }
-    l.soft = n ? l.minimum - tau * std::log(sum) : -DBL_MAX;
+    return c.n ? minimum - tau * std::log(sum) : -DBL_MAX;
+  }
+
+  // evaluate with the soft minimum (the mean phase does not use it).
+  Local evaluate(std::int64_t v) const
+  {
+    Corners c;
+    Local l = this->evaluate(v, c);
+    if (!meanMode_)
+    {
+      l.soft = this->softOf(c, l.minimum);
+    }
     return l;
+  }
+
+  // Whether better(a, b) can depend on a.soft: where it cannot, a is not better whatever its
+  // soft minimum, and the exponentials are not computed.
+  bool softMatters(const Local& a, const Local& b) const
+  {
+    if (meanMode_)
+    {
+      return false;
+    }
+    if (energyMode_)
+    {
+      return a.inverted <= b.inverted && a.minimum >= floor_;
+    }
+    return a.inverted <= b.inverted && a.minimum >= b.minimum;
   }
 
   // The shortest edge at v (at the current positions).
@@ -399,7 +444,12 @@ public:
     if (this->place(s.v, p, s.trial, s.radius2) &&
       (!(energyMode_ || meanMode_) || this->shortestEdge(s.v) >= s.edgeFloor))
     {
-      const Local l = this->evaluate(s.v);
+      Corners c;
+      Local l = this->evaluate(s.v, c);
+      if (this->softMatters(l, s.bestLocal))
+      {
+        l.soft = this->softOf(c, l.minimum);
+      }
       if (this->better(l, s.bestLocal))
       {
         s.bestLocal = l;
@@ -590,8 +640,12 @@ public:
       }
       ++r.passes;
       std::fill(st.queued.begin(), st.queued.end(), 0);
+      // A pass over few hexes has waves of a few attempts each, where handing each wave to the
+      // threads costs more than the attempts (the same result either way).
+      const bool parallel = params_.parallelFor &&
+        8 * static_cast<std::int64_t>(poor.size()) >= kMinimumParallelWave;
       const std::int64_t moves =
-        params_.parallelFor ? this->wavePass(poor, st, moved) : this->serialPass(poor, st, moved);
+        parallel ? this->wavePass(poor, st, moved) : this->serialPass(poor, st, moved);
       r.moves += moves;
       if (moves == 0)
       {
@@ -707,7 +761,7 @@ public:
           st.ok[i] = this->relax(v) ? 1 : 0;
         }
       };
-      if (n > 1)
+      if (n >= kMinimumParallelWave)
       {
         params_.parallelFor(n, body);
       }

@@ -77,8 +77,9 @@ struct UntangleParams
   /// When set, each pass's attempts (the serial order's: the vertices of the poor hexes, worst
   /// hex first) run in waves, an attempt one wave after the last earlier attempt at a vertex
   /// that shares a hex with it, the attempts of a wave in parallel (they read and write only
-  /// their own vertex's hexes): the result is the serial one to the bit, for any number of
-  /// threads. Empty: one attempt after the other.
+  /// their own vertex's hexes; a pass or a wave of few attempts runs on the calling thread):
+  /// the result is the serial one to the bit, for any number of threads. Empty: one attempt
+  /// after the other.
   ParallelFor parallelFor;
 };
 
