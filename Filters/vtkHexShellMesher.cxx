@@ -820,6 +820,8 @@ constexpr double kSweepBytesPerHex = 1000.0;
 bool vtkHexShellMesher::SweepRounds::Once(Run& run, bool untangle, bool report)
 {
   this->Sweep->SetUntangle(untangle);
+  // A volume round that another sweep follows needs the hexes alone (their volume).
+  this->Sweep->SetQualitySummary(untangle || !this->Refining);
   vtkNew<vtkPolyData> quads;
   quads->ShallowCopy(run.Quads());
   // Bounded memory: a round whose hexes would not fit is refused before it sweeps.

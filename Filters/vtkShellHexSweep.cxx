@@ -212,6 +212,11 @@ int vtkShellHexSweep::ExecuteRequest(vtkInformationVector** inputVector, vtkInfo
     this->ReverseLevels(s, output);
   }
   this->UpdateProgress(0.95);
+  if (!this->QualitySummary)
+  {
+    this->UpdateProgress(1.0);
+    return 1;
+  }
   // Phase 8: the quality summary and the sweep's counts.
   const hexshell::HexQualitySummary q = hexshell::hexQuality(output);
   hexshell::addHexQualityFieldData(output->GetFieldData(), q);
@@ -723,6 +728,7 @@ void vtkShellHexSweep::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumNumberOfSteps: " << this->MaximumNumberOfSteps << "\n";
   os << indent << "Untangle: " << (this->Untangle ? "On" : "Off") << "\n";
   os << indent << "MeanQualityTarget: " << this->MeanQualityTarget << "\n";
+  os << indent << "QualitySummary: " << (this->QualitySummary ? "On" : "Off") << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "QuadSurface: " << (this->QuadSurface == QUAD_SURFACE_M1 ? "M1" : "M0") << "\n";
 }

@@ -217,6 +217,20 @@ public:
 
   ///@{
   /**
+   * Whether the output carries the quality field data (the ScaledJacobian, Condition and Oddy
+   * measures, InvertedHexes, WorstHexId), QuadsFarFromM0, the untangling's counts and the
+   * warning about inverted hexes. Off: none of them, for a program that only needs the hexes
+   * (vtkHexShellMesher's rounds that measure the hexes' volume on a finer lattice); the
+   * measures cost about as much as the sweep itself on a large mesh. Not a ParaView property.
+   * Default: true (on).
+   */
+  vtkSetMacro(QualitySummary, bool);
+  vtkGetMacro(QualitySummary, bool);
+  vtkBooleanMacro(QualitySummary, bool);
+  ///@}
+
+  ///@{
+  /**
    * The number of threads of the run, >= 0; 0 = all cores. The result is the same for any
    * number. Default: 0.
    */
@@ -245,6 +259,7 @@ protected:
   int MaximumNumberOfSteps = 2000;
   bool Untangle = true;
   double MeanQualityTarget = 0.0;
+  bool QualitySummary = true;
   int QuadSurface = QUAD_SURFACE_M0;
 
 private:

@@ -170,19 +170,18 @@ inline double norm2(const double a[3])
 
 }
 
-bool hexCornerJacobians(const double* const x[8], double out[9])
+bool hexCornerJacobian(const double* const x[8], int i, double& out)
 {
-  // Corner i: the edges to its three neighbours, in the order that gives +1 for a cube.
-  static const int nb[8][3] = { { 1, 3, 4 }, { 2, 0, 5 }, { 3, 1, 6 }, { 0, 2, 7 }, { 7, 5, 0 },
-    { 4, 6, 1 }, { 5, 7, 2 }, { 6, 4, 3 } };
-  for (int i = 0; i < 8; ++i)
+  if (i < 8)
   {
+    // Corner i: the edges to its three neighbours, in the order that gives +1 for a cube.
+    const int* n = kHexCornerNeighbours[i];
     double e[3][3];
     for (int k = 0; k < 3; ++k)
     {
       for (int c = 0; c < 3; ++c)
       {
-        e[k][c] = x[nb[i][k]][c] - x[i][c];
+        e[k][c] = x[n[k]][c] - x[i][c];
       }
     }
     const double l = norm2(e[0]) * norm2(e[1]) * norm2(e[2]);
@@ -190,7 +189,8 @@ bool hexCornerJacobians(const double* const x[8], double out[9])
     {
       return false;
     }
-    out[i] = det3(e[0], e[1], e[2]) / std::sqrt(l);
+    out = det3(e[0], e[1], e[2]) / std::sqrt(l);
+    return true;
   }
   // Centre: the principal axes (Verdict's calc_hex_efg 1, 2, 3).
   double xi[3], et[3], ze[3];
@@ -204,7 +204,19 @@ bool hexCornerJacobians(const double* const x[8], double out[9])
   {
     return false;
   }
-  out[8] = det3(xi, et, ze) / std::sqrt(norm2(xi) * norm2(et) * norm2(ze));
+  out = det3(xi, et, ze) / std::sqrt(norm2(xi) * norm2(et) * norm2(ze));
+  return true;
+}
+
+bool hexCornerJacobians(const double* const x[8], double out[9])
+{
+  for (int i = 0; i < 9; ++i)
+  {
+    if (!hexCornerJacobian(x, i, out[i]))
+    {
+      return false;
+    }
+  }
   return true;
 }
 

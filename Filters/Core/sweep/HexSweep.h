@@ -106,6 +106,16 @@ double hexScaledJacobian(const double* const x[8]);
 /// The 9 normalised Jacobians of which hexScaledJacobian is the minimum (corners 0-7, then
 /// the centre; Verdict's order and edge vectors). Returns false for a zero-length edge vector.
 bool hexCornerJacobians(const double* const x[8], double out[9]);
+
+/// hexCornerJacobians' value i alone (0-7 a corner, 8 the centre), to the bit; false for a
+/// zero-length edge vector of that corner (or of the centre's axes).
+bool hexCornerJacobian(const double* const x[8], int i, double& out);
+
+/// The three neighbours of each hex corner along its edges (VTK_HEXAHEDRON order), in the
+/// order of hexCornerJacobian's edge vectors: corner i's value depends on the nodes i and
+/// kHexCornerNeighbours[i] alone (and every node's on the centre's).
+constexpr int kHexCornerNeighbours[8][3] = { { 1, 3, 4 }, { 2, 0, 5 }, { 3, 1, 6 }, { 0, 2, 7 },
+  { 7, 5, 0 }, { 4, 6, 1 }, { 5, 7, 2 }, { 6, 4, 3 } };
 }
 
 #endif

@@ -128,6 +128,24 @@ public:
   void project(const double* p, std::int64_t& t, double* out) const
   {
     double best = this->distance2(p, t, out);
+    // The triangles measured so far (the most recent kSeen): one measured again has the same
+    // distance, which cannot be below the best so far by the margin, so it is skipped.
+    constexpr int kSeen = 128;
+    std::int64_t seen[kSeen];
+    int nSeen = 0;
+    seen[nSeen++] = t;
+    auto measured = [&](std::int64_t f)
+    {
+      for (int i = 0; i < std::min(nSeen, kSeen); ++i)
+      {
+        if (seen[i] == f)
+        {
+          return true;
+        }
+      }
+      seen[nSeen++ % kSeen] = f;
+      return false;
+    };
     for (int guard = 0; guard < 1000; ++guard)
     {
       std::int64_t next = t;
@@ -137,6 +155,10 @@ public:
         const std::int64_t v = s_.triangles[3 * t + k];
         for (std::int64_t f = fanStart_[v]; f < fanStart_[v + 1]; ++f)
         {
+          if (measured(fan_[f]))
+          {
+            continue;
+          }
           const double d = this->distance2(p, fan_[f], q);
           if (d < best * (1 - 1e-12) - 1e-300)
           {
@@ -266,33 +288,6 @@ public:
     int n = 0;
   };
 
-  // The vertex's hexes at the current positions, in one pass over their Jacobians: the worst,
-  // the inverted count and the sum (`soft` is left unset: softOf gives it from `c`).
-  Local evaluate(std::int64_t v, Corners& c) const
-  {
-    Local l;
-    c.n = 0;
-    for (std::int64_t k = hexStart_[v]; k < hexStart_[v + 1] && c.n < 64; ++k, ++c.n)
-    {
-      const std::int64_t h = hexOf_[k];
-      const double* x[8];
-      for (int i = 0; i < 8; ++i)
-      {
-        x[i] = &x_[3 * static_cast<std::size_t>(hexes_[8 * h + i])];
-      }
-      double* js = c.j[c.n];
-      if (!hexCornerJacobians(x, js))
-      {
-        std::fill(js, js + 9, -1.0); // a degenerate hex counts as inverted here
-      }
-      const double q = *std::min_element(js, js + 9);
-      l.minimum = std::min(l.minimum, q);
-      l.inverted += q <= 0 ? 1 : 0;
-      l.sum = (c.n ? l.sum : 0.0) + q;
-    }
-    return l;
-  }
-
   // The soft minimum (smooth, so its gradient pulls every nearly-worst corner up, not only the
   // one that happens to be the minimum) of the corners `c` whose minimum is `minimum`:
   // -tau log sum exp(-J / tau) over the corners.
@@ -310,11 +305,107 @@ public:
     return c.n ? minimum - tau * std::log(sum) : -DBL_MAX;
   }
 
-  // evaluate with the soft minimum (the mean phase does not use it).
-  Local evaluate(std::int64_t v) const
+  // v's hexes at its position when an attempt starts: their corner Jacobians as computed
+  // (`raw`, valid where that corner is not degenerate), v's node in each and whether a value
+  // that a move of v cannot change (a corner neither at v nor next to it) is degenerate. A
+  // trial position recomputes only the other five values of each hex (v's corner, its three
+  // neighbours and the centre): the result is evaluate's to the bit.
+  struct Home
+  {
+    double raw[64][9];
+    int node[64];
+    bool fixedDegenerate[64];
+    int n = 0;
+  };
+
+  // The vertex's hexes at its current position (evaluate's values), filling `home`.
+  Local evaluateHome(std::int64_t v, Home& home, Corners& c) const
+  {
+    Local l;
+    c.n = 0;
+    for (std::int64_t k = hexStart_[v]; k < hexStart_[v + 1] && c.n < 64; ++k, ++c.n)
+    {
+      const std::int64_t h = hexOf_[k];
+      const double* x[8];
+      int node = 0;
+      for (int i = 0; i < 8; ++i)
+      {
+        x[i] = &x_[3 * static_cast<std::size_t>(hexes_[8 * h + i])];
+        node = hexes_[8 * h + i] == v ? i : node;
+      }
+      const int* nb = kHexCornerNeighbours[node];
+      double* raw = home.raw[c.n];
+      bool degenerate = false, fixedDegenerate = false;
+      for (int i = 0; i < 9; ++i)
+      {
+        if (!hexCornerJacobian(x, i, raw[i]))
+        {
+          degenerate = true;
+          const bool moves = i == 8 || i == node || i == nb[0] || i == nb[1] || i == nb[2];
+          fixedDegenerate = fixedDegenerate || !moves;
+        }
+      }
+      home.node[c.n] = node;
+      home.fixedDegenerate[c.n] = fixedDegenerate;
+      double* js = c.j[c.n];
+      if (degenerate)
+      {
+        std::fill(js, js + 9, -1.0); // a degenerate hex counts as inverted here
+      }
+      else
+      {
+        std::copy(raw, raw + 9, js);
+      }
+      const double q = *std::min_element(js, js + 9);
+      l.minimum = std::min(l.minimum, q);
+      l.inverted += q <= 0 ? 1 : 0;
+      l.sum = (c.n ? l.sum : 0.0) + q;
+    }
+    home.n = c.n;
+    return l;
+  }
+
+  // evaluate(v, c) after a move of v alone from where evaluateHome saw it.
+  Local evaluateMoved(std::int64_t v, const Home& home, Corners& c) const
+  {
+    Local l;
+    c.n = 0;
+    for (std::int64_t k = hexStart_[v]; k < hexStart_[v + 1] && c.n < 64; ++k, ++c.n)
+    {
+      const std::int64_t h = hexOf_[k];
+      double* js = c.j[c.n];
+      bool degenerate = home.fixedDegenerate[c.n];
+      if (!degenerate)
+      {
+        const double* x[8];
+        for (int i = 0; i < 8; ++i)
+        {
+          x[i] = &x_[3 * static_cast<std::size_t>(hexes_[8 * h + i])];
+        }
+        std::copy(home.raw[c.n], home.raw[c.n] + 9, js);
+        const int node = home.node[c.n];
+        const int* nb = kHexCornerNeighbours[node];
+        degenerate = !hexCornerJacobian(x, node, js[node]) ||
+          !hexCornerJacobian(x, nb[0], js[nb[0]]) || !hexCornerJacobian(x, nb[1], js[nb[1]]) ||
+          !hexCornerJacobian(x, nb[2], js[nb[2]]) || !hexCornerJacobian(x, 8, js[8]);
+      }
+      if (degenerate)
+      {
+        std::fill(js, js + 9, -1.0); // a degenerate hex counts as inverted here
+      }
+      const double q = *std::min_element(js, js + 9);
+      l.minimum = std::min(l.minimum, q);
+      l.inverted += q <= 0 ? 1 : 0;
+      l.sum = (c.n ? l.sum : 0.0) + q;
+    }
+    return l;
+  }
+
+  // evaluateMoved with the soft minimum (the mean phase does not use it).
+  Local evaluate(std::int64_t v, const Home& home) const
   {
     Corners c;
-    Local l = this->evaluate(v, c);
+    Local l = this->evaluateMoved(v, home, c);
     if (!meanMode_)
     {
       l.soft = this->softOf(c, l.minimum);
@@ -434,6 +525,7 @@ public:
     double best[3] = { 0, 0, 0 };
     Local bestLocal;
     std::int64_t bestTriangle = -1;
+    const Home* start = nullptr; // v's hexes at home
   };
 
   // Evaluate v at p; true (and remembered) if better than the best so far. v goes back home.
@@ -445,7 +537,7 @@ public:
       (!(energyMode_ || meanMode_) || this->shortestEdge(s.v) >= s.edgeFloor))
     {
       Corners c;
-      Local l = this->evaluate(s.v, c);
+      Local l = this->evaluateMoved(s.v, *s.start, c);
       if (this->softMatters(l, s.bestLocal))
       {
         l.soft = this->softOf(c, l.minimum);
@@ -491,9 +583,9 @@ public:
     for (int c = 0; c < 3; ++c)
     {
       xv[c] = home[c] + delta;
-      const Local lp = this->evaluate(s.v);
+      const Local lp = this->evaluate(s.v, *s.start);
       xv[c] = home[c] - delta;
-      const Local lm = this->evaluate(s.v);
+      const Local lm = this->evaluate(s.v, *s.start);
       const double fp = meanMode_ ? lp.sum : lp.soft, fm = meanMode_ ? lm.sum : lm.soft;
       xv[c] = home[c];
       g[c] = (fp - fm) / (2 * delta);
@@ -531,7 +623,17 @@ public:
     Search s;
     s.v = v;
     std::copy(xv, xv + 3, s.home);
-    const Local before = this->evaluate(v);
+    Home home;
+    Local before;
+    {
+      Corners c;
+      before = this->evaluateHome(v, home, c);
+      if (!meanMode_)
+      {
+        before.soft = this->softOf(c, before.minimum);
+      }
+    }
+    s.start = &home;
     // Length scale: the mean incident edge length; the allowed ball around the start.
     double h = 0, centroid[3] = { 0, 0, 0 };
     int sameKind = 0;
