@@ -368,7 +368,11 @@ void writeOutput(vtkOffsetShell* self, vtkPolyData* output, OffsetRun& run)
     vtkWarningWithObjectMacro(self, << "Thickness reduced on " << hexshell::formatNumber(100 * sum.reducedAreaFraction)
                     << "% of M0's area, down to " << hexshell::formatNumber(sum.minimum) << " ("
                     << hexshell::formatNumber(100 * sum.minimum / std::abs(run.d)) << "% of |d|) near "
-                    << run.where(sum.minimumVertex) << ".");
+                    << run.where(sum.minimumVertex) << "."
+                    << (run.bubbles > 0 ? " " + std::to_string(run.bubbles) +
+                            " closed pockets of the offset, each at most 2|d| across, were left out "
+                            "(the shell fills them)."
+                                        : std::string()));
   }
 }
 }

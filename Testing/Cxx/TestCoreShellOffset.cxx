@@ -9,7 +9,9 @@
 // - outward d = 1.6 closes the hole (parts closer than 2|d|): refused with "merges or fills a
 //   handle" and a safe thickness under 1.5;
 // - a given M1: a wider torus is accepted, a sphere (other genus) and a self-crossing M0 are
-//   refused with messages that say so.
+//   refused with messages that say so;
+// - removeSmallPieces keeps the largest pieces and those wider than the extent;
+// - mendCrossings unfolds an M1 whose dragged vertex makes it cross itself.
 #include "HexShellTestUtilities.h"
 #include "PolycubeTestMeshes.h"
 #include "offset/ShellOffset.h"
@@ -267,6 +269,50 @@ int TestCoreShellOffset(int, char*[])
     makeTorus(2.3, 0.5, 64, 24, crossing.xyz, crossing.tris);
     ok &= expect(!start(run, crossing, error) && contains(error, "intersects itself"),
       "two crossing tori are refused as M0: " + error);
+  }
+  {
+    // removeSmallPieces: the torus (3072 triangles) with two small tori (0.37 across, 96
+    // triangles each) and a middle one (3.4 across, 768 triangles).
+    TriangleSurface s = m0;
+    makeTorus(0.1, 0.03, 8, 6, s.xyz, s.tris);
+    makeTorus(1.0, 0.2, 32, 12, s.xyz, s.tris);
+    makeTorus(0.1, 0.03, 8, 6, s.xyz, s.tris);
+    const std::int64_t removed = removeSmallPieces(s, 1, 1.0);
+    const SurfaceReport rep = analyzeSurface(s.xyz, s.tris);
+    ok &= expect(removed == 2 && s.tris.size() == 3072 + 768 && s.xyz.size() == 3 * (1536 + 384) &&
+        rep.components == 2 && rep.unusedPoints == 0,
+      "the two pieces under 1.0 across go, the torus and the middle one stay: removed " + std::to_string(removed) +
+        ", " + std::to_string(s.tris.size()) + " triangles, " + std::to_string(rep.components) + " components");
+    ok &= expect(removeSmallPieces(s, 2, 10.0) == 0 && s.tris.size() == 3072 + 768,
+      "nothing goes beyond the two largest pieces when two are kept");
+    ok &= expect(removeSmallPieces(s, 1, 10.0) == 1 && s.tris.size() == 3072 &&
+        analyzeSurface(s.xyz, s.tris).genus == 1,
+      "with one kept and 10 across, only the largest torus stays");
+  }
+  {
+    // mendCrossings: M1 a torus around M0 (r = 0.7 around r = 0.5) with one vertex of its outer
+    // equator dragged two columns along the tube and 0.05 out: its fan folds through the
+    // neighbouring triangles. The mended M1 is clear of itself and of M0 again.
+    OffsetRun run;
+    std::string error;
+    ok &= expect(start(run, m0, error), "prepareM0: " + error);
+    run.given = true;
+    run.d = 0.2;
+    run.m1 = torus(2.0, 0.7);
+    const double pi = 3.14159265358979323846, u = 2 * pi * 2 / 64;
+    run.m1.xyz[0] = 2.75 * std::cos(u);
+    run.m1.xyz[1] = 2.75 * std::sin(u);
+    ok &= expect(!acceptSecondSurface(run, analyzeSurface(run.m1.xyz, run.m1.tris), error) &&
+        contains(error, "intersects the input surface in 0 triangle pairs and itself"),
+      "the dragged vertex makes M1 cross itself: " + error);
+    const std::size_t crossing = run.crossingTriangles.size();
+    const int status = mendCrossings(run, error, 3);
+    const double moved = std::hypot(run.m1.xyz[0] - 2.7, run.m1.xyz[1]);
+    ok &= expect(status == 0 && run.crossingTriangles.empty(),
+      "mendCrossings clears the " + std::to_string(crossing) + " crossing triangles: status " + std::to_string(status) +
+        " " + error);
+    ok &= expect(moved < 0.15,
+      "the vertex dragged 0.54 from its place comes back within 0.15 of it: " + std::to_string(moved));
   }
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "offset/ShellOffset.h"
 
+#include "common/Abort.h"
 #include "offset/CleanCoarsening.h"
 #include "offset/EdgeCollapse.h"
 #include "offset/OffsetGeometry.h"
@@ -158,6 +159,7 @@ void coarsen(OffsetRun& run)
     std::max(0.2 * run.h, std::min(0.8 * ad, run.meanEdge0)),
     [&](double p[3]) { run.oracle0.project(p, run.d, 1.5 * ad, field); }, run.m0, run.oracle0.bins,
     run.parallelFor, run.m1);
+  run.keptFine = r.wholeFine || !r.ok();
   if (std::getenv("HEXSHELL_OFFSET_TIMING") && (r.retries > 0 || !r.ok()))
   {
     std::cerr << "  [offset] coarsening undone locally " << r.retries << " times, kept " << r.keptPoints
@@ -181,6 +183,7 @@ bool makeM1(OffsetRun& run)
   {
     return false;
   }
+  run.bubbles = run.dropBubbles ? removeSmallPieces(run.m1, run.rep0.components, 2 * ad) : 0;
   run.report(0.5);
   mt.mark("level set");
   runParallel(run.parallelFor, static_cast<std::int64_t>(run.m1.xyz.size() / 3), [&](std::int64_t b, std::int64_t e) {
@@ -252,7 +255,9 @@ int verifyM1(OffsetRun& run, Surface& cand, std::string& msg)
   const auto cross01 = findIntersections(cand, run.m0, run.oracle0.bins, false, run.parallelFor);
   const auto self1 = findIntersections(cand, cand, run.oracle1.bins, true, run.parallelFor);
   run.crossings.clear();
+  run.crossingTriangles.clear();
   const auto addCentroid = [&](std::int64_t t) {
+    run.crossingTriangles.push_back(t);
     for (int k = 0; k < 3; ++k)
     {
       run.crossings.push_back((cand.xyz[3 * cand.tris[t][0] + k] + cand.xyz[3 * cand.tris[t][1] + k] +
@@ -422,6 +427,7 @@ bool adaptiveOffset(OffsetRun& run, const LocalThicknessOptions& o, const std::v
     t[v] = std::min(t[v], base[v]);
   }
   run.topologyFirst = true;
+  run.dropBubbles = true;
   bool refine = !base.empty();
   double lastH = 0.0;
   std::int64_t lastDefect = -1;
@@ -437,12 +443,32 @@ bool adaptiveOffset(OffsetRun& run, const LocalThicknessOptions& o, const std::v
     // smallest value from the start.
     variableSpacing(run, uniformH, !base.empty() ? 0.0 : refine ? 0.5 * uniformH : uniformH);
     PhaseTimer rt;
-    const int status = tryOffset(run, msg);
+    int status = tryOffset(run, msg);
+    if (status == 2 && !run.topologyFailed)
+    {
+      const bool wholeFine = run.keptFine;
+      status = mendCrossings(run, msg, 3);
+      if (status == 0 && wholeFine)
+      {
+        // The fine M1 itself crossed, so the coarsening had kept it whole: coarsen the
+        // mended one, and keep it whole if its coarsening does not stay clear.
+        const Surface mended = run.m1;
+        run.fine = mended;
+        coarsen(run);
+        std::string coarseMsg;
+        if (verifyM1(run, run.m1, coarseMsg) != 0 || checkSide(run, coarseMsg) != 0)
+        {
+          run.m1 = mended;
+          checkSide(run, coarseMsg);
+        }
+      }
+    }
     rt.mark(("adaptive round " + std::to_string(round) + " (grid spacing " + formatNumber(run.h) + ", status " +
       std::to_string(status) + (status ? ": " + msg.substr(0, 160) : std::string()) + ")").c_str());
     if (status == 0)
     {
       run.topologyFirst = false;
+      run.dropBubbles = false;
       return true;
     }
     // A round lowers the thickness only where the last one failed: when a round on the same
@@ -496,6 +522,7 @@ bool adaptiveOffset(OffsetRun& run, const LocalThicknessOptions& o, const std::v
   }
   run.field.values.clear();
   run.topologyFirst = false;
+  run.dropBubbles = false;
   return false;
 }
 /// The refusal of a uniform offset, with the largest safe thickness where the topology fails.
@@ -531,6 +558,179 @@ std::string uniformFailure(OffsetRun& run, int status, const std::string& msg, c
   }
   return o.str();
 }
+}
+
+//------------------------------------------------------------------------------
+int mendCrossings(OffsetRun& run, std::string& msg, int attempts)
+{
+  TriangleSurface& m1 = run.m1;
+  const std::size_t n = m1.xyz.size() / 3;
+  std::vector<std::vector<std::int64_t>> adj(n);
+  for (const Triangle& t : m1.tris)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      adj[t[k]].push_back(t[(k + 1) % 3]);
+      adj[t[k]].push_back(t[(k + 2) % 3]);
+    }
+  }
+  int status = 2;
+  for (int attempt = 0; attempt < attempts && status == 2; ++attempt)
+  {
+    pollAbort();
+    std::vector<char> moving(n, 0);
+    for (const std::int64_t t : run.crossingTriangles)
+    {
+      for (const std::int64_t v : m1.tris[t])
+      {
+        moving[v] = 1;
+      }
+    }
+    for (int ring = 0; ring < 2 + attempt; ++ring)
+    {
+      std::vector<char> grown = moving;
+      for (std::size_t v = 0; v < n; ++v)
+      {
+        if (moving[v])
+        {
+          for (const std::int64_t u : adj[v])
+          {
+            grown[u] = 1;
+          }
+        }
+      }
+      moving.swap(grown);
+    }
+    for (int pass = 0; pass < 4; ++pass)
+    {
+      std::vector<double> next = m1.xyz;
+      for (std::size_t v = 0; v < n; ++v)
+      {
+        if (!moving[v] || adj[v].empty())
+        {
+          continue;
+        }
+        double q[3] = { 0, 0, 0 };
+        for (const std::int64_t u : adj[v])
+        {
+          for (int k = 0; k < 3; ++k)
+          {
+            q[k] += m1.xyz[3 * u + k];
+          }
+        }
+        for (int k = 0; k < 3; ++k)
+        {
+          next[3 * v + k] = 0.5 * m1.xyz[3 * v + k] + 0.5 * q[k] / double(adj[v].size());
+        }
+      }
+      m1.xyz.swap(next);
+    }
+    status = verifyM1(run, m1, msg);
+  }
+  return status == 0 ? checkSide(run, msg) : status;
+}
+
+std::int64_t removeSmallPieces(TriangleSurface& s, std::int64_t keep, double extent)
+{
+  const std::int64_t n = static_cast<std::int64_t>(s.xyz.size() / 3);
+  std::vector<std::int64_t> parent(static_cast<std::size_t>(n));
+  for (std::int64_t i = 0; i < n; ++i)
+  {
+    parent[i] = i;
+  }
+  const auto root = [&](std::int64_t x) {
+    while (parent[x] != x)
+    {
+      parent[x] = parent[parent[x]];
+      x = parent[x];
+    }
+    return x;
+  };
+  for (const Triangle& t : s.tris)
+  {
+    parent[root(t[0])] = root(t[1]);
+    parent[root(t[1])] = root(t[2]);
+  }
+  std::vector<std::int64_t> count(static_cast<std::size_t>(n), 0);
+  std::vector<double> box(static_cast<std::size_t>(6 * n));
+  for (std::int64_t i = 0; i < n; ++i)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      box[6 * i + 2 * k] = std::numeric_limits<double>::max();
+      box[6 * i + 2 * k + 1] = -std::numeric_limits<double>::max();
+    }
+  }
+  for (const Triangle& t : s.tris)
+  {
+    const std::int64_t r = root(t[0]);
+    ++count[r];
+    for (const std::int64_t v : t)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        box[6 * r + 2 * k] = std::min(box[6 * r + 2 * k], s.xyz[3 * v + k]);
+        box[6 * r + 2 * k + 1] = std::max(box[6 * r + 2 * k + 1], s.xyz[3 * v + k]);
+      }
+    }
+  }
+  std::vector<std::pair<std::int64_t, std::int64_t>> pieces;
+  for (std::int64_t i = 0; i < n; ++i)
+  {
+    if (count[i] > 0)
+    {
+      pieces.emplace_back(-count[i], i);
+    }
+  }
+  if (static_cast<std::int64_t>(pieces.size()) <= keep)
+  {
+    return 0;
+  }
+  std::sort(pieces.begin(), pieces.end());
+  std::vector<char> drop(static_cast<std::size_t>(n), 0);
+  std::int64_t dropped = 0;
+  for (std::size_t k = static_cast<std::size_t>(keep); k < pieces.size(); ++k)
+  {
+    const std::int64_t r = pieces[k].second;
+    double diag2 = 0.0;
+    for (int a = 0; a < 3; ++a)
+    {
+      const double e = box[6 * r + 2 * a + 1] - box[6 * r + 2 * a];
+      diag2 += e * e;
+    }
+    if (diag2 <= extent * extent)
+    {
+      drop[r] = 1;
+      ++dropped;
+    }
+  }
+  if (dropped == 0)
+  {
+    return 0;
+  }
+  std::vector<std::int64_t> newId(static_cast<std::size_t>(n), -1);
+  TriangleSurface out;
+  for (const Triangle& t : s.tris)
+  {
+    if (drop[root(t[0])])
+    {
+      continue;
+    }
+    Triangle u;
+    for (int k = 0; k < 3; ++k)
+    {
+      std::int64_t& id = newId[t[k]];
+      if (id < 0)
+      {
+        id = static_cast<std::int64_t>(out.xyz.size() / 3);
+        out.xyz.insert(out.xyz.end(), s.xyz.begin() + 3 * t[k], s.xyz.begin() + 3 * t[k] + 3);
+      }
+      u[k] = id;
+    }
+    out.tris.push_back(u);
+  }
+  s = std::move(out);
+  return dropped;
 }
 
 //------------------------------------------------------------------------------

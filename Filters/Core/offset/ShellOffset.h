@@ -17,8 +17,11 @@
  *    (one retry on a grid 1.5 times finer), every vertex at a positive distance on one side.
  * 5. Where the uniform offset fails and AdaptiveThickness is on: rounds that lower the
  *    thickness only where an offset fails (thin parts, close parts), never below
- *    MinimumThicknessRatio |d|; off: the refusal with the largest safe thickness (bisection on
- *    coarser grids) and the narrowest place.
+ *    MinimumThicknessRatio |d|; in these rounds the level set's small closed pockets are
+ *    removed (removeSmallPieces) and an M1 that crosses itself is mended locally by smoothing
+ *    the crossing triangles' neighbourhood (the folds of the projection at creases); off:
+ *    the refusal with the largest safe thickness (bisection on coarser grids) and the
+ *    narrowest place.
  * acceptSecondSurface runs the checks of phase 4 on a given M1 instead.
  *
  * Every message says what failed, where (coordinates) and which setting would fix it, in the
@@ -72,6 +75,7 @@ struct OffsetRun
   /// Centroids (3 per point) of the candidate M1's triangles in the intersections that the
   /// last check found; where a local repair or a lower thickness is needed.
   std::vector<double> crossings;
+  std::vector<std::int64_t> crossingTriangles; ///< the candidate's triangles behind `crossings`
   /// How far the last candidate's topology was from M0's (|components difference| + |Euler
   /// characteristic difference|; 0 when it matched).
   std::int64_t topologyDefect = 0;
@@ -81,6 +85,11 @@ struct OffsetRun
   /// collapses keep it), leaving the projected contour in `fine` for the flagging.
   bool topologyFirst = false;
   bool topologyFailed = false;
+  /// Adaptive rounds: remove the level set's closed pieces beyond M0's components that are at
+  /// most 2 |d| across (cavities of the shell that the grid cut off in a narrow gap).
+  bool dropBubbles = false;
+  std::int64_t bubbles = 0;              ///< pieces removed from the kept M1
+  bool keptFine = false;                 ///< the last coarsening left the fine M1 as it was
 
   ContourFunction contour;               ///< required
   ParallelFor parallelFor;               ///< empty: serial
@@ -117,6 +126,22 @@ bool buildOffset(OffsetRun& run, const OffsetSettings& s, std::string& error);
 /// The checks of phase 4 on a given M1 (run.m1, `rep1` its report; run.given set): M0's
 /// topology, clear of M0 and of itself, on one side, nested. False with the message.
 bool acceptSecondSurface(OffsetRun& run, const SurfaceReport& rep1, std::string& error);
+
+/// Local repair of a candidate M1 (run.m1) that the last check found crossing M0 or itself
+/// (run.crossingTriangles set): the Newton projection folds triangles where vertices from both
+/// sides of a crease of the offset land on it. The vertices of the crossing triangles and their
+/// rings (two, then one more each attempt) move halfway to the mean of their neighbours, four
+/// Jacobi passes, then M1 is checked again; at most `attempts` times. Returns the last check's
+/// status: 0 when M1 is clear of M0 and of itself and on one side of M0, 2 when it still
+/// crosses, 3 when a vertex touches M0 or lies on the other side.
+int mendCrossings(OffsetRun& run, std::string& msg, int attempts);
+
+/// Removes from `s` its connected pieces beyond the `keep` largest (by triangles) whose
+/// bounding-box diagonal is at most `extent` (model units), and the points they leave unused;
+/// returns how many pieces it removed. The adaptive rounds remove so, with extent 2 |d|, the
+/// closed pockets of the level set that the grid cuts off in a narrow gap or a thin part: each
+/// only fills (or empties) a small cavity of the shell and leaves M1's sheets as they are.
+std::int64_t removeSmallPieces(TriangleSurface& s, std::int64_t keep, double extent);
 
 /// The largest thickness t (sign of d, |t| < |d|) whose offset keeps M0's topology, by halving
 /// then bisection on grids of at most maxVoxels voxels; 0 if even |d| / 64 fails.
