@@ -186,6 +186,20 @@ bool makeM1(OffsetRun& run)
   run.bubbles = run.dropBubbles ? removeSmallPieces(run.m1, run.rep0.components, 2 * ad) : 0;
   run.report(0.5);
   mt.mark("level set");
+  run.topologyFailed = false;
+  if (run.topologyFirst && run.stopDefect > 0)
+  {
+    // The projection only moves points: the contour's topology is already M1's. A round that
+    // would end the adaptive rounds (no closer to M0's topology) needs no projection.
+    const SurfaceReport rep = analyzeSurface(run.m1.xyz, run.m1.tris);
+    if (std::abs(rep.components - run.rep0.components) +
+        std::abs(rep.eulerCharacteristic - run.rep0.eulerCharacteristic) >= run.stopDefect)
+    {
+      run.topologyFailed = true;
+      run.fine = run.m1;
+      return true;
+    }
+  }
   runParallel(run.parallelFor, static_cast<std::int64_t>(run.m1.xyz.size() / 3), [&](std::int64_t b, std::int64_t e) {
     for (std::int64_t i = b; i < e; ++i)
     {
@@ -194,7 +208,6 @@ bool makeM1(OffsetRun& run)
   });
   run.report(0.7);
   mt.mark("project");
-  run.topologyFailed = false;
   if (run.topologyFirst)
   {
     const SurfaceReport rep = analyzeSurface(run.m1.xyz, run.m1.tris);
@@ -442,6 +455,7 @@ bool adaptiveOffset(OffsetRun& run, const LocalThicknessOptions& o, const std::v
     // resolve), then on one twice as fine; a given ThicknessArray: fine enough for its
     // smallest value from the start.
     variableSpacing(run, uniformH, !base.empty() ? 0.0 : refine ? 0.5 * uniformH : uniformH);
+    run.stopDefect = run.h == lastH && lastDefect > 0 ? lastDefect : -1;
     PhaseTimer rt;
     int status = tryOffset(run, msg);
     if (status == 2 && !run.topologyFailed)
@@ -469,6 +483,7 @@ bool adaptiveOffset(OffsetRun& run, const LocalThicknessOptions& o, const std::v
     {
       run.topologyFirst = false;
       run.dropBubbles = false;
+      run.stopDefect = -1;
       return true;
     }
     // A round lowers the thickness only where the last one failed: when a round on the same
@@ -523,6 +538,7 @@ bool adaptiveOffset(OffsetRun& run, const LocalThicknessOptions& o, const std::v
   run.field.values.clear();
   run.topologyFirst = false;
   run.dropBubbles = false;
+  run.stopDefect = -1;
   return false;
 }
 /// The refusal of a uniform offset, with the largest safe thickness where the topology fails.

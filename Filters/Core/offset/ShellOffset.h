@@ -89,6 +89,9 @@ struct OffsetRun
   /// most 2 |d| across (cavities of the shell that the grid cut off in a narrow gap).
   bool dropBubbles = false;
   std::int64_t bubbles = 0;              ///< pieces removed from the kept M1
+  /// Adaptive rounds: a contour at least this far from M0's topology ends the rounds, so it is
+  /// not projected (-1: none).
+  std::int64_t stopDefect = -1;
   bool keptFine = false;                 ///< the last coarsening left the fine M1 as it was
 
   ContourFunction contour;               ///< required
