@@ -312,6 +312,7 @@ void addTetFieldData(const hexshell::ShellTetMeshResult& r, double h, double thi
   hexshell::setFieldInt(fd, "CrossingFacesSplit", static_cast<int>(r.crossingFacesSplit));
   hexshell::setFieldInt(fd, "RidgeFacesSplit", static_cast<int>(r.ridgeFacesSplit));
   hexshell::setFieldInt(fd, "SteinerPointsAdded", static_cast<int>(r.insertedPoints));
+  hexshell::setFieldInt(fd, "FlatTetsRepaired", static_cast<int>(r.flatTetsRepaired));
 }
 }
 

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "tetmesh/ShellTetMesh.h"
 #include "common/Abort.h"
+#include "tetmesh/FlatTets.h"
 #include "tetmesh/TetGenInput.h"
 
 #ifndef TETLIBRARY
@@ -1164,6 +1165,180 @@ bool dropUnusedPoints(ShellTetMeshResult& r, std::int64_t nBoundaryPts)
   return true;
 }
 
+
+/// 6 V / h^3 under which a tet of TetGen's mesh is repaired before the splits of steps 3-6:
+/// a face split gives children of a third of the volume and no longer edges, so after several
+/// levels of splits the children stay far above the flatness of the harmonic field
+/// (kFlatTetRatio).
+constexpr double kFlatBeforeSplits = 1e-8;
+/// The same after the splits, a margin over kFlatTetRatio.
+constexpr double kFlatAtEnd = 1e-10;
+/// A repair must make no tet with 6 V / h^3 under this multiple of the threshold (the best
+/// of the cones tried is taken; on a nearly planar stretch of a boundary with points close
+/// above it, the best may be a sliver).
+constexpr double kFlatRepairMargin = 10.0;
+
+/// Steps 2 and 6, last: re-triangulate the flat tets (FlatTets.h), for the harmonic field has
+/// no gradient in them and the tracer cannot cross them. A flat tet that no cavity repairs
+/// fails the call, naming where (it would stop the integral curves there).
+bool repairFlat(ShellTetMeshResult& r, const ShellInput& shell, double threshold)
+{
+  shell.report(threshold == kFlatAtEnd ? 0.995 : 0.85, "Repairing flat tets");
+  const FlatTetRepair fix =
+    repairFlatTets(r.points, r.tets, r.pointBoundary, threshold, kFlatRepairMargin * threshold);
+  r.flatTetsRepaired += fix.cavities;
+  if (fix.left > 0)
+  {
+    std::ostringstream s;
+    s.precision(6);
+    s << fix.left << " tets are flat (their four corners nearly coplanar: 6 V / h^3 under "
+      << threshold << ") and no local re-triangulation removes them, the first near ("
+      << fix.firstLeft[0] << ", " << fix.firstLeft[1] << ", " << fix.firstLeft[2]
+      << "); remesh the surfaces there (their triangles are nearly coplanar with a point of "
+         "the other side), or try a smaller TargetEdgeLength";
+    r.fail(Status::Failed, s.str());
+    return false;
+  }
+  return true;
+}
+
+
+/// Step 3 resolves a region of same-boundary tets from its rim, one layer of tets a pass. A
+/// region deeper than this many tets is a part of the shell that the other boundary does not
+/// reach (two sheets of one boundary closer than the thickness, e.g. a blade thinner than the
+/// shell, left without the other boundary inside it).
+constexpr int kMaxSameBoundaryDepth = 64;
+
+/// Before step 3's passes: the face-hop depth of every same-boundary tet from a tet with a
+/// vertex off its boundary. Where a region is deeper than kMaxSameBoundaryDepth (or not
+/// connected to such a tet at all), fail naming where: the deepest tet and how far the nearest
+/// point of the other boundary is.
+bool checkSameBoundaryDepth(ShellTetMeshResult& r)
+{
+  const std::size_t nTets = r.tets.size() / 4;
+  auto labelOf = [&r](std::size_t t) {
+    const std::int64_t* w = &r.tets[4 * t];
+    const int l = r.pointBoundary[w[0]];
+    return l >= 0 && r.pointBoundary[w[1]] == l && r.pointBoundary[w[2]] == l &&
+        r.pointBoundary[w[3]] == l
+      ? l
+      : -1;
+  };
+  std::vector<int> depth(nTets, -1);
+  std::vector<std::size_t> bad;
+  for (std::size_t t = 0; t < nTets; ++t)
+  {
+    if (labelOf(t) >= 0)
+    {
+      bad.push_back(t);
+    }
+  }
+  if (bad.empty())
+  {
+    return true;
+  }
+  std::unordered_map<Key, std::array<std::int64_t, 2>, KeyHash> faces;
+  faces.reserve(4 * nTets);
+  for (std::size_t t = 0; t < nTets; ++t)
+  {
+    const std::int64_t* w = &r.tets[4 * t];
+    for (int k = 0; k < 4; ++k)
+    {
+      auto& e = faces.emplace(sortedKey(w[(k + 1) % 4], w[(k + 2) % 4], w[(k + 3) % 4]),
+                       std::array<std::int64_t, 2>{ -1, -1 })
+                  .first->second;
+      e[e[0] < 0 ? 0 : 1] = static_cast<std::int64_t>(t);
+    }
+  }
+  auto across = [&](std::size_t t, int k) {
+    const std::int64_t* w = &r.tets[4 * t];
+    const auto& e = faces[sortedKey(w[(k + 1) % 4], w[(k + 2) % 4], w[(k + 3) % 4])];
+    return e[0] == static_cast<std::int64_t>(t) ? e[1] : e[0];
+  };
+  // Breadth first from the tets with a neighbour off their boundary (depth 1).
+  std::vector<std::size_t> front;
+  for (const std::size_t t : bad)
+  {
+    for (int k = 0; k < 4; ++k)
+    {
+      const std::int64_t n = across(t, k);
+      if (n >= 0 && labelOf(static_cast<std::size_t>(n)) < 0)
+      {
+        depth[t] = 1;
+        front.push_back(t);
+        break;
+      }
+    }
+  }
+  for (int d = 2; !front.empty() && d <= kMaxSameBoundaryDepth; ++d)
+  {
+    std::vector<std::size_t> next;
+    for (const std::size_t t : front)
+    {
+      for (int k = 0; k < 4; ++k)
+      {
+        const std::int64_t n = across(t, k);
+        if (n >= 0 && depth[n] < 0 && labelOf(static_cast<std::size_t>(n)) >= 0)
+        {
+          depth[n] = d;
+          next.push_back(static_cast<std::size_t>(n));
+        }
+      }
+    }
+    front.swap(next);
+  }
+  std::int64_t deep = 0;
+  std::size_t first = nTets;
+  for (const std::size_t t : bad)
+  {
+    if (depth[t] < 0)
+    {
+      ++deep;
+      first = first == nTets ? t : first;
+    }
+  }
+  if (deep == 0)
+  {
+    return true;
+  }
+  const int l = labelOf(first);
+  double c[3] = { 0.0, 0.0, 0.0 };
+  for (int k = 0; k < 4; ++k)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      c[i] += 0.25 * r.points[3 * r.tets[4 * first + k] + i];
+    }
+  }
+  double nearest2 = -1.0;
+  for (std::size_t p = 0; p < r.pointBoundary.size(); ++p)
+  {
+    if (r.pointBoundary[p] == 1 - l)
+    {
+      const double* x = &r.points[3 * p];
+      const double d2 = (x[0] - c[0]) * (x[0] - c[0]) + (x[1] - c[1]) * (x[1] - c[1]) +
+        (x[2] - c[2]) * (x[2] - c[2]);
+      nearest2 = nearest2 < 0 || d2 < nearest2 ? d2 : nearest2;
+    }
+  }
+  std::ostringstream s;
+  s.precision(6);
+  s << deep << " tets with all four vertices on M" << l << " lie more than "
+    << kMaxSameBoundaryDepth << " tets away from any point off M" << l << ", one near (" << c[0]
+    << ", " << c[1] << ", " << c[2] << ")";
+  if (nearest2 >= 0)
+  {
+    s << ", " << std::sqrt(nearest2) << " from the nearest point of M" << 1 - l;
+  }
+  s << ": M" << 1 - l << " does not reach that part of the shell (the solid is thinner there "
+    << "than the shell, or M" << l << "'s sheets closer than its thickness), so the field "
+    << "cannot rise across it; use a smaller thickness there (or the other side), or give an "
+       "M"
+    << 1 - l << " that follows M" << l << " everywhere";
+  r.fail(Status::InvalidInput, s.str());
+  return false;
+}
+
 /// Step 3: a tet whose four vertices lie on one boundary has a zero harmonic gradient and
 /// stops the integral curves. A point inside it connected only to its corners would get f = 0
 /// (or 1) too, so instead an interior face F of the tet whose other tet N has its opposite
@@ -1641,7 +1816,8 @@ ShellTetMeshResult meshShell(const std::vector<double>& xyz, const std::vector<T
     return r;
   }
   current.reset();
-  if (!dropUnusedPoints(r, shell.nBoundaryPts) || !splitSameBoundaryTets(r, shell))
+  if (!dropUnusedPoints(r, shell.nBoundaryPts) || !repairFlat(r, shell, kFlatBeforeSplits) ||
+    !checkSameBoundaryDepth(r) || !splitSameBoundaryTets(r, shell))
   {
     return r;
   }
@@ -1656,6 +1832,10 @@ ShellTetMeshResult meshShell(const std::vector<double>& xyz, const std::vector<T
   if (params.splitRidgeFaces)
   {
     splitRidgeFaces(r, shell);
+  }
+  if (!repairFlat(r, shell, kFlatAtEnd))
+  {
+    return r;
   }
   checkBothBoundaries(r);
   shell.report(1.0, "Done");

@@ -20,13 +20,21 @@
  *     recovered; TetGen's -i inserts them later and its point location fails an assertion in
  *     a carved mesh). Interior points that fall outside the shell are dropped. If TetGen fails
  *     with the interior points, the shell is meshed without them (seedFailure says why).
+ *     Then the flat tets (6 V / h^3 under 1e-8: TetGen's slivers of four nearly coplanar points
+ *     on a flat stretch of a kept boundary) are re-triangulated with a few neighbours as the
+ *     cone from one new interior point (FlatTets.h), before the splits below would make flat
+ *     children of them; the boundary faces stay the input's.
  *  3. A tet whose four vertices lie on one boundary has a zero harmonic gradient and stops the
  *     integral curves that enter it. For each, an interior face whose other tet has its far
  *     vertex off that boundary is split at its centroid (both tets become three), so the new
  *     point is a neighbour of a vertex with another f and no new tet is flat in f; the mesh
  *     stays conforming and every volume positive, and no TetGen call is needed. (A split at
  *     the tet's own centroid would not do: a point joined only to corners with f = 0 gets
- *     f = 0.) Tets surrounded by same-boundary tets are split in later passes.
+ *     f = 0.) Tets surrounded by same-boundary tets are split in later passes. Where such
+ *     tets lie more than 64 tets (face to face) from any tet with a vertex off their boundary,
+ *     the other boundary does not reach that part of the shell (a blade thinner than the shell
+ *     with no M1 inside it): the call fails there at once, naming the place and the distance
+ *     to the other boundary.
  *  4. A tet made of three vertices of M0 and one of M1 (a big M0 triangle under an M1 vertex,
  *     whose circumsphere the seeds miss) is split at its centroid into four: the integral
  *     curve from inside any triangle of M0 then crosses at least three tets (the tet on the
@@ -44,6 +52,9 @@
  *  6. An interior face whose three vertices lie on M1 (a tet bridging a valley of M1) has
  *     f = 1 all over it, a ridge of the field where integral curves end short of M1. Each is
  *     split at its centroid (an interior point, so f < 1 there); the curves then end on M1.
+ *  Last, a tet flatter than 6 V / h^3 = 1e-10 (none where step 2's repair succeeded: a split
+ *  keeps a third or a quarter of its parent's volume and no longer edges) is re-triangulated
+ *  the same way; one that no cavity repairs fails the call, naming where.
  *
  * Coarse CAD triangulations (long thin triangles, coplanar fans). Where TetGen's default
  * recovery of a kept boundary (-Y) fails, its two other Steiner-point algorithms (-Y/2, -Y/0)
@@ -66,9 +77,10 @@
  * in-process (for debuggers).
  *
  * Point ids: the input points come first, in their order (point i of the output is point i of
- * the input); the interior points kept, TetGen's Steiner points, the face centroids of
- * step 3, the tet centroids of step 4 and the face centroids of steps 5 and 6 follow. Tets are
- * oriented positively in VTK's convention ((p1-p0) x (p2-p0) . (p3-p0) > 0).
+ * the input); the interior points kept, TetGen's Steiner points, the points of the flat-tet
+ * repairs, the face centroids of step 3, the tet centroids of step 4, the face centroids of
+ * steps 5 and 6 and the points of the last repair follow. Tets are oriented positively in
+ * VTK's convention ((p1-p0) x (p2-p0) . (p3-p0) > 0).
  */
 #ifndef hexshell_ShellTetMesh_h
 #define hexshell_ShellTetMesh_h
@@ -123,6 +135,8 @@ struct ShellTetMeshResult : Result
   std::vector<int> pointBoundary;   ///< per point: 0 on M0, 1 on M1, -1 interior
   std::int64_t initialSameBoundaryTets = 0; ///< same-boundary tets before step 3
   std::int64_t insertedPoints = 0;  ///< face centroids added in step 3 (one per split)
+  /// flat tets re-triangulated (one new point each) before step 3 and after step 6
+  std::int64_t flatTetsRepaired = 0;
   std::int64_t spanningTetsSplit = 0; ///< tets split at their centroid in step 4 (one point each)
   std::int64_t crossingFacesSplit = 0; ///< faces split at their centroid in step 5 (one point each)
   std::int64_t ridgeFacesSplit = 0; ///< interior faces on M1 split in step 6 (one point each)
