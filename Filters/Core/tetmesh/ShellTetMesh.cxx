@@ -1423,8 +1423,17 @@ bool splitSameBoundaryTets(ShellTetMeshResult& r, const ShellInput& shell)
     if (splits == 0 || pass >= 100)
     {
       std::ostringstream msg;
-      msg << bad.size() << " tets have all four vertices on one boundary and no face to split "
-          << "toward the other; try a smaller TargetEdgeLength or PreserveBoundary off";
+      msg.precision(6);
+      const std::int64_t* w = &r.tets[4 * bad[0]];
+      msg << bad.size() << " tets have all four vertices on M" << r.pointBoundary[w[0]]
+          << " after " << pass + 1 << " passes of splits toward the other boundary, one near (";
+      for (int c = 0; c < 3; ++c)
+      {
+        msg << (c ? ", " : "")
+            << 0.25 * (r.points[3 * w[0] + c] + r.points[3 * w[1] + c] + r.points[3 * w[2] + c] +
+                 r.points[3 * w[3] + c]);
+      }
+      msg << "); try a smaller TargetEdgeLength or PreserveBoundary off";
       r.fail(Status::NotConverged, msg.str());
       return false;
     }
