@@ -248,6 +248,15 @@ bool meshShellTets(vtkShellTetMesher* self, const ShellInput& shell, const Shell
                                                    "without them, so fewer than "
                                                    "three tets may lie across it.");
   }
+  if (r.flatTetsLeft > 0)
+  {
+    vtkWarningWithObjectMacro(self,
+      "" << r.flatTetsLeft << " tets are flat (four nearly coplanar corners) and no local "
+         << "re-triangulation removes them, the first near (" << r.flatTetWhere[0] << ", "
+         << r.flatTetWhere[1] << ", " << r.flatTetWhere[2] << "): the harmonic field leaves "
+         << "them out and integral curves stop in them; remesh the surfaces there (nearly "
+         << "coplanar triangles close to the other boundary) or try a smaller TargetEdgeLength.");
+  }
   vtkDebugWithObjectMacro(self,
     "TetGen " << r.switches << ": " << r.tets.size() / 4 << " tets, " << r.holes
               << " cavities removed, " << r.seedPoints << " seeds (" << r.seedPointsDropped
@@ -313,6 +322,7 @@ void addTetFieldData(const hexshell::ShellTetMeshResult& r, double h, double thi
   hexshell::setFieldInt(fd, "RidgeFacesSplit", static_cast<int>(r.ridgeFacesSplit));
   hexshell::setFieldInt(fd, "SteinerPointsAdded", static_cast<int>(r.insertedPoints));
   hexshell::setFieldInt(fd, "FlatTetsRepaired", static_cast<int>(r.flatTetsRepaired));
+  hexshell::setFieldInt(fd, "FlatTetsLeft", static_cast<int>(r.flatTetsLeft));
 }
 }
 

@@ -36,10 +36,11 @@
  *   of an M0 vertex and an M1 edge split at their centroid, see below), `RidgeFacesSplit`
  *   (interior faces with three vertices on M1, split at their centroid), `FlatTetsRepaired`
  *   (flat tets, 6 V / h^3 under 1e-8, replaced with a few neighbours by the cone from one
- *   new interior point; the boundary faces stay).
- * - No tet is flat (6 V / h^3 under 1e-10): the harmonic field has no gradient in a flat tet
- *   and the tracer cannot cross it; one that no re-triangulation removes fails the filter,
- *   naming where.
+ *   new interior point; the boundary faces stay), `FlatTetsLeft` (tets left under 1e-12).
+ * - No tet is flat (6 V / h^3 under 1e-12) where the repair succeeds: the harmonic field has
+ *   no gradient in a flat tet and the tracer cannot cross it. The tets that no
+ *   re-triangulation removes stay (the mesh is valid and conforming), with a warning naming
+ *   where.
  * - No tet has its four vertices on one boundary: such a tet would have a zero harmonic
  *   gradient and stop every integral curve that enters it.
  * - No interior face has its three vertices on M1: the harmonic field would be 1 all over it,

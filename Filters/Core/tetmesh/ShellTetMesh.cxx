@@ -1179,29 +1179,31 @@ constexpr double kFlatAtEnd = 1e-10;
 constexpr double kFlatRepairMargin = 10.0;
 
 /// Steps 2 and 6, last: re-triangulate the flat tets (FlatTets.h), for the harmonic field has
-/// no gradient in them and the tracer cannot cross them. A flat tet that no cavity repairs
-/// fails the call, naming where (it would stop the integral curves there).
-bool repairFlat(ShellTetMeshResult& r, const ShellInput& shell, double threshold)
+/// no gradient in them and the tracer cannot cross them. After step 6 the tets that stay
+/// flatter than kFlatTetRatio (none where every repair succeeded) are counted in
+/// r.flatTetsLeft, the first one's centroid in r.flatTetWhere: the mesh is still valid and
+/// conforming, the harmonic field leaves them out, but an integral curve stops in them.
+void repairFlat(ShellTetMeshResult& r, const ShellInput& shell, double threshold)
 {
   shell.report(threshold == kFlatAtEnd ? 0.995 : 0.85, "Repairing flat tets");
   const FlatTetRepair fix =
     repairFlatTets(r.points, r.tets, r.pointBoundary, threshold, kFlatRepairMargin * threshold);
   r.flatTetsRepaired += fix.cavities;
-  if (fix.left > 0)
+  if (threshold != kFlatAtEnd || fix.left == 0)
   {
-    std::ostringstream s;
-    s.precision(6);
-    s << fix.left << " tets are flat (their four corners nearly coplanar: 6 V / h^3 under "
-      << threshold << ") and no local re-triangulation removes them, the first near ("
-      << fix.firstLeft[0] << ", " << fix.firstLeft[1] << ", " << fix.firstLeft[2]
-      << "); remesh the surfaces there (their triangles are nearly coplanar with a point of "
-         "the other side), or try a smaller TargetEdgeLength";
-    r.fail(Status::Failed, s.str());
-    return false;
+    return;
   }
-  return true;
+  const std::vector<std::int64_t> left = findFlatTets(r.points, r.tets, kFlatTetRatio);
+  r.flatTetsLeft = static_cast<std::int64_t>(left.size());
+  for (int c = 0; c < 3 && !left.empty(); ++c)
+  {
+    r.flatTetWhere[c] = 0.0;
+    for (int k = 0; k < 4; ++k)
+    {
+      r.flatTetWhere[c] += 0.25 * r.points[3 * r.tets[4 * left[0] + k] + c];
+    }
+  }
 }
-
 
 /// Step 3 resolves a region of same-boundary tets from its rim, one layer of tets a pass. A
 /// region deeper than this many tets is a part of the shell that the other boundary does not
@@ -1825,8 +1827,12 @@ ShellTetMeshResult meshShell(const std::vector<double>& xyz, const std::vector<T
     return r;
   }
   current.reset();
-  if (!dropUnusedPoints(r, shell.nBoundaryPts) || !repairFlat(r, shell, kFlatBeforeSplits) ||
-    !checkSameBoundaryDepth(r) || !splitSameBoundaryTets(r, shell))
+  if (!dropUnusedPoints(r, shell.nBoundaryPts))
+  {
+    return r;
+  }
+  repairFlat(r, shell, kFlatBeforeSplits);
+  if (!checkSameBoundaryDepth(r) || !splitSameBoundaryTets(r, shell))
   {
     return r;
   }
@@ -1842,10 +1848,7 @@ ShellTetMeshResult meshShell(const std::vector<double>& xyz, const std::vector<T
   {
     splitRidgeFaces(r, shell);
   }
-  if (!repairFlat(r, shell, kFlatAtEnd))
-  {
-    return r;
-  }
+  repairFlat(r, shell, kFlatAtEnd);
   checkBothBoundaries(r);
   shell.report(1.0, "Done");
   return r;

@@ -54,7 +54,8 @@
  *     split at its centroid (an interior point, so f < 1 there); the curves then end on M1.
  *  Last, a tet flatter than 6 V / h^3 = 1e-10 (none where step 2's repair succeeded: a split
  *  keeps a third or a quarter of its parent's volume and no longer edges) is re-triangulated
- *  the same way; one that no cavity repairs fails the call, naming where.
+ *  the same way; the tets that stay flatter than 1e-12 (where every cavity tried is itself
+ *  too flat, e.g. a thin shell over long coplanar triangles) are counted in flatTetsLeft.
  *
  * Coarse CAD triangulations (long thin triangles, coplanar fans). Where TetGen's default
  * recovery of a kept boundary (-Y) fails, its two other Steiner-point algorithms (-Y/2, -Y/0)
@@ -137,6 +138,10 @@ struct ShellTetMeshResult : Result
   std::int64_t insertedPoints = 0;  ///< face centroids added in step 3 (one per split)
   /// flat tets re-triangulated (one new point each) before step 3 and after step 6
   std::int64_t flatTetsRepaired = 0;
+  /// tets left flatter than 6 V / h^3 = 1e-12 (kFlatTetRatio), which no repair removed
+  std::int64_t flatTetsLeft = 0;
+  double flatTetWhere[3] = { 0.0, 0.0, 0.0 }; ///< the centroid of the first of those
+
   std::int64_t spanningTetsSplit = 0; ///< tets split at their centroid in step 4 (one point each)
   std::int64_t crossingFacesSplit = 0; ///< faces split at their centroid in step 5 (one point each)
   std::int64_t ridgeFacesSplit = 0; ///< interior faces on M1 split in step 6 (one point each)
