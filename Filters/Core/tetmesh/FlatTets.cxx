@@ -1,6 +1,7 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
 // SPDX-License-Identifier: BSD-3-Clause
 #include "tetmesh/FlatTets.h"
+#include "tetmesh/FaceKey.h"
 
 #include <algorithm>
 #include <array>
@@ -11,27 +12,13 @@ namespace hexshell
 {
 namespace
 {
-using Key = std::array<std::int64_t, 3>;
+using Key = FaceKey;
+using KeyHash = FaceKeyHash;
 
 Key faceKey(const std::int64_t* w, int k)
 {
-  Key f{ w[(k + 1) % 4], w[(k + 2) % 4], w[(k + 3) % 4] };
-  std::sort(f.begin(), f.end());
-  return f;
+  return sortedFaceKey(w[(k + 1) % 4], w[(k + 2) % 4], w[(k + 3) % 4]);
 }
-
-struct KeyHash
-{
-  std::size_t operator()(const Key& k) const
-  {
-    std::uint64_t h = 1469598103934665603ULL;
-    for (auto v : k)
-    {
-      h ^= static_cast<std::uint64_t>(v) + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
-    }
-    return static_cast<std::size_t>(h);
-  }
-};
 
 double shapeRatio(const double* const c[4])
 {

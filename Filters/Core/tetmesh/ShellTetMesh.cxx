@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "tetmesh/ShellTetMesh.h"
 #include "common/Abort.h"
+#include "tetmesh/FaceKey.h"
 #include "tetmesh/FlatTets.h"
 #include "tetmesh/TetGenInput.h"
 
@@ -39,27 +40,8 @@ namespace hexshell
 {
 namespace
 {
-using Key = std::array<std::int64_t, 3>;
-
-Key sortedKey(std::int64_t a, std::int64_t b, std::int64_t c)
-{
-  Key k{ a, b, c };
-  std::sort(k.begin(), k.end());
-  return k;
-}
-
-struct KeyHash
-{
-  std::size_t operator()(const Key& k) const
-  {
-    std::uint64_t h = 1469598103934665603ULL;
-    for (auto v : k)
-    {
-      h ^= static_cast<std::uint64_t>(v) + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
-    }
-    return static_cast<std::size_t>(h);
-  }
-};
+using Key = FaceKey;
+using KeyHash = FaceKeyHash;
 
 std::string tetgenErrorText(int code)
 {
@@ -502,7 +484,7 @@ void checkBothBoundaries(ShellTetMeshResult& r)
     const std::int64_t* w = &r.tets[t];
     for (int k = 0; k < 4; ++k)
     {
-      ++uses[sortedKey(w[(k + 1) % 4], w[(k + 2) % 4], w[(k + 3) % 4])];
+      ++uses[sortedFaceKey(w[(k + 1) % 4], w[(k + 2) % 4], w[(k + 3) % 4])];
     }
   }
   std::int64_t on[2] = { 0, 0 };
@@ -874,7 +856,7 @@ std::unordered_map<Key, int, KeyHash> boundaryFaceLabels(
   faceLabel.reserve(tris.size() * 2);
   for (std::size_t t = 0; t < tris.size(); ++t)
   {
-    faceLabel[sortedKey(tris[t][0], tris[t][1], tris[t][2])] = labels[t];
+    faceLabel[sortedFaceKey(tris[t][0], tris[t][1], tris[t][2])] = labels[t];
   }
   // TetGen merges coplanar neighbouring facets (fan-triangulated planar faces of CAD parts)
   // and may triangulate them anew: its own boundary faces (marker = label + 1) bound the
@@ -885,7 +867,7 @@ std::unordered_map<Key, int, KeyHash> boundaryFaceLabels(
     const int* v = out.trifacelist + 3 * f;
     if (m == 0 || m == 1)
     {
-      faceLabel.emplace(sortedKey(v[0], v[1], v[2]), m);
+      faceLabel.emplace(sortedFaceKey(v[0], v[1], v[2]), m);
     }
   }
   return faceLabel;
@@ -949,7 +931,7 @@ bool findCavityHoles(ShellTetMeshResult& r, const ShellInput& shell, std::vector
       for (int k = 0; k < 4; ++k)
       {
         // Face k is opposite vertex k; neighbour k shares it.
-        const auto key = sortedKey(v[(k + 1) % 4], v[(k + 2) % 4], v[(k + 3) % 4]);
+        const auto key = sortedFaceKey(v[(k + 1) % 4], v[(k + 2) % 4], v[(k + 3) % 4]);
         const auto it = faceLabel.find(key);
         if (it != faceLabel.end())
         {
@@ -1246,7 +1228,7 @@ bool checkSameBoundaryDepth(ShellTetMeshResult& r)
     const std::int64_t* w = &r.tets[4 * t];
     for (int k = 0; k < 4; ++k)
     {
-      auto& e = faces.emplace(sortedKey(w[(k + 1) % 4], w[(k + 2) % 4], w[(k + 3) % 4]),
+      auto& e = faces.emplace(sortedFaceKey(w[(k + 1) % 4], w[(k + 2) % 4], w[(k + 3) % 4]),
                        std::array<std::int64_t, 2>{ -1, -1 })
                   .first->second;
       e[e[0] < 0 ? 0 : 1] = static_cast<std::int64_t>(t);
@@ -1254,7 +1236,7 @@ bool checkSameBoundaryDepth(ShellTetMeshResult& r)
   }
   auto across = [&](std::size_t t, int k) {
     const std::int64_t* w = &r.tets[4 * t];
-    const auto& e = faces[sortedKey(w[(k + 1) % 4], w[(k + 2) % 4], w[(k + 3) % 4])];
+    const auto& e = faces[sortedFaceKey(w[(k + 1) % 4], w[(k + 2) % 4], w[(k + 3) % 4])];
     return e[0] == static_cast<std::int64_t>(t) ? e[1] : e[0];
   };
   // Breadth first from the tets with a neighbour off their boundary (depth 1).
@@ -1386,7 +1368,7 @@ bool splitSameBoundaryTets(ShellTetMeshResult& r, const ShellInput& shell)
       const std::int64_t* w = &r.tets[4 * t];
       for (int k = 0; k < 4; ++k)
       {
-        auto& e = faces.emplace(sortedKey(w[(k + 1) % 4], w[(k + 2) % 4], w[(k + 3) % 4]),
+        auto& e = faces.emplace(sortedFaceKey(w[(k + 1) % 4], w[(k + 2) % 4], w[(k + 3) % 4]),
                          std::array<std::int64_t, 4>{ -1, -1, -1, -1 })
                     .first->second;
         const int side = e[0] < 0 ? 0 : 2;
@@ -1406,7 +1388,7 @@ bool splitSameBoundaryTets(ShellTetMeshResult& r, const ShellInput& shell)
       const int l = r.pointBoundary[w[0]];
       for (int k = 0; k < 4; ++k)
       {
-        const auto& e = faces[sortedKey(w[(k + 1) % 4], w[(k + 2) % 4], w[(k + 3) % 4])];
+        const auto& e = faces[sortedFaceKey(w[(k + 1) % 4], w[(k + 2) % 4], w[(k + 3) % 4])];
         const int side = e[0] == static_cast<std::int64_t>(t) ? 2 : 0;
         const std::int64_t n = e[side];
         if (n < 0 || touched[n] || r.pointBoundary[r.tets[4 * n + e[side + 1]]] == l)
@@ -1550,7 +1532,7 @@ struct CrossingFaceIndex
   Key faceOf(std::int64_t t, int k) const
   {
     const std::int64_t* w = &r.tets[4 * t];
-    return sortedKey(w[(k + 1) % 4], w[(k + 2) % 4], w[(k + 3) % 4]);
+    return sortedFaceKey(w[(k + 1) % 4], w[(k + 2) % 4], w[(k + 3) % 4]);
   }
 
   int onM1(const Key& f) const
@@ -1678,7 +1660,7 @@ Key largestCrossingFace(const ShellTetMeshResult& r, const CrossingFaceIndex& in
     if (area2 > largest)
     {
       largest = area2;
-      key = sortedKey(v0, p, q);
+      key = sortedFaceKey(v0, p, q);
     }
   }
   return key;
@@ -1780,7 +1762,7 @@ void splitRidgeFaces(ShellTetMeshResult& r, const ShellInput& shell)
     const std::int64_t* w = &r.tets[4 * t];
     for (int k = 0; k < 4; ++k)
     {
-      const Key f = sortedKey(w[(k + 1) % 4], w[(k + 2) % 4], w[(k + 3) % 4]);
+      const Key f = sortedFaceKey(w[(k + 1) % 4], w[(k + 2) % 4], w[(k + 3) % 4]);
       if (r.pointBoundary[f[0]] == 1 && r.pointBoundary[f[1]] == 1 &&
         r.pointBoundary[f[2]] == 1)
       {
