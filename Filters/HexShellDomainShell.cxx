@@ -261,13 +261,15 @@ void addDomainShellFieldData(const ReferenceShell& ref, vtkFieldData* fd)
   setFieldId(fd, "InvertedDomainCells", ref.inverted);
 }
 
-bool mapPointsToShell(ReferenceShell& ref, vtkPointSet* out, std::string& why)
+namespace
 {
-  const ShellCellLocator* loc = ref.inP(why);
-  if (!loc)
-  {
-    return false;
-  }
+// Locates every point of out with loc (in M or in P's image of the reference) and moves it to
+// the reference's `target` coordinates there (its points in M, or its image in P), adding the
+// interpolated DomainCoordinates and HarmonicField. False, with out untouched, if some point
+// lies outside: their number, the first one's id and position.
+bool relocatePoints(const ShellCellLocator& loc, const ReferenceShell& ref, const std::vector<double>& target,
+  vtkPointSet* out, vtkIdType& outside, vtkIdType& first, double firstX[3])
+{
   const vtkIdType n = out->GetNumberOfPoints();
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
@@ -278,33 +280,51 @@ bool mapPointsToShell(ReferenceShell& ref, vtkPointSet* out, std::string& why)
   domain->SetNumberOfTuples(n);
   level->SetName("HarmonicField");
   level->SetNumberOfTuples(n);
-  vtkIdType outside = 0, first = -1;
-  double firstX[3] = { 0, 0, 0 };
   for (vtkIdType i = 0; i < n; ++i)
   {
-    double X[3], x[3], d[3], f;
-    out->GetPoint(i, X);
-    const CellLocation at = loc->locate(X);
+    double x[3], X[3], d[3], f;
+    out->GetPoint(i, x);
+    const CellLocation at = loc.locate(x);
     if (at.cell < 0)
     {
       if (outside++ == 0)
       {
         first = i;
-        std::copy(X, X + 3, firstX);
+        std::copy(x, x + 3, firstX);
       }
       continue;
     }
-    loc->interpolate(at, ref.points, 3, x);
-    loc->interpolate(at, ref.domain, 3, d);
-    loc->interpolate(at, ref.level, 1, &f);
-    points->SetPoint(i, x);
+    loc.interpolate(at, target, 3, X);
+    loc.interpolate(at, ref.domain, 3, d);
+    loc.interpolate(at, ref.level, 1, &f);
+    points->SetPoint(i, X);
     domain->SetTuple(i, d);
     level->SetValue(i, f);
   }
   if (outside > 0)
   {
+    return false;
+  }
+  out->SetPoints(points);
+  out->GetPointData()->AddArray(domain);
+  out->GetPointData()->AddArray(level);
+  return true;
+}
+}
+
+bool mapPointsToShell(ReferenceShell& ref, vtkPointSet* out, std::string& why)
+{
+  const ShellCellLocator* loc = ref.inP(why);
+  if (!loc)
+  {
+    return false;
+  }
+  vtkIdType outside = 0, first = -1;
+  double firstX[3] = { 0, 0, 0 };
+  if (!relocatePoints(*loc, ref, ref.points, out, outside, first, firstX))
+  {
     std::ostringstream s;
-    s << outside << " of " << n << " points lie outside the domain shell P (the image of the "
+    s << outside << " of " << out->GetNumberOfPoints() << " points lie outside the domain shell P (the image of the "
       << "reference mesh between P0 and P1, " << formatNumber(ref.shell.thickness())
       << " thick, " << (ref.shell.direction() > 0 ? "outward" : "inward")
       << " from P0); the first is point " << first << " at " << point3(firstX)
@@ -312,9 +332,6 @@ bool mapPointsToShell(ReferenceShell& ref, vtkPointSet* out, std::string& why)
     why = s.str();
     return false;
   }
-  out->SetPoints(points);
-  out->GetPointData()->AddArray(domain);
-  out->GetPointData()->AddArray(level);
   return true;
 }
 
@@ -353,48 +370,18 @@ bool mapPointsToDomain(
   {
     return false;
   }
-  vtkNew<vtkDoubleArray> dc, f;
-  dc->SetName("DomainCoordinates");
-  dc->SetNumberOfComponents(3);
-  dc->SetNumberOfTuples(n);
-  f->SetName("HarmonicField");
-  f->SetNumberOfTuples(n);
   vtkIdType outside = 0, first = -1;
   double firstX[3] = { 0, 0, 0 };
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    double x[3], X[3], d[3], l;
-    out->GetPoint(i, x);
-    const CellLocation at = loc->locate(x);
-    if (at.cell < 0)
-    {
-      if (outside++ == 0)
-      {
-        first = i;
-        std::copy(x, x + 3, firstX);
-      }
-      continue;
-    }
-    loc->interpolate(at, ref.image, 3, X);
-    loc->interpolate(at, ref.domain, 3, d);
-    loc->interpolate(at, ref.level, 1, &l);
-    points->SetPoint(i, X);
-    dc->SetTuple(i, d);
-    f->SetValue(i, l);
-  }
-  if (outside > 0)
+  if (!relocatePoints(*loc, ref, ref.image, out, outside, first, firstX))
   {
     std::ostringstream s;
-    s << outside << " of " << n << " points lie outside the shell M (the reference mesh); the "
+    s << outside << " of " << out->GetNumberOfPoints() << " points lie outside the shell M (the reference mesh); the "
       << "first is point " << first << " at " << point3(firstX)
       << ". Map only points of the shell, or data that carries DomainCoordinates and "
          "HarmonicField";
     why = s.str();
     return false;
   }
-  out->SetPoints(points);
-  out->GetPointData()->AddArray(dc);
-  out->GetPointData()->AddArray(f);
   return true;
 }
 }
