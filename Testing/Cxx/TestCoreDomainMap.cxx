@@ -242,48 +242,36 @@ bool farHex()
   std::uniform_real_distribution<double> u(0.05, 0.95);
   int missed = 0;
   double worst = 0.0;
-  for (int i = 0; i < 200; ++i)
-  {
-    hexshell::CellLocation at;
-    at.cell = 0;
-    at.count = 8;
-    const double r[3] = { u(rng), u(rng), u(rng) };
-    hexshell::ShellCellLocator::hexWeights(r, at.weights);
-    double x[3], y[3];
-    loc.interpolate(at, xyz, 3, x);
-    const hexshell::CellLocation found = loc.locate(x);
-    if (found.cell < 0)
+  // 200 random points of hex 0 of (locator, its points): located again and interpolated back,
+  // the largest distance (divided by `scale`) into worst, points not found into missed.
+  auto roundTrips = [&](const hexshell::ShellCellLocator& l, const std::vector<double>& pts, double scale) {
+    for (int i = 0; i < 200; ++i)
     {
-      ++missed;
-      continue;
+      hexshell::CellLocation at;
+      at.cell = 0;
+      at.count = 8;
+      const double r[3] = { u(rng), u(rng), u(rng) };
+      hexshell::ShellCellLocator::hexWeights(r, at.weights);
+      double x[3], y[3];
+      l.interpolate(at, pts, 3, x);
+      const hexshell::CellLocation found = l.locate(x);
+      if (found.cell < 0)
+      {
+        ++missed;
+        continue;
+      }
+      l.interpolate(found, pts, 3, y);
+      worst = std::max(worst, std::sqrt(hexshell::distance2(x, y)) / scale);
     }
-    loc.interpolate(found, xyz, 3, y);
-    worst = std::max(worst, std::sqrt(hexshell::distance2(x, y)) / e);
-  }
+  };
+  roundTrips(loc, xyz, e);
   // A hex pinched in v at its centre's level (the v edges of its top face nearly collapsed):
   // Newton's first step from the centre lands tens of cells away and comes back.
   std::vector<double> pinched = { 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 1, 0.02,
     1, 0, 0.02, 1 };
   hexshell::ShellCellLocator pl;
   pl.build(pinched, cells);
-  for (int i = 0; i < 200; ++i)
-  {
-    hexshell::CellLocation at;
-    at.cell = 0;
-    at.count = 8;
-    const double r[3] = { u(rng), u(rng), u(rng) };
-    hexshell::ShellCellLocator::hexWeights(r, at.weights);
-    double x[3], y[3];
-    pl.interpolate(at, pinched, 3, x);
-    const hexshell::CellLocation found = pl.locate(x);
-    if (found.cell < 0)
-    {
-      ++missed;
-      continue;
-    }
-    pl.interpolate(found, pinched, 3, y);
-    worst = std::max(worst, std::sqrt(hexshell::distance2(x, y)));
-  }
+  roundTrips(pl, pinched, 1.0);
   ok &= checkNear("far and pinched hexes: points not found", missed, 0, 0);
   ok &= checkRange("far hex: reproduced", worst, 0, 1e-9);
   return ok;
