@@ -268,6 +268,64 @@ struct Cone
   double worst = -1.0;
 };
 
+/// The centre of the kernel of a cavity with boundary faces `boundary` (tet, corner replaced by
+/// the new point), each face weighted so that the margin approximates the new tet's 6 V / h^3
+/// (2 area distance / h^3, h the face's longest edge). False where the kernel is empty.
+bool kernelCandidate(const std::vector<double>& points, const std::vector<std::int64_t>& tets,
+  const std::vector<std::pair<std::int64_t, int>>& boundary, double centre[3])
+{
+  std::vector<std::array<double, 4>> planes;
+  double lo[3] = { 1e300, 1e300, 1e300 }, hi[3] = { -1e300, -1e300, -1e300 };
+  for (const auto& f : boundary)
+  {
+    const std::int64_t* w = &tets[4 * f.first];
+    const double* q[3];
+    int j = 0;
+    for (int k = 0; k < 4; ++k)
+    {
+      if (k != f.second)
+      {
+        q[j++] = &points[3 * static_cast<std::size_t>(w[k])];
+      }
+    }
+    const double* apex = &points[3 * static_cast<std::size_t>(w[f.second])];
+    const double u[3] = { q[1][0] - q[0][0], q[1][1] - q[0][1], q[1][2] - q[0][2] };
+    const double v[3] = { q[2][0] - q[0][0], q[2][1] - q[0][1], q[2][2] - q[0][2] };
+    double nrm[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+      u[0] * v[1] - u[1] * v[0] };
+    const double twiceArea = std::sqrt(nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2]);
+    double h2 = 0.0;
+    for (int i = 0; i < 3; ++i)
+    {
+      const double* x = q[i];
+      const double* y = q[(i + 1) % 3];
+      h2 = std::max(h2, (x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) +
+          (x[2] - y[2]) * (x[2] - y[2]));
+      for (int c = 0; c < 3; ++c)
+      {
+        lo[c] = std::min(lo[c], x[c]);
+        hi[c] = std::max(hi[c], x[c]);
+      }
+    }
+    if (!(twiceArea > 0.0) || !(h2 > 0.0))
+    {
+      continue;
+    }
+    // Inward: toward the replaced corner (the cavity tet lies on that side).
+    const double side = nrm[0] * (apex[0] - q[0][0]) + nrm[1] * (apex[1] - q[0][1]) +
+      nrm[2] * (apex[2] - q[0][2]);
+    const double scale = (side < 0 ? -1.0 : 1.0) / twiceArea * (twiceArea / (h2 * std::sqrt(h2)));
+    for (double& c : nrm)
+    {
+      c *= scale;
+    }
+    planes.push_back({ nrm[0], nrm[1], nrm[2],
+      nrm[0] * q[0][0] + nrm[1] * q[0][1] + nrm[2] * q[0][2] });
+  }
+  double margin = 0.0;
+  return !planes.empty() && kernelCentre(planes, lo, hi, centre, margin) && margin > 0.0;
+}
+
 /// Evaluate the cavity `cav` (containing the flat tet t first): its boundary faces, the
 /// candidate points, and the worst new tet of the best one, into `best` where it is better.
 std::int64_t tryCavity(const std::vector<double>& points, const std::vector<std::int64_t>& tets,
@@ -332,62 +390,10 @@ std::int64_t tryCavity(const std::vector<double>& points, const std::vector<std:
   centroid(&tets[4 * cav[0]], 4, flat.data());
   centroid(verts.data(), verts.size(), all.data());
   candidates.push_back(all);
+  double centre[3];
+  if (kernelCandidate(points, tets, boundary, centre))
   {
-    // The centre of the kernel, each face weighted so that the margin approximates the new
-    // tet's 6 V / h^3 (2 area distance / h^3, h the face's longest edge).
-    std::vector<std::array<double, 4>> planes;
-    double lo[3] = { 1e300, 1e300, 1e300 }, hi[3] = { -1e300, -1e300, -1e300 };
-    for (const auto& f : boundary)
-    {
-      const std::int64_t* w = &tets[4 * f.first];
-      const double* q[3];
-      int j = 0;
-      for (int k = 0; k < 4; ++k)
-      {
-        if (k != f.second)
-        {
-          q[j++] = &points[3 * static_cast<std::size_t>(w[k])];
-        }
-      }
-      const double* apex = &points[3 * static_cast<std::size_t>(w[f.second])];
-      const double u[3] = { q[1][0] - q[0][0], q[1][1] - q[0][1], q[1][2] - q[0][2] };
-      const double v[3] = { q[2][0] - q[0][0], q[2][1] - q[0][1], q[2][2] - q[0][2] };
-      double nrm[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
-        u[0] * v[1] - u[1] * v[0] };
-      const double twiceArea = std::sqrt(nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2]);
-      double h2 = 0.0;
-      for (int i = 0; i < 3; ++i)
-      {
-        const double* x = q[i];
-        const double* y = q[(i + 1) % 3];
-        h2 = std::max(h2, (x[0] - y[0]) * (x[0] - y[0]) + (x[1] - y[1]) * (x[1] - y[1]) +
-            (x[2] - y[2]) * (x[2] - y[2]));
-        for (int c = 0; c < 3; ++c)
-        {
-          lo[c] = std::min(lo[c], x[c]);
-          hi[c] = std::max(hi[c], x[c]);
-        }
-      }
-      if (!(twiceArea > 0.0) || !(h2 > 0.0))
-      {
-        continue;
-      }
-      // Inward: toward the replaced corner (the cavity tet lies on that side).
-      const double side = nrm[0] * (apex[0] - q[0][0]) + nrm[1] * (apex[1] - q[0][1]) +
-        nrm[2] * (apex[2] - q[0][2]);
-      const double scale = (side < 0 ? -1.0 : 1.0) / twiceArea * (twiceArea / (h2 * std::sqrt(h2)));
-      for (double& c : nrm)
-      {
-        c *= scale;
-      }
-      planes.push_back({ nrm[0], nrm[1], nrm[2],
-        nrm[0] * q[0][0] + nrm[1] * q[0][1] + nrm[2] * q[0][2] });
-    }
-    double centre[3], margin = 0.0;
-    if (!planes.empty() && kernelCentre(planes, lo, hi, centre, margin) && margin > 0.0)
-    {
-      candidates.push_back({ centre[0], centre[1], centre[2] });
-    }
+    candidates.push_back({ centre[0], centre[1], centre[2] });
   }
   for (std::size_t i = 1; i < cav.size(); ++i)
   {
