@@ -1052,6 +1052,45 @@ void setOne(vtkFieldData* fd, const char* name, T value)
 }
 }
 
+bool reverseShellField(vtkDataSet* tets, vtkDataSet* out)
+{
+  vtkDataArray* f = tets->GetPointData()->GetArray("HarmonicField");
+  if (!f)
+  {
+    return false;
+  }
+  out->ShallowCopy(tets);
+  auto replace = [](vtkDataSetAttributes* data, vtkDataArray* a, auto value)
+  {
+    vtkSmartPointer<vtkDataArray> copy = vtk::TakeSmartPointer(a->NewInstance());
+    copy->DeepCopy(a);
+    copy->SetName(a->GetName());
+    for (vtkIdType i = 0; i < copy->GetNumberOfTuples(); ++i)
+    {
+      for (int c = 0; c < copy->GetNumberOfComponents(); ++c)
+      {
+        copy->SetComponent(i, c, value(copy->GetComponent(i, c)));
+      }
+    }
+    data->AddArray(copy); // replaces the array of the same name
+  };
+  replace(out->GetPointData(), f, [](double v) { return 1.0 - v; });
+  for (vtkDataSetAttributes* data :
+    { static_cast<vtkDataSetAttributes*>(out->GetPointData()),
+      static_cast<vtkDataSetAttributes*>(out->GetCellData()) })
+  {
+    if (vtkDataArray* g = data->GetArray("HarmonicGradient"))
+    {
+      replace(data, g, [](double v) { return -v; });
+    }
+  }
+  if (vtkDataArray* b = out->GetPointData()->GetArray("ShellBoundary"))
+  {
+    replace(out->GetPointData(), b, [](double v) { return v == 0 ? 1.0 : v == 1 ? 0.0 : v; });
+  }
+  return true;
+}
+
 void setFieldValue(vtkFieldData* fd, const char* name, double value)
 {
   setOne<vtkDoubleArray>(fd, name, value);

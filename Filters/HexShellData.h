@@ -164,6 +164,11 @@ void tracerBoundaryTriangles(const ShellTracer& tracer, std::int64_t numberOfTet
 bool buildShellTracer(vtkDataSet* mesh, ShellTracer& tracer, std::string& why,
   std::vector<double>* points = nullptr);
 
+/// A shallow copy of a shell's tet mesh (`out`, of `tets`' type) with M0 and M1 exchanged:
+/// HarmonicField f -> 1 - f, both HarmonicGradient arrays negated, ShellBoundary 0 <-> 1.
+/// False (and `out` untouched) without a HarmonicField.
+bool reverseShellField(vtkDataSet* tets, vtkDataSet* out);
+
 /// Set the one-value field array `name` of `fd` (replacing one of that name): a
 /// vtkDoubleArray, a vtkIntArray or a vtkIdTypeArray.
 void setFieldValue(vtkFieldData* fd, const char* name, double value);

@@ -5,6 +5,8 @@
 #include "HexShellData.h"
 #include "common/Vector3.h"
 
+#include "vtkCell.h"
+#include "vtkCellArray.h"
 #include "vtkCellType.h"
 #include "vtkDataArray.h"
 #include "vtkDataSet.h"
@@ -15,6 +17,10 @@
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+#include "vtkStaticCellLocator.h"
+#include "vtkUnstructuredGrid.h"
 
 #include <algorithm>
 #include <cmath>
@@ -155,6 +161,7 @@ bool setUpReferenceShell(vtkDataSet* ds, const char* what, double thicknessFract
   }
   DomainShape shape = detectShape(ds, ref.domain);
   FaceList p0 = levelFaces(ref.cells, ref.level);
+  ref.feet = p0;
   if (p0.size() == 0)
   {
     // A surface (M0, M1 or the shell's boundary): its faces on one level boundary.
@@ -384,4 +391,173 @@ bool mapPointsToDomain(
   }
   return true;
 }
+
+bool hasShellField(vtkDataSet* ds)
+{
+  const vtkIdType n = ds->GetNumberOfPoints();
+  vtkDataArray* f = ds->GetPointData()->GetArray("HarmonicField");
+  vtkDataArray* g = ds->GetPointData()->GetArray("HarmonicGradient");
+  if (!f || f->GetNumberOfComponents() != 1 || f->GetNumberOfTuples() != n || !g ||
+    g->GetNumberOfComponents() != 3 || g->GetNumberOfTuples() != n || ds->GetNumberOfCells() == 0)
+  {
+    return false;
+  }
+  for (vtkIdType c = 0; c < ds->GetNumberOfCells(); ++c)
+  {
+    if (ds->GetCellType(c) != VTK_TETRA)
+    {
+      return false;
+    }
+  }
+  return true;
 }
+
+bool mapPointsByCurves(ReferenceShell& ref, vtkPointSet* out, bool keepPoints, CurveMapCounts& counts,
+  std::string& why)
+{
+  // Phase 1: the reference's faces on the feet's level, in M, fanned into triangles, located in.
+  const FaceList& faces = ref.feet;
+  if (faces.size() == 0)
+  {
+    why = "the reference mesh has no tets or hexes with a face on level 0 or 1 (HarmonicField), "
+          "where the integral curves end: give the whole hex mesh";
+    return false;
+  }
+  const bool onM0 = ref.level[static_cast<std::size_t>(faces.nodes[0])] < 0.5;
+  vtkNew<vtkPoints> refPoints;
+  refPoints->SetDataTypeToDouble();
+  refPoints->SetNumberOfPoints(static_cast<vtkIdType>(ref.level.size()));
+  for (std::size_t i = 0; i < ref.level.size(); ++i)
+  {
+    refPoints->SetPoint(static_cast<vtkIdType>(i), &ref.points[3 * i]);
+  }
+  vtkNew<vtkCellArray> triangles;
+  for (std::int64_t f = 0; f < faces.size(); ++f)
+  {
+    const std::int64_t* v = &faces.nodes[static_cast<std::size_t>(faces.offsets[f])];
+    for (std::int64_t k = 1; k + 1 < faces.offsets[f + 1] - faces.offsets[f]; ++k)
+    {
+      const vtkIdType tri[3] = { v[0], v[k], v[k + 1] };
+      triangles->InsertNextCell(3, tri);
+    }
+  }
+  vtkNew<vtkPolyData> footSurface;
+  footSurface->SetPoints(refPoints);
+  footSurface->SetPolys(triangles);
+  vtkNew<vtkStaticCellLocator> locator;
+  locator->SetDataSet(footSurface);
+  locator->BuildLocator();
+
+  // Phase 2: the curves, with the field turned so that they run up to the feet's level.
+  vtkSmartPointer<vtkDataSet> field = out;
+  if (onM0)
+  {
+    field = vtk::TakeSmartPointer(out->NewInstance());
+    reverseShellField(out, field);
+  }
+  ShellTracer tracer;
+  if (!buildShellTracer(field, tracer, why))
+  {
+    return false;
+  }
+  vtkDataArray* levelArray = out->GetPointData()->GetArray("HarmonicField");
+  const vtkIdType n = out->GetNumberOfPoints();
+  std::vector<double> feet(3 * static_cast<std::size_t>(n));
+  std::vector<char> reached(static_cast<std::size_t>(n), 0);
+  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+    const double top = 1.0;
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      double x[3];
+      out->GetPoint(i, x);
+      const double f = levelArray->GetComponent(i, 0);
+      double* foot = &feet[3 * static_cast<std::size_t>(i)];
+      if ((onM0 ? f : 1.0 - f) <= 1e-12)
+      {
+        std::copy(x, x + 3, foot); // on the feet's boundary already
+        reached[static_cast<std::size_t>(i)] = 1;
+        continue;
+      }
+      LevelStatus status = LevelStatus::NotReached;
+      tracer.levelPoints(x, StartHint::vertex(i), &top, 1, foot, &status);
+      reached[static_cast<std::size_t>(i)] = status == LevelStatus::Ok ? 1 : 0;
+    }
+  });
+
+  // Phase 3: each foot's DomainCoordinates on the reference's faces; the rest by location.
+  const ShellCellLocator* inM = nullptr;
+  vtkNew<vtkPoints> placed;
+  placed->SetDataTypeToDouble();
+  placed->SetNumberOfPoints(n);
+  vtkNew<vtkDoubleArray> domain;
+  domain->SetName("DomainCoordinates");
+  domain->SetNumberOfComponents(3);
+  domain->SetNumberOfTuples(n);
+  vtkIdType outside = 0, first = -1;
+  counts = CurveMapCounts();
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double d[3] = { 0, 0, 0 };
+    if (reached[static_cast<std::size_t>(i)])
+    {
+      double closest[3], dist2 = 0.0, pcoords[3], weights[3];
+      vtkIdType cellId = -1;
+      int subId = 0;
+      locator->FindClosestPoint(&feet[3 * static_cast<std::size_t>(i)], closest, cellId, subId, dist2);
+      vtkCell* tri = footSurface->GetCell(cellId);
+      double d2 = 0.0;
+      tri->EvaluatePosition(closest, nullptr, subId, pcoords, d2, weights);
+      for (int k = 0; k < 3; ++k)
+      {
+        const double* dk = &ref.domain[3 * static_cast<std::size_t>(tri->GetPointId(k))];
+        for (int c = 0; c < 3; ++c)
+        {
+          d[c] += weights[k] * dk[c];
+        }
+      }
+      counts.footDistanceMaximum = std::max(counts.footDistanceMaximum, std::sqrt(dist2));
+      ++counts.traced;
+    }
+    else
+    {
+      if (!inM && !(inM = ref.inM(why)))
+      {
+        return false;
+      }
+      double x[3];
+      out->GetPoint(i, x);
+      const CellLocation at = inM->locate(x);
+      if (at.cell < 0)
+      {
+        first = outside++ == 0 ? i : first;
+        continue;
+      }
+      inM->interpolate(at, ref.domain, 3, d);
+      ++counts.located;
+    }
+    double X[3];
+    ref.shell.place(d, levelArray->GetComponent(i, 0), X);
+    placed->SetPoint(i, X);
+    domain->SetTuple(i, d);
+  }
+  if (outside > 0)
+  {
+    double x[3];
+    out->GetPoint(first, x);
+    std::ostringstream s;
+    s << outside << " of " << n << " points have an integral curve that does not reach level "
+      << (onM0 ? 0 : 1) << " and lie outside the reference mesh; the first is point " << first
+      << " at " << point3(x) << ". Give the tet mesh of the reference's shell (Shell Harmonic "
+      << "Field's output)";
+    why = s.str();
+    return false;
+  }
+  if (!keepPoints)
+  {
+    out->SetPoints(placed);
+  }
+  out->GetPointData()->AddArray(domain);
+  return true;
+}
+}
+

@@ -39,6 +39,7 @@ struct ReferenceShell
   std::vector<double> image;                 // the points' places in P
   vtkIdType inverted = 0;                    // cells inverted in P's image
   std::string directionSource;               // how the direction was chosen
+  FaceList feet;                             // its cells' faces on level 0 (else 1), over points
 
   /// The locators, built on first use: in P's image and in M.
   const ShellCellLocator* inP(std::string& why);
@@ -80,6 +81,34 @@ bool mapPointsToShell(ReferenceShell& ref, vtkPointSet* out, std::string& why);
  */
 bool mapPointsToDomain(
   ReferenceShell& ref, vtkPointSet* out, bool useArrays, bool isReference, std::string& why);
+
+/// What mapPointsByCurves did: points mapped by their curve's foot, by location instead (their
+/// curve did not reach the feet's level), and the largest distance from a foot to the
+/// reference's faces there (M0 of the tet mesh against the reference's quads: their chords).
+struct CurveMapCounts
+{
+  vtkIdType traced = 0;
+  vtkIdType located = 0;
+  double footDistanceMaximum = 0.0;
+};
+
+/// Whether `ds` can be mapped by mapPointsByCurves: only VTK_TETRA cells, point data
+/// HarmonicField (1 component) and HarmonicGradient (3), as vtkShellHarmonicField gives them.
+bool hasShellField(vtkDataSet* ds);
+
+/**
+ * Maps the points of `out`, a tet mesh of the shell with its harmonic field (hasShellField), from
+ * M to P by their integral curves, the definition of DomainCoordinates: each point's curve of
+ * grad f is followed to the level of the reference's faces `ref.feet` (0, M0: down the field;
+ * 1 where the reference has none on 0); the point gets the DomainCoordinates interpolated at the
+ * nearest point of those faces (linear on the triangles of a fan of each face), keeps its own
+ * HarmonicField, and goes to its place in P (or, keepPoints, stays where it is). A point whose
+ * curve does not reach that level is located in the reference instead. False with `why` when the
+ * tracer cannot use `out`, the reference has no faces on a level, or a point is neither traced
+ * nor inside the reference (their number and the first).
+ */
+bool mapPointsByCurves(ReferenceShell& ref, vtkPointSet* out, bool keepPoints, CurveMapCounts& counts,
+  std::string& why);
 
 /// The DomainCoordinates and HarmonicField of ds (3 and 1 components, one tuple per point);
 /// false with `why` naming what is missing and the remedy.

@@ -2,12 +2,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkShellDomainMap.h"
 
+#include "HexShellData.h"
 #include "HexShellDomainShell.h"
 
 #include "vtkDataSet.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
+#include "vtkPointData.h"
 #include "vtkPointSet.h"
 
 vtkStandardNewMacro(vtkShellDomainMap);
@@ -74,13 +76,39 @@ int vtkShellDomainMap::RequestData(
   this->UpdateProgress(0.3);
   // The points are replaced, not modified: the input's stay as they are.
   output->ShallowCopy(input);
-  const bool mapped = inverse ? hexshell::mapPointsToShell(ref, output, why)
-                              : hexshell::mapPointsToDomain(ref, output, true, !reference || reference == input, why);
+  // A tet mesh of the shell with its field but no DomainCoordinates (Shell Harmonic Field's
+  // output) is mapped by its integral curves; other data by its arrays or by location.
+  const bool byCurves = !inverse && reference && reference != input &&
+    !input->GetPointData()->GetArray("DomainCoordinates") && hexshell::hasShellField(input);
+  hexshell::CurveMapCounts curves;
+  bool mapped = false;
+  if (inverse)
+  {
+    mapped = hexshell::mapPointsToShell(ref, output, why);
+  }
+  else if (byCurves)
+  {
+    mapped = hexshell::mapPointsByCurves(ref, output, this->KeepPoints != 0, curves, why);
+  }
+  else
+  {
+    mapped = hexshell::mapPointsToDomain(ref, output, true, !reference || reference == input, why);
+    if (mapped && this->KeepPoints)
+    {
+      output->SetPoints(input->GetPoints());
+    }
+  }
   if (!mapped)
   {
     vtkErrorMacro(<< (inverse ? "INVERSE (P -> M): " : "FORWARD (M -> P): ") << why);
     output->Initialize();
     return 0;
+  }
+  if (byCurves)
+  {
+    hexshell::setFieldId(output->GetFieldData(), "DomainCurvesTraced", curves.traced);
+    hexshell::setFieldId(output->GetFieldData(), "DomainCurvesLocated", curves.located);
+    hexshell::setFieldValue(output->GetFieldData(), "DomainFootDistanceMaximum", curves.footDistanceMaximum);
   }
   if (ref.inverted > 0)
   {
@@ -100,4 +128,5 @@ void vtkShellDomainMap::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Direction: " << this->Direction << "\n";
   os << indent << "DomainThickness: " << this->DomainThickness << "\n";
   os << indent << "LevelDirection: " << this->LevelDirection << "\n";
+  os << indent << "KeepPoints: " << this->KeepPoints << "\n";
 }

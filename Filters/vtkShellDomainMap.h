@@ -11,8 +11,12 @@
  * `HarmonicField` level, n P0's outward normal face by face (so that P1 is P0 offset by h), h
  * the DomainThickness, s = +1 (outward) or -1 (inward) as LevelDirection says.
  * - FORWARD (M -> P): a point with DomainCoordinates and HarmonicField goes to its place X; a
- *   point without them (any geometry in M) is located in the reference mesh and gets the
- *   interpolation of the places of its cell's points (and the two arrays).
+ *   tet mesh of the shell with HarmonicField and HarmonicGradient but no DomainCoordinates
+ *   (vtkShellHarmonicField's output) gets them by its integral curves: each point's curve of
+ *   grad f is followed to the reference's level-0 faces (level 1 where it has none on 0), and
+ *   the foot takes the DomainCoordinates interpolated there (a point whose curve stalls is
+ *   located instead); any other point without them is located in the reference mesh and gets
+ *   the interpolation of the places of its cell's points (and the two arrays).
  * - INVERSE (P -> M): a point placed in P is located in P's image of the reference mesh (its
  *   points moved to their places, its cells kept) and gets the interpolation of the cell's
  *   points in M, and point data DomainCoordinates and HarmonicField.
@@ -30,7 +34,10 @@
  *
  * Output: the input's type, points mapped, plus field data `DomainShellThickness` (double, h),
  * `DomainShellDirection` (int, s), `Domain` (int: 0 polycube, 1 sphere, 2 cylinder),
- * `InvertedDomainCells` (vtkIdType: reference cells inverted in P's image; a warning when > 0).
+ * `InvertedDomainCells` (vtkIdType: reference cells inverted in P's image; a warning when > 0);
+ * a tet mesh mapped by its curves also `DomainCurvesTraced` and `DomainCurvesLocated` (vtkIdType:
+ * points mapped by their curve, by location) and `DomainFootDistanceMaximum` (double, model
+ * units: the largest distance from a curve's foot to the reference's faces).
  *
  * @warning A point outside P (INVERSE) or outside M (FORWARD without the arrays) is an error
  * naming how many and the first; so is an input without DomainCoordinates where they are
@@ -97,6 +104,16 @@ public:
   vtkGetMacro(LevelDirection, int);
   ///@}
 
+  ///@{
+  /**
+   * FORWARD only: keep the points where they are (in M) and only add DomainCoordinates and
+   * HarmonicField, e.g. to give a tet mesh to vtkShellSolidTexture. Default: off (points go to P).
+   */
+  vtkSetMacro(KeepPoints, vtkTypeBool);
+  vtkGetMacro(KeepPoints, vtkTypeBool);
+  vtkBooleanMacro(KeepPoints, vtkTypeBool);
+  ///@}
+
   /// The reference mesh (port 1); nullptr to unset.
   void SetReferenceData(vtkDataSet* reference);
   void SetReferenceConnection(vtkAlgorithmOutput* output);
@@ -111,6 +128,7 @@ protected:
   int Direction = FORWARD;
   double DomainThickness = 0.0;
   int LevelDirection = LEVEL_AUTOMATIC;
+  vtkTypeBool KeepPoints = 0;
 
 private:
   vtkShellDomainMap(const vtkShellDomainMap&) = delete;

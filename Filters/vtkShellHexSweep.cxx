@@ -51,51 +51,6 @@ int vtkShellHexSweep::FillInputPortInformation(int port, vtkInformation* info)
   return 1;
 }
 
-namespace
-{
-// A shallow copy of a shell's tet mesh with M0 and M1 exchanged: HarmonicField f -> 1 - f,
-// both HarmonicGradient arrays negated, ShellBoundary 0 <-> 1. False (and `out` untouched)
-// without a HarmonicField.
-bool reverseShellField(vtkUnstructuredGrid* tets, vtkUnstructuredGrid* out)
-{
-  vtkDataArray* f = tets->GetPointData()->GetArray("HarmonicField");
-  if (!f)
-  {
-    return false;
-  }
-  out->ShallowCopy(tets);
-  auto replace = [](vtkDataSetAttributes* data, vtkDataArray* a, auto value)
-  {
-    vtkSmartPointer<vtkDataArray> copy = vtk::TakeSmartPointer(a->NewInstance());
-    copy->DeepCopy(a);
-    copy->SetName(a->GetName());
-    for (vtkIdType i = 0; i < copy->GetNumberOfTuples(); ++i)
-    {
-      for (int c = 0; c < copy->GetNumberOfComponents(); ++c)
-      {
-        copy->SetComponent(i, c, value(copy->GetComponent(i, c)));
-      }
-    }
-    data->AddArray(copy); // replaces the array of the same name
-  };
-  replace(out->GetPointData(), f, [](double v) { return 1.0 - v; });
-  for (vtkDataSetAttributes* data :
-    { static_cast<vtkDataSetAttributes*>(out->GetPointData()),
-      static_cast<vtkDataSetAttributes*>(out->GetCellData()) })
-  {
-    if (vtkDataArray* g = data->GetArray("HarmonicGradient"))
-    {
-      replace(data, g, [](double v) { return -v; });
-    }
-  }
-  if (vtkDataArray* b = out->GetPointData()->GetArray("ShellBoundary"))
-  {
-    replace(out->GetPointData(), b, [](double v) { return v == 0 ? 1.0 : v == 1 ? 0.0 : v; });
-  }
-  return true;
-}
-}
-
 // The working data of one RequestData, phase by phase.
 struct vtkShellHexSweep::Sweep
 {
@@ -159,7 +114,7 @@ int vtkShellHexSweep::ExecuteRequest(vtkInformationVector** inputVector, vtkInfo
   // With the quads on M1, the sweep runs on a copy of the field turned upside down (f -> 1 - f),
   // so that every phase below starts on the quads' boundary.
   vtkNew<vtkUnstructuredGrid> reversed;
-  if (this->QuadSurface == QUAD_SURFACE_M1 && s.tets && reverseShellField(s.tets, reversed))
+  if (this->QuadSurface == QUAD_SURFACE_M1 && s.tets && hexshell::reverseShellField(s.tets, reversed))
   {
     s.tets = reversed;
   }

@@ -14,7 +14,7 @@
         <DataTypeDomain name="input_type">
           <DataType value="vtkPointSet"/>
         </DataTypeDomain>
-        <Documentation>The data to map: a point set. Forward: with DomainCoordinates and HarmonicField (the hex mesh, a slice of it), or any geometry inside M when a reference is given. Inverse: geometry placed in P.</Documentation>
+        <Documentation>The data to map: a point set. Forward: with DomainCoordinates and HarmonicField (the hex mesh, a slice of it), the tet mesh of Shell Harmonic Field (mapped by its curves), or any geometry inside M, with a reference. Inverse: geometry placed in P.</Documentation>
       </InputProperty>
       <InputProperty name="Reference" label="Reference" command="SetInputConnection" port_index="1" null_on_empty="1">
         <ProxyGroupDomain name="groups">
@@ -47,6 +47,10 @@
           <Entry value="2" text="Inward"/>
         </EnumerationDomain>
         <Documentation>How the level f runs in P from P0: Automatic keeps the orientation of the reference's cells; Outward or Inward along P0's normal. Default Automatic.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="KeepPoints" label="Keep Points" command="SetKeepPoints" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Forward only: keep the points in M and only add DomainCoordinates and HarmonicField (e.g. a tet mesh for Shell Solid Texture). Off: the points go to their places in P.</Documentation>
       </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Hex Shell"/>

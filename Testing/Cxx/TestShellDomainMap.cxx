@@ -16,9 +16,13 @@
 // - Errors: a dataset without DomainCoordinates, points outside P, an image that does not
 //   cover P, INVERSE without the reference: each an error naming it.
 #include "HexShellMessages.h"
+#include "DomainMapTestMeshes.h"
 #include "HexShellTestUtilities.h"
 #include "vtkHexShellMesher.h"
 #include "vtkHexShellShapeSource.h"
+#include "vtkOffsetShell.h"
+#include "vtkShellHarmonicField.h"
+#include "vtkShellTetMesher.h"
 #include "vtkShellDomainMap.h"
 #include "vtkShellGeometricTexture.h"
 #include "vtkShellSolidTexture.h"
@@ -37,6 +41,7 @@
 #include "vtkSphereSource.h"
 #include "vtkStaticCellLocator.h"
 #include "vtkUnstructuredGrid.h"
+#include "vtkCellType.h"
 
 #include <algorithm>
 #include <cmath>
@@ -391,6 +396,336 @@ bool geometricTexture(const std::string& what, vtkUnstructuredGrid* hex)
   return ok;
 }
 
+// The tet mesh of the same shell (steps 1-3 on the shape at the mesher's thickness), with its
+// harmonic field and no DomainCoordinates.
+vtkSmartPointer<vtkUnstructuredGrid> tetMesh(int shape)
+{
+  vtkNew<vtkHexShellShapeSource> source;
+  source->SetShape(shape);
+  source->SetResolution(4);
+  vtkNew<vtkOffsetShell> offset;
+  offset->SetInputConnection(source->GetOutputPort());
+  offset->SetThickness(2.0);
+  vtkNew<vtkShellTetMesher> tets;
+  tets->SetInputConnection(offset->GetOutputPort());
+  vtkNew<vtkShellHarmonicField> field;
+  field->SetInputConnection(tets->GetOutputPort());
+  field->Update();
+  auto out = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  out->ShallowCopy(field->GetOutput());
+  return out;
+}
+
+double signedTetVolume(vtkPointSet* ds, vtkIdType c)
+{
+  vtkNew<vtkIdList> ids;
+  ds->GetCellPoints(c, ids);
+  double p[4][3];
+  for (int k = 0; k < 4; ++k)
+  {
+    ds->GetPoint(ids->GetId(k), p[k]);
+  }
+  double a[3], b[3], e[3];
+  for (int d = 0; d < 3; ++d)
+  {
+    a[d] = p[1][d] - p[0][d];
+    b[d] = p[2][d] - p[0][d];
+    e[d] = p[3][d] - p[0][d];
+  }
+  return a[0] * (b[1] * e[2] - b[2] * e[1]) - a[1] * (b[0] * e[2] - b[2] * e[0]) +
+    a[2] * (b[0] * e[1] - b[1] * e[0]);
+}
+
+// The tet mesh of the shell laid out in P by its integral curves (ShellDomainMap FORWARD with
+// the hex mesh as reference): every point gets DomainCoordinates, nearly all by their curve;
+// they agree with the hex mesh's own map (location in its hexes) where a tet point lies in a
+// hex; the tets keep their orientation in P; back to M through the hex mesh within a small part
+// of the thickness; KeepPoints leaves the points and a solid texture samples the result.
+bool tetMeshByCurves(const std::string& what, int shape, vtkUnstructuredGrid* hex, double size)
+{
+  vtkSmartPointer<vtkUnstructuredGrid> tets = tetMesh(shape);
+  const vtkIdType n = tets->GetNumberOfPoints();
+  bool ok = check(what + ": tet mesh", n > 0 && !tets->GetPointData()->GetArray("DomainCoordinates"));
+  vtkNew<vtkShellDomainMap> forward;
+  forward->SetInputData(tets);
+  forward->SetReferenceData(hex);
+  forward->Update();
+  vtkPointSet* p = forward->GetOutput();
+  vtkDataArray* dc = p->GetPointData()->GetArray("DomainCoordinates");
+  ok &= check(what + ": tet DomainCoordinates", p->GetNumberOfPoints() == n && dc);
+  if (!ok)
+  {
+    return false;
+  }
+  const double traced = fieldValue(p, "DomainCurvesTraced");
+  const double located = fieldValue(p, "DomainCurvesLocated");
+  std::cout << what << ": " << n << " tet points, " << traced << " by their curve, " << located
+            << " located, foot distance at most " << fieldValue(p, "DomainFootDistanceMaximum")
+            << std::endl;
+  ok &= checkNear(what + ": every point mapped", traced + located, static_cast<double>(n), 0);
+  ok &= checkRange(what + ": points located instead of traced", located, 0, 0.002 * n);
+  // M0 of the tet mesh against the quads of the hex mesh's first lattice: their chords.
+  ok &= checkRange(what + ": foot distance / |d|", fieldValue(p, "DomainFootDistanceMaximum") / size, 0, 0.75);
+
+  // Against the hex mesh's map where a tet point lies in a hex.
+  double worst = 0.0, sum = 0.0;
+  vtkIdType compared = 0;
+  {
+    vtkNew<vtkStaticCellLocator> locator;
+    locator->SetDataSet(hex);
+    locator->BuildLocator();
+    vtkNew<vtkGenericCell> cell;
+    vtkDataArray* hexDc = hex->GetPointData()->GetArray("DomainCoordinates");
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      double x[3], pc[3], w[8];
+      tets->GetPoint(i, x);
+      const vtkIdType c = locator->FindCell(x, 0.0, cell, pc, w);
+      if (c < 0)
+      {
+        continue;
+      }
+      double d[3] = { 0, 0, 0 }, e[3];
+      for (int k = 0; k < 8; ++k)
+      {
+        hexDc->GetTuple(cell->GetPointId(k), e);
+        for (int j = 0; j < 3; ++j)
+        {
+          d[j] += w[k] * e[j];
+        }
+      }
+      dc->GetTuple(i, e);
+      const double gap = dist(d, e);
+      worst = std::max(worst, gap);
+      sum += gap;
+      ++compared;
+    }
+  }
+  // The lattice's spacing in P0: the mean edge of the hexes' faces on level 0, in domain units.
+  double edgeSum = 0.0;
+  vtkIdType edges = 0;
+  {
+    vtkDataArray* hexDc = hex->GetPointData()->GetArray("DomainCoordinates");
+    vtkDataArray* hexF = hex->GetPointData()->GetArray("HarmonicField");
+    vtkNew<vtkIdList> ids;
+    for (vtkIdType c = 0; c < hex->GetNumberOfCells(); ++c)
+    {
+      hex->GetCellPoints(c, ids);
+      for (int k = 0; k < 4; ++k)
+      {
+        const vtkIdType a = ids->GetId(k), b = ids->GetId((k + 1) % 4);
+        if (hexF->GetComponent(a, 0) == 0.0 && hexF->GetComponent(b, 0) == 0.0)
+        {
+          double da[3], db[3];
+          hexDc->GetTuple(a, da);
+          hexDc->GetTuple(b, db);
+          edgeSum += dist(da, db);
+          ++edges;
+        }
+      }
+    }
+  }
+  const double spacing = edgeSum / std::max<vtkIdType>(edges, 1);
+  std::cout << what << ": against the hexes' map at " << compared << " points: mean "
+            << sum / std::max<vtkIdType>(compared, 1) << ", worst " << worst << " (lattice spacing "
+            << spacing << ")" << std::endl;
+  ok &= checkRange(what + ": tet points inside hexes", static_cast<double>(compared), 0.25 * n, n);
+  ok &= checkRange(what + ": mean gap to the hexes' map / spacing",
+    sum / std::max<vtkIdType>(compared, 1) / spacing, 0, 0.05);
+  ok &= checkRange(what + ": worst gap to the hexes' map / spacing", worst / spacing, 0, 1.0);
+
+  // Orientation in P: linear tets cannot follow P where the curves converge (over a convex
+  // edge of a polycube they all end on the edge) or next to a curved sheet (a tet's face on
+  // M1 is a chord in M and in P at another scale): a few percent flip there.
+  vtkIdType flipped = 0;
+  for (vtkIdType c = 0; c < tets->GetNumberOfCells(); ++c)
+  {
+    const double before = signedTetVolume(tets, c), after = signedTetVolume(p, c);
+    flipped += (before > 0) != (after > 0) ? 1 : 0;
+  }
+  std::cout << what << ": " << flipped << " of " << tets->GetNumberOfCells() << " tets flipped in P"
+            << std::endl;
+  ok &= checkRange(what + ": tets flipped in P", static_cast<double>(flipped), 0,
+    0.08 * tets->GetNumberOfCells());
+
+  // KeepPoints, then a solid texture on the tet mesh in M.
+  vtkNew<vtkShellDomainMap> keep;
+  keep->SetInputData(tets);
+  keep->SetReferenceData(hex);
+  keep->KeepPointsOn();
+  vtkNew<vtkShellSolidTexture> wood;
+  wood->SetInputConnection(keep->GetOutputPort());
+  wood->Update();
+  double moved = 0.0;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double a[3], b[3];
+    tets->GetPoint(i, a);
+    keep->GetOutput()->GetPoint(i, b);
+    moved = std::max(moved, dist(a, b));
+  }
+  ok &= checkRange(what + ": KeepPoints moves no point", moved, 0, 0);
+  vtkDataArray* texture = wood->GetOutput()->GetPointData()->GetArray("SolidTexture");
+  ok &= check(what + ": wood on the tet mesh", texture && texture->GetNumberOfTuples() == n);
+  if (texture)
+  {
+    ok &= checkRange(what + ": wood in [0, 1] (low)", texture->GetRange()[0], 0, 1);
+    ok &= checkRange(what + ": wood in [0, 1] (high)", texture->GetRange()[1], 0, 1);
+  }
+  return ok;
+}
+
+// The layered shell of DomainMapTestMeshes.h (M0 the sphere through the cube's grid points,
+// f linear in the radius, every curve radial) as the reference, with its cube coordinates (a
+// polycube), and its tets: each hex cut into 24 around its centre and its faces' centres, f
+// and the radial gradient at every point. A hex vertex's curve runs down its column's edges,
+// which are tet edges along which the interpolated gradient is radial: it ends on the column's
+// level-0 point, whose DomainCoordinates it gets to rounding. A centre's curve ends near the
+// middle of its face's or hex's columns.
+bool exactCurves()
+{
+  const int n = 4, layers = 2;
+  const double t = 0.2;
+  const LayeredShell shell = makeLayeredShell(n, layers, t);
+  const vtkIdType np = static_cast<vtkIdType>(shell.level.size());
+  vtkNew<vtkPoints> hexPoints;
+  hexPoints->SetDataTypeToDouble();
+  vtkNew<vtkDoubleArray> dc, level;
+  dc->SetName("DomainCoordinates");
+  dc->SetNumberOfComponents(3);
+  level->SetName("HarmonicField");
+  for (vtkIdType i = 0; i < np; ++i)
+  {
+    hexPoints->InsertNextPoint(&shell.points[3 * i]);
+    dc->InsertNextTuple(&shell.cube[3 * i]);
+    level->InsertNextValue(shell.level[i]);
+  }
+  vtkNew<vtkUnstructuredGrid> hex;
+  hex->SetPoints(hexPoints);
+  hex->GetPointData()->AddArray(dc);
+  hex->GetPointData()->AddArray(level);
+  const std::size_t nh = shell.offsets.size() - 1;
+  for (std::size_t c = 0; c < nh; ++c)
+  {
+    vtkIdType ids[8];
+    std::copy(&shell.nodes[8 * c], &shell.nodes[8 * c] + 8, ids);
+    hex->InsertNextCell(VTK_HEXAHEDRON, 8, ids);
+  }
+
+  // The tets: points = the hex points, then the face centres (shared), then the hex centres.
+  std::vector<double> xyz(shell.points), f(shell.level);
+  auto addPoint = [&](const std::vector<vtkIdType>& of) {
+    double c[3] = { 0, 0, 0 }, fc = 0.0;
+    for (vtkIdType v : of)
+    {
+      for (int d = 0; d < 3; ++d)
+      {
+        c[d] += xyz[3 * v + d] / of.size();
+      }
+      fc += f[v] / of.size();
+    }
+    xyz.insert(xyz.end(), c, c + 3);
+    f.push_back(fc);
+    return static_cast<vtkIdType>(f.size() - 1);
+  };
+  static const int faces[6][4] = { { 0, 1, 2, 3 }, { 4, 5, 6, 7 }, { 0, 1, 5, 4 }, { 1, 2, 6, 5 },
+    { 2, 3, 7, 6 }, { 3, 0, 4, 7 } };
+  std::map<std::array<vtkIdType, 4>, vtkIdType> faceCentre;
+  std::vector<std::array<vtkIdType, 4>> tetList;
+  for (std::size_t c = 0; c < nh; ++c)
+  {
+    const std::int64_t* h = &shell.nodes[8 * c];
+    const vtkIdType centre = addPoint({ h, h + 8 });
+    for (const auto& face : faces)
+    {
+      std::array<vtkIdType, 4> key = { h[face[0]], h[face[1]], h[face[2]], h[face[3]] };
+      std::sort(key.begin(), key.end());
+      auto it = faceCentre.find(key);
+      const vtkIdType fc = it != faceCentre.end()
+        ? it->second
+        : (faceCentre[key] = addPoint({ h[face[0]], h[face[1]], h[face[2]], h[face[3]] }));
+      for (int k = 0; k < 4; ++k)
+      {
+        tetList.push_back({ h[face[k]], h[face[(k + 1) % 4]], fc, centre });
+      }
+    }
+  }
+  vtkNew<vtkPoints> tetPoints;
+  tetPoints->SetDataTypeToDouble();
+  vtkNew<vtkDoubleArray> tf, grad, boundary;
+  tf->SetName("HarmonicField");
+  grad->SetName("HarmonicGradient");
+  grad->SetNumberOfComponents(3);
+  boundary->SetName("ShellBoundary");
+  for (std::size_t i = 0; i < f.size(); ++i)
+  {
+    const double* x = &xyz[3 * i];
+    const double r = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+    tetPoints->InsertNextPoint(x);
+    tf->InsertNextValue(f[i]);
+    grad->InsertNextTuple3(x[0] / (r * t), x[1] / (r * t), x[2] / (r * t));
+    boundary->InsertNextValue(f[i] == 0.0 ? 0 : f[i] == 1.0 ? 1 : -1);
+  }
+  vtkNew<vtkUnstructuredGrid> tets;
+  tets->SetPoints(tetPoints);
+  for (auto tet : tetList)
+  {
+    vtkIdType ids[4] = { tet[0], tet[1], tet[2], tet[3] };
+    tets->InsertNextCell(VTK_TETRA, 4, ids);
+    if (signedTetVolume(tets, tets->GetNumberOfCells() - 1) < 0)
+    {
+      std::swap(ids[0], ids[1]);
+      tets->ReplaceCell(tets->GetNumberOfCells() - 1, 4, ids);
+    }
+  }
+  tets->GetPointData()->AddArray(tf);
+  tets->GetPointData()->AddArray(grad);
+  tets->GetPointData()->AddArray(boundary);
+
+  vtkNew<vtkShellDomainMap> map;
+  map->SetInputData(tets);
+  map->SetReferenceData(hex);
+  map->KeepPointsOn();
+  map->Update();
+  vtkDataArray* got = map->GetOutput()->GetPointData()->GetArray("DomainCoordinates");
+  bool ok = check("exact curves: DomainCoordinates", got && got->GetNumberOfTuples() == tets->GetNumberOfPoints());
+  if (!ok)
+  {
+    return false;
+  }
+  ok &= checkNear("exact curves: every point by its curve", fieldValue(map->GetOutput(), "DomainCurvesTraced"),
+    static_cast<double>(tets->GetNumberOfPoints()), 0);
+  double vertexGap = 0.0, centreGap = 0.0;
+  for (vtkIdType i = 0; i < tets->GetNumberOfPoints(); ++i)
+  {
+    double d[3], e[3];
+    got->GetTuple(i, d);
+    if (i < np)
+    {
+      vertexGap = std::max(vertexGap, dist(d, &shell.cube[3 * i]));
+      continue;
+    }
+    // A centre: the column under it is the face's (or hex's) columns; their mean on the cube.
+    const double* x = &xyz[3 * i];
+    const int axis = std::abs(x[0]) >= std::abs(x[1]) && std::abs(x[0]) >= std::abs(x[2]) ? 0
+      : std::abs(x[1]) >= std::abs(x[2])                                               ? 1
+                                                                                       : 2;
+    for (int k = 0; k < 3; ++k)
+    {
+      e[k] = x[k] / std::abs(x[axis]); // the radial line through the cube's face
+    }
+    centreGap = std::max(centreGap, dist(d, e));
+  }
+  std::cout << "exact curves: " << tets->GetNumberOfPoints() << " points, hex vertices off by "
+            << vertexGap << ", centres off the radial line's cube point by " << centreGap << std::endl;
+  // RK4 steps from a vertex leave its column's edge by rounding and come back: 1e-4 of the
+  // cube's size 2. A centre's radial line meets the cube where its columns' linear
+  // interpolation on M0's chords does not quite: 15% of the quad edge 2/n.
+  ok &= checkRange("exact curves: hex vertices' DomainCoordinates", vertexGap, 0, 2e-4);
+  ok &= checkRange("exact curves: centres' DomainCoordinates", centreGap, 0, 0.15 * 2.0 / n);
+  return ok;
+}
+
 bool errors()
 {
   vtkNew<vtkSphereSource> plain;
@@ -415,6 +750,7 @@ bool errors()
 int TestShellDomainMap(int, char*[])
 {
   bool ok = errors();
+  ok &= exactCurves();
   struct Case
   {
     const char* name;
@@ -434,6 +770,7 @@ int TestShellDomainMap(int, char*[])
     ok &= mapRoundTrip(c.name, hex, size);
     ok &= solidTexture(c.name, hex);
     ok &= geometricTexture(c.name, hex);
+    ok &= tetMeshByCurves(c.name, c.shape, hex, size);
   }
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;
 }
