@@ -515,6 +515,7 @@ bool mapPointsByCurves(ReferenceShell& ref, vtkPointSet* out, bool keepPoints, C
           d[c] += weights[k] * dk[c];
         }
       }
+      ref.shell.project(d); // the foot's place is on P0, not on a chord of it
       counts.footDistanceMaximum = std::max(counts.footDistanceMaximum, std::sqrt(dist2));
       ++counts.traced;
     }

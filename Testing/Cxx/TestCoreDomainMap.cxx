@@ -189,6 +189,24 @@ bool cylinderNormals()
     }
     ok &= checkRange("cylinder: normal " + std::to_string(i), err, 0, 1e-15);
   }
+  // Projection onto P0: chord points inside go to the nearer of the side and the caps.
+  const double inside[4][3] = { { 0.5, 0, 0.1 }, { 0.1, 0.2, 0.7 }, { 0.9, 0, 0.72 }, { 1.5, 0, -0.8 } };
+  const double onP0[4][3] = { { 1, 0, 0.1 }, { 0.1, 0.2, 0.75 }, { 0.9, 0, 0.75 }, { 1, 0, -0.75 } };
+  for (int i = 0; i < 4; ++i)
+  {
+    double p[3] = { inside[i][0], inside[i][1], inside[i][2] }, err = 0.0;
+    shell.project(p);
+    for (int d = 0; d < 3; ++d)
+    {
+      err = std::max(err, std::abs(p[d] - onP0[i][d]));
+    }
+    ok &= checkRange("cylinder: projection " + std::to_string(i), err, 0, 1e-15);
+  }
+  hexshell::DomainShell sphere;
+  ok &= check("sphere: set up", sphere.setUp(hexshell::DomainShape::Sphere, { 1, 0, 0, 0, 0, -1 }, hexshell::FaceList(), 0.1, 1).ok());
+  double p[3] = { 0.3, 0, 0.4 };
+  sphere.project(p);
+  ok &= checkRange("sphere: projection", std::abs(p[0] - 0.6) + std::abs(p[1]) + std::abs(p[2] - 0.8), 0, 1e-15);
   return ok;
 }
 

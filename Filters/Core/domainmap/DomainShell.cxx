@@ -323,6 +323,41 @@ void DomainShell::place(const double p0[3], double f, double X[3]) const
   }
 }
 
+void DomainShell::project(double p[3]) const
+{
+  if (this->shape_ == DomainShape::Sphere)
+  {
+    double n[3] = { p[0], p[1], p[2] };
+    if (normalize3(n) > 0.0)
+    {
+      std::copy(n, n + 3, p);
+    }
+  }
+  else if (this->shape_ == DomainShape::Cylinder)
+  {
+    const double r = std::sqrt(p[0] * p[0] + p[1] * p[1]);
+    const double dz = this->halfHeight_ - std::abs(p[2]);
+    if (std::abs(dz) < std::abs(1.0 - r) || r == 0.0)
+    {
+      p[2] = p[2] >= 0 ? this->halfHeight_ : -this->halfHeight_;
+      if (r > 1.0)
+      {
+        p[0] /= r;
+        p[1] /= r;
+      }
+    }
+    else
+    {
+      p[0] /= r;
+      p[1] /= r;
+      if (dz < 0.0)
+      {
+        p[2] = p[2] >= 0 ? this->halfHeight_ : -this->halfHeight_;
+      }
+    }
+  }
+}
+
 double cellVolumeSign(const std::int64_t* nodes, int count, const std::vector<double>& xyz)
 {
   auto p = [&](int i) { return &xyz[3 * static_cast<std::size_t>(nodes[i])]; };

@@ -73,6 +73,10 @@ public:
   void normal(const double p0[3], double n[3]) const;
   /// X = p0 + s h f n(p0).
   void place(const double p0[3], double f, double X[3]) const;
+  /// Moves p (an interpolation of points of P0, e.g. on a chord) to P0: onto the unit sphere
+  /// along its ray; onto the capped cylinder's nearer part (side or cap); a polycube's point
+  /// is left as it is (linear within a face stays on it).
+  void project(double p[3]) const;
 
   DomainShape shape() const { return this->shape_; }
   double thickness() const { return this->thickness_; }
