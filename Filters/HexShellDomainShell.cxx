@@ -272,10 +272,11 @@ namespace
 {
 // Locates every point of out with loc (in M or in P's image of the reference) and moves it to
 // the reference's `target` coordinates there (its points in M, or its image in P), adding the
-// interpolated DomainCoordinates and HarmonicField. False, with out untouched, if some point
+// interpolated DomainCoordinates and HarmonicField (fromP: the exact inverse of the point's
+// place in P where DomainShell::invert has one). False, with out untouched, if some point
 // lies outside: their number, the first one's id and position.
 bool relocatePoints(const ShellCellLocator& loc, const ReferenceShell& ref, const std::vector<double>& target,
-  vtkPointSet* out, vtkIdType& outside, vtkIdType& first, double firstX[3])
+  bool fromP, vtkPointSet* out, vtkIdType& outside, vtkIdType& first, double firstX[3])
 {
   const vtkIdType n = out->GetNumberOfPoints();
   vtkNew<vtkPoints> points;
@@ -304,6 +305,12 @@ bool relocatePoints(const ShellCellLocator& loc, const ReferenceShell& ref, cons
     loc.interpolate(at, target, 3, X);
     loc.interpolate(at, ref.domain, 3, d);
     loc.interpolate(at, ref.level, 1, &f);
+    if (fromP)
+    {
+      // The point's own place in P (not the cell's interpolation of it), so that forward by
+      // these arrays returns it where place() can.
+      ref.shell.invert(x, d, f);
+    }
     points->SetPoint(i, X);
     domain->SetTuple(i, d);
     level->SetValue(i, f);
@@ -328,7 +335,7 @@ bool mapPointsToShell(ReferenceShell& ref, vtkPointSet* out, std::string& why)
   }
   vtkIdType outside = 0, first = -1;
   double firstX[3] = { 0, 0, 0 };
-  if (!relocatePoints(*loc, ref, ref.points, out, outside, first, firstX))
+  if (!relocatePoints(*loc, ref, ref.points, true, out, outside, first, firstX))
   {
     std::ostringstream s;
     s << outside << " of " << out->GetNumberOfPoints() << " points lie outside the domain shell P (the image of the "
@@ -379,7 +386,7 @@ bool mapPointsToDomain(
   }
   vtkIdType outside = 0, first = -1;
   double firstX[3] = { 0, 0, 0 };
-  if (!relocatePoints(*loc, ref, ref.image, out, outside, first, firstX))
+  if (!relocatePoints(*loc, ref, ref.image, false, out, outside, first, firstX))
   {
     std::ostringstream s;
     s << outside << " of " << out->GetNumberOfPoints() << " points lie outside the shell M (the reference mesh); the "

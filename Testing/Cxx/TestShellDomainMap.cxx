@@ -92,7 +92,7 @@ bool refused(const std::string& what, vtkAlgorithm* alg, const std::string& expe
     errors->Text.find(expected) != std::string::npos);
 }
 
-bool mapRoundTrip(const std::string& what, vtkUnstructuredGrid* hex, double size)
+bool mapRoundTrip(const std::string& what, vtkUnstructuredGrid* hex, double size, bool sphere)
 {
   vtkNew<vtkShellDomainMap> forward;
   forward->SetInputData(hex);
@@ -179,6 +179,29 @@ bool mapRoundTrip(const std::string& what, vtkUnstructuredGrid* hex, double size
             << fieldValue(p, "DomainShellDirection") << "; round trip off by " << worst
             << " (hex points), " << worstRandom << " (random points) of |d|\n";
   ok &= checkRange(what + ": random points M -> P -> M", worstRandom, 0, 1e-6);
+
+  // The other way: those points of P to M (the inverse adds the exact DomainCoordinates and
+  // level of each point's place), and back by these arrays. Exact where P0's normal is one
+  // direction (the sphere, a polycube's faces); over a polycube's edges the faces' offsets
+  // leave wedges that only the hexes' images fill, and there the arrays are interpolated.
+  vtkNew<vtkShellDomainMap> f3;
+  f3->SetInputConnection(i2->GetOutputPort());
+  f3->SetReferenceData(hex);
+  f3->Update();
+  double worstP = 0.0;
+  int exact = 0;
+  for (vtkIdType i = 0; i < f3->GetOutput()->GetNumberOfPoints(); ++i)
+  {
+    double a[3], b[3];
+    f2->GetOutput()->GetPoint(i, a);
+    f3->GetOutput()->GetPoint(i, b);
+    worstP = std::max(worstP, dist(a, b) / size);
+    exact += dist(a, b) <= 1e-9 * size ? 1 : 0;
+  }
+  std::cout << what << ": random points P -> M -> P off by " << worstP << " of |d|, " << exact
+            << " of 300 within 1e-9\n";
+  ok &= checkNear(what + ": random points P -> M -> P", f3->GetOutput()->GetNumberOfPoints(), 300, 0);
+  ok &= checkRange(what + ": random points P -> M -> P exact", exact, sphere ? 300 : 240, 300);
   return ok;
 }
 
@@ -767,7 +790,7 @@ int TestShellDomainMap(int, char*[])
       continue;
     }
     const double size = std::abs(fieldValue(hex, "Thickness"));
-    ok &= mapRoundTrip(c.name, hex, size);
+    ok &= mapRoundTrip(c.name, hex, size, c.sphere);
     ok &= solidTexture(c.name, hex);
     ok &= geometricTexture(c.name, hex);
     ok &= tetMeshByCurves(c.name, c.shape, hex, size);

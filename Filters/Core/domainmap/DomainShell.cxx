@@ -358,6 +358,89 @@ void DomainShell::project(double p[3]) const
   }
 }
 
+bool DomainShell::invert(const double X[3], double p0[3], double& f) const
+{
+  const double sh = this->direction_ * this->thickness_;
+  double q[3] = { X[0], X[1], X[2] }, t = 0.0;
+  double n[3];
+  this->normal(p0, n);
+  switch (this->shape_)
+  {
+    case DomainShape::Sphere:
+    {
+      // X = q (1 + t): q is X's direction.
+      t = normalize3(q) - 1.0;
+      if (!(t > -1.0))
+      {
+        return false;
+      }
+      break;
+    }
+    case DomainShape::Cylinder:
+    {
+      if (n[2] != 0.0 && n[0] == 0.0 && n[1] == 0.0)
+      {
+        // A cap: X = q + t (0, 0, +-1), q on the cap's plane.
+        q[2] = n[2] > 0 ? this->halfHeight_ : -this->halfHeight_;
+        t = (X[2] - q[2]) * n[2];
+        if (q[0] * q[0] + q[1] * q[1] > 1.0)
+        {
+          return false;
+        }
+      }
+      else if (n[2] == 0.0)
+      {
+        // The side: X = q + t (q_x, q_y, 0), q on the unit circle at X's height.
+        const double r = std::sqrt(X[0] * X[0] + X[1] * X[1]);
+        if (!(r > 0.0) || std::abs(X[2]) > this->halfHeight_)
+        {
+          return false;
+        }
+        q[0] = X[0] / r;
+        q[1] = X[1] / r;
+        t = r - 1.0;
+      }
+      else
+      {
+        return false; // a rim
+      }
+      break;
+    }
+    case DomainShape::Polycube:
+    {
+      // One face: X = q + t n, q in the face's plane (p0's coordinate along the axis).
+      int axis = -1;
+      for (int d = 0; d < 3; ++d)
+      {
+        if (n[d] != 0.0)
+        {
+          if (axis >= 0 || std::abs(n[d]) != 1.0)
+          {
+            return false; // an edge or a corner
+          }
+          axis = d;
+        }
+      }
+      if (axis < 0)
+      {
+        return false;
+      }
+      q[axis] = p0[axis];
+      t = (X[axis] - q[axis]) * n[axis];
+      double m[3];
+      this->normal(q, m);
+      if (m[0] != n[0] || m[1] != n[1] || m[2] != n[2])
+      {
+        return false; // q left the face
+      }
+      break;
+    }
+  }
+  std::copy(q, q + 3, p0);
+  f = t / sh;
+  return true;
+}
+
 double cellVolumeSign(const std::int64_t* nodes, int count, const std::vector<double>& xyz)
 {
   auto p = [&](int i) { return &xyz[3 * static_cast<std::size_t>(nodes[i])]; };

@@ -77,6 +77,12 @@ public:
   /// along its ray; onto the capped cylinder's nearer part (side or cap); a polycube's point
   /// is left as it is (linear within a face stays on it).
   void project(double p[3]) const;
+  /// The inverse of place() at X: given p0 and f near it (e.g. interpolated), replaces them by
+  /// the p0 on P0 and f with place(p0, f) = X where P0's normal is one direction around p0 (the
+  /// sphere; a cylinder's side or cap; a polycube's face). Over a polycube's edges and corners,
+  /// where the faces' offsets leave wedges that place() does not reach, and on the cylinder's
+  /// rims, they are left as they are; false then.
+  bool invert(const double X[3], double p0[3], double& f) const;
 
   DomainShape shape() const { return this->shape_; }
   double thickness() const { return this->thickness_; }
