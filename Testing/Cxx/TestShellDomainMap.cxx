@@ -13,6 +13,8 @@
 //   Wood and marble lie in [0, 1].
 // - Geometric texture: small spheres placed in P at level 1/2 land in M's shell (every point in
 //   a hex), their points' levels within 1/2 +- the sphere radius over h (2e-3), their mean 1/2 +- 0.02.
+// - The tet mesh by its curves: exact on a radial shell cut into tets; against the hexes' map
+//   on the shapes; the Fig. 5 spheres: no tet flipped in P, P -> M -> P to rounding.
 // - Errors: a dataset without DomainCoordinates, points outside P, an image that does not
 //   cover P, INVERSE without the reference: each an error naming it.
 #include "HexShellMessages.h"
@@ -749,6 +751,124 @@ bool exactCurves()
   return ok;
 }
 
+// The paper's Fig. 5 shell (concentric spheres of radii 1 and 0.5, the inner one given as M1)
+// on the sphere domain: its tet mesh laid out in P by its curves keeps every tet's orientation,
+// its DomainCoordinates lie on the unit sphere and near the radial direction (the field's own
+// error on this coarse mesh: 0.036), and random points of P go to M and back to rounding with
+// the tet mesh itself as the reference.
+bool fig5Spheres()
+{
+  vtkNew<vtkSphereSource> outer, inner;
+  outer->SetRadius(1.0);
+  outer->SetThetaResolution(48);
+  outer->SetPhiResolution(48);
+  inner->SetRadius(0.5);
+  inner->SetThetaResolution(24);
+  inner->SetPhiResolution(24);
+  vtkNew<vtkHexShellMesher> mesher;
+  mesher->SetInputConnection(outer->GetOutputPort());
+  mesher->SetSecondSurfaceConnection(inner->GetOutputPort());
+  mesher->SetDomainToSphere();
+  mesher->SetNumberOfLayers(3);
+  vtkNew<vtkOffsetShell> offset;
+  offset->SetInputConnection(outer->GetOutputPort());
+  offset->SetSecondSurfaceConnection(inner->GetOutputPort());
+  vtkNew<vtkShellTetMesher> tets;
+  tets->SetInputConnection(offset->GetOutputPort());
+  vtkNew<vtkShellHarmonicField> field;
+  field->SetInputConnection(tets->GetOutputPort());
+  vtkNew<vtkShellDomainMap> inP, keep;
+  inP->SetInputConnection(field->GetOutputPort());
+  inP->SetReferenceConnection(mesher->GetOutputPort());
+  keep->SetInputConnection(field->GetOutputPort());
+  keep->SetReferenceConnection(mesher->GetOutputPort());
+  keep->KeepPointsOn();
+  inP->Update();
+  keep->Update();
+  vtkDataSet* m = field->GetOutput();
+  vtkPointSet* p = inP->GetOutput();
+  vtkDataArray* dc = p->GetPointData()->GetArray("DomainCoordinates");
+  bool ok = check("Fig. 5: tets in P", m->GetNumberOfPoints() > 0 && p->GetNumberOfPoints() == m->GetNumberOfPoints() && dc);
+  if (!ok)
+  {
+    return false;
+  }
+  double offSphere = 0.0, offRadial = 0.0;
+  for (vtkIdType i = 0; i < m->GetNumberOfPoints(); ++i)
+  {
+    double x[3], d[3];
+    m->GetPoint(i, x);
+    dc->GetTuple(i, d);
+    const double r = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+    const double u[3] = { x[0] / r, x[1] / r, x[2] / r };
+    offSphere = std::max(offSphere, std::abs(std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) - 1.0));
+    offRadial = std::max(offRadial, dist(d, u));
+  }
+  vtkIdType flipped = 0;
+  for (vtkIdType c = 0; c < p->GetNumberOfCells(); ++c)
+  {
+    flipped += (signedTetVolume(vtkPointSet::SafeDownCast(m), c) > 0) != (signedTetVolume(p, c) > 0) ? 1 : 0;
+  }
+  std::cout << "Fig. 5: " << m->GetNumberOfCells() << " tets, " << flipped << " flipped in P; "
+            << "DomainCoordinates off the unit sphere by " << offSphere << ", off the radial "
+            << "direction by " << offRadial << std::endl;
+  ok &= checkNear("Fig. 5: tets flipped in P", static_cast<double>(flipped), 0, 0);
+  ok &= checkRange("Fig. 5: DomainCoordinates on the unit sphere", offSphere, 0, 1e-12);
+  ok &= checkRange("Fig. 5: DomainCoordinates radial", offRadial, 0, 0.03);
+
+  // Random points of P (in the tets' images) to M and back, the tet mesh as the reference.
+  vtkNew<vtkShellDomainMap> refInP;
+  refInP->SetInputData(keep->GetOutput());
+  refInP->Update();
+  vtkPointSet* image = refInP->GetOutput();
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkIdList> ids;
+  for (int i = 0; i < 2000; ++i)
+  {
+    const vtkIdType c = std::min<vtkIdType>(static_cast<vtkIdType>(u(rng) * image->GetNumberOfCells()),
+      image->GetNumberOfCells() - 1);
+    image->GetCellPoints(c, ids);
+    double w[4], sum = 0.0, x[3] = { 0, 0, 0 };
+    for (double& wk : w)
+    {
+      sum += (wk = -std::log(std::max(u(rng), 1e-300))); // uniform in the tet
+    }
+    for (int k = 0; k < 4; ++k)
+    {
+      double y[3];
+      image->GetPoint(ids->GetId(k), y);
+      for (int d = 0; d < 3; ++d)
+      {
+        x[d] += w[k] / sum * y[d];
+      }
+    }
+    pts->InsertNextPoint(x);
+  }
+  vtkNew<vtkPolyData> cloud;
+  cloud->SetPoints(pts);
+  vtkNew<vtkShellDomainMap> toM, toP;
+  toM->SetInputData(cloud);
+  toM->SetReferenceData(keep->GetOutput());
+  toM->SetDirectionToInverse();
+  toP->SetInputConnection(toM->GetOutputPort());
+  toP->SetReferenceData(keep->GetOutput());
+  toP->Update();
+  ok &= checkNear("Fig. 5: random points P -> M -> P", toP->GetOutput()->GetNumberOfPoints(), 2000, 0);
+  double back = 0.0;
+  for (vtkIdType i = 0; i < toP->GetOutput()->GetNumberOfPoints(); ++i)
+  {
+    double a[3], b[3];
+    pts->GetPoint(i, a);
+    toP->GetOutput()->GetPoint(i, b);
+    back = std::max(back, dist(a, b) / 0.5);
+  }
+  std::cout << "Fig. 5: random points P -> M -> P off by " << back << " of the shell's thickness" << std::endl;
+  ok &= checkRange("Fig. 5: random points P -> M -> P", back, 0, 1e-6);
+  return ok;
+}
+
 bool errors()
 {
   vtkNew<vtkSphereSource> plain;
@@ -774,6 +894,7 @@ int TestShellDomainMap(int, char*[])
 {
   bool ok = errors();
   ok &= exactCurves();
+  ok &= fig5Spheres();
   struct Case
   {
     const char* name;
