@@ -40,7 +40,7 @@ set(HEXSHELL_VTK_COMPONENTS
   CommonComputationalGeometry CommonCore CommonDataModel CommonExecutionModel CommonMath
   CommonMisc CommonSystem CommonTransforms FiltersCore FiltersExtraction FiltersFlowPaths
   FiltersGeneral FiltersGeometry FiltersModeling FiltersSources FiltersVerdict ImagingCore
-  IOCore IOExodus IOGeometry IOLegacy IOPLY IOXML)
+  IOCore IOExodus IOGeometry IOLegacy IOPLY IOXML ParallelCore)
 find_package(VTK 9.1 REQUIRED COMPONENTS ${HEXSHELL_VTK_COMPONENTS})
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 

@@ -4,6 +4,7 @@
 
 #include "HexShellData.h"
 #include "HexShellHexQuality.h"
+#include "HexShellParallel.h"
 #include "common/Abort.h"
 #include "common/EdgeRefinement.h"
 #include "vtkOffsetShell.h"
@@ -330,11 +331,26 @@ int vtkHexShellMesher::RequestData(
 
 int vtkHexShellMesher::ExecuteRequest(vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
   this->Internal->Shell = nullptr;
   this->Internal->Tets = nullptr;
   this->Internal->Quads = nullptr;
+  // Under several processes: the whole input surfaces on every one, first (collective calls,
+  // before anything that could return); the pieces of the output below.
+  vtkSmartPointer<vtkPolyData> whole = hexshell::gatherSurface(vtkPolyData::GetData(inputVector[0], 0));
+  vtkSmartPointer<vtkPolyData> second;
+  if (inputVector[1]->GetNumberOfInformationObjects() > 0)
+  {
+    second = hexshell::gatherSurface(vtkPolyData::GetData(inputVector[1], 0));
+  }
+  int piece = 0, pieces = 1;
+  hexshell::requestedPiece(outputVector, piece, pieces);
+  if (this->GatherOutput && pieces > 1 && piece != 0)
+  {
+    output->Initialize(); // the whole mesh goes to piece 0 only
+    return 1;
+  }
+  vtkPolyData* input = whole;
   Run run(this);
 
   // Phase 0: the surface as readers give it (triangulated, coincident points merged, in an
@@ -346,10 +362,7 @@ int vtkHexShellMesher::ExecuteRequest(vtkInformationVector** inputVector, vtkInf
     return 0;
   }
   input = prepared.surface();
-  if (inputVector[1]->GetNumberOfInformationObjects() > 0)
-  {
-    run.Second = vtkPolyData::GetData(inputVector[1], 0);
-  }
+  run.Second = second;
   if (!this->CheckInput(run, input))
   {
     return 0;
@@ -374,6 +387,13 @@ int vtkHexShellMesher::ExecuteRequest(vtkInformationVector** inputVector, vtkInf
   // Phase 8: the output and its field data; the warnings a user must see.
   this->WarnAboutQuality(run);
   this->AssembleOutput(run, output);
+  if (pieces > 1 && !this->GatherOutput)
+  {
+    // Phase 9: this piece's share of the hex columns (HexShellParallel.h).
+    vtkNew<vtkUnstructuredGrid> all;
+    all->ShallowCopy(output);
+    hexshell::extractColumns(all, piece, pieces, output);
+  }
   this->SetProgressText(nullptr);
   this->UpdateProgress(1.0);
   return 1;
@@ -1180,6 +1200,7 @@ void vtkHexShellMesher::PrintSelf(ostream& os, vtkIndent indent)
                                                 : "TriangleSplit")
      << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+  os << indent << "GatherOutput: " << (this->GatherOutput ? "On" : "Off") << "\n";
   os << indent << "QuadSurface: " << (this->QuadSurface == QUAD_SURFACE_M0 ? "M0" : "Second")
      << "\n";
   os << indent << "Domain: "

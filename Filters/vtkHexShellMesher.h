@@ -70,6 +70,19 @@
  * back-end unless the user chose one (VTK_SMP_BACKEND_IN_USE); the mesh is the same for any
  * number of threads.
  *
+ * Processes: under a global vtkMultiProcessController of several processes (pvbatch or
+ * pvserver on MPI ranks; every process runs RequestData, as ParaView's parallel pipeline does),
+ * the input surfaces are gathered first, from one process or spread over several
+ * (HexShellParallel.h: the pieces joined, ghost cells left out, put back in the order of their
+ * global cell ids where they carry them); every process then runs all the steps on that same
+ * surface, so every process computes the same whole mesh (the steps are deterministic); no step
+ * is shared out among the processes: the processes give no speed-up, they take the same time
+ * and memory each as one process. Output piece p of n (the pipeline's UPDATE_PIECE_NUMBER and
+ * UPDATE_NUMBER_OF_PIECES) is the share of whole hex columns of quads [Q p / n, Q (p + 1) / n)
+ * (QuadId order), points renumbered, every array kept, the field data those of the whole mesh;
+ * GatherOutput on: the whole mesh in piece 0. GetTetMesh and the other intermediate results are
+ * whole on every process. With one process, or no controller, nothing of this runs.
+ *
  * Progress rises once from 0 to 1 through the steps, with the step's name as progress text.
  * An error of any step is passed on with the step named ("Step 2 (ShellTetMesh) failed: ...")
  * and the output is then empty; so is an aborted run.
@@ -333,6 +346,17 @@ public:
   vtkGetMacro(NumberOfThreads, int);
   ///@}
 
+  ///@{
+  /**
+   * Under several processes (see "Processes" above): off, each piece of the output is its share
+   * of the hex columns; on, piece 0 is the whole mesh and the other pieces are empty. With one
+   * process the output is the whole mesh either way. Default: off.
+   */
+  vtkSetMacro(GatherOutput, bool);
+  vtkGetMacro(GatherOutput, bool);
+  vtkBooleanMacro(GatherOutput, bool);
+  ///@}
+
 protected:
   vtkHexShellMesher();
   ~vtkHexShellMesher() override;
@@ -343,6 +367,7 @@ protected:
   int ExecuteRequest(vtkInformationVector** inputVector, vtkInformationVector* outputVector);
 
   int NumberOfThreads = 0;
+  bool GatherOutput = false;
 
   double Thickness = 1.0;
   int ThicknessUnits = PERCENT_OF_DIAGONAL;

@@ -97,6 +97,10 @@
         <IntRangeDomain name="range" min="0" max="1024"/>
         <Documentation>Threads of the run (0 = all cores). Lower it on a machine that others share; the result is the same for any number.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="GatherOutput" label="Gather Output" command="SetGatherOutput" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Under MPI ranks (pvbatch, pvserver): on, the whole hex mesh on rank 0 and nothing on the others; off, each rank holds its share of the hex columns. No effect on one process. Default: off.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="QuadSurface" label="Quad Surface" command="SetQuadSurface" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Input"/>

@@ -29,3 +29,13 @@ foreach (test_file IN LISTS hexshell_py_tests)
     TIMEOUT 300
     ENVIRONMENT "HEXSHELL_PLUGIN=$<TARGET_FILE:HexShell>;HEXSHELL_MODELS_DIR=${HEXSHELL_MODELS_DIR};HEXSHELL_TEST_OUTPUT_DIR=${CMAKE_CURRENT_BINARY_DIR};HEXSHELL_BINARY_DIR=${PROJECT_BINARY_DIR};HEXSHELL_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}")
 endforeach ()
+
+# HexShellMesh on 2 MPI ranks (mpirun -np 2 pvbatch) against 1 rank; it skips itself where
+# mpirun or an MPI pvbatch is missing. Label "mpi"; it takes both cores of a 2-core machine.
+if (TEST Python.TestHexShellMeshMPI)
+  find_program(HEXSHELL_PVBATCH NAMES pvbatch HINTS "${ParaView_PREFIX_PATH}/bin" /usr/bin)
+  find_program(HEXSHELL_MPIEXEC NAMES mpirun mpiexec)
+  set_property(TEST Python.TestHexShellMeshMPI APPEND PROPERTY ENVIRONMENT
+    "HEXSHELL_PVBATCH=${HEXSHELL_PVBATCH}" "HEXSHELL_MPIEXEC=${HEXSHELL_MPIEXEC}")
+  set_tests_properties(Python.TestHexShellMeshMPI PROPERTIES LABELS "mpi" PROCESSORS 2)
+endif ()
