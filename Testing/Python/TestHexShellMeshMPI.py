@@ -1,12 +1,17 @@
 # SPDX-FileCopyrightText: Copyright (c) 2026 HexShell developers
 # SPDX-License-Identifier: BSD-3-Clause
 """HexShellMesh under 2 MPI ranks (mpirun -np 2 pvbatch) against 1 rank, on the default
-HexShellShapeSource: the union of the ranks' pieces is the 1-rank mesh (the same hex count, each
+HexShellShapeSource at 3% thickness: the union of the ranks' pieces is the 1-rank mesh (the same hex count, each
 hex centroid matched one to one within 1e-12 of the model size), each rank holds whole hex
 columns (every layer of a quad, no quad on two ranks), each rank carries the 1-rank quality
 summary, GatherOutput puts the whole mesh on rank 0 and nothing on rank 1, and the same holds
 for the surface spread over the two ranks (RedistributeDataSet) before the mesher.
-Skipped (125) where mpirun or pvbatch is missing or pvbatch does not run on MPI ranks."""
+Skipped (125) where mpirun or pvbatch is missing or pvbatch does not run on MPI ranks.
+
+    pvpython TestHexShellMeshMPI.py [MODEL THICKNESS]
+
+runs the same checks on a model file (ParaView's reader) at THICKNESS percent (bench/), and
+prints the update times."""
 import json
 import os
 import shutil
@@ -20,6 +25,8 @@ from vtkmodules.vtkCommonDataModel import vtkPolyData, vtkStaticPointLocator
 RANKS = 2
 LAYERS = 3  # HexShellMesh's default NumberOfLayers
 TOLERANCE = 1e-12  # of the model size (the bounding-box diagonal of the hex centroids)
+# The default source at 3% of the diagonal: a thicker shell has fewer tets, a shorter test.
+MODEL, THICKNESS = (sys.argv[1], sys.argv[2]) if len(sys.argv) > 2 else ("default", "3")
 
 here = os.path.dirname(os.path.abspath(__file__))
 worker = os.path.join(here, "mpi_hex_shell_mesh.py")
@@ -45,7 +52,7 @@ if "Open MPI" in version or "OpenRTE" in version:
 
 def run(command, out):
     print("running:", " ".join(command), flush=True)
-    p = subprocess.run(command, env=env, capture_output=True, text=True, timeout=240)
+    p = subprocess.run(command, env=env, capture_output=True, text=True, timeout=240 if MODEL == "default" else 3600)
     if p.returncode != 0 or not os.path.exists(out):
         print(p.stdout[-4000:], p.stderr[-4000:])
         ht.fail("%s exited with %d" % (command[0], p.returncode))
@@ -59,12 +66,12 @@ two_json = os.path.join(out_dir, "TestHexShellMeshMPI-%d.json" % RANKS)
 for path in (one_json, two_json):
     if os.path.exists(path):
         os.remove(path)
-two = run(launcher + [pvbatch, worker, two_json, "default", "spread"], two_json)
+two = run(launcher + [pvbatch, worker, two_json, MODEL, THICKNESS, "spread"], two_json)
 if two["ranks"] != RANKS:
     print("SKIPPED: pvbatch under mpirun ran on %d process(es), not %d: not an MPI build"
           % (two["ranks"], RANKS))
     sys.exit(ht.SKIPPED)
-one = run([pvbatch, worker, one_json, "default"], one_json)
+one = run([pvbatch, worker, one_json, MODEL, THICKNESS], one_json)
 reference = one["distributed"]
 ht.check("the 1-rank run holds a hex mesh", reference["hexes"] > 0 and reference["cell_types"] == [12])
 
@@ -124,6 +131,9 @@ def whole_columns(what, got):
              top0 < low1)
 
 
+for name, r in [("1 rank", one["distributed"])] + [(k, two[k]) for k in ("distributed", "gathered", "spread")]:
+    print("%s: update %.1f s wall on rank 0, TimeTotal by rank %s" % (name, r["update_seconds"],
+          ["%.1f" % t for t in r["time_total_by_rank"] if t is not None]))
 same_mesh("distributed", two["distributed"])
 whole_columns("distributed", two["distributed"])
 gathered = two["gathered"]

@@ -3,15 +3,17 @@
 """Run by pvbatch (under mpirun for several ranks) for TestHexShellMeshMPI.py: meshes one
 surface with HexShellMesh and writes what the test compares to a JSON file.
 
-    pvbatch mpi_hex_shell_mesh.py OUT.json MODEL|default [spread]
+    pvbatch mpi_hex_shell_mesh.py OUT.json MODEL|default THICKNESS [spread]
 
 MODEL is a surface file opened with ParaView's own reader (default: HexShellShapeSource, the
-embedded default). "spread" also meshes the surface spread over the ranks (global ids, then
+embedded default), THICKNESS HexShellMesh's (percent of the diagonal). "spread" also meshes the surface spread over the ranks (global ids, then
 RedistributeDataSet and ExtractSurface) before the mesher. The JSON holds, for each run (the
 distributed output, GatherOutput on, and the spread surface): the hexes of each rank, the hex
-centroids, the QuadId and Layer of each hex with its rank, and each rank's quality summary."""
+centroids, the QuadId and Layer of each hex with its rank, each rank's quality summary, the wall
+time of the update on rank 0 and each rank's TimeTotal."""
 import json
 import sys
+import time
 
 from paraview import servermanager as sm
 from paraview.simple import ExtractSurface, GenerateGlobalIds, OpenDataFile, RedistributeDataSet
@@ -23,8 +25,8 @@ import hexshell_testing as ht
 ht.load_plugin(globals())
 HexShellMesh, HexShellShapeSource = globals()["HexShellMesh"], globals()["HexShellShapeSource"]
 
-out_path, model = sys.argv[1], sys.argv[2]
-spread = "spread" in sys.argv[3:]
+out_path, model, thickness = sys.argv[1], sys.argv[2], float(sys.argv[3])
+spread = "spread" in sys.argv[4:]
 controller = vtkMultiProcessController.GetGlobalController()
 ranks = controller.GetNumberOfProcesses() if controller else 1
 
@@ -36,8 +38,11 @@ SUMMARY = ["ScaledJacobianMin", "ScaledJacobianMean", "ScaledJacobianMax", "Cond
 def describe(mesher):
     """Each rank's piece, fetched one by one (a whole-data Fetch of an unstructured grid keeps
     only rank 0's piece in pvbatch), joined with the rank of each hex."""
+    start = time.time()
+    mesher.UpdatePipeline()
     result = {"hexes": 0, "hexes_by_rank": [], "cell_types": set(), "rank": [], "quad": [],
-              "layer": [], "centroids": [], "summary_by_rank": []}
+              "layer": [], "centroids": [], "summary_by_rank": [], "update_seconds":
+              time.time() - start, "time_total_by_rank": []}
     for r in range(ranks):
         grid = sm.Fetch(mesher, r) if ranks > 1 else sm.Fetch(mesher)
         n = grid.GetNumberOfCells()
@@ -49,6 +54,8 @@ def describe(mesher):
             if a is not None:
                 summary[name] = a.GetTuple1(0)
         result["summary_by_rank"].append(summary)
+        a = grid.GetFieldData().GetArray("TimeTotal")
+        result["time_total_by_rank"].append(a.GetTuple1(0) if a is not None else None)
         if n == 0:
             continue
         result["cell_types"] |= set(int(grid.GetCellType(i)) for i in range(n))
@@ -64,7 +71,7 @@ def describe(mesher):
 
 source = HexShellShapeSource() if model == "default" else OpenDataFile(model)
 result = {"ranks": ranks}
-mesher = HexShellMesh(Input=source)
+mesher = HexShellMesh(Input=source, Thickness=thickness)
 result["distributed"] = describe(mesher)
 mesher.GatherOutput = 1
 result["gathered"] = describe(mesher)
@@ -75,7 +82,7 @@ if spread:
     result["spread_surface_by_rank"] = [
         sm.Fetch(surface, r).GetNumberOfCells() if ranks > 1 else sm.Fetch(surface).GetNumberOfCells()
         for r in range(ranks)]
-    result["spread"] = describe(HexShellMesh(Input=surface))
+    result["spread"] = describe(HexShellMesh(Input=surface, Thickness=thickness))
 with open(out_path, "w") as f:
     json.dump(result, f)
 print("wrote", out_path)
