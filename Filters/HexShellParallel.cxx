@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "HexShellParallel.h"
 
+#include "vtkAppendFilter.h"
 #include "vtkAppendPolyData.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -28,8 +29,14 @@ namespace hexshell
 namespace
 {
 
+thread_local int singleProcessScopes = 0;
+
 vtkMultiProcessController* controller()
 {
+  if (singleProcessScopes > 0)
+  {
+    return nullptr;
+  }
   vtkMultiProcessController* c = vtkMultiProcessController::GetGlobalController();
   return c && c->GetNumberOfProcesses() > 1 ? c : nullptr;
 }
@@ -113,6 +120,89 @@ int numberOfProcesses()
   return c ? std::max(1, c->GetNumberOfProcesses()) : 1;
 }
 
+namespace
+{
+// `piece` without its ghost cells and ghost arrays (a shallow copy where it has none).
+vtkSmartPointer<vtkDataObject> withoutGhosts(vtkDataObject* piece)
+{
+  if (!piece)
+  {
+    return vtkSmartPointer<vtkPolyData>::New();
+  }
+  vtkSmartPointer<vtkDataObject> local = vtk::TakeSmartPointer(piece->NewInstance());
+  local->ShallowCopy(piece);
+  auto* ds = vtkDataSet::SafeDownCast(local);
+  if (!ds)
+  {
+    return local;
+  }
+  if (ds->GetCellGhostArray())
+  {
+    local->DeepCopy(piece); // RemoveGhostCells rewrites the cells in place
+    if (auto* pd = vtkPolyData::SafeDownCast(local))
+    {
+      pd->RemoveGhostCells();
+    }
+    else if (auto* ug = vtkUnstructuredGrid::SafeDownCast(local))
+    {
+      ug->RemoveGhostCells();
+    }
+    ds->GetCellData()->RemoveArray(vtkDataSetAttributes::GhostArrayName());
+  }
+  ds->GetPointData()->RemoveArray(vtkDataSetAttributes::GhostArrayName());
+  return local;
+}
+
+// The pieces of all processes joined (see gatherSurface; unstructured grids are appended with
+// their coincident points merged); `local` where no process has a cell.
+vtkSmartPointer<vtkDataObject> join(
+  const std::vector<vtkSmartPointer<vtkDataObject>>& all, vtkDataObject* local)
+{
+  std::vector<vtkDataObject*> pieces;
+  bool surfaces = true;
+  for (auto& d : all)
+  {
+    if (d && d->GetNumberOfElements(vtkDataObject::CELL) > 0)
+    {
+      pieces.push_back(d);
+      surfaces = surfaces && vtkPolyData::SafeDownCast(d);
+    }
+  }
+  if (pieces.empty())
+  {
+    return local;
+  }
+  if (pieces.size() == 1)
+  {
+    return pieces[0];
+  }
+  if (surfaces)
+  {
+    auto* first = static_cast<vtkPolyData*>(pieces[0]);
+    if (std::all_of(pieces.begin(), pieces.end(),
+          [&](vtkDataObject* p) { return samePiece(static_cast<vtkPolyData*>(p), first); }))
+    {
+      return first; // a replicated surface
+    }
+    vtkNew<vtkAppendPolyData> append;
+    for (vtkDataObject* p : pieces)
+    {
+      append->AddInputData(static_cast<vtkPolyData*>(p));
+    }
+    append->Update();
+    return inGlobalOrder(append->GetOutput());
+  }
+  vtkNew<vtkAppendFilter> append;
+  append->MergePointsOn();
+  for (vtkDataObject* p : pieces)
+  {
+    append->AddInputData(p);
+  }
+  append->Update();
+  return append->GetOutput();
+}
+}
+
 vtkSmartPointer<vtkPolyData> gatherSurface(vtkPolyData* piece)
 {
   vtkMultiProcessController* c = controller();
@@ -120,46 +210,68 @@ vtkSmartPointer<vtkPolyData> gatherSurface(vtkPolyData* piece)
   {
     return piece;
   }
-  auto local = vtkSmartPointer<vtkPolyData>::New();
-  if (piece)
-  {
-    local->ShallowCopy(piece);
-    if (piece->GetCellGhostArray())
-    {
-      local->DeepCopy(piece); // RemoveGhostCells rewrites the cells in place
-      local->RemoveGhostCells();
-      local->GetCellData()->RemoveArray(vtkDataSetAttributes::GhostArrayName());
-    }
-    local->GetPointData()->RemoveArray(vtkDataSetAttributes::GhostArrayName());
-  }
+  vtkSmartPointer<vtkDataObject> local = withoutGhosts(piece);
   std::vector<vtkSmartPointer<vtkDataObject>> all;
   c->AllGather(local, all);
-  std::vector<vtkPolyData*> pieces;
-  for (auto& d : all)
+  return vtkPolyData::SafeDownCast(join(all, local));
+}
+
+SingleProcessScope::SingleProcessScope()
+{
+  ++singleProcessScopes;
+}
+
+SingleProcessScope::~SingleProcessScope()
+{
+  --singleProcessScopes;
+}
+
+ProcessZeroInputs::ProcessZeroInputs(vtkInformationVector** inputs, int ports)
+  : Original(inputs)
+{
+  vtkMultiProcessController* c = controller();
+  if (!c)
   {
-    auto* pd = vtkPolyData::SafeDownCast(d);
-    if (pd && pd->GetNumberOfCells() > 0)
+    return;
+  }
+  this->Idle = c->GetLocalProcessId() != 0;
+  for (int port = 0; port < ports; ++port)
+  {
+    auto gathered = vtkSmartPointer<vtkInformationVector>::New();
+    for (int k = 0; k < inputs[port]->GetNumberOfInformationObjects(); ++k)
     {
-      pieces.push_back(pd);
+      vtkSmartPointer<vtkDataObject> local =
+        withoutGhosts(vtkDataObject::GetData(inputs[port], k));
+      std::vector<vtkSmartPointer<vtkDataObject>> all;
+      c->Gather(local, all, 0);
+      vtkNew<vtkInformation> info;
+      info->Set(vtkDataObject::DATA_OBJECT(), join(all, local));
+      gathered->Append(info);
+    }
+    this->Gathered.push_back(gathered);
+    this->Pointers.push_back(gathered);
+  }
+}
+
+vtkInformationVector** ProcessZeroInputs::vectors()
+{
+  return this->Pointers.empty() ? this->Original : this->Pointers.data();
+}
+
+bool ProcessZeroInputs::idleProcess(vtkInformationVector* outputs)
+{
+  if (!this->Idle)
+  {
+    return false;
+  }
+  for (int i = 0; outputs && i < outputs->GetNumberOfInformationObjects(); ++i)
+  {
+    if (vtkDataObject* out = vtkDataObject::GetData(outputs, i))
+    {
+      out->Initialize();
     }
   }
-  if (pieces.empty())
-  {
-    return local;
-  }
-  const bool replicated = std::all_of(
-    pieces.begin(), pieces.end(), [&](vtkPolyData* p) { return samePiece(p, pieces[0]); });
-  if (pieces.size() == 1 || replicated)
-  {
-    return pieces[0];
-  }
-  vtkNew<vtkAppendPolyData> append;
-  for (vtkPolyData* p : pieces)
-  {
-    append->AddInputData(p);
-  }
-  append->Update();
-  return inGlobalOrder(append->GetOutput());
+  return true;
 }
 
 void requestedPiece(vtkInformationVector* outputs, int& piece, int& pieces)

@@ -3,21 +3,24 @@
 /**
  * The filters under several processes (ParaView's pvbatch or pvserver on MPI ranks, or any
  * VTK program that sets a global vtkMultiProcessController): the input gathered to every
- * process, and the share of a hex mesh that one piece of the output takes. Only
+ * process (the one-step mesher) or to process 0 (the step filters), and the share of a hex mesh
+ * that one piece of the output takes. Only
  * vtkMultiProcessController is used (VTK::ParallelCore, present in every VTK build), never MPI
  * itself: without a global controller, or with one of a single process, every function here
  * hands its input back unchanged.
  *
- * gatherSurface is collective: every process of the global controller must call it, in the
+ * gatherSurface and ProcessZeroInputs are collective: every process of the global controller must call it, in the
  * same order, as ParaView's parallel pipeline does (every rank runs RequestData). A VTK program
  * that runs the filter on one rank only while the controller has several would wait forever.
  */
 #ifndef HexShellParallel_h
 #define HexShellParallel_h
 
+#include "vtkInformationVector.h" // for vtkSmartPointer<vtkInformationVector>
 #include "vtkSmartPointer.h"
 
-class vtkInformationVector;
+#include <vector> // for std::vector
+
 class vtkPolyData;
 class vtkUnstructuredGrid;
 
@@ -38,6 +41,41 @@ int numberOfProcesses();
  * With one process: `piece` itself.
  */
 vtkSmartPointer<vtkPolyData> gatherSurface(vtkPolyData* piece);
+
+/**
+ * The inputs of a step filter under several processes: each connection's data of every port
+ * gathered to process 0 and joined as gatherSurface joins surfaces (unstructured grids appended,
+ * coincident points merged; a piece that one process holds alone is taken as it is). Process 0
+ * then runs the filter on vectors() and holds the whole output; every other process holds an
+ * empty output (idleProcess). Collective: every process constructs it. With one process (or no
+ * controller) vectors() is the filter's own inputVector and idleProcess() is false.
+ */
+class ProcessZeroInputs
+{
+public:
+  ProcessZeroInputs(vtkInformationVector** inputs, int ports);
+  /// The input vectors to run the filter on.
+  vtkInformationVector** vectors();
+  /// True on a process other than 0 under several: its outputs are emptied, it runs nothing.
+  bool idleProcess(vtkInformationVector* outputs);
+
+private:
+  vtkInformationVector** Original;
+  std::vector<vtkSmartPointer<vtkInformationVector>> Gathered;
+  std::vector<vtkInformationVector*> Pointers;
+  bool Idle = false;
+};
+
+/// While one lives, the functions above act on this thread as with one process: the one-step
+/// mesher runs the step filters inside on a surface that every process already holds.
+class SingleProcessScope
+{
+public:
+  SingleProcessScope();
+  ~SingleProcessScope();
+  SingleProcessScope(const SingleProcessScope&) = delete;
+  SingleProcessScope& operator=(const SingleProcessScope&) = delete;
+};
 
 /// The piece of the output that the pipeline asks for (UPDATE_PIECE_NUMBER and
 /// UPDATE_NUMBER_OF_PIECES of output port 0; 0 of 1 where they are not set).

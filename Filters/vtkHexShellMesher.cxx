@@ -351,6 +351,7 @@ int vtkHexShellMesher::ExecuteRequest(vtkInformationVector** inputVector, vtkInf
     return 1;
   }
   vtkPolyData* input = whole;
+  hexshell::SingleProcessScope steps; // the steps inside run on this process's whole surface
   Run run(this);
 
   // Phase 0: the surface as readers give it (triangulated, coincident points merged, in an

@@ -3,6 +3,7 @@
 #include "vtkOffsetShell.h"
 
 #include "HexShellData.h"
+#include "HexShellParallel.h"
 #include "common/SurfaceCheck.h"
 #include "offset/LocalThickness.h"
 #include "offset/MergePoints.h"
@@ -381,8 +382,14 @@ void writeOutput(vtkOffsetShell* self, vtkPolyData* output, OffsetRun& run)
 int vtkOffsetShell::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  // Under several processes: the inputs on process 0, which alone runs (HexShellParallel.h).
+  hexshell::ProcessZeroInputs inputs(inputVector, this->GetNumberOfInputPorts());
+  if (inputs.idleProcess(outputVector))
+  {
+    return 1;
+  }
   return hexshell::runRequest(this, outputVector, this->NumberOfThreads,
-    [&]() { return this->ExecuteRequest(inputVector, outputVector); });
+    [&]() { return this->ExecuteRequest(inputs.vectors(), outputVector); });
 }
 
 int vtkOffsetShell::ExecuteRequest(vtkInformationVector** inputVector, vtkInformationVector* outputVector)

@@ -56,6 +56,10 @@
  *
  * Threaded with vtkSMPTools; results do not depend on the number of threads.
  *
+ * Under several processes (MPI ranks: pvbatch, pvserver), the inputs are gathered to process 0,
+ * which alone runs the step and holds the whole output; the other processes' outputs are empty
+ * (HexShellParallel.h).
+ *
  * @sa vtkShellTetMesher vtkHexShellSurfaceReader
  */
 #ifndef vtkOffsetShell_h

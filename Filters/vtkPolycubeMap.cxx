@@ -3,6 +3,7 @@
 #include "vtkPolycubeMap.h"
 
 #include "HexShellData.h"
+#include "HexShellParallel.h"
 #include "polycube/Polycube.h"
 #include "polycube/PolycubeBijection.h"
 
@@ -149,8 +150,14 @@ void makePolycube(vtkPolyData* output, vtkPolyData* cube, const hexshell::Polycu
 int vtkPolycubeMap::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  // Under several processes: the inputs on process 0, which alone runs (HexShellParallel.h).
+  hexshell::ProcessZeroInputs inputs(inputVector, this->GetNumberOfInputPorts());
+  if (inputs.idleProcess(outputVector))
+  {
+    return 1;
+  }
   return hexshell::runRequest(this, outputVector, 0,
-    [&]() { return this->ExecuteRequest(inputVector, outputVector); });
+    [&]() { return this->ExecuteRequest(inputs.vectors(), outputVector); });
 }
 
 int vtkPolycubeMap::ExecuteRequest(vtkInformationVector** inputVector, vtkInformationVector* outputVector)

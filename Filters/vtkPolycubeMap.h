@@ -62,6 +62,10 @@
  * must check PolycubeValid. Input that is not a closed manifold triangle surface gives an error
  * and empty outputs.
  *
+ * Under several processes (MPI ranks: pvbatch, pvserver), the inputs are gathered to process 0,
+ * which alone runs the step and holds the whole output; the other processes' outputs are empty
+ * (HexShellParallel.h).
+ *
  * @sa vtkPolycubeQuadMesher vtkShellHexSweep
  */
 #ifndef vtkPolycubeMap_h

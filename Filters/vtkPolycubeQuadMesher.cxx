@@ -3,6 +3,7 @@
 #include "vtkPolycubeQuadMesher.h"
 
 #include "HexShellData.h"
+#include "HexShellParallel.h"
 #include "quadmesh/PolycubeQuadMesh.h"
 #include "quadmesh/QuadSmoothing.h"
 #include "quadmesh/TriangleSplit.h"
@@ -235,8 +236,14 @@ void writeQuadMesh(const QuadMesh& mesh, bool triangleSplit, vtkPolyData* output
 int vtkPolycubeQuadMesher::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  // Under several processes: the inputs on process 0, which alone runs (HexShellParallel.h).
+  hexshell::ProcessZeroInputs inputs(inputVector, this->GetNumberOfInputPorts());
+  if (inputs.idleProcess(outputVector))
+  {
+    return 1;
+  }
   return hexshell::runRequest(this, outputVector, this->NumberOfThreads,
-    [&]() { return this->ExecuteRequest(inputVector, outputVector); });
+    [&]() { return this->ExecuteRequest(inputs.vectors(), outputVector); });
 }
 
 int vtkPolycubeQuadMesher::ExecuteRequest(vtkInformationVector** inputVector, vtkInformationVector* outputVector)

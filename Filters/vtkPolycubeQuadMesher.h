@@ -57,6 +57,10 @@
  * lattice quads would not form a closed manifold of M0's Euler characteristic (P0 touching
  * itself).
  *
+ * Under several processes (MPI ranks: pvbatch, pvserver), the inputs are gathered to process 0,
+ * which alone runs the step and holds the whole output; the other processes' outputs are empty
+ * (HexShellParallel.h).
+ *
  * @sa vtkPolycubeMap vtkShellHexSweep vtkHexShellShapeSource
  */
 #ifndef vtkPolycubeQuadMesher_h

@@ -3,6 +3,7 @@
 #include "vtkShellHarmonicField.h"
 
 #include "HexShellData.h"
+#include "HexShellParallel.h"
 
 #include "harmonic/HarmonicSolver.h"
 
@@ -238,8 +239,14 @@ int vtkShellHarmonicField::FillInputPortInformation(int, vtkInformation* info)
 int vtkShellHarmonicField::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  // Under several processes: the inputs on process 0, which alone runs (HexShellParallel.h).
+  hexshell::ProcessZeroInputs inputs(inputVector, this->GetNumberOfInputPorts());
+  if (inputs.idleProcess(outputVector))
+  {
+    return 1;
+  }
   return hexshell::runRequest(this, outputVector, this->NumberOfThreads,
-    [&]() { return this->ExecuteRequest(inputVector, outputVector); });
+    [&]() { return this->ExecuteRequest(inputs.vectors(), outputVector); });
 }
 
 int vtkShellHarmonicField::ExecuteRequest(vtkInformationVector** inputVector, vtkInformationVector* outputVector)

@@ -36,6 +36,10 @@
  * Threads: vtkSMPTools on NumberOfThreads threads, on the STDThread back-end unless the user
  * chose one (VTK_SMP_BACKEND_IN_USE); the result is the same for any number of threads.
  *
+ * Under several processes (MPI ranks: pvbatch, pvserver), the inputs are gathered to process 0,
+ * which alone runs the step and holds the whole output; the other processes' outputs are empty
+ * (HexShellParallel.h).
+ *
  * @sa vtkShellTetMesher vtkShellStreamTracer vtkShellHexSweep
  */
 #ifndef vtkShellHarmonicField_h

@@ -3,6 +3,7 @@
 #include "vtkShellHexSweep.h"
 
 #include "HexShellData.h"
+#include "HexShellParallel.h"
 #include "HexShellHexQuality.h"
 #include "sweep/HexSweep.h"
 #include "sweep/HexUntangle.h"
@@ -146,8 +147,14 @@ struct vtkShellHexSweep::Sweep
 int vtkShellHexSweep::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  // Under several processes: the inputs on process 0, which alone runs (HexShellParallel.h).
+  hexshell::ProcessZeroInputs inputs(inputVector, this->GetNumberOfInputPorts());
+  if (inputs.idleProcess(outputVector))
+  {
+    return 1;
+  }
   return hexshell::runRequest(this, outputVector, this->NumberOfThreads,
-    [&]() { return this->ExecuteRequest(inputVector, outputVector); });
+    [&]() { return this->ExecuteRequest(inputs.vectors(), outputVector); });
 }
 
 int vtkShellHexSweep::ExecuteRequest(vtkInformationVector** inputVector, vtkInformationVector* outputVector)

@@ -66,6 +66,10 @@
  * and so do the untangling's passes: in waves of vertices that share no hex, which gives the
  * serial order's result to the bit for any number of threads (sweep/HexUntangle.h).
  *
+ * Under several processes (MPI ranks: pvbatch, pvserver), the inputs are gathered to process 0,
+ * which alone runs the step and holds the whole output; the other processes' outputs are empty
+ * (HexShellParallel.h).
+ *
  * @sa vtkShellHarmonicField vtkShellStreamTracer vtkPolycubeQuadMesher vtkHexShellMesher
  */
 #ifndef vtkShellHexSweep_h

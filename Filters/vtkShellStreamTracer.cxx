@@ -3,6 +3,7 @@
 #include "vtkShellStreamTracer.h"
 
 #include "HexShellData.h"
+#include "HexShellParallel.h"
 #include "tracing/ShellTracer.h"
 
 #include "vtkCellArray.h"
@@ -178,8 +179,14 @@ int vtkShellStreamTracer::FillInputPortInformation(int port, vtkInformation* inf
 int vtkShellStreamTracer::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  // Under several processes: the inputs on process 0, which alone runs (HexShellParallel.h).
+  hexshell::ProcessZeroInputs inputs(inputVector, this->GetNumberOfInputPorts());
+  if (inputs.idleProcess(outputVector))
+  {
+    return 1;
+  }
   return hexshell::runRequest(this, outputVector, this->NumberOfThreads,
-    [&]() { return this->ExecuteRequest(inputVector, outputVector); });
+    [&]() { return this->ExecuteRequest(inputs.vectors(), outputVector); });
 }
 
 int vtkShellStreamTracer::ExecuteRequest(vtkInformationVector** inputVector, vtkInformationVector* outputVector)

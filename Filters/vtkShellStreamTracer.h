@@ -31,6 +31,10 @@
  * @warning Cells other than tetrahedra or missing field arrays are errors (empty output).
  * Seeds outside the mesh by more than about 1e-6 of a tet's size count as outside (reason 3).
  *
+ * Under several processes (MPI ranks: pvbatch, pvserver), the inputs are gathered to process 0,
+ * which alone runs the step and holds the whole output; the other processes' outputs are empty
+ * (HexShellParallel.h).
+ *
  * @sa vtkShellHarmonicField vtkShellHexSweep vtkStreamTracer
  */
 #ifndef vtkShellStreamTracer_h

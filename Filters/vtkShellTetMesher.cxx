@@ -3,6 +3,7 @@
 #include "vtkShellTetMesher.h"
 
 #include "HexShellData.h"
+#include "HexShellParallel.h"
 #include "tetmesh/ShellSeeds.h"
 #include "tetmesh/ShellTetMesh.h"
 
@@ -330,8 +331,14 @@ void addTetFieldData(const hexshell::ShellTetMeshResult& r, double h, double thi
 int vtkShellTetMesher::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  // Under several processes: the inputs on process 0, which alone runs (HexShellParallel.h).
+  hexshell::ProcessZeroInputs inputs(inputVector, this->GetNumberOfInputPorts());
+  if (inputs.idleProcess(outputVector))
+  {
+    return 1;
+  }
   return hexshell::runRequest(this, outputVector, this->NumberOfThreads,
-    [&]() { return this->ExecuteRequest(inputVector, outputVector); });
+    [&]() { return this->ExecuteRequest(inputs.vectors(), outputVector); });
 }
 
 int vtkShellTetMesher::ExecuteRequest(vtkInformationVector** inputVector, vtkInformationVector* outputVector)

@@ -102,6 +102,10 @@
  * proven: a curve leaving a vertex further off its normal is not covered), a curve from inside
  * an M0 edge only by the seeds. TetGen itself is serial.
  *
+ * Under several processes (MPI ranks: pvbatch, pvserver), the inputs are gathered to process 0,
+ * which alone runs the step and holds the whole output; the other processes' outputs are empty
+ * (HexShellParallel.h).
+ *
  * @sa vtkOffsetShell vtkShellHarmonicField
  */
 #ifndef vtkShellTetMesher_h

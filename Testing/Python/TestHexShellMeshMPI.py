@@ -5,7 +5,8 @@ HexShellShapeSource at 3% thickness: the union of the ranks' pieces is the 1-ran
 hex centroid matched one to one within 1e-12 of the model size), each rank holds whole hex
 columns (every layer of a quad, no quad on two ranks), each rank carries the 1-rank quality
 summary, GatherOutput puts the whole mesh on rank 0 and nothing on rank 1, and the same holds
-for the surface spread over the two ranks (RedistributeDataSet) before the mesher.
+for the surface spread over the two ranks (RedistributeDataSet) before the mesher; the step
+filters (OffsetShell to ShellHexSweep) on the spread surface give the 1-rank sweep, all on rank 0.
 Skipped (125) where mpirun or pvbatch is missing or pvbatch does not run on MPI ranks.
 
     pvpython TestHexShellMeshMPI.py [MODEL THICKNESS]
@@ -66,31 +67,31 @@ two_json = os.path.join(out_dir, "TestHexShellMeshMPI-%d.json" % RANKS)
 for path in (one_json, two_json):
     if os.path.exists(path):
         os.remove(path)
-two = run(launcher + [pvbatch, worker, two_json, MODEL, THICKNESS, "spread"], two_json)
+two = run(launcher + [pvbatch, worker, two_json, MODEL, THICKNESS, "spread", "steps"], two_json)
 if two["ranks"] != RANKS:
     print("SKIPPED: pvbatch under mpirun ran on %d process(es), not %d: not an MPI build"
           % (two["ranks"], RANKS))
     sys.exit(ht.SKIPPED)
-one = run([pvbatch, worker, one_json, MODEL, THICKNESS], one_json)
+one = run([pvbatch, worker, one_json, MODEL, THICKNESS, "steps"], one_json)
 reference = one["distributed"]
 ht.check("the 1-rank run holds a hex mesh", reference["hexes"] > 0 and reference["cell_types"] == [12])
 
-centroids = vtkPoints()
-centroids.SetDataTypeToDouble()
-for c in reference["centroids"]:
-    centroids.InsertNextPoint(c)
-bounds = centroids.GetBounds()
+bounds = [f(c[i] for c in reference["centroids"]) for i in range(3) for f in (min, max)]
 size = sum((bounds[2 * i + 1] - bounds[2 * i]) ** 2 for i in range(3)) ** 0.5
-cloud = vtkPolyData()
-cloud.SetPoints(centroids)
-locator = vtkStaticPointLocator()
-locator.SetDataSet(cloud)
-locator.BuildLocator()
 
 
-def same_mesh(what, got):
+def same_mesh(what, got, reference=reference):
     """The union of the ranks' hexes is the reference mesh: each centroid matched to its own
     reference hex within TOLERANCE x size."""
+    centroids = vtkPoints()
+    centroids.SetDataTypeToDouble()
+    for c in reference["centroids"]:
+        centroids.InsertNextPoint(c)
+    cloud = vtkPolyData()
+    cloud.SetPoints(centroids)
+    locator = vtkStaticPointLocator()
+    locator.SetDataSet(cloud)
+    locator.BuildLocator()
     ht.check("%s: %d hexes, the 1-rank mesh has %d" % (what, got["hexes"], reference["hexes"]),
              got["hexes"] == reference["hexes"])
     ht.check("%s: only hexahedra (%s)" % (what, got["cell_types"]), got["cell_types"] == [12])
@@ -131,7 +132,8 @@ def whole_columns(what, got):
              top0 < low1)
 
 
-for name, r in [("1 rank", one["distributed"])] + [(k, two[k]) for k in ("distributed", "gathered", "spread")]:
+for name, r in [("1 rank", one["distributed"]), ("1 rank, steps", one["steps"])] + [
+        (k, two[k]) for k in ("distributed", "gathered", "spread", "steps")]:
     print("%s: update %.1f s wall on rank 0, TimeTotal by rank %s" % (name, r["update_seconds"],
           ["%.1f" % t for t in r["time_total_by_rank"] if t is not None]))
 same_mesh("distributed", two["distributed"])
@@ -144,4 +146,8 @@ ht.check("spread: the surface's triangles by rank %s, expected some on each" % t
          all(n > 0 for n in two["spread_surface_by_rank"]))
 same_mesh("spread surface", two["spread"])
 whole_columns("spread surface", two["spread"])
+steps = two["steps"]
+same_mesh("steps", steps, one["steps"])
+ht.check("steps: the sweep's hexes by rank are %s, expected all on rank 0" % steps["hexes_by_rank"],
+         steps["hexes_by_rank"][0] == steps["hexes"] and sum(steps["hexes_by_rank"][1:]) == 0)
 ht.finish()

@@ -3,11 +3,12 @@
 """Run by pvbatch (under mpirun for several ranks) for TestHexShellMeshMPI.py: meshes one
 surface with HexShellMesh and writes what the test compares to a JSON file.
 
-    pvbatch mpi_hex_shell_mesh.py OUT.json MODEL|default THICKNESS [spread]
+    pvbatch mpi_hex_shell_mesh.py OUT.json MODEL|default THICKNESS [spread] [steps]
 
 MODEL is a surface file opened with ParaView's own reader (default: HexShellShapeSource, the
 embedded default), THICKNESS HexShellMesh's (percent of the diagonal). "spread" also meshes the surface spread over the ranks (global ids, then
-RedistributeDataSet and ExtractSurface) before the mesher. The JSON holds, for each run (the
+RedistributeDataSet and ExtractSurface) before the mesher. "steps" also runs the step filters (OffsetShell to ShellHexSweep) on the
+surface, spread with "spread". The JSON holds, for each run (the
 distributed output, GatherOutput on, and the spread surface): the hexes of each rank, the hex
 centroids, the QuadId and Layer of each hex with its rank, each rank's quality summary, the wall
 time of the update on rank 0 and each rank's TimeTotal."""
@@ -23,10 +24,16 @@ from vtkmodules.vtkParallelCore import vtkMultiProcessController
 import hexshell_testing as ht
 
 ht.load_plugin(globals())
+# The plugin's proxies, defined in globals() by load_plugin.
 HexShellMesh, HexShellShapeSource = globals()["HexShellMesh"], globals()["HexShellShapeSource"]
+OffsetShell, ShellTetMesh, ShellHarmonicField = (
+    globals()[n] for n in ("OffsetShell", "ShellTetMesh", "ShellHarmonicField"))
+PolycubeMap, PolycubeQuadMesh, ShellHexSweep = (
+    globals()[n] for n in ("PolycubeMap", "PolycubeQuadMesh", "ShellHexSweep"))
 
 out_path, model, thickness = sys.argv[1], sys.argv[2], float(sys.argv[3])
 spread = "spread" in sys.argv[4:]
+steps = "steps" in sys.argv[4:]
 controller = vtkMultiProcessController.GetGlobalController()
 ranks = controller.GetNumberOfProcesses() if controller else 1
 
@@ -75,6 +82,7 @@ mesher = HexShellMesh(Input=source, Thickness=thickness)
 result["distributed"] = describe(mesher)
 mesher.GatherOutput = 1
 result["gathered"] = describe(mesher)
+surface = source
 if spread:
     ids = GenerateGlobalIds(Input=source)
     redistributed = RedistributeDataSet(Input=ids)
@@ -83,6 +91,10 @@ if spread:
         sm.Fetch(surface, r).GetNumberOfCells() if ranks > 1 else sm.Fetch(surface).GetNumberOfCells()
         for r in range(ranks)]
     result["spread"] = describe(HexShellMesh(Input=surface, Thickness=thickness))
+if steps:
+    field = ShellHarmonicField(Input=ShellTetMesh(Input=OffsetShell(Input=surface, Thickness=thickness)))
+    quads = PolycubeQuadMesh(Input=PolycubeMap(Input=surface))
+    result["steps"] = describe(ShellHexSweep(Input=field, QuadMesh=quads))
 with open(out_path, "w") as f:
     json.dump(result, f)
 print("wrote", out_path)
