@@ -28,6 +28,7 @@ LAYERS = 3  # HexShellMesh's default NumberOfLayers
 TOLERANCE = 1e-12  # of the model size (the bounding-box diagonal of the hex centroids)
 # The default source at 3% of the diagonal: a thicker shell has fewer tets, a shorter test.
 MODEL, THICKNESS = (sys.argv[1], sys.argv[2]) if len(sys.argv) > 2 else ("default", "3")
+STEPS = ["steps"] if MODEL == "default" else []  # the step filters: on the default source only
 
 here = os.path.dirname(os.path.abspath(__file__))
 worker = os.path.join(here, "mpi_hex_shell_mesh.py")
@@ -67,12 +68,12 @@ two_json = os.path.join(out_dir, "TestHexShellMeshMPI-%d.json" % RANKS)
 for path in (one_json, two_json):
     if os.path.exists(path):
         os.remove(path)
-two = run(launcher + [pvbatch, worker, two_json, MODEL, THICKNESS, "spread", "steps"], two_json)
+two = run(launcher + [pvbatch, worker, two_json, MODEL, THICKNESS, "spread"] + STEPS, two_json)
 if two["ranks"] != RANKS:
     print("SKIPPED: pvbatch under mpirun ran on %d process(es), not %d: not an MPI build"
           % (two["ranks"], RANKS))
     sys.exit(ht.SKIPPED)
-one = run([pvbatch, worker, one_json, MODEL, THICKNESS, "steps"], one_json)
+one = run([pvbatch, worker, one_json, MODEL, THICKNESS] + STEPS, one_json)
 reference = one["distributed"]
 ht.check("the 1-rank run holds a hex mesh", reference["hexes"] > 0 and reference["cell_types"] == [12])
 
@@ -132,8 +133,10 @@ def whole_columns(what, got):
              top0 < low1)
 
 
-for name, r in [("1 rank", one["distributed"]), ("1 rank, steps", one["steps"])] + [
-        (k, two[k]) for k in ("distributed", "gathered", "spread", "steps")]:
+for name, r in [("1 rank", one["distributed"]), ("1 rank, steps", one.get("steps"))] + [
+        (k, two.get(k)) for k in ("distributed", "gathered", "spread", "steps")]:
+    if r is None:
+        continue
     print("%s: update %.1f s wall on rank 0, TimeTotal by rank %s" % (name, r["update_seconds"],
           ["%.1f" % t for t in r["time_total_by_rank"] if t is not None]))
 same_mesh("distributed", two["distributed"])
@@ -146,8 +149,10 @@ ht.check("spread: the surface's triangles by rank %s, expected some on each" % t
          all(n > 0 for n in two["spread_surface_by_rank"]))
 same_mesh("spread surface", two["spread"])
 whole_columns("spread surface", two["spread"])
-steps = two["steps"]
-same_mesh("steps", steps, one["steps"])
-ht.check("steps: the sweep's hexes by rank are %s, expected all on rank 0" % steps["hexes_by_rank"],
-         steps["hexes_by_rank"][0] == steps["hexes"] and sum(steps["hexes_by_rank"][1:]) == 0)
+if STEPS:
+    steps = two["steps"]
+    same_mesh("steps", steps, one["steps"])
+    ht.check("steps: the sweep's hexes by rank are %s, expected all on rank 0"
+             % steps["hexes_by_rank"],
+             steps["hexes_by_rank"][0] == steps["hexes"] and sum(steps["hexes_by_rank"][1:]) == 0)
 ht.finish()
