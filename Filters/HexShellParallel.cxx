@@ -112,16 +112,6 @@ vtkSmartPointer<vtkPolyData> inGlobalOrder(vtkPolyData* joined)
   return out;
 }
 
-}
-
-int numberOfProcesses()
-{
-  vtkMultiProcessController* c = vtkMultiProcessController::GetGlobalController();
-  return c ? std::max(1, c->GetNumberOfProcesses()) : 1;
-}
-
-namespace
-{
 // `piece` without its ghost cells and ghost arrays (a shallow copy where it has none).
 vtkSmartPointer<vtkDataObject> withoutGhosts(vtkDataObject* piece)
 {
@@ -240,8 +230,7 @@ ProcessZeroInputs::ProcessZeroInputs(vtkInformationVector** inputs, int ports)
     auto gathered = vtkSmartPointer<vtkInformationVector>::New();
     for (int k = 0; k < inputs[port]->GetNumberOfInformationObjects(); ++k)
     {
-      vtkSmartPointer<vtkDataObject> local =
-        withoutGhosts(vtkDataObject::GetData(inputs[port], k));
+      vtkSmartPointer<vtkDataObject> local = withoutGhosts(vtkDataObject::GetData(inputs[port], k));
       std::vector<vtkSmartPointer<vtkDataObject>> all;
       c->Gather(local, all, 0);
       vtkNew<vtkInformation> info;

@@ -4,14 +4,14 @@
  * The filters under several processes (ParaView's pvbatch or pvserver on MPI ranks, or any
  * VTK program that sets a global vtkMultiProcessController): the input gathered to every
  * process (the one-step mesher) or to process 0 (the step filters), and the share of a hex mesh
- * that one piece of the output takes. Only
- * vtkMultiProcessController is used (VTK::ParallelCore, present in every VTK build), never MPI
- * itself: without a global controller, or with one of a single process, every function here
- * hands its input back unchanged.
+ * that one piece of the output takes. Only vtkMultiProcessController is used (VTK::ParallelCore,
+ * present in every VTK build), never MPI itself: without a global controller, or with one of a
+ * single process, every function here hands its input back unchanged.
  *
- * gatherSurface and ProcessZeroInputs are collective: every process of the global controller must call it, in the
- * same order, as ParaView's parallel pipeline does (every rank runs RequestData). A VTK program
- * that runs the filter on one rank only while the controller has several would wait forever.
+ * gatherSurface and ProcessZeroInputs are collective: every process of the global controller
+ * must call them, in the same order, as ParaView's parallel pipeline does (every rank runs
+ * RequestData). A VTK program that runs a filter on one rank only while the controller has
+ * several would wait forever.
  */
 #ifndef HexShellParallel_h
 #define HexShellParallel_h
@@ -26,9 +26,6 @@ class vtkUnstructuredGrid;
 
 namespace hexshell
 {
-
-/// The processes of the global controller (1 where there is none).
-int numberOfProcesses();
 
 /**
  * The whole surface on every process, from each process's piece (`piece` may be null or

@@ -337,7 +337,8 @@ int vtkHexShellMesher::ExecuteRequest(vtkInformationVector** inputVector, vtkInf
   this->Internal->Quads = nullptr;
   // Under several processes: the whole input surfaces on every one, first (collective calls,
   // before anything that could return); the pieces of the output below.
-  vtkSmartPointer<vtkPolyData> whole = hexshell::gatherSurface(vtkPolyData::GetData(inputVector[0], 0));
+  vtkSmartPointer<vtkPolyData> whole =
+    hexshell::gatherSurface(vtkPolyData::GetData(inputVector[0], 0));
   vtkSmartPointer<vtkPolyData> second;
   if (inputVector[1]->GetNumberOfInformationObjects() > 0)
   {
