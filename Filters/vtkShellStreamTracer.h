@@ -23,7 +23,9 @@
  * - cell data `ReasonForTermination` (int): 1 reached M1, 2 reached M0, 3 left the mesh
  *   elsewhere (or the seed is outside it: the curve is the seed alone), 4 MaximumNumberOfSteps
  *   reached, 5 stagnated (zero gradient).
- * A curve that leaves the mesh ends exactly on the boundary face it crosses.
+ * A curve that leaves the mesh ends exactly on the boundary face it crosses. A curve that
+ * stalls in the interpolated gradient (a sink or a cycle of the vertex averages, where tets are
+ * slivers) goes on by the steepest ascent of the piecewise-linear f, which rises at every step.
  *
  * Seeds are traced in parallel with vtkSMPTools, each curve into its own slot, so the output is
  * the same, bit for bit, for any number of threads.

@@ -21,6 +21,14 @@ constexpr double kExitTol = 1e-12;
 constexpr int kMaxWalk = 4096;
 constexpr int kMaxZeroMoves = 16;
 constexpr int kMaxSlides = 8; // slides along M0 per curve before it ends with ReachedM0
+// A curve is stalled after kStallSteps poor steps in a row, and goes on by the steepest ascent
+// of the P1 field (Walk::rescueStep). A step of length h is poor when f does not rise above its
+// maximum so far by kPoorRise h |grad f| (the per-tet gradient where the step starts; a tet
+// crossing of ConstantPerTet, a slide or a forced step: when f does not rise). A step along the
+// field raises f by about h |grad f|, so that a sound curve never has a run of poor steps that
+// long and is never touched.
+constexpr int kStallSteps = 50;
+constexpr double kPoorRise = 0.1;
 
 inline double dot3(const double a[3], const double b[3])
 {
@@ -49,6 +57,7 @@ struct Frame
   double g[4][3];    // vertex gradients of f
   double f[4];       // vertex values of f
   double meanEdge = 0;
+  double gradNorm = 0; // |per-tet gradient of f|
 
   void bary(const double p[3], double l[4]) const
   {
@@ -114,7 +123,8 @@ struct ShellTracer::Impl
     {
       F.grad[3][k] = -(F.grad[0][k] + F.grad[1][k] + F.grad[2][k]);
     }
-    F.meanEdge = T.tetMeanEdge_[t];
+    F.meanEdge = T.tetScale_[2 * t];
+    F.gradNorm = T.tetScale_[2 * t + 1];
   }
 
   double fieldAt(const Frame& F, const double l[4]) const
@@ -482,6 +492,253 @@ struct ShellTracer::Impl
     return 2;
   }
 
+  // One step of the steepest ascent of the P1 field (Walk::rescueStep): along a tet's gradient,
+  // along a face's tangential gradient, or along an edge to its higher end; or the point is on
+  // M1 already.
+  struct Ascent
+  {
+    enum class Kind
+    {
+      Tet,
+      Face,
+      Edge,
+      OnM1
+    };
+    Kind kind = Kind::Tet;
+    std::int64_t tet = -1; // the tet the step is taken in
+    int face = -1;         // Face: the local face slid along; OnM1: the M1 face holding the point
+    int vertex = -1;       // Edge: the local index of the higher end
+    bool zero[4] = { false, false, false, false }; // local vertices not in the point's carrier
+    double dir[3] = { 0, 0, 0 }; // Tet, Face: the direction (not normalized)
+    double rate = 0;             // the rise of f per unit length
+  };
+
+  // Where every vertex of the carrier of a point (the vertices of its tet with a barycentric
+  // above 1e-9) is on M1, f = 1 there: the point is on M1, or on an edge or face through the
+  // shell between M1 points (f = 1 on it too), where a curve ends as well.
+  bool carrierOnM1(const std::int64_t* carrier, int nc) const
+  {
+    bool on = nc > 0;
+    for (int i = 0; i < nc; ++i)
+    {
+      on = on && T.boundary_[carrier[i]] == 1;
+    }
+    return on;
+  }
+  bool carrierOnM1(const Frame& F, const double p[3]) const
+  {
+    double l[4];
+    F.bary(p, l);
+    std::int64_t carrier[4];
+    int nc = 0;
+    for (int i = 0; i < 4; ++i)
+    {
+      if (l[i] > 1e-9)
+      {
+        carrier[nc++] = F.v[i];
+      }
+    }
+    return carrierOnM1(carrier, nc);
+  }
+
+  // The steepest rising direction of the P1 field at p (F: a tet holding p) among the tets,
+  // faces and edges that hold p (the simplex spanned by F's vertices with a barycentric above
+  // 1e-9, the carrier, and every simplex that contains it). False where f rises in no
+  // direction. Candidates in a fixed order (the vertex -> tet incidence), the first of equal
+  // rates kept: deterministic.
+  bool steepestAscent(const double p[3], const Frame& F, Ascent& best) const
+  {
+    constexpr double zt = 1e-9, tol = 1e-9;
+    double l[4];
+    F.bary(p, l);
+    std::int64_t carrier[4];
+    int nc = 0;
+    for (int i = 0; i < 4; ++i)
+    {
+      if (l[i] > zt)
+      {
+        carrier[nc++] = F.v[i];
+      }
+    }
+    if (nc == 0)
+    {
+      return false;
+    }
+    const bool onM1 = carrierOnM1(carrier, nc);
+    best.rate = 0;
+    bool found = false;
+    auto consider = [&](const Ascent& a)
+    {
+      if (a.rate > best.rate)
+      {
+        best = a;
+        found = true;
+      }
+    };
+    const std::int64_t first = nc == 4 ? 0 : T.vertexTetOffsets_[carrier[0]];
+    const std::int64_t last = nc == 4 ? 1 : T.vertexTetOffsets_[carrier[0] + 1];
+    for (std::int64_t k = first; k < last; ++k)
+    {
+      const std::int64_t t = nc == 4 ? F.tet : T.vertexTets_[k];
+      Frame G;
+      setFrame(G, t);
+      Ascent a;
+      a.tet = t;
+      int nz = 0, inCarrier = 0;
+      for (int i = 0; i < 4; ++i)
+      {
+        a.zero[i] = std::find(carrier, carrier + nc, G.v[i]) == carrier + nc;
+        nz += a.zero[i];
+        inCarrier += !a.zero[i];
+      }
+      if (inCarrier != nc)
+      {
+        continue; // t does not hold the carrier
+      }
+      for (int i = 0; i < 4 && onM1; ++i)
+      {
+        if (a.zero[i] && T.neighbors_[4 * t + i] < 0 && T.kindOf(t, i) == static_cast<int>(Termination::ReachedM1))
+        {
+          best.kind = Ascent::Kind::OnM1;
+          best.tet = t;
+          best.face = i;
+          return true;
+        }
+      }
+      const double* g = &T.cellGradient_[3 * t];
+      const double gn = std::sqrt(dot3(g, g));
+      if (!(gn > 0))
+      {
+        continue;
+      }
+      // The tet's own gradient, if it does not leave the tet through a face holding p.
+      bool into = true;
+      for (int i = 0; i < 4; ++i)
+      {
+        into = into && (!a.zero[i] || dot3(G.grad[i], g) * G.meanEdge / gn >= -tol);
+      }
+      if (into)
+      {
+        a.kind = Ascent::Kind::Tet;
+        std::copy(g, g + 3, a.dir);
+        a.rate = gn;
+        consider(a);
+      }
+      // Each face holding p: the gradient's part in its plane, if it stays on the face.
+      for (int i = 0; i < 4; ++i)
+      {
+        if (!a.zero[i])
+        {
+          continue;
+        }
+        const double* nrm = G.grad[i];
+        const double c = dot3(g, nrm) / dot3(nrm, nrm);
+        double tg[3] = { g[0] - c * nrm[0], g[1] - c * nrm[1], g[2] - c * nrm[2] };
+        const double tn = std::sqrt(dot3(tg, tg));
+        bool stays = tn > 0;
+        for (int j = 0; j < 4 && stays; ++j)
+        {
+          stays = j == i || !a.zero[j] || dot3(G.grad[j], tg) * G.meanEdge / tn >= -tol;
+        }
+        if (stays)
+        {
+          a.kind = Ascent::Kind::Face;
+          a.face = i;
+          std::copy(tg, tg + 3, a.dir);
+          a.rate = tn;
+          consider(a);
+        }
+      }
+      // Each edge holding p (p on an edge or at a vertex): towards its higher end.
+      for (int i = 0; i < 4 && nz >= 2; ++i)
+      {
+        for (int j = i + 1; j < 4; ++j)
+        {
+          if (!a.zero[i] || !a.zero[j])
+          {
+            continue;
+          }
+          int e[2], ne = 0;
+          for (int m = 0; m < 4; ++m)
+          {
+            if (m != i && m != j)
+            {
+              e[ne++] = m;
+            }
+          }
+          const int hi = G.f[e[0]] >= G.f[e[1]] ? e[0] : e[1], lo = hi == e[0] ? e[1] : e[0];
+          if (nc == 1 && carrier[0] == G.v[hi])
+          {
+            continue; // p is at the higher end already
+          }
+          const double len = dist3(G.x[hi], G.x[lo]);
+          if (len > 0 && G.f[hi] > G.f[lo])
+          {
+            a.kind = Ascent::Kind::Edge;
+            a.vertex = hi;
+            a.rate = (G.f[hi] - G.f[lo]) / len;
+            consider(a);
+          }
+        }
+      }
+    }
+    if (onM1)
+    {
+      best.kind = Ascent::Kind::OnM1;
+      best.tet = F.tet;
+      best.face = -1;
+      return true;
+    }
+    return found && best.rate * F.meanEdge > 1e-12;
+  }
+
+  // Move p along the ascent step a to the end of its tet, face or edge; F becomes a.tet.
+  // exitFace: the local face of F that a Tet step ends on, else -1. False if the step has no end
+  // (rounding: a direction that leaves through no face).
+  bool moveAlong(const Ascent& a, Frame& F, double p[3], double& fp, int& exitFace) const
+  {
+    exitFace = -1;
+    setFrame(F, a.tet);
+    double l[4];
+    F.bary(p, l);
+    if (a.kind == Ascent::Kind::Edge)
+    {
+      std::copy(F.x[a.vertex], F.x[a.vertex] + 3, p);
+      fp = F.f[a.vertex];
+      return true;
+    }
+    double dl[4];
+    int best = -1;
+    double sBest = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < 4; ++i)
+    {
+      dl[i] = dot3(F.grad[i], a.dir);
+      if (a.zero[i])
+      {
+        l[i] = 0;
+      }
+      else if (dl[i] < 0 && l[i] / -dl[i] < sBest)
+      {
+        sBest = l[i] / -dl[i];
+        best = i;
+      }
+    }
+    if (best < 0)
+    {
+      return false;
+    }
+    double mu[4];
+    for (int i = 0; i < 4; ++i)
+    {
+      mu[i] = a.zero[i] ? 0.0 : l[i] + sBest * dl[i];
+    }
+    mu[best] = 0;
+    clampedPoint(F, mu, best, p);
+    fp = fieldAt(F, mu);
+    exitFace = a.kind == Ascent::Kind::Tet ? best : -1;
+    return true;
+  }
+
   struct Outcome
   {
     Termination reason = Termination::None;
@@ -524,6 +781,12 @@ struct ShellTracer::Impl
     bool forcedSet = false;
     double forced[3] = { 0, 0, 0 };
     int slides = 0;
+    // Stall detection and rescue (see stalled, rescueStep): fMax is the highest f of the curve so
+    // far, flat the number of poor steps in a row.
+    bool rescue = false;
+    double stepRise = 0; // h |per-tet grad f| at the start of the last Euler or RK4 step, else 0
+    double fMax = -std::numeric_limits<double>::infinity();
+    int flat = 0;
     int entry = -1;    // ConstantPerTet: the local face the walk entered F through
     int zeroMoves = 0; // ConstantPerTet: crossings in a row that did not move the point
 
@@ -538,13 +801,19 @@ struct ShellTracer::Impl
       {
         return;
       }
+      fMax = fp;
       for (; out.steps < maxSteps; ++out.steps)
       {
         bool more = true;
+        stepRise = 0;
         if (forcedSet)
         {
           entry = -1; // a slide along M0 (see smoothStep), whatever the integrator
           more = smoothStepReported(false);
+        }
+        else if (rescue)
+        {
+          more = rescueStep();
         }
         else if (!constant)
         {
@@ -554,12 +823,95 @@ struct ShellTracer::Impl
         {
           more = constantStep();
         }
+        if (!more && !rescue && out.reason == Termination::Stagnated)
+        {
+          startRescue(); // the integrator's field vanished: the exact per-tet field may not
+          continue;
+        }
         if (!more)
         {
           return;
         }
+        if (!stalled(kPoorRise * stepRise))
+        {
+          continue;
+        }
+        if (rescue)
+        {
+          out.reason = Termination::Stagnated; // even the per-tet field makes no progress
+          return;
+        }
+        startRescue();
       }
       out.reason = Termination::StepLimit;
+    }
+
+    // True after kStallSteps poor steps in a row: steps that did not raise f above its maximum
+    // so far by `need` (and by 1e-12).
+    bool stalled(double need)
+    {
+      const bool poor = !(fp > fMax + std::max(need, 1e-12));
+      fMax = std::max(fMax, fp);
+      flat = poor ? flat + 1 : 0;
+      return flat >= kStallSteps;
+    }
+
+    // From here on the curve ascends the P1 field from the current point (f rises at every step
+    // again, from the current f rather than the maximum before the stall).
+    void startRescue()
+    {
+      rescue = true;
+      fMax = fp;
+      flat = 0;
+      out.reason = Termination::None;
+      entry = -1;
+      zeroMoves = 0;
+    }
+
+    // A stalled curve (the interpolated gradient has a sink or a cycle there, which a field
+    // averaged from per-tet gradients can have where tets are thin or flat, or the integrator's
+    // field vanishes) goes on by steepest ascent of the P1 field itself: from the current point,
+    // along the steepest direction in which f rises among the tets, faces and edges that hold
+    // the point (a tet's own gradient, a face's tangential gradient where two tets' gradients
+    // meet at it, an edge towards its higher end), to the end of that tet, face or edge. f rises
+    // strictly at every step, so the curve cannot cycle; it ends on M1, or stagnates only at a
+    // point from which f rises in no direction (where f is constant around it, or at a local
+    // maximum of the P1 field). False when the trace ends.
+    bool rescueStep()
+    {
+      Ascent a;
+      if (!I.steepestAscent(p, F, a))
+      {
+        out.reason = Termination::Stagnated;
+        out.endTet = F.tet;
+        return false;
+      }
+      if (a.kind == Ascent::Kind::OnM1)
+      {
+        out.endTet = F.tet;
+        out.endFace = a.face;
+        out.reason = Termination::ReachedM1;
+        return false; // p is on M1 and was reported
+      }
+      int exitFace = -1;
+      if (!I.moveAlong(a, F, p, fp, exitFace))
+      {
+        out.reason = Termination::Stagnated;
+        out.endTet = F.tet;
+        return false;
+      }
+      if (exitFace >= 0 && I.T.neighbors_[4 * F.tet + exitFace] < 0)
+      {
+        finishAt(p, fp, exitFace);
+        return false;
+      }
+      if (I.carrierOnM1(F, p))
+      {
+        out.reason = Termination::ReachedM1; // at an M1 vertex or on an edge between M1 points
+        report();
+        return false;
+      }
+      return report();
     }
 
     // Locate the start in its tet (F, l, p, fp) and report it; false when the trace ends there.
@@ -679,11 +1031,16 @@ struct ShellTracer::Impl
       double k1[3];
       const bool useForced = forcedSet;
       forcedSet = false;
+      stepRise = 0;
       if (useForced)
       {
         std::copy(forced, forced + 3, k1);
       }
-      else if (!I.direction(F, l, k1))
+      else if (I.direction(F, l, k1))
+      {
+        stepRise = h * F.gradNorm;
+      }
+      else
       {
         out.reason = Termination::Stagnated;
         return false;
@@ -1110,7 +1467,7 @@ struct ShellTracer::Builder
       std::copy(&T.vertexGradient_[3 * i], &T.vertexGradient_[3 * i] + 3, &T.vertexData_[8 * i + 3]);
       T.vertexData_[8 * i + 6] = T.field_[i];
     }
-    T.tetMeanEdge_.assign(nt, 0.0f);
+    T.tetScale_.assign(2 * nt, 0.0f);
     for (std::int64_t t = 0; t < nt; ++t)
     {
       double sum = 0;
@@ -1121,7 +1478,7 @@ struct ShellTracer::Builder
           sum += dist3(&T.points_[3 * T.tets_[4 * t + i]], &T.points_[3 * T.tets_[4 * t + j]]);
         }
       }
-      T.tetMeanEdge_[t] = static_cast<float>(sum / 6.0);
+      T.tetScale_[2 * t] = static_cast<float>(sum / 6.0);
     }
   }
 
@@ -1338,6 +1695,10 @@ Result ShellTracer::build(const TracerMesh& m)
       << "tet has positive volume";
     r.fail(Status::InvalidInput, s.str());
     return r;
+  }
+  for (std::int64_t t = 0; t < b.nt; ++t)
+  {
+    tetScale_[2 * t + 1] = static_cast<float>(std::sqrt(dot3(&cellGradient_[3 * t], &cellGradient_[3 * t])));
   }
   b.classifyBoundary();
   b.vertexTetIncidence();

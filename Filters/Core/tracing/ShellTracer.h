@@ -35,6 +35,19 @@
  * an M0 face slides: it goes on from the crossing point with the step's direction turned into
  * the tet (at most 8 times per curve; after that the curve ends with reason 2).
  *
+ * Stalled curves: the interpolated vertex gradients are averages of per-tet gradients, and where
+ * the tets across a thin part of the shell are slivers they can have a sink or a cycle, where
+ * a curve stops rising (Euler and RK4), or they can vanish. A curve whose step found no
+ * direction, or whose last 50 steps of length h each raised f above its maximum so far by less
+ * than 0.1 h |grad f| (a tet crossing of ConstantPerTet: not at all), goes on by the steepest
+ * ascent of the P1 field itself: along its tet's gradient, or where two tets' gradients meet at
+ * their common face along the face's tangential gradient, or along an edge to its higher end,
+ * each to the end of that tet, face or edge. f then rises strictly at every step, so the curve
+ * reaches M1 (or a point where every vertex of its face or edge is on M1, where f = 1 too)
+ * unless it meets a point from which f rises in no direction (reason 5: a region where f is
+ * constant, e.g. numerically zero where M1 does not reach that part of the shell). A sound
+ * curve never stalls, so that its points do not depend on this fallback.
+ *
  * Termination reasons (DESIGN.md): 1 reached M1, 2 reached M0, 3 left the mesh through a face
  * that is neither (or the start point is outside the mesh), 4 step limit, 5 stagnated (zero
  * gradient or no progress). A boundary face is M1 when its three vertices have ShellBoundary 1,
@@ -126,7 +139,9 @@ struct TracedCurve : Result
   Termination reason = Termination::None;
   int numberOfSteps = 0;
   std::int64_t endTet = -1; ///< tet of the last point
-  int endFace = -1;         ///< local face (opposite vertex endFace) crossed when leaving; else -1
+  /// Local face (opposite vertex endFace) crossed when leaving; else -1 (also where a stalled
+  /// curve ends at f = 1 on an edge or face through the shell between M1 points).
+  int endFace = -1;
 };
 
 enum class LevelStatus
@@ -204,7 +219,7 @@ private:
   std::vector<signed char> boundary_; ///< 0, 1, -1 per point
   /// Per point x, y, z, gx, gy, gz, f, 0: what a step reads of a vertex, in one cache line.
   std::vector<double> vertexData_;
-  std::vector<float> tetMeanEdge_; ///< mean edge length per tet
+  std::vector<float> tetScale_; ///< per tet: its mean edge length and |per-tet gradient|, side by side
   /// Internal (spatially sorted) <-> caller's ids of points and tets.
   std::vector<std::int64_t> vertexToExternal_, vertexToInternal_, tetToExternal_, tetToInternal_;
   std::vector<std::int64_t> vertexTetOffsets_;
