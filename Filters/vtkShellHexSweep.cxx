@@ -419,7 +419,7 @@ bool vtkShellHexSweep::TraceLevelPoints(Sweep& s)
       }
     });
   this->UpdateProgress(0.8);
-  vtkIdType failed = 0, example = -1;
+  vtkIdType failed = 0, example = -1, atSeed = 0, seedExample = -1;
   int counts[6] = { 0, 0, 0, 0, 0, 0 };
   for (vtkIdType v = 0; v < nv; ++v)
   {
@@ -433,7 +433,29 @@ bool vtkShellHexSweep::TraceLevelPoints(Sweep& s)
       ++failed;
       example = example < 0 ? s.quadPoints[v] : example;
       ++counts[std::min(5, std::max(0, int(reason[v])))];
+      // A curve that stagnated without leaving its seed: grad f vanishes there (to rounding).
+      const double* end = s.levelPoint(v, nlev - 1);
+      const double* seed = &s.start[3 * v];
+      if (reason[v] == static_cast<signed char>(hexshell::Termination::Stagnated) && end[0] == seed[0] &&
+        end[1] == seed[1] && end[2] == seed[2])
+      {
+        seedExample = seedExample < 0 ? v : seedExample;
+        ++atSeed;
+      }
     }
+  }
+  if (failed && atSeed == failed)
+  {
+    const double* x = &s.start[3 * seedExample];
+    vtkErrorMacro(<< failed << " of " << nv
+                  << " quad-vertex curves cannot start: the harmonic field is numerically zero at "
+                     "their seeds on M0 (e.g. quad-mesh point "
+                  << s.quadPoints[seedExample] << " at (" << x[0] << ", " << x[1] << ", " << x[2]
+                  << ")). The other boundary M1 does not reach that part of the shell (a part of "
+                     "the solid thinner, or parts closer, than twice the thickness), so no hex can "
+                     "be swept there: use a smaller thickness or the other side, or give a second "
+                     "surface that follows M0 there.");
+    return false;
   }
   if (failed)
   {
