@@ -385,3 +385,298 @@ std::vector<char> flagFailures(const DistanceOracle& oracle0, const TriangleSurf
   return flagged;
 }
 }
+
+namespace hexshell
+{
+namespace
+{
+/// Connected parts of the vertices with mark[v] set (along M0's edges): a label per vertex
+/// (-1 unmarked) and the number of parts.
+std::int64_t labelParts(const std::vector<std::vector<std::int64_t>>& adj, const std::vector<char>& mark,
+  std::vector<std::int64_t>& label)
+{
+  label.assign(mark.size(), -1);
+  std::int64_t parts = 0;
+  std::vector<std::int64_t> stack;
+  for (std::size_t s = 0; s < mark.size(); ++s)
+  {
+    if (!mark[s] || label[s] >= 0)
+    {
+      continue;
+    }
+    label[s] = parts;
+    stack.assign(1, static_cast<std::int64_t>(s));
+    while (!stack.empty())
+    {
+      const std::int64_t v = stack.back();
+      stack.pop_back();
+      for (const std::int64_t u : adj[v])
+      {
+        if (mark[u] && label[u] < 0)
+        {
+          label[u] = parts;
+          stack.push_back(u);
+        }
+      }
+    }
+    ++parts;
+  }
+  return parts;
+}
+}
+
+ThinPlaces findThinPlaces(const DistanceOracle& oracle, const std::vector<double>& floor, int side, double island,
+  double bridgeRatio, const ParallelFor& pf)
+{
+  const TriangleSurface& s = *oracle.surface;
+  const std::int64_t n = static_cast<std::int64_t>(s.xyz.size() / 3);
+  ThinPlaces r;
+  // Per vertex: covered or not; the nearest other sheet that reaches into the ball (not one
+  // of v's triangles: distance from v, point, triangle); thin: that sheet faces v (normals
+  // more than 120 degrees apart), so the two sheets bound a part thinner than 2 floor[v].
+  std::vector<char> uncovered(static_cast<std::size_t>(n), 0), thin(static_cast<std::size_t>(n), 0);
+  std::vector<double> facing(static_cast<std::size_t>(n), std::numeric_limits<double>::max());
+  std::vector<std::int64_t> facingTri(static_cast<std::size_t>(n), -1);
+  std::vector<std::array<double, 3>> facingPoint(static_cast<std::size_t>(n));
+  runParallel(pf, n, [&](std::int64_t b, std::int64_t e) {
+    std::vector<std::int64_t> cand;
+    for (std::int64_t v = b; v < e; ++v)
+    {
+      const auto& nv = oracle.normals.vertexNormal(v);
+      const double len = std::sqrt(nv[0] * nv[0] + nv[1] * nv[1] + nv[2] * nv[2]);
+      const double rad = floor[v];
+      if (!(len > 0) || !(rad > 0))
+      {
+        continue;
+      }
+      const double nn[3] = { nv[0] / len, nv[1] / len, nv[2] / len };
+      const double* x = &s.xyz[3 * v];
+      const double c[3] = { x[0] + side * rad * nn[0], x[1] + side * rad * nn[1], x[2] + side * rad * nn[2] };
+      const double bb[6] = { c[0] - rad, c[0] + rad, c[1] - rad, c[1] + rad, c[2] - rad, c[2] + rad };
+      oracle.bins.query(bb, cand);
+      const double inner2 = (0.99 * rad) * (0.99 * rad), deep2 = (0.8 * rad) * (0.8 * rad);
+      for (const std::int64_t t : cand)
+      {
+        const auto& nt = oracle.normals.faceNormal(t);
+        const double cosine = nt[0] * nn[0] + nt[1] * nn[1] + nt[2] * nn[2];
+        const Triangle& tr = s.tris[t];
+        const double* pa = &s.xyz[3 * tr[0]];
+        const double* pb = &s.xyz[3 * tr[1]];
+        const double* pc = &s.xyz[3 * tr[2]];
+        const double d2 = closestPointOnTriangle(c, pa, pb, pc).distance2;
+        if (cosine >= 0.5)
+        {
+          // v's own sheet: its chords reach into the ball a little on a curved M0; deeper only
+          // at a sharp edge or corner on the shell's side (a rim), where the ball sticks out.
+          uncovered[v] |= d2 < deep2;
+          continue;
+        }
+        if (d2 >= inner2)
+        {
+          continue;
+        }
+        uncovered[v] = 1;
+        if (tr[0] == v || tr[1] == v || tr[2] == v)
+        {
+          continue; // v's own triangles: a crease or a rim, no other sheet
+        }
+        thin[v] |= cosine < -0.5;
+        const TriangleClosestPoint q = closestPointOnTriangle(x, pa, pb, pc);
+        const double f = std::sqrt(q.distance2);
+        if (f < facing[v])
+        {
+          facing[v] = f;
+          facingTri[v] = t;
+          facingPoint[v] = q.point;
+        }
+      }
+    }
+  });
+  pollAbort();
+  const auto adj = neighbours(s);
+  std::vector<double> area(static_cast<std::size_t>(n), 0.0);
+  double total = 0.0;
+  for (const Triangle& tr : s.tris)
+  {
+    const double* a = &s.xyz[3 * tr[0]];
+    const double* b = &s.xyz[3 * tr[1]];
+    const double* c = &s.xyz[3 * tr[2]];
+    const double e1[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] }, e2[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+    const double cx = e1[1] * e2[2] - e1[2] * e2[1], cy = e1[2] * e2[0] - e1[0] * e2[2], cz = e1[0] * e2[1] - e1[1] * e2[0];
+    const double third = std::sqrt(cx * cx + cy * cy + cz * cz) / 6.0;
+    for (const std::int64_t v : tr)
+    {
+      area[v] += third;
+    }
+    total += 3 * third;
+  }
+  double uncoveredArea = 0.0;
+  for (std::int64_t v = 0; v < n; ++v)
+  {
+    r.uncovered += uncovered[v];
+    uncoveredArea += uncovered[v] ? area[v] : 0.0;
+  }
+  r.uncoveredAreaFraction = total > 0 ? uncoveredArea / total : 0.0;
+  if (r.uncovered == 0)
+  {
+    return r;
+  }
+
+  // Regions: the uncovered vertices and their one-ring.
+  std::vector<char> grown(uncovered);
+  for (std::int64_t v = 0; v < n; ++v)
+  {
+    if (uncovered[v])
+    {
+      for (const std::int64_t u : adj[v])
+      {
+        grown[u] = 1;
+      }
+    }
+  }
+  std::vector<std::int64_t> region;
+  const std::int64_t regions = labelParts(adj, grown, region);
+  std::vector<std::int64_t> thinCount(static_cast<std::size_t>(regions), 0);
+  for (std::int64_t v = 0; v < n; ++v)
+  {
+    thinCount[region[v] >= 0 ? region[v] : 0] += thin[v];
+  }
+
+  // Lost: the distance along edges between uncovered vertices from those next to a covered
+  // part wider than `island` or at the end of an edge longer than twice the ball's diameter (the
+  // last edge, partly covered, counts nothing), in regions with at least three thin vertices
+  // (a sharp edge or a coarse corner alone is no thin part).
+  std::vector<char> covered(static_cast<std::size_t>(n), 0);
+  for (std::int64_t v = 0; v < n; ++v)
+  {
+    covered[v] = !uncovered[v];
+  }
+  std::vector<std::int64_t> coveredPart;
+  const std::int64_t nCovered = labelParts(adj, covered, coveredPart);
+  const double big = std::numeric_limits<double>::max();
+  std::vector<std::array<double, 6>> box(static_cast<std::size_t>(nCovered), { big, -big, big, -big, big, -big });
+  for (std::int64_t v = 0; v < n; ++v)
+  {
+    if (coveredPart[v] >= 0)
+    {
+      auto& bx = box[coveredPart[v]];
+      for (int k = 0; k < 3; ++k)
+      {
+        bx[2 * k] = std::min(bx[2 * k], s.xyz[3 * v + k]);
+        bx[2 * k + 1] = std::max(bx[2 * k + 1], s.xyz[3 * v + k]);
+      }
+    }
+  }
+  std::vector<char> wide(static_cast<std::size_t>(nCovered), 0);
+  for (std::int64_t p = 0; p < nCovered; ++p)
+  {
+    const auto& bx = box[p];
+    const double dx = bx[1] - bx[0], dy = bx[3] - bx[2], dz = bx[5] - bx[4];
+    wide[p] = dx * dx + dy * dy + dz * dz > island * island;
+  }
+  using Item = std::pair<double, std::int64_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  std::vector<double> dist(static_cast<std::size_t>(n), big);
+  for (std::int64_t v = 0; v < n; ++v)
+  {
+    if (!uncovered[v])
+    {
+      continue;
+    }
+    for (const std::int64_t u : adj[v])
+    {
+      // An edge longer than twice the ball's diameter is not sampled finely enough to say that it
+      // is uncovered along its length: taken as reaching a covered part.
+      if ((coveredPart[u] >= 0 && wide[coveredPart[u]]) ||
+        distance(&s.xyz[3 * v], &s.xyz[3 * u]) > 4 * std::max(floor[v], floor[u]))
+      {
+        dist[v] = 0.0;
+        queue.emplace(0.0, v);
+        break;
+      }
+    }
+  }
+  while (!queue.empty())
+  {
+    const Item top = queue.top();
+    queue.pop();
+    if (top.first > dist[top.second])
+    {
+      continue;
+    }
+    for (const std::int64_t u : adj[top.second])
+    {
+      const double du = top.first + distance(&s.xyz[3 * top.second], &s.xyz[3 * u]);
+      if (uncovered[u] && du < dist[u])
+      {
+        dist[u] = du;
+        queue.emplace(du, u);
+      }
+    }
+  }
+  for (std::int64_t v = 0; v < n; ++v)
+  {
+    if (uncovered[v] && thinCount[region[v]] >= 3 && (r.lostVertex < 0 || dist[v] > r.lostDistance))
+    {
+      r.lostVertex = v;
+      r.lostDistance = dist[v];
+    }
+  }
+  if (r.lostVertex >= 0)
+  {
+    const std::int64_t lost = region[r.lostVertex];
+    std::vector<double> widths;
+    double lostArea = 0.0;
+    for (std::int64_t v = 0; v < n; ++v)
+    {
+      if (uncovered[v] && region[v] == lost)
+      {
+        lostArea += area[v];
+        if (thin[v])
+        {
+          widths.push_back(facing[v]);
+        }
+      }
+    }
+    std::nth_element(widths.begin(), widths.begin() + widths.size() / 2, widths.end());
+    r.lostWidth = widths[widths.size() / 2];
+    r.lostWidthMaximum = *std::max_element(widths.begin(), widths.end());
+    r.lostAreaFraction = total > 0 ? lostArea / total : 0.0;
+  }
+
+  // Bridges: a close other sheet whose corners lie in other regions only.
+  std::vector<std::pair<std::int64_t, std::int64_t>> pairs;
+  for (std::int64_t v = 0; v < n; ++v)
+  {
+    const std::int64_t t = facingTri[v];
+    if (!uncovered[v] || t < 0 || !(facing[v] < bridgeRatio * floor[v]))
+    {
+      continue;
+    }
+    std::int64_t other = -1;
+    bool own = false;
+    for (const std::int64_t u : s.tris[t])
+    {
+      own |= region[u] == region[v];
+      if (uncovered[u] && region[u] != region[v])
+      {
+        other = region[u];
+      }
+    }
+    if (own || other < 0)
+    {
+      continue;
+    }
+    pairs.emplace_back(std::min(region[v], other), std::max(region[v], other));
+    if (r.bridgeVertex < 0 || facing[v] < r.bridgeWidth)
+    {
+      r.bridgeVertex = v;
+      r.bridgeWidth = facing[v];
+      r.bridgeFacing = facingPoint[v];
+    }
+  }
+  std::sort(pairs.begin(), pairs.end());
+  r.bridges = static_cast<std::int64_t>(std::unique(pairs.begin(), pairs.end()) - pairs.begin());
+  return r;
+}
+}

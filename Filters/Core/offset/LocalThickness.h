@@ -74,6 +74,46 @@ std::vector<char> flagFailures(const DistanceOracle& oracle0, const TriangleSurf
 
 /// The vertex of the narrowest free space and its width.
 std::int64_t narrowestPlace(const std::vector<double>& widths, double& width);
+
+/**
+ * The places where no offset of at least a floor thickness can follow M0 (the early refusal
+ * of the adaptive offset, before its rounds). A vertex v is covered when the ball of radius
+ * r = floor[v] that touches M0 at v on the shell's side (centre v + side r n, n the unit
+ * pseudo-normal) holds no point of another sheet of M0 deeper than 1% of r, and no point of
+ * its own sheet (the triangles whose normals are within 60 degrees of n) deeper than 20% of r
+ * (the chords of a curved M0 reach in a little; a sharp edge on the shell's side, a rim, far). A
+ * larger ball touching at v contains that one, so only covered vertices can carry M1 at a
+ * distance of at least floor[v] (M1's closest points on M0 are covered), for every thickness
+ * field that stays at or above the floor. Two findings follow, each true of all such fields:
+ * - lost: an uncovered vertex far along M0's edges from every covered region wider than
+ *   `island` (a smaller region gives only a pocket of M1), in a region with thin vertices
+ *   (where another sheet faces v, normals more than 120 degrees apart; an edge longer than
+ *   4 r counts as reaching coverage: not sampled finely enough): M1 stays at least that far from
+ *   it (a thin blade or fin inward, a deep narrow slot outward); infinite where a whole
+ *   component of M0 is uncovered (M1 loses it).
+ * - bridges: an uncovered vertex whose nearest facing sheet is closer than
+ *   bridgeRatio x floor[v] and belongs to another uncovered region (regions: the uncovered vertices with their
+ *   one-ring, so that a crease between two uncovered strips does not split them): the
+ *   offset joins the two there, which adds a handle or merges components (outward: two
+ *   parts; inward: the two sides of a wall, a hole through it). Inside one region (a slot,
+ *   a crevice, a blade's two faces around its rim) M1 only recedes.
+ */
+struct ThinPlaces
+{
+  std::int64_t uncovered = 0;         ///< uncovered vertices
+  double uncoveredAreaFraction = 0.0; ///< their share of M0's area (one third per corner)
+  std::int64_t lostVertex = -1;       ///< the uncovered vertex farthest from the covered regions
+  double lostDistance = 0.0;          ///< that distance along M0's edges (largest double: unreachable)
+  double lostWidth = 0.0;             ///< median width between the two sheets over its region's thin vertices
+  double lostWidthMaximum = 0.0;      ///< the largest of those widths
+  double lostAreaFraction = 0.0;      ///< share of M0's area of the uncovered vertices of its region
+  std::int64_t bridges = 0;           ///< pairs of uncovered regions that face each other closely
+  std::int64_t bridgeVertex = -1;     ///< the narrowest such place
+  double bridgeWidth = 0.0;           ///< the facing width there
+  std::array<double, 3> bridgeFacing{ { 0, 0, 0 } }; ///< the closest point of the other sheet
+};
+ThinPlaces findThinPlaces(const DistanceOracle& oracle, const std::vector<double>& floor, int side, double island,
+  double bridgeRatio, const ParallelFor& pf);
 }
 
 #endif

@@ -541,6 +541,71 @@ bool adaptiveOffset(OffsetRun& run, const LocalThicknessOptions& o, const std::v
   run.stopDefect = -1;
   return false;
 }
+
+/// The early refusal of the adaptive offset (before its rounds): where no thickness field at
+/// or above the floor (MinimumThicknessRatio |d|, or the ThicknessArray where lower) can give an
+/// M1 that follows M0 (a part lost more than kLostReach |d| from where an offset fits) or keeps
+/// its topology (two sheets closer than the floor itself, in different thin regions). False
+/// with the message, naming the place and how narrow it is.
+bool thinPartsAllowOffset(OffsetRun& run, const LocalThicknessOptions& o, const std::vector<double>& base,
+  std::string& error)
+{
+  constexpr double kLostReach = 8.0;
+  const double D = o.thickness, floorT = o.minimumRatio * D;
+  std::vector<double> floors(run.m0.xyz.size() / 3, floorT);
+  for (std::size_t v = 0; v < base.size(); ++v)
+  {
+    floors[v] = std::min(floors[v], base[v]);
+  }
+  const ThinPlaces tp = findThinPlaces(run.oracle0, floors, o.side, 2 * D, 1.0, run.parallelFor);
+  if (std::getenv("HEXSHELL_OFFSET_TIMING"))
+  {
+    std::cerr << "  [offset] thin places: " << tp.uncovered << " vertices uncovered at the floor, lost "
+              << tp.lostDistance / D << " |d| away, " << tp.bridges << " bridges\n";
+  }
+  const bool inward = o.side < 0;
+  std::ostringstream e;
+  e << "No offset of at least MinimumThicknessRatio (" << formatNumber(o.minimumRatio) << ") x " << formatNumber(D)
+    << " = " << formatNumber(floorT) << " ";
+  if (tp.lostVertex >= 0 && tp.lostDistance > kLostReach * D)
+  {
+    e << "follows the input surface: near " << run.where(tp.lostVertex) << " "
+      << (inward ? "the solid is thinner" : "the space between parts of the input is narrower") << " than twice that ("
+      << formatNumber(2 * floorT) << ") over " << formatNumber(100 * tp.lostAreaFraction) << "% of its area ("
+      << formatNumber(tp.lostWidth) << (inward ? " thick" : " wide") << ", at most " << formatNumber(tp.lostWidthMaximum)
+      << "), ";
+    if (tp.lostDistance < std::numeric_limits<double>::max())
+    {
+      e << "up to " << formatNumber(tp.lostDistance) << " (" << formatNumber(tp.lostDistance / D)
+        << " |d|) from where an offset of that thickness fits, so M1 would stay that far from it";
+    }
+    else
+    {
+      e << "and nowhere on that part does an offset of that thickness fit, so M1 would lose it";
+    }
+    e << ". Lower MinimumThicknessRatio (under " << formatNumber(tp.lostWidth / (2 * D)) << " there), "
+      << (inward ? "grow the shell outward" : "grow the shell inward")
+      << ", or give a ThicknessArray under half the local " << (inward ? "thickness" : "gap") << " there.";
+    error = e.str();
+    return false;
+  }
+  if (tp.bridges > 0)
+  {
+    e << "keeps the input's topology: near " << run.where(tp.bridgeVertex) << " "
+      << (inward ? "the solid is only " : "two parts of the input are only ") << formatNumber(tp.bridgeWidth)
+      << (inward ? " thick" : " apart") << " (across to (" << formatNumber(tp.bridgeFacing[0]) << ", "
+      << formatNumber(tp.bridgeFacing[1]) << ", " << formatNumber(tp.bridgeFacing[2]) << ")), less than that thickness, "
+      << "so the offset from both sides meets there and "
+      << (inward ? "opens a hole through the solid" : "joins the two parts (a handle more, or parts merged)")
+      << (tp.bridges > 1 ? " (" + std::to_string(tp.bridges) + " such places)" : std::string())
+      << ". Lower MinimumThicknessRatio (under " << formatNumber(tp.bridgeWidth / (2 * D)) << " there), use a smaller "
+      << "|Thickness|, or " << (inward ? "thicken the model there." : "move the parts apart.");
+    error = e.str();
+    return false;
+  }
+  return true;
+}
+
 /// The refusal of a uniform offset, with the largest safe thickness where the topology fails.
 std::string uniformFailure(OffsetRun& run, int status, const std::string& msg, const std::string& place)
 {
@@ -843,6 +908,11 @@ bool buildOffset(OffsetRun& run, const OffsetSettings& s, std::string& error)
   {
     base.push_back(std::abs(t));
   }
+  if (!thinPartsAllowOffset(run, o, base, error))
+  {
+    return false;
+  }
+  wt.mark("thin places");
   std::string adaptiveMsg;
   if (adaptiveOffset(run, o, base, adaptiveMsg))
   {

@@ -15,7 +15,10 @@
  *    itself.
  * 4. The checks: M0's components and Euler characteristic, no intersection with M0 or itself
  *    (one retry on a grid 1.5 times finer), every vertex at a positive distance on one side.
- * 5. Where the uniform offset fails and AdaptiveThickness is on: rounds that lower the
+ * 5. Where the uniform offset fails and AdaptiveThickness is on: first the early refusal where
+ *    no thickness at or above MinimumThicknessRatio |d| can work (findThinPlaces: a thin part
+ *    or a narrow gap that M1 would leave far behind, or two sheets closer than that floor
+ *    that the offset would join), naming the place and its width; then rounds that lower the
  *    thickness only where an offset fails (thin parts, close parts), never below
  *    MinimumThicknessRatio |d|; in these rounds the level set's small closed pockets are
  *    removed (removeSmallPieces) and an M1 that crosses itself is mended locally by smoothing
