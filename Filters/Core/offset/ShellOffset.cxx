@@ -247,11 +247,12 @@ int verifyM1(OffsetRun& run, Surface& cand, std::string& msg)
     std::ostringstream o;
     o << "Thickness " << run.d << " is too large for this model: the offset surface has "
       << rep1.components << " components and Euler characteristic " << rep1.eulerCharacteristic
-      << " (genus " << rep1.genus << ") where the input has " << rep0.components << " and "
-      << rep0.eulerCharacteristic << " (genus " << rep0.genus << ")";
+      << (rep1.genus >= 0 ? " (genus " + std::to_string(rep1.genus) + ")" : std::string()) << " where the input has "
+      << rep0.components << " and " << rep0.eulerCharacteristic << " (genus " << rep0.genus << ")";
     if (!rep1.isValidClosedSurface())
     {
-      o << " and is not a valid closed surface (" << rep1.describeProblems() << ")";
+      // The offset's own surface (the remedies of describeProblems() are for inputs).
+      o << " and is not a valid closed surface";
     }
     o << ": the offset "
       << (run.d < 0 ? "splits or loses a handle where the solid is thinner than 2|d|"
