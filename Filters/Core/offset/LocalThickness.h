@@ -18,6 +18,8 @@
  *   retry where an offset still failed), then limited and clamped again.
  * - summarizeThickness: smallest value (and where), area-weighted mean, and the share of M0's
  *   area (one third of each triangle per corner) where t < D.
+ * - findThinPlaces: where no thickness at or above a floor can follow M0 or keep its topology
+ *   (see below), for the adaptive offset's early refusal.
  */
 #ifndef hexshell_LocalThickness_h
 #define hexshell_LocalThickness_h
@@ -92,11 +94,11 @@ std::int64_t narrowestPlace(const std::vector<double>& widths, double& width);
  *   it (a thin blade or fin inward, a deep narrow slot outward); infinite where a whole
  *   component of M0 is uncovered (M1 loses it).
  * - bridges: an uncovered vertex whose nearest facing sheet is closer than
- *   bridgeRatio x floor[v] and belongs to another uncovered region (regions: the uncovered vertices with their
- *   one-ring, so that a crease between two uncovered strips does not split them): the
- *   offset joins the two there, which adds a handle or merges components (outward: two
- *   parts; inward: the two sides of a wall, a hole through it). Inside one region (a slot,
- *   a crevice, a blade's two faces around its rim) M1 only recedes.
+ *   bridgeRatio x floor[v] and belongs to another uncovered region (regions: the uncovered
+ *   vertices with their one-ring, so that a crease between two uncovered strips does not
+ *   split them): the offset joins the two there, which adds a handle or merges components
+ *   (outward: two parts; inward: the two sides of a wall, a hole through it). Inside one
+ *   region (a slot, a crevice, a blade's two faces around its rim) M1 only recedes.
  */
 struct ThinPlaces
 {
@@ -112,6 +114,10 @@ struct ThinPlaces
   double bridgeWidth = 0.0;           ///< the facing width there
   std::array<double, 3> bridgeFacing{ { 0, 0, 0 } }; ///< the closest point of the other sheet
 };
+/// `oracle`: M0's (built, outward); `floor`: the smallest thickness per vertex of M0 (model
+/// units, > 0); `side`: +1 outward, -1 inward; `island`: the bounding-box diagonal (model units)
+/// up to which a covered region only gives a pocket of M1 (the adaptive offset's 2 |d|);
+/// `bridgeRatio`: a bridge is narrower than bridgeRatio x floor (1: the floor itself).
 ThinPlaces findThinPlaces(const DistanceOracle& oracle, const std::vector<double>& floor, int side, double island,
   double bridgeRatio, const ParallelFor& pf);
 }
