@@ -5,10 +5,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <sstream>
 #include <string>
 #include <tuple>
 #include <unordered_map>
+#include <utility>
+#include <vector>
 
 namespace hexshell
 {
@@ -143,8 +146,311 @@ std::vector<Pair> candidatePairs(
   return pairs;
 }
 
-// Phase 1: the pairs, best first, each triangle in at most one, ordered by their first
-// triangle; `paired` marks the triangles in a pair.
+// Edmonds' blossom search for an augmenting path on a small graph (local ids, adjacency `adj`,
+// `mate` -1 where free): from the free vertex `root`, the free vertex the path ends at (-1:
+// none), with `parent` set so that augment() can flip the path.
+class BlossomSearch
+{
+public:
+  BlossomSearch(const std::vector<std::vector<int>>& adj, std::vector<int>& mate)
+    : adj_(adj)
+    , mate_(mate)
+    , n_(static_cast<int>(adj.size()))
+  {
+  }
+
+  int find(int root)
+  {
+    parent_.assign(n_, -1);
+    base_.resize(n_);
+    for (int i = 0; i < n_; ++i)
+    {
+      base_[i] = i;
+    }
+    used_.assign(n_, 0);
+    used_[root] = 1;
+    std::vector<int> queue{ root };
+    for (std::size_t head = 0; head < queue.size(); ++head)
+    {
+      const int v = queue[head];
+      for (const int to : adj_[v])
+      {
+        if (base_[v] == base_[to] || mate_[v] == to)
+        {
+          continue;
+        }
+        if (to == root || (mate_[to] != -1 && parent_[mate_[to]] != -1))
+        {
+          // An odd cycle: contract the blossom onto its base.
+          const int cur = commonBase(v, to);
+          blossom_.assign(n_, 0);
+          markPath(v, cur, to);
+          markPath(to, cur, v);
+          for (int i = 0; i < n_; ++i)
+          {
+            if (blossom_[base_[i]])
+            {
+              base_[i] = cur;
+              if (!used_[i])
+              {
+                used_[i] = 1;
+                queue.push_back(i);
+              }
+            }
+          }
+        }
+        else if (parent_[to] == -1)
+        {
+          parent_[to] = v;
+          if (mate_[to] == -1)
+          {
+            return to;
+          }
+          used_[mate_[to]] = 1;
+          queue.push_back(mate_[to]);
+        }
+      }
+    }
+    return -1;
+  }
+
+  // Flips the path found by find() that ends at the free vertex v.
+  void augment(int v)
+  {
+    while (v != -1)
+    {
+      const int pv = parent_[v], ppv = mate_[pv];
+      mate_[v] = pv;
+      mate_[pv] = v;
+      v = ppv;
+    }
+  }
+
+private:
+  int commonBase(int a, int b)
+  {
+    std::vector<char> seen(n_, 0);
+    for (;;)
+    {
+      a = base_[a];
+      seen[a] = 1;
+      if (mate_[a] == -1)
+      {
+        break;
+      }
+      a = parent_[mate_[a]];
+    }
+    for (;;)
+    {
+      b = base_[b];
+      if (seen[b])
+      {
+        return b;
+      }
+      b = parent_[mate_[b]];
+    }
+  }
+
+  void markPath(int v, int b, int child)
+  {
+    while (base_[v] != b)
+    {
+      blossom_[base_[v]] = blossom_[base_[mate_[v]]] = 1;
+      parent_[v] = child;
+      child = mate_[v];
+      v = parent_[mate_[v]];
+    }
+  }
+
+  const std::vector<std::vector<int>>& adj_;
+  std::vector<int>& mate_;
+  const int n_;
+  std::vector<int> parent_, base_;
+  std::vector<char> used_, blossom_;
+};
+
+// The candidate pairs as a graph on the triangles: for each triangle, (neighbour, pair index),
+// best pair first (ties: the lower neighbour id).
+std::vector<std::vector<std::pair<std::int64_t, std::size_t>>> pairGraph(
+  const std::vector<Pair>& pairs, std::size_t nt)
+{
+  std::vector<std::vector<std::pair<std::int64_t, std::size_t>>> graph(nt);
+  for (std::size_t i = 0; i < pairs.size(); ++i)
+  {
+    graph[pairs[i].t1].push_back({ pairs[i].t2, i });
+    graph[pairs[i].t2].push_back({ pairs[i].t1, i });
+  }
+  for (auto& nb : graph)
+  {
+    std::sort(nb.begin(), nb.end(),
+      [&pairs](const auto& p, const auto& q)
+      {
+        return pairs[p.second].score != pairs[q.second].score
+          ? pairs[p.second].score > pairs[q.second].score
+          : p.first < q.first;
+      });
+  }
+  return graph;
+}
+
+// One augmenting path from the unpaired triangle `root`, searched within `rings` rings of the
+// candidate graph around it (so that each search costs a bounded amount, whatever M0's size):
+// the ball's triangles whose mate is in the ball too (or that are free) form the local graph.
+// True (and `mate` updated) where one was found.
+bool augmentFrom(std::int64_t root, int rings,
+  const std::vector<std::vector<std::pair<std::int64_t, std::size_t>>>& graph,
+  std::vector<std::int64_t>& mate, std::unordered_map<std::int64_t, int>& local,
+  const std::function<bool(const std::vector<std::int64_t>&, std::vector<std::int64_t>&)>& accept)
+{
+  local.clear();
+  std::vector<std::int64_t> ball{ root };
+  local.emplace(root, 0);
+  std::size_t ringStart = 0;
+  for (int r = 0; r < rings && ringStart < ball.size(); ++r)
+  {
+    const std::size_t ringEnd = ball.size();
+    for (std::size_t i = ringStart; i < ringEnd; ++i)
+    {
+      for (const auto& nb : graph[ball[i]])
+      {
+        if (local.emplace(nb.first, static_cast<int>(ball.size())).second)
+        {
+          ball.push_back(nb.first);
+        }
+      }
+    }
+    ringStart = ringEnd;
+  }
+  // A triangle whose mate lies outside the ball cannot be on a path inside it.
+  const int n = static_cast<int>(ball.size());
+  std::vector<char> inside(n, 1);
+  for (int i = 0; i < n; ++i)
+  {
+    const std::int64_t m = mate[ball[i]];
+    inside[i] = m < 0 || local.count(m) ? 1 : 0;
+  }
+  std::vector<std::vector<int>> adj(n);
+  std::vector<int> localMate(n, -1);
+  for (int i = 0; i < n; ++i)
+  {
+    if (!inside[i])
+    {
+      continue;
+    }
+    for (const auto& nb : graph[ball[i]])
+    {
+      const auto it = local.find(nb.first);
+      if (it != local.end() && inside[it->second])
+      {
+        adj[i].push_back(it->second);
+      }
+    }
+    if (mate[ball[i]] >= 0)
+    {
+      localMate[i] = local.at(mate[ball[i]]);
+    }
+  }
+  BlossomSearch search(adj, localMate);
+  const int end = search.find(0);
+  if (end < 0)
+  {
+    return false;
+  }
+  search.augment(end);
+  std::vector<std::int64_t> changed;
+  for (int i = 0; i < n; ++i)
+  {
+    if (inside[i] && (localMate[i] < 0 ? -1 : ball[localMate[i]]) != mate[ball[i]])
+    {
+      changed.push_back(ball[i]);
+    }
+  }
+  std::vector<std::int64_t> before(changed.size());
+  for (std::size_t i = 0; i < changed.size(); ++i)
+  {
+    before[i] = mate[changed[i]];
+    mate[changed[i]] = ball[localMate[local.at(changed[i])]];
+  }
+  if (!accept(changed, before))
+  {
+    for (std::size_t i = 0; i < changed.size(); ++i)
+    {
+      mate[changed[i]] = before[i];
+    }
+    return false;
+  }
+  return true;
+}
+
+// The M0 vertices where the pairs' diagonals (the edges shared by two paired triangles) end:
+// a vertex of M0 with n triangles around it and m diagonals has n - m quads around it, which
+// must stay >= 3 (two quads sharing two consecutive edges would be flat at the vertex).
+class DiagonalCount
+{
+public:
+  DiagonalCount(const std::vector<Triangle>& tris, std::size_t np)
+    : tris_(tris)
+    , faces_(np, 0)
+    , diagonals_(np, 0)
+  {
+    for (const Triangle& t : tris)
+    {
+      for (const std::int64_t v : t)
+      {
+        ++faces_[v];
+      }
+    }
+  }
+
+  // Adds (sign 1) or removes (-1) the diagonal of the pair (t1, t2).
+  void change(std::int64_t t1, std::int64_t t2, int sign)
+  {
+    for (const std::int64_t v : tris_[t1])
+    {
+      if (std::find(tris_[t2].begin(), tris_[t2].end(), v) != tris_[t2].end())
+      {
+        diagonals_[v] += sign;
+      }
+    }
+  }
+
+  // True if the pair (t1, t2)'s diagonal ends at vertices that keep >= 3 quads (counted as now).
+  bool fits(std::int64_t t1) const
+  {
+    for (const std::int64_t v : tris_[t1])
+    {
+      if (faces_[v] - diagonals_[v] < 3)
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  bool fitsPair(std::int64_t t1, std::int64_t t2) const
+  {
+    for (const std::int64_t v : tris_[t1])
+    {
+      if (std::find(tris_[t2].begin(), tris_[t2].end(), v) != tris_[t2].end() &&
+        faces_[v] - diagonals_[v] < 4)
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+
+private:
+  const std::vector<Triangle>& tris_;
+  std::vector<int> faces_, diagonals_;
+};
+
+// Phase 1: the pairs. Best first (greedily by score), then augmenting paths (Edmonds) from
+// each unpaired triangle, in order, re-pair the triangles along the path so that two more are
+// paired, through candidate pairs only: a maximum matching of the candidate graph wherever the
+// paths are found within the searched rings. No pair and no path leaves an M0 vertex with
+// fewer than 3 quads. Each triangle is in at most one pair; the pairs are ordered by their
+// first triangle; `paired` marks the triangles in a pair.
 std::vector<Pair> choosePairs(const std::vector<double>& m0, const std::vector<Triangle>& tris,
   double pairQuality, std::vector<char>& paired)
 {
@@ -153,20 +459,98 @@ std::vector<Pair> choosePairs(const std::vector<double>& m0, const std::vector<T
   {
     pairs = candidatePairs(m0, tris, pairQuality);
   }
-  std::stable_sort(
-    pairs.begin(), pairs.end(), [](const Pair& p, const Pair& q) { return p.score > q.score; });
-  paired.assign(tris.size(), 0);
-  std::vector<Pair> chosen;
-  for (const Pair& p : pairs)
+  std::vector<std::size_t> order(pairs.size());
+  for (std::size_t i = 0; i < order.size(); ++i)
   {
-    if (!paired[p.t1] && !paired[p.t2])
+    order[i] = i;
+  }
+  std::stable_sort(order.begin(), order.end(),
+    [&pairs](std::size_t p, std::size_t q) { return pairs[p].score > pairs[q].score; });
+  std::vector<std::int64_t> mate(tris.size(), -1);
+  DiagonalCount diagonals(tris, m0.size() / 3);
+  for (const std::size_t i : order)
+  {
+    const Pair& p = pairs[i];
+    if (mate[p.t1] < 0 && mate[p.t2] < 0 && diagonals.fitsPair(p.t1, p.t2))
     {
-      paired[p.t1] = paired[p.t2] = 1;
-      chosen.push_back(p);
+      mate[p.t1] = p.t2;
+      mate[p.t2] = p.t1;
+      diagonals.change(p.t1, p.t2, 1);
     }
   }
-  std::sort(chosen.begin(), chosen.end(),
-    [](const Pair& p, const Pair& q) { return std::min(p.t1, p.t2) < std::min(q.t1, q.t2); });
+  // A path is kept if every M0 vertex of its triangles keeps >= 3 quads.
+  const auto accept =
+    [&](const std::vector<std::int64_t>& changed, const std::vector<std::int64_t>& before)
+  {
+    for (std::size_t i = 0; i < changed.size(); ++i)
+    {
+      if (before[i] > changed[i])
+      {
+        diagonals.change(changed[i], before[i], -1);
+      }
+    }
+    for (const std::int64_t t : changed)
+    {
+      if (mate[t] > t)
+      {
+        diagonals.change(t, mate[t], 1);
+      }
+    }
+    bool ok = true;
+    for (const std::int64_t t : changed)
+    {
+      ok = ok && diagonals.fits(t);
+    }
+    if (!ok)
+    {
+      for (const std::int64_t t : changed)
+      {
+        if (mate[t] > t)
+        {
+          diagonals.change(t, mate[t], -1);
+        }
+      }
+      for (std::size_t i = 0; i < changed.size(); ++i)
+      {
+        if (before[i] > changed[i])
+        {
+          diagonals.change(changed[i], before[i], 1);
+        }
+      }
+    }
+    return ok;
+  };
+  const auto graph = pairGraph(pairs, tris.size());
+  std::unordered_map<std::int64_t, int> local;
+  for (std::size_t t = 0; t < tris.size(); ++t)
+  {
+    if (mate[t] < 0 && !graph[t].empty())
+    {
+      const std::int64_t tt = static_cast<std::int64_t>(t);
+      if (!augmentFrom(tt, 8, graph, mate, local, accept))
+      {
+        augmentFrom(tt, 24, graph, mate, local, accept);
+      }
+    }
+  }
+  paired.assign(tris.size(), 0);
+  std::vector<Pair> chosen;
+  for (std::size_t t = 0; t < tris.size(); ++t)
+  {
+    const std::int64_t m = mate[t];
+    if (m > static_cast<std::int64_t>(t))
+    {
+      for (const auto& nb : graph[t])
+      {
+        if (nb.first == m)
+        {
+          chosen.push_back(pairs[nb.second]);
+          break;
+        }
+      }
+      paired[t] = paired[m] = 1;
+    }
+  }
   return chosen;
 }
 

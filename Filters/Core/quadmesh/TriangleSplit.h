@@ -4,10 +4,15 @@
  * Quad mesh of any closed triangle surface M0, without a polycube map (the fallback where no
  * valid map exists), in plain C++.
  *
- * 1. Triangles are paired across shared edges into quads (a, b, c, d), greedily, best first,
- *    where the quad's worst corner scaled Jacobian (around the two triangles' mean normal) is at
- *    least `pairQuality` and the two triangles are at most 30 degrees apart (pairQuality > 1:
- *    no pairs).
+ * 1. Triangles are paired across shared edges into quads (a, b, c, d) where the quad's worst
+ *    corner scaled Jacobian (around the two triangles' mean normal) is at least `pairQuality`
+ *    and the two triangles are at most 30 degrees apart (pairQuality > 1: no pairs): greedily,
+ *    best first, then along augmenting paths (Edmonds' blossom search within 8, then 24 rings
+ *    of pairs around each unpaired triangle) that re-pair the triangles on the path so that
+ *    two more are paired: a maximum matching of these pairs wherever such a path exists there.
+ *    Each unpaired triangle costs a vertex of valence 3 (its centroid) and raises its corners'
+ *    valence. No pair or path leaves a vertex of M0 with fewer than 3 quads around it. Ties are
+ *    broken by triangle id: the filters give M0 in an order that does not depend on the file's.
  * 2. A pair is split into 2k x 2k quads: the grid of the unit square mapped affinely onto each
  *    of its two triangles (the diagonal onto their shared edge). Each unpaired triangle is split
  *    into three quads, one per corner (the corner, the midpoints of its two edges and the
