@@ -32,7 +32,8 @@
  *    coordinates alone); a lattice square whose centre lies in a chart is a quad; each vertex is
  *    the same barycentric combination of the M0 corners of its P0 triangle. The quads are
  *    checked (closed, manifold, oriented, M0's Euler characteristic) before they are returned.
- *    TRIANGLE_SPLIT: triangles are paired into quads where the pair makes a good quad, each
+ *    TRIANGLE_SPLIT: triangles are paired into quads where the pair makes a good quad (best
+ *    first, then completed by augmenting paths toward a maximum matching of the good pairs), each
  *    pair split into 2k x 2k quads and every other triangle into three quads, each k x k.
  * 2. Fold-free smoothing (SmoothingIterations): each vertex moves toward the centroid of its
  *    neighbours on M0 (along the edge on a polycube edge), or else to the minimiser of the

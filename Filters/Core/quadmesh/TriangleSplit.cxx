@@ -296,11 +296,14 @@ std::vector<std::vector<std::pair<std::int64_t, std::size_t>>> pairGraph(
 // One augmenting path from the unpaired triangle `root`, searched within `rings` rings of the
 // candidate graph around it (so that each search costs a bounded amount, whatever M0's size):
 // the ball's triangles whose mate is in the ball too (or that are free) form the local graph.
-// True (and `mate` updated) where one was found.
+// `accept(changed, before)` sees `mate` with the path flipped (the triangles whose mate changed
+// and their mates before) and may refuse it. True (and `mate` updated) where a path was found
+// and accepted.
 bool augmentFrom(std::int64_t root, int rings,
   const std::vector<std::vector<std::pair<std::int64_t, std::size_t>>>& graph,
   std::vector<std::int64_t>& mate, std::unordered_map<std::int64_t, int>& local,
-  const std::function<bool(const std::vector<std::int64_t>&, std::vector<std::int64_t>&)>& accept)
+  const std::function<bool(const std::vector<std::int64_t>&, const std::vector<std::int64_t>&)>&
+    accept)
 {
   local.clear();
   std::vector<std::int64_t> ball{ root };
