@@ -16,6 +16,7 @@
 // exercised). Curves that never come within 0.5 of c are the same, bit for bit, as on the slab
 // with the true gradients everywhere (nothing changes where nothing stalls).
 #include "HexShellTestUtilities.h"
+#include "KuhnSlab.h"
 #include "tracing/ShellTracer.h"
 
 #include <cmath>
@@ -28,44 +29,6 @@ using namespace hexshell_test;
 
 namespace
 {
-// The slab [0,1]^3 in n^3 cubes of Kuhn's 6 tets; M0 at x = 0, M1 at x = 1, f = x.
-void kuhnSlab(int n, std::vector<double>& pts, std::vector<std::int64_t>& tets, std::vector<int>& boundary)
-{
-  const int np = n + 1;
-  auto id = [np](int i, int j, int k) { return static_cast<std::int64_t>((k * np + j) * np + i); };
-  for (int k = 0; k < np; ++k)
-  {
-    for (int j = 0; j < np; ++j)
-    {
-      for (int i = 0; i < np; ++i)
-      {
-        pts.insert(pts.end(), { double(i) / n, double(j) / n, double(k) / n });
-        boundary.push_back(i == 0 ? 0 : (i == n ? 1 : -1));
-      }
-    }
-  }
-  const int perms[6][3] = { { 0, 1, 2 }, { 0, 2, 1 }, { 1, 0, 2 }, { 1, 2, 0 }, { 2, 0, 1 }, { 2, 1, 0 } };
-  for (int k = 0; k < n; ++k)
-  {
-    for (int j = 0; j < n; ++j)
-    {
-      for (int i = 0; i < n; ++i)
-      {
-        for (const auto& pm : perms)
-        {
-          int c[3] = { i, j, k };
-          tets.push_back(id(c[0], c[1], c[2]));
-          for (int s = 0; s < 3; ++s)
-          {
-            ++c[pm[s]];
-            tets.push_back(id(c[0], c[1], c[2]));
-          }
-        }
-      }
-    }
-  }
-}
-
 struct Seed
 {
   double x[3];
