@@ -423,21 +423,29 @@ std::int64_t labelParts(const std::vector<std::vector<std::int64_t>>& adj, const
   }
   return parts;
 }
-}
 
-ThinPlaces findThinPlaces(const DistanceOracle& oracle, const std::vector<double>& floor, int side, double island,
-  double bridgeRatio, const ParallelFor& pf)
+/// Per vertex of M0, the ball of radius floor[v] on the shell's side tangent at v: whether
+/// M0 reaches into it (uncovered), and the nearest other sheet that does (not one of v's
+/// triangles: distance from v, triangle, point); thin: that sheet faces v (normals more than
+/// 120 degrees apart), so the two sheets bound a part thinner than 2 floor[v].
+struct BallProbe
+{
+  std::vector<char> uncovered, thin;
+  std::vector<double> facing;
+  std::vector<std::int64_t> facingTri;
+  std::vector<std::array<double, 3>> facingPoint;
+};
+
+BallProbe probeBalls(const DistanceOracle& oracle, const std::vector<double>& floor, int side, const ParallelFor& pf)
 {
   const TriangleSurface& s = *oracle.surface;
   const std::int64_t n = static_cast<std::int64_t>(s.xyz.size() / 3);
-  ThinPlaces r;
-  // Per vertex: covered or not; the nearest other sheet that reaches into the ball (not one
-  // of v's triangles: distance from v, point, triangle); thin: that sheet faces v (normals
-  // more than 120 degrees apart), so the two sheets bound a part thinner than 2 floor[v].
-  std::vector<char> uncovered(static_cast<std::size_t>(n), 0), thin(static_cast<std::size_t>(n), 0);
-  std::vector<double> facing(static_cast<std::size_t>(n), std::numeric_limits<double>::max());
-  std::vector<std::int64_t> facingTri(static_cast<std::size_t>(n), -1);
-  std::vector<std::array<double, 3>> facingPoint(static_cast<std::size_t>(n));
+  BallProbe p;
+  p.uncovered.assign(static_cast<std::size_t>(n), 0);
+  p.thin.assign(static_cast<std::size_t>(n), 0);
+  p.facing.assign(static_cast<std::size_t>(n), std::numeric_limits<double>::max());
+  p.facingTri.assign(static_cast<std::size_t>(n), -1);
+  p.facingPoint.resize(static_cast<std::size_t>(n));
   runParallel(pf, n, [&](std::int64_t b, std::int64_t e) {
     std::vector<std::int64_t> cand;
     for (std::int64_t v = b; v < e; ++v)
@@ -468,34 +476,39 @@ ThinPlaces findThinPlaces(const DistanceOracle& oracle, const std::vector<double
         {
           // v's own sheet: its chords reach into the ball a little on a curved M0; deeper only
           // at a sharp edge or corner on the shell's side (a rim), where the ball sticks out.
-          uncovered[v] |= d2 < deep2;
+          p.uncovered[v] |= d2 < deep2;
           continue;
         }
         if (d2 >= inner2)
         {
           continue;
         }
-        uncovered[v] = 1;
+        p.uncovered[v] = 1;
         if (tr[0] == v || tr[1] == v || tr[2] == v)
         {
           continue; // v's own triangles: a crease or a rim, no other sheet
         }
-        thin[v] |= cosine < -0.5;
+        p.thin[v] |= cosine < -0.5;
         const TriangleClosestPoint q = closestPointOnTriangle(x, pa, pb, pc);
         const double f = std::sqrt(q.distance2);
-        if (f < facing[v])
+        if (f < p.facing[v])
         {
-          facing[v] = f;
-          facingTri[v] = t;
-          facingPoint[v] = q.point;
+          p.facing[v] = f;
+          p.facingTri[v] = t;
+          p.facingPoint[v] = q.point;
         }
       }
     }
   });
-  pollAbort();
-  const auto adj = neighbours(s);
+  return p;
+}
+
+/// One third of each triangle's area per corner, and the total in `total`.
+std::vector<double> vertexAreas(const TriangleSurface& s, double& total)
+{
+  const std::int64_t n = static_cast<std::int64_t>(s.xyz.size() / 3);
   std::vector<double> area(static_cast<std::size_t>(n), 0.0);
-  double total = 0.0;
+  total = 0.0;
   for (const Triangle& tr : s.tris)
   {
     const double* a = &s.xyz[3 * tr[0]];
@@ -510,42 +523,17 @@ ThinPlaces findThinPlaces(const DistanceOracle& oracle, const std::vector<double
     }
     total += 3 * third;
   }
-  double uncoveredArea = 0.0;
-  for (std::int64_t v = 0; v < n; ++v)
-  {
-    r.uncovered += uncovered[v];
-    uncoveredArea += uncovered[v] ? area[v] : 0.0;
-  }
-  r.uncoveredAreaFraction = total > 0 ? uncoveredArea / total : 0.0;
-  if (r.uncovered == 0)
-  {
-    return r;
-  }
+  return area;
+}
 
-  // Regions: the uncovered vertices and their one-ring.
-  std::vector<char> grown(uncovered);
-  for (std::int64_t v = 0; v < n; ++v)
-  {
-    if (uncovered[v])
-    {
-      for (const std::int64_t u : adj[v])
-      {
-        grown[u] = 1;
-      }
-    }
-  }
-  std::vector<std::int64_t> region;
-  const std::int64_t regions = labelParts(adj, grown, region);
-  std::vector<std::int64_t> thinCount(static_cast<std::size_t>(regions), 0);
-  for (std::int64_t v = 0; v < n; ++v)
-  {
-    thinCount[region[v] >= 0 ? region[v] : 0] += thin[v];
-  }
-
-  // Lost: the distance along edges between uncovered vertices from those next to a covered
-  // part wider than `island` or at the end of an edge longer than twice the ball's diameter (the
-  // last edge, partly covered, counts nothing), in regions with at least three thin vertices
-  // (a sharp edge or a coarse corner alone is no thin part).
+/// Per uncovered vertex, the distance along M0's edges between uncovered vertices from those
+/// next to a covered part wider than `island` or at the end of an edge longer than twice the
+/// ball's diameter (the last edge, partly covered, counts nothing); the largest double where
+/// none is reached.
+std::vector<double> distancesFromCoverage(const TriangleSurface& s, const std::vector<std::vector<std::int64_t>>& adj,
+  const std::vector<char>& uncovered, const std::vector<double>& floor, double island)
+{
+  const std::int64_t n = static_cast<std::int64_t>(s.xyz.size() / 3);
   std::vector<char> covered(static_cast<std::size_t>(n), 0);
   for (std::int64_t v = 0; v < n; ++v)
   {
@@ -614,6 +602,59 @@ ThinPlaces findThinPlaces(const DistanceOracle& oracle, const std::vector<double
       }
     }
   }
+  return dist;
+}
+}
+
+ThinPlaces findThinPlaces(const DistanceOracle& oracle, const std::vector<double>& floor, int side, double island,
+  double bridgeRatio, const ParallelFor& pf)
+{
+  const TriangleSurface& s = *oracle.surface;
+  const std::int64_t n = static_cast<std::int64_t>(s.xyz.size() / 3);
+  ThinPlaces r;
+  const BallProbe probe = probeBalls(oracle, floor, side, pf);
+  const std::vector<char>& uncovered = probe.uncovered;
+  const std::vector<char>& thin = probe.thin;
+  const std::vector<double>& facing = probe.facing;
+  pollAbort();
+  const auto adj = neighbours(s);
+  double total = 0.0;
+  const std::vector<double> area = vertexAreas(s, total);
+  double uncoveredArea = 0.0;
+  for (std::int64_t v = 0; v < n; ++v)
+  {
+    r.uncovered += uncovered[v];
+    uncoveredArea += uncovered[v] ? area[v] : 0.0;
+  }
+  r.uncoveredAreaFraction = total > 0 ? uncoveredArea / total : 0.0;
+  if (r.uncovered == 0)
+  {
+    return r;
+  }
+
+  // Regions: the uncovered vertices and their one-ring.
+  std::vector<char> grown(uncovered);
+  for (std::int64_t v = 0; v < n; ++v)
+  {
+    if (uncovered[v])
+    {
+      for (const std::int64_t u : adj[v])
+      {
+        grown[u] = 1;
+      }
+    }
+  }
+  std::vector<std::int64_t> region;
+  const std::int64_t regions = labelParts(adj, grown, region);
+  std::vector<std::int64_t> thinCount(static_cast<std::size_t>(regions), 0);
+  for (std::int64_t v = 0; v < n; ++v)
+  {
+    thinCount[region[v] >= 0 ? region[v] : 0] += thin[v];
+  }
+
+  // Lost: the uncovered vertex farthest from the covered parts, in a region with at least
+  // three thin vertices (a sharp edge or a coarse corner alone is no thin part).
+  const std::vector<double> dist = distancesFromCoverage(s, adj, uncovered, floor, island);
   for (std::int64_t v = 0; v < n; ++v)
   {
     if (uncovered[v] && thinCount[region[v]] >= 3 && (r.lostVertex < 0 || dist[v] > r.lostDistance))
@@ -648,7 +689,7 @@ ThinPlaces findThinPlaces(const DistanceOracle& oracle, const std::vector<double
   std::vector<std::pair<std::int64_t, std::int64_t>> pairs;
   for (std::int64_t v = 0; v < n; ++v)
   {
-    const std::int64_t t = facingTri[v];
+    const std::int64_t t = probe.facingTri[v];
     if (!uncovered[v] || t < 0 || !(facing[v] < bridgeRatio * floor[v]))
     {
       continue;
@@ -672,7 +713,7 @@ ThinPlaces findThinPlaces(const DistanceOracle& oracle, const std::vector<double
     {
       r.bridgeVertex = v;
       r.bridgeWidth = facing[v];
-      r.bridgeFacing = facingPoint[v];
+      r.bridgeFacing = probe.facingPoint[v];
     }
   }
   std::sort(pairs.begin(), pairs.end());
